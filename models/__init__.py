@@ -1,0 +1,1 @@
+"""Bundled vehicle models (YAML), installed as ftsizing._models."""

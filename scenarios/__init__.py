@@ -1,0 +1,1 @@
+"""Bundled scenarios (YAML), installed as ftsizing._scenarios."""

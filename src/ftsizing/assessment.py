@@ -1,0 +1,196 @@
+"""Controllability assessment of failure cases and the verdict rule.
+
+A failure case is **controllable** when
+
+1. the failure-revised linear model is controllable: rank [A' − λI, B Bf' H] is
+   full at every eigenvalue of A' (PBH, eq 17-18 for A'), and
+2. the largest XACAI reachable by resizing the live effectors within
+   ``1 ≤ K ≤ k_cap`` (failed effectors and the partner of a failed surface not
+   resized) is at least ``alpha_min · rho_ref`` (eq 51 with the weakest α).
+
+With ``k_cap = 1`` and no ρ_ref this is the classical condition of Table 1:
+full rank and XACAI > 0. A case with locks at symbolic bounds (``lock@limits``)
+is assessed at every bound and the worst variant is reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftsizing.authority import max_xacai, pbh_rank, xacai
+from ftsizing.failures import FailureCase
+from ftsizing.results import ResultTable
+from ftsizing.trim import trim_case
+from ftsizing.vehicle import Vehicle
+
+__all__ = ["Assessment", "assess", "failure_state_matrix", "reference_xacai", "run_assessment"]
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """Result of :func:`assess` for one (concrete) failure case.
+
+    Attributes
+    ----------
+    vehicle : str
+    failure : FailureCase
+        The concrete case (the worst variant of a symbolic one).
+    xacai : float
+        As sized (K = 1), at u0'.
+    binding : tuple of str
+        Effectors of the subset that sets ``xacai``.
+    max_xacai : float
+        Largest XACAI within 1 ≤ K ≤ k_cap.
+    K_authority : dict
+        Sizing factors that reach ``max_xacai``.
+    required : float
+        alpha_min · rho_ref (0 when no ρ_ref: then XACAI must be > 0).
+    rank, rank_full, rank_margin :
+        PBH test on (A', B Bf' H).
+    delta0 : dict
+        Trimmed inputs δ0' (SI) used for A'.
+    trim_residual : float
+        ‖u(δ0') − u0'‖ of the trim.
+    controllable : bool
+        The verdict.
+    variants : int
+        Concrete cases behind a symbolic one.
+    """
+
+    vehicle: str
+    failure: FailureCase
+    xacai: float
+    binding: tuple[str, ...]
+    max_xacai: float
+    K_authority: dict
+    required: float
+    rank: int
+    rank_full: bool
+    rank_margin: float
+    delta0: dict
+    trim_residual: float
+    controllable: bool
+    variants: int = 1
+
+    @property
+    def authority_ok(self) -> bool:
+        return self.max_xacai > 0 if self.required <= 0 else self.max_xacai >= self.required
+
+    def row(self) -> dict:
+        """A JSON-ready row (the CLI's table and ``--json`` rows)."""
+        return {
+            "vehicle": self.vehicle, "failure": str(self.failure), "xacai": self.xacai,
+            "max_xacai": self.max_xacai, "required": self.required, "binding": list(self.binding),
+            "rank": self.rank, "rank_full": self.rank_full, "rank_margin": self.rank_margin,
+            "controllable": self.controllable, "K_authority": self.K_authority,
+            "delta0": self.delta0, "trim_residual": self.trim_residual, "variants": self.variants,
+        }
+
+
+def failure_state_matrix(vehicle: Vehicle, case: FailureCase, delta0: np.ndarray) -> np.ndarray:
+    """A' = A + (2/u_b0) [B Bf δ0', 0_{9×8}] (eq 17-18, 77-80).
+
+    ``Bf δ0'`` is the effort of every effector at the revised trim, even terms
+    included (locked surfaces at their lock, lost effectors at zero). In hover
+    (u_b0 = 0) the effort does not scale with airspeed and A' = A.
+    """
+    if vehicle.flight.u_b0 <= 0:
+        return vehicle.A.copy()
+    locked = [f.effector for f in case.failures if f.mode == "lock"]
+    gain = np.where(np.isin(vehicle.names, locked), 1.0, case.H(vehicle))
+    effort = vehicle.effort(delta0 * gain, full=True)
+    A = vehicle.A.copy()
+    A[:, 0] += 2.0 / vehicle.flight.u_b0 * (vehicle.B @ effort)
+    return A
+
+
+def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) -> Assessment:
+    h = case.H(vehicle)
+    live = h > 0
+    Bl = vehicle.Bl[:, live] * h[live]
+    Bnl = vehicle.Bnl[:, live] * h[live]
+    lo, hi = vehicle.lower[live], vehicle.upper[live]
+    u0p = case.u0_prime(vehicle)
+    names = [n for n, keep in zip(vehicle.names, live) if keep]
+
+    idx = xacai(Bl, Bnl, lo, hi, u0p, degenerate=degenerate)
+    frozen = case.frozen(vehicle)[live]
+    best = max_xacai(Bl, Bnl, lo, hi, u0p, k_cap=k_cap, frozen=frozen, degenerate=degenerate)
+
+    tr = trim_case(vehicle, case)
+    A_prime = failure_state_matrix(vehicle, case, tr.delta)
+    Bin = vehicle.B @ (vehicle.Bf_full[:, live] * h[live])
+    rank = pbh_rank(A_prime, Bin, tol=rank_tol)
+
+    ok = best.value > 0 if required <= 0 else best.value >= required
+    return Assessment(
+        vehicle=vehicle.name, failure=case, xacai=idx.value,
+        binding=tuple(names[i] for i in idx.binding), max_xacai=best.value,
+        K_authority=dict(zip(names, best.K.tolist())), required=required, rank=rank.rank,
+        rank_full=rank.full, rank_margin=rank.margin, delta0=dict(zip(vehicle.names, tr.delta.tolist())),
+        trim_residual=tr.residual, controllable=bool(rank.full and ok))
+
+
+def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alpha_min: float = 0.0,
+           rho_ref: float | None = None, degenerate: str = "min", rank_tol: float = 1e-8) -> Assessment:
+    """Assess one failure case of ``vehicle``.
+
+    Parameters
+    ----------
+    case : FailureCase or str
+        e.g. ``"rho1:lock@+25deg, tau2:loss"``; symbolic bounds give the worst variant.
+    k_cap : float
+        Largest sizing factor the verdict may use (1: as sized).
+    alpha_min, rho_ref : float
+        The verdict needs max XACAI ≥ alpha_min · rho_ref; without ρ_ref, > 0.
+    """
+    case = FailureCase.parse(case).check(vehicle)
+    required = 0.0 if rho_ref is None else alpha_min * rho_ref
+    results = [_assess_concrete(vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate,
+                                rank_tol=rank_tol) for c in case.variants(vehicle)]
+    worst = min(results, key=lambda a: (a.controllable, a.max_xacai, a.xacai))
+    if len(results) > 1:
+        worst = Assessment(**{**worst.__dict__, "variants": len(results)})
+    return worst
+
+
+def reference_xacai(study) -> float:
+    """ρ_ref of a study: the nominal XACAI of its reference vehicle, or the given value."""
+    veh = study.reference_vehicle()
+    if veh is None:
+        return float(study.reference["value"])
+    return xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, degenerate=study.degenerate).value
+
+
+ASSESSMENT_COLUMNS = [
+    ("vehicle", "vehicle", "{}"), ("failure", "failure case", "{}"), ("xacai", "XACAI", "{:+.3f}"),
+    ("max_xacai", "max XACAI (K<=cap)", "{:+.3f}"), ("binding", "binding subset", "{}"),
+    ("rank_margin", "rank margin", "{:.1e}"), ("controllable", "controllable", "{}"),
+]
+
+
+def run_assessment(study, *, progress: bool = False) -> ResultTable:
+    """Assess every failure entry of a study; rows in scenario order."""
+    rho_ref = reference_xacai(study) if study.reference else None
+    entries = study.entries
+    if progress:
+        from tqdm import tqdm
+
+        entries = tqdm(entries, desc="assess", unit="case", leave=False)
+    rows = []
+    for e in entries:
+        a = assess(study.vehicles[e.vehicle], e.case, k_cap=study.k_cap, alpha_min=study.alpha_min,
+                   rho_ref=rho_ref, degenerate=study.degenerate, rank_tol=study.rank_tol)
+        row = a.row()
+        row["vehicle"] = e.vehicle
+        row["group"] = str(e.case)
+        if e.label:
+            row["label"] = e.label
+        rows.append(row)
+    names = list(study.vehicles)
+    meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
+            "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap,
+            "alpha_min": study.alpha_min, "required": None if rho_ref is None else study.alpha_min * rho_ref}
+    return ResultTable(rows, meta, ASSESSMENT_COLUMNS)

@@ -1,0 +1,517 @@
+"""Control authority: ACAI (Du et al. 2015), XACAI (sizing paper §IV.C), rank test.
+
+The available control authority index of Du et al. is the signed radius of the
+largest ball about the nominal effort ``u0`` inside (or outside) the attainable
+set Ω = {B f : f_min ≤ f ≤ f_max} (eq 23). Ω is a zonotope; its boundary is made
+of hyperplane segments parallel to (n-1)-subsets of B's columns, and the
+distance from ``u0`` to the pair of segments with normal ξ_k is (eq 30)
+
+    d_k = ½ |ξ_kᵀ B₂,k| Δ_k − |ξ_kᵀ (F_c − u0)|.
+
+The extended index (XACAI, eq 43) splits the effectiveness into linear and even
+("drag", |δ|) parts, ``u = Bl δ + Bnl |δ|`` (eq 40), takes the normals from the
+linearised matrix ``Bl + Bnl`` (eq 38-39) and measures each part with its own
+range: δ ∈ [δ_min, δ_max] and |δ| ∈ [|δ|_min, |δ|_max].
+
+Conventions that reproduce the sizing paper (see DESIGN.md):
+
+* subsets whose columns do not span n-1 dimensions (parallel ailerons, twin
+  elevators) are kept: their normal is any unit vector of a null space of
+  dimension ≥ 2, and d is taken as its minimum over that sphere (exact);
+* Du's sign rule: if any d_k < 0 the index is −min |d_k|;
+* an effectiveness matrix of rank < n has no interior: the index is 0.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import linprog
+
+from ftsizing.errors import InputError
+
+__all__ = [
+    "AuthorityIndex",
+    "MaxAuthority",
+    "RankTest",
+    "acai",
+    "ctrb",
+    "kalman_rank",
+    "max_xacai",
+    "pbh_rank",
+    "xacai",
+]
+
+#: Relative tolerance under which a subset's columns are taken as rank deficient.
+RANK_TOL = 1e-9
+#: Relative tolerance (to the largest generator) under which an index is reported as 0.
+ZERO_TOL = 1e-9
+
+
+# ------------------------------------------------------------------ validation
+def _as_matrix(B, name: str) -> np.ndarray:
+    try:
+        B = np.asarray(B, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"expected a numeric matrix, got {type(B).__name__}", field=name) from None
+    if B.ndim != 2:
+        raise InputError(f"expected a 2-D matrix (n_axes, m), got shape {B.shape}", field=name)
+    if not np.all(np.isfinite(B)):
+        raise InputError("contains NaN or inf", field=name)
+    return B
+
+
+def _as_vector(v, size: int, name: str) -> np.ndarray:
+    try:
+        v = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"expected {size} numbers", field=name) from None
+    if v.ndim == 0:
+        v = np.full(size, float(v))
+    if v.shape != (size,):
+        raise InputError(f"expected shape ({size},), got {v.shape}", field=name)
+    if not np.all(np.isfinite(v)):
+        raise InputError("contains NaN or inf", field=name)
+    return v
+
+
+def _check_problem(Bl, Bnl, lower, upper, u0):
+    Bl = _as_matrix(Bl, "Bl")
+    n, m = Bl.shape
+    Bnl = np.zeros_like(Bl) if Bnl is None else _as_matrix(Bnl, "Bnl")
+    if Bnl.shape != Bl.shape:
+        raise InputError(f"expected shape {Bl.shape} like Bl, got {Bnl.shape}", field="Bnl")
+    lower = _as_vector(lower, m, "lower")
+    upper = _as_vector(upper, m, "upper")
+    bad = np.flatnonzero(lower > upper)
+    if bad.size:
+        i = bad[0]
+        raise InputError(f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}",
+                         field="lower/upper")
+    u0 = _as_vector(u0, n, "u0")
+    if n < 2 or m < n - 1:
+        raise InputError(f"need n >= 2 axes and m >= n - 1 effectors, got n={n}, m={m}", field="B")
+    return Bl, Bnl, lower, upper, u0
+
+
+def abs_range(lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Range of |δ| for δ ∈ [lower, upper] (the even inputs of eq 43)."""
+    straddle = (lower <= 0) & (upper >= 0)
+    lo = np.where(straddle, 0.0, np.minimum(np.abs(lower), np.abs(upper)))
+    hi = np.maximum(np.abs(lower), np.abs(upper))
+    return lo, hi
+
+
+# ---------------------------------------------------------------- geometry core
+@dataclass(frozen=True)
+class _Geometry:
+    """Everything about the index that does not depend on u0 nor on sizing factors.
+
+    ``W`` (p, m) holds the per-column half-widths ½(|ξᵀbl|Δ + |ξᵀbnl|Δ_nl) of the
+    non-degenerate subsets (zero on the subset's own columns, eq 43) and ``F``
+    (p, m) the per-column contributions to ξᵀF_c, so that for sizing factors K,
+    d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0|.
+    """
+
+    subsets: np.ndarray  # (p, n-1) column indices, all subsets in lexicographic order
+    regular: np.ndarray  # (p,) bool: subset spans n-1 dimensions
+    xi: np.ndarray  # (p_reg, n) unit normals of the regular subsets
+    W: np.ndarray  # (p_reg, m)
+    F: np.ndarray  # (p_reg, m)
+    null_bases: list = field(default_factory=list)  # per degenerate subset: (n, k) orthonormal basis
+    full_rank: bool = True
+
+
+def _generalised_cross(M: np.ndarray) -> np.ndarray:
+    """Generalised cross product of the n-1 columns of each (n, n-1) matrix in ``M``.
+
+    Component j is (-1)^j det(M without row j); the result is orthogonal to every
+    column, and its norm is the (n-1)-volume they span (zero when degenerate).
+    """
+    p, n, _ = M.shape
+    out = np.empty((p, n))
+    for j in range(n):  # n is the number of axes (≤ 6): a loop over rows, not subsets
+        minor = np.delete(M, j, axis=1)
+        out[:, j] = (-1) ** j * np.linalg.det(minor) if n > 1 else 1.0
+    return out
+
+
+def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
+    n, m = Bl.shape
+    Blin = Bl + Bnl  # eq 38: the linearised matrix gives the facet normals
+    subsets = np.array(list(itertools.combinations(range(m), n - 1)), dtype=int).reshape(-1, n - 1)
+    cols = np.transpose(Blin[:, subsets], (1, 0, 2))  # (p, n, n-1)
+    xi = _generalised_cross(cols)
+    norms = np.linalg.norm(xi, axis=1)
+    scale = np.prod(np.linalg.norm(cols, axis=1), axis=1)  # Hadamard bound on the norm
+    regular = norms > RANK_TOL * np.maximum(scale, np.finfo(float).tiny)
+    xi = xi[regular] / norms[regular, None]
+
+    delta = upper - lower
+    alo, ahi = abs_range(lower, upper)
+    mask = np.ones((int(regular.sum()), m))
+    mask[np.arange(mask.shape[0])[:, None], subsets[regular]] = 0.0  # complement only (eq 43)
+    W = 0.5 * (np.abs(xi @ Bl) * delta + np.abs(xi @ Bnl) * (ahi - alo)) * mask
+    F = (xi @ Bl) * (0.5 * (lower + upper)) + (xi @ Bnl) * (0.5 * (alo + ahi))
+
+    bases = []
+    for S in subsets[~regular]:
+        _, s, vh = np.linalg.svd(Blin[:, S].T, full_matrices=True)
+        rank = int(np.sum(s > RANK_TOL * max(s[0] if s.size else 0.0, 1e-300)))
+        bases.append(vh[rank:].T)
+    full_rank = np.linalg.matrix_rank(Blin, tol=RANK_TOL * max(np.abs(Blin).max(), 1e-300)) == n
+    return _Geometry(subsets, regular, xi, W, F, bases, full_rank)
+
+
+def _sphere_min(N: np.ndarray, A: np.ndarray, w: np.ndarray, c: np.ndarray) -> tuple[float, np.ndarray]:
+    """Minimise h(ξ) = Σ w_i |a_iᵀξ| − |cᵀξ| over unit ξ in span(N), exactly.
+
+    h is positively homogeneous and piecewise linear. On each cell of the
+    arrangement {a_iᵀξ = 0}, {cᵀξ = 0} it is linear, gᵀξ, so its minimum on the
+    sphere is −g/|g| when that point lies in the cell, else on a cell boundary,
+    which lies in a hyperplane: recurse in that subspace. On a circle the
+    boundaries are points. Returns the minimum and its minimiser ξ (in Rⁿ).
+    """
+    k = N.shape[1]
+    P = N.T @ A  # (k, q) projected terms
+    pc = N.T @ c
+
+    def h(Z):  # Z: (k, r) unit directions in the subspace
+        return w @ np.abs(P.T @ Z) - np.abs(pc @ Z)
+
+    if k == 1:
+        return float(h(np.ones((1, 1)))[0]), N[:, 0]
+    terms = np.column_stack([P, pc])
+    live = np.linalg.norm(terms, axis=0) > 1e-14 * max(np.abs(terms).max(), 1e-300)
+    terms = terms[:, live]
+    if k == 2:
+        # Breakpoints on the half circle and one candidate per arc.
+        ang = np.sort(np.mod(np.arctan2(terms[0], -terms[1]), np.pi)) if terms.size else np.zeros(1)
+        ang = np.unique(ang)
+        edges = np.append(ang, ang[0] + np.pi)
+        mids = 0.5 * (edges[:-1] + edges[1:])
+        Zb = np.vstack([np.cos(ang), np.sin(ang)])
+        Zm = np.vstack([np.cos(mids), np.sin(mids)])
+        g = P @ (w[:, None] * np.sign(P.T @ Zm)) - np.outer(pc, np.sign(pc @ Zm))
+        gn = np.linalg.norm(g, axis=0)
+        Zg = -g[:, gn > 0] / gn[gn > 0]
+        Z = np.hstack([Zb, Zm, Zg])
+        vals = h(Z)
+        j = int(np.argmin(vals))
+        return float(vals[j]), N @ Z[:, j]
+    # k >= 3: interior candidates from every sign pattern, then each boundary hyperplane.
+    q = terms.shape[1]
+    if q > 18:
+        raise InputError(f"degenerate subset with a {k}-D null space and {q} terms is too large "
+                         "for the exact minimum; use degenerate='skip'", field="B")
+    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=P.shape[1])))
+    best_val, best_z = np.inf, None
+    for sc in (-1.0, 1.0):
+        g = (signs * w) @ P.T - sc * pc  # (2^q, k)
+        gn = np.linalg.norm(g, axis=1)
+        Z = (-g[gn > 0] / gn[gn > 0, None]).T
+        if Z.size:
+            vals = h(Z)
+            j = int(np.argmin(vals))
+            if vals[j] < best_val:
+                best_val, best_z = float(vals[j]), N @ Z[:, j]
+    for t in terms.T:
+        sub = np.linalg.svd(t[None, :])[2][1:].T  # basis of {z : tᵀz = 0} in subspace coords
+        val, z = _sphere_min(N @ sub, A, w, c)
+        if val < best_val:
+            best_val, best_z = val, z
+    return best_val, best_z
+
+
+def _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K):
+    """d of each degenerate subset: its minimum over the null-space sphere, and the minimiser."""
+    n, m = Bl.shape
+    delta = upper - lower
+    alo, ahi = abs_range(lower, upper)
+    Fc = Bl @ (K * 0.5 * (lower + upper)) + Bnl @ (K * 0.5 * (alo + ahi))
+    out, dirs = [], []
+    for S, N in zip(geo.subsets[~geo.regular], geo.null_bases):
+        C = np.setdiff1d(np.arange(m), S)
+        A = np.hstack([Bl[:, C], Bnl[:, C]])
+        w = 0.5 * np.concatenate([K[C] * delta[C], K[C] * (ahi - alo)[C]])
+        val, z = _sphere_min(N, A, w, Fc - u0)
+        out.append(val)
+        dirs.append(z)
+    return np.array(out), dirs
+
+
+# ------------------------------------------------------------------ the indices
+@dataclass(frozen=True)
+class AuthorityIndex:
+    """Result of :func:`acai` / :func:`xacai`.
+
+    Attributes
+    ----------
+    value : float
+        The index (Du's sign rule; 0 within ``ZERO_TOL``).
+    binding : tuple of int
+        Columns of the subset that sets it.
+    distances : ndarray
+        d_k of every (n-1)-subset, in ``subsets`` order (NaN for skipped ones).
+    subsets : ndarray
+        All (n-1)-subsets, shape (p, n-1).
+    degenerate : ndarray of bool
+        Which subsets are rank deficient.
+    full_rank : bool
+        Whether the linearised effectiveness spans all n axes.
+    """
+
+    value: float
+    binding: tuple[int, ...]
+    distances: np.ndarray
+    subsets: np.ndarray
+    degenerate: np.ndarray
+    full_rank: bool
+
+    def __float__(self) -> float:
+        return self.value
+
+
+def _signed_index(d: np.ndarray, scale: float) -> tuple[float, int]:
+    """Du's sign rule over the distances ``d`` (NaN entries ignored)."""
+    if np.nanmin(d) >= 0:
+        k = int(np.nanargmin(d))
+        value = float(d[k])
+    else:
+        k = int(np.nanargmin(np.abs(d)))
+        value = -float(abs(d[k]))
+    if abs(value) <= ZERO_TOL * scale:
+        value = 0.0
+    return value, k
+
+
+def _generator_scale(Bl, Bnl, lower, upper) -> float:
+    alo, ahi = abs_range(lower, upper)
+    lengths = np.linalg.norm(Bl, axis=0) * (upper - lower) + np.linalg.norm(Bnl, axis=0) * (ahi - alo)
+    return float(max(lengths.max(initial=0.0), 1e-300))
+
+
+def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+    """Extended available control authority index (sizing paper, eq 38-43).
+
+    Parameters
+    ----------
+    Bl, Bnl : array_like, shape (n, m)
+        Linear and even-term effectiveness, ``u = Bl δ + Bnl |δ|`` (eq 40).
+    lower, upper : array_like, shape (m,)
+        Input limits.
+    u0 : array_like, shape (n,)
+        The effort to hold (eq 16's u0' under failures).
+    degenerate : {'min', 'skip'}
+        ``'min'`` (default) keeps subsets whose columns span fewer than n-1
+        dimensions and takes their d as the minimum over the unit sphere of their
+        null space. This is what the sizing paper's numbers need: on its
+        fixed-wing reference the binding subset is {ρ1, ρ2, τp} (parallel
+        ailerons), and skipping degenerate subsets gives 2.44 instead of the
+        paper's 1.76. ``'skip'`` drops them: that is the true distance to the
+        boundary of the zonotope of ``[Bl Bnl]`` only when the regular subsets
+        already cover every facet normal.
+
+    Returns
+    -------
+    AuthorityIndex
+    """
+    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
+    if degenerate not in ("min", "skip"):
+        raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
+    geo = _geometry(Bl, Bnl, lower, upper)
+    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, np.ones(Bl.shape[1]), degenerate)
+
+
+def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") -> AuthorityIndex:
+    p = geo.subsets.shape[0]
+    d = np.full(p, np.nan)
+    d[geo.regular] = geo.W @ K - np.abs(geo.F @ K - geo.xi @ u0)
+    if degenerate == "min" and (~geo.regular).any():
+        d[~geo.regular] = _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K)[0]
+    if not geo.full_rank or np.all(np.isnan(d)):
+        k = int(np.nanargmin(np.abs(d))) if not np.all(np.isnan(d)) else 0
+        return AuthorityIndex(0.0, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets,
+                              ~geo.regular, geo.full_rank)
+    value, k = _signed_index(d, _generator_scale(Bl * K, Bnl * K, lower, upper))
+    return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets,
+                          ~geo.regular, True)
+
+
+def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+    """Available control authority index of Du et al. (2015), eq 23-31.
+
+    The XACAI with no even terms; see :func:`xacai` for the parameters.
+    """
+    B = _as_matrix(B, "B")
+    return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)
+
+
+# ------------------------------------------------------- best index over sizing
+@dataclass(frozen=True)
+class MaxAuthority:
+    """Result of :func:`max_xacai`.
+
+    Attributes
+    ----------
+    value : float
+        max over K of min_k d_k(K); equals the largest reachable XACAI when ≥ 0.
+    K : ndarray
+        A maximiser (sizing factors).
+    iterations : int
+        LP solves (cutting planes for degenerate subsets).
+    status : str
+        ``'optimal'`` or the LP's failure message.
+    """
+
+    value: float
+    K: np.ndarray
+    iterations: int
+    status: str
+
+
+def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: str = "min",
+              tol: float = 1e-9, max_iter: int = 100) -> MaxAuthority:
+    """Largest XACAI reachable by resizing: max over 1 ≤ K ≤ k_cap of XACAI(Bl K, Bnl K).
+
+    Scaling a column does not change its span, so the facet normals ξ_k do not
+    depend on K and each d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0| is concave piecewise
+    linear: the maximum of t subject to t ≤ d_k(K) is a linear programme in
+    (K, t), two inequalities per subset. A degenerate subset is a semi-infinite
+    family over its null-space sphere: its worst direction at the current K is
+    added as a cut and the LP solved again until no cut is violated by more than
+    ``tol`` (relative to the generator scale).
+
+    Parameters
+    ----------
+    k_cap : float or array_like, shape (m,)
+        Upper bound on each sizing factor.
+    frozen : array_like of bool, shape (m,), optional
+        Effectors held at K = 1 (failed ones, partners of a failed surface).
+    """
+    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
+    n, m = Bl.shape
+    k_cap = _as_vector(k_cap, m, "k_cap")
+    if np.any(k_cap < 1):
+        raise InputError("sizing-factor caps must be >= 1", field="k_cap")
+    frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
+    if frozen.shape != (m,):
+        raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
+    geo = _geometry(Bl, Bnl, lower, upper)
+    if not geo.full_rank:
+        return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
+
+    rows, rhs = [], []
+
+    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1
+        for s in (1.0, -1.0):
+            rows.append(np.append(-(W - s * F), 1.0))
+            rhs.append(s * c)
+
+    for W, F, c in zip(geo.W, geo.F, geo.xi @ u0):
+        add(W, F, c)
+    bounds = [(1.0, 1.0) if frozen[i] else (1.0, k_cap[i]) for i in range(m)] + [(None, None)]
+    cost = np.zeros(m + 1)
+    cost[-1] = -1.0
+    delta = upper - lower
+    alo, ahi = abs_range(lower, upper)
+    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    use_deg = degenerate == "min" and (~geo.regular).any()
+    for it in range(1, max_iter + 1):
+        if rows:
+            res = linprog(cost, A_ub=np.array(rows), b_ub=np.array(rhs), bounds=bounds, method="highs")
+        else:  # no regular subsets yet: bound t by the generator scale until cuts arrive
+            res = linprog(cost, bounds=bounds[:-1] + [(None, scale)], method="highs")
+        if res.status != 0:
+            return MaxAuthority(np.nan, np.ones(m), it, res.message)
+        K, t = res.x[:m], res.x[-1]
+        if use_deg:
+            vals, dirs = _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K)
+            violated = np.flatnonzero(vals < t - tol * scale)
+        if not use_deg or violated.size == 0:
+            return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
+                                K, it, "optimal")
+        for j in violated:
+            z = dirs[j]
+            S = geo.subsets[~geo.regular][j]
+            mask = np.ones(m)
+            mask[S] = 0.0
+            W = 0.5 * (np.abs(z @ Bl) * delta + np.abs(z @ Bnl) * (ahi - alo)) * mask
+            F = (z @ Bl) * 0.5 * (lower + upper) + (z @ Bnl) * 0.5 * (alo + ahi)
+            add(W, F, z @ u0)
+    return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
+
+
+def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
+    """The LP optimum min_k d_k(K*) as the index reports it (Du's sign rule when < 0)."""
+    if t >= 0:
+        return 0.0 if t <= ZERO_TOL * scale else float(t)
+    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate).value
+
+
+# -------------------------------------------------------------- rank tests
+@dataclass(frozen=True)
+class RankTest:
+    """Result of :func:`pbh_rank`.
+
+    Attributes
+    ----------
+    full : bool
+        (A, B) controllable: rank [A − λI, B] = n_x at every eigenvalue λ of A.
+    margin : float
+        min over λ of σ_min([A − λI, B]) / ‖[A B]‖₂ — the distance to losing rank,
+        relative; ``full`` is ``margin > tol``.
+    rank : int
+        The smallest numerical rank of [A − λI, B] over the eigenvalues.
+    eigenvalue : complex
+        The eigenvalue at which the margin is attained.
+    """
+
+    full: bool
+    margin: float
+    rank: int
+    eigenvalue: complex
+
+
+def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
+    """Popov-Belevitch-Hautus controllability test with its margin.
+
+    Kalman's matrix [B AB ... A^{n-1}B] is badly conditioned for the 9-state
+    cruise model (σ_min/σ_max ≈ 1e-12), so rank is decided here, at every
+    eigenvalue of A, on [A − λI, B]. ``tol`` is relative to ‖[A B]‖₂.
+    """
+    A = _as_matrix(A, "A")
+    nx = A.shape[0]
+    if A.shape != (nx, nx):
+        raise InputError(f"expected a square state matrix, got {A.shape}", field="A")
+    B = _as_matrix(B, "B") if np.size(B) else np.zeros((nx, 0))
+    if B.shape[0] != nx:
+        raise InputError(f"expected {nx} rows like A, got {B.shape}", field="B")
+    norm = max(np.linalg.norm(np.hstack([A, B]), 2), 1e-300)
+    worst = (np.inf, nx, 0j)
+    for lam in np.linalg.eigvals(A):
+        s = np.linalg.svd(np.hstack([A - lam * np.eye(nx), B]), compute_uv=False)
+        smin = s[nx - 1] / norm if s.size >= nx else 0.0
+        rank = int(np.sum(s / norm > tol))
+        if smin < worst[0]:
+            worst = (smin, rank, complex(lam))
+    return RankTest(bool(worst[0] > tol), float(worst[0]), worst[1], worst[2])
+
+
+def ctrb(A, B) -> np.ndarray:
+    """Kalman controllability matrix [B, AB, ..., A^{n-1}B] (matrix powers, not element-wise)."""
+    A = _as_matrix(A, "A")
+    B = np.asarray(B, dtype=float).reshape(A.shape[0], -1)
+    blocks = [B]
+    for _ in range(A.shape[0] - 1):
+        blocks.append(A @ blocks[-1])
+    return np.hstack(blocks)
+
+
+def kalman_rank(A, B, *, tol: float | None = None) -> tuple[int, float]:
+    """Numerical rank of the Kalman matrix and its σ_min/σ_max (for cross-checks)."""
+    s = np.linalg.svd(ctrb(A, B), compute_uv=False)
+    tol = s[0] * max(ctrb(A, B).shape) * np.finfo(float).eps if tol is None else tol * s[0]
+    return int(np.sum(s > tol)), float(s[min(len(s), np.shape(A)[0]) - 1] / s[0])

@@ -1,0 +1,44 @@
+"""Errors that ftsizing reports to its users.
+
+Every problem with what a user wrote (a model or scenario file, a failure string,
+a matrix handed to a public function) is raised as :class:`InputError`, whose
+message names the file, the field and what was expected. The command-line tool
+prints that one line and exits with status 2.
+"""
+
+from __future__ import annotations
+
+__all__ = ["InfeasibleError", "InputError"]
+
+
+class InputError(ValueError):
+    """Bad user input: a malformed file, an unknown name, a wrong shape, NaN.
+
+    Parameters
+    ----------
+    message : str
+        What was expected and what was found.
+    source : str, optional
+        The file (or other origin) the input came from.
+    field : str, optional
+        The field inside that source, e.g. ``effectors[2].limits_deg``.
+    """
+
+    def __init__(self, message: str, *, source: str | None = None, field: str | None = None):
+        self.source = None if source is None else str(source)
+        self.field = field
+        self.reason = message
+        super().__init__(self._compose())
+
+    def _compose(self) -> str:
+        where = ": ".join(part for part in (self.source, self.field) if part)
+        return f"{where}: {self.reason}" if where else self.reason
+
+    def located(self, source: str | None = None, prefix: str | None = None) -> InputError:
+        """Return a copy placed in ``source`` and under the field ``prefix``."""
+        field = ".".join(p for p in (prefix, self.field) if p) or None
+        return InputError(self.reason, source=source or self.source, field=field)
+
+
+class InfeasibleError(RuntimeError):
+    """A well-formed request that has no solution (e.g. no sizing within the caps)."""

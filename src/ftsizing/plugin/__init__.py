@@ -1,0 +1,1 @@
+"""FAST-OAD plug-in of ftsizing (systems registered under ``ftsizing.*``)."""
