@@ -24,13 +24,13 @@ Conventions that reproduce the sizing paper (see DESIGN.md):
 
 from __future__ import annotations
 
-import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import linprog
 
 from ftsizing.errors import InputError
+from ftsizing.facets import RANK_TOL, SubsetGeometry, circle_min, sphere_min, subset_geometry
 
 __all__ = [
     "AuthorityIndex",
@@ -44,8 +44,6 @@ __all__ = [
     "xacai",
 ]
 
-#: Relative tolerance under which a subset's columns are taken as rank deficient.
-RANK_TOL = 1e-9
 #: Relative tolerance (to the largest generator) under which an index is reported as 0.
 ZERO_TOL = 1e-9
 
@@ -107,139 +105,74 @@ def abs_range(lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndar
 # ---------------------------------------------------------------- geometry core
 @dataclass(frozen=True)
 class _Geometry:
-    """Everything about the index that does not depend on u0 nor on sizing factors.
+    """Everything about the index that depends on neither u0 nor the sizing factors.
 
-    ``W`` (p, m) holds the per-column half-widths ½(|ξᵀbl|Δ + |ξᵀbnl|Δ_nl) of the
-    non-degenerate subsets (zero on the subset's own columns, eq 43) and ``F``
-    (p, m) the per-column contributions to ξᵀF_c, so that for sizing factors K,
+    For the regular subsets, ``W`` (p_reg, m) holds the per-column half-widths
+    ½(|ξᵀbl|Δ + |ξᵀbnl|Δ_nl), zero on the subset's own columns (eq 43), and ``F``
+    (p_reg, m) the per-column parts of ξᵀF_c, so that for sizing factors K
     d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0|.
     """
 
-    subsets: np.ndarray  # (p, n-1) column indices, all subsets in lexicographic order
-    regular: np.ndarray  # (p,) bool: subset spans n-1 dimensions
-    xi: np.ndarray  # (p_reg, n) unit normals of the regular subsets
-    W: np.ndarray  # (p_reg, m)
-    F: np.ndarray  # (p_reg, m)
-    null_bases: list = field(default_factory=list)  # per degenerate subset: (n, k) orthonormal basis
-    full_rank: bool = True
+    sub: SubsetGeometry
+    W: np.ndarray
+    F: np.ndarray
+    half: np.ndarray  # (2m,) ½Δ then ½Δ_nl
+    centre: np.ndarray  # (2m,) centres of δ then of |δ|
+    full_rank: bool
 
+    @property
+    def subsets(self):
+        return self.sub.S
 
-def _generalised_cross(M: np.ndarray) -> np.ndarray:
-    """Generalised cross product of the n-1 columns of each (n, n-1) matrix in ``M``.
+    @property
+    def regular(self):
+        return self.sub.regular
 
-    Component j is (-1)^j det(M without row j); the result is orthogonal to every
-    column, and its norm is the (n-1)-volume they span (zero when degenerate).
-    """
-    p, n, _ = M.shape
-    out = np.empty((p, n))
-    for j in range(n):  # n is the number of axes (≤ 6): a loop over rows, not subsets
-        minor = np.delete(M, j, axis=1)
-        out[:, j] = (-1) ** j * np.linalg.det(minor) if n > 1 else 1.0
-    return out
+    @property
+    def xi(self):
+        return self.sub.xi
 
 
 def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
-    n, m = Bl.shape
+    m = Bl.shape[1]
     Blin = Bl + Bnl  # eq 38: the linearised matrix gives the facet normals
-    subsets = np.array(list(itertools.combinations(range(m), n - 1)), dtype=int).reshape(-1, n - 1)
-    cols = np.transpose(Blin[:, subsets], (1, 0, 2))  # (p, n, n-1)
-    xi = _generalised_cross(cols)
-    norms = np.linalg.norm(xi, axis=1)
-    scale = np.prod(np.linalg.norm(cols, axis=1), axis=1)  # Hadamard bound on the norm
-    regular = norms > RANK_TOL * np.maximum(scale, np.finfo(float).tiny)
-    xi = xi[regular] / norms[regular, None]
-
-    delta = upper - lower
+    sub = subset_geometry(Blin)
     alo, ahi = abs_range(lower, upper)
-    mask = np.ones((int(regular.sum()), m))
-    mask[np.arange(mask.shape[0])[:, None], subsets[regular]] = 0.0  # complement only (eq 43)
-    W = 0.5 * (np.abs(xi @ Bl) * delta + np.abs(xi @ Bnl) * (ahi - alo)) * mask
-    F = (xi @ Bl) * (0.5 * (lower + upper)) + (xi @ Bnl) * (0.5 * (alo + ahi))
-
-    bases = []
-    for S in subsets[~regular]:
-        _, s, vh = np.linalg.svd(Blin[:, S].T, full_matrices=True)
-        rank = int(np.sum(s > RANK_TOL * max(s[0] if s.size else 0.0, 1e-300)))
-        bases.append(vh[rank:].T)
-    full_rank = np.linalg.matrix_rank(Blin, tol=RANK_TOL * max(np.abs(Blin).max(), 1e-300)) == n
-    return _Geometry(subsets, regular, xi, W, F, bases, full_rank)
+    half = 0.5 * np.concatenate([upper - lower, ahi - alo])
+    centre = 0.5 * np.concatenate([lower + upper, alo + ahi])
+    X = sub.xi @ np.hstack([Bl, Bnl])  # (p_reg, 2m) projections on the normals
+    W = (np.abs(X) * half).reshape(-1, 2, m).sum(axis=1) * sub.complement[sub.regular]
+    F = (X * centre).reshape(-1, 2, m).sum(axis=1)
+    # rank(Blin) = n iff some regular normal is not orthogonal to every column
+    # (rank n-1: all regular normals are ⊥ col(Blin); rank <= n-2: none is regular)
+    lin = np.abs(sub.xi @ Blin)
+    full_rank = bool(lin.size) and lin.max() > RANK_TOL * max(np.abs(Blin).max(), 1e-300)
+    return _Geometry(sub, W, F, half, centre, full_rank)
 
 
-def _sphere_min(N: np.ndarray, A: np.ndarray, w: np.ndarray, c: np.ndarray) -> tuple[float, np.ndarray]:
-    """Minimise h(ξ) = Σ w_i |a_iᵀξ| − |cᵀξ| over unit ξ in span(N), exactly.
+def _degenerate_distances(geo, Bl, Bnl, u0, K):
+    """d of each degenerate subset (its minimum over the null-space sphere) and the minimiser.
 
-    h is positively homogeneous and piecewise linear. On each cell of the
-    arrangement {a_iᵀξ = 0}, {cᵀξ = 0} it is linear, gᵀξ, so its minimum on the
-    sphere is −g/|g| when that point lies in the cell, else on a cell boundary,
-    which lies in a hyperplane: recurse in that subspace. On a circle the
-    boundaries are points. Returns the minimum and its minimiser ξ (in Rⁿ).
+    h(ξ) = Σ_{i∉S} K_i (½Δ_i |bl_iᵀξ| + ½Δnl_i |bnl_iᵀξ|) − |(F_c(K) − u0)ᵀξ|.
     """
-    k = N.shape[1]
-    P = N.T @ A  # (k, q) projected terms
-    pc = N.T @ c
-
-    def h(Z):  # Z: (k, r) unit directions in the subspace
-        return w @ np.abs(P.T @ Z) - np.abs(pc @ Z)
-
-    if k == 1:
-        return float(h(np.ones((1, 1)))[0]), N[:, 0]
-    terms = np.column_stack([P, pc])
-    live = np.linalg.norm(terms, axis=0) > 1e-14 * max(np.abs(terms).max(), 1e-300)
-    terms = terms[:, live]
-    if k == 2:
-        # Breakpoints on the half circle and one candidate per arc.
-        ang = np.sort(np.mod(np.arctan2(terms[0], -terms[1]), np.pi)) if terms.size else np.zeros(1)
-        ang = np.unique(ang)
-        edges = np.append(ang, ang[0] + np.pi)
-        mids = 0.5 * (edges[:-1] + edges[1:])
-        Zb = np.vstack([np.cos(ang), np.sin(ang)])
-        Zm = np.vstack([np.cos(mids), np.sin(mids)])
-        g = P @ (w[:, None] * np.sign(P.T @ Zm)) - np.outer(pc, np.sign(pc @ Zm))
-        gn = np.linalg.norm(g, axis=0)
-        Zg = -g[:, gn > 0] / gn[gn > 0]
-        Z = np.hstack([Zb, Zm, Zg])
-        vals = h(Z)
-        j = int(np.argmin(vals))
-        return float(vals[j]), N @ Z[:, j]
-    # k >= 3: interior candidates from every sign pattern, then each boundary hyperplane.
-    q = terms.shape[1]
-    if q > 18:
-        raise InputError(f"degenerate subset with a {k}-D null space and {q} terms is too large "
-                         "for the exact minimum; use degenerate='skip'", field="B")
-    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=P.shape[1])))
-    best_val, best_z = np.inf, None
-    for sc in (-1.0, 1.0):
-        g = (signs * w) @ P.T - sc * pc  # (2^q, k)
-        gn = np.linalg.norm(g, axis=1)
-        Z = (-g[gn > 0] / gn[gn > 0, None]).T
-        if Z.size:
-            vals = h(Z)
-            j = int(np.argmin(vals))
-            if vals[j] < best_val:
-                best_val, best_z = float(vals[j]), N @ Z[:, j]
-    for t in terms.T:
-        sub = np.linalg.svd(t[None, :])[2][1:].T  # basis of {z : tᵀz = 0} in subspace coords
-        val, z = _sphere_min(N @ sub, A, w, c)
-        if val < best_val:
-            best_val, best_z = val, z
-    return best_val, best_z
-
-
-def _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K):
-    """d of each degenerate subset: its minimum over the null-space sphere, and the minimiser."""
-    n, m = Bl.shape
-    delta = upper - lower
-    alo, ahi = abs_range(lower, upper)
-    Fc = Bl @ (K * 0.5 * (lower + upper)) + Bnl @ (K * 0.5 * (alo + ahi))
-    out, dirs = [], []
-    for S, N in zip(geo.subsets[~geo.regular], geo.null_bases):
-        C = np.setdiff1d(np.arange(m), S)
-        A = np.hstack([Bl[:, C], Bnl[:, C]])
-        w = 0.5 * np.concatenate([K[C] * delta[C], K[C] * (ahi - alo)[C]])
-        val, z = _sphere_min(N, A, w, Fc - u0)
-        out.append(val)
-        dirs.append(z)
-    return np.array(out), dirs
+    sub = geo.sub
+    m = Bl.shape[1]
+    KK = np.concatenate([K, K])
+    c = np.hstack([Bl, Bnl]) @ (KK * geo.centre) - u0
+    A = np.hstack([Bl, Bnl, c[:, None]])  # (n, 2m+1) terms
+    comp = sub.complement[~sub.regular]  # (q, m)
+    w = np.hstack([comp * (K * geo.half[:m]), comp * (K * geo.half[m:]),
+                   -np.ones((comp.shape[0], 1))])
+    vals = np.empty(comp.shape[0])
+    dirs = np.empty((comp.shape[0], Bl.shape[0]))
+    if sub.deg2.size:
+        T = np.swapaxes(sub.N2, 1, 2) @ A  # (q2, 2, 2m+1)
+        v, z = circle_min(T, w[sub.deg2])
+        vals[sub.deg2] = v
+        dirs[sub.deg2] = (sub.N2 @ z[:, :, None])[:, :, 0]
+    for j, N in sub.Nk:
+        vals[j], dirs[j] = sphere_min(N, A, w[j])
+    return vals, dirs
 
 
 # ------------------------------------------------------------------ the indices
@@ -289,7 +222,8 @@ def _signed_index(d: np.ndarray, scale: float) -> tuple[float, int]:
 
 def _generator_scale(Bl, Bnl, lower, upper) -> float:
     alo, ahi = abs_range(lower, upper)
-    lengths = np.linalg.norm(Bl, axis=0) * (upper - lower) + np.linalg.norm(Bnl, axis=0) * (ahi - alo)
+    lengths = (np.linalg.norm(Bl, axis=0) * (upper - lower)
+               + np.linalg.norm(Bnl, axis=0) * (ahi - alo))
     return float(max(lengths.max(initial=0.0), 1e-300))
 
 
@@ -330,7 +264,7 @@ def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") ->
     d = np.full(p, np.nan)
     d[geo.regular] = geo.W @ K - np.abs(geo.F @ K - geo.xi @ u0)
     if degenerate == "min" and (~geo.regular).any():
-        d[~geo.regular] = _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K)[0]
+        d[~geo.regular] = _degenerate_distances(geo, Bl, Bnl, u0, K)[0]
     if not geo.full_rank or np.all(np.isnan(d)):
         k = int(np.nanargmin(np.abs(d))) if not np.all(np.isnan(d)) else 0
         return AuthorityIndex(0.0, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets,
@@ -392,7 +326,7 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
         Effectors held at K = 1 (failed ones, partners of a failed surface).
     """
     Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
-    n, m = Bl.shape
+    m = Bl.shape[1]
     k_cap = _as_vector(k_cap, m, "k_cap")
     if np.any(k_cap < 1):
         raise InputError("sizing-factor caps must be >= 1", field="k_cap")
@@ -415,31 +349,28 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
     bounds = [(1.0, 1.0) if frozen[i] else (1.0, k_cap[i]) for i in range(m)] + [(None, None)]
     cost = np.zeros(m + 1)
     cost[-1] = -1.0
-    delta = upper - lower
-    alo, ahi = abs_range(lower, upper)
     scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     use_deg = degenerate == "min" and (~geo.regular).any()
     for it in range(1, max_iter + 1):
         if rows:
-            res = linprog(cost, A_ub=np.array(rows), b_ub=np.array(rhs), bounds=bounds, method="highs")
+            res = linprog(cost, A_ub=np.array(rows), b_ub=np.array(rhs), bounds=bounds,
+                          method="highs")
         else:  # no regular subsets yet: bound t by the generator scale until cuts arrive
             res = linprog(cost, bounds=bounds[:-1] + [(None, scale)], method="highs")
         if res.status != 0:
             return MaxAuthority(np.nan, np.ones(m), it, res.message)
         K, t = res.x[:m], res.x[-1]
         if use_deg:
-            vals, dirs = _degenerate_distances(geo, Bl, Bnl, lower, upper, u0, K)
+            vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
             violated = np.flatnonzero(vals < t - tol * scale)
         if not use_deg or violated.size == 0:
             return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
                                 K, it, "optimal")
+        comp = geo.sub.complement[~geo.regular]
         for j in violated:
             z = dirs[j]
-            S = geo.subsets[~geo.regular][j]
-            mask = np.ones(m)
-            mask[S] = 0.0
-            W = 0.5 * (np.abs(z @ Bl) * delta + np.abs(z @ Bnl) * (ahi - alo)) * mask
-            F = (z @ Bl) * 0.5 * (lower + upper) + (z @ Bnl) * 0.5 * (alo + ahi)
+            W = (np.abs(z @ Bl) * geo.half[:m] + np.abs(z @ Bnl) * geo.half[m:]) * comp[j]
+            F = (z @ Bl) * geo.centre[:m] + (z @ Bnl) * geo.centre[m:]
             add(W, F, z @ u0)
     return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
 

@@ -1,0 +1,39 @@
+"""`ftsizing assess`, `models`, `scenarios`: output formats."""
+
+import csv
+import json
+
+from ftsizing.cli import main
+
+
+def test_assess_json_and_csv(tmp_path, capsys):
+    j, c = tmp_path / "a.json", tmp_path / "a.csv"
+    assert main(["assess", "paper_lock_in_place", "--json", str(j), "--csv", str(c)]) == 0
+    out = capsys.readouterr().out
+    assert "rho_ref = 1.7653" in out and "controllable" in out
+    doc = json.loads(j.read_text(encoding="utf-8"))
+    assert doc["scenario"] == "paper_lock_in_place"
+    assert abs(doc["rho_ref"] - 1.765) < 1e-3
+    row = doc["rows"][0]
+    for key in ("vehicle", "failure", "xacai", "max_xacai", "binding", "rank_full",
+                "rank_margin", "controllable"):
+        assert key in row
+    assert row["vehicle"] == "fixed_wing_ultrastick25e"
+    rows = list(csv.DictReader(c.open(encoding="utf-8")))
+    assert len(rows) == len(doc["rows"]) == 30
+
+
+def test_lists(capsys):
+    assert main(["models"]) == 0
+    out = capsys.readouterr().out
+    assert "hybrid_fw_vtol" in out and "hexacopter_ppnnpn" in out
+    assert main(["scenarios"]) == 0
+    assert "paper_lock_in_place" in capsys.readouterr().out
+
+
+def test_path_works_as_well_as_name(tmp_path, capsys):
+    from ftsizing.resources import find_resource
+
+    path = find_resource("du2015_hexacopter", "scenarios")
+    assert main(["assess", str(path)]) == 0
+    assert "hexacopter_pnpnpn" in capsys.readouterr().out
