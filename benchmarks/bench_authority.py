@@ -18,9 +18,8 @@ from __future__ import annotations
 import statistics
 import time
 
-from baselines import xacai_per_subset_loop
-
 import ftsizing as fts
+from baselines import xacai_per_subset_loop
 
 
 def _median_time(fn, repeat: int) -> float:

@@ -5,7 +5,7 @@ import pytest
 
 matplotlib.use("Agg")
 
-import ftsizing as fts  # noqa: E402
+import ftsizing as fts
 
 
 @pytest.fixture(scope="session")

@@ -14,7 +14,7 @@ import ftsizing as fts
 from ftsizing.authority import ctrb, kalman_rank
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-from baselines import xacai_per_subset_loop  # noqa: E402
+from baselines import xacai_per_subset_loop
 
 TOL = 1e-9
 

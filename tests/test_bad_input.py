@@ -121,10 +121,10 @@ def test_scenario_errors(tmp_path):
     with pytest.raises(fts.InputError, match=r"s.yaml: failures\[0\]: unknown effector 'rho9'"):
         fts.load_scenario(p)
     p = _scenario(tmp_path, "name: s\nvehicle: no_such_plane\n")
-    with pytest.raises(fts.InputError, match="s.yaml: vehicle: unknown model 'no_such_plane'"):
+    with pytest.raises(fts.InputError, match=r"s\.yaml: vehicle: unknown model 'no_such_plane'"):
         fts.load_scenario(p)
     p = _scenario(tmp_path, "name: s\nvehicle: hybrid_fw_vtol\nrequirement: {k_cap: 0.5}\n")
-    with pytest.raises(fts.InputError, match="requirement.k_cap"):
+    with pytest.raises(fts.InputError, match=r"requirement\.k_cap"):
         fts.load_scenario(p)
 
 

@@ -62,7 +62,8 @@ class EffectorFailure:
 
     def __str__(self) -> str:
         if self.mode == "loss":
-            return f"{self.effector}:loss" if self.fraction == 1.0 else f"{self.effector}:loss={self.fraction:g}"
+            full = self.fraction == 1.0
+            return f"{self.effector}:loss" if full else f"{self.effector}:loss={self.fraction:g}"
         if self.bound is not None:
             return f"{self.effector}:lock@{self.bound}"
         value = math.degrees(self.position) if self.unit == "deg" else self.position

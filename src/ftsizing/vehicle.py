@@ -319,9 +319,10 @@ class _EffectorSpec(_Strict):
 
     @model_validator(mode="after")
     def _one_limit(self):
-        given = [k for k in ("limits_deg", "limits_rpm", "limits_N", "limits") if getattr(self, k) is not None]
+        keys = ("limits_deg", "limits_rpm", "limits_N", "limits")
+        given = [k for k in keys if getattr(self, k) is not None]
         if len(given) != 1:
-            raise ValueError(f"give exactly one of limits_deg, limits_rpm, limits_N, limits; got {given or 'none'}")
+            raise ValueError(f"give exactly one of {', '.join(keys)}; got {given or 'none'}")
         lo, hi = getattr(self, given[0])
         if not (math.isfinite(lo) and math.isfinite(hi)):
             raise ValueError(f"{given[0]} must be finite, got [{lo}, {hi}]")
