@@ -17,10 +17,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from ftsizing.authority import max_xacai, pbh_rank, xacai
-from ftsizing.failures import FailureCase
+from ftsizing.failures import FailureCase, failure_state_matrix
 from ftsizing.results import ResultTable
 from ftsizing.trim import trim_case
 from ftsizing.vehicle import Vehicle
@@ -75,6 +73,11 @@ class Assessment:
     variants: int = 1
 
     @property
+    def binding_face(self) -> tuple[str, ...]:
+        """Alias of ``binding`` (DESIGN.md's name): the subset whose face is nearest u0'."""
+        return self.binding
+
+    @property
     def authority_ok(self) -> bool:
         return self.max_xacai > 0 if self.required <= 0 else self.max_xacai >= self.required
 
@@ -87,23 +90,6 @@ class Assessment:
             "controllable": self.controllable, "K_authority": self.K_authority,
             "delta0": self.delta0, "trim_residual": self.trim_residual, "variants": self.variants,
         }
-
-
-def failure_state_matrix(vehicle: Vehicle, case: FailureCase, delta0: np.ndarray) -> np.ndarray:
-    """A' = A + (2/u_b0) [B Bf δ0', 0_{9×8}] (eq 17-18, 77-80).
-
-    ``Bf δ0'`` is the effort of every effector at the revised trim, even terms
-    included (locked surfaces at their lock, lost effectors at zero). In hover
-    (u_b0 = 0) the effort does not scale with airspeed and A' = A.
-    """
-    if vehicle.flight.u_b0 <= 0:
-        return vehicle.A.copy()
-    locked = [f.effector for f in case.failures if f.mode == "lock"]
-    gain = np.where(np.isin(vehicle.names, locked), 1.0, case.H(vehicle))
-    effort = vehicle.effort(delta0 * gain, full=True)
-    A = vehicle.A.copy()
-    A[:, 0] += 2.0 / vehicle.flight.u_b0 * (vehicle.B @ effort)
-    return A
 
 
 def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) -> Assessment:

@@ -23,7 +23,7 @@ import numpy as np
 
 from ftsizing.errors import InputError
 
-__all__ = ["EffectorFailure", "FailureCase", "enumerate_cases", "lock_variants"]
+__all__ = ["EffectorFailure", "FailureCase", "enumerate_cases", "failure_state_matrix", "lock_variants"]
 
 _ITEM = re.compile(
     r"^(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*:\s*"
@@ -227,6 +227,23 @@ class FailureCase:
         if self.is_symbolic:
             raise InputError(f"failure {str(self)!r} has a symbolic lock bound; expand it with "
                              "variants(vehicle) first", field="failure")
+
+
+def failure_state_matrix(vehicle, case: FailureCase, delta0: np.ndarray) -> np.ndarray:
+    """A' = A + (2/u_b0) [B Bf δ0', 0_{9×8}] (eq 17-18, 77-80).
+
+    ``Bf δ0'`` is the effort of every effector at the revised trim, even terms
+    included (locked surfaces at their lock, lost effectors at zero). In hover
+    (u_b0 = 0) the effort does not scale with airspeed and A' = A.
+    """
+    if vehicle.flight.u_b0 <= 0:
+        return vehicle.A.copy()
+    locked = [f.effector for f in case.failures if f.mode == "lock"]
+    gain = np.where(np.isin(vehicle.names, locked), 1.0, case.H(vehicle))
+    effort = vehicle.effort(delta0 * gain, full=True)
+    A = vehicle.A.copy()
+    A[:, 0] += 2.0 / vehicle.flight.u_b0 * (vehicle.B @ effort)
+    return A
 
 
 def lock_variants(vehicle, case: FailureCase | str) -> list[FailureCase]:
