@@ -10,6 +10,7 @@ from ftsizing.authority import acai, max_xacai, pbh_rank, xacai
 from ftsizing.errors import InfeasibleError, InputError
 from ftsizing.failures import EffectorFailure, FailureCase, enumerate_cases
 from ftsizing.scenario import Study, load_scenario
+from ftsizing.sizing import SizingResult, size, size_case
 from ftsizing.trim import trim, trim_case
 from ftsizing.vehicle import Effector, FlightCondition, Vehicle, load_vehicle
 
@@ -17,23 +18,26 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Assessment",
-    "Study",
-    "assess",
-    "load_scenario",
-    "run_assessment",
-    "trim",
-    "trim_case",
     "Effector",
     "EffectorFailure",
     "FailureCase",
     "FlightCondition",
     "InfeasibleError",
     "InputError",
+    "SizingResult",
+    "Study",
     "Vehicle",
     "acai",
+    "assess",
     "enumerate_cases",
+    "load_scenario",
     "load_vehicle",
     "max_xacai",
     "pbh_rank",
+    "run_assessment",
+    "size",
+    "size_case",
+    "trim",
+    "trim_case",
     "xacai",
 ]
