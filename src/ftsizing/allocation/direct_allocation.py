@@ -17,6 +17,7 @@ give the same answer:
     the effectors not spanning the facet sit at the limit the normal selects and
     the r-1 spanning ones are solved (:meth:`ftsizing.attainable.Zonotope.boundary_inputs`).
     Vectorised over all commands; rank-deficient B works in Φ's affine hull.
+    Φ's facets are computed once per (B, limits) and cached.
 ``method="lp"``
     The LP above through HiGHS (one persistent model, warm-started per
     command), as Bodson (2002) writes direct allocation as a linear programme.
@@ -33,6 +34,8 @@ optimization methods for control allocation", JGCD 25(4), 2002, §III.A
 """
 
 from __future__ import annotations
+
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import linprog
@@ -63,8 +66,16 @@ def _scale_back(U: np.ndarray, a: np.ndarray) -> np.ndarray:
     return U * factor[:, None]
 
 
+@lru_cache(maxsize=64)
+def _zonotope(key: bytes, n: int, m: int) -> Zonotope:
+    """Φ of a problem, cached: its facets depend only on B and the limits."""
+    arr = np.frombuffer(key, dtype=float)
+    return Zonotope(arr[:n * m].reshape(n, m), arr[n * m:n * m + m], arr[n * m + m:])
+
+
 def _geometric(pb) -> tuple[np.ndarray, np.ndarray]:
-    Z = Zonotope(pb.B, pb.lower, pb.upper)
+    key = np.concatenate([pb.B.ravel(), pb.lower, pb.upper]).tobytes()
+    Z = _zonotope(key, pb.n, pb.m)
     a, Ub = Z.boundary_inputs(pb.V)
     a = np.where(np.linalg.norm(pb.V, axis=1) == 0, np.inf, a)
     return _scale_back(Ub, a), a

@@ -16,7 +16,10 @@ as the linear programme with error slacks ``e⁺, e⁻ ≥ 0`` and effort slacks
 ``S = diag(s)`` (Φ's half-widths per axis) and ``w_j = 1/(h_j - l_j)`` by
 default make both terms dimensionless. An L1 penalty is exact: for ``ε`` below
 a threshold (the LP's dual bound) an attainable command is reproduced exactly,
-so ``ε`` small (default 1e-4) gives the paper's "error first, then effort".
+so ``ε`` small gives the paper's "error first, then effort". An effector whose
+scaled effect is below ``ε`` is not worth its effort, so ``ε`` must stay below
+the weakest useful effector (default 1e-6: at hover the LPC's surfaces are
+about 1e-5 of Φ per unit of range).
 ``u_p`` must lie within the limits (default 0, the trim). Only the row bounds
 change from command to command: one HiGHS model, warm-started, serves all.
 
@@ -49,7 +52,7 @@ __all__ = ["allocate", "allocate_many"]
 LINEAR = False
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-4,
+def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-6,
                   rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
     """Mixed-L1 allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
@@ -80,7 +83,7 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float =
             status[i] = NOT_CONVERGED if st == "not_converged" else SOLVER_ERROR
             U[i] = up
             continue
-        U[i] = up + x[:m] - x[m:2 * m]
+        U[i] = np.clip(up + x[:m] - x[m:2 * m], pb.lower, pb.upper)  # HiGHS' primal tolerance
     return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its)
 
 

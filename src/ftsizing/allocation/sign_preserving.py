@@ -15,9 +15,10 @@ with ``S = diag(s)`` Φ's half-widths per axis and ``W = diag(w)``, by default
 lexicographically: first the exact reproduction ``B u = v`` with least effort
 (an equality-constrained QP; the sign constraints hold trivially), and only if
 that is infeasible — ``v`` outside Φ — the sign-constrained least-squares QP
-above with ``ε`` small. Both are strictly convex QPs, solved by DAQP, a dual
+above with ``ε`` small (1e-9). Both are strictly convex QPs, solved by DAQP, a dual
 active-set solver for small dense QPs (Arnström, Bemporad and Axehill 2022).
-Variables are scaled to ``x = u / (h - l)`` and commands to ``S⁻¹ v``.
+Variables are scaled to ``x = u / (h - l)`` and commands to ``S⁻¹ v``; the
+solution is clipped to the limits (DAQP's primal tolerance is 1e-6 in x).
 
 References
 ----------
@@ -101,11 +102,11 @@ class _Scaled:
             if flag != _OPTIMAL:
                 status = NOT_CONVERGED if flag in (-2, -4) else SOLVER_ERROR
         u = self.u_fixed.copy()
-        u[self.live] = np.asarray(x) * self.span
+        u[self.live] = np.clip(np.asarray(x), self.lo, self.hi) * self.span  # DAQP's primal tol
         return u, it, status
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-6,
+def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-9,
                   iter_limit: int = 1000, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
     """Sign-preserving allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)

@@ -13,8 +13,8 @@ multiplier (stop when none is negative), else step to the first limit hit and
 fix that input there. Weights here are dimensionless: ``W_v = S⁻¹`` (Φ's
 half-widths per axis) and ``W_u = diag(w)``, by default ``w_j = 1/(h_j - l_j)``.
 A finite ``γ`` trades a command error of order ``1/γ`` (relative) for effort;
-the default ``γ = 1e8`` keeps it below the reproduction tolerance while the
-stacked problem stays well conditioned (``√γ = 1e4``). Starts from the trim
+the default ``γ = 1e10`` keeps it near 1e-6 even with the LPC's weak
+surfaces at hover while the stacked problem stays well conditioned (``√γ = 1e5``). Starts from the trim
 (u = 0) with no active bound; reaching ``max_iter`` is ``"not_converged"``.
 
 References
@@ -84,7 +84,7 @@ def wls_active_set(A, b, lo, hi, x0, *, max_iter: int = 100) -> tuple[np.ndarray
     return x, max_iter, False
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, gamma: float = 1e8,
+def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, gamma: float = 1e10,
                   max_iter: int = 100, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
     """WLS allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
