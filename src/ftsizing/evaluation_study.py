@@ -37,7 +37,6 @@ from pydantic import BaseModel, ConfigDict, Field
 from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.attainable import Zonotope, axis_rows
 from ftsizing.errors import InputError
-from ftsizing.failures import FailureCase
 from ftsizing.resources import validate
 from ftsizing.results import ResultTable
 
@@ -196,7 +195,7 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
     for axes in cfg.axes:
         B = B6[axis_rows(axes)]
         Z = Zonotope(B, lo, hi)
-        rng = np.random.default_rng([st.coverage.seed, case, int(round(speed * 1000))])
+        rng = np.random.default_rng([st.coverage.seed, case, round(speed * 1000)])
         C = sample_uniform(Z, st.effort.samples, rng) if Z.dim else np.zeros((0, B.shape[0]))
         live = (hi - lo > 0) & np.any(B != 0, axis=0)
         base = {"speed_m_s": speed, "axes": axes, "case": label, "dim": Z.dim,
