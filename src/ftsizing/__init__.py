@@ -6,8 +6,10 @@ of control allocators on attainable force and moment sets.
 """
 
 from ftsizing.assessment import Assessment, assess, run_assessment
+from ftsizing.attainable import Zonotope
 from ftsizing.authority import acai, max_xacai, pbh_rank, xacai
 from ftsizing.errors import InfeasibleError, InputError
+from ftsizing.evaluation import coverage, evaluate_allocators
 from ftsizing.failures import EffectorFailure, FailureCase, enumerate_cases
 from ftsizing.scenario import Study, load_scenario
 from ftsizing.sizing import SizingResult, size, size_case
@@ -27,9 +29,12 @@ __all__ = [
     "SizingResult",
     "Study",
     "Vehicle",
+    "Zonotope",
     "acai",
     "assess",
+    "coverage",
     "enumerate_cases",
+    "evaluate_allocators",
     "load_scenario",
     "load_vehicle",
     "max_xacai",
