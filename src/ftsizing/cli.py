@@ -18,6 +18,7 @@ __all__ = ["main"]
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
 SUBCOMMAND_MODULES = [
     "ftsizing.cli_assess",
+    "ftsizing.cli_size",
 ]
 
 
