@@ -486,16 +486,19 @@ class Zonotope:
 
         Inside, ``min_k (b_k - a_k·v)`` over the facets (exact for a convex
         polytope). Outside, minus the distance to Φ, by bounded least squares
-        ``min ||c + G ξ - v||`` over ξ ∈ [-½, ½]^m (exact). For a flat set the
+        ``min ||c + G ξ - v||`` over ξ ∈ [-½, ½]^m (BVLS, an exact active-set
+        method). Points within 1e-9 of Φ's size count as on it. For a flat set the
         inside distance is measured within the affine hull (relative boundary).
         """
         V, single = _as_points(v, self.n)
         Y, off = self._hull_coords(V)
         f = self._core.facets
         d = np.min(f["offsets"] - Y @ f["normals"].T, axis=1) if len(f["offsets"]) else -off
-        outside = (d < 0) | (off > self._abs_tol(None))
+        tol = self._abs_tol(None)
+        outside = (d < -tol) | (off > tol)
         for i in np.flatnonzero(outside):
-            res = lsq_linear(self.generators, V[i] - self.center, bounds=(-0.5, 0.5))
+            res = lsq_linear(self.generators, V[i] - self.center, bounds=(-0.5, 0.5),
+                             method="bvls", tol=1e-14)
             d[i] = -float(np.linalg.norm(self.generators @ res.x - (V[i] - self.center)))
         return float(d[0]) if single else d
 
