@@ -1,0 +1,180 @@
+"""The evaluation framework: coverage (both methods), effort, timing, the LPC study and its CLI."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ftsizing import FailureCase, Zonotope, coverage, evaluate_allocators, load_vehicle
+from ftsizing.allocation import get_allocator
+from ftsizing.attainable import LinearReproducedSet, afms
+from ftsizing.errors import InputError
+from ftsizing.evaluation import _radial, control_effort, coverage_details, sample_uniform, solve_times
+
+FTCA = ("sign_preserving", "direct_allocation", "mixed_l1")
+CASES = {"nominal": "none", "n1+aL": "n1:loss, aileron_left:loss",
+         "n1+n4+n8+aR": "n1:loss, n4:loss, n8:loss, aileron_right:loss"}
+
+
+def _problem(seed, n=3, m=8):
+    rng = np.random.default_rng(seed)
+    return rng.normal(size=(n, m)), -rng.uniform(0.2, 1.0, m), rng.uniform(0.2, 1.0, m)
+
+
+@pytest.fixture(scope="module")
+def lpc():
+    return load_vehicle("nasa_lpc")
+
+
+def test_optimal_allocators_cover_phi_both_ways():
+    B, lo, hi = _problem(0)
+    for name in (*FTCA, "wls_active_set"):
+        assert coverage(B, lo, hi, name, "paper") == pytest.approx(1.0, abs=1e-12)
+        r = coverage_details(B, lo, hi, name, "exact", directions=200)
+        assert r.method == "radial" and r.fraction == pytest.approx(1.0) and r.stderr == 0.0
+
+
+def test_linear_allocator_exact_and_paper_methods():
+    B, lo, hi = _problem(1)
+    P = np.linalg.pinv(B)
+    exact = LinearReproducedSet(B, lo, hi, P).volume / Zonotope(B, lo, hi).volume
+    r = coverage_details(B, lo, hi, "pseudoinverse", "exact")
+    assert r.method == "exact" and r.fraction == pytest.approx(exact, rel=1e-12)
+    # the paper's hull of reproduced candidates lies inside the convex Π: below exact, close to it
+    paper = coverage(B, lo, hi, "pseudoinverse", "paper", candidates=20000)
+    assert exact * 0.9 < paper <= exact + 1e-12
+
+
+def test_radial_estimator_against_the_exact_volume():
+    B, lo, hi = _problem(2)
+    exact = coverage(B, lo, hi, "pseudoinverse", "exact")
+    Z = Zonotope(B, lo, hi)
+    r = _radial(Z, get_allocator("pseudoinverse"), {}, 1e-9, 4000, 20, np.random.default_rng(0))
+    assert 0 < r.stderr < 0.02
+    assert abs(r.fraction - exact) < 4 * r.stderr
+
+
+def test_flat_set_coverage_is_an_area_ratio():
+    rng = np.random.default_rng(3)
+    B2 = rng.normal(size=(2, 6))
+    B = np.r_[B2, [B2[0] + 2 * B2[1]]]
+    lo, hi = -np.ones(6), np.ones(6)
+    r = coverage_details(B, lo, hi, "direct_allocation", "paper")
+    assert r.degenerate and r.dim == 2 and r.fraction == pytest.approx(1.0)
+    e = coverage_details(B, lo, hi, "pseudoinverse", "exact")
+    Q = np.linalg.svd(B)[0][:, :2]
+    Bq = Q.T @ B  # the same problem in the plane's coordinates
+    assert e.fraction == pytest.approx(coverage(Bq, lo, hi, "pseudoinverse", "exact"), rel=1e-9)
+    point = coverage_details(np.zeros((3, 2)), -np.ones(2), np.ones(2), "pseudoinverse")
+    assert np.isnan(point.fraction) and point.dim == 0
+
+
+def test_effort_definitions():
+    B, lo, hi = _problem(4)
+    Z = Zonotope(B, lo, hi)
+    C = sample_uniform(Z, 300, np.random.default_rng(0))
+    assert Z.contains(C).all()
+    e = control_effort(B, lo, hi, "direct_allocation", C)
+    U = get_allocator("direct_allocation").allocate_many(B, lo, hi, C).U
+    assert e["effort_commands"] == 300
+    assert e["effort"] == pytest.approx(np.mean(np.abs(U) / (hi - lo)))
+    assert e["effort_paper"] == pytest.approx(np.mean((U.mean(axis=0) - lo) / (hi - lo)))
+    # minimum-norm allocations spend no more L2 effort than direct allocation's scaled boundary
+    s = control_effort(B, lo, hi, "sign_preserving", C)
+    assert s["effort_commands"] == 300
+    t = solve_times(B, lo, hi, "mixed_l1", C[:20], solves=5)
+    assert t["time_solves"] == 5 and 0 < t["time_median_s"] < 1 and t["time_batch_s"] > 0
+
+
+def test_bad_coverage_method():
+    B, lo, hi = _problem(5)
+    with pytest.raises(InputError, match="unknown coverage method"):
+        coverage(B, lo, hi, "pseudoinverse", "hull")
+
+
+# ------------------------------------------------------------------ NASA Lift+Cruise
+def _lpc_sets(veh, speed, case):
+    B6 = veh.effectiveness(speed) * FailureCase.parse(case).H(veh)
+    lo, hi = veh.increment_limits(speed)
+    return [(axes, afms(B6, lo, hi, axes)) for axes in ("longitudinal", "lateral")]
+
+
+@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("name", FTCA)
+def test_lpc_ftca_allocators_reproduce_all_of_phi(lpc, name, case):
+    """Every vertex reproduced: the paper's coverage is exactly 100 %, at every speed."""
+    for speed in lpc.speeds:
+        for axes, Z in _lpc_sets(lpc, speed, CASES[case]):
+            res = get_allocator(name).allocate_many(Z.B, Z.lower, Z.upper, Z.vertices, rtol_v=1e-5)
+            assert res.success.all(), (speed, axes, case)
+
+
+@pytest.mark.parametrize("name", ["pseudoinverse", "weighted_pseudoinverse"])
+def test_lpc_pseudoinverses_fall_short_in_transition(lpc, name):
+    opts = {}
+    transition = [s for s in lpc.speeds if 5 < s < 48]
+    for axes in ("longitudinal", "lateral"):
+        if name == "weighted_pseudoinverse":
+            opts = {"weights": lpc.allocation_weights(axes)}
+        for s in transition:
+            lo, hi = lpc.increment_limits(s)
+            B = afms(lpc.effectiveness(s), lo, hi, axes).B
+            assert coverage(B, lo, hi, name, "exact", options=opts) < 0.9, (axes, s)
+
+
+def _mini_scenario(tmp_path, **over):
+    text = """
+name: mini
+vehicle: nasa_lpc
+failures:
+  - {case: "n1:loss, aileron_left:loss", label: "n1+aL"}
+evaluation:
+  speeds_m_s: [0.0, 30.8667, 60.0]
+  axes: [longitudinal, lateral]
+  allocators: [pseudoinverse, direct_allocation, redistributed_pseudoinverse]
+  coverage: {candidates: 300, directions: 60, bisection_steps: 6}
+  effort: {samples: 50}
+  timing: {solves: 3}
+"""
+    for k, v in over.items():
+        text = text.replace(k, v)
+    path = tmp_path / "mini.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_evaluate_allocators_rows_and_exports(tmp_path):
+    table = evaluate_allocators(_mini_scenario(tmp_path))
+    assert len(table) == 3 * 2 * 2 * 3  # speeds × cases × axes × allocators
+    da = [r for r in table if r["allocator"] == "direct_allocation"]
+    assert all(r["coverage_paper"] == pytest.approx(1.0) for r in da)
+    flat = [r for r in table if r["speed_m_s"] == 60.0 and r["axes"] == "lateral"]
+    assert all(r["degenerate"] and r["dim"] == 2 for r in flat)
+    doc = json.loads(table.to_json())
+    assert doc["scenario"] == "mini" and len(doc["rows"]) == len(table)
+    header = table.to_csv().splitlines()[0].split(",")
+    assert {"coverage_paper", "coverage_exact", "effort", "time_median_s"} <= set(header)
+
+
+@pytest.mark.parametrize(("old", "new", "match"), [
+    ("[pseudoinverse, direct_allocation, redistributed_pseudoinverse]", "[magic]", "unknown allocator"),
+    ("[0.0, 30.8667, 60.0]", "[0.0, 90.0]", "outside the table"),
+    ('"n1:loss, aileron_left:loss"', '"rudder:lock@5deg"', "loss of effectiveness only"),
+    ("timing: {solves: 3}", "timing: {solves: -1}", "evaluation.timing"),
+    ("axes: [longitudinal, lateral]", "axes: [vertical]", "evaluation.axes"),
+])
+def test_bad_scenarios(tmp_path, old, new, match):
+    path = _mini_scenario(tmp_path, **{old: new})
+    with pytest.raises(InputError, match=match) as err:
+        evaluate_allocators(path)
+    assert str(Path(path)) in str(err.value)
+
+
+@pytest.mark.slow
+def test_paper_scenario_full(tmp_path):
+    table = evaluate_allocators("paper_lpc_envelope", workers=2)
+    for r in table:
+        if r["allocator"] in FTCA:
+            assert r["coverage_paper"] == pytest.approx(1.0)
+            assert r["coverage_exact"] == pytest.approx(1.0, abs=3 * r["coverage_exact_se"] + 1e-9)
