@@ -1,0 +1,51 @@
+"""OpenMDAO components of the sizing paper's XDSM (Fig. 2) and the group that loops them.
+
+One module per box, each a thin wrapper over the numeric core:
+
+=======================  ===================================================
+``initial_sizing``       :class:`InitialEffectorSizing` — MTOW, T/W, geometry, K_max → specs
+``effectiveness``        :class:`ControlEffectiveness` — specs → B_l, B_nl, limits (eq 34-37)
+``nominal_trim``         :class:`NominalTrim` — mass → drag → u0 (eq 11), δ0 (eq 48)
+``xacai``                :class:`XACAIPerFailure` — ρ_ref, XACAI per case, screening
+``sizing_allocation``    :class:`SizingAllocation` — K, δ0' per case (eq 52)
+``kmax``                 :class:`KmaxAggregation` — K_max (eq 53)
+``mass``                 :class:`EffectorMass`, :class:`MaximumTakeoffWeight`
+``failure_rank``         :class:`FailureTrimAndRank` — PBH rank on A' after convergence
+``group``                :class:`FaultTolerantSizing` — the loop, NonlinearBlockGS
+=======================  ===================================================
+
+``design`` reads a scenario's ``mdao:`` section and calibrates the initial
+design; ``run`` runs the group and collects an :class:`MdaoResult`.
+"""
+
+from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
+from ftsizing.mdao.effectiveness import ControlEffectiveness
+from ftsizing.mdao.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.group import FaultTolerantSizing, SizingLoop
+from ftsizing.mdao.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.kmax import KmaxAggregation
+from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
+from ftsizing.mdao.nominal_trim import NominalTrim
+from ftsizing.mdao.run import MdaoResult, converged_study, run_mdao
+from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.xacai import XACAIPerFailure
+
+__all__ = [
+    "ControlEffectiveness",
+    "EffectorMass",
+    "FailureTrimAndRank",
+    "FaultTolerantSizing",
+    "InitialEffectorSizing",
+    "KmaxAggregation",
+    "MaximumTakeoffWeight",
+    "MdaoResult",
+    "MdaoSetup",
+    "NominalTrim",
+    "SizingAllocation",
+    "SizingLoop",
+    "XACAIPerFailure",
+    "converged_study",
+    "load_setup",
+    "run_mdao",
+    "setup_from_study",
+]

@@ -1,0 +1,77 @@
+"""What every ftsizing OpenMDAO component shares: the scenario it is set up from.
+
+A component is built either from a scenario (name or path, the option a FAST-OAD
+configuration sets: ``scenario: paper_case_study``) or from an already resolved
+:class:`~ftsizing.mdao.design.MdaoSetup` (``setup=...``, what
+:class:`~ftsizing.mdao.group.FaultTolerantSizing` passes down so that the
+scenario is read once).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ftsizing.errors import InputError
+from ftsizing.mdao.design import MdaoSetup, load_setup
+
+__all__ = ["ScenarioOptions", "vehicle_from_arrays"]
+
+#: Name of the input/output holding K_max (eq 53), shared by several boxes.
+K_MAX = "data:sizing:K_max"
+MTOW = "data:weight:aircraft:MTOW"
+BL = "data:control:effectiveness:linear"
+BNL = "data:control:effectiveness:even"
+LOWER = "data:control:limits:lower"
+UPPER = "data:control:limits:upper"
+U0 = "data:control:nominal_effort"
+RHO_REF = "data:control:xacai:reference"
+SIZABLE = "data:control:xacai:potentially_controllable"
+K_CASES = "data:sizing:cases:K"
+DELTA_CASES = "data:sizing:cases:delta0"
+STATUS = "data:sizing:cases:status"
+SPEED = "data:mission:cruise:speed"
+DENSITY = "data:mission:cruise:air_density"
+
+
+class ScenarioOptions:
+    """Mix-in for components and groups: options ``scenario`` and ``setup``."""
+
+    def _declare_scenario_options(self):
+        self.options.declare("scenario", default="paper_case_study", types=str,
+                             desc="scenario name or path whose mdao: section sets the study up")
+        self.options.declare("setup", default=None, allow_none=True, types=MdaoSetup,
+                             recordable=False, desc="resolved set-up (overrides scenario)")
+
+    def initialize(self):
+        self._declare_scenario_options()
+
+    @property
+    def su(self) -> MdaoSetup:
+        """The resolved set-up."""
+        if self.options["setup"] is None:
+            self.options["setup"] = load_setup(self.options["scenario"])
+        return self.options["setup"]
+
+
+def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):
+    """``template`` with the effectiveness, limits, nominal effort (and mass) given as arrays.
+
+    The even-term pattern of every effector is the template's: ``Bnl_full`` must be
+    zero wherever the template's effect is linear (and ``Bl_full`` where it is even).
+    """
+    from dataclasses import replace
+
+    Bl_full = np.asarray(Bl_full, dtype=float).reshape(6, template.m)
+    Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
+    effs = []
+    for i, e in enumerate(template.effectors):
+        mask = e.even_mask
+        if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
+            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
+                             field="effectiveness")
+        effs.append(replace(e, derivatives=Bl_full[:, i] + Bnl_full[:, i],
+                            lower=float(lower[i]), upper=float(upper[i])))
+    changes = {"effectors": tuple(effs), "u0_full": np.asarray(u0_full, dtype=float).reshape(6)}
+    if mass is not None:
+        changes["mass"] = float(np.asarray(mass).reshape(-1)[0])
+    return replace(template, **changes)

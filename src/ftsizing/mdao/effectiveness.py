@@ -1,0 +1,138 @@
+"""XDSM box "control effectiveness": specifications + flight condition → B_l, B_nl, limits.
+
+Physics of the sizing paper §IV.B, one column per effector:
+
+* rotor (eq 34-36): force f_max along its thrust axis, moments f_max·y (L) and
+  f_max·x (M) for a VTOL rotor, reactive torque ω·(C_Q D/C_T)·f_max about the
+  thrust axis;
+* control surface (eq 37): every derivative is ½ρv²·S_i·C_a,i.
+
+Each derivative is ``C[a, i] · basis[a, i]`` where the basis is the physical
+expression above and ``C`` the coefficient :func:`~ftsizing.mdao.design.calibrate`
+fixed once on the initial design, so that the initial design gives the vehicle's
+matrix (eq 83) exactly. The split into linear and even ("drag", |δ|) parts is
+the vehicle's (eq 40-42). Limits are the vehicle's (±25° deflections, thrust
+settings in [0, 1]). Everything is linear in the specifications and polynomial
+in speed and density: partials are analytic.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.mdao._base import BL, BNL, DENSITY, LOWER, SPEED, UPPER, ScenarioOptions
+from ftsizing.mdao.design import _ARMS, effectiveness_basis, thrust_axis
+from ftsizing.vehicle import AXES
+
+__all__ = ["ControlEffectiveness", "effectiveness"]
+
+
+def effectiveness(su, spec, x, y, speed, density):
+    """Linear and even-term effectiveness (6, m) of the design ``spec`` (eq 34-37, 40).
+
+    Parameters
+    ----------
+    su : MdaoSetup
+    spec : ndarray, shape (m,)
+        Initial areas (m²) and max thrusts (N).
+    x, y : ndarray, shape (m,)
+        Rotor positions, m.
+    speed, density : float
+        Flight condition (v_air of eq 37, ρ_air).
+    """
+    B = su.calibration.coefficients * effectiveness_basis(su.vehicle, su.layout, spec, x, y,
+                                                           speed, density)
+    even = np.column_stack([e.even_mask for e in su.vehicle.effectors])
+    return np.where(even, 0.0, B), np.where(even, B, 0.0)
+
+
+class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
+    """B_l and B_nl on X Y Z L M N (eq 40-42) and the input limits.
+
+    Inputs: the families' ``initial_area`` / ``initial_max_thrust``, rotor
+    positions, ``data:mission:cruise:speed`` (m/s) and ``air_density`` (kg/m**3).
+    Outputs: ``data:control:effectiveness:linear`` and ``:even`` (6, m; N or N·m
+    per rad or per unit thrust setting), ``data:control:limits:lower`` / ``upper``
+    (m,; rad or thrust setting).
+    """
+
+    def setup(self):
+        su = self.su
+        m = su.layout.m
+        self.add_input(SPEED, val=su.design[SPEED], units="m/s")
+        self.add_input(DENSITY, val=su.design[DENSITY], units="kg/m**3")
+        for f in su.layout.families:
+            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
+            for axis in ("x", "y") if f.has_position else ():
+                self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
+        self.add_output(BL, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
+        self.add_output(BNL, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
+        self.add_output(LOWER, val=su.vehicle.lower, desc="input lower limits, SI")
+        self.add_output(UPPER, val=su.vehicle.upper, desc="input upper limits, SI")
+        self._even = np.column_stack([e.even_mask for e in su.vehicle.effectors]).ravel()
+
+    def setup_partials(self):
+        for f in self.su.layout.families:
+            for of in (BL, BNL):
+                self.declare_partials(of, f.initial_spec_name)
+                for axis in ("x", "y") if f.has_position else ():
+                    self.declare_partials(of, f.position_name(axis))
+        self.declare_partials([BL, BNL], [SPEED, DENSITY])
+
+    def _design(self, inputs):
+        su = self.su
+        spec = su.layout.gather(inputs, lambda f: f.initial_spec_name)
+        x, y = np.zeros(su.layout.m), np.zeros(su.layout.m)
+        for f in su.layout.families:
+            if f.has_position:
+                x[list(f.columns)] = inputs[f.position_name("x")]
+                y[list(f.columns)] = inputs[f.position_name("y")]
+        return spec, x, y, inputs[SPEED][0], inputs[DENSITY][0]
+
+    def compute(self, inputs, outputs):
+        Bl, Bnl = effectiveness(self.su, *self._design(inputs))
+        outputs[BL] = Bl
+        outputs[BNL] = Bnl
+
+    def compute_partials(self, inputs, partials):
+        su = self.su
+        spec, x, y, v, rho = self._design(inputs)
+        C = su.calibration.coefficients
+        m = su.layout.m
+        B = C * _basis(su, spec, x, y, v, rho)
+        surf = np.zeros(m, dtype=bool)
+        for f in su.layout.surfaces:
+            surf[list(f.columns)] = True
+        # speed and density enter the surfaces only (eq 37): B ∝ ρ v²
+        dv = np.where(surf, 2.0 * B / v, 0.0).ravel()
+        drho = np.where(surf, B / rho, 0.0).ravel()
+        self._put(partials, SPEED, dv[:, None])
+        self._put(partials, DENSITY, drho[:, None])
+        per_unit = C * _basis(su, np.ones(m), x, y, v, rho)  # B is linear in each spec
+        for f in su.layout.families:
+            J = np.zeros((6 * m, f.size))
+            for j, i in enumerate(f.columns):
+                J[np.arange(6) * m + i, j] = per_unit[:, i]
+            self._put(partials, f.initial_spec_name, J)
+            for axis in ("x", "y") if f.has_position else ():
+                self._put(partials, f.position_name(axis), self._arm_jacobian(f, axis, spec, m))
+
+    def _arm_jacobian(self, f, axis, spec, m):
+        su = self.su
+        C = su.calibration.coefficients
+        J = np.zeros((6 * m, f.size))
+        for j, i in enumerate(f.columns):
+            for moment, coord in _ARMS[thrust_axis(su.vehicle, i)].items():
+                if coord == axis:  # moment = C · f_max · coordinate (eq 34-35)
+                    a = AXES.index(moment)
+                    J[a * m + i, j] = C[a, i] * spec[i]
+        return J
+
+    def _put(self, partials, wrt, J):
+        partials[BL, wrt] = np.where(self._even[:, None], 0.0, J)
+        partials[BNL, wrt] = np.where(self._even[:, None], J, 0.0)
+
+
+def _basis(su, spec, x, y, v, rho):
+    return effectiveness_basis(su.vehicle, su.layout, spec, x, y, v, rho)

@@ -1,0 +1,102 @@
+"""XDSM box "failure trim and rank check", run once the sizing has converged.
+
+For every failure case j, with the converged design, its sizing factors K_j and
+the trimmed inputs δ0'_j of the sizing allocation (§VI: "once the sizing has
+converged, the state-space model of the UAV is revised for each failure case"):
+
+* A'_j = A + (2/u_b0) [B B̃f δ0'_j, 0] (eq 17-18) with B̃f = Bf K_j (eq 49) and
+  B = [J⁻¹; 0] (eq 82) at the converged MTOW (inertia as the vehicle's);
+* the PBH test of (A'_j, B B̃f H) (:func:`ftsizing.pbh_rank`) decides the rank;
+* the case is **controllable** when the rank is full and its sizing allocation
+  met the authority requirement (eq 32 with eq 51).
+
+Cases the screening did not size are checked as sized (K = 1) at their exact
+trim (:func:`ftsizing.trim_case`). Outputs: ``data:control:rank:margin`` (p,)
+and ``:value`` (p,), the discrete ``data:control:rank:full`` and
+``data:control:controllable`` (lists of p bools). Non-smooth (a minimum over
+eigenvalues, integer ranks): finite-difference partials, declared.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.authority import pbh_rank
+from ftsizing.failures import failure_state_matrix
+from ftsizing.mdao._base import (
+    BL,
+    BNL,
+    DELTA_CASES,
+    K_CASES,
+    LOWER,
+    MTOW,
+    STATUS,
+    U0,
+    UPPER,
+    ScenarioOptions,
+    vehicle_from_arrays,
+)
+from ftsizing.trim import trim_case
+
+__all__ = ["FailureTrimAndRank", "case_rank"]
+
+MARGIN = "data:control:rank:margin"
+RANK = "data:control:rank:value"
+FULL = "data:control:rank:full"
+CONTROLLABLE = "data:control:controllable"
+_SOLVED = ("optimal", "unbalanced")
+
+
+def case_rank(vehicle, case, K, delta0, *, tol):
+    """PBH rank test of one case on the resized vehicle at its trim (eq 17-18)."""
+    if delta0 is None:
+        delta0 = trim_case(vehicle, case).delta
+    sized = vehicle.scaled(K)
+    A_prime = failure_state_matrix(sized, case, delta0)
+    h = case.H(sized)
+    live = h > 0
+    return pbh_rank(A_prime, sized.B @ (sized.Bf_full[:, live] * h[live]), tol=tol)
+
+
+class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
+    """Rank check of every failure case on A' after convergence; the final verdicts."""
+
+    def setup(self):
+        su = self.su
+        m, p = su.layout.m, su.p
+        self.add_input(MTOW, val=su.design[MTOW], units="kg")
+        self.add_input(BL, val=np.zeros((6, m)))
+        self.add_input(BNL, val=np.zeros((6, m)))
+        self.add_input(LOWER, val=su.vehicle.lower)
+        self.add_input(UPPER, val=su.vehicle.upper)
+        self.add_input(U0, val=su.vehicle.u0_full)
+        self.add_input(K_CASES, val=np.ones((p, m)))
+        self.add_input(DELTA_CASES, val=np.zeros((p, m)))
+        self.add_discrete_input(STATUS, val=["not sized"] * p)
+        self.add_output(MARGIN, val=np.zeros(p), desc="PBH margin per case (relative)")
+        self.add_output(RANK, val=np.zeros(p), desc="smallest PBH rank per case")
+        self.add_discrete_output(FULL, val=[False] * p, desc="controllability matrix full rank")
+        self.add_discrete_output(CONTROLLABLE, val=[False] * p,
+                                 desc="rank full and authority requirement met (eq 32, 51)")
+
+    def setup_partials(self):
+        self.declare_partials(MARGIN, [MTOW, BL, BNL, U0, K_CASES, DELTA_CASES], method="fd")
+
+    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+        su = self.su
+        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
+                                  inputs[U0], mass=inputs[MTOW])
+        status = discrete_inputs[STATUS]
+        margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
+        for j, case in enumerate(su.cases):
+            solved = status[j] in _SOLVED
+            res = case_rank(veh, case, inputs[K_CASES][j] if solved else np.ones(su.layout.m),
+                            inputs[DELTA_CASES][j] if solved else None, tol=su.rank_tol)
+            margin[j], rank[j] = res.margin, res.rank
+            full.append(bool(res.full))
+            ok.append(bool(res.full and solved))
+        outputs[MARGIN] = margin
+        outputs[RANK] = rank
+        discrete_outputs[FULL] = full
+        discrete_outputs[CONTROLLABLE] = ok

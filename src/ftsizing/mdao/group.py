@@ -1,0 +1,90 @@
+"""``FaultTolerantSizing``: the sizing paper's XDSM (Fig. 2) as an OpenMDAO group.
+
+::
+
+    ┌───────────────────────────── loop (NonlinearBlockGS) ─────────────────────────────┐
+    │ MTOW, K_max ─▶ initial_sizing ─▶ effectiveness ─▶ nominal_trim ─▶ xacai          │
+    │   ▲                                                                  │            │
+    │   └── mtow ◀── mass ◀── k_max ◀── sizing (stacked per failure case) ◀┘            │
+    └────────────────────────────────────────────────────────────────────────────────────┘
+                                        ▼
+                              failure_rank (after convergence)
+
+The sizing factors K_max of the current design (eq 53) size the effectors, whose
+masses give a new MTOW; the MTOW changes the rotors' initial max thrust (T/W)
+and the induced drag in u0, hence the effectiveness, the trim and the sizing
+factors. :class:`om.NonlinearBlockGS` iterates until the fault-tolerant sizing
+stops changing; :class:`om.DirectSolver` serves the derivatives a gradient-based
+driver would ask for.
+"""
+
+from __future__ import annotations
+
+import openmdao.api as om
+
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.effectiveness import ControlEffectiveness
+from ftsizing.mdao.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.kmax import KmaxAggregation
+from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
+from ftsizing.mdao.nominal_trim import NominalTrim
+from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.xacai import XACAIPerFailure
+
+__all__ = ["FaultTolerantSizing", "SizingLoop"]
+
+_SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
+
+
+class SizingLoop(ScenarioOptions, om.Group):
+    """The coupled boxes of Fig. 2, in data-flow order; the cycle is closed by promotion."""
+
+    def setup(self):
+        kw = {"setup": self.su}
+        self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
+        self.add_subsystem("effectiveness", ControlEffectiveness(**kw), promotes=["*"])
+        self.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
+        self.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
+        self.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
+        self.add_subsystem("k_max", KmaxAggregation(**kw), promotes=["*"])
+        self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
+        self.add_subsystem("mtow", MaximumTakeoffWeight(**kw), promotes=["*"])
+
+
+class FaultTolerantSizing(ScenarioOptions, om.Group):
+    """Initial sizing → XACAI → sizing allocation → K_max → masses → MTOW, to convergence.
+
+    Options
+    -------
+    scenario : str
+        Scenario name or path; its ``mdao:`` section sets the study up.
+    setup : MdaoSetup, optional
+        An already resolved set-up (overrides ``scenario``).
+    maxiter, atol, rtol, use_aitken : optional
+        NonlinearBlockGS options; None takes the scenario's ``mdao.solver``.
+    iprint : int
+        Solver verbosity (2: one line per iteration).
+    """
+
+    def initialize(self):
+        self._declare_scenario_options()
+        self.options.declare("maxiter", default=None, allow_none=True, types=int)
+        self.options.declare("atol", default=None, allow_none=True, types=float)
+        self.options.declare("rtol", default=None, allow_none=True, types=float)
+        self.options.declare("use_aitken", default=None, allow_none=True, types=bool)
+        self.options.declare("iprint", default=0, types=int)
+
+    def solver_options(self) -> dict:
+        """The NonlinearBlockGS options in effect (explicit options over the scenario's)."""
+        out = dict(self.su.solver)
+        out.update({k: self.options[k] for k in _SOLVER_KEYS if self.options[k] is not None})
+        return out
+
+    def setup(self):
+        loop = self.add_subsystem("loop", SizingLoop(setup=self.su), promotes=["*"])
+        loop.nonlinear_solver = om.NonlinearBlockGS(**self.solver_options(),
+                                                    iprint=self.options["iprint"],
+                                                    err_on_non_converge=False)
+        loop.linear_solver = om.DirectSolver()
+        self.add_subsystem("failure_rank", FailureTrimAndRank(setup=self.su), promotes=["*"])

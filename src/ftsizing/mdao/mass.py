@@ -1,0 +1,199 @@
+"""XDSM box "effector masses" and the MTOW they feed back.
+
+Scaling laws (Budinger, Reysset, Ochotorena, Delbecq, "Scaling laws and
+similarity models for the preliminary design of multirotor drones", Aerospace
+Science and Technology 98, 105658, 2020; the same laws are FAST-UAV's
+estimation models):
+
+* propeller mass ∝ D³ (geometric similarity);
+* motor mass ∝ T^(3/3.5), T its torque;
+* ESC mass ∝ P, its power.
+
+A rotor of max thrust f scales from a reference unit (f_ref; propeller, motor
+and ESC masses) with a geometrically similar propeller at fixed C_T, C_Q and
+fixed tip speed (n·D constant, the usual tip-Mach limit): f = C_T ρ n² D⁴ ∝ D²,
+so D ∝ f^½, the torque Q = C_Q ρ n² D⁵ ∝ f^(3/2) and the power 2πnQ ∝ f:
+
+    m_rotor(f) = m_prop (f/f_ref)^(3/2) + m_mot (f/f_ref)^(9/7) + m_esc (f/f_ref).
+
+A control surface of area S weighs σ·S (panel of areal density σ) plus its
+servo. The servo holds the hinge moment q·S·c̄·C_h ∝ S^(3/2) (c̄ ∝ √S) and, being
+a motor and gearbox, scales like a motor on its torque (Budinger, Liscouët,
+Hospital, Maré, "Estimation models for the preliminary design of
+electromechanical actuators", Proc. IMechE Part G 226(3), 2012):
+
+    m_surface(S) = σ S + m_servo (S/S_ref)^(9/7).
+
+MTOW = fixed mass + Σ effector masses; the fixed mass (structure, battery,
+avionics, payload) is calibrated so that the initial design weighs the
+vehicle's mass. All laws are smooth power laws: partials are analytic.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.mdao._base import K_MAX, MTOW, ScenarioOptions
+
+__all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
+
+#: Exponents of the laws above (similarity, not fitted numbers).
+PROPELLER_EXP = 1.5
+MOTOR_EXP = 1.5 * 3.0 / 3.5
+ESC_EXP = 1.0
+SERVO_EXP = 1.5 * 3.0 / 3.5
+
+EFFECTORS_MASS = "data:weight:effectors:mass"
+FIXED_MASS = "data:weight:aircraft:fixed_mass"
+_R = "data:weight:propulsion:rotor:reference"
+ROTOR_REF = {"max_thrust_N": (f"{_R}:max_thrust", "N"), "propeller_kg": (f"{_R}:propeller_mass", "kg"),
+             "motor_kg": (f"{_R}:motor_mass", "kg"), "esc_kg": (f"{_R}:esc_mass", "kg")}
+_S = "data:weight:flight_controls"
+SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
+               "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
+               "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}
+
+
+def rotor_mass(f, ref: dict):
+    """Propeller + motor + ESC mass (kg) of rotors of max thrust ``f`` (N), and d/df."""
+    r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
+    terms = ((ref["propeller_kg"], PROPELLER_EXP), (ref["motor_kg"], MOTOR_EXP), (ref["esc_kg"], ESC_EXP))
+    mass = sum(m0 * r**e for m0, e in terms)
+    dmass = sum(m0 * e * r ** (e - 1) for m0, e in terms) / ref["max_thrust_N"]
+    return mass, dmass
+
+
+def rotor_mass_reference_partials(f, ref: dict) -> dict:
+    """d m_rotor / d (reference data), keyed like ``ref``."""
+    r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
+    terms = ((ref["propeller_kg"], PROPELLER_EXP), (ref["motor_kg"], MOTOR_EXP), (ref["esc_kg"], ESC_EXP))
+    return {"propeller_kg": r**PROPELLER_EXP, "motor_kg": r**MOTOR_EXP, "esc_kg": r**ESC_EXP,
+            "max_thrust_N": -sum(m0 * e * r**e for m0, e in terms) / ref["max_thrust_N"]}
+
+
+def surface_mass_reference_partials(S, ref: dict) -> dict:
+    """d m_surface / d (reference data), keyed like ``ref``."""
+    S = np.asarray(S, dtype=float)
+    r = S / ref["servo_area_m2"]
+    return {"areal_density_kg_m2": S, "servo_kg": r**SERVO_EXP,
+            "servo_area_m2": -ref["servo_kg"] * SERVO_EXP * r**SERVO_EXP / ref["servo_area_m2"]}
+
+
+def surface_mass(S, ref: dict):
+    """Panel + servo mass (kg) of control surfaces of area ``S`` (m²), and d/dS."""
+    S = np.asarray(S, dtype=float)
+    r = S / ref["servo_area_m2"]
+    mass = ref["areal_density_kg_m2"] * S + ref["servo_kg"] * r**SERVO_EXP
+    dservo = ref["servo_kg"] * SERVO_EXP * r ** (SERVO_EXP - 1) / ref["servo_area_m2"]
+    dmass = ref["areal_density_kg_m2"] + dservo
+    return mass, dmass
+
+
+def effector_masses(layout, spec, mass_model: dict) -> np.ndarray:
+    """Mass of every effector (m,) from its specification (area or max thrust)."""
+    out = np.zeros(layout.m)
+    for f in layout.families:
+        cols = list(f.columns)
+        law = surface_mass if f.kind == "surface" else rotor_mass
+        out[cols] = law(np.asarray(spec)[cols], mass_model[f.kind])[0]
+    return out
+
+
+class EffectorMass(ScenarioOptions, om.ExplicitComponent):
+    """Masses of the fault-tolerant effectors, per family and in total.
+
+    The effectors are sized by K_max applied to the initial sizing (eq 49, 53):
+    spec_i = k_i,max · initial_i, the value InitialEffectorSizing reports as
+    ``area`` / ``max_thrust``. The product is taken here, from this iteration's
+    K_max, so that the mass of a Gauss-Seidel pass belongs to the sizing factors
+    of the same pass (K_max is relative to the initial sizing it was computed on;
+    pairing it with the previous pass's would make the loop oscillate).
+
+    Inputs: the families' ``initial_area`` / ``initial_max_thrust``,
+    ``data:sizing:K_max`` and the reference data of the laws
+    (``data:weight:propulsion:rotor:reference:*``, ``data:weight:flight_controls:*``).
+    Outputs: per family
+    ``data:weight:flight_controls:<family>:mass`` or
+    ``data:weight:propulsion:<system>:rotor:mass`` (kg, one per effector) and
+    ``data:weight:effectors:mass`` (kg).
+    """
+
+    def setup(self):
+        su = self.su
+        mm = su.mass_model
+        for key, (name, units) in ROTOR_REF.items():
+            if su.layout.rotors:
+                self.add_input(name, val=mm["rotor"][key], units=units)
+        for key, (name, units) in SURFACE_REF.items():
+            if su.layout.surfaces:
+                self.add_input(name, val=mm["surface"][key], units=units)
+        self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
+        for f in su.layout.families:
+            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
+            self.add_output(f.mass_name, val=np.zeros(f.size), units="kg")
+        self.add_output(EFFECTORS_MASS, val=0.0, units="kg")
+
+    def setup_partials(self):
+        for f in self.su.layout.families:
+            ar = np.arange(f.size)
+            refs = [n for n, _ in (ROTOR_REF if f.kind == "rotor" else SURFACE_REF).values()]
+            self.declare_partials(f.mass_name, f.initial_spec_name, rows=ar, cols=ar)
+            self.declare_partials(f.mass_name, K_MAX, rows=ar, cols=np.array(f.columns))
+            self.declare_partials(f.mass_name, refs)
+            self.declare_partials(EFFECTORS_MASS, [f.initial_spec_name, *refs])
+        self.declare_partials(EFFECTORS_MASS, K_MAX)
+
+    def _sized(self, inputs, f):
+        return inputs[K_MAX][list(f.columns)] * inputs[f.initial_spec_name]
+
+    def _refs(self, inputs, kind):
+        table = ROTOR_REF if kind == "rotor" else SURFACE_REF
+        return {k: inputs[name][0] for k, (name, _) in table.items()}
+
+    def compute(self, inputs, outputs):
+        total = 0.0
+        for f in self.su.layout.families:
+            law = surface_mass if f.kind == "surface" else rotor_mass
+            mass, _ = law(self._sized(inputs, f), self._refs(inputs, f.kind))
+            outputs[f.mass_name] = mass
+            total = total + mass.sum()
+        outputs[EFFECTORS_MASS] = total
+
+    def compute_partials(self, inputs, partials):
+        totals = {}
+        dK = np.zeros((1, self.su.layout.m))
+        for f in self.su.layout.families:
+            refs = self._refs(inputs, f.kind)
+            spec = self._sized(inputs, f)
+            k = inputs[K_MAX][list(f.columns)]
+            if f.kind == "surface":
+                (_, dmass), dref, table = surface_mass(spec, refs), \
+                    surface_mass_reference_partials(spec, refs), SURFACE_REF
+            else:
+                (_, dmass), dref, table = rotor_mass(spec, refs), \
+                    rotor_mass_reference_partials(spec, refs), ROTOR_REF
+            partials[f.mass_name, f.initial_spec_name] = dmass * k
+            partials[EFFECTORS_MASS, f.initial_spec_name] = (dmass * k).reshape(1, -1)
+            partials[f.mass_name, K_MAX] = dmass * inputs[f.initial_spec_name]
+            dK[0, list(f.columns)] = dmass * inputs[f.initial_spec_name]
+            for key, (name, _) in table.items():
+                partials[f.mass_name, name] = dref[key].reshape(-1, 1)
+                totals[name] = totals.get(name, 0.0) + dref[key].sum()
+        for name, val in totals.items():
+            partials[EFFECTORS_MASS, name] = val
+        partials[EFFECTORS_MASS, K_MAX] = dK
+
+
+class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
+    """``data:weight:aircraft:MTOW`` = ``data:weight:aircraft:fixed_mass`` + effector masses."""
+
+    def setup(self):
+        su = self.su
+        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
+        self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
+        self.add_output(MTOW, val=su.design[MTOW], units="kg")
+        self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS], val=1.0)
+
+    def compute(self, inputs, outputs):
+        outputs[MTOW] = inputs[FIXED_MASS] + inputs[EFFECTORS_MASS]

@@ -1,0 +1,107 @@
+"""XDSM box "sizing allocation" (stacked per failure case): K and δ0' of eq 52.
+
+For every case the XACAI box screened as potentially controllable, the sizing
+control allocation of eq 52 (:func:`ftsizing.sizing.size_case`, exact) gives
+the sizing factors K_j and the trimmed inputs δ0'_j that hold the revised
+equilibrium u0' with XACAI ≥ α ρ_ref on the current design. Cases the screening
+rejected are not sized (K_j = 1, δ0'_j = the locks, status ``'not sized'``):
+no sizing within the caps can make them controllable, and they must not drive
+K_max.
+
+Non-smooth outputs: K_j and δ0'_j are solutions of an optimisation with active
+sets that change with the design; partials are finite differences, declared.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.mdao._base import (
+    BL,
+    BNL,
+    DELTA_CASES,
+    K_CASES,
+    LOWER,
+    RHO_REF,
+    SIZABLE,
+    STATUS,
+    U0,
+    UPPER,
+    ScenarioOptions,
+    vehicle_from_arrays,
+)
+from ftsizing.sizing import size_case
+
+__all__ = ["SizingAllocation", "size_cases"]
+
+RESIDUAL = "data:sizing:cases:residual"
+
+
+def size_cases(su, vehicle, rho_ref: float, sizable):
+    """:func:`~ftsizing.sizing.size_case` on every sizable case; list of results (None: skipped).
+
+    Options are the scenario's ``sizing:`` section's (λ, ε, mode, caps); the frozen
+    effectors are the failed ones, the partners of failed surfaces and the
+    section's ``frozen`` names, as :func:`ftsizing.size` has them.
+    """
+    opts = dict(su.sizing_options)
+    extra = opts.pop("extra_frozen", ())
+    out = []
+    for case, ok in zip(su.cases, sizable):
+        if not ok:
+            out.append(None)
+            continue
+        frozen = case.frozen(vehicle)
+        for name in extra:
+            frozen[vehicle.index(name)] = True
+        out.append(size_case(vehicle, case, alpha=su.alpha, rho_ref=rho_ref, frozen=frozen, **opts))
+    return out
+
+
+class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
+    """Per-case sizing factors ``data:sizing:cases:K`` (p, m) and trims ``:delta0`` (p, m).
+
+    Also ``data:sizing:cases:residual`` (p,), the equilibrium error, and the
+    discrete ``data:sizing:cases:status`` (list of p strings: ``optimal``,
+    ``unbalanced``, ``infeasible``, ``failed`` or ``not sized``).
+    """
+
+    def setup(self):
+        su = self.su
+        m, p = su.layout.m, su.p
+        self.add_input(BL, val=np.zeros((6, m)))
+        self.add_input(BNL, val=np.zeros((6, m)))
+        self.add_input(LOWER, val=su.vehicle.lower)
+        self.add_input(UPPER, val=su.vehicle.upper)
+        self.add_input(U0, val=su.vehicle.u0_full)
+        self.add_input(RHO_REF, val=1.0)
+        self.add_discrete_input(SIZABLE, val=[True] * p)
+        self.add_output(K_CASES, val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
+        self.add_output(DELTA_CASES, val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
+        self.add_output(RESIDUAL, val=np.zeros(p), desc="equilibrium residual per case")
+        self.add_discrete_output(STATUS, val=["not sized"] * p)
+
+    def setup_partials(self):
+        self.declare_partials([K_CASES, DELTA_CASES, RESIDUAL], [BL, BNL, U0, RHO_REF], method="fd")
+
+    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+        su = self.su
+        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
+                                  inputs[U0])
+        results = size_cases(su, veh, float(inputs[RHO_REF][0]), discrete_inputs[SIZABLE])
+        K = np.ones((su.p, su.layout.m))
+        delta = np.zeros((su.p, su.layout.m))
+        residual = np.zeros(su.p)
+        status = []
+        for j, (case, r) in enumerate(zip(su.cases, results)):
+            if r is None or not r.ok:
+                delta[j] = case.locked_inputs(veh)
+                status.append("not sized" if r is None else r.status)
+                continue
+            K[j], delta[j], residual[j] = r.K, r.delta0, r.residual
+            status.append(r.status)
+        outputs[K_CASES] = K
+        outputs[DELTA_CASES] = delta
+        outputs[RESIDUAL] = residual
+        discrete_outputs[STATUS] = status

@@ -1,0 +1,112 @@
+"""XDSM box "XACAI per failure": B_l, B_nl, limits, u0 → ρ_ref, XACAI and verdict per case.
+
+For each concrete failure case j of the scenario (failure matrix H, revised
+nominal effort u0' of eq 16), on the vehicle's authority axes:
+
+* ``as_sized[j]``: XACAI of the failed vehicle as sized, K = I (eq 43);
+* ``max_resized[j]``: the largest XACAI any sizing 1 ≤ K ≤ k_cap reaches, failed
+  effectors and the partner of a failed surface not resized
+  (:func:`ftsizing.max_xacai`);
+* ``potentially_controllable[j]`` (discrete): ``max_resized ≥ alpha_min ρ_ref``
+  (the scenario's requirement), the sizing paper's screening "with
+  non-restrictive effectiveness values" (§VI) that decides which cases the sizing
+  allocation sizes — the rule :func:`ftsizing.size` screens with.
+
+ρ_ref is the nominal XACAI of the scenario's reference effectors (the initial
+sizing in normal operation without the VTOL rotors, §VII.C), recomputed at
+every iteration from the current design, or the scenario's given value.
+
+Non-smooth outputs: XACAI is a minimum over facets (eq 31), its maximum over K
+the optimum of a linear programme, the verdict discrete. Partials of the
+continuous outputs are finite differences, declared explicitly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.authority import max_xacai, xacai
+from ftsizing.mdao._base import (
+    BL,
+    BNL,
+    LOWER,
+    RHO_REF,
+    SIZABLE,
+    U0,
+    UPPER,
+    ScenarioOptions,
+    vehicle_from_arrays,
+)
+
+__all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
+
+AS_SIZED = "data:control:xacai:as_sized"
+MAX_RESIZED = "data:control:xacai:max_resized"
+REQUIRED = "data:control:xacai:required"
+
+
+def reference_index(su, vehicle) -> float:
+    """ρ_ref: nominal XACAI of the reference effectors of ``vehicle``, or the given value."""
+    ref = su.study.reference
+    if ref and ref.get("value") is not None:
+        return float(ref["value"])
+    v = vehicle.subset([n for n, keep in zip(vehicle.names, su.reference_columns) if keep])
+    return xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0, degenerate=su.degenerate).value
+
+
+def case_indices(vehicle, case, *, k_cap, degenerate):
+    """(as-sized XACAI, max XACAI within 1 ≤ K ≤ k_cap) of one concrete case."""
+    h = case.H(vehicle)
+    live = h > 0
+    Bl, Bnl = vehicle.Bl[:, live] * h[live], vehicle.Bnl[:, live] * h[live]
+    lo, hi = vehicle.lower[live], vehicle.upper[live]
+    u0p = case.u0_prime(vehicle)
+    now = xacai(Bl, Bnl, lo, hi, u0p, degenerate=degenerate).value
+    best = max_xacai(Bl, Bnl, lo, hi, u0p, k_cap=k_cap, frozen=case.frozen(vehicle)[live],
+                     degenerate=degenerate)
+    return now, best.value
+
+
+class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
+    """ρ_ref, the XACAI of every failure case and which cases sizing can make controllable.
+
+    Outputs: ``data:control:xacai:reference`` (ρ_ref), ``:required`` (α ρ_ref),
+    ``:as_sized`` and ``:max_resized`` (p,), and the discrete
+    ``data:control:xacai:potentially_controllable`` (list of p bools).
+    """
+
+    def setup(self):
+        su = self.su
+        m, p = su.layout.m, su.p
+        self.add_input(BL, val=np.zeros((6, m)))
+        self.add_input(BNL, val=np.zeros((6, m)))
+        self.add_input(LOWER, val=su.vehicle.lower)
+        self.add_input(UPPER, val=su.vehicle.upper)
+        self.add_input(U0, val=su.vehicle.u0_full)
+        self.add_output(RHO_REF, val=1.0, desc="reference XACAI rho_ref (eq 51)")
+        self.add_output(REQUIRED, val=1.0, desc="alpha * rho_ref (eq 51)")
+        self.add_output(AS_SIZED, val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
+        self.add_output(MAX_RESIZED, val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
+        self.add_discrete_output(SIZABLE, val=[True] * p,
+                                 desc="max XACAI >= alpha rho_ref: the case is sized")
+
+    def setup_partials(self):
+        self.declare_partials([RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED], [BL, BNL, U0], method="fd")
+
+    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+        su = self.su
+        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
+                                  inputs[U0])
+        rho = reference_index(su, veh)
+        required = su.alpha * rho
+        now, best = np.zeros(su.p), np.zeros(su.p)
+        for j, case in enumerate(su.cases):
+            now[j], best[j] = case_indices(veh, case, k_cap=su.k_cap, degenerate=su.degenerate)
+        screen = su.alpha_min * rho
+        tol = 1e-9 * max(1.0, abs(screen))
+        outputs[RHO_REF] = rho
+        outputs[REQUIRED] = required
+        outputs[AS_SIZED] = now
+        outputs[MAX_RESIZED] = best
+        discrete_outputs[SIZABLE] = [bool(b >= screen - tol and b > 0) for b in best]
