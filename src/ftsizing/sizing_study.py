@@ -60,7 +60,7 @@ class _Case(_Strict):
 class SizingSpec(_Strict):
     """The validated ``sizing:`` section of a scenario (see the module docstring)."""
 
-    cases: list[_Case | float] = Field(min_length=1)
+    cases: list[_Case] = Field(min_length=1)
     k_cap: float | dict[str, float] | None = None
     frozen: list[str] = []
     lam: float = Field(LAMBDA, gt=0)
@@ -70,17 +70,14 @@ class SizingSpec(_Strict):
     compare: list[Literal["xacai", "acai"]] = []
     vehicle: str | None = None
 
-    @field_validator("cases")
+    @field_validator("cases", mode="before")
     @classmethod
-    def _alphas(cls, v):
-        out = []
-        for c in v:
-            if not isinstance(c, _Case):
-                if c < 0:
-                    raise ValueError(f"alpha must be >= 0, got {c}")
-                c = _Case(alpha=c)
-            out.append(c)
-        return out
+    def _bare_alphas(cls, v):
+        """A bare number in ``cases`` is an alpha."""
+        if isinstance(v, list):
+            return [{"alpha": c} if isinstance(c, (int, float)) and not isinstance(c, bool) else c
+                    for c in v]
+        return v
 
     @field_validator("k_cap")
     @classmethod
