@@ -43,15 +43,22 @@ def add_parser(sub) -> None:
     p.set_defaults(func=_size)
 
 
+def _check_out(out: str | None, force: bool) -> None:
+    if out is None:
+        return
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise InputError("exists and is not a directory", source=str(path), field="--out")
+    if path.is_dir() and any(path.iterdir()) and not force:
+        raise InputError("exists and is not empty; choose another directory or pass --force",
+                         source=str(path), field="--out")
+
+
 def run_directory(out: str | None, scenario: str, *, force: bool = False) -> Path:
     """The run directory: ``out`` if new or empty (or ``force``), else a fresh default one."""
+    _check_out(out, force)
     if out is not None:
         path = Path(out)
-        if path.exists() and not path.is_dir():
-            raise InputError("exists and is not a directory", source=str(path), field="--out")
-        if path.is_dir() and any(path.iterdir()) and not force:
-            raise InputError("exists and is not empty; choose another directory or pass --force",
-                             source=str(path), field="--out")
         path.mkdir(parents=True, exist_ok=True)
         return path
     stem = Path(DEFAULT_ROOT) / f"size-{scenario}-{time.strftime('%Y%m%d-%H%M%S')}"
@@ -67,7 +74,8 @@ def _size(args) -> int:
     from ftsizing.scenario import load_scenario
     from ftsizing.sizing_study import size
 
-    for target in (args.json, args.csv):  # fail before the run, not after it
+    _check_out(args.out, args.force)  # fail before the run, not after it
+    for target in (args.json, args.csv):
         if target and Path(target).exists() and not args.force:
             raise InputError("exists already; choose another name or pass --force", source=target)
     study = load_scenario(args.scenario)
