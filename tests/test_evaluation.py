@@ -178,3 +178,46 @@ def test_paper_scenario_full(tmp_path):
         if r["allocator"] in FTCA:
             assert r["coverage_paper"] == pytest.approx(1.0)
             assert r["coverage_exact"] == pytest.approx(1.0, abs=3 * r["coverage_exact_se"] + 1e-9)
+
+
+# ------------------------------------------------------------------ CLI and figures
+def _cli(argv):
+    import argparse
+
+    from ftsizing import cli_evaluate
+
+    parser = argparse.ArgumentParser(prog="ftsizing")
+    cli_evaluate.add_parser(parser.add_subparsers())
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
+    scen = _mini_scenario(tmp_path, **{"timing: {solves: 3}": "timing: {solves: 3}\n  figures: "
+                                       "{speeds_m_s: [0.0, 60.0], hull_case: n1+aL, formats: [png]}"})
+    out = tmp_path / "run"
+    assert _cli(["evaluate", str(scen), "--out", str(out), "--no-progress",
+                 "--json", str(tmp_path / "extra.json")]) == 0
+    text = capsys.readouterr().out
+    assert "direct_allocation" in text and "36 rows" in text
+    assert json.loads((out / "results.json").read_text())["scenario"] == "mini"
+    assert (tmp_path / "extra.json").is_file() and (out / "summary.txt").is_file()
+    pngs = sorted(p.name for p in (out / "figures").glob("*.png"))
+    assert pngs == ["afms_fault.png", "afms_nominal.png", "coverage_exact.png",
+                    "coverage_paper.png", "effort.png", "time_per_solve.png"]
+    assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
+    # never over user files silently
+    with pytest.raises(InputError, match="not an empty directory"):
+        _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures"])
+    with pytest.raises(InputError, match="exists already"):
+        _cli(["evaluate", str(scen), "--out", str(tmp_path / "run2"), "--no-progress",
+              "--no-figures", "--json", str(tmp_path / "extra.json")])
+    assert _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures",
+                 "--force"]) == 0
+
+
+def test_cli_bad_scenario_names_file_and_field(tmp_path):
+    scen = _mini_scenario(tmp_path, **{"effort: {samples: 50}": "effort: {samples: zero}"})
+    with pytest.raises(InputError) as err:
+        _cli(["evaluate", str(scen), "--out", str(tmp_path / "r"), "--no-progress"])
+    assert str(scen) in str(err.value) and err.value.field == "evaluation.effort.samples"

@@ -157,7 +157,7 @@ def _speeds(veh, spec, src) -> list[float]:
         return [float(s) for s in table]
     if table is not None:
         lo, hi = float(table[0]), float(table[-1])
-        bad = [s for s in spec if not lo <= s <= hi]
+        bad = [s for s in spec if not lo - 1e-3 <= s <= hi + 1e-3]
         if bad:
             raise InputError(f"speeds {bad} outside the table [{lo:g}, {hi:g}] m/s", source=src,
                              field="evaluation.speeds_m_s")

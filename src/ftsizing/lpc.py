@@ -33,6 +33,8 @@ from ftsizing.vehicle import AXES, Effector, FlightCondition, Vehicle
 __all__ = ["ScheduledVehicle", "scheduled_vehicle_from_data"]
 
 _RPM = 2 * math.pi / 60
+#: speeds this close (m/s) outside the table are taken at its end (rounded table speeds)
+_SPEED_TOL = 1e-3
 
 
 class _Strict(BaseModel):
@@ -214,9 +216,10 @@ class ScheduledVehicle:
     def _weights(self, speed: float) -> tuple[int, int, float]:
         v = float(speed)
         lo, hi = float(self.speeds[0]), float(self.speeds[-1])
-        if not (math.isfinite(v) and lo <= v <= hi):
+        if not (math.isfinite(v) and lo - _SPEED_TOL <= v <= hi + _SPEED_TOL):
             raise InputError(f"airspeed {speed!r} m/s outside the table [{lo:g}, {hi:g}] m/s",
                              source=self.source, field="speed")
+        v = min(max(v, lo), hi)
         k = int(np.clip(np.searchsorted(self.speeds, v, side="right") - 1, 0, len(self.speeds) - 2))
         w = (v - self.speeds[k]) / (self.speeds[k + 1] - self.speeds[k])
         return k, k + 1, float(w)

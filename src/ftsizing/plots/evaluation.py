@@ -1,0 +1,188 @@
+"""Figures of the allocation evaluation (the allocation paper's Figs 3-7 kind).
+
+No numerics here: the sets come from :mod:`ftsizing.attainable`, the numbers
+from an :func:`ftsizing.evaluate_allocators` table. Figures are built on
+``matplotlib.figure.Figure`` (no pyplot, no display: the Agg canvas) and saved
+as PNG and/or SVG.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from scipy.spatial import ConvexHull
+
+from ftsizing.allocation import ALLOCATORS
+from ftsizing.attainable import LATERAL, LONGITUDINAL, afms
+
+__all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures",
+           "time_per_solve"]
+
+_AXES_LABELS = {"longitudinal": LONGITUDINAL, "lateral": LATERAL}
+_STYLE = {"pseudoinverse": ("C0", "o"), "weighted_pseudoinverse": ("C1", "s"),
+          "redistributed_pseudoinverse": ("C2", "^"), "sign_preserving": ("C3", "v"),
+          "direct_allocation": ("C4", "D"), "mixed_l1": ("C5", "P"), "wls_active_set": ("C6", "X")}
+
+
+def _faces(Z) -> list[np.ndarray]:
+    """Polygons of Φ's boundary (triangles of its hull; the polygon itself when flat)."""
+    V = Z.vertices
+    if Z.dim == 3:
+        hull = ConvexHull(V)
+        return [V[s] for s in hull.simplices]
+    if Z.dim == 2:
+        Y = (V - Z.center) @ Z._core.Q
+        order = np.argsort(np.arctan2(Y[:, 1], Y[:, 0]))
+        return [V[order]]
+    return []
+
+
+def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
+               axes=("longitudinal", "lateral")) -> Figure:
+    """Nominal Φ (grey) and, with ``H_fault`` (remaining effectiveness per effector), the
+    faulted Φ (red), per axis set (rows) and speed (columns): Figs 3-4 of the paper."""
+    fig = Figure(figsize=(4.2 * len(speeds), 4.0 * len(axes)), layout="constrained")
+    for i, ax_set in enumerate(axes):
+        for j, s in enumerate(speeds):
+            ax = fig.add_subplot(len(axes), len(speeds), i * len(speeds) + j + 1, projection="3d")
+            lo, hi = vehicle.increment_limits(s)
+            B6 = vehicle.effectiveness(s)
+            sets = [(afms(B6, lo, hi, ax_set), "0.6", 0.25, "nominal")]
+            if H_fault is not None:
+                sets.append((afms(B6 * H_fault, lo, hi, ax_set), "tab:red", 0.55, fault_label))
+            pts = []
+            for Z, color, alpha, _ in sets:
+                faces = _faces(Z)
+                if faces:
+                    ax.add_collection3d(Poly3DCollection(faces, facecolor=color, alpha=alpha,
+                                                         edgecolor="k", linewidth=0.1))
+                    pts.append(Z.vertices)
+            if pts:
+                P = np.vstack(pts)
+                for setter, k in ((ax.set_xlim, 0), (ax.set_ylim, 1), (ax.set_zlim, 2)):
+                    lo_k, hi_k = P[:, k].min(), P[:, k].max()
+                    pad = 0.05 * max(hi_k - lo_k, 1e-9)
+                    setter(lo_k - pad, hi_k + pad)
+            names = _AXES_LABELS[ax_set]
+            ax.set_xlabel(f"Δ{names[0]}")
+            ax.set_ylabel(f"Δ{names[1]}")
+            ax.set_zlabel(f"Δ{names[2]}")
+            flat = " (flat)" if sets[0][0].dim < 3 else ""
+            ax.set_title(f"{ax_set}, V = {s:.1f} m/s{flat}", fontsize=9)
+    if H_fault is not None:
+        fig.suptitle(f"AFMS: nominal (grey) and {fault_label} (red)")
+    else:
+        fig.suptitle("AFMS, nominal")
+    return fig
+
+
+def _rows(table, case: str, axes: str, name: str) -> list[dict]:
+    rows = [r for r in table.rows if r["case"] == case and r["axes"] == axes and r["allocator"] == name]
+    return sorted(rows, key=lambda r: r["speed_m_s"])
+
+
+def _names(table) -> list[str]:
+    return list(table.meta.get("allocators") or dict.fromkeys(r["allocator"] for r in table.rows))
+
+
+def _label(name: str) -> str:
+    return ALLOCATORS[name].label if name in ALLOCATORS else name
+
+
+def coverage_vs_speed(table, *, method: str = "paper", case: str = "nominal",
+                      axes=("longitudinal", "lateral")) -> Figure:
+    """Coverage vol(Π)/vol(Φ) in % against airspeed, per allocator (the paper's Fig. 5)."""
+    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
+    for i, ax_set in enumerate(axes):
+        ax = fig.add_subplot(1, len(axes), i + 1)
+        flat = []
+        for name in _names(table):
+            rs = _rows(table, case, ax_set, name)
+            if not rs:
+                continue
+            color, marker = _STYLE.get(name, (None, "."))
+            y = [np.nan if r.get(f"coverage_{method}") is None else 100 * r[f"coverage_{method}"]
+                 for r in rs]
+            ax.plot([r["speed_m_s"] for r in rs], y, marker=marker, ms=3.5, color=color,
+                    label=_label(name))
+            flat = [r["speed_m_s"] for r in rs if r.get("degenerate")]
+        if flat:
+            ax.axvspan(min(flat), max(flat), color="0.92", zorder=0, label="Φ flat (area ratio)")
+        ax.set_xlabel("airspeed V (m/s)")
+        ax.set_ylabel("vol(Π) / vol(Φ) (%)")
+        ax.set_ylim(-3, 103)
+        ax.set_title(f"{ax_set} ({method} method, {case})")
+        ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    return fig
+
+
+def effort_bars(table, *, cases=None, axes=("longitudinal", "lateral")) -> Figure:
+    """Mean normalised control effort over the envelope per allocator and case (Fig. 6 kind)."""
+    cases = cases or list(table.meta.get("cases") or ["nominal"])
+    names = _names(table)
+    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
+    width = 0.8 / max(len(cases), 1)
+    for i, ax_set in enumerate(axes):
+        ax = fig.add_subplot(1, len(axes), i + 1)
+        for k, case in enumerate(cases):
+            vals = []
+            for name in names:
+                e = [r.get("effort", np.nan) for r in _rows(table, case, ax_set, name)]
+                e = np.array([np.nan if x is None else x for x in e], dtype=float)
+                vals.append(100 * np.nanmean(e) if np.isfinite(e).any() else np.nan)
+            ax.bar(np.arange(len(names)) + (k - (len(cases) - 1) / 2) * width, vals, width,
+                   label=case)
+        ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right",
+                      fontsize=8)
+        ax.set_ylabel("mean |Δu| / range (%)")
+        ax.set_title(f"{ax_set}: control effort, mean over speeds")
+        ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def time_per_solve(table, *, case: str = "nominal", axes=("longitudinal", "lateral"),
+                   key: str = "time_median_s") -> Figure:
+    """Time per solve (median of single calls) against airspeed, per allocator (Fig. 7 kind)."""
+    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
+    for i, ax_set in enumerate(axes):
+        ax = fig.add_subplot(1, len(axes), i + 1)
+        for name in _names(table):
+            rs = _rows(table, case, ax_set, name)
+            if rs and rs[0].get(key) is not None:
+                color, marker = _STYLE.get(name, (None, "."))
+                ax.semilogy([r["speed_m_s"] for r in rs], [r[key] for r in rs], marker=marker,
+                            ms=3.5, color=color, label=_label(name))
+        ax.set_xlabel("airspeed V (m/s)")
+        ax.set_ylabel("time per solve (s)")
+        ax.set_title(f"{ax_set} ({case})")
+        ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def save_evaluation_figures(table, vehicle, out_dir, *, speeds=(), hull_case=None, hull_H=None,
+                            formats=("png", "svg"), effort_cases=None) -> list[Path]:
+    """Write the evaluation figures into ``out_dir`` (created); returns the paths written."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    figs = {"afms_nominal": afms_hulls(vehicle, speeds) if speeds else None,
+            "afms_fault": afms_hulls(vehicle, speeds, hull_H, fault_label=hull_case or "fault")
+            if speeds and hull_H is not None else None,
+            **{f"coverage_{m}": coverage_vs_speed(table, method=m) for m in ("paper", "exact")
+               if any(f"coverage_{m}" in r for r in table.rows)},
+            "effort": effort_bars(table, cases=effort_cases),
+            "time_per_solve": time_per_solve(table)}
+    paths = []
+    for stem, fig in figs.items():
+        if fig is None:
+            continue
+        for fmt in formats:
+            p = out / f"{stem}.{fmt}"
+            fig.savefig(p, dpi=130)
+            paths.append(p)
+    return paths
