@@ -297,14 +297,29 @@ class _Core:
             out.append(block)
         return _unique_rows(np.vstack(out).astype(np.int8))[0]
 
-    def ray(self, y0: np.ndarray, D: np.ndarray, chunk: int = 4096
+    def ray(self, y0: np.ndarray, D: np.ndarray, chunk: int = 512
             ) -> tuple[np.ndarray, np.ndarray]:
-        """Scale ``t`` and facet index of ``y0 + t d`` on the boundary, per row of D."""
+        """Scale ``t`` and facet index of ``y0 + t d`` on the boundary, per row of D.
+
+        ``t = min_{k: a_k·d > 0} s_k / (a_k·d)`` with slacks ``s_k = b_k - a_k·y0``;
+        for an interior origin (all ``s_k > 0``) that is ``1 / max_k (a_k / s_k)·d``,
+        one matrix product and an argmax.
+        """
         f = self.facets
         slack = f["offsets"] - f["normals"] @ y0
         t = np.full(len(D), np.inf)
         k = np.zeros(len(D), dtype=np.intp)
-        for a in range(0, len(D), chunk):
+        if len(slack) and slack.min() > 1e-12 * max(float(slack.max()), 1e-300):
+            M = f["normals"] / slack[:, None]
+            for a in range(0, len(D), chunk):
+                S = D[a:a + chunk] @ M.T
+                kk = np.argmax(S, axis=1)
+                top = S[np.arange(len(S)), kk]
+                k[a:a + chunk] = kk
+                with np.errstate(divide="ignore"):
+                    t[a:a + chunk] = np.where(top > 0, 1.0 / top, np.inf)
+            return t, k
+        for a in range(0, len(D), chunk):  # origin on the boundary
             ND = D[a:a + chunk] @ f["normals"].T
             with np.errstate(divide="ignore", invalid="ignore"):
                 ratio = np.where(ND > 0, slack / ND, np.inf)
