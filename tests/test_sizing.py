@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-import ftsizing.sizing as sizing_mod
+import ftsizing.sizing_exact as sizing_exact
 from ftsizing.sizing import EQ_TOL, size_case, size_case_multistart
 
 VTOL = ("tau1", "tau2", "tau3", "tau4")
@@ -228,7 +228,7 @@ def test_cutting_planes_alone_reach_the_same_optimum(hybrid, rho_ref, monkeypatc
     seeded = {f: size_case(hybrid, f, alpha=1.0, rho_ref=rho_ref) for f in TABLE6}
     assert all(r.cuts == 0 for r in seeded.values())
     empty = (np.zeros((0, 4)), np.zeros(0, dtype=int))
-    monkeypatch.setattr(sizing_mod, "_breakpoint_directions", lambda b: empty)
+    monkeypatch.setattr(sizing_exact, "_breakpoint_directions", lambda b: empty)
     for f, ref in seeded.items():
         r = size_case(hybrid, f, alpha=1.0, rho_ref=rho_ref)
         assert r.status == "optimal"

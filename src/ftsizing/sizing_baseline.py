@@ -27,7 +27,8 @@ from scipy.optimize import minimize
 
 from ftsizing.authority import _degenerate_distances
 from ftsizing.errors import InputError
-from ftsizing.sizing import EPSILON, LAMBDA, bind, check_weights, direction_rows, finish
+from ftsizing.sizing import EPSILON, LAMBDA, bind, check_weights, finish
+from ftsizing.sizing_exact import direction_rows
 from ftsizing.trim import trim
 
 __all__ = ["size_case_multistart"]
