@@ -20,8 +20,12 @@ def _abs_range(lo, hi):
     return np.where(straddle, 0.0, np.minimum(abs(lo), abs(hi))), np.maximum(abs(lo), abs(hi))
 
 
-def xacai_per_subset_loop(Bl, Bnl, lower, upper, u0, *, samples: int = 20000):
-    """XACAI (eq 43) subset by subset; degenerate subsets sampled on their null-space circle."""
+def xacai_per_subset_loop(Bl, Bnl, lower, upper, u0, *, samples: int = 20000, distances: bool = False):
+    """XACAI (eq 43) subset by subset; degenerate subsets sampled on their null-space circle.
+
+    With ``distances=True`` return the d of every subset (lexicographic order, NaN for
+    null spaces above 2-D) instead of the index.
+    """
     Bl, Bnl = np.asarray(Bl, float), np.asarray(Bnl, float)
     n, m = Bl.shape
     Blin = Bl + Bnl
@@ -41,9 +45,13 @@ def xacai_per_subset_loop(Bl, Bnl, lower, upper, u0, *, samples: int = 20000):
         elif N.shape[1] == 2:
             Z = N @ circle
         else:
+            ds.append(np.nan)
             continue
         d = 0.5 * (np.abs(Z.T @ Bl[:, C]) @ delta[C] + np.abs(Z.T @ Bnl[:, C]) @ delta_nl[C]) \
             - np.abs(Z.T @ (Fc - u0))
         ds.append(d.min())
     ds = np.array(ds)
+    if distances:
+        return ds
+    ds = ds[~np.isnan(ds)]
     return float(ds.min()) if ds.min() >= 0 else -float(np.abs(ds).min())

@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import ftsizing as fts
-from ftsizing.authority import ctrb, kalman_rank
+from ftsizing.authority import abs_range, ctrb, kalman_rank
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from baselines import xacai_per_subset_loop
@@ -60,14 +60,28 @@ def test_xacai_matches_per_subset_loop(seed):
     assert fast == pytest.approx(xacai_per_subset_loop(Bl, Bnl, lower, upper, u0), abs=1e-9)
 
 
-def test_degenerate_exact_min_vs_sampled(hybrid, fixed_wing):
-    for v in (hybrid, fixed_wing):
-        for u0 in (v.u0, v.u0 + np.array([0.5, 1.0, -0.8, 0.3])):
-            exact = fts.xacai(v.Bl, v.Bnl, v.lower, v.upper, u0).value
-            sampled = xacai_per_subset_loop(v.Bl, v.Bnl, v.lower, v.upper, u0, samples=200000)
-            # sampling can only overestimate a minimum, by O(1/samples²) near a smooth one
-            assert sampled >= exact - TOL
-            assert sampled == pytest.approx(exact, abs=1e-6)
+@pytest.mark.parametrize("seed", range(6))
+def test_degenerate_exact_min_vs_sampled(hybrid, seed):
+    """Every degenerate subset's exact minimum against dense sampling of its null-space circle."""
+    v = hybrid
+    rng = np.random.default_rng(seed)
+    u0 = v.u0 + rng.normal(scale=1.0, size=4)
+    K = rng.uniform(1, 2, v.m)
+    exact = fts.xacai(v.Bl * K, v.Bnl * K, v.lower, v.upper, u0)
+    sampled = xacai_per_subset_loop(v.Bl * K, v.Bnl * K, v.lower, v.upper, u0, samples=40000,
+                                    distances=True)
+    deg = exact.degenerate
+    assert deg.sum() == 16  # {ρ1, ρ2} or {η1, η2} with one more column
+    # Sampling can only overestimate a minimum, by at most h's Lipschitz constant on the
+    # circle times the largest distance to a sample (half the angular step).
+    alo, ahi = abs_range(v.lower, v.upper)
+    Fc = v.Bl @ (K * (v.lower + v.upper) / 2) + v.Bnl @ (K * (alo + ahi) / 2)
+    lipschitz = (0.5 * K * ((v.upper - v.lower) * np.linalg.norm(v.Bl, axis=0)
+                            + (ahi - alo) * np.linalg.norm(v.Bnl, axis=0))).sum() + np.linalg.norm(Fc - u0)
+    gap = sampled[deg] - exact.distances[deg]
+    assert np.all(gap >= -1e-12)
+    assert np.all(gap <= lipschitz * np.pi / 40000 / 2 + 1e-12)
+    np.testing.assert_allclose(sampled[~deg], exact.distances[~deg], atol=1e-12)
 
 
 @settings(max_examples=30, deadline=None)
