@@ -22,11 +22,13 @@ Exact solution (DESIGN.md, "Sizing allocation"):
    depend on K and every facet distance is d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'|:
    d_k ≥ αρ_ref is two linear inequalities in K. A degenerate subset (parallel
    ailerons, twin elevators) has d = min over a null-space circle of
-   h(ξ) = Σ_j w_j |t_jᵀξ| − |cᵀξ|. For a positive requirement that minimum lies
-   at a direction where some t_jᵀξ = 0 (the |cᵀξ| kink is concave and arcs are at
-   most π long), and those directions do not depend on K: they give exact cuts
-   up front. Anything they miss (null spaces of dimension ≥ 3, a requirement
-   ≤ 0) is caught by the exact check of ``authority._degenerate_distances``:
+   h(ξ) = Σ_j w_j |t_jᵀξ| − |cᵀξ| (w_j ≥ 0). For a positive requirement r,
+   h ≥ r on the whole circle iff h ≥ r at the directions where some t_jᵀξ = 0:
+   between two of them h is the minimum of two sinusoids, each ≥ r > 0 at the
+   ends of an arc at most π long and so on all of it (the |cᵀξ| kink is
+   concave). Those directions do not depend on K: they give exact cuts up
+   front. Anything they miss (null spaces of dimension ≥ 3, a requirement ≤ 0,
+   a subset without live terms) is caught by the exact check of ``authority._degenerate_distances``:
    the worst direction is added as a cut and the QP solved again.
 4. Each sign pattern is then one convex QP (DAQP, a dual active-set solver);
    patterns are solved against the current cut pool (relaxations, i.e. lower
