@@ -29,28 +29,40 @@ SIZABLE = "data:control:xacai:potentially_controllable"
 K_CASES = "data:sizing:cases:K"
 DELTA_CASES = "data:sizing:cases:delta0"
 STATUS = "data:sizing:cases:status"
+#: 1 where the case's sizing met its requirement (status optimal or unbalanced), else 0.
+#: Numeric, not discrete: FAST-OAD's variable lists cannot merge connected string lists.
+SOLVED = "data:sizing:cases:solved"
 SPEED = "data:mission:cruise:speed"
 DENSITY = "data:mission:cruise:air_density"
 
 
 class ScenarioOptions:
-    """Mix-in for components and groups: options ``scenario`` and ``setup``."""
+    """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
+
+    ``setup`` is a constructor keyword kept as an attribute, not an OpenMDAO option:
+    options that cannot be recorded are dropped when a problem is deep-copied (as
+    FAST-OAD does to analyse it), attributes are not.
+    """
+
+    def __init__(self, *, setup: MdaoSetup | None = None, **kwargs):
+        if setup is not None and not isinstance(setup, MdaoSetup):
+            raise InputError(f"expected an MdaoSetup, got {type(setup).__name__}", field="setup")
+        self._ft_setup = setup
+        super().__init__(**kwargs)
 
     def _declare_scenario_options(self):
         self.options.declare("scenario", default="paper_case_study", types=str,
                              desc="scenario name or path whose mdao: section sets the study up")
-        self.options.declare("setup", default=None, allow_none=True, types=MdaoSetup,
-                             recordable=False, desc="resolved set-up (overrides scenario)")
 
     def initialize(self):
         self._declare_scenario_options()
 
     @property
     def su(self) -> MdaoSetup:
-        """The resolved set-up."""
-        if self.options["setup"] is None:
-            self.options["setup"] = load_setup(self.options["scenario"])
-        return self.options["setup"]
+        """The resolved set-up (read from ``scenario`` on first use unless given)."""
+        if self._ft_setup is None:
+            self._ft_setup = load_setup(self.options["scenario"])
+        return self._ft_setup
 
 
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):

@@ -31,7 +31,7 @@ from ftsizing.mdao._base import (
     K_CASES,
     LOWER,
     MTOW,
-    STATUS,
+    SOLVED,
     U0,
     UPPER,
     ScenarioOptions,
@@ -45,7 +45,6 @@ MARGIN = "data:control:rank:margin"
 RANK = "data:control:rank:value"
 FULL = "data:control:rank:full"
 CONTROLLABLE = "data:control:controllable"
-_SOLVED = ("optimal", "unbalanced")
 
 
 def case_rank(vehicle, case, K, delta0, *, tol):
@@ -73,7 +72,7 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         self.add_input(U0, val=su.vehicle.u0_full)
         self.add_input(K_CASES, val=np.ones((p, m)))
         self.add_input(DELTA_CASES, val=np.zeros((p, m)))
-        self.add_discrete_input(STATUS, val=["not sized"] * p)
+        self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
         self.add_output(MARGIN, val=np.zeros(p), desc="PBH margin per case (relative)")
         self.add_output(RANK, val=np.zeros(p), desc="smallest PBH rank per case")
         self.add_discrete_output(FULL, val=[False] * p, desc="controllability matrix full rank")
@@ -87,10 +86,9 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
                                   inputs[U0], mass=inputs[MTOW])
-        status = discrete_inputs[STATUS]
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
         for j, case in enumerate(su.cases):
-            solved = status[j] in _SOLVED
+            solved = inputs[SOLVED][j] > 0.5
             res = case_rank(veh, case, inputs[K_CASES][j] if solved else np.ones(su.layout.m),
                             inputs[DELTA_CASES][j] if solved else None, tol=su.rank_tol)
             margin[j], rank[j] = res.margin, res.rank

@@ -25,6 +25,7 @@ from ftsizing.mdao._base import (
     LOWER,
     RHO_REF,
     SIZABLE,
+    SOLVED,
     STATUS,
     U0,
     UPPER,
@@ -62,7 +63,8 @@ def size_cases(su, vehicle, rho_ref: float, sizable):
 class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
     """Per-case sizing factors ``data:sizing:cases:K`` (p, m) and trims ``:delta0`` (p, m).
 
-    Also ``data:sizing:cases:residual`` (p,), the equilibrium error, and the
+    Also ``data:sizing:cases:residual`` (p,), the equilibrium error,
+    ``data:sizing:cases:solved`` (p,; 1 where the requirement was met) and the
     discrete ``data:sizing:cases:status`` (list of p strings: ``optimal``,
     ``unbalanced``, ``infeasible``, ``failed`` or ``not sized``).
     """
@@ -80,10 +82,12 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         self.add_output(K_CASES, val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
         self.add_output(DELTA_CASES, val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
         self.add_output(RESIDUAL, val=np.zeros(p), desc="equilibrium residual per case")
+        self.add_output(SOLVED, val=np.zeros(p), desc="1 where the requirement was met")
         self.add_discrete_output(STATUS, val=["not sized"] * p)
 
     def setup_partials(self):
         self.declare_partials([K_CASES, DELTA_CASES, RESIDUAL], [BL, BNL, U0, RHO_REF], method="fd")
+        # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
@@ -104,4 +108,5 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         outputs[K_CASES] = K
         outputs[DELTA_CASES] = delta
         outputs[RESIDUAL] = residual
+        outputs[SOLVED] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
         discrete_outputs[STATUS] = status

@@ -1,0 +1,1 @@
+"""Sample FAST-OAD configurations of ftsizing (``fastoad gen_conf ... -p ftsizing``)."""

@@ -1,0 +1,78 @@
+"""Registration of the ftsizing OpenMDAO systems with FAST-OAD.
+
+Each registered class is the :mod:`ftsizing.mdao` class itself, subclassed only
+so that FAST-OAD's registry owns a class defined in this package (its variable
+descriptions live beside it). Every system takes the option ``scenario`` (a
+bundled scenario name or a path) whose ``mdao:`` section sets the study up;
+the scenario is read once per process, whatever the number of systems.
+"""
+
+from __future__ import annotations
+
+from fastoad.module_management.constants import ModelDomain
+from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
+
+from ftsizing import mdao
+
+__all__ = [
+    "ControlEffectiveness",
+    "EffectorMass",
+    "FailureTrimAndRank",
+    "FaultTolerantSizing",
+    "InitialEffectorSizing",
+    "KmaxAggregation",
+    "MaximumTakeoffWeight",
+    "NominalTrim",
+    "SizingAllocation",
+    "XACAIPerFailure",
+]
+
+
+@RegisterOpenMDAOSystem("ftsizing.initial_effector_sizing", domain=ModelDomain.GEOMETRY)
+class InitialEffectorSizing(mdao.InitialEffectorSizing):
+    """MTOW, thrust-to-weight ratios, geometry and K_max → rotor max thrusts, surface areas."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.control_effectiveness", domain=ModelDomain.AERODYNAMICS)
+class ControlEffectiveness(mdao.ControlEffectiveness):
+    """Effector specifications and flight condition → B_l, B_nl, limits (eq 34-37)."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.nominal_trim", domain=ModelDomain.AERODYNAMICS)
+class NominalTrim(mdao.NominalTrim):
+    """MTOW → cruise drag (induced drag included) → nominal effort u0 and trim δ0."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.xacai_per_failure", domain=ModelDomain.HANDLING_QUALITIES)
+class XACAIPerFailure(mdao.XACAIPerFailure):
+    """ρ_ref, XACAI of every failure case, screening of the cases to size."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.sizing_allocation", domain=ModelDomain.HANDLING_QUALITIES)
+class SizingAllocation(mdao.SizingAllocation):
+    """Sizing control allocation (eq 52) of every screened failure case: K and δ0'."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.k_max", domain=ModelDomain.HANDLING_QUALITIES)
+class KmaxAggregation(mdao.KmaxAggregation):
+    """K_max over the failure cases (eq 53)."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.effector_mass", domain=ModelDomain.WEIGHT)
+class EffectorMass(mdao.EffectorMass):
+    """Rotor (propeller, motor, ESC) and control-surface (panel, servo) masses, scaling laws."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.mtow", domain=ModelDomain.WEIGHT)
+class MaximumTakeoffWeight(mdao.MaximumTakeoffWeight):
+    """MTOW = fixed mass + effector masses."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.failure_trim_and_rank", domain=ModelDomain.HANDLING_QUALITIES)
+class FailureTrimAndRank(mdao.FailureTrimAndRank):
+    """After convergence: A' of every failure case and its PBH rank check."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fault_tolerant_sizing", domain=ModelDomain.OTHER)
+class FaultTolerantSizing(mdao.FaultTolerantSizing):
+    """The whole loop of the sizing paper's Fig. 2 as one system (its own NonlinearBlockGS)."""

@@ -1,0 +1,1 @@
+"""Source data of ftsizing's configurations (``fastoad gen_inputs CONF SOURCE``)."""
