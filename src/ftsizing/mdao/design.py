@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase
@@ -258,11 +258,16 @@ class _Mdao(_Strict):
     rank_tol: float | None = Field(None, gt=0)
     description: str = ""
 
-    @model_validator(mode="after")
-    def _known(self):
-        unknown = sorted(set(self.families) - set(FAMILIES))
+    @field_validator("families")
+    @classmethod
+    def _known(cls, v):
+        unknown = sorted(set(v) - set(FAMILIES))
         if unknown:
             raise ValueError(f"unknown families {unknown}; expected some of {sorted(FAMILIES)}")
+        return v
+
+    @model_validator(mode="after")
+    def _one_requirement(self):
         if self.case is not None and self.alpha is not None:
             raise ValueError("give case (a case of the sizing section) or alpha, not both")
         return self

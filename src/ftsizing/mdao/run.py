@@ -46,11 +46,11 @@ class MdaoResult:
     converged : bool
         The solver met its tolerance within ``maxiter``.
     iterations : int
-        NonlinearBlockGS iterations.
+        NonlinearBlockGS iterations (Gauss-Seidel passes).
     residuals : list of float
         Absolute residual norm (change of the loop's outputs) per iteration.
     history : list of dict
-        Per iteration: ``MTOW`` (kg) and ``K_max`` (dict by effector).
+        Per pass: ``MTOW`` (kg) and ``K_max`` (dict by effector).
     K_max, drivers : dict
         Converged K_max (eq 53) per effector and the case that sets it.
     MTOW : float
@@ -157,12 +157,14 @@ def run_mdao(scenario="paper_case_study", *, iprint: int = 0, n2: str | Path | N
         prob.run_model()
         elapsed = time.perf_counter() - t0
         norm0 = getattr(nl, "_norm0", None)  # first pass, not recorded by the solver
+        count = int(getattr(nl, "_iter_count", 0))
         prob.cleanup()
         residuals, history = _iterations(path, su, norm0)
         converged = _met(residuals, nl.options)
         if n2 is not None:
             om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
-    return _collect(prob, su, converged, residuals, history, elapsed, prob.model.fts.solver_options())
+    return _collect(prob, su, converged, count, residuals, history, elapsed,
+                    prob.model.fts.solver_options())
 
 
 def _met(residuals, options) -> bool:
@@ -190,7 +192,7 @@ def _iterations(path: Path, su: MdaoSetup, norm0):
     return residuals, history
 
 
-def _collect(prob, su, converged, residuals, history, elapsed, solver) -> MdaoResult:
+def _collect(prob, su, converged, count, residuals, history, elapsed, solver) -> MdaoResult:
     from ftsizing.mdao.failure_rank import CONTROLLABLE, FULL, MARGIN
     from ftsizing.mdao.kmax import DRIVER
     from ftsizing.mdao.xacai import AS_SIZED, MAX_RESIZED
@@ -217,7 +219,7 @@ def _collect(prob, su, converged, residuals, history, elapsed, solver) -> MdaoRe
             "rho_ref": float(prob.get_val(V.RHO_REF)[0])}
     first = history[0] if history else {}
     return MdaoResult(
-        setup=su, converged=converged, iterations=len(residuals), residuals=residuals,
+        setup=su, converged=converged, iterations=count, residuals=residuals,
         history=history, K_max=dict(zip(names, kmax.tolist())), drivers=dict(zip(names, drivers)),
         MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
         cases=ResultTable(rows, meta, CASE_COLUMNS), vehicle=converged_vehicle(prob, su),
