@@ -139,7 +139,8 @@ def effort_bars(table, *, cases=None, axes=("longitudinal", "lateral")) -> Figur
         ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right",
                       fontsize=8)
         ax.set_ylabel("mean |Δu| / range (%)")
-        ax.set_title(f"{ax_set}: control effort, mean over speeds")
+        ax.set_title(f"{ax_set}: effort, mean over speeds and the commands each reproduces",
+                     fontsize=9)
         ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8)
     return fig
