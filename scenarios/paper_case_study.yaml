@@ -49,3 +49,17 @@ mdao:
     rotor: {max_thrust_N: 6.0, propeller_kg: 0.008, motor_kg: 0.040, esc_kg: 0.012}
     surface: {areal_density_kg_m2: 1.5, servo_kg: 0.009, servo_area_m2: 0.02}
   solver: {maxiter: 10, atol: 1.0e-6, rtol: 1.0e-8, use_aitken: false}
+# ftsizing run also assesses these scenarios: Tables 3 and 4 of the sizing paper.
+outputs:
+  assessment: [paper_loss_of_effectiveness, paper_lock_in_place]
+# ftsizing doe paper_case_study: MTOW and K_max over the VTOL layout and thrust-to-weight
+# (Latin hypercube; "mpirun -n N ftsizing doe paper_case_study" spreads it over N ranks).
+doe:
+  generator: lhs
+  samples: 8
+  seed: 0
+  design_variables:
+    - {name: "data:geometry:vtol:rotor:x_arm", lower: 0.35, upper: 0.6, units: m}
+    - {name: "data:geometry:vtol:rotor:y_arm", lower: 0.25, upper: 0.5, units: m}
+    - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.1, upper: 1.5}
+  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]

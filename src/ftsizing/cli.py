@@ -19,6 +19,8 @@ __all__ = ["main"]
 SUBCOMMAND_MODULES = [
     "ftsizing.cli_assess",
     "ftsizing.cli_size",
+    "ftsizing.cli_run",
+    "ftsizing.cli_doe",
 ]
 
 
