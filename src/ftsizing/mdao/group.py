@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import K_MAX, MTOW, ScenarioOptions
 from ftsizing.mdao.effectiveness import ControlEffectiveness
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.initial_sizing import InitialEffectorSizing
@@ -38,7 +38,13 @@ _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
 
 
 class SizingLoop(ScenarioOptions, om.Group):
-    """The coupled boxes of Fig. 2, in data-flow order; the cycle is closed by promotion."""
+    """The coupled boxes of Fig. 2, in data-flow order; the cycle is closed by promotion.
+
+    Every solve starts from the initial design: the feedback variables (MTOW and
+    K_max) are reset to the scenario's MTOW and K_max = 1 before the first
+    Gauss-Seidel pass. A converged point therefore never depends on the points
+    solved before it (DOE order, MPI distribution of cases, optimizer history).
+    """
 
     def setup(self):
         kw = {"setup": self.su}
@@ -50,6 +56,10 @@ class SizingLoop(ScenarioOptions, om.Group):
         self.add_subsystem("k_max", KmaxAggregation(**kw), promotes=["*"])
         self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
         self.add_subsystem("mtow", MaximumTakeoffWeight(**kw), promotes=["*"])
+
+    def guess_nonlinear(self, inputs, outputs, residuals, discrete_inputs=None, discrete_outputs=None):
+        outputs[MTOW] = self.su.design[MTOW]
+        outputs[K_MAX] = 1.0
 
 
 class FaultTolerantSizing(ScenarioOptions, om.Group):

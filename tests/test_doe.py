@@ -1,0 +1,129 @@
+"""DOE over the fault-tolerant sizing loop: serial, CLI, and 2-rank MPI equal to serial."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+import ftsizing as fts
+from ftsizing.cli import main
+from ftsizing.errors import InputError
+from ftsizing.mdao import run_mdao, setup_from_study
+from ftsizing.mdao.doe import run_doe
+
+DATA = Path(__file__).parent / "data"
+SMALL = DATA / "doe_small.yaml"
+Y_ARM = "data:geometry:vtol:rotor:y_arm"
+TW = "data:propulsion:vtol:thrust_to_weight"
+MTOW = "data:weight:aircraft:MTOW"
+KMAX = "data:sizing:K_max"
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    return run_doe(SMALL, tmp_path_factory.mktemp("doe_serial"))
+
+
+def test_full_factorial_cases_in_generator_order(serial):
+    rows = serial.cases.rows
+    assert [r["index"] for r in rows] == [0, 1, 2, 3]
+    assert {(r[Y_ARM], r[TW]) for r in rows} == {(0.3, 1.15), (0.45, 1.15), (0.3, 1.35), (0.45, 1.35)}
+    assert serial.files[0].name == "cases.sql" and serial.files[0].exists()
+    # physics: wider VTOL arms give more roll moment per newton, hence lighter rotors
+    by = {(r[Y_ARM], r[TW]): r for r in rows}
+    for tw in (1.15, 1.35):
+        assert by[(0.45, tw)][MTOW] < by[(0.3, tw)][MTOW]
+        assert by[(0.45, tw)][f"max {KMAX}"] < by[(0.3, tw)][f"max {KMAX}"]
+
+
+def test_a_doe_case_is_the_loop_run_with_its_inputs(serial):
+    row = serial.cases.rows[1]
+    study = fts.load_scenario(SMALL)
+    mdao = dict(study.sections["mdao"])
+    mdao["design"] = {**mdao["design"], "rotor_arms": {"vtol_rotor": {"x_m": 0.5, "y_m": row[Y_ARM]}},
+                      "thrust_to_weight": {"vtol_rotor": row[TW]}}
+    su = setup_from_study(replace(study, sections={**study.sections, "mdao": mdao}))
+    # the calibration is the initial design's: keep the scenario's coefficients and fixed mass
+    su = replace(su, calibration=setup_from_study(study).calibration)
+    direct = run_mdao(su)
+    assert direct.MTOW == pytest.approx(row[MTOW], rel=1e-9)
+    assert list(direct.K_max.values()) == pytest.approx(row[KMAX], rel=1e-9)
+
+
+def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["doe", str(SMALL), "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "4 cases (full_factorial)" in text and "MTOW" in text
+    doc = json.loads((out / "doe.json").read_text())
+    assert len(doc["rows"]) == 4 and doc["ranks"] == 1
+    assert (out / "doe.csv").read_text().startswith("index,")
+    assert (out / "figures" / "doe_scatter.png").stat().st_size > 0
+    assert (out / "figures" / "doe_scatter.svg").exists()
+    # a second run never writes into the first one's folder
+    assert main(["doe", str(SMALL), "--out", str(out)]) == 2
+    assert "not empty" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("change, field", [
+    ({"design_variables": [{"name": "data:nothing", "lower": 0, "upper": 1}]},
+     "doe.design_variables[0].name"),
+    ({"design_variables": [{"name": MTOW, "lower": 1, "upper": 3}]}, "doe.design_variables[0].name"),
+    ({"design_variables": [{"name": Y_ARM, "lower": 0.5, "upper": 0.3}]}, "doe.design_variables[0]"),
+    ({"responses": ["data:nothing"]}, "doe.responses[0]"),
+    ({"generator": "sobol"}, "doe.generator"),
+])
+def test_bad_doe_section(tmp_path, change, field):
+    study = fts.load_scenario(SMALL)
+    doe = {**study.sections["doe"], **change}
+    study = replace(study, sections={**study.sections, "doe": doe})
+    with pytest.raises(InputError) as err:
+        run_doe(study, tmp_path)
+    assert err.value.field == field
+    assert err.value.source.endswith("doe_small.yaml")
+
+
+def test_scenario_without_doe_section(tmp_path):
+    study = fts.load_scenario(SMALL)
+    study = replace(study, sections={k: v for k, v in study.sections.items() if k != "doe"})
+    with pytest.raises(InputError, match="no doe: section") as err:
+        run_doe(study, tmp_path)
+    assert err.value.field == "doe"
+
+
+def _mpi_missing() -> str | None:
+    if shutil.which("mpirun") is None:
+        return "mpirun not found (apt-get install openmpi-bin libopenmpi-dev)"
+    try:
+        import mpi4py  # noqa: F401
+    except ImportError:
+        return "mpi4py not installed (pip install 'ftsizing[mpi]')"
+    return None
+
+
+@pytest.mark.mpi
+@pytest.mark.skipif(_mpi_missing() is not None, reason=str(_mpi_missing()))
+def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
+    out = tmp_path / "mpi"
+    env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           }
+    cmd = ["mpirun", "--oversubscribe", "-n", "2", sys.executable, "-m", "ftsizing.cli", "doe",
+           str(SMALL), "--out", str(out), "--no-figures"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600, cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "on 2 processes" in proc.stdout
+    doc = json.loads((out / "doe.json").read_text())
+    assert doc["ranks"] == 2
+    assert sorted(Path(f).name for f in doc["files"]) == ["cases.sql_0", "cases.sql_1"]
+    parallel = doc["rows"]
+    assert len(parallel) == len(serial.cases.rows)
+    for got, want in zip(parallel, serial.cases.rows):
+        assert got["index"] == want["index"]
+        assert (got[Y_ARM], got[TW]) == (want[Y_ARM], want[TW])
+        assert got[MTOW] == pytest.approx(want[MTOW], rel=1e-12)
+        assert got[KMAX] == pytest.approx(want[KMAX], rel=1e-12)
