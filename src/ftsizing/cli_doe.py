@@ -57,8 +57,10 @@ def _doe(args) -> int:
     from openmdao.utils.mpi import MPI
 
     from ftsizing.mdao.doe import run_doe
+    from ftsizing.resources import find_resource
     from ftsizing.results import to_jsonable, write_new
 
+    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)

@@ -191,6 +191,9 @@ def _yes(value) -> str:
 
 
 def _run(args) -> int:
+    from ftsizing.resources import find_resource
+
+    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
     out = fresh_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
     t0 = time.perf_counter()
     summary = run_study(args.scenario, out, figures=not args.no_figures, force=args.force)

@@ -1,0 +1,101 @@
+"""``ftsizing run``: the main job, its summary and its run directory."""
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from ftsizing.cli import main
+
+# Sizing paper, Tables 3 and 4 (hybrid FW-VTOL column): expected verdicts.
+HYBRID_TABLE3 = {"ρ1 or ρ2": True, "η1 or η2": True, "ζ": True, "ρ1 & ρ2": True, "η1 & η2": True,
+                 "ρ & η": True, "ρ1 & τ": True, "ρ2 & τ": True}
+HYBRID_TABLE4 = {**HYBRID_TABLE3, "ζ": False}
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "paper"
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        status = main(["run", "--out", str(out)])
+    return status, out, buf.getvalue()
+
+
+def test_run_succeeds_and_prints_the_summary(run):
+    status, out, text = run
+    assert status == 0
+    assert "MDAO loop (alpha 1): converged in" in text
+    assert "MTOW: single pass" in text and f"written to {out}" in text
+    assert "assessment paper_lock_in_place" in text and "case 4 (alpha 0.25)" in text
+
+
+def test_run_directory_holds_every_product(run):
+    _, out, _ = run
+    for name in ("summary.json", "mdao.json", "mdao-cases.csv", "mdao-history.csv", "sizing.json",
+                 "sizing-kmax.csv", "sizing-scenarios.csv", "n2.html",
+                 "assessment-paper_loss_of_effectiveness.json",
+                 "assessment-paper_lock_in_place.csv"):
+        assert (out / name).stat().st_size > 0, name
+    for stem in ("convergence", "kmax_single_pass_vs_converged", "sizing/kmax"):
+        for ext in ("png", "svg"):
+            assert (out / "figures" / f"{stem}.{ext}").stat().st_size > 0
+    assert "<html" in (out / "n2.html").read_text(errors="replace")[:2000].lower()
+
+
+def test_summary_numbers_are_consistent(run):
+    _, out, _ = run
+    summary = json.loads((out / "summary.json").read_text())
+    mdao = json.loads((out / "mdao.json").read_text())
+    m = summary["mdao"]
+    assert m["converged"] and 1 < m["iterations"] <= 10
+    assert m["K_max"] == mdao["K_max"] and m["MTOW_kg"] == mdao["MTOW_kg"]
+    assert len(m["residuals"]) == m["iterations"]
+    # the single pass is Table 5 case 1 sized on the vehicle as published
+    case1 = summary["sizing"]["cases"][0]
+    assert case1["alpha"] == 1.0
+    assert m["first_pass"]["K_max"] == pytest.approx(case1["K_max"], rel=1e-9)
+    with (out / "mdao-history.csv").open() as fh:
+        history = list(csv.DictReader(fh))
+    assert len(history) == m["iterations"]
+    assert float(history[-1]["MTOW_kg"]) == pytest.approx(m["MTOW_kg"], rel=1e-9)
+
+
+def test_assessment_reproduces_tables_3_and_4(run):
+    _, out, _ = run
+    summary = json.loads((out / "summary.json").read_text())
+    tables = {a["scenario"]: {r["failures"]: r["hybrid_fw_vtol"] for r in a["verdicts"]}
+              for a in summary["assessment"]}
+    assert tables["paper_loss_of_effectiveness"] == HYBRID_TABLE3
+    assert tables["paper_lock_in_place"] == HYBRID_TABLE4
+
+
+def test_run_never_writes_into_a_used_directory(run, capsys):
+    _, out, _ = run
+    before = (out / "summary.json").read_text()
+    assert main(["run", "--out", str(out), "--no-figures"]) == 2
+    assert "not empty" in capsys.readouterr().err
+    assert (out / "summary.json").read_text() == before
+
+
+def test_default_directories_are_fresh(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    scenario = str(Path(__file__).parent / "data" / "doe_small.yaml")
+    assert main(["run", scenario, "--no-figures"]) == 0
+    assert main(["run", scenario, "--no-figures"]) == 0
+    runs = sorted(p.name for p in (tmp_path / "ftsizing-runs").iterdir())
+    assert len(runs) == 2 and all(r.startswith("run-doe_small-") for r in runs)
+    assert not any((tmp_path / "ftsizing-runs" / r / "n2.html").exists() for r in runs)
+    capsys.readouterr()
+
+
+def test_unknown_scenario_is_one_line_error(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["run", "no_such_scenario"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown scenario 'no_such_scenario'" in err and err.count("\n") == 1
+    assert not any(tmp_path.iterdir())  # no run directory left behind
