@@ -21,6 +21,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli_size",
     "ftsizing.cli_run",
     "ftsizing.cli_doe",
+    "ftsizing.cli_evaluate",
 ]
 
 
