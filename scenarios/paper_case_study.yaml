@@ -35,8 +35,9 @@ mdao:
     forward_rotor: [tau_p]
     vtol_rotor: [tau1, tau2, tau3, tau4]
   design:
-    # Table 2: mass 1.959 kg, T/W 0.35 (forward) and 1.25 (VTOL), span 1.27 m and
-    # MAC 0.25 m come from the vehicle file; the wing area is the one of its u0.
+    # Table 2: mass 1.959 kg, T/W 0.35 (forward) and 1.25 (VTOL) and span 1.27 m come
+    # from the vehicle file, and so do the VTOL rotor arms (x: 2 MAC = 0.5 m, y: 0.318 m);
+    # the wing area is the one of its u0.
     wing: {area_m2: 0.31, oswald: 0.8}          # Oswald factor: assumption
     # Assumptions (not published): tail areas of a 1.27 m trainer and each control
     # surface's share of its lifting surface. They set masses, not effectiveness

@@ -151,3 +151,24 @@ def test_wheel_ships_the_plugin_data(tmp_path):
     entry = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(wheel).read(entry).decode()
     assert "[fastoad.plugins]" in text and "ftsizing = ftsizing.plugin" in text
+
+
+def test_whole_loop_system_runs_from_a_configuration(tmp_path):
+    """``ftsizing.fault_tolerant_sizing`` as a single FAST-OAD system, its solver options from YAML."""
+    import fastoad.api as oad
+
+    from ftsizing.mdao import run_mdao
+
+    (tmp_path / "conf.yaml").write_text(
+        "title: whole loop\ninput_file: ./in.xml\noutput_file: ./out.xml\n"
+        "model:\n  fts:\n    id: ftsizing.fault_tolerant_sizing\n    scenario: paper_case_study\n"
+        "    maxiter: 10\n    use_aitken: false\n")
+    conf = oad.FASTOADProblemConfigurator(str(tmp_path / "conf.yaml"))
+    conf.write_needed_inputs()
+    prob = conf.get_problem(read_inputs=True)
+    prob.setup()
+    prob.run_model()
+    direct = run_mdao("paper_case_study")
+    assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(direct.MTOW, rel=1e-12)
+    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(direct.K_max.values()),
+                               rtol=1e-12)

@@ -13,7 +13,7 @@ variables name, and the initial design the loop starts from::
       design:
         mtow_kg: 1.959                 # default: the vehicle's mass
         thrust_to_weight: {forward_rotor: 0.35, vtol_rotor: 1.25}
-        wing: {area_m2: 0.31, span_m: 1.27, oswald: 0.8}
+        wing: {area_m2: 0.31, span_m: 1.27, oswald: 0.8}   # span default: vehicle extras
         tails: {horizontal_tail_area_m2: 0.07, vertical_tail_area_m2: 0.03}
         area_ratio: {aileron: 0.05}    # one surface's area / its parent's area
       mass_model: {...}                # see :class:`_MassModel`
@@ -195,7 +195,6 @@ class _Strict(BaseModel):
 class _Wing(_Strict):
     area_m2: float = Field(gt=0)
     span_m: float | None = Field(None, gt=0, description="default: vehicle extras wing_span_m")
-    mac_m: float | None = Field(None, gt=0, description="default: vehicle extras mean_aerodynamic_chord_m")
     oswald: float = Field(gt=0, le=1)
 
 
@@ -392,7 +391,6 @@ def _initial_design(spec: _Mdao, vehicle: Vehicle, layout: Layout, src) -> dict:
     ex = vehicle.extras
     fc = vehicle.flight
     span = d.wing.span_m or ex.get("wing_span_m")
-    mac = d.wing.mac_m or ex.get("mean_aerodynamic_chord_m")
     if span is None:
         raise InputError("wing span missing: give mdao.design.wing.span_m or vehicle extras wing_span_m",
                          source=src, field="mdao.design.wing.span_m")
@@ -404,8 +402,6 @@ def _initial_design(spec: _Mdao, vehicle: Vehicle, layout: Layout, src) -> dict:
         "data:geometry:wing:span": float(span),
         "data:aerodynamics:wing:oswald_efficiency": d.wing.oswald,
     }
-    if mac is not None:
-        out["data:geometry:wing:MAC:length"] = float(mac)
     tails = {"horizontal_tail": d.tails.horizontal_tail_area_m2,
              "vertical_tail": d.tails.vertical_tail_area_m2}
     for f in layout.surfaces:
