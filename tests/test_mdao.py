@@ -111,6 +111,9 @@ def test_check_partials_smooth_components(su, box):
                 prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
     if box is EffectorMass:
         prob.set_val("data:sizing:K_max", rng.uniform(1.0, 2.0, su.layout.m))
+    if box is NominalTrim:  # a real effectiveness, so that the trim moves with u0
+        prob.set_val("data:control:effectiveness:linear", su.vehicle.Bl_full)
+        prob.set_val("data:control:effectiveness:even", su.vehicle.Bnl_full)
     prob.run_model()
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None)
     if box is NominalTrim:  # δ0 is a non-smooth allocation: FD partials, declared

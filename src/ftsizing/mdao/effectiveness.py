@@ -73,12 +73,29 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         self._even = np.column_stack([e.even_mask for e in su.vehicle.effectors]).ravel()
 
     def setup_partials(self):
-        for f in self.su.layout.families:
-            for of in (BL, BNL):
-                self.declare_partials(of, f.initial_spec_name)
-                for axis in ("x", "y") if f.has_position else ():
-                    self.declare_partials(of, f.position_name(axis))
-        self.declare_partials([BL, BNL], [SPEED, DENSITY])
+        """Sparse partials: only the entries whose coefficient C is non-zero can move."""
+        su = self.su
+        m = su.layout.m
+        C = su.calibration.coefficients
+        nz = (C != 0).ravel()
+        surf = np.zeros((6, m), dtype=bool)
+        for f in su.layout.surfaces:
+            surf[:, list(f.columns)] = True
+        patterns = {SPEED: (nz & surf.ravel())[:, None], DENSITY: (nz & surf.ravel())[:, None]}
+        for f in su.layout.families:
+            P = np.zeros((6 * m, f.size), dtype=bool)
+            for j, i in enumerate(f.columns):
+                P[np.arange(6) * m + i, j] = C[:, i] != 0
+            patterns[f.initial_spec_name] = P
+            for axis in ("x", "y") if f.has_position else ():
+                patterns[f.position_name(axis)] = self._arm_jacobian(f, axis, np.ones(m), m) != 0
+        self._sparsity = {}
+        for wrt, P in patterns.items():
+            for of, keep in ((BL, ~self._even), (BNL, self._even)):
+                rows, cols = np.nonzero(P & keep[:, None])
+                if rows.size:
+                    self._sparsity[of, wrt] = (rows, cols)
+                    self.declare_partials(of, wrt, rows=rows, cols=cols)
 
     def _design(self, inputs):
         su = self.su
@@ -130,8 +147,10 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         return J
 
     def _put(self, partials, wrt, J):
-        partials[BL, wrt] = np.where(self._even[:, None], 0.0, J)
-        partials[BNL, wrt] = np.where(self._even[:, None], J, 0.0)
+        for of in (BL, BNL):
+            if (of, wrt) in self._sparsity:
+                rows, cols = self._sparsity[of, wrt]
+                partials[of, wrt] = J[rows, cols]
 
 
 def _basis(su, spec, x, y, v, rho):
