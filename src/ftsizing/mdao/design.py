@@ -44,8 +44,10 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase
+from ftsizing.mdao.calibration import Calibration, calibrate
+from ftsizing.mdao.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
 from ftsizing.resources import validate
-from ftsizing.vehicle import AXES, Vehicle
+from ftsizing.vehicle import Vehicle
 
 __all__ = [
     "FAMILIES",
@@ -57,135 +59,6 @@ __all__ = [
     "load_setup",
     "setup_from_study",
 ]
-
-# ------------------------------------------------------------------ families
-#: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
-#: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
-FAMILIES: dict[str, tuple[str, str, str, str | None]] = {
-    "aileron": ("surface", "data:geometry:wing:aileron", "data:geometry:wing", None),
-    "elevator": ("surface", "data:geometry:horizontal_tail:elevator",
-                 "data:geometry:horizontal_tail", None),
-    "rudder": ("surface", "data:geometry:vertical_tail:rudder", "data:geometry:vertical_tail", None),
-    "forward_rotor": ("rotor", "data:propulsion:forward:rotor", "data:propulsion:forward",
-                      "data:geometry:forward:rotor"),
-    "vtol_rotor": ("rotor", "data:propulsion:vtol:rotor", "data:propulsion:vtol",
-                   "data:geometry:vtol:rotor"),
-}
-_PARENT_AREA_KEY = {"data:geometry:wing": "wing", "data:geometry:horizontal_tail": "horizontal_tail",
-                    "data:geometry:vertical_tail": "vertical_tail"}
-_FORCE = ("X", "Y", "Z")
-#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35;
-#: the moment about the thrust axis itself is the reactive torque of eq 36.
-_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
-_REACTIVE = {"X": "L", "Y": "M", "Z": "N"}
-
-
-@dataclass(frozen=True)
-class Family:
-    """Effectors sized together and named together in FAST-OAD.
-
-    Attributes
-    ----------
-    name : str
-        Key of :data:`FAMILIES` (``aileron``, ``vtol_rotor``, ...).
-    kind : {'surface', 'rotor'}
-    prefix : str
-        FAST-OAD prefix of the effectors' variables (``data:propulsion:vtol:rotor``).
-    parent : str
-        Surfaces: the lifting surface carrying them; rotors: the propulsion system.
-    geometry : str or None
-        Rotors with positions: prefix of the position variables.
-    columns : tuple of int
-        Effector columns of the vehicle, in family order.
-    pattern_x, pattern_y : ndarray
-        Rotors: positions of the initial layout divided by the family's arm, so that
-        position = arm · pattern (signs and relative spacing kept).
-    """
-
-    name: str
-    kind: str
-    prefix: str
-    parent: str
-    geometry: str | None
-    columns: tuple[int, ...]
-    pattern_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    pattern_y: np.ndarray = field(default_factory=lambda: np.zeros(0))
-
-    @property
-    def size(self) -> int:
-        return len(self.columns)
-
-    @property
-    def has_position(self) -> bool:
-        return self.kind == "rotor" and bool(np.any(self.pattern_x) or np.any(self.pattern_y))
-
-    # FAST-OAD names --------------------------------------------------------
-    @property
-    def spec_name(self) -> str:
-        """Sized specification (K_max applied): area or max thrust."""
-        return f"{self.prefix}:{'area' if self.kind == 'surface' else 'max_thrust'}"
-
-    @property
-    def initial_spec_name(self) -> str:
-        """Initial specification (normal operations, K = 1)."""
-        return f"{self.prefix}:{'initial_area' if self.kind == 'surface' else 'initial_max_thrust'}"
-
-    @property
-    def spec_units(self) -> str:
-        return "m**2" if self.kind == "surface" else "N"
-
-    @property
-    def ratio_name(self) -> str:
-        """Surfaces: area of one surface over its parent's area; rotors: thrust-to-weight."""
-        return f"{self.prefix}:area_ratio" if self.kind == "surface" else f"{self.parent}:thrust_to_weight"
-
-    @property
-    def parent_area_name(self) -> str:
-        return f"{self.parent}:area"
-
-    def arm_name(self, axis: str) -> str:
-        return f"{self.geometry}:{axis}_arm"
-
-    def position_name(self, axis: str) -> str:
-        return f"{self.geometry}:{axis}"
-
-    @property
-    def mass_name(self) -> str:
-        if self.kind == "surface":
-            return f"data:weight:flight_controls:{self.name}:mass"
-        return f"data:weight:{self.parent.removeprefix('data:')}:rotor:mass"
-
-
-@dataclass(frozen=True)
-class Layout:
-    """How a vehicle's effectors map onto FAST-OAD families."""
-
-    vehicle: Vehicle
-    families: tuple[Family, ...]
-
-    @property
-    def m(self) -> int:
-        return self.vehicle.m
-
-    def gather(self, values: dict[str, np.ndarray], name_of) -> np.ndarray:
-        """Per-effector vector from per-family arrays ``values[name_of(family)]``."""
-        out = np.zeros(self.m)
-        for f in self.families:
-            out[list(f.columns)] = np.asarray(values[name_of(f)], dtype=float).reshape(f.size)
-        return out
-
-    def scatter(self, vector: np.ndarray) -> dict[str, np.ndarray]:
-        """Per-family slices of a per-effector vector, keyed by family name."""
-        return {f.name: np.asarray(vector)[list(f.columns)] for f in self.families}
-
-    @property
-    def surfaces(self) -> tuple[Family, ...]:
-        return tuple(f for f in self.families if f.kind == "surface")
-
-    @property
-    def rotors(self) -> tuple[Family, ...]:
-        return tuple(f for f in self.families if f.kind == "rotor")
-
 
 # ------------------------------------------------------------- file schema
 class _Strict(BaseModel):
@@ -273,28 +146,6 @@ class _Mdao(_Strict):
 
 
 # ------------------------------------------------------------------ set-up
-@dataclass(frozen=True)
-class Calibration:
-    """Coefficients fixed once so that the initial design reproduces the vehicle.
-
-    Attributes
-    ----------
-    coefficients : ndarray, shape (6, m)
-        Per axis and effector: surfaces ``C`` of eq 37 (derivative = ½ρv²·S·C);
-        rotors the factor on eq 34-36's physical basis (thrust, thrust × arm,
-        thrust × spin for the reactive torque, whose factor is C_Q·D/C_T in m).
-    cd0 : float
-        Parasitic drag coefficient such that the drag at the initial MTOW, induced
-        drag included, equals the vehicle's nominal effort on X.
-    fixed_mass : float
-        MTOW minus the effector masses of the initial design, kg.
-    """
-
-    coefficients: np.ndarray
-    cd0: float
-    fixed_mass: float
-
-
 @dataclass(frozen=True)
 class MdaoSetup:
     """Everything the MDAO components need, resolved from a scenario.
@@ -517,89 +368,3 @@ def load_setup(scenario: str | Path) -> MdaoSetup:
 
     path = find_resource(scenario, "scenarios").resolve()
     return _cached_setup(str(path), path.stat().st_mtime)
-
-
-# -------------------------------------------------------------- calibration
-def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float) -> np.ndarray:
-    """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
-
-    Force along the thrust axis: f_max; moments: f_max times the position
-    coordinate of eq 34-35; about the thrust axis, the reactive torque of eq 36,
-    ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max.
-    """
-    pos = {"x": x, "y": y, "z": 0.0}
-    b = np.zeros(6)
-    b[AXES.index(thrust_axis)] = f_max
-    for moment, coord in _ARMS[thrust_axis].items():
-        b[AXES.index(moment)] = f_max * pos[coord]
-    b[AXES.index(_REACTIVE[thrust_axis])] = f_max * spin
-    return b
-
-
-def thrust_axis(vehicle: Vehicle, column: int) -> str:
-    """The force axis on which a rotor acts most (X: forward propulsion, Z: VTOL)."""
-    d = vehicle.effectors[column].derivatives[:3]
-    return _FORCE[int(np.argmax(np.abs(d)))]
-
-
-def surface_basis(q: float, area: float) -> float:
-    """Eq 37's ½ρv²·S (derivative = basis · C)."""
-    return q * area
-
-
-def calibrate(vehicle: Vehicle, layout: Layout, design: dict, mass_model: dict, *,
-              source=None) -> Calibration:
-    """Fix the coefficients that make the initial design reproduce ``vehicle`` exactly.
-
-    See :class:`Calibration`. Entries of the vehicle's effectiveness whose physical
-    basis is zero (a rotor on its own axis) must be zero too, or the physics cannot
-    reproduce them: that is an InputError.
-    """
-    from ftsizing.mdao.initial_sizing import initial_specifications
-    from ftsizing.mdao.mass import effector_masses
-    from ftsizing.mdao.nominal_trim import induced_drag_coefficient
-
-    spec, x, y = initial_specifications(layout, design, vehicle.flight.g)
-    basis = effectiveness_basis(vehicle, layout, spec, x, y, design["data:mission:cruise:speed"],
-                                design["data:mission:cruise:air_density"])
-    target = vehicle.Bf_full
-    C = np.zeros_like(target)
-    nz = np.abs(basis) > 0
-    C[nz] = target[nz] / basis[nz]
-    bad = np.argwhere(~nz & (np.abs(target) > 0))
-    if bad.size:
-        a, i = bad[0]
-        raise InputError(f"{vehicle.names[i]}: derivative on {AXES[a]} is {target[a, i]:g} but its "
-                         "physical basis (eq 34-37) is zero; give the rotor's position", source=source,
-                         field=f"effectors.{vehicle.names[i]}.basis")
-    q = 0.5 * design["data:mission:cruise:air_density"] * design["data:mission:cruise:speed"] ** 2
-    S = design["data:geometry:wing:area"]
-    cdi = induced_drag_coefficient(design["data:weight:aircraft:MTOW"], vehicle.flight.g, q, S,
-                                   design["data:geometry:wing:span"],
-                                   design["data:aerodynamics:wing:oswald_efficiency"])
-    cd0 = vehicle.u0_full[0] / (q * S) - cdi
-    if cd0 < 0:
-        raise InputError(f"induced drag alone ({cdi * q * S:.3g} N) exceeds the vehicle's nominal "
-                         f"X effort ({vehicle.u0_full[0]:.3g} N)", source=source,
-                         field="mdao.design.wing.oswald")
-    masses = effector_masses(layout, spec, mass_model)
-    fixed = design["data:weight:aircraft:MTOW"] - masses.sum()
-    if fixed <= 0:
-        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
-                         field="mdao.mass_model")
-    return Calibration(C, float(cd0), float(fixed))
-
-
-def effectiveness_basis(vehicle: Vehicle, layout: Layout, spec: np.ndarray, x: np.ndarray,
-                        y: np.ndarray, speed: float, density: float) -> np.ndarray:
-    """Per-axis physical basis (6, m) of every derivative, eq 34-37."""
-    q = 0.5 * density * speed**2
-    basis = np.zeros((6, layout.m))
-    for f in layout.families:
-        for i in f.columns:
-            if f.kind == "surface":
-                basis[:, i] = surface_basis(q, spec[i])
-            else:
-                spin = float(vehicle.effectors[i].basis.get("spin", 1.0))
-                basis[:, i] = rotor_basis(thrust_axis(vehicle, i), spec[i], x[i], y[i], spin)
-    return basis

@@ -1,0 +1,136 @@
+"""Calibration of the initial design, and the physical basis of eq 34-37.
+
+Each control derivative is ``C[a, i] · basis[a, i]``: the basis is the
+physics of the sizing paper §IV.B (rotor thrust and its moment arms, eq 34-36;
+½ρv²·S for a surface, eq 37), ``C`` a coefficient fixed once by
+:func:`calibrate` so that the initial design reproduces the vehicle's matrix
+(eq 83) exactly. The same calibration fixes the parasitic drag coefficient and
+the fixed (non-effector) mass, so that the initial design also reproduces the
+vehicle's u0 and mass.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftsizing.errors import InputError
+from ftsizing.vehicle import AXES, Vehicle
+
+__all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis",
+           "thrust_axis"]
+
+_FORCE = ("X", "Y", "Z")
+#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35;
+#: the moment about the thrust axis itself is the reactive torque of eq 36.
+_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
+_REACTIVE = {"X": "L", "Y": "M", "Z": "N"}
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """Coefficients fixed once so that the initial design reproduces the vehicle.
+
+    Attributes
+    ----------
+    coefficients : ndarray, shape (6, m)
+        Per axis and effector: surfaces ``C`` of eq 37 (derivative = ½ρv²·S·C);
+        rotors the factor on eq 34-36's physical basis (thrust, thrust × arm,
+        thrust × spin for the reactive torque, whose factor is C_Q·D/C_T in m).
+    cd0 : float
+        Parasitic drag coefficient such that the drag at the initial MTOW, induced
+        drag included, equals the vehicle's nominal effort on X.
+    fixed_mass : float
+        MTOW minus the effector masses of the initial design, kg.
+    """
+
+    coefficients: np.ndarray
+    cd0: float
+    fixed_mass: float
+
+
+
+def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float) -> np.ndarray:
+    """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
+
+    Force along the thrust axis: f_max; moments: f_max times the position
+    coordinate of eq 34-35; about the thrust axis, the reactive torque of eq 36,
+    ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max.
+    """
+    pos = {"x": x, "y": y, "z": 0.0}
+    b = np.zeros(6)
+    b[AXES.index(thrust_axis)] = f_max
+    for moment, coord in _ARMS[thrust_axis].items():
+        b[AXES.index(moment)] = f_max * pos[coord]
+    b[AXES.index(_REACTIVE[thrust_axis])] = f_max * spin
+    return b
+
+
+def thrust_axis(vehicle: Vehicle, column: int) -> str:
+    """The force axis on which a rotor acts most (X: forward propulsion, Z: VTOL)."""
+    d = vehicle.effectors[column].derivatives[:3]
+    return _FORCE[int(np.argmax(np.abs(d)))]
+
+
+def surface_basis(q: float, area: float) -> float:
+    """Eq 37's ½ρv²·S (derivative = basis · C)."""
+    return q * area
+
+
+def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
+              source=None) -> Calibration:
+    """Fix the coefficients that make the initial design reproduce ``vehicle`` exactly.
+
+    See :class:`Calibration`. Entries of the vehicle's effectiveness whose physical
+    basis is zero (a rotor on its own axis) must be zero too, or the physics cannot
+    reproduce them: that is an InputError.
+    """
+    from ftsizing.mdao.initial_sizing import initial_specifications
+    from ftsizing.mdao.mass import effector_masses
+    from ftsizing.mdao.nominal_trim import induced_drag_coefficient
+
+    spec, x, y = initial_specifications(layout, design, vehicle.flight.g)
+    basis = effectiveness_basis(vehicle, layout, spec, x, y, design["data:mission:cruise:speed"],
+                                design["data:mission:cruise:air_density"])
+    target = vehicle.Bf_full
+    C = np.zeros_like(target)
+    nz = np.abs(basis) > 0
+    C[nz] = target[nz] / basis[nz]
+    bad = np.argwhere(~nz & (np.abs(target) > 0))
+    if bad.size:
+        a, i = bad[0]
+        raise InputError(f"{vehicle.names[i]}: derivative on {AXES[a]} is {target[a, i]:g} but its "
+                         "physical basis (eq 34-37) is zero; give the rotor's position", source=source,
+                         field=f"effectors.{vehicle.names[i]}.basis")
+    q = 0.5 * design["data:mission:cruise:air_density"] * design["data:mission:cruise:speed"] ** 2
+    S = design["data:geometry:wing:area"]
+    cdi = induced_drag_coefficient(design["data:weight:aircraft:MTOW"], vehicle.flight.g, q, S,
+                                   design["data:geometry:wing:span"],
+                                   design["data:aerodynamics:wing:oswald_efficiency"])
+    cd0 = vehicle.u0_full[0] / (q * S) - cdi
+    if cd0 < 0:
+        raise InputError(f"induced drag alone ({cdi * q * S:.3g} N) exceeds the vehicle's nominal "
+                         f"X effort ({vehicle.u0_full[0]:.3g} N)", source=source,
+                         field="mdao.design.wing.oswald")
+    masses = effector_masses(layout, spec, mass_model)
+    fixed = design["data:weight:aircraft:MTOW"] - masses.sum()
+    if fixed <= 0:
+        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
+                         field="mdao.mass_model")
+    return Calibration(C, float(cd0), float(fixed))
+
+
+def effectiveness_basis(vehicle: Vehicle, layout, spec: np.ndarray, x: np.ndarray,
+                        y: np.ndarray, speed: float, density: float) -> np.ndarray:
+    """Per-axis physical basis (6, m) of every derivative, eq 34-37."""
+    q = 0.5 * density * speed**2
+    basis = np.zeros((6, layout.m))
+    for f in layout.families:
+        for i in f.columns:
+            if f.kind == "surface":
+                basis[:, i] = surface_basis(q, spec[i])
+            else:
+                spin = float(vehicle.effectors[i].basis.get("spin", 1.0))
+                basis[:, i] = rotor_basis(thrust_axis(vehicle, i), spec[i], x[i], y[i], spin)
+    return basis
