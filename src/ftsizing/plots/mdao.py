@@ -72,8 +72,8 @@ def doe_scatter(result):
             ax.scatter([row[d] for row in rows], [row[r] for row in rows], s=18)
             ax.set_xlabel(d.split(":", 2)[-1], fontsize="small")
             if j == 0:
-                ax.set_ylabel(r.split(":")[-1] if not r.startswith("max ") else r.split(":")[0] + " "
-                              + r.split(":")[-1], fontsize="small")
+                label = r.split(":")[-1]
+                ax.set_ylabel(f"max {label}" if r.startswith("max ") else label, fontsize="small")
             ax.grid(alpha=0.3)
     fig.suptitle(f"DOE ({result.spec.generator}, {len(rows)} cases)")
     return fig
