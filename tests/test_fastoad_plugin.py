@@ -136,7 +136,9 @@ def test_wheel_ships_the_plugin_data(tmp_path):
     """A clean install gets the configurations, source data, descriptions and scenarios."""
     import zipfile
 
-    root = Path(__file__).parents[1]
+    root = tmp_path / "src"  # a copy: building in the checkout would leave build/ behind
+    shutil.copytree(Path(__file__).parents[1], root, ignore=shutil.ignore_patterns(
+        ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*_cache", "ftsizing-runs"))
     proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps",
                            "-w", str(tmp_path), str(root)], capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-3000:]
