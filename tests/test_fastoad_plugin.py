@@ -64,10 +64,21 @@ def test_list_modules_shows_every_system(tmp_path):
 
 
 def test_gen_conf_writes_the_shipped_configuration(work):
+    import re
+
+    from ftsizing.mdao import load_setup
+
     d, _ = work
     text = (d / "conf.yaml").read_text()
     assert "om.NonlinearBlockGS(" in text and "om.DirectSolver()" in text
     assert text.count("id: ftsizing.") == 9
+    # the configuration's solver is the scenario's (what ftsizing run uses)
+    call = re.search(r"om\.NonlinearBlockGS\(([^)]*)\)", text).group(1)
+    opts = dict(kv.strip().split("=") for kv in call.split(","))
+    solver = load_setup("paper_case_study").solver
+    assert int(opts["maxiter"]) == solver["maxiter"]
+    assert float(opts["atol"]) == solver["atol"] and float(opts["rtol"]) == solver["rtol"]
+    assert opts.get("use_aitken", "False") == str(solver["use_aitken"])
 
 
 def test_shipped_source_data_are_the_scenario_defaults(work):

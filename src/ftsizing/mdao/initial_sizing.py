@@ -12,7 +12,10 @@ For every family of effectors (sizing paper §VII.A, Table 2):
 
 The sized specification applies the fault-tolerant sizing factors,
 ``spec = K_max · initial`` (eq 49-50, 53: effectiveness is proportional to the
-area of a surface, eq 37, and to the max thrust of a rotor, eq 34-36).
+area of a surface, eq 37, and to the max thrust of a rotor, eq 34-36). In the
+loop it is reported with the K_max of the previous Gauss-Seidel pass;
+:class:`~ftsizing.mdao.mass.EffectorMass` forms the same product from the
+current pass's K_max, and at convergence the two agree.
 Every output is smooth in every input: partials are analytic.
 """
 
