@@ -207,7 +207,7 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
                     "coverage_paper.png", "effort.png", "time_per_solve.png"]
     assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
     # never over user files silently
-    with pytest.raises(InputError, match="not an empty directory"):
+    with pytest.raises(InputError, match="is not empty"):
         _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures"])
     with pytest.raises(InputError, match="exists already"):
         _cli(["evaluate", str(scen), "--out", str(tmp_path / "run2"), "--no-progress",

@@ -26,8 +26,10 @@ def add_parser(sub) -> None:
 
 def _assess(args) -> int:
     from ftsizing.assessment import run_assessment
+    from ftsizing.rundir import check_new_files
     from ftsizing.scenario import load_scenario
 
+    check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     table = run_assessment(study, progress=True)
     rho = table.meta["rho_ref"]

@@ -38,12 +38,12 @@ def add_parser(sub) -> None:
 
 def _shared_directory(args, rank: int, comm) -> Path:
     """Rank 0 picks (and checks) the run directory; every rank uses the same one."""
-    from ftsizing.cli_run import fresh_directory
+    from ftsizing.rundir import fresh_run_directory
 
     path, error = None, None
     if rank == 0:
         try:
-            path = str(fresh_directory(args.out, f"doe-{Path(args.scenario).stem}", force=args.force))
+            path = str(fresh_run_directory(args.out, f"doe-{Path(args.scenario).stem}", force=args.force))
         except InputError as exc:  # relayed to every rank, raised below
             error = exc
     if comm is not None:

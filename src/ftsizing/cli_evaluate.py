@@ -1,6 +1,6 @@
 """``ftsizing evaluate``: the allocation paper's evaluation of a scenario.
 
-Writes into a fresh run directory (``runs/<scenario>-<time>`` unless ``--out``
+Writes into a fresh run directory (``ftsizing-runs/evaluate-<scenario>-<time>`` unless ``--out``
 names one; an existing non-empty directory needs ``--force``): ``results.json``,
 ``results.csv``, ``summary.txt`` and ``figures/``. ``--json``/``--csv`` write
 extra copies, never over an existing file without ``--force``.
@@ -9,9 +9,9 @@ extra copies, never over an existing file without ``--force``.
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 from ftsizing.errors import InputError
+from ftsizing.rundir import check_new_files, check_out, fresh_run_directory
 
 __all__ = ["add_parser", "evaluate_command"]
 
@@ -23,7 +23,8 @@ def add_parser(sub) -> None:
                                    "effort and time per solve of each allocator of SCENARIO, "
                                    "over its speeds, nominal and with its faults.")
     p.add_argument("scenario", help="bundled scenario name (e.g. paper_lpc_envelope) or a YAML path")
-    p.add_argument("--out", metavar="DIR", help="run directory (default: runs/<scenario>-<time>)")
+    p.add_argument("--out", metavar="DIR",
+                   help="run directory (default: ftsizing-runs/evaluate-<scenario>-<time>)")
     p.add_argument("--json", metavar="FILE", help="also write the rows as JSON here")
     p.add_argument("--csv", metavar="FILE", help="also write the rows as CSV here")
     p.add_argument("--workers", type=int, metavar="N", help="processes (default: the scenario's)")
@@ -31,22 +32,6 @@ def add_parser(sub) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--force", action="store_true", help="overwrite existing outputs")
     p.set_defaults(func=evaluate_command)
-
-
-def _run_dir(args, name: str) -> Path:
-    if args.out:
-        out = Path(args.out)
-        if out.exists() and (not out.is_dir() or any(out.iterdir())) and not args.force:
-            raise InputError("exists and is not an empty directory; choose another --out or "
-                             "pass --force", source=str(out))
-        return out
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    out = Path("runs") / f"{name}-{stamp}"
-    k = 1
-    while out.exists():
-        k += 1
-        out = Path("runs") / f"{name}-{stamp}-{k}"
-    return out
 
 
 def evaluate_command(args) -> int:
@@ -58,7 +43,8 @@ def evaluate_command(args) -> int:
         raise InputError(f"expected a positive number of workers, got {args.workers}",
                          field="--workers")
     cfg = load_evaluation(args.scenario)
-    out = _run_dir(args, cfg.name)
+    check_out(args.out, args.force)  # refuse before the run, not after it
+    check_new_files(args.json, args.csv, force=args.force)
     t0 = time.perf_counter()
     table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
     elapsed = time.perf_counter() - t0
@@ -68,7 +54,7 @@ def evaluate_command(args) -> int:
             f"in {elapsed:.1f} s (limits {table.meta.get('limits')}, rtol_v {table.meta['rtol_v']:g})")
     text = head + "\n" + summary.format() + "\n"
     print(text, end="")
-    out.mkdir(parents=True, exist_ok=True)
+    out = fresh_run_directory(args.out, f"evaluate-{cfg.name}", force=args.force)
     force = True  # the run directory is ours (fresh, or --force)
     table.to_json(out / "results.json", force=force)
     table.to_csv(out / "results.csv", force=force)

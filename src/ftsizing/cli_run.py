@@ -25,10 +25,10 @@ import time
 from pathlib import Path
 
 from ftsizing.errors import InputError
+from ftsizing.rundir import DEFAULT_ROOT, fresh_run_directory
 
-__all__ = ["add_parser", "fresh_directory", "run_study"]
+__all__ = ["add_parser", "run_study"]
 
-DEFAULT_ROOT = "ftsizing-runs"
 DEFAULT_SCENARIO = "paper_case_study"
 
 
@@ -45,26 +45,6 @@ def add_parser(sub) -> None:
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
     p.add_argument("--force", action="store_true", help="allow a non-empty --out directory")
     p.set_defaults(func=_run)
-
-
-def fresh_directory(out: str | None, prefix: str, *, force: bool = False) -> Path:
-    """``out`` if it is new or empty (or ``force``), else a fresh ``ftsizing-runs/<prefix>-<time>``."""
-    if out is not None:
-        path = Path(out)
-        if path.exists() and not path.is_dir():
-            raise InputError("exists and is not a directory", source=str(path), field="--out")
-        if path.is_dir() and any(path.iterdir()) and not force:
-            raise InputError("exists and is not empty; choose another directory or pass --force",
-                             source=str(path), field="--out")
-        path.mkdir(parents=True, exist_ok=True)
-        return path
-    stem = Path(DEFAULT_ROOT) / f"{prefix}-{time.strftime('%Y%m%d-%H%M%S')}"
-    path, n = stem, 1
-    while path.exists():
-        n += 1
-        path = stem.with_name(f"{stem.name}-{n}")
-    path.mkdir(parents=True)
-    return path
 
 
 def _assessment_scenarios(study) -> list[str]:
@@ -194,7 +174,7 @@ def _run(args) -> int:
     from ftsizing.resources import find_resource
 
     find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
-    out = fresh_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
+    out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
     t0 = time.perf_counter()
     summary = run_study(args.scenario, out, figures=not args.no_figures, force=args.force)
     summary["times_s"]["total"] = time.perf_counter() - t0

@@ -14,14 +14,10 @@ given files, refusing to replace an existing file without ``--force``.
 
 from __future__ import annotations
 
-import time
-from pathlib import Path
+from ftsizing.rundir import DEFAULT_ROOT, check_new_files, check_out, fresh_run_directory
 
-from ftsizing.errors import InputError
+__all__ = ["add_parser"]
 
-__all__ = ["add_parser", "run_directory"]
-
-DEFAULT_ROOT = "ftsizing-runs"
 
 
 def add_parser(sub) -> None:
@@ -43,44 +39,15 @@ def add_parser(sub) -> None:
     p.set_defaults(func=_size)
 
 
-def _check_out(out: str | None, force: bool) -> None:
-    if out is None:
-        return
-    path = Path(out)
-    if path.exists() and not path.is_dir():
-        raise InputError("exists and is not a directory", source=str(path), field="--out")
-    if path.is_dir() and any(path.iterdir()) and not force:
-        raise InputError("exists and is not empty; choose another directory or pass --force",
-                         source=str(path), field="--out")
-
-
-def run_directory(out: str | None, scenario: str, *, force: bool = False) -> Path:
-    """The run directory: ``out`` if new or empty (or ``force``), else a fresh default one."""
-    _check_out(out, force)
-    if out is not None:
-        path = Path(out)
-        path.mkdir(parents=True, exist_ok=True)
-        return path
-    stem = Path(DEFAULT_ROOT) / f"size-{scenario}-{time.strftime('%Y%m%d-%H%M%S')}"
-    path, n = stem, 1
-    while path.exists():
-        n += 1
-        path = stem.with_name(f"{stem.name}-{n}")
-    path.mkdir(parents=True)
-    return path
-
-
 def _size(args) -> int:
     from ftsizing.scenario import load_scenario
     from ftsizing.sizing_study import size
 
-    _check_out(args.out, args.force)  # fail before the run, not after it
-    for target in (args.json, args.csv):
-        if target and Path(target).exists() and not args.force:
-            raise InputError("exists already; choose another name or pass --force", source=target)
+    check_out(args.out, args.force)  # fail before the run, not after it
+    check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     result = size(study, cases=args.case, progress=True, index=args.index)
-    folder = run_directory(args.out, study.name, force=args.force)
+    folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
     result.kmax_table().to_csv(folder / "kmax.csv", force=force)
     result.to_csv(folder / "scenarios.csv", force=force)
