@@ -93,22 +93,15 @@ class Assessment:
 
 
 def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) -> Assessment:
-    h = case.H(vehicle)
-    live = h > 0
-    Bl = vehicle.Bl[:, live] * h[live]
-    Bnl = vehicle.Bnl[:, live] * h[live]
-    lo, hi = vehicle.lower[live], vehicle.upper[live]
-    u0p = case.u0_prime(vehicle)
-    names = [n for n, keep in zip(vehicle.names, live) if keep]
-
-    idx = xacai(Bl, Bnl, lo, hi, u0p, degenerate=degenerate)
-    frozen = case.frozen(vehicle)[live]
-    best = max_xacai(Bl, Bnl, lo, hi, u0p, k_cap=k_cap, frozen=frozen, degenerate=degenerate)
+    fs = case.failed_system(vehicle)
+    idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
+    best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
+                     frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
 
     tr = trim_case(vehicle, case)
     A_prime = failure_state_matrix(vehicle, case, tr.delta)
-    Bin = vehicle.B @ (vehicle.Bf_full[:, live] * h[live])
-    rank = pbh_rank(A_prime, Bin, tol=rank_tol)
+    rank = pbh_rank(A_prime, vehicle.B @ fs.Bf_full, tol=rank_tol)
+    names = fs.names
 
     ok = best.value > 0 if required <= 0 else best.value >= required
     return Assessment(

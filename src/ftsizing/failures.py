@@ -23,7 +23,14 @@ import numpy as np
 
 from ftsizing.errors import InputError
 
-__all__ = ["EffectorFailure", "FailureCase", "enumerate_cases", "failure_state_matrix", "lock_variants"]
+__all__ = [
+    "EffectorFailure",
+    "FailedSystem",
+    "FailureCase",
+    "enumerate_cases",
+    "failure_state_matrix",
+    "lock_variants",
+]
 
 _ITEM = re.compile(
     r"^(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*:\s*"
@@ -109,6 +116,36 @@ def _number(text: str, whole: str, source: str | None) -> float:
 
 
 @dataclass(frozen=True)
+class FailedSystem:
+    """The effectors that still act under a failure case, as the indices see them.
+
+    Attributes
+    ----------
+    live : ndarray of bool, shape (m,)
+        Effectors with H_ii > 0.
+    names : tuple of str
+        Their names.
+    Bl, Bnl : ndarray, shape (n, m_live)
+        Their effectiveness on the authority axes, scaled by H (eq 14), times K if given.
+    Bf_full : ndarray, shape (6, m_live)
+        All six axes, linear and even parts together (the rank test's input matrix).
+    lower, upper : ndarray, shape (m_live,)
+        Their limits.
+    u0 : ndarray, shape (n,)
+        The revised nominal effort u0' (eq 16).
+    """
+
+    live: np.ndarray
+    names: tuple[str, ...]
+    Bl: np.ndarray
+    Bnl: np.ndarray
+    Bf_full: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    u0: np.ndarray
+
+
+@dataclass(frozen=True)
 class FailureCase:
     """A set of simultaneous effector failures (empty: nominal)."""
 
@@ -175,6 +212,17 @@ class FailureCase:
     def live(self, vehicle) -> np.ndarray:
         """Mask of the effectors that still act (H_ii > 0)."""
         return self.H(vehicle) > 0
+
+    def failed_system(self, vehicle, K=None) -> FailedSystem:
+        """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'."""
+        h = self.H(vehicle)
+        live = h > 0
+        scale = h[live] if K is None else (h * np.asarray(K, dtype=float))[live]
+        return FailedSystem(
+            live=live, names=tuple(n for n, keep in zip(vehicle.names, live) if keep),
+            Bl=vehicle.Bl[:, live] * scale, Bnl=vehicle.Bnl[:, live] * scale,
+            Bf_full=vehicle.Bf_full[:, live] * scale, lower=vehicle.lower[live],
+            upper=vehicle.upper[live], u0=self.u0_prime(vehicle))
 
     def locked_inputs(self, vehicle) -> np.ndarray:
         """δ of the locked effectors (zero elsewhere), SI."""

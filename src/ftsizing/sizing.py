@@ -278,12 +278,8 @@ def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate=
     rho_ref = _number(rho_ref, "rho_ref")
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
-    h = case.H(vehicle)
-    live = h > 0
-    Bl = vehicle.Bl[:, live] * h[live]
-    Bnl = vehicle.Bnl[:, live] * h[live]
-    lo, hi = vehicle.lower[live], vehicle.upper[live]
-    u_true = case.u0_prime(vehicle)
+    fs = case.failed_system(vehicle)
+    live, Bl, Bnl, lo, hi, u_true = fs.live, fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0
     locked = case.locked_inputs(vehicle)
     if _check_index(index) == "xacai":
         sBl, sBnl, u = Bl, Bnl, u_true

@@ -138,12 +138,8 @@ def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None) -> TrimResult:
     locked ones sit at their lock position and the lost ones at zero, so the
     returned δ0' is the full input vector that eq 18 needs.
     """
-    h = case.H(vehicle)
-    k = np.ones(vehicle.m) if K is None else np.asarray(K, dtype=float)
-    live = h > 0
-    scale = (h * k)[live]
-    sol = trim(vehicle.Bl[:, live] * scale, vehicle.Bnl[:, live] * scale, vehicle.lower[live],
-               vehicle.upper[live], case.u0_prime(vehicle), lam=lam)
+    fs = case.failed_system(vehicle, K)
+    sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam)
     delta = case.locked_inputs(vehicle)
-    delta[live] = sol.delta
+    delta[fs.live] = sol.delta
     return TrimResult(delta, sol.residual, sol.objective, sol.patterns)

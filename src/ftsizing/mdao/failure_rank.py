@@ -53,9 +53,7 @@ def case_rank(vehicle, case, K, delta0, *, tol):
         delta0 = trim_case(vehicle, case).delta
     sized = vehicle.scaled(K)
     A_prime = failure_state_matrix(sized, case, delta0)
-    h = case.H(sized)
-    live = h > 0
-    return pbh_rank(A_prime, sized.B @ (sized.Bf_full[:, live] * h[live]), tol=tol)
+    return pbh_rank(A_prime, sized.B @ case.failed_system(sized).Bf_full, tol=tol)
 
 
 class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):

@@ -57,14 +57,10 @@ def reference_index(su, vehicle) -> float:
 
 def case_indices(vehicle, case, *, k_cap, degenerate):
     """(as-sized XACAI, max XACAI within 1 ≤ K ≤ k_cap) of one concrete case."""
-    h = case.H(vehicle)
-    live = h > 0
-    Bl, Bnl = vehicle.Bl[:, live] * h[live], vehicle.Bnl[:, live] * h[live]
-    lo, hi = vehicle.lower[live], vehicle.upper[live]
-    u0p = case.u0_prime(vehicle)
-    now = xacai(Bl, Bnl, lo, hi, u0p, degenerate=degenerate).value
-    best = max_xacai(Bl, Bnl, lo, hi, u0p, k_cap=k_cap, frozen=case.frozen(vehicle)[live],
-                     degenerate=degenerate)
+    fs = case.failed_system(vehicle)
+    now = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate).value
+    best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
+                     frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
     return now, best.value
 
 
