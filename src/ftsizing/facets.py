@@ -158,6 +158,13 @@ def circle_min(T: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     g the gradient on that arc; every candidate is evaluated, so the result is
     exact whatever the signs of w (the c term enters with w = −1).
 
+    Shortcut, also exact: on an arc (≤ π long) between consecutive breakpoints of
+    the terms with w_j > 0, h is the minimum of linear functions aᵀz (the terms
+    with w_j < 0 are concave kinks). A linear function's minimum on such an arc
+    is at an end unless the arc holds −a/|a|; then that minimum is −|a| ≤ 0 and
+    an end also has aᵀz ≤ 0. So where the least value at those breakpoints is
+    positive it is the minimum, and only the other rows need the arcs.
+
     Parameters
     ----------
     T : ndarray (q, 2, J)
@@ -171,6 +178,22 @@ def circle_min(T: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     z : ndarray (q, 2)
         A minimiser.
     """
+    Tt = np.swapaxes(T, 1, 2)  # (q, J, 2)
+    norm = np.sqrt(T[:, 0] ** 2 + T[:, 1] ** 2)  # (q, J)
+    convex = (w > 0) & (norm > 0)
+    Zb = np.stack([-T[:, 1], T[:, 0]], axis=1) / np.where(norm > 0, norm, 1.0)[:, None, :]
+    vb = np.where(convex, (np.abs(Tt @ Zb) * w[:, :, None]).sum(axis=1), np.inf)  # (q, J)
+    jb = np.argmin(vb, axis=1)
+    idx = np.arange(T.shape[0])
+    value, z = vb[idx, jb], Zb[idx, :, jb]
+    rest = ~(value > 0) | ~np.isfinite(value)
+    if rest.any():
+        value[rest], z[rest] = _circle_min_arcs(T[rest], w[rest])
+    return value, z
+
+
+def _circle_min_arcs(T: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`circle_min` by every candidate: breakpoints, arc midpoints, arc minima."""
     ang = np.sort(np.mod(np.arctan2(T[:, 0], -T[:, 1]), np.pi), axis=1)  # (q, J)
     mids = 0.5 * (ang + np.concatenate([ang[:, 1:], ang[:, :1] + np.pi], axis=1))
     Zb = np.stack([np.cos(ang), np.sin(ang)], axis=1)  # (q, 2, J)
