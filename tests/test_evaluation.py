@@ -221,3 +221,20 @@ def test_cli_bad_scenario_names_file_and_field(tmp_path):
     with pytest.raises(InputError) as err:
         _cli(["evaluate", str(scen), "--out", str(tmp_path / "r"), "--no-progress"])
     assert str(scen) in str(err.value) and err.value.field == "evaluation.effort.samples"
+
+
+def test_coverage_does_not_depend_on_allocator_order(tmp_path):
+    """Every allocator is measured on the same samples, whatever its place in the list."""
+    from dataclasses import replace
+
+    from ftsizing.evaluation_study import _task, load_evaluation
+
+    cfg = load_evaluation(_mini_scenario(tmp_path))
+    rev = replace(cfg, allocators=tuple(reversed(cfg.allocators)))
+    key = ("axes", "allocator")
+    a = {tuple(r[k] for k in key): r for r in _task(cfg, 30.8667, 1)}
+    b = {tuple(r[k] for k in key): r for r in _task(rev, 30.8667, 1)}
+    assert a.keys() == b.keys()
+    for k in a:
+        assert a[k]["coverage_exact"] == b[k]["coverage_exact"], k
+        assert a[k]["coverage_paper"] == b[k]["coverage_paper"], k

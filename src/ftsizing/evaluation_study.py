@@ -192,10 +192,14 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
     B6 = B6 * H
     st = cfg.settings
     rows = []
-    for axes in cfg.axes:
+    for ai, axes in enumerate(cfg.axes):
         B = B6[axis_rows(axes)]
         Z = Zonotope(B, lo, hi)
-        rng = np.random.default_rng([st.coverage.seed, case, round(speed * 1000)])
+        rng = np.random.default_rng([st.coverage.seed, case, round(speed * 1000), ai])
+        # one seed per coverage method, the same for every allocator: all of them are
+        # measured on the same samples, whatever their order in the scenario
+        seeds = {mt: int(s) for mt, s in zip(st.coverage.methods,
+                                              rng.integers(2**31, size=len(st.coverage.methods)))}
         C = sample_uniform(Z, st.effort.samples, rng) if Z.dim else np.zeros((0, B.shape[0]))
         live = (hi - lo > 0) & np.any(B != 0, axis=0)
         base = {"speed_m_s": speed, "axes": axes, "case": label, "dim": Z.dim,
@@ -211,7 +215,7 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
                                      rtol_v=st.coverage.rtol_v, candidates=st.coverage.candidates,
                                      directions=st.coverage.directions,
                                      bisection_steps=st.coverage.bisection_steps,
-                                     seed=int(rng.integers(2**31)))
+                                     seed=seeds[method])
                 row[f"coverage_{method}"] = r.fraction
                 if method == "paper":
                     row["vertices_reproduced"] = r.vertices_reproduced
