@@ -238,3 +238,29 @@ def test_coverage_does_not_depend_on_allocator_order(tmp_path):
     for k in a:
         assert a[k]["coverage_exact"] == b[k]["coverage_exact"], k
         assert a[k]["coverage_paper"] == b[k]["coverage_paper"], k
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ("timing: {solves: 3}", "timing: {solves: 3}\n  allocator_options: {direct_allocation: {foo: 1}}",
+     "evaluation.allocator_options.direct_allocation"),
+    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {hull_case: nope}",
+     "evaluation.figures.hull_case"),
+    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {effort_case: nope}",
+     "evaluation.figures.effort_case"),
+    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {speeds_m_s: [12345]}",
+     "evaluation.figures.speeds_m_s"),
+])
+def test_scenario_settings_checked_on_load(tmp_path, old, new, field):
+    from ftsizing.evaluation_study import load_evaluation
+
+    path = _mini_scenario(tmp_path, **{old: new})
+    with pytest.raises(InputError) as err:
+        load_evaluation(path)
+    assert err.value.field == field and err.value.source == str(path)
+
+
+def test_unknown_allocator_option_is_named():
+    rng = np.random.default_rng(0)
+    B = rng.normal(size=(3, 6))
+    with pytest.raises(InputError, match="pseudoinverse has no option 'foo'"):
+        coverage(B, -np.ones(6), np.ones(6), "pseudoinverse", options={"foo": 1})

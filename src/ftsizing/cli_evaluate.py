@@ -67,11 +67,7 @@ def evaluate_command(args) -> int:
         from ftsizing.plots.evaluation import save_evaluation_figures
 
         figs = cfg.settings.figures
-        H = dict(cfg.cases).get(figs.hull_case) if figs.hull_case else None
-        if figs.hull_case and H is None:
-            raise InputError(f"hull_case {figs.hull_case!r} is not a case of the scenario "
-                             f"{[c for c, _ in cfg.cases]}", source=cfg.source,
-                             field="evaluation.figures.hull_case")
+        H = dict(cfg.cases).get(figs.hull_case) if figs.hull_case else None  # checked on load
         effort_cases = ["nominal", figs.effort_case] if figs.effort_case else None
         save_evaluation_figures(table, cfg.vehicle, out / "figures", speeds=figs.speeds_m_s,
                                 hull_case=figs.hull_case, hull_H=H, formats=figs.formats,

@@ -134,10 +134,14 @@ def load_evaluation(study) -> EvaluationConfig:
             get_allocator(n)
         except InputError as exc:
             raise InputError(exc.reason, source=src, field=f"evaluation.allocators[{i}]") from None
-    for n in cfg.allocator_options:
+    for n, opts in cfg.allocator_options.items():
         if n not in names:
             raise InputError(f"options for {n!r}, which is not among the allocators {names}",
                              source=src, field="evaluation.allocator_options")
+        try:
+            get_allocator(n).check_options(opts)
+        except InputError as exc:
+            raise InputError(exc.reason, source=src, field=f"evaluation.allocator_options.{n}") from None
     cases = [("nominal", np.ones(veh.m))]
     for e in study.entries:
         bad = [f for f in e.case.failures if f.mode != "loss"]
@@ -145,11 +149,23 @@ def load_evaluation(study) -> EvaluationConfig:
             raise InputError(f"{e.case}: the evaluation models loss of effectiveness only "
                              "(B_f = B Λ), not lock-in-place", source=src, field="failures")
         cases.append((_case_label(e), e.case.H(veh)))
+    _check_figures(cfg.figures, veh, [label for label, _ in cases], src)
     return EvaluationConfig(study.name, veh, tuple(speeds), tuple(cases), tuple(cfg.axes),
                             tuple(names), dict(cfg.allocator_options), cfg, src)
 
 
-def _speeds(veh, spec, src) -> list[float]:
+def _check_figures(figs: _Figures, veh, labels: list[str], src) -> None:
+    """Figure settings are checked on load, not after the sweep."""
+    for key in ("hull_case", "effort_case"):
+        label = getattr(figs, key)
+        if label is not None and label not in labels:
+            raise InputError(f"{label!r} is not a case of the scenario {labels}", source=src,
+                             field=f"evaluation.figures.{key}")
+    if figs.speeds_m_s:
+        _speeds(veh, figs.speeds_m_s, src, field="evaluation.figures.speeds_m_s")
+
+
+def _speeds(veh, spec, src, field: str = "evaluation.speeds_m_s") -> list[float]:
     table = getattr(veh, "speeds", None)
     if spec == "table":
         if table is None:
@@ -160,7 +176,7 @@ def _speeds(veh, spec, src) -> list[float]:
         bad = [s for s in spec if not lo - 1e-3 <= s <= hi + 1e-3]
         if bad:
             raise InputError(f"speeds {bad} outside the table [{lo:g}, {hi:g}] m/s", source=src,
-                             field="evaluation.speeds_m_s")
+                             field=field)
     return [float(s) for s in spec]
 
 

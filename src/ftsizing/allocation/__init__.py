@@ -28,6 +28,7 @@ wls_active_set             WLS by active set (Härkegård)         QP
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 from types import ModuleType
 
@@ -67,16 +68,32 @@ class Allocator:
         """``u = P v`` for a matrix P that depends only on B and the limits."""
         return bool(getattr(self.module, "LINEAR", False))
 
+    @property
+    def options(self) -> tuple[str, ...]:
+        """Names of the keyword options the allocator takes."""
+        params = inspect.signature(self.module.allocate_many).parameters.values()
+        return tuple(p.name for p in params if p.kind is inspect.Parameter.KEYWORD_ONLY)
+
+    def check_options(self, options: dict, field: str = "options") -> None:
+        """Unknown option names raise InputError listing the ones the allocator takes."""
+        unknown = sorted(set(options) - set(self.options))
+        if unknown:
+            raise InputError(f"{self.name} has no option {', '.join(map(repr, unknown))}; "
+                             f"it takes {', '.join(self.options)}", field=field)
+
     def allocate(self, B, lower, upper, v, **options) -> AllocationResult:
+        self.check_options(options)
         return self.module.allocate(B, lower, upper, v, **options)
 
     def allocate_many(self, B, lower, upper, V, **options) -> AllocationBatch:
+        self.check_options(options)
         return self.module.allocate_many(B, lower, upper, V, **options)
 
     def matrix(self, B, lower, upper, **options):
         """The allocator matrix P (linear allocators only)."""
         if not self.linear:
             raise InputError(f"{self.name} is not a linear allocator", field="allocator")
+        self.check_options(options)
         unused = ("clip", "u_pref", "rtol_u", "rtol_v")
         options = {k: v for k, v in options.items() if k not in unused}
         return self.module.matrix(B, lower, upper, **options)
