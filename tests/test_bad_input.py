@@ -149,3 +149,28 @@ def test_outputs_never_overwritten(tmp_path, capsys):
     assert main(["assess", "du2015_hexacopter", "--json", str(out)]) == 2
     assert out.read_text(encoding="utf-8") == "mine"
     assert "--force" in capsys.readouterr().err
+
+
+def test_public_functions_name_the_bad_argument(hybrid):
+    assert fts.assess("hybrid_fw_vtol", "rho1:loss").vehicle == "hybrid_fw_vtol"  # a name works
+    cases = [
+        (lambda: fts.assess(42, "rho1:loss"), "vehicle"),
+        (lambda: fts.assess(hybrid, "rho1:loss", alpha_min="x", rho_ref=1.0), "alpha_min"),
+        (lambda: fts.assess(hybrid, "rho1:loss", k_cap=0.5), "k_cap"),
+        (lambda: fts.trim_case(hybrid, "rho9:loss"), "failure"),
+        (lambda: hybrid.with_u0([1.0, 2.0]), "u0_full"),
+        (lambda: hybrid.scaled({"rho1": "x"}), "K"),
+        (lambda: fts.enumerate_cases(hybrid, orders=[0]), "orders"),
+        (lambda: fts.enumerate_cases(hybrid, modes=["lok"]), "modes"),
+    ]
+    for call, field in cases:
+        with pytest.raises(fts.InputError) as err:
+            call()
+        assert err.value.field == field, (field, str(err.value))
+
+
+def test_enumerate_order_zero_in_a_scenario(tmp_path):
+    p = _scenario(tmp_path, "name: s\nvehicle: hybrid_fw_vtol\n"
+                            "failures: [{enumerate: {orders: [0]}}]\n")
+    with pytest.raises(fts.InputError, match=r"failures\[0\]\.enumerate\.orders"):
+        fts.load_scenario(p)

@@ -80,9 +80,13 @@ def test_effort_definitions():
     assert e["effort_commands"] == 300
     assert e["effort"] == pytest.approx(np.mean(np.abs(U) / (hi - lo)))
     assert e["effort_paper"] == pytest.approx(np.mean((U.mean(axis=0) - lo) / (hi - lo)))
-    # minimum-norm allocations spend no more L2 effort than direct allocation's scaled boundary
+    # inside Φ the sign-preserving QP is the weighted minimum-norm allocation (weights
+    # 1/(upper − lower)): command by command it spends no more weighted L2 effort than DA
     s = control_effort(B, lo, hi, "sign_preserving", C)
     assert s["effort_commands"] == 300
+    Usp = get_allocator("sign_preserving").allocate_many(B, lo, hi, C).U
+    norm = lambda U: np.linalg.norm(U / (hi - lo), axis=1)  # noqa: E731
+    assert np.all(norm(Usp) <= norm(U) + 1e-7)
     t = solve_times(B, lo, hi, "mixed_l1", C[:20], solves=5)
     assert t["time_solves"] == 5 and 0 < t["time_median_s"] < 1 and t["time_batch_s"] > 0
 

@@ -17,7 +17,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from ftsizing.authority import max_xacai, pbh_rank, xacai
+from ftsizing.checks import as_float, as_vehicle
+from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase, failure_state_matrix
 from ftsizing.results import ResultTable
 from ftsizing.trim import trim_case
@@ -55,6 +59,8 @@ class Assessment:
         The verdict.
     variants : int
         Concrete cases behind a symbolic one.
+    max_status : str
+        Status of the LP behind ``max_xacai`` (``optimal``, ``rank deficient``, or its failure).
     """
 
     vehicle: str
@@ -71,6 +77,7 @@ class Assessment:
     trim_residual: float
     controllable: bool
     variants: int = 1
+    max_status: str = "optimal"
 
     @property
     def binding_face(self) -> tuple[str, ...]:
@@ -89,11 +96,15 @@ class Assessment:
             "rank": self.rank, "rank_full": self.rank_full, "rank_margin": self.rank_margin,
             "controllable": self.controllable, "K_authority": self.K_authority,
             "delta0": self.delta0, "trim_residual": self.trim_residual, "variants": self.variants,
+            "max_xacai_status": self.max_status,
         }
 
 
 def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) -> Assessment:
     fs = case.failed_system(vehicle)
+    if fs.Bl.shape[1] < vehicle.n - 1:
+        raise InputError(f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
+                         f"{vehicle.n - 1} an authority index needs", field="failure")
     idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
     best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
                      frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
@@ -103,10 +114,12 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) ->
     rank = pbh_rank(A_prime, vehicle.B @ fs.Bf_full, tol=rank_tol)
     names = fs.names
 
-    ok = best.value > 0 if required <= 0 else best.value >= required
+    # an LP that did not solve (status in the row) can prove nothing: -inf, not controllable
+    reached = best.value if np.isfinite(best.value) else -np.inf
+    ok = reached > 0 if required <= 0 else reached >= required
     return Assessment(
         vehicle=vehicle.name, failure=case, xacai=idx.value,
-        binding=tuple(names[i] for i in idx.binding), max_xacai=best.value,
+        binding=tuple(names[i] for i in idx.binding), max_xacai=reached, max_status=best.status,
         K_authority=dict(zip(names, best.K.tolist())), required=required, rank=rank.rank,
         rank_full=rank.full, rank_margin=rank.margin, delta0=dict(zip(vehicle.names, tr.delta.tolist())),
         trim_residual=tr.residual, controllable=bool(rank.full and ok))
@@ -125,8 +138,11 @@ def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alp
     alpha_min, rho_ref : float
         The verdict needs max XACAI ≥ alpha_min · rho_ref; without ρ_ref, > 0.
     """
+    vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
-    required = 0.0 if rho_ref is None else alpha_min * rho_ref
+    k_cap = as_float(k_cap, "k_cap", low=1.0)
+    alpha_min = as_float(alpha_min, "alpha_min", low=0.0)
+    required = 0.0 if rho_ref is None else alpha_min * as_float(rho_ref, "rho_ref", low=0.0)
     results = [_assess_concrete(vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate,
                                 rank_tol=rank_tol) for c in case.variants(vehicle)]
     worst = min(results, key=lambda a: (a.controllable, a.max_xacai, a.xacai))

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linprog
 
+from ftsizing.checks import as_matrix, as_vector
 from ftsizing.errors import InputError
 from ftsizing.facets import RANK_TOL, SubsetGeometry, circle_min, sphere_min, subset_geometry
 
@@ -49,46 +50,20 @@ ZERO_TOL = 1e-9
 
 
 # ------------------------------------------------------------------ validation
-def _as_matrix(B, name: str) -> np.ndarray:
-    try:
-        B = np.asarray(B, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"expected a numeric matrix, got {type(B).__name__}", field=name) from None
-    if B.ndim != 2:
-        raise InputError(f"expected a 2-D matrix (n_axes, m), got shape {B.shape}", field=name)
-    if not np.all(np.isfinite(B)):
-        raise InputError("contains NaN or inf", field=name)
-    return B
-
-
-def _as_vector(v, size: int, name: str) -> np.ndarray:
-    try:
-        v = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"expected {size} numbers", field=name) from None
-    if v.ndim == 0:
-        v = np.full(size, float(v))
-    if v.shape != (size,):
-        raise InputError(f"expected shape ({size},), got {v.shape}", field=name)
-    if not np.all(np.isfinite(v)):
-        raise InputError("contains NaN or inf", field=name)
-    return v
-
-
 def _check_problem(Bl, Bnl, lower, upper, u0):
-    Bl = _as_matrix(Bl, "Bl")
+    Bl = as_matrix(Bl, "Bl")
     n, m = Bl.shape
-    Bnl = np.zeros_like(Bl) if Bnl is None else _as_matrix(Bnl, "Bnl")
+    Bnl = np.zeros_like(Bl) if Bnl is None else as_matrix(Bnl, "Bnl")
     if Bnl.shape != Bl.shape:
         raise InputError(f"expected shape {Bl.shape} like Bl, got {Bnl.shape}", field="Bnl")
-    lower = _as_vector(lower, m, "lower")
-    upper = _as_vector(upper, m, "upper")
+    lower = as_vector(lower, m, "lower")
+    upper = as_vector(upper, m, "upper")
     bad = np.flatnonzero(lower > upper)
     if bad.size:
         i = bad[0]
         raise InputError(f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}",
                          field="lower/upper")
-    u0 = _as_vector(u0, n, "u0")
+    u0 = as_vector(u0, n, "u0")
     if n < 2 or m < n - 1:
         raise InputError(f"need n >= 2 axes and m >= n - 1 effectors, got n={n}, m={m}", field="B")
     return Bl, Bnl, lower, upper, u0
@@ -279,7 +254,7 @@ def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
 
     The XACAI with no even terms; see :func:`xacai` for the parameters.
     """
-    B = _as_matrix(B, "B")
+    B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)
 
 
@@ -327,7 +302,7 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
     """
     Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
     m = Bl.shape[1]
-    k_cap = _as_vector(k_cap, m, "k_cap")
+    k_cap = as_vector(k_cap, m, "k_cap")
     if np.any(k_cap < 1):
         raise InputError("sizing-factor caps must be >= 1", field="k_cap")
     frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
@@ -413,11 +388,11 @@ def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
     cruise model (σ_min/σ_max ≈ 1e-12), so rank is decided here, at every
     eigenvalue of A, on [A − λI, B]. ``tol`` is relative to ‖[A B]‖₂.
     """
-    A = _as_matrix(A, "A")
+    A = as_matrix(A, "A")
     nx = A.shape[0]
     if A.shape != (nx, nx):
         raise InputError(f"expected a square state matrix, got {A.shape}", field="A")
-    B = _as_matrix(B, "B") if np.size(B) else np.zeros((nx, 0))
+    B = as_matrix(B, "B") if np.size(B) else np.zeros((nx, 0))
     if B.shape[0] != nx:
         raise InputError(f"expected {nx} rows like A, got {B.shape}", field="B")
     norm = max(np.linalg.norm(np.hstack([A, B]), 2), 1e-300)
@@ -433,7 +408,7 @@ def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
 
 def ctrb(A, B) -> np.ndarray:
     """Kalman controllability matrix [B, AB, ..., A^{n-1}B] (matrix powers, not element-wise)."""
-    A = _as_matrix(A, "A")
+    A = as_matrix(A, "A")
     B = np.asarray(B, dtype=float).reshape(A.shape[0], -1)
     blocks = [B]
     for _ in range(A.shape[0] - 1):

@@ -241,7 +241,10 @@ class FailureCase:
         """Revised nominal effort u0' = u0 - Bf (I - H) δ0' (eq 16).
 
         Lost effectors produce nothing at trim, so only the locked surfaces' efforts
-        (even terms included) move into the demand.
+        (even terms included) move into the demand. For a partial loss this drops
+        eq 16's (1 − η_i) Bf δ0'_i term: the remaining fraction of that effector is
+        re-trimmed with the others instead of keeping its nominal share (exact when
+        its nominal input is zero, as for the surfaces in cruise).
         """
         u0 = vehicle.u0_full if full else vehicle.u0
         return u0 - self.locked_effort(vehicle, full=full)
@@ -281,7 +284,9 @@ def failure_state_matrix(vehicle, case: FailureCase, delta0: np.ndarray) -> np.n
     """A' = A + (2/u_b0) [B Bf δ0', 0_{9×8}] (eq 17-18, 77-80).
 
     ``Bf δ0'`` is the effort of every effector at the revised trim, even terms
-    included (locked surfaces at their lock, lost effectors at zero). In hover
+    included (locked surfaces at their lock, lost effectors at zero). As the
+    paper does ("generalizing to all effectors", eq 77), the 2/u_b0 airspeed
+    dependence derived for surfaces (eq 69-76) is applied to rotors too. In hover
     (u_b0 = 0) the effort does not scale with airspeed and A' = A.
     """
     if vehicle.flight.u_b0 <= 0:
@@ -308,6 +313,13 @@ def enumerate_cases(vehicle, *, modes: Sequence[str] = ("loss",), orders: Iterab
     :meth:`FailureCase.variants`). Only surfaces lock in place unless ``kinds``
     says otherwise. Combinations mix modes: an aileron lock with a rotor loss.
     """
+    bad_modes = sorted(set(modes) - {"loss", "lock"})
+    if bad_modes:
+        raise InputError(f"unknown failure modes {bad_modes}; expected 'loss' and/or 'lock'",
+                         field="modes")
+    orders = list(orders)
+    if any(not isinstance(k, (int, np.integer)) or k < 1 for k in orders):
+        raise InputError(f"expected failure orders >= 1, got {orders}", field="orders")
     names = list(effectors) if effectors is not None else list(vehicle.names)
     for n in names:
         vehicle.index(n)

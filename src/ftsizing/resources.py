@@ -93,7 +93,8 @@ def validate(model: type[BaseModel], data, source: str | Path | None, prefix: st
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        err = exc.errors()[0]
+        # with a union (a string or a mapping), the deepest error is the one the user meant
+        err = max(exc.errors(), key=lambda e: len(_loc(e["loc"])))
         field = ".".join(p for p in (prefix, _loc(err["loc"])) if p) or None
         msg = err["msg"].removeprefix("Value error, ")
         if err["type"] == "missing":

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
@@ -59,7 +59,7 @@ class _Requirement(_Strict):
 
 class _Enumerate(_Strict):
     modes: list[Literal["loss", "lock"]] = ["loss"]
-    orders: list[int] = [1, 2]
+    orders: list[Annotated[int, Field(ge=1)]] = [1, 2]
     effectors: list[str] | None = None
     kinds: list[Literal["surface", "rotor"]] | None = None
 

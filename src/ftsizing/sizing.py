@@ -48,6 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftsizing.authority import _geometry, acai, xacai
+from ftsizing.checks import as_float, as_vehicle
 from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase
 from ftsizing.sizing_exact import solve_exact
@@ -256,26 +257,16 @@ def _caps(vehicle, k_caps) -> np.ndarray:
     return caps
 
 
-def _number(value, name: str, *, low: float = -np.inf, strict: bool = False) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"expected a number, got {value!r}", field=name) from None
-    if not np.isfinite(x) or x < low or (strict and x <= low):
-        raise InputError(f"expected a finite number {'>' if strict else '>='} {low:g}, got {value!r}",
-                         field=name)
-    return x
-
-
 def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min",
          index="xacai") -> _Bound:
     """Validate the inputs of :func:`size_case` and bind the case to the vehicle."""
+    vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
     if case.is_symbolic:
         raise InputError(f"failure {str(case)!r} has a symbolic lock bound; size each of "
                          "case.variants(vehicle)", field="failure")
-    alpha = _number(alpha, "alpha", low=0.0)
-    rho_ref = _number(rho_ref, "rho_ref")
+    alpha = as_float(alpha, "alpha", low=0.0)
+    rho_ref = as_float(rho_ref, "rho_ref")
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
     fs = case.failed_system(vehicle)
@@ -345,8 +336,8 @@ def check_weights(lam, eps, mode):
     """Validate λ, ε and the mode (shared with the baseline)."""
     if mode not in ("weighted", "lexicographic"):
         raise InputError(f"expected 'weighted' or 'lexicographic', got {mode!r}", field="mode")
-    lam = _number(lam, "lam", low=0.0, strict=mode == "weighted")
-    eps = _number(eps, "eps", low=0.0, strict=mode == "weighted")
+    lam = as_float(lam, "lam", low=0.0, strict=mode == "weighted")
+    eps = as_float(eps, "eps", low=0.0, strict=mode == "weighted")
     return lam, eps
 
 
@@ -409,7 +400,7 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     lam, eps = check_weights(lam, eps, mode)
     b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
              degenerate=degenerate, index=index)
-    tol_abs = _number(tol, "tol", low=0.0) * max(1.0, abs(b.required))
+    tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
     sol, status, reason, stats = solve_exact(b, mode, lam, eps, tol_abs)
     meta = {"method": "exact", "mode": mode, **stats}
     if sol is None:

@@ -18,7 +18,9 @@ import numpy as np
 from scipy.optimize import lsq_linear, minimize
 
 from ftsizing.authority import _check_problem
+from ftsizing.checks import as_vector, as_vehicle
 from ftsizing.errors import InputError
+from ftsizing.failures import FailureCase
 
 __all__ = ["TrimResult", "trim", "trim_case", "trim_multistart"]
 
@@ -138,6 +140,10 @@ def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None) -> TrimResult:
     locked ones sit at their lock position and the lost ones at zero, so the
     returned δ0' is the full input vector that eq 18 needs.
     """
+    vehicle = as_vehicle(vehicle)
+    case = FailureCase.parse(case).check(vehicle)
+    if K is not None:
+        K = as_vector(K, vehicle.m, "K")
     fs = case.failed_system(vehicle, K)
     sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam)
     delta = case.locked_inputs(vehicle)

@@ -275,8 +275,11 @@ class Vehicle:
             unknown = set(K) - set(self.names)
             if unknown:
                 raise InputError(f"unknown effectors {sorted(unknown)}", field="K")
-            K = [float(K.get(n, 1.0)) for n in self.names]
-        K = np.asarray(K, dtype=float)
+            K = [K.get(n, 1.0) for n in self.names]
+        try:
+            K = np.asarray(K, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"expected {self.m} sizing factors, got {K!r}", field="K") from None
         if K.shape != (self.m,) or not np.all(np.isfinite(K)) or np.any(K <= 0):
             raise InputError(f"expected {self.m} positive finite sizing factors, got {K!r}", field="K")
         return replace(self, effectors=tuple(e.scaled(k) for e, k in zip(self.effectors, K)))
@@ -286,7 +289,10 @@ class Vehicle:
         return replace(self, authority_axes=tuple(axes))
 
     def with_u0(self, u0_full: np.ndarray) -> Vehicle:
-        return replace(self, u0_full=np.asarray(u0_full, dtype=float))
+        """The vehicle with the nominal effort ``u0_full`` on X Y Z L M N."""
+        from ftsizing.checks import as_vector
+
+        return replace(self, u0_full=as_vector(u0_full, 6, "u0_full"))
 
     def __repr__(self) -> str:  # numpy arrays make the dataclass repr unreadable
         return (f"Vehicle({self.name!r}, m={self.m}, axes={list(self.authority_axes)}, "
