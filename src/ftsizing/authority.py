@@ -125,6 +125,17 @@ def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
     return _Geometry(sub, W, F, half, centre, full_rank)
 
 
+def direction_rows(geo, Bl, Bnl, Z, comp):
+    """(W, F) of facet pairs with unit normals Z (rows), own columns excluded by ``comp``.
+
+    d(K) = W·K − |F·K − Zᵀu0| is then the distance of eq 43 along Z for sizing factors K.
+    """
+    m = Bl.shape[1]
+    W = (np.abs(Z @ Bl) * geo.half[:m] + np.abs(Z @ Bnl) * geo.half[m:]) * comp
+    F = (Z @ Bl) * geo.centre[:m] + (Z @ Bnl) * geo.centre[m:]
+    return W, F
+
+
 def _degenerate_distances(geo, Bl, Bnl, u0, K):
     """d of each degenerate subset (its minimum over the null-space sphere) and the minimiser.
 
@@ -343,10 +354,8 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
                                 K, it, "optimal")
         comp = geo.sub.complement[~geo.regular]
         for j in violated:
-            z = dirs[j]
-            W = (np.abs(z @ Bl) * geo.half[:m] + np.abs(z @ Bnl) * geo.half[m:]) * comp[j]
-            F = (z @ Bl) * geo.centre[:m] + (z @ Bnl) * geo.centre[m:]
-            add(W, F, z @ u0)
+            W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
+            add(W, F, dirs[j] @ u0)
     return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
 
 
@@ -409,7 +418,11 @@ def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
 def ctrb(A, B) -> np.ndarray:
     """Kalman controllability matrix [B, AB, ..., A^{n-1}B] (matrix powers, not element-wise)."""
     A = as_matrix(A, "A")
-    B = np.asarray(B, dtype=float).reshape(A.shape[0], -1)
+    if A.shape[0] != A.shape[1]:
+        raise InputError(f"expected a square state matrix, got {A.shape}", field="A")
+    B = as_matrix(np.reshape(B, (A.shape[0], -1)) if np.size(B) % A.shape[0] == 0 else B, "B")
+    if B.shape[0] != A.shape[0]:
+        raise InputError(f"expected {A.shape[0]} rows like A, got {B.shape}", field="B")
     blocks = [B]
     for _ in range(A.shape[0] - 1):
         blocks.append(A @ blocks[-1])
@@ -418,6 +431,7 @@ def ctrb(A, B) -> np.ndarray:
 
 def kalman_rank(A, B, *, tol: float | None = None) -> tuple[int, float]:
     """Numerical rank of the Kalman matrix and its σ_min/σ_max (for cross-checks)."""
-    s = np.linalg.svd(ctrb(A, B), compute_uv=False)
-    tol = s[0] * max(ctrb(A, B).shape) * np.finfo(float).eps if tol is None else tol * s[0]
+    C = ctrb(A, B)
+    s = np.linalg.svd(C, compute_uv=False)
+    tol = s[0] * max(C.shape) * np.finfo(float).eps if tol is None else tol * s[0]
     return int(np.sum(s > tol)), float(s[min(len(s), np.shape(A)[0]) - 1] / s[0])

@@ -167,7 +167,6 @@ def _radial(Z, alloc, options, rtol_v, directions, steps, rng) -> CoverageResult
     lo = np.where(ok, 1.0, 0.0)  # reproduced fraction of the radius (lower bracket)
     hi = np.ones(directions)
     todo = np.flatnonzero(~ok)
-    hi[todo] = 1.0
     for _ in range(steps if todo.size else 0):
         mid = 0.5 * (lo[todo] + hi[todo])
         s = alloc.allocate_many(Z.B, Z.lower, Z.upper, (mid * R[todo])[:, None] * D[todo],

@@ -32,22 +32,18 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
 from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.attainable import Zonotope, axis_rows
 from ftsizing.errors import InputError
-from ftsizing.resources import validate
+from ftsizing.resources import StrictModel, validate
 from ftsizing.results import ResultTable
 
 __all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Coverage(_Strict):
+class _Coverage(StrictModel):
     methods: list[Literal["paper", "exact"]] = Field(["paper", "exact"], min_length=1)
     candidates: int = Field(2000, ge=0)
     directions: int = Field(500, ge=10)
@@ -56,22 +52,22 @@ class _Coverage(_Strict):
     seed: int = 0
 
 
-class _Effort(_Strict):
+class _Effort(StrictModel):
     samples: int = Field(500, ge=1)
 
 
-class _Timing(_Strict):
+class _Timing(StrictModel):
     solves: int = Field(50, ge=0)
 
 
-class _Figures(_Strict):
+class _Figures(StrictModel):
     speeds_m_s: list[float] = []
     hull_case: str | None = None
     effort_case: str | None = None
     formats: list[Literal["png", "svg"]] = ["png", "svg"]
 
 
-class _Evaluation(_Strict):
+class _Evaluation(StrictModel):
     speeds_m_s: Literal["table"] | list[float] = "table"
     axes: list[Literal["longitudinal", "lateral", "full"]] = Field(["longitudinal", "lateral"],
                                                                      min_length=1)

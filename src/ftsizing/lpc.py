@@ -23,11 +23,11 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from ftsizing.attainable import axis_rows
 from ftsizing.errors import InputError
-from ftsizing.resources import validate
+from ftsizing.resources import StrictModel, validate
 from ftsizing.vehicle import AXES, Effector, FlightCondition, Vehicle
 
 __all__ = ["ScheduledVehicle", "scheduled_vehicle_from_data"]
@@ -37,11 +37,7 @@ _RPM = 2 * math.pi / 60
 _SPEED_TOL = 1e-3
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Schedule(_Strict):
+class _Schedule(StrictModel):
     variable: Literal["airspeed"]
     speeds_m_s: list[float] = Field(min_length=2)
 
@@ -53,7 +49,7 @@ class _Schedule(_Strict):
         return self
 
 
-class _LimitSet(_Strict):
+class _LimitSet(StrictModel):
     lift_rpm: tuple[float, float]
     pusher_rpm: tuple[float, float]
     surface_deg: tuple[float, float]
@@ -67,13 +63,13 @@ class _LimitSet(_Strict):
         return self
 
 
-class _Inertia(_Strict):
+class _Inertia(StrictModel):
     Ixx: float = Field(gt=0)
     Iyy: float = Field(gt=0)
     Izz: float = Field(gt=0)
 
 
-class _Effector(_Strict):
+class _Effector(StrictModel):
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     label: str = ""
     kind: Literal["rotor", "surface"]
@@ -99,7 +95,7 @@ class _Effector(_Strict):
         return self
 
 
-class _ScheduledSpec(_Strict):
+class _ScheduledSpec(StrictModel):
     name: str
     description: str = ""
     source: str = ""

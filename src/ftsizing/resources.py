@@ -12,11 +12,17 @@ from importlib import resources
 from pathlib import Path
 
 import yaml
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel, ConfigDict, ValidationError
 
 from ftsizing.errors import InputError
 
-__all__ = ["bundled_names", "find_resource", "read_yaml", "validate"]
+__all__ = ["StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
+
+class StrictModel(BaseModel):
+    """Base of every file schema: unknown fields are errors (a misspelt unit suffix shows)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
 
 _PACKAGES = {"models": "ftsizing._models", "scenarios": "ftsizing._scenarios"}
 

@@ -23,21 +23,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase, enumerate_cases
-from ftsizing.resources import find_resource, read_yaml, validate
+from ftsizing.resources import StrictModel, find_resource, read_yaml, validate
 from ftsizing.vehicle import Vehicle, load_vehicle
 
 __all__ = ["FailureEntry", "Study", "load_scenario"]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Reference(_Strict):
+class _Reference(StrictModel):
     vehicle: str | None = None
     exclude: list[str] = []
     only: list[str] | None = None
@@ -50,21 +46,21 @@ class _Reference(_Strict):
         return self
 
 
-class _Requirement(_Strict):
+class _Requirement(StrictModel):
     k_cap: float = Field(3.0, ge=1)
     alpha_min: float = Field(0.25, ge=0, le=1)
     degenerate: Literal["min", "skip"] = "min"
     rank_tol: float = Field(1e-8, gt=0)
 
 
-class _Enumerate(_Strict):
+class _Enumerate(StrictModel):
     modes: list[Literal["loss", "lock"]] = ["loss"]
     orders: list[Annotated[int, Field(ge=1)]] = [1, 2]
     effectors: list[str] | None = None
     kinds: list[Literal["surface", "rotor"]] | None = None
 
 
-class _Entry(_Strict):
+class _Entry(StrictModel):
     case: str | None = None
     enumerate: _Enumerate | None = None
     vehicles: list[str] | None = None
@@ -77,7 +73,7 @@ class _Entry(_Strict):
         return self
 
 
-class _Scenario(_Strict):
+class _Scenario(StrictModel):
     name: str
     description: str = ""
     vehicle: str | None = None

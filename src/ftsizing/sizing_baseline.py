@@ -25,10 +25,9 @@ import time
 import numpy as np
 from scipy.optimize import minimize
 
-from ftsizing.authority import _degenerate_distances
+from ftsizing.authority import _degenerate_distances, direction_rows
 from ftsizing.errors import InputError
 from ftsizing.sizing import EPSILON, LAMBDA, bind, check_weights, finish
-from ftsizing.sizing_exact import direction_rows
 from ftsizing.trim import trim
 
 __all__ = ["size_case_multistart"]

@@ -23,10 +23,10 @@ from dataclasses import dataclass
 import daqp
 import numpy as np
 
-from ftsizing.authority import _degenerate_distances, max_xacai
+from ftsizing.authority import _degenerate_distances, direction_rows, max_xacai
 from ftsizing.trim import sign_patterns
 
-__all__ = ["direction_rows", "solve_exact"]
+__all__ = ["solve_exact"]
 
 _MAX_ROUNDS = 200
 _DAQP = {"primal_tol": 1e-10, "iter_limit": 5000}
@@ -34,14 +34,6 @@ _DAQP_PROX = {**_DAQP, "eps_prox": 1e-4}
 
 
 # ------------------------------------------------------- authority constraints
-def direction_rows(geo, Bl, Bnl, Z, comp):
-    """(W, F) of facet pairs with unit normals Z (rows), own columns excluded by ``comp``."""
-    m = Bl.shape[1]
-    W = (np.abs(Z @ Bl) * geo.half[:m] + np.abs(Z @ Bnl) * geo.half[m:]) * comp
-    F = (Z @ Bl) * geo.centre[:m] + (Z @ Bnl) * geo.centre[m:]
-    return W, F
-
-
 def _breakpoint_directions(b):
     """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
     sub = b.geo.sub

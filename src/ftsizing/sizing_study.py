@@ -33,11 +33,11 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import Field, field_validator
 
 from ftsizing.assessment import assess
 from ftsizing.errors import InputError
-from ftsizing.resources import validate
+from ftsizing.resources import StrictModel, validate
 from ftsizing.results import ResultTable, to_jsonable, write_new
 from ftsizing.sizing import EPSILON, LAMBDA, SizingResult, authority_value, size_case
 
@@ -48,16 +48,12 @@ KMAX_TIE = 1e-9
 
 
 # --------------------------------------------------------------- the section
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Case(_Strict):
+class _Case(StrictModel):
     alpha: float = Field(ge=0)
     label: str = ""
 
 
-class SizingSpec(_Strict):
+class SizingSpec(StrictModel):
     """The validated ``sizing:`` section of a scenario (see the module docstring)."""
 
     cases: list[_Case] = Field(min_length=1)

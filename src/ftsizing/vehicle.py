@@ -26,10 +26,10 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from ftsizing.errors import InputError
-from ftsizing.resources import find_resource, read_yaml, validate
+from ftsizing.resources import StrictModel, find_resource, read_yaml, validate
 
 __all__ = [
     "AXES",
@@ -300,17 +300,13 @@ class Vehicle:
 
 
 # ------------------------------------------------------------ file schema (pydantic)
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
 def _finite(v: float) -> float:
     if not math.isfinite(v):
         raise ValueError(f"must be a finite number, got {v}")
     return v
 
 
-class _EffectorSpec(_Strict):
+class _EffectorSpec(StrictModel):
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     label: str = ""
     kind: Literal["surface", "rotor"]
@@ -363,21 +359,21 @@ class _EffectorSpec(_Strict):
         return "-", *self.limits
 
 
-class _InertiaSpec(_Strict):
+class _InertiaSpec(StrictModel):
     Ixx: float = Field(gt=0)
     Iyy: float = Field(gt=0)
     Izz: float = Field(gt=0)
     Ixz: float = 0.0
 
 
-class _FlightSpec(_Strict):
+class _FlightSpec(StrictModel):
     u_b0_m_s: float = Field(ge=0)
     air_density_kg_m3: float = Field(1.225, gt=0)
     theta0_deg: float = 0.0
     g_m_s2: float = Field(9.80665, gt=0)
 
 
-class _NominalEffort(_Strict):
+class _NominalEffort(StrictModel):
     """How u0 is obtained.
 
     ``cruise_drag``: X = ½ ρ S u_b0² C_D0 (the sizing paper's supplemental script);
@@ -400,7 +396,7 @@ class _NominalEffort(_Strict):
         return self
 
 
-class _VehicleSpec(_Strict):
+class _VehicleSpec(StrictModel):
     name: str
     description: str = ""
     source: str = ""

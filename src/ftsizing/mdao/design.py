@@ -40,13 +40,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from ftsizing.errors import InputError
 from ftsizing.failures import FailureCase
 from ftsizing.mdao.calibration import Calibration, calibrate
 from ftsizing.mdao.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
-from ftsizing.resources import validate
+from ftsizing.resources import StrictModel, validate
 from ftsizing.vehicle import Vehicle
 
 __all__ = [
@@ -61,27 +61,23 @@ __all__ = [
 ]
 
 # ------------------------------------------------------------- file schema
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Wing(_Strict):
+class _Wing(StrictModel):
     area_m2: float = Field(gt=0)
     span_m: float | None = Field(None, gt=0, description="default: vehicle extras wing_span_m")
     oswald: float = Field(gt=0, le=1)
 
 
-class _Tails(_Strict):
+class _Tails(StrictModel):
     horizontal_tail_area_m2: float | None = Field(None, gt=0)
     vertical_tail_area_m2: float | None = Field(None, gt=0)
 
 
-class _Arms(_Strict):
+class _Arms(StrictModel):
     x_m: float = Field(ge=0)
     y_m: float = Field(ge=0)
 
 
-class _Design(_Strict):
+class _Design(StrictModel):
     mtow_kg: float | None = Field(None, gt=0)
     thrust_to_weight: dict[str, float] = {}
     wing: _Wing
@@ -90,7 +86,7 @@ class _Design(_Strict):
     rotor_arms: dict[str, _Arms] = {}
 
 
-class _RotorReference(_Strict):
+class _RotorReference(StrictModel):
     """A reference propulsion unit (propeller + motor + ESC) at a reference max thrust."""
 
     max_thrust_N: float = Field(gt=0)
@@ -99,7 +95,7 @@ class _RotorReference(_Strict):
     esc_kg: float = Field(ge=0)
 
 
-class _SurfaceMass(_Strict):
+class _SurfaceMass(StrictModel):
     """Control-surface panel (areal density) and servo (reference servo at a reference area)."""
 
     areal_density_kg_m2: float = Field(ge=0)
@@ -107,19 +103,19 @@ class _SurfaceMass(_Strict):
     servo_area_m2: float = Field(gt=0)
 
 
-class _MassModel(_Strict):
+class _MassModel(StrictModel):
     rotor: _RotorReference
     surface: _SurfaceMass
 
 
-class _Solver(_Strict):
+class _Solver(StrictModel):
     maxiter: int = Field(10, ge=1)
     atol: float = Field(1e-6, gt=0)
     rtol: float = Field(1e-6, gt=0)
     use_aitken: bool = False
 
 
-class _Mdao(_Strict):
+class _Mdao(StrictModel):
     vehicle: str | None = None
     case: int | None = Field(None, ge=1)
     alpha: float | None = Field(None, ge=0)

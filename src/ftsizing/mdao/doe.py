@@ -32,22 +32,18 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.mpi import MPI
 from openmdao.vectors.default_vector import DefaultVector
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from ftsizing.errors import InputError
 from ftsizing.mdao import _base as V
 from ftsizing.mdao.run import _resolve, build_problem
-from ftsizing.resources import validate
+from ftsizing.resources import StrictModel, validate
 from ftsizing.results import ResultTable
 
 __all__ = ["DoeResult", "doe_spec", "read_cases", "run_doe"]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _Variable(_Strict):
+class _Variable(StrictModel):
     name: str
     lower: float
     upper: float
@@ -60,7 +56,7 @@ class _Variable(_Strict):
         return self
 
 
-class DoeSpec(_Strict):
+class DoeSpec(StrictModel):
     """The validated ``doe:`` section (see the module docstring)."""
 
     generator: Literal["full_factorial", "lhs"] = "full_factorial"
