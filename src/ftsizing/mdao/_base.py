@@ -64,6 +64,20 @@ class ScenarioOptions:
             self._ft_setup = load_setup(self.options["scenario"])
         return self._ft_setup
 
+    def add_vehicle_inputs(self) -> None:
+        """Declare the linear model the effectiveness box produces: B_l, B_nl, limits, u0."""
+        veh, m = self.su.vehicle, self.su.layout.m
+        self.add_input(BL, val=np.zeros((6, m)))
+        self.add_input(BNL, val=np.zeros((6, m)))
+        self.add_input(LOWER, val=veh.lower)
+        self.add_input(UPPER, val=veh.upper)
+        self.add_input(U0, val=veh.u0_full)
+
+    def vehicle_from_inputs(self, inputs, mass=None):
+        """The scenario's vehicle with the inputs of :meth:`add_vehicle_inputs` (and mass)."""
+        return vehicle_from_arrays(self.su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER],
+                                   inputs[UPPER], inputs[U0], mass=mass)
+
 
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):
     """``template`` with the effectiveness, limits, nominal effort (and mass) given as arrays.

@@ -29,13 +29,10 @@ from ftsizing.mdao._base import (
     BNL,
     DELTA_CASES,
     K_CASES,
-    LOWER,
     MTOW,
     SOLVED,
     U0,
-    UPPER,
     ScenarioOptions,
-    vehicle_from_arrays,
 )
 from ftsizing.trim import trim_case
 
@@ -63,11 +60,7 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         m, p = su.layout.m, su.p
         self.add_input(MTOW, val=su.design[MTOW], units="kg")
-        self.add_input(BL, val=np.zeros((6, m)))
-        self.add_input(BNL, val=np.zeros((6, m)))
-        self.add_input(LOWER, val=su.vehicle.lower)
-        self.add_input(UPPER, val=su.vehicle.upper)
-        self.add_input(U0, val=su.vehicle.u0_full)
+        self.add_vehicle_inputs()
         self.add_input(K_CASES, val=np.ones((p, m)))
         self.add_input(DELTA_CASES, val=np.zeros((p, m)))
         self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
@@ -82,8 +75,7 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
-        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
-                                  inputs[U0], mass=inputs[MTOW])
+        veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
         for j, case in enumerate(su.cases):
             solved = inputs[SOLVED][j] > 0.5

@@ -22,15 +22,12 @@ from ftsizing.mdao._base import (
     BNL,
     DELTA_CASES,
     K_CASES,
-    LOWER,
     RHO_REF,
     SIZABLE,
     SOLVED,
     STATUS,
     U0,
-    UPPER,
     ScenarioOptions,
-    vehicle_from_arrays,
 )
 from ftsizing.sizing import size_case
 
@@ -72,11 +69,7 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
     def setup(self):
         su = self.su
         m, p = su.layout.m, su.p
-        self.add_input(BL, val=np.zeros((6, m)))
-        self.add_input(BNL, val=np.zeros((6, m)))
-        self.add_input(LOWER, val=su.vehicle.lower)
-        self.add_input(UPPER, val=su.vehicle.upper)
-        self.add_input(U0, val=su.vehicle.u0_full)
+        self.add_vehicle_inputs()
         self.add_input(RHO_REF, val=1.0)
         self.add_discrete_input(SIZABLE, val=[True] * p)
         self.add_output(K_CASES, val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
@@ -91,8 +84,7 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
-        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
-                                  inputs[U0])
+        veh = self.vehicle_from_inputs(inputs)
         results = size_cases(su, veh, float(inputs[RHO_REF][0]), discrete_inputs[SIZABLE])
         K = np.ones((su.p, su.layout.m))
         delta = np.zeros((su.p, su.layout.m))

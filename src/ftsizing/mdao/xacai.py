@@ -30,13 +30,10 @@ from ftsizing.authority import max_xacai, xacai
 from ftsizing.mdao._base import (
     BL,
     BNL,
-    LOWER,
     RHO_REF,
     SIZABLE,
     U0,
-    UPPER,
     ScenarioOptions,
-    vehicle_from_arrays,
 )
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
@@ -74,12 +71,8 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
 
     def setup(self):
         su = self.su
-        m, p = su.layout.m, su.p
-        self.add_input(BL, val=np.zeros((6, m)))
-        self.add_input(BNL, val=np.zeros((6, m)))
-        self.add_input(LOWER, val=su.vehicle.lower)
-        self.add_input(UPPER, val=su.vehicle.upper)
-        self.add_input(U0, val=su.vehicle.u0_full)
+        p = su.p
+        self.add_vehicle_inputs()
         self.add_output(RHO_REF, val=1.0, desc="reference XACAI rho_ref (eq 51)")
         self.add_output(REQUIRED, val=1.0, desc="alpha * rho_ref (eq 51)")
         self.add_output(AS_SIZED, val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
@@ -92,8 +85,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
-        veh = vehicle_from_arrays(su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER], inputs[UPPER],
-                                  inputs[U0])
+        veh = self.vehicle_from_inputs(inputs)
         rho = reference_index(su, veh)
         required = su.alpha * rho
         now, best = np.zeros(su.p), np.zeros(su.p)
