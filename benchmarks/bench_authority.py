@@ -6,7 +6,8 @@ Prints, measured in this one run:
    ``xacai_per_subset_loop`` (benchmarks/baselines.py: one scipy ``null_space``
    per subset in a Python loop, the way the sizing paper's script does it; its
    degenerate subsets sampled on 2000 points of their null-space circle). Target:
-   ≥ 200× faster.
+   ≥ 200× faster. ``xacai`` runs the compiled pass (xacai_kernel.py); the array
+   code it is tested against (authority._xacai_arrays) is timed beside it.
 2. Every failure case of Tables 3 and 4 (scenarios paper_loss_of_effectiveness
    and paper_lock_in_place), verdicts included. Target: < 1 s on 2 cores.
 
@@ -20,6 +21,7 @@ import time
 
 import ftsizing as fts
 from baselines import xacai_per_subset_loop
+from ftsizing.authority import _xacai_arrays
 
 
 def _median_time(fn, repeat: int) -> float:
@@ -34,12 +36,16 @@ def _median_time(fn, repeat: int) -> float:
 def bench_xacai() -> None:
     v = fts.load_vehicle("hybrid_fw_vtol")
     args = (v.Bl, v.Bnl, v.lower, v.upper, v.u0)
-    fast = _median_time(lambda: fts.xacai(*args), 200)
+    fts.xacai(*args)  # compiles the kernel, or loads it from numba's cache
+    fast = _median_time(lambda: fts.xacai(*args), 2000)
+    arrays = _median_time(lambda: _xacai_arrays(*args), 200)
     slow = _median_time(lambda: xacai_per_subset_loop(*args, samples=2000), 20)
     ratio = slow / fast
-    print(f"xacai hybrid (m=10, n=4): {fast * 1e3:.3f} ms; baseline xacai_per_subset_loop "
+    print(f"xacai hybrid (m=10, n=4): {fast * 1e6:.1f} us; baseline xacai_per_subset_loop "
           f"{slow * 1e3:.2f} ms; ratio {ratio:.0f}x (target >= 200x) "
           f"{'OK' if ratio >= 200 else 'MISSED'}")
+    print(f"  array code (the kernel's reference): {arrays * 1e6:.0f} us, ratio to baseline "
+          f"{slow / arrays:.0f}x")
 
 
 def bench_tables() -> None:

@@ -2,10 +2,14 @@
 
 import matplotlib
 import pytest
+from hypothesis import settings
 
 matplotlib.use("Agg")
+# the first xacai in a fresh environment compiles its numba kernel (seconds): no deadlines
+settings.register_profile("ftsizing", deadline=None)
+settings.load_profile("ftsizing")
 
-import ftsizing as fts
+import ftsizing as fts  # noqa: E402
 
 
 @pytest.fixture(scope="session")

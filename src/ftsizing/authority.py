@@ -25,13 +25,22 @@ Conventions that reproduce the sizing paper (see DESIGN.md):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import linprog
 
 from ftsizing.checks import as_matrix, as_vector
 from ftsizing.errors import InputError
-from ftsizing.facets import RANK_TOL, SubsetGeometry, circle_min, sphere_min, subset_geometry
+from ftsizing.facets import (
+    RANK_TOL,
+    SubsetGeometry,
+    _leibniz,
+    circle_min,
+    sphere_min,
+    subset_geometry,
+    subsets,
+)
 
 __all__ = [
     "AuthorityIndex",
@@ -50,20 +59,22 @@ ZERO_TOL = 1e-9
 
 
 # ------------------------------------------------------------------ validation
-def _check_problem(Bl, Bnl, lower, upper, u0):
-    Bl = as_matrix(Bl, "Bl")
+def _check_problem(Bl, Bnl, lower, upper, u0, *, values: bool = True):
+    """The problem as float arrays of matching shapes; ``values=False`` leaves the
+    finiteness and limit-order checks to the caller (the compiled kernel does them)."""
+    Bl = as_matrix(Bl, "Bl", finite=values)
     n, m = Bl.shape
-    Bnl = np.zeros_like(Bl) if Bnl is None else as_matrix(Bnl, "Bnl")
+    Bnl = np.zeros_like(Bl) if Bnl is None else as_matrix(Bnl, "Bnl", finite=values)
     if Bnl.shape != Bl.shape:
         raise InputError(f"expected shape {Bl.shape} like Bl, got {Bnl.shape}", field="Bnl")
-    lower = as_vector(lower, m, "lower")
-    upper = as_vector(upper, m, "upper")
-    bad = np.flatnonzero(lower > upper)
-    if bad.size:
+    lower = as_vector(lower, m, "lower", finite=values)
+    upper = as_vector(upper, m, "upper", finite=values)
+    bad = np.flatnonzero(lower > upper) if values else ()
+    if len(bad):
         i = bad[0]
         raise InputError(f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}",
                          field="lower/upper")
-    u0 = as_vector(u0, n, "u0")
+    u0 = as_vector(u0, n, "u0", finite=values)
     if n < 2 or m < n - 1:
         raise InputError(f"need n >= 2 axes and m >= n - 1 effectors, got n={n}, m={m}", field="B")
     return Bl, Bnl, lower, upper, u0
@@ -238,9 +249,47 @@ def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityInd
     -------
     AuthorityIndex
     """
-    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
+    problem = _check_problem(Bl, Bnl, lower, upper, u0, values=False)
+    if problem[0].shape[0] <= 5:
+        index = _xacai_compiled(*problem, skip=degenerate == "skip")
+        if index is not None:
+            return index
+    return _xacai_arrays(*_check_problem(*problem), degenerate=degenerate)  # names a NaN
+
+
+def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool) -> AuthorityIndex | None:
+    """:func:`xacai` by the compiled pass of :mod:`ftsizing.xacai_kernel` (n ≤ 5).
+
+    None when the kernel hands back: a non-finite value or reversed limits (the
+    caller's checks name them), or a null space of dimension ≥ 3.
+    """
+    global _kernel
+    if _kernel is None:  # numba is imported on first use, not with the package
+        from ftsizing import xacai_kernel as _kernel
+    n, m = Bl.shape
+    S, R, coef, comp = _kernel_tables(n, m)
+    status, value, k, full_rank, d, regular = _kernel.xacai_kernel(
+        *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip,
+        RANK_TOL, ZERO_TOL)
+    if status != _kernel.OK:
+        return None
+    return AuthorityIndex(value, tuple(S[k].tolist()), d, S, ~regular, full_rank)
+
+
+_kernel = None
+
+
+@lru_cache(maxsize=32)
+def _kernel_tables(n: int, m: int):
+    """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads."""
+    R, coef, onehot = _leibniz(n)
+    return subsets(m, n - 1)[0], R, coef, np.argmax(onehot, axis=1)
+
+
+def _xacai_arrays(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+    """:func:`xacai` by the array code (:func:`_geometry`): the kernel's reference and fallback."""
     geo = _geometry(Bl, Bnl, lower, upper)
     return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, np.ones(Bl.shape[1]), degenerate)
 

@@ -13,21 +13,22 @@ from ftsizing.errors import InputError
 __all__ = ["as_float", "as_matrix", "as_vector", "as_vehicle"]
 
 
-def as_matrix(B, name: str) -> np.ndarray:
-    """A finite 2-D float array, else InputError on ``name``."""
+def as_matrix(B, name: str, *, finite: bool = True) -> np.ndarray:
+    """A finite (unless ``finite=False``) 2-D float array, else InputError on ``name``."""
     try:
         B = np.asarray(B, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"expected a numeric matrix, got {type(B).__name__}", field=name) from None
     if B.ndim != 2:
         raise InputError(f"expected a 2-D matrix (n_axes, m), got shape {B.shape}", field=name)
-    if not np.all(np.isfinite(B)):
+    if finite and not np.isfinite(B).all():
         raise InputError("contains NaN or inf", field=name)
     return B
 
 
-def as_vector(v, size: int, name: str) -> np.ndarray:
-    """A finite float vector of length ``size`` (a scalar is broadcast), else InputError."""
+def as_vector(v, size: int, name: str, *, finite: bool = True) -> np.ndarray:
+    """A finite (unless ``finite=False``) float vector of length ``size`` (a scalar is
+    broadcast), else InputError."""
     try:
         v = np.asarray(v, dtype=float)
     except (TypeError, ValueError):
@@ -36,7 +37,7 @@ def as_vector(v, size: int, name: str) -> np.ndarray:
         v = np.full(size, float(v))
     if v.shape != (size,):
         raise InputError(f"expected shape ({size},), got {v.shape}", field=name)
-    if not np.all(np.isfinite(v)):
+    if finite and not np.isfinite(v).all():
         raise InputError("contains NaN or inf", field=name)
     return v
 

@@ -108,7 +108,8 @@ class SubsetGeometry:
     deg2 : ndarray of int (q2,)
         Their positions among the degenerate subsets.
     Nk : list of (int, ndarray)
-        Position and basis of degenerate subsets with larger null spaces.
+        Position and basis of the other degenerate subsets (null spaces of 3 or
+        more dimensions, or of one near the rank tolerance).
     """
 
     S: np.ndarray
@@ -145,7 +146,9 @@ def subset_geometry(B: np.ndarray) -> SubsetGeometry:
         null_dim = n - rank
         deg2 = np.flatnonzero(null_dim == 2)
         N2 = np.swapaxes(vh[deg2, n - 2:, :], 1, 2)  # (q2, n, 2)
-        Nk = [(int(j), vh[j, rank[j]:, :].T) for j in np.flatnonzero(null_dim > 2)]
+        # a subset the cross product calls degenerate but the SVD finds of rank n-1
+        # (near the tolerance) keeps its one null vector: sphere_min with k = 1
+        Nk = [(int(j), vh[j, rank[j]:, :].T) for j in np.flatnonzero(null_dim != 2)]
     return SubsetGeometry(S, regular, xi, comp, N2, deg2, Nk)
 
 
