@@ -248,6 +248,15 @@ def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityInd
     Returns
     -------
     AuthorityIndex
+
+    Notes
+    -----
+    For n ≤ 5 axes the index comes from one compiled pass over the subsets
+    (:mod:`ftsizing.xacai_kernel`, numba; compiled on the first call in a fresh
+    environment, then cached). The array code of this module computes the same
+    distances, subset by subset, to 1e-10 of the generator scale
+    (tests/test_xacai_kernel.py); it answers for more axes and for null spaces of
+    dimension ≥ 3, and gives ``max_xacai`` and sizing their K-independent geometry.
     """
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")

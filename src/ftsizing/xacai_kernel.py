@@ -10,14 +10,20 @@ subsets, 16 of them degenerate) costs microseconds, not hundreds of them.
 
 Per subset S (columns of Blin = Bl + Bnl, eq 38):
 
-* the normal ξ_S is the generalised cross product of its columns, expanded
-  with the Leibniz tables of :func:`ftsizing.facets._leibniz`; S is regular when
-  ‖ξ_S‖ > RANK_TOL × (Hadamard bound), as in :func:`ftsizing.facets.subset_geometry`;
+* the normal ξ_S is the generalised cross product of its columns (written out
+  through 2×2 minors for n = 4, else the Leibniz tables of
+  :func:`ftsizing.facets._leibniz`); S is regular when ‖ξ_S‖ > RANK_TOL ×
+  (Hadamard bound), as in :func:`ftsizing.facets.subset_geometry`;
 * regular: d_S = Σ_{j∉S} ½(|ξᵀbl_j| Δ_j + |ξᵀbnl_j| Δnl_j) − |ξᵀ(F_c − u0)| (eq 43);
-* degenerate: an orthonormal basis of the null space of S (pivoted Gram-Schmidt,
-  twice, same relative tolerance), and for a 2-D null space the exact minimum of
-  d over its unit circle, by the breakpoint shortcut and, where that is not
-  conclusive, every breakpoint and arc minimiser (see :func:`ftsizing.facets.circle_min`).
+* degenerate: an orthonormal basis of the null space of S (for n = 4 from cross
+  products of its two most independent columns, else pivoted Gram-Schmidt done
+  twice), and for a 2-D null space the exact minimum of d over its unit circle:
+  the breakpoint shortcut and, where that is not conclusive, every breakpoint
+  and arc minimiser (see :func:`ftsizing.facets.circle_min`).
+
+Arrays are indexed element by element inside the loops, never sliced: every
+view would cost a new array's reference counting, and the small helpers are
+inlined for the same reason.
 
 A null space of dimension ≥ 3 returns :data:`ARRAY_PATH` so the caller uses the
 array code, whose :func:`~ftsizing.facets.sphere_min` handles any dimension.
@@ -291,11 +297,6 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
     full_rank : bool
     d : ndarray (p,)
     regular : ndarray of bool (p,)
-
-    Notes
-    -----
-    Arrays are indexed element by element, never sliced, inside the loops: every
-    view would cost the reference counting of a new array.
     """
     n, m = Bl.shape
     p, k = S.shape
