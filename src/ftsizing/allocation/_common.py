@@ -183,6 +183,20 @@ def classify(pb: Problem, U: np.ndarray, solver_status=None, *, rtol_u: float = 
     return AllocationBatch(U, status, success, achieved, error, violation, it, dict(info or {}))
 
 
+def solve_each(pb: Problem, solve, *, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V) -> AllocationBatch:
+    """Allocate the rows of ``pb.V`` one by one and judge them with :func:`classify`.
+
+    ``solve(v)`` returns ``(u, iterations, status)``, ``status`` None when the
+    solver finished (else its own failure, which takes precedence).
+    """
+    U = np.zeros((len(pb.V), pb.m))
+    its = np.zeros(len(pb.V), dtype=int)
+    status = np.full(len(pb.V), None, dtype=object)
+    for i, v in enumerate(pb.V):
+        U[i], its[i], status[i] = solve(v)
+    return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its)
+
+
 def single(batch: AllocationBatch) -> AllocationResult:
     """The only result of a one-command batch."""
     return batch[0]

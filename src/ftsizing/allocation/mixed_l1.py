@@ -39,10 +39,10 @@ from ftsizing.allocation._common import (
     RTOL_U,
     RTOL_V,
     SOLVER_ERROR,
-    classify,
     option_vector,
     prepare,
     single,
+    solve_each,
 )
 from ftsizing.allocation._highs import INF, HighsLP
 from ftsizing.errors import InputError
@@ -71,20 +71,17 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float =
     col_hi = np.r_[np.maximum(pb.upper - up, 0), np.maximum(up - pb.lower, 0), np.full(2 * n, INF)]
     rhs0 = (pb.V[0] - pb.B @ up) / S if len(pb.V) else np.zeros(n)
     lp = HighsLP(cost, A, rhs0, rhs0, col_lo, col_hi)
-    U = np.zeros((len(pb.V), m))
-    status = np.full(len(pb.V), None, dtype=object)
-    its = np.zeros(len(pb.V), dtype=int)
     rows = np.arange(n)
-    for i, v in enumerate(pb.V):
+
+    def solve(v):
         rhs = (v - pb.B @ up) / S
         lp.set_row_bounds(rows, rhs, rhs)
-        x, st, its[i] = lp.solve()
+        x, st, it = lp.solve()
         if x is None:
-            status[i] = NOT_CONVERGED if st == "not_converged" else SOLVER_ERROR
-            U[i] = up
-            continue
-        U[i] = np.clip(up + x[:m] - x[m:2 * m], pb.lower, pb.upper)  # HiGHS' primal tolerance
-    return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its)
+            return up, it, NOT_CONVERGED if st == "not_converged" else SOLVER_ERROR
+        return np.clip(up + x[:m] - x[m:2 * m], pb.lower, pb.upper), it, None  # HiGHS' primal tol
+
+    return solve_each(pb, solve, rtol_u=rtol_u, rtol_v=rtol_v)
 
 
 def allocate(B, lower, upper, v, **options):

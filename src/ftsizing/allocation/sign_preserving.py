@@ -39,10 +39,10 @@ from ftsizing.allocation._common import (
     RTOL_U,
     RTOL_V,
     SOLVER_ERROR,
-    classify,
     option_vector,
     prepare,
     single,
+    solve_each,
 )
 
 __all__ = ["allocate", "allocate_many"]
@@ -112,12 +112,7 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float =
     pb = prepare(B, lower, upper, V, batch=True)
     sc = _Scaled(pb, weights, u_pref, eps)
     settings = {"iter_limit": iter_limit}
-    U = np.zeros((len(pb.V), pb.m))
-    its = np.zeros(len(pb.V), dtype=int)
-    stat = np.full(len(pb.V), None, dtype=object)
-    for i, v in enumerate(pb.V):
-        U[i], its[i], stat[i] = sc.solve(v, settings)
-    return classify(pb, U, stat, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its)
+    return solve_each(pb, lambda v: sc.solve(v, settings), rtol_u=rtol_u, rtol_v=rtol_v)
 
 
 def allocate(B, lower, upper, v, **options):

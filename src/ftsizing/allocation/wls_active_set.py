@@ -32,10 +32,10 @@ from ftsizing.allocation._common import (
     NOT_CONVERGED,
     RTOL_U,
     RTOL_V,
-    classify,
     option_vector,
     prepare,
     single,
+    solve_each,
 )
 
 __all__ = ["allocate", "allocate_many", "wls_active_set"]
@@ -99,16 +99,13 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, gamma: float
     A = np.vstack([np.sqrt(gamma) * Bx, Wx])
     lo, hi = pb.lower / span, pb.upper / span
     x0 = np.clip(np.zeros(pb.m), lo, hi)
-    U = np.zeros((len(pb.V), pb.m))
-    its = np.zeros(len(pb.V), dtype=int)
-    status = np.full(len(pb.V), None, dtype=object)
-    for i, v in enumerate(pb.V):
+
+    def solve(v):
         b = np.r_[np.sqrt(gamma) * v / S, w * ud]
-        x, its[i], ok = wls_active_set(A, b, lo, hi, x0, max_iter=max_iter)
-        U[i] = x * span
-        if not ok:
-            status[i] = NOT_CONVERGED
-    return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its)
+        x, it, ok = wls_active_set(A, b, lo, hi, x0, max_iter=max_iter)
+        return x * span, it, None if ok else NOT_CONVERGED
+
+    return solve_each(pb, solve, rtol_u=rtol_u, rtol_v=rtol_v)
 
 
 def allocate(B, lower, upper, v, **options):
