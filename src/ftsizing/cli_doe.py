@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from ftsizing.errors import InputError
+from ftsizing.rundir import add_out_arguments
 
 __all__ = ["add_parser"]
 
@@ -29,10 +30,8 @@ def add_parser(sub) -> None:
                     "sizing loop; record with SqliteRecorder, summarise and plot from CaseReader. "
                     "Under mpirun the cases are spread over the ranks.")
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
-    p.add_argument("--out", metavar="DIR", help="run directory (default: a fresh one under "
-                                                "./ftsizing-runs/)")
+    add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
-    p.add_argument("--force", action="store_true", help="allow a non-empty --out directory")
     p.set_defaults(func=_doe)
 
 

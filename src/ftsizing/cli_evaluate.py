@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 
 from ftsizing.errors import InputError
-from ftsizing.rundir import check_new_files, check_out, fresh_run_directory
+from ftsizing.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
 __all__ = ["add_parser", "evaluate_command"]
 
@@ -23,14 +23,12 @@ def add_parser(sub) -> None:
                                    "effort and time per solve of each allocator of SCENARIO, "
                                    "over its speeds, nominal and with its faults.")
     p.add_argument("scenario", help="bundled scenario name (e.g. paper_lpc_envelope) or a YAML path")
-    p.add_argument("--out", metavar="DIR",
-                   help="run directory (default: ftsizing-runs/evaluate-<scenario>-<time>)")
+    add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the rows as JSON here")
     p.add_argument("--csv", metavar="FILE", help="also write the rows as CSV here")
     p.add_argument("--workers", type=int, metavar="N", help="processes (default: the scenario's)")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--force", action="store_true", help="overwrite existing outputs")
     p.set_defaults(func=evaluate_command)
 
 

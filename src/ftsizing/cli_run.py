@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 from ftsizing.errors import InputError
-from ftsizing.rundir import DEFAULT_ROOT, fresh_run_directory
+from ftsizing.rundir import add_out_arguments, fresh_run_directory
 
 __all__ = ["add_parser", "run_study"]
 
@@ -40,10 +40,8 @@ def add_parser(sub) -> None:
                     "a summary and write tables, figures and the N2 diagram to a run directory.")
     p.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO,
                    help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
-    p.add_argument("--out", metavar="DIR", help=f"run directory (default: a fresh one under "
-                                                f"./{DEFAULT_ROOT}/)")
+    add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
-    p.add_argument("--force", action="store_true", help="allow a non-empty --out directory")
     p.set_defaults(func=_run)
 
 

@@ -14,7 +14,7 @@ given files, refusing to replace an existing file without ``--force``.
 
 from __future__ import annotations
 
-from ftsizing.rundir import DEFAULT_ROOT, check_new_files, check_out, fresh_run_directory
+from ftsizing.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
 __all__ = ["add_parser"]
 
@@ -30,12 +30,10 @@ def add_parser(sub) -> None:
     p.add_argument("--case", type=int, metavar="N", action="append",
                    help="requirement case to run, 1-based as in Table 5 (repeatable; default all)")
     p.add_argument("--index", choices=["xacai", "acai"], help="override the section's index")
-    p.add_argument("--out", metavar="DIR", help=f"run directory (default: a fresh one under "
-                                                f"./{DEFAULT_ROOT}/)")
+    add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
     p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
-    p.add_argument("--force", action="store_true", help="allow writing over existing outputs")
     p.set_defaults(func=_size)
 
 

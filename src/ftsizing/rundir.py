@@ -12,9 +12,21 @@ from pathlib import Path
 
 from ftsizing.errors import InputError
 
-__all__ = ["DEFAULT_ROOT", "check_new_files", "check_out", "fresh_run_directory"]
+__all__ = ["DEFAULT_ROOT", "add_out_arguments", "check_new_files", "check_out", "fresh_run_directory"]
 
 DEFAULT_ROOT = "ftsizing-runs"
+
+
+def add_out_arguments(parser, *, files: bool = False) -> None:
+    """``--out DIR`` and ``--force`` of a command that writes a run directory.
+
+    ``files``: the command also writes ``--json``/``--csv`` files, which
+    ``--force`` lets it write over too.
+    """
+    parser.add_argument("--out", metavar="DIR",
+                        help=f"run directory (default: a fresh one under ./{DEFAULT_ROOT}/)")
+    also = " and existing --json/--csv files" if files else ""
+    parser.add_argument("--force", action="store_true", help=f"allow a non-empty --out directory{also}")
 
 
 def check_out(out: str | None, force: bool = False) -> None:
