@@ -20,7 +20,7 @@ import time
 import numpy as np
 
 from ftsizing.allocation import direct_allocation
-from ftsizing.attainable import Zonotope
+from ftsizing.allocation.attainable import Zonotope
 
 
 def _best(fn, repeat: int) -> float:
@@ -80,7 +80,7 @@ def bench_6d() -> None:
 
 def bench_envelope(workers: int) -> None:
     from ftsizing import evaluate_allocators
-    from ftsizing.evaluation_study import load_evaluation
+    from ftsizing.allocation.study import load_evaluation
 
     cfg = load_evaluation("paper_lpc_envelope")
     t0 = time.perf_counter()

@@ -6,7 +6,7 @@ Prints, measured in this one run:
    ``xacai_per_subset_loop`` (benchmarks/baselines.py: one scipy ``null_space``
    per subset in a Python loop, the way the sizing paper's script does it; its
    degenerate subsets sampled on 2000 points of their null-space circle). Target:
-   ≥ 200× faster. ``xacai`` runs the compiled pass (xacai_kernel.py); the array
+   ≥ 200× faster. ``xacai`` runs the compiled pass (controllability/kernel.py); the array
    code it is tested against (authority._xacai_arrays) is timed beside it.
 2. Every failure case of Tables 3 and 4 (scenarios paper_loss_of_effectiveness
    and paper_lock_in_place), verdicts included. Target: < 1 s on 2 cores.
@@ -21,7 +21,7 @@ import time
 
 import ftsizing as fts
 from baselines import xacai_per_subset_loop
-from ftsizing.authority import _xacai_arrays
+from ftsizing.controllability.authority import _xacai_arrays
 
 
 def _median_time(fn, repeat: int) -> float:

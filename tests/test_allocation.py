@@ -8,7 +8,7 @@ from scipy.optimize import linprog, lsq_linear
 
 from ftsizing import Zonotope
 from ftsizing.allocation import ALLOCATORS, available_allocators, get_allocator
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 
 NAMES = available_allocators()
 

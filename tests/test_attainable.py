@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 from ftsizing import Zonotope
-from ftsizing.attainable import LinearReproducedSet, afms, generalized_cross
-from ftsizing.errors import InputError
+from ftsizing.allocation.attainable import LinearReproducedSet, afms, generalized_cross
+from ftsizing.io.errors import InputError
 
 
 def _box_image(B, lo, hi):
@@ -157,7 +157,7 @@ def test_linear_reproduced_set_exact_volume():
     L = LinearReproducedSet(B, lo, hi, P)
     # Π = B(box ∩ range Bᵀ): Monte Carlo check of its volume within Φ
     Z = Zonotope(B, lo, hi)
-    from ftsizing.evaluation import sample_uniform
+    from ftsizing.allocation.evaluation import sample_uniform
 
     S = sample_uniform(Z, 40000, rng)
     frac = L.contains(S).mean()

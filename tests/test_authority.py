@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import ftsizing as fts
-from ftsizing.authority import abs_range, ctrb, kalman_rank
+from ftsizing.controllability.authority import abs_range, ctrb, kalman_rank
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from baselines import xacai_per_subset_loop

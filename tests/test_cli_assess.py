@@ -32,7 +32,7 @@ def test_lists(capsys):
 
 
 def test_path_works_as_well_as_name(tmp_path, capsys):
-    from ftsizing.resources import find_resource
+    from ftsizing.io.resources import find_resource
 
     path = find_resource("du2015_hexacopter", "scenarios")
     assert main(["assess", str(path)]) == 0

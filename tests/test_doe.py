@@ -12,7 +12,7 @@ import pytest
 
 import ftsizing as fts
 from ftsizing.cli import main
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 from ftsizing.mdao import run_mdao, setup_from_study
 from ftsizing.mdao.doe import run_doe
 

@@ -8,9 +8,15 @@ import pytest
 
 from ftsizing import FailureCase, Zonotope, coverage, evaluate_allocators, load_vehicle
 from ftsizing.allocation import get_allocator
-from ftsizing.attainable import LinearReproducedSet, afms
-from ftsizing.errors import InputError
-from ftsizing.evaluation import _radial, control_effort, coverage_details, sample_uniform, solve_times
+from ftsizing.allocation.attainable import LinearReproducedSet, afms
+from ftsizing.allocation.evaluation import (
+    _radial,
+    control_effort,
+    coverage_details,
+    sample_uniform,
+    solve_times,
+)
+from ftsizing.io.errors import InputError
 
 FTCA = ("sign_preserving", "direct_allocation", "mixed_l1")
 CASES = {"nominal": "none", "n1+aL": "n1:loss, aileron_left:loss",
@@ -188,7 +194,7 @@ def test_paper_scenario_full(tmp_path):
 def _cli(argv):
     import argparse
 
-    from ftsizing import cli_evaluate
+    from ftsizing.cli import evaluate as cli_evaluate
 
     parser = argparse.ArgumentParser(prog="ftsizing")
     cli_evaluate.add_parser(parser.add_subparsers())
@@ -231,7 +237,7 @@ def test_coverage_does_not_depend_on_allocator_order(tmp_path):
     """Every allocator is measured on the same samples, whatever its place in the list."""
     from dataclasses import replace
 
-    from ftsizing.evaluation_study import _task, load_evaluation
+    from ftsizing.allocation.study import _task, load_evaluation
 
     cfg = load_evaluation(_mini_scenario(tmp_path))
     rev = replace(cfg, allocators=tuple(reversed(cfg.allocators)))
@@ -255,7 +261,7 @@ def test_coverage_does_not_depend_on_allocator_order(tmp_path):
      "evaluation.figures.speeds_m_s"),
 ])
 def test_scenario_settings_checked_on_load(tmp_path, old, new, field):
-    from ftsizing.evaluation_study import load_evaluation
+    from ftsizing.allocation.study import load_evaluation
 
     path = _mini_scenario(tmp_path, **{old: new})
     with pytest.raises(InputError) as err:

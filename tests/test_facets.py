@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ftsizing.facets import _circle_min_arcs, circle_min, generalised_cross, sphere_min
+from ftsizing.controllability.facets import _circle_min_arcs, circle_min, generalised_cross, sphere_min
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 5, 6])

@@ -6,7 +6,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import ftsizing as fts
-from ftsizing.failures import enumerate_cases
+from ftsizing.model.failures import enumerate_cases
 
 
 @pytest.mark.parametrize("text, canonical", [

@@ -12,7 +12,7 @@ import pytest
 from fastoad.io import DataFile
 
 from ftsizing.cli import main
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 
 FASTOAD = shutil.which("fastoad", path=str(Path(sys.executable).parent)) or shutil.which("fastoad")
 pytestmark = pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is not installed")

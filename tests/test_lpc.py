@@ -8,9 +8,9 @@ import pytest
 import yaml
 
 from ftsizing import FailureCase, load_vehicle
-from ftsizing.attainable import afms
-from ftsizing.errors import InputError
-from ftsizing.lpc import ScheduledVehicle, scheduled_vehicle_from_data
+from ftsizing.allocation.attainable import afms
+from ftsizing.io.errors import InputError
+from ftsizing.model.scheduled import ScheduledVehicle, scheduled_vehicle_from_data
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "guam_lpc_effectiveness.json"
 FT, SLUG = 0.3048, 14.593902937

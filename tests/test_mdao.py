@@ -8,7 +8,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
 import ftsizing as fts
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 from ftsizing.mdao import (
     ControlEffectiveness,
     EffectorMass,
@@ -22,7 +22,7 @@ from ftsizing.mdao import (
 )
 from ftsizing.mdao.initial_sizing import initial_specifications
 from ftsizing.mdao.mass import effector_masses
-from ftsizing.sizing_study import size
+from ftsizing.sizing.study import size
 
 # Eq 83 of the sizing paper (Pollet et al. 2023), rows X Y Z L M N, columns
 # rho1 rho2 eta1 eta2 zeta tau_p tau1..tau4: the expected effectiveness of the

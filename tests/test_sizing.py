@@ -14,8 +14,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-import ftsizing.sizing_exact as sizing_exact
-from ftsizing.sizing import EQ_TOL, size_case, size_case_multistart
+import ftsizing.sizing.exact as sizing_exact
+from ftsizing.sizing import size_case, size_case_multistart
+from ftsizing.sizing.problem import EQ_TOL
 
 VTOL = ("tau1", "tau2", "tau3", "tau4")
 TABLE6 = ("rho1:lock@+25deg, rho2:lock@-25deg", "eta1:lock@+25deg, eta2:lock@+25deg",
@@ -269,7 +270,7 @@ def test_infeasible_is_a_status_with_its_reason(hybrid, rho_ref):
 
 
 def test_infeasible_scenarios_are_reported_not_aggregated(study):
-    from ftsizing.sizing_study import kmax
+    from ftsizing.sizing.study import kmax
 
     ok = size_case(study.vehicle, TABLE6[2], alpha=1.0, rho_ref=1.7653)
     bad = size_case(study.vehicle, "zeta:lock@+25deg", alpha=1.0, rho_ref=1.7653, k_caps=3.0)

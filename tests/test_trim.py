@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-from ftsizing.assessment import failure_state_matrix
-from ftsizing.trim import trim_multistart
+from ftsizing.controllability.assessment import failure_state_matrix
+from ftsizing.controllability.trim import trim_multistart
 
 
 @settings(max_examples=25, deadline=None)

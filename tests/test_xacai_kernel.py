@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-from ftsizing import authority
-from ftsizing.authority import _check_problem, _xacai_arrays, _xacai_compiled
+from ftsizing.controllability import authority
+from ftsizing.controllability.authority import _check_problem, _xacai_arrays, _xacai_compiled
 
 REL = 1e-10  # relative to the generator scale: both sum the same terms in another order
 

@@ -37,7 +37,7 @@ HEADER = """\
 # (trim_table_Poly_ConcatVer4p0.mat), mass properties (LpC_model_parameters.m).
 # Do not edit the numbers by hand: rerun the script.
 #
-# Modelling choices (the loader, ftsizing.lpc, applies them):
+# Modelling choices (the loader, ftsizing.model.scheduled, applies them):
 # 1. Per-surface model. GUAM gangs its surfaces (δflap symmetric flaperon, δa
 #    differential flaperon, δe both elevators, δr rudder). Each of a left/right
 #    pair takes half of the ganged effect: aileron_left/right = (B_flap -/+ B_δa)/2,

@@ -5,16 +5,18 @@ sizing (sizing allocation, K_max, an OpenMDAO/FAST-OAD loop) and the evaluation
 of control allocators on attainable force and moment sets.
 """
 
-from ftsizing.assessment import Assessment, assess, run_assessment
-from ftsizing.attainable import Zonotope
-from ftsizing.authority import acai, max_xacai, pbh_rank, xacai
-from ftsizing.errors import InfeasibleError, InputError
-from ftsizing.evaluation import coverage, evaluate_allocators
-from ftsizing.failures import EffectorFailure, FailureCase, enumerate_cases
-from ftsizing.scenario import Study, load_scenario
+from ftsizing.allocation.attainable import Zonotope
+from ftsizing.allocation.evaluation import coverage
+from ftsizing.allocation.study import evaluate_allocators
+from ftsizing.controllability.assessment import Assessment, assess, run_assessment
+from ftsizing.controllability.authority import acai, max_xacai, pbh_rank, xacai
+from ftsizing.controllability.trim import trim, trim_case
+from ftsizing.io.errors import InfeasibleError, InputError
+from ftsizing.model.failures import EffectorFailure, FailureCase, enumerate_cases
+from ftsizing.model.load import load_vehicle
+from ftsizing.model.scenario import Study, load_scenario
+from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle
 from ftsizing.sizing import SizingResult, size, size_case
-from ftsizing.trim import trim, trim_case
-from ftsizing.vehicle import Effector, FlightCondition, Vehicle, load_vehicle
 
 __version__ = "0.1.0"
 

@@ -42,7 +42,7 @@ from ftsizing.allocation import (
     wls_active_set,
 )
 from ftsizing.allocation._common import AllocationBatch, AllocationResult
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 
 __all__ = [
     "ALLOCATORS",

@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftsizing.attainable import _as_points, check_box
-from ftsizing.errors import InputError
+from ftsizing.allocation.attainable import _as_points, check_box
+from ftsizing.io.errors import InputError
 
 __all__ = ["RTOL_U", "RTOL_V", "AllocationBatch", "AllocationResult", "classify", "prepare"]
 

@@ -15,7 +15,7 @@ give the same answer:
     Durham's facet form on Φ's zonotope: the facet hit first along the ray is
     the minimiser of ``b_k / (a_k · v)`` over facets with ``a_k · v > 0``; on it
     the effectors not spanning the facet sit at the limit the normal selects and
-    the r-1 spanning ones are solved (:meth:`ftsizing.attainable.Zonotope.boundary_inputs`).
+    the r-1 spanning ones are solved (:meth:`ftsizing.allocation.attainable.Zonotope.boundary_inputs`).
     Vectorised over all commands; rank-deficient B works in Φ's affine hull.
     Φ's facets are computed once per (B, limits) and cached.
 ``method="lp"``
@@ -51,8 +51,8 @@ from ftsizing.allocation._common import (
     trim_outside,
 )
 from ftsizing.allocation._highs import INF, HighsLP
-from ftsizing.attainable import Zonotope
-from ftsizing.errors import InputError
+from ftsizing.allocation.attainable import Zonotope
+from ftsizing.io.errors import InputError
 
 __all__ = ["allocate", "allocate_many"]
 

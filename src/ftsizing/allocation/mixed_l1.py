@@ -45,7 +45,7 @@ from ftsizing.allocation._common import (
     solve_each,
 )
 from ftsizing.allocation._highs import INF, HighsLP
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 
 __all__ = ["allocate", "allocate_many"]
 

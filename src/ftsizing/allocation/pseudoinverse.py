@@ -9,7 +9,7 @@ B is rank deficient). It ignores the limits: a command is reproduced only where
 ``B⁺ v`` happens to lie within them, and the returned ``u`` is not clipped
 unless ``clip=True`` (then the command is no longer reproduced). The set it
 reproduces is the polytope ``{v : l ≤ B⁺ v ≤ h}``
-(:class:`ftsizing.attainable.LinearReproducedSet`).
+(:class:`ftsizing.allocation.attainable.LinearReproducedSet`).
 
 Inputs are in the units of the columns of ``B`` (SI: rad/s for rotors, rad for
 surfaces), so the minimum norm, and with it the coverage, depends on them.

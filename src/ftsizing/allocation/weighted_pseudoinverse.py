@@ -24,8 +24,8 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.allocation._common import RTOL_U, RTOL_V, classify, option_vector, prepare, single
-from ftsizing.attainable import check_box
-from ftsizing.errors import InputError
+from ftsizing.allocation.attainable import check_box
+from ftsizing.io.errors import InputError
 
 __all__ = ["allocate", "allocate_many", "inverse_weights", "matrix"]
 

@@ -11,30 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ftsizing.errors import InputError
+from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
+from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
 __all__ = ["ScenarioOptions", "vehicle_from_arrays"]
-
-#: Name of the input/output holding K_max (eq 53), shared by several boxes.
-K_MAX = "data:sizing:K_max"
-MTOW = "data:weight:aircraft:MTOW"
-BL = "data:control:effectiveness:linear"
-BNL = "data:control:effectiveness:even"
-LOWER = "data:control:limits:lower"
-UPPER = "data:control:limits:upper"
-U0 = "data:control:nominal_effort"
-RHO_REF = "data:control:xacai:reference"
-SIZABLE = "data:control:xacai:potentially_controllable"
-K_CASES = "data:sizing:cases:K"
-DELTA_CASES = "data:sizing:cases:delta0"
-STATUS = "data:sizing:cases:status"
-#: 1 where the case's sizing met its requirement (status optimal or unbalanced), else 0.
-#: Numeric, not discrete: FAST-OAD's variable lists cannot merge connected string lists.
-SOLVED = "data:sizing:cases:solved"
-SPEED = "data:mission:cruise:speed"
-DENSITY = "data:mission:cruise:air_density"
-
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.

@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftsizing.errors import InputError
-from ftsizing.vehicle import AXES, Vehicle
+from ftsizing.io.errors import InputError
+from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, initial_specifications
+from ftsizing.model.vehicle import AXES, Vehicle
 
 __all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis",
            "thrust_axis"]
@@ -86,9 +87,6 @@ def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
     basis is zero (a rotor on its own axis) must be zero too, or the physics cannot
     reproduce them: that is an InputError.
     """
-    from ftsizing.mdao.initial_sizing import initial_specifications
-    from ftsizing.mdao.mass import effector_masses
-    from ftsizing.mdao.nominal_trim import induced_drag_coefficient
 
     spec, x, y = initial_specifications(layout, design, vehicle.flight.g)
     basis = effectiveness_basis(vehicle, layout, spec, x, y, design["data:mission:cruise:speed"],

@@ -42,12 +42,12 @@ from typing import Any
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
-from ftsizing.errors import InputError
-from ftsizing.failures import FailureCase
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel, validate
 from ftsizing.mdao.calibration import Calibration, calibrate
-from ftsizing.mdao.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
-from ftsizing.resources import StrictModel, validate
-from ftsizing.vehicle import Vehicle
+from ftsizing.model.failures import FailureCase
+from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
+from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
     "FAMILIES",
@@ -168,7 +168,7 @@ class MdaoSetup:
     mass_model : dict
     solver : dict
     sizing_options : dict
-        Keyword arguments for :func:`ftsizing.sizing.size_case`.
+        Keyword arguments for :func:`ftsizing.sizing.problem.size_case`.
     """
 
     study: Any
@@ -335,7 +335,7 @@ def _sizing_options(study, spec: _Mdao):
             raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
                              source=src, field="mdao.case")
         return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate}, None
-    from ftsizing.sizing_study import sizing_spec
+    from ftsizing.sizing.study import sizing_spec
 
     sz = sizing_spec(study)
     if sz.index != "xacai":
@@ -353,14 +353,14 @@ def _sizing_options(study, spec: _Mdao):
 
 @functools.lru_cache(maxsize=16)
 def _cached_setup(path: str, mtime: float) -> MdaoSetup:
-    from ftsizing.scenario import load_scenario
+    from ftsizing.model.scenario import load_scenario
 
     return setup_from_study(load_scenario(path))
 
 
 def load_setup(scenario: str | Path) -> MdaoSetup:
     """The :class:`MdaoSetup` of a scenario name or path (cached while the file is unchanged)."""
-    from ftsizing.resources import find_resource
+    from ftsizing.io.resources import find_resource
 
     path = find_resource(scenario, "scenarios").resolve()
     return _cached_setup(str(path), path.stat().st_mtime)

@@ -34,11 +34,11 @@ from openmdao.utils.mpi import MPI
 from openmdao.vectors.default_vector import DefaultVector
 from pydantic import Field, model_validator
 
-from ftsizing.errors import InputError
-from ftsizing.mdao import _base as V
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel, validate
+from ftsizing.io.results import ResultTable
+from ftsizing.mdao import variables as V
 from ftsizing.mdao.run import _resolve, build_problem
-from ftsizing.resources import StrictModel, validate
-from ftsizing.results import ResultTable
 
 __all__ = ["DoeResult", "doe_spec", "read_cases", "run_doe"]
 

@@ -21,9 +21,10 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import BL, BNL, DENSITY, LOWER, SPEED, UPPER, ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.calibration import _ARMS, effectiveness_basis, thrust_axis
-from ftsizing.vehicle import AXES
+from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.model.vehicle import AXES
 
 __all__ = ["ControlEffectiveness", "effectiveness"]
 

@@ -22,19 +22,11 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.authority import pbh_rank
-from ftsizing.failures import failure_state_matrix
-from ftsizing.mdao._base import (
-    BL,
-    BNL,
-    DELTA_CASES,
-    K_CASES,
-    MTOW,
-    SOLVED,
-    U0,
-    ScenarioOptions,
-)
-from ftsizing.trim import trim_case
+from ftsizing.controllability.authority import pbh_rank
+from ftsizing.controllability.trim import trim_case
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
+from ftsizing.model.failures import failure_state_matrix
 
 __all__ = ["FailureTrimAndRank", "case_rank"]
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import openmdao.api as om
 
-from ftsizing.mdao._base import K_MAX, MTOW, ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.effectiveness import ControlEffectiveness
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.initial_sizing import InitialEffectorSizing
@@ -30,6 +30,7 @@ from ftsizing.mdao.kmax import KmaxAggregation
 from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
 from ftsizing.mdao.nominal_trim import NominalTrim
 from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.variables import K_MAX, MTOW
 from ftsizing.mdao.xacai import XACAIPerFailure
 
 __all__ = ["FaultTolerantSizing", "SizingLoop"]

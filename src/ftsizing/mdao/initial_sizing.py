@@ -24,41 +24,11 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import K_MAX, MTOW, ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.physics import initial_specifications
+from ftsizing.mdao.variables import K_MAX, MTOW
 
 __all__ = ["InitialEffectorSizing", "initial_specifications"]
-
-
-def initial_specifications(layout, values: dict, g: float):
-    """Initial (K = 1) specification and position of every effector.
-
-    Parameters
-    ----------
-    layout : Layout
-    values : dict
-        By FAST-OAD name: MTOW, the families' ratios, parent areas and arms.
-    g : float
-        Gravity, m/s².
-
-    Returns
-    -------
-    spec, x, y : ndarray, shape (m,)
-        Area (m²) of surfaces or max thrust (N) of rotors; rotor positions (m).
-    """
-    m = layout.m
-    spec, x, y = np.zeros(m), np.zeros(m), np.zeros(m)
-    mtow = float(np.asarray(values[MTOW]).reshape(-1)[0])
-    for f in layout.families:
-        cols = list(f.columns)
-        ratio = float(np.asarray(values[f.ratio_name]).reshape(-1)[0])
-        if f.kind == "surface":
-            spec[cols] = ratio * float(np.asarray(values[f.parent_area_name]).reshape(-1)[0])
-        else:
-            spec[cols] = ratio * mtow * g / f.size
-            if f.has_position:
-                x[cols] = float(np.asarray(values[f.arm_name("x")]).reshape(-1)[0]) * f.pattern_x
-                y[cols] = float(np.asarray(values[f.arm_name("y")]).reshape(-1)[0]) * f.pattern_y
-    return spec, x, y
 
 
 class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):

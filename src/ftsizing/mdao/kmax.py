@@ -16,7 +16,8 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import K_CASES, K_MAX, SOLVED, ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.variables import K_CASES, K_MAX, SOLVED
 
 __all__ = ["KmaxAggregation", "aggregate"]
 

@@ -34,71 +34,17 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import K_MAX, MTOW, ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.physics import (
+    effector_masses,
+    rotor_mass,
+    rotor_mass_reference_partials,
+    surface_mass,
+    surface_mass_reference_partials,
+)
+from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROTOR_REF, SURFACE_REF
 
 __all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
-
-#: Exponents of the laws above (similarity, not fitted numbers).
-PROPELLER_EXP = 1.5
-MOTOR_EXP = 1.5 * 3.0 / 3.5
-ESC_EXP = 1.0
-SERVO_EXP = 1.5 * 3.0 / 3.5
-
-EFFECTORS_MASS = "data:weight:effectors:mass"
-FIXED_MASS = "data:weight:aircraft:fixed_mass"
-_R = "data:weight:propulsion:rotor:reference"
-ROTOR_REF = {"max_thrust_N": (f"{_R}:max_thrust", "N"), "propeller_kg": (f"{_R}:propeller_mass", "kg"),
-             "motor_kg": (f"{_R}:motor_mass", "kg"), "esc_kg": (f"{_R}:esc_mass", "kg")}
-_S = "data:weight:flight_controls"
-SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
-               "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
-               "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}
-
-
-def rotor_mass(f, ref: dict):
-    """Propeller + motor + ESC mass (kg) of rotors of max thrust ``f`` (N), and d/df."""
-    r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
-    terms = ((ref["propeller_kg"], PROPELLER_EXP), (ref["motor_kg"], MOTOR_EXP), (ref["esc_kg"], ESC_EXP))
-    mass = sum(m0 * r**e for m0, e in terms)
-    dmass = sum(m0 * e * r ** (e - 1) for m0, e in terms) / ref["max_thrust_N"]
-    return mass, dmass
-
-
-def rotor_mass_reference_partials(f, ref: dict) -> dict:
-    """d m_rotor / d (reference data), keyed like ``ref``."""
-    r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
-    terms = ((ref["propeller_kg"], PROPELLER_EXP), (ref["motor_kg"], MOTOR_EXP), (ref["esc_kg"], ESC_EXP))
-    return {"propeller_kg": r**PROPELLER_EXP, "motor_kg": r**MOTOR_EXP, "esc_kg": r**ESC_EXP,
-            "max_thrust_N": -sum(m0 * e * r**e for m0, e in terms) / ref["max_thrust_N"]}
-
-
-def surface_mass_reference_partials(S, ref: dict) -> dict:
-    """d m_surface / d (reference data), keyed like ``ref``."""
-    S = np.asarray(S, dtype=float)
-    r = S / ref["servo_area_m2"]
-    return {"areal_density_kg_m2": S, "servo_kg": r**SERVO_EXP,
-            "servo_area_m2": -ref["servo_kg"] * SERVO_EXP * r**SERVO_EXP / ref["servo_area_m2"]}
-
-
-def surface_mass(S, ref: dict):
-    """Panel + servo mass (kg) of control surfaces of area ``S`` (m²), and d/dS."""
-    S = np.asarray(S, dtype=float)
-    r = S / ref["servo_area_m2"]
-    mass = ref["areal_density_kg_m2"] * S + ref["servo_kg"] * r**SERVO_EXP
-    dservo = ref["servo_kg"] * SERVO_EXP * r ** (SERVO_EXP - 1) / ref["servo_area_m2"]
-    dmass = ref["areal_density_kg_m2"] + dservo
-    return mass, dmass
-
-
-def effector_masses(layout, spec, mass_model: dict) -> np.ndarray:
-    """Mass of every effector (m,) from its specification (area or max thrust)."""
-    out = np.zeros(layout.m)
-    for f in layout.families:
-        cols = list(f.columns)
-        law = surface_mass if f.kind == "surface" else rotor_mass
-        out[cols] = law(np.asarray(spec)[cols], mass_model[f.kind])[0]
-    return out
-
 
 class EffectorMass(ScenarioOptions, om.ExplicitComponent):
     """Masses of the fault-tolerant effectors, per family and in total.

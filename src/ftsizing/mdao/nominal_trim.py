@@ -13,7 +13,7 @@ C_D0 is calibrated once (:func:`~ftsizing.mdao.calibration.calibrate`) so that t
 initial design gives the vehicle's u0 exactly; a heavier design then needs more
 thrust from the forward rotor at trim, which is the mass feedback on the
 controllability side of the loop. The trimmed nominal inputs δ0 (eq 48, exact,
-:func:`ftsizing.trim.trim`) are reported beside u0.
+:func:`ftsizing.controllability.trim.trim`) are reported beside u0.
 
 Partials: u0, C_L and D are smooth (analytic); δ0 is the solution of a
 non-smooth allocation (|δ| terms, active bounds): finite differences, declared.
@@ -26,8 +26,10 @@ import math
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import BL, BNL, DENSITY, LOWER, MTOW, SPEED, U0, UPPER, ScenarioOptions
-from ftsizing.trim import trim
+from ftsizing.controllability.trim import trim
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.physics import cruise_drag, induced_drag_coefficient
+from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, MTOW, SPEED, U0, UPPER
 
 __all__ = ["NominalTrim", "cruise_drag", "induced_drag_coefficient"]
 
@@ -38,18 +40,6 @@ OSWALD = "data:aerodynamics:wing:oswald_efficiency"
 CL = "data:aerodynamics:aircraft:cruise:CL"
 DRAG = "data:aerodynamics:aircraft:cruise:drag"
 TRIM = "data:control:nominal_trim"
-
-
-def induced_drag_coefficient(mass, g, q, area, span, oswald):
-    """C_Di = C_L² / (π e A) with C_L = m g / (q S) and A = b² / S."""
-    cl = mass * g / (q * area)
-    return cl**2 / (math.pi * oswald * span**2 / area)
-
-
-def cruise_drag(mass, g, speed, density, area, span, cd0, oswald):
-    """Drag in steady level flight, D = q S C_D0 + (m g)² / (q π e b²), N."""
-    q = 0.5 * density * speed**2
-    return q * area * cd0 + (mass * g) ** 2 / (q * math.pi * oswald * span**2)
 
 
 class NominalTrim(ScenarioOptions, om.ExplicitComponent):

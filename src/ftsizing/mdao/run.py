@@ -5,7 +5,7 @@ NonlinearBlockGS iterations (``om.SqliteRecorder`` on the solver, residual
 norms and outputs), runs it once and returns an :class:`MdaoResult`: the
 iteration count and residual history, the single-pass (first iteration) and the
 converged K_max and MTOW, the per-case results and the converged vehicle (the
-initial sizing at the converged MTOW, on which :func:`ftsizing.sizing.size`
+initial sizing at the converged MTOW, on which :func:`ftsizing.size`
 gives the same K_max).
 """
 
@@ -20,11 +20,12 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.errors import InputError
-from ftsizing.mdao import _base as V
+from ftsizing.io.errors import InputError
+from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.mdao import variables as V
+from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.group import FaultTolerantSizing
-from ftsizing.results import ResultTable, to_jsonable, write_new
 
 __all__ = ["MdaoResult", "build_problem", "converged_study", "run_mdao"]
 
@@ -113,7 +114,7 @@ def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:
 def _resolve(scenario) -> MdaoSetup:
     if isinstance(scenario, MdaoSetup):
         return scenario
-    from ftsizing.scenario import Study
+    from ftsizing.model.scenario import Study
 
     if isinstance(scenario, Study):
         from ftsizing.mdao.design import setup_from_study
@@ -228,7 +229,7 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
 
 def converged_vehicle(prob, su):
     """The vehicle of the final design's initial sizing (effectiveness, limits, u0, MTOW)."""
-    return V.vehicle_from_arrays(su.vehicle, prob.get_val(V.BL), prob.get_val(V.BNL),
+    return vehicle_from_arrays(su.vehicle, prob.get_val(V.BL), prob.get_val(V.BNL),
                                  prob.get_val(V.LOWER), prob.get_val(V.UPPER), prob.get_val(V.U0),
                                  mass=prob.get_val(V.MTOW))
 
@@ -236,7 +237,7 @@ def converged_vehicle(prob, su):
 def converged_study(result: MdaoResult):
     """The scenario's study with its MDAO vehicle replaced by the converged one.
 
-    Running :func:`ftsizing.sizing.size` on it sizes the converged design
+    Running :func:`ftsizing.size` on it sizes the converged design
     standalone (the consistency check of the loop).
     """
     from dataclasses import replace

@@ -1,7 +1,7 @@
 """XDSM box "sizing allocation" (stacked per failure case): K and δ0' of eq 52.
 
 For every case the XACAI box screened as potentially controllable, the sizing
-control allocation of eq 52 (:func:`ftsizing.sizing.size_case`, exact) gives
+control allocation of eq 52 (:func:`ftsizing.sizing.problem.size_case`, exact) gives
 the sizing factors K_j and the trimmed inputs δ0'_j that hold the revised
 equilibrium u0' with XACAI ≥ α ρ_ref on the current design. Cases the screening
 rejected are not sized (K_j = 1, δ0'_j = the locks, status ``'not sized'``):
@@ -17,19 +17,9 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import (
-    BL,
-    BNL,
-    DELTA_CASES,
-    K_CASES,
-    RHO_REF,
-    SIZABLE,
-    SOLVED,
-    STATUS,
-    U0,
-    ScenarioOptions,
-)
-from ftsizing.sizing import size_case
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, RHO_REF, SIZABLE, SOLVED, STATUS, U0
+from ftsizing.sizing.problem import size_case
 
 __all__ = ["SizingAllocation", "size_cases"]
 
@@ -37,7 +27,7 @@ RESIDUAL = "data:sizing:cases:residual"
 
 
 def size_cases(su, vehicle, rho_ref: float, sizable):
-    """:func:`~ftsizing.sizing.size_case` on every sizable case; list of results (None: skipped).
+    """:func:`~ftsizing.sizing.problem.size_case` on every sizable case; list of results (None: skipped).
 
     Options are the scenario's ``sizing:`` section's (λ, ε, mode, caps); the frozen
     effectors are the failed ones, the partners of failed surfaces and the

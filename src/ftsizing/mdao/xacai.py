@@ -26,15 +26,9 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.authority import max_xacai, xacai
-from ftsizing.mdao._base import (
-    BL,
-    BNL,
-    RHO_REF,
-    SIZABLE,
-    U0,
-    ScenarioOptions,
-)
+from ftsizing.controllability.authority import max_xacai, xacai
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.variables import BL, BNL, RHO_REF, SIZABLE, U0
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 

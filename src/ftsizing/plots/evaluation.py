@@ -1,6 +1,6 @@
 """Figures of the allocation evaluation (the allocation paper's Figs 3-7 kind).
 
-No numerics here: the sets come from :mod:`ftsizing.attainable`, the numbers
+No numerics here: the sets come from :mod:`ftsizing.allocation.attainable`, the numbers
 from an :func:`ftsizing.evaluate_allocators` table. Figures are built on
 ``matplotlib.figure.Figure`` (no pyplot, no display: the Agg canvas) and saved
 as PNG and/or SVG.
@@ -16,7 +16,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from scipy.spatial import ConvexHull
 
 from ftsizing.allocation import ALLOCATORS
-from ftsizing.attainable import LATERAL, LONGITUDINAL, afms
+from ftsizing.allocation.attainable import LATERAL, LONGITUDINAL, afms
 
 __all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures",
            "time_per_solve"]

@@ -81,7 +81,7 @@ def doe_scatter(result):
 
 def save(fig, folder, stem: str, *, formats=("png", "svg")) -> list[Path]:
     """Write ``fig`` as ``folder/stem.<fmt>`` (new files only) and close it."""
-    from ftsizing.errors import InputError
+    from ftsizing.io.errors import InputError
 
     out = []
     for fmt in formats:

@@ -1,6 +1,6 @@
 """Figures of a fault-tolerant sizing study (sizing paper Fig. 4 and Fig. 5).
 
-All functions take a :class:`ftsizing.sizing_study.SizingStudy`, draw with the
+All functions take a :class:`ftsizing.sizing.study.SizingStudy`, draw with the
 non-interactive Agg backend and return the matplotlib Figure; :func:`save_all`
 writes each as PNG and SVG. No numerics here: everything comes from the study.
 """

@@ -1,0 +1,351 @@
+"""Speed sweeps of the allocation evaluation: ``evaluate_allocators(study)``.
+
+A scenario's ``evaluation:`` section (``scenarios/paper_lpc_envelope.yaml``)::
+
+    vehicle: nasa_lpc
+    failures:                       # loss-of-effectiveness sets; nominal is always run
+      - {case: "n1:loss, aileron_left:loss", label: n1+aL}
+    evaluation:
+      speeds_m_s: table             # or a list (interpolated)
+      axes: [longitudinal, lateral] # or full (6-D)
+      allocators: [pseudoinverse, direct_allocation, ...]
+      allocator_options: {weighted_pseudoinverse: {weights: vehicle}}
+      limits: guam                  # optional: another limit set of the model
+      coverage: {methods: [paper, exact], candidates: 2000, directions: 500, rtol_v: 1.0e-5}
+      effort: {samples: 500}
+      timing: {solves: 50}
+      workers: 1
+
+``weights: vehicle`` takes the model's ``allocation_weights`` for the axis set.
+With faults the allocator is given the faulted effectiveness ``B_f = B Λ`` (the
+paper's eq 4, "accurate fault information") and its coverage is measured on
+the faulted Φ.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import Field
+
+from ftsizing.allocation import available_allocators, get_allocator
+from ftsizing.allocation.attainable import Zonotope, axis_rows
+from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel, validate
+from ftsizing.io.results import ResultTable
+
+__all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
+
+
+class _Coverage(StrictModel):
+    methods: list[Literal["paper", "exact"]] = Field(["paper", "exact"], min_length=1)
+    candidates: int = Field(2000, ge=0)
+    directions: int = Field(500, ge=10)
+    bisection_steps: int = Field(12, ge=1, le=40)
+    rtol_v: float = Field(1e-5, gt=0, lt=1)
+    seed: int = 0
+
+
+class _Effort(StrictModel):
+    samples: int = Field(500, ge=1)
+
+
+class _Timing(StrictModel):
+    solves: int = Field(50, ge=0)
+
+
+class _Figures(StrictModel):
+    speeds_m_s: list[float] = []
+    hull_case: str | None = None
+    effort_case: str | None = None
+    formats: list[Literal["png", "svg"]] = ["png", "svg"]
+
+
+class _Evaluation(StrictModel):
+    speeds_m_s: Literal["table"] | list[float] = "table"
+    axes: list[Literal["longitudinal", "lateral", "full"]] = Field(["longitudinal", "lateral"],
+                                                                     min_length=1)
+    allocators: list[str] | None = None
+    allocator_options: dict[str, dict[str, Any]] = {}
+    limits: str | None = None
+    coverage: _Coverage = _Coverage()
+    effort: _Effort = _Effort()
+    timing: _Timing = _Timing()
+    figures: _Figures = _Figures()
+    workers: int = Field(1, ge=1, le=64)
+
+
+@dataclass(frozen=True)
+class EvaluationConfig:
+    """A validated evaluation: vehicle, speeds, cases (label, H), allocators, settings."""
+
+    name: str
+    vehicle: Any
+    speeds: tuple[float, ...]
+    cases: tuple[tuple[str, np.ndarray], ...]
+    axes: tuple[str, ...]
+    allocators: tuple[str, ...]
+    options: dict
+    settings: _Evaluation
+    source: str | None = None
+
+
+def _case_label(entry) -> str:
+    return entry.label or str(entry.case)
+
+
+def load_evaluation(study) -> EvaluationConfig:
+    """An :class:`EvaluationConfig` from a loaded scenario (or its name or path)."""
+    if isinstance(study, EvaluationConfig):
+        return study
+    if isinstance(study, (str, Path)):
+        from ftsizing.model.scenario import load_scenario
+
+        study = load_scenario(study)
+    src = study.source
+    section = study.sections.get("evaluation")
+    if section is None:
+        raise InputError("no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
+                         source=src, field="evaluation")
+    cfg = validate(_Evaluation, section, src, prefix="evaluation")
+    veh = study.vehicle
+    if cfg.limits is not None:
+        if not hasattr(veh, "with_limits"):
+            raise InputError("limits needs a speed-scheduled vehicle", source=src,
+                             field="evaluation.limits")
+        try:
+            veh = veh.with_limits(cfg.limits)
+        except InputError as exc:
+            raise InputError(exc.reason, source=src, field="evaluation.limits") from None
+    speeds = _speeds(veh, cfg.speeds_m_s, src)
+    names = cfg.allocators or available_allocators()
+    for i, n in enumerate(names):
+        try:
+            get_allocator(n)
+        except InputError as exc:
+            raise InputError(exc.reason, source=src, field=f"evaluation.allocators[{i}]") from None
+    for n, opts in cfg.allocator_options.items():
+        if n not in names:
+            raise InputError(f"options for {n!r}, which is not among the allocators {names}",
+                             source=src, field="evaluation.allocator_options")
+        try:
+            get_allocator(n).check_options(opts)
+        except InputError as exc:
+            raise InputError(exc.reason, source=src, field=f"evaluation.allocator_options.{n}") from None
+    cases = [("nominal", np.ones(veh.m))]
+    for e in study.entries:
+        bad = [f for f in e.case.failures if f.mode != "loss"]
+        if bad:
+            raise InputError(f"{e.case}: the evaluation models loss of effectiveness only "
+                             "(B_f = B Λ), not lock-in-place", source=src, field="failures")
+        cases.append((_case_label(e), e.case.H(veh)))
+    _check_figures(cfg.figures, veh, [label for label, _ in cases], src)
+    return EvaluationConfig(study.name, veh, tuple(speeds), tuple(cases), tuple(cfg.axes),
+                            tuple(names), dict(cfg.allocator_options), cfg, src)
+
+
+def _check_figures(figs: _Figures, veh, labels: list[str], src) -> None:
+    """Figure settings are checked on load, not after the sweep."""
+    for key in ("hull_case", "effort_case"):
+        label = getattr(figs, key)
+        if label is not None and label not in labels:
+            raise InputError(f"{label!r} is not a case of the scenario {labels}", source=src,
+                             field=f"evaluation.figures.{key}")
+    if figs.speeds_m_s:
+        _speeds(veh, figs.speeds_m_s, src, field="evaluation.figures.speeds_m_s")
+
+
+def _speeds(veh, spec, src, field: str = "evaluation.speeds_m_s") -> list[float]:
+    table = getattr(veh, "speeds", None)
+    if spec == "table":
+        if table is None:
+            return [float(veh.flight.u_b0)]
+        return [float(s) for s in table]
+    if table is not None:
+        lo, hi = float(table[0]), float(table[-1])
+        bad = [s for s in spec if not lo - 1e-3 <= s <= hi + 1e-3]
+        if bad:
+            raise InputError(f"speeds {bad} outside the table [{lo:g}, {hi:g}] m/s", source=src,
+                             field=field)
+    return [float(s) for s in spec]
+
+
+def _model(veh, speed: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """6-row effectiveness and increment limits at ``speed``."""
+    if hasattr(veh, "effectiveness"):
+        lo, hi = veh.increment_limits(speed)
+        return veh.effectiveness(speed), lo, hi
+    return veh.Bl_full, veh.lower, veh.upper
+
+
+def _options(cfg: EvaluationConfig, name: str, axes: str) -> dict:
+    opts = dict(cfg.options.get(name, {}))
+    if isinstance(opts.get("weights"), str) and opts["weights"] == "vehicle":
+        w = cfg.vehicle.allocation_weights(axes) if hasattr(cfg.vehicle, "allocation_weights") else None
+        if w is None:
+            raise InputError(f"{name}: weights: vehicle, but the model has no allocation_weights "
+                             f"for {axes}", source=cfg.source, field="evaluation.allocator_options")
+        opts["weights"] = w
+    return opts
+
+
+def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
+    """Every row of one (speed, case): both axis sets, every allocator."""
+
+    label, H = cfg.cases[case]
+    B6, lo, hi = _model(cfg.vehicle, speed)
+    B6 = B6 * H
+    st = cfg.settings
+    rows = []
+    for ai, axes in enumerate(cfg.axes):
+        B = B6[axis_rows(axes)]
+        Z = Zonotope(B, lo, hi)
+        rng = np.random.default_rng([st.coverage.seed, case, round(speed * 1000), ai])
+        # one seed per coverage method, the same for every allocator: all of them are
+        # measured on the same samples, whatever their order in the scenario
+        seeds = {mt: int(s) for mt, s in zip(st.coverage.methods,
+                                              rng.integers(2**31, size=len(st.coverage.methods)))}
+        C = sample_uniform(Z, st.effort.samples, rng) if Z.dim else np.zeros((0, B.shape[0]))
+        live = (hi - lo > 0) & np.any(B != 0, axis=0)
+        base = {"speed_m_s": speed, "axes": axes, "case": label, "dim": Z.dim,
+                "degenerate": not Z.is_full_dimensional, "phi_measure": Z.measure,
+                "vertices": len(Z.vertices) if Z.dim else 0,
+                "trim_inside": bool(np.all(lo <= 0) and np.all(hi >= 0)),
+                "live_effectors": int(live.sum())}
+        for name in cfg.allocators:
+            opts = _options(cfg, name, axes)
+            row = {**base, "allocator": name}
+            for method in st.coverage.methods:
+                r = coverage_details(B, lo, hi, name, method, options=opts,
+                                     rtol_v=st.coverage.rtol_v, candidates=st.coverage.candidates,
+                                     directions=st.coverage.directions,
+                                     bisection_steps=st.coverage.bisection_steps,
+                                     seed=seeds[method])
+                row[f"coverage_{method}"] = r.fraction
+                if method == "paper":
+                    row["vertices_reproduced"] = r.vertices_reproduced
+                    row["paper_commands"] = r.commands
+                else:
+                    row["coverage_exact_se"] = r.stderr
+                    row["coverage_exact_method"] = r.method
+            if len(C):
+                row.update(control_effort(B, lo, hi, name, C, options=opts, live=live,
+                                          rtol_v=st.coverage.rtol_v))
+                row.pop("effort_by_effector", None)
+                if st.timing.solves:
+                    row.update(solve_times(B, lo, hi, name, C[: max(st.timing.solves, 1)],
+                                           options=opts, solves=st.timing.solves))
+            rows.append(row)
+    return rows
+
+
+def _run_task(args) -> list[dict]:
+    return _task(*args)
+
+
+COLUMNS = [("speed_m_s", "V m/s", "{:.2f}"), ("axes", "axes", "{}"), ("case", "case", "{}"),
+           ("allocator", "allocator", "{}"), ("dim", "dim", "{}"),
+           ("coverage_paper", "cov paper", "{:.4f}"), ("coverage_exact", "cov exact", "{:.4f}"),
+           ("coverage_exact_se", "se", "{:.4f}"), ("effort", "effort", "{:.3f}"),
+           ("time_median_s", "t median s", "{:.2e}")]
+
+
+def evaluate_allocators(study, *, progress: bool = False, workers: int | None = None) -> ResultTable:
+    """Run a scenario's allocation evaluation over its speeds, cases, axes and allocators.
+
+    Parameters
+    ----------
+    study : Study, EvaluationConfig, str or Path
+        A loaded scenario (:func:`ftsizing.model.scenario.load_scenario`), or its name or path.
+    progress : bool
+        Show a tqdm progress bar over (speed, case) tasks.
+    workers : int, optional
+        Processes (default: the scenario's ``workers``); timings are per process.
+
+    Returns
+    -------
+    ResultTable
+        One row per (speed, case, axes, allocator): coverage (paper, exact,
+        standard error), dimension of Φ, effort, timing; ``to_json()``/``to_csv()``.
+    """
+    cfg = load_evaluation(study)
+    workers = workers or cfg.settings.workers
+    tasks = [(cfg, s, c) for c in range(len(cfg.cases)) for s in cfg.speeds]
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(tasks), desc=f"evaluate {cfg.name}", unit="condition")
+    results: list[list[dict]] = []
+    if workers > 1:
+        workers = min(workers, os.cpu_count() or 1, len(tasks))
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            for rows in pool.map(_run_task, tasks, chunksize=1):
+                results.append(rows)
+                if bar is not None:
+                    bar.update()
+    else:
+        for t in tasks:
+            results.append(_task(*t))
+            if bar is not None:
+                bar.update()
+    if bar is not None:
+        bar.close()
+    rows = [r for rs in results for r in rs]
+    meta = {"scenario": cfg.name, "vehicle": getattr(cfg.vehicle, "name", ""),
+            "limits": getattr(cfg.vehicle, "limits", None), "source": cfg.source,
+            "rtol_v": cfg.settings.coverage.rtol_v, "speeds_m_s": list(cfg.speeds),
+            "cases": [c for c, _ in cfg.cases], "allocators": list(cfg.allocators),
+            "axes": list(cfg.axes)}
+    return ResultTable(rows, meta=meta, columns=COLUMNS)
+
+
+def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
+    """Per (axes, case, allocator): least and mean coverage over speed, speeds below ``full``."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in table.rows:
+        groups.setdefault((r["axes"], r["case"], r["allocator"]), []).append(r)
+    out = []
+    for (axes, case, name), rs in groups.items():
+        row = {"axes": axes, "case": case, "allocator": name}
+        for m in ("paper", "exact"):
+            vals = np.array([r.get(f"coverage_{m}", np.nan) for r in rs], dtype=float)
+            if np.all(np.isnan(vals)):
+                continue
+            row[f"min_{m}"] = float(np.nanmin(vals))
+            row[f"mean_{m}"] = float(np.nanmean(vals))
+            below = [r["speed_m_s"] for r, x in zip(rs, vals) if x < full]
+            row[f"below_{m}"] = _ranges(below, [r["speed_m_s"] for r in rs])
+        row["effort"] = float(np.nanmean([r.get("effort", np.nan) for r in rs]))
+        row["time_median_s"] = float(np.nanmedian([r.get("time_median_s", np.nan) for r in rs]))
+        out.append(row)
+    cols = [("axes", "axes", "{}"), ("case", "case", "{}"), ("allocator", "allocator", "{}"),
+            ("min_paper", "min paper", "{:.3f}"), ("mean_paper", "mean paper", "{:.3f}"),
+            ("min_exact", "min exact", "{:.3f}"), ("mean_exact", "mean exact", "{:.3f}"),
+            ("below_exact", "exact < 99.9 % at (m/s)", "{}"), ("effort", "effort", "{:.3f}"),
+            ("time_median_s", "t median s", "{:.1e}")]
+    return ResultTable(out, meta=table.meta, columns=cols)
+
+
+def _ranges(values: Sequence[float], grid: Sequence[float]) -> str:
+    """Compact text of the grid points in ``values``: '0-23.1, 51.4'."""
+    if not values:
+        return "none"
+    sel = set(values)
+    parts, run = [], []
+    for g in grid:
+        if g in sel:
+            run.append(g)
+        elif run:
+            parts.append(run)
+            run = []
+    if run:
+        parts.append(run)
+    return ", ".join(f"{p[0]:.1f}" if len(p) == 1 else f"{p[0]:.1f}-{p[-1]:.1f}" for p in parts)

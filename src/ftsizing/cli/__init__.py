@@ -1,0 +1,5 @@
+"""The ``ftsizing`` command line: one module per command."""
+
+from ftsizing.cli.main import main
+
+__all__ = ["main"]

@@ -1,0 +1,52 @@
+"""``ftsizing assess``, ``ftsizing models`` and ``ftsizing scenarios``."""
+
+from __future__ import annotations
+
+from ftsizing.io.resources import bundled_names, find_resource, read_yaml
+
+__all__ = ["add_parser"]
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("assess", help="controllability of every failure case of a scenario",
+                       description="Assess every failure case of SCENARIO: as-sized XACAI, the "
+                                   "largest XACAI within the sizing-factor cap, binding subset, "
+                                   "PBH rank margin and the verdict.")
+    p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
+    p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
+    p.add_argument("--csv", metavar="FILE", help="write the rows as CSV")
+    p.add_argument("--force", action="store_true", help="overwrite existing output files")
+    p.set_defaults(func=_assess)
+
+    m = sub.add_parser("models", help="list the bundled vehicle models")
+    m.set_defaults(func=lambda args: _list("models"))
+    s = sub.add_parser("scenarios", help="list the bundled scenarios")
+    s.set_defaults(func=lambda args: _list("scenarios"))
+
+
+def _assess(args) -> int:
+    from ftsizing.controllability.assessment import run_assessment
+    from ftsizing.io.rundir import check_new_files
+    from ftsizing.model.scenario import load_scenario
+
+    check_new_files(args.json, args.csv, force=args.force)
+    study = load_scenario(args.scenario)
+    table = run_assessment(study, progress=True)
+    rho = table.meta["rho_ref"]
+    print(f"scenario {study.name}: {len(table)} failure cases"
+          + (f", rho_ref = {rho:.4f}, required max XACAI >= {table.meta['required']:.4f} "
+             f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
+    print(table.format())
+    if args.json:
+        table.to_json(args.json, force=args.force)
+    if args.csv:
+        table.to_csv(args.csv, force=args.force)
+    return 0
+
+
+def _list(kind: str) -> int:
+    for name in bundled_names(kind):
+        data = read_yaml(find_resource(name, kind))
+        desc = data.get("description", "") if isinstance(data, dict) else ""
+        print(f"{name:32s} {' '.join(str(desc).split())}")
+    return 0

@@ -1,0 +1,84 @@
+"""``ftsizing doe SCENARIO``: a design of experiments over the fault-tolerant sizing loop.
+
+Runs the scenario's ``doe:`` section (:mod:`ftsizing.mdao.doe`) with
+``om.DOEDriver`` and ``om.SqliteRecorder``, then, from ``om.CaseReader``,
+prints a summary table and writes ``doe.csv``, ``doe.json`` and scatter plots
+(``figures/doe_scatter.png|svg``) into a fresh run directory (``--out DIR``,
+new or empty unless ``--force``; default ``ftsizing-runs/doe-<scenario>-<time>``).
+
+Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
+(OpenMDAO's parallel DOE, one process per model); rank 0 collects and writes.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+from ftsizing.io.errors import InputError
+from ftsizing.io.rundir import add_out_arguments
+
+__all__ = ["add_parser"]
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "doe", help="design of experiments over the sizing loop (serial or mpirun -n N)",
+        description="Run the doe: section of SCENARIO (full factorial or Latin hypercube over "
+                    "named FAST-OAD inputs), every case to convergence of the fault-tolerant "
+                    "sizing loop; record with SqliteRecorder, summarise and plot from CaseReader. "
+                    "Under mpirun the cases are spread over the ranks.")
+    p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
+    add_out_arguments(p)
+    p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
+    p.set_defaults(func=_doe)
+
+
+def _shared_directory(args, rank: int, comm) -> Path:
+    """Rank 0 picks (and checks) the run directory; every rank uses the same one."""
+    from ftsizing.io.rundir import fresh_run_directory
+
+    path, error = None, None
+    if rank == 0:
+        try:
+            path = str(fresh_run_directory(args.out, f"doe-{Path(args.scenario).stem}", force=args.force))
+        except InputError as exc:  # relayed to every rank, raised below
+            error = exc
+    if comm is not None:
+        path, error = comm.bcast((path, error), root=0)
+    if error is not None:
+        raise error
+    return Path(path)
+
+
+def _doe(args) -> int:
+    from openmdao.utils.mpi import MPI
+
+    from ftsizing.io.resources import find_resource
+    from ftsizing.io.results import to_jsonable, write_new
+    from ftsizing.mdao.doe import run_doe
+
+    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
+    comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
+    rank = 0 if comm is None else comm.rank
+    out = _shared_directory(args, rank, comm)
+    t0 = time.perf_counter()
+    result = run_doe(args.scenario, out)
+    if rank != 0:
+        return 0
+    total = time.perf_counter() - t0
+    table = result.cases
+    print(f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
+          f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s")
+    print(table.format())
+    table.to_csv(out / "doe.csv", force=args.force)
+    doc = {**table.to_dict(), "files": [str(f) for f in result.files], "wall_time_s": total}
+    write_new(out / "doe.json", json.dumps(to_jsonable(doc), indent=2) + "\n", force=args.force)
+    if not args.no_figures:
+        from ftsizing.plots import mdao as pm
+
+        (out / "figures").mkdir(exist_ok=True)
+        pm.save(pm.doe_scatter(result), out / "figures", "doe_scatter")
+    print(f"written to {out}")
+    return 0

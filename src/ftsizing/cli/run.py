@@ -1,0 +1,180 @@
+"""``ftsizing run [SCENARIO]``: the whole study of the sizing paper in one command.
+
+1. **assessment** of the scenarios the ``outputs: {assessment: [...]}`` section
+   lists (default: the scenario itself) — Tables 3 and 4 for ``paper_case_study``;
+2. **sizing** of every requirement case of the ``sizing:`` section — Table 5,
+   K_max per case (:func:`ftsizing.size`);
+3. the **MDAO loop** of Fig. 2 (:class:`~ftsizing.mdao.FaultTolerantSizing`)
+   to convergence, for the case the ``mdao:`` section names.
+
+Prints a short summary and writes a fresh run directory (``--out DIR``, new or
+empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
+
+``summary.json``                headline numbers of the three steps, timings
+``assessment-<scenario>.json/.csv``  one per assessed scenario
+``sizing.json``, ``sizing-kmax.csv``, ``sizing-scenarios.csv``
+``mdao.json``, ``mdao-cases.csv``, ``mdao-history.csv``
+``n2.html``                     the N2 diagram of the loop (``om.n2``)
+``figures/``                    K_max (Fig. 4 kind), convergence, single pass vs converged (PNG, SVG)
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+from ftsizing.io.errors import InputError
+from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
+
+__all__ = ["add_parser", "run_study"]
+
+DEFAULT_SCENARIO = "paper_case_study"
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "run", help="assessment, sizing and the MDAO loop of a scenario (the main job)",
+        description="Assess the failure cases, size the effectors for every requirement case and "
+                    "run the fault-tolerant sizing loop (sizing paper Fig. 2) to convergence; print "
+                    "a summary and write tables, figures and the N2 diagram to a run directory.")
+    p.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO,
+                   help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
+    add_out_arguments(p)
+    p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
+    p.set_defaults(func=_run)
+
+
+def _assessment_scenarios(study) -> list[str]:
+    outputs = study.sections.get("outputs", {})
+    names = outputs.get("assessment", None) if isinstance(outputs, dict) else None
+    if names is None:
+        return [study.source]
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise InputError(f"expected a list of scenario names, got {names!r}", source=study.source,
+                         field="outputs.assessment")
+    return names
+
+
+def verdict_table(table) -> list[dict]:
+    """Rows of Table 3/4 kind: one per failure label, a verdict per vehicle (all variants)."""
+    groups: dict = {}
+    for row in table:
+        key = row.get("label") or row["group"]
+        groups.setdefault(key, {}).setdefault(row["vehicle"], []).append(bool(row["controllable"]))
+    return [{"failures": k, **{v: all(vals) for v, vals in per.items()}} for k, per in groups.items()]
+
+
+def run_study(scenario: str, out: Path, *, figures: bool = True, force: bool = False) -> dict:
+    """Run the three steps and write the run directory; returns the summary document."""
+    from ftsizing.controllability.assessment import run_assessment
+    from ftsizing.mdao import run_mdao
+    from ftsizing.model.scenario import load_scenario
+    from ftsizing.sizing.study import size
+
+    study = load_scenario(scenario)
+    times, summary = {}, {"scenario": study.name, "source": study.source}
+    t0 = time.perf_counter()
+    assessed = []
+    for name in _assessment_scenarios(study):
+        sub = study if name == study.source else load_scenario(name)
+        table = run_assessment(sub)
+        table.to_json(out / f"assessment-{sub.name}.json", force=force)
+        table.to_csv(out / f"assessment-{sub.name}.csv", force=force)
+        assessed.append({"scenario": sub.name, "rho_ref": table.meta["rho_ref"],
+                         "verdicts": verdict_table(table)})
+    times["assessment"] = time.perf_counter() - t0
+    summary["assessment"] = assessed
+
+    t0 = time.perf_counter()
+    sizing = size(study)
+    sizing.to_json(out / "sizing.json", force=force)
+    sizing.kmax_table().to_csv(out / "sizing-kmax.csv", force=force)
+    sizing.to_csv(out / "sizing-scenarios.csv", force=force)
+    times["sizing"] = time.perf_counter() - t0
+    summary["sizing"] = {"rho_ref": sizing.rho_ref, "cases": [
+        {"case": c.number, "alpha": c.alpha, "label": c.label, "K_max": c.kmax,
+         "drivers": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
+        for c in sizing.cases]}
+
+    t0 = time.perf_counter()
+    result = run_mdao(study, n2=out / "n2.html" if figures else None)
+    result.to_json(out / "mdao.json", force=force)
+    result.cases.to_csv(out / "mdao-cases.csv", force=force)
+    _history_table(result).to_csv(out / "mdao-history.csv", force=force)
+    times["mdao"] = time.perf_counter() - t0
+    summary["mdao"] = result.summary()
+
+    if figures:
+        t0 = time.perf_counter()
+        _figures(sizing, result, out / "figures")
+        times["figures"] = time.perf_counter() - t0
+    summary["times_s"] = times
+    from ftsizing.io.results import to_jsonable, write_new
+
+    write_new(out / "summary.json", json.dumps(to_jsonable(summary), indent=2, ensure_ascii=False)
+              + "\n", force=force)
+    return summary
+
+
+def _history_table(result):
+    from ftsizing.io.results import ResultTable
+
+    rows = []
+    for i, (res, h) in enumerate(zip(result.residuals, result.history), start=1):
+        rows.append({"iteration": i, "residual": res, "MTOW_kg": h["MTOW"],
+                     **{f"K_max_{n}": k for n, k in h["K_max"].items()}})
+    return ResultTable(rows, {"scenario": result.setup.study.name})
+
+
+def _figures(sizing, result, folder: Path):
+    from ftsizing.plots import mdao as pm
+    from ftsizing.plots.sizing import save_all
+
+    save_all(sizing, folder / "sizing")
+    pm.save(pm.convergence(result), folder, "convergence")
+    pm.save(pm.kmax_passes(result), folder, "kmax_single_pass_vs_converged")
+
+
+def _print_summary(summary: dict, out: Path) -> None:
+    for a in summary["assessment"]:
+        rows = a["verdicts"]
+        vehicles = [k for k in rows[0] if k != "failures"] if rows else []
+        print(f"assessment {a['scenario']}: rho_ref = {a['rho_ref']:.4f}" if a["rho_ref"] is not None
+              else f"assessment {a['scenario']}")
+        width = max(len(r["failures"]) for r in rows) if rows else 8
+        print("  " + "failures".ljust(width) + "".join(f"  {v:>26s}" for v in vehicles))
+        for r in rows:
+            cells = "".join(f"  {_yes(r.get(v)):>26s}" for v in vehicles)
+            print("  " + r["failures"].ljust(width) + cells)
+    s = summary["sizing"]
+    print(f"sizing (Table 5 cases), rho_ref = {s['rho_ref']:.4f}:")
+    for c in s["cases"]:
+        ks = " ".join(f"{n}={k:.3f}" for n, k in c["K_max"].items() if k is not None and k > 1 + 1e-6)
+        print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks or 'all 1'}"
+              + (f"; not met: {len(c['not_met'])}" if c["not_met"] else ""))
+    m = summary["mdao"]
+    res = m["residuals"]
+    print(f"MDAO loop (alpha {m['alpha']:g}): {'converged' if m['converged'] else 'NOT converged'} in "
+          f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}")
+    print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
+    ks = " ".join(f"{n}={k:.3f}" for n, k in m["K_max"].items() if k > 1 + 1e-6)
+    print(f"  K_max: {ks}")
+    t = summary["times_s"]
+    print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()) + f"; written to {out}")
+
+
+def _yes(value) -> str:
+    return "-" if value is None else ("controllable" if value else "uncontrollable")
+
+
+def _run(args) -> int:
+    from ftsizing.io.resources import find_resource
+
+    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
+    out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
+    t0 = time.perf_counter()
+    summary = run_study(args.scenario, out, figures=not args.no_figures, force=args.force)
+    summary["times_s"]["total"] = time.perf_counter() - t0
+    _print_summary(summary, out)
+    return 0

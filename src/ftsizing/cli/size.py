@@ -1,0 +1,66 @@
+"""``ftsizing size``: fault-tolerant sizing of a scenario (sizing paper §VII.C).
+
+Writes into a fresh run directory (``--out DIR``, which must not exist or be
+empty unless ``--force``; by default ``ftsizing-runs/size-<scenario>-<time>``):
+
+``kmax.csv``        K_max per (index, case, effector) with its driving scenario
+``scenarios.csv``   every scenario's K, δ0' (SI), XACAI, objective, status
+``sizing.json``     the whole study (``{"scenario", "rho_ref", "cases": [...]}``)
+``figures/``        K_max bars (Fig. 4), ACAI vs XACAI (Fig. 5), K heat maps; PNG + SVG
+
+``--json`` / ``--csv`` also write the JSON document / the scenario table to the
+given files, refusing to replace an existing file without ``--force``.
+"""
+
+from __future__ import annotations
+
+from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
+
+__all__ = ["add_parser"]
+
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "size", help="fault-tolerant sizing factors K and K_max of a scenario",
+        description="Size the effectors of SCENARIO for every failure the assessment finds "
+                    "controllable and every requirement case of its sizing: section (eq 52), "
+                    "aggregate K_max with its driving scenarios (eq 53), write tables and figures.")
+    p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
+    p.add_argument("--case", type=int, metavar="N", action="append",
+                   help="requirement case to run, 1-based as in Table 5 (repeatable; default all)")
+    p.add_argument("--index", choices=["xacai", "acai"], help="override the section's index")
+    add_out_arguments(p, files=True)
+    p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
+    p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")
+    p.add_argument("--no-figures", action="store_true", help="skip the figures")
+    p.set_defaults(func=_size)
+
+
+def _size(args) -> int:
+    from ftsizing.model.scenario import load_scenario
+    from ftsizing.sizing.study import size
+
+    check_out(args.out, args.force)  # fail before the run, not after it
+    check_new_files(args.json, args.csv, force=args.force)
+    study = load_scenario(args.scenario)
+    result = size(study, cases=args.case, progress=True, index=args.index)
+    folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
+    force = args.force
+    result.kmax_table().to_csv(folder / "kmax.csv", force=force)
+    result.to_csv(folder / "scenarios.csv", force=force)
+    result.to_json(folder / "sizing.json", force=force)
+    if args.json:
+        result.to_json(args.json, force=force)
+    if args.csv:
+        result.to_csv(args.csv, force=force)
+    if not args.no_figures:
+        from ftsizing.plots.sizing import save_all
+
+        save_all(result, folder / "figures")
+    print(f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
+          f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
+          f"({result.index.upper()})")
+    print(result.format())
+    print(f"results in {folder}")
+    return 0

@@ -1,0 +1,1 @@
+"""Controllability under failures: facets, the compiled XACAI pass, indices, rank, trim, assessment."""

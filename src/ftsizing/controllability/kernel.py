@@ -1,0 +1,397 @@
+"""Compiled XACAI (eq 38-43): every (n-1)-subset in one fused pass.
+
+:func:`ftsizing.controllability.authority.xacai` calls :func:`xacai_kernel` for n ≤ 5. It
+computes the same index as the array code of :mod:`ftsizing.controllability.facets` and
+:mod:`ftsizing.controllability.authority`, which stays: that code is the reference the tests
+compare against, the fallback for the rare cases below, and the geometry that
+``max_xacai`` and sizing reuse over many sizing factors K. Here nothing is
+gathered or stored per subset, so one index of the hybrid (m = 10, n = 4: 120
+subsets, 16 of them degenerate) costs microseconds, not hundreds of them.
+
+Per subset S (columns of Blin = Bl + Bnl, eq 38):
+
+* the normal ξ_S is the generalised cross product of its columns (written out
+  through 2×2 minors for n = 4, else the Leibniz tables of
+  :func:`ftsizing.controllability.facets._leibniz`); S is regular when ‖ξ_S‖ > RANK_TOL ×
+  (Hadamard bound), as in :func:`ftsizing.controllability.facets.subset_geometry`;
+* regular: d_S = Σ_{j∉S} ½(|ξᵀbl_j| Δ_j + |ξᵀbnl_j| Δnl_j) − |ξᵀ(F_c − u0)| (eq 43);
+* degenerate: an orthonormal basis of the null space of S (for n = 4 from cross
+  products of its two most independent columns, else pivoted Gram-Schmidt done
+  twice), and for a 2-D null space the exact minimum of d over its unit circle:
+  the breakpoint shortcut and, where that is not conclusive, every breakpoint
+  and arc minimiser (see :func:`ftsizing.controllability.facets.circle_min`).
+
+Arrays are indexed element by element inside the loops, never sliced: every
+view would cost a new array's reference counting, and the small helpers are
+inlined for the same reason.
+
+A null space of dimension ≥ 3 returns :data:`ARRAY_PATH` so the caller uses the
+array code, whose :func:`~ftsizing.controllability.facets.sphere_min` handles any dimension.
+Non-finite values or reversed limits return :data:`BAD_INPUT`; the caller's
+checks then name the field.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "xacai_kernel"]
+
+OK, BAD_INPUT, ARRAY_PATH = 0, 1, 2
+
+#: For each row i of a 4-row matrix, the row pairs (01 02 03 12 13 23) that contain it.
+_PAIRS_WITH = ((0, 1, 2), (0, 3, 4), (1, 3, 5), (2, 4, 5))
+
+
+@numba.njit(cache=True, inline="always")
+def _h(Tx, Ty, w, J, z0, z1):
+    """h(z) = Σ_j w_j |T_jᵀz| at the unit vector (z0, z1)."""
+    s = 0.0
+    for j in range(J):
+        s += w[j] * abs(Tx[j] * z0 + Ty[j] * z1)
+    return s
+
+
+@numba.njit(cache=True)
+def _circle_min(Tx, Ty, w, J, ang, H):
+    """Exact min over the unit circle of h (see facets.circle_min); ``ang``, ``H`` are scratch.
+
+    At the breakpoint z_j ⊥ T_j, |T_iᵀz_j| = |T_i × T_j| / |T_j|: the 2-D cross
+    products are antisymmetric, so each pair is computed once.
+    """
+    for j in range(J):
+        H[j] = 0.0
+    for j in range(J):
+        for i in range(j):
+            a = abs(Tx[i] * Ty[j] - Ty[i] * Tx[j])
+            H[j] += w[i] * a
+            H[i] += w[j] * a
+    best = np.inf
+    for j in range(J):  # breakpoints of the convex terms: conclusive when the least is > 0
+        r = np.sqrt(Tx[j] * Tx[j] + Ty[j] * Ty[j])
+        if w[j] > 0 and r > 0:
+            best = min(best, H[j] / r)
+    if best > 0 and best < np.inf:
+        return best
+    for j in range(J):  # every breakpoint, arc midpoint and arc minimiser
+        a = np.arctan2(Tx[j], -Ty[j]) % np.pi
+        i = j
+        while i > 0 and ang[i - 1] > a:  # insertion sort: J is small
+            ang[i] = ang[i - 1]
+            i -= 1
+        ang[i] = a
+    best = np.inf
+    for j in range(J):
+        a = ang[j]
+        b = ang[j + 1] if j + 1 < J else ang[0] + np.pi
+        best = min(best, _h(Tx, Ty, w, J, np.cos(a), np.sin(a)))
+        zm0, zm1 = np.cos(0.5 * (a + b)), np.sin(0.5 * (a + b))
+        best = min(best, _h(Tx, Ty, w, J, zm0, zm1))
+        g0 = g1 = 0.0
+        for i in range(J):
+            s = w[i] * np.sign(Tx[i] * zm0 + Ty[i] * zm1)
+            g0 += s * Tx[i]
+            g1 += s * Ty[i]
+        gn = np.sqrt(g0 * g0 + g1 * g1)
+        if gn > 0:
+            best = min(best, _h(Tx, Ty, w, J, -g0 / gn, -g1 / gn))
+    return best
+
+
+@numba.njit(cache=True)
+def _null_basis(Ct, S, s, n, k, tol, Q, V):
+    """Orthonormal basis of the span of subset ``s``, then of its complement, in Q's columns.
+
+    Pivoted modified Gram-Schmidt with re-orthogonalisation: the subset's columns
+    first (stopping when the largest residual is ≤ ``tol``), then the coordinate
+    vectors, so Q[:, rank:] spans the null space. Returns the rank. V (n, n) is
+    scratch.
+    """
+    for col in range(k):
+        for i in range(n):
+            V[i, col] = Ct[S[s, col], i]
+    rank = _orthonormalise(V, k, n, tol, Q, 0)
+    for col in range(n):
+        for i in range(n):
+            V[i, col] = 1.0 if i == col else 0.0
+    _orthonormalise(V, n, n, 0.0, Q, rank)
+    return rank
+
+
+@numba.njit(cache=True)
+def _orthonormalise(V, ncols, n, tol, Q, filled):
+    """Append to Q (``filled`` columns so far) a pivoted Gram-Schmidt basis of V[:, :ncols].
+
+    Stops when Q is full or the largest residual is ≤ ``tol``; returns the number added.
+    """
+    for _ in range(2):  # twice is enough (Kahan-Parlett)
+        for c in range(filled):
+            _project_out(Q, c, V, ncols, n)
+    added = 0
+    while filled + added < n:
+        best, jb = -1.0, 0
+        for j in range(ncols):
+            r = 0.0
+            for i in range(n):
+                r += V[i, j] ** 2
+            if r > best:
+                best, jb = r, j
+        best = np.sqrt(best)
+        if best <= tol:
+            break
+        q = filled + added
+        for i in range(n):
+            Q[i, q] = V[i, jb] / best
+        for _ in range(2):
+            _project_out(Q, q, V, ncols, n)
+        added += 1
+    return added
+
+
+@numba.njit(cache=True, inline="always")
+def _project_out(Q, c, V, ncols, n):
+    """V[:, :ncols] -= Q[:, c] Q[:, c]ᵀ V[:, :ncols]."""
+    for j in range(ncols):
+        dot = 0.0
+        for i in range(n):
+            dot += Q[i, c] * V[i, j]
+        for i in range(n):
+            V[i, j] -= dot * Q[i, c]
+
+
+@numba.njit(cache=True, inline="always")
+def _minors(Ct, a, b, mm):
+    """The six 2×2 minors of columns a, b (rows of Ct), row pairs 01 02 03 12 13 23, into mm."""
+    mm[0] = Ct[a, 0] * Ct[b, 1] - Ct[a, 1] * Ct[b, 0]
+    mm[1] = Ct[a, 0] * Ct[b, 2] - Ct[a, 2] * Ct[b, 0]
+    mm[2] = Ct[a, 0] * Ct[b, 3] - Ct[a, 3] * Ct[b, 0]
+    mm[3] = Ct[a, 1] * Ct[b, 2] - Ct[a, 2] * Ct[b, 1]
+    mm[4] = Ct[a, 1] * Ct[b, 3] - Ct[a, 3] * Ct[b, 1]
+    mm[5] = Ct[a, 2] * Ct[b, 3] - Ct[a, 3] * Ct[b, 2]
+
+
+@numba.njit(cache=True, inline="always")
+def _cross4(mm, c0, c1, c2, c3, xi):
+    """4-D cross product of (a, b, c) from the minors ``mm`` of (a, b): xi_j = (-1)^j det(without row j)."""
+    xi[0] = c3 * mm[3] - c2 * mm[4] + c1 * mm[5]
+    xi[1] = -(c3 * mm[1] - c2 * mm[2] + c0 * mm[5])
+    xi[2] = c3 * mm[0] - c1 * mm[2] + c0 * mm[4]
+    xi[3] = -(c2 * mm[0] - c1 * mm[1] + c0 * mm[3])
+
+
+@numba.njit(cache=True, inline="always")
+def _cross(Ct, S, s, n, k, R, coef, comp, xi):
+    """Generalised cross product of the columns of subset ``s`` (rows of Ct) into xi.
+
+    Component j is (-1)^j det(M without row j); n = 4 is written out through the
+    2×2 minors of the first two columns (scalars: no scratch array on this hot
+    path), other n use the Leibniz tables.
+    """
+    if n == 4:
+        a, b, c = S[s, 0], S[s, 1], S[s, 2]
+        m01 = Ct[a, 0] * Ct[b, 1] - Ct[a, 1] * Ct[b, 0]
+        m02 = Ct[a, 0] * Ct[b, 2] - Ct[a, 2] * Ct[b, 0]
+        m03 = Ct[a, 0] * Ct[b, 3] - Ct[a, 3] * Ct[b, 0]
+        m12 = Ct[a, 1] * Ct[b, 2] - Ct[a, 2] * Ct[b, 1]
+        m13 = Ct[a, 1] * Ct[b, 3] - Ct[a, 3] * Ct[b, 1]
+        m23 = Ct[a, 2] * Ct[b, 3] - Ct[a, 3] * Ct[b, 2]
+        xi[0] = Ct[c, 3] * m12 - Ct[c, 2] * m13 + Ct[c, 1] * m23
+        xi[1] = -(Ct[c, 3] * m02 - Ct[c, 2] * m03 + Ct[c, 0] * m23)
+        xi[2] = Ct[c, 3] * m01 - Ct[c, 1] * m03 + Ct[c, 0] * m13
+        xi[3] = -(Ct[c, 2] * m01 - Ct[c, 1] * m02 + Ct[c, 0] * m12)
+        return
+    for i in range(n):
+        xi[i] = 0.0
+    for t in range(R.shape[0]):
+        prod = coef[t]
+        for col in range(k):
+            prod *= Ct[S[s, col], R[t, col]]
+        xi[comp[t]] += prod
+
+
+@numba.njit(cache=True)
+def _null_basis4(Ct, S, s, tol, Q, mm, xi):
+    """n = 4, rank-2 subset: Q[:, 2:4] = an orthonormal basis of its null space; returns the rank.
+
+    With p, q the pair of the subset's columns of largest wedge |p∧q|, the
+    null space is spanned by the cross products (p, q, e_i): z1 is the longest of
+    them, z2 = (p, q, z1), both normalised. Rank < 2 (|p∧q| ≤ ``tol``) returns 1.
+    """
+    best, pa, pb = -1.0, 0, 0
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        _minors(Ct, S[s, a], S[s, b], mm)
+        r = 0.0
+        for i in range(6):
+            r += mm[i] * mm[i]
+        if r > best:
+            best, pa, pb = r, a, b
+    if np.sqrt(best) <= tol:
+        return 1
+    _minors(Ct, S[s, pa], S[s, pb], mm)
+    best, ib = -1.0, 0
+    for i in range(4):  # (p, q, e_i) has the three minors off row i
+        r = 0.0
+        for j in range(6):
+            r += 0.0 if j in _PAIRS_WITH[i] else mm[j] * mm[j]
+        if r > best:
+            best, ib = r, i
+    _cross4(mm, 1.0 if ib == 0 else 0.0, 1.0 if ib == 1 else 0.0, 1.0 if ib == 2 else 0.0,
+            1.0 if ib == 3 else 0.0, xi)
+    r = np.sqrt(best)
+    for i in range(4):
+        Q[i, 2] = xi[i] / r
+    _cross4(mm, Q[0, 2], Q[1, 2], Q[2, 2], Q[3, 2], xi)
+    r = np.sqrt(xi[0] ** 2 + xi[1] ** 2 + xi[2] ** 2 + xi[3] ** 2)
+    for i in range(4):
+        Q[i, 3] = xi[i] / r
+    return 2
+
+
+@numba.njit(cache=True)
+def _null_terms(Lt, Nt, c, half, half_nl, inS, Q, q1, q2, Tx, Ty, w):
+    """Terms of h on the null space (Q[:, q1], Q[:, q2]): both parts of each column off S, then c."""
+    m, n = Lt.shape
+    J = 0
+    for j in range(m + 1):
+        if j < m and inS[j]:
+            continue
+        for part in range(2 if j < m else 1):
+            t0 = t1 = 0.0
+            for i in range(n):
+                v = c[i] if j == m else (Lt[j, i] if part == 0 else Nt[j, i])
+                t0 += Q[i, q1] * v
+                t1 += Q[i, q2] * v
+            Tx[J], Ty[J] = t0, t1
+            w[J] = -1.0 if j == m else (half[j] if part == 0 else half_nl[j])
+            J += 1
+    return J
+
+
+@numba.njit(cache=True)
+def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, zero_tol):
+    """XACAI of (Bl, Bnl) over [lower, upper] about u0, Du's sign rule.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray (n, m)
+    lower, upper : ndarray (m,)
+    u0 : ndarray (n,)
+    S : ndarray of intp (p, n-1)
+        The (n-1)-subsets, lexicographic.
+    R, coef, comp : ndarray
+        Leibniz tables of the generalised cross product: rows per term, sign,
+        component (the argmax of ``facets._leibniz``'s one-hot).
+    skip : bool
+        Drop degenerate subsets (NaN) instead of minimising over their null space.
+    rank_tol, zero_tol : float
+        Relative tolerances of ``facets.RANK_TOL`` and ``authority.ZERO_TOL``.
+
+    Returns
+    -------
+    status : int
+        :data:`OK`, :data:`BAD_INPUT` or :data:`ARRAY_PATH`.
+    value : float
+    k : int
+        Binding subset.
+    full_rank : bool
+    d : ndarray (p,)
+    regular : ndarray of bool (p,)
+    """
+    n, m = Bl.shape
+    p, k = S.shape
+    d = np.full(p, np.nan)
+    regular = np.zeros(p, dtype=np.bool_)
+    if not (np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl)) and np.all(np.isfinite(lower))
+            and np.all(np.isfinite(upper)) and np.all(np.isfinite(u0)) and np.all(lower <= upper)):
+        return BAD_INPUT, 0.0, 0, False, d, regular
+
+    # rows = effectors; ranges of δ and |δ| (eq 43); F_c − u0; the generator scale
+    Lt, Nt = Bl.T.copy(), Bnl.T.copy()
+    Ct = Lt + Nt  # eq 38: the facet normals come from Blin = Bl + Bnl
+    half, half_nl = np.empty(m), np.empty(m)
+    c = -u0
+    scale, bmax = 1e-300, 1e-300
+    for j in range(m):
+        lo, hi = lower[j], upper[j]
+        ahi = max(abs(lo), abs(hi))
+        alo = 0.0 if lo <= 0 <= hi else min(abs(lo), abs(hi))
+        half[j], half_nl[j] = 0.5 * (hi - lo), 0.5 * (ahi - alo)
+        nl = nnl = 0.0
+        for i in range(n):
+            c[i] += Lt[j, i] * 0.5 * (lo + hi) + Nt[j, i] * 0.5 * (alo + ahi)
+            bmax = max(bmax, abs(Ct[j, i]))
+            nl += Lt[j, i] ** 2
+            nnl += Nt[j, i] ** 2
+        scale = max(scale, np.sqrt(nl) * 2 * half[j] + np.sqrt(nnl) * 2 * half_nl[j])
+
+    xi, mm = np.empty(n), np.empty(6)
+    Q, V = np.empty((n, n)), np.empty((n, n))
+    inS = np.zeros(m, dtype=np.bool_)
+    scratch = np.empty((5, 2 * m + 1))
+    Tx, Ty, w, ang, H = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
+    colsq = np.zeros(m)
+    for j in range(m):
+        for i in range(n):
+            colsq[j] += Ct[j, i] ** 2
+    lin_max = 0.0
+    for s in range(p):
+        hadamard, frob = 1.0, 0.0
+        for col in range(k):
+            j = S[s, col]
+            inS[j] = True
+            hadamard *= colsq[j]
+            frob += colsq[j]
+        _cross(Ct, S, s, n, k, R, coef, comp, xi)
+        norm = 0.0
+        for i in range(n):
+            norm += xi[i] ** 2
+        norm = np.sqrt(norm)
+        if norm > rank_tol * max(np.sqrt(hadamard), 2.2250738585072014e-308):
+            regular[s] = True
+            acc = cx = seen = 0.0  # unnormalised: one division per subset
+            for j in range(m):
+                if not inS[j]:
+                    a = b = 0.0
+                    for i in range(n):
+                        a += xi[i] * Lt[j, i]
+                        b += xi[i] * Nt[j, i]
+                    acc += abs(a) * half[j] + abs(b) * half_nl[j]
+                    seen = max(seen, abs(a + b))
+            for i in range(n):
+                cx += xi[i] * c[i]
+            d[s] = (acc - abs(cx)) / norm
+            lin_max = max(lin_max, seen / norm)
+        elif not skip:
+            if n == 4:
+                rank = _null_basis4(Ct, S, s, rank_tol * max(frob, 1e-300), Q, mm, xi)
+            else:
+                rank = _null_basis(Ct, S, s, n, k, rank_tol * max(np.sqrt(frob), 1e-300), Q, V)
+            if n - rank > 2:
+                return ARRAY_PATH, 0.0, 0, False, d, regular
+            if n - rank == 2:
+                J = _null_terms(Lt, Nt, c, half, half_nl, inS, Q, rank, rank + 1, Tx, Ty, w)
+                d[s] = _circle_min(Tx, Ty, w, J, ang, H)
+            else:  # rank n-1 near the tolerance: h at the one null direction
+                J = _null_terms(Lt, Nt, c, half, half_nl, inS, Q, rank, rank, Tx, Ty, w)
+                d[s] = _h(Tx, Ty, w, J, 1.0, 0.0)
+        for col in range(k):
+            inS[S[s, col]] = False
+
+    # Du's sign rule; rank(Blin) = n iff some regular normal sees some column
+    full_rank = lin_max > rank_tol * bmax
+    kb, dmin, amin, ka = 0, np.inf, np.inf, 0
+    for s in range(p):
+        if np.isnan(d[s]):
+            continue
+        if d[s] < dmin:
+            dmin, kb = d[s], s
+        if abs(d[s]) < amin:
+            amin, ka = abs(d[s]), s
+    if not full_rank or dmin == np.inf:
+        return OK, 0.0, ka, full_rank, d, regular
+    value = dmin if dmin >= 0 else -amin
+    kb = kb if dmin >= 0 else ka
+    if abs(value) <= zero_tol * scale:
+        value = 0.0
+    return OK, value, kb, True, d, regular

@@ -1,0 +1,152 @@
+"""Nonlinear trim allocation (sizing paper, eq 48), solved exactly.
+
+    min_δ ‖Bl δ + Bnl |δ| − u‖² + λ ‖δ‖²   s.t.  δ_min ≤ δ ≤ δ_max
+
+The problem is non-smooth only through |δ| of the effectors that have even
+terms and whose range straddles zero. For a fixed sign pattern s of those
+(|δ_i| = s_i δ_i, with δ_i confined to the matching half of its range) it is a
+convex box-constrained linear least-squares problem; enumerating the 2^k sign
+patterns (k ≤ 5 surfaces here) and keeping the best gives the global optimum.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import lsq_linear, minimize
+
+from ftsizing.controllability.authority import _check_problem
+from ftsizing.io.checks import as_vector
+from ftsizing.io.errors import InputError
+from ftsizing.model.failures import FailureCase
+from ftsizing.model.load import as_vehicle
+
+__all__ = ["TrimResult", "trim", "trim_case", "trim_multistart"]
+
+#: Default weight of the energy term: small against the allocation objective (eq 47).
+LAMBDA = 1e-6
+#: More even-term effectors than this would make the enumeration too long.
+MAX_SIGN_EFFECTORS = 16
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    """Result of :func:`trim`.
+
+    Attributes
+    ----------
+    delta : ndarray, shape (m,)
+        Trimmed inputs, SI.
+    residual : float
+        ‖Bl δ + Bnl |δ| − u‖ (the equilibrium error).
+    objective : float
+        The value of eq 48 at ``delta``.
+    patterns : int
+        Sign patterns solved.
+    """
+
+    delta: np.ndarray
+    residual: float
+    objective: float
+    patterns: int
+
+
+def _even_columns(Bnl, lower, upper) -> np.ndarray:
+    return np.flatnonzero((np.abs(Bnl).sum(axis=0) > 0) & (lower < 0) & (upper > 0))
+
+
+def sign_patterns(Bnl, lower, upper):
+    """Yield (signs, lo, hi) for every sign pattern of the straddling even-term columns."""
+    cols = _even_columns(Bnl, lower, upper)
+    if cols.size > MAX_SIGN_EFFECTORS:
+        raise InputError(f"{cols.size} effectors with even terms straddle zero; at most "
+                         f"{MAX_SIGN_EFFECTORS} can be enumerated", field="Bnl")
+    base = np.sign(np.where(upper > 0, upper, lower))  # fixed sign of the others (|δ| = ±δ)
+    for combo in itertools.product((1.0, -1.0), repeat=cols.size):
+        s = base.copy()
+        lo, hi = lower.copy(), upper.copy()
+        s[cols] = combo
+        pos = cols[np.array(combo) > 0]
+        neg = cols[np.array(combo) < 0]
+        lo[pos] = 0.0
+        hi[neg] = 0.0
+        yield s, lo, hi
+
+
+def _objective(Bl, Bnl, u, lam, delta):
+    r = Bl @ delta + Bnl @ np.abs(delta) - u
+    return float(r @ r + lam * delta @ delta), float(np.linalg.norm(r))
+
+
+def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA) -> TrimResult:
+    """Solve eq 48 exactly by enumerating the sign patterns of the even-term inputs.
+
+    Parameters
+    ----------
+    Bl, Bnl : array_like, shape (n, m)
+        Linear and even-term effectiveness.
+    lower, upper : array_like, shape (m,)
+        Input limits (SI).
+    u : array_like, shape (n,)
+        Effort to produce (u0' for a failure case).
+    lam : float
+        Energy weight λ ≥ 0 (eq 47: λ close to zero favours the allocation).
+    """
+    Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
+    if not np.isfinite(lam) or lam < 0:
+        raise InputError(f"expected lam >= 0, got {lam}", field="lam")
+    m = Bl.shape[1]
+    stack_b = np.concatenate([u, np.zeros(m)])
+    best, count = None, 0
+    for s, lo, hi in sign_patterns(Bnl, lower, upper):
+        M = np.vstack([Bl + Bnl * s, np.sqrt(lam) * np.eye(m)])
+        free = hi > lo
+        delta = lo.copy()
+        if free.any():
+            fixed = M[:, ~free] @ lo[~free]
+            sol = lsq_linear(M[:, free], stack_b - fixed, bounds=(lo[free], hi[free]),
+                             method="bvls", tol=1e-12)
+            delta[free] = sol.x
+        count += 1
+        obj, res = _objective(Bl, Bnl, u, lam, delta)
+        if best is None or obj < best[0] - 1e-15:
+            best = (obj, res, delta)
+    obj, res, delta = best
+    return TrimResult(delta, res, obj, count)
+
+
+def trim_multistart(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20,
+                    seed: int = 0) -> TrimResult:
+    """Baseline: eq 48 with SLSQP from random starts (the paper's kind of method)."""
+    Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
+    rng = np.random.default_rng(seed)
+    best = None
+    for _ in range(starts):
+        x0 = rng.uniform(lower, upper)
+        sol = minimize(lambda d: _objective(Bl, Bnl, u, lam, d)[0], x0, method="SLSQP",
+                       bounds=list(zip(lower, upper)), options={"ftol": 1e-14, "maxiter": 500})
+        delta = np.clip(sol.x, lower, upper)
+        obj, res = _objective(Bl, Bnl, u, lam, delta)
+        if best is None or obj < best[0]:
+            best = (obj, res, delta)
+    return TrimResult(best[2], best[1], best[0], starts)
+
+
+def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None) -> TrimResult:
+    """Trimmed inputs δ0' of ``vehicle`` under the concrete failure ``case``.
+
+    The live effectors (effectiveness H, sizing factors K) hold u0' (eq 16); the
+    locked ones sit at their lock position and the lost ones at zero, so the
+    returned δ0' is the full input vector that eq 18 needs.
+    """
+    vehicle = as_vehicle(vehicle)
+    case = FailureCase.parse(case).check(vehicle)
+    if K is not None:
+        K = as_vector(K, vehicle.m, "K")
+    fs = case.failed_system(vehicle, K)
+    sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam)
+    delta = case.locked_inputs(vehicle)
+    delta[fs.live] = sol.delta
+    return TrimResult(delta, sol.residual, sol.objective, sol.patterns)

@@ -1,0 +1,1 @@
+"""Files and errors, below everything else: resources, results, run directories, checks."""

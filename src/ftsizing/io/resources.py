@@ -1,0 +1,115 @@
+"""Finding and reading the bundled models and scenarios, and user files.
+
+A name (``hybrid_fw_vtol``) is looked up in ``$FTSIZING_PATH`` folders, then in
+the models/ or scenarios/ folder installed with the package; anything that
+looks like a path (has a suffix or a separator, or exists) is read as a path.
+"""
+
+from __future__ import annotations
+
+import os
+from importlib import resources
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from ftsizing.io.errors import InputError
+
+__all__ = ["StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
+
+class StrictModel(BaseModel):
+    """Base of every file schema: unknown fields are errors (a misspelt unit suffix shows)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+_PACKAGES = {"models": "ftsizing._models", "scenarios": "ftsizing._scenarios"}
+
+
+def _bundled_dir(kind: str) -> Path:
+    return Path(str(resources.files(_PACKAGES[kind])))
+
+
+def _search_dirs(kind: str) -> list[Path]:
+    extra = [Path(p) / kind for p in os.environ.get("FTSIZING_PATH", "").split(os.pathsep) if p]
+    return [*extra, _bundled_dir(kind)]
+
+
+def bundled_names(kind: str) -> list[str]:
+    """Names of the bundled ``models`` or ``scenarios``."""
+    names = set()
+    for d in _search_dirs(kind):
+        if d.is_dir():
+            names.update(p.stem for p in d.glob("*.yaml"))
+    return sorted(names)
+
+
+def find_resource(name_or_path: str | Path, kind: str) -> Path:
+    """Resolve a bundled name or a path to an existing YAML file."""
+    text = str(name_or_path)
+    path = Path(text)
+    if path.exists() or path.suffix or os.sep in text or "/" in text:
+        if not path.is_file():
+            raise InputError(f"no such {kind[:-1]} file", source=text)
+        return path
+    for d in _search_dirs(kind):
+        candidate = d / f"{text}.yaml"
+        if candidate.is_file():
+            return candidate
+    known = ", ".join(bundled_names(kind)) or "none"
+    raise InputError(f"unknown {kind[:-1]} {text!r}; bundled {kind}: {known}", source=text)
+
+
+def read_yaml(path: str | Path):
+    """Read a YAML file; syntax errors become InputError with the line."""
+    path = Path(path)
+    try:
+        with path.open(encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else None
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InputError(f"malformed YAML: {problem}", source=str(path), field=where) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read: {exc}", source=str(path)) from None
+    if data is None:
+        raise InputError("empty file", source=str(path))
+    return data
+
+
+def _loc(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif part.startswith(("function-", "tuple[", "list[", "dict[")) or part in ("float", "int", "str"):
+            continue
+        else:
+            out += f".{part}" if out else part
+    return out
+
+
+def validate(model: type[BaseModel], data, source: str | Path | None, prefix: str | None = None):
+    """Validate ``data`` against a pydantic ``model``; the first error is an InputError."""
+    if not isinstance(data, dict):
+        raise InputError(f"expected a mapping of fields, got {type(data).__name__}",
+                         source=None if source is None else str(source), field=prefix)
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        # with a union (a string or a mapping), the deepest error is the one the user meant
+        err = max(exc.errors(), key=lambda e: len(_loc(e["loc"])))
+        field = ".".join(p for p in (prefix, _loc(err["loc"])) if p) or None
+        msg = err["msg"].removeprefix("Value error, ")
+        if err["type"] == "missing":
+            msg = "missing required field"
+        elif err["type"] == "extra_forbidden":
+            msg = "unknown field (check the spelling and the unit suffix)"
+        elif "input" in err and err["type"] not in ("value_error",):
+            msg = f"{msg}, got {err['input']!r}"
+        n = exc.error_count()
+        if n > 1:
+            msg += f" (and {n - 1} more error{'s' if n > 2 else ''})"
+        raise InputError(msg, source=None if source is None else str(source), field=field) from None

@@ -1,0 +1,31 @@
+"""FAST-OAD variable names shared by several XDSM boxes (``data:...``, SI units)."""
+
+#: Name of the input/output holding K_max (eq 53), shared by several boxes.
+K_MAX = "data:sizing:K_max"
+MTOW = "data:weight:aircraft:MTOW"
+BL = "data:control:effectiveness:linear"
+BNL = "data:control:effectiveness:even"
+LOWER = "data:control:limits:lower"
+UPPER = "data:control:limits:upper"
+U0 = "data:control:nominal_effort"
+RHO_REF = "data:control:xacai:reference"
+SIZABLE = "data:control:xacai:potentially_controllable"
+K_CASES = "data:sizing:cases:K"
+DELTA_CASES = "data:sizing:cases:delta0"
+STATUS = "data:sizing:cases:status"
+#: 1 where the case's sizing met its requirement (status optimal or unbalanced), else 0.
+#: Numeric, not discrete: FAST-OAD's variable lists cannot merge connected string lists.
+SOLVED = "data:sizing:cases:solved"
+SPEED = "data:mission:cruise:speed"
+DENSITY = "data:mission:cruise:air_density"
+
+# effector masses and their scaling-law references (mass.py)
+EFFECTORS_MASS = "data:weight:effectors:mass"
+FIXED_MASS = "data:weight:aircraft:fixed_mass"
+_R = "data:weight:propulsion:rotor:reference"
+ROTOR_REF = {"max_thrust_N": (f"{_R}:max_thrust", "N"), "propeller_kg": (f"{_R}:propeller_mass", "kg"),
+             "motor_kg": (f"{_R}:motor_mass", "kg"), "esc_kg": (f"{_R}:esc_mass", "kg")}
+_S = "data:weight:flight_controls"
+SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
+               "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
+               "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}

@@ -1,0 +1,1 @@
+"""What the user describes: vehicles, effectors, failures, scheduled vehicles, scenarios."""

@@ -1,0 +1,497 @@
+"""Vehicles: effectors, mass properties, flight condition, linear model.
+
+A vehicle is read from a YAML file in ``models/`` (or any path) and validated on
+load: every field has its unit in its name (``limits_deg``, ``u_b0_m_s``) and is
+converted once to SI. What the rest of ftsizing sees is numpy arrays:
+
+``Bl``, ``Bnl``
+    The linear and even-term ("drag", ``|δ|``) parts of the control
+    effectiveness on the vehicle's authority axes, eq 40-42 of the sizing paper
+    (Pollet et al. 2023): ``u = Bl δ + Bnl |δ|``.
+``Bl_full``, ``Bnl_full``
+    The same on all six axes X Y Z L M N (eq 4).
+``A``, ``B``
+    The 9-state model (u v w p q r φ θ ψ) of eq 10/81 and the control matrix of
+    eq 82, ``B = [J⁻¹; 0]``.
+``u0``
+    The nominal effort the effectors must supply at equilibrium (eq 11).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import Field, field_validator, model_validator
+
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel
+
+__all__ = [
+    "AXES",
+    "STATES",
+    "Effector",
+    "FlightCondition",
+    "Vehicle",
+    "axis_indices",
+    "axis_rows",
+]
+
+AXES = ("X", "Y", "Z", "L", "M", "N")
+LONGITUDINAL = ("X", "Z", "M")
+LATERAL = ("Y", "L", "N")
+FULL = AXES
+_AXIS_SETS = {"longitudinal": LONGITUDINAL, "lon": LONGITUDINAL, "lateral": LATERAL,
+              "lat": LATERAL, "full": FULL, "6d": FULL}
+STATES = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
+_FORCE_AXES = ("X", "Y", "Z")
+
+
+def axis_indices(axes: Sequence[str], *, source: str | None = None, field: str = "axes") -> list[int]:
+    """Row indices of ``axes`` in X Y Z L M N; unknown names raise InputError."""
+    out = []
+    for name in axes:
+        if name not in AXES:
+            raise InputError(f"unknown axis {name!r}; expected one of {', '.join(AXES)}",
+                             source=source, field=field)
+        out.append(AXES.index(name))
+    if len(set(out)) != len(out):
+        raise InputError(f"axes repeat: {list(axes)}", source=source, field=field)
+    return out
+
+
+def axis_rows(axes: str | Sequence[str]) -> list[int]:
+    """Rows of X Y Z L M N for ``'longitudinal'``, ``'lateral'``, ``'full'`` or axis names."""
+    names = _AXIS_SETS.get(axes.lower(), None) if isinstance(axes, str) else tuple(axes)
+    if names is None:
+        raise InputError(f"unknown axis set {axes!r}; expected longitudinal, lateral, full or "
+                         "a list of X Y Z L M N", field="axes")
+    bad = [a for a in names if a not in AXES]
+    if bad or len(set(names)) != len(names):
+        raise InputError(f"expected distinct axes among X Y Z L M N, got {list(names)}",
+                         field="axes")
+    return [AXES.index(a) for a in names]
+
+
+# --------------------------------------------------------------------------- model
+@dataclass(frozen=True)
+class Effector:
+    """One control effector.
+
+    Attributes
+    ----------
+    name : str
+        Identifier used in failure strings (``rho1``, ``tau_p``).
+    kind : {'surface', 'rotor'}
+        Surfaces have even (drag) terms and may lock in place.
+    lower, upper : float
+        Input limits in SI (rad for surfaces; thrust setting, N or rad/s for rotors).
+    derivatives : ndarray, shape (6,)
+        Control derivatives on X Y Z L M N per unit input (N/rad, N·m/rad, ...).
+    even : tuple of str
+        Axes on which the effect is even in the input, ``d·|δ|`` (eq 33).
+    unit : str
+        The unit people use for this input (``deg``, ``rpm``, ``N``, ``-``); used
+        for display and for failure strings.
+    partner : str or None
+        Symmetric partner (left/right aileron); not resized when this one fails.
+    label : str
+        Pretty name (``ρ1``).
+    basis : dict
+        Optional physical basis for sizing (area, max thrust, position, spin).
+    """
+
+    name: str
+    kind: Literal["surface", "rotor"]
+    lower: float
+    upper: float
+    derivatives: np.ndarray
+    even: tuple[str, ...] = ()
+    unit: str = "-"
+    partner: str | None = None
+    label: str = ""
+    basis: dict = field(default_factory=dict)
+
+    @property
+    def even_mask(self) -> np.ndarray:
+        """Boolean mask over X Y Z L M N of the even-term axes."""
+        return np.array([ax in self.even for ax in AXES])
+
+    @property
+    def bl(self) -> np.ndarray:
+        """Linear part of the derivatives on the six axes."""
+        return np.where(self.even_mask, 0.0, self.derivatives)
+
+    @property
+    def bnl(self) -> np.ndarray:
+        """Even-term part of the derivatives on the six axes."""
+        return np.where(self.even_mask, self.derivatives, 0.0)
+
+    def to_display(self, value: float) -> float:
+        """Convert an SI input value to this effector's display unit."""
+        return math.degrees(value) if self.unit == "deg" else _from_si(value, self.unit)
+
+    def from_display(self, value: float) -> float:
+        """Convert a value in this effector's display unit to SI."""
+        return math.radians(value) if self.unit == "deg" else _to_si(value, self.unit)
+
+    def scaled(self, k: float) -> Effector:
+        """The same effector with its effectiveness multiplied by ``k`` (eq 49)."""
+        return replace(self, derivatives=self.derivatives * k)
+
+
+def _to_si(value: float, unit: str) -> float:
+    return value * (2 * math.pi / 60) if unit == "rpm" else value
+
+
+def _from_si(value: float, unit: str) -> float:
+    return value / (2 * math.pi / 60) if unit == "rpm" else value
+
+
+@dataclass(frozen=True)
+class FlightCondition:
+    """Reference flight condition (steady, straight, level; eq 6)."""
+
+    u_b0: float
+    air_density: float = 1.225
+    theta0: float = 0.0
+    g: float = 9.80665
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """An over-actuated aircraft and its linear model about a reference condition.
+
+    Build it with :func:`load_vehicle`. All arrays are SI. Use :meth:`subset`,
+    :meth:`scaled` and :meth:`with_u0` to derive variants; the vehicle itself is
+    immutable.
+    """
+
+    name: str
+    effectors: tuple[Effector, ...]
+    mass: float
+    inertia: np.ndarray
+    flight: FlightCondition
+    A: np.ndarray
+    authority_axes: tuple[str, ...]
+    u0_full: np.ndarray
+    description: str = ""
+    source: str | None = None
+    extras: dict = field(default_factory=dict)
+
+    # -- basic views -------------------------------------------------------
+    @property
+    def m(self) -> int:
+        """Number of effectors."""
+        return len(self.effectors)
+
+    @property
+    def n(self) -> int:
+        """Number of authority axes."""
+        return len(self.authority_axes)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(e.name for e in self.effectors)
+
+    @property
+    def labels(self) -> tuple[str, ...]:
+        return tuple(e.label or e.name for e in self.effectors)
+
+    @property
+    def axis_rows(self) -> list[int]:
+        return axis_indices(self.authority_axes)
+
+    def index(self, name: str) -> int:
+        """Column of effector ``name``; unknown names raise InputError."""
+        try:
+            return self.names.index(name)
+        except ValueError:
+            raise InputError(
+                f"unknown effector {name!r}; {self.name} has {', '.join(self.names)}",
+                source=self.source, field="effector") from None
+
+    def effector(self, name: str) -> Effector:
+        return self.effectors[self.index(name)]
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.array([e.lower for e in self.effectors])
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.array([e.upper for e in self.effectors])
+
+    @property
+    def is_surface(self) -> np.ndarray:
+        return np.array([e.kind == "surface" for e in self.effectors])
+
+    @property
+    def Bl_full(self) -> np.ndarray:
+        """Linear effectiveness, shape (6, m), rows X Y Z L M N."""
+        return np.column_stack([e.bl for e in self.effectors]) if self.effectors else np.zeros((6, 0))
+
+    @property
+    def Bnl_full(self) -> np.ndarray:
+        """Even-term effectiveness, shape (6, m)."""
+        return np.column_stack([e.bnl for e in self.effectors]) if self.effectors else np.zeros((6, 0))
+
+    @property
+    def Bf_full(self) -> np.ndarray:
+        """All derivatives, linear and even, shape (6, m): eq 83's matrix."""
+        return self.Bl_full + self.Bnl_full
+
+    @property
+    def Bl(self) -> np.ndarray:
+        """Linear effectiveness on the authority axes, shape (n, m) (eq 41)."""
+        return self.Bl_full[self.axis_rows]
+
+    @property
+    def Bnl(self) -> np.ndarray:
+        """Even-term effectiveness on the authority axes, shape (n, m) (eq 42)."""
+        return self.Bnl_full[self.axis_rows]
+
+    @property
+    def u0(self) -> np.ndarray:
+        """Nominal effort on the authority axes."""
+        return self.u0_full[self.axis_rows]
+
+    @property
+    def B(self) -> np.ndarray:
+        """Control matrix of the 9-state model, ``[J⁻¹; 0]`` (eq 82)."""
+        J = np.zeros((6, 6))
+        J[:3, :3] = self.mass * np.eye(3)
+        J[3:, 3:] = self.inertia
+        return np.vstack([np.linalg.inv(J), np.zeros((3, 6))])
+
+    def effort(self, delta: np.ndarray, *, full: bool = False) -> np.ndarray:
+        """Effort ``Bl δ + Bnl |δ|`` (eq 40) on the authority axes (or all six)."""
+        delta = np.asarray(delta, dtype=float)
+        if full:
+            return self.Bl_full @ delta + self.Bnl_full @ np.abs(delta)
+        return self.Bl @ delta + self.Bnl @ np.abs(delta)
+
+    # -- variants ----------------------------------------------------------
+    def subset(self, names: Sequence[str], *, name: str | None = None) -> Vehicle:
+        """The vehicle with only the effectors ``names`` (in vehicle order)."""
+        keep = {self.index(n) for n in names}
+        effs = tuple(e for i, e in enumerate(self.effectors) if i in keep)
+        return replace(self, effectors=effs, name=name or self.name)
+
+    def without(self, names: Sequence[str]) -> Vehicle:
+        """The vehicle without the effectors ``names``."""
+        drop = {self.index(n) for n in names}
+        return self.subset([e.name for i, e in enumerate(self.effectors) if i not in drop])
+
+    def scaled(self, K: Sequence[float] | dict) -> Vehicle:
+        """The vehicle resized by sizing factors ``K`` (eq 49, ``B̃f = Bf K``)."""
+        if isinstance(K, dict):
+            unknown = set(K) - set(self.names)
+            if unknown:
+                raise InputError(f"unknown effectors {sorted(unknown)}", field="K")
+            K = [K.get(n, 1.0) for n in self.names]
+        try:
+            K = np.asarray(K, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"expected {self.m} sizing factors, got {K!r}", field="K") from None
+        if K.shape != (self.m,) or not np.all(np.isfinite(K)) or np.any(K <= 0):
+            raise InputError(f"expected {self.m} positive finite sizing factors, got {K!r}", field="K")
+        return replace(self, effectors=tuple(e.scaled(k) for e, k in zip(self.effectors, K)))
+
+    def with_axes(self, axes: Sequence[str]) -> Vehicle:
+        axis_indices(axes, field="authority_axes")
+        return replace(self, authority_axes=tuple(axes))
+
+    def with_u0(self, u0_full: np.ndarray) -> Vehicle:
+        """The vehicle with the nominal effort ``u0_full`` on X Y Z L M N."""
+        from ftsizing.io.checks import as_vector
+
+        return replace(self, u0_full=as_vector(u0_full, 6, "u0_full"))
+
+    def __repr__(self) -> str:  # numpy arrays make the dataclass repr unreadable
+        return (f"Vehicle({self.name!r}, m={self.m}, axes={list(self.authority_axes)}, "
+                f"effectors={list(self.names)})")
+
+
+# ------------------------------------------------------------ file schema (pydantic)
+def _finite(v: float) -> float:
+    if not math.isfinite(v):
+        raise ValueError(f"must be a finite number, got {v}")
+    return v
+
+
+class _EffectorSpec(StrictModel):
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    label: str = ""
+    kind: Literal["surface", "rotor"]
+    limits_deg: tuple[float, float] | None = None
+    limits_rpm: tuple[float, float] | None = None
+    limits_N: tuple[float, float] | None = None
+    limits: tuple[float, float] | None = Field(None, description="dimensionless (thrust setting)")
+    derivatives: dict[str, float]
+    even: list[str] = []
+    partner: str | None = None
+    basis: dict[str, Any] = {}
+
+    @model_validator(mode="after")
+    def _one_limit(self):
+        keys = ("limits_deg", "limits_rpm", "limits_N", "limits")
+        given = [k for k in keys if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"give exactly one of {', '.join(keys)}; got {given or 'none'}")
+        lo, hi = getattr(self, given[0])
+        if not (math.isfinite(lo) and math.isfinite(hi)):
+            raise ValueError(f"{given[0]} must be finite, got [{lo}, {hi}]")
+        if not lo < hi:
+            raise ValueError(f"{given[0]}: expected lower < upper, got [{lo}, {hi}]")
+        return self
+
+    @field_validator("derivatives")
+    @classmethod
+    def _axes(cls, v):
+        for ax, val in v.items():
+            if ax not in AXES:
+                raise ValueError(f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
+            _finite(val)
+        return v
+
+    @field_validator("even")
+    @classmethod
+    def _even_axes(cls, v):
+        for ax in v:
+            if ax not in AXES:
+                raise ValueError(f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
+        return v
+
+    def unit_and_limits(self) -> tuple[str, float, float]:
+        if self.limits_deg is not None:
+            return "deg", math.radians(self.limits_deg[0]), math.radians(self.limits_deg[1])
+        if self.limits_rpm is not None:
+            return "rpm", _to_si(self.limits_rpm[0], "rpm"), _to_si(self.limits_rpm[1], "rpm")
+        if self.limits_N is not None:
+            return "N", *self.limits_N
+        return "-", *self.limits
+
+
+class _InertiaSpec(StrictModel):
+    Ixx: float = Field(gt=0)
+    Iyy: float = Field(gt=0)
+    Izz: float = Field(gt=0)
+    Ixz: float = 0.0
+
+
+class _FlightSpec(StrictModel):
+    u_b0_m_s: float = Field(ge=0)
+    air_density_kg_m3: float = Field(1.225, gt=0)
+    theta0_deg: float = 0.0
+    g_m_s2: float = Field(9.80665, gt=0)
+
+
+class _NominalEffort(StrictModel):
+    """How u0 is obtained.
+
+    ``cruise_drag``: X = ½ ρ S u_b0² C_D0 (the sizing paper's supplemental script);
+    ``weight``: Z = -m g (hover, thrust along -z); ``explicit``: given per axis.
+    """
+
+    method: Literal["cruise_drag", "weight", "explicit", "zero"]
+    wing_area_m2: float | None = Field(None, gt=0)
+    cd0: float | None = Field(None, ge=0)
+    efforts: dict[str, float] = {}
+
+    @model_validator(mode="after")
+    def _needs(self):
+        if self.method == "cruise_drag" and (self.wing_area_m2 is None or self.cd0 is None):
+            raise ValueError("method cruise_drag needs wing_area_m2 and cd0")
+        for ax, val in self.efforts.items():
+            if ax not in AXES:
+                raise ValueError(f"unknown axis {ax!r} in efforts")
+            _finite(val)
+        return self
+
+
+class _VehicleSpec(StrictModel):
+    name: str
+    description: str = ""
+    source: str = ""
+    mass_kg: float = Field(gt=0)
+    inertia_kg_m2: _InertiaSpec
+    flight_condition: _FlightSpec
+    state_matrix: list[list[float]] | None = Field(
+        None, description="9x9, states u v w p q r phi theta psi; zero if omitted")
+    authority_axes: list[str]
+    nominal_effort: _NominalEffort
+    effectors: list[_EffectorSpec] = Field(min_length=1)
+    extras: dict[str, Any] = {}
+
+    @field_validator("state_matrix")
+    @classmethod
+    def _shape(cls, v):
+        if v is None:
+            return v
+        if len(v) != 9 or any(len(row) != 9 for row in v):
+            shape = f"{len(v)} rows of lengths {sorted({len(r) for r in v})}"
+            raise ValueError(f"expected a 9x9 matrix (states u v w p q r phi theta psi), got {shape}")
+        for row in v:
+            for x in row:
+                _finite(x)
+        return v
+
+    @field_validator("authority_axes")
+    @classmethod
+    def _auth(cls, v):
+        if not v:
+            raise ValueError("expected at least one axis")
+        for ax in v:
+            if ax not in AXES:
+                raise ValueError(f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
+        if len(set(v)) != len(v):
+            raise ValueError(f"axes repeat: {v}")
+        return v
+
+    @model_validator(mode="after")
+    def _names(self):
+        names = [e.name for e in self.effectors]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"duplicate effector names {dup}")
+        for e in self.effectors:
+            if e.partner is not None and e.partner not in names:
+                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} is not an effector")
+        return self
+
+
+def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
+    ne = spec.nominal_effort
+    fc = spec.flight_condition
+    u0 = np.zeros(6)
+    if ne.method == "cruise_drag":
+        u0[0] = 0.5 * fc.air_density_kg_m3 * ne.wing_area_m2 * fc.u_b0_m_s**2 * ne.cd0
+    elif ne.method == "weight":
+        u0[2] = -spec.mass_kg * fc.g_m_s2
+    for ax, val in ne.efforts.items():
+        u0[AXES.index(ax)] += val
+    return u0
+
+
+def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
+    """Build a :class:`Vehicle` from a validated file specification."""
+    effectors = []
+    for e in spec.effectors:
+        unit, lo, hi = e.unit_and_limits()
+        d = np.array([e.derivatives.get(ax, 0.0) for ax in AXES], dtype=float)
+        effectors.append(Effector(name=e.name, kind=e.kind, lower=lo, upper=hi, derivatives=d,
+                                  even=tuple(e.even), unit=unit, partner=e.partner,
+                                  label=e.label or e.name, basis=dict(e.basis)))
+    I = spec.inertia_kg_m2
+    inertia = np.array([[I.Ixx, 0, -I.Ixz], [0, I.Iyy, 0], [-I.Ixz, 0, I.Izz]], dtype=float)
+    fc = spec.flight_condition
+    A = np.zeros((9, 9)) if spec.state_matrix is None else np.array(spec.state_matrix, dtype=float)
+    return Vehicle(
+        name=spec.name, effectors=tuple(effectors), mass=spec.mass_kg, inertia=inertia,
+        flight=FlightCondition(fc.u_b0_m_s, fc.air_density_kg_m3, math.radians(fc.theta0_deg), fc.g_m_s2),
+        A=A, authority_axes=tuple(spec.authority_axes), u0_full=_nominal_effort(spec),
+        description=spec.description, source=source, extras=dict(spec.extras))

@@ -1,0 +1,288 @@
+"""Exact solver of the sizing allocation (eq 52): authority rows, cuts, one QP per sign pattern.
+
+Used by :func:`ftsizing.sizing.problem.size_case`, which binds the case (a ``_Bound``:
+live columns ``Bl``, ``Bnl``, limits, u0', resizable mask, caps, requirement
+α ρ_ref and the index geometry) and documents the method. Here:
+
+* the authority requirement as rows G K ≥ g over the live sizing factors: two
+  per regular facet (d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'| ≥ αρ_ref) and two per
+  fixed breakpoint direction of each 2-D degenerate subset (exact for a positive
+  requirement), extended by cuts from the exact degenerate check
+  (``authority._degenerate_distances``) when something is still violated;
+* per sign pattern of the live surfaces with even terms, the convex QP in
+  x = [w, k] (w = K δ), weighted (eq 52) or lexicographic, solved by DAQP;
+* the certification loop: patterns solved against the pool are lower bounds;
+  the best one is re-solved if its pool is stale, checked exactly, cut if
+  needed, and returned when it passes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import daqp
+import numpy as np
+
+from ftsizing.controllability.authority import _degenerate_distances, direction_rows, max_xacai
+from ftsizing.controllability.trim import sign_patterns
+
+__all__ = ["solve_exact"]
+
+_MAX_ROUNDS = 200
+_DAQP = {"primal_tol": 1e-10, "iter_limit": 5000}
+_DAQP_PROX = {**_DAQP, "eps_prox": 1e-4}
+
+
+# ------------------------------------------------------- authority constraints
+def _breakpoint_directions(b):
+    """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
+    sub = b.geo.sub
+    if b.degenerate != "min" or sub.deg2.size == 0:
+        return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
+    T = np.einsum("qnk,nj->qkj", sub.N2, np.hstack([b.Bl, b.Bnl]))  # (q, 2, 2m)
+    norm = np.linalg.norm(T, axis=1)
+    q, j = np.nonzero(norm > 1e-12 * max(norm.max(initial=0.0), 1e-300))
+    zeta = np.stack([-T[q, 1, j], T[q, 0, j]], axis=1) / norm[q, j, None]
+    Z = np.einsum("qnk,qk->qn", sub.N2[q], zeta)
+    Z = Z * np.where(Z[np.arange(len(Z)), np.argmax(np.abs(Z), axis=1)] < 0, -1.0, 1.0)[:, None]
+    keys = np.column_stack([sub.deg2[q], np.round(Z, 12)])
+    _, first = np.unique(keys, axis=0, return_index=True)
+    return Z[first], sub.deg2[q][first]
+
+
+@dataclass
+class _Pool:
+    """Rows G K ≥ g of the authority requirement, over the live sizing factors."""
+
+    G: np.ndarray
+    g: np.ndarray
+    cuts: int = 0
+    version: int = 0
+
+    def add(self, W, F, c, r):
+        self.G = np.vstack([self.G, W - F, W + F])
+        self.g = np.concatenate([self.g, r - c, r + c])
+        self.cuts += len(c)
+        self.version += 1
+
+
+def _initial_pool(b) -> _Pool:
+    geo, r = b.geo, b.required
+    c = geo.xi @ b.u
+    pool = _Pool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
+    Z, deg = _breakpoint_directions(b)
+    if len(Z):
+        comp = geo.sub.complement[~geo.regular][deg]
+        W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
+        pool.add(W, F, Z @ b.u, r)
+        pool.cuts = 0  # seeded, not cut
+    return pool
+
+
+def _violated_cuts(b, K_live: np.ndarray, tol: float):
+    """Exact degenerate-subset check at K: rows of the violated worst directions, or None."""
+    if b.degenerate != "min" or b.geo.regular.all():
+        return None
+    vals, dirs = _degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
+    bad = np.flatnonzero(vals < b.required - tol)
+    if bad.size == 0:
+        return None
+    comp = b.geo.sub.complement[~b.geo.regular][bad]
+    W, F = direction_rows(b.geo, b.Bl, b.Bnl, dirs[bad], comp)
+    return W, F, dirs[bad] @ b.u
+
+
+def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
+    """A reason when the requirement cannot be met whatever the sizing, else None."""
+    if not b.geo.full_rank:
+        return (f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
+                f"(required {b.required:.4g})")
+    fixed = ~np.any(pool.G[:, b.resize] != 0, axis=1)
+    value = pool.G[:, ~b.resize].sum(axis=1)
+    bad = np.flatnonzero(fixed & (value < pool.g - tol))
+    if bad.size:
+        return (f"a facet's distance falls short of the requirement {b.required:.4g} by "
+                f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized")
+    return None
+
+
+def _infeasible_reason(b) -> str:
+    cap = np.where(np.isfinite(b.caps), b.caps, 1e3)
+    best = max_xacai(b.Bl, b.Bnl, b.lower, b.upper, b.u, k_cap=cap, frozen=~b.resize,
+                     degenerate=b.degenerate)
+    within = "within the caps" if np.all(np.isfinite(b.caps)) else "even with K up to 1000 where uncapped"
+    return (f"no sizing factors {within} reach {b.index.upper()} >= {b.required:.4g}: the largest "
+            f"reachable is {best.value:.4g}")
+
+
+# ----------------------------------------------------------------- pattern QP
+@dataclass
+class _Sol:
+    """Solution of one sign pattern: w, live K, the eq 52 terms, the pool version used."""
+
+    w: np.ndarray
+    K: np.ndarray
+    alloc: float
+    energy: float
+    sizing: float
+    stamp: int
+
+    def objective(self, lam, eps) -> float:
+        return self.alloc + lam * self.energy + eps * self.sizing
+
+
+def _qp(H, f, A, lo, hi, *, prox=False):
+    """DAQP: min ½xᵀHx + fᵀx s.t. lo ≤ [x; Ax] ≤ hi. Returns (x, exitflag)."""
+    x, _, flag, _ = daqp.solve(H, f, A, hi, lo, np.zeros(len(hi), dtype=np.intc),
+                               **(_DAQP_PROX if prox else _DAQP))
+    return np.asarray(x, dtype=float), int(flag)
+
+
+def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
+    """Bounds and rows over x = [w (ml), k_R]: lo ≤ [x; A x] ≤ hi.
+
+    Resizable i: k_i lo_s,i ≤ w_i ≤ k_i hi_s,i (rows; a zero limit is a simple
+    bound), 1 ≤ k_i ≤ cap_i; frozen i: lo_s,i ≤ w_i ≤ hi_s,i; then the pool's
+    authority rows G K ≥ g with the frozen factors at 1.
+    """
+    ml = b.lower.size
+    R = np.flatnonzero(b.resize)
+    nx = ml + R.size
+    fz = ~b.resize
+    w_lo = np.where(fz, lo_s, np.where(lo_s == 0, 0.0, -np.inf))
+    w_hi = np.where(fz, hi_s, np.where(hi_s == 0, 0.0, np.inf))
+    blocks, r_lo, r_hi = [], [], []
+    for lim, lower_side in ((hi_s, False), (lo_s, True)):
+        sel = R[lim[R] != 0]
+        A = np.zeros((sel.size, nx))
+        A[np.arange(sel.size), sel] = 1.0
+        A[np.arange(sel.size), ml + np.searchsorted(R, sel)] = -lim[sel]
+        blocks.append(A)
+        r_lo.append(np.zeros(sel.size) if lower_side else np.full(sel.size, -np.inf))
+        r_hi.append(np.full(sel.size, np.inf) if lower_side else np.zeros(sel.size))
+    keep = np.any(pool.G[:, R] != 0, axis=1)
+    Ga = np.zeros((int(keep.sum()), nx))
+    Ga[:, ml:] = pool.G[keep][:, R]
+    blocks.append(Ga)
+    r_lo.append(pool.g[keep] - pool.G[keep][:, fz].sum(axis=1))
+    r_hi.append(np.full(Ga.shape[0], np.inf))
+    lo = np.concatenate([w_lo, np.ones(R.size), *r_lo])
+    hi = np.concatenate([w_hi, b.caps[R], *r_hi])
+    return np.vstack(blocks), lo, hi
+
+
+def _terms(b, w, K):
+    r = b.Bl @ w + b.Bnl @ np.abs(w) - b.u
+    return float(r @ r), float(w @ w), float((K - 1) @ (K - 1))
+
+
+def _unpack(b, x):
+    ml = b.lower.size
+    K = np.ones(ml)
+    K[b.resize] = x[ml:]
+    return x[:ml], K
+
+
+def _weighted(b, M, cons, lam, eps):
+    A, lo, hi = cons
+    ml, nr = b.lower.size, int(b.resize.sum())
+    H = np.zeros((ml + nr, ml + nr))
+    H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
+    H[ml:, ml:] = 2 * eps * np.eye(nr)
+    f = np.concatenate([-2 * M.T @ b.u, -2 * eps * np.ones(nr)])
+    x, flag = _qp(H, f, A, lo, hi)
+    return (x, flag), 1
+
+
+def _lexicographic(b, M, cons, lo_s, hi_s):
+    """Allocation, then sizing, then energy; each stage keeps the optimal effort v* = M w."""
+    A, lo, hi = cons
+    ml, nr = b.lower.size, int(b.resize.sum())
+    n = b.u.size
+    H = np.zeros((ml + nr, ml + nr))
+    H[:ml, :ml] = 2 * M.T @ M
+    x, flag = _qp(H, np.concatenate([-2 * M.T @ b.u, np.zeros(nr)]), A, lo, hi, prox=True)
+    if flag < 1:
+        return (x, flag), 1
+    v = M @ x[:ml]
+    tv = 1e-9 * max(1.0, float(np.abs(b.u).max()))
+    A2 = np.vstack([A, np.hstack([M, np.zeros((n, nr))])])
+    lo2, hi2 = np.concatenate([lo, v - tv]), np.concatenate([hi, v + tv])
+    H2 = np.zeros_like(H)
+    H2[ml:, ml:] = 2 * np.eye(nr)
+    x2, flag = _qp(H2, np.concatenate([np.zeros(ml), -2 * np.ones(nr)]), A2, lo2, hi2, prox=True)
+    if flag < 1:
+        return (x2, flag), 2
+    _, K = _unpack(b, x2)
+    w, flag = _qp(2 * np.eye(ml), np.zeros(ml), M, np.concatenate([lo_s * K, v - 2 * tv]),
+                  np.concatenate([hi_s * K, v + 2 * tv]))
+    return (np.concatenate([w, K[b.resize]]), flag), 3
+
+
+def _solve_pattern(b, pattern, pool, mode, lam, eps):
+    """One sign pattern's convex QP(s); returns (_Sol or None, exitflag, QPs solved)."""
+    s, lo_s, hi_s = pattern
+    M = b.Bl + b.Bnl * s
+    cons = _pattern_constraints(b, lo_s, hi_s, pool)
+    if mode == "weighted":
+        (x, flag), count = _weighted(b, M, cons, lam, eps)
+    else:
+        (x, flag), count = _lexicographic(b, M, cons, lo_s, hi_s)
+    if flag < 1:
+        return None, flag, count
+    w, K = _unpack(b, x)
+    K = np.clip(K, 1.0, b.caps)
+    w = np.clip(w, lo_s * K, hi_s * K)
+    return _Sol(w, K, *_terms(b, w, K), pool.version), flag, count
+
+
+def _best(sols, mode, lam, eps):
+    """Index of the best pattern (weighted J, or allocation → sizing → energy)."""
+    idx = [i for i, s in enumerate(sols) if s is not None]
+    if not idx:
+        return None
+    if mode == "weighted":
+        return min(idx, key=lambda i: (sols[i].objective(lam, eps), i))
+    for attr in ("alloc", "sizing", "energy"):
+        low = min(getattr(sols[i], attr) for i in idx)
+        idx = [i for i in idx if getattr(sols[i], attr) <= low + 1e-12 + 1e-9 * abs(low)]
+    return idx[0]
+
+
+_FLAGS = {-1: "infeasible", -2: "cycling", -3: "unbounded", -4: "iteration limit",
+          -5: "non-convex", -6: "overdetermined initial active set"}
+
+
+def solve_exact(b, mode, lam, eps, tol):
+    """Certified global optimum of eq 52 over the sign patterns (module docstring, 4.).
+
+    Returns ``(solution or None, status, reason, stats)``; ``tol`` is absolute.
+    """
+    pool = _initial_pool(b)
+    patterns = list(sign_patterns(b.Bnl, b.lower, b.upper))
+    stats = {"patterns": len(patterns), "qp_solves": 0, "cuts": 0}
+    why = _authority_infeasibility(b, pool, tol)
+    if why:
+        return None, "infeasible", why, stats
+    sols, flags = [None] * len(patterns), [None] * len(patterns)
+    for i, p in enumerate(patterns):
+        sols[i], flags[i], c = _solve_pattern(b, p, pool, mode, lam, eps)
+        stats["qp_solves"] += c
+    for _ in range(_MAX_ROUNDS):
+        i = _best(sols, mode, lam, eps)
+        if i is None:
+            bad = {f for f in flags if f != -1}
+            if bad:
+                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), \
+                    stats
+            return None, "infeasible", _infeasible_reason(b), stats
+        if sols[i].stamp < pool.version:
+            sols[i], flags[i], c = _solve_pattern(b, patterns[i], pool, mode, lam, eps)
+            stats["qp_solves"] += c
+            continue
+        cut = _violated_cuts(b, sols[i].K, tol)
+        if cut is None:
+            return sols[i], "optimal", "", stats
+        pool.add(*cut, b.required)
+        stats["cuts"] = pool.cuts
+    return None, "failed", f"cutting planes did not converge in {_MAX_ROUNDS} rounds", stats

@@ -1,0 +1,410 @@
+"""Sizing control allocation (sizing paper §V.B, eq 49-53), solved exactly.
+
+For one concrete failure case (failure matrix H, revised nominal effort u0',
+eq 16) the sizing allocation of eq 52 finds trimmed inputs δ and sizing factors
+K = diag(k) (eq 49-50, B̃f = Bf H K):
+
+    min_{δ,K}  ‖Bl H K δ + Bnl H K |δ| − u0'‖² + λ ‖K δ‖² + ε ‖K − I‖²       (52)
+    s.t.       δ_min ≤ δ ≤ δ_max,   1 ≤ k_i (≤ cap_i),
+               ρ(u0', ∂Ω̃') ≥ α ρ_ref                                      (51)
+
+where ρ is the XACAI (eq 43) of the failed, resized effectors and the failed
+effectors and the symmetric partner of a failed surface keep k_i = 1.
+
+Exact solution (DESIGN.md, "Sizing allocation"):
+
+1. Substitute w = K δ. As k_i > 0, k_i |δ_i| = |w_i|; the bounds become
+   k_i δ_min,i ≤ w_i ≤ k_i δ_max,i, linear in (w, k), and the energy is ‖w‖².
+2. For a fixed sign pattern s of the live surfaces that have even terms,
+   |w_i| = s_i w_i and the allocation term is the convex quadratic
+   ‖(Bl + Bnl S) w − u0'‖².
+3. Scaling a column does not change its span, so the facet normals ξ_k do not
+   depend on K and every facet distance is d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'|:
+   d_k ≥ αρ_ref is two linear inequalities in K. A degenerate subset (parallel
+   ailerons, twin elevators) has d = min over a null-space circle of
+   h(ξ) = Σ_j w_j |t_jᵀξ| − |cᵀξ| (w_j ≥ 0). For a positive requirement r,
+   h ≥ r on the whole circle iff h ≥ r at the directions where some t_jᵀξ = 0:
+   between two of them h is the minimum of two sinusoids, each ≥ r > 0 at the
+   ends of an arc at most π long and so on all of it (the |cᵀξ| kink is
+   concave). Those directions do not depend on K: they give exact cuts up
+   front. Anything they miss (null spaces of dimension ≥ 3, a requirement ≤ 0,
+   a subset without live terms) is caught by the exact check of ``authority._degenerate_distances``:
+   the worst direction is added as a cut and the QP solved again.
+4. Each sign pattern is then one convex QP (DAQP, a dual active-set solver);
+   patterns are solved against the current cut pool (relaxations, i.e. lower
+   bounds), the best one is checked exactly and the loop stops when the best
+   pattern passes: the result is the certified global optimum.
+
+:func:`size_case_multistart` (module ``sizing_baseline``) keeps the paper's own
+method — SLSQP over [δ, K] from several starts — as the baseline; study level:
+:func:`size` (module ``sizing_study``).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ftsizing.controllability.authority import _geometry, acai, xacai
+from ftsizing.io.checks import as_float
+from ftsizing.io.errors import InputError
+from ftsizing.model.failures import FailureCase
+from ftsizing.model.load import as_vehicle
+from ftsizing.sizing.exact import solve_exact
+
+__all__ = ["EPSILON", "INDICES", "LAMBDA", "SizingResult", "size_case"]
+
+#: Energy weight λ of eq 52 (default). λ ≪ ε: the energy term only picks, among
+#: allocations that hold u0' with the same sizing, the one of least effort.
+LAMBDA = 1e-6
+#: Sizing weight ε of eq 52 (default). ε ≪ 1: a sizing factor is only raised
+#: when the equilibrium or the authority requirement needs it; ε‖K − I‖² = 1e-3
+#: for ΔK = 1 weighs as much as an equilibrium error of 0.03 N (or N·m).
+EPSILON = 1e-3
+#: Relative feasibility tolerance of the authority requirement.
+TOL = 1e-9
+#: Equilibrium residual ‖u(δ0') − u0'‖ (N, N·m) above which a result is "unbalanced".
+#: In weighted mode the energy term alone leaves a residual of order λ‖w‖/σ², about
+#: 1e-6 with the default λ; 1e-4 is 5e-5 of the cruise drag u0.
+EQ_TOL = 1e-4
+
+
+# --------------------------------------------------------------------- result
+@dataclass(frozen=True)
+class SizingResult:
+    """Result of :func:`size_case` (and of the baseline ``size_case_multistart``).
+
+    Attributes
+    ----------
+    failure : FailureCase
+        The concrete failure case.
+    status : {'optimal', 'unbalanced', 'infeasible', 'failed'}
+        ``'optimal'``: eq 52 solved, requirement met, equilibrium held within
+        ``EQ_TOL``. ``'unbalanced'``: solved, but the optimum leaves an
+        equilibrium residual (the penalty weights trade it for sizing; raise the
+        caps or use ``mode='lexicographic'``). ``'infeasible'``: no K within the
+        caps meets the requirement (``reason`` says why). ``'failed'``: the
+        solver did not finish.
+    reason : str
+        Why, in one sentence.
+    names : tuple of str
+        Effector names, the order of ``K`` and ``delta0``.
+    K : ndarray, shape (m,)
+        Sizing factors (1 for failed and frozen effectors); NaN when infeasible.
+    delta0 : ndarray, shape (m,)
+        Trimmed inputs δ0' in SI (locked effectors at their lock, lost ones at 0).
+    residual : float
+        ‖Bl H K δ0' + Bnl H K |δ0'| − u0'‖, the equilibrium error.
+    xacai : float
+        XACAI of the failed, resized effectors at u0', recomputed with :func:`xacai`.
+    authority : float
+        The index the requirement is on (``xacai``, or ACAI for ``index='acai'``).
+    required : float
+        α·ρ_ref.
+    objective : float
+        Eq 52 at the solution with the given λ, ε (energy over live effectors).
+    terms : dict
+        ``allocation`` ‖r‖², ``energy`` ‖Kδ‖², ``sizing`` ‖K − I‖².
+    active : tuple of str
+        Binding constraints: ``authority:a+b+c`` (facet of subset {a, b, c} at the
+        requirement), ``delta:a@upper|lower``, ``K:a@cap``.
+    solve_time : float
+        Wall time in s.
+    method, mode, index : str
+        ``'exact'`` or ``'multistart'``; ``'weighted'`` or ``'lexicographic'``;
+        ``'xacai'`` or ``'acai'``.
+    patterns, qp_solves, cuts : int
+        Sign patterns, QPs (or local solves) and degenerate-subset cuts used.
+    """
+
+    failure: FailureCase
+    status: str
+    reason: str
+    names: tuple[str, ...]
+    K: np.ndarray
+    delta0: np.ndarray
+    residual: float
+    xacai: float
+    authority: float
+    required: float
+    objective: float
+    terms: dict = field(default_factory=dict)
+    active: tuple[str, ...] = ()
+    solve_time: float = 0.0
+    method: str = "exact"
+    mode: str = "weighted"
+    index: str = "xacai"
+    patterns: int = 0
+    qp_solves: int = 0
+    cuts: int = 0
+
+    @property
+    def ok(self) -> bool:
+        """True when the requirement is met (status 'optimal' or 'unbalanced')."""
+        return self.status in ("optimal", "unbalanced")
+
+    @property
+    def K_dict(self) -> dict:
+        return dict(zip(self.names, self.K.tolist()))
+
+    @property
+    def delta0_dict(self) -> dict:
+        return dict(zip(self.names, self.delta0.tolist()))
+
+    def row(self) -> dict:
+        """JSON-ready dictionary (the ``scenarios`` entries of ``ftsizing size --json``)."""
+        return {"failure": str(self.failure), "status": self.status, "reason": self.reason,
+                "K": self.K_dict, "delta0": self.delta0_dict, "xacai": self.xacai,
+                "authority": self.authority, "required": self.required,
+                "objective": self.objective, "residual": self.residual, **self.terms,
+                "active": list(self.active), "method": self.method, "mode": self.mode,
+                "index": self.index, "solve_time": self.solve_time}
+
+
+# ------------------------------------------------------------- problem binding
+@dataclass(frozen=True)
+class _Bound:
+    """A failure case bound to a vehicle: the model sized, requirement, index geometry.
+
+    ``Bl``, ``Bnl``, ``u`` are the live columns (H applied) and the revised effort
+    u0' of the model being sized — without the even terms for ``index='acai'`` —
+    and ``true_*`` the same with drag, on which the reported XACAI is computed.
+    """
+
+    case: FailureCase
+    names: tuple[str, ...]
+    live: np.ndarray  # (m,) bool
+    Bl: np.ndarray  # (n, ml)
+    Bnl: np.ndarray
+    lower: np.ndarray  # (ml,)
+    upper: np.ndarray
+    u: np.ndarray  # u0'
+    true_Bl: np.ndarray
+    true_Bnl: np.ndarray
+    true_u: np.ndarray
+    delta_fixed: np.ndarray  # (m,) locked positions, zeros elsewhere
+    resize: np.ndarray  # (ml,) bool
+    caps: np.ndarray  # (ml,)
+    required: float
+    index: str
+    degenerate: str
+    geo: object
+
+    @property
+    def live_names(self) -> list[str]:
+        return [n for n, keep in zip(self.names, self.live) if keep]
+
+
+#: Authority indices for eq 51. 'acai' is the "exclusion of control-surface drag" of
+#: the sizing paper's Fig. 5: a designer who uses Du's linear ACAI neglects drag
+#: throughout, so the even terms are dropped from the index, from the trim and from
+#: the locked surfaces' effort: u = Bl δ, u0' = u0 − Bl δ_L (the airframe's cruise
+#: drag in u0 is kept). 'xacai' sizes the model with drag, eq 40 and eq 16.
+INDICES = ("xacai", "acai")
+
+
+def _check_index(index):
+    if index not in INDICES:
+        raise InputError(f"expected one of {', '.join(INDICES)}, got {index!r}", field="index")
+    return index
+
+
+def authority_value(Bl, Bnl, lower, upper, u0, *, index="xacai", degenerate="min") -> float:
+    """The index of eq 51 at ``u0``: XACAI (eq 43), or Du's ACAI of ``Bl`` (drag neglected)."""
+    if _check_index(index) == "acai":
+        return acai(Bl, lower, upper, u0, degenerate=degenerate).value
+    return xacai(Bl, Bnl, lower, upper, u0, degenerate=degenerate).value
+
+
+def _mask(vehicle, value, field_name: str) -> np.ndarray:
+    if isinstance(value, str):
+        value = [value]
+    arr = np.asarray(value)
+    if arr.dtype == bool:
+        if arr.shape != (vehicle.m,):
+            raise InputError(f"expected {vehicle.m} booleans, got shape {arr.shape}", field=field_name)
+        return arr
+    mask = np.zeros(vehicle.m, dtype=bool)
+    for name in value:
+        try:
+            mask[vehicle.index(str(name))] = True
+        except InputError as exc:
+            raise InputError(exc.reason, field=field_name) from None
+    return mask
+
+
+def _caps(vehicle, k_caps) -> np.ndarray:
+    if k_caps is None:
+        return np.full(vehicle.m, np.inf)
+    if isinstance(k_caps, dict):
+        caps = np.full(vehicle.m, np.inf)
+        for name, cap in k_caps.items():
+            try:
+                caps[vehicle.index(str(name))] = float(cap)
+            except (InputError, TypeError, ValueError):
+                raise InputError(f"expected effector: cap, got {name!r}: {cap!r}", field="k_caps") from None
+    else:
+        try:
+            caps = np.broadcast_to(np.asarray(k_caps, dtype=float), (vehicle.m,)).copy()
+        except (TypeError, ValueError):
+            raise InputError(f"expected a number, {vehicle.m} numbers or a mapping, got {k_caps!r}",
+                             field="k_caps") from None
+    if np.any(np.isnan(caps)) or np.any(caps < 1):
+        raise InputError(f"sizing-factor caps must be >= 1 (inf: no cap), got {caps.tolist()}",
+                         field="k_caps")
+    return caps
+
+
+def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min",
+         index="xacai") -> _Bound:
+    """Validate the inputs of :func:`size_case` and bind the case to the vehicle."""
+    vehicle = as_vehicle(vehicle)
+    case = FailureCase.parse(case).check(vehicle)
+    if case.is_symbolic:
+        raise InputError(f"failure {str(case)!r} has a symbolic lock bound; size each of "
+                         "case.variants(vehicle)", field="failure")
+    alpha = as_float(alpha, "alpha", low=0.0)
+    rho_ref = as_float(rho_ref, "rho_ref")
+    if degenerate not in ("min", "skip"):
+        raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
+    fs = case.failed_system(vehicle)
+    live, Bl, Bnl, lo, hi, u_true = fs.live, fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0
+    locked = case.locked_inputs(vehicle)
+    if _check_index(index) == "xacai":
+        sBl, sBnl, u = Bl, Bnl, u_true
+    else:  # drag neglected throughout (INDICES)
+        sBl, sBnl, u = Bl, np.zeros_like(Bnl), vehicle.u0 - vehicle.Bl @ locked
+    held = case.frozen(vehicle) if frozen is None else _mask(vehicle, frozen, "frozen")
+    return _Bound(case, vehicle.names, live, sBl, sBnl, lo, hi, u, Bl, Bnl, u_true, locked,
+                  ~held[live], _caps(vehicle, k_caps)[live], alpha * rho_ref, index, degenerate,
+                  _geometry(sBl, sBnl, lo, hi))
+
+
+# --------------------------------------------------------------------- public
+def _active(b: _Bound, delta, K, idx, tol) -> tuple[str, ...]:
+    names = b.live_names
+    out = []
+    d = idx.distances
+    for k in np.flatnonzero(np.isfinite(d) & (d <= b.required + tol)):
+        out.append("authority:" + "+".join(names[j] for j in idx.subsets[k]))
+    span = b.upper - b.lower
+    for i, name in enumerate(names):
+        if b.upper[i] > 0 and delta[i] >= b.upper[i] - 1e-9 * span[i]:
+            out.append(f"delta:{name}@upper")
+        elif b.lower[i] < 0 and delta[i] <= b.lower[i] + 1e-9 * span[i]:
+            out.append(f"delta:{name}@lower")
+        if b.resize[i] and np.isfinite(b.caps[i]) and K[i] >= b.caps[i] - 1e-9:
+            out.append(f"K:{name}@cap")
+    return tuple(dict.fromkeys(out))
+
+
+def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, **meta) -> SizingResult:
+    """Assemble a :class:`SizingResult`, recomputing residual and indices from (δ, K)."""
+    m = len(b.names)
+    if K_live is None:
+        nan = np.full(m, np.nan)
+        return SizingResult(b.case, status, reason, b.names, nan, nan, np.nan, np.nan, np.nan,
+                            b.required, np.nan, solve_time=time.perf_counter() - t0, index=b.index,
+                            **meta)
+    K = np.ones(m)
+    K[b.live] = K_live
+    delta = b.delta_fixed.copy()
+    delta[b.live] = delta_live
+    w = K_live * delta_live
+    r = b.Bl @ w + b.Bnl @ np.abs(w) - b.u
+    terms = {"allocation": float(r @ r), "energy": float(w @ w), "sizing": float((K - 1) @ (K - 1))}
+    idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
+    x = idx if b.index == "xacai" else xacai(b.true_Bl * K_live, b.true_Bnl * K_live, b.lower,
+                                             b.upper, b.true_u, degenerate=b.degenerate)
+    tol = 1e-6 * max(1.0, abs(b.required))
+    residual = float(np.linalg.norm(r))
+    if status == "optimal" and idx.value < b.required - tol:
+        status, reason = "failed", (f"{b.index.upper()} recomputed at the solution is {idx.value:.6g} "
+                                    f"< required {b.required:.6g}")
+    elif status == "optimal" and residual > EQ_TOL:
+        status, reason = "unbalanced", (f"equilibrium residual {residual:.3g} > {EQ_TOL:g}: "
+                                        "eq 52 trades it for sizing (raise caps or use lexicographic)")
+    return SizingResult(
+        b.case, status, reason, b.names, K, delta, residual, x.value, idx.value, b.required,
+        terms["allocation"] + lam * terms["energy"] + eps * terms["sizing"], terms,
+        _active(b, delta_live, K_live, idx, tol), time.perf_counter() - t0, index=b.index, **meta)
+
+
+def check_weights(lam, eps, mode):
+    """Validate λ, ε and the mode (shared with the baseline)."""
+    if mode not in ("weighted", "lexicographic"):
+        raise InputError(f"expected 'weighted' or 'lexicographic', got {mode!r}", field="mode")
+    lam = as_float(lam, "lam", low=0.0, strict=mode == "weighted")
+    eps = as_float(eps, "eps", low=0.0, strict=mode == "weighted")
+    return lam, eps
+
+
+def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="weighted",
+              k_caps=None, frozen=None, degenerate="min", index="xacai", tol=TOL) -> SizingResult:
+    """Sizing control allocation of one concrete failure case, solved exactly (eq 52).
+
+    Minimises, over trimmed inputs δ and sizing factors K = diag(k),
+
+        J = ‖Bl H K δ + Bnl H K |δ| − u0'‖² + λ ‖K δ‖² + ε ‖K − I‖²
+
+    subject to δ_min ≤ δ ≤ δ_max, 1 ≤ k_i ≤ cap_i (eq 50) and the authority
+    requirement ρ(u0', ∂Ω̃') ≥ α ρ_ref (eq 51), by one convex QP per sign pattern
+    of the live surfaces in w = Kδ (see the module docstring for why this is exact).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    case : FailureCase or str
+        A concrete case (no ``lock@limits``; expand with ``case.variants(vehicle)``).
+    alpha : float
+        Fraction of the reference authority to keep, α ≥ 0 (Table 5: 1, 0.75, 0.5, 0.25).
+    rho_ref : float
+        Reference index ρ(u0, ∂Ω) of the initial sizing in normal operation.
+    lam, eps : float
+        Energy and sizing weights of eq 52, λ ≪ ε ≪ 1 as in the paper (defaults
+        ``LAMBDA`` = 1e-6, ``EPSILON`` = 1e-3): allocation first, then sizing,
+        energy last. Used for the objective only in lexicographic mode.
+    mode : {'weighted', 'lexicographic'}
+        ``'weighted'``: eq 52 as written. ``'lexicographic'``: minimise the
+        allocation residual, then ‖K − I‖² among its minimisers, then ‖Kδ‖² —
+        no weights to choose (each stage keeps the previous stage's optimal effort
+        M w = v*, which is unique, and the sizing stage's K, which is unique).
+    k_caps : None, float, array_like (m,) or dict name -> cap
+        Upper bounds on k (None: none, eq 50's [1, +∞)).
+    frozen : None, array_like of bool (m,) or sequence of names
+        Effectors held at k = 1. None: the failed effectors and the symmetric
+        partner of a failed surface (``case.frozen(vehicle)``), as in the paper.
+    degenerate : {'min', 'skip'}
+        Degenerate subsets of the index (see :func:`ftsizing.xacai`).
+    index : {'xacai', 'acai'}
+        The authority index of eq 51: XACAI, or ACAI with the surfaces' drag
+        (even) terms dropped from the index (Fig. 5's comparison). ρ_ref must be
+        the same index of the reference.
+    tol : float
+        Feasibility tolerance of the requirement, relative to max(1, α ρ_ref).
+
+    Returns
+    -------
+    SizingResult
+        ``status`` is never a silent failure: ``'infeasible'`` carries its reason.
+
+    Raises
+    ------
+    InputError
+        Unknown effectors, symbolic lock bounds, α < 0, caps < 1, non-positive
+        weights in weighted mode.
+    """
+    t0 = time.perf_counter()
+    lam, eps = check_weights(lam, eps, mode)
+    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
+             degenerate=degenerate, index=index)
+    tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
+    sol, status, reason, stats = solve_exact(b, mode, lam, eps, tol_abs)
+    meta = {"method": "exact", "mode": mode, **stats}
+    if sol is None:
+        return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
+    delta = sol.w / sol.K
+    return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
+                  lam=lam, eps=eps, t0=t0, **meta)

@@ -1,0 +1,410 @@
+"""Fault-tolerant sizing of a study: every controllable failure × every requirement case.
+
+A scenario's ``sizing:`` section (validated here) lists the requirement cases of
+the sizing paper's Table 5 and the options of eq 52::
+
+    sizing:
+      cases:                       # numbered from 1, as in Table 5
+        - {alpha: 1.0, label: control authority fully preserved}
+        - {alpha: 0.75}
+        - 0.5                      # a bare number is an alpha
+      k_cap: null                  # number, {effector: cap} or null (no cap, eq 50)
+      frozen: []                   # never resized (besides failed effectors + partners)
+      lam: 1.0e-6                  # λ, ε of eq 52 (λ ≪ ε ≪ 1)
+      eps: 1.0e-3
+      mode: weighted               # or lexicographic
+      index: xacai                 # authority index of eq 51: xacai or acai
+      compare: [acai]              # further indices run on the same scenarios (Fig. 5)
+      vehicle: hybrid_fw_vtol      # which of the study's vehicles (default: the first)
+
+:func:`size` screens the study's failure entries with the assessment (each
+concrete lock variant on its own: ``lock@limits`` gives both signs), sizes every
+controllable one for every case and aggregates K_max (eq 53) with the scenario
+that drives each entry.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, field_validator
+
+from ftsizing.controllability.assessment import assess
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel, validate
+from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.sizing.problem import EPSILON, LAMBDA, SizingResult, authority_value, size_case
+
+__all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
+
+#: Two sizing factors closer than this are a tie for the K_max driver (first scenario wins).
+KMAX_TIE = 1e-9
+
+
+# --------------------------------------------------------------- the section
+class _Case(StrictModel):
+    alpha: float = Field(ge=0)
+    label: str = ""
+
+
+class SizingSpec(StrictModel):
+    """The validated ``sizing:`` section of a scenario (see the module docstring)."""
+
+    cases: list[_Case] = Field(min_length=1)
+    k_cap: float | dict[str, float] | None = None
+    frozen: list[str] = []
+    lam: float = Field(LAMBDA, gt=0)
+    eps: float = Field(EPSILON, gt=0)
+    mode: Literal["weighted", "lexicographic"] = "weighted"
+    index: Literal["xacai", "acai"] = "xacai"
+    compare: list[Literal["xacai", "acai"]] = []
+    vehicle: str | None = None
+
+    @field_validator("cases", mode="before")
+    @classmethod
+    def _bare_alphas(cls, v):
+        """A bare number in ``cases`` is an alpha."""
+        if isinstance(v, list):
+            return [{"alpha": c} if isinstance(c, (int, float)) and not isinstance(c, bool) else c
+                    for c in v]
+        return v
+
+    @field_validator("k_cap")
+    @classmethod
+    def _caps(cls, v):
+        values = v.values() if isinstance(v, dict) else [] if v is None else [v]
+        for cap in values:
+            if not cap >= 1:
+                raise ValueError(f"sizing-factor caps must be >= 1, got {cap}")
+        return v
+
+
+def sizing_spec(study) -> SizingSpec:
+    """The study's ``sizing:`` section, validated; InputError names file and field."""
+    raw = study.sections.get("sizing")
+    if raw is None:
+        raise InputError("no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
+                         source=study.source, field="sizing")
+    spec = validate(SizingSpec, raw, study.source, prefix="sizing")
+    veh = _vehicle(study, spec)
+    for name in spec.frozen:
+        _check_name(veh, name, study, "sizing.frozen")
+    if isinstance(spec.k_cap, dict):
+        for name in spec.k_cap:
+            _check_name(veh, name, study, "sizing.k_cap")
+    return spec
+
+
+def _check_name(vehicle, name, study, where):
+    if name not in vehicle.names:
+        raise InputError(f"unknown effector {name!r}; {vehicle.name} has {', '.join(vehicle.names)}",
+                         source=study.source, field=where)
+
+
+def _vehicle(study, spec):
+    if spec.vehicle is None:
+        return study.vehicle
+    if spec.vehicle not in study.vehicles:
+        raise InputError(f"vehicle {spec.vehicle!r} is not one of the scenario's {list(study.vehicles)}",
+                         source=study.source, field="sizing.vehicle")
+    return study.vehicles[spec.vehicle]
+
+
+# --------------------------------------------------------------- results
+@dataclass
+class SizingCase:
+    """One requirement case (α) of a study, for one authority index.
+
+    Attributes
+    ----------
+    number : int
+        Case number (1-based, Table 5's numbering).
+    alpha, label, index, rho_ref, required :
+        The requirement α ρ_ref on ``index``.
+    results : list of SizingResult
+        One per controllable failure scenario, in scenario order.
+    kmax : dict
+        K_max per effector (eq 53) over the scenarios that met the requirement.
+    kmax_driver : dict
+        The scenario (canonical failure string) giving each K_max; None where
+        K_max = 1 (nothing is oversized).
+    """
+
+    number: int
+    alpha: float
+    label: str
+    index: str
+    rho_ref: float
+    results: list[SizingResult]
+    kmax: dict = field(default_factory=dict)
+    kmax_driver: dict = field(default_factory=dict)
+
+    @property
+    def required(self) -> float:
+        return self.alpha * self.rho_ref
+
+    @property
+    def not_met(self) -> list[SizingResult]:
+        """Scenarios whose requirement could not be met (infeasible or failed)."""
+        return [r for r in self.results if not r.ok]
+
+    def to_dict(self) -> dict:
+        return {"case": self.number, "alpha": self.alpha, "label": self.label, "index": self.index,
+                "rho_ref": self.rho_ref, "required": self.required,
+                "scenarios": [r.row() for r in self.results], "kmax": self.kmax,
+                "kmax_driver": self.kmax_driver,
+                "not_met": [str(r.failure) for r in self.not_met]}
+
+
+def kmax(results: list[SizingResult], names) -> tuple[dict, dict]:
+    """K_max = max over scenarios of k_i (eq 53) and the scenario that attains it."""
+    good = [r for r in results if r.ok]
+    if not good:
+        return {n: None for n in names}, {n: None for n in names}
+    K = np.array([r.K for r in good])
+    top = K.max(axis=0)
+    first = np.argmax(K >= top - KMAX_TIE, axis=0)
+    drivers = {n: (str(good[j].failure) if top[i] > 1 + KMAX_TIE else None)
+               for i, (n, j) in enumerate(zip(names, first))}
+    return dict(zip(names, top.tolist())), drivers
+
+
+@dataclass
+class SizingStudy:
+    """Result of :func:`size`: screening, per-case sizing, K_max, comparisons.
+
+    Attributes
+    ----------
+    scenario, vehicle : str
+    names : tuple of str
+        Effector names.
+    rho_ref : float
+        Reference index of the primary ``index``.
+    index : str
+    cases : list of SizingCase
+        The primary index's cases.
+    comparison : dict
+        index -> list of SizingCase for the ``compare`` indices (same scenarios).
+    screened : list of dict
+        Every concrete failure enumerated: failure, controllable, max XACAI, rank.
+    options : dict
+        λ, ε, mode, caps, frozen.
+    """
+
+    scenario: str
+    vehicle: str
+    names: tuple[str, ...]
+    rho_ref: float
+    index: str
+    cases: list[SizingCase]
+    comparison: dict
+    screened: list[dict]
+    options: dict
+
+    @property
+    def controllable(self) -> list[str]:
+        return [s["failure"] for s in self.screened if s["controllable"]]
+
+    def case(self, number: int, index: str | None = None) -> SizingCase:
+        """The case with ``number`` (1-based) of ``index`` (default: the primary one)."""
+        pool = self.cases if index in (None, self.index) else self.comparison.get(index, [])
+        for c in pool:
+            if c.number == number:
+                return c
+        raise InputError(f"no case {number} for index {index or self.index!r}", field="case")
+
+    def to_dict(self) -> dict:
+        return to_jsonable({
+            "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
+            "rho_ref": self.rho_ref, "options": self.options,
+            "enumerated": len(self.screened), "controllable": len(self.controllable),
+            "screened": self.screened, "cases": [c.to_dict() for c in self.cases],
+            "comparison": {k: {"rho_ref": v[0].rho_ref if v else None,
+                               "cases": [c.to_dict() for c in v]}
+                           for k, v in self.comparison.items()}})
+
+    def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
+        """The JSON document (``{"scenario", "rho_ref", "cases": [...]}``); written when ``path``."""
+        text = json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
+        if path is not None:
+            write_new(path, text, force=force)
+        return text
+
+    def scenario_rows(self) -> list[dict]:
+        """One flat row per (index, case, scenario): K_<name>, delta0_<name> (SI) columns."""
+        rows = []
+        for c in self._all_cases():
+            for r in c.results:
+                row = {"index": c.index, "case": c.number, "alpha": c.alpha,
+                       "failure": str(r.failure), "status": r.status, "xacai": r.xacai,
+                       "authority": r.authority, "required": r.required,
+                       "objective": r.objective, "residual": r.residual,
+                       "solve_time": r.solve_time, "reason": r.reason}
+                row.update({f"K_{n}": k for n, k in r.K_dict.items()})
+                row.update({f"delta0_{n}": d for n, d in r.delta0_dict.items()})
+                rows.append(row)
+        return rows
+
+    def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
+        """CSV of :meth:`scenario_rows`; written when ``path`` (never over a file without force)."""
+        rows = to_jsonable(self.scenario_rows())
+        buf = io.StringIO()
+        writer = csv.DictWriter(buf, fieldnames=list(rows[0]) if rows else ["failure"],
+                                lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+        text = buf.getvalue()
+        if path is not None:
+            write_new(path, text, force=force)
+        return text
+
+    def kmax_table(self) -> ResultTable:
+        """K_max with its driving scenario, one row per (index, case, effector)."""
+        rows = [{"index": c.index, "case": c.number, "alpha": c.alpha, "effector": n,
+                 "kmax": c.kmax[n], "driver": c.kmax_driver[n] or "-"}
+                for c in self._all_cases() for n in self.names]
+        cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
+                ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
+                ("driver", "driving scenario", "{}")]
+        return ResultTable(rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols)
+
+    def format(self) -> str:
+        """K_max per effector (columns) and case (rows), then the drivers."""
+        lines = []
+        for c in self._all_cases():
+            head = f"{c.index.upper()} case {c.number} (alpha {c.alpha:g}, required {c.required:.4f})"
+            lines.append(head + "".join(f"  {n}={c.kmax[n]:.3f}" if c.kmax[n] is not None
+                                        else f"  {n}=-" for n in self.names))
+            for n in self.names:
+                if c.kmax_driver[n]:
+                    lines.append(f"    {n:6s} driven by {c.kmax_driver[n]}")
+            for r in c.not_met:
+                lines.append(f"    requirement not met: {r.failure} ({r.status}: {r.reason})")
+        return "\n".join(lines)
+
+    def _all_cases(self):
+        yield from self.cases
+        for v in self.comparison.values():
+            yield from v
+
+
+# --------------------------------------------------------------- running
+def _reference(study, index: str, degenerate: str) -> float:
+    veh = study.reference_vehicle()
+    if veh is None:
+        if index != "xacai":
+            raise InputError(f"the {index.upper()} comparison needs reference.vehicle, not a value",
+                             source=study.source, field="reference")
+        return float(study.reference["value"])
+    return authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index,
+                           degenerate=degenerate)
+
+
+def _screen(study, vehicle, name, rho_ref):
+    """Concrete failure cases of the study's entries for ``name``, each assessed."""
+    seen, out = set(), []
+    for entry in study.entries_for(name):
+        for case in entry.case.variants(vehicle):
+            key = str(case)
+            if key in seen:
+                continue
+            seen.add(key)
+            a = assess(vehicle, case, k_cap=study.k_cap, alpha_min=study.alpha_min, rho_ref=rho_ref,
+                       degenerate=study.degenerate, rank_tol=study.rank_tol)
+            out.append((case, a))
+    return out
+
+
+def _case_numbers(spec, cases, source) -> list[int]:
+    n = len(spec.cases)
+    if cases is None:
+        return list(range(1, n + 1))
+    numbers = [cases] if isinstance(cases, (int, np.integer)) else list(cases)
+    for c in numbers:
+        if isinstance(c, bool) or not isinstance(c, (int, np.integer)) or not 1 <= c <= n:
+            raise InputError(f"unknown case {c!r}; the sizing section has cases 1..{n}",
+                             source=source, field="case")
+    return [int(c) for c in numbers]
+
+
+def size(study, *, cases=None, progress: bool = False, index: str | None = None) -> SizingStudy:
+    """Fault-tolerant sizing of a study (sizing paper §VII.C, eq 52-53).
+
+    Parameters
+    ----------
+    study : Study
+        A loaded scenario with a ``sizing:`` section (see the module docstring).
+    cases : int or sequence of int, optional
+        Case numbers to run, 1-based as in Table 5 (default: all).
+    progress : bool
+        Show a tqdm progress bar over (case, scenario).
+    index : {'xacai', 'acai'}, optional
+        Overrides the section's primary index.
+
+    Returns
+    -------
+    SizingStudy
+
+    Notes
+    -----
+    The scenarios sized are the concrete failure cases the assessment finds
+    controllable (rank full and max XACAI within ``requirement.k_cap`` ≥
+    ``alpha_min`` ρ_ref), with ρ_ref the XACAI of ``reference``. A case whose
+    requirement α ρ_ref is higher than the screening's can be infeasible within
+    ``sizing.k_cap`` for some of them: those are listed in ``SizingCase.not_met``
+    and left out of K_max, never silently.
+    """
+    spec = sizing_spec(study)
+    veh = _vehicle(study, spec)
+    name = spec.vehicle or next(iter(study.vehicles))
+    numbers = _case_numbers(spec, cases, study.source)
+    primary = index or spec.index
+    if primary not in ("xacai", "acai"):
+        raise InputError(f"expected 'xacai' or 'acai', got {primary!r}", field="index")
+    indices = [primary, *[i for i in dict.fromkeys(spec.compare) if i != primary]]
+    rho_x = _reference(study, "xacai", study.degenerate)
+    screened = _screen(study, veh, name, rho_x)
+    live = [c for c, a in screened if a.controllable]
+    runs = [(ix, n, c) for ix in indices for n in numbers for c in live]
+    if progress:
+        from tqdm import tqdm
+
+        runs = tqdm(runs, desc=f"size {study.name}", unit="case", leave=False)
+    refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate)) for ix in indices}
+    opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
+            "degenerate": study.degenerate}
+    results: dict = {}
+    for ix, n, c in runs:
+        alpha = spec.cases[n - 1].alpha
+        frozen = case_frozen(veh, c, spec.frozen)
+        results.setdefault((ix, n), []).append(
+            size_case(veh, c, alpha=alpha, rho_ref=refs[ix], frozen=frozen, index=ix, **opts))
+    per_index = {}
+    for ix in indices:
+        per_index[ix] = []
+        for n in numbers:
+            res = results.get((ix, n), [])
+            km, drv = kmax(res, veh.names)
+            per_index[ix].append(SizingCase(n, spec.cases[n - 1].alpha, spec.cases[n - 1].label, ix,
+                                            refs[ix], res, km, drv))
+    return SizingStudy(
+        scenario=study.name, vehicle=name, names=veh.names, rho_ref=refs[primary], index=primary,
+        cases=per_index[primary], comparison={ix: per_index[ix] for ix in indices[1:]},
+        screened=[{"failure": str(c), "controllable": a.controllable, "max_xacai": a.max_xacai,
+                   "xacai": a.xacai, "rank_full": a.rank_full} for c, a in screened],
+        options={**opts, "frozen": list(spec.frozen), "screening": {
+            "k_cap": study.k_cap, "alpha_min": study.alpha_min}})
+
+
+def case_frozen(vehicle, case, extra) -> np.ndarray:
+    """Effectors held at k = 1: failed ones, partners of failed surfaces, and ``extra`` names."""
+    mask = case.frozen(vehicle)
+    for n in extra:
+        mask[vehicle.index(n)] = True
+    return mask
