@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 import ftsizing as fts
+from conftest import scenario_with
 from ftsizing.cli import main
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import run_mdao, setup_from_study
@@ -41,13 +42,13 @@ def test_full_factorial_cases_in_generator_order(serial):
         assert by[(0.45, tw)][f"max {KMAX}"] < by[(0.3, tw)][f"max {KMAX}"]
 
 
-def test_a_doe_case_is_the_loop_run_with_its_inputs(serial):
+def test_a_doe_case_is_the_loop_run_with_its_inputs(serial, tmp_path):
     row = serial.cases.rows[1]
     study = fts.load_scenario(SMALL)
-    mdao = dict(study.sections["mdao"])
+    mdao = study.mdao.model_dump(exclude_none=True)
     mdao["design"] = {**mdao["design"], "rotor_arms": {"vtol_rotor": {"x_m": 0.5, "y_m": row[Y_ARM]}},
                       "thrust_to_weight": {"vtol_rotor": row[TW]}}
-    su = setup_from_study(replace(study, sections={**study.sections, "mdao": mdao}))
+    su = setup_from_study(scenario_with(tmp_path, SMALL, mdao=mdao))
     # the calibration is the initial design's: keep the scenario's coefficients and fixed mass
     su = replace(su, calibration=setup_from_study(study).calibration)
     direct = run_mdao(su)
@@ -79,18 +80,15 @@ def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     ({"generator": "sobol"}, "doe.generator"),
 ])
 def test_bad_doe_section(tmp_path, change, field):
-    study = fts.load_scenario(SMALL)
-    doe = {**study.sections["doe"], **change}
-    study = replace(study, sections={**study.sections, "doe": doe})
     with pytest.raises(InputError) as err:
-        run_doe(study, tmp_path)
+        run_doe(scenario_with(tmp_path, SMALL, doe=change), tmp_path)
     assert err.value.field == field
     assert err.value.source.endswith("doe_small.yaml")
 
 
 def test_scenario_without_doe_section(tmp_path):
     study = fts.load_scenario(SMALL)
-    study = replace(study, sections={k: v for k, v in study.sections.items() if k != "doe"})
+    study = replace(study, doe=None)
     with pytest.raises(InputError, match="no doe: section") as err:
         run_doe(study, tmp_path)
     assert err.value.field == "doe"

@@ -1,6 +1,5 @@
 """The OpenMDAO boxes of the sizing paper's XDSM and the FaultTolerantSizing loop."""
 
-from dataclasses import replace
 
 import numpy as np
 import openmdao.api as om
@@ -8,6 +7,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
 import ftsizing as fts
+from conftest import scenario_with
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import (
     ControlEffectiveness,
@@ -182,10 +182,8 @@ def test_solver_options_are_exposed(su):
 
 
 # ---------------------------------------------------------------- bad input
-def _study_with(mdao_changes=None, **section):
-    study = fts.load_scenario("paper_case_study")
-    mdao = {**study.sections["mdao"], **(mdao_changes or {})}
-    return replace(study, sections={**study.sections, "mdao": mdao, **section})
+def _study_with(folder, mdao_changes):
+    return scenario_with(folder, "paper_case_study", mdao=mdao_changes)
 
 
 @pytest.mark.parametrize("changes, field, words", [
@@ -198,9 +196,9 @@ def _study_with(mdao_changes=None, **section):
      "mdao.design.tails", "horizontal_tail area"),
     ({"mass_model": {"rotor": {"max_thrust_N": -1}}}, "mdao.mass_model", ""),
 ])
-def test_bad_mdao_section_names_file_and_field(changes, field, words):
+def test_bad_mdao_section_names_file_and_field(tmp_path, changes, field, words):
     with pytest.raises(InputError) as err:
-        setup_from_study(_study_with(changes))
+        setup_from_study(_study_with(tmp_path, changes))
     assert err.value.source.endswith("paper_case_study.yaml")
     assert err.value.field.startswith(field), err.value.field
     assert words in str(err.value)

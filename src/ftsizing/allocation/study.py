@@ -29,57 +29,18 @@ from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import Field
 
 from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.allocation.attainable import Zonotope, axis_rows
 from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel, validate
 from ftsizing.io.results import ResultTable
+from ftsizing.model.sections import EvaluationSpec
 
 __all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
-
-
-class _Coverage(StrictModel):
-    methods: list[Literal["paper", "exact"]] = Field(["paper", "exact"], min_length=1)
-    candidates: int = Field(2000, ge=0)
-    directions: int = Field(500, ge=10)
-    bisection_steps: int = Field(12, ge=1, le=40)
-    rtol_v: float = Field(1e-5, gt=0, lt=1)
-    seed: int = 0
-
-
-class _Effort(StrictModel):
-    samples: int = Field(500, ge=1)
-
-
-class _Timing(StrictModel):
-    solves: int = Field(50, ge=0)
-
-
-class _Figures(StrictModel):
-    speeds_m_s: list[float] = []
-    hull_case: str | None = None
-    effort_case: str | None = None
-    formats: list[Literal["png", "svg"]] = ["png", "svg"]
-
-
-class _Evaluation(StrictModel):
-    speeds_m_s: Literal["table"] | list[float] = "table"
-    axes: list[Literal["longitudinal", "lateral", "full"]] = Field(["longitudinal", "lateral"],
-                                                                     min_length=1)
-    allocators: list[str] | None = None
-    allocator_options: dict[str, dict[str, Any]] = {}
-    limits: str | None = None
-    coverage: _Coverage = _Coverage()
-    effort: _Effort = _Effort()
-    timing: _Timing = _Timing()
-    figures: _Figures = _Figures()
-    workers: int = Field(1, ge=1, le=64)
 
 
 @dataclass(frozen=True)
@@ -93,7 +54,7 @@ class EvaluationConfig:
     axes: tuple[str, ...]
     allocators: tuple[str, ...]
     options: dict
-    settings: _Evaluation
+    settings: EvaluationSpec
     source: str | None = None
 
 
@@ -109,12 +70,8 @@ def load_evaluation(study) -> EvaluationConfig:
         from ftsizing.model.scenario import load_scenario
 
         study = load_scenario(study)
-    src = study.source
-    section = study.sections.get("evaluation")
-    if section is None:
-        raise InputError("no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
-                         source=src, field="evaluation")
-    cfg = validate(_Evaluation, section, src, prefix="evaluation")
+    study.require("evaluate")
+    src, cfg = study.source, study.evaluation
     veh = study.vehicle
     if cfg.limits is not None:
         if not hasattr(veh, "with_limits"):
@@ -151,7 +108,7 @@ def load_evaluation(study) -> EvaluationConfig:
                             tuple(names), dict(cfg.allocator_options), cfg, src)
 
 
-def _check_figures(figs: _Figures, veh, labels: list[str], src) -> None:
+def _check_figures(figs, veh, labels: list[str], src) -> None:
     """Figure settings are checked on load, not after the sweep."""
     for key in ("hull_case", "effort_case"):
         label = getattr(figs, key)

@@ -31,6 +31,7 @@ def _assess(args) -> int:
 
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
+    study.require("assess")
     table = run_assessment(study, progress=True)
     rho = table.meta["rho_ref"]
     print(f"scenario {study.name}: {len(table)} failure cases"
@@ -45,8 +46,13 @@ def _assess(args) -> int:
 
 
 def _list(kind: str) -> int:
+    """One line per bundled model or scenario; a scenario also says which commands it supports."""
+    from ftsizing.model.scenario import load_scenario
+
     for name in bundled_names(kind):
         data = read_yaml(find_resource(name, kind))
         desc = data.get("description", "") if isinstance(data, dict) else ""
         print(f"{name:32s} {' '.join(str(desc).split())}")
+        if kind == "scenarios":
+            print(f"{'':32s} commands: {', '.join(load_scenario(name).commands)}")
     return 0

@@ -55,16 +55,17 @@ def _shared_directory(args, rank: int, comm) -> Path:
 def _doe(args) -> int:
     from openmdao.utils.mpi import MPI
 
-    from ftsizing.io.resources import find_resource
     from ftsizing.io.results import to_jsonable, write_new
     from ftsizing.mdao.doe import run_doe
+    from ftsizing.model.scenario import load_scenario
 
-    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
+    study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
+    study.require("doe")
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
     t0 = time.perf_counter()
-    result = run_doe(args.scenario, out)
+    result = run_doe(study, out)
     if rank != 0:
         return 0
     total = time.perf_counter() - t0

@@ -24,7 +24,6 @@ import json
 import time
 from pathlib import Path
 
-from ftsizing.io.errors import InputError
 from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
 
 __all__ = ["add_parser", "run_study"]
@@ -46,14 +45,8 @@ def add_parser(sub) -> None:
 
 
 def _assessment_scenarios(study) -> list[str]:
-    outputs = study.sections.get("outputs", {})
-    names = outputs.get("assessment", None) if isinstance(outputs, dict) else None
-    if names is None:
-        return [study.source]
-    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-        raise InputError(f"expected a list of scenario names, got {names!r}", source=study.source,
-                         field="outputs.assessment")
-    return names
+    """The scenarios whose assessment ``run`` adds (``outputs.assessment``), else this one."""
+    return study.outputs.assessment or [study.source]
 
 
 def verdict_table(table) -> list[dict]:
@@ -65,14 +58,18 @@ def verdict_table(table) -> list[dict]:
     return [{"failures": k, **{v: all(vals) for v, vals in per.items()}} for k, per in groups.items()]
 
 
-def run_study(scenario: str, out: Path, *, figures: bool = True, force: bool = False) -> dict:
-    """Run the three steps and write the run directory; returns the summary document."""
+def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False) -> dict:
+    """Run the three steps and write the run directory; returns the summary document.
+
+    ``scenario`` is a name, a path or a loaded :class:`~ftsizing.model.scenario.Scenario`.
+    """
     from ftsizing.controllability.assessment import run_assessment
     from ftsizing.mdao import run_mdao
-    from ftsizing.model.scenario import load_scenario
+    from ftsizing.model.scenario import Scenario, load_scenario
     from ftsizing.sizing.study import size
 
-    study = load_scenario(scenario)
+    study = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    study.require("run")
     times, summary = {}, {"scenario": study.name, "source": study.source}
     t0 = time.perf_counter()
     assessed = []
@@ -169,12 +166,13 @@ def _yes(value) -> str:
 
 
 def _run(args) -> int:
-    from ftsizing.io.resources import find_resource
+    from ftsizing.model.scenario import load_scenario
 
-    find_resource(args.scenario, "scenarios")  # an unknown scenario fails before any folder exists
+    study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
+    study.require("run")
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
     t0 = time.perf_counter()
-    summary = run_study(args.scenario, out, figures=not args.no_figures, force=args.force)
+    summary = run_study(study, out, figures=not args.no_figures, force=args.force)
     summary["times_s"]["total"] = time.perf_counter() - t0
     _print_summary(summary, out)
     return 0

@@ -44,6 +44,7 @@ def _size(args) -> int:
     check_out(args.out, args.force)  # fail before the run, not after it
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
+    study.require("size")
     result = size(study, cases=args.case, progress=True, index=args.index)
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force

@@ -40,13 +40,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel, validate
 from ftsizing.mdao.calibration import Calibration, calibrate
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
+from ftsizing.model.sections import MdaoSpec
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
@@ -59,87 +58,6 @@ __all__ = [
     "load_setup",
     "setup_from_study",
 ]
-
-# ------------------------------------------------------------- file schema
-class _Wing(StrictModel):
-    area_m2: float = Field(gt=0)
-    span_m: float | None = Field(None, gt=0, description="default: vehicle extras wing_span_m")
-    oswald: float = Field(gt=0, le=1)
-
-
-class _Tails(StrictModel):
-    horizontal_tail_area_m2: float | None = Field(None, gt=0)
-    vertical_tail_area_m2: float | None = Field(None, gt=0)
-
-
-class _Arms(StrictModel):
-    x_m: float = Field(ge=0)
-    y_m: float = Field(ge=0)
-
-
-class _Design(StrictModel):
-    mtow_kg: float | None = Field(None, gt=0)
-    thrust_to_weight: dict[str, float] = {}
-    wing: _Wing
-    tails: _Tails = _Tails()
-    area_ratio: dict[str, float] = {}
-    rotor_arms: dict[str, _Arms] = {}
-
-
-class _RotorReference(StrictModel):
-    """A reference propulsion unit (propeller + motor + ESC) at a reference max thrust."""
-
-    max_thrust_N: float = Field(gt=0)
-    propeller_kg: float = Field(ge=0)
-    motor_kg: float = Field(ge=0)
-    esc_kg: float = Field(ge=0)
-
-
-class _SurfaceMass(StrictModel):
-    """Control-surface panel (areal density) and servo (reference servo at a reference area)."""
-
-    areal_density_kg_m2: float = Field(ge=0)
-    servo_kg: float = Field(ge=0)
-    servo_area_m2: float = Field(gt=0)
-
-
-class _MassModel(StrictModel):
-    rotor: _RotorReference
-    surface: _SurfaceMass
-
-
-class _Solver(StrictModel):
-    maxiter: int = Field(10, ge=1)
-    atol: float = Field(1e-6, gt=0)
-    rtol: float = Field(1e-6, gt=0)
-    use_aitken: bool = False
-
-
-class _Mdao(StrictModel):
-    vehicle: str | None = None
-    case: int | None = Field(None, ge=1)
-    alpha: float | None = Field(None, ge=0)
-    families: dict[str, list[str]]
-    design: _Design
-    mass_model: _MassModel
-    solver: _Solver = _Solver()
-    rank_tol: float | None = Field(None, gt=0)
-    description: str = ""
-
-    @field_validator("families")
-    @classmethod
-    def _known(cls, v):
-        unknown = sorted(set(v) - set(FAMILIES))
-        if unknown:
-            raise ValueError(f"unknown families {unknown}; expected some of {sorted(FAMILIES)}")
-        return v
-
-    @model_validator(mode="after")
-    def _one_requirement(self):
-        if self.case is not None and self.alpha is not None:
-            raise ValueError("give case (a case of the sizing section) or alpha, not both")
-        return self
-
 
 # ------------------------------------------------------------------ set-up
 @dataclass(frozen=True)
@@ -196,43 +114,7 @@ class MdaoSetup:
         return len(self.cases)
 
 
-def _layout(vehicle: Vehicle, families: dict[str, list[str]], src) -> Layout:
-    seen: dict[str, str] = {}
-    out = []
-    for fname, names in families.items():
-        kind, prefix, parent, geometry = FAMILIES[fname]
-        cols = []
-        for n in names:
-            if n not in vehicle.names:
-                raise InputError(f"unknown effector {n!r}; {vehicle.name} has {', '.join(vehicle.names)}",
-                                 source=src, field=f"mdao.families.{fname}")
-            if n in seen:
-                raise InputError(f"effector {n!r} is in both {seen[n]} and {fname}",
-                                 source=src, field=f"mdao.families.{fname}")
-            e = vehicle.effector(n)
-            if e.kind != kind:
-                raise InputError(f"{n!r} is a {e.kind}; family {fname} holds {kind}s",
-                                 source=src, field=f"mdao.families.{fname}")
-            seen[n] = fname
-            cols.append(vehicle.index(n))
-        px, py = _patterns(vehicle, cols) if kind == "rotor" else (np.zeros(0), np.zeros(0))
-        out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py))
-    missing = [n for n in vehicle.names if n not in seen]
-    if missing:
-        raise InputError(f"effectors {missing} belong to no family; every effector must be sized",
-                         source=src, field="mdao.families")
-    return Layout(vehicle, tuple(out))
-
-
-def _patterns(vehicle: Vehicle, cols: list[int]) -> tuple[np.ndarray, np.ndarray]:
-    x = np.array([float(vehicle.effectors[i].basis.get("x_m", 0.0)) for i in cols])
-    y = np.array([float(vehicle.effectors[i].basis.get("y_m", 0.0)) for i in cols])
-    px = x / np.abs(x).max() if np.any(x) else np.zeros_like(x)
-    py = y / np.abs(y).max() if np.any(y) else np.zeros_like(y)
-    return px, py
-
-
-def _initial_design(spec: _Mdao, vehicle: Vehicle, layout: Layout, src) -> dict:
+def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, src) -> dict:
     """Initial design values by FAST-OAD name, SI (defaults from the vehicle)."""
     d = spec.design
     ex = vehicle.extras
@@ -300,19 +182,13 @@ def _concrete_cases(study, vname: str, vehicle: Vehicle) -> tuple[FailureCase, .
 
 def setup_from_study(study) -> MdaoSetup:
     """Resolve a loaded scenario's ``mdao:`` section (see the module docstring)."""
-    src = study.source
-    raw = study.sections.get("mdao")
-    if raw is None:
+    src, spec = study.source, study.mdao
+    if spec is None:
         raise InputError("the scenario has no mdao: section", source=src, field="mdao")
-    spec = validate(_Mdao, raw, src, prefix="mdao")
-    alpha, sizing, sizing_vehicle = _sizing_options(study, spec)
-    vname = spec.vehicle or sizing_vehicle or (next(iter(study.vehicles)) if len(study.vehicles) == 1
-                                               else None)
-    if vname is None or vname not in study.vehicles:
-        raise InputError(f"expected one of the scenario's vehicles {list(study.vehicles)}",
-                         source=src, field="mdao.vehicle")
+    alpha, sizing = _sizing_options(study, spec)
+    vname = study.mdao_vehicle_name()
     vehicle = study.vehicles[vname]
-    layout = _layout(vehicle, spec.families, src)
+    layout = study.mdao_layout()
     cases = _concrete_cases(study, vname, vehicle)
     if not cases:
         raise InputError(f"no failure case of {vname} to size", source=src, field="failures")
@@ -327,28 +203,15 @@ def setup_from_study(study) -> MdaoSetup:
                      solver=spec.solver.model_dump(), sizing_options=sizing)
 
 
-def _sizing_options(study, spec: _Mdao):
-    """(α, size_case options, vehicle name) from the study's sizing section and mdao.case."""
-    src = study.source
-    if study.sections.get("sizing") is None:
-        if spec.case is not None:
-            raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
-                             source=src, field="mdao.case")
-        return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate}, None
-    from ftsizing.sizing.study import sizing_spec
-
-    sz = sizing_spec(study)
-    if sz.index != "xacai":
-        raise InputError("the MDAO loop sizes on the XACAI; sizing.index must be xacai",
-                         source=src, field="sizing.index")
-    number = spec.case or 1
-    if spec.alpha is None and number > len(sz.cases):
-        raise InputError(f"unknown case {number}; the sizing section has cases 1..{len(sz.cases)}",
-                         source=src, field="mdao.case")
-    alpha = sz.cases[number - 1].alpha if spec.alpha is None else spec.alpha
+def _sizing_options(study, spec: MdaoSpec):
+    """(α, size_case options) from the study's sizing section and mdao.case (checked on load)."""
+    sz = study.sizing
+    if sz is None:
+        return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate}
+    alpha = sz.cases[(spec.case or 1) - 1].alpha if spec.alpha is None else spec.alpha
     opts = {"lam": sz.lam, "eps": sz.eps, "mode": sz.mode, "k_caps": sz.k_cap,
             "degenerate": study.degenerate, "extra_frozen": tuple(sz.frozen)}
-    return alpha, opts, sz.vehicle
+    return alpha, opts
 
 
 @functools.lru_cache(maxsize=16)

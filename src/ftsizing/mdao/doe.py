@@ -26,64 +26,30 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
 
 import numpy as np
 import openmdao.api as om
 from openmdao.utils.mpi import MPI
 from openmdao.vectors.default_vector import DefaultVector
-from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel, validate
 from ftsizing.io.results import ResultTable
-from ftsizing.mdao import variables as V
 from ftsizing.mdao.run import _resolve, build_problem
+from ftsizing.model.sections import DoeSpec
 
 __all__ = ["DoeResult", "doe_spec", "read_cases", "run_doe"]
 
 
-class _Variable(StrictModel):
-    name: str
-    lower: float
-    upper: float
-    units: str | None = None
-
-    @model_validator(mode="after")
-    def _range(self):
-        if not self.lower < self.upper:
-            raise ValueError(f"expected lower < upper, got [{self.lower}, {self.upper}]")
-        return self
-
-
-class DoeSpec(StrictModel):
-    """The validated ``doe:`` section (see the module docstring)."""
-
-    generator: Literal["full_factorial", "lhs"] = "full_factorial"
-    levels: int = Field(3, ge=2)
-    samples: int = Field(8, ge=1)
-    seed: int = 0
-    design_variables: list[_Variable] = Field(min_length=1)
-    responses: list[str] = [V.MTOW, V.K_MAX]
-
-    def generator_object(self):
-        if self.generator == "full_factorial":
-            return om.FullFactorialGenerator(levels=self.levels)
-        return om.LatinHypercubeGenerator(samples=self.samples, seed=self.seed)
-
-    @property
-    def size(self) -> int:
-        n = len(self.design_variables)
-        return self.levels**n if self.generator == "full_factorial" else self.samples
-
-
 def doe_spec(study) -> DoeSpec:
-    """The study's ``doe:`` section, validated (InputError names file and field)."""
-    raw = study.sections.get("doe")
-    if raw is None:
-        raise InputError("no doe: section (design_variables with lower/upper, generator)",
-                         source=study.source, field="doe")
-    return validate(DoeSpec, raw, study.source, prefix="doe")
+    """The study's ``doe:`` section (typed when the scenario loaded)."""
+    study.require("doe")
+    return study.doe
+
+
+def _generator(spec: DoeSpec):
+    if spec.generator == "full_factorial":
+        return om.FullFactorialGenerator(levels=spec.levels)
+    return om.LatinHypercubeGenerator(samples=spec.samples, seed=spec.seed)
 
 
 class _OneProcessPerModel(DefaultVector):
@@ -164,7 +130,7 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
     prob = build_problem(su)
     for v in spec.design_variables:
         prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)
-    prob.driver = om.DOEDriver(spec.generator_object(), run_parallel=parallel, procs_per_model=1)
+    prob.driver = om.DOEDriver(_generator(spec), run_parallel=parallel, procs_per_model=1)
     prob.driver.recording_options["includes"] = list(spec.responses)
     path = Path(out_dir).resolve() / "cases.sql"
     prob.driver.add_recorder(om.SqliteRecorder(str(path)))

@@ -3,8 +3,8 @@
 A family groups effectors that are sized and named together (the two ailerons
 are ``data:geometry:wing:aileron:*`` arrays of two). :data:`FAMILIES` fixes the
 FAST-OAD prefixes; a scenario's ``mdao.families`` says which effectors belong
-to which family (:func:`ftsizing.mdao.design.setup_from_study` builds the
-:class:`Layout`).
+to which family (:func:`build_layout` builds the :class:`Layout` when the
+scenario loads).
 """
 
 from __future__ import annotations
@@ -13,9 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["FAMILIES", "Family", "Layout"]
+__all__ = ["FAMILIES", "Family", "Layout", "build_layout"]
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
@@ -138,3 +139,44 @@ class Layout:
     @property
     def rotors(self) -> tuple[Family, ...]:
         return tuple(f for f in self.families if f.kind == "rotor")
+
+
+def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> Layout:
+    """The :class:`Layout` of a scenario's ``mdao.families`` on ``vehicle``.
+
+    Every effector must belong to exactly one family of its kind; errors name
+    ``mdao.families.<family>`` in ``src``.
+    """
+    seen: dict[str, str] = {}
+    out = []
+    for fname, names in families.items():
+        kind, prefix, parent, geometry = FAMILIES[fname]
+        cols = []
+        for n in names:
+            if n not in vehicle.names:
+                raise InputError(f"unknown effector {n!r}; {vehicle.name} has {', '.join(vehicle.names)}",
+                                 source=src, field=f"mdao.families.{fname}")
+            if n in seen:
+                raise InputError(f"effector {n!r} is in both {seen[n]} and {fname}",
+                                 source=src, field=f"mdao.families.{fname}")
+            e = vehicle.effector(n)
+            if e.kind != kind:
+                raise InputError(f"{n!r} is a {e.kind}; family {fname} holds {kind}s",
+                                 source=src, field=f"mdao.families.{fname}")
+            seen[n] = fname
+            cols.append(vehicle.index(n))
+        px, py = _patterns(vehicle, cols) if kind == "rotor" else (np.zeros(0), np.zeros(0))
+        out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py))
+    missing = [n for n in vehicle.names if n not in seen]
+    if missing:
+        raise InputError(f"effectors {missing} belong to no family; every effector must be sized",
+                         source=src, field="mdao.families")
+    return Layout(vehicle, tuple(out))
+
+
+def _patterns(vehicle: Vehicle, cols: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    x = np.array([float(vehicle.effectors[i].basis.get("x_m", 0.0)) for i in cols])
+    y = np.array([float(vehicle.effectors[i].basis.get("y_m", 0.0)) for i in cols])
+    px = x / np.abs(x).max() if np.any(x) else np.zeros_like(x)
+    py = y / np.abs(y).max() if np.any(y) else np.zeros_like(y)
+    return px, py

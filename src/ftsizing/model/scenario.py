@@ -13,25 +13,43 @@ A scenario is a YAML file in ``scenarios/`` (or any path)::
 
 ``reference`` says how ρ_ref (the nominal XACAI that α scales) is obtained:
 from a vehicle, optionally with effectors excluded, or as a given ``value``.
-Further sections (``sizing``, ``mdao``, ``doe``, ``evaluation``) belong to the
-modules that read them.
+Further sections (``sizing``, ``mdao``, ``doe``, ``evaluation``, ``outputs``) are
+typed in :mod:`ftsizing.model.sections`.
+
+The file is parsed and validated once, by :func:`load_scenario`, into a
+:class:`Scenario`: every section becomes a typed attribute, and what can be
+checked against the vehicles (effector names, the vehicle a section sizes, the
+families of the loop, the requirement case of the loop) is checked then, so that
+no command starts work on a scenario that cannot finish it.
+:meth:`Scenario.require` tells a command, before it starts, whether the
+scenario has the sections it needs.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
 from ftsizing.model.failures import FailureCase, enumerate_cases
+from ftsizing.model.layout import Layout, build_layout
 from ftsizing.model.load import load_vehicle
+from ftsizing.model.sections import DoeSpec, EvaluationSpec, MdaoSpec, OutputsSpec, SizingSpec
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["FailureEntry", "Study", "load_scenario"]
+__all__ = ["COMMANDS", "FailureEntry", "Scenario", "Study", "load_scenario"]
+
+#: command -> the sections it needs (besides vehicles, failures and requirement).
+COMMANDS = {"assess": (), "size": ("sizing",), "run": ("sizing", "mdao"), "doe": ("mdao", "doe"),
+            "evaluate": ("evaluation",)}
+_MISSING = {"sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
+            "mdao": "no mdao: section (families, design, mass_model)",
+            "doe": "no doe: section (design_variables with lower/upper, generator)",
+            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}"}
 
 
 class _Reference(StrictModel):
@@ -82,11 +100,11 @@ class _Scenario(StrictModel):
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
     failures: list[str | _Entry] = []
-    sizing: dict[str, Any] | None = None
-    mdao: dict[str, Any] | None = None
-    doe: dict[str, Any] | None = None
-    evaluation: dict[str, Any] | None = None
-    outputs: dict[str, Any] = {}
+    sizing: SizingSpec | None = None
+    mdao: MdaoSpec | None = None
+    doe: DoeSpec | None = None
+    evaluation: EvaluationSpec | None = None
+    outputs: OutputsSpec = OutputsSpec()
 
     @model_validator(mode="after")
     def _vehicles(self):
@@ -105,8 +123,25 @@ class FailureEntry:
 
 
 @dataclass
-class Study:
-    """A loaded scenario: vehicles, failure cases, requirement and raw sections."""
+class Scenario:
+    """A loaded scenario: vehicles, failure cases, requirement and typed sections.
+
+    Attributes
+    ----------
+    name, description, source : str
+        ``source`` is the file's path (errors name it).
+    vehicles : dict of str to Vehicle
+        By the name the scenario gives them.
+    entries : list of FailureEntry
+        The failure cases, each bound to a vehicle.
+    k_cap, alpha_min, degenerate, rank_tol :
+        The ``requirement`` section (the verdict of Tables 3 and 4).
+    reference : dict
+        How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
+    sizing, mdao, doe, evaluation : section or None
+        The typed sections of :mod:`ftsizing.model.sections`, None where absent.
+    outputs : OutputsSpec
+    """
 
     name: str
     description: str
@@ -118,12 +153,55 @@ class Study:
     rank_tol: float
     reference: dict
     source: str | None = None
-    sections: dict = field(default_factory=dict)
+    sizing: SizingSpec | None = None
+    mdao: MdaoSpec | None = None
+    doe: DoeSpec | None = None
+    evaluation: EvaluationSpec | None = None
+    outputs: OutputsSpec = field(default_factory=OutputsSpec)
 
     @property
     def vehicle(self) -> Vehicle:
         """The first (often the only) vehicle."""
         return next(iter(self.vehicles.values()))
+
+    @property
+    def commands(self) -> list[str]:
+        """The ``ftsizing`` commands this scenario has every section (and fit vehicles) for."""
+        return [c for c in COMMANDS if self._unmet(c) is None]
+
+    def _unmet(self, command: str) -> tuple[str, str] | None:
+        """(field, reason) of the first thing ``command`` needs and the scenario lacks."""
+        for s in COMMANDS[command]:
+            if getattr(self, s) is None:
+                return s, _MISSING[s]
+        scheduled = [n for n, v in self.vehicles.items() if not isinstance(v, Vehicle)]
+        if command != "evaluate" and scheduled:
+            return "vehicles", (f"{scheduled[0]} is speed-scheduled; assessment and sizing take a "
+                                "vehicle at one flight condition")
+        return None
+
+    def require(self, command: str) -> None:
+        """Raise InputError, before any work, if ``command`` needs what the scenario lacks."""
+        unmet = self._unmet(command)
+        if unmet is not None:
+            supported = ", ".join(self.commands) or "none"
+            raise InputError(f"{unmet[1]} (needed by 'ftsizing {command}'); this scenario supports: "
+                             f"{supported}", source=self.source, field=unmet[0])
+
+    def sizing_vehicle(self) -> Vehicle:
+        """The vehicle the ``sizing:`` section sizes (its ``vehicle``, else the first)."""
+        name = self.sizing.vehicle if self.sizing is not None else None
+        return self.vehicle if name is None else self.vehicles[name]
+
+    def mdao_vehicle_name(self) -> str:
+        """The vehicle the ``mdao:`` loop sizes: its own, the sizing section's, or the only one."""
+        sized = self.sizing.vehicle if self.sizing is not None else None
+        return self.mdao.vehicle or sized or next(iter(self.vehicles))
+
+    def mdao_layout(self) -> Layout:
+        """The effector families of the ``mdao:`` loop on its vehicle."""
+        return build_layout(self.vehicles[self.mdao_vehicle_name()], self.mdao.families,
+                            self.source)
 
     def reference_vehicle(self) -> Vehicle | None:
         """The vehicle (and effector set) whose nominal XACAI is ρ_ref, or None for a value."""
@@ -142,6 +220,10 @@ class Study:
 
     def entries_for(self, vehicle: str) -> list[FailureEntry]:
         return [e for e in self.entries if e.vehicle == vehicle]
+
+
+#: The name this class had before the typed sections; kept for the public API.
+Study = Scenario
 
 
 def _load(name: str, source, field: str) -> Vehicle:
@@ -184,11 +266,62 @@ def load_scenario(name_or_path: str | Path) -> Study:
             entries.extend(FailureEntry(t, c, entry.label) for c in cases)
     ref = spec.reference.model_dump() if spec.reference else {}
     req = spec.requirement
-    study = Study(
+    scenario = Scenario(
         name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
-        reference=ref, source=src,
-        sections={k: getattr(spec, k) for k in ("sizing", "mdao", "doe", "evaluation", "outputs")
-                  if getattr(spec, k)})
-    study.reference_vehicle()  # validate names now, not at run time
-    return study
+        reference=ref, source=src, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
+        evaluation=spec.evaluation, outputs=spec.outputs)
+    scenario.reference_vehicle()  # validate names now, not at run time
+    _check_sizing(scenario)
+    _check_mdao(scenario)
+    return scenario
+
+
+def _unknown_vehicle(scenario: Scenario, name: str, where: str) -> InputError:
+    return InputError(f"vehicle {name!r} is not one of the scenario's {list(scenario.vehicles)}",
+                      source=scenario.source, field=where)
+
+
+def _check_effector(vehicle: Vehicle, name: str, source, where: str) -> None:
+    if name not in vehicle.names:
+        raise InputError(f"unknown effector {name!r}; {vehicle.name} has {', '.join(vehicle.names)}",
+                         source=source, field=where)
+
+
+def _check_sizing(scenario: Scenario) -> None:
+    """The ``sizing:`` section against the vehicles: its vehicle, frozen and capped effectors."""
+    spec = scenario.sizing
+    if spec is None:
+        return
+    if spec.vehicle is not None and spec.vehicle not in scenario.vehicles:
+        raise _unknown_vehicle(scenario, spec.vehicle, "sizing.vehicle")
+    veh = scenario.sizing_vehicle()
+    for name in spec.frozen:
+        _check_effector(veh, name, scenario.source, "sizing.frozen")
+    for name in spec.k_cap if isinstance(spec.k_cap, dict) else ():
+        _check_effector(veh, name, scenario.source, "sizing.k_cap")
+
+
+def _check_mdao(scenario: Scenario) -> None:
+    """The ``mdao:`` section against the vehicles and the ``sizing:`` section."""
+    spec, src = scenario.mdao, scenario.source
+    if spec is None:
+        return
+    name = scenario.mdao_vehicle_name()
+    if name not in scenario.vehicles or (spec.vehicle is None and scenario.sizing is None
+                                         and len(scenario.vehicles) > 1):
+        raise InputError(f"expected one of the scenario's vehicles {list(scenario.vehicles)}",
+                         source=src, field="mdao.vehicle")
+    scenario.mdao_layout()
+    sizing = scenario.sizing
+    if sizing is None:
+        if spec.case is not None:
+            raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
+                             source=src, field="mdao.case")
+        return
+    if sizing.index != "xacai":
+        raise InputError("the MDAO loop sizes on the XACAI; sizing.index must be xacai",
+                         source=src, field="sizing.index")
+    if spec.alpha is None and (spec.case or 1) > len(sizing.cases):
+        raise InputError(f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",
+                         source=src, field="mdao.case")

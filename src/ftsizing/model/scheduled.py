@@ -25,10 +25,9 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from ftsizing.allocation.attainable import axis_rows
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, validate
-from ftsizing.model.vehicle import AXES, Effector, FlightCondition, Vehicle
+from ftsizing.model.vehicle import AXES, Effector, FlightCondition, Vehicle, axis_rows
 
 __all__ = ["ScheduledVehicle", "scheduled_vehicle_from_data"]
 

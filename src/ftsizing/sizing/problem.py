@@ -52,17 +52,11 @@ from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
+from ftsizing.model.sections import EPSILON, INDICES, LAMBDA
 from ftsizing.sizing.exact import solve_exact
 
 __all__ = ["EPSILON", "INDICES", "LAMBDA", "SizingResult", "size_case"]
 
-#: Energy weight λ of eq 52 (default). λ ≪ ε: the energy term only picks, among
-#: allocations that hold u0' with the same sizing, the one of least effort.
-LAMBDA = 1e-6
-#: Sizing weight ε of eq 52 (default). ε ≪ 1: a sizing factor is only raised
-#: when the equilibrium or the authority requirement needs it; ε‖K − I‖² = 1e-3
-#: for ΔK = 1 weighs as much as an equilibrium error of 0.03 N (or N·m).
-EPSILON = 1e-3
 #: Relative feasibility tolerance of the authority requirement.
 TOL = 1e-9
 #: Equilibrium residual ‖u(δ0') − u0'‖ (N, N·m) above which a result is "unbalanced".
@@ -197,12 +191,11 @@ class _Bound:
         return [n for n, keep in zip(self.names, self.live) if keep]
 
 
-#: Authority indices for eq 51. 'acai' is the "exclusion of control-surface drag" of
-#: the sizing paper's Fig. 5: a designer who uses Du's linear ACAI neglects drag
-#: throughout, so the even terms are dropped from the index, from the trim and from
-#: the locked surfaces' effort: u = Bl δ, u0' = u0 − Bl δ_L (the airframe's cruise
-#: drag in u0 is kept). 'xacai' sizes the model with drag, eq 40 and eq 16.
-INDICES = ("xacai", "acai")
+# The authority indices (INDICES) for eq 51. 'acai' is the "exclusion of control-surface drag" of
+# the sizing paper's Fig. 5: a designer who uses Du's linear ACAI neglects drag
+# throughout, so the even terms are dropped from the index, from the trim and from
+# the locked surfaces' effort: u = Bl δ, u0' = u0 − Bl δ_L (the airframe's cruise
+# drag in u0 is kept). 'xacai' sizes the model with drag, eq 40 and eq 16.
 
 
 def _check_index(index):

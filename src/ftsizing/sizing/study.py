@@ -30,16 +30,14 @@ import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
 
 import numpy as np
-from pydantic import Field, field_validator
 
 from ftsizing.controllability.assessment import assess
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel, validate
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
-from ftsizing.sizing.problem import EPSILON, LAMBDA, SizingResult, authority_value, size_case
+from ftsizing.model.sections import SizingSpec
+from ftsizing.sizing.problem import SizingResult, authority_value, size_case
 
 __all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
 
@@ -47,73 +45,10 @@ __all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
 KMAX_TIE = 1e-9
 
 
-# --------------------------------------------------------------- the section
-class _Case(StrictModel):
-    alpha: float = Field(ge=0)
-    label: str = ""
-
-
-class SizingSpec(StrictModel):
-    """The validated ``sizing:`` section of a scenario (see the module docstring)."""
-
-    cases: list[_Case] = Field(min_length=1)
-    k_cap: float | dict[str, float] | None = None
-    frozen: list[str] = []
-    lam: float = Field(LAMBDA, gt=0)
-    eps: float = Field(EPSILON, gt=0)
-    mode: Literal["weighted", "lexicographic"] = "weighted"
-    index: Literal["xacai", "acai"] = "xacai"
-    compare: list[Literal["xacai", "acai"]] = []
-    vehicle: str | None = None
-
-    @field_validator("cases", mode="before")
-    @classmethod
-    def _bare_alphas(cls, v):
-        """A bare number in ``cases`` is an alpha."""
-        if isinstance(v, list):
-            return [{"alpha": c} if isinstance(c, (int, float)) and not isinstance(c, bool) else c
-                    for c in v]
-        return v
-
-    @field_validator("k_cap")
-    @classmethod
-    def _caps(cls, v):
-        values = v.values() if isinstance(v, dict) else [] if v is None else [v]
-        for cap in values:
-            if not cap >= 1:
-                raise ValueError(f"sizing-factor caps must be >= 1, got {cap}")
-        return v
-
-
 def sizing_spec(study) -> SizingSpec:
-    """The study's ``sizing:`` section, validated; InputError names file and field."""
-    raw = study.sections.get("sizing")
-    if raw is None:
-        raise InputError("no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
-                         source=study.source, field="sizing")
-    spec = validate(SizingSpec, raw, study.source, prefix="sizing")
-    veh = _vehicle(study, spec)
-    for name in spec.frozen:
-        _check_name(veh, name, study, "sizing.frozen")
-    if isinstance(spec.k_cap, dict):
-        for name in spec.k_cap:
-            _check_name(veh, name, study, "sizing.k_cap")
-    return spec
-
-
-def _check_name(vehicle, name, study, where):
-    if name not in vehicle.names:
-        raise InputError(f"unknown effector {name!r}; {vehicle.name} has {', '.join(vehicle.names)}",
-                         source=study.source, field=where)
-
-
-def _vehicle(study, spec):
-    if spec.vehicle is None:
-        return study.vehicle
-    if spec.vehicle not in study.vehicles:
-        raise InputError(f"vehicle {spec.vehicle!r} is not one of the scenario's {list(study.vehicles)}",
-                         source=study.source, field="sizing.vehicle")
-    return study.vehicles[spec.vehicle]
+    """The study's ``sizing:`` section (typed and checked when the scenario loaded)."""
+    study.require("size")
+    return study.sizing
 
 
 # --------------------------------------------------------------- results
@@ -361,7 +296,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     and left out of K_max, never silently.
     """
     spec = sizing_spec(study)
-    veh = _vehicle(study, spec)
+    veh = study.sizing_vehicle()
     name = spec.vehicle or next(iter(study.vehicles))
     numbers = _case_numbers(spec, cases, study.source)
     primary = index or spec.index
