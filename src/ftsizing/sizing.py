@@ -342,7 +342,8 @@ def check_weights(lam, eps, mode):
 
 
 def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="weighted",
-              k_caps=None, frozen=None, degenerate="min", index="xacai", tol=TOL) -> SizingResult:
+              k_caps=None, frozen=None, degenerate="min", index="xacai", tol=TOL,
+              sign_search="auto") -> SizingResult:
     """Sizing control allocation of one concrete failure case, solved exactly (eq 52).
 
     Minimises, over trimmed inputs δ and sizing factors K = diag(k),
@@ -384,6 +385,11 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
         the same index of the reference.
     tol : float
         Feasibility tolerance of the requirement, relative to max(1, α ρ_ref).
+    sign_search : {'auto', 'bnb', 'enumerate'}
+        How the sign patterns are searched: branch and bound (module
+        ``sign_search``; same optimum to its tolerance) or enumeration of all 2^k
+        (the reference). ``'auto'``: branch and bound in weighted mode, enumeration
+        in lexicographic mode (which ``'bnb'`` does not cover).
 
     Returns
     -------
@@ -401,13 +407,26 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
              degenerate=degenerate, index=index)
     tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
-    sol, status, reason, stats = solve_exact(b, mode, lam, eps, tol_abs)
+    sol, status, reason, stats = solve_exact(b, mode, lam, eps, tol_abs,
+                                             _sign_search(sign_search, mode))
     meta = {"method": "exact", "mode": mode, **stats}
     if sol is None:
         return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
     delta = sol.w / sol.K
     return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
                   lam=lam, eps=eps, t0=t0, **meta)
+
+
+def _sign_search(sign_search, mode) -> str:
+    """'bnb' or 'enumerate' for ``size_case(sign_search=...)``."""
+    if sign_search not in ("auto", "bnb", "enumerate"):
+        raise InputError(f"expected 'auto', 'bnb' or 'enumerate', got {sign_search!r}",
+                         field="sign_search")
+    if sign_search == "bnb" and mode != "weighted":
+        raise InputError("sign_search='bnb' covers the weighted mode only", field="sign_search")
+    if sign_search == "auto":
+        return "bnb" if mode == "weighted" else "enumerate"
+    return sign_search
 
 
 _SIBLINGS = {"size_case_multistart": "ftsizing.sizing_baseline", "size": "ftsizing.sizing_study",

@@ -253,11 +253,17 @@ _FLAGS = {-1: "infeasible", -2: "cycling", -3: "unbounded", -4: "iteration limit
           -5: "non-convex", -6: "overdetermined initial active set"}
 
 
-def solve_exact(b, mode, lam, eps, tol):
+def solve_exact(b, mode, lam, eps, tol, sign_search="enumerate"):
     """Certified global optimum of eq 52 over the sign patterns (module docstring, 4.).
 
     Returns ``(solution or None, status, reason, stats)``; ``tol`` is absolute.
+    ``sign_search='bnb'`` (weighted mode) searches the patterns by branch and bound
+    (module ``sign_relax``) instead of enumerating them all, the reference.
     """
+    if sign_search == "bnb":
+        from ftsizing.sign_relax import solve_exact_bnb
+
+        return solve_exact_bnb(b, mode, lam, eps, tol)
     pool = _initial_pool(b)
     patterns = list(sign_patterns(b.Bnl, b.lower, b.upper))
     stats = {"patterns": len(patterns), "qp_solves": 0, "cuts": 0}

@@ -7,6 +7,9 @@ terms and whose range straddles zero. For a fixed sign pattern s of those
 (|δ_i| = s_i δ_i, with δ_i confined to the matching half of its range) it is a
 convex box-constrained linear least-squares problem; enumerating the 2^k sign
 patterns (k ≤ 5 surfaces here) and keeping the best gives the global optimum.
+Branch and bound over the signs (module ``sign_search``, the default) finds the
+same optimum while solving far fewer patterns; the enumeration stays as the
+reference (``sign_search='enumerate'``).
 """
 
 from __future__ import annotations
@@ -43,13 +46,16 @@ class TrimResult:
     objective : float
         The value of eq 48 at ``delta``.
     patterns : int
-        Sign patterns solved.
+        Sign patterns solved (exact convex solves).
+    nodes : int
+        Relaxations solved by the branch and bound (0 for the enumeration).
     """
 
     delta: np.ndarray
     residual: float
     objective: float
     patterns: int
+    nodes: int = 0
 
 
 def _even_columns(Bnl, lower, upper) -> np.ndarray:
@@ -79,8 +85,8 @@ def _objective(Bl, Bnl, u, lam, delta):
     return float(r @ r + lam * delta @ delta), float(np.linalg.norm(r))
 
 
-def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA) -> TrimResult:
-    """Solve eq 48 exactly by enumerating the sign patterns of the even-term inputs.
+def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, sign_search: str = "auto") -> TrimResult:
+    """Solve eq 48 exactly over the sign patterns of the even-term inputs.
 
     Parameters
     ----------
@@ -92,28 +98,54 @@ def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA) -> TrimResult:
         Effort to produce (u0' for a failure case).
     lam : float
         Energy weight λ ≥ 0 (eq 47: λ close to zero favours the allocation).
+    sign_search : {'auto', 'bnb', 'enumerate'}
+        How the sign patterns are searched: branch and bound (``'auto'``, ``'bnb'``:
+        module ``sign_search``, same optimum to its tolerance, far fewer patterns)
+        or enumeration of all 2^k (``'enumerate'``, the reference).
     """
     Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
     if not np.isfinite(lam) or lam < 0:
         raise InputError(f"expected lam >= 0, got {lam}", field="lam")
-    m = Bl.shape[1]
-    stack_b = np.concatenate([u, np.zeros(m)])
+    if _use_bnb(sign_search):
+        from ftsizing.sign_relax import trim_bnb  # branch and bound (module sign_search)
+
+        return trim_bnb(Bl, Bnl, lower, upper, u, lam)
     best, count = None, 0
     for s, lo, hi in sign_patterns(Bnl, lower, upper):
-        M = np.vstack([Bl + Bnl * s, np.sqrt(lam) * np.eye(m)])
-        free = hi > lo
-        delta = lo.copy()
-        if free.any():
-            fixed = M[:, ~free] @ lo[~free]
-            sol = lsq_linear(M[:, free], stack_b - fixed, bounds=(lo[free], hi[free]),
-                             method="bvls", tol=1e-12)
-            delta[free] = sol.x
+        obj, res, delta = _solve_pattern(Bl, Bnl, u, lam, s, lo, hi)
         count += 1
-        obj, res = _objective(Bl, Bnl, u, lam, delta)
         if best is None or obj < best[0] - 1e-15:
             best = (obj, res, delta)
     obj, res, delta = best
     return TrimResult(delta, res, obj, count)
+
+
+# -------------------------------------------- sign search hooks (module sign_search)
+#: ``sign_search`` of :func:`trim`: branch and bound (exact to ``sign_search.RTOL``) or the
+#: reference enumeration of all 2^k patterns. 'auto' is branch and bound.
+SIGN_SEARCH = ("auto", "bnb", "enumerate")
+
+
+def _use_bnb(sign_search) -> bool:
+    if sign_search not in SIGN_SEARCH:
+        raise InputError(f"expected one of {', '.join(SIGN_SEARCH)}, got {sign_search!r}",
+                         field="sign_search")
+    return sign_search != "enumerate"
+
+
+def _solve_pattern(Bl, Bnl, u, lam, s, lo, hi):
+    """One sign pattern's convex box-constrained least squares: (objective, residual, δ)."""
+    m = Bl.shape[1]
+    M = np.vstack([Bl + Bnl * s, np.sqrt(lam) * np.eye(m)])
+    free = hi > lo
+    delta = lo.copy()
+    if free.any():
+        fixed = M[:, ~free] @ lo[~free]
+        sol = lsq_linear(M[:, free], np.concatenate([u, np.zeros(m)]) - fixed,
+                         bounds=(lo[free], hi[free]), method="bvls", tol=1e-12)
+        delta[free] = sol.x
+    obj, res = _objective(Bl, Bnl, u, lam, delta)
+    return obj, res, delta
 
 
 def trim_multistart(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20,
@@ -133,7 +165,7 @@ def trim_multistart(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: in
     return TrimResult(best[2], best[1], best[0], starts)
 
 
-def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None) -> TrimResult:
+def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None, sign_search: str = "auto") -> TrimResult:
     """Trimmed inputs δ0' of ``vehicle`` under the concrete failure ``case``.
 
     The live effectors (effectiveness H, sizing factors K) hold u0' (eq 16); the
@@ -145,7 +177,7 @@ def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None) -> TrimResult:
     if K is not None:
         K = as_vector(K, vehicle.m, "K")
     fs = case.failed_system(vehicle, K)
-    sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam)
+    sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam, sign_search=sign_search)
     delta = case.locked_inputs(vehicle)
     delta[fs.live] = sol.delta
-    return TrimResult(delta, sol.residual, sol.objective, sol.patterns)
+    return TrimResult(delta, sol.residual, sol.objective, sol.patterns, sol.nodes)

@@ -1,0 +1,266 @@
+"""Node relaxations of trim (eq 48) and of the sizing allocation (eq 52) for ``sign_search``.
+
+A node fixes the signs of some of the k straddling even-term surfaces (their
+|δ_i| = s_i δ_i, δ_i on the matching half of its range, as in
+``trim.sign_patterns``) and leaves the others free. For a free surface the
+even effort B_nl,i |δ_i| is written B_nl,i e_i with a new variable e_i held in
+the convex envelope of the graph of |·| on the surface's box (``sign_search``):
+
+    e_i ≥ δ_i,   e_i ≥ −δ_i,   e_i ≤ a_i δ_i + b_i.
+
+Energy term. On the graph e_i = |δ_i| one has δ_i² = e_i², so the energy
+λ δ_i² of a free surface is written λ (δ_i² + e_i²)/2: the same value at every
+point of the original problem, convex, and at least λ δ_i² on the relaxation
+(e_i ≥ |δ_i|). The relaxation therefore stays a lower bound, is a little
+tighter, and its Hessian is positive definite for λ > 0 (no proximal
+iterations needed; λ = 0 falls back to DAQP's proximal mode).
+
+Trim: variables [δ, e_F]; objective ‖(B_l + B_nl S) δ + B_nl,F e_F − u‖² + energy;
+bounds of the node, then the 3 rows per free surface. The leaf (every sign
+fixed) is ``trim._solve_pattern``, the very solve of the enumeration.
+
+Sizing (weighted eq 52) in x = [w, k_R, e_F], w = K δ. The bounds
+k_i l_i ≤ w_i ≤ k_i u_i are linear (``sizing_exact._pattern_constraints``). The
+envelope of |w_i| over that K-dependent box is linear in (w_i, k_i) too:
+
+    Claim. For k_i > 0 and l_i < 0 < u_i, the chord of |·| over
+    [k_i l_i, k_i u_i] is e = a_i w + b_i k_i with the a_i, b_i of [l_i, u_i].
+    Proof. Its slope is (k_i u_i − (−k_i l_i)) / (k_i u_i − k_i l_i)
+    = (u_i + l_i)/(u_i − l_i) = a_i, and at w = k_i u_i it must equal k_i u_i:
+    intercept k_i u_i (1 − a_i) = k_i · (−2 u_i l_i)/(u_i − l_i) = b_i k_i. ∎
+
+So the three rows e_i ≥ w_i, e_i ≥ −w_i, e_i − a_i w_i − b_i k_i ≤ 0 hold at every
+(w_i, k_i, |w_i|) with k_i l_i ≤ w_i ≤ k_i u_i (|·| lies below its chord), and for
+every k_i they cut the graph's convex hull on that slice exactly: a valid, tight
+linear relaxation (for a frozen k_i = 1 the row is e_i − a_i w_i ≤ b_i). The
+authority rows G K ≥ g of the cut pool involve K only and are kept as they are.
+The leaf is ``sizing_exact._solve_pattern``, and the cut loop is the enumeration's:
+the search gives the optimum against the pool (a relaxation of eq 51); it is
+checked exactly, and a violated degenerate direction is added as a cut and the
+search repeated. Only the weighted mode is searched this way; the lexicographic
+mode keeps the enumeration.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ftsizing.sign_search import ATOL, RTOL, Relaxation, RelaxationFailed, search, secant
+from ftsizing.sizing_exact import (
+    _FLAGS,
+    _MAX_ROUNDS,
+    _authority_infeasibility,
+    _infeasible_reason,
+    _initial_pool,
+    _pattern_constraints,
+    _Pool,
+    _qp,
+    _solve_pattern,
+    _violated_cuts,
+)
+from ftsizing.trim import TrimResult, _even_columns
+from ftsizing.trim import _solve_pattern as _trim_pattern
+
+__all__ = ["solve_exact_bnb", "trim_bnb"]
+
+
+class _Signs:
+    """The straddling even-term columns of a problem and the bounds of a node on them."""
+
+    def __init__(self, Bnl, lower, upper):
+        self.cols = _even_columns(Bnl, lower, upper)
+        self.base = np.sign(np.where(upper > 0, upper, lower))  # |δ| = ±δ of the others
+        self.lower, self.upper = lower, upper
+        self.a, self.b = secant(lower[self.cols], upper[self.cols])
+        self.norm = np.linalg.norm(Bnl[:, self.cols], axis=0)
+
+    @property
+    def k(self) -> int:
+        return int(self.cols.size)
+
+    def pattern(self, fix):
+        """(s, lo, hi) as ``trim.sign_patterns``; free columns: s = 0 and their whole range."""
+        s, lo, hi = self.base.copy(), self.lower.copy(), self.upper.copy()
+        s[self.cols] = fix
+        lo[self.cols[fix > 0]] = 0.0
+        hi[self.cols[fix < 0]] = 0.0
+        return s, lo, hi
+
+    def envelope_rows(self, F, n_x, e0, x_of, k_of=None):
+        """The 3 rows per free column (indices F into cols): A, lower, upper.
+
+        Variables: x_of(c) is the column of δ_c (or w_c), e0 + j that of e_j, and
+        k_of(c) that of k_c (None: frozen, K = 1).
+        """
+        f = F.size
+        A = np.zeros((3 * f, n_x))
+        hi3 = np.empty(f)
+        for j, i in enumerate(F):
+            c = self.cols[i]
+            xc, ej = x_of(c), e0 + j
+            A[j, [xc, ej]] = (-1.0, 1.0)  # e - δ ≥ 0
+            A[f + j, [xc, ej]] = (1.0, 1.0)  # e + δ ≥ 0
+            A[2 * f + j, [xc, ej]] = (-self.a[i], 1.0)  # e - a δ (- b k) ≤ b (0)
+            kc = None if k_of is None else k_of(c)
+            if kc is None:
+                hi3[j] = self.b[i]
+            else:
+                A[2 * f + j, kc] = -self.b[i]
+                hi3[j] = 0.0
+        lo = np.concatenate([np.zeros(2 * f), np.full(f, -np.inf)])
+        hi = np.concatenate([np.full(2 * f, np.inf), hi3])
+        return A, lo, hi
+
+
+def _daqp(H, q, A, lo, hi, prox):
+    x, flag = _qp(H, q, A, lo, hi, prox=prox)
+    if flag == -1:
+        return None
+    if flag < 1:
+        raise RelaxationFailed(f"DAQP exit flag {flag}")
+    return x
+
+
+def _score(sg: _Signs, F, x_free, e):
+    score = np.zeros(sg.k)
+    score[F] = sg.norm[F] * np.maximum(e - np.abs(x_free), 0.0)
+    return score
+
+
+def _signs(fix, F, x_free):
+    signs = fix.astype(float)
+    signs[F] = np.where(x_free < 0, -1.0, 1.0)
+    return signs
+
+
+# ----------------------------------------------------------------------- trim
+def trim_bnb(Bl, Bnl, lower, upper, u, lam, *, rtol=RTOL, atol=ATOL) -> TrimResult:
+    """Eq 48 by branch and bound over the signs (checked inputs, see ``trim.trim``)."""
+    sg = _Signs(Bnl, lower, upper)
+    m = Bl.shape[1]
+
+    def leaf(signs):
+        obj, res, delta = _trim_pattern(Bl, Bnl, u, lam, *sg.pattern(signs))
+        return obj, (res, delta)
+
+    def relax(fix):
+        s, lo, hi = sg.pattern(fix)
+        F = np.flatnonzero(fix == 0)
+        cF = sg.cols[F]
+        f = F.size
+        G = np.hstack([Bl + Bnl * s, Bnl[:, cF]])
+        wt = np.full(m + f, lam)
+        wt[cF] = wt[m:] = lam / 2  # energy λ(δ² + e²)/2 on the free columns (module doc)
+        H = 2 * (G.T @ G + np.diag(wt))
+        q = -2 * G.T @ u
+        A, rlo, rhi = sg.envelope_rows(F, m + f, m, lambda c: c)
+        emax = np.maximum(-lower[cF], upper[cF])
+        x = _daqp(H, q, A, np.concatenate([lo, np.zeros(f), rlo]),
+                  np.concatenate([hi, emax, rhi]), prox=lam == 0)
+        if x is None:
+            return None
+        r = G @ x - u
+        return Relaxation(float(r @ r + wt @ (x * x)), _signs(fix, F, x[cF]),
+                          _score(sg, F, x[cF], x[m:]))
+
+    res = search(sg.k, relax, leaf, rtol=rtol, atol=atol)
+    resid, delta = res.solution
+    return TrimResult(delta, resid, res.value, res.leaves, res.nodes)
+
+
+# --------------------------------------------------------------------- sizing
+def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
+    """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
+    sg = _Signs(b.Bnl, b.lower, b.upper)
+    ml = b.lower.size
+    R = np.flatnonzero(b.resize)
+    nr = R.size
+    kpos = {int(c): ml + j for j, c in enumerate(R)}
+
+    def leaf(signs):
+        sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
+        stats["qp_solves"] += count
+        stats["patterns"] += 1
+        if sol is None:
+            flags.add(flag)
+            return None
+        return sol.objective(lam, eps), sol
+
+    # Working set of the pool's authority rows for the relaxations (module doc): a QP
+    # with fewer rows is a weaker relaxation, still a lower bound; rows violated at its
+    # point are added and the QP solved again, so the bound is the full pool's.
+    fz = ~b.resize
+    rows = np.flatnonzero(np.any(pool.G[:, R] != 0, axis=1))
+    G_R, rhs = pool.G[rows][:, R], pool.g[rows] - pool.G[rows][:, fz].sum(axis=1)
+    row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
+    work = np.zeros(rows.size, dtype=bool)
+
+    def relax(fix):
+        while True:
+            rel, k_R = relax_rows(fix, _Pool(pool.G[rows[work]], pool.g[rows[work]]))
+            if rel is None:
+                return None
+            bad = ~work & (G_R @ k_R < rhs - row_tol)
+            if not bad.any():
+                return rel
+            work[bad] = True
+
+    def relax_rows(fix, sub):
+        s, lo_s, hi_s = sg.pattern(fix)
+        F = np.flatnonzero(fix == 0)
+        cF = sg.cols[F]
+        f = F.size
+        A0, lo0, hi0 = _pattern_constraints(b, lo_s, hi_s, sub)
+        nx = ml + nr
+        Ae, rlo, rhi = sg.envelope_rows(F, nx + f, nx, lambda c: c, lambda c: kpos.get(int(c)))
+        A = np.vstack([np.hstack([A0, np.zeros((A0.shape[0], f))]), Ae])
+        lo = np.concatenate([lo0[:nx], np.zeros(f), lo0[nx:], rlo])
+        hi = np.concatenate([hi0[:nx], np.full(f, np.inf), hi0[nx:], rhi])
+        G = np.hstack([b.Bl + b.Bnl * s, np.zeros((b.u.size, nr)), b.Bnl[:, cF]])
+        wt = np.zeros(nx + f)
+        wt[:ml] = lam
+        wt[cF] = wt[nx:] = lam / 2  # energy λ(w² + e²)/2 on the free columns (module doc)
+        wt[ml:nx] = eps
+        H = 2 * (G.T @ G + np.diag(wt))
+        q = -2 * G.T @ b.u
+        q[ml:nx] -= 2 * eps
+        stats["qp_solves"] += 1
+        x = _daqp(H, q, A, lo, hi, prox=False)
+        if x is None:
+            return None, None
+        r = G @ x - b.u
+        kk = x[ml:nx] - 1
+        value = r @ r + wt[:ml] @ (x[:ml] ** 2) + wt[nx:] @ (x[nx:] ** 2) + eps * kk @ kk
+        return Relaxation(float(value), _signs(fix, F, x[cF]), _score(sg, F, x[cF], x[nx:])), \
+            x[ml:nx]
+
+    return search(sg.k, relax, leaf, rtol=rtol, atol=atol)
+
+
+def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
+    """``sizing_exact.solve_exact`` (weighted mode) with the patterns searched by branch and bound.
+
+    Same returns: ``(solution or None, status, reason, stats)``.
+    """
+    if mode != "weighted":
+        raise ValueError("branch and bound covers the weighted mode only")
+    pool = _initial_pool(b)
+    stats = {"patterns": 0, "qp_solves": 0, "cuts": 0}
+    why = _authority_infeasibility(b, pool, tol)
+    if why:
+        return None, "infeasible", why, stats
+    for _ in range(_MAX_ROUNDS):
+        flags: set = set()
+        res = _search_pool(b, pool, lam, eps, stats, flags, rtol, atol)
+        if res.solution is None:
+            bad = {f for f in flags if f != -1}
+            if bad:
+                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), \
+                    stats
+            return None, "infeasible", _infeasible_reason(b), stats
+        cut = _violated_cuts(b, res.solution.K, tol)
+        if cut is None:
+            return res.solution, "optimal", "", stats
+        pool.add(*cut, b.required)
+        stats["cuts"] = pool.cuts
+    return None, "failed", f"cutting planes did not converge in {_MAX_ROUNDS} rounds", stats

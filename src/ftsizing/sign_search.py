@@ -1,0 +1,239 @@
+"""Best-first branch and bound over the signs of the even-term (|δ|) inputs.
+
+Trim (eq 48) and the sizing allocation (eq 52) are non-convex only through
+|δ_i| of the k surfaces with even terms whose range straddles zero. Fixing the
+sign of all k makes each a convex QP (one "pattern"); enumerating the 2^k
+patterns is exact but exponential. This module searches the same patterns by
+branch and bound, with problem-specific callables:
+
+``relax(fix)``
+    ``fix`` is an int8 array of length k: +1 / −1 fixes a sign, 0 leaves it
+    free. Returns a :class:`Relaxation` — a lower bound on the objective of
+    every pattern that agrees with ``fix``, the relaxed point's signs and a
+    branching score per free sign — or ``None`` when the relaxation is
+    infeasible (then so is every pattern below it). It may raise
+    :class:`RelaxationFailed` when its solver did not finish: the node then
+    inherits its parent's bound and is branched without pruning, so a solver
+    failure costs time, never exactness.
+``leaf(signs)``
+    The exact convex problem of one full pattern (the very solve the
+    enumeration does): ``(value, solution)`` or ``None`` if infeasible.
+
+The relaxation used by both callers (module ``sign_relax``) replaces each free
+e_i = |δ_i| by its convex envelope on the box l_i ≤ δ_i ≤ u_i (l_i < 0 < u_i):
+
+    e_i ≥ δ_i,   e_i ≥ −δ_i,   e_i ≤ a_i δ_i + b_i,
+    a_i = (u_i + l_i) / (u_i − l_i),   b_i = −2 u_i l_i / (u_i − l_i) > 0
+
+(the last is the secant through (l_i, −l_i) and (u_i, u_i), see :func:`secant`).
+Every (δ, |δ|) with δ in the box satisfies the three (|·| is convex, so it lies
+below its chord), so the relaxed feasible set contains that of every pattern
+below the node and its convex QP optimum is a valid lower bound. A fixed sign
+s_i sets e_i = s_i δ_i and halves the box, which is exactly the pattern QP.
+
+Algorithm (best first):
+
+1. Solve the root relaxation and push it.
+2. Pop the open node of least bound. Stop when that bound is within the
+   tolerance of the incumbent (all other open nodes are no better).
+3. Round the node's relaxed point to a full pattern (the signs of its δ) and
+   solve that leaf: an incumbent candidate (cached, each pattern solved once).
+   The first one, from the root, is the first incumbent. Drop the node if its
+   bound is now within the tolerance of the incumbent. Rounding only popped
+   nodes, not every child, saves the leaves of nodes that are pruned anyway.
+4. Branch on the free sign with the largest score (``sign_relax`` uses the
+   relaxation violation ‖B_nl,i‖·(e_i − |δ_i|), the effort the relaxed point
+   gets for free from surface i; a surface whose e_i = |δ_i| is already exact
+   and branching on it would not move the bound; the chord gap
+   a_i δ_i + b_i − |δ_i| would branch on such surfaces too). Solve both children and keep a child
+   only if its bound is below the incumbent minus the tolerance. A child with
+   every sign fixed is a leaf and is solved exactly.
+
+Exactness. A node is discarded only when (a) its relaxation is infeasible, so
+every pattern below it is, or (b) its bound β ≥ J_inc − τ, τ = max(atol,
+rtol·|J_inc|), so every pattern below it has J ≥ β ≥ J_inc − τ. The incumbent
+only decreases, so the returned J_bb satisfies J_bb ≤ J_enum + τ where J_enum
+is the best pattern of full enumeration, and J_bb ≥ J_enum because it is the
+value of one of the patterns, solved by the same leaf solve the enumeration
+uses. With the defaults (``RTOL`` = 1e-9, ``ATOL`` = 1e-15, below the
+1e-9 relative agreement the tests ask of two solves) the two agree to that
+tolerance; when the optimal pattern is unique by more than τ the same pattern
+and hence the same δ are returned. This holds up to the accuracy of the convex
+solves themselves (active-set solutions: round-off), which the enumeration has
+as well. Ties are broken like the enumeration: the smaller pattern index in
+``itertools.product((1, -1), repeat=k)`` order wins among equal values.
+
+Cost. The worst case is still 2^k leaves; in practice the envelope is tight
+wherever a surface is far from zero at the optimum, and only surfaces near
+zero with a useful even term are branched (benchmarks/bench_signs.py).
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["ATOL", "RTOL", "Relaxation", "RelaxationFailed", "SearchResult", "search", "secant",
+           "tolerance"]
+
+#: Relative pruning tolerance: a node is discarded when its bound ≥ J_inc − max(ATOL, RTOL·|J_inc|).
+RTOL = 1e-9
+#: Absolute pruning tolerance (same units as the objective).
+ATOL = 1e-15
+
+
+def tolerance(value: float, rtol: float = RTOL, atol: float = ATOL) -> float:
+    """The pruning tolerance τ at incumbent value ``value`` (module docstring, Exactness)."""
+    return max(atol, rtol * abs(value))
+
+
+def secant(lower, upper):
+    """Slope a and intercept b of the chord of |δ| over [lower, upper] (lower < 0 < upper).
+
+    e = a δ + b passes through (lower, −lower) and (upper, upper):
+    a = (u + l)/(u − l), b = −2 u l/(u − l) ≥ 0. On [K l, K u] (K > 0) the chord is
+    e = a w + b K with the same a and b, which is what makes the sizing relaxation
+    linear in (w, K) (module ``sign_relax``).
+    """
+    lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
+    span = upper - lower
+    return (upper + lower) / span, -2.0 * upper * lower / span
+
+
+@dataclass(frozen=True)
+class Relaxation:
+    """One node's convex relaxation: a lower bound, the relaxed point's signs, branching scores.
+
+    Attributes
+    ----------
+    bound : float
+        Lower bound on the objective of every pattern that agrees with the node.
+    signs : ndarray of ±1, shape (k,)
+        The relaxed point's signs (the node's fixed signs where fixed; +1 for δ = 0).
+    score : ndarray, shape (k,)
+        Branching score of each free sign (ignored where fixed).
+    """
+
+    bound: float
+    signs: np.ndarray
+    score: np.ndarray
+
+
+class RelaxationFailed(RuntimeError):
+    """The relaxation's solver did not finish: no bound for this node."""
+
+
+@dataclass
+class SearchResult:
+    """Result of :func:`search`.
+
+    ``value`` is +inf and ``solution`` None when no pattern is feasible. ``nodes``
+    counts relaxations solved, ``leaves`` exact pattern solves, ``failed`` the
+    relaxations whose solver did not finish.
+    """
+
+    value: float
+    signs: np.ndarray | None
+    solution: object
+    nodes: int = 0
+    leaves: int = 0
+    failed: int = 0
+
+
+_FAILED = object()  # a node whose relaxation did not finish
+
+
+def _index(signs: np.ndarray) -> int:
+    """Position of a pattern in ``itertools.product((1, -1), repeat=k)`` order."""
+    idx = 0
+    for s in signs:
+        idx = 2 * idx + (1 if s < 0 else 0)
+    return idx
+
+
+def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> SearchResult:
+    """Best pattern of k signs by branch and bound (module docstring).
+
+    Parameters
+    ----------
+    k : int
+        Number of signs.
+    relax : callable(fix) -> Relaxation | None
+        Node relaxation (``fix``: int8 array, 0 = free); may raise RelaxationFailed.
+    leaf : callable(signs) -> (value, solution) | None
+        Exact solve of one full pattern (``signs``: float array of ±1).
+    rtol, atol : float
+        Pruning tolerance, :func:`tolerance`.
+    """
+    out = SearchResult(np.inf, None, None)
+    best_key = (np.inf, -1)
+    cache: dict[bytes, object] = {}
+
+    def try_leaf(signs):
+        nonlocal best_key
+        signs = np.where(np.asarray(signs) < 0, -1.0, 1.0)
+        key = signs.astype(np.int8).tobytes()
+        if key in cache:
+            return
+        res = leaf(signs)
+        out.leaves += 1
+        cache[key] = res
+        if res is None:
+            return
+        cand = (float(res[0]), _index(signs))
+        if cand < best_key:
+            best_key = cand
+            out.value, out.signs, out.solution = cand[0], signs, res[1]
+
+    def solve(fix):
+        out.nodes += 1
+        try:
+            return relax(fix)
+        except RelaxationFailed:
+            out.failed += 1
+            return _FAILED
+
+    def open_(bound):
+        return not np.isfinite(out.value) or bound < out.value - tolerance(out.value, rtol, atol)
+
+    if k == 0:
+        try_leaf(np.zeros(0))
+        return out
+    heap, counter = [], itertools.count()
+    root_fix = np.zeros(k, dtype=np.int8)
+    root = solve(root_fix)
+    if root is None:
+        return out
+    heapq.heappush(heap, (-np.inf if root is _FAILED else root.bound, next(counter), root_fix,
+                          None if root is _FAILED else root))
+    while heap:
+        bound, _, fix, rel = heapq.heappop(heap)
+        if not open_(bound):
+            break  # best first: every open node is at least this bound
+        if rel is not None:  # the node's rounding, tried once it is the best open node
+            try_leaf(rel.signs)
+            if not open_(bound):
+                continue
+        free = np.flatnonzero(fix == 0)
+        if rel is None:  # no bound (solver failure): branch in order
+            j, first = free[0], 1
+        else:
+            j = free[int(np.argmax(rel.score[free]))]
+            first = 1 if rel.signs[j] >= 0 else -1
+        for sg in (first, -first):
+            child = fix.copy()
+            child[j] = sg
+            if free.size == 1:
+                try_leaf(child)
+                continue
+            r = solve(child)
+            if r is None:
+                continue
+            if r is _FAILED:
+                heapq.heappush(heap, (bound, next(counter), child, None))
+            elif open_(r.bound):
+                heapq.heappush(heap, (r.bound, next(counter), child, r))
+    return out
