@@ -38,30 +38,40 @@ Algorithm (best first):
    tolerance of the incumbent (all other open nodes are no better).
 3. Round the node's relaxed point to a full pattern (the signs of its δ) and
    solve that leaf: an incumbent candidate (cached, each pattern solved once).
-   The first one, from the root, is the first incumbent. Drop the node if its
+   The first one, from the root, is the first incumbent. Stop if the node's
    bound is now within the tolerance of the incumbent. Rounding only popped
    nodes, not every child, saves the leaves of nodes that are pruned anyway.
 4. Branch on the free sign with the largest score (``sign_relax`` uses the
    relaxation violation ‖B_nl,i‖·(e_i − |δ_i|), the effort the relaxed point
    gets for free from surface i; a surface whose e_i = |δ_i| is already exact
    and branching on it would not move the bound; the chord gap
-   a_i δ_i + b_i − |δ_i| would branch on such surfaces too). Solve both children and keep a child
-   only if its bound is below the incumbent minus the tolerance. A child with
+   a_i δ_i + b_i − |δ_i| would branch on such surfaces too). Solve both
+   children and keep a child only if its bound is below the incumbent minus
+   the tolerance. A child with
    every sign fixed is a leaf and is solved exactly.
 
-Exactness. A node is discarded only when (a) its relaxation is infeasible, so
-every pattern below it is, or (b) its bound β ≥ J_inc − τ, τ = max(atol,
-rtol·|J_inc|), so every pattern below it has J ≥ β ≥ J_inc − τ. The incumbent
-only decreases, so the returned J_bb satisfies J_bb ≤ J_enum + τ where J_enum
-is the best pattern of full enumeration, and J_bb ≥ J_enum because it is the
-value of one of the patterns, solved by the same leaf solve the enumeration
-uses. With the defaults (``RTOL`` = 1e-9, ``ATOL`` = 1e-15, below the
-1e-9 relative agreement the tests ask of two solves) the two agree to that
-tolerance; when the optimal pattern is unique by more than τ the same pattern
-and hence the same δ are returned. This holds up to the accuracy of the convex
-solves themselves (active-set solutions: round-off), which the enumeration has
-as well. Ties are broken like the enumeration: the smaller pattern index in
-``itertools.product((1, -1), repeat=k)`` order wins among equal values.
+Exactness. Let J_inc be the incumbent's value (it only decreases) and
+τ = max(atol, rtol·|J_inc|). A node is discarded only when (a) its relaxation
+is infeasible, so every pattern below it is, or (b) its bound β ≥ J_inc − τ,
+so every pattern below it has J ≥ β ≥ J_inc − τ ≥ J_final − τ. Hence the
+returned J_bb satisfies J_bb ≤ J_enum + τ, J_enum the best pattern of full
+enumeration; and J_bb ≥ J_enum since it is the value of one of the patterns,
+solved by the very leaf solve the enumeration uses:
+
+    J_enum ≤ J_bb ≤ J_enum + max(ATOL, RTOL·|J_bb|),  RTOL = 1e-12, ATOL = 1e-15.
+
+When the optimal pattern is better than every pattern with a different
+solution by more than τ, the same pattern and hence the same δ (and K) are
+returned. Within τ the two may pick different optima: the enumeration's
+choice between mirror-image optima of a symmetric aircraft (values equal to
+round-off) is itself decided by round-off. Among the leaves it solved, the
+search keeps the least value, then the least index in the enumeration's
+``itertools.product((1, -1), repeat=k)`` order. RTOL = 1e-12 is far above the
+round-off of the bounds (≈1e-15 relative: the objective is quadratic and
+stationary at the QP solution) and below the 1e-9 relative agreement asked of
+two exact solves; a looser RTOL = 1e-9 prunes no more in the benchmark.
+All of this holds up to the accuracy of the convex solves themselves
+(active-set solutions: round-off), which the enumeration has as well.
 
 Cost. The worst case is still 2^k leaves; in practice the envelope is tight
 wherever a surface is far from zero at the optimum, and only surfaces near
@@ -80,7 +90,7 @@ __all__ = ["ATOL", "RTOL", "Relaxation", "RelaxationFailed", "SearchResult", "se
            "tolerance"]
 
 #: Relative pruning tolerance: a node is discarded when its bound ≥ J_inc − max(ATOL, RTOL·|J_inc|).
-RTOL = 1e-9
+RTOL = 1e-12
 #: Absolute pruning tolerance (same units as the objective).
 ATOL = 1e-15
 
@@ -169,8 +179,8 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
         Pruning tolerance, :func:`tolerance`.
     """
     out = SearchResult(np.inf, None, None)
-    best_key = (np.inf, -1)
-    cache: dict[bytes, object] = {}
+    best_key = (np.inf, -1)  # (value, pattern index) of the incumbent
+    cache: set = set()
 
     def try_leaf(signs):
         nonlocal best_key
@@ -178,9 +188,9 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
         key = signs.astype(np.int8).tobytes()
         if key in cache:
             return
+        cache.add(key)
         res = leaf(signs)
         out.leaves += 1
-        cache[key] = res
         if res is None:
             return
         cand = (float(res[0]), _index(signs))
@@ -197,6 +207,7 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
             return _FAILED
 
     def open_(bound):
+        """Could the node hold a pattern better than the incumbent by more than τ?"""
         return not np.isfinite(out.value) or bound < out.value - tolerance(out.value, rtol, atol)
 
     if k == 0:
@@ -216,7 +227,7 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
         if rel is not None:  # the node's rounding, tried once it is the best open node
             try_leaf(rel.signs)
             if not open_(bound):
-                continue
+                break
         free = np.flatnonzero(fix == 0)
         if rel is None:  # no bound (solver failure): branch in order
             j, first = free[0], 1
