@@ -34,7 +34,12 @@ So the three rows e_i ≥ w_i, e_i ≥ −w_i, e_i − a_i w_i − b_i k_i ≤ 0
 every k_i they cut the graph's convex hull on that slice exactly: a valid, tight
 linear relaxation (for a frozen k_i = 1 the row is e_i − a_i w_i ≤ b_i). The
 authority rows G K ≥ g of the cut pool involve K only and are kept as they are.
-The leaf is ``sizing_exact._solve_pattern``, and the cut loop is the enumeration's:
+The relaxations carry only a working set of the pool's rows (thousands for 20
+effectors, most never binding): a QP with fewer rows is a weaker relaxation and
+still a lower bound; rows violated at its point join the working set (kept for
+the later nodes) and the QP is solved again, so the bound returned is that of
+the full pool. The leaf is ``sizing_exact._solve_pattern`` with the whole pool,
+and the cut loop is the enumeration's:
 the search gives the optimum against the pool (a relaxation of eq 51); it is
 checked exactly, and a violated degenerate direction is added as a cut and the
 search repeated. Only the weighted mode is searched this way; the lexicographic
@@ -186,9 +191,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
             return None
         return sol.objective(lam, eps), sol
 
-    # Working set of the pool's authority rows for the relaxations (module doc): a QP
-    # with fewer rows is a weaker relaxation, still a lower bound; rows violated at its
-    # point are added and the QP solved again, so the bound is the full pool's.
+    # working set of the pool's authority rows for the relaxations (module docstring)
     fz = ~b.resize
     rows = np.flatnonzero(np.any(pool.G[:, R] != 0, axis=1))
     G_R, rhs = pool.G[rows][:, R], pool.g[rows] - pool.G[rows][:, fz].sum(axis=1)
