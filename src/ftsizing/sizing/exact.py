@@ -20,17 +20,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import daqp
 import numpy as np
 
 from ftsizing.controllability.authority import _degenerate_distances, direction_rows, max_xacai
+from ftsizing.controllability.sign_search import qp
 from ftsizing.controllability.trim import sign_patterns
 
 __all__ = ["solve_exact"]
 
 _MAX_ROUNDS = 200
-_DAQP = {"primal_tol": 1e-10, "iter_limit": 5000}
-_DAQP_PROX = {**_DAQP, "eps_prox": 1e-4}
 
 
 # ------------------------------------------------------- authority constraints
@@ -131,13 +129,6 @@ class _Sol:
         return self.alloc + lam * self.energy + eps * self.sizing
 
 
-def _qp(H, f, A, lo, hi, *, prox=False):
-    """DAQP: min ½xᵀHx + fᵀx s.t. lo ≤ [x; Ax] ≤ hi. Returns (x, exitflag)."""
-    x, _, flag, _ = daqp.solve(H, f, A, hi, lo, np.zeros(len(hi), dtype=np.intc),
-                               **(_DAQP_PROX if prox else _DAQP))
-    return np.asarray(x, dtype=float), int(flag)
-
-
 def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
     """Bounds and rows over x = [w (ml), k_R]: lo ≤ [x; A x] ≤ hi.
 
@@ -190,7 +181,7 @@ def _weighted(b, M, cons, lam, eps):
     H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
     H[ml:, ml:] = 2 * eps * np.eye(nr)
     f = np.concatenate([-2 * M.T @ b.u, -2 * eps * np.ones(nr)])
-    x, flag = _qp(H, f, A, lo, hi)
+    x, flag = qp(H, f, A, lo, hi)
     return (x, flag), 1
 
 
@@ -201,7 +192,7 @@ def _lexicographic(b, M, cons, lo_s, hi_s):
     n = b.u.size
     H = np.zeros((ml + nr, ml + nr))
     H[:ml, :ml] = 2 * M.T @ M
-    x, flag = _qp(H, np.concatenate([-2 * M.T @ b.u, np.zeros(nr)]), A, lo, hi, prox=True)
+    x, flag = qp(H, np.concatenate([-2 * M.T @ b.u, np.zeros(nr)]), A, lo, hi, prox=True)
     if flag < 1:
         return (x, flag), 1
     v = M @ x[:ml]
@@ -210,11 +201,11 @@ def _lexicographic(b, M, cons, lo_s, hi_s):
     lo2, hi2 = np.concatenate([lo, v - tv]), np.concatenate([hi, v + tv])
     H2 = np.zeros_like(H)
     H2[ml:, ml:] = 2 * np.eye(nr)
-    x2, flag = _qp(H2, np.concatenate([np.zeros(ml), -2 * np.ones(nr)]), A2, lo2, hi2, prox=True)
+    x2, flag = qp(H2, np.concatenate([np.zeros(ml), -2 * np.ones(nr)]), A2, lo2, hi2, prox=True)
     if flag < 1:
         return (x2, flag), 2
     _, K = _unpack(b, x2)
-    w, flag = _qp(2 * np.eye(ml), np.zeros(ml), M, np.concatenate([lo_s * K, v - 2 * tv]),
+    w, flag = qp(2 * np.eye(ml), np.zeros(ml), M, np.concatenate([lo_s * K, v - 2 * tv]),
                   np.concatenate([hi_s * K, v + 2 * tv]))
     return (np.concatenate([w, K[b.resize]]), flag), 3
 
@@ -254,9 +245,11 @@ _FLAGS = {-1: "infeasible", -2: "cycling", -3: "unbounded", -4: "iteration limit
 
 
 def solve_exact(b, mode, lam, eps, tol):
-    """Certified global optimum of eq 52 over the sign patterns (module docstring, 4.).
+    """Certified global optimum of eq 52 over every sign pattern (module docstring, 4.).
 
     Returns ``(solution or None, status, reason, stats)``; ``tol`` is absolute.
+    :func:`ftsizing.sizing.sign_bnb.solve_exact_bnb` finds the same optimum by branch
+    and bound; this enumeration is its reference.
     """
     pool = _initial_pool(b)
     patterns = list(sign_patterns(b.Bnl, b.lower, b.upper))
