@@ -116,7 +116,8 @@ import numpy as np
 
 from ftsizing.errors import InputError
 
-__all__ = ["ActiveFacet", "ExactIndex", "ExactIndexGradient", "branch_sets", "exact_index", "exact_index_gradient",
+__all__ = ["ActiveFacet", "ExactIndex", "ExactIndexGradient", "branch_sets", "exact_index",
+           "exact_index_gradient",
            "hull_distance", "lipschitz_bound"]
 
 #: relative (to the generator scale) tolerance of facet activity and membership
