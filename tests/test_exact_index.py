@@ -221,6 +221,9 @@ def test_perturbation_table(reference):
     assert xs[1e-9] == pytest.approx(1.7653, abs=1e-4)
     for eps in (1e-8, 1e-5, 1e-3, 1e-1):
         assert xs[eps] == pytest.approx(2.2078, abs=1e-4)  # ... and the jump
+    skips = [fts.xacai(*perturbed(v, eps), degenerate="skip").value for eps in EPS_TABLE]
+    assert skips == pytest.approx([2.4367] * len(EPS_TABLE), abs=1e-4)  # no jump, but 29 % over
+    assert all(s > r0 for s in skips)
     # the exact index does not jump: within 1e-6 for eps <= 1e-5
     for eps, _, value, _ in rows:
         if eps <= 1e-5:

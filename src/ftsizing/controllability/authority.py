@@ -245,6 +245,23 @@ def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityInd
         boundary of the zonotope of ``[Bl Bnl]`` only when the regular subsets
         already cover every facet normal.
 
+        Either way the index is **discontinuous where columns become parallel**.
+        On the sizing paper's reference set (the hybrid without its VTOL rotors),
+        multiplying ρ2's even N derivative by (1 + ε) gives (computed in
+        tests/test_exact_index.py)::
+
+            ε                      0         1e-9      1e-8 ... 1e-1
+            xacai (min)            1.765339  1.765339  2.207761
+            xacai (skip)           2.436700  2.436700  2.436700
+            exact_index            1.883802  1.883802  1.883802
+
+        :func:`ftsizing.controllability.exact_index.exact_index`, the radius of the
+        largest ball in eq 33's true attainable set (the union of the branch
+        zonotopes), does not jump, and is what a gradient-based optimiser should
+        constrain: XACAI is 6 % under it at exact symmetry and 17 % over it (the
+        unsafe side) for any asymmetry from 1e-8 on. XACAI stays as the paper
+        defines it, for reproducing the paper.
+
     Returns
     -------
     AuthorityIndex
