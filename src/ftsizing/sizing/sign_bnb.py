@@ -23,7 +23,7 @@ bounds of the node, then the 3 rows per free surface. The leaf (every sign
 fixed) is ``controllability.trim._solve_pattern``, the very solve of the enumeration.
 
 Sizing (weighted eq 52) in x = [w, k_R, e_F], w = K δ. The bounds
-k_i l_i ≤ w_i ≤ k_i u_i are linear (``sizing_exact._pattern_constraints``). The
+k_i l_i ≤ w_i ≤ k_i u_i are linear (``sizing.exact._pattern_constraints``). The
 envelope of |w_i| over that K-dependent box is linear in (w_i, k_i) too:
 
     Claim. For k_i > 0 and l_i < 0 < u_i, the chord of |·| over
@@ -146,7 +146,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
 
 
 def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
-    """``sizing_exact.solve_exact`` (weighted mode) with the patterns searched by branch and bound.
+    """``sizing.exact.solve_exact`` (weighted mode) with the patterns searched by branch and bound.
 
     Same returns: ``(solution or None, status, reason, stats)``.
     """

@@ -1,7 +1,7 @@
 """Fault-tolerant sizing of a study: every controllable failure × every requirement case.
 
-A scenario's ``sizing:`` section (validated here) lists the requirement cases of
-the sizing paper's Table 5 and the options of eq 52::
+A scenario's ``sizing:`` section (typed in :mod:`ftsizing.model.sections`) lists
+the requirement cases of the sizing paper's Table 5 and the options of eq 52::
 
     sizing:
       cases:                       # numbered from 1, as in Table 5
