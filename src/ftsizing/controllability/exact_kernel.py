@@ -23,6 +23,41 @@ _INSIDE, _OUTSIDE, _EMPTY = 0, 1, 2
 
 # ---------------------------------------------------------------- compiled core
 @numba.njit(cache=True)
+def _eliminate(M, x, k, tol):
+    """Forward Gaussian elimination with partial pivoting of ``M[:k, :k]`` and ``x``, in place.
+
+    Returns ``(det M, ok)``; ``ok`` is False, and det 0, at the first pivot below
+    ``tol`` in magnitude (or exactly zero), where ``M`` and ``x`` are left part-reduced.
+    """
+    det = 1.0
+    for c in range(k):
+        piv = c
+        best = abs(M[c, c])
+        for i in range(c + 1, k):
+            if abs(M[i, c]) > best:
+                best = abs(M[i, c])
+                piv = i
+        if best < tol or best == 0.0:
+            return 0.0, False
+        if piv != c:
+            for q in range(k):
+                t = M[c, q]
+                M[c, q] = M[piv, q]
+                M[piv, q] = t
+            t = x[c]
+            x[c] = x[piv]
+            x[piv] = t
+            det = -det
+        det *= M[c, c]
+        for i in range(c + 1, k):
+            f = M[i, c] / M[c, c]
+            for q in range(c, k):
+                M[i, q] -= f * M[c, q]
+            x[i] -= f * x[c]
+    return det, True
+
+
+@numba.njit(cache=True)
 def _gcross(G, sub, n, out):
     """Generalised cross product of the columns G[sub[0..n-2]] (rows of G), into ``out``."""
     if n == 2:
@@ -58,6 +93,7 @@ def _gcross(G, sub, n, out):
         return
     k = n - 1
     M = np.empty((k, k))
+    scratch = np.zeros(k)
     for r in range(n):
         rr = 0
         for i in range(n):
@@ -66,29 +102,7 @@ def _gcross(G, sub, n, out):
             for c in range(k):
                 M[rr, c] = G[sub[c], i]
             rr += 1
-        # determinant by Gaussian elimination with partial pivoting
-        det = 1.0
-        for c in range(k):
-            piv = c
-            best = abs(M[c, c])
-            for i in range(c + 1, k):
-                if abs(M[i, c]) > best:
-                    best = abs(M[i, c])
-                    piv = i
-            if best == 0.0:
-                det = 0.0
-                break
-            if piv != c:
-                for q in range(k):
-                    t = M[c, q]
-                    M[c, q] = M[piv, q]
-                    M[piv, q] = t
-                det = -det
-            det *= M[c, c]
-            for i in range(c + 1, k):
-                f = M[i, c] / M[c, c]
-                for q in range(c + 1, k):
-                    M[i, q] -= f * M[c, q]
+        det, _ = _eliminate(M, scratch, k, 0.0)
         out[r] = det * (1.0 if (r + n - 1) % 2 == 0 else -1.0)
 
 
@@ -321,28 +335,9 @@ def _solve_small(A, rhs, k):
     """Solve the k×k system A x = rhs (Gaussian elimination, pivoting); None-safe: returns ok flag."""
     M = A[:k, :k].copy()
     x = rhs[:k].copy()
-    for c in range(k):
-        piv = c
-        best = abs(M[c, c])
-        for i in range(c + 1, k):
-            if abs(M[i, c]) > best:
-                best = abs(M[i, c])
-                piv = i
-        if best < 1e-13:
-            return x, False
-        if piv != c:
-            for q in range(k):
-                t = M[c, q]
-                M[c, q] = M[piv, q]
-                M[piv, q] = t
-            t = x[c]
-            x[c] = x[piv]
-            x[piv] = t
-        for i in range(c + 1, k):
-            f = M[i, c] / M[c, c]
-            for q in range(c, k):
-                M[i, q] -= f * M[c, q]
-            x[i] -= f * x[c]
+    _, ok = _eliminate(M, x, k, 1e-13)
+    if not ok:
+        return x, False
     for c in range(k - 1, -1, -1):
         t = x[c]
         for q in range(c + 1, k):
