@@ -5,6 +5,10 @@ supplemental script computes the index: one ``scipy.linalg.null_space`` call per
 (n-1)-subset in a Python loop. For a degenerate subset (null space of dimension
 2) it samples the unit circle of the null space densely instead of solving
 exactly, so it also serves as the "sampled" side of the exact-vs-sampled check.
+
+``branches`` and ``ray_exits`` are the slow side of the exact nonlinear index
+(``ftsizing.controllability.exact_index``): the branch zonotopes of eq 33 written
+out directly, and first exits from their union by fine stepping along rays.
 """
 
 from __future__ import annotations
@@ -13,6 +17,8 @@ import itertools
 
 import numpy as np
 from scipy.linalg import null_space
+
+from ftsizing.allocation.attainable import Zonotope
 
 
 def _abs_range(lo, hi):
@@ -55,3 +61,41 @@ def xacai_per_subset_loop(Bl, Bnl, lower, upper, u0, *, samples: int = 20000, di
         return ds
     ds = ds[~np.isnan(ds)]
     return float(ds.min()) if ds.min() >= 0 else -float(np.abs(ds).min())
+
+
+def branches(Bl, Bnl, lower, upper):
+    """Branch zonotopes written out from eq 33 directly: (arms (n, m), lo, hi) per pattern."""
+    m = Bl.shape[1]
+    v = [j for j in range(m) if np.any(Bnl[:, j] != 0) and lower[j] < 0 < upper[j]]
+    out = []
+    for signs in itertools.product((-1, 1), repeat=len(v)):
+        arms, lo, hi = np.empty_like(Bl), lower.astype(float).copy(), upper.astype(float).copy()
+        for j in range(m):
+            if j in v:
+                sg = signs[v.index(j)]
+                lo[j], hi[j] = (0.0, upper[j]) if sg > 0 else (lower[j], 0.0)
+            else:
+                sg = 1 if lower[j] >= 0 else -1
+            arms[:, j] = Bl[:, j] + sg * Bnl[:, j]
+        out.append((arms, lo, hi))
+    return out
+
+
+def ray_exits(Bl, Bnl, lower, upper, u0, D, step, tmax):
+    """First exit from the union along each direction by fine stepping (the slow obvious way).
+
+    Returns, per ray, the first sampled t whose point is in no branch zonotope
+    (membership by each branch's own H-representation).
+    """
+    zs = [Zonotope(arms, lo, hi) for arms, lo, hi in branches(Bl, Bnl, lower, upper)]
+    t = np.arange(step, tmax + step, step)
+    out = np.full(len(D), np.inf)
+    for r, d in enumerate(D):
+        pts = u0 + t[:, None] * d
+        inside = np.zeros(len(t), bool)
+        for z in zs:
+            inside |= z.contains(pts, atol=1e-10)
+        out_idx = np.flatnonzero(~inside)
+        if out_idx.size:
+            out[r] = t[out_idx[0]]
+    return out

@@ -16,30 +16,21 @@ Run: python benchmarks/bench_authority.py
 
 from __future__ import annotations
 
-import statistics
 import time
 
 import ftsizing as fts
 from baselines import xacai_per_subset_loop
 from ftsizing.controllability.authority import _xacai_arrays
-
-
-def _median_time(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+from timing import median_time
 
 
 def bench_xacai() -> None:
     v = fts.load_vehicle("hybrid_fw_vtol")
     args = (v.Bl, v.Bnl, v.lower, v.upper, v.u0)
     fts.xacai(*args)  # compiles the kernel, or loads it from numba's cache
-    fast = _median_time(lambda: fts.xacai(*args), 2000)
-    arrays = _median_time(lambda: _xacai_arrays(*args), 200)
-    slow = _median_time(lambda: xacai_per_subset_loop(*args, samples=2000), 20)
+    fast = median_time(lambda: fts.xacai(*args), 2000)
+    arrays = median_time(lambda: _xacai_arrays(*args), 200)
+    slow = median_time(lambda: xacai_per_subset_loop(*args, samples=2000), 20)
     ratio = slow / fast
     print(f"xacai hybrid (m=10, n=4): {fast * 1e6:.1f} us; baseline xacai_per_subset_loop "
           f"{slow * 1e3:.2f} ms; ratio {ratio:.0f}x (target >= 200x) "

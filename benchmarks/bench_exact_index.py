@@ -13,42 +13,22 @@ Run: python benchmarks/bench_exact_index.py
 
 from __future__ import annotations
 
-import statistics
 import time
 
 import numpy as np
 
 import ftsizing as fts
-from ftsizing.allocation.attainable import Zonotope
-from ftsizing.controllability.exact_index import branch_sets, exact_index
-
-
-def _median_time(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+from baselines import ray_exits
+from ftsizing.controllability.exact_index import exact_index
+from timing import median_time
 
 
 def slow_ray_casting(Bl, Bnl, lower, upper, u0, *, directions=400, step=1e-3, tmax=3.0, seed=0):
-    """Smallest first exit over random rays, by fine stepping and H-rep membership."""
-    zs = [Zonotope(arms, lo, hi) for _, arms, lo, hi in branch_sets(Bl, Bnl, lower, upper)]
+    """Smallest first exit over random rays (``baselines.ray_exits``)."""
     rng = np.random.default_rng(seed)
     D = rng.normal(size=(directions, len(u0)))
     D /= np.linalg.norm(D, axis=1, keepdims=True)
-    t = np.arange(step, tmax + step, step)
-    best = np.inf
-    for d in D:
-        pts = u0 + t[:, None] * d
-        inside = np.zeros(len(t), bool)
-        for z in zs:
-            inside |= z.contains(pts, atol=1e-10)
-        out = np.flatnonzero(~inside)
-        if out.size:
-            best = min(best, t[out[0]])
-    return best
+    return float(ray_exits(Bl, Bnl, lower, upper, u0, D, step, tmax).min())
 
 
 def main() -> None:
@@ -57,8 +37,8 @@ def main() -> None:
     for name, v in (("hybrid m=10 n=4 (16 branches)", hybrid), ("reference set m=6 n=4", reference)):
         args = (v.Bl, v.Bnl, v.lower, v.upper, v.u0)
         r = exact_index(*args, rtol=0)  # compiles the kernel, or loads it from numba's cache
-        fast = _median_time(lambda args=args: exact_index(*args, rtol=0), 2000)
-        fast_rtol = _median_time(lambda args=args: exact_index(*args), 2000)
+        fast = median_time(lambda args=args: exact_index(*args, rtol=0), 2000)
+        fast_rtol = median_time(lambda args=args: exact_index(*args), 2000)
         t0 = time.perf_counter()
         est = slow_ray_casting(*args)
         slow = time.perf_counter() - t0

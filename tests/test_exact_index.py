@@ -9,7 +9,8 @@ bounded least squares for distances from outside.
 
 from __future__ import annotations
 
-import itertools
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,7 +19,6 @@ from hypothesis import strategies as st
 from scipy.optimize import lsq_linear
 
 import ftsizing as fts
-from ftsizing.allocation.attainable import Zonotope
 from ftsizing.controllability.exact_index import (
     exact_index,
     exact_index_gradient,
@@ -27,28 +27,13 @@ from ftsizing.controllability.exact_index import (
 )
 from ftsizing.io.errors import InputError
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from baselines import branches, ray_exits
+
 EPS_TABLE = (0.0, 1e-9, 1e-8, 1e-5, 1e-3, 1e-1)
 
 
 # ------------------------------------------------------------ independent oracles
-def branches(Bl, Bnl, lower, upper):
-    """Branch zonotopes written out from eq 33 directly: (arms (n, m), lo, hi) per pattern."""
-    m = Bl.shape[1]
-    v = [j for j in range(m) if np.any(Bnl[:, j] != 0) and lower[j] < 0 < upper[j]]
-    out = []
-    for signs in itertools.product((-1, 1), repeat=len(v)):
-        arms, lo, hi = np.empty_like(Bl), lower.astype(float).copy(), upper.astype(float).copy()
-        for j in range(m):
-            if j in v:
-                sg = signs[v.index(j)]
-                lo[j], hi[j] = (0.0, upper[j]) if sg > 0 else (lower[j], 0.0)
-            else:
-                sg = 1 if lower[j] >= 0 else -1
-            arms[:, j] = Bl[:, j] + sg * Bnl[:, j]
-        out.append((arms, lo, hi))
-    return out
-
-
 def union_distance(Bl, Bnl, lower, upper, u0):
     """dist(u0, A) = min over branches of a bounded least-squares distance."""
     best = np.inf
@@ -56,26 +41,6 @@ def union_distance(Bl, Bnl, lower, upper, u0):
         res = lsq_linear(arms, u0, bounds=(lo, hi + 1e-300), method="bvls", tol=1e-14)
         best = min(best, float(np.linalg.norm(arms @ res.x - u0)))
     return best
-
-
-def ray_exits(Bl, Bnl, lower, upper, u0, D, step, tmax):
-    """First exit from the union along each direction by fine stepping (the slow obvious way).
-
-    Returns, per ray, the first sampled t whose point is in no branch zonotope
-    (membership by each branch's own H-representation).
-    """
-    zs = [Zonotope(arms, lo, hi) for arms, lo, hi in branches(Bl, Bnl, lower, upper)]
-    t = np.arange(step, tmax + step, step)
-    out = np.full(len(D), np.inf)
-    for r, d in enumerate(D):
-        pts = u0 + t[:, None] * d
-        inside = np.zeros(len(t), bool)
-        for z in zs:
-            inside |= z.contains(pts, atol=1e-10)
-        out_idx = np.flatnonzero(~inside)
-        if out_idx.size:
-            out[r] = t[out_idx[0]]
-    return out
 
 
 def perturbed(veh, eps):
