@@ -9,15 +9,20 @@ exactly, so it also serves as the "sampled" side of the exact-vs-sampled check.
 ``branches`` and ``ray_exits`` are the slow side of the exact nonlinear index
 (``ftsizing.controllability.exact_index``): the branch zonotopes of eq 33 written
 out directly, and first exits from their union by fine stepping along rays.
+
+``random_vehicle`` draws the random surface-and-rotor vehicles on which the tests
+cross-check sizing and sign search and the benchmarks time them.
 """
 
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 
 import numpy as np
 from scipy.linalg import null_space
 
+import ftsizing as fts
 from ftsizing.allocation.attainable import Zonotope
 
 
@@ -99,3 +104,27 @@ def ray_exits(Bl, Bnl, lower, upper, u0, D, step, tmax):
         if out_idx.size:
             out[r] = t[out_idx[0]]
     return out
+
+
+def random_vehicle(rng, n_surf: int, n_rot: int, *, random_limits: bool = False, name: str = "random"):
+    """The hybrid with s surfaces (even terms on X and N) and rotors on X, L, M, N, drawn by ``rng``.
+
+    Surfaces move in ±0.4 rad, or in [−U(0.2, 0.6), U(0.2, 0.6)] with ``random_limits``;
+    rotors in [0, 1]. u0 is random on X, L, M, N.
+    """
+    effs = []
+    for i in range(n_surf + n_rot):
+        d = np.zeros(6)
+        d[[0, 3, 4, 5]] = rng.normal(size=4) * 3
+        surface = i < n_surf
+        if not surface:
+            lo, hi = 0.0, 1.0
+        elif random_limits:
+            lo, hi = -rng.uniform(0.2, 0.6), rng.uniform(0.2, 0.6)
+        else:
+            lo, hi = -0.4, 0.4
+        effs.append(fts.Effector(f"e{i}", "surface" if surface else "rotor", lo, hi, d,
+                                 even=("X", "N") if surface else ()))
+    hybrid = fts.load_vehicle("hybrid_fw_vtol")
+    return replace(hybrid, name=name, effectors=tuple(effs),
+                   u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5])

@@ -22,30 +22,15 @@ from __future__ import annotations
 
 import argparse
 import time
-from dataclasses import replace
 
 import numpy as np
 
 import ftsizing as fts
+from baselines import random_vehicle
 from ftsizing.sizing import size_case
 
 SIZES = (4, 6, 8, 10, 12, 14, 16)
 ROTORS = 4
-
-
-def random_vehicle(rng, n_surf, n_rot=ROTORS):
-    """s surfaces (even terms on X and N) and n_rot rotors on the axes X, L, M, N."""
-    effs = []
-    for i in range(n_surf + n_rot):
-        d = np.zeros(6)
-        d[[0, 3, 4, 5]] = rng.normal(size=4) * 3
-        surface = i < n_surf
-        effs.append(fts.Effector(f"e{i}", "surface" if surface else "rotor",
-                                 -0.4 if surface else 0.0, 0.4 if surface else 1.0, d,
-                                 even=("X", "N") if surface else ()))
-    base = fts.load_vehicle("hybrid_fw_vtol")
-    return replace(base, name=f"random_s{n_surf}", effectors=tuple(effs),
-                   u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5])
 
 
 def _timed(fn):
@@ -79,7 +64,7 @@ def main(argv=None):
     args = p.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
     rng = np.random.default_rng(args.seed)
-    warm = random_vehicle(rng, 4)  # imports, the compiled XACAI kernel
+    warm = random_vehicle(rng, 4, ROTORS, name='random_s4')  # imports, the compiled XACAI kernel
     fts.trim_case(warm, fts.FailureCase())
     size_case(warm, "e4:loss", alpha=0.5, rho_ref=1.0)
 
@@ -91,7 +76,7 @@ def main(argv=None):
           f"{'ratio':>9} {'max rel':>9} solves")
     worst = {"trim": 0.0, "sizing": 0.0}
     for s in sizes:
-        vehicles = [random_vehicle(rng, s) for _ in range(args.problems)]
+        vehicles = [random_vehicle(rng, s, ROTORS, name=f'random_s{s}') for _ in range(args.problems)]
         enum = s <= args.max_enum
         # trim, nominal case
         bt, et, diff, leaves, nodes = [], [], 0.0, [], []

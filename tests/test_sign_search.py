@@ -8,7 +8,9 @@ convex, so on random data the optimum is unique and δ (and K) must match too.
 """
 
 import itertools
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -33,6 +35,9 @@ from ftsizing.sizing import problem as sizing_problem
 from ftsizing.sizing.exact import _initial_pool
 from ftsizing.sizing.exact import _solve_pattern as _solve_sizing_pattern
 from ftsizing.sizing.problem import bind
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from baselines import random_vehicle
 
 VTOL = ("tau1", "tau2", "tau3", "tau4")
 
@@ -153,20 +158,6 @@ def test_trim_bnb_is_sub_exponential_on_16_surfaces():
 
 
 # ---------------------------------------------------------- sizing, random
-def _random_vehicle(rng, n_surf, n_rot):
-    effs = []
-    for i in range(n_surf + n_rot):
-        d = np.zeros(6)
-        d[[0, 3, 4, 5]] = rng.normal(size=4) * 3
-        surface = i < n_surf
-        lo, hi = (-rng.uniform(0.2, 0.6), rng.uniform(0.2, 0.6)) if surface else (0.0, 1.0)
-        effs.append(fts.Effector(f"e{i}", "surface" if surface else "rotor", lo, hi, d,
-                                 even=("X", "N") if surface else ()))
-    hybrid = fts.load_vehicle("hybrid_fw_vtol")
-    return replace(hybrid, name="random", effectors=tuple(effs),
-                   u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5])
-
-
 def _pattern_optima(veh, case, kw):
     """Every sign pattern's eq 52 optimum against the initial pool: (J, [K, w]) per pattern."""
     b = bind(veh, case, **{k: v for k, v in kw.items() if k != "sign_search"})
@@ -202,7 +193,7 @@ def _same_sizing(bb, en, veh, case, kw):
        cap=st.sampled_from([None, 3.0]))
 def test_sizing_bnb_same_optimum_as_enumeration(seed, n_surf, n_rot, alpha, failure, cap):
     rng = np.random.default_rng(seed)
-    veh = _random_vehicle(rng, n_surf, n_rot)
+    veh = random_vehicle(rng, n_surf, n_rot, random_limits=True)
     rho = fts.xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
     case = f"e{n_surf}:loss" if failure == "rotor" else f"e0:lock@{veh.upper[0] * 0.8:.3f}"
     kw = {"alpha": alpha, "rho_ref": rho, "k_caps": cap}

@@ -6,7 +6,8 @@ test asserts what is true and says so.
 """
 
 import json
-from dataclasses import replace
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,6 +18,9 @@ import ftsizing as fts
 import ftsizing.sizing.exact as sizing_exact
 from ftsizing.sizing import size_case, size_case_multistart
 from ftsizing.sizing.problem import EQ_TOL
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from baselines import random_vehicle
 
 VTOL = ("tau1", "tau2", "tau3", "tau4")
 TABLE6 = ("rho1:lock@+25deg, rho2:lock@-25deg", "eta1:lock@+25deg, eta2:lock@+25deg",
@@ -192,25 +196,11 @@ def test_exact_never_worse_than_multistart_on_every_scenario(result, study):
                 assert r.objective <= base.objective * (1 + 1e-9) + 1e-15
 
 
-def _random_vehicle(rng, n_surf=3, n_rot=2):
-    effs = []
-    for i in range(n_surf + n_rot):
-        d = np.zeros(6)
-        d[[0, 3, 4, 5]] = rng.normal(size=4) * 3
-        surface = i < n_surf
-        effs.append(fts.Effector(f"e{i}", "surface" if surface else "rotor",
-                                 -0.4 if surface else 0.0, 0.4 if surface else 1.0, d,
-                                 even=("X", "N") if surface else ()))
-    hybrid = fts.load_vehicle("hybrid_fw_vtol")
-    return replace(hybrid, name="random", effectors=tuple(effs),
-                   u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5])
-
-
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), alpha=st.sampled_from([0.25, 0.5, 1.0]))
 def test_exact_never_worse_than_multistart_on_random_vehicles(seed, alpha):
     rng = np.random.default_rng(seed)
-    veh = _random_vehicle(rng)
+    veh = random_vehicle(rng, 3, 2)
     rho = abs(rng.normal()) + 0.1
     case = fts.FailureCase.parse("e0:lock@+0.3")
     exact = size_case(veh, case, alpha=alpha, rho_ref=rho, k_caps=4.0)
