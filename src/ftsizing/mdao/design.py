@@ -188,7 +188,7 @@ def setup_from_study(study) -> MdaoSetup:
     alpha, sizing = _sizing_options(study, spec)
     vname = study.mdao_vehicle_name()
     vehicle = study.vehicles[vname]
-    layout = study.mdao_layout()
+    layout = study.mdao_layout
     cases = _concrete_cases(study, vname, vehicle)
     if not cases:
         raise InputError(f"no failure case of {vname} to size", source=src, field="failures")

@@ -16,7 +16,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["FAMILIES", "Family", "Layout", "build_layout"]
+__all__ = ["FAMILIES", "Family", "Layout", "build_layout", "column"]
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
@@ -141,6 +141,14 @@ class Layout:
         return tuple(f for f in self.families if f.kind == "rotor")
 
 
+def column(vehicle: Vehicle, name: str, source, field: str) -> int:
+    """``vehicle.index(name)``, an unknown name reported in ``source`` at ``field``."""
+    try:
+        return vehicle.index(name)
+    except InputError as exc:
+        raise InputError(exc.reason, source=source, field=field) from None
+
+
 def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> Layout:
     """The :class:`Layout` of a scenario's ``mdao.families`` on ``vehicle``.
 
@@ -153,9 +161,7 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
         kind, prefix, parent, geometry = FAMILIES[fname]
         cols = []
         for n in names:
-            if n not in vehicle.names:
-                raise InputError(f"unknown effector {n!r}; {vehicle.name} has {', '.join(vehicle.names)}",
-                                 source=src, field=f"mdao.families.{fname}")
+            column(vehicle, n, src, f"mdao.families.{fname}")
             if n in seen:
                 raise InputError(f"effector {n!r} is in both {seen[n]} and {fname}",
                                  source=src, field=f"mdao.families.{fname}")

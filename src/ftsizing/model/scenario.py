@@ -27,6 +27,7 @@ scenario has the sections it needs.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
@@ -36,7 +37,7 @@ from pydantic import Field, model_validator
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
 from ftsizing.model.failures import FailureCase, enumerate_cases
-from ftsizing.model.layout import Layout, build_layout
+from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import DoeSpec, EvaluationSpec, MdaoSpec, OutputsSpec, SizingSpec
 from ftsizing.model.vehicle import Vehicle
@@ -198,8 +199,9 @@ class Scenario:
         sized = self.sizing.vehicle if self.sizing is not None else None
         return self.mdao.vehicle or sized or next(iter(self.vehicles))
 
+    @functools.cached_property
     def mdao_layout(self) -> Layout:
-        """The effector families of the ``mdao:`` loop on its vehicle."""
+        """The effector families of the ``mdao:`` loop on its vehicle (built once, on load)."""
         return build_layout(self.vehicles[self.mdao_vehicle_name()], self.mdao.families,
                             self.source)
 
@@ -251,8 +253,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
         targets = entry.vehicles or list(vehicles)
         for t in targets:
             if t not in vehicles:
-                raise InputError(f"vehicle {t!r} is not one of the scenario's {list(vehicles)}",
-                                 source=src, field=f"failures[{i}].vehicles")
+                raise _unknown_vehicle(t, vehicles, src, f"failures[{i}].vehicles")
             veh = vehicles[t]
             try:
                 if entry.case is not None:
@@ -277,15 +278,9 @@ def load_scenario(name_or_path: str | Path) -> Study:
     return scenario
 
 
-def _unknown_vehicle(scenario: Scenario, name: str, where: str) -> InputError:
-    return InputError(f"vehicle {name!r} is not one of the scenario's {list(scenario.vehicles)}",
-                      source=scenario.source, field=where)
-
-
-def _check_effector(vehicle: Vehicle, name: str, source, where: str) -> None:
-    if name not in vehicle.names:
-        raise InputError(f"unknown effector {name!r}; {vehicle.name} has {', '.join(vehicle.names)}",
-                         source=source, field=where)
+def _unknown_vehicle(name: str, vehicles, source, where: str) -> InputError:
+    return InputError(f"vehicle {name!r} is not one of the scenario's {list(vehicles)}",
+                      source=source, field=where)
 
 
 def _check_sizing(scenario: Scenario) -> None:
@@ -294,12 +289,12 @@ def _check_sizing(scenario: Scenario) -> None:
     if spec is None:
         return
     if spec.vehicle is not None and spec.vehicle not in scenario.vehicles:
-        raise _unknown_vehicle(scenario, spec.vehicle, "sizing.vehicle")
+        raise _unknown_vehicle(spec.vehicle, scenario.vehicles, scenario.source, "sizing.vehicle")
     veh = scenario.sizing_vehicle()
     for name in spec.frozen:
-        _check_effector(veh, name, scenario.source, "sizing.frozen")
+        column(veh, name, scenario.source, "sizing.frozen")
     for name in spec.k_cap if isinstance(spec.k_cap, dict) else ():
-        _check_effector(veh, name, scenario.source, "sizing.k_cap")
+        column(veh, name, scenario.source, "sizing.k_cap")
 
 
 def _check_mdao(scenario: Scenario) -> None:
@@ -312,7 +307,7 @@ def _check_mdao(scenario: Scenario) -> None:
                                          and len(scenario.vehicles) > 1):
         raise InputError(f"expected one of the scenario's vehicles {list(scenario.vehicles)}",
                          source=src, field="mdao.vehicle")
-    scenario.mdao_layout()
+    scenario.mdao_layout  # noqa: B018  (built and checked now)
     sizing = scenario.sizing
     if sizing is None:
         if spec.case is not None:
