@@ -38,6 +38,7 @@ from ftsizing.allocation.attainable import Zonotope, axis_rows
 from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
+from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
 __all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
@@ -67,8 +68,6 @@ def load_evaluation(study) -> EvaluationConfig:
     if isinstance(study, EvaluationConfig):
         return study
     if isinstance(study, (str, Path)):
-        from ftsizing.model.scenario import load_scenario
-
         study = load_scenario(study)
     study.require("evaluate")
     src, cfg = study.source, study.evaluation

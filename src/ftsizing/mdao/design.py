@@ -42,9 +42,11 @@ from typing import Any
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.resources import find_resource
 from ftsizing.mdao.calibration import Calibration, calibrate
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
+from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
 from ftsizing.model.vehicle import Vehicle
 
@@ -216,14 +218,10 @@ def _sizing_options(study, spec: MdaoSpec):
 
 @functools.lru_cache(maxsize=16)
 def _cached_setup(path: str, mtime: float) -> MdaoSetup:
-    from ftsizing.model.scenario import load_scenario
-
     return setup_from_study(load_scenario(path))
 
 
 def load_setup(scenario: str | Path) -> MdaoSetup:
     """The :class:`MdaoSetup` of a scenario name or path (cached while the file is unchanged)."""
-    from ftsizing.io.resources import find_resource
-
     path = find_resource(scenario, "scenarios").resolve()
     return _cached_setup(str(path), path.stat().st_mtime)

@@ -24,8 +24,9 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import vehicle_from_arrays
-from ftsizing.mdao.design import MdaoSetup, load_setup
+from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
 from ftsizing.mdao.group import FaultTolerantSizing
+from ftsizing.model.scenario import Scenario
 
 __all__ = ["MdaoResult", "build_problem", "converged_study", "run_mdao"]
 
@@ -114,11 +115,7 @@ def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:
 def _resolve(scenario) -> MdaoSetup:
     if isinstance(scenario, MdaoSetup):
         return scenario
-    from ftsizing.model.scenario import Study
-
-    if isinstance(scenario, Study):
-        from ftsizing.mdao.design import setup_from_study
-
+    if isinstance(scenario, Scenario):
         return setup_from_study(scenario)
     return load_setup(scenario)
 
