@@ -8,20 +8,50 @@ looks like a path (has a suffix or a separator, or exists) is read as a path.
 from __future__ import annotations
 
 import os
+import re
 from importlib import resources
 from pathlib import Path
 
 import yaml
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from ftsizing.io.errors import InputError
 
 __all__ = ["StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
 
 class StrictModel(BaseModel):
-    """Base of every file schema: unknown fields are errors (a misspelt unit suffix shows)."""
+    """Base of every file schema.
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    Unknown fields are errors (a misspelt unit suffix shows), numbers must be
+    finite (``.nan``, ``.inf`` are refused on load), and a boolean is not a number
+    (YAML's ``true`` would otherwise be read as 1).
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _no_booleans_for_numbers(cls, value, info):
+        annotation = str(cls.model_fields[info.field_name].annotation)
+        if _NUMERIC.search(annotation) and not _TAKES_BOOL.search(annotation) and _holds_bool(value):
+            raise ValueError("expected a number, got a boolean (true/false)")
+        return value
+
+
+#: Annotations that take numbers, and those that may also take a boolean.
+_NUMERIC = re.compile(r"\b(float|int)\b")
+_TAKES_BOOL = re.compile(r"\b(bool|Any)\b")
+
+
+def _holds_bool(value) -> bool:
+    """A boolean, or a list, tuple or mapping holding one (at any depth)."""
+    if isinstance(value, bool):
+        return True
+    if isinstance(value, (list, tuple)):
+        return any(_holds_bool(v) for v in value)
+    if isinstance(value, dict):
+        return any(_holds_bool(v) for v in value.values())
+    return False
 
 
 _PACKAGES = {"models": "ftsizing._models", "scenarios": "ftsizing._scenarios"}
