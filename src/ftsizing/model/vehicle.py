@@ -324,17 +324,35 @@ def _finite(v: float) -> float:
 
 
 class _EffectorSpec(StrictModel):
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
-    label: str = ""
-    kind: Literal["surface", "rotor"]
-    limits_deg: tuple[float, float] | None = None
-    limits_rpm: tuple[float, float] | None = None
-    limits_N: tuple[float, float] | None = None
-    limits: tuple[float, float] | None = Field(None, description="dimensionless (thrust setting)")
-    derivatives: dict[str, float]
-    even: list[str] = []
-    partner: str | None = None
-    basis: dict[str, Any] = {}
+    """One control effector: a surface (deflection) or a rotor (thrust setting, thrust or speed).
+
+    Give exactly one of ``limits_deg``, ``limits_rpm``, ``limits_N``, ``limits``; the
+    unit of the limits is the unit of the derivatives' denominator and of failure
+    positions (``rho1:lock@+25deg``).
+    """
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$",
+                      description="identifier used in failure strings and scenario fields")
+    label: str = Field("", description="pretty name for tables and figures (ρ1, τp)")
+    kind: Literal["surface", "rotor"] = Field(
+        description="surfaces may lock in place and carry even (drag) terms")
+    limits_deg: tuple[float, float] | None = Field(None, description="[lower, upper] deflection, deg")
+    limits_rpm: tuple[float, float] | None = Field(None, description="[lower, upper] speed, rpm")
+    limits_N: tuple[float, float] | None = Field(None, description="[lower, upper] thrust, N")
+    limits: tuple[float, float] | None = Field(
+        None, description="[lower, upper], dimensionless (a thrust setting, usually [0, 1])")
+    derivatives: dict[str, float] = Field(
+        description="effect per unit input on the axes X Y Z L M N (N or N·m per rad for "
+                    "surfaces, per unit of the limits for rotors); axes left out are 0. Body "
+                    "axes: X forward, Y right, Z down, so rotor thrust is negative on Z (Du's "
+                    "hexacopters: -1 N/N); the sizing paper's hybrid (eq 83) writes VTOL thrust "
+                    "as +Z. Keep one convention in a model: u0 and the derivatives must agree")
+    even: list[str] = Field([], description="axes on which the effect is d·|δ| (drag, eq 33)")
+    partner: str | None = Field(
+        None, description="symmetric partner (left/right aileron), not resized when this one fails")
+    basis: dict[str, Any] = Field(
+        {}, description="physical basis for sizing: role (forward/vtol), max_thrust_N, x_m, y_m "
+                        "(body axes, m), spin (+1/-1), area_m2")
 
     @model_validator(mode="after")
     def _one_limit(self):
@@ -377,6 +395,8 @@ class _EffectorSpec(StrictModel):
 
 
 class _InertiaSpec(StrictModel):
+    """Moments of inertia about the body axes, kg·m²."""
+
     Ixx: float = Field(gt=0)
     Iyy: float = Field(gt=0)
     Izz: float = Field(gt=0)
@@ -384,9 +404,11 @@ class _InertiaSpec(StrictModel):
 
 
 class _FlightSpec(StrictModel):
-    u_b0_m_s: float = Field(ge=0)
+    """The flight condition of the linear model."""
+
+    u_b0_m_s: float = Field(ge=0, description="airspeed, m/s (0: hover)")
     air_density_kg_m3: float = Field(1.225, gt=0)
-    theta0_deg: float = 0.0
+    theta0_deg: float = Field(0.0, description="pitch attitude, deg")
     g_m_s2: float = Field(9.80665, gt=0)
 
 
@@ -414,18 +436,21 @@ class _NominalEffort(StrictModel):
 
 
 class _VehicleSpec(StrictModel):
-    name: str
+    """A vehicle model file (``models/*.yaml``): effectors, mass properties, flight condition."""
+
+    name: str = Field(description="the vehicle's name; scenarios and results know it by this")
     description: str = ""
-    source: str = ""
+    source: str = Field("", description="where the numbers come from")
     mass_kg: float = Field(gt=0)
     inertia_kg_m2: _InertiaSpec
     flight_condition: _FlightSpec
     state_matrix: list[list[float]] | None = Field(
         None, description="9x9, states u v w p q r phi theta psi; zero if omitted")
-    authority_axes: list[str]
+    authority_axes: list[str] = Field(
+        description="axes of the authority index, e.g. [X, L, M, N] in cruise, [Z, L, M, N] in hover")
     nominal_effort: _NominalEffort
     effectors: list[_EffectorSpec] = Field(min_length=1)
-    extras: dict[str, Any] = {}
+    extras: dict[str, Any] = Field({}, description="free data read by the MDAO set-up (wing_span_m, ...)")
 
     @field_validator("state_matrix")
     @classmethod
