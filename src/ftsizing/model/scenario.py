@@ -97,7 +97,7 @@ class _Scenario(StrictModel):
     name: str
     description: str = ""
     vehicle: str | None = None
-    vehicles: list[str] | None = None
+    vehicles: list[str] | None = Field(None, min_length=1)
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
     failures: list[str | _Entry] = []
@@ -142,6 +142,9 @@ class Scenario:
     sizing, mdao, doe, evaluation : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
     outputs : OutputsSpec
+    aliases : dict of str to str
+        How the file wrote each vehicle (a bundled name or a path) -> the model's ``name``:
+        sections may name a vehicle either way.
     """
 
     name: str
@@ -154,6 +157,7 @@ class Scenario:
     rank_tol: float
     reference: dict
     source: str | None = None
+    aliases: dict[str, str] = field(default_factory=dict)
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
@@ -189,15 +193,19 @@ class Scenario:
             raise InputError(f"{unmet[1]} (needed by 'ftsizing {command}'); this scenario supports: "
                              f"{supported}", source=self.source, field=unmet[0])
 
+    def vehicle_name(self, written: str | None) -> str | None:
+        """The model name of a vehicle as a section writes it (its name or its path)."""
+        return None if written is None else self.aliases.get(written, written)
+
     def sizing_vehicle(self) -> Vehicle:
         """The vehicle the ``sizing:`` section sizes (its ``vehicle``, else the first)."""
-        name = self.sizing.vehicle if self.sizing is not None else None
+        name = self.vehicle_name(self.sizing.vehicle if self.sizing is not None else None)
         return self.vehicle if name is None else self.vehicles[name]
 
     def mdao_vehicle_name(self) -> str:
         """The vehicle the ``mdao:`` loop sizes: its own, the sizing section's, or the only one."""
         sized = self.sizing.vehicle if self.sizing is not None else None
-        return self.mdao.vehicle or sized or next(iter(self.vehicles))
+        return self.vehicle_name(self.mdao.vehicle or sized) or next(iter(self.vehicles))
 
     @functools.cached_property
     def mdao_layout(self) -> Layout:
@@ -210,7 +218,8 @@ class Scenario:
         ref = self.reference
         if ref.get("vehicle") is None:
             return None
-        veh = self.vehicles.get(ref["vehicle"]) or _load(ref["vehicle"], self.source, "reference.vehicle")
+        veh = (self.vehicles.get(self.vehicle_name(ref["vehicle"]))
+               or _load(ref["vehicle"], self.source, "reference.vehicle"))
         try:
             if ref.get("only"):
                 veh = veh.subset(ref["only"])
@@ -228,13 +237,23 @@ class Scenario:
 Study = Scenario
 
 
-def _load(name: str, source, field: str) -> Vehicle:
+def _model_path(written: str, source, field: str) -> Path:
+    """The model file a scenario names: a bundled name, or a path relative to the scenario's folder.
+
+    An unknown name or a missing file is the scenario's error (at ``field``); what is
+    wrong inside the model file is reported by :func:`load_vehicle` against that file.
+    """
+    path = Path(written)
+    if source is not None and not path.is_absolute() and (path.suffix or "/" in written):
+        written = str(Path(source).parent / path)
     try:
-        return load_vehicle(name)
+        return find_resource(written, "models")
     except InputError as exc:
-        if exc.source == name:  # unknown name: say where it was written
-            raise InputError(exc.reason, source=source, field=field) from None
-        raise
+        raise InputError(exc.reason, source=source, field=field) from None
+
+
+def _load(written: str, source, field: str) -> Vehicle:
+    return load_vehicle(_model_path(written, source, field))
 
 
 def load_scenario(name_or_path: str | Path) -> Study:
@@ -242,15 +261,20 @@ def load_scenario(name_or_path: str | Path) -> Study:
     path = find_resource(name_or_path, "scenarios")
     spec = validate(_Scenario, read_yaml(path), path)
     src = str(path)
-    names = [spec.vehicle] if spec.vehicle else list(spec.vehicles)
-    vehicles = {}
-    for i, n in enumerate(names):
-        veh = _load(n, src, "vehicle" if spec.vehicle else f"vehicles[{i}]")
-        vehicles[veh.name if veh.name == n else n] = veh
+    written = [spec.vehicle] if spec.vehicle else list(spec.vehicles)
+    vehicles, aliases = {}, {}
+    for i, n in enumerate(written):
+        where = "vehicle" if spec.vehicle else f"vehicles[{i}]"
+        veh = _load(n, src, where)
+        if veh.name in vehicles:
+            raise InputError(f"two vehicles are named {veh.name!r}; give each model its own name",
+                             source=src, field=where)
+        vehicles[veh.name] = veh
+        aliases[n] = veh.name
     entries = []
     for i, item in enumerate(spec.failures):
         entry = _Entry(case=item) if isinstance(item, str) else item
-        targets = entry.vehicles or list(vehicles)
+        targets = [aliases.get(t, t) for t in entry.vehicles] if entry.vehicles else list(vehicles)
         for t in targets:
             if t not in vehicles:
                 raise _unknown_vehicle(t, vehicles, src, f"failures[{i}].vehicles")
@@ -264,13 +288,17 @@ def load_scenario(name_or_path: str | Path) -> Study:
                                             effectors=e.effectors, kinds=e.kinds)
             except InputError as exc:
                 raise InputError(exc.reason, source=src, field=f"failures[{i}]") from None
+            if not cases:
+                raise InputError(f"the enumeration gives no failure case of {t} (orders larger than "
+                                 f"its {veh.m} effectors, or no effector of the kinds asked)",
+                                 source=src, field=f"failures[{i}].enumerate")
             entries.extend(FailureEntry(t, c, entry.label) for c in cases)
     ref = spec.reference.model_dump() if spec.reference else {}
     req = spec.requirement
     scenario = Scenario(
         name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
-        reference=ref, source=src, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
+        reference=ref, source=src, aliases=aliases, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
         evaluation=spec.evaluation, outputs=spec.outputs)
     scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
@@ -288,7 +316,7 @@ def _check_sizing(scenario: Scenario) -> None:
     spec = scenario.sizing
     if spec is None:
         return
-    if spec.vehicle is not None and spec.vehicle not in scenario.vehicles:
+    if spec.vehicle is not None and scenario.vehicle_name(spec.vehicle) not in scenario.vehicles:
         raise _unknown_vehicle(spec.vehicle, scenario.vehicles, scenario.source, "sizing.vehicle")
     veh = scenario.sizing_vehicle()
     for name in spec.frozen:

@@ -297,7 +297,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     """
     spec = sizing_spec(study)
     veh = study.sizing_vehicle()
-    name = spec.vehicle or next(iter(study.vehicles))
+    name = veh.name
     numbers = _case_numbers(spec, cases, study.source)
     primary = index or spec.index
     if primary not in ("xacai", "acai"):
