@@ -92,3 +92,35 @@ def test_empty_enumerations_are_errors(tmp_path, text, field, words):
     with pytest.raises(fts.InputError, match=words) as err:
         fts.load_scenario(path)
     assert (err.value.source, err.value.field) == (str(path), field)
+
+
+@pytest.mark.parametrize("case, words", [
+    ("tau1:lock@+25deg", "written as an angle"),
+    ("tau1:lock@0.5rad", "written as an angle"),
+])
+def test_a_lock_position_in_the_wrong_unit_is_refused(hybrid, case, words):
+    with pytest.raises(fts.InputError, match=words) as err:
+        fts.FailureCase.parse(case).check(hybrid)
+    assert "dimensionless setting" in str(err.value)
+
+
+@pytest.mark.parametrize("case", ["tau1:lock@0.5", "rho1:lock@0.3rad", "rho1:lock@+25deg", "rho1:lock@0.3"])
+def test_a_lock_position_in_the_effectors_unit_is_accepted(hybrid, case):
+    assert fts.FailureCase.parse(case).check(hybrid).failures[0].position is not None
+
+
+@pytest.mark.parametrize("partners, words", [
+    ({"rho1": "rho1"}, "its own partner"),
+    ({"rho1": "tau1"}, "partners are of one kind"),
+    ({"rho1": "eta1"}, "partners name each other"),
+])
+def test_inconsistent_partners_are_refused(tmp_path, partners, words):
+    data = yaml.safe_load(find_resource("hybrid_fw_vtol", "models").read_text(encoding="utf-8"))
+    for e in data["effectors"]:
+        if e["name"] in partners:
+            e["partner"] = partners[e["name"]]
+    path = tmp_path / "v.yaml"
+    path.write_text(yaml.safe_dump(data, allow_unicode=True), encoding="utf-8")
+    with pytest.raises(fts.InputError, match=words) as err:
+        fts.load_vehicle(path)
+    assert err.value.source == str(path)

@@ -17,7 +17,7 @@ import itertools
 import math
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -31,6 +31,9 @@ __all__ = [
     "failure_state_matrix",
     "lock_variants",
 ]
+
+#: How an effector's limit unit reads in an error message.
+_UNIT_WORDS = {"-": "a dimensionless setting", "N": "thrusts in N", "rpm": "speeds in rpm"}
 
 _ITEM = re.compile(
     r"^(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*:\s*"
@@ -58,6 +61,9 @@ class EffectorFailure:
         For ``lock`` at a limit of the effector, resolved when bound to a vehicle.
     unit : str
         ``'deg'`` when the position is shown in degrees, else ``''`` (SI).
+    angle : bool
+        The position was written as an angle (``deg`` or ``rad``): only an effector
+        whose limits are angles may take it (:meth:`FailureCase.check`).
     """
 
     effector: str
@@ -66,6 +72,7 @@ class EffectorFailure:
     position: float | None = None
     bound: str | None = None
     unit: str = ""
+    angle: bool = field(default=False, compare=False)
 
     def __str__(self) -> str:
         if self.mode == "loss":
@@ -101,7 +108,7 @@ def _parse_item(text: str, source: str | None) -> EffectorFailure:
     value = _number(pos, text, source)
     unit = m["unit"] or ""
     return EffectorFailure(name, "lock", position=math.radians(value) if unit == "deg" else value,
-                           unit="deg" if unit == "deg" else "")
+                           unit="deg" if unit == "deg" else "", angle=bool(unit))
 
 
 def _number(text: str, whole: str, source: str | None) -> float:
@@ -194,6 +201,12 @@ class FailureCase:
                     f"{vehicle.name} has {', '.join(vehicle.names)}", source=source, field="failure")
             if f.mode == "lock" and f.position is not None:
                 e = vehicle.effector(f.effector)
+                if f.angle and e.unit != "deg":
+                    raise InputError(
+                        f"lock position of {f.effector} in {str(self)!r} is written as an angle "
+                        f"(deg or rad), but {f.effector}'s limits are "
+                        f"{_UNIT_WORDS.get(e.unit, e.unit)}: give the position as a number in that unit",
+                        source=source, field="failure")
                 tol = 1e-12 * max(1.0, abs(e.lower), abs(e.upper))
                 if not e.lower - tol <= f.position <= e.upper + tol:
                     lo, hi = e.to_display(e.lower), e.to_display(e.upper)

@@ -483,9 +483,21 @@ class _VehicleSpec(StrictModel):
         dup = sorted({n for n in names if names.count(n) > 1})
         if dup:
             raise ValueError(f"duplicate effector names {dup}")
+        by_name = {e.name: e for e in self.effectors}
         for e in self.effectors:
-            if e.partner is not None and e.partner not in names:
+            if e.partner is None:
+                continue
+            other = by_name.get(e.partner)
+            if other is None:
                 raise ValueError(f"effector {e.name!r}: partner {e.partner!r} is not an effector")
+            if other is e:
+                raise ValueError(f"effector {e.name!r} is its own partner")
+            if other.kind != e.kind:
+                raise ValueError(f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
+                                 f"{other.kind}; partners are of one kind")
+            if other.partner not in (None, e.name):
+                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} has partner "
+                                 f"{other.partner!r}; partners name each other")
         return self
 
 
