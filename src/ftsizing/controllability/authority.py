@@ -24,7 +24,7 @@ Conventions that reproduce the sizing paper (see DESIGN.md):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -278,11 +278,38 @@ def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityInd
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
     problem = _check_problem(Bl, Bnl, lower, upper, u0, values=False)
+    balanced, s = _balanced(*problem)
+    index = None
     if problem[0].shape[0] <= 5:
-        index = _xacai_compiled(*problem, skip=degenerate == "skip")
-        if index is not None:
-            return index
-    return _xacai_arrays(*_check_problem(*problem), degenerate=degenerate)  # names a NaN
+        index = _xacai_compiled(*balanced, skip=degenerate == "skip")
+    if index is None:
+        _check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
+        index = _xacai_arrays(*balanced, degenerate=degenerate)
+    return replace(index, value=index.value * s, distances=index.distances * s)
+
+
+def _pow2(x: np.ndarray) -> np.ndarray:
+    """The power of two nearest to each positive finite ``x`` (1 elsewhere)."""
+    ok = np.isfinite(x) & (x > 0)
+    return np.where(ok, np.exp2(np.round(np.log2(np.where(ok, x, 1.0)))), 1.0)
+
+
+def _balanced(Bl, Bnl, lower, upper, u0):
+    """The problem scaled by powers of two to numbers of order one, and the effort scale s.
+
+    Column j is divided by b_j ≈ its largest derivative and its limits multiplied by
+    b_j (its efforts B_j δ_j are unchanged); then the limits and u0 are divided by s ≈
+    the largest effort, so that every effort is divided by s. Powers of two scale
+    floating-point numbers exactly, so s times the index of the balanced problem is
+    the index of the given one, digit for digit, while the generalised cross
+    products of n - 1 columns neither overflow nor underflow for any finite input:
+    the index is scale-invariant over the whole floating-point range.
+    """
+    b = _pow2(np.maximum(np.abs(Bl).max(axis=0), np.abs(Bnl).max(axis=0)))
+    lower, upper = lower * b, upper * b
+    spread = np.maximum(np.abs(lower), np.abs(upper))
+    s = float(_pow2(np.array([np.max(spread, initial=0.0, where=np.isfinite(spread))]))[0])
+    return (Bl / b, Bnl / b, lower / s, upper / s, u0 / s), s
 
 
 def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool) -> AuthorityIndex | None:
