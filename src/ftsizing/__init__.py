@@ -10,6 +10,7 @@ from ftsizing.allocation.evaluation import coverage
 from ftsizing.allocation.study import evaluate_allocators
 from ftsizing.controllability.assessment import Assessment, assess, run_assessment
 from ftsizing.controllability.authority import acai, max_xacai, pbh_rank, xacai
+from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim, trim_case
 from ftsizing.io.errors import InfeasibleError, InputError
 from ftsizing.model.failures import EffectorFailure, FailureCase, enumerate_cases
@@ -37,8 +38,10 @@ __all__ = [
     "coverage",
     "enumerate_cases",
     "evaluate_allocators",
+    "exact_index",
     "load_scenario",
     "load_vehicle",
+    "max_exact_index",
     "max_xacai",
     "pbh_rank",
     "run_assessment",

@@ -8,6 +8,15 @@ A failure case is **controllable** when
    ``1 ≤ K ≤ k_cap`` (failed effectors and the partner of a failed surface not
    resized) is at least ``alpha_min · rho_ref`` (eq 51 with the weakest α).
 
+``index="exact"`` puts the exact index of eq 33's nonlinear set
+(:func:`~ftsizing.controllability.exact_index.exact_index`) in place of the XACAI
+in 2., both as sized and in the maximum over K. That maximum is at K = k_cap on
+every resizable effector: scaling a column whose range contains 0 only enlarges
+its V (or segment), so the attainable set, and the index, are non-decreasing in
+K (proof in :func:`~ftsizing.controllability.exact_index.max_exact_index`, which
+raises InputError for a resizable effector whose range excludes 0). ρ_ref is then
+the exact index of the reference set. The XACAI is reported beside it either way.
+
 With ``k_cap = 1`` and no ρ_ref this is the classical condition of Table 1:
 full rank and XACAI > 0. A case with locks at symbolic bounds (``lock@limits``)
 is assessed at every bound and the worst variant is reported.
@@ -20,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.authority import max_xacai, pbh_rank, xacai
+from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
@@ -28,7 +38,18 @@ from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["Assessment", "assess", "failure_state_matrix", "reference_xacai", "run_assessment"]
+__all__ = ["ASSESS_INDICES", "Assessment", "assess", "check_assess_index", "failure_state_matrix",
+           "reference_index", "reference_xacai", "run_assessment"]
+
+#: The indices a verdict can be taken on.
+ASSESS_INDICES = ("xacai", "exact")
+
+
+def check_assess_index(index) -> str:
+    """``index`` if it names a verdict index, else InputError naming the field."""
+    if index not in ASSESS_INDICES:
+        raise InputError(f"expected one of {', '.join(ASSESS_INDICES)}, got {index!r}", field="index")
+    return index
 
 
 @dataclass(frozen=True)
@@ -62,6 +83,12 @@ class Assessment:
         Concrete cases behind a symbolic one.
     max_status : str
         Status of the LP behind ``max_xacai`` (``optimal``, ``rank deficient``, or its failure).
+    index : str
+        The index of the verdict: ``'xacai'`` or ``'exact'``.
+    exact, exact_lower, exact_upper : float or None
+        With ``index='exact'``: the exact index as sized and its certified bracket.
+    max_exact : float or None
+        With ``index='exact'``: the exact index at K = k_cap (its maximum over K).
     """
 
     vehicle: str
@@ -79,6 +106,21 @@ class Assessment:
     controllable: bool
     variants: int = 1
     max_status: str = "optimal"
+    index: str = "xacai"
+    exact: float | None = None
+    exact_lower: float | None = None
+    exact_upper: float | None = None
+    max_exact: float | None = None
+
+    @property
+    def authority(self) -> float:
+        """The verdict index as sized (XACAI or exact)."""
+        return self.exact if self.index == "exact" else self.xacai
+
+    @property
+    def max_authority(self) -> float:
+        """The verdict index's maximum over 1 ≤ K ≤ k_cap."""
+        return self.max_exact if self.index == "exact" else self.max_xacai
 
     @property
     def binding_face(self) -> tuple[str, ...]:
@@ -87,7 +129,8 @@ class Assessment:
 
     @property
     def authority_ok(self) -> bool:
-        return self.max_xacai > 0 if self.required <= 0 else self.max_xacai >= self.required
+        best = self.max_authority
+        return best > 0 if self.required <= 0 else best >= self.required
 
     def row(self) -> dict:
         """A JSON-ready row (the CLI's table and ``--json`` rows)."""
@@ -97,11 +140,14 @@ class Assessment:
             "rank": self.rank, "rank_full": self.rank_full, "rank_margin": self.rank_margin,
             "controllable": self.controllable, "K_authority": self.K_authority,
             "delta0": self.delta0, "trim_residual": self.trim_residual, "variants": self.variants,
-            "max_xacai_status": self.max_status,
+            "max_xacai_status": self.max_status, "index": self.index, "exact": self.exact,
+            "exact_lower": self.exact_lower, "exact_upper": self.exact_upper,
+            "max_exact": self.max_exact,
         }
 
 
-def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) -> Assessment:
+def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol,
+                     index="xacai") -> Assessment:
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
         raise InputError(f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
@@ -117,8 +163,19 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) ->
 
     # an LP that did not solve (status in the row) can prove nothing: -inf, not controllable
     reached = best.value if np.isfinite(best.value) else -np.inf
-    ok = reached > 0 if required <= 0 else reached >= required
-    return Assessment(
+    extra = {}
+    if index == "exact":
+        frozen = case.frozen(vehicle)[fs.live]
+        ex = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
+        top = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
+        extra = {"index": "exact", "exact": ex.value, "exact_lower": ex.lower_bound,
+                 "exact_upper": ex.upper_bound, "max_exact": top.value}
+        # the verdict on the certified lower bound: never more optimistic than the truth
+        verdict_value = top.index.lower_bound if top.value > 0 else top.value
+    else:
+        verdict_value = reached
+    ok = verdict_value > 0 if required <= 0 else verdict_value >= required
+    return Assessment(**extra,
         vehicle=vehicle.name, failure=case, xacai=idx.value,
         binding=tuple(names[i] for i in idx.binding), max_xacai=reached, max_status=best.status,
         K_authority=dict(zip(names, best.K.tolist())), required=required, rank=rank.rank,
@@ -127,7 +184,8 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol) ->
 
 
 def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alpha_min: float = 0.0,
-           rho_ref: float | None = None, degenerate: str = "min", rank_tol: float = 1e-8) -> Assessment:
+           rho_ref: float | None = None, degenerate: str = "min", rank_tol: float = 1e-8,
+           index: str = "xacai") -> Assessment:
     """Assess one failure case of ``vehicle``.
 
     Parameters
@@ -138,15 +196,22 @@ def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alp
         Largest sizing factor the verdict may use (1: as sized).
     alpha_min, rho_ref : float
         The verdict needs max XACAI ≥ alpha_min · rho_ref; without ρ_ref, > 0.
+    index : {'xacai', 'exact'}
+        The index of the verdict. ``'exact'``: the exact index of the nonlinear
+        set (module docstring); its maximum over K is the index at K = k_cap, and
+        the verdict compares its certified lower bound with the requirement, so
+        ``rho_ref`` must be the exact index of the reference too
+        (:func:`reference_index`).
     """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
     k_cap = as_float(k_cap, "k_cap", low=1.0)
     alpha_min = as_float(alpha_min, "alpha_min", low=0.0)
     required = 0.0 if rho_ref is None else alpha_min * as_float(rho_ref, "rho_ref", low=0.0)
+    check_assess_index(index)
     results = [_assess_concrete(vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate,
-                                rank_tol=rank_tol) for c in case.variants(vehicle)]
-    worst = min(results, key=lambda a: (a.controllable, a.max_xacai, a.xacai))
+                                rank_tol=rank_tol, index=index) for c in case.variants(vehicle)]
+    worst = min(results, key=lambda a: (a.controllable, a.max_authority, a.authority))
     if len(results) > 1:
         worst = Assessment(**{**worst.__dict__, "variants": len(results)})
     return worst
@@ -154,9 +219,21 @@ def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alp
 
 def reference_xacai(study) -> float:
     """ρ_ref of a study: the nominal XACAI of its reference vehicle, or the given value."""
+    return reference_index(study, "xacai")
+
+
+def reference_index(study, index: str | None = None) -> float:
+    """ρ_ref of a study under ``index`` (default: the scenario's ``requirement.index``).
+
+    The nominal index of its reference vehicle (XACAI or exact), or the given
+    ``reference.value`` (taken as of the study's own index).
+    """
+    index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
     veh = study.reference_vehicle()
     if veh is None:
         return float(study.reference["value"])
+    if index == "exact":
+        return exact_index(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
     return xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, degenerate=study.degenerate).value
 
 
@@ -167,9 +244,19 @@ ASSESSMENT_COLUMNS = [
 ]
 
 
-def run_assessment(study, *, progress: bool = False) -> ResultTable:
-    """Assess every failure entry of a study; rows in scenario order."""
-    rho_ref = reference_xacai(study) if study.reference else None
+ASSESSMENT_COLUMNS_EXACT = [
+    *ASSESSMENT_COLUMNS[:4], ("exact", "exact", "{:+.4f}"), ("max_exact", "max exact (K=cap)", "{:+.4f}"),
+    *ASSESSMENT_COLUMNS[4:],
+]
+
+
+def run_assessment(study, *, progress: bool = False, index: str | None = None) -> ResultTable:
+    """Assess every failure entry of a study; rows in scenario order.
+
+    ``index`` overrides the scenario's ``requirement.index`` (``'xacai'`` or ``'exact'``).
+    """
+    index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
+    rho_ref = reference_index(study, index) if study.reference else None
     entries = study.entries
     if progress:
         from tqdm import tqdm
@@ -178,7 +265,7 @@ def run_assessment(study, *, progress: bool = False) -> ResultTable:
     rows = []
     for e in entries:
         a = assess(study.vehicles[e.vehicle], e.case, k_cap=study.k_cap, alpha_min=study.alpha_min,
-                   rho_ref=rho_ref, degenerate=study.degenerate, rank_tol=study.rank_tol)
+                   rho_ref=rho_ref, degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
         row = a.row()
         row["vehicle"] = e.vehicle
         row["group"] = str(e.case)
@@ -187,6 +274,6 @@ def run_assessment(study, *, progress: bool = False) -> ResultTable:
         rows.append(row)
     names = list(study.vehicles)
     meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
-            "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap,
+            "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap, "index": index,
             "alpha_min": study.alpha_min, "required": None if rho_ref is None else study.alpha_min * rho_ref}
-    return ResultTable(rows, meta, ASSESSMENT_COLUMNS)
+    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS)

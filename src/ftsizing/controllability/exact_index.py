@@ -123,9 +123,9 @@ from ftsizing.controllability.exact_kernel import (
 )
 from ftsizing.io.errors import InputError
 
-__all__ = ["ActiveFacet", "ExactIndex", "ExactIndexGradient", "branch_sets", "exact_index",
-           "exact_index_gradient",
-           "hull_distance", "lipschitz_bound"]
+__all__ = ["ActiveFacet", "ExactIndex", "ExactIndexGradient", "MaxExactIndex", "branch_sets",
+           "exact_index", "exact_index_gradient", "hull_distance", "lipschitz_bound",
+           "max_exact_index"]
 
 
 
@@ -315,6 +315,83 @@ def exact_index(Bl, Bnl, lower, upper, u0, *, rtol: float = 1e-6, max_normals: i
                       facets[0].branch if facets else (_pattern(int(bref), s) if bref >= 0 else None),
                       tuple(int(j) for j in vcols), facets,
                       float(acai_max), 1 << s, int(nodes), bool(exact))
+
+
+@dataclass(frozen=True)
+class MaxExactIndex:
+    """Result of :func:`max_exact_index`.
+
+    Attributes
+    ----------
+    value : float
+        max over 1 ≤ K ≤ k_cap of the exact index (the index at ``K``).
+    K : ndarray (m,)
+        The maximiser: k_cap for every resizable effector, 1 for the frozen ones.
+    index : ExactIndex
+        :func:`exact_index` of the resized model (its bracket certifies ``value``).
+    status : str
+        ``'optimal'`` (``'rank deficient'`` when the resized set has no interior).
+    """
+
+    value: float
+    K: np.ndarray
+    index: ExactIndex
+    status: str = "optimal"
+
+
+def max_exact_index(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None,
+                    rtol: float = 1e-6) -> MaxExactIndex:
+    r"""Largest exact index reachable by resizing: max over 1 ≤ K ≤ k_cap of ρ(Bl K, Bnl K).
+
+    Monotonicity (why the maximum is at the caps). Column j's set
+    :math:`P_j = \{B_{l,j}\delta + B_{nl,j}|\delta| : \delta\in[\ell_j,\upsilon_j]\}`
+    is, when :math:`\ell_j \le 0 \le \upsilon_j`, a union of segments from 0 (a V
+    or a segment through 0): it is star-shaped about 0, so :math:`k P_j \supseteq P_j`
+    for every k ≥ 1 (a point x = t y, y ∈ P_j, t = 1/k ∈ (0, 1], lies in P_j; scaling
+    the column by k maps P_j onto k P_j because the effort is positively homogeneous
+    in the column). The attainable set :math:`A(K) = \sum_j k_j P_j` is therefore
+    non-decreasing (for inclusion) in each k_j, and so is the signed radius of the
+    largest ball about u0 inside it (and −dist(u0, A(K)) when u0 is outside). Hence
+    the maximum over the box 1 ≤ K ≤ k_cap is attained at K = k_cap on every
+    resizable column, and one :func:`exact_index` call gives it (with its bracket).
+
+    Surfaces (ranges about 0) and rotors with ``lower = 0`` satisfy the condition.
+    A resizable column whose range excludes 0 (``lower > 0`` or ``upper < 0``,
+    e.g. a rotor with an idle thrust) moves away from 0 when scaled, the set is no
+    longer nested and the maximum need not sit at the caps: that raises
+    :class:`~ftsizing.io.errors.InputError` (field ``frozen``: freeze it) rather
+    than return a value that is not proved.
+
+    Parameters
+    ----------
+    k_cap : float or array_like (m,)
+        Finite upper bounds on the sizing factors (≥ 1).
+    frozen : array_like of bool (m,), optional
+        Columns held at K = 1 (failed effectors, partners of a failed surface).
+    """
+    Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
+    m = Bl.shape[1]
+    try:
+        cap = np.broadcast_to(np.asarray(k_cap, dtype=float), (m,)).copy()
+    except (TypeError, ValueError):
+        raise InputError(f"expected a number or {m} numbers, got {k_cap!r}", field="k_cap") from None
+    if not np.all(np.isfinite(cap)) or np.any(cap < 1):
+        raise InputError(f"sizing-factor caps must be finite and >= 1, got {cap.tolist()}",
+                         field="k_cap")
+    frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
+    if frozen.shape != (m,):
+        raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
+    K = np.where(frozen, 1.0, cap)
+    active = (K > 1) & ((np.abs(Bl).sum(axis=0) + np.abs(Bnl).sum(axis=0)) > 0)
+    bad = np.flatnonzero(active & ((lower > 0) | (upper < 0)))
+    if bad.size:
+        j = int(bad[0])
+        raise InputError(f"column {j} is resizable but its range [{lower[j]:g}, {upper[j]:g}] "
+                         "excludes 0: the exact index is not monotone in its sizing factor "
+                         "(freeze it)", field="frozen")
+    r = exact_index(Bl * K, Bnl * K, lower, upper, u0, rtol=rtol)
+    status = "rank deficient" if r.value == 0.0 and not r.inside else "optimal"
+    return MaxExactIndex(r.value, K, r, status)
 
 
 def _facet(built, b, f, mu, p, s) -> ActiveFacet:

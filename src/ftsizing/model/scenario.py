@@ -71,6 +71,7 @@ class _Requirement(StrictModel):
     alpha_min: float = Field(0.25, ge=0, le=1)
     degenerate: Literal["min", "skip"] = "min"
     rank_tol: float = Field(1e-8, gt=0)
+    index: Literal["xacai", "exact"] = "xacai"
 
 
 class _Enumerate(StrictModel):
@@ -135,8 +136,9 @@ class Scenario:
         By the name the scenario gives them.
     entries : list of FailureEntry
         The failure cases, each bound to a vehicle.
-    k_cap, alpha_min, degenerate, rank_tol :
-        The ``requirement`` section (the verdict of Tables 3 and 4).
+    k_cap, alpha_min, degenerate, rank_tol, index :
+        The ``requirement`` section (the verdict of Tables 3 and 4); ``index`` is the
+        verdict's index, ``'xacai'`` (the paper's, default) or ``'exact'``.
     reference : dict
         How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
     sizing, mdao, doe, evaluation : section or None
@@ -154,6 +156,7 @@ class Scenario:
     rank_tol: float
     reference: dict
     source: str | None = None
+    index: str = "xacai"
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
@@ -270,7 +273,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
     scenario = Scenario(
         name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
-        reference=ref, source=src, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
+        reference=ref, source=src, index=req.index, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
         evaluation=spec.evaluation, outputs=spec.outputs)
     scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
