@@ -16,6 +16,9 @@ def add_parser(sub) -> None:
     p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the rows as CSV")
     p.add_argument("--force", action="store_true", help="overwrite existing output files")
+    p.add_argument("--index", metavar="INDEX",
+                   help="verdict index, overriding requirement.index: xacai (the paper's) or exact "
+                        "(the exact index of the nonlinear set)")
     p.set_defaults(func=_assess)
 
     m = sub.add_parser("models", help="list the bundled vehicle models")
@@ -32,10 +35,11 @@ def _assess(args) -> int:
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     study.require("assess")
-    table = run_assessment(study, progress=True)
+    table = run_assessment(study, progress=True, index=args.index)
     rho = table.meta["rho_ref"]
+    name = "exact index" if table.meta["index"] == "exact" else "XACAI"
     print(f"scenario {study.name}: {len(table)} failure cases"
-          + (f", rho_ref = {rho:.4f}, required max XACAI >= {table.meta['required']:.4f} "
+          + (f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
              f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
     print(table.format())
     if args.json:

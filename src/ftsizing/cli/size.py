@@ -29,7 +29,9 @@ def add_parser(sub) -> None:
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     p.add_argument("--case", type=int, metavar="N", action="append",
                    help="requirement case to run, 1-based as in Table 5 (repeatable; default all)")
-    p.add_argument("--index", choices=["xacai", "acai"], help="override the section's index")
+    p.add_argument("--index", metavar="INDEX",
+                   help="override the section's index: xacai, acai or exact (the exact index of "
+                        "the nonlinear set; screening then uses it too)")
     add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
     p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")

@@ -25,8 +25,9 @@ LAMBDA = 1e-6
 #: when the equilibrium or the authority requirement needs it; ε‖K − I‖² = 1e-3
 #: for ΔK = 1 weighs as much as an equilibrium error of 0.03 N (or N·m).
 EPSILON = 1e-3
-#: Authority indices a scenario may name for eq 51's constraint.
-INDICES = ("xacai", "acai")
+#: Authority indices a scenario may name for eq 51's constraint ('exact': the exact
+#: index of eq 33's nonlinear set, ftsizing.controllability.exact_index).
+INDICES = ("xacai", "acai", "exact")
 #: What a DOE records when ``doe.responses`` is not given: MTOW and K_max
 #: (the names of :mod:`ftsizing.mdao.variables`).
 DEFAULT_RESPONSES = ("data:weight:aircraft:MTOW", "data:sizing:K_max")

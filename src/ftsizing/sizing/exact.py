@@ -14,6 +14,10 @@ live columns ``Bl``, ``Bnl``, limits, u0', resizable mask, caps, requirement
 * the certification loop: patterns solved against the pool are lower bounds;
   the best one is re-solved if its pool is stale, checked exactly, cut if
   needed, and returned when it passes.
+
+The authority rows are built from ``b.auth`` when the bound carries one (the
+exact index's sizing, :mod:`ftsizing.sizing.problem`: one branch zonotope of the
+nonlinear set, a linear model of its own), else from the sized model itself.
 """
 
 from __future__ import annotations
@@ -32,6 +36,12 @@ _MAX_ROUNDS = 200
 
 
 # ------------------------------------------------------- authority constraints
+def _geom(b):
+    """The bound whose model the authority rows are built on (``b.auth`` or ``b``)."""
+    auth = getattr(b, "auth", None)
+    return b if auth is None else auth
+
+
 def _breakpoint_directions(b):
     """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
     sub = b.geo.sub
@@ -65,6 +75,7 @@ class _Pool:
 
 
 def _initial_pool(b) -> _Pool:
+    b = _geom(b)
     geo, r = b.geo, b.required
     c = geo.xi @ b.u
     pool = _Pool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
@@ -79,6 +90,7 @@ def _initial_pool(b) -> _Pool:
 
 def _violated_cuts(b, K_live: np.ndarray, tol: float):
     """Exact degenerate-subset check at K: rows of the violated worst directions, or None."""
+    b = _geom(b)
     if b.degenerate != "min" or b.geo.regular.all():
         return None
     vals, dirs = _degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
@@ -92,6 +104,7 @@ def _violated_cuts(b, K_live: np.ndarray, tol: float):
 
 def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
     """A reason when the requirement cannot be met whatever the sizing, else None."""
+    b = _geom(b)
     if not b.geo.full_rank:
         return (f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
                 f"(required {b.required:.4g})")
@@ -105,6 +118,7 @@ def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
 
 
 def _infeasible_reason(b) -> str:
+    b = _geom(b)
     cap = np.where(np.isfinite(b.caps), b.caps, 1e3)
     best = max_xacai(b.Bl, b.Bnl, b.lower, b.upper, b.u, k_cap=cap, frozen=~b.resize,
                      degenerate=b.degenerate)

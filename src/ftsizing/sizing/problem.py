@@ -43,17 +43,18 @@ method — SLSQP over [δ, K] from several starts — as the baseline; study lev
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ftsizing.controllability.authority import _geometry, acai, xacai
+from ftsizing.controllability.exact_index import branch_sets, exact_index
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.sections import EPSILON, INDICES, LAMBDA
-from ftsizing.sizing.exact import solve_exact
+from ftsizing.sizing.exact import _best, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
 __all__ = ["EPSILON", "INDICES", "LAMBDA", "SizingResult", "size_case"]
@@ -109,9 +110,14 @@ class SizingResult:
         Wall time in s.
     method, mode, index : str
         ``'exact'`` or ``'multistart'``; ``'weighted'`` or ``'lexicographic'``;
-        ``'xacai'`` or ``'acai'``.
+        ``'xacai'``, ``'acai'`` or ``'exact'`` (the exact index of the nonlinear set).
     patterns, qp_solves, cuts : int
         Sign patterns, QPs (or local solves) and degenerate-subset cuts used.
+    branch : tuple of int
+        ``index='exact'``: the branch zonotope (+1/-1 per V column) that holds the
+        required ball at the solution (see :func:`size_case`); () otherwise.
+    authority_bracket : tuple of float
+        ``index='exact'``: the certified bracket of ``authority``; () otherwise.
     """
 
     failure: FailureCase
@@ -134,6 +140,8 @@ class SizingResult:
     patterns: int = 0
     qp_solves: int = 0
     cuts: int = 0
+    branch: tuple = ()
+    authority_bracket: tuple = ()
 
     @property
     def ok(self) -> bool:
@@ -186,6 +194,7 @@ class _Bound:
     index: str
     degenerate: str
     geo: object
+    auth: object = None  # the bound whose model the authority rows use (sizing.exact._geom)
 
     @property
     def live_names(self) -> list[str]:
@@ -206,9 +215,12 @@ def _check_index(index):
 
 
 def authority_value(Bl, Bnl, lower, upper, u0, *, index="xacai", degenerate="min") -> float:
-    """The index of eq 51 at ``u0``: XACAI (eq 43), or Du's ACAI of ``Bl`` (drag neglected)."""
+    """The index of eq 51 at ``u0``: XACAI (eq 43), Du's ACAI of ``Bl`` (drag neglected),
+    or the exact index of the nonlinear set (``'exact'``)."""
     if _check_index(index) == "acai":
         return acai(Bl, lower, upper, u0, degenerate=degenerate).value
+    if index == "exact":
+        return exact_index(Bl, Bnl, lower, upper, u0).value
     return xacai(Bl, Bnl, lower, upper, u0, degenerate=degenerate).value
 
 
@@ -266,7 +278,7 @@ def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate=
     fs = case.failed_system(vehicle)
     live, Bl, Bnl, lo, hi, u_true = fs.live, fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0
     locked = case.locked_inputs(vehicle)
-    if _check_index(index) == "xacai":
+    if _check_index(index) in ("xacai", "exact"):
         sBl, sBnl, u = Bl, Bnl, u_true
     else:  # drag neglected throughout (INDICES)
         sBl, sBnl, u = Bl, np.zeros_like(Bnl), vehicle.u0 - vehicle.Bl @ locked
@@ -310,20 +322,33 @@ def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, **met
     r = b.Bl @ w + b.Bnl @ np.abs(w) - b.u
     terms = {"allocation": float(r @ r), "energy": float(w @ w), "sizing": float((K - 1) @ (K - 1))}
     idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
-    x = idx if b.index == "xacai" else xacai(b.true_Bl * K_live, b.true_Bnl * K_live, b.lower,
-                                             b.upper, b.true_u, degenerate=b.degenerate)
+    x = idx if b.index != "acai" else xacai(b.true_Bl * K_live, b.true_Bnl * K_live, b.lower,
+                                            b.upper, b.true_u, degenerate=b.degenerate)
     tol = 1e-6 * max(1.0, abs(b.required))
     residual = float(np.linalg.norm(r))
-    if status == "optimal" and idx.value < b.required - tol:
+    active, lin = None, idx
+    if b.index == "exact":  # verified on the exact index of the resized nonlinear set
+        ex = exact_index(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u)
+        meta["authority_bracket"] = (ex.lower_bound, ex.upper_bound)
+        names = b.live_names
+        active = ["authority:" + "+".join(names[j] for j in f.columns) for f in ex.facets
+                  if ex.value <= b.required + tol]
+        if not active and ex.value <= b.required + tol:
+            active = ["authority:exact"]
+        idx = ex
+    if status == "optimal" and (idx.lower_bound if b.index == "exact" else idx.value) < b.required - tol:
         status, reason = "failed", (f"{b.index.upper()} recomputed at the solution is {idx.value:.6g} "
                                     f"< required {b.required:.6g}")
     elif status == "optimal" and residual > EQ_TOL:
         status, reason = "unbalanced", (f"equilibrium residual {residual:.3g} > {EQ_TOL:g}: "
                                         "eq 52 trades it for sizing (raise caps or use lexicographic)")
+    act = _active(b, delta_live, K_live, lin, tol)
+    if active is not None:  # the exact index's active facets in place of the XACAI's
+        act = tuple(dict.fromkeys(active + [a for a in act if not a.startswith("authority:")]))
     return SizingResult(
         b.case, status, reason, b.names, K, delta, residual, x.value, idx.value, b.required,
         terms["allocation"] + lam * terms["energy"] + eps * terms["sizing"], terms,
-        _active(b, delta_live, K_live, idx, tol), time.perf_counter() - t0, index=b.index, **meta)
+        act, time.perf_counter() - t0, index=b.index, **meta)
 
 
 def check_weights(lam, eps, mode):
@@ -373,10 +398,11 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
         partner of a failed surface (``case.frozen(vehicle)``), as in the paper.
     degenerate : {'min', 'skip'}
         Degenerate subsets of the index (see :func:`ftsizing.xacai`).
-    index : {'xacai', 'acai'}
+    index : {'xacai', 'acai', 'exact'}
         The authority index of eq 51: XACAI, or ACAI with the surfaces' drag
-        (even) terms dropped from the index (Fig. 5's comparison). ρ_ref must be
-        the same index of the reference.
+        (even) terms dropped from the index (Fig. 5's comparison), or the exact
+        index of the nonlinear set (see Notes). ρ_ref must be the same index of
+        the reference.
     tol : float
         Feasibility tolerance of the requirement, relative to max(1, α ρ_ref).
     sign_search : {'auto', 'bnb', 'enumerate'}
@@ -394,7 +420,34 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     ------
     InputError
         Unknown effectors, symbolic lock bounds, α < 0, caps < 1, non-positive
-        weights in weighted mode.
+        weights in weighted mode, an unknown index.
+
+    Notes
+    -----
+    **index='exact': method and guarantee.** The exact index is the radius of
+    the largest ball about u0' inside A(K), the union of the 2^s branch
+    zonotopes Z_β(K) of eq 33 (one arm of each V column; module
+    :mod:`ftsizing.controllability.exact_index`). "B(u0', r) ⊂ A(K)" is not a
+    set of linear facet cuts, but "B(u0', r) ⊂ Z_β(K)" is: Z_β(K) is a zonotope
+    whose generators K_j a_j^β have K-independent directions, so, exactly as
+    for the XACAI, it is d_k^β(K) ≥ r for every facet normal of Z_β (two linear
+    rows in K each; degenerate subsets by the same exact breakpoint cuts).
+    The problem is solved once per branch β with those rows (the allocation
+    term stays the true nonlinear model, every sign pattern, as above) and the
+    best branch is kept: a **disjunctive inner approximation** of eq 51.
+
+    Guarantees: (i) *feasible*: the returned K satisfies the exact requirement
+    exact_index(K) ≥ α ρ_ref, because the ball lies in one branch and so in the
+    union; it is then verified by :func:`exact_index` (its certified lower
+    bound; ``status='failed'`` if not) and reported in ``authority`` with its
+    bracket. (ii) *conservative*: the objective is an upper bound on eq 52 with
+    the exact constraint, and it is the optimum whenever an optimal design holds
+    the required ball inside a single branch zonotope; a design that needs the
+    union of two branches to hold the ball is missed, so K may be larger than
+    necessary (never smaller), and ``'infeasible'`` means "no single branch can
+    hold the ball within the caps", not a proof that none exists.
+    For r ≤ 0 (α = 0) the per-branch rows are not an inclusion argument; the
+    exact verification still decides the status. Cost: 2^s solves of eq 52.
     """
     t0 = time.perf_counter()
     lam, eps = check_weights(lam, eps, mode)
@@ -402,13 +455,48 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
              degenerate=degenerate, index=index)
     tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
     solve = solve_exact_bnb if _sign_search(sign_search, mode) == "bnb" else solve_exact
-    sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
+    if b.index == "exact":
+        sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
+    else:
+        sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
     meta = {"method": "exact", "mode": mode, **stats}
     if sol is None:
         return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
     delta = sol.w / sol.K
     return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
                   lam=lam, eps=eps, t0=t0, **meta)
+
+
+def branch_bounds(b: _Bound):
+    """``(pattern, bound)`` per branch zonotope: ``b`` with the branch as its authority model."""
+    for pattern, arms, lo, hi in branch_sets(b.Bl, b.Bnl, b.lower, b.upper):
+        Z = np.zeros_like(arms)
+        auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=_geometry(arms, Z, lo, hi))
+        yield pattern, replace(b, auth=auth)
+
+
+def _solve_branches(b, solve, mode, lam, eps, tol):
+    """Eq 52 with the ball in one branch zonotope, best over the branches (size_case, Notes)."""
+    total = {"patterns": 0, "qp_solves": 0, "cuts": 0}
+    sols, pats, reasons, failed = [], [], [], []
+    for pattern, bb in branch_bounds(b):
+        sol, status, reason, stats = solve(bb, mode, lam, eps, tol)
+        for k in total:
+            total[k] += stats.get(k, 0)
+        if sol is not None:
+            sols.append(sol)
+            pats.append(pattern)
+        elif status == "failed":
+            failed.append(reason)
+        else:
+            reasons.append(reason)
+    i = _best(sols, mode, lam, eps)
+    if i is None:
+        if failed:
+            return None, "failed", failed[0], total
+        return None, "infeasible", ("no single branch zonotope of the nonlinear set holds the "
+                                    f"required ball within the caps (first branch: {reasons[0]})"), total
+    return sols[i], "optimal", "", {**total, "branch": pats[i]}
 
 
 def _sign_search(sign_search, mode) -> str:

@@ -13,7 +13,7 @@ the requirement cases of the sizing paper's Table 5 and the options of eq 52::
       lam: 1.0e-6                  # λ, ε of eq 52 (λ ≪ ε ≪ 1)
       eps: 1.0e-3
       mode: weighted               # or lexicographic
-      index: xacai                 # authority index of eq 51: xacai or acai
+      index: xacai                 # authority index of eq 51: xacai, acai or exact
       compare: [acai]              # further indices run on the same scenarios (Fig. 5)
       vehicle: hybrid_fw_vtol      # which of the study's vehicles (default: the first)
 
@@ -36,7 +36,7 @@ import numpy as np
 from ftsizing.controllability.assessment import assess
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
-from ftsizing.model.sections import SizingSpec
+from ftsizing.model.sections import INDICES, SizingSpec
 from ftsizing.sizing.problem import SizingResult, authority_value, size_case
 
 __all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
@@ -241,8 +241,8 @@ def _reference(study, index: str, degenerate: str) -> float:
                            degenerate=degenerate)
 
 
-def _screen(study, vehicle, name, rho_ref):
-    """Concrete failure cases of the study's entries for ``name``, each assessed."""
+def _screen(study, vehicle, name, rho_ref, index="xacai"):
+    """Concrete failure cases of the study's entries for ``name``, each assessed on ``index``."""
     seen, out = set(), []
     for entry in study.entries_for(name):
         for case in entry.case.variants(vehicle):
@@ -251,7 +251,7 @@ def _screen(study, vehicle, name, rho_ref):
                 continue
             seen.add(key)
             a = assess(vehicle, case, k_cap=study.k_cap, alpha_min=study.alpha_min, rho_ref=rho_ref,
-                       degenerate=study.degenerate, rank_tol=study.rank_tol)
+                       degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
             out.append((case, a))
     return out
 
@@ -279,7 +279,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
         Case numbers to run, 1-based as in Table 5 (default: all).
     progress : bool
         Show a tqdm progress bar over (case, scenario).
-    index : {'xacai', 'acai'}, optional
+    index : {'xacai', 'acai', 'exact'}, optional
         Overrides the section's primary index.
 
     Returns
@@ -290,7 +290,9 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     -----
     The scenarios sized are the concrete failure cases the assessment finds
     controllable (rank full and max XACAI within ``requirement.k_cap`` ≥
-    ``alpha_min`` ρ_ref), with ρ_ref the XACAI of ``reference``. A case whose
+    ``alpha_min`` ρ_ref), with ρ_ref the XACAI of ``reference`` — or, when the
+    primary index is ``'exact'``, the exact index's verdict with ρ_ref the exact
+    index of ``reference`` (the compared indices size the same scenarios). A case whose
     requirement α ρ_ref is higher than the screening's can be infeasible within
     ``sizing.k_cap`` for some of them: those are listed in ``SizingCase.not_met``
     and left out of K_max, never silently.
@@ -300,11 +302,13 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     name = spec.vehicle or next(iter(study.vehicles))
     numbers = _case_numbers(spec, cases, study.source)
     primary = index or spec.index
-    if primary not in ("xacai", "acai"):
-        raise InputError(f"expected 'xacai' or 'acai', got {primary!r}", field="index")
+    if primary not in INDICES:
+        raise InputError(f"expected one of {', '.join(INDICES)}, got {primary!r}", field="index")
     indices = [primary, *[i for i in dict.fromkeys(spec.compare) if i != primary]]
     rho_x = _reference(study, "xacai", study.degenerate)
-    screened = _screen(study, veh, name, rho_x)
+    screen_index = "exact" if primary == "exact" else "xacai"
+    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate)
+    screened = _screen(study, veh, name, rho_s, screen_index)
     live = [c for c, a in screened if a.controllable]
     runs = [(ix, n, c) for ix in indices for n in numbers for c in live]
     if progress:
@@ -332,9 +336,11 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
         scenario=study.name, vehicle=name, names=veh.names, rho_ref=refs[primary], index=primary,
         cases=per_index[primary], comparison={ix: per_index[ix] for ix in indices[1:]},
         screened=[{"failure": str(c), "controllable": a.controllable, "max_xacai": a.max_xacai,
-                   "xacai": a.xacai, "rank_full": a.rank_full} for c, a in screened],
+                   "xacai": a.xacai, "rank_full": a.rank_full,
+                   **({"exact": a.exact, "max_exact": a.max_exact} if a.index == "exact" else {})}
+                  for c, a in screened],
         options={**opts, "frozen": list(spec.frozen), "screening": {
-            "k_cap": study.k_cap, "alpha_min": study.alpha_min}})
+            "k_cap": study.k_cap, "alpha_min": study.alpha_min, "index": screen_index}})
 
 
 def case_frozen(vehicle, case, extra) -> np.ndarray:
