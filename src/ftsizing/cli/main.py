@@ -22,6 +22,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.run",
     "ftsizing.cli.doe",
     "ftsizing.cli.evaluate",
+    "ftsizing.cli.audit",
 ]
 
 

@@ -39,18 +39,26 @@ from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validat
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
-from ftsizing.model.sections import DoeSpec, EvaluationSpec, MdaoSpec, OutputsSpec, SizingSpec
+from ftsizing.model.sections import (
+    AuditSpec,
+    DoeSpec,
+    EvaluationSpec,
+    MdaoSpec,
+    OutputsSpec,
+    SizingSpec,
+)
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["COMMANDS", "FailureEntry", "Scenario", "Study", "load_scenario"]
 
 #: command -> the sections it needs (besides vehicles, failures and requirement).
 COMMANDS = {"assess": (), "size": ("sizing",), "run": ("sizing", "mdao"), "doe": ("mdao", "doe"),
-            "evaluate": ("evaluation",)}
+            "evaluate": ("evaluation",), "audit": ("audit",)}
 _MISSING = {"sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
             "mdao": "no mdao: section (families, design, mass_model)",
             "doe": "no doe: section (design_variables with lower/upper, generator)",
-            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}"}
+            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
+            "audit": "no audit: section (scenarios to assess under each index, sizing)"}
 
 
 class _Reference(StrictModel):
@@ -106,6 +114,7 @@ class _Scenario(StrictModel):
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
     evaluation: EvaluationSpec | None = None
+    audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
 
     @model_validator(mode="after")
@@ -141,7 +150,7 @@ class Scenario:
         verdict's index, ``'xacai'`` (the paper's, default) or ``'exact'``.
     reference : dict
         How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
-    sizing, mdao, doe, evaluation : section or None
+    sizing, mdao, doe, evaluation, audit : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
     outputs : OutputsSpec
     """
@@ -162,6 +171,7 @@ class Scenario:
     doe: DoeSpec | None = None
     evaluation: EvaluationSpec | None = None
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
+    audit: AuditSpec | None = None
 
     @property
     def vehicle(self) -> Vehicle:
@@ -274,7 +284,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
         name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
         reference=ref, source=src, index=req.index, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
-        evaluation=spec.evaluation, outputs=spec.outputs)
+        evaluation=spec.evaluation, outputs=spec.outputs, audit=spec.audit)
     scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)

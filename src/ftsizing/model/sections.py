@@ -15,8 +15,8 @@ from pydantic import Field, field_validator, model_validator
 from ftsizing.io.resources import StrictModel
 from ftsizing.model.layout import FAMILIES
 
-__all__ = ["DEFAULT_RESPONSES", "EPSILON", "INDICES", "LAMBDA", "DoeSpec", "EvaluationSpec",
-           "MdaoSpec", "OutputsSpec", "SizingSpec"]
+__all__ = ["DEFAULT_RESPONSES", "EPSILON", "INDICES", "LAMBDA", "AuditSpec", "DoeSpec",
+           "EvaluationSpec", "MdaoSpec", "OutputsSpec", "SizingSpec"]
 
 #: Energy weight λ of eq 52 (default). λ ≪ ε: the energy term only picks, among
 #: allocations that hold u0' with the same sizing, the one of least effort.
@@ -224,6 +224,19 @@ class EvaluationSpec(StrictModel):
     timing: _Timing = _Timing()
     figures: _Figures = _Figures()
     workers: int = Field(1, ge=1, le=64)
+
+
+# ------------------------------------------------------------------ audit:
+class AuditSpec(StrictModel):
+    """The ``audit:`` section: the index audit of ``ftsizing audit`` (:mod:`ftsizing.sizing.audit`).
+
+    ``scenarios`` are assessed under every index of ``indices``; ``sizing`` names
+    the scenario (among them or not) whose ``sizing:`` cases give K_max.
+    """
+
+    scenarios: list[str] = Field(min_length=1)
+    sizing: str | None = None
+    indices: list[Literal["xacai", "exact"]] = Field(["xacai", "exact"], min_length=2)
 
 
 # ------------------------------------------------------------------ outputs:
