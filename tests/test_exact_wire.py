@@ -5,6 +5,7 @@ bracket, Table 5's XACAI K_max) are expected values only.
 """
 
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -203,6 +204,9 @@ def test_audit_writes_its_run_directory(tmp_path):
         assert (folder / f).is_file()
     md = (folder / "audit.md").read_text(encoding="utf-8")
     assert f"Verdicts that change: {len(res.changed)} of {len(res.rows)}" in md
+    # the shipped note is this run's output (regenerate: ftsizing audit audit_exact_index --out DIR)
+    note = Path(fts.__file__).resolve().parents[2] / "docs" / "exact_index_audit.md"
+    assert note.read_text(encoding="utf-8") == md
 
 
 def test_cli_audit(tmp_path, capsys):
