@@ -222,3 +222,45 @@ def test_cli_size_exact(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "EXACT case 4" in out and "rho_ref = 1.8838" in out
     assert main(["size", "paper_sizing", "--index", "exakt", "--out", str(tmp_path / "t")]) == 2
+
+
+# ------------------------------------------------------------------ the MDAO boxes
+@pytest.fixture(scope="module")
+def exact_setup(tmp_path_factory):
+    from ftsizing.mdao import setup_from_study
+
+    st = scenario_with(tmp_path_factory.mktemp("mdao"), "paper_case_study", sizing={"index": "exact"})
+    return setup_from_study(st)
+
+
+def test_mdao_xacai_box_on_the_exact_index(exact_setup, hybrid):
+    import openmdao.api as om
+
+    from ftsizing.mdao import XACAIPerFailure
+    from ftsizing.mdao.variables import BL, BNL
+
+    su = exact_setup
+    assert su.index == "exact" and su.sizing_options["index"] == "exact"
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("x", XACAIPerFailure(setup=su), promotes=["*"])
+    prob.setup()
+    prob.set_val(BL, su.vehicle.Bl_full)
+    prob.set_val(BNL, su.vehicle.Bnl_full)
+    prob.run_model()
+    ref = su.vehicle.without(TAUS)
+    rho = exact_index(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value
+    assert prob.get_val("data:control:xacai:reference")[0] == pytest.approx(rho, rel=1e-9)
+    now = prob.get_val("data:control:xacai:as_sized")
+    for j, case in enumerate(su.cases):
+        fs = case.failed_system(su.vehicle)
+        assert now[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
+                                       rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.slow
+def test_mdao_loop_converges_on_the_exact_index(exact_setup):
+    from ftsizing.mdao import run_mdao
+
+    r = run_mdao(exact_setup)
+    assert r.converged
+    assert all(k >= 1 for k in dict(r.K_max).values())

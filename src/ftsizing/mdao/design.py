@@ -89,6 +89,9 @@ class MdaoSetup:
     solver : dict
     sizing_options : dict
         Keyword arguments for :func:`ftsizing.sizing.problem.size_case`.
+    index : str
+        The authority index of the loop (``sizing.index``, else ``requirement.index``):
+        ``'xacai'`` or ``'exact'``; ρ_ref, the screening and eq 51 all use it.
     """
 
     study: Any
@@ -106,6 +109,7 @@ class MdaoSetup:
     mass_model: dict
     solver: dict
     sizing_options: dict = field(default_factory=dict)
+    index: str = "xacai"
 
     @property
     def case_names(self) -> list[str]:
@@ -202,17 +206,19 @@ def setup_from_study(study) -> MdaoSetup:
                      degenerate=study.degenerate,
                      rank_tol=spec.rank_tol or study.rank_tol,
                      reference_columns=_reference_columns(study, vehicle), mass_model=mass_model,
-                     solver=spec.solver.model_dump(), sizing_options=sizing)
+                     solver=spec.solver.model_dump(), sizing_options=sizing,
+                     index=sizing.get("index", "xacai"))
 
 
 def _sizing_options(study, spec: MdaoSpec):
     """(α, size_case options) from the study's sizing section and mdao.case (checked on load)."""
     sz = study.sizing
     if sz is None:
-        return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate}
+        return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate,
+                                                             "index": study.index}
     alpha = sz.cases[(spec.case or 1) - 1].alpha if spec.alpha is None else spec.alpha
     opts = {"lam": sz.lam, "eps": sz.eps, "mode": sz.mode, "k_caps": sz.k_cap,
-            "degenerate": study.degenerate, "extra_frozen": tuple(sz.frozen)}
+            "degenerate": study.degenerate, "extra_frozen": tuple(sz.frozen), "index": sz.index}
     return alpha, opts
 
 

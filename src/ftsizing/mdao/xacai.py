@@ -16,6 +16,11 @@ nominal effort u0' of eq 16), on the vehicle's authority axes:
 sizing in normal operation without the VTOL rotors, §VII.C), recomputed at
 every iteration from the current design, or the scenario's given value.
 
+With the loop's index ``'exact'`` (``sizing.index: exact``, :class:`MdaoSetup.index`)
+the same outputs hold the exact index of eq 33's nonlinear set instead
+(:func:`ftsizing.exact_index`; its maximum over K is at K = k_cap,
+:func:`ftsizing.max_exact_index`), ρ_ref included; the variable names stay.
+
 Non-smooth outputs: XACAI is a minimum over facets (eq 31), its maximum over K
 the optimum of a linear programme, the verdict discrete. Partials of the
 continuous outputs are finite differences, declared explicitly.
@@ -27,6 +32,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.authority import max_xacai, xacai
+from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.variables import BL, BNL, RHO_REF, SIZABLE, U0
 
@@ -38,17 +44,24 @@ REQUIRED = "data:control:xacai:required"
 
 
 def reference_index(su, vehicle) -> float:
-    """ρ_ref: nominal XACAI of the reference effectors of ``vehicle``, or the given value."""
+    """ρ_ref: nominal index (XACAI or exact, ``su.index``) of the reference effectors, or the value."""
     ref = su.study.reference
     if ref and ref.get("value") is not None:
         return float(ref["value"])
     v = vehicle.subset([n for n, keep in zip(vehicle.names, su.reference_columns) if keep])
+    if getattr(su, "index", "xacai") == "exact":
+        return exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0).value
     return xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0, degenerate=su.degenerate).value
 
 
-def case_indices(vehicle, case, *, k_cap, degenerate):
-    """(as-sized XACAI, max XACAI within 1 ≤ K ≤ k_cap) of one concrete case."""
+def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai"):
+    """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact)."""
     fs = case.failed_system(vehicle)
+    if index == "exact":
+        now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
+        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
+                               frozen=case.frozen(vehicle)[fs.live])
+        return now, best.index.lower_bound if best.value > 0 else best.value
     now = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate).value
     best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
                      frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
@@ -84,7 +97,8 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         required = su.alpha * rho
         now, best = np.zeros(su.p), np.zeros(su.p)
         for j, case in enumerate(su.cases):
-            now[j], best[j] = case_indices(veh, case, k_cap=su.k_cap, degenerate=su.degenerate)
+            now[j], best[j] = case_indices(veh, case, k_cap=su.k_cap, degenerate=su.degenerate,
+                                           index=getattr(su, "index", "xacai"))
         screen = su.alpha_min * rho
         tol = 1e-9 * max(1.0, abs(screen))
         outputs[RHO_REF] = rho

@@ -327,9 +327,9 @@ def _check_mdao(scenario: Scenario) -> None:
             raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
                              source=src, field="mdao.case")
         return
-    if sizing.index != "xacai":
-        raise InputError("the MDAO loop sizes on the XACAI; sizing.index must be xacai",
-                         source=src, field="sizing.index")
+    if sizing.index not in ("xacai", "exact"):
+        raise InputError("the MDAO loop sizes on the XACAI or the exact index; sizing.index must be "
+                         f"xacai or exact, got {sizing.index}", source=src, field="sizing.index")
     if spec.alpha is None and (spec.case or 1) > len(sizing.cases):
         raise InputError(f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",
                          source=src, field="mdao.case")
