@@ -68,7 +68,7 @@ class Assessment:
     max_xacai : float
         Largest XACAI within 1 ≤ K ≤ k_cap.
     K_authority : dict
-        Sizing factors that reach ``max_xacai``.
+        Sizing factors that reach ``max_xacai`` (``max_exact`` with ``index='exact'``: the caps).
     required : float
         alpha_min · rho_ref (0 when no ρ_ref: then XACAI must be > 0).
     rank, rank_full, rank_margin :
@@ -169,16 +169,17 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol,
         ex = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
         top = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
         extra = {"index": "exact", "exact": ex.value, "exact_lower": ex.lower_bound,
-                 "exact_upper": ex.upper_bound, "max_exact": top.value}
+                 "exact_upper": ex.upper_bound, "max_exact": top.value,
+                 "K_authority": dict(zip(fs.names, top.K.tolist()))}
         # the verdict on the certified lower bound: never more optimistic than the truth
         verdict_value = top.index.lower_bound if top.value > 0 else top.value
     else:
         verdict_value = reached
     ok = verdict_value > 0 if required <= 0 else verdict_value >= required
-    return Assessment(**extra,
+    return Assessment(**{"K_authority": dict(zip(names, best.K.tolist())), **extra},
         vehicle=vehicle.name, failure=case, xacai=idx.value,
         binding=tuple(names[i] for i in idx.binding), max_xacai=reached, max_status=best.status,
-        K_authority=dict(zip(names, best.K.tolist())), required=required, rank=rank.rank,
+        required=required, rank=rank.rank,
         rank_full=rank.full, rank_margin=rank.margin, delta0=dict(zip(vehicle.names, tr.delta.tolist())),
         trim_residual=tr.residual, controllable=bool(rank.full and ok))
 
