@@ -117,7 +117,7 @@ class IndexAudit:
                 f"Verdict: rank full and max over 1 ≤ K ≤ k_cap of the index ≥ α_min ρ_ref of the same "
                 f"index. The {B} index's maximum is at K = k_cap (monotone in K); its bracket is "
                 "certified (relative gap ≤ 1e-6).", "",
-                f"| scenario | vehicle | failure | worst variant | {A} | max {A} | {A} verdict | "
+                f"| scenario | vehicle | failure | worst variant ({B}) | {A} | max {A} | {A} verdict | "
                 f"{B} [bracket] | max {B} | {B} verdict |",
                 "|---|---|---|---|---|---|---|---|---|---|"]
         for r in self.rows:
@@ -168,6 +168,20 @@ class IndexAudit:
                 + "); the largest VTOL-rotor K_max is "
                 + ", ".join(f"{_num(_k(self.kmax, c, tau[c], ix))} ({tau[c]}, case {c})" for c in cases)
                 + ".")
+        if {"xacai", "exact"} <= set(self.indices) and 1 in cases:
+            rx, re_ = _k(self.kmax, 1, "zeta", "xacai"), _k(self.kmax, 1, "zeta", "exact")
+            tx = max(_k(self.kmax, 1, t, "xacai") or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
+            te = max(_k(self.kmax, 1, t, "exact") or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
+            grown = (re_ or 1.0) > 1 + 1e-6
+            verdict = f"still oversized, by {100 * ((re_ or 1.0) - 1):.1f} %" if grown else "no, K = 1"
+            lines.append(
+                f"- *Does the rudder still need oversizing?* In case 1 K_max ζ goes from {_num(rx)} "
+                f"(XACAI) to {_num(re_)} (exact): {verdict} under the exact index.")
+            lines.append(
+                f"- *Do the VTOL rotors still need about 1.88?* In case 1 the largest rotor K_max "
+                f"goes from {_num(tx)} (XACAI) to {_num(te)} (exact); the requirement α ρ_ref itself "
+                f"rises with ρ_ref ({_num(self.sizing.get('xacai', {}).get('rho_ref'))} → "
+                f"{_num(self.sizing.get('exact', {}).get('rho_ref'))}).")
         for ix, st in self.sizing.items():
             miss = [f"case {c['case']}: {len(c['not_met'])}" for c in st["cases"] if c["not_met"]]
             lines.append(f"- {_NAMES[ix]} sizing: {st['controllable']} of {st['enumerated']} concrete "
