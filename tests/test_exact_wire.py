@@ -264,3 +264,26 @@ def test_mdao_loop_converges_on_the_exact_index(exact_setup):
     r = run_mdao(exact_setup)
     assert r.converged
     assert all(k >= 1 for k in dict(r.K_max).values())
+
+
+@pytest.mark.parametrize("case", ["rho1:lock@-25deg, rho2:lock@+25deg",  # drives τ2's K_max, case 1
+                                  "rho1:lock@+25deg, tau2:loss"])        # drives ζ's K_max, case 1
+def test_size_case_exact_no_better_neighbour(hybrid, rho_exact, case):
+    """Slow check in all resizable dimensions: random feasible moves about the sizing never improve eq 52."""
+    res = fts.size_case(hybrid, case, alpha=1.0, rho_ref=rho_exact, index="exact")
+    c, fs = _failed(hybrid, case)
+    K0, fz = res.K[fs.live], c.frozen(hybrid)[fs.live]
+
+    def objective(K):
+        if exact_index(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0).value < rho_exact * (1 - 1e-9):
+            return np.inf
+        return trim(fs.Bl, fs.Bnl, fs.lower * K, fs.upper * K, fs.u0).objective \
+            + fts.sizing.EPSILON * np.sum((K - 1) ** 2)
+
+    j0 = objective(K0)
+    assert j0 == pytest.approx(res.objective, rel=1e-6)
+    rng = np.random.default_rng(1)
+    for _ in range(100):
+        d = rng.normal(size=K0.size) * ~fz
+        d *= 0.02 * rng.random() / max(np.linalg.norm(d), 1e-12)
+        assert objective(np.maximum(K0 + d, 1.0)) >= j0 - 1e-12
