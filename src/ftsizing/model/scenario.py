@@ -11,10 +11,13 @@ A scenario is a YAML file in ``scenarios/`` (or any path)::
       - {case: "rho1:lock@limits, tau1:loss", vehicles: [hybrid_fw_vtol]}
       - {enumerate: {modes: [loss], orders: [1, 2]}}
 
-``reference`` says how ρ_ref (the nominal XACAI that α scales) is obtained:
+``reference`` says how ρ_ref (the nominal index that α scales) is obtained:
 from a vehicle, optionally with effectors excluded, or as a given ``value``.
-Further sections (``sizing``, ``mdao``, ``doe``, ``evaluation``, ``outputs``) are
-typed in :mod:`ftsizing.model.sections`.
+``requirement.index`` is the index of the verdict: ``xacai`` (the paper's, the
+default) or ``exact`` (the exact index of eq 33's nonlinear set; ρ_ref is then
+the exact index of the reference). Further sections (``sizing``, ``mdao``,
+``doe``, ``evaluation``, ``audit``, ``outputs``) are typed in
+:mod:`ftsizing.model.sections`.
 
 The file is parsed and validated once, by :func:`load_scenario`, into a
 :class:`Scenario`: every section becomes a typed attribute, and what can be
