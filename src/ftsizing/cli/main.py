@@ -23,6 +23,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.doe",
     "ftsizing.cli.evaluate",
     "ftsizing.cli.schema",
+    "ftsizing.cli.audit",
 ]
 
 

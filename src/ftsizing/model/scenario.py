@@ -11,10 +11,13 @@ A scenario is a YAML file in ``scenarios/`` (or any path)::
       - {case: "rho1:lock@limits, tau1:loss", vehicles: [hybrid_fw_vtol]}
       - {enumerate: {modes: [loss], orders: [1, 2]}}
 
-``reference`` says how ρ_ref (the nominal XACAI that α scales) is obtained:
+``reference`` says how ρ_ref (the nominal index that α scales) is obtained:
 from a vehicle, optionally with effectors excluded, or as a given ``value``.
-Further sections (``sizing``, ``mdao``, ``doe``, ``evaluation``, ``outputs``) are
-typed in :mod:`ftsizing.model.sections`.
+``requirement.index`` is the index of the verdict: ``xacai`` (the paper's, the
+default) or ``exact`` (the exact index of eq 33's nonlinear set; ρ_ref is then
+the exact index of the reference). Further sections (``sizing``, ``mdao``,
+``doe``, ``evaluation``, ``audit``, ``outputs``) are typed in
+:mod:`ftsizing.model.sections`.
 
 The file is parsed and validated once, by :func:`load_scenario`, into a
 :class:`Scenario`: every section becomes a typed attribute, and what can be
@@ -39,18 +42,26 @@ from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validat
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
-from ftsizing.model.sections import DoeSpec, EvaluationSpec, MdaoSpec, OutputsSpec, SizingSpec
+from ftsizing.model.sections import (
+    AuditSpec,
+    DoeSpec,
+    EvaluationSpec,
+    MdaoSpec,
+    OutputsSpec,
+    SizingSpec,
+)
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["COMMANDS", "FailureEntry", "Scenario", "Study", "load_scenario"]
 
 #: command -> the sections it needs (besides vehicles, failures and requirement).
 COMMANDS = {"assess": (), "size": ("sizing",), "run": ("sizing", "mdao"), "doe": ("mdao", "doe"),
-            "evaluate": ("evaluation",)}
+            "evaluate": ("evaluation",), "audit": ("audit",)}
 _MISSING = {"sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
             "mdao": "no mdao: section (families, design, mass_model)",
             "doe": "no doe: section (design_variables with lower/upper, generator)",
-            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}"}
+            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
+            "audit": "no audit: section (scenarios to assess under each index, sizing)"}
 
 
 class _Reference(StrictModel):
@@ -71,6 +82,7 @@ class _Requirement(StrictModel):
     alpha_min: float = Field(0.25, ge=0, le=1)
     degenerate: Literal["min", "skip"] = "min"
     rank_tol: float = Field(1e-8, gt=0)
+    index: Literal["xacai", "exact"] = "xacai"
 
 
 class _Enumerate(StrictModel):
@@ -105,6 +117,7 @@ class _Scenario(StrictModel):
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
     evaluation: EvaluationSpec | None = None
+    audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
 
     @model_validator(mode="after")
@@ -135,11 +148,12 @@ class Scenario:
         By the name the scenario gives them.
     entries : list of FailureEntry
         The failure cases, each bound to a vehicle.
-    k_cap, alpha_min, degenerate, rank_tol :
-        The ``requirement`` section (the verdict of Tables 3 and 4).
+    k_cap, alpha_min, degenerate, rank_tol, index :
+        The ``requirement`` section (the verdict of Tables 3 and 4); ``index`` is the
+        verdict's index, ``'xacai'`` (the paper's, default) or ``'exact'``.
     reference : dict
         How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
-    sizing, mdao, doe, evaluation : section or None
+    sizing, mdao, doe, evaluation, audit : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
     outputs : OutputsSpec
     aliases : dict of str to str
@@ -158,11 +172,13 @@ class Scenario:
     reference: dict
     source: str | None = None
     aliases: dict[str, str] = field(default_factory=dict)
+    index: str = "xacai"
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
     evaluation: EvaluationSpec | None = None
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
+    audit: AuditSpec | None = None
 
     @property
     def vehicle(self) -> Vehicle:
@@ -298,8 +314,9 @@ def load_scenario(name_or_path: str | Path) -> Study:
     scenario = Scenario(
         name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
-        reference=ref, source=src, aliases=aliases, sizing=spec.sizing, mdao=spec.mdao, doe=spec.doe,
-        evaluation=spec.evaluation, outputs=spec.outputs)
+        reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
+        mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
+        audit=spec.audit)
     scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
@@ -342,9 +359,9 @@ def _check_mdao(scenario: Scenario) -> None:
             raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
                              source=src, field="mdao.case")
         return
-    if sizing.index != "xacai":
-        raise InputError("the MDAO loop sizes on the XACAI; sizing.index must be xacai",
-                         source=src, field="sizing.index")
+    if sizing.index not in ("xacai", "exact"):
+        raise InputError("the MDAO loop sizes on the XACAI or the exact index; sizing.index must be "
+                         f"xacai or exact, got {sizing.index}", source=src, field="sizing.index")
     if spec.alpha is None and (spec.case or 1) > len(sizing.cases):
         raise InputError(f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",
                          source=src, field="mdao.case")
