@@ -3,10 +3,10 @@
 Read from the source with ``ast`` (every ``import``, at module level or inside a
 function), so that a lazy import cannot hide a circle. The layers, bottom up:
 
-    io → model → controllability → sizing | allocation → mdao | plots → plugin | cli
+    io → model → controllability → sizing | allocation → mdao | plots | report → plugin | cli
 
 A module may import its own subpackage and any layer below its own; two
-subpackages of one layer (sizing and allocation, mdao and plots, plugin and cli)
+subpackages of one layer (sizing and allocation, mdao, plots and report, plugin and cli)
 do not import each other. The package's ``__init__`` is the public facade: it
 may import anything, and nothing inside the package imports it.
 """
@@ -22,7 +22,7 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 PACKAGE = SRC / "ftsizing"
 
 LAYERS = {"io": 0, "model": 1, "controllability": 2, "sizing": 3, "allocation": 3, "mdao": 4,
-          "plots": 4, "plugin": 5, "cli": 5}
+          "plots": 4, "report": 4, "plugin": 5, "cli": 5}
 #: The numeric parts know nothing of OpenMDAO or FAST-OAD (DESIGN.md, "Layout").
 NUMERIC = ("io", "model", "controllability", "sizing", "allocation")
 FRAMEWORKS = ("openmdao", "fastoad")

@@ -81,5 +81,9 @@ def _doe(args) -> int:
 
         (out / "figures").mkdir(exist_ok=True)
         pm.save(pm.doe_scatter(result), out / "figures", "doe_scatter")
-    print(f"written to {out}")
+    from ftsizing.cli.finish import finish_line, finish_run_directory
+
+    report = finish_run_directory(out, "doe", study, {"doe": total}, time.time() - total,
+                                  getattr(args, "argv", None))
+    print(finish_line(out, report))
     return 0

@@ -43,7 +43,7 @@ def evaluate_command(args) -> int:
     cfg = load_evaluation(args.scenario)
     check_out(args.out, args.force)  # refuse before the run, not after it
     check_new_files(args.json, args.csv, force=args.force)
-    t0 = time.perf_counter()
+    started, t0 = time.time(), time.perf_counter()
     table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
     elapsed = time.perf_counter() - t0
     summary = summarize(table)
@@ -70,6 +70,9 @@ def evaluate_command(args) -> int:
         save_evaluation_figures(table, cfg.vehicle, out / "figures", speeds=figs.speeds_m_s,
                                 hull_case=figs.hull_case, hull_H=H, formats=figs.formats,
                                 effort_cases=effort_cases)
-    print(f"wrote {out}/results.json, results.csv, summary.txt"
-          + ("" if args.no_figures else ", figures/"))
+    from ftsizing.cli.finish import finish_line, finish_run_directory
+
+    times = {"evaluation": elapsed, "total": time.perf_counter() - t0}
+    report = finish_run_directory(out, "evaluate", cfg, times, started, getattr(args, "argv", None))
+    print(finish_line(out, report))
     return 0

@@ -22,6 +22,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.run",
     "ftsizing.cli.doe",
     "ftsizing.cli.evaluate",
+    "ftsizing.cli.report",
 ]
 
 
@@ -43,6 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # recorded in run-info.json
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

@@ -158,7 +158,7 @@ def _print_summary(summary: dict, out: Path) -> None:
     ks = " ".join(f"{n}={k:.3f}" for n, k in m["K_max"].items() if k > 1 + 1e-6)
     print(f"  K_max: {ks}")
     t = summary["times_s"]
-    print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()) + f"; written to {out}")
+    print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
 
 
 def _yes(value) -> str:
@@ -171,8 +171,12 @@ def _run(args) -> int:
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("run")
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
-    t0 = time.perf_counter()
+    from ftsizing.cli.finish import finish_line, finish_run_directory
+
+    started, t0 = time.time(), time.perf_counter()
     summary = run_study(study, out, figures=not args.no_figures, force=args.force)
     summary["times_s"]["total"] = time.perf_counter() - t0
+    report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)
+    print(finish_line(out, report))
     return 0

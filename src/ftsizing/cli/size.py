@@ -14,6 +14,9 @@ given files, refusing to replace an existing file without ``--force``.
 
 from __future__ import annotations
 
+import time
+
+from ftsizing.cli.finish import finish_line, finish_run_directory
 from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
 __all__ = ["add_parser"]
@@ -45,7 +48,9 @@ def _size(args) -> int:
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     study.require("size")
+    started, t0 = time.time(), time.perf_counter()
     result = size(study, cases=args.case, progress=True, index=args.index)
+    times = {"sizing": time.perf_counter() - t0}
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
     result.kmax_table().to_csv(folder / "kmax.csv", force=force)
@@ -58,10 +63,14 @@ def _size(args) -> int:
     if not args.no_figures:
         from ftsizing.plots.sizing import save_all
 
+        t1 = time.perf_counter()
         save_all(result, folder / "figures")
+        times["figures"] = time.perf_counter() - t1
+    report = finish_run_directory(folder, "size", study, times, started,
+                                  getattr(args, "argv", None))
     print(f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
           f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
           f"({result.index.upper()})")
     print(result.format())
-    print(f"results in {folder}")
+    print(finish_line(folder, report))
     return 0

@@ -141,6 +141,12 @@ class SizingStudy:
     comparison: dict
     screened: list[dict]
     options: dict
+    labels: tuple[str, ...] = ()
+
+    @property
+    def effector_labels(self) -> tuple[str, ...]:
+        """Display labels of the effectors (the model's, e.g. ρ1, τp), else their names."""
+        return tuple(self.labels) if len(self.labels) == len(self.names) else tuple(self.names)
 
     @property
     def controllable(self) -> list[str]:
@@ -157,6 +163,7 @@ class SizingStudy:
     def to_dict(self) -> dict:
         return to_jsonable({
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
+            "effectors": list(self.names), "labels": list(self.effector_labels),
             "rho_ref": self.rho_ref, "options": self.options,
             "enumerated": len(self.screened), "controllable": len(self.controllable),
             "screened": self.screened, "cases": [c.to_dict() for c in self.cases],
@@ -329,7 +336,8 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
             per_index[ix].append(SizingCase(n, spec.cases[n - 1].alpha, spec.cases[n - 1].label, ix,
                                             refs[ix], res, km, drv))
     return SizingStudy(
-        scenario=study.name, vehicle=name, names=veh.names, rho_ref=refs[primary], index=primary,
+        scenario=study.name, vehicle=name, names=veh.names, labels=veh.labels, rho_ref=refs[primary],
+        index=primary,
         cases=per_index[primary], comparison={ix: per_index[ix] for ix in indices[1:]},
         screened=[{"failure": str(c), "controllable": a.controllable, "max_xacai": a.max_xacai,
                    "xacai": a.xacai, "rank_full": a.rank_full} for c, a in screened],

@@ -1,0 +1,25 @@
+"""The end of every command that writes a run directory: ``run-info.json``, ``report.html``, one line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ["finish_line", "finish_run_directory"]
+
+
+def finish_run_directory(folder, command: str, scenario, times_s: dict, started: float,
+                         argv: list[str] | None = None) -> Path:
+    """Write ``run-info.json`` (command, scenario, timings, versions) and ``report.html``.
+
+    Returns the report's path.
+    """
+    from ftsizing.report import write_report, write_run_info
+
+    write_run_info(folder, command=command, scenario=scenario, times_s=times_s,
+                   argv=["ftsizing", *argv] if argv is not None else None, started=started)
+    return write_report(folder)
+
+
+def finish_line(folder, report) -> str:
+    """The one line every command ends with: the folder and the report to open."""
+    return f"done: results in {folder}/ ; open {report} in a browser"
