@@ -226,7 +226,8 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
                 tds.append(f'<td data-v="{k if k is not None else -2}" style="{_k_colour(k, top)}">'
                            f"{_e(_num(k, '{:.4f}'))}</td>")
         heat.append(tds)
-    return (f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))} ({_e(case.get('label') or '')}), "
+    label = f" ({_e(case['label'])})" if case.get("label") else ""
+    return (f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))}{label}, "
             f"{_e(str(case.get('index', '')).upper())} ≥ {_num(case.get('required'), '{:.4f}')}</h3>{note}"
             + _table(["effector", "label", "K_max", "K_max − 1", "driving failure"], rows,
                      caption="K_max (eq 53: the largest sizing factor over the scenarios met)")
@@ -358,6 +359,8 @@ def _info_section(folder: Path, info: dict | None) -> str:
         argv = " ".join(info.get("argv") or [info.get("command", "")])
         parts.append(f"<p>command <code>{_e(argv)}</code>, "
                      f"started {_e(info.get('started_utc', '–'))}.</p>")
+    parts.append('<div class="row">')
+    if info:
         times = info.get("times_s") or {}
         if times:
             parts.append(_table(["step", "time (s)"],
@@ -369,9 +372,10 @@ def _info_section(folder: Path, info: dict | None) -> str:
         versions, label = collect_versions(), "versions (at report time: the directory has no run-info.json)"
     parts.append(_table(["package", "version"], [[_cell(k), _cell(v or "not installed")]
                                                  for k, v in versions.items()], caption=label))
+    parts.append("</div>")
     scen = (info or {}).get("scenario_text")
     if scen:
-        parts.append(f"<details open><summary>scenario {_e(info.get('scenario_name'))} "
+        parts.append(f"<details><summary>scenario {_e(info.get('scenario_name'))} "
                      f"({_e(info.get('scenario_source'))})</summary><pre>{_e(scen)}</pre></details>")
     parts.append("</section>")
     return "".join(parts)
@@ -389,7 +393,8 @@ td.ok{background:#d8f0d8}td.bad{background:#f6d2d2}td.na{background:#f2f2f2;colo
 td.failed{background:#555;color:#fff}td.flat{background:#e6e6e6}
 .reason{color:#7a1010}.warn{color:#9a2a00;font-weight:600}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.8em;color:#555}
-nav a{margin-right:1em}code,pre{background:#f6f6f6}
+nav a{margin-right:1em}.row{display:flex;gap:2em;flex-wrap:wrap;align-items:flex-start}
+code,pre{background:#f6f6f6}
 """
 
 _JS = """
@@ -409,6 +414,13 @@ for(var i=0;i<ths.length;i++){ths[i].addEventListener("click",function(){
  rows.sort(function(r,s){var c=cmp(key(r.cells[col]),key(s.cells[col]));return asc?c:-c;});
  for(var k=0;k<rows.length;k++)body.appendChild(rows[k]);});}
 document.body.setAttribute("data-ready","1");
+window.addEventListener("load",function(){
+ var imgs=document.images,ok=0,bad=0;
+ for(var i=0;i<imgs.length;i++){
+  if(imgs[i].complete&&imgs[i].naturalWidth>0){ok++;}
+  else{bad++;imgs[i].className+=" broken";console.error("figure does not decode: "+imgs[i].alt);}}
+ document.body.setAttribute("data-images-decoded",String(ok));
+ document.body.setAttribute("data-images-broken",String(bad));});
 })();
 """
 
