@@ -1,6 +1,7 @@
 """``ftsizing run``: the main job, its summary and its run directory."""
 
 import csv
+import html
 import json
 from pathlib import Path
 
@@ -72,6 +73,21 @@ def test_assessment_reproduces_tables_3_and_4(run):
               for a in summary["assessment"]}
     assert tables["paper_loss_of_effectiveness"] == HYBRID_TABLE3
     assert tables["paper_lock_in_place"] == HYBRID_TABLE4
+
+
+def test_report_shows_tables_3_and_4_and_links_n2(run):
+    _, out, _ = run
+    text = (out / "report.html").read_text(encoding="utf-8")
+    for scenario, table in (("paper_loss_of_effectiveness", HYBRID_TABLE3),
+                            ("paper_lock_in_place", HYBRID_TABLE4)):
+        section = text.split(f'id="assessment-{scenario}"', 1)[1].split("</section>", 1)[0]
+        for failures, ok in table.items():
+            verdict = "controllable" if ok else "uncontrollable"
+            assert (f'data-verdict="{verdict}" data-vehicle="hybrid_fw_vtol" '
+                    f'data-failures="{html.escape(failures)}"') in section, (scenario, failures)
+    assert 'href="n2.html"' in text and "MDAO loop" in text and "K_max converged" in text
+    info = json.loads((out / "run-info.json").read_text())
+    assert info["command"] == "run" and set(info["times_s"]) >= {"assessment", "sizing", "mdao", "total"}
 
 
 def test_run_never_writes_into_a_used_directory(run, capsys):

@@ -26,6 +26,10 @@ def test_size_writes_tables_json_and_figures(tmp_path, capsys):
     for name in ("kmax", "acai_vs_xacai_case1", "heatmap_case1"):
         for ext in ("png", "svg"):
             assert (out / "figures" / f"{name}.{ext}").stat().st_size > 1000
+    assert f"results in {out}/" in text and "report.html" in text
+    report = (out / "report.html").read_text(encoding="utf-8")
+    assert "Sizing: paper_sizing" in report and "rho1:lock@-25deg, tau2:loss" in report
+    assert report.count("<img ") == 3 and "✕ failed" in report  # figures inlined, failed effectors marked
 
 
 def test_rerun_never_overwrites_without_force(tmp_path, capsys):

@@ -66,6 +66,8 @@ def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     assert (out / "doe.csv").read_text().startswith("index,")
     assert (out / "figures" / "doe_scatter.png").stat().st_size > 0
     assert (out / "figures" / "doe_scatter.svg").exists()
+    report = (out / "report.html").read_text(encoding="utf-8")
+    assert "DOE: doe_small" in report and report.count("<tr>") >= 1 + 4 and "<img " in report
     # a second run never writes into the first one's folder
     assert main(["doe", str(SMALL), "--out", str(out)]) == 2
     assert "not empty" in capsys.readouterr().err

@@ -216,6 +216,12 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     assert pngs == ["afms_fault.png", "afms_nominal.png", "coverage_exact.png",
                     "coverage_paper.png", "effort.png", "time_per_solve.png"]
     assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
+    report = (out / "report.html").read_text(encoding="utf-8")
+    assert "Allocation coverage: mini" in report and report.count("<img ") == len(pngs)
+    for case in ("nominal", "n1+aL"):
+        for axes in ("longitudinal", "lateral"):
+            assert f"<caption>{case}, {axes}</caption>" in report
+    assert f"results in {out}/" in text
     # never over user files silently
     with pytest.raises(InputError, match="is not empty"):
         _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures"])
