@@ -146,7 +146,10 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
     files = [Path(f"{path}_{r}") for r in range(ranks)] if parallel and comm_size > 1 else [path]
     rows = read_cases(files, spec, ranks=ranks, meta=Path(f"{path}_meta") if len(files) > 1 else None)
     table = ResultTable(rows, {"scenario": su.study.name, "generator": spec.generator,
-                               "cases": len(rows), "ranks": ranks}, _columns(spec, rows))
+                               "cases": len(rows), "ranks": ranks,
+                               # the order of every per-effector array (K_max) in the rows
+                               "effectors": list(su.vehicle.names),
+                               "effector_labels": list(su.vehicle.labels)}, _columns(spec, rows))
     return DoeResult(spec, table, files, ranks, elapsed)
 
 

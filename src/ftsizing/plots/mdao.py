@@ -22,16 +22,21 @@ def convergence(result):
     """NonlinearBlockGS residual norm and MTOW per Gauss-Seidel pass."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
     it = np.arange(1, len(result.residuals) + 1)
-    ax1.semilogy(it, result.residuals, "o-")
-    ax1.axhline(result.solver.get("atol", np.nan), color="0.4", ls="--", lw=0.8, label="atol")
-    ax1.set_xlabel("iteration")
-    ax1.set_ylabel("residual norm (change of the loop's outputs)")
-    ax1.legend(fontsize="small")
+    ax1.semilogy(it, result.residuals, "o-", label="residual")
+    atol = result.solver.get("atol")
+    if atol is not None:
+        ax1.axhline(atol, color="0.4", ls="--", lw=0.8, label=f"atol = {atol:g}")
+    ax1.set_xlabel("NonlinearBlockGS iteration")
+    ax1.set_ylabel("residual norm (mixed units)")
+    ax1.set_title("change of the loop's outputs per pass", fontsize=9)
+    ax1.legend(fontsize="small", loc="upper right")
     ax1.grid(alpha=0.3, which="both")
     mtow = [h["MTOW"] for h in result.history]
     ax2.plot(np.arange(1, len(mtow) + 1), mtow, "s-", color="C1")
-    ax2.set_xlabel("iteration")
-    ax2.set_ylabel("MTOW [kg]")
+    ax2.set_xlabel("NonlinearBlockGS iteration")
+    ax2.set_ylabel("MTOW (kg)")
+    ax2.set_title(f"MTOW: {mtow[0]:.4f} → {mtow[-1]:.4f} kg" if mtow else "MTOW", fontsize=9)
+    ax2.ticklabel_format(axis="y", useOffset=False)
     ax2.grid(alpha=0.3)
     fig.suptitle(f"{result.setup.study.name}: fault-tolerant sizing loop "
                  f"({result.iterations} iterations)")
@@ -40,43 +45,69 @@ def convergence(result):
 
 def kmax_passes(result):
     """K_max per effector: first pass (initial MTOW) against the converged design."""
+    from ftsizing.plots.sizing import _bars
+
     names = list(result.setup.vehicle.names)
-    first = np.array([result.first_pass["K_max"][n] for n in names])
-    last = np.array([result.K_max[n] for n in names])
-    x = np.arange(len(names))
-    fig, ax = plt.subplots(figsize=(8, 3.8), layout="constrained")
+    values = np.array([[np.nan if d.get(n) is None else d[n] for n in names]
+                       for d in (result.first_pass["K_max"], result.K_max)], dtype=float)
+    fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     m1 = result.first_pass["MTOW"]
-    ax.bar(x - 0.2, first - 1.0, 0.4, bottom=1.0, label=f"single pass (MTOW {m1:.3f} kg)")
-    ax.bar(x + 0.2, last - 1.0, 0.4, bottom=1.0, label=f"converged (MTOW {result.MTOW:.3f} kg)")
-    ax.axhline(1.0, color="0.3", lw=0.8)
-    ax.set_xticks(x, result.setup.vehicle.labels)
-    ax.set_ylabel("$K_{max}$ (eq 53), on each\ndesign's initial sizing")
-    ax.set_ylim(0.95, max(1.05, float(max(first.max(), last.max())) * 1.05))
-    ax.legend(fontsize="small")
-    ax.grid(axis="y", alpha=0.3)
-    ax.set_title(f"{result.setup.study.name}: maximum sizing factors, α = {result.setup.alpha:g}")
+    _bars(ax, values, list(result.setup.vehicle.labels),
+          [f"single pass\n(MTOW {m1:.3f} kg)", f"converged\n(MTOW {result.MTOW:.3f} kg)"],
+          title=f"{result.setup.study.name}: maximum sizing factors, α = {result.setup.alpha:g}, "
+                "each on its design's initial sizing")
     return fig
+
+
+#: Units of the DOE responses the loop publishes (FAST-OAD names); others are written as given.
+_UNITS = {"data:weight:aircraft:MTOW": "kg", "data:sizing:K_max": "–"}
+
+
+def _axis_name(name: str, units: str | None) -> str:
+    return f"{name.split(':')[-1] if name.count(':') > 1 else name} ({units or '–'})"
 
 
 def doe_scatter(result):
-    """Every (scalar) response against every design variable, one panel each."""
+    """Every (scalar) response against every design variable, one panel each.
+
+    A response that is the maximum over effectors (``max data:sizing:K_max``) labels each
+    point with the effector that sets it, when the row holds the per-effector array.
+    """
     rows = result.cases.rows
-    dvs = [v.name for v in result.spec.design_variables]
+    spec = result.spec
+    dvs = [v.name for v in spec.design_variables]
+    dv_units = {v.name: getattr(v, "units", None) for v in spec.design_variables}
     resp = [k for k in (rows[0] if rows else {}) if k not in dvs and k != "index"
             and not isinstance(rows[0][k], list)]
-    fig, axes = plt.subplots(len(resp), len(dvs), figsize=(3.2 * len(dvs), 2.8 * len(resp)),
+    labels = list(result.cases.meta.get("effector_labels") or [])
+    fig, axes = plt.subplots(max(len(resp), 1), max(len(dvs), 1),
+                             figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)),
                              layout="constrained", squeeze=False)
     for i, r in enumerate(resp):
+        base = r.removeprefix("max ")
         for j, d in enumerate(dvs):
             ax = axes[i, j]
             ax.scatter([row[d] for row in rows], [row[r] for row in rows], s=18)
-            ax.set_xlabel(d.split(":", 2)[-1], fontsize="small")
-            if j == 0:
-                label = r.split(":")[-1]
-                ax.set_ylabel(f"max {label}" if r.startswith("max ") else label, fontsize="small")
+            if r.startswith("max ") and labels:
+                for row in rows:
+                    arr = row.get(base)
+                    if isinstance(arr, list) and len(arr) == len(labels):
+                        ax.annotate(labels[int(np.argmax(arr))], (row[d], row[r]), fontsize=6,
+                                    xytext=(3, 3), textcoords="offset points")
+            ax.set_xlabel(_axis_name(d, dv_units.get(d)), fontsize="small")
+            unit = _UNITS.get(base)
+            what = _axis_name(base, unit)
+            ax.set_ylabel(f"largest {what} over effectors" if r.startswith("max ") else what,
+                          fontsize="small")
+            ax.ticklabel_format(axis="y", useOffset=False)
             ax.grid(alpha=0.3)
-    fig.suptitle(f"DOE ({result.spec.generator}, {len(rows)} cases)")
+    fig.suptitle(f"{spec_name(result)}: DOE ({spec.generator}, {len(rows)} cases)")
     return fig
+
+
+def spec_name(result) -> str:
+    """The DOE's scenario name (from its table's header)."""
+    return str(result.cases.meta.get("scenario", "DOE"))
 
 
 def save(fig, folder, stem: str, *, formats=("png", "svg")) -> list[Path]:

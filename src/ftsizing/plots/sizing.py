@@ -15,70 +15,133 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["acai_vs_xacai", "kmax_bars", "save_all", "scenario_heatmap"]
+__all__ = ["acai_vs_xacai", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
 
 
 def _labels(study):
-    return list(study.names)
+    """One label scheme everywhere: the model's effector labels (ρ1, τp), as in the MDAO figures."""
+    labels = getattr(study, "effector_labels", None)
+    return list(labels) if labels else list(study.names)
+
+
+def k_text(k) -> str:
+    """K with enough digits to tell 1.0001 from 1 (and exactly 1 as ``1``)."""
+    if k is None or not np.isfinite(k):
+        return "n/a"
+    d = abs(k - 1.0)
+    if d < 1e-6:  # not resized (the solver's noise)
+        return "1"
+    return f"{k:.7f}" if d < 1e-4 else (f"{k:.5f}" if d < 1e-2 else f"{k:.3f}")
 
 
 def _kmax_matrix(cases, names):
-    return np.array([[np.nan if c.kmax[n] is None else c.kmax[n] for n in names] for c in cases])
+    return np.array([[np.nan if c.kmax[n] is None else c.kmax[n] for n in names] for c in cases],
+                    dtype=float).reshape(len(cases), len(names))
 
 
-def _bars(ax, values, names, series, *, title):
-    """Grouped bars: one group per effector, one bar per series (row of ``values``)."""
-    x = np.arange(len(names))
+def _bars(ax, values, labels, series, *, title, note: str = ""):
+    """Grouped bars from K = 0: one group per effector, one bar per series (row of ``values``).
+
+    Every bar carries its value; an effector without K_max (no scenario met the requirement)
+    gets a hatched placeholder marked n/a. A panel with no value at all says why it is empty.
+    """
+    x = np.arange(len(labels))
     width = 0.8 / max(len(series), 1)
+    finite = np.isfinite(values)
+    top = float(np.nanmax(values)) if finite.any() else 1.0
     for j, label in enumerate(series):
-        ax.bar(x + (j - (len(series) - 1) / 2) * width, values[j] - 1.0, width, bottom=1.0, label=label)
-    ax.axhline(1.0, color="0.3", lw=0.8)
-    ax.set_xticks(x, names)
-    ax.set_ylabel("maximum sizing factor $K_{max}$")
-    ax.set_title(title)
-    ax.legend(fontsize="small")
+        xs = x + (j - (len(series) - 1) / 2) * width
+        v = values[j]
+        ax.bar(xs, np.where(np.isfinite(v), v, 0.0), width, label=label, color=f"C{j}")
+        for k, xx in zip(v, xs):
+            if np.isfinite(k):
+                ax.text(xx, k + 0.01 * top, k_text(k), rotation=90, ha="center", va="bottom", fontsize=6)
+            else:
+                ax.bar(xx, 1.0, width, color="none", edgecolor="0.5", hatch="//", lw=0.5)
+                ax.text(xx, 1.02, "n/a", rotation=90, ha="center", va="bottom", fontsize=6, color="0.3")
+    ax.axhline(1.0, color="0.3", lw=0.8, ls="--")
+    ax.set_xticks(x, labels)
+    ax.set_xlabel("effector")
+    ax.set_ylabel("maximum sizing factor $K_{max}$ (–)")
+    ax.set_title(title, fontsize=10)
+    ax.set_ylim(0.0, max(1.2, top * 1.22))
     ax.grid(axis="y", alpha=0.3)
-    top = np.nanmax(values) if np.isfinite(values).any() else 1.0
-    ax.set_ylim(0.95, max(1.05, top * 1.05))
+    if not finite.any():
+        ax.text(0.5, 0.6, note or "no failure scenario met the requirement:\nK_max is undefined",
+                transform=ax.transAxes, ha="center", va="center", fontsize=10, color="tab:red")
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+              title="K = 1: not resized\nn/a: no scenario met", title_fontsize="x-small")
 
 
 def kmax_bars(study):
     """Fig. 4 kind: K_max per effector for every requirement case of the primary index."""
-    names = _labels(study)
+    names = list(study.names)
     cases = study.cases
-    fig, ax = plt.subplots(figsize=(8, 4), layout="constrained")
+    fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     series = [f"case {c.number}: α = {c.alpha:g}" for c in cases]
-    _bars(ax, _kmax_matrix(cases, names), names, series,
+    _bars(ax, _kmax_matrix(cases, names), _labels(study), series,
           title=f"{study.scenario}: maximum sizing factors ({study.index.upper()})")
     return fig
 
 
 def acai_vs_xacai(study, number: int = 1):
     """Fig. 5 kind: K_max per effector with each index (XACAI, ACAI) for case ``number``."""
-    names = _labels(study)
+    names = list(study.names)
     pairs = [(study.index, study.case(number))]
     pairs += [(ix, study.case(number, ix)) for ix in study.comparison]
-    fig, ax = plt.subplots(figsize=(8, 4), layout="constrained")
+    fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     alpha = pairs[0][1].alpha
-    _bars(ax, _kmax_matrix([c for _, c in pairs], names), names, [ix.upper() for ix, _ in pairs],
+    _bars(ax, _kmax_matrix([c for _, c in pairs], names), _labels(study), [ix.upper() for ix, _ in pairs],
           title=f"{study.scenario}: K_max, case {number} (α = {alpha:g}), by authority index")
     return fig
 
 
+#: K − 1 below this is "not resized" (white) in the heat map; its colours run on log(K − 1).
+_RESIZED = 1e-6
+
+
 def scenario_heatmap(study, number: int = 1, index: str | None = None):
-    """Sizing factor of every effector (columns) in every scenario (rows) for one case."""
+    """Sizing factor of every effector (columns) in every scenario (rows) for one case.
+
+    Each cell prints K; the colour is log10(K − 1), so 1.0001, 1.01 and 1.1 differ (white:
+    not resized). The scenario's failed effectors are grey and marked ✕.
+    """
+    from matplotlib.colors import LogNorm
+
     case = study.case(number, index)
-    names = _labels(study)
-    K = np.array([r.K for r in case.results]) if case.results else np.full((0, len(names)), np.nan)
+    names, labels = list(study.names), _labels(study)
+    K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
     rows = [str(r.failure) + ("" if r.ok else f" [{r.status}]") for r in case.results]
-    fig, ax = plt.subplots(figsize=(7, 1.5 + 0.22 * max(len(rows), 1)), layout="constrained")
-    im = ax.imshow(K, aspect="auto", cmap="viridis", vmin=1.0,
-                   vmax=max(1.0 + 1e-6, float(np.nanmax(K))) if np.isfinite(K).any() else 2.0)
-    ax.set_xticks(np.arange(len(names)), names)
+    failed = np.array([[n in {f.strip().split(":")[0] for f in str(r.failure).split(",")} for n in names]
+                       for r in case.results], dtype=bool).reshape(K.shape)
+    fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
+    excess = np.where(failed | ~np.isfinite(K), np.nan, K - 1.0)
+    shown = np.where(excess > _RESIZED, excess, np.nan)
+    hi = float(np.nanmax(shown)) if np.isfinite(shown).any() else 1e-3
+    lo = min(float(np.nanmin(shown)) if np.isfinite(shown).any() else 1e-4, hi / 10)
+    cmap = plt.get_cmap("YlOrRd").copy()
+    cmap.set_bad("white")
+    im = ax.imshow(np.ma.masked_invalid(shown), aspect="auto", cmap=cmap,
+                   norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
+    for (i, j), k in np.ndenumerate(K):
+        if failed[i, j]:
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2))
+            ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3)
+        else:
+            dark = np.isfinite(shown[i, j]) and shown[i, j] > np.sqrt(lo * hi) * 3
+            ax.text(j, i, k_text(k), ha="center", va="center", fontsize=5.5,
+                    color="white" if dark else "black", zorder=3)
+    ax.set_xticks(np.arange(len(names)), labels)
     ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
+    ax.set_xlabel("effector")
+    ax.set_ylabel("failure scenario")
+    if not rows:
+        ax.text(0.5, 0.5, "no controllable failure scenario to size", transform=ax.transAxes,
+                ha="center", va="center", color="tab:red")
     ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
-                 f"(α = {case.alpha:g}, {case.index.upper()})", fontsize=9)
-    fig.colorbar(im, ax=ax, label="K")
+                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, white: K = 1", fontsize=9)
+    cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
+    cb.ax.tick_params(labelsize=7)
     return fig
 
 
