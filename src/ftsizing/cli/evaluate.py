@@ -66,7 +66,7 @@ def evaluate_command(args) -> int:
 
         figs = cfg.settings.figures
         H = dict(cfg.cases).get(figs.hull_case) if figs.hull_case else None  # checked on load
-        effort_cases = ["nominal", figs.effort_case] if figs.effort_case else None
+        effort_cases = None  # every case of the table (nominal and each fault set)
         save_evaluation_figures(table, cfg.vehicle, out / "figures", speeds=figs.speeds_m_s,
                                 hull_case=figs.hull_case, hull_H=H, formats=figs.formats,
                                 effort_cases=effort_cases)

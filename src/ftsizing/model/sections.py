@@ -205,6 +205,7 @@ class _Timing(StrictModel):
 class _Figures(StrictModel):
     speeds_m_s: list[float] = []
     hull_case: str | None = None
+    # accepted for older scenarios; effort.png now shows every case of the table
     effort_case: str | None = None
     formats: list[Literal["png", "svg"]] = ["png", "svg"]
 

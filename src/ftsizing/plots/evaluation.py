@@ -40,11 +40,47 @@ def _faces(Z) -> list[np.ndarray]:
     return []
 
 
+#: Units of the six force and moment axes.
+_UNIT = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
+
+
+def _data_axes(table, axes=None) -> tuple:
+    """The axis sets the table holds, in its order (``axes`` restricts them)."""
+    present = list(dict.fromkeys(r["axes"] for r in table.rows))
+    return tuple(a for a in (axes or present) if a in present) or tuple(present)
+
+
+def _cases(table) -> list[str]:
+    present = list(dict.fromkeys(r["case"] for r in table.rows))
+    listed = [c for c in (table.meta.get("cases") or []) if c in present]
+    return listed + [c for c in present if c not in listed] or ["nominal"]
+
+
+def _legend_outside(fig, axes_list) -> None:
+    """One legend for the figure, right of the panels (never on the data); none if nothing is labelled."""
+    handles, labels = [], []
+    for ax in axes_list:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    if handles:
+        fig.legend(handles, labels, loc="outside right upper", fontsize=7)
+
+
 def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
-               axes=("longitudinal", "lateral")) -> Figure:
+               axes=("longitudinal", "lateral")) -> Figure | None:
     """Nominal Φ (grey) and, with ``H_fault`` (remaining effectiveness per effector), the
-    faulted Φ (red), per axis set (rows) and speed (columns): Figs 3-4 of the paper."""
-    fig = Figure(figsize=(4.2 * len(speeds), 4.0 * len(axes)), layout="constrained")
+    faulted Φ (red), per axis set (rows) and speed (columns): Figs 3-4 of the paper.
+
+    Only three-axis sets can be drawn (``full`` is six-dimensional): None when none is left.
+    Forces are in kN and moments in kN·m when they exceed 5000 N (N·m), so that the
+    tick labels stay short.
+    """
+    axes = [a for a in axes if a in _AXES_LABELS]
+    if not axes or not speeds:
+        return None
+    fig = Figure(figsize=(4.6 * len(speeds), 4.3 * len(axes)), layout="constrained")
     for i, ax_set in enumerate(axes):
         for j, s in enumerate(speeds):
             ax = fig.add_subplot(len(axes), len(speeds), i * len(speeds) + j + 1, projection="3d")
@@ -53,13 +89,15 @@ def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
             sets = [(afms(B6, lo, hi, ax_set), "0.6", 0.25, "nominal")]
             if H_fault is not None:
                 sets.append((afms(B6 * H_fault, lo, hi, ax_set), "tab:red", 0.55, fault_label))
+            big = max(float(np.abs(Z.vertices).max()) for Z, *_ in sets) > 5000
+            scale = 1e-3 if big else 1.0
             pts = []
             for Z, color, alpha, _ in sets:
-                faces = _faces(Z)
+                faces = [f * scale for f in _faces(Z)]
                 if faces:
                     ax.add_collection3d(Poly3DCollection(faces, facecolor=color, alpha=alpha,
                                                          edgecolor="k", linewidth=0.1))
-                    pts.append(Z.vertices)
+                    pts.append(Z.vertices * scale)
             if pts:
                 P = np.vstack(pts)
                 for setter, k in ((ax.set_xlim, 0), (ax.set_ylim, 1), (ax.set_zlim, 2)):
@@ -67,9 +105,11 @@ def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
                     pad = 0.05 * max(hi_k - lo_k, 1e-9)
                     setter(lo_k - pad, hi_k + pad)
             names = _AXES_LABELS[ax_set]
-            ax.set_xlabel(f"Δ{names[0]}")
-            ax.set_ylabel(f"Δ{names[1]}")
-            ax.set_zlabel(f"Δ{names[2]}")
+            prefix = "k" if big else ""
+            for setter, n in zip((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel), names):
+                setter(f"Δ{n} ({prefix}{_UNIT[n]})", labelpad=8, fontsize=8)
+            ax.tick_params(labelsize=7, pad=1)
+            ax.set_box_aspect(None, zoom=0.82)  # room for the z label inside the panel
             flat = " (flat)" if sets[0][0].dim < 3 else ""
             ax.set_title(f"{ax_set}, V = {s:.1f} m/s{flat}", fontsize=9)
     if H_fault is not None:
@@ -92,42 +132,63 @@ def _label(name: str) -> str:
     return ALLOCATORS[name].label if name in ALLOCATORS else name
 
 
-def coverage_vs_speed(table, *, method: str = "paper", case: str = "nominal",
-                      axes=("longitudinal", "lateral")) -> Figure:
-    """Coverage vol(Π)/vol(Φ) in % against airspeed, per allocator (the paper's Fig. 5)."""
-    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
-    for i, ax_set in enumerate(axes):
-        ax = fig.add_subplot(1, len(axes), i + 1)
-        flat = []
-        for name in _names(table):
-            rs = _rows(table, case, ax_set, name)
-            if not rs:
-                continue
-            color, marker = _STYLE.get(name, (None, "."))
-            y = [np.nan if r.get(f"coverage_{method}") is None else 100 * r[f"coverage_{method}"]
-                 for r in rs]
-            ax.plot([r["speed_m_s"] for r in rs], y, marker=marker, ms=3.5, color=color,
-                    label=_label(name))
-            flat = [r["speed_m_s"] for r in rs if r.get("degenerate")]
-        if flat:
-            ax.axvspan(min(flat), max(flat), color="0.92", zorder=0, label="Φ flat (area ratio)")
-        ax.set_xlabel("airspeed V (m/s)")
-        ax.set_ylabel("vol(Π) / vol(Φ) (%)")
-        ax.set_ylim(-3, 103)
-        ax.set_title(f"{ax_set} ({method} method, {case})")
-        ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="lower right")
+def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) -> Figure:
+    """Coverage vol(Π)/vol(Φ) in % against airspeed, per allocator (the paper's Fig. 5).
+
+    One row of panels per case (nominal and every fault set of the table), one column per
+    axis set the table holds. Allocators that coincide (several at 100 %) are told apart by
+    their markers, drawn a little apart along the speed axis, and a note in the panel.
+    """
+    cases = list(cases or _cases(table))
+    axes = _data_axes(table, axes)
+    names = _names(table)
+    fig = Figure(figsize=(5.6 * len(axes) + 2.2, 3.4 * len(cases)), layout="constrained")
+    panels = []
+    speeds = sorted({r["speed_m_s"] for r in table.rows})
+    step = 0.006 * (max(speeds) - min(speeds)) if len(speeds) > 1 else 0.0
+    for i, case in enumerate(cases):
+        for j, ax_set in enumerate(axes):
+            ax = fig.add_subplot(len(cases), len(axes), i * len(axes) + j + 1)
+            panels.append(ax)
+            flat, curves = [], {}
+            for k, name in enumerate(names):
+                rs = _rows(table, case, ax_set, name)
+                if not rs:
+                    continue
+                color, marker = _STYLE.get(name, (None, "."))
+                y = np.array([np.nan if r.get(f"coverage_{method}") is None else 100 * r[f"coverage_{method}"]
+                              for r in rs], dtype=float)
+                x = np.array([r["speed_m_s"] for r in rs]) + (k - (len(names) - 1) / 2) * step
+                ax.plot(x, y, marker=marker, ms=4, mfc="none" if k % 2 else color, color=color,
+                        lw=1.0, alpha=0.9, label=_label(name))
+                curves[name] = y
+                flat += [r["speed_m_s"] for r in rs if r.get("degenerate")]
+            if flat:
+                ax.axvspan(min(flat), max(flat), color="0.92", zorder=0, label="Φ flat (area ratio)")
+            full = [n for n, y in curves.items() if np.isfinite(y).any() and np.nanmin(y) > 99.9]
+            if len(full) > 1:
+                ax.text(0.02, 0.04, f"{len(full)} allocators at 100 % throughout\n(lines coincide; "
+                        "markers offset)", transform=ax.transAxes, fontsize=6.5, color="0.25")
+            ax.set_xlabel("airspeed V (m/s)")
+            ax.set_ylabel("vol(Π) / vol(Φ) (%)")
+            ax.set_ylim(-3, 105)
+            ax.set_title(f"{ax_set}, {case} ({method} method)", fontsize=9)
+            ax.grid(alpha=0.3)
+    _legend_outside(fig, panels)
     return fig
 
 
-def effort_bars(table, *, cases=None, axes=("longitudinal", "lateral")) -> Figure:
+def effort_bars(table, *, cases=None, axes=None) -> Figure:
     """Mean normalised control effort over the envelope per allocator and case (Fig. 6 kind)."""
-    cases = cases or list(table.meta.get("cases") or ["nominal"])
+    cases = list(cases or _cases(table))
+    axes = _data_axes(table, axes)
     names = _names(table)
-    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
+    fig = Figure(figsize=(5.6 * len(axes) + 1.8, 4.4), layout="constrained")
     width = 0.8 / max(len(cases), 1)
+    panels = []
     for i, ax_set in enumerate(axes):
         ax = fig.add_subplot(1, len(axes), i + 1)
+        panels.append(ax)
         for k, case in enumerate(cases):
             vals = []
             for name in names:
@@ -138,20 +199,23 @@ def effort_bars(table, *, cases=None, axes=("longitudinal", "lateral")) -> Figur
                    label=case)
         ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right",
                       fontsize=8)
+        ax.set_xlabel("allocator")
         ax.set_ylabel("mean |Δu| / range (%)")
         ax.set_title(f"{ax_set}: effort, mean over speeds and the commands each reproduces",
                      fontsize=9)
         ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8)
+    _legend_outside(fig, panels)
     return fig
 
 
-def time_per_solve(table, *, case: str = "nominal", axes=("longitudinal", "lateral"),
-                   key: str = "time_median_s") -> Figure:
+def time_per_solve(table, *, case: str = "nominal", axes=None, key: str = "time_median_s") -> Figure:
     """Time per solve (median of single calls) against airspeed, per allocator (Fig. 7 kind)."""
-    fig = Figure(figsize=(6.0 * len(axes), 4.2), layout="constrained")
+    axes = _data_axes(table, axes)
+    fig = Figure(figsize=(5.6 * len(axes) + 2.2, 4.2), layout="constrained")
+    panels = []
     for i, ax_set in enumerate(axes):
         ax = fig.add_subplot(1, len(axes), i + 1)
+        panels.append(ax)
         for name in _names(table):
             rs = _rows(table, case, ax_set, name)
             if rs and rs[0].get(key) is not None:
@@ -162,17 +226,22 @@ def time_per_solve(table, *, case: str = "nominal", axes=("longitudinal", "later
         ax.set_ylabel("time per solve (s)")
         ax.set_title(f"{ax_set} ({case})")
         ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
+    _legend_outside(fig, panels)
     return fig
 
 
 def save_evaluation_figures(table, vehicle, out_dir, *, speeds=(), hull_case=None, hull_H=None,
                             formats=("png", "svg"), effort_cases=None) -> list[Path]:
-    """Write the evaluation figures into ``out_dir`` (created); returns the paths written."""
+    """Write the evaluation figures into ``out_dir`` (created); returns the paths written.
+
+    Panels follow the table: its axis sets (a ``full`` set has no 3-D hull to draw) and
+    its cases. ``effort_cases`` restricts the effort bars (default: every case).
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    figs = {"afms_nominal": afms_hulls(vehicle, speeds) if speeds else None,
-            "afms_fault": afms_hulls(vehicle, speeds, hull_H, fault_label=hull_case or "fault")
+    axes = _data_axes(table)
+    figs = {"afms_nominal": afms_hulls(vehicle, speeds, axes=axes) if speeds else None,
+            "afms_fault": afms_hulls(vehicle, speeds, hull_H, fault_label=hull_case or "fault", axes=axes)
             if speeds and hull_H is not None else None,
             **{f"coverage_{m}": coverage_vs_speed(table, method=m) for m in ("paper", "exact")
                if any(f"coverage_{m}" in r for r in table.rows)},

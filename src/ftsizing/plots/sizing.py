@@ -68,7 +68,8 @@ def _bars(ax, values, labels, series, *, title, note: str = ""):
     ax.grid(axis="y", alpha=0.3)
     if not finite.any():
         ax.text(0.5, 0.6, note or "no failure scenario met the requirement:\nK_max is undefined",
-                transform=ax.transAxes, ha="center", va="center", fontsize=10, color="tab:red")
+                transform=ax.transAxes, ha="center", va="center", fontsize=10, color="tab:red",
+                bbox={"facecolor": "white", "edgecolor": "tab:red", "boxstyle": "round"})
     ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
               title="K = 1: not resized\nn/a: no scenario met", title_fontsize="x-small")
 
@@ -119,8 +120,7 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     shown = np.where(excess > _RESIZED, excess, np.nan)
     hi = float(np.nanmax(shown)) if np.isfinite(shown).any() else 1e-3
     lo = min(float(np.nanmin(shown)) if np.isfinite(shown).any() else 1e-4, hi / 10)
-    cmap = plt.get_cmap("YlOrRd").copy()
-    cmap.set_bad("white")
+    cmap = plt.get_cmap("YlOrRd").with_extremes(bad="white")
     im = ax.imshow(np.ma.masked_invalid(shown), aspect="auto", cmap=cmap,
                    norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
     for (i, j), k in np.ndenumerate(K):

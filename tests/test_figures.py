@@ -1,0 +1,142 @@
+"""Every figure a command writes: axis labels, units where the axis has one, no empty panel.
+
+The figures are caught as the commands save them (``Figure.savefig`` is wrapped), so
+the test sees exactly what ``run``, ``size``, ``doe`` and ``evaluate`` write.
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from pathlib import Path
+
+import pytest
+from matplotlib.figure import Figure
+
+from conftest import scenario_with
+from ftsizing.cli import main
+
+SMALL = Path(__file__).parent / "data" / "doe_small.yaml"
+
+#: A unit in parentheses: (m/s), (kg), (%), (kN·m), (–) for a ratio.
+UNIT = re.compile(r"\([^()]+\)")
+#: Counts need no unit.
+COUNTS = ("iteration",)
+
+MINI = """
+name: mini
+vehicle: nasa_lpc
+failures:
+  - {case: "n1:loss, aileron_left:loss", label: "n1+aL"}
+evaluation:
+  speeds_m_s: [0.0, 30.8667, 60.0]
+  axes: AXES
+  allocators: [pseudoinverse, direct_allocation, redistributed_pseudoinverse]
+  coverage: {candidates: 200, directions: 40, bisection_steps: 5}
+  effort: {samples: 30}
+  timing: {solves: 2}
+  figures: {speeds_m_s: [0.0, 60.0], hull_case: n1+aL, formats: [png]}
+"""
+
+
+@pytest.fixture
+def saved(monkeypatch):
+    """(path, figure) of every figure saved while the test runs."""
+    out = []
+    original = Figure.savefig
+
+    def record(self, fname, *args, **kwargs):
+        result = original(self, fname, *args, **kwargs)  # draws: tick labels are final after this
+        out.append((str(fname), self))
+        return result
+
+    monkeypatch.setattr(Figure, "savefig", record)
+    return out
+
+
+def _numeric(ticks) -> bool:
+    texts = [t.get_text().replace("−", "-").replace("$", "").replace("\\mathdefault", "")
+             .strip("{}") for t in ticks]
+    texts = [t for t in texts if t]
+    return bool(texts) and all(re.fullmatch(r"[-+0-9.,eE^{}×\s]*", t) for t in texts)
+
+
+def _problems(path: str, fig: Figure) -> list[str]:
+    bad = []
+    for k, ax in enumerate(fig.axes):
+        where = f"{path} panel {k} ({ax.get_title() or 'untitled'})"
+        if not ax.get_visible():
+            continue
+        colorbar = getattr(ax, "_colorbar", None) is not None
+        drawn = ax.lines or ax.patches or ax.collections or ax.images or ax.texts
+        if not colorbar and not drawn:
+            bad.append(f"{where}: empty panel")
+        axes = [("x", ax.get_xlabel(), ax.get_xticklabels()), ("y", ax.get_ylabel(), ax.get_yticklabels())]
+        if hasattr(ax, "get_zlabel"):
+            axes.append(("z", ax.get_zlabel(), ax.get_zticklabels()))
+        if colorbar:  # only the long axis carries a label
+            axes = [a for a in axes if a[1]] or axes[1:2]
+        for name, label, ticks in axes:
+            if not label.strip():
+                bad.append(f"{where}: no {name} label")
+            elif _numeric(ticks) and not UNIT.search(label) and not any(c in label for c in COUNTS):
+                bad.append(f"{where}: {name} label {label!r} has no unit")
+    return bad
+
+
+def _check(saved, expected_min: int) -> None:
+    pngs = [(p, f) for p, f in saved if p.endswith(".png")]
+    assert len(pngs) >= expected_min, [p for p, _ in pngs]
+    problems = [msg for p, f in pngs for msg in _problems(p, f)]
+    assert not problems, "\n".join(problems)
+
+
+def test_size_figures(saved, tmp_path):
+    assert main(["size", "paper_sizing", "--case", "4", "--out", str(tmp_path / "r")]) == 0
+    _check(saved, 3)  # kmax, acai_vs_xacai_case4, heatmap_case4
+
+
+def test_run_and_doe_figures(saved, tmp_path):
+    assert main(["run", str(SMALL), "--out", str(tmp_path / "run")]) == 0
+    assert main(["doe", str(SMALL), "--out", str(tmp_path / "doe")]) == 0
+    _check(saved, 5)  # sizing/kmax, sizing/heatmap_case1, convergence, kmax passes, doe_scatter
+
+
+@pytest.mark.parametrize("axes", ["[longitudinal, lateral]", "[full]"])
+def test_evaluate_figures(saved, tmp_path, axes):
+    scen = tmp_path / "mini.yaml"
+    text = MINI.replace("AXES", axes)
+    if axes == "[full]":  # six-dimensional sets are slow to measure: the fewest that show the panels
+        text = text.replace("[0.0, 30.8667, 60.0]", "[60.0]").replace(
+            ", redistributed_pseudoinverse]", "]").replace("candidates: 200", "candidates: 60")
+    scen.write_text(text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # "No artists with labels" and its kind would fail here
+        assert main(["evaluate", str(scen), "--out", str(tmp_path / "r"), "--no-progress"]) == 0
+    names = sorted(p.rsplit("/", 1)[-1] for p, _ in saved)
+    if axes == "[full]":  # six axes: no 3-D hull to draw, and no longitudinal or lateral panel
+        assert names == ["coverage_exact.png", "coverage_paper.png", "effort.png", "time_per_solve.png"]
+        titles = [ax.get_title() for _, f in saved for ax in f.axes]
+        assert not [t for t in titles if "longitudinal" in t or "lateral" in t]
+    else:
+        assert "afms_fault.png" in names and len(names) == 6
+    _check(saved, 4)
+    cover = next(f for p, f in saved if p.endswith("coverage_exact.png"))
+    titles = " ".join(ax.get_title() for ax in cover.axes)
+    assert "nominal" in titles and "n1+aL" in titles  # the fault case is drawn too
+
+
+def test_a_vehicle_whose_cases_all_fail_says_why(saved, tmp_path):
+    """K_max bars with nothing to show are not a blank panel: the panel says why."""
+    from ftsizing.plots.sizing import kmax_bars
+    from ftsizing.sizing.study import size
+
+    study = scenario_with(tmp_path, "paper_sizing", sizing={"cases": [5.0], "k_cap": 1.0})  # unreachable
+    result = size(study)
+    assert all(k is None for k in result.cases[0].kmax.values())
+    fig = kmax_bars(result)
+    fig.savefig(tmp_path / "kmax.png")
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert any("no failure scenario met the requirement" in t for t in texts)
+    assert texts.count("n/a") == len(result.names)
+    _check(saved, 1)
