@@ -33,6 +33,19 @@ def test_run_succeeds_and_prints_the_summary(run):
     assert "MDAO loop (alpha 1): converged in" in text
     assert "MTOW: single pass" in text and f"results in {out}/" in text and "report.html" in text
     assert "assessment paper_lock_in_place" in text and "case 4 (alpha 0.25)" in text
+    # every effector, K = 1 included, and enough digits to tell 1.00006 from 1
+    summary = json.loads((out / "summary.json").read_text())
+    km = summary["mdao"]["K_max"]
+    assert 0 < km["eta1"] - 1 < 1e-4
+    line = next(s for s in text.splitlines() if s.startswith("  K_max:"))
+    assert f"eta1={km['eta1']:.7f}" in line and "rho1=1 " in line and "tau_p=1 " in line
+
+
+def test_format_k_tells_small_increments_from_one():
+    from ftsizing.io.results import format_k
+
+    assert [format_k(k) for k in (1.0, 1 + 4e-7, 1.0000636, 1.0052, 1.8807, None, float("nan"))] == [
+        "1", "1", "1.0000636", "1.00520", "1.881", "-", "-"]
 
 
 def test_run_directory_holds_every_product(run):

@@ -134,6 +134,8 @@ def _figures(sizing, result, folder: Path):
 
 
 def _print_summary(summary: dict, out: Path) -> None:
+    from ftsizing.io.results import format_k
+
     for a in summary["assessment"]:
         rows = a["verdicts"]
         vehicles = [k for k in rows[0] if k != "failures"] if rows else []
@@ -147,15 +149,15 @@ def _print_summary(summary: dict, out: Path) -> None:
     s = summary["sizing"]
     print(f"sizing (Table 5 cases), rho_ref = {s['rho_ref']:.4f}:")
     for c in s["cases"]:
-        ks = " ".join(f"{n}={k:.3f}" for n, k in c["K_max"].items() if k is not None and k > 1 + 1e-6)
-        print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks or 'all 1'}"
+        ks = " ".join(f"{n}={format_k(k)}" for n, k in c["K_max"].items())
+        print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks}"
               + (f"; not met: {len(c['not_met'])}" if c["not_met"] else ""))
     m = summary["mdao"]
     res = m["residuals"]
     print(f"MDAO loop (alpha {m['alpha']:g}): {'converged' if m['converged'] else 'NOT converged'} in "
           f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}")
     print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
-    ks = " ".join(f"{n}={k:.3f}" for n, k in m["K_max"].items() if k > 1 + 1e-6)
+    ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
     print(f"  K_max: {ks}")
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ResultTable", "to_jsonable", "write_new"]
+__all__ = ["ResultTable", "format_k", "to_jsonable", "write_new"]
 
 
 def to_jsonable(obj):
@@ -29,6 +29,17 @@ def to_jsonable(obj):
     if isinstance(obj, (np.floating, float)):
         return None if not math.isfinite(float(obj)) else float(obj)
     return obj
+
+
+def format_k(k) -> str:
+    """A sizing factor with enough digits to tell 1.0001 from 1: ``1`` when not resized
+    (within 1e-6), 7 decimals below 1 + 1e-4, 5 below 1.01, else 3; ``-`` when undefined."""
+    if k is None or not math.isfinite(float(k)):
+        return "-"
+    d = abs(float(k) - 1.0)
+    if d < 1e-6:
+        return "1"
+    return f"{k:.7f}" if d < 1e-4 else (f"{k:.5f}" if d < 1e-2 else f"{k:.3f}")
 
 
 def write_new(path: str | Path, text: str, *, force: bool = False) -> Path:

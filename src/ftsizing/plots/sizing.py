@@ -15,6 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ftsizing.io.results import format_k
+
 __all__ = ["acai_vs_xacai", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
 
 
@@ -25,13 +27,9 @@ def _labels(study):
 
 
 def k_text(k) -> str:
-    """K with enough digits to tell 1.0001 from 1 (and exactly 1 as ``1``)."""
-    if k is None or not np.isfinite(k):
-        return "n/a"
-    d = abs(k - 1.0)
-    if d < 1e-6:  # not resized (the solver's noise)
-        return "1"
-    return f"{k:.7f}" if d < 1e-4 else (f"{k:.5f}" if d < 1e-2 else f"{k:.3f}")
+    """K with enough digits to tell 1.0001 from 1 (exactly 1 as ``1``, undefined as n/a)."""
+    text = format_k(k)
+    return "n/a" if text == "-" else text
 
 
 def _kmax_matrix(cases, names):

@@ -35,7 +35,7 @@ import numpy as np
 
 from ftsizing.controllability.assessment import assess
 from ftsizing.io.errors import InputError
-from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.io.results import ResultTable, format_k, to_jsonable, write_new
 from ftsizing.model.sections import SizingSpec
 from ftsizing.sizing.problem import SizingResult, authority_value, size_case
 
@@ -221,8 +221,7 @@ class SizingStudy:
         lines = []
         for c in self._all_cases():
             head = f"{c.index.upper()} case {c.number} (alpha {c.alpha:g}, required {c.required:.4f})"
-            lines.append(head + "".join(f"  {n}={c.kmax[n]:.3f}" if c.kmax[n] is not None
-                                        else f"  {n}=-" for n in self.names))
+            lines.append(head + "".join(f"  {n}={format_k(c.kmax[n])}" for n in self.names))
             for n in self.names:
                 if c.kmax_driver[n]:
                     lines.append(f"    {n:6s} driven by {c.kmax_driver[n]}")
