@@ -58,10 +58,12 @@ def verdict_table(table) -> list[dict]:
     return [{"failures": k, **{v: all(vals) for v, vals in per.items()}} for k, per in groups.items()]
 
 
-def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False) -> dict:
+def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
+              progress: bool = False) -> dict:
     """Run the three steps and write the run directory; returns the summary document.
 
     ``scenario`` is a name, a path or a loaded :class:`~ftsizing.model.scenario.Scenario`.
+    ``progress``: a bar on stderr, one tick per step (assessment, sizing, MDAO, figures).
     """
     from ftsizing.controllability.assessment import run_assessment
     from ftsizing.mdao import run_mdao
@@ -71,6 +73,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False)
     study = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     study.require("run")
     times, summary = {}, {"scenario": study.name, "source": study.source}
+    bar = _Steps(progress, 4 if figures else 3)
+    bar.start("assessment")
     t0 = time.perf_counter()
     assessed = []
     for name in _assessment_scenarios(study):
@@ -83,6 +87,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False)
     times["assessment"] = time.perf_counter() - t0
     summary["assessment"] = assessed
 
+    bar.start("sizing")
     t0 = time.perf_counter()
     sizing = size(study)
     sizing.to_json(out / "sizing.json", force=force)
@@ -94,6 +99,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False)
          "drivers": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
         for c in sizing.cases]}
 
+    bar.start("MDAO loop")
     t0 = time.perf_counter()
     result = run_mdao(study, n2=out / "n2.html" if figures else None)
     result.to_json(out / "mdao.json", force=force)
@@ -103,15 +109,42 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False)
     summary["mdao"] = result.summary()
 
     if figures:
+        bar.start("figures")
         t0 = time.perf_counter()
         _figures(sizing, result, out / "figures")
         times["figures"] = time.perf_counter() - t0
+    bar.close()
     summary["times_s"] = times
     from ftsizing.io.results import to_jsonable, write_new
 
     write_new(out / "summary.json", json.dumps(to_jsonable(summary), indent=2, ensure_ascii=False)
               + "\n", force=force)
     return summary
+
+
+class _Steps:
+    """A tqdm bar over the steps of ``run`` (nothing when ``enabled`` is false)."""
+
+    def __init__(self, enabled: bool, total: int):
+        self.bar = None
+        if enabled:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc="run", unit="step", leave=False)
+        self.started = False
+
+    def start(self, name: str) -> None:
+        if self.bar is None:
+            return
+        if self.started:
+            self.bar.update(1)
+        self.started = True
+        self.bar.set_postfix_str(name)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.update(1)
+            self.bar.close()
 
 
 def _history_table(result):
@@ -176,7 +209,7 @@ def _run(args) -> int:
     from ftsizing.cli.finish import finish_line, finish_run_directory
 
     started, t0 = time.time(), time.perf_counter()
-    summary = run_study(study, out, figures=not args.no_figures, force=args.force)
+    summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=True)
     summary["times_s"]["total"] = time.perf_counter() - t0
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)
