@@ -179,6 +179,26 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
         pixels = _image(base64.b64decode(src.split(",", 1)[1]))
         assert pixels.shape[0] > 100 and pixels.shape[1] > 100 and pixels.std() > 5
 
+    # sorting: a click on the K_max header (twice: descending) orders the rows by their values
+    clicks = """<script>window.addEventListener("load", function () {
+      var th = Array.prototype.filter.call(document.querySelectorAll("table.sortable th"),
+                                           function (h) { return h.textContent === "K_max"; })[0];
+      var col = Array.prototype.indexOf.call(th.parentNode.children, th);
+      th.click(); th.click();
+      var v = Array.prototype.map.call(th.closest("table").tBodies[0].rows, function (r) {
+        return parseFloat(r.cells[col].getAttribute("data-v")); });
+      var ok = v.length > 3 && v.every(function (x, i) { return i === 0 || v[i - 1] >= x; });
+      document.body.setAttribute("data-sort-check", ok ? "descending" : "unsorted " + v.join(" "));
+    });</script></body>"""
+    sorted_page = out / "report-sort-check.html"
+    sorted_page.write_text((out / "report.html").read_text(encoding="utf-8").replace("</body>", clicks))
+    try:
+        res = _browser(exe, sorted_page.resolve().as_uri(), "--dump-dom")
+    finally:
+        sorted_page.unlink()
+    assert not _console(res.stderr), _console(res.stderr)
+    assert _parse(res.stdout).body.get("data-sort-check") == "descending"
+
     shot = tmp_path / "report.png"
     res = _browser(exe, url, "--window-size=1280,1600", f"--screenshot={shot}")
     assert res.returncode == 0 and shot.is_file(), res.stderr[-2000:]
