@@ -20,6 +20,8 @@ import platform
 import time
 from pathlib import Path
 
+from ftsizing.io.results import format_k
+
 __all__ = ["REPORT_NAME", "build_report", "collect_versions", "uncontrollable_reason", "verdict_grid",
            "write_report", "write_run_info"]
 
@@ -190,12 +192,12 @@ def _failed(failure: str) -> set[str]:
 
 
 def _k_colour(k, top: float) -> str:
-    if k is None:
+    """Orange on log10(K − 1) from 1e-4 to the largest K − 1 (as the heat-map figure); white: K = 1."""
+    if k is None or k - 1.0 <= 1e-6:
         return ""
-    span = max(top - 1.0, 1e-12)
-    t = min(max((k - 1.0) / span, 0.0), 1.0) if k > 1.0 + 1e-9 else 0.0
-    light = 97 - 52 * t
-    return f"background:hsl(28,85%,{light:.0f}%)"
+    lo, hi = -4.0, max(math.log10(max(top - 1.0, 1e-6)), -3.0)
+    t = min(max((math.log10(k - 1.0) - lo) / (hi - lo), 0.0), 1.0)
+    return f"background:hsl(28,85%,{90 - 45 * t:.0f}%)"
 
 
 def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
@@ -203,7 +205,7 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
     rows = []
     for n in names:
         k = kmax.get(n)
-        rows.append([_cell(n), _cell(labels.get(n, n)), _cell(k, "{:.6f}"),
+        rows.append([_cell(n), _cell(labels.get(n, n)), _cell(k, html_text=_e(format_k(k))),
                      _cell(None if k is None else k - 1.0, "{:+.2e}"),
                      _cell(drivers.get(n)
                            or ("not resized (K = 1)" if k is not None else "no scenario met"))])
@@ -224,7 +226,7 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
                 tds.append(f'<td class="failed" data-v="{-1.0}" title="failed effector">✕ failed</td>')
             else:
                 tds.append(f'<td data-v="{k if k is not None else -2}" style="{_k_colour(k, top)}">'
-                           f"{_e(_num(k, '{:.4f}'))}</td>")
+                           f"{_e(format_k(k))}</td>")
         heat.append(tds)
     label = f" ({_e(case['label'])})" if case.get("label") else ""
     return (f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))}{label}, "
@@ -233,8 +235,8 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
                      caption="K_max (eq 53: the largest sizing factor over the scenarios met)")
             + "<details open><summary>heat map: K of every effector in every scenario</summary>"
             + _table(["scenario", "status", *[labels.get(n, n) for n in names]], heat, cls="heat",
-                     caption="orange: K > 1 (darker is larger, up to "
-                             f"{top:.4f}); ✕: the scenario's failed effector")
+                     caption="white: K = 1 (not resized); orange: K > 1, darker on a log scale of "
+                             f"K − 1 up to {top:.4f}; ✕: the scenario's failed effector")
             + "</details>")
 
 
