@@ -1,6 +1,7 @@
 """``ftsizing run``: the main job, its summary and its run directory."""
 
 import csv
+import html
 import json
 from pathlib import Path
 
@@ -30,8 +31,21 @@ def test_run_succeeds_and_prints_the_summary(run):
     status, out, text = run
     assert status == 0
     assert "MDAO loop (alpha 1): converged in" in text
-    assert "MTOW: single pass" in text and f"written to {out}" in text
+    assert "MTOW: single pass" in text and f"results in {out}/" in text and "report.html" in text
     assert "assessment paper_lock_in_place" in text and "case 4 (alpha 0.25)" in text
+    # every effector, K = 1 included, and enough digits to tell 1.00006 from 1
+    summary = json.loads((out / "summary.json").read_text())
+    km = summary["mdao"]["K_max"]
+    assert 0 < km["eta1"] - 1 < 1e-4
+    line = next(s for s in text.splitlines() if s.startswith("  K_max:"))
+    assert f"eta1={km['eta1']:.7f}" in line and "rho1=1 " in line and "tau_p=1 " in line
+
+
+def test_format_k_tells_small_increments_from_one():
+    from ftsizing.io.results import format_k
+
+    assert [format_k(k) for k in (1.0, 1 + 4e-7, 1.0000636, 1.0052, 1.8807, None, float("nan"))] == [
+        "1", "1", "1.0000636", "1.00520", "1.881", "-", "-"]
 
 
 def test_run_directory_holds_every_product(run):
@@ -72,6 +86,21 @@ def test_assessment_reproduces_tables_3_and_4(run):
               for a in summary["assessment"]}
     assert tables["paper_loss_of_effectiveness"] == HYBRID_TABLE3
     assert tables["paper_lock_in_place"] == HYBRID_TABLE4
+
+
+def test_report_shows_tables_3_and_4_and_links_n2(run):
+    _, out, _ = run
+    text = (out / "report.html").read_text(encoding="utf-8")
+    for scenario, table in (("paper_loss_of_effectiveness", HYBRID_TABLE3),
+                            ("paper_lock_in_place", HYBRID_TABLE4)):
+        section = text.split(f'id="assessment-{scenario}"', 1)[1].split("</section>", 1)[0]
+        for failures, ok in table.items():
+            verdict = "controllable" if ok else "uncontrollable"
+            assert (f'data-verdict="{verdict}" data-vehicle="hybrid_fw_vtol" '
+                    f'data-failures="{html.escape(failures)}"') in section, (scenario, failures)
+    assert 'href="n2.html"' in text and "MDAO loop" in text and "K_max converged" in text
+    info = json.loads((out / "run-info.json").read_text())
+    assert info["command"] == "run" and set(info["times_s"]) >= {"assessment", "sizing", "mdao", "total"}
 
 
 def test_run_never_writes_into_a_used_directory(run, capsys):

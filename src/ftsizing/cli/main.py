@@ -24,6 +24,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.evaluate",
     "ftsizing.cli.schema",
     "ftsizing.cli.audit",
+    "ftsizing.cli.report",
 ]
 
 
@@ -45,6 +46,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # recorded in run-info.json
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
