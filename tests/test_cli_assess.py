@@ -11,6 +11,7 @@ def test_assess_json_and_csv(tmp_path, capsys):
     assert main(["assess", "paper_lock_in_place", "--json", str(j), "--csv", str(c)]) == 0
     out = capsys.readouterr().out
     assert "rho_ref = 1.7653" in out and "controllable" in out
+    assert out.rstrip().endswith(f"done: wrote {j} and {c}")  # says where it wrote
     doc = json.loads(j.read_text(encoding="utf-8"))
     assert doc["scenario"] == "paper_lock_in_place"
     assert abs(doc["rho_ref"] - 1.765) < 1e-3

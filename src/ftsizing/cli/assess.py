@@ -42,10 +42,15 @@ def _assess(args) -> int:
           + (f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
              f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
     print(table.format())
+    written = []
     if args.json:
         table.to_json(args.json, force=args.force)
+        written.append(args.json)
     if args.csv:
         table.to_csv(args.csv, force=args.force)
+        written.append(args.csv)
+    if written:
+        print(f"done: wrote {' and '.join(written)}")
     return 0
 
 
