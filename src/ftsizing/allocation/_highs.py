@@ -7,43 +7,14 @@ start). Used by the LP allocators.
 
 from __future__ import annotations
 
-import os
-import sys
-
 import highspy
 import numpy as np
+
+from ftsizing.controllability._lp import new_highs as _new_highs
 
 __all__ = ["INF", "HighsLP"]
 
 INF = highspy.kHighsInf
-
-
-_BANNER_SHOWN = False
-
-
-def _new_highs() -> highspy.Highs:
-    """A silent HiGHS instance.
-
-    The library prints its banner on stdout when the first instance of a
-    process is made, whatever the options; that first construction runs with
-    file descriptor 1 pointed at /dev/null so that CLI output stays clean.
-    """
-    global _BANNER_SHOWN
-    if _BANNER_SHOWN:
-        h = highspy.Highs()
-    else:
-        sys.stdout.flush()
-        saved = os.dup(1)
-        try:
-            with open(os.devnull, "w") as null:
-                os.dup2(null.fileno(), 1)
-                h = highspy.Highs()
-        finally:
-            os.dup2(saved, 1)
-            os.close(saved)
-        _BANNER_SHOWN = True
-    h.setOptionValue("output_flag", False)
-    return h
 
 
 class HighsLP:

@@ -28,8 +28,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import linprog
 
+from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.facets import (
     RANK_TOL,
     SubsetGeometry,
@@ -398,36 +398,42 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
     if not geo.full_rank:
         return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
 
-    rows, rhs = [], []
+    blocks, rhs = [], []
 
-    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1
-        for s in (1.0, -1.0):
-            rows.append(np.append(-(W - s * F), 1.0))
-            rhs.append(s * c)
+    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1, rows interleaved (+1, -1) per normal
+        W, F, c = np.atleast_2d(W), np.atleast_2d(F), np.atleast_1d(c)
+        rows = np.empty((2 * W.shape[0], m + 1))
+        rows[0::2, :m], rows[1::2, :m] = -(W - F), -(W + F)
+        rows[:, m] = 1.0
+        b = np.empty(2 * c.size)
+        b[0::2], b[1::2] = c, -c
+        blocks.append(rows)
+        rhs.append(b)
 
-    for W, F, c in zip(geo.W, geo.F, geo.xi @ u0):
-        add(W, F, c)
-    bounds = [(1.0, 1.0) if frozen[i] else (1.0, k_cap[i]) for i in range(m)] + [(None, None)]
+    if geo.W.shape[0]:
+        add(geo.W, geo.F, geo.xi @ u0)
+    lo = np.ones(m + 1)
+    hi = np.where(frozen, 1.0, k_cap)
+    lo[m], hi = -INF, np.append(hi, INF)
     cost = np.zeros(m + 1)
     cost[-1] = -1.0
     scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     use_deg = degenerate == "min" and (~geo.regular).any()
+    comp = geo.sub.complement[~geo.regular]
     for it in range(1, max_iter + 1):
-        if rows:
-            res = linprog(cost, A_ub=np.array(rows), b_ub=np.array(rhs), bounds=bounds,
-                          method="highs")
+        if blocks:
+            x, status = solve_lp(cost, np.vstack(blocks), np.concatenate(rhs), lo, hi)
         else:  # no regular subsets yet: bound t by the generator scale until cuts arrive
-            res = linprog(cost, bounds=bounds[:-1] + [(None, scale)], method="highs")
-        if res.status != 0:
-            return MaxAuthority(np.nan, np.ones(m), it, res.message)
-        K, t = res.x[:m], res.x[-1]
+            x, status = solve_lp(cost, np.zeros((0, m + 1)), np.zeros(0), lo, np.append(hi[:m], scale))
+        if x is None:
+            return MaxAuthority(np.nan, np.ones(m), it, status)
+        K, t = x[:m], x[-1]
         if use_deg:
             vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
             violated = np.flatnonzero(vals < t - tol * scale)
         if not use_deg or violated.size == 0:
             return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
                                 K, it, "optimal")
-        comp = geo.sub.complement[~geo.regular]
         for j in violated:
             W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
             add(W, F, dirs[j] @ u0)
