@@ -1,8 +1,8 @@
 """Run :class:`FaultTolerantSizing` on a scenario and collect what it converged to.
 
 ``run_mdao("paper_case_study")`` builds the problem, records the
-NonlinearBlockGS iterations (``om.SqliteRecorder`` on the solver, residual
-norms and outputs), runs it once and returns an :class:`MdaoResult`: the
+NonlinearBlockGS iterations (residual norms, and K_max and MTOW per pass, in
+memory; also in SQLite when ``record`` is given), runs it once and returns an :class:`MdaoResult`: the
 iteration count and residual history, the single-pass (first iteration) and the
 converged K_max and MTOW, the per-case results and the converged vehicle (the
 initial sizing at the converged MTOW, on which :func:`ftsizing.size`
@@ -12,13 +12,13 @@ gives the same K_max).
 from __future__ import annotations
 
 import json
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
+from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
@@ -28,7 +28,7 @@ from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
 from ftsizing.mdao.group import FaultTolerantSizing
 from ftsizing.model.scenario import Scenario
 
-__all__ = ["MdaoResult", "build_problem", "converged_study", "run_mdao"]
+__all__ = ["MdaoResult", "build_problem", "converged_study", "read_iterations", "run_mdao"]
 
 CASE_COLUMNS = [
     ("failure", "failure case", "{}"), ("xacai", "XACAI", "{:+.3f}"),
@@ -132,7 +132,9 @@ def run_mdao(scenario="paper_case_study", *, iprint: int = 0, n2: str | Path | N
     n2 : path, optional
         Write the N2 diagram (``om.n2``) there.
     record : path, optional
-        Keep the solver's case recording there (default: a temporary file).
+        Also record the solver's iterations and the K_max and MTOW boxes there
+        (``om.SqliteRecorder``; :func:`read_iterations` reads them back). By
+        default they are kept in memory only.
     **solver
         ``maxiter``, ``atol``, ``rtol``, ``use_aitken`` over the scenario's.
     """
@@ -143,26 +145,67 @@ def run_mdao(scenario="paper_case_study", *, iprint: int = 0, n2: str | Path | N
     prob = build_problem(su, iprint=iprint, **solver)
     prob.setup()
     loop = prob.model.fts.loop
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(record) if record is not None else Path(tmp) / "loop.sql"
-        recorder = om.SqliteRecorder(str(path))
-        nl = loop.nonlinear_solver
+    nl = loop.nonlinear_solver
+    trace = _Trace()
+    recorders = [trace]
+    if record is not None:  # the SQLite recording only when asked for (it cost ~13 % of the loop)
+        recorders.append(om.SqliteRecorder(str(Path(record))))
+    for recorder in recorders:
         nl.add_recorder(recorder)
-        nl.recording_options["record_abs_error"] = True
         for box in (loop.k_max, loop.mtow):  # one execution per Gauss-Seidel pass
             box.add_recorder(recorder)
-        t0 = time.perf_counter()
-        prob.run_model()
-        elapsed = time.perf_counter() - t0
-        norm0 = getattr(nl, "_norm0", None)  # first pass, not recorded by the solver
-        count = int(getattr(nl, "_iter_count", 0))
-        prob.cleanup()
-        residuals, history = _iterations(path, su, norm0)
-        converged = _met(residuals, nl.options)
-        if n2 is not None:
-            om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
+    nl.recording_options["record_abs_error"] = True
+    t0 = time.perf_counter()
+    prob.run_model()
+    elapsed = time.perf_counter() - t0
+    norm0 = getattr(nl, "_norm0", None)  # first pass, not recorded by the solver
+    count = int(getattr(nl, "_iter_count", 0))
+    prob.cleanup()
+    residuals, history = trace.iterations(su, norm0)
+    converged = _met(residuals, nl.options)
+    if n2 is not None:
+        om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
     return _collect(prob, su, converged, count, residuals, history, elapsed,
                     prob.model.fts.solver_options())
+
+
+class _Trace(CaseRecorder):
+    """In-memory recorder: the loop's residual norm and (MTOW, K_max) per Gauss-Seidel pass.
+
+    What :func:`run_mdao` reads back from a recording, kept in lists instead of an
+    SQLite file committed at every iteration; the same values the SQLite recorder
+    stores (it is still attached when ``record`` is given).
+    """
+
+    def __init__(self):
+        super().__init__(record_viewer_data=False)
+        self.kmax, self.mtow, self.residuals = [], [], []
+
+    def record_metadata_system(self, system, run_number=None):
+        pass
+
+    def record_metadata_solver(self, solver, run_number=None):
+        pass
+
+    def record_viewer_data(self, model_viewer_data):
+        pass
+
+    def record_iteration_system(self, recording_requester, data, metadata):
+        outputs = data["output"] or {}
+        for name, val in outputs.items():
+            if name.endswith(V.K_MAX):
+                self.kmax.append(np.array(val, dtype=float).tolist())
+            elif name.endswith(V.MTOW):
+                self.mtow.append(float(np.asarray(val, dtype=float).reshape(-1)[0]))
+
+    def record_iteration_solver(self, recording_requester, data, metadata):
+        self.residuals.append(float(data["abs"]))
+
+    def iterations(self, su: MdaoSetup, norm0):
+        residuals = ([] if norm0 is None else [float(norm0)]) + self.residuals
+        history = [{"MTOW": m, "K_max": dict(zip(su.vehicle.names, k))}
+                   for m, k in zip(self.mtow, self.kmax)]
+        return residuals, history
 
 
 def _met(residuals, options) -> bool:
@@ -173,8 +216,8 @@ def _met(residuals, options) -> bool:
     return bool(last <= options["atol"] or last / first <= options["rtol"])
 
 
-def _iterations(path: Path, su: MdaoSetup, norm0):
-    """Residual norm and (MTOW, K_max) of every Gauss-Seidel pass, from the recording."""
+def read_iterations(path: Path, su: MdaoSetup, norm0=None):
+    """Residual norm and (MTOW, K_max) of every Gauss-Seidel pass, from a ``record`` file."""
     reader = om.CaseReader(str(path))
     residuals = [] if norm0 is None else [float(norm0)]
     mtow, kmax = [], []
