@@ -193,9 +193,19 @@ class Vehicle:
         """Number of authority axes."""
         return len(self.authority_axes)
 
+    def _memo(self, key, build):
+        """A derived value computed once per (immutable) vehicle, kept in the instance dict."""
+        memo = self.__dict__.get("_memo_")
+        if memo is None:
+            memo = {}
+            object.__setattr__(self, "_memo_", memo)
+        if key not in memo:
+            memo[key] = build()
+        return memo[key]
+
     @property
     def names(self) -> tuple[str, ...]:
-        return tuple(e.name for e in self.effectors)
+        return self._memo("names", lambda: tuple(e.name for e in self.effectors))
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -207,6 +217,10 @@ class Vehicle:
 
     def index(self, name: str) -> int:
         """Column of effector ``name``; unknown names raise InputError."""
+        columns = self._memo("columns", lambda: {n: i for i, n in reversed(list(enumerate(self.names)))})
+        column = columns.get(name)
+        if column is not None:
+            return column
         try:
             return self.names.index(name)
         except ValueError:
@@ -219,11 +233,11 @@ class Vehicle:
 
     @property
     def lower(self) -> np.ndarray:
-        return np.array([e.lower for e in self.effectors])
+        return self._memo("lower", lambda: np.array([e.lower for e in self.effectors])).copy()
 
     @property
     def upper(self) -> np.ndarray:
-        return np.array([e.upper for e in self.effectors])
+        return self._memo("upper", lambda: np.array([e.upper for e in self.effectors])).copy()
 
     @property
     def is_surface(self) -> np.ndarray:
@@ -232,12 +246,14 @@ class Vehicle:
     @property
     def Bl_full(self) -> np.ndarray:
         """Linear effectiveness, shape (6, m), rows X Y Z L M N."""
-        return np.column_stack([e.bl for e in self.effectors]) if self.effectors else np.zeros((6, 0))
+        return self._memo("Bl_full", lambda: np.column_stack([e.bl for e in self.effectors])
+                          if self.effectors else np.zeros((6, 0))).copy()
 
     @property
     def Bnl_full(self) -> np.ndarray:
         """Even-term effectiveness, shape (6, m)."""
-        return np.column_stack([e.bnl for e in self.effectors]) if self.effectors else np.zeros((6, 0))
+        return self._memo("Bnl_full", lambda: np.column_stack([e.bnl for e in self.effectors])
+                          if self.effectors else np.zeros((6, 0))).copy()
 
     @property
     def Bf_full(self) -> np.ndarray:
