@@ -24,6 +24,7 @@ Conventions that reproduce the sizing paper (see DESIGN.md):
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -119,7 +120,37 @@ class _Geometry:
         return self.sub.xi
 
 
+_GEOMETRIES: OrderedDict = OrderedDict()
+_GEOMETRY_CACHE = 256
+
+
 def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
+    """The K- and u0-independent geometry, kept for the last few problems (exact reuse).
+
+    The MDAO loop asks for the same failed system twice per pass (max XACAI and
+    the sizing allocation); the key is the arrays' bytes, so only identical inputs
+    share a result, whose arrays are read-only.
+    """
+    Bl, Bnl, lower, upper = (np.ascontiguousarray(a, dtype=float) for a in (Bl, Bnl, lower, upper))
+    key = (Bl.shape, Bl.tobytes(), Bnl.tobytes(), lower.tobytes(), upper.tobytes())
+    geo = _GEOMETRIES.get(key)
+    if geo is None:
+        geo = _build_geometry(Bl, Bnl, lower, upper)
+        _GEOMETRIES[key] = geo
+        if len(_GEOMETRIES) > _GEOMETRY_CACHE:
+            _GEOMETRIES.popitem(last=False)
+    else:
+        _GEOMETRIES.move_to_end(key)
+    return geo
+
+
+def _readonly(a):
+    if isinstance(a, np.ndarray):
+        a.setflags(write=False)
+    return a
+
+
+def _build_geometry(Bl, Bnl, lower, upper) -> _Geometry:
     m = Bl.shape[1]
     Blin = Bl + Bnl  # eq 38: the linearised matrix gives the facet normals
     sub = subset_geometry(Blin)
@@ -133,6 +164,8 @@ def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
     # (rank n-1: all regular normals are ⊥ col(Blin); rank <= n-2: none is regular)
     lin = np.abs(sub.xi @ Blin)
     full_rank = bool(lin.size) and lin.max() > RANK_TOL * max(np.abs(Blin).max(), 1e-300)
+    for a in (W, F, half, centre, *vars(sub).values()):
+        _readonly(a)
     return _Geometry(sub, W, F, half, centre, full_rank)
 
 
