@@ -8,8 +8,13 @@ method and its proof are in the docstring of :mod:`~ftsizing.controllability.exa
 
 from __future__ import annotations
 
-import numba
 import numpy as np
+
+from ftsizing.controllability._numba_cache import ensure_cache_dir
+
+ensure_cache_dir()  # before numba reads its configuration
+
+import numba  # noqa: E402
 
 #: relative (to the generator scale) tolerance of facet activity and membership
 FACET_TOL = 1e-10

@@ -33,8 +33,13 @@ checks then name the field.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
+
+from ftsizing.controllability._numba_cache import ensure_cache_dir
+
+ensure_cache_dir()  # before numba reads its configuration
+
+import numba  # noqa: E402
 
 __all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "xacai_kernel"]
 
