@@ -37,12 +37,18 @@ def extract(dest: str | Path, commit: str = BRANCH_POINT) -> Path:
     return src
 
 
-def run_python(src: str | Path, code: str, *, env: dict | None = None, timeout: float = 1800) -> str:
-    """stdout of ``python -c code`` with ``src`` first on the path (raises on failure)."""
+def run_python(src: str | Path | None, code: str, *, env: dict | None = None, timeout: float = 3600,
+               prefix: list | None = None) -> str:
+    """stdout of ``python -c code`` with ``src`` first on the path (raises on failure).
+
+    ``src=None`` runs the installed (today's) package; ``prefix`` goes before the
+    interpreter (``mpirun -n 2``).
+    """
     full = {**os.environ, **(env or {})}
-    full["PYTHONPATH"] = os.pathsep.join([str(src), full.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=full,
-                          timeout=timeout, cwd=str(src))
+    if src is not None:
+        full["PYTHONPATH"] = os.pathsep.join([str(src), full.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    proc = subprocess.run([*(prefix or []), sys.executable, "-c", code], capture_output=True, text=True,
+                          env=full, timeout=timeout, cwd=str(src) if src is not None else None)
     if proc.returncode != 0:
         raise RuntimeError(f"branch-point run failed:\n{proc.stderr[-3000:]}")
     return proc.stdout
