@@ -47,7 +47,7 @@ for _ in range({repeat}):
     t0 = time.perf_counter()
     r = run_mdao("paper_case_study")
     times.append(time.perf_counter() - t0)
-print(json.dumps({{"times": times, "iterations": r.iterations, "MTOW": r.MTOW,
+print("BENCH_JSON", json.dumps({{"times": times, "iterations": r.iterations, "MTOW": r.MTOW,
                   "K_max": list(r.K_max.values())}}))
 '''
 
@@ -65,7 +65,7 @@ load = {{"rank": rank, "driver_s": res.wall_time, "process_s": time.perf_counter
 loads = MPI.COMM_WORLD.gather(load, root=0) if MPI is not None and size > 1 else [load]
 if rank == 0:
     rows = res.cases.rows
-    print(json.dumps({{"loads": loads, "ranks": res.ranks, "rows": rows,
+    print("BENCH_JSON", json.dumps({{"loads": loads, "ranks": res.ranks, "rows": rows,
                       "files": [str(f) for f in res.files]}}))
 '''
 
@@ -83,8 +83,16 @@ t_x = time.perf_counter() - t0
 t0 = time.perf_counter()
 exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0)
 t_e = time.perf_counter() - t0
-print(json.dumps({"import": t_import, "xacai": t_x, "exact_index": t_e}))
+print("BENCH_JSON", json.dumps({"import": t_import, "xacai": t_x, "exact_index": t_e}))
 '''
+
+
+def _result(stdout: str) -> dict:
+    """The JSON line a snippet printed (OpenMDAO and MPI may print around it)."""
+    for line in reversed(stdout.splitlines()):
+        if line.startswith("BENCH_JSON "):
+            return json.loads(line[len("BENCH_JSON "):])
+    raise RuntimeError(f"no result in the output:\n{stdout[-2000:]}")
 
 
 def per_point(repeat: int, baseline: bool, tmp: Path):
@@ -92,9 +100,9 @@ def per_point(repeat: int, baseline: bool, tmp: Path):
     env = {"NUMBA_CACHE_DIR": str(tmp / "numba_bp")}
     now, old = [], []
     for _ in range(2):  # alternated, so that a change of machine load hits both
-        now.append(json.loads(run_python(None, POINT.format(repeat=repeat))))
+        now.append(_result(run_python(None, POINT.format(repeat=repeat))))
         if baseline:
-            old.append(json.loads(run_python(src, POINT.format(repeat=repeat), env=env)))
+            old.append(_result(run_python(src, POINT.format(repeat=repeat), env=env)))
     t_now = min(t for r in now for t in r["times"])
     print(f"per design point (run_mdao paper_case_study, warm, fastest of {2 * repeat}):")
     print(f"  today:        {t_now:.3f} s  ({now[0]['iterations']} iterations, "
@@ -138,7 +146,7 @@ def parallel_doe(samples: int, tmp: Path):
         out.mkdir()
         prefix = None if ranks == 1 else [str(mpirun), "-n", "2", "--oversubscribe"]
         t0 = time.perf_counter()
-        doc = json.loads(run_python(None, DOE.format(scenario=str(scenario), out=str(out)),
+        doc = _result(run_python(None, DOE.format(scenario=str(scenario), out=str(out)),
                                     env=env, prefix=prefix))
         doc["wall"] = time.perf_counter() - t0
         doc["record_bytes"] = sum(os.path.getsize(f) for f in doc["files"])
@@ -176,8 +184,8 @@ def _close(a, b):
 def compile_cost(tmp: Path):
     cache = tmp / "numba_cache"
     env = {"NUMBA_CACHE_DIR": str(cache)}
-    cold = json.loads(run_python(None, COMPILE, env=env))
-    warm = json.loads(run_python(None, COMPILE, env=env))
+    cold = _result(run_python(None, COMPILE, env=env))
+    warm = _result(run_python(None, COMPILE, env=env))
     files = sum(1 for _ in cache.rglob("*.nbc")) if cache.exists() else 0
     print("first-call cost of the numba kernels (fresh interpreter; empty cache vs the cache it wrote):")
     for key, label in (("xacai", "xacai kernel"), ("exact_index", "exact_index kernel")):
