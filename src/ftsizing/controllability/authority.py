@@ -312,19 +312,13 @@ def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityInd
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
     problem = _check_problem(Bl, Bnl, lower, upper, u0, values=False)
     balanced, s = _balanced(*problem)
-    index = None
     if problem[0].shape[0] <= 5:
-        index = _xacai_compiled(*balanced, skip=degenerate == "skip")
-    if index is None:
-        _check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
-        index = _xacai_arrays(*balanced, degenerate=degenerate)
+        index = _xacai_compiled(*balanced, skip=degenerate == "skip", scale=s)
+        if index is not None:
+            return index
+    _check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
+    index = _xacai_arrays(*balanced, degenerate=degenerate)
     return replace(index, value=index.value * s, distances=index.distances * s)
-
-
-def _pow2(x: np.ndarray) -> np.ndarray:
-    """The power of two nearest to each positive finite ``x`` (1 elsewhere)."""
-    ok = np.isfinite(x) & (x > 0)
-    return np.where(ok, np.exp2(np.round(np.log2(np.where(ok, x, 1.0)))), 1.0)
 
 
 def _balanced(Bl, Bnl, lower, upper, u0):
@@ -336,24 +330,31 @@ def _balanced(Bl, Bnl, lower, upper, u0):
     floating-point numbers exactly, so s times the index of the balanced problem is
     the index of the given one, digit for digit, while the generalised cross
     products of n - 1 columns neither overflow nor underflow for any finite input:
-    the index is scale-invariant over the whole floating-point range.
+    the index is scale-invariant over the whole floating-point range. (Compiled:
+    :func:`ftsizing.controllability.kernel.balance`; 0, inf and NaN scale by 1 and are
+    left to the checks.)
     """
-    b = _pow2(np.maximum(np.abs(Bl).max(axis=0), np.abs(Bnl).max(axis=0)))
-    lower, upper = lower * b, upper * b
-    spread = np.maximum(np.abs(lower), np.abs(upper))
-    s = float(_pow2(np.array([np.max(spread, initial=0.0, where=np.isfinite(spread))]))[0])
-    return (Bl / b, Bnl / b, lower / s, upper / s, u0 / s), s
+    *balanced, s = _compiled().balance(*map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)))
+    return tuple(balanced), float(s)
 
 
-def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool) -> AuthorityIndex | None:
+def _compiled():
+    """The compiled kernels' module: numba is imported on first use, not with the package."""
+    global _kernel
+    if _kernel is None:
+        from ftsizing.controllability import kernel as _kernel
+    return _kernel
+
+
+def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
+                    ) -> AuthorityIndex | None:
     """:func:`xacai` by the compiled pass of :mod:`ftsizing.controllability.kernel` (n ≤ 5).
 
     None when the kernel hands back: a non-finite value or reversed limits (the
-    caller's checks name them), or a null space of dimension ≥ 3.
+    caller's checks name them), or a null space of dimension ≥ 3. The index and
+    distances are multiplied by ``scale`` (the effort scale of :func:`_balanced`).
     """
-    global _kernel
-    if _kernel is None:  # numba is imported on first use, not with the package
-        from ftsizing.controllability import kernel as _kernel
+    _compiled()
     n, m = Bl.shape
     S, R, coef, comp = _kernel_tables(n, m)
     status, value, k, full_rank, d, regular = _kernel.xacai_kernel(
@@ -361,7 +362,7 @@ def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool) -> AuthorityIndex 
         RANK_TOL, ZERO_TOL)
     if status != _kernel.OK:
         return None
-    return AuthorityIndex(value, tuple(S[k].tolist()), d, S, ~regular, full_rank)
+    return AuthorityIndex(value * scale, tuple(S[k].tolist()), d * scale, S, ~regular, full_rank)
 
 
 _kernel = None

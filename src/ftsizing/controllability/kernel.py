@@ -33,6 +33,8 @@ checks then name the field.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ftsizing.controllability._numba_cache import ensure_cache_dir
@@ -41,7 +43,7 @@ ensure_cache_dir()  # before numba reads its configuration
 
 import numba  # noqa: E402
 
-__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "xacai_kernel"]
+__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "balance", "xacai_kernel"]
 
 OK, BAD_INPUT, ARRAY_PATH = 0, 1, 2
 
@@ -400,3 +402,33 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
     if abs(value) <= zero_tol * scale:
         value = 0.0
     return OK, value, kb, True, d, regular
+
+
+@numba.njit(cache=True)
+def _pow2(x):
+    """The power of two 2^e with x = m 2^e, 0.5 <= m < 1, for positive finite x; else 1."""
+    if x > 0.0 and x < np.inf:
+        return math.ldexp(1.0, math.frexp(x)[1])
+    return 1.0
+
+
+@numba.njit(cache=True)
+def balance(Bl, Bnl, lower, upper, u0):
+    """The problem scaled by powers of two, and the effort scale s (``authority._balanced``)."""
+    n, m = Bl.shape
+    Bl2, Bnl2 = np.empty((n, m)), np.empty((n, m))
+    lo2, hi2 = np.empty(m), np.empty(m)
+    spread = 0.0
+    for j in range(m):
+        c = 0.0
+        for i in range(n):
+            c = max(c, abs(Bl[i, j]), abs(Bnl[i, j]))
+        b = _pow2(c)
+        for i in range(n):
+            Bl2[i, j] = Bl[i, j] / b
+            Bnl2[i, j] = Bnl[i, j] / b
+        lo2[j] = lower[j] * b
+        hi2[j] = upper[j] * b
+        spread = max(spread, abs(lo2[j]), abs(hi2[j]))
+    s = _pow2(spread)
+    return Bl2, Bnl2, lo2 / s, hi2 / s, u0 / s, s
