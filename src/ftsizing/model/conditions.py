@@ -17,13 +17,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
 from pydantic import Field, field_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel
 from ftsizing.model.vehicle import AXES
 
-__all__ = ["HOVER_AXES", "Condition", "ConditionSpec", "conditions_from_specs"]
+__all__ = ["HOVER_AXES", "Condition", "ConditionSpec", "conditions_from_specs", "hover_effort"]
 
 #: Authority axes in hover: thrust and the three moments (Du et al. 2015; DESIGN.md).
 HOVER_AXES = ("Z", "L", "M", "N")
@@ -96,3 +97,24 @@ def conditions_from_specs(specs: Sequence[ConditionSpec], *, source=None,
         raise InputError(f"two conditions are named {dup[0]!r}; give each its own name",
                          source=source, field=field)
     return out
+
+
+def hover_effort(Bf_full, mass: float, g: float, *, source=None, field: str = "conditions"):
+    """u0 in hover (6,): the weight on Z, in the direction the effectors' thrust acts.
+
+    Models keep one sign convention for thrust: Du et al.'s hexacopters write it
+    as -Z (body Z down), the sizing paper's eq 83 as +Z. The effort the effectors
+    must supply is m g along their own thrust direction, so u0_Z = m g · sign(Σ_i B_Z,i).
+
+    Raises
+    ------
+    InputError
+        When no effector acts on Z (the vehicle cannot hover).
+    """
+    total = float(np.sum(np.asarray(Bf_full, dtype=float)[AXES.index("Z")]))
+    if total == 0.0:
+        raise InputError("no effector acts on Z: the vehicle cannot hover (give lift rotors, or "
+                         "a condition with speed > 0)", source=source, field=field)
+    u0 = np.zeros(6)
+    u0[AXES.index("Z")] = mass * g * np.sign(total)
+    return u0
