@@ -6,6 +6,7 @@ from pathlib import Path
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource, read_yaml, validate
+from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.scheduled import ScheduledVehicle, scheduled_vehicle_from_data
 from ftsizing.model.vehicle import Vehicle, _VehicleSpec, vehicle_from_spec
 
@@ -24,6 +25,9 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle | ScheduledVehicle:
     -------
     Vehicle or ScheduledVehicle
         A file with a ``schedule:`` section is a speed-scheduled vehicle (``nasa_lpc``).
+        A file with a ``configuration:`` (multirotor, quadplane, fixed_wing) is a design:
+        the vehicle is estimated at the file's first condition and ``vehicle.design``
+        is its :class:`~ftsizing.model.configuration.Configuration`.
 
     Raises
     ------
@@ -34,6 +38,9 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle | ScheduledVehicle:
     data = read_yaml(path)
     if isinstance(data, dict) and "schedule" in data:
         return scheduled_vehicle_from_data(data, source=str(path))
+    if isinstance(data, dict) and "configuration" in data:
+        config = configuration_from_data(data, source=str(path))
+        return config.at_condition(config.conditions[0])
     spec = validate(_VehicleSpec, data, path)
     return vehicle_from_spec(spec, source=str(path))
 

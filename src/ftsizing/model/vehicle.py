@@ -181,6 +181,9 @@ class Vehicle:
     description: str = ""
     source: str | None = None
     extras: dict = field(default_factory=dict)
+    #: The configuration (:class:`ftsizing.model.configuration.Configuration`) this vehicle was
+    #: estimated from, or None for a vehicle given by its derivatives (the calibrated route).
+    design: Any = None
 
     # -- basic views -------------------------------------------------------
     @property

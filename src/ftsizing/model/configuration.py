@@ -1,0 +1,393 @@
+"""Configuration families: a design's FAST-OAD inputs → a :class:`Vehicle` at a condition.
+
+Three families (DESIGN.md, "From a design to its effectiveness"):
+
+``multirotor``
+    N lift rotors by x/y or by azimuth and arm, spins, torque-to-thrust ratio and
+    max thrust per rotor (eq 34-36). Hover only.
+``quadplane``
+    A wing, horizontal and vertical tails and their control surfaces (derivatives
+    by :mod:`ftsizing.model.estimation`), lift rotors at x/y and a pusher.
+``fixed_wing``
+    The quadplane without lift rotors.
+
+:func:`configuration_from_data` validates a file (:mod:`ftsizing.model.design_inputs`)
+and returns a :class:`Configuration`; ``Configuration.at(speed)`` estimates the
+vehicle at any speed (0: hover, where surfaces carry no effort and u0 is the
+weight) with, optionally, some inputs overridden: the MDAO loop calls it, and
+:func:`~ftsizing.model.load.load_vehicle` returns the vehicle at the file's first
+condition, with ``vehicle.design`` the configuration.
+
+Not estimated: the stability derivatives. The state matrix is the rigid body's
+(gravity and kinematics about level flight: u̇ = −g θ, v̇ = g φ − u_0 r,
+ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r; Nelson 1998, ch. 3, with every aerodynamic
+stability derivative set to zero), enough for the rank test to see which axes
+the effectors reach.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ftsizing.io.errors import InputError
+from ftsizing.model import estimation as est
+from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
+from ftsizing.model.design_inputs import ConfigurationSpec, si_inputs
+from ftsizing.model.inertia import estimate_inertia
+from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle
+
+__all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
+
+_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+_WING = "data:geometry:wing"
+_LIFT_THRUST = "data:propulsion:multirotor:propeller:thrust:takeoff"
+_LIFT_TORQUE = "data:propulsion:multirotor:propeller:torque:takeoff"
+_LIFT_RATIO = "data:propulsion:multirotor:propeller:torque_to_thrust"
+_FWD_THRUST = "data:propulsion:fixedwing:propeller:thrust:max"
+_FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
+#: control-surface type -> the prefix of its chord and span ratios, and its lifting surface
+SURFACE_PREFIX = {"aileron": f"{_WING}:aileron", "elevator": f"{_HT}:elevator", "rudder": f"{_VT}:rudder"}
+#: Even (drag) axes of each surface type: drag on X and the moment of that drag (eq 33).
+EVEN_AXES = {"aileron": ("X", "N"), "elevator": ("X", "N"), "rudder": ("X", "M")}
+_AIRFRAME = [f"{_WING}:surface", f"{_WING}:span", f"{_WING}:MAC:length", "data:aerodynamics:CD0",
+             "data:aerodynamics:CDi:e", *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "arm"))]
+_SIDE = {"right": 1.0, "left": -1.0}
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """A design of one family, estimated at any flight condition.
+
+    Attributes
+    ----------
+    family : {'multirotor', 'quadplane', 'fixed_wing'}
+    name : str
+    inputs : dict
+        FAST-OAD name → SI float (defaults filled in).
+    conditions : tuple of Condition
+        The file's conditions; the first is the default.
+    assumed : tuple of str
+        Inputs marked ``assumed`` in the file or left to their defaults.
+    spec : ConfigurationSpec
+    source : str or None
+    """
+
+    family: str
+    name: str
+    inputs: dict
+    conditions: tuple[Condition, ...]
+    assumed: tuple[str, ...]
+    spec: ConfigurationSpec = field(repr=False)
+    source: str | None = None
+
+    # ------------------------------------------------------------ effectors
+    @property
+    def effector_names(self) -> tuple[str, ...]:
+        return tuple(e.name for e in (*self.spec.surfaces, *self.spec.rotors))
+
+    @property
+    def rotor_names(self) -> tuple[str, ...]:
+        return tuple(r.name for r in self.spec.rotors)
+
+    @property
+    def even_masks(self) -> np.ndarray:
+        """(6, m) bool: where each effector's effect is even in its input (eq 33)."""
+        cols = [np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type]) for s in self.spec.surfaces]
+        cols += [np.zeros(6, dtype=bool) for _ in self.spec.rotors]
+        return np.column_stack(cols)
+
+    def rotor_positions(self, values: dict | None = None) -> dict[str, tuple[float, float]]:
+        """(x, y) of every rotor, m."""
+        v = self.inputs if values is None else values
+        out = {}
+        for r in self.spec.rotors:
+            if r.azimuth_deg is not None:
+                arm = r.arm_m if r.arm_m is not None else v["data:geometry:arms:length"]
+                az = math.radians(r.azimuth_deg)
+                out[r.name] = (arm * math.cos(az), arm * math.sin(az))
+            else:
+                out[r.name] = (r.x_m or 0.0, r.y_m or 0.0)
+        return out
+
+    def rotor_max_thrust(self, values: dict | None = None) -> dict[str, float]:
+        v = self.inputs if values is None else values
+        return {r.name: v[_LIFT_THRUST] if r.role == "vtol" else v[_FWD_THRUST] for r in self.spec.rotors}
+
+    def surface_areas(self, values: dict | None = None) -> dict:
+        """Area of every control surface, m²: chord ratio × the strip's area."""
+        v = self.inputs if values is None else values
+        return {s.name: v[f"{SURFACE_PREFIX[s.type]}:chord_ratio"] * _strip(s, v)[0]
+                for s in self.spec.surfaces}
+
+    def surface_parent_area(self, kind: str, values: dict | None = None) -> float:
+        v = self.inputs if values is None else values
+        return v[{"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface",
+                  "rudder": f"{_VT}:surface"}[kind]]
+
+    # ------------------------------------------------------------ estimation
+    def effectiveness(self, values: dict, *, speed, density, rotor_thrust: dict | None = None,
+                      rotor_xy: dict | None = None) -> np.ndarray:
+        """All derivatives (6, m), linear and even together, complex-step safe.
+
+        Parameters
+        ----------
+        values : dict
+            FAST-OAD name → value (SI; floats or complex numbers).
+        speed, density : float
+            Flight condition; q = ½ρv² (zero in hover: surfaces give nothing).
+        rotor_thrust, rotor_xy : dict, optional
+            Per rotor name: max thrust (N) and (x, y) (m), over the inputs'.
+        """
+        q = 0.5 * density * speed**2
+        cols = [_surface_column(s, values, q) for s in self.spec.surfaces]
+        thrust = self.rotor_max_thrust(values) | (rotor_thrust or {})
+        xy = self.rotor_positions(values) | (rotor_xy or {})
+        for r in self.spec.rotors:
+            ratio = _torque_ratio(values, r.role)
+            axis = "-Z" if r.role == "vtol" else "+X"
+            cols.append(est.rotor_column(axis, thrust[r.name], *xy[r.name], r.spin, ratio))
+        B = np.column_stack(cols)
+        return B
+
+    def at(self, speed: float, *, air_density: float | None = None, inputs: dict | None = None,
+           name: str | None = None, axes=None) -> Vehicle:
+        """The vehicle estimated at ``speed`` (m/s), with ``inputs`` (SI) over the file's.
+
+        Parameters
+        ----------
+        speed : float
+            0 is hover: u0 is the weight (:func:`~ftsizing.model.conditions.hover_effort`),
+            axes Z L M N. Above 0: u0 is the cruise drag on X, axes the file's ``cruise_axes``.
+        air_density : float, optional
+            Default ``data:environment:air_density``.
+        inputs : dict, optional
+            FAST-OAD name → SI value, replacing the file's.
+        name : str, optional
+            The condition's name (kept in ``extras``).
+        axes : sequence of str, optional
+            Authority axes over the defaults above.
+        """
+        unknown = sorted(set(inputs or {}) - set(self.inputs) - set(_OPTIONAL))
+        if unknown:
+            raise InputError(f"unknown inputs {unknown}", source=self.source, field="inputs")
+        if speed < 0:
+            raise InputError(f"speed must be >= 0 m/s, got {speed}", source=self.source, field="speed")
+        v = {**self.inputs, **(inputs or {})}
+        if self.family == "multirotor" and speed > 0:
+            raise InputError("a multirotor configuration is estimated in hover only (speed 0)",
+                             source=self.source, field="conditions")
+        rho = v["data:environment:air_density"] if air_density is None else air_density
+        g = v["data:environment:gravity"]
+        B = np.real(self.effectiveness(v, speed=speed, density=rho))
+        effectors = self._effectors(B, v)
+        mass = v["data:weight:mtow"]
+        hover = speed == 0.0
+        if hover:
+            u0 = hover_effort(B, mass, g, source=self.source)
+        else:
+            u0 = np.zeros(6)
+            u0[0] = est.cruise_drag(mass, g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
+                                    v["data:aerodynamics:CD0"], v["data:aerodynamics:CDi:e"])
+        cond = Condition(name or ("hover" if hover else f"v{speed:g}"), float(speed), rho,
+                         None if axes is None else tuple(axes))
+        default_axes = ("Z", "L", "M", "N") if self.family == "multirotor" else tuple(self.spec.cruise_axes)
+        extras = {"condition": cond.name, "assumed": list(self.assumed), "configuration": self.family}
+        if self.family != "multirotor":
+            extras.update(wing_span_m=v[f"{_WING}:span"], mean_aerodynamic_chord_m=v[f"{_WING}:MAC:length"])
+        return Vehicle(
+            name=self.name, effectors=effectors, mass=mass, inertia=self._inertia(v),
+            flight=FlightCondition(float(speed), float(rho), 0.0, g),
+            A=rigid_body_state_matrix(speed, g), authority_axes=cond.authority_axes(default_axes),
+            u0_full=u0, description=self.spec.description, source=self.source, extras=extras,
+            design=self)
+
+    def at_condition(self, condition: Condition, **kw) -> Vehicle:
+        """The vehicle at one of the study's :class:`Condition` (density default: the design's)."""
+        return self.at(condition.speed, air_density=condition.air_density, name=condition.name,
+                       axes=condition.axes, **kw)
+
+    def _effectors(self, B, v) -> tuple[Effector, ...]:
+        areas = self.surface_areas(v)
+        out = []
+        partners = _partners(self.spec.surfaces)
+        for i, s in enumerate(self.spec.surfaces):
+            out.append(Effector(
+                name=s.name, kind="surface", lower=math.radians(s.limits_deg[0]),
+                upper=math.radians(s.limits_deg[1]), derivatives=B[:, i].copy(),
+                even=EVEN_AXES[s.type], unit="deg", partner=partners.get(s.name),
+                label=s.label or s.name, basis={"area_m2": float(areas[s.name]), "type": s.type}))
+        thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
+        for j, r in enumerate(self.spec.rotors):
+            i = len(self.spec.surfaces) + j
+            out.append(Effector(
+                name=r.name, kind="rotor", lower=0.0, upper=1.0, derivatives=B[:, i].copy(),
+                unit="-", label=r.label or r.name,
+                basis={"role": r.role, "max_thrust_N": float(thrust[r.name]), "x_m": float(xy[r.name][0]),
+                       "y_m": float(xy[r.name][1]), "spin": r.spin}))
+        return tuple(out)
+
+    def _inertia(self, v) -> np.ndarray:
+        keys = [f"data:weight:inertia:{k}" for k in ("Ixx", "Iyy", "Izz")]
+        if all(k in v for k in keys):
+            Ixz = v.get("data:weight:inertia:Ixz", 0.0)
+            return np.array([[v[keys[0]], 0, -Ixz], [0, v[keys[1]], 0], [-Ixz, 0, v[keys[2]]]])
+        return estimate_inertia(self, v)
+
+
+_OPTIONAL = ("data:weight:inertia:Ixx", "data:weight:inertia:Iyy", "data:weight:inertia:Izz",
+             "data:weight:inertia:Ixz")
+
+
+# ------------------------------------------------------------ surfaces
+def _panel(s, v):
+    """(panel span, panel area, taper) of the lifting surface carrying ``s``."""
+    if s.type == "aileron":
+        return v[f"{_WING}:span"] / 2.0, v[f"{_WING}:surface"] / 2.0, v[f"{_WING}:lambda"]
+    if s.type == "elevator":
+        return v[f"{_HT}:span"] / 2.0, v[f"{_HT}:surface"] / 2.0, v[f"{_HT}:lambda"]
+    return v[f"{_VT}:span"], v[f"{_VT}:surface"], v[f"{_VT}:lambda"]
+
+
+def _strip(s, v):
+    """Strip area (both halves for an elevator of side 'both') and centroid distance."""
+    p = SURFACE_PREFIX[s.type]
+    span, area, taper = _panel(s, v)
+    I0, I1 = est.strip_integrals(span, area, taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"])
+    halves = 2.0 if (s.type == "elevator" and s.side == "both") else 1.0
+    return halves * I0, I1 / I0
+
+
+def _surface_column(s, v, q):
+    """Linear + even derivatives (6,) of surface ``s`` at dynamic pressure ``q``."""
+    p = SURFACE_PREFIX[s.type]
+    E = v[f"{p}:chord_ratio"]
+    tau = est.flap_effectiveness(E)
+    strip, centroid = _strip(s, v)
+    if s.type == "aileron":
+        slope = est.lift_curve_slope(v[f"{_WING}:span"] ** 2 / v[f"{_WING}:surface"])
+        pos = (0.0, _SIDE[s.side] * centroid, 0.0)  # on the wing, whose AC is taken at the CG
+    elif s.type == "elevator":
+        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
+            v[f"{_HT}:span"] ** 2 / v[f"{_HT}:surface"])
+        pos = (-v[f"{_HT}:arm"], _SIDE.get(s.side, 0.0) * centroid, 0.0)
+    else:  # fin root on the CG's plane, above it (-z)
+        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
+            v[f"{_VT}:span"] ** 2 / v[f"{_VT}:surface"])
+        pos = (-v[f"{_VT}:arm"], 0.0, -centroid)
+    drag = est.flap_drag_secant(E, strip, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
+    linear, even = est.surface_column(s.type, q, lift_per_rad=slope * tau * strip,
+                                      drag_per_rad=drag * v[f"{_WING}:surface"], position=pos)
+    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type])
+    return np.where(mask, even, linear)
+
+
+def _partners(surfaces) -> dict[str, str]:
+    out = {s.name: s.partner for s in surfaces if s.partner}
+    for kind in ("aileron", "elevator"):
+        right = [s.name for s in surfaces if s.type == kind and s.side == "right"]
+        left = [s.name for s in surfaces if s.type == kind and s.side == "left"]
+        if len(right) == 1 and len(left) == 1 and right[0] not in out and left[0] not in out:
+            out[right[0]], out[left[0]] = left[0], right[0]
+    return out
+
+
+def _torque_ratio(v, role):
+    if role == "forward":
+        return v[_FWD_RATIO]
+    if _LIFT_TORQUE in v:
+        return v[_LIFT_TORQUE] / v[_LIFT_THRUST]
+    return v[_LIFT_RATIO]
+
+
+def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
+    """The 9-state (u v w p q r φ θ ψ) rigid-body matrix about level flight at ``speed``.
+
+    Gravity and kinematics only (no aerodynamic stability derivative): u̇ = −g θ,
+    v̇ = g φ − u_0 r, ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r (Nelson 1998, ch. 3, the
+    linearised equations of motion with θ_0 = 0).
+    """
+    A = np.zeros((9, 9))
+    A[0, 7] = -g
+    A[1, 6], A[1, 5] = g, -speed
+    A[2, 4] = speed
+    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
+    return A
+
+
+# ------------------------------------------------------------ building and checks
+def configuration_from_data(data: dict, source: str | None = None) -> Configuration:
+    """Validate a parsed configuration file and build its :class:`Configuration`.
+
+    Raises
+    ------
+    InputError
+        Schema errors; missing geometry for the family; surfaces on a hover-only
+        vehicle or on a multirotor; lift rotors on a fixed-wing; a hover condition
+        with fewer than 4 lift rotors (Z L M N need 4).
+    """
+    from ftsizing.io.resources import validate
+
+    spec = validate(ConfigurationSpec, data, source)
+    values, assumed = si_inputs(spec, source)
+    conds = conditions_from_specs(spec.conditions, source=source)
+    _check_family(spec, values, conds, source)
+    return Configuration(spec.configuration, spec.name, values, conds, assumed, spec, source)
+
+
+def _need(values, names, family, source, why):
+    for n in names:
+        if n not in values:
+            raise InputError(f"missing input: the {family} family needs {n} ({why})",
+                             source=source, field=f"inputs.{n}")
+
+
+def _check_family(spec, values, conds, source):
+    fam = spec.configuration
+    lift = [r for r in spec.rotors if r.role == "vtol"]
+    forward = [r for r in spec.rotors if r.role == "forward"]
+    hover = [c for c in conds if c.is_hover]
+    if spec.surfaces and (fam == "multirotor" or len(hover) == len(conds)):
+        what = "a multirotor" if fam == "multirotor" else "a hover-only vehicle (every condition at speed 0)"
+        raise InputError(f"control surfaces on {what} carry no effort; remove them or add a condition "
+                         "with speed > 0 (a winged design is a quadplane or a fixed_wing)",
+                         source=source, field="surfaces")
+    if fam == "multirotor" and forward:
+        raise InputError("a multirotor has no forward propeller; use role vtol", source=source,
+                         field="rotors")
+    if fam == "fixed_wing" and lift:
+        raise InputError("a fixed_wing has no lift rotors (with them it is a quadplane)", source=source,
+                         field="rotors")
+    if hover and len(lift) < 4:
+        raise InputError(f"condition {hover[0].name!r} is a hover: the axes Z L M N need at least 4 "
+                         f"lift rotors, the design has {len(lift)}", source=source, field="rotors")
+    if fam != "fixed_wing" and not lift:
+        raise InputError(f"a {fam} needs lift rotors (role vtol)", source=source, field="rotors")
+    _need(values, ["data:weight:mtow"], fam, source, "the mass")
+    if lift:
+        _need(values, [_LIFT_THRUST], fam, source, "the lift rotors' max thrust, eq 34-36")
+        if _LIFT_TORQUE in values and _LIFT_RATIO in values:
+            raise InputError(f"give {_LIFT_TORQUE} or {_LIFT_RATIO}, not both", source=source,
+                             field=f"inputs.{_LIFT_RATIO}")
+        if _LIFT_TORQUE not in values:
+            _need(values, [_LIFT_RATIO], fam, source, "the reactive torque, eq 36")
+        if any(r.azimuth_deg is not None and r.arm_m is None for r in lift):
+            _need(values, ["data:geometry:arms:length"], fam, source, "rotors given by azimuth")
+    if fam == "multirotor":
+        return
+    _need(values, _AIRFRAME, fam, source, "the wing, the tails and the drag polar")
+    if not forward:
+        raise InputError(f"a {fam} needs a forward propeller (role forward)", source=source, field="rotors")
+    _need(values, [_FWD_THRUST, _FWD_RATIO], fam, source, "the forward propeller, eq 34-36")
+    for s in spec.surfaces:
+        p = SURFACE_PREFIX[s.type]
+        _need(values, [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"], fam,
+              source, f"the {s.type} {s.name}")
+        inner, outer, E = (values[f"{p}:span_ratio:inner"], values[f"{p}:span_ratio:outer"],
+                           values[f"{p}:chord_ratio"])
+        if not (0 <= inner < outer <= 1 and 0 < E <= 1):
+            raise InputError(f"{s.type}: expected 0 <= inner < outer <= 1 and 0 < chord_ratio <= 1, got "
+                             f"inner {inner}, outer {outer}, chord ratio {E}", source=source,
+                             field=f"inputs.{p}:span_ratio:inner")

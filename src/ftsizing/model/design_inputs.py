@@ -1,0 +1,226 @@
+"""The file schema of a configuration model: FAST-OAD ``data:`` inputs with units.
+
+A model file with a top-level ``configuration:`` (``multirotor``, ``quadplane``,
+``fixed_wing``) is a design, not a derivative table::
+
+    configuration: quadplane
+    name: fastuav_hybrid
+    inputs:
+      data:weight:mtow: {value: 15.0, units: kg}
+      data:geometry:wing:surface: {value: 1.201, units: m**2}
+      data:aerodynamics:tail:efficiency: {value: 0.9, assumed: true}
+    surfaces:
+      - {name: rho1, type: aileron, side: right, limits_deg: [-25, 25]}
+    rotors:
+      - {name: tau1, role: vtol, x_m: 0.5, y_m: -0.318, spin: 1}
+      - {name: tau_p, role: forward, spin: 1}
+    conditions:
+      - {name: cruise, speed_m_s: 16}       # the first is the default
+      - {name: hover, speed_m_s: 0}
+
+Input names are FAST-UAV's where it has them (``data:geometry:wing:surface``,
+``data:geometry:tail:horizontal:arm``, ``data:aerodynamics:CDi:e``,
+``data:propulsion:multirotor:propeller:thrust:takeoff``...) and ftsizing's for
+what it lacks (control-surface chord and span ratios, spin, inertia, air
+density): :data:`VARIABLES` lists them all. Units are converted here with a small
+explicit table (:data:`UNITS`); an unknown unit, an unknown name or a unit of
+the wrong kind is an :class:`~ftsizing.io.errors.InputError` naming the field.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import StrictModel
+from ftsizing.model.conditions import ConditionSpec
+
+__all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
+
+FAMILIES = ("multirotor", "quadplane", "fixed_wing")
+
+#: unit -> (quantity, factor to SI). Dimensionless inputs take ``-`` or no unit.
+UNITS: dict[str, tuple[str, float]] = {
+    "m": ("length", 1.0), "cm": ("length", 1e-2), "mm": ("length", 1e-3),
+    "m**2": ("area", 1.0), "cm**2": ("area", 1e-4), "dm**2": ("area", 1e-2),
+    "kg": ("mass", 1.0), "g": ("mass", 1e-3),
+    "N": ("force", 1.0), "N*m": ("torque", 1.0),
+    "kg*m**2": ("inertia", 1.0),
+    "rad": ("angle", 1.0), "deg": ("angle", math.pi / 180.0),
+    "m/s": ("speed", 1.0), "km/h": ("speed", 1.0 / 3.6),
+    "m/s**2": ("acceleration", 1.0),
+    "kg/m**3": ("density", 1.0),
+    "-": ("dimensionless", 1.0),
+}
+
+_P = "data:propulsion:multirotor:propeller"
+_F = "data:propulsion:fixedwing:propeller"
+_W = "data:weight:propulsion:multirotor"
+_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+
+#: name -> (quantity, description). ``(ftsizing)`` marks names FAST-UAV does not have.
+VARIABLES: dict[str, tuple[str, str]] = {
+    "data:weight:mtow": ("mass", "maximum take-off weight"),
+    "data:environment:gravity": ("acceleration", "(ftsizing) gravity, default 9.80665 m/s**2"),
+    "data:environment:air_density": ("density", "(ftsizing) air density, default 1.225 kg/m**3"),
+    **{f"data:weight:inertia:{k}": ("inertia", f"(ftsizing) moment of inertia {k} about the CG")
+       for k in ("Ixx", "Iyy", "Izz", "Ixz")},
+    f"{_P}:thrust:takeoff": ("force", "max thrust of one lift rotor"),
+    f"{_P}:torque:takeoff": ("torque", "torque of one lift rotor at max thrust"),
+    f"{_P}:torque_to_thrust": ("length", "(ftsizing) reactive torque over thrust C_Q D / C_T"),
+    f"{_F}:thrust:max": ("force", "(ftsizing) max thrust of the forward propeller"),
+    f"{_F}:torque_to_thrust": ("length", "(ftsizing) forward propeller's C_Q D / C_T"),
+    "data:geometry:arms:length": ("length", "multirotor arm length (rotor distance from the CG)"),
+    "data:geometry:body:radius": ("length", "(ftsizing) radius of the central body (inertia estimate)"),
+    "data:geometry:fuselage:length": ("length", "fuselage length (inertia estimate)"),
+    f"{_W}:propeller:mass": ("mass", "mass of one lift propeller"),
+    f"{_W}:motor:mass": ("mass", "mass of one lift motor"),
+    f"{_W}:esc:mass": ("mass", "mass of one lift ESC"),
+    "data:weight:airframe:arms:mass": ("mass", "mass of all the arms"),
+    "data:geometry:wing:surface": ("area", "wing reference area"),
+    "data:geometry:wing:span": ("length", "wing span"),
+    "data:geometry:wing:MAC:length": ("length", "wing mean aerodynamic chord"),
+    "data:geometry:wing:lambda": ("dimensionless", "wing taper ratio, default 1"),
+    "data:aerodynamics:CD0": ("dimensionless", "parasitic drag coefficient (cruise)"),
+    "data:aerodynamics:CDi:e": ("dimensionless", "Oswald efficiency factor"),
+    "data:aerodynamics:tail:efficiency": (
+        "dimensionless", "(ftsizing) tail dynamic-pressure ratio eta, default 0.9 (Nelson)"),
+    **{f"{t}:{k}": (q, f"{name} tail {d}") for t, name in ((_HT, "horizontal"), (_VT, "vertical"))
+       for k, q, d in (("surface", "area", "area"), ("span", "length", "span (fin: height)"),
+                       ("arm", "length", "arm, CG to the tail's aerodynamic centre"),
+                       ("lambda", "dimensionless", "taper ratio, default 1"))},
+    **{f"{p}:{k}": ("dimensionless", f"(ftsizing) {s}: {d}")
+       for p, s in (("data:geometry:wing:aileron", "aileron"),
+                    (f"{_HT}:elevator", "elevator"), (f"{_VT}:rudder", "rudder"))
+       for k, d in (("chord_ratio", "surface chord over local chord"),
+                    ("span_ratio:inner", "inner edge over the panel's span"),
+                    ("span_ratio:outer", "outer edge over the panel's span"))},
+}
+
+#: Defaults of optional inputs (reported as assumed when the file leaves them out).
+DEFAULTS = {
+    "data:environment:gravity": 9.80665,
+    "data:environment:air_density": 1.225,
+    "data:geometry:wing:lambda": 1.0,
+    f"{_HT}:lambda": 1.0,
+    f"{_VT}:lambda": 1.0,
+    "data:aerodynamics:tail:efficiency": 0.9,
+}
+
+
+class _Quantity(StrictModel):
+    """One input: ``{value: 1.2, units: m**2}``; ``assumed: true`` marks a value not from the source."""
+
+    value: float
+    units: str | None = Field(None, description=f"one of {', '.join(UNITS)}; none or - if dimensionless")
+    assumed: bool = Field(False, description="the value is an assumption, not from the design's source")
+    note: str = ""
+
+
+class _Rotor(StrictModel):
+    """A rotor: a lift rotor (``vtol``, thrust along -Z) or a forward propeller (``forward``, +X).
+
+    Position: ``x_m`` and ``y_m`` (body axes, m), or ``azimuth_deg`` from the nose toward the
+    right wing with ``arm_m`` (default: ``data:geometry:arms:length``).
+    """
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    label: str = ""
+    role: Literal["vtol", "forward"] = "vtol"
+    x_m: float | None = None
+    y_m: float | None = None
+    azimuth_deg: float | None = None
+    arm_m: float | None = Field(None, gt=0)
+    spin: Literal[1, -1] = Field(description="eq 36's ω: +1 clockwise, -1 counter-clockwise")
+
+    @model_validator(mode="after")
+    def _position(self):
+        xy = self.x_m is not None or self.y_m is not None
+        if xy and self.azimuth_deg is not None:
+            raise ValueError("give x_m/y_m or azimuth_deg (with arm_m), not both")
+        if self.arm_m is not None and self.azimuth_deg is None:
+            raise ValueError("arm_m goes with azimuth_deg")
+        return self
+
+
+class _Surface(StrictModel):
+    """A control surface; its chord and span ratios are inputs of its family
+    (``data:geometry:wing:aileron:chord_ratio``, ...)."""
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    label: str = ""
+    type: Literal["aileron", "elevator", "rudder"]
+    side: Literal["right", "left", "both"] = Field(
+        "both", description="ailerons: right or left; elevators: a half-tail or both halves; rudder: both")
+    limits_deg: tuple[float, float] = (-25.0, 25.0)
+    partner: str | None = Field(None, description="default: the other side's surface of the same type")
+
+    @model_validator(mode="after")
+    def _side(self):
+        lo, hi = self.limits_deg
+        if not lo < 0 < hi:
+            raise ValueError(f"limits_deg: expected lower < 0 < upper, got [{lo}, {hi}]")
+        if self.type == "aileron" and self.side == "both":
+            raise ValueError("an aileron is on the right or the left wing: give side")
+        if self.type == "rudder" and self.side != "both":
+            raise ValueError("a rudder is on the plane of symmetry: leave side out")
+        return self
+
+
+class ConfigurationSpec(StrictModel):
+    """A configuration model file (``models/*.yaml`` with ``configuration:``): a design."""
+
+    configuration: Literal[FAMILIES] = Field(description="multirotor, quadplane or fixed_wing")
+    name: str
+    description: str = ""
+    source: str = ""
+    inputs: dict[str, _Quantity] = Field(description="FAST-OAD data: variables with units")
+    rotors: list[_Rotor] = []
+    surfaces: list[_Surface] = []
+    conditions: list[ConditionSpec] = Field(min_length=1, description="the first is the default")
+    cruise_axes: list[Literal["X", "Y", "Z", "L", "M", "N"]] = Field(
+        ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)")
+
+    @model_validator(mode="after")
+    def _names(self):
+        names = [e.name for e in (*self.surfaces, *self.rotors)]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"duplicate effector names {dup}")
+        return self
+
+
+def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], tuple[str, ...]]:
+    """The inputs in SI by name, and the names of the assumed ones (defaults included).
+
+    Raises
+    ------
+    InputError
+        An unknown variable, an unknown unit or a unit of the wrong quantity.
+    """
+    out, assumed = {}, []
+    for name, q in spec.inputs.items():
+        field = f"inputs.{name}"
+        if name not in VARIABLES:
+            raise InputError(f"unknown input {name!r}; ftsizing reads {', '.join(sorted(VARIABLES))}",
+                             source=source, field=field)
+        quantity = VARIABLES[name][0]
+        unit = q.units or "-"
+        if unit not in UNITS:
+            raise InputError(f"unknown units {unit!r}; expected one of {', '.join(UNITS)}",
+                             source=source, field=f"{field}.units")
+        kind, factor = UNITS[unit]
+        if kind != quantity:
+            raise InputError(f"units {unit!r} measure a {kind}; {name} is a {quantity}",
+                             source=source, field=f"{field}.units")
+        out[name] = q.value * factor
+        if q.assumed:
+            assumed.append(name)
+    for name, value in DEFAULTS.items():
+        if name not in out:
+            out[name] = value
+            assumed.append(name)
+    return out, tuple(assumed)
