@@ -233,7 +233,10 @@ class Configuration:
         keys = [f"data:weight:inertia:{k}" for k in ("Ixx", "Iyy", "Izz")]
         if all(k in v for k in keys):
             Ixz = v.get("data:weight:inertia:Ixz", 0.0)
-            return np.array([[v[keys[0]], 0, -Ixz], [0, v[keys[1]], 0], [-Ixz, 0, v[keys[2]]]])
+            I = np.diag([v[k] for k in keys]).astype(float)
+            if Ixz:
+                I[0, 2] = I[2, 0] = -Ixz
+            return I
         return estimate_inertia(self, v)
 
 

@@ -220,6 +220,8 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
         if q.assumed:
             assumed.append(name)
     for name, value in DEFAULTS.items():
+        if spec.configuration == "multirotor" and not name.startswith("data:environment"):
+            continue
         if name not in out:
             out[name] = value
             assumed.append(name)
