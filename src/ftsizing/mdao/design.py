@@ -44,6 +44,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao.calibration import Calibration, calibrate
+from ftsizing.mdao.configuration_setup import configuration_calibration, configuration_design
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
 from ftsizing.model.scenario import load_scenario
@@ -125,6 +126,9 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, src) -> di
     d = spec.design
     ex = vehicle.extras
     fc = vehicle.flight
+    if d.wing is None:
+        raise InputError("missing the wing (area_m2, oswald): the loop's drag and surface areas "
+                         "need it", source=src, field="mdao.design.wing")
     span = d.wing.span_m or ex.get("wing_span_m")
     if span is None:
         raise InputError("wing span missing: give mdao.design.wing.span_m or vehicle extras wing_span_m",
@@ -198,9 +202,13 @@ def setup_from_study(study) -> MdaoSetup:
     cases = _concrete_cases(study, vname, vehicle)
     if not cases:
         raise InputError(f"no failure case of {vname} to size", source=src, field="failures")
-    design = _initial_design(spec, vehicle, layout, src)
     mass_model = spec.mass_model.model_dump()
-    cal = calibrate(vehicle, layout, design, mass_model, source=src)
+    if vehicle.design is not None:  # a configuration: effectiveness estimated from the design
+        design = configuration_design(spec, vehicle, layout, src)
+        cal = configuration_calibration(vehicle, layout, design, mass_model, source=src)
+    else:
+        design = _initial_design(spec, vehicle, layout, src)
+        cal = calibrate(vehicle, layout, design, mass_model, source=src)
     return MdaoSetup(study=study, vehicle=vehicle, layout=layout, cases=cases, design=design,
                      calibration=cal, alpha=alpha, alpha_min=study.alpha_min, k_cap=study.k_cap,
                      degenerate=study.degenerate,

@@ -24,6 +24,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.effectiveness import ControlEffectiveness
+from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.initial_sizing import InitialEffectorSizing
 from ftsizing.mdao.kmax import KmaxAggregation
@@ -49,8 +50,14 @@ class SizingLoop(ScenarioOptions, om.Group):
 
     def setup(self):
         kw = {"setup": self.su}
+        estimated = self.su.vehicle.design is not None  # a configuration model: see below
+        if estimated:
+            self.add_subsystem("surface_ratios", SurfaceAreaRatios(**kw), promotes=["*"])
         self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
-        self.add_subsystem("effectiveness", ControlEffectiveness(**kw), promotes=["*"])
+        # the derivatives: calibrated to the vehicle's matrix (eq 83), or estimated from the
+        # configuration's geometry (ftsizing.mdao.estimated_effectiveness)
+        effectiveness = EstimatedEffectiveness if estimated else ControlEffectiveness
+        self.add_subsystem("effectiveness", effectiveness(**kw), promotes=["*"])
         self.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
         self.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
         self.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])

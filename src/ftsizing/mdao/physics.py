@@ -1,5 +1,9 @@
 """The physics of the XDSM boxes, free of OpenMDAO: initial sizing, masses, cruise drag.
 
+The drag polar (``cruise_drag``, ``induced_drag_coefficient``) lives in the model layer
+(:mod:`ftsizing.model.estimation`), which the configuration families share; it is
+re-exported here.
+
 The components of :mod:`ftsizing.mdao` wrap these functions; the calibration of
 :mod:`ftsizing.mdao.calibration` calls them directly. The laws and their sources
 are in the docstrings of :mod:`~ftsizing.mdao.initial_sizing`,
@@ -8,11 +12,10 @@ are in the docstrings of :mod:`~ftsizing.mdao.initial_sizing`,
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ftsizing.mdao.variables import MTOW
+from ftsizing.model.estimation import cruise_drag, induced_drag_coefficient
 
 __all__ = ["cruise_drag", "effector_masses", "induced_drag_coefficient", "initial_specifications",
            "rotor_mass", "surface_mass"]
@@ -99,15 +102,3 @@ def effector_masses(layout, spec, mass_model: dict) -> np.ndarray:
         law = surface_mass if f.kind == "surface" else rotor_mass
         out[cols] = law(np.asarray(spec)[cols], mass_model[f.kind])[0]
     return out
-
-
-def induced_drag_coefficient(mass, g, q, area, span, oswald):
-    """C_Di = C_L² / (π e A) with C_L = m g / (q S) and A = b² / S."""
-    cl = mass * g / (q * area)
-    return cl**2 / (math.pi * oswald * span**2 / area)
-
-
-def cruise_drag(mass, g, speed, density, area, span, cd0, oswald):
-    """Drag in steady level flight, D = q S C_D0 + (m g)² / (q π e b²), N."""
-    q = 0.5 * density * speed**2
-    return q * area * cd0 + (mass * g) ** 2 / (q * math.pi * oswald * span**2)

@@ -92,7 +92,9 @@ class _Arms(StrictModel):
 class _Design(StrictModel):
     mtow_kg: float | None = Field(None, gt=0)
     thrust_to_weight: dict[str, float] = {}
-    wing: _Wing
+    wing: _Wing | None = Field(
+        None, description="required for a vehicle given by its derivatives; a configuration "
+                          "model's wing comes from its inputs")
     tails: _Tails = _Tails()
     area_ratio: dict[str, float] = {}
     rotor_arms: dict[str, _Arms] = {}
@@ -134,7 +136,7 @@ class MdaoSpec(StrictModel):
     case: int | None = Field(None, ge=1)
     alpha: float | None = Field(None, ge=0)
     families: dict[str, list[str]]
-    design: _Design
+    design: _Design = Field(_Design(), description="initial design; a configuration model gives its own")
     mass_model: _MassModel
     solver: _Solver = _Solver()
     rank_tol: float | None = Field(None, gt=0)

@@ -1,0 +1,141 @@
+"""XDSM box "control effectiveness" for a configuration: the derivatives follow the design.
+
+When the loop's vehicle is a configuration model (``vehicle.design``, see
+:mod:`ftsizing.model.configuration`), B_l and B_nl are not calibrated
+coefficients times a physical basis (:mod:`ftsizing.mdao.effectiveness`) but the
+textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
+connected inputs at every pass: wing and tail areas, spans, tail arms, taper
+ratios, control-surface chord and span ratios, tail efficiency, the rotors'
+initial max thrust (T/W × MTOW g / n) and positions, speed and density.
+
+Names: the configuration's FAST-OAD inputs keep their names, except those the
+loop already holds under its own (:data:`LOOP_NAMES`: the wing area is the
+loop's ``data:geometry:wing:area``, which also sets the ailerons' mass and the
+drag, so that one variable moves all three).
+
+:class:`SurfaceAreaRatios` gives the loop's ``<surface family>:area_ratio`` from
+the same geometry (chord ratio × strip / parent area), so that the surfaces'
+masses follow the chord and span ratios too.
+
+Partials: complex step (the estimate is written complex-step safe).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.model.design_inputs import VARIABLES
+
+__all__ = ["LOOP_NAMES", "EstimatedEffectiveness", "SurfaceAreaRatios", "geometry_inputs"]
+
+#: configuration input -> the loop's name for the same quantity.
+LOOP_NAMES = {
+    "data:geometry:wing:surface": "data:geometry:wing:area",
+    "data:geometry:tail:horizontal:surface": "data:geometry:horizontal_tail:area",
+    "data:geometry:tail:vertical:surface": "data:geometry:vertical_tail:area",
+}
+#: Inputs that are not geometry of the effectiveness (the loop sets them otherwise).
+_NOT_GEOMETRY = ("data:weight:", "data:environment:", "data:aerodynamics:CD0", "data:aerodynamics:CDi:e",
+                 "data:geometry:fuselage:", "data:geometry:body:", "data:geometry:arms:",
+                 "data:propulsion:multirotor:propeller:thrust:", "data:propulsion:fixedwing:propeller:thrust:")
+_OM_UNITS = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m", "dimensionless": None}
+
+
+def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
+    """Configuration input → (loop variable name, initial value, OpenMDAO units)."""
+    out = {}
+    for name, value in config.inputs.items():
+        if name.startswith(_NOT_GEOMETRY):
+            continue
+        out[name] = (LOOP_NAMES.get(name, name), value, _OM_UNITS[VARIABLES[name][0]])
+    return out
+
+
+class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
+    """Declares the configuration's geometry inputs and reads them back by configuration name."""
+
+    def _add_geometry(self):
+        self._geometry = geometry_inputs(self.su.vehicle.design)
+        for loop_name, value, units in self._geometry.values():
+            self.add_input(loop_name, val=value, units=units, desc="configuration geometry")
+
+    def _values(self, inputs) -> dict:
+        v = dict(self.su.vehicle.design.inputs)
+        for name, (loop_name, _, _) in self._geometry.items():
+            v[name] = inputs[loop_name][0]
+        return v
+
+
+class EstimatedEffectiveness(_GeometryInputs):
+    """B_l and B_nl on X Y Z L M N (eq 40-42) estimated from the design, and the input limits.
+
+    Same outputs as :class:`~ftsizing.mdao.effectiveness.ControlEffectiveness`:
+    ``data:control:effectiveness:linear`` and ``:even`` (6, m),
+    ``data:control:limits:lower`` / ``upper`` (m,). Inputs: speed, density, the
+    rotor families' ``initial_max_thrust`` and positions, and the configuration's
+    geometry (:func:`geometry_inputs`).
+    """
+
+    def setup(self):
+        su = self.su
+        m = su.layout.m
+        self.add_input(SPEED, val=su.design[SPEED], units="m/s")
+        self.add_input(DENSITY, val=su.design[DENSITY], units="kg/m**3")
+        for f in su.layout.rotors:
+            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
+            for axis in ("x", "y") if f.has_position else ():
+                self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
+        self._add_geometry()
+        self.add_output(BL, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
+        self.add_output(BNL, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
+        self.add_output(LOWER, val=su.vehicle.lower, desc="input lower limits, SI")
+        self.add_output(UPPER, val=su.vehicle.upper, desc="input upper limits, SI")
+        self._even = su.vehicle.design.even_masks
+
+    def setup_partials(self):
+        self.declare_partials([BL, BNL], "*", method="cs")
+
+    def compute(self, inputs, outputs):
+        su = self.su
+        names = su.vehicle.names
+        thrust, xy = {}, {}
+        for f in su.layout.rotors:
+            for j, i in enumerate(f.columns):
+                thrust[names[i]] = inputs[f.initial_spec_name][j]
+                if f.has_position:
+                    xy[names[i]] = (inputs[f.position_name("x")][j], inputs[f.position_name("y")][j])
+        B = su.vehicle.design.effectiveness(self._values(inputs), speed=inputs[SPEED][0],
+                                            density=inputs[DENSITY][0], rotor_thrust=thrust, rotor_xy=xy)
+        outputs[BL] = np.where(self._even, 0.0, B)
+        outputs[BNL] = np.where(self._even, B, 0.0)
+
+
+class SurfaceAreaRatios(_GeometryInputs):
+    """``<surface family>:area_ratio``: one surface's area over its parent's, from the geometry.
+
+    The area is the chord ratio times the surface's strip of its lifting surface
+    (:meth:`~ftsizing.model.configuration.Configuration.surface_areas`).
+    """
+
+    def setup(self):
+        su = self.su
+        self._add_geometry()
+        for f in su.layout.surfaces:
+            self.add_output(f.ratio_name, val=su.design[f.ratio_name],
+                            desc=f"area of one {f.name} over its lifting surface's")
+
+    def setup_partials(self):
+        for f in self.su.layout.surfaces:
+            self.declare_partials(f.ratio_name, "*", method="cs")
+
+    def compute(self, inputs, outputs):
+        su = self.su
+        config = su.vehicle.design
+        v = self._values(inputs)
+        areas = config.surface_areas(v)
+        for f in su.layout.surfaces:
+            first = su.vehicle.names[f.columns[0]]
+            outputs[f.ratio_name] = areas[first] / config.surface_parent_area(f.name, v)
