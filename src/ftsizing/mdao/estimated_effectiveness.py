@@ -26,6 +26,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.physics import initial_specifications
 from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.design_inputs import VARIABLES
 
@@ -57,10 +58,40 @@ def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
 class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
     """Declares the configuration's geometry inputs and reads them back by configuration name."""
 
+    def _input(self, name, val, **kw):
+        """``add_input``, remembering the initial value (for the partials' probe)."""
+        self._initial[name] = val
+        self.add_input(name, val=val, **kw)
+
+    def _output(self, name, val, **kw):
+        self._shapes[name] = np.shape(val)
+        self.add_output(name, val=val, **kw)
+
     def _add_geometry(self):
         self._geometry = geometry_inputs(self.su.vehicle.design)
         for loop_name, value, units in self._geometry.values():
-            self.add_input(loop_name, val=value, units=units, desc="configuration geometry")
+            self._input(loop_name, value, units=units, desc="configuration geometry")
+
+    def _declare_cs_partials(self, outputs):
+        """Complex-step partials for the (output, input) pairs the estimate connects.
+
+        The pairs are found once, at setup, by a complex-step probe of every input
+        at its initial value (a pair whose probe moves nothing is not declared).
+        """
+        base = {n: np.array(v, dtype=complex, ndmin=1) for n, v in self._initial.items()}
+        out = {n: np.zeros(shape, dtype=complex) for n, shape in self._shapes.items() if n in outputs}
+        for wrt, val in base.items():
+            moved = set()
+            for k in range(val.size):
+                probe = {n: v.copy() for n, v in base.items()}
+                probe[wrt].flat[k] += 1e-30j
+                self.compute(probe, out)
+                # derivative (imag / h) above round-off of the value (a ratio of two
+                # areas that grow together moves by 1e-17 relative, not by 0)
+                moved |= {n for n in outputs
+                          if np.any(np.abs(out[n].imag) * 1e30 > 1e-12 * (1.0 + np.abs(out[n].real)))}
+            for of in sorted(moved):
+                self.declare_partials(of, wrt, method="cs")
 
     def _values(self, inputs) -> dict:
         v = dict(self.su.vehicle.design.inputs)
@@ -82,21 +113,24 @@ class EstimatedEffectiveness(_GeometryInputs):
     def setup(self):
         su = self.su
         m = su.layout.m
-        self.add_input(SPEED, val=su.design[SPEED], units="m/s")
-        self.add_input(DENSITY, val=su.design[DENSITY], units="kg/m**3")
+        self._initial, self._shapes = {}, {}
+        self._input(SPEED, su.design[SPEED], units="m/s")
+        self._input(DENSITY, su.design[DENSITY], units="kg/m**3")
+        spec, x, y = initial_specifications(su.layout, su.design, su.vehicle.flight.g)
         for f in su.layout.rotors:
-            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
-            for axis in ("x", "y") if f.has_position else ():
-                self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
+            cols = list(f.columns)
+            self._input(f.initial_spec_name, spec[cols], units=f.spec_units)
+            for axis, pos in (("x", x), ("y", y)) if f.has_position else ():
+                self._input(f.position_name(axis), pos[cols], units="m")
         self._add_geometry()
-        self.add_output(BL, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
-        self.add_output(BNL, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
+        self._output(BL, np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
+        self._output(BNL, np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
         self.add_output(LOWER, val=su.vehicle.lower, desc="input lower limits, SI")
         self.add_output(UPPER, val=su.vehicle.upper, desc="input upper limits, SI")
         self._even = su.vehicle.design.even_masks
 
     def setup_partials(self):
-        self.declare_partials([BL, BNL], "*", method="cs")
+        self._declare_cs_partials([BL, BNL])
 
     def compute(self, inputs, outputs):
         su = self.su
@@ -122,14 +156,14 @@ class SurfaceAreaRatios(_GeometryInputs):
 
     def setup(self):
         su = self.su
+        self._initial, self._shapes = {}, {}
         self._add_geometry()
         for f in su.layout.surfaces:
-            self.add_output(f.ratio_name, val=su.design[f.ratio_name],
-                            desc=f"area of one {f.name} over its lifting surface's")
+            self._output(f.ratio_name, np.array([su.design[f.ratio_name]]),
+                         desc=f"area of one {f.name} over its lifting surface's")
 
     def setup_partials(self):
-        for f in self.su.layout.surfaces:
-            self.declare_partials(f.ratio_name, "*", method="cs")
+        self._declare_cs_partials([f.ratio_name for f in self.su.layout.surfaces])
 
     def compute(self, inputs, outputs):
         su = self.su
