@@ -32,6 +32,8 @@ def test_the_reference_names_every_field_of_every_schema():
 
 
 def _kind(data) -> str:
+    if "configuration" in data:
+        return "configuration-model"
     return "scheduled-model" if "schedule" in data else "model"
 
 

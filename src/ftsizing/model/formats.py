@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 
 from ftsizing.io.errors import InputError
+from ftsizing.model.design_inputs import UNITS, VARIABLES, ConfigurationSpec
 from ftsizing.model.scenario import COMMANDS, _Scenario
 from ftsizing.model.scheduled import _ScheduledSpec
 from ftsizing.model.vehicle import _VehicleSpec
@@ -18,14 +19,16 @@ from ftsizing.model.vehicle import _VehicleSpec
 __all__ = ["KINDS", "json_schema", "markdown_reference"]
 
 #: Each file kind and the schema of its top level.
-KINDS = {"model": _VehicleSpec, "scheduled-model": _ScheduledSpec, "scenario": _Scenario}
+KINDS = {"model": _VehicleSpec, "scheduled-model": _ScheduledSpec,
+         "configuration-model": ConfigurationSpec, "scenario": _Scenario}
 
 _TITLES = {"model": "Vehicle model (`models/*.yaml`)",
            "scheduled-model": "Speed-scheduled vehicle model (a model file with `schedule:`)",
+           "configuration-model": "Configuration model (a model file with `configuration:`: a design)",
            "scenario": "Scenario (`scenarios/*.yaml`)"}
 
 #: Sub-tables of these kinds are named with a prefix, so that headings (anchors) stay unique.
-_PREFIX = {"scheduled-model": "Scheduled"}
+_PREFIX = {"scheduled-model": "Scheduled", "configuration-model": "Configuration"}
 
 _CONVENTIONS = """\
 ## Conventions
@@ -126,6 +129,21 @@ def _kind_section(kind: str) -> list[str]:
     return lines
 
 
+def _configuration_inputs() -> list[str]:
+    """The ``inputs:`` names a configuration model accepts, with their quantity and units."""
+    by_kind: dict[str, list[str]] = {}
+    for unit, (kind, _) in UNITS.items():
+        by_kind.setdefault(kind, []).append(f"`{unit}`")
+    lines = ["### Configuration inputs", "",
+             "The `inputs:` names a configuration model reads (FAST-UAV's where it has them, "
+             "ftsizing's where marked), and the units each accepts (`ftsizing.model.design_inputs`).",
+             "", "| input | quantity | units | meaning |", "| --- | --- | --- | --- |"]
+    for name, (kind, desc) in VARIABLES.items():
+        units = ", ".join(by_kind[kind]) + (" or none" if kind == "dimensionless" else "")
+        lines.append(f"| `{name}` | {kind} | {units} | {_cell(desc)} |")
+    return [*lines, ""]
+
+
 def _commands() -> list[str]:
     lines = ["## Which commands need which scenario sections", "",
              "| command | sections it needs besides vehicles, failures and requirement |",
@@ -144,4 +162,6 @@ def markdown_reference() -> str:
              _CONVENTIONS, *_commands()]
     for kind in KINDS:
         lines += _kind_section(kind)
+        if kind == "configuration-model":
+            lines += _configuration_inputs()
     return "\n".join(lines).rstrip() + "\n"
