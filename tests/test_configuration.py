@@ -130,16 +130,19 @@ def test_elevator_and_rudder_are_nelsons_tail_volume_formulas():
     veh = fts.load_vehicle("hybrid_fw_vtol_design")
     v = veh.design.inputs
     q = 0.5 * 1.225 * 19.0**2
-    S, c, b = v["data:geometry:wing:surface"], v["data:geometry:wing:MAC:length"], v["data:geometry:wing:span"]
+    w = "data:geometry:wing"
+    S, c, b = v[f"{w}:surface"], v[f"{w}:MAC:length"], v[f"{w}:span"]
     eta = v["data:aerodynamics:tail:efficiency"]
     ht = "data:geometry:tail:horizontal"
     VH = v[f"{ht}:arm"] * v[f"{ht}:surface"] / (S * c)
-    Cm = -VH * eta * est.flap_effectiveness(0.4) * est.lift_curve_slope(v[f"{ht}:span"] ** 2 / v[f"{ht}:surface"])
+    slope_h = est.lift_curve_slope(v[f"{ht}:span"] ** 2 / v[f"{ht}:surface"])
+    Cm = -VH * eta * est.flap_effectiveness(0.4) * slope_h
     both = veh.effector("eta1").derivatives[4] + veh.effector("eta2").derivatives[4]
     assert both == pytest.approx(q * S * c * Cm, rel=1e-12)
     vt = "data:geometry:tail:vertical"
     VV = v[f"{vt}:arm"] * v[f"{vt}:surface"] / (S * b)
-    Cn = -VV * eta * est.flap_effectiveness(0.5) * est.lift_curve_slope(v[f"{vt}:span"] ** 2 / v[f"{vt}:surface"])
+    slope_v = est.lift_curve_slope(v[f"{vt}:span"] ** 2 / v[f"{vt}:surface"])
+    Cn = -VV * eta * est.flap_effectiveness(0.5) * slope_v
     assert veh.effector("zeta").derivatives[5] == pytest.approx(q * S * b * Cn, rel=1e-12)
 
 

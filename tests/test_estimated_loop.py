@@ -9,13 +9,12 @@ import openmdao.api as om
 import pytest
 
 import ftsizing as fts
+from conftest import scenario_with
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import variables as V
 from ftsizing.mdao.design import load_setup, setup_from_study
 from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness
 from ftsizing.mdao.run import build_problem
-
-from conftest import scenario_with
 
 FW = "scenarios/fixed_wing_design.yaml"
 QP = "scenarios/fastuav_hybrid_cruise.yaml"

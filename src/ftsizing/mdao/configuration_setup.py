@@ -81,8 +81,9 @@ def configuration_design(spec, vehicle, layout, src) -> dict:
     for f in layout.rotors:
         effs = [vehicle.effectors[i] for i in f.columns]
         if any(e.basis["role"] != _ROLE[f.name] for e in effs):
-            raise InputError(f"family {f.name} holds rotors of role {sorted({e.basis['role'] for e in effs})}; "
-                             f"expected {_ROLE[f.name]}", source=src, field=f"mdao.families.{f.name}")
+            roles = sorted({e.basis["role"] for e in effs})
+            raise InputError(f"family {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
+                             source=src, field=f"mdao.families.{f.name}")
         thrust = sum(e.basis["max_thrust_N"] for e in effs)
         out[f.ratio_name] = thrust / (vehicle.mass * g)
         if f.has_position:

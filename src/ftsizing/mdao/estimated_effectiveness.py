@@ -39,9 +39,11 @@ LOOP_NAMES = {
     "data:geometry:tail:vertical:surface": "data:geometry:vertical_tail:area",
 }
 #: Inputs that are not geometry of the effectiveness (the loop sets them otherwise).
-_NOT_GEOMETRY = ("data:weight:", "data:environment:", "data:aerodynamics:CD0", "data:aerodynamics:CDi:e",
+_NOT_GEOMETRY = ("data:weight:", "data:environment:", "data:aerodynamics:CD0",
+                 "data:aerodynamics:CDi:e",
                  "data:geometry:fuselage:", "data:geometry:body:", "data:geometry:arms:",
-                 "data:propulsion:multirotor:propeller:thrust:", "data:propulsion:fixedwing:propeller:thrust:")
+                 "data:propulsion:multirotor:propeller:thrust:",
+                 "data:propulsion:fixedwing:propeller:thrust:")
 _OM_UNITS = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m", "dimensionless": None}
 
 
