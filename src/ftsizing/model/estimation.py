@@ -19,15 +19,15 @@ Rotors (sizing paper eq 34-36)
 Control surfaces (linear part of eq 33)
     Thin-airfoil flap effectiveness τ, finite-wing lift-curve slope, strip
     theory over the surface's span (Nelson, *Flight Stability and Automatic
-    Control*, 2nd ed., 1998, §2.5 elevator, §2.6 rudder, §5.? roll control: the
+    Control*, 2nd ed., 1998, ch. 2: elevator, rudder and roll control; the
     aileron's C_lδa = 2 C_Lα τ/(S b) ∫ c y dy, here per aileron). Each surface is
     a force per radian at the centroid of its strip, and its moments are r × F:
     this gives Nelson's C_mδe = −V_H η τ C_Lα,t and C_nδr = −V_V η τ C_Lα,v
     when the surface spans its whole tail.
 
 Drag of a deflected surface (even part of eq 33)
-    Raymer, *Aircraft Design: A Conceptual Approach* (6th ed., 2018, §12.6,
-    "flaps", eq 12.61): ΔC_D0 = F_flap (c_f/c) (S_flapped/S_ref) (δ − 10°),
+    Raymer, *Aircraft Design: A Conceptual Approach* (6th ed., 2018, ch. 12, the
+    drag of deployed flaps): ΔC_D0 = F_flap (c_f/c) (S_flapped/S_ref) (δ − 10°),
     δ in degrees, F_flap = 0.0144 for plain flaps. Eq 33 needs d·|δ|: the even
     derivative is the secant of Raymer's law at the deflection limit (the drag
     at full deflection is exact, below it overestimated). The drag acts at the
@@ -55,9 +55,9 @@ __all__ = [
     "surface_column",
 ]
 
-#: Section lift slope over 2π in the Helmholtz/DATCOM formula (Raymer §12.4.1: "about 0.95").
+#: Section lift slope over 2π in the Helmholtz/DATCOM formula (Raymer ch. 12: "about 0.95").
 AIRFOIL_EFFICIENCY = 0.95
-#: Raymer eq 12.61's F_flap for plain flaps (0.0074 split flaps), per degree beyond 10°.
+#: Raymer's F_flap for plain flaps (0.0074 split flaps), per degree beyond 10° (ch. 12).
 PLAIN_FLAP_DRAG_FACTOR = 0.0144
 #: Raymer's law starts at 10° of deflection.
 _FLAP_DRAG_ONSET_DEG = 10.0
@@ -67,12 +67,12 @@ X, Y, Z, L, M, N = range(6)
 
 # ---------------------------------------------------------------- aerodynamics
 def lift_curve_slope(aspect_ratio, *, airfoil_efficiency: float = AIRFOIL_EFFICIENCY):
-    """Finite-wing lift-curve slope, per rad (Helmholtz; DATCOM; Raymer eq 12.6).
+    """Finite-wing lift-curve slope, per rad (Helmholtz; DATCOM; Raymer ch. 12).
 
     .. math:: C_{L\\alpha} = \\frac{2\\pi A}{2 + \\sqrt{4 + A^2/\\eta^2}}
 
-    at low Mach number and no sweep (Raymer 6th ed. §12.4.1, eq 12.6 with β = 1,
-    Λ = 0, exposed-area and fuselage factors 1).
+    at low Mach number and no sweep (Raymer 6th ed., ch. 12, the subsonic lift-curve
+    slope with β = 1, Λ = 0, exposed-area and fuselage factors 1).
 
     Parameters
     ----------
@@ -95,9 +95,10 @@ def flap_effectiveness(chord_ratio):
     .. math:: \\tau = 1 - \\frac{\\theta_f - \\sin\\theta_f}{\\pi},\\quad
               \\cos\\theta_f = 2\\,\\frac{c_f}{c} - 1
 
-    (Anderson, *Fundamentals of Aerodynamics*, 6th ed., 2017, §4.11, the flapped
-    thin airfoil). Thin-airfoil theory ignores the boundary layer at the hinge: it
-    overestimates τ by about 10-25 % against Nelson's Fig. 2.20 curve.
+    (Glauert's thin-airfoil theory of the cambered airfoil applied to a plain flap;
+    Anderson, *Fundamentals of Aerodynamics*, ch. 4). Thin-airfoil theory ignores
+    the boundary layer at the hinge: it gives more than the empirical curves
+    (Nelson ch. 2; DATCOM's correction factor is not applied).
 
     Parameters
     ----------
@@ -117,7 +118,7 @@ def strip_integrals(span, area, taper, inner, outer):
 
     The panel of span ``span`` (the semi-span s of a wing or tail, the height of a
     fin) and area ``area`` has root chord c_r = 2 S_panel/(s (1 + λ)) and
-    c(y) = c_r (1 − (1 − λ) y/s) (Nelson eq 5.? with taper).
+    c(y) = c_r (1 − (1 − λ) y/s) (the tapered wing of Nelson's C_lδa integral, ch. 2).
 
     Returns
     -------
@@ -133,7 +134,7 @@ def strip_integrals(span, area, taper, inner, outer):
 
 
 def flap_drag_secant(chord_ratio, flapped_area, ref_area, limit_rad: float):
-    """Even drag derivative ∂C_D/∂|δ| (per rad, on ``ref_area``): Raymer eq 12.61's secant.
+    """Even drag derivative ∂C_D/∂|δ| (per rad, on ``ref_area``): the secant of Raymer's law.
 
     .. math:: \\frac{\\Delta C_{D0}(\\delta_{max})}{\\delta_{max}} =
               \\frac{F_{flap} (c_f/c) (S_{flapped}/S_{ref}) (\\delta_{max,deg} - 10)}

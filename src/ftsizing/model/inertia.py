@@ -10,10 +10,10 @@ multirotor
     arms) a uniform solid sphere of radius ``data:geometry:body:radius``
     (2/5 m r²).
 quadplane, fixed_wing
-    The airframe by Raymer's non-dimensional radii of gyration (Raymer,
-    *Aircraft Design: A Conceptual Approach*, ch. 16, after Roskam, *Airplane
-    Design* Part V), for a high-wing light monoplane R̄x = 0.242, R̄y = 0.397,
-    R̄z = 0.393:
+    The airframe by non-dimensional radii of gyration (Raymer, *Aircraft Design:
+    A Conceptual Approach*, the moments-of-inertia estimate of its stability
+    chapter, after Roskam, *Airplane Design* Part V), for a high-wing light
+    monoplane R̄x = 0.242, R̄y = 0.397, R̄z = 0.393:
 
         I_xx = m (b R̄x / 2)²,  I_yy = m (L R̄y / 2)²,  I_zz = m ((b + L)/2 · R̄z / 2)²,
 
