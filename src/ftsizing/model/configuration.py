@@ -35,7 +35,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.model import estimation as est
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
-from ftsizing.model.design_inputs import ConfigurationSpec, si_inputs
+from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle
 
@@ -170,9 +170,10 @@ class Configuration:
         axes : sequence of str, optional
             Authority axes over the defaults above.
         """
-        unknown = sorted(set(inputs or {}) - set(self.inputs) - set(_OPTIONAL))
+        unknown = sorted(set(inputs or {}) - set(VARIABLES))
         if unknown:
-            raise InputError(f"unknown inputs {unknown}", source=self.source, field="inputs")
+            raise InputError(f"unknown inputs {unknown}; see ftsizing.model.design_inputs.VARIABLES",
+                             source=self.source, field="inputs")
         if speed < 0:
             raise InputError(f"speed must be >= 0 m/s, got {speed}", source=self.source, field="speed")
         v = {**self.inputs, **(inputs or {})}
@@ -238,10 +239,6 @@ class Configuration:
                 I[0, 2] = I[2, 0] = -Ixz
             return I
         return estimate_inertia(self, v)
-
-
-_OPTIONAL = ("data:weight:inertia:Ixx", "data:weight:inertia:Iyy", "data:weight:inertia:Izz",
-             "data:weight:inertia:Ixz")
 
 
 # ------------------------------------------------------------ surfaces
