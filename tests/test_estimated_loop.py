@@ -111,3 +111,18 @@ def test_assess_size_run_on_the_quadplane_cruise(tmp_path):
     km = summary["mdao"]["K_max"]
     assert set(km) == set(fts.load_vehicle("fastuav_hybrid").names)
     assert summary["mdao"]["MTOW_kg"] > 15.0  # fault tolerance costs mass
+
+
+def test_doe_over_the_design_geometry(tmp_path):
+    """A DOE on the tail area and the fin arm: the loop's result follows the geometry."""
+    from ftsizing.cli import main
+
+    out = tmp_path / "doe"
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main(["doe", FW, "--no-figures", "--out", str(out)]) == 0
+    rows = json.loads((out / "doe.json").read_text())["rows"]
+    eta = fts.load_vehicle("fixed_wing_design").index("eta1")
+    by = {(r["data:geometry:horizontal_tail:area"], r["data:geometry:tail:vertical:arm"]): r for r in rows}
+    for arm in (0.6, 0.9):  # a bigger tail needs less oversizing of its elevators
+        assert by[0.09, arm]["data:sizing:K_max"][eta] < by[0.05, arm]["data:sizing:K_max"][eta]
+    assert len({r["data:weight:aircraft:MTOW"] for r in rows}) == 4
