@@ -1,8 +1,8 @@
 name: m600_hexacopter_hover
 description: >-
   DJI M600-class hexacopter (multirotor configuration, derivatives eq 34-36 from its rotor
-  layout) in hover: every single-rotor loss, assessed and sized. (The loop in hover is the
-  MDAO work of issue 10's multirotor study.)
+  layout) in hover: every single-rotor loss, assessed and sized (PNPNPN: none is
+  controllable, as Du et al. 2015 found for this spin pattern).
 vehicle: m600_hexacopter
 reference: {vehicle: m600_hexacopter}
 requirement: {k_cap: 3, alpha_min: 0.25}

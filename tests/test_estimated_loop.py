@@ -126,3 +126,19 @@ def test_doe_over_the_design_geometry(tmp_path):
     for arm in (0.6, 0.9):  # a bigger tail needs less oversizing of its elevators
         assert by[0.09, arm]["data:sizing:K_max"][eta] < by[0.05, arm]["data:sizing:K_max"][eta]
     assert len({r["data:weight:aircraft:MTOW"] for r in rows}) == 4
+
+
+def test_single_condition_loop_refuses_a_hover_design(tmp_path):
+    import yaml
+
+    from ftsizing.io.resources import find_resource
+
+    data = yaml.safe_load(find_resource("fastuav_hybrid", "models").read_text())
+    data["conditions"] = data["conditions"][::-1]  # hover first: the default condition
+    model = tmp_path / "hover_first.yaml"
+    model.write_text(yaml.safe_dump(data, allow_unicode=True))
+    study = scenario_with(tmp_path, QP, vehicle=str(model),
+                          reference={"vehicle": str(model), "exclude": ["lift_fr"]})
+    with pytest.raises(InputError, match="hover") as info:
+        setup_from_study(study)
+    assert info.value.field == "mdao.vehicle"

@@ -86,10 +86,12 @@ class Configuration:
     # ------------------------------------------------------------ effectors
     @property
     def effector_names(self) -> tuple[str, ...]:
+        """Effector names in vehicle order: the surfaces, then the rotors (file order)."""
         return tuple(e.name for e in (*self.spec.surfaces, *self.spec.rotors))
 
     @property
     def rotor_names(self) -> tuple[str, ...]:
+        """The rotors' names, file order."""
         return tuple(r.name for r in self.spec.rotors)
 
     @property
@@ -100,7 +102,7 @@ class Configuration:
         return np.column_stack(cols)
 
     def rotor_positions(self, values: dict | None = None) -> dict[str, tuple[float, float]]:
-        """(x, y) of every rotor, m."""
+        """(x, y) of every rotor, m: given, or arm × (cos, sin) of the azimuth from the nose."""
         v = self.inputs if values is None else values
         out = {}
         for r in self.spec.rotors:
@@ -113,6 +115,7 @@ class Configuration:
         return out
 
     def rotor_max_thrust(self, values: dict | None = None) -> dict[str, float]:
+        """Max thrust of every rotor, N: lift rotors ``...:thrust:takeoff``, pushers ``...:thrust:max``."""
         v = self.inputs if values is None else values
         return {r.name: v[_LIFT_THRUST] if r.role == "vtol" else v[_FWD_THRUST] for r in self.spec.rotors}
 
@@ -123,6 +126,7 @@ class Configuration:
                 for s in self.spec.surfaces}
 
     def surface_parent_area(self, kind: str, values: dict | None = None) -> float:
+        """Area of the lifting surface that carries a surface of ``kind`` (wing, tail, fin), m²."""
         v = self.inputs if values is None else values
         return v[{"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface",
                   "rudder": f"{_VT}:surface"}[kind]]
