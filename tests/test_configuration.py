@@ -292,3 +292,28 @@ def test_cli_reports_a_bad_design_with_status_2(tmp_path, capsys):
     scen.write_text(yaml.safe_dump({"name": "s", "vehicle": str(model), "failures": ["ail_r:loss"]}))
     assert main(["assess", str(scen)]) == 2
     assert "data:geometry:tail:vertical:arm" in capsys.readouterr().err
+
+
+def test_multirotor_reproduces_du_et_al_hexacopter(tmp_path):
+    """Du et al.'s hexacopter (models/hexacopter_pnpnpn.yaml, per newton) from its design data."""
+    du = fts.load_vehicle("hexacopter_pnpnpn")
+    f_max = 6.125
+    data = {
+        "configuration": "multirotor", "name": "du_hexacopter",
+        "inputs": {"data:weight:mtow": {"value": 1.535, "units": "kg"},
+                   "data:environment:gravity": {"value": 9.8, "units": "m/s**2"},
+                   "data:geometry:arms:length": {"value": 0.275, "units": "m"},
+                   "data:propulsion:multirotor:propeller:thrust:takeoff": {"value": f_max, "units": "N"},
+                   "data:propulsion:multirotor:propeller:torque_to_thrust": {"value": 0.1, "units": "m"},
+                   **{f"data:weight:inertia:{k}": {"value": v, "units": "kg*m**2"}
+                      for k, v in (("Ixx", 0.0411), ("Iyy", 0.0478), ("Izz", 0.0599))}},
+        "rotors": [{"name": f"f{i + 1}", "azimuth_deg": 60 * i, "spin": 1 if i % 2 == 0 else -1}
+                   for i in range(6)],
+        "conditions": [{"name": "hover", "speed_m_s": 0.0}],
+    }
+    veh = fts.load_vehicle(_write(tmp_path, data))
+    # per unit thrust setting here, per newton there
+    np.testing.assert_allclose(veh.Bf_full, f_max * du.Bf_full, atol=1e-9)
+    np.testing.assert_allclose(veh.u0_full, du.u0_full, rtol=1e-12)
+    for case in ("f1:loss", "f2:loss, f5:loss"):
+        assert fts.assess(veh, case).xacai == pytest.approx(fts.assess(du, case).xacai, abs=1e-9)
