@@ -4,7 +4,9 @@ A component is built either from a scenario (name or path, the option a FAST-OAD
 configuration sets: ``scenario: paper_case_study``) or from an already resolved
 :class:`~ftsizing.mdao.design.MdaoSetup` (``setup=...``, what
 :class:`~ftsizing.mdao.group.FaultTolerantSizing` passes down so that the
-scenario is read once).
+scenario is read once). A box of one flight condition also gets ``condition=c``
+(the index of the setup's condition; 0, the only one, by default): its
+variables are that condition's (:func:`~ftsizing.mdao.points.point_name`).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
-__all__ = ["ScenarioOptions", "vehicle_from_arrays"]
+__all__ = ["ScenarioOptions", "hover_state_matrix", "point_vehicle", "vehicle_from_arrays"]
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
@@ -25,10 +27,11 @@ class ScenarioOptions:
     FAST-OAD does to analyse it), attributes are not.
     """
 
-    def __init__(self, *, setup: MdaoSetup | None = None, **kwargs):
+    def __init__(self, *, setup: MdaoSetup | None = None, condition: int = 0, **kwargs):
         if setup is not None and not isinstance(setup, MdaoSetup):
             raise InputError(f"expected an MdaoSetup, got {type(setup).__name__}", field="setup")
         self._ft_setup = setup
+        self._ft_condition = int(condition)
         super().__init__(**kwargs)
 
     def _declare_scenario_options(self):
@@ -45,19 +48,62 @@ class ScenarioOptions:
             self._ft_setup = load_setup(self.options["scenario"])
         return self._ft_setup
 
+    @property
+    def condition(self):
+        """The flight condition of this box (:class:`~ftsizing.model.conditions.Condition`)."""
+        return self.su.conditions[self._ft_condition]
+
+    def var(self, name: str) -> str:
+        """The variable ``name`` at this box's condition."""
+        return self.su.var(name, self._ft_condition)
+
     def add_vehicle_inputs(self) -> None:
         """Declare the linear model the effectiveness box produces: B_l, B_nl, limits, u0."""
         veh, m = self.su.vehicle, self.su.layout.m
-        self.add_input(BL, val=np.zeros((6, m)))
-        self.add_input(BNL, val=np.zeros((6, m)))
-        self.add_input(LOWER, val=veh.lower)
-        self.add_input(UPPER, val=veh.upper)
-        self.add_input(U0, val=veh.u0_full)
+        self.add_input(self.var(BL), val=np.zeros((6, m)))
+        self.add_input(self.var(BNL), val=np.zeros((6, m)))
+        self.add_input(self.var(LOWER), val=veh.lower)
+        self.add_input(self.var(UPPER), val=veh.upper)
+        self.add_input(self.var(U0), val=veh.u0_full)
 
     def vehicle_from_inputs(self, inputs, mass=None):
-        """The scenario's vehicle with the inputs of :meth:`add_vehicle_inputs` (and mass)."""
-        return vehicle_from_arrays(self.su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER],
-                                   inputs[UPPER], inputs[U0], mass=mass)
+        """The scenario's vehicle at this box's condition with the inputs of
+        :meth:`add_vehicle_inputs` (and mass)."""
+        veh = point_vehicle(self.su.vehicle, self.condition)
+        return vehicle_from_arrays(veh, inputs[self.var(BL)], inputs[self.var(BNL)],
+                                   inputs[self.var(LOWER)], inputs[self.var(UPPER)],
+                                   inputs[self.var(U0)], mass=mass)
+
+
+def point_vehicle(vehicle, condition):
+    """``vehicle`` flown at ``condition``: its authority axes, speed and density.
+
+    The state matrix stays the model's own, except in hover when the model is not a
+    hover model: there A is the hover kinematics (u̇ = -g θ, v̇ = g φ, φ̇ = p, θ̇ = q,
+    ψ̇ = r; no aerodynamic damping at speed 0), the model of Du et al.'s hexacopters.
+    At another speed than the model's, A is the model's (an approximation: only the
+    2/u_b0 effort term of eq 17-18 follows the condition's speed). The vehicle itself
+    is returned when nothing changes (the one-point loop).
+    """
+    from dataclasses import replace
+
+    fc = vehicle.flight
+    axes = tuple(condition.axes or vehicle.authority_axes)
+    rho = fc.air_density if condition.air_density is None else condition.air_density
+    if axes == tuple(vehicle.authority_axes) and condition.speed == fc.u_b0 and rho == fc.air_density:
+        return vehicle
+    changes = {"authority_axes": axes, "flight": replace(fc, u_b0=condition.speed, air_density=rho)}
+    if condition.is_hover and fc.u_b0 != 0:
+        changes["A"] = hover_state_matrix(fc.g)
+    return replace(vehicle, **changes)
+
+
+def hover_state_matrix(g: float) -> np.ndarray:
+    """9-state hover model (u v w p q r φ θ ψ): u̇ = -g θ, v̇ = g φ and the kinematics."""
+    A = np.zeros((9, 9))
+    A[0, 7], A[1, 6] = -g, g
+    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
+    return A
 
 
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):

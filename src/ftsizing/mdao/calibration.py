@@ -17,6 +17,7 @@ import numpy as np
 
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, initial_specifications
+from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
 from ftsizing.model.vehicle import AXES, Vehicle
 
 __all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis",
@@ -80,17 +81,21 @@ def surface_basis(q: float, area: float) -> float:
 
 
 def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
-              source=None) -> Calibration:
+              source=None, drag_needed: bool = True) -> Calibration:
     """Fix the coefficients that make the initial design reproduce ``vehicle`` exactly.
 
-    See :class:`Calibration`. Entries of the vehicle's effectiveness whose physical
-    basis is zero (a rotor on its own axis) must be zero too, or the physics cannot
-    reproduce them: that is an InputError.
+    See :class:`Calibration`. The coefficients are fixed at the vehicle's own flight
+    condition (its model's u_b0 and ρ). Entries of the vehicle's effectiveness whose
+    physical basis is zero (a rotor on its own axis, a surface of a model at speed 0)
+    must be zero too, or the physics cannot reproduce them: that is an InputError.
+    ``drag_needed``: some condition of the loop flies (speed > 0), so the drag polar's
+    C_D0 must be calibrated (from the vehicle's X effort at its own speed); without a
+    wing or without such a condition C_D0 is 0 and unused.
     """
 
     spec, x, y = initial_specifications(layout, design, vehicle.flight.g)
-    basis = effectiveness_basis(vehicle, layout, spec, x, y, design["data:mission:cruise:speed"],
-                                design["data:mission:cruise:air_density"])
+    speed, density = vehicle.flight.u_b0, vehicle.flight.air_density
+    basis = effectiveness_basis(vehicle, layout, spec, x, y, speed, density)
     target = vehicle.Bf_full
     C = np.zeros_like(target)
     nz = np.abs(basis) > 0
@@ -98,25 +103,38 @@ def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
     bad = np.argwhere(~nz & (np.abs(target) > 0))
     if bad.size:
         a, i = bad[0]
-        raise InputError(f"{vehicle.names[i]}: derivative on {AXES[a]} is {target[a, i]:g} but its "
-                         "physical basis (eq 34-37) is zero; give the rotor's position", source=source,
-                         field=f"effectors.{vehicle.names[i]}.basis")
-    q = 0.5 * design["data:mission:cruise:air_density"] * design["data:mission:cruise:speed"] ** 2
-    S = design["data:geometry:wing:area"]
-    cdi = induced_drag_coefficient(design["data:weight:aircraft:MTOW"], vehicle.flight.g, q, S,
-                                   design["data:geometry:wing:span"],
-                                   design["data:aerodynamics:wing:oswald_efficiency"])
+        e = vehicle.effectors[i]
+        why = (f"{vehicle.name}'s model is at speed 0, where eq 37 gives a surface no effort"
+               if e.kind == "surface" else "give the rotor's position (x_m/y_m or arm_m/azimuth_deg)")
+        raise InputError(f"{e.name}: derivative on {AXES[a]} is {target[a, i]:g} but its "
+                         f"physical basis (eq 34-37) is zero; {why}", source=source,
+                         field=f"effectors.{e.name}.basis")
+    cd0 = _parasitic_drag(vehicle, design, source) if drag_needed and AREA in design else 0.0
+    masses = effector_masses(layout, spec, mass_model)
+    fixed = design[MTOW] - masses.sum()
+    if fixed <= 0:
+        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
+                         field="mdao.mass_model")
+    return Calibration(C, float(cd0), float(fixed))
+
+
+def _parasitic_drag(vehicle: Vehicle, design: dict, source) -> float:
+    """C_D0 such that the drag polar at the initial MTOW gives the vehicle's X effort (eq 11)."""
+    speed, density = vehicle.flight.u_b0, vehicle.flight.air_density
+    if speed <= 0:
+        raise InputError(f"{vehicle.name}'s model is at speed 0: its nominal effort says nothing of "
+                         "the drag that a condition with speed > 0 needs (C_D0 is calibrated at "
+                         "the model's own cruise speed)", source=source, field="conditions")
+    q = 0.5 * density * speed**2
+    S = design[AREA]
+    cdi = induced_drag_coefficient(design[MTOW], vehicle.flight.g, q, S, design[SPAN],
+                                   design[OSWALD])
     cd0 = vehicle.u0_full[0] / (q * S) - cdi
     if cd0 < 0:
         raise InputError(f"induced drag alone ({cdi * q * S:.3g} N) exceeds the vehicle's nominal "
                          f"X effort ({vehicle.u0_full[0]:.3g} N)", source=source,
                          field="mdao.design.wing.oswald")
-    masses = effector_masses(layout, spec, mass_model)
-    fixed = design["data:weight:aircraft:MTOW"] - masses.sum()
-    if fixed <= 0:
-        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
-                         field="mdao.mass_model")
-    return Calibration(C, float(cd0), float(fixed))
+    return cd0
 
 
 def effectiveness_basis(vehicle: Vehicle, layout, spec: np.ndarray, x: np.ndarray,

@@ -45,7 +45,10 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao.calibration import Calibration, calibrate
 from ftsizing.model.failures import FailureCase
-from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout
+from ftsizing.mdao.points import condition_key, default_condition, point_name
+from ftsizing.model.conditions import Condition
+from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
+from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout, rotor_position
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
 from ftsizing.model.vehicle import Vehicle
@@ -92,6 +95,12 @@ class MdaoSetup:
     index : str
         The authority index of the loop (``sizing.index``, else ``requirement.index``):
         ``'xacai'`` or ``'exact'``; ρ_ref, the screening and eq 51 all use it.
+    conditions : tuple of Condition
+        The loop's flight conditions, resolved (density and axes given): the scenario's
+        ``conditions:``, else the vehicle's own (:func:`~ftsizing.mdao.points.default_condition`).
+    keys : tuple of (str or None)
+        Per condition, the key of its variable names (:func:`~ftsizing.mdao.points.point_name`);
+        None for the one-point loop of a scenario without ``conditions:``.
     """
 
     study: Any
@@ -110,37 +119,60 @@ class MdaoSetup:
     solver: dict
     sizing_options: dict = field(default_factory=dict)
     index: str = "xacai"
+    conditions: tuple[Condition, ...] = ()
+    keys: tuple[str | None, ...] = (None,)
 
     @property
     def case_names(self) -> list[str]:
         return [str(c) for c in self.cases]
 
     @property
+    def multipoint(self) -> bool:
+        """The scenario gives ``conditions:`` (per-condition variable names)."""
+        return self.keys != (None,)
+
+    @property
+    def condition_names(self) -> list[str]:
+        return [c.name for c in self.conditions]
+
+    def var(self, name: str, c: int = 0) -> str:
+        """The variable ``name`` at condition ``c`` (:func:`~ftsizing.mdao.points.point_name`)."""
+        return point_name(name, self.keys[c])
+
+    def pair_name(self, c: int, j: int) -> str:
+        """How results name case ``j`` at condition ``c`` (the case alone in a one-point loop)."""
+        case = str(self.cases[j])
+        return f"{case} @ {self.conditions[c].name}" if self.multipoint else case
+
+    @property
     def p(self) -> int:
         return len(self.cases)
 
 
-def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, src) -> dict:
-    """Initial design values by FAST-OAD name, SI (defaults from the vehicle)."""
+def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, points, src) -> dict:
+    """Initial design values by FAST-OAD name, SI (defaults from the vehicle).
+
+    ``points``: (variable-name key, resolved Condition) of every condition of the loop.
+    """
     d = spec.design
     ex = vehicle.extras
-    fc = vehicle.flight
-    span = d.wing.span_m or ex.get("wing_span_m")
-    if span is None:
-        raise InputError("wing span missing: give mdao.design.wing.span_m or vehicle extras wing_span_m",
-                         source=src, field="mdao.design.wing.span_m")
-    out = {
-        "data:weight:aircraft:MTOW": d.mtow_kg or vehicle.mass,
-        "data:mission:cruise:speed": fc.u_b0,
-        "data:mission:cruise:air_density": fc.air_density,
-        "data:geometry:wing:area": d.wing.area_m2,
-        "data:geometry:wing:span": float(span),
-        "data:aerodynamics:wing:oswald_efficiency": d.wing.oswald,
-    }
+    out = {MTOW: d.mtow_kg or vehicle.mass}
+    for key, cond in points:
+        out[point_name(SPEED, key)] = cond.speed
+        out[point_name(DENSITY, key)] = cond.air_density
+    if d.wing is not None:
+        span = d.wing.span_m or ex.get("wing_span_m")
+        if span is None:
+            raise InputError("wing span missing: give mdao.design.wing.span_m or vehicle extras "
+                             "wing_span_m", source=src, field="mdao.design.wing.span_m")
+        out.update({AREA: d.wing.area_m2, SPAN: float(span), OSWALD: d.wing.oswald})
     tails = {"horizontal_tail": d.tails.horizontal_tail_area_m2,
              "vertical_tail": d.tails.vertical_tail_area_m2}
     for f in layout.surfaces:
         key = _PARENT_AREA_KEY[f.parent]
+        if key == "wing" and d.wing is None:
+            raise InputError(f"family {f.name} needs the wing: give mdao.design.wing "
+                             "{area_m2, span_m, oswald}", source=src, field="mdao.design.wing")
         area = d.wing.area_m2 if key == "wing" else tails[key]
         if area is None:
             raise InputError(f"family {f.name} needs the {key} area", source=src,
@@ -151,20 +183,26 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, src) -> di
                              source=src, field=f"mdao.design.area_ratio.{f.name}")
         out[f.ratio_name] = float(d.area_ratio[f.name])
     for f in layout.rotors:
-        legacy = "thrust_to_weight_" + ("vtol" if f.name == "vtol_rotor" else "forward")
+        legacy = {"vtol_rotor": "thrust_to_weight_vtol",
+                  "forward_rotor": "thrust_to_weight_forward"}.get(f.name, "")
         tw = d.thrust_to_weight.get(f.name, ex.get(legacy))
         if tw is None:
             raise InputError(f"missing thrust-to-weight ratio of {f.name}", source=src,
                              field=f"mdao.design.thrust_to_weight.{f.name}")
         out[f.ratio_name] = float(tw)
         if f.has_position:
-            arms = d.rotor_arms.get(f.name)
-            cols = list(f.columns)
-            x0 = max(abs(float(vehicle.effectors[i].basis.get("x_m", 0.0))) for i in cols)
-            y0 = max(abs(float(vehicle.effectors[i].basis.get("y_m", 0.0))) for i in cols)
-            out[f.arm_name("x")] = arms.x_m if arms else x0
-            out[f.arm_name("y")] = arms.y_m if arms else y0
+            out.update(_initial_arms(f, vehicle, d.rotor_arms.get(f.name), src))
     return out
+
+
+def _initial_arms(f, vehicle: Vehicle, arms, src) -> dict:
+    """The family's arm(s): the given ``rotor_arms``, else the largest coordinate (radius)."""
+    pos = np.array([rotor_position(vehicle.effectors[i], src) for i in f.columns])
+    if f.radial:
+        return {f.arm_name("x"): float(np.hypot(pos[:, 0], pos[:, 1]).max())}
+    x0, y0 = np.abs(pos).max(axis=0)
+    return {f.arm_name("x"): arms.x_m if arms else float(x0),
+            f.arm_name("y"): arms.y_m if arms else float(y0)}
 
 
 def _reference_columns(study, vehicle: Vehicle) -> np.ndarray:
@@ -198,16 +236,67 @@ def setup_from_study(study) -> MdaoSetup:
     cases = _concrete_cases(study, vname, vehicle)
     if not cases:
         raise InputError(f"no failure case of {vname} to size", source=src, field="failures")
-    design = _initial_design(spec, vehicle, layout, src)
+    conditions, keys = _loop_conditions(study, vehicle)
+    _check_conditions(study, vehicle, layout, conditions)
+    design = _initial_design(spec, vehicle, layout, list(zip(keys, conditions)), src)
     mass_model = spec.mass_model.model_dump()
-    cal = calibrate(vehicle, layout, design, mass_model, source=src)
+    cruise = [c for c in conditions if not c.is_hover]
+    cal = calibrate(vehicle, layout, design, mass_model, source=src, drag_needed=bool(cruise))
     return MdaoSetup(study=study, vehicle=vehicle, layout=layout, cases=cases, design=design,
                      calibration=cal, alpha=alpha, alpha_min=study.alpha_min, k_cap=study.k_cap,
                      degenerate=study.degenerate,
                      rank_tol=spec.rank_tol or study.rank_tol,
                      reference_columns=_reference_columns(study, vehicle), mass_model=mass_model,
                      solver=spec.solver.model_dump(), sizing_options=sizing,
-                     index=sizing.get("index", "xacai"))
+                     index=sizing.get("index", "xacai"), conditions=conditions, keys=keys)
+
+
+#: Subsystem names of the loop a condition's subgroup must not take.
+_BOXES = frozenset({"initial_sizing", "k_max", "mass", "mtow", "loop", "effectiveness",
+                    "nominal_trim", "xacai", "sizing"})
+
+
+def _loop_conditions(study, vehicle: Vehicle):
+    """(conditions, variable-name keys): the scenario's, resolved, or the vehicle's own."""
+    if not study.conditions:
+        return (default_condition(vehicle),), (None,)
+    out = []
+    for c in study.conditions:
+        rho = vehicle.flight.air_density if c.air_density is None else float(c.air_density)
+        out.append(Condition(c.name, float(c.speed), rho, c.authority_axes(vehicle.authority_axes)))
+    keys = [condition_key(c.name) for c in out]
+    taken = sorted(set(keys) & _BOXES)
+    if taken:
+        raise InputError(f"condition name {taken[0]!r} is the name of a box of the loop; expected "
+                         f"another name (not one of {sorted(_BOXES)})", source=study.source,
+                         field="conditions")
+    if len(set(keys)) != len(keys):
+        raise InputError(f"conditions {[c.name for c in out]} give the same variable names "
+                         f"{keys}; name them apart", source=study.source, field="conditions")
+    return tuple(out), tuple(keys)
+
+
+def _check_conditions(study, vehicle: Vehicle, layout: Layout, conditions) -> None:
+    """What a condition needs of the design: rotors in hover, a wing in cruise (InputError)."""
+    src, spec = study.source, study.mdao
+    where = (lambda i: f"conditions[{i}]") if study.conditions else (lambda i: "mdao.families")
+    rotors = [n for n, e in zip(vehicle.names, vehicle.effectors) if e.kind == "rotor"]
+    for i, c in enumerate(conditions):
+        if c.is_hover and len(rotors) < len(c.axes):
+            raise InputError(f"hover ({c.name!r}) has {len(c.axes)} axes {' '.join(c.axes)} and "
+                             f"surfaces carry no effort at speed 0, but {vehicle.name} has "
+                             f"{len(rotors)} rotor(s) {rotors}: fewer rotors than axes cannot be "
+                             "controllable", source=src, field=where(i))
+        if not c.is_hover and spec.design.wing is None:
+            raise InputError(f"condition {c.name!r} flies at {c.speed:g} m/s: its nominal effort "
+                             "is the drag of the wing's polar; give mdao.design.wing {area_m2, "
+                             "span_m, oswald} (or fly it as hover, speed 0)", source=src,
+                             field="mdao.design.wing")
+    if layout.surfaces and all(c.is_hover for c in conditions):
+        f = layout.surfaces[0]
+        raise InputError(f"family {f.name} holds control surfaces, which carry no effort in hover "
+                         "(q = 0); a hover-only study sizes rotors only: drop the family or add "
+                         "a condition with speed > 0", source=src, field=f"mdao.families.{f.name}")
 
 
 def _sizing_options(study, spec: MdaoSpec):

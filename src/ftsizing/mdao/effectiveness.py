@@ -14,9 +14,16 @@ matrix (eq 83) exactly. The split into linear and even ("drag", |δ|) parts is
 the vehicle's (eq 40-42). Limits are the vehicle's (±25° deflections, thrust
 settings in [0, 1]). Everything is linear in the specifications and polynomial
 in speed and density: partials are analytic.
+
+One box per flight condition (``condition=c``, :mod:`ftsizing.mdao.points`): the
+surfaces follow the condition's ½ρv² through the coefficients calibrated at the
+vehicle's own condition — in hover (v = 0) they vanish — and the rotors are the
+same at every condition.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import openmdao.api as om
@@ -61,16 +68,18 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
     def setup(self):
         su = self.su
         m = su.layout.m
-        self.add_input(SPEED, val=su.design[SPEED], units="m/s")
-        self.add_input(DENSITY, val=su.design[DENSITY], units="kg/m**3")
+        self._speed, self._density = self.var(SPEED), self.var(DENSITY)
+        self._bl, self._bnl = self.var(BL), self.var(BNL)
+        self.add_input(self._speed, val=su.design[self._speed], units="m/s")
+        self.add_input(self._density, val=su.design[self._density], units="kg/m**3")
         for f in su.layout.families:
             self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
             for axis in ("x", "y") if f.has_position else ():
                 self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
-        self.add_output(BL, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
-        self.add_output(BNL, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
-        self.add_output(LOWER, val=su.vehicle.lower, desc="input lower limits, SI")
-        self.add_output(UPPER, val=su.vehicle.upper, desc="input upper limits, SI")
+        self.add_output(self._bl, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
+        self.add_output(self._bnl, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
+        self.add_output(self.var(LOWER), val=su.vehicle.lower, desc="input lower limits, SI")
+        self.add_output(self.var(UPPER), val=su.vehicle.upper, desc="input upper limits, SI")
         self._even = np.column_stack([e.even_mask for e in su.vehicle.effectors]).ravel()
 
     def setup_partials(self):
@@ -82,7 +91,8 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         surf = np.zeros((6, m), dtype=bool)
         for f in su.layout.surfaces:
             surf[:, list(f.columns)] = True
-        patterns = {SPEED: (nz & surf.ravel())[:, None], DENSITY: (nz & surf.ravel())[:, None]}
+        patterns = {self._speed: (nz & surf.ravel())[:, None],
+                    self._density: (nz & surf.ravel())[:, None]}
         for f in su.layout.families:
             P = np.zeros((6 * m, f.size), dtype=bool)
             for j, i in enumerate(f.columns):
@@ -92,7 +102,7 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
                 patterns[f.position_name(axis)] = self._arm_jacobian(f, axis, np.ones(m), m) != 0
         self._sparsity = {}
         for wrt, P in patterns.items():
-            for of, keep in ((BL, ~self._even), (BNL, self._even)):
+            for of, keep in ((self._bl, ~self._even), (self._bnl, self._even)):
                 rows, cols = np.nonzero(P & keep[:, None])
                 if rows.size:
                     self._sparsity[of, wrt] = (rows, cols)
@@ -106,27 +116,27 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
             if f.has_position:
                 x[list(f.columns)] = inputs[f.position_name("x")]
                 y[list(f.columns)] = inputs[f.position_name("y")]
-        return spec, x, y, inputs[SPEED][0], inputs[DENSITY][0]
+        return spec, x, y, inputs[self._speed][0], inputs[self._density][0]
 
     def compute(self, inputs, outputs):
         Bl, Bnl = effectiveness(self.su, *self._design(inputs))
-        outputs[BL] = Bl
-        outputs[BNL] = Bnl
+        outputs[self._bl] = Bl
+        outputs[self._bnl] = Bnl
 
     def compute_partials(self, inputs, partials):
         su = self.su
         spec, x, y, v, rho = self._design(inputs)
         C = su.calibration.coefficients
         m = su.layout.m
-        B = C * _basis(su, spec, x, y, v, rho)
+        B_q = C * _basis(su, spec, x, y, math.sqrt(2.0), 1.0)  # surfaces at q = ½ρv² = 1
         surf = np.zeros(m, dtype=bool)
         for f in su.layout.surfaces:
             surf[list(f.columns)] = True
-        # speed and density enter the surfaces only (eq 37): B ∝ ρ v²
-        dv = np.where(surf, 2.0 * B / v, 0.0).ravel()
-        drho = np.where(surf, B / rho, 0.0).ravel()
-        self._put(partials, SPEED, dv[:, None])
-        self._put(partials, DENSITY, drho[:, None])
+        # speed and density enter the surfaces only (eq 37): B = B_q ½ρv² (also at v = 0)
+        dv = np.where(surf, B_q * rho * v, 0.0).ravel()
+        drho = np.where(surf, B_q * 0.5 * v**2, 0.0).ravel()
+        self._put(partials, self._speed, dv[:, None])
+        self._put(partials, self._density, drho[:, None])
         per_unit = C * _basis(su, np.ones(m), x, y, v, rho)  # B is linear in each spec
         for f in su.layout.families:
             J = np.zeros((6 * m, f.size))
@@ -148,7 +158,7 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         return J
 
     def _put(self, partials, wrt, J):
-        for of in (BL, BNL):
+        for of in (self._bl, self._bnl):
             if (of, wrt) in self._sparsity:
                 rows, cols = self._sparsity[of, wrt]
                 partials[of, wrt] = J[rows, cols]

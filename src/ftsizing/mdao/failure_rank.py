@@ -14,7 +14,9 @@ Cases the screening did not size are checked as sized (K = 1) at their exact
 trim (:func:`ftsizing.trim_case`). Outputs: ``data:control:rank:margin`` (p,)
 and ``:value`` (p,), the discrete ``data:control:rank:full`` and
 ``data:control:controllable`` (lists of p bools). Non-smooth (a minimum over
-eigenvalues, integer ranks): finite-difference partials, declared.
+eigenvalues, integer ranks): finite-difference partials, declared. One box per
+flight condition (:mod:`ftsizing.mdao.points`), on the vehicle at that condition
+(:func:`~ftsizing.mdao._base.point_vehicle`: in hover, the hover kinematics).
 """
 
 from __future__ import annotations
@@ -53,30 +55,34 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         m, p = su.layout.m, su.p
         self.add_input(MTOW, val=su.design[MTOW], units="kg")
         self.add_vehicle_inputs()
-        self.add_input(K_CASES, val=np.ones((p, m)))
-        self.add_input(DELTA_CASES, val=np.zeros((p, m)))
-        self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
-        self.add_output(MARGIN, val=np.zeros(p), desc="PBH margin per case (relative)")
-        self.add_output(RANK, val=np.zeros(p), desc="smallest PBH rank per case")
-        self.add_discrete_output(FULL, val=[False] * p, desc="controllability matrix full rank")
-        self.add_discrete_output(CONTROLLABLE, val=[False] * p,
+        self.add_input(self.var(K_CASES), val=np.ones((p, m)))
+        self.add_input(self.var(DELTA_CASES), val=np.zeros((p, m)))
+        self.add_input(self.var(SOLVED), val=np.zeros(p),
+                       desc="1 where the case's sizing met its requirement")
+        self.add_output(self.var(MARGIN), val=np.zeros(p), desc="PBH margin per case (relative)")
+        self.add_output(self.var(RANK), val=np.zeros(p), desc="smallest PBH rank per case")
+        self.add_discrete_output(self.var(FULL), val=[False] * p,
+                                 desc="controllability matrix full rank")
+        self.add_discrete_output(self.var(CONTROLLABLE), val=[False] * p,
                                  desc="rank full and authority requirement met (eq 32, 51)")
 
     def setup_partials(self):
-        self.declare_partials(MARGIN, [MTOW, BL, BNL, U0, K_CASES, DELTA_CASES], method="fd")
+        self.declare_partials(self.var(MARGIN), [MTOW, *(self.var(n) for n in (
+            BL, BNL, U0, K_CASES, DELTA_CASES))], method="fd")
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
         veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
         for j, case in enumerate(su.cases):
-            solved = inputs[SOLVED][j] > 0.5
-            res = case_rank(veh, case, inputs[K_CASES][j] if solved else np.ones(su.layout.m),
-                            inputs[DELTA_CASES][j] if solved else None, tol=su.rank_tol)
+            solved = inputs[self.var(SOLVED)][j] > 0.5
+            res = case_rank(veh, case,
+                            inputs[self.var(K_CASES)][j] if solved else np.ones(su.layout.m),
+                            inputs[self.var(DELTA_CASES)][j] if solved else None, tol=su.rank_tol)
             margin[j], rank[j] = res.margin, res.rank
             full.append(bool(res.full))
             ok.append(bool(res.full and solved))
-        outputs[MARGIN] = margin
-        outputs[RANK] = rank
-        discrete_outputs[FULL] = full
-        discrete_outputs[CONTROLLABLE] = ok
+        outputs[self.var(MARGIN)] = margin
+        outputs[self.var(RANK)] = rank
+        discrete_outputs[self.var(FULL)] = full
+        discrete_outputs[self.var(CONTROLLABLE)] = ok

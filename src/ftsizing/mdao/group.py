@@ -10,6 +10,12 @@
                                         ▼
                               failure_rank (after convergence)
 
+With several flight conditions (a scenario's ``conditions:``) the boxes of one
+condition — effectiveness, nominal trim, XACAI, sizing allocation — form one
+subgroup per condition, ``loop.<c>`` (a multipoint model; names in
+:mod:`ftsizing.mdao.points`), and k_max takes the maximum over conditions ×
+cases. After convergence there is one ``failure_rank_<c>`` per condition.
+
 The sizing factors K_max of the current design (eq 53) size the effectors, whose
 masses give a new MTOW; the MTOW changes the rotors' initial max thrust (T/W)
 and the induced drag in u0, hence the effectiveness, the trim and the sizing
@@ -38,6 +44,25 @@ __all__ = ["FaultTolerantSizing", "SizingLoop"]
 _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
 
 
+def _effectiveness_component(su):
+    """The class of the "control effectiveness" box for this set-up.
+
+    Today always :class:`ControlEffectiveness` (coefficients calibrated on the vehicle,
+    eq 34-37); a vehicle whose effectiveness is estimated from its design plugs its
+    own box here. It is built with ``setup=su, condition=c``.
+    """
+    return ControlEffectiveness
+
+
+def _add_point(group, su, c: int) -> None:
+    """The boxes of condition ``c``: effectiveness, nominal trim, XACAI, sizing allocation."""
+    kw = {"setup": su, "condition": c}
+    group.add_subsystem("effectiveness", _effectiveness_component(su)(**kw), promotes=["*"])
+    group.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
+    group.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
+    group.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
+
+
 class SizingLoop(ScenarioOptions, om.Group):
     """The coupled boxes of Fig. 2, in data-flow order; the cycle is closed by promotion.
 
@@ -48,12 +73,13 @@ class SizingLoop(ScenarioOptions, om.Group):
     """
 
     def setup(self):
-        kw = {"setup": self.su}
+        su = self.su
+        kw = {"setup": su}
         self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
-        self.add_subsystem("effectiveness", ControlEffectiveness(**kw), promotes=["*"])
-        self.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
-        self.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
-        self.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
+        if not su.multipoint:  # the sizing paper's loop, boxes and names as in Fig. 2
+            _add_point(self, su, 0)
+        for c, key in enumerate(su.keys if su.multipoint else ()):
+            _add_point(self.add_subsystem(key, om.Group(), promotes=["*"]), su, c)
         self.add_subsystem("k_max", KmaxAggregation(**kw), promotes=["*"])
         self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
         self.add_subsystem("mtow", MaximumTakeoffWeight(**kw), promotes=["*"])
@@ -98,4 +124,7 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
                                                     iprint=self.options["iprint"],
                                                     err_on_non_converge=False)
         loop.linear_solver = om.DirectSolver()
-        self.add_subsystem("failure_rank", FailureTrimAndRank(setup=self.su), promotes=["*"])
+        su = self.su
+        for c, key in enumerate(su.keys):
+            self.add_subsystem("failure_rank" if key is None else f"failure_rank_{key}",
+                               FailureTrimAndRank(setup=su, condition=c), promotes=["*"])

@@ -8,7 +8,9 @@ For every family of effectors (sizing paper §VII.A, Table 2):
   f_max,i = (T/W)_f · MTOW · g / n_f (forward 0.35, VTOL 1.25 in Table 2);
 * rotor positions keep the initial layout's pattern scaled by the family's arms,
   x_i = x_arm · p_x,i (the paper puts the VTOL rotors at ±2 MAC and at the
-  middle of each half-wing).
+  middle of each half-wing); a multirotor's rotors move radially with one arm
+  length, (x_i, y_i) = L_arm · (r_i / r_max) (cos ψ_i, sin ψ_i)
+  (``data:geometry:arms:length``, FAST-UAV's name).
 
 The sized specification applies the fault-tolerant sizing factors,
 ``spec = K_max · initial`` (eq 49-50, 53: effectiveness is proportional to the
@@ -55,8 +57,9 @@ class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
             if f.kind == "surface" and f.parent_area_name not in parents:
                 parents.add(f.parent_area_name)
                 self.add_input(f.parent_area_name, val=d[f.parent_area_name], units="m**2")
+            for arm in f.arm_names:
+                self.add_input(arm, val=d[arm], units="m")
             for axis in ("x", "y") if f.has_position else ():
-                self.add_input(f.arm_name(axis), val=d[f.arm_name(axis)], units="m")
                 self.add_output(f.position_name(axis), val=np.zeros(f.size), units="m")
             self.add_output(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
             self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units)

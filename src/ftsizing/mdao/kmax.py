@@ -2,13 +2,25 @@
 
     K_max = [max_j k_1,j, ..., max_j k_m,j]                         (eq 53-54)
 
-over the cases the sizing allocation solved (``data:sizing:cases:solved``:
-status ``optimal`` or ``unbalanced``); with none, K_max = 1. Ties go to the
-first case in scenario order, as in :func:`ftsizing.size`. The case that sets each k_i,max is
-reported as a discrete output.
+over the (condition, failure case) pairs the sizing allocation solved
+(``data:sizing:cases:solved``, per condition ``data:sizing:<c>:cases:solved``:
+status ``optimal`` or ``unbalanced``), conditions × cases stacked condition by
+condition. Ties go to the first pair in that order (the first case in scenario
+order, as in :func:`ftsizing.size`). The pair that sets each k_i,max is reported
+as numbers, ``data:sizing:K_max_driving_condition`` and ``:K_max_driving_case``
+(indices, -1 where K_max = 1), and by name in the discrete ``data:sizing:K_max_driver``.
+
+Pairs that were not sized or whose requirement was not met cannot drive K_max:
+no sizing within the caps makes them controllable. They are counted, never
+hidden: ``data:sizing:unmet_cases`` and ``data:sizing:met_cases``. When no pair
+at all is met, K_max = 1 is **not** a fault-tolerant design: the effectors keep
+their initial sizing because nothing can make them tolerant, and
+``met_cases = 0`` says so (:class:`~ftsizing.mdao.run.MdaoResult` reports the
+study as ``unmet`` and ``ftsizing run`` exits with status 4).
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving
-case changes). Partials are finite differences, declared explicitly.
+pair changes). Partials are finite differences, declared explicitly; the counts
+are piecewise constant (zero derivatives, not declared).
 """
 
 from __future__ import annotations
@@ -17,7 +29,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import K_CASES, K_MAX, SOLVED
+from ftsizing.mdao.variables import DRIVING_CASE, DRIVING_CONDITION, K_CASES, K_MAX, MET, SOLVED, UNMET
 
 __all__ = ["KmaxAggregation", "aggregate"]
 
@@ -27,33 +39,57 @@ TIE = 1e-9
 
 
 def aggregate(K_cases, solved, names):
-    """K_max (eq 53) and, per effector, the case name that drives it (None when K_max = 1)."""
+    """K_max (eq 53), per effector the index and name of the row that drives it (-1, None: K_max = 1).
+
+    With no solved row, K_max = 1 and no driver: the caller must report that nothing
+    was sized (``solved`` all zero), as :class:`KmaxAggregation` does.
+    """
     K = np.asarray(K_cases, dtype=float)
     ok = np.asarray(solved, dtype=float) > 0.5
     if not ok.any():
-        return np.ones(K.shape[1]), [None] * K.shape[1]
+        return np.ones(K.shape[1]), [None] * K.shape[1], np.full(K.shape[1], -1)
     Kok = np.where(ok[:, None], K, -np.inf)
     kmax = np.maximum(Kok.max(axis=0), 1.0)
     first = np.argmax(Kok >= kmax - TIE, axis=0)
-    drivers = [names[j] if k > 1.0 + TIE else None for j, k in zip(first, kmax)]
-    return kmax, drivers
+    driving = np.where(kmax > 1.0 + TIE, first, -1)
+    drivers = [names[j] if j >= 0 else None for j in driving]
+    return kmax, drivers, driving
 
 
 class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
-    """``data:sizing:K_max`` (m,) from ``data:sizing:cases:K`` (p, m); driver names (discrete)."""
+    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); the driving pairs."""
 
     def setup(self):
         su = self.su
         m, p = su.layout.m, su.p
-        self.add_input(K_CASES, val=np.ones((p, m)))
-        self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
+        self._k = [su.var(K_CASES, c) for c in range(len(su.conditions))]
+        self._solved = [su.var(SOLVED, c) for c in range(len(su.conditions))]
+        for k, solved in zip(self._k, self._solved):
+            self.add_input(k, val=np.ones((p, m)))
+            self.add_input(solved, val=np.zeros(p),
+                           desc="1 where the case's sizing met its requirement")
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
+        self.add_output(DRIVING_CONDITION, val=-np.ones(m),
+                        desc="index of the condition that sets each K_max (-1: K_max = 1)")
+        self.add_output(DRIVING_CASE, val=-np.ones(m),
+                        desc="index of the failure case that sets each K_max (-1: K_max = 1)")
+        self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
+        self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
         self.add_discrete_output(DRIVER, val=[None] * m, desc="case that sets each K_max")
 
     def setup_partials(self):
-        self.declare_partials(K_MAX, K_CASES, method="fd")
+        self.declare_partials(K_MAX, self._k, method="fd")
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
-        kmax, drivers = aggregate(inputs[K_CASES], inputs[SOLVED], self.su.case_names)
+        su = self.su
+        K = np.vstack([inputs[k] for k in self._k])
+        solved = np.concatenate([inputs[s] for s in self._solved])
+        names = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
+        kmax, drivers, driving = aggregate(K, solved, names)
         outputs[K_MAX] = kmax
+        outputs[DRIVING_CONDITION] = np.where(driving >= 0, driving // su.p, -1)
+        outputs[DRIVING_CASE] = np.where(driving >= 0, driving % su.p, -1)
+        met = int(np.count_nonzero(solved > 0.5))
+        outputs[MET] = met
+        outputs[UNMET] = solved.size - met
         discrete_outputs[DRIVER] = drivers

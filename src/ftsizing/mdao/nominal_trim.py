@@ -1,5 +1,8 @@
 """XDSM box "nominal trim": mass and flight condition → u0 (eq 11) and δ0.
 
+In hover (a condition of speed 0) u0 is the weight instead, and no wing enters
+(:class:`NominalTrim`).
+
 The effort the effectors must hold in steady level cruise is the airframe drag
 on X (the sizing paper's u0 = [D, 0, 0, 0], eq 11 and its supplemental script).
 The mass reaches it through the **induced drag** of the lift that balances the
@@ -29,80 +32,126 @@ import openmdao.api as om
 from ftsizing.controllability.trim import trim
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.physics import cruise_drag, induced_drag_coefficient
-from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, MTOW, SPEED, U0, UPPER
+from ftsizing.mdao.variables import (
+    AREA,
+    BL,
+    BNL,
+    CD0,
+    DENSITY,
+    LOWER,
+    MTOW,
+    OSWALD,
+    SPAN,
+    SPEED,
+    U0,
+    UPPER,
+)
+from ftsizing.model.conditions import hover_effort
+from ftsizing.model.vehicle import AXES, axis_indices
 
-__all__ = ["NominalTrim", "cruise_drag", "induced_drag_coefficient"]
+__all__ = ["AREA", "CD0", "OSWALD", "SPAN", "NominalTrim", "cruise_drag",
+           "induced_drag_coefficient"]
 
-AREA = "data:geometry:wing:area"
-SPAN = "data:geometry:wing:span"
-CD0 = "data:aerodynamics:aircraft:cruise:CD0"
-OSWALD = "data:aerodynamics:wing:oswald_efficiency"
 CL = "data:aerodynamics:aircraft:cruise:CL"
 DRAG = "data:aerodynamics:aircraft:cruise:drag"
 TRIM = "data:control:nominal_trim"
 
 
 class NominalTrim(ScenarioOptions, om.ExplicitComponent):
-    """Nominal effort u0 (6,) from the drag, and the nominal trimmed inputs δ0 (m,)."""
+    """Nominal effort u0 (6,) from the drag or the weight, and the nominal trimmed inputs δ0 (m,).
+
+    At a condition with speed > 0, u0 is the vehicle's with X the drag above. In hover
+    (speed 0) it is the weight along the rotors' own thrust direction,
+    u0_Z = MTOW g · sign(Σ_i B_Z,i) (:func:`ftsizing.model.conditions.hover_effort`),
+    with no wing and no drag: only MTOW (and the effectiveness, for δ0) are inputs and
+    ∂u0_Z/∂MTOW = g · sign(Σ_i B_Z,i), analytic (the sign is piecewise constant).
+    """
 
     def setup(self):
         su = self.su
         d, m = su.design, su.layout.m
+        self._hover = self.condition.is_hover
+        self._u0, self._trim = self.var(U0), self.var(TRIM)
+        self._drag, self._cl = self.var(DRAG), self.var(CL)
+        self._bl, self._bnl = self.var(BL), self.var(BNL)
+        self._smooth = [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA,
+                                                    SPAN, CD0, OSWALD]
         self.add_input(MTOW, val=d[MTOW], units="kg")
-        self.add_input(SPEED, val=d[SPEED], units="m/s")
-        self.add_input(DENSITY, val=d[DENSITY], units="kg/m**3")
-        self.add_input(AREA, val=d[AREA], units="m**2")
-        self.add_input(SPAN, val=d[SPAN], units="m")
-        self.add_input(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient (calibrated)")
-        self.add_input(OSWALD, val=d[OSWALD])
+        if not self._hover:
+            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s")
+            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3")
+            self.add_input(AREA, val=d[AREA], units="m**2")
+            self.add_input(SPAN, val=d[SPAN], units="m")
+            self.add_input(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient (calibrated)")
+            self.add_input(OSWALD, val=d[OSWALD])
         for name, val in ((BL, np.zeros((6, m))), (BNL, np.zeros((6, m))),
                           (LOWER, su.vehicle.lower), (UPPER, su.vehicle.upper)):
-            self.add_input(name, val=val)
-        self.add_output(U0, val=su.vehicle.u0_full, desc="nominal effort X Y Z L M N (eq 11)")
-        self.add_output(CL, val=0.5)
-        self.add_output(DRAG, val=1.0, units="N")
-        self.add_output(TRIM, val=np.zeros(m), desc="nominal trimmed inputs (eq 48), SI")
+            self.add_input(self.var(name), val=val)
+        self.add_output(self._u0, val=su.vehicle.u0_full, desc="nominal effort X Y Z L M N (eq 11)")
+        if not self._hover:
+            self.add_output(self._cl, val=0.5)
+            self.add_output(self._drag, val=1.0, units="N")
+        self.add_output(self._trim, val=np.zeros(m), desc="nominal trimmed inputs (eq 48), SI")
 
     def setup_partials(self):
-        smooth = [MTOW, SPEED, DENSITY, AREA, SPAN, CD0, OSWALD]
-        self.declare_partials(U0, smooth)
-        self.declare_partials(DRAG, smooth)
-        self.declare_partials(CL, [MTOW, SPEED, DENSITY, AREA])
-        self.declare_partials(TRIM, [*smooth, BL, BNL, LOWER, UPPER], method="fd")
+        smooth = self._smooth
+        self.declare_partials(self._u0, smooth)
+        if not self._hover:
+            self.declare_partials(self._drag, smooth)
+            self.declare_partials(self._cl, smooth[:4])
+        self.declare_partials(self._trim, [*smooth, self._bl, self._bnl, self.var(LOWER),
+                                           self.var(UPPER)], method="fd")
 
     def _values(self, inputs):
-        return [inputs[k][0] for k in (MTOW, SPEED, DENSITY, AREA, SPAN, CD0, OSWALD)]
+        return [inputs[k][0] for k in self._smooth]
+
+    def _thrust_sign(self, inputs) -> float:
+        """sign(Σ_i B_Z,i): the direction the effectors' thrust acts on Z."""
+        u = hover_effort(inputs[self._bl] + inputs[self._bnl], 1.0, 1.0,
+                         source=self.su.study.source, field="conditions")
+        return float(u[AXES.index("Z")])
 
     def compute(self, inputs, outputs):
         su = self.su
         g = su.vehicle.flight.g
-        mass, v, rho, S, b, cd0, e = self._values(inputs)
-        drag = cruise_drag(mass, g, v, rho, S, b, cd0, e)
-        u0 = su.vehicle.u0_full.copy()
-        u0[0] = drag
-        outputs[U0] = u0
-        outputs[DRAG] = drag
-        outputs[CL] = mass * g / (0.5 * rho * v**2 * S)
-        rows = su.vehicle.axis_rows
-        sol = trim(inputs[BL][rows], inputs[BNL][rows], inputs[LOWER], inputs[UPPER], u0[rows])
-        outputs[TRIM] = sol.delta
+        if self._hover:
+            u0 = hover_effort(inputs[self._bl] + inputs[self._bnl], inputs[MTOW][0], g,
+                              source=su.study.source, field="conditions")
+        else:
+            mass, v, rho, S, b, cd0, e = self._values(inputs)
+            drag = cruise_drag(mass, g, v, rho, S, b, cd0, e)
+            u0 = su.vehicle.u0_full.copy()
+            u0[0] = drag
+            outputs[self._drag] = drag
+            outputs[self._cl] = mass * g / (0.5 * rho * v**2 * S)
+        outputs[self._u0] = u0
+        rows = axis_indices(self.condition.axes or su.vehicle.authority_axes)
+        sol = trim(inputs[self._bl][rows], inputs[self._bnl][rows], inputs[self.var(LOWER)],
+                   inputs[self.var(UPPER)], u0[rows])
+        outputs[self._trim] = sol.delta
 
     def compute_partials(self, inputs, partials):
         g = self.su.vehicle.flight.g
+        if self._hover:  # u0_Z = m g sign(Σ B_Z)
+            col = np.zeros((6, 1))
+            col[AXES.index("Z"), 0] = g * self._thrust_sign(inputs)
+            partials[self._u0, MTOW] = col
+            return
         mass, v, rho, S, b, cd0, e = self._values(inputs)
         q = 0.5 * rho * v**2
         W = mass * g
         ind = W**2 / (q * math.pi * e * b**2)  # induced drag, N
         dD_dq = S * cd0 - ind / q
-        grad = {MTOW: 2 * ind / mass, SPEED: dD_dq * rho * v, DENSITY: dD_dq * 0.5 * v**2,
-                AREA: q * cd0, SPAN: -2 * ind / b, CD0: q * S, OSWALD: -ind / e}
+        grad = dict(zip(self._smooth, (2 * ind / mass, dD_dq * rho * v, dD_dq * 0.5 * v**2, q * cd0,
+                                       -2 * ind / b, q * S, -ind / e)))
         for k, val in grad.items():
-            partials[DRAG, k] = val
+            partials[self._drag, k] = val
             col = np.zeros((6, 1))
             col[0, 0] = val
-            partials[U0, k] = col
+            partials[self._u0, k] = col
         cl = W / (q * S)
-        partials[CL, MTOW] = g / (q * S)
-        partials[CL, SPEED] = -2 * cl / v
-        partials[CL, DENSITY] = -cl / rho
-        partials[CL, AREA] = -cl / S
+        mtow, speed, density, area = self._smooth[:4]
+        partials[self._cl, mtow] = g / (q * S)
+        partials[self._cl, speed] = -2 * cl / v
+        partials[self._cl, density] = -cl / rho
+        partials[self._cl, area] = -cl / S

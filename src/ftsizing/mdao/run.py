@@ -23,7 +23,7 @@ from openmdao.recorders.case_recorder import CaseRecorder
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
 from ftsizing.mdao import variables as V
-from ftsizing.mdao._base import vehicle_from_arrays
+from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
 from ftsizing.mdao.group import FaultTolerantSizing
 from ftsizing.model.scenario import Scenario
@@ -67,6 +67,11 @@ class MdaoResult:
         The initial sizing at the converged MTOW (effectiveness, u0, mass).
     solve_time : float
         Wall time of ``run_model``, s.
+    driver_pairs : dict
+        Per effector, the (``condition``, ``failure``) pair that sets its K_max (None: K_max = 1).
+    met, unmet : int
+        (condition, case) pairs sized to the requirement, and those not (not sizable within
+        ``k_cap`` or not solved); they do not drive K_max.
     """
 
     setup: MdaoSetup
@@ -83,6 +88,27 @@ class MdaoResult:
     vehicle: object
     solve_time: float
     solver: dict = field(default_factory=dict)
+    driver_pairs: dict = field(default_factory=dict)
+    met: int = 0
+    unmet: int = 0
+
+    @property
+    def fault_tolerance(self) -> str:
+        """``'met'`` (every pair sized), ``'partial'`` (some pairs not) or ``'unmet'`` (none).
+
+        ``'unmet'``: no failure case at any condition can be made controllable within
+        ``k_cap``; the converged design is the initial one (K_max = 1) and is **not**
+        fault tolerant, whatever its MTOW.
+        """
+        if self.met == 0:
+            return "unmet"
+        return "met" if self.unmet == 0 else "partial"
+
+    def unmet_pairs(self) -> list[dict]:
+        """The (condition, failure, status) of every pair whose requirement was not met."""
+        return [{"condition": r.get("condition", self.setup.conditions[0].name),
+                 "failure": r["failure"], "status": r["status"]}
+                for r in self.cases if r["status"] not in ("optimal", "unbalanced")]
 
     def summary(self) -> dict:
         """The headline numbers, JSON-ready."""
@@ -93,6 +119,10 @@ class MdaoResult:
             "K_max": self.K_max, "drivers": self.drivers, "first_pass": self.first_pass,
             "history": self.history, "rho_ref": self.values.get(V.RHO_REF),
             "fixed_mass_kg": self.setup.calibration.fixed_mass, "solve_time_s": self.solve_time,
+            "conditions": [{"name": c.name, "speed_m_s": c.speed, "air_density_kg_m3": c.air_density,
+                            "axes": list(c.axes)} for c in self.setup.conditions],
+            "driver_pairs": self.driver_pairs, "fault_tolerance": self.fault_tolerance,
+            "met_cases": self.met, "unmet_cases": self.unmet, "unmet": self.unmet_pairs(),
         })
 
     def to_json(self, path=None, *, force=False) -> str:
@@ -233,10 +263,40 @@ def read_iterations(path: Path, su: MdaoSetup, norm0=None):
     return residuals, history
 
 
-def _collect(prob, su, converged, count, residuals, history, elapsed, solver) -> MdaoResult:
+def _case_rows(prob, su, c: int) -> list[dict]:
+    """Per failure case at condition ``c``: XACAI, sizing status, K, rank, verdict."""
     from ftsizing.mdao.failure_rank import CONTROLLABLE, FULL, MARGIN
-    from ftsizing.mdao.kmax import DRIVER
     from ftsizing.mdao.xacai import AS_SIZED, MAX_RESIZED
+
+    def get(name):
+        return prob.get_val(su.var(name, c))
+
+    names = su.vehicle.names
+    status, K = get(V.STATUS), np.asarray(get(V.K_CASES))
+    rows = []
+    for j, case in enumerate(su.cases):
+        row = {"condition": su.conditions[c].name} if su.multipoint else {}
+        row.update({
+            "failure": str(case), "xacai": float(get(AS_SIZED)[j]),
+            "max_xacai": float(get(MAX_RESIZED)[j]),
+            "potentially_controllable": bool(get(V.SIZABLE)[j]), "status": status[j],
+            "K": dict(zip(names, K[j].tolist())), "K_max_of_case": float(K[j].max()),
+            "rank_margin": float(get(MARGIN)[j]), "rank_full": bool(get(FULL)[j]),
+            "controllable": bool(get(CONTROLLABLE)[j])})
+        rows.append(row)
+    return rows
+
+
+def _driver_pairs(prob, su) -> dict:
+    """Per effector: the (condition, failure case) that sets its K_max, or None (K_max = 1)."""
+    conds = np.asarray(prob.get_val(V.DRIVING_CONDITION)).astype(int)
+    cases = np.asarray(prob.get_val(V.DRIVING_CASE)).astype(int)
+    return {n: None if j < 0 else {"condition": su.conditions[c].name, "failure": str(su.cases[j])}
+            for n, c, j in zip(su.vehicle.names, conds, cases)}
+
+
+def _collect(prob, su, converged, count, residuals, history, elapsed, solver) -> MdaoResult:
+    from ftsizing.mdao.kmax import DRIVER
 
     names = su.vehicle.names
     values = {}
@@ -245,33 +305,31 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         values[meta["prom_name"]] = np.asarray(meta["val"]).tolist()
     kmax = np.asarray(prob.get_val(V.K_MAX))
     drivers = prob.get_val(DRIVER)
-    status = prob.get_val(V.STATUS)
-    K = np.asarray(prob.get_val(V.K_CASES))
-    rows = []
-    for j, case in enumerate(su.cases):
-        rows.append({
-            "failure": str(case), "xacai": float(prob.get_val(AS_SIZED)[j]),
-            "max_xacai": float(prob.get_val(MAX_RESIZED)[j]),
-            "potentially_controllable": bool(prob.get_val(V.SIZABLE)[j]), "status": status[j],
-            "K": dict(zip(names, K[j].tolist())), "K_max_of_case": float(K[j].max()),
-            "rank_margin": float(prob.get_val(MARGIN)[j]), "rank_full": bool(prob.get_val(FULL)[j]),
-            "controllable": bool(prob.get_val(CONTROLLABLE)[j])})
+    rows = [r for c in range(len(su.conditions)) for r in _case_rows(prob, su, c)]
     meta = {"scenario": su.study.name, "vehicle": su.vehicle.name, "alpha": su.alpha,
-            "rho_ref": float(prob.get_val(V.RHO_REF)[0])}
+            "rho_ref": float(prob.get_val(su.var(V.RHO_REF, 0))[0])}
+    columns = CASE_COLUMNS
+    if su.multipoint:
+        meta["rho_ref"] = {cd.name: float(prob.get_val(su.var(V.RHO_REF, c))[0])
+                           for c, cd in enumerate(su.conditions)}
+        columns = [("condition", "condition", "{}"), *CASE_COLUMNS]
     first = history[0] if history else {}
     return MdaoResult(
         setup=su, converged=converged, iterations=count, residuals=residuals,
         history=history, K_max=dict(zip(names, kmax.tolist())), drivers=dict(zip(names, drivers)),
         MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
-        cases=ResultTable(rows, meta, CASE_COLUMNS), vehicle=converged_vehicle(prob, su),
-        solve_time=elapsed, solver=solver)
+        cases=ResultTable(rows, meta, columns), vehicle=converged_vehicle(prob, su),
+        solve_time=elapsed, solver=solver, driver_pairs=_driver_pairs(prob, su),
+        met=int(prob.get_val(V.MET)[0]), unmet=int(prob.get_val(V.UNMET)[0]))
 
 
-def converged_vehicle(prob, su):
-    """The vehicle of the final design's initial sizing (effectiveness, limits, u0, MTOW)."""
-    return vehicle_from_arrays(su.vehicle, prob.get_val(V.BL), prob.get_val(V.BNL),
-                                 prob.get_val(V.LOWER), prob.get_val(V.UPPER), prob.get_val(V.U0),
-                                 mass=prob.get_val(V.MTOW))
+def converged_vehicle(prob, su, c: int = 0):
+    """The vehicle of the final design's initial sizing (effectiveness, limits, u0, MTOW),
+    at condition ``c`` (its axes and speed; :func:`~ftsizing.mdao._base.point_vehicle`)."""
+    return vehicle_from_arrays(point_vehicle(su.vehicle, su.conditions[c]),
+                               prob.get_val(su.var(V.BL, c)), prob.get_val(su.var(V.BNL, c)),
+                               prob.get_val(su.var(V.LOWER, c)), prob.get_val(su.var(V.UPPER, c)),
+                               prob.get_val(su.var(V.U0, c)), mass=prob.get_val(V.MTOW))
 
 
 def converged_study(result: MdaoResult):

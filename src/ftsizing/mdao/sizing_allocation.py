@@ -60,22 +60,24 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         m, p = su.layout.m, su.p
         self.add_vehicle_inputs()
-        self.add_input(RHO_REF, val=1.0)
-        self.add_discrete_input(SIZABLE, val=[True] * p)
-        self.add_output(K_CASES, val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
-        self.add_output(DELTA_CASES, val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
-        self.add_output(RESIDUAL, val=np.zeros(p), desc="equilibrium residual per case")
-        self.add_output(SOLVED, val=np.zeros(p), desc="1 where the requirement was met")
-        self.add_discrete_output(STATUS, val=["not sized"] * p)
+        self.add_input(self.var(RHO_REF), val=1.0)
+        self.add_discrete_input(self.var(SIZABLE), val=[True] * p)
+        self.add_output(self.var(K_CASES), val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
+        self.add_output(self.var(DELTA_CASES), val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
+        self.add_output(self.var(RESIDUAL), val=np.zeros(p), desc="equilibrium residual per case")
+        self.add_output(self.var(SOLVED), val=np.zeros(p), desc="1 where the requirement was met")
+        self.add_discrete_output(self.var(STATUS), val=["not sized"] * p)
 
     def setup_partials(self):
-        self.declare_partials([K_CASES, DELTA_CASES, RESIDUAL], [BL, BNL, U0, RHO_REF], method="fd")
+        self.declare_partials([self.var(n) for n in (K_CASES, DELTA_CASES, RESIDUAL)],
+                              [self.var(n) for n in (BL, BNL, U0, RHO_REF)], method="fd")
         # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        results = size_cases(su, veh, float(inputs[RHO_REF][0]), discrete_inputs[SIZABLE])
+        results = size_cases(su, veh, float(inputs[self.var(RHO_REF)][0]),
+                             discrete_inputs[self.var(SIZABLE)])
         K = np.ones((su.p, su.layout.m))
         delta = np.zeros((su.p, su.layout.m))
         residual = np.zeros(su.p)
@@ -87,8 +89,8 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
                 continue
             K[j], delta[j], residual[j] = r.K, r.delta0, r.residual
             status.append(r.status)
-        outputs[K_CASES] = K
-        outputs[DELTA_CASES] = delta
-        outputs[RESIDUAL] = residual
-        outputs[SOLVED] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
-        discrete_outputs[STATUS] = status
+        outputs[self.var(K_CASES)] = K
+        outputs[self.var(DELTA_CASES)] = delta
+        outputs[self.var(RESIDUAL)] = residual
+        outputs[self.var(SOLVED)] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
+        discrete_outputs[self.var(STATUS)] = status

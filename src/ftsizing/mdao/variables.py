@@ -29,3 +29,16 @@ _S = "data:weight:flight_controls"
 SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
                "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
                "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}
+
+# the wing's drag polar (nominal_trim.py); CD0 is the airframe's, shared by every condition
+AREA = "data:geometry:wing:area"
+SPAN = "data:geometry:wing:span"
+CD0 = "data:aerodynamics:aircraft:cruise:CD0"
+OSWALD = "data:aerodynamics:wing:oswald_efficiency"
+
+# the driving (condition, failure case) pair of every K_max (kmax.py): indices, -1 for none
+DRIVING_CONDITION = "data:sizing:K_max_driving_condition"
+DRIVING_CASE = "data:sizing:K_max_driving_case"
+#: (condition, case) pairs whose sizing did not meet the requirement, and those sized.
+UNMET = "data:sizing:unmet_cases"
+MET = "data:sizing:met_cases"

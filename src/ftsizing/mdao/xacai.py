@@ -14,7 +14,10 @@ nominal effort u0' of eq 16), on the vehicle's authority axes:
 
 ρ_ref is the nominal XACAI of the scenario's reference effectors (the initial
 sizing in normal operation without the VTOL rotors, §VII.C), recomputed at
-every iteration from the current design, or the scenario's given value.
+every iteration from the current design, or the scenario's given value. With
+several flight conditions there is one box per condition, each with its own
+ρ_ref (the reference effectors at that condition) and its own variable names
+(:mod:`ftsizing.mdao.points`).
 
 With the loop's index ``'exact'`` (``sizing.index: exact``, :class:`MdaoSetup.index`)
 the same outputs hold the exact index of eq 33's nonlinear set instead
@@ -80,15 +83,18 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         p = su.p
         self.add_vehicle_inputs()
-        self.add_output(RHO_REF, val=1.0, desc="reference XACAI rho_ref (eq 51)")
-        self.add_output(REQUIRED, val=1.0, desc="alpha * rho_ref (eq 51)")
-        self.add_output(AS_SIZED, val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
-        self.add_output(MAX_RESIZED, val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
-        self.add_discrete_output(SIZABLE, val=[True] * p,
+        self.add_output(self.var(RHO_REF), val=1.0, desc="reference XACAI rho_ref (eq 51)")
+        self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
+        self.add_output(self.var(AS_SIZED), val=np.zeros(p),
+                        desc="XACAI per failure case, K = I (eq 43)")
+        self.add_output(self.var(MAX_RESIZED), val=np.zeros(p),
+                        desc="largest XACAI within 1 <= K <= k_cap")
+        self.add_discrete_output(self.var(SIZABLE), val=[True] * p,
                                  desc="max XACAI >= alpha rho_ref: the case is sized")
 
     def setup_partials(self):
-        self.declare_partials([RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED], [BL, BNL, U0], method="fd")
+        self.declare_partials([self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED)],
+                              [self.var(n) for n in (BL, BNL, U0)], method="fd")
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
         su = self.su
@@ -101,8 +107,8 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
                                            index=getattr(su, "index", "xacai"))
         screen = su.alpha_min * rho
         tol = 1e-9 * max(1.0, abs(screen))
-        outputs[RHO_REF] = rho
-        outputs[REQUIRED] = required
-        outputs[AS_SIZED] = now
-        outputs[MAX_RESIZED] = best
-        discrete_outputs[SIZABLE] = [bool(b >= screen - tol and b > 0) for b in best]
+        outputs[self.var(RHO_REF)] = rho
+        outputs[self.var(REQUIRED)] = required
+        outputs[self.var(AS_SIZED)] = now
+        outputs[self.var(MAX_RESIZED)] = best
+        discrete_outputs[self.var(SIZABLE)] = [bool(b >= screen - tol and b > 0) for b in best]

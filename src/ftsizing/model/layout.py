@@ -9,6 +9,7 @@ scenario loads).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -16,7 +17,8 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["FAMILIES", "Family", "Layout", "build_layout", "column"]
+__all__ = ["ARM_LENGTH", "FAMILIES", "RADIAL_FAMILIES", "Family", "Layout", "build_layout", "column",
+           "rotor_position"]
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
@@ -29,7 +31,14 @@ FAMILIES: dict[str, tuple[str, str, str, str | None]] = {
                       "data:geometry:forward:rotor"),
     "vtol_rotor": ("rotor", "data:propulsion:vtol:rotor", "data:propulsion:vtol",
                    "data:geometry:vtol:rotor"),
+    "multirotor_rotor": ("rotor", "data:propulsion:multirotor:rotor", "data:propulsion:multirotor",
+                         "data:geometry:multirotor:rotor"),
 }
+#: Families whose rotors move radially with one arm length (FAST-UAV's
+#: ``data:geometry:arms:length``) instead of separate x and y arms.
+RADIAL_FAMILIES = frozenset({"multirotor_rotor"})
+#: The arm length of a radial family: every rotor at arm · (its radius / the largest radius).
+ARM_LENGTH = "data:geometry:arms:length"
 _PARENT_AREA_KEY = {"data:geometry:wing": "wing", "data:geometry:horizontal_tail": "horizontal_tail",
                     "data:geometry:vertical_tail": "vertical_tail"}
 
@@ -64,6 +73,7 @@ class Family:
     columns: tuple[int, ...]
     pattern_x: np.ndarray = field(default_factory=lambda: np.zeros(0))
     pattern_y: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    radial: bool = False
 
     @property
     def size(self) -> int:
@@ -98,7 +108,13 @@ class Family:
         return f"{self.parent}:area"
 
     def arm_name(self, axis: str) -> str:
-        return f"{self.geometry}:{axis}_arm"
+        """The arm that scales the ``axis`` coordinates (radial families: the arm length)."""
+        return ARM_LENGTH if self.radial else f"{self.geometry}:{axis}_arm"
+
+    @property
+    def arm_names(self) -> tuple[str, ...]:
+        """The family's distinct arm variables (one for a radial family, x and y otherwise)."""
+        return tuple(dict.fromkeys(self.arm_name(a) for a in ("x", "y"))) if self.has_position else ()
 
     def position_name(self, axis: str) -> str:
         return f"{self.geometry}:{axis}"
@@ -171,8 +187,10 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
                                  source=src, field=f"mdao.families.{fname}")
             seen[n] = fname
             cols.append(vehicle.index(n))
-        px, py = _patterns(vehicle, cols) if kind == "rotor" else (np.zeros(0), np.zeros(0))
-        out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py))
+        radial = fname in RADIAL_FAMILIES
+        px, py = (_patterns(vehicle, cols, radial, src) if kind == "rotor"
+                  else (np.zeros(0), np.zeros(0)))
+        out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py, radial))
     missing = [n for n in vehicle.names if n not in seen]
     if missing:
         raise InputError(f"effectors {missing} belong to no family; every effector must be sized",
@@ -180,9 +198,46 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
     return Layout(vehicle, tuple(out))
 
 
-def _patterns(vehicle: Vehicle, cols: list[int]) -> tuple[np.ndarray, np.ndarray]:
-    x = np.array([float(vehicle.effectors[i].basis.get("x_m", 0.0)) for i in cols])
-    y = np.array([float(vehicle.effectors[i].basis.get("y_m", 0.0)) for i in cols])
+def rotor_position(effector, source=None) -> tuple[float, float]:
+    """A rotor's (x, y) in body axes, m, from its ``basis`` (0, 0 when none is given).
+
+    The basis gives either ``x_m``/``y_m`` or ``arm_m``/``azimuth_deg``; the azimuth is
+    measured from the nose (+x) towards the right (+y), i.e. clockwise seen from above
+    (a positive rotation about the body z axis, which points down):
+
+        x = arm · cos(azimuth),   y = arm · sin(azimuth).
+
+    This is Du et al.'s (JGCD 2015) convention: rotor i at azimuth (i-1)·60° has
+    L = -d sin φ_i and M = d cos φ_i per unit upward thrust, i.e. L = -y, M = x.
+    """
+    b = effector.basis
+    polar = ("arm_m" in b) or ("azimuth_deg" in b)
+    if polar and ("x_m" in b or "y_m" in b):
+        raise InputError(f"{effector.name}: give the rotor's position as x_m/y_m or as "
+                         "arm_m/azimuth_deg, not both", source=source,
+                         field=f"effectors.{effector.name}.basis")
+    if not polar:
+        return float(b.get("x_m", 0.0)), float(b.get("y_m", 0.0))
+    try:
+        arm, az = float(b["arm_m"]), math.radians(float(b["azimuth_deg"]))
+    except (KeyError, TypeError, ValueError):
+        raise InputError(f"{effector.name}: expected numbers arm_m (m, >= 0) and azimuth_deg "
+                         f"(deg from the nose towards the right), got {b}", source=source,
+                         field=f"effectors.{effector.name}.basis") from None
+    if not (arm >= 0 and math.isfinite(arm) and math.isfinite(az)):
+        raise InputError(f"{effector.name}: expected a finite arm_m >= 0, got {arm}", source=source,
+                         field=f"effectors.{effector.name}.basis.arm_m")
+    return arm * math.cos(az), arm * math.sin(az)
+
+
+def _patterns(vehicle: Vehicle, cols: list[int], radial: bool = False,
+              src=None) -> tuple[np.ndarray, np.ndarray]:
+    """Positions over the family's arm(s): per axis (x/|x|max, y/|y|max), or over the radius."""
+    pos = np.array([rotor_position(vehicle.effectors[i], src) for i in cols], dtype=float)
+    x, y = (pos[:, 0], pos[:, 1]) if pos.size else (np.zeros(0), np.zeros(0))
+    if radial:
+        r = np.hypot(x, y).max() if x.size else 0.0
+        return (x / r, y / r) if r > 0 else (np.zeros_like(x), np.zeros_like(y))
     px = x / np.abs(x).max() if np.any(x) else np.zeros_like(x)
     py = y / np.abs(y).max() if np.any(y) else np.zeros_like(y)
     return px, py

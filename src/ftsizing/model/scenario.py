@@ -39,6 +39,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
+from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
@@ -113,6 +114,7 @@ class _Scenario(StrictModel):
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
     failures: list[str | _Entry] = []
+    conditions: list[ConditionSpec] = []
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None
     doe: DoeSpec | None = None
@@ -179,6 +181,7 @@ class Scenario:
     evaluation: EvaluationSpec | None = None
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
     audit: AuditSpec | None = None
+    conditions: tuple[Condition, ...] = ()
 
     @property
     def vehicle(self) -> Vehicle:
@@ -316,7 +319,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
         reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
         mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
-        audit=spec.audit)
+        audit=spec.audit, conditions=conditions_from_specs(spec.conditions, source=src))
     scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)

@@ -92,7 +92,8 @@ class _Arms(StrictModel):
 class _Design(StrictModel):
     mtow_kg: float | None = Field(None, gt=0)
     thrust_to_weight: dict[str, float] = {}
-    wing: _Wing
+    wing: _Wing | None = Field(None, description="the wing's drag polar; needed by surfaces and "
+                                                 "by every condition with speed > 0")
     tails: _Tails = _Tails()
     area_ratio: dict[str, float] = {}
     rotor_arms: dict[str, _Arms] = {}
