@@ -253,7 +253,7 @@ def setup_from_study(study) -> MdaoSetup:
 
 #: Subsystem names of the loop a condition's subgroup must not take.
 _BOXES = frozenset({"initial_sizing", "k_max", "mass", "mtow", "loop", "effectiveness",
-                    "nominal_trim", "xacai", "sizing"})
+                    "nominal_trim", "xacai", "sizing", "outcome"})
 
 
 def _loop_conditions(study, vehicle: Vehicle):

@@ -8,7 +8,7 @@
     │   └── mtow ◀── mass ◀── k_max ◀── sizing (stacked per failure case) ◀┘            │
     └────────────────────────────────────────────────────────────────────────────────────┘
                                         ▼
-                              failure_rank (after convergence)
+                   outcome, failure_rank (after convergence)
 
 With several flight conditions (a scenario's ``conditions:``) the boxes of one
 condition — effectiveness, nominal trim, XACAI, sizing allocation — form one
@@ -32,7 +32,7 @@ from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.effectiveness import ControlEffectiveness
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.kmax import KmaxAggregation
+from ftsizing.mdao.kmax import KmaxAggregation, SizingOutcome
 from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
 from ftsizing.mdao.nominal_trim import NominalTrim
 from ftsizing.mdao.sizing_allocation import SizingAllocation
@@ -125,6 +125,7 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
                                                     err_on_non_converge=False)
         loop.linear_solver = om.DirectSolver()
         su = self.su
+        self.add_subsystem("outcome", SizingOutcome(setup=su), promotes=["*"])
         for c, key in enumerate(su.keys):
             self.add_subsystem("failure_rank" if key is None else f"failure_rank_{key}",
                                FailureTrimAndRank(setup=su, condition=c), promotes=["*"])

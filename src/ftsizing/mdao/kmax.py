@@ -7,12 +7,15 @@ over the (condition, failure case) pairs the sizing allocation solved
 status ``optimal`` or ``unbalanced``), conditions × cases stacked condition by
 condition. Ties go to the first pair in that order (the first case in scenario
 order, as in :func:`ftsizing.size`). The pair that sets each k_i,max is reported
-as numbers, ``data:sizing:K_max_driving_condition`` and ``:K_max_driving_case``
-(indices, -1 where K_max = 1), and by name in the discrete ``data:sizing:K_max_driver``.
+by name in the discrete ``data:sizing:K_max_driver`` and, once the loop has
+converged (:class:`SizingOutcome`, outside the loop so that the loop's residual
+norms are the paper loop's), as numbers: ``data:sizing:K_max_driving_condition``
+and ``:K_max_driving_case`` (indices, -1 where K_max = 1).
 
 Pairs that were not sized or whose requirement was not met cannot drive K_max:
 no sizing within the caps makes them controllable. They are counted, never
-hidden: ``data:sizing:unmet_cases`` and ``data:sizing:met_cases``. When no pair
+hidden: ``data:sizing:unmet_cases`` and ``data:sizing:met_cases`` (also from
+:class:`SizingOutcome`). When no pair
 at all is met, K_max = 1 is **not** a fault-tolerant design: the effectors keep
 their initial sizing because nothing can make them tolerant, and
 ``met_cases = 0`` says so (:class:`~ftsizing.mdao.run.MdaoResult` reports the
@@ -31,7 +34,7 @@ import openmdao.api as om
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.variables import DRIVING_CASE, DRIVING_CONDITION, K_CASES, K_MAX, MET, SOLVED, UNMET
 
-__all__ = ["KmaxAggregation", "aggregate"]
+__all__ = ["KmaxAggregation", "SizingOutcome", "aggregate"]
 
 DRIVER = "data:sizing:K_max_driver"
 #: Sizing factors closer than this tie; the first case in scenario order drives.
@@ -56,10 +59,10 @@ def aggregate(K_cases, solved, names):
     return kmax, drivers, driving
 
 
-class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
-    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); the driving pairs."""
+class _StackedCases(ScenarioOptions, om.ExplicitComponent):
+    """Inputs: every condition's ``cases:K`` (p, m) and ``cases:solved`` (p,)."""
 
-    def setup(self):
+    def _add_case_inputs(self):
         su = self.su
         m, p = su.layout.m, su.p
         self._k = [su.var(K_CASES, c) for c in range(len(su.conditions))]
@@ -68,28 +71,51 @@ class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
             self.add_input(k, val=np.ones((p, m)))
             self.add_input(solved, val=np.zeros(p),
                            desc="1 where the case's sizing met its requirement")
+
+    def _aggregate(self, inputs):
+        su = self.su
+        K = np.vstack([inputs[k] for k in self._k])
+        solved = np.concatenate([inputs[s] for s in self._solved])
+        names = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
+        return (*aggregate(K, solved, names), solved)
+
+
+class KmaxAggregation(_StackedCases):
+    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); driver names."""
+
+    def setup(self):
+        self._add_case_inputs()
+        m = self.su.layout.m
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
-        self.add_output(DRIVING_CONDITION, val=-np.ones(m),
-                        desc="index of the condition that sets each K_max (-1: K_max = 1)")
-        self.add_output(DRIVING_CASE, val=-np.ones(m),
-                        desc="index of the failure case that sets each K_max (-1: K_max = 1)")
-        self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
-        self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
         self.add_discrete_output(DRIVER, val=[None] * m, desc="case that sets each K_max")
 
     def setup_partials(self):
         self.declare_partials(K_MAX, self._k, method="fd")
 
     def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
-        su = self.su
-        K = np.vstack([inputs[k] for k in self._k])
-        solved = np.concatenate([inputs[s] for s in self._solved])
-        names = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
-        kmax, drivers, driving = aggregate(K, solved, names)
+        kmax, drivers, _, _ = self._aggregate(inputs)
         outputs[K_MAX] = kmax
-        outputs[DRIVING_CONDITION] = np.where(driving >= 0, driving // su.p, -1)
-        outputs[DRIVING_CASE] = np.where(driving >= 0, driving % su.p, -1)
+        discrete_outputs[DRIVER] = drivers
+
+
+class SizingOutcome(_StackedCases):
+    """After convergence: the driving (condition, case) of every K_max and the met/unmet counts."""
+
+    def setup(self):
+        self._add_case_inputs()
+        m = self.su.layout.m
+        self.add_output(DRIVING_CONDITION, val=-np.ones(m),
+                        desc="index of the condition that sets each K_max (-1: K_max = 1)")
+        self.add_output(DRIVING_CASE, val=-np.ones(m),
+                        desc="index of the failure case that sets each K_max (-1: K_max = 1)")
+        self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
+        self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
+
+    def compute(self, inputs, outputs):
+        p = self.su.p
+        _, _, driving, solved = self._aggregate(inputs)
+        outputs[DRIVING_CONDITION] = np.where(driving >= 0, driving // p, -1)
+        outputs[DRIVING_CASE] = np.where(driving >= 0, driving % p, -1)
         met = int(np.count_nonzero(solved > 0.5))
         outputs[MET] = met
         outputs[UNMET] = solved.size - met
-        discrete_outputs[DRIVER] = drivers
