@@ -240,6 +240,10 @@ def setup_from_study(study) -> MdaoSetup:
     _check_conditions(study, vehicle, layout, conditions)
     design = _initial_design(spec, vehicle, layout, list(zip(keys, conditions)), src)
     mass_model = spec.mass_model.model_dump()
+    if layout.surfaces and mass_model["surface"] is None:
+        raise InputError(f"family {layout.surfaces[0].name} holds surfaces: give "
+                         "mdao.mass_model.surface {areal_density_kg_m2, servo_kg, servo_area_m2}",
+                         source=src, field="mdao.mass_model.surface")
     cruise = [c for c in conditions if not c.is_hover]
     cal = calibrate(vehicle, layout, design, mass_model, source=src, drag_needed=bool(cruise))
     return MdaoSetup(study=study, vehicle=vehicle, layout=layout, cases=cases, design=design,

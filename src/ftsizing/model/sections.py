@@ -118,7 +118,7 @@ class _SurfaceMass(StrictModel):
 
 class _MassModel(StrictModel):
     rotor: _RotorReference
-    surface: _SurfaceMass
+    surface: _SurfaceMass | None = Field(None, description="needed when the loop has surface families")
 
 
 class _Solver(StrictModel):
