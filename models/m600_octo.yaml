@@ -19,12 +19,12 @@ state_matrix:  # hover: u_dot = -g theta, v_dot = g phi, kinematics
 authority_axes: [Z, L, M, N]
 nominal_effort: {method: weight}   # u0: Z = -m g
 effectors:
-  - {name: f1, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 0, M: 20.62469271, N: 0.931875}, basis: {azimuth_deg: 0, arm_m: 0.5533, spin: 1, max_thrust_N: 37.28}}
-  - {name: f2, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -14.58386008, M: 14.58386008, N: -0.931875}, basis: {azimuth_deg: 45, arm_m: 0.5533, spin: -1, max_thrust_N: 37.28}}
-  - {name: f3, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -20.62469271, M: 0, N: 0.931875}, basis: {azimuth_deg: 90, arm_m: 0.5533, spin: 1, max_thrust_N: 37.28}}
-  - {name: f4, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -14.58386008, M: -14.58386008, N: -0.931875}, basis: {azimuth_deg: 135, arm_m: 0.5533, spin: -1, max_thrust_N: 37.28}}
-  - {name: f5, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 0, M: -20.62469271, N: 0.931875}, basis: {azimuth_deg: 180, arm_m: 0.5533, spin: 1, max_thrust_N: 37.28}}
-  - {name: f6, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 14.58386008, M: -14.58386008, N: -0.931875}, basis: {azimuth_deg: 225, arm_m: 0.5533, spin: -1, max_thrust_N: 37.28}}
-  - {name: f7, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 20.62469271, M: 0, N: 0.931875}, basis: {azimuth_deg: 270, arm_m: 0.5533, spin: 1, max_thrust_N: 37.28}}
-  - {name: f8, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 14.58386008, M: 14.58386008, N: -0.931875}, basis: {azimuth_deg: 315, arm_m: 0.5533, spin: -1, max_thrust_N: 37.28}}
+  - {name: f1, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 0, M: 20.6242575, N: 0.931875}, basis: {azimuth_deg: 0, arm_m: 0.5533, spin: 1, max_thrust_N: 37.275}}
+  - {name: f2, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -14.58355234, M: 14.58355234, N: -0.931875}, basis: {azimuth_deg: 45, arm_m: 0.5533, spin: -1, max_thrust_N: 37.275}}
+  - {name: f3, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -20.6242575, M: 0, N: 0.931875}, basis: {azimuth_deg: 90, arm_m: 0.5533, spin: 1, max_thrust_N: 37.275}}
+  - {name: f4, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: -14.58355234, M: -14.58355234, N: -0.931875}, basis: {azimuth_deg: 135, arm_m: 0.5533, spin: -1, max_thrust_N: 37.275}}
+  - {name: f5, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 0, M: -20.6242575, N: 0.931875}, basis: {azimuth_deg: 180, arm_m: 0.5533, spin: 1, max_thrust_N: 37.275}}
+  - {name: f6, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 14.58355234, M: -14.58355234, N: -0.931875}, basis: {azimuth_deg: 225, arm_m: 0.5533, spin: -1, max_thrust_N: 37.275}}
+  - {name: f7, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 20.6242575, M: 0, N: 0.931875}, basis: {azimuth_deg: 270, arm_m: 0.5533, spin: 1, max_thrust_N: 37.275}}
+  - {name: f8, kind: rotor, limits: [0, 1], derivatives: {Z: -37.275, L: 14.58355234, M: 14.58355234, N: -0.931875}, basis: {azimuth_deg: 315, arm_m: 0.5533, spin: -1, max_thrust_N: 37.275}}
 extras: {reactive_torque_to_thrust_m: 0.025, propeller_diameter_m: 0.4235}

@@ -19,10 +19,10 @@ state_matrix:  # hover: u_dot = -g theta, v_dot = g phi, kinematics
 authority_axes: [Z, L, M, N]
 nominal_effort: {method: weight}   # u0: Z = -m g
 effectors:
-  - {name: f1, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 0, M: 24.3033, N: 1.2425}, basis: {azimuth_deg: 0, arm_m: 0.4890, spin: 1, max_thrust_N: 49.7}}
-  - {name: f2, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: -21.0472752, M: 12.15165, N: -1.2425}, basis: {azimuth_deg: 60, arm_m: 0.4890, spin: -1, max_thrust_N: 49.7}}
-  - {name: f3, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: -21.0472752, M: -12.15165, N: 1.2425}, basis: {azimuth_deg: 120, arm_m: 0.4890, spin: 1, max_thrust_N: 49.7}}
-  - {name: f4, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 0, M: -24.3033, N: -1.2425}, basis: {azimuth_deg: 180, arm_m: 0.4890, spin: -1, max_thrust_N: 49.7}}
-  - {name: f5, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 21.0472752, M: -12.15165, N: 1.2425}, basis: {azimuth_deg: 240, arm_m: 0.4890, spin: 1, max_thrust_N: 49.7}}
-  - {name: f6, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 21.0472752, M: 12.15165, N: -1.2425}, basis: {azimuth_deg: 300, arm_m: 0.4890, spin: -1, max_thrust_N: 49.7}}
+  - {name: f1, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 0, M: 24.3033, N: 1.2425}, basis: {azimuth_deg: 0, arm_m: 0.489, spin: 1, max_thrust_N: 49.7}}
+  - {name: f2, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: -21.0472752, M: 12.15165, N: -1.2425}, basis: {azimuth_deg: 60, arm_m: 0.489, spin: -1, max_thrust_N: 49.7}}
+  - {name: f3, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: -21.0472752, M: -12.15165, N: 1.2425}, basis: {azimuth_deg: 120, arm_m: 0.489, spin: 1, max_thrust_N: 49.7}}
+  - {name: f4, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 0, M: -24.3033, N: -1.2425}, basis: {azimuth_deg: 180, arm_m: 0.489, spin: -1, max_thrust_N: 49.7}}
+  - {name: f5, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 21.0472752, M: -12.15165, N: 1.2425}, basis: {azimuth_deg: 240, arm_m: 0.489, spin: 1, max_thrust_N: 49.7}}
+  - {name: f6, kind: rotor, limits: [0, 1], derivatives: {Z: -49.7, L: 21.0472752, M: 12.15165, N: -1.2425}, basis: {azimuth_deg: 300, arm_m: 0.489, spin: -1, max_thrust_N: 49.7}}
 extras: {reactive_torque_to_thrust_m: 0.025, propeller_diameter_m: 0.4890}

@@ -19,7 +19,7 @@ mdao:
   families:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6, f7, f8]
   design:
-    thrust_to_weight: {multirotor_rotor: 1.9713}   # 8 x 37.28 N over 15.42 kg
+    thrust_to_weight: {multirotor_rotor: 1.9713}   # 8 x 37.27 N over 15.42 kg
   mass_model:
     # one FAST-UAV M600 propulsion unit (propeller, motor, ESC) at its takeoff thrust
     rotor: {max_thrust_N: 49.7, propeller_kg: 0.08, motor_kg: 0.285, esc_kg: 0.033}

@@ -46,7 +46,7 @@ def layout(tag: str) -> tuple[float, float, tuple[int, ...]]:
         return ARM6, F6, spins
     f = 6 * F6 / len(spins)
     d = PROP_D6 * math.sqrt(f / F6)
-    return d / (2 * math.sin(math.pi / len(spins))), f, spins
+    return round(d / (2 * math.sin(math.pi / len(spins))), 4), round(f, 4), spins
 
 
 def inertia(arm: float, n: int, f: float) -> tuple[float, float, float]:
@@ -92,7 +92,7 @@ def model_text(tag: str) -> str:
         ds = ", ".join(f"{k}: {round(v, 10) + 0.0:.10g}" for k, v in d.items())
         lines.append(
             f"  - {{name: f{i + 1}, kind: rotor, limits: [0, 1], derivatives: {{{ds}}},"
-            f" basis: {{azimuth_deg: {az:g}, arm_m: {arm:.4f}, spin: {w}, max_thrust_N: {f:.4g}}}}}")
+            f" basis: {{azimuth_deg: {az:g}, arm_m: {arm:g}, spin: {w}, max_thrust_N: {f:g}}}}}")
     lines.append(f"extras: {{reactive_torque_to_thrust_m: {K_TORQUE}, "
                  f"propeller_diameter_m: {PROP_D6 * math.sqrt(f / F6):.4f}}}")
     return "\n".join(lines) + "\n"

@@ -7,6 +7,11 @@
 3. the **MDAO loop** of Fig. 2 (:class:`~ftsizing.mdao.FaultTolerantSizing`)
    to convergence, for the case the ``mdao:`` section names.
 
+The loop's outcome is ``mdao.fault_tolerance`` in ``summary.json``: ``met`` (every
+(condition, failure) pair sized), ``partial`` (some cannot be, they are listed and do
+not drive K_max) or ``unmet`` (none can: the design is not fault tolerant; the
+command then exits with status 4 after writing everything).
+
 Prints a short summary and writes a fresh run directory (``--out DIR``, new or
 empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
 
@@ -29,6 +34,9 @@ from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
 __all__ = ["add_parser", "run_study"]
 
 DEFAULT_SCENARIO = "paper_case_study"
+#: Exit status of ``ftsizing run`` when the loop could size no (condition, failure) pair:
+#: the run directory is complete, but the design is not fault tolerant at any mass.
+UNMET_STATUS = 4
 
 
 def add_parser(sub) -> None:
@@ -192,8 +200,34 @@ def _print_summary(summary: dict, out: Path) -> None:
     print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
     ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
     print(f"  K_max: {ks}")
+    for line in _loop_outcome(m):
+        print(line)
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
+
+
+def _loop_outcome(m: dict) -> list[str]:
+    """The lines that say which (condition, failure) drives K_max and what could not be sized."""
+    lines = []
+    conds = m.get("conditions", [])
+    if len(conds) > 1 or (conds and conds[0]["name"] == "hover"):
+        lines.append("  conditions: " + ", ".join(f"{c['name']} ({c['speed_m_s']:g} m/s, axes "
+                                                  f"{' '.join(c['axes'])})" for c in conds))
+    pairs = {}
+    for name, pair in (m.get("driver_pairs") or {}).items():
+        if pair is not None:
+            pairs.setdefault(f"{pair['failure']} @ {pair['condition']}", []).append(name)
+    if pairs:
+        lines.append("  K_max driven by: " + "; ".join(f"{k} ({', '.join(v)})" for k, v in pairs.items()))
+    total = m["met_cases"] + m["unmet_cases"]
+    if m["fault_tolerance"] == "unmet":
+        lines.append(f"  UNMET: none of the {total} (condition, failure) pairs can be sized to the "
+                     "requirement within k_cap: the design is NOT fault tolerant (K_max = 1 is the "
+                     "initial sizing, not a result); exit status 4")
+    elif m["fault_tolerance"] == "partial":
+        lines.append(f"  not sized: {m['unmet_cases']} of {total} (condition, failure) pairs cannot "
+                     "meet the requirement within k_cap and do not drive K_max (mdao-cases.csv)")
+    return lines
 
 
 def _yes(value) -> str:
@@ -214,4 +248,4 @@ def _run(args) -> int:
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)
     print(finish_line(out, report))
-    return 0
+    return UNMET_STATUS if summary["mdao"]["fault_tolerance"] == "unmet" else 0

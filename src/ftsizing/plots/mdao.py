@@ -52,10 +52,19 @@ def kmax_passes(result):
                        for d in (result.first_pass["K_max"], result.K_max)], dtype=float)
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     m1 = result.first_pass["MTOW"]
+    outcome = getattr(result, "fault_tolerance", "met")
+    if outcome == "unmet":  # nothing sized: no K_max to draw (n/a), not bars at 1
+        values[:] = np.nan
+    note = {"unmet": "\nUNMET: no (condition, failure) pair can be sized — K_max = 1 is NOT a "
+                     "fault-tolerant design",
+            "partial": f"\n{result.unmet} (condition, failure) pair(s) cannot be sized and do not "
+                       "drive K_max"}.get(outcome, "")
     _bars(ax, values, list(result.setup.vehicle.labels),
           [f"single pass\n(MTOW {m1:.3f} kg)", f"converged\n(MTOW {result.MTOW:.3f} kg)"],
           title=f"{result.setup.study.name}: maximum sizing factors, α = {result.setup.alpha:g}, "
-                "each on its design's initial sizing")
+                "each on its design's initial sizing" + note)
+    if outcome == "unmet":
+        ax.title.set_color("C3")
     return fig
 
 

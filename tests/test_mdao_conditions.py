@@ -1,0 +1,254 @@
+"""The MDAO loop in hover, for multirotors, and over several flight conditions (issue 10)."""
+
+import importlib.util
+import math
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+import pytest
+import yaml
+from openmdao.utils.assert_utils import assert_check_partials
+
+import ftsizing as fts
+from conftest import scenario_with
+from ftsizing.cli.main import main
+from ftsizing.io.errors import InputError
+from ftsizing.mdao import (
+    ControlEffectiveness,
+    InitialEffectorSizing,
+    NominalTrim,
+    converged_study,
+    load_setup,
+    run_mdao,
+    setup_from_study,
+)
+from ftsizing.model.layout import rotor_position
+from ftsizing.sizing.problem import size_case
+from ftsizing.sizing.study import size
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+# ---------------------------------------------------------------- rotor positions
+@pytest.mark.parametrize("model", ["hexacopter_pnpnpn", "hexacopter_ppnnpn", "m600_pnpnpn",
+                                   "m600_ppnnpn", "m600_octo"])
+def test_azimuth_and_arm_give_the_positions_of_the_derivatives(model):
+    """x = arm cos ψ, y = arm sin ψ (ψ from the nose to the right): thrust T = -Z gives L = -T y, M = T x."""
+    veh = fts.load_vehicle(model)
+    for e in veh.effectors:
+        x, y = rotor_position(e)
+        arm, az = e.basis["arm_m"], math.radians(e.basis["azimuth_deg"])
+        assert (x, y) == pytest.approx((arm * math.cos(az), arm * math.sin(az)), abs=1e-12)
+        thrust = -e.derivatives[2]
+        assert e.derivatives[3] == pytest.approx(-thrust * y, abs=1e-8), e.name
+        assert e.derivatives[4] == pytest.approx(thrust * x, abs=1e-8), e.name
+
+
+def test_rotor_position_given_twice_is_refused():
+    veh = fts.load_vehicle("hexacopter_pnpnpn")
+    e = veh.effectors[0]
+    from dataclasses import replace
+
+    with pytest.raises(InputError, match="not both"):
+        rotor_position(replace(e, basis={**e.basis, "x_m": 0.1}))
+
+
+def test_multirotor_family_moves_rotors_radially_with_the_arm_length():
+    su = load_setup("m600_octo")
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("s", InitialEffectorSizing(setup=su), promotes=["*"])
+    prob.setup()
+    prob.set_val("data:geometry:arms:length", 0.7)
+    prob.run_model()
+    x = prob.get_val("data:geometry:multirotor:rotor:x")
+    y = prob.get_val("data:geometry:multirotor:rotor:y")
+    np.testing.assert_allclose(np.hypot(x, y), 0.7, rtol=1e-12)
+    az = np.radians([e.basis["azimuth_deg"] for e in su.vehicle.effectors])
+    np.testing.assert_allclose(x, 0.7 * np.cos(az), atol=1e-12)
+
+
+# ---------------------------------------------------------------- hover multirotor loop
+@pytest.fixture(scope="module")
+def octo():
+    return run_mdao("m600_octo")
+
+
+def test_hovering_multirotor_converges(octo):
+    assert octo.converged and octo.iterations > 2
+    assert octo.fault_tolerance == "met" and octo.met == 8 and octo.unmet == 0
+    assert octo.MTOW > octo.setup.design["data:weight:aircraft:MTOW"] + 0.1
+    assert all(k > 1.05 for k in octo.K_max.values())
+    h = octo.history
+    assert abs(h[-1]["MTOW"] - h[-2]["MTOW"]) < 1e-5
+    assert octo.values["data:control:hover:nominal_effort"][2] == pytest.approx(-octo.MTOW * 9.81,
+                                                                                 rel=1e-8)
+
+
+def test_hover_kmax_is_the_standalone_sizing_of_the_converged_design(octo):
+    """The slow obvious way: size_case on every loss of the converged vehicle, then the max."""
+    study = converged_study(octo)
+    alone = size(study, cases=[1]).case(1).kmax
+    for name in octo.setup.vehicle.names:
+        assert alone[name] == pytest.approx(octo.K_max[name], abs=1e-6), name
+    veh = octo.vehicle
+    ref = fts.xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
+    K = np.ones(veh.m)
+    for case in octo.setup.cases:
+        r = size_case(veh, case, alpha=octo.setup.alpha, rho_ref=ref, frozen=case.frozen(veh))
+        assert r.ok
+        K = np.maximum(K, r.K)
+    np.testing.assert_allclose(K, list(octo.K_max.values()), atol=1e-6)
+
+
+def test_pnpnpn_tolerates_no_single_rotor_loss_and_says_so(tmp_path):
+    r = run_mdao("m600_pnpnpn")
+    assert r.fault_tolerance == "unmet" and r.met == 0 and r.unmet == 6
+    assert {u["failure"] for u in r.unmet_pairs()} == {f"f{i}:loss" for i in range(1, 7)}
+    assert r.summary()["fault_tolerance"] == "unmet"
+    assert all(p is None for p in r.driver_pairs.values())
+    assert main(["run", "m600_pnpnpn", "--no-figures", "--out", str(tmp_path / "run")]) == 4
+
+
+def _study_tool():
+    spec = importlib.util.spec_from_file_location("m600_study", ROOT / "tools" / "m600_study.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.slow
+def test_m600_study_table():
+    tool = _study_tool()
+    rows = {r["layout"]: r for r in tool.study_rows()}
+    assert rows["m600_pnpnpn"]["fault_tolerance"] == "unmet"  # Du et al. 2015
+    assert rows["m600_ppnnpn"]["unmet_failures"] == ["f5:loss", "f6:loss"]
+    assert rows["m600_octo"]["fault_tolerance"] == "met"
+    for name in ("m600_ppnnpn", "m600_octo"):
+        r = rows[name]
+        assert r["converged"] and r["mtow_with_kg"] > r["mtow_without_kg"] and r["k_max"] > 1
+    table = tool.markdown(rows.values())
+    doc = (ROOT / "docs" / "m600_study.md").read_text(encoding="utf-8")
+    assert table in doc, "docs/m600_study.md is not the table tools/m600_study.py prints"
+
+
+# ---------------------------------------------------------------- hover + cruise
+@pytest.fixture(scope="module")
+def hybrid(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("hyb")
+    study = scenario_with(folder, "hybrid_hover_cruise",
+                          failures=["tau1:loss", "rho1:lock@limits", "zeta:lock@+25deg"])
+    return run_mdao(study)
+
+
+def test_hover_and_cruise_in_one_loop(hybrid):
+    su = hybrid.setup
+    assert su.multipoint and su.condition_names == ["hover", "cruise"]
+    assert hybrid.converged
+    v = hybrid.values
+    # hover: surfaces carry nothing, u0 is the weight on Z (the hybrid's +Z thrust), axes Z L M N
+    B = np.array(v["data:control:hover:effectiveness:linear"]) + np.array(
+        v["data:control:hover:effectiveness:even"])
+    assert not np.any(B[:, :5])
+    np.testing.assert_allclose(v["data:control:hover:nominal_effort"],
+                               [0, 0, hybrid.MTOW * 9.8, 0, 0, 0], rtol=1e-8)
+    assert su.conditions[0].axes == ("Z", "L", "M", "N")
+    assert v["data:aerodynamics:aircraft:cruise:drag"][0] > 0
+    rows = {(r["condition"], r["failure"]): r for r in hybrid.cases}
+    assert rows["hover", "tau1:loss"]["status"] == "not sized"  # a quad's lost rotor: no yaw
+    assert rows["cruise", "zeta:lock@+25deg"]["status"] == "not sized"
+    assert hybrid.fault_tolerance == "partial" and hybrid.unmet == 2
+
+
+def test_kmax_over_conditions_and_its_driving_pair(hybrid):
+    su, names = hybrid.setup, hybrid.setup.vehicle.names
+    solved = [r for r in hybrid.cases if r["status"] in ("optimal", "unbalanced")]
+    K = np.array([[r["K"][n] for n in names] for r in solved])
+    np.testing.assert_allclose(np.maximum(K.max(axis=0), 1), list(hybrid.K_max.values()), rtol=1e-12)
+    cond = np.asarray(hybrid.values["data:sizing:K_max_driving_condition"]).astype(int)
+    case = np.asarray(hybrid.values["data:sizing:K_max_driving_case"]).astype(int)
+    assert any(p is not None for p in hybrid.driver_pairs.values())
+    for i, n in enumerate(names):
+        pair = hybrid.driver_pairs[n]
+        if pair is None:
+            assert hybrid.K_max[n] == 1.0 and cond[i] == case[i] == -1
+            continue
+        assert pair == {"condition": su.conditions[cond[i]].name, "failure": str(su.cases[case[i]])}
+        row = next(r for r in solved if (r["condition"], r["failure"]) == tuple(pair.values()))
+        assert row["K"][n] == pytest.approx(hybrid.K_max[n], abs=1e-9)
+        assert hybrid.drivers[n] == f"{pair['failure']} @ {pair['condition']}"
+
+
+def test_hover_partials(tmp_path):
+    """The hover branch of the nominal trim (u0 = m g along the thrust) and the effectiveness at v = 0."""
+    su = load_setup("hybrid_hover_cruise")
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("e", ControlEffectiveness(setup=su, condition=0), promotes=["*"])
+    prob.model.add_subsystem("t", NominalTrim(setup=su, condition=0), promotes=["*"])
+    prob.setup()
+    rng = np.random.default_rng(1)
+    for f in su.layout.families:
+        prob.set_val(f.initial_spec_name, rng.uniform(0.5, 2.0, f.size))
+        for axis in ("x", "y") if f.has_position else ():
+            prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
+    prob.set_val("data:weight:aircraft:MTOW", 2.3)
+    prob.run_model()
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
+                               compact_print=True)
+    data = {c: {k: v for k, v in d.items() if k[0] != "data:control:hover:nominal_trim"}
+            for c, d in data.items()}
+    assert ("data:control:hover:nominal_effort", "data:weight:aircraft:MTOW") in data["t"]
+    assert_check_partials(data, atol=1e-8, rtol=1e-5)
+
+
+# ---------------------------------------------------------------- named errors
+def _m600_with(folder, effectors=None, **sections):
+    path = ROOT / "models" / "m600_pnpnpn.yaml"
+    model = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if effectors is not None:
+        model["effectors"] = model["effectors"][:effectors]
+        model["name"] = "m600_three"
+        (folder / "m600_three.yaml").write_text(yaml.safe_dump(model), encoding="utf-8")
+        sections.setdefault("vehicle", str(folder / "m600_three.yaml"))
+        sections.setdefault("reference", {"vehicle": str(folder / "m600_three.yaml")})
+        sections.setdefault("mdao", {"families": {"multirotor_rotor": ["f1", "f2", "f3"]}})
+    return scenario_with(folder, "m600_pnpnpn", **sections)
+
+
+def test_fewer_rotors_than_axes_in_hover(tmp_path):
+    with pytest.raises(InputError, match="fewer rotors than axes") as err:
+        setup_from_study(_m600_with(tmp_path, effectors=3))
+    assert err.value.field == "conditions[0]"
+    assert err.value.source.endswith("m600_pnpnpn.yaml")
+
+
+def test_surface_family_on_a_hover_only_study(tmp_path):
+    study = scenario_with(tmp_path, "hybrid_hover_cruise", conditions=[{"name": "hover", "speed_m_s": 0}])
+    with pytest.raises(InputError, match="no effort in hover") as err:
+        setup_from_study(study)
+    assert err.value.field == "mdao.families.aileron"
+
+
+def test_cruise_condition_without_a_wing(tmp_path):
+    study = scenario_with(tmp_path, "hybrid_hover_cruise",
+                          mdao={**yaml.safe_load((ROOT / "scenarios" / "hybrid_hover_cruise.yaml")
+                                                 .read_text(encoding="utf-8"))["mdao"],
+                                "design": {"tails": {"horizontal_tail_area_m2": 0.07,
+                                                     "vertical_tail_area_m2": 0.03},
+                                           "area_ratio": {"aileron": 0.06, "elevator": 0.2,
+                                                          "rudder": 0.35}}})
+    with pytest.raises(InputError, match="wing") as err:
+        setup_from_study(study)
+    assert err.value.field == "mdao.design.wing"
+
+
+def test_cruise_condition_for_a_hover_model_without_wing(tmp_path):
+    study = _m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}])
+    with pytest.raises(InputError, match="mdao.design.wing"):
+        setup_from_study(study)
+
+
+def test_negative_speed_is_refused(tmp_path):
+    with pytest.raises(InputError) as err:
+        _m600_with(tmp_path, conditions=[{"name": "back", "speed_m_s": -3}])
+    assert "conditions" in err.value.field
