@@ -33,11 +33,10 @@ mdao:
     rotor: {max_thrust_N: 6.0, propeller_kg: 0.008, motor_kg: 0.040, esc_kg: 0.012}
     surface: {areal_density_kg_m2: 1.5, servo_kg: 0.009, servo_area_m2: 0.02}
   solver: {maxiter: 20, atol: 1.0e-6, rtol: 1.0e-8}
-# ftsizing doe hybrid_hover_cruise: MTOW, K_max and the unmet pairs over the VTOL layout
+# ftsizing doe hybrid_hover_cruise: MTOW, K_max and the unmet pairs over the VTOL rotors' T/W
 doe:
   generator: full_factorial
   levels: 2
   design_variables:
-    - {name: "data:geometry:vtol:rotor:y_arm", lower: 0.25, upper: 0.45, units: m}
     - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.2, upper: 1.5}
   responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]

@@ -244,7 +244,7 @@ def test_cruise_condition_without_a_wing(tmp_path):
 
 def test_cruise_condition_for_a_hover_model_without_wing(tmp_path):
     study = _m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}])
-    with pytest.raises(InputError, match="mdao.design.wing"):
+    with pytest.raises(InputError, match=r"mdao\.design\.wing"):
         setup_from_study(study)
 
 

@@ -98,6 +98,10 @@ def model_text(tag: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _unit_masses() -> str:
+    return ", ".join(f"{k}: {v}" for k, v in UNIT.items())
+
+
 def scenario_text(tag: str) -> str:
     arm, f, spins = layout(tag)
     n = len(spins)
@@ -128,7 +132,7 @@ mdao:
     thrust_to_weight: {{multirotor_rotor: {tw:.4f}}}   # {n} x {f:.4g} N over {MTOW} kg
   mass_model:
     # one FAST-UAV M600 propulsion unit (propeller, motor, ESC) at its takeoff thrust
-    rotor: {{max_thrust_N: {F6}, propeller_kg: {UNIT['propeller_kg']}, motor_kg: {UNIT['motor_kg']}, esc_kg: {UNIT['esc_kg']}}}
+    rotor: {{max_thrust_N: {F6}, {_unit_masses()}}}
   solver: {{maxiter: 20, atol: 1.0e-6, rtol: 1.0e-8}}
 doe:
   generator: full_factorial

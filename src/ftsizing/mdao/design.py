@@ -44,10 +44,10 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao.calibration import Calibration, calibrate
-from ftsizing.model.failures import FailureCase
 from ftsizing.mdao.points import condition_key, default_condition, point_name
-from ftsizing.model.conditions import Condition
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
+from ftsizing.model.conditions import Condition
+from ftsizing.model.failures import FailureCase
 from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout, rotor_position
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
