@@ -43,7 +43,8 @@ _CONVENTIONS = """\
   hexacopters); the sizing paper's hybrid writes it as +Z with u0 to match: keep one
   convention within a model.
 * **Rotor positions** for sizing go in `basis` as `x_m`/`y_m` (body axes, m) or
-  `azimuth_deg`/`arm_m`, with `spin` +1/−1.
+  `azimuth_deg`/`arm_m`, with `spin` +1/−1. The azimuth ψ is measured from the nose
+  (+x) towards the right (+y): x = arm cos ψ, y = arm sin ψ (Du et al.'s hexacopters).
 * **Paths** in a scenario (a `vehicle:` given as a path) are read relative to the current
   folder.
 """
