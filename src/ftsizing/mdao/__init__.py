@@ -15,7 +15,9 @@ One module per box, each a thin wrapper over the numeric core:
 =======================  ===================================================
 
 ``design`` reads a scenario's ``mdao:`` section and calibrates the initial
-design; ``run`` runs the group and collects an :class:`MdaoResult`.
+design; ``points`` names the variables of each flight condition (a scenario's
+``conditions:``: one subgroup of per-condition boxes each, K_max over conditions ×
+cases); ``run`` runs the group and collects an :class:`MdaoResult`.
 """
 
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study

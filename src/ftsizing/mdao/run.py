@@ -110,6 +110,13 @@ class MdaoResult:
                  "failure": r["failure"], "status": r["status"]}
                 for r in self.cases if r["status"] not in ("optimal", "unbalanced")]
 
+    def _rho_ref(self):
+        """ρ_ref: a number (one-point loop), else one per condition."""
+        su = self.setup
+        if not su.multipoint:
+            return self.values.get(V.RHO_REF)
+        return {c.name: self.values.get(su.var(V.RHO_REF, i)) for i, c in enumerate(su.conditions)}
+
     def summary(self) -> dict:
         """The headline numbers, JSON-ready."""
         return to_jsonable({
@@ -117,7 +124,7 @@ class MdaoResult:
             "alpha": self.setup.alpha, "converged": self.converged, "iterations": self.iterations,
             "residuals": self.residuals, "solver": self.solver, "MTOW_kg": self.MTOW,
             "K_max": self.K_max, "drivers": self.drivers, "first_pass": self.first_pass,
-            "history": self.history, "rho_ref": self.values.get(V.RHO_REF),
+            "history": self.history, "rho_ref": self._rho_ref(),
             "fixed_mass_kg": self.setup.calibration.fixed_mass, "solve_time_s": self.solve_time,
             "conditions": [{"name": c.name, "speed_m_s": c.speed, "air_density_kg_m3": c.air_density,
                             "axes": list(c.axes)} for c in self.setup.conditions],

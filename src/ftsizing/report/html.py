@@ -282,11 +282,31 @@ def _mdao_section(doc: dict) -> str:
             f"{_num((doc.get('first_pass') or {}).get('MTOW'), '{:.4f}')} kg (single pass) → "
             f"{_num(doc.get('MTOW_kg'), '{:.4f}')} kg (converged); "
             f"solve {_num(doc.get('solve_time_s'), '{:.2f}')} s.</p>"
+            + _outcome(doc)
             + _table(["iteration", "residual norm", "MTOW (kg)", "largest K_max"], hist,
                      caption="convergence")
             + _table(["effector", "K_max single pass", "K_max converged", "driving failure"], rows,
                      caption="K_max per effector")
             + "</section>")
+
+
+def _outcome(doc: dict) -> str:
+    """The loop's conditions and fault-tolerance outcome (met / partial / unmet)."""
+    outcome = doc.get("fault_tolerance")
+    if outcome is None:
+        return ""
+    conds = ", ".join(f"{_e(c.get('name'))} ({_num(c.get('speed_m_s'))} m/s)"
+                      for c in doc.get("conditions") or [])
+    unmet = doc.get("unmet") or []
+    text = {"met": "every (condition, failure) pair sized to the requirement",
+            "partial": f"{len(unmet)} (condition, failure) pair(s) cannot be sized and do not drive K_max",
+            "unmet": "UNMET: no (condition, failure) pair can be sized; the design is NOT fault "
+                     "tolerant (K_max = 1 is the initial sizing)"}.get(outcome, outcome)
+    cls = "bad" if outcome == "unmet" else ""
+    lst = "".join(f"<li>{_e(u.get('failure'))} @ {_e(u.get('condition'))}: {_e(u.get('status'))}</li>"
+                  for u in unmet)
+    return (f'<p class="{cls}">conditions: {conds}; {_e(text)}.</p>'
+            + (f"<details><summary>pairs not sized</summary><ul>{lst}</ul></details>" if lst else ""))
 
 
 def _doe_section(doc: dict) -> str:
