@@ -252,3 +252,60 @@ def test_negative_speed_is_refused(tmp_path):
     with pytest.raises(InputError) as err:
         _m600_with(tmp_path, conditions=[{"name": "back", "speed_m_s": -3}])
     assert "conditions" in err.value.field
+
+
+def test_reference_without_authority_at_a_condition(tmp_path):
+    """The paper's ρ_ref (no VTOL rotors) has no authority in hover: refused, not sized against 0."""
+    study = scenario_with(tmp_path, "hybrid_hover_cruise",
+                          reference={"vehicle": "hybrid_fw_vtol",
+                                     "exclude": ["tau1", "tau2", "tau3", "tau4"]})
+    with pytest.raises(InputError, match="no authority at condition 'hover'") as err:
+        setup_from_study(study)
+    assert err.value.field == "reference"
+
+
+# ---------------------------------------------------------------- a hover model without conditions
+HEXA_LOOP = """\
+name: hexa_loop
+vehicle: hexacopter_ppnnpn
+reference: {vehicle: hexacopter_ppnnpn}
+requirement: {k_cap: 3, alpha_min: 0.25}
+failures:
+  - {enumerate: {modes: [loss], orders: [1]}}
+sizing:
+  cases: [{alpha: 0.75}]
+mdao:
+  families: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}
+  design: {thrust_to_weight: {multirotor_rotor: 2.44}}
+  mass_model:
+    rotor: {max_thrust_N: 6.0, propeller_kg: 0.008, motor_kg: 0.040, esc_kg: 0.012}
+  solver: {maxiter: 30}
+"""
+
+
+def test_du_hexacopter_in_the_loop_without_conditions_is_its_hover_point(tmp_path):
+    """Du's hexacopter (thrusts in N, rotors by arm and azimuth) sized at its own hover condition:
+    the same loop as with ``conditions: [hover]``, named ``hover``."""
+    path = tmp_path / "hexa_loop.yaml"
+    path.write_text(HEXA_LOOP, encoding="utf-8")
+    own = run_mdao(fts.load_scenario(path))
+    path.write_text(HEXA_LOOP + "conditions: [{name: hover, speed_m_s: 0}]\n", encoding="utf-8")
+    given = run_mdao(fts.load_scenario(path))
+    assert own.setup.keys == given.setup.keys == ("hover",)
+    assert own.converged and own.MTOW == pytest.approx(given.MTOW, rel=1e-12)
+    assert own.K_max == pytest.approx(given.K_max, rel=1e-12)
+    rows = {r["failure"]: r["status"] for r in own.cases}
+    assert rows["f5:loss"] == rows["f6:loss"] == "not sized"  # Du et al.: PPNNPN loses f5, f6
+    assert rows["f2:loss"] == rows["f3:loss"] == "infeasible"  # 75 % of rho_ref out of reach
+    assert own.fault_tolerance == "partial" and own.unmet == 4
+    assert max(own.K_max.values()) > 1.01 and own.MTOW > 1.535
+    study = converged_study(own)
+    alone = size(study, cases=[1]).case(1).kmax
+    for name, k in own.K_max.items():
+        assert alone[name] == pytest.approx(k, abs=1e-6), name
+
+
+def test_doe_on_a_multirotor(tmp_path):
+    out = tmp_path / "doe"
+    assert main(["doe", "m600_ppnnpn", "--out", str(out)]) == 0
+    assert (out / "doe.csv").exists() and (out / "figures" / "doe_scatter.png").exists()

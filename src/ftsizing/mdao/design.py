@@ -41,17 +41,20 @@ from typing import Any
 
 import numpy as np
 
+from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
-from ftsizing.mdao.calibration import Calibration, calibrate
+from ftsizing.mdao.calibration import Calibration, calibrate, effectiveness_basis
+from ftsizing.mdao.physics import cruise_drag, initial_specifications
 from ftsizing.mdao.points import condition_key, default_condition, point_name
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
-from ftsizing.model.conditions import Condition
+from ftsizing.model.conditions import Condition, hover_effort
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout, rotor_position
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
-from ftsizing.model.vehicle import Vehicle
+from ftsizing.model.vehicle import Vehicle, axis_indices
 
 __all__ = [
     "FAMILIES",
@@ -246,6 +249,7 @@ def setup_from_study(study) -> MdaoSetup:
                          source=src, field="mdao.mass_model.surface")
     cruise = [c for c in conditions if not c.is_hover]
     cal = calibrate(vehicle, layout, design, mass_model, source=src, drag_needed=bool(cruise))
+    _check_reference(study, vehicle, layout, design, cal, conditions, sizing.get("index", "xacai"))
     return MdaoSetup(study=study, vehicle=vehicle, layout=layout, cases=cases, design=design,
                      calibration=cal, alpha=alpha, alpha_min=study.alpha_min, k_cap=study.k_cap,
                      degenerate=study.degenerate,
@@ -263,7 +267,8 @@ _BOXES = frozenset({"initial_sizing", "k_max", "mass", "mtow", "loop", "effectiv
 def _loop_conditions(study, vehicle: Vehicle):
     """(conditions, variable-name keys): the scenario's, resolved, or the vehicle's own."""
     if not study.conditions:
-        return (default_condition(vehicle),), (None,)
+        own = default_condition(vehicle)
+        return (own,), ("hover",) if own.is_hover else (None,)
     out = []
     for c in study.conditions:
         rho = vehicle.flight.air_density if c.air_density is None else float(c.air_density)
@@ -301,6 +306,51 @@ def _check_conditions(study, vehicle: Vehicle, layout: Layout, conditions) -> No
         raise InputError(f"family {f.name} holds control surfaces, which carry no effort in hover "
                          "(q = 0); a hover-only study sizes rotors only: drop the family or add "
                          "a condition with speed > 0", source=src, field=f"mdao.families.{f.name}")
+
+
+def initial_point(vehicle: Vehicle, layout: Layout, design: dict, cal: Calibration,
+                  condition: Condition) -> tuple[np.ndarray, np.ndarray]:
+    """(B_f on X Y Z L M N, u0) of the initial design at ``condition`` (eq 34-37, eq 11).
+
+    The effectiveness is the calibrated physics at the condition's ½ρv² (surfaces vanish in
+    hover); u0 is the weight along the thrust in hover, the drag polar's drag on X otherwise.
+    """
+    g = vehicle.flight.g
+    spec, x, y = initial_specifications(layout, design, g)
+    B = cal.coefficients * effectiveness_basis(vehicle, layout, spec, x, y, condition.speed,
+                                               condition.air_density)
+    if condition.is_hover:
+        return B, hover_effort(B, design[MTOW], g)
+    u0 = vehicle.u0_full.copy()
+    u0[0] = cruise_drag(design[MTOW], g, condition.speed, condition.air_density, design[AREA],
+                        design[SPAN], cal.cd0, design[OSWALD])
+    return B, u0
+
+
+def _check_reference(study, vehicle, layout, design, cal, conditions, index: str) -> None:
+    """ρ_ref > 0 at every condition on the initial design, or the requirement means nothing."""
+    ref = study.reference
+    if ref and ref.get("value") is not None:
+        return
+    keep = _reference_columns(study, vehicle)
+    even = np.column_stack([e.even_mask for e in vehicle.effectors])
+    lower, upper = vehicle.lower[keep], vehicle.upper[keep]
+    for c in conditions:
+        B, u0 = initial_point(vehicle, layout, design, cal, c)
+        rows = axis_indices(c.axes)
+        Bl = np.where(even, 0.0, B)[rows][:, keep]
+        Bnl = np.where(even, B, 0.0)[rows][:, keep]
+        if index == "exact":
+            rho = exact_index(Bl, Bnl, lower, upper, u0[rows]).value
+        else:
+            rho = xacai(Bl, Bnl, lower, upper, u0[rows], degenerate=study.degenerate).value
+        if not rho > 0:
+            names = [n for n, k in zip(vehicle.names, keep) if k]
+            raise InputError(f"the reference effectors {names} have no authority at condition "
+                             f"{c.name!r} (ρ_ref = {rho:.3g} on {' '.join(c.axes)}): α ρ_ref "
+                             "requires nothing there; give a reference that flies at every "
+                             "condition (e.g. all effectors) or a value", source=study.source,
+                             field="reference")
 
 
 def _sizing_options(study, spec: MdaoSpec):

@@ -2,7 +2,9 @@
 
 A scenario without ``conditions:`` sizes at the vehicle's own flight condition,
 with the variable names of the sizing paper's loop (``data:mission:cruise:speed``,
-``data:control:effectiveness:linear``, ...): one point, named as before.
+``data:control:effectiveness:linear``, ...): one point, named as before. A vehicle
+whose own model is a hover model (speed 0, a multirotor) has no such "cruise" names:
+its one point is the condition ``hover``, named as below.
 
 With ``conditions:`` (``[{name: hover, speed_m_s: 0}, {name: cruise, speed_m_s: 19}]``)
 the loop is a multipoint model in the way OpenMDAO users build one (one group of

@@ -69,7 +69,8 @@ def kmax_passes(result):
 
 
 #: Units of the DOE responses the loop publishes (FAST-OAD names); others are written as given.
-_UNITS = {"data:weight:aircraft:MTOW": "kg", "data:sizing:K_max": "–"}
+_UNITS = {"data:weight:aircraft:MTOW": "kg", "data:sizing:K_max": "–",
+          "data:sizing:unmet_cases": "count", "data:sizing:met_cases": "count"}
 
 
 def _axis_name(name: str, units: str | None) -> str:
@@ -110,7 +111,8 @@ def doe_scatter(result):
                           fontsize="small")
             ax.ticklabel_format(axis="y", useOffset=False)
             ax.grid(alpha=0.3)
-    fig.suptitle(f"{spec_name(result)}: DOE ({spec.generator}, {len(rows)} cases)")
+    sep = "\n" if len(dvs) < 2 else " "  # one column of panels: the title on two lines
+    fig.suptitle(f"{spec_name(result)}:{sep}DOE ({spec.generator}, {len(rows)} cases)")
     return fig
 
 
