@@ -128,7 +128,8 @@ def test_doe_over_the_design_geometry(tmp_path):
     assert len({r["data:weight:aircraft:MTOW"] for r in rows}) == 4
 
 
-def test_single_condition_loop_refuses_a_hover_design(tmp_path):
+def test_hover_only_loop_refuses_the_quadplane_surfaces(tmp_path):
+    """Hover first (its own condition): the surfaces carry nothing there, a named error."""
     import yaml
 
     from ftsizing.io.resources import find_resource
@@ -139,6 +140,6 @@ def test_single_condition_loop_refuses_a_hover_design(tmp_path):
     model.write_text(yaml.safe_dump(data, allow_unicode=True))
     study = scenario_with(tmp_path, QP, vehicle=str(model),
                           reference={"vehicle": str(model), "exclude": ["lift_fr"]})
-    with pytest.raises(InputError, match="hover") as info:
+    with pytest.raises(InputError, match="no effort in hover") as info:
         setup_from_study(study)
-    assert info.value.field == "mdao.vehicle"
+    assert info.value.field == "mdao.families.aileron"

@@ -24,7 +24,8 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.calibration import Calibration
 from ftsizing.mdao.physics import effector_masses, initial_specifications
-from ftsizing.mdao.variables import DENSITY, MTOW, SPEED
+from ftsizing.mdao.points import point_name
+from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 
 __all__ = ["configuration_calibration", "configuration_design"]
 
@@ -43,27 +44,28 @@ def _refuse_overrides(spec, src):
                          source=src, field=f"mdao.design.{given[0]}")
 
 
-def configuration_design(spec, vehicle, layout, src) -> dict:
+def configuration_design(spec, vehicle, layout, points, src) -> dict:
     """Initial design values by FAST-OAD name, SI, read from ``vehicle.design``.
+
+    ``points``: (variable-name key, resolved Condition) of every condition of the loop
+    (:func:`ftsizing.mdao.design.setup_from_study`).
 
     Raises
     ------
     InputError
-        ``mdao.design`` fields the configuration already sets; a vehicle in hover
-        (the single-condition loop sizes in cruise); a rotor family of the other
-        role; surfaces of one family with different areas.
+        ``mdao.design`` fields the configuration already sets; a rotor family of the
+        other role; surfaces of one family with different areas.
     """
     _refuse_overrides(spec, src)
     config = vehicle.design
-    if vehicle.flight.u_b0 <= 0:
-        raise InputError(f"{vehicle.name} is at speed 0 (hover): the single-condition loop sizes "
-                         "configurations in cruise; give a cruise condition first in the model",
-                         source=src, field="mdao.vehicle")
     v, g = config.inputs, vehicle.flight.g
-    out = {MTOW: vehicle.mass, SPEED: vehicle.flight.u_b0, DENSITY: vehicle.flight.air_density,
-           "data:geometry:wing:area": v["data:geometry:wing:surface"],
-           "data:geometry:wing:span": v["data:geometry:wing:span"],
-           "data:aerodynamics:wing:oswald_efficiency": v["data:aerodynamics:CDi:e"]}
+    out = {MTOW: vehicle.mass}
+    for key, cond in points:
+        out[point_name(SPEED, key)] = cond.speed
+        out[point_name(DENSITY, key)] = cond.air_density
+    if "data:geometry:wing:surface" in v:  # a multirotor has no wing
+        out.update({AREA: v["data:geometry:wing:surface"], SPAN: v["data:geometry:wing:span"],
+                    OSWALD: v["data:aerodynamics:CDi:e"]})
     areas = config.surface_areas()
     for f in layout.surfaces:
         kinds = {vehicle.effectors[i].basis["type"] for i in f.columns}

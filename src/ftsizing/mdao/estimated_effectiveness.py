@@ -116,8 +116,8 @@ class EstimatedEffectiveness(_GeometryInputs):
         su = self.su
         m = su.layout.m
         self._initial, self._shapes = {}, {}
-        self._input(SPEED, su.design[SPEED], units="m/s")
-        self._input(DENSITY, su.design[DENSITY], units="kg/m**3")
+        self._input(self.var(SPEED), su.design[self.var(SPEED)], units="m/s")
+        self._input(self.var(DENSITY), su.design[self.var(DENSITY)], units="kg/m**3")
         spec, x, y = initial_specifications(su.layout, su.design, su.vehicle.flight.g)
         for f in su.layout.rotors:
             cols = list(f.columns)
@@ -125,14 +125,14 @@ class EstimatedEffectiveness(_GeometryInputs):
             for axis, pos in (("x", x), ("y", y)) if f.has_position else ():
                 self._input(f.position_name(axis), pos[cols], units="m")
         self._add_geometry()
-        self._output(BL, np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
-        self._output(BNL, np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
-        self.add_output(LOWER, val=su.vehicle.lower, desc="input lower limits, SI")
-        self.add_output(UPPER, val=su.vehicle.upper, desc="input upper limits, SI")
+        self._output(self.var(BL), np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
+        self._output(self.var(BNL), np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
+        self.add_output(self.var(LOWER), val=su.vehicle.lower, desc="input lower limits, SI")
+        self.add_output(self.var(UPPER), val=su.vehicle.upper, desc="input upper limits, SI")
         self._even = su.vehicle.design.even_masks
 
     def setup_partials(self):
-        self._declare_cs_partials([BL, BNL])
+        self._declare_cs_partials([self.var(BL), self.var(BNL)])
 
     def compute(self, inputs, outputs):
         su = self.su
@@ -143,10 +143,11 @@ class EstimatedEffectiveness(_GeometryInputs):
                 thrust[names[i]] = inputs[f.initial_spec_name][j]
                 if f.has_position:
                     xy[names[i]] = (inputs[f.position_name("x")][j], inputs[f.position_name("y")][j])
-        B = su.vehicle.design.effectiveness(self._values(inputs), speed=inputs[SPEED][0],
-                                            density=inputs[DENSITY][0], rotor_thrust=thrust, rotor_xy=xy)
-        outputs[BL] = np.where(self._even, 0.0, B)
-        outputs[BNL] = np.where(self._even, B, 0.0)
+        B = su.vehicle.design.effectiveness(self._values(inputs), speed=inputs[self.var(SPEED)][0],
+                                            density=inputs[self.var(DENSITY)][0], rotor_thrust=thrust,
+                                            rotor_xy=xy)
+        outputs[self.var(BL)] = np.where(self._even, 0.0, B)
+        outputs[self.var(BNL)] = np.where(self._even, B, 0.0)
 
 
 class SurfaceAreaRatios(_GeometryInputs):

@@ -8,7 +8,13 @@
     │   └── mtow ◀── mass ◀── k_max ◀── sizing (stacked per failure case) ◀┘            │
     └────────────────────────────────────────────────────────────────────────────────────┘
                                         ▼
-                              failure_rank (after convergence)
+                   outcome, failure_rank (after convergence)
+
+With several flight conditions (a scenario's ``conditions:``) the boxes of one
+condition — effectiveness, nominal trim, XACAI, sizing allocation — form one
+subgroup per condition, ``loop.<c>`` (a multipoint model; names in
+:mod:`ftsizing.mdao.points`), and k_max takes the maximum over conditions ×
+cases. After convergence there is one ``failure_rank_<c>`` per condition.
 
 The sizing factors K_max of the current design (eq 53) size the effectors, whose
 masses give a new MTOW; the MTOW changes the rotors' initial max thrust (T/W)
@@ -27,7 +33,7 @@ from ftsizing.mdao.effectiveness import ControlEffectiveness
 from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.kmax import KmaxAggregation
+from ftsizing.mdao.kmax import KmaxAggregation, SizingOutcome
 from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
 from ftsizing.mdao.nominal_trim import NominalTrim
 from ftsizing.mdao.sizing_allocation import SizingAllocation
@@ -37,6 +43,26 @@ from ftsizing.mdao.xacai import XACAIPerFailure
 __all__ = ["FaultTolerantSizing", "SizingLoop"]
 
 _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
+
+
+def _effectiveness_component(su):
+    """The class of the "control effectiveness" box for this set-up.
+
+    :class:`ControlEffectiveness` (coefficients calibrated on the vehicle, eq 34-37)
+    for a vehicle given by its derivatives; :class:`EstimatedEffectiveness` (the
+    textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
+    geometry) for a configuration model. It is built with ``setup=su, condition=c``.
+    """
+    return ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
+
+
+def _add_point(group, su, c: int) -> None:
+    """The boxes of condition ``c``: effectiveness, nominal trim, XACAI, sizing allocation."""
+    kw = {"setup": su, "condition": c}
+    group.add_subsystem("effectiveness", _effectiveness_component(su)(**kw), promotes=["*"])
+    group.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
+    group.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
+    group.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
 
 
 class SizingLoop(ScenarioOptions, om.Group):
@@ -49,18 +75,15 @@ class SizingLoop(ScenarioOptions, om.Group):
     """
 
     def setup(self):
-        kw = {"setup": self.su}
-        estimated = self.su.vehicle.design is not None  # a configuration model: see below
-        if estimated:
+        su = self.su
+        kw = {"setup": su}
+        if su.vehicle.design is not None:  # surface areas from a configuration's geometry
             self.add_subsystem("surface_ratios", SurfaceAreaRatios(**kw), promotes=["*"])
         self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
-        # the derivatives: calibrated to the vehicle's matrix (eq 83), or estimated from the
-        # configuration's geometry (ftsizing.mdao.estimated_effectiveness)
-        effectiveness = EstimatedEffectiveness if estimated else ControlEffectiveness
-        self.add_subsystem("effectiveness", effectiveness(**kw), promotes=["*"])
-        self.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
-        self.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
-        self.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
+        if not su.multipoint:  # the sizing paper's loop, boxes and names as in Fig. 2
+            _add_point(self, su, 0)
+        for c, key in enumerate(su.keys if su.multipoint else ()):
+            _add_point(self.add_subsystem(key, om.Group(), promotes=["*"]), su, c)
         self.add_subsystem("k_max", KmaxAggregation(**kw), promotes=["*"])
         self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
         self.add_subsystem("mtow", MaximumTakeoffWeight(**kw), promotes=["*"])
@@ -105,4 +128,8 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
                                                     iprint=self.options["iprint"],
                                                     err_on_non_converge=False)
         loop.linear_solver = om.DirectSolver()
-        self.add_subsystem("failure_rank", FailureTrimAndRank(setup=self.su), promotes=["*"])
+        su = self.su
+        self.add_subsystem("outcome", SizingOutcome(setup=su), promotes=["*"])
+        for c, key in enumerate(su.keys):
+            self.add_subsystem("failure_rank" if key is None else f"failure_rank_{key}",
+                               FailureTrimAndRank(setup=su, condition=c), promotes=["*"])

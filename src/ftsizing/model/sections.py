@@ -93,8 +93,8 @@ class _Design(StrictModel):
     mtow_kg: float | None = Field(None, gt=0)
     thrust_to_weight: dict[str, float] = {}
     wing: _Wing | None = Field(
-        None, description="required for a vehicle given by its derivatives; a configuration "
-                          "model's wing comes from its inputs")
+        None, description="the wing's drag polar; needed by surfaces and by every condition with "
+                          "speed > 0 (a configuration model's wing comes from its inputs)")
     tails: _Tails = _Tails()
     area_ratio: dict[str, float] = {}
     rotor_arms: dict[str, _Arms] = {}
@@ -119,7 +119,7 @@ class _SurfaceMass(StrictModel):
 
 class _MassModel(StrictModel):
     rotor: _RotorReference
-    surface: _SurfaceMass
+    surface: _SurfaceMass | None = Field(None, description="needed when the loop has surface families")
 
 
 class _Solver(StrictModel):
