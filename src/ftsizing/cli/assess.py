@@ -36,12 +36,15 @@ def _assess(args) -> int:
     study = load_scenario(args.scenario)
     study.require("assess")
     table = run_assessment(study, progress=True, index=args.index)
-    rho = table.meta["rho_ref"]
-    name = "exact index" if table.meta["index"] == "exact" else "XACAI"
-    print(f"scenario {study.name}: {len(table)} failure cases"
-          + (f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
-             f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
-    print(table.format())
+    if study.conditions:
+        _summary_conditions(study, table)
+    else:
+        rho = table.meta["rho_ref"]
+        name = "exact index" if table.meta["index"] == "exact" else "XACAI"
+        print(f"scenario {study.name}: {len(table)} failure cases"
+              + (f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
+                 f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
+        print(table.format())
     written = []
     if args.json:
         table.to_json(args.json, force=args.force)
@@ -52,6 +55,25 @@ def _assess(args) -> int:
     if written:
         print(f"done: wrote {' and '.join(written)}")
     return 0
+
+
+def _summary_conditions(study, table) -> None:
+    """The table, then per condition ρ_ref and the uncontrollable cases, then the driving pair."""
+    meta = table.meta
+    print(f"scenario {study.name}: {len(study.entries)} failure cases x {len(study.conditions)} "
+          f"conditions ({', '.join(meta['conditions'])}); alpha_min {study.alpha_min:g}, "
+          f"K <= {study.k_cap:g}")
+    print(table.format())
+    for c in meta["conditions"]:
+        rows = [r for r in table if r["condition"] == c]
+        bad = [r["failure"] for r in rows if not r["controllable"]]
+        rho = meta["rho_ref"][c]
+        print(f"  {c}: " + (f"rho_ref = {rho:.4f}, " if rho is not None else "")
+              + f"{len(rows) - len(bad)}/{len(rows)} controllable"
+              + (f"; not: {', '.join(bad)}" if bad else ""))
+    drv = meta["driver"]
+    if drv:
+        print(f"driving (condition, failure): ({drv['condition']}, {drv['failure']})")
 
 
 def _list(kind: str) -> int:

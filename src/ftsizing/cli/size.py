@@ -8,6 +8,13 @@ empty unless ``--force``; by default ``ftsizing-runs/size-<scenario>-<time>``):
 ``sizing.json``     the whole study (``{"scenario", "rho_ref", "cases": [...]}``)
 ``figures/``        K_max bars (Fig. 4), ACAI vs XACAI (Fig. 5), K heat maps; PNG + SVG
 
+With ``conditions:`` (or ``condition_table:``) in the scenario, ``kmax.csv`` gives
+K_max over conditions × failures with the driving condition and failure,
+``scenarios.csv`` has a ``condition`` column, ``kmax_by_condition.csv`` gives K_max
+at each condition (against speed), ``conditions/<name>/`` holds each condition's
+own ``sizing.json``, ``kmax.csv`` and ``scenarios.csv``, and ``figures/`` the K_max
+bars over all conditions and K_max against condition per case.
+
 ``--json`` / ``--csv`` also write the JSON document / the scenario table to the
 given files, refusing to replace an existing file without ``--force``.
 """
@@ -44,7 +51,7 @@ def add_parser(sub) -> None:
 
 def _size(args) -> int:
     from ftsizing.model.scenario import load_scenario
-    from ftsizing.sizing.study import size
+    from ftsizing.sizing.conditions import size
 
     check_out(args.out, args.force)  # fail before the run, not after it
     check_new_files(args.json, args.csv, force=args.force)
@@ -55,24 +62,54 @@ def _size(args) -> int:
     times = {"sizing": time.perf_counter() - t0}
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
-    result.kmax_table().to_csv(folder / "kmax.csv", force=force)
-    result.to_csv(folder / "scenarios.csv", force=force)
-    result.to_json(folder / "sizing.json", force=force)
+    _write_tables(result, folder, force)
     if args.json:
         result.to_json(args.json, force=force)
     if args.csv:
         result.to_csv(args.csv, force=force)
     if not args.no_figures:
-        from ftsizing.plots.sizing import save_all
-
         t1 = time.perf_counter()
-        save_all(result, folder / "figures")
+        _figures(result, folder / "figures")
         times["figures"] = time.perf_counter() - t1
     report = finish_run_directory(folder, "size", study, times, started,
                                   getattr(args, "argv", None))
-    print(f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
-          f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
-          f"({result.index.upper()})")
+    print(_headline(study, result))
     print(result.format())
     print(finish_line(folder, report))
     return 0
+
+
+def _write_tables(result, folder, force: bool) -> None:
+    result.kmax_table().to_csv(folder / "kmax.csv", force=force)
+    result.to_csv(folder / "scenarios.csv", force=force)
+    result.to_json(folder / "sizing.json", force=force)
+    per = getattr(result, "per_condition", None)
+    if per is None:
+        return
+    result.to_csv(folder / "kmax_by_condition.csv", force=force, rows=result.kmax_speed_rows())
+    for name, st in per.items():
+        _write_tables(st, folder / "conditions" / name, force)
+
+
+def _figures(result, folder) -> None:
+    if getattr(result, "per_condition", None) is not None:
+        from ftsizing.plots.conditions import save_conditions
+
+        save_conditions(result, folder)
+    else:
+        from ftsizing.plots.sizing import save_all
+
+        save_all(result, folder)
+
+
+def _headline(study, result) -> str:
+    per = getattr(result, "per_condition", None)
+    if per is None:
+        return (f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
+                f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
+                f"({result.index.upper()})")
+    screened = sum(len(st.screened) for st in per.values())
+    sized = sum(len(st.controllable) for st in per.values())
+    return (f"scenario {study.name}: {len(per)} conditions x failures = {screened} scenarios "
+            f"enumerated, {sized} controllable and sized; rho_ref at each condition "
+            f"({result.index.upper()}, from the nominal vehicle there)")

@@ -38,8 +38,9 @@ from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["ASSESS_INDICES", "Assessment", "assess", "check_assess_index", "failure_state_matrix",
-           "reference_index", "reference_xacai", "run_assessment"]
+__all__ = ["ASSESS_INDICES", "Assessment", "assess", "check_assess_index", "condition_reference",
+           "driving_row", "failure_state_matrix", "reference_index", "reference_xacai",
+           "run_assessment"]
 
 #: The indices a verdict can be taken on.
 ASSESS_INDICES = ("xacai", "exact")
@@ -257,24 +258,94 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
     ``index`` overrides the scenario's ``requirement.index`` (``'xacai'`` or ``'exact'``).
     """
     index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
+    if getattr(study, "conditions", ()):
+        return _run_conditions(study, index, progress)
     rho_ref = reference_index(study, index) if study.reference else None
     entries = study.entries
     if progress:
         from tqdm import tqdm
 
         entries = tqdm(entries, desc="assess", unit="case", leave=False)
-    rows = []
-    for e in entries:
-        a = assess(study.vehicles[e.vehicle], e.case, k_cap=study.k_cap, alpha_min=study.alpha_min,
-                   rho_ref=rho_ref, degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
-        row = a.row()
-        row["vehicle"] = e.vehicle
-        row["group"] = str(e.case)
-        if e.label:
-            row["label"] = e.label
-        rows.append(row)
+    rows = [_entry_row(study, e, study.vehicles[e.vehicle], rho_ref, index) for e in entries]
     names = list(study.vehicles)
     meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
             "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap, "index": index,
             "alpha_min": study.alpha_min, "required": None if rho_ref is None else study.alpha_min * rho_ref}
     return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS)
+
+
+def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
+    a = assess(vehicle, entry.case, k_cap=study.k_cap, alpha_min=study.alpha_min, rho_ref=rho_ref,
+               degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
+    row = a.row()
+    row["vehicle"] = entry.vehicle
+    row["group"] = str(entry.case)
+    if entry.label:
+        row["label"] = entry.label
+    return row
+
+
+def _index_of(vehicle, index: str, degenerate: str) -> float:
+    if index == "exact":
+        return exact_index(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0).value
+    return xacai(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0,
+                 degenerate=degenerate).value
+
+
+def condition_reference(study, condition, index: str) -> float | None:
+    """ρ_ref at ``condition``: the reference vehicle's nominal index there, or the given value.
+
+    Raises InputError when the reference cannot hold the condition's u0 (ρ_ref ≤ 0:
+    a fixed-wing reference in hover), since α ρ_ref would then ask for nothing.
+    """
+    if not study.reference:
+        return None
+    veh = study.reference_at(condition)
+    if veh is None:
+        return float(study.reference["value"])
+    rho = _index_of(veh, index, study.degenerate)
+    if not rho > 0:
+        raise InputError(f"the reference {veh.name} ({', '.join(veh.names)}) has no authority at "
+                         f"condition {condition.name} ({index} = {rho:.4g}): give a reference that "
+                         "can fly there (e.g. without exclude:) or a reference value",
+                         source=study.source, field="reference")
+    return rho
+
+
+def driving_row(rows: list[dict]) -> dict | None:
+    """The (condition, failure) row nearest failing: uncontrollable first, then least margin.
+
+    The margin is the maximum index over K minus the requirement, relative to ρ_ref
+    where there is one (conditions differ in ρ_ref by orders of magnitude).
+    """
+    def margin(r):
+        best = r["max_exact"] if r.get("index") == "exact" else r["max_xacai"]
+        scale = r.get("rho_ref") or 1.0
+        return (bool(r["controllable"]), (best - r["required"]) / scale)
+
+    return min(rows, key=margin) if rows else None
+
+
+def _run_conditions(study, index: str, progress: bool) -> ResultTable:
+    """Every failure entry at every condition: rows condition by condition, scenario order."""
+    runs = [(c, e) for c in study.conditions for e in study.entries]
+    refs = {c.name: condition_reference(study, c, index) for c in study.conditions}
+    if progress:
+        from tqdm import tqdm
+
+        runs = tqdm(runs, desc="assess", unit="case", leave=False)
+    rows = []
+    for c, e in runs:
+        row = _entry_row(study, e, study.vehicle_at(e.vehicle, c), refs[c.name], index)
+        rows.append({"condition": c.name, "speed_m_s": c.speed, "rho_ref": refs[c.name], **row})
+    names = list(study.vehicles)
+    worst = driving_row(rows)
+    meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
+            "vehicles": names, "conditions": [c.name for c in study.conditions],
+            "speeds_m_s": [c.speed for c in study.conditions], "rho_ref": refs, "k_cap": study.k_cap,
+            "index": index, "alpha_min": study.alpha_min,
+            "required": {k: None if v is None else study.alpha_min * v for k, v in refs.items()},
+            "driver": None if worst is None else {"condition": worst["condition"],
+                                                 "failure": worst["failure"]}}
+    columns = ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS
+    return ResultTable(rows, meta, [("condition", "condition", "{}"), *columns])

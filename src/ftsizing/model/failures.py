@@ -250,6 +250,23 @@ class FailureCase:
         """Effort of the locked surfaces, ``Bl δ0' + Bnl |δ0'|`` over locked columns."""
         return vehicle.effort(self.locked_inputs(vehicle), full=full)
 
+    def lost_increments(self, vehicle) -> np.ndarray:
+        """Δ at which lost effectors stop in an increment model (zero elsewhere), SI.
+
+        A vehicle whose inputs are increments about trim (a scheduled vehicle at a
+        speed: each effector's ``basis["trim"]``) keeps a lost effector's trim
+        effort in its origin. Lost, the effector's absolute output is zero: it is
+        locked at Δ = −u_trim (a fraction F lost: −F u_trim, the remaining 1 − F
+        re-trimmed), as the allocation paper's lost lift rotor. Without a trim
+        (absolute inputs) a lost effector produces nothing already: zero.
+        """
+        d = np.zeros(vehicle.m)
+        for f in self.failures:
+            if f.mode == "loss":
+                i = vehicle.index(f.effector)
+                d[i] = -f.fraction * float(vehicle.effectors[i].basis.get("trim", 0.0))
+        return d
+
     def u0_prime(self, vehicle, *, full: bool = False) -> np.ndarray:
         """Revised nominal effort u0' = u0 - Bf (I - H) δ0' (eq 16).
 
@@ -257,9 +274,14 @@ class FailureCase:
         (even terms included) move into the demand. For a partial loss this drops
         eq 16's (1 − η_i) Bf δ0'_i term: the remaining fraction of that effector is
         re-trimmed with the others instead of keeping its nominal share (exact when
-        its nominal input is zero, as for the surfaces in cruise).
+        its nominal input is zero, as for the surfaces in cruise). In an increment
+        model a lost effector stops at absolute zero (:meth:`lost_increments`), so
+        its trim effort moves into the demand too.
         """
         u0 = vehicle.u0_full if full else vehicle.u0
+        lost = self.lost_increments(vehicle)
+        if np.any(lost):
+            return u0 - vehicle.effort(self.locked_inputs(vehicle) + lost, full=full)
         return u0 - self.locked_effort(vehicle, full=full)
 
     def frozen(self, vehicle, partners: bool = True) -> np.ndarray:

@@ -39,6 +39,8 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
+from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
+from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
@@ -119,6 +121,8 @@ class _Scenario(StrictModel):
     evaluation: EvaluationSpec | None = None
     audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
+    conditions: list[ConditionSpec] = []
+    condition_table: ConditionTable | list[ConditionTable] | None = None
 
     @model_validator(mode="after")
     def _vehicles(self):
@@ -156,6 +160,11 @@ class Scenario:
     sizing, mdao, doe, evaluation, audit : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
     outputs : OutputsSpec
+    conditions : tuple of Condition
+        The flight conditions of the study (``conditions:`` then ``condition_table:``);
+        empty: the vehicles' own conditions, as before conditions existed.
+    condition_fields : dict
+        Condition name -> the field that wrote it (``conditions[1]``), for errors.
     aliases : dict of str to str
         How the file wrote each vehicle (a bundled name or a path) -> the model's ``name``:
         sections may name a vehicle either way.
@@ -179,6 +188,9 @@ class Scenario:
     evaluation: EvaluationSpec | None = None
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
     audit: AuditSpec | None = None
+    conditions: tuple[Condition, ...] = ()
+    condition_fields: dict = field(default_factory=dict, repr=False)
+    _at: dict = field(default_factory=dict, repr=False)
 
     @property
     def vehicle(self) -> Vehicle:
@@ -196,9 +208,10 @@ class Scenario:
             if getattr(self, s) is None:
                 return s, _MISSING[s]
         scheduled = [n for n, v in self.vehicles.items() if not isinstance(v, Vehicle)]
-        if command != "evaluate" and scheduled:
+        if command != "evaluate" and scheduled and not self.conditions:
             return "vehicles", (f"{scheduled[0]} is speed-scheduled; assessment and sizing take a "
-                                "vehicle at one flight condition")
+                                "vehicle at flight conditions: add conditions: [{name, speed_m_s}] "
+                                "or condition_table: {}")
         return None
 
     def require(self, command: str) -> None:
@@ -236,6 +249,40 @@ class Scenario:
             return None
         veh = (self.vehicles.get(self.vehicle_name(ref["vehicle"]))
                or _load(ref["vehicle"], self.source, "reference.vehicle"))
+        try:
+            if ref.get("only"):
+                veh = veh.subset(ref["only"])
+            if ref.get("exclude"):
+                veh = veh.without(ref["exclude"])
+        except InputError as exc:
+            raise exc.located(self.source, "reference") from None
+        return veh
+
+    def vehicle_at(self, name: str, condition: Condition) -> Vehicle:
+        """Vehicle ``name`` (as the scenario writes it) at ``condition``, authority axes included.
+
+        See :func:`ftsizing.model.at_condition.vehicle_at`: a vehicle with a ``design``
+        is rebuilt from it, a scheduled one taken at the condition's speed, a plain one
+        rescaled from its own condition. Errors name ``conditions[i]`` of the scenario.
+        """
+        key = (self.vehicle_name(name), condition)
+        if key not in self._at:
+            veh = self.vehicles.get(key[0]) or _load(name, self.source, "reference.vehicle")
+            self._at[key] = vehicle_at(veh, condition, source=self.source,
+                                       field=self.condition_fields.get(condition.name, "conditions"))
+        return self._at[key]
+
+    def reference_at(self, condition: Condition) -> Vehicle | None:
+        """The reference vehicle (and effector set) at ``condition``; None for a ``value``.
+
+        ρ_ref is taken at each condition from the nominal vehicle there: the nominal
+        authority of a transition vehicle changes tenfold with speed (surfaces ∝ ρV²),
+        so one reference condition would ask too much at low speed and nothing at high.
+        """
+        ref = self.reference
+        if ref.get("vehicle") is None:
+            return None
+        veh = self.vehicle_at(ref["vehicle"], condition)
         try:
             if ref.get("only"):
                 veh = veh.subset(ref["only"])
@@ -317,10 +364,39 @@ def load_scenario(name_or_path: str | Path) -> Study:
         reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
         mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
         audit=spec.audit)
-    scenario.reference_vehicle()  # validate names now, not at run time
+    _add_conditions(scenario, spec)
+    if not scenario.conditions:
+        scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
     return scenario
+
+
+def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
+    """``conditions:`` and ``condition_table:``, each vehicle checked at each condition now."""
+    src = scenario.source
+    explicit = conditions_from_specs(spec.conditions, source=src)
+    fields = {c.name: f"conditions[{i}]" for i, c in enumerate(explicit)}
+    tables = spec.condition_table or []
+    tables = tables if isinstance(tables, list) else [tables]
+    table = ()
+    for i, t in enumerate(tables):
+        where = f"condition_table[{i}]" if isinstance(spec.condition_table, list) else "condition_table"
+        more = table_conditions(t, scenario.vehicles, source=src, field=where)
+        fields.update({c.name: where for c in more if c.name not in fields})
+        table += more
+    conditions = explicit + table
+    names = [c.name for c in conditions]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise InputError(f"two conditions are named {dup[0]!r} (conditions: and condition_table:)",
+                         source=src, field="conditions")
+    scenario.conditions = conditions
+    scenario.condition_fields = fields
+    for c in conditions:
+        for name in scenario.vehicles:
+            scenario.vehicle_at(name, c)
+        scenario.reference_at(c)
 
 
 def _unknown_vehicle(name: str, vehicles, source, where: str) -> InputError:

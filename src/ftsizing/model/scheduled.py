@@ -258,7 +258,9 @@ class ScheduledVehicle:
         With ``increments=True`` (default) inputs and limits are increments about
         trim and the nominal effort is zero (trim is the origin); otherwise the
         limits are absolute. ``extras`` holds the speed, the trim and the
-        absolute limits.
+        absolute limits; with increments each effector's ``basis["trim"]`` is its
+        trim (SI), from which a lost effector stops (absolute output zero:
+        :meth:`~ftsizing.model.failures.FailureCase.u0_prime`).
         """
         B = self.effectiveness(speed)
         u0 = self.trim_at(speed)
@@ -266,7 +268,8 @@ class ScheduledVehicle:
         effs = tuple(
             Effector(name=n, kind=k, lower=float(lo[j]), upper=float(hi[j]),
                      derivatives=B[:, j].copy(), unit="rpm" if k == "rotor" else "deg",
-                     partner=p, label=n, basis={"group": g})
+                     partner=p, label=n,
+                     basis={"group": g, **({"trim": float(u0[j])} if increments else {})})
             for j, (n, k, g, p) in enumerate(zip(self.effector_names, self.kinds, self.groups,
                                                  self.partners)))
         return Vehicle(

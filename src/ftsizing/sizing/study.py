@@ -236,8 +236,8 @@ class SizingStudy:
 
 
 # --------------------------------------------------------------- running
-def _reference(study, index: str, degenerate: str) -> float:
-    veh = study.reference_vehicle()
+def _reference(study, index: str, degenerate: str, veh=None) -> float:
+    veh = study.reference_vehicle() if veh is None else veh
     if veh is None:
         if index != "xacai":
             raise InputError(f"the {index.upper()} comparison needs reference.vehicle, not a value",
@@ -274,8 +274,9 @@ def _case_numbers(spec, cases, source) -> list[int]:
     return [int(c) for c in numbers]
 
 
-def size(study, *, cases=None, progress: bool = False, index: str | None = None) -> SizingStudy:
-    """Fault-tolerant sizing of a study (sizing paper §VII.C, eq 52-53).
+def size(study, *, cases=None, progress: bool = False, index: str | None = None,
+         vehicle=None, reference=None) -> SizingStudy:
+    """Fault-tolerant sizing of a study (sizing paper §VII.C, eq 52-53), at one condition.
 
     Parameters
     ----------
@@ -287,6 +288,11 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
         Show a tqdm progress bar over (case, scenario).
     index : {'xacai', 'acai', 'exact'}, optional
         Overrides the section's primary index.
+    vehicle, reference : Vehicle, optional
+        The sized vehicle and the reference vehicle at one flight condition
+        (:meth:`~ftsizing.model.scenario.Scenario.vehicle_at`, ``reference_at``);
+        default: the scenario's own. A scenario with ``conditions:`` needs them:
+        :func:`ftsizing.sizing.conditions.size` sizes every condition.
 
     Returns
     -------
@@ -304,16 +310,21 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     and left out of K_max, never silently.
     """
     spec = sizing_spec(study)
-    veh = study.sizing_vehicle()
-    name = veh.name
+    if vehicle is None and getattr(study, "conditions", ()):
+        raise InputError("the scenario has conditions: size them all with ftsizing.size "
+                         "(ftsizing.sizing.conditions.size), or give vehicle= at one of them",
+                         source=study.source, field="conditions")
+    veh = study.sizing_vehicle() if vehicle is None else vehicle
+    name = study.sizing_vehicle().name
     numbers = _case_numbers(spec, cases, study.source)
     primary = index or spec.index
     if primary not in INDICES:
         raise InputError(f"expected one of {', '.join(INDICES)}, got {primary!r}", field="index")
     indices = [primary, *[i for i in dict.fromkeys(spec.compare) if i != primary]]
-    rho_x = _reference(study, "xacai", study.degenerate)
+    rho_x = _reference(study, "xacai", study.degenerate, reference)
     screen_index = "exact" if primary == "exact" else "xacai"
-    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate)
+    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate,
+                                                             reference)
     screened = _screen(study, veh, name, rho_s, screen_index)
     live = [c for c, a in screened if a.controllable]
     runs = [(ix, n, c) for ix in indices for n in numbers for c in live]
@@ -321,7 +332,8 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
         from tqdm import tqdm
 
         runs = tqdm(runs, desc=f"size {study.name}", unit="case", leave=False)
-    refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate)) for ix in indices}
+    refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference))
+            for ix in indices}
     opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
             "degenerate": study.degenerate}
     results: dict = {}
