@@ -320,3 +320,42 @@ def test_lpc_full_study_across_28_speeds():
     assert len(rows) == 28 * len(r.case_keys())
     km, drv = r.kmax(1)
     assert all(math.isfinite(k) and k >= 1 for k in km.values())
+
+
+def test_air_density_scales_surfaces_and_drag(tmp_path):
+    s = load_scenario(_write(tmp_path, HYBRID_STUDY))
+    base = s.vehicle
+    thin = s.vehicle_at("hybrid_fw_vtol", Condition("thin", 19.0, base.flight.air_density / 2))
+    surf = base.is_surface
+    assert np.allclose(thin.Bf_full[:, surf], base.Bf_full[:, surf] / 2)
+    assert np.array_equal(thin.Bf_full[:, ~surf], base.Bf_full[:, ~surf])
+    assert np.allclose(thin.u0_full, base.u0_full / 2)
+
+
+def test_a_vehicle_with_a_design_is_rebuilt_from_it():
+    """The interface of the design branch: ``vehicle.design.at(speed, air_density=...)``."""
+    from types import SimpleNamespace
+
+    from ftsizing.model.at_condition import vehicle_at
+
+    calls = []
+    base = load_vehicle("hybrid_fw_vtol")
+
+    def at(speed, *, air_density=None):
+        calls.append((speed, air_density))
+        return base
+
+    designed = SimpleNamespace(name="d", design=SimpleNamespace(at=at))
+    v = vehicle_at(designed, Condition("hover", 0.0, 1.1))
+    assert calls == [(0.0, 1.1)] and v.authority_axes == ("Z", "L", "M", "N")
+
+
+def test_the_linear_model_doubles_a_stopped_rotors_lift():
+    """Why a lift-rotor loss at Δ = −trim is conservative: T ∝ ω² has dT/dω·ω = 2T, so the lift
+    rotors' linear trim effort at hover is about twice the weight they carry (docs/conditions.md)."""
+    sv = load_vehicle("nasa_lpc")
+    v = sv.at(0.0)
+    lift = [v.index(f"n{i}") for i in range(1, 9)]
+    linear = -float(v.Bf_full[2, lift] @ sv.trim_at(0.0)[lift])
+    weight = sv.mass * v.flight.g
+    assert 1.8 < linear / weight < 2.2

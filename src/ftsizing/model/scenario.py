@@ -11,6 +11,13 @@ A scenario is a YAML file in ``scenarios/`` (or any path)::
       - {case: "rho1:lock@limits, tau1:loss", vehicles: [hybrid_fw_vtol]}
       - {enumerate: {modes: [loss], orders: [1, 2]}}
 
+``conditions:`` (``[{name: hover, speed_m_s: 0}, {name: cruise, speed_m_s: 19}]``)
+or ``condition_table:`` (every table speed of a scheduled vehicle) make the
+study run every failure case at every flight condition, each vehicle taken
+there by :meth:`Scenario.vehicle_at` and ρ_ref by :meth:`Scenario.reference_at`
+(see :mod:`ftsizing.model.at_condition` and docs/conditions.md); without them
+every command works at the vehicles' own conditions, as before.
+
 ``reference`` says how ρ_ref (the nominal index that α scales) is obtained:
 from a vehicle, optionally with effectors excluded, or as a given ``value``.
 ``requirement.index`` is the index of the verdict: ``xacai`` (the paper's, the
@@ -122,7 +129,9 @@ class _Scenario(StrictModel):
     audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
     conditions: list[ConditionSpec] = []
-    condition_table: ConditionTable | list[ConditionTable] | None = None
+    condition_table: ConditionTable | list[ConditionTable] | None = Field(
+        None, description="every table speed of a scheduled vehicle as a condition (one table, or "
+                          "a list: one per speed range with its own axes); after conditions:")
 
     @model_validator(mode="after")
     def _vehicles(self):

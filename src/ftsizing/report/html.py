@@ -201,7 +201,10 @@ def _k_colour(k, top: float) -> str:
 
 
 def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
-    kmax, drivers = case.get("kmax") or {}, case.get("kmax_driver") or {}
+    kmax, drivers = case.get("kmax") or {}, dict(case.get("kmax_driver") or {})
+    for n, cond in (case.get("kmax_condition") or {}).items():  # a study over conditions
+        if cond and drivers.get(n):
+            drivers[n] = f"{drivers[n]} at {cond}"
     rows = []
     for n in names:
         k = kmax.get(n)

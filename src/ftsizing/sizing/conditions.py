@@ -52,7 +52,7 @@ def size_conditions(study, *, cases=None, progress: bool = False,
     for c in study.conditions:
         veh = study.vehicle_at(name, c)
         per[c.name] = size_one(study, cases=cases, progress=progress, index=index, vehicle=veh,
-                               reference=study.reference_at(c))
+                               reference=study.reference_at(c), label=c.name)
     return ConditionSizingStudy(study.name, name, tuple(study.conditions), per)
 
 

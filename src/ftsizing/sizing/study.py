@@ -275,7 +275,7 @@ def _case_numbers(spec, cases, source) -> list[int]:
 
 
 def size(study, *, cases=None, progress: bool = False, index: str | None = None,
-         vehicle=None, reference=None) -> SizingStudy:
+         vehicle=None, reference=None, label: str | None = None) -> SizingStudy:
     """Fault-tolerant sizing of a study (sizing paper §VII.C, eq 52-53), at one condition.
 
     Parameters
@@ -293,6 +293,8 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
         (:meth:`~ftsizing.model.scenario.Scenario.vehicle_at`, ``reference_at``);
         default: the scenario's own. A scenario with ``conditions:`` needs them:
         :func:`ftsizing.sizing.conditions.size` sizes every condition.
+    label : str, optional
+        Added to the progress bar's text (the condition's name).
 
     Returns
     -------
@@ -331,7 +333,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
     if progress:
         from tqdm import tqdm
 
-        runs = tqdm(runs, desc=f"size {study.name}", unit="case", leave=False)
+        runs = tqdm(runs, desc=f"size {study.name}" + (f" at {label}" if label else ""), unit="case", leave=False)
     refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference))
             for ix in indices}
     opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
