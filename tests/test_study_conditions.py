@@ -263,7 +263,7 @@ def test_size_cli_writes_conditions_into_the_run_directory(tmp_path):
     assert {"condition", "driver"} <= set(rows[0])
     tau3 = next(r for r in rows if r["effector"] == "tau3" and r["case"] == "1")
     assert (tau3["condition"], tau3["driver"]) == ("hover", "tau1:loss=0.1")
-    assert list(csv.DictReader((out / "scenarios.csv").open()))[0]["condition"] == "hover"
+    assert next(iter(csv.DictReader((out / "scenarios.csv").open())))["condition"] == "hover"
     assert (out / "conditions" / "hover" / "sizing.json").exists()
     doc = json.loads((out / "sizing.json").read_text())
     assert doc["cases"][0]["kmax_condition"]["tau3"] == "hover"
@@ -288,7 +288,7 @@ def test_lpc_study_on_a_few_speeds(tmp_path):
     assert [c.name for c in s.conditions] == ["v0", "v18.01", "v36.01", "v48.87", "v66.88"]
     r = size(s)
     for number in (1, 2):
-        km, drv = r.kmax(number)
+        km, _ = r.kmax(number)
         for n in r.names:
             per = [st.case(number).kmax[n] for st in r.per_condition.values()]
             assert km[n] == max(k for k in per if k is not None)
@@ -318,7 +318,7 @@ def test_lpc_full_study_across_28_speeds():
     assert len(r.per_condition) == 28
     rows = r.kmax_speed_rows()
     assert len(rows) == 28 * len(r.case_keys())
-    km, drv = r.kmax(1)
+    km, _ = r.kmax(1)
     assert all(math.isfinite(k) and k >= 1 for k in km.values())
 
 

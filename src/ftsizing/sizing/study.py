@@ -333,7 +333,8 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
     if progress:
         from tqdm import tqdm
 
-        runs = tqdm(runs, desc=f"size {study.name}" + (f" at {label}" if label else ""), unit="case", leave=False)
+        desc = f"size {study.name}" + (f" at {label}" if label else "")
+        runs = tqdm(runs, desc=desc, unit="case", leave=False)
     refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference))
             for ix in indices}
     opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
