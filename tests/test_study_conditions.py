@@ -359,3 +359,16 @@ def test_the_linear_model_doubles_a_stopped_rotors_lift():
     linear = -float(v.Bf_full[2, lift] @ sv.trim_at(0.0)[lift])
     weight = sv.mass * v.flight.g
     assert 1.8 < linear / weight < 2.2
+
+
+def test_assess_cli_prints_conditions_and_the_driving_pair(tmp_path, capsys):
+    from ftsizing.cli.main import main
+
+    path = _write(tmp_path, HYBRID_STUDY)
+    assert main(["assess", str(path), "--json", str(tmp_path / "a.json")]) == 0
+    out = capsys.readouterr().out
+    assert "2 failure cases x 2 conditions (hover, cruise)" in out
+    assert "driving (condition, failure): (hover, tau1:loss=0.1)" in out
+    doc = json.loads((tmp_path / "a.json").read_text())
+    assert doc["driver"] == {"condition": "hover", "failure": "tau1:loss=0.1"}
+    assert [r["condition"] for r in doc["rows"]] == ["hover", "hover", "cruise", "cruise"]

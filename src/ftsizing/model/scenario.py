@@ -372,7 +372,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
         k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
         reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
         mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
-        audit=spec.audit)
+        audit=spec.audit, conditions=conditions_from_specs(spec.conditions, source=src))
     _add_conditions(scenario, spec)
     if not scenario.conditions:
         scenario.reference_vehicle()  # validate names now, not at run time
@@ -382,9 +382,9 @@ def load_scenario(name_or_path: str | Path) -> Study:
 
 
 def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
-    """``conditions:`` and ``condition_table:``, each vehicle checked at each condition now."""
+    """``condition_table:`` after ``conditions:``; each vehicle checked at each condition now."""
     src = scenario.source
-    explicit = conditions_from_specs(spec.conditions, source=src)
+    explicit = scenario.conditions
     fields = {c.name: f"conditions[{i}]" for i, c in enumerate(explicit)}
     tables = spec.condition_table or []
     tables = tables if isinstance(tables, list) else [tables]
