@@ -372,3 +372,15 @@ def test_assess_cli_prints_conditions_and_the_driving_pair(tmp_path, capsys):
     doc = json.loads((tmp_path / "a.json").read_text())
     assert doc["driver"] == {"condition": "hover", "failure": "tau1:loss=0.1"}
     assert [r["condition"] for r in doc["rows"]] == ["hover", "hover", "cruise", "cruise"]
+
+
+def test_vehicle_at_follows_replaced_vehicles(tmp_path):
+    from dataclasses import replace
+
+    s = load_scenario(_write(tmp_path, HYBRID_STUDY))
+    hover = s.conditions[0]
+    before = s.vehicle_at("hybrid_fw_vtol", hover)
+    assert s.vehicle_at("hybrid_fw_vtol", hover) is before  # cached
+    heavier = replace(s.vehicle, mass=2 * s.vehicle.mass)
+    s2 = replace(s, vehicles={"hybrid_fw_vtol": heavier})
+    assert s2.vehicle_at("hybrid_fw_vtol", hover).u0_full[2] == pytest.approx(2 * before.u0_full[2])

@@ -275,11 +275,14 @@ class Scenario:
         rescaled from its own condition. Errors name ``conditions[i]`` of the scenario.
         """
         key = (self.vehicle_name(name), condition)
-        if key not in self._at:
-            veh = self.vehicles.get(key[0]) or _load(name, self.source, "reference.vehicle")
-            self._at[key] = vehicle_at(veh, condition, source=self.source,
-                                       field=self.condition_fields.get(condition.name, "conditions"))
-        return self._at[key]
+        veh = self.vehicles.get(key[0])
+        cached = self._at.get(key)
+        if cached is None or (veh is not None and cached[0] is not veh):  # vehicles replaced
+            veh = veh or _load(name, self.source, "reference.vehicle")
+            cached = self._at[key] = (veh, vehicle_at(
+                veh, condition, source=self.source,
+                field=self.condition_fields.get(condition.name, "conditions")))
+        return cached[1]
 
     def reference_at(self, condition: Condition) -> Vehicle | None:
         """The reference vehicle (and effector set) at ``condition``; None for a ``value``.
