@@ -384,3 +384,14 @@ def test_vehicle_at_follows_replaced_vehicles(tmp_path):
     heavier = replace(s.vehicle, mass=2 * s.vehicle.mass)
     s2 = replace(s, vehicles={"hybrid_fw_vtol": heavier})
     assert s2.vehicle_at("hybrid_fw_vtol", hover).u0_full[2] == pytest.approx(2 * before.u0_full[2])
+
+
+def test_a_reference_without_authority_at_a_condition_is_named(tmp_path):
+    """The paper's fixed-wing reference (no VTOL rotors) cannot hover: ρ_ref ≤ 0 asks nothing."""
+    data = {**HYBRID_STUDY, "reference": {"vehicle": "hybrid_fw_vtol",
+                                          "exclude": ["tau1", "tau2", "tau3", "tau4"]}}
+    s = load_scenario(_write(tmp_path, data))
+    for run in (run_assessment, size):
+        with pytest.raises(InputError, match="no authority at condition hover") as exc:
+            run(s)
+        assert exc.value.field == "reference"

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ftsizing.controllability.assessment import condition_reference
 from ftsizing.io.results import ResultTable, format_k, to_jsonable, write_new
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
 from ftsizing.sizing.study import size as size_one
@@ -50,6 +51,7 @@ def size_conditions(study, *, cases=None, progress: bool = False,
     name = study.sizing_vehicle().name
     per = {}
     for c in study.conditions:
+        condition_reference(study, c, "xacai")  # a reference without authority there: InputError
         veh = study.vehicle_at(name, c)
         per[c.name] = size_one(study, cases=cases, progress=progress, index=index, vehicle=veh,
                                reference=study.reference_at(c), label=c.name)
