@@ -164,10 +164,14 @@ class ConditionSizingStudy:
         cases = []
         for ix, number, alpha, label in self.case_keys():
             km, drv = self.kmax(number, ix)
+            per = [(c, st.case(number, ix)) for c, st in self.per_condition.items()]
             cases.append({"case": number, "alpha": alpha, "label": label, "index": ix, "kmax": km,
                           "kmax_driver": {n: d["failure"] if d else None for n, d in drv.items()},
                           "kmax_condition": {n: d["condition"] if d else None
-                                             for n, d in drv.items()}})
+                                             for n, d in drv.items()},
+                          "scenarios": [{**r.row(), "failure": f"{r.failure} @ {c}", "condition": c}
+                                        for c, case in per for r in case.results],
+                          "not_met": [f"{r.failure} @ {c}" for c, case in per for r in case.not_met]})
         first = self._first
         return to_jsonable({
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
