@@ -11,6 +11,13 @@ A scenario is a YAML file in ``scenarios/`` (or any path)::
       - {case: "rho1:lock@limits, tau1:loss", vehicles: [hybrid_fw_vtol]}
       - {enumerate: {modes: [loss], orders: [1, 2]}}
 
+``conditions:`` (``[{name: hover, speed_m_s: 0}, {name: cruise, speed_m_s: 19}]``)
+or ``condition_table:`` (every table speed of a scheduled vehicle) make the
+study run every failure case at every flight condition, each vehicle taken
+there by :meth:`Scenario.vehicle_at` and ρ_ref by :meth:`Scenario.reference_at`
+(see :mod:`ftsizing.model.at_condition` and docs/conditions.md); without them
+every command works at the vehicles' own conditions, as before.
+
 ``reference`` says how ρ_ref (the nominal index that α scales) is obtained:
 from a vehicle, optionally with effectors excluded, or as a given ``value``.
 ``requirement.index`` is the index of the verdict: ``xacai`` (the paper's, the
@@ -39,6 +46,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
+from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
@@ -121,6 +129,10 @@ class _Scenario(StrictModel):
     evaluation: EvaluationSpec | None = None
     audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
+    conditions: list[ConditionSpec] = []
+    condition_table: ConditionTable | list[ConditionTable] | None = Field(
+        None, description="every table speed of a scheduled vehicle as a condition (one table, or "
+                          "a list: one per speed range with its own axes); after conditions:")
 
     @model_validator(mode="after")
     def _vehicles(self):
@@ -158,6 +170,11 @@ class Scenario:
     sizing, mdao, doe, evaluation, audit : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
     outputs : OutputsSpec
+    conditions : tuple of Condition
+        The flight conditions of the study (``conditions:`` then ``condition_table:``);
+        empty: the vehicles' own conditions, as before conditions existed.
+    condition_fields : dict
+        Condition name -> the field that wrote it (``conditions[1]``), for errors.
     aliases : dict of str to str
         How the file wrote each vehicle (a bundled name or a path) -> the model's ``name``:
         sections may name a vehicle either way.
@@ -182,6 +199,8 @@ class Scenario:
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
     audit: AuditSpec | None = None
     conditions: tuple[Condition, ...] = ()
+    condition_fields: dict = field(default_factory=dict, repr=False)
+    _at: dict = field(default_factory=dict, repr=False)
 
     @property
     def vehicle(self) -> Vehicle:
@@ -199,9 +218,10 @@ class Scenario:
             if getattr(self, s) is None:
                 return s, _MISSING[s]
         scheduled = [n for n, v in self.vehicles.items() if not isinstance(v, Vehicle)]
-        if command != "evaluate" and scheduled:
+        if command != "evaluate" and scheduled and not self.conditions:
             return "vehicles", (f"{scheduled[0]} is speed-scheduled; assessment and sizing take a "
-                                "vehicle at one flight condition")
+                                "vehicle at flight conditions: add conditions: [{name, speed_m_s}] "
+                                "or condition_table: {}")
         return None
 
     def require(self, command: str) -> None:
@@ -239,6 +259,43 @@ class Scenario:
             return None
         veh = (self.vehicles.get(self.vehicle_name(ref["vehicle"]))
                or _load(ref["vehicle"], self.source, "reference.vehicle"))
+        try:
+            if ref.get("only"):
+                veh = veh.subset(ref["only"])
+            if ref.get("exclude"):
+                veh = veh.without(ref["exclude"])
+        except InputError as exc:
+            raise exc.located(self.source, "reference") from None
+        return veh
+
+    def vehicle_at(self, name: str, condition: Condition) -> Vehicle:
+        """Vehicle ``name`` (as the scenario writes it) at ``condition``, authority axes included.
+
+        See :func:`ftsizing.model.at_condition.vehicle_at`: a vehicle with a ``design``
+        is rebuilt from it, a scheduled one taken at the condition's speed, a plain one
+        rescaled from its own condition. Errors name ``conditions[i]`` of the scenario.
+        """
+        key = (self.vehicle_name(name), condition)
+        veh = self.vehicles.get(key[0])
+        cached = self._at.get(key)
+        if cached is None or (veh is not None and cached[0] is not veh):  # vehicles replaced
+            veh = veh or _load(name, self.source, "reference.vehicle")
+            cached = self._at[key] = (veh, vehicle_at(
+                veh, condition, source=self.source,
+                field=self.condition_fields.get(condition.name, "conditions")))
+        return cached[1]
+
+    def reference_at(self, condition: Condition) -> Vehicle | None:
+        """The reference vehicle (and effector set) at ``condition``; None for a ``value``.
+
+        ρ_ref is taken at each condition from the nominal vehicle there: the nominal
+        authority of a transition vehicle changes tenfold with speed (surfaces ∝ ρV²),
+        so one reference condition would ask too much at low speed and nothing at high.
+        """
+        ref = self.reference
+        if ref.get("vehicle") is None:
+            return None
+        veh = self.vehicle_at(ref["vehicle"], condition)
         try:
             if ref.get("only"):
                 veh = veh.subset(ref["only"])
@@ -320,10 +377,39 @@ def load_scenario(name_or_path: str | Path) -> Study:
         reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
         mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
         audit=spec.audit, conditions=conditions_from_specs(spec.conditions, source=src))
-    scenario.reference_vehicle()  # validate names now, not at run time
+    _add_conditions(scenario, spec)
+    if not scenario.conditions:
+        scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
     return scenario
+
+
+def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
+    """``condition_table:`` after ``conditions:``; each vehicle checked at each condition now."""
+    src = scenario.source
+    explicit = scenario.conditions
+    fields = {c.name: f"conditions[{i}]" for i, c in enumerate(explicit)}
+    tables = spec.condition_table or []
+    tables = tables if isinstance(tables, list) else [tables]
+    table = ()
+    for i, t in enumerate(tables):
+        where = f"condition_table[{i}]" if isinstance(spec.condition_table, list) else "condition_table"
+        more = table_conditions(t, scenario.vehicles, source=src, field=where)
+        fields.update({c.name: where for c in more if c.name not in fields})
+        table += more
+    conditions = explicit + table
+    names = [c.name for c in conditions]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise InputError(f"two conditions are named {dup[0]!r} (conditions: and condition_table:)",
+                         source=src, field="conditions")
+    scenario.conditions = conditions
+    scenario.condition_fields = fields
+    for c in conditions:
+        for name in scenario.vehicles:
+            scenario.vehicle_at(name, c)
+        scenario.reference_at(c)
 
 
 def _unknown_vehicle(name: str, vehicles, source, where: str) -> InputError:
