@@ -76,7 +76,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     from ftsizing.controllability.assessment import run_assessment
     from ftsizing.mdao import run_mdao
     from ftsizing.model.scenario import Scenario, load_scenario
-    from ftsizing.sizing.study import size
+    from ftsizing.sizing.conditions import size
 
     study = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     study.require("run")
@@ -102,10 +102,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     sizing.kmax_table().to_csv(out / "sizing-kmax.csv", force=force)
     sizing.to_csv(out / "sizing-scenarios.csv", force=force)
     times["sizing"] = time.perf_counter() - t0
-    summary["sizing"] = {"rho_ref": sizing.rho_ref, "cases": [
-        {"case": c.number, "alpha": c.alpha, "label": c.label, "K_max": c.kmax,
-         "drivers": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
-        for c in sizing.cases]}
+    summary["sizing"] = _sizing_summary(sizing.to_dict())
 
     bar.start("MDAO loop")
     t0 = time.perf_counter()
@@ -155,6 +152,16 @@ class _Steps:
             self.bar.close()
 
 
+def _sizing_summary(doc: dict) -> dict:
+    """ρ_ref (one, or per condition) and K_max of every primary-index case of the sizing JSON."""
+    cases = [{"case": c["case"], "alpha": c["alpha"], "label": c["label"], "K_max": c["kmax"],
+              "drivers": c["kmax_driver"], "driving_conditions": c.get("kmax_condition"),
+              "not_met": c["not_met"]}
+             for c in doc["cases"] if c["index"] == doc["index"]]
+    return {"rho_ref": doc["rho_ref"], "rho_ref_by_condition": doc.get("rho_ref_by_condition"),
+            "cases": cases}
+
+
 def _history_table(result):
     from ftsizing.io.results import ResultTable
 
@@ -167,9 +174,15 @@ def _history_table(result):
 
 def _figures(sizing, result, folder: Path):
     from ftsizing.plots import mdao as pm
-    from ftsizing.plots.sizing import save_all
 
-    save_all(sizing, folder / "sizing")
+    if getattr(sizing, "per_condition", None) is not None:  # K_max over conditions x failures
+        from ftsizing.plots.conditions import save_conditions
+
+        save_conditions(sizing, folder / "sizing")
+    else:
+        from ftsizing.plots.sizing import save_all
+
+        save_all(sizing, folder / "sizing")
     pm.save(pm.convergence(result), folder, "convergence")
     pm.save(pm.kmax_passes(result), folder, "kmax_single_pass_vs_converged")
 
@@ -180,15 +193,14 @@ def _print_summary(summary: dict, out: Path) -> None:
     for a in summary["assessment"]:
         rows = a["verdicts"]
         vehicles = [k for k in rows[0] if k != "failures"] if rows else []
-        print(f"assessment {a['scenario']}: rho_ref = {a['rho_ref']:.4f}" if a["rho_ref"] is not None
-              else f"assessment {a['scenario']}")
+        print(f"assessment {a['scenario']}" + _rho_ref_text(a["rho_ref"]))
         width = max(len(r["failures"]) for r in rows) if rows else 8
         print("  " + "failures".ljust(width) + "".join(f"  {v:>26s}" for v in vehicles))
         for r in rows:
             cells = "".join(f"  {_yes(r.get(v)):>26s}" for v in vehicles)
             print("  " + r["failures"].ljust(width) + cells)
     s = summary["sizing"]
-    print(f"sizing (Table 5 cases), rho_ref = {s['rho_ref']:.4f}:")
+    print("sizing (Table 5 cases)" + _rho_ref_text(s.get("rho_ref_by_condition") or s["rho_ref"]) + ":")
     for c in s["cases"]:
         ks = " ".join(f"{n}={format_k(k)}" for n, k in c["K_max"].items())
         print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks}"
@@ -204,6 +216,13 @@ def _print_summary(summary: dict, out: Path) -> None:
         print(line)
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
+
+
+def _rho_ref_text(rho_ref) -> str:
+    """``, rho_ref = 1.7653`` (or one value per condition; nothing when there is none)."""
+    if isinstance(rho_ref, dict):
+        return ", rho_ref = " + ", ".join(f"{k} {v:.4f}" for k, v in rho_ref.items())
+    return "" if rho_ref is None else f", rho_ref = {rho_ref:.4f}"
 
 
 def _loop_outcome(m: dict) -> list[str]:
