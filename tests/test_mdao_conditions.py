@@ -25,7 +25,7 @@ from ftsizing.mdao import (
 )
 from ftsizing.model.layout import rotor_position
 from ftsizing.sizing.problem import size_case
-from ftsizing.sizing.study import size
+from ftsizing.sizing.conditions import size
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -88,7 +88,7 @@ def test_hovering_multirotor_converges(octo):
 def test_hover_kmax_is_the_standalone_sizing_of_the_converged_design(octo):
     """The slow obvious way: size_case on every loss of the converged vehicle, then the max."""
     study = converged_study(octo)
-    alone = size(study, cases=[1]).case(1).kmax
+    alone = _kmax_alone(study)
     for name in octo.setup.vehicle.names:
         assert alone[name] == pytest.approx(octo.K_max[name], abs=1e-6), name
     veh = octo.vehicle
@@ -108,6 +108,12 @@ def test_pnpnpn_tolerates_no_single_rotor_loss_and_says_so(tmp_path):
     assert r.summary()["fault_tolerance"] == "unmet"
     assert all(p is None for p in r.driver_pairs.values())
     assert main(["run", "m600_pnpnpn", "--no-figures", "--out", str(tmp_path / "run")]) == 4
+
+
+def _kmax_alone(study) -> dict:
+    """K_max of case 1 by ``ftsizing.size`` (over the study's conditions when it has some)."""
+    result = size(study, cases=[1])
+    return result.kmax(1)[0] if hasattr(result, "per_condition") else result.case(1).kmax
 
 
 def _study_tool():
@@ -216,8 +222,9 @@ def _m600_with(folder, effectors=None, **sections):
 
 
 def test_fewer_rotors_than_axes_in_hover(tmp_path):
-    with pytest.raises(InputError, match="fewer rotors than axes") as err:
-        setup_from_study(_m600_with(tmp_path, effectors=3))
+    """Refused when the scenario loads (the vehicle at each condition is checked there)."""
+    with pytest.raises(InputError, match="needs at least 4") as err:
+        _m600_with(tmp_path, effectors=3)
     assert err.value.field == "conditions[0]"
     assert err.value.source.endswith("m600_pnpnpn.yaml")
 
@@ -243,9 +250,10 @@ def test_cruise_condition_without_a_wing(tmp_path):
 
 
 def test_cruise_condition_for_a_hover_model_without_wing(tmp_path):
-    study = _m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}])
-    with pytest.raises(InputError, match=r"mdao\.design\.wing"):
-        setup_from_study(study)
+    """A hover model (u0 = weight, no drag polar) cannot be flown at 10 m/s: refused on load."""
+    with pytest.raises(InputError, match="cannot be moved to 10 m/s") as err:
+        _m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}])
+    assert err.value.field.startswith("conditions")
 
 
 def test_negative_speed_is_refused(tmp_path):
@@ -300,7 +308,7 @@ def test_du_hexacopter_in_the_loop_without_conditions_is_its_hover_point(tmp_pat
     assert own.fault_tolerance == "partial" and own.unmet == 4
     assert max(own.K_max.values()) > 1.01 and own.MTOW > 1.535
     study = converged_study(own)
-    alone = size(study, cases=[1]).case(1).kmax
+    alone = _kmax_alone(study)
     for name, k in own.K_max.items():
         assert alone[name] == pytest.approx(k, abs=1e-6), name
 
