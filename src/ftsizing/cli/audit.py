@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ftsizing.io.rundir import add_out_arguments, check_out, fresh_run_directory
+from ftsizing.io.rundir import add_out_arguments, check_out, complete_run, fresh_run_directory
 
 __all__ = ["add_parser"]
 
@@ -28,6 +28,7 @@ def _audit(args) -> int:
     result = audit_index(study, progress=True)
     folder = fresh_run_directory(args.out, f"audit-{study.name}", force=args.force)
     result.write(folder, force=args.force, command=f"ftsizing audit {args.scenario}")
+    complete_run(folder)
     print(result.table().format())
     print(f"verdicts that change: {len(result.changed)} of {len(result.rows)}")
     if result.kmax:

@@ -11,13 +11,17 @@ def finish_run_directory(folder, command: str, scenario, times_s: dict, started:
                          argv: list[str] | None = None) -> Path:
     """Write ``run-info.json`` (command, scenario, timings, versions) and ``report.html``.
 
-    Returns the report's path.
+    The run is then complete: its ``INCOMPLETE`` marker is removed
+    (:func:`ftsizing.io.rundir.complete_run`). Returns the report's path.
     """
+    from ftsizing.io.rundir import complete_run
     from ftsizing.report import write_report, write_run_info
 
     write_run_info(folder, command=command, scenario=scenario, times_s=times_s,
                    argv=["ftsizing", *argv] if argv is not None else None, started=started)
-    return write_report(folder)
+    report = write_report(folder)
+    complete_run(folder)
+    return report
 
 
 def finish_line(folder, report) -> str:

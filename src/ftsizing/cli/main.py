@@ -3,6 +3,14 @@
 Sub-commands live in their own modules (``cli/<name>.py``), each with an
 ``add_parser(subparsers)`` that registers itself and sets ``func``. Bad input
 ends with one line on stderr naming file, field and expectation, and exit 2.
+
+Exit status (:data:`EXIT_STATUS`, printed by ``ftsizing --help``): 0 done;
+2 bad input or an output path that cannot be written (refused before any work);
+3 a requirement not met (a case ``size``/``run`` could not size, unless
+``--allow-unmet``; every output is written) or an infeasible request; 4 an
+output could not be written during the run (disk full, permissions); 130
+interrupted. After 4, 130 or an error in the middle of a run, one more line
+says what the run left where (its directory keeps an ``INCOMPLETE`` marker).
 """
 
 from __future__ import annotations
@@ -13,7 +21,18 @@ import sys
 
 from ftsizing.io.errors import InfeasibleError, InputError
 
-__all__ = ["main"]
+__all__ = ["EXIT_STATUS", "main"]
+
+#: Exit status -> meaning (``ftsizing --help`` prints it; README's "Exit status").
+EXIT_STATUS = {
+    0: "done",
+    2: "bad input: a file, a field or an option (one line names it), or an output path that "
+       "cannot be written; refused before any work",
+    3: "requirement not met: a case of size/run could not be sized (outputs are written; "
+       "--allow-unmet exits 0), or an infeasible request",
+    4: "an output could not be written during the run (disk full, permissions)",
+    130: "interrupted (Ctrl-C)",
+}
 
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
 SUBCOMMAND_MODULES = [
@@ -34,7 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="ftsizing",
         description="Fault tolerance of over-actuated aircraft: controllability under effector "
-                    "failures, fault-tolerant sizing, control-allocation evaluation.")
+                    "failures, fault-tolerant sizing, control-allocation evaluation.",
+        epilog="exit status: " + "; ".join(f"{k} {v}" for k, v in EXIT_STATUS.items()) + ". "
+               "A run directory holds a file INCOMPLETE until its command has written everything.")
     parser.add_argument("--version", action="version", version=f"ftsizing {version('ftsizing')}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in SUBCOMMAND_MODULES:
@@ -53,13 +74,23 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except InputError as exc:
-        print(f"ftsizing: error: {exc}", file=sys.stderr)
-        return 2
+        return _stop(f"error: {exc}", 2)
     except InfeasibleError as exc:
-        print(f"ftsizing: infeasible: {exc}", file=sys.stderr)
-        return 3
+        return _stop(f"infeasible: {exc}", 3)
+    except OSError as exc:  # an output that could not be written during the run
+        where = f"{exc.filename}: " if exc.filename else ""
+        return _stop(f"error: {where}cannot write: {exc.strerror or exc}", 4)
     except KeyboardInterrupt:
-        print("ftsizing: interrupted", file=sys.stderr)
-        return 130
+        return _stop("interrupted", 130)
+
+
+def _stop(message: str, status: int) -> int:
+    """Print the one-line reason, then what any unfinished run directory holds; return ``status``."""
+    from ftsizing.io.rundir import abandon_runs
+
+    print(f"ftsizing: {message}", file=sys.stderr)
+    for line in abandon_runs():
+        print(f"ftsizing: {line}", file=sys.stderr)
+    return status
 
 

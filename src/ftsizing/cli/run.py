@@ -16,6 +16,11 @@ empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
 ``mdao.json``, ``mdao-cases.csv``, ``mdao-history.csv``
 ``n2.html``                     the N2 diagram of the loop (``om.n2``)
 ``figures/``                    K_max (Fig. 4 kind), convergence, single pass vs converged (PNG, SVG)
+
+A requirement not met is loud: the summary and ``summary.json`` count and name
+the sizing scenarios left out of K_max (``sizing.unmet: {count, cases}``) and the
+loop's cases it could not size (``mdao.cases_sized``, ``mdao.cases_not_met``);
+the command then exits with status 3 once every file is written (``--allow-unmet``: 0).
 """
 
 from __future__ import annotations
@@ -24,7 +29,7 @@ import json
 import time
 from pathlib import Path
 
-from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
+from ftsizing.io.rundir import add_out_arguments, fresh_run_directory, safe_name
 
 __all__ = ["add_parser", "run_study"]
 
@@ -41,6 +46,9 @@ def add_parser(sub) -> None:
                    help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
+    from ftsizing.cli.size import add_allow_unmet
+
+    add_allow_unmet(p)
     p.set_defaults(func=_run)
 
 
@@ -80,8 +88,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     for name in _assessment_scenarios(study):
         sub = study if name == study.source else load_scenario(name)
         table = run_assessment(sub)
-        table.to_json(out / f"assessment-{sub.name}.json", force=force)
-        table.to_csv(out / f"assessment-{sub.name}.csv", force=force)
+        table.to_json(out / f"assessment-{safe_name(sub.name)}.json", force=force)
+        table.to_csv(out / f"assessment-{safe_name(sub.name)}.csv", force=force)
         assessed.append({"scenario": sub.name, "rho_ref": table.meta["rho_ref"],
                          "verdicts": verdict_table(table)})
     times["assessment"] = time.perf_counter() - t0
@@ -97,7 +105,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     summary["sizing"] = {"rho_ref": sizing.rho_ref, "cases": [
         {"case": c.number, "alpha": c.alpha, "label": c.label, "K_max": c.kmax,
          "drivers": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
-        for c in sizing.cases]}
+        for c in sizing.cases], "unmet": sizing.unmet}
 
     bar.start("MDAO loop")
     t0 = time.perf_counter()
@@ -106,7 +114,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     result.cases.to_csv(out / "mdao-cases.csv", force=force)
     _history_table(result).to_csv(out / "mdao-history.csv", force=force)
     times["mdao"] = time.perf_counter() - t0
-    summary["mdao"] = result.summary()
+    summary["mdao"] = {**result.summary(), **_mdao_sized(result.cases)}
 
     if figures:
         bar.start("figures")
@@ -120,6 +128,32 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     write_new(out / "summary.json", json.dumps(to_jsonable(summary), indent=2, ensure_ascii=False)
               + "\n", force=force)
     return summary
+
+
+#: Statuses of the loop's sizing allocation that count as sized (mdao/sizing_allocation.py).
+_SIZED = ("optimal", "unbalanced")
+
+
+def _mdao_sized(cases) -> dict:
+    """How many of the loop's failure cases were sized, and the controllable ones that were not.
+
+    ``cases_not_met``: the potentially controllable cases whose sizing failed
+    (infeasible within the caps, solver failure); K_max is taken over the others.
+    """
+    sized = [r for r in cases if r["status"] in _SIZED]
+    not_met = [r["failure"] for r in cases
+               if r["status"] not in _SIZED and r.get("potentially_controllable")]
+    return {"cases_total": len(cases), "cases_sized": len(sized), "cases_not_met": not_met}
+
+
+def run_status(summary: dict, allow_unmet: bool) -> int:
+    """The exit status of ``run``: 3 when a sizing requirement or the loop's sizing was not met."""
+    from ftsizing.cli.size import EXIT_UNMET
+
+    m = summary["mdao"]
+    loud = summary["sizing"]["unmet"]["count"] or m["cases_not_met"] or (
+        m["cases_total"] and not m["cases_sized"])
+    return EXIT_UNMET if loud and not allow_unmet else 0
 
 
 class _Steps:
@@ -192,6 +226,16 @@ def _print_summary(summary: dict, out: Path) -> None:
     print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
     ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
     print(f"  K_max: {ks}")
+    print(f"  failure cases sized by the loop: {m['cases_sized']} of {m['cases_total']}")
+    if m["cases_total"] and not m["cases_sized"]:
+        print("  NO CASE SIZED by the loop: its K_max and MTOW do not meet any requirement")
+    if m["cases_not_met"]:
+        print(f"  REQUIREMENT NOT MET in the loop for {len(m['cases_not_met'])} case(s): "
+              + "; ".join(m["cases_not_met"][:5]) + ("; ..." if len(m["cases_not_met"]) > 5 else ""))
+    from ftsizing.cli.size import unmet_lines
+
+    for line in unmet_lines(s["unmet"]):
+        print(line)
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
 
@@ -214,4 +258,4 @@ def _run(args) -> int:
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)
     print(finish_line(out, report))
-    return 0
+    return run_status(summary, args.allow_unmet)

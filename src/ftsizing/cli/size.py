@@ -10,6 +10,11 @@ empty unless ``--force``; by default ``ftsizing-runs/size-<scenario>-<time>``):
 
 ``--json`` / ``--csv`` also write the JSON document / the scenario table to the
 given files, refusing to replace an existing file without ``--force``.
+
+A requirement that cannot be met is loud: the summary counts and names the
+scenarios left out of K_max, ``sizing.json`` holds ``unmet: {count, cases}``,
+``kmax.csv`` a ``not_met`` column, and the command exits with status 3 once
+every file is written (``--allow-unmet``: status 0).
 """
 
 from __future__ import annotations
@@ -17,10 +22,13 @@ from __future__ import annotations
 import time
 
 from ftsizing.cli.finish import finish_line, finish_run_directory
+from ftsizing.io.errors import InputError
 from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
-__all__ = ["add_parser"]
+__all__ = ["EXIT_UNMET", "add_parser", "cli_cases", "unmet_lines", "unmet_status"]
 
+#: Exit status of size and run when a requirement case could not be sized (see ftsizing --help).
+EXIT_UNMET = 3
 
 
 def add_parser(sub) -> None:
@@ -39,7 +47,56 @@ def add_parser(sub) -> None:
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
     p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
+    add_allow_unmet(p)
     p.set_defaults(func=_size)
+
+
+def add_allow_unmet(parser) -> None:
+    """``--allow-unmet``: exit 0, not 3, when a requirement case could not be sized."""
+    parser.add_argument("--allow-unmet", action="store_true",
+                        help=f"exit 0 even when a requirement could not be met (default: exit "
+                             f"{EXIT_UNMET} after writing every output)")
+
+
+def cli_cases(cases: list[int] | None, study) -> list[int] | None:
+    """The ``--case`` numbers, checked against the scenario's sizing section (each once)."""
+    if cases is None:
+        return None
+    n = len(study.sizing.cases)
+    for c in cases:
+        if not 1 <= c <= n:
+            raise InputError(f"unknown case {c}; the sizing section of {study.source} has cases "
+                             f"1..{n}", field="--case")
+        if cases.count(c) > 1:
+            raise InputError(f"case {c} given twice; give each case once", field="--case")
+    return cases
+
+
+def cli_index(index: str | None) -> str | None:
+    """The ``--index`` option, checked before any work."""
+    from ftsizing.model.sections import INDICES
+
+    if index is not None and index not in INDICES:
+        raise InputError(f"expected one of {', '.join(INDICES)}, got {index!r}", field="--index")
+    return index
+
+
+def unmet_lines(unmet: dict) -> list[str]:
+    """The summary lines of ``SizingStudy.unmet``: nothing when every requirement is met."""
+    if not unmet["count"]:
+        return []
+    lines = [f"REQUIREMENT NOT MET for {unmet['count']} scenario(s) in {len(unmet['cases'])} "
+             "case(s); they are left out of K_max:"]
+    for c in unmet["cases"]:
+        names = "; ".join(c["failures"][:5]) + ("; ..." if c["count"] > 5 else "")
+        lines.append(f"  {c['index'].upper()} case {c['case']} (alpha {c['alpha']:g}): "
+                     f"{c['count']} not met: {names}")
+    return lines
+
+
+def unmet_status(unmet: dict, allow: bool) -> int:
+    """0, or :data:`EXIT_UNMET` when a requirement was not met and ``allow`` is false."""
+    return EXIT_UNMET if unmet["count"] and not allow else 0
 
 
 def _size(args) -> int:
@@ -50,8 +107,9 @@ def _size(args) -> int:
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     study.require("size")
+    cases, index = cli_cases(args.case, study), cli_index(args.index)
     started, t0 = time.time(), time.perf_counter()
-    result = size(study, cases=args.case, progress=True, index=args.index)
+    result = size(study, cases=cases, progress=True, index=index)
     times = {"sizing": time.perf_counter() - t0}
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
@@ -74,5 +132,7 @@ def _size(args) -> int:
           f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
           f"({result.index.upper()})")
     print(result.format())
+    for line in unmet_lines(result.unmet):
+        print(line)
     print(finish_line(folder, report))
-    return 0
+    return unmet_status(result.unmet, args.allow_unmet)

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
@@ -125,6 +125,15 @@ class _Scenario(StrictModel):
         if (self.vehicle is None) == (self.vehicles is None):
             raise ValueError("give either vehicle or vehicles")
         return self
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, value: str) -> str:
+        # the name becomes part of run-directory and file names: no path in it
+        if not value.strip() or any(c in value for c in "/\\\0:") or value.startswith("."):
+            raise ValueError(f"expected a plain name (letters, digits, '_', '-'; no '/', '\\', ':' "
+                             f"or leading '.'), got {value!r}")
+        return value
 
 
 @dataclass(frozen=True)
@@ -275,7 +284,9 @@ def _load(written: str, source, field: str) -> Vehicle:
 def load_scenario(name_or_path: str | Path) -> Study:
     """Load and validate a scenario; see the module docstring for the format."""
     path = find_resource(name_or_path, "scenarios")
-    spec = validate(_Scenario, read_yaml(path), path)
+    data = read_yaml(path)
+    _not_a_model(data, path)
+    spec = validate(_Scenario, data, path)
     src = str(path)
     written = [spec.vehicle] if spec.vehicle else list(spec.vehicles)
     vehicles, aliases = {}, {}
@@ -323,6 +334,14 @@ def load_scenario(name_or_path: str | Path) -> Study:
     return scenario
 
 
+def _not_a_model(data, path) -> None:
+    """A model file given where a scenario is expected: say so, not its scenario errors."""
+    if isinstance(data, dict) and "effectors" in data and not {"vehicle", "vehicles"} & set(data):
+        raise InputError("this is a model file (it has effectors:), not a scenario; write a "
+                         f"scenario that names it, e.g. name: my_study, vehicle: {Path(path).name}, "
+                         "failures: [none]", source=str(path))
+
+
 def _unknown_vehicle(name: str, vehicles, source, where: str) -> InputError:
     return InputError(f"vehicle {name!r} is not one of the scenario's {list(vehicles)}",
                       source=source, field=where)
@@ -333,6 +352,10 @@ def _check_sizing(scenario: Scenario) -> None:
     spec = scenario.sizing
     if spec is None:
         return
+    if not scenario.reference:
+        raise InputError("the sizing section needs a reference (rho_ref, the nominal index alpha "
+                         "scales): add reference: {vehicle: NAME} or reference: {value: X}",
+                         source=scenario.source, field="reference")
     if spec.vehicle is not None and scenario.vehicle_name(spec.vehicle) not in scenario.vehicles:
         raise _unknown_vehicle(spec.vehicle, scenario.vehicles, scenario.source, "sizing.vehicle")
     veh = scenario.sizing_vehicle()

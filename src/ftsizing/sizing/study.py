@@ -160,8 +160,22 @@ class SizingStudy:
                 return c
         raise InputError(f"no case {number} for index {index or self.index!r}", field="case")
 
+    @property
+    def unmet(self) -> dict:
+        """The scenarios whose requirement could not be met, over every index and case.
+
+        ``{"count": N, "cases": [{"index", "case", "alpha", "count", "failures"}, ...]}``,
+        one entry per (index, case) with at least one; ``count`` 0 and ``cases`` []
+        when every requirement is met.
+        """
+        cases = [{"index": c.index, "case": c.number, "alpha": c.alpha, "count": len(c.not_met),
+                  "failures": [str(r.failure) for r in c.not_met]}
+                 for c in self._all_cases() if c.not_met]
+        return {"count": sum(c["count"] for c in cases), "cases": cases}
+
     def to_dict(self) -> dict:
         return to_jsonable({
+            "unmet": self.unmet,
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
             "effectors": list(self.names), "labels": list(self.effector_labels),
             "rho_ref": self.rho_ref, "options": self.options,
@@ -209,11 +223,13 @@ class SizingStudy:
     def kmax_table(self) -> ResultTable:
         """K_max with its driving scenario, one row per (index, case, effector)."""
         rows = [{"index": c.index, "case": c.number, "alpha": c.alpha, "effector": n,
-                 "kmax": c.kmax[n], "driver": c.kmax_driver[n] or "-"}
+                 "kmax": c.kmax[n], "driver": c.kmax_driver[n] or "-",
+                 "not_met": len(c.not_met)}
                 for c in self._all_cases() for n in self.names]
         cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
                 ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
-                ("driver", "driving scenario", "{}")]
+                ("driver", "driving scenario", "{}"),
+                ("not_met", "not met", "{}")]  # scenarios of the case left out of K_max
         return ResultTable(rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols)
 
     def format(self) -> str:
@@ -271,6 +287,9 @@ def _case_numbers(spec, cases, source) -> list[int]:
         if isinstance(c, bool) or not isinstance(c, (int, np.integer)) or not 1 <= c <= n:
             raise InputError(f"unknown case {c!r}; the sizing section has cases 1..{n}",
                              source=source, field="case")
+    if len(set(numbers)) < len(numbers):
+        raise InputError(f"case {next(c for c in numbers if numbers.count(c) > 1)} given twice; "
+                         "each case is sized once", field="case")
     return [int(c) for c in numbers]
 
 
