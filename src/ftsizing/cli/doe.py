@@ -56,11 +56,12 @@ def _doe(args) -> int:
     from openmdao.utils.mpi import MPI
 
     from ftsizing.io.results import to_jsonable, write_new
-    from ftsizing.mdao.doe import run_doe
+    from ftsizing.mdao.doe import check_doe, run_doe
     from ftsizing.model.scenario import load_scenario
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("doe")
+    check_doe(study)  # units and names of the doe: section, before any folder exists
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)

@@ -17,7 +17,17 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from ftsizing.io.errors import InputError
 
-__all__ = ["StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
+__all__ = ["FieldError", "StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
+
+
+class FieldError(ValueError):
+    """Raised by a schema's validator to place its error at ``field`` (below the validator's own
+    place: ``effectors[2].partner`` from the model's validator), so the message names it."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(message)
+
 
 class StrictModel(BaseModel):
     """Base of every file schema.
@@ -132,6 +142,10 @@ def validate(model: type[BaseModel], data, source: str | Path | None, prefix: st
         # with a union (a string or a mapping), the deepest error is the one the user meant
         err = max(exc.errors(), key=lambda e: len(_loc(e["loc"])))
         field = ".".join(p for p in (prefix, _loc(err["loc"])) if p) or None
+        inner = (err.get("ctx") or {}).get("error")
+        if isinstance(inner, FieldError):
+            sub = inner.field
+            field = sub if not field else (field + sub if sub.startswith("[") else f"{field}.{sub}")
         msg = err["msg"].removeprefix("Value error, ")
         if err["type"] == "missing":
             msg = "missing required field"

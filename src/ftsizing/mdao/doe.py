@@ -37,7 +37,7 @@ from ftsizing.io.results import ResultTable
 from ftsizing.mdao.run import _resolve, build_problem
 from ftsizing.model.sections import DoeSpec
 
-__all__ = ["DoeResult", "doe_spec", "read_cases", "run_doe"]
+__all__ = ["DoeResult", "check_doe", "doe_spec", "read_cases", "run_doe"]
 
 
 def doe_spec(study) -> DoeSpec:
@@ -111,6 +111,42 @@ def _check_names(prob, spec: DoeSpec, source):
                              field=f"doe.responses[{i}]")
 
 
+def _check_units(spec: DoeSpec, source) -> None:
+    """Units OpenMDAO knows (``parsec`` is not one), before any problem is built."""
+    from openmdao.utils.units import valid_units
+
+    for i, v in enumerate(spec.design_variables):
+        if v.units is not None and not valid_units(v.units):
+            raise InputError(f"unknown units {v.units!r}; expected units OpenMDAO knows "
+                             "(m, kg, N, deg, ...)", source=source,
+                             field=f"doe.design_variables[{i}].units")
+
+
+def _check_compatible(prob, spec: DoeSpec, source) -> None:
+    """Each design variable's units convert to the units of the loop's input."""
+    from openmdao.utils.units import is_compatible
+
+    meta = {m["prom_name"]: m.get("units") for m in
+            prob.model.get_io_metadata(iotypes="input", metadata_keys=["units"]).values()}
+    for i, v in enumerate(spec.design_variables):
+        have = meta.get(v.name)
+        if v.units is not None and (have is None or not is_compatible(v.units, have)):
+            raise InputError(f"units {v.units!r} do not convert to the loop's {have or 'unitless'} "
+                             f"for {v.name}", source=source, field=f"doe.design_variables[{i}].units")
+
+
+def check_doe(scenario) -> None:
+    """Refuse, before any folder or recording exists, a ``doe:`` section the loop cannot run:
+    units OpenMDAO does not know or that do not convert, names that are not the loop's."""
+    su = _resolve(scenario)
+    spec = doe_spec(su.study)
+    _check_units(spec, su.study.source)
+    prob = build_problem(su)
+    prob.setup()
+    _check_names(prob, spec, su.study.source)
+    _check_compatible(prob, spec, su.study.source)
+
+
 def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> DoeResult:
     """Run the ``doe:`` section of a scenario; record into ``out_dir/cases.sql``.
 
@@ -127,6 +163,7 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
     spec = doe_spec(su.study)
     comm_size = MPI.COMM_WORLD.size if MPI is not None else 1
     parallel = comm_size > 1 if parallel is None else parallel
+    _check_units(spec, su.study.source)
     prob = build_problem(su)
     for v in spec.design_variables:
         prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)

@@ -28,7 +28,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel
+from ftsizing.io.resources import FieldError, StrictModel
 
 __all__ = [
     "AXES",
@@ -381,6 +381,12 @@ class _EffectorSpec(StrictModel):
             raise ValueError(f"{given[0]} must be finite, got [{lo}, {hi}]")
         if not lo < hi:
             raise ValueError(f"{given[0]}: expected lower < upper, got [{lo}, {hi}]")
+        wrong = {"surface": ("limits_N", "limits_rpm"), "rotor": ("limits_deg",)}[self.kind]
+        if given[0] in wrong:
+            expected = "limits_deg (a deflection)" if self.kind == "surface" else \
+                "limits_N, limits_rpm or limits (a thrust setting)"
+            raise FieldError(given[0], f"a {self.kind}'s limits are not given in "
+                                       f"{given[0].removeprefix('limits_')}; expected {expected}")
         return self
 
     @field_validator("derivatives")
@@ -446,7 +452,7 @@ class _NominalEffort(StrictModel):
             raise ValueError("method cruise_drag needs wing_area_m2 and cd0")
         for ax, val in self.efforts.items():
             if ax not in AXES:
-                raise ValueError(f"unknown axis {ax!r} in efforts")
+                raise FieldError("efforts", f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
             _finite(val)
         return self
 
@@ -484,8 +490,8 @@ class _VehicleSpec(StrictModel):
     @field_validator("authority_axes")
     @classmethod
     def _auth(cls, v):
-        if not v:
-            raise ValueError("expected at least one axis")
+        if len(v) < 2:
+            raise ValueError(f"expected at least two axes (the authority index needs n >= 2), got {v}")
         for ax in v:
             if ax not in AXES:
                 raise ValueError(f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
@@ -496,25 +502,32 @@ class _VehicleSpec(StrictModel):
     @model_validator(mode="after")
     def _names(self):
         names = [e.name for e in self.effectors]
-        dup = sorted({n for n in names if names.count(n) > 1})
-        if dup:
-            raise ValueError(f"duplicate effector names {dup}")
+        for j, n in enumerate(names):
+            if n in names[:j]:
+                raise FieldError(f"effectors[{j}].name", f"duplicate effector name {n!r} "
+                                 f"(effectors[{names.index(n)}] has it too)")
         by_name = {e.name: e for e in self.effectors}
-        for e in self.effectors:
-            if e.partner is None:
-                continue
-            other = by_name.get(e.partner)
-            if other is None:
-                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} is not an effector")
-            if other is e:
-                raise ValueError(f"effector {e.name!r} is its own partner")
-            if other.kind != e.kind:
-                raise ValueError(f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
-                                 f"{other.kind}; partners are of one kind")
-            if other.partner not in (None, e.name):
-                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} has partner "
-                                 f"{other.partner!r}; partners name each other")
+        for i, e in enumerate(self.effectors):
+            _check_partner(e, by_name, f"effectors[{i}].partner")
         return self
+
+
+def _check_partner(e, by_name: dict, field: str) -> None:
+    """Partners are two distinct effectors of one kind that name each other."""
+    if e.partner is None:
+        return
+    other = by_name.get(e.partner)
+    if other is None:
+        raise FieldError(field, f"effector {e.name!r}: partner {e.partner!r} is not an effector")
+    if other is e:
+        raise FieldError(field, f"effector {e.name!r} is its own partner")
+    if other.kind != e.kind:
+        raise FieldError(field, f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
+                                f"{other.kind}; partners are of one kind")
+    if other.partner != e.name:
+        raise FieldError(field, f"effector {e.name!r}: partner {e.partner!r} has partner "
+                                f"{other.partner!r}; partners name each other (give {e.partner} "
+                                f"partner: {e.name})")
 
 
 def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:

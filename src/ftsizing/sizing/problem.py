@@ -272,7 +272,7 @@ def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate=
         raise InputError(f"failure {str(case)!r} has a symbolic lock bound; size each of "
                          "case.variants(vehicle)", field="failure")
     alpha = as_float(alpha, "alpha", low=0.0)
-    rho_ref = as_float(rho_ref, "rho_ref")
+    rho_ref = as_float(rho_ref, "rho_ref", low=0.0)  # as assess: a nominal index, >= 0
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
     fs = case.failed_system(vehicle)

@@ -259,8 +259,13 @@ def _reference(study, index: str, degenerate: str) -> float:
             raise InputError(f"the {index.upper()} comparison needs reference.vehicle, not a value",
                              source=study.source, field="reference")
         return float(study.reference["value"])
-    return authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index,
-                           degenerate=degenerate)
+    rho = authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index,
+                          degenerate=degenerate)
+    if not rho > 0:
+        raise InputError(f"the reference's nominal {index.upper()} is {rho:.4g}, not positive: the "
+                         "reference vehicle cannot produce every direction; choose another "
+                         "reference (or its effectors)", source=study.source, field="reference")
+    return rho
 
 
 def _screen(study, vehicle, name, rho_ref, index="xacai"):
