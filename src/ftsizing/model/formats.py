@@ -44,8 +44,13 @@ _CONVENTIONS = """\
   convention within a model.
 * **Rotor positions** for sizing go in `basis` as `x_m`/`y_m` (body axes, m) or
   `azimuth_deg`/`arm_m`, with `spin` +1/−1.
-* **Paths** in a scenario (a `vehicle:` given as a path) are read relative to the current
-  folder.
+* **Paths** in a scenario (a `vehicle:` given as a path) are read relative to the
+  scenario's own folder; the vehicle is then known by the model's `name:`.
+* **Names**: a scenario's `name` becomes part of file and folder names, so it is a plain
+  name (no `/`, `\\`, `:` or leading `.`). Effectors are partners only in pairs of one kind
+  that name each other.
+* **Templates**: `models/templates/` holds a commented model file to copy (multirotor in
+  hover; fixed wing in cruise) and a scenario that uses it.
 """
 
 

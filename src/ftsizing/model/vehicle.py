@@ -504,8 +504,8 @@ class _VehicleSpec(StrictModel):
         names = [e.name for e in self.effectors]
         for j, n in enumerate(names):
             if n in names[:j]:
-                raise FieldError(f"effectors[{j}].name", f"duplicate effector name {n!r} "
-                                 f"(effectors[{names.index(n)}] has it too)")
+                raise FieldError(f"effectors[{j}].name", f"duplicate effector names {[n]} "
+                                 f"(effectors[{names.index(n)}] has that name too)")
         by_name = {e.name: e for e in self.effectors}
         for i, e in enumerate(self.effectors):
             _check_partner(e, by_name, f"effectors[{i}].partner")
