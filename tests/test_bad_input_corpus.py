@@ -239,8 +239,8 @@ SCENARIOS = [
     ("name-dot", _scenario(name=".hidden"), "s.yaml: name"),
     ("name-empty", _scenario(name=""), "s.yaml: name"),
     ("name-number", _scenario(name=3), "s.yaml: name"),
-    ("no-vehicle", {"name": "s", "failures": ["none"]}, "s.yaml"),
-    ("vehicle-and-vehicles", _scenario(vehicles=["v.yaml"]), "s.yaml"),
+    ("no-vehicle", {"name": "s", "failures": ["none"]}, "s.yaml: vehicle"),
+    ("vehicle-and-vehicles", _scenario(vehicles=["v.yaml"]), "s.yaml: vehicle"),
     ("vehicles-empty", {"name": "s", "vehicles": [], "failures": ["none"]}, "s.yaml: vehicles"),
     ("vehicle-unknown", _scenario(vehicle="no_such_plane"), "s.yaml: vehicle"),
     ("vehicle-missing-file", _scenario(vehicle="sub/none.yaml"), "s.yaml: vehicle"),
@@ -376,11 +376,18 @@ _add("scenario-model-in-subfolder", {"sub/v.yaml": _edit(HEX, _drop("mass_kg")),
                                      "sub/s.yaml": _scenario()},
      ["assess", "sub/s.yaml"], "v.yaml: mass_kg")
 _add("scenario-no-such-file", {}, ["assess", "nothing.yaml"], "nothing.yaml")
+_add("check-no-such-file", {}, ["check", "nothing.yaml"], "nothing.yaml")
+_add("check-bad-model", {"v.yaml": _edit(HEX, _set("effectors.0.partner", "f1"))},
+     ["check", "v.yaml"], "v.yaml: effectors[0].partner")
+_add("check-bad-doe", {"v.yaml": HYB, "s.yaml": _study(doe={"design_variables": [
+    {**DOE_VAR, "units": "parsec"}]})}, ["check", "s.yaml"], "s.yaml: doe.design_variables[0].units")
+_add("check-bad-audit", {"v.yaml": HEX, "s.yaml": _scenario(audit={"scenarios": ["nothing.yaml"]})},
+     ["check", "s.yaml"], "nothing.yaml")
 _add("scenario-unknown-name", {}, ["assess", "no_such_scenario"], "no_such_scenario")
 
 # --------------------------------------------------------------- commands and options
 GOOD = {"v.yaml": HEX, "s.yaml": _scenario(**SIZED)}
-for _cmd, _where in [("run", "s.yaml: mdao"), ("doe", "s.yaml: mdao"), ("evaluate", "s.yaml"),
+for _cmd, _where in [("run", "s.yaml: mdao"), ("doe", "s.yaml: mdao"), ("evaluate", "s.yaml: evaluation"),
                      ("audit", "s.yaml: audit")]:
     _add(f"command-{_cmd}-undeclared", GOOD, [_cmd, "s.yaml"], _where, also=["supports: assess, size"])
 _add("command-size-undeclared", {"v.yaml": HEX, "s.yaml": _scenario()}, ["size", "s.yaml"],

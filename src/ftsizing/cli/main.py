@@ -42,6 +42,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.doe",
     "ftsizing.cli.evaluate",
     "ftsizing.cli.schema",
+    "ftsizing.cli.check",
     "ftsizing.cli.audit",
     "ftsizing.cli.report",
 ]

@@ -38,7 +38,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel, find_resource, read_yaml, validate
+from ftsizing.io.resources import FieldError, StrictModel, find_resource, read_yaml, validate
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
@@ -123,7 +123,7 @@ class _Scenario(StrictModel):
     @model_validator(mode="after")
     def _vehicles(self):
         if (self.vehicle is None) == (self.vehicles is None):
-            raise ValueError("give either vehicle or vehicles")
+            raise FieldError("vehicle", "give either vehicle (one model) or vehicles (a list)")
         return self
 
     @field_validator("name")
