@@ -14,6 +14,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -495,8 +496,9 @@ def test_bad_input(case, tmp_path, capsys):
     assert case.where in err, err
     for text in case.also:
         assert text in err, err
-    lines = [line for line in err.splitlines() if line.strip()]
     if case.id.startswith("argparse-"):
+        lines = [line for line in err.splitlines() if line.strip()]
         assert lines[-1].startswith("ftsizing") and "error:" in lines[-1]
-    else:
+    else:  # one line of ours (a progress bar may have been drawn with carriage returns)
+        lines = re.findall(r"ftsizing: [^\r\n]*", err)
         assert len(lines) == 1 and lines[0].startswith("ftsizing: error: "), err

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import errno
 import json
+import re
 
 import pytest
 import yaml
@@ -17,7 +18,7 @@ from test_bad_input_corpus import HEX, HYB_STUDY, HYB, ROOT  # noqa: I001  (shar
 
 def _lines(err: str) -> list[str]:
     """The command's own lines on stderr (the progress bar's are drawn with carriage returns)."""
-    return [p.strip() for p in err.replace("\r", "\n").splitlines() if p.startswith("ftsizing:")]
+    return re.findall(r"ftsizing: [^\r\n]*", err)
 
 
 def _write(folder, name, data):
