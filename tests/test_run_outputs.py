@@ -12,8 +12,7 @@ import yaml
 
 from ftsizing.cli import main
 from ftsizing.io.rundir import INCOMPLETE, fresh_run_directory, safe_name
-
-from test_bad_input_corpus import HEX, HYB_STUDY, HYB, ROOT  # noqa: I001  (shared fixtures)
+from test_bad_input_corpus import HEX, HYB, HYB_STUDY, ROOT
 
 
 def _lines(err: str) -> list[str]:
