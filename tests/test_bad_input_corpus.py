@@ -187,6 +187,10 @@ HYB_EDITS = [
      "v.yaml: nominal_effort.wing_area_m2"),
     ("hyb-cd0-inf", _set("nominal_effort.cd0", INF), "v.yaml: nominal_effort.cd0"),
     ("hyb-even-unknown", _set("effectors.0.even", ["X", "Q"]), "v.yaml: effectors[0].even"),
+    ("hyb-derivative-1e308", _set("effectors.0.derivatives.L", 1e308),
+     "v.yaml: effectors[0].derivatives"),
+    ("hyb-derivative-overflow-range", _set("effectors.5.derivatives.X", 1e300),
+     "v.yaml: effectors[5].derivatives"),
     ("hyb-surface-limits-N", lambda d: d["effectors"][0].update(
         limits_N=d["effectors"][0].pop("limits_deg")), "v.yaml: effectors[0]"),
 ]

@@ -91,6 +91,34 @@ def check_box(B, lower, upper, *, name: str = "B") -> tuple[np.ndarray, np.ndarr
     return B, lower, upper
 
 
+#: Generators within 2^±ORDINARY_EXP are used as given (digit for digit as ever).
+ORDINARY_EXP = 64
+
+
+def _exp2(a: np.ndarray) -> int:
+    """e with max |a| = f 2^e, 0.5 <= f < 1 (0 for an all-zero array)."""
+    top = float(np.max(np.abs(a), initial=0.0))
+    return int(np.frexp(top)[1]) if top > 0 else 0
+
+
+def scaled_generators(B, lower, upper) -> tuple[np.ndarray, int]:
+    """Generators ``B diag(upper - lower)`` divided by 2^e, and e (0 in the ordinary range).
+
+    Computed from B/2^eB and the half ranges/2^eL, so that neither the product nor
+    ``upper - lower`` (±1e308) overflows: the scaled generators are of order one
+    whatever the scale of the finite inputs.
+    """
+    half = 0.5 * upper - 0.5 * lower
+    eB, eL = _exp2(B), _exp2(half)
+    e = eB + eL  # G = 2^e (B/2^eB) (2 half/2^eL)
+    with np.errstate(over="ignore", invalid="ignore"):
+        G = B * (upper - lower)
+    ordinary = np.all(np.isfinite(G)) and abs(e) <= ORDINARY_EXP
+    if ordinary:
+        return G, 0
+    return np.ldexp(B, -eB) * (np.ldexp(half, -eL) * 2.0), e
+
+
 def _as_points(v, n: int, name: str = "v") -> tuple[np.ndarray, bool]:
     """(N, n) float array from one point or many; second value: input was 1-D."""
     try:
@@ -134,10 +162,22 @@ class Zonotope:
         self.B, self.lower, self.upper = check_box(B, lower, upper)
         self.n, self.m = self.B.shape
         self.tol = tol
-        self.center = self.B @ (0.5 * (self.lower + self.upper))
-        self.generators = self.B * (self.upper - self.lower)
-        self._core = Core(self.generators, tol)
-        self.dim = self._core.r
+        with np.errstate(over="ignore", invalid="ignore"):
+            self.center = self.B @ (0.5 * (self.lower + self.upper))
+            self.generators = self.B * (self.upper - self.lower)
+        G, self._exponent = scaled_generators(self.B, self.lower, self.upper)
+        self._core_ = Core(self.generators if self._exponent == 0 else G, tol)
+        self.dim = self._core_.r
+
+    @property
+    def _core(self) -> Core:
+        """The geometry in hull coordinates; refused beyond the ordinary range (see measure)."""
+        if self._exponent:
+            raise InputError(
+                f"B times the limits reaches about 2^{self._exponent}, beyond 2^±{ORDINARY_EXP}: "
+                "dim, measure and volume are exact at this scale, the other geometry is not "
+                "offered; rescale B or the limits (coverage does so itself)", field="B")
+        return self._core_
 
     # -- size -------------------------------------------------------------
     @property
@@ -146,8 +186,21 @@ class Zonotope:
 
     @cached_property
     def measure(self) -> float:
-        """Volume on the affine hull (``dim``-dimensional); ``volume`` if full-dimensional."""
-        return self._core.measure()
+        """Volume on the affine hull (``dim``-dimensional); ``volume`` if full-dimensional.
+
+        Exact over the whole floating-point range: the generators are scaled by a power
+        of two 2^-e (:func:`scaled_generators`) and the measure by 2^(e·dim); a volume
+        beyond the largest float, or below the smallest, is an InputError, never inf or 0.
+        """
+        value = self._core_.measure()
+        if self._exponent == 0 or value == 0.0:
+            return value
+        shift = self._exponent * self.dim
+        e = int(np.frexp(value)[1]) + shift
+        if e > 1024 or e < -1073:
+            raise InputError(f"the volume is about 2^{e} (10^{e * 0.30103:.0f}), outside the "
+                             "floating-point range; rescale B or the limits", field="B")
+        return float(np.ldexp(value, shift))
 
     @property
     def volume(self) -> float:

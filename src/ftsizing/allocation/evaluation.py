@@ -44,7 +44,13 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from ftsizing.allocation import Allocator, get_allocator
-from ftsizing.allocation.attainable import LinearReproducedSet, Zonotope, check_box
+from ftsizing.allocation.attainable import (
+    LinearReproducedSet,
+    Zonotope,
+    _exp2,
+    check_box,
+    scaled_generators,
+)
 from ftsizing.io.errors import InputError
 
 __all__ = ["CoverageResult", "control_effort", "coverage", "coverage_details", "sample_uniform",
@@ -183,6 +189,21 @@ def _radial(Z, alloc, options, rtol_v, directions, steps, rng) -> CoverageResult
                           info={"bisection_steps": steps})
 
 
+def _ordinary_scale(B, lower, upper):
+    """B and the limits each divided by a power of two when beyond the ordinary range.
+
+    The coverage vol(Π)/vol(Φ) does not change when B or the limits are scaled (Φ
+    and Π scale together), and powers of two scale exactly: the fraction is the one
+    of the given problem, for any finite inputs. Within the ordinary range nothing
+    is scaled.
+    """
+    _, e = scaled_generators(B, lower, upper)
+    if e == 0:
+        return B, lower, upper
+    eB, eL = _exp2(B), _exp2(0.5 * upper - 0.5 * lower)
+    return np.ldexp(B, -eB), np.ldexp(lower, -eL), np.ldexp(upper, -eL)
+
+
 def coverage_details(B, lower, upper, allocator, method: str = "paper", *, options=None,
                      rtol_v: float = RTOL_V, candidates: int = 2000, directions: int = 500,
                      bisection_steps: int = 12, seed: int | None = 0) -> CoverageResult:
@@ -190,7 +211,7 @@ def coverage_details(B, lower, upper, allocator, method: str = "paper", *, optio
     if method not in METHODS:
         raise InputError(f"unknown coverage method {method!r}; expected one of {', '.join(METHODS)}",
                          field="method")
-    B, lower, upper = check_box(B, lower, upper)
+    B, lower, upper = _ordinary_scale(*check_box(B, lower, upper))
     alloc = _allocator(allocator)
     options = dict(options or {})
     Z = Zonotope(B, lower, upper)

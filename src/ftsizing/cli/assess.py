@@ -35,7 +35,11 @@ def _assess(args) -> int:
     check_new_files(args.json, args.csv, force=args.force)
     study = load_scenario(args.scenario)
     study.require("assess")
+    from ftsizing.cli.finish import warn_implausible
+
+    warnings = warn_implausible(study)
     table = run_assessment(study, progress=True, index=args.index)
+    table.meta["warnings"] = warnings
     rho = table.meta["rho_ref"]
     name = "exact index" if table.meta["index"] == "exact" else "XACAI"
     print(f"scenario {study.name}: {len(table)} failure cases"

@@ -9,6 +9,8 @@ A model file is loaded as a vehicle, with its plausibility warnings.
 
 from __future__ import annotations
 
+import sys
+
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource, read_yaml
 
@@ -57,11 +59,18 @@ def _check(args) -> int:
     data = read_yaml(path)
     if isinstance(data, dict) and "effectors" in data and not {"vehicle", "vehicles"} & set(data):
         veh = load_vehicle(path)
+        from ftsizing.model.plausibility import plausibility_warnings
+
+        for line in plausibility_warnings(veh):
+            print(f"ftsizing: warning: {path}: {line}", file=sys.stderr)
         print(f"{path}: model {veh.name!r} is valid ({veh.m} effectors, axes "
               f"{' '.join(veh.authority_axes)})")
         return 0
     study = load_scenario(path)
     commands = check_scenario(study)
+    from ftsizing.cli.finish import warn_implausible
+
+    warn_implausible(study)
     print(f"{path}: scenario {study.name!r} is valid; commands it supports: "
           f"{', '.join(commands) or 'none'}")
     return 0

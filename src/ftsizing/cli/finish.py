@@ -4,7 +4,23 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["finish_line", "finish_run_directory"]
+__all__ = ["finish_line", "finish_run_directory", "warn_implausible"]
+
+
+def warn_implausible(study) -> list[str]:
+    """Print one ``ftsizing: warning:`` line per plausibility warning of the study's vehicles.
+
+    Returns the lines (file: vehicle: what), for the results' ``warnings`` field.
+    """
+    import sys
+
+    from ftsizing.model.plausibility import plausibility_warnings
+
+    lines = [f"{v.source}: {w}" if getattr(v, "source", None) else w
+             for v in study.vehicles.values() for w in plausibility_warnings(v)]
+    for line in lines:
+        print(f"ftsizing: warning: {line}", file=sys.stderr)
+    return lines
 
 
 def finish_run_directory(folder, command: str, scenario, times_s: dict, started: float,

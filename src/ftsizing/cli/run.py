@@ -80,7 +80,10 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
 
     study = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     study.require("run")
-    times, summary = {}, {"scenario": study.name, "source": study.source}
+    from ftsizing.model.plausibility import plausibility_warnings
+
+    warnings = [w for v in study.vehicles.values() for w in plausibility_warnings(v)]
+    times, summary = {}, {"scenario": study.name, "source": study.source, "warnings": warnings}
     bar = _Steps(progress, 4 if figures else 3)
     bar.start("assessment")
     t0 = time.perf_counter()
@@ -98,6 +101,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     bar.start("sizing")
     t0 = time.perf_counter()
     sizing = size(study)
+    sizing.warnings = warnings
     sizing.to_json(out / "sizing.json", force=force)
     sizing.kmax_table().to_csv(out / "sizing-kmax.csv", force=force)
     sizing.to_csv(out / "sizing-scenarios.csv", force=force)
@@ -249,8 +253,10 @@ def _run(args) -> int:
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("run")
+    from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
+
+    warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
-    from ftsizing.cli.finish import finish_line, finish_run_directory
 
     started, t0 = time.time(), time.perf_counter()
     summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=True)

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import time
 
-from ftsizing.cli.finish import finish_line, finish_run_directory
+from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
 from ftsizing.io.errors import InputError
 from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
@@ -108,8 +108,10 @@ def _size(args) -> int:
     study = load_scenario(args.scenario)
     study.require("size")
     cases, index = cli_cases(args.case, study), cli_index(args.index)
+    warnings = warn_implausible(study)
     started, t0 = time.time(), time.perf_counter()
     result = size(study, cases=cases, progress=True, index=index)
+    result.warnings = warnings
     times = {"sizing": time.perf_counter() - t0}
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force

@@ -234,8 +234,19 @@ def reference_index(study, index: str | None = None) -> float:
     if veh is None:
         return float(study.reference["value"])
     if index == "exact":
-        return exact_index(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
-    return xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, degenerate=study.degenerate).value
+        rho = exact_index(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
+    else:
+        rho = xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, degenerate=study.degenerate).value
+    if rho < 0:
+        raise InputError(negative_reference(rho, index), source=study.source, field="reference")
+    return rho
+
+
+def negative_reference(rho: float, index: str) -> str:
+    """Why a negative ρ_ref is refused: the reference cannot hold its own u0."""
+    return (f"the reference's nominal {index.upper()} is {rho:.4g} < 0: the reference vehicle cannot "
+            "hold its nominal effort u0 (thrust below weight?); choose another reference or fix "
+            "the model")
 
 
 ASSESSMENT_COLUMNS = [

@@ -448,6 +448,40 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
         Effectors held at K = 1 (failed ones, partners of a failed surface).
     """
     Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
+    problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)
+    best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol,
+                      max_iter=max_iter)
+    return best if s == 1.0 else replace(best, value=best.value * s)
+
+
+#: Efforts within [2^-10, 2^20] go to the LP as given (digit for digit as ever); others are
+#: balanced first: the LP solver's tolerances are absolute (1e-7) and it takes |bounds| >= 1e20
+#: as infinite, so efforts of 1e-19 or 1e100 would come back as 0 or NaN.
+_ORDINARY = (2.0**-10, 2.0**20)
+
+
+def _balanced_if_extreme(Bl, Bnl, lower, upper, u0):
+    """The problem as given with scale 1 in the ordinary range, else :func:`_balanced`'s.
+
+    The index is homogeneous: XACAI(Bl/b, Bnl/b, b lower/s, b upper/s, u0/s) =
+    XACAI(Bl, Bnl, lower, upper, u0)/s column by column, and scaling a column does
+    not change the sizing factor K that multiplies it, so max over K scales too.
+    The sizes tested are the efforts: each column's largest |B_ij| max(|lower_j|,
+    |upper_j|), and |u0|.
+    """
+    with np.errstate(all="ignore"):
+        col = np.maximum(np.abs(Bl).max(axis=0, initial=0.0), np.abs(Bnl).max(axis=0, initial=0.0))
+        eff = col * np.maximum(np.abs(lower), np.abs(upper))
+        sizes = np.concatenate([eff, np.abs(u0)])
+    sizes = sizes[sizes > 0]
+    lo, hi = _ORDINARY
+    if sizes.size == 0 or (np.all(np.isfinite(sizes)) and sizes.max() >= lo and sizes.max() <= hi):
+        return (Bl, Bnl, lower, upper, u0), 1.0
+    return _balanced(Bl, Bnl, lower, upper, u0)
+
+
+def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max_iter):
+    """:func:`max_xacai` of a checked problem (the LP and its cutting planes)."""
     m = Bl.shape[1]
     k_cap = as_vector(k_cap, m, "k_cap")
     if np.any(k_cap < 1):

@@ -408,27 +408,50 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
 def _pow2(x):
     """The power of two 2^e with x = m 2^e, 0.5 <= m < 1, for positive finite x; else 1."""
     if x > 0.0 and x < np.inf:
-        return math.ldexp(1.0, math.frexp(x)[1])
+        e = math.frexp(x)[1]
+        return math.ldexp(1.0, min(e, 1023))  # 2^1024 is not a float: x >= 2^1023 takes 2^1023
     return 1.0
 
 
 @numba.njit(cache=True)
+def _exponent(x):
+    """e with x = m 2^e, 0.5 <= m < 1, for positive finite x; else 0 (``_pow2(x) = 2^e``)."""
+    if x > 0.0 and x < np.inf:
+        return math.frexp(x)[1]
+    return 0
+
+
+@numba.njit(cache=True)
 def balance(Bl, Bnl, lower, upper, u0):
-    """The problem scaled by powers of two, and the effort scale s (``authority._balanced``)."""
+    """The problem scaled by powers of two, and the effort scale s (``authority._balanced``).
+
+    Column j is divided by b_j = 2^e_j and its limits multiplied by it, then the limits
+    and u0 are divided by s = 2^e_s: the limits in one step, ``ldexp(limit, e_j - e_s)``,
+    so that limits near the largest float (±1e308) do not overflow on the way (the same
+    numbers as two steps wherever those do not overflow).
+    """
     n, m = Bl.shape
     Bl2, Bnl2 = np.empty((n, m)), np.empty((n, m))
     lo2, hi2 = np.empty(m), np.empty(m)
-    spread = 0.0
+    eb = np.zeros(m, np.int64)
+    top, any_limit = 0, False
     for j in range(m):
         c = 0.0
         for i in range(n):
             c = max(c, abs(Bl[i, j]), abs(Bnl[i, j]))
         b = _pow2(c)
+        eb[j] = _exponent(c)
         for i in range(n):
             Bl2[i, j] = Bl[i, j] / b
             Bnl2[i, j] = Bnl[i, j] / b
-        lo2[j] = lower[j] * b
-        hi2[j] = upper[j] * b
-        spread = max(spread, abs(lo2[j]), abs(hi2[j]))
-    s = _pow2(spread)
-    return Bl2, Bnl2, lo2 / s, hi2 / s, u0 / s, s
+        lim = max(abs(lower[j]), abs(upper[j]))
+        if lim > 0.0 and lim < np.inf:
+            e = _exponent(lim) + eb[j]
+            top = e if not any_limit else max(top, e)
+            any_limit = True
+    es = min(top, 1023) if any_limit else 0  # 2^1024 is not a float
+    for j in range(m):
+        lo2[j] = math.ldexp(lower[j], eb[j] - es)
+        hi2[j] = math.ldexp(upper[j], eb[j] - es)
+    s = math.ldexp(1.0, es)
+    return Bl2, Bnl2, lo2, hi2, u0 / s, s

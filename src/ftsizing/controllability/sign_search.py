@@ -110,8 +110,13 @@ def secant(lower, upper):
     linear in (w, K) (modules ``sizing.sign_bnb`` and ``controllability.trim``).
     """
     lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-    span = upper - lower
-    return (upper + lower) / span, -2.0 * upper * lower / span
+    with np.errstate(over="ignore", invalid="ignore"):
+        span = upper - lower
+        a, b = (upper + lower) / span, -2.0 * upper * lower / span
+    if np.all(np.isfinite(a)) and np.all(np.isfinite(b)):
+        return a, b
+    half = 0.5 * upper - 0.5 * lower  # limits near the largest float: the same chord, in halves
+    return (0.5 * upper + 0.5 * lower) / half, -(upper / half) * lower
 
 
 @dataclass(frozen=True)

@@ -556,8 +556,34 @@ def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     inertia = np.array([[I.Ixx, 0, -I.Ixz], [0, I.Iyy, 0], [-I.Ixz, 0, I.Izz]], dtype=float)
     fc = spec.flight_condition
     A = np.zeros((9, 9)) if spec.state_matrix is None else np.array(spec.state_matrix, dtype=float)
-    return Vehicle(
+    vehicle = Vehicle(
         name=spec.name, effectors=tuple(effectors), mass=spec.mass_kg, inertia=inertia,
         flight=FlightCondition(fc.u_b0_m_s, fc.air_density_kg_m3, math.radians(fc.theta0_deg), fc.g_m_s2),
         A=A, authority_axes=tuple(spec.authority_axes), u0_full=_nominal_effort(spec),
         description=spec.description, source=source, extras=dict(spec.extras))
+    _check_range(vehicle, source)
+    return vehicle
+
+
+def _check_range(vehicle: Vehicle, source: str | None) -> None:
+    """Refuse numbers that overflow once combined: accelerations ``J⁻¹ B_f`` (eq 82), u0.
+
+    Each value of the file is finite, but a derivative of 1e308 divided by an inertia
+    of 0.09 is not; the rank test and the indices would then see inf and NaN.
+    """
+    with np.errstate(all="ignore"):
+        accel = vehicle.B[:6] @ vehicle.Bf_full
+        effort = vehicle.u0_full
+        span = vehicle.upper * 0.5 - vehicle.lower * 0.5
+        reach = np.abs(vehicle.Bf_full) * span
+    if not np.all(np.isfinite(effort)):
+        raise InputError("the nominal effort overflows the floating-point range (mass, g, speed "
+                         "or wing area too large)", source=source, field="nominal_effort")
+    bad = ~(np.all(np.isfinite(accel), axis=0) & np.all(np.isfinite(reach), axis=0))
+    if bad.any():
+        j = int(np.flatnonzero(bad)[0])
+        raise InputError(
+            f"effector {vehicle.names[j]!r}: its derivatives, divided by the mass and inertia or "
+            "multiplied by its range, overflow the floating-point range; expected derivatives and "
+            "limits whose products stay below 1e308 (write them in SI units)",
+            source=source, field=f"effectors[{j}].derivatives")

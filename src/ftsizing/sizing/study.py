@@ -142,6 +142,7 @@ class SizingStudy:
     screened: list[dict]
     options: dict
     labels: tuple[str, ...] = ()
+    warnings: list = field(default_factory=list)  # plausibility warnings (the CLI fills them)
 
     @property
     def effector_labels(self) -> tuple[str, ...]:
@@ -175,7 +176,7 @@ class SizingStudy:
 
     def to_dict(self) -> dict:
         return to_jsonable({
-            "unmet": self.unmet,
+            "unmet": self.unmet, "warnings": list(self.warnings),
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
             "effectors": list(self.names), "labels": list(self.effector_labels),
             "rho_ref": self.rho_ref, "options": self.options,
@@ -262,9 +263,11 @@ def _reference(study, index: str, degenerate: str) -> float:
     rho = authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index,
                           degenerate=degenerate)
     if not rho > 0:
-        raise InputError(f"the reference's nominal {index.upper()} is {rho:.4g}, not positive: the "
-                         "reference vehicle cannot produce every direction; choose another "
-                         "reference (or its effectors)", source=study.source, field="reference")
+        from ftsizing.controllability.assessment import negative_reference
+
+        raise InputError(negative_reference(rho, index) if rho < 0 else
+                         f"the reference's nominal {index.upper()} is 0: no margin to scale by "
+                         "alpha; choose another reference", source=study.source, field="reference")
     return rho
 
 
