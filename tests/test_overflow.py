@@ -66,7 +66,7 @@ def test_zonotope_volume_exact_by_scaling(hexa, exp2):
     c = 2.0**exp2
     v0 = Zonotope(Bl, lo, hi).volume
     for args in [(Bl * c, lo, hi), (Bl, lo * c, hi * c)]:
-        v = _quiet(lambda: Zonotope(*args).volume)
+        v = _quiet(lambda a=args: Zonotope(*a).volume)
         assert v / c**4 == pytest.approx(v0, rel=1e-12)  # four axes: the volume scales as c^4
 
 
@@ -85,7 +85,7 @@ def test_coverage_scale_invariant(hexa, scale):
     Bl, _, lo, hi, _ = hexa
     ref = fts.coverage(Bl, lo, hi, "pseudoinverse", method="exact")
     for args in [(Bl * scale, lo, hi), (Bl, lo * scale, hi * scale)]:
-        got = _quiet(lambda: fts.coverage(*args, "pseudoinverse", method="exact"))
+        got = _quiet(lambda a=args: fts.coverage(*a, "pseudoinverse", method="exact"))
         assert got == pytest.approx(ref, rel=1e-9)
 
 

@@ -13,8 +13,7 @@ import ftsizing as fts
 from ftsizing.cli import main
 from ftsizing.io.resources import bundled_names
 from ftsizing.model.plausibility import plausibility_warnings
-
-from test_bad_input_corpus import HEX, HYB, ROOT  # noqa: I001
+from test_bad_input_corpus import HEX, HYB, ROOT
 
 TEMPLATES = sorted((ROOT / "models" / "templates").glob("*.yaml"))
 
