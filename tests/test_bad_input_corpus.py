@@ -145,6 +145,7 @@ MODEL_EDITS = [
     ("effort-drag-no-area", _set("nominal_effort", {"method": "cruise_drag", "cd0": 0.03}),
      "v.yaml: nominal_effort"),
     ("effectors-empty", _set("effectors", []), "v.yaml: effectors"),
+    ("effectors-too-few", lambda d: d.update(effectors=d["effectors"][:2]), "v.yaml: effectors"),
     ("effectors-mapping", _set("effectors", {"f1": {}}), "v.yaml: effectors"),
     ("effector-name-missing", _drop("effectors.0.name"), "v.yaml: effectors[0].name"),
     ("effector-name-space", _set("effectors.1.name", "f 2"), "v.yaml: effectors[1].name"),

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
@@ -195,6 +195,7 @@ def test_sizing_bnb_same_optimum_as_enumeration(seed, n_surf, n_rot, alpha, fail
     rng = np.random.default_rng(seed)
     veh = random_vehicle(rng, n_surf, n_rot, random_limits=True)
     rho = fts.xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
+    assume(rho >= 0)  # a reference that cannot hold its u0 is refused (rho_ref >= 0, as assess)
     case = f"e{n_surf}:loss" if failure == "rotor" else f"e0:lock@{veh.upper[0] * 0.8:.3f}"
     kw = {"alpha": alpha, "rho_ref": rho, "k_caps": cap}
     _same_sizing(size_case(veh, case, sign_search="bnb", **kw),

@@ -17,7 +17,8 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from ftsizing.io.errors import InputError
 
-__all__ = ["FieldError", "StrictModel", "bundled_names", "find_resource", "read_yaml", "validate"]
+__all__ = ["FieldError", "StrictModel", "bundled_names", "find_resource", "read_yaml", "validate",
+           "yaml_position"]
 
 
 class FieldError(ValueError):
@@ -131,6 +132,35 @@ def _loc(loc: tuple) -> str:
     return out
 
 
+def yaml_position(path: str | Path | None, field: str | None) -> str | None:
+    """``line L, column C`` of ``field`` (dotted, with ``[i]``) in the YAML file ``path``.
+
+    The deepest part of the path the file holds is reported (a missing field: its
+    mapping). None when the file cannot be read or the field is empty.
+    """
+    if not path or not field or not Path(path).is_file():
+        return None
+    try:
+        node = yaml.compose(Path(path).read_text(encoding="utf-8"))
+    except (yaml.YAMLError, OSError, UnicodeDecodeError):
+        return None
+    parts = re.findall(r"[^.\[\]]+|\[\d+\]", field)
+    for part in parts:
+        child = None
+        if isinstance(node, yaml.MappingNode) and not part.startswith("["):
+            child = next((v for k, v in node.value if getattr(k, "value", None) == part), None)
+        elif isinstance(node, yaml.SequenceNode) and part.startswith("["):
+            i = int(part[1:-1])
+            child = node.value[i] if i < len(node.value) else None
+        if child is None:
+            break
+        node = child
+    if node is None:
+        return None
+    mark = node.start_mark
+    return f"line {mark.line + 1}, column {mark.column + 1}"
+
+
 def validate(model: type[BaseModel], data, source: str | Path | None, prefix: str | None = None):
     """Validate ``data`` against a pydantic ``model``; the first error is an InputError."""
     if not isinstance(data, dict):
@@ -156,4 +186,7 @@ def validate(model: type[BaseModel], data, source: str | Path | None, prefix: st
         n = exc.error_count()
         if n > 1:
             msg += f" (and {n - 1} more error{'s' if n > 2 else ''})"
+        where = yaml_position(source, field)
+        if where:
+            msg += f" ({where})"
         raise InputError(msg, source=None if source is None else str(source), field=field) from None

@@ -38,7 +38,14 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import FieldError, StrictModel, find_resource, read_yaml, validate
+from ftsizing.io.resources import (
+    FieldError,
+    StrictModel,
+    find_resource,
+    read_yaml,
+    validate,
+    yaml_position,
+)
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column
 from ftsizing.model.load import load_vehicle
@@ -314,7 +321,9 @@ def load_scenario(name_or_path: str | Path) -> Study:
                     cases = enumerate_cases(veh, modes=e.modes, orders=e.orders,
                                             effectors=e.effectors, kinds=e.kinds)
             except InputError as exc:
-                raise InputError(exc.reason, source=src, field=f"failures[{i}]") from None
+                where = yaml_position(src, f"failures[{i}]")
+                raise InputError(exc.reason + (f" ({where})" if where else ""), source=src,
+                                 field=f"failures[{i}]") from None
             if not cases:
                 raise InputError(f"the enumeration gives no failure case of {t} (orders larger than "
                                  f"its {veh.m} effectors, or no effector of the kinds asked)",

@@ -509,6 +509,10 @@ class _VehicleSpec(StrictModel):
         by_name = {e.name: e for e in self.effectors}
         for i, e in enumerate(self.effectors):
             _check_partner(e, by_name, f"effectors[{i}].partner")
+        n, m = len(self.authority_axes), len(self.effectors)
+        if m < n - 1:
+            raise FieldError("effectors", f"{m} effectors for the {n} authority axes "
+                             f"{self.authority_axes}: the index needs at least n - 1 = {n - 1}")
         return self
 
 
