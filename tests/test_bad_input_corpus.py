@@ -190,7 +190,7 @@ HYB_EDITS = [
     ("hyb-even-unknown", _set("effectors.0.even", ["X", "Q"]), "v.yaml: effectors[0].even"),
     ("hyb-derivative-1e308", _set("effectors.0.derivatives.L", 1e308),
      "v.yaml: effectors[0].derivatives"),
-    ("hyb-derivative-over-inertia", _set("effectors.4.derivatives.N", 1e307),
+    ("hyb-derivative-over-inertia", _set("effectors.4.derivatives.N", 1.7e308),
      "v.yaml: effectors[4].derivatives"),
     ("hyb-surface-limits-N", lambda d: d["effectors"][0].update(
         limits_N=d["effectors"][0].pop("limits_deg")), "v.yaml: effectors[0]"),
