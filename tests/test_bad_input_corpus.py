@@ -398,8 +398,10 @@ for _cmd, _where in [("run", "s.yaml: mdao"), ("doe", "s.yaml: mdao"), ("evaluat
     _add(f"command-{_cmd}-undeclared", GOOD, [_cmd, "s.yaml"], _where, also=["supports: assess, size"])
 _add("command-size-undeclared", {"v.yaml": HEX, "s.yaml": _scenario()}, ["size", "s.yaml"],
      "s.yaml: sizing", also=["supports: assess"])
-_add("command-size-bundled-undeclared", {}, ["size", "paper_lock_in_place"], "sizing")
-_add("command-assess-scheduled", {}, ["assess", "paper_lpc_envelope"], "vehicles")
+_add("command-size-bundled-undeclared", {}, ["size", "paper_lock_in_place"],
+     "paper_lock_in_place.yaml: sizing")
+_add("command-assess-scheduled", {}, ["assess", "paper_lpc_envelope"],
+     "paper_lpc_envelope.yaml: vehicles")
 
 OPTIONS = [
     ("case-5", ["size", "s.yaml", "--case", "5"], "--case"),
@@ -407,7 +409,7 @@ OPTIONS = [
     ("case-negative", ["size", "s.yaml", "--case", "-1"], "--case"),
     ("case-twice", ["size", "s.yaml", "--case", "1", "--case", "1"], "--case"),
     ("index", ["size", "s.yaml", "--index", "acia"], "--index"),
-    ("assess-index", ["assess", "s.yaml", "--index", "acai"], "index"),
+    ("assess-index", ["assess", "s.yaml", "--index", "acai"], "--index: "),
     ("json-proc", ["assess", "s.yaml", "--json", "/proc/x.json"], "x.json: --json"),
     ("csv-proc", ["assess", "s.yaml", "--csv", "/proc/x.csv"], "x.csv: --csv"),
     ("json-under-file", ["assess", "s.yaml", "--json", "v.yaml/x.json"], "x.json: --json"),

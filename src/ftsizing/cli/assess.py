@@ -33,6 +33,10 @@ def _assess(args) -> int:
     from ftsizing.model.scenario import load_scenario
 
     check_new_files(args.json, args.csv, force=args.force)
+    if args.index is not None and args.index not in ("xacai", "exact"):
+        from ftsizing.io.errors import InputError
+
+        raise InputError(f"expected xacai or exact, got {args.index!r}", field="--index")
     study = load_scenario(args.scenario)
     study.require("assess")
     from ftsizing.cli.finish import warn_implausible
