@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from ftsizing.cli import main
@@ -79,3 +81,14 @@ def test_declared_command_runs(scenario, command, tmp_path, monkeypatch, capsys)
         assert "NOT MET" in captured.out or "NO CASE SIZED" in captured.out
     if command in WRITES_A_DIRECTORY:
         assert (tmp_path / "r").is_dir() and not (tmp_path / "r" / "INCOMPLETE").exists()
+
+
+TEMPLATE = Path(__file__).resolve().parents[1] / "models" / "templates" / "scenario_template.yaml"
+
+
+def test_template_scenario_checks_and_assesses(capsys):
+    assert main(["check", str(TEMPLATE)]) == 0
+    assert "commands it supports: assess, size" in capsys.readouterr().out
+    assert main(["assess", str(TEMPLATE)]) == 0
+    out = capsys.readouterr().out
+    assert "my_quad" in out and "m2:lock@+3" in out
