@@ -142,9 +142,10 @@ def check_doe(scenario) -> None:
     spec = doe_spec(su.study)
     _check_units(spec, su.study.source)
     prob = build_problem(su)
-    prob.setup()
+    prob.setup(distributed_vector_class=_vector_class())  # as run_doe, also under mpirun
     _check_names(prob, spec, su.study.source)
     _check_compatible(prob, spec, su.study.source)
+    prob.cleanup()
 
 
 def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> DoeResult:
