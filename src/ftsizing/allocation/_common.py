@@ -148,9 +148,13 @@ def option_vector(value, m: int, name: str, *, positive: bool = False, default=N
     arr = np.array(value, dtype=float)
     if arr.ndim == 0:
         arr = np.full(m, float(arr))
-    if arr.shape != (m,) or not np.all(np.isfinite(arr)):
-        raise InputError(f"expected a scalar or {m} finite values, got {np.shape(value)}",
+    if arr.shape != (m,):
+        raise InputError(f"expected a scalar or {m} values, got shape {np.shape(value)}",
                          field=name)
+    if not np.all(np.isfinite(arr)):
+        bad = np.flatnonzero(~np.isfinite(arr))
+        raise InputError(f"expected {m} finite values, got {arr[bad[0]]} at position {bad[0]} "
+                         f"({bad.size} non-finite)", field=name)
     if positive and np.any(arr <= 0):
         raise InputError(f"expected positive values, got {arr}", field=name)
     return arr
