@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 import ftsizing as fts
-from ftsizing.io.resources import yaml_position
+from ftsizing.io.resources import find_resource, yaml_position
 
 
 @pytest.mark.parametrize("rho_ref", [-5.0, -1e-9, math.nan, math.inf])
@@ -38,8 +38,7 @@ def test_yaml_position_walks_mappings_and_lists(tmp_path):
 
 
 def test_model_errors_give_line_and_column(tmp_path):
-    data = yaml.safe_load(fts.load_vehicle.__globals__["find_resource"]("hexacopter_pnpnpn", "models")
-                          .read_text(encoding="utf-8"))
+    data = yaml.safe_load(find_resource("hexacopter_pnpnpn", "models").read_text(encoding="utf-8"))
     data["effectors"][2]["partner"] = "f3"
     p = tmp_path / "v.yaml"
     p.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
