@@ -42,7 +42,7 @@ def evaluate_command(args) -> int:
                          field="--workers")
     cfg = load_evaluation(args.scenario)
     check_out(args.out, args.force)  # refuse before the run, not after it
-    check_new_files(args.json, args.csv, force=args.force)
+    check_new_files(args.json, args.csv, force=args.force, out=args.out)
     started, t0 = time.time(), time.perf_counter()
     table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
     elapsed = time.perf_counter() - t0

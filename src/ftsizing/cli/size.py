@@ -104,7 +104,7 @@ def _size(args) -> int:
     from ftsizing.sizing.study import size
 
     check_out(args.out, args.force)  # fail before the run, not after it
-    check_new_files(args.json, args.csv, force=args.force)
+    check_new_files(args.json, args.csv, force=args.force, out=args.out)
     study = load_scenario(args.scenario)
     study.require("size")
     cases, index = cli_cases(args.case, study), cli_index(args.index)

@@ -129,11 +129,18 @@ def check_out(out: str | None, force: bool = False) -> None:
 
 
 def check_new_files(*paths: str | None, force: bool = False,
-                    fields: tuple[str, ...] = ("--json", "--csv")) -> None:
+                    fields: tuple[str, ...] = ("--json", "--csv"), out: str | None = None) -> None:
     """Refuse output files that exist already (unless ``force``), cannot be written, or repeat.
 
-    ``paths`` are the values of the options ``fields`` (None entries are skipped).
+    ``paths`` are the values of the options ``fields`` (None entries are skipped);
+    ``out``: the ``--out`` run directory, inside which they may not be (the run's own
+    files would collide with them).
     """
+    inside = Path(out).absolute().resolve() if out else None
+    for target, name in zip(paths, fields):
+        if target and inside is not None and inside in Path(target).absolute().resolve().parents:
+            raise InputError(f"is inside the run directory --out {out}, which the command fills; "
+                             "choose a path outside it", source=str(target), field=name)
     seen: dict[Path, str] = {}
     for target, name in zip(paths, [*fields, *[f"output {i}" for i in range(len(paths))]]):
         if not target:
