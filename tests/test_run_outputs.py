@@ -181,3 +181,21 @@ def test_help_documents_the_exit_status(capsys):
 
 def test_hybrid_fixture_is_the_bundled_model():
     assert HYB["name"] == "hybrid_fw_vtol"
+
+
+def test_run_unmet_is_loud(tmp_path, capsys):
+    """The issue's case: sizing.k_cap 1 and mdao.alpha 1.5; no case sized, exit 3, every file written."""
+    data = yaml.safe_load((ROOT / "scenarios" / "paper_case_study.yaml").read_text(encoding="utf-8"))
+    data["sizing"]["k_cap"] = 1.0
+    data["mdao"]["alpha"] = 1.5
+    data["mdao"].pop("case", None)
+    data["outputs"] = {"assessment": None}
+    scenario = _write(tmp_path, "loud.yaml", data)
+    out = tmp_path / "r"
+    assert main(["run", scenario, "--out", str(out), "--no-figures"]) == 3
+    text = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["sizing"]["unmet"]["count"] > 0
+    assert summary["mdao"]["cases_sized"] == 0 and summary["mdao"]["cases_total"] > 0
+    assert "NO CASE SIZED" in text and "REQUIREMENT NOT MET" in text
+    assert not (out / INCOMPLETE).exists()
