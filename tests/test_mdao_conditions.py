@@ -24,8 +24,8 @@ from ftsizing.mdao import (
     setup_from_study,
 )
 from ftsizing.model.layout import rotor_position
-from ftsizing.sizing.problem import size_case
 from ftsizing.sizing.conditions import size
+from ftsizing.sizing.problem import size_case
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -107,7 +107,7 @@ def test_pnpnpn_tolerates_no_single_rotor_loss_and_says_so(tmp_path):
     assert {u["failure"] for u in r.unmet_pairs()} == {f"f{i}:loss" for i in range(1, 7)}
     assert r.summary()["fault_tolerance"] == "unmet"
     assert all(p is None for p in r.driver_pairs.values())
-    assert main(["run", "m600_pnpnpn", "--no-figures", "--out", str(tmp_path / "run")]) == 4
+    assert main(["run", "m600_pnpnpn", "--no-figures", "--out", str(tmp_path / "run")]) == 3
 
 
 def _kmax_alone(study) -> dict:

@@ -21,6 +21,11 @@ empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
 ``mdao.json``, ``mdao-cases.csv``, ``mdao-history.csv``
 ``n2.html``                     the N2 diagram of the loop (``om.n2``)
 ``figures/``                    K_max (Fig. 4 kind), convergence, single pass vs converged (PNG, SVG)
+
+A requirement not met is loud: the summary and ``summary.json`` count and name
+the sizing scenarios left out of K_max (``sizing.unmet: {count, cases}``) and the
+loop's cases it could not size (``mdao.cases_sized``, ``mdao.cases_not_met``);
+the command then exits with status 3 once every file is written (``--allow-unmet``: 0).
 """
 
 from __future__ import annotations
@@ -29,14 +34,11 @@ import json
 import time
 from pathlib import Path
 
-from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
+from ftsizing.io.rundir import add_out_arguments, fresh_run_directory, safe_name
 
 __all__ = ["add_parser", "run_study"]
 
 DEFAULT_SCENARIO = "paper_case_study"
-#: Exit status of ``ftsizing run`` when the loop could size no (condition, failure) pair:
-#: the run directory is complete, but the design is not fault tolerant at any mass.
-UNMET_STATUS = 4
 
 
 def add_parser(sub) -> None:
@@ -49,6 +51,9 @@ def add_parser(sub) -> None:
                    help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
+    from ftsizing.cli.size import add_allow_unmet
+
+    add_allow_unmet(p)
     p.set_defaults(func=_run)
 
 
@@ -80,7 +85,10 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
 
     study = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     study.require("run")
-    times, summary = {}, {"scenario": study.name, "source": study.source}
+    from ftsizing.model.plausibility import plausibility_warnings
+
+    warnings = [w for v in study.vehicles.values() for w in plausibility_warnings(v)]
+    times, summary = {}, {"scenario": study.name, "source": study.source, "warnings": warnings}
     bar = _Steps(progress, 4 if figures else 3)
     bar.start("assessment")
     t0 = time.perf_counter()
@@ -88,8 +96,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     for name in _assessment_scenarios(study):
         sub = study if name == study.source else load_scenario(name)
         table = run_assessment(sub)
-        table.to_json(out / f"assessment-{sub.name}.json", force=force)
-        table.to_csv(out / f"assessment-{sub.name}.csv", force=force)
+        table.to_json(out / f"assessment-{safe_name(sub.name)}.json", force=force)
+        table.to_csv(out / f"assessment-{safe_name(sub.name)}.csv", force=force)
         assessed.append({"scenario": sub.name, "rho_ref": table.meta["rho_ref"],
                          "verdicts": verdict_table(table)})
     times["assessment"] = time.perf_counter() - t0
@@ -98,11 +106,12 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     bar.start("sizing")
     t0 = time.perf_counter()
     sizing = size(study)
+    sizing.warnings = warnings
     sizing.to_json(out / "sizing.json", force=force)
     sizing.kmax_table().to_csv(out / "sizing-kmax.csv", force=force)
     sizing.to_csv(out / "sizing-scenarios.csv", force=force)
     times["sizing"] = time.perf_counter() - t0
-    summary["sizing"] = _sizing_summary(sizing.to_dict())
+    summary["sizing"] = {**_sizing_summary(sizing.to_dict()), "unmet": sizing.unmet}
 
     bar.start("MDAO loop")
     t0 = time.perf_counter()
@@ -111,7 +120,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     result.cases.to_csv(out / "mdao-cases.csv", force=force)
     _history_table(result).to_csv(out / "mdao-history.csv", force=force)
     times["mdao"] = time.perf_counter() - t0
-    summary["mdao"] = result.summary()
+    summary["mdao"] = {**result.summary(), **_mdao_sized(result.cases)}
 
     if figures:
         bar.start("figures")
@@ -125,6 +134,32 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     write_new(out / "summary.json", json.dumps(to_jsonable(summary), indent=2, ensure_ascii=False)
               + "\n", force=force)
     return summary
+
+
+#: Statuses of the loop's sizing allocation that count as sized (mdao/sizing_allocation.py).
+_SIZED = ("optimal", "unbalanced")
+
+
+def _mdao_sized(cases) -> dict:
+    """How many of the loop's failure cases were sized, and the controllable ones that were not.
+
+    ``cases_not_met``: the potentially controllable cases whose sizing failed
+    (infeasible within the caps, solver failure); K_max is taken over the others.
+    """
+    sized = [r for r in cases if r["status"] in _SIZED]
+    not_met = [r["failure"] for r in cases
+               if r["status"] not in _SIZED and r.get("potentially_controllable")]
+    return {"cases_total": len(cases), "cases_sized": len(sized), "cases_not_met": not_met}
+
+
+def run_status(summary: dict, allow_unmet: bool) -> int:
+    """The exit status of ``run``: 3 when a sizing requirement or the loop's sizing was not met."""
+    from ftsizing.cli.size import EXIT_UNMET
+
+    m = summary["mdao"]
+    loud = summary["sizing"]["unmet"]["count"] or m["cases_not_met"] or (
+        m["cases_total"] and not m["cases_sized"])
+    return EXIT_UNMET if loud and not allow_unmet else 0
 
 
 class _Steps:
@@ -212,7 +247,15 @@ def _print_summary(summary: dict, out: Path) -> None:
     print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
     ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
     print(f"  K_max: {ks}")
-    for line in _loop_outcome(m):
+    print(f"  failure cases sized by the loop: {m['cases_sized']} of {m['cases_total']}")
+    if m["cases_total"] and not m["cases_sized"]:
+        print("  NO CASE SIZED by the loop: its K_max and MTOW do not meet any requirement")
+    if m["cases_not_met"]:
+        print(f"  REQUIREMENT NOT MET in the loop for {len(m['cases_not_met'])} case(s): "
+              + "; ".join(m["cases_not_met"][:5]) + ("; ..." if len(m["cases_not_met"]) > 5 else ""))
+    from ftsizing.cli.size import unmet_lines
+
+    for line in [*_loop_outcome(m), *unmet_lines(s["unmet"])]:
         print(line)
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
@@ -238,14 +281,9 @@ def _loop_outcome(m: dict) -> list[str]:
             pairs.setdefault(f"{pair['failure']} @ {pair['condition']}", []).append(name)
     if pairs:
         lines.append("  K_max driven by: " + "; ".join(f"{k} ({', '.join(v)})" for k, v in pairs.items()))
-    total = m["met_cases"] + m["unmet_cases"]
     if m["fault_tolerance"] == "unmet":
-        lines.append(f"  UNMET: none of the {total} (condition, failure) pairs can be sized to the "
-                     "requirement within k_cap: the design is NOT fault tolerant (K_max = 1 is the "
-                     "initial sizing, not a result); exit status 4")
-    elif m["fault_tolerance"] == "partial":
-        lines.append(f"  not sized: {m['unmet_cases']} of {total} (condition, failure) pairs cannot "
-                     "meet the requirement within k_cap and do not drive K_max (mdao-cases.csv)")
+        lines.append("  NOT FAULT TOLERANT: K_max = 1 is the initial sizing, not a result "
+                     "(mdao-cases.csv gives each pair's status)")
     return lines
 
 
@@ -258,8 +296,10 @@ def _run(args) -> int:
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("run")
+    from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
+
+    warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
-    from ftsizing.cli.finish import finish_line, finish_run_directory
 
     started, t0 = time.time(), time.perf_counter()
     summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=True)
@@ -267,4 +307,4 @@ def _run(args) -> int:
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)
     print(finish_line(out, report))
-    return UNMET_STATUS if summary["mdao"]["fault_tolerance"] == "unmet" else 0
+    return run_status(summary, args.allow_unmet)

@@ -28,7 +28,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel
+from ftsizing.io.resources import FieldError, StrictModel
 
 __all__ = [
     "AXES",
@@ -384,6 +384,12 @@ class _EffectorSpec(StrictModel):
             raise ValueError(f"{given[0]} must be finite, got [{lo}, {hi}]")
         if not lo < hi:
             raise ValueError(f"{given[0]}: expected lower < upper, got [{lo}, {hi}]")
+        wrong = {"surface": ("limits_N", "limits_rpm"), "rotor": ("limits_deg",)}[self.kind]
+        if given[0] in wrong:
+            expected = "limits_deg (a deflection)" if self.kind == "surface" else \
+                "limits_N, limits_rpm or limits (a thrust setting)"
+            raise FieldError(given[0], f"a {self.kind}'s limits are not given in "
+                                       f"{given[0].removeprefix('limits_')}; expected {expected}")
         return self
 
     @field_validator("derivatives")
@@ -449,7 +455,7 @@ class _NominalEffort(StrictModel):
             raise ValueError("method cruise_drag needs wing_area_m2 and cd0")
         for ax, val in self.efforts.items():
             if ax not in AXES:
-                raise ValueError(f"unknown axis {ax!r} in efforts")
+                raise FieldError("efforts", f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
             _finite(val)
         return self
 
@@ -487,8 +493,8 @@ class _VehicleSpec(StrictModel):
     @field_validator("authority_axes")
     @classmethod
     def _auth(cls, v):
-        if not v:
-            raise ValueError("expected at least one axis")
+        if len(v) < 2:
+            raise ValueError(f"expected at least two axes (the authority index needs n >= 2), got {v}")
         for ax in v:
             if ax not in AXES:
                 raise ValueError(f"unknown axis {ax!r}; expected one of {', '.join(AXES)}")
@@ -499,25 +505,36 @@ class _VehicleSpec(StrictModel):
     @model_validator(mode="after")
     def _names(self):
         names = [e.name for e in self.effectors]
-        dup = sorted({n for n in names if names.count(n) > 1})
-        if dup:
-            raise ValueError(f"duplicate effector names {dup}")
+        for j, n in enumerate(names):
+            if n in names[:j]:
+                raise FieldError(f"effectors[{j}].name", f"duplicate effector names {[n]} "
+                                 f"(effectors[{names.index(n)}] has that name too)")
         by_name = {e.name: e for e in self.effectors}
-        for e in self.effectors:
-            if e.partner is None:
-                continue
-            other = by_name.get(e.partner)
-            if other is None:
-                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} is not an effector")
-            if other is e:
-                raise ValueError(f"effector {e.name!r} is its own partner")
-            if other.kind != e.kind:
-                raise ValueError(f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
-                                 f"{other.kind}; partners are of one kind")
-            if other.partner not in (None, e.name):
-                raise ValueError(f"effector {e.name!r}: partner {e.partner!r} has partner "
-                                 f"{other.partner!r}; partners name each other")
+        for i, e in enumerate(self.effectors):
+            _check_partner(e, by_name, f"effectors[{i}].partner")
+        n, m = len(self.authority_axes), len(self.effectors)
+        if m < n - 1:
+            raise FieldError("effectors", f"{m} effectors for the {n} authority axes "
+                             f"{self.authority_axes}: the index needs at least n - 1 = {n - 1}")
         return self
+
+
+def _check_partner(e, by_name: dict, field: str) -> None:
+    """Partners are two distinct effectors of one kind that name each other."""
+    if e.partner is None:
+        return
+    other = by_name.get(e.partner)
+    if other is None:
+        raise FieldError(field, f"effector {e.name!r}: partner {e.partner!r} is not an effector")
+    if other is e:
+        raise FieldError(field, f"effector {e.name!r} is its own partner")
+    if other.kind != e.kind:
+        raise FieldError(field, f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
+                                f"{other.kind}; partners are of one kind")
+    if other.partner != e.name:
+        raise FieldError(field, f"effector {e.name!r}: partner {e.partner!r} has partner "
+                                f"{other.partner!r}; partners name each other (give {e.partner} "
+                                f"partner: {e.name})")
 
 
 def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
@@ -546,8 +563,34 @@ def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     inertia = np.array([[I.Ixx, 0, -I.Ixz], [0, I.Iyy, 0], [-I.Ixz, 0, I.Izz]], dtype=float)
     fc = spec.flight_condition
     A = np.zeros((9, 9)) if spec.state_matrix is None else np.array(spec.state_matrix, dtype=float)
-    return Vehicle(
+    vehicle = Vehicle(
         name=spec.name, effectors=tuple(effectors), mass=spec.mass_kg, inertia=inertia,
         flight=FlightCondition(fc.u_b0_m_s, fc.air_density_kg_m3, math.radians(fc.theta0_deg), fc.g_m_s2),
         A=A, authority_axes=tuple(spec.authority_axes), u0_full=_nominal_effort(spec),
         description=spec.description, source=source, extras=dict(spec.extras))
+    _check_range(vehicle, source)
+    return vehicle
+
+
+def _check_range(vehicle: Vehicle, source: str | None) -> None:
+    """Refuse numbers that overflow once combined: accelerations ``J⁻¹ B_f`` (eq 82), u0.
+
+    Each value of the file is finite, but a derivative of 1e308 divided by an inertia
+    of 0.09 is not; the rank test and the indices would then see inf and NaN.
+    """
+    with np.errstate(all="ignore"):
+        accel = vehicle.B[:6] @ vehicle.Bf_full
+        effort = vehicle.u0_full
+        span = vehicle.upper * 0.5 - vehicle.lower * 0.5
+        reach = np.abs(vehicle.Bf_full) * span
+    if not np.all(np.isfinite(effort)):
+        raise InputError("the nominal effort overflows the floating-point range (mass, g, speed "
+                         "or wing area too large)", source=source, field="nominal_effort")
+    bad = ~(np.all(np.isfinite(accel), axis=0) & np.all(np.isfinite(reach), axis=0))
+    if bad.any():
+        j = int(np.flatnonzero(bad)[0])
+        raise InputError(
+            f"effector {vehicle.names[j]!r}: its derivatives, divided by the mass and inertia or "
+            "multiplied by its range, overflow the floating-point range; expected derivatives and "
+            "limits whose products stay below 1e308 (write them in SI units)",
+            source=source, field=f"effectors[{j}].derivatives")

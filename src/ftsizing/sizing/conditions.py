@@ -96,6 +96,19 @@ class ConditionSizingStudy:
     vehicle: str
     conditions: tuple
     per_condition: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)  # plausibility warnings (the CLI fills them)
+
+    @property
+    def unmet(self) -> dict:
+        """The (condition, scenario) pairs whose requirement could not be met.
+
+        As :attr:`SizingStudy.unmet <ftsizing.sizing.study.SizingStudy.unmet>`, one entry
+        per (condition, index, case) with a ``condition`` key, failures written
+        ``failure @ condition``.
+        """
+        cases = [{**u, "condition": c, "failures": [f"{f} @ {c}" for f in u["failures"]]}
+                 for c, st in self.per_condition.items() for u in st.unmet["cases"]]
+        return {"count": sum(u["count"] for u in cases), "cases": cases}
 
     @property
     def _first(self) -> SizingStudy:
@@ -174,6 +187,7 @@ class ConditionSizingStudy:
                           "not_met": [f"{r.failure} @ {c}" for c, case in per for r in case.not_met]})
         first = self._first
         return to_jsonable({
+            "unmet": self.unmet, "warnings": list(self.warnings),
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
             "effectors": list(self.names), "labels": list(self.effector_labels),
             "rho_ref": None, "options": first.options,
