@@ -246,7 +246,7 @@ def _print_summary(summary: dict, out: Path) -> None:
           f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}")
     print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
     ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
-    print(f"  K_max: {ks}")
+    print(f"  K_max: {ks}" if m["cases_sized"] else "  K_max: none (no case sized)")
     print(f"  failure cases sized by the loop: {m['cases_sized']} of {m['cases_total']}")
     if m["cases_total"] and not m["cases_sized"]:
         print("  NO CASE SIZED by the loop: its K_max and MTOW do not meet any requirement")
