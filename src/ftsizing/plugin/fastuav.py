@@ -1,0 +1,354 @@
+r"""FAST-UAV adapter, multirotor: single-rotor-loss tolerance in hover under FAST-UAV's names.
+
+Added to a FAST-UAV multirotor configuration (``fastuav.*`` systems) as one block, with
+no ``connections:`` and no renaming: its inputs are FAST-UAV's own variables, with
+FAST-UAV's units, checked against ``fastuav==0.2.0b0``'s model files:
+
+=================================================== ====== ==========================================
+input                                               units  FAST-UAV system that writes it
+=================================================== ====== ==========================================
+``data:geometry:arms:length``                       m      geometry (D/2 / sin(π/N_arms))
+``data:geometry:arms:number``                       –      geometry (N_pro / (1 + is_coaxial))
+``data:propulsion:multirotor:propeller:number``     –      problem input
+``data:propulsion:multirotor:propeller:thrust:takeoff`` N  scenarios (T/W · MTOW guess · g / N_pro)
+``data:propulsion:multirotor:propeller:torque:takeoff`` N·m propulsion (propeller torque at takeoff)
+``data:weight:mtow``                                kg     mtow
+``mission:sizing:main_route:takeoff:altitude``      m      problem input (default 0)
+``mission:sizing:dISA``                             K      problem input (default 0)
+=================================================== ====== ==========================================
+
+What FAST-UAV does not have, ftsizing supplies (documented defaults, ``FT`` names):
+
+* ``{FT}:propeller:spin`` (one ±1 per rotor): the spin directions, from the option
+  ``spin_pattern`` (default ``"PNPNPN"``, alternating, as the DJI M600 flies);
+* ``{FT}:requirement:alpha`` (default 0.25, the sizing paper's weakest requirement of
+  Table 5): the fraction of the nominal authority a failed vehicle must keep.
+
+The vehicle (hover, axes Z L M N, z down) has one column per rotor from eqs 34-36 of the
+sizing paper with a thrust along −Z: rotor i on arm a = i // (rotors per arm) at azimuth
+2π a / N_arms and radius ``arms:length`` gives
+
+.. math::
+
+    \partial(Z, L, M, N)/\partial f_i = (-1,\ -y_i,\ x_i,\ \omega_i\,Q_{to}/T_{to}),
+    \qquad 0 \le f_i \le T_{to},
+
+(coaxial rotors share their arm's position), and the effort to hold is the weight,
+u0 = (−MTOW g, 0, 0, 0). The reactive torque ratio Q/T of eq 36 is FAST-UAV's takeoff
+torque over its takeoff thrust (``C_Q D / C_T``). The air density (ISA troposphere at the
+takeoff altitude, ΔISA) is reported; the hover index does not need it, since FAST-UAV's
+takeoff thrust is already computed at that density (eq 34: f_max ∝ ρ).
+
+Outputs, all numeric with units (FAST-OAD's XML round-trips them): per single-rotor loss
+j, the index ρ_j (exact index of :func:`ftsizing.exact_index`, which equals ACAI for
+rotors; option ``index='xacai'`` for the paper's), the margin ρ_j − α ρ_ref (ρ_ref: the
+healthy vehicle's index), the counts of cases tolerated and sizable, and the uniform thrust
+scale k*, thrust per rotor and T/W that make every sizable case pass (ρ_ref recomputed at
+the scaled design, so that a design built at that thrust meets the margins exactly). A
+case is sizable when some scale up to ``k_cap`` makes it pass.
+
+Partials: finite differences, declared for the continuous inputs (the rotor counts and
+spins are not differentiated). TODO(optim branch): analytic partials of the margins by
+the active facet's gradient (``exact_index_gradient``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+from scipy.constants import g as G
+from scipy.optimize import brentq
+
+from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.exact_index import exact_index
+from ftsizing.io.errors import InputError
+
+__all__ = [
+    "FT",
+    "IsaAirDensity",
+    "MultirotorFaultTolerance",
+    "MultirotorHoverRotorLoss",
+    "isa_air_density",
+    "multirotor_hover_effectiveness",
+    "rotor_loss_margins",
+    "spins_from_pattern",
+]
+
+#: Prefix of the variables ftsizing adds to a FAST-UAV multirotor design.
+FT = "data:fault_tolerance:multirotor:hover"
+
+ARMS_LENGTH = "data:geometry:arms:length"
+ARMS_NUMBER = "data:geometry:arms:number"
+PROP_NUMBER = "data:propulsion:multirotor:propeller:number"
+THRUST_TO = "data:propulsion:multirotor:propeller:thrust:takeoff"
+TORQUE_TO = "data:propulsion:multirotor:propeller:torque:takeoff"
+MTOW = "data:weight:mtow"
+ALTITUDE_TO = "mission:sizing:main_route:takeoff:altitude"
+DISA = "mission:sizing:dISA"
+
+AIR_DENSITY = f"{FT}:air_density"
+SPIN = f"{FT}:propeller:spin"
+ALPHA = f"{FT}:requirement:alpha"
+
+# ISA troposphere (ICAO Doc 7488): sea-level values, lapse rate, R of dry air
+_T0, _P0, _LAPSE, _R = 288.15, 101325.0, 0.0065, 287.05287
+_EXPONENT = G / (_R * _LAPSE)  # 5.2559
+
+
+def isa_air_density(altitude, d_isa=0.0):
+    r"""Air density of the ISA troposphere with a temperature offset.
+
+    .. math::
+
+        T = T_0 - L h + \Delta T_{ISA},\quad p = p_0 (1 - L h / T_0)^{g/(R L)},\quad \rho = p / (R T)
+
+    (ICAO standard atmosphere, h ≤ 11 km; the offset changes the temperature, not the
+    pressure, as FAST-OAD's ``Atmosphere`` does).
+
+    Parameters
+    ----------
+    altitude : float or ndarray
+        Geopotential altitude h, m.
+    d_isa : float or ndarray
+        ΔT_ISA, K.
+
+    Returns
+    -------
+    float or ndarray
+        ρ, kg/m³ (1.225 at sea level, standard day).
+    """
+    h = np.asarray(altitude, dtype=float)
+    pressure = _P0 * (1.0 - _LAPSE * h / _T0) ** _EXPONENT
+    return pressure / (_R * (_T0 - _LAPSE * h + np.asarray(d_isa, dtype=float)))
+
+
+def spins_from_pattern(pattern: str) -> np.ndarray:
+    """``'PNPNPN'`` → (+1, −1, +1, −1, +1, −1): P (+1) and N (−1) per rotor, as Du et al. write it."""
+    letters = pattern.strip().upper()
+    if not letters or set(letters) - {"P", "N"}:
+        raise InputError(f"expected one letter P or N per rotor, got {pattern!r}", field="spin_pattern")
+    return np.array([1.0 if c == "P" else -1.0 for c in letters])
+
+
+def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, spins, mass):
+    r"""Hover effectiveness of a flat multirotor on Z L M N (sizing paper eqs 34-36).
+
+    TODO(design branch): replaced at merge by the multirotor family of the configuration
+    estimation module (``load_vehicle`` of a ``configuration: multirotor`` file,
+    ``.design.at(0, air_density=, inputs=)``); kept tiny on purpose.
+
+    Parameters
+    ----------
+    arm_length : float
+        Rotor distance to the centre, m.
+    n_arms : int
+        Arms, equally spaced from azimuth 0 (the nose); the rotors share them equally.
+    thrust : float
+        Max thrust per rotor, N.
+    torque_ratio : float
+        Reactive torque over thrust, m (eq 36 over eq 34).
+    spins : array_like (n,)
+        +1 / −1 per rotor.
+    mass : float
+        kg; u0 is the weight on −Z.
+
+    Returns
+    -------
+    Bl : ndarray (4, n)
+    lower, upper : ndarray (n,)
+    u0 : ndarray (4,)
+    """
+    spins = np.asarray(spins, dtype=float)
+    n = spins.size
+    per_arm = n // n_arms
+    azimuth = 2.0 * np.pi * (np.arange(n) // per_arm) / n_arms
+    x, y = arm_length * np.cos(azimuth), arm_length * np.sin(azimuth)
+    Bl = np.vstack([-np.ones(n), -y, x, torque_ratio * spins])
+    return Bl, np.zeros(n), np.full(n, float(thrust)), np.array([-mass * G, 0.0, 0.0, 0.0])
+
+
+def _index(Bl, upper, u0, kind):
+    lower = np.zeros_like(upper)
+    if kind == "xacai":
+        return xacai(Bl, np.zeros_like(Bl), lower, upper, u0).value
+    return exact_index(Bl, None, lower, upper, u0, rtol=0.0).value
+
+
+def _margins(Bl, upper, u0, alpha, kind):
+    """(ρ_ref, ρ_j per single loss, ρ_j − α ρ_ref)."""
+    ref = _index(Bl, upper, u0, kind)
+    keep = ~np.eye(Bl.shape[1], dtype=bool)
+    rho = np.array([_index(Bl[:, k], upper[k], u0, kind) for k in keep])
+    return ref, rho, rho - alpha * ref
+
+
+def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=16):
+    """Margins of every single-rotor loss and the thrust scale that makes the sizable ones pass.
+
+    Parameters
+    ----------
+    Bl : ndarray (4, n)
+        Hover effectiveness (Z L M N).
+    upper : ndarray (n,)
+        Max thrust per rotor, N (lower limits 0).
+    u0 : ndarray (4,)
+        The weight to hold.
+    alpha : float
+        Required fraction of ρ_ref (sizing paper eq 51).
+    k_cap : float
+        Largest uniform thrust scale searched.
+    index : {'exact', 'xacai'}
+    grid : int
+        Geometric grid of scales, from T/W = 1 to ``k_cap``, bracketing the first pass
+        before Brent's method refines it (the margins need not be monotone in k).
+
+    Returns
+    -------
+    dict
+        ``reference``, ``index`` (n,), ``margin`` (n,), ``sizable`` (n, bool),
+        ``k_required`` (NaN when no case is sizable), ``driver`` (rotor index, −1 if none).
+    """
+    ref, rho, margin = _margins(Bl, upper, u0, alpha, index)
+    _, _, at_cap = _margins(Bl, k_cap * upper, u0, alpha, index)
+    sizable = at_cap >= 0.0
+    out = {"reference": ref, "index": rho, "margin": margin, "sizable": sizable,
+           "k_required": float("nan"), "driver": -1}
+    if not sizable.any():
+        return out
+
+    def worst(k):
+        return float(_margins(Bl, k * upper, u0, alpha, index)[2][sizable].min())
+
+    k_hover = -u0[0] / upper.sum()  # T/W = 1
+    scales = np.geomspace(min(k_hover, k_cap), k_cap, grid)
+    values = [worst(k) for k in scales]
+    first = next(i for i, v in enumerate(values) if v >= 0.0)
+    k = scales[0] if first == 0 else brentq(worst, scales[first - 1], scales[first], xtol=1e-12,
+                                            rtol=1e-12)
+    at_k = _margins(Bl, k * upper, u0, alpha, index)[2]
+    out["k_required"] = float(k)
+    out["driver"] = int(np.flatnonzero(sizable)[np.argmin(at_k[sizable])])
+    return out
+
+
+class IsaAirDensity(om.ExplicitComponent):
+    """Takeoff altitude and ΔISA (FAST-UAV's mission inputs) → air density (ISA troposphere)."""
+
+    def setup(self):
+        self.add_input(ALTITUDE_TO, val=0.0, units="m", desc="takeoff altitude of the sizing mission")
+        self.add_input(DISA, val=0.0, units="K", desc="temperature offset from ISA")
+        self.add_output(AIR_DENSITY, val=1.225, units="kg/m**3", desc="air density in hover (ISA)")
+        self.declare_partials(AIR_DENSITY, [ALTITUDE_TO, DISA])
+
+    def compute(self, inputs, outputs):
+        outputs[AIR_DENSITY] = isa_air_density(inputs[ALTITUDE_TO], inputs[DISA])
+
+    def compute_partials(self, inputs, partials):
+        h, dt = inputs[ALTITUDE_TO], inputs[DISA]
+        rho = isa_air_density(h, dt)
+        temperature = _T0 - _LAPSE * h + dt
+        dp_dh = -_EXPONENT * _LAPSE / (_T0 - _LAPSE * h)  # d ln p / dh
+        partials[AIR_DENSITY, ALTITUDE_TO] = rho * (dp_dh + _LAPSE / temperature)
+        partials[AIR_DENSITY, DISA] = -rho / temperature
+
+
+class MultirotorHoverRotorLoss(om.ExplicitComponent):
+    """Every single-rotor loss in hover: index, margin, counts, required thrust and T/W."""
+
+    def initialize(self):
+        self.options.declare("spin_pattern", default="PNPNPN", types=str,
+                             desc="one letter P (+1) or N (−1) per rotor; sets the number of rotors "
+                                  "and the default of the spin input")
+        self.options.declare("alpha", default=0.25, types=float,
+                             desc="default of the required fraction of ρ_ref (input "
+                                  f"{ALPHA}); 0.25 is the sizing paper's weakest (Table 5)")
+        self.options.declare("k_cap", default=3.0, types=float,
+                             desc="largest uniform thrust scale a case may need to count as sizable")
+        self.options.declare("index", default="exact", values=["exact", "xacai"],
+                             desc="authority index: exact (continuous, for optimisers) or the "
+                                  "paper's XACAI (equal to ACAI here)")
+
+    def setup(self):
+        spins = spins_from_pattern(self.options["spin_pattern"])
+        n = self._n = spins.size
+        self.add_input(ARMS_LENGTH, val=np.nan, units="m", desc="rotor arm length")
+        self.add_input(ARMS_NUMBER, val=np.nan, units=None, desc="number of arms")
+        self.add_input(PROP_NUMBER, val=np.nan, units=None, desc="number of propellers")
+        self.add_input(THRUST_TO, val=np.nan, units="N", desc="max (takeoff) thrust per propeller")
+        self.add_input(TORQUE_TO, val=np.nan, units="N*m", desc="propeller torque at takeoff thrust")
+        self.add_input(MTOW, val=np.nan, units="kg", desc="maximum takeoff weight")
+        self.add_input(SPIN, val=spins, units=None, desc="spin direction per rotor (+1 P, −1 N)")
+        self.add_input(ALPHA, val=self.options["alpha"], units=None,
+                       desc="required fraction of the nominal authority after a failure")
+        for name, units, shape, desc in (
+                ("reference_index", "N", 1, "ρ_ref: authority index of the healthy vehicle"),
+                ("required_index", "N", 1, "α ρ_ref"),
+                ("rotor_loss:index", "N", n, "authority index with rotor j lost"),
+                ("rotor_loss:margin", "N", n, "index with rotor j lost − α ρ_ref (≥ 0: tolerated)"),
+                ("rotor_loss:margin_ratio", None, n, "margin / ρ_ref"),
+                ("rotor_loss:sizable", None, n, "1 if some thrust scale ≤ k_cap makes the loss pass"),
+                ("tolerated_count", None, 1, "single-rotor losses tolerated as designed"),
+                ("sizable_count", None, 1, "single-rotor losses some thrust scale ≤ k_cap tolerates"),
+                ("case_count", None, 1, "single-rotor losses assessed"),
+                ("margin_ratio:sizable_min", None, 1,
+                 "smallest margin / ρ_ref over the sizable losses (0 if none): constrain ≥ 0"),
+                ("thrust_scale:required", None, 1,
+                 "uniform thrust scale that makes every sizable loss pass (0 if none)"),
+                ("propeller:thrust:required", "N", 1, "max thrust per propeller that scale gives"),
+                ("thrust_weight_ratio:required", None, 1, "T/W ratio that scale gives"),
+                ("thrust_weight_ratio", None, 1, "T/W ratio of the design: N T_to / (MTOW g)"),
+                ("driving_rotor", None, 1, "rotor (1-based) whose loss sets the scale (0: none)")):
+            self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
+        smooth = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW, ALPHA]
+        self.declare_partials("*", smooth, method="fd", step=1e-6, form="central", step_calc="rel_avg")
+
+    def _vehicle(self, inputs):
+        n = self._n
+        props, arms = float(inputs[PROP_NUMBER][0]), float(inputs[ARMS_NUMBER][0])
+        if round(props) != n:
+            raise InputError(f"{props:g} propellers, but the option spin_pattern "
+                             f"{self.options['spin_pattern']!r} names {n}: give one letter per rotor",
+                             field=PROP_NUMBER)
+        if round(arms) < 1 or n % round(arms):
+            raise InputError(f"expected a divisor of the {n} propellers, got {arms:g} arms",
+                             field=ARMS_NUMBER)
+        thrust = float(inputs[THRUST_TO][0])
+        return multirotor_hover_effectiveness(
+            arm_length=float(inputs[ARMS_LENGTH][0]), n_arms=round(arms), thrust=thrust,
+            torque_ratio=float(inputs[TORQUE_TO][0]) / thrust, spins=np.sign(inputs[SPIN]),
+            mass=float(inputs[MTOW][0]))
+
+    def compute(self, inputs, outputs):
+        Bl, _, upper, u0 = self._vehicle(inputs)
+        res = rotor_loss_margins(Bl, upper, u0, alpha=float(inputs[ALPHA][0]),
+                                 k_cap=self.options["k_cap"], index=self.options["index"])
+        ref, margin, sizable = res["reference"], res["margin"], res["sizable"]
+        ratio = margin / ref if ref > 0 else np.full_like(margin, -1.0)
+        k = res["k_required"] if sizable.any() else 0.0
+        tw = upper.sum() / -u0[0]
+        for name, value in (("reference_index", ref), ("required_index", float(inputs[ALPHA][0]) * ref),
+                            ("rotor_loss:index", res["index"]), ("rotor_loss:margin", margin),
+                            ("rotor_loss:margin_ratio", ratio), ("rotor_loss:sizable", sizable),
+                            ("tolerated_count", np.sum(margin >= 0.0)), ("sizable_count", sizable.sum()),
+                            ("case_count", self._n),
+                            ("margin_ratio:sizable_min", ratio[sizable].min() if sizable.any() else 0.0),
+                            ("thrust_scale:required", k), ("propeller:thrust:required", k * upper[0]),
+                            ("thrust_weight_ratio:required", k * tw), ("thrust_weight_ratio", tw),
+                            ("driving_rotor", res["driver"] + 1)):
+            outputs[f"{FT}:{name}"] = value
+
+
+class MultirotorFaultTolerance(om.Group):
+    """FAST-UAV multirotor + ftsizing: ISA density, then every single-rotor loss in hover.
+
+    The options are :class:`MultirotorHoverRotorLoss`'s (``spin_pattern``, ``alpha``,
+    ``k_cap``, ``index``).
+    """
+
+    def initialize(self):
+        MultirotorHoverRotorLoss.initialize(self)
+
+    def setup(self):
+        self.add_subsystem("air_density", IsaAirDensity(), promotes=["*"])
+        options = {k: self.options[k] for k in ("spin_pattern", "alpha", "k_cap", "index")}
+        self.add_subsystem("rotor_loss", MultirotorHoverRotorLoss(**options), promotes=["*"])

@@ -1,0 +1,39 @@
+"""FAST-UAV adapter systems (ids ``ftsizing.fastuav.*``), registered when FAST-UAV is installed.
+
+``ftsizing.fastuav.multirotor_fault_tolerance``
+    :class:`ftsizing.plugin.fastuav.MultirotorFaultTolerance`: one block added to a
+    FAST-UAV multirotor configuration gives every single-rotor loss in hover, its
+    margin, the counts and the thrust / T/W that make the sizable losses pass.
+``ftsizing.fastuav.mission``
+    FAST-UAV's own ``fastuav.performance.mission`` whose ``file_path`` also takes
+    ``fastuav::NAME`` (the installed FAST-UAV's mission NAME) and paths of FAST-UAV's
+    configurations (``../missions/NAME``), so that a shipped configuration runs from any
+    folder without copying FAST-UAV's (GPL-3.0) mission files.
+"""
+
+from __future__ import annotations
+
+from fastoad.module_management.constants import ModelDomain
+from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
+
+from ftsizing.plugin import fastuav, fastuav_files
+
+__all__ = ["FastuavMission", "MultirotorFaultTolerance"]
+
+
+@RegisterOpenMDAOSystem("ftsizing.fastuav.multirotor_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
+class MultirotorFaultTolerance(fastuav.MultirotorFaultTolerance):
+    """FAST-UAV multirotor: single-rotor losses in hover, margins, counts, required thrust and T/W."""
+
+
+FastuavMission = None
+if fastuav_files.available():
+    from fastuav.models.performance.mission.mission_builder import MissionBuilder
+
+    @RegisterOpenMDAOSystem("ftsizing.fastuav.mission", domain=ModelDomain.PERFORMANCE)
+    class FastuavMission(MissionBuilder):
+        """FAST-UAV's mission builder, its ``file_path`` resolved in the installed FAST-UAV."""
+
+        def setup(self):
+            self.options["file_path"] = fastuav_files.resolve_mission(self.options["file_path"])
+            super().setup()
