@@ -117,9 +117,9 @@ def isa_air_density(altitude, d_isa=0.0):
     float or ndarray
         ρ, kg/m³ (1.225 at sea level, standard day).
     """
-    h = np.asarray(altitude, dtype=float)
+    h = np.asarray(altitude)
     pressure = _P0 * (1.0 - _LAPSE * h / _T0) ** _EXPONENT
-    return pressure / (_R * (_T0 - _LAPSE * h + np.asarray(d_isa, dtype=float)))
+    return pressure / (_R * (_T0 - _LAPSE * h + np.asarray(d_isa)))
 
 
 def spins_from_pattern(pattern: str) -> np.ndarray:

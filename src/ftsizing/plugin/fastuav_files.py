@@ -26,7 +26,7 @@ import importlib.resources
 import importlib.util
 from pathlib import Path
 
-import yaml
+from ruamel.yaml import YAML
 
 from ftsizing.io.errors import InputError
 
@@ -109,6 +109,14 @@ def resolve_mission(file_path: str, *, base: Path | None = None) -> str:
     return mission_file(path.name).as_posix()
 
 
+def _yaml() -> YAML:
+    """YAML 1.2, as FAST-OAD reads configurations (``1e-1`` is a number, not a string)."""
+    yaml = YAML(typ="safe")
+    yaml.default_flow_style = False
+    yaml.sort_base_mapping_type_on_output = False
+    return yaml
+
+
 def _resolve_missions(node, base: Path):
     """Every ``file_path`` option of the model tree made absolute, in place."""
     if isinstance(node, dict):
@@ -139,7 +147,7 @@ def resolved_configuration(name: str, *, input_file: str = "./problem_inputs.xml
         The configuration, ready for ``yaml.safe_dump``.
     """
     path = configuration_file(name)
-    conf = yaml.safe_load(path.read_text(encoding="utf-8"))
+    conf = _yaml().load(path.read_text(encoding="utf-8"))
     conf["input_file"] = input_file
     conf["output_file"] = output_file
     _resolve_missions(conf.get("model", {}), path.parent)
@@ -166,5 +174,7 @@ def write_configuration(dest: str | Path, name: str, *, add_model: dict | None =
     dest.parent.mkdir(parents=True, exist_ok=True)
     header = (f"# FAST-UAV's {name} (installed at {fastuav_root()}), written by\n"
               "# ftsizing.plugin.fastuav_files.write_configuration: mission paths resolved.\n")
-    dest.write_text(header + yaml.safe_dump(conf, sort_keys=False), encoding="utf-8")
+    with dest.open("w", encoding="utf-8") as stream:
+        stream.write(header)
+        _yaml().dump(conf, stream)
     return dest

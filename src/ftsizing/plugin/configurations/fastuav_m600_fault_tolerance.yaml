@@ -5,7 +5,8 @@ title: FAST-UAV multirotor MDO (DJI M600) with single-rotor-loss tolerance in ho
 # differs: ftsizing.fastuav.mission is FAST-UAV's own mission builder, its file_path
 # "fastuav::NAME" read from the installed FAST-UAV (its relative ../missions path breaks
 # once gen_conf copies this file). tests/test_fastuav.py checks that the FAST-UAV part
-# stays the installed multirotor_mdo.yaml's.
+# stays the installed configurations/multirotor_mdo.yaml's (the one gen_conf -p fastuav
+# copies; its MTOW-requirement constraint is commented out there).
 #
 #   fastoad gen_conf conf.yaml -p ftsizing -s fastuav_m600_fault_tolerance.yaml
 #   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav_files import source_file; print(source_file("problem_inputs_DJI_M600.xml"))')"
@@ -95,8 +96,6 @@ optimization:
       upper: 5.0
   constraints:
     - name: optimization:constraints:weight:mtow:consistency
-      lower: 0.0
-    - name: optimization:constraints:weight:mtow:requirement
       lower: 0.0
     - name: optimization:constraints:propulsion:multirotor:propeller:airspeed:climb
       lower: 0.0
