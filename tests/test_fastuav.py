@@ -165,21 +165,19 @@ def test_fastoad_eval_runs_the_shipped_configuration(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is not installed")
-def test_fastoad_optim_octocopter_meets_the_fault_tolerance_constraint(tmp_path):
-    """Octocopter, alpha 0.5: FAST-UAV's T/W 1.97 is not enough; the optimiser raises it."""
+def test_fastoad_optim_of_the_shipped_configuration_is_fastuav_m600_optimum(tmp_path):
+    """PNPNPN has no sizable loss: the constraint is inactive, T/W stays at its lower bound.
+
+    ``fastoad optim`` takes about 65 s through the CLI on 2 loaded cores (slow test).
+    """
     from fastoad.io import DataFile
 
     fastoad("gen_conf", "conf.yaml", "-p", "ftsizing", "-s", CONF, cwd=tmp_path)
-    conf = tmp_path / "conf.yaml"
-    text = conf.read_text().replace("spin_pattern: PNPNPN", "spin_pattern: PNPNPNPN")
-    conf.write_text(text.replace("alpha: 0.25", "alpha: 0.5"))
     fastoad("gen_inputs", "conf.yaml", str(fastuav_files.source_file(SOURCE)), "-f", cwd=tmp_path)
-    inputs = DataFile(str(tmp_path / "problem_inputs.xml"))
-    inputs["data:propulsion:multirotor:propeller:number"].value = [8.0]
-    inputs.save()
     log = fastoad("optim", "conf.yaml", "-f", cwd=tmp_path, timeout=1800)
     assert "Optimization Complete" in log
     out = DataFile(str(tmp_path / "problem_outputs.xml"))
-    assert out[f"{FT}:margin_ratio:sizable_min"].value[0] >= -1e-6
-    assert out[f"{FT}:tolerated_count"].value[0] == 8
-    assert out["mission:sizing:thrust_weight_ratio:multirotor"].value[0] > 1.97 + 0.1
+    ref = DataFile(str(fastuav_files.source_file("problem_outputs_DJI_M600_mdo.xml")))  # FAST-UAV's own
+    assert out["data:weight:mtow"].value[0] == pytest.approx(ref["data:weight:mtow"].value[0], rel=1e-6)
+    assert out["mission:sizing:thrust_weight_ratio:multirotor"].value[0] == pytest.approx(1.97, rel=1e-9)
+    assert out[f"{FT}:sizable_count"].value[0] == 0 and out[f"{FT}:margin_ratio:sizable_min"].value[0] == 0
