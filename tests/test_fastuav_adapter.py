@@ -99,6 +99,8 @@ def test_required_thrust_scale_is_the_first_passing_scale(pattern, alpha):
     sizable = res["sizable"]
     assert sizable.any()
     assert _worst(Bl, upper, u0, alpha, sizable, k * (1 + 1e-6)) >= -1e-9
+    exact = rotor_loss_margins(Bl, k * upper, u0, alpha=alpha, index="exact")  # the other index
+    assert exact["margin"][sizable].min() == pytest.approx(0.0, abs=1e-8 * exact["reference"])
     scan = np.linspace(-u0[0] / upper.sum() * (1 + 1e-3), k * (1 - 1e-4), 400)
     assert all(_worst(Bl, upper, u0, alpha, sizable, s) < 0 for s in scan)
 
@@ -160,3 +162,13 @@ def test_rotor_count_mismatch_names_the_option():
     prob = _group(**{"data:propulsion:multirotor:propeller:number": 8.0})
     with pytest.raises(InputError, match="spin_pattern"):
         prob.run_model()
+
+
+def test_ci_installs_the_fastuav_extra_as_readme_says():
+    """CI runs README's test command, which installs [fastuav] so tests/test_fastuav.py runs."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    ci = [line for line in (root / ".ci" / "run").read_text().splitlines() if "pip install" in line]
+    assert len(ci) == 1 and "'.[test,mpi,fastuav]'" in ci[0]
+    assert ci[0].strip() in (root / "README.md").read_text()

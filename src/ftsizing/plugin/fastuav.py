@@ -209,15 +209,23 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
         ``k_required`` (NaN when no case is sizable), ``driver`` (rotor index, −1 if none).
     """
     ref, rho, margin = _margins(Bl, upper, u0, alpha, index)
-    _, _, at_cap = _margins(Bl, k_cap * upper, u0, alpha, index)
-    sizable = at_cap >= 0.0
+    # The search uses the compiled XACAI (= ACAI here, ~10x faster than the exact index). A
+    # case passes only if rho_ref > 0 and its margin >= 0, i.e. its index >= alpha rho_ref > 0:
+    # u0 is then inside, where ACAI equals the exact index; outside, ACAI (Du's sign rule) is
+    # <= 0, so its margins fail exactly when the exact index's do. The bracket and the root
+    # are therefore the same (tests/test_fastuav_adapter.py checks the root with both).
+    def passing(k):
+        ref_k, _, m = _margins(Bl, k * upper, u0, alpha, "xacai")
+        return m if ref_k > 0.0 else np.minimum(m, 0.0) - 1.0
+
+    sizable = passing(k_cap) >= 0.0
     out = {"reference": ref, "index": rho, "margin": margin, "sizable": sizable,
            "k_required": float("nan"), "driver": -1}
     if not sizable.any():
         return out
 
     def worst(k):
-        return float(_margins(Bl, k * upper, u0, alpha, index)[2][sizable].min())
+        return float(passing(k)[sizable].min())
 
     k_hover = -u0[0] / upper.sum()  # T/W = 1
     scales = np.geomspace(min(k_hover, k_cap), k_cap, grid)
@@ -225,7 +233,7 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     first = next(i for i, v in enumerate(values) if v >= 0.0)
     k = scales[0] if first == 0 else brentq(worst, scales[first - 1], scales[first], xtol=1e-12,
                                             rtol=1e-12)
-    at_k = _margins(Bl, k * upper, u0, alpha, index)[2]
+    at_k = passing(k)
     out["k_required"] = float(k)
     out["driver"] = int(np.flatnonzero(sizable)[np.argmin(at_k[sizable])])
     return out
