@@ -31,7 +31,7 @@ def test_isa_density_matches_the_standard_atmosphere_table():
 
 
 def test_isa_component_partials_are_exact():
-    prob = om.Problem()
+    prob = om.Problem(reports=False)
     prob.model.add_subsystem("isa", IsaAirDensity(), promotes=["*"])
     prob.setup(force_alloc_complex=True)
     prob.set_val("mission:sizing:main_route:takeoff:altitude", 1200.0)
@@ -119,7 +119,7 @@ def test_bad_spin_pattern_is_named():
 
 
 def _group(pattern="PPNNPN", **values):
-    prob = om.Problem()
+    prob = om.Problem(reports=False)
     prob.model.add_subsystem("ft", MultirotorFaultTolerance(spin_pattern=pattern), promotes=["*"])
     prob.setup()
     defaults = {"data:geometry:arms:length": 0.489, "data:geometry:arms:number": 6.0,
