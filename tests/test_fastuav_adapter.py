@@ -172,3 +172,16 @@ def test_ci_installs_the_fastuav_extra_as_readme_says():
     ci = [line for line in (root / ".ci" / "run").read_text().splitlines() if "pip install" in line]
     assert len(ci) == 1 and "'.[test,mpi,fastuav]'" in ci[0]
     assert ci[0].strip() in (root / "README.md").read_text()
+
+
+def test_no_hexacopter_spin_pattern_tolerates_every_single_loss():
+    """On the M600's geometry at most 4 of 6 losses are sizable (PPNNPN among them), T/W up to 10x."""
+    import itertools
+
+    best = {}
+    for spins in itertools.product([1.0, -1.0], repeat=5):
+        Bl, _, upper, u0 = multirotor_hover_effectiveness(
+            arm_length=0.489, n_arms=6, thrust=49.66, torque_ratio=0.025, spins=(1.0, *spins), mass=15.42)
+        best[(1.0, *spins)] = rotor_loss_margins(Bl, upper, u0, alpha=0.25, k_cap=10.0)["sizable"].sum()
+    assert max(best.values()) == 4
+    assert best[tuple(spins_from_pattern("PPNNPN"))] == 4 and best[tuple(spins_from_pattern("PNPNPN"))] == 0
