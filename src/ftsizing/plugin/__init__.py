@@ -11,4 +11,8 @@ of the group ``fastoad.plugins``. FAST-OAD finds its sub-packages by name:
     the VTOL rotor arms, ``fastoad optim``);
 ``source_data_files``
     the inputs of the paper case study (``fastoad gen_inputs CONF SOURCE``).
+
+With the ``[fastuav]`` extra: :mod:`ftsizing.plugin.fastuav` (the FAST-UAV adapter,
+``ftsizing.fastuav.*`` systems), :mod:`ftsizing.plugin.fastuav_files` (FAST-UAV's files
+in the installed package) and ``fastuav_m600_fault_tolerance.yaml`` (docs/fastuav.md).
 """
