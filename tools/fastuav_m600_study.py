@@ -88,6 +88,7 @@ CASES = [  # (label, spin pattern, alpha, fault-tolerance constraint in the opti
     ("M600 hexacopter PPNNPN, FAST-UAV MDO", "PPNNPN", 0.25, False),
     ("octocopter PNPNPNPN, FAST-UAV MDO, α = 0.25", "PNPNPNPN", 0.25, False),
     ("octocopter PNPNPNPN, FAST-UAV MDO, α = 0.5", "PNPNPNPN", 0.5, False),
+    # FAST-UAV's SLSQP stops (exit mode 8) on this one: its totals are singular (docs/fastuav.md)
     ("octocopter PNPNPNPN, MDO + fault tolerance, α = 0.5", "PNPNPNPN", 0.5, True),
 ]
 
