@@ -62,6 +62,7 @@ from scipy.optimize import brentq
 from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.errors import InputError
+from ftsizing.model.estimation import rotor_column
 
 __all__ = [
     "FT",
@@ -133,9 +134,8 @@ def spins_from_pattern(pattern: str) -> np.ndarray:
 def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, spins, mass):
     r"""Hover effectiveness of a flat multirotor on Z L M N (sizing paper eqs 34-36).
 
-    TODO(design branch): replaced at merge by the multirotor family of the configuration
-    estimation module (``load_vehicle`` of a ``configuration: multirotor`` file,
-    ``.design.at(0, air_density=, inputs=)``); kept tiny on purpose.
+    The columns are :func:`ftsizing.model.estimation.rotor_column`'s (the multirotor
+    family of the configuration models) per newton of thrust, on Z L M N.
 
     Parameters
     ----------
@@ -163,7 +163,8 @@ def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, 
     per_arm = n // n_arms
     azimuth = 2.0 * np.pi * (np.arange(n) // per_arm) / n_arms
     x, y = arm_length * np.cos(azimuth), arm_length * np.sin(azimuth)
-    Bl = np.vstack([-np.ones(n), -y, x, torque_ratio * spins])
+    Bl = np.column_stack([rotor_column("-Z", 1.0, xi, yi, s, torque_ratio)
+                          for xi, yi, s in zip(x, y, spins)])[2:]
     return Bl, np.zeros(n), np.full(n, float(thrust)), np.array([-mass * G, 0.0, 0.0, 0.0])
 
 
