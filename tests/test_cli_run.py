@@ -35,7 +35,7 @@ def test_run_succeeds_and_prints_the_summary(run):
     assert "assessment paper_lock_in_place" in text and "case 4 (alpha 0.25)" in text
     # every effector, K = 1 included, and enough digits to tell 1.00006 from 1
     summary = json.loads((out / "summary.json").read_text())
-    km = summary["mdao"]["K_max"]
+    km = summary["mdao"]["kmax"]
     assert 0 < km["eta1"] - 1 < 1e-4
     line = next(s for s in text.splitlines() if s.startswith("  K_max:"))
     assert f"eta1={km['eta1']:.7f}" in line and "rho1=1 " in line and "tau_p=1 " in line
@@ -67,12 +67,12 @@ def test_summary_numbers_are_consistent(run):
     mdao = json.loads((out / "mdao.json").read_text())
     m = summary["mdao"]
     assert m["converged"] and 1 < m["iterations"] <= 10
-    assert m["K_max"] == mdao["K_max"] and m["MTOW_kg"] == mdao["MTOW_kg"]
+    assert m["kmax"] == mdao["kmax"] and m["MTOW_kg"] == mdao["MTOW_kg"]
     assert len(m["residuals"]) == m["iterations"]
     # the single pass is Table 5 case 1 sized on the vehicle as published
     case1 = summary["sizing"]["cases"][0]
     assert case1["alpha"] == 1.0
-    assert m["first_pass"]["K_max"] == pytest.approx(case1["K_max"], rel=1e-9)
+    assert m["first_pass"]["kmax"] == pytest.approx(case1["kmax"], rel=1e-9)
     with (out / "mdao-history.csv").open() as fh:
         history = list(csv.DictReader(fh))
     assert len(history) == m["iterations"]

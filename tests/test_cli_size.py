@@ -17,7 +17,7 @@ def test_size_writes_tables_json_and_figures(tmp_path, capsys):
     rows = list(csv.DictReader((out / "kmax.csv").open()))
     zeta = [r for r in rows if r["index"] == "xacai" and r["effector"] == "zeta"]
     assert len(zeta) == 1 and float(zeta[0]["kmax"]) > 1.2
-    assert zeta[0]["driver"] == "rho1:lock@-25deg, tau2:loss"
+    assert zeta[0]["kmax_driver"] == "rho1:lock@-25deg, tau2:loss"
     doc = json.loads((out / "sizing.json").read_text())
     assert [c["alpha"] for c in doc["cases"]] == [1.0]
     assert len(doc["cases"][0]["scenarios"]) == 48

@@ -132,4 +132,4 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
         assert got["index"] == want["index"]
         assert (got[Y_ARM], got[TW]) == (want[Y_ARM], want[TW])
         assert got[MTOW] == pytest.approx(want[MTOW], rel=1e-10)  # same path; only rounding
-        assert got[KMAX] == pytest.approx(want[KMAX], rel=1e-10)
+        assert list(got[KMAX].values()) == pytest.approx(want[KMAX], rel=1e-10)  # keyed by effector

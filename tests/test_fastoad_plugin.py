@@ -103,7 +103,7 @@ def test_eval_converges_to_the_same_kmax_and_mtow_as_ftsizing_run(work, tmp_path
     summary = json.loads((out / "summary.json").read_text())["mdao"]
     assert outputs["data:weight:aircraft:MTOW"].value[0] == pytest.approx(summary["MTOW_kg"], rel=1e-9)
     kmax = outputs["data:sizing:K_max"].value
-    np.testing.assert_allclose(kmax, list(summary["K_max"].values()), rtol=1e-9)
+    np.testing.assert_allclose(kmax, list(summary["kmax"].values()), rtol=1e-9)
 
 
 def test_every_variable_is_described(work):

@@ -32,6 +32,8 @@ def add_parser(sub) -> None:
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (none either when stderr "
+                                                        "is not a terminal)")
     p.set_defaults(func=_doe)
 
 
@@ -65,7 +67,7 @@ def _doe(args) -> int:
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
     t0 = time.perf_counter()
-    result = run_doe(study, out)
+    result = run_doe(study, out, progress=not args.quiet)
     if rank != 0:
         return 0
     total = time.perf_counter() - t0
@@ -73,8 +75,11 @@ def _doe(args) -> int:
     print(f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
           f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s")
     print(table.format())
-    table.to_csv(out / "doe.csv", force=args.force)
-    doc = {**table.to_dict(), "files": [str(f) for f in result.files], "wall_time_s": total}
+    from ftsizing.mdao.doe import doe_csv_text, doe_rows
+
+    write_new(out / "doe.csv", doe_csv_text(table), force=args.force)
+    doc = {**table.meta, "rows": doe_rows(table), "files": [str(f) for f in result.files],
+           "wall_time_s": total}
     write_new(out / "doe.json", json.dumps(to_jsonable(doc), indent=2) + "\n", force=args.force)
     if not args.no_figures:
         from ftsizing.plots import mdao as pm

@@ -41,6 +41,8 @@ def add_parser(sub) -> None:
                    help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (none either when stderr "
+                                                        "is not a terminal)")
     p.set_defaults(func=_run)
 
 
@@ -50,12 +52,17 @@ def _assessment_scenarios(study) -> list[str]:
 
 
 def verdict_table(table) -> list[dict]:
-    """Rows of Table 3/4 kind: one per failure label, a verdict per vehicle (all variants)."""
+    """Rows of Table 3/4 kind: one per failure label, a verdict per vehicle (all variants);
+    null for a vehicle the label was not assessed on (every vehicle is a key of every row)."""
     groups: dict = {}
+    vehicles = list(table.meta.get("vehicles") or [])
     for row in table:
         key = row.get("label") or row["group"]
         groups.setdefault(key, {}).setdefault(row["vehicle"], []).append(bool(row["controllable"]))
-    return [{"failures": k, **{v: all(vals) for v, vals in per.items()}} for k, per in groups.items()]
+        if row["vehicle"] not in vehicles:
+            vehicles.append(row["vehicle"])
+    return [{"failures": k, **{v: (all(per[v]) if v in per else None) for v in vehicles}}
+            for k, per in groups.items()]
 
 
 def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
@@ -63,7 +70,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     """Run the three steps and write the run directory; returns the summary document.
 
     ``scenario`` is a name, a path or a loaded :class:`~ftsizing.model.scenario.Scenario`.
-    ``progress``: a bar on stderr, one tick per step (assessment, sizing, MDAO, figures).
+    ``progress``: a bar on stderr, one tick per step (assessment, sizing, MDAO, figures),
+    drawn only when stderr is a terminal.
     """
     from ftsizing.controllability.assessment import run_assessment
     from ftsizing.mdao import run_mdao
@@ -83,7 +91,7 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
         table.to_json(out / f"assessment-{sub.name}.json", force=force)
         table.to_csv(out / f"assessment-{sub.name}.csv", force=force)
         assessed.append({"scenario": sub.name, "rho_ref": table.meta["rho_ref"],
-                         "verdicts": verdict_table(table)})
+                         "vehicles": list(table.meta["vehicles"]), "verdicts": verdict_table(table)})
     times["assessment"] = time.perf_counter() - t0
     summary["assessment"] = assessed
 
@@ -95,8 +103,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     sizing.to_csv(out / "sizing-scenarios.csv", force=force)
     times["sizing"] = time.perf_counter() - t0
     summary["sizing"] = {"rho_ref": sizing.rho_ref, "cases": [
-        {"case": c.number, "alpha": c.alpha, "label": c.label, "K_max": c.kmax,
-         "drivers": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
+        {"case": c.number, "alpha": c.alpha, "label": c.label or None, "kmax": c.kmax,
+         "kmax_driver": c.kmax_driver, "not_met": [str(r.failure) for r in c.not_met]}
         for c in sizing.cases]}
 
     bar.start("MDAO loop")
@@ -130,7 +138,7 @@ class _Steps:
         if enabled:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, desc="run", unit="step", leave=False)
+            self.bar = tqdm(total=total, desc="run", unit="step", leave=False, disable=None)
         self.started = False
 
     def start(self, name: str) -> None:
@@ -148,13 +156,13 @@ class _Steps:
 
 
 def _history_table(result):
+    from ftsizing.io.output_schemas import MDAO_HISTORY_CSV
     from ftsizing.io.results import ResultTable
 
-    rows = []
-    for i, (res, h) in enumerate(zip(result.residuals, result.history), start=1):
-        rows.append({"iteration": i, "residual": res, "MTOW_kg": h["MTOW"],
-                     **{f"K_max_{n}": k for n, k in h["K_max"].items()}})
-    return ResultTable(rows, {"scenario": result.setup.study.name})
+    rows = [{"iteration": i, "residual": res, "MTOW_kg": h["MTOW"], "kmax": h["K_max"]}
+            for i, (res, h) in enumerate(zip(result.residuals, result.history), start=1)]
+    return ResultTable(rows, {"scenario": result.setup.study.name}, csv_columns=MDAO_HISTORY_CSV,
+                       effectors=list(result.setup.vehicle.names))
 
 
 def _figures(sizing, result, folder: Path):
@@ -182,15 +190,15 @@ def _print_summary(summary: dict, out: Path) -> None:
     s = summary["sizing"]
     print(f"sizing (Table 5 cases), rho_ref = {s['rho_ref']:.4f}:")
     for c in s["cases"]:
-        ks = " ".join(f"{n}={format_k(k)}" for n, k in c["K_max"].items())
+        ks = " ".join(f"{n}={format_k(k)}" for n, k in c["kmax"].items())
         print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks}"
               + (f"; not met: {len(c['not_met'])}" if c["not_met"] else ""))
     m = summary["mdao"]
     res = m["residuals"]
     print(f"MDAO loop (alpha {m['alpha']:g}): {'converged' if m['converged'] else 'NOT converged'} in "
           f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}")
-    print(f"  MTOW: single pass {m['first_pass']['MTOW']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
-    ks = " ".join(f"{n}={format_k(k)}" for n, k in m["K_max"].items())
+    print(f"  MTOW: single pass {m['first_pass']['MTOW_kg']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
+    ks = " ".join(f"{n}={format_k(k)}" for n, k in m["kmax"].items())
     print(f"  K_max: {ks}")
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
@@ -209,7 +217,8 @@ def _run(args) -> int:
     from ftsizing.cli.finish import finish_line, finish_run_directory
 
     started, t0 = time.time(), time.perf_counter()
-    summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=True)
+    summary = run_study(study, out, figures=not args.no_figures, force=args.force,
+                        progress=not args.quiet)
     summary["times_s"]["total"] = time.perf_counter() - t0
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)

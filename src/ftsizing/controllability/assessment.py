@@ -33,7 +33,9 @@ from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
+from ftsizing.io.output_schemas import ASSESSMENT_CSV
 from ftsizing.io.results import ResultTable
+from ftsizing.io.writers import effector_si_units
 from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
@@ -270,11 +272,14 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
         row = a.row()
         row["vehicle"] = e.vehicle
         row["group"] = str(e.case)
-        if e.label:
-            row["label"] = e.label
+        row["label"] = e.label or None
         rows.append(row)
     names = list(study.vehicles)
-    meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
-            "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap, "index": index,
-            "alpha_min": study.alpha_min, "required": None if rho_ref is None else study.alpha_min * rho_ref}
-    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS)
+    units: dict = {}
+    for v in study.vehicles.values():
+        units.update(effector_si_units(v))
+    meta = {"scenario": study.name, "vehicles": names, "effector_units": units, "rho_ref": rho_ref,
+            "k_cap": study.k_cap, "index": index, "alpha_min": study.alpha_min,
+            "required": None if rho_ref is None else study.alpha_min * rho_ref}
+    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS,
+                       csv_columns=ASSESSMENT_CSV, effectors=list(units), effector_units=units)

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ResultTable", "format_k", "to_jsonable", "write_new"]
+__all__ = ["ResultTable", "csv_text", "format_k", "to_jsonable", "write_new"]
 
 
 def to_jsonable(obj):
@@ -67,10 +67,14 @@ class ResultTable(Sequence):
         What :meth:`format` prints.
     """
 
-    def __init__(self, rows, meta=None, columns=None):
+    def __init__(self, rows, meta=None, columns=None, *, csv_columns=None, effectors=None,
+                 effector_units=None):
         self.rows = list(rows)
         self.meta = dict(meta or {})
         self.columns = columns or [(k, k, "{}") for k in (self.rows[0] if self.rows else {})]
+        self.csv_columns = csv_columns
+        self.effectors = effectors
+        self.effector_units = effector_units
 
     def __getitem__(self, i):
         return self.rows[i]
@@ -89,16 +93,13 @@ class ResultTable(Sequence):
         return text
 
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
-        """CSV text of the rows (lists joined by ';', dicts flattened as key=value)."""
-        keys = []
-        for row in self.rows:
-            keys.extend(k for k in row if k not in keys)
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=keys, lineterminator="\n")
-        writer.writeheader()
-        for row in self.rows:
-            writer.writerow({k: _cell(row.get(k)) for k in keys})
-        text = buf.getvalue()
+        """CSV text of the rows, one value per cell (:func:`csv_text` with ``csv_columns``).
+
+        Without ``csv_columns`` every field is a column and a dict-valued field one
+        column per key (``<field>_<key>``). Written to ``path`` when given.
+        """
+        text = csv_text(self.csv_columns or _plain_columns(self.rows), self.rows,
+                        effectors=self.effectors, effector_units=self.effector_units)
         if path is not None:
             write_new(path, text, force=force)
         return text
@@ -130,10 +131,77 @@ def _fmt(value, fmt: str) -> str:
         return str(value)
 
 
-def _cell(value):
+class _Field:
+    """A column of :func:`_plain_columns` (the interface of ``schema_types.Column``)."""
+
+    def __init__(self, key: str, per: bool):
+        self.key, self.header, self.optional = key, key, False
+        self.per = "effector" if per else None
+
+    def headers(self, effectors=(), effector_units=None):
+        return [f"{self.key}_{n}" for n in effectors] if self.per else [self.key]
+
+
+def _plain_columns(rows) -> list:
+    keys: dict = {}
+    for row in rows:
+        for k, v in row.items():
+            keys[k] = keys.get(k, False) or isinstance(v, dict)
+    return [_Field(k, per) for k, per in keys.items()]
+
+
+def _effectors(rows, columns) -> list[str]:
+    """Effector names in order of first appearance over the per-effector fields of the rows."""
+    out: dict = {}
+    for row in rows:
+        for c in columns:
+            if c.per == "effector" and isinstance(row.get(c.key), dict):
+                out.update(dict.fromkeys(row[c.key]))
+    return list(out)
+
+
+def _value(value):
     value = to_jsonable(value)
     if isinstance(value, list):
-        return ";".join(str(v) for v in value)
+        return " ".join(str(v) for v in value)
     if isinstance(value, dict):
-        return ";".join(f"{k}={v}" for k, v in value.items())
-    return value
+        raise TypeError("a dict in a CSV cell: give the column per='effector'")
+    return "" if value is None else value
+
+
+def csv_text(columns, rows, *, effectors=None, effector_units=None) -> str:
+    """CSV text of ``rows`` with the headers of ``columns`` (a kind's Column list).
+
+    Parameters
+    ----------
+    columns : sequence of Column
+    rows : list of dict
+    effectors : list of str, optional
+        Order of the per-effector columns (default: as they appear in the rows).
+    effector_units : dict, optional
+        SI unit per effector, for ``{unit}`` in headers (default: dimensionless).
+    """
+    rows = list(rows)
+    effectors = list(effectors) if effectors is not None else _effectors(rows, columns)
+    header, getters = [], []
+    for c in columns:
+        if c.optional and not any(c.key in r for r in rows):
+            continue
+        heads = c.headers(effectors, effector_units)
+        header += heads
+        if c.per == "effector":
+            getters += [(c.key, n) for n in effectors]
+        else:
+            getters.append((c.key, None))
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(header)
+    for row in rows:
+        cells = []
+        for key, name in getters:
+            v = row.get(key)
+            cells.append(_value(v.get(name) if isinstance(v, dict) else None) if name is not None
+                         else _value(v))
+        writer.writerow(cells)
+    return buf.getvalue()
+

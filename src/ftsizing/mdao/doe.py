@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
+from openmdao.drivers.doe_generators import DOEGenerator
 from openmdao.utils.mpi import MPI
 from openmdao.vectors.default_vector import DefaultVector
 
@@ -37,7 +38,7 @@ from ftsizing.io.results import ResultTable
 from ftsizing.mdao.run import _resolve, build_problem
 from ftsizing.model.sections import DoeSpec
 
-__all__ = ["DoeResult", "doe_spec", "read_cases", "run_doe"]
+__all__ = ["DoeResult", "doe_csv_text", "doe_rows", "doe_spec", "read_cases", "run_doe"]
 
 
 def doe_spec(study) -> DoeSpec:
@@ -50,6 +51,35 @@ def _generator(spec: DoeSpec):
     if spec.generator == "full_factorial":
         return om.FullFactorialGenerator(levels=spec.levels)
     return om.LatinHypercubeGenerator(samples=spec.samples, seed=spec.seed)
+
+
+def case_count(spec: DoeSpec) -> int:
+    """Cases the generator gives: levels ** variables (full factorial) or samples (lhs)."""
+    if spec.generator == "full_factorial":
+        return int(spec.levels) ** len(spec.design_variables)
+    return int(spec.samples)
+
+
+class _Progress(DOEGenerator):
+    """The scenario's generator, with a tqdm bar that ticks as each case finishes.
+
+    The driver asks for case i + 1 when case i has run, so the tick comes then; the
+    bar is drawn on stderr only when it is a terminal (``disable=None``).
+    """
+
+    def __init__(self, inner, total: int, desc: str):
+        super().__init__()
+        self.inner, self.total, self.desc = inner, total, desc
+
+    def __call__(self, design_vars, model=None):
+        from tqdm import tqdm
+
+        with tqdm(total=self.total, desc=self.desc, unit="case", leave=False, disable=None) as bar:
+            for k, case in enumerate(self.inner(design_vars, model)):
+                if k:
+                    bar.update(1)
+                yield case
+            bar.update(1)
 
 
 class _OneProcessPerModel(DefaultVector):
@@ -111,7 +141,8 @@ def _check_names(prob, spec: DoeSpec, source):
                              field=f"doe.responses[{i}]")
 
 
-def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> DoeResult:
+def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None,
+            progress: bool = False) -> DoeResult:
     """Run the ``doe:`` section of a scenario; record into ``out_dir/cases.sql``.
 
     Parameters
@@ -122,6 +153,8 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
     parallel : bool, optional
         Spread the cases over the MPI ranks (default: when running under MPI
         with more than one rank).
+    progress : bool
+        A bar per case on stderr (serial runs only, and only on a terminal).
     """
     su = _resolve(scenario)
     spec = doe_spec(su.study)
@@ -130,12 +163,16 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
     prob = build_problem(su)
     for v in spec.design_variables:
         prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)
-    prob.driver = om.DOEDriver(_generator(spec), run_parallel=parallel, procs_per_model=1)
+    generator = _generator(spec)
+    if progress and not parallel:
+        generator = _Progress(generator, case_count(spec), f"doe {su.study.name}")
+    prob.driver = om.DOEDriver(generator, run_parallel=parallel, procs_per_model=1)
     prob.driver.recording_options["includes"] = list(spec.responses)
     path = Path(out_dir).resolve() / "cases.sql"
     prob.driver.add_recorder(om.SqliteRecorder(str(path)))
     prob.setup(distributed_vector_class=_vector_class())
     _check_names(prob, spec, su.study.source)
+    units = _units(prob, spec)
     t0 = time.perf_counter()
     prob.run_driver()
     elapsed = time.perf_counter() - t0
@@ -149,8 +186,70 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None) -> D
                                "cases": len(rows), "ranks": ranks,
                                # the order of every per-effector array (K_max) in the rows
                                "effectors": list(su.vehicle.names),
-                               "effector_labels": list(su.vehicle.labels)}, _columns(spec, rows))
+                               "effector_labels": list(su.vehicle.labels),
+                               "design_variables": [v.name for v in spec.design_variables],
+                               "responses": list(spec.responses), "units": units},
+                        _columns(spec, rows))
     return DoeResult(spec, table, files, ranks, elapsed)
+
+
+def _units(prob, spec: DoeSpec) -> dict:
+    """OpenMDAO units of the design variables (as the scenario gives them) and responses."""
+    meta = {m["prom_name"]: m.get("units")
+            for m in prob.model.get_io_metadata(metadata_keys=["units"]).values()}
+    out = {v.name: v.units if v.units is not None else meta.get(v.name) for v in spec.design_variables}
+    out.update({r: meta.get(r) for r in spec.responses})
+    return out
+
+
+def doe_rows(table: ResultTable) -> list[dict]:
+    """The rows of ``doe.json``: a per-effector response keyed by effector, its largest entry
+    under ``largest`` (named), every other value by FAST-OAD name."""
+    effectors = list(table.meta.get("effectors") or [])
+    out = []
+    for row in table.rows:
+        doc, largest = {}, {}
+        for k, v in row.items():
+            if k.startswith("max "):
+                continue
+            if isinstance(v, list):
+                named = dict(zip(effectors, v)) if len(v) == len(effectors) else \
+                    {str(i + 1): x for i, x in enumerate(v)}
+                doc[k] = named
+                top = max(named, key=named.get) if named else None
+                largest[k] = {"effector": top, "value": named.get(top)}
+            else:
+                doc[k] = v
+        out.append({**doc, "largest": largest})
+    return out
+
+
+def doe_csv_text(table: ResultTable) -> str:
+    """``doe.csv``: one value per column, units in the headers (``data:weight:aircraft:MTOW_kg``),
+    a per-effector response as one column per effector plus ``_max`` and ``_max_effector``."""
+    from ftsizing.io.results import csv_text
+    from ftsizing.io.schema_types import Column, unit_suffix
+
+    units = table.meta.get("units") or {}
+    rows = doe_rows(table)
+    cols = [Column("index", "index", "integer", "1", "case")]
+    flat = []
+    for r in rows:
+        f = {"index": r["index"]}
+        for k, v in r.items():
+            if k in ("index", "largest"):
+                continue
+            if isinstance(v, dict):
+                f.update({f"{k}_{n}": x for n, x in v.items()})
+                f[f"{k}_max"] = r["largest"][k]["value"]
+                f[f"{k}_max_effector"] = r["largest"][k]["effector"]
+            else:
+                f[f"{k}{unit_suffix(units.get(k))}"] = v
+        flat.append(f)
+    for key in (flat[0] if flat else {}):
+        if key != "index":
+            cols.append(Column(key, key, "number", "1", ""))
+    return csv_text(cols, flat)
 
 
 def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None) -> list[dict]:

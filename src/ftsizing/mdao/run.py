@@ -21,7 +21,9 @@ import openmdao.api as om
 from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.output_schemas import MDAO_CASES_CSV
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.io.writers import effector_si_units
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
@@ -83,21 +85,28 @@ class MdaoResult:
     vehicle: object
     solve_time: float
     solver: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
-        """The headline numbers, JSON-ready."""
+        """The headline numbers, JSON-ready, in the key names of every file (``kmax``,
+        ``kmax_driver``, ``MTOW_kg``; ``summary.json``'s ``mdao``)."""
+        rho = np.asarray(self.values.get(V.RHO_REF, [np.nan]), dtype=float).reshape(-1)
         return to_jsonable({
             "scenario": self.setup.study.name, "vehicle": self.setup.vehicle.name,
             "alpha": self.setup.alpha, "converged": self.converged, "iterations": self.iterations,
             "residuals": self.residuals, "solver": self.solver, "MTOW_kg": self.MTOW,
-            "K_max": self.K_max, "drivers": self.drivers, "first_pass": self.first_pass,
-            "history": self.history, "rho_ref": self.values.get(V.RHO_REF),
+            "kmax": self.K_max, "kmax_driver": self.drivers, "first_pass": _pass(self.first_pass),
+            "history": [_pass(h) for h in self.history], "rho_ref": float(rho[0]),
             "fixed_mass_kg": self.setup.calibration.fixed_mass, "solve_time_s": self.solve_time,
         })
 
     def to_json(self, path=None, *, force=False) -> str:
-        """Summary, values and per-case rows as one JSON document."""
-        doc = {**self.summary(), "values": to_jsonable(self.values), "cases": self.cases.to_dict()["rows"]}
+        """``mdao.json``: summary, every output by FAST-OAD name with its units and the names
+        of its entries (:func:`named_values`), and the per-case rows."""
+        rows = [{("kmax_of_case" if k == "K_max_of_case" else k): v for k, v in r.items()}
+                for r in self.cases.to_dict()["rows"]]
+        doc = {**self.summary(), "effector_units": effector_si_units(self.setup.vehicle),
+               "values": named_values(self.values, self.units, self.setup), "cases": rows}
         text = json.dumps(doc, indent=2, ensure_ascii=False) + "\n"
         if path is not None:
             write_new(path, text, force=force)
@@ -239,10 +248,11 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
     from ftsizing.mdao.xacai import AS_SIZED, MAX_RESIZED
 
     names = su.vehicle.names
-    values = {}
-    outputs = prob.model.list_outputs(out_stream=None, prom_name=True, return_format="dict")
+    values, units = {}, {}
+    outputs = prob.model.list_outputs(out_stream=None, prom_name=True, units=True, return_format="dict")
     for meta in outputs.values():
         values[meta["prom_name"]] = np.asarray(meta["val"]).tolist()
+        units[meta["prom_name"]] = meta.get("units")
     kmax = np.asarray(prob.get_val(V.K_MAX))
     drivers = prob.get_val(DRIVER)
     status = prob.get_val(V.STATUS)
@@ -263,8 +273,65 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         setup=su, converged=converged, iterations=count, residuals=residuals,
         history=history, K_max=dict(zip(names, kmax.tolist())), drivers=dict(zip(names, drivers)),
         MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
-        cases=ResultTable(rows, meta, CASE_COLUMNS), vehicle=converged_vehicle(prob, su),
-        solve_time=elapsed, solver=solver)
+        cases=ResultTable(rows, meta, CASE_COLUMNS, csv_columns=MDAO_CASES_CSV, effectors=names),
+        vehicle=converged_vehicle(prob, su),
+        solve_time=elapsed, solver=solver, units=units)
+
+
+def _pass(h: dict) -> dict:
+    """One Gauss-Seidel pass in the files' key names."""
+    return {"MTOW_kg": h.get("MTOW"), "kmax": h.get("K_max")}
+
+
+#: Row names of the 6-row effectiveness matrices and of the nominal effort.
+AXES = ("X", "Y", "Z", "L", "M", "N")
+
+
+def _family_of(name: str, size: int, su: MdaoSetup):
+    """The family whose effectors a per-family array ``name`` of ``size`` entries holds."""
+    for f in su.layout.families:
+        tail = ":".join(f.prefix.split(":")[2:])
+        if len(f.columns) == size and (name.startswith(f.prefix + ":") or f":{f.name}:" in name
+                                      or (f.geometry and name.startswith(f.geometry + ":"))
+                                      or f":{tail}:" in name):
+            return f
+    return None
+
+
+def _keyed(name: str, a: np.ndarray, su: MdaoSetup):
+    """(what the entries are keyed by, the value keyed by names) of one output array."""
+    effectors, cases = list(su.vehicle.names), su.case_names
+    if a.size == 1:
+        return None, a.reshape(-1)[0].item()
+    if a.ndim == 2 and a.shape[1] == len(effectors):
+        if a.shape[0] == len(cases) and (":cases:" in name or a.shape[0] != len(AXES)):
+            rows, what = cases, "case"
+        elif a.shape[0] == len(AXES):
+            rows, what = AXES, "axis"
+        else:
+            rows, what = [str(i + 1) for i in range(a.shape[0])], "entry"
+        return f"{what}×effector", {r: dict(zip(effectors, v)) for r, v in zip(rows, a.tolist())}
+    flat = a.reshape(-1).tolist()
+    if len(flat) == len(cases) and (":cases:" in name or len(flat) != len(effectors)):
+        return "case", dict(zip(cases, flat))
+    if len(flat) == len(effectors):
+        return "effector", dict(zip(effectors, flat))
+    if len(flat) == len(AXES):
+        return "axis", dict(zip(AXES, flat))
+    f = _family_of(name, len(flat), su)
+    if f is not None:
+        return f"family:{f.name}", {effectors[c]: v for c, v in zip(f.columns, flat)}
+    return "entry", {str(i + 1): v for i, v in enumerate(flat)}
+
+
+def named_values(values: dict, units: dict, su: MdaoSetup) -> dict:
+    """Every output by FAST-OAD name: ``{units, keys, value}``, arrays keyed by the names
+    of their entries (effector, case, axis, member of a family)."""
+    out = {}
+    for name, v in values.items():
+        keys, value = _keyed(name, np.asarray(v, dtype=object), su)
+        out[name] = {"units": units.get(name), "keys": keys, "value": to_jsonable(value)}
+    return out
 
 
 def converged_vehicle(prob, su):

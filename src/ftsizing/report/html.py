@@ -267,19 +267,19 @@ def _sizing_section(doc: dict) -> str:
 
 # ----------------------------------------------------------------- MDAO, DOE, evaluation
 def _mdao_section(doc: dict) -> str:
-    names = list((doc.get("K_max") or {}).keys())
-    first = (doc.get("first_pass") or {}).get("K_max") or {}
-    rows = [[_cell(n), _cell(first.get(n), "{:.6f}"), _cell(doc["K_max"][n], "{:.6f}"),
-             _cell((doc.get("drivers") or {}).get(n) or "not resized")] for n in names]
+    kmax = doc.get("kmax") or {}
+    first = (doc.get("first_pass") or {}).get("kmax") or {}
+    rows = [[_cell(n), _cell(first.get(n), "{:.6f}"), _cell(kmax[n], "{:.6f}"),
+             _cell((doc.get("kmax_driver") or {}).get(n) or "not resized")] for n in kmax]
     hist = []
     for i, (res, h) in enumerate(zip(doc.get("residuals") or [], doc.get("history") or []), start=1):
-        hist.append([_cell(i), _cell(res, "{:.3e}"), _cell(h.get("MTOW"), "{:.6f}"),
-                     _cell(max((v for v in (h.get("K_max") or {}).values() if v is not None), default=None),
+        hist.append([_cell(i), _cell(res, "{:.3e}"), _cell(h.get("MTOW_kg"), "{:.6f}"),
+                     _cell(max((v for v in (h.get("kmax") or {}).values() if v is not None), default=None),
                            "{:.6f}")])
     verdict = "converged" if doc.get("converged") else "NOT converged"
     return (f'<section id="mdao"><h2>MDAO loop (α = {_num(doc.get("alpha"))})</h2>'
             f"<p>{verdict} in {doc.get('iterations')} NonlinearBlockGS iterations; MTOW "
-            f"{_num((doc.get('first_pass') or {}).get('MTOW'), '{:.4f}')} kg (single pass) → "
+            f"{_num((doc.get('first_pass') or {}).get('MTOW_kg'), '{:.4f}')} kg (single pass) → "
             f"{_num(doc.get('MTOW_kg'), '{:.4f}')} kg (converged); "
             f"solve {_num(doc.get('solve_time_s'), '{:.2f}')} s.</p>"
             + _table(["iteration", "residual norm", "MTOW (kg)", "largest K_max"], hist,
@@ -291,20 +291,22 @@ def _mdao_section(doc: dict) -> str:
 
 def _doe_section(doc: dict) -> str:
     rows = doc.get("rows") or []
-    keys = list(rows[0]) if rows else []
-    effectors = doc.get("effectors") or []
+    keys = [k for k in (rows[0] if rows else {}) if k != "largest"]
+    units = doc.get("units") or {}
     body = []
     for r in rows:
         tds = []
         for k in keys:
             v = r.get(k)
-            if isinstance(v, list):
-                named = zip(effectors, v) if len(effectors) == len(v) else enumerate(v)
-                tds.append(_cell(max(v) if v else None, html_text=_e(", ".join(
-                    f"{n}={_num(x, '{:.4f}')}" for n, x in named))))
+            if isinstance(v, dict):
+                top = (r.get("largest") or {}).get(k) or {}
+                tds.append(_cell(top.get("value"), html_text=_e(
+                    f"largest {top.get('effector')}={_num(top.get('value'), '{:.4f}')}; " + ", ".join(
+                        f"{n}={_num(x, '{:.4f}')}" for n, x in v.items()))))
             else:
                 tds.append(_cell(v))
         body.append(tds)
+    keys = [f"{k} ({units[k]})" if units.get(k) else k for k in keys]
     return (f'<section id="doe"><h2>DOE: {_e(doc.get("scenario"))}</h2>'
             f"<p>{doc.get('cases')} cases ({_e(doc.get('generator'))}) on {doc.get('ranks')} process(es), "
             f"{_num(doc.get('wall_time_s'), '{:.1f}')} s.</p>"

@@ -161,9 +161,10 @@ class SizingResult:
         return {"failure": str(self.failure), "status": self.status, "reason": self.reason,
                 "K": self.K_dict, "delta0": self.delta0_dict, "xacai": self.xacai,
                 "authority": self.authority, "required": self.required,
-                "objective": self.objective, "residual": self.residual, **self.terms,
+                "objective": self.objective, "residual": self.residual,
+                **{t: self.terms.get(t) for t in ("allocation", "energy", "sizing")},
                 "active": list(self.active), "method": self.method, "mode": self.mode,
-                "index": self.index, "solve_time": self.solve_time}
+                "index": self.index, "solve_time_s": self.solve_time}
 
 
 # ------------------------------------------------------------- problem binding

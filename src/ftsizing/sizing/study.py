@@ -25,8 +25,6 @@ that drives each entry.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,7 +33,9 @@ import numpy as np
 
 from ftsizing.controllability.assessment import assess
 from ftsizing.io.errors import InputError
-from ftsizing.io.results import ResultTable, format_k, to_jsonable, write_new
+from ftsizing.io.output_schemas import KMAX_CSV, SCENARIOS_CSV
+from ftsizing.io.results import ResultTable, csv_text, format_k, to_jsonable, write_new
+from ftsizing.io.writers import effector_si_units
 from ftsizing.model.sections import INDICES, SizingSpec
 from ftsizing.sizing.problem import SizingResult, authority_value, size_case
 
@@ -90,10 +90,11 @@ class SizingCase:
         return [r for r in self.results if not r.ok]
 
     def to_dict(self) -> dict:
-        return {"case": self.number, "alpha": self.alpha, "label": self.label, "index": self.index,
-                "rho_ref": self.rho_ref, "required": self.required,
-                "scenarios": [r.row() for r in self.results], "kmax": self.kmax,
-                "kmax_driver": self.kmax_driver,
+        """The case as written in ``sizing.json`` (``kmax``, ``kmax_driver``: every file's names)."""
+        return {"case": self.number, "alpha": self.alpha, "label": self.label or None,
+                "index": self.index, "rho_ref": self.rho_ref, "required": self.required,
+                "scenarios": [r.row() for r in self.results], "K_max": self.kmax,
+                "drivers": self.kmax_driver,
                 "not_met": [str(r.failure) for r in self.not_met]}
 
 
@@ -142,6 +143,7 @@ class SizingStudy:
     screened: list[dict]
     options: dict
     labels: tuple[str, ...] = ()
+    effector_units: dict = field(default_factory=dict)
 
     @property
     def effector_labels(self) -> tuple[str, ...]:
@@ -164,6 +166,7 @@ class SizingStudy:
         return to_jsonable({
             "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
             "effectors": list(self.names), "labels": list(self.effector_labels),
+            "effector_units": {n: self.effector_units.get(n, "1") for n in self.names},
             "rho_ref": self.rho_ref, "options": self.options,
             "enumerated": len(self.screened), "controllable": len(self.controllable),
             "screened": self.screened, "cases": [c.to_dict() for c in self.cases],
@@ -187,21 +190,16 @@ class SizingStudy:
                        "failure": str(r.failure), "status": r.status, "xacai": r.xacai,
                        "authority": r.authority, "required": r.required,
                        "objective": r.objective, "residual": r.residual,
-                       "solve_time": r.solve_time, "reason": r.reason}
-                row.update({f"K_{n}": k for n, k in r.K_dict.items()})
-                row.update({f"delta0_{n}": d for n, d in r.delta0_dict.items()})
+                       "solve_time_s": r.solve_time, "reason": r.reason,
+                       "K": r.K_dict, "delta0": r.delta0_dict}
                 rows.append(row)
         return rows
 
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
-        """CSV of :meth:`scenario_rows`; written when ``path`` (never over a file without force)."""
-        rows = to_jsonable(self.scenario_rows())
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=list(rows[0]) if rows else ["failure"],
-                                lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(rows)
-        text = buf.getvalue()
+        """``scenarios.csv`` of :meth:`scenario_rows` (columns: ``SCENARIOS_CSV``, one K_<name> and
+        delta0_<name>_<unit> per effector); written when ``path`` (never over a file without force)."""
+        text = csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=self.names,
+                        effector_units=self.effector_units)
         if path is not None:
             write_new(path, text, force=force)
         return text
@@ -209,12 +207,13 @@ class SizingStudy:
     def kmax_table(self) -> ResultTable:
         """K_max with its driving scenario, one row per (index, case, effector)."""
         rows = [{"index": c.index, "case": c.number, "alpha": c.alpha, "effector": n,
-                 "kmax": c.kmax[n], "driver": c.kmax_driver[n] or "-"}
+                 "kmax": c.kmax[n], "driver": c.kmax_driver[n]}
                 for c in self._all_cases() for n in self.names]
         cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
                 ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
                 ("driver", "driving scenario", "{}")]
-        return ResultTable(rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols)
+        return ResultTable(rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols,
+                           csv_columns=KMAX_CSV)
 
     def format(self) -> str:
         """K_max per effector (columns) and case (rows), then the drivers."""
@@ -340,11 +339,11 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
                                             refs[ix], res, km, drv))
     return SizingStudy(
         scenario=study.name, vehicle=name, names=veh.names, labels=veh.labels, rho_ref=refs[primary],
-        index=primary,
+        index=primary, effector_units=effector_si_units(veh),
         cases=per_index[primary], comparison={ix: per_index[ix] for ix in indices[1:]},
         screened=[{"failure": str(c), "controllable": a.controllable, "max_xacai": a.max_xacai,
-                   "xacai": a.xacai, "rank_full": a.rank_full,
-                   **({"exact": a.exact, "max_exact": a.max_exact} if a.index == "exact" else {})}
+                   "xacai": a.xacai, "rank_full": a.rank_full, "exact": a.exact,
+                   "max_exact": a.max_exact}
                   for c, a in screened],
         options={**opts, "frozen": list(spec.frozen), "screening": {
             "k_cap": study.k_cap, "alpha_min": study.alpha_min, "index": screen_index}})

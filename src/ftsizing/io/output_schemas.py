@@ -1,0 +1,438 @@
+"""The schema of every JSON and CSV file the commands write, defined once.
+
+The CSV writers build their headers from the :class:`~ftsizing.io.schema_types.Column`
+lists here, ``docs/outputs.md`` is generated from them and the JSON Schemas
+(``tools/make_output_docs.py``, :func:`ftsizing.io.output_docs.markdown_outputs`),
+and the tests validate every file every command writes against them.
+
+Glossary of the fields whose names do not say it all: see :data:`GLOSSARY`.
+"""
+
+from __future__ import annotations
+
+from ftsizing.io.schema_types import (
+    Column,
+    OutputFile,
+    boolean,
+    by_effector,
+    by_name,
+    integer,
+    names,
+    num,
+    obj,
+    one_of,
+    string,
+)
+
+__all__ = ["CSV_COLUMNS", "GLOSSARY", "OUTPUT_FILES", "find_output", "json_schema"]
+
+SI = "SI"
+#: Verdict indices and sizing indices.
+_VERDICT_INDEX = ("xacai", "exact")
+_SIZING_INDEX = ("xacai", "acai", "exact")
+
+GLOSSARY = {
+    "group": "the failure entry as the scenario writes it (``rho1:lock@limits``); a symbolic entry "
+             "stands for several concrete cases (``variants``), the row reports the worst one",
+    "variants": "how many concrete cases the entry stands for (a lock at ``limits`` is two: both "
+                "signs); the row is the worst of them",
+    "K_authority": "the sizing factors (1 ≤ K ≤ k_cap) at which the largest XACAI of the verdict "
+                   "(``max_xacai``) is reached, one per live effector; with ``index: exact`` the "
+                   "caps, where the exact index is largest",
+    "max_xacai_status": "the status of the linear program behind ``max_xacai``: ``optimal``, "
+                        "``rank deficient`` (fewer independent columns than axes: index 0) or the "
+                        "solver's failure, which makes the case uncontrollable",
+    "unmet": "the requirement α ρ_ref of a case could not be met by some failure scenario "
+             "(sizing infeasible or failed); K_max then holds over the scenarios that met it",
+    "effector_units": "the SI unit of each effector's input: ``rad`` for surfaces, ``N``, "
+                      "``rad/s`` or ``1`` (a 0-1 setting) for rotors; the unit of ``delta0``",
+    "SI": "the generalised forces in SI: N on the force axes X Y Z, N·m on the moment axes L M N; "
+          "an index (XACAI, exact) is a distance in that space, so one number mixes N and N·m "
+          "when the controlled axes mix forces and moments",
+}
+
+# ------------------------------------------------------------------ pieces
+_EFFECTOR_UNITS = by_effector(string("SI unit of the effector's input (rad, N, rad/s, 1)"),
+                              GLOSSARY["effector_units"])
+_K = by_effector(num("sizing factor K (eq 50)"), "K per effector")
+_K_NULL = by_effector(num("K_max, null when no scenario met the requirement", null=True),
+                      "K_max per effector (eq 53)")
+_DRIVERS = by_effector(string("the failure scenario giving K_max; null where K_max = 1 or undefined",
+                              null=True), "driving failure scenario per effector")
+_DELTA0 = by_effector(num("trimmed input δ0', in the effector's unit", "effector"),
+                      "trimmed inputs δ0' (SI, see effector_units)")
+_UNMET = obj("scenarios whose requirement was not met (branch badinput)", {
+    "count": integer("how many (case, scenario) pairs were not met"),
+    "cases": names("the case numbers with a scenario not met")})
+
+_ASSESS_ROW = obj("one failure entry of the scenario, its worst concrete case", {
+    "vehicle": string("vehicle name"),
+    "group": string(GLOSSARY["group"]),
+    "label": string("the entry's label in the scenario (Table 3/4 row), null without one", null=True),
+    "failure": string("the concrete failure case reported (canonical string)"),
+    "variants": integer(GLOSSARY["variants"]),
+    "controllable": boolean("the verdict: PBH rank full and max index ≥ required"),
+    "xacai": num("XACAI as sized (K = 1) at u0'", SI),
+    "max_xacai": num("largest XACAI within 1 ≤ K ≤ k_cap; null when its LP did not solve", SI,
+                     null=True),
+    "max_xacai_status": string(GLOSSARY["max_xacai_status"]),
+    "required": num("α_min ρ_ref, the index the verdict needs (0: > 0 needed)", SI),
+    "binding": names("effectors of the subset whose face sets the XACAI"),
+    "rank": integer("PBH rank of (A', B Bf' H)"),
+    "rank_full": boolean("the PBH rank is full"),
+    "rank_margin": num("relative PBH margin (smallest singular value over the largest)"),
+    "K_authority": by_effector(num("sizing factor"), GLOSSARY["K_authority"]),
+    "delta0": _DELTA0,
+    "trim_residual": num("‖u(δ0') − u0'‖ of the trim", SI),
+    "index": string("the verdict's index", enum=_VERDICT_INDEX),
+    "exact": num("exact index as sized (index exact), else null", SI, null=True),
+    "exact_lower": num("certified lower bound of exact (index exact), else null", SI, null=True),
+    "exact_upper": num("certified upper bound of exact (index exact), else null", SI, null=True),
+    "max_exact": num("exact index at K = k_cap (index exact), else null", SI, null=True),
+})
+
+ASSESSMENT_JSON = obj("the assessment of a scenario's failure entries (Tables 3/4)", {
+    "scenario": string("scenario name"),
+    "vehicles": names("the scenario's vehicles"),
+    "effector_units": _EFFECTOR_UNITS,
+    "rho_ref": num("ρ_ref, the reference index; null when the scenario has no reference", SI, null=True),
+    "k_cap": num("largest sizing factor the verdict may use"),
+    "index": string("verdict index", enum=_VERDICT_INDEX),
+    "alpha_min": num("α_min of the requirement"),
+    "required": num("α_min ρ_ref; null without ρ_ref", SI, null=True),
+    "rows": {"type": "array", "description": "one row per failure entry", "items": _ASSESS_ROW},
+})
+
+_SCENARIO = obj("one failure scenario sized for one case (eq 52)", {
+    "failure": string("concrete failure case"),
+    "status": string("optimal, unbalanced (met), infeasible or failed (not met)"),
+    "reason": string("why a scenario was not met; '' when met"),
+    "K": _K, "delta0": _DELTA0,
+    "xacai": num("XACAI of the sized design", SI, null=True),
+    "authority": num("the sizing index (xacai, acai or exact) of the sized design", SI, null=True),
+    "required": num("α ρ_ref", SI),
+    "objective": num("eq 52 objective", null=True),
+    "residual": num("allocation residual ‖r‖", SI, null=True),
+    "allocation": num("‖r‖² term of eq 52", null=True),
+    "energy": num("‖w‖² term of eq 52", null=True),
+    "sizing": num("‖K − 1‖² term of eq 52", null=True),
+    "active": names("effectors at a limit in the solution"),
+    "method": string("solution method"), "mode": string("weighted or lexicographic"),
+    "index": string("sizing index", enum=_SIZING_INDEX),
+    "solve_time_s": num("wall time of the solve", "s"),
+    "condition": string("flight condition of the scenario (branch conditions)"),
+}, optional=("condition",))
+
+_CASE = obj("one requirement case (Table 5 row) of one index", {
+    "case": integer("case number, 1-based as in Table 5"),
+    "alpha": num("α of eq 51"),
+    "label": string("the case's label, null without one", null=True),
+    "index": string("index", enum=_SIZING_INDEX),
+    "rho_ref": num("ρ_ref of this index", SI),
+    "required": num("α ρ_ref", SI),
+    "scenarios": {"type": "array", "description": "every controllable failure scenario", "items": _SCENARIO},
+    "kmax": _K_NULL, "kmax_driver": _DRIVERS,
+    "not_met": names("failure scenarios whose requirement was not met"),
+})
+
+SIZING_JSON = obj("fault-tolerant sizing of a scenario (Table 5, Fig. 4-5)", {
+    "scenario": string("scenario name"), "vehicle": string("vehicle sized"),
+    "index": string("primary sizing index", enum=_SIZING_INDEX),
+    "effectors": names("effector names, in model order"),
+    "labels": names("display labels of the effectors (ρ1, τp), in the same order"),
+    "effector_units": _EFFECTOR_UNITS,
+    "rho_ref": num("ρ_ref of the primary index", SI),
+    "options": obj("options of eq 52", {
+        "lam": num("λ of eq 52"), "eps": num("ε of eq 52"), "mode": string("weighted or lexicographic"),
+        "k_caps": one_of("cap on K: null (none), a number or per effector", {"type": "null"},
+                         num("cap"), by_effector(num("cap"), "cap per effector")),
+        "degenerate": string("index of a degenerate subset"), "frozen": names("never resized"),
+        "screening": obj("the assessment that screens the scenarios", {
+            "k_cap": num("K cap of the screening"), "alpha_min": num("α_min of the screening"),
+            "index": string("screening index", enum=_VERDICT_INDEX)})}),
+    "enumerated": integer("concrete failure scenarios enumerated"),
+    "controllable": integer("of them controllable, hence sized"),
+    "screened": {"type": "array", "description": "every enumerated scenario", "items": obj(
+        "a screened scenario", {
+            "failure": string("concrete failure case"), "controllable": boolean("screening verdict"),
+            "max_xacai": num("largest XACAI within the screening's K cap", SI, null=True),
+            "xacai": num("XACAI as sized", SI, null=True), "rank_full": boolean("PBH rank full"),
+            "exact": num("exact index as sized (exact screening), else null", SI, null=True),
+            "max_exact": num("exact index at K = k_cap (exact screening), else null", SI,
+                             null=True)})},
+    "cases": {"type": "array", "description": "the primary index's cases", "items": _CASE},
+    "comparison": by_name(obj("a comparison index", {
+        "rho_ref": num("ρ_ref of that index", SI, null=True),
+        "cases": {"type": "array", "description": "its cases", "items": _CASE}}),
+        "the compare: indices (Fig. 5), keyed by index", "index"),
+    "unmet": _UNMET,
+}, optional=("unmet",))
+
+_HISTORY = obj("one Gauss-Seidel pass", {"MTOW_kg": num("MTOW of the pass", "kg"),
+                                         "kmax": by_effector(num("K_max"), "K_max of the pass")})
+_MDAO_SUMMARY = {
+    "scenario": string("scenario name"), "vehicle": string("vehicle of the loop"),
+    "alpha": num("α of the loop's requirement"),
+    "converged": boolean("NonlinearBlockGS met its tolerance"),
+    "iterations": integer("NonlinearBlockGS iterations"),
+    "residuals": {"type": "array", "description": "residual norm per iteration (change of the loop's "
+                  "outputs, mixed units)", "items": {"type": "number"}, "unit": "SI"},
+    "solver": obj("solver options", {
+        "maxiter": integer("iterations allowed"), "atol": num("absolute tolerance"),
+        "rtol": num("relative tolerance"), "use_aitken": boolean("Aitken relaxation")}),
+    "MTOW_kg": num("converged MTOW", "kg"),
+    "kmax": by_effector(num("converged K_max"), "converged K_max (eq 53)"),
+    "kmax_driver": _DRIVERS,
+    "first_pass": _HISTORY, "history": {"type": "array", "description": "every pass", "items": _HISTORY},
+    "rho_ref": num("ρ_ref of the loop", SI),
+    "fixed_mass_kg": num("calibrated fixed mass", "kg"),
+    "solve_time_s": num("wall time of run_model", "s"),
+}
+_VALUE = one_of("a value: a number or string, or an object keyed by effector, case, axis or "
+                "family member (nested for a matrix)",
+                {"type": ["number", "string", "boolean", "null"]}, {"type": "object"})
+_MDAO_CASE = obj("one failure case of the loop", {
+    "failure": string("concrete failure case"), "xacai": num("XACAI as sized", SI),
+    "max_xacai": num("largest XACAI within the K cap", SI, null=True),
+    "potentially_controllable": boolean("screened in: max XACAI ≥ α_min ρ_ref"),
+    "status": string("sizing status"), "K": _K, "kmax_of_case": num("largest K of the case"),
+    "rank_margin": num("relative PBH margin"), "rank_full": boolean("PBH rank full"),
+    "controllable": boolean("the verdict")})
+MDAO_JSON = obj("the fault-tolerant sizing loop (Fig. 2) converged", {
+    **_MDAO_SUMMARY,
+    "effector_units": _EFFECTOR_UNITS,
+    "values": by_name(obj("a FAST-OAD variable of the final model", {
+        "units": string("OpenMDAO units, null when dimensionless", null=True),
+        "keys": string("what the value is keyed by: effector, case, axis, family:<name>, "
+                       "case×effector, axis×effector; null for a scalar", null=True),
+        "value": _VALUE}), "every output of the final model, by FAST-OAD name", "variable"),
+    "cases": {"type": "array", "description": "per failure case", "items": _MDAO_CASE},
+})
+
+_VERDICT_ROW = {"type": "object", "description": "one failure label: ``failures`` and one verdict per "
+                "vehicle (true controllable, false not, null not assessed)",
+                "properties": {"failures": string("failure label or entry")}, "required": ["failures"],
+                "additionalProperties": {"type": ["boolean", "null"]}}
+SUMMARY_JSON = obj("headline numbers of ftsizing run", {
+    "scenario": string("scenario name"), "source": string("scenario file"),
+    "assessment": {"type": "array", "description": "one per assessed scenario", "items": obj(
+        "an assessment", {"scenario": string("scenario"), "rho_ref": num("ρ_ref", SI, null=True),
+                          "vehicles": names("vehicles, the columns of the grid"),
+                          "verdicts": {"type": "array", "description": "Table 3/4 grid",
+                                       "items": _VERDICT_ROW}})},
+    "sizing": obj("Table 5", {"rho_ref": num("ρ_ref", SI), "cases": {
+        "type": "array", "description": "per case", "items": obj("a case", {
+            "case": integer("case number"), "alpha": num("α"),
+            "label": string("label", null=True), "kmax": _K_NULL, "kmax_driver": _DRIVERS,
+            "not_met": names("scenarios not met")})}, "unmet": _UNMET}, optional=("unmet",)),
+    "mdao": obj("the loop", _MDAO_SUMMARY),
+    "times_s": by_name(num("wall time", "s"), "wall time per step (assessment, sizing, mdao, "
+                       "figures, total)", "step"),
+})
+
+DOE_JSON = obj("a design of experiments over the loop", {
+    "scenario": string("scenario name"), "generator": string("full_factorial or lhs"),
+    "cases": integer("number of cases"), "ranks": integer("MPI ranks that ran cases"),
+    "effectors": names("effector names (the keys of per-effector responses)"),
+    "effector_labels": names("display labels of the effectors"),
+    "design_variables": names("FAST-OAD inputs varied"),
+    "responses": names("FAST-OAD outputs recorded"),
+    "units": by_name(string("OpenMDAO units, null when dimensionless", null=True),
+                     "units of every design variable and response", "variable"),
+    "rows": {"type": "array", "description": "one per case, in generator order", "items": {
+        "type": "object", "description": "``index``, every design variable and response by FAST-OAD "
+        "name (a per-effector response as an object keyed by effector), and ``largest``",
+        "properties": {"index": integer("case number, 0-based, generator order"),
+                       "largest": by_name(obj("largest entry of a per-effector response", {
+                           "effector": string("the effector"), "value": num("its value")}),
+                           "per per-effector response", "variable")},
+        "required": ["index", "largest"],
+        "additionalProperties": one_of("a value", num("a design variable or scalar response",
+                                                      "see units"),
+                                       by_effector(num("value"), "a per-effector response"))}},
+    "files": names("the SQLite recordings"),
+    "wall_time_s": num("wall time of the DOE", "s"),
+})
+
+_EVAL_ROW_FIELDS = [
+    ("speed_m_s", "number", "m/s", "airspeed"),
+    ("axes", "string", "1", "axis set (longitudinal, lateral, full)"),
+    ("case", "string", "1", "nominal or the fault case's label"),
+    ("dim", "integer", "1", "dimension of Φ's affine hull"),
+    ("degenerate", "boolean", "1", "Φ is flat (coverage is a ratio of dim-dimensional volumes)"),
+    ("phi_measure", "number", SI, "dim-dimensional volume of Φ (product of the axes' units)"),
+    ("vertices", "integer", "1", "vertices of Φ"),
+    ("trim_inside", "boolean", "1", "the trim (0) is inside the increment box"),
+    ("live_effectors", "integer", "1", "effectors with a non-zero column and range"),
+    ("allocator", "string", "1", "allocator name"),
+    ("coverage_paper", "number", "1", "vol Π / vol Φ by the paper's method (0-1)"),
+    ("vertices_reproduced", "number", "1", "fraction of Φ's vertices reproduced (paper's method)"),
+    ("paper_commands", "integer", "1", "commands tried by the paper's method"),
+    ("coverage_exact", "number", "1", "vol Π / vol Φ, exact or radial estimate (0-1)"),
+    ("coverage_exact_se", "number", "1", "standard error of coverage_exact (0 when exact)"),
+    ("coverage_exact_method", "string", "1", "exact (linear allocator) or radial"),
+    ("effort", "number", "1", "mean |Δu_j| / range_j over reproduced commands and live effectors"),
+    ("effort_paper", "number", "1", "the paper's normalised mean effort"),
+    ("effort_commands", "integer", "1", "commands the effort is averaged over"),
+    ("time_mean_s", "number", "s", "mean time of one allocate call"),
+    ("time_median_s", "number", "s", "median time of one allocate call"),
+    ("time_batch_s", "number", "s", "per-command time of one allocate_many call"),
+    ("time_solves", "integer", "1", "allocate calls timed"),
+]
+_EVAL_OPTIONAL = ("effort", "effort_paper", "effort_commands", "time_mean_s", "time_median_s",
+                  "time_batch_s", "time_solves", "coverage_paper", "vertices_reproduced",
+                  "paper_commands", "coverage_exact", "coverage_exact_se", "coverage_exact_method")
+
+
+def _eval_schema(kind: str, unit: str, desc: str) -> dict:
+    make = {"number": lambda: num(desc, unit, null=True), "integer": lambda: integer(desc),
+            "string": lambda: string(desc), "boolean": lambda: boolean(desc)}
+    return make[kind]()
+
+
+RESULTS_JSON = obj("control-allocation evaluation over a flight envelope", {
+    "scenario": string("scenario name"), "vehicle": string("vehicle name"),
+    "limits": string("the model's limit set", null=True), "source": string("scenario file", null=True),
+    "rtol_v": num("relative tolerance of a reproduced command"),
+    "speeds_m_s": {"type": "array", "description": "airspeeds", "unit": "m/s", "items": {"type": "number"}},
+    "cases": names("nominal and the fault cases' labels"),
+    "allocators": names("allocators"), "axes": names("axis sets"),
+    "rows": {"type": "array", "description": "one per (speed, case, axes, allocator)", "items": obj(
+        "an evaluation", {k: _eval_schema(t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS},
+        optional=_EVAL_OPTIONAL)},
+})
+
+RUN_INFO_JSON = obj("how a run directory was made", {
+    "command": string("the command (run, size, doe, evaluate)"),
+    "argv": names("the command line", null=True),
+    "scenario_name": string("scenario name", null=True),
+    "scenario_source": string("scenario file", null=True),
+    "scenario_text": string("the scenario file's text", null=True),
+    "started_utc": string("start time, ISO 8601 UTC"),
+    "times_s": by_name(num("wall time", "s"), "wall time per step", "step"),
+    "versions": by_name(string("version, null if not installed", null=True),
+                        "Python and the packages a run depends on", "package"),
+})
+
+# ------------------------------------------------------------------ CSV
+_EFF = "effector"
+ASSESSMENT_CSV = (
+    Column("vehicle", "vehicle", "string", "1", "vehicle name"),
+    Column("group", "group", "string", "1", GLOSSARY["group"]),
+    Column("label", "label", "string", "1", "the entry's label (empty without one)"),
+    Column("failure", "failure", "string", "1", "the concrete failure case reported"),
+    Column("variants", "variants", "integer", "1", GLOSSARY["variants"]),
+    Column("controllable", "controllable", "boolean", "1", "the verdict"),
+    Column("xacai_SI", "xacai", "number", SI, "XACAI as sized"),
+    Column("max_xacai_SI", "max_xacai", "number", SI,
+           "largest XACAI within 1 ≤ K ≤ k_cap (empty: LP failed)"),
+    Column("max_xacai_status", "max_xacai_status", "string", "1", GLOSSARY["max_xacai_status"]),
+    Column("required_SI", "required", "number", SI, "α_min ρ_ref"),
+    Column("binding", "binding", "string", "1", "effectors of the binding subset, separated by spaces"),
+    Column("rank", "rank", "integer", "1", "PBH rank"),
+    Column("rank_full", "rank_full", "boolean", "1", "PBH rank full"),
+    Column("rank_margin", "rank_margin", "number", "1", "relative PBH margin"),
+    Column("trim_residual_SI", "trim_residual", "number", SI, "trim residual"),
+    Column("index", "index", "string", "1", "verdict index"),
+    Column("exact_SI", "exact", "number", SI, "exact index as sized (index exact)"),
+    Column("exact_lower_SI", "exact_lower", "number", SI, "its certified lower bound"),
+    Column("exact_upper_SI", "exact_upper", "number", SI, "its certified upper bound"),
+    Column("max_exact_SI", "max_exact", "number", SI, "exact index at K = k_cap"),
+    Column("K_authority_{effector}", "K_authority", "number", "1", GLOSSARY["K_authority"] +
+           " (empty: failed or absent effector)", per=_EFF),
+    Column("delta0_{effector}{unit}", "delta0", "number", "effector", "trimmed input δ0'", per=_EFF),
+)
+KMAX_CSV = (
+    Column("index", "index", "string", "1", "sizing index"),
+    Column("case", "case", "integer", "1", "case number"),
+    Column("condition", "condition", "string", "1", "flight condition (branch conditions)", optional=True),
+    Column("alpha", "alpha", "number", "1", "α"),
+    Column("effector", "effector", "string", "1", "effector name"),
+    Column("kmax", "kmax", "number", "1", "K_max (eq 53); empty when no scenario met the requirement"),
+    Column("kmax_driver", "driver", "string", "1", "failure scenario giving K_max; empty where K_max = 1"),
+    Column("unmet", "unmet", "boolean", "1", GLOSSARY["unmet"], optional=True),
+)
+SCENARIOS_CSV = (
+    Column("index", "index", "string", "1", "sizing index"),
+    Column("case", "case", "integer", "1", "case number"),
+    Column("alpha", "alpha", "number", "1", "α"),
+    Column("failure", "failure", "string", "1", "concrete failure scenario"),
+    Column("status", "status", "string", "1", "optimal, unbalanced, infeasible, failed"),
+    Column("condition", "condition", "string", "1", "flight condition (branch conditions)", optional=True),
+    Column("xacai_SI", "xacai", "number", SI, "XACAI of the sized design"),
+    Column("authority_SI", "authority", "number", SI, "sizing index of the sized design"),
+    Column("required_SI", "required", "number", SI, "α ρ_ref"),
+    Column("objective", "objective", "number", "1", "eq 52 objective"),
+    Column("residual_SI", "residual", "number", SI, "allocation residual"),
+    Column("solve_time_s", "solve_time_s", "number", "s", "wall time of the solve"),
+    Column("reason", "reason", "string", "1", "why not met; empty when met"),
+    Column("K_{effector}", "K", "number", "1", "sizing factor", per=_EFF),
+    Column("delta0_{effector}{unit}", "delta0", "number", "effector", "trimmed input δ0'", per=_EFF),
+)
+MDAO_CASES_CSV = (
+    Column("failure", "failure", "string", "1", "concrete failure case"),
+    Column("xacai_SI", "xacai", "number", SI, "XACAI as sized"),
+    Column("max_xacai_SI", "max_xacai", "number", SI, "largest XACAI within the K cap"),
+    Column("potentially_controllable", "potentially_controllable", "boolean", "1", "screened in"),
+    Column("status", "status", "string", "1", "sizing status"),
+    Column("kmax_of_case", "K_max_of_case", "number", "1", "largest K of the case"),
+    Column("rank_margin", "rank_margin", "number", "1", "relative PBH margin"),
+    Column("rank_full", "rank_full", "boolean", "1", "PBH rank full"),
+    Column("controllable", "controllable", "boolean", "1", "verdict"),
+    Column("K_{effector}", "K", "number", "1", "sizing factor of the case", per=_EFF),
+)
+MDAO_HISTORY_CSV = (
+    Column("iteration", "iteration", "integer", "1", "NonlinearBlockGS iteration, from 1"),
+    Column("residual_SI", "residual", "number", SI, "residual norm (change of the loop's outputs)"),
+    Column("MTOW_kg", "MTOW_kg", "number", "kg", "MTOW of the pass"),
+    Column("kmax_{effector}", "kmax", "number", "1", "K_max of the pass", per=_EFF),
+)
+DOE_CSV = (
+    Column("index", "index", "integer", "1", "case number, 0-based, generator order"),
+    Column("{variable}{unit}", "", "number", "see units", "a design variable or scalar response by "
+           "FAST-OAD name, its unit suffixed (data:weight:aircraft:MTOW_kg)"),
+    Column("{variable}_{effector}", "", "number", "see units", "a per-effector response, one column "
+           "per effector (data:sizing:K_max_tau1)"),
+    Column("{variable}_max", "", "number", "see units", "the largest entry of a per-effector response"),
+    Column("{variable}_max_effector", "", "string", "1", "the effector that holds it"),
+)
+RESULTS_CSV = tuple(Column(k, k, t, u, d, optional=k in _EVAL_OPTIONAL) for k, t, u, d in _EVAL_ROW_FIELDS)
+
+#: CSV kinds by name (the writers' ``kind`` argument).
+CSV_COLUMNS = {"assessment": ASSESSMENT_CSV, "kmax": KMAX_CSV, "scenarios": SCENARIOS_CSV,
+               "mdao-cases": MDAO_CASES_CSV, "mdao-history": MDAO_HISTORY_CSV, "doe": DOE_CSV,
+               "results": RESULTS_CSV}
+
+OUTPUT_FILES = (
+    OutputFile("assessment-<scenario>.json", ("run", "assess --json"), "assessment of one scenario",
+               schema=ASSESSMENT_JSON),
+    OutputFile("assessment-<scenario>.csv", ("run", "assess --csv"), "its rows", columns=ASSESSMENT_CSV),
+    OutputFile("sizing.json", ("size", "run", "size --json"), "the sizing study", schema=SIZING_JSON),
+    OutputFile("kmax.csv", ("size",), "K_max per (index, case, effector)", columns=KMAX_CSV),
+    OutputFile("sizing-kmax.csv", ("run",), "as kmax.csv", columns=KMAX_CSV),
+    OutputFile("scenarios.csv", ("size", "size --csv"), "every sized scenario", columns=SCENARIOS_CSV),
+    OutputFile("sizing-scenarios.csv", ("run",), "as scenarios.csv", columns=SCENARIOS_CSV),
+    OutputFile("summary.json", ("run",), "headline numbers of the three steps", schema=SUMMARY_JSON),
+    OutputFile("mdao.json", ("run",), "the converged loop", schema=MDAO_JSON),
+    OutputFile("mdao-cases.csv", ("run",), "per failure case of the loop", columns=MDAO_CASES_CSV),
+    OutputFile("mdao-history.csv", ("run",), "per NonlinearBlockGS iteration", columns=MDAO_HISTORY_CSV),
+    OutputFile("doe.json", ("doe",), "the DOE cases", schema=DOE_JSON),
+    OutputFile("doe.csv", ("doe",), "the DOE cases, one value per column", columns=DOE_CSV),
+    OutputFile("results.json", ("evaluate", "evaluate --json"), "every evaluation row", schema=RESULTS_JSON),
+    OutputFile("results.csv", ("evaluate", "evaluate --csv"), "the same rows", columns=RESULTS_CSV),
+    OutputFile("run-info.json", ("run", "size", "doe", "evaluate"), "command, scenario, timings, versions",
+               schema=RUN_INFO_JSON),
+)
+
+
+def find_output(name: str) -> OutputFile | None:
+    """The :class:`OutputFile` whose pattern matches a file name, else None."""
+    return next((f for f in OUTPUT_FILES if f.matches(name)), None)
+
+
+def json_schema(name: str) -> dict:
+    """The JSON Schema of a JSON output file (by file name), with ``$schema`` set."""
+    f = find_output(name)
+    if f is None or f.schema is None:
+        raise KeyError(f"no JSON schema for {name!r}")
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": f.pattern, **f.schema}
