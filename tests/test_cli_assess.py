@@ -4,6 +4,7 @@ import csv
 import json
 
 from ftsizing.cli import main
+from output_validation import check_file
 
 
 def test_assess_json_and_csv(tmp_path, capsys):
@@ -22,6 +23,13 @@ def test_assess_json_and_csv(tmp_path, capsys):
     assert row["vehicle"] == "fixed_wing_ultrastick25e"
     rows = list(csv.DictReader(c.open(encoding="utf-8")))
     assert len(rows) == len(doc["rows"]) == 30
+    # the documented schemas (docs/outputs.md): every key written, one value per CSV cell
+    check_file(j, "assessment-<scenario>.json")
+    assert "vehicle" not in doc and doc["vehicles"] == ["fixed_wing_ultrastick25e", "hybrid_fw_vtol"]
+    cells = check_file(c, "assessment-<scenario>.csv")
+    assert cells[0]["K_authority_zeta"] == "3.0" and cells[0]["K_authority_rho1"] == ""  # rho1 failed
+    assert float(cells[0]["delta0_rho1_rad"]) == doc["rows"][0]["delta0"]["rho1"]
+    assert doc["effector_units"]["rho1"] == "rad" and doc["effector_units"]["tau_p"] == "1"
 
 
 def test_lists(capsys):

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from ftsizing.cli import main
+from output_validation import check_run_directory
 
 # Sizing paper, Tables 3 and 4 (hybrid FW-VTOL column): expected verdicts.
 HYBRID_TABLE3 = {"ρ1 or ρ2": True, "η1 or η2": True, "ζ": True, "ρ1 & ρ2": True, "η1 & η2": True,
@@ -77,6 +78,29 @@ def test_summary_numbers_are_consistent(run):
         history = list(csv.DictReader(fh))
     assert len(history) == m["iterations"]
     assert float(history[-1]["MTOW_kg"]) == pytest.approx(m["MTOW_kg"], rel=1e-9)
+
+
+def test_every_file_has_its_documented_schema(run):
+    _, out, _ = run
+    assert check_run_directory(out) == [
+        "assessment-paper_lock_in_place.csv", "assessment-paper_lock_in_place.json",
+        "assessment-paper_loss_of_effectiveness.csv", "assessment-paper_loss_of_effectiveness.json",
+        "mdao-cases.csv", "mdao-history.csv", "mdao.json", "run-info.json", "sizing-kmax.csv",
+        "sizing-scenarios.csv", "sizing.json", "summary.json"]
+    mdao = json.loads((out / "mdao.json").read_text())
+    # every array of the model is keyed by the names of its entries (66 cases, 10 effectors, ...)
+    keys = {name: v["keys"] for name, v in mdao["values"].items()}
+    assert keys["data:sizing:cases:K"] == "case×effector" and keys["data:control:rank:margin"] == "case"
+    assert keys["data:weight:propulsion:vtol:rotor:mass"] == "family:vtol_rotor"
+    assert keys["data:control:effectiveness:linear"] == "axis×effector"
+    assert "entry" not in {str(k).split("×")[0] for k in keys.values()}
+    cases = mdao["values"]["data:control:xacai:as_sized"]["value"]
+    assert len(cases) == 66 and "rho1:lock@-25deg, tau2:loss" in cases
+    assert mdao["values"]["data:weight:aircraft:MTOW"] == {"units": "kg", "keys": None,
+                                                           "value": mdao["MTOW_kg"]}
+    summary = json.loads((out / "summary.json").read_text())
+    grid = summary["assessment"][1]["verdicts"]  # the fixed wing has no VTOL rotor: null, not left out
+    assert {r["failures"]: r["fixed_wing_ultrastick25e"] for r in grid}["ρ1 & τ"] is None
 
 
 def test_assessment_reproduces_tables_3_and_4(run):

@@ -6,6 +6,7 @@ import json
 import pytest
 
 from ftsizing.cli import main
+from output_validation import check_file, check_run_directory
 
 
 def test_size_writes_tables_json_and_figures(tmp_path, capsys):
@@ -23,6 +24,8 @@ def test_size_writes_tables_json_and_figures(tmp_path, capsys):
     assert len(doc["cases"][0]["scenarios"]) == 48
     scen = list(csv.DictReader((out / "scenarios.csv").open()))
     assert len(scen) == 2 * 48  # XACAI and the ACAI comparison
+    assert check_run_directory(out) == ["kmax.csv", "run-info.json", "scenarios.csv", "sizing.json"]
+    assert {"K_tau1", "delta0_rho1_rad", "delta0_tau1", "xacai_SI", "solve_time_s"} <= set(scen[0])
     for name in ("kmax", "acai_vs_xacai_case1", "heatmap_case1"):
         for ext in ("png", "svg"):
             assert (out / "figures" / f"{name}.{ext}").stat().st_size > 1000
@@ -65,6 +68,8 @@ def test_json_and_csv_files_refused_before_the_run(tmp_path, capsys):
                  str(tmp_path / "new.json"), "--out", str(tmp_path / "r2"), "--no-figures"]) == 0
     assert csv_path.read_text().startswith("index,case,alpha,failure,status")
     assert json.loads((tmp_path / "new.json").read_text())["scenario"] == "paper_sizing"
+    check_file(tmp_path / "new.json", "sizing.json")
+    check_file(csv_path, "scenarios.csv")
 
 
 @pytest.mark.parametrize("args, message", [

@@ -16,6 +16,7 @@ from ftsizing.cli import main
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import run_mdao, setup_from_study
 from ftsizing.mdao.doe import run_doe
+from output_validation import check_run_directory
 
 DATA = Path(__file__).parent / "data"
 SMALL = DATA / "doe_small.yaml"
@@ -64,6 +65,13 @@ def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     doc = json.loads((out / "doe.json").read_text())
     assert len(doc["rows"]) == 4 and doc["ranks"] == 1
     assert (out / "doe.csv").read_text().startswith("index,")
+    assert check_run_directory(out) == ["doe.csv", "doe.json", "run-info.json"]
+    header = (out / "doe.csv").read_text().splitlines()[0].split(",")
+    assert f"{MTOW}_kg" in header and f"{Y_ARM}_m" in header and f"{KMAX}_tau1" in header
+    assert f"{KMAX}_max_effector" in header
+    row = doc["rows"][0]
+    assert set(row[KMAX]) == set(doc["effectors"]) and row["largest"][KMAX]["effector"] in doc["effectors"]
+    assert doc["units"][MTOW] == "kg"
     assert (out / "figures" / "doe_scatter.png").stat().st_size > 0
     assert (out / "figures" / "doe_scatter.svg").exists()
     report = (out / "report.html").read_text(encoding="utf-8")

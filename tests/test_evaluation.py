@@ -17,6 +17,7 @@ from ftsizing.allocation.evaluation import (
     solve_times,
 )
 from ftsizing.io.errors import InputError
+from output_validation import check_file, check_run_directory
 
 FTCA = ("sign_preserving", "direct_allocation", "mixed_l1")
 CASES = {"nominal": "none", "n1+aL": "n1:loss, aileron_left:loss",
@@ -212,6 +213,8 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     assert "direct_allocation" in text and "36 rows" in text
     assert json.loads((out / "results.json").read_text())["scenario"] == "mini"
     assert (tmp_path / "extra.json").is_file() and (out / "summary.txt").is_file()
+    assert check_run_directory(out) == ["results.csv", "results.json", "run-info.json"]
+    check_file(tmp_path / "extra.json", "results.json")
     pngs = sorted(p.name for p in (out / "figures").glob("*.png"))
     assert pngs == ["afms_fault.png", "afms_nominal.png", "coverage_exact.png",
                     "coverage_paper.png", "effort.png", "time_per_solve.png"]

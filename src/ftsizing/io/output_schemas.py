@@ -212,7 +212,8 @@ MDAO_JSON = obj("the fault-tolerant sizing loop (Fig. 2) converged", {
 _VERDICT_ROW = {"type": "object", "description": "one failure label: ``failures`` and one verdict per "
                 "vehicle (true controllable, false not, null not assessed)",
                 "properties": {"failures": string("failure label or entry")}, "required": ["failures"],
-                "additionalProperties": {"type": ["boolean", "null"]}}
+                "additionalProperties": {"type": ["boolean", "null"], "description": "the verdict on "
+                                         "that vehicle; null: not assessed"}, "x-keys": "vehicle"}
 SUMMARY_JSON = obj("headline numbers of ftsizing run", {
     "scenario": string("scenario name"), "source": string("scenario file"),
     "assessment": {"type": "array", "description": "one per assessed scenario", "items": obj(

@@ -298,26 +298,26 @@ def _family_of(name: str, size: int, su: MdaoSetup):
     return None
 
 
+#: Outputs with one entry per failure case of the loop (a row per case for a matrix).
+CASE_PREFIXES = ("data:sizing:cases:", "data:control:rank:", "data:control:controllable",
+                 "data:control:xacai:")
+
+
 def _keyed(name: str, a: np.ndarray, su: MdaoSetup):
     """(what the entries are keyed by, the value keyed by names) of one output array."""
     effectors, cases = list(su.vehicle.names), su.case_names
     if a.size == 1:
-        return None, a.reshape(-1)[0].item()
-    if a.ndim == 2 and a.shape[1] == len(effectors):
-        if a.shape[0] == len(cases) and (":cases:" in name or a.shape[0] != len(AXES)):
-            rows, what = cases, "case"
-        elif a.shape[0] == len(AXES):
-            rows, what = AXES, "axis"
-        else:
-            rows, what = [str(i + 1) for i in range(a.shape[0])], "entry"
+        return None, a.reshape(-1)[0]
+    per_case = name.startswith(CASE_PREFIXES) and a.shape[0] == len(cases)
+    per_axis = name in (V.U0, V.BL, V.BNL) and a.shape[0] == len(AXES)
+    if a.ndim == 2 and a.shape[1] == len(effectors) and (per_case or per_axis):
+        rows, what = (cases, "case") if per_case else (AXES, "axis")
         return f"{what}×effector", {r: dict(zip(effectors, v)) for r, v in zip(rows, a.tolist())}
     flat = a.reshape(-1).tolist()
-    if len(flat) == len(cases) and (":cases:" in name or len(flat) != len(effectors)):
-        return "case", dict(zip(cases, flat))
+    if per_case or per_axis:
+        return ("case", dict(zip(cases, flat))) if per_case else ("axis", dict(zip(AXES, flat)))
     if len(flat) == len(effectors):
         return "effector", dict(zip(effectors, flat))
-    if len(flat) == len(AXES):
-        return "axis", dict(zip(AXES, flat))
     f = _family_of(name, len(flat), su)
     if f is not None:
         return f"family:{f.name}", {effectors[c]: v for c, v in zip(f.columns, flat)}
@@ -330,7 +330,9 @@ def named_values(values: dict, units: dict, su: MdaoSetup) -> dict:
     out = {}
     for name, v in values.items():
         keys, value = _keyed(name, np.asarray(v, dtype=object), su)
-        out[name] = {"units": units.get(name), "keys": keys, "value": to_jsonable(value)}
+        unit = units.get(name)
+        out[name] = {"units": None if unit in (None, "n/a") else unit, "keys": keys,
+                     "value": to_jsonable(value)}
     return out
 
 

@@ -93,8 +93,8 @@ class SizingCase:
         """The case as written in ``sizing.json`` (``kmax``, ``kmax_driver``: every file's names)."""
         return {"case": self.number, "alpha": self.alpha, "label": self.label or None,
                 "index": self.index, "rho_ref": self.rho_ref, "required": self.required,
-                "scenarios": [r.row() for r in self.results], "K_max": self.kmax,
-                "drivers": self.kmax_driver,
+                "scenarios": [r.row() for r in self.results], "kmax": self.kmax,
+                "kmax_driver": self.kmax_driver,
                 "not_met": [str(r.failure) for r in self.not_met]}
 
 
