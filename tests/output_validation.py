@@ -20,10 +20,10 @@ from ftsizing.io.schema_types import column_regex
 OTHER = {"report.html", "n2.html", "summary.txt", "audit.md"}
 
 
-def check_json(path: Path, name: str | None = None) -> dict:
+def check_json(path: Path, name: str | None = None, command: str | None = None) -> dict:
     """Validate a JSON file against the schema of ``name`` (default: its own file name)."""
     doc = json.loads(Path(path).read_text(encoding="utf-8"))
-    schema = json_schema(name or Path(path).name)
+    schema = json_schema(name or Path(path).name, command)
     jsonschema.Draft202012Validator.check_schema(schema)
     errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(doc), key=lambda e: list(e.path))
     assert not errors, f"{path}: " + "; ".join(
@@ -31,9 +31,9 @@ def check_json(path: Path, name: str | None = None) -> dict:
     return doc
 
 
-def check_csv(path: Path, name: str | None = None) -> list[dict]:
+def check_csv(path: Path, name: str | None = None, command: str | None = None) -> list[dict]:
     """The header against the documented columns, one value per cell, no packed cell."""
-    spec = find_output(name or Path(path).name)
+    spec = find_output(name or Path(path).name, command)
     assert spec is not None and spec.columns, f"{path}: no documented columns"
     with Path(path).open(encoding="utf-8", newline="") as fh:
         reader = csv.reader(fh)
@@ -53,25 +53,30 @@ def check_csv(path: Path, name: str | None = None) -> list[dict]:
     return [dict(zip(header, row)) for row in body]
 
 
-def check_file(path: Path, name: str | None = None):
+def check_file(path: Path, name: str | None = None, command: str | None = None):
     """Validate one output file (JSON or CSV) against the schema of ``name`` or its own name."""
     path = Path(path)
     if path.suffix == ".json":
-        return check_json(path, name)
+        return check_json(path, name, command)
     assert path.suffix == ".csv", path
-    return check_csv(path, name)
+    return check_csv(path, name, command)
 
 
-def check_run_directory(folder: Path) -> list[str]:
+def check_run_directory(folder: Path, command: str | None = None) -> list[str]:
     """Validate every JSON and CSV file of a run directory; returns the names checked.
 
-    A JSON or CSV file without a documented schema fails.
+    ``command``: whose files these are (default: ``run-info.json``'s). A JSON or CSV
+    file without a documented schema fails.
     """
+    info = Path(folder) / "run-info.json"
+    if command is None and info.is_file():
+        command = json.loads(info.read_text(encoding="utf-8"))["command"]
     checked = []
     for path in sorted(Path(folder).iterdir()):
         if path.is_dir() or path.name in OTHER or path.name.startswith("cases.sql"):
             continue
-        assert find_output(path.name) is not None, f"{path.name}: an output without a documented schema"
-        check_file(path)
+        assert find_output(path.name, command) is not None, \
+            f"{path.name}: an output without a documented schema"
+        check_file(path, command=command)
         checked.append(path.name)
     return checked

@@ -17,6 +17,7 @@ from ftsizing.controllability.assessment import reference_index
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim
 from ftsizing.sizing.audit import audit_index
+from output_validation import check_run_directory
 
 TAUS = ["tau1", "tau2", "tau3", "tau4"]
 
@@ -202,6 +203,8 @@ def test_audit_writes_its_run_directory(tmp_path):
     folder = res.write(tmp_path / "run", command="ftsizing audit audit_exact_index")
     for f in ("assessment.csv", "assessment.json", "kmax.csv", "audit.json", "audit.md"):
         assert (folder / f).is_file()
+    assert check_run_directory(folder, "audit") == ["assessment.csv", "assessment.json", "audit.json",
+                                                     "kmax.csv"]
     md = (folder / "audit.md").read_text(encoding="utf-8")
     assert f"Verdicts that change: {len(res.changed)} of {len(res.rows)}" in md
     # the shipped note is this run's output (regenerate: ftsizing audit audit_exact_index --out DIR)

@@ -399,10 +399,71 @@ DOE_CSV = (
 )
 RESULTS_CSV = tuple(Column(k, k, t, u, d, optional=k in _EVAL_OPTIONAL) for k, t, u, d in _EVAL_ROW_FIELDS)
 
+_AUDIT_IX = (("xacai", "XACAI"), ("exact", "exact index"))
+AUDIT_ASSESSMENT_CSV = (
+    Column("scenario", "scenario", "string", "1", "assessed scenario"),
+    Column("vehicle", "vehicle", "string", "1", "vehicle"),
+    Column("group", "group", "string", "1", GLOSSARY["group"]),
+    Column("label", "label", "string", "1", "the entry's label (empty without one)"),
+    *[c for ix, name in _AUDIT_IX for c in (
+        Column(f"{ix}_SI", ix, "number", SI, f"{name} as sized", optional=True),
+        Column(f"max_{ix}_SI", f"max_{ix}", "number", SI, f"largest {name} within the K cap",
+               optional=True),
+        Column(f"controllable_{ix}", f"controllable_{ix}", "boolean", "1", f"verdict under the {name}",
+               optional=True),
+        Column(f"failure_{ix}", f"failure_{ix}", "string", "1", f"the worst concrete case under the {name}",
+               optional=True))],
+    Column("exact_lower_SI", "exact_lower", "number", SI, "certified lower bound of the exact index",
+           optional=True),
+    Column("exact_upper_SI", "exact_upper", "number", SI, "certified upper bound", optional=True),
+    Column("changed", "changed", "boolean", "1", "the verdicts differ between the indices"),
+)
+AUDIT_KMAX_CSV = (
+    Column("case", "case", "integer", "1", "case number"),
+    Column("alpha", "alpha", "number", "1", "α"),
+    Column("effector", "effector", "string", "1", "effector"),
+    *[c for ix, name in _AUDIT_IX for c in (
+        Column(f"kmax_{ix}", f"kmax_{ix}", "number", "1", f"K_max sized under the {name}", optional=True),
+        Column(f"kmax_driver_{ix}", f"driver_{ix}", "string", "1", "its driving failure scenario",
+               optional=True))],
+)
+_AUDIT_ROW = {"type": "object", "description": "one failure entry under each index: the columns of "
+              "the audit's assessment.csv, by their JSON names (xacai, max_xacai, controllable_xacai, "
+              "failure_xacai, the same for exact, exact_lower, exact_upper)",
+              "properties": {"scenario": string("scenario"), "vehicle": string("vehicle"),
+                             "group": string(GLOSSARY["group"]), "label": string("label", null=True),
+                             "changed": boolean("the verdicts differ")},
+              "required": ["scenario", "vehicle", "group", "label", "changed"],
+              "additionalProperties": {"type": ["number", "string", "boolean", "null"],
+                                       "description": "a value under one index"}}
+_AUDIT_REFS = by_name(by_name(num("ρ_ref under that index", SI, null=True), "per index", "index"),
+                      "ρ_ref per assessed scenario and index", "scenario")
+AUDIT_ASSESSMENT_JSON = obj("the audit's assessments side by side", {
+    "scenario": string("the audit scenario"), "rho_ref": _AUDIT_REFS,
+    "rows": {"type": "array", "description": "one per failure entry", "items": _AUDIT_ROW}})
+AUDIT_JSON = obj("the authority-index audit (docs/exact_index_audit.md)", {
+    "scenario": string("the audit scenario"), "indices": names("the indices compared"),
+    "rho_ref": _AUDIT_REFS,
+    "rows": {"type": "array", "description": "one per failure entry", "items": _AUDIT_ROW},
+    "changed": names("the entries whose verdict changes, 'scenario: vehicle group'"),
+    "kmax": {"type": "array", "description": "K_max per (case, effector) under each index", "items": {
+        "type": "object", "description": "the columns of the audit's kmax.csv by their JSON names "
+        "(case, alpha, effector, kmax_<index>, driver_<index>)",
+        "additionalProperties": {"type": ["number", "integer", "string", "null"],
+                                 "description": "a value"}}},
+    "sizing": by_name(obj("the sizing under one index", {
+        "rho_ref": num("ρ_ref", SI), "enumerated": integer("scenarios enumerated"),
+        "controllable": integer("screened controllable"),
+        "cases": {"type": "array", "description": "per case", "items": obj("a case", {
+            "case": integer("case number"), "alpha": num("α"),
+            "not_met": names("scenarios not met")})}}), "per index", "index"),
+})
+
 #: CSV kinds by name (the writers' ``kind`` argument).
 CSV_COLUMNS = {"assessment": ASSESSMENT_CSV, "kmax": KMAX_CSV, "scenarios": SCENARIOS_CSV,
                "mdao-cases": MDAO_CASES_CSV, "mdao-history": MDAO_HISTORY_CSV, "doe": DOE_CSV,
-               "results": RESULTS_CSV}
+               "results": RESULTS_CSV, "audit-assessment": AUDIT_ASSESSMENT_CSV,
+               "audit-kmax": AUDIT_KMAX_CSV}
 
 OUTPUT_FILES = (
     OutputFile("assessment-<scenario>.json", ("run", "assess --json"), "assessment of one scenario",
@@ -423,17 +484,26 @@ OUTPUT_FILES = (
     OutputFile("results.csv", ("evaluate", "evaluate --csv"), "the same rows", columns=RESULTS_CSV),
     OutputFile("run-info.json", ("run", "size", "doe", "evaluate"), "command, scenario, timings, versions",
                schema=RUN_INFO_JSON),
+    OutputFile("assessment.json", ("audit",), "the assessments under each index, side by side",
+               schema=AUDIT_ASSESSMENT_JSON),
+    OutputFile("assessment.csv", ("audit",), "the same rows", columns=AUDIT_ASSESSMENT_CSV),
+    OutputFile("kmax.csv", ("audit",), "K_max per (case, effector) under each index",
+               columns=AUDIT_KMAX_CSV),
+    OutputFile("audit.json", ("audit",), "the whole audit", schema=AUDIT_JSON),
 )
 
 
-def find_output(name: str) -> OutputFile | None:
-    """The :class:`OutputFile` whose pattern matches a file name, else None."""
-    return next((f for f in OUTPUT_FILES if f.matches(name)), None)
+def find_output(name: str, command: str | None = None) -> OutputFile | None:
+    """The :class:`OutputFile` whose pattern matches a file name (of ``command``'s files
+    first: ``kmax.csv`` of ``size`` and of ``audit`` differ), else None."""
+    found = [f for f in OUTPUT_FILES if f.matches(name)]
+    mine = [f for f in found if command in {c.split()[0] for c in f.commands}]
+    return (mine or found or [None])[0]
 
 
-def json_schema(name: str) -> dict:
+def json_schema(name: str, command: str | None = None) -> dict:
     """The JSON Schema of a JSON output file (by file name), with ``$schema`` set."""
-    f = find_output(name)
+    f = find_output(name, command)
     if f is None or f.schema is None:
         raise KeyError(f"no JSON schema for {name!r}")
     return {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": f.pattern, **f.schema}

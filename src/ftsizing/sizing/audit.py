@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ftsizing.controllability.assessment import reference_index, run_assessment
+from ftsizing.io.output_schemas import AUDIT_ASSESSMENT_CSV, AUDIT_KMAX_CSV
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
 from ftsizing.model.scenario import load_scenario
 from ftsizing.sizing.study import size
@@ -72,12 +73,13 @@ class IndexAudit:
             cols += [(ix, _NAMES[ix], "{:+.4f}"), (f"max_{ix}", f"max {_NAMES[ix]}", "{:+.4f}"),
                      (f"controllable_{ix}", f"ok ({_NAMES[ix]})", "{}")]
         cols.append(("changed", "changed", "{}"))
-        return ResultTable(self.rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols)
+        return ResultTable(self.rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols,
+                           csv_columns=AUDIT_ASSESSMENT_CSV)
 
     def kmax_table(self) -> ResultTable:
         cols = [("case", "case", "{}"), ("alpha", "alpha", "{:g}"), ("effector", "effector", "{}")]
         cols += [(f"kmax_{ix}", f"K_max {_NAMES[ix]}", "{:.4f}") for ix in self.indices]
-        return ResultTable(self.kmax, {"scenario": self.scenario}, cols)
+        return ResultTable(self.kmax, {"scenario": self.scenario}, cols, csv_columns=AUDIT_KMAX_CSV)
 
     def to_dict(self) -> dict:
         return to_jsonable({"scenario": self.scenario, "indices": self.indices,
