@@ -283,3 +283,27 @@ def test_unknown_allocator_option_is_named():
     B = rng.normal(size=(3, 6))
     with pytest.raises(InputError, match="pseudoinverse has no option 'foo'"):
         coverage(B, -np.ones(6), np.ones(6), "pseudoinverse", options={"foo": 1})
+
+
+def test_rotor_stop_explains_the_coverage_jump_at_48_87_m_s():
+    """NASA LPC stops its lift rotors from 48.87 m/s; past it, no allocator has a real choice."""
+    from ftsizing.allocation.attainable import axis_rows
+    from ftsizing.allocation.study import _model, distinct_directions, rotor_stop, rotor_stop_note
+
+    lpc = load_vehicle("nasa_lpc")
+    stop = rotor_stop(lpc)
+    assert stop["speed_m_s"] == pytest.approx(48.87222222)
+    assert stop["rotors"] == [f"n{i}" for i in range(1, 9)]
+    assert stop["axes"] == {"longitudinal": {"dim": 3, "directions": 3},
+                            "lateral": {"dim": 2, "directions": 2}}
+    assert "48.87 m/s" in rotor_stop_note(stop) and "flat there (lateral)" in rotor_stop_note(stop)
+    assert rotor_stop(load_vehicle("hybrid_fw_vtol")) is None
+    # the claim, computed: the pseudo-inverse covers a few % before the stop and ~all after it
+    for speed, low, high in ((46.3, 0.0, 0.2), (60.0, 0.98, 1.0 + 1e-9)):
+        B6, lo, hi = _model(lpc, speed)
+        for axes in ("longitudinal", "lateral"):
+            f = coverage_details(B6[axis_rows(axes)], lo, hi, "pseudoinverse", "exact").fraction
+            assert low <= f <= high, (speed, axes, f)
+    # twin columns count once, a column and its negative once, a zero column not at all
+    B = np.array([[1.0, 1.0, -1.0, 0.0, 0.0], [2.0, 2.0, -2.0, 0.0, 1.0]])
+    assert distinct_directions(B) == 2

@@ -124,6 +124,14 @@ def test_evaluate_figures(saved, tmp_path, axes):
     cover = next(f for p, f in saved if p.endswith("coverage_exact.png"))
     titles = " ".join(ax.get_title() for ax in cover.axes)
     assert "nominal" in titles and "n1+aL" in titles  # the fault case is drawn too
+    if axes == "[full]":  # one speed: no jump to explain
+        assert cover._suptitle is None
+        return
+    # the coverage jump where the lift rotors stop (48.87 m/s, between 30.9 and 60) is explained
+    assert "stops rotors n1–n8" in cover._suptitle.get_text()
+    for ax in cover.axes:
+        assert any(tuple(line.get_xdata()) == (48.87222222, 48.87222222) for line in ax.lines)
+        assert any("rotors stopped" in t.get_text() for t in ax.texts)
 
 
 def test_a_vehicle_whose_cases_all_fail_says_why(saved, tmp_path):

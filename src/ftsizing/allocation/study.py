@@ -41,7 +41,8 @@ from ftsizing.io.results import ResultTable
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
-__all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
+__all__ = ["EvaluationConfig", "distinct_directions", "evaluate_allocators", "load_evaluation", "rotor_stop",
+           "rotor_stop_note", "summarize"]
 
 
 @dataclass(frozen=True)
@@ -259,8 +260,51 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
             "limits": getattr(cfg.vehicle, "limits", None), "source": cfg.source,
             "rtol_v": cfg.settings.coverage.rtol_v, "speeds_m_s": list(cfg.speeds),
             "cases": [c for c, _ in cfg.cases], "allocators": list(cfg.allocators),
-            "axes": list(cfg.axes)}
+            "axes": list(cfg.axes), "rotor_stop": rotor_stop(cfg.vehicle, cfg.axes)}
     return ResultTable(rows, meta=meta, columns=COLUMNS)
+
+
+def distinct_directions(B, *, rtol: float = 1e-9) -> int:
+    """Distinct directions among the non-zero columns of ``B``, a column and its negative
+    counted once (twin surfaces act alike; antisymmetric ailerons along one line)."""
+    B = np.asarray(B, dtype=float)
+    norms = np.linalg.norm(B, axis=0)
+    dirs = []
+    for j in np.flatnonzero(norms > 0):
+        d = B[:, j] / norms[j]
+        d = d * np.sign(d[np.flatnonzero(np.abs(d) > rtol)[0]])
+        if not any(np.allclose(d, e, atol=1e-6) for e in dirs):
+            dirs.append(d)
+    return len(dirs)
+
+
+def rotor_stop(vehicle, axes=("longitudinal", "lateral")) -> dict | None:
+    """Where a speed-scheduled model stops rotors (NASA LPC's lift rotors from 48.87 m/s).
+
+    Returns None for a model with no stopped rotor, else the first table speed at which
+    rotors are parked (trim 0, no effect: increment limits [0, 0]), their names, and per
+    axis set the dimension of Φ and the distinct directions of the live columns there:
+    no more directions than dimensions leaves an allocator no choice but how twin columns
+    share a command, so every allocator that solves B u = v reproduces (nearly) all of Φ:
+    the coverage jump to ≈ 100 % of the allocation paper's Fig. 5 (the pseudo-inverse's
+    even split loses a little where twins' ranges differ: 98.7 % longitudinal at 60 m/s).
+    """
+    speeds = getattr(vehicle, "speeds", None)
+    if speeds is None or not hasattr(vehicle, "parked"):
+        return None
+    for s in speeds:
+        park = vehicle.parked(float(s))
+        if park.any():
+            B6, lo, hi = _model(vehicle, float(s))
+            live = (hi - lo > 0) & np.any(B6 != 0, axis=0)
+            sets = {}
+            for a in axes:
+                B = B6[axis_rows(a)][:, live]
+                sets[a] = {"dim": int(np.linalg.matrix_rank(B)) if B.size else 0,
+                           "directions": distinct_directions(B)}
+            return {"speed_m_s": float(s), "rotors": [n for n, p in zip(vehicle.names, park) if p],
+                    "live": [n for n, ok in zip(vehicle.names, live) if ok], "axes": sets}
+    return None
 
 
 def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
@@ -305,3 +349,21 @@ def _ranges(values: Sequence[float], grid: Sequence[float]) -> str:
     if run:
         parts.append(run)
     return ", ".join(f"{p[0]:.1f}" if len(p) == 1 else f"{p[0]:.1f}-{p[-1]:.1f}" for p in parts)
+
+
+def rotor_stop_note(stop: dict) -> str:
+    """Why coverage jumps where the model stops rotors (``meta['rotor_stop']`` of the table)."""
+    rotors = stop["rotors"]
+    who = f"{rotors[0]}–{rotors[-1]}" if len(rotors) > 2 else " and ".join(rotors)
+    sets = stop.get("axes") or {}
+    plain = [a for a, d in sets.items() if d["directions"] <= d["dim"]]
+    text = (f"From {stop['speed_m_s']:.2f} m/s the model stops rotors {who} (no effect, limits [0, 0]); "
+            f"{', '.join(stop.get('live') or [])} are left.")
+    if plain:
+        text += (f"\n{' and '.join(plain)}: they act along no more distinct directions than Φ has "
+                 "dimensions (twin surfaces alike), so the only choice left to an allocator is how "
+                 "twins share a command, and every allocator covers ≈ 100 %.")
+    flat = [a for a, d in sets.items() if d["dim"] < (3 if a in ("longitudinal", "lateral") else 6)]
+    if flat:
+        text += f" Φ is flat there ({', '.join(flat)}): an area ratio."
+    return text

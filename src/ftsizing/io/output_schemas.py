@@ -10,7 +10,14 @@ Glossary of the fields whose names do not say it all: see :data:`GLOSSARY`.
 
 from __future__ import annotations
 
+from ftsizing.io.audit_schemas import (
+    AUDIT_ASSESSMENT_CSV,
+    AUDIT_ASSESSMENT_JSON,
+    AUDIT_JSON,
+    AUDIT_KMAX_CSV,
+)
 from ftsizing.io.schema_types import (
+    GLOSSARY,
     Column,
     OutputFile,
     boolean,
@@ -30,26 +37,6 @@ SI = "SI"
 #: Verdict indices and sizing indices.
 _VERDICT_INDEX = ("xacai", "exact")
 _SIZING_INDEX = ("xacai", "acai", "exact")
-
-GLOSSARY = {
-    "group": "the failure entry as the scenario writes it (``rho1:lock@limits``); a symbolic entry "
-             "stands for several concrete cases (``variants``), the row reports the worst one",
-    "variants": "how many concrete cases the entry stands for (a lock at ``limits`` is two: both "
-                "signs); the row is the worst of them",
-    "K_authority": "the sizing factors (1 ≤ K ≤ k_cap) at which the largest XACAI of the verdict "
-                   "(``max_xacai``) is reached, one per live effector; with ``index: exact`` the "
-                   "caps, where the exact index is largest",
-    "max_xacai_status": "the status of the linear program behind ``max_xacai``: ``optimal``, "
-                        "``rank deficient`` (fewer independent columns than axes: index 0) or the "
-                        "solver's failure, which makes the case uncontrollable",
-    "unmet": "the requirement α ρ_ref of a case could not be met by some failure scenario "
-             "(sizing infeasible or failed); K_max then holds over the scenarios that met it",
-    "effector_units": "the SI unit of each effector's input: ``rad`` for surfaces, ``N``, "
-                      "``rad/s`` or ``1`` (a 0-1 setting) for rotors; the unit of ``delta0``",
-    "SI": "the generalised forces in SI: N on the force axes X Y Z, N·m on the moment axes L M N; "
-          "an index (XACAI, exact) is a distance in that space, so one number mixes N and N·m "
-          "when the controlled axes mix forces and moments",
-}
 
 # ------------------------------------------------------------------ pieces
 _EFFECTOR_UNITS = by_effector(string("SI unit of the effector's input (rad, N, rad/s, 1)"),
@@ -298,6 +285,18 @@ RESULTS_JSON = obj("control-allocation evaluation over a flight envelope", {
     "speeds_m_s": {"type": "array", "description": "airspeeds", "unit": "m/s", "items": {"type": "number"}},
     "cases": names("nominal and the fault cases' labels"),
     "allocators": names("allocators"), "axes": names("axis sets"),
+    "rotor_stop": obj("where a speed-scheduled model stops rotors (NASA LPC's lift rotors from "
+                      "48.87 m/s: the coverage jump of Fig. 5); null when it stops none", {
+        "speed_m_s": num("first table speed with stopped rotors", "m/s"),
+        "rotors": names("the stopped rotors (no effect, increment limits [0, 0])"),
+        "live": names("the effectors left"),
+        "axes": by_name(obj("Φ there", {
+            "dim": integer("dimension of Φ"),
+            "directions": integer("distinct directions of the live columns (a column and its "
+                                  "negative once); ≤ dim: only how twins share a command is "
+                                  "left to an allocator, so each covers ≈ all of Φ")}),
+            "per axis set", "axes"),
+    }, null=True),
     "rows": {"type": "array", "description": "one per (speed, case, axes, allocator)", "items": obj(
         "an evaluation", {k: _eval_schema(t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS},
         optional=_EVAL_OPTIONAL)},
@@ -398,66 +397,6 @@ DOE_CSV = (
     Column("{variable}_max_effector", "", "string", "1", "the effector that holds it"),
 )
 RESULTS_CSV = tuple(Column(k, k, t, u, d, optional=k in _EVAL_OPTIONAL) for k, t, u, d in _EVAL_ROW_FIELDS)
-
-_AUDIT_IX = (("xacai", "XACAI"), ("exact", "exact index"))
-AUDIT_ASSESSMENT_CSV = (
-    Column("scenario", "scenario", "string", "1", "assessed scenario"),
-    Column("vehicle", "vehicle", "string", "1", "vehicle"),
-    Column("group", "group", "string", "1", GLOSSARY["group"]),
-    Column("label", "label", "string", "1", "the entry's label (empty without one)"),
-    *[c for ix, name in _AUDIT_IX for c in (
-        Column(f"{ix}_SI", ix, "number", SI, f"{name} as sized", optional=True),
-        Column(f"max_{ix}_SI", f"max_{ix}", "number", SI, f"largest {name} within the K cap",
-               optional=True),
-        Column(f"controllable_{ix}", f"controllable_{ix}", "boolean", "1", f"verdict under the {name}",
-               optional=True),
-        Column(f"failure_{ix}", f"failure_{ix}", "string", "1", f"the worst concrete case under the {name}",
-               optional=True))],
-    Column("exact_lower_SI", "exact_lower", "number", SI, "certified lower bound of the exact index",
-           optional=True),
-    Column("exact_upper_SI", "exact_upper", "number", SI, "certified upper bound", optional=True),
-    Column("changed", "changed", "boolean", "1", "the verdicts differ between the indices"),
-)
-AUDIT_KMAX_CSV = (
-    Column("case", "case", "integer", "1", "case number"),
-    Column("alpha", "alpha", "number", "1", "α"),
-    Column("effector", "effector", "string", "1", "effector"),
-    *[c for ix, name in _AUDIT_IX for c in (
-        Column(f"kmax_{ix}", f"kmax_{ix}", "number", "1", f"K_max sized under the {name}", optional=True),
-        Column(f"kmax_driver_{ix}", f"driver_{ix}", "string", "1", "its driving failure scenario",
-               optional=True))],
-)
-_AUDIT_ROW = {"type": "object", "description": "one failure entry under each index: the columns of "
-              "the audit's assessment.csv, by their JSON names (xacai, max_xacai, controllable_xacai, "
-              "failure_xacai, the same for exact, exact_lower, exact_upper)",
-              "properties": {"scenario": string("scenario"), "vehicle": string("vehicle"),
-                             "group": string(GLOSSARY["group"]), "label": string("label", null=True),
-                             "changed": boolean("the verdicts differ")},
-              "required": ["scenario", "vehicle", "group", "label", "changed"],
-              "additionalProperties": {"type": ["number", "string", "boolean", "null"],
-                                       "description": "a value under one index"}}
-_AUDIT_REFS = by_name(by_name(num("ρ_ref under that index", SI, null=True), "per index", "index"),
-                      "ρ_ref per assessed scenario and index", "scenario")
-AUDIT_ASSESSMENT_JSON = obj("the audit's assessments side by side", {
-    "scenario": string("the audit scenario"), "rho_ref": _AUDIT_REFS,
-    "rows": {"type": "array", "description": "one per failure entry", "items": _AUDIT_ROW}})
-AUDIT_JSON = obj("the authority-index audit (docs/exact_index_audit.md)", {
-    "scenario": string("the audit scenario"), "indices": names("the indices compared"),
-    "rho_ref": _AUDIT_REFS,
-    "rows": {"type": "array", "description": "one per failure entry", "items": _AUDIT_ROW},
-    "changed": names("the entries whose verdict changes, 'scenario: vehicle group'"),
-    "kmax": {"type": "array", "description": "K_max per (case, effector) under each index", "items": {
-        "type": "object", "description": "the columns of the audit's kmax.csv by their JSON names "
-        "(case, alpha, effector, kmax_<index>, driver_<index>)",
-        "additionalProperties": {"type": ["number", "integer", "string", "null"],
-                                 "description": "a value"}}},
-    "sizing": by_name(obj("the sizing under one index", {
-        "rho_ref": num("ρ_ref", SI), "enumerated": integer("scenarios enumerated"),
-        "controllable": integer("screened controllable"),
-        "cases": {"type": "array", "description": "per case", "items": obj("a case", {
-            "case": integer("case number"), "alpha": num("α"),
-            "not_met": names("scenarios not met")})}}), "per index", "index"),
-})
 
 #: CSV kinds by name (the writers' ``kind`` argument).
 CSV_COLUMNS = {"assessment": ASSESSMENT_CSV, "kmax": KMAX_CSV, "scenarios": SCENARIOS_CSV,

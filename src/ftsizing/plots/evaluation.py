@@ -8,6 +8,7 @@ as PNG and/or SVG.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ from scipy.spatial import ConvexHull
 
 from ftsizing.allocation import ALLOCATORS
 from ftsizing.allocation.attainable import LATERAL, LONGITUDINAL, afms
+from ftsizing.allocation.study import rotor_stop_note
 
 __all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures",
            "time_per_solve"]
@@ -138,6 +140,8 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
     One row of panels per case (nominal and every fault set of the table), one column per
     axis set the table holds. Allocators that coincide (several at 100 %) are told apart by
     their markers, drawn a little apart along the speed axis, and a note in the panel.
+    Where the model stops rotors (``meta['rotor_stop']``, NASA LPC's lift rotors from
+    48.87 m/s) a dashed line marks the speed and the title says why coverage jumps there.
     """
     cases = list(cases or _cases(table))
     axes = _data_axes(table, axes)
@@ -145,6 +149,7 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
     fig = Figure(figsize=(5.6 * len(axes) + 2.2, 3.4 * len(cases)), layout="constrained")
     panels = []
     speeds = sorted({r["speed_m_s"] for r in table.rows})
+    stop = table.meta.get("rotor_stop")
     step = 0.006 * (max(speeds) - min(speeds)) if len(speeds) > 1 else 0.0
     for i, case in enumerate(cases):
         for j, ax_set in enumerate(axes):
@@ -165,6 +170,7 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
                 flat += [r["speed_m_s"] for r in rs if r.get("degenerate")]
             if flat:
                 ax.axvspan(min(flat), max(flat), color="0.92", zorder=0, label="Φ flat (area ratio)")
+            _mark_rotor_stop(ax, stop, speeds)
             full = [n for n, y in curves.items() if np.isfinite(y).any() and np.nanmin(y) > 99.9]
             if len(full) > 1:
                 ax.text(0.02, 0.04, f"{len(full)} allocators at 100 % throughout\n(lines coincide; "
@@ -174,8 +180,24 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
             ax.set_ylim(-3, 105)
             ax.set_title(f"{ax_set}, {case} ({method} method)", fontsize=9)
             ax.grid(alpha=0.3)
+    note = rotor_stop_note(stop) if stop and min(speeds) < stop["speed_m_s"] <= max(speeds) else ""
+    if note:  # left-aligned, wrapped: the legend sits at the top right
+        width = int(15 * fig.get_figwidth() * len(axes) / (len(axes) + 0.4))
+        fig.suptitle("\n".join(textwrap.fill(p, width) for p in note.split("\n")), x=0.01,
+                     ha="left", fontsize=7.5, color="0.2")
     _legend_outside(fig, panels)
     return fig
+
+
+def _mark_rotor_stop(ax, stop, speeds) -> None:
+    """A dashed line at the speed where the model stops rotors, labelled in the panel."""
+    if not stop or not speeds or not (min(speeds) < stop["speed_m_s"] <= max(speeds)):
+        return
+    v = stop["speed_m_s"]
+    ax.axvline(v, color="0.35", ls="--", lw=0.9, zorder=1)
+    ax.text(v, 50, f"rotors stopped ≥ {v:.2f} m/s", fontsize=6.5, color="0.2", ha="center",
+            va="center", rotation=90, bbox={"fc": "white", "ec": "0.6", "lw": 0.5, "pad": 1.5,
+                                            "alpha": 0.9}, zorder=5)
 
 
 def effort_bars(table, *, cases=None, axes=None) -> Figure:

@@ -319,6 +319,11 @@ def _evaluation_section(doc: dict) -> str:
     parts = [f'<section id="evaluation"><h2>Allocation coverage: {_e(doc.get("scenario"))}</h2>',
              "<p>vol(Π)/vol(Φ) in % (exact method where computed, else the paper's) per airspeed; "
              "grey rows: Φ flat (an area ratio).</p>"]
+    stop = doc.get("rotor_stop")
+    if stop:
+        from ftsizing.allocation.study import rotor_stop_note
+
+        parts.append(f'<p class="note" id="rotor-stop">{_e(rotor_stop_note(stop))}</p>')
     combos = list(dict.fromkeys((r["case"], r["axes"]) for r in rows))
     for case, axes in combos:
         sel = [r for r in rows if r["case"] == case and r["axes"] == axes]
