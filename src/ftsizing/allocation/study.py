@@ -239,7 +239,7 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(tasks), desc=f"evaluate {cfg.name}", unit="condition")
+        bar = tqdm(total=len(tasks), desc=f"evaluate {cfg.name}", unit="condition", disable=None)
     results: list[list[dict]] = []
     if workers > 1:
         workers = min(workers, os.cpu_count() or 1, len(tasks))

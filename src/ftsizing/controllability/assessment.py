@@ -264,7 +264,7 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
     if progress:
         from tqdm import tqdm
 
-        entries = tqdm(entries, desc="assess", unit="case", leave=False)
+        entries = tqdm(entries, desc="assess", unit="case", leave=False, disable=None)
     rows = []
     for e in entries:
         a = assess(study.vehicles[e.vehicle], e.case, k_cap=study.k_cap, alpha_min=study.alpha_min,

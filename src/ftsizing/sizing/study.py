@@ -319,7 +319,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     if progress:
         from tqdm import tqdm
 
-        runs = tqdm(runs, desc=f"size {study.name}", unit="case", leave=False)
+        runs = tqdm(runs, desc=f"size {study.name}", unit="case", leave=False, disable=None)
     refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate)) for ix in indices}
     opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
             "degenerate": study.degenerate}
