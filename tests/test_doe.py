@@ -60,8 +60,10 @@ def test_a_doe_case_is_the_loop_run_with_its_inputs(serial, tmp_path):
 def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["doe", str(SMALL), "--out", str(out)]) == 0
-    text = capsys.readouterr().out
-    assert "4 cases (full_factorial)" in text and "MTOW" in text
+    captured = capsys.readouterr()
+    text = captured.out
+    assert "4 cases (full_factorial)" in text and "MTOW (kg)" in text and " at " in text
+    assert "case/s" not in captured.err and "%|" not in captured.err  # no bar off a terminal
     doc = json.loads((out / "doe.json").read_text())
     assert len(doc["rows"]) == 4 and doc["ranks"] == 1
     assert (out / "doe.csv").read_text().startswith("index,")
@@ -141,3 +143,14 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
         assert (got[Y_ARM], got[TW]) == (want[Y_ARM], want[TW])
         assert got[MTOW] == pytest.approx(want[MTOW], rel=1e-10)  # same path; only rounding
         assert list(got[KMAX].values()) == pytest.approx(want[KMAX], rel=1e-10)  # keyed by effector
+
+
+def test_progress_wrapper_passes_every_case_through():
+    from ftsizing.mdao.doe import _Progress, case_count
+
+    assert case_count(fts.load_scenario(SMALL).doe) == 4  # 2 levels, 2 variables
+
+    def inner(design_vars, model=None):
+        yield from ([(Y_ARM, 0.3 + 0.05 * k)] for k in range(4))
+
+    assert list(_Progress(inner, 4, "doe")({}, None)) == list(inner({}))

@@ -102,3 +102,13 @@ def test_the_checks_reject_a_key_left_out_and_an_undocumented_key(tmp_path):
     path.write_text(json.dumps({**doc, "MTOW": 2.0}))
     with pytest.raises(AssertionError, match="Additional properties"):
         check_json(path)
+
+
+def test_schema_command_prints_an_output_schema(capsys):
+    from ftsizing.cli import main
+
+    assert main(["schema", "--output", "mdao.json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["title"] == "mdao.json" and "values" in doc["properties"]
+    assert main(["schema", "--output", "kmax.csv"]) == 2
+    assert "expected a JSON output file" in capsys.readouterr().err

@@ -182,6 +182,7 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None,
         MPI.COMM_WORLD.barrier()
     files = [Path(f"{path}_{r}") for r in range(ranks)] if parallel and comm_size > 1 else [path]
     rows = read_cases(files, spec, ranks=ranks, meta=Path(f"{path}_meta") if len(files) > 1 else None)
+    _name_largest(rows, spec, list(su.vehicle.names))
     table = ResultTable(rows, {"scenario": su.study.name, "generator": spec.generator,
                                "cases": len(rows), "ranks": ranks,
                                # the order of every per-effector array (K_max) in the rows
@@ -189,7 +190,7 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None,
                                "effector_labels": list(su.vehicle.labels),
                                "design_variables": [v.name for v in spec.design_variables],
                                "responses": list(spec.responses), "units": units},
-                        _columns(spec, rows))
+                        _columns(spec, rows, units))
     return DoeResult(spec, table, files, ranks, elapsed)
 
 
@@ -210,7 +211,7 @@ def doe_rows(table: ResultTable) -> list[dict]:
     for row in table.rows:
         doc, largest = {}, {}
         for k, v in row.items():
-            if k.startswith("max "):
+            if k.startswith(("max ", "at max ")):
                 continue
             if isinstance(v, list):
                 named = dict(zip(effectors, v)) if len(v) == len(effectors) else \
@@ -274,12 +275,29 @@ def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None) -> list[dict]
     return sorted(rows, key=lambda row: row["index"])
 
 
-def _columns(spec: DoeSpec, rows):
+def _name_largest(rows, spec: DoeSpec, effectors) -> None:
+    """Add ``at max <name>``: the effector holding the largest entry of a per-effector response."""
+    for row in rows:
+        for name in spec.responses:
+            v = row.get(name)
+            if isinstance(v, list) and len(v) == len(effectors):
+                row[f"at max {name}"] = effectors[int(np.argmax(v))]
+
+
+def _columns(spec: DoeSpec, rows, units=None):
+    """The console table's columns: short names with their units, ``at``: which effector."""
+    units = units or {}
+
+    def unit(name):
+        return f" ({units[name]})" if units.get(name) else ""
+
     cols = [("index", "case", "{}")]
-    cols += [(v.name, v.name.split(":")[-2] + ":" + v.name.split(":")[-1], "{:.4g}")
+    cols += [(v.name, v.name.split(":")[-2] + ":" + v.name.split(":")[-1] + unit(v.name), "{:.4g}")
              for v in spec.design_variables]
     for name in spec.responses:
         array = bool(rows) and isinstance(rows[0][name], list)
         key = f"max {name}" if array else name
-        cols.append((key, ("max " if array else "") + name.split(":")[-1], "{:.4f}"))
+        cols.append((key, ("max " if array else "") + name.split(":")[-1] + unit(name), "{:.4f}"))
+        if array and f"at max {name}" in rows[0]:
+            cols.append((f"at max {name}", "at", "{}"))
     return cols

@@ -78,7 +78,8 @@ def doe_scatter(result):
     dvs = [v.name for v in spec.design_variables]
     dv_units = {v.name: getattr(v, "units", None) for v in spec.design_variables}
     resp = [k for k in (rows[0] if rows else {}) if k not in dvs and k != "index"
-            and not isinstance(rows[0][k], list)]
+            and not isinstance(rows[0][k], (list, str))]
+    units = result.cases.meta.get("units") or {}
     labels = list(result.cases.meta.get("effector_labels") or [])
     fig, axes = plt.subplots(max(len(resp), 1), max(len(dvs), 1),
                              figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)),
@@ -95,7 +96,7 @@ def doe_scatter(result):
                         ax.annotate(labels[int(np.argmax(arr))], (row[d], row[r]), fontsize=6,
                                     xytext=(3, 3), textcoords="offset points")
             ax.set_xlabel(_axis_name(d, dv_units.get(d)), fontsize="small")
-            unit = _UNITS.get(base)
+            unit = units.get(base) or _UNITS.get(base)
             what = _axis_name(base, unit)
             ax.set_ylabel(f"largest {what} over effectors" if r.startswith("max ") else what,
                           fontsize="small")
