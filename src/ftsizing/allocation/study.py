@@ -37,6 +37,7 @@ from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.allocation.attainable import Zonotope, axis_rows
 from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
 from ftsizing.io.errors import InputError
+from ftsizing.io.output_schemas import RESULTS_CSV
 from ftsizing.io.results import ResultTable
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import EvaluationSpec
@@ -199,7 +200,8 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
                 if st.timing.solves:
                     row.update(solve_times(B, lo, hi, name, C[: max(st.timing.solves, 1)],
                                            options=opts, solves=st.timing.solves))
-            rows.append(row)
+            # every documented field, null where not computed (a method not asked for, no commands)
+            rows.append({**dict.fromkeys(c.key for c in RESULTS_CSV), **row})
     return rows
 
 
@@ -316,15 +318,16 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
     for (axes, case, name), rs in groups.items():
         row = {"axes": axes, "case": case, "allocator": name}
         for m in ("paper", "exact"):
-            vals = np.array([r.get(f"coverage_{m}", np.nan) for r in rs], dtype=float)
+            vals = np.array([np.nan if r.get(f"coverage_{m}") is None else r[f"coverage_{m}"]
+                             for r in rs], dtype=float)
             if np.all(np.isnan(vals)):
                 continue
             row[f"min_{m}"] = float(np.nanmin(vals))
             row[f"mean_{m}"] = float(np.nanmean(vals))
             below = [r["speed_m_s"] for r, x in zip(rs, vals) if x < full]
             row[f"below_{m}"] = _ranges(below, [r["speed_m_s"] for r in rs])
-        row["effort"] = float(np.nanmean([r.get("effort", np.nan) for r in rs]))
-        row["time_median_s"] = float(np.nanmedian([r.get("time_median_s", np.nan) for r in rs]))
+        row["effort"] = _nan_stat(np.nanmean, [r.get("effort") for r in rs])
+        row["time_median_s"] = _nan_stat(np.nanmedian, [r.get("time_median_s") for r in rs])
         out.append(row)
     cols = [("axes", "axes", "{}"), ("case", "case", "{}"), ("allocator", "allocator", "{}"),
             ("min_paper", "min paper", "{:.3f}"), ("mean_paper", "mean paper", "{:.3f}"),
@@ -332,6 +335,12 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
             ("below_exact", "exact < 99.9 % at (m/s)", "{}"), ("effort", "effort", "{:.3f}"),
             ("time_median_s", "t median s", "{:.1e}")]
     return ResultTable(out, meta=table.meta, columns=cols)
+
+
+def _nan_stat(stat, values) -> float:
+    """``stat`` over the values computed (None: not computed); NaN when there is none."""
+    x = np.array([np.nan if v is None else v for v in values], dtype=float)
+    return float(stat(x)) if np.isfinite(x).any() else float("nan")
 
 
 def _ranges(values: Sequence[float], grid: Sequence[float]) -> str:

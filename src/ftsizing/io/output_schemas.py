@@ -272,9 +272,9 @@ _EVAL_OPTIONAL = ("effort", "effort_paper", "effort_commands", "time_mean_s", "t
                   "paper_commands", "coverage_exact", "coverage_exact_se", "coverage_exact_method")
 
 
-def _eval_schema(kind: str, unit: str, desc: str) -> dict:
-    make = {"number": lambda: num(desc, unit, null=True), "integer": lambda: integer(desc),
-            "string": lambda: string(desc), "boolean": lambda: boolean(desc)}
+def _eval_schema(kind: str, unit: str, desc: str, null: bool) -> dict:
+    make = {"number": lambda: num(desc, unit, null=True), "integer": lambda: integer(desc, null=null),
+            "string": lambda: string(desc, null=null), "boolean": lambda: boolean(desc)}
     return make[kind]()
 
 
@@ -298,8 +298,9 @@ RESULTS_JSON = obj("control-allocation evaluation over a flight envelope", {
             "per axis set", "axes"),
     }, null=True),
     "rows": {"type": "array", "description": "one per (speed, case, axes, allocator)", "items": obj(
-        "an evaluation", {k: _eval_schema(t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS},
-        optional=_EVAL_OPTIONAL)},
+        "an evaluation; a field not computed (a coverage method not asked for, no commands "
+        "to time) is null", {k: _eval_schema(t, u, d, k in _EVAL_OPTIONAL)
+                             for k, t, u, d in _EVAL_ROW_FIELDS})},
 })
 
 RUN_INFO_JSON = obj("how a run directory was made", {
@@ -396,7 +397,7 @@ DOE_CSV = (
     Column("{variable}_max", "", "number", "see units", "the largest entry of a per-effector response"),
     Column("{variable}_max_effector", "", "string", "1", "the effector that holds it"),
 )
-RESULTS_CSV = tuple(Column(k, k, t, u, d, optional=k in _EVAL_OPTIONAL) for k, t, u, d in _EVAL_ROW_FIELDS)
+RESULTS_CSV = tuple(Column(k, k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
 
 #: CSV kinds by name (the writers' ``kind`` argument).
 CSV_COLUMNS = {"assessment": ASSESSMENT_CSV, "kmax": KMAX_CSV, "scenarios": SCENARIOS_CSV,

@@ -242,8 +242,9 @@ def time_per_solve(table, *, case: str = "nominal", axes=None, key: str = "time_
             rs = _rows(table, case, ax_set, name)
             if rs and rs[0].get(key) is not None:
                 color, marker = _STYLE.get(name, (None, "."))
-                ax.semilogy([r["speed_m_s"] for r in rs], [r[key] for r in rs], marker=marker,
-                            ms=3.5, color=color, label=_label(name))
+                t = [np.nan if r[key] is None else r[key] for r in rs]
+                ax.semilogy([r["speed_m_s"] for r in rs], t, marker=marker, ms=3.5, color=color,
+                            label=_label(name))
         ax.set_xlabel("airspeed V (m/s)")
         ax.set_ylabel("time per solve (s)")
         ax.set_title(f"{ax_set} ({case})")

@@ -300,9 +300,10 @@ def _doe_section(doc: dict) -> str:
             v = r.get(k)
             if isinstance(v, dict):
                 top = (r.get("largest") or {}).get(k) or {}
+                fmt = format_k if k.endswith("K_max") else (lambda x: _num(x, "{:.4f}"))
                 tds.append(_cell(top.get("value"), html_text=_e(
-                    f"largest {top.get('effector')}={_num(top.get('value'), '{:.4f}')}; " + ", ".join(
-                        f"{n}={_num(x, '{:.4f}')}" for n, x in v.items()))))
+                    f"largest {top.get('effector')}={fmt(top.get('value'))}; " + ", ".join(
+                        f"{n}={fmt(x)}" for n, x in v.items()))))
             else:
                 tds.append(_cell(v))
         body.append(tds)
@@ -335,7 +336,8 @@ def _evaluation_section(doc: dict) -> str:
             tds = [_cell(s, "{:.2f}", cls="flat" if flat else "")]
             for a in allocators:
                 r = at.get(a) or {}
-                c = r.get("coverage_exact", r.get("coverage_paper"))
+                c = r.get("coverage_exact")
+                c = r.get("coverage_paper") if c is None else c
                 grade = "" if c is None else ("ok" if c > 0.999 else ("bad" if c < 0.9 else ""))
                 tds.append(_cell(None if c is None else 100 * c, "{:.1f}", cls=grade))
             body.append(tds)
