@@ -112,3 +112,21 @@ def test_schema_command_prints_an_output_schema(capsys):
     assert doc["title"] == "mdao.json" and "values" in doc["properties"]
     assert main(["schema", "--output", "kmax.csv"]) == 2
     assert "expected a JSON output file" in capsys.readouterr().err
+
+
+def test_the_unmet_flags_of_branch_badinput_fit_the_schemas(tmp_path):
+    """kmax.csv's optional ``unmet`` column and ``unmet: {count, cases}`` in size/run JSON."""
+    for name, path in (("sizing.json", ("properties", "unmet")),
+                       ("summary.json", ("properties", "sizing", "properties", "unmet"))):
+        schema = json_schema(name)
+        sub = schema
+        for key in path:
+            sub = sub[key]
+        jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
+        assert "unmet" not in (schema if name == "sizing.json" else
+                               schema["properties"]["sizing"])["required"]
+    kmax = tmp_path / "kmax.csv"
+    kmax.write_text(csv_text(CSV_COLUMNS["kmax"], [
+        {"index": "xacai", "case": 1, "alpha": 1.0, "effector": "zeta", "kmax": None, "driver": None,
+         "unmet": True}]))
+    assert check_csv(kmax)[0]["unmet"] == "True"

@@ -50,7 +50,8 @@ _DELTA0 = by_effector(num("trimmed input δ0', in the effector's unit", "effecto
                       "trimmed inputs δ0' (SI, see effector_units)")
 _UNMET = obj("scenarios whose requirement was not met (branch badinput)", {
     "count": integer("how many (case, scenario) pairs were not met"),
-    "cases": names("the case numbers with a scenario not met")})
+    "cases": {"type": "array", "description": "the cases with a scenario not met (numbers or names)",
+              "items": {"type": ["integer", "string"]}}})
 
 _ASSESS_ROW = obj("one failure entry of the scenario, its worst concrete case", {
     "vehicle": string("vehicle name"),

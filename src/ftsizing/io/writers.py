@@ -14,7 +14,6 @@ import json
 from pathlib import Path
 
 from ftsizing.io.results import csv_text, to_jsonable, write_new
-from ftsizing.io.schema_types import Column
 
 __all__ = ["SI_UNIT_OF", "csv_text", "effector_si_units", "json_text", "write_csv", "write_json"]
 
@@ -46,8 +45,3 @@ def write_json(path, doc, *, force: bool = False) -> str:
     if path is not None:
         write_new(Path(path), text, force=force)
     return text
-
-
-def columns_with(columns, *extra: Column) -> tuple[Column, ...]:
-    """A kind's columns with more appended (a branch adding a column)."""
-    return (*columns, *extra)
