@@ -221,6 +221,7 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
     report = (out / "report.html").read_text(encoding="utf-8")
     assert "Allocation coverage: mini" in report and report.count("<img ") == len(pngs)
+    assert 'id="rotor-stop">From 48.87 m/s the model stops rotors n1–n8' in report  # the jump
     for case in ("nominal", "n1+aL"):
         for axes in ("longitudinal", "lateral"):
             assert f"<caption>{case}, {axes}</caption>" in report

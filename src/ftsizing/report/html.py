@@ -324,7 +324,8 @@ def _evaluation_section(doc: dict) -> str:
     if stop:
         from ftsizing.allocation.study import rotor_stop_note
 
-        parts.append(f'<p class="note" id="rotor-stop">{_e(rotor_stop_note(stop))}</p>')
+        note = _e(rotor_stop_note(stop)).replace("\n", "<br>")
+        parts.append(f'<p class="note" id="rotor-stop">{note}</p>')
     combos = list(dict.fromkeys((r["case"], r["axes"]) for r in rows))
     for case, axes in combos:
         sel = [r for r in rows if r["case"] == case and r["axes"] == axes]
