@@ -263,7 +263,7 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
             "rtol_v": cfg.settings.coverage.rtol_v, "speeds_m_s": list(cfg.speeds),
             "cases": [c for c, _ in cfg.cases], "allocators": list(cfg.allocators),
             "axes": list(cfg.axes), "rotor_stop": rotor_stop(cfg.vehicle, cfg.axes)}
-    return ResultTable(rows, meta=meta, columns=COLUMNS)
+    return ResultTable(rows, meta=meta, columns=COLUMNS, csv_columns=RESULTS_CSV)
 
 
 def distinct_directions(B, *, rtol: float = 1e-9) -> int:

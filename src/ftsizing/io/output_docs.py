@@ -10,7 +10,8 @@ from ftsizing.io.output_schemas import GLOSSARY, OUTPUT_FILES
 
 __all__ = ["markdown_outputs", "schema_fields"]
 
-_UNIT_TEXT = {"1": "–", "SI": "SI (N, N·m)", "effector": "effector's (rad, N, rad/s, 1)"}
+_UNIT_TEXT = {"1": "–", "SI": "SI (N, N·m)", "effector": "effector's (rad, N, rad/s, 1)",
+              "mixed": "mixed (kg, N, m², 1)"}
 
 _INTRO = """# Output files
 
@@ -21,7 +22,8 @@ out of date and validates every JSON and CSV file of every command against them.
 ## Conventions
 
 * **CSV: one value per cell, the unit in the header.** A quantity's column ends with its unit:
-  `_kg`, `_s`, `_m_s` (m/s), `_rad`, `_N`, `_SI`; a column without a suffix is dimensionless, a
+  `_kg`, `_s`, `_m_s` (m/s), `_rad`, `_N`, `_SI`, `_mixed` (a norm over entries of several units,
+  the MDAO loop's residual); a column without a suffix is dimensionless, a
   count, a name or a flag. A per-effector field is one column per effector, named
   (`K_tau1`, `delta0_rho1_rad`, `delta0_tau1` for a 0-1 thrust setting); a list of names is one
   cell, names separated by spaces; an empty cell is a value that does not exist (JSON `null`);

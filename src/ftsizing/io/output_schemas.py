@@ -164,7 +164,8 @@ _MDAO_SUMMARY = {
     "converged": boolean("NonlinearBlockGS met its tolerance"),
     "iterations": integer("NonlinearBlockGS iterations"),
     "residuals": {"type": "array", "description": "residual norm per iteration (change of the loop's "
-                  "outputs, mixed units)", "items": {"type": "number"}, "unit": "SI"},
+                  "outputs: a norm over kg, N, m² and dimensionless entries)", "items": {"type": "number"},
+                  "unit": "mixed"},
     "solver": obj("solver options", {
         "maxiter": integer("iterations allowed"), "atol": num("absolute tolerance"),
         "rtol": num("relative tolerance"), "use_aitken": boolean("Aitken relaxation")}),
@@ -249,7 +250,7 @@ _EVAL_ROW_FIELDS = [
     ("case", "string", "1", "nominal or the fault case's label"),
     ("dim", "integer", "1", "dimension of Φ's affine hull"),
     ("degenerate", "boolean", "1", "Φ is flat (coverage is a ratio of dim-dimensional volumes)"),
-    ("phi_measure", "number", SI, "dim-dimensional volume of Φ (product of the axes' units)"),
+    ("phi_measure", "number", SI, "dim-dimensional volume of Φ, in the product of its axes' SI units"),
     ("vertices", "integer", "1", "vertices of Φ"),
     ("trim_inside", "boolean", "1", "the trim (0) is inside the increment box"),
     ("live_effectors", "integer", "1", "effectors with a non-zero column and range"),
@@ -385,7 +386,8 @@ MDAO_CASES_CSV = (
 )
 MDAO_HISTORY_CSV = (
     Column("iteration", "iteration", "integer", "1", "NonlinearBlockGS iteration, from 1"),
-    Column("residual_SI", "residual", "number", SI, "residual norm (change of the loop's outputs)"),
+    Column("residual_mixed", "residual", "number", "mixed", "residual norm: the change of the loop's "
+           "outputs, a norm over entries in kg, N, m² and dimensionless ones"),
     Column("MTOW_kg", "MTOW_kg", "number", "kg", "MTOW of the pass"),
     Column("kmax_{effector}", "kmax", "number", "1", "K_max of the pass", per=_EFF),
 )
@@ -398,7 +400,7 @@ DOE_CSV = (
     Column("{variable}_max", "", "number", "see units", "the largest entry of a per-effector response"),
     Column("{variable}_max_effector", "", "string", "1", "the effector that holds it"),
 )
-RESULTS_CSV = tuple(Column(k, k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
+RESULTS_CSV = tuple(Column(k + ("_SI" if u == SI else ""), k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
 
 #: CSV kinds by name (the writers' ``kind`` argument).
 CSV_COLUMNS = {"assessment": ASSESSMENT_CSV, "kmax": KMAX_CSV, "scenarios": SCENARIOS_CSV,
