@@ -191,7 +191,9 @@ MDAO_JSON = obj("the fault-tolerant sizing loop (Fig. 2) converged", {
     **_MDAO_SUMMARY,
     "effector_units": _EFFECTOR_UNITS,
     "values": by_name(obj("a FAST-OAD variable of the final model", {
-        "units": string("OpenMDAO units, null when dimensionless", null=True),
+        "units": string("OpenMDAO units as the component declares them; null when declared "
+                        "without (dimensionless, or per effector as in effector_units: limits, "
+                        "effectiveness, trim)", null=True),
         "keys": string("what the value is keyed by: effector, case, axis, family:<name>, "
                        "case×effector, axis×effector; null for a scalar", null=True),
         "value": _VALUE}), "every output of the final model, by FAST-OAD name", "variable"),
