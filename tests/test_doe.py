@@ -16,6 +16,7 @@ from ftsizing.cli import main
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import run_mdao, setup_from_study
 from ftsizing.mdao.doe import run_doe
+from output_validation import check_run_directory
 
 DATA = Path(__file__).parent / "data"
 SMALL = DATA / "doe_small.yaml"
@@ -59,11 +60,20 @@ def test_a_doe_case_is_the_loop_run_with_its_inputs(serial, tmp_path):
 def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["doe", str(SMALL), "--out", str(out)]) == 0
-    text = capsys.readouterr().out
-    assert "4 cases (full_factorial)" in text and "MTOW" in text
+    captured = capsys.readouterr()
+    text = captured.out
+    assert "4 cases (full_factorial)" in text and "MTOW (kg)" in text and " at " in text
+    assert "case/s" not in captured.err and "%|" not in captured.err  # no bar off a terminal
     doc = json.loads((out / "doe.json").read_text())
     assert len(doc["rows"]) == 4 and doc["ranks"] == 1
     assert (out / "doe.csv").read_text().startswith("index,")
+    assert check_run_directory(out) == ["doe.csv", "doe.json", "run-info.json"]
+    header = (out / "doe.csv").read_text().splitlines()[0].split(",")
+    assert f"{MTOW}_kg" in header and f"{Y_ARM}_m" in header and f"{KMAX}_tau1" in header
+    assert f"{KMAX}_max_effector" in header
+    row = doc["rows"][0]
+    assert set(row[KMAX]) == set(doc["effectors"]) and row["largest"][KMAX]["effector"] in doc["effectors"]
+    assert doc["units"][MTOW] == "kg"
     assert (out / "figures" / "doe_scatter.png").stat().st_size > 0
     assert (out / "figures" / "doe_scatter.svg").exists()
     report = (out / "report.html").read_text(encoding="utf-8")
@@ -132,4 +142,15 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
         assert got["index"] == want["index"]
         assert (got[Y_ARM], got[TW]) == (want[Y_ARM], want[TW])
         assert got[MTOW] == pytest.approx(want[MTOW], rel=1e-10)  # same path; only rounding
-        assert got[KMAX] == pytest.approx(want[KMAX], rel=1e-10)
+        assert list(got[KMAX].values()) == pytest.approx(want[KMAX], rel=1e-10)  # keyed by effector
+
+
+def test_progress_wrapper_passes_every_case_through():
+    from ftsizing.mdao.doe import _Progress, case_count
+
+    assert case_count(fts.load_scenario(SMALL).doe) == 4  # 2 levels, 2 variables
+
+    def inner(design_vars, model=None):
+        yield from ([(Y_ARM, 0.3 + 0.05 * k)] for k in range(4))
+
+    assert list(_Progress(inner, 4, "doe")({}, None)) == list(inner({}))

@@ -17,6 +17,7 @@ from ftsizing.allocation.evaluation import (
     solve_times,
 )
 from ftsizing.io.errors import InputError
+from output_validation import check_file, check_run_directory
 
 FTCA = ("sign_preserving", "direct_allocation", "mixed_l1")
 CASES = {"nominal": "none", "n1+aL": "n1:loss, aileron_left:loss",
@@ -212,12 +213,15 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     assert "direct_allocation" in text and "36 rows" in text
     assert json.loads((out / "results.json").read_text())["scenario"] == "mini"
     assert (tmp_path / "extra.json").is_file() and (out / "summary.txt").is_file()
+    assert check_run_directory(out) == ["results.csv", "results.json", "run-info.json"]
+    check_file(tmp_path / "extra.json", "results.json")
     pngs = sorted(p.name for p in (out / "figures").glob("*.png"))
     assert pngs == ["afms_fault.png", "afms_nominal.png", "coverage_exact.png",
                     "coverage_paper.png", "effort.png", "time_per_solve.png"]
     assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
     report = (out / "report.html").read_text(encoding="utf-8")
     assert "Allocation coverage: mini" in report and report.count("<img ") == len(pngs)
+    assert 'id="rotor-stop">From 48.87 m/s the model stops rotors n1–n8' in report  # the jump
     for case in ("nominal", "n1+aL"):
         for axes in ("longitudinal", "lateral"):
             assert f"<caption>{case}, {axes}</caption>" in report
@@ -280,3 +284,27 @@ def test_unknown_allocator_option_is_named():
     B = rng.normal(size=(3, 6))
     with pytest.raises(InputError, match="pseudoinverse has no option 'foo'"):
         coverage(B, -np.ones(6), np.ones(6), "pseudoinverse", options={"foo": 1})
+
+
+def test_rotor_stop_explains_the_coverage_jump_at_48_87_m_s():
+    """NASA LPC stops its lift rotors from 48.87 m/s; past it, no allocator has a real choice."""
+    from ftsizing.allocation.attainable import axis_rows
+    from ftsizing.allocation.study import _model, distinct_directions, rotor_stop, rotor_stop_note
+
+    lpc = load_vehicle("nasa_lpc")
+    stop = rotor_stop(lpc)
+    assert stop["speed_m_s"] == pytest.approx(48.87222222)
+    assert stop["rotors"] == [f"n{i}" for i in range(1, 9)]
+    assert stop["axes"] == {"longitudinal": {"dim": 3, "directions": 3},
+                            "lateral": {"dim": 2, "directions": 2}}
+    assert "48.87 m/s" in rotor_stop_note(stop) and "flat there (lateral)" in rotor_stop_note(stop)
+    assert rotor_stop(load_vehicle("hybrid_fw_vtol")) is None
+    # the claim, computed: the pseudo-inverse covers a few % before the stop and ~all after it
+    for speed, low, high in ((46.3, 0.0, 0.2), (60.0, 0.98, 1.0 + 1e-9)):
+        B6, lo, hi = _model(lpc, speed)
+        for axes in ("longitudinal", "lateral"):
+            f = coverage_details(B6[axis_rows(axes)], lo, hi, "pseudoinverse", "exact").fraction
+            assert low <= f <= high, (speed, axes, f)
+    # twin columns count once, a column and its negative once, a zero column not at all
+    B = np.array([[1.0, 1.0, -1.0, 0.0, 0.0], [2.0, 2.0, -2.0, 0.0, 1.0]])
+    assert distinct_directions(B) == 2

@@ -37,11 +37,13 @@ from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.allocation.attainable import Zonotope, axis_rows
 from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
 from ftsizing.io.errors import InputError
+from ftsizing.io.output_schemas import RESULTS_CSV
 from ftsizing.io.results import ResultTable
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
-__all__ = ["EvaluationConfig", "evaluate_allocators", "load_evaluation", "summarize"]
+__all__ = ["EvaluationConfig", "distinct_directions", "evaluate_allocators", "load_evaluation", "rotor_stop",
+           "rotor_stop_note", "summarize"]
 
 
 @dataclass(frozen=True)
@@ -198,7 +200,8 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
                 if st.timing.solves:
                     row.update(solve_times(B, lo, hi, name, C[: max(st.timing.solves, 1)],
                                            options=opts, solves=st.timing.solves))
-            rows.append(row)
+            # every documented field, null where not computed (a method not asked for, no commands)
+            rows.append({**dict.fromkeys(c.key for c in RESULTS_CSV), **row})
     return rows
 
 
@@ -238,7 +241,7 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(tasks), desc=f"evaluate {cfg.name}", unit="condition")
+        bar = tqdm(total=len(tasks), desc=f"evaluate {cfg.name}", unit="condition", disable=None)
     results: list[list[dict]] = []
     if workers > 1:
         workers = min(workers, os.cpu_count() or 1, len(tasks))
@@ -259,8 +262,51 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
             "limits": getattr(cfg.vehicle, "limits", None), "source": cfg.source,
             "rtol_v": cfg.settings.coverage.rtol_v, "speeds_m_s": list(cfg.speeds),
             "cases": [c for c, _ in cfg.cases], "allocators": list(cfg.allocators),
-            "axes": list(cfg.axes)}
-    return ResultTable(rows, meta=meta, columns=COLUMNS)
+            "axes": list(cfg.axes), "rotor_stop": rotor_stop(cfg.vehicle, cfg.axes)}
+    return ResultTable(rows, meta=meta, columns=COLUMNS, csv_columns=RESULTS_CSV)
+
+
+def distinct_directions(B, *, rtol: float = 1e-9) -> int:
+    """Distinct directions among the non-zero columns of ``B``, a column and its negative
+    counted once (twin surfaces act alike; antisymmetric ailerons along one line)."""
+    B = np.asarray(B, dtype=float)
+    norms = np.linalg.norm(B, axis=0)
+    dirs = []
+    for j in np.flatnonzero(norms > 0):
+        d = B[:, j] / norms[j]
+        d = d * np.sign(d[np.flatnonzero(np.abs(d) > rtol)[0]])
+        if not any(np.allclose(d, e, atol=1e-6) for e in dirs):
+            dirs.append(d)
+    return len(dirs)
+
+
+def rotor_stop(vehicle, axes=("longitudinal", "lateral")) -> dict | None:
+    """Where a speed-scheduled model stops rotors (NASA LPC's lift rotors from 48.87 m/s).
+
+    Returns None for a model with no stopped rotor, else the first table speed at which
+    rotors are parked (trim 0, no effect: increment limits [0, 0]), their names, and per
+    axis set the dimension of Φ and the distinct directions of the live columns there:
+    no more directions than dimensions leaves an allocator no choice but how twin columns
+    share a command, so every allocator that solves B u = v reproduces (nearly) all of Φ:
+    the coverage jump to ≈ 100 % of the allocation paper's Fig. 5 (the pseudo-inverse's
+    even split loses a little where twins' ranges differ: 98.7 % longitudinal at 60 m/s).
+    """
+    speeds = getattr(vehicle, "speeds", None)
+    if speeds is None or not hasattr(vehicle, "parked"):
+        return None
+    for s in speeds:
+        park = vehicle.parked(float(s))
+        if park.any():
+            B6, lo, hi = _model(vehicle, float(s))
+            live = (hi - lo > 0) & np.any(B6 != 0, axis=0)
+            sets = {}
+            for a in axes:
+                B = B6[axis_rows(a)][:, live]
+                sets[a] = {"dim": int(np.linalg.matrix_rank(B)) if B.size else 0,
+                           "directions": distinct_directions(B)}
+            return {"speed_m_s": float(s), "rotors": [n for n, p in zip(vehicle.names, park) if p],
+                    "live": [n for n, ok in zip(vehicle.names, live) if ok], "axes": sets}
+    return None
 
 
 def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
@@ -272,15 +318,16 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
     for (axes, case, name), rs in groups.items():
         row = {"axes": axes, "case": case, "allocator": name}
         for m in ("paper", "exact"):
-            vals = np.array([r.get(f"coverage_{m}", np.nan) for r in rs], dtype=float)
+            vals = np.array([np.nan if r.get(f"coverage_{m}") is None else r[f"coverage_{m}"]
+                             for r in rs], dtype=float)
             if np.all(np.isnan(vals)):
                 continue
             row[f"min_{m}"] = float(np.nanmin(vals))
             row[f"mean_{m}"] = float(np.nanmean(vals))
             below = [r["speed_m_s"] for r, x in zip(rs, vals) if x < full]
             row[f"below_{m}"] = _ranges(below, [r["speed_m_s"] for r in rs])
-        row["effort"] = float(np.nanmean([r.get("effort", np.nan) for r in rs]))
-        row["time_median_s"] = float(np.nanmedian([r.get("time_median_s", np.nan) for r in rs]))
+        row["effort"] = _nan_stat(np.nanmean, [r.get("effort") for r in rs])
+        row["time_median_s"] = _nan_stat(np.nanmedian, [r.get("time_median_s") for r in rs])
         out.append(row)
     cols = [("axes", "axes", "{}"), ("case", "case", "{}"), ("allocator", "allocator", "{}"),
             ("min_paper", "min paper", "{:.3f}"), ("mean_paper", "mean paper", "{:.3f}"),
@@ -288,6 +335,12 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
             ("below_exact", "exact < 99.9 % at (m/s)", "{}"), ("effort", "effort", "{:.3f}"),
             ("time_median_s", "t median s", "{:.1e}")]
     return ResultTable(out, meta=table.meta, columns=cols)
+
+
+def _nan_stat(stat, values) -> float:
+    """``stat`` over the values computed (None: not computed); NaN when there is none."""
+    x = np.array([np.nan if v is None else v for v in values], dtype=float)
+    return float(stat(x)) if np.isfinite(x).any() else float("nan")
 
 
 def _ranges(values: Sequence[float], grid: Sequence[float]) -> str:
@@ -305,3 +358,21 @@ def _ranges(values: Sequence[float], grid: Sequence[float]) -> str:
     if run:
         parts.append(run)
     return ", ".join(f"{p[0]:.1f}" if len(p) == 1 else f"{p[0]:.1f}-{p[-1]:.1f}" for p in parts)
+
+
+def rotor_stop_note(stop: dict) -> str:
+    """Why coverage jumps where the model stops rotors (``meta['rotor_stop']`` of the table)."""
+    rotors = stop["rotors"]
+    who = f"{rotors[0]}–{rotors[-1]}" if len(rotors) > 2 else " and ".join(rotors)
+    sets = stop.get("axes") or {}
+    plain = [a for a, d in sets.items() if d["directions"] <= d["dim"]]
+    text = (f"From {stop['speed_m_s']:.2f} m/s the model stops rotors {who} (no effect, limits [0, 0]); "
+            f"{', '.join(stop.get('live') or [])} are left.")
+    if plain:
+        text += (f"\n{' and '.join(plain)}: they act along no more distinct directions than Φ has "
+                 "dimensions (twin surfaces alike), so the only choice left to an allocator is how "
+                 "twins share a command, and every allocator covers ≈ 100 %.")
+    flat = [a for a, d in sets.items() if d["dim"] < (3 if a in ("longitudinal", "lateral") else 6)]
+    if flat:
+        text += f" Φ is flat there ({', '.join(flat)}): an area ratio."
+    return text

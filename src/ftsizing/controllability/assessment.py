@@ -33,7 +33,9 @@ from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
+from ftsizing.io.output_schemas import ASSESSMENT_CONDITIONS_CSV, ASSESSMENT_CSV
 from ftsizing.io.results import ResultTable
+from ftsizing.io.writers import effector_si_units
 from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
@@ -276,13 +278,23 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
     if progress:
         from tqdm import tqdm
 
-        entries = tqdm(entries, desc="assess", unit="case", leave=False)
+        entries = tqdm(entries, desc="assess", unit="case", leave=False, disable=None)
     rows = [_entry_row(study, e, study.vehicles[e.vehicle], rho_ref, index) for e in entries]
     names = list(study.vehicles)
-    meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
-            "vehicles": names, "rho_ref": rho_ref, "k_cap": study.k_cap, "index": index,
-            "alpha_min": study.alpha_min, "required": None if rho_ref is None else study.alpha_min * rho_ref}
-    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS)
+    units = _effector_units(study)
+    meta = {"scenario": study.name, "vehicles": names, "effector_units": units, "rho_ref": rho_ref,
+            "k_cap": study.k_cap, "index": index, "alpha_min": study.alpha_min,
+            "required": None if rho_ref is None else study.alpha_min * rho_ref}
+    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS,
+                       csv_columns=ASSESSMENT_CSV, effectors=list(units), effector_units=units)
+
+
+def _effector_units(study) -> dict:
+    """SI unit of every effector's input, over the study's vehicles."""
+    units: dict = {}
+    for v in study.vehicles.values():
+        units.update(effector_si_units(v))
+    return units
 
 
 def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
@@ -291,8 +303,7 @@ def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
     row = a.row()
     row["vehicle"] = entry.vehicle
     row["group"] = str(entry.case)
-    if entry.label:
-        row["label"] = entry.label
+    row["label"] = entry.label or None
     return row
 
 
@@ -344,19 +355,22 @@ def _run_conditions(study, index: str, progress: bool) -> ResultTable:
     if progress:
         from tqdm import tqdm
 
-        runs = tqdm(runs, desc="assess", unit="case", leave=False)
+        runs = tqdm(runs, desc="assess", unit="case", leave=False, disable=None)
     rows = []
     for c, e in runs:
         row = _entry_row(study, e, study.vehicle_at(e.vehicle, c), refs[c.name], index)
         rows.append({"condition": c.name, "speed_m_s": c.speed, "rho_ref": refs[c.name], **row})
     names = list(study.vehicles)
     worst = driving_row(rows)
-    meta = {"scenario": study.name, "vehicle": names[0] if len(names) == 1 else names,
-            "vehicles": names, "conditions": [c.name for c in study.conditions],
+    units = _effector_units(study)
+    meta = {"scenario": study.name, "vehicles": names, "effector_units": units,
+            "conditions": [c.name for c in study.conditions],
             "speeds_m_s": [c.speed for c in study.conditions], "rho_ref": refs, "k_cap": study.k_cap,
             "index": index, "alpha_min": study.alpha_min,
             "required": {k: None if v is None else study.alpha_min * v for k, v in refs.items()},
             "driver": None if worst is None else {"condition": worst["condition"],
                                                  "failure": worst["failure"]}}
     columns = ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS
-    return ResultTable(rows, meta, [("condition", "condition", "{}"), *columns])
+    return ResultTable(rows, meta, [("condition", "condition", "{}"), *columns],
+                       csv_columns=ASSESSMENT_CONDITIONS_CSV,
+                       effectors=list(units), effector_units=units)

@@ -270,19 +270,19 @@ def _sizing_section(doc: dict) -> str:
 
 # ----------------------------------------------------------------- MDAO, DOE, evaluation
 def _mdao_section(doc: dict) -> str:
-    names = list((doc.get("K_max") or {}).keys())
-    first = (doc.get("first_pass") or {}).get("K_max") or {}
-    rows = [[_cell(n), _cell(first.get(n), "{:.6f}"), _cell(doc["K_max"][n], "{:.6f}"),
-             _cell((doc.get("drivers") or {}).get(n) or "not resized")] for n in names]
+    kmax = doc.get("kmax") or {}
+    first = (doc.get("first_pass") or {}).get("kmax") or {}
+    rows = [[_cell(n), _cell(first.get(n), "{:.6f}"), _cell(kmax[n], "{:.6f}"),
+             _cell((doc.get("kmax_driver") or {}).get(n) or "not resized")] for n in kmax]
     hist = []
     for i, (res, h) in enumerate(zip(doc.get("residuals") or [], doc.get("history") or []), start=1):
-        hist.append([_cell(i), _cell(res, "{:.3e}"), _cell(h.get("MTOW"), "{:.6f}"),
-                     _cell(max((v for v in (h.get("K_max") or {}).values() if v is not None), default=None),
+        hist.append([_cell(i), _cell(res, "{:.3e}"), _cell(h.get("MTOW_kg"), "{:.6f}"),
+                     _cell(max((v for v in (h.get("kmax") or {}).values() if v is not None), default=None),
                            "{:.6f}")])
     verdict = "converged" if doc.get("converged") else "NOT converged"
     return (f'<section id="mdao"><h2>MDAO loop (α = {_num(doc.get("alpha"))})</h2>'
             f"<p>{verdict} in {doc.get('iterations')} NonlinearBlockGS iterations; MTOW "
-            f"{_num((doc.get('first_pass') or {}).get('MTOW'), '{:.4f}')} kg (single pass) → "
+            f"{_num((doc.get('first_pass') or {}).get('MTOW_kg'), '{:.4f}')} kg (single pass) → "
             f"{_num(doc.get('MTOW_kg'), '{:.4f}')} kg (converged); "
             f"solve {_num(doc.get('solve_time_s'), '{:.2f}')} s.</p>"
             + _outcome(doc)
@@ -314,20 +314,23 @@ def _outcome(doc: dict) -> str:
 
 def _doe_section(doc: dict) -> str:
     rows = doc.get("rows") or []
-    keys = list(rows[0]) if rows else []
-    effectors = doc.get("effectors") or []
+    keys = [k for k in (rows[0] if rows else {}) if k != "largest"]
+    units = doc.get("units") or {}
     body = []
     for r in rows:
         tds = []
         for k in keys:
             v = r.get(k)
-            if isinstance(v, list):
-                named = zip(effectors, v) if len(effectors) == len(v) else enumerate(v)
-                tds.append(_cell(max(v) if v else None, html_text=_e(", ".join(
-                    f"{n}={_num(x, '{:.4f}')}" for n, x in named))))
+            if isinstance(v, dict):
+                top = (r.get("largest") or {}).get(k) or {}
+                fmt = format_k if k.endswith("K_max") else (lambda x: _num(x, "{:.4f}"))
+                tds.append(_cell(top.get("value"), html_text=_e(
+                    f"largest {top.get('effector')}={fmt(top.get('value'))}; " + ", ".join(
+                        f"{n}={fmt(x)}" for n, x in v.items()))))
             else:
                 tds.append(_cell(v))
         body.append(tds)
+    keys = [f"{k} ({units[k]})" if units.get(k) else k for k in keys]
     return (f'<section id="doe"><h2>DOE: {_e(doc.get("scenario"))}</h2>'
             f"<p>{doc.get('cases')} cases ({_e(doc.get('generator'))}) on {doc.get('ranks')} process(es), "
             f"{_num(doc.get('wall_time_s'), '{:.1f}')} s.</p>"
@@ -340,6 +343,12 @@ def _evaluation_section(doc: dict) -> str:
     parts = [f'<section id="evaluation"><h2>Allocation coverage: {_e(doc.get("scenario"))}</h2>',
              "<p>vol(Π)/vol(Φ) in % (exact method where computed, else the paper's) per airspeed; "
              "grey rows: Φ flat (an area ratio).</p>"]
+    stop = doc.get("rotor_stop")
+    if stop:
+        from ftsizing.allocation.study import rotor_stop_note
+
+        note = _e(rotor_stop_note(stop)).replace("\n", "<br>")
+        parts.append(f'<p class="note" id="rotor-stop">{note}</p>')
     combos = list(dict.fromkeys((r["case"], r["axes"]) for r in rows))
     for case, axes in combos:
         sel = [r for r in rows if r["case"] == case and r["axes"] == axes]
@@ -351,7 +360,8 @@ def _evaluation_section(doc: dict) -> str:
             tds = [_cell(s, "{:.2f}", cls="flat" if flat else "")]
             for a in allocators:
                 r = at.get(a) or {}
-                c = r.get("coverage_exact", r.get("coverage_paper"))
+                c = r.get("coverage_exact")
+                c = r.get("coverage_paper") if c is None else c
                 grade = "" if c is None else ("ok" if c > 0.999 else ("bad" if c < 0.9 else ""))
                 tds.append(_cell(None if c is None else 100 * c, "{:.1f}", cls=grade))
             body.append(tds)

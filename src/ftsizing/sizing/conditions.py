@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ftsizing.controllability.assessment import condition_reference
+from ftsizing.io.output_schemas import KMAX_CSV
 from ftsizing.io.results import ResultTable, format_k, to_jsonable, write_new
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
 from ftsizing.sizing.study import size as size_one
@@ -144,16 +145,19 @@ class ConditionSizingStudy:
         rows = []
         for ix, number, alpha, _ in self.case_keys():
             km, drv = self.kmax(number, ix)
+            not_met = sum(len(st.case(number, ix).not_met) for st in self.per_condition.values())
             for n in self.names:
                 d = drv[n]
                 rows.append({"index": ix, "case": number, "alpha": alpha, "effector": n,
-                             "kmax": km[n], "condition": d["condition"] if d else "-",
-                             "driver": d["failure"] if d else "-"})
+                             "kmax": km[n], "condition": d["condition"] if d else None,
+                             "driver": d["failure"] if d else None, "not_met": not_met})
         cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
                 ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
-                ("condition", "driving condition", "{}"), ("driver", "driving failure", "{}")]
+                ("condition", "driving condition", "{}"), ("driver", "driving failure", "{}"),
+                ("not_met", "not met", "{}")]
         return ResultTable(rows, {"scenario": self.scenario,
-                                  "conditions": [c.name for c in self.conditions]}, cols)
+                                  "conditions": [c.name for c in self.conditions]}, cols,
+                           csv_columns=KMAX_CSV)
 
     def kmax_speed_rows(self) -> list[dict]:
         """K_max per condition (one row per condition, index and case): K_max against speed."""
