@@ -309,3 +309,25 @@ def test_doe_on_a_multirotor(tmp_path):
     out = tmp_path / "doe"
     assert main(["doe", "m600_ppnnpn", "--out", str(out)]) == 0
     assert (out / "doe.csv").exists() and (out / "figures" / "doe_scatter.png").exists()
+
+
+@pytest.mark.parametrize("box", [InitialEffectorSizing, ControlEffectiveness])
+def test_multirotor_partials(box):
+    """The arm length moves every rotor radially (analytic partials), and the moments follow."""
+    su = load_setup("m600_octo")
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("c", box(setup=su), promotes=["*"])
+    prob.setup()
+    rng = np.random.default_rng(2)
+    f = su.layout.families[0]
+    if box is ControlEffectiveness:
+        prob.set_val(f.initial_spec_name, rng.uniform(20.0, 60.0, f.size))
+        for axis in ("x", "y"):
+            prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
+    else:
+        prob.set_val("data:geometry:arms:length", 0.61)
+        prob.set_val("data:sizing:K_max", rng.uniform(1.0, 1.5, f.size))
+    prob.run_model()
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
+                               compact_print=True)
+    assert_check_partials(data, atol=1e-8, rtol=1e-5)
