@@ -331,3 +331,51 @@ def test_multirotor_partials(box):
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
                                compact_print=True)
     assert_check_partials(data, atol=1e-8, rtol=1e-5)
+
+
+def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hybrid):
+    """Boxes built from options only (``scenario`` path, ``condition`` name) give the group's loop."""
+    from ftsizing.mdao import (
+        EffectorMass,
+        KmaxAggregation,
+        MaximumTakeoffWeight,
+        SizingAllocation,
+        XACAIPerFailure,
+    )
+
+    path = hybrid.setup.study.source
+    prob = om.Problem(reports=False)
+    loop = prob.model.add_subsystem("loop", om.Group(), promotes=["*"])
+    loop.add_subsystem("initial_sizing", InitialEffectorSizing(scenario=path), promotes=["*"])
+    for name in ("hover", "cruise"):
+        point = loop.add_subsystem(name, om.Group(), promotes=["*"])
+        for box, cls in (("effectiveness", ControlEffectiveness), ("nominal_trim", NominalTrim),
+                         ("xacai", XACAIPerFailure), ("sizing", SizingAllocation)):
+            point.add_subsystem(box, cls(scenario=path, condition=name), promotes=["*"])
+    for box, cls in (("k_max", KmaxAggregation), ("mass", EffectorMass), ("mtow", MaximumTakeoffWeight)):
+        loop.add_subsystem(box, cls(scenario=path), promotes=["*"])
+    loop.nonlinear_solver = om.NonlinearBlockGS(maxiter=20, atol=1e-6, rtol=1e-8)
+    prob.setup()
+    prob.run_model()
+    assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(hybrid.MTOW, rel=1e-6)
+    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(hybrid.K_max.values()),
+                               rtol=1e-6)
+    with pytest.raises(InputError, match="unknown condition 'climb'"):
+        bad = om.Problem(reports=False)
+        bad.model.add_subsystem("e", ControlEffectiveness(scenario=path, condition="climb"))
+        bad.setup()
+
+
+@pytest.mark.slow
+def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
+    import json
+
+    assert main(["run", "hybrid_hover_cruise", "--no-figures", "--out", str(tmp_path / "run")]) == 0
+    m = json.loads((tmp_path / "run" / "summary.json").read_text(encoding="utf-8"))["mdao"]
+    assert m["converged"] and m["fault_tolerance"] == "partial"
+    assert [c["name"] for c in m["conditions"]] == ["hover", "cruise"]
+    # hover: a lost VTOL rotor leaves no yaw authority, so the cruise cases drive K_max
+    assert {u["failure"] for u in m["unmet"] if u["condition"] == "hover"} == {
+        f"tau{i}:loss" for i in range(1, 5)}
+    assert all(p is None or p["condition"] == "cruise" for p in m["driver_pairs"].values())
+    assert main(["doe", "hybrid_hover_cruise", "--out", str(tmp_path / "doe")]) == 0

@@ -5,8 +5,10 @@ configuration sets: ``scenario: paper_case_study``) or from an already resolved
 :class:`~ftsizing.mdao.design.MdaoSetup` (``setup=...``, what
 :class:`~ftsizing.mdao.group.FaultTolerantSizing` passes down so that the
 scenario is read once). A box of one flight condition also gets ``condition=c``
-(the index of the setup's condition; 0, the only one, by default): its
-variables are that condition's (:func:`~ftsizing.mdao.points.point_name`).
+(the index of the setup's condition) or, as an option a FAST-OAD configuration
+sets, ``condition: cruise`` (the condition's name); by default the first (often
+the only) condition. Its variables are that condition's
+(:func:`~ftsizing.mdao.points.point_name`).
 """
 
 from __future__ import annotations
@@ -27,16 +29,22 @@ class ScenarioOptions:
     FAST-OAD does to analyse it), attributes are not.
     """
 
-    def __init__(self, *, setup: MdaoSetup | None = None, condition: int = 0, **kwargs):
+    def __init__(self, *, setup: MdaoSetup | None = None, condition: int | str | None = None,
+                 **kwargs):
         if setup is not None and not isinstance(setup, MdaoSetup):
             raise InputError(f"expected an MdaoSetup, got {type(setup).__name__}", field="setup")
         self._ft_setup = setup
-        self._ft_condition = int(condition)
+        if isinstance(condition, str):  # a name: the OpenMDAO option
+            kwargs["condition"], condition = condition, None
+        self._ft_condition = None if condition is None else int(condition)
         super().__init__(**kwargs)
 
     def _declare_scenario_options(self):
         self.options.declare("scenario", default="paper_case_study", types=str,
                              desc="scenario name or path whose mdao: section sets the study up")
+        self.options.declare("condition", default=None, allow_none=True, types=str,
+                             desc="flight condition of a per-condition box (a name of the "
+                                  "scenario's conditions:); default the first")
 
     def initialize(self):
         self._declare_scenario_options()
@@ -49,13 +57,27 @@ class ScenarioOptions:
         return self._ft_setup
 
     @property
+    def condition_index(self) -> int:
+        """Index of this box's condition in the set-up's (keyword, else option by name, else 0)."""
+        if self._ft_condition is not None:
+            return self._ft_condition
+        name = self.options["condition"] if "condition" in self.options else None
+        if name is None:
+            return 0
+        names = self.su.condition_names
+        if name not in names:
+            raise InputError(f"unknown condition {name!r}; the scenario's conditions are {names}",
+                             source=self.su.study.source, field="condition")
+        return names.index(name)
+
+    @property
     def condition(self):
         """The flight condition of this box (:class:`~ftsizing.model.conditions.Condition`)."""
-        return self.su.conditions[self._ft_condition]
+        return self.su.conditions[self.condition_index]
 
     def var(self, name: str) -> str:
         """The variable ``name`` at this box's condition."""
-        return self.su.var(name, self._ft_condition)
+        return self.su.var(name, self.condition_index)
 
     def add_vehicle_inputs(self) -> None:
         """Declare the linear model the effectiveness box produces: B_l, B_nl, limits, u0."""
