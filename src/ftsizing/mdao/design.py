@@ -19,6 +19,21 @@ variables name, and the initial design the loop starts from::
       mass_model: {...}                # see :class:`_MassModel`
       solver: {maxiter: 10, atol: 1.0e-6, rtol: 1.0e-6, use_aitken: false}
 
+A multirotor needs no wing (``wing`` is needed by surfaces and by every
+condition with speed > 0)::
+
+    conditions: [{name: hover, speed_m_s: 0}]       # scenario level (ftsizing.model.conditions)
+    mdao:
+      families: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}   # rotors by arm_m/azimuth_deg
+      design: {thrust_to_weight: {multirotor_rotor: 1.97}}
+      mass_model: {rotor: {max_thrust_N: 49.7, propeller_kg: 0.08, motor_kg: 0.285, esc_kg: 0.033}}
+
+The scenario's ``conditions:`` are the loop's flight conditions (without them, the
+vehicle's own; :mod:`ftsizing.mdao.points` names their variables). What a
+condition needs is checked here, before any box exists: rotors enough for the
+hover axes, a wing for a condition with speed > 0, no surface family on a
+hover-only study, ρ_ref > 0 at every condition on the initial design.
+
 :func:`calibrate` then fixes, once, everything the initial design must
 reproduce: the aerodynamic and rotor coefficients that give the vehicle's
 control effectiveness exactly (eq 34-37 against eq 83), the parasitic drag
