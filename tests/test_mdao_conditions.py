@@ -117,7 +117,6 @@ def _study_tool():
     return mod
 
 
-@pytest.mark.slow
 def test_m600_study_table():
     tool = _study_tool()
     rows = {r["layout"]: r for r in tool.study_rows()}
