@@ -378,3 +378,16 @@ def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
         f"tau{i}:loss" for i in range(1, 5)}
     assert all(p is None or p["condition"] == "cruise" for p in m["driver_pairs"].values())
     assert main(["doe", "hybrid_hover_cruise", "--out", str(tmp_path / "doe")]) == 0
+
+
+def test_each_condition_of_the_converged_design_sized_standalone(hybrid):
+    """K_max over conditions = the max of the standalone sizing at each condition's converged vehicle."""
+    names = hybrid.setup.vehicle.names
+    per = []
+    for cond in hybrid.setup.condition_names:
+        study = converged_study(hybrid, cond)
+        assert study.vehicle.authority_axes == hybrid.setup.conditions[
+            hybrid.setup.condition_names.index(cond)].axes
+        kmax = size(study, cases=[1]).case(1).kmax
+        per.append([1.0 if kmax[n] is None else kmax[n] for n in names])
+    np.testing.assert_allclose(np.max(per, axis=0), list(hybrid.K_max.values()), atol=1e-6)

@@ -72,6 +72,8 @@ class MdaoResult:
     met, unmet : int
         (condition, case) pairs sized to the requirement, and those not (not sizable within
         ``k_cap`` or not solved); they do not drive K_max.
+    point_vehicles : dict
+        By condition name, the converged vehicle flown there (``vehicle`` is the first).
     """
 
     setup: MdaoSetup
@@ -91,6 +93,7 @@ class MdaoResult:
     driver_pairs: dict = field(default_factory=dict)
     met: int = 0
     unmet: int = 0
+    point_vehicles: dict = field(default_factory=dict)
 
     @property
     def fault_tolerance(self) -> str:
@@ -327,7 +330,9 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
         cases=ResultTable(rows, meta, columns), vehicle=converged_vehicle(prob, su),
         solve_time=elapsed, solver=solver, driver_pairs=_driver_pairs(prob, su),
-        met=int(prob.get_val(V.MET)[0]), unmet=int(prob.get_val(V.UNMET)[0]))
+        met=int(prob.get_val(V.MET)[0]), unmet=int(prob.get_val(V.UNMET)[0]),
+        point_vehicles={cd.name: converged_vehicle(prob, su, c)
+                        for c, cd in enumerate(su.conditions)})
 
 
 def converged_vehicle(prob, su, c: int = 0):
@@ -339,16 +344,24 @@ def converged_vehicle(prob, su, c: int = 0):
                                prob.get_val(su.var(V.U0, c)), mass=prob.get_val(V.MTOW))
 
 
-def converged_study(result: MdaoResult):
+def converged_study(result: MdaoResult, condition: str | None = None):
     """The scenario's study with its MDAO vehicle replaced by the converged one.
 
     Running :func:`ftsizing.size` on it sizes the converged design
-    standalone (the consistency check of the loop).
+    standalone (the consistency check of the loop). ``condition``: the converged
+    vehicle flown at that condition (default the first), and the study without
+    ``conditions:`` so that :func:`ftsizing.size` sizes that one point.
     """
     from dataclasses import replace
 
     study = result.setup.study
     vehicles = dict(study.vehicles)
     key = next(k for k, v in vehicles.items() if v is result.setup.vehicle)
-    vehicles[key] = result.vehicle
-    return replace(study, vehicles=vehicles)
+    if condition is None:
+        vehicles[key] = result.vehicle
+        return replace(study, vehicles=vehicles)
+    if condition not in result.point_vehicles:
+        raise InputError(f"unknown condition {condition!r}; the loop has "
+                         f"{list(result.point_vehicles)}", field="condition")
+    vehicles[key] = result.point_vehicles[condition]
+    return replace(study, vehicles=vehicles, conditions=())
