@@ -87,7 +87,7 @@ def test_hovering_multirotor_converges(octo):
 
 def test_hover_kmax_is_the_standalone_sizing_of_the_converged_design(octo):
     """The slow obvious way: size_case on every loss of the converged vehicle, then the max."""
-    study = converged_study(octo)
+    study = converged_study(octo, "hover")
     alone = size(study, cases=[1]).case(1).kmax
     for name in octo.setup.vehicle.names:
         assert alone[name] == pytest.approx(octo.K_max[name], abs=1e-6), name
@@ -215,7 +215,8 @@ def _m600_with(folder, effectors=None, **sections):
 
 
 def test_fewer_rotors_than_axes_in_hover(tmp_path):
-    with pytest.raises(InputError, match="fewer rotors than axes") as err:
+    # refused by the loop's set-up, or already by the scenario's conditions when they check it
+    with pytest.raises(InputError, match=r"fewer rotors than axes|needs at least 4") as err:
         setup_from_study(_m600_with(tmp_path, effectors=3))
     assert err.value.field == "conditions[0]"
     assert err.value.source.endswith("m600_pnpnpn.yaml")
@@ -242,9 +243,9 @@ def test_cruise_condition_without_a_wing(tmp_path):
 
 
 def test_cruise_condition_for_a_hover_model_without_wing(tmp_path):
-    study = _m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}])
-    with pytest.raises(InputError, match=r"mdao\.design\.wing"):
-        setup_from_study(study)
+    """A hover model flown at 10 m/s: no wing for its drag (the loop), or no u0 to move (the scenario)."""
+    with pytest.raises(InputError, match=r"mdao\.design\.wing|cannot be moved to 10 m/s"):
+        setup_from_study(_m600_with(tmp_path, conditions=[{"name": "cruise", "speed_m_s": 10}]))
 
 
 def test_negative_speed_is_refused(tmp_path):
