@@ -87,7 +87,7 @@ def test_hovering_multirotor_converges(octo):
 
 def test_hover_kmax_is_the_standalone_sizing_of_the_converged_design(octo):
     """The slow obvious way: size_case on every loss of the converged vehicle, then the max."""
-    study = converged_study(octo)
+    study = converged_study(octo, "hover")
     alone = _kmax_alone(study)
     for name in octo.setup.vehicle.names:
         assert alone[name] == pytest.approx(octo.K_max[name], abs=1e-6), name
@@ -123,7 +123,6 @@ def _study_tool():
     return mod
 
 
-@pytest.mark.slow
 def test_m600_study_table():
     tool = _study_tool()
     rows = {r["layout"]: r for r in tool.study_rows()}
@@ -317,3 +316,86 @@ def test_doe_on_a_multirotor(tmp_path):
     out = tmp_path / "doe"
     assert main(["doe", "m600_ppnnpn", "--out", str(out)]) == 0
     assert (out / "doe.csv").exists() and (out / "figures" / "doe_scatter.png").exists()
+
+
+@pytest.mark.parametrize("box", [InitialEffectorSizing, ControlEffectiveness])
+def test_multirotor_partials(box):
+    """The arm length moves every rotor radially (analytic partials), and the moments follow."""
+    su = load_setup("m600_octo")
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("c", box(setup=su), promotes=["*"])
+    prob.setup()
+    rng = np.random.default_rng(2)
+    f = su.layout.families[0]
+    if box is ControlEffectiveness:
+        prob.set_val(f.initial_spec_name, rng.uniform(20.0, 60.0, f.size))
+        for axis in ("x", "y"):
+            prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
+    else:
+        prob.set_val("data:geometry:arms:length", 0.61)
+        prob.set_val("data:sizing:K_max", rng.uniform(1.0, 1.5, f.size))
+    prob.run_model()
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
+                               compact_print=True)
+    assert_check_partials(data, atol=1e-8, rtol=1e-5)
+
+
+def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hybrid):
+    """Boxes built from options only (``scenario`` path, ``condition`` name) give the group's loop."""
+    from ftsizing.mdao import (
+        EffectorMass,
+        KmaxAggregation,
+        MaximumTakeoffWeight,
+        SizingAllocation,
+        XACAIPerFailure,
+    )
+
+    path = hybrid.setup.study.source
+    prob = om.Problem(reports=False)
+    loop = prob.model.add_subsystem("loop", om.Group(), promotes=["*"])
+    loop.add_subsystem("initial_sizing", InitialEffectorSizing(scenario=path), promotes=["*"])
+    for name in ("hover", "cruise"):
+        point = loop.add_subsystem(name, om.Group(), promotes=["*"])
+        for box, cls in (("effectiveness", ControlEffectiveness), ("nominal_trim", NominalTrim),
+                         ("xacai", XACAIPerFailure), ("sizing", SizingAllocation)):
+            point.add_subsystem(box, cls(scenario=path, condition=name), promotes=["*"])
+    for box, cls in (("k_max", KmaxAggregation), ("mass", EffectorMass), ("mtow", MaximumTakeoffWeight)):
+        loop.add_subsystem(box, cls(scenario=path), promotes=["*"])
+    loop.nonlinear_solver = om.NonlinearBlockGS(maxiter=20, atol=1e-6, rtol=1e-8)
+    prob.setup()
+    prob.run_model()
+    assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(hybrid.MTOW, rel=1e-6)
+    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(hybrid.K_max.values()),
+                               rtol=1e-6)
+    with pytest.raises(InputError, match="unknown condition 'climb'"):
+        bad = om.Problem(reports=False)
+        bad.model.add_subsystem("e", ControlEffectiveness(scenario=path, condition="climb"))
+        bad.setup()
+
+
+@pytest.mark.slow
+def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
+    import json
+
+    assert main(["run", "hybrid_hover_cruise", "--no-figures", "--out", str(tmp_path / "run")]) == 0
+    m = json.loads((tmp_path / "run" / "summary.json").read_text(encoding="utf-8"))["mdao"]
+    assert m["converged"] and m["fault_tolerance"] == "partial"
+    assert [c["name"] for c in m["conditions"]] == ["hover", "cruise"]
+    # hover: a lost VTOL rotor leaves no yaw authority, so the cruise cases drive K_max
+    assert {u["failure"] for u in m["unmet"] if u["condition"] == "hover"} == {
+        f"tau{i}:loss" for i in range(1, 5)}
+    assert all(p is None or p["condition"] == "cruise" for p in m["driver_pairs"].values())
+    assert main(["doe", "hybrid_hover_cruise", "--out", str(tmp_path / "doe")]) == 0
+
+
+def test_each_condition_of_the_converged_design_sized_standalone(hybrid):
+    """K_max over conditions = the max of the standalone sizing at each condition's converged vehicle."""
+    names = hybrid.setup.vehicle.names
+    per = []
+    for cond in hybrid.setup.condition_names:
+        study = converged_study(hybrid, cond)
+        assert study.vehicle.authority_axes == hybrid.setup.conditions[
+            hybrid.setup.condition_names.index(cond)].axes
+        kmax = size(study, cases=[1]).case(1).kmax
+        per.append([1.0 if kmax[n] is None else kmax[n] for n in names])
+    np.testing.assert_allclose(np.max(per, axis=0), list(hybrid.K_max.values()), atol=1e-6)
