@@ -12,3 +12,18 @@ sizing:
   cases:
     - {alpha: 0.5, label: 50% deterioration}
     - {alpha: 0.25, label: 75% deterioration}
+mdao:
+  case: 1
+  families:
+    multirotor_rotor: [f1, f2, f3, f4, f5, f6]
+  # no design: MTOW, rotor thrust (T/W) and arm length are the model's inputs
+  mass_model:
+    # one FAST-UAV M600 propulsion unit (propeller, motor, ESC) at its takeoff thrust
+    rotor: {max_thrust_N: 49.7, propeller_kg: 0.08, motor_kg: 0.285, esc_kg: 0.033}
+  solver: {maxiter: 20, atol: 1.0e-6, rtol: 1.0e-8}
+doe:
+  generator: full_factorial
+  levels: 2
+  design_variables:
+    - {name: "data:geometry:arms:length", lower: 0.4, upper: 0.6, units: m}
+  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]

@@ -76,6 +76,11 @@ def _doe(args) -> int:
     print(f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
           f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s")
     print(table.format())
+    none = [r["index"] for r in table.rows if r.get("data:sizing:met_cases") == 0]
+    if none:
+        print(f"NOT FAULT TOLERANT at {len(none)} of {len(table)} points (cases {none[:10]}"
+              f"{' ...' if len(none) > 10 else ''}): the loop sized no failure case there "
+              "(data:sizing:met_cases = 0), their K_max = 1 is the initial sizing")
     from ftsizing.mdao.doe import doe_csv_text, doe_rows
 
     write_new(out / "doe.csv", doe_csv_text(table), force=args.force)

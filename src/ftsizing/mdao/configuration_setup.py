@@ -29,7 +29,7 @@ from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 
 __all__ = ["configuration_calibration", "configuration_design"]
 
-_ROLE = {"forward_rotor": "forward", "vtol_rotor": "vtol"}
+_ROLE = {"forward_rotor": "forward", "vtol_rotor": "vtol", "multirotor_rotor": "vtol"}
 _FROM_FILE = ("wing", "area_ratio", "thrust_to_weight", "rotor_arms", "mtow_kg")
 
 
@@ -88,7 +88,9 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
                              source=src, field=f"mdao.families.{f.name}")
         thrust = sum(e.basis["max_thrust_N"] for e in effs)
         out[f.ratio_name] = thrust / (vehicle.mass * g)
-        if f.has_position:
+        if f.has_position and f.radial:  # one arm length moves every rotor radially
+            out[f.arm_name("x")] = max(float(np.hypot(e.basis["x_m"], e.basis["y_m"])) for e in effs)
+        elif f.has_position:
             out[f.arm_name("x")] = max(abs(e.basis["x_m"]) for e in effs)
             out[f.arm_name("y")] = max(abs(e.basis["y_m"]) for e in effs)
     return out
@@ -106,5 +108,6 @@ def configuration_calibration(vehicle, layout, design: dict, mass_model: dict, *
     if fixed <= 0:
         raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
                          field="mdao.mass_model")
-    return Calibration(np.full((6, vehicle.m), np.nan), float(vehicle.design.inputs["data:aerodynamics:CD0"]),
-                       float(fixed))
+    # a multirotor (hover only) has no drag polar: C_D0 is 0 and unused, as on the calibrated route
+    cd0 = float(vehicle.design.inputs.get("data:aerodynamics:CD0", 0.0))
+    return Calibration(np.full((6, vehicle.m), np.nan), cd0, float(fixed))

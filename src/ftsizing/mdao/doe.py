@@ -36,15 +36,24 @@ from openmdao.vectors.default_vector import DefaultVector
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
 from ftsizing.mdao.run import _resolve, build_problem
+from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
 
 __all__ = ["DoeResult", "check_doe", "doe_csv_text", "doe_rows", "doe_spec", "read_cases", "run_doe"]
 
 
 def doe_spec(study) -> DoeSpec:
-    """The study's ``doe:`` section (typed when the scenario loaded)."""
+    """The study's ``doe:`` section (typed when the scenario loaded).
+
+    Every DOE also records ``data:sizing:met_cases``, the (condition, failure) pairs the
+    loop sized at that point: where it is 0 the point is not fault tolerant, and its
+    K_max = 1 is the initial sizing, not a result.
+    """
     study.require("doe")
-    return study.doe
+    spec = study.doe
+    if MET in spec.responses:
+        return spec
+    return spec.model_copy(update={"responses": [*spec.responses, MET]})
 
 
 def _generator(spec: DoeSpec):
