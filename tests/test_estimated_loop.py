@@ -108,7 +108,7 @@ def test_assess_size_run_on_the_quadplane_cruise(tmp_path):
     text = buf.getvalue()
     assert "MDAO loop (alpha 1): converged in" in text
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
-    km = summary["mdao"]["K_max"]
+    km = summary["mdao"]["kmax"]
     assert set(km) == set(fts.load_vehicle("fastuav_hybrid").names)
     assert summary["mdao"]["MTOW_kg"] > 15.0  # fault tolerance costs mass
 
@@ -121,7 +121,7 @@ def test_doe_over_the_design_geometry(tmp_path):
     with contextlib.redirect_stdout(io.StringIO()):
         assert main(["doe", FW, "--no-figures", "--out", str(out)]) == 0
     rows = json.loads((out / "doe.json").read_text())["rows"]
-    eta = fts.load_vehicle("fixed_wing_design").index("eta1")
+    eta = "eta1"  # doe.json keys a per-effector response by effector
     by = {(r["data:geometry:horizontal_tail:area"], r["data:geometry:tail:vertical:arm"]): r for r in rows}
     for arm in (0.6, 0.9):  # a bigger tail needs less oversizing of its elevators
         assert by[0.09, arm]["data:sizing:K_max"][eta] < by[0.05, arm]["data:sizing:K_max"][eta]

@@ -62,9 +62,9 @@ def test_csv_writer_one_value_per_cell_with_named_effector_columns():
 
 def test_optional_columns_appear_only_when_the_rows_have_them():
     row = {"index": "xacai", "case": 1, "alpha": 1.0, "effector": "zeta", "kmax": 1.2, "driver": None}
-    assert "unmet" not in csv_text(CSV_COLUMNS["kmax"], [row]).splitlines()[0]
-    header = csv_text(CSV_COLUMNS["kmax"], [{**row, "unmet": True}]).splitlines()[0].split(",")
-    assert header[-1] == "unmet"
+    assert "not_met" not in csv_text(CSV_COLUMNS["kmax"], [row]).splitlines()[0]
+    header = csv_text(CSV_COLUMNS["kmax"], [{**row, "not_met": 2}]).splitlines()[0].split(",")
+    assert header[-1] == "not_met"
 
 
 def test_a_table_without_columns_never_packs_a_dict():
@@ -114,19 +114,22 @@ def test_schema_command_prints_an_output_schema(capsys):
     assert "expected a JSON output file" in capsys.readouterr().err
 
 
-def test_the_unmet_flags_of_branch_badinput_fit_the_schemas(tmp_path):
-    """kmax.csv's optional ``unmet`` column and ``unmet: {count, cases}`` in size/run JSON."""
+def test_the_unmet_counts_fit_the_schemas(tmp_path):
+    """kmax.csv's ``not_met`` column and the required ``unmet: {count, cases}`` of size/run JSON."""
+    unmet = {"count": 2, "cases": [{"index": "xacai", "case": 1, "alpha": 1.0, "count": 2,
+                                    "failures": ["tau1:loss", "tau2:loss"]}]}
     for name, path in (("sizing.json", ("properties", "unmet")),
                        ("summary.json", ("properties", "sizing", "properties", "unmet"))):
         schema = json_schema(name)
         sub = schema
         for key in path:
             sub = sub[key]
-        jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
-        assert "unmet" not in (schema if name == "sizing.json" else
-                               schema["properties"]["sizing"])["required"]
+        jsonschema.validate(unmet, sub)
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
+        assert "unmet" in (schema if name == "sizing.json" else schema["properties"]["sizing"])["required"]
     kmax = tmp_path / "kmax.csv"
     kmax.write_text(csv_text(CSV_COLUMNS["kmax"], [
         {"index": "xacai", "case": 1, "alpha": 1.0, "effector": "zeta", "kmax": None, "driver": None,
-         "unmet": True}]))
-    assert check_csv(kmax)[0]["unmet"] == "True"
+         "not_met": 3}]))
+    assert check_csv(kmax)[0]["not_met"] == "3"

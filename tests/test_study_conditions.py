@@ -260,9 +260,9 @@ def test_size_cli_writes_conditions_into_the_run_directory(tmp_path):
     out = tmp_path / "run"
     assert main(["size", str(path), "--out", str(out), "--no-figures"]) == 0
     rows = list(csv.DictReader((out / "kmax.csv").open()))
-    assert {"condition", "driver"} <= set(rows[0])
+    assert {"condition", "kmax_driver"} <= set(rows[0])
     tau3 = next(r for r in rows if r["effector"] == "tau3" and r["case"] == "1")
-    assert (tau3["condition"], tau3["driver"]) == ("hover", "tau1:loss=0.1")
+    assert (tau3["condition"], tau3["kmax_driver"]) == ("hover", "tau1:loss=0.1")
     assert next(iter(csv.DictReader((out / "scenarios.csv").open())))["condition"] == "hover"
     assert (out / "conditions" / "hover" / "sizing.json").exists()
     doc = json.loads((out / "sizing.json").read_text())

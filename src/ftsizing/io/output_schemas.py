@@ -48,10 +48,24 @@ _DRIVERS = by_effector(string("the failure scenario giving K_max; null where K_m
                               null=True), "driving failure scenario per effector")
 _DELTA0 = by_effector(num("trimmed input δ0', in the effector's unit", "effector"),
                       "trimmed inputs δ0' (SI, see effector_units)")
-_UNMET = obj("scenarios whose requirement was not met (branch badinput)", {
-    "count": integer("how many (case, scenario) pairs were not met"),
-    "cases": {"type": "array", "description": "the cases with a scenario not met (numbers or names)",
-              "items": {"type": ["integer", "string"]}}})
+_UNMET_CASE = obj("one (index, case) with scenarios not met", {
+    "index": string("sizing index", enum=_SIZING_INDEX), "case": integer("case number"),
+    "alpha": num("α"), "count": integer("scenarios of the case not met"),
+    "failures": names("the scenarios not met (``failure @ condition`` over conditions)"),
+    "condition": string("the flight condition (a study over conditions)")}, optional=("condition",))
+_UNMET = obj(GLOSSARY["unmet"], {
+    "count": integer("how many (case, scenario) pairs were not met; 0 when all were"),
+    "cases": {"type": "array", "description": "one entry per (index, case) with a scenario not met",
+              "items": _UNMET_CASE}})
+_WARNINGS = names("plausibility warnings on the vehicles (thrust below weight, mass against size)")
+_PER_CONDITION_SI = by_name(num("value at the condition", SI, null=True), "per flight condition",
+                            "condition")
+_CONDITION = obj("a flight condition", {
+    "name": string("condition name"), "speed_m_s": num("airspeed", "m/s"),
+    "air_density_kg_m3": num("air density; null: the vehicle's", "kg/m**3", null=True),
+    "axes": names("authority axes; null: the default (Z L M N in hover)", null=True)})
+_PAIR = obj("a (condition, failure) pair", {"condition": string("flight condition"),
+                                            "failure": string("failure scenario")}, null=True)
 
 _ASSESS_ROW = obj("one failure entry of the scenario, its worst concrete case", {
     "vehicle": string("vehicle name"),
@@ -77,19 +91,30 @@ _ASSESS_ROW = obj("one failure entry of the scenario, its worst concrete case", 
     "exact_lower": num("certified lower bound of exact (index exact), else null", SI, null=True),
     "exact_upper": num("certified upper bound of exact (index exact), else null", SI, null=True),
     "max_exact": num("exact index at K = k_cap (index exact), else null", SI, null=True),
-})
+    "condition": string("flight condition (over conditions)"),
+    "speed_m_s": num("its airspeed", "m/s"),
+    "rho_ref": num("ρ_ref at the condition", SI, null=True),
+}, optional=("condition", "speed_m_s", "rho_ref"))
 
 ASSESSMENT_JSON = obj("the assessment of a scenario's failure entries (Tables 3/4)", {
     "scenario": string("scenario name"),
     "vehicles": names("the scenario's vehicles"),
     "effector_units": _EFFECTOR_UNITS,
-    "rho_ref": num("ρ_ref, the reference index; null when the scenario has no reference", SI, null=True),
+    "rho_ref": one_of("ρ_ref, the reference index; null when the scenario has no reference (per "
+                      "condition over conditions)", num("ρ_ref", SI, null=True), _PER_CONDITION_SI),
     "k_cap": num("largest sizing factor the verdict may use"),
     "index": string("verdict index", enum=_VERDICT_INDEX),
     "alpha_min": num("α_min of the requirement"),
-    "required": num("α_min ρ_ref; null without ρ_ref", SI, null=True),
-    "rows": {"type": "array", "description": "one row per failure entry", "items": _ASSESS_ROW},
-})
+    "required": one_of("α_min ρ_ref; null without ρ_ref (per condition over conditions)",
+                       num("α_min ρ_ref", SI, null=True), _PER_CONDITION_SI),
+    "rows": {"type": "array", "description": "one row per failure entry (per condition and entry "
+             "over conditions)", "items": _ASSESS_ROW},
+    "warnings": _WARNINGS,
+    "conditions": names("flight conditions of the study (over conditions)"),
+    "speeds_m_s": {"type": "array", "description": "their speeds", "unit": "m/s",
+                   "items": {"type": "number"}},
+    "driver": _PAIR,
+}, optional=("warnings", "conditions", "speeds_m_s", "driver"))
 
 _SCENARIO = obj("one failure scenario sized for one case (eq 52)", {
     "failure": string("concrete failure case"),
@@ -153,8 +178,8 @@ SIZING_JSON = obj("fault-tolerant sizing of a scenario (Table 5, Fig. 4-5)", {
         "rho_ref": num("ρ_ref of that index", SI, null=True),
         "cases": {"type": "array", "description": "its cases", "items": _CASE}}),
         "the compare: indices (Fig. 5), keyed by index", "index"),
-    "unmet": _UNMET,
-}, optional=("unmet",))
+    "unmet": _UNMET, "warnings": _WARNINGS,
+})
 
 _HISTORY = obj("one Gauss-Seidel pass", {"MTOW_kg": num("MTOW of the pass", "kg"),
                                          "kmax": by_effector(num("K_max"), "K_max of the pass")})
@@ -173,9 +198,20 @@ _MDAO_SUMMARY = {
     "kmax": by_effector(num("converged K_max"), "converged K_max (eq 53)"),
     "kmax_driver": _DRIVERS,
     "first_pass": _HISTORY, "history": {"type": "array", "description": "every pass", "items": _HISTORY},
-    "rho_ref": num("ρ_ref of the loop", SI),
+    "rho_ref": one_of("ρ_ref of the loop (one per condition over several)", num("ρ_ref", SI),
+                      _PER_CONDITION_SI),
     "fixed_mass_kg": num("calibrated fixed mass", "kg"),
     "solve_time_s": num("wall time of run_model", "s"),
+    "conditions": {"type": "array", "description": "the loop's flight conditions", "items": _CONDITION},
+    "driver_pairs": by_effector(_PAIR, "the (condition, failure) pair giving each K_max; null "
+                                "where K_max = 1"),
+    "fault_tolerance": string("met (every pair sized), partial or unmet (none)",
+                              enum=("met", "partial", "unmet")),
+    "met_cases": integer("(condition, failure) pairs sized to the requirement"),
+    "unmet_cases": integer("pairs not sized (uncontrollable within k_cap, or infeasible)"),
+    "unmet_pairs": {"type": "array", "description": "every pair not sized", "items": obj(
+        "a pair not sized", {"condition": string("condition"), "failure": string("failure"),
+                             "status": string("sizing status")})},
 }
 _VALUE = one_of("a value: a number or string, or an object keyed by effector, case, axis or "
                 "family member (nested for a matrix)",
@@ -186,7 +222,8 @@ _MDAO_CASE = obj("one failure case of the loop", {
     "potentially_controllable": boolean("screened in: max XACAI ≥ α_min ρ_ref"),
     "status": string("sizing status"), "K": _K, "kmax_of_case": num("largest K of the case"),
     "rank_margin": num("relative PBH margin"), "rank_full": boolean("PBH rank full"),
-    "controllable": boolean("the verdict")})
+    "controllable": boolean("the verdict"),
+    "condition": string("flight condition (several conditions)")}, optional=("condition",))
 MDAO_JSON = obj("the fault-tolerant sizing loop (Fig. 2) converged", {
     **_MDAO_SUMMARY,
     "effector_units": _EFFECTOR_UNITS,
@@ -212,12 +249,22 @@ SUMMARY_JSON = obj("headline numbers of ftsizing run", {
                           "vehicles": names("vehicles, the columns of the grid"),
                           "verdicts": {"type": "array", "description": "Table 3/4 grid",
                                        "items": _VERDICT_ROW}})},
-    "sizing": obj("Table 5", {"rho_ref": num("ρ_ref", SI), "cases": {
-        "type": "array", "description": "per case", "items": obj("a case", {
+    "warnings": _WARNINGS,
+    "sizing": obj("Table 5", {
+        "rho_ref": num("ρ_ref (null over conditions: see rho_ref_by_condition)", SI, null=True),
+        "rho_ref_by_condition": by_name(num("ρ_ref there", SI), "ρ_ref per condition; null without "
+                                        "conditions", "condition", null=True),
+        "cases": {"type": "array", "description": "per case", "items": obj("a case", {
             "case": integer("case number"), "alpha": num("α"),
             "label": string("label", null=True), "kmax": _K_NULL, "kmax_driver": _DRIVERS,
-            "not_met": names("scenarios not met")})}, "unmet": _UNMET}, optional=("unmet",)),
-    "mdao": obj("the loop", _MDAO_SUMMARY),
+            "kmax_condition": by_effector(string("condition", null=True), "the condition of each "
+                                          "driver; null without conditions", null=True),
+            "not_met": names("scenarios not met")})}, "unmet": _UNMET}),
+    "mdao": obj("the loop", {
+        **_MDAO_SUMMARY,
+        "cases_total": integer("failure cases of the loop (over its conditions)"),
+        "cases_sized": integer("of them sized (optimal or unbalanced)"),
+        "cases_not_met": names("screened-in cases whose sizing failed (infeasible within the caps)")}),
     "times_s": by_name(num("wall time", "s"), "wall time per step (assessment, sizing, mdao, "
                        "figures, total)", "step"),
 })
@@ -363,7 +410,8 @@ KMAX_CSV = (
     Column("kmax", "kmax", "number", "1", "K_max (eq 53); empty when no scenario met the requirement"),
     Column("kmax_driver", "driver", "string", "1", "failure scenario giving K_max; empty where K_max = 1"),
     Column("not_met", "not_met", "integer", "1",
-           "scenarios of this case whose requirement could not be met (left out of K_max)"),
+           "scenarios of this case whose requirement could not be met (left out of K_max; "
+           + GLOSSARY["unmet"] + ")", optional=True),
 )
 SCENARIOS_CSV = (
     Column("index", "index", "string", "1", "sizing index"),

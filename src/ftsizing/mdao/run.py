@@ -95,6 +95,7 @@ class MdaoResult:
     driver_pairs: dict = field(default_factory=dict)
     met: int = 0
     unmet: int = 0
+    units: dict = field(default_factory=dict)
     point_vehicles: dict = field(default_factory=dict)
 
     @property
@@ -118,10 +119,13 @@ class MdaoResult:
     def _rho_ref(self):
         """ρ_ref: a number (one-point loop), else one per condition."""
         su = self.setup
+
+        def value(name):
+            return float(np.asarray(self.values.get(name, np.nan), dtype=float).reshape(-1)[0])
+
         if not su.multipoint:
-            return self.values.get(V.RHO_REF)
-        return {c.name: self.values.get(su.var(V.RHO_REF, i)) for i, c in enumerate(su.conditions)}
-    units: dict = field(default_factory=dict)
+            return value(V.RHO_REF)
+        return {c.name: value(su.var(V.RHO_REF, i)) for i, c in enumerate(su.conditions)}
 
     def summary(self) -> dict:
         """The headline numbers, JSON-ready, in the key names of every file (``kmax``,
