@@ -15,7 +15,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
-__all__ = ["ScenarioOptions", "vehicle_from_arrays"]
+__all__ = ["ScenarioOptions", "check_pattern", "vehicle_from_arrays"]
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
@@ -55,7 +55,15 @@ class ScenarioOptions:
         self.add_input(U0, val=veh.u0_full)
 
     def vehicle_from_inputs(self, inputs, mass=None):
-        """The scenario's vehicle with the inputs of :meth:`add_vehicle_inputs` (and mass)."""
+        """The scenario's vehicle with the inputs of :meth:`add_vehicle_inputs` (and mass).
+
+        The inputs' linear/even pattern is checked on the first call only (the point
+        a model is set up at); later calls mask the entries outside the pattern
+        (:func:`vehicle_from_arrays`), so that no perturbation makes a box fail.
+        """
+        if not getattr(self, "_ft_pattern_checked", False):
+            check_pattern(self.su.vehicle, inputs[BL], inputs[BNL])
+            self._ft_pattern_checked = True
         return vehicle_from_arrays(self.su.vehicle, inputs[BL], inputs[BNL], inputs[LOWER],
                                    inputs[UPPER], inputs[U0], mass=mass)
 
@@ -63,8 +71,13 @@ class ScenarioOptions:
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):
     """``template`` with the effectiveness, limits, nominal effort (and mass) given as arrays.
 
-    The even-term pattern of every effector is the template's: ``Bnl_full`` must be
-    zero wherever the template's effect is linear (and ``Bl_full`` where it is even).
+    The even-term pattern of every effector is the template's (checked once, by
+    :func:`check_pattern`, on the first evaluation of a component): an effector's
+    derivative on an axis is read from ``Bl_full`` where the template's effect is
+    linear and from ``Bnl_full`` where it is even; the other entries are ignored.
+    A perturbation of an entry outside the pattern (a finite-difference step, an
+    optimiser's move) therefore leaves the vehicle unchanged, with zero derivative,
+    instead of failing inside ``compute``.
     """
     from dataclasses import replace
 
@@ -72,13 +85,24 @@ def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass
     Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
     effs = []
     for i, e in enumerate(template.effectors):
-        mask = e.even_mask
-        if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
-            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
-                             field="effectiveness")
-        effs.append(replace(e, derivatives=Bl_full[:, i] + Bnl_full[:, i],
+        effs.append(replace(e, derivatives=np.where(e.even_mask, Bnl_full[:, i], Bl_full[:, i]),
                             lower=float(lower[i]), upper=float(upper[i])))
     changes = {"effectors": tuple(effs), "u0_full": np.asarray(u0_full, dtype=float).reshape(6)}
     if mass is not None:
         changes["mass"] = float(np.asarray(mass).reshape(-1)[0])
     return replace(template, **changes)
+
+
+def check_pattern(template, Bl_full, Bnl_full) -> None:
+    """Raise :class:`InputError` unless B_l / B_nl follow ``template``'s linear/even pattern.
+
+    ``Bnl_full`` must be zero wherever the template's effect is linear, and
+    ``Bl_full`` where it is even.
+    """
+    Bl_full = np.asarray(Bl_full, dtype=float).reshape(6, template.m)
+    Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
+    for i, e in enumerate(template.effectors):
+        mask = e.even_mask
+        if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
+            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
+                             field="effectiveness")

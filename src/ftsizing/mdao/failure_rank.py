@@ -12,8 +12,8 @@ converged, the state-space model of the UAV is revised for each failure case"):
 
 Cases the screening did not size are checked as sized (K = 1) at their exact
 trim (:func:`ftsizing.trim_case`). Outputs: ``data:control:rank:margin`` (p,)
-and ``:value`` (p,), the discrete ``data:control:rank:full`` and
-``data:control:controllable`` (lists of p bools). Non-smooth (a minimum over
+and ``:value`` (p,), ``data:control:rank:full`` and
+``data:control:controllable`` (p,; 1 or 0: numbers, so that FAST-OAD's XML round-trips them). Non-smooth (a minimum over
 eigenvalues, integer ranks): finite-difference partials, declared.
 """
 
@@ -58,14 +58,14 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
         self.add_output(MARGIN, val=np.zeros(p), desc="PBH margin per case (relative)")
         self.add_output(RANK, val=np.zeros(p), desc="smallest PBH rank per case")
-        self.add_discrete_output(FULL, val=[False] * p, desc="controllability matrix full rank")
-        self.add_discrete_output(CONTROLLABLE, val=[False] * p,
-                                 desc="rank full and authority requirement met (eq 32, 51)")
+        self.add_output(FULL, val=np.zeros(p), desc="1 where the controllability matrix has full rank")
+        self.add_output(CONTROLLABLE, val=np.zeros(p),
+                        desc="1 where the rank is full and the authority requirement met (eq 32, 51)")
 
     def setup_partials(self):
         self.declare_partials(MARGIN, [MTOW, BL, BNL, U0, K_CASES, DELTA_CASES], method="fd")
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+    def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
@@ -78,5 +78,5 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
             ok.append(bool(res.full and solved))
         outputs[MARGIN] = margin
         outputs[RANK] = rank
-        discrete_outputs[FULL] = full
-        discrete_outputs[CONTROLLABLE] = ok
+        outputs[FULL] = np.asarray(full, dtype=float)
+        outputs[CONTROLLABLE] = np.asarray(ok, dtype=float)

@@ -5,7 +5,8 @@
 over the cases the sizing allocation solved (``data:sizing:cases:solved``:
 status ``optimal`` or ``unbalanced``); with none, K_max = 1. Ties go to the
 first case in scenario order, as in :func:`ftsizing.size`. The case that sets each k_i,max is
-reported as a discrete output.
+reported by its index in the scenario's case order (``NO_DRIVER`` = -1 when K_max = 1),
+a number so that FAST-OAD's XML round-trips it.
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving
 case changes). Partials are finite differences, declared explicitly.
@@ -17,7 +18,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import K_CASES, K_MAX, SOLVED
+from ftsizing.mdao.variables import K_CASES, K_MAX, NO_DRIVER, SOLVED
 
 __all__ = ["KmaxAggregation", "aggregate"]
 
@@ -40,7 +41,7 @@ def aggregate(K_cases, solved, names):
 
 
 class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
-    """``data:sizing:K_max`` (m,) from ``data:sizing:cases:K`` (p, m); driver names (discrete)."""
+    """``data:sizing:K_max`` (m,) from ``data:sizing:cases:K`` (p, m); driving case indices."""
 
     def setup(self):
         su = self.su
@@ -48,12 +49,14 @@ class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
         self.add_input(K_CASES, val=np.ones((p, m)))
         self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
-        self.add_discrete_output(DRIVER, val=[None] * m, desc="case that sets each K_max")
+        self.add_output(DRIVER, val=np.full(m, float(NO_DRIVER)),
+                        desc="index of the case that sets each K_max (scenario order; -1: none)")
 
     def setup_partials(self):
         self.declare_partials(K_MAX, K_CASES, method="fd")
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
-        kmax, drivers = aggregate(inputs[K_CASES], inputs[SOLVED], self.su.case_names)
+    def compute(self, inputs, outputs):
+        names = self.su.case_names
+        kmax, drivers = aggregate(inputs[K_CASES], inputs[SOLVED], names)
         outputs[K_MAX] = kmax
-        discrete_outputs[DRIVER] = drivers
+        outputs[DRIVER] = [float(NO_DRIVER) if d is None else float(names.index(d)) for d in drivers]

@@ -244,18 +244,20 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
     for meta in outputs.values():
         values[meta["prom_name"]] = np.asarray(meta["val"]).tolist()
     kmax = np.asarray(prob.get_val(V.K_MAX))
-    drivers = prob.get_val(DRIVER)
-    status = prob.get_val(V.STATUS)
+    case_names = su.case_names
+    drivers = [None if d < 0 else case_names[int(round(d))] for d in prob.get_val(DRIVER)]
+    status = [V.status_name(c) for c in prob.get_val(V.STATUS)]
     K = np.asarray(prob.get_val(V.K_CASES))
     rows = []
     for j, case in enumerate(su.cases):
         rows.append({
             "failure": str(case), "xacai": float(prob.get_val(AS_SIZED)[j]),
             "max_xacai": float(prob.get_val(MAX_RESIZED)[j]),
-            "potentially_controllable": bool(prob.get_val(V.SIZABLE)[j]), "status": status[j],
+            "potentially_controllable": bool(prob.get_val(V.SIZABLE)[j] > 0.5), "status": status[j],
             "K": dict(zip(names, K[j].tolist())), "K_max_of_case": float(K[j].max()),
-            "rank_margin": float(prob.get_val(MARGIN)[j]), "rank_full": bool(prob.get_val(FULL)[j]),
-            "controllable": bool(prob.get_val(CONTROLLABLE)[j])})
+            "rank_margin": float(prob.get_val(MARGIN)[j]),
+            "rank_full": bool(prob.get_val(FULL)[j] > 0.5),
+            "controllable": bool(prob.get_val(CONTROLLABLE)[j] > 0.5)})
     meta = {"scenario": su.study.name, "vehicle": su.vehicle.name, "alpha": su.alpha,
             "rho_ref": float(prob.get_val(V.RHO_REF)[0])}
     first = history[0] if history else {}

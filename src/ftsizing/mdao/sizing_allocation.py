@@ -18,7 +18,18 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, RHO_REF, SIZABLE, SOLVED, STATUS, U0
+from ftsizing.mdao.variables import (
+    BL,
+    BNL,
+    DELTA_CASES,
+    K_CASES,
+    RHO_REF,
+    SIZABLE,
+    SOLVED,
+    STATUS,
+    U0,
+    status_code,
+)
 from ftsizing.sizing.problem import size_case
 
 __all__ = ["SizingAllocation", "size_cases"]
@@ -51,9 +62,11 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
     """Per-case sizing factors ``data:sizing:cases:K`` (p, m) and trims ``:delta0`` (p, m).
 
     Also ``data:sizing:cases:residual`` (p,), the equilibrium error,
-    ``data:sizing:cases:solved`` (p,; 1 where the requirement was met) and the
-    discrete ``data:sizing:cases:status`` (list of p strings: ``optimal``,
-    ``unbalanced``, ``infeasible``, ``failed`` or ``not sized``).
+    ``data:sizing:cases:solved`` (p,; 1 where the requirement was met) and
+    ``data:sizing:cases:status`` (p,; the index of the status in
+    :data:`~ftsizing.mdao.variables.STATUS_CODES`: 0 ``optimal``, 1 ``unbalanced``,
+    2 ``infeasible``, 3 ``failed``, 4 ``not sized``; numbers, so that FAST-OAD's XML
+    round-trips them).
     """
 
     def setup(self):
@@ -61,21 +74,23 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         m, p = su.layout.m, su.p
         self.add_vehicle_inputs()
         self.add_input(RHO_REF, val=1.0)
-        self.add_discrete_input(SIZABLE, val=[True] * p)
+        self.add_input(SIZABLE, val=np.ones(p), desc="1 where the case is sized, else 0")
         self.add_output(K_CASES, val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
         self.add_output(DELTA_CASES, val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
         self.add_output(RESIDUAL, val=np.zeros(p), desc="equilibrium residual per case")
         self.add_output(SOLVED, val=np.zeros(p), desc="1 where the requirement was met")
-        self.add_discrete_output(STATUS, val=["not sized"] * p)
+        self.add_output(STATUS, val=np.full(p, status_code("not sized")),
+                        desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, "
+                             "3 failed, 4 not sized")
 
     def setup_partials(self):
         self.declare_partials([K_CASES, DELTA_CASES, RESIDUAL], [BL, BNL, U0, RHO_REF], method="fd")
         # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+    def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        results = size_cases(su, veh, float(inputs[RHO_REF][0]), discrete_inputs[SIZABLE])
+        results = size_cases(su, veh, float(inputs[RHO_REF][0]), inputs[SIZABLE] > 0.5)
         K = np.ones((su.p, su.layout.m))
         delta = np.zeros((su.p, su.layout.m))
         residual = np.zeros(su.p)
@@ -91,4 +106,4 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         outputs[DELTA_CASES] = delta
         outputs[RESIDUAL] = residual
         outputs[SOLVED] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
-        discrete_outputs[STATUS] = status
+        outputs[STATUS] = [status_code(s) for s in status]

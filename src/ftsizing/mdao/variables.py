@@ -29,3 +29,21 @@ _S = "data:weight:flight_controls"
 SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
                "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
                "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}
+
+# ------------------------------------------------------------ numeric codes of the verdicts
+#: ``data:sizing:cases:status`` is a number per case, the index of its status in this
+#: tuple (FAST-OAD's XML reads string and boolean lists back as NaN; numbers round-trip).
+STATUS_CODES = ("optimal", "unbalanced", "infeasible", "failed", "not sized")
+#: ``data:sizing:K_max_driver`` holds, per effector, the index of the case that sets its
+#: K_max in the scenario's case order, or this value when K_max = 1 (no case drives it).
+NO_DRIVER = -1
+
+
+def status_code(status: str) -> float:
+    """The number ``data:sizing:cases:status`` holds for a status string."""
+    return float(STATUS_CODES.index(status))
+
+
+def status_name(code) -> str:
+    """The status string of a ``data:sizing:cases:status`` number."""
+    return STATUS_CODES[int(round(float(code)))]

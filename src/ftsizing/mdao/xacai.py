@@ -7,7 +7,7 @@ nominal effort u0' of eq 16), on the vehicle's authority axes:
 * ``max_resized[j]``: the largest XACAI any sizing 1 ≤ K ≤ k_cap reaches, failed
   effectors and the partner of a failed surface not resized
   (:func:`ftsizing.max_xacai`);
-* ``potentially_controllable[j]`` (discrete): ``max_resized ≥ alpha_min ρ_ref``
+* ``potentially_controllable[j]`` (1 or 0): ``max_resized ≥ alpha_min ρ_ref``
   (the scenario's requirement), the sizing paper's screening "with
   non-restrictive effectiveness values" (§VI) that decides which cases the sizing
   allocation sizes — the rule :func:`ftsizing.size` screens with.
@@ -72,8 +72,9 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
     """ρ_ref, the XACAI of every failure case and which cases sizing can make controllable.
 
     Outputs: ``data:control:xacai:reference`` (ρ_ref), ``:required`` (α ρ_ref),
-    ``:as_sized`` and ``:max_resized`` (p,), and the discrete
-    ``data:control:xacai:potentially_controllable`` (list of p bools).
+    ``:as_sized`` and ``:max_resized`` (p,), and
+    ``data:control:xacai:potentially_controllable`` (p,; 1 where the case is sized, else 0:
+    a number, not a discrete list, so that FAST-OAD's XML round-trips it).
     """
 
     def setup(self):
@@ -84,13 +85,13 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.add_output(REQUIRED, val=1.0, desc="alpha * rho_ref (eq 51)")
         self.add_output(AS_SIZED, val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
         self.add_output(MAX_RESIZED, val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
-        self.add_discrete_output(SIZABLE, val=[True] * p,
-                                 desc="max XACAI >= alpha rho_ref: the case is sized")
+        self.add_output(SIZABLE, val=np.ones(p),
+                        desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0")
 
     def setup_partials(self):
         self.declare_partials([RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED], [BL, BNL, U0], method="fd")
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+    def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
         rho = reference_index(su, veh)
@@ -105,4 +106,4 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         outputs[REQUIRED] = required
         outputs[AS_SIZED] = now
         outputs[MAX_RESIZED] = best
-        discrete_outputs[SIZABLE] = [bool(b >= screen - tol and b > 0) for b in best]
+        outputs[SIZABLE] = [1.0 if (b >= screen - tol and b > 0) else 0.0 for b in best]
