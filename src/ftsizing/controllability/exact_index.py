@@ -309,6 +309,8 @@ def exact_index(Bl, Bnl, lower, upper, u0, *, rtol: float = 1e-6, max_normals: i
         if p is None:
             p = u0.copy()
     facets = tuple(_facet(built, int(st[t, 0]), int(st[t, 1]), float(mu[t]), p, s) for t in range(k))
+    if status == _INSIDE and k == 0 and value > 0:  # the first ray's exit binds
+        facets = _ray_facets(built, p, u0, float(value), s)
     r = abs(value)
     direction = (p - u0) / r if r > 0 else np.zeros(n)
     return ExactIndex(float(value), float(lo), float(hi), status == _INSIDE, np.array(p), direction,
@@ -392,6 +394,29 @@ def max_exact_index(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None,
     r = exact_index(Bl * K, Bnl * K, lower, upper, u0, rtol=rtol)
     status = "rank deficient" if r.value == 0.0 and not r.inside else "optimal"
     return MaxExactIndex(r.value, K, r, status)
+
+
+def _ray_facets(built, p, u0, value, s) -> tuple[ActiveFacet, ...]:
+    """The facet hyperplane through ``p`` whose normal is the ray's direction, if any.
+
+    When no hyperplane set nearer than the first upper bound exists, the binding point
+    is the exit point of a ray cast from u0. If the ray runs along the outward normal
+    of a facet holding that point, the point is u0's projection onto that facet
+    (``p - u0 = value · ξ``, multiplier μ = value) and it is the active set; otherwise
+    (a ray along an axis exiting through an edge) no facet is returned.
+    """
+    XI, H, NF = built.XI, built.H, built.NF
+    direction = (p - u0) / value
+    tol = 1e-9
+    for b in range(NF.shape[0]):
+        if not built.full[b]:
+            continue
+        for f in range(NF[b]):
+            xi = XI[b, f]
+            if abs(float(xi @ p) - H[b, f]) <= tol * max(1.0, abs(H[b, f])) and \
+                    np.linalg.norm(xi - direction) <= tol:
+                return (_facet(built, b, f, value, p, s),)
+    return ()
 
 
 def _facet(built, b, f, mu, p, s) -> ActiveFacet:

@@ -1,0 +1,290 @@
+r"""What longer lift-rotor arms and larger tails cost: structural mass, drag, battery mass.
+
+Lift-rotor arms (Budinger, Reysset, Ochotorena, Delbecq, "Scaling laws and
+similarity models for the preliminary design of multirotor drones", Aerospace
+Science and Technology 98, 2020, §4.3; FAST-UAV's arm model): each rotor sits at
+the end of a cantilever tube of length ℓ_i = √(x_i² + y_i²) from the fuselage,
+sized so that the bending stress at its root under the rotor's max thrust f_i
+equals the allowable stress σ (safety factor included), with a fixed ratio
+k = d/D of inner to outer diameter:
+
+.. math::
+
+    \sigma = \frac{f_i\,\ell_i\,D/2}{\tfrac{\pi}{64}D^4(1-k^4)}
+    \;\Rightarrow\; D_i = \Big(\frac{32\,f_i\,\ell_i}{\pi\,\sigma\,(1-k^4)}\Big)^{1/3},
+    \qquad m_i = \rho_m\,\tfrac{\pi}{4}D_i^2(1-k^2)\,\ell_i \;\propto f_i^{2/3}\ell_i^{5/3}.
+
+Parasitic drag (component build-up, Raymer, *Aircraft Design: A Conceptual
+Approach*, 6th ed., 2018, eq 12.24): ΔC_D0 = C_f FF S_wet / S_ref with the
+arms' wetted area π D_i ℓ_i and the tails' 2.05 S (thin surfaces, Raymer eq 7.11's
+2(1 + 0.2 t/c) S at t/c ≈ 0.12). The calibrated C_D0 of the initial design
+(:mod:`ftsizing.mdao.nominal_trim`) already holds the initial arms and tails, so
+the box adds the change: C_D0 = C_D0,cal + ΔC_D0(design) − ΔC_D0(initial).
+
+Energy (electric cruise): the battery holds E = D R / η for range R at drag D and
+total efficiency η (Hepperle, "Electric flight — potential and limitations",
+NATO STO-MP-AVT-209, 2012, eq 5 solved for the battery mass), m_bat = D R/(η e)
+with e the specific energy. The tails' structure (what the control surfaces do
+not cover) weighs σ_t (1 − r) S_tail.
+
+MTOW = fixed mass + effector masses + arms + tail structure + battery, each of the
+last three less its initial-design value (the calibrated fixed mass holds them).
+All laws are smooth power laws: partials are analytic.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.nominal_trim import AREA, CD0, DRAG
+from ftsizing.mdao.physics import cruise_drag, initial_specifications
+from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, FIXED_MASS, MTOW, SPEED
+
+__all__ = ["ARMS_MASS", "BATTERY_MASS", "TAILS_MASS", "AirframeTrade", "ArmStructure", "arm_tubes"]
+
+ARMS_MASS = "data:weight:airframe:arms:mass"
+ARMS_DIAMETER = "data:geometry:arms:diameter"
+ARMS_LENGTH = "data:geometry:arms:length"
+TAILS_MASS = "data:weight:airframe:tails:structure_mass"
+BATTERY_MASS = "data:weight:propulsion:battery:cruise_mass"
+_A = "data:structure:arms"
+#: name -> (default, units, description) of the arm material inputs
+ARM_MATERIAL = {
+    f"{_A}:material:density": (1550.0, "kg/m**3", "arm tube density (CFRP)"),
+    f"{_A}:material:allowable_stress": (30e6, "Pa", "allowable bending stress, safety factor included"),
+    f"{_A}:diameter_ratio": (0.9, None, "inner over outer diameter of the arm tubes"),
+}
+#: name -> (default, units, description) of the drag and energy inputs (assumptions)
+TRADE = {
+    "data:aerodynamics:skin_friction_coefficient": (0.006, None, "turbulent flat-plate C_f"),
+    "data:aerodynamics:arms:form_factor": (1.2, None, "form factor FF of the arm tubes"),
+    "data:aerodynamics:tails:form_factor": (1.3, None, "form factor FF of the tails"),
+    "data:mission:cruise:range": (20e3, "m", "cruise range the battery is sized for"),
+    "data:propulsion:cruise:efficiency": (0.5, None, "battery-to-thrust power efficiency"),
+    "data:propulsion:battery:specific_energy": (540e3, "J/kg", "battery specific energy (150 Wh/kg)"),
+    "data:weight:airframe:tails:areal_density": (1.0, "kg/m**2", "tail structure per unit area"),
+}
+_TAILS = ("data:geometry:horizontal_tail:area", "data:geometry:vertical_tail:area")
+#: wetted over planform area of a thin tail (Raymer eq 7.11 at t/c ≈ 0.12)
+WETTED_RATIO = 2.05
+
+
+def arm_tubes(f, ell, rho_m, sigma, k):
+    """Outer diameter D (m) and mass (kg) of each arm tube, and d/df, d/dℓ of both."""
+    c = 32.0 / (math.pi * sigma * (1.0 - k**4))
+    D = (c * f * ell) ** (1.0 / 3.0)
+    a = rho_m * math.pi / 4.0 * (1.0 - k**2)
+    mass = a * D**2 * ell
+    dD_df, dD_dl = D / (3.0 * f), D / (3.0 * ell)
+    return D, mass, dD_df, dD_dl, 2 * a * D * ell * dD_df, 2 * a * D * ell * dD_dl + a * D**2
+
+
+def _vtol(su):
+    fams = [f for f in su.layout.rotors if f.has_position]
+    if len(fams) != 1:
+        from ftsizing.io.errors import InputError
+
+        raise InputError("the arm model needs exactly one rotor family with positions",
+                         source=su.study.source, field="mdao.families")
+    return fams[0]
+
+
+class ArmStructure(ScenarioOptions, om.ExplicitComponent):
+    """Arm tubes of the positioned rotor family: lengths, diameters, total mass (see module).
+
+    Inputs: the family's ``x_arm`` / ``y_arm`` (m) and ``initial_max_thrust`` (N, K = 1),
+    the arm material (``data:structure:arms:*``). Outputs: ``data:geometry:arms:length``
+    and ``:diameter`` (m, one per rotor), ``data:weight:airframe:arms:mass`` (kg).
+    """
+
+    def setup(self):
+        su = self.su
+        f = self.fam = _vtol(su)
+        for axis in ("x", "y"):
+            self.add_input(f.arm_name(axis), val=su.design[f.arm_name(axis)], units="m")
+        self.add_input(f.initial_spec_name, val=np.ones(f.size), units="N")
+        for name, (val, units, desc) in ARM_MATERIAL.items():
+            self.add_input(name, val=val, units=units, desc=desc)
+        self.add_output(ARMS_LENGTH, val=np.ones(f.size), units="m", desc="length of each rotor arm")
+        self.add_output(ARMS_DIAMETER, val=np.full(f.size, 0.01), units="m",
+                        desc="outer diameter of each rotor arm tube")
+        self.add_output(ARMS_MASS, val=0.1, units="kg", desc="mass of the rotor arms")
+
+    def setup_partials(self):
+        f = self.fam
+        ar = np.arange(f.size)
+        self.declare_partials(ARMS_LENGTH, [f.arm_name("x"), f.arm_name("y")])
+        self.declare_partials(ARMS_DIAMETER, [f.arm_name("x"), f.arm_name("y"), *ARM_MATERIAL])
+        self.declare_partials(ARMS_DIAMETER, f.initial_spec_name, rows=ar, cols=ar)
+        self.declare_partials(ARMS_MASS, [f.arm_name("x"), f.arm_name("y"), f.initial_spec_name,
+                                          *ARM_MATERIAL])
+
+    def _values(self, inputs):
+        f = self.fam
+        x = inputs[f.arm_name("x")][0] * f.pattern_x
+        y = inputs[f.arm_name("y")][0] * f.pattern_y
+        mat = [inputs[n][0] for n in ARM_MATERIAL]
+        return x, y, np.hypot(x, y), inputs[f.initial_spec_name], mat
+
+    def compute(self, inputs, outputs):
+        _, _, ell, thrust, (rho_m, sigma, k) = self._values(inputs)
+        D, mass, *_ = arm_tubes(thrust, ell, rho_m, sigma, k)
+        outputs[ARMS_LENGTH] = ell
+        outputs[ARMS_DIAMETER] = D
+        outputs[ARMS_MASS] = mass.sum()
+
+    def compute_partials(self, inputs, partials):
+        f = self.fam
+        x, y, ell, thrust, (rho_m, sigma, k) = self._values(inputs)
+        D, mass, dD_df, dD_dl, dm_df, dm_dl = arm_tubes(thrust, ell, rho_m, sigma, k)
+        for axis, coord, pat in (("x", x, f.pattern_x), ("y", y, f.pattern_y)):
+            dl = coord * pat / ell  # dℓ/d(arm)
+            partials[ARMS_LENGTH, f.arm_name(axis)] = dl.reshape(-1, 1)
+            partials[ARMS_DIAMETER, f.arm_name(axis)] = (dD_dl * dl).reshape(-1, 1)
+            partials[ARMS_MASS, f.arm_name(axis)] = float(np.sum(dm_dl * dl))
+        partials[ARMS_DIAMETER, f.initial_spec_name] = dD_df
+        partials[ARMS_MASS, f.initial_spec_name] = dm_df.reshape(1, -1)
+        names = list(ARM_MATERIAL)
+        c = 1.0 - k**4
+        # D ∝ (σ (1-k⁴))^(-1/3); mass ∝ ρ_m (1-k²) D²
+        dD = {names[0]: 0.0 * D, names[1]: -D / (3 * sigma), names[2]: D * (4 * k**3) / (3 * c)}
+        for n in names:
+            partials[ARMS_DIAMETER, n] = dD[n].reshape(-1, 1)
+        a_ratio = -2 * k / (1 - k**2)
+        partials[ARMS_MASS, names[0]] = float(mass.sum() / rho_m)
+        partials[ARMS_MASS, names[1]] = float(np.sum(2 * mass * dD[names[1]] / D))
+        partials[ARMS_MASS, names[2]] = float(np.sum(mass * (a_ratio + 2 * dD[names[2]] / D)))
+
+
+class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
+    """C_D0 with the arms' and tails' drag, tail structure and battery mass, and the MTOW.
+
+    Inputs: arm lengths and diameters (m), tail and wing areas (m**2), the cruise
+    drag (N, from the nominal trim box), the effector masses and the fixed mass
+    (kg), and the assumptions of :data:`TRADE`. Outputs: ``data:aerodynamics:aircraft:cruise:CD0``,
+    the tail structure and battery masses (kg) and ``data:weight:aircraft:MTOW`` (kg).
+    """
+
+    def setup(self):
+        su = self.su
+        d = su.design
+        n = _vtol(su).size
+        for name, (val, units, desc) in TRADE.items():
+            self.add_input(name, val=val, units=units, desc=desc)
+        self.add_input(ARMS_LENGTH, val=np.ones(n), units="m")
+        self.add_input(ARMS_DIAMETER, val=np.full(n, 0.01), units="m")
+        self.add_input(ARMS_MASS, val=0.0, units="kg")
+        for t in _TAILS:
+            self.add_input(t, val=d[t], units="m**2")
+        self.add_input(AREA, val=d[AREA], units="m**2")
+        self.add_input(DRAG, val=1.0, units="N")
+        self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
+        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
+        self.add_output(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient, arms and tails included")
+        self.add_output(TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)")
+        self.add_output(BATTERY_MASS, val=0.0, units="kg", desc="battery mass the cruise drag needs")
+        self.add_output(MTOW, val=d[MTOW], units="kg")
+        self._initial = self._initial_terms()
+
+    def _ratios(self):
+        """Tail area share of the control surfaces on each tail (initial design)."""
+        su = self.su
+        out = {t: 0.0 for t in _TAILS}
+        for f in su.layout.surfaces:
+            if f.parent_area_name in out:
+                out[f.parent_area_name] += su.design[f.ratio_name] * f.size
+        return out
+
+    def _initial_terms(self):
+        """(arm wetted area, tail structure mass, battery mass) of the initial design."""
+        su = self.su
+        d = su.design
+        f = _vtol(su)
+        spec, x, y = initial_specifications(su.layout, d, su.vehicle.flight.g)
+        cols = list(f.columns)
+        mat = [v for v, _, _ in ARM_MATERIAL.values()]
+        D, mass, *_ = arm_tubes(spec[cols], np.hypot(x[cols], y[cols]), *mat)
+        t = {k: v for k, (v, _, _) in TRADE.items()}
+        ratios = self._ratios()
+        tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * d[s] for s in _TAILS)
+        drag = cruise_drag(d[MTOW], su.vehicle.flight.g, d[SPEED], d[DENSITY], d[AREA],
+                           d["data:geometry:wing:span"], su.calibration.cd0,
+                           d["data:aerodynamics:wing:oswald_efficiency"])
+        return {"arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
+                "tails_wet": WETTED_RATIO * sum(d[s] for s in _TAILS), "arms_mass": float(mass.sum()),
+                "tails_mass": float(tails), "battery": self._battery(drag, t)}
+
+    @staticmethod
+    def _battery(drag, t):
+        return drag * t["data:mission:cruise:range"] / (
+            t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
+
+    def setup_partials(self):
+        self.declare_partials(CD0, ["data:aerodynamics:skin_friction_coefficient",
+                                    "data:aerodynamics:arms:form_factor", "data:aerodynamics:tails:form_factor",
+                                    ARMS_LENGTH, ARMS_DIAMETER, *_TAILS, AREA])
+        self.declare_partials(TAILS_MASS, ["data:weight:airframe:tails:areal_density", *_TAILS])
+        energy = ["data:mission:cruise:range", "data:propulsion:cruise:efficiency",
+                  "data:propulsion:battery:specific_energy", DRAG]
+        self.declare_partials(BATTERY_MASS, energy)
+        self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS, ARMS_MASS], val=1.0)
+        self.declare_partials(MTOW, ["data:weight:airframe:tails:areal_density", *_TAILS, *energy])
+
+    def _terms(self, inputs):
+        t = {k: inputs[k][0] for k in TRADE}
+        ratios = self._ratios()
+        arms_wet = float(np.sum(math.pi * inputs[ARMS_DIAMETER] * inputs[ARMS_LENGTH]))
+        tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS)
+        tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0]
+                    for s in _TAILS)
+        return t, ratios, arms_wet, tails_wet, tails
+
+    def compute(self, inputs, outputs):
+        su, i0 = self.su, self._initial
+        t, _, arms_wet, tails_wet, tails = self._terms(inputs)
+        cf = t["data:aerodynamics:skin_friction_coefficient"]
+        ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
+        S = inputs[AREA][0]
+        outputs[CD0] = su.calibration.cd0 + cf * (ffa * (arms_wet - i0["arms_wet"])
+                                                  + fft * (tails_wet - i0["tails_wet"])) / S
+        battery = self._battery(inputs[DRAG][0], t)
+        outputs[TAILS_MASS] = tails
+        outputs[BATTERY_MASS] = battery
+        outputs[MTOW] = (inputs[FIXED_MASS][0] + inputs[EFFECTORS_MASS][0]
+                         + inputs[ARMS_MASS][0] - i0["arms_mass"] + tails - i0["tails_mass"]
+                         + battery - i0["battery"])
+
+    def compute_partials(self, inputs, partials):
+        i0 = self._initial
+        t, ratios, arms_wet, tails_wet, _ = self._terms(inputs)
+        cf = t["data:aerodynamics:skin_friction_coefficient"]
+        ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
+        S = inputs[AREA][0]
+        da, dt = arms_wet - i0["arms_wet"], tails_wet - i0["tails_wet"]
+        partials[CD0, "data:aerodynamics:skin_friction_coefficient"] = (ffa * da + fft * dt) / S
+        partials[CD0, "data:aerodynamics:arms:form_factor"] = cf * da / S
+        partials[CD0, "data:aerodynamics:tails:form_factor"] = cf * dt / S
+        partials[CD0, ARMS_LENGTH] = (cf * ffa * math.pi * inputs[ARMS_DIAMETER] / S).reshape(1, -1)
+        partials[CD0, ARMS_DIAMETER] = (cf * ffa * math.pi * inputs[ARMS_LENGTH] / S).reshape(1, -1)
+        partials[CD0, AREA] = -cf * (ffa * da + fft * dt) / S**2
+        sigma_t = t["data:weight:airframe:tails:areal_density"]
+        for s in _TAILS:
+            partials[CD0, s] = cf * fft * WETTED_RATIO / S
+            partials[TAILS_MASS, s] = sigma_t * (1 - ratios[s])
+            partials[MTOW, s] = sigma_t * (1 - ratios[s])
+        dsig = sum((1 - ratios[s]) * inputs[s][0] for s in _TAILS)
+        partials[TAILS_MASS, "data:weight:airframe:tails:areal_density"] = dsig
+        partials[MTOW, "data:weight:airframe:tails:areal_density"] = dsig
+        D = inputs[DRAG][0]
+        R, eta, e = (t["data:mission:cruise:range"], t["data:propulsion:cruise:efficiency"],
+                     t["data:propulsion:battery:specific_energy"])
+        mb = D * R / (eta * e)
+        for name, val in ((DRAG, mb / D), ("data:mission:cruise:range", mb / R),
+                          ("data:propulsion:cruise:efficiency", -mb / eta),
+                          ("data:propulsion:battery:specific_energy", -mb / e)):
+            partials[BATTERY_MASS, name] = val
+            partials[MTOW, name] = val

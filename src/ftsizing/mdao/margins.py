@@ -1,0 +1,132 @@
+r"""Fault-tolerance margins of a design and their gradients on the full six-axis model.
+
+For a concrete failure case j of a vehicle (failure matrix H, eq 13; revised
+nominal effort u0' = u0 − Σ_locked (B_l,i δ_i + B_nl,i |δ_i|), eq 16) the index
+is the exact authority index of the failed system on the vehicle's authority
+axes (:func:`ftsizing.controllability.exact_index.exact_index`, the radius of the
+largest ball about u0' in eq 33's true attainable set), and its gradient comes
+from the active facets (:func:`~ftsizing.controllability.exact_index.exact_index_gradient`).
+This module carries that gradient back, by the chain rule, to the arrays the
+effectiveness box produces (B_l, B_nl on X Y Z L M N, limits, u0 on six axes):
+
+.. math::
+
+    \frac{\partial\rho_j}{\partial B_{l}[a, i]} = h_i\,g_{B_l}[a, i]
+        - g_{u_0}[a]\,\delta_{i}\,[i\ \text{locked}],\qquad
+    \frac{\partial\rho_j}{\partial u_0[a]} = g_{u_0}[a],
+
+(the same with |δ_i| for B_nl), on the authority rows a and only on the entries of
+the vehicle's linear/even pattern (:func:`~ftsizing.mdao._base.vehicle_from_arrays`
+reads nothing else), and ∂ρ_j/∂(lower, upper) on the live columns.
+
+Why the exact index and not XACAI (eq 43): XACAI is discontinuous where two
+columns become parallel; at the symmetric design (two identical ailerons) a
+1e-8 asymmetry moves ρ_ref from 1.7653 to 2.2078 (docs/exact_index_audit.md),
+so its derivative at a symmetric design means nothing and a finite-difference
+step lands on the other branch. The exact index is 1-Lipschitz in u0 and
+continuous in the model; where several binding points tie by symmetry it has a
+kink, but for design variables that keep the symmetry (rotor arms, T/W, tail
+areas) the tied branches move together and the derivative along the design is
+the same on each.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
+
+__all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases"]
+
+
+@dataclass(frozen=True)
+class IndexGradient:
+    """An exact index and its gradient on the full model (zeros where not differentiable).
+
+    Attributes
+    ----------
+    value : float
+    Bl, Bnl : ndarray (6, m)
+    lower, upper : ndarray (m,)
+    u0 : ndarray (6,)
+    """
+
+    value: float
+    Bl: np.ndarray
+    Bnl: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    u0: np.ndarray
+
+
+def _even(vehicle) -> np.ndarray:
+    return np.column_stack([e.even_mask for e in vehicle.effectors])
+
+
+def _finite(a):
+    return np.where(np.isfinite(a), a, 0.0)
+
+
+def _lift(vehicle, columns, h, g, locked=None) -> IndexGradient:
+    """Gradient ``g`` of the index of columns ``columns`` (scaled by ``h``) on the full model."""
+    m = vehicle.m
+    rows = vehicle.axis_rows
+    Bl = np.zeros((6, m))
+    Bnl = np.zeros((6, m))
+    Bl[np.ix_(rows, columns)] = _finite(g.Bl) * h
+    Bnl[np.ix_(rows, columns)] = _finite(g.Bnl) * h
+    gu0 = _finite(g.u0)
+    if locked is not None:  # u0' = u0 − Bl δ_lock − Bnl |δ_lock| (eq 16)
+        Bl[rows] -= np.outer(gu0, locked)
+        Bnl[rows] -= np.outer(gu0, np.abs(locked))
+    even = _even(vehicle)
+    lower = np.zeros(m)
+    upper = np.zeros(m)
+    lower[columns] = _finite(g.lower)
+    upper[columns] = _finite(g.upper)
+    u0 = np.zeros(6)
+    u0[rows] = gu0
+    return IndexGradient(float(g.value), np.where(even, 0.0, Bl), np.where(even, Bnl, 0.0),
+                         lower, upper, u0)
+
+
+def case_index_gradient(vehicle, case, *, K=None) -> IndexGradient:
+    """Exact index of ``case`` on ``vehicle`` (sized by ``K``, default I) and its gradient."""
+    fs = case.failed_system(vehicle, K)
+    r = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, rtol=0.0)
+    g = exact_index_gradient(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, index=r)
+    h = case.H(vehicle) * (1.0 if K is None else np.asarray(K, dtype=float))
+    cols = np.flatnonzero(fs.live)
+    return _lift(vehicle, cols, h[cols], g, locked=case.locked_inputs(vehicle))
+
+
+def reference_index_gradient(vehicle, columns) -> IndexGradient:
+    """Nominal exact index of the effectors ``columns`` (bool mask): ρ_ref and its gradient."""
+    cols = np.flatnonzero(columns)
+    v = vehicle.subset([vehicle.names[i] for i in cols])
+    r = exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0, rtol=0.0)
+    g = exact_index_gradient(v.Bl, v.Bnl, v.lower, v.upper, v.u0, index=r)
+    return _lift(vehicle, cols, np.ones(cols.size), g)
+
+
+def screened_cases(su, vehicle, rho_ref: float) -> np.ndarray:
+    """Cases the requirement covers: max exact index (1 ≤ K ≤ k_cap) ≥ alpha_min ρ_ref (bool, p).
+
+    The screening of the sizing paper (§VI, "non-restrictive effectiveness
+    values"), with the exact index (:func:`ftsizing.max_exact_index`): a case no
+    resizing within the caps can make controllable is not a constraint on the design.
+    """
+    from ftsizing.controllability.exact_index import max_exact_index
+
+    screen = su.alpha_min * rho_ref
+    tol = 1e-9 * max(1.0, abs(screen))
+    out = np.zeros(su.p, dtype=bool)
+    for j, case in enumerate(su.cases):
+        fs = case.failed_system(vehicle)
+        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=su.k_cap,
+                               frozen=case.frozen(vehicle)[fs.live])
+        value = best.index.lower_bound if best.value > 0 else best.value
+        out[j] = value > 0 and value >= screen - tol
+    return out

@@ -1,0 +1,115 @@
+"""``FaultTolerantDesign``: the constraint form of the XDSM as one group, for a gradient-based driver.
+
+::
+
+    MTOW ─▶ initial_sizing (K = 1) ─▶ effectiveness ─▶ arms ─▶ trade (C_D0) ─▶ nominal ─▶ constraints
+      ▲                                   │                                      │ (drag)
+      └────────── trade (MTOW) ◀── mass ◀─┘◀─────────────────────────────────────┘
+
+The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
+effectors at K = 1, their effectiveness (any component writing B_l, B_nl, limits:
+the calibrated route of the scenario today), the arm tubes (:mod:`~ftsizing.mdao.arm_structure`),
+the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
+:class:`~ftsizing.mdao.constraints.FaultToleranceConstraints`.
+
+``mtow='closed'`` (default): the masses close the loop (effectors, arms, tail
+structure, battery → MTOW → rotor thrusts and induced drag), converged by
+NonlinearBlockGS, with a DirectSolver for the total derivatives. ``mtow='input'``:
+MTOW is an input (the host tool, e.g. FAST-UAV, closes its own mass loop); the
+mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``. Every partial derivative on the path from the design
+variables to the objective and constraints is analytic.
+"""
+
+from __future__ import annotations
+
+import openmdao.api as om
+
+from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao.arm_structure import BATTERY_MASS, TAILS_MASS, AirframeTrade, ArmStructure
+from ftsizing.mdao.constraints import FaultToleranceConstraints
+from ftsizing.mdao.effectiveness import ControlEffectiveness
+from ftsizing.mdao.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.mass import EffectorMass
+from ftsizing.mdao.nominal_trim import (
+    AREA,
+    CD0,
+    CL,
+    DENSITY,
+    DRAG,
+    MTOW,
+    OSWALD,
+    SPAN,
+    SPEED,
+    U0,
+    NominalTrim,
+)
+
+__all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
+
+#: With ``mtow='input'``: the MTOW ftsizing's own mass boxes would give (for comparison).
+MTOW_ESTIMATE = "data:weight:aircraft:MTOW_ftsizing"
+
+
+class NominalEffort(NominalTrim):
+    """:class:`NominalTrim` whose trimmed inputs δ0 carry no derivatives.
+
+    The constraint form needs u0 (smooth, analytic); δ0 is reported but nothing
+    downstream uses it, so its finite-difference partials (a trim per step) are
+    not declared.
+    """
+
+    def setup_partials(self):
+        smooth = [MTOW, SPEED, DENSITY, AREA, SPAN, CD0, OSWALD]
+        self.declare_partials(U0, smooth)
+        self.declare_partials(DRAG, smooth)
+        self.declare_partials(CL, [MTOW, SPEED, DENSITY, AREA])
+
+
+class FaultTolerantDesign(ScenarioOptions, om.Group):
+    """Design → effectiveness → margins (and the mass loop): the optimiser's constraint form.
+
+    Options
+    -------
+    scenario : str
+    mtow : {'closed', 'input'}
+    ks_weight, cases, reference :
+        Options of :class:`FaultToleranceConstraints`.
+    effectiveness : callable, optional
+        Factory ``f(setup) -> System`` of the effectiveness box (default
+        :class:`ControlEffectiveness`): the swap point for design-driven effectiveness.
+    maxiter, atol, rtol : NonlinearBlockGS options of the mass loop.
+    """
+
+    def initialize(self):
+        self._declare_scenario_options()
+        self.options.declare("mtow", default="closed", values=("closed", "input"))
+        self.options.declare("ks_weight", default=100.0, types=(int, float))
+        self.options.declare("cases", default="screened", values=("screened", "all"))
+        self.options.declare("reference", default="design", values=("design", "input"))
+        self.options.declare("effectiveness", default=None, allow_none=True)
+        self.options.declare("maxiter", default=30, types=int)
+        self.options.declare("atol", default=1e-10, types=float)
+        self.options.declare("rtol", default=1e-12, types=float)
+
+    def setup(self):
+        kw = {"setup": self.su}
+        eff = self.options["effectiveness"]
+        self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
+        self.add_subsystem("effectiveness", eff(self.su) if eff else ControlEffectiveness(**kw),
+                           promotes=["*"])
+        self.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
+        self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
+        closed = self.options["mtow"] == "closed"
+        self.add_subsystem("trade", AirframeTrade(**kw), promotes_inputs=["*"],
+                           promotes_outputs=[CD0, TAILS_MASS, BATTERY_MASS,
+                                             MTOW if closed else (MTOW, MTOW_ESTIMATE)])
+        self.add_subsystem("nominal", NominalEffort(**kw), promotes=["*"])
+        self.add_subsystem("constraints", FaultToleranceConstraints(
+            **kw, ks_weight=self.options["ks_weight"], cases=self.options["cases"],
+            reference=self.options["reference"]), promotes=["*"])
+        if self.options["mtow"] == "closed":
+            self.nonlinear_solver = om.NonlinearBlockGS(maxiter=self.options["maxiter"],
+                                                        atol=self.options["atol"],
+                                                        rtol=self.options["rtol"], iprint=0,
+                                                        err_on_non_converge=False)
+            self.linear_solver = om.DirectSolver()
