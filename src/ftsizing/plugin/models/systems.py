@@ -13,11 +13,16 @@ from fastoad.module_management.constants import ModelDomain
 from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
 from ftsizing import mdao
+from ftsizing.mdao import arm_structure, constraints, optimisation
 
 __all__ = [
+    "AirframeTrade",
+    "ArmStructure",
     "ControlEffectiveness",
     "EffectorMass",
     "FailureTrimAndRank",
+    "FaultToleranceConstraints",
+    "FaultTolerantDesign",
     "FaultTolerantSizing",
     "InitialEffectorSizing",
     "KmaxAggregation",
@@ -76,3 +81,23 @@ class FailureTrimAndRank(mdao.FailureTrimAndRank):
 @RegisterOpenMDAOSystem("ftsizing.fault_tolerant_sizing", domain=ModelDomain.OTHER)
 class FaultTolerantSizing(mdao.FaultTolerantSizing):
     """The whole loop of the sizing paper's Fig. 2 as one system (its own NonlinearBlockGS)."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fault_tolerance_constraints", domain=ModelDomain.HANDLING_QUALITIES)
+class FaultToleranceConstraints(constraints.FaultToleranceConstraints):
+    """Constraint form (K = 1): exact-index margin per failure case, KS aggregate, count."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.arm_structure", domain=ModelDomain.GEOMETRY)
+class ArmStructure(arm_structure.ArmStructure):
+    """Lift-rotor arm tubes sized on the rotor thrust's bending moment: lengths, diameters, mass."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.airframe_trade", domain=ModelDomain.WEIGHT)
+class AirframeTrade(arm_structure.AirframeTrade):
+    """Arm and tail drag (C_D0), tail structure and battery mass, MTOW."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fault_tolerant_design", domain=ModelDomain.OTHER)
+class FaultTolerantDesign(optimisation.FaultTolerantDesign):
+    """The constraint form as one system: design -> effectiveness -> margins, mass loop closed."""
