@@ -109,7 +109,7 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
             loop.nonlinear_solver = om.NonlinearBlockGS(maxiter=self.options["maxiter"],
                                                         atol=self.options["atol"],
                                                         rtol=self.options["rtol"], iprint=0,
-                                                        err_on_non_converge=False)
+                                                        use_aitken=True, err_on_non_converge=False)
             loop.linear_solver = om.DirectSolver()
         self.add_subsystem("constraints", FaultToleranceConstraints(
             **kw, ks_weight=self.options["ks_weight"], cases=self.options["cases"],

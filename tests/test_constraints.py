@@ -1,0 +1,209 @@
+"""The constraint form (issue 11): exact-index margins, KS, counts, analytic derivatives, trade."""
+
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+import pytest
+import yaml
+
+from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
+from ftsizing.io.resources import find_resource
+from ftsizing.mdao import load_setup
+from ftsizing.mdao._base import vehicle_from_arrays
+from ftsizing.mdao.constraints import (
+    CONSTRAINED,
+    INDEX,
+    KS,
+    MARGIN,
+    REFERENCE,
+    TOLERATED,
+    FaultToleranceConstraints,
+    ks_min,
+)
+from ftsizing.mdao.margins import case_index_gradient
+from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
+from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
+
+FEW = ["rho1:lock@+25deg", "eta1:lock@-25deg", "rho1:lock@-25deg, tau2:loss", "tau3:loss",
+       "eta1:lock@+25deg, eta2:lock@+25deg"]
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """paper_case_study with five failure cases (fast enough for check_partials)."""
+    d = yaml.safe_load(Path(find_resource("paper_case_study", "scenarios")).read_text())
+    d["failures"] = FEW
+    d["name"] = "few_cases"
+    d.pop("doe", None)
+    d.pop("outputs", None)
+    path = tmp_path_factory.mktemp("scenario") / "few_cases.yaml"
+    path.write_text(yaml.safe_dump(d, allow_unicode=True))
+    return load_setup(path)
+
+
+def _asymmetric(veh, seed=0, scale=1e-3):
+    """The vehicle's matrices moved away from kinks: a small random asymmetry (no ties between
+    facets) and the structural zeros of the linear/even pattern made small non-zeros (a zero
+    generator component is a kink: ±ε widens the set on either side)."""
+    rng = np.random.default_rng(seed)
+    even = np.column_stack([e.even_mask for e in veh.effectors])
+    col = np.abs(veh.Bl_full + veh.Bnl_full).max(axis=0)
+    out = []
+    for B, keep in ((veh.Bl_full, ~even), (veh.Bnl_full, even)):
+        fill = np.where(B == 0, scale * col * (0.5 + rng.random(B.shape)), 0.0)
+        out.append(np.where(keep, B * (1 + scale * rng.standard_normal(B.shape)) + fill, 0.0))
+    return tuple(out)
+
+
+def _fd(fun, x, h=1e-6):
+    g = np.zeros_like(x)
+    for idx in np.ndindex(x.shape):
+        a, b = x.copy(), x.copy()
+        step = h * max(1.0, abs(x[idx]))
+        a[idx] += step
+        b[idx] -= step
+        g[idx] = (fun(a) - fun(b)) / (2 * step)
+    return g
+
+
+def test_exact_index_gradient_matches_finite_differences_on_a_random_model():
+    rng = np.random.default_rng(3)
+    Bl = rng.standard_normal((3, 5))
+    Bnl = np.zeros((3, 5))
+    Bnl[0, :2] = -np.abs(rng.standard_normal(2))
+    lo, hi, u0 = -np.ones(5), np.ones(5), 0.1 * rng.standard_normal(3)
+    g = exact_index_gradient(Bl, Bnl, lo, hi, u0)
+    assert g.value > 0
+    val = lambda **kw: exact_index(**{"Bl": Bl, "Bnl": Bnl, "lower": lo, "upper": hi, "u0": u0, **kw},
+                                   rtol=0.0).value
+    np.testing.assert_allclose(g.Bl, _fd(lambda x: val(Bl=x), Bl), atol=1e-6)
+    np.testing.assert_allclose(g.u0, _fd(lambda x: val(u0=x), u0), atol=1e-6)
+    np.testing.assert_allclose(g.upper, _fd(lambda x: val(upper=x), hi), atol=1e-6)
+    mask = Bnl != 0
+    np.testing.assert_allclose(g.Bnl[mask], _fd(lambda x: val(Bnl=x), Bnl)[mask], atol=1e-6)
+
+
+def test_case_gradient_on_the_full_model_matches_finite_differences(small):
+    """Chain rule through H, the locks' u0' (eq 16) and the linear/even pattern."""
+    veh = small.vehicle
+    Bl0, Bnl0 = _asymmetric(veh)
+    for case in small.cases:
+        def value(Bl=Bl0, Bnl=Bnl0, u0=veh.u0_full, case=case):
+            return case_index_gradient(vehicle_from_arrays(veh, Bl, Bnl, veh.lower, veh.upper, u0),
+                                       case).value
+        g = case_index_gradient(vehicle_from_arrays(veh, Bl0, Bnl0, veh.lower, veh.upper, veh.u0_full),
+                                case)
+        np.testing.assert_allclose(g.Bl, _fd(lambda x: value(Bl=x), Bl0), atol=2e-6, err_msg=str(case))
+        np.testing.assert_allclose(g.Bnl, _fd(lambda x: value(Bnl=x), Bnl0), atol=2e-6, err_msg=str(case))
+        np.testing.assert_allclose(g.u0, _fd(lambda x: value(u0=x), veh.u0_full), atol=2e-6,
+                                   err_msg=str(case))
+
+
+def test_exact_index_reports_the_facet_when_the_first_ray_binds(small):
+    """At this asymmetric point the search finds nothing nearer than the first ray's exit."""
+    Bl, Bnl = _asymmetric(small.vehicle)
+    v = vehicle_from_arrays(small.vehicle, Bl, Bnl, small.vehicle.lower, small.vehicle.upper,
+                            small.vehicle.u0_full)
+    fs = small.cases[0].failed_system(v)
+    r = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, rtol=0.0)
+    assert len(r.facets) == 1 and r.facets[0].mu == pytest.approx(r.value)
+    np.testing.assert_allclose(r.facets[0].normal, r.direction, atol=1e-9)
+
+
+def test_ks_is_a_lower_bound_of_the_minimum_within_its_stated_gap():
+    r = np.array([0.3, 0.05, 0.2, 0.051])
+    for k in (10.0, 100.0, 1000.0):
+        ks, w = ks_min(r, k)
+        assert r.min() - np.log(r.size) / k <= ks <= r.min()
+        assert w.sum() == pytest.approx(1.0)
+        np.testing.assert_allclose(w, _fd(lambda x: ks_min(x, k)[0], r), atol=1e-7)
+
+
+def _constraints_problem(su, **options):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("c", FaultToleranceConstraints(setup=su, **options), promotes=["*"])
+    prob.setup()
+    Bl, Bnl = _asymmetric(su.vehicle)
+    prob.set_val(BL, Bl)
+    prob.set_val(BNL, Bnl)
+    prob.set_val(U0, su.vehicle.u0_full)
+    prob.run_model()
+    return prob
+
+
+def _worst_rel(data):
+    worst = {}
+    for comp, d in data.items():
+        for key, v in d.items():
+            worst[(comp, *key)] = v["rel error"].forward if np.linalg.norm(v["J_fd"]) > 1e-12 \
+                else v["abs error"].forward
+    return worst
+
+
+@pytest.mark.parametrize("reference", ["design", "input"])
+def test_constraints_outputs_and_check_partials(small, reference):
+    prob = _constraints_problem(small, reference=reference, cases="all")
+    index, margin = prob.get_val(INDEX), prob.get_val(MARGIN)
+    rho = prob.get_val(REFERENCE)[0]
+    np.testing.assert_allclose(margin, index - small.alpha * rho, rtol=1e-12)
+    assert prob.get_val(TOLERATED)[0] == np.sum(margin >= 0)
+    assert prob.get_val(KS)[0] <= margin.min() / rho
+    # cross-check: the index of each case is the plain exact index of its failed system
+    v = vehicle_from_arrays(small.vehicle, prob.get_val(BL), prob.get_val(BNL), small.vehicle.lower,
+                            small.vehicle.upper, small.vehicle.u0_full)
+    for j, case in enumerate(small.cases):
+        fs = case.failed_system(v)
+        assert index[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
+                                         rel=1e-6)
+    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
+    bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
+    assert not bad, bad
+
+
+def test_screening_keeps_the_cases_resizing_can_hold(small):
+    prob = _constraints_problem(small)
+    C = prob.get_val(CONSTRAINED)
+    # both elevators locked: the hybrid's VTOL rotors can hold it when resized (Table 4)
+    assert C.tolist() == [1.0] * len(FEW)
+
+
+def test_every_box_of_the_design_group_has_exact_partials(small):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("d", FaultTolerantDesign(setup=small, reference="input"), promotes=["*"])
+    prob.setup()
+    prob.set_val("data:geometry:vtol:rotor:x_arm", 0.47)
+    prob.set_val("data:propulsion:vtol:thrust_to_weight", 1.9)
+    prob.run_model()
+    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
+    bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
+    assert not bad, bad
+    totals = prob.check_totals(of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None,
+                               step=1e-6, form="central")
+    for key, v in totals.items():
+        assert v["rel error"].forward <= 1e-5, key
+
+
+def test_mtow_as_an_input_leaves_the_mass_loop_to_the_host(small):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("d", FaultTolerantDesign(setup=small, mtow="input"), promotes=["*"])
+    prob.setup()
+    prob.set_val(MTOW, 2.5)
+    prob.run_model()
+    assert prob.get_val(MTOW)[0] == 2.5
+    assert "data:weight:aircraft:MTOW_ftsizing" in prob.model._var_allprocs_prom2abs_list["output"]
+    u0_heavy = prob.get_val(U0)[0]
+    prob.set_val(MTOW, 2.0)
+    prob.run_model()
+    assert prob.get_val(U0)[0] < u0_heavy  # induced drag follows the host's MTOW
+
+
+@pytest.mark.slow
+def test_the_shipped_trade_has_an_interior_optimum():
+    prob = design_problem(load_setup("paper_case_study"), "SLSQP")
+    prob.run_driver()
+    assert prob.driver.result.success
+    assert prob.get_val(KS)[0] >= -1e-6
+    for name, (lo, hi) in DESIGN_VARIABLES.items():
+        v = prob.get_val(name)[0]
+        assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
