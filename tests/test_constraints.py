@@ -133,11 +133,13 @@ def _constraints_problem(su, **options):
 
 
 def _worst_rel(data):
+    """‖J_fd − J_analytic‖ / ‖J_fd‖ per (component, of, wrt) (absolute where J_fd = 0)."""
     worst = {}
     for comp, d in data.items():
         for key, v in d.items():
-            worst[(comp, *key)] = v["rel error"].forward if np.linalg.norm(v["J_fd"]) > 1e-12 \
-                else v["abs error"].forward
+            diff = np.linalg.norm(np.asarray(v["J_fd"]) - np.asarray(v["J_fwd"]))
+            ref = np.linalg.norm(v["J_fd"])
+            worst[(comp, *key)] = diff / ref if ref > 1e-12 else diff
     return worst
 
 
@@ -207,3 +209,18 @@ def test_the_shipped_trade_has_an_interior_optimum():
     for name, (lo, hi) in DESIGN_VARIABLES.items():
         v = prob.get_val(name)[0]
         assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
+
+
+def test_kmax_partials_are_the_driving_cases(small):
+    from ftsizing.mdao import KmaxAggregation
+    from ftsizing.mdao.variables import K_CASES, SOLVED
+
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("k", KmaxAggregation(setup=small), promotes=["*"])
+    prob.setup()
+    rng = np.random.default_rng(0)
+    prob.set_val(K_CASES, 1 + rng.random((small.p, small.layout.m)))
+    prob.set_val(SOLVED, np.array([1.0, 0.0, 1.0, 1.0, 1.0]))
+    prob.run_model()
+    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
+    assert max(_worst_rel(data).values()) <= 1e-6

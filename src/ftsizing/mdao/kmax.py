@@ -9,7 +9,8 @@ reported by its index in the scenario's case order (``NO_DRIVER`` = -1 when K_ma
 a number so that FAST-OAD's XML round-trips it.
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving
-case changes). Partials are finite differences, declared explicitly.
+case changes). Partials are analytic where it is smooth: ∂k_i,max/∂k_i,j = 1 for
+the driving case j (0 elsewhere, and 0 when K_max = 1 holds at its floor).
 """
 
 from __future__ import annotations
@@ -53,7 +54,24 @@ class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
                         desc="index of the case that sets each K_max (scenario order; -1: none)")
 
     def setup_partials(self):
-        self.declare_partials(K_MAX, K_CASES, method="fd")
+        m = self.su.layout.m
+        # K_CASES is (p, m) row-major: entry (j, i) is column j*m + i
+        self._rows = np.repeat(np.arange(m), self.su.p)
+        self._cols = (np.arange(self.su.p)[None, :] * m + np.arange(m)[:, None]).ravel()
+        self.declare_partials(K_MAX, K_CASES, rows=self._rows, cols=self._cols)
+
+    def compute_partials(self, inputs, partials):
+        p, m = self.su.p, self.su.layout.m
+        K = np.asarray(inputs[K_CASES], dtype=float).reshape(p, m)
+        ok = np.asarray(inputs[SOLVED], dtype=float) > 0.5
+        J = np.zeros((m, p))
+        if ok.any():
+            Kok = np.where(ok[:, None], K, -np.inf)
+            best = Kok.max(axis=0)
+            first = np.argmax(Kok >= best - TIE, axis=0)
+            live = best > 1.0
+            J[np.flatnonzero(live), first[live]] = 1.0
+        partials[K_MAX, K_CASES] = J.ravel()
 
     def compute(self, inputs, outputs):
         names = self.su.case_names

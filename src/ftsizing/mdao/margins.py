@@ -92,22 +92,29 @@ def _lift(vehicle, columns, h, g, locked=None) -> IndexGradient:
                          lower, upper, u0)
 
 
-def case_index_gradient(vehicle, case, *, K=None) -> IndexGradient:
-    """Exact index of ``case`` on ``vehicle`` (sized by ``K``, default I) and its gradient."""
+def _index_gradient(Bl, Bnl, lower, upper, u0, index):
+    if index == "xacai":  # eq 43, the paper's index (binding facet pair; NaN where degenerate)
+        from ftsizing.controllability.xacai_gradient import xacai_gradient
+
+        return xacai_gradient(Bl, Bnl, lower, upper, u0)
+    r = exact_index(Bl, Bnl, lower, upper, u0, rtol=0.0)
+    return exact_index_gradient(Bl, Bnl, lower, upper, u0, index=r)
+
+
+def case_index_gradient(vehicle, case, *, K=None, index="exact") -> IndexGradient:
+    """Index (``'exact'`` or ``'xacai'``) of ``case`` on ``vehicle`` (sized by ``K``) and its gradient."""
     fs = case.failed_system(vehicle, K)
-    r = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, rtol=0.0)
-    g = exact_index_gradient(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, index=r)
+    g = _index_gradient(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, index)
     h = case.H(vehicle) * (1.0 if K is None else np.asarray(K, dtype=float))
     cols = np.flatnonzero(fs.live)
     return _lift(vehicle, cols, h[cols], g, locked=case.locked_inputs(vehicle))
 
 
-def reference_index_gradient(vehicle, columns) -> IndexGradient:
-    """Nominal exact index of the effectors ``columns`` (bool mask): ρ_ref and its gradient."""
+def reference_index_gradient(vehicle, columns, *, index="exact") -> IndexGradient:
+    """Nominal index of the effectors ``columns`` (bool mask): ρ_ref and its gradient."""
     cols = np.flatnonzero(columns)
     v = vehicle.subset([vehicle.names[i] for i in cols])
-    r = exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0, rtol=0.0)
-    g = exact_index_gradient(v.Bl, v.Bnl, v.lower, v.upper, v.u0, index=r)
+    g = _index_gradient(v.Bl, v.Bnl, v.lower, v.upper, v.u0, index)
     return _lift(vehicle, cols, np.ones(cols.size), g)
 
 

@@ -21,9 +21,14 @@ the same outputs hold the exact index of eq 33's nonlinear set instead
 (:func:`ftsizing.exact_index`; its maximum over K is at K = k_cap,
 :func:`ftsizing.max_exact_index`), ρ_ref included; the variable names stay.
 
-Non-smooth outputs: XACAI is a minimum over facets (eq 31), its maximum over K
-the optimum of a linear programme, the verdict discrete. Partials of the
-continuous outputs are finite differences, declared explicitly.
+Partials: ρ_ref, α ρ_ref and the as-sized index are analytic, by the binding
+facet's gradient (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`
+for XACAI, :func:`~ftsizing.controllability.exact_index.exact_index_gradient`
+for the exact index), carried back to the full model by
+:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (parallel
+columns: XACAI is discontinuous there) its gradient is undefined and reported as
+zero. The maximum over K (the optimum of a linear programme) keeps
+finite-difference partials; the screening flag is piecewise constant.
 """
 
 from __future__ import annotations
@@ -34,7 +39,7 @@ import openmdao.api as om
 from ftsizing.controllability.authority import max_xacai, xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import BL, BNL, RHO_REF, SIZABLE, U0
+from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 
@@ -89,7 +94,24 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
                         desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0")
 
     def setup_partials(self):
-        self.declare_partials([RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED], [BL, BNL, U0], method="fd")
+        self.declare_partials([RHO_REF, REQUIRED, AS_SIZED], [BL, BNL, LOWER, UPPER, U0])
+        self.declare_partials(MAX_RESIZED, [BL, BNL, U0], method="fd")
+
+    def compute_partials(self, inputs, partials):
+        from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+
+        su = self.su
+        veh = self.vehicle_from_inputs(inputs)
+        index = getattr(su, "index", "xacai")
+        grads = [case_index_gradient(veh, case, index=index) for case in su.cases]
+        ref = su.study.reference
+        fixed = bool(ref and ref.get("value") is not None)
+        rg = None if fixed else reference_index_gradient(veh, su.reference_columns, index=index)
+        for name, f in ((BL, "Bl"), (BNL, "Bnl"), (LOWER, "lower"), (UPPER, "upper"), (U0, "u0")):
+            partials[AS_SIZED, name] = np.array([getattr(g, f).ravel() for g in grads])
+            dref = np.zeros(inputs[name].size) if rg is None else getattr(rg, f).ravel()
+            partials[RHO_REF, name] = dref
+            partials[REQUIRED, name] = su.alpha * dref
 
     def compute(self, inputs, outputs):
         su = self.su
