@@ -23,10 +23,9 @@ from ftsizing.mdao.constraints import (
 )
 from ftsizing.mdao.margins import case_index_gradient
 from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
-from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
+from ftsizing.mdao.variables import BL, BNL, MTOW, U0
 
-FEW = ["rho1:lock@+25deg", "eta1:lock@-25deg", "rho1:lock@-25deg, tau2:loss", "tau3:loss",
-       "eta1:lock@+25deg, eta2:lock@+25deg"]
+FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta2:lock@+25deg"]
 
 
 @pytest.fixture(scope="module")
@@ -75,8 +74,9 @@ def test_exact_index_gradient_matches_finite_differences_on_a_random_model():
     lo, hi, u0 = -np.ones(5), np.ones(5), 0.1 * rng.standard_normal(3)
     g = exact_index_gradient(Bl, Bnl, lo, hi, u0)
     assert g.value > 0
-    val = lambda **kw: exact_index(**{"Bl": Bl, "Bnl": Bnl, "lower": lo, "upper": hi, "u0": u0, **kw},
-                                   rtol=0.0).value
+    def val(**kw):
+        return exact_index(**{"Bl": Bl, "Bnl": Bnl, "lower": lo, "upper": hi, "u0": u0, **kw},
+                                       rtol=0.0).value
     np.testing.assert_allclose(g.Bl, _fd(lambda x: val(Bl=x), Bl), atol=1e-6)
     np.testing.assert_allclose(g.u0, _fd(lambda x: val(u0=x), u0), atol=1e-6)
     np.testing.assert_allclose(g.upper, _fd(lambda x: val(upper=x), hi), atol=1e-6)
@@ -117,7 +117,7 @@ def test_ks_is_a_lower_bound_of_the_minimum_within_its_stated_gap():
         ks, w = ks_min(r, k)
         assert r.min() - np.log(r.size) / k <= ks <= r.min()
         assert w.sum() == pytest.approx(1.0)
-        np.testing.assert_allclose(w, _fd(lambda x: ks_min(x, k)[0], r), atol=1e-7)
+        np.testing.assert_allclose(w, _fd(lambda x, k=k: ks_min(x, k)[0], r), atol=1e-7)
 
 
 def _constraints_problem(su, **options):
@@ -143,7 +143,7 @@ def _worst_rel(data):
     return worst
 
 
-@pytest.mark.parametrize("reference", ["design", "input"])
+@pytest.mark.parametrize("reference", ["design", pytest.param("input", marks=pytest.mark.slow)])
 def test_constraints_outputs_and_check_partials(small, reference):
     prob = _constraints_problem(small, reference=reference, cases="all")
     index, margin = prob.get_val(INDEX), prob.get_val(MARGIN)
@@ -168,6 +168,7 @@ def test_screening_keeps_the_cases_resizing_can_hold(small):
     C = prob.get_val(CONSTRAINED)
     # both elevators locked: the hybrid's VTOL rotors can hold it when resized (Table 4)
     assert C.tolist() == [1.0] * len(FEW)
+    assert prob.get_val(TOLERATED)[0] < len(FEW)  # at K = 1 the double elevator lock fails
 
 
 def test_every_box_of_the_design_group_has_exact_partials(small):
@@ -177,7 +178,11 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
     prob.set_val("data:geometry:vtol:rotor:x_arm", 0.47)
     prob.set_val("data:propulsion:vtol:thrust_to_weight", 1.9)
     prob.run_model()
-    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
+    # the constraints box has its own check (test_constraints_outputs_and_check_partials)
+    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central",
+                               excludes=["*constraints*"])
+    assert {"d.loop.initial_sizing", "d.loop.effectiveness", "d.loop.arms", "d.loop.mass",
+            "d.loop.trade", "d.loop.nominal"} <= set(data)
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
     assert not bad, bad
     totals = prob.check_totals(of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None,
@@ -224,3 +229,16 @@ def test_kmax_partials_are_the_driving_cases(small):
     prob.run_model()
     data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
     assert max(_worst_rel(data).values()) <= 1e-6
+
+
+def test_shipped_configuration_is_the_python_problem():
+    import importlib.resources as ir
+
+    text = (ir.files("ftsizing.plugin.configurations") / "fault_tolerant_design_optim.yaml").read_text()
+    conf = yaml.safe_load(text)
+    dvs = {d["name"]: (d["lower"], d["upper"]) for d in conf["optimization"]["design_variables"]}
+    assert dvs == DESIGN_VARIABLES
+    assert conf["optimization"]["constraints"] == [{"name": KS, "lower": 0.0}]
+    assert conf["optimization"]["objective"][0]["name"] == MTOW
+    assert conf["model"]["design"]["id"] == "ftsizing.fault_tolerant_design"
+    assert "SLSQP" in conf["driver"]

@@ -20,9 +20,11 @@ pytestmark = pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is 
 IDS = ["ftsizing.initial_effector_sizing", "ftsizing.control_effectiveness", "ftsizing.nominal_trim",
        "ftsizing.xacai_per_failure", "ftsizing.sizing_allocation", "ftsizing.k_max",
        "ftsizing.effector_mass", "ftsizing.mtow", "ftsizing.failure_trim_and_rank",
-       "ftsizing.fault_tolerant_sizing"]
+       "ftsizing.fault_tolerant_sizing", "ftsizing.fault_tolerance_constraints", "ftsizing.arm_structure",
+       "ftsizing.airframe_trade", "ftsizing.fault_tolerant_design"]
 CONF = "fault_tolerant_sizing.yaml"
 OPTIM = "fault_tolerant_sizing_optim.yaml"
+DESIGN_OPTIM = "fault_tolerant_design_optim.yaml"
 SOURCE = "paper_case_study_inputs.xml"
 
 
@@ -54,7 +56,7 @@ def test_plugin_info_lists_configurations_and_source_data(tmp_path):
     out = fastoad("plugin_info", cwd=tmp_path)
     line = next(row for row in out.splitlines() if row.startswith("| ftsizing"))
     assert "True" in line  # has models
-    assert CONF in line and OPTIM in line and SOURCE in line
+    assert CONF in line and OPTIM in line and SOURCE in line and DESIGN_OPTIM in line
 
 
 def test_list_modules_shows_every_system(tmp_path):
@@ -185,3 +187,21 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
     assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(direct.MTOW, rel=1e-12)
     np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(direct.K_max.values()),
                                rtol=1e-12)
+
+
+@pytest.mark.slow
+def test_design_optim_finds_the_interior_trade(tmp_path):
+    """fastoad optim on the constraint form (SLSQP, analytic derivatives) = the Python problem."""
+    from ftsizing.mdao.optimisation import DESIGN_VARIABLES
+
+    fastoad("gen_conf", "conf.yaml", "-p", "ftsizing", "-s", DESIGN_OPTIM, cwd=tmp_path)
+    fastoad("gen_inputs", "conf.yaml", "-f", cwd=tmp_path)
+    log = fastoad("optim", "conf.yaml", "-f", cwd=tmp_path, timeout=1800)
+    assert "Optimization Complete" in log
+    out = DataFile(str(tmp_path / "problem_outputs.xml"))
+    assert out["data:fault_tolerance:margin:ks"].value[0] >= -1e-6
+    for name, (lo, hi) in DESIGN_VARIABLES.items():
+        v = out[name].value[0]
+        assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
+    nan = [v.name for v in out if np.any(np.isnan(np.asarray(v.value, dtype=float)))]
+    assert not nan, nan

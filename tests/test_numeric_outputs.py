@@ -40,7 +40,7 @@ def loop(small):
     return prob
 
 
-def test_fastoad_xml_round_trip_has_no_nan(loop, tmp_path):
+def test_fastoad_xml_round_trip_has_no_nan(small, loop, tmp_path):
     from fastoad.io import VariableIO
     from fastoad.openmdao.variables import VariableList
 
@@ -57,12 +57,13 @@ def test_fastoad_xml_round_trip_has_no_nan(loop, tmp_path):
                                    rtol=1e-12, err_msg=v.name)
     codes = back[STATUS].value
     assert {status_name(c) for c in codes} <= {"optimal", "unbalanced", "not sized"}
-    assert status_name(codes[3]) == "not sized"  # a stuck rudder is not sized (Table 4)
+    rudder = small.case_names.index("zeta:lock@+25deg")
+    assert status_name(codes[rudder]) == "not sized"  # a stuck rudder is not sized (Table 4)
 
 
 def _perturbed(prob, rng, scale=1e-6):
     """Every input moved by a small random relative step, zeros made small non-zeros."""
-    for name, meta in prob.model.list_inputs(out_stream=None, prom_name=True, return_format="dict").items():
+    for _name, meta in prob.model.list_inputs(out_stream=None, prom_name=True, return_format="dict").items():
         val = np.asarray(meta["val"], dtype=float)
         size = max(np.abs(val).max(initial=0.0), 1.0)
         step = scale * size * rng.standard_normal(val.shape)

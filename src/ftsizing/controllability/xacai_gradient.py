@@ -6,7 +6,8 @@ the distance of eq 43 is
 
 .. math::
 
-    d = \sum_{i\notin S}\big(\tfrac12\Delta_i|\xi^\top b_{l,i}| + \tfrac12\Delta^{nl}_i|\xi^\top b_{nl,i}|\big)
+    d = \sum_{i\notin S}\big(\tfrac12\Delta_i|\xi^\top b_{l,i}|
+        + \tfrac12\Delta^{nl}_i|\xi^\top b_{nl,i}|\big)
         - |\xi^\top(F_c - u_0)|,\qquad F_c = B_l c + B_{nl} c^{nl},
 
 Δ, c (Δ^nl, c^nl) the widths and centres of the δ (|δ|) ranges. With

@@ -15,7 +15,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
-__all__ = ["ScenarioOptions", "check_pattern", "vehicle_from_arrays"]
+__all__ = ["ScenarioOptions", "check_pattern", "for_case", "vehicle_from_arrays"]
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
@@ -106,3 +106,27 @@ def check_pattern(template, Bl_full, Bnl_full) -> None:
         if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
             raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
                              field="effectiveness")
+
+
+def for_case(vehicle, case):
+    """``vehicle`` with each locked effector's limits widened to hold its lock position, if needed.
+
+    The concrete failure cases are checked against the scenario's limits when it is
+    loaded. A perturbation of the limits in a box's inputs (a finite-difference step on
+    an upper limit at which a surface is locked) must not make the box fail: a locked
+    effector is not live in the failed system (eq 13-16), so its own limits enter
+    nothing but that check, and widening them changes no result.
+    """
+    from dataclasses import replace
+
+    effs = list(vehicle.effectors)
+    changed = False
+    for f in case.failures:
+        if f.mode != "lock" or f.position is None:
+            continue
+        i = vehicle.index(f.effector)
+        e = effs[i]
+        if not e.lower <= f.position <= e.upper:
+            effs[i] = replace(e, lower=min(e.lower, f.position), upper=max(e.upper, f.position))
+            changed = True
+    return replace(vehicle, effectors=tuple(effs)) if changed else vehicle

@@ -184,8 +184,10 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         self.add_input(DRAG, val=1.0, units="N")
         self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
         self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
-        self.add_output(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient, arms and tails included")
-        self.add_output(TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)")
+        self.add_output(CD0, val=su.calibration.cd0,
+                        desc="parasitic drag coefficient, arms and tails included")
+        self.add_output(TAILS_MASS, val=0.0, units="kg",
+                        desc="tail structure mass (control surfaces excluded)")
         self.add_output(BATTERY_MASS, val=0.0, units="kg", desc="battery mass the cruise drag needs")
         self.add_output(MTOW, val=d[MTOW], units="kg")
         self._initial = self._initial_terms()
@@ -225,7 +227,8 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
 
     def setup_partials(self):
         self.declare_partials(CD0, ["data:aerodynamics:skin_friction_coefficient",
-                                    "data:aerodynamics:arms:form_factor", "data:aerodynamics:tails:form_factor",
+                                    "data:aerodynamics:arms:form_factor",
+                                    "data:aerodynamics:tails:form_factor",
                                     ARMS_LENGTH, ARMS_DIAMETER, *_TAILS, AREA])
         self.declare_partials(TAILS_MASS, ["data:weight:airframe:tails:areal_density", *_TAILS])
         energy = ["data:mission:cruise:range", "data:propulsion:cruise:efficiency",

@@ -13,7 +13,8 @@ converged, the state-space model of the UAV is revised for each failure case"):
 Cases the screening did not size are checked as sized (K = 1) at their exact
 trim (:func:`ftsizing.trim_case`). Outputs: ``data:control:rank:margin`` (p,)
 and ``:value`` (p,), ``data:control:rank:full`` and
-``data:control:controllable`` (p,; 1 or 0: numbers, so that FAST-OAD's XML round-trips them). Non-smooth (a minimum over
+``data:control:controllable`` (p,; 1 or 0: numbers, so that FAST-OAD's XML
+round-trips them). Non-smooth (a minimum over
 eigenvalues, integer ranks): finite-difference partials, declared.
 """
 
@@ -24,7 +25,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.authority import pbh_rank
 from ftsizing.controllability.trim import trim_case
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
 from ftsizing.model.failures import failure_state_matrix
 
@@ -38,6 +39,7 @@ CONTROLLABLE = "data:control:controllable"
 
 def case_rank(vehicle, case, K, delta0, *, tol):
     """PBH rank test of one case on the resized vehicle at its trim (eq 17-18)."""
+    vehicle = for_case(vehicle, case)
     if delta0 is None:
         delta0 = trim_case(vehicle, case).delta
     sized = vehicle.scaled(K)

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
+from ftsizing.mdao._base import for_case
 
 __all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases"]
 
@@ -103,6 +104,7 @@ def _index_gradient(Bl, Bnl, lower, upper, u0, index):
 
 def case_index_gradient(vehicle, case, *, K=None, index="exact") -> IndexGradient:
     """Index (``'exact'`` or ``'xacai'``) of ``case`` on ``vehicle`` (sized by ``K``) and its gradient."""
+    vehicle = for_case(vehicle, case)
     fs = case.failed_system(vehicle, K)
     g = _index_gradient(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, index)
     h = case.H(vehicle) * (1.0 if K is None else np.asarray(K, dtype=float))

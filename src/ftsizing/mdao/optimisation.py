@@ -16,7 +16,8 @@ the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
 structure, battery → MTOW → rotor thrusts and induced drag), converged by
 NonlinearBlockGS, with a DirectSolver for the total derivatives. ``mtow='input'``:
 MTOW is an input (the host tool, e.g. FAST-UAV, closes its own mass loop); the
-mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``. Every partial derivative on the path from the design
+mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``.
+Every partial derivative on the path from the design
 variables to the objective and constraints is analytic.
 """
 

@@ -245,7 +245,7 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         values[meta["prom_name"]] = np.asarray(meta["val"]).tolist()
     kmax = np.asarray(prob.get_val(V.K_MAX))
     case_names = su.case_names
-    drivers = [None if d < 0 else case_names[int(round(d))] for d in prob.get_val(DRIVER)]
+    drivers = [None if d < 0 else case_names[round(d)] for d in prob.get_val(DRIVER)]
     status = [V.status_name(c) for c in prob.get_val(V.STATUS)]
     K = np.asarray(prob.get_val(V.K_CASES))
     rows = []

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import (
     BL,
     BNL,
@@ -54,7 +54,8 @@ def size_cases(su, vehicle, rho_ref: float, sizable):
         frozen = case.frozen(vehicle)
         for name in extra:
             frozen[vehicle.index(name)] = True
-        out.append(size_case(vehicle, case, alpha=su.alpha, rho_ref=rho_ref, frozen=frozen, **opts))
+        out.append(size_case(for_case(vehicle, case), case, alpha=su.alpha, rho_ref=rho_ref,
+                             frozen=frozen, **opts))
     return out
 
 

@@ -46,4 +46,4 @@ def status_code(status: str) -> float:
 
 def status_name(code) -> str:
     """The status string of a ``data:sizing:cases:status`` number."""
-    return STATUS_CODES[int(round(float(code)))]
+    return STATUS_CODES[round(float(code))]

@@ -38,7 +38,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.authority import max_xacai, xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
@@ -61,6 +61,7 @@ def reference_index(su, vehicle) -> float:
 
 def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai"):
     """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact)."""
+    vehicle = for_case(vehicle, case)
     fs = case.failed_system(vehicle)
     if index == "exact":
         now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value

@@ -7,8 +7,10 @@ of the group ``fastoad.plugins``. FAST-OAD finds its sub-packages by name:
     the registered systems, ids ``ftsizing.<box>`` (``fastoad list_modules``);
 ``configurations``
     ``fault_tolerant_sizing.yaml`` (the loop of the sizing paper's Fig. 2,
-    ``fastoad eval``) and ``fault_tolerant_sizing_optim.yaml`` (MTOW against
-    the VTOL rotor arms, ``fastoad optim``);
+    ``fastoad eval``), ``fault_tolerant_sizing_optim.yaml`` (the loop, MTOW
+    against the VTOL rotor arms, COBYLA) and ``fault_tolerant_design_optim.yaml``
+    (the constraint form: MTOW against the lift-rotor arm, VTOL T/W and fin area
+    subject to the exact-index margins, SLSQP with analytic derivatives);
 ``source_data_files``
     the inputs of the paper case study (``fastoad gen_inputs CONF SOURCE``).
 """
