@@ -37,17 +37,19 @@ def problem(su, fd: bool):
     return prob
 
 
-def point_time(prob, repeat: int) -> float:
+def point_time(prob, repeat: int) -> tuple[float, float]:
+    """Median (wall, CPU) time of run_model + compute_totals at fresh design points."""
     x0 = {k: float(prob.get_val(k)[0]) for k in DESIGN_VARIABLES}
-    times = []
+    wall, cpu = [], []
     for i in range(repeat):
         for k, v in x0.items():
             prob.set_val(k, v * (1 + 1e-3 * (i + 1)))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         prob.run_model()
         prob.compute_totals(of=[MTOW, KS, MARGIN], wrt=list(DESIGN_VARIABLES))
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return float(np.median(wall)), float(np.median(cpu))
 
 
 def main(argv=None) -> int:
@@ -55,11 +57,13 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args(argv)
     su = load_setup("paper_case_study")
-    t_an = point_time(problem(su, fd=False), args.repeat)
-    t_fd = point_time(problem(su, fd=True), args.repeat)
+    (t_an, c_an) = point_time(problem(su, fd=False), args.repeat)
+    (t_fd, c_fd) = point_time(problem(su, fd=True), args.repeat)
     print(f"constraint form, one design point ({su.p} failure cases), run + analytic totals: "
-          f"{t_an:.3f} s (target {TARGET_S} s: {t_an / TARGET_S:.2f} x target)")
-    print(f"baseline, run + finite-difference totals: {t_fd:.3f} s; analytic is {t_fd / t_an:.1f}x faster")
+          f"wall {t_an:.3f} s, CPU {c_an:.3f} s (target {TARGET_S} s: wall {t_an / TARGET_S:.2f}x, "
+          f"CPU {c_an / TARGET_S:.2f}x the target; CPU time is what an unloaded core would take)")
+    print(f"baseline, run + finite-difference totals: wall {t_fd:.3f} s, CPU {c_fd:.3f} s; "
+          f"analytic is {t_fd / t_an:.1f}x faster (wall), {c_fd / c_an:.1f}x (CPU)")
     return 0
 
 
