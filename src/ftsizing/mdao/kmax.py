@@ -19,7 +19,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import K_CASES, K_MAX, NO_DRIVER, SOLVED
+from ftsizing.mdao.variables import K_CASES, K_MAX, NO_DRIVER, SOLVED, VERDICT_REF
 
 __all__ = ["KmaxAggregation", "aggregate"]
 
@@ -50,7 +50,7 @@ class KmaxAggregation(ScenarioOptions, om.ExplicitComponent):
         self.add_input(K_CASES, val=np.ones((p, m)))
         self.add_input(SOLVED, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
-        self.add_output(DRIVER, val=np.full(m, float(NO_DRIVER)),
+        self.add_output(DRIVER, val=np.full(m, float(NO_DRIVER)), ref=VERDICT_REF,
                         desc="index of the case that sets each K_max (scenario order; -1: none)")
 
     def setup_partials(self):

@@ -28,6 +28,7 @@ from ftsizing.mdao.variables import (
     SOLVED,
     STATUS,
     U0,
+    VERDICT_REF,
     status_code,
 )
 from ftsizing.sizing.problem import size_case
@@ -80,7 +81,7 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         self.add_output(DELTA_CASES, val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
         self.add_output(RESIDUAL, val=np.zeros(p), desc="equilibrium residual per case")
         self.add_output(SOLVED, val=np.zeros(p), desc="1 where the requirement was met")
-        self.add_output(STATUS, val=np.full(p, status_code("not sized")),
+        self.add_output(STATUS, val=np.full(p, status_code("not sized")), ref=VERDICT_REF,
                         desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, "
                              "3 failed, 4 not sized")
 

@@ -37,6 +37,10 @@ STATUS_CODES = ("optimal", "unbalanced", "infeasible", "failed", "not sized")
 #: ``data:sizing:K_max_driver`` holds, per effector, the index of the case that sets its
 #: K_max in the scenario's case order, or this value when K_max = 1 (no case drives it).
 NO_DRIVER = -1
+#: ``ref`` of these verdict numbers inside the loop: their jumps (a status code, a driving
+#: case index) must not count in NonlinearBlockGS's residual norm, which measures how much
+#: the sizing still changes (as discrete outputs they were not counted).
+VERDICT_REF = 1e12
 
 
 def status_code(status: str) -> float:

@@ -39,7 +39,7 @@ import openmdao.api as om
 from ftsizing.controllability.authority import max_xacai, xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER
+from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 
@@ -91,7 +91,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.add_output(REQUIRED, val=1.0, desc="alpha * rho_ref (eq 51)")
         self.add_output(AS_SIZED, val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
         self.add_output(MAX_RESIZED, val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
-        self.add_output(SIZABLE, val=np.ones(p),
+        self.add_output(SIZABLE, val=np.ones(p), ref=VERDICT_REF,
                         desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0")
 
     def setup_partials(self):
