@@ -23,7 +23,7 @@ from ftsizing.mdao.constraints import (
 )
 from ftsizing.mdao.margins import case_index_gradient
 from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
-from ftsizing.mdao.variables import BL, BNL, MTOW, U0
+from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
 
 FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta2:lock@+25deg"]
 
@@ -42,17 +42,22 @@ def small(tmp_path_factory):
 
 
 def _asymmetric(veh, seed=0, scale=1e-3):
-    """The vehicle's matrices moved away from kinks: a small random asymmetry (no ties between
-    facets) and the structural zeros of the linear/even pattern made small non-zeros (a zero
-    generator component is a kink: ±ε widens the set on either side)."""
+    """The vehicle's matrices with a small random asymmetry (no ties between facets).
+
+    Structural zeros stay zero: at a zero generator component the index has a kink
+    (±ε widens the set on either side), so derivatives are compared on the other
+    entries only (:func:`_away_from_kinks`). Filling them would also lose the parallel
+    generators the exact index merges, and its search grows by orders of magnitude.
+    """
     rng = np.random.default_rng(seed)
-    even = np.column_stack([e.even_mask for e in veh.effectors])
-    col = np.abs(veh.Bl_full + veh.Bnl_full).max(axis=0)
-    out = []
-    for B, keep in ((veh.Bl_full, ~even), (veh.Bnl_full, even)):
-        fill = np.where(B == 0, scale * col * (0.5 + rng.random(B.shape)), 0.0)
-        out.append(np.where(keep, B * (1 + scale * rng.standard_normal(B.shape)) + fill, 0.0))
-    return tuple(out)
+    return (veh.Bl_full * (1 + scale * rng.standard_normal(veh.Bl_full.shape)),
+            veh.Bnl_full * (1 + scale * rng.standard_normal(veh.Bnl_full.shape)))
+
+
+def _away_from_kinks(A, B, x):
+    """A, B restricted to the entries of x that are not structural zeros."""
+    keep = np.asarray(x).ravel() != 0
+    return np.asarray(A).reshape(-1, keep.size)[:, keep], np.asarray(B).reshape(-1, keep.size)[:, keep]
 
 
 def _fd(fun, x, h=1e-6):
@@ -94,8 +99,10 @@ def test_case_gradient_on_the_full_model_matches_finite_differences(small):
                                        case).value
         g = case_index_gradient(vehicle_from_arrays(veh, Bl0, Bnl0, veh.lower, veh.upper, veh.u0_full),
                                 case)
-        np.testing.assert_allclose(g.Bl, _fd(lambda x: value(Bl=x), Bl0), atol=2e-6, err_msg=str(case))
-        np.testing.assert_allclose(g.Bnl, _fd(lambda x: value(Bnl=x), Bnl0), atol=2e-6, err_msg=str(case))
+        np.testing.assert_allclose(*_away_from_kinks(g.Bl, _fd(lambda x: value(Bl=x), Bl0), Bl0),
+                                   atol=2e-6, err_msg=str(case))
+        np.testing.assert_allclose(*_away_from_kinks(g.Bnl, _fd(lambda x: value(Bnl=x), Bnl0), Bnl0),
+                                   atol=2e-6, err_msg=str(case))
         np.testing.assert_allclose(g.u0, _fd(lambda x: value(u0=x), veh.u0_full), atol=2e-6,
                                    err_msg=str(case))
 
@@ -132,13 +139,19 @@ def _constraints_problem(su, **options):
     return prob
 
 
-def _worst_rel(data):
-    """‖J_fd − J_analytic‖ / ‖J_fd‖ per (component, of, wrt) (absolute where J_fd = 0)."""
+def _worst_rel(data, prob=None):
+    """‖J_fd − J_analytic‖ / ‖J_fd‖ per (component, of, wrt) (absolute where J_fd = 0).
+
+    With ``prob``, the columns of B_l / B_nl at structural zeros (kinks) are left out.
+    """
     worst = {}
     for comp, d in data.items():
         for key, v in d.items():
-            diff = np.linalg.norm(np.asarray(v["J_fd"]) - np.asarray(v["J_fwd"]))
-            ref = np.linalg.norm(v["J_fd"])
+            J_fd, J_an = np.asarray(v["J_fd"]), np.asarray(v["J_fwd"])
+            if prob is not None and key[1] in (BL, BNL):
+                J_fd, J_an = _away_from_kinks(J_fd, J_an, prob.get_val(key[1]))
+            diff = np.linalg.norm(J_fd - J_an)
+            ref = np.linalg.norm(J_fd)
             worst[(comp, *key)] = diff / ref if ref > 1e-12 else diff
     return worst
 
@@ -158,9 +171,32 @@ def test_constraints_outputs_and_check_partials(small, reference):
         fs = case.failed_system(v)
         assert index[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
                                          rel=1e-6)
-    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
-    bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
-    assert not bad, bad
+    # check_partials would step every entry of B, the structural zeros too (kinks, and a
+    # search 10^3 times longer there): the same comparison, central differences on the
+    # other entries, against the box's analytic partials (compute_totals of a lone box)
+    outs = [INDEX, MARGIN, KS] + ([REFERENCE] if reference == "design" else [])
+    wrts = [BL, BNL, LOWER, UPPER, U0] + ([REFERENCE] if reference == "input" else [])
+    J = prob.compute_totals(of=outs, wrt=wrts)
+    for wrt in wrts:
+        x0 = np.asarray(prob.get_val(wrt), dtype=float).copy()
+        for idx in np.ndindex(x0.shape):
+            if wrt in (BL, BNL) and x0[idx] == 0:
+                continue
+            h = 1e-7 * max(1.0, abs(x0[idx]))
+            vals = []
+            for sgn in (1, -1):
+                x = x0.copy()
+                x[idx] += sgn * h
+                prob.set_val(wrt, x)
+                prob.run_model()
+                vals.append({o: np.asarray(prob.get_val(o)).ravel().copy() for o in outs})
+            prob.set_val(wrt, x0)
+            col = np.ravel_multi_index(idx, x0.shape)
+            for o in outs:
+                fd = (vals[0][o] - vals[1][o]) / (2 * h)
+                an = np.asarray(J[o, wrt])[:, col]
+                assert np.allclose(an, fd, rtol=1e-5, atol=1e-5 * max(1.0, np.abs(fd).max())), \
+                    (o, wrt, idx, an, fd)
 
 
 def test_screening_keeps_the_cases_resizing_can_hold(small):
