@@ -54,6 +54,13 @@ def _asymmetric(veh, seed=0, scale=1e-3):
             veh.Bnl_full * (1 + scale * rng.standard_normal(veh.Bnl_full.shape)))
 
 
+def _limits(veh, seed=5, scale=1e-3):
+    """Limits moved off their symmetric ±25°: a V column's two arms then no longer tie."""
+    rng = np.random.default_rng(seed)
+    return (veh.lower * (1 + scale * rng.standard_normal(veh.m)),
+            veh.upper * (1 + scale * rng.standard_normal(veh.m)))
+
+
 def _away_from_kinks(A, B, x):
     """A, B restricted to the entries of x that are not structural zeros."""
     keep = np.asarray(x).ravel() != 0
@@ -135,6 +142,10 @@ def _constraints_problem(su, **options):
     prob.set_val(BL, Bl)
     prob.set_val(BNL, Bnl)
     prob.set_val(U0, su.vehicle.u0_full)
+    prob.run_model()  # the set-up point (pattern checked), then off the symmetric limits
+    lo, hi = _limits(su.vehicle)
+    prob.set_val(LOWER, lo)
+    prob.set_val(UPPER, hi)
     prob.run_model()
     return prob
 
@@ -176,6 +187,15 @@ def test_constraints_outputs_and_check_partials(small, reference):
     # other entries, against the box's analytic partials (compute_totals of a lone box)
     outs = [INDEX, MARGIN, KS] + ([REFERENCE] if reference == "design" else [])
     wrts = [BL, BNL, LOWER, UPPER, U0] + ([REFERENCE] if reference == "input" else [])
+    _check_box(prob, outs, wrts)
+
+
+def _check_box(prob, outs, wrts):
+    """Analytic partials of a lone box (its compute_totals) against central differences.
+
+    check_partials would step every entry of B, the structural zeros too (kinks, and an
+    exact-index search 10^3 times longer there); this steps the other entries only.
+    """
     J = prob.compute_totals(of=outs, wrt=wrts)
     for wrt in wrts:
         x0 = np.asarray(prob.get_val(wrt), dtype=float).copy()
@@ -197,6 +217,28 @@ def test_constraints_outputs_and_check_partials(small, reference):
                 an = np.asarray(J[o, wrt])[:, col]
                 assert np.allclose(an, fd, rtol=1e-5, atol=1e-5 * max(1.0, np.abs(fd).max())), \
                     (o, wrt, idx, an, fd)
+    prob.run_model()
+
+
+def test_xacai_box_partials_by_the_binding_facet(small):
+    """XACAIPerFailure: ρ_ref, α ρ_ref and the as-sized XACAI, away from parallel columns."""
+    from ftsizing.mdao.variables import RHO_REF
+    from ftsizing.mdao.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
+
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("x", XACAIPerFailure(setup=small), promotes=["*"])
+    prob.setup()
+    Bl, Bnl = _asymmetric(small.vehicle)
+    prob.set_val(BL, Bl)
+    prob.set_val(BNL, Bnl)
+    prob.set_val(U0, small.vehicle.u0_full)
+    prob.run_model()
+    _check_box(prob, [RHO_REF, REQUIRED, AS_SIZED], [BL, BNL, U0])
+    lo, hi = _limits(small.vehicle)
+    prob.set_val(LOWER, lo)
+    prob.set_val(UPPER, hi)
+    prob.run_model()
+    _check_box(prob, [RHO_REF, REQUIRED, AS_SIZED], [LOWER, UPPER])
 
 
 def test_screening_keeps_the_cases_resizing_can_hold(small):
