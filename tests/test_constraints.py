@@ -158,7 +158,8 @@ def _worst_rel(data, prob=None):
     worst = {}
     for comp, d in data.items():
         for key, v in d.items():
-            J_fd, J_an = np.asarray(v["J_fd"]), np.asarray(v["J_fwd"])
+            J_fd = np.asarray(v["J_fd"])
+            J_an = np.asarray(v["J_fwd"] if "J_fwd" in v else v["J_rev"])
             if prob is not None and key[1] in (BL, BNL):
                 J_fd, J_an = _away_from_kinks(J_fd, J_an, prob.get_val(key[1]))
             diff = np.linalg.norm(J_fd - J_an)
@@ -176,8 +177,8 @@ def test_constraints_outputs_and_check_partials(small, reference):
     assert prob.get_val(TOLERATED)[0] == np.sum(margin >= 0)
     assert prob.get_val(KS)[0] <= margin.min() / rho
     # cross-check: the index of each case is the plain exact index of its failed system
-    v = vehicle_from_arrays(small.vehicle, prob.get_val(BL), prob.get_val(BNL), small.vehicle.lower,
-                            small.vehicle.upper, small.vehicle.u0_full)
+    v = vehicle_from_arrays(small.vehicle, prob.get_val(BL), prob.get_val(BNL), prob.get_val(LOWER),
+                            prob.get_val(UPPER), prob.get_val(U0))
     for j, case in enumerate(small.cases):
         fs = case.failed_system(v)
         assert index[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
@@ -276,7 +277,8 @@ def test_mtow_as_an_input_leaves_the_mass_loop_to_the_host(small):
     prob.set_val(MTOW, 2.5)
     prob.run_model()
     assert prob.get_val(MTOW)[0] == 2.5
-    assert "data:weight:aircraft:MTOW_ftsizing" in prob.model._var_allprocs_prom2abs_list["output"]
+    outputs = prob.model.list_outputs(out_stream=None, prom_name=True, return_format="dict")
+    assert "data:weight:aircraft:MTOW_ftsizing" in {m["prom_name"] for m in outputs.values()}
     u0_heavy = prob.get_val(U0)[0]
     prob.set_val(MTOW, 2.0)
     prob.run_model()
@@ -303,7 +305,7 @@ def test_kmax_partials_are_the_driving_cases(small):
     prob.setup()
     rng = np.random.default_rng(0)
     prob.set_val(K_CASES, 1 + rng.random((small.p, small.layout.m)))
-    prob.set_val(SOLVED, np.array([1.0, 0.0, 1.0, 1.0, 1.0]))
+    prob.set_val(SOLVED, np.array([1.0, 0.0, 1.0]))
     prob.run_model()
     data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")
     assert max(_worst_rel(data).values()) <= 1e-6

@@ -93,11 +93,36 @@ def _lift(vehicle, columns, h, g, locked=None) -> IndexGradient:
                          lower, upper, u0)
 
 
+def _xacai_central_differences(Bl, Bnl, lower, upper, u0, h=1e-7):
+    """XACAI's gradient by central differences (its binding subset is degenerate)."""
+    from ftsizing.controllability.authority import xacai
+    from ftsizing.controllability.xacai_gradient import XACAIGradient
+
+    args = [np.array(a, dtype=float) for a in (Bl, Bnl, lower, upper, u0)]
+    grads = []
+    for k, x in enumerate(args):
+        g = np.zeros_like(x)
+        for idx in np.ndindex(x.shape):
+            step = h * max(1.0, abs(x[idx]))
+            vals = []
+            for sgn in (1.0, -1.0):
+                y = [a.copy() for a in args]
+                y[k][idx] += sgn * step
+                vals.append(xacai(*y).value)
+            g[idx] = (vals[0] - vals[1]) / (2 * step)
+        grads.append(g)
+    return XACAIGradient(xacai(*args).value, *grads, regular=False)
+
+
 def _index_gradient(Bl, Bnl, lower, upper, u0, index):
-    if index == "xacai":  # eq 43, the paper's index (binding facet pair; NaN where degenerate)
+    if index == "xacai":  # eq 43, the paper's index, by its binding facet pair
         from ftsizing.controllability.xacai_gradient import xacai_gradient
 
-        return xacai_gradient(Bl, Bnl, lower, upper, u0)
+        g = xacai_gradient(Bl, Bnl, lower, upper, u0)
+        # a degenerate binding subset (parallel or structurally dependent columns: the
+        # minimum over a null-space sphere) has no closed form here: central differences
+        return g if g.regular or g.value == 0.0 else _xacai_central_differences(Bl, Bnl, lower,
+                                                                                  upper, u0)
     r = exact_index(Bl, Bnl, lower, upper, u0, rtol=0.0)
     return exact_index_gradient(Bl, Bnl, lower, upper, u0, index=r)
 

@@ -25,10 +25,13 @@ Partials: ρ_ref, α ρ_ref and the as-sized index are analytic, by the binding
 facet's gradient (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`
 for XACAI, :func:`~ftsizing.controllability.exact_index.exact_index_gradient`
 for the exact index), carried back to the full model by
-:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (parallel
-columns: XACAI is discontinuous there) its gradient is undefined and reported as
-zero. The maximum over K (the optimum of a linear programme) keeps
-finite-difference partials; the screening flag is piecewise constant.
+:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (columns
+that span fewer than n-1 dimensions: its d is a minimum over a null-space sphere,
+with no closed-form gradient here) the partials of that case are central
+differences of :func:`ftsizing.xacai` taken inside ``compute_partials``; where
+columns become exactly parallel XACAI is discontinuous and no derivative means
+anything (the constraint form uses the exact index). The maximum over K (the
+optimum of a linear programme) keeps finite-difference partials; the screening flag is piecewise constant.
 """
 
 from __future__ import annotations
