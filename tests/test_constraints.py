@@ -158,8 +158,10 @@ def _worst_rel(data, prob=None):
     worst = {}
     for comp, d in data.items():
         for key, v in d.items():
-            J_fd = np.asarray(v["J_fd"])
-            J_an = np.asarray(v["J_fwd"] if "J_fwd" in v else v["J_rev"])
+            if "J_fwd" not in v:  # undeclared: NominalEffort's δ0, which carries no derivatives
+                assert key[0] == "data:control:nominal_trim", key
+                continue
+            J_fd, J_an = np.asarray(v["J_fd"]), np.asarray(v["J_fwd"])
             if prob is not None and key[1] in (BL, BNL):
                 J_fd, J_an = _away_from_kinks(J_fd, J_an, prob.get_val(key[1]))
             diff = np.linalg.norm(J_fd - J_an)
@@ -259,7 +261,7 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
     prob.run_model()
     # the constraints box has its own check (test_constraints_outputs_and_check_partials)
     data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central",
-                               excludes=["*constraints*"])
+                               step_calc="rel_element", excludes=["*constraints*"])
     assert {"d.loop.initial_sizing", "d.loop.effectiveness", "d.loop.arms", "d.loop.mass",
             "d.loop.trade", "d.loop.nominal"} <= set(data)
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
@@ -267,7 +269,8 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
     totals = prob.check_totals(of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None,
                                step=1e-6, form="central")
     for key, v in totals.items():
-        assert v["rel error"].forward <= 1e-5, key
+        err = v["rel error"].forward if v["rel error"].forward is not None else v["rel error"].reverse
+        assert err <= 1e-5, key
 
 
 def test_mtow_as_an_input_leaves_the_mass_loop_to_the_host(small):
