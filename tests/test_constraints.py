@@ -325,3 +325,33 @@ def test_shipped_configuration_is_the_python_problem():
     assert conf["optimization"]["objective"][0]["name"] == MTOW
     assert conf["model"]["design"]["id"] == "ftsizing.fault_tolerant_design"
     assert "SLSQP" in conf["driver"]
+
+
+def test_required_ratio_is_the_smallest_factor_that_holds(small):
+    """Bisection on a monotone index: at k the case holds, just below it does not."""
+    from ftsizing.mdao.required_ratios import RequiredRatios, _index, required_factor
+
+    veh = small.vehicle
+    vtol = next(f for f in small.layout.families if f.name == "vtol_rotor")
+    case = small.cases[0]  # rho1:lock@+25deg: its roll margin grows with the VTOL rotors
+    k1 = np.ones(veh.m)
+    target = _index(veh, case, k1) + 0.05
+    k, met = required_factor(veh, [case], vtol.columns, target, k_cap=small.k_cap)
+    assert met and 1.0 < k < small.k_cap
+
+    def at(s):
+        K = np.ones(veh.m)
+        K[list(vtol.columns)] = s
+        return _index(veh, case, K)
+
+    assert at(k) >= target > at(k * (1 - 1e-4))
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("r", RequiredRatios(setup=small), promotes=["*"])
+    prob.setup()
+    prob.set_val(BL, veh.Bl_full)
+    prob.set_val(BNL, veh.Bnl_full)
+    prob.set_val(U0, veh.u0_full)
+    prob.run_model()
+    for f in small.layout.families:  # within k_cap of the current ratio, flagged when not met
+        r = prob.get_val(f"data:fault_tolerance:required_ratio:{f.name}")[0]
+        assert prob.get_val(f.ratio_name)[0] <= r <= small.k_cap * prob.get_val(f.ratio_name)[0]

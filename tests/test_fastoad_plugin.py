@@ -21,7 +21,7 @@ IDS = ["ftsizing.initial_effector_sizing", "ftsizing.control_effectiveness", "ft
        "ftsizing.xacai_per_failure", "ftsizing.sizing_allocation", "ftsizing.k_max",
        "ftsizing.effector_mass", "ftsizing.mtow", "ftsizing.failure_trim_and_rank",
        "ftsizing.fault_tolerant_sizing", "ftsizing.fault_tolerance_constraints", "ftsizing.arm_structure",
-       "ftsizing.airframe_trade", "ftsizing.fault_tolerant_design"]
+       "ftsizing.airframe_trade", "ftsizing.fault_tolerant_design", "ftsizing.required_ratios"]
 CONF = "fault_tolerant_sizing.yaml"
 OPTIM = "fault_tolerant_sizing_optim.yaml"
 DESIGN_OPTIM = "fault_tolerant_design_optim.yaml"

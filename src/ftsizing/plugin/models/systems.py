@@ -13,7 +13,7 @@ from fastoad.module_management.constants import ModelDomain
 from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
 from ftsizing import mdao
-from ftsizing.mdao import arm_structure, constraints, optimisation
+from ftsizing.mdao import arm_structure, constraints, optimisation, required_ratios
 
 __all__ = [
     "AirframeTrade",
@@ -28,6 +28,7 @@ __all__ = [
     "KmaxAggregation",
     "MaximumTakeoffWeight",
     "NominalTrim",
+    "RequiredRatios",
     "SizingAllocation",
     "XACAIPerFailure",
 ]
@@ -101,3 +102,8 @@ class AirframeTrade(arm_structure.AirframeTrade):
 @RegisterOpenMDAOSystem("ftsizing.fault_tolerant_design", domain=ModelDomain.OTHER)
 class FaultTolerantDesign(optimisation.FaultTolerantDesign):
     """The constraint form as one system: design -> effectiveness -> margins, mass loop closed."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.required_ratios", domain=ModelDomain.HANDLING_QUALITIES)
+class RequiredRatios(required_ratios.RequiredRatios):
+    """Per family, the T/W or area ratio at which every constrained failure case holds."""
