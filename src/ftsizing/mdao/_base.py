@@ -19,7 +19,8 @@ from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
-__all__ = ["ScenarioOptions", "hover_state_matrix", "point_vehicle", "vehicle_from_arrays"]
+__all__ = ["ScenarioOptions", "check_pattern", "for_case", "hover_state_matrix", "point_vehicle",
+           "vehicle_from_arrays"]
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
@@ -90,12 +91,19 @@ class ScenarioOptions:
 
     def vehicle_from_inputs(self, inputs, mass=None):
         """The scenario's vehicle at this box's condition with the inputs of
-        :meth:`add_vehicle_inputs` (and mass)."""
+        :meth:`add_vehicle_inputs` (and mass).
+
+        The inputs' linear/even pattern is checked on the first call only (the point
+        a model is set up at); later calls mask the entries outside the pattern
+        (:func:`vehicle_from_arrays`), so that no perturbation makes a box fail.
+        """
+        if not getattr(self, "_ft_pattern_checked", False):
+            check_pattern(self.su.vehicle, inputs[self.var(BL)], inputs[self.var(BNL)])
+            self._ft_pattern_checked = True
         veh = point_vehicle(self.su.vehicle, self.condition)
         return vehicle_from_arrays(veh, inputs[self.var(BL)], inputs[self.var(BNL)],
                                    inputs[self.var(LOWER)], inputs[self.var(UPPER)],
                                    inputs[self.var(U0)], mass=mass)
-
 
 def point_vehicle(vehicle, condition):
     """``vehicle`` flown at ``condition``: its authority axes, speed and density.
@@ -131,8 +139,13 @@ def hover_state_matrix(g: float) -> np.ndarray:
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):
     """``template`` with the effectiveness, limits, nominal effort (and mass) given as arrays.
 
-    The even-term pattern of every effector is the template's: ``Bnl_full`` must be
-    zero wherever the template's effect is linear (and ``Bl_full`` where it is even).
+    The even-term pattern of every effector is the template's (checked once, by
+    :func:`check_pattern`, on the first evaluation of a component): an effector's
+    derivative on an axis is read from ``Bl_full`` where the template's effect is
+    linear and from ``Bnl_full`` where it is even; the other entries are ignored.
+    A perturbation of an entry outside the pattern (a finite-difference step, an
+    optimiser's move) therefore leaves the vehicle unchanged, with zero derivative,
+    instead of failing inside ``compute``.
     """
     from dataclasses import replace
 
@@ -140,13 +153,48 @@ def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass
     Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
     effs = []
     for i, e in enumerate(template.effectors):
-        mask = e.even_mask
-        if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
-            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
-                             field="effectiveness")
-        effs.append(replace(e, derivatives=Bl_full[:, i] + Bnl_full[:, i],
+        effs.append(replace(e, derivatives=np.where(e.even_mask, Bnl_full[:, i], Bl_full[:, i]),
                             lower=float(lower[i]), upper=float(upper[i])))
     changes = {"effectors": tuple(effs), "u0_full": np.asarray(u0_full, dtype=float).reshape(6)}
     if mass is not None:
         changes["mass"] = float(np.asarray(mass).reshape(-1)[0])
     return replace(template, **changes)
+
+
+def check_pattern(template, Bl_full, Bnl_full) -> None:
+    """Raise :class:`InputError` unless B_l / B_nl follow ``template``'s linear/even pattern.
+
+    ``Bnl_full`` must be zero wherever the template's effect is linear, and
+    ``Bl_full`` where it is even.
+    """
+    Bl_full = np.asarray(Bl_full, dtype=float).reshape(6, template.m)
+    Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
+    for i, e in enumerate(template.effectors):
+        mask = e.even_mask
+        if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
+            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
+                             field="effectiveness")
+
+
+def for_case(vehicle, case):
+    """``vehicle`` with each locked effector's limits widened to hold its lock position, if needed.
+
+    The concrete failure cases are checked against the scenario's limits when it is
+    loaded. A perturbation of the limits in a box's inputs (a finite-difference step on
+    an upper limit at which a surface is locked) must not make the box fail: a locked
+    effector is not live in the failed system (eq 13-16), so its own limits enter
+    nothing but that check, and widening them changes no result.
+    """
+    from dataclasses import replace
+
+    effs = list(vehicle.effectors)
+    changed = False
+    for f in case.failures:
+        if f.mode != "lock" or f.position is None:
+            continue
+        i = vehicle.index(f.effector)
+        e = effs[i]
+        if not e.lower <= f.position <= e.upper:
+            effs[i] = replace(e, lower=min(e.lower, f.position), upper=max(e.upper, f.position))
+            changed = True
+    return replace(vehicle, effectors=tuple(effs)) if changed else vehicle

@@ -12,8 +12,9 @@ converged, the state-space model of the UAV is revised for each failure case"):
 
 Cases the screening did not size are checked as sized (K = 1) at their exact
 trim (:func:`ftsizing.trim_case`). Outputs: ``data:control:rank:margin`` (p,)
-and ``:value`` (p,), the discrete ``data:control:rank:full`` and
-``data:control:controllable`` (lists of p bools). Non-smooth (a minimum over
+and ``:value`` (p,), ``data:control:rank:full`` and
+``data:control:controllable`` (p,; 1 or 0: numbers, so that FAST-OAD's XML
+round-trips them). Non-smooth (a minimum over
 eigenvalues, integer ranks): finite-difference partials, declared. One box per
 flight condition (:mod:`ftsizing.mdao.points`), on the vehicle at that condition
 (:func:`~ftsizing.mdao._base.point_vehicle`: in hover, the hover kinematics).
@@ -26,7 +27,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.authority import pbh_rank
 from ftsizing.controllability.trim import trim_case
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
 from ftsizing.model.failures import failure_state_matrix
 
@@ -40,6 +41,7 @@ CONTROLLABLE = "data:control:controllable"
 
 def case_rank(vehicle, case, K, delta0, *, tol):
     """PBH rank test of one case on the resized vehicle at its trim (eq 17-18)."""
+    vehicle = for_case(vehicle, case)
     if delta0 is None:
         delta0 = trim_case(vehicle, case).delta
     sized = vehicle.scaled(K)
@@ -61,16 +63,16 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
                        desc="1 where the case's sizing met its requirement")
         self.add_output(self.var(MARGIN), val=np.zeros(p), desc="PBH margin per case (relative)")
         self.add_output(self.var(RANK), val=np.zeros(p), desc="smallest PBH rank per case")
-        self.add_discrete_output(self.var(FULL), val=[False] * p,
-                                 desc="controllability matrix full rank")
-        self.add_discrete_output(self.var(CONTROLLABLE), val=[False] * p,
-                                 desc="rank full and authority requirement met (eq 32, 51)")
+        self.add_output(self.var(FULL), val=np.zeros(p),
+                        desc="1 where the controllability matrix has full rank")
+        self.add_output(self.var(CONTROLLABLE), val=np.zeros(p),
+                        desc="1 where the rank is full and the authority requirement met (eq 32, 51)")
 
     def setup_partials(self):
         self.declare_partials(self.var(MARGIN), [MTOW, *(self.var(n) for n in (
             BL, BNL, U0, K_CASES, DELTA_CASES))], method="fd")
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+    def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
@@ -84,5 +86,5 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
             ok.append(bool(res.full and solved))
         outputs[self.var(MARGIN)] = margin
         outputs[self.var(RANK)] = rank
-        discrete_outputs[self.var(FULL)] = full
-        discrete_outputs[self.var(CONTROLLABLE)] = ok
+        outputs[self.var(FULL)] = np.asarray(full, dtype=float)
+        outputs[self.var(CONTROLLABLE)] = np.asarray(ok, dtype=float)

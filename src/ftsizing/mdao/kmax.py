@@ -7,7 +7,9 @@ over the (condition, failure case) pairs the sizing allocation solved
 status ``optimal`` or ``unbalanced``), conditions × cases stacked condition by
 condition. Ties go to the first pair in that order (the first case in scenario
 order, as in :func:`ftsizing.size`). The pair that sets each k_i,max is reported
-by name in the discrete ``data:sizing:K_max_driver`` and, once the loop has
+by its index in ``data:sizing:K_max_driver`` (condition c, case j: c·p + j in the
+stacked order; ``NO_DRIVER`` = -1 where K_max = 1; a number, so that FAST-OAD's
+XML round-trips it) and, once the loop has
 converged (:class:`SizingOutcome`, outside the loop so that the loop's residual
 norms are the paper loop's), as numbers: ``data:sizing:K_max_driving_condition``
 and ``:K_max_driving_case`` (indices, -1 where K_max = 1).
@@ -22,8 +24,9 @@ their initial sizing because nothing can make them tolerant, and
 study as ``unmet`` and ``ftsizing run`` exits with status 3).
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving
-pair changes). Partials are finite differences, declared explicitly; the counts
-are piecewise constant (zero derivatives, not declared).
+pair changes). Partials are analytic where it is smooth: ∂k_i,max/∂k_i,j = 1 for
+the driving pair j (0 elsewhere, and 0 when K_max = 1 holds at its floor); the
+counts are piecewise constant (zero derivatives, not declared).
 """
 
 from __future__ import annotations
@@ -32,7 +35,17 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import DRIVING_CASE, DRIVING_CONDITION, K_CASES, K_MAX, MET, SOLVED, UNMET
+from ftsizing.mdao.variables import (
+    DRIVING_CASE,
+    DRIVING_CONDITION,
+    K_CASES,
+    K_MAX,
+    MET,
+    NO_DRIVER,
+    SOLVED,
+    UNMET,
+    VERDICT_REF,
+)
 
 __all__ = ["KmaxAggregation", "SizingOutcome", "aggregate"]
 
@@ -81,21 +94,37 @@ class _StackedCases(ScenarioOptions, om.ExplicitComponent):
 
 
 class KmaxAggregation(_StackedCases):
-    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); driver names."""
+    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); driving pair indices."""
 
     def setup(self):
         self._add_case_inputs()
         m = self.su.layout.m
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
-        self.add_discrete_output(DRIVER, val=[None] * m, desc="case that sets each K_max")
+        self.add_output(DRIVER, val=np.full(m, float(NO_DRIVER)), ref=VERDICT_REF,
+                        desc="index of the case that sets each K_max (scenario order; -1: none)")
 
     def setup_partials(self):
-        self.declare_partials(K_MAX, self._k, method="fd")
+        m, p = self.su.layout.m, self.su.p
+        # each condition's K_CASES is (p, m) row-major: entry (j, i) is column j*m + i
+        rows = np.repeat(np.arange(m), p)
+        cols = (np.arange(p)[None, :] * m + np.arange(m)[:, None]).ravel()
+        self.declare_partials(K_MAX, self._k, rows=rows, cols=cols)
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
-        kmax, drivers, _, _ = self._aggregate(inputs)
+    def compute_partials(self, inputs, partials):
+        """∂K_max/∂K of each condition: 1 at the driving pair of a live K_max (> 1)."""
+        su = self.su
+        p, m = su.p, su.layout.m
+        _, _, driving, _ = self._aggregate(inputs)
+        for c, k in enumerate(self._k):
+            J = np.zeros((m, p))
+            here = (driving >= c * p) & (driving < (c + 1) * p)
+            J[np.flatnonzero(here), driving[here] - c * p] = 1.0
+            partials[K_MAX, k] = J.ravel()
+
+    def compute(self, inputs, outputs):
+        kmax, _, driving, _ = self._aggregate(inputs)
         outputs[K_MAX] = kmax
-        discrete_outputs[DRIVER] = drivers
+        outputs[DRIVER] = np.where(driving >= 0, driving, NO_DRIVER).astype(float)
 
 
 class SizingOutcome(_StackedCases):

@@ -294,17 +294,18 @@ def _case_rows(prob, su, c: int) -> list[dict]:
         return prob.get_val(su.var(name, c))
 
     names = su.vehicle.names
-    status, K = get(V.STATUS), np.asarray(get(V.K_CASES))
+    status = [V.status_name(code) for code in get(V.STATUS)]
+    K = np.asarray(get(V.K_CASES))
     rows = []
     for j, case in enumerate(su.cases):
         row = {"condition": su.conditions[c].name} if su.multipoint else {}
         row.update({
             "failure": str(case), "xacai": float(get(AS_SIZED)[j]),
             "max_xacai": float(get(MAX_RESIZED)[j]),
-            "potentially_controllable": bool(get(V.SIZABLE)[j]), "status": status[j],
+            "potentially_controllable": bool(get(V.SIZABLE)[j] > 0.5), "status": status[j],
             "K": dict(zip(names, K[j].tolist())), "K_max_of_case": float(K[j].max()),
-            "rank_margin": float(get(MARGIN)[j]), "rank_full": bool(get(FULL)[j]),
-            "controllable": bool(get(CONTROLLABLE)[j])})
+            "rank_margin": float(get(MARGIN)[j]), "rank_full": bool(get(FULL)[j] > 0.5),
+            "controllable": bool(get(CONTROLLABLE)[j] > 0.5)})
         rows.append(row)
     return rows
 
@@ -327,7 +328,8 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         values[meta["prom_name"]] = np.asarray(meta["val"]).tolist()
         units[meta["prom_name"]] = meta.get("units")
     kmax = np.asarray(prob.get_val(V.K_MAX))
-    drivers = prob.get_val(DRIVER)
+    pairs = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
+    drivers = [None if d < 0 else pairs[round(d)] for d in prob.get_val(DRIVER)]
     rows = [r for c in range(len(su.conditions)) for r in _case_rows(prob, su, c)]
     meta = {"scenario": su.study.name, "vehicle": su.vehicle.name, "alpha": su.alpha,
             "rho_ref": float(prob.get_val(su.var(V.RHO_REF, 0))[0])}

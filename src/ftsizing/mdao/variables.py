@@ -42,3 +42,25 @@ DRIVING_CASE = "data:sizing:K_max_driving_case"
 #: (condition, case) pairs whose sizing did not meet the requirement, and those sized.
 UNMET = "data:sizing:unmet_cases"
 MET = "data:sizing:met_cases"
+
+# ------------------------------------------------------------ numeric codes of the verdicts
+#: ``data:sizing:cases:status`` is a number per case, the index of its status in this
+#: tuple (FAST-OAD's XML reads string and boolean lists back as NaN; numbers round-trip).
+STATUS_CODES = ("optimal", "unbalanced", "infeasible", "failed", "not sized")
+#: ``data:sizing:K_max_driver`` holds, per effector, the index of the case that sets its
+#: K_max in the scenario's case order, or this value when K_max = 1 (no case drives it).
+NO_DRIVER = -1
+#: ``ref`` of these verdict numbers inside the loop: their jumps (a status code, a driving
+#: case index) must not count in NonlinearBlockGS's residual norm, which measures how much
+#: the sizing still changes (as discrete outputs they were not counted).
+VERDICT_REF = 1e12
+
+
+def status_code(status: str) -> float:
+    """The number ``data:sizing:cases:status`` holds for a status string."""
+    return float(STATUS_CODES.index(status))
+
+
+def status_name(code) -> str:
+    """The status string of a ``data:sizing:cases:status`` number."""
+    return STATUS_CODES[round(float(code))]

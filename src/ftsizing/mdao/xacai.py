@@ -7,7 +7,7 @@ nominal effort u0' of eq 16), on the vehicle's authority axes:
 * ``max_resized[j]``: the largest XACAI any sizing 1 ≤ K ≤ k_cap reaches, failed
   effectors and the partner of a failed surface not resized
   (:func:`ftsizing.max_xacai`);
-* ``potentially_controllable[j]`` (discrete): ``max_resized ≥ alpha_min ρ_ref``
+* ``potentially_controllable[j]`` (1 or 0): ``max_resized ≥ alpha_min ρ_ref``
   (the scenario's requirement), the sizing paper's screening "with
   non-restrictive effectiveness values" (§VI) that decides which cases the sizing
   allocation sizes — the rule :func:`ftsizing.size` screens with.
@@ -24,9 +24,17 @@ the same outputs hold the exact index of eq 33's nonlinear set instead
 (:func:`ftsizing.exact_index`; its maximum over K is at K = k_cap,
 :func:`ftsizing.max_exact_index`), ρ_ref included; the variable names stay.
 
-Non-smooth outputs: XACAI is a minimum over facets (eq 31), its maximum over K
-the optimum of a linear programme, the verdict discrete. Partials of the
-continuous outputs are finite differences, declared explicitly.
+Partials: ρ_ref, α ρ_ref and the as-sized index are analytic, by the binding
+facet's gradient (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`
+for XACAI, :func:`~ftsizing.controllability.exact_index.exact_index_gradient`
+for the exact index), carried back to the full model by
+:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (columns
+that span fewer than n-1 dimensions: its d is a minimum over a null-space sphere,
+with no closed-form gradient here) the partials of that case are central
+differences of :func:`ftsizing.xacai` taken inside ``compute_partials``; where
+columns become exactly parallel XACAI is discontinuous and no derivative means
+anything (the constraint form uses the exact index). The maximum over K (the
+optimum of a linear programme) keeps finite-difference partials; the screening flag is piecewise constant.
 """
 
 from __future__ import annotations
@@ -36,8 +44,8 @@ import openmdao.api as om
 
 from ftsizing.controllability.authority import max_xacai, xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
-from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.variables import BL, BNL, RHO_REF, SIZABLE, U0
+from ftsizing.mdao._base import ScenarioOptions, for_case
+from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 
@@ -59,6 +67,7 @@ def reference_index(su, vehicle) -> float:
 
 def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai"):
     """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact)."""
+    vehicle = for_case(vehicle, case)
     fs = case.failed_system(vehicle)
     if index == "exact":
         now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
@@ -75,8 +84,9 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
     """ρ_ref, the XACAI of every failure case and which cases sizing can make controllable.
 
     Outputs: ``data:control:xacai:reference`` (ρ_ref), ``:required`` (α ρ_ref),
-    ``:as_sized`` and ``:max_resized`` (p,), and the discrete
-    ``data:control:xacai:potentially_controllable`` (list of p bools).
+    ``:as_sized`` and ``:max_resized`` (p,), and
+    ``data:control:xacai:potentially_controllable`` (p,; 1 where the case is sized, else 0:
+    a number, not a discrete list, so that FAST-OAD's XML round-trips it).
     """
 
     def setup(self):
@@ -85,18 +95,34 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.add_vehicle_inputs()
         self.add_output(self.var(RHO_REF), val=1.0, desc="reference XACAI rho_ref (eq 51)")
         self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
-        self.add_output(self.var(AS_SIZED), val=np.zeros(p),
-                        desc="XACAI per failure case, K = I (eq 43)")
-        self.add_output(self.var(MAX_RESIZED), val=np.zeros(p),
-                        desc="largest XACAI within 1 <= K <= k_cap")
-        self.add_discrete_output(self.var(SIZABLE), val=[True] * p,
-                                 desc="max XACAI >= alpha rho_ref: the case is sized")
+        self.add_output(self.var(AS_SIZED), val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
+        self.add_output(self.var(MAX_RESIZED), val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
+        self.add_output(self.var(SIZABLE), val=np.ones(p), ref=VERDICT_REF,
+                        desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0")
 
     def setup_partials(self):
-        self.declare_partials([self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED, MAX_RESIZED)],
-                              [self.var(n) for n in (BL, BNL, U0)], method="fd")
+        self.declare_partials([self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED)],
+                              [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0)])
+        self.declare_partials(self.var(MAX_RESIZED), [self.var(n) for n in (BL, BNL, U0)], method="fd")
 
-    def compute(self, inputs, outputs, discrete_inputs=None, discrete_outputs=None):
+    def compute_partials(self, inputs, partials):
+        from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+
+        su = self.su
+        veh = self.vehicle_from_inputs(inputs)
+        index = getattr(su, "index", "xacai")
+        grads = [case_index_gradient(veh, case, index=index) for case in su.cases]
+        ref = su.study.reference
+        fixed = bool(ref and ref.get("value") is not None)
+        rg = None if fixed else reference_index_gradient(veh, su.reference_columns, index=index)
+        for name, f in ((BL, "Bl"), (BNL, "Bnl"), (LOWER, "lower"), (UPPER, "upper"), (U0, "u0")):
+            wrt = self.var(name)
+            partials[self.var(AS_SIZED), wrt] = np.array([getattr(g, f).ravel() for g in grads])
+            dref = np.zeros(inputs[wrt].size) if rg is None else getattr(rg, f).ravel()
+            partials[self.var(RHO_REF), wrt] = dref
+            partials[self.var(REQUIRED), wrt] = su.alpha * dref
+
+    def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
         rho = reference_index(su, veh)
@@ -111,4 +137,4 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         outputs[self.var(REQUIRED)] = required
         outputs[self.var(AS_SIZED)] = now
         outputs[self.var(MAX_RESIZED)] = best
-        discrete_outputs[self.var(SIZABLE)] = [bool(b >= screen - tol and b > 0) for b in best]
+        outputs[self.var(SIZABLE)] = [1.0 if (b >= screen - tol and b > 0) else 0.0 for b in best]
