@@ -4,7 +4,8 @@ Nothing is computed and nothing written: the scenario is loaded (every section
 typed, every name checked against its vehicles), then each command it supports
 checks what it alone needs — ``doe`` its variables' names and units against the
 loop, ``evaluate`` its speeds and allocators, ``audit`` the scenarios it names.
-A model file is loaded as a vehicle, with its plausibility warnings.
+A model file (plain, with ``effectors:``, or a configuration, with ``configuration:``)
+is loaded as a vehicle, with its plausibility warnings.
 """
 
 from __future__ import annotations
@@ -57,7 +58,8 @@ def _check(args) -> int:
         except InputError:
             raise exc from None
     data = read_yaml(path)
-    if isinstance(data, dict) and "effectors" in data and not {"vehicle", "vehicles"} & set(data):
+    is_model = isinstance(data, dict) and ("effectors" in data or "configuration" in data)
+    if is_model and not {"vehicle", "vehicles"} & set(data):
         veh = load_vehicle(path)
         from ftsizing.model.plausibility import plausibility_warnings
 

@@ -53,8 +53,10 @@ _CONVENTIONS = """\
 * **Names**: a scenario's `name` becomes part of file and folder names, so it is a plain
   name (no `/`, `\\`, `:` or leading `.`). Effectors are partners only in pairs of one kind
   that name each other.
-* **Templates**: `models/templates/` holds a commented model file to copy (multirotor in
-  hover; fixed wing in cruise) and a scenario that uses it.
+* **Templates**: `models/templates/` holds commented files to copy: plain models
+  (multirotor in hover; fixed wing and quadplane in cruise) with a scenario that uses one,
+  and one configuration model per family (`configuration_multirotor.yaml`,
+  `configuration_quadplane.yaml`, `configuration_fixed_wing.yaml`) with a scenario each.
 """
 
 
