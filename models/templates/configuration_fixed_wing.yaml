@@ -93,8 +93,9 @@ surfaces:
   - {name: elev_r, type: elevator, side: right, limits_deg: [-20, 20]}
   - {name: elev_l, type: elevator, side: left, limits_deg: [-20, 20]}
   - {name: rudder, type: rudder}
-# rotors: REQUIRED, one or more forward propellers (role forward, on the X axis: position
-# unused); no lift rotors (with them it is a quadplane).
+# rotors: REQUIRED, one or more forward propellers (role forward; position optional,
+# default on the X axis (0, 0): an offset y_m, e.g. twin wing motors, adds N = -y f_max);
+# no lift rotors (with them it is a quadplane).
 #   spin  REQUIRED +1 or -1 (eq 36's omega: +1 clockwise, -1 counter-clockwise): the
 #         reactive torque adds spin * k * f_max on L
 rotors:

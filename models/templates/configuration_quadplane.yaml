@@ -100,8 +100,9 @@ surfaces:
   - {name: elev_r, type: elevator, side: right}
   - {name: elev_l, type: elevator, side: left}
   - {name: rudder, type: rudder, limits_deg: [-30, 30]}
-# rotors: REQUIRED, at least one forward propeller (role forward, on the X axis: its
-# position is not used) and lift rotors (role vtol, at least 4 when a condition is a hover).
+# rotors: REQUIRED, at least one forward propeller (role forward; position optional,
+# default on the X axis (0, 0): an offset y_m adds N = -y f_max) and lift rotors (role
+# vtol, at least 4 when a condition is a hover).
 #   position  x_m/y_m (body axes, m) or azimuth_deg (from the nose towards the right) with
 #             arm_m (default data:geometry:arms:length)
 #   spin      REQUIRED +1 or -1 (eq 36's omega: +1 clockwise, -1 counter-clockwise): the

@@ -26,15 +26,16 @@ conditions:
   - {name: cruise, speed_m_s: 18.0}
 failures:
   - none                                                          # the healthy vehicle
-  # the ailerons and elevator halves locked, one at a time, at the worse end of their travel
+  # the ailerons and elevator halves locked, one at a time, at either end of their travel
+  # (each case is assessed at both ends; the worse is reported; locks apply to surfaces)
   - {enumerate: {modes: [lock], orders: [1], effectors: [ail_r, ail_l, elev_r, elev_l]}}
   # positions are in the unit of the limits (deg for a surface, a 0..1 setting for a rotor)
   - rudder:lock@0deg          # the rudder stuck at neutral
   - ail_r:lock@+10deg
   - pusher:loss=0.25          # a quarter of the forward propeller's thrust lost (loss of effectiveness)
   # Left out, as no size recovers them: any lift-rotor loss, even half of one (with 4 lift
-  # rotors, holding L and M forces diagonal rotors to equal thrust, and N then all four:
-  # the weight is lost in hover), and the rudder locked at full deflection in cruise (its
+  # rotors, balancing M and N ties the others' thrust to the failed one's: the weight is
+  # lost in hover, assess gives XACAI <= 0), and the rudder locked at full deflection in cruise (its
   # yaw moment exceeds what the rest can oppose). Add
   #   - {enumerate: {modes: [loss], orders: [1], effectors: [lift_fr, lift_rr, lift_rl, lift_fl]}}
   # or {enumerate: {modes: [lock], orders: [1], kinds: [surface]}} to see `assess` say "no"
