@@ -33,10 +33,10 @@ failures:
   - rudder:lock@0deg          # the rudder stuck at neutral
   - ail_r:lock@+10deg
   - pusher:loss=0.25          # a quarter of the forward propeller's thrust lost (loss of effectiveness)
-  # Left out, as no size recovers them: any lift-rotor loss, even half of one (with 4 lift
-  # rotors, balancing M and N ties the others' thrust to the failed one's: the weight is
-  # lost in hover, assess gives XACAI <= 0), and the rudder locked at full deflection in cruise (its
-  # yaw moment exceeds what the rest can oppose). Add
+  # Left out, as no size recovers them: any lift-rotor loss, even half of one (with 4
+  # lift rotors, balancing M and N ties the others' thrust to the failed one's: the weight
+  # is lost in hover, assess gives XACAI <= 0), and the rudder locked at full deflection
+  # in cruise (its yaw moment exceeds what the rest can oppose). Add
   #   - {enumerate: {modes: [loss], orders: [1], effectors: [lift_fr, lift_rr, lift_rl, lift_fl]}}
   # or {enumerate: {modes: [lock], orders: [1], kinds: [surface]}} to see `assess` say "no"
   # for them.
