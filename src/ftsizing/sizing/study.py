@@ -242,6 +242,11 @@ class SizingStudy:
                     lines.append(f"    {n:6s} driven by {c.kmax_driver[n]}")
             for r in c.not_met:
                 lines.append(f"    requirement not met: {r.failure} ({r.status}: {r.reason})")
+        out = [s["failure"] for s in self.screened if not s["controllable"]]
+        if out:
+            lines.append(f"not sized, uncontrollable within the screening's k_cap ({len(out)} of "
+                         f"{len(self.screened)}; verdicts, not part of K_max): " + "; ".join(out[:8])
+                         + ("; ..." if len(out) > 8 else ""))
         return "\n".join(lines)
 
     def _all_cases(self):
