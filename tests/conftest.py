@@ -51,3 +51,12 @@ def scenario_with(folder, scenario, **sections):
     copy = folder / path.name
     copy.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     return fts.load_scenario(copy)
+
+
+def few_case_setup(tmp_path_factory, failures):
+    """The MDAO set-up of paper_case_study with only ``failures`` (fast enough for partials)."""
+    from ftsizing.mdao.design import setup_from_study
+
+    folder = tmp_path_factory.mktemp("scenario")
+    return setup_from_study(scenario_with(folder, "paper_case_study", failures=failures, name="few_cases",
+                                          doe=None, outputs=None))

@@ -1,14 +1,13 @@
 """The constraint form (issue 11): exact-index margins, KS, counts, analytic derivatives, trade."""
 
-from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
 import pytest
 import yaml
 
+from conftest import few_case_setup
 from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
-from ftsizing.io.resources import find_resource
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.constraints import (
@@ -31,14 +30,7 @@ FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
     """paper_case_study with five failure cases (fast enough for check_partials)."""
-    d = yaml.safe_load(Path(find_resource("paper_case_study", "scenarios")).read_text())
-    d["failures"] = FEW
-    d["name"] = "few_cases"
-    d.pop("doe", None)
-    d.pop("outputs", None)
-    path = tmp_path_factory.mktemp("scenario") / "few_cases.yaml"
-    path.write_text(yaml.safe_dump(d, allow_unicode=True))
-    return load_setup(path)
+    return few_case_setup(tmp_path_factory, FEW)
 
 
 def _asymmetric(veh, seed=0, scale=1e-3):

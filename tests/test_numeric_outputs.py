@@ -1,15 +1,13 @@
 """Every output FAST-OAD sees is numeric (XML round trip), and no box fails under perturbation."""
 
-from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
 import pytest
-import yaml
 
+from conftest import few_case_setup
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import find_resource
-from ftsizing.mdao import FaultTolerantSizing, load_setup
+from ftsizing.mdao import FaultTolerantSizing
 from ftsizing.mdao.constraints import FaultToleranceConstraints
 from ftsizing.mdao.failure_rank import FailureTrimAndRank
 from ftsizing.mdao.sizing_allocation import SizingAllocation
@@ -21,14 +19,7 @@ FEW = ["rho1:lock@+25deg", "eta1:lock@limits", "rho1:lock@-25deg, tau2:loss", "z
 
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
-    d = yaml.safe_load(Path(find_resource("paper_case_study", "scenarios")).read_text())
-    d["failures"] = FEW
-    d["name"] = "few_cases"
-    d.pop("doe", None)
-    d.pop("outputs", None)
-    path = tmp_path_factory.mktemp("scenario") / "few_cases.yaml"
-    path.write_text(yaml.safe_dump(d, allow_unicode=True))
-    return load_setup(path)
+    return few_case_setup(tmp_path_factory, FEW)
 
 
 @pytest.fixture(scope="module")

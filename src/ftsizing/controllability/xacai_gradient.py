@@ -38,21 +38,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.exact_index import ExactIndexGradient
 
 __all__ = ["XACAIGradient", "xacai_gradient"]
 
 
 @dataclass(frozen=True)
-class XACAIGradient:
-    """∂XACAI/∂(Bl, Bnl, lower, upper, u0); NaN where XACAI is not differentiable."""
+class XACAIGradient(ExactIndexGradient):
+    """∂XACAI/∂(Bl, Bnl, lower, upper, u0); NaN where XACAI is not differentiable
+    (``regular`` false), the fields of :class:`~ftsizing.controllability.exact_index.ExactIndexGradient`."""
 
-    value: float
-    Bl: np.ndarray
-    Bnl: np.ndarray
-    lower: np.ndarray
-    upper: np.ndarray
-    u0: np.ndarray
-    regular: bool
+    regular: bool = True
 
 
 def _nan(value, n, m):

@@ -32,34 +32,17 @@ the same on each.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
+from ftsizing.controllability.exact_index import ExactIndexGradient, exact_index, exact_index_gradient
 from ftsizing.mdao._base import for_case
 
 __all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases"]
 
 
-@dataclass(frozen=True)
-class IndexGradient:
-    """An exact index and its gradient on the full model (zeros where not differentiable).
-
-    Attributes
-    ----------
-    value : float
-    Bl, Bnl : ndarray (6, m)
-    lower, upper : ndarray (m,)
-    u0 : ndarray (6,)
-    """
-
-    value: float
-    Bl: np.ndarray
-    Bnl: np.ndarray
-    lower: np.ndarray
-    upper: np.ndarray
-    u0: np.ndarray
+#: An exact index and its gradient on the full model (6, m): the numeric layer's container
+#: (zeros where not differentiable).
+IndexGradient = ExactIndexGradient
 
 
 def _even(vehicle) -> np.ndarray:

@@ -273,8 +273,12 @@ class Scenario:
         ref = self.reference
         if ref.get("vehicle") is None:
             return None
-        veh = (self.vehicles.get(self.vehicle_name(ref["vehicle"]))
-               or _load(ref["vehicle"], self.source, "reference.vehicle"))
+        return self._reference_set(self.vehicles.get(self.vehicle_name(ref["vehicle"]))
+                                   or _load(ref["vehicle"], self.source, "reference.vehicle"))
+
+    def _reference_set(self, veh: Vehicle) -> Vehicle:
+        """``veh`` with the reference's ``only`` / ``exclude`` effectors (errors at ``reference``)."""
+        ref = self.reference
         try:
             if ref.get("only"):
                 veh = veh.subset(ref["only"])
@@ -311,15 +315,7 @@ class Scenario:
         ref = self.reference
         if ref.get("vehicle") is None:
             return None
-        veh = self.vehicle_at(ref["vehicle"], condition)
-        try:
-            if ref.get("only"):
-                veh = veh.subset(ref["only"])
-            if ref.get("exclude"):
-                veh = veh.without(ref["exclude"])
-        except InputError as exc:
-            raise exc.located(self.source, "reference") from None
-        return veh
+        return self._reference_set(self.vehicle_at(ref["vehicle"], condition))
 
     def entries_for(self, vehicle: str) -> list[FailureEntry]:
         return [e for e in self.entries if e.vehicle == vehicle]

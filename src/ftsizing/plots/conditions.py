@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ftsizing.plots.sizing import _bars
+from ftsizing.plots.sizing import _bars, save_figures
 
 __all__ = ["kmax_against_condition", "kmax_over_conditions", "save_conditions"]
 
@@ -121,11 +121,4 @@ def save_conditions(study, folder: str | Path, *, formats=("png", "svg")) -> lis
     for ix, number, _, _ in study.case_keys():
         if ix == study.index:
             figures[f"kmax_by_condition_case{number}"] = kmax_against_condition(study, number)
-    out = []
-    for name, fig in figures.items():
-        for ext in formats:
-            path = folder / f"{name}.{ext}"
-            fig.savefig(path, dpi=150)
-            out.append(path)
-        plt.close(fig)
-    return out
+    return save_figures(figures, folder, formats)

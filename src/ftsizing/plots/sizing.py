@@ -156,6 +156,11 @@ def save_all(study, folder: str | Path, *, formats=("png", "svg")) -> list[Path]
         if study.comparison:
             figures[f"acai_vs_xacai_case{c.number}"] = acai_vs_xacai(study, c.number)
         figures[f"heatmap_case{c.number}"] = scenario_heatmap(study, c.number)
+    return save_figures(figures, folder, formats)
+
+
+def save_figures(figures: dict, folder: Path, formats=("png", "svg")) -> list[Path]:
+    """Write every ``{name: figure}`` in each format into ``folder`` (150 dpi) and close it."""
     out = []
     for name, fig in figures.items():
         for ext in formats:
