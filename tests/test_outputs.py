@@ -121,13 +121,14 @@ def test_the_unmet_counts_fit_the_schemas(tmp_path):
     for name, path in (("sizing.json", ("properties", "unmet")),
                        ("summary.json", ("properties", "sizing", "properties", "unmet"))):
         schema = json_schema(name)
-        sub = schema
-        for key in path:
-            sub = sub[key]
-        jsonschema.validate(unmet, sub)
-        with pytest.raises(jsonschema.ValidationError):
-            jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
-        assert "unmet" in (schema if name == "sizing.json" else schema["properties"]["sizing"])["required"]
+        for form in schema.get("anyOf", [schema]):  # sizing.json: one condition, or over conditions
+            sub = form
+            for key in path:
+                sub = sub[key]
+            jsonschema.validate(unmet, sub)
+            with pytest.raises(jsonschema.ValidationError):
+                jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
+            assert "unmet" in (form if name == "sizing.json" else form["properties"]["sizing"])["required"]
     kmax = tmp_path / "kmax.csv"
     kmax.write_text(csv_text(CSV_COLUMNS["kmax"], [
         {"index": "xacai", "case": 1, "alpha": 1.0, "effector": "zeta", "kmax": None, "driver": None,

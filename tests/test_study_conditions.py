@@ -23,6 +23,7 @@ from ftsizing.model.load import load_vehicle
 from ftsizing.model.scenario import load_scenario
 from ftsizing.sizing import size
 from ftsizing.sizing.study import size as size_one_condition
+from output_validation import check_run_directory
 
 HYBRID_STUDY = {
     "name": "hybrid_hover_cruise", "vehicle": "hybrid_fw_vtol",
@@ -265,6 +266,9 @@ def test_size_cli_writes_conditions_into_the_run_directory(tmp_path):
     assert (tau3["condition"], tau3["kmax_driver"]) == ("hover", "tau1:loss=0.1")
     assert next(iter(csv.DictReader((out / "scenarios.csv").open())))["condition"] == "hover"
     assert (out / "conditions" / "hover" / "sizing.json").exists()
+    checked = check_run_directory(out, "size")  # every file against its documented schema
+    assert {"sizing.json", "kmax_by_condition.csv", "scenarios.csv"} <= set(checked)
+    assert "sizing.json" in check_run_directory(out / "conditions" / "hover", "size")
     doc = json.loads((out / "sizing.json").read_text())
     assert doc["cases"][0]["kmax_condition"]["tau3"] == "hover"
     speeds = list(csv.DictReader((out / "kmax_by_condition.csv").open()))

@@ -148,7 +148,7 @@ def _write_tables(result, folder, force: bool) -> None:
     per = getattr(result, "per_condition", None)
     if per is None:
         return
-    result.to_csv(folder / "kmax_by_condition.csv", force=force, rows=result.kmax_speed_rows())
+    result.kmax_by_condition_csv(folder / "kmax_by_condition.csv", force=force)
     for name, st in per.items():
         _write_tables(st, folder / "conditions" / name, force)
 

@@ -33,7 +33,7 @@ from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
-from ftsizing.io.output_schemas import ASSESSMENT_CONDITIONS_CSV, ASSESSMENT_CSV
+from ftsizing.io.output_schemas import ASSESSMENT_CSV
 from ftsizing.io.results import ResultTable
 from ftsizing.io.writers import effector_si_units
 from ftsizing.model.failures import FailureCase, failure_state_matrix
@@ -372,5 +372,5 @@ def _run_conditions(study, index: str, progress: bool) -> ResultTable:
                                                  "failure": worst["failure"]}}
     columns = ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS
     return ResultTable(rows, meta, [("condition", "condition", "{}"), *columns],
-                       csv_columns=ASSESSMENT_CONDITIONS_CSV,
+                       csv_columns=ASSESSMENT_CSV,
                        effectors=list(units), effector_units=units)

@@ -61,7 +61,14 @@ def _type(schema: dict) -> str:
 
 
 def schema_fields(schema: dict, path: str = "", optional: bool = False) -> list[tuple]:
-    """(dotted path, type, unit, description, optional) of every field of a JSON Schema."""
+    """(dotted path, type, unit, description, optional) of every field of a JSON Schema.
+
+    A file with two forms (``anyOf`` at its root: ``sizing.json`` of one condition or over
+    conditions) lists the fields of each, the second form's marked ``[form 2]``.
+    """
+    if not path and "anyOf" in schema:
+        return [(f"{p}" if i == 0 else f"[form {i + 1}] {p}", *rest)
+                for i, form in enumerate(schema["anyOf"]) for p, *rest in schema_fields(form)]
     out = []
     if path:
         out.append((path, _type(schema), _unit(schema), schema.get("description", ""), optional))

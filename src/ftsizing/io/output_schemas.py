@@ -181,6 +181,36 @@ SIZING_JSON = obj("fault-tolerant sizing of a scenario (Table 5, Fig. 4-5)", {
     "unmet": _UNMET, "warnings": _WARNINGS,
 })
 
+_CONDITION_CASE = obj("one requirement case over every condition", {
+    "case": integer("case number"), "alpha": num("α of eq 51"),
+    "label": string("the case's label, null without one", null=True),
+    "index": string("index", enum=_SIZING_INDEX),
+    "kmax": _K_NULL, "kmax_driver": _DRIVERS,
+    "kmax_condition": by_effector(string("condition of the driving failure", null=True),
+                                  "the condition of each driver"),
+    "scenarios": {"type": "array", "description": "every scenario sized, at every condition",
+                  "items": _SCENARIO},
+    "not_met": names("scenarios not met, written failure @ condition"),
+})
+SIZING_CONDITIONS_JSON = obj("fault-tolerant sizing over flight conditions (K_max over "
+                             "conditions × failures)", {
+    "scenario": string("scenario name"), "vehicle": string("vehicle sized"),
+    "index": string("primary sizing index", enum=_SIZING_INDEX),
+    "effectors": names("effector names"), "labels": names("their display labels"),
+    "rho_ref": {"type": "null", "description": "null: see rho_ref_by_condition"},
+    "options": {"type": "object", "description": "options of eq 52 (as in a one-condition sizing.json)"},
+    "conditions": {"type": "array", "description": "the flight conditions", "items": _CONDITION},
+    "rho_ref_by_condition": by_name(num("ρ_ref there", SI), "ρ_ref per condition", "condition"),
+    "enumerated": integer("(condition, scenario) pairs enumerated"),
+    "controllable": integer("of them controllable, hence sized"),
+    "screened": {"type": "array", "description": "every enumerated pair (as in sizing.json, with "
+                 "its condition)", "items": {"type": "object"}},
+    "cases": {"type": "array", "description": "every index's cases", "items": _CONDITION_CASE},
+    "kmax_by_condition": {"type": "array", "description": "K_max at each condition alone (the rows "
+                          "of kmax_by_condition.csv)", "items": {"type": "object"}},
+    "unmet": _UNMET, "warnings": _WARNINGS,
+})
+
 _HISTORY = obj("one Gauss-Seidel pass", {"MTOW_kg": num("MTOW of the pass", "kg"),
                                          "kmax": by_effector(num("K_max"), "K_max of the pass")})
 _MDAO_SUMMARY = {
@@ -245,7 +275,9 @@ _VERDICT_ROW = {"type": "object", "description": "one failure label: ``failures`
 SUMMARY_JSON = obj("headline numbers of ftsizing run", {
     "scenario": string("scenario name"), "source": string("scenario file"),
     "assessment": {"type": "array", "description": "one per assessed scenario", "items": obj(
-        "an assessment", {"scenario": string("scenario"), "rho_ref": num("ρ_ref", SI, null=True),
+        "an assessment", {"scenario": string("scenario"),
+                          "rho_ref": one_of("ρ_ref (per condition over conditions)",
+                                            num("ρ_ref", SI, null=True), _PER_CONDITION_SI),
                           "vehicles": names("vehicles, the columns of the grid"),
                           "verdicts": {"type": "array", "description": "Table 3/4 grid",
                                        "items": _VERDICT_ROW}})},
@@ -369,6 +401,10 @@ RUN_INFO_JSON = obj("how a run directory was made", {
 # ------------------------------------------------------------------ CSV
 _EFF = "effector"
 ASSESSMENT_CSV = (
+    Column("condition", "condition", "string", "1", "flight condition (a study over conditions)",
+           optional=True),
+    Column("speed_m_s", "speed_m_s", "number", "m/s", "the condition's airspeed", optional=True),
+    Column("rho_ref_SI", "rho_ref", "number", SI, "ρ_ref at the condition", optional=True),
     Column("vehicle", "vehicle", "string", "1", "vehicle name"),
     Column("group", "group", "string", "1", GLOSSARY["group"]),
     Column("label", "label", "string", "1", "the entry's label (empty without one)"),
@@ -394,13 +430,6 @@ ASSESSMENT_CSV = (
            " (empty: failed or absent effector)", per=_EFF),
     Column("delta0_{effector}{unit}", "delta0", "number", "effector", "trimmed input δ0'", per=_EFF),
 )
-#: The assessment over flight conditions: each row's condition, its speed and ρ_ref there first.
-ASSESSMENT_CONDITIONS_CSV = (
-    Column("condition", "condition", "string", "1", "flight condition"),
-    Column("speed_m_s", "speed_m_s", "number", "m/s", "the condition's airspeed"),
-    Column("rho_ref_SI", "rho_ref", "number", SI, "ρ_ref at the condition"),
-    *ASSESSMENT_CSV,
-)
 KMAX_CSV = (
     Column("index", "index", "string", "1", "sizing index"),
     Column("case", "case", "integer", "1", "case number"),
@@ -412,6 +441,18 @@ KMAX_CSV = (
     Column("not_met", "not_met", "integer", "1",
            "scenarios of this case whose requirement could not be met (left out of K_max; "
            + GLOSSARY["unmet"] + ")", optional=True),
+)
+KMAX_BY_CONDITION_CSV = (
+    Column("index", "index", "string", "1", "sizing index"),
+    Column("case", "case", "integer", "1", "case number"),
+    Column("alpha", "alpha", "number", "1", "α"),
+    Column("condition", "condition", "string", "1", "flight condition"),
+    Column("speed_m_s", "speed_m_s", "number", "m/s", "its airspeed"),
+    Column("rho_ref_SI", "rho_ref", "number", SI, "ρ_ref there"),
+    Column("sized", "sized", "integer", "1", "scenarios sized there"),
+    Column("not_met", "not_met", "integer", "1", "scenarios whose requirement was not met there"),
+    Column("K_{effector}", "K", "number", "1", "K_max of the effector at this condition alone",
+           per=_EFF),
 )
 SCENARIOS_CSV = (
     Column("index", "index", "string", "1", "sizing index"),
@@ -430,9 +471,9 @@ SCENARIOS_CSV = (
     Column("K_{effector}", "K", "number", "1", "sizing factor", per=_EFF),
     Column("delta0_{effector}{unit}", "delta0", "number", "effector", "trimmed input δ0'", per=_EFF),
 )
-#: First column of the MDAO loop's case table when it has several flight conditions.
-CONDITION_CSV_COLUMN = Column("condition", "condition", "string", "1", "flight condition")
 MDAO_CASES_CSV = (
+    Column("condition", "condition", "string", "1", "flight condition (several conditions)",
+           optional=True),
     Column("failure", "failure", "string", "1", "concrete failure case"),
     Column("xacai_SI", "xacai", "number", SI, "XACAI as sized"),
     Column("max_xacai_SI", "max_xacai", "number", SI, "largest XACAI within the K cap"),
@@ -472,7 +513,12 @@ OUTPUT_FILES = (
     OutputFile("assessment-<scenario>.json", ("run", "assess --json"), "assessment of one scenario",
                schema=ASSESSMENT_JSON),
     OutputFile("assessment-<scenario>.csv", ("run", "assess --csv"), "its rows", columns=ASSESSMENT_CSV),
-    OutputFile("sizing.json", ("size", "run", "size --json"), "the sizing study", schema=SIZING_JSON),
+    OutputFile("sizing.json", ("size", "run", "size --json"), "the sizing study (one condition, or "
+               "over the scenario's conditions)",
+               schema=one_of("the sizing study", SIZING_JSON, SIZING_CONDITIONS_JSON)),
+    OutputFile("kmax_by_condition.csv", ("size",), "K_max at each condition alone (a study over "
+               "conditions; conditions/<name>/ holds each condition's own files)",
+               columns=KMAX_BY_CONDITION_CSV),
     OutputFile("kmax.csv", ("size",), "K_max per (index, case, effector)", columns=KMAX_CSV),
     OutputFile("sizing-kmax.csv", ("run",), "as kmax.csv", columns=KMAX_CSV),
     OutputFile("scenarios.csv", ("size", "size --csv"), "every sized scenario", columns=SCENARIOS_CSV),

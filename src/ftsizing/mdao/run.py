@@ -21,7 +21,7 @@ import openmdao.api as om
 from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.output_schemas import CONDITION_CSV_COLUMN, MDAO_CASES_CSV
+from ftsizing.io.output_schemas import MDAO_CASES_CSV
 from ftsizing.io.results import ResultTable, to_jsonable, write_new
 from ftsizing.io.writers import effector_si_units
 from ftsizing.mdao import variables as V
@@ -333,18 +333,17 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
     rows = [r for c in range(len(su.conditions)) for r in _case_rows(prob, su, c)]
     meta = {"scenario": su.study.name, "vehicle": su.vehicle.name, "alpha": su.alpha,
             "rho_ref": float(prob.get_val(su.var(V.RHO_REF, 0))[0])}
-    columns, csv_columns = CASE_COLUMNS, MDAO_CASES_CSV
+    columns = CASE_COLUMNS
     if su.multipoint:
         meta["rho_ref"] = {cd.name: float(prob.get_val(su.var(V.RHO_REF, c))[0])
                            for c, cd in enumerate(su.conditions)}
         columns = [("condition", "condition", "{}"), *CASE_COLUMNS]
-        csv_columns = (CONDITION_CSV_COLUMN, *MDAO_CASES_CSV)
     first = history[0] if history else {}
     return MdaoResult(
         setup=su, converged=converged, iterations=count, residuals=residuals,
         history=history, K_max=dict(zip(names, kmax.tolist())), drivers=dict(zip(names, drivers)),
         MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
-        cases=ResultTable(rows, meta, columns, csv_columns=csv_columns, effectors=names),
+        cases=ResultTable(rows, meta, columns, csv_columns=MDAO_CASES_CSV, effectors=names),
         vehicle=converged_vehicle(prob, su),
         solve_time=elapsed, solver=solver, units=units, driver_pairs=_driver_pairs(prob, su),
         met=int(prob.get_val(V.MET)[0]), unmet=int(prob.get_val(V.UNMET)[0]),

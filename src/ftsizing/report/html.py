@@ -52,6 +52,8 @@ def _e(value) -> str:
 def _num(value, fmt: str = "{:.6g}") -> str:
     if value is None:
         return "–"
+    if isinstance(value, dict):  # one value per flight condition
+        return ", ".join(f"{_e(k)} {_num(v, fmt)}" for k, v in value.items())
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, (int, float)):
@@ -233,7 +235,9 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
         heat.append(tds)
     label = f" ({_e(case['label'])})" if case.get("label") else ""
     return (f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))}{label}, "
-            f"{_e(str(case.get('index', '')).upper())} ≥ {_num(case.get('required'), '{:.4f}')}</h3>{note}"
+            f"{_e(str(case.get('index', '')).upper())} ≥ "
+            f"{_num(case.get('required'), '{:.4f}') if 'required' in case else 'α ρ_ref at each condition'}"
+            f"</h3>{note}"
             + _table(["effector", "label", "K_max", "K_max − 1", "driving failure"], rows,
                      caption="K_max (eq 53: the largest sizing factor over the scenarios met)")
             + "<details open><summary>heat map: K of every effector in every scenario</summary>"
@@ -255,7 +259,8 @@ def _sizing_section(doc: dict) -> str:
                  _cell("yes" if s.get("rank_full") else "no")] for s in screened]
     parts = [f'<section id="sizing"><h2>Sizing: {_e(doc.get("scenario"))} ({_e(doc.get("vehicle"))})</h2>',
              f"<p>{doc.get('enumerated')} failure scenarios enumerated, {doc.get('controllable')} "
-             f"controllable and sized; ρ_ref = {_num(doc.get('rho_ref'), '{:.4f}')} "
+             f"controllable and sized; ρ_ref = "
+             f"{_num(doc.get('rho_ref') or doc.get('rho_ref_by_condition'), '{:.4f}')} "
              f"({_e(str(doc.get('index', '')).upper())}).</p>"]
     parts += [_sizing_case(c, labels, names) for c in cases]
     for ix, comp in (doc.get("comparison") or {}).items():
@@ -300,7 +305,7 @@ def _outcome(doc: dict) -> str:
         return ""
     conds = ", ".join(f"{_e(c.get('name'))} ({_num(c.get('speed_m_s'))} m/s)"
                       for c in doc.get("conditions") or [])
-    unmet = doc.get("unmet") or []
+    unmet = doc.get("unmet_pairs") or []
     text = {"met": "every (condition, failure) pair sized to the requirement",
             "partial": f"{len(unmet)} (condition, failure) pair(s) cannot be sized and do not drive K_max",
             "unmet": "UNMET: no (condition, failure) pair can be sized; the design is NOT fault "

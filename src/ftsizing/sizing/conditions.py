@@ -16,8 +16,6 @@ without conditions it is :func:`ftsizing.sizing.study.size`, unchanged.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from ftsizing.controllability.assessment import condition_reference
-from ftsizing.io.output_schemas import KMAX_CSV
-from ftsizing.io.results import ResultTable, format_k, to_jsonable, write_new
+from ftsizing.io.output_schemas import KMAX_BY_CONDITION_CSV, KMAX_CSV, SCENARIOS_CSV
+from ftsizing.io.results import ResultTable, csv_text, format_k, to_jsonable, write_new
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
 from ftsizing.sizing.study import size as size_one
 
@@ -79,6 +77,12 @@ def condition_kmax(per: dict, number: int, index: str, names) -> tuple[dict, dic
                    if best[n] is not None and best[n] > 1 + KMAX_TIE and pair[n][1] else None)
                for n in names}
     return best, drivers
+
+
+def _write(text: str, path, force: bool) -> str:
+    if path is not None:
+        write_new(path, text, force=force)
+    return text
 
 
 @dataclass
@@ -211,18 +215,17 @@ class ConditionSizingStudy:
             write_new(path, text, force=force)
         return text
 
-    def to_csv(self, path: str | Path | None = None, *, force: bool = False,
-               rows: list[dict] | None = None) -> str:
-        """CSV of :meth:`scenario_rows` (or ``rows``); written when ``path``."""
-        rows = to_jsonable(self.scenario_rows() if rows is None else rows)
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=list(rows[0]) if rows else ["condition"],
-                                lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(rows)
-        if path is not None:
-            write_new(path, buf.getvalue(), force=force)
-        return buf.getvalue()
+    def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
+        """``scenarios.csv``: :meth:`scenario_rows` in the columns of ``SCENARIOS_CSV``."""
+        first = self._first
+        return _write(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=first.names,
+                               effector_units=first.effector_units), path, force)
+
+    def kmax_by_condition_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
+        """``kmax_by_condition.csv``: :meth:`kmax_speed_rows`, one K_<effector> column each."""
+        rows = [{**{k: v for k, v in r.items() if not k.startswith("K_")},
+                 "K": {n: r[f"K_{n}"] for n in self.names}} for r in self.kmax_speed_rows()]
+        return _write(csv_text(KMAX_BY_CONDITION_CSV, rows, effectors=self.names), path, force)
 
     def format(self) -> str:
         """K_max over conditions per case, its driving pairs, then K_max per condition."""
