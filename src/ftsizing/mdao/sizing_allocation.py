@@ -8,8 +8,17 @@ rejected are not sized (K_j = 1, δ0'_j = the locks, status ``'not sized'``):
 no sizing within the caps can make them controllable, and they must not drive
 K_max.
 
-Non-smooth outputs: K_j and δ0'_j are solutions of an optimisation with active
-sets that change with the design; partials are finite differences, declared.
+Partials (issue 11, "Derivatives"): K_j, δ0'_j and the residual are the optimum
+of eq 52 on its active set; where that point is regular they are analytic, by the
+implicit function theorem on the KKT system of the active set
+(:func:`ftsizing.sizing.sensitivity.sizing_sensitivity`: δ bounds, K ≥ 1 and caps,
+the regular facets of the authority requirement, surfaces held at the |δ| kink).
+Where it is not — weighted mode and index 'xacai' only; a degenerate facet subset
+at the requirement (parallel columns: the symmetric ailerons or elevators, where
+XACAI itself jumps), a tie of a facet pair, a weakly active constraint that makes
+the solution one-sided in some input — that case's (or that input's) partials are
+central finite differences of :func:`size_case` (``FD_STEP``), and the box says so
+in ``self.fallbacks`` (case name → reason) after each ``compute_partials``.
 """
 
 from __future__ import annotations
@@ -27,15 +36,21 @@ from ftsizing.mdao.variables import (
     SIZABLE,
     SOLVED,
     STATUS,
+    LOWER,
     U0,
+    UPPER,
     VERDICT_REF,
     status_code,
 )
 from ftsizing.sizing.problem import size_case
+from ftsizing.sizing.sensitivity import sizing_sensitivity
 
 __all__ = ["SizingAllocation", "size_cases"]
 
 RESIDUAL = "data:sizing:cases:residual"
+#: Relative step of the finite-difference fallback (central; the exact solver's
+#: trims are accurate to about 1e-10, so smaller steps see its noise).
+FD_STEP = 1e-5
 
 
 def size_cases(su, vehicle, rho_ref: float, sizable):
@@ -46,18 +61,24 @@ def size_cases(su, vehicle, rho_ref: float, sizable):
     section's ``frozen`` names, as :func:`ftsizing.size` has them.
     """
     opts = dict(su.sizing_options)
-    extra = opts.pop("extra_frozen", ())
+    opts.pop("extra_frozen", None)
     out = []
     for case, ok in zip(su.cases, sizable):
         if not ok:
             out.append(None)
             continue
-        frozen = case.frozen(vehicle)
-        for name in extra:
-            frozen[vehicle.index(name)] = True
+        frozen = _frozen(su, vehicle, case)
         out.append(size_case(for_case(vehicle, case), case, alpha=su.alpha, rho_ref=rho_ref,
                              frozen=frozen, **opts))
     return out
+
+
+def _frozen(su, vehicle, case):
+    """Failed effectors, partners of failed surfaces and the scenario's ``frozen`` names."""
+    frozen = case.frozen(vehicle)
+    for name in su.sizing_options.get("extra_frozen", ()):
+        frozen[vehicle.index(name)] = True
+    return frozen
 
 
 class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
@@ -87,8 +108,96 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
 
     def setup_partials(self):
         self.declare_partials([self.var(n) for n in (K_CASES, DELTA_CASES, RESIDUAL)],
-                              [self.var(n) for n in (BL, BNL, U0, RHO_REF)], method="fd")
+                              [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)])
         # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
+        self.fallbacks = {}
+
+    def _case_kwargs(self):
+        opts = dict(self.su.sizing_options)
+        opts.pop("extra_frozen", None)
+        opts.pop("sign_search", None)
+        return opts
+
+    def compute_partials(self, inputs, partials):
+        """Analytic partials per sized case, finite differences where not regular (module doc)."""
+        su = self.su
+        veh = self.vehicle_from_inputs(inputs)
+        rho = float(inputs[self.var(RHO_REF)][0])
+        results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
+        m = su.layout.m
+        names = [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)]
+        J = {(o, i): np.zeros((su.p, m if o != RESIDUAL else 1, np.size(inputs[i])))
+             for o in (K_CASES, DELTA_CASES, RESIDUAL) for i in names}
+        self.fallbacks = {}
+        opts = self._case_kwargs()
+        for j, (case, r) in enumerate(zip(su.cases, results)):
+            if r is None or not r.ok:
+                continue  # constant outputs (K = 1, δ = the locks)
+            frozen = _frozen(su, veh, case)
+            sens = sizing_sensitivity(for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho,
+                                      frozen=frozen, **opts)
+            cols = self._analytic_columns(veh, sens) if sens.regular else None
+            for (o, i), a in cols.items() if cols else ():
+                J[o, i][j] = a
+            missing = [i for i in names if cols is None or not all(
+                np.isfinite(cols[o, i]).all() for o in (K_CASES, DELTA_CASES, RESIDUAL))]
+            if missing:
+                self.fallbacks[str(case)] = sens.reason or "one-sided in " + ", ".join(missing)
+                for (o, i), a in self._fd_case(inputs, j, rho, missing).items():
+                    J[o, i][j] = a
+        for (o, i), a in J.items():
+            partials[self.var(o) if o != RESIDUAL else RESIDUAL, i] = a.reshape(-1, a.shape[-1])
+
+    def _analytic_columns(self, veh, sens):
+        """The sensitivity on the box's inputs: B_l/B_nl by the template's pattern, six rows."""
+        rows = veh.axis_rows
+        even = np.array([e.even_mask for e in self.su.vehicle.effectors]).T  # (6, m)
+        out = {}
+        for o, g in ((K_CASES, sens.K), (DELTA_CASES, sens.delta0), (RESIDUAL, sens.residual)):
+            lead = (1,) if o == RESIDUAL else (self.su.layout.m,)
+            for key, name, mask in (("Bl", BL, ~even), ("Bnl", BNL, even)):
+                full = np.zeros((*lead, 6, veh.m))
+                full[..., rows, :] = np.reshape(g[key], (*lead, len(rows), veh.m))
+                out[o, self.var(name)] = (full * mask).reshape(*lead, -1)
+            u = np.zeros((*lead, 6))
+            u[..., rows] = np.reshape(g["u0"], (*lead, len(rows)))
+            out[o, self.var(U0)] = u
+            out[o, self.var(LOWER)] = np.reshape(g["lower"], (*lead, veh.m))
+            out[o, self.var(UPPER)] = np.reshape(g["upper"], (*lead, veh.m))
+            out[o, self.var(RHO_REF)] = np.reshape(g["rho_ref"], (*lead, 1))
+        return out
+
+    def _fd_case(self, inputs, j, rho, names):
+        """Central differences of case j's (K, δ, residual) w.r.t. the inputs ``names``."""
+        su = self.su
+        case = su.cases[j]
+        base = {k: np.array(inputs[k], dtype=float) for k in inputs}
+        out = {}
+
+        def run(values):
+            veh = self.vehicle_from_inputs(values)
+            r = size_cases(su, veh, float(values[self.var(RHO_REF)][0]),
+                           [i == j for i in range(su.p)])[j]
+            if r is None or not r.ok:
+                return np.concatenate([np.ones(veh.m), case.locked_inputs(veh), [0.0]])
+            return np.concatenate([r.K, r.delta0, [r.residual]])
+
+        for name in names:
+            x = base[name]
+            cols = []
+            for k in range(x.size):
+                h = FD_STEP * max(abs(x.flat[k]), 1e-2)
+                vals = []
+                for sgn in (1.0, -1.0):
+                    v = dict(base)
+                    v[name] = x.copy()
+                    v[name].flat[k] += sgn * h
+                    vals.append(run(v))
+                cols.append((vals[0] - vals[1]) / (2 * h))
+            D = np.array(cols).T  # (2m + 1, size)
+            m = su.layout.m
+            out[K_CASES, name], out[DELTA_CASES, name], out[RESIDUAL, name] = D[:m], D[m:2 * m], D[2 * m:]
+        return out
 
     def compute(self, inputs, outputs):
         su = self.su
