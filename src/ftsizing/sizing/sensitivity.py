@@ -89,7 +89,7 @@ def _facet_partials(b, S, sigma, K):
     Bl, Bnl, lo, up, u = b.Bl, b.Bnl, b.lower, b.upper, b.u
     n, ml = Bl.shape
     A = (Bl + Bnl)[:, S]
-    U, sv, _ = np.linalg.svd(A, full_matrices=True)
+    U, _sv, _ = np.linalg.svd(A, full_matrices=True)
     xi = U[:, -1]
     out = np.ones(ml, bool)
     out[S] = False
@@ -187,7 +187,7 @@ def _authority_rows(b, K, P, act):
             return "both sides of a facet pair are at the requirement (a tie)"
         S = list(geo.subsets[np.flatnonzero(geo.regular)[k]])
         sigma = float(np.sign(lin[k]))
-        d, dK, grad, mixed = _facet_partials(b, S, sigma, K)
+        _d, dK, grad, mixed = _facet_partials(b, S, sigma, K)
         ax = np.zeros(ml + R.size)
         ax[ml:] = dK[R]
         grad = np.append(grad, -1.0)  # c = d − α ρ_ref
