@@ -1,18 +1,17 @@
 """Analytic sensitivity of the sizing allocation (eq 52) against central differences of size_case.
 
-Regular points: the sensitivity itself says whether the active set is regular
-(strict complementarity, LICQ, no degenerate facet at the requirement, no tie);
-the paper's cases whose binding facet is a degenerate (symmetric-surface) subset
-are reported irregular and not compared. Inputs at which the solution is only
-one-sided (NaN partials, e.g. a rotor's δ_min = 0) are skipped here and
-differenced by the MDAO box.
-
-Measured agreement: the reference, size_case's exact solver, is accurate to
-about 1e-10 in δ on these ill-conditioned QPs (λ = 1e-6), so central differences
-are noisy below a relative step of ~1e-4; at steps 1e-4..1e-3 the analytic
-partials agree to 3.7e-3 relative at worst, most entries to 1e-4 (scale floor 1e-3). That is the tolerance
-tested, and short of the 1e-5 asked for: see the report of the branch.
+Reference: :func:`size_case` at ±h, each refined by :func:`polished` (one exact
+KKT solve on the solver's own active set at that point: the exact solver's trims
+are accurate to ~1e-10 on these ill-conditioned QPs, λ = 1e-6, which swamps a
+difference quotient). Regular points: the sensitivity says the active set is
+regular (strict complementarity, LICQ, no degenerate facet at the requirement, no
+tie), and every perturbed point must keep the same active set (asserted), so no
+step crosses a kink. Inputs whose partials are NaN (one-sided, e.g. a rotor's
+δ_min = 0) are skipped here (the MDAO box differences them).
 """
+
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,9 +19,13 @@ import pytest
 import ftsizing as fts
 from ftsizing.mdao._base import for_case, vehicle_from_arrays
 from ftsizing.sizing.problem import size_case
-from ftsizing.sizing.sensitivity import sizing_sensitivity
+from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
-REL = 5e-3  # measured worst 3.7e-3 (tau1:loss): see the module docstring
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from baselines import random_vehicle  # noqa: E402
+
+REL = 1e-5
+STEP = 1e-4  # relative (1e-5: roundoff of the polished reference reaches 2e-5 on the paper vehicle)
 
 
 def _perturbed(veh, key, idx, h):
@@ -39,42 +42,48 @@ def _perturbed(veh, key, idx, h):
     return vehicle_from_arrays(veh, arrs["Bl"], arrs["Bnl"], arrs["lower"], arrs["upper"], arrs["u0"])
 
 
-def _outputs(r):
-    return np.concatenate([r.K, r.delta0, [r.residual]])
-
-
-def _worst(veh, case, alpha, rho, h=3e-4):
-    veh = for_case(veh, case)
-    r = size_case(veh, case, alpha=alpha, rho_ref=rho, sign_search="enumerate")
-    s = sizing_sensitivity(veh, case, r, alpha=alpha, rho_ref=rho)
-    if not s.regular:
-        return None, s
+def _entries(veh):
     n, m = veh.Bl.shape
     even = np.array([e.even_mask for e in veh.effectors]).T[veh.axis_rows]
-    worst, compared = 0.0, 0
     shapes = {"Bl": (n, m), "Bnl": (n, m), "lower": (m,), "upper": (m,), "u0": (n,), "rho_ref": ()}
     for key, shape in shapes.items():
         for idx in np.ndindex(*shape):
             if (key == "Bl" and even[idx]) or (key == "Bnl" and not even[idx]):
                 continue  # outside the vehicle's linear/even pattern
-            an = np.concatenate([s.K[key][(slice(None),) + idx], s.delta0[key][(slice(None),) + idx],
-                                 [s.residual[key][idx]]])
-            if not np.isfinite(an).all():
-                continue
-            if key == "rho_ref":
-                hp = h * rho
-                pair = [size_case(veh, case, alpha=alpha, rho_ref=rho + t, sign_search="enumerate")
-                        for t in (hp, -hp)]
-            else:
-                base = getattr(veh, key)[idx]
-                hp = h * max(abs(base), 1e-2)
-                pair = [size_case(for_case(_perturbed(veh, key, idx, t), case), case, alpha=alpha,
-                                  rho_ref=rho, sign_search="enumerate") for t in (hp, -hp)]
-            fd = (_outputs(pair[0]) - _outputs(pair[1])) / (2 * hp)
-            err = np.abs(fd - an) / np.maximum(np.maximum(np.abs(fd), np.abs(an)), 1e-3)
-            worst = max(worst, float(err.max()))
-            compared += 1
-    return (worst, compared), s
+            yield key, idx
+
+
+def compare(veh, case, alpha, rho, **kw):
+    """(worst relative error, entries compared, sensitivity) at the solution of ``case``."""
+    veh = for_case(veh, case)
+
+    def solve(v, rho_ref):
+        r = size_case(v, case, alpha=alpha, rho_ref=rho_ref, **kw)
+        s = sizing_sensitivity(v, case, r, alpha=alpha, rho_ref=rho_ref, **kw)
+        p = polished(v, case, r, alpha=alpha, rho_ref=rho_ref, **kw)
+        return s, None if p is None else np.concatenate([p[0], p[1], [p[2]]])
+
+    s, _ = solve(veh, rho)
+    if not s.regular:
+        return None, 0, s
+    worst, compared = 0.0, 0
+    for key, idx in _entries(veh):
+        sel = (slice(None),) + idx
+        an = np.concatenate([s.K[key][sel], s.delta0[key][sel], [s.residual[key][idx]]])
+        if not np.isfinite(an).all():
+            continue
+        if key == "rho_ref":
+            hp = STEP * rho
+            pair = [solve(veh, rho + t) for t in (hp, -hp)]
+        else:
+            hp = STEP * max(abs(getattr(veh, key)[idx]), 1e-2)
+            pair = [solve(for_case(_perturbed(veh, key, idx, t), case), rho) for t in (hp, -hp)]
+        assert all(p[0].active == s.active for p in pair), (key, idx, "active set changes", s.active, [p[0].active for p in pair], [p[0].reason for p in pair])
+        fd = (pair[0][1] - pair[1][1]) / (2 * hp)
+        err = np.abs(fd - an) / np.maximum(np.maximum(np.abs(fd), np.abs(an)), 1e-4)
+        worst = max(worst, float(err.max()))
+        compared += 1
+    return worst, compared, s
 
 
 @pytest.fixture(scope="module")
@@ -84,16 +93,34 @@ def paper():
     return veh, fts.xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value
 
 
-@pytest.mark.parametrize("failure", [
-    "tau1:loss",
-    pytest.param("rho1:lock@-25deg, tau2:loss", marks=pytest.mark.xfail(
-        strict=True, reason="measured worst 3.6e-2 (rotor tau3's trim w.r.t. B_l): not yet explained")),
-])
+@pytest.mark.parametrize("failure", ["tau1:loss", "rho1:lock@-25deg, tau2:loss"])
 def test_sensitivity_matches_central_differences_on_the_paper_vehicle(paper, failure):
     veh, rho = paper
-    (worst, compared), s = _worst(veh, fts.FailureCase.parse(failure), 0.5, rho)
+    worst, compared, s = compare(veh, fts.FailureCase.parse(failure), 0.5, rho)
     assert s.regular and compared > 50
     assert worst <= REL
+
+
+@pytest.mark.parametrize("seed", [7, 18, 24, 29])
+def test_sensitivity_matches_central_differences_on_random_vehicles(seed):
+    """Small random vehicles whose optimum has authority facets at the requirement
+    (seed 24: three of them, with a δ bound or K = 1 besides in the others)."""
+    rng = np.random.default_rng(seed)
+    veh = random_vehicle(rng, 3, 2, random_limits=True)
+    rho = abs(rng.normal()) + 0.1
+    worst, compared, s = compare(veh, fts.FailureCase.parse("e0:lock@+0.3"), 0.5, rho, k_caps=4.0)
+    assert s.regular and any(a.startswith("authority:") for a in s.active)
+    assert compared > 30
+    assert worst <= REL
+
+
+def test_polishing_moves_the_solver_solution_by_its_accuracy_only(paper):
+    veh, rho = paper
+    case = fts.FailureCase.parse("rho1:lock@-25deg, tau2:loss")
+    r = size_case(for_case(veh, case), case, alpha=0.5, rho_ref=rho)
+    K, delta, residual = polished(for_case(veh, case), case, r, alpha=0.5, rho_ref=rho)
+    assert np.abs(K - r.K).max() < 1e-8 and np.abs(delta - r.delta0).max() < 1e-8
+    assert residual == pytest.approx(r.residual, rel=1e-6)
 
 
 def test_symmetric_surfaces_at_the_requirement_are_not_regular(paper):

@@ -49,14 +49,18 @@ from ftsizing.controllability.xacai_gradient import _abs_range_partials
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.sizing.problem import bind
 
-__all__ = ["SizingSensitivity", "sizing_sensitivity"]
+__all__ = ["SizingSensitivity", "polished", "sizing_sensitivity"]
 
 #: Relative tolerance of the active-set identification (δ bounds, caps, the requirement).
 ACTIVE_TOL = 1e-7
-#: Smallest active multiplier, relative to ‖∇J‖∞ (strict complementarity).
-MULTIPLIER_TOL = 1e-6
-#: Largest stationarity residual ‖∇J − Aᵀμ‖∞, relative to ‖∇J‖∞.
-KKT_TOL = 1e-5
+#: Largest stationarity residual ‖∇J − Aᵀμ‖∞, relative to the size of the terms
+#: of ∇J = Hx + f, T = ‖H‖∞ max(‖x‖∞, 1) + ‖f‖∞ (on the paper's cases the
+#: solver's residual is ~1e-17 T).
+KKT_TOL = 1e-9
+#: An active multiplier (or a kink's subgradient margin) is strictly positive when
+#: it exceeds MULTIPLIER_TOL times the stationarity residual (the accuracy of the
+#: multipliers), and at least 1e-15 T.
+MULTIPLIER_TOL = 1e3
 
 
 @dataclass(frozen=True)
@@ -84,13 +88,16 @@ def _irregular(reason):
 
 
 # ------------------------------------------------------------- facet partials
-def _facet_partials(b, S, sigma, K):
-    """d, ∂d/∂K (ml,), ∂d/∂p (P,) and ∂²d/∂K∂p (ml, P) of one facet side, p = [Bl, Bnl, lo, up, u]."""
+def _facet_partials(b, S, sigma, K, xi_ref):
+    """d, ∂d/∂K (ml,), ∂d/∂p (P,) and ∂²d/∂K∂p (ml, P) of one facet side, p = [Bl, Bnl, lo, up, u].
+
+    ``sigma`` is the sign of ξᵀ(F_c(K) − u0') for the normal oriented as ``xi_ref``.
+    """
     Bl, Bnl, lo, up, u = b.Bl, b.Bnl, b.lower, b.upper, b.u
     n, ml = Bl.shape
     A = (Bl + Bnl)[:, S]
     U, _sv, _ = np.linalg.svd(A, full_matrices=True)
-    xi = U[:, -1]
+    xi = U[:, -1] if U[:, -1] @ xi_ref >= 0 else -U[:, -1]  # σ refers to xi_ref's side
     out = np.ones(ml, bool)
     out[S] = False
     alo, ahi, dalo, dahi = _abs_range_partials(lo, up)
@@ -136,10 +143,12 @@ class _Active:
     Ap: list
     Axp: list
     free: list  # equality rows (multiplier of either sign)
+    value: list  # c_a at the solution (≈ 0)
 
-    def add(self, name, ax, ap, axp, free=False):
+    def add(self, name, ax, ap, axp, value, free=False):
         self.names.append(name)
         self.Ax.append(ax), self.Ap.append(ap), self.Axp.append(axp), self.free.append(free)
+        self.value.append(float(value))
 
 
 def _bound_rows(b, w, K, delta, P, act):
@@ -159,14 +168,15 @@ def _bound_rows(b, w, K, delta, P, act):
             if i in col:
                 ax[col[i]] = -sgn * lim[i]
                 axp[col[i], off + i] = -sgn
-            act.add(f"delta:{i}@{side}", ax, ap, axp)
+            act.add(f"delta:{i}@{side}", ax, ap, axp, sgn * (w[i] - K[i] * lim[i]))
         if i in col:
-            for side, ok, sgn in (("one", K[i] <= 1 + ACTIVE_TOL, 1.0),
-                                  ("cap", K[i] >= b.caps[i] * (1 - ACTIVE_TOL), -1.0)):
+            for side, ok, sgn, val in (("one", K[i] <= 1 + ACTIVE_TOL, 1.0, K[i] - 1),
+                                       ("cap", K[i] >= b.caps[i] * (1 - ACTIVE_TOL), -1.0,
+                                        b.caps[i] - K[i])):
                 if ok:
                     ax = np.zeros(len(col) + ml)
                     ax[col[i]] = sgn
-                    act.add(f"K:{i}@{side}", ax, np.zeros(P), np.zeros((len(col) + ml, P)))
+                    act.add(f"K:{i}@{side}", ax, np.zeros(P), np.zeros((len(col) + ml, P)), val)
 
 
 def _authority_rows(b, K, P, act):
@@ -187,27 +197,31 @@ def _authority_rows(b, K, P, act):
             return "both sides of a facet pair are at the requirement (a tie)"
         S = list(geo.subsets[np.flatnonzero(geo.regular)[k]])
         sigma = float(np.sign(lin[k]))
-        _d, dK, grad, mixed = _facet_partials(b, S, sigma, K)
+        d, dK, grad, mixed = _facet_partials(b, S, sigma, K, geo.xi[k])
         ax = np.zeros(ml + R.size)
         ax[ml:] = dK[R]
         grad = np.append(grad, -1.0)  # c = d − α ρ_ref
         axp = np.zeros((ml + R.size, P))
         axp[ml:, :-1] = mixed[R]
-        act.add("authority:" + "+".join(str(j) for j in S), ax, grad, axp)
+        act.add("authority:" + "+".join(str(j) for j in S), ax, grad, axp, d - b.required)
     return None
 
 
-def _kink_rows(b, r, idx, grad, nx, P, act):
+def _floor(grad, H, scale):
+    """Strictness floor before the active set is known: 1e-15 T (see MULTIPLIER_TOL)."""
+    return 1e-15 * scale
+
+
+def _kink_rows(b, r, w, idx, floor, nx, P, act):
     """Surfaces held at δ = 0 by their drag: w_i = 0 rows, regular when 0 is strictly inside
     the subdifferential [2(b_l − b_nl)ᵀr, 2(b_l + b_nl)ᵀr] of J in w_i."""
-    scale = max(np.abs(grad).max(), 1e-300)
     for i in idx:
         g_minus, g_plus = 2 * (b.Bl[:, i] - b.Bnl[:, i]) @ r, 2 * (b.Bl[:, i] + b.Bnl[:, i]) @ r
-        if not (g_minus < -MULTIPLIER_TOL * scale and g_plus > MULTIPLIER_TOL * scale):
+        if not (g_minus < -floor and g_plus > floor):
             return "a surface with even terms is at δ = 0 on the edge of its kink"
         ax = np.zeros(nx)
         ax[i] = 1.0
-        act.add(f"kink:{i}", ax, np.zeros(P), np.zeros((nx, P)), free=True)
+        act.add(f"kink:{i}", ax, np.zeros(P), np.zeros((nx, P)), w[i], free=True)
     return None
 
 
@@ -240,7 +254,7 @@ def _ift(H, Jp, mu, Ax, Axp, Ap):
     return np.linalg.solve(KKT, -np.vstack([rhs_x, Ap.reshape(na, P)]))[:nx]
 
 
-def _solve_kkt(grad, H, Jp, act):
+def _solve_kkt(grad, H, Jp, act, scale):
     """dx/dp from the IFT on the active set, or a reason string.
 
     Equality rows (``free``: a surface held at its |δ| kink) may have either sign
@@ -254,16 +268,17 @@ def _solve_kkt(grad, H, Jp, act):
     Ax = np.array(act.Ax).reshape(-1, nx)
     Ap, Axp = np.array(act.Ap).reshape(-1, P), np.array(act.Axp).reshape(-1, nx, P)
     free = np.array(act.free, dtype=bool)
-    scale = max(np.abs(grad).max(), 1e-300)
     if Ax.shape[0] and np.linalg.matrix_rank(Ax) < Ax.shape[0]:
         return "the active constraints are dependent (LICQ fails)"
     mu = np.linalg.lstsq(Ax.T, grad, rcond=None)[0] if Ax.shape[0] else np.zeros(0)
-    if np.abs(grad - Ax.T @ mu).max() > KKT_TOL * scale:
+    residual = np.abs(grad - Ax.T @ mu).max()
+    if residual > KKT_TOL * scale:
         return "the optimum's stationarity does not hold on the identified active set"
+    floor = max(MULTIPLIER_TOL * residual, 1e-15 * scale)
     strength = mu * np.linalg.norm(Ax, axis=1) if mu.size else mu
-    if np.any(~free & (strength < -MULTIPLIER_TOL * scale)):
+    if np.any(~free & (strength < -floor)):
         return "an active constraint has a negative multiplier (wrong active set)"
-    weak = ~free & (strength <= MULTIPLIER_TOL * scale)
+    weak = ~free & (strength <= floor)
     dx = _ift(H, Jp, mu, Ax, Axp, Ap)
     if weak.any():
         keep = ~weak
@@ -273,8 +288,24 @@ def _solve_kkt(grad, H, Jp, act):
     return dx, mu
 
 
-def _bound_sensitivity(b, result, lam, eps):
-    """Partials of (K_live, δ_live, residual) w.r.t. p = [Bl, Bnl, lo, up, u', r] of the bound."""
+@dataclass
+class _Point:
+    """The solution on its active set: x = [w, k_R] and the KKT ingredients."""
+
+    K: np.ndarray
+    delta: np.ndarray
+    w: np.ndarray
+    M: np.ndarray
+    grad: np.ndarray
+    H: np.ndarray
+    Jp: np.ndarray
+    r: np.ndarray
+    act: _Active
+    scale: float  # size of the terms of ∇J (the tolerances' unit)
+
+
+def _active_point(b, result, lam, eps):
+    """:class:`_Point` of ``result`` on the bound ``b``, or why it is not regular."""
     live = b.live
     K, delta = result.K[live], result.delta0[live]
     w = K * delta
@@ -285,15 +316,28 @@ def _bound_sensitivity(b, result, lam, eps):
     M = b.Bl + b.Bnl * s
     grad, H, Jp, r = _objective_partials(b, M, s, w, K, lam, eps)
     P = Jp.shape[1]
-    act = _Active([], [], [], [], [])
-    why = _kink_rows(b, r, np.flatnonzero(kink), grad, H.shape[0], P, act)
+    x = np.concatenate([w, K[b.resize]])
+    scale = np.abs(H).sum(axis=1).max() * max(np.abs(x).max(), 1.0) + np.abs(grad - H @ x).max()
+    act = _Active([], [], [], [], [], [])
+    why = _kink_rows(b, r, w, np.flatnonzero(kink), _floor(grad, H, scale), H.shape[0], P, act)
     if why:
         return why
     _bound_rows(b, w, K, delta, P, act)
     why = _authority_rows(b, K, P, act)
     if why:
         return why
-    out = _solve_kkt(grad, H, Jp, act)
+    return _Point(K, delta, w, M, grad, H, Jp, r, act, scale)
+
+
+def _bound_sensitivity(b, result, lam, eps):
+    """Partials of (K_live, δ_live, residual) w.r.t. p = [Bl, Bnl, lo, up, u', r] of the bound."""
+    pt = _active_point(b, result, lam, eps)
+    if isinstance(pt, str):
+        return pt
+    K, delta, w, M, grad, H, Jp, r, act = (pt.K, pt.delta, pt.w, pt.M, pt.grad, pt.H, pt.Jp, pt.r,
+                                           pt.act)
+    P = Jp.shape[1]
+    out = _solve_kkt(grad, H, Jp, act, pt.scale)
     if isinstance(out, str):
         return out
     dx, _ = out
@@ -339,6 +383,38 @@ def _lift(b, vehicle, case, G, lead, alpha):
     out["u0"] = gu.copy()
     out["rho_ref"] = alpha * G[..., -1]  # α ρ_ref is the requirement r
     return out
+
+
+def polished(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, k_caps=None,
+             frozen=None, degenerate="min"):
+    """``result``'s (K, δ0', residual) refined by one exact KKT solve on its active set, or None.
+
+    J is quadratic and every active constraint affine in x = [w, k_R] (module
+    docstring), so one Newton step [H, −Aᵀ; A, 0][Δx; μ] = [−∇J; −c_A] lands on
+    the exact optimum of that active set; the solver's own trims are accurate to
+    about 1e-10 on these ill-conditioned QPs (λ = 1e-6). A reference for finite
+    differences (the active set is still the solver's own at each point); None
+    where :func:`sizing_sensitivity` would not be regular.
+    """
+    if not result.ok:
+        return None
+    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
+             degenerate=degenerate)
+    pt = _active_point(b, result, lam, eps)
+    if isinstance(pt, str):
+        return None
+    ml = pt.w.size
+    Ax = np.array(pt.act.Ax).reshape(-1, pt.H.shape[0])
+    na = Ax.shape[0]
+    KKT = np.block([[pt.H, -Ax.T], [Ax, np.zeros((na, na))]])
+    step = np.linalg.solve(KKT, -np.concatenate([pt.grad, pt.act.value]))[:pt.H.shape[0]]
+    R = np.flatnonzero(b.resize)
+    w = pt.w + step[:ml]
+    K_live = pt.K.copy()
+    K_live[R] += step[ml:]
+    K, delta = result.K.copy(), result.delta0.copy()
+    K[b.live], delta[b.live] = K_live, w / K_live
+    return K, delta, float(np.linalg.norm(pt.M @ w - b.u))
 
 
 def _full(vehicle, b, G):
