@@ -11,18 +11,26 @@ step crosses a kink. Inputs whose partials are NaN (one-sided, e.g. a rotor's
 """
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import openmdao.api as om
 import pytest
+import yaml
+from openmdao.utils.assert_utils import assert_check_partials
 
 import ftsizing as fts
+from ftsizing.io.resources import find_resource
+from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case, vehicle_from_arrays
+from ftsizing.mdao.sizing_allocation import RESIDUAL, SizingAllocation, _frozen, size_cases
+from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, LOWER, RHO_REF, SIZABLE, U0, UPPER
 from ftsizing.sizing.problem import size_case
 from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-from baselines import random_vehicle  # noqa: E402
+from baselines import random_vehicle
 
 REL = 1e-5
 STEP = 1e-4  # relative (1e-5: roundoff of the polished reference reaches 2e-5 on the paper vehicle)
@@ -78,7 +86,8 @@ def compare(veh, case, alpha, rho, **kw):
         else:
             hp = STEP * max(abs(getattr(veh, key)[idx]), 1e-2)
             pair = [solve(for_case(_perturbed(veh, key, idx, t), case), rho) for t in (hp, -hp)]
-        assert all(p[0].active == s.active for p in pair), (key, idx, "active set changes", s.active, [p[0].active for p in pair], [p[0].reason for p in pair])
+        assert all(p[0].active == s.active for p in pair), (key, idx, "active set changes",
+                                                            [p[0].reason for p in pair])
         fd = (pair[0][1] - pair[1][1]) / (2 * hp)
         err = np.abs(fd - an) / np.maximum(np.maximum(np.abs(fd), np.abs(an)), 1e-4)
         worst = max(worst, float(err.max()))
@@ -129,3 +138,66 @@ def test_symmetric_surfaces_at_the_requirement_are_not_regular(paper):
     r = size_case(for_case(veh, case), case, alpha=1.0, rho_ref=rho)
     s = sizing_sensitivity(for_case(veh, case), case, r, alpha=1.0, rho_ref=rho)
     assert not s.regular and "degenerate" in s.reason
+
+
+# ------------------------------------------------------------------- the MDAO box
+class _PolishedBox(SizingAllocation):
+    """The box with each sized case refined on its active set: the FD reference of the box
+    (its own outputs carry the exact solver's ~1e-10 accuracy, see :func:`polished`)."""
+
+    def compute(self, inputs, outputs):
+        super().compute(inputs, outputs)
+        su, veh = self.su, self.vehicle_from_inputs(inputs)
+        rho = float(inputs[self.var(RHO_REF)][0])
+        opts = {k: v for k, v in self._case_kwargs().items() if k in ("lam", "eps", "k_caps", "degenerate")}
+        results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
+        for j, (case, r) in enumerate(zip(su.cases, results)):
+            p = None if r is None else polished(for_case(veh, case), case, r, alpha=su.alpha,
+                                                rho_ref=rho, frozen=_frozen(su, veh, case), **opts)
+            if p is not None:
+                outputs[self.var(K_CASES)][j], outputs[self.var(DELTA_CASES)][j] = p[0], p[1]
+                outputs[self.var(RESIDUAL)][j] = p[2]
+
+
+def _box(tmp_path, failures, alpha, box=SizingAllocation):
+    d = yaml.safe_load(Path(find_resource("paper_case_study", "scenarios")).read_text())
+    d.update(failures=failures, name="few")
+    d.pop("doe", None)
+    d.pop("outputs", None)
+    (tmp_path / "few.yaml").write_text(yaml.safe_dump(d, allow_unicode=True))
+    su = load_setup(tmp_path / "few.yaml")
+    su = replace(su, alpha=alpha, sizing_options=dict(su.sizing_options, sign_search="enumerate"))
+    veh = su.vehicle
+    ref = veh.without(["tau1", "tau2", "tau3", "tau4"])
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("box", box(setup=su), promotes=["*"])
+    prob.setup()
+    for name, val in ((BL, veh.Bl_full), (BNL, veh.Bnl_full), (LOWER, veh.lower), (UPPER, veh.upper),
+                      (U0, veh.u0_full),
+                      (RHO_REF, fts.xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value)):
+        prob.set_val(name, val)
+    prob.run_model()
+    return prob
+
+
+def test_check_partials_of_the_sizing_box_at_a_regular_point(tmp_path):
+    """Analytic partials of SizingAllocation against central differences (absolute step 1e-6)
+    of the polished box. δ_min is left out: the rotors sit at δ_min = 0 (one-sided, differenced
+    by the box itself, as ``fallbacks`` says)."""
+    prob = _box(tmp_path, ["rho1:lock@-25deg, tau2:loss"], 0.5, _PolishedBox)
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
+                               excludes=[], includes=["box"])
+    box = prob.model.box
+    assert box.fallbacks == {"rho1:lock@-25deg, tau2:loss": f"one-sided in {LOWER}"}
+    data = {c: {k: v for k, v in d.items() if k[1] != LOWER} for c, d in data.items()}
+    assert_check_partials(data, atol=1e-8, rtol=1e-5)
+    J = data["box"][(DELTA_CASES, BL)]["J_fwd"]
+    assert np.abs(J).max() > 1e-2  # a real dependence is compared
+
+
+def test_a_degenerate_case_falls_back_to_finite_differences(tmp_path):
+    prob = _box(tmp_path, ["rho1:lock@+25deg, rho2:lock@-25deg"], 1.0)
+    box = prob.model.box
+    J = prob.compute_totals(of=[K_CASES], wrt=[BL], return_format="array")
+    assert "degenerate" in box.fallbacks["rho1:lock@+25deg, rho2:lock@-25deg"]
+    assert np.all(np.isfinite(J)) and np.abs(J).max() > 0

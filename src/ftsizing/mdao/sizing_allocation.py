@@ -43,14 +43,14 @@ from ftsizing.mdao.variables import (
     status_code,
 )
 from ftsizing.sizing.problem import size_case
-from ftsizing.sizing.sensitivity import sizing_sensitivity
+from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
 __all__ = ["SizingAllocation", "size_cases"]
 
 RESIDUAL = "data:sizing:cases:residual"
 #: Relative step of the finite-difference fallback (central; the exact solver's
 #: trims are accurate to about 1e-10, so smaller steps see its noise).
-FD_STEP = 1e-5
+FD_STEP = 1e-5  # × max(|x|, 1e-2)
 
 
 def size_cases(su, vehicle, rho_ref: float, sizable):
@@ -168,19 +168,31 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         return out
 
     def _fd_case(self, inputs, j, rho, names):
-        """Central differences of case j's (K, δ, residual) w.r.t. the inputs ``names``."""
+        """Central differences of case j's (K, δ, residual) w.r.t. the inputs ``names``.
+
+        Each point is refined on its active set (:func:`polished`) where that is
+        regular (e.g. a one-sided input only), so that the quotient does not see the
+        solver's ~1e-10 accuracy; the raw solution elsewhere.
+        """
         su = self.su
         case = su.cases[j]
         base = {k: np.array(inputs[k], dtype=float) for k in inputs}
         out = {}
 
+        exact = {k: v for k, v in self._case_kwargs().items() if k in ("lam", "eps", "k_caps", "degenerate")}
+
+        def rho_ref(values):
+            return float(values[self.var(RHO_REF)][0])
+
         def run(values):
             veh = self.vehicle_from_inputs(values)
-            r = size_cases(su, veh, float(values[self.var(RHO_REF)][0]),
-                           [i == j for i in range(su.p)])[j]
+            r = size_cases(su, veh, rho_ref(values), [i == j for i in range(su.p)])[j]
             if r is None or not r.ok:
                 return np.concatenate([np.ones(veh.m), case.locked_inputs(veh), [0.0]])
-            return np.concatenate([r.K, r.delta0, [r.residual]])
+            fine = polished(for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho_ref(values),
+                            frozen=_frozen(su, veh, case), **exact)
+            K, delta, residual = fine if fine is not None else (r.K, r.delta0, r.residual)
+            return np.concatenate([K, delta, [residual]])
 
         for name in names:
             x = base[name]
