@@ -207,11 +207,6 @@ def _authority_rows(b, K, P, act):
     return None
 
 
-def _floor(grad, H, scale):
-    """Strictness floor before the active set is known: 1e-15 T (see MULTIPLIER_TOL)."""
-    return 1e-15 * scale
-
-
 def _kink_rows(b, r, w, idx, floor, nx, P, act):
     """Surfaces held at δ = 0 by their drag: w_i = 0 rows, regular when 0 is strictly inside
     the subdifferential [2(b_l − b_nl)ᵀr, 2(b_l + b_nl)ᵀr] of J in w_i."""
@@ -319,7 +314,7 @@ def _active_point(b, result, lam, eps):
     x = np.concatenate([w, K[b.resize]])
     scale = np.abs(H).sum(axis=1).max() * max(np.abs(x).max(), 1.0) + np.abs(grad - H @ x).max()
     act = _Active([], [], [], [], [], [])
-    why = _kink_rows(b, r, w, np.flatnonzero(kink), _floor(grad, H, scale), H.shape[0], P, act)
+    why = _kink_rows(b, r, w, np.flatnonzero(kink), 1e-15 * scale, H.shape[0], P, act)
     if why:
         return why
     _bound_rows(b, w, K, delta, P, act)
@@ -394,7 +389,8 @@ def polished(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, 
     the exact optimum of that active set; the solver's own trims are accurate to
     about 1e-10 on these ill-conditioned QPs (λ = 1e-6). A reference for finite
     differences (the active set is still the solver's own at each point); None
-    where :func:`sizing_sensitivity` would not be regular.
+    where the active set is not identified (an edge of the |δ| kink, a degenerate
+    facet or a tie at the requirement) or the case was not sized.
     """
     if not result.ok:
         return None
