@@ -110,14 +110,15 @@ def test_sensitivity_matches_central_differences_on_the_paper_vehicle(paper, fai
     assert worst <= REL
 
 
-@pytest.mark.parametrize("seed", [7, 18, 24, 29])
-def test_sensitivity_matches_central_differences_on_random_vehicles(seed):
-    """Small random vehicles whose optimum has authority facets at the requirement
-    (seed 24: three of them, with a δ bound or K = 1 besides in the others)."""
+@pytest.mark.parametrize("seed, cap", [(7, 4.0), (18, 4.0), (24, 4.0), (29, 4.0), (44, 2.0)])
+def test_sensitivity_matches_central_differences_on_random_vehicles(seed, cap):
+    """Small random vehicles whose optimum has authority facets at the requirement (seed 24:
+    three of them), with a δ bound (7: lower, 44: upper, of a resized effector) or K = 1 besides.
+    Picked among seeds 0-59 as those whose optimum is feasible and regular."""
     rng = np.random.default_rng(seed)
     veh = random_vehicle(rng, 3, 2, random_limits=True)
     rho = abs(rng.normal()) + 0.1
-    worst, compared, s = compare(veh, fts.FailureCase.parse("e0:lock@+0.3"), 0.5, rho, k_caps=4.0)
+    worst, compared, s = compare(veh, fts.FailureCase.parse("e0:lock@+0.3"), 0.5, rho, k_caps=cap)
     assert s.regular and any(a.startswith("authority:") for a in s.active)
     assert compared > 30
     assert worst <= REL
