@@ -56,7 +56,7 @@ def _nan(value, n, m):
                          np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan), False)
 
 
-def _abs_range_partials(lower, upper):
+def abs_range_partials(lower, upper):
     """|δ| range ends (lo, hi) and d(lo, hi)/d(lower, upper), per column."""
     straddle = (lower <= 0) & (upper >= 0)
     up_big = np.abs(upper) >= np.abs(lower)
@@ -86,7 +86,7 @@ def xacai_gradient(Bl, Bnl, lower, upper, u0, *, index=None) -> XACAIGradient:
     if sv[-1] <= 1e-9 * max(sv[0], 1e-300):
         return _nan(r.value, n, m)  # degenerate subset: XACAI is discontinuous there
     xi = U[:, -1]
-    alo, ahi, dalo, dahi = _abs_range_partials(lower, upper)
+    alo, ahi, dalo, dahi = abs_range_partials(lower, upper)
     half, c = 0.5 * (upper - lower), 0.5 * (upper + lower)
     half_nl, c_nl = 0.5 * (ahi - alo), 0.5 * (ahi + alo)
     out = np.ones(m, bool)

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.authority import _degenerate_distances, abs_range
-from ftsizing.controllability.xacai_gradient import _abs_range_partials
+from ftsizing.controllability.xacai_gradient import abs_range_partials
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.sizing.problem import bind
 
@@ -100,7 +100,7 @@ def _facet_partials(b, S, sigma, K, xi_ref):
     xi = U[:, -1] if U[:, -1] @ xi_ref >= 0 else -U[:, -1]  # σ refers to xi_ref's side
     out = np.ones(ml, bool)
     out[S] = False
-    alo, ahi, dalo, dahi = _abs_range_partials(lo, up)
+    alo, ahi, dalo, dahi = abs_range_partials(lo, up)
     hl, cl = 0.5 * (up - lo), 0.5 * (up + lo)
     hn, cn = 0.5 * (ahi - alo), 0.5 * (ahi + alo)
     pl, pn = xi @ Bl, xi @ Bnl
