@@ -85,6 +85,11 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     ``scenario`` is a name, a path or a loaded :class:`~ftsizing.model.scenario.Scenario`.
     ``progress``: a bar on stderr, one tick per step (assessment, sizing, MDAO, figures),
     drawn only when stderr is a terminal.
+
+    The sizing figures are drawn in two forked processes while the MDAO loop runs
+    (:mod:`ftsizing.plots.parallel`; serially where forking is not safe), so
+    ``times_s["figures"]`` runs from the end of the sizing to the last figure and
+    overlaps ``times_s["mdao"]``.
     """
     from ftsizing.controllability.assessment import run_assessment
     from ftsizing.mdao import run_mdao
@@ -120,6 +125,9 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
     sizing.to_csv(out / "sizing-scenarios.csv", force=force)
     times["sizing"] = time.perf_counter() - t0
     summary["sizing"] = {**_sizing_summary(sizing.to_dict()), "unmet": sizing.unmet}
+    if figures:  # drawn in forked processes while the loop runs (ftsizing.plots.parallel)
+        t_figures = time.perf_counter()
+        drawing = _start_sizing_figures(sizing, out / "figures")
 
     bar.start("MDAO loop")
     t0 = time.perf_counter()
@@ -132,9 +140,8 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
 
     if figures:
         bar.start("figures")
-        t0 = time.perf_counter()
-        _figures(sizing, result, out / "figures")
-        times["figures"] = time.perf_counter() - t0
+        _finish_figures(drawing, result, out / "figures")
+        times["figures"] = time.perf_counter() - t_figures  # overlaps the MDAO loop's time
     bar.close()
     summary["times_s"] = times
     from ftsizing.io.results import to_jsonable, write_new
@@ -215,19 +222,37 @@ def _history_table(result):
                        effectors=list(result.setup.vehicle.names))
 
 
-def _figures(sizing, result, folder: Path):
-    from ftsizing.plots import mdao as pm
+def _start_sizing_figures(sizing, folder: Path) -> list:
+    """Start drawing the sizing figures, in two forked processes where possible.
+
+    The figures of :func:`ftsizing.plots.sizing.save_all` are dealt out in turn
+    between the two (kmax and heat maps 2, 4 | heat maps 1, 3 for the four Table 5
+    cases), so that both finish together; the figures over conditions are one job.
+    """
+    from functools import partial
+
+    from ftsizing.plots.parallel import start_jobs
 
     if getattr(sizing, "per_condition", None) is not None:  # K_max over conditions x failures
         from ftsizing.plots.conditions import save_conditions
 
-        save_conditions(sizing, folder / "sizing")
-    else:
-        from ftsizing.plots.sizing import save_all
+        return start_jobs([partial(save_conditions, sizing, folder / "sizing")])
+    from ftsizing.plots.sizing import figure_builders, save_all
 
-        save_all(sizing, folder / "sizing")
+    names = list(figure_builders(sizing))
+    return start_jobs([partial(save_all, sizing, folder / "sizing", names=names[i::2])
+                       for i in range(min(2, len(names)))])
+
+
+def _finish_figures(drawing: list, result, folder: Path) -> None:
+    """The loop's figures (convergence, single pass vs converged), then wait for the sizing ones."""
+    from ftsizing.plots import mdao as pm
+    from ftsizing.plots.parallel import finish_jobs
+
+    folder.mkdir(parents=True, exist_ok=True)
     pm.save(pm.convergence(result), folder, "convergence")
     pm.save(pm.kmax_passes(result), folder, "kmax_single_pass_vs_converged")
+    finish_jobs(drawing)
 
 
 def _print_summary(summary: dict, out: Path) -> None:

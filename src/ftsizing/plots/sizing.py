@@ -7,6 +7,7 @@ writes each as PNG and SVG. No numerics here: everything comes from the study.
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 
 import matplotlib
@@ -17,7 +18,7 @@ import numpy as np
 
 from ftsizing.io.results import format_k
 
-__all__ = ["acai_vs_xacai", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
+__all__ = ["acai_vs_xacai", "figure_builders", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
 
 
 def _labels(study):
@@ -123,12 +124,14 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
                    norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
     for (i, j), k in np.ndenumerate(K):
         if failed[i, j]:
-            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2))
-            ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3)
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2,
+                                       in_layout=False))
+            ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3,
+                    in_layout=False)
         else:
             dark = np.isfinite(shown[i, j]) and shown[i, j] > np.sqrt(lo * hi) * 3
             ax.text(j, i, k_text(k), ha="center", va="center", fontsize=5.5,
-                    color="white" if dark else "black", zorder=3)
+                    color="white" if dark else "black", zorder=3, in_layout=False)
     ax.set_xticks(np.arange(len(names)), labels)
     ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
     ax.set_xlabel("effector")
@@ -143,21 +146,34 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     return fig
 
 
-def save_all(study, folder: str | Path, *, formats=("png", "svg")) -> list[Path]:
-    """Write every figure of ``study`` into ``folder`` (which must be fresh); returns the paths.
+def figure_builders(study) -> dict:
+    """The figures :func:`save_all` writes: file stem -> a function drawing it (no argument).
 
     ``kmax`` (Fig. 4 kind), ``acai_vs_xacai_case<N>`` when the study has a
     comparison index (Fig. 5 kind, every case run) and ``heatmap_case<N>``.
     """
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    figures = {"kmax": kmax_bars(study)}
+    builders = {"kmax": partial(kmax_bars, study)}
     for c in study.cases:
         if study.comparison:
-            figures[f"acai_vs_xacai_case{c.number}"] = acai_vs_xacai(study, c.number)
-        figures[f"heatmap_case{c.number}"] = scenario_heatmap(study, c.number)
+            builders[f"acai_vs_xacai_case{c.number}"] = partial(acai_vs_xacai, study, c.number)
+        builders[f"heatmap_case{c.number}"] = partial(scenario_heatmap, study, c.number)
+    return builders
+
+
+def save_all(study, folder: str | Path, *, formats=("png", "svg"), names=None) -> list[Path]:
+    """Write every figure of ``study`` (:func:`figure_builders`) into ``folder``; returns the paths.
+
+    ``names``: only these stems (a share of the figures, for one of the processes of
+    :func:`ftsizing.plots.parallel.run_jobs`). Each figure is drawn, written and closed
+    before the next one is drawn.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
     out = []
-    for name, fig in figures.items():
+    for name, build in figure_builders(study).items():
+        if names is not None and name not in names:
+            continue
+        fig = build()
         for ext in formats:
             path = folder / f"{name}.{ext}"
             fig.savefig(path, dpi=150)
