@@ -160,15 +160,17 @@ def test_run_status_reads_the_loop_and_the_sizing():
     rows = [{"failure": "a", "status": "optimal", "potentially_controllable": True},
             {"failure": "b", "status": "infeasible", "potentially_controllable": True},
             {"failure": "c", "status": "not sized", "potentially_controllable": False}]
-    m = _mdao_sized(rows)
-    assert m == {"cases_total": 3, "cases_sized": 1, "cases_not_met": ["b"]}
+    m = {**_mdao_sized(rows), "converged": True}
+    assert m == {"cases_total": 3, "cases_sized": 1, "cases_not_met": ["b"], "converged": True}
     met = {"sizing": {"unmet": {"count": 0, "cases": []}}}
     assert run_status({**met, "mdao": m}, False) == 3
     assert run_status({**met, "mdao": m}, True) == 0
-    none = _mdao_sized([{**r, "status": "not sized", "potentially_controllable": False} for r in rows])
+    none = {**_mdao_sized([{**r, "status": "not sized", "potentially_controllable": False}
+                           for r in rows]), "converged": True}
     assert run_status({**met, "mdao": none}, False) == 3  # no case sized: never a quiet design
-    ok = _mdao_sized(rows[:1])
+    ok = {**_mdao_sized(rows[:1]), "converged": True}
     assert run_status({**met, "mdao": ok}, False) == 0
+    assert run_status({**met, "mdao": {**ok, "converged": False}}, False) == 3  # not a design
     assert run_status({"sizing": {"unmet": {"count": 2, "cases": []}}, "mdao": ok}, False) == 3
 
 

@@ -78,7 +78,7 @@ def _summary_conditions(study, table) -> None:
         rho = meta["rho_ref"][c]
         print(f"  {c}: " + (f"rho_ref = {rho:.4f}, " if rho is not None else "")
               + f"{len(rows) - len(bad)}/{len(rows)} controllable"
-              + (f"; not: {', '.join(bad)}" if bad else ""))
+              + (f"; not: {'; '.join(bad)}" if bad else ""))
     drv = meta["driver"]
     if drv:
         print(f"driving (condition, failure): ({drv['condition']}, {drv['failure']})")

@@ -6,8 +6,9 @@ ends with one line on stderr naming file, field and expectation, and exit 2.
 
 Exit status (:data:`EXIT_STATUS`, printed by ``ftsizing --help``): 0 done;
 2 bad input or an output path that cannot be written (refused before any work);
-3 a requirement not met (a case ``size``/``run`` could not size, unless
-``--allow-unmet``; every output is written) or an infeasible request; 4 an
+3 a requirement not met (a case ``size``/``run`` could not size, or the MDAO
+loop did not converge, unless ``--allow-unmet``; every output is written) or an
+infeasible request; 4 an
 output could not be written during the run (disk full, permissions); 130
 interrupted. After 4, 130 or an error in the middle of a run, one more line
 says what the run left where (its directory keeps an ``INCOMPLETE`` marker).
@@ -28,7 +29,8 @@ EXIT_STATUS = {
     0: "done",
     2: "bad input: a file, a field or an option (one line names it), or an output path that "
        "cannot be written; refused before any work",
-    3: "requirement not met: a case of size/run could not be sized (outputs are written; "
+    3: "requirement not met: a case of size/run could not be sized, or run's MDAO loop did not "
+       "converge (outputs are written; "
        "--allow-unmet exits 0), or an infeasible request",
     4: "an output could not be written during the run (disk full, permissions)",
     130: "interrupted (Ctrl-C)",

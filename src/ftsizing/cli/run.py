@@ -168,12 +168,13 @@ def _mdao_sized(cases) -> dict:
 
 
 def run_status(summary: dict, allow_unmet: bool) -> int:
-    """The exit status of ``run``: 3 when a sizing requirement or the loop's sizing was not met."""
+    """The exit status of ``run``: 3 when a sizing requirement or the loop's sizing was not met,
+    or the loop did not converge (its MTOW and K_max are then not a fault-tolerant design)."""
     from ftsizing.cli.size import EXIT_UNMET
 
     m = summary["mdao"]
     loud = summary["sizing"]["unmet"]["count"] or m["cases_not_met"] or (
-        m["cases_total"] and not m["cases_sized"])
+        m["cases_total"] and not m["cases_sized"]) or not m["converged"]
     return EXIT_UNMET if loud and not allow_unmet else 0
 
 
