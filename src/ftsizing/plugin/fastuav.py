@@ -48,8 +48,9 @@ the scaled design, so that a design built at that thrust meets the margins exact
 case is sizable when some scale up to ``k_cap`` makes it pass.
 
 Partials: finite differences, declared for the continuous inputs (the rotor counts and
-spins are not differentiated). TODO(optim branch): analytic partials of the margins by
-the active facet's gradient (``exact_index_gradient``).
+spins are not differentiated). The analytic margin gradients of
+:mod:`ftsizing.mdao.margins` (active facets, ``exact_index_gradient``) are not wired into
+this block yet: that is part of the hybrid half of the FAST-UAV integration.
 """
 
 from __future__ import annotations
