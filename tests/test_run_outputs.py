@@ -80,16 +80,16 @@ def test_complete_run_has_no_marker(hex_sizing, tmp_path, capsys):
 
 
 def test_disk_full_during_the_run_is_one_line(hex_sizing, tmp_path, monkeypatch, capsys):
-    def full(path, text, *, force=False):
+    def full(text, path=None, *, force=False):
         raise OSError(errno.ENOSPC, "No space left on device", str(path))
-    monkeypatch.setattr("ftsizing.sizing.study.write_new", full)
+    monkeypatch.setattr("ftsizing.sizing.study.text_out", full)
     out = tmp_path / "r"
     assert main(["size", hex_sizing, "--out", str(out), "--no-figures"]) == 4
     err = capsys.readouterr().err
     assert "Traceback" not in err
     first = _lines(err)[0]
     assert first.startswith("ftsizing: error: ") and "No space left on device" in first
-    assert f"{out}/scenarios.csv: cannot write" in first  # the first file written by study.write_new
+    assert f"{out}/scenarios.csv: cannot write" in first  # the first file written by study.text_out
     assert (out / INCOMPLETE).is_file() and (out / "kmax.csv").is_file()  # written before
 
 

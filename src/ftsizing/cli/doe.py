@@ -12,7 +12,6 @@ Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -57,7 +56,7 @@ def _shared_directory(args, rank: int, comm) -> Path:
 def _doe(args) -> int:
     from openmdao.utils.mpi import MPI
 
-    from ftsizing.io.results import to_jsonable, write_new
+    from ftsizing.io.results import json_text, write_new
     from ftsizing.mdao.doe import check_doe, run_doe
     from ftsizing.model.scenario import load_scenario
 
@@ -86,7 +85,7 @@ def _doe(args) -> int:
     write_new(out / "doe.csv", doe_csv_text(table), force=args.force)
     doc = {**table.meta, "rows": doe_rows(table), "files": [str(f) for f in result.files],
            "wall_time_s": total}
-    write_new(out / "doe.json", json.dumps(to_jsonable(doc), indent=2) + "\n", force=args.force)
+    write_new(out / "doe.json", json_text(doc), force=args.force)
     if not args.no_figures:
         from ftsizing.plots import mdao as pm
 

@@ -30,7 +30,6 @@ the command then exits with status 3 once every file is written (``--allow-unmet
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -144,10 +143,9 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
         times["figures"] = time.perf_counter() - t_figures  # overlaps the MDAO loop's time
     bar.close()
     summary["times_s"] = times
-    from ftsizing.io.results import to_jsonable, write_new
+    from ftsizing.io.results import json_text, write_new
 
-    write_new(out / "summary.json", json.dumps(to_jsonable(summary), indent=2, ensure_ascii=False)
-              + "\n", force=force)
+    write_new(out / "summary.json", json_text(summary), force=force)
     return summary
 
 

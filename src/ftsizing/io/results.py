@@ -54,6 +54,20 @@ def write_new(path: str | Path, text: str, *, force: bool = False) -> Path:
     return path
 
 
+def json_text(doc) -> str:
+    """A JSON document as every output file holds it: indented, UTF-8, non-finite numbers
+    as null (:func:`to_jsonable`), a final newline."""
+    return json.dumps(to_jsonable(doc), indent=2, ensure_ascii=False) + "\n"
+
+
+def text_out(text: str, path: str | Path | None = None, *, force: bool = False) -> str:
+    """``text``, also written to ``path`` when given (:func:`write_new`: never over a file
+    without ``force``)."""
+    if path is not None:
+        write_new(path, text, force=force)
+    return text
+
+
 class ResultTable(Sequence):
     """A list of row dictionaries with a header of metadata.
 
@@ -87,10 +101,7 @@ class ResultTable(Sequence):
 
     def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """JSON text; written to ``path`` when given (never over an existing file without force)."""
-        text = json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(json_text(self.to_dict()), path, force=force)
 
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """CSV text of the rows, one value per cell (:func:`csv_text` with ``csv_columns``).
@@ -98,11 +109,9 @@ class ResultTable(Sequence):
         Without ``csv_columns`` every field is a column and a dict-valued field one
         column per key (``<field>_<key>``). Written to ``path`` when given.
         """
-        text = csv_text(self.csv_columns or _plain_columns(self.rows), self.rows,
-                        effectors=self.effectors, effector_units=self.effector_units)
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(csv_text(self.csv_columns or _plain_columns(self.rows), self.rows,
+                                 effectors=self.effectors, effector_units=self.effector_units),
+                        path, force=force)
 
     def format(self) -> str:
         """A fixed-width text table of the configured columns."""

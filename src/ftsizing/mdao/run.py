@@ -11,7 +11,6 @@ gives the same K_max).
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,7 +21,7 @@ from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import MDAO_CASES_CSV
-from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.io.results import ResultTable, json_text, text_out, to_jsonable
 from ftsizing.io.writers import effector_si_units
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
@@ -150,10 +149,7 @@ class MdaoResult:
                 for r in self.cases.to_dict()["rows"]]
         doc = {**self.summary(), "effector_units": effector_si_units(self.setup.vehicle),
                "values": named_values(self.values, self.units, self.setup), "cases": rows}
-        text = json.dumps(doc, indent=2, ensure_ascii=False) + "\n"
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(json_text(doc), path, force=force)
 
 
 def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:

@@ -521,7 +521,7 @@ def write_report(folder: str | Path) -> Path:
 def write_run_info(folder: str | Path, *, command: str, scenario=None, times_s: dict | None = None,
                    argv: list[str] | None = None, started: float | None = None) -> Path:
     """``run-info.json``: the command, its scenario, start time, timings and versions."""
-    from ftsizing.io.results import to_jsonable
+    from ftsizing.io.results import json_text
 
     folder = Path(folder)
     name = getattr(scenario, "name", scenario)
@@ -534,5 +534,5 @@ def write_run_info(folder: str | Path, *, command: str, scenario=None, times_s: 
            "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(started or time.time())),
            "times_s": times_s or {}, "versions": collect_versions()}
     path = folder / "run-info.json"
-    path.write_text(json.dumps(to_jsonable(doc), indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    path.write_text(json_text(doc), encoding="utf-8")
     return path

@@ -19,13 +19,12 @@ note of docs/exact_index_audit.md) into a run directory.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ftsizing.controllability.assessment import reference_index, run_assessment
 from ftsizing.io.output_schemas import AUDIT_ASSESSMENT_CSV, AUDIT_KMAX_CSV
-from ftsizing.io.results import ResultTable, to_jsonable, write_new
+from ftsizing.io.results import ResultTable, json_text, to_jsonable, write_new
 from ftsizing.model.scenario import load_scenario
 from ftsizing.sizing.study import size
 
@@ -199,8 +198,7 @@ class IndexAudit:
         t.to_json(folder / "assessment.json", force=force)
         if self.kmax:
             self.kmax_table().to_csv(folder / "kmax.csv", force=force)
-        write_new(folder / "audit.json", json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n",
-                  force=force)
+        write_new(folder / "audit.json", json_text(self.to_dict()), force=force)
         write_new(folder / "audit.md", self.markdown(command), force=force)
         return folder
 

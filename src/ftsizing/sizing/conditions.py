@@ -16,7 +16,6 @@ without conditions it is :func:`ftsizing.sizing.study.size`, unchanged.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -24,7 +23,7 @@ import numpy as np
 
 from ftsizing.controllability.assessment import condition_reference
 from ftsizing.io.output_schemas import KMAX_BY_CONDITION_CSV, KMAX_CSV, SCENARIOS_CSV
-from ftsizing.io.results import ResultTable, csv_text, format_k, to_jsonable, write_new
+from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text_out, to_jsonable
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
 from ftsizing.sizing.study import size as size_one
 
@@ -77,12 +76,6 @@ def condition_kmax(per: dict, number: int, index: str, names) -> tuple[dict, dic
                    if best[n] is not None and best[n] > 1 + KMAX_TIE and pair[n][1] else None)
                for n in names}
     return best, drivers
-
-
-def _write(text: str, path, force: bool) -> str:
-    if path is not None:
-        write_new(path, text, force=force)
-    return text
 
 
 @dataclass
@@ -210,22 +203,19 @@ class ConditionSizingStudy:
             "cases": cases, "kmax_by_condition": self.kmax_speed_rows()})
 
     def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
-        text = json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(json_text(self.to_dict()), path, force=force)
 
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``scenarios.csv``: :meth:`scenario_rows` in the columns of ``SCENARIOS_CSV``."""
         first = self._first
-        return _write(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=first.names,
-                               effector_units=first.effector_units), path, force)
+        return text_out(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=first.names,
+                                 effector_units=first.effector_units), path, force=force)
 
     def kmax_by_condition_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``kmax_by_condition.csv``: :meth:`kmax_speed_rows`, one K_<effector> column each."""
         rows = [{**{k: v for k, v in r.items() if not k.startswith("K_")},
                  "K": {n: r[f"K_{n}"] for n in self.names}} for r in self.kmax_speed_rows()]
-        return _write(csv_text(KMAX_BY_CONDITION_CSV, rows, effectors=self.names), path, force)
+        return text_out(csv_text(KMAX_BY_CONDITION_CSV, rows, effectors=self.names), path, force=force)
 
     def format(self) -> str:
         """K_max over conditions per case, its driving pairs, then K_max per condition."""

@@ -25,7 +25,6 @@ that drives each entry.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,7 +33,7 @@ import numpy as np
 from ftsizing.controllability.assessment import assess
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import KMAX_CSV, SCENARIOS_CSV
-from ftsizing.io.results import ResultTable, csv_text, format_k, to_jsonable, write_new
+from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text_out, to_jsonable
 from ftsizing.io.writers import effector_si_units
 from ftsizing.model.sections import INDICES, SizingSpec
 from ftsizing.sizing.problem import SizingResult, authority_value, size_case
@@ -191,10 +190,7 @@ class SizingStudy:
 
     def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """The JSON document (``{"scenario", "rho_ref", "cases": [...]}``); written when ``path``."""
-        text = json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(json_text(self.to_dict()), path, force=force)
 
     def scenario_rows(self) -> list[dict]:
         """One flat row per (index, case, scenario): K_<name>, delta0_<name> (SI) columns."""
@@ -213,11 +209,8 @@ class SizingStudy:
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``scenarios.csv`` of :meth:`scenario_rows` (columns: ``SCENARIOS_CSV``, one K_<name> and
         delta0_<name>_<unit> per effector); written when ``path`` (never over a file without force)."""
-        text = csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=self.names,
-                        effector_units=self.effector_units)
-        if path is not None:
-            write_new(path, text, force=force)
-        return text
+        return text_out(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=self.names,
+                                 effector_units=self.effector_units), path, force=force)
 
     def kmax_table(self) -> ResultTable:
         """K_max with its driving scenario, one row per (index, case, effector)."""
