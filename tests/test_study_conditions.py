@@ -252,6 +252,24 @@ def test_kmax_over_conditions_matches_sizing_each_condition_alone(tmp_path):
     km, drv = both.kmax(1)
     assert drv["tau3"] == {"condition": "hover", "failure": "tau1:loss=0.1"}
     assert drv["zeta"]["condition"] == "cruise" and drv["zeta"]["failure"].startswith("rho1")
+    _check_bars_by_condition(both)
+
+
+def _check_bars_by_condition(study):
+    """Two conditions are drawn as grouped bars (one series per condition), heights = K_max there."""
+    from matplotlib.patches import Rectangle
+
+    from ftsizing.plots.conditions import kmax_against_condition
+
+    fig = kmax_against_condition(study, 1)
+    ax = fig.axes[0]
+    assert not ax.get_lines() or all(len(ln.get_xdata()) == 2 for ln in ax.get_lines())  # K = 1 only
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert [t.split(" (")[0] for t in legend] == ["hover", "cruise"]
+    bars = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_facecolor()[3] > 0]
+    by = study.kmax_by_condition(1)
+    expected = [by[c][n] for c in ("hover", "cruise") for n in study.names if by[c][n] is not None]
+    assert sorted(b.get_height() for b in bars) == pytest.approx(sorted(expected), rel=1e-12)
 
 
 def test_size_cli_writes_conditions_into_the_run_directory(tmp_path):

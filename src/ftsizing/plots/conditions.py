@@ -19,6 +19,8 @@ __all__ = ["kmax_against_condition", "kmax_over_conditions", "save_conditions"]
 
 #: K_max − 1 below this is "not resized" (the effector is left out of the figure's lines).
 _RESIZED = 1e-6
+#: Fewer conditions than this (or conditions sharing a speed) are drawn as grouped bars.
+_LINE_MIN = 4
 
 
 def _x(study):
@@ -42,6 +44,8 @@ def kmax_against_condition(study, number: int = 1, index: str | None = None):
     names, labels = list(study.names), list(study.effector_labels)
     K = np.array([[np.nan if by[c.name][n] is None else by[c.name][n] for n in names]
                   for c in study.conditions], dtype=float).reshape(len(x), len(names))
+    if ticks is not None or len(x) < _LINE_MIN:
+        return _bars_by_condition(study, K, number, index)
     fig, ax = plt.subplots(figsize=(9.5, 4.4), layout="constrained")
     colours = plt.get_cmap("tab20")
     surface = _surfaces(study)
@@ -73,6 +77,20 @@ def kmax_against_condition(study, number: int = 1, index: str | None = None):
     if shown or missed:
         ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(alpha=0.3)
+    return fig
+
+
+def _bars_by_condition(study, K, number, index):
+    """Grouped bars, one per condition: a line between two or three points would read as a trend."""
+    cases = [study.per_condition[c.name].case(number, index) for c in study.conditions]
+    ix = (index or study.index).upper()
+    fig, ax = plt.subplots(figsize=(9.5, 4.4), layout="constrained")
+    series = [f"{c.name} ({c.speed:g} m/s)" + (f"\n{len(case.not_met)} scenario(s) not met"
+                                                if case.not_met else "")
+              for c, case in zip(study.conditions, cases)]
+    _bars(ax, K, list(study.effector_labels), series,
+          title=f"{study.scenario}: K_max at each condition, case {number} (α = {cases[0].alpha:g}, "
+                f"{ix}, ρ_ref at each condition)")
     return fig
 
 
