@@ -38,7 +38,8 @@ sizing:
 mdao:
   case: 1                    # which sizing case the loop sizes for (or alpha: A instead)
   # families: the effectors sized together. A multirotor's rotors are one radial family
-  # (one arm length moves them all).
+  # (one arm length moves them all). OPTIONAL for a configuration model: omitted, they are
+  # inferred (surfaces by type, rotors by role; a multirotor's rotors: multirotor_rotor).
   families:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   mass_model:

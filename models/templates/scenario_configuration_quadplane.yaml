@@ -52,6 +52,8 @@ mdao:
   case: 1                   # which sizing case the loop sizes for (or alpha: A instead)
   # families: effectors sized together (FAST-OAD names data:geometry:wing:aileron:*, ...).
   # Surfaces of one family need equal areas; rotor families hold rotors of their role.
+  # OPTIONAL for a configuration model: omitted, they are inferred (surfaces by type,
+  # pushers forward_rotor, lift rotors vtol_rotor).
   families:
     aileron: [ail_r, ail_l]
     elevator: [elev_r, elev_l]

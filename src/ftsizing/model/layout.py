@@ -18,7 +18,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["ARM_LENGTH", "FAMILIES", "RADIAL_FAMILIES", "Family", "Layout", "build_layout", "column",
-           "rotor_position"]
+           "infer_families", "rotor_position"]
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
@@ -196,6 +196,37 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
         raise InputError(f"effectors {missing} belong to no family; every effector must be sized",
                          source=src, field="mdao.families")
     return Layout(vehicle, tuple(out))
+
+
+#: The family of a configuration's rotor role (the multirotor family's rotors are radial).
+_ROLE_FAMILY = {"forward": "forward_rotor", "vtol": "vtol_rotor"}
+
+
+def infer_families(vehicle: Vehicle, src=None) -> dict[str, list[str]]:
+    """``mdao.families`` of a configuration model: surfaces by type, rotors by role.
+
+    A multirotor configuration's rotors form ``multirotor_rotor`` (one arm length);
+    a quadplane's lift rotors ``vtol_rotor`` and its pushers ``forward_rotor``.
+
+    Raises
+    ------
+    InputError
+        At ``mdao.families``: the vehicle is not a configuration model, whose effectors
+        say their type or role.
+    """
+    design = getattr(vehicle, "design", None)
+    if design is None:
+        raise InputError("expected mdao.families (which effectors are sized together): the vehicle "
+                         "is not a configuration model, whose families could be inferred",
+                         source=src, field="mdao.families")
+    out: dict[str, list[str]] = {}
+    for e in vehicle.effectors:
+        if e.kind == "surface":
+            name = e.basis["type"]
+        else:
+            name = "multirotor_rotor" if design.family == "multirotor" else _ROLE_FAMILY[e.basis["role"]]
+        out.setdefault(name, []).append(e.name)
+    return out
 
 
 def rotor_position(effector, source=None) -> tuple[float, float]:

@@ -56,7 +56,7 @@ from ftsizing.io.resources import (
 from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
 from ftsizing.model.failures import FailureCase, enumerate_cases
-from ftsizing.model.layout import Layout, build_layout, column
+from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import (
     AuditSpec,
@@ -265,8 +265,9 @@ class Scenario:
     @functools.cached_property
     def mdao_layout(self) -> Layout:
         """The effector families of the ``mdao:`` loop on its vehicle (built once, on load)."""
-        return build_layout(self.vehicles[self.mdao_vehicle_name()], self.mdao.families,
-                            self.source)
+        vehicle = self.vehicles[self.mdao_vehicle_name()]
+        families = self.mdao.families or infer_families(vehicle, self.source)
+        return build_layout(vehicle, families, self.source)
 
     def reference_vehicle(self) -> Vehicle | None:
         """The vehicle (and effector set) whose nominal XACAI is ρ_ref, or None for a value."""

@@ -135,7 +135,9 @@ class MdaoSpec(StrictModel):
     vehicle: str | None = None
     case: int | None = Field(None, ge=1)
     alpha: float | None = Field(None, ge=0)
-    families: dict[str, list[str]]
+    families: dict[str, list[str]] | None = Field(
+        None, description="effectors sized together; a configuration model's are inferred when omitted "
+                          "(surfaces by type, rotors by role)")
     design: _Design = Field(_Design(), description="initial design; a configuration model gives its own")
     mass_model: _MassModel
     solver: _Solver = _Solver()
@@ -145,6 +147,8 @@ class MdaoSpec(StrictModel):
     @field_validator("families")
     @classmethod
     def _known(cls, v):
+        if v is None:
+            return v
         unknown = sorted(set(v) - set(FAMILIES))
         if unknown:
             raise ValueError(f"unknown families {unknown}; expected some of {sorted(FAMILIES)}")
