@@ -52,7 +52,7 @@ print("BENCH_JSON", json.dumps({{"times": times, "iterations": r.iterations, "MT
 '''
 
 DOE = r'''
-import json, time
+import json, os, time
 t_start = time.perf_counter()
 from ftsizing.mdao.doe import run_doe
 from openmdao.utils.mpi import MPI
@@ -60,8 +60,10 @@ res = run_doe({scenario!r}, {out!r})
 rank = MPI.COMM_WORLD.rank if MPI is not None else 0
 size = MPI.COMM_WORLD.size if MPI is not None else 1
 import resource
+usage = resource.getrusage(resource.RUSAGE_SELF)
 load = {{"rank": rank, "driver_s": res.wall_time, "process_s": time.perf_counter() - t_start,
-        "max_rss_MiB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}}
+        "cpu_s": usage.ru_utime + usage.ru_stime, "max_rss_MiB": usage.ru_maxrss / 1024,
+        "load_avg": os.getloadavg()[0]}}
 loads = MPI.COMM_WORLD.gather(load, root=0) if MPI is not None and size > 1 else [load]
 if rank == 0:
     rows = res.cases.rows
@@ -157,7 +159,10 @@ def parallel_doe(samples: int, tmp: Path):
     drv_s = max(ld["driver_s"] for ld in s["loads"])
     drv_p = max(ld["driver_s"] for ld in p["loads"])
     print(f"parallel DOE ({samples}-point Latin hypercube of paper_case_study, {os.cpu_count()} cores):")
+    print(f"  load average at the end: serial {s['loads'][0]['load_avg']:.1f}, "
+          f"2 ranks {max(ld['load_avg'] for ld in p['loads']):.1f}")
     print(f"  serial:  {s['wall']:.1f} s wall ({drv_s:.1f} s in the driver, "
+          f"CPU {s['loads'][0]['cpu_s']:.1f} s, "
           f"{drv_s / samples:.3f} s per point), recording {s['record_bytes'] / 1024:.0f} KiB "
           f"({s['record_bytes'] / samples / 1024:.1f} KiB per point), "
           f"peak memory {s['loads'][0]['max_rss_MiB']:.0f} MiB")
@@ -166,7 +171,12 @@ def parallel_doe(samples: int, tmp: Path):
     for ld in sorted(p["loads"], key=lambda ld: ld["rank"]):
         n = len(range(ld["rank"], samples, 2))
         print(f"    rank {ld['rank']}: {n} cases, driver {ld['driver_s']:.1f} s, "
-              f"process {ld['process_s']:.1f} s, peak memory {ld['max_rss_MiB']:.0f} MiB")
+              f"process {ld['process_s']:.1f} s (CPU {ld['cpu_s']:.1f} s), "
+              f"peak memory {ld['max_rss_MiB']:.0f} MiB")
+    cpu_s = s["loads"][0]["cpu_s"] / samples
+    cpu_p = sum(ld["cpu_s"] for ld in p["loads"]) / samples
+    print(f"  CPU per case: serial {cpu_s:.3f} s, 2 ranks {cpu_p:.3f} s ({cpu_p / cpu_s:.2f}x: what "
+          f"running two ranks side by side costs, whatever else the machine runs)")
     for name, a, b in (("wall", s["wall"], p["wall"]), ("driver", drv_s, drv_p)):
         print(f"  speed-up ({name}) {a / b:.2f}x against target {MPI_TARGET}x -> "
               f"{'OK' if a / b >= MPI_TARGET else 'MISSED'}")
