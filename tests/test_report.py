@@ -209,3 +209,18 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
     green = np.all(np.abs(pixels.astype(int) - [0xD8, 0xF0, 0xD8]) < 4, axis=-1)
     red = np.all(np.abs(pixels.astype(int) - [0xF6, 0xD2, 0xD2]) < 4, axis=-1)
     assert green.sum() > 500 and red.sum() > 500  # both verdict colours are on screen
+
+
+def test_verdict_grid_has_a_column_per_condition():
+    """A loss fatal in hover and harmless in cruise shows both verdicts, not the worst one."""
+    def row(condition, ok):
+        return {"vehicle": "v", "condition": condition, "failure": "tau1:loss", "group": "tau1:loss",
+                "controllable": ok, "max_xacai": 1.0 if ok else 0.0, "required": 0.5, "rank_full": True}
+
+    columns, grid = verdict_grid({"vehicles": ["v"], "rows": [row("hover", False), row("cruise", True)]})
+    assert columns == ["v @ hover", "v @ cruise"]
+    cells = grid[0]["cells"]
+    assert (cells["v @ hover"]["controllable"], cells["v @ cruise"]["controllable"]) == (False, True)
+    assert cells["v @ hover"]["condition"] == "hover" and "required" in cells["v @ hover"]["reason"]
+    single, _ = verdict_grid({"vehicles": ["v"], "rows": [{**row(None, True)}]})
+    assert single == ["v"]

@@ -114,50 +114,61 @@ def uncontrollable_reason(row: dict) -> str:
     return "; ".join(reasons) or "not controllable"
 
 
+def _column(row: dict) -> str:
+    """A verdict column: the vehicle, or ``vehicle @ condition`` in a study over conditions."""
+    return f"{row['vehicle']} @ {row['condition']}" if row.get("condition") else row["vehicle"]
+
+
 def verdict_grid(doc: dict) -> tuple[list[str], list[dict]]:
-    """(vehicles, rows): one row per failure label, a cell per vehicle with verdict and reason.
+    """(columns, rows): one row per failure label, a cell per vehicle (and condition) with verdict and reason.
 
     A cell is controllable when every concrete row of its group is; the reason is the
-    first failing row's, with its failure string.
+    first failing row's, with its failure string. In a study over flight conditions each
+    condition has its own column (a loss fatal in hover may be harmless in cruise).
     """
-    vehicles = list(doc.get("vehicles") or [])
+    columns = [] if any(r.get("condition") for r in doc.get("rows", [])) else list(doc.get("vehicles") or [])
     groups: dict = {}
     for row in doc.get("rows", []):
         key = row.get("label") or row.get("group") or row.get("failure")
-        groups.setdefault(key, {}).setdefault(row["vehicle"], []).append(row)
-        if row["vehicle"] not in vehicles:
-            vehicles.append(row["vehicle"])
+        col = _column(row)
+        groups.setdefault(key, {}).setdefault(col, []).append(row)
+        if col not in columns:
+            columns.append(col)
     out = []
     for key, per in groups.items():
         cells = {}
-        for v, rows in per.items():
+        for col, rows in per.items():
             bad = [r for r in rows if not r.get("controllable")]
-            cells[v] = {"controllable": not bad,
-                        "reason": (f"{bad[0]['failure']}: {uncontrollable_reason(bad[0])}" if bad else ""),
-                        "failures": [r["failure"] for r in rows],
-                        "max_xacai": min((r["max_xacai"] for r in rows if r.get("max_xacai") is not None),
-                                         default=None)}
+            cells[col] = {"controllable": not bad, "vehicle": rows[0]["vehicle"],
+                          "condition": rows[0].get("condition"),
+                          "reason": (f"{bad[0]['failure']}: {uncontrollable_reason(bad[0])}" if bad else ""),
+                          "failures": [r["failure"] for r in rows],
+                          "max_xacai": min((r["max_xacai"] for r in rows if r.get("max_xacai") is not None),
+                                           default=None)}
         out.append({"failures": key, "cells": cells})
-    return vehicles, out
+    return columns, out
+
+
+def _verdict_cell(cell: dict, failures: str) -> str:
+    data = f'data-vehicle="{_e(cell["vehicle"])}" data-failures="{_e(failures)}"'
+    if cell["condition"]:
+        data += f' data-condition="{_e(cell["condition"])}"'
+    if cell["controllable"]:
+        return (f'<td class="ok" data-verdict="controllable" {data}>controllable'
+                f'<br><small>max XACAI {_num(cell["max_xacai"], "{:+.3f}")}</small></td>')
+    return (f'<td class="bad" data-verdict="uncontrollable" {data}>uncontrollable'
+            f'<br><small class="reason">{_e(cell["reason"])}</small></td>')
 
 
 def _assessment_section(name: str, doc: dict) -> str:
-    vehicles, grid = verdict_grid(doc)
+    columns, grid = verdict_grid(doc)
     rows = []
     for g in grid:
         tds = [f'<th scope="row">{_e(g["failures"])}</th>']
-        for v in vehicles:
-            c = g["cells"].get(v)
-            if c is None:
-                tds.append('<td class="na" data-verdict="na">not assessed</td>')
-            elif c["controllable"]:
-                tds.append(f'<td class="ok" data-verdict="controllable" data-vehicle="{_e(v)}" '
-                           f'data-failures="{_e(g["failures"])}">controllable'
-                           f'<br><small>max XACAI {_num(c["max_xacai"], "{:+.3f}")}</small></td>')
-            else:
-                tds.append(f'<td class="bad" data-verdict="uncontrollable" data-vehicle="{_e(v)}" '
-                           f'data-failures="{_e(g["failures"])}">uncontrollable'
-                           f'<br><small class="reason">{_e(c["reason"])}</small></td>')
+        for col in columns:
+            c = g["cells"].get(col)
+            tds.append('<td class="na" data-verdict="na">not assessed</td>' if c is None
+                       else _verdict_cell(c, g["failures"]))
         rows.append(tds)
     req = doc.get("required")
     head = (f"<p>ρ_ref = {_num(doc.get('rho_ref'), '{:.4f}')}, K ≤ {_num(doc.get('k_cap'))}, "
@@ -165,7 +176,7 @@ def _assessment_section(name: str, doc: dict) -> str:
             f"and the largest XACAI within the K cap is ≥ α_min ρ_ref = {_num(req, '{:.4f}')}.</p>")
     detail = []
     for r in doc.get("rows", []):
-        detail.append([_cell(r.get("vehicle")), _cell(r.get("failure")), _cell(r.get("xacai"), "{:+.4f}"),
+        detail.append([_cell(_column(r)), _cell(r.get("failure")), _cell(r.get("xacai"), "{:+.4f}"),
                        _cell(r.get("max_xacai"), "{:+.4f}"), _cell(r.get("rank")),
                        _cell(r.get("rank_margin"), "{:.2e}"),
                        _cell(" ".join(r.get("binding") or [])),
@@ -173,11 +184,11 @@ def _assessment_section(name: str, doc: dict) -> str:
                              cls="ok" if r.get("controllable") else "bad"),
                        _cell(uncontrollable_reason(r))])
     return (f'<section id="assessment-{_e(name)}"><h2>Assessment: {_e(name)}</h2>{head}'
-            + _table(["failures", *vehicles], [[*r] for r in rows], cls="verdict",
+            + _table(["failures", *columns], [[*r] for r in rows], cls="verdict",
                      caption=f"verdicts ({name}), Tables 3/4 kind")
             + "<details><summary>every concrete failure case</summary>"
-            + _table(["vehicle", "failure", "XACAI", "max XACAI (K ≤ cap)", "PBH rank", "rank margin",
-                      "binding subset", "controllable", "reason"], detail)
+            + _table(["vehicle (@ condition)", "failure", "XACAI", "max XACAI (K ≤ cap)", "PBH rank",
+                      "rank margin", "binding subset", "controllable", "reason"], detail)
             + "</details></section>")
 
 
