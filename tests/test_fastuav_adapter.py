@@ -148,7 +148,7 @@ def test_group_outputs_are_consistent_and_finite():
         margins[:4].min() / get(f"{FT}:reference_index")[0], rel=1e-12)
 
 
-def test_finite_difference_partials_are_declared_and_finite():
+def test_analytic_partials_give_finite_totals():
     prob = _group()
     prob.run_model()
     J = prob.compute_totals(of=[f"{FT}:margin_ratio:sizable_min", f"{FT}:thrust_weight_ratio:required"],

@@ -37,7 +37,8 @@ import numpy as np
 from ftsizing.controllability.exact_index import ExactIndexGradient, exact_index, exact_index_gradient
 from ftsizing.mdao._base import for_case
 
-__all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases"]
+__all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases",
+           "single_loss_index_gradients"]
 
 
 #: An exact index and its gradient on the full model (6, m): the numeric layer's container
@@ -126,6 +127,59 @@ def reference_index_gradient(vehicle, columns, *, index="exact") -> IndexGradien
     v = vehicle.subset([vehicle.names[i] for i in cols])
     g = _index_gradient(v.Bl, v.Bnl, v.lower, v.upper, v.u0, index)
     return _lift(vehicle, cols, np.ones(cols.size), g)
+
+
+def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"):
+    r"""Index of the healthy set and of every single-effector loss, with their gradients.
+
+    For the effort model of eq 33 on the rows of ``Bl`` (for instance a rotor vehicle's
+    hover model on Z L M N), loss j removes column j (H of eq 13 with h_j = 0, no lock).
+    Each gradient is on the full arrays: column j of loss j's ∂/∂(Bl, Bnl, lower, upper) is
+    0, since its effector is gone. The margin of loss j against a required fraction α of
+    the reference (sizing paper eq 51) then has
+
+    .. math::
+
+        rac{\partial(ho_j - lphaho_{ref})}{\partial	heta}
+            = rac{\partialho_j}{\partial	heta} - lpharac{\partialho_{ref}}{\partial	heta},
+        \qquad rac{\partial(ho_j - lphaho_{ref})}{\partiallpha} = -ho_{ref}.
+
+    Where an index is not differentiable the convention of :func:`case_index_gradient`
+    holds: an index exactly 0 (u0 on the boundary, or a set with empty interior, as for
+    the PNPNPN hexacopter after any rotor loss) has gradient 0, the subgradient that is
+    the derivative along designs keeping the structure that makes it 0; tied active
+    sets give the derivative along the binding set found
+    (:func:`~ftsizing.controllability.exact_index.exact_index_gradient`).
+
+    Parameters
+    ----------
+    Bl : ndarray (n, m)
+    lower, upper : ndarray (m,)
+    u0 : ndarray (n,)
+    Bnl : ndarray (n, m), optional
+        Even part (zeros when omitted).
+    index : {'exact', 'xacai'}
+
+    Returns
+    -------
+    reference : IndexGradient
+    losses : list of IndexGradient
+        One per column, in order.
+    """
+    Bl = np.asarray(Bl, dtype=float)
+    Bnl = np.zeros_like(Bl) if Bnl is None else np.asarray(Bnl, dtype=float)
+    lower, upper, u0 = (np.asarray(a, dtype=float) for a in (lower, upper, u0))
+    n, m = Bl.shape
+
+    def lifted(cols):
+        g = _index_gradient(Bl[:, cols], Bnl[:, cols], lower[cols], upper[cols], u0, index)
+        full = [np.zeros((n, m)), np.zeros((n, m)), np.zeros(m), np.zeros(m)]
+        for out, part in zip(full, (g.Bl, g.Bnl, g.lower, g.upper)):
+            out[..., cols] = _finite(part)
+        return IndexGradient(float(g.value), *full, _finite(g.u0))
+
+    every = np.arange(m)
+    return lifted(every), [lifted(every[every != j]) for j in range(m)]
 
 
 def screened_cases(su, vehicle, rho_ref: float) -> np.ndarray:

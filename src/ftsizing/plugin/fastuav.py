@@ -64,6 +64,7 @@ from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.errors import InputError
 from ftsizing.model.estimation import rotor_column
+from ftsizing.plugin.fastuav_partials import rotor_loss_jacobian
 
 __all__ = [
     "FT",
@@ -72,6 +73,7 @@ __all__ = [
     "MultirotorHoverRotorLoss",
     "isa_air_density",
     "multirotor_hover_effectiveness",
+    "multirotor_hover_effectiveness_derivatives",
     "rotor_loss_margins",
     "spins_from_pattern",
 ]
@@ -169,6 +171,30 @@ def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, 
     return Bl, np.zeros(n), np.full(n, float(thrust)), np.array([-mass * G, 0.0, 0.0, 0.0])
 
 
+def multirotor_hover_effectiveness_derivatives(*, n_arms, spins):
+    r"""∂Bl/∂(arm length) and ∂Bl/∂(torque ratio) of :func:`multirotor_hover_effectiveness`.
+
+    Bl is linear in each (rows L, M: (−y_i, x_i) ∝ the arm length; row N: ω_i Q/T), so
+    both are differences of the model at unit and zero values, exactly; upper is the
+    thrust (∂/∂thrust = 1) and u0 = (−m g, 0, 0, 0).
+
+    Parameters
+    ----------
+    n_arms : int
+    spins : array_like (n,)
+
+    Returns
+    -------
+    dBl_darm, dBl_dratio : ndarray (4, n)
+    """
+    def Bl(arm, ratio):
+        return multirotor_hover_effectiveness(arm_length=arm, n_arms=n_arms, thrust=1.0,
+                                              torque_ratio=ratio, spins=spins, mass=0.0)[0]
+
+    zero = Bl(0.0, 0.0)
+    return Bl(1.0, 0.0) - zero, Bl(0.0, 1.0) - zero
+
+
 def _index(Bl, upper, u0, kind):
     lower = np.zeros_like(upper)
     if kind == "xacai":
@@ -241,6 +267,13 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     return out
 
 
+#: Outputs with analytic partials (the rest are piecewise constant).
+_SMOOTH = ("reference_index", "required_index", "rotor_loss:index", "rotor_loss:margin",
+           "rotor_loss:margin_ratio", "margin_ratio:sizable_min", "thrust_weight_ratio",
+           "thrust_scale:required", "propeller:thrust:required", "thrust_weight_ratio:required")
+_INPUTS = (ARMS_LENGTH, ARMS_NUMBER, PROP_NUMBER, THRUST_TO, TORQUE_TO, MTOW, SPIN, ALPHA)
+
+
 class IsaAirDensity(om.ExplicitComponent):
     """Takeoff altitude and ΔISA (FAST-UAV's mission inputs) → air density (ISA troposphere)."""
 
@@ -309,8 +342,13 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
                 ("thrust_weight_ratio", None, 1, "T/W ratio of the design: N T_to / (MTOW g)"),
                 ("driving_rotor", None, 1, "rotor (1-based) whose loss sets the scale (0: none)")):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
-        smooth = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW, ALPHA]
-        self.declare_partials("*", smooth, method="fd", step=1e-6, form="central", step_calc="rel_avg")
+        design = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW]
+        self._wrt = {name: design if name in ("reference_index", "rotor_loss:index") else
+                     [THRUST_TO, MTOW] if name == "thrust_weight_ratio" else design + [ALPHA]
+                     for name in _SMOOTH}  # analytic (fastuav_partials); counts, flags, driver: none
+        for name, wrt in self._wrt.items():
+            self.declare_partials(f"{FT}:{name}", wrt)
+        self._last = None
 
     def _vehicle(self, inputs):
         n = self._n
@@ -328,10 +366,18 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
             torque_ratio=float(inputs[TORQUE_TO][0]) / thrust, spins=np.sign(inputs[SPIN]),
             mass=float(inputs[MTOW][0]))
 
+    def _margins(self, inputs):
+        """The vehicle and :func:`rotor_loss_margins` at ``inputs`` (kept for compute_partials)."""
+        key = tuple(inputs[name].tobytes() for name in _INPUTS)
+        if self._last is None or self._last[0] != key:
+            Bl, _, upper, u0 = self._vehicle(inputs)
+            res = rotor_loss_margins(Bl, upper, u0, alpha=float(inputs[ALPHA][0]),
+                                     k_cap=self.options["k_cap"], index=self.options["index"])
+            self._last = key, (Bl, upper, u0), res
+        return self._last[1:]
+
     def compute(self, inputs, outputs):
-        Bl, _, upper, u0 = self._vehicle(inputs)
-        res = rotor_loss_margins(Bl, upper, u0, alpha=float(inputs[ALPHA][0]),
-                                 k_cap=self.options["k_cap"], index=self.options["index"])
+        (_, upper, u0), res = self._margins(inputs)
         ref, margin, sizable = res["reference"], res["margin"], res["sizable"]
         ratio = margin / ref if ref > 0 else np.full_like(margin, -1.0)
         k = res["k_required"] if sizable.any() else 0.0
@@ -346,6 +392,27 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
                             ("thrust_weight_ratio:required", k * tw), ("thrust_weight_ratio", tw),
                             ("driving_rotor", res["driver"] + 1)):
             outputs[f"{FT}:{name}"] = value
+
+
+    def compute_partials(self, inputs, partials):
+        """Chain rule through eqs 34-36 and the exact index's active facets, and the
+        implicit-function theorem at k* (:func:`ftsizing.plugin.fastuav_partials.rotor_loss_jacobian`)."""
+        (Bl, upper, u0), res = self._margins(inputs)
+        thrust, torque = float(inputs[THRUST_TO][0]), float(inputs[TORQUE_TO][0])
+        d_arm, d_ratio = multirotor_hover_effectiveness_derivatives(
+            n_arms=round(float(inputs[ARMS_NUMBER][0])), spins=np.sign(inputs[SPIN]))
+        zero_B, zero_u = np.zeros_like(Bl), np.zeros(self._n)
+        # θ = (arm length, takeoff thrust, takeoff torque, MTOW); Q/T moves with both T and Q
+        dBl = np.array([d_arm, -torque / thrust**2 * d_ratio, d_ratio / thrust, zero_B])
+        dupper = np.array([zero_u, np.ones(self._n), zero_u, zero_u])
+        du0 = np.zeros((4, 4))
+        du0[3, 0] = -G
+        jac = rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, alpha=float(inputs[ALPHA][0]),
+                                  result=res, index=self.options["index"])
+        column = {ARMS_LENGTH: 0, THRUST_TO: 1, TORQUE_TO: 2, MTOW: 3, ALPHA: 4}
+        for name, wrt in self._wrt.items():
+            for var in wrt:
+                partials[f"{FT}:{name}", var] = jac[name][:, column[var]]
 
 
 class MultirotorFaultTolerance(om.Group):
