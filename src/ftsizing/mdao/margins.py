@@ -129,7 +129,7 @@ def reference_index_gradient(vehicle, columns, *, index="exact") -> IndexGradien
     return _lift(vehicle, cols, np.ones(cols.size), g)
 
 
-def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"):
+def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact", losses=None):
     r"""Index of the healthy set and of every single-effector loss, with their gradients.
 
     For the effort model of eq 33 on the rows of ``Bl`` (for instance a rotor vehicle's
@@ -140,9 +140,16 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
 
     .. math::
 
-        rac{\partial(ho_j - lphaho_{ref})}{\partial	heta}
-            = rac{\partialho_j}{\partial	heta} - lpharac{\partialho_{ref}}{\partial	heta},
-        \qquad rac{\partial(ho_j - lphaho_{ref})}{\partiallpha} = -ho_{ref}.
+        rac{\partial(
+ho_j - lpha
+ho_{ref})}{\partial	heta}
+            = rac{\partial
+ho_j}{\partial	heta} - lpharac{\partial
+ho_{ref}}{\partial	heta},
+        \qquad rac{\partial(
+ho_j - lpha
+ho_{ref})}{\partiallpha} = -
+ho_{ref}.
 
     Where an index is not differentiable the convention of :func:`case_index_gradient`
     holds: an index exactly 0 (u0 on the boundary, or a set with empty interior, as for
@@ -159,12 +166,14 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
     Bnl : ndarray (n, m), optional
         Even part (zeros when omitted).
     index : {'exact', 'xacai'}
+    losses : sequence of int, optional
+        The lost columns to assess (default: every column, in order).
 
     Returns
     -------
     reference : IndexGradient
     losses : list of IndexGradient
-        One per column, in order.
+        One per lost column.
     """
     Bl = np.asarray(Bl, dtype=float)
     Bnl = np.zeros_like(Bl) if Bnl is None else np.asarray(Bnl, dtype=float)
@@ -179,7 +188,7 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
         return IndexGradient(float(g.value), *full, _finite(g.u0))
 
     every = np.arange(m)
-    return lifted(every), [lifted(every[every != j]) for j in range(m)]
+    return lifted(every), [lifted(every[every != j]) for j in (range(m) if losses is None else losses)]
 
 
 def screened_cases(su, vehicle, rho_ref: float) -> np.ndarray:

@@ -62,10 +62,11 @@ def _along(g, dBl, dupper, du0, scale=1.0):
     return np.einsum("rm,prm->p", g.Bl, dBl) + scale * (dupper @ g.upper) + du0 @ g.u0
 
 
-def _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=1.0):
-    """(ρ_ref, ρ_j (m,), dρ_ref (P,), dρ_j (m, P), gradients) at limits ``scale`` × upper."""
+def _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=1.0, losses=None):
+    """Gradients of ρ_ref and of the ``losses`` (default all), dρ_ref (P,) and dρ_j (·, P),
+    at limits ``scale`` × upper."""
     lower = np.zeros_like(upper)
-    ref, losses = single_loss_index_gradients(Bl, lower, scale * upper, u0, index=index)
+    ref, losses = single_loss_index_gradients(Bl, lower, scale * upper, u0, index=index, losses=losses)
     d_ref = _along(ref, dBl, dupper, du0, scale)
     d_rho = np.array([_along(g, dBl, dupper, du0, scale) for g in losses])
     return ref, losses, d_ref, d_rho
@@ -73,11 +74,12 @@ def _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=1.0):
 
 def _thrust_scale_row(Bl, upper, u0, dBl, dupper, du0, *, alpha, k, driver, index):
     """dk*/d(θ, α) (P + 1,) by the implicit-function theorem at the root k*."""
-    ref, losses, d_ref, d_rho = _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=k)
-    dm_dk = (losses[driver].upper - alpha * ref.upper) @ upper
+    ref, (loss,), d_ref, (d_rho,) = _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=k,
+                                                losses=[driver])
+    dm_dk = (loss.upper - alpha * ref.upper) @ upper
     if not dm_dk > 0.0:  # a touch, not a crossing: k* jumps, no derivative
         return np.zeros(d_ref.size + 1)
-    dm = np.append(d_rho[driver] - alpha * d_ref, -ref.value)
+    dm = np.append(d_rho - alpha * d_ref, -ref.value)
     return -dm / dm_dk
 
 
