@@ -185,3 +185,40 @@ def test_effectiveness_derivatives_are_exact():
     np.testing.assert_allclose((Bl(0.5 + 1e-3, 0.02) - Bl(0.5, 0.02)) / 1e-3, d_arm, atol=1e-10)
     np.testing.assert_allclose((Bl(0.5, 0.02 + 1e-3) - Bl(0.5, 0.02)) / 1e-3, d_ratio, atol=1e-10)
     np.testing.assert_array_equal(d_ratio[3], spins)
+
+
+def test_single_loss_index_gradients_match_differences_of_the_exact_index():
+    """The helper's gradients, lifted on the full arrays, entry by entry.
+
+    On Du's PPNNPN hexacopter with its entries perturbed at random: the mirror symmetry
+    broken, no tie of active facets, so the index is differentiable in each entry (at the
+    symmetric model a single entry splits the tied facets: a kink, see the tie test above).
+    """
+    import ftsizing as fts
+    from ftsizing.controllability.exact_index import exact_index
+    from ftsizing.mdao.margins import single_loss_index_gradients
+
+    h = fts.load_vehicle("hexacopter_ppnnpn")
+    rng = np.random.default_rng(7)
+    Bl = h.Bl * rng.uniform(0.9, 1.1, h.Bl.shape)
+    lower, upper, u0 = h.lower, h.upper * rng.uniform(0.9, 1.1, 6), h.u0
+    ref, losses = single_loss_index_gradients(Bl, lower, upper, u0)
+    assert len(losses) == 6 and all(np.all(g.upper[j] == 0) for j, g in enumerate(losses))
+
+    def rho(j, Bl, upper, u0):
+        cols = np.arange(6) if j is None else np.delete(np.arange(6), j)
+        return exact_index(Bl[:, cols], None, lower[cols], upper[cols], u0, rtol=0.0).value
+
+    for j, g in [(None, ref), *enumerate(losses)]:
+        assert g.value == pytest.approx(rho(j, Bl, upper, u0), rel=1e-12)
+        for name, x, grad in (("Bl", Bl, g.Bl), ("upper", upper, g.upper), ("u0", u0, g.u0)):
+            for idx in np.ndindex(x.shape):
+                step = 1e-6 * max(1.0, abs(x[idx]))
+                args = {"Bl": Bl, "upper": upper, "u0": u0}
+                diffs = []
+                for sign in (1.0, -1.0):
+                    y = x.copy()
+                    y[idx] += sign * step
+                    diffs.append(rho(j, **{**args, name: y}))
+                fd = (diffs[0] - diffs[1]) / (2 * step)
+                assert grad[idx] == pytest.approx(fd, rel=1e-5, abs=1e-7), (j, name, idx)

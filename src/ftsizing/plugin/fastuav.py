@@ -47,10 +47,15 @@ scale k*, thrust per rotor and T/W that make every sizable case pass (ρ_ref rec
 the scaled design, so that a design built at that thrust meets the margins exactly). A
 case is sizable when some scale up to ``k_cap`` makes it pass.
 
-Partials: finite differences, declared for the continuous inputs (the rotor counts and
-spins are not differentiated). The analytic margin gradients of
-:mod:`ftsizing.mdao.margins` (active facets, ``exact_index_gradient``) are not wired into
-this block yet: that is part of the hybrid half of the FAST-UAV integration.
+Partials: analytic, on the continuous inputs (arm length, takeoff thrust and torque,
+MTOW, α), for every output an optimiser uses: the indices, margins and ratios, the
+smallest sizable ratio, T/W, and k*, its thrust and T/W. They are the chain rule through
+eqs 34-36 (:func:`multirotor_hover_effectiveness_derivatives`) and the exact index's
+active-facet gradient (:func:`ftsizing.mdao.margins.single_loss_index_gradients`), and the
+implicit-function theorem at the root k*; the choices where the index is not
+differentiable (an index 0, ties of mirror rotors) are stated in
+:mod:`ftsizing.plugin.fastuav_partials`. The counts, sizable flags and driving rotor are
+piecewise constant and the rotor counts and spins are not differentiated: no partials.
 """
 
 from __future__ import annotations
