@@ -17,7 +17,6 @@ import argparse
 import warnings
 
 import openmdao.api as om
-from timing import median_time
 
 from ftsizing.plugin.fastuav import (
     ALPHA,
@@ -27,6 +26,7 @@ from ftsizing.plugin.fastuav import (
     TORQUE_TO,
     MultirotorHoverRotorLoss,
 )
+from timing import median_time
 
 #: FAST-UAV's M600 MDO design (problem_outputs_DJI_M600_mdo.xml, fastuav==0.2.0b0)
 M600 = {ARMS_LENGTH: 0.4887291312330075, THRUST_TO: 49.65991654319369, TORQUE_TO: 1.2447073823389894,

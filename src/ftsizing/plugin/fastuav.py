@@ -348,9 +348,10 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
                 ("driving_rotor", None, 1, "rotor (1-based) whose loss sets the scale (0: none)")):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
         design = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW]
-        self._wrt = {name: design if name in ("reference_index", "rotor_loss:index") else
-                     [THRUST_TO, MTOW] if name == "thrust_weight_ratio" else design + [ALPHA]
-                     for name in _SMOOTH}  # analytic (fastuav_partials); counts, flags, driver: none
+        # analytic (fastuav_partials); counts, sizable flags, driving rotor: none
+        self._wrt = {name: design + [ALPHA] for name in _SMOOTH}
+        self._wrt["reference_index"] = self._wrt["rotor_loss:index"] = design  # no α in an index
+        self._wrt["thrust_weight_ratio"] = [THRUST_TO, MTOW]
         for name, wrt in self._wrt.items():
             self.declare_partials(f"{FT}:{name}", wrt)
         self._last = None
@@ -397,7 +398,6 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
                             ("thrust_weight_ratio:required", k * tw), ("thrust_weight_ratio", tw),
                             ("driving_rotor", res["driver"] + 1)):
             outputs[f"{FT}:{name}"] = value
-
 
     def compute_partials(self, inputs, partials):
         """Chain rule through eqs 34-36 and the exact index's active facets, and the
