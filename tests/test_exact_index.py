@@ -271,6 +271,33 @@ def test_gradient_matches_finite_differences():
         assert np.allclose(g.u0, exact_index(Bl, Bnl, lower, upper, u0).grad_u0)
 
 
+def test_facet_preimage_with_dependent_generators():
+    """A facet spanned by more than n−1 dependent generators has many preimages of the
+    binding point; the one reported must lie in the box and map to the point, so that the
+    gradient along a row scaling (which keeps the dependence) is right.
+
+    PPNNPN hexacopter (Du et al.) with the thrust of FAST-UAV's M600 MDO design, 20 kg,
+    rotor 1 lost: rotors 2-5 span only 3 dimensions; the least-norm preimage leaves the box.
+    """
+    h = fts.load_vehicle("hexacopter_ppnnpn")
+    Bl = h.Bl[:, 1:] * np.array([[1.0], [0.4887 / 0.275], [0.4887 / 0.275], [0.2507]])
+    upper = np.full(5, 49.66)
+    u0 = np.array([-20.0 * 9.80665, 0.0, 0.0, 0.0])
+    assert np.linalg.matrix_rank(Bl[:, :4]) == 3
+    r = exact_index(Bl, None, 0 * upper, upper, u0, rtol=0)
+    assert r.value > 0
+    for f in r.facets:
+        assert np.all(f.efforts >= -1e-12) and np.all(f.efforts <= upper + 1e-12)
+        np.testing.assert_allclose(Bl @ f.efforts, r.point, atol=1e-9)
+    g = exact_index_gradient(Bl, None, 0 * upper, upper, u0)
+    for row in range(4):
+        D = np.zeros((4, 1))
+        D[row] = 1e-6
+        fd = (exact_index(Bl * (1 + D), None, 0 * upper, upper, u0, rtol=0).value
+              - exact_index(Bl * (1 - D), None, 0 * upper, upper, u0, rtol=0).value) / 2e-6
+        assert np.sum(g.Bl[row] * Bl[row]) == pytest.approx(fd, rel=1e-6, abs=1e-9), row
+
+
 def test_empty_interior_and_bad_input():
     Bl = np.array([[1.0, 2.0], [0.0, 0.0]])
     r = exact_index(Bl, None, [-1, -1], [1, 1], [0.0, 0.0])

@@ -109,15 +109,26 @@ def test_random_perturbed_designs(pattern, seed):
     assert _value(prob, "sizable_count")[0] > 0
 
 
-def test_coaxial_design_partials():
-    """Coaxial pairs (3 arms, 6 rotors) share their positions: parallel thrust columns."""
-    prob = _problem("PNPNPN", arms=3, design={**M600, THRUST_TO: 80.0})
+@pytest.mark.parametrize("index", ["exact", "xacai"])
+@pytest.mark.parametrize("pattern", ["PNPNPN", "PPNNPN"])
+def test_coaxial_design_partials(pattern, index):
+    """Coaxial pairs (3 arms, 6 rotors) share their positions; PPNNPN's first pair spins
+    the same way: two parallel columns, where XACAI's own gradient is not defined."""
+    prob = _problem(pattern, arms=3, index=index, design={**M600, THRUST_TO: 80.0})
     _check(prob)
 
 
-def test_xacai_option_partials():
-    prob = _problem("PPNNPN", index="xacai")
+@pytest.mark.parametrize("pattern, mtow, outside", [
+    ("PPNNPN", M600[MTOW], [4, 5]), ("PPNNPN", 20.0, [1, 2, 4, 5]), ("PPNNPN", 32.0, [0, 1, 2, 3, 4, 5]),
+    ("PNPNPNPN", 32.0, [0, 1, 2, 3, 4, 5, 6, 7])])
+def test_xacai_option_partials(pattern, mtow, outside):
+    """Where u0 is outside, XACAI is Du's sign rule (≤ 0, not a distance) and its own
+    gradient is used (0 where its value is 0); at 32 kg the healthy PPNNPN cannot hover
+    either (T/W 0.95: ρ_ref < 0)."""
+    prob = _problem(pattern, index="xacai", design={**M600, MTOW: mtow})
     _check(prob)
+    np.testing.assert_array_equal(np.flatnonzero(_value(prob, "rotor_loss:index") <= 0), outside)
+    assert (_value(prob, "reference_index")[0] < 0) == (mtow == 32.0 and pattern == "PPNNPN")
 
 
 def test_tied_smallest_margin_takes_the_first_rotor_and_ties_move_together():

@@ -430,6 +430,13 @@ def _facet(built, b, f, mu, p, s) -> ActiveFacet:
     rest = p - CM[b] - t[~inplane] @ G[~inplane]
     if inplane.any():
         sol = np.linalg.lstsq(G[inplane].T, rest, rcond=None)[0]
+        if np.abs(sol).max() > 1.0 + 1e-12:
+            # dependent in-plane generators (more than n−1 of them span the facet, e.g. four
+            # rotors of a hexacopter after a loss): the least-norm preimage may leave the
+            # box while another one, inside, exists since p lies in the facet
+            from scipy.optimize import lsq_linear
+
+            sol = lsq_linear(G[inplane].T, rest, bounds=(-1.0, 1.0), method="bvls", tol=1e-14).x
         t[inplane] = np.clip(sol, -1.0, 1.0)
     m = gmap.shape[1]
     delta = mid[b].copy()

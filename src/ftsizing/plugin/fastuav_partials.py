@@ -62,20 +62,41 @@ def _along(g, dBl, dupper, du0, scale=1.0):
     return np.einsum("rm,prm->p", g.Bl, dBl) + scale * (dupper @ g.upper) + du0 @ g.u0
 
 
-def _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=1.0, losses=None):
-    """Gradients of ρ_ref and of the ``losses`` (default all), dρ_ref (P,) and dρ_j (·, P),
-    at limits ``scale`` × upper."""
+def _gradients(Bl, upper, u0, index, result):
+    """Index gradients of ρ_ref and every loss at the design, for the block's ``index``.
+
+    XACAI (= ACAI for rotors alone) equals the exact index where u0 is inside (value > 0),
+    so there the exact index's gradient is XACAI's; it also holds with parallel (coaxial,
+    same spin) columns, where XACAI's own gradient is not defined. Outside, XACAI is Du's
+    sign rule, not a distance: its own gradient (:func:`ftsizing.xacai_gradient`).
+    """
     lower = np.zeros_like(upper)
-    ref, losses = single_loss_index_gradients(Bl, lower, scale * upper, u0, index=index, losses=losses)
+    ref, losses = single_loss_index_gradients(Bl, lower, upper, u0)
+    outside = [j for j, value in enumerate(result["index"]) if value <= 0.0]
+    if index == "xacai" and (outside or result["reference"] <= 0.0):
+        ref_x, losses_x = single_loss_index_gradients(Bl, lower, upper, u0, index="xacai", losses=outside)
+        ref = ref if result["reference"] > 0.0 else ref_x
+        for j, g in zip(outside, losses_x):
+            losses[j] = g
+    return ref, losses
+
+
+def _index_rows(Bl, upper, u0, dBl, dupper, du0, gradients, scale=1.0):
+    """dρ_ref (P,) and dρ_j (·, P) from index ``gradients`` (ρ_ref, losses) at limits ``scale`` × upper."""
+    ref, losses = gradients
     d_ref = _along(ref, dBl, dupper, du0, scale)
     d_rho = np.array([_along(g, dBl, dupper, du0, scale) for g in losses])
     return ref, losses, d_ref, d_rho
 
 
-def _thrust_scale_row(Bl, upper, u0, dBl, dupper, du0, *, alpha, k, driver, index):
-    """dk*/d(θ, α) (P + 1,) by the implicit-function theorem at the root k*."""
-    ref, (loss,), d_ref, (d_rho,) = _index_rows(Bl, upper, u0, dBl, dupper, du0, index, scale=k,
-                                                losses=[driver])
+def _thrust_scale_row(Bl, upper, u0, dBl, dupper, du0, *, alpha, k, driver):
+    """dk*/d(θ, α) (P + 1,) by the implicit-function theorem at the root k*.
+
+    The exact index's gradients, for either index option: the root is inside (ρ_ref > 0,
+    ρ_j* = α ρ_ref), where XACAI equals the exact index.
+    """
+    gradients = single_loss_index_gradients(Bl, np.zeros_like(upper), k * upper, u0, losses=[driver])
+    ref, (loss,), d_ref, (d_rho,) = _index_rows(Bl, upper, u0, dBl, dupper, du0, gradients, scale=k)
     dm_dk = (loss.upper - alpha * ref.upper) @ upper
     if not dm_dk > 0.0:  # a touch, not a crossing: k* jumps, no derivative
         return np.zeros(d_ref.size + 1)
@@ -110,7 +131,8 @@ def rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, *, alpha, result, index
         ``margin_ratio:sizable_min``, ``thrust_weight_ratio``, ``thrust_scale:required``,
         ``propeller:thrust:required``, ``thrust_weight_ratio:required``.
     """
-    ref, _, d_ref, d_rho = _index_rows(Bl, upper, u0, dBl, dupper, du0, index)
+    ref, _, d_ref, d_rho = _index_rows(Bl, upper, u0, dBl, dupper, du0,
+                                       _gradients(Bl, upper, u0, index, result))
     m, p = upper.size, d_ref.size
     rho, d_ref1 = result["index"], np.append(d_ref, 0.0)
     d_index = np.column_stack([d_rho, np.zeros(m)])
@@ -135,8 +157,7 @@ def rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, *, alpha, result, index
     k, d_k = 0.0, np.zeros(p + 1)
     if sizable.size:
         k = result["k_required"]
-        d_k = _thrust_scale_row(Bl, upper, u0, dBl, dupper, du0, alpha=alpha, k=k,
-                                driver=result["driver"], index=index)
+        d_k = _thrust_scale_row(Bl, upper, u0, dBl, dupper, du0, alpha=alpha, k=k, driver=result["driver"])
     out["thrust_scale:required"] = d_k[None]
     out["propeller:thrust:required"] = (d_k * upper[0] + k * np.append(dupper[:, 0], 0.0))[None]
     out["thrust_weight_ratio:required"] = (d_k * tw + k * d_tw)[None]
