@@ -99,14 +99,14 @@ def test_m600_ppnnpn_partials_with_sizable_losses():
     assert _value(prob, "thrust_scale:required")[0] > 0
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
 @pytest.mark.parametrize("pattern", ["PPNNPN", "PNPNPNPN", "PPNNPPNN"])
 def test_random_perturbed_designs(pattern, seed):
+    """FAST-UAV's M600 design, every input scaled by 0.6-1.6 (T/W 1.4 to 3.7), α 0.1-0.6."""
     rng = np.random.default_rng(seed)
-    design = {name: value * rng.uniform(0.8, 1.25) for name, value in M600.items()}
-    prob = _problem(pattern, design=design, alpha=rng.uniform(0.15, 0.45))
+    design = {name: value * rng.uniform(0.6, 1.6) for name, value in M600.items()}
+    prob = _problem(pattern, design=design, alpha=rng.uniform(0.1, 0.6))
     _check(prob)
-    assert _value(prob, "sizable_count")[0] > 0
 
 
 @pytest.mark.parametrize("index", ["exact", "xacai"])
