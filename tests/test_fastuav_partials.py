@@ -4,6 +4,10 @@ The designs: FAST-UAV's DJI M600 MDO output (``problem_outputs_DJI_M600_mdo.xml`
 ``fastuav==0.2.0b0``; its arm length, takeoff thrust and torque and MTOW, as inputs here)
 with the M600's PNPNPN spins (every loss index 0) and with PPNNPN (four sizable losses),
 and seeded random perturbations of it. No FAST-UAV needed.
+
+The reference is central differences: the block cannot be complex-stepped (the index
+runs compiled real kernels and an LP), and its outputs are smooth enough at these
+designs for a relative step of 1e-6.
 """
 
 import numpy as np
