@@ -38,9 +38,12 @@ tests/test_fastuav_partials.py):
 
 * an index exactly 0 (PNPNPN after any loss): gradient 0, its derivative along the
   block's design inputs, which keep the index at 0 (see ``single_loss_index_gradients``);
-* ties, a symmetric pair of losses (PPNNPN: rotors 2 and 3) at the smallest margin
-  ratio or at k*: the lowest rotor number's gradient. The block's inputs keep the
-  vehicle's mirror symmetry, so the tied branches have the same derivative;
+* ties, a symmetric pair of losses (PPNNPN: rotors 2 and 3): the lowest rotor number's
+  gradient at the smallest margin ratio, the driving rotor's (either, by rounding) at
+  k*. The block's inputs keep the vehicle's mirror symmetry, so the tied branches have
+  the same derivative;
+* ``index='xacai'``: the exact index's gradient where u0 is inside (XACAI equals it
+  there, also with parallel coaxial columns), XACAI's own outside;
 * the ratio when ρ_ref ≤ 0 is the constant −1, the smallest ratio and k* with no
   sizable loss the constant 0: partials 0; a root where ∂m/∂k ≤ 0 (w touches 0
   without crossing): no derivative, 0 is reported.
