@@ -4,6 +4,11 @@
     :class:`ftsizing.plugin.fastuav.MultirotorFaultTolerance`: one block added to a
     FAST-UAV multirotor configuration gives every single-rotor loss in hover, its
     margin, the counts and the thrust / T/W that make the sizable losses pass.
+``ftsizing.fastuav.hybrid_fault_tolerance``
+    :class:`ftsizing.plugin.fastuav_hybrid.HybridFaultTolerance`: one block added to
+    FAST-UAV's hybrid VTOL configuration gives every lift-rotor loss in hover and every
+    surface lock in cruise, their margins, the counts, the lift thrust / T/W the sizable
+    rotor losses need, and the control surfaces' mass in FAST-UAV's misc mass.
 ``ftsizing.fastuav.mission``
     FAST-UAV's own ``fastuav.performance.mission`` whose ``file_path`` also takes
     ``fastuav::NAME`` (the installed FAST-UAV's mission NAME) and paths of FAST-UAV's
@@ -16,14 +21,19 @@ from __future__ import annotations
 from fastoad.module_management.constants import ModelDomain
 from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
-from ftsizing.plugin import fastuav, fastuav_files
+from ftsizing.plugin import fastuav, fastuav_files, fastuav_hybrid
 
-__all__ = ["FastuavMission", "MultirotorFaultTolerance"]
+__all__ = ["FastuavMission", "HybridFaultTolerance", "MultirotorFaultTolerance"]
 
 
 @RegisterOpenMDAOSystem("ftsizing.fastuav.multirotor_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
 class MultirotorFaultTolerance(fastuav.MultirotorFaultTolerance):
     """FAST-UAV multirotor: single-rotor losses in hover, margins, counts, required thrust and T/W."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fastuav.hybrid_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
+class HybridFaultTolerance(fastuav_hybrid.HybridFaultTolerance):
+    """FAST-UAV hybrid VTOL: lift-rotor losses in hover, surface locks in cruise, margins, T/W."""
 
 
 FastuavMission = None

@@ -1,0 +1,548 @@
+r"""FAST-UAV adapter, hybrid VTOL: lift-rotor losses in hover, surface locks in cruise.
+
+Added to FAST-UAV's hybrid configuration (``configurations/hybrid_mdo.yaml``) as one
+block (``ftsizing.fastuav.hybrid_fault_tolerance``), with no ``connections:`` and no
+renaming. Its inputs are FAST-UAV's own variables and units (``fastuav==0.2.0b0``:
+``models/geometry/geometry_hybrid.py`` and ``geometry_fixedwing.py``,
+``models/stability``, ``models/scenarios``, ``models/aerodynamics``):
+
+========================================================== ====== =========================
+FAST-UAV input                                              units  use
+========================================================== ====== =========================
+``data:geometry:wing:surface`` / ``:span`` / ``:MAC:length`` m², m  ailerons (strip theory)
+``data:geometry:wing:root:chord`` / ``:tip:chord``          m      wing taper λ = tip/root
+``data:geometry:wing:MAC:LE:x``                             m      wing AC (MAC/4) → tail arms about the CoG
+``data:geometry:tail:{horizontal,vertical}:surface|span``   m², m  elevator, rudder
+``data:geometry:tail:{horizontal,vertical}:arm|lambda``     m, –   (arm: wing AC to tail AC)
+``data:geometry:multirotor:propeller:y|x:front|x:rear``     m      lift rotors (x from the nose)
+``data:stability:CoG:x``                                    m      body x = CoG − x
+``data:propulsion:multirotor:propeller:number``             –      = letters of ``spin_pattern``
+``data:propulsion:multirotor:propeller:thrust:takeoff``     N      lift rotor max thrust (eq 34)
+``data:propulsion:multirotor:propeller:torque:takeoff``     N·m    reactive torque ratio Q/T (eq 36)
+``data:propulsion:fixedwing:propeller:thrust:climb``        N      pusher max thrust (its sizing point)
+``data:propulsion:fixedwing:propeller:torque:climb``        N·m    pusher Q/T
+``data:aerodynamics:CD0`` / ``:CDi:e``                      –      cruise drag, u0 on X
+``data:weight:mtow``                                        kg     weight (hover u0), lift in cruise
+``mission:sizing:main_route:cruise:speed:fixedwing``        m/s    cruise speed
+``mission:sizing:main_route:cruise:altitude``, ``mission:sizing:dISA`` m, K  ISA density in cruise
+========================================================== ====== =========================
+
+What FAST-UAV does not have, ftsizing supplies as ``data:`` inputs with documented
+defaults (the values of ``models/fastuav_hybrid.yaml``, marked assumed there):
+control surfaces (:data:`SURFACE_DEFAULTS`: aileron chord 25 % over 50-95 % of the
+semi-span, a split elevator of 30 % chord and a rudder of 35 % chord over the whole
+tails), the tail dynamic-pressure ratio η = 0.9, spins (option ``spin_pattern``), the
+requirement α = 0.25 (the sizing paper's weakest, Table 5) and the surfaces' servo
+and hinge mass.
+
+Failure cases (:func:`case_names`), chosen as FAST-UAV flies its hybrid:
+
+* **hover** (axes Z L M N, u0 the weight; the lift rotors alone, as FAST-UAV's hover
+  and takeoff scenarios size them, the pusher idle): the loss of every lift rotor;
+* **cruise** (axes X L M N, u0 the drag; surfaces and pusher): the lock of every
+  control surface at ± ``lock_deg`` (default: full deflection). FAST-UAV does not use
+  its lift rotors in cruise (``thrust:cruise`` is 0), so they are not effectors there
+  and their losses are not cruise cases; a pusher loss in cruise leaves no X authority
+  (a forced transition, out of scope).
+
+Indices: hover, the exact index (:func:`ftsizing.exact_index`, equal to ACAI for rotors;
+continuous, for optimisers); cruise, XACAI (eq 43, the sizing paper's), because the exact
+index of the nominal cruise set (five surfaces with drag, 32 branch zonotopes) takes
+25-40 s a call; option ``cruise_index='exact'`` gives it. ρ_ref at each condition is the
+healthy vehicle's index there (cruise: the fixed-wing effector set, §VII.C).
+
+A case is **sizable** when resizing can make it pass: in hover, when a uniform scale
+k ≤ ``k_cap`` of the lift rotors' thrust (FAST-UAV's one T/W) does, ρ_ref recomputed at
+the scaled design (:func:`ftsizing.plugin.fastuav.rotor_loss_margins`); in cruise, when
+the largest index over 1 ≤ K ≤ ``k_cap`` of the surviving surfaces and pusher, the locked
+surface and its partner frozen, reaches α ρ_ref (the sizing paper's screening, §VI).
+
+Partials: analytic. The margins are the exact / XACAI index gradients of
+:mod:`ftsizing.mdao.margins` (active facets; binding facet pair) on B_l, B_nl and u0,
+chained with ∂(B, u0)/∂inputs by complex step of the complex-step-safe estimate
+(:meth:`ftsizing.model.configuration.Configuration.effectiveness`,
+:func:`~ftsizing.model.estimation.cruise_drag`, :func:`~ftsizing.plugin.fastuav.isa_air_density`).
+The required thrust scale comes from the implicit function theorem on the driving
+case's margin, m_j*(k*, x) = 0: dk*/dx = −(∂m/∂x)/(∂m/∂k). Counts, masks and the
+driving rotor are piecewise constant (no partials). The XACAI gradient at a degenerate
+binding subset falls back to central differences of XACAI (:mod:`ftsizing.mdao.margins`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+from scipy.constants import g as G
+
+from ftsizing.controllability.authority import max_xacai
+from ftsizing.controllability.exact_index import max_exact_index
+from ftsizing.io.errors import InputError
+from ftsizing.mdao._base import vehicle_from_arrays
+from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+from ftsizing.model import estimation as est
+from ftsizing.model.configuration import configuration_from_data
+from ftsizing.model.design_inputs import VARIABLES
+from ftsizing.model.failures import FailureCase
+from ftsizing.plugin.fastuav import isa_air_density, rotor_loss_margins, spins_from_pattern
+
+__all__ = ["FT", "SURFACES", "SURFACE_DEFAULTS", "HybridFaultTolerance", "case_names",
+           "hybrid_configuration"]
+
+#: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
+FT = "data:fault_tolerance:hybrid"
+
+_W, _HT, _VT = "data:geometry:wing", "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+_MR, _FW = "data:propulsion:multirotor:propeller", "data:propulsion:fixedwing:propeller"
+MTOW = "data:weight:mtow"
+COG_X = "data:stability:CoG:x"
+PROP_Y, PROP_XF, PROP_XR = (f"data:geometry:multirotor:propeller:{k}" for k in ("y", "x:front", "x:rear"))
+PROP_NUMBER = f"{_MR}:number"
+CRUISE_SPEED = "mission:sizing:main_route:cruise:speed:fixedwing"
+CRUISE_ALTITUDE = "mission:sizing:main_route:cruise:altitude"
+DISA = "mission:sizing:dISA"
+TAKEOFF_ALTITUDE = "mission:sizing:main_route:takeoff:altitude"
+MISC_MASS = "data:weight:misc:mass"
+
+#: FAST-UAV's continuous inputs: name -> (units, description).
+FASTUAV_INPUTS = {
+    f"{_W}:surface": ("m**2", "wing reference area"), f"{_W}:span": ("m", "wing span"),
+    f"{_W}:MAC:length": ("m", "wing mean aerodynamic chord"),
+    f"{_W}:MAC:LE:x": ("m", "wing MAC leading edge, from the nose"),
+    f"{_W}:root:chord": ("m", "wing root chord"), f"{_W}:tip:chord": ("m", "wing tip chord"),
+    **{f"{t}:{k}": (u, f"{t.rsplit(':', 1)[1]} tail {d}") for t in (_HT, _VT)
+       for k, u, d in (("surface", "m**2", "area"), ("span", "m", "span (fin: height)"),
+                       ("arm", "m", "arm, wing AC to tail AC"), ("lambda", None, "taper ratio"))},
+    PROP_Y: ("m", "lift rotors' y"), PROP_XF: ("m", "front lift rotors' x from the nose"),
+    PROP_XR: ("m", "rear lift rotors' x from the nose"), COG_X: ("m", "centre of gravity, from the nose"),
+    f"{_MR}:thrust:takeoff": ("N", "max thrust of one lift rotor"),
+    f"{_MR}:torque:takeoff": ("N*m", "lift rotor torque at max thrust"),
+    f"{_FW}:thrust:climb": ("N", "pusher thrust at its sizing point (climb)"),
+    f"{_FW}:torque:climb": ("N*m", "pusher torque at climb thrust"),
+    "data:aerodynamics:CD0": (None, "parasitic drag coefficient"),
+    "data:aerodynamics:CDi:e": (None, "Oswald efficiency"),
+    MTOW: ("kg", "maximum takeoff weight"), CRUISE_SPEED: ("m/s", "cruise speed"),
+    CRUISE_ALTITUDE: ("m", "cruise altitude"), DISA: ("K", "temperature offset from ISA"),
+}
+#: Control surfaces FAST-UAV does not size: ftsizing's inputs and their defaults
+#: (the assumptions of models/fastuav_hybrid.yaml).
+SURFACE_DEFAULTS = {
+    f"{_W}:aileron:chord_ratio": 0.25, f"{_W}:aileron:span_ratio:inner": 0.5,
+    f"{_W}:aileron:span_ratio:outer": 0.95,
+    f"{_HT}:elevator:chord_ratio": 0.3, f"{_HT}:elevator:span_ratio:inner": 0.0,
+    f"{_HT}:elevator:span_ratio:outer": 1.0,
+    f"{_VT}:rudder:chord_ratio": 0.35, f"{_VT}:rudder:span_ratio:inner": 0.0,
+    f"{_VT}:rudder:span_ratio:outer": 1.0,
+    "data:aerodynamics:tail:efficiency": 0.9,
+}
+SURFACES = (("ail_r", "aileron", "right"), ("ail_l", "aileron", "left"), ("elev_r", "elevator", "right"),
+            ("elev_l", "elevator", "left"), ("rudder", "rudder", None))
+_ARMS = (("fr", 1.0, 1.0), ("rr", -1.0, 1.0), ("rl", -1.0, -1.0), ("fl", 1.0, -1.0))  # (name, front?, side)
+_SI = {"length": "m", "area": "m**2", "mass": "kg", "force": "N", "torque": "N*m", "dimensionless": "-",
+       "inertia": "kg*m**2"}
+_TOL = 1e-6
+ALPHA = f"{FT}:requirement:alpha"
+SERVO_MASS = f"{FT}:control_surfaces:servo:mass"
+SURFACE_AREAL_MASS = f"{FT}:control_surfaces:areal_mass"
+OTHER_MISC = f"{FT}:misc:mass:other"
+
+
+def lift_rotor_names(n: int) -> tuple[str, ...]:
+    """FR, RR, RL, FL (4 rotors) or each arm's upper and lower rotor (8, coaxial)."""
+    if n == 4:
+        return tuple(f"lift_{a}" for a, _, _ in _ARMS)
+    return tuple(f"lift_{a}_{k}" for a, _, _ in _ARMS for k in ("up", "low"))
+
+
+def case_names(spin_pattern: str = "NPNP", lock_deg: float = 25.0) -> tuple[list[str], list[str]]:
+    """The failure cases in output order: (hover rotor losses, cruise surface locks)."""
+    n = spins_from_pattern(spin_pattern).size
+    hover = [f"{r}:loss" for r in lift_rotor_names(n)]
+    cruise = [f"{s}:lock@{sign}{lock_deg:g}deg" for s, _, _ in SURFACES for sign in "+-"]
+    return hover, cruise
+
+
+def hybrid_configuration(spins, lock_deg: float = 25.0):
+    """The quadplane :class:`~ftsizing.model.configuration.Configuration` of FAST-UAV's hybrid.
+
+    Values are placeholders (every compute passes FAST-UAV's); the structure is fixed:
+    the five surfaces of :data:`SURFACES` (limits ± ``lock_deg``), a pusher (spin +1) and
+    the lift rotors of :func:`lift_rotor_names` with ``spins``.
+    """
+    spins = np.asarray(spins, dtype=float)
+    unit = {f"{_W}:surface": 1.0, f"{_W}:span": 4.0, f"{_W}:MAC:length": 0.25, f"{_W}:lambda": 1.0,
+            "data:aerodynamics:CD0": 0.03, "data:aerodynamics:CDi:e": 0.7, MTOW: 10.0,
+            **{f"{t}:{k}": v for t in (_HT, _VT) for k, v in (("surface", 0.2), ("span", 0.8),
+                                                             ("arm", 0.7), ("lambda", 1.0))},
+            f"{_MR}:thrust:takeoff": 40.0, f"{_MR}:torque:takeoff": 1.0, f"{_FW}:thrust:max": 40.0,
+            f"{_FW}:torque_to_thrust": 0.05, **SURFACE_DEFAULTS,
+            # the authority indices do not use the inertia (only the rank test's A would)
+            **{f"data:weight:inertia:{k}": 1.0 for k in ("Ixx", "Iyy", "Izz")}}
+    rotors = [{"name": "pusher", "role": "forward", "spin": 1}]
+    for name, s in zip(lift_rotor_names(spins.size), spins):
+        rotors.append({"name": name, "role": "vtol", "x_m": 0.5, "y_m": 0.5, "spin": int(s)})
+    surfaces = [{"name": n, "type": t, **({"side": side} if side else {}),
+                 "limits_deg": [-lock_deg, lock_deg]} for n, t, side in SURFACES]
+    data = {"configuration": "quadplane", "name": "fastuav_hybrid_block",
+            "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()}, "surfaces": surfaces, "rotors": rotors,
+            "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}]}
+    return configuration_from_data(data, source="ftsizing.plugin.fastuav_hybrid")
+
+
+def _config_values(x: dict) -> dict:
+    """FAST-UAV values (SI, complex-step safe) → the configuration's inputs."""
+    v = {k: x[k] for k in (f"{_W}:surface", f"{_W}:span", f"{_W}:MAC:length", "data:aerodynamics:CD0",
+                           "data:aerodynamics:CDi:e", MTOW, f"{_MR}:thrust:takeoff",
+                           f"{_MR}:torque:takeoff", *SURFACE_DEFAULTS)}
+    v[f"{_W}:lambda"] = x[f"{_W}:tip:chord"] / x[f"{_W}:root:chord"]
+    wing_ac = x[f"{_W}:MAC:LE:x"] + 0.25 * x[f"{_W}:MAC:length"]
+    for t in (_HT, _VT):
+        v[f"{t}:surface"], v[f"{t}:span"], v[f"{t}:lambda"] = x[f"{t}:surface"], x[f"{t}:span"], x[f"{t}:lambda"]
+        v[f"{t}:arm"] = x[f"{t}:arm"] + wing_ac - x[COG_X]  # FAST-UAV's arm is from the wing's AC
+    v[f"{_FW}:thrust:max"] = x[f"{_FW}:thrust:climb"]
+    v[f"{_FW}:torque_to_thrust"] = x[f"{_FW}:torque:climb"] / x[f"{_FW}:thrust:climb"]
+    v["data:environment:gravity"], v["data:environment:air_density"] = G, 1.225
+    return v
+
+
+def _rotor_xy(x: dict, names) -> dict:
+    """Lift-rotor positions in body axes (x forward of the CoG, y right), m."""
+    per_arm = len(names) // 4
+    out = {}
+    for i, name in enumerate(names):
+        _, front, side = _ARMS[i // per_arm]
+        xs = x[PROP_XF] if front > 0 else x[PROP_XR]
+        out[name] = (x[COG_X] - xs, side * x[PROP_Y])
+    return out
+
+
+class HybridFaultTolerance(om.ExplicitComponent):
+    """FAST-UAV hybrid VTOL + ftsizing: rotor losses in hover, surface locks in cruise (module doc)."""
+
+    def initialize(self):
+        self.options.declare("spin_pattern", default="NPNP", types=str,
+                             desc="one P (+1) / N (−1) per lift rotor, FR RR RL FL (8: each arm's "
+                                  "upper then lower rotor, FAST-UAV's coaxial layout)")
+        self.options.declare("alpha", default=0.25, types=float,
+                             desc=f"default of {ALPHA}: required fraction of ρ_ref (Table 5's weakest)")
+        self.options.declare("k_cap", default=3.0, types=float,
+                             desc="largest thrust scale (hover) or sizing factor (cruise) for 'sizable'")
+        self.options.declare("lock_deg", default=25.0, types=float,
+                             desc="lock deflection and surface limit, deg (25: full deflection)")
+        self.options.declare("index", default="exact", values=["exact", "xacai"], desc="hover index")
+        self.options.declare("cruise_index", default="xacai", values=["exact", "xacai"],
+                             desc="cruise index (exact: 25-40 s a call, see the module doc)")
+        self.options.declare("mass_to_misc", default=True, types=bool,
+                             desc="write the surfaces' mass into FAST-UAV's data:weight:misc:mass")
+
+    # ------------------------------------------------------------------ set-up
+    def setup(self):
+        opt = self.options
+        if not 0.0 < opt["lock_deg"] <= 60.0:
+            raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
+        spins = spins_from_pattern(opt["spin_pattern"])
+        if spins.size not in (4, 8):
+            raise InputError(f"FAST-UAV's hybrid has 4 arms: expected 4 letters (or 8, coaxial), got "
+                             f"{opt['spin_pattern']!r}", field="spin_pattern")
+        self._config = cfg = hybrid_configuration(spins, opt["lock_deg"])
+        self._lift = lift_rotor_names(spins.size)
+        self._fw = tuple(s for s, _, _ in SURFACES) + ("pusher",)
+        names = cfg.effector_names
+        self._lift_cols = [names.index(n) for n in self._lift]
+        self._fw_cols = [names.index(n) for n in self._fw]
+        self._hover_t = cfg.at(0.0).subset(self._lift)
+        self._cruise_t = cfg.at(16.0).subset(self._fw)
+        hover, cruise = case_names(opt["spin_pattern"], opt["lock_deg"])
+        self._hover_cases = [FailureCase.parse(c).check(self._hover_t) for c in hover]
+        self._cruise_cases = [FailureCase.parse(c).check(self._cruise_t) for c in cruise]
+        self._continuous = [*FASTUAV_INPUTS, *SURFACE_DEFAULTS]
+        for name, (units, desc) in FASTUAV_INPUTS.items():
+            self.add_input(name, val=np.nan, units=units, desc=desc)
+        self.add_input(TAKEOFF_ALTITUDE, val=0.0, units="m", desc="takeoff altitude (hover density)")
+        self.add_input(PROP_NUMBER, val=np.nan, units=None, desc="number of lift propellers")
+        for name, value in SURFACE_DEFAULTS.items():
+            self.add_input(name, val=value, units=None, desc="(ftsizing) control surface, default assumed")
+        self.add_input(ALPHA, val=opt["alpha"], units=None, desc="required fraction of ρ_ref")
+        self.add_input(SERVO_MASS, val=0.055, units="kg", desc="servo mass per control surface (assumed)")
+        self.add_input(SURFACE_AREAL_MASS, val=0.5, units="kg/m**2",
+                       desc="hinge and surface reinforcement mass per m² of control surface (assumed)")
+        self._outputs_setup(len(hover), len(cruise))
+
+    def _outputs_setup(self, nh, nc):
+        ratio = "margin / ρ_ref"
+        for name, units, shape, desc in (
+                ("hover:air_density", "kg/m**3", 1, "ISA density at the takeoff altitude"),
+                ("cruise:air_density", "kg/m**3", 1, "ISA density at the cruise altitude"),
+                ("hover:reference_index", None, 1, "ρ_ref in hover (N, N·m)"),
+                ("cruise:reference_index", None, 1, "ρ_ref in cruise (N, N·m)"),
+                ("hover:rotor_loss:index", None, nh, "index with lift rotor j lost"),
+                ("hover:rotor_loss:margin", None, nh, "index − α ρ_ref (≥ 0 tolerated)"),
+                ("hover:rotor_loss:margin_ratio", None, nh, ratio),
+                ("hover:rotor_loss:sizable", None, nh, "1 if a thrust scale ≤ k_cap makes it pass"),
+                ("cruise:surface_lock:index", None, nc, "index with the surface locked (case order: "
+                                                        "ail_r ail_l elev_r elev_l rudder, +lock then −lock)"),
+                ("cruise:surface_lock:margin", None, nc, "index − α ρ_ref (≥ 0 tolerated)"),
+                ("cruise:surface_lock:margin_ratio", None, nc, ratio),
+                ("cruise:surface_lock:sizable", None, nc, "1 if resizing (K ≤ k_cap) makes it pass"),
+                ("tolerated_count", None, 1, "cases tolerated as designed"),
+                ("sizable_count", None, 1, "cases some resizing within k_cap tolerates"),
+                ("case_count", None, 1, "cases assessed"),
+                ("margin_ratio:sizable_min", None, 1,
+                 "smallest margin / ρ_ref over the sizable cases (0 if none): constrain ≥ 0"),
+                ("hover:thrust_scale:required", None, 1, "lift thrust scale making every sizable "
+                                                         "rotor loss pass (0 if none)"),
+                ("hover:propeller:thrust:required", "N", 1, "lift rotor max thrust that scale gives"),
+                ("hover:thrust_weight_ratio:required", None, 1, "lift T/W that scale gives"),
+                ("hover:thrust_weight_ratio", None, 1, "lift T/W of the design, N T_to / (MTOW g)"),
+                ("hover:driving_rotor", None, 1, "lift rotor (1-based) setting the scale (0: none)"),
+                ("control_surfaces:area", "m**2", 1, "area of the five control surfaces"),
+                ("control_surfaces:mass", "kg", 1, "servos + hinge mass of the control surfaces")):
+            self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
+        if self.options["mass_to_misc"]:
+            self.add_input(OTHER_MISC, val=0.0, units="kg", desc="the rest of FAST-UAV's misc mass")
+            self.add_output(MISC_MASS, val=0.0, units="kg",
+                            desc="miscellaneous mass: control surfaces (ftsizing) + other")
+        self._cache = (None, None)
+
+    def setup_partials(self):
+        smooth = [*self._continuous, ALPHA]
+        for name in ("hover:reference_index", "cruise:reference_index", "hover:rotor_loss:index",
+                     "hover:rotor_loss:margin", "hover:rotor_loss:margin_ratio", "cruise:surface_lock:index",
+                     "cruise:surface_lock:margin", "cruise:surface_lock:margin_ratio",
+                     "margin_ratio:sizable_min", "hover:thrust_scale:required",
+                     "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required",
+                     "hover:thrust_weight_ratio", "control_surfaces:area", "control_surfaces:mass"):
+            self.declare_partials(f"{FT}:{name}", smooth)
+        self.declare_partials(f"{FT}:cruise:air_density", [CRUISE_ALTITUDE, DISA])
+        self.declare_partials(f"{FT}:hover:air_density", [TAKEOFF_ALTITUDE, DISA])
+        self.declare_partials(f"{FT}:control_surfaces:mass", [SERVO_MASS, SURFACE_AREAL_MASS])
+        if self.options["mass_to_misc"]:
+            self.declare_partials(MISC_MASS, [*self._continuous, SERVO_MASS, SURFACE_AREAL_MASS, OTHER_MISC])
+
+    # ------------------------------------------------------------------ the model
+    def _efforts(self, x: dict) -> dict:
+        """(B, u0) in hover and cruise, surface area and mass, from FAST-UAV's values (complex safe)."""
+        cfg = self._config
+        v = _config_values(x)
+        xy = _rotor_xy(x, self._lift)
+        rho = isa_air_density(x[CRUISE_ALTITUDE], x[DISA])
+        speed = x[CRUISE_SPEED]
+        B_c = cfg.effectiveness(v, speed=speed, density=rho, rotor_xy=xy)[:, self._fw_cols]
+        B_h = cfg.effectiveness(v, speed=0.0, density=rho, rotor_xy=xy)[:, self._lift_cols]
+        u0_c = np.zeros(6, dtype=B_c.dtype)
+        u0_c[0] = est.cruise_drag(x[MTOW], G, speed, rho, x[f"{_W}:surface"], x[f"{_W}:span"],
+                                  x["data:aerodynamics:CD0"], x["data:aerodynamics:CDi:e"])
+        u0_h = np.zeros(6, dtype=B_h.dtype)
+        u0_h[2] = -x[MTOW] * G
+        areas = cfg.surface_areas(v)
+        area = sum(areas[s] for s, _, _ in SURFACES)
+        mass = len(SURFACES) * x[SERVO_MASS] + x[SURFACE_AREAL_MASS] * area
+        return {"B_c": B_c, "u0_c": u0_c, "B_h": B_h, "u0_h": u0_h, "rho": rho, "area": area, "mass": mass}
+
+    def _values(self, inputs) -> dict:
+        x = {k: float(inputs[k][0]) for k in (*self._continuous, SERVO_MASS, SURFACE_AREAL_MASS)}
+        bad = [k for k in FASTUAV_INPUTS if not np.isfinite(x[k])]
+        if bad:
+            raise InputError(f"FAST-UAV gave no value for {bad[0]} (NaN): is the block in a FAST-UAV "
+                             "hybrid configuration (fastuav.*.hybrid systems)?", field=bad[0])
+        n = float(inputs[PROP_NUMBER][0])
+        if round(n) != len(self._lift):
+            raise InputError(f"{n:g} lift propellers, but the option spin_pattern "
+                             f"{self.options['spin_pattern']!r} names {len(self._lift)}: give one letter "
+                             "per rotor", field=PROP_NUMBER)
+        for k in SURFACE_DEFAULTS:
+            if k.endswith("chord_ratio") and not 0.0 < x[k] <= 1.0 + _TOL:
+                raise InputError(f"expected 0 < chord ratio <= 1, got {x[k]}", field=k)
+        for p in ("wing:aileron", "tail:horizontal:elevator", "tail:vertical:rudder"):
+            lo, hi = x[f"data:geometry:{p}:span_ratio:inner"], x[f"data:geometry:{p}:span_ratio:outer"]
+            if not -_TOL <= lo < hi <= 1.0 + _TOL:  # (a finite-difference step may cross 0 or 1)
+                raise InputError(f"expected 0 <= inner < outer <= 1, got {lo}, {hi}",
+                                 field=f"data:geometry:{p}:span_ratio:inner")
+        if x[CRUISE_SPEED] <= 0.0:
+            raise InputError(f"expected a cruise speed > 0 m/s, got {x[CRUISE_SPEED]}", field=CRUISE_SPEED)
+        return x
+
+    def _vehicles(self, e):
+        t_h, t_c = self._hover_t, self._cruise_t
+        hover = vehicle_from_arrays(t_h, np.real(e["B_h"]), np.real(e["B_h"]), t_h.lower, t_h.upper,
+                                    np.real(e["u0_h"]))
+        cruise = vehicle_from_arrays(t_c, np.real(e["B_c"]), np.real(e["B_c"]), t_c.lower, t_c.upper,
+                                     np.real(e["u0_c"]))
+        return hover, cruise
+
+    def _evaluate(self, inputs):
+        x = self._values(inputs)
+        key = tuple(x.values()) + (float(inputs[ALPHA][0]),)
+        if self._cache[0] == key:
+            return self._cache[1]
+        alpha = float(inputs[ALPHA][0])
+        e = self._efforts(x)
+        hover, cruise = self._vehicles(e)
+        opt = self.options
+        res = {"x": x, "e": e, "alpha": alpha, "hover": hover, "cruise": cruise}
+        res["g_h"] = [case_index_gradient(hover, c, index=opt["index"]) for c in self._hover_cases]
+        res["ref_h"] = reference_index_gradient(hover, np.ones(hover.m, bool), index=opt["index"])
+        res["g_c"] = [case_index_gradient(cruise, c, index=opt["cruise_index"]) for c in self._cruise_cases]
+        res["ref_c"] = reference_index_gradient(cruise, np.ones(cruise.m, bool), index=opt["cruise_index"])
+        thrust = x[f"{_MR}:thrust:takeoff"]
+        rows = [2, 3, 4, 5]
+        res["search"] = rotor_loss_margins(hover.Bl_full[rows] / thrust, np.full(hover.m, thrust),
+                                           hover.u0_full[rows], alpha=alpha, k_cap=opt["k_cap"],
+                                           index=opt["index"])
+        res["sizable_c"] = np.array([self._cruise_sizable(cruise, c, alpha * res["ref_c"].value)
+                                     for c in self._cruise_cases])
+        self._cache = (key, res)
+        return res
+
+    def _cruise_sizable(self, vehicle, case, required) -> bool:
+        fs = case.failed_system(vehicle)
+        frozen = case.frozen(vehicle)[fs.live]
+        k = self.options["k_cap"]
+        if self.options["cruise_index"] == "exact":
+            best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
+        else:
+            best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
+        return bool(best > 0.0 and best >= required - 1e-9 * max(1.0, abs(required)))
+
+    def compute(self, inputs, outputs):
+        r = self._evaluate(inputs)
+        alpha, e, x = r["alpha"], r["e"], r["x"]
+        out = {"hover:air_density": float(isa_air_density(float(inputs[TAKEOFF_ALTITUDE][0]), x[DISA])),
+               "cruise:air_density": float(np.real(e["rho"]))}
+        ratios, counts = [], {"tolerated": 0, "sizable": 0}
+        for tag, kind, grads, ref, sizable in (
+                ("hover", "rotor_loss", r["g_h"], r["ref_h"], r["search"]["sizable"]),
+                ("cruise", "surface_lock", r["g_c"], r["ref_c"], r["sizable_c"])):
+            index = np.array([g.value for g in grads])
+            margin = index - alpha * ref.value
+            ratio = margin / ref.value if ref.value > 0 else np.full_like(margin, -1.0)
+            out.update({f"{tag}:reference_index": ref.value, f"{tag}:{kind}:index": index,
+                        f"{tag}:{kind}:margin": margin, f"{tag}:{kind}:margin_ratio": ratio,
+                        f"{tag}:{kind}:sizable": sizable.astype(float)})
+            ratios.extend(ratio[sizable])
+            counts["tolerated"] += int(np.sum(margin >= 0.0))
+            counts["sizable"] += int(sizable.sum())
+        s = r["search"]
+        k = s["k_required"] if s["sizable"].any() else 0.0
+        thrust = x[f"{_MR}:thrust:takeoff"]
+        tw = len(self._lift) * thrust / (x[MTOW] * G)
+        out.update({"tolerated_count": counts["tolerated"], "sizable_count": counts["sizable"],
+                    "case_count": len(self._hover_cases) + len(self._cruise_cases),
+                    "margin_ratio:sizable_min": min(ratios) if ratios else 0.0,
+                    "hover:thrust_scale:required": k, "hover:propeller:thrust:required": k * thrust,
+                    "hover:thrust_weight_ratio:required": k * tw, "hover:thrust_weight_ratio": tw,
+                    "hover:driving_rotor": s["driver"] + 1,
+                    "control_surfaces:area": float(np.real(e["area"])),
+                    "control_surfaces:mass": float(np.real(e["mass"]))})
+        for name, value in out.items():
+            outputs[f"{FT}:{name}"] = value
+        if self.options["mass_to_misc"]:
+            outputs[MISC_MASS] = float(np.real(e["mass"])) + float(inputs[OTHER_MISC][0])
+
+    # ------------------------------------------------------------------ partials
+    def _jacobian_of_efforts(self, x):
+        """∂(B_h, u0_h, B_c, u0_c, area, mass)/∂x by complex step, one column per continuous input."""
+        h = 1e-30
+        out = {}
+        for name in self._continuous:
+            xc = {k: complex(v) for k, v in x.items()}
+            xc[name] += 1j * h
+            e = self._efforts(xc)
+            out[name] = {k: np.imag(v) / h for k, v in e.items()}
+        return out
+
+    @staticmethod
+    def _dot(g, dB, du0):
+        """dρ = Σ g_Bl dB_lin + g_Bnl dB_even + g_u0 du0 (B given as the linear + even sum)."""
+        return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
+
+    def _column(self, D, g, which):
+        return np.array([self._dot(g, D[n][f"B_{which}"], D[n][f"u0_{which}"]) for n in self._continuous])
+
+    def compute_partials(self, inputs, partials):
+        r = self._evaluate(inputs)
+        x, alpha = r["x"], r["alpha"]
+        D = self._jacobian_of_efforts(x)
+        nx = len(self._continuous)
+        rows, rows_alpha, sizable = [], [], []
+        for tag, kind, grads, ref, which, siz in (
+                ("hover", "rotor_loss", r["g_h"], r["ref_h"], "h", r["search"]["sizable"]),
+                ("cruise", "surface_lock", r["g_c"], r["ref_c"], "c", r["sizable_c"])):
+            rho = ref.value
+            dref = self._column(D, ref, which)
+            index = np.array([g.value for g in grads])
+            dI = np.array([self._column(D, g, which) for g in grads]).reshape(len(grads), nx)
+            margin = index - alpha * rho
+            dm = dI - alpha * dref[None, :]
+            if rho > 0:
+                dratio = dm / rho - np.outer(margin, dref) / rho**2
+                dratio_alpha = -np.ones(len(grads))
+            else:
+                dratio, dratio_alpha = np.zeros_like(dm), np.zeros(len(grads))
+            partials[f"{FT}:{tag}:reference_index", ALPHA] = 0.0
+            for of, value, d_alpha in ((f"{tag}:reference_index", dref[None, :], 0.0),
+                                       (f"{tag}:{kind}:index", dI, np.zeros(len(grads))),
+                                       (f"{tag}:{kind}:margin", dm, -rho * np.ones(len(grads))),
+                                       (f"{tag}:{kind}:margin_ratio", dratio, dratio_alpha)):
+                self._set(partials, of, value, d_alpha)
+            rows.extend(dratio[siz])
+            rows_alpha.extend(dratio_alpha[siz])
+            sizable.extend(np.asarray(margin / rho if rho > 0 else -np.ones(len(grads)))[siz])
+        worst = int(np.argmin(sizable)) if sizable else None
+        self._set(partials, "margin_ratio:sizable_min", rows[worst][None, :] if sizable else np.zeros((1, nx)),
+                  rows_alpha[worst] if sizable else 0.0)
+        self._thrust_partials(partials, r, D)
+        area = np.array([D[n]["area"] for n in self._continuous])
+        mass = np.array([D[n]["mass"] for n in self._continuous])
+        self._set(partials, "control_surfaces:area", area[None, :], 0.0)
+        self._set(partials, "control_surfaces:mass", mass[None, :], 0.0)
+        partials[f"{FT}:control_surfaces:mass", SERVO_MASS] = float(len(SURFACES))
+        partials[f"{FT}:control_surfaces:mass", SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
+        if self.options["mass_to_misc"]:
+            for n, d in zip(self._continuous, mass):
+                partials[MISC_MASS, n] = d
+            partials[MISC_MASS, SERVO_MASS] = float(len(SURFACES))
+            partials[MISC_MASS, SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
+            partials[MISC_MASS, OTHER_MISC] = 1.0
+        for of, h in (("cruise:air_density", CRUISE_ALTITUDE), ("hover:air_density", TAKEOFF_ALTITUDE)):
+            alt, dt = float(inputs[h][0]), x[DISA]
+            partials[f"{FT}:{of}", h] = np.imag(isa_air_density(alt + 1e-30j, dt)) / 1e-30
+            partials[f"{FT}:{of}", DISA] = np.imag(isa_air_density(alt, dt + 1e-30j)) / 1e-30
+
+    def _set(self, partials, of, value, d_alpha):
+        """Rows ``value`` (p, nx) over the continuous inputs and ∂/∂α (p,)."""
+        value = np.atleast_2d(value)
+        for k, n in enumerate(self._continuous):
+            partials[f"{FT}:{of}", n] = value[:, k]
+        partials[f"{FT}:{of}", ALPHA] = d_alpha
+
+    def _thrust_partials(self, partials, r, D):
+        """T/W of the design, and the required scale k* by the implicit function theorem."""
+        x, alpha, s = r["x"], r["alpha"], r["search"]
+        n, T, m = len(self._lift), x[f"{_MR}:thrust:takeoff"], x[MTOW]
+        tw = n * T / (m * G)
+        dtw = np.zeros(len(self._continuous))
+        dtw[self._continuous.index(f"{_MR}:thrust:takeoff")] = tw / T
+        dtw[self._continuous.index(MTOW)] = -tw / m
+        self._set(partials, "hover:thrust_weight_ratio", dtw[None, :], 0.0)
+        dk, dk_alpha, k = np.zeros(len(self._continuous)), 0.0, 0.0
+        if s["sizable"].any():
+            k = s["k_required"]
+            hover = r["hover"]
+            scaled = vehicle_from_arrays(hover, k * hover.Bl_full, k * hover.Bnl_full, hover.lower,
+                                         hover.upper, hover.u0_full)
+            case = self._hover_cases[s["driver"]]
+            g = case_index_gradient(scaled, case, index=self.options["index"])
+            ref = reference_index_gradient(scaled, np.ones(scaled.m, bool), index=self.options["index"])
+            B = np.real(r["e"]["B_h"])
+            dF_dk = self._dot(g, B, np.zeros(6)) - alpha * self._dot(ref, B, np.zeros(6))
+            if dF_dk > 0:
+                dF_dx = np.array([self._dot(g, k * D[c]["B_h"], D[c]["u0_h"])
+                                  - alpha * self._dot(ref, k * D[c]["B_h"], D[c]["u0_h"])
+                                  for c in self._continuous])
+                dk, dk_alpha = -dF_dx / dF_dk, ref.value / dF_dk
+        iT = self._continuous.index(f"{_MR}:thrust:takeoff")
+        dthrust = dk * T
+        dthrust[iT] += k
+        self._set(partials, "hover:thrust_scale:required", dk[None, :], dk_alpha)
+        self._set(partials, "hover:propeller:thrust:required", dthrust[None, :], dk_alpha * T)
+        self._set(partials, "hover:thrust_weight_ratio:required", (dk * tw + k * dtw)[None, :], dk_alpha * tw)
