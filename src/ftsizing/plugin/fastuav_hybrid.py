@@ -419,7 +419,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
                         f"{tag}:{kind}:margin": margin, f"{tag}:{kind}:margin_ratio": ratio,
                         f"{tag}:{kind}:sizable": sizable.astype(float)})
             ratios.extend(ratio[sizable])
-            counts["tolerated"] += int(np.sum(margin >= 0.0))
+            # tolerated: the failed vehicle keeps α of a healthy authority that exists (ρ_ref > 0)
+            counts["tolerated"] += int(np.sum((margin >= 0.0) & (index > 0.0))) if ref.value > 0 else 0
             counts["sizable"] += int(sizable.sum())
         s = r["search"]
         k = s["k_required"] if s["sizable"].any() else 0.0
