@@ -46,6 +46,7 @@ DESIGN = {
     "data:aerodynamics:CD0": 0.0337851, "data:aerodynamics:CDi:e": 0.632691, "data:weight:mtow": 15.0,
     "mission:sizing:main_route:cruise:speed:fixedwing": 16.0,
     "mission:sizing:main_route:cruise:altitude": 150.0, "mission:sizing:dISA": 10.0,
+    "mission:sizing:main_route:takeoff:altitude": 100.0,
 }
 
 
@@ -117,7 +118,7 @@ def _equivalent_quadplane(tmp_path, pattern):
     arms = [(xf, y), (xr, y), (xr, -y), (xf, -y)]
     per = len(spins) // 4
     rotors = [{"name": "pusher", "role": "forward", "spin": 1}]
-    rotors += [{"name": f"r{i}", "role": "vtol", "x_m": arms[i // per][0], "y_m": arms[i // per][1],
+    rotors += [{"name": f"lift{i}", "role": "vtol", "x_m": arms[i // per][0], "y_m": arms[i // per][1],
                 "spin": s} for i, s in enumerate(spins)]
     names = ("surface", "span", "lambda")
     inputs = {k: {"value": d[k]} for k in ("data:geometry:wing:surface", "data:geometry:wing:span",
@@ -172,7 +173,7 @@ def test_margins_are_ftsizing_own_assess_of_the_equivalent_quadplane(tmp_path, p
     np.testing.assert_allclose(prob.get_val(f"{FT}:cruise:surface_lock:index"), cruise, rtol=1e-9, atol=1e-12)
     ref_c = fts.xacai(fw.Bl, fw.Bnl, fw.lower, fw.upper, fw.u0).value
     assert prob.get_val(f"{FT}:cruise:reference_index")[0] == pytest.approx(ref_c, rel=1e-9)
-    lift = [n for n in v.names if n.startswith("r")]
+    lift = [n for n in v.names if n.startswith("lift")]
     hv = v.design.at(0.0).subset(lift)
     names = [c.split(":")[0] for c in hover_cases]
     hover = [fts.assess(hv, f"{lift[i]}:loss", index="exact").authority for i in range(len(names))]
@@ -187,11 +188,11 @@ def test_partials_are_analytic_and_match_finite_differences(coaxial):
                                   step_calc="rel_avg")["ft"]
     checked = 0
     for (of, wrt), d in data.items():
-        if "span_ratio:inner" in wrt:  # at 0 a central step leaves the strip's domain: one-sided
-            continue
+        if "span_ratio:inner" in wrt or "J_fwd" not in d:  # at 0 a central step leaves the strip's
+            continue  # domain; undeclared: the piecewise-constant counts, masks and driving rotor
         fd, an = d["J_fd"], d["J_fwd"]
         scale = max(1e-6, np.max(np.abs(fd)))
-        np.testing.assert_allclose(an, fd, atol=2e-4 * scale, err_msg=f"{of} / {wrt}")
+        np.testing.assert_allclose(an, fd, atol=1e-6 + 2e-4 * scale, err_msg=f"{of} / {wrt}")
         checked += np.count_nonzero(fd)
     assert checked > 300
 

@@ -140,6 +140,12 @@ _ARMS = (("fr", 1.0, 1.0), ("rr", -1.0, 1.0), ("rl", -1.0, -1.0), ("fl", 1.0, -1
 _SI = {"length": "m", "area": "m**2", "mass": "kg", "force": "N", "torque": "N*m", "dimensionless": "-",
        "inertia": "kg*m**2"}
 _TOL = 1e-6
+#: Inputs of the hover cases (the lift rotors, the CoG they are placed about and the weight).
+_HOVER_INPUTS = (f"{_MR}:thrust:takeoff", f"{_MR}:torque:takeoff", PROP_Y, PROP_XF, PROP_XR, COG_X, MTOW)
+#: Inputs the control surfaces' areas follow.
+_AREA_PREFIXES = (f"{_W}:surface", f"{_W}:span", f"{_W}:root", f"{_W}:tip", f"{_HT}:surface", f"{_HT}:span",
+                  f"{_HT}:lambda", f"{_VT}:surface", f"{_VT}:span", f"{_VT}:lambda", f"{_W}:aileron",
+                  f"{_HT}:elevator", f"{_VT}:rudder")
 ALPHA = f"{FT}:requirement:alpha"
 SERVO_MASS = f"{FT}:control_surfaces:servo:mass"
 SURFACE_AREAL_MASS = f"{FT}:control_surfaces:areal_mass"
@@ -304,19 +310,26 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._cache = (None, None)
 
     def setup_partials(self):
-        smooth = [*self._continuous, ALPHA]
-        for name in ("hover:reference_index", "cruise:reference_index", "hover:rotor_loss:index",
-                     "hover:rotor_loss:margin", "hover:rotor_loss:margin_ratio", "cruise:surface_lock:index",
-                     "cruise:surface_lock:margin", "cruise:surface_lock:margin_ratio",
-                     "margin_ratio:sizable_min", "hover:thrust_scale:required",
-                     "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required",
-                     "hover:thrust_weight_ratio", "control_surfaces:area", "control_surfaces:mass"):
-            self.declare_partials(f"{FT}:{name}", smooth)
+        self._declared = {}
+        hover = [*_HOVER_INPUTS, ALPHA]
+        cruise = [n for n in self._continuous if n not in _HOVER_INPUTS[:-2]] + [COG_X, ALPHA]
+        area = [n for n in self._continuous if n.startswith(_AREA_PREFIXES)]
+        for names, wrt in ((("hover:reference_index", "hover:rotor_loss:index", "hover:rotor_loss:margin",
+                             "hover:rotor_loss:margin_ratio", "hover:thrust_scale:required",
+                             "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required"), hover),
+                           (("cruise:reference_index", "cruise:surface_lock:index", "cruise:surface_lock:margin",
+                             "cruise:surface_lock:margin_ratio"), cruise),
+                           (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
+                           (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW]),
+                           (("control_surfaces:area",), area)):
+            for name in names:
+                self._declared[name] = set(wrt)
+                self.declare_partials(f"{FT}:{name}", sorted(set(wrt)))
+        self.declare_partials(f"{FT}:control_surfaces:mass", [*area, SERVO_MASS, SURFACE_AREAL_MASS])
         self.declare_partials(f"{FT}:cruise:air_density", [CRUISE_ALTITUDE, DISA])
         self.declare_partials(f"{FT}:hover:air_density", [TAKEOFF_ALTITUDE, DISA])
-        self.declare_partials(f"{FT}:control_surfaces:mass", [SERVO_MASS, SURFACE_AREAL_MASS])
         if self.options["mass_to_misc"]:
-            self.declare_partials(MISC_MASS, [*self._continuous, SERVO_MASS, SURFACE_AREAL_MASS, OTHER_MISC])
+            self.declare_partials(MISC_MASS, [*area, SERVO_MASS, SURFACE_AREAL_MASS, OTHER_MISC])
 
     # ------------------------------------------------------------------ the model
     def _efforts(self, x: dict) -> dict:
@@ -456,6 +469,35 @@ class HybridFaultTolerance(om.ExplicitComponent):
         """dρ = Σ g_Bl dB_lin + g_Bnl dB_even + g_u0 du0 (B given as the linear + even sum)."""
         return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
 
+    def _hover_indices(self, x, k=1.0):
+        """(ρ_ref, ρ_j) in hover at the FAST-UAV values ``x``, the lift thrust scaled by ``k``."""
+        e = self._efforts(x)
+        t = self._hover_t
+        hover = vehicle_from_arrays(t, k * e["B_h"], k * e["B_h"], t.lower, t.upper, e["u0_h"])
+        index = self.options["index"]
+        ref = reference_index_gradient(hover, np.ones(hover.m, bool), index=index).value
+        rho = [case_index_gradient(hover, c, index=index).value for c in self._hover_cases]
+        return ref, np.array(rho)
+
+    def _hover_differences(self, x, k=1.0, step=1e-6):
+        """∂(ρ_ref, ρ_j)/∂ the hover inputs (central differences, relative step), others 0.
+
+        The active-facet gradient of the exact index disagrees with differences at FAST-UAV's
+        coaxial layout (two rotors per arm at one point), so hover uses differences: seven
+        inputs, a few ms each.
+        """
+        nx = len(self._continuous)
+        dref, drho = np.zeros(nx), np.zeros((len(self._hover_cases), nx))
+        for name in _HOVER_INPUTS:
+            i = self._continuous.index(name)
+            h = step * max(1.0, abs(x[name]))
+            up, down = dict(x), dict(x)
+            up[name] += h
+            down[name] -= h
+            (r1, p1), (r0, p0) = self._hover_indices(up, k), self._hover_indices(down, k)
+            dref[i], drho[:, i] = (r1 - r0) / (2 * h), (p1 - p0) / (2 * h)
+        return dref, drho
+
     def _column(self, D, g, which):
         return np.array([self._dot(g, D[n][f"B_{which}"], D[n][f"u0_{which}"]) for n in self._continuous])
 
@@ -469,9 +511,12 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 ("hover", "rotor_loss", r["g_h"], r["ref_h"], "h", r["search"]["sizable"]),
                 ("cruise", "surface_lock", r["g_c"], r["ref_c"], "c", r["sizable_c"])):
             rho = ref.value
-            dref = self._column(D, ref, which)
             index = np.array([g.value for g in grads])
-            dI = np.array([self._column(D, g, which) for g in grads]).reshape(len(grads), nx)
+            if which == "h":
+                dref, dI = self._hover_differences(x)
+            else:
+                dref = self._column(D, ref, which)
+                dI = np.array([self._column(D, g, which) for g in grads]).reshape(len(grads), nx)
             margin = index - alpha * rho
             dm = dI - alpha * dref[None, :]
             if rho > 0:
@@ -479,7 +524,6 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 dratio_alpha = -np.ones(len(grads))
             else:
                 dratio, dratio_alpha = np.zeros_like(dm), np.zeros(len(grads))
-            partials[f"{FT}:{tag}:reference_index", ALPHA] = 0.0
             for of, value, d_alpha in ((f"{tag}:reference_index", dref[None, :], 0.0),
                                        (f"{tag}:{kind}:index", dI, np.zeros(len(grads))),
                                        (f"{tag}:{kind}:margin", dm, -rho * np.ones(len(grads))),
@@ -495,12 +539,15 @@ class HybridFaultTolerance(om.ExplicitComponent):
         area = np.array([D[n]["area"] for n in self._continuous])
         mass = np.array([D[n]["mass"] for n in self._continuous])
         self._set(partials, "control_surfaces:area", area[None, :], 0.0)
-        self._set(partials, "control_surfaces:mass", mass[None, :], 0.0)
+        for n, d in zip(self._continuous, mass):
+            if n.startswith(_AREA_PREFIXES):
+                partials[f"{FT}:control_surfaces:mass", n] = d
         partials[f"{FT}:control_surfaces:mass", SERVO_MASS] = float(len(SURFACES))
         partials[f"{FT}:control_surfaces:mass", SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
         if self.options["mass_to_misc"]:
             for n, d in zip(self._continuous, mass):
-                partials[MISC_MASS, n] = d
+                if n.startswith(_AREA_PREFIXES):
+                    partials[MISC_MASS, n] = d
             partials[MISC_MASS, SERVO_MASS] = float(len(SURFACES))
             partials[MISC_MASS, SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
             partials[MISC_MASS, OTHER_MISC] = 1.0
@@ -512,9 +559,12 @@ class HybridFaultTolerance(om.ExplicitComponent):
     def _set(self, partials, of, value, d_alpha):
         """Rows ``value`` (p, nx) over the continuous inputs and ∂/∂α (p,)."""
         value = np.atleast_2d(value)
+        declared = self._declared.get(of, set())
         for k, n in enumerate(self._continuous):
-            partials[f"{FT}:{of}", n] = value[:, k]
-        partials[f"{FT}:{of}", ALPHA] = d_alpha
+            if n in declared:
+                partials[f"{FT}:{of}", n] = value[:, k]
+        if ALPHA in declared:
+            partials[f"{FT}:{of}", ALPHA] = d_alpha
 
     def _thrust_partials(self, partials, r, D):
         """T/W of the design, and the required scale k* by the implicit function theorem."""
@@ -528,19 +578,17 @@ class HybridFaultTolerance(om.ExplicitComponent):
         dk, dk_alpha, k = np.zeros(len(self._continuous)), 0.0, 0.0
         if s["sizable"].any():
             k = s["k_required"]
-            hover = r["hover"]
-            scaled = vehicle_from_arrays(hover, k * hover.Bl_full, k * hover.Bnl_full, hover.lower,
-                                         hover.upper, hover.u0_full)
-            case = self._hover_cases[s["driver"]]
-            g = case_index_gradient(scaled, case, index=self.options["index"])
-            ref = reference_index_gradient(scaled, np.ones(scaled.m, bool), index=self.options["index"])
-            B = np.real(r["e"]["B_h"])
-            dF_dk = self._dot(g, B, np.zeros(6)) - alpha * self._dot(ref, B, np.zeros(6))
+            j = s["driver"]
+
+            def margin(kk, xx=x):
+                ref, rho = self._hover_indices(xx, kk)
+                return rho[j] - alpha * ref
+
+            hk = 1e-6 * k
+            dF_dk = (margin(k + hk) - margin(k - hk)) / (2 * hk)
             if dF_dk > 0:
-                dF_dx = np.array([self._dot(g, k * D[c]["B_h"], D[c]["u0_h"])
-                                  - alpha * self._dot(ref, k * D[c]["B_h"], D[c]["u0_h"])
-                                  for c in self._continuous])
-                dk, dk_alpha = -dF_dx / dF_dk, ref.value / dF_dk
+                dref, drho = self._hover_differences(x, k)
+                dk, dk_alpha = -(drho[j] - alpha * dref) / dF_dk, self._hover_indices(x, k)[0] / dF_dk
         iT = self._continuous.index(f"{_MR}:thrust:takeoff")
         dthrust = dk * T
         dthrust[iT] += k
