@@ -19,7 +19,7 @@ from ruamel.yaml import YAML
 import ftsizing as fts
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
-from ftsizing.plugin.fastuav_hybrid import FT, HybridFaultTolerance, case_names
+from ftsizing.plugin.fastuav_hybrid import FT, SURFACE_DEFAULTS, HybridFaultTolerance, case_names
 
 needs_fastuav = pytest.mark.skipif(not fastuav_files.available(),
                                    reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
@@ -239,6 +239,9 @@ def test_shipped_configuration_is_fastuav_hybrid_mdo_plus_one_block():
     assert "connections" not in ours
     model = dict(ours["model"])
     assert model.pop("fault_tolerance")["id"] == BLOCK_ID
+    names = list(ours["model"])
+    assert model.pop("control_surfaces") == {"id": "ftsizing.fastuav.control_surfaces"}
+    assert names.index("control_surfaces") < names.index("mtow")  # FAST-UAV's one pass sums it
     mission = model["performance"]["missions"]
     assert mission == {"id": "ftsizing.fastuav.mission", "file_path": "fastuav::missions_hybrid.yaml"}
     model["performance"]["missions"] = theirs["model"]["performance"]["missions"]
@@ -258,7 +261,15 @@ def _evaluate(folder: Path, add_model, inputs=None):
     from fastoad.io import DataFile
 
     folder.mkdir()
-    conf = fastuav_files.write_configuration(folder / "conf.yaml", "hybrid_mdo.yaml", add_model=add_model)
+    conf = folder / "conf.yaml"
+    data = fastuav_files.resolved_configuration("hybrid_mdo.yaml", add_model=add_model)
+    if add_model and "control_surfaces" in add_model:  # before FAST-UAV's mtow, as shipped
+        model = data["model"]
+        order = [k for k in model if k != "control_surfaces"]
+        order.insert(order.index("mtow"), "control_surfaces")
+        data["model"] = {k: model[k] for k in order}
+    with conf.open("w") as stream:
+        YAML(typ="safe").dump(data, stream)
     oad.generate_inputs(str(conf), str(fastuav_files.source_file(SOURCE)), overwrite=True)
     if inputs:
         data = DataFile(str(folder / "problem_inputs.xml"))
@@ -275,6 +286,7 @@ def evaluated(tmp_path_factory):
         pytest.skip("FAST-UAV is not installed")
     d = tmp_path_factory.mktemp("fastuav_hybrid")
     block = {"fault_tolerance": {"id": BLOCK_ID}}
+    block["control_surfaces"] = {"id": "ftsizing.fastuav.control_surfaces"}
     massless = {f"{FT}:control_surfaces:servo:mass": 0.0, f"{FT}:control_surfaces:areal_mass": 0.0}
     return (_evaluate(d / "own", None), _evaluate(d / "massless", block, massless),
             _evaluate(d / "combined", block))
@@ -286,7 +298,8 @@ def test_block_leaves_fastuav_outputs_unchanged_when_the_surfaces_weigh_nothing(
     for var in own:
         np.testing.assert_allclose(massless[var.name].value, var.value, rtol=1e-12, atol=0, err_msg=var.name)
     added = sorted(set(massless.names()) - set(own.names()))
-    assert added and all(n.startswith(FT) for n in added), added
+    assert added and all(n.startswith(FT) or n in SURFACE_DEFAULTS for n in added), added
+    assert set(SURFACE_DEFAULTS) <= set(added)  # the control surfaces, as data: inputs
 
 
 @needs_fastuav

@@ -85,7 +85,7 @@ from ftsizing.model.design_inputs import VARIABLES
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav import isa_air_density, rotor_loss_margins, spins_from_pattern
 
-__all__ = ["FT", "SURFACES", "SURFACE_DEFAULTS", "HybridFaultTolerance", "case_names",
+__all__ = ["FT", "SURFACES", "SURFACE_DEFAULTS", "ControlSurfacesMass", "HybridFaultTolerance", "case_names",
            "hybrid_configuration"]
 
 #: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
@@ -237,8 +237,6 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self.options.declare("index", default="exact", values=["exact", "xacai"], desc="hover index")
         self.options.declare("cruise_index", default="xacai", values=["exact", "xacai"],
                              desc="cruise index (exact: 25-40 s a call, see the module doc)")
-        self.options.declare("mass_to_misc", default=True, types=bool,
-                             desc="write the surfaces' mass into FAST-UAV's data:weight:misc:mass")
 
     # ------------------------------------------------------------------ set-up
     def setup(self):
@@ -268,9 +266,6 @@ class HybridFaultTolerance(om.ExplicitComponent):
         for name, value in SURFACE_DEFAULTS.items():
             self.add_input(name, val=value, units=None, desc="(ftsizing) control surface, default assumed")
         self.add_input(ALPHA, val=opt["alpha"], units=None, desc="required fraction of ρ_ref")
-        self.add_input(SERVO_MASS, val=0.055, units="kg", desc="servo mass per control surface (assumed)")
-        self.add_input(SURFACE_AREAL_MASS, val=0.5, units="kg/m**2",
-                       desc="hinge and surface reinforcement mass per m² of control surface (assumed)")
         self._outputs_setup(len(hover), len(cruise))
 
     def _outputs_setup(self, nh, nc):
@@ -299,37 +294,26 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 ("hover:propeller:thrust:required", "N", 1, "lift rotor max thrust that scale gives"),
                 ("hover:thrust_weight_ratio:required", None, 1, "lift T/W that scale gives"),
                 ("hover:thrust_weight_ratio", None, 1, "lift T/W of the design, N T_to / (MTOW g)"),
-                ("hover:driving_rotor", None, 1, "lift rotor (1-based) setting the scale (0: none)"),
-                ("control_surfaces:area", "m**2", 1, "area of the five control surfaces"),
-                ("control_surfaces:mass", "kg", 1, "servos + hinge mass of the control surfaces")):
+                ("hover:driving_rotor", None, 1, "lift rotor (1-based) setting the scale (0: none)")):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
-        if self.options["mass_to_misc"]:
-            self.add_input(OTHER_MISC, val=0.0, units="kg", desc="the rest of FAST-UAV's misc mass")
-            self.add_output(MISC_MASS, val=0.0, units="kg",
-                            desc="miscellaneous mass: control surfaces (ftsizing) + other")
         self._cache = (None, None)
 
     def setup_partials(self):
         self._declared = {}
         hover = [*_HOVER_INPUTS, ALPHA]
         cruise = [n for n in self._continuous if n not in _HOVER_INPUTS[:-2]] + [COG_X, ALPHA]
-        area = [n for n in self._continuous if n.startswith(_AREA_PREFIXES)]
         for names, wrt in ((("hover:reference_index", "hover:rotor_loss:index", "hover:rotor_loss:margin",
                              "hover:rotor_loss:margin_ratio", "hover:thrust_scale:required",
                              "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required"), hover),
                            (("cruise:reference_index", "cruise:surface_lock:index", "cruise:surface_lock:margin",
                              "cruise:surface_lock:margin_ratio"), cruise),
                            (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
-                           (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW]),
-                           (("control_surfaces:area",), area)):
+                           (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW])):
             for name in names:
                 self._declared[name] = set(wrt)
                 self.declare_partials(f"{FT}:{name}", sorted(set(wrt)))
-        self.declare_partials(f"{FT}:control_surfaces:mass", [*area, SERVO_MASS, SURFACE_AREAL_MASS])
         self.declare_partials(f"{FT}:cruise:air_density", [CRUISE_ALTITUDE, DISA])
         self.declare_partials(f"{FT}:hover:air_density", [TAKEOFF_ALTITUDE, DISA])
-        if self.options["mass_to_misc"]:
-            self.declare_partials(MISC_MASS, [*area, SERVO_MASS, SURFACE_AREAL_MASS, OTHER_MISC])
 
     # ------------------------------------------------------------------ the model
     def _efforts(self, x: dict) -> dict:
@@ -346,13 +330,10 @@ class HybridFaultTolerance(om.ExplicitComponent):
                                   x["data:aerodynamics:CD0"], x["data:aerodynamics:CDi:e"])
         u0_h = np.zeros(6, dtype=B_h.dtype)
         u0_h[2] = -x[MTOW] * G
-        areas = cfg.surface_areas(v)
-        area = sum(areas[s] for s, _, _ in SURFACES)
-        mass = len(SURFACES) * x[SERVO_MASS] + x[SURFACE_AREAL_MASS] * area
-        return {"B_c": B_c, "u0_c": u0_c, "B_h": B_h, "u0_h": u0_h, "rho": rho, "area": area, "mass": mass}
+        return {"B_c": B_c, "u0_c": u0_c, "B_h": B_h, "u0_h": u0_h, "rho": rho}
 
     def _values(self, inputs) -> dict:
-        x = {k: float(inputs[k][0]) for k in (*self._continuous, SERVO_MASS, SURFACE_AREAL_MASS)}
+        x = {k: float(inputs[k][0]) for k in self._continuous}
         bad = [k for k in FASTUAV_INPUTS if not np.isfinite(x[k])]
         if bad:
             raise InputError(f"FAST-UAV gave no value for {bad[0]} (NaN): is the block in a FAST-UAV "
@@ -444,13 +425,9 @@ class HybridFaultTolerance(om.ExplicitComponent):
                     "margin_ratio:sizable_min": min(ratios) if ratios else 0.0,
                     "hover:thrust_scale:required": k, "hover:propeller:thrust:required": k * thrust,
                     "hover:thrust_weight_ratio:required": k * tw, "hover:thrust_weight_ratio": tw,
-                    "hover:driving_rotor": s["driver"] + 1,
-                    "control_surfaces:area": float(np.real(e["area"])),
-                    "control_surfaces:mass": float(np.real(e["mass"]))})
+                    "hover:driving_rotor": s["driver"] + 1})
         for name, value in out.items():
             outputs[f"{FT}:{name}"] = value
-        if self.options["mass_to_misc"]:
-            outputs[MISC_MASS] = float(np.real(e["mass"])) + float(inputs[OTHER_MISC][0])
 
     # ------------------------------------------------------------------ partials
     def _jacobian_of_efforts(self, x):
@@ -536,21 +513,6 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._set(partials, "margin_ratio:sizable_min", rows[worst][None, :] if sizable else np.zeros((1, nx)),
                   rows_alpha[worst] if sizable else 0.0)
         self._thrust_partials(partials, r, D)
-        area = np.array([D[n]["area"] for n in self._continuous])
-        mass = np.array([D[n]["mass"] for n in self._continuous])
-        self._set(partials, "control_surfaces:area", area[None, :], 0.0)
-        for n, d in zip(self._continuous, mass):
-            if n.startswith(_AREA_PREFIXES):
-                partials[f"{FT}:control_surfaces:mass", n] = d
-        partials[f"{FT}:control_surfaces:mass", SERVO_MASS] = float(len(SURFACES))
-        partials[f"{FT}:control_surfaces:mass", SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
-        if self.options["mass_to_misc"]:
-            for n, d in zip(self._continuous, mass):
-                if n.startswith(_AREA_PREFIXES):
-                    partials[MISC_MASS, n] = d
-            partials[MISC_MASS, SERVO_MASS] = float(len(SURFACES))
-            partials[MISC_MASS, SURFACE_AREAL_MASS] = float(np.real(r["e"]["area"]))
-            partials[MISC_MASS, OTHER_MISC] = 1.0
         for of, h in (("cruise:air_density", CRUISE_ALTITUDE), ("hover:air_density", TAKEOFF_ALTITUDE)):
             alt, dt = float(inputs[h][0]), x[DISA]
             partials[f"{FT}:{of}", h] = np.imag(isa_air_density(alt + 1e-30j, dt)) / 1e-30
@@ -595,3 +557,62 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._set(partials, "hover:thrust_scale:required", dk[None, :], dk_alpha)
         self._set(partials, "hover:propeller:thrust:required", dthrust[None, :], dk_alpha * T)
         self._set(partials, "hover:thrust_weight_ratio:required", (dk * tw + k * dtw)[None, :], dk_alpha * tw)
+
+
+class ControlSurfacesMass(om.ExplicitComponent):
+    r"""The control surfaces FAST-UAV does not size: their area and mass, in FAST-UAV's misc mass.
+
+    .. math::
+
+        S_{cs} = \sum_s (c_f/c)_s \int_{\eta_i b}^{\eta_o b} c\,dy,\qquad
+        m_{cs} = n_s\,m_{servo} + \sigma_{hinge} S_{cs}
+
+    (each surface's strip of its trapezoidal wing or tail,
+    :func:`~ftsizing.model.estimation.strip_integrals`; five surfaces). The surfaces' skin
+    is already in FAST-UAV's wing and tail masses (area × areal density), so only the
+    servos (55 g each, assumed) and hinges and reinforcement (0.5 kg/m², assumed) are
+    added. FAST-UAV's MTOW sums ``data:weight:misc:mass`` (its input for non-modelled
+    parts); this system writes it, as the surfaces' mass plus
+    ``data:fault_tolerance:hybrid:misc:mass:other`` (the rest of the user's misc mass), and
+    must come before FAST-UAV's ``mtow`` system: FAST-UAV's solver makes one pass (its first
+    residuals are NaN), so the MTOW sees only what was computed before it.
+
+    Drag: FAST-UAV's CD0 is the sum of its wing, tail and fuselage outputs, with no input a
+    system could add to without renaming; the profile drag of the surfaces' area is in
+    those already, and a deflected surface's drag (Raymer's plain-flap law, zero below
+    10°) is in the cruise cases' even terms (eq 33), not in FAST-UAV's cruise CD0.
+
+    Partials: complex step.
+    """
+
+    def setup(self):
+        for name in (f"{_W}:surface", f"{_W}:span", f"{_W}:root:chord", f"{_W}:tip:chord",
+                     *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "lambda"))):
+            units, desc = FASTUAV_INPUTS[name]
+            self.add_input(name, val=np.nan, units=units, desc=desc)
+        for name, value in SURFACE_DEFAULTS.items():
+            if ":span_ratio:" in name or name.endswith("chord_ratio"):
+                self.add_input(name, val=value, units=None, desc="(ftsizing) control surface, default assumed")
+        self.add_input(SERVO_MASS, val=0.055, units="kg", desc="servo mass per control surface (assumed)")
+        self.add_input(SURFACE_AREAL_MASS, val=0.5, units="kg/m**2",
+                       desc="hinge and reinforcement mass per m² of control surface (assumed)")
+        self.add_input(OTHER_MISC, val=0.0, units="kg", desc="the rest of FAST-UAV's misc mass")
+        self.add_output(f"{FT}:control_surfaces:area", val=0.0, units="m**2",
+                        desc="area of the five control surfaces")
+        self.add_output(f"{FT}:control_surfaces:mass", val=0.0, units="kg",
+                        desc="servos, hinges and reinforcement of the control surfaces")
+        self.add_output(MISC_MASS, val=0.0, units="kg",
+                        desc="miscellaneous mass: control surfaces (ftsizing) + other")
+        self._config = hybrid_configuration(spins_from_pattern("NPNP"))
+        self.declare_partials("*", "*", method="cs")
+
+    def compute(self, inputs, outputs):
+        x = {k: inputs[k][0] for k in inputs}
+        v = dict(x)
+        v[f"{_W}:lambda"] = x[f"{_W}:tip:chord"] / x[f"{_W}:root:chord"]
+        areas = self._config.surface_areas(v)
+        area = sum(areas[s] for s, _, _ in SURFACES)
+        mass = len(SURFACES) * x[SERVO_MASS] + x[SURFACE_AREAL_MASS] * area
+        outputs[f"{FT}:control_surfaces:area"] = area
+        outputs[f"{FT}:control_surfaces:mass"] = mass
+        outputs[MISC_MASS] = mass + x[OTHER_MISC]

@@ -5,8 +5,9 @@ title: FAST-UAV hybrid VTOL MDO with fault tolerance (ftsizing)
 # differs: ftsizing.fastuav.mission is FAST-UAV's own mission builder, its file_path
 # "fastuav::NAME" read from the installed FAST-UAV. tests/test_fastuav_hybrid.py checks
 # that the FAST-UAV part stays the installed configurations/hybrid_mdo.yaml's.
-# The block writes FAST-UAV's data:weight:misc:mass (its input for non-modelled parts):
-# the control surfaces' servos and hinges plus data:fault_tolerance:hybrid:misc:mass:other.
+# A second small system, control_surfaces (before mtow), writes FAST-UAV's
+# data:weight:misc:mass (its input for non-modelled parts): the control surfaces' servos
+# and hinges plus data:fault_tolerance:hybrid:misc:mass:other.
 #
 #   fastoad gen_conf conf.yaml -p ftsizing -s fastuav_hybrid_fault_tolerance.yaml
 #   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav_files import source_file; print(source_file("problem_inputs_hybrid.xml"))')"
@@ -36,6 +37,11 @@ model:
     id: fastuav.aerodynamics.hybrid
   wires:
     id: fastuav.propulsion.wires.hybrid
+  # ftsizing: the control surfaces FAST-UAV does not size (ailerons, split elevator, rudder;
+  # area fractions are data: inputs with documented defaults), their servos and hinges
+  # written into FAST-UAV's data:weight:misc:mass, before FAST-UAV's MTOW sums it.
+  control_surfaces:
+    id: ftsizing.fastuav.control_surfaces
   mtow:
     id: fastuav.mtow.hybrid
   stability:
@@ -60,7 +66,6 @@ model:
     lock_deg: 25.0
     index: exact
     cruise_index: xacai
-    mass_to_misc: true
 
 optimization:
   design_variables:

@@ -8,7 +8,10 @@
     :class:`ftsizing.plugin.fastuav_hybrid.HybridFaultTolerance`: one block added to
     FAST-UAV's hybrid VTOL configuration gives every lift-rotor loss in hover and every
     surface lock in cruise, their margins, the counts, the lift thrust / T/W the sizable
-    rotor losses need, and the control surfaces' mass in FAST-UAV's misc mass.
+    rotor losses need.
+``ftsizing.fastuav.control_surfaces``
+    :class:`ftsizing.plugin.fastuav_hybrid.ControlSurfacesMass`: the control surfaces'
+    area and mass, written into FAST-UAV's ``data:weight:misc:mass`` (before ``mtow``).
 ``ftsizing.fastuav.mission``
     FAST-UAV's own ``fastuav.performance.mission`` whose ``file_path`` also takes
     ``fastuav::NAME`` (the installed FAST-UAV's mission NAME) and paths of FAST-UAV's
@@ -23,7 +26,7 @@ from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
 from ftsizing.plugin import fastuav, fastuav_files, fastuav_hybrid
 
-__all__ = ["FastuavMission", "HybridFaultTolerance", "MultirotorFaultTolerance"]
+__all__ = ["ControlSurfacesMass", "FastuavMission", "HybridFaultTolerance", "MultirotorFaultTolerance"]
 
 
 @RegisterOpenMDAOSystem("ftsizing.fastuav.multirotor_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
@@ -34,6 +37,11 @@ class MultirotorFaultTolerance(fastuav.MultirotorFaultTolerance):
 @RegisterOpenMDAOSystem("ftsizing.fastuav.hybrid_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
 class HybridFaultTolerance(fastuav_hybrid.HybridFaultTolerance):
     """FAST-UAV hybrid VTOL: lift-rotor losses in hover, surface locks in cruise, margins, T/W."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fastuav.control_surfaces", domain=ModelDomain.WEIGHT)
+class ControlSurfacesMass(fastuav_hybrid.ControlSurfacesMass):
+    """FAST-UAV hybrid: the control surfaces' area and mass, written into FAST-UAV's misc mass."""
 
 
 FastuavMission = None
