@@ -112,7 +112,8 @@ def _equivalent_quadplane(tmp_path, pattern):
     d = DESIGN
     cog = d["data:stability:CoG:x"]
     wing_ac = d["data:geometry:wing:MAC:LE:x"] + 0.25 * d["data:geometry:wing:MAC:length"]
-    xf, xr = cog - d["data:geometry:multirotor:propeller:x:front"], cog - d["data:geometry:multirotor:propeller:x:rear"]
+    xf = cog - d["data:geometry:multirotor:propeller:x:front"]
+    xr = cog - d["data:geometry:multirotor:propeller:x:rear"]
     y = d["data:geometry:multirotor:propeller:y"]
     spins = [1 if c == "P" else -1 for c in pattern]
     arms = [(xf, y), (xr, y), (xr, -y), (xf, -y)]
@@ -129,7 +130,7 @@ def _equivalent_quadplane(tmp_path, pattern):
     units = {"surface": "m**2", "span": "m", "MAC:length": "m", "mtow": "kg", "takeoff": "N"}
     for k, q in inputs.items():
         tail = k.rsplit(":", 1)[1]
-        q["units"] = "N*m" if "torque" in k else units.get(tail, units.get("MAC:length") if "MAC" in k else None)
+        q["units"] = "N*m" if "torque" in k else ("m" if "MAC" in k else units.get(tail))
     for t in ("horizontal", "vertical"):
         p = f"data:geometry:tail:{t}"
         inputs.update({f"{p}:{n}": {"value": d[f"{p}:{n}"], "units": {"surface": "m**2", "span": "m"}.get(n)}
@@ -308,7 +309,8 @@ def test_surfaces_mass_enters_fastuav_mtow_through_misc_mass(evaluated):
     misc = combined["data:weight:misc:mass"].value[0]
     assert misc == pytest.approx(combined[f"{FT}:control_surfaces:mass"].value[0], rel=1e-12) and misc > 0
     # FAST-UAV's sizing scenarios use its MTOW guess, so at eval the MTOW moves by the mass alone
-    assert combined["data:weight:mtow"].value[0] - own["data:weight:mtow"].value[0] == pytest.approx(misc, rel=1e-9)
+    moved = combined["data:weight:mtow"].value[0] - own["data:weight:mtow"].value[0]
+    assert moved == pytest.approx(misc, rel=1e-9)
 
 
 @needs_fastuav

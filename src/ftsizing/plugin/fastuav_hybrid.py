@@ -189,7 +189,8 @@ def hybrid_configuration(spins, lock_deg: float = 25.0):
     surfaces = [{"name": n, "type": t, **({"side": side} if side else {}),
                  "limits_deg": [-lock_deg, lock_deg]} for n, t, side in SURFACES]
     data = {"configuration": "quadplane", "name": "fastuav_hybrid_block",
-            "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()}, "surfaces": surfaces, "rotors": rotors,
+            "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()},
+            "surfaces": surfaces, "rotors": rotors,
             "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}]}
     return configuration_from_data(data, source="ftsizing.plugin.fastuav_hybrid")
 
@@ -202,7 +203,8 @@ def _config_values(x: dict) -> dict:
     v[f"{_W}:lambda"] = x[f"{_W}:tip:chord"] / x[f"{_W}:root:chord"]
     wing_ac = x[f"{_W}:MAC:LE:x"] + 0.25 * x[f"{_W}:MAC:length"]
     for t in (_HT, _VT):
-        v[f"{t}:surface"], v[f"{t}:span"], v[f"{t}:lambda"] = x[f"{t}:surface"], x[f"{t}:span"], x[f"{t}:lambda"]
+        for k in ("surface", "span", "lambda"):
+            v[f"{t}:{k}"] = x[f"{t}:{k}"]
         v[f"{t}:arm"] = x[f"{t}:arm"] + wing_ac - x[COG_X]  # FAST-UAV's arm is from the wing's AC
     v[f"{_FW}:thrust:max"] = x[f"{_FW}:thrust:climb"]
     v[f"{_FW}:torque_to_thrust"] = x[f"{_FW}:torque:climb"] / x[f"{_FW}:thrust:climb"]
@@ -279,8 +281,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 ("hover:rotor_loss:margin", None, nh, "index − α ρ_ref (≥ 0 tolerated)"),
                 ("hover:rotor_loss:margin_ratio", None, nh, ratio),
                 ("hover:rotor_loss:sizable", None, nh, "1 if a thrust scale ≤ k_cap makes it pass"),
-                ("cruise:surface_lock:index", None, nc, "index with the surface locked (case order: "
-                                                        "ail_r ail_l elev_r elev_l rudder, +lock then −lock)"),
+                ("cruise:surface_lock:index", None, nc,
+                 "index with the surface locked (ail_r ail_l elev_r elev_l rudder, each +lock then −lock)"),
                 ("cruise:surface_lock:margin", None, nc, "index − α ρ_ref (≥ 0 tolerated)"),
                 ("cruise:surface_lock:margin_ratio", None, nc, ratio),
                 ("cruise:surface_lock:sizable", None, nc, "1 if resizing (K ≤ k_cap) makes it pass"),
@@ -305,8 +307,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
         for names, wrt in ((("hover:reference_index", "hover:rotor_loss:index", "hover:rotor_loss:margin",
                              "hover:rotor_loss:margin_ratio", "hover:thrust_scale:required",
                              "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required"), hover),
-                           (("cruise:reference_index", "cruise:surface_lock:index", "cruise:surface_lock:margin",
-                             "cruise:surface_lock:margin_ratio"), cruise),
+                           (("cruise:reference_index", "cruise:surface_lock:index",
+                             "cruise:surface_lock:margin", "cruise:surface_lock:margin_ratio"), cruise),
                            (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
                            (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW])):
             for name in names:
@@ -510,7 +512,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
             rows_alpha.extend(dratio_alpha[siz])
             sizable.extend(np.asarray(margin / rho if rho > 0 else -np.ones(len(grads)))[siz])
         worst = int(np.argmin(sizable)) if sizable else None
-        self._set(partials, "margin_ratio:sizable_min", rows[worst][None, :] if sizable else np.zeros((1, nx)),
+        self._set(partials, "margin_ratio:sizable_min",
+                  rows[worst][None, :] if sizable else np.zeros((1, nx)),
                   rows_alpha[worst] if sizable else 0.0)
         self._thrust_partials(partials, r, D)
         for of, h in (("cruise:air_density", CRUISE_ALTITUDE), ("hover:air_density", TAKEOFF_ALTITUDE)):
@@ -592,7 +595,8 @@ class ControlSurfacesMass(om.ExplicitComponent):
             self.add_input(name, val=np.nan, units=units, desc=desc)
         for name, value in SURFACE_DEFAULTS.items():
             if ":span_ratio:" in name or name.endswith("chord_ratio"):
-                self.add_input(name, val=value, units=None, desc="(ftsizing) control surface, default assumed")
+                self.add_input(name, val=value, units=None,
+                               desc="(ftsizing) control surface, default assumed")
         self.add_input(SERVO_MASS, val=0.055, units="kg", desc="servo mass per control surface (assumed)")
         self.add_input(SURFACE_AREAL_MASS, val=0.5, units="kg/m**2",
                        desc="hinge and reinforcement mass per m² of control surface (assumed)")
