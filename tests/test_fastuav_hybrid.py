@@ -19,7 +19,13 @@ from ruamel.yaml import YAML
 import ftsizing as fts
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
-from ftsizing.plugin.fastuav_hybrid import FT, SURFACE_DEFAULTS, HybridFaultTolerance, case_names
+from ftsizing.plugin.fastuav_hybrid import (
+    FT,
+    SURFACE_DEFAULTS,
+    HybridFaultTolerance,
+    case_names,
+    with_hybrid_systems,
+)
 
 needs_fastuav = pytest.mark.skipif(not fastuav_files.available(),
                                    reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
@@ -243,6 +249,7 @@ def test_shipped_configuration_is_fastuav_hybrid_mdo_plus_one_block():
     names = list(ours["model"])
     assert model.pop("control_surfaces") == {"id": "ftsizing.fastuav.control_surfaces"}
     assert names.index("control_surfaces") < names.index("mtow")  # FAST-UAV's one pass sums it
+    assert list(with_hybrid_systems(theirs)["model"]) == names
     mission = model["performance"]["missions"]
     assert mission == {"id": "ftsizing.fastuav.mission", "file_path": "fastuav::missions_hybrid.yaml"}
     model["performance"]["missions"] = theirs["model"]["performance"]["missions"]
@@ -263,12 +270,9 @@ def _evaluate(folder: Path, add_model, inputs=None):
 
     folder.mkdir()
     conf = folder / "conf.yaml"
-    data = fastuav_files.resolved_configuration("hybrid_mdo.yaml", add_model=add_model)
-    if add_model and "control_surfaces" in add_model:  # before FAST-UAV's mtow, as shipped
-        model = data["model"]
-        order = [k for k in model if k != "control_surfaces"]
-        order.insert(order.index("mtow"), "control_surfaces")
-        data["model"] = {k: model[k] for k in order}
+    data = fastuav_files.resolved_configuration("hybrid_mdo.yaml")
+    if add_model:
+        data = with_hybrid_systems(data)  # the two systems, where the shipped configuration has them
     with conf.open("w") as stream:
         YAML(typ="safe").dump(data, stream)
     oad.generate_inputs(str(conf), str(fastuav_files.source_file(SOURCE)), overwrite=True)
@@ -286,8 +290,7 @@ def evaluated(tmp_path_factory):
     if not fastuav_files.available():
         pytest.skip("FAST-UAV is not installed")
     d = tmp_path_factory.mktemp("fastuav_hybrid")
-    block = {"fault_tolerance": {"id": BLOCK_ID}}
-    block["control_surfaces"] = {"id": "ftsizing.fastuav.control_surfaces"}
+    block = True
     massless = {f"{FT}:control_surfaces:servo:mass": 0.0, f"{FT}:control_surfaces:areal_mass": 0.0}
     return (_evaluate(d / "own", None), _evaluate(d / "massless", block, massless),
             _evaluate(d / "combined", block))

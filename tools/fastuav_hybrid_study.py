@@ -32,7 +32,8 @@ COLUMNS = [("MTOW (kg)", "data:weight:mtow", "{:.2f}"),
            ("range (km)", "data:performance:range:cruise", "{:.1f}"),
            ("surfaces' mass (kg)", f"{FT}:control_surfaces:mass", "{:.3f}")]
 SCALE = {"data:performance:range:cruise": 1e-3}
-CASES = [  # (label, spin pattern, coaxial, constraint)
+CASES = [  # (label, spin pattern (None: FAST-UAV alone), coaxial, constraint)
+    ("FAST-UAV's own hybrid MDO (no ftsizing)", None, False, False),
     ("quad NPNP, FAST-UAV MDO + block", "NPNP", False, False),
     ("quad NPNP, MDO + fault-tolerance constraint", "NPNP", False, True),
     ("coaxial NPPNNPPN, FAST-UAV MDO + block", "NPPNNPPN", True, False),
@@ -40,7 +41,11 @@ CASES = [  # (label, spin pattern, coaxial, constraint)
 ]
 
 
-def _configuration(pattern: str, constrained: bool) -> dict:
+def _configuration(pattern: str | None, constrained: bool) -> dict:
+    if pattern is None:
+        from ftsizing.plugin.fastuav_files import resolved_configuration
+
+        return resolved_configuration("hybrid_mdo.yaml")
     text = (importlib.resources.files("ftsizing.plugin.configurations")
             / "fastuav_hybrid_fault_tolerance.yaml").read_text(encoding="utf-8")
     conf = YAML(typ="safe").load(text)
@@ -86,6 +91,8 @@ def _value(data, name):
 
 def row(label, data, seconds) -> str:
     cells = [label] + [fmt.format(_value(data, name)) for _, name, fmt in COLUMNS]
+    if f"{FT}:case_count" not in data.names():
+        return "| " + " | ".join([*cells[:-1], "–", "–", "–", "–", "–", f"{seconds:.0f}"]) + " |"
     n, tol, siz = (int(_value(data, f"{FT}:{k}")) for k in ("case_count", "tolerated_count", "sizable_count"))
     need = _value(data, f"{FT}:hover:thrust_weight_ratio:required")
     drive = int(_value(data, f"{FT}:hover:driving_rotor"))
@@ -97,6 +104,7 @@ def row(label, data, seconds) -> str:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=None, help="folder for the runs (default: temporary)")
+    parser.add_argument("--cases", type=int, nargs="*", default=None, help="case numbers (default: all)")
     args = parser.parse_args(argv)
     folder = args.out or Path(tempfile.mkdtemp(prefix="fastuav_hybrid_"))
     folder.mkdir(parents=True, exist_ok=True)
@@ -104,6 +112,8 @@ def main(argv=None) -> None:
             "driving rotor loss (required T/W)", "run (s)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, (label, pattern, coaxial, constrained) in enumerate(CASES):
+        if args.cases is not None and i not in args.cases:
+            continue
         data, seconds = run(folder, f"case{i}", pattern=pattern, coaxial=coaxial, constrained=constrained)
         lines.append(row(label, data, seconds))
         print(lines[-1], flush=True)

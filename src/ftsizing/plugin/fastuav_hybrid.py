@@ -85,8 +85,17 @@ from ftsizing.model.design_inputs import VARIABLES
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav import isa_air_density, rotor_loss_margins, spins_from_pattern
 
-__all__ = ["FT", "SURFACES", "SURFACE_DEFAULTS", "ControlSurfacesMass", "HybridFaultTolerance", "case_names",
-           "hybrid_configuration"]
+__all__ = [
+    "FT",
+    "SURFACES",
+    "SURFACE_DEFAULTS",
+    "SYSTEMS",
+    "ControlSurfacesMass",
+    "HybridFaultTolerance",
+    "case_names",
+    "hybrid_configuration",
+    "with_hybrid_systems",
+]
 
 #: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
 FT = "data:fault_tolerance:hybrid"
@@ -150,6 +159,27 @@ ALPHA = f"{FT}:requirement:alpha"
 SERVO_MASS = f"{FT}:control_surfaces:servo:mass"
 SURFACE_AREAL_MASS = f"{FT}:control_surfaces:areal_mass"
 OTHER_MISC = f"{FT}:misc:mass:other"
+
+
+#: The two ftsizing systems of a FAST-UAV hybrid configuration, and the FAST-UAV system each
+#: goes before (None: at the end). FAST-UAV's solver makes one pass, so the surfaces' mass
+#: must be computed before its MTOW sum.
+SYSTEMS = {"control_surfaces": ({"id": "ftsizing.fastuav.control_surfaces"}, "mtow"),
+           "fault_tolerance": ({"id": "ftsizing.fastuav.hybrid_fault_tolerance"}, None)}
+
+
+def with_hybrid_systems(conf: dict, **block_options) -> dict:
+    """A FAST-UAV hybrid configuration (a dict) with :data:`SYSTEMS` placed in its ``model:``.
+
+    ``block_options`` go to the fault-tolerance block (``spin_pattern``, ``alpha``...).
+    """
+    model = {k: v for k, v in conf["model"].items() if k not in SYSTEMS}
+    for name, (system, before) in SYSTEMS.items():
+        system = {**system, **(block_options if name == "fault_tolerance" else {})}
+        keys = list(model)
+        at = keys.index(before) if before in keys else len(keys)
+        model = {**{k: model[k] for k in keys[:at]}, name: system, **{k: model[k] for k in keys[at:]}}
+    return {**conf, "model": model}
 
 
 def lift_rotor_names(n: int) -> tuple[str, ...]:
