@@ -345,3 +345,25 @@ def test_fastoad_eval_runs_the_shipped_configuration(tmp_path):
     assert out[f"{FT}:case_count"].value[0] == 14
     assert out[f"{FT}:hover:rotor_loss:sizable"].value == [0.0] * 4
     assert np.isfinite(out["data:weight:mtow"].value[0])
+
+
+@pytest.mark.slow
+@needs_fastuav
+@pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is not installed")
+def test_fastoad_optim_of_the_shipped_configuration(tmp_path):
+    """FAST-UAV's quad has no sizable rotor loss and its aileron locks pass: T/W stays at 1.3.
+
+    ``fastoad optim`` takes 60-75 s through the CLI on 2 loaded cores (slow, like the M600's).
+    """
+    from fastoad.io import DataFile
+
+    fastoad("gen_conf", "conf.yaml", "-p", "ftsizing", "-s", CONF, cwd=tmp_path)
+    fastoad("gen_inputs", "conf.yaml", str(fastuav_files.source_file(SOURCE)), "-f", cwd=tmp_path)
+    log = fastoad("optim", "conf.yaml", "-f", cwd=tmp_path, timeout=1800)
+    assert "Optimization Complete" in log and "terminated successfully" in log
+    out = DataFile(str(tmp_path / "problem_outputs.xml"))
+    assert out["data:weight:mtow"].value[0] == pytest.approx(15.0, rel=1e-6)  # FAST-UAV's requirement
+    assert out["mission:sizing:thrust_weight_ratio:multirotor"].value[0] == pytest.approx(1.3, rel=1e-6)
+    assert out[f"{FT}:margin_ratio:sizable_min"].value[0] >= -1e-6
+    assert out[f"{FT}:sizable_count"].value[0] == 4  # the four aileron locks
+    assert out["data:weight:misc:mass"].value[0] == pytest.approx(out[f"{FT}:control_surfaces:mass"].value[0])
