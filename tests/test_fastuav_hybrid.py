@@ -91,6 +91,7 @@ def test_quad_tolerates_no_lift_rotor_loss_and_the_aileron_locks(quad):
     assert get(f"{FT}:tolerated_count")[0] == 4 and get(f"{FT}:sizable_count")[0] == 4
     ratio = get(f"{FT}:cruise:surface_lock:margin_ratio")
     assert get(f"{FT}:margin_ratio:sizable_min")[0] == pytest.approx(ratio[:4].min(), rel=1e-12)
+    assert get(f"{FT}:cruise:margin_ratio:sizable_min")[0] == pytest.approx(ratio[:4].min(), rel=1e-12)
     tw = 4 * 47.8074 / (15.0 * 9.80665)
     assert get(f"{FT}:hover:thrust_weight_ratio")[0] == pytest.approx(tw, rel=1e-12)
     assert get(f"{FT}:cruise:air_density")[0] == pytest.approx(fts_isa(150.0, 10.0), rel=1e-12)
@@ -111,6 +112,10 @@ def test_coaxial_arms_make_every_rotor_loss_sizable_and_need_more_thrust(coaxial
     assert get(f"{FT}:hover:thrust_weight_ratio:required")[0] == pytest.approx(
         k * get(f"{FT}:hover:thrust_weight_ratio")[0], rel=1e-12)
     assert get(f"{FT}:hover:propeller:thrust:required")[0] == pytest.approx(k * 47.8074, rel=1e-12)
+    tw = get(f"{FT}:hover:thrust_weight_ratio")[0]
+    assert get(f"{FT}:hover:thrust_weight_ratio:margin")[0] == pytest.approx(tw * (1 - k), rel=1e-12)
+    # the T/W margin and the margin ratio agree in sign: the rotor losses pass at this T/W
+    assert get(f"{FT}:hover:rotor_loss:margin_ratio").min() > 0 and k < 1
 
 
 def _equivalent_quadplane(tmp_path, pattern):
@@ -208,9 +213,12 @@ def test_constraint_gradient_says_more_lift_thrust_helps_the_coaxial_rotor_losse
     prob = _problem("NPPNNPPN", **{"data:propulsion:multirotor:propeller:thrust:takeoff": 25.0})
     prob.run_model()
     assert prob.get_val(f"{FT}:margin_ratio:sizable_min")[0] < 0  # below the required T/W 1.53
-    J = prob.compute_totals([f"{FT}:margin_ratio:sizable_min"],
-                            ["data:propulsion:multirotor:propeller:thrust:takeoff"])
-    assert J[f"{FT}:margin_ratio:sizable_min", "data:propulsion:multirotor:propeller:thrust:takeoff"] > 0
+    assert prob.get_val(f"{FT}:hover:thrust_weight_ratio:margin")[0] < 0
+    thrust = "data:propulsion:multirotor:propeller:thrust:takeoff"
+    J = prob.compute_totals([f"{FT}:margin_ratio:sizable_min", f"{FT}:hover:thrust_weight_ratio:margin"],
+                            [thrust])
+    assert J[f"{FT}:margin_ratio:sizable_min", thrust] > 0
+    assert J[f"{FT}:hover:thrust_weight_ratio:margin", thrust] > 0
 
 
 @pytest.mark.parametrize("pattern, values, field", [
@@ -258,8 +266,8 @@ def test_shipped_configuration_is_fastuav_hybrid_mdo_plus_one_block():
     assert [d for d in opt["design_variables"] if d not in ref["design_variables"]] == [
         {"name": "mission:sizing:thrust_weight_ratio:multirotor", "lower": 1.3, "upper": 3.0}]
     assert [c["name"] for c in opt["constraints"] if c not in ref["constraints"]] == [
-        f"{FT}:margin_ratio:sizable_min"]
-    assert len(opt["constraints"]) - 1 == len(ref["constraints"])
+        f"{FT}:hover:thrust_weight_ratio:margin", f"{FT}:cruise:margin_ratio:sizable_min"]
+    assert len(opt["constraints"]) - 2 == len(ref["constraints"])
     assert len(opt["design_variables"]) - 1 == len(ref["design_variables"])
     assert opt["objective"] == ref["objective"]
 
@@ -365,5 +373,7 @@ def test_fastoad_optim_of_the_shipped_configuration(tmp_path):
     assert out["data:weight:mtow"].value[0] == pytest.approx(15.0, rel=1e-6)  # FAST-UAV's requirement
     assert out["mission:sizing:thrust_weight_ratio:multirotor"].value[0] == pytest.approx(1.3, rel=1e-6)
     assert out[f"{FT}:margin_ratio:sizable_min"].value[0] >= -1e-6
+    assert out[f"{FT}:cruise:margin_ratio:sizable_min"].value[0] >= -1e-6
+    assert out[f"{FT}:hover:thrust_weight_ratio:margin"].value[0] == 0.0  # no rotor loss sizable
     assert out[f"{FT}:sizable_count"].value[0] == 4  # the four aileron locks
     assert out["data:weight:misc:mass"].value[0] == pytest.approx(out[f"{FT}:control_surfaces:mass"].value[0])

@@ -319,6 +319,10 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 ("tolerated_count", None, 1, "cases tolerated as designed"),
                 ("sizable_count", None, 1, "cases some resizing within k_cap tolerates"),
                 ("case_count", None, 1, "cases assessed"),
+                ("cruise:margin_ratio:sizable_min", None, 1,
+                 "smallest margin / ρ_ref over the sizable surface locks (0 if none): constrain ≥ 0"),
+                ("hover:thrust_weight_ratio:margin", None, 1,
+                 "lift T/W − the T/W the sizable rotor losses need (0 if none): constrain ≥ 0"),
                 ("margin_ratio:sizable_min", None, 1,
                  "smallest margin / ρ_ref over the sizable cases (0 if none): constrain ≥ 0"),
                 ("hover:thrust_scale:required", None, 1, "lift thrust scale making every sizable "
@@ -340,6 +344,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
                            (("cruise:reference_index", "cruise:surface_lock:index",
                              "cruise:surface_lock:margin", "cruise:surface_lock:margin_ratio"), cruise),
                            (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
+                           (("cruise:margin_ratio:sizable_min",), cruise),
+                           (("hover:thrust_weight_ratio:margin",), hover),
                            (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW])):
             for name in names:
                 self._declared[name] = set(wrt)
@@ -445,6 +451,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
                         f"{tag}:{kind}:margin": margin, f"{tag}:{kind}:margin_ratio": ratio,
                         f"{tag}:{kind}:sizable": sizable.astype(float)})
             ratios.extend(ratio[sizable])
+            if tag == "cruise":
+                out["cruise:margin_ratio:sizable_min"] = ratio[sizable].min() if sizable.any() else 0.0
             # tolerated: the failed vehicle keeps α of a healthy authority that exists (ρ_ref > 0)
             counts["tolerated"] += int(np.sum((margin >= 0.0) & (index > 0.0))) if ref.value > 0 else 0
             counts["sizable"] += int(sizable.sum())
@@ -457,6 +465,7 @@ class HybridFaultTolerance(om.ExplicitComponent):
                     "margin_ratio:sizable_min": min(ratios) if ratios else 0.0,
                     "hover:thrust_scale:required": k, "hover:propeller:thrust:required": k * thrust,
                     "hover:thrust_weight_ratio:required": k * tw, "hover:thrust_weight_ratio": tw,
+                    "hover:thrust_weight_ratio:margin": tw - k * tw if k > 0 else 0.0,
                     "hover:driving_rotor": s["driver"] + 1})
         for name, value in out.items():
             outputs[f"{FT}:{name}"] = value
@@ -540,7 +549,13 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 self._set(partials, of, value, d_alpha)
             rows.extend(dratio[siz])
             rows_alpha.extend(dratio_alpha[siz])
-            sizable.extend(np.asarray(margin / rho if rho > 0 else -np.ones(len(grads)))[siz])
+            ratio = np.asarray(margin / rho if rho > 0 else -np.ones(len(grads)))
+            sizable.extend(ratio[siz])
+            if tag == "cruise":
+                j = int(np.argmin(np.where(siz, ratio, np.inf))) if siz.any() else None
+                self._set(partials, "cruise:margin_ratio:sizable_min",
+                          dratio[j][None, :] if j is not None else np.zeros((1, nx)),
+                          dratio_alpha[j] if j is not None else 0.0)
         worst = int(np.argmin(sizable)) if sizable else None
         self._set(partials, "margin_ratio:sizable_min",
                   rows[worst][None, :] if sizable else np.zeros((1, nx)),
@@ -590,6 +605,9 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._set(partials, "hover:thrust_scale:required", dk[None, :], dk_alpha)
         self._set(partials, "hover:propeller:thrust:required", dthrust[None, :], dk_alpha * T)
         self._set(partials, "hover:thrust_weight_ratio:required", (dk * tw + k * dtw)[None, :], dk_alpha * tw)
+        dmargin = (dtw - dk * tw - k * dtw) if k > 0 else np.zeros_like(dtw)
+        self._set(partials, "hover:thrust_weight_ratio:margin", dmargin[None, :],
+                  -dk_alpha * tw if k > 0 else 0.0)
 
 
 class ControlSurfacesMass(om.ExplicitComponent):

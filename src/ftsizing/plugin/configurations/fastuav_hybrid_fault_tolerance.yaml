@@ -242,8 +242,13 @@ optimization:
     upper: 0.01
   - name: optimization:constraints:stability:static_margin:min
     lower: 0.0
-  # ftsizing: every sizable case keeps alpha rho_ref (0 when none is sizable)
-  - name: data:fault_tolerance:hybrid:margin_ratio:sizable_min
+  # ftsizing: the lift T/W covers what every sizable lift-rotor loss needs (0 when none is
+  # sizable), and every sizable surface lock keeps alpha rho_ref. Together they are
+  # margin_ratio:sizable_min >= 0, in a form SLSQP can follow from an infeasible start (the
+  # margin ratio of a rotor loss is flat where the healthy vehicle cannot hover yet).
+  - name: data:fault_tolerance:hybrid:hover:thrust_weight_ratio:margin
+    lower: 0.0
+  - name: data:fault_tolerance:hybrid:cruise:margin_ratio:sizable_min
     lower: 0.0
   objective:
   - name: data:performance:endurance:cruise
