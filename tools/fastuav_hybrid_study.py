@@ -38,6 +38,9 @@ CASES = [  # (label, spin pattern (None: FAST-UAV alone), coaxial, constraint)
     ("quad NPNP, MDO + fault-tolerance constraint", "NPNP", False, True),
     ("coaxial NPPNNPPN, FAST-UAV MDO + block", "NPPNNPPN", True, False),
     ("coaxial NPPNNPPN, MDO + fault-tolerance constraint", "NPPNNPPN", True, True),
+    # FAST-UAV's SLSQP fails on the row above (exit mode 8); a fixed point instead: FAST-UAV's
+    # own MDO with its T/W input set to 1.01 x the required T/W the block reports at row 3
+    ("coaxial NPPNNPPN, FAST-UAV MDO at T/W = 1.01 x required (fixed point)", "NPPNNPPN", True, 3),
 ]
 
 
@@ -58,8 +61,8 @@ def _configuration(pattern: str | None, constrained: bool) -> dict:
     return conf
 
 
-def run(folder: Path, tag: str, *, pattern: str, coaxial: bool, constrained: bool):
-    """One FAST-UAV hybrid MDO; returns (outputs DataFile, seconds)."""
+def run(folder: Path, tag: str, *, pattern: str, coaxial: bool, constrained: bool, tw: float | None = None):
+    """One FAST-UAV hybrid MDO (lift T/W input ``tw`` if given); returns (outputs DataFile, seconds)."""
     import fastoad.api as oad
     from fastoad.io import DataFile
 
@@ -74,6 +77,8 @@ def run(folder: Path, tag: str, *, pattern: str, coaxial: bool, constrained: boo
     inputs = DataFile(str(folder / f"{tag}_in.xml"))
     inputs["data:propulsion:multirotor:propeller:number"].value = [8.0 if coaxial else 4.0]
     inputs["data:propulsion:multirotor:propeller:is_coaxial"].value = [1.0 if coaxial else 0.0]
+    if tw is not None:
+        inputs["mission:sizing:thrust_weight_ratio:multirotor"].value = [tw]
     inputs.save()
     start = time.perf_counter()
     oad.optimize_problem(str(path), overwrite=True)
@@ -114,7 +119,14 @@ def main(argv=None) -> None:
     for i, (label, pattern, coaxial, constrained) in enumerate(CASES):
         if args.cases is not None and i not in args.cases:
             continue
-        data, seconds = run(folder, f"case{i}", pattern=pattern, coaxial=coaxial, constrained=constrained)
+        tw = None
+        if not isinstance(constrained, bool):  # the fixed point: T/W from an earlier row's outputs
+            from fastoad.io import DataFile
+
+            earlier = DataFile(str(folder / f"case{constrained}_out.xml"))
+            tw, constrained = 1.01 * _value(earlier, f"{FT}:hover:thrust_weight_ratio:required"), False
+        data, seconds = run(folder, f"case{i}", pattern=pattern, coaxial=coaxial, constrained=constrained,
+                            tw=tw)
         lines.append(row(label, data, seconds))
         print(lines[-1], flush=True)
     print("\n".join(lines))
