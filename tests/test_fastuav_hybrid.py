@@ -377,3 +377,35 @@ def test_fastoad_optim_of_the_shipped_configuration(tmp_path):
     assert out[f"{FT}:hover:thrust_weight_ratio:margin"].value[0] == 0.0  # no rotor loss sizable
     assert out[f"{FT}:sizable_count"].value[0] == 4  # the four aileron locks
     assert out["data:weight:misc:mass"].value[0] == pytest.approx(out[f"{FT}:control_surfaces:mass"].value[0])
+
+
+def test_control_surfaces_area_and_mass_by_hand():
+    """Rectangular wing: each aileron 0.25 × 0.45 of a semi-wing; full-span elevator and rudder."""
+    from ftsizing.plugin.fastuav_hybrid import ControlSurfacesMass
+
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("cs", ControlSurfacesMass(), promotes=["*"])
+    prob.setup(force_alloc_complex=True)
+    for name, value in DESIGN.items():
+        if name in prob.model.cs._var_rel_names["input"]:
+            prob.set_val(name, value)
+    prob.set_val(f"{FT}:misc:mass:other", 0.2)
+    prob.run_model()
+    S, S_ht, S_vt = (DESIGN[f"data:geometry:{k}:surface"]
+                     for k in ("wing", "tail:horizontal", "tail:vertical"))
+    area = 2 * 0.25 * 0.45 * S / 2 + 0.3 * S_ht + 0.35 * S_vt
+    assert prob.get_val(f"{FT}:control_surfaces:area")[0] == pytest.approx(area, rel=1e-12)
+    mass = 5 * 0.055 + 0.5 * area
+    assert prob.get_val(f"{FT}:control_surfaces:mass")[0] == pytest.approx(mass, rel=1e-12)
+    assert prob.get_val("data:weight:misc:mass")[0] == pytest.approx(mass + 0.2, rel=1e-12)
+    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central")["cs"]
+    for (of, wrt), d in data.items():
+        np.testing.assert_allclose(d["J_fwd"], d["J_fd"], atol=1e-6, err_msg=f"{of} / {wrt}")
+
+
+def test_hybrid_systems_go_where_fastuav_sums_the_mass():
+    conf = {"model": {"geometry": {}, "mtow": {}, "performance": {}}}
+    out = with_hybrid_systems(conf, spin_pattern="NPPNNPPN")
+    assert list(out["model"]) == ["geometry", "control_surfaces", "mtow", "performance", "fault_tolerance"]
+    assert out["model"]["fault_tolerance"] == {"id": BLOCK_ID, "spin_pattern": "NPPNNPPN"}
+    assert list(with_hybrid_systems(out)["model"]) == list(out["model"])  # placed once
