@@ -44,19 +44,24 @@ HYBRID_BLOCK: dict | None = {"spin_pattern": "NPNP"}
 TARGET_EVAL, TARGET_MDO = 1.5, 3.0
 
 
-def _prepare(folder: Path, tag: str, name: str, source: str, add_model=None, shipped=None) -> Path:
-    """A configuration in ``folder`` (FAST-UAV's ``name`` or ftsizing's ``shipped``), inputs generated."""
+def _prepare(folder: Path, tag: str, name: str, source: str, add_model=None, shipped=None,
+             hybrid=None) -> Path:
+    """A configuration in ``folder`` (FAST-UAV's ``name`` or ftsizing's ``shipped``), inputs generated.
+
+    ``hybrid``: the block options of the two hybrid systems, placed by
+    :func:`ftsizing.plugin.fastuav_hybrid.with_hybrid_systems` (the mass before FAST-UAV's MTOW).
+    """
     import fastoad.api as oad
     from ruamel.yaml import YAML
 
     from ftsizing.plugin import fastuav_files
 
     path = folder / f"{tag}.yaml"
-    if add_model is HYBRID_BLOCK and add_model is not None:
+    if hybrid is not None:
         from ftsizing.plugin.fastuav_hybrid import with_hybrid_systems
 
         conf = with_hybrid_systems(fastuav_files.resolved_configuration(
-            name, input_file=f"./{tag}_in.xml", output_file=f"./{tag}_out.xml"), **add_model)
+            name, input_file=f"./{tag}_in.xml", output_file=f"./{tag}_out.xml"), **hybrid)
         with path.open("w") as stream:
             YAML(typ="safe").dump(conf, stream)
     elif shipped:
@@ -107,7 +112,7 @@ def main(argv=None) -> int:
             _m600_rows(d, rows, args.repeat)
         own = _timed(_prepare(d, "hybrid_eval", "hybrid_model.yaml", HYBRID_SOURCE), False, args.repeat)
         both = None if HYBRID_BLOCK is None else _timed(_prepare(
-            d, "hybrid_eval_ft", "hybrid_model.yaml", HYBRID_SOURCE, HYBRID_BLOCK), False, args.repeat)
+            d, "hybrid_eval_ft", "hybrid_model.yaml", HYBRID_SOURCE, hybrid=HYBRID_BLOCK), False, args.repeat)
         rows.append(("hybrid eval", own, both, TARGET_EVAL))
         if args.hybrid_mdo:
             own = _timed(_prepare(d, "hybrid_mdo", "hybrid_mdo.yaml", HYBRID_SOURCE), True, 1)
