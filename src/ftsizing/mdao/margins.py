@@ -140,16 +140,9 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
 
     .. math::
 
-        rac{\partial(
-ho_j - lpha
-ho_{ref})}{\partial	heta}
-            = rac{\partial
-ho_j}{\partial	heta} - lpharac{\partial
-ho_{ref}}{\partial	heta},
-        \qquad rac{\partial(
-ho_j - lpha
-ho_{ref})}{\partiallpha} = -
-ho_{ref}.
+        \frac{\partial(\rho_j - \alpha\rho_{ref})}{\partial\theta}
+            = \frac{\partial\rho_j}{\partial\theta} - \alpha\frac{\partial\rho_{ref}}{\partial\theta},
+        \qquad \frac{\partial(\rho_j - \alpha\rho_{ref})}{\partial\alpha} = -\rho_{ref}.
 
     Where an index is not differentiable the convention of :func:`case_index_gradient`
     holds: an index exactly 0 (u0 on the boundary, or a set with empty interior, as for

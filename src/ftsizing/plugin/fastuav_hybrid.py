@@ -69,12 +69,12 @@ complex step of the complex-step-safe estimate
 (:meth:`ftsizing.model.configuration.Configuration.effectiveness`,
 :func:`~ftsizing.model.estimation.cruise_drag`, :func:`~ftsizing.plugin.fastuav.isa_air_density`);
 at a degenerate binding subset :mod:`ftsizing.mdao.margins` falls back to central
-differences of XACAI. Hover: central differences of the exact index over the seven hover
-inputs, because the active-facet gradient
-(:func:`~ftsizing.controllability.exact_index.exact_index_gradient`) disagrees with
-differences by up to 2 % of its largest entry at FAST-UAV's coaxial layout (two rotors at
-one point). The required thrust scale comes from the implicit function theorem on the
-driving case's margin, m_j*(k*, x) = 0: dk*/dx = −(∂m/∂x)/(∂m/∂k). Counts, masks and the
+differences of XACAI. Hover: analytic too, the exact index's active-facet gradient
+(:func:`~ftsizing.controllability.exact_index.exact_index_gradient`, whose facet preimage
+stays in the box where the facet's generators are dependent, as at FAST-UAV's coaxial
+layout with two rotors at one point) chained the same way. The required thrust scale
+comes from the implicit function theorem on the driving case's margin, m_j*(k*, x) = 0:
+dk*/dx = −(∂m/∂x)/(∂m/∂k), both at the scaled design. Counts, masks and the
 driving rotor are piecewise constant (no partials).
 """
 
@@ -357,34 +357,15 @@ class HybridFaultTolerance(om.ExplicitComponent):
         """dρ = Σ g_Bl dB_lin + g_Bnl dB_even + g_u0 du0 (B given as the linear + even sum)."""
         return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
 
-    def _hover_indices(self, x, k=1.0):
-        """(ρ_ref, ρ_j) in hover at the FAST-UAV values ``x``, the lift thrust scaled by ``k``."""
+    def _hover_gradients(self, x, k):
+        """(ρ_ref, ρ_j) in hover with the lift thrust scaled by ``k``, with their gradients on (B, u0)."""
         e = self._efforts(x)
         t = self._hover_t
-        hover = vehicle_from_arrays(t, k * e["B_h"], k * e["B_h"], t.lower, t.upper, e["u0_h"])
+        B = k * np.real(e["B_h"])
+        hover = vehicle_from_arrays(t, B, B, t.lower, t.upper, np.real(e["u0_h"]))
         index = self.options["index"]
-        ref = reference_index_gradient(hover, np.ones(hover.m, bool), index=index).value
-        rho = [case_index_gradient(hover, c, index=index).value for c in self._hover_cases]
-        return ref, np.array(rho)
-
-    def _hover_differences(self, x, k=1.0, step=1e-6):
-        """∂(ρ_ref, ρ_j)/∂ the hover inputs (central differences, relative step), others 0.
-
-        The active-facet gradient of the exact index disagrees with differences at FAST-UAV's
-        coaxial layout (two rotors per arm at one point), so hover uses differences: seven
-        inputs, a few ms each.
-        """
-        nx = len(self._continuous)
-        dref, drho = np.zeros(nx), np.zeros((len(self._hover_cases), nx))
-        for name in _HOVER_INPUTS:
-            i = self._continuous.index(name)
-            h = step * max(1.0, abs(x[name]))
-            up, down = dict(x), dict(x)
-            up[name] += h
-            down[name] -= h
-            (r1, p1), (r0, p0) = self._hover_indices(up, k), self._hover_indices(down, k)
-            dref[i], drho[:, i] = (r1 - r0) / (2 * h), (p1 - p0) / (2 * h)
-        return dref, drho
+        ref = reference_index_gradient(hover, np.ones(hover.m, bool), index=index)
+        return ref, [case_index_gradient(hover, c, index=index) for c in self._hover_cases]
 
     def _column(self, D, g, which):
         return np.array([self._dot(g, D[n][f"B_{which}"], D[n][f"u0_{which}"]) for n in self._continuous])
@@ -400,11 +381,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 ("cruise", "surface_lock", r["g_c"], r["ref_c"], "c", r["sizable_c"])):
             rho = ref.value
             index = np.array([g.value for g in grads])
-            if which == "h":
-                dref, dI = self._hover_differences(x)
-            else:
-                dref = self._column(D, ref, which)
-                dI = np.array([self._column(D, g, which) for g in grads]).reshape(len(grads), nx)
+            dref = self._column(D, ref, which)
+            dI = np.array([self._column(D, g, which) for g in grads]).reshape(len(grads), nx)
             margin = index - alpha * rho
             dm = dI - alpha * dref[None, :]
             if rho > 0:
@@ -460,15 +438,15 @@ class HybridFaultTolerance(om.ExplicitComponent):
             k = s["k_required"]
             j = s["driver"]
 
-            def margin(kk, xx=x):
-                ref, rho = self._hover_indices(xx, kk)
-                return rho[j] - alpha * ref
-
-            hk = 1e-6 * k
-            dF_dk = (margin(k + hk) - margin(k - hk)) / (2 * hk)
+            # at the scaled design B_k = k B_h: dm/dk = ∇m · B_h, dm/dx = ∇m · (k dB_h/dx, du0/dx)
+            ref, cases = self._hover_gradients(x, k)
+            B_h = np.real(self._efforts(x)["B_h"])
+            no_u0 = np.zeros_like(ref.u0)
+            dF_dk = self._dot(cases[j], B_h, no_u0) - alpha * self._dot(ref, B_h, no_u0)
             if dF_dk > 0:
-                dref, drho = self._hover_differences(x, k)
-                dk, dk_alpha = -(drho[j] - alpha * dref) / dF_dk, self._hover_indices(x, k)[0] / dF_dk
+                D_k = {n: {"B_h": k * d["B_h"], "u0_h": d["u0_h"]} for n, d in D.items()}
+                dm = self._column(D_k, cases[j], "h") - alpha * self._column(D_k, ref, "h")
+                dk, dk_alpha = -dm / dF_dk, ref.value / dF_dk
         iT = self._continuous.index(f"{_MR}:thrust:takeoff")
         dthrust = dk * T
         dthrust[iT] += k
