@@ -6,7 +6,6 @@ runs it.
 
 import importlib.metadata as md
 import importlib.resources
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -15,23 +14,17 @@ import numpy as np
 import pytest
 from ruamel.yaml import YAML
 
+from fastoad_cli import FASTOAD, fastoad
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
 
 pytestmark = pytest.mark.skipif(not fastuav_files.available(),
                                 reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
 
-FASTOAD = shutil.which("fastoad", path=str(Path(sys.executable).parent)) or shutil.which("fastoad")
 CONF = "fastuav_m600_fault_tolerance.yaml"
 SOURCE = "problem_inputs_DJI_M600.xml"
 FT = "data:fault_tolerance:multirotor:hover"
 BLOCK = {"fault_tolerance": {"id": "ftsizing.fastuav.multirotor_fault_tolerance", "spin_pattern": "PPNNPN"}}
-
-
-def fastoad(*args, cwd, timeout=900):
-    proc = subprocess.run([FASTOAD, *args], cwd=cwd, capture_output=True, text=True, timeout=timeout)
-    assert proc.returncode == 0, f"fastoad {' '.join(args)}:\n{proc.stdout[-2000:]}\n{proc.stderr[-3000:]}"
-    return proc.stdout
 
 
 def test_pinned_versions_co_install():

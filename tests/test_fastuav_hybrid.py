@@ -6,9 +6,6 @@ FAST-UAV is not installed (``.ci/run`` installs the extra, so CI runs them).
 """
 
 import importlib.resources
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +14,7 @@ import pytest
 from ruamel.yaml import YAML
 
 import ftsizing as fts
+from fastoad_cli import FASTOAD, fastoad
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
 from ftsizing.plugin.fastuav_hybrid import (
@@ -29,7 +27,6 @@ from ftsizing.plugin.fastuav_hybrid import (
 
 needs_fastuav = pytest.mark.skipif(not fastuav_files.available(),
                                    reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
-FASTOAD = shutil.which("fastoad", path=str(Path(sys.executable).parent)) or shutil.which("fastoad")
 CONF = "fastuav_hybrid_fault_tolerance.yaml"
 SOURCE = "problem_inputs_hybrid.xml"
 BLOCK_ID = "ftsizing.fastuav.hybrid_fault_tolerance"
@@ -237,12 +234,6 @@ def test_bad_options_and_inputs_are_named(pattern, values, field):
 
 
 # ---------------------------------------------------------------- inside FAST-UAV
-def fastoad(*args, cwd, timeout=900):
-    proc = subprocess.run([FASTOAD, *args], cwd=cwd, capture_output=True, text=True, timeout=timeout)
-    assert proc.returncode == 0, f"fastoad {' '.join(args)}:\n{proc.stdout[-2000:]}\n{proc.stderr[-3000:]}"
-    return proc.stdout
-
-
 def _shipped() -> dict:
     text = (importlib.resources.files("ftsizing.plugin.configurations") / CONF).read_text(encoding="utf-8")
     return YAML(typ="safe").load(text)
