@@ -87,7 +87,7 @@ def main(argv=None) -> int:
             python = fresh_venv(tmp / "venv")
             print(f"fresh venv with ftsizing installed in {time.perf_counter() - t0:.0f} s (not timed below)")
         else:
-            python = args.python
+            python = Path(os.path.abspath(args.python))  # not resolve(): a venv python is a symlink
         env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp / "numba"), "MPLCONFIGDIR": str(tmp / "mpl")}
         (tmp / "numba").mkdir()
         (tmp / "mpl").mkdir()

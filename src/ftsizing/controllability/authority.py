@@ -370,9 +370,16 @@ _kernel = None
 
 @lru_cache(maxsize=32)
 def _kernel_tables(n: int, m: int):
-    """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads."""
+    """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads.
+
+    No tables (None) for n = 4: the kernel's written-out n = 4 pass, compiled without
+    the general-n code (see :mod:`ftsizing.controllability.kernel`).
+    """
+    S = subsets(m, n - 1)[0]
+    if n == 4:
+        return S, None, None, None
     R, coef, onehot = _leibniz(n)
-    return subsets(m, n - 1)[0], R, coef, np.argmax(onehot, axis=1)
+    return S, R, coef, np.argmax(onehot, axis=1)
 
 
 def _xacai_arrays(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:

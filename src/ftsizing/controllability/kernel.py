@@ -22,8 +22,23 @@ Per subset S (columns of Blin = Bl + Bnl, eq 38):
   and arc minimiser (see :func:`ftsizing.controllability.facets.circle_min`).
 
 Arrays are indexed element by element inside the loops, never sliced: every
-view would cost a new array's reference counting, and the small helpers are
-inlined for the same reason.
+view would cost a new array's reference counting.
+
+**Compilation cost.** A fresh environment compiles these functions on their first
+call (``cache=True``: once per cache directory, see
+:mod:`~ftsizing.controllability._numba_cache`), and that compilation is most of a
+first ``ftsizing run``; its cost grows with the code numba types and lowers. So
+the kernel is written in scalar loops and ``math`` functions rather than numpy's
+array functions (``np.full``, ``np.all(np.isfinite(...))``, ``.T.copy()``, each
+an implementation numba compiles too), the helpers are ordinary calls that LLVM
+inlines (numba's own ``inline="always"`` types every body again at each call
+site), and the n = 4 pass is compiled on its own: :func:`xacai_kernel` is called
+with ``R = coef = comp = None`` for n = 4, numba prunes the ``R is None`` branches
+on the argument's type, and the general-n code (Leibniz tables, Gram-Schmidt) is
+compiled only when a vehicle with n ≠ 4 axes needs it. The floating-point
+operations are the ones of the array form (``math.sqrt`` and ``np.sqrt`` lower to
+the same instruction), so the index is the same to the last bit
+(tests/test_xacai_kernel.py compares it with the array code).
 
 A null space of dimension ≥ 3 returns :data:`ARRAY_PATH` so the caller uses the
 array code, whose :func:`~ftsizing.controllability.facets.sphere_min` handles any dimension.
@@ -51,7 +66,7 @@ OK, BAD_INPUT, ARRAY_PATH = 0, 1, 2
 _PAIRS_WITH = ((0, 1, 2), (0, 3, 4), (1, 3, 5), (2, 4, 5))
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _h(Tx, Ty, w, J, z0, z1):
     """h(z) = Σ_j w_j |T_jᵀz| at the unit vector (z0, z1)."""
     s = 0.0
@@ -76,13 +91,13 @@ def _circle_min(Tx, Ty, w, J, ang, H):
             H[i] += w[j] * a
     best = np.inf
     for j in range(J):  # breakpoints of the convex terms: conclusive when the least is > 0
-        r = np.sqrt(Tx[j] * Tx[j] + Ty[j] * Ty[j])
+        r = math.sqrt(Tx[j] * Tx[j] + Ty[j] * Ty[j])
         if w[j] > 0 and r > 0:
             best = min(best, H[j] / r)
     if best > 0 and best < np.inf:
         return best
     for j in range(J):  # every breakpoint, arc midpoint and arc minimiser
-        a = np.arctan2(Tx[j], -Ty[j]) % np.pi
+        a = math.atan2(Tx[j], -Ty[j]) % np.pi
         i = j
         while i > 0 and ang[i - 1] > a:  # insertion sort: J is small
             ang[i] = ang[i - 1]
@@ -92,15 +107,16 @@ def _circle_min(Tx, Ty, w, J, ang, H):
     for j in range(J):
         a = ang[j]
         b = ang[j + 1] if j + 1 < J else ang[0] + np.pi
-        best = min(best, _h(Tx, Ty, w, J, np.cos(a), np.sin(a)))
-        zm0, zm1 = np.cos(0.5 * (a + b)), np.sin(0.5 * (a + b))
+        best = min(best, _h(Tx, Ty, w, J, math.cos(a), math.sin(a)))
+        zm0, zm1 = math.cos(0.5 * (a + b)), math.sin(0.5 * (a + b))
         best = min(best, _h(Tx, Ty, w, J, zm0, zm1))
         g0 = g1 = 0.0
         for i in range(J):
-            s = w[i] * np.sign(Tx[i] * zm0 + Ty[i] * zm1)
+            x = Tx[i] * zm0 + Ty[i] * zm1  # np.sign(x): ±1, or x itself for 0 and NaN
+            s = w[i] * (1.0 if x > 0 else (-1.0 if x < 0 else x))
             g0 += s * Tx[i]
             g1 += s * Ty[i]
-        gn = np.sqrt(g0 * g0 + g1 * g1)
+        gn = math.sqrt(g0 * g0 + g1 * g1)
         if gn > 0:
             best = min(best, _h(Tx, Ty, w, J, -g0 / gn, -g1 / gn))
     return best
@@ -144,7 +160,7 @@ def _orthonormalise(V, ncols, n, tol, Q, filled):
                 r += V[i, j] ** 2
             if r > best:
                 best, jb = r, j
-        best = np.sqrt(best)
+        best = math.sqrt(best)
         if best <= tol:
             break
         q = filled + added
@@ -156,7 +172,7 @@ def _orthonormalise(V, ncols, n, tol, Q, filled):
     return added
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _project_out(Q, c, V, ncols, n):
     """V[:, :ncols] -= Q[:, c] Q[:, c]ᵀ V[:, :ncols]."""
     for j in range(ncols):
@@ -167,7 +183,7 @@ def _project_out(Q, c, V, ncols, n):
             V[i, j] -= dot * Q[i, c]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _minors(Ct, a, b, mm):
     """The six 2×2 minors of columns a, b (rows of Ct), row pairs 01 02 03 12 13 23, into mm."""
     mm[0] = Ct[a, 0] * Ct[b, 1] - Ct[a, 1] * Ct[b, 0]
@@ -178,7 +194,7 @@ def _minors(Ct, a, b, mm):
     mm[5] = Ct[a, 2] * Ct[b, 3] - Ct[a, 3] * Ct[b, 2]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _cross4(mm, c0, c1, c2, c3, xi):
     """4-D cross product of (a, b, c) from the minors ``mm`` of (a, b): xi_j = (-1)^j det(without row j)."""
     xi[0] = c3 * mm[3] - c2 * mm[4] + c1 * mm[5]
@@ -187,15 +203,15 @@ def _cross4(mm, c0, c1, c2, c3, xi):
     xi[3] = -(c2 * mm[0] - c1 * mm[1] + c0 * mm[3])
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _cross(Ct, S, s, n, k, R, coef, comp, xi):
     """Generalised cross product of the columns of subset ``s`` (rows of Ct) into xi.
 
-    Component j is (-1)^j det(M without row j); n = 4 is written out through the
-    2×2 minors of the first two columns (scalars: no scratch array on this hot
-    path), other n use the Leibniz tables.
+    Component j is (-1)^j det(M without row j); n = 4 (``R is None``) is written out
+    through the 2×2 minors of the first two columns (scalars: no scratch array on
+    this hot path), other n use the Leibniz tables R, coef, comp.
     """
-    if n == 4:
+    if R is None:
         a, b, c = S[s, 0], S[s, 1], S[s, 2]
         m01 = Ct[a, 0] * Ct[b, 1] - Ct[a, 1] * Ct[b, 0]
         m02 = Ct[a, 0] * Ct[b, 2] - Ct[a, 2] * Ct[b, 0]
@@ -233,7 +249,7 @@ def _null_basis4(Ct, S, s, tol, Q, mm, xi):
             r += mm[i] * mm[i]
         if r > best:
             best, pa, pb = r, a, b
-    if np.sqrt(best) <= tol:
+    if math.sqrt(best) <= tol:
         return 1
     _minors(Ct, S[s, pa], S[s, pb], mm)
     best, ib = -1.0, 0
@@ -245,11 +261,11 @@ def _null_basis4(Ct, S, s, tol, Q, mm, xi):
             best, ib = r, i
     _cross4(mm, 1.0 if ib == 0 else 0.0, 1.0 if ib == 1 else 0.0, 1.0 if ib == 2 else 0.0,
             1.0 if ib == 3 else 0.0, xi)
-    r = np.sqrt(best)
+    r = math.sqrt(best)
     for i in range(4):
         Q[i, 2] = xi[i] / r
     _cross4(mm, Q[0, 2], Q[1, 2], Q[2, 2], Q[3, 2], xi)
-    r = np.sqrt(xi[0] ** 2 + xi[1] ** 2 + xi[2] ** 2 + xi[3] ** 2)
+    r = math.sqrt(xi[0] ** 2 + xi[1] ** 2 + xi[2] ** 2 + xi[3] ** 2)
     for i in range(4):
         Q[i, 3] = xi[i] / r
     return 2
@@ -276,6 +292,22 @@ def _null_terms(Lt, Nt, c, half, half_nl, inS, Q, q1, q2, Tx, Ty, w):
 
 
 @numba.njit(cache=True)
+def _finite_problem(Bl, Bnl, lower, upper, u0):
+    """Every value finite and lower ≤ upper (loops: no temporary arrays to compile)."""
+    n, m = Bl.shape
+    for j in range(m):
+        if not (math.isfinite(lower[j]) and math.isfinite(upper[j]) and lower[j] <= upper[j]):
+            return False
+        for i in range(n):
+            if not (math.isfinite(Bl[i, j]) and math.isfinite(Bnl[i, j])):
+                return False
+    for i in range(n):
+        if not math.isfinite(u0[i]):
+            return False
+    return True
+
+
+@numba.njit(cache=True)
 def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, zero_tol):
     """XACAI of (Bl, Bnl) over [lower, upper] about u0, Du's sign rule.
 
@@ -286,9 +318,10 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
     u0 : ndarray (n,)
     S : ndarray of intp (p, n-1)
         The (n-1)-subsets, lexicographic.
-    R, coef, comp : ndarray
+    R, coef, comp : ndarray or None
         Leibniz tables of the generalised cross product: rows per term, sign,
-        component (the argmax of ``facets._leibniz``'s one-hot).
+        component (the argmax of ``facets._leibniz``'s one-hot). None for n = 4
+        (and only then): the written-out n = 4 pass, compiled on its own.
     skip : bool
         Drop degenerate subsets (NaN) instead of minimising over their null space.
     rank_tol, zero_tol : float
@@ -307,17 +340,24 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
     """
     n, m = Bl.shape
     p, k = S.shape
-    d = np.full(p, np.nan)
-    regular = np.zeros(p, dtype=np.bool_)
-    if not (np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl)) and np.all(np.isfinite(lower))
-            and np.all(np.isfinite(upper)) and np.all(np.isfinite(u0)) and np.all(lower <= upper)):
+    d = np.empty(p)
+    regular = np.empty(p, dtype=np.bool_)
+    for s in range(p):
+        d[s] = np.nan
+        regular[s] = False
+    if not _finite_problem(Bl, Bnl, lower, upper, u0):
         return BAD_INPUT, 0.0, 0, False, d, regular
 
     # rows = effectors; ranges of δ and |δ| (eq 43); F_c − u0; the generator scale
-    Lt, Nt = Bl.T.copy(), Bnl.T.copy()
-    Ct = Lt + Nt  # eq 38: the facet normals come from Blin = Bl + Bnl
+    Lt, Nt, Ct = np.empty((m, n)), np.empty((m, n)), np.empty((m, n))
+    for j in range(m):
+        for i in range(n):
+            Lt[j, i], Nt[j, i] = Bl[i, j], Bnl[i, j]
+            Ct[j, i] = Bl[i, j] + Bnl[i, j]  # eq 38: the facet normals come from Blin = Bl + Bnl
     half, half_nl = np.empty(m), np.empty(m)
-    c = -u0
+    c = np.empty(n)
+    for i in range(n):
+        c[i] = -u0[i]
     scale, bmax = 1e-300, 1e-300
     for j in range(m):
         lo, hi = lower[j], upper[j]
@@ -330,15 +370,18 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
             bmax = max(bmax, abs(Ct[j, i]))
             nl += Lt[j, i] ** 2
             nnl += Nt[j, i] ** 2
-        scale = max(scale, np.sqrt(nl) * 2 * half[j] + np.sqrt(nnl) * 2 * half_nl[j])
+        scale = max(scale, math.sqrt(nl) * 2 * half[j] + math.sqrt(nnl) * 2 * half_nl[j])
 
     xi, mm = np.empty(n), np.empty(6)
     Q, V = np.empty((n, n)), np.empty((n, n))
-    inS = np.zeros(m, dtype=np.bool_)
+    inS = np.empty(m, dtype=np.bool_)
+    for j in range(m):
+        inS[j] = False
     scratch = np.empty((5, 2 * m + 1))
     Tx, Ty, w, ang, H = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
-    colsq = np.zeros(m)
+    colsq = np.empty(m)
     for j in range(m):
+        colsq[j] = 0.0
         for i in range(n):
             colsq[j] += Ct[j, i] ** 2
     lin_max = 0.0
@@ -353,8 +396,8 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
         norm = 0.0
         for i in range(n):
             norm += xi[i] ** 2
-        norm = np.sqrt(norm)
-        if norm > rank_tol * max(np.sqrt(hadamard), 2.2250738585072014e-308):
+        norm = math.sqrt(norm)
+        if norm > rank_tol * max(math.sqrt(hadamard), 2.2250738585072014e-308):
             regular[s] = True
             acc = cx = seen = 0.0  # unnormalised: one division per subset
             for j in range(m):
@@ -370,10 +413,10 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
             d[s] = (acc - abs(cx)) / norm
             lin_max = max(lin_max, seen / norm)
         elif not skip:
-            if n == 4:
+            if R is None:
                 rank = _null_basis4(Ct, S, s, rank_tol * max(frob, 1e-300), Q, mm, xi)
             else:
-                rank = _null_basis(Ct, S, s, n, k, rank_tol * max(np.sqrt(frob), 1e-300), Q, V)
+                rank = _null_basis(Ct, S, s, n, k, rank_tol * max(math.sqrt(frob), 1e-300), Q, V)
             if n - rank > 2:
                 return ARRAY_PATH, 0.0, 0, False, d, regular
             if n - rank == 2:
@@ -389,7 +432,7 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
     full_rank = lin_max > rank_tol * bmax
     kb, dmin, amin, ka = 0, np.inf, np.inf, 0
     for s in range(p):
-        if np.isnan(d[s]):
+        if math.isnan(d[s]):
             continue
         if d[s] < dmin:
             dmin, kb = d[s], s
@@ -433,7 +476,7 @@ def balance(Bl, Bnl, lower, upper, u0):
     n, m = Bl.shape
     Bl2, Bnl2 = np.empty((n, m)), np.empty((n, m))
     lo2, hi2 = np.empty(m), np.empty(m)
-    eb = np.zeros(m, np.int64)
+    eb = np.empty(m, np.int64)
     top, any_limit = 0, False
     for j in range(m):
         c = 0.0
@@ -454,4 +497,7 @@ def balance(Bl, Bnl, lower, upper, u0):
         lo2[j] = math.ldexp(lower[j], eb[j] - es)
         hi2[j] = math.ldexp(upper[j], eb[j] - es)
     s = math.ldexp(1.0, es)
-    return Bl2, Bnl2, lo2, hi2, u0 / s, s
+    u2 = np.empty(n)
+    for i in range(n):
+        u2[i] = u0[i] / s
+    return Bl2, Bnl2, lo2, hi2, u2, s
