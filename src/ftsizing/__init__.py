@@ -5,21 +5,42 @@ sizing (sizing allocation, K_max, an OpenMDAO/FAST-OAD loop) and the evaluation
 of control allocators on attainable force and moment sets.
 """
 
-from ftsizing.allocation.attainable import Zonotope
-from ftsizing.allocation.evaluation import coverage
-from ftsizing.allocation.study import evaluate_allocators
-from ftsizing.controllability.assessment import Assessment, assess, run_assessment
-from ftsizing.controllability.authority import acai, max_xacai, pbh_rank, xacai
-from ftsizing.controllability.exact_index import exact_index, max_exact_index
-from ftsizing.controllability.trim import trim, trim_case
-from ftsizing.io.errors import InfeasibleError, InputError
-from ftsizing.model.failures import EffectorFailure, FailureCase, enumerate_cases
-from ftsizing.model.load import load_vehicle
-from ftsizing.model.scenario import Study, load_scenario
-from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle
-from ftsizing.sizing import SizingResult, size, size_case
+import importlib
 
 __version__ = "0.1.0"
+
+#: Public name -> the module defining it, imported on first access (PEP 562): ``import
+#: ftsizing`` stays cheap, so that a command imports only what it uses.
+_EXPORTS = {
+    "Assessment": "ftsizing.controllability.assessment",
+    "Effector": "ftsizing.model.vehicle",
+    "EffectorFailure": "ftsizing.model.failures",
+    "FailureCase": "ftsizing.model.failures",
+    "FlightCondition": "ftsizing.model.vehicle",
+    "InfeasibleError": "ftsizing.io.errors",
+    "InputError": "ftsizing.io.errors",
+    "SizingResult": "ftsizing.sizing",
+    "Study": "ftsizing.model.scenario",
+    "Vehicle": "ftsizing.model.vehicle",
+    "Zonotope": "ftsizing.allocation.attainable",
+    "acai": "ftsizing.controllability.authority",
+    "assess": "ftsizing.controllability.assessment",
+    "coverage": "ftsizing.allocation.evaluation",
+    "enumerate_cases": "ftsizing.model.failures",
+    "evaluate_allocators": "ftsizing.allocation.study",
+    "exact_index": "ftsizing.controllability.exact_index",
+    "load_scenario": "ftsizing.model.scenario",
+    "load_vehicle": "ftsizing.model.load",
+    "max_exact_index": "ftsizing.controllability.exact_index",
+    "max_xacai": "ftsizing.controllability.authority",
+    "pbh_rank": "ftsizing.controllability.authority",
+    "run_assessment": "ftsizing.controllability.assessment",
+    "size": "ftsizing.sizing",
+    "size_case": "ftsizing.sizing",
+    "trim": "ftsizing.controllability.trim",
+    "trim_case": "ftsizing.controllability.trim",
+    "xacai": "ftsizing.controllability.authority",
+}
 
 __all__ = [
     "Assessment",
@@ -51,3 +72,16 @@ __all__ = [
     "trim_case",
     "xacai",
 ]
+
+
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'ftsizing' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

@@ -323,11 +323,31 @@ def _yes(value) -> str:
     return "-" if value is None else ("controllable" if value else "uncontrollable")
 
 
+def start_kernel_compile(study, *, figures: bool = False) -> bool:
+    """Compile the XACAI kernels in a forked process while this one sets up; whether it started.
+
+    Only where the kernels are not cached yet (a fresh environment): the compile
+    (seconds) then overlaps the imports of OpenMDAO and matplotlib and the set-up
+    here, and the first kernel call loads them from the cache
+    (:mod:`ftsizing.controllability.precompile`). With ``figures``, matplotlib is
+    imported (and its font cache built) now, while the compile runs, rather than
+    after the sizing.
+    """
+    from ftsizing.controllability.precompile import kernel_axes, start_background_compile
+
+    started = start_background_compile(kernel_axes(study.vehicles.values()))
+    if started and figures:
+        import ftsizing.plots.mdao
+        import ftsizing.plots.sizing  # noqa: F401
+    return started
+
+
 def _run(args) -> int:
     from ftsizing.model.scenario import load_scenario
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("run")
+    start_kernel_compile(study, figures=not args.no_figures)
     from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
 
     warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json

@@ -9,6 +9,11 @@ a read-only or missing home, as on some cluster nodes and containers) numba
 would compile again in every process and every MPI rank; then, and only if
 ``NUMBA_CACHE_DIR`` is not set, it is pointed at a per-user folder under the
 temporary directory. Called before numba is imported.
+
+It also holds the compile that :mod:`~ftsizing.controllability.precompile` may have
+started in a forked process: :func:`wait_for_background_compile`, called before the
+first kernel call, waits for it, so that the kernels are then loaded from the cache
+it wrote instead of compiled a second time.
 """
 
 from __future__ import annotations
@@ -16,6 +21,11 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+
+#: Longest wait for a background compile (s); after it the process compiles itself.
+WAIT_S = 600.0
+
+_background = None  # the multiprocessing.Process compiling the kernels, if any
 
 
 def _writable(path: Path) -> bool:
@@ -39,3 +49,31 @@ def ensure_cache_dir() -> str | None:
     folder.mkdir(parents=True, exist_ok=True)
     os.environ["NUMBA_CACHE_DIR"] = str(folder)
     return str(folder)
+
+
+def set_background_compile(process) -> None:
+    """Record the process compiling the kernels (precompile.start_background_compile)."""
+    global _background
+    _background = process
+
+
+def background_compile_pending() -> bool:
+    return _background is not None
+
+
+def wait_for_background_compile(timeout: float = WAIT_S) -> bool:
+    """Wait for the background compile, if one was started; whether it succeeded.
+
+    After ``timeout`` seconds it is stopped (numba writes its cache files whole, by
+    renaming, so none is left half written) and the caller compiles in its process.
+    """
+    global _background
+    process, _background = _background, None
+    if process is None:
+        return False
+    process.join(timeout)
+    if process.is_alive():
+        process.terminate()
+        process.join()
+        return False
+    return process.exitcode == 0

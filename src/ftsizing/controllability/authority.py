@@ -339,9 +339,16 @@ def _balanced(Bl, Bnl, lower, upper, u0):
 
 
 def _compiled():
-    """The compiled kernels' module: numba is imported on first use, not with the package."""
+    """The compiled kernels' module: numba is imported on first use, not with the package.
+
+    Before the first use, waits for a compile started in the background
+    (:mod:`ftsizing.controllability.precompile`): the kernels then load from its cache.
+    """
     global _kernel
     if _kernel is None:
+        from ftsizing.controllability._numba_cache import wait_for_background_compile
+
+        wait_for_background_compile()
         from ftsizing.controllability import kernel as _kernel
     return _kernel
 

@@ -1,0 +1,161 @@
+"""Compiling the XACAI kernels before their first use: in a forked process, or rank 0 first.
+
+In a fresh environment the first call of :func:`~ftsizing.controllability.authority.xacai`
+compiles the numba kernels of :mod:`ftsizing.controllability.kernel` (seconds; then
+they load from numba's on-disk cache, see :mod:`~ftsizing.controllability._numba_cache`).
+A command that knows it will need them can have them compiled while it does
+other things:
+
+* :func:`start_background_compile` forks a process that compiles the kernel variants
+  a set of vehicles needs (n = 4 axes, or the general pass for n ≤ 5) and writes
+  them to the cache, while the caller goes on importing, loading and setting up
+  on the other core. Before the first kernel call, ``authority`` waits for that
+  process (:func:`~ftsizing.controllability._numba_cache.wait_for_background_compile`)
+  and then loads the kernels from the cache. Nothing starts when the cache already
+  holds them, where forking is not safe (no ``fork`` start method, a process under
+  MPI or with threads running) or on a single usable core: the first call then
+  compiles in the process, as before.
+* :func:`compile_on_rank0` does the same for MPI ranks without forking: rank 0
+  compiles (or loads) the kernels while the others wait at a barrier, then load
+  them from the cache, so that ranks neither compile the same kernels side by side
+  nor write the same cache files at once.
+
+Compiling here changes nothing in any result: the compiled code is the one the first
+call would compile (the same call path, :func:`compile_kernels`); a failure in the
+forked process only means the first call compiles in the process.
+
+Concurrency: numba writes each cache file to a temporary name and renames it into
+place, so a reader sees a whole file or none; the parent only reads the cache after
+the child has ended (or after :data:`WAIT_S`, then it compiles itself, which is
+safe too).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+import threading
+
+import numpy as np
+
+from ftsizing.controllability import _numba_cache
+
+__all__ = ["compile_kernels", "compile_on_rank0", "kernel_axes", "kernels_cached",
+           "start_background_compile"]
+
+#: Axis counts the compiled pass answers (``authority.xacai``: n ≤ 5; more uses the array code).
+MAX_AXES = 5
+
+
+def kernel_axes(vehicles) -> set[int]:
+    """The axis counts n ≤ :data:`MAX_AXES` of ``vehicles`` (those with an ``n``): what to compile."""
+    axes = {getattr(v, "n", None) for v in vehicles}
+    return {int(n) for n in axes if isinstance(n, int) and 1 < n <= MAX_AXES}
+
+
+def _variants(axes) -> set[str]:
+    """Kernel variants: ``"n4"`` (the written-out n = 4 pass) and ``"general"`` (other n)."""
+    return {"n4" if n == 4 else "general" for n in axes if 1 < n <= MAX_AXES}
+
+
+def compile_kernels(axes) -> None:
+    """Compile (or load from the cache) the kernels for these axis counts, in this process.
+
+    One :func:`~ftsizing.controllability.authority.xacai` per axis count on a small
+    problem (n axes, n + 1 effectors): the same call path, hence the same
+    signatures, as every later call.
+    """
+    from ftsizing.controllability.authority import xacai
+
+    for n in sorted({n for n in axes if 1 < n <= MAX_AXES}):
+        Bl = np.hstack([np.eye(n), np.ones((n, 1))])
+        xacai(Bl, np.zeros_like(Bl), -np.ones(n + 1), np.ones(n + 1), np.zeros(n))
+
+
+def kernels_cached(axes) -> bool:
+    """Whether numba's cache already holds the kernels ``axes`` needs (for this source).
+
+    Reads numba's cache index (its file format: an internal of numba, hence the
+    caution): the entry points ``balance`` and ``xacai_kernel`` with the variant's
+    signature (``R`` None for n = 4, an array otherwise) and the current bytecode. Any
+    doubt answers False (the background compile then loads instead of compiling).
+    """
+    from ftsizing.controllability import kernel
+
+    try:
+        balance = _cached_signatures(kernel.balance)
+        xacai_kernel = _cached_signatures(kernel.xacai_kernel)
+    except Exception:  # numba's internals moved: assume not cached
+        return False
+    have = {"n4" if _is_none(args[6]) else "general" for args in xacai_kernel if len(args) > 6}
+    return bool(balance) and _variants(axes) <= have
+
+
+def _cached_signatures(dispatcher) -> list[tuple]:
+    """Argument types of the cache index's entries for ``dispatcher``'s current bytecode."""
+    import hashlib
+
+    code = hashlib.sha256(dispatcher.py_func.__code__.co_code).hexdigest()
+    index = dispatcher._cache._cache_file._load_index()  # {(sig, magic, (code, cells)): file}
+    return [tuple(getattr(key[0], "args", key[0])) for key in index if key[2][0] == code]
+
+
+def _is_none(numba_type) -> bool:
+    from numba.core import types
+
+    return isinstance(numba_type, (types.NoneType, types.Omitted))
+
+
+def _can_fork() -> bool:
+    """Forking is safe and useful: ``fork`` exists, no MPI, no other thread, two cores or more."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        cores = os.cpu_count() or 1
+    return ("fork" in multiprocessing.get_all_start_methods() and "mpi4py.MPI" not in sys.modules
+            and threading.active_count() == 1 and cores > 1)
+
+
+def _compile_and_exit(axes) -> None:
+    """The forked process: compile, write the cache, exit (status 1 on any failure)."""
+    try:
+        compile_kernels(axes)
+    except BaseException:  # the parent then compiles in-process
+        os._exit(1)
+    os._exit(0)
+
+
+def start_background_compile(axes) -> bool:
+    """Compile the kernels ``axes`` needs in a forked process; whether one was started.
+
+    Returns at once. Not started (False) when nothing is to compile (no n ≤ 5, or
+    already cached), when a compile is already pending, or where :func:`_can_fork`
+    is false; the first kernel call then compiles or loads as usual.
+    """
+    axes = {n for n in axes if 1 < n <= MAX_AXES}
+    if not axes or _numba_cache.background_compile_pending() or not _can_fork():
+        return False
+    if kernels_cached(axes):
+        return False
+    process = multiprocessing.get_context("fork").Process(
+        target=_compile_and_exit, args=(sorted(axes),), name="ftsizing-compile", daemon=True)
+    process.start()
+    _numba_cache.set_background_compile(process)
+    return True
+
+
+def compile_on_rank0(comm, axes) -> None:
+    """Under MPI: rank 0 compiles (or loads) the kernels, then every rank goes on.
+
+    The other ranks wait at a barrier and load the kernels from the cache at their
+    first call. Without a communicator (None) or with one rank nothing is done: the
+    first call compiles or loads.
+    """
+    if comm is None or comm.size == 1:
+        return
+    try:
+        if comm.rank == 0:
+            compile_kernels(axes)
+    finally:  # a failure on rank 0 is raised there, after releasing the others
+        comm.Barrier()
