@@ -66,7 +66,10 @@ def _doe(args) -> int:
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
+    from ftsizing.controllability.precompile import compile_on_rank0, kernel_axes
+
     t0 = time.perf_counter()
+    compile_on_rank0(comm, kernel_axes(study.vehicles.values()))  # the other ranks load them
     result = run_doe(study, out, progress=not args.quiet)
     if rank != 0:
         return 0
