@@ -154,10 +154,23 @@ class MdaoResult:
 
 def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:
     """An ``om.Problem`` whose model is one promoted :class:`FaultTolerantSizing`."""
-    prob = om.Problem(reports=False)
+    prob = om.Problem(comm=_serial_comm(), reports=False)
     prob.model.add_subsystem("fts", FaultTolerantSizing(setup=setup, iprint=iprint, **solver),
                              promotes=["*"])
     return prob
+
+
+def _serial_comm():
+    """OpenMDAO's ``FakeComm`` outside MPI; None (its default, ``MPI.COMM_WORLD``) under MPI.
+
+    Outside MPI (``openmdao.utils.mpi.MPI`` is None: no MPI environment variable)
+    ``om.Problem()`` without a communicator still imports ``mpi4py.MPI`` when mpi4py
+    is installed (the ``[mpi]`` extra), and so initialises MPI: about 1.2 s of every
+    ``ftsizing run``, for the communicator of one process that ``FakeComm`` is.
+    """
+    from openmdao.utils.mpi import MPI, FakeComm
+
+    return FakeComm() if MPI is None else None
 
 
 def _resolve(scenario) -> MdaoSetup:
