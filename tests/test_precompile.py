@@ -21,12 +21,15 @@ def _python(code: str, **env) -> str:
 
 
 def test_the_warm_up_compiles_what_a_real_call_uses():
-    """After compile_kernels({4}), a real n = 4 call (the hybrid) adds no signature."""
+    """After compile_kernels({4}) (xacai_kernel alone, then with balance), a real n = 4 call
+    (the hybrid) adds no signature."""
     out = _python("""
 import json
 from ftsizing.controllability import kernel, precompile
 from ftsizing.controllability.authority import xacai
 from ftsizing.model.load import load_vehicle
+precompile.compile_kernels({4}, balance=False)
+assert not kernel.balance.signatures
 precompile.compile_kernels({4})
 before = [str(s) for s in kernel.xacai_kernel.signatures] + [str(s) for s in kernel.balance.signatures]
 v = load_vehicle("hybrid_fw_vtol")

@@ -30,6 +30,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from ftsizing.controllability import _numba_cache
 from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.facets import (
     RANK_TOL,
@@ -339,18 +340,23 @@ def _balanced(Bl, Bnl, lower, upper, u0):
 
 
 def _compiled():
-    """The compiled kernels' module: numba is imported on first use, not with the package.
-
-    Before the first use, waits for a compile started in the background
-    (:mod:`ftsizing.controllability.precompile`): the kernels then load from its cache.
-    """
+    """The compiled kernels' module: numba is imported on first use, not with the package."""
     global _kernel
     if _kernel is None:
-        from ftsizing.controllability._numba_cache import wait_for_background_compile
-
-        wait_for_background_compile()
         from ftsizing.controllability import kernel as _kernel
     return _kernel
+
+
+def _compiled_xacai():
+    """:func:`_compiled`, once a compile of ``xacai_kernel`` started in the background is done.
+
+    :mod:`ftsizing.controllability.precompile` may compile ``xacai_kernel`` in a forked
+    process (``balance``, small, is left to this one, which compiles it meanwhile);
+    waiting for it means loading the kernel from the cache it wrote instead of
+    compiling it a second time. Nothing to wait for: returns at once.
+    """
+    _numba_cache.wait_for_background_compile()
+    return _compiled()
 
 
 def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
@@ -361,13 +367,13 @@ def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
     caller's checks name them), or a null space of dimension ≥ 3. The index and
     distances are multiplied by ``scale`` (the effort scale of :func:`_balanced`).
     """
-    _compiled()
+    kernel = _compiled_xacai()
     n, m = Bl.shape
     S, R, coef, comp = _kernel_tables(n, m)
-    status, value, k, full_rank, d, regular = _kernel.xacai_kernel(
+    status, value, k, full_rank, d, regular = kernel.xacai_kernel(
         *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip,
         RANK_TOL, ZERO_TOL)
-    if status != _kernel.OK:
+    if status != kernel.OK:
         return None
     return AuthorityIndex(value * scale, tuple(S[k].tolist()), d * scale, S, ~regular, full_rank)
 

@@ -6,12 +6,13 @@ they load from numba's on-disk cache, see :mod:`~ftsizing.controllability._numba
 A command that knows it will need them can have them compiled while it does
 other things:
 
-* :func:`start_background_compile` forks a process that compiles the kernel variants
-  a set of vehicles needs (n = 4 axes, or the general pass for n ≤ 5) and writes
-  them to the cache, while the caller goes on importing, loading and setting up
-  on the other core. Before the first kernel call, ``authority`` waits for that
-  process (:func:`~ftsizing.controllability._numba_cache.wait_for_background_compile`)
-  and then loads the kernels from the cache. Nothing starts when the cache already
+* :func:`start_background_compile` forks a process that compiles the ``xacai_kernel``
+  variants a set of vehicles needs (n = 4 axes, or the general pass for n ≤ 5) and
+  writes them to the cache, while the caller goes on importing, loading and setting
+  up on the other core (and compiles the small ``balance`` kernel itself). Before
+  the first ``xacai_kernel`` call, ``authority`` waits for that process
+  (:func:`~ftsizing.controllability._numba_cache.wait_for_background_compile`) and
+  then loads it from the cache. Nothing starts when the cache already
   holds them, where forking is not safe (no ``fork`` start method, a process under
   MPI or with threads running) or on a single usable core: the first call then
   compiles in the process, as before.
@@ -59,37 +60,42 @@ def _variants(axes) -> set[str]:
     return {"n4" if n == 4 else "general" for n in axes if 1 < n <= MAX_AXES}
 
 
-def compile_kernels(axes) -> None:
+def compile_kernels(axes, *, balance: bool = True) -> None:
     """Compile (or load from the cache) the kernels for these axis counts, in this process.
 
     One :func:`~ftsizing.controllability.authority.xacai` per axis count on a small
     problem (n axes, n + 1 effectors): the same call path, hence the same
-    signatures, as every later call.
+    signatures, as every later call. ``balance=False``: ``xacai_kernel`` alone
+    (authority's ``_xacai_compiled``, the path ``xacai`` takes after balancing).
     """
-    from ftsizing.controllability.authority import xacai
+    from ftsizing.controllability.authority import _xacai_compiled, xacai
 
     for n in sorted({n for n in axes if 1 < n <= MAX_AXES}):
-        Bl = np.hstack([np.eye(n), np.ones((n, 1))])
-        xacai(Bl, np.zeros_like(Bl), -np.ones(n + 1), np.ones(n + 1), np.zeros(n))
+        problem = (np.hstack([np.eye(n), np.ones((n, 1))]), np.zeros((n, n + 1)), -np.ones(n + 1),
+                   np.ones(n + 1), np.zeros(n))
+        if balance:
+            xacai(*problem)
+        else:
+            _xacai_compiled(*problem, skip=False)
 
 
 def kernels_cached(axes) -> bool:
-    """Whether numba's cache already holds the kernels ``axes`` needs (for this source).
+    """Whether numba's cache already holds ``xacai_kernel`` for ``axes`` (for this source).
 
     Reads numba's cache index (its file format: an internal of numba, hence the
-    caution): the entry points ``balance`` and ``xacai_kernel`` with the variant's
-    signature (``R`` None for n = 4, an array otherwise) and the current bytecode. Any
-    doubt answers False (the background compile then loads instead of compiling).
+    caution): entries with the variant's signature (``R`` None for n = 4, an array
+    otherwise) and the current bytecode. Any doubt answers False (a background
+    compile then loads instead of compiling). ``balance`` is not looked at: small, it
+    is compiled by the process that calls it (see :func:`start_background_compile`).
     """
     from ftsizing.controllability import kernel
 
     try:
-        balance = _cached_signatures(kernel.balance)
-        xacai_kernel = _cached_signatures(kernel.xacai_kernel)
+        signatures = _cached_signatures(kernel.xacai_kernel)
     except Exception:  # numba's internals moved: assume not cached
         return False
-    have = {"n4" if _is_none(args[6]) else "general" for args in xacai_kernel if len(args) > 6}
-    return bool(balance) and _variants(axes) <= have
+    have = {"n4" if _is_none(args[6]) else "general" for args in signatures if len(args) > 6}
+    return _variants(axes) <= have
 
 
 def _cached_signatures(dispatcher) -> list[tuple]:
@@ -118,20 +124,23 @@ def _can_fork() -> bool:
 
 
 def _compile_and_exit(axes) -> None:
-    """The forked process: compile, write the cache, exit (status 1 on any failure)."""
+    """The forked process: compile ``xacai_kernel``, write the cache, exit (1 on any failure)."""
     try:
-        compile_kernels(axes)
+        compile_kernels(axes, balance=False)
     except BaseException:  # the parent then compiles in-process
         os._exit(1)
     os._exit(0)
 
 
 def start_background_compile(axes) -> bool:
-    """Compile the kernels ``axes`` needs in a forked process; whether one was started.
+    """Compile ``xacai_kernel`` for ``axes`` in a forked process; whether one was started.
 
-    Returns at once. Not started (False) when nothing is to compile (no n ≤ 5, or
-    already cached), when a compile is already pending, or where :func:`_can_fork`
-    is false; the first kernel call then compiles or loads as usual.
+    Returns at once. The caller's first ``xacai`` compiles the small ``balance``
+    kernel itself (about 1 s: both cores work) and then waits for this process
+    before it calls ``xacai_kernel`` (about 4 s to compile). Not started (False)
+    when nothing is to compile (no n ≤ 5, or already cached), when a compile is
+    already pending, or where :func:`_can_fork` is false; the first kernel call then
+    compiles or loads as usual.
     """
     axes = {n for n in axes if 1 < n <= MAX_AXES}
     if not axes or _numba_cache.background_compile_pending() or not _can_fork():
