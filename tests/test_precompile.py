@@ -171,3 +171,12 @@ def test_an_unknown_name_is_an_attribute_error():
         ftsizing.nonexistent  # noqa: B018
     assert np.isfinite(ftsizing.xacai(np.eye(2), np.zeros((2, 2)), -np.ones(2), np.ones(2),
                                       np.zeros(2)).value)
+
+
+def test_run_starts_no_compile_when_the_kernels_are_cached():
+    from ftsizing.cli.run import start_kernel_compile
+    from ftsizing.model.scenario import load_scenario
+
+    precompile.compile_kernels({4})
+    assert not start_kernel_compile(load_scenario("paper_case_study"), figures=True)
+    assert not _numba_cache.background_compile_pending()

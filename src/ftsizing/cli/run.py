@@ -347,11 +347,11 @@ def _run(args) -> int:
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("run")
-    start_kernel_compile(study, figures=not args.no_figures)
     from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
 
     warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
+    start_kernel_compile(study, figures=not args.no_figures)  # once the input is known good
 
     started, t0 = time.time(), time.perf_counter()
     summary = run_study(study, out, figures=not args.no_figures, force=args.force,
