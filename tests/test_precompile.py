@@ -180,3 +180,32 @@ def test_run_starts_no_compile_when_the_kernels_are_cached():
     precompile.compile_kernels({4})
     assert not start_kernel_compile(load_scenario("paper_case_study"), figures=True)
     assert not _numba_cache.background_compile_pending()
+
+
+def _mpirun():
+    import shutil
+    from pathlib import Path
+
+    own = Path(sys.executable).parent / "mpirun"
+    return str(own) if own.exists() else shutil.which("mpirun")
+
+
+@pytest.mark.slow
+@pytest.mark.mpi
+def test_two_ranks_compile_the_kernels_once(tmp_path):
+    """Empty cache, ``mpirun -n 2 ftsizing doe``: every cache file is written once (rank 0)."""
+    from pathlib import Path
+
+    pytest.importorskip("mpi4py")
+    if _mpirun() is None:
+        pytest.skip("mpirun not found")
+    small = Path(__file__).parent / "data" / "doe_small.yaml"
+    env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           "NUMBA_CACHE_DIR": str(tmp_path / "numba"), "NUMBA_DEBUG_CACHE": "1"}
+    cmd = [_mpirun(), "--oversubscribe", "-n", "2", sys.executable, "-m", "ftsizing.cli", "doe",
+           str(small), "--out", str(tmp_path / "out"), "--no-figures"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600, cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    saved = [line for line in (proc.stdout + proc.stderr).splitlines() if "data saved to" in line]
+    assert saved and len(saved) == len(set(saved))  # no kernel compiled (and written) twice
+    assert any("xacai_kernel" in line for line in saved)

@@ -62,14 +62,15 @@ def _doe(args) -> int:
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("doe")
-    check_doe(study)  # units and names of the doe: section, before any folder exists
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
-    rank = 0 if comm is None else comm.rank
-    out = _shared_directory(args, rank, comm)
     from ftsizing.controllability.precompile import compile_on_rank0, kernel_axes
 
+    # the kernels' first use (check_doe's set-up): rank 0 compiles, the other ranks then load
+    compile_on_rank0(comm, kernel_axes(study.vehicles.values()))
+    check_doe(study)  # units and names of the doe: section, before any folder exists
+    rank = 0 if comm is None else comm.rank
+    out = _shared_directory(args, rank, comm)
     t0 = time.perf_counter()
-    compile_on_rank0(comm, kernel_axes(study.vehicles.values()))  # the other ranks load them
     result = run_doe(study, out, progress=not args.quiet)
     if rank != 0:
         return 0
