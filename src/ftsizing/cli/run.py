@@ -323,6 +323,25 @@ def _yes(value) -> str:
     return "-" if value is None else ("controllable" if value else "uncontrollable")
 
 
+def start_kernel_compile(study, *, figures: bool = False) -> bool:
+    """Compile the XACAI kernels in a forked process while this one sets up; whether it started.
+
+    Only where the kernels are not cached yet (a fresh environment): the compile
+    (seconds) then overlaps the imports of OpenMDAO and matplotlib and the set-up
+    here, and the first kernel call loads them from the cache
+    (:mod:`ftsizing.controllability.precompile`). With ``figures``, matplotlib is
+    imported (and its font cache built) now, while the compile runs, rather than
+    after the sizing.
+    """
+    from ftsizing.controllability.precompile import kernel_axes, start_background_compile
+
+    started = start_background_compile(kernel_axes(study.vehicles.values()))
+    if started and figures:
+        import ftsizing.plots.mdao
+        import ftsizing.plots.sizing  # noqa: F401
+    return started
+
+
 def _run(args) -> int:
     from ftsizing.model.scenario import load_scenario
 
@@ -332,6 +351,7 @@ def _run(args) -> int:
 
     warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json
     out = fresh_run_directory(args.out, f"run-{Path(args.scenario).stem}", force=args.force)
+    start_kernel_compile(study, figures=not args.no_figures)  # once the input is known good
 
     started, t0 = time.time(), time.perf_counter()
     summary = run_study(study, out, figures=not args.no_figures, force=args.force,

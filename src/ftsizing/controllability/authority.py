@@ -30,6 +30,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from ftsizing.controllability import _numba_cache
 from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.facets import (
     RANK_TOL,
@@ -346,6 +347,18 @@ def _compiled():
     return _kernel
 
 
+def _compiled_xacai():
+    """:func:`_compiled`, once a compile of ``xacai_kernel`` started in the background is done.
+
+    :mod:`ftsizing.controllability.precompile` may compile ``xacai_kernel`` in a forked
+    process (``balance``, small, is left to this one, which compiles it meanwhile);
+    waiting for it means loading the kernel from the cache it wrote instead of
+    compiling it a second time. Nothing to wait for: returns at once.
+    """
+    _numba_cache.wait_for_background_compile()
+    return _compiled()
+
+
 def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
                     ) -> AuthorityIndex | None:
     """:func:`xacai` by the compiled pass of :mod:`ftsizing.controllability.kernel` (n ≤ 5).
@@ -354,13 +367,13 @@ def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
     caller's checks name them), or a null space of dimension ≥ 3. The index and
     distances are multiplied by ``scale`` (the effort scale of :func:`_balanced`).
     """
-    _compiled()
+    kernel = _compiled_xacai()
     n, m = Bl.shape
     S, R, coef, comp = _kernel_tables(n, m)
-    status, value, k, full_rank, d, regular = _kernel.xacai_kernel(
+    status, value, k, full_rank, d, regular = kernel.xacai_kernel(
         *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip,
         RANK_TOL, ZERO_TOL)
-    if status != _kernel.OK:
+    if status != kernel.OK:
         return None
     return AuthorityIndex(value * scale, tuple(S[k].tolist()), d * scale, S, ~regular, full_rank)
 
@@ -370,9 +383,16 @@ _kernel = None
 
 @lru_cache(maxsize=32)
 def _kernel_tables(n: int, m: int):
-    """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads."""
+    """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads.
+
+    No tables (None) for n = 4: the kernel's written-out n = 4 pass, compiled without
+    the general-n code (see :mod:`ftsizing.controllability.kernel`).
+    """
+    S = subsets(m, n - 1)[0]
+    if n == 4:
+        return S, None, None, None
     R, coef, onehot = _leibniz(n)
-    return subsets(m, n - 1)[0], R, coef, np.argmax(onehot, axis=1)
+    return S, R, coef, np.argmax(onehot, axis=1)
 
 
 def _xacai_arrays(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
