@@ -50,7 +50,9 @@ def test_compiled_equals_array_code(seed, n, extra, parallel, spread, skip):
     problem = _problem(seed, n, n - 1 + extra, parallel, spread)
     fast = _xacai_compiled(*problem, skip=skip)
     if fast is None:  # a null space of dimension >= 3: the array code answers
-        assert fts.xacai(*problem).value == _xacai_arrays(*problem).value
+        # on balanced inputs (fts.xacai rescales rows and columns), so equal to rounding
+        scale = authority._generator_scale(*problem[:4])
+        assert fts.xacai(*problem).value == pytest.approx(_xacai_arrays(*problem).value, abs=REL * scale)
         return
     _assert_same(problem, skip)
 
