@@ -65,18 +65,37 @@ def reference_index(su, vehicle) -> float:
     return xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0, degenerate=su.degenerate).value
 
 
-def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai"):
-    """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact)."""
+def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai", memo=None):
+    """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact).
+
+    ``memo`` (a dict, optional) maps failed systems to answers: distinct failure
+    cases can leave the same failed system, bit for bit (a lock at zero and a loss,
+    say), and then share one answer instead of solving the same programmes again.
+    The key is the arrays' bytes and the options, so only identical problems share.
+    """
     vehicle = for_case(vehicle, case)
     fs = case.failed_system(vehicle)
+    frozen = case.frozen(vehicle)[fs.live]
+    if memo is None:
+        return _case_indices(fs, frozen, k_cap=k_cap, degenerate=degenerate, index=index)
+    key = (fs.Bl.shape, *(np.ascontiguousarray(a, dtype=float).tobytes()
+                          for a in (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)),
+           frozen.tobytes(), np.asarray(k_cap, dtype=float).tobytes(), degenerate, index)
+    if key not in memo:
+        memo[key] = _case_indices(fs, frozen, k_cap=k_cap, degenerate=degenerate, index=index)
+    return memo[key]
+
+
+def _case_indices(fs, frozen, *, k_cap, degenerate, index):
+    """:func:`case_indices` of a failed system."""
     if index == "exact":
         now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
         best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
-                               frozen=case.frozen(vehicle)[fs.live])
+                               frozen=frozen)
         return now, best.index.lower_bound if best.value > 0 else best.value
     now = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate).value
     best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
-                     frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
+                     frozen=frozen, degenerate=degenerate)
     return now, best.value
 
 
@@ -128,9 +147,10 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         rho = reference_index(su, veh)
         required = su.alpha * rho
         now, best = np.zeros(su.p), np.zeros(su.p)
+        memo = {}  # failed system -> answer, for cases that leave the same one (this pass only)
         for j, case in enumerate(su.cases):
             now[j], best[j] = case_indices(veh, case, k_cap=su.k_cap, degenerate=su.degenerate,
-                                           index=getattr(su, "index", "xacai"))
+                                           index=getattr(su, "index", "xacai"), memo=memo)
         screen = su.alpha_min * rho
         tol = 1e-9 * max(1.0, abs(screen))
         outputs[self.var(RHO_REF)] = rho
