@@ -53,15 +53,18 @@ RESIDUAL = "data:sizing:cases:residual"
 FD_STEP = 1e-5  # × max(|x|, 1e-2)
 
 
-def size_cases(su, vehicle, rho_ref: float, sizable):
+def size_cases(su, vehicle, rho_ref: float, sizable, *, share: bool = False):
     """:func:`~ftsizing.sizing.problem.size_case` on every sizable case; list of results (None: skipped).
 
     Options are the scenario's ``sizing:`` section's (λ, ε, mode, caps); the frozen
     effectors are the failed ones, the partners of failed surfaces and the
-    section's ``frozen`` names, as :func:`ftsizing.size` has them.
+    section's ``frozen`` names, as :func:`ftsizing.size` has them. ``share=True``:
+    cases whose sizing problems are identical bit for bit in live coordinates
+    (twin surfaces failing alike) are solved once (``size_case``'s ``solved``).
     """
     opts = dict(su.sizing_options)
     opts.pop("extra_frozen", None)
+    solved = {} if share else None
     out = []
     for case, ok in zip(su.cases, sizable):
         if not ok:
@@ -69,7 +72,7 @@ def size_cases(su, vehicle, rho_ref: float, sizable):
             continue
         frozen = _frozen(su, vehicle, case)
         out.append(size_case(for_case(vehicle, case), case, alpha=su.alpha, rho_ref=rho_ref,
-                             frozen=frozen, **opts))
+                             frozen=frozen, solved=solved, **opts))
     return out
 
 
@@ -215,7 +218,7 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
         results = size_cases(su, veh, float(inputs[self.var(RHO_REF)][0]),
-                             inputs[self.var(SIZABLE)] > 0.5)
+                             inputs[self.var(SIZABLE)] > 0.5, share=True)
         K = np.ones((su.p, su.layout.m))
         delta = np.zeros((su.p, su.layout.m))
         residual = np.zeros(su.p)

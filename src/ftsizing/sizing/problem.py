@@ -363,7 +363,7 @@ def check_weights(lam, eps, mode):
 
 def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="weighted",
               k_caps=None, frozen=None, degenerate="min", index="xacai", tol=TOL,
-              sign_search="auto") -> SizingResult:
+              sign_search="auto", solved=None) -> SizingResult:
     """Sizing control allocation of one concrete failure case, solved exactly (eq 52).
 
     Minimises, over trimmed inputs δ and sizing factors K = diag(k),
@@ -411,6 +411,12 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
         ``sign_search``; same optimum to its tolerance) or enumeration of all 2^k
         (the reference). ``'auto'``: branch and bound in weighted mode, enumeration
         in lexicographic mode (which ``'bnb'`` does not cover).
+    solved : dict, optional
+        Solutions shared across calls (pass the same dict): a case whose bound
+        problem, in live-effector coordinates, is identical bit for bit to one
+        already solved (twin surfaces failing alike) reuses that solution; the
+        result is assembled for this case as usual. Keyed on every array and
+        option the solvers read (:func:`_bound_key`).
 
     Returns
     -------
@@ -456,16 +462,33 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
              degenerate=degenerate, index=index)
     tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
     solve = solve_exact_bnb if _sign_search(sign_search, mode) == "bnb" else solve_exact
-    if b.index == "exact":
+    key = None if solved is None else _bound_key(b, solve, mode, lam, eps, tol_abs)
+    if key is not None and key in solved:
+        sol, status, reason, stats = solved[key]
+    elif b.index == "exact":
         sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
     else:
         sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
+    if key is not None:
+        solved[key] = (sol, status, reason, stats)
     meta = {"method": "exact", "mode": mode, **stats}
     if sol is None:
         return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
     delta = sol.w / sol.K
     return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
                   lam=lam, eps=eps, t0=t0, **meta)
+
+
+def _bound_key(b: _Bound, solve, mode, lam, eps, tol) -> tuple:
+    """What the solvers read of a bound problem, as bytes: equal keys, equal solutions.
+
+    The solvers see the live columns only (``Bl``, ``Bnl``, limits, u0', the resized
+    mask, caps, the requirement, index and options; ``geo`` and the branch models are
+    functions of these), never the case, the names or the locked positions.
+    """
+    arrays = (b.Bl, b.Bnl, b.lower, b.upper, b.u, b.resize, b.caps)
+    return (b.Bl.shape, solve.__name__, mode, lam, eps, tol, b.required, b.index, b.degenerate,
+            *(np.ascontiguousarray(a).tobytes() for a in arrays))
 
 
 def branch_bounds(b: _Bound):
