@@ -216,7 +216,7 @@ class Vehicle:
 
     @property
     def axis_rows(self) -> list[int]:
-        return axis_indices(self.authority_axes)
+        return list(self._memo("axis_rows", lambda: axis_indices(self.authority_axes)))
 
     def index(self, name: str) -> int:
         """Column of effector ``name``; unknown names raise InputError."""
@@ -261,22 +261,22 @@ class Vehicle:
     @property
     def Bf_full(self) -> np.ndarray:
         """All derivatives, linear and even, shape (6, m): eq 83's matrix."""
-        return self.Bl_full + self.Bnl_full
+        return self._memo("Bf_full", lambda: self.Bl_full + self.Bnl_full).copy()
 
     @property
     def Bl(self) -> np.ndarray:
         """Linear effectiveness on the authority axes, shape (n, m) (eq 41)."""
-        return self.Bl_full[self.axis_rows]
+        return self._memo("Bl", lambda: self.Bl_full[self.axis_rows]).copy()
 
     @property
     def Bnl(self) -> np.ndarray:
         """Even-term effectiveness on the authority axes, shape (n, m) (eq 42)."""
-        return self.Bnl_full[self.axis_rows]
+        return self._memo("Bnl", lambda: self.Bnl_full[self.axis_rows]).copy()
 
     @property
     def u0(self) -> np.ndarray:
         """Nominal effort on the authority axes."""
-        return self.u0_full[self.axis_rows]
+        return self._memo("u0", lambda: self.u0_full[self.axis_rows]).copy()
 
     @property
     def B(self) -> np.ndarray:
