@@ -187,13 +187,14 @@ def _degenerate_distances(geo, Bl, Bnl, u0, K):
     h(ξ) = Σ_{i∉S} K_i (½Δ_i |bl_iᵀξ| + ½Δnl_i |bnl_iᵀξ|) − |(F_c(K) − u0)ᵀξ|.
     """
     sub = geo.sub
-    m = Bl.shape[1]
+    n, m = Bl.shape
+    A = np.empty((n, 2 * m + 1))  # (n, 2m+1) terms: [Bl Bnl c]
+    A[:, :m], A[:, m:2 * m] = Bl, Bnl
     KK = np.concatenate([K, K])
-    c = np.hstack([Bl, Bnl]) @ (KK * geo.centre) - u0
-    A = np.hstack([Bl, Bnl, c[:, None]])  # (n, 2m+1) terms
+    A[:, 2 * m] = A[:, :2 * m] @ (KK * geo.centre) - u0  # c = F_c(K) - u0
     comp = sub.complement[~sub.regular]  # (q, m)
-    w = np.hstack([comp * (K * geo.half[:m]), comp * (K * geo.half[m:]),
-                   -np.ones((comp.shape[0], 1))])
+    w = np.empty((comp.shape[0], 2 * m + 1))
+    w[:, :m], w[:, m:2 * m], w[:, 2 * m] = comp * (K * geo.half[:m]), comp * (K * geo.half[m:]), -1.0
     vals = np.empty(comp.shape[0])
     dirs = np.empty((comp.shape[0], Bl.shape[0]))
     if sub.deg2.size:
