@@ -39,14 +39,24 @@ FULL = "data:control:rank:full"
 CONTROLLABLE = "data:control:controllable"
 
 
-def case_rank(vehicle, case, K, delta0, *, tol):
-    """PBH rank test of one case on the resized vehicle at its trim (eq 17-18)."""
+def case_rank(vehicle, case, K, delta0, *, tol, memo=None):
+    """PBH rank test of one case on the resized vehicle at its trim (eq 17-18).
+
+    ``memo`` (a dict, optional): cases whose (A', B H) are identical bit for bit
+    (twin surfaces failing alike) share one test.
+    """
     vehicle = for_case(vehicle, case)
     if delta0 is None:
         delta0 = trim_case(vehicle, case).delta
     sized = vehicle.scaled(K)
     A_prime = failure_state_matrix(sized, case, delta0)
-    return pbh_rank(A_prime, sized.B @ case.failed_system(sized).Bf_full, tol=tol)
+    B_prime = sized.B @ case.failed_system(sized).Bf_full
+    if memo is None:
+        return pbh_rank(A_prime, B_prime, tol=tol)
+    key = (A_prime.shape, B_prime.shape, tol, A_prime.tobytes(), B_prime.tobytes())
+    if key not in memo:
+        memo[key] = pbh_rank(A_prime, B_prime, tol=tol)
+    return memo[key]
 
 
 class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
@@ -76,11 +86,13 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
         margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
+        memo = {}  # (A', B H) -> rank test, for cases that share them
         for j, case in enumerate(su.cases):
             solved = inputs[self.var(SOLVED)][j] > 0.5
             res = case_rank(veh, case,
                             inputs[self.var(K_CASES)][j] if solved else np.ones(su.layout.m),
-                            inputs[self.var(DELTA_CASES)][j] if solved else None, tol=su.rank_tol)
+                            inputs[self.var(DELTA_CASES)][j] if solved else None, tol=su.rank_tol,
+                            memo=memo)
             margin[j], rank[j] = res.margin, res.rank
             full.append(bool(res.full))
             ok.append(bool(res.full and solved))
