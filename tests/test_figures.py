@@ -41,7 +41,14 @@ evaluation:
 
 @pytest.fixture
 def saved(monkeypatch):
-    """(path, figure) of every figure saved while the test runs."""
+    """(path, figure) of every figure saved while the test runs.
+
+    Figures are drawn in this process (``plots.parallel`` would fork them where it can,
+    and a forked child's saves never reach this list).
+    """
+    from ftsizing.plots import parallel
+
+    monkeypatch.setattr(parallel, "can_fork", lambda: False)
     out = []
     original = Figure.savefig
 
