@@ -357,15 +357,14 @@ class HybridFaultTolerance(om.ExplicitComponent):
         """dρ = Σ g_Bl dB_lin + g_Bnl dB_even + g_u0 du0 (B given as the linear + even sum)."""
         return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
 
-    def _hover_gradients(self, x, k):
-        """(ρ_ref, ρ_j) in hover with the lift thrust scaled by ``k``, with their gradients on (B, u0)."""
-        e = self._efforts(x)
+    def _scaled_hover_gradients(self, e, k, j):
+        """ρ_ref and ρ_j in hover, the lift thrust scaled by ``k``, with their gradients on (B, u0)."""
         t = self._hover_t
         B = k * np.real(e["B_h"])
         hover = vehicle_from_arrays(t, B, B, t.lower, t.upper, np.real(e["u0_h"]))
         index = self.options["index"]
-        ref = reference_index_gradient(hover, np.ones(hover.m, bool), index=index)
-        return ref, [case_index_gradient(hover, c, index=index) for c in self._hover_cases]
+        return (reference_index_gradient(hover, np.ones(hover.m, bool), index=index),
+                case_index_gradient(hover, self._hover_cases[j], index=index))
 
     def _column(self, D, g, which):
         return np.array([self._dot(g, D[n][f"B_{which}"], D[n][f"u0_{which}"]) for n in self._continuous])
@@ -439,13 +438,13 @@ class HybridFaultTolerance(om.ExplicitComponent):
             j = s["driver"]
 
             # at the scaled design B_k = k B_h: dm/dk = ∇m · B_h, dm/dx = ∇m · (k dB_h/dx, du0/dx)
-            ref, cases = self._hover_gradients(x, k)
-            B_h = np.real(self._efforts(x)["B_h"])
+            ref, case = self._scaled_hover_gradients(r["e"], k, j)
+            B_h = np.real(r["e"]["B_h"])
             no_u0 = np.zeros_like(ref.u0)
-            dF_dk = self._dot(cases[j], B_h, no_u0) - alpha * self._dot(ref, B_h, no_u0)
+            dF_dk = self._dot(case, B_h, no_u0) - alpha * self._dot(ref, B_h, no_u0)
             if dF_dk > 0:
                 D_k = {n: {"B_h": k * d["B_h"], "u0_h": d["u0_h"]} for n, d in D.items()}
-                dm = self._column(D_k, cases[j], "h") - alpha * self._column(D_k, ref, "h")
+                dm = self._column(D_k, case, "h") - alpha * self._column(D_k, ref, "h")
                 dk, dk_alpha = -dm / dF_dk, ref.value / dF_dk
         iT = self._continuous.index(f"{_MR}:thrust:takeoff")
         dthrust = dk * T
