@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from ruamel.yaml import YAML
 
-from fastoad_cli import FASTOAD, fastoad
+from fastoad_cli import FASTOAD, check_xml_round_trip, fastoad
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
 
@@ -129,17 +129,8 @@ def test_fault_tolerance_of_fastuav_m600(with_and_without):
 
 
 def test_xml_round_trip_holds_no_nan(with_and_without, tmp_path):
-    from fastoad.io import VariableIO
-
     _, out = with_and_without
-    path = tmp_path / "round_trip.xml"
-    VariableIO(str(path)).write(out)
-    back = VariableIO(str(path)).read()
-    for name in (n for n in out.names() if n.startswith(FT)):
-        value = np.asarray(back[name].value, dtype=float)
-        assert np.isfinite(value).all(), name
-        np.testing.assert_allclose(value, np.asarray(out[name].value, dtype=float), rtol=1e-15, err_msg=name)
-        assert back[name].units == out[name].units and back[name].description, name
+    assert check_xml_round_trip(out, tmp_path / "round_trip.xml", FT)
 
 
 @pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is not installed")

@@ -14,7 +14,7 @@ import pytest
 from ruamel.yaml import YAML
 
 import ftsizing as fts
-from fastoad_cli import FASTOAD, fastoad
+from fastoad_cli import FASTOAD, check_xml_round_trip, fastoad
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
 from ftsizing.plugin.fastuav_hybrid import (
@@ -317,19 +317,7 @@ def test_surfaces_mass_enters_fastuav_mtow_through_misc_mass(evaluated):
 
 @needs_fastuav
 def test_xml_round_trip_holds_no_nan(evaluated, tmp_path):
-    from fastoad.io import VariableIO
-
-    out = evaluated[2]
-    path = tmp_path / "round_trip.xml"
-    VariableIO(str(path)).write(out)
-    back = VariableIO(str(path)).read()
-    names = [n for n in out.names() if n.startswith(FT)]
-    assert len(names) > 20
-    for name in names:
-        value = np.asarray(back[name].value, dtype=float)
-        assert np.isfinite(value).all(), name
-        np.testing.assert_allclose(value, np.asarray(out[name].value, dtype=float), rtol=1e-15, err_msg=name)
-        assert back[name].units == out[name].units and back[name].description, name
+    assert len(check_xml_round_trip(evaluated[2], tmp_path / "round_trip.xml", FT)) > 20
 
 
 @needs_fastuav
