@@ -167,6 +167,40 @@ def test_max_xacai_bounds_and_monotone(hybrid):
     assert np.all((r3.K >= 1 - 1e-9) & (r3.K <= 3 + 1e-9))
 
 
+def _lp_only(Bl, Bnl, lower, upper, u0, k_cap, frozen):
+    """max_xacai by its LP and cutting planes, without the K = k_cap certificate."""
+    from ftsizing.controllability import authority as au
+
+    geo = au._geometry(Bl, Bnl, lower, upper)
+    scale = au._generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    k_cap = np.broadcast_to(np.asarray(k_cap, float), (Bl.shape[1],))
+    return au._max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min",
+                            (~geo.regular).any(), scale, 1e-9, 100)
+
+
+def test_max_xacai_certificate_at_cap_against_lp():
+    """Where K = k_cap is certified optimal (no LP), its value is the LP's to 1e-12."""
+    certified = 0
+    for seed in range(150):
+        rng = np.random.default_rng(seed)
+        n, m = int(rng.integers(3, 5)), int(rng.integers(5, 9))
+        Bl, Bnl, lower, upper = _random_problem(seed, n, m)
+        if seed % 3 == 0:  # two parallel columns: degenerate subsets and their cuts
+            Bl[:, 1], Bnl[:, 1] = 0.7 * Bl[:, 0], 0.7 * Bnl[:, 0]
+        u0 = 0.2 * rng.normal(size=n)
+        frozen = rng.random(m) < 0.25
+        k_cap = rng.uniform(1.0, 3.0, m) if seed % 2 else 2.0
+        got = fts.max_xacai(Bl, Bnl, lower, upper, u0, k_cap=k_cap, frozen=frozen)
+        ref = _lp_only(Bl, Bnl, lower, upper, u0, k_cap, frozen)
+        assert got.value == pytest.approx(ref.value, rel=1e-12, abs=1e-12), seed
+        if got.iterations == 0:
+            certified += 1
+            assert np.array_equal(got.K, np.where(frozen, 1.0, k_cap))
+            assert got.value == pytest.approx(
+                fts.xacai(Bl * got.K, Bnl * got.K, lower, upper, u0).value, rel=1e-12)
+    assert 20 <= certified <= 140  # both paths are exercised
+
+
 def test_max_xacai_against_random_search(hybrid):
     v = hybrid.without(["tau3"])
     u0 = fts.FailureCase.parse("rho1:lock@+25deg").u0_prime(hybrid)

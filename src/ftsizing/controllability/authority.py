@@ -461,6 +461,10 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
     added as a cut and the LP solved again until no cut is violated by more than
     ``tol`` (relative to the generator scale).
 
+    Where the row binding at K = k_cap cannot grow with any K (all its free
+    coefficients ≥ 0) K = k_cap is optimal and no LP is solved (``iterations``
+    0; :func:`_optimal_at_cap`).
+
     Parameters
     ----------
     k_cap : float or array_like, shape (m,)
@@ -514,6 +518,20 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
     if not geo.full_rank:
         return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
 
+    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    use_deg = degenerate == "min" and (~geo.regular).any()
+    at_cap = np.where(frozen, 1.0, k_cap)
+    t_cap = _optimal_at_cap(geo, Bl, Bnl, u0, at_cap, frozen | (k_cap == 1), use_deg, scale)
+    if t_cap is not None:
+        return MaxAuthority(t_cap, at_cap, 0, "optimal")
+    return _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg,
+                         scale, tol, max_iter)
+
+
+def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale,
+                  tol, max_iter):
+    """The LP in (K, t) with cutting planes for the degenerate subsets (:func:`max_xacai`)."""
+    m = Bl.shape[1]
     blocks, rhs = [], []
 
     def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1, rows interleaved (+1, -1) per normal
@@ -533,8 +551,6 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
     lo[m], hi = -INF, np.append(hi, INF)
     cost = np.zeros(m + 1)
     cost[-1] = -1.0
-    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
-    use_deg = degenerate == "min" and (~geo.regular).any()
     comp = geo.sub.complement[~geo.regular]
     for it in range(1, max_iter + 1):
         if blocks:
@@ -554,6 +570,40 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
             W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
             add(W, F, dirs[j] @ u0)
     return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
+
+
+def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
+    """min_k d_k(K) at K = k_cap when a linear bound proves it the maximum over K, else None.
+
+    Every facet row r of the LP bounds the index from above everywhere:
+    XACAI(K') ≤ ℓ_r(K') = a_r·K' + b_r for all K' (a regular subset's d is the
+    smaller of its two rows; a degenerate one's is at most its rows along any fixed
+    direction of its null-space sphere, here the minimiser at K). If the row that
+    attains t = min_r ℓ_r(K) at K = k_cap has a_r ≥ 0 on every column that is not
+    ``fixed`` (frozen, or capped at 1), then ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
+    t is the maximum, reached at K = k_cap, with no LP. Only positive t (reported as
+    it is, no sign rule) is returned.
+    """
+    c = geo.xi @ u0
+    A = [geo.W - geo.F, geo.W + geo.F]
+    b = [c, -c]
+    if use_deg:
+        _, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
+        W, F = direction_rows(geo, Bl, Bnl, dirs, geo.sub.complement[~geo.regular])
+        cd = dirs @ u0
+        A += [W - F, W + F]
+        b += [cd, -cd]
+    A, b = np.vstack(A), np.concatenate(b)
+    if A.shape[0] == 0:
+        return None
+    values = A @ K + b
+    if not np.all(np.isfinite(values)):
+        return None
+    r = int(np.argmin(values))
+    t = float(values[r])
+    if t <= ZERO_TOL * scale or np.any(A[r, ~fixed] < 0):
+        return None
+    return t
 
 
 def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
