@@ -572,6 +572,10 @@ def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use
     return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
 
 
+#: Rows within this (relative to the generator scale) of the minimum at K = k_cap may certify it.
+_CAP_TOL = 1e-12
+
+
 def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     """min_k d_k(K) at K = k_cap when a linear bound proves it the maximum over K, else None.
 
@@ -581,8 +585,10 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     direction of its null-space sphere, here the minimiser at K). If the row that
     attains t = min_r ℓ_r(K) at K = k_cap has a_r ≥ 0 on every column that is not
     ``fixed`` (frozen, or capped at 1), then ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
-    t is the maximum, reached at K = k_cap, with no LP. Only positive t (reported as
-    it is, no sign rule) is returned.
+    t is the maximum, reached at K = k_cap, with no LP. Any row within
+    ``_CAP_TOL`` × the generator scale of t serves (ties between mirror facets), so
+    t is the maximum to that tolerance, 1000 times tighter than the LP's cuts
+    (``tol``). Only positive t (reported as it is, no sign rule) is returned.
     """
     c = geo.xi @ u0
     A = [geo.W - geo.F, geo.W + geo.F]
@@ -599,9 +605,11 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     values = A @ K + b
     if not np.all(np.isfinite(values)):
         return None
-    r = int(np.argmin(values))
-    t = float(values[r])
-    if t <= ZERO_TOL * scale or np.any(A[r, ~fixed] < 0):
+    t = float(values.min())
+    if t <= ZERO_TOL * scale:
+        return None
+    tied = values <= t + _CAP_TOL * scale  # a row within this of t bounds the maximum as well
+    if not np.any(np.all(A[np.ix_(tied, ~fixed)] >= 0, axis=1)):
         return None
     return t
 
