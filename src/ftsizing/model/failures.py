@@ -13,6 +13,7 @@ matrix H (eq 13), the revised nominal effort u0' (eq 16) and the live columns.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import re
@@ -228,14 +229,17 @@ class FailureCase:
 
     def failed_system(self, vehicle, K=None) -> FailedSystem:
         """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'."""
-        h = self.H(vehicle)
-        live = h > 0
+        layout = _live_columns(self, vehicle.names)
+        if layout is None:
+            self.H(vehicle)  # raises the vehicle's error for the unknown effector
+        h, live, names = layout
         scale = h[live] if K is None else (h * np.asarray(K, dtype=float))[live]
+        ro = vehicle.readonly
         return FailedSystem(
-            live=live, names=tuple(n for n, keep in zip(vehicle.names, live) if keep),
-            Bl=vehicle.Bl[:, live] * scale, Bnl=vehicle.Bnl[:, live] * scale,
-            Bf_full=vehicle.Bf_full[:, live] * scale, lower=vehicle.lower[live],
-            upper=vehicle.upper[live], u0=self.u0_prime(vehicle))
+            live=live.copy(), names=names,
+            Bl=ro("Bl")[:, live] * scale, Bnl=ro("Bnl")[:, live] * scale,
+            Bf_full=ro("Bf_full")[:, live] * scale, lower=ro("lower")[live],
+            upper=ro("upper")[live], u0=self.u0_prime(vehicle))
 
     def locked_inputs(self, vehicle) -> np.ndarray:
         """δ of the locked effectors (zero elsewhere), SI."""
@@ -278,9 +282,9 @@ class FailureCase:
         model a lost effector stops at absolute zero (:meth:`lost_increments`), so
         its trim effort moves into the demand too.
         """
-        u0 = vehicle.u0_full if full else vehicle.u0
+        u0 = vehicle.u0_full if full else vehicle.readonly("u0")
         lost = self.lost_increments(vehicle)
-        if np.any(lost):
+        if lost.any():
             return u0 - vehicle.effort(self.locked_inputs(vehicle) + lost, full=full)
         return u0 - self.locked_effort(vehicle, full=full)
 
@@ -313,6 +317,23 @@ class FailureCase:
         if self.is_symbolic:
             raise InputError(f"failure {str(self)!r} has a symbolic lock bound; expand it with "
                              "variants(vehicle) first", field="failure")
+
+
+@functools.lru_cache(maxsize=4096)
+def _live_columns(case: FailureCase, names: tuple[str, ...]):
+    """(diag H, live mask, live names) of ``case`` on effectors ``names`` (read-only, shared).
+
+    None if the case names an effector that ``names`` lacks.
+    """
+    index = {n: i for i, n in reversed(list(enumerate(names)))}
+    h = np.ones(len(names))
+    for f in case.failures:
+        if f.effector not in index:
+            return None
+        h[index[f.effector]] = f.effectiveness
+    live = h > 0
+    h.flags.writeable = live.flags.writeable = False
+    return h, live, tuple(n for n, keep in zip(names, live) if keep)
 
 
 def failure_state_matrix(vehicle, case: FailureCase, delta0: np.ndarray) -> np.ndarray:

@@ -206,6 +206,20 @@ class Vehicle:
             memo[key] = build()
         return memo[key]
 
+    def readonly(self, name: str) -> np.ndarray:
+        """The array property ``name`` (``"Bl"``, ``"u0"``, ...) itself, read-only, uncopied.
+
+        The properties return copies, which the caller may change; hot paths that only
+        read (a failed system's slices, an effort) take the memoised array instead.
+        """
+        memo = self.__dict__.get("_memo_")
+        if memo is None or name not in memo:
+            getattr(self, name)
+            memo = self.__dict__["_memo_"]
+        a = memo[name]
+        a.flags.writeable = False
+        return a
+
     @property
     def names(self) -> tuple[str, ...]:
         return self._memo("names", lambda: tuple(e.name for e in self.effectors))
@@ -289,9 +303,8 @@ class Vehicle:
     def effort(self, delta: np.ndarray, *, full: bool = False) -> np.ndarray:
         """Effort ``Bl δ + Bnl |δ|`` (eq 40) on the authority axes (or all six)."""
         delta = np.asarray(delta, dtype=float)
-        if full:
-            return self.Bl_full @ delta + self.Bnl_full @ np.abs(delta)
-        return self.Bl @ delta + self.Bnl @ np.abs(delta)
+        Bl, Bnl = ("Bl_full", "Bnl_full") if full else ("Bl", "Bnl")
+        return self.readonly(Bl) @ delta + self.readonly(Bnl) @ np.abs(delta)
 
     # -- variants ----------------------------------------------------------
     def subset(self, names: Sequence[str], *, name: str | None = None) -> Vehicle:
