@@ -660,14 +660,17 @@ def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
     if B.shape[0] != nx:
         raise InputError(f"expected {nx} rows like A, got {B.shape}", field="B")
     norm = max(np.linalg.norm(np.hstack([A, B]), 2), 1e-300)
-    worst = (np.inf, nx, 0j)
-    for lam in np.linalg.eigvals(A):
-        s = np.linalg.svd(np.hstack([A - lam * np.eye(nx), B]), compute_uv=False)
-        smin = s[nx - 1] / norm if s.size >= nx else 0.0
-        rank = int(np.sum(s / norm > tol))
-        if smin < worst[0]:
-            worst = (smin, rank, complex(lam))
-    return RankTest(bool(worst[0] > tol), float(worst[0]), worst[1], worst[2])
+    lams = np.linalg.eigvals(A)
+    if lams.size == 0:
+        return RankTest(True, float(np.inf), nx, 0j)
+    M = np.empty((lams.size, nx, nx + B.shape[1]), dtype=np.result_type(lams, A, B))
+    M[:, :, :nx] = A - lams[:, None, None] * np.eye(nx)  # [A − λI, B] at every eigenvalue at once
+    M[:, :, nx:] = B
+    s = np.linalg.svd(M, compute_uv=False) / norm  # (eigenvalues, min(nx, nx + m))
+    smin = s[:, nx - 1] if s.shape[1] >= nx else np.zeros(lams.size)
+    k = int(np.argmin(smin))  # the first of equal minima, as the loop over eigenvalues took
+    rank = int(np.sum(s[k] > tol))
+    return RankTest(bool(smin[k] > tol), float(smin[k]), rank, complex(lams[k]))
 
 
 def ctrb(A, B) -> np.ndarray:
