@@ -59,3 +59,22 @@ def test_enumeration_counts(hybrid):
     assert len(locks) == 5 + 10  # surfaces only lock
     mixed = enumerate_cases(hybrid, modes=["loss", "lock"], orders=[2])
     assert all(len(c) == 2 for c in mixed)
+
+
+def test_worst_variant_ignores_rounding_between_mirror_variants(hybrid):
+    """zeta locked at ±25°: max XACAI ties up to rounding; the lower as-sized XACAI is the worst."""
+    from dataclasses import replace
+
+    from ftsizing.controllability.assessment import VARIANT_TIE, _worst_variant
+
+    a = fts.assess(hybrid, "zeta:lock@limits", rho_ref=1.0, k_cap=3.0)
+    plus, minus = (fts.assess(hybrid, v, rho_ref=1.0, k_cap=3.0)
+                   for v in fts.FailureCase.parse("zeta:lock@limits").variants(hybrid))
+    assert plus.max_authority == pytest.approx(minus.max_authority, rel=1e-12)
+    assert str(a.failure) == str(min((plus, minus), key=lambda r: r.authority).failure) == "zeta:lock@-25deg"
+    for eps in (-1e-15, 0.0, 1e-15):  # the rounding of either max index must not decide
+        nudged = replace(plus, max_xacai=minus.max_authority * (1 + eps))
+        assert _worst_variant([nudged, minus]).authority == min(plus.authority, minus.authority)
+    # a real difference (beyond the tie) still decides
+    lower = replace(plus, max_xacai=minus.max_authority - 10 * VARIANT_TIE * abs(minus.max_authority))
+    assert _worst_variant([lower, minus]) is lower

@@ -149,6 +149,24 @@ class Assessment:
         }
 
 
+#: Variants whose max index is within this (relative) of the least tie on it (:func:`_worst_variant`).
+VARIANT_TIE = 1e-9
+
+
+def _worst_variant(results: list[Assessment]) -> Assessment:
+    """The worst of a symbolic case's variants: not controllable first, then the least max index.
+
+    Max indices within :data:`VARIANT_TIE` of the least count as equal and the
+    least as-sized index decides: mirror variants (a surface locked at +25° and
+    −25° on a symmetric aircraft) reach the same max index up to rounding, which
+    must not pick the variant. The first variant wins a full tie.
+    """
+    pool = [a for a in results if a.controllable == min(r.controllable for r in results)]
+    least = min(a.max_authority for a in pool)
+    tied = [a for a in pool if a.max_authority <= least + VARIANT_TIE * max(1.0, abs(least))]
+    return min(tied or pool, key=lambda a: a.authority)
+
+
 def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol,
                      index="xacai") -> Assessment:
     fs = case.failed_system(vehicle)
@@ -215,7 +233,7 @@ def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alp
     check_assess_index(index)
     results = [_assess_concrete(vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate,
                                 rank_tol=rank_tol, index=index) for c in case.variants(vehicle)]
-    worst = min(results, key=lambda a: (a.controllable, a.max_authority, a.authority))
+    worst = _worst_variant(results)
     if len(results) > 1:
         worst = Assessment(**{**worst.__dict__, "variants": len(results)})
     return worst

@@ -36,7 +36,6 @@ from ftsizing.controllability.facets import (
     RANK_TOL,
     SubsetGeometry,
     _leibniz,
-    circle_min,
     sphere_min,
     subset_geometry,
     subsets,
@@ -199,7 +198,9 @@ def _degenerate_distances(geo, Bl, Bnl, u0, K):
     dirs = np.empty((comp.shape[0], Bl.shape[0]))
     if sub.deg2.size:
         T = np.swapaxes(sub.N2, 1, 2) @ A  # (q2, 2, 2m+1)
-        v, z = circle_min(T, w[sub.deg2])
+        from ftsizing.controllability.circle_kernel import circle_min_batch  # numba: on first use
+
+        v, z = circle_min_batch(T, w[sub.deg2])  # facets.circle_min, compiled
         vals[sub.deg2] = v
         dirs[sub.deg2] = (sub.N2 @ z[:, :, None])[:, :, 0]
     for j, N in sub.Nk:
@@ -354,8 +355,14 @@ def _compiled_xacai():
     :mod:`ftsizing.controllability.precompile` may compile ``xacai_kernel`` in a forked
     process (``balance``, small, is left to this one, which compiles it meanwhile);
     waiting for it means loading the kernel from the cache it wrote instead of
-    compiling it a second time. Nothing to wait for: returns at once.
+    compiling it a second time. Before waiting, this process compiles the circle
+    kernel that ``max_xacai`` uses next (:mod:`~ftsizing.controllability.circle_kernel`).
+    Nothing to wait for: returns at once.
     """
+    if _numba_cache.background_compile_pending():
+        from ftsizing.controllability.circle_kernel import compile_kernel
+
+        compile_kernel()
     _numba_cache.wait_for_background_compile()
     return _compiled()
 

@@ -65,10 +65,13 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
 
     One :func:`~ftsizing.controllability.authority.xacai` per axis count on a small
     problem (n axes, n + 1 effectors): the same call path, hence the same
-    signatures, as every later call. ``balance=False``: ``xacai_kernel`` alone
-    (authority's ``_xacai_compiled``, the path ``xacai`` takes after balancing).
+    signatures, as every later call, then the circle kernel of ``max_xacai``
+    (:mod:`~ftsizing.controllability.circle_kernel`). ``balance=False``:
+    ``xacai_kernel`` alone (authority's ``_xacai_compiled``, the path ``xacai``
+    takes after balancing; the caller compiles the circle kernel meanwhile).
     """
     from ftsizing.controllability.authority import _xacai_compiled, xacai
+    from ftsizing.controllability.circle_kernel import compile_kernel as compile_circle_kernel
 
     for n in sorted({n for n in axes if 1 < n <= MAX_AXES}):
         problem = (np.hstack([np.eye(n), np.ones((n, 1))]), np.zeros((n, n + 1)), -np.ones(n + 1),
@@ -77,6 +80,8 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
             xacai(*problem)
         else:
             _xacai_compiled(*problem, skip=False)
+    if balance:
+        compile_circle_kernel()
 
 
 def kernels_cached(axes) -> bool:
