@@ -12,9 +12,10 @@ Prints, in one run:
    serial against ``mpirun -n 2``: whole-process wall time (imports, set-up,
    compilation, driver, read-back) and driver time, speed-up against 1.8×,
    cases and driver time per rank, and whether both give the same cases.
-3. **First-call compile cost** of the numba kernels (``xacai``'s pass and
-   ``exact_index``'s): a fresh interpreter with an empty ``NUMBA_CACHE_DIR``
-   against a fresh interpreter on the cache the first one wrote.
+3. **First-call compile cost** of the numba kernels (``xacai``'s pass, the circle
+   minimum of ``max_xacai``'s cutting planes and ``exact_index``'s): a fresh interpreter
+   with an empty ``NUMBA_CACHE_DIR`` against a fresh interpreter on the cache the first
+   one wrote.
 
 Run: python benchmarks/bench_scale.py [--repeat 3] [--samples 64] [--skip-baseline] [--skip-doe]
 """
@@ -83,9 +84,12 @@ t0 = time.perf_counter()
 fts.xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0)
 t_x = time.perf_counter() - t0
 t0 = time.perf_counter()
+fts.max_xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0)  # the circle kernel of its cutting planes
+t_c = time.perf_counter() - t0
+t0 = time.perf_counter()
 exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0)
 t_e = time.perf_counter() - t0
-print("BENCH_JSON", json.dumps({"import": t_import, "xacai": t_x, "exact_index": t_e}))
+print("BENCH_JSON", json.dumps({"import": t_import, "xacai": t_x, "circle": t_c, "exact_index": t_e}))
 '''
 
 
@@ -198,8 +202,9 @@ def compile_cost(tmp: Path):
     warm = _result(run_python(None, COMPILE, env=env))
     files = sum(1 for _ in cache.rglob("*.nbc")) if cache.exists() else 0
     print("first-call cost of the numba kernels (fresh interpreter; empty cache vs the cache it wrote):")
-    for key, label in (("xacai", "xacai kernel"), ("exact_index", "exact_index kernel")):
-        print(f"  {label:20s} cold {cold[key]:6.2f} s, warm {warm[key]:6.3f} s "
+    for key, label in (("xacai", "xacai kernel"), ("circle", "circle kernel (max_xacai)"),
+                       ("exact_index", "exact_index kernel")):
+        print(f"  {label:26s} cold {cold[key]:6.2f} s, warm {warm[key]:6.3f} s "
               f"-> compile cost {cold[key] - warm[key]:.2f} s")
     print(f"  ({files} cached kernels written to the cache dir; import ftsizing {warm['import']:.2f} s)")
 
