@@ -27,9 +27,10 @@ GLOSSARY = {
              "stands for several concrete cases (``variants``), the row reports the worst one",
     "variants": "how many concrete cases the entry stands for (a lock at ``limits`` is two: both "
                 "signs); the row is the worst of them",
-    "K_authority": "the sizing factors (1 ≤ K ≤ k_cap) at which the largest XACAI of the verdict "
-                   "(``max_xacai``) is reached, one per live effector; with ``index: exact`` the "
-                   "caps, where the exact index is largest",
+    "K_authority": "sizing factors (1 ≤ K ≤ k_cap) at which the largest XACAI of the verdict "
+                   "(``max_xacai``) is reached, one per live effector: the caps where they are "
+                   "proved to reach it, else the linear program's optimum (one maximiser among "
+                   "possibly many); with ``index: exact`` the caps, where the exact index is largest",
     "max_xacai_status": "the status of the linear program behind ``max_xacai``: ``optimal``, "
                         "``rank deficient`` (fewer independent columns than axes: index 0) or the "
                         "solver's failure, which makes the case uncontrollable",
