@@ -289,27 +289,39 @@ class Signs:
         hi[self.cols[fix < 0]] = 0.0
         return s, lo, hi
 
-    def envelope_rows(self, F, n_x, e0, x_of, k_of=None):
-        """The 3 rows per free column (indices F into cols): A, lower, upper.
+    def envelope_entries(self, F, e0, x_cols, k_cols=None):
+        """Nonzeros of the 3 rows per free column (indices F into cols), and the chord rows' bounds.
 
-        Variables: x_of(c) is the column of δ_c (or w_c), e0 + j that of e_j, and
-        k_of(c) that of k_c (None: frozen, K = 1).
+        Row j: e_j − δ_c ≥ 0; row f + j: e_j + δ_c ≥ 0; row 2f + j:
+        e_j − a δ_c − b k_c ≤ 0 (resizable, k_cols[j] ≥ 0) or e_j − a δ_c ≤ b (K = 1).
+        x_cols[j] is the column of δ_c (or w_c) for c = cols[F[j]], e0 + j that of e_j and
+        k_cols[j] that of k_c (negative or None: frozen). Returns (rows, columns,
+        values, upper bounds of the chord rows).
         """
         f = F.size
+        j = np.arange(f)
+        e = e0 + j
+        x = np.asarray(x_cols, dtype=np.intp)
+        one = np.ones(f)
+        rows = [j, j, f + j, f + j, 2 * f + j, 2 * f + j]
+        cols = [x, e, x, e, x, e]
+        vals = [-one, one, one, one, -self.a[F], one]
+        hi3 = self.b[F].copy()
+        if k_cols is not None:
+            k = np.asarray(k_cols, dtype=np.intp)
+            sized = k >= 0
+            rows.append(2 * f + j[sized])
+            cols.append(k[sized])
+            vals.append(-self.b[F][sized])
+            hi3[sized] = 0.0
+        return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals), hi3
+
+    def envelope_rows(self, F, n_x, e0, x_cols, k_cols=None):
+        """The 3 rows per free column as a dense A (3f, n_x), lower, upper (:meth:`envelope_entries`)."""
+        f = F.size
+        r, c, v, hi3 = self.envelope_entries(F, e0, x_cols, k_cols)
         A = np.zeros((3 * f, n_x))
-        hi3 = np.empty(f)
-        for j, i in enumerate(F):
-            c = self.cols[i]
-            xc, ej = x_of(c), e0 + j
-            A[j, [xc, ej]] = (-1.0, 1.0)  # e - δ ≥ 0
-            A[f + j, [xc, ej]] = (1.0, 1.0)  # e + δ ≥ 0
-            A[2 * f + j, [xc, ej]] = (-self.a[i], 1.0)  # e - a δ (- b k) ≤ b (0)
-            kc = None if k_of is None else k_of(c)
-            if kc is None:
-                hi3[j] = self.b[i]
-            else:
-                A[2 * f + j, kc] = -self.b[i]
-                hi3[j] = 0.0
+        A[r, c] = v
         lo = np.concatenate([np.zeros(2 * f), np.full(f, -np.inf)])
         hi = np.concatenate([np.full(2 * f, np.inf), hi3])
         return A, lo, hi

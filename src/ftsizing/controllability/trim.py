@@ -209,7 +209,7 @@ def trim_bnb(Bl, Bnl, lower, upper, u, lam, *, rtol=RTOL, atol=ATOL) -> TrimResu
         wt[cF] = wt[m:] = lam / 2  # energy λ(δ² + e²)/2 on the free columns (module doc)
         H = 2 * (G.T @ G + np.diag(wt))
         q = -2 * G.T @ u
-        A, rlo, rhi = sg.envelope_rows(F, m + f, m, lambda c: c)
+        A, rlo, rhi = sg.envelope_rows(F, m + f, m, cF)
         emax = np.maximum(-lower[cF], upper[cF])
         x = relaxed_qp(H, q, A, np.concatenate([lo, np.zeros(f), rlo]),
                   np.concatenate([hi, emax, rhi]), prox=lam == 0)

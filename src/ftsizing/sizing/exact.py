@@ -22,7 +22,8 @@ nonlinear set, a linear model of its own), else from the sized model itself.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections import OrderedDict
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,8 +43,56 @@ def _geom(b):
     return b if auth is None else auth
 
 
+#: Per-system constants kept for the last few failed systems (exact reuse, keyed on bytes).
+_SYSTEMS: OrderedDict = OrderedDict()
+#: A pass of the MDAO loop sizes about 15 distinct live systems; 32 keeps one pass's, not a run's.
+_SYSTEM_CACHE = 32
+
+
+def system_memo(kind, arrays, build, *options):
+    """``build()`` for these exact arrays and options, reused while among the last few asked.
+
+    The key is the arrays' shapes and bytes, so only identical inputs share a result
+    (as ``authority._geometry``); results are read-only by convention.
+    """
+    key = (kind, options, *((a.shape, np.ascontiguousarray(a).tobytes()) for a in arrays))
+    hit = _SYSTEMS.get(key)
+    if hit is None:
+        hit = _SYSTEMS[key] = build()
+        if len(_SYSTEMS) > _SYSTEM_CACHE:
+            _SYSTEMS.popitem(last=False)
+    else:
+        _SYSTEMS.move_to_end(key)
+    return hit
+
+
+def first_unique_rows(keys: np.ndarray) -> np.ndarray:
+    """Index of the first occurrence of each distinct row, rows in lexicographic order.
+
+    The ``return_index`` of ``np.unique(keys, axis=0)`` (a stable lexicographic sort,
+    then the first row of each run of equal rows), without its structured-dtype detour.
+    """
+    if keys.shape[0] == 0:
+        return np.zeros(0, dtype=np.intp)
+    order = np.lexsort(keys.T[::-1])  # last key primary: lexicographic by column 0 first
+    ks = keys[order]
+    new = np.empty(len(ks), dtype=bool)
+    new[0] = True
+    np.any(ks[1:] != ks[:-1], axis=1, out=new[1:])
+    return order[new]
+
+
 def _breakpoint_directions(b):
-    """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
+    """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.).
+
+    They depend on the model only (``b.Bl``, ``b.Bnl``, ``b.degenerate``): kept per
+    system (:func:`system_memo`).
+    """
+    return system_memo("breakpoints", (b.Bl, b.Bnl), lambda: _build_breakpoint_directions(b),
+                       b.degenerate, b.u.size)
+
+
+def _build_breakpoint_directions(b):
     sub = b.geo.sub
     if b.degenerate != "min" or sub.deg2.size == 0:
         return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
@@ -54,7 +103,7 @@ def _breakpoint_directions(b):
     Z = np.einsum("qnk,qk->qn", sub.N2[q], zeta)
     Z = Z * np.where(Z[np.arange(len(Z)), np.argmax(np.abs(Z), axis=1)] < 0, -1.0, 1.0)[:, None]
     keys = np.column_stack([sub.deg2[q], np.round(Z, 12)])
-    _, first = np.unique(keys, axis=0, return_index=True)
+    first = first_unique_rows(keys)
     return Z[first], sub.deg2[q][first]
 
 
@@ -66,6 +115,7 @@ class _Pool:
     g: np.ndarray
     cuts: int = 0
     version: int = 0
+    _over: tuple = field(default=(), repr=False, compare=False)
 
     def add(self, W, F, c, r):
         self.G = np.vstack([self.G, W - F, W + F])
@@ -73,19 +123,52 @@ class _Pool:
         self.cuts += len(c)
         self.version += 1
 
+    def over(self, resize):
+        """The rows that involve a resizable factor: (indices, G over k_R, g − Σ_frozen G).
+
+        With the frozen factors at 1, row i reads G_R,i · k_R ≥ g_i − Σ_{j frozen} G_ij.
+        Kept until the pool or the mask changes.
+        """
+        key = (self.version, self.G.shape, resize.tobytes())
+        if self._over and self._over[0] == key:
+            return self._over[1]
+        R = np.flatnonzero(resize)
+        rows = np.flatnonzero(np.any(self.G[:, R] != 0, axis=1))
+        Gr = self.G[rows]
+        out = rows, Gr[:, R], self.g[rows] - Gr[:, ~resize].sum(axis=1)
+        self._over = (key, out)
+        return out
+
+
+def _static_rows(b):
+    """The K- and u0-independent part of the initial pool: G and the breakpoint directions Z."""
+    geo = b.geo
+
+    def build():
+        G = np.vstack([geo.W - geo.F, geo.W + geo.F])
+        Z, deg = _breakpoint_directions(b)
+        if len(Z):
+            comp = geo.sub.complement[~geo.regular][deg]
+            W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
+            G = np.vstack([G, W - F, W + F])
+        G.setflags(write=False)
+        return G, Z
+
+    # the breakpoint function is part of the key (tests replace it)
+    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate,
+                       _breakpoint_directions)
+
 
 def _initial_pool(b) -> _Pool:
+    """The regular facets' rows and those of the breakpoint directions (module doc, 3.)."""
     b = _geom(b)
-    geo, r = b.geo, b.required
-    c = geo.xi @ b.u
-    pool = _Pool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
-    Z, deg = _breakpoint_directions(b)
-    if len(Z):
-        comp = geo.sub.complement[~geo.regular][deg]
-        W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
-        pool.add(W, F, Z @ b.u, r)
-        pool.cuts = 0  # seeded, not cut
-    return pool
+    r = b.required
+    G, Z = _static_rows(b)
+    c = b.geo.xi @ b.u
+    if not len(Z):
+        return _Pool(G, np.concatenate([r - c, r + c]))
+    cz = Z @ b.u
+    return _Pool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1)
 
 
 def _violated_cuts(b, K_live: np.ndarray, tol: float):
@@ -150,30 +233,49 @@ def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
     bound), 1 ≤ k_i ≤ cap_i; frozen i: lo_s,i ≤ w_i ≤ hi_s,i; then the pool's
     authority rows G K ≥ g with the frozen factors at 1.
     """
+    _, G_R, rhs = pool.over(b.resize)
+    A, lo, hi, _ = constraint_system(b, lo_s, hi_s, G_R, rhs)
+    return A, lo, hi
+
+
+def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
+    """:func:`_pattern_constraints` over x = [w, k_R, e (n_e)] with authority rows (G_R, rhs).
+
+    The rows: k_i hi_s,i − w_i ≥ 0 for the resizable i with hi_s,i ≠ 0, then
+    w_i − k_i lo_s,i ≥ 0 for those with lo_s,i ≠ 0, then G_R k_R ≥ rhs, then
+    ``n_extra`` rows left to the caller (zero, bounds unset), starting at row
+    ``r0``; the e columns have zero coefficients and bounds 0 ≤ e ≤ ∞.
+    Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
+    """
     ml = b.lower.size
     R = np.flatnonzero(b.resize)
-    nx = ml + R.size
+    nr = R.size
+    nx = ml + nr
+    hi_R, lo_R = hi_s[R], lo_s[R]
+    jh, jl = np.flatnonzero(hi_R != 0), np.flatnonzero(lo_R != 0)
+    nh, nl, na = jh.size, jl.size, rhs.size
+    r0 = nh + nl + na
+    A = np.zeros((r0 + n_extra, nx + n_e))
+    ih, il = np.arange(nh), nh + np.arange(nl)
+    A[ih, R[jh]] = 1.0
+    A[ih, ml + jh] = -hi_R[jh]
+    A[il, R[jl]] = 1.0
+    A[il, ml + jl] = -lo_R[jl]
+    A[nh + nl:r0, ml:nx] = G_R
+    nv = nx + n_e
+    lo, hi = np.empty(nv + r0 + n_extra), np.empty(nv + r0 + n_extra)
     fz = ~b.resize
-    w_lo = np.where(fz, lo_s, np.where(lo_s == 0, 0.0, -np.inf))
-    w_hi = np.where(fz, hi_s, np.where(hi_s == 0, 0.0, np.inf))
-    blocks, r_lo, r_hi = [], [], []
-    for lim, lower_side in ((hi_s, False), (lo_s, True)):
-        sel = R[lim[R] != 0]
-        A = np.zeros((sel.size, nx))
-        A[np.arange(sel.size), sel] = 1.0
-        A[np.arange(sel.size), ml + np.searchsorted(R, sel)] = -lim[sel]
-        blocks.append(A)
-        r_lo.append(np.zeros(sel.size) if lower_side else np.full(sel.size, -np.inf))
-        r_hi.append(np.full(sel.size, np.inf) if lower_side else np.zeros(sel.size))
-    keep = np.any(pool.G[:, R] != 0, axis=1)
-    Ga = np.zeros((int(keep.sum()), nx))
-    Ga[:, ml:] = pool.G[keep][:, R]
-    blocks.append(Ga)
-    r_lo.append(pool.g[keep] - pool.G[keep][:, fz].sum(axis=1))
-    r_hi.append(np.full(Ga.shape[0], np.inf))
-    lo = np.concatenate([w_lo, np.ones(R.size), *r_lo])
-    hi = np.concatenate([w_hi, b.caps[R], *r_hi])
-    return np.vstack(blocks), lo, hi
+    lo[:ml] = np.where(fz, lo_s, np.where(lo_s == 0, 0.0, -np.inf))
+    hi[:ml] = np.where(fz, hi_s, np.where(hi_s == 0, 0.0, np.inf))
+    lo[ml:nx], hi[ml:nx] = 1.0, b.caps[R]
+    lo[nx:nv], hi[nx:nv] = 0.0, np.inf
+    k = nv
+    lo[k:k + nh], hi[k:k + nh] = -np.inf, 0.0
+    k += nh
+    lo[k:k + nl], hi[k:k + nl] = 0.0, np.inf
+    k += nl
+    lo[k:k + na], hi[k:k + na] = rhs, np.inf
+    return A, lo, hi, r0
 
 
 def _terms(b, w, K):

@@ -69,23 +69,30 @@ from ftsizing.sizing.exact import (
     _authority_infeasibility,
     _infeasible_reason,
     _initial_pool,
-    _pattern_constraints,
-    _Pool,
     _solve_pattern,
     _violated_cuts,
+    constraint_system,
+    system_memo,
 )
 
 __all__ = ["solve_exact_bnb"]
 
 
 # --------------------------------------------------------------------- sizing
+def _signs(b) -> Signs:
+    """The search's :class:`Signs` of ``b``, kept per system (``exact.system_memo``)."""
+    return system_memo("signs", (b.Bnl, b.lower, b.upper), lambda: Signs(b.Bnl, b.lower, b.upper))
+
+
 def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
     """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
-    sg = Signs(b.Bnl, b.lower, b.upper)
+    sg = _signs(b)
     ml = b.lower.size
     R = np.flatnonzero(b.resize)
     nr = R.size
-    kpos = {int(c): ml + j for j, c in enumerate(R)}
+    nx = ml + nr
+    kcol = np.full(ml, -1)  # column of k_c in x, -1 where frozen
+    kcol[R] = ml + np.arange(nr)
 
     def leaf(signs):
         sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
@@ -97,15 +104,13 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
         return sol.objective(lam, eps), sol
 
     # working set of the pool's authority rows for the relaxations (module docstring)
-    fz = ~b.resize
-    rows = np.flatnonzero(np.any(pool.G[:, R] != 0, axis=1))
-    G_R, rhs = pool.G[rows][:, R], pool.g[rows] - pool.G[rows][:, fz].sum(axis=1)
+    _, G_R, rhs = pool.over(b.resize)
     row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
-    work = np.zeros(rows.size, dtype=bool)
+    work = np.zeros(rhs.size, dtype=bool)
 
     def relax(fix):
         while True:
-            rel, k_R = relax_rows(fix, _Pool(pool.G[rows[work]], pool.g[rows[work]]))
+            rel, k_R = relax_rows(fix, G_R[work], rhs[work])
             if rel is None:
                 return None
             bad = ~work & (G_R @ k_R < rhs - row_tol)
@@ -113,18 +118,20 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
                 return rel
             work[bad] = True
 
-    def relax_rows(fix, sub):
+    def relax_rows(fix, G_w, rhs_w):
         s, lo_s, hi_s = sg.pattern(fix)
         F = np.flatnonzero(fix == 0)
         cF = sg.cols[F]
         f = F.size
-        A0, lo0, hi0 = _pattern_constraints(b, lo_s, hi_s, sub)
-        nx = ml + nr
-        Ae, rlo, rhi = sg.envelope_rows(F, nx + f, nx, lambda c: c, lambda c: kpos.get(int(c)))
-        A = np.vstack([np.hstack([A0, np.zeros((A0.shape[0], f))]), Ae])
-        lo = np.concatenate([lo0[:nx], np.zeros(f), lo0[nx:], rlo])
-        hi = np.concatenate([hi0[:nx], np.full(f, np.inf), hi0[nx:], rhi])
-        G = np.hstack([b.Bl + b.Bnl * s, np.zeros((b.u.size, nr)), b.Bnl[:, cF]])
+        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, G_w, rhs_w, n_e=f, n_extra=3 * f)
+        rr, cc, vv, hi3 = sg.envelope_entries(F, nx, cF, kcol[cF])
+        A[r0 + rr, cc] = vv
+        e0 = nx + f + r0  # bounds of the envelope rows: e ∓ w ≥ 0, chord ≤ hi3
+        lo[e0:e0 + 2 * f], hi[e0:e0 + 2 * f] = 0.0, np.inf
+        lo[e0 + 2 * f:], hi[e0 + 2 * f:] = -np.inf, hi3
+        G = np.zeros((b.u.size, nx + f))
+        G[:, :ml] = b.Bl + b.Bnl * s
+        G[:, nx:] = b.Bnl[:, cF]
         wt = np.zeros(nx + f)
         wt[:ml] = lam
         wt[cF] = wt[nx:] = lam / 2  # energy λ(w² + e²)/2 on the free columns (module doc)
