@@ -234,7 +234,7 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
             try_leaf(rel.signs)
             if not open_(bound):
                 break
-        free = np.flatnonzero(fix == 0)
+        free = (fix == 0).nonzero()[0]
         if rel is None:  # no bound (solver failure): branch in order
             j, first = free[0], 1
         else:

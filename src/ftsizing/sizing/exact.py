@@ -123,21 +123,47 @@ class _Pool:
         self.cuts += len(c)
         self.version += 1
 
-    def over(self, resize):
-        """The rows that involve a resizable factor: (indices, G over k_R, g − Σ_frozen G).
+    def over(self, resize) -> _Resizable:
+        """The rows split by whether they involve a resizable factor (:class:`_Resizable`).
 
-        With the frozen factors at 1, row i reads G_R,i · k_R ≥ g_i − Σ_{j frozen} G_ij.
         Kept until the pool or the mask changes.
         """
         key = (self.version, self.G.shape, resize.tobytes())
         if self._over and self._over[0] == key:
             return self._over[1]
-        R = np.flatnonzero(resize)
-        rows = np.flatnonzero(np.any(self.G[:, R] != 0, axis=1))
-        Gr = self.G[rows]
-        out = rows, Gr[:, R], self.g[rows] - Gr[:, ~resize].sum(axis=1)
+        R = resize.nonzero()[0]
+        involved = np.any(self.G[:, R] != 0, axis=1)
+        rows = involved.nonzero()[0]
+        frozen_sum = self.G[:, ~resize].sum(axis=1)
+        out = _Resizable(rows, self.G[rows][:, R], self.g[rows] - frozen_sum[rows], involved, frozen_sum)
         self._over = (key, out)
         return out
+
+
+@dataclass(frozen=True)
+class _Resizable:
+    """A pool's rows over the resizable factors k_R, the frozen ones at 1.
+
+    Row i of G K ≥ g reads G_R,i · k_R ≥ g_i − Σ_{j frozen} G_ij.
+
+    Attributes
+    ----------
+    rows : ndarray of int
+        The rows with a resizable factor (``involved``), in pool order.
+    G : ndarray (len(rows), n_R)
+        Their coefficients on k_R.
+    rhs : ndarray (len(rows),)
+        g_i − Σ_{j frozen} G_ij on those rows.
+    involved : ndarray of bool (pool rows,)
+    frozen_sum : ndarray (pool rows,)
+        Σ_{j frozen} G_ij of every row (the row's value when no factor is resizable).
+    """
+
+    rows: np.ndarray
+    G: np.ndarray
+    rhs: np.ndarray
+    involved: np.ndarray
+    frozen_sum: np.ndarray
 
 
 def _static_rows(b):
@@ -191,9 +217,9 @@ def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
     if not b.geo.full_rank:
         return (f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
                 f"(required {b.required:.4g})")
-    fixed = ~np.any(pool.G[:, b.resize] != 0, axis=1)
-    value = pool.G[:, ~b.resize].sum(axis=1)
-    bad = np.flatnonzero(fixed & (value < pool.g - tol))
+    over = pool.over(b.resize)
+    value = over.frozen_sum
+    bad = (~over.involved & (value < pool.g - tol)).nonzero()[0]
     if bad.size:
         return (f"a facet's distance falls short of the requirement {b.required:.4g} by "
                 f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized")
@@ -233,8 +259,8 @@ def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
     bound), 1 ≤ k_i ≤ cap_i; frozen i: lo_s,i ≤ w_i ≤ hi_s,i; then the pool's
     authority rows G K ≥ g with the frozen factors at 1.
     """
-    _, G_R, rhs = pool.over(b.resize)
-    A, lo, hi, _ = constraint_system(b, lo_s, hi_s, G_R, rhs)
+    over = pool.over(b.resize)
+    A, lo, hi, _ = constraint_system(b, lo_s, hi_s, over.G, over.rhs)
     return A, lo, hi
 
 
@@ -248,11 +274,11 @@ def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
     """
     ml = b.lower.size
-    R = np.flatnonzero(b.resize)
+    R = b.resize.nonzero()[0]
     nr = R.size
     nx = ml + nr
     hi_R, lo_R = hi_s[R], lo_s[R]
-    jh, jl = np.flatnonzero(hi_R != 0), np.flatnonzero(lo_R != 0)
+    jh, jl = hi_R.nonzero()[0], lo_R.nonzero()[0]
     nh, nl, na = jh.size, jl.size, rhs.size
     r0 = nh + nl + na
     A = np.zeros((r0 + n_extra, nx + n_e))

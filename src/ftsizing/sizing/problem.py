@@ -294,16 +294,19 @@ def _active(b: _Bound, delta, K, idx, tol) -> tuple[str, ...]:
     names = b.live_names
     out = []
     d = idx.distances
-    for k in np.flatnonzero(np.isfinite(d) & (d <= b.required + tol)):
+    for k in (np.isfinite(d) & (d <= b.required + tol)).nonzero()[0]:
         out.append("authority:" + "+".join(names[j] for j in idx.subsets[k]))
     span = b.upper - b.lower
-    for i, name in enumerate(names):
-        if b.upper[i] > 0 and delta[i] >= b.upper[i] - 1e-9 * span[i]:
-            out.append(f"delta:{name}@upper")
-        elif b.lower[i] < 0 and delta[i] <= b.lower[i] + 1e-9 * span[i]:
-            out.append(f"delta:{name}@lower")
-        if b.resize[i] and np.isfinite(b.caps[i]) and K[i] >= b.caps[i] - 1e-9:
-            out.append(f"K:{name}@cap")
+    upper = (b.upper > 0) & (delta >= b.upper - 1e-9 * span)
+    lower = ~upper & (b.lower < 0) & (delta <= b.lower + 1e-9 * span)
+    capped = b.resize & np.isfinite(b.caps) & (K >= b.caps - 1e-9)
+    for i in (upper | lower | capped).nonzero()[0]:
+        if upper[i]:
+            out.append(f"delta:{names[i]}@upper")
+        elif lower[i]:
+            out.append(f"delta:{names[i]}@lower")
+        if capped[i]:
+            out.append(f"K:{names[i]}@cap")
     return tuple(dict.fromkeys(out))
 
 

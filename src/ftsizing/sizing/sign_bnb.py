@@ -88,7 +88,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
     """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
     sg = _signs(b)
     ml = b.lower.size
-    R = np.flatnonzero(b.resize)
+    R = b.resize.nonzero()[0]
     nr = R.size
     nx = ml + nr
     kcol = np.full(ml, -1)  # column of k_c in x, -1 where frozen
@@ -104,7 +104,8 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
         return sol.objective(lam, eps), sol
 
     # working set of the pool's authority rows for the relaxations (module docstring)
-    _, G_R, rhs = pool.over(b.resize)
+    over = pool.over(b.resize)
+    G_R, rhs = over.G, over.rhs
     row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
     work = np.zeros(rhs.size, dtype=bool)
 
@@ -120,7 +121,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
 
     def relax_rows(fix, G_w, rhs_w):
         s, lo_s, hi_s = sg.pattern(fix)
-        F = np.flatnonzero(fix == 0)
+        F = (fix == 0).nonzero()[0]
         cF = sg.cols[F]
         f = F.size
         A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, G_w, rhs_w, n_e=f, n_extra=3 * f)
