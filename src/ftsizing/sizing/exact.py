@@ -45,8 +45,9 @@ def _geom(b):
 
 #: Per-system constants kept for the last few failed systems (exact reuse, keyed on bytes).
 _SYSTEMS: OrderedDict = OrderedDict()
-#: A pass of the MDAO loop sizes about 15 distinct live systems; 32 keeps one pass's, not a run's.
-_SYSTEM_CACHE = 32
+#: A pass of the MDAO loop sizes about 15 distinct live systems, two kinds of entry each
+#: (initial pool, signs): 64 keeps one pass's, not a whole loop's.
+_SYSTEM_CACHE = 64
 
 
 def system_memo(kind, arrays, build, *options):
@@ -83,16 +84,7 @@ def first_unique_rows(keys: np.ndarray) -> np.ndarray:
 
 
 def _breakpoint_directions(b):
-    """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.).
-
-    They depend on the model only (``b.Bl``, ``b.Bnl``, ``b.degenerate``): kept per
-    system (:func:`system_memo`).
-    """
-    return system_memo("breakpoints", (b.Bl, b.Bnl), lambda: _build_breakpoint_directions(b),
-                       b.degenerate, b.u.size)
-
-
-def _build_breakpoint_directions(b):
+    """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
     sub = b.geo.sub
     if b.degenerate != "min" or sub.deg2.size == 0:
         return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
