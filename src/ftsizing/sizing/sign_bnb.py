@@ -41,8 +41,12 @@ The relaxations carry only a working set of the pool's rows (thousands for 20
 effectors, most never binding): a QP with fewer rows is a weaker relaxation and
 still a lower bound; rows violated at its point join the working set (kept for
 the later nodes) and the QP is solved again, so the bound returned is that of
-the full pool. The leaf is ``sizing.exact._solve_pattern`` with the whole pool,
-and the cut loop is the enumeration's:
+the full pool. The working set starts with the rows violated at K = 1 (the
+frozen factors' value and the sizing term's target): any subset is valid, and
+these are the ones the first relaxation, pulled towards K = 1 by ε‖K − I‖²,
+would otherwise violate and re-solve for (on paper_case_study, every re-solve).
+The leaf is ``sizing.exact._solve_pattern`` with the whole pool, and the cut
+loop is the enumeration's:
 the search gives the optimum against the pool (a relaxation of eq 51); it is
 checked exactly, and a violated degenerate direction is added as a cut and the
 search repeated. Only the weighted mode is searched this way; the lexicographic
@@ -107,7 +111,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
     over = pool.over(b.resize)
     G_R, rhs = over.G, over.rhs
     row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
-    work = np.zeros(rhs.size, dtype=bool)
+    work = G_R.sum(axis=1) < rhs - row_tol  # seeded with the rows violated at K = 1
 
     def relax(fix):
         while True:
