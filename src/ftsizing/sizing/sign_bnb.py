@@ -88,48 +88,56 @@ def _signs(b) -> Signs:
     return system_memo("signs", (b.Bnl, b.lower, b.upper), lambda: Signs(b.Bnl, b.lower, b.upper))
 
 
-def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
-    """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
-    sg = _signs(b)
-    ml = b.lower.size
-    R = b.resize.nonzero()[0]
-    nr = R.size
-    nx = ml + nr
-    kcol = np.full(ml, -1)  # column of k_c in x, -1 where frozen
-    kcol[R] = ml + np.arange(nr)
+class _Relaxations:
+    """``relax(fix)`` of the weighted eq 52 against ``pool``, over a working set of its rows.
 
-    def leaf(signs):
-        sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
-        stats["qp_solves"] += count
-        stats["patterns"] += 1
-        if sol is None:
-            flags.add(flag)
-            return None
-        return sol.objective(lam, eps), sol
+    Variables x = [w (ml), k_R (nr), e_F (f)]; the node's rows are those of
+    :func:`~ftsizing.sizing.exact.constraint_system` (δ bounds as rows in (w, k),
+    the working set of the authority rows) and the 3 envelope rows per free sign
+    (module docstring). ``seed``: start the working set with the rows violated at
+    K = 1 (else empty); either way rows violated at a node's point are added and
+    the node solved again, so the bound is that of the whole pool.
+    """
 
-    # working set of the pool's authority rows for the relaxations (module docstring)
-    over = pool.over(b.resize)
-    G_R, rhs = over.G, over.rhs
-    row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
-    work = G_R.sum(axis=1) < rhs - row_tol  # seeded with the rows violated at K = 1
+    def __init__(self, b, sg: Signs, pool, lam, eps, stats, *, seed=True):
+        self.b, self.sg, self.lam, self.eps, self.stats = b, sg, lam, eps, stats
+        ml = b.lower.size
+        R = b.resize.nonzero()[0]
+        self.ml, self.nx = ml, ml + R.size
+        self.kcol = np.full(ml, -1)  # column of k_c in x, -1 where frozen
+        self.kcol[R] = ml + np.arange(R.size)
+        over = pool.over(b.resize)
+        self.G_R, self.rhs = over.G, over.rhs
+        self.row_tol = 1e-9 * np.maximum(1.0, np.abs(self.rhs))
+        self.work = self.violated(np.ones(R.size)) if seed else np.zeros(self.rhs.size, dtype=bool)
 
-    def relax(fix):
+    def violated(self, k_R):
+        """The pool rows (over k_R) violated at k_R, beyond the row tolerance."""
+        return self.G_R @ k_R < self.rhs - self.row_tol
+
+    def __call__(self, fix):
         while True:
-            rel, k_R = relax_rows(fix, G_R[work], rhs[work])
+            rel, k_R = self.solve(fix, self.work)
             if rel is None:
                 return None
-            bad = ~work & (G_R @ k_R < rhs - row_tol)
+            bad = ~self.work & self.violated(k_R)
             if not bad.any():
                 return rel
-            work[bad] = True
+            self.work[bad] = True
 
-    def relax_rows(fix, G_w, rhs_w):
+    def system(self, fix, rows):
+        """The node's QP: H, q, A, lo, hi (½xᵀHx + qᵀx, lo ≤ [x; Ax] ≤ hi), G, weights, free signs.
+
+        ``rows``: boolean mask of the authority rows over k_R to include.
+        """
+        b, sg, ml, nx, lam, eps = self.b, self.sg, self.ml, self.nx, self.lam, self.eps
         s, lo_s, hi_s = sg.pattern(fix)
         F = (fix == 0).nonzero()[0]
         cF = sg.cols[F]
         f = F.size
-        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, G_w, rhs_w, n_e=f, n_extra=3 * f)
-        rr, cc, vv, hi3 = sg.envelope_entries(F, nx, cF, kcol[cF])
+        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, self.G_R[rows], self.rhs[rows], n_e=f,
+                                          n_extra=3 * f)
+        rr, cc, vv, hi3 = sg.envelope_entries(F, nx, cF, self.kcol[cF])
         A[r0 + rr, cc] = vv
         e0 = nx + f + r0  # bounds of the envelope rows: e ∓ w ≥ 0, chord ≤ hi3
         lo[e0:e0 + 2 * f], hi[e0:e0 + 2 * f] = 0.0, np.inf
@@ -144,17 +152,38 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
         H = 2 * (G.T @ G + np.diag(wt))
         q = -2 * G.T @ b.u
         q[ml:nx] -= 2 * eps
-        stats["qp_solves"] += 1
+        return H, q, A, lo, hi, G, wt, F
+
+    def solve(self, fix, rows):
+        """One QP of the node with the authority rows ``rows``: (Relaxation, k_R) or (None, None)."""
+        b, ml, nx, eps = self.b, self.ml, self.nx, self.eps
+        H, q, A, lo, hi, G, wt, F = self.system(fix, rows)
+        self.stats["qp_solves"] += 1
         x = relaxed_qp(H, q, A, lo, hi, prox=False)
         if x is None:
             return None, None
         r = G @ x - b.u
         kk = x[ml:nx] - 1
         value = r @ r + wt[:ml] @ (x[:ml] ** 2) + wt[nx:] @ (x[nx:] ** 2) + eps * kk @ kk
-        return Relaxation(float(value), rounded_signs(fix, F, x[cF]), branch_scores(sg, F, x[cF], x[nx:])), \
+        xF = x[self.sg.cols[F]]
+        return Relaxation(float(value), rounded_signs(fix, F, xF), branch_scores(self.sg, F, xF, x[nx:])), \
             x[ml:nx]
 
-    return search(sg.k, relax, leaf, rtol=rtol, atol=atol)
+
+def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
+    """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
+    sg = _signs(b)
+
+    def leaf(signs):
+        sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
+        stats["qp_solves"] += count
+        stats["patterns"] += 1
+        if sol is None:
+            flags.add(flag)
+            return None
+        return sol.objective(lam, eps), sol
+
+    return search(sg.k, _Relaxations(b, sg, pool, lam, eps, stats), leaf, rtol=rtol, atol=atol)
 
 
 def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
