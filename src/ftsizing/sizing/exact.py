@@ -108,6 +108,8 @@ class _Pool:
     cuts: int = 0
     version: int = 0
     _over: tuple = field(default=(), repr=False, compare=False)
+    #: (G, {mask bytes: split}) shared by the pools built on the same read-only G
+    _splits: tuple = field(default=(), repr=False, compare=False)
 
     def add(self, W, F, c, r):
         self.G = np.vstack([self.G, W - F, W + F])
@@ -118,18 +120,33 @@ class _Pool:
     def over(self, resize) -> _Resizable:
         """The rows split by whether they involve a resizable factor (:class:`_Resizable`).
 
-        Kept until the pool or the mask changes.
+        Kept until the pool or the mask changes; the g-independent part is shared with
+        the other pools on the same (read-only) G.
         """
         key = (self.version, self.G.shape, resize.tobytes())
         if self._over and self._over[0] == key:
             return self._over[1]
-        R = resize.nonzero()[0]
-        involved = np.any(self.G[:, R] != 0, axis=1)
-        rows = involved.nonzero()[0]
-        frozen_sum = self.G[:, ~resize].sum(axis=1)
-        out = _Resizable(rows, self.G[rows][:, R], self.g[rows] - frozen_sum[rows], involved, frozen_sum)
+        if self._splits and self._splits[0] is self.G:
+            split = self._splits[1].get(key[2])
+            if split is None:
+                split = self._splits[1][key[2]] = _split(self.G, resize)
+        else:
+            split = _split(self.G, resize)
+        rows, G_R, involved, frozen_sum = split
+        out = _Resizable(rows, G_R, self.g[rows] - frozen_sum[rows], involved, frozen_sum)
         self._over = (key, out)
         return out
+
+
+def _split(G, resize):
+    """(rows, G over k_R, involved mask, Σ_frozen G) of :meth:`_Pool.over`, read-only."""
+    R = resize.nonzero()[0]
+    involved = np.any(G[:, R] != 0, axis=1)
+    rows = involved.nonzero()[0]
+    out = rows, G[rows][:, R], involved, G[:, ~resize].sum(axis=1)
+    for a in out:
+        a.setflags(write=False)
+    return out
 
 
 @dataclass(frozen=True)
@@ -159,7 +176,8 @@ class _Resizable:
 
 
 def _static_rows(b):
-    """The K- and u0-independent part of the initial pool: G and the breakpoint directions Z."""
+    """The K- and u0-independent part of the initial pool: G, the breakpoint directions Z and
+    a store for :meth:`_Pool.over`'s splits of G."""
     geo = b.geo
 
     def build():
@@ -170,7 +188,7 @@ def _static_rows(b):
             W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
             G = np.vstack([G, W - F, W + F])
         G.setflags(write=False)
-        return G, Z
+        return G, Z, {}
 
     # the breakpoint function is part of the key (tests replace it)
     return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate,
@@ -181,12 +199,12 @@ def _initial_pool(b) -> _Pool:
     """The regular facets' rows and those of the breakpoint directions (module doc, 3.)."""
     b = _geom(b)
     r = b.required
-    G, Z = _static_rows(b)
+    G, Z, splits = _static_rows(b)
     c = b.geo.xi @ b.u
     if not len(Z):
-        return _Pool(G, np.concatenate([r - c, r + c]))
+        return _Pool(G, np.concatenate([r - c, r + c]), _splits=(G, splits))
     cz = Z @ b.u
-    return _Pool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1)
+    return _Pool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1, _splits=(G, splits))
 
 
 def _violated_cuts(b, K_live: np.ndarray, tol: float):
