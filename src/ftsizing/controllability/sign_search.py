@@ -289,39 +289,39 @@ class Signs:
         hi[self.cols[fix < 0]] = 0.0
         return s, lo, hi
 
-    def envelope_entries(self, F, e0, x_cols, k_cols=None):
-        """Nonzeros of the 3 rows per free column (indices F into cols), and the chord rows' bounds.
+    def envelope_into(self, A, F, e0, x_cols, k_cols=None):
+        """Write the 3 rows per free column (indices F into cols) into A's first 3f rows.
 
         Row j: e_j − δ_c ≥ 0; row f + j: e_j + δ_c ≥ 0; row 2f + j:
         e_j − a δ_c − b k_c ≤ 0 (resizable, k_cols[j] ≥ 0) or e_j − a δ_c ≤ b (K = 1).
         x_cols[j] is the column of δ_c (or w_c) for c = cols[F[j]], e0 + j that of e_j and
-        k_cols[j] that of k_c (negative or None: frozen). Returns (rows, columns,
-        values, upper bounds of the chord rows).
+        k_cols[j] that of k_c (negative or None: frozen). ``A`` must be zero there
+        (it may be a view of a larger matrix). Returns the upper bounds of the chord rows.
         """
         f = F.size
         j = np.arange(f)
-        e = e0 + j
+        e = j + e0
         x = np.asarray(x_cols, dtype=np.intp)
-        one = np.ones(f)
-        rows = [j, j, f + j, f + j, 2 * f + j, 2 * f + j]
-        cols = [x, e, x, e, x, e]
-        vals = [-one, one, one, one, -self.a[F], one]
-        hi3 = self.b[F].copy()
+        A[j, x] = -1.0
+        A[j, e] = 1.0
+        A[j + f, x] = 1.0
+        A[j + f, e] = 1.0
+        chord = j + 2 * f
+        A[chord, x] = -self.a[F]
+        A[chord, e] = 1.0
+        hi3 = self.b[F]  # a copy (fancy indexing)
         if k_cols is not None:
             k = np.asarray(k_cols, dtype=np.intp)
             sized = k >= 0
-            rows.append(2 * f + j[sized])
-            cols.append(k[sized])
-            vals.append(-self.b[F][sized])
+            A[chord[sized], k[sized]] = -hi3[sized]
             hi3[sized] = 0.0
-        return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals), hi3
+        return hi3
 
     def envelope_rows(self, F, n_x, e0, x_cols, k_cols=None):
-        """The 3 rows per free column as a dense A (3f, n_x), lower, upper (:meth:`envelope_entries`)."""
+        """The 3 rows per free column as a dense A (3f, n_x), lower, upper (:meth:`envelope_into`)."""
         f = F.size
-        r, c, v, hi3 = self.envelope_entries(F, e0, x_cols, k_cols)
         A = np.zeros((3 * f, n_x))
-        A[r, c] = v
+        hi3 = self.envelope_into(A, F, e0, x_cols, k_cols)
         lo = np.concatenate([np.zeros(2 * f), np.full(f, -np.inf)])
         hi = np.concatenate([np.full(2 * f, np.inf), hi3])
         return A, lo, hi

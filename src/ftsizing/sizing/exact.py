@@ -292,17 +292,20 @@ def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     nh, nl, na = jh.size, jl.size, rhs.size
     r0 = nh + nl + na
     A = np.zeros((r0 + n_extra, nx + n_e))
-    ih, il = np.arange(nh), nh + np.arange(nl)
-    A[ih, R[jh]] = 1.0
+    ch, cl = R[jh], R[jl]
+    ih, il = np.arange(nh), np.arange(nh, nh + nl)
+    A[ih, ch] = 1.0
     A[ih, ml + jh] = -hi_R[jh]
-    A[il, R[jl]] = 1.0
+    A[il, cl] = 1.0
     A[il, ml + jl] = -lo_R[jl]
     A[nh + nl:r0, ml:nx] = G_R
     nv = nx + n_e
     lo, hi = np.empty(nv + r0 + n_extra), np.empty(nv + r0 + n_extra)
-    fz = ~b.resize
-    lo[:ml] = np.where(fz, lo_s, np.where(lo_s == 0, 0.0, -np.inf))
-    hi[:ml] = np.where(fz, hi_s, np.where(hi_s == 0, 0.0, np.inf))
+    # w: the frozen ones in their (pattern) range; a resizable one is bounded by its rows,
+    # or by 0 where its limit is 0
+    lo[:ml], hi[:ml] = lo_s, hi_s
+    lo[R], hi[R] = 0.0, 0.0
+    lo[cl], hi[ch] = -np.inf, np.inf
     lo[ml:nx], hi[ml:nx] = 1.0, b.caps[R]
     lo[nx:nv], hi[nx:nv] = 0.0, np.inf
     k = nv

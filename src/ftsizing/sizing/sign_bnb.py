@@ -137,8 +137,7 @@ class _Relaxations:
         f = F.size
         A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, self.G_R[rows], self.rhs[rows], n_e=f,
                                           n_extra=3 * f)
-        rr, cc, vv, hi3 = sg.envelope_entries(F, nx, cF, self.kcol[cF])
-        A[r0 + rr, cc] = vv
+        hi3 = sg.envelope_into(A[r0:], F, nx, cF, self.kcol[cF])
         e0 = nx + f + r0  # bounds of the envelope rows: e ∓ w ≥ 0, chord ≤ hi3
         lo[e0:e0 + 2 * f], hi[e0:e0 + 2 * f] = 0.0, np.inf
         lo[e0 + 2 * f:], hi[e0 + 2 * f:] = -np.inf, hi3
