@@ -53,10 +53,13 @@ _SYSTEM_CACHE = 64
 def system_memo(kind, arrays, build, *options):
     """``build()`` for these exact arrays and options, reused while among the last few asked.
 
-    The key is the arrays' shapes and bytes, so only identical inputs share a result
-    (as ``authority._geometry``); results are read-only by convention.
+    The key is the arrays' shapes, dtypes and bytes, so only identical inputs share a
+    result (as ``authority._geometry``); results are read-only by convention. ``build``
+    must depend on nothing but the arrays, the options and functions of them (such as
+    a bound's ``geo``, which is ``_geometry`` of its Bl, Bnl, lower, upper).
     """
-    key = (kind, options, *((a.shape, np.ascontiguousarray(a).tobytes()) for a in arrays))
+    key = (kind, options,
+           *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
     hit = _SYSTEMS.get(key)
     if hit is None:
         hit = _SYSTEMS[key] = build()
@@ -176,8 +179,12 @@ class _Resizable:
 
 
 def _static_rows(b):
-    """The K- and u0-independent part of the initial pool: G, the breakpoint directions Z and
-    a store for :meth:`_Pool.over`'s splits of G."""
+    """The K- and u0-independent part of the initial pool, kept per system.
+
+    ``(G, Z, splits)``: the rows G (regular facets, then breakpoint directions), the
+    directions Z (their right-hand sides need Zᵀu0') and a store for
+    :meth:`_Pool.over`'s splits of G.
+    """
     geo = b.geo
 
     def build():
@@ -277,11 +284,12 @@ def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
 def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     """:func:`_pattern_constraints` over x = [w, k_R, e (n_e)] with authority rows (G_R, rhs).
 
-    The rows: k_i hi_s,i − w_i ≥ 0 for the resizable i with hi_s,i ≠ 0, then
-    w_i − k_i lo_s,i ≥ 0 for those with lo_s,i ≠ 0, then G_R k_R ≥ rhs, then
-    ``n_extra`` rows left to the caller (zero, bounds unset), starting at row
-    ``r0``; the e columns have zero coefficients and bounds 0 ≤ e ≤ ∞.
-    Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
+    The bounds of w = Kδ (module doc, 1.), k_i δ_min,i ≤ w_i ≤ k_i δ_max,i on the
+    pattern's half-ranges, as rows: w_i − hi_s,i k_i ≤ 0 for the resizable i with
+    hi_s,i ≠ 0, then w_i − lo_s,i k_i ≥ 0 for those with lo_s,i ≠ 0; then the
+    authority rows G_R k_R ≥ rhs; then ``n_extra`` rows left to the caller (zero,
+    bounds unset), from row ``r0``. The e columns have zero coefficients and
+    0 ≤ e ≤ ∞. Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
     """
     ml = b.lower.size
     R = b.resize.nonzero()[0]

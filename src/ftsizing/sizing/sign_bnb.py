@@ -85,7 +85,13 @@ __all__ = ["solve_exact_bnb"]
 # --------------------------------------------------------------------- sizing
 def _signs(b) -> Signs:
     """The search's :class:`Signs` of ``b``, kept per system (``exact.system_memo``)."""
-    return system_memo("signs", (b.Bnl, b.lower, b.upper), lambda: Signs(b.Bnl, b.lower, b.upper))
+    def build():
+        arrays = [np.array(a) for a in (b.Bnl, b.lower, b.upper)]  # owned, read-only copies
+        for a in arrays:
+            a.setflags(write=False)
+        return Signs(*arrays)
+
+    return system_memo("signs", (b.Bnl, b.lower, b.upper), build)
 
 
 class _Relaxations:
