@@ -335,3 +335,22 @@ def test_active_list_is_the_previous_loop(paper_bounds):
             idx = xacai(b.Bl * K, b.Bnl * K, b.lower, b.upper, b.u, degenerate=b.degenerate)
             tol = rng.choice([1e-6, 1.0, 1e3])
             assert _active(b, delta, K, idx, tol) == _old_active(b, delta, K, idx, tol)
+
+
+def test_weighted_pattern_qp_is_the_previous_construction(paper_bounds, monkeypatch):
+    """The leaf's H and f (eq 52 in x = [w, k_R]) as the previous concatenations built them."""
+    seen = []
+    monkeypatch.setattr(exact, "qp", lambda H, f, A, lo, hi: seen.append((H, f)) or (None, -1))
+    rng = np.random.default_rng(19)
+    for b in _all_bounds(paper_bounds):
+        pool = _initial_pool(b)
+        ml, nr = b.lower.size, int(b.resize.sum())
+        for p in list(sign_patterns(b.Bnl, b.lower, b.upper))[:4]:
+            lam, eps = LAMBDA * rng.uniform(0.5, 2), EPSILON * rng.uniform(0.5, 2)
+            M = b.Bl + b.Bnl * p[0]
+            exact._solve_pattern(b, p, pool, "weighted", lam, eps)
+            H = np.zeros((ml + nr, ml + nr))
+            H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
+            H[ml:, ml:] = 2 * eps * np.eye(nr)
+            f = np.concatenate([-2 * M.T @ b.u, -2 * eps * np.ones(nr)])
+            _assert_same(seen.pop(), (H, f))

@@ -342,8 +342,10 @@ def _weighted(b, M, cons, lam, eps):
     ml, nr = b.lower.size, int(b.resize.sum())
     H = np.zeros((ml + nr, ml + nr))
     H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
-    H[ml:, ml:] = 2 * eps * np.eye(nr)
-    f = np.concatenate([-2 * M.T @ b.u, -2 * eps * np.ones(nr)])
+    k = np.arange(ml, ml + nr)
+    H[k, k] = 2 * eps
+    f = np.empty(ml + nr)
+    f[:ml], f[ml:] = -2 * M.T @ b.u, -2 * eps
     x, flag = qp(H, f, A, lo, hi)
     return (x, flag), 1
 
@@ -385,8 +387,8 @@ def _solve_pattern(b, pattern, pool, mode, lam, eps):
     if flag < 1:
         return None, flag, count
     w, K = _unpack(b, x)
-    K = np.clip(K, 1.0, b.caps)
-    w = np.clip(w, lo_s * K, hi_s * K)
+    K = K.clip(1.0, b.caps)
+    w = w.clip(lo_s * K, hi_s * K)
     return _Sol(w, K, *_terms(b, w, K), pool.version), flag, count
 
 

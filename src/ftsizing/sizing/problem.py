@@ -310,8 +310,16 @@ def _active(b: _Bound, delta, K, idx, tol) -> tuple[str, ...]:
     return tuple(dict.fromkeys(out))
 
 
-def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, **meta) -> SizingResult:
-    """Assemble a :class:`SizingResult`, recomputing residual and indices from (δ, K)."""
+def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, shared=None,
+           **meta) -> SizingResult:
+    """Assemble a :class:`SizingResult`, recomputing residual and indices from (δ, K).
+
+    ``shared``: a dict kept with a shared solution (``size_case(solved=...)``); the
+    XACAI of the sized model at the solution, a function of what the sharing key
+    holds (live Bl, Bnl, limits, u0', K, the degenerate option), is computed once per
+    dict. Everything about the case (names, locks, the true model of index 'acai')
+    is recomputed.
+    """
     m = len(b.names)
     if K_live is None:
         nan = np.full(m, np.nan)
@@ -325,7 +333,11 @@ def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, **met
     w = K_live * delta_live
     r = b.Bl @ w + b.Bnl @ np.abs(w) - b.u
     terms = {"allocation": float(r @ r), "energy": float(w @ w), "sizing": float((K - 1) @ (K - 1))}
-    idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
+    idx = None if shared is None else shared.get("xacai")
+    if idx is None:
+        idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
+        if shared is not None:
+            shared["xacai"] = idx
     x = idx if b.index != "acai" else xacai(b.true_Bl * K_live, b.true_Bnl * K_live, b.lower,
                                             b.upper, b.true_u, degenerate=b.degenerate)
     tol = 1e-6 * max(1.0, abs(b.required))
@@ -418,7 +430,8 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
         Solutions shared across calls (pass the same dict): a case whose bound
         problem, in live-effector coordinates, is identical bit for bit to one
         already solved (twin surfaces failing alike) reuses that solution; the
-        result is assembled for this case as usual. Keyed on every array and
+        result is assembled for this case as usual (the XACAI at the shared
+        solution, a function of the key, computed once). Keyed on every array and
         option the solvers read (:func:`_bound_key`).
 
     Returns
@@ -467,19 +480,21 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     solve = solve_exact_bnb if _sign_search(sign_search, mode) == "bnb" else solve_exact
     key = None if solved is None else _bound_key(b, solve, mode, lam, eps, tol_abs)
     if key is not None and key in solved:
-        sol, status, reason, stats = solved[key]
-    elif b.index == "exact":
-        sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
+        sol, status, reason, stats, shared = solved[key]
     else:
-        sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
-    if key is not None:
-        solved[key] = (sol, status, reason, stats)
+        if b.index == "exact":
+            sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
+        else:
+            sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
+        shared = None if key is None else {}
+        if key is not None:
+            solved[key] = (sol, status, reason, stats, shared)
     meta = {"method": "exact", "mode": mode, **stats}
     if sol is None:
         return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
     delta = sol.w / sol.K
     return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
-                  lam=lam, eps=eps, t0=t0, **meta)
+                  lam=lam, eps=eps, t0=t0, shared=shared, **meta)
 
 
 def _bound_key(b: _Bound, solve, mode, lam, eps, tol) -> tuple:
