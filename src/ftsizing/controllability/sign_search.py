@@ -234,7 +234,7 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
             try_leaf(rel.signs)
             if not open_(bound):
                 break
-        free = np.flatnonzero(fix == 0)
+        free = (fix == 0).nonzero()[0]
         if rel is None:  # no bound (solver failure): branch in order
             j, first = free[0], 1
         else:
@@ -289,27 +289,39 @@ class Signs:
         hi[self.cols[fix < 0]] = 0.0
         return s, lo, hi
 
-    def envelope_rows(self, F, n_x, e0, x_of, k_of=None):
-        """The 3 rows per free column (indices F into cols): A, lower, upper.
+    def envelope_into(self, A, F, e0, x_cols, k_cols=None):
+        """Write the 3 rows per free column (indices F into cols) into A's first 3f rows.
 
-        Variables: x_of(c) is the column of δ_c (or w_c), e0 + j that of e_j, and
-        k_of(c) that of k_c (None: frozen, K = 1).
+        Row j: e_j − δ_c ≥ 0; row f + j: e_j + δ_c ≥ 0; row 2f + j:
+        e_j − a δ_c − b k_c ≤ 0 (resizable, k_cols[j] ≥ 0) or e_j − a δ_c ≤ b (K = 1).
+        x_cols[j] is the column of δ_c (or w_c) for c = cols[F[j]], e0 + j that of e_j and
+        k_cols[j] that of k_c (negative or None: frozen). ``A`` must be zero there
+        (it may be a view of a larger matrix). Returns the upper bounds of the chord rows.
         """
         f = F.size
+        j = np.arange(f)
+        e = j + e0
+        x = np.asarray(x_cols, dtype=np.intp)
+        A[j, x] = -1.0
+        A[j, e] = 1.0
+        A[j + f, x] = 1.0
+        A[j + f, e] = 1.0
+        chord = j + 2 * f
+        A[chord, x] = -self.a[F]
+        A[chord, e] = 1.0
+        hi3 = self.b[F]  # a copy (fancy indexing)
+        if k_cols is not None:
+            k = np.asarray(k_cols, dtype=np.intp)
+            sized = k >= 0
+            A[chord[sized], k[sized]] = -hi3[sized]
+            hi3[sized] = 0.0
+        return hi3
+
+    def envelope_rows(self, F, n_x, e0, x_cols, k_cols=None):
+        """The 3 rows per free column as a dense A (3f, n_x), lower, upper (:meth:`envelope_into`)."""
+        f = F.size
         A = np.zeros((3 * f, n_x))
-        hi3 = np.empty(f)
-        for j, i in enumerate(F):
-            c = self.cols[i]
-            xc, ej = x_of(c), e0 + j
-            A[j, [xc, ej]] = (-1.0, 1.0)  # e - δ ≥ 0
-            A[f + j, [xc, ej]] = (1.0, 1.0)  # e + δ ≥ 0
-            A[2 * f + j, [xc, ej]] = (-self.a[i], 1.0)  # e - a δ (- b k) ≤ b (0)
-            kc = None if k_of is None else k_of(c)
-            if kc is None:
-                hi3[j] = self.b[i]
-            else:
-                A[2 * f + j, kc] = -self.b[i]
-                hi3[j] = 0.0
+        hi3 = self.envelope_into(A, F, e0, x_cols, k_cols)
         lo = np.concatenate([np.zeros(2 * f), np.full(f, -np.inf)])
         hi = np.concatenate([np.full(2 * f, np.inf), hi3])
         return A, lo, hi

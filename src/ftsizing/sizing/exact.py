@@ -22,7 +22,8 @@ nonlinear set, a linear model of its own), else from the sized model itself.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections import OrderedDict
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,6 +43,49 @@ def _geom(b):
     return b if auth is None else auth
 
 
+#: Per-system constants kept for the last few failed systems (exact reuse, keyed on bytes).
+_SYSTEMS: OrderedDict = OrderedDict()
+#: A pass of the MDAO loop sizes about 15 distinct live systems, two kinds of entry each
+#: (initial pool, signs): 64 keeps one pass's, not a whole loop's.
+_SYSTEM_CACHE = 64
+
+
+def system_memo(kind, arrays, build, *options):
+    """``build()`` for these exact arrays and options, reused while among the last few asked.
+
+    The key is the arrays' shapes, dtypes and bytes, so only identical inputs share a
+    result (as ``authority._geometry``); results are read-only by convention. ``build``
+    must depend on nothing but the arrays, the options and functions of them (such as
+    a bound's ``geo``, which is ``_geometry`` of its Bl, Bnl, lower, upper).
+    """
+    key = (kind, options,
+           *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
+    hit = _SYSTEMS.get(key)
+    if hit is None:
+        hit = _SYSTEMS[key] = build()
+        if len(_SYSTEMS) > _SYSTEM_CACHE:
+            _SYSTEMS.popitem(last=False)
+    else:
+        _SYSTEMS.move_to_end(key)
+    return hit
+
+
+def first_unique_rows(keys: np.ndarray) -> np.ndarray:
+    """Index of the first occurrence of each distinct row, rows in lexicographic order.
+
+    The ``return_index`` of ``np.unique(keys, axis=0)`` (a stable lexicographic sort,
+    then the first row of each run of equal rows), without its structured-dtype detour.
+    """
+    if keys.shape[0] == 0:
+        return np.zeros(0, dtype=np.intp)
+    order = np.lexsort(keys.T[::-1])  # last key primary: lexicographic by column 0 first
+    ks = keys[order]
+    new = np.empty(len(ks), dtype=bool)
+    new[0] = True
+    np.any(ks[1:] != ks[:-1], axis=1, out=new[1:])
+    return order[new]
+
+
 def _breakpoint_directions(b):
     """Fixed directions at which a 2-D degenerate subset's minimum can lie (module doc, 3.)."""
     sub = b.geo.sub
@@ -54,7 +98,7 @@ def _breakpoint_directions(b):
     Z = np.einsum("qnk,qk->qn", sub.N2[q], zeta)
     Z = Z * np.where(Z[np.arange(len(Z)), np.argmax(np.abs(Z), axis=1)] < 0, -1.0, 1.0)[:, None]
     keys = np.column_stack([sub.deg2[q], np.round(Z, 12)])
-    _, first = np.unique(keys, axis=0, return_index=True)
+    first = first_unique_rows(keys)
     return Z[first], sub.deg2[q][first]
 
 
@@ -66,6 +110,9 @@ class _Pool:
     g: np.ndarray
     cuts: int = 0
     version: int = 0
+    _over: tuple = field(default=(), repr=False, compare=False)
+    #: (G, {mask bytes: split}) shared by the pools built on the same read-only G
+    _splits: tuple = field(default=(), repr=False, compare=False)
 
     def add(self, W, F, c, r):
         self.G = np.vstack([self.G, W - F, W + F])
@@ -73,19 +120,98 @@ class _Pool:
         self.cuts += len(c)
         self.version += 1
 
+    def over(self, resize) -> _Resizable:
+        """The rows split by whether they involve a resizable factor (:class:`_Resizable`).
+
+        Kept until the pool or the mask changes; the g-independent part is shared with
+        the other pools on the same (read-only) G.
+        """
+        key = (self.version, self.G.shape, resize.tobytes())
+        if self._over and self._over[0] == key:
+            return self._over[1]
+        if self._splits and self._splits[0] is self.G:
+            split = self._splits[1].get(key[2])
+            if split is None:
+                split = self._splits[1][key[2]] = _split(self.G, resize)
+        else:
+            split = _split(self.G, resize)
+        rows, G_R, involved, frozen_sum = split
+        out = _Resizable(rows, G_R, self.g[rows] - frozen_sum[rows], involved, frozen_sum)
+        self._over = (key, out)
+        return out
+
+
+def _split(G, resize):
+    """(rows, G over k_R, involved mask, Σ_frozen G) of :meth:`_Pool.over`, read-only."""
+    R = resize.nonzero()[0]
+    involved = np.any(G[:, R] != 0, axis=1)
+    rows = involved.nonzero()[0]
+    out = rows, G[rows][:, R], involved, G[:, ~resize].sum(axis=1)
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
+@dataclass(frozen=True)
+class _Resizable:
+    """A pool's rows over the resizable factors k_R, the frozen ones at 1.
+
+    Row i of G K ≥ g reads G_R,i · k_R ≥ g_i − Σ_{j frozen} G_ij.
+
+    Attributes
+    ----------
+    rows : ndarray of int
+        The rows with a resizable factor (``involved``), in pool order.
+    G : ndarray (len(rows), n_R)
+        Their coefficients on k_R.
+    rhs : ndarray (len(rows),)
+        g_i − Σ_{j frozen} G_ij on those rows.
+    involved : ndarray of bool (pool rows,)
+    frozen_sum : ndarray (pool rows,)
+        Σ_{j frozen} G_ij of every row (the row's value when no factor is resizable).
+    """
+
+    rows: np.ndarray
+    G: np.ndarray
+    rhs: np.ndarray
+    involved: np.ndarray
+    frozen_sum: np.ndarray
+
+
+def _static_rows(b):
+    """The K- and u0-independent part of the initial pool, kept per system.
+
+    ``(G, Z, splits)``: the rows G (regular facets, then breakpoint directions), the
+    directions Z (their right-hand sides need Zᵀu0') and a store for
+    :meth:`_Pool.over`'s splits of G.
+    """
+    geo = b.geo
+
+    def build():
+        G = np.vstack([geo.W - geo.F, geo.W + geo.F])
+        Z, deg = _breakpoint_directions(b)
+        if len(Z):
+            comp = geo.sub.complement[~geo.regular][deg]
+            W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
+            G = np.vstack([G, W - F, W + F])
+        G.setflags(write=False)
+        return G, Z, {}
+
+    # the breakpoint function is part of the key (tests replace it)
+    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate,
+                       _breakpoint_directions)
+
 
 def _initial_pool(b) -> _Pool:
+    """The regular facets' rows and those of the breakpoint directions (module doc, 3.)."""
     b = _geom(b)
-    geo, r = b.geo, b.required
-    c = geo.xi @ b.u
-    pool = _Pool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
-    Z, deg = _breakpoint_directions(b)
-    if len(Z):
-        comp = geo.sub.complement[~geo.regular][deg]
-        W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
-        pool.add(W, F, Z @ b.u, r)
-        pool.cuts = 0  # seeded, not cut
-    return pool
+    r = b.required
+    G, Z, splits = _static_rows(b)
+    c = b.geo.xi @ b.u
+    if not len(Z):
+        return _Pool(G, np.concatenate([r - c, r + c]), _splits=(G, splits))
+    cz = Z @ b.u
+    return _Pool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1, _splits=(G, splits))
 
 
 def _violated_cuts(b, K_live: np.ndarray, tol: float):
@@ -108,9 +234,9 @@ def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
     if not b.geo.full_rank:
         return (f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
                 f"(required {b.required:.4g})")
-    fixed = ~np.any(pool.G[:, b.resize] != 0, axis=1)
-    value = pool.G[:, ~b.resize].sum(axis=1)
-    bad = np.flatnonzero(fixed & (value < pool.g - tol))
+    over = pool.over(b.resize)
+    value = over.frozen_sum
+    bad = (~over.involved & (value < pool.g - tol)).nonzero()[0]
     if bad.size:
         return (f"a facet's distance falls short of the requirement {b.required:.4g} by "
                 f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized")
@@ -150,30 +276,53 @@ def _pattern_constraints(b, lo_s, hi_s, pool: _Pool):
     bound), 1 ≤ k_i ≤ cap_i; frozen i: lo_s,i ≤ w_i ≤ hi_s,i; then the pool's
     authority rows G K ≥ g with the frozen factors at 1.
     """
+    over = pool.over(b.resize)
+    A, lo, hi, _ = constraint_system(b, lo_s, hi_s, over.G, over.rhs)
+    return A, lo, hi
+
+
+def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
+    """:func:`_pattern_constraints` over x = [w, k_R, e (n_e)] with authority rows (G_R, rhs).
+
+    The bounds of w = Kδ (module doc, 1.), k_i δ_min,i ≤ w_i ≤ k_i δ_max,i on the
+    pattern's half-ranges, as rows: w_i − hi_s,i k_i ≤ 0 for the resizable i with
+    hi_s,i ≠ 0, then w_i − lo_s,i k_i ≥ 0 for those with lo_s,i ≠ 0; then the
+    authority rows G_R k_R ≥ rhs; then ``n_extra`` rows left to the caller (zero,
+    bounds unset), from row ``r0``. The e columns have zero coefficients and
+    0 ≤ e ≤ ∞. Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
+    """
     ml = b.lower.size
-    R = np.flatnonzero(b.resize)
-    nx = ml + R.size
-    fz = ~b.resize
-    w_lo = np.where(fz, lo_s, np.where(lo_s == 0, 0.0, -np.inf))
-    w_hi = np.where(fz, hi_s, np.where(hi_s == 0, 0.0, np.inf))
-    blocks, r_lo, r_hi = [], [], []
-    for lim, lower_side in ((hi_s, False), (lo_s, True)):
-        sel = R[lim[R] != 0]
-        A = np.zeros((sel.size, nx))
-        A[np.arange(sel.size), sel] = 1.0
-        A[np.arange(sel.size), ml + np.searchsorted(R, sel)] = -lim[sel]
-        blocks.append(A)
-        r_lo.append(np.zeros(sel.size) if lower_side else np.full(sel.size, -np.inf))
-        r_hi.append(np.full(sel.size, np.inf) if lower_side else np.zeros(sel.size))
-    keep = np.any(pool.G[:, R] != 0, axis=1)
-    Ga = np.zeros((int(keep.sum()), nx))
-    Ga[:, ml:] = pool.G[keep][:, R]
-    blocks.append(Ga)
-    r_lo.append(pool.g[keep] - pool.G[keep][:, fz].sum(axis=1))
-    r_hi.append(np.full(Ga.shape[0], np.inf))
-    lo = np.concatenate([w_lo, np.ones(R.size), *r_lo])
-    hi = np.concatenate([w_hi, b.caps[R], *r_hi])
-    return np.vstack(blocks), lo, hi
+    R = b.resize.nonzero()[0]
+    nr = R.size
+    nx = ml + nr
+    hi_R, lo_R = hi_s[R], lo_s[R]
+    jh, jl = hi_R.nonzero()[0], lo_R.nonzero()[0]
+    nh, nl, na = jh.size, jl.size, rhs.size
+    r0 = nh + nl + na
+    A = np.zeros((r0 + n_extra, nx + n_e))
+    ch, cl = R[jh], R[jl]
+    ih, il = np.arange(nh), np.arange(nh, nh + nl)
+    A[ih, ch] = 1.0
+    A[ih, ml + jh] = -hi_R[jh]
+    A[il, cl] = 1.0
+    A[il, ml + jl] = -lo_R[jl]
+    A[nh + nl:r0, ml:nx] = G_R
+    nv = nx + n_e
+    lo, hi = np.empty(nv + r0 + n_extra), np.empty(nv + r0 + n_extra)
+    # w: the frozen ones in their (pattern) range; a resizable one is bounded by its rows,
+    # or by 0 where its limit is 0
+    lo[:ml], hi[:ml] = lo_s, hi_s
+    lo[R], hi[R] = 0.0, 0.0
+    lo[cl], hi[ch] = -np.inf, np.inf
+    lo[ml:nx], hi[ml:nx] = 1.0, b.caps[R]
+    lo[nx:nv], hi[nx:nv] = 0.0, np.inf
+    k = nv
+    lo[k:k + nh], hi[k:k + nh] = -np.inf, 0.0
+    k += nh
+    lo[k:k + nl], hi[k:k + nl] = 0.0, np.inf
+    k += nl
+    lo[k:k + na], hi[k:k + na] = rhs, np.inf
+    return A, lo, hi, r0
 
 
 def _terms(b, w, K):
@@ -193,8 +342,10 @@ def _weighted(b, M, cons, lam, eps):
     ml, nr = b.lower.size, int(b.resize.sum())
     H = np.zeros((ml + nr, ml + nr))
     H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
-    H[ml:, ml:] = 2 * eps * np.eye(nr)
-    f = np.concatenate([-2 * M.T @ b.u, -2 * eps * np.ones(nr)])
+    k = np.arange(ml, ml + nr)
+    H[k, k] = 2 * eps
+    f = np.empty(ml + nr)
+    f[:ml], f[ml:] = -2 * M.T @ b.u, -2 * eps
     x, flag = qp(H, f, A, lo, hi)
     return (x, flag), 1
 
@@ -236,8 +387,8 @@ def _solve_pattern(b, pattern, pool, mode, lam, eps):
     if flag < 1:
         return None, flag, count
     w, K = _unpack(b, x)
-    K = np.clip(K, 1.0, b.caps)
-    w = np.clip(w, lo_s * K, hi_s * K)
+    K = K.clip(1.0, b.caps)
+    w = w.clip(lo_s * K, hi_s * K)
     return _Sol(w, K, *_terms(b, w, K), pool.version), flag, count
 
 

@@ -41,8 +41,12 @@ The relaxations carry only a working set of the pool's rows (thousands for 20
 effectors, most never binding): a QP with fewer rows is a weaker relaxation and
 still a lower bound; rows violated at its point join the working set (kept for
 the later nodes) and the QP is solved again, so the bound returned is that of
-the full pool. The leaf is ``sizing.exact._solve_pattern`` with the whole pool,
-and the cut loop is the enumeration's:
+the full pool. The working set starts with the rows violated at K = 1 (the
+frozen factors' value and the sizing term's target): any subset is valid, and
+these are the ones the first relaxation, pulled towards K = 1 by ε‖K − I‖²,
+would otherwise violate and re-solve for (on paper_case_study, every re-solve).
+The leaf is ``sizing.exact._solve_pattern`` with the whole pool, and the cut
+loop is the enumeration's:
 the search gives the optimum against the pool (a relaxation of eq 51); it is
 checked exactly, and a violated degenerate direction is added as a cut and the
 search repeated. Only the weighted mode is searched this way; the lexicographic
@@ -69,23 +73,111 @@ from ftsizing.sizing.exact import (
     _authority_infeasibility,
     _infeasible_reason,
     _initial_pool,
-    _pattern_constraints,
-    _Pool,
     _solve_pattern,
     _violated_cuts,
+    constraint_system,
+    system_memo,
 )
 
 __all__ = ["solve_exact_bnb"]
 
 
 # --------------------------------------------------------------------- sizing
+def _signs(b) -> Signs:
+    """The search's :class:`Signs` of ``b``, kept per system (``exact.system_memo``)."""
+    def build():
+        arrays = [np.array(a) for a in (b.Bnl, b.lower, b.upper)]  # owned, read-only copies
+        for a in arrays:
+            a.setflags(write=False)
+        return Signs(*arrays)
+
+    return system_memo("signs", (b.Bnl, b.lower, b.upper), build)
+
+
+class _Relaxations:
+    """``relax(fix)`` of the weighted eq 52 against ``pool``, over a working set of its rows.
+
+    Variables x = [w (ml), k_R (nr), e_F (f)]; the node's rows are those of
+    :func:`~ftsizing.sizing.exact.constraint_system` (δ bounds as rows in (w, k),
+    the working set of the authority rows) and the 3 envelope rows per free sign
+    (module docstring). ``seed``: start the working set with the rows violated at
+    K = 1 (else empty); either way rows violated at a node's point are added and
+    the node solved again, so the bound is that of the whole pool.
+    """
+
+    def __init__(self, b, sg: Signs, pool, lam, eps, stats, *, seed=True):
+        self.b, self.sg, self.lam, self.eps, self.stats = b, sg, lam, eps, stats
+        ml = b.lower.size
+        R = b.resize.nonzero()[0]
+        self.ml, self.nx = ml, ml + R.size
+        self.kcol = np.full(ml, -1)  # column of k_c in x, -1 where frozen
+        self.kcol[R] = ml + np.arange(R.size)
+        over = pool.over(b.resize)
+        self.G_R, self.rhs = over.G, over.rhs
+        self.row_tol = 1e-9 * np.maximum(1.0, np.abs(self.rhs))
+        self.work = self.violated(np.ones(R.size)) if seed else np.zeros(self.rhs.size, dtype=bool)
+
+    def violated(self, k_R):
+        """The pool rows (over k_R) violated at k_R, beyond the row tolerance."""
+        return self.G_R @ k_R < self.rhs - self.row_tol
+
+    def __call__(self, fix):
+        while True:
+            rel, k_R = self.solve(fix, self.work)
+            if rel is None:
+                return None
+            bad = ~self.work & self.violated(k_R)
+            if not bad.any():
+                return rel
+            self.work[bad] = True
+
+    def system(self, fix, rows):
+        """The node's QP: H, q, A, lo, hi (½xᵀHx + qᵀx, lo ≤ [x; Ax] ≤ hi), G, weights, free signs.
+
+        ``rows``: boolean mask of the authority rows over k_R to include.
+        """
+        b, sg, ml, nx, lam, eps = self.b, self.sg, self.ml, self.nx, self.lam, self.eps
+        s, lo_s, hi_s = sg.pattern(fix)
+        F = (fix == 0).nonzero()[0]
+        cF = sg.cols[F]
+        f = F.size
+        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, self.G_R[rows], self.rhs[rows], n_e=f,
+                                          n_extra=3 * f)
+        hi3 = sg.envelope_into(A[r0:], F, nx, cF, self.kcol[cF])
+        e0 = nx + f + r0  # bounds of the envelope rows: e ∓ w ≥ 0, chord ≤ hi3
+        lo[e0:e0 + 2 * f], hi[e0:e0 + 2 * f] = 0.0, np.inf
+        lo[e0 + 2 * f:], hi[e0 + 2 * f:] = -np.inf, hi3
+        G = np.zeros((b.u.size, nx + f))
+        G[:, :ml] = b.Bl + b.Bnl * s
+        G[:, nx:] = b.Bnl[:, cF]
+        wt = np.zeros(nx + f)
+        wt[:ml] = lam
+        wt[cF] = wt[nx:] = lam / 2  # energy λ(w² + e²)/2 on the free columns (module doc)
+        wt[ml:nx] = eps
+        H = 2 * (G.T @ G + np.diag(wt))
+        q = -2 * G.T @ b.u
+        q[ml:nx] -= 2 * eps
+        return H, q, A, lo, hi, G, wt, F
+
+    def solve(self, fix, rows):
+        """One QP of the node with the authority rows ``rows``: (Relaxation, k_R) or (None, None)."""
+        b, ml, nx, eps = self.b, self.ml, self.nx, self.eps
+        H, q, A, lo, hi, G, wt, F = self.system(fix, rows)
+        self.stats["qp_solves"] += 1
+        x = relaxed_qp(H, q, A, lo, hi, prox=False)
+        if x is None:
+            return None, None
+        r = G @ x - b.u
+        kk = x[ml:nx] - 1
+        value = r @ r + wt[:ml] @ (x[:ml] ** 2) + wt[nx:] @ (x[nx:] ** 2) + eps * kk @ kk
+        xF = x[self.sg.cols[F]]
+        return Relaxation(float(value), rounded_signs(fix, F, xF), branch_scores(self.sg, F, xF, x[nx:])), \
+            x[ml:nx]
+
+
 def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
     """The weighted eq 52 against the cut pool ``pool``, by branch and bound."""
-    sg = Signs(b.Bnl, b.lower, b.upper)
-    ml = b.lower.size
-    R = np.flatnonzero(b.resize)
-    nr = R.size
-    kpos = {int(c): ml + j for j, c in enumerate(R)}
+    sg = _signs(b)
 
     def leaf(signs):
         sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
@@ -96,53 +188,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
             return None
         return sol.objective(lam, eps), sol
 
-    # working set of the pool's authority rows for the relaxations (module docstring)
-    fz = ~b.resize
-    rows = np.flatnonzero(np.any(pool.G[:, R] != 0, axis=1))
-    G_R, rhs = pool.G[rows][:, R], pool.g[rows] - pool.G[rows][:, fz].sum(axis=1)
-    row_tol = 1e-9 * np.maximum(1.0, np.abs(rhs))
-    work = np.zeros(rows.size, dtype=bool)
-
-    def relax(fix):
-        while True:
-            rel, k_R = relax_rows(fix, _Pool(pool.G[rows[work]], pool.g[rows[work]]))
-            if rel is None:
-                return None
-            bad = ~work & (G_R @ k_R < rhs - row_tol)
-            if not bad.any():
-                return rel
-            work[bad] = True
-
-    def relax_rows(fix, sub):
-        s, lo_s, hi_s = sg.pattern(fix)
-        F = np.flatnonzero(fix == 0)
-        cF = sg.cols[F]
-        f = F.size
-        A0, lo0, hi0 = _pattern_constraints(b, lo_s, hi_s, sub)
-        nx = ml + nr
-        Ae, rlo, rhi = sg.envelope_rows(F, nx + f, nx, lambda c: c, lambda c: kpos.get(int(c)))
-        A = np.vstack([np.hstack([A0, np.zeros((A0.shape[0], f))]), Ae])
-        lo = np.concatenate([lo0[:nx], np.zeros(f), lo0[nx:], rlo])
-        hi = np.concatenate([hi0[:nx], np.full(f, np.inf), hi0[nx:], rhi])
-        G = np.hstack([b.Bl + b.Bnl * s, np.zeros((b.u.size, nr)), b.Bnl[:, cF]])
-        wt = np.zeros(nx + f)
-        wt[:ml] = lam
-        wt[cF] = wt[nx:] = lam / 2  # energy λ(w² + e²)/2 on the free columns (module doc)
-        wt[ml:nx] = eps
-        H = 2 * (G.T @ G + np.diag(wt))
-        q = -2 * G.T @ b.u
-        q[ml:nx] -= 2 * eps
-        stats["qp_solves"] += 1
-        x = relaxed_qp(H, q, A, lo, hi, prox=False)
-        if x is None:
-            return None, None
-        r = G @ x - b.u
-        kk = x[ml:nx] - 1
-        value = r @ r + wt[:ml] @ (x[:ml] ** 2) + wt[nx:] @ (x[nx:] ** 2) + eps * kk @ kk
-        return Relaxation(float(value), rounded_signs(fix, F, x[cF]), branch_scores(sg, F, x[cF], x[nx:])), \
-            x[ml:nx]
-
-    return search(sg.k, relax, leaf, rtol=rtol, atol=atol)
+    return search(sg.k, _Relaxations(b, sg, pool, lam, eps, stats), leaf, rtol=rtol, atol=atol)
 
 
 def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
