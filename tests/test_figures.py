@@ -155,3 +155,26 @@ def test_a_vehicle_whose_cases_all_fail_says_why(saved, tmp_path):
     assert any("no failure scenario met the requirement" in t for t in texts)
     assert texts.count("n/a") == len(result.names)
     _check(saved, 1)
+
+
+def test_heatmap_labels_resized_and_failed_cells_only():
+    """K = 1 cells are blank; every resized cell prints its K, every failed one ✕."""
+    import numpy as np
+
+    from ftsizing.model.scenario import load_scenario
+    from ftsizing.plots.sizing import k_text, scenario_heatmap
+    from ftsizing.sizing.study import size
+
+    study = size(load_scenario("paper_case_study"))
+    case = study.case(1)
+    fig = scenario_heatmap(study, 1)
+    labels = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text()
+              for t in fig.axes[0].texts}
+    names = list(study.names)
+    K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
+    for i, r in enumerate(case.results):
+        failed = {f.strip().split(":")[0] for f in str(r.failure).split(",")}
+        for j, n in enumerate(names):
+            want = "✕" if n in failed else (None if k_text(K[i, j]) == "1" else k_text(K[i, j]))
+            assert labels.get((i, j)) == want, (str(r.failure), n)
+    assert sum(v not in (None, "✕") for v in labels.values()) >= 10  # resized cells exist

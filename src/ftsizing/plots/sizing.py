@@ -103,8 +103,10 @@ _RESIZED = 1e-6
 def scenario_heatmap(study, number: int = 1, index: str | None = None):
     """Sizing factor of every effector (columns) in every scenario (rows) for one case.
 
-    Each cell prints K; the colour is log10(K − 1), so 1.0001, 1.01 and 1.1 differ (white:
-    not resized). The scenario's failed effectors are grey and marked ✕.
+    Each resized cell prints K; the colour is log10(K − 1), so 1.0001, 1.01 and 1.1 differ.
+    A cell with K exactly 1 (not resized: most of them) is white and blank, which keeps
+    the resized ones readable and the figure cheap to draw; the scenario's failed
+    effectors are grey and marked ✕.
     """
     from matplotlib.colors import LogNorm
 
@@ -128,9 +130,9 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
                                        in_layout=False))
             ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3,
                     in_layout=False)
-        else:
+        elif (text := k_text(k)) != "1":  # K exactly 1 (most cells) stays blank: the title says so
             dark = np.isfinite(shown[i, j]) and shown[i, j] > np.sqrt(lo * hi) * 3
-            ax.text(j, i, k_text(k), ha="center", va="center", fontsize=5.5,
+            ax.text(j, i, text, ha="center", va="center", fontsize=5.5,
                     color="white" if dark else "black", zorder=3, in_layout=False)
     ax.set_xticks(np.arange(len(names)), labels)
     ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
@@ -140,7 +142,7 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
         ax.text(0.5, 0.5, "no controllable failure scenario to size", transform=ax.transAxes,
                 ha="center", va="center", color="tab:red")
     ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
-                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, white: K = 1", fontsize=9)
+                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1", fontsize=9)
     cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
     cb.ax.tick_params(labelsize=7)
     return fig
