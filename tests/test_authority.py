@@ -11,7 +11,8 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import ftsizing as fts
-from ftsizing.controllability.authority import abs_range, ctrb, kalman_rank
+from ftsizing.controllability.authority import abs_range
+from ftsizing.controllability.rank import ctrb, kalman_rank
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from baselines import xacai_per_subset_loop
@@ -170,11 +171,12 @@ def test_max_xacai_bounds_and_monotone(hybrid):
 def _lp_only(Bl, Bnl, lower, upper, u0, k_cap, frozen):
     """max_xacai by its LP and cutting planes, without the K = k_cap certificate."""
     from ftsizing.controllability import authority as au
+    from ftsizing.controllability import max_xacai as mx
 
     geo = au._geometry(Bl, Bnl, lower, upper)
     scale = au._generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     k_cap = np.broadcast_to(np.asarray(k_cap, float), (Bl.shape[1],))
-    return au._max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min",
+    return mx._max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min",
                             (~geo.regular).any(), scale, 1e-9, 100)
 
 

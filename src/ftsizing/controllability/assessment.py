@@ -28,8 +28,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftsizing.controllability.authority import max_xacai, pbh_rank, xacai
+from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
+from ftsizing.controllability.max_xacai import max_xacai
+from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError

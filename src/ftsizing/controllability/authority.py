@@ -1,4 +1,4 @@
-"""Control authority: ACAI (Du et al. 2015), XACAI (sizing paper §IV.C), rank test.
+"""Control authority: ACAI (Du et al. 2015) and XACAI (sizing paper §IV.C).
 
 The available control authority index of Du et al. is the signed radius of the
 largest ball about the nominal effort ``u0`` inside (or outside) the attainable
@@ -20,6 +20,9 @@ Conventions that reproduce the sizing paper (see DESIGN.md):
   dimension ≥ 2, and d is taken as its minimum over that sphere (exact);
 * Du's sign rule: if any d_k < 0 the index is −min |d_k|;
 * an effectiveness matrix of rank < n has no interior: the index is 0.
+
+Its maximum over sizing factors is :mod:`~ftsizing.controllability.max_xacai`; the rank
+tests are :mod:`~ftsizing.controllability.rank`.
 """
 
 from __future__ import annotations
@@ -31,7 +34,6 @@ from functools import lru_cache
 import numpy as np
 
 from ftsizing.controllability import _numba_cache
-from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.facets import (
     RANK_TOL,
     SubsetGeometry,
@@ -43,17 +45,7 @@ from ftsizing.controllability.facets import (
 from ftsizing.io.checks import as_matrix, as_vector
 from ftsizing.io.errors import InputError
 
-__all__ = [
-    "AuthorityIndex",
-    "MaxAuthority",
-    "RankTest",
-    "acai",
-    "ctrb",
-    "kalman_rank",
-    "max_xacai",
-    "pbh_rank",
-    "xacai",
-]
+__all__ = ["AuthorityIndex", "acai", "xacai"]
 
 #: Relative tolerance (to the largest generator) under which an index is reported as 0.
 ZERO_TOL = 1e-9
@@ -432,271 +424,3 @@ def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
     B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)
 
-
-# ------------------------------------------------------- best index over sizing
-@dataclass(frozen=True)
-class MaxAuthority:
-    """Result of :func:`max_xacai`.
-
-    Attributes
-    ----------
-    value : float
-        max over K of min_k d_k(K); equals the largest reachable XACAI when ≥ 0.
-    K : ndarray
-        A maximiser (sizing factors).
-    iterations : int
-        LP solves (cutting planes for degenerate subsets).
-    status : str
-        ``'optimal'`` or the LP's failure message.
-    """
-
-    value: float
-    K: np.ndarray
-    iterations: int
-    status: str
-
-
-def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: str = "min",
-              tol: float = 1e-9, max_iter: int = 100) -> MaxAuthority:
-    """Largest XACAI reachable by resizing: max over 1 ≤ K ≤ k_cap of XACAI(Bl K, Bnl K).
-
-    Scaling a column does not change its span, so the facet normals ξ_k do not
-    depend on K and each d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0| is concave piecewise
-    linear: the maximum of t subject to t ≤ d_k(K) is a linear programme in
-    (K, t), two inequalities per subset. A degenerate subset is a semi-infinite
-    family over its null-space sphere: its worst direction at the current K is
-    added as a cut and the LP solved again until no cut is violated by more than
-    ``tol`` (relative to the generator scale).
-
-    Where the row binding at K = k_cap cannot grow with any K (all its free
-    coefficients ≥ 0) K = k_cap is optimal and no LP is solved (``iterations``
-    0; :func:`_optimal_at_cap`).
-
-    Parameters
-    ----------
-    k_cap : float or array_like, shape (m,)
-        Upper bound on each sizing factor.
-    frozen : array_like of bool, shape (m,), optional
-        Effectors held at K = 1 (failed ones, partners of a failed surface).
-    """
-    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
-    problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)
-    best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol,
-                      max_iter=max_iter)
-    return best if s == 1.0 else replace(best, value=best.value * s)
-
-
-#: Efforts within [2^-10, 2^20] go to the LP as given (digit for digit as ever); others are
-#: balanced first: the LP solver's tolerances are absolute (1e-7) and it takes |bounds| >= 1e20
-#: as infinite, so efforts of 1e-19 or 1e100 would come back as 0 or NaN.
-_ORDINARY = (2.0**-10, 2.0**20)
-
-
-def _balanced_if_extreme(Bl, Bnl, lower, upper, u0):
-    """The problem as given with scale 1 in the ordinary range, else :func:`_balanced`'s.
-
-    The index is homogeneous: XACAI(Bl/b, Bnl/b, b lower/s, b upper/s, u0/s) =
-    XACAI(Bl, Bnl, lower, upper, u0)/s column by column, and scaling a column does
-    not change the sizing factor K that multiplies it, so max over K scales too.
-    The sizes tested are the efforts: each column's largest |B_ij| max(|lower_j|,
-    |upper_j|), and |u0|.
-    """
-    with np.errstate(all="ignore"):
-        col = np.maximum(np.abs(Bl).max(axis=0, initial=0.0), np.abs(Bnl).max(axis=0, initial=0.0))
-        eff = col * np.maximum(np.abs(lower), np.abs(upper))
-        sizes = np.concatenate([eff, np.abs(u0)])
-    sizes = sizes[sizes > 0]
-    lo, hi = _ORDINARY
-    if sizes.size == 0 or (np.all(np.isfinite(sizes)) and sizes.max() >= lo and sizes.max() <= hi):
-        return (Bl, Bnl, lower, upper, u0), 1.0
-    return _balanced(Bl, Bnl, lower, upper, u0)
-
-
-def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max_iter):
-    """:func:`max_xacai` of a checked problem (the LP and its cutting planes)."""
-    m = Bl.shape[1]
-    k_cap = as_vector(k_cap, m, "k_cap")
-    if np.any(k_cap < 1):
-        raise InputError("sizing-factor caps must be >= 1", field="k_cap")
-    frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
-    if frozen.shape != (m,):
-        raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
-    geo = _geometry(Bl, Bnl, lower, upper)
-    if not geo.full_rank:
-        return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
-
-    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
-    use_deg = degenerate == "min" and (~geo.regular).any()
-    at_cap = np.where(frozen, 1.0, k_cap)
-    t_cap = _optimal_at_cap(geo, Bl, Bnl, u0, at_cap, frozen | (k_cap == 1), use_deg, scale)
-    if t_cap is not None:
-        return MaxAuthority(t_cap, at_cap, 0, "optimal")
-    return _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg,
-                         scale, tol, max_iter)
-
-
-def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale,
-                  tol, max_iter):
-    """The LP in (K, t) with cutting planes for the degenerate subsets (:func:`max_xacai`)."""
-    m = Bl.shape[1]
-    blocks, rhs = [], []
-
-    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1, rows interleaved (+1, -1) per normal
-        W, F, c = np.atleast_2d(W), np.atleast_2d(F), np.atleast_1d(c)
-        rows = np.empty((2 * W.shape[0], m + 1))
-        rows[0::2, :m], rows[1::2, :m] = -(W - F), -(W + F)
-        rows[:, m] = 1.0
-        b = np.empty(2 * c.size)
-        b[0::2], b[1::2] = c, -c
-        blocks.append(rows)
-        rhs.append(b)
-
-    if geo.W.shape[0]:
-        add(geo.W, geo.F, geo.xi @ u0)
-    lo = np.ones(m + 1)
-    hi = np.where(frozen, 1.0, k_cap)
-    lo[m], hi = -INF, np.append(hi, INF)
-    cost = np.zeros(m + 1)
-    cost[-1] = -1.0
-    comp = geo.sub.complement[~geo.regular]
-    for it in range(1, max_iter + 1):
-        if blocks:
-            x, status = solve_lp(cost, np.vstack(blocks), np.concatenate(rhs), lo, hi)
-        else:  # no regular subsets yet: bound t by the generator scale until cuts arrive
-            x, status = solve_lp(cost, np.zeros((0, m + 1)), np.zeros(0), lo, np.append(hi[:m], scale))
-        if x is None:
-            return MaxAuthority(np.nan, np.ones(m), it, status)
-        K, t = x[:m], x[-1]
-        if use_deg:
-            vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
-            violated = np.flatnonzero(vals < t - tol * scale)
-        if not use_deg or violated.size == 0:
-            return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
-                                K, it, "optimal")
-        for j in violated:
-            W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
-            add(W, F, dirs[j] @ u0)
-    return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
-
-
-#: Rows within this (relative to the generator scale) of the minimum at K = k_cap may certify it.
-_CAP_TOL = 1e-12
-
-
-def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
-    """min_k d_k(K) at K = k_cap when a linear bound proves it the maximum over K, else None.
-
-    Every facet row r of the LP bounds the index from above everywhere:
-    XACAI(K') ≤ ℓ_r(K') = a_r·K' + b_r for all K' (a regular subset's d is the
-    smaller of its two rows; a degenerate one's is at most its rows along any fixed
-    direction of its null-space sphere, here the minimiser at K). If the row that
-    attains t = min_r ℓ_r(K) at K = k_cap has a_r ≥ 0 on every column that is not
-    ``fixed`` (frozen, or capped at 1), then ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
-    t is the maximum, reached at K = k_cap, with no LP. Any row within
-    ``_CAP_TOL`` × the generator scale of t serves (ties between mirror facets), so
-    t is the maximum to that tolerance, 1000 times tighter than the LP's cuts
-    (``tol``). Only positive t (reported as it is, no sign rule) is returned.
-    """
-    c = geo.xi @ u0
-    A = [geo.W - geo.F, geo.W + geo.F]
-    b = [c, -c]
-    if use_deg:
-        _, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
-        W, F = direction_rows(geo, Bl, Bnl, dirs, geo.sub.complement[~geo.regular])
-        cd = dirs @ u0
-        A += [W - F, W + F]
-        b += [cd, -cd]
-    A, b = np.vstack(A), np.concatenate(b)
-    if A.shape[0] == 0:
-        return None
-    values = A @ K + b
-    if not np.all(np.isfinite(values)):
-        return None
-    t = float(values.min())
-    if t <= ZERO_TOL * scale:
-        return None
-    tied = values <= t + _CAP_TOL * scale  # a row within this of t bounds the maximum as well
-    if not np.any(np.all(A[np.ix_(tied, ~fixed)] >= 0, axis=1)):
-        return None
-    return t
-
-
-def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
-    """The LP optimum min_k d_k(K*) as the index reports it (Du's sign rule when < 0)."""
-    if t >= 0:
-        return 0.0 if t <= ZERO_TOL * scale else float(t)
-    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate).value
-
-
-# -------------------------------------------------------------- rank tests
-@dataclass(frozen=True)
-class RankTest:
-    """Result of :func:`pbh_rank`.
-
-    Attributes
-    ----------
-    full : bool
-        (A, B) controllable: rank [A − λI, B] = n_x at every eigenvalue λ of A.
-    margin : float
-        min over λ of σ_min([A − λI, B]) / ‖[A B]‖₂ — the distance to losing rank,
-        relative; ``full`` is ``margin > tol``.
-    rank : int
-        The smallest numerical rank of [A − λI, B] over the eigenvalues.
-    eigenvalue : complex
-        The eigenvalue at which the margin is attained.
-    """
-
-    full: bool
-    margin: float
-    rank: int
-    eigenvalue: complex
-
-
-def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
-    """Popov-Belevitch-Hautus controllability test with its margin.
-
-    Kalman's matrix [B AB ... A^{n-1}B] is badly conditioned for the 9-state
-    cruise model (σ_min/σ_max ≈ 1e-12), so rank is decided here, at every
-    eigenvalue of A, on [A − λI, B]. ``tol`` is relative to ‖[A B]‖₂.
-    """
-    A = as_matrix(A, "A")
-    nx = A.shape[0]
-    if A.shape != (nx, nx):
-        raise InputError(f"expected a square state matrix, got {A.shape}", field="A")
-    B = as_matrix(B, "B") if np.size(B) else np.zeros((nx, 0))
-    if B.shape[0] != nx:
-        raise InputError(f"expected {nx} rows like A, got {B.shape}", field="B")
-    norm = max(np.linalg.norm(np.hstack([A, B]), 2), 1e-300)
-    lams = np.linalg.eigvals(A)
-    if lams.size == 0:
-        return RankTest(True, float(np.inf), nx, 0j)
-    M = np.empty((lams.size, nx, nx + B.shape[1]), dtype=np.result_type(lams, A, B))
-    M[:, :, :nx] = A - lams[:, None, None] * np.eye(nx)  # [A − λI, B] at every eigenvalue at once
-    M[:, :, nx:] = B
-    s = np.linalg.svd(M, compute_uv=False) / norm  # (eigenvalues, min(nx, nx + m))
-    smin = s[:, nx - 1] if s.shape[1] >= nx else np.zeros(lams.size)
-    k = int(np.argmin(smin))  # the first of equal minima, as the loop over eigenvalues took
-    rank = int(np.sum(s[k] > tol))
-    return RankTest(bool(smin[k] > tol), float(smin[k]), rank, complex(lams[k]))
-
-
-def ctrb(A, B) -> np.ndarray:
-    """Kalman controllability matrix [B, AB, ..., A^{n-1}B] (matrix powers, not element-wise)."""
-    A = as_matrix(A, "A")
-    if A.shape[0] != A.shape[1]:
-        raise InputError(f"expected a square state matrix, got {A.shape}", field="A")
-    B = as_matrix(np.reshape(B, (A.shape[0], -1)) if np.size(B) % A.shape[0] == 0 else B, "B")
-    if B.shape[0] != A.shape[0]:
-        raise InputError(f"expected {A.shape[0]} rows like A, got {B.shape}", field="B")
-    blocks = [B]
-    for _ in range(A.shape[0] - 1):
-        blocks.append(A @ blocks[-1])
-    return np.hstack(blocks)
-
-
-def kalman_rank(A, B, *, tol: float | None = None) -> tuple[int, float]:
-    """Numerical rank of the Kalman matrix and its σ_min/σ_max (for cross-checks)."""
-    C = ctrb(A, B)
-    s = np.linalg.svd(C, compute_uv=False)
-    tol = s[0] * max(C.shape) * np.finfo(float).eps if tol is None else tol * s[0]
-    return int(np.sum(s > tol)), float(s[min(len(s), np.shape(A)[0]) - 1] / s[0])

@@ -47,6 +47,13 @@ def _h(T, q, w, J, z0, z1):
 
 
 @numba.njit(cache=True)
+def _midpoint(ang, j, J):
+    """The unit vector at the middle of arc j, between sorted breakpoint angles j and j + 1."""
+    mid = 0.5 * (ang[j] + (ang[j + 1] if j + 1 < J else ang[0] + np.pi))
+    return math.cos(mid), math.sin(mid)
+
+
+@numba.njit(cache=True)
 def _arcs(T, q, w, J, ang, value, z):
     """Every breakpoint, arc midpoint and arc minimiser of problem ``q`` (``ang``: scratch)."""
     for j in range(J):  # breakpoint angles in [0, π), sorted (insertion sort: J is small)
@@ -63,14 +70,12 @@ def _arcs(T, q, w, J, ang, value, z):
         if v < best:
             best, b0, b1 = v, c, s
     for j in range(J):
-        mid = 0.5 * (ang[j] + (ang[j + 1] if j + 1 < J else ang[0] + np.pi))
-        c, s = math.cos(mid), math.sin(mid)
+        c, s = _midpoint(ang, j, J)
         v = _h(T, q, w, J, c, s)
         if v < best:
             best, b0, b1 = v, c, s
     for j in range(J):
-        mid = 0.5 * (ang[j] + (ang[j + 1] if j + 1 < J else ang[0] + np.pi))
-        zm0, zm1 = math.cos(mid), math.sin(mid)
+        zm0, zm1 = _midpoint(ang, j, J)
         g0 = g1 = 0.0
         for i in range(J):
             x = T[q, 0, i] * zm0 + T[q, 1, i] * zm1  # np.sign(x): ±1, or x itself for 0 and NaN

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.controllability.authority import pbh_rank
+from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
 from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, MTOW, SOLVED, U0

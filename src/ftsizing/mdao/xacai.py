@@ -42,8 +42,9 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.controllability.authority import max_xacai, xacai
+from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
+from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 

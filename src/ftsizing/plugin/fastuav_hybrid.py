@@ -84,8 +84,8 @@ import numpy as np
 import openmdao.api as om
 from scipy.constants import g as G
 
-from ftsizing.controllability.authority import max_xacai
 from ftsizing.controllability.exact_index import max_exact_index
+from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.io.errors import InputError
 from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient

@@ -27,7 +27,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftsizing.controllability.authority import _degenerate_distances, direction_rows, max_xacai
+from ftsizing.controllability.authority import _degenerate_distances, direction_rows
+from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.controllability.sign_search import qp
 from ftsizing.controllability.trim import sign_patterns
 

@@ -1,0 +1,226 @@
+"""The largest XACAI that resizing can reach: max over 1 ≤ K ≤ k_cap of XACAI(Bl K, Bnl K).
+
+The sizing paper screens the failure cases "with non-restrictive effectiveness
+values" (§VI): a case is sized only if some sizing factors within the caps make
+it controllable. Scaling a column does not move the facet normals, so every facet
+distance is concave piecewise linear in K and the maximum is a linear programme
+(:func:`max_xacai`), with cutting planes for the degenerate subsets, unless the
+row that binds at K = k_cap proves the caps optimal (:func:`_optimal_at_cap`).
+The geometry (normals, per-column parts) is :mod:`~ftsizing.controllability.authority`'s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ftsizing.controllability._lp import INF, solve_lp
+from ftsizing.controllability.authority import (
+    ZERO_TOL,
+    _balanced,
+    _check_problem,
+    _degenerate_distances,
+    _generator_scale,
+    _geometry,
+    _index_from_geometry,
+    direction_rows,
+)
+from ftsizing.io.checks import as_vector
+from ftsizing.io.errors import InputError
+
+__all__ = ["MaxAuthority", "max_xacai"]
+
+
+@dataclass(frozen=True)
+class MaxAuthority:
+    """Result of :func:`max_xacai`.
+
+    Attributes
+    ----------
+    value : float
+        max over K of min_k d_k(K); equals the largest reachable XACAI when ≥ 0.
+    K : ndarray
+        A maximiser (sizing factors).
+    iterations : int
+        LP solves (cutting planes for degenerate subsets).
+    status : str
+        ``'optimal'`` or the LP's failure message.
+    """
+
+    value: float
+    K: np.ndarray
+    iterations: int
+    status: str
+
+
+def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: str = "min",
+              tol: float = 1e-9, max_iter: int = 100) -> MaxAuthority:
+    """Largest XACAI reachable by resizing: max over 1 ≤ K ≤ k_cap of XACAI(Bl K, Bnl K).
+
+    Scaling a column does not change its span, so the facet normals ξ_k do not
+    depend on K and each d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0| is concave piecewise
+    linear: the maximum of t subject to t ≤ d_k(K) is a linear programme in
+    (K, t), two inequalities per subset. A degenerate subset is a semi-infinite
+    family over its null-space sphere: its worst direction at the current K is
+    added as a cut and the LP solved again until no cut is violated by more than
+    ``tol`` (relative to the generator scale).
+
+    Where the row binding at K = k_cap cannot grow with any K (all its free
+    coefficients ≥ 0) K = k_cap is optimal and no LP is solved (``iterations``
+    0; :func:`_optimal_at_cap`).
+
+    Parameters
+    ----------
+    k_cap : float or array_like, shape (m,)
+        Upper bound on each sizing factor.
+    frozen : array_like of bool, shape (m,), optional
+        Effectors held at K = 1 (failed ones, partners of a failed surface).
+    """
+    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
+    problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)
+    best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol,
+                      max_iter=max_iter)
+    return best if s == 1.0 else replace(best, value=best.value * s)
+
+
+#: Efforts within [2^-10, 2^20] go to the LP as given (digit for digit as ever); others are
+#: balanced first: the LP solver's tolerances are absolute (1e-7) and it takes |bounds| >= 1e20
+#: as infinite, so efforts of 1e-19 or 1e100 would come back as 0 or NaN.
+_ORDINARY = (2.0**-10, 2.0**20)
+
+
+def _balanced_if_extreme(Bl, Bnl, lower, upper, u0):
+    """The problem as given with scale 1 in the ordinary range, else :func:`_balanced`'s.
+
+    The index is homogeneous: XACAI(Bl/b, Bnl/b, b lower/s, b upper/s, u0/s) =
+    XACAI(Bl, Bnl, lower, upper, u0)/s column by column, and scaling a column does
+    not change the sizing factor K that multiplies it, so max over K scales too.
+    The sizes tested are the efforts: each column's largest |B_ij| max(|lower_j|,
+    |upper_j|), and |u0|.
+    """
+    with np.errstate(all="ignore"):
+        col = np.maximum(np.abs(Bl).max(axis=0, initial=0.0), np.abs(Bnl).max(axis=0, initial=0.0))
+        eff = col * np.maximum(np.abs(lower), np.abs(upper))
+        sizes = np.concatenate([eff, np.abs(u0)])
+    sizes = sizes[sizes > 0]
+    lo, hi = _ORDINARY
+    if sizes.size == 0 or (np.all(np.isfinite(sizes)) and sizes.max() >= lo and sizes.max() <= hi):
+        return (Bl, Bnl, lower, upper, u0), 1.0
+    return _balanced(Bl, Bnl, lower, upper, u0)
+
+
+def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max_iter):
+    """:func:`max_xacai` of a checked problem (the LP and its cutting planes)."""
+    m = Bl.shape[1]
+    k_cap = as_vector(k_cap, m, "k_cap")
+    if np.any(k_cap < 1):
+        raise InputError("sizing-factor caps must be >= 1", field="k_cap")
+    frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
+    if frozen.shape != (m,):
+        raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
+    geo = _geometry(Bl, Bnl, lower, upper)
+    if not geo.full_rank:
+        return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
+
+    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    use_deg = degenerate == "min" and (~geo.regular).any()
+    at_cap = np.where(frozen, 1.0, k_cap)
+    t_cap = _optimal_at_cap(geo, Bl, Bnl, u0, at_cap, frozen | (k_cap == 1), use_deg, scale)
+    if t_cap is not None:
+        return MaxAuthority(t_cap, at_cap, 0, "optimal")
+    return _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg,
+                         scale, tol, max_iter)
+
+
+def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale,
+                  tol, max_iter):
+    """The LP in (K, t) with cutting planes for the degenerate subsets (:func:`max_xacai`)."""
+    m = Bl.shape[1]
+    blocks, rhs = [], []
+
+    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1, rows interleaved (+1, -1) per normal
+        W, F, c = np.atleast_2d(W), np.atleast_2d(F), np.atleast_1d(c)
+        rows = np.empty((2 * W.shape[0], m + 1))
+        rows[0::2, :m], rows[1::2, :m] = -(W - F), -(W + F)
+        rows[:, m] = 1.0
+        b = np.empty(2 * c.size)
+        b[0::2], b[1::2] = c, -c
+        blocks.append(rows)
+        rhs.append(b)
+
+    if geo.W.shape[0]:
+        add(geo.W, geo.F, geo.xi @ u0)
+    lo = np.ones(m + 1)
+    hi = np.where(frozen, 1.0, k_cap)
+    lo[m], hi = -INF, np.append(hi, INF)
+    cost = np.zeros(m + 1)
+    cost[-1] = -1.0
+    comp = geo.sub.complement[~geo.regular]
+    for it in range(1, max_iter + 1):
+        if blocks:
+            x, status = solve_lp(cost, np.vstack(blocks), np.concatenate(rhs), lo, hi)
+        else:  # no regular subsets yet: bound t by the generator scale until cuts arrive
+            x, status = solve_lp(cost, np.zeros((0, m + 1)), np.zeros(0), lo, np.append(hi[:m], scale))
+        if x is None:
+            return MaxAuthority(np.nan, np.ones(m), it, status)
+        K, t = x[:m], x[-1]
+        if use_deg:
+            vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
+            violated = np.flatnonzero(vals < t - tol * scale)
+        if not use_deg or violated.size == 0:
+            return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
+                                K, it, "optimal")
+        for j in violated:
+            W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
+            add(W, F, dirs[j] @ u0)
+    return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
+
+
+#: Rows within this (relative to the generator scale) of the minimum at K = k_cap may certify it.
+_CAP_TOL = 1e-12
+
+
+def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
+    """min_k d_k(K) at K = k_cap when a linear bound proves it the maximum over K, else None.
+
+    Every facet row r of the LP bounds the index from above everywhere:
+    XACAI(K') ≤ ℓ_r(K') = a_r·K' + b_r for all K' (a regular subset's d is the
+    smaller of its two rows; a degenerate one's is at most its rows along any fixed
+    direction of its null-space sphere, here the minimiser at K). If the row that
+    attains t = min_r ℓ_r(K) at K = k_cap has a_r ≥ 0 on every column that is not
+    ``fixed`` (frozen, or capped at 1), then ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
+    t is the maximum, reached at K = k_cap, with no LP. Any row within
+    ``_CAP_TOL`` × the generator scale of t serves (ties between mirror facets), so
+    t is the maximum to that tolerance, 1000 times tighter than the LP's cuts
+    (``tol``). Only positive t (reported as it is, no sign rule) is returned.
+    """
+    c = geo.xi @ u0
+    A = [geo.W - geo.F, geo.W + geo.F]
+    b = [c, -c]
+    if use_deg:
+        _, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
+        W, F = direction_rows(geo, Bl, Bnl, dirs, geo.sub.complement[~geo.regular])
+        cd = dirs @ u0
+        A += [W - F, W + F]
+        b += [cd, -cd]
+    A, b = np.vstack(A), np.concatenate(b)
+    if A.shape[0] == 0:
+        return None
+    values = A @ K + b
+    if not np.all(np.isfinite(values)):
+        return None
+    t = float(values.min())
+    if t <= ZERO_TOL * scale:
+        return None
+    tied = values <= t + _CAP_TOL * scale  # a row within this of t bounds the maximum as well
+    if not np.any(np.all(A[np.ix_(tied, ~fixed)] >= 0, axis=1)):
+        return None
+    return t
+
+
+def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
+    """The LP optimum min_k d_k(K*) as the index reports it (Du's sign rule when < 0)."""
+    if t >= 0:
+        return 0.0 if t <= ZERO_TOL * scale else float(t)
+    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate).value
