@@ -174,3 +174,19 @@ def test_enumerate_order_zero_in_a_scenario(tmp_path):
                             "failures: [{enumerate: {orders: [0]}}]\n")
     with pytest.raises(fts.InputError, match=r"failures\[0\]\.enumerate\.orders"):
         fts.load_scenario(p)
+
+
+def test_a_vehicle_without_state_matrix_gets_gravity_and_kinematics(tmp_path):
+    """Omitted A: the rigid-body matrix at the model's speed, not zero (a zero A fails every rank test)."""
+    from ftsizing.model.vehicle import rigid_body_state_matrix
+
+    given = yaml.safe_load((MODELS / "hexacopter_pnpnpn.yaml").read_text(encoding="utf-8"))
+    path = tmp_path / "no_a.yaml"
+    path.write_text(yaml.safe_dump({k: v for k, v in given.items() if k != "state_matrix"}),
+                    encoding="utf-8")
+    v = fts.load_vehicle(path)
+    np.testing.assert_array_equal(v.A, np.array(given["state_matrix"], dtype=float))  # its hover A
+    cruise = fts.load_vehicle(MODELS / "hybrid_fw_vtol.yaml")
+    np.testing.assert_array_equal(rigid_body_state_matrix(19.0, 9.8)[6:, :], cruise.A[6:, :])
+    single = fts.assess(v, "f1:loss", rho_ref=1.0)
+    assert single.rank_full and single.rank_margin > 1e-3

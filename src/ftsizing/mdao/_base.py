@@ -18,6 +18,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
+from ftsizing.model.vehicle import rigid_body_state_matrix
 
 __all__ = ["ScenarioOptions", "check_pattern", "for_case", "hover_state_matrix", "point_vehicle",
            "vehicle_from_arrays"]
@@ -130,10 +131,7 @@ def point_vehicle(vehicle, condition):
 
 def hover_state_matrix(g: float) -> np.ndarray:
     """9-state hover model (u v w p q r φ θ ψ): u̇ = -g θ, v̇ = g φ and the kinematics."""
-    A = np.zeros((9, 9))
-    A[0, 7], A[1, 6] = -g, g
-    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
-    return A
+    return rigid_body_state_matrix(0.0, g)
 
 
 def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass=None):

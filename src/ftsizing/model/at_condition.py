@@ -37,7 +37,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, read_yaml
 from ftsizing.model.conditions import Condition, ConditionSpec, hover_effort
 from ftsizing.model.scheduled import ScheduledVehicle
-from ftsizing.model.vehicle import Vehicle
+from ftsizing.model.vehicle import Vehicle, rigid_body_state_matrix
 
 __all__ = ["ConditionTable", "condition_name", "rescaled", "rigid_body_state_matrix",
            "table_conditions", "vehicle_at"]
@@ -102,24 +102,6 @@ def table_conditions(table: ConditionTable, vehicles: dict, *, source=None,
                          source=source, field=f"{field}.speeds_m_s")
     axes = None if table.axes is None else tuple(table.axes)
     return tuple(Condition(condition_name(s), s, None, axes) for s in speeds)
-
-
-def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
-    """The 9-state A of straight level flight (θ0 = 0) without aerodynamic derivatives.
-
-    States u v w p q r φ θ ψ (eq 10): u̇ = −g θ, v̇ = g φ − V r, ẇ = V q, and the
-    kinematics φ̇ = p, θ̇ = q, ψ̇ = r (Etkin & Reid, *Dynamics of Flight*, eq 4.9,18
-    with every stability derivative zero). With it the PBH test of eq 17-18 asks
-    the effectors for full rank on Z L M N, X and Y being reached through the
-    attitude (Du et al. 2015's hover model; the bundled hexacopters use it).
-    """
-    A = np.zeros((9, 9))
-    A[0, 7] = -g
-    A[1, 6] = g
-    A[1, 5] = -speed
-    A[2, 4] = speed
-    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
-    return A
 
 
 def _nominal_effort_method(vehicle: Vehicle) -> str | None:

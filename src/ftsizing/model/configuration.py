@@ -37,7 +37,7 @@ from ftsizing.model import estimation as est
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
-from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle
+from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
 __all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
 
@@ -304,21 +304,6 @@ def _torque_ratio(v, role):
     if _LIFT_TORQUE in v:
         return v[_LIFT_TORQUE] / v[_LIFT_THRUST]
     return v[_LIFT_RATIO]
-
-
-def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
-    """The 9-state (u v w p q r φ θ ψ) rigid-body matrix about level flight at ``speed``.
-
-    Gravity and kinematics only (no aerodynamic stability derivative): u̇ = −g θ,
-    v̇ = g φ − u_0 r, ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r (Nelson 1998, ch. 3, the
-    linearised equations of motion with θ_0 = 0).
-    """
-    A = np.zeros((9, 9))
-    A[0, 7] = -g
-    A[1, 6], A[1, 5] = g, -speed
-    A[2, 4] = speed
-    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
-    return A
 
 
 # ------------------------------------------------------------ building and checks

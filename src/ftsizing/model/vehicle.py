@@ -38,6 +38,7 @@ __all__ = [
     "Vehicle",
     "axis_indices",
     "axis_rows",
+    "rigid_body_state_matrix",
 ]
 
 AXES = ("X", "Y", "Z", "L", "M", "N")
@@ -483,7 +484,8 @@ class _VehicleSpec(StrictModel):
     inertia_kg_m2: _InertiaSpec
     flight_condition: _FlightSpec
     state_matrix: list[list[float]] | None = Field(
-        None, description="9x9, states u v w p q r phi theta psi; zero if omitted")
+        None, description="9x9, states u v w p q r phi theta psi; if omitted, gravity and "
+                          "kinematics at the flight condition's speed, no aerodynamic derivative")
     authority_axes: list[str] = Field(
         description="axes of the authority index, e.g. [X, L, M, N] in cruise, [Z, L, M, N] in hover")
     nominal_effort: _NominalEffort
@@ -563,6 +565,25 @@ def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
     return u0
 
 
+def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
+    """The 9-state A of straight level flight (θ0 = 0) without aerodynamic derivatives.
+
+    States u v w p q r φ θ ψ (eq 10): u̇ = −g θ, v̇ = g φ − V r, ẇ = V q, and the
+    kinematics φ̇ = p, θ̇ = q, ψ̇ = r (Etkin & Reid, *Dynamics of Flight*, eq 4.9,18
+    with every stability derivative zero). With it the PBH test of eq 17-18 asks
+    the effectors for full rank on Z L M N, X and Y being reached through the
+    attitude (Du et al. 2015's hover model; the bundled hexacopters use it). It is
+    a vehicle file's A when it gives no ``state_matrix``.
+    """
+    A = np.zeros((9, 9))
+    A[0, 7] = -g
+    A[1, 6] = g
+    A[1, 5] = -speed
+    A[2, 4] = speed
+    A[6, 3] = A[7, 4] = A[8, 5] = 1.0
+    return A
+
+
 def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     """Build a :class:`Vehicle` from a validated file specification."""
     effectors = []
@@ -575,7 +596,8 @@ def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     I = spec.inertia_kg_m2
     inertia = np.array([[I.Ixx, 0, -I.Ixz], [0, I.Iyy, 0], [-I.Ixz, 0, I.Izz]], dtype=float)
     fc = spec.flight_condition
-    A = np.zeros((9, 9)) if spec.state_matrix is None else np.array(spec.state_matrix, dtype=float)
+    A = (rigid_body_state_matrix(fc.u_b0_m_s, fc.g_m_s2) if spec.state_matrix is None
+         else np.array(spec.state_matrix, dtype=float))
     vehicle = Vehicle(
         name=spec.name, effectors=tuple(effectors), mass=spec.mass_kg, inertia=inertia,
         flight=FlightCondition(fc.u_b0_m_s, fc.air_density_kg_m3, math.radians(fc.theta0_deg), fc.g_m_s2),
