@@ -2,7 +2,8 @@
 
 Each fast path of ``sizing.exact`` / ``sizing.sign_bnb`` / ``sign_search`` is checked
 on random problems (and on the paper's case, which has degenerate subsets) against
-the construction it replaced, kept here verbatim: the QPs must be the same arrays
+the construction it replaced, kept here verbatim (or, where one line changed, the
+function with that line put back): the QPs must be the same arrays
 bit for bit, so that the solutions are too. The working set's seed changes which
 QPs are solved, not the bound: checked against the whole pool.
 """
@@ -10,6 +11,7 @@ QPs are solved, not the bound: checked against the whole pool.
 import sys
 from dataclasses import replace
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -39,18 +41,13 @@ from baselines import random_vehicle
 
 # ------------------------------------------------------- previous constructions
 def _old_breakpoint_directions(b):
-    sub = b.geo.sub
-    if b.degenerate != "min" or sub.deg2.size == 0:
-        return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
-    T = np.einsum("qnk,nj->qkj", sub.N2, np.hstack([b.Bl, b.Bnl]))
-    norm = np.linalg.norm(T, axis=1)
-    q, j = np.nonzero(norm > 1e-12 * max(norm.max(initial=0.0), 1e-300))
-    zeta = np.stack([-T[q, 1, j], T[q, 0, j]], axis=1) / norm[q, j, None]
-    Z = np.einsum("qnk,qk->qn", sub.N2[q], zeta)
-    Z = Z * np.where(Z[np.arange(len(Z)), np.argmax(np.abs(Z), axis=1)] < 0, -1.0, 1.0)[:, None]
-    keys = np.column_stack([sub.deg2[q], np.round(Z, 12)])
-    _, first = np.unique(keys, axis=0, return_index=True)
-    return Z[first], sub.deg2[q][first]
+    """``_breakpoint_directions`` with its previous dedupe, ``np.unique(axis=0)``: the one line
+    that changed (the memo is not involved, so the function itself runs)."""
+    def np_unique_first(keys):
+        return np.unique(keys, axis=0, return_index=True)[1]
+
+    with mock.patch.object(exact, "first_unique_rows", np_unique_first):
+        return _breakpoint_directions(b)
 
 
 def _old_initial_pool(b):
