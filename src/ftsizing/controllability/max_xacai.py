@@ -139,13 +139,10 @@ def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use
     m = Bl.shape[1]
     blocks, rhs = [], []
 
-    def add(W, F, c):  # t <= W·K - s (F·K - c) for s = ±1, rows interleaved (+1, -1) per normal
-        W, F, c = np.atleast_2d(W), np.atleast_2d(F), np.atleast_1d(c)
-        rows = np.empty((2 * W.shape[0], m + 1))
-        rows[0::2, :m], rows[1::2, :m] = -(W - F), -(W + F)
-        rows[:, m] = 1.0
-        b = np.empty(2 * c.size)
-        b[0::2], b[1::2] = c, -c
+    def add(W, F, c):  # t - a·K <= b for each row t <= a·K + b of _facet_rows
+        a, b = _facet_rows(W, F, c)
+        rows = np.empty((a.shape[0], m + 1))
+        rows[:, :m], rows[:, m] = -a, 1.0
         blocks.append(rows)
         rhs.append(b)
 
@@ -177,6 +174,19 @@ def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use
     return MaxAuthority(float(t), K, max_iter, "cutting planes did not converge")
 
 
+def _facet_rows(W, F, c):
+    """Rows (a, b) of t ≤ a·K + b for facet pairs d(K) = W·K − |F·K − c|: both signs, interleaved.
+
+    d(K) is the smaller of (W − F)·K + c and (W + F)·K − c, so t ≤ d(K) is the two rows.
+    """
+    W, F, c = np.atleast_2d(W), np.atleast_2d(F), np.atleast_1d(c)
+    a = np.empty((2 * W.shape[0], W.shape[1]))
+    a[0::2], a[1::2] = W - F, W + F
+    b = np.empty(2 * c.size)
+    b[0::2], b[1::2] = c, -c
+    return a, b
+
+
 #: Rows within this (relative to the generator scale) of the minimum at K = k_cap may certify it.
 _CAP_TOL = 1e-12
 
@@ -195,16 +205,12 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     t is the maximum to that tolerance, 1000 times tighter than the LP's cuts
     (``tol``). Only positive t (reported as it is, no sign rule) is returned.
     """
-    c = geo.xi @ u0
-    A = [geo.W - geo.F, geo.W + geo.F]
-    b = [c, -c]
+    A, b = _facet_rows(geo.W, geo.F, geo.xi @ u0)
     if use_deg:
         _, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
         W, F = direction_rows(geo, Bl, Bnl, dirs, geo.sub.complement[~geo.regular])
-        cd = dirs @ u0
-        A += [W - F, W + F]
-        b += [cd, -cd]
-    A, b = np.vstack(A), np.concatenate(b)
+        Ad, bd = _facet_rows(W, F, dirs @ u0)
+        A, b = np.vstack([A, Ad]), np.concatenate([b, bd])
     if A.shape[0] == 0:
         return None
     values = A @ K + b
