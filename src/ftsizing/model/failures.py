@@ -218,21 +218,23 @@ class FailureCase:
 
     def H(self, vehicle) -> np.ndarray:
         """Diagonal of the failure matrix H (eq 13): remaining effectiveness per effector."""
-        h = np.ones(vehicle.m)
-        for f in self.failures:
-            h[vehicle.index(f.effector)] = f.effectiveness
-        return h
+        return self._layout(vehicle)[0].copy()
 
     def live(self, vehicle) -> np.ndarray:
         """Mask of the effectors that still act (H_ii > 0)."""
-        return self.H(vehicle) > 0
+        return self._layout(vehicle)[1].copy()
+
+    def _layout(self, vehicle):
+        """(diag H, live mask, live names) on ``vehicle``, shared read-only (:func:`_live_columns`)."""
+        layout = _live_columns(self, vehicle.names)
+        if layout is None:
+            for f in self.failures:
+                vehicle.index(f.effector)  # raises the vehicle's error for the unknown effector
+        return layout
 
     def failed_system(self, vehicle, K=None) -> FailedSystem:
         """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'."""
-        layout = _live_columns(self, vehicle.names)
-        if layout is None:
-            self.H(vehicle)  # raises the vehicle's error for the unknown effector
-        h, live, names = layout
+        h, live, names = self._layout(vehicle)
         scale = h[live] if K is None else (h * np.asarray(K, dtype=float))[live]
         ro = vehicle.readonly
         return FailedSystem(
