@@ -157,8 +157,9 @@ def test_a_vehicle_whose_cases_all_fail_says_why(saved, tmp_path):
     _check(saved, 1)
 
 
-def test_heatmap_labels_resized_and_failed_cells_only():
-    """K = 1 cells are blank; every resized cell prints its K, every failed one ✕."""
+def test_heatmap_draws_the_resizing_scenarios_and_labels_resized_and_failed_cells_only():
+    """Rows: the scenarios that resize an effector or are not sized; K = 1 cells blank, failed ✕."""
+    import matplotlib.pyplot as plt
     import numpy as np
 
     from ftsizing.model.scenario import load_scenario
@@ -166,15 +167,28 @@ def test_heatmap_labels_resized_and_failed_cells_only():
     from ftsizing.sizing.study import size
 
     study = size(load_scenario("paper_case_study"))
-    case = study.case(1)
-    fig = scenario_heatmap(study, 1)
-    labels = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text()
-              for t in fig.axes[0].texts}
     names = list(study.names)
-    K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
-    for i, r in enumerate(case.results):
-        failed = {f.strip().split(":")[0] for f in str(r.failure).split(",")}
-        for j, n in enumerate(names):
-            want = "✕" if n in failed else (None if k_text(K[i, j]) == "1" else k_text(K[i, j]))
-            assert labels.get((i, j)) == want, (str(r.failure), n)
-    assert sum(v not in (None, "✕") for v in labels.values()) >= 10  # resized cells exist
+    for number in (1, 3):
+        case = study.case(number)
+        fig = scenario_heatmap(study, number)
+        ax = fig.axes[0]
+        rows = [t.get_text() for t in ax.get_yticklabels()]
+        labels = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text()
+                  for t in ax.texts}
+        drawn = 0
+        for r in case.results:
+            K = np.asarray(r.K, dtype=float)
+            failed = {f.strip().split(":")[0] for f in str(r.failure).split(",")}
+            resizes = any(k_text(k) != "1" for k, n in zip(K, names) if n not in failed)
+            if not (resizes or not r.ok):  # sized with K = 1 throughout: not drawn
+                assert str(r.failure) not in rows
+                continue
+            i = rows.index(str(r.failure) + ("" if r.ok else f" [{r.status}]"))
+            drawn += 1
+            for j, n in enumerate(names):
+                want = "✕" if n in failed else (None if k_text(K[j]) == "1" else k_text(K[j]))
+                assert labels.get((i, j)) == want, (str(r.failure), n)
+        assert drawn == len(rows) >= 4  # every drawn row is a scenario, once
+        assert f"{drawn} of {len(case.results)} scenarios drawn" in ax.get_title()
+        assert len(rows) < len(case.results)  # the paper's cases leave most scenarios at K = 1
+        plt.close(fig)

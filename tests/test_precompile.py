@@ -44,6 +44,25 @@ print(json.dumps([before, after, precompile.kernels_cached({4})]))
     assert cached
 
 
+def test_the_helpers_compiled_beside_the_fork_are_the_ones_the_kernel_loads(tmp_path):
+    """Empty cache: compile_last_helpers in one process, then xacai_kernel in another loads
+    both helpers from the cache (the argument types match) and compiles the rest."""
+    _python("from ftsizing.controllability import precompile; precompile.compile_last_helpers(); "
+            "print('ok')", NUMBA_CACHE_DIR=str(tmp_path))
+    out = _python("""
+import json
+from ftsizing.controllability import kernel, precompile
+precompile.compile_kernels({4}, balance=False)
+print(json.dumps({f.__name__: [sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()),
+                               len(f.signatures)]
+                  for f in (kernel._null_terms, kernel._circle_min, kernel._null_basis4,
+                            kernel.xacai_kernel)}))
+""", NUMBA_CACHE_DIR=str(tmp_path))
+    stats = json.loads(out)
+    assert stats["_null_terms"] == [1, 0, 1] and stats["_circle_min"] == [1, 0, 1]  # loaded
+    assert stats["_null_basis4"][0] == 0 and stats["xacai_kernel"] == [0, 1, 1]  # compiled here
+
+
 def test_kernel_axes_keeps_what_the_compiled_pass_answers(hybrid):
     many = types.SimpleNamespace(n=6)  # more than 5 axes: the array code
     assert precompile.kernel_axes([hybrid, many, object()]) == {4}

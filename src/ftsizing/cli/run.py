@@ -244,14 +244,26 @@ def _start_sizing_figures(sizing, folder: Path) -> list:
 
 
 def _finish_figures(drawing: list, result, folder: Path) -> None:
-    """The loop's figures (convergence, single pass vs converged), then wait for the sizing ones."""
+    """The loop's figures, then wait for the sizing ones.
+
+    The convergence figure is drawn in a forked process (the dearer one: a log axis)
+    while this one draws single pass vs converged.
+    """
+    from functools import partial
+
     from ftsizing.plots import mdao as pm
-    from ftsizing.plots.parallel import finish_jobs
+    from ftsizing.plots.parallel import finish_jobs, start_jobs
 
     folder.mkdir(parents=True, exist_ok=True)
-    pm.save(pm.convergence(result), folder, "convergence")
-    pm.save(pm.kmax_passes(result), folder, "kmax_single_pass_vs_converged")
+    drawing = start_jobs([partial(_save_figure, pm.convergence, result, folder, "convergence")]) + drawing
+    _save_figure(pm.kmax_passes, result, folder, "kmax_single_pass_vs_converged")
     finish_jobs(drawing)
+
+
+def _save_figure(build, result, folder: Path, stem: str) -> None:
+    from ftsizing.plots import mdao as pm
+
+    pm.save(build(result), folder, stem)
 
 
 def _print_summary(summary: dict, out: Path) -> None:

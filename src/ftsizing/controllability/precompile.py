@@ -9,7 +9,10 @@ other things:
 * :func:`start_background_compile` forks a process that compiles the ``xacai_kernel``
   variants a set of vehicles needs (n = 4 axes, or the general pass for n ≤ 5) and
   writes them to the cache, while the caller goes on importing, loading and setting
-  up on the other core (and compiles the small ``balance`` kernel itself). Before
+  up on the other core (and compiles the small ``balance`` kernel itself). The
+  compile of ``xacai_kernel`` is split between the two: the caller first compiles
+  the two helpers it calls last (:func:`compile_last_helpers`), which the forked
+  process then loads from the cache when its typing reaches them. Before
   the first ``xacai_kernel`` call, ``authority`` waits for that process
   (:func:`~ftsizing.controllability._numba_cache.wait_for_background_compile`) and
   then loads it from the cache. Nothing starts when the cache already
@@ -33,6 +36,7 @@ safe too).
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import sys
@@ -42,8 +46,8 @@ import numpy as np
 
 from ftsizing.controllability import _numba_cache
 
-__all__ = ["compile_kernels", "compile_on_rank0", "kernel_axes", "kernels_cached",
-           "start_background_compile"]
+__all__ = ["compile_kernels", "compile_last_helpers", "compile_on_rank0", "kernel_axes",
+           "kernels_cached", "start_background_compile"]
 
 #: Axis counts the compiled pass answers (``authority.xacai``: n ≤ 5; more uses the array code).
 MAX_AXES = 5
@@ -82,6 +86,29 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
             _xacai_compiled(*problem, skip=False)
     if balance:
         compile_circle_kernel()
+
+
+def compile_last_helpers() -> None:
+    """Compile (or load) the helpers ``xacai_kernel`` calls last, with the types it passes them.
+
+    Typing ``xacai_kernel`` compiles each helper it calls when it reaches the call, in
+    the order of the code: ``_finite_problem``, ``_cross``, ``_null_basis4`` (or
+    ``_null_basis``), then ``_null_terms`` and ``_circle_min`` (with ``_h``), about a
+    quarter of the whole compile. A helper already in numba's cache is loaded
+    instead, so the process that starts the background compile runs this first: the
+    two processes then compile different parts side by side. The argument types are
+    those of the kernel's own arrays (C-contiguous float64 rows of one scratch array,
+    a bool mask, int64 counts); tests/test_precompile.py checks that the kernel then
+    adds no signature of its own. Called on a tiny dummy problem.
+    """
+    from ftsizing.controllability.kernel import _circle_min, _null_terms
+
+    m, n = 3, 4
+    scratch = np.zeros((5, 2 * m + 1))
+    terms = _null_terms(np.zeros((m, n)), np.zeros((m, n)), np.zeros(n), np.zeros(m), np.zeros(m),
+                        np.zeros(m, dtype=np.bool_), np.zeros((n, n)), 2, 3,
+                        scratch[0], scratch[1], scratch[2])
+    _circle_min(scratch[0], scratch[1], scratch[2], terms, scratch[3], scratch[4])
 
 
 def kernels_cached(axes) -> bool:
@@ -140,7 +167,9 @@ def _compile_and_exit(axes) -> None:
 def start_background_compile(axes) -> bool:
     """Compile ``xacai_kernel`` for ``axes`` in a forked process; whether one was started.
 
-    Returns at once. The caller's first ``xacai`` compiles the small ``balance``
+    Returns once this process has compiled the helpers the forked one would compile
+    last (:func:`compile_last_helpers`, about 1.3 s; a failure there only leaves them
+    to the forked process). The caller's first ``xacai`` compiles the small ``balance``
     kernel itself (about 1 s: both cores work) and then waits for this process
     before it calls ``xacai_kernel`` (about 4 s to compile). Not started (False)
     when nothing is to compile (no n ≤ 5, or already cached), when a compile is
@@ -156,6 +185,8 @@ def start_background_compile(axes) -> bool:
         target=_compile_and_exit, args=(sorted(axes),), name="ftsizing-compile", daemon=True)
     process.start()
     _numba_cache.set_background_compile(process)
+    with contextlib.suppress(Exception):  # else the forked process compiles them, as before
+        compile_last_helpers()
     return True
 
 

@@ -14,6 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import NullLocator
 
 __all__ = ["convergence", "doe_scatter", "kmax_passes", "save"]
 
@@ -30,6 +31,10 @@ def convergence(result):
     ax1.set_ylabel("residual norm (mixed units)")
     ax1.set_title("change of the loop's outputs per pass", fontsize=9)
     ax1.legend(fontsize="small", loc="upper right")
+    positive = np.asarray(result.residuals, dtype=float)
+    positive = positive[np.isfinite(positive) & (positive > 0)]
+    if positive.size and np.ptp(np.log10(positive)) > 3:  # many decades: a line per decade
+        ax1.yaxis.set_minor_locator(NullLocator())
     ax1.grid(alpha=0.3, which="both")
     mtow = [h["MTOW"] for h in result.history]
     ax2.plot(np.arange(1, len(mtow) + 1), mtow, "s-", color="C1")

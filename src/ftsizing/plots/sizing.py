@@ -101,51 +101,68 @@ _RESIZED = 1e-6
 
 
 def scenario_heatmap(study, number: int = 1, index: str | None = None):
-    """Sizing factor of every effector (columns) in every scenario (rows) for one case.
+    """Sizing factor of every effector (columns) in the scenarios that resize one (rows), one case.
 
     Each resized cell prints K; the colour is log10(K − 1), so 1.0001, 1.01 and 1.1 differ.
-    A cell with K exactly 1 (not resized: most of them) is white and blank, which keeps
-    the resized ones readable and the figure cheap to draw; the scenario's failed
-    effectors are grey and marked ✕.
+    A cell with K exactly 1 (not resized: most of them) is white and blank; the
+    scenario's failed effectors are grey and marked ✕. Rows are the scenarios with a
+    resized effector and those not sized (their status in brackets); the others
+    (sized, K = 1 throughout) are counted in the title and not drawn: they would be
+    rows of blanks, and every scenario is in ``sizing-scenarios.csv`` and the
+    report's table. A case that resizes nothing says so in the panel.
     """
     from matplotlib.colors import LogNorm
 
     case = study.case(number, index)
     names, labels = list(study.names), _labels(study)
     K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
-    rows = [str(r.failure) + ("" if r.ok else f" [{r.status}]") for r in case.results]
-    failed = np.array([[n in {f.strip().split(":")[0] for f in str(r.failure).split(",")} for n in names]
-                       for r in case.results], dtype=bool).reshape(K.shape)
-    fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
+    failed = np.array([[n in _failed_names(r) for n in names] for r in case.results],
+                      dtype=bool).reshape(K.shape)
     excess = np.where(failed | ~np.isfinite(K), np.nan, K - 1.0)
-    shown = np.where(excess > _RESIZED, excess, np.nan)
-    hi = float(np.nanmax(shown)) if np.isfinite(shown).any() else 1e-3
-    lo = min(float(np.nanmin(shown)) if np.isfinite(shown).any() else 1e-4, hi / 10)
+    resized = excess > _RESIZED
+    drawn = resized.any(axis=1) | np.array([not r.ok for r in case.results], dtype=bool)
+    rows = [str(r.failure) + ("" if r.ok else f" [{r.status}]")
+            for r, d in zip(case.results, drawn) if d]
+    K, failed, excess, resized = K[drawn], failed[drawn], excess[drawn], resized[drawn]
+    fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
+    shown = np.where(resized, excess, np.nan)
+    hi = float(np.nanmax(shown)) if resized.any() else 1e-3
+    lo = min(float(np.nanmin(shown)) if resized.any() else 1e-4, hi / 10)
     cmap = plt.get_cmap("YlOrRd").with_extremes(bad="white")
-    im = ax.imshow(np.ma.masked_invalid(shown), aspect="auto", cmap=cmap,
-                   norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
+    im = ax.imshow(np.ma.masked_invalid(shown).reshape(len(rows), len(names)), aspect="auto",
+                   cmap=cmap, norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
     for (i, j), k in np.ndenumerate(K):
         if failed[i, j]:
             ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2,
                                        in_layout=False))
             ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3,
                     in_layout=False)
-        elif (text := k_text(k)) != "1":  # K exactly 1 (most cells) stays blank: the title says so
-            dark = np.isfinite(shown[i, j]) and shown[i, j] > np.sqrt(lo * hi) * 3
+        elif (text := k_text(k)) != "1":  # K exactly 1 stays blank: the title says so
+            dark = resized[i, j] and shown[i, j] > np.sqrt(lo * hi) * 3
             ax.text(j, i, text, ha="center", va="center", fontsize=5.5,
                     color="white" if dark else "black", zorder=3, in_layout=False)
     ax.set_xticks(np.arange(len(names)), labels)
     ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
     ax.set_xlabel("effector")
     ax.set_ylabel("failure scenario")
+    hidden = len(case.results) - len(rows)
     if not rows:
-        ax.text(0.5, 0.5, "no controllable failure scenario to size", transform=ax.transAxes,
+        ax.text(0.5, 0.5, "no scenario resizes an effector: K = 1 throughout" if case.results
+                else "no controllable failure scenario to size", transform=ax.transAxes,
                 ha="center", va="center", color="tab:red")
     ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
-                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1", fontsize=9)
+                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
+                 f"{len(rows)} of {len(case.results)} scenarios drawn"
+                 + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)"
+                    if hidden else ""), fontsize=9)
     cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
     cb.ax.tick_params(labelsize=7)
     return fig
+
+
+def _failed_names(result) -> set[str]:
+    """The effector names a scenario's failure text (``"rho1, tau_p: -25"``) fails."""
+    return {f.strip().split(":")[0] for f in str(result.failure).split(",")}
 
 
 def figure_builders(study) -> dict:
