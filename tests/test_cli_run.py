@@ -152,3 +152,25 @@ def test_unknown_scenario_is_one_line_error(tmp_path, monkeypatch, capsys):
     err = capsys.readouterr().err
     assert "unknown scenario 'no_such_scenario'" in err and err.count("\n") == 1
     assert not any(tmp_path.iterdir())  # no run directory left behind
+
+
+@pytest.mark.parametrize("command, option", [("run", "--out"), ("size", "--out"), ("assess", "--json")])
+def test_a_one_process_command_refuses_to_run_on_several_mpi_ranks(tmp_path, monkeypatch, capsys,
+                                                                    command, option):
+    """Under ``mpirun -n 2`` every rank would run the whole job into the same files."""
+    monkeypatch.setenv("OMPI_COMM_WORLD_SIZE", "2")
+    out = tmp_path / "out"
+    assert main([command, "paper_case_study", option, str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"`ftsizing {command}` runs in one process" in err and "2 MPI ranks" in err
+    assert "ftsizing doe" in err
+    assert not out.exists()  # refused before any work
+
+
+@pytest.mark.parametrize("env, ranks", [({}, 1), ({"OMPI_COMM_WORLD_SIZE": "4"}, 4),
+                                        ({"PMI_SIZE": "3"}, 3), ({"PMI_SIZE": "x"}, 1),
+                                        ({"OMPI_COMM_WORLD_SIZE": "1"}, 1)])
+def test_mpi_ranks_reads_the_launcher_environment(env, ranks):
+    from ftsizing.cli.main import mpi_ranks
+
+    assert mpi_ranks(env) == ranks

@@ -145,6 +145,21 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
         assert list(got[KMAX].values()) == pytest.approx(want[KMAX], rel=1e-10)  # keyed by effector
 
 
+@pytest.mark.parametrize("env, changed", [
+    ({"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, True),  # one node
+    ({"OMPI_COMM_WORLD_SIZE": "4", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, False),  # two nodes
+    ({"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2", "OMPI_MCA_btl": "self,tcp"},
+     False),  # the user's choice (mpirun --mca btl) is kept
+    ({}, False),  # serial, or another MPI
+])
+def test_one_node_open_mpi_jobs_skip_the_libfabric_probe(env, changed):
+    from ftsizing.mdao.mpi_env import single_node_transport
+
+    before = dict(env)
+    assert single_node_transport(env) is changed
+    assert env == ({**before, "OMPI_MCA_btl": "^ofi"} if changed else before)
+
+
 def test_progress_wrapper_passes_every_case_through():
     from ftsizing.mdao.doe import _Progress, case_count
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 from ftsizing.io.errors import InfeasibleError, InputError
@@ -50,6 +51,25 @@ SUBCOMMAND_MODULES = [
 ]
 
 
+#: Sub-commands that share their work out over MPI ranks (the others refuse to run on several).
+MPI_COMMANDS = ("doe",)
+
+
+def mpi_ranks(environ=None) -> int:
+    """The number of ranks of the MPI job this process belongs to (1 outside MPI).
+
+    Read from the launcher's environment (Open MPI's ``OMPI_COMM_WORLD_SIZE``, the
+    ``PMI_SIZE`` of MPICH and Intel MPI), without starting MPI.
+    """
+    env = os.environ if environ is None else environ
+    for name in ("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"):
+        try:
+            return max(int(env[name]), 1)
+        except (KeyError, ValueError):
+            continue
+    return 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     from importlib.metadata import version
 
@@ -74,6 +94,11 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    ranks = mpi_ranks()
+    if ranks > 1 and args.command not in MPI_COMMANDS:
+        return _stop(f"error: `ftsizing {args.command}` runs in one process, and this is one of {ranks} MPI "
+                     "ranks: each would do the whole job into the same files. Run it without "
+                     "mpirun; `ftsizing doe` is the command that spreads its cases over ranks", 2)
     try:
         return int(args.func(args) or 0)
     except InputError as exc:

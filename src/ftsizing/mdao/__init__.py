@@ -20,17 +20,21 @@ design; ``points`` names the variables of each flight condition (a scenario's
 cases); ``run`` runs the group and collects an :class:`MdaoResult`.
 """
 
-from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
-from ftsizing.mdao.effectiveness import ControlEffectiveness
-from ftsizing.mdao.failure_rank import FailureTrimAndRank
-from ftsizing.mdao.group import FaultTolerantSizing, SizingLoop
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.kmax import KmaxAggregation
-from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
-from ftsizing.mdao.nominal_trim import NominalTrim
-from ftsizing.mdao.run import MdaoResult, converged_study, run_mdao
-from ftsizing.mdao.sizing_allocation import SizingAllocation
-from ftsizing.mdao.xacai import XACAIPerFailure
+from ftsizing.mdao.mpi_env import single_node_transport
+
+single_node_transport()  # before OpenMDAO imports mpi4py (MPI_Init) under mpirun
+
+from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study  # noqa: E402
+from ftsizing.mdao.effectiveness import ControlEffectiveness  # noqa: E402
+from ftsizing.mdao.failure_rank import FailureTrimAndRank  # noqa: E402
+from ftsizing.mdao.group import FaultTolerantSizing, SizingLoop  # noqa: E402
+from ftsizing.mdao.initial_sizing import InitialEffectorSizing  # noqa: E402
+from ftsizing.mdao.kmax import KmaxAggregation  # noqa: E402
+from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight  # noqa: E402
+from ftsizing.mdao.nominal_trim import NominalTrim  # noqa: E402
+from ftsizing.mdao.run import MdaoResult, converged_study, run_mdao  # noqa: E402
+from ftsizing.mdao.sizing_allocation import SizingAllocation  # noqa: E402
+from ftsizing.mdao.xacai import XACAIPerFailure  # noqa: E402
 
 __all__ = [
     "ControlEffectiveness",
