@@ -192,3 +192,27 @@ def test_heatmap_draws_the_resizing_scenarios_and_labels_resized_and_failed_cell
         assert f"{drawn} of {len(case.results)} scenarios drawn" in ax.get_title()
         assert len(rows) < len(case.results)  # the paper's cases leave most scenarios at K = 1
         plt.close(fig)
+
+
+def test_heatmap_of_a_case_that_resizes_nothing_says_so(tmp_path):
+    """Every scenario sized with K = 1: no row, no colour bar, a message in the panel."""
+    import types
+
+    import matplotlib.pyplot as plt
+
+    from ftsizing.plots.sizing import scenario_heatmap
+
+    results = [types.SimpleNamespace(K=[1.0, 1.0, 1.0], failure=f"r{i}:loss", ok=True,
+                                     status="optimal") for i in (1, 2)]
+    case = types.SimpleNamespace(results=results, alpha=0.5, index="xacai")
+    study = types.SimpleNamespace(names=["r1", "r2", "r3"], effector_labels=None, scenario="toy",
+                                  case=lambda number, index=None: case)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fig = scenario_heatmap(study, 1)
+        fig.savefig(tmp_path / "h.png")
+    ax = fig.axes[0]
+    assert len(fig.axes) == 1 and not ax.get_yticklabels()
+    assert [t.get_text() for t in ax.texts] == ["no scenario resizes an effector: K = 1 throughout"]
+    assert "0 of 2 scenarios drawn, 2 with K = 1 throughout not drawn" in ax.get_title()
+    plt.close(fig)

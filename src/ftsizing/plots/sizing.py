@@ -114,7 +114,7 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     from matplotlib.colors import LogNorm
 
     case = study.case(number, index)
-    names, labels = list(study.names), _labels(study)
+    names = list(study.names)
     K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
     failed = np.array([[n in _failed_names(r) for n in names] for r in case.results],
                       dtype=bool).reshape(K.shape)
@@ -125,12 +125,18 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
             for r, d in zip(case.results, drawn) if d]
     K, failed, excess, resized = K[drawn], failed[drawn], excess[drawn], resized[drawn]
     fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
+    _heatmap_labels(ax, study, case, number, rows)
+    if not rows:
+        ax.text(0.5, 0.5, "no scenario resizes an effector: K = 1 throughout" if case.results
+                else "no controllable failure scenario to size", transform=ax.transAxes,
+                ha="center", va="center", color="tab:red")
+        return fig
     shown = np.where(resized, excess, np.nan)
     hi = float(np.nanmax(shown)) if resized.any() else 1e-3
     lo = min(float(np.nanmin(shown)) if resized.any() else 1e-4, hi / 10)
     cmap = plt.get_cmap("YlOrRd").with_extremes(bad="white")
-    im = ax.imshow(np.ma.masked_invalid(shown).reshape(len(rows), len(names)), aspect="auto",
-                   cmap=cmap, norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
+    im = ax.imshow(np.ma.masked_invalid(shown), aspect="auto", cmap=cmap,
+                   norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
     for (i, j), k in np.ndenumerate(K):
         if failed[i, j]:
             ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2,
@@ -141,27 +147,27 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
             dark = resized[i, j] and shown[i, j] > np.sqrt(lo * hi) * 3
             ax.text(j, i, text, ha="center", va="center", fontsize=5.5,
                     color="white" if dark else "black", zorder=3, in_layout=False)
-    ax.set_xticks(np.arange(len(names)), labels)
-    ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
-    ax.set_xlabel("effector")
-    ax.set_ylabel("failure scenario")
-    hidden = len(case.results) - len(rows)
-    if not rows:
-        ax.text(0.5, 0.5, "no scenario resizes an effector: K = 1 throughout" if case.results
-                else "no controllable failure scenario to size", transform=ax.transAxes,
-                ha="center", va="center", color="tab:red")
-    ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
-                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
-                 f"{len(rows)} of {len(case.results)} scenarios drawn"
-                 + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)"
-                    if hidden else ""), fontsize=9)
     cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
     cb.ax.tick_params(labelsize=7)
     return fig
 
 
+def _heatmap_labels(ax, study, case, number: int, rows: list[str]) -> None:
+    """Axes, ticks and title of :func:`scenario_heatmap` (``rows``: the scenarios drawn)."""
+    ax.set_xticks(np.arange(len(study.names)), _labels(study))
+    ax.set_yticks(np.arange(len(rows)), rows, fontsize=6)
+    ax.set_xlabel("effector")
+    ax.set_ylabel("failure scenario")
+    hidden = len(case.results) - len(rows)
+    ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
+                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
+                 f"{len(rows)} of {len(case.results)} scenarios drawn"
+                 + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)"
+                    if hidden else ""), fontsize=9)
+
+
 def _failed_names(result) -> set[str]:
-    """The effector names a scenario's failure text (``"rho1, tau_p: -25"``) fails."""
+    """The effector names a scenario's failure text (``"rho1:lock@-25deg, tau1:loss"``) fails."""
     return {f.strip().split(":")[0] for f in str(result.failure).split(",")}
 
 
