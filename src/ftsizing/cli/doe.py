@@ -54,6 +54,9 @@ def _shared_directory(args, rank: int, comm) -> Path:
 
 
 def _doe(args) -> int:
+    from ftsizing.mdao.mpi_env import single_node_transport
+
+    single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
     from openmdao.utils.mpi import MPI
 
     from ftsizing.io.results import json_text, write_new
