@@ -216,3 +216,22 @@ def test_heatmap_of_a_case_that_resizes_nothing_says_so(tmp_path):
     assert [t.get_text() for t in ax.texts] == ["no scenario resizes an effector: K = 1 throughout"]
     assert "0 of 2 scenarios drawn, 2 with K = 1 throughout not drawn" in ax.get_title()
     plt.close(fig)
+
+
+@pytest.mark.parametrize("residuals, minor", [([38.4, 3.3, 1e-2, 4.5e-7], False),
+                                               ([2.0, 0.5, 0.08], True)])
+def test_convergence_minor_ticks_only_over_few_decades(residuals, minor):
+    """Over more than three decades the residual axis has a line per decade, no minor ticks."""
+    import types
+
+    import matplotlib.pyplot as plt
+
+    from ftsizing.plots.mdao import convergence
+
+    result = types.SimpleNamespace(residuals=residuals, solver={"atol": 1e-6},
+                                   history=[{"MTOW": 2.0 + 0.01 * i} for i in range(len(residuals))],
+                                   setup=types.SimpleNamespace(study=types.SimpleNamespace(name="toy")),
+                                   iterations=len(residuals))
+    fig = convergence(result)
+    assert (len(fig.axes[0].yaxis.get_minorticklocs()) > 0) is minor
+    plt.close(fig)
