@@ -1,7 +1,8 @@
 """Benchmark of the sign search (issue 16, item 4): cost against the number of surfaces.
 
 Random 4-axis vehicles (fixed seed) with s control surfaces — linear on L and M,
-even (|δ|, drag-like) on X and N, range ±0.4 — and 4 rotors (linear, [0, 1]).
+even (|δ|, drag-like) on X and N, range ±0.4 — and 4 rotors (linear, [0, 1]), each
+with a positive nominal XACAI (drawn again otherwise: the sizing's ρ_ref).
 For s = 4, 6, …, 16 and ``--problems`` vehicles each, prints, measured in this
 one run:
 
@@ -55,6 +56,24 @@ def _row(kind, s, bnb_t, enum_t, diff, extra):
     return b_max
 
 
+def _vehicles(rng, s: int, count: int) -> list:
+    """``count`` random vehicles with s surfaces and their nominal XACAI ρ_ref, which is > 0.
+
+    Sizing needs a nominal vehicle that meets its own requirement (ρ_ref ≥ 0: ``size_case``
+    refuses a negative one); a draw whose trim point u0 lies outside its attainable set
+    (negative XACAI) is drawn again.
+    """
+    out = []
+    for _ in range(100 * count):
+        v = random_vehicle(rng, s, ROTORS, name=f"random_s{s}")
+        rho = fts.xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0).value
+        if rho > 0:
+            out.append((v, rho))
+            if len(out) == count:
+                return out
+    raise RuntimeError(f"fewer than {count} of {100 * count} random vehicles with s = {s} have XACAI > 0")
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--problems", type=int, default=5, help="random vehicles per size (default 5)")
@@ -76,7 +95,8 @@ def main(argv=None):
           f"{'ratio':>9} {'max rel':>9} solves")
     worst = {"trim": 0.0, "sizing": 0.0}
     for s in sizes:
-        vehicles = [random_vehicle(rng, s, ROTORS, name=f'random_s{s}') for _ in range(args.problems)]
+        drawn = _vehicles(rng, s, args.problems)
+        vehicles = [v for v, _ in drawn]
         enum = s <= args.max_enum
         # trim, nominal case
         bt, et, diff, leaves, nodes = [], [], 0.0, [], []
@@ -95,8 +115,7 @@ def main(argv=None):
             worst["trim"] = bmax
         # sizing, loss of one rotor
         bt, et, diff, leaves, qps, status = [], [], 0.0, [], [], set()
-        for veh in vehicles:
-            rho = fts.xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
+        for veh, rho in drawn:
             case = f"e{s}:loss"
             r, dt = _timed(lambda v=veh, c=case, rr=rho: size_case(v, c, alpha=0.5, rho_ref=rr,
                                                                   sign_search="bnb"))
