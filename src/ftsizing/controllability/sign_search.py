@@ -36,11 +36,13 @@ Algorithm (best first):
 1. Solve the root relaxation and push it.
 2. Pop the open node of least bound. Stop when that bound is within the
    tolerance of the incumbent (all other open nodes are no better).
-3. Round the node's relaxed point to a full pattern (the signs of its δ) and
-   solve that leaf: an incumbent candidate (cached, each pattern solved once).
-   The first one, from the root, is the first incumbent. Stop if the node's
-   bound is now within the tolerance of the incumbent. Rounding only popped
-   nodes, not every child, saves the leaves of nodes that are pruned anyway.
+3. At the root only: round the relaxed point to a full pattern (the signs of its
+   δ) and solve that leaf, the first incumbent (each pattern is solved once, a
+   cache keeps them). Stop if the root's bound is within the tolerance of it.
+   Later incumbents are the leaves the search reaches: rounding every popped
+   node as well found the optimum early but paid an exact solve per node after
+   it (on the hardest s = 16 sizing of ``benchmarks/bench_signs.py``, 446 leaf
+   solves where the optimum was the 87th; 0.65 s against 0.26 s without them).
 4. Branch on the free sign with the largest score (``sizing.sign_bnb`` uses the
    relaxation violation ‖B_nl,i‖·(e_i − |δ_i|), the effort the relaxed point
    gets for free from surface i; a surface whose e_i = |δ_i| is already exact
@@ -230,7 +232,7 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
         bound, _, fix, rel = heapq.heappop(heap)
         if not open_(bound):
             break  # best first: every open node is at least this bound
-        if rel is not None:  # the node's rounding, tried once it is the best open node
+        if rel is not None and fix is root_fix:  # the root's rounding: the first incumbent
             try_leaf(rel.signs)
             if not open_(bound):
                 break
