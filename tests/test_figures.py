@@ -200,10 +200,11 @@ def test_heatmap_of_a_case_that_resizes_nothing_says_so(tmp_path):
 
     import matplotlib.pyplot as plt
 
+    from ftsizing.model.failures import FailureCase
     from ftsizing.plots.sizing import scenario_heatmap
 
-    results = [types.SimpleNamespace(K=[1.0, 1.0, 1.0], failure=f"r{i}:loss", ok=True,
-                                     status="optimal") for i in (1, 2)]
+    results = [types.SimpleNamespace(K=[1.0, 1.0, 1.0], failure=FailureCase.parse(f"r{i}:loss"),
+                                     ok=True, status="optimal") for i in (1, 2)]
     case = types.SimpleNamespace(results=results, alpha=0.5, index="xacai")
     study = types.SimpleNamespace(names=["r1", "r2", "r3"], effector_labels=None, scenario="toy",
                                   case=lambda number, index=None: case)

@@ -116,7 +116,7 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     case = study.case(number, index)
     names = list(study.names)
     K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
-    failed = np.array([[n in _failed_names(r) for n in names] for r in case.results],
+    failed = np.array([[n in r.failure.effectors for n in names] for r in case.results],
                       dtype=bool).reshape(K.shape)
     excess = np.where(failed | ~np.isfinite(K), np.nan, K - 1.0)
     resized = excess > _RESIZED
@@ -164,11 +164,6 @@ def _heatmap_labels(ax, study, case, number: int, rows: list[str]) -> None:
                  f"{len(rows)} of {len(case.results)} scenarios drawn"
                  + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)"
                     if hidden else ""), fontsize=9)
-
-
-def _failed_names(result) -> set[str]:
-    """The effector names a scenario's failure text (``"rho1:lock@-25deg, tau1:loss"``) fails."""
-    return {f.strip().split(":")[0] for f in str(result.failure).split(",")}
 
 
 def figure_builders(study) -> dict:
