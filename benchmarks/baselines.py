@@ -58,8 +58,9 @@ def xacai_per_subset_loop(Bl, Bnl, lower, upper, u0, *, samples: int = 20000, di
         else:
             ds.append(np.nan)
             continue
-        d = 0.5 * (np.abs(Z.T @ Bl[:, C]) @ delta[C] + np.abs(Z.T @ Bnl[:, C]) @ delta_nl[C]) \
-            - np.abs(Z.T @ (Fc - u0))
+        d = 0.5 * (np.abs(Z.T @ Bl[:, C]) @ delta[C] + np.abs(Z.T @ Bnl[:, C]) @ delta_nl[C]) - np.abs(
+            Z.T @ (Fc - u0)
+        )
         ds.append(d.min())
     ds = np.array(ds)
     if distances:
@@ -123,8 +124,12 @@ def random_vehicle(rng, n_surf: int, n_rot: int, *, random_limits: bool = False,
             lo, hi = -rng.uniform(0.2, 0.6), rng.uniform(0.2, 0.6)
         else:
             lo, hi = -0.4, 0.4
-        effs.append(fts.Effector(f"e{i}", "surface" if surface else "rotor", lo, hi, d,
-                                 even=("X", "N") if surface else ()))
+        effs.append(
+            fts.Effector(
+                f"e{i}", "surface" if surface else "rotor", lo, hi, d, even=("X", "N") if surface else ()
+            )
+        )
     hybrid = fts.load_vehicle("hybrid_fw_vtol")
-    return replace(hybrid, name=name, effectors=tuple(effs),
-                   u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5])
+    return replace(
+        hybrid, name=name, effectors=tuple(effs), u0_full=np.r_[rng.normal(), 0, 0, rng.normal(size=3) * 0.5]
+    )

@@ -53,14 +53,22 @@ def bench_direct_allocation(n_commands: int, subset: int) -> None:
     agree = np.allclose(geo.info["scale"][:subset], ref.info["scale"], rtol=1e-7)
     ratio = t_lp * n_commands / t_geo
     print(f"[1] direct allocation, m=14 n=3, {n_commands} commands")
-    print(f"    geometric (vectorised, facets included): {t_geo * 1e3:8.1f} ms "
-          f"({t_geo / n_commands * 1e6:.2f} us/command)")
-    print(f"    scipy linprog per command (timed on {subset}, extrapolated): "
-          f"{t_lp * n_commands:8.2f} s ({t_lp * 1e6:.0f} us/command)")
-    print(f"    persistent HiGHS model, warm-started (timed on {subset}):   "
-          f"{t_highs * n_commands:8.2f} s ({t_highs * 1e6:.0f} us/command)")
-    print(f"    ratio linprog / geometric = {ratio:,.0f}x (target >= 500x) "
-          f"{'OK' if ratio >= 500 else 'MISSED'}; scales agree on the subset: {agree}")
+    print(
+        f"    geometric (vectorised, facets included): {t_geo * 1e3:8.1f} ms "
+        f"({t_geo / n_commands * 1e6:.2f} us/command)"
+    )
+    print(
+        f"    scipy linprog per command (timed on {subset}, extrapolated): "
+        f"{t_lp * n_commands:8.2f} s ({t_lp * 1e6:.0f} us/command)"
+    )
+    print(
+        f"    persistent HiGHS model, warm-started (timed on {subset}):   "
+        f"{t_highs * n_commands:8.2f} s ({t_highs * 1e6:.0f} us/command)"
+    )
+    print(
+        f"    ratio linprog / geometric = {ratio:,.0f}x (target >= 500x) "
+        f"{'OK' if ratio >= 500 else 'MISSED'}; scales agree on the subset: {agree}"
+    )
 
 
 def bench_6d() -> None:
@@ -74,8 +82,10 @@ def bench_6d() -> None:
 
     t = _best(build, 7)
     (A, _), vol = build()
-    print(f"[2] 6-D attainable set, m=14: {len(A)} facets + exact volume ({vol:.4g}) in "
-          f"{t * 1e3:.1f} ms (best of 7; target < 50 ms) {'OK' if t < 0.05 else 'MISSED'}")
+    print(
+        f"[2] 6-D attainable set, m=14: {len(A)} facets + exact volume ({vol:.4g}) in "
+        f"{t * 1e3:.1f} ms (best of 7; target < 50 ms) {'OK' if t < 0.05 else 'MISSED'}"
+    )
 
 
 def bench_envelope(workers: int) -> None:
@@ -86,9 +96,11 @@ def bench_envelope(workers: int) -> None:
     t0 = time.perf_counter()
     table = evaluate_allocators(cfg, workers=workers)
     t = time.perf_counter() - t0
-    print(f"[3] paper_lpc_envelope: {len(cfg.speeds)} speeds x {len(cfg.allocators)} allocators x "
-          f"{len(cfg.axes)} axis sets x {len(cfg.cases)} cases = {len(table)} rows in {t:.1f} s "
-          f"on {workers} workers (target < 300 s) {'OK' if t < 300 else 'MISSED'}")
+    print(
+        f"[3] paper_lpc_envelope: {len(cfg.speeds)} speeds x {len(cfg.allocators)} allocators x "
+        f"{len(cfg.axes)} axis sets x {len(cfg.cases)} cases = {len(table)} rows in {t:.1f} s "
+        f"on {workers} workers (target < 300 s) {'OK' if t < 300 else 'MISSED'}"
+    )
 
 
 def main() -> None:

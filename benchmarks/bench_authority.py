@@ -32,11 +32,15 @@ def bench_xacai() -> None:
     arrays = median_time(lambda: _xacai_arrays(*args), 200)
     slow = median_time(lambda: xacai_per_subset_loop(*args, samples=2000), 20)
     ratio = slow / fast
-    print(f"xacai hybrid (m=10, n=4): {fast * 1e6:.1f} us; baseline xacai_per_subset_loop "
-          f"{slow * 1e3:.2f} ms; ratio {ratio:.0f}x (target >= 200x) "
-          f"{'OK' if ratio >= 200 else 'MISSED'}")
-    print(f"  array code (the kernel's reference): {arrays * 1e6:.0f} us, ratio to baseline "
-          f"{slow / arrays:.0f}x")
+    print(
+        f"xacai hybrid (m=10, n=4): {fast * 1e6:.1f} us; baseline xacai_per_subset_loop "
+        f"{slow * 1e3:.2f} ms; ratio {ratio:.0f}x (target >= 200x) "
+        f"{'OK' if ratio >= 200 else 'MISSED'}"
+    )
+    print(
+        f"  array code (the kernel's reference): {arrays * 1e6:.0f} us, ratio to baseline "
+        f"{slow / arrays:.0f}x"
+    )
 
 
 def bench_tables() -> None:
@@ -45,8 +49,10 @@ def bench_tables() -> None:
     t0 = time.perf_counter()
     n = sum(len(fts.run_assessment(s)) for s in studies)
     dt = time.perf_counter() - t0
-    print(f"Tables 3+4: {n} failure cases assessed (verdicts included) in {dt:.3f} s; "
-          f"ratio to the 1 s target {dt / 1.0:.2f} {'OK' if dt < 1.0 else 'MISSED'}")
+    print(
+        f"Tables 3+4: {n} failure cases assessed (verdicts included) in {dt:.3f} s; "
+        f"ratio to the 1 s target {dt / 1.0:.2f} {'OK' if dt < 1.0 else 'MISSED'}"
+    )
 
 
 if __name__ == "__main__":

@@ -59,11 +59,15 @@ def main(argv=None) -> int:
     su = load_setup("paper_case_study")
     (t_an, c_an) = point_time(problem(su, fd=False), args.repeat)
     (t_fd, c_fd) = point_time(problem(su, fd=True), args.repeat)
-    print(f"constraint form, one design point ({su.p} failure cases), run + analytic totals: "
-          f"wall {t_an:.3f} s, CPU {c_an:.3f} s (target {TARGET_S} s: wall {t_an / TARGET_S:.2f}x, "
-          f"CPU {c_an / TARGET_S:.2f}x the target; CPU time is what an unloaded core would take)")
-    print(f"baseline, run + finite-difference totals: wall {t_fd:.3f} s, CPU {c_fd:.3f} s; "
-          f"analytic is {t_fd / t_an:.1f}x faster (wall), {c_fd / c_an:.1f}x (CPU)")
+    print(
+        f"constraint form, one design point ({su.p} failure cases), run + analytic totals: "
+        f"wall {t_an:.3f} s, CPU {c_an:.3f} s (target {TARGET_S} s: wall {t_an / TARGET_S:.2f}x, "
+        f"CPU {c_an / TARGET_S:.2f}x the target; CPU time is what an unloaded core would take)"
+    )
+    print(
+        f"baseline, run + finite-difference totals: wall {t_fd:.3f} s, CPU {c_fd:.3f} s; "
+        f"analytic is {t_fd / t_an:.1f}x faster (wall), {c_fd / c_an:.1f}x (CPU)"
+    )
     return 0
 
 

@@ -42,11 +42,15 @@ def main() -> None:
         t0 = time.perf_counter()
         est = slow_ray_casting(*args)
         slow = time.perf_counter() - t0
-        print(f"exact_index {name}: {fast * 1e3:.3f} ms/call warm (rtol=0), {fast_rtol * 1e3:.3f} ms "
-              f"(rtol=1e-6); value {r.value:.6f} in [{r.lower_bound:.6f}, {r.upper_bound:.6f}], "
-              f"{r.nodes} nodes")
-        print(f"  slow ray casting (400 rays, step 1e-3): {slow:.2f} s, estimate {est:.4f} (upper bound); "
-              f"ratio {slow / fast:,.0f}x")
+        print(
+            f"exact_index {name}: {fast * 1e3:.3f} ms/call warm (rtol=0), {fast_rtol * 1e3:.3f} ms "
+            f"(rtol=1e-6); value {r.value:.6f} in [{r.lower_bound:.6f}, {r.upper_bound:.6f}], "
+            f"{r.nodes} nodes"
+        )
+        print(
+            f"  slow ray casting (400 rays, step 1e-3): {slow:.2f} s, estimate {est:.4f} (upper bound); "
+            f"ratio {slow / fast:,.0f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -35,8 +35,9 @@ from timing import median_time
 
 M600_SOURCE = "problem_inputs_DJI_M600.xml"
 HYBRID_SOURCE = "problem_inputs_hybrid.xml"
-M600_BLOCK = {"fault_tolerance": {"id": "ftsizing.fastuav.multirotor_fault_tolerance",
-                                  "spin_pattern": "PNPNPN"}}
+M600_BLOCK = {
+    "fault_tolerance": {"id": "ftsizing.fastuav.multirotor_fault_tolerance", "spin_pattern": "PNPNPN"}
+}
 #: The hybrid's ftsizing systems (lift-rotor losses in hover, surface locks in cruise, and the
 #: control surfaces' mass before FAST-UAV's MTOW: ftsizing.plugin.fastuav_hybrid.SYSTEMS);
 #: None skips the combined hybrid runs.
@@ -44,8 +45,9 @@ HYBRID_BLOCK: dict | None = {"spin_pattern": "NPNP"}
 TARGET_EVAL, TARGET_MDO = 1.5, 3.0
 
 
-def _prepare(folder: Path, tag: str, name: str, source: str, add_model=None, shipped=None,
-             hybrid=None) -> Path:
+def _prepare(
+    folder: Path, tag: str, name: str, source: str, add_model=None, shipped=None, hybrid=None
+) -> Path:
     """A configuration in ``folder`` (FAST-UAV's ``name`` or ftsizing's ``shipped``), inputs generated.
 
     ``hybrid``: the block options of the two hybrid systems, placed by
@@ -60,8 +62,12 @@ def _prepare(folder: Path, tag: str, name: str, source: str, add_model=None, shi
     if hybrid is not None:
         from ftsizing.plugin.fastuav_hybrid import with_hybrid_systems
 
-        conf = with_hybrid_systems(fastuav_files.resolved_configuration(
-            name, input_file=f"./{tag}_in.xml", output_file=f"./{tag}_out.xml"), **hybrid)
+        conf = with_hybrid_systems(
+            fastuav_files.resolved_configuration(
+                name, input_file=f"./{tag}_in.xml", output_file=f"./{tag}_out.xml"
+            ),
+            **hybrid,
+        )
         with path.open("w") as stream:
             YAML(typ="safe").dump(conf, stream)
     elif shipped:
@@ -71,8 +77,9 @@ def _prepare(folder: Path, tag: str, name: str, source: str, add_model=None, shi
         with path.open("w") as stream:
             YAML(typ="safe").dump(conf, stream)
     else:
-        fastuav_files.write_configuration(path, name, add_model=add_model, input_file=f"./{tag}_in.xml",
-                                          output_file=f"./{tag}_out.xml")
+        fastuav_files.write_configuration(
+            path, name, add_model=add_model, input_file=f"./{tag}_in.xml", output_file=f"./{tag}_out.xml"
+        )
     oad.generate_inputs(str(path), str(fastuav_files.source_file(source)), overwrite=True)
     return path
 
@@ -111,14 +118,24 @@ def main(argv=None) -> int:
         if not args.hybrid_only:
             _m600_rows(d, rows, args.repeat)
         own = _timed(_prepare(d, "hybrid_eval", "hybrid_model.yaml", HYBRID_SOURCE), False, args.repeat)
-        both = None if HYBRID_BLOCK is None else _timed(_prepare(
-            d, "hybrid_eval_ft", "hybrid_model.yaml", HYBRID_SOURCE, hybrid=HYBRID_BLOCK), False, args.repeat)
+        both = (
+            None
+            if HYBRID_BLOCK is None
+            else _timed(
+                _prepare(d, "hybrid_eval_ft", "hybrid_model.yaml", HYBRID_SOURCE, hybrid=HYBRID_BLOCK),
+                False,
+                args.repeat,
+            )
+        )
         rows.append(("hybrid eval", own, both, TARGET_EVAL))
         if args.hybrid_mdo:
             own = _timed(_prepare(d, "hybrid_mdo", "hybrid_mdo.yaml", HYBRID_SOURCE), True, 1)
             shipped = "fastuav_hybrid_fault_tolerance.yaml"
-            both = None if HYBRID_BLOCK is None else _timed(
-                _prepare(d, "hybrid_mdo_ft", "", HYBRID_SOURCE, shipped=shipped), True, 1)
+            both = (
+                None
+                if HYBRID_BLOCK is None
+                else _timed(_prepare(d, "hybrid_mdo_ft", "", HYBRID_SOURCE, shipped=shipped), True, 1)
+            )
             rows.append(("hybrid MDO", own, both, TARGET_MDO))
     import os
 

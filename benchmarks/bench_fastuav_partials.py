@@ -29,8 +29,12 @@ from ftsizing.plugin.fastuav import (
 from timing import median_time
 
 #: FAST-UAV's M600 MDO design (problem_outputs_DJI_M600_mdo.xml, fastuav==0.2.0b0)
-M600 = {ARMS_LENGTH: 0.4887291312330075, THRUST_TO: 49.65991654319369, TORQUE_TO: 1.2447073823389894,
-        MTOW: 15.423052396301784}
+M600 = {
+    ARMS_LENGTH: 0.4887291312330075,
+    THRUST_TO: 49.65991654319369,
+    TORQUE_TO: 1.2447073823389894,
+    MTOW: 15.423052396301784,
+}
 
 
 class FiniteDifferenceBaseline(MultirotorHoverRotorLoss):
@@ -39,8 +43,14 @@ class FiniteDifferenceBaseline(MultirotorHoverRotorLoss):
     def setup(self):
         super().setup()
         self._declared_partials_patterns.clear()
-        self.declare_partials("*", [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW, ALPHA], method="fd",
-                              step=1e-6, form="central", step_calc="rel_avg")
+        self.declare_partials(
+            "*",
+            [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW, ALPHA],
+            method="fd",
+            step=1e-6,
+            form="central",
+            step_calc="rel_avg",
+        )
 
     def compute_partials(self, inputs, partials):
         pass
@@ -66,6 +76,7 @@ def main(argv=None):
     print(f"{'spins':8s} {'compute':>10s} {'analytic':>10s} {'FD':>10s} {'FD/analytic':>12s}")
     for pattern in ("PNPNPN", "PPNNPN"):
         fast, slow = _problem(MultirotorHoverRotorLoss, pattern), _problem(FiniteDifferenceBaseline, pattern)
+
         def evaluate(prob=fast):
             prob.model.rl._last = None  # the block keeps its last evaluation for compute_partials
             prob.run_model()
@@ -74,8 +85,10 @@ def main(argv=None):
         fast.run_model()
         t_analytic = median_time(fast.model.run_linearize, args.repeat)
         t_fd = median_time(slow.model.run_linearize, args.repeat)
-        print(f"{pattern:8s} {t_compute * 1e3:8.2f}ms {t_analytic * 1e3:8.2f}ms {t_fd * 1e3:8.2f}ms "
-              f"{t_fd / t_analytic:11.1f}x")
+        print(
+            f"{pattern:8s} {t_compute * 1e3:8.2f}ms {t_analytic * 1e3:8.2f}ms {t_fd * 1e3:8.2f}ms "
+            f"{t_fd / t_analytic:11.1f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -71,8 +71,12 @@ def fresh_venv(folder: Path) -> Path:
     """A new virtual environment with this checkout installed (no extras); its python."""
     subprocess.run([sys.executable, "-m", "venv", str(folder)], check=True)
     python = folder / "bin" / "python"
-    subprocess.run([str(python), "-m", "pip", "install", "-q", "-e", str(ROOT)], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(
+        [str(python), "-m", "pip", "install", "-q", "-e", str(ROOT)],
+        check=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     return python
 
 
@@ -89,8 +93,7 @@ class Code:
         self.runs = 0
 
     def env(self, caches: Path) -> dict:
-        env = {**os.environ, "NUMBA_CACHE_DIR": str(caches / "numba"),
-               "MPLCONFIGDIR": str(caches / "mpl")}
+        env = {**os.environ, "NUMBA_CACHE_DIR": str(caches / "numba"), "MPLCONFIGDIR": str(caches / "mpl")}
         env.pop("PYTHONPATH", None)
         if self.src is not None:
             env["PYTHONPATH"] = str(self.src)
@@ -106,8 +109,13 @@ class Code:
 
     def kernel_call(self, caches: Path) -> tuple[float, float]:
         """Wall and CPU time of the first ``xacai`` call of a new process."""
-        proc = subprocess.run([str(self.python), "-c", KERNEL_CALL], capture_output=True, text=True,
-                              env=self.env(caches), cwd=self.tmp)
+        proc = subprocess.run(
+            [str(self.python), "-c", KERNEL_CALL],
+            capture_output=True,
+            text=True,
+            env=self.env(caches),
+            cwd=self.tmp,
+        )
         if proc.returncode != 0:
             raise SystemExit(f"kernel call failed ({self.label}):\n{proc.stderr[-3000:]}")
         line = next(x for x in proc.stdout.splitlines() if x.startswith("BENCH "))
@@ -120,15 +128,25 @@ class Code:
         ftsizing = self.python.parent / "ftsizing"
         load0, cpu0 = _load(), _children_cpu()
         t0 = time.perf_counter()
-        proc = subprocess.run([str(ftsizing), "run", scenario, "--out", str(out), "--quiet"],
-                              capture_output=True, text=True, env=self.env(caches), cwd=self.tmp)
+        proc = subprocess.run(
+            [str(ftsizing), "run", scenario, "--out", str(out), "--quiet"],
+            capture_output=True,
+            text=True,
+            env=self.env(caches),
+            cwd=self.tmp,
+        )
         wall = time.perf_counter() - t0
         if proc.returncode != 0:
             raise SystemExit(f"ftsizing run failed ({self.label}):\n{proc.stderr[-3000:]}")
         summary = json.loads((out / "summary.json").read_text())
-        return {"wall": wall, "cpu": _children_cpu() - cpu0, "load": (load0, _load()),
-                "steps": summary["times_s"], "mtow": summary["mdao"]["MTOW_kg"],
-                "kmax": summary["mdao"]["kmax"]}
+        return {
+            "wall": wall,
+            "cpu": _children_cpu() - cpu0,
+            "load": (load0, _load()),
+            "steps": summary["times_s"],
+            "mtow": summary["mdao"]["MTOW_kg"],
+            "kmax": summary["mdao"]["kmax"],
+        }
 
 
 def measure(code: Code, scenario: str) -> dict:
@@ -145,15 +163,19 @@ def measure(code: Code, scenario: str) -> dict:
 
 def _line(label: str, r: dict) -> str:
     steps = ", ".join(f"{k} {v:.1f} s" for k, v in r["steps"].items())
-    return (f"    {label}: {r['wall']:5.1f} s wall, {r['cpu']:5.1f} s CPU (load average "
-            f"{r['load'][0]:.2f} -> {r['load'][1]:.2f})\n        steps: {steps}")
+    return (
+        f"    {label}: {r['wall']:5.1f} s wall, {r['cpu']:5.1f} s CPU (load average "
+        f"{r['load'][0]:.2f} -> {r['load'][1]:.2f})\n        steps: {steps}"
+    )
 
 
 def report(label: str, m: dict) -> None:
     (cw, cc), (lw, lc) = m["compile"], m["load"]
     print(f"  {label}:")
-    print(f"    kernel first call (hybrid xacai): compile {cw:.2f} s wall ({cc:.2f} s CPU), "
-          f"from the cache {lw:.2f} s ({lc:.2f} s CPU)")
+    print(
+        f"    kernel first call (hybrid xacai): compile {cw:.2f} s wall ({cc:.2f} s CPU), "
+        f"from the cache {lw:.2f} s ({lc:.2f} s CPU)"
+    )
     print(_line(f"fresh environment ({m['cached']} compiled kernels cached)", m["first"]))
     print(_line("warm (second run)", m["warm"]))
 
@@ -180,8 +202,10 @@ def main(argv=None) -> int:
         for i in range(max(1, args.repeat)):
             for code in codes if i % 2 == 0 else codes[::-1]:
                 results[code.label].append(measure(code, args.scenario))
-        print(f"ftsizing run {args.scenario} on {os.cpu_count()} cores, empty numba and matplotlib "
-              f"caches for each first run:")
+        print(
+            f"ftsizing run {args.scenario} on {os.cpu_count()} cores, empty numba and matplotlib "
+            f"caches for each first run:"
+        )
         for code in codes:
             for i, m in enumerate(results[code.label]):
                 name = code.label if code.src is None else f"{code.label} {args.baseline[:10]}"
@@ -190,14 +214,20 @@ def main(argv=None) -> int:
         best = min(m["first"]["wall"] for m in today)
         if "baseline" in results:
             old = results["baseline"]
-            same = all(m["first"]["mtow"] == o["first"]["mtow"] and m["first"]["kmax"] == o["first"]["kmax"]
-                       for m, o in zip(today, old))
+            same = all(
+                m["first"]["mtow"] == o["first"]["mtow"] and m["first"]["kmax"] == o["first"]["kmax"]
+                for m, o in zip(today, old)
+            )
             ratio_fresh = min(o["first"]["wall"] for o in old) / best
-            print(f"  baseline / today, fresh environment (fastest of each): {ratio_fresh:.2f}x; "
-                  f"MTOW and K_max of the loop identical: {'yes' if same else 'NO'}")
+            print(
+                f"  baseline / today, fresh environment (fastest of each): {ratio_fresh:.2f}x; "
+                f"MTOW and K_max of the loop identical: {'yes' if same else 'NO'}"
+            )
         ratio = best / TARGET_S
-        print(f"  today's fresh-environment time (fastest of {len(today)}) against target "
-              f"{TARGET_S:.0f} s: {best:.1f} s, ratio {ratio:.2f} -> {'OK' if ratio <= 1 else 'MISSED'}")
+        print(
+            f"  today's fresh-environment time (fastest of {len(today)}) against target "
+            f"{TARGET_S:.0f} s: {best:.1f} s, ratio {ratio:.2f} -> {'OK' if ratio <= 1 else 'MISSED'}"
+        )
         return 0 if ratio <= 1 else 1
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -67,29 +67,37 @@ def _kmax_rows(result, number):
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--baseline-speeds", type=int, default=3,
-                   help="conditions the baseline loop runs (hover, middle, last; default 3)")
+    p.add_argument(
+        "--baseline-speeds",
+        type=int,
+        default=3,
+        help="conditions the baseline loop runs (hover, middle, last; default 3)",
+    )
     args = p.parse_args()
     path = find_resource(SCENARIO, "scenarios")
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
     study = load_scenario(path)
     with tempfile.TemporaryDirectory() as tmp:  # compile and warm the caches once
-        fts.size(load_scenario(_one_condition_files(Path(tmp), data, study,
-                                                    [study.conditions[0].name], "skip")[0]))
+        fts.size(
+            load_scenario(_one_condition_files(Path(tmp), data, study, [study.conditions[0].name], "skip")[0])
+        )
     result, t_all = _timed(lambda: fts.size(study))
     first = result.case_keys()[0][1]
-    print(f"{SCENARIO}: {len(study.conditions)} speeds x {len(study.entries)} failure entries, "
-          f"{sum(len(s.screened) for s in result.per_condition.values())} concrete scenarios, "
-          f"{len(result.case_keys())} requirement cases")
+    print(
+        f"{SCENARIO}: {len(study.conditions)} speeds x {len(study.entries)} failure entries, "
+        f"{sum(len(s.screened) for s in result.per_condition.values())} concrete scenarios, "
+        f"{len(result.case_keys())} requirement cases"
+    )
     print(f"whole study (ftsizing.size, degenerate=skip): {t_all:.2f} s")
     print(f"\nK_max against speed, case {first} (alpha {result.case_keys()[0][2]:g}):")
     names = list(result.names)
     print(f"{'speed':>8s} {'rho_ref':>10s} " + " ".join(f"{n[:8]:>8s}" for n in names))
     for c in study.conditions:
         case = result.per_condition[c.name].case(first)
-        print(f"{c.speed:8.2f} {case.rho_ref:10.1f} "
-              + " ".join(f"{'-' if case.kmax[n] is None else f'{case.kmax[n]:.3f}':>8s}"
-                         for n in names))
+        print(
+            f"{c.speed:8.2f} {case.rho_ref:10.1f} "
+            + " ".join(f"{'-' if case.kmax[n] is None else f'{case.kmax[n]:.3f}':>8s}" for n in names)
+        )
 
     k = max(1, min(args.baseline_speeds, len(study.conditions)))
     picks = [study.conditions[i].name for i in np.linspace(0, len(study.conditions) - 1, k).astype(int)]
@@ -98,15 +106,26 @@ def main() -> None:
         base_files = _one_condition_files(Path(tmp) / "min", data, study, picks, "min")
         fast, t_fast = _timed(lambda: [fts.size(load_scenario(f)) for f in fast_files])
         base, t_base = _timed(lambda: [fts.size(load_scenario(f)) for f in base_files])
-    diff = max(abs(a[c][n] - b[c][n]) for r1, r2 in zip(fast, base)
-               for a, b in [(_kmax_rows(r1, first), _kmax_rows(r2, first))]
-               for c in a for n in names if a[c][n] is not None and b[c][n] is not None)
-    print(f"\nbaseline: per-condition loop of ftsizing.size, degenerate=min (the paper's "
-          f"convention), at {', '.join(picks)}: {t_base:.2f} s")
-    print(f"the same conditions, degenerate=skip: {t_fast:.2f} s -> {t_base / t_fast:.1f}x faster; "
-          f"largest K_max difference {diff:.1e}")
-    print(f"whole {len(study.conditions)}-speed study: {t_all:.2f} s "
-          f"(baseline extrapolated: ~{t_base / k * len(study.conditions):.0f} s)")
+    diff = max(
+        abs(a[c][n] - b[c][n])
+        for r1, r2 in zip(fast, base)
+        for a, b in [(_kmax_rows(r1, first), _kmax_rows(r2, first))]
+        for c in a
+        for n in names
+        if a[c][n] is not None and b[c][n] is not None
+    )
+    print(
+        f"\nbaseline: per-condition loop of ftsizing.size, degenerate=min (the paper's "
+        f"convention), at {', '.join(picks)}: {t_base:.2f} s"
+    )
+    print(
+        f"the same conditions, degenerate=skip: {t_fast:.2f} s -> {t_base / t_fast:.1f}x faster; "
+        f"largest K_max difference {diff:.1e}"
+    )
+    print(
+        f"whole {len(study.conditions)}-speed study: {t_all:.2f} s "
+        f"(baseline extrapolated: ~{t_base / k * len(study.conditions):.0f} s)"
+    )
 
 
 if __name__ == "__main__":

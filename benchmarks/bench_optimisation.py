@@ -41,12 +41,17 @@ def run(optimizer: str, maxiter: int) -> dict:
     t0 = time.perf_counter()
     prob.run_driver()
     wall = time.perf_counter() - t0
-    return {"optimizer": optimizer, "evaluations": comp.iter_count - evals0,
-            "gradients": counts["partials"], "wall_s": wall,
-            "x": {k: float(prob.get_val(k)[0]) for k in DESIGN_VARIABLES},
-            "MTOW": float(prob.get_val(MTOW)[0]), "KS": float(prob.get_val(KS)[0]),
-            "tolerated": int(prob.get_val(TOLERATED)[0]),
-            "success": bool(prob.driver.result.success) if prob.driver.result is not None else None}
+    return {
+        "optimizer": optimizer,
+        "evaluations": comp.iter_count - evals0,
+        "gradients": counts["partials"],
+        "wall_s": wall,
+        "x": {k: float(prob.get_val(k)[0]) for k in DESIGN_VARIABLES},
+        "MTOW": float(prob.get_val(MTOW)[0]),
+        "KS": float(prob.get_val(KS)[0]),
+        "tolerated": int(prob.get_val(TOLERATED)[0]),
+        "success": bool(prob.driver.result.success) if prob.driver.result is not None else None,
+    }
 
 
 def main(argv=None) -> int:
@@ -56,15 +61,19 @@ def main(argv=None) -> int:
     rows = [run("SLSQP", args.maxiter), run("COBYLA", args.maxiter)]
     for r in rows:
         xs = ", ".join(f"{k.split(':')[-2]}:{k.split(':')[-1]}={v:.4f}" for k, v in r["x"].items())
-        print(f"{r['optimizer']:7s} evaluations {r['evaluations']:4d}  gradients {r['gradients']:3d}  "
-              f"wall {r['wall_s']:7.1f} s  MTOW {r['MTOW']:.5f} kg  KS {r['KS']:+.2e}  "
-              f"tolerated {r['tolerated']}  success {r['success']}\n        {xs}")
+        print(
+            f"{r['optimizer']:7s} evaluations {r['evaluations']:4d}  gradients {r['gradients']:3d}  "
+            f"wall {r['wall_s']:7.1f} s  MTOW {r['MTOW']:.5f} kg  KS {r['KS']:+.2e}  "
+            f"tolerated {r['tolerated']}  success {r['success']}\n        {xs}"
+        )
     s, c = rows
-    print(f"COBYLA / SLSQP: evaluations x{c['evaluations'] / max(s['evaluations'], 1):.1f}, "
-          f"wall time x{c['wall_s'] / s['wall_s']:.1f}, "
-          f"MTOW difference {c['MTOW'] - s['MTOW']:+.2e} kg, "
-          f"largest design-variable difference "
-          f"{max(abs(c['x'][k] - s['x'][k]) for k in s['x']):.2e}")
+    print(
+        f"COBYLA / SLSQP: evaluations x{c['evaluations'] / max(s['evaluations'], 1):.1f}, "
+        f"wall time x{c['wall_s'] / s['wall_s']:.1f}, "
+        f"MTOW difference {c['MTOW'] - s['MTOW']:+.2e} kg, "
+        f"largest design-variable difference "
+        f"{max(abs(c['x'][k] - s['x'][k]) for k in s['x']):.2e}"
+    )
     for name, (lo, hi) in DESIGN_VARIABLES.items():
         v = s["x"][name]
         where = "at a bound" if min(v - lo, hi - v) <= 1e-6 * (hi - lo) else "interior"

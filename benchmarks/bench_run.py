@@ -50,11 +50,15 @@ def main(argv=None):
     wall, summary = min(runs, key=lambda r: r[0])
     steps = ", ".join(f"{k} {v:.2f} s" for k, v in summary["times_s"].items())
     m = summary["mdao"]
-    print(f"ftsizing run {args.scenario}{' --no-figures' if args.no_figures else ''}: "
-          f"{wall:.1f} s wall (fresh process, imports included) on {os.cpu_count()} cores")
+    print(
+        f"ftsizing run {args.scenario}{' --no-figures' if args.no_figures else ''}: "
+        f"{wall:.1f} s wall (fresh process, imports included) on {os.cpu_count()} cores"
+    )
     print(f"  steps: {steps}")
-    print(f"  MDAO loop: {m['iterations']} NonlinearBlockGS iterations, "
-          f"{'converged' if m['converged'] else 'NOT converged'}, MTOW {m['MTOW_kg']:.4f} kg")
+    print(
+        f"  MDAO loop: {m['iterations']} NonlinearBlockGS iterations, "
+        f"{'converged' if m['converged'] else 'NOT converged'}, MTOW {m['MTOW_kg']:.4f} kg"
+    )
     ratio = wall / TARGET_S
     print(f"  target < {TARGET_S:.0f} s: ratio {ratio:.2f} -> {'OK' if ratio < 1 else 'MISSED'}")
     return 0 if ratio < 1 else 1

@@ -39,7 +39,7 @@ POINT_TARGET = 3.5
 MPI_TARGET = 1.8
 REL = 1e-9
 
-POINT = r'''
+POINT = r"""
 import json, time
 from ftsizing.mdao import run_mdao
 run_mdao("paper_case_study")  # warm: imports, kernel load, caches
@@ -50,9 +50,9 @@ for _ in range({repeat}):
     times.append(time.perf_counter() - t0)
 print("BENCH_JSON", json.dumps({{"times": times, "iterations": r.iterations, "MTOW": r.MTOW,
                   "K_max": list(r.K_max.values())}}))
-'''
+"""
 
-DOE = r'''
+DOE = r"""
 import json, os, time
 t_start = time.perf_counter()
 from ftsizing.mdao.doe import run_doe
@@ -70,9 +70,9 @@ if rank == 0:
     rows = res.cases.rows
     print("BENCH_JSON", json.dumps({{"loads": loads, "ranks": res.ranks, "rows": rows,
                       "files": [str(f) for f in res.files]}}))
-'''
+"""
 
-COMPILE = r'''
+COMPILE = r"""
 import json, time
 import numpy as np
 t0 = time.perf_counter()
@@ -90,14 +90,14 @@ t0 = time.perf_counter()
 exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0)
 t_e = time.perf_counter() - t0
 print("BENCH_JSON", json.dumps({"import": t_import, "xacai": t_x, "circle": t_c, "exact_index": t_e}))
-'''
+"""
 
 
 def _result(stdout: str) -> dict:
     """The JSON line a snippet printed (OpenMDAO and MPI may print around it)."""
     for line in reversed(stdout.splitlines()):
         if line.startswith("BENCH_JSON "):
-            return json.loads(line[len("BENCH_JSON "):])
+            return json.loads(line[len("BENCH_JSON ") :])
     raise RuntimeError(f"no result in the output:\n{stdout[-2000:]}")
 
 
@@ -111,20 +111,27 @@ def per_point(repeat: int, baseline: bool, tmp: Path):
             old.append(_result(run_python(src, POINT.format(repeat=repeat), env=env)))
     t_now = min(t for r in now for t in r["times"])
     print(f"per design point (run_mdao paper_case_study, warm, fastest of {2 * repeat}):")
-    print(f"  today:        {t_now:.3f} s  ({now[0]['iterations']} iterations, "
-          f"MTOW {now[0]['MTOW']:.10g} kg)")
+    print(
+        f"  today:        {t_now:.3f} s  ({now[0]['iterations']} iterations, MTOW {now[0]['MTOW']:.10g} kg)"
+    )
     if not baseline:
         return
     t_old = min(t for r in old for t in r["times"])
-    same = (now[0]["iterations"] == old[0]["iterations"]
-            and abs(now[0]["MTOW"] - old[0]["MTOW"]) <= REL * abs(old[0]["MTOW"])
-            and all(abs(a - b) <= REL * abs(b) for a, b in zip(now[0]["K_max"], old[0]["K_max"])))
+    same = (
+        now[0]["iterations"] == old[0]["iterations"]
+        and abs(now[0]["MTOW"] - old[0]["MTOW"]) <= REL * abs(old[0]["MTOW"])
+        and all(abs(a - b) <= REL * abs(b) for a, b in zip(now[0]["K_max"], old[0]["K_max"]))
+    )
     ratio = t_old / t_now
-    print(f"  branch point: {t_old:.3f} s  ({old[0]['iterations']} iterations, "
-          f"MTOW {old[0]['MTOW']:.10g} kg; commit {BRANCH_POINT[:10]})")
-    print(f"  speed-up {ratio:.2f}x against target {POINT_TARGET}x -> "
-          f"{'OK' if ratio >= POINT_TARGET else 'MISSED'}; results identical to rel 1e-9: "
-          f"{'yes' if same else 'NO'}")
+    print(
+        f"  branch point: {t_old:.3f} s  ({old[0]['iterations']} iterations, "
+        f"MTOW {old[0]['MTOW']:.10g} kg; commit {BRANCH_POINT[:10]})"
+    )
+    print(
+        f"  speed-up {ratio:.2f}x against target {POINT_TARGET}x -> "
+        f"{'OK' if ratio >= POINT_TARGET else 'MISSED'}; results identical to rel 1e-9: "
+        f"{'yes' if same else 'NO'}"
+    )
 
 
 def _scenario(samples: int, tmp: Path) -> Path:
@@ -152,38 +159,52 @@ def parallel_doe(samples: int, tmp: Path):
         out.mkdir()
         prefix = None if ranks == 1 else [str(mpirun), "-n", "2", "--oversubscribe"]
         t0 = time.perf_counter()
-        doc = _result(run_python(None, DOE.format(scenario=str(scenario), out=str(out)),
-                                    env=env, prefix=prefix))
+        doc = _result(
+            run_python(None, DOE.format(scenario=str(scenario), out=str(out)), env=env, prefix=prefix)
+        )
         doc["wall"] = time.perf_counter() - t0
         doc["record_bytes"] = sum(os.path.getsize(f) for f in doc["files"])
         runs[ranks] = doc
     s, p = runs[1], runs[2]
     same = len(s["rows"]) == len(p["rows"]) == samples and all(
-        a["index"] == b["index"] and all(_close(a[k], b[k]) for k in a) for a, b in zip(s["rows"], p["rows"]))
+        a["index"] == b["index"] and all(_close(a[k], b[k]) for k in a) for a, b in zip(s["rows"], p["rows"])
+    )
     drv_s = max(ld["driver_s"] for ld in s["loads"])
     drv_p = max(ld["driver_s"] for ld in p["loads"])
     print(f"parallel DOE ({samples}-point Latin hypercube of paper_case_study, {os.cpu_count()} cores):")
-    print(f"  load average at the end: serial {s['loads'][0]['load_avg']:.1f}, "
-          f"2 ranks {max(ld['load_avg'] for ld in p['loads']):.1f}")
-    print(f"  serial:  {s['wall']:.1f} s wall ({drv_s:.1f} s in the driver, "
-          f"CPU {s['loads'][0]['cpu_s']:.1f} s, "
-          f"{drv_s / samples:.3f} s per point), recording {s['record_bytes'] / 1024:.0f} KiB "
-          f"({s['record_bytes'] / samples / 1024:.1f} KiB per point), "
-          f"peak memory {s['loads'][0]['max_rss_MiB']:.0f} MiB")
-    print(f"  2 ranks: {p['wall']:.1f} s wall ({drv_p:.1f} s in the driver), "
-          f"recordings {p['record_bytes'] / 1024:.0f} KiB")
+    print(
+        f"  load average at the end: serial {s['loads'][0]['load_avg']:.1f}, "
+        f"2 ranks {max(ld['load_avg'] for ld in p['loads']):.1f}"
+    )
+    print(
+        f"  serial:  {s['wall']:.1f} s wall ({drv_s:.1f} s in the driver, "
+        f"CPU {s['loads'][0]['cpu_s']:.1f} s, "
+        f"{drv_s / samples:.3f} s per point), recording {s['record_bytes'] / 1024:.0f} KiB "
+        f"({s['record_bytes'] / samples / 1024:.1f} KiB per point), "
+        f"peak memory {s['loads'][0]['max_rss_MiB']:.0f} MiB"
+    )
+    print(
+        f"  2 ranks: {p['wall']:.1f} s wall ({drv_p:.1f} s in the driver), "
+        f"recordings {p['record_bytes'] / 1024:.0f} KiB"
+    )
     for ld in sorted(p["loads"], key=lambda ld: ld["rank"]):
         n = len(range(ld["rank"], samples, 2))
-        print(f"    rank {ld['rank']}: {n} cases, driver {ld['driver_s']:.1f} s, "
-              f"process {ld['process_s']:.1f} s (CPU {ld['cpu_s']:.1f} s), "
-              f"peak memory {ld['max_rss_MiB']:.0f} MiB")
+        print(
+            f"    rank {ld['rank']}: {n} cases, driver {ld['driver_s']:.1f} s, "
+            f"process {ld['process_s']:.1f} s (CPU {ld['cpu_s']:.1f} s), "
+            f"peak memory {ld['max_rss_MiB']:.0f} MiB"
+        )
     cpu_s = s["loads"][0]["cpu_s"] / samples
     cpu_p = sum(ld["cpu_s"] for ld in p["loads"]) / samples
-    print(f"  CPU per case: serial {cpu_s:.3f} s, 2 ranks {cpu_p:.3f} s ({cpu_p / cpu_s:.2f}x: what "
-          f"running two ranks side by side costs, whatever else the machine runs)")
+    print(
+        f"  CPU per case: serial {cpu_s:.3f} s, 2 ranks {cpu_p:.3f} s ({cpu_p / cpu_s:.2f}x: what "
+        f"running two ranks side by side costs, whatever else the machine runs)"
+    )
     for name, a, b in (("wall", s["wall"], p["wall"]), ("driver", drv_s, drv_p)):
-        print(f"  speed-up ({name}) {a / b:.2f}x against target {MPI_TARGET}x -> "
-              f"{'OK' if a / b >= MPI_TARGET else 'MISSED'}")
+        print(
+            f"  speed-up ({name}) {a / b:.2f}x against target {MPI_TARGET}x -> "
+            f"{'OK' if a / b >= MPI_TARGET else 'MISSED'}"
+        )
     print(f"  same cases and results as serial (rel 1e-9): {'yes' if same else 'NO'}")
 
 
@@ -202,10 +223,15 @@ def compile_cost(tmp: Path):
     warm = _result(run_python(None, COMPILE, env=env))
     files = sum(1 for _ in cache.rglob("*.nbc")) if cache.exists() else 0
     print("first-call cost of the numba kernels (fresh interpreter; empty cache vs the cache it wrote):")
-    for key, label in (("xacai", "xacai kernel"), ("circle", "circle kernel (max_xacai)"),
-                       ("exact_index", "exact_index kernel")):
-        print(f"  {label:26s} cold {cold[key]:6.2f} s, warm {warm[key]:6.3f} s "
-              f"-> compile cost {cold[key] - warm[key]:.2f} s")
+    for key, label in (
+        ("xacai", "xacai kernel"),
+        ("circle", "circle kernel (max_xacai)"),
+        ("exact_index", "exact_index kernel"),
+    ):
+        print(
+            f"  {label:26s} cold {cold[key]:6.2f} s, warm {warm[key]:6.3f} s "
+            f"-> compile cost {cold[key] - warm[key]:.2f} s"
+        )
     print(f"  ({files} cached kernels written to the cache dir; import ftsizing {warm['import']:.2f} s)")
 
 

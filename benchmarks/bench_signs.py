@@ -51,8 +51,7 @@ def _row(kind, s, bnb_t, enum_t, diff, extra):
         enum = f"{e_mean * 1e3:10.1f} {e_mean / b_mean:8.1f}x {diff:9.1e}"
     else:
         enum = f"{'-':>10} {'-':>9} {'-':>9}"
-    print(f"{kind:6s} {s:3d} {2 ** s:7d} {b_mean * 1e3:9.1f} {b_max * 1e3:9.1f} {enum} {extra}",
-          flush=True)
+    print(f"{kind:6s} {s:3d} {2**s:7d} {b_mean * 1e3:9.1f} {b_max * 1e3:9.1f} {enum} {extra}", flush=True)
     return b_max
 
 
@@ -83,16 +82,20 @@ def main(argv=None):
     args = p.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
     rng = np.random.default_rng(args.seed)
-    warm = random_vehicle(rng, 4, ROTORS, name='random_s4')  # imports, the compiled XACAI kernel
+    warm = random_vehicle(rng, 4, ROTORS, name="random_s4")  # imports, the compiled XACAI kernel
     fts.trim_case(warm, fts.FailureCase())
     size_case(warm, "e4:loss", alpha=0.5, rho_ref=1.0)
 
     print(f"{args.problems} random vehicles per size, s surfaces + {ROTORS} rotors, 4 axes, seed {args.seed}")
     print("times in ms: branch and bound mean / max, enumeration mean, ratio enum/bnb of the means,")
-    print("max relative objective difference bnb vs enumeration; solves = exact pattern solves "
-          "(leaves) / relaxations, means\n")
-    print(f"{'kind':6s} {'s':>3} {'2^s':>7} {'bnb mean':>9} {'bnb max':>9} {'enum mean':>10} "
-          f"{'ratio':>9} {'max rel':>9} solves")
+    print(
+        "max relative objective difference bnb vs enumeration; solves = exact pattern solves "
+        "(leaves) / relaxations, means\n"
+    )
+    print(
+        f"{'kind':6s} {'s':>3} {'2^s':>7} {'bnb mean':>9} {'bnb max':>9} {'enum mean':>10} "
+        f"{'ratio':>9} {'max rel':>9} solves"
+    )
     worst = {"trim": 0.0, "sizing": 0.0}
     for s in sizes:
         drawn = _vehicles(rng, s, args.problems)
@@ -106,8 +109,7 @@ def main(argv=None):
             leaves.append(r.patterns)
             nodes.append(r.nodes)
             if enum:
-                ref, dt = _timed(lambda v=veh: fts.trim_case(v, fts.FailureCase(),
-                                                             sign_search="enumerate"))
+                ref, dt = _timed(lambda v=veh: fts.trim_case(v, fts.FailureCase(), sign_search="enumerate"))
                 et.append(dt)
                 diff = max(diff, _rel(r.objective, ref.objective))
         bmax = _row("trim", s, bt, et, diff, f"{np.mean(leaves):.0f} / {np.mean(nodes):.0f}")
@@ -117,28 +119,40 @@ def main(argv=None):
         bt, et, diff, leaves, qps, status = [], [], 0.0, [], [], set()
         for veh, rho in drawn:
             case = f"e{s}:loss"
-            r, dt = _timed(lambda v=veh, c=case, rr=rho: size_case(v, c, alpha=0.5, rho_ref=rr,
-                                                                  sign_search="bnb"))
+            r, dt = _timed(
+                lambda v=veh, c=case, rr=rho: size_case(v, c, alpha=0.5, rho_ref=rr, sign_search="bnb")
+            )
             bt.append(dt)
             leaves.append(r.patterns)
             qps.append(r.qp_solves - r.patterns)
             status.add(r.status)
             if enum:
-                ref, dt = _timed(lambda v=veh, c=case, rr=rho: size_case(
-                    v, c, alpha=0.5, rho_ref=rr, sign_search="enumerate"))
+                ref, dt = _timed(
+                    lambda v=veh, c=case, rr=rho: size_case(
+                        v, c, alpha=0.5, rho_ref=rr, sign_search="enumerate"
+                    )
+                )
                 et.append(dt)
                 if ref.ok or r.ok:
                     diff = max(diff, _rel(r.objective, ref.objective))
                 if ref.status != r.status:
                     status.add(f"MISMATCH {ref.status}")
-        bmax = _row("sizing", s, bt, et, diff, f"{np.mean(leaves):.0f} / {np.mean(qps):.0f}  "
-                    f"({', '.join(sorted(status))})")
+        bmax = _row(
+            "sizing",
+            s,
+            bt,
+            et,
+            diff,
+            f"{np.mean(leaves):.0f} / {np.mean(qps):.0f}  ({', '.join(sorted(status))})",
+        )
         if s == 16:
             worst["sizing"] = bmax
     if 16 in sizes:
         for kind, t in worst.items():
-            print(f"\ns = 16 {kind}: max {t:.3f} s per case; target <= 0.5 s "
-                  f"{'OK' if t <= 0.5 else 'MISSED'}", end="")
+            print(
+                f"\ns = 16 {kind}: max {t:.3f} s per case; target <= 0.5 s {'OK' if t <= 0.5 else 'MISSED'}",
+                end="",
+            )
         print()
 
 

@@ -38,10 +38,13 @@ def bench_study(study):
     result = fts.size(study)
     dt = time.perf_counter() - t0
     n = sum(len(c.results) for c in result.cases) + sum(
-        len(c.results) for v in result.comparison.values() for c in v)
-    print(f"paper_sizing study: {len(result.screened)} scenarios screened, "
-          f"{len(result.controllable)} controllable, {n} sizing allocations (XACAI + ACAI) in "
-          f"{dt:.2f} s on {os.cpu_count()} cores; target <= 15 s {'OK' if dt <= 15 else 'MISSED'}")
+        len(c.results) for v in result.comparison.values() for c in v
+    )
+    print(
+        f"paper_sizing study: {len(result.screened)} scenarios screened, "
+        f"{len(result.controllable)} controllable, {n} sizing allocations (XACAI + ACAI) in "
+        f"{dt:.2f} s on {os.cpu_count()} cores; target <= 15 s {'OK' if dt <= 15 else 'MISSED'}"
+    )
     return result
 
 
@@ -58,16 +61,20 @@ def bench_per_scenario(study, result, cases):
                 reps.append(time.perf_counter() - t0)
             times.append(min(reps))
     med = statistics.median(times)
-    print(f"exact sizing allocation: median {med * 1e3:.2f} ms per scenario over {len(times)} "
-          f"(scenario, case) pairs, max {max(times) * 1e3:.2f} ms; target <= 50 ms "
-          f"{'OK' if med <= 0.05 else 'MISSED'}")
+    print(
+        f"exact sizing allocation: median {med * 1e3:.2f} ms per scenario over {len(times)} "
+        f"(scenario, case) pairs, max {max(times) * 1e3:.2f} ms; target <= 50 ms "
+        f"{'OK' if med <= 0.05 else 'MISSED'}"
+    )
 
 
 def bench_baseline(study, result, cases, starts):
     veh, rho = study.vehicle, result.rho_ref
     print(f"\nexact vs baseline size_case_multistart (SLSQP, {starts} starts), per scenario:")
-    print(f"{'case':>4}  {'failure':40s} {'exact ms':>9} {'base ms':>9} {'t ratio':>8} "
-          f"{'J exact':>11} {'J base':>11} {'J ratio':>8}")
+    print(
+        f"{'case':>4}  {'failure':40s} {'exact ms':>9} {'base ms':>9} {'t ratio':>8} "
+        f"{'J exact':>11} {'J base':>11} {'J ratio':>8}"
+    )
     worse, t_ratios, j_ratios = 0, [], []
     for c in result.cases:
         if c.number not in cases:
@@ -81,13 +88,17 @@ def bench_baseline(study, result, cases, starts):
             t_ratios.append(tr)
             if base.ok:
                 j_ratios.append(jr)
-            print(f"{c.number:>4}  {failure!s:40s} {ex.solve_time * 1e3:9.2f} "
-                  f"{base.solve_time * 1e3:9.1f} {tr:8.0f} {ex.objective:11.4e} "
-                  f"{base.objective:11.4e} {jr:8.5f}{'' if base.ok else '  (baseline ' + base.status + ')'}")
-    print(f"time ratio baseline/exact: median {statistics.median(t_ratios):.0f}x, "
-          f"min {min(t_ratios):.0f}x; objective ratio baseline/exact: min {min(j_ratios):.9f}, "
-          f"max {max(j_ratios):.6f}; exact worse than baseline in {worse} of {len(t_ratios)} "
-          f"{'OK' if worse == 0 else 'MISSED'}")
+            print(
+                f"{c.number:>4}  {failure!s:40s} {ex.solve_time * 1e3:9.2f} "
+                f"{base.solve_time * 1e3:9.1f} {tr:8.0f} {ex.objective:11.4e} "
+                f"{base.objective:11.4e} {jr:8.5f}{'' if base.ok else '  (baseline ' + base.status + ')'}"
+            )
+    print(
+        f"time ratio baseline/exact: median {statistics.median(t_ratios):.0f}x, "
+        f"min {min(t_ratios):.0f}x; objective ratio baseline/exact: min {min(j_ratios):.9f}, "
+        f"max {max(j_ratios):.6f}; exact worse than baseline in {worse} of {len(t_ratios)} "
+        f"{'OK' if worse == 0 else 'MISSED'}"
+    )
 
 
 def main(argv=None):

@@ -27,8 +27,11 @@ REPO = Path(__file__).resolve().parents[1]
 def extract(dest: str | Path, commit: str = BRANCH_POINT) -> Path:
     """The branch point's package under ``dest/src`` (returned)."""
     dest = Path(dest)
-    blob = subprocess.run(["git", "-C", str(REPO), "archive", commit, "src", "models", "scenarios"],
-                          check=True, capture_output=True).stdout
+    blob = subprocess.run(
+        ["git", "-C", str(REPO), "archive", commit, "src", "models", "scenarios"],
+        check=True,
+        capture_output=True,
+    ).stdout
     with tarfile.open(fileobj=io.BytesIO(blob)) as tar:
         tar.extractall(dest, filter="data")
     src = dest / "src"
@@ -37,8 +40,14 @@ def extract(dest: str | Path, commit: str = BRANCH_POINT) -> Path:
     return src
 
 
-def run_python(src: str | Path | None, code: str, *, env: dict | None = None, timeout: float = 3600,
-               prefix: list | None = None) -> str:
+def run_python(
+    src: str | Path | None,
+    code: str,
+    *,
+    env: dict | None = None,
+    timeout: float = 3600,
+    prefix: list | None = None,
+) -> str:
     """stdout of ``python -c code`` with ``src`` first on the path (raises on failure).
 
     ``src=None`` runs the installed (today's) package; ``prefix`` goes before the
@@ -47,8 +56,14 @@ def run_python(src: str | Path | None, code: str, *, env: dict | None = None, ti
     full = {**os.environ, **(env or {})}
     if src is not None:
         full["PYTHONPATH"] = os.pathsep.join([str(src), full.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    proc = subprocess.run([*(prefix or []), sys.executable, "-c", code], capture_output=True, text=True,
-                          env=full, timeout=timeout, cwd=str(src) if src is not None else None)
+    proc = subprocess.run(
+        [*(prefix or []), sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env=full,
+        timeout=timeout,
+        cwd=str(src) if src is not None else None,
+    )
     if proc.returncode != 0:
         raise RuntimeError(f"branch-point run failed:\n{proc.stderr[-3000:]}")
     return proc.stdout

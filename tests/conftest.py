@@ -58,5 +58,6 @@ def few_case_setup(tmp_path_factory, failures):
     from ftsizing.mdao.design import setup_from_study
 
     folder = tmp_path_factory.mktemp("scenario")
-    return setup_from_study(scenario_with(folder, "paper_case_study", failures=failures, name="few_cases",
-                                          doe=None, outputs=None))
+    return setup_from_study(
+        scenario_with(folder, "paper_case_study", failures=failures, name="few_cases", doe=None, outputs=None)
+    )

@@ -27,7 +27,8 @@ def check_json(path: Path, name: str | None = None, command: str | None = None) 
     jsonschema.Draft202012Validator.check_schema(schema)
     errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(doc), key=lambda e: list(e.path))
     assert not errors, f"{path}: " + "; ".join(
-        f"{'/'.join(map(str, e.path)) or '<root>'}: {e.message[:200]}" for e in errors[:5])
+        f"{'/'.join(map(str, e.path)) or '<root>'}: {e.message[:200]}" for e in errors[:5]
+    )
     return doc
 
 
@@ -75,8 +76,9 @@ def check_run_directory(folder: Path, command: str | None = None) -> list[str]:
     for path in sorted(Path(folder).iterdir()):
         if path.is_dir() or path.name in OTHER or path.name.startswith("cases.sql"):
             continue
-        assert find_output(path.name, command) is not None, \
+        assert find_output(path.name, command) is not None, (
             f"{path.name}: an output without a documented schema"
+        )
         check_file(path, command=command)
         checked.append(path.name)
     return checked

@@ -26,8 +26,15 @@ def _commands(rng, Z, k, scale):
 
 
 def test_registry():
-    assert NAMES == ["pseudoinverse", "weighted_pseudoinverse", "redistributed_pseudoinverse",
-                     "sign_preserving", "direct_allocation", "mixed_l1", "wls_active_set"]
+    assert NAMES == [
+        "pseudoinverse",
+        "weighted_pseudoinverse",
+        "redistributed_pseudoinverse",
+        "sign_preserving",
+        "direct_allocation",
+        "mixed_l1",
+        "wls_active_set",
+    ]
     assert get_allocator("mixed_l1") is ALLOCATORS["mixed_l1"]
     assert [n for n in NAMES if get_allocator(n).linear] == ["pseudoinverse", "weighted_pseudoinverse"]
     with pytest.raises(InputError, match="unknown allocator"):
@@ -37,8 +44,12 @@ def test_registry():
 
 
 @settings(max_examples=25, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1), n=st.sampled_from([2, 3, 4]), extra=st.integers(1, 7),
-       scale=st.floats(0.05, 1.6))
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    n=st.sampled_from([2, 3, 4]),
+    extra=st.integers(1, 7),
+    scale=st.floats(0.05, 1.6),
+)
 def test_success_implies_within_limits_and_reproduced(seed, n, extra, scale):
     rng, B, lo, hi = _problem(seed, n, n + extra)
     Z = Zonotope(B, lo, hi)
@@ -48,14 +59,12 @@ def test_success_implies_within_limits_and_reproduced(seed, n, extra, scale):
         ok = res.success
         assert np.all((res.U[ok] >= lo - 1e-7 * (hi - lo)) & (res.U[ok] <= hi + 1e-7 * (hi - lo)))
         assert np.allclose(res.U[ok] @ B.T, V[ok], atol=1e-6 * Z.scale.max())
-        assert set(res.status[~ok]) <= {"limits_violated", "saturated", "not_converged",
-                                        "solver_error"}
+        assert set(res.status[~ok]) <= {"limits_violated", "saturated", "not_converged", "solver_error"}
         if scale > 1.0 + 1e-9:  # outside Φ: nobody may claim success
             assert not ok.any()
 
 
-@pytest.mark.parametrize("name", ["sign_preserving", "direct_allocation", "mixed_l1",
-                                  "wls_active_set"])
+@pytest.mark.parametrize("name", ["sign_preserving", "direct_allocation", "mixed_l1", "wls_active_set"])
 def test_optimising_allocators_reproduce_all_of_phi(name):
     rng, B, lo, hi = _problem(3, 3, 10)
     Z = Zonotope(B, lo, hi)
@@ -151,8 +160,13 @@ def test_mixed_l1_minimises_the_absolute_error():
         r = get_allocator("mixed_l1").allocate(B, lo, hi, v, eps=1e-9)
         m, n = 8, 3  # min Σ|e_i|/s_i over e = B u - v, u in the box
         A = np.c_[B / S[:, None], -np.eye(n), np.eye(n)]
-        ref = linprog(np.r_[np.zeros(m), np.ones(2 * n)], A_eq=A, b_eq=v / S,
-                      bounds=[*zip(lo, hi), *[(0, None)] * (2 * n)], method="highs")
+        ref = linprog(
+            np.r_[np.zeros(m), np.ones(2 * n)],
+            A_eq=A,
+            b_eq=v / S,
+            bounds=[*zip(lo, hi), *[(0, None)] * (2 * n)],
+            method="highs",
+        )
         assert np.sum(np.abs(r.achieved - v) / S) == pytest.approx(ref.fun, rel=1e-6, abs=1e-9)
 
 
@@ -186,13 +200,16 @@ def test_zero_range_effector_is_not_used():
 
 
 @pytest.mark.parametrize("name", NAMES)
-@pytest.mark.parametrize(("args", "match"), [
-    ((np.ones((3, 4)), -np.ones(4), np.ones(4), np.ones(2)), "length 3"),
-    ((np.ones((3, 4)), -np.ones(3), np.ones(4), np.ones(3)), "expected 4 limits"),
-    ((np.ones((3, 4)), np.ones(4), -np.ones(4), np.ones(3)), "reversed limits"),
-    ((np.ones((3, 4)), -np.ones(4), np.ones(4), [1.0, np.nan, 0.0]), "NaN"),
-    ((np.full((3, 4), np.nan), -np.ones(4), np.ones(4), np.ones(3)), "NaN"),
-])
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        ((np.ones((3, 4)), -np.ones(4), np.ones(4), np.ones(2)), "length 3"),
+        ((np.ones((3, 4)), -np.ones(3), np.ones(4), np.ones(3)), "expected 4 limits"),
+        ((np.ones((3, 4)), np.ones(4), -np.ones(4), np.ones(3)), "reversed limits"),
+        ((np.ones((3, 4)), -np.ones(4), np.ones(4), [1.0, np.nan, 0.0]), "NaN"),
+        ((np.full((3, 4), np.nan), -np.ones(4), np.ones(4), np.ones(3)), "NaN"),
+    ],
+)
 def test_bad_input(name, args, match):
     with pytest.raises(InputError, match=match):
         get_allocator(name).allocate(*args)

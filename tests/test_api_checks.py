@@ -13,8 +13,10 @@ from ftsizing.io.resources import find_resource, yaml_position
 
 @pytest.mark.parametrize("rho_ref", [-5.0, -1e-9, math.nan, math.inf])
 def test_size_case_refuses_a_bad_reference_like_assess(hybrid, rho_ref):
-    for call in (lambda: fts.size_case(hybrid, "rho1:lock@+25deg", alpha=1.0, rho_ref=rho_ref),
-                 lambda: fts.assess(hybrid, "rho1:lock@+25deg", rho_ref=rho_ref)):
+    for call in (
+        lambda: fts.size_case(hybrid, "rho1:lock@+25deg", alpha=1.0, rho_ref=rho_ref),
+        lambda: fts.assess(hybrid, "rho1:lock@+25deg", rho_ref=rho_ref),
+    ):
         with pytest.raises(fts.InputError) as err:
             call()
         assert err.value.field == "rho_ref"

@@ -37,8 +37,10 @@ def _facets_match(A, b, hull, tol=1e-7):
     return len(used) == len(ours)
 
 
-@pytest.mark.parametrize(("n", "m", "seed"), [(3, 4, 0), (3, 9, 1), (3, 14, 2), (6, 7, 3),
-                                              (6, 10, 4), pytest.param(6, 12, 5, marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    ("n", "m", "seed"),
+    [(3, 4, 0), (3, 9, 1), (3, 14, 2), (6, 7, 3), (6, 10, 4), pytest.param(6, 12, 5, marks=pytest.mark.slow)],
+)
 def test_volume_facets_vertices_match_qhull(n, m, seed):
     rng = np.random.default_rng(seed)
     B, lo, hi = _random_problem(rng, n, m)
@@ -52,8 +54,7 @@ def test_volume_facets_vertices_match_qhull(n, m, seed):
     assert np.allclose(np.sort(Z.vertices, axis=0), expect)
     # general position: the zonotope counts (Zaslavsky) hold
     assert len(A) == 2 * len(list(itertools.combinations(range(m), n - 1)))
-    assert len(Z.vertices) == 2 * sum(len(list(itertools.combinations(range(m - 1), i)))
-                                      for i in range(n))
+    assert len(Z.vertices) == 2 * sum(len(list(itertools.combinations(range(m - 1), i))) for i in range(n))
 
 
 @pytest.mark.slow
@@ -65,8 +66,9 @@ def test_volume_m14_6d_against_qhull():
     hull = ConvexHull(Z.vertices)
     assert Z.volume == pytest.approx(hull.volume, rel=1e-9)
     assert len(hull.vertices) == len(Z.vertices)
-    assert np.all(Z.contains(_box_image(B[:, :10], lo[:10], hi[:10]) +
-                             B[:, 10:] @ (0.5 * (lo[10:] + hi[10:]))))
+    assert np.all(
+        Z.contains(_box_image(B[:, :10], lo[:10], hi[:10]) + B[:, 10:] @ (0.5 * (lo[10:] + hi[10:])))
+    )
 
 
 def test_parallel_zero_and_coplanar_generators():
@@ -146,8 +148,7 @@ def test_generalized_cross_is_orthogonal_with_det_norm():
     c = generalized_cross(M)
     assert np.allclose(np.einsum("kij,ki->kj", M, c), 0.0)
     x = rng.normal(size=(50, 5))
-    assert np.allclose(np.linalg.det(np.concatenate([M, x[:, :, None]], axis=2)),
-                       np.einsum("ki,ki->k", c, x))
+    assert np.allclose(np.linalg.det(np.concatenate([M, x[:, :, None]], axis=2)), np.einsum("ki,ki->k", c, x))
 
 
 def test_linear_reproduced_set_exact_volume():
@@ -177,13 +178,16 @@ def test_afms_axis_sets():
         afms(B6, lo, hi, "sideways")
 
 
-@pytest.mark.parametrize(("args", "match"), [
-    ((np.ones((3, 4)), np.zeros(3), np.ones(4)), "expected 4 limits"),
-    ((np.ones((3, 4)), np.ones(4), np.zeros(4)), "reversed limits"),
-    ((np.array([[1.0, np.nan]]), np.zeros(2), np.ones(2)), "NaN"),
-    ((np.ones(4), np.zeros(4), np.ones(4)), "2-D"),
-    ((np.ones((2, 2)), [0, np.inf], [1, 1]), "finite"),
-])
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        ((np.ones((3, 4)), np.zeros(3), np.ones(4)), "expected 4 limits"),
+        ((np.ones((3, 4)), np.ones(4), np.zeros(4)), "reversed limits"),
+        ((np.array([[1.0, np.nan]]), np.zeros(2), np.ones(2)), "NaN"),
+        ((np.ones(4), np.zeros(4), np.ones(4)), "2-D"),
+        ((np.ones((2, 2)), [0, np.inf], [1, 1]), "finite"),
+    ],
+)
 def test_bad_input(args, match):
     with pytest.raises(InputError, match=match):
         Zonotope(*args)

@@ -69,16 +69,18 @@ def test_degenerate_exact_min_vs_sampled(hybrid, seed):
     u0 = v.u0 + rng.normal(scale=1.0, size=4)
     K = rng.uniform(1, 2, v.m)
     exact = fts.xacai(v.Bl * K, v.Bnl * K, v.lower, v.upper, u0)
-    sampled = xacai_per_subset_loop(v.Bl * K, v.Bnl * K, v.lower, v.upper, u0, samples=40000,
-                                    distances=True)
+    sampled = xacai_per_subset_loop(v.Bl * K, v.Bnl * K, v.lower, v.upper, u0, samples=40000, distances=True)
     deg = exact.degenerate
     assert deg.sum() == 16  # {ρ1, ρ2} or {η1, η2} with one more column
     # Sampling can only overestimate a minimum, by at most h's Lipschitz constant on the
     # circle times the largest distance to a sample (half the angular step).
     alo, ahi = abs_range(v.lower, v.upper)
     Fc = v.Bl @ (K * (v.lower + v.upper) / 2) + v.Bnl @ (K * (alo + ahi) / 2)
-    lipschitz = (0.5 * K * ((v.upper - v.lower) * np.linalg.norm(v.Bl, axis=0)
-                            + (ahi - alo) * np.linalg.norm(v.Bnl, axis=0))).sum() + np.linalg.norm(Fc - u0)
+    lipschitz = (
+        0.5
+        * K
+        * ((v.upper - v.lower) * np.linalg.norm(v.Bl, axis=0) + (ahi - alo) * np.linalg.norm(v.Bnl, axis=0))
+    ).sum() + np.linalg.norm(Fc - u0)
     gap = sampled[deg] - exact.distances[deg]
     assert np.all(gap >= -1e-12)
     assert np.all(gap <= lipschitz * np.pi / 40000 / 2 + 1e-12)
@@ -138,8 +140,16 @@ def test_pbh_agrees_with_kalman(seed, inputs, uncontrollable):
     B = rng.normal(size=(nx, inputs))
     if uncontrollable:  # put B in an A-invariant subspace of dimension < nx
         T = np.linalg.qr(rng.normal(size=(nx, nx)))[0]
-        A = T @ np.block([[rng.normal(size=(2, 2)), rng.normal(size=(2, 2))],
-                          [np.zeros((2, 2)), rng.normal(size=(2, 2))]]) @ T.T
+        A = (
+            T
+            @ np.block(
+                [
+                    [rng.normal(size=(2, 2)), rng.normal(size=(2, 2))],
+                    [np.zeros((2, 2)), rng.normal(size=(2, 2))],
+                ]
+            )
+            @ T.T
+        )
         B = T @ np.vstack([rng.normal(size=(2, inputs)), np.zeros((2, inputs))])
     s = np.linalg.svd(ctrb(A, B), compute_uv=False)
     if not uncontrollable and s[-1] / s[0] < 1e-6:
@@ -176,8 +186,9 @@ def _lp_only(Bl, Bnl, lower, upper, u0, k_cap, frozen):
     geo = au._geometry(Bl, Bnl, lower, upper)
     scale = au._generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     k_cap = np.broadcast_to(np.asarray(k_cap, float), (Bl.shape[1],))
-    return mx._max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min",
-                            (~geo.regular).any(), scale, 1e-9, 100)
+    return mx._max_xacai_lp(
+        geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min", (~geo.regular).any(), scale, 1e-9, 100
+    )
 
 
 def test_max_xacai_certificate_at_cap_against_lp():
@@ -199,7 +210,8 @@ def test_max_xacai_certificate_at_cap_against_lp():
             certified += 1
             assert np.array_equal(got.K, np.where(frozen, 1.0, k_cap))
             assert got.value == pytest.approx(
-                fts.xacai(Bl * got.K, Bnl * got.K, lower, upper, u0).value, rel=1e-12)
+                fts.xacai(Bl * got.K, Bnl * got.K, lower, upper, u0).value, rel=1e-12
+            )
     assert 20 <= certified <= 140  # both paths are exercised
 
 

@@ -48,17 +48,20 @@ def test_wrong_matrix_shape(tmp_path):
 def test_nan_and_inf(tmp_path):
     def nan(d):
         d["effectors"][2]["derivatives"]["M"] = float("nan")
+
     msg = _error(_model(tmp_path, nan))
     assert "effectors[2].derivatives" in msg and "finite" in msg
 
     def inf(d):
         d["state_matrix"][0][0] = float("inf")
+
     assert "finite" in _error(_model(tmp_path, inf, "inf.yaml"))
 
 
 def test_reversed_limits(tmp_path):
     def rev(d):
         d["effectors"][0]["limits_deg"] = [25, -25]
+
     msg = _error(_model(tmp_path, rev))
     assert "effectors[0]" in msg and "lower < upper" in msg
 
@@ -68,12 +71,14 @@ def test_duplicate_effector_names(tmp_path):
         d["effectors"][1]["name"] = "rho1"
         d["effectors"][0]["partner"] = None
         d["effectors"][1]["partner"] = None
+
     assert "duplicate effector names ['rho1']" in _error(_model(tmp_path, dup))
 
 
 def test_unknown_axis_in_model(tmp_path):
     def axis(d):
         d["effectors"][0]["derivatives"]["Q"] = 1.0
+
     msg = _error(_model(tmp_path, axis))
     assert "unknown axis 'Q'" in msg and "effectors[0].derivatives" in msg
 
@@ -81,6 +86,7 @@ def test_unknown_axis_in_model(tmp_path):
 def test_unknown_field_names_the_unit_suffix(tmp_path):
     def unit(d):
         d["effectors"][0]["limits_rad"] = d["effectors"][0].pop("limits_deg")
+
     msg = _error(_model(tmp_path, unit))
     assert "effectors[0].limits_rad" in msg
 
@@ -137,8 +143,9 @@ def test_cli_exit_code_2_and_one_line(tmp_path, capsys):
 
 def test_cli_subprocess_no_traceback(tmp_path):
     p = _scenario(tmp_path, "name: s\nvehicle: hybrid_fw_vtol\nfailures: [rho1:stuck]\n")
-    r = subprocess.run([sys.executable, "-m", "ftsizing.cli", "assess", str(p)],
-                       capture_output=True, text=True, check=False)
+    r = subprocess.run(
+        [sys.executable, "-m", "ftsizing.cli", "assess", str(p)], capture_output=True, text=True, check=False
+    )
     assert r.returncode == 2
     assert "Traceback" not in r.stderr and "cannot read failure" in r.stderr
 
@@ -170,8 +177,7 @@ def test_public_functions_name_the_bad_argument(hybrid):
 
 
 def test_enumerate_order_zero_in_a_scenario(tmp_path):
-    p = _scenario(tmp_path, "name: s\nvehicle: hybrid_fw_vtol\n"
-                            "failures: [{enumerate: {orders: [0]}}]\n")
+    p = _scenario(tmp_path, "name: s\nvehicle: hybrid_fw_vtol\nfailures: [{enumerate: {orders: [0]}}]\n")
     with pytest.raises(fts.InputError, match=r"failures\[0\]\.enumerate\.orders"):
         fts.load_scenario(p)
 
@@ -182,8 +188,7 @@ def test_a_vehicle_without_state_matrix_gets_gravity_and_kinematics(tmp_path):
 
     given = yaml.safe_load((MODELS / "hexacopter_pnpnpn.yaml").read_text(encoding="utf-8"))
     path = tmp_path / "no_a.yaml"
-    path.write_text(yaml.safe_dump({k: v for k, v in given.items() if k != "state_matrix"}),
-                    encoding="utf-8")
+    path.write_text(yaml.safe_dump({k: v for k, v in given.items() if k != "state_matrix"}), encoding="utf-8")
     v = fts.load_vehicle(path)
     np.testing.assert_array_equal(v.A, np.array(given["state_matrix"], dtype=float))  # its hover A
     cruise = fts.load_vehicle(MODELS / "hybrid_fw_vtol.yaml")

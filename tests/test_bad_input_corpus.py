@@ -67,11 +67,13 @@ def _edit(base: dict, edit) -> dict:
 
 def _set(path: str, value):
     """An edit setting the dotted ``path`` (list indices as numbers) to ``value``."""
+
     def edit(data):
         *head, last = [int(p) if p.isdigit() else p for p in path.split(".")]
         for p in head:
             data = data[p]
         data[last] = value
+
     return edit
 
 
@@ -81,6 +83,7 @@ def _drop(path: str):
         for p in head:
             data = data[p]
         del data[last]
+
     return edit
 
 
@@ -91,8 +94,10 @@ def _scenario(**fields) -> dict:
 # --------------------------------------------------------------- model files
 def model_case(id_, edit, where, base=HEX, failures=("none",)):
     """A model mutation, named by a scenario through a relative path: the model file is blamed."""
-    files = {"v.yaml": _edit(base, edit) if callable(edit) else edit,
-             "s.yaml": _scenario(failures=list(failures))}
+    files = {
+        "v.yaml": _edit(base, edit) if callable(edit) else edit,
+        "s.yaml": _scenario(failures=list(failures)),
+    }
     _add(f"model-{id_}", files, ["assess", "s.yaml"], where)
 
 
@@ -121,8 +126,11 @@ MODEL_EDITS = [
     ("speed-negative", _set("flight_condition.u_b0_m_s", -1.0), "v.yaml: flight_condition.u_b0_m_s"),
     ("speed-missing", _drop("flight_condition.u_b0_m_s"), "v.yaml: flight_condition.u_b0_m_s"),
     ("speed-bool", _set("flight_condition.u_b0_m_s", False), "v.yaml: flight_condition.u_b0_m_s"),
-    ("density-zero", _set("flight_condition.air_density_kg_m3", 0.0),
-     "v.yaml: flight_condition.air_density_kg_m3"),
+    (
+        "density-zero",
+        _set("flight_condition.air_density_kg_m3", 0.0),
+        "v.yaml: flight_condition.air_density_kg_m3",
+    ),
     ("flight-unknown", _set("flight_condition.speed", 3.0), "v.yaml: flight_condition.speed"),
     ("a-short", lambda d: d["state_matrix"].pop(), "v.yaml: state_matrix"),
     ("a-narrow", lambda d: [r.pop() for r in d["state_matrix"]], "v.yaml: state_matrix"),
@@ -138,12 +146,21 @@ MODEL_EDITS = [
     ("axes-twice", _set("authority_axes", ["Z", "Z", "L", "M"]), "v.yaml: authority_axes"),
     ("axes-text", _set("authority_axes", "Z L M N"), "v.yaml: authority_axes"),
     ("effort-method", _set("nominal_effort.method", "thrust"), "v.yaml: nominal_effort.method"),
-    ("effort-axis", _set("nominal_effort", {"method": "explicit", "efforts": {"Q": 1.0}}),
-     "v.yaml: nominal_effort.efforts"),
-    ("effort-nan", _set("nominal_effort", {"method": "explicit", "efforts": {"Z": NAN}}),
-     "v.yaml: nominal_effort.efforts"),
-    ("effort-drag-no-area", _set("nominal_effort", {"method": "cruise_drag", "cd0": 0.03}),
-     "v.yaml: nominal_effort"),
+    (
+        "effort-axis",
+        _set("nominal_effort", {"method": "explicit", "efforts": {"Q": 1.0}}),
+        "v.yaml: nominal_effort.efforts",
+    ),
+    (
+        "effort-nan",
+        _set("nominal_effort", {"method": "explicit", "efforts": {"Z": NAN}}),
+        "v.yaml: nominal_effort.efforts",
+    ),
+    (
+        "effort-drag-no-area",
+        _set("nominal_effort", {"method": "cruise_drag", "cd0": 0.03}),
+        "v.yaml: nominal_effort",
+    ),
     ("effectors-empty", _set("effectors", []), "v.yaml: effectors"),
     ("effectors-too-few", lambda d: d.update(effectors=d["effectors"][:2]), "v.yaml: effectors"),
     ("effectors-mapping", _set("effectors", {"f1": {}}), "v.yaml: effectors"),
@@ -162,14 +179,16 @@ MODEL_EDITS = [
     ("limits-one", _set("effectors.0.limits_N", [1.0]), "v.yaml: effectors[0].limits_N"),
     ("limits-two-units", _set("effectors.0.limits_deg", [-1.0, 1.0]), "v.yaml: effectors[0]"),
     ("limits-none", _drop("effectors.0.limits_N"), "v.yaml: effectors[0]"),
-    ("limits-rad", lambda d: d["effectors"][0].update(limits_rad=d["effectors"][0].pop("limits_N")),
-     "v.yaml: effectors[0].limits_rad"),
+    (
+        "limits-rad",
+        lambda d: d["effectors"][0].update(limits_rad=d["effectors"][0].pop("limits_N")),
+        "v.yaml: effectors[0].limits_rad",
+    ),
     ("derivative-axis", _set("effectors.0.derivatives.Q", 1.0), "v.yaml: effectors[0].derivatives"),
     ("derivative-nan", _set("effectors.3.derivatives.Z", NAN), "v.yaml: effectors[3].derivatives"),
     ("derivative-inf", _set("effectors.3.derivatives.N", INF), "v.yaml: effectors[3].derivatives"),
     ("derivative-bool", _set("effectors.3.derivatives.N", True), "v.yaml: effectors[3].derivatives"),
-    ("derivative-text", _set("effectors.3.derivatives.N", "0.1 Nm"),
-     "v.yaml: effectors[3].derivatives"),
+    ("derivative-text", _set("effectors.3.derivatives.N", "0.1 Nm"), "v.yaml: effectors[3].derivatives"),
     ("derivatives-missing", _drop("effectors.4.derivatives"), "v.yaml: effectors[4].derivatives"),
     ("even-axis", _set("effectors.0.even", ["W"]), "v.yaml: effectors[0].even"),
     ("partner-self", _set("effectors.0.partner", "f1"), "v.yaml: effectors[0].partner"),
@@ -184,16 +203,20 @@ HYB_EDITS = [
     ("hyb-partner-self", _set("effectors.2.partner", "eta1"), "v.yaml: effectors[2].partner"),
     ("hyb-partner-not-mutual", _set("effectors.0.partner", "eta1"), "v.yaml: effectors[0].partner"),
     ("hyb-limits-reversed-deg", _set("effectors.1.limits_deg", [25, -25]), "v.yaml: effectors[1]"),
-    ("hyb-wing-area-zero", _set("nominal_effort.wing_area_m2", 0.0),
-     "v.yaml: nominal_effort.wing_area_m2"),
+    ("hyb-wing-area-zero", _set("nominal_effort.wing_area_m2", 0.0), "v.yaml: nominal_effort.wing_area_m2"),
     ("hyb-cd0-inf", _set("nominal_effort.cd0", INF), "v.yaml: nominal_effort.cd0"),
     ("hyb-even-unknown", _set("effectors.0.even", ["X", "Q"]), "v.yaml: effectors[0].even"),
-    ("hyb-derivative-1e308", _set("effectors.0.derivatives.L", 1e308),
-     "v.yaml: effectors[0].derivatives"),
-    ("hyb-derivative-over-inertia", _set("effectors.4.derivatives.N", 1.7e308),
-     "v.yaml: effectors[4].derivatives"),
-    ("hyb-surface-limits-N", lambda d: d["effectors"][0].update(
-        limits_N=d["effectors"][0].pop("limits_deg")), "v.yaml: effectors[0]"),
+    ("hyb-derivative-1e308", _set("effectors.0.derivatives.L", 1e308), "v.yaml: effectors[0].derivatives"),
+    (
+        "hyb-derivative-over-inertia",
+        _set("effectors.4.derivatives.N", 1.7e308),
+        "v.yaml: effectors[4].derivatives",
+    ),
+    (
+        "hyb-surface-limits-N",
+        lambda d: d["effectors"][0].update(limits_N=d["effectors"][0].pop("limits_deg")),
+        "v.yaml: effectors[0]",
+    ),
 ]
 for _id, _e, _w in HYB_EDITS:
     model_case(_id, _e, _w, base=HYB)
@@ -222,13 +245,20 @@ FAILURES = [
     ("lock-unit-unknown", "f1:lock@3parsec", "s.yaml: failures[0]"),
 ]
 for _id, _f, _w in FAILURES:
-    _add(f"failure-{_id}", {"v.yaml": HEX, "s.yaml": _scenario(failures=[_f])},
-         ["assess", "s.yaml"], _w)
-for _id, _f in [("hyb-lock-outside", "rho1:lock@+40deg"), ("hyb-lock-newtons", "rho1:lock@2N"),
-                ("hyb-lock-setting-rad", "tau1:lock@0.5rad"), ("hyb-lock-setting-deg", "tau1:lock@5deg"),
-                ("hyb-lock-setting-above", "tau1:lock@1.5")]:
-    _add(f"failure-{_id}", {"v.yaml": HYB, "s.yaml": _scenario(failures=[_f])},
-         ["assess", "s.yaml"], "s.yaml: failures[0]")
+    _add(f"failure-{_id}", {"v.yaml": HEX, "s.yaml": _scenario(failures=[_f])}, ["assess", "s.yaml"], _w)
+for _id, _f in [
+    ("hyb-lock-outside", "rho1:lock@+40deg"),
+    ("hyb-lock-newtons", "rho1:lock@2N"),
+    ("hyb-lock-setting-rad", "tau1:lock@0.5rad"),
+    ("hyb-lock-setting-deg", "tau1:lock@5deg"),
+    ("hyb-lock-setting-above", "tau1:lock@1.5"),
+]:
+    _add(
+        f"failure-{_id}",
+        {"v.yaml": HYB, "s.yaml": _scenario(failures=[_f])},
+        ["assess", "s.yaml"],
+        "s.yaml: failures[0]",
+    )
 
 
 # --------------------------------------------------------------- scenario files
@@ -255,26 +285,52 @@ SCENARIOS = [
     ("failures-text", _scenario(failures="f1:loss"), "s.yaml: failures"),
     ("entry-both", _scenario(failures=[{"case": "f1:loss", "enumerate": {}}]), "s.yaml: failures[0]"),
     ("entry-neither", _scenario(failures=[{"label": "x"}]), "s.yaml: failures[0]"),
-    ("entry-vehicle", _scenario(failures=[{"case": "f1:loss", "vehicles": ["other"]}]),
-     "s.yaml: failures[0].vehicles"),
-    ("entry-unknown-field", _scenario(failures=[{"case": "f1:loss", "vehicel": ["v"]}]),
-     "s.yaml: failures[0].vehicel"),
-    ("enumerate-order-11", _scenario(failures=[{"enumerate": {"orders": [11]}}]),
-     "s.yaml: failures[0].enumerate"),
-    ("enumerate-order-0", _scenario(failures=[{"enumerate": {"orders": [0]}}]),
-     "s.yaml: failures[0].enumerate.orders"),
-    ("enumerate-order-bool", _scenario(failures=[{"enumerate": {"orders": [True]}}]),
-     "s.yaml: failures[0].enumerate.orders"),
-    ("enumerate-mode", _scenario(failures=[{"enumerate": {"modes": ["lok"]}}]),
-     "s.yaml: failures[0].enumerate.modes"),
-    ("enumerate-kind", _scenario(failures=[{"enumerate": {"kinds": ["wing"]}}]),
-     "s.yaml: failures[0].enumerate.kinds"),
-    ("enumerate-no-surface", _scenario(failures=[{"enumerate": {"kinds": ["surface"]}}]),
-     "s.yaml: failures[0].enumerate"),
-    ("enumerate-effector", _scenario(failures=[{"enumerate": {"effectors": ["zz"]}}]),
-     "s.yaml: failures[0]"),
-    ("enumerate-effectors-empty", _scenario(failures=[{"enumerate": {"effectors": []}}]),
-     "s.yaml: failures[0]"),
+    (
+        "entry-vehicle",
+        _scenario(failures=[{"case": "f1:loss", "vehicles": ["other"]}]),
+        "s.yaml: failures[0].vehicles",
+    ),
+    (
+        "entry-unknown-field",
+        _scenario(failures=[{"case": "f1:loss", "vehicel": ["v"]}]),
+        "s.yaml: failures[0].vehicel",
+    ),
+    (
+        "enumerate-order-11",
+        _scenario(failures=[{"enumerate": {"orders": [11]}}]),
+        "s.yaml: failures[0].enumerate",
+    ),
+    (
+        "enumerate-order-0",
+        _scenario(failures=[{"enumerate": {"orders": [0]}}]),
+        "s.yaml: failures[0].enumerate.orders",
+    ),
+    (
+        "enumerate-order-bool",
+        _scenario(failures=[{"enumerate": {"orders": [True]}}]),
+        "s.yaml: failures[0].enumerate.orders",
+    ),
+    (
+        "enumerate-mode",
+        _scenario(failures=[{"enumerate": {"modes": ["lok"]}}]),
+        "s.yaml: failures[0].enumerate.modes",
+    ),
+    (
+        "enumerate-kind",
+        _scenario(failures=[{"enumerate": {"kinds": ["wing"]}}]),
+        "s.yaml: failures[0].enumerate.kinds",
+    ),
+    (
+        "enumerate-no-surface",
+        _scenario(failures=[{"enumerate": {"kinds": ["surface"]}}]),
+        "s.yaml: failures[0].enumerate",
+    ),
+    ("enumerate-effector", _scenario(failures=[{"enumerate": {"effectors": ["zz"]}}]), "s.yaml: failures[0]"),
+    (
+        "enumerate-effectors-empty",
+        _scenario(failures=[{"enumerate": {"effectors": []}}]),
+        "s.yaml: failures[0]",
+    ),
     ("k-cap-below-one", _scenario(requirement={"k_cap": 0.5}), "s.yaml: requirement.k_cap"),
     ("k-cap-inf", _scenario(requirement={"k_cap": INF}), "s.yaml: requirement.k_cap"),
     ("k-cap-bool", _scenario(requirement={"k_cap": True}), "s.yaml: requirement.k_cap"),
@@ -290,10 +346,8 @@ SCENARIOS = [
     ("reference-value-inf", _scenario(reference={"value": INF}), "s.yaml: reference.value"),
     ("reference-value-negative", _scenario(reference={"value": -1.0}), "s.yaml: reference.value"),
     ("reference-value-bool", _scenario(reference={"value": True}), "s.yaml: reference.value"),
-    ("reference-vehicle", _scenario(reference={"vehicle": "no_such_plane"}),
-     "s.yaml: reference.vehicle"),
-    ("reference-exclude", _scenario(reference={"vehicle": "v.yaml", "exclude": ["zz"]}),
-     "s.yaml: reference"),
+    ("reference-vehicle", _scenario(reference={"vehicle": "no_such_plane"}), "s.yaml: reference.vehicle"),
+    ("reference-exclude", _scenario(reference={"vehicle": "v.yaml", "exclude": ["zz"]}), "s.yaml: reference"),
     ("reference-only", _scenario(reference={"vehicle": "v.yaml", "only": ["zz"]}), "s.yaml: reference"),
 ]
 for _id, _s, _w in SCENARIOS:
@@ -319,14 +373,16 @@ SIZING = [
     ("unknown-field", {"cases": [1.0], "alpah": 1.0}, "s.yaml: sizing.alpah"),
 ]
 for _id, _sz, _w in SIZING:
-    scenario_case(f"sizing-{_id}", _scenario(reference={"vehicle": "v.yaml"}, sizing=_sz), _w,
-                  argv=("size",))
-scenario_case("sizing-no-reference", _scenario(sizing={"cases": [1.0]}), "s.yaml: reference",
-              argv=("size",))
+    scenario_case(f"sizing-{_id}", _scenario(reference={"vehicle": "v.yaml"}, sizing=_sz), _w, argv=("size",))
+scenario_case("sizing-no-reference", _scenario(sizing={"cases": [1.0]}), "s.yaml: reference", argv=("size",))
 
 # the loop's sections, on a copy of the case study whose model sits next to it
-HYB_STUDY = {**CASE_STUDY, "vehicle": "v.yaml", "reference": {
-    "vehicle": "v.yaml", "exclude": ["tau1", "tau2", "tau3", "tau4"]}, "outputs": {"assessment": None}}
+HYB_STUDY = {
+    **CASE_STUDY,
+    "vehicle": "v.yaml",
+    "reference": {"vehicle": "v.yaml", "exclude": ["tau1", "tau2", "tau3", "tau4"]},
+    "outputs": {"assessment": None},
+}
 
 
 def _study(**sections):
@@ -340,8 +396,7 @@ MDAO = [
     ("alpha-inf", dict(mdao={"alpha": INF}), "s.yaml: mdao.alpha"),
     ("case-9", dict(mdao={"case": 9}), "s.yaml: mdao.case"),
     ("family-unknown-effector", dict(mdao={"families": {"aileron": ["rho1", "zz"]}}), "s.yaml: mdao"),
-    ("oswald-inf", dict(mdao={"design": {"wing": {"area_m2": 0.31, "oswald": INF}}}),
-     "s.yaml: mdao.design"),
+    ("oswald-inf", dict(mdao={"design": {"wing": {"area_m2": 0.31, "oswald": INF}}}), "s.yaml: mdao.design"),
     ("solver-maxiter", dict(mdao={"solver": {"maxiter": 0}}), "s.yaml: mdao.solver"),
     ("mdao-unknown", dict(mdao={"cases": 1}), "s.yaml: mdao.cases"),
 ]
@@ -354,17 +409,34 @@ DOE = [
     ("units-seconds", {**DOE_VAR, "units": "s"}, "s.yaml: doe.design_variables[0].units"),
     ("reversed", {**DOE_VAR, "lower": 0.6, "upper": 0.35}, "s.yaml: doe.design_variables[0]"),
     ("lower-inf", {**DOE_VAR, "lower": -INF}, "s.yaml: doe.design_variables[0].lower"),
-    ("unknown-variable", {**DOE_VAR, "name": "data:geometry:nothing"},
-     "s.yaml: doe.design_variables[0].name"),
+    (
+        "unknown-variable",
+        {**DOE_VAR, "name": "data:geometry:nothing"},
+        "s.yaml: doe.design_variables[0].name",
+    ),
 ]
 for _id, _v, _w in DOE:
-    scenario_case(f"doe-{_id}", _study(doe={"generator": "lhs", "samples": 2,
-                                             "design_variables": [_v]}),
-                  _w, argv=("doe", "--out", "r"), model=HYB)
-scenario_case("doe-no-variables", _study(doe={"design_variables": []}), "s.yaml: doe.design_variables",
-              argv=("doe", "--out", "r"), model=HYB)
-scenario_case("doe-generator", _study(doe={"generator": "sobol", "design_variables": [DOE_VAR]}),
-              "s.yaml: doe.generator", argv=("doe", "--out", "r"), model=HYB)
+    scenario_case(
+        f"doe-{_id}",
+        _study(doe={"generator": "lhs", "samples": 2, "design_variables": [_v]}),
+        _w,
+        argv=("doe", "--out", "r"),
+        model=HYB,
+    )
+scenario_case(
+    "doe-no-variables",
+    _study(doe={"design_variables": []}),
+    "s.yaml: doe.design_variables",
+    argv=("doe", "--out", "r"),
+    model=HYB,
+)
+scenario_case(
+    "doe-generator",
+    _study(doe={"generator": "sobol", "design_variables": [DOE_VAR]}),
+    "s.yaml: doe.generator",
+    argv=("doe", "--out", "r"),
+    model=HYB,
+)
 
 # raw text scenarios
 for _id, _text, _w in [
@@ -375,33 +447,60 @@ for _id, _text, _w in [
 ]:
     scenario_case(_id, _text, _w)
 _add("scenario-is-a-model", {"v.yaml": HEX}, ["assess", "v.yaml"], "v.yaml: this is a model file")
-_add("scenario-two-models-one-name", {"v.yaml": HEX, "w.yaml": HEX,
-                                      "s.yaml": {"name": "s", "vehicles": ["v.yaml", "w.yaml"]}},
-     ["assess", "s.yaml"], "s.yaml: vehicles[1]")
-_add("scenario-model-in-subfolder", {"sub/v.yaml": _edit(HEX, _drop("mass_kg")),
-                                     "sub/s.yaml": _scenario()},
-     ["assess", "sub/s.yaml"], "v.yaml: mass_kg")
+_add(
+    "scenario-two-models-one-name",
+    {"v.yaml": HEX, "w.yaml": HEX, "s.yaml": {"name": "s", "vehicles": ["v.yaml", "w.yaml"]}},
+    ["assess", "s.yaml"],
+    "s.yaml: vehicles[1]",
+)
+_add(
+    "scenario-model-in-subfolder",
+    {"sub/v.yaml": _edit(HEX, _drop("mass_kg")), "sub/s.yaml": _scenario()},
+    ["assess", "sub/s.yaml"],
+    "v.yaml: mass_kg",
+)
 _add("scenario-no-such-file", {}, ["assess", "nothing.yaml"], "nothing.yaml")
 _add("check-no-such-file", {}, ["check", "nothing.yaml"], "nothing.yaml")
-_add("check-bad-model", {"v.yaml": _edit(HEX, _set("effectors.0.partner", "f1"))},
-     ["check", "v.yaml"], "v.yaml: effectors[0].partner")
-_add("check-bad-doe", {"v.yaml": HYB, "s.yaml": _study(doe={"design_variables": [
-    {**DOE_VAR, "units": "parsec"}]})}, ["check", "s.yaml"], "s.yaml: doe.design_variables[0].units")
-_add("check-bad-audit", {"v.yaml": HEX, "s.yaml": _scenario(audit={"scenarios": ["nothing.yaml"]})},
-     ["check", "s.yaml"], "nothing.yaml")
+_add(
+    "check-bad-model",
+    {"v.yaml": _edit(HEX, _set("effectors.0.partner", "f1"))},
+    ["check", "v.yaml"],
+    "v.yaml: effectors[0].partner",
+)
+_add(
+    "check-bad-doe",
+    {"v.yaml": HYB, "s.yaml": _study(doe={"design_variables": [{**DOE_VAR, "units": "parsec"}]})},
+    ["check", "s.yaml"],
+    "s.yaml: doe.design_variables[0].units",
+)
+_add(
+    "check-bad-audit",
+    {"v.yaml": HEX, "s.yaml": _scenario(audit={"scenarios": ["nothing.yaml"]})},
+    ["check", "s.yaml"],
+    "nothing.yaml",
+)
 _add("scenario-unknown-name", {}, ["assess", "no_such_scenario"], "no_such_scenario")
 
 # --------------------------------------------------------------- commands and options
 GOOD = {"v.yaml": HEX, "s.yaml": _scenario(**SIZED)}
-for _cmd, _where in [("run", "s.yaml: mdao"), ("doe", "s.yaml: mdao"), ("evaluate", "s.yaml: evaluation"),
-                     ("audit", "s.yaml: audit")]:
+for _cmd, _where in [
+    ("run", "s.yaml: mdao"),
+    ("doe", "s.yaml: mdao"),
+    ("evaluate", "s.yaml: evaluation"),
+    ("audit", "s.yaml: audit"),
+]:
     _add(f"command-{_cmd}-undeclared", GOOD, [_cmd, "s.yaml"], _where, also=["supports: assess, size"])
-_add("command-size-undeclared", {"v.yaml": HEX, "s.yaml": _scenario()}, ["size", "s.yaml"],
-     "s.yaml: sizing", also=["supports: assess"])
-_add("command-size-bundled-undeclared", {}, ["size", "paper_lock_in_place"],
-     "paper_lock_in_place.yaml: sizing")
-_add("command-assess-scheduled", {}, ["assess", "paper_lpc_envelope"],
-     "paper_lpc_envelope.yaml: vehicles")
+_add(
+    "command-size-undeclared",
+    {"v.yaml": HEX, "s.yaml": _scenario()},
+    ["size", "s.yaml"],
+    "s.yaml: sizing",
+    also=["supports: assess"],
+)
+_add(
+    "command-size-bundled-undeclared", {}, ["size", "paper_lock_in_place"], "paper_lock_in_place.yaml: sizing"
+)
+_add("command-assess-scheduled", {}, ["assess", "paper_lpc_envelope"], "paper_lpc_envelope.yaml: vehicles")
 
 OPTIONS = [
     ("case-5", ["size", "s.yaml", "--case", "5"], "--case"),
@@ -418,18 +517,23 @@ OPTIONS = [
     ("json-dev-full", ["assess", "s.yaml", "--json", "/dev/full", "--force"], "/dev/full: --json"),
     ("json-exists", ["assess", "s.yaml", "--json", "v.yaml"], "v.yaml: --json"),
     ("json-equals-csv", ["assess", "s.yaml", "--json", "o.txt", "--csv", "o.txt"], "o.txt: --csv"),
-    ("json-equals-csv-spelt", ["assess", "s.yaml", "--json", "o.txt", "--csv", "./o.txt"],
-     "o.txt: --csv"),
+    ("json-equals-csv-spelt", ["assess", "s.yaml", "--json", "o.txt", "--csv", "./o.txt"], "o.txt: --csv"),
     ("size-json-equals-csv", ["size", "s.yaml", "--json", "o", "--csv", "o", "--out", "r"], "o: --csv"),
     ("size-out-proc", ["size", "s.yaml", "--out", "/proc/run"], "/proc/run: --out"),
     ("size-out-under-file", ["size", "s.yaml", "--out", "v.yaml/run"], "run: --out"),
     ("size-out-file", ["size", "s.yaml", "--out", "v.yaml"], "v.yaml: --out"),
     ("size-out-not-empty", ["size", "s.yaml", "--out", "."], ".: --out"),
     ("size-json-proc", ["size", "s.yaml", "--json", "/proc/s.json", "--out", "r"], "s.json: --json"),
-    ("size-csv-dev-full", ["size", "s.yaml", "--csv", "/dev/full", "--force", "--out", "r"],
-     "/dev/full: --csv"),
-    ("size-json-inside-out", ["size", "s.yaml", "--out", "r", "--json", "r/sizing.json"],
-     "sizing.json: --json"),
+    (
+        "size-csv-dev-full",
+        ["size", "s.yaml", "--csv", "/dev/full", "--force", "--out", "r"],
+        "/dev/full: --csv",
+    ),
+    (
+        "size-json-inside-out",
+        ["size", "s.yaml", "--out", "r", "--json", "r/sizing.json"],
+        "sizing.json: --json",
+    ),
     ("size-csv-inside-out", ["size", "s.yaml", "--out", "r", "--csv", "r/sub/t.csv"], "t.csv: --csv"),
     ("size-json-exists", ["size", "s.yaml", "--json", "s.yaml", "--out", "r"], "s.yaml: --json"),
     ("evaluate-workers", ["evaluate", "s.yaml", "--workers", "0"], "--workers"),
@@ -440,16 +544,23 @@ for _id, _argv, _w in OPTIONS:
     _add(f"option-{_id}", GOOD, _argv, _w)
 
 # a default run root that is a regular file: refused before the run, nothing written
-_add("option-default-root-is-a-file", {**GOOD, "ftsizing-runs": "a file\n"}, ["size", "s.yaml"],
-     "ftsizing-runs: --out")
+_add(
+    "option-default-root-is-a-file",
+    {**GOOD, "ftsizing-runs": "a file\n"},
+    ["size", "s.yaml"],
+    "ftsizing-runs: --out",
+)
 _add("option-run-out-proc", {}, ["run", "paper_case_study", "--out", "/proc/run"], "/proc/run: --out")
 
 # argparse's own refusals (usage line, then one error line; status 2)
-for _id, _argv in [("case-text", ["size", "s.yaml", "--case", "one"]),
-                   ("unknown-option", ["assess", "s.yaml", "--bogus"]),
-                   ("no-scenario", ["size"]), ("unknown-command", ["sise", "s.yaml"]),
-                   ("schema-kind", ["schema", "vehicle"]), ("workers-text", ["evaluate", "s.yaml",
-                                                                             "--workers", "many"])]:
+for _id, _argv in [
+    ("case-text", ["size", "s.yaml", "--case", "one"]),
+    ("unknown-option", ["assess", "s.yaml", "--bogus"]),
+    ("no-scenario", ["size"]),
+    ("unknown-command", ["sise", "s.yaml"]),
+    ("schema-kind", ["schema", "vehicle"]),
+    ("workers-text", ["evaluate", "s.yaml", "--workers", "many"]),
+]:
     _add(f"argparse-{_id}", GOOD, _argv, "error:")
 
 
@@ -471,8 +582,11 @@ def _write(folder: Path, files: dict) -> None:
     for name, content in files.items():
         path = folder / name
         path.parent.mkdir(parents=True, exist_ok=True)
-        text = content if isinstance(content, str) else yaml.safe_dump(content, allow_unicode=True,
-                                                                       sort_keys=False)
+        text = (
+            content
+            if isinstance(content, str)
+            else yaml.safe_dump(content, allow_unicode=True, sort_keys=False)
+        )
         path.write_text(text, encoding="utf-8")
 
 

@@ -11,7 +11,8 @@ import bench_signs
 
 def test_bench_signs_prints_every_size_with_enumeration_agreeing(capsys):
     bench_signs.main(["--sizes", "4,6", "--problems", "2", "--max-enum", "6"])
-    rows = [line.split() for line in capsys.readouterr().out.splitlines()
-            if line.startswith(("trim ", "sizing "))]
+    rows = [
+        line.split() for line in capsys.readouterr().out.splitlines() if line.startswith(("trim ", "sizing "))
+    ]
     assert [(r[0], r[1]) for r in rows] == [("trim", "4"), ("sizing", "4"), ("trim", "6"), ("sizing", "6")]
     assert all(float(r[7]) <= 1e-9 for r in rows)  # max rel difference, branch and bound vs enumeration

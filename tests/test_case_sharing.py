@@ -26,8 +26,10 @@ def test_shared_xacai_answers_equal_case_by_case(su):
 
 def test_shared_sizing_results_equal_case_by_case(su, monkeypatch):
     rho = reference_index(su, su.vehicle)
-    sizable = [case_indices(su.vehicle, c, k_cap=su.k_cap, degenerate=su.degenerate)[1]
-               >= su.alpha_min * rho for c in su.cases]
+    sizable = [
+        case_indices(su.vehicle, c, k_cap=su.k_cap, degenerate=su.degenerate)[1] >= su.alpha_min * rho
+        for c in su.cases
+    ]
     solves = []
     solver = problem.solve_exact_bnb
     monkeypatch.setattr(problem, "solve_exact_bnb", lambda *a, **k: solves.append(1) or solver(*a, **k))
@@ -40,8 +42,15 @@ def test_shared_sizing_results_equal_case_by_case(su, monkeypatch):
             assert a is None
             continue
         assert a.failure == case == b.failure
-        assert (a.status, a.reason, a.residual, a.xacai, a.authority, a.objective, a.active) == \
-            (b.status, b.reason, b.residual, b.xacai, b.authority, b.objective, b.active)
+        assert (a.status, a.reason, a.residual, a.xacai, a.authority, a.objective, a.active) == (
+            b.status,
+            b.reason,
+            b.residual,
+            b.xacai,
+            b.authority,
+            b.objective,
+            b.active,
+        )
         np.testing.assert_array_equal(a.K, b.K)
         np.testing.assert_array_equal(a.delta0, b.delta0)
 
@@ -50,6 +59,7 @@ def test_shared_rank_tests_equal_case_by_case(su):
     memo = {}
     K = np.ones(su.layout.m)
     for case in su.cases:
-        assert case_rank(su.vehicle, case, K, None, tol=su.rank_tol, memo=memo) == \
-            case_rank(su.vehicle, case, K, None, tol=su.rank_tol)
+        assert case_rank(su.vehicle, case, K, None, tol=su.rank_tol, memo=memo) == case_rank(
+            su.vehicle, case, K, None, tol=su.rank_tol
+        )
     assert 0 < len(memo) < len(su.cases)

@@ -18,7 +18,7 @@ def _problems(seed, c_scale, q=12, J=9):
     T = rng.normal(size=(q, 2, J))
     T[:, :, -1] *= c_scale
     T[: q // 3, :, 1] = 0.0  # an even column absent on these axes
-    T[q // 2:, :, 2] = 0.4 * T[q // 2:, :, 3]  # parallel terms: coinciding breakpoints
+    T[q // 2 :, :, 2] = 0.4 * T[q // 2 :, :, 3]  # parallel terms: coinciding breakpoints
     w = np.hstack([rng.uniform(0.0, 1.0, (q, J - 1)), -np.ones((q, 1))])
     w[:, 0] = 0.0
     return T, w

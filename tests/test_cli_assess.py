@@ -17,8 +17,16 @@ def test_assess_json_and_csv(tmp_path, capsys):
     assert doc["scenario"] == "paper_lock_in_place"
     assert abs(doc["rho_ref"] - 1.765) < 1e-3
     row = doc["rows"][0]
-    for key in ("vehicle", "failure", "xacai", "max_xacai", "binding", "rank_full",
-                "rank_margin", "controllable"):
+    for key in (
+        "vehicle",
+        "failure",
+        "xacai",
+        "max_xacai",
+        "binding",
+        "rank_full",
+        "rank_margin",
+        "controllable",
+    ):
         assert key in row
     assert row["vehicle"] == "fixed_wing_ultrastick25e"
     rows = list(csv.DictReader(c.open(encoding="utf-8")))

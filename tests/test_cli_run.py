@@ -11,8 +11,16 @@ from ftsizing.cli import main
 from output_validation import check_run_directory
 
 # Sizing paper, Tables 3 and 4 (hybrid FW-VTOL column): expected verdicts.
-HYBRID_TABLE3 = {"ρ1 or ρ2": True, "η1 or η2": True, "ζ": True, "ρ1 & ρ2": True, "η1 & η2": True,
-                 "ρ & η": True, "ρ1 & τ": True, "ρ2 & τ": True}
+HYBRID_TABLE3 = {
+    "ρ1 or ρ2": True,
+    "η1 or η2": True,
+    "ζ": True,
+    "ρ1 & ρ2": True,
+    "η1 & η2": True,
+    "ρ & η": True,
+    "ρ1 & τ": True,
+    "ρ2 & τ": True,
+}
 HYBRID_TABLE4 = {**HYBRID_TABLE3, "ζ": False}
 
 
@@ -46,15 +54,30 @@ def test_format_k_tells_small_increments_from_one():
     from ftsizing.io.results import format_k
 
     assert [format_k(k) for k in (1.0, 1 + 4e-7, 1.0000636, 1.0052, 1.8807, None, float("nan"))] == [
-        "1", "1", "1.0000636", "1.00520", "1.881", "-", "-"]
+        "1",
+        "1",
+        "1.0000636",
+        "1.00520",
+        "1.881",
+        "-",
+        "-",
+    ]
 
 
 def test_run_directory_holds_every_product(run):
     _, out, _ = run
-    for name in ("summary.json", "mdao.json", "mdao-cases.csv", "mdao-history.csv", "sizing.json",
-                 "sizing-kmax.csv", "sizing-scenarios.csv", "n2.html",
-                 "assessment-paper_loss_of_effectiveness.json",
-                 "assessment-paper_lock_in_place.csv"):
+    for name in (
+        "summary.json",
+        "mdao.json",
+        "mdao-cases.csv",
+        "mdao-history.csv",
+        "sizing.json",
+        "sizing-kmax.csv",
+        "sizing-scenarios.csv",
+        "n2.html",
+        "assessment-paper_loss_of_effectiveness.json",
+        "assessment-paper_lock_in_place.csv",
+    ):
         assert (out / name).stat().st_size > 0, name
     for stem in ("convergence", "kmax_single_pass_vs_converged", "sizing/kmax"):
         for ext in ("png", "svg"):
@@ -83,10 +106,19 @@ def test_summary_numbers_are_consistent(run):
 def test_every_file_has_its_documented_schema(run):
     _, out, _ = run
     assert check_run_directory(out) == [
-        "assessment-paper_lock_in_place.csv", "assessment-paper_lock_in_place.json",
-        "assessment-paper_loss_of_effectiveness.csv", "assessment-paper_loss_of_effectiveness.json",
-        "mdao-cases.csv", "mdao-history.csv", "mdao.json", "run-info.json", "sizing-kmax.csv",
-        "sizing-scenarios.csv", "sizing.json", "summary.json"]
+        "assessment-paper_lock_in_place.csv",
+        "assessment-paper_lock_in_place.json",
+        "assessment-paper_loss_of_effectiveness.csv",
+        "assessment-paper_loss_of_effectiveness.json",
+        "mdao-cases.csv",
+        "mdao-history.csv",
+        "mdao.json",
+        "run-info.json",
+        "sizing-kmax.csv",
+        "sizing-scenarios.csv",
+        "sizing.json",
+        "summary.json",
+    ]
     mdao = json.loads((out / "mdao.json").read_text())
     # every array of the model is keyed by the names of its entries (66 cases, 10 effectors, ...)
     keys = {name: v["keys"] for name, v in mdao["values"].items()}
@@ -96,8 +128,11 @@ def test_every_file_has_its_documented_schema(run):
     assert "entry" not in {str(k).split("×")[0] for k in keys.values()}
     cases = mdao["values"]["data:control:xacai:as_sized"]["value"]
     assert len(cases) == 66 and "rho1:lock@-25deg, tau2:loss" in cases
-    assert mdao["values"]["data:weight:aircraft:MTOW"] == {"units": "kg", "keys": None,
-                                                           "value": mdao["MTOW_kg"]}
+    assert mdao["values"]["data:weight:aircraft:MTOW"] == {
+        "units": "kg",
+        "keys": None,
+        "value": mdao["MTOW_kg"],
+    }
     summary = json.loads((out / "summary.json").read_text())
     grid = summary["assessment"][1]["verdicts"]  # the fixed wing has no VTOL rotor: null, not left out
     assert {r["failures"]: r["fixed_wing_ultrastick25e"] for r in grid}["ρ1 & τ"] is None
@@ -106,8 +141,10 @@ def test_every_file_has_its_documented_schema(run):
 def test_assessment_reproduces_tables_3_and_4(run):
     _, out, _ = run
     summary = json.loads((out / "summary.json").read_text())
-    tables = {a["scenario"]: {r["failures"]: r["hybrid_fw_vtol"] for r in a["verdicts"]}
-              for a in summary["assessment"]}
+    tables = {
+        a["scenario"]: {r["failures"]: r["hybrid_fw_vtol"] for r in a["verdicts"]}
+        for a in summary["assessment"]
+    }
     assert tables["paper_loss_of_effectiveness"] == HYBRID_TABLE3
     assert tables["paper_lock_in_place"] == HYBRID_TABLE4
 
@@ -115,13 +152,17 @@ def test_assessment_reproduces_tables_3_and_4(run):
 def test_report_shows_tables_3_and_4_and_links_n2(run):
     _, out, _ = run
     text = (out / "report.html").read_text(encoding="utf-8")
-    for scenario, table in (("paper_loss_of_effectiveness", HYBRID_TABLE3),
-                            ("paper_lock_in_place", HYBRID_TABLE4)):
+    for scenario, table in (
+        ("paper_loss_of_effectiveness", HYBRID_TABLE3),
+        ("paper_lock_in_place", HYBRID_TABLE4),
+    ):
         section = text.split(f'id="assessment-{scenario}"', 1)[1].split("</section>", 1)[0]
         for failures, ok in table.items():
             verdict = "controllable" if ok else "uncontrollable"
-            assert (f'data-verdict="{verdict}" data-vehicle="hybrid_fw_vtol" '
-                    f'data-failures="{html.escape(failures)}"') in section, (scenario, failures)
+            assert (
+                f'data-verdict="{verdict}" data-vehicle="hybrid_fw_vtol" '
+                f'data-failures="{html.escape(failures)}"'
+            ) in section, (scenario, failures)
     assert 'href="n2.html"' in text and "MDAO loop" in text and "K_max converged" in text
     info = json.loads((out / "run-info.json").read_text())
     assert info["command"] == "run" and set(info["times_s"]) >= {"assessment", "sizing", "mdao", "total"}
@@ -155,8 +196,9 @@ def test_unknown_scenario_is_one_line_error(tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("command, option", [("run", "--out"), ("size", "--out"), ("assess", "--json")])
-def test_a_one_process_command_refuses_to_run_on_several_mpi_ranks(tmp_path, monkeypatch, capsys,
-                                                                    command, option):
+def test_a_one_process_command_refuses_to_run_on_several_mpi_ranks(
+    tmp_path, monkeypatch, capsys, command, option
+):
     """Under ``mpirun -n 2`` every rank would run the whole job into the same files."""
     monkeypatch.setenv("OMPI_COMM_WORLD_SIZE", "2")
     out = tmp_path / "out"
@@ -167,9 +209,16 @@ def test_a_one_process_command_refuses_to_run_on_several_mpi_ranks(tmp_path, mon
     assert not out.exists()  # refused before any work
 
 
-@pytest.mark.parametrize("env, ranks", [({}, 1), ({"OMPI_COMM_WORLD_SIZE": "4"}, 4),
-                                        ({"PMI_SIZE": "3"}, 3), ({"PMI_SIZE": "x"}, 1),
-                                        ({"OMPI_COMM_WORLD_SIZE": "1"}, 1)])
+@pytest.mark.parametrize(
+    "env, ranks",
+    [
+        ({}, 1),
+        ({"OMPI_COMM_WORLD_SIZE": "4"}, 4),
+        ({"PMI_SIZE": "3"}, 3),
+        ({"PMI_SIZE": "x"}, 1),
+        ({"OMPI_COMM_WORLD_SIZE": "1"}, 1),
+    ],
+)
 def test_mpi_ranks_reads_the_launcher_environment(env, ranks):
     from ftsizing.cli.main import mpi_ranks
 

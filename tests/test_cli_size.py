@@ -64,18 +64,37 @@ def test_json_and_csv_files_refused_before_the_run(tmp_path, capsys):
     assert target.read_text() == "keep me"
     assert not (tmp_path / "r").exists()
     csv_path = tmp_path / "table.csv"
-    assert main(["size", "paper_sizing", "--case", "4", "--csv", str(csv_path), "--json",
-                 str(tmp_path / "new.json"), "--out", str(tmp_path / "r2"), "--no-figures"]) == 0
+    assert (
+        main(
+            [
+                "size",
+                "paper_sizing",
+                "--case",
+                "4",
+                "--csv",
+                str(csv_path),
+                "--json",
+                str(tmp_path / "new.json"),
+                "--out",
+                str(tmp_path / "r2"),
+                "--no-figures",
+            ]
+        )
+        == 0
+    )
     assert csv_path.read_text().startswith("index,case,alpha,failure,status")
     assert json.loads((tmp_path / "new.json").read_text())["scenario"] == "paper_sizing"
     check_file(tmp_path / "new.json", "sizing.json")
     check_file(csv_path, "scenarios.csv")
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--case", "7"], "unknown case 7"),
-    (["--case", "0"], "unknown case 0"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--case", "7"], "unknown case 7"),
+        (["--case", "0"], "unknown case 0"),
+    ],
+)
 def test_bad_case_number(tmp_path, capsys, args, message):
     assert main(["size", "paper_sizing", *args, "--out", str(tmp_path / "r")]) == 2
     assert message in capsys.readouterr().err

@@ -35,12 +35,15 @@ def _error(tmp_path, data) -> InputError:
 
 
 # ------------------------------------------------------------------ loading
-@pytest.mark.parametrize("name, family, axes", [
-    ("m600_hexacopter", "multirotor", ("Z", "L", "M", "N")),
-    ("fastuav_hybrid", "quadplane", ("X", "L", "M", "N")),
-    ("fixed_wing_design", "fixed_wing", ("X", "L", "M", "N")),
-    ("hybrid_fw_vtol_design", "quadplane", ("X", "L", "M", "N")),
-])
+@pytest.mark.parametrize(
+    "name, family, axes",
+    [
+        ("m600_hexacopter", "multirotor", ("Z", "L", "M", "N")),
+        ("fastuav_hybrid", "quadplane", ("X", "L", "M", "N")),
+        ("fixed_wing_design", "fixed_wing", ("X", "L", "M", "N")),
+        ("hybrid_fw_vtol_design", "quadplane", ("X", "L", "M", "N")),
+    ],
+)
 def test_bundled_designs_load_at_their_first_condition(name, family, axes):
     veh = fts.load_vehicle(name)
     assert isinstance(veh.design, Configuration) and veh.design.family == family
@@ -181,8 +184,10 @@ def test_complex_step_through_the_estimate():
     v = dict(design.inputs)
     cs = np.imag(design.effectiveness({**v, name: v[name] + 1j * h}, speed=16.0, density=1.2)) / h
     d = 1e-6
-    fd = (design.effectiveness({**v, name: v[name] + d}, speed=16.0, density=1.2)
-          - design.effectiveness({**v, name: v[name] - d}, speed=16.0, density=1.2)) / (2 * d)
+    fd = (
+        design.effectiveness({**v, name: v[name] + d}, speed=16.0, density=1.2)
+        - design.effectiveness({**v, name: v[name] - d}, speed=16.0, density=1.2)
+    ) / (2 * d)
     np.testing.assert_allclose(cs, fd, rtol=1e-7, atol=1e-7)
     assert np.any(cs != 0)
 
@@ -199,7 +204,8 @@ def test_estimated_versus_published_table(capsys):
     from pathlib import Path
 
     spec = importlib.util.spec_from_file_location(
-        "derivative_table", Path(__file__).parents[1] / "tools" / "derivative_table.py")
+        "derivative_table", Path(__file__).parents[1] / "tools" / "derivative_table.py"
+    )
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
     rows = tool.table_rows()
@@ -299,16 +305,22 @@ def test_multirotor_reproduces_du_et_al_hexacopter(tmp_path):
     du = fts.load_vehicle("hexacopter_pnpnpn")
     f_max = 6.125
     data = {
-        "configuration": "multirotor", "name": "du_hexacopter",
-        "inputs": {"data:weight:mtow": {"value": 1.535, "units": "kg"},
-                   "data:environment:gravity": {"value": 9.8, "units": "m/s**2"},
-                   "data:geometry:arms:length": {"value": 0.275, "units": "m"},
-                   "data:propulsion:multirotor:propeller:thrust:takeoff": {"value": f_max, "units": "N"},
-                   "data:propulsion:multirotor:propeller:torque_to_thrust": {"value": 0.1, "units": "m"},
-                   **{f"data:weight:inertia:{k}": {"value": v, "units": "kg*m**2"}
-                      for k, v in (("Ixx", 0.0411), ("Iyy", 0.0478), ("Izz", 0.0599))}},
-        "rotors": [{"name": f"f{i + 1}", "azimuth_deg": 60 * i, "spin": 1 if i % 2 == 0 else -1}
-                   for i in range(6)],
+        "configuration": "multirotor",
+        "name": "du_hexacopter",
+        "inputs": {
+            "data:weight:mtow": {"value": 1.535, "units": "kg"},
+            "data:environment:gravity": {"value": 9.8, "units": "m/s**2"},
+            "data:geometry:arms:length": {"value": 0.275, "units": "m"},
+            "data:propulsion:multirotor:propeller:thrust:takeoff": {"value": f_max, "units": "N"},
+            "data:propulsion:multirotor:propeller:torque_to_thrust": {"value": 0.1, "units": "m"},
+            **{
+                f"data:weight:inertia:{k}": {"value": v, "units": "kg*m**2"}
+                for k, v in (("Ixx", 0.0411), ("Iyy", 0.0478), ("Izz", 0.0599))
+            },
+        },
+        "rotors": [
+            {"name": f"f{i + 1}", "azimuth_deg": 60 * i, "spin": 1 if i % 2 == 0 else -1} for i in range(6)
+        ],
         "conditions": [{"name": "hover", "speed_m_s": 0.0}],
     }
     veh = fts.load_vehicle(_write(tmp_path, data))

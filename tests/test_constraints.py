@@ -1,6 +1,5 @@
 """The constraint form (issue 11): exact-index margins, KS, counts, analytic derivatives, trade."""
 
-
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -42,15 +41,19 @@ def _asymmetric(veh, seed=0, scale=1e-3):
     generators the exact index merges, and its search grows by orders of magnitude.
     """
     rng = np.random.default_rng(seed)
-    return (veh.Bl_full * (1 + scale * rng.standard_normal(veh.Bl_full.shape)),
-            veh.Bnl_full * (1 + scale * rng.standard_normal(veh.Bnl_full.shape)))
+    return (
+        veh.Bl_full * (1 + scale * rng.standard_normal(veh.Bl_full.shape)),
+        veh.Bnl_full * (1 + scale * rng.standard_normal(veh.Bnl_full.shape)),
+    )
 
 
 def _limits(veh, seed=5, scale=1e-3):
     """Limits moved off their symmetric ±25°: a V column's two arms then no longer tie."""
     rng = np.random.default_rng(seed)
-    return (veh.lower * (1 + scale * rng.standard_normal(veh.m)),
-            veh.upper * (1 + scale * rng.standard_normal(veh.m)))
+    return (
+        veh.lower * (1 + scale * rng.standard_normal(veh.m)),
+        veh.upper * (1 + scale * rng.standard_normal(veh.m)),
+    )
 
 
 def _away_from_kinks(A, B, x):
@@ -78,9 +81,10 @@ def test_exact_index_gradient_matches_finite_differences_on_a_random_model():
     lo, hi, u0 = -np.ones(5), np.ones(5), 0.1 * rng.standard_normal(3)
     g = exact_index_gradient(Bl, Bnl, lo, hi, u0)
     assert g.value > 0
+
     def val(**kw):
-        return exact_index(**{"Bl": Bl, "Bnl": Bnl, "lower": lo, "upper": hi, "u0": u0, **kw},
-                                       rtol=0.0).value
+        return exact_index(**{"Bl": Bl, "Bnl": Bnl, "lower": lo, "upper": hi, "u0": u0, **kw}, rtol=0.0).value
+
     np.testing.assert_allclose(g.Bl, _fd(lambda x: val(Bl=x), Bl), atol=1e-6)
     np.testing.assert_allclose(g.u0, _fd(lambda x: val(u0=x), u0), atol=1e-6)
     np.testing.assert_allclose(g.upper, _fd(lambda x: val(upper=x), hi), atol=1e-6)
@@ -93,24 +97,30 @@ def test_case_gradient_on_the_full_model_matches_finite_differences(small):
     veh = small.vehicle
     Bl0, Bnl0 = _asymmetric(veh)
     for case in small.cases:
+
         def value(Bl=Bl0, Bnl=Bnl0, u0=veh.u0_full, case=case):
-            return case_index_gradient(vehicle_from_arrays(veh, Bl, Bnl, veh.lower, veh.upper, u0),
-                                       case).value
-        g = case_index_gradient(vehicle_from_arrays(veh, Bl0, Bnl0, veh.lower, veh.upper, veh.u0_full),
-                                case)
-        np.testing.assert_allclose(*_away_from_kinks(g.Bl, _fd(lambda x: value(Bl=x), Bl0), Bl0),
-                                   atol=2e-6, err_msg=str(case))
-        np.testing.assert_allclose(*_away_from_kinks(g.Bnl, _fd(lambda x: value(Bnl=x), Bnl0), Bnl0),
-                                   atol=2e-6, err_msg=str(case))
-        np.testing.assert_allclose(g.u0, _fd(lambda x: value(u0=x), veh.u0_full), atol=2e-6,
-                                   err_msg=str(case))
+            return case_index_gradient(
+                vehicle_from_arrays(veh, Bl, Bnl, veh.lower, veh.upper, u0), case
+            ).value
+
+        g = case_index_gradient(vehicle_from_arrays(veh, Bl0, Bnl0, veh.lower, veh.upper, veh.u0_full), case)
+        np.testing.assert_allclose(
+            *_away_from_kinks(g.Bl, _fd(lambda x: value(Bl=x), Bl0), Bl0), atol=2e-6, err_msg=str(case)
+        )
+        np.testing.assert_allclose(
+            *_away_from_kinks(g.Bnl, _fd(lambda x: value(Bnl=x), Bnl0), Bnl0), atol=2e-6, err_msg=str(case)
+        )
+        np.testing.assert_allclose(
+            g.u0, _fd(lambda x: value(u0=x), veh.u0_full), atol=2e-6, err_msg=str(case)
+        )
 
 
 def test_exact_index_reports_the_facet_when_the_first_ray_binds(small):
     """At this asymmetric point the search finds nothing nearer than the first ray's exit."""
     Bl, Bnl = _asymmetric(small.vehicle)
-    v = vehicle_from_arrays(small.vehicle, Bl, Bnl, small.vehicle.lower, small.vehicle.upper,
-                            small.vehicle.u0_full)
+    v = vehicle_from_arrays(
+        small.vehicle, Bl, Bnl, small.vehicle.lower, small.vehicle.upper, small.vehicle.u0_full
+    )
     fs = small.cases[0].failed_system(v)
     r = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, rtol=0.0)
     assert len(r.facets) == 1 and r.facets[0].mu == pytest.approx(r.value)
@@ -171,12 +181,19 @@ def test_constraints_outputs_and_check_partials(small, reference):
     assert prob.get_val(TOLERATED)[0] == np.sum(margin >= 0)
     assert prob.get_val(KS)[0] <= margin.min() / rho
     # cross-check: the index of each case is the plain exact index of its failed system
-    v = vehicle_from_arrays(small.vehicle, prob.get_val(BL), prob.get_val(BNL), prob.get_val(LOWER),
-                            prob.get_val(UPPER), prob.get_val(U0))
+    v = vehicle_from_arrays(
+        small.vehicle,
+        prob.get_val(BL),
+        prob.get_val(BNL),
+        prob.get_val(LOWER),
+        prob.get_val(UPPER),
+        prob.get_val(U0),
+    )
     for j, case in enumerate(small.cases):
         fs = case.failed_system(v)
-        assert index[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
-                                         rel=1e-6)
+        assert index[j] == pytest.approx(
+            exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value, rel=1e-6
+        )
     # check_partials would step every entry of B, the structural zeros too (kinks, and a
     # search 10^3 times longer there): the same comparison, central differences on the
     # other entries, against the box's analytic partials (compute_totals of a lone box)
@@ -210,8 +227,13 @@ def _check_box(prob, outs, wrts):
             for o in outs:
                 fd = (vals[0][o] - vals[1][o]) / (2 * h)
                 an = np.asarray(J[o, wrt])[:, col]
-                assert np.allclose(an, fd, rtol=1e-5, atol=1e-5 * max(1.0, np.abs(fd).max())), \
-                    (o, wrt, idx, an, fd)
+                assert np.allclose(an, fd, rtol=1e-5, atol=1e-5 * max(1.0, np.abs(fd).max())), (
+                    o,
+                    wrt,
+                    idx,
+                    an,
+                    fd,
+                )
     prob.run_model()
 
 
@@ -252,14 +274,27 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
     prob.set_val("data:propulsion:vtol:thrust_to_weight", 1.9)
     prob.run_model()
     # the constraints box has its own check (test_constraints_outputs_and_check_partials)
-    data = prob.check_partials(out_stream=None, method="fd", step=1e-7, form="central",
-                               step_calc="rel_element", excludes=["*constraints*"])
-    assert {"d.loop.initial_sizing", "d.loop.effectiveness", "d.loop.arms", "d.loop.mass",
-            "d.loop.trade", "d.loop.nominal"} <= set(data)
+    data = prob.check_partials(
+        out_stream=None,
+        method="fd",
+        step=1e-7,
+        form="central",
+        step_calc="rel_element",
+        excludes=["*constraints*"],
+    )
+    assert {
+        "d.loop.initial_sizing",
+        "d.loop.effectiveness",
+        "d.loop.arms",
+        "d.loop.mass",
+        "d.loop.trade",
+        "d.loop.nominal",
+    } <= set(data)
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
     assert not bad, bad
-    totals = prob.check_totals(of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None,
-                               step=1e-6, form="central")
+    totals = prob.check_totals(
+        of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None, step=1e-6, form="central"
+    )
     for key, v in totals.items():
         err = v["rel error"].forward if v["rel error"].forward is not None else v["rel error"].reverse
         assert err <= 1e-5, key

@@ -47,8 +47,11 @@ def test_a_doe_case_is_the_loop_run_with_its_inputs(serial, tmp_path):
     row = serial.cases.rows[1]
     study = fts.load_scenario(SMALL)
     mdao = study.mdao.model_dump(exclude_none=True)
-    mdao["design"] = {**mdao["design"], "rotor_arms": {"vtol_rotor": {"x_m": 0.5, "y_m": row[Y_ARM]}},
-                      "thrust_to_weight": {"vtol_rotor": row[TW]}}
+    mdao["design"] = {
+        **mdao["design"],
+        "rotor_arms": {"vtol_rotor": {"x_m": 0.5, "y_m": row[Y_ARM]}},
+        "thrust_to_weight": {"vtol_rotor": row[TW]},
+    }
     su = setup_from_study(scenario_with(tmp_path, SMALL, mdao=mdao))
     # the calibration is the initial design's: keep the scenario's coefficients and fixed mass
     su = replace(su, calibration=setup_from_study(study).calibration)
@@ -83,14 +86,19 @@ def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     assert "not empty" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("change, field", [
-    ({"design_variables": [{"name": "data:nothing", "lower": 0, "upper": 1}]},
-     "doe.design_variables[0].name"),
-    ({"design_variables": [{"name": MTOW, "lower": 1, "upper": 3}]}, "doe.design_variables[0].name"),
-    ({"design_variables": [{"name": Y_ARM, "lower": 0.5, "upper": 0.3}]}, "doe.design_variables[0]"),
-    ({"responses": ["data:nothing"]}, "doe.responses[0]"),
-    ({"generator": "sobol"}, "doe.generator"),
-])
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (
+            {"design_variables": [{"name": "data:nothing", "lower": 0, "upper": 1}]},
+            "doe.design_variables[0].name",
+        ),
+        ({"design_variables": [{"name": MTOW, "lower": 1, "upper": 3}]}, "doe.design_variables[0].name"),
+        ({"design_variables": [{"name": Y_ARM, "lower": 0.5, "upper": 0.3}]}, "doe.design_variables[0]"),
+        ({"responses": ["data:nothing"]}, "doe.responses[0]"),
+        ({"generator": "sobol"}, "doe.generator"),
+    ],
+)
 def test_bad_doe_section(tmp_path, change, field):
     with pytest.raises(InputError) as err:
         run_doe(scenario_with(tmp_path, SMALL, doe=change), tmp_path)
@@ -126,10 +134,25 @@ def _mpi_missing() -> str | None:
 @pytest.mark.skipif(_mpi_missing() is not None, reason=str(_mpi_missing()))
 def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
     out = tmp_path / "mpi"
-    env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           }
-    cmd = [_mpirun(), "--oversubscribe", "-n", "2", sys.executable, "-m", "ftsizing.cli", "doe",
-           str(SMALL), "--out", str(out), "--no-figures"]
+    env = {
+        **os.environ,
+        "OMPI_ALLOW_RUN_AS_ROOT": "1",
+        "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+    }
+    cmd = [
+        _mpirun(),
+        "--oversubscribe",
+        "-n",
+        "2",
+        sys.executable,
+        "-m",
+        "ftsizing.cli",
+        "doe",
+        str(SMALL),
+        "--out",
+        str(out),
+        "--no-figures",
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "on 2 processes" in proc.stdout
@@ -145,13 +168,18 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
         assert list(got[KMAX].values()) == pytest.approx(want[KMAX], rel=1e-10)  # keyed by effector
 
 
-@pytest.mark.parametrize("env, changed", [
-    ({"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, True),  # one node
-    ({"OMPI_COMM_WORLD_SIZE": "4", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, False),  # two nodes
-    ({"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2", "OMPI_MCA_btl": "self,tcp"},
-     False),  # the user's choice (mpirun --mca btl) is kept
-    ({}, False),  # serial, or another MPI
-])
+@pytest.mark.parametrize(
+    "env, changed",
+    [
+        ({"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, True),  # one node
+        ({"OMPI_COMM_WORLD_SIZE": "4", "OMPI_COMM_WORLD_LOCAL_SIZE": "2"}, False),  # two nodes
+        (
+            {"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2", "OMPI_MCA_btl": "self,tcp"},
+            False,
+        ),  # the user's choice (mpirun --mca btl) is kept
+        ({}, False),  # serial, or another MPI
+    ],
+)
 def test_one_node_open_mpi_jobs_skip_the_libfabric_probe(env, changed):
     from ftsizing.mdao.mpi_env import single_node_transport
 

@@ -90,8 +90,9 @@ def test_design_fields_of_a_configuration_are_refused(tmp_path):
 
 
 def test_calibrated_route_still_needs_its_wing(tmp_path):
-    study = scenario_with(tmp_path, "paper_case_study",
-                          mdao={"design": {"thrust_to_weight": {"vtol_rotor": 1.25}}})
+    study = scenario_with(
+        tmp_path, "paper_case_study", mdao={"design": {"thrust_to_weight": {"vtol_rotor": 1.25}}}
+    )
     with pytest.raises(InputError) as info:
         setup_from_study(study)
     assert info.value.field == "mdao.design.wing"
@@ -100,8 +101,11 @@ def test_calibrated_route_still_needs_its_wing(tmp_path):
 def test_assess_size_run_on_the_quadplane_cruise(tmp_path):
     from ftsizing.cli import main
 
-    for command in (["assess", QP], ["size", QP, "--no-figures", "--out", str(tmp_path / "size")],
-                    ["run", QP, "--no-figures", "--out", str(tmp_path / "run")]):
+    for command in (
+        ["assess", QP],
+        ["size", QP, "--no-figures", "--out", str(tmp_path / "size")],
+        ["run", QP, "--no-figures", "--out", str(tmp_path / "run")],
+    ):
         buf = io.StringIO()
         with contextlib.redirect_stdout(buf):
             assert main(command) == 0, command
@@ -138,8 +142,9 @@ def test_hover_only_loop_refuses_the_quadplane_surfaces(tmp_path):
     data["conditions"] = data["conditions"][::-1]  # hover first: the default condition
     model = tmp_path / "hover_first.yaml"
     model.write_text(yaml.safe_dump(data, allow_unicode=True))
-    study = scenario_with(tmp_path, QP, vehicle=str(model),
-                          reference={"vehicle": str(model), "exclude": ["lift_fr"]})
+    study = scenario_with(
+        tmp_path, QP, vehicle=str(model), reference={"vehicle": str(model), "exclude": ["lift_fr"]}
+    )
     with pytest.raises(InputError, match="no effort in hover") as info:
         setup_from_study(study)
     assert info.value.field == "mdao.families.aileron"

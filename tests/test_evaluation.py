@@ -20,8 +20,11 @@ from ftsizing.io.errors import InputError
 from output_validation import check_file, check_run_directory
 
 FTCA = ("sign_preserving", "direct_allocation", "mixed_l1")
-CASES = {"nominal": "none", "n1+aL": "n1:loss, aileron_left:loss",
-         "n1+n4+n8+aR": "n1:loss, n4:loss, n8:loss, aileron_right:loss"}
+CASES = {
+    "nominal": "none",
+    "n1+aL": "n1:loss, aileron_left:loss",
+    "n1+n4+n8+aR": "n1:loss, n4:loss, n8:loss, aileron_right:loss",
+}
 
 
 def _problem(seed, n=3, m=8):
@@ -168,13 +171,16 @@ def test_evaluate_allocators_rows_and_exports(tmp_path):
     assert {"coverage_paper", "coverage_exact", "effort", "time_median_s"} <= set(header)
 
 
-@pytest.mark.parametrize(("old", "new", "match"), [
-    ("[pseudoinverse, direct_allocation, redistributed_pseudoinverse]", "[magic]", "unknown allocator"),
-    ("[0.0, 30.8667, 60.0]", "[0.0, 90.0]", "outside the table"),
-    ('"n1:loss, aileron_left:loss"', '"rudder:lock@5deg"', "loss of effectiveness only"),
-    ("timing: {solves: 3}", "timing: {solves: -1}", "evaluation.timing"),
-    ("axes: [longitudinal, lateral]", "axes: [vertical]", "evaluation.axes"),
-])
+@pytest.mark.parametrize(
+    ("old", "new", "match"),
+    [
+        ("[pseudoinverse, direct_allocation, redistributed_pseudoinverse]", "[magic]", "unknown allocator"),
+        ("[0.0, 30.8667, 60.0]", "[0.0, 90.0]", "outside the table"),
+        ('"n1:loss, aileron_left:loss"', '"rudder:lock@5deg"', "loss of effectiveness only"),
+        ("timing: {solves: 3}", "timing: {solves: -1}", "evaluation.timing"),
+        ("axes: [longitudinal, lateral]", "axes: [vertical]", "evaluation.axes"),
+    ],
+)
 def test_bad_scenarios(tmp_path, old, new, match):
     path = _mini_scenario(tmp_path, **{old: new})
     with pytest.raises(InputError, match=match) as err:
@@ -204,11 +210,28 @@ def _cli(argv):
 
 
 def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
-    scen = _mini_scenario(tmp_path, **{"timing: {solves: 3}": "timing: {solves: 3}\n  figures: "
-                                       "{speeds_m_s: [0.0, 60.0], hull_case: n1+aL, formats: [png]}"})
+    scen = _mini_scenario(
+        tmp_path,
+        **{
+            "timing: {solves: 3}": "timing: {solves: 3}\n  figures: "
+            "{speeds_m_s: [0.0, 60.0], hull_case: n1+aL, formats: [png]}"
+        },
+    )
     out = tmp_path / "run"
-    assert _cli(["evaluate", str(scen), "--out", str(out), "--no-progress",
-                 "--json", str(tmp_path / "extra.json")]) == 0
+    assert (
+        _cli(
+            [
+                "evaluate",
+                str(scen),
+                "--out",
+                str(out),
+                "--no-progress",
+                "--json",
+                str(tmp_path / "extra.json"),
+            ]
+        )
+        == 0
+    )
     text = capsys.readouterr().out
     assert "direct_allocation" in text and "36 rows" in text
     assert json.loads((out / "results.json").read_text())["scenario"] == "mini"
@@ -216,8 +239,14 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     assert check_run_directory(out) == ["results.csv", "results.json", "run-info.json"]
     check_file(tmp_path / "extra.json", "results.json")
     pngs = sorted(p.name for p in (out / "figures").glob("*.png"))
-    assert pngs == ["afms_fault.png", "afms_nominal.png", "coverage_exact.png",
-                    "coverage_paper.png", "effort.png", "time_per_solve.png"]
+    assert pngs == [
+        "afms_fault.png",
+        "afms_nominal.png",
+        "coverage_exact.png",
+        "coverage_paper.png",
+        "effort.png",
+        "time_per_solve.png",
+    ]
     assert all(p.stat().st_size > 10_000 for p in (out / "figures").glob("*.png"))
     report = (out / "report.html").read_text(encoding="utf-8")
     assert "Allocation coverage: mini" in report and report.count("<img ") == len(pngs)
@@ -230,10 +259,19 @@ def test_cli_writes_a_run_directory_and_figures(tmp_path, capsys):
     with pytest.raises(InputError, match="is not empty"):
         _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures"])
     with pytest.raises(InputError, match="exists already"):
-        _cli(["evaluate", str(scen), "--out", str(tmp_path / "run2"), "--no-progress",
-              "--no-figures", "--json", str(tmp_path / "extra.json")])
-    assert _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures",
-                 "--force"]) == 0
+        _cli(
+            [
+                "evaluate",
+                str(scen),
+                "--out",
+                str(tmp_path / "run2"),
+                "--no-progress",
+                "--no-figures",
+                "--json",
+                str(tmp_path / "extra.json"),
+            ]
+        )
+    assert _cli(["evaluate", str(scen), "--out", str(out), "--no-progress", "--no-figures", "--force"]) == 0
 
 
 def test_cli_bad_scenario_names_file_and_field(tmp_path):
@@ -260,16 +298,31 @@ def test_coverage_does_not_depend_on_allocator_order(tmp_path):
         assert a[k]["coverage_paper"] == b[k]["coverage_paper"], k
 
 
-@pytest.mark.parametrize("old, new, field", [
-    ("timing: {solves: 3}", "timing: {solves: 3}\n  allocator_options: {direct_allocation: {foo: 1}}",
-     "evaluation.allocator_options.direct_allocation"),
-    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {hull_case: nope}",
-     "evaluation.figures.hull_case"),
-    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {effort_case: nope}",
-     "evaluation.figures.effort_case"),
-    ("timing: {solves: 3}", "timing: {solves: 3}\n  figures: {speeds_m_s: [12345]}",
-     "evaluation.figures.speeds_m_s"),
-])
+@pytest.mark.parametrize(
+    "old, new, field",
+    [
+        (
+            "timing: {solves: 3}",
+            "timing: {solves: 3}\n  allocator_options: {direct_allocation: {foo: 1}}",
+            "evaluation.allocator_options.direct_allocation",
+        ),
+        (
+            "timing: {solves: 3}",
+            "timing: {solves: 3}\n  figures: {hull_case: nope}",
+            "evaluation.figures.hull_case",
+        ),
+        (
+            "timing: {solves: 3}",
+            "timing: {solves: 3}\n  figures: {effort_case: nope}",
+            "evaluation.figures.effort_case",
+        ),
+        (
+            "timing: {solves: 3}",
+            "timing: {solves: 3}\n  figures: {speeds_m_s: [12345]}",
+            "evaluation.figures.speeds_m_s",
+        ),
+    ],
+)
 def test_scenario_settings_checked_on_load(tmp_path, old, new, field):
     from ftsizing.allocation.study import load_evaluation
 
@@ -295,8 +348,10 @@ def test_rotor_stop_explains_the_coverage_jump_at_48_87_m_s():
     stop = rotor_stop(lpc)
     assert stop["speed_m_s"] == pytest.approx(48.87222222)
     assert stop["rotors"] == [f"n{i}" for i in range(1, 9)]
-    assert stop["axes"] == {"longitudinal": {"dim": 3, "directions": 3},
-                            "lateral": {"dim": 2, "directions": 2}}
+    assert stop["axes"] == {
+        "longitudinal": {"dim": 3, "directions": 3},
+        "lateral": {"dim": 2, "directions": 2},
+    }
     assert "48.87 m/s" in rotor_stop_note(stop) and "flat there (lateral)" in rotor_stop_note(stop)
     assert rotor_stop(load_vehicle("hybrid_fw_vtol")) is None
     # the claim, computed: the pseudo-inverse covers a few % before the stop and ~all after it

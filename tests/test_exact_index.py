@@ -66,8 +66,12 @@ def _problem(draw_data, n, m, v_frac=0.5):
 
 # ------------------------------------------------------------------ 1. ACAI case
 @settings(max_examples=40)
-@given(seed=st.integers(0, 2**32 - 1), n=st.integers(2, 4), extra=st.integers(0, 3),
-       scale=st.sampled_from([0.0, 0.3, 1.0, 3.0]))
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    n=st.integers(2, 4),
+    extra=st.integers(0, 3),
+    scale=st.sampled_from([0.0, 0.3, 1.0, 3.0]),
+)
 def test_equals_acai_without_even_terms(seed, n, extra, scale):
     rng = np.random.default_rng(seed)
     m = n + extra
@@ -197,9 +201,12 @@ def test_perturbation_table(reference):
 
 # ------------------------------------------------------------ 4. Lipschitz bounds
 @settings(max_examples=40)
-@given(seed=st.integers(0, 2**32 - 1), n=st.sampled_from([2, 3, 4]),
-       what=st.sampled_from(["u0", "Bl", "Bnl", "limits", "all"]),
-       size=st.sampled_from([1e-6, 1e-3, 1e-1]))
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    n=st.sampled_from([2, 3, 4]),
+    what=st.sampled_from(["u0", "Bl", "Bnl", "limits", "all"]),
+    size=st.sampled_from([1e-6, 1e-3, 1e-1]),
+)
 def test_lipschitz(seed, n, what, size):
     rng, Bl, Bnl, lower, upper = _problem(seed, n, n + 2)
     u0 = 0.3 * rng.normal(size=n)
@@ -293,8 +300,10 @@ def test_facet_preimage_with_dependent_generators():
     for row in range(4):
         D = np.zeros((4, 1))
         D[row] = 1e-6
-        fd = (exact_index(Bl * (1 + D), None, 0 * upper, upper, u0, rtol=0).value
-              - exact_index(Bl * (1 - D), None, 0 * upper, upper, u0, rtol=0).value) / 2e-6
+        fd = (
+            exact_index(Bl * (1 + D), None, 0 * upper, upper, u0, rtol=0).value
+            - exact_index(Bl * (1 - D), None, 0 * upper, upper, u0, rtol=0).value
+        ) / 2e-6
         assert np.sum(g.Bl[row] * Bl[row]) == pytest.approx(fd, rel=1e-6, abs=1e-9), row
 
 

@@ -70,8 +70,9 @@ def test_exact_index_is_monotone_in_K(hybrid, case):
         r1 = exact_index(fs.Bl * K1, fs.Bnl * K1, fs.lower, fs.upper, fs.u0).value
         r2 = exact_index(fs.Bl * K2, fs.Bnl * K2, fs.lower, fs.upper, fs.u0).value
         assert r2 >= r1 - 1e-9 * max(1.0, abs(r1))
-    best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=3,
-                           frozen=c.frozen(hybrid)[fs.live])
+    best = max_exact_index(
+        fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=3, frozen=c.frozen(hybrid)[fs.live]
+    )
     for _ in range(10):  # no K inside the box beats the caps
         K = np.where(c.frozen(hybrid)[fs.live], 1.0, 1 + 2 * rng.random(m))
         assert exact_index(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0).value <= best.value + 1e-9
@@ -91,9 +92,11 @@ def test_max_exact_index_refuses_a_range_that_excludes_zero():
 
 
 def test_unknown_index_is_a_named_error(hybrid, tmp_path):
-    for call in (lambda: fts.assess(hybrid, "rho1:loss", index="exakt"),
-                 lambda: fts.size_case(hybrid, "rho1:loss", alpha=1, rho_ref=1.8, index="exakt"),
-                 lambda: fts.run_assessment(fts.load_scenario("paper_lock_in_place"), index="exakt")):
+    for call in (
+        lambda: fts.assess(hybrid, "rho1:loss", index="exakt"),
+        lambda: fts.size_case(hybrid, "rho1:loss", alpha=1, rho_ref=1.8, index="exakt"),
+        lambda: fts.run_assessment(fts.load_scenario("paper_lock_in_place"), index="exakt"),
+    ):
         with pytest.raises(fts.InputError) as exc:
             call()
         assert exc.value.field == "index" and "exakt" in str(exc.value)
@@ -128,20 +131,30 @@ def _grid_optimum(vehicle, case, resize, r, grids, lam=fts.sizing.LAMBDA, eps=ft
         if exact_index(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0).value < r:
             continue
         # w = K δ: eq 52 at fixed K is the trim of (Bl, Bnl) over the scaled box
-        J = trim(fs.Bl, fs.Bnl, fs.lower * K, fs.upper * K, fs.u0, lam=lam).objective \
-            + eps * np.sum((K - 1) ** 2)
+        J = trim(fs.Bl, fs.Bnl, fs.lower * K, fs.upper * K, fs.u0, lam=lam).objective + eps * np.sum(
+            (K - 1) ** 2
+        )
         if J < best[0]:
             best = (J, np.array(ks))
     return best
 
 
-@pytest.mark.parametrize("case, resize, alpha, n", [
-    ("rho1:lock@+25deg, tau2:loss", ["zeta"], 1.0, 401),
-    ("rho1:lock@+25deg, rho2:lock@-25deg", ["tau1", "tau2"], 0.5, 41),
-])
+@pytest.mark.parametrize(
+    "case, resize, alpha, n",
+    [
+        ("rho1:lock@+25deg, tau2:loss", ["zeta"], 1.0, 401),
+        ("rho1:lock@+25deg, rho2:lock@-25deg", ["tau1", "tau2"], 0.5, 41),
+    ],
+)
 def test_size_case_exact_against_a_grid(hybrid, rho_exact, case, resize, alpha, n):
-    res = fts.size_case(hybrid, case, alpha=alpha, rho_ref=rho_exact, index="exact",
-                        frozen=[e for e in hybrid.names if e not in resize])
+    res = fts.size_case(
+        hybrid,
+        case,
+        alpha=alpha,
+        rho_ref=rho_exact,
+        index="exact",
+        frozen=[e for e in hybrid.names if e not in resize],
+    )
     assert res.status == "optimal" and res.index == "exact"
     # feasible under the exact requirement, verified on the resized nonlinear set
     _, fs = _failed(hybrid, case)
@@ -167,8 +180,9 @@ def test_size_case_exact_equals_xacai_sizing_without_even_terms(hybrid):
     """No even terms: one branch, the exact index is the ACAI (= XACAI), the sizings coincide."""
     import dataclasses
 
-    flat = dataclasses.replace(hybrid, effectors=type(hybrid.effectors)(
-        dataclasses.replace(e, even=()) for e in hybrid.effectors))
+    flat = dataclasses.replace(
+        hybrid, effectors=type(hybrid.effectors)(dataclasses.replace(e, even=()) for e in hybrid.effectors)
+    )
     assert not np.any(flat.Bnl)
     ref = flat.without(TAUS)
     rho = fts.acai(ref.Bl, ref.lower, ref.upper, ref.u0).value
@@ -203,8 +217,12 @@ def test_audit_writes_its_run_directory(tmp_path):
     folder = res.write(tmp_path / "run", command="ftsizing audit audit_exact_index")
     for f in ("assessment.csv", "assessment.json", "kmax.csv", "audit.json", "audit.md"):
         assert (folder / f).is_file()
-    assert check_run_directory(folder, "audit") == ["assessment.csv", "assessment.json", "audit.json",
-                                                     "kmax.csv"]
+    assert check_run_directory(folder, "audit") == [
+        "assessment.csv",
+        "assessment.json",
+        "audit.json",
+        "kmax.csv",
+    ]
     md = (folder / "audit.md").read_text(encoding="utf-8")
     assert f"Verdicts that change: {len(res.changed)} of {len(res.rows)}" in md
     # the shipped note is this run's output (regenerate: ftsizing audit audit_exact_index --out DIR)
@@ -220,8 +238,22 @@ def test_cli_audit(tmp_path, capsys):
 
 
 def test_cli_size_exact(tmp_path, capsys):
-    assert main(["size", "paper_sizing", "--index", "exact", "--case", "4", "--no-figures",
-                 "--out", str(tmp_path / "s")]) == 0
+    assert (
+        main(
+            [
+                "size",
+                "paper_sizing",
+                "--index",
+                "exact",
+                "--case",
+                "4",
+                "--no-figures",
+                "--out",
+                str(tmp_path / "s"),
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert "EXACT case 4" in out and "rho_ref = 1.8838" in out
     assert main(["size", "paper_sizing", "--index", "exakt", "--out", str(tmp_path / "t")]) == 2
@@ -256,8 +288,9 @@ def test_mdao_xacai_box_on_the_exact_index(exact_setup, hybrid):
     now = prob.get_val("data:control:xacai:as_sized")
     for j, case in enumerate(su.cases):
         fs = case.failed_system(su.vehicle)
-        assert now[j] == pytest.approx(exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value,
-                                       rel=1e-9, abs=1e-12)
+        assert now[j] == pytest.approx(
+            exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value, rel=1e-9, abs=1e-12
+        )
 
 
 @pytest.mark.slow
@@ -269,8 +302,13 @@ def test_mdao_loop_converges_on_the_exact_index(exact_setup):
     assert all(k >= 1 for k in dict(r.K_max).values())
 
 
-@pytest.mark.parametrize("case", ["rho1:lock@-25deg, rho2:lock@+25deg",  # drives τ2's K_max, case 1
-                                  "rho1:lock@+25deg, tau2:loss"])        # drives ζ's K_max, case 1
+@pytest.mark.parametrize(
+    "case",
+    [
+        "rho1:lock@-25deg, rho2:lock@+25deg",  # drives τ2's K_max, case 1
+        "rho1:lock@+25deg, tau2:loss",
+    ],
+)  # drives ζ's K_max, case 1
 def test_size_case_exact_no_better_neighbour(hybrid, rho_exact, case):
     """Slow check in all resizable dimensions: random feasible moves about the sizing never improve eq 52."""
     res = fts.size_case(hybrid, case, alpha=1.0, rho_ref=rho_exact, index="exact")
@@ -280,8 +318,9 @@ def test_size_case_exact_no_better_neighbour(hybrid, rho_exact, case):
     def objective(K):
         if exact_index(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0).value < rho_exact * (1 - 1e-9):
             return np.inf
-        return trim(fs.Bl, fs.Bnl, fs.lower * K, fs.upper * K, fs.u0).objective \
-            + fts.sizing.EPSILON * np.sum((K - 1) ** 2)
+        return trim(fs.Bl, fs.Bnl, fs.lower * K, fs.upper * K, fs.u0).objective + fts.sizing.EPSILON * np.sum(
+            (K - 1) ** 2
+        )
 
     j0 = objective(K0)
     assert j0 == pytest.approx(res.objective, rel=1e-6)

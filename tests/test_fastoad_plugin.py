@@ -17,11 +17,23 @@ from ftsizing.io.errors import InputError
 FASTOAD = shutil.which("fastoad", path=str(Path(sys.executable).parent)) or shutil.which("fastoad")
 pytestmark = pytest.mark.skipif(FASTOAD is None, reason="the fastoad command is not installed")
 
-IDS = ["ftsizing.initial_effector_sizing", "ftsizing.control_effectiveness", "ftsizing.nominal_trim",
-       "ftsizing.xacai_per_failure", "ftsizing.sizing_allocation", "ftsizing.k_max",
-       "ftsizing.effector_mass", "ftsizing.mtow", "ftsizing.failure_trim_and_rank",
-       "ftsizing.fault_tolerant_sizing", "ftsizing.fault_tolerance_constraints", "ftsizing.arm_structure",
-       "ftsizing.airframe_trade", "ftsizing.fault_tolerant_design", "ftsizing.required_ratios"]
+IDS = [
+    "ftsizing.initial_effector_sizing",
+    "ftsizing.control_effectiveness",
+    "ftsizing.nominal_trim",
+    "ftsizing.xacai_per_failure",
+    "ftsizing.sizing_allocation",
+    "ftsizing.k_max",
+    "ftsizing.effector_mass",
+    "ftsizing.mtow",
+    "ftsizing.failure_trim_and_rank",
+    "ftsizing.fault_tolerant_sizing",
+    "ftsizing.fault_tolerance_constraints",
+    "ftsizing.arm_structure",
+    "ftsizing.airframe_trade",
+    "ftsizing.fault_tolerant_design",
+    "ftsizing.required_ratios",
+]
 CONF = "fault_tolerant_sizing.yaml"
 OPTIM = "fault_tolerant_sizing_optim.yaml"
 DESIGN_OPTIM = "fault_tolerant_design_optim.yaml"
@@ -96,8 +108,11 @@ def test_shipped_source_data_are_the_scenario_defaults(work):
 def test_eval_converges_to_the_same_kmax_and_mtow_as_ftsizing_run(work, tmp_path):
     d, log = work
     assert "NL: NLBGS Converged" in log
-    iterations = [int(row.split()[2]) for row in log.splitlines() if row.startswith("NL: NLBGS ")
-                  and row.split()[2].isdigit()]
+    iterations = [
+        int(row.split()[2])
+        for row in log.splitlines()
+        if row.startswith("NL: NLBGS ") and row.split()[2].isdigit()
+    ]
     assert 1 < max(iterations) <= 10
     outputs = DataFile(str(d / "problem_outputs.xml"))
     out = tmp_path / "run"
@@ -120,8 +135,9 @@ def test_bad_scenario_option_is_reported(work, tmp_path):
 
     d, _ = work
     conf = (d / "conf.yaml").read_text()
-    (tmp_path / "conf.yaml").write_text(conf.replace("scenario: paper_case_study",
-                                                     "scenario: no_such_scenario", 1))
+    (tmp_path / "conf.yaml").write_text(
+        conf.replace("scenario: paper_case_study", "scenario: no_such_scenario", 1)
+    )
     with pytest.raises(InputError, match="unknown scenario 'no_such_scenario'"):
         oad.generate_inputs(str(tmp_path / "conf.yaml"), overwrite=True)
 
@@ -150,18 +166,32 @@ def test_wheel_ships_the_plugin_data(tmp_path):
     import zipfile
 
     root = tmp_path / "src"  # a copy: building in the checkout would leave build/ behind
-    shutil.copytree(Path(__file__).parents[1], root, ignore=shutil.ignore_patterns(
-        ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*_cache", "ftsizing-runs"))
-    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps",
-                           "-w", str(tmp_path), str(root)], capture_output=True, text=True, timeout=600)
+    shutil.copytree(
+        Path(__file__).parents[1],
+        root,
+        ignore=shutil.ignore_patterns(
+            ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*_cache", "ftsizing-runs"
+        ),
+    )
+    proc = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(tmp_path), str(root)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr[-3000:]
     wheel = next(tmp_path.glob("ftsizing-*.whl"))
     names = set(zipfile.ZipFile(wheel).namelist())
-    for path in (f"ftsizing/plugin/configurations/{CONF}", f"ftsizing/plugin/configurations/{OPTIM}",
-                 f"ftsizing/plugin/source_data_files/{SOURCE}",
-                 "ftsizing/plugin/models/variable_descriptions.txt",
-                 "ftsizing/plugin/models/systems.py", "ftsizing/_scenarios/paper_case_study.yaml",
-                 "ftsizing/_models/hybrid_fw_vtol.yaml", "ftsizing/mdao/group.py"):
+    for path in (
+        f"ftsizing/plugin/configurations/{CONF}",
+        f"ftsizing/plugin/configurations/{OPTIM}",
+        f"ftsizing/plugin/source_data_files/{SOURCE}",
+        "ftsizing/plugin/models/variable_descriptions.txt",
+        "ftsizing/plugin/models/systems.py",
+        "ftsizing/_scenarios/paper_case_study.yaml",
+        "ftsizing/_models/hybrid_fw_vtol.yaml",
+        "ftsizing/mdao/group.py",
+    ):
         assert path in names, path
     entry = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(wheel).read(entry).decode()
@@ -177,7 +207,8 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
     (tmp_path / "conf.yaml").write_text(
         "title: whole loop\ninput_file: ./in.xml\noutput_file: ./out.xml\n"
         "model:\n  fts:\n    id: ftsizing.fault_tolerant_sizing\n    scenario: paper_case_study\n"
-        "    maxiter: 10\n    use_aitken: false\n")
+        "    maxiter: 10\n    use_aitken: false\n"
+    )
     conf = oad.FASTOADProblemConfigurator(str(tmp_path / "conf.yaml"))
     conf.write_needed_inputs()
     prob = conf.get_problem(read_inputs=True)
@@ -185,8 +216,7 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
     prob.run_model()
     direct = run_mdao("paper_case_study")
     assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(direct.MTOW, rel=1e-12)
-    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(direct.K_max.values()),
-                               rtol=1e-12)
+    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(direct.K_max.values()), rtol=1e-12)
 
 
 @pytest.mark.slow

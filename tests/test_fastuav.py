@@ -18,8 +18,9 @@ from fastoad_cli import FASTOAD, check_xml_round_trip, fastoad
 from ftsizing.io.errors import InputError
 from ftsizing.plugin import fastuav_files
 
-pytestmark = pytest.mark.skipif(not fastuav_files.available(),
-                                reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
+pytestmark = pytest.mark.skipif(
+    not fastuav_files.available(), reason="FAST-UAV is not installed (pip install -e '.[fastuav]')"
+)
 
 CONF = "fastuav_m600_fault_tolerance.yaml"
 SOURCE = "problem_inputs_DJI_M600.xml"
@@ -112,8 +113,7 @@ def test_block_leaves_fastuav_outputs_unchanged(with_and_without):
     own, combined = with_and_without
     assert combined["data:weight:mtow"].value[0] == pytest.approx(15.42, abs=0.01)  # FAST-UAV's M600
     for var in own:
-        np.testing.assert_allclose(combined[var.name].value, var.value, rtol=1e-12, atol=0,
-                                   err_msg=var.name)
+        np.testing.assert_allclose(combined[var.name].value, var.value, rtol=1e-12, atol=0, err_msg=var.name)
     added = sorted(set(combined.names()) - set(own.names()))
     assert added and all(name.startswith(FT) for name in added), added
 

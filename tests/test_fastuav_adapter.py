@@ -47,8 +47,8 @@ def test_effectiveness_is_du_hexacopter_model(tag):
     """Eqs 34-36 from arm, thrust and torque ratio give models/hexacopter_*.yaml (Du's script)."""
     h = fts.load_vehicle(f"hexacopter_{tag}")
     Bl, lower, upper, _ = multirotor_hover_effectiveness(
-        arm_length=0.275, n_arms=6, thrust=6.125, torque_ratio=0.1, spins=spins_from_pattern(tag),
-        mass=h.mass)
+        arm_length=0.275, n_arms=6, thrust=6.125, torque_ratio=0.1, spins=spins_from_pattern(tag), mass=h.mass
+    )
     np.testing.assert_allclose(Bl, h.Bl, atol=1e-12)
     np.testing.assert_array_equal(lower, h.lower)
     np.testing.assert_array_equal(upper, h.upper)
@@ -92,8 +92,13 @@ def test_required_thrust_scale_is_the_first_passing_scale(pattern, alpha):
     """
     spins = spins_from_pattern(pattern)
     Bl, _, upper, u0 = multirotor_hover_effectiveness(
-        arm_length=0.49, n_arms=spins.size, thrust=300.0 / spins.size, torque_ratio=0.025, spins=spins,
-        mass=15.4)
+        arm_length=0.49,
+        n_arms=spins.size,
+        thrust=300.0 / spins.size,
+        torque_ratio=0.025,
+        spins=spins,
+        mass=15.4,
+    )
     res = rotor_loss_margins(Bl, upper, u0, alpha=alpha)
     k = res["k_required"]
     sizable = res["sizable"]
@@ -108,7 +113,8 @@ def test_required_thrust_scale_is_the_first_passing_scale(pattern, alpha):
 def test_octocopter_every_single_loss_is_sizable():
     spins = spins_from_pattern("PNPNPNPN")
     Bl, _, upper, u0 = multirotor_hover_effectiveness(
-        arm_length=0.49, n_arms=8, thrust=37.5, torque_ratio=0.025, spins=spins, mass=15.4)
+        arm_length=0.49, n_arms=8, thrust=37.5, torque_ratio=0.025, spins=spins, mass=15.4
+    )
     res = rotor_loss_margins(Bl, upper, u0, alpha=0.5)
     assert res["sizable"].all() and res["k_required"] > 1.0
 
@@ -122,10 +128,14 @@ def _group(pattern="PPNNPN", **values):
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("ft", MultirotorFaultTolerance(spin_pattern=pattern), promotes=["*"])
     prob.setup()
-    defaults = {"data:geometry:arms:length": 0.489, "data:geometry:arms:number": 6.0,
-                "data:propulsion:multirotor:propeller:number": 6.0,
-                "data:propulsion:multirotor:propeller:thrust:takeoff": 49.66,
-                "data:propulsion:multirotor:propeller:torque:takeoff": 1.245, "data:weight:mtow": 15.42}
+    defaults = {
+        "data:geometry:arms:length": 0.489,
+        "data:geometry:arms:number": 6.0,
+        "data:propulsion:multirotor:propeller:number": 6.0,
+        "data:propulsion:multirotor:propeller:thrust:takeoff": 49.66,
+        "data:propulsion:multirotor:propeller:torque:takeoff": 1.245,
+        "data:weight:mtow": 15.42,
+    }
     for name, value in {**defaults, **values}.items():
         prob.set_val(name, value)
     return prob
@@ -145,14 +155,17 @@ def test_group_outputs_are_consistent_and_finite():
     assert get(f"{FT}:air_density")[0] == pytest.approx(1.225, abs=1e-4)
     margins = get(f"{FT}:rotor_loss:margin")
     assert get(f"{FT}:margin_ratio:sizable_min")[0] == pytest.approx(
-        margins[:4].min() / get(f"{FT}:reference_index")[0], rel=1e-12)
+        margins[:4].min() / get(f"{FT}:reference_index")[0], rel=1e-12
+    )
 
 
 def test_analytic_partials_give_finite_totals():
     prob = _group()
     prob.run_model()
-    J = prob.compute_totals(of=[f"{FT}:margin_ratio:sizable_min", f"{FT}:thrust_weight_ratio:required"],
-                            wrt=["data:propulsion:multirotor:propeller:thrust:takeoff", "data:weight:mtow"])
+    J = prob.compute_totals(
+        of=[f"{FT}:margin_ratio:sizable_min", f"{FT}:thrust_weight_ratio:required"],
+        wrt=["data:propulsion:multirotor:propeller:thrust:takeoff", "data:weight:mtow"],
+    )
     assert all(np.isfinite(v).all() for v in J.values())
     # more thrust per rotor (same weight): more authority left after a loss
     assert J[f"{FT}:margin_ratio:sizable_min", "data:propulsion:multirotor:propeller:thrust:takeoff"] > 0
@@ -181,7 +194,8 @@ def test_no_hexacopter_spin_pattern_tolerates_every_single_loss():
     best = {}
     for spins in itertools.product([1.0, -1.0], repeat=5):
         Bl, _, upper, u0 = multirotor_hover_effectiveness(
-            arm_length=0.489, n_arms=6, thrust=49.66, torque_ratio=0.025, spins=(1.0, *spins), mass=15.42)
+            arm_length=0.489, n_arms=6, thrust=49.66, torque_ratio=0.025, spins=(1.0, *spins), mass=15.42
+        )
         best[(1.0, *spins)] = rotor_loss_margins(Bl, upper, u0, alpha=0.25, k_cap=10.0)["sizable"].sum()
     assert max(best.values()) == 4
     assert best[tuple(spins_from_pattern("PPNNPN"))] == 4 and best[tuple(spins_from_pattern("PNPNPN"))] == 0

@@ -25,30 +25,43 @@ from ftsizing.plugin.fastuav_hybrid import (
     with_hybrid_systems,
 )
 
-needs_fastuav = pytest.mark.skipif(not fastuav_files.available(),
-                                   reason="FAST-UAV is not installed (pip install -e '.[fastuav]')")
+needs_fastuav = pytest.mark.skipif(
+    not fastuav_files.available(), reason="FAST-UAV is not installed (pip install -e '.[fastuav]')"
+)
 CONF = "fastuav_hybrid_fault_tolerance.yaml"
 SOURCE = "problem_inputs_hybrid.xml"
 BLOCK_ID = "ftsizing.fastuav.hybrid_fault_tolerance"
 
 # FAST-UAV 0.2.0b0's hybrid MDO design (its outputs from problem_inputs_hybrid.xml), as inputs
 DESIGN = {
-    "data:geometry:wing:surface": 1.20145, "data:geometry:wing:span": 4.25887,
-    "data:geometry:wing:MAC:length": 0.282105, "data:geometry:wing:MAC:LE:x": 0.516313,
-    "data:geometry:wing:root:chord": 0.282105, "data:geometry:wing:tip:chord": 0.282105,
-    "data:geometry:tail:horizontal:surface": 0.263761, "data:geometry:tail:horizontal:span": 1.25800,
-    "data:geometry:tail:horizontal:arm": 0.706755, "data:geometry:tail:horizontal:lambda": 0.9,
-    "data:geometry:tail:vertical:surface": 0.253396, "data:geometry:tail:vertical:span": 1.00677,
-    "data:geometry:tail:vertical:arm": 0.706755, "data:geometry:tail:vertical:lambda": 0.9,
-    "data:geometry:multirotor:propeller:y": 0.669979, "data:geometry:multirotor:propeller:x:front": 0.176549,
-    "data:geometry:multirotor:propeller:x:rear": 1.13818, "data:stability:CoG:x": 0.664736,
+    "data:geometry:wing:surface": 1.20145,
+    "data:geometry:wing:span": 4.25887,
+    "data:geometry:wing:MAC:length": 0.282105,
+    "data:geometry:wing:MAC:LE:x": 0.516313,
+    "data:geometry:wing:root:chord": 0.282105,
+    "data:geometry:wing:tip:chord": 0.282105,
+    "data:geometry:tail:horizontal:surface": 0.263761,
+    "data:geometry:tail:horizontal:span": 1.25800,
+    "data:geometry:tail:horizontal:arm": 0.706755,
+    "data:geometry:tail:horizontal:lambda": 0.9,
+    "data:geometry:tail:vertical:surface": 0.253396,
+    "data:geometry:tail:vertical:span": 1.00677,
+    "data:geometry:tail:vertical:arm": 0.706755,
+    "data:geometry:tail:vertical:lambda": 0.9,
+    "data:geometry:multirotor:propeller:y": 0.669979,
+    "data:geometry:multirotor:propeller:x:front": 0.176549,
+    "data:geometry:multirotor:propeller:x:rear": 1.13818,
+    "data:stability:CoG:x": 0.664736,
     "data:propulsion:multirotor:propeller:thrust:takeoff": 47.8074,
     "data:propulsion:multirotor:propeller:torque:takeoff": 1.17571,
     "data:propulsion:fixedwing:propeller:thrust:climb": 41.3968,
     "data:propulsion:fixedwing:propeller:torque:climb": 2.29266,
-    "data:aerodynamics:CD0": 0.0337851, "data:aerodynamics:CDi:e": 0.632691, "data:weight:mtow": 15.0,
+    "data:aerodynamics:CD0": 0.0337851,
+    "data:aerodynamics:CDi:e": 0.632691,
+    "data:weight:mtow": 15.0,
     "mission:sizing:main_route:cruise:speed:fixedwing": 16.0,
-    "mission:sizing:main_route:cruise:altitude": 150.0, "mission:sizing:dISA": 10.0,
+    "mission:sizing:main_route:cruise:altitude": 150.0,
+    "mission:sizing:dISA": 10.0,
     "mission:sizing:main_route:takeoff:altitude": 100.0,
 }
 
@@ -107,7 +120,8 @@ def test_coaxial_arms_make_every_rotor_loss_sizable_and_need_more_thrust(coaxial
     k = get(f"{FT}:hover:thrust_scale:required")[0]
     assert 0 < k < 3
     assert get(f"{FT}:hover:thrust_weight_ratio:required")[0] == pytest.approx(
-        k * get(f"{FT}:hover:thrust_weight_ratio")[0], rel=1e-12)
+        k * get(f"{FT}:hover:thrust_weight_ratio")[0], rel=1e-12
+    )
     assert get(f"{FT}:hover:propeller:thrust:required")[0] == pytest.approx(k * 47.8074, rel=1e-12)
     tw = get(f"{FT}:hover:thrust_weight_ratio")[0]
     assert get(f"{FT}:hover:thrust_weight_ratio:margin")[0] == pytest.approx(tw * (1 - k), rel=1e-12)
@@ -127,44 +141,71 @@ def _equivalent_quadplane(tmp_path, pattern):
     arms = [(xf, y), (xr, y), (xr, -y), (xf, -y)]
     per = len(spins) // 4
     rotors = [{"name": "pusher", "role": "forward", "spin": 1}]
-    rotors += [{"name": f"lift{i}", "role": "vtol", "x_m": arms[i // per][0], "y_m": arms[i // per][1],
-                "spin": s} for i, s in enumerate(spins)]
+    rotors += [
+        {"name": f"lift{i}", "role": "vtol", "x_m": arms[i // per][0], "y_m": arms[i // per][1], "spin": s}
+        for i, s in enumerate(spins)
+    ]
     names = ("surface", "span", "lambda")
-    inputs = {k: {"value": d[k]} for k in ("data:geometry:wing:surface", "data:geometry:wing:span",
-                                           "data:geometry:wing:MAC:length", "data:aerodynamics:CD0",
-                                           "data:aerodynamics:CDi:e", "data:weight:mtow",
-                                           "data:propulsion:multirotor:propeller:thrust:takeoff",
-                                           "data:propulsion:multirotor:propeller:torque:takeoff")}
+    inputs = {
+        k: {"value": d[k]}
+        for k in (
+            "data:geometry:wing:surface",
+            "data:geometry:wing:span",
+            "data:geometry:wing:MAC:length",
+            "data:aerodynamics:CD0",
+            "data:aerodynamics:CDi:e",
+            "data:weight:mtow",
+            "data:propulsion:multirotor:propeller:thrust:takeoff",
+            "data:propulsion:multirotor:propeller:torque:takeoff",
+        )
+    }
     units = {"surface": "m**2", "span": "m", "MAC:length": "m", "mtow": "kg", "takeoff": "N"}
     for k, q in inputs.items():
         tail = k.rsplit(":", 1)[1]
         q["units"] = "N*m" if "torque" in k else ("m" if "MAC" in k else units.get(tail))
     for t in ("horizontal", "vertical"):
         p = f"data:geometry:tail:{t}"
-        inputs.update({f"{p}:{n}": {"value": d[f"{p}:{n}"], "units": {"surface": "m**2", "span": "m"}.get(n)}
-                       for n in names})
+        inputs.update(
+            {
+                f"{p}:{n}": {"value": d[f"{p}:{n}"], "units": {"surface": "m**2", "span": "m"}.get(n)}
+                for n in names
+            }
+        )
         inputs[f"{p}:arm"] = {"value": d[f"{p}:arm"] + wing_ac - cog, "units": "m"}
     inputs["data:geometry:wing:lambda"] = {"value": 1.0}
     inputs["data:propulsion:fixedwing:propeller:thrust:max"] = {
-        "value": d["data:propulsion:fixedwing:propeller:thrust:climb"], "units": "N"}
+        "value": d["data:propulsion:fixedwing:propeller:thrust:climb"],
+        "units": "N",
+    }
     inputs["data:propulsion:fixedwing:propeller:torque_to_thrust"] = {
         "value": d["data:propulsion:fixedwing:propeller:torque:climb"]
-        / d["data:propulsion:fixedwing:propeller:thrust:climb"], "units": "m"}
-    for k, value in (("wing:aileron", (0.25, 0.5, 0.95)), ("tail:horizontal:elevator", (0.3, 0.0, 1.0)),
-                     ("tail:vertical:rudder", (0.35, 0.0, 1.0))):  # the block's documented defaults
+        / d["data:propulsion:fixedwing:propeller:thrust:climb"],
+        "units": "m",
+    }
+    for k, value in (
+        ("wing:aileron", (0.25, 0.5, 0.95)),
+        ("tail:horizontal:elevator", (0.3, 0.0, 1.0)),
+        ("tail:vertical:rudder", (0.35, 0.0, 1.0)),
+    ):  # the block's documented defaults
         for field, x in zip(("chord_ratio", "span_ratio:inner", "span_ratio:outer"), value):
             inputs[f"data:geometry:{k}:{field}"] = {"value": x}
     inputs["data:environment:air_density"] = {"value": fts_isa(150.0, 10.0), "units": "kg/m**3"}
     for k in ("Ixx", "Iyy", "Izz"):
         inputs[f"data:weight:inertia:{k}"] = {"value": 1.0, "units": "kg*m**2"}
-    model = {"configuration": "quadplane", "name": "fastuav_hybrid_by_hand", "inputs": inputs,
-             "surfaces": [{"name": "ail_r", "type": "aileron", "side": "right"},
-                          {"name": "ail_l", "type": "aileron", "side": "left"},
-                          {"name": "elev_r", "type": "elevator", "side": "right"},
-                          {"name": "elev_l", "type": "elevator", "side": "left"},
-                          {"name": "rudder", "type": "rudder"}],
-             "rotors": rotors, "conditions": [{"name": "cruise", "speed_m_s": 16.0},
-                                              {"name": "hover", "speed_m_s": 0.0}]}
+    model = {
+        "configuration": "quadplane",
+        "name": "fastuav_hybrid_by_hand",
+        "inputs": inputs,
+        "surfaces": [
+            {"name": "ail_r", "type": "aileron", "side": "right"},
+            {"name": "ail_l", "type": "aileron", "side": "left"},
+            {"name": "elev_r", "type": "elevator", "side": "right"},
+            {"name": "elev_l", "type": "elevator", "side": "left"},
+            {"name": "rudder", "type": "rudder"},
+        ],
+        "rotors": rotors,
+        "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}],
+    }
     path = tmp_path / "by_hand.yaml"
     with path.open("w") as stream:
         YAML(typ="safe").dump(model, stream)
@@ -193,8 +234,9 @@ def test_margins_are_ftsizing_own_assess_of_the_equivalent_quadplane(tmp_path, p
 
 def test_partials_are_analytic_and_match_finite_differences(coaxial):
     """Analytic (index gradients + complex step of the estimate + implicit k*) against central FD."""
-    data = coaxial.check_partials(out_stream=None, method="fd", step=1e-7, form="central",
-                                  step_calc="rel_avg")["ft"]
+    data = coaxial.check_partials(
+        out_stream=None, method="fd", step=1e-7, form="central", step_calc="rel_avg"
+    )["ft"]
     checked = 0
     for (of, wrt), d in data.items():
         if "span_ratio:inner" in wrt or "J_fwd" not in d:  # at 0 a central step leaves the strip's
@@ -212,21 +254,31 @@ def test_constraint_gradient_says_more_lift_thrust_helps_the_coaxial_rotor_losse
     assert prob.get_val(f"{FT}:margin_ratio:sizable_min")[0] < 0  # below the required T/W 1.53
     assert prob.get_val(f"{FT}:hover:thrust_weight_ratio:margin")[0] < 0
     thrust = "data:propulsion:multirotor:propeller:thrust:takeoff"
-    J = prob.compute_totals([f"{FT}:margin_ratio:sizable_min", f"{FT}:hover:thrust_weight_ratio:margin"],
-                            [thrust])
+    J = prob.compute_totals(
+        [f"{FT}:margin_ratio:sizable_min", f"{FT}:hover:thrust_weight_ratio:margin"], [thrust]
+    )
     assert J[f"{FT}:margin_ratio:sizable_min", thrust] > 0
     assert J[f"{FT}:hover:thrust_weight_ratio:margin", thrust] > 0
 
 
-@pytest.mark.parametrize("pattern, values, field", [
-    ("NPN", {}, "spin_pattern"),
-    ("NPXP", {}, "spin_pattern"),
-    ("NPNP", {"data:propulsion:multirotor:propeller:number": 8.0}, "propeller:number"),
-    ("NPNP", {"data:geometry:wing:aileron:chord_ratio": 1.5}, "aileron:chord_ratio"),
-    ("NPNP", {"data:geometry:tail:vertical:rudder:span_ratio:inner": 0.8,
-              "data:geometry:tail:vertical:rudder:span_ratio:outer": 0.5}, "rudder:span_ratio"),
-    ("NPNP", {"data:stability:CoG:x": np.nan}, "CoG:x"),
-])
+@pytest.mark.parametrize(
+    "pattern, values, field",
+    [
+        ("NPN", {}, "spin_pattern"),
+        ("NPXP", {}, "spin_pattern"),
+        ("NPNP", {"data:propulsion:multirotor:propeller:number": 8.0}, "propeller:number"),
+        ("NPNP", {"data:geometry:wing:aileron:chord_ratio": 1.5}, "aileron:chord_ratio"),
+        (
+            "NPNP",
+            {
+                "data:geometry:tail:vertical:rudder:span_ratio:inner": 0.8,
+                "data:geometry:tail:vertical:rudder:span_ratio:outer": 0.5,
+            },
+            "rudder:span_ratio",
+        ),
+        ("NPNP", {"data:stability:CoG:x": np.nan}, "CoG:x"),
+    ],
+)
 def test_bad_options_and_inputs_are_named(pattern, values, field):
     with pytest.raises(InputError, match=field.replace(":", ".?")):
         prob = _problem(pattern, **values)
@@ -255,9 +307,12 @@ def test_shipped_configuration_is_fastuav_hybrid_mdo_plus_one_block():
     assert model == theirs["model"] and ours["driver"] == theirs["driver"]
     opt, ref = ours["optimization"], theirs["optimization"]
     assert [d for d in opt["design_variables"] if d not in ref["design_variables"]] == [
-        {"name": "mission:sizing:thrust_weight_ratio:multirotor", "lower": 1.3, "upper": 3.0}]
+        {"name": "mission:sizing:thrust_weight_ratio:multirotor", "lower": 1.3, "upper": 3.0}
+    ]
     assert [c["name"] for c in opt["constraints"] if c not in ref["constraints"]] == [
-        f"{FT}:hover:thrust_weight_ratio:margin", f"{FT}:cruise:margin_ratio:sizable_min"]
+        f"{FT}:hover:thrust_weight_ratio:margin",
+        f"{FT}:cruise:margin_ratio:sizable_min",
+    ]
     assert len(opt["constraints"]) - 2 == len(ref["constraints"])
     assert len(opt["design_variables"]) - 1 == len(ref["design_variables"])
     assert opt["objective"] == ref["objective"]
@@ -291,8 +346,11 @@ def evaluated(tmp_path_factory):
     d = tmp_path_factory.mktemp("fastuav_hybrid")
     block = True
     massless = {f"{FT}:control_surfaces:servo:mass": 0.0, f"{FT}:control_surfaces:areal_mass": 0.0}
-    return (_evaluate(d / "own", None), _evaluate(d / "massless", block, massless),
-            _evaluate(d / "combined", block))
+    return (
+        _evaluate(d / "own", None),
+        _evaluate(d / "massless", block, massless),
+        _evaluate(d / "combined", block),
+    )
 
 
 @needs_fastuav
@@ -370,8 +428,9 @@ def test_control_surfaces_area_and_mass_by_hand():
             prob.set_val(name, value)
     prob.set_val(f"{FT}:misc:mass:other", 0.2)
     prob.run_model()
-    S, S_ht, S_vt = (DESIGN[f"data:geometry:{k}:surface"]
-                     for k in ("wing", "tail:horizontal", "tail:vertical"))
+    S, S_ht, S_vt = (
+        DESIGN[f"data:geometry:{k}:surface"] for k in ("wing", "tail:horizontal", "tail:vertical")
+    )
     area = 2 * 0.25 * 0.45 * S / 2 + 0.3 * S_ht + 0.35 * S_vt
     assert prob.get_val(f"{FT}:control_surfaces:area")[0] == pytest.approx(area, rel=1e-12)
     mass = 5 * 0.055 + 0.5 * area

@@ -28,19 +28,33 @@ from ftsizing.plugin.fastuav import (
 )
 
 #: FAST-UAV's M600 MDO design (problem_outputs_DJI_M600_mdo.xml)
-M600 = {ARMS_LENGTH: 0.4887291312330075, THRUST_TO: 49.65991654319369, TORQUE_TO: 1.2447073823389894,
-        MTOW: 15.423052396301784}
+M600 = {
+    ARMS_LENGTH: 0.4887291312330075,
+    THRUST_TO: 49.65991654319369,
+    TORQUE_TO: 1.2447073823389894,
+    MTOW: 15.423052396301784,
+}
 WRT = (ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW, ALPHA)
-SMOOTH = ("reference_index", "required_index", "rotor_loss:index", "rotor_loss:margin",
-          "rotor_loss:margin_ratio", "margin_ratio:sizable_min", "thrust_weight_ratio",
-          "thrust_scale:required", "propeller:thrust:required", "thrust_weight_ratio:required")
+SMOOTH = (
+    "reference_index",
+    "required_index",
+    "rotor_loss:index",
+    "rotor_loss:margin",
+    "rotor_loss:margin_ratio",
+    "margin_ratio:sizable_min",
+    "thrust_weight_ratio",
+    "thrust_scale:required",
+    "propeller:thrust:required",
+    "thrust_weight_ratio:required",
+)
 
 
 def _problem(pattern, design=M600, alpha=0.25, index="exact", arms=None):
     n = len(pattern)
     prob = om.Problem(reports=False)
-    prob.model.add_subsystem("rl", MultirotorHoverRotorLoss(spin_pattern=pattern, index=index),
-                             promotes=["*"])
+    prob.model.add_subsystem(
+        "rl", MultirotorHoverRotorLoss(spin_pattern=pattern, index=index), promotes=["*"]
+    )
     prob.setup()
     prob.set_val("data:geometry:arms:number", float(arms or n))
     prob.set_val("data:propulsion:multirotor:propeller:number", float(n))
@@ -58,8 +72,9 @@ def _check(prob, step=1e-6):
     input's (max(|output|, 1) / |input|), so that derivatives that are 0 (an index
     identically 0) are compared on their outputs' scale, not on FD noise.
     """
-    data = prob.check_partials(method="fd", form="central", step=step, step_calc="rel_avg",
-                               compact_print=True, out_stream=None)["rl"]
+    data = prob.check_partials(
+        method="fd", form="central", step=step, step_calc="rel_avg", compact_print=True, out_stream=None
+    )["rl"]
     checked = set()
     for (of, wrt), d in data.items():
         name = of.removeprefix(f"{FT}:")
@@ -91,9 +106,12 @@ def test_m600_pnpnpn_partials_and_zero_indices():
         np.testing.assert_allclose(data[f"{FT}:rotor_loss:index", wrt]["J_fwd"], 0.0, atol=1e-13)
         np.testing.assert_array_equal(data[f"{FT}:thrust_scale:required", wrt]["J_fwd"], 0.0)
         # the margins then move with the reference only: −α dρ_ref
-        np.testing.assert_allclose(data[f"{FT}:rotor_loss:margin", wrt]["J_fwd"][:, 0],
-                                   -0.25 * data[f"{FT}:reference_index", wrt]["J_fwd"][0, 0], rtol=1e-12,
-                                   atol=1e-13)
+        np.testing.assert_allclose(
+            data[f"{FT}:rotor_loss:margin", wrt]["J_fwd"][:, 0],
+            -0.25 * data[f"{FT}:reference_index", wrt]["J_fwd"][0, 0],
+            rtol=1e-12,
+            atol=1e-13,
+        )
 
 
 def test_m600_ppnnpn_partials_with_sizable_losses():
@@ -122,9 +140,15 @@ def test_coaxial_design_partials(pattern, index):
     _check(prob)
 
 
-@pytest.mark.parametrize("pattern, mtow, outside", [
-    ("PPNNPN", M600[MTOW], [4, 5]), ("PPNNPN", 20.0, [1, 2, 4, 5]), ("PPNNPN", 32.0, [0, 1, 2, 3, 4, 5]),
-    ("PNPNPNPN", 32.0, [0, 1, 2, 3, 4, 5, 6, 7])])
+@pytest.mark.parametrize(
+    "pattern, mtow, outside",
+    [
+        ("PPNNPN", M600[MTOW], [4, 5]),
+        ("PPNNPN", 20.0, [1, 2, 4, 5]),
+        ("PPNNPN", 32.0, [0, 1, 2, 3, 4, 5]),
+        ("PNPNPNPN", 32.0, [0, 1, 2, 3, 4, 5, 6, 7]),
+    ],
+)
 def test_xacai_option_partials(pattern, mtow, outside):
     """Where u0 is outside, XACAI is Du's sign rule (≤ 0, not a distance) and its own
     gradient is used (0 where its value is 0); at 32 kg the healthy PPNNPN cannot hover
@@ -145,8 +169,9 @@ def test_tied_smallest_margin_takes_the_first_rotor_and_ties_move_together():
     ratio = _value(prob, "rotor_loss:margin_ratio").copy()
     assert ratio[1] == pytest.approx(ratio[2], rel=1e-12) and np.argmin(ratio[:4]) in (1, 2)
     assert int(_value(prob, "driving_rotor")[0]) in (2, 3)
-    J = prob.compute_totals(of=[f"{FT}:rotor_loss:margin_ratio", f"{FT}:margin_ratio:sizable_min"],
-                            wrt=list(WRT))
+    J = prob.compute_totals(
+        of=[f"{FT}:rotor_loss:margin_ratio", f"{FT}:margin_ratio:sizable_min"], wrt=list(WRT)
+    )
     for wrt in WRT:
         rows = J[f"{FT}:rotor_loss:margin_ratio", wrt][:, 0]
         assert rows[1] == pytest.approx(rows[2], rel=1e-9, abs=1e-12)
@@ -194,8 +219,9 @@ def test_effectiveness_derivatives_are_exact():
     d_arm, d_ratio = multirotor_hover_effectiveness_derivatives(n_arms=6, spins=spins)
 
     def Bl(arm, ratio):
-        return multirotor_hover_effectiveness(arm_length=arm, n_arms=6, thrust=40.0, torque_ratio=ratio,
-                                              spins=spins, mass=15.0)[0]
+        return multirotor_hover_effectiveness(
+            arm_length=arm, n_arms=6, thrust=40.0, torque_ratio=ratio, spins=spins, mass=15.0
+        )[0]
 
     np.testing.assert_allclose((Bl(0.5 + 1e-3, 0.02) - Bl(0.5, 0.02)) / 1e-3, d_arm, atol=1e-10)
     np.testing.assert_allclose((Bl(0.5, 0.02 + 1e-3) - Bl(0.5, 0.02)) / 1e-3, d_ratio, atol=1e-10)

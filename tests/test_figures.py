@@ -62,8 +62,10 @@ def saved(monkeypatch):
 
 
 def _numeric(ticks) -> bool:
-    texts = [t.get_text().replace("−", "-").replace("$", "").replace("\\mathdefault", "")
-             .strip("{}") for t in ticks]
+    texts = [
+        t.get_text().replace("−", "-").replace("$", "").replace("\\mathdefault", "").strip("{}")
+        for t in ticks
+    ]
     texts = [t for t in texts if t]
     return bool(texts) and all(re.fullmatch(r"[-+0-9.,eE^{}×\s]*", t) for t in texts)
 
@@ -114,8 +116,11 @@ def test_evaluate_figures(saved, tmp_path, axes):
     scen = tmp_path / "mini.yaml"
     text = MINI.replace("AXES", axes)
     if axes == "[full]":  # six-dimensional sets are slow to measure: the fewest that show the panels
-        text = text.replace("[0.0, 30.8667, 60.0]", "[60.0]").replace(
-            ", redistributed_pseudoinverse]", "]").replace("candidates: 200", "candidates: 60")
+        text = (
+            text.replace("[0.0, 30.8667, 60.0]", "[60.0]")
+            .replace(", redistributed_pseudoinverse]", "]")
+            .replace("candidates: 200", "candidates: 60")
+        )
     scen.write_text(text)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # "No artists with labels" and its kind would fail here
@@ -173,8 +178,7 @@ def test_heatmap_draws_the_resizing_scenarios_and_labels_resized_and_failed_cell
         fig = scenario_heatmap(study, number)
         ax = fig.axes[0]
         rows = [t.get_text() for t in ax.get_yticklabels()]
-        labels = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text()
-                  for t in ax.texts}
+        labels = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text() for t in ax.texts}
         drawn = 0
         for r in case.results:
             K = np.asarray(r.K, dtype=float)
@@ -203,11 +207,16 @@ def test_heatmap_of_a_case_that_resizes_nothing_says_so(tmp_path):
     from ftsizing.model.failures import FailureCase
     from ftsizing.plots.sizing import scenario_heatmap
 
-    results = [types.SimpleNamespace(K=[1.0, 1.0, 1.0], failure=FailureCase.parse(f"r{i}:loss"),
-                                     ok=True, status="optimal") for i in (1, 2)]
+    results = [
+        types.SimpleNamespace(
+            K=[1.0, 1.0, 1.0], failure=FailureCase.parse(f"r{i}:loss"), ok=True, status="optimal"
+        )
+        for i in (1, 2)
+    ]
     case = types.SimpleNamespace(results=results, alpha=0.5, index="xacai")
-    study = types.SimpleNamespace(names=["r1", "r2", "r3"], effector_labels=None, scenario="toy",
-                                  case=lambda number, index=None: case)
+    study = types.SimpleNamespace(
+        names=["r1", "r2", "r3"], effector_labels=None, scenario="toy", case=lambda number, index=None: case
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         fig = scenario_heatmap(study, 1)
@@ -219,8 +228,7 @@ def test_heatmap_of_a_case_that_resizes_nothing_says_so(tmp_path):
     plt.close(fig)
 
 
-@pytest.mark.parametrize("residuals, minor", [([38.4, 3.3, 1e-2, 4.5e-7], False),
-                                               ([2.0, 0.5, 0.08], True)])
+@pytest.mark.parametrize("residuals, minor", [([38.4, 3.3, 1e-2, 4.5e-7], False), ([2.0, 0.5, 0.08], True)])
 def test_convergence_minor_ticks_only_over_few_decades(residuals, minor):
     """Over more than three decades the residual axis has a line per decade, no minor ticks."""
     import types
@@ -229,10 +237,13 @@ def test_convergence_minor_ticks_only_over_few_decades(residuals, minor):
 
     from ftsizing.plots.mdao import convergence
 
-    result = types.SimpleNamespace(residuals=residuals, solver={"atol": 1e-6},
-                                   history=[{"MTOW": 2.0 + 0.01 * i} for i in range(len(residuals))],
-                                   setup=types.SimpleNamespace(study=types.SimpleNamespace(name="toy")),
-                                   iterations=len(residuals))
+    result = types.SimpleNamespace(
+        residuals=residuals,
+        solver={"atol": 1e-6},
+        history=[{"MTOW": 2.0 + 0.01 * i} for i in range(len(residuals))],
+        setup=types.SimpleNamespace(study=types.SimpleNamespace(name="toy")),
+        iterations=len(residuals),
+    )
     fig = convergence(result)
     assert (len(fig.axes[0].yaxis.get_minorticklocs()) > 0) is minor
     plt.close(fig)

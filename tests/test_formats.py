@@ -18,8 +18,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_docs_formats_is_the_generated_reference():
-    assert (ROOT / "docs" / "formats.md").read_text(encoding="utf-8") == markdown_reference(), \
+    assert (ROOT / "docs" / "formats.md").read_text(encoding="utf-8") == markdown_reference(), (
         "docs/formats.md is out of date: run python tools/make_format_docs.py"
+    )
 
 
 def test_the_reference_names_every_field_of_every_schema():
@@ -70,11 +71,14 @@ def test_unknown_kind_is_a_named_error():
     assert err.value.field == "kind"
 
 
-@pytest.mark.parametrize("field, value, words", [
-    ("mass_kg", True, "expected a number, got a boolean"),
-    ("mass_kg", float("nan"), "finite number"),
-    ("inertia_kg_m2", {"Ixx": float("inf"), "Iyy": 0.1, "Izz": 0.1}, "finite number"),
-])
+@pytest.mark.parametrize(
+    "field, value, words",
+    [
+        ("mass_kg", True, "expected a number, got a boolean"),
+        ("mass_kg", float("nan"), "finite number"),
+        ("inertia_kg_m2", {"Ixx": float("inf"), "Iyy": 0.1, "Izz": 0.1}, "finite number"),
+    ],
+)
 def test_booleans_and_non_finite_numbers_are_refused_on_load(tmp_path, field, value, words):
     data = yaml.safe_load(find_resource("hybrid_fw_vtol", "models").read_text(encoding="utf-8"))
     path = tmp_path / "v.yaml"
@@ -86,8 +90,10 @@ def test_booleans_and_non_finite_numbers_are_refused_on_load(tmp_path, field, va
 
 def test_non_finite_requirement_in_a_scenario_is_refused_on_load(tmp_path):
     path = tmp_path / "s.yaml"
-    path.write_text("name: s\nvehicle: hybrid_fw_vtol\nrequirement: {k_cap: .inf}\n"
-                    "failures: [rho1:loss]\n", encoding="utf-8")
+    path.write_text(
+        "name: s\nvehicle: hybrid_fw_vtol\nrequirement: {k_cap: .inf}\nfailures: [rho1:loss]\n",
+        encoding="utf-8",
+    )
     with pytest.raises(fts.InputError, match="finite number") as err:
         fts.load_scenario(path)
     assert err.value.field == "requirement.k_cap"

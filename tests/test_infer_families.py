@@ -22,8 +22,9 @@ def _families(layout):
     return {f.name: (f.columns, f.radial) for f in layout.families}
 
 
-@pytest.mark.parametrize("name", [
-    "m600_hexacopter_hover", "fastuav_hybrid_hover_cruise", "fixed_wing_design"])
+@pytest.mark.parametrize(
+    "name", ["m600_hexacopter_hover", "fastuav_hybrid_hover_cruise", "fixed_wing_design"]
+)
 def test_inferred_families_are_the_written_ones(tmp_path, name):
     written = load_scenario(name).mdao_layout
     assert _families(_without_families(tmp_path, name).mdao_layout) == _families(written)

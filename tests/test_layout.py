@@ -21,8 +21,18 @@ import pytest
 SRC = Path(__file__).resolve().parents[1] / "src"
 PACKAGE = SRC / "ftsizing"
 
-LAYERS = {"io": 0, "model": 1, "controllability": 2, "sizing": 3, "allocation": 3, "mdao": 4,
-          "plots": 4, "report": 4, "plugin": 5, "cli": 5}
+LAYERS = {
+    "io": 0,
+    "model": 1,
+    "controllability": 2,
+    "sizing": 3,
+    "allocation": 3,
+    "mdao": 4,
+    "plots": 4,
+    "report": 4,
+    "plugin": 5,
+    "cli": 5,
+}
 #: The numeric parts know nothing of OpenMDAO or FAST-OAD (DESIGN.md, "Layout").
 NUMERIC = ("io", "model", "controllability", "sizing", "allocation")
 FRAMEWORKS = ("openmdao", "fastoad")
@@ -59,8 +69,9 @@ def _imported(name: str, path: Path) -> set[str]:
     return found
 
 
-GRAPH = {name: {m for m in _imported(name, path) if m in MODULES and m != name}
-         for name, path in MODULES.items()}
+GRAPH = {
+    name: {m for m in _imported(name, path) if m in MODULES and m != name} for name, path in MODULES.items()
+}
 
 
 def _layer(module: str) -> str | None:
@@ -100,8 +111,12 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 
 def test_the_walk_sees_the_package():
-    assert {"ftsizing.controllability.authority", "ftsizing.model.scenario", "ftsizing.mdao.group",
-            "ftsizing.cli.main"} <= set(MODULES)
+    assert {
+        "ftsizing.controllability.authority",
+        "ftsizing.model.scenario",
+        "ftsizing.mdao.group",
+        "ftsizing.cli.main",
+    } <= set(MODULES)
     assert "ftsizing.controllability.facets" in GRAPH["ftsizing.controllability.authority"]
     assert {_layer(m) for m in MODULES} - {None} == set(LAYERS)
 
@@ -141,11 +156,15 @@ def test_the_direction_check_catches_an_upward_import():
     planted["ftsizing.sizing.study"].add("ftsizing.allocation.attainable")  # beside, not below
     assert _against_the_direction(planted) == [
         "ftsizing.model.vehicle (model) imports ftsizing.sizing.problem (sizing)",
-        "ftsizing.sizing.study (sizing) imports ftsizing.allocation.attainable (allocation)"]
+        "ftsizing.sizing.study (sizing) imports ftsizing.allocation.attainable (allocation)",
+    ]
 
 
 @pytest.mark.parametrize("part", NUMERIC)
 def test_numeric_parts_know_nothing_of_openmdao(part):
-    offenders = {name: sorted(m for m in _imported(name, path) if m.split(".")[0] in FRAMEWORKS)
-                 for name, path in MODULES.items() if _layer(name) == part}
+    offenders = {
+        name: sorted(m for m in _imported(name, path) if m.split(".")[0] in FRAMEWORKS)
+        for name, path in MODULES.items()
+        if _layer(name) == part
+    }
     assert {k: v for k, v in offenders.items() if v} == {}

@@ -15,8 +15,22 @@ from ftsizing.model.scheduled import ScheduledVehicle, scheduled_vehicle_from_da
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "guam_lpc_effectiveness.json"
 FT, SLUG = 0.3048, 14.593902937
 RPM = 2 * np.pi / 60
-NAMES = ("n1", "n2", "n3", "n4", "n5", "n6", "n7", "n8", "n9", "aileron_left", "aileron_right",
-         "elevator_left", "elevator_right", "rudder")
+NAMES = (
+    "n1",
+    "n2",
+    "n3",
+    "n4",
+    "n5",
+    "n6",
+    "n7",
+    "n8",
+    "n9",
+    "aileron_left",
+    "aileron_right",
+    "elevator_left",
+    "elevator_right",
+    "rudder",
+)
 
 
 @pytest.fixture(scope="module")
@@ -130,8 +144,11 @@ def test_limit_sets_switch(veh):
     lift = slice(0, 8)
     # the paper's 550 rpm puts the trim outside its limits exactly where GUAM trims a running
     # lift rotor below 550 rpm; GUAM's own limits contain the trim everywhere
-    below = [s for k, s in enumerate(veh.speeds)
-             if np.any((veh.trim[k, lift] > 0) & (veh.trim[k, lift] < 550 * RPM))]
+    below = [
+        s
+        for k, s in enumerate(veh.speeds)
+        if np.any((veh.trim[k, lift] > 0) & (veh.trim[k, lift] < 550 * RPM))
+    ]
     outside = [s for s in veh.speeds if not paper.trim_inside(s).all()]
     assert outside == below and len(below) == 4 and 41 < below[0] < below[-1] < 48.87
     assert all(veh.trim_inside(s).all() for s in veh.speeds)
@@ -149,13 +166,16 @@ def _data():
     return yaml.safe_load(path.read_text())
 
 
-@pytest.mark.parametrize(("edit", "field"), [
-    (lambda d: d["effectors"][0]["derivatives_per_rad_s"].__setitem__("X", [1.0, 2.0]), "effectors"),
-    (lambda d: d.__setitem__("limits", "tight"), "limits"),
-    (lambda d: d["schedule"].__setitem__("speeds_m_s", [0.0, 5.0, 3.0]), "schedule"),
-    (lambda d: d["effectors"][9].__setitem__("trim_rpm", d["effectors"][9]["trim_deg"]), "effectors"),
-    (lambda d: d["limit_sets"]["guam"].__setitem__("lift_rpm", [1600, 0]), "limit_sets"),
-])
+@pytest.mark.parametrize(
+    ("edit", "field"),
+    [
+        (lambda d: d["effectors"][0]["derivatives_per_rad_s"].__setitem__("X", [1.0, 2.0]), "effectors"),
+        (lambda d: d.__setitem__("limits", "tight"), "limits"),
+        (lambda d: d["schedule"].__setitem__("speeds_m_s", [0.0, 5.0, 3.0]), "schedule"),
+        (lambda d: d["effectors"][9].__setitem__("trim_rpm", d["effectors"][9]["trim_deg"]), "effectors"),
+        (lambda d: d["limit_sets"]["guam"].__setitem__("lift_rpm", [1600, 0]), "limit_sets"),
+    ],
+)
 def test_bad_model_files(edit, field):
     data = _data()
     edit(data)

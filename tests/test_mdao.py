@@ -1,6 +1,5 @@
 """The OpenMDAO boxes of the sizing paper's XDSM and the FaultTolerantSizing loop."""
 
-
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -27,14 +26,16 @@ from ftsizing.sizing.study import size
 # Eq 83 of the sizing paper (Pollet et al. 2023), rows X Y Z L M N, columns
 # rho1 rho2 eta1 eta2 zeta tau_p tau1..tau4: the expected effectiveness of the
 # initial design.
-EQ83 = np.array([
-    [0.0, 0.0, -0.35, -0.35, 0.0, 6.73, 0.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, 0.0, 0.0, 5.84, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, -3.55, -3.55, 0.0, 0.0, 6.01, 6.01, 6.01, 6.01],
-    [-6.19, 6.19, 0.0, 0.0, 0.58, 0.02, 1.91, -1.91, -1.91, 1.91],
-    [0.0, 0.0, -10.19, -10.19, 0.0, 0.0, 3.00, 3.00, -3.00, -3.00],
-    [1.39, -1.39, 0.0, 0.0, -4.28, 0.0, 0.03, -0.03, 0.03, -0.03],
-])
+EQ83 = np.array(
+    [
+        [0.0, 0.0, -0.35, -0.35, 0.0, 6.73, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 5.84, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, -3.55, -3.55, 0.0, 0.0, 6.01, 6.01, 6.01, 6.01],
+        [-6.19, 6.19, 0.0, 0.0, 0.58, 0.02, 1.91, -1.91, -1.91, 1.91],
+        [0.0, 0.0, -10.19, -10.19, 0.0, 0.0, 3.00, 3.00, -3.00, -3.00],
+        [1.39, -1.39, 0.0, 0.0, -4.28, 0.0, 0.03, -0.03, 0.03, -0.03],
+    ]
+)
 TABLE2_MASS_KG = 1.959
 
 
@@ -63,8 +64,9 @@ def test_initial_design_reproduces_eq83_exactly(su):
     B = prob.get_val("data:control:effectiveness:linear") + prob.get_val("data:control:effectiveness:even")
     np.testing.assert_allclose(B, EQ83, rtol=1e-12, atol=1e-12)
     # the split into linear and even parts is the vehicle's (eq 41-42)
-    np.testing.assert_array_equal(prob.get_val("data:control:effectiveness:even") != 0,
-                                  su.vehicle.Bnl_full != 0)
+    np.testing.assert_array_equal(
+        prob.get_val("data:control:effectiveness:even") != 0, su.vehicle.Bnl_full != 0
+    )
 
 
 def test_calibration_uses_physics_not_copies(su):
@@ -86,8 +88,9 @@ def test_initial_mass_and_drag_are_the_vehicle(su):
     assert mass == pytest.approx(TABLE2_MASS_KG, rel=1e-12)
     prob = _problem(su, ("trim", NominalTrim))
     prob.run_model()
-    np.testing.assert_allclose(prob.get_val("data:control:nominal_effort"), su.vehicle.u0_full,
-                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        prob.get_val("data:control:nominal_effort"), su.vehicle.u0_full, rtol=1e-12, atol=1e-12
+    )
     # the induced part is real: a heavier aircraft needs more thrust at trim
     prob.set_val("data:weight:aircraft:MTOW", 1.2 * TABLE2_MASS_KG)
     prob.run_model()
@@ -95,8 +98,9 @@ def test_initial_mass_and_drag_are_the_vehicle(su):
 
 
 # ---------------------------------------------------------------- partials
-@pytest.mark.parametrize("box", [InitialEffectorSizing, ControlEffectiveness, EffectorMass,
-                                 MaximumTakeoffWeight, NominalTrim])
+@pytest.mark.parametrize(
+    "box", [InitialEffectorSizing, ControlEffectiveness, EffectorMass, MaximumTakeoffWeight, NominalTrim]
+)
 def test_check_partials_smooth_components(su, box):
     prob = _problem(su, ("c", box))
     prob.final_setup()
@@ -117,8 +121,9 @@ def test_check_partials_smooth_components(su, box):
     prob.run_model()
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None)
     if box is NominalTrim:  # δ0 is a non-smooth allocation: FD partials, declared
-        data = {c: {k: v for k, v in d.items() if k[0] != "data:control:nominal_trim"}
-                for c, d in data.items()}
+        data = {
+            c: {k: v for k, v in d.items() if k[0] != "data:control:nominal_trim"} for c, d in data.items()
+        }
     assert_check_partials(data, atol=1e-8, rtol=1e-6)
 
 
@@ -186,16 +191,26 @@ def _study_with(folder, mdao_changes):
     return scenario_with(folder, "paper_case_study", mdao=mdao_changes)
 
 
-@pytest.mark.parametrize("changes, field, words", [
-    ({"families": {"aileron": ["rho1", "rho2"]}}, "mdao.families", "belong to no family"),
-    ({"families": {"wingtip": ["rho1"]}}, "mdao.families", "unknown families"),
-    ({"families": {"aileron": ["rho1", "rho2", "tau1"]}}, "mdao.families.aileron", "is a rotor"),
-    ({"case": 9}, "mdao.case", "unknown case 9"),
-    ({"design": {"wing": {"area_m2": 0.31, "oswald": 0.8},
-                 "area_ratio": {"aileron": 0.06, "elevator": 0.2, "rudder": 0.35}}},
-     "mdao.design.tails", "horizontal_tail area"),
-    ({"mass_model": {"rotor": {"max_thrust_N": -1}}}, "mdao.mass_model", ""),
-])
+@pytest.mark.parametrize(
+    "changes, field, words",
+    [
+        ({"families": {"aileron": ["rho1", "rho2"]}}, "mdao.families", "belong to no family"),
+        ({"families": {"wingtip": ["rho1"]}}, "mdao.families", "unknown families"),
+        ({"families": {"aileron": ["rho1", "rho2", "tau1"]}}, "mdao.families.aileron", "is a rotor"),
+        ({"case": 9}, "mdao.case", "unknown case 9"),
+        (
+            {
+                "design": {
+                    "wing": {"area_m2": 0.31, "oswald": 0.8},
+                    "area_ratio": {"aileron": 0.06, "elevator": 0.2, "rudder": 0.35},
+                }
+            },
+            "mdao.design.tails",
+            "horizontal_tail area",
+        ),
+        ({"mass_model": {"rotor": {"max_thrust_N": -1}}}, "mdao.mass_model", ""),
+    ],
+)
 def test_bad_mdao_section_names_file_and_field(tmp_path, changes, field, words):
     with pytest.raises(InputError) as err:
         setup_from_study(_study_with(tmp_path, changes))

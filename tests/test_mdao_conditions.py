@@ -31,8 +31,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 # ---------------------------------------------------------------- rotor positions
-@pytest.mark.parametrize("model", ["hexacopter_pnpnpn", "hexacopter_ppnnpn", "m600_pnpnpn",
-                                   "m600_ppnnpn", "m600_octo"])
+@pytest.mark.parametrize(
+    "model", ["hexacopter_pnpnpn", "hexacopter_ppnnpn", "m600_pnpnpn", "m600_ppnnpn", "m600_octo"]
+)
 def test_azimuth_and_arm_give_the_positions_of_the_derivatives(model):
     """x = arm cos ψ, y = arm sin ψ (ψ from the nose to the right): thrust T = -Z gives L = -T y, M = T x."""
     veh = fts.load_vehicle(model)
@@ -81,8 +82,7 @@ def test_hovering_multirotor_converges(octo):
     assert all(k > 1.05 for k in octo.K_max.values())
     h = octo.history
     assert abs(h[-1]["MTOW"] - h[-2]["MTOW"]) < 1e-5
-    assert octo.values["data:control:hover:nominal_effort"][2] == pytest.approx(-octo.MTOW * 9.81,
-                                                                                 rel=1e-8)
+    assert octo.values["data:control:hover:nominal_effort"][2] == pytest.approx(-octo.MTOW * 9.81, rel=1e-8)
 
 
 def test_hover_kmax_is_the_standalone_sizing_of_the_converged_design(octo):
@@ -141,8 +141,9 @@ def test_m600_study_table():
 @pytest.fixture(scope="module")
 def hybrid(tmp_path_factory):
     folder = tmp_path_factory.mktemp("hyb")
-    study = scenario_with(folder, "hybrid_hover_cruise",
-                          failures=["tau1:loss", "rho1:lock@limits", "zeta:lock@+25deg"])
+    study = scenario_with(
+        folder, "hybrid_hover_cruise", failures=["tau1:loss", "rho1:lock@limits", "zeta:lock@+25deg"]
+    )
     return run_mdao(study)
 
 
@@ -153,10 +154,12 @@ def test_hover_and_cruise_in_one_loop(hybrid):
     v = hybrid.values
     # hover: surfaces carry nothing, u0 is the weight on Z (the hybrid's +Z thrust), axes Z L M N
     B = np.array(v["data:control:hover:effectiveness:linear"]) + np.array(
-        v["data:control:hover:effectiveness:even"])
+        v["data:control:hover:effectiveness:even"]
+    )
     assert not np.any(B[:, :5])
-    np.testing.assert_allclose(v["data:control:hover:nominal_effort"],
-                               [0, 0, hybrid.MTOW * 9.8, 0, 0, 0], rtol=1e-8)
+    np.testing.assert_allclose(
+        v["data:control:hover:nominal_effort"], [0, 0, hybrid.MTOW * 9.8, 0, 0, 0], rtol=1e-8
+    )
     assert su.conditions[0].axes == ("Z", "L", "M", "N")
     assert v["data:aerodynamics:aircraft:cruise:drag"][0] > 0
     rows = {(r["condition"], r["failure"]): r for r in hybrid.cases}
@@ -198,10 +201,10 @@ def test_hover_partials(tmp_path):
             prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
     prob.set_val("data:weight:aircraft:MTOW", 2.3)
     prob.run_model()
-    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
-                               compact_print=True)
-    data = {c: {k: v for k, v in d.items() if k[0] != "data:control:hover:nominal_trim"}
-            for c, d in data.items()}
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None, compact_print=True)
+    data = {
+        c: {k: v for k, v in d.items() if k[0] != "data:control:hover:nominal_trim"} for c, d in data.items()
+    }
     assert ("data:control:hover:nominal_effort", "data:weight:aircraft:MTOW") in data["t"]
     assert_check_partials(data, atol=1e-8, rtol=1e-5)
 
@@ -236,13 +239,19 @@ def test_surface_family_on_a_hover_only_study(tmp_path):
 
 
 def test_cruise_condition_without_a_wing(tmp_path):
-    study = scenario_with(tmp_path, "hybrid_hover_cruise",
-                          mdao={**yaml.safe_load((ROOT / "scenarios" / "hybrid_hover_cruise.yaml")
-                                                 .read_text(encoding="utf-8"))["mdao"],
-                                "design": {"tails": {"horizontal_tail_area_m2": 0.07,
-                                                     "vertical_tail_area_m2": 0.03},
-                                           "area_ratio": {"aileron": 0.06, "elevator": 0.2,
-                                                          "rudder": 0.35}}})
+    study = scenario_with(
+        tmp_path,
+        "hybrid_hover_cruise",
+        mdao={
+            **yaml.safe_load((ROOT / "scenarios" / "hybrid_hover_cruise.yaml").read_text(encoding="utf-8"))[
+                "mdao"
+            ],
+            "design": {
+                "tails": {"horizontal_tail_area_m2": 0.07, "vertical_tail_area_m2": 0.03},
+                "area_ratio": {"aileron": 0.06, "elevator": 0.2, "rudder": 0.35},
+            },
+        },
+    )
     with pytest.raises(InputError, match="wing") as err:
         setup_from_study(study)
     assert err.value.field == "mdao.design.wing"
@@ -263,9 +272,11 @@ def test_negative_speed_is_refused(tmp_path):
 
 def test_reference_without_authority_at_a_condition(tmp_path):
     """The paper's ρ_ref (no VTOL rotors) has no authority in hover: refused, not sized against 0."""
-    study = scenario_with(tmp_path, "hybrid_hover_cruise",
-                          reference={"vehicle": "hybrid_fw_vtol",
-                                     "exclude": ["tau1", "tau2", "tau3", "tau4"]})
+    study = scenario_with(
+        tmp_path,
+        "hybrid_hover_cruise",
+        reference={"vehicle": "hybrid_fw_vtol", "exclude": ["tau1", "tau2", "tau3", "tau4"]},
+    )
     with pytest.raises(InputError, match="no authority at condition 'hover'") as err:
         setup_from_study(study)
     assert err.value.field == "reference"
@@ -335,8 +346,7 @@ def test_multirotor_partials(box):
         prob.set_val("data:geometry:arms:length", 0.61)
         prob.set_val("data:sizing:K_max", rng.uniform(1.0, 1.5, f.size))
     prob.run_model()
-    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
-                               compact_print=True)
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None, compact_print=True)
     assert_check_partials(data, atol=1e-8, rtol=1e-5)
 
 
@@ -356,8 +366,12 @@ def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hy
     loop.add_subsystem("initial_sizing", InitialEffectorSizing(scenario=path), promotes=["*"])
     for name in ("hover", "cruise"):
         point = loop.add_subsystem(name, om.Group(), promotes=["*"])
-        for box, cls in (("effectiveness", ControlEffectiveness), ("nominal_trim", NominalTrim),
-                         ("xacai", XACAIPerFailure), ("sizing", SizingAllocation)):
+        for box, cls in (
+            ("effectiveness", ControlEffectiveness),
+            ("nominal_trim", NominalTrim),
+            ("xacai", XACAIPerFailure),
+            ("sizing", SizingAllocation),
+        ):
             point.add_subsystem(box, cls(scenario=path, condition=name), promotes=["*"])
     for box, cls in (("k_max", KmaxAggregation), ("mass", EffectorMass), ("mtow", MaximumTakeoffWeight)):
         loop.add_subsystem(box, cls(scenario=path), promotes=["*"])
@@ -365,8 +379,7 @@ def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hy
     prob.setup()
     prob.run_model()
     assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(hybrid.MTOW, rel=1e-6)
-    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(hybrid.K_max.values()),
-                               rtol=1e-6)
+    np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(hybrid.K_max.values()), rtol=1e-6)
     with pytest.raises(InputError, match="unknown condition 'climb'"):
         bad = om.Problem(reports=False)
         bad.model.add_subsystem("e", ControlEffectiveness(scenario=path, condition="climb"))
@@ -383,7 +396,8 @@ def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
     assert [c["name"] for c in m["conditions"]] == ["hover", "cruise"]
     # hover: a lost VTOL rotor leaves no yaw authority, so the cruise cases drive K_max
     assert {u["failure"] for u in m["unmet"] if u["condition"] == "hover"} == {
-        f"tau{i}:loss" for i in range(1, 5)}
+        f"tau{i}:loss" for i in range(1, 5)
+    }
     assert all(p is None or p["condition"] == "cruise" for p in m["driver_pairs"].values())
     assert main(["doe", "hybrid_hover_cruise", "--out", str(tmp_path / "doe")]) == 0
 
@@ -394,8 +408,10 @@ def test_each_condition_of_the_converged_design_sized_standalone(hybrid):
     per = []
     for cond in hybrid.setup.condition_names:
         study = converged_study(hybrid, cond)
-        assert study.vehicle.authority_axes == hybrid.setup.conditions[
-            hybrid.setup.condition_names.index(cond)].axes
+        assert (
+            study.vehicle.authority_axes
+            == hybrid.setup.conditions[hybrid.setup.condition_names.index(cond)].axes
+        )
         kmax = size(study, cases=[1]).case(1).kmax
         per.append([1.0 if kmax[n] is None else kmax[n] for n in names])
     np.testing.assert_allclose(np.max(per, axis=0), list(hybrid.K_max.values()), atol=1e-6)

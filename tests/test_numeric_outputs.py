@@ -1,6 +1,5 @@
 """Every output FAST-OAD sees is numeric (XML round trip), and no box fails under perturbation."""
 
-
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -43,9 +42,12 @@ def test_fastoad_xml_round_trip_has_no_nan(small, loop, tmp_path):
     nan = [v.name for v in back if np.any(np.isnan(np.asarray(v.value, dtype=float)))]
     assert not nan, nan
     for v in back:
-        np.testing.assert_allclose(np.asarray(v.value, dtype=float).ravel(),
-                                   np.asarray(variables[v.name].value, dtype=float).ravel(),
-                                   rtol=1e-12, err_msg=v.name)
+        np.testing.assert_allclose(
+            np.asarray(v.value, dtype=float).ravel(),
+            np.asarray(variables[v.name].value, dtype=float).ravel(),
+            rtol=1e-12,
+            err_msg=v.name,
+        )
     codes = back[STATUS].value
     assert {status_name(c) for c in codes} <= {"optimal", "unbalanced", "not sized"}
     rudder = small.case_names.index("zeta:lock@+25deg")
@@ -61,8 +63,9 @@ def _perturbed(prob, rng, scale=1e-6):
         prob.set_val(meta["prom_name"], val * (1 + scale * rng.standard_normal(val.shape)) + step)
 
 
-@pytest.mark.parametrize("box", [XACAIPerFailure, SizingAllocation, FailureTrimAndRank,
-                                 FaultToleranceConstraints])
+@pytest.mark.parametrize(
+    "box", [XACAIPerFailure, SizingAllocation, FailureTrimAndRank, FaultToleranceConstraints]
+)
 def test_no_box_fails_under_a_perturbation_of_its_inputs(small, loop, box):
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("box", box(setup=small), promotes=["*"])

@@ -24,8 +24,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_outputs_doc_is_current():
-    assert (ROOT / "docs" / "outputs.md").read_text(encoding="utf-8") == markdown_outputs(), \
+    assert (ROOT / "docs" / "outputs.md").read_text(encoding="utf-8") == markdown_outputs(), (
         "docs/outputs.md is out of date: run python tools/make_output_docs.py"
+    )
 
 
 @pytest.mark.parametrize("f", [f for f in OUTPUT_FILES if f.schema is not None], ids=lambda f: f.pattern)
@@ -44,14 +45,36 @@ def test_every_file_kind_is_found_by_its_name():
 
 def test_unit_suffixes():
     assert [unit_suffix(u) for u in ("1", "kg", "m/s", "rad", "rad/s", "N", "SI", "m**2")] == [
-        "", "_kg", "_m_s", "_rad", "_rad_s", "_N", "_SI", "_m2"]
+        "",
+        "_kg",
+        "_m_s",
+        "_rad",
+        "_rad_s",
+        "_N",
+        "_SI",
+        "_m2",
+    ]
 
 
 def test_csv_writer_one_value_per_cell_with_named_effector_columns():
-    rows = [{"index": "xacai", "case": 1, "alpha": 1.0, "failure": "rho1:loss", "status": "optimal",
-             "xacai": 1.5, "authority": 1.5, "required": 1.2, "objective": 0.1, "residual": None,
-             "solve_time_s": 0.01, "reason": "", "K": {"rho1": 1.0, "tau1": 1.25},
-             "delta0": {"rho1": 0.1, "tau1": 0.5}}]
+    rows = [
+        {
+            "index": "xacai",
+            "case": 1,
+            "alpha": 1.0,
+            "failure": "rho1:loss",
+            "status": "optimal",
+            "xacai": 1.5,
+            "authority": 1.5,
+            "required": 1.2,
+            "objective": 0.1,
+            "residual": None,
+            "solve_time_s": 0.01,
+            "reason": "",
+            "K": {"rho1": 1.0, "tau1": 1.25},
+            "delta0": {"rho1": 0.1, "tau1": 0.5},
+        }
+    ]
     text = csv_text(CSV_COLUMNS["scenarios"], rows, effector_units={"rho1": "rad", "tau1": "1"})
     header, line = text.splitlines()
     assert header.split(",")[-4:] == ["K_rho1", "K_tau1", "delta0_rho1_rad", "delta0_tau1"]
@@ -90,9 +113,16 @@ def test_the_checks_reject_the_old_packed_csv(tmp_path):
 
 
 def test_the_checks_reject_a_key_left_out_and_an_undocumented_key(tmp_path):
-    doc = {"command": "size", "argv": None, "scenario_name": "s", "scenario_source": None,
-           "scenario_text": None, "started_utc": "2026-01-01T00:00:00Z", "times_s": {"sizing": 1.0},
-           "versions": {"python": "3.11"}}
+    doc = {
+        "command": "size",
+        "argv": None,
+        "scenario_name": "s",
+        "scenario_source": None,
+        "scenario_text": None,
+        "started_utc": "2026-01-01T00:00:00Z",
+        "times_s": {"sizing": 1.0},
+        "versions": {"python": "3.11"},
+    }
     path = tmp_path / "run-info.json"
     path.write_text(json.dumps(doc))
     check_json(path)
@@ -116,10 +146,16 @@ def test_schema_command_prints_an_output_schema(capsys):
 
 def test_the_unmet_counts_fit_the_schemas(tmp_path):
     """kmax.csv's ``not_met`` column and the required ``unmet: {count, cases}`` of size/run JSON."""
-    unmet = {"count": 2, "cases": [{"index": "xacai", "case": 1, "alpha": 1.0, "count": 2,
-                                    "failures": ["tau1:loss", "tau2:loss"]}]}
-    for name, path in (("sizing.json", ("properties", "unmet")),
-                       ("summary.json", ("properties", "sizing", "properties", "unmet"))):
+    unmet = {
+        "count": 2,
+        "cases": [
+            {"index": "xacai", "case": 1, "alpha": 1.0, "count": 2, "failures": ["tau1:loss", "tau2:loss"]}
+        ],
+    }
+    for name, path in (
+        ("sizing.json", ("properties", "unmet")),
+        ("summary.json", ("properties", "sizing", "properties", "unmet")),
+    ):
         schema = json_schema(name)
         for form in schema.get("anyOf", [schema]):  # sizing.json: one condition, or over conditions
             sub = form
@@ -130,7 +166,20 @@ def test_the_unmet_counts_fit_the_schemas(tmp_path):
                 jsonschema.validate({"count": 2, "cases": [1, 3]}, sub)
             assert "unmet" in (form if name == "sizing.json" else form["properties"]["sizing"])["required"]
     kmax = tmp_path / "kmax.csv"
-    kmax.write_text(csv_text(CSV_COLUMNS["kmax"], [
-        {"index": "xacai", "case": 1, "alpha": 1.0, "effector": "zeta", "kmax": None, "driver": None,
-         "not_met": 3}]))
+    kmax.write_text(
+        csv_text(
+            CSV_COLUMNS["kmax"],
+            [
+                {
+                    "index": "xacai",
+                    "case": 1,
+                    "alpha": 1.0,
+                    "effector": "zeta",
+                    "kmax": None,
+                    "driver": None,
+                    "not_met": 3,
+                }
+            ],
+        )
+    )
     assert check_csv(kmax)[0]["not_met"] == "3"

@@ -39,10 +39,13 @@ def _verdicts(scenario):
     return table, got
 
 
-@pytest.mark.parametrize("scenario, expected", [
-    ("paper_loss_of_effectiveness", TABLE3),
-    ("paper_lock_in_place", TABLE4),
-])
+@pytest.mark.parametrize(
+    "scenario, expected",
+    [
+        ("paper_loss_of_effectiveness", TABLE3),
+        ("paper_lock_in_place", TABLE4),
+    ],
+)
 def test_every_cell(scenario, expected):
     table, got = _verdicts(scenario)
     assert table.meta["k_cap"] == 3 and table.meta["alpha_min"] == 0.25

@@ -56,8 +56,9 @@ def test_lift_rotors_below_the_weight_in_cruise(tmp_path):
 def test_hover_without_lift(tmp_path):
     data = copy.deepcopy(HYB)
     data["flight_condition"]["u_b0_m_s"] = 0.0
-    data["effectors"] = [e for e in data["effectors"] if not str(e["name"]).startswith("tau")
-                         or e["name"] == "tau_p"]
+    data["effectors"] = [
+        e for e in data["effectors"] if not str(e["name"]).startswith("tau") or e["name"] == "tau_p"
+    ]
     data["nominal_effort"] = {"method": "zero"}
     ws = plausibility_warnings(_vehicle(tmp_path, data))
     assert any("no rotor gives thrust along Z" in w for w in ws)
@@ -70,10 +71,18 @@ def _warnings(err: str) -> list[str]:
 def test_cli_prints_and_stores_the_warnings(tmp_path, capsys):
     heavy = {**HYB, "mass_kg": 3.0}
     (tmp_path / "v.yaml").write_text(yaml.safe_dump(heavy), encoding="utf-8")
-    (tmp_path / "s.yaml").write_text(yaml.safe_dump({
-        "name": "s", "vehicle": "v.yaml", "failures": ["none"],
-        "reference": {"vehicle": "v.yaml", "exclude": ["tau1", "tau2", "tau3", "tau4"]},
-        "sizing": {"cases": [0.25], "compare": []}}), encoding="utf-8")
+    (tmp_path / "s.yaml").write_text(
+        yaml.safe_dump(
+            {
+                "name": "s",
+                "vehicle": "v.yaml",
+                "failures": ["none"],
+                "reference": {"vehicle": "v.yaml", "exclude": ["tau1", "tau2", "tau3", "tau4"]},
+                "sizing": {"cases": [0.25], "compare": []},
+            }
+        ),
+        encoding="utf-8",
+    )
     s = str(tmp_path / "s.yaml")
     assert main(["assess", s, "--json", str(tmp_path / "a.json")]) == 0
     lines = _warnings(capsys.readouterr().err)

@@ -14,8 +14,9 @@ from ftsizing.controllability import _numba_cache, precompile
 
 
 def _python(code: str, **env) -> str:
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          env={**os.environ, **env}, timeout=600)
+    proc = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, **env}, timeout=600
+    )
     assert proc.returncode == 0, proc.stderr[-3000:]
     return proc.stdout.strip().splitlines()[-1]
 
@@ -47,9 +48,12 @@ print(json.dumps([before, after, precompile.kernels_cached({4})]))
 def test_the_helpers_compiled_beside_the_fork_are_the_ones_the_kernel_loads(tmp_path):
     """Empty cache: compile_last_helpers in one process, then xacai_kernel in another loads
     both helpers from the cache (the argument types match) and compiles the rest."""
-    _python("from ftsizing.controllability import precompile; precompile.compile_last_helpers(); "
-            "print('ok')", NUMBA_CACHE_DIR=str(tmp_path))
-    out = _python("""
+    _python(
+        "from ftsizing.controllability import precompile; precompile.compile_last_helpers(); print('ok')",
+        NUMBA_CACHE_DIR=str(tmp_path),
+    )
+    out = _python(
+        """
 import json
 from ftsizing.controllability import kernel, precompile
 precompile.compile_kernels({4}, balance=False)
@@ -57,7 +61,9 @@ print(json.dumps({f.__name__: [sum(f.stats.cache_hits.values()), sum(f.stats.cac
                                len(f.signatures)]
                   for f in (kernel._null_terms, kernel._circle_min, kernel._null_basis4,
                             kernel.xacai_kernel)}))
-""", NUMBA_CACHE_DIR=str(tmp_path))
+""",
+        NUMBA_CACHE_DIR=str(tmp_path),
+    )
     stats = json.loads(out)
     assert stats["_null_terms"] == [1, 0, 1] and stats["_circle_min"] == [1, 0, 1]  # loaded
     assert stats["_null_basis4"][0] == 0 and stats["xacai_kernel"] == [0, 1, 1]  # compiled here
@@ -150,7 +156,8 @@ def test_a_failure_on_rank0_still_releases_the_others(monkeypatch):
 @pytest.mark.slow
 def test_a_fresh_cache_is_filled_in_the_background_and_loaded(tmp_path):
     """Empty cache: the fork compiles, the parent's first call loads (no compile), same index."""
-    out = _python("""
+    out = _python(
+        """
 import json
 from ftsizing.controllability import kernel, precompile
 from ftsizing.controllability.authority import _xacai_arrays, xacai
@@ -163,7 +170,9 @@ stats = kernel.xacai_kernel.stats
 print(json.dumps([cached_before, started, sum(stats.cache_hits.values()),
                   sum(stats.cache_misses.values()), precompile.kernels_cached({4}), value,
                   _xacai_arrays(v.Bl, v.Bnl, v.lower, v.upper, v.u0).value]))
-""", NUMBA_CACHE_DIR=str(tmp_path))
+""",
+        NUMBA_CACHE_DIR=str(tmp_path),
+    )
     cached_before, started, hits, misses, cached_after, value, ref = json.loads(out)
     assert not cached_before and started and cached_after
     assert hits == 1 and misses == 0
@@ -188,8 +197,9 @@ def test_an_unknown_name_is_an_attribute_error():
 
     with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
         ftsizing.nonexistent  # noqa: B018
-    assert np.isfinite(ftsizing.xacai(np.eye(2), np.zeros((2, 2)), -np.ones(2), np.ones(2),
-                                      np.zeros(2)).value)
+    assert np.isfinite(
+        ftsizing.xacai(np.eye(2), np.zeros((2, 2)), -np.ones(2), np.ones(2), np.zeros(2)).value
+    )
 
 
 def test_run_starts_no_compile_when_the_kernels_are_cached():
@@ -219,10 +229,27 @@ def test_two_ranks_compile_the_kernels_once(tmp_path):
     if _mpirun() is None:
         pytest.skip("mpirun not found")
     small = Path(__file__).parent / "data" / "doe_small.yaml"
-    env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "NUMBA_CACHE_DIR": str(tmp_path / "numba"), "NUMBA_DEBUG_CACHE": "1"}
-    cmd = [_mpirun(), "--oversubscribe", "-n", "2", sys.executable, "-m", "ftsizing.cli", "doe",
-           str(small), "--out", str(tmp_path / "out"), "--no-figures"]
+    env = {
+        **os.environ,
+        "OMPI_ALLOW_RUN_AS_ROOT": "1",
+        "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+        "NUMBA_CACHE_DIR": str(tmp_path / "numba"),
+        "NUMBA_DEBUG_CACHE": "1",
+    }
+    cmd = [
+        _mpirun(),
+        "--oversubscribe",
+        "-n",
+        "2",
+        sys.executable,
+        "-m",
+        "ftsizing.cli",
+        "doe",
+        str(small),
+        "--out",
+        str(tmp_path / "out"),
+        "--no-figures",
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]
     saved = [line for line in (proc.stdout + proc.stderr).splitlines() if "data saved to" in line]

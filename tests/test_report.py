@@ -94,8 +94,17 @@ def test_report_is_written_and_self_contained(run_dir):
     pngs = sorted((out / "figures").rglob("*.png"))
     assert len(page.images) == len(pngs) >= 4  # every figure inlined, once
     assert all(src.startswith("data:image/png;base64,") for src in page.images)
-    for section in ("Assessment: doe_small", "Sizing: doe_small", "MDAO loop", "K_max", "heat map",
-                    "convergence", "versions of the run", "timings", study.name):
+    for section in (
+        "Assessment: doe_small",
+        "Sizing: doe_small",
+        "MDAO loop",
+        "K_max",
+        "heat map",
+        "convergence",
+        "versions of the run",
+        "timings",
+        study.name,
+    ):
         assert section in text, section
 
 
@@ -143,9 +152,24 @@ def _chromium() -> str:
 
 
 def _browser(exe: str, url: str, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([exe, "--headless", "--disable-gpu", "--no-sandbox", "--hide-scrollbars",
-                           "--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000", *args, url],
-                          capture_output=True, text=True, timeout=120, check=False)
+    return subprocess.run(
+        [
+            exe,
+            "--headless",
+            "--disable-gpu",
+            "--no-sandbox",
+            "--hide-scrollbars",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=10000",
+            *args,
+            url,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
 
 
 def _console(stderr: str) -> list[str]:
@@ -213,9 +237,18 @@ def test_report_in_headless_chromium(run_dir, tmp_path):
 
 def test_verdict_grid_has_a_column_per_condition():
     """A loss fatal in hover and harmless in cruise shows both verdicts, not the worst one."""
+
     def row(condition, ok):
-        return {"vehicle": "v", "condition": condition, "failure": "tau1:loss", "group": "tau1:loss",
-                "controllable": ok, "max_xacai": 1.0 if ok else 0.0, "required": 0.5, "rank_full": True}
+        return {
+            "vehicle": "v",
+            "condition": condition,
+            "failure": "tau1:loss",
+            "group": "tau1:loss",
+            "controllable": ok,
+            "max_xacai": 1.0 if ok else 0.0,
+            "required": 0.5,
+            "rank_full": True,
+        }
 
     columns, grid = verdict_grid({"vehicles": ["v"], "rows": [row("hover", False), row("cruise", True)]})
     assert columns == ["v @ hover", "v @ cruise"]

@@ -28,14 +28,24 @@ def _write(folder, name, data):
 @pytest.fixture
 def hex_sizing(tmp_path):
     _write(tmp_path, "v.yaml", HEX)
-    return _write(tmp_path, "s.yaml", {"name": "hex", "vehicle": "v.yaml", "reference": {
-        "vehicle": "v.yaml"}, "failures": ["none", "f1:loss=0.2"], "sizing": {"cases": [0.5]}})
+    return _write(
+        tmp_path,
+        "s.yaml",
+        {
+            "name": "hex",
+            "vehicle": "v.yaml",
+            "reference": {"vehicle": "v.yaml"},
+            "failures": ["none", "f1:loss=0.2"],
+            "sizing": {"cases": [0.5]},
+        },
+    )
 
 
 # --------------------------------------------------------------- interrupted and failed runs
 def test_interrupted_sizing_leaves_no_directory(hex_sizing, tmp_path, monkeypatch, capsys):
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
+
     monkeypatch.setattr("ftsizing.sizing.study.size_case", interrupt)
     out = tmp_path / "r"
     assert main(["size", hex_sizing, "--out", str(out), "--no-figures"]) == 130
@@ -43,10 +53,10 @@ def test_interrupted_sizing_leaves_no_directory(hex_sizing, tmp_path, monkeypatc
     assert not out.exists()
 
 
-def test_interrupted_figures_leave_a_directory_marked_incomplete(hex_sizing, tmp_path, monkeypatch,
-                                                                  capsys):
+def test_interrupted_figures_leave_a_directory_marked_incomplete(hex_sizing, tmp_path, monkeypatch, capsys):
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
+
     monkeypatch.setattr("ftsizing.plots.sizing.save_all", interrupt)
     out = tmp_path / "r"
     assert main(["size", hex_sizing, "--out", str(out)]) == 130
@@ -63,6 +73,7 @@ def test_interrupted_run_keeps_its_marker(tmp_path, monkeypatch, capsys):
 
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
+
     monkeypatch.setattr("ftsizing.sizing.study.size_case", interrupt)
     out = tmp_path / "r"
     assert main(["run", scenario, "--out", str(out), "--no-figures"]) == 130
@@ -82,6 +93,7 @@ def test_complete_run_has_no_marker(hex_sizing, tmp_path, capsys):
 def test_disk_full_during_the_run_is_one_line(hex_sizing, tmp_path, monkeypatch, capsys):
     def full(text, path=None, *, force=False):
         raise OSError(errno.ENOSPC, "No space left on device", str(path))
+
     monkeypatch.setattr("ftsizing.sizing.study.text_out", full)
     out = tmp_path / "r"
     assert main(["size", hex_sizing, "--out", str(out), "--no-figures"]) == 4
@@ -96,6 +108,7 @@ def test_disk_full_during_the_run_is_one_line(hex_sizing, tmp_path, monkeypatch,
 def test_dev_full_refused_before_the_work(hex_sizing, tmp_path, monkeypatch, capsys):
     def never(*args, **kwargs):
         raise AssertionError("sizing started")
+
     monkeypatch.setattr("ftsizing.sizing.study.size", never)
     assert main(["size", hex_sizing, "--json", "/dev/full", "--force", "--out", str(tmp_path / "r")]) == 2
     assert "/dev/full: --json" in capsys.readouterr().err
@@ -140,8 +153,10 @@ def test_size_unmet_is_loud(capped, tmp_path, capsys):
 
 
 def test_size_unmet_allowed(capped, tmp_path, capsys):
-    assert main(["size", capped, "--case", "1", "--out", str(tmp_path / "r"), "--no-figures",
-                 "--allow-unmet"]) == 0
+    assert (
+        main(["size", capped, "--case", "1", "--out", str(tmp_path / "r"), "--no-figures", "--allow-unmet"])
+        == 0
+    )
     assert "REQUIREMENT NOT MET" in capsys.readouterr().out
 
 
@@ -157,16 +172,20 @@ def test_size_met_has_an_empty_unmet(hex_sizing, tmp_path, capsys):
 def test_run_status_reads_the_loop_and_the_sizing():
     from ftsizing.cli.run import _mdao_sized, run_status
 
-    rows = [{"failure": "a", "status": "optimal", "potentially_controllable": True},
-            {"failure": "b", "status": "infeasible", "potentially_controllable": True},
-            {"failure": "c", "status": "not sized", "potentially_controllable": False}]
+    rows = [
+        {"failure": "a", "status": "optimal", "potentially_controllable": True},
+        {"failure": "b", "status": "infeasible", "potentially_controllable": True},
+        {"failure": "c", "status": "not sized", "potentially_controllable": False},
+    ]
     m = {**_mdao_sized(rows), "converged": True}
     assert m == {"cases_total": 3, "cases_sized": 1, "cases_not_met": ["b"], "converged": True}
     met = {"sizing": {"unmet": {"count": 0, "cases": []}}}
     assert run_status({**met, "mdao": m}, False) == 3
     assert run_status({**met, "mdao": m}, True) == 0
-    none = {**_mdao_sized([{**r, "status": "not sized", "potentially_controllable": False}
-                           for r in rows]), "converged": True}
+    none = {
+        **_mdao_sized([{**r, "status": "not sized", "potentially_controllable": False} for r in rows]),
+        "converged": True,
+    }
     assert run_status({**met, "mdao": none}, False) == 3  # no case sized: never a quiet design
     ok = {**_mdao_sized(rows[:1]), "converged": True}
     assert run_status({**met, "mdao": ok}, False) == 0

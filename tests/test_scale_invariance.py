@@ -30,8 +30,12 @@ def _random_problem(seed: int, n: int, m: int):
 
 
 @settings(max_examples=80)
-@given(e=st.integers(-100, 100), seed=st.integers(0, 2**32 - 1), n=st.sampled_from([2, 3, 4]),
-       which=st.sampled_from(["efforts", "limits"]))
+@given(
+    e=st.integers(-100, 100),
+    seed=st.integers(0, 2**32 - 1),
+    n=st.sampled_from([2, 3, 4]),
+    which=st.sampled_from(["efforts", "limits"]),
+)
 def test_xacai_is_scale_invariant(e, seed, n, which):
     """XACAI(s B, s u0) = s XACAI(B, u0) and XACAI(B / s, s lower, s upper) = XACAI, s = 10^e."""
     Bl, Bnl, lower, upper, u0 = _random_problem(seed, n, n + 3)

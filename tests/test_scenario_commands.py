@@ -16,9 +16,14 @@ from ftsizing.model.scenario import COMMANDS, load_scenario
 SCENARIOS = bundled_names("scenarios")
 DECLARED = {name: load_scenario(name).commands for name in SCENARIOS}
 #: The functions that do each command's work: none may be called before a refusal.
-WORK = ["ftsizing.sizing.study.size", "ftsizing.controllability.assessment.run_assessment",
-        "ftsizing.mdao.run_mdao", "ftsizing.mdao.doe.run_doe",
-        "ftsizing.allocation.study.evaluate_allocators", "ftsizing.sizing.audit.audit_index"]
+WORK = [
+    "ftsizing.sizing.study.size",
+    "ftsizing.controllability.assessment.run_assessment",
+    "ftsizing.mdao.run_mdao",
+    "ftsizing.mdao.doe.run_doe",
+    "ftsizing.allocation.study.evaluate_allocators",
+    "ftsizing.sizing.audit.audit_index",
+]
 WRITES_A_DIRECTORY = {"size", "run", "doe", "evaluate", "audit"}
 
 
@@ -40,10 +45,10 @@ def test_every_bundled_scenario_declares_a_command():
 
 
 @pytest.mark.parametrize("scenario, command", UNDECLARED)
-def test_undeclared_command_refused_before_any_work(scenario, command, tmp_path, monkeypatch,
-                                                    capsys):
+def test_undeclared_command_refused_before_any_work(scenario, command, tmp_path, monkeypatch, capsys):
     def never(*args, **kwargs):
         raise AssertionError(f"{command} started work on {scenario}")
+
     for target in WORK:
         monkeypatch.setattr(target, never)
     monkeypatch.chdir(tmp_path)
@@ -91,9 +96,14 @@ TEMPLATE = TEMPLATES / "scenario_template.yaml"
 TEMPLATE_MODELS = sorted(p for p in TEMPLATES.glob("*.yaml") if "scenario" not in p.name)
 TEMPLATE_SCENARIOS = sorted(TEMPLATES.glob("*scenario*.yaml"))
 #: family -> (configuration template, its scenario, the vehicle's name in both)
-FAMILY_TEMPLATES = {f: (TEMPLATES / f"configuration_{f}.yaml", TEMPLATES / f"scenario_configuration_{f}.yaml",
-                        f"my_{'hexacopter' if f == 'multirotor' else f}")
-                    for f in ("multirotor", "quadplane", "fixed_wing")}
+FAMILY_TEMPLATES = {
+    f: (
+        TEMPLATES / f"configuration_{f}.yaml",
+        TEMPLATES / f"scenario_configuration_{f}.yaml",
+        f"my_{'hexacopter' if f == 'multirotor' else f}",
+    )
+    for f in ("multirotor", "quadplane", "fixed_wing")
+}
 
 
 def test_template_scenario_checks_and_assesses(capsys):
@@ -150,8 +160,11 @@ def test_configuration_template_scenarios_assess_every_case_controllable(family,
     _, scenario, name = FAMILY_TEMPLATES[family]
     study = load_scenario(scenario)
     assert study.vehicles[name].design.family == family
-    conditions = {"multirotor": ["hover"], "quadplane": ["hover", "cruise"],
-                  "fixed_wing": ["cruise", "dash"]}[family]
+    conditions = {
+        "multirotor": ["hover"],
+        "quadplane": ["hover", "cruise"],
+        "fixed_wing": ["cruise", "dash"],
+    }[family]
     assert [c.name for c in study.conditions] == conditions
     assert main(["assess", str(scenario)]) == 0
     out = capsys.readouterr().out

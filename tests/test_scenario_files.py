@@ -60,9 +60,12 @@ def test_relative_model_paths_are_read_from_the_scenario_folder(tmp_path, monkey
 
 def test_a_vehicle_is_known_by_its_name_whatever_path_loaded_it(tmp_path):
     _model(tmp_path)
-    path = _scenario(tmp_path, "vehicles: [my_hybrid.yaml]\nreference: {vehicle: my_hybrid.yaml}\n"
-                               "failures:\n  - {case: rho1:loss, vehicles: [my_hybrid]}\n"
-                               "  - {case: rho2:loss, vehicles: [my_hybrid.yaml]}\n")
+    path = _scenario(
+        tmp_path,
+        "vehicles: [my_hybrid.yaml]\nreference: {vehicle: my_hybrid.yaml}\n"
+        "failures:\n  - {case: rho1:loss, vehicles: [my_hybrid]}\n"
+        "  - {case: rho2:loss, vehicles: [my_hybrid.yaml]}\n",
+    )
     study = fts.load_scenario(path)
     assert list(study.vehicles) == ["my_hybrid"]
     assert [e.vehicle for e in study.entries] == ["my_hybrid", "my_hybrid"]
@@ -80,13 +83,22 @@ def test_two_models_with_one_name_are_refused(tmp_path):
     assert err.value.field == "vehicles[1]"
 
 
-@pytest.mark.parametrize("text, field, words", [
-    ("vehicles: []\nfailures: [rho1:loss]\n", "vehicles", "at least 1 item"),
-    ("vehicle: hybrid_fw_vtol\nfailures: [{enumerate: {orders: [11]}}]\n", "failures[0].enumerate",
-     "gives no failure case"),
-    ("vehicle: fixed_wing_ultrastick25e\nfailures: [{enumerate: {kinds: [rotor], orders: [2]}}]\n",
-     "failures[0].enumerate", "gives no failure case"),
-])
+@pytest.mark.parametrize(
+    "text, field, words",
+    [
+        ("vehicles: []\nfailures: [rho1:loss]\n", "vehicles", "at least 1 item"),
+        (
+            "vehicle: hybrid_fw_vtol\nfailures: [{enumerate: {orders: [11]}}]\n",
+            "failures[0].enumerate",
+            "gives no failure case",
+        ),
+        (
+            "vehicle: fixed_wing_ultrastick25e\nfailures: [{enumerate: {kinds: [rotor], orders: [2]}}]\n",
+            "failures[0].enumerate",
+            "gives no failure case",
+        ),
+    ],
+)
 def test_empty_enumerations_are_errors(tmp_path, text, field, words):
     path = _scenario(tmp_path, text)
     with pytest.raises(fts.InputError, match=words) as err:
@@ -94,10 +106,13 @@ def test_empty_enumerations_are_errors(tmp_path, text, field, words):
     assert (err.value.source, err.value.field) == (str(path), field)
 
 
-@pytest.mark.parametrize("case, words", [
-    ("tau1:lock@+25deg", "written as an angle"),
-    ("tau1:lock@0.5rad", "written as an angle"),
-])
+@pytest.mark.parametrize(
+    "case, words",
+    [
+        ("tau1:lock@+25deg", "written as an angle"),
+        ("tau1:lock@0.5rad", "written as an angle"),
+    ],
+)
 def test_a_lock_position_in_the_wrong_unit_is_refused(hybrid, case, words):
     with pytest.raises(fts.InputError, match=words) as err:
         fts.FailureCase.parse(case).check(hybrid)
@@ -109,11 +124,14 @@ def test_a_lock_position_in_the_effectors_unit_is_accepted(hybrid, case):
     assert fts.FailureCase.parse(case).check(hybrid).failures[0].position is not None
 
 
-@pytest.mark.parametrize("partners, words", [
-    ({"rho1": "rho1"}, "its own partner"),
-    ({"rho1": "tau1"}, "partners are of one kind"),
-    ({"rho1": "eta1"}, "partners name each other"),
-])
+@pytest.mark.parametrize(
+    "partners, words",
+    [
+        ({"rho1": "rho1"}, "its own partner"),
+        ({"rho1": "tau1"}, "partners are of one kind"),
+        ({"rho1": "eta1"}, "partners name each other"),
+    ],
+)
 def test_inconsistent_partners_are_refused(tmp_path, partners, words):
     data = yaml.safe_load(find_resource("hybrid_fw_vtol", "models").read_text(encoding="utf-8"))
     for e in data["effectors"]:

@@ -120,9 +120,14 @@ def _all_patterns(Bl, Bnl, lower, upper, u, lam):
 
 
 @settings(max_examples=60)
-@given(seed=st.integers(0, 2**31 - 1), s=st.integers(0, 8), rotors=st.integers(0, 4),
-       scale=st.sampled_from([0.3, 2.0, 8.0]), density=st.sampled_from([0.3, 0.7, 1.0]),
-       lam=st.sampled_from([1e-6, 1e-3, 0.0]))
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    s=st.integers(0, 8),
+    rotors=st.integers(0, 4),
+    scale=st.sampled_from([0.3, 2.0, 8.0]),
+    density=st.sampled_from([0.3, 0.7, 1.0]),
+    lam=st.sampled_from([1e-6, 1e-3, 0.0]),
+)
 def test_trim_bnb_same_optimum_as_enumeration(seed, s, rotors, scale, density, lam):
     rng = np.random.default_rng(seed)
     P = _random_trim(rng, s, max(rotors, 3 - s), scale, density)  # m ≥ n − 1
@@ -181,16 +186,20 @@ def _same_sizing(bb, en, veh, case, kw):
         return True
     # a different optimum: only allowed when two patterns with different (K, w) tie within 2τ
     assert bb.cuts == en.cuts == 0
-    near = [x for J, x in _pattern_optima(veh, case, kw)
-            if J <= en.objective + 2 * tolerance(en.objective)]
+    near = [x for J, x in _pattern_optima(veh, case, kw) if J <= en.objective + 2 * tolerance(en.objective)]
     assert any(np.abs(x - near[0]).max() > 1e-6 for x in near), str(case)
     return False
 
 
 @settings(max_examples=25)
-@given(seed=st.integers(0, 2**31 - 1), n_surf=st.integers(2, 8), n_rot=st.integers(2, 4),
-       alpha=st.sampled_from([0.25, 0.5, 1.0]), failure=st.sampled_from(["rotor", "lock"]),
-       cap=st.sampled_from([None, 3.0]))
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    n_surf=st.integers(2, 8),
+    n_rot=st.integers(2, 4),
+    alpha=st.sampled_from([0.25, 0.5, 1.0]),
+    failure=st.sampled_from(["rotor", "lock"]),
+    cap=st.sampled_from([None, 3.0]),
+)
 def test_sizing_bnb_same_optimum_as_enumeration(seed, n_surf, n_rot, alpha, failure, cap):
     rng = np.random.default_rng(seed)
     veh = random_vehicle(rng, n_surf, n_rot, random_limits=True)
@@ -198,8 +207,13 @@ def test_sizing_bnb_same_optimum_as_enumeration(seed, n_surf, n_rot, alpha, fail
     assume(rho >= 0)  # a reference that cannot hold its u0 is refused (rho_ref >= 0, as assess)
     case = f"e{n_surf}:loss" if failure == "rotor" else f"e0:lock@{veh.upper[0] * 0.8:.3f}"
     kw = {"alpha": alpha, "rho_ref": rho, "k_caps": cap}
-    _same_sizing(size_case(veh, case, sign_search="bnb", **kw),
-                 size_case(veh, case, sign_search="enumerate", **kw), veh, case, kw)
+    _same_sizing(
+        size_case(veh, case, sign_search="bnb", **kw),
+        size_case(veh, case, sign_search="enumerate", **kw),
+        veh,
+        case,
+        kw,
+    )
 
 
 # ----------------------------------------------------------- bundled models
@@ -230,8 +244,9 @@ def test_trim_bnb_matches_enumeration_on_the_bundled_models(model, paper):
     if model == "hybrid_fw_vtol":
         cases += paper[1]
     else:
-        cases += [c for f in fts.enumerate_cases(veh, modes=("loss", "lock"), orders=(1,))
-                  for c in f.variants(veh)]
+        cases += [
+            c for f in fts.enumerate_cases(veh, modes=("loss", "lock"), orders=(1,)) for c in f.variants(veh)
+        ]
     unique = 0
     for case in cases:
         bb = fts.trim_case(veh, case, sign_search="bnb")
@@ -265,13 +280,11 @@ def test_sizing_bnb_matches_enumeration_on_paper_sizing(paper, rho_ref, index, h
     assert all("zeta" in t for t in ties), ties
 
 
-def test_default_is_branch_and_bound_and_lexicographic_keeps_enumeration(hybrid, rho_ref,
-                                                                          monkeypatch):
+def test_default_is_branch_and_bound_and_lexicographic_keeps_enumeration(hybrid, rho_ref, monkeypatch):
     calls = []
     for module, name in ((trim_module, "trim_bnb"), (sizing_problem, "solve_exact_bnb")):
         fn = getattr(module, name)
-        monkeypatch.setattr(module, name,
-                            lambda *a, _fn=fn, _n=name, **k: calls.append(_n) or _fn(*a, **k))
+        monkeypatch.setattr(module, name, lambda *a, _fn=fn, _n=name, **k: calls.append(_n) or _fn(*a, **k))
     case = "rho1:lock@+25deg, rho2:lock@-25deg"
     default = size_case(hybrid, case, alpha=1.0, rho_ref=rho_ref)
     assert calls == ["solve_exact_bnb"]
@@ -292,8 +305,9 @@ def test_bad_sign_search(hybrid, rho_ref):
     with pytest.raises(InputError, match="sign_search"):
         size_case(hybrid, "eta1:lock@+25deg", alpha=1.0, rho_ref=rho_ref, sign_search="all")
     with pytest.raises(InputError, match="weighted"):
-        size_case(hybrid, "eta1:lock@+25deg", alpha=1.0, rho_ref=rho_ref, sign_search="bnb",
-                  mode="lexicographic")
+        size_case(
+            hybrid, "eta1:lock@+25deg", alpha=1.0, rho_ref=rho_ref, sign_search="bnb", mode="lexicographic"
+        )
 
 
 def test_tolerances_are_the_documented_ones():

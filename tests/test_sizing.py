@@ -23,8 +23,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from baselines import random_vehicle
 
 VTOL = ("tau1", "tau2", "tau3", "tau4")
-TABLE6 = ("rho1:lock@+25deg, rho2:lock@-25deg", "eta1:lock@+25deg, eta2:lock@+25deg",
-          "rho1:lock@-25deg, tau2:loss")
+TABLE6 = (
+    "rho1:lock@+25deg, rho2:lock@-25deg",
+    "eta1:lock@+25deg, eta2:lock@+25deg",
+    "rho1:lock@-25deg, tau2:loss",
+)
 
 
 @pytest.fixture(scope="module")
@@ -97,8 +100,9 @@ def test_results_recomputed_independently_from_the_vehicle(result, study):
         u_live = resized.effort(np.where(live, r.delta0, 0.0))
         u_lock = veh.effort(np.where(np.isin(veh.names, lock_names), r.delta0, 0.0))
         assert np.linalg.norm(u_live + u_lock - veh.u0) == pytest.approx(r.residual, abs=1e-12)
-        x = fts.xacai(resized.Bl[:, live], resized.Bnl[:, live], veh.lower[live], veh.upper[live],
-                      case.u0_prime(veh)).value
+        x = fts.xacai(
+            resized.Bl[:, live], resized.Bnl[:, live], veh.lower[live], veh.upper[live], case.u0_prime(veh)
+        ).value
         assert x == pytest.approx(r.xacai, abs=1e-12)
         assert x >= result.rho_ref - 1e-9
 
@@ -190,8 +194,9 @@ def test_exact_never_worse_than_multistart_on_paper_scenarios(hybrid, rho_ref, f
 def test_exact_never_worse_than_multistart_on_every_scenario(result, study):
     for case in result.cases:
         for r in case.results:
-            base = size_case_multistart(study.vehicle, r.failure, alpha=case.alpha,
-                                        rho_ref=result.rho_ref, starts=4)
+            base = size_case_multistart(
+                study.vehicle, r.failure, alpha=case.alpha, rho_ref=result.rho_ref, starts=4
+            )
             if base.ok:
                 assert r.objective <= base.objective * (1 + 1e-9) + 1e-15
 
@@ -311,33 +316,40 @@ def test_determinism(study, result):
         for ra, rb in zip(a.results, b.results):
             assert np.array_equal(ra.K, rb.K) and np.array_equal(ra.delta0, rb.delta0)
             assert ra.objective == rb.objective
-    base = [size_case_multistart(study.vehicle, TABLE6[2], alpha=1.0, rho_ref=result.rho_ref,
-                                 starts=2, seed=3) for _ in range(2)]
+    base = [
+        size_case_multistart(study.vehicle, TABLE6[2], alpha=1.0, rho_ref=result.rho_ref, starts=2, seed=3)
+        for _ in range(2)
+    ]
     assert np.array_equal(base[0].K, base[1].K)
 
 
 # ------------------------------------------------------------------ bad input
 def _scenario(tmp_path, sizing: str) -> str:
     path = tmp_path / "s.yaml"
-    path.write_text("name: s\nvehicle: hybrid_fw_vtol\nreference: {vehicle: hybrid_fw_vtol, "
-                    "exclude: [tau1, tau2, tau3, tau4]}\nfailures: [\"rho1:lock@+25deg\"]\n"
-                    + sizing, encoding="utf-8")
+    path.write_text(
+        "name: s\nvehicle: hybrid_fw_vtol\nreference: {vehicle: hybrid_fw_vtol, "
+        'exclude: [tau1, tau2, tau3, tau4]}\nfailures: ["rho1:lock@+25deg"]\n' + sizing,
+        encoding="utf-8",
+    )
     return str(path)
 
 
-@pytest.mark.parametrize("section, field, message", [
-    ("sizing: {cases: []}", "sizing.cases", "at least 1"),
-    ("sizing: {cases: [{alpha: -1}]}", "sizing.cases[0].alpha", "greater than or equal"),
-    ("sizing: {cases: [1, -0.5]}", "sizing.cases[1].alpha", "greater than or equal"),
-    ("sizing: {cases: [1.0], lamda: 1.0e-6}", "sizing.lamda", "unknown field"),
-    ("sizing: {cases: [1.0], k_cap: 0.5}", "sizing.k_cap", ">= 1"),
-    ("sizing: {cases: [1.0], mode: best}", "sizing.mode", "weighted"),
-    ("sizing: {cases: [1.0], frozen: [rho9]}", "sizing.frozen", "unknown effector"),
-    ("sizing: {cases: [1.0], k_cap: {tau9: 2}}", "sizing.k_cap", "unknown effector"),
-    ("sizing: {cases: [1.0], vehicle: other}", "sizing.vehicle", "not one of"),
-    ("sizing: [1.0]", "sizing", "dictionary"),
-    ("description: no sizing", "sizing", "no sizing section"),
-])
+@pytest.mark.parametrize(
+    "section, field, message",
+    [
+        ("sizing: {cases: []}", "sizing.cases", "at least 1"),
+        ("sizing: {cases: [{alpha: -1}]}", "sizing.cases[0].alpha", "greater than or equal"),
+        ("sizing: {cases: [1, -0.5]}", "sizing.cases[1].alpha", "greater than or equal"),
+        ("sizing: {cases: [1.0], lamda: 1.0e-6}", "sizing.lamda", "unknown field"),
+        ("sizing: {cases: [1.0], k_cap: 0.5}", "sizing.k_cap", ">= 1"),
+        ("sizing: {cases: [1.0], mode: best}", "sizing.mode", "weighted"),
+        ("sizing: {cases: [1.0], frozen: [rho9]}", "sizing.frozen", "unknown effector"),
+        ("sizing: {cases: [1.0], k_cap: {tau9: 2}}", "sizing.k_cap", "unknown effector"),
+        ("sizing: {cases: [1.0], vehicle: other}", "sizing.vehicle", "not one of"),
+        ("sizing: [1.0]", "sizing", "dictionary"),
+        ("description: no sizing", "sizing", "no sizing section"),
+    ],
+)
 def test_malformed_sizing_section(tmp_path, section, field, message):
     path = _scenario(tmp_path, section)
     with pytest.raises(fts.InputError, match=message) as err:
@@ -353,21 +365,24 @@ def test_unknown_case_number(study, cases):
     assert err.value.field == "case"
 
 
-@pytest.mark.parametrize("kwargs, field", [
-    ({"alpha": -0.1}, "alpha"),
-    ({"alpha": float("nan")}, "alpha"),
-    ({"rho_ref": "big"}, "rho_ref"),
-    ({"k_caps": 0.5}, "k_caps"),
-    ({"k_caps": {"nope": 2}}, "k_caps"),
-    ({"k_caps": [1.0, 2.0]}, "k_caps"),
-    ({"frozen": ["rho7"]}, "frozen"),
-    ({"frozen": np.ones(3, dtype=bool)}, "frozen"),
-    ({"mode": "pareto"}, "mode"),
-    ({"lam": 0.0}, "lam"),
-    ({"eps": -1.0}, "eps"),
-    ({"index": "daci"}, "index"),
-    ({"degenerate": "maybe"}, "degenerate"),
-])
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        ({"alpha": -0.1}, "alpha"),
+        ({"alpha": float("nan")}, "alpha"),
+        ({"rho_ref": "big"}, "rho_ref"),
+        ({"k_caps": 0.5}, "k_caps"),
+        ({"k_caps": {"nope": 2}}, "k_caps"),
+        ({"k_caps": [1.0, 2.0]}, "k_caps"),
+        ({"frozen": ["rho7"]}, "frozen"),
+        ({"frozen": np.ones(3, dtype=bool)}, "frozen"),
+        ({"mode": "pareto"}, "mode"),
+        ({"lam": 0.0}, "lam"),
+        ({"eps": -1.0}, "eps"),
+        ({"index": "daci"}, "index"),
+        ({"degenerate": "maybe"}, "degenerate"),
+    ],
+)
 def test_size_case_bad_arguments(hybrid, kwargs, field):
     args = {"alpha": 1.0, "rho_ref": 1.7653, **kwargs}
     with pytest.raises(fts.InputError) as err:

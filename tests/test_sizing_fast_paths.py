@@ -43,6 +43,7 @@ from baselines import random_vehicle
 def _old_breakpoint_directions(b):
     """``_breakpoint_directions`` with its previous dedupe, ``np.unique(axis=0)``: the one line
     that changed (the memo is not involved, so the function itself runs)."""
+
     def np_unique_first(keys):
         return np.unique(keys, axis=0, return_index=True)[1]
 
@@ -184,10 +185,13 @@ def _random_bounds(seed, count=6):
 def paper_bounds():
     su = load_setup("paper_case_study")
     rho = reference_index(su, su.vehicle)
-    opts = {k: v for k, v in su.sizing_options.items()
-            if k in ("k_caps", "degenerate", "index")}
-    return [bind(for_case(su.vehicle, c), c, alpha=su.alpha, rho_ref=rho,
-                 frozen=_frozen(su, su.vehicle, c), **opts) for c in su.cases]
+    opts = {k: v for k, v in su.sizing_options.items() if k in ("k_caps", "degenerate", "index")}
+    return [
+        bind(
+            for_case(su.vehicle, c), c, alpha=su.alpha, rho_ref=rho, frozen=_frozen(su, su.vehicle, c), **opts
+        )
+        for c in su.cases
+    ]
 
 
 def _all_bounds(paper_bounds):
@@ -253,8 +257,9 @@ def test_pattern_constraints_are_the_previous_construction(paper_bounds):
     for b in _all_bounds(paper_bounds):
         for pool in _pools(b, rng):
             for p in sign_patterns(b.Bnl, b.lower, b.upper):
-                _assert_same(_pattern_constraints(b, p[1], p[2], pool),
-                             _old_pattern_constraints(b, p[1], p[2], pool))
+                _assert_same(
+                    _pattern_constraints(b, p[1], p[2], pool), _old_pattern_constraints(b, p[1], p[2], pool)
+                )
 
 
 def test_envelope_rows_are_the_previous_loop():
@@ -268,11 +273,16 @@ def test_envelope_rows_are_the_previous_loop():
         sized = rng.random(m) < 0.5
         kcol = np.where(sized, m + np.cumsum(sized) - 1, -1)
         nx = m + int(sized.sum()) + F.size
-        _assert_same(sg.envelope_rows(F, nx, m + sized.sum(), sg.cols[F], kcol[sg.cols[F]]),
-                     _old_envelope_rows(sg, F, nx, m + sized.sum(), lambda c: c,
-                                        lambda c, kc=kcol: int(kc[c]) if kc[c] >= 0 else None))
-        _assert_same(sg.envelope_rows(F, m + F.size, m, sg.cols[F]),
-                     _old_envelope_rows(sg, F, m + F.size, m, lambda c: c))
+        _assert_same(
+            sg.envelope_rows(F, nx, m + sized.sum(), sg.cols[F], kcol[sg.cols[F]]),
+            _old_envelope_rows(
+                sg, F, nx, m + sized.sum(), lambda c: c, lambda c, kc=kcol: int(kc[c]) if kc[c] >= 0 else None
+            ),
+        )
+        _assert_same(
+            sg.envelope_rows(F, m + F.size, m, sg.cols[F]),
+            _old_envelope_rows(sg, F, m + F.size, m, lambda c: c),
+        )
 
 
 def _fixes(k, rng, count=4):
@@ -289,8 +299,9 @@ def test_relaxation_system_is_the_previous_construction(paper_bounds):
             rel = sign_bnb._Relaxations(b, sg, pool, LAMBDA, EPSILON, {"qp_solves": 0})
             for fix in _fixes(sg.k, rng):
                 rows = rng.random(rel.rhs.size) < 0.5
-                _assert_same(rel.system(fix, rows)[:5],
-                             _old_relaxation_system(b, sg, pool, fix, rows, LAMBDA, EPSILON))
+                _assert_same(
+                    rel.system(fix, rows)[:5], _old_relaxation_system(b, sg, pool, fix, rows, LAMBDA, EPSILON)
+                )
 
 
 def test_seeded_working_set_gives_the_whole_pool_bound(paper_bounds):

@@ -37,9 +37,16 @@ STEP = 1e-4  # relative (1e-5: roundoff of the polished reference reaches 2e-5 o
 
 
 def _perturbed(veh, key, idx, h):
-    arrs = {k: np.array(getattr(veh, a), dtype=float) for k, a in
-            (("Bl", "Bl_full"), ("Bnl", "Bnl_full"), ("lower", "lower"), ("upper", "upper"),
-             ("u0", "u0_full"))}
+    arrs = {
+        k: np.array(getattr(veh, a), dtype=float)
+        for k, a in (
+            ("Bl", "Bl_full"),
+            ("Bnl", "Bnl_full"),
+            ("lower", "lower"),
+            ("upper", "upper"),
+            ("u0", "u0_full"),
+        )
+    }
     rows = veh.axis_rows
     if key in ("Bl", "Bnl"):
         arrs[key][rows[idx[0]], idx[1]] += h
@@ -86,8 +93,12 @@ def compare(veh, case, alpha, rho, **kw):
         else:
             hp = STEP * max(abs(getattr(veh, key)[idx]), 1e-2)
             pair = [solve(for_case(_perturbed(veh, key, idx, t), case), rho) for t in (hp, -hp)]
-        assert all(p[0].active == s.active for p in pair), (key, idx, "active set changes",
-                                                            [p[0].reason for p in pair])
+        assert all(p[0].active == s.active for p in pair), (
+            key,
+            idx,
+            "active set changes",
+            [p[0].reason for p in pair],
+        )
         fd = (pair[0][1] - pair[1][1]) / (2 * hp)
         err = np.abs(fd - an) / np.maximum(np.maximum(np.abs(fd), np.abs(an)), 1e-4)
         worst = max(worst, float(err.max()))
@@ -153,8 +164,19 @@ class _PolishedBox(SizingAllocation):
         opts = {k: v for k, v in self._case_kwargs().items() if k in ("lam", "eps", "k_caps", "degenerate")}
         results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
         for j, (case, r) in enumerate(zip(su.cases, results)):
-            p = None if r is None else polished(for_case(veh, case), case, r, alpha=su.alpha,
-                                                rho_ref=rho, frozen=_frozen(su, veh, case), **opts)
+            p = (
+                None
+                if r is None
+                else polished(
+                    for_case(veh, case),
+                    case,
+                    r,
+                    alpha=su.alpha,
+                    rho_ref=rho,
+                    frozen=_frozen(su, veh, case),
+                    **opts,
+                )
+            )
             if p is not None:
                 outputs[self.var(K_CASES)][j], outputs[self.var(DELTA_CASES)][j] = p[0], p[1]
                 outputs[self.var(RESIDUAL)][j] = p[2]
@@ -173,9 +195,14 @@ def _box(tmp_path, failures, alpha, box=SizingAllocation):
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("box", box(setup=su), promotes=["*"])
     prob.setup()
-    for name, val in ((BL, veh.Bl_full), (BNL, veh.Bnl_full), (LOWER, veh.lower), (UPPER, veh.upper),
-                      (U0, veh.u0_full),
-                      (RHO_REF, fts.xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value)):
+    for name, val in (
+        (BL, veh.Bl_full),
+        (BNL, veh.Bnl_full),
+        (LOWER, veh.lower),
+        (UPPER, veh.upper),
+        (U0, veh.u0_full),
+        (RHO_REF, fts.xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value),
+    ):
         prob.set_val(name, val)
     prob.run_model()
     return prob
@@ -186,8 +213,9 @@ def test_check_partials_of_the_sizing_box_at_a_regular_point(tmp_path):
     of the polished box. δ_min is left out: the rotors sit at δ_min = 0 (one-sided, differenced
     by the box itself, as ``fallbacks`` says)."""
     prob = _box(tmp_path, ["rho1:lock@-25deg, tau2:loss"], 0.5, _PolishedBox)
-    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None,
-                               excludes=[], includes=["box"])
+    data = prob.check_partials(
+        method="fd", form="central", step=1e-6, out_stream=None, excludes=[], includes=["box"]
+    )
     box = prob.model.box
     assert box.fallbacks == {"rho1:lock@-25deg, tau2:loss": f"one-sided in {LOWER}"}
     data = {c: {k: v for k, v in d.items() if k[1] != LOWER} for c, d in data.items()}

@@ -26,7 +26,8 @@ from ftsizing.sizing.study import size as size_one_condition
 from output_validation import check_run_directory
 
 HYBRID_STUDY = {
-    "name": "hybrid_hover_cruise", "vehicle": "hybrid_fw_vtol",
+    "name": "hybrid_hover_cruise",
+    "vehicle": "hybrid_fw_vtol",
     "reference": {"vehicle": "hybrid_fw_vtol"},
     "requirement": {"k_cap": 3, "alpha_min": 0.25},
     "conditions": [{"name": "hover", "speed_m_s": 0}, {"name": "cruise", "speed_m_s": 19}],
@@ -71,32 +72,46 @@ def test_condition_table_expands_to_every_table_speed():
 
 
 def test_condition_table_range_and_stride(tmp_path):
-    data = {"name": "t", "vehicle": "nasa_lpc", "failures": ["n1:loss"],
-            "condition_table": {"speeds_m_s": [10, 50], "every": 5}}
+    data = {
+        "name": "t",
+        "vehicle": "nasa_lpc",
+        "failures": ["n1:loss"],
+        "condition_table": {"speeds_m_s": [10, 50], "every": 5},
+    }
     s = load_scenario(_write(tmp_path, data))
     table = [v for v in load_vehicle("nasa_lpc").speeds if 10 <= v <= 50][::5]
     assert [c.speed for c in s.conditions] == pytest.approx(table)
 
 
 def test_negative_speed_is_named(tmp_path):
-    data = {**HYBRID_STUDY, "conditions": [{"name": "hover", "speed_m_s": 0},
-                                           {"name": "back", "speed_m_s": -3}]}
+    data = {
+        **HYBRID_STUDY,
+        "conditions": [{"name": "hover", "speed_m_s": 0}, {"name": "back", "speed_m_s": -3}],
+    }
     err = _error(tmp_path, data)
     assert err.field == "conditions[1].speed_m_s" and err.source == str(tmp_path / "s.yaml")
     assert "greater than or equal to 0" in str(err)
 
 
 def test_speed_outside_a_scheduled_table_is_named(tmp_path):
-    data = {"name": "t", "vehicle": "nasa_lpc", "failures": ["n1:loss"],
-            "conditions": [{"name": "fast", "speed_m_s": 80}]}
+    data = {
+        "name": "t",
+        "vehicle": "nasa_lpc",
+        "failures": ["n1:loss"],
+        "conditions": [{"name": "fast", "speed_m_s": 80}],
+    }
     err = _error(tmp_path, data)
     assert err.field == "conditions[0].speed_m_s"
     assert "outside the table" in err.reason and "nasa_lpc" in err.reason
 
 
 def test_fewer_effectors_than_axes_in_hover_is_named(tmp_path):
-    data = {"name": "t", "vehicle": "fixed_wing_ultrastick25e", "failures": [],
-            "conditions": [{"name": "hover", "speed_m_s": 0}]}
+    data = {
+        "name": "t",
+        "vehicle": "fixed_wing_ultrastick25e",
+        "failures": [],
+        "conditions": [{"name": "hover", "speed_m_s": 0}],
+    }
     err = _error(tmp_path, data)
     assert err.field == "conditions[0]"
     assert "cannot hover" in err.reason
@@ -107,14 +122,28 @@ def test_a_tricopter_in_hover_is_named(tmp_path):
     model["effectors"] = model["effectors"][:3]
     model["name"] = "tri"
     _write(tmp_path, model, "tri.yaml")
-    err = _error(tmp_path, {"name": "t", "vehicle": "tri.yaml", "failures": [],
-                            "conditions": [{"name": "hover", "speed_m_s": 0}]})
+    err = _error(
+        tmp_path,
+        {
+            "name": "t",
+            "vehicle": "tri.yaml",
+            "failures": [],
+            "conditions": [{"name": "hover", "speed_m_s": 0}],
+        },
+    )
     assert "only 3 effectors" in err.reason and "Z L M N" in err.reason
 
 
 def test_a_hover_model_cannot_be_moved_to_cruise(tmp_path):
-    err = _error(tmp_path, {"name": "t", "vehicle": "hexacopter_pnpnpn", "failures": [],
-                            "conditions": [{"name": "fwd", "speed_m_s": 10, "axes": ["Z", "L", "M", "N"]}]})
+    err = _error(
+        tmp_path,
+        {
+            "name": "t",
+            "vehicle": "hexacopter_pnpnpn",
+            "failures": [],
+            "conditions": [{"name": "fwd", "speed_m_s": 10, "axes": ["Z", "L", "M", "N"]}],
+        },
+    )
     assert err.field == "conditions[0]" and "nominal_effort.method weight" in err.reason
 
 
@@ -197,13 +226,13 @@ def test_assess_runs_every_case_at_every_condition(tmp_path):
     s = load_scenario(_write(tmp_path, HYBRID_STUDY))
     table = run_assessment(s)
     assert [(r["condition"], r["group"]) for r in table] == [
-        (c, f) for c in ("hover", "cruise") for f in ("rho1:lock@limits", "tau1:loss=0.1")]
+        (c, f) for c in ("hover", "cruise") for f in ("rho1:lock@limits", "tau1:loss=0.1")
+    ]
     hover_lock = table[0]
     assert hover_lock["controllable"] and hover_lock["xacai"] == pytest.approx(table.meta["rho_ref"]["hover"])
     assert set(table.meta["rho_ref"]) == {"hover", "cruise"}
     worst = table.meta["driver"]
-    margins = {(r["condition"], r["failure"]): (r["max_xacai"] - r["required"]) / r["rho_ref"]
-               for r in table}
+    margins = {(r["condition"], r["failure"]): (r["max_xacai"] - r["required"]) / r["rho_ref"] for r in table}
     assert (worst["condition"], worst["failure"]) == min(margins, key=margins.get)
     assert "condition" in table.to_csv().splitlines()[0].split(",")
 
@@ -215,8 +244,10 @@ def _one_condition_model(tmp_path, condition: str):
     if condition == "hover":
         model["flight_condition"]["u_b0_m_s"] = 0.0
         model["authority_axes"] = ["Z", "L", "M", "N"]
-        model["nominal_effort"] = {"method": "explicit",
-                                   "efforts": {"Z": model["mass_kg"] * model["flight_condition"]["g_m_s2"]}}
+        model["nominal_effort"] = {
+            "method": "explicit",
+            "efforts": {"Z": model["mass_kg"] * model["flight_condition"]["g_m_s2"]},
+        }
         model["state_matrix"] = rigid_body_state_matrix(0.0, 9.8).tolist()
         for e in model["effectors"]:
             if e["kind"] == "surface":
@@ -231,15 +262,20 @@ def test_kmax_over_conditions_matches_sizing_each_condition_alone(tmp_path):
     alone = {}
     for c in ("hover", "cruise"):
         path = _one_condition_model(tmp_path, c)
-        data = {**copy.deepcopy(HYBRID_STUDY), "name": f"alone_{c}", "vehicle": path.name,
-                "reference": {"vehicle": path.name}}
+        data = {
+            **copy.deepcopy(HYBRID_STUDY),
+            "name": f"alone_{c}",
+            "vehicle": path.name,
+            "reference": {"vehicle": path.name},
+        }
         del data["conditions"]
         alone[c] = size_one_condition(load_scenario(_write(tmp_path, data, f"alone_{c}.yaml")))
     for number in (1, 2):
         km, drv = both.kmax(number)
         for n in both.names:
-            by_hand = max((alone[c].case(number).kmax[n], c) for c in alone
-                          if alone[c].case(number).kmax[n] is not None)
+            by_hand = max(
+                (alone[c].case(number).kmax[n], c) for c in alone if alone[c].case(number).kmax[n] is not None
+            )
             assert km[n] == pytest.approx(by_hand[0], rel=1e-9)
             if by_hand[0] > 1 + 1e-9:
                 assert drv[n]["condition"] == by_hand[1]
@@ -410,8 +446,10 @@ def test_vehicle_at_follows_replaced_vehicles(tmp_path):
 
 def test_a_reference_without_authority_at_a_condition_is_named(tmp_path):
     """The paper's fixed-wing reference (no VTOL rotors) cannot hover: ρ_ref ≤ 0 asks nothing."""
-    data = {**HYBRID_STUDY, "reference": {"vehicle": "hybrid_fw_vtol",
-                                          "exclude": ["tau1", "tau2", "tau3", "tau4"]}}
+    data = {
+        **HYBRID_STUDY,
+        "reference": {"vehicle": "hybrid_fw_vtol", "exclude": ["tau1", "tau2", "tau3", "tau4"]},
+    }
     s = load_scenario(_write(tmp_path, data))
     for run in (run_assessment, size):
         with pytest.raises(InputError, match="no authority at condition hover") as exc:

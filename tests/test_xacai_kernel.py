@@ -43,8 +43,14 @@ def _assert_same(problem, skip):
 
 
 @settings(max_examples=150, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1), n=st.integers(2, 5), extra=st.integers(0, 5),
-       parallel=st.integers(0, 3), spread=st.sampled_from([0.0, 0.3, 3.0]), skip=st.booleans())
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    n=st.integers(2, 5),
+    extra=st.integers(0, 5),
+    parallel=st.integers(0, 3),
+    spread=st.sampled_from([0.0, 0.3, 3.0]),
+    skip=st.booleans(),
+)
 def test_compiled_equals_array_code(seed, n, extra, parallel, spread, skip):
     """Degenerate subsets (twins), u0 inside and outside (the circle's full arc method)."""
     problem = _problem(seed, n, n - 1 + extra, parallel, spread)

@@ -34,24 +34,36 @@ def format_table(rows, *, markdown: bool = False) -> str:
     lines = []
     for r in rows:
         ratio = "—" if math.isnan(r["ratio"]) else f"{r['ratio']:.2f}"
-        lines.append((r["effector"], r["axis"], r["part"], f"{r['estimated']:+.3f}",
-                      f"{r['published']:+.3f}", ratio, r["note"]))
+        lines.append(
+            (
+                r["effector"],
+                r["axis"],
+                r["part"],
+                f"{r['estimated']:+.3f}",
+                f"{r['published']:+.3f}",
+                ratio,
+                r["note"],
+            )
+        )
     if markdown:
         out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         out += ["| " + " | ".join(row) + " |" for row in lines]
         return "\n".join(out)
     widths = [max(len(str(x)) for x in col) for col in zip(head, *lines)]
     fmt = "  ".join(f"{{:<{w}}}" for w in widths)
-    return "\n".join([fmt.format(*head), fmt.format(*("-" * w for w in widths))]
-                     + [fmt.format(*row) for row in lines])
+    return "\n".join(
+        [fmt.format(*head), fmt.format(*("-" * w for w in widths))] + [fmt.format(*row) for row in lines]
+    )
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
     args = parser.parse_args(argv)
-    print(f"{ESTIMATED} (estimated from the geometry) against {PUBLISHED} (eq 83), per rad or "
-          "per unit thrust setting, N and N*m")
+    print(
+        f"{ESTIMATED} (estimated from the geometry) against {PUBLISHED} (eq 83), per rad or "
+        "per unit thrust setting, N and N*m"
+    )
     print(format_table(table_rows(), markdown=args.markdown))
     return 0
 

@@ -23,14 +23,16 @@ import numpy as np
 from ruamel.yaml import YAML
 
 FT = "data:fault_tolerance:hybrid"
-COLUMNS = [("MTOW (kg)", "data:weight:mtow", "{:.2f}"),
-           ("lift T/W", "mission:sizing:thrust_weight_ratio:multirotor", "{:.2f}"),
-           ("lift propeller D (m)", "data:propulsion:multirotor:propeller:diameter", "{:.3f}"),
-           ("lift motor torque (N·m)", "data:propulsion:multirotor:motor:torque:max", "{:.3f}"),
-           ("batteries MR + FW (kg)", "batteries", "{:.2f}"),
-           ("cruise endurance (min)", "data:performance:endurance:cruise", "{:.1f}"),
-           ("range (km)", "data:performance:range:cruise", "{:.1f}"),
-           ("surfaces' mass (kg)", f"{FT}:control_surfaces:mass", "{:.3f}")]
+COLUMNS = [
+    ("MTOW (kg)", "data:weight:mtow", "{:.2f}"),
+    ("lift T/W", "mission:sizing:thrust_weight_ratio:multirotor", "{:.2f}"),
+    ("lift propeller D (m)", "data:propulsion:multirotor:propeller:diameter", "{:.3f}"),
+    ("lift motor torque (N·m)", "data:propulsion:multirotor:motor:torque:max", "{:.3f}"),
+    ("batteries MR + FW (kg)", "batteries", "{:.2f}"),
+    ("cruise endurance (min)", "data:performance:endurance:cruise", "{:.1f}"),
+    ("range (km)", "data:performance:range:cruise", "{:.1f}"),
+    ("surfaces' mass (kg)", f"{FT}:control_surfaces:mass", "{:.3f}"),
+]
 SCALE = {"data:performance:range:cruise": 1e-3}
 CASES = [  # (label, spin pattern (None: FAST-UAV alone), coaxial, constraint)
     ("FAST-UAV's own hybrid MDO (no ftsizing)", None, False, False),
@@ -49,14 +51,16 @@ def _configuration(pattern: str | None, constrained: bool) -> dict:
         from ftsizing.plugin.fastuav_files import resolved_configuration
 
         return resolved_configuration("hybrid_mdo.yaml")
-    text = (importlib.resources.files("ftsizing.plugin.configurations")
-            / "fastuav_hybrid_fault_tolerance.yaml").read_text(encoding="utf-8")
+    text = (
+        importlib.resources.files("ftsizing.plugin.configurations") / "fastuav_hybrid_fault_tolerance.yaml"
+    ).read_text(encoding="utf-8")
     conf = YAML(typ="safe").load(text)
     conf["model"]["fault_tolerance"]["spin_pattern"] = pattern
     if not constrained:  # FAST-UAV's own MDO: its design variables and constraints
         opt = conf["optimization"]
-        opt["design_variables"] = [d for d in opt["design_variables"]
-                                   if d["name"] != "mission:sizing:thrust_weight_ratio:multirotor"]
+        opt["design_variables"] = [
+            d for d in opt["design_variables"] if d["name"] != "mission:sizing:thrust_weight_ratio:multirotor"
+        ]
         opt["constraints"] = [c for c in opt["constraints"] if not c["name"].startswith(FT)]
     return conf
 
@@ -87,8 +91,9 @@ def run(folder: Path, tag: str, *, pattern: str, coaxial: bool, constrained: boo
 
 def _value(data, name):
     if name == "batteries":
-        return sum(_value(data, f"data:weight:propulsion:{p}:battery:mass")
-                   for p in ("multirotor", "fixedwing"))
+        return sum(
+            _value(data, f"data:weight:propulsion:{p}:battery:mass") for p in ("multirotor", "fixedwing")
+        )
     if name in data.names():
         return float(np.asarray(data[name].value).ravel()[0]) * SCALE.get(name, 1.0)
     return float("nan")
@@ -101,8 +106,13 @@ def row(label, data, seconds) -> str:
     n, tol, siz = (int(_value(data, f"{FT}:{k}")) for k in ("case_count", "tolerated_count", "sizable_count"))
     need = _value(data, f"{FT}:hover:thrust_weight_ratio:required")
     drive = int(_value(data, f"{FT}:hover:driving_rotor"))
-    cells += [f"{tol}/{n}", f"{siz}/{n}", f"{_value(data, f'{FT}:margin_ratio:sizable_min'):.3f}",
-              f"rotor {drive} (T/W {need:.2f})" if drive else "– (no rotor loss sizable)", f"{seconds:.0f}"]
+    cells += [
+        f"{tol}/{n}",
+        f"{siz}/{n}",
+        f"{_value(data, f'{FT}:margin_ratio:sizable_min'):.3f}",
+        f"rotor {drive} (T/W {need:.2f})" if drive else "– (no rotor loss sizable)",
+        f"{seconds:.0f}",
+    ]
     return "| " + " | ".join(cells) + " |"
 
 
@@ -113,8 +123,15 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     folder = args.out or Path(tempfile.mkdtemp(prefix="fastuav_hybrid_"))
     folder.mkdir(parents=True, exist_ok=True)
-    head = ["design", *(c for c, _, _ in COLUMNS), "cases tolerated", "sizable", "worst sizable margin ratio",
-            "driving rotor loss (required T/W)", "run (s)"]
+    head = [
+        "design",
+        *(c for c, _, _ in COLUMNS),
+        "cases tolerated",
+        "sizable",
+        "worst sizable margin ratio",
+        "driving rotor loss (required T/W)",
+        "run (s)",
+    ]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, (label, pattern, coaxial, constrained) in enumerate(CASES):
         if args.cases is not None and i not in args.cases:
@@ -125,8 +142,9 @@ def main(argv=None) -> None:
 
             earlier = DataFile(str(folder / f"case{constrained}_out.xml"))
             tw, constrained = 1.01 * _value(earlier, f"{FT}:hover:thrust_weight_ratio:required"), False
-        data, seconds = run(folder, f"case{i}", pattern=pattern, coaxial=coaxial, constrained=constrained,
-                            tw=tw)
+        data, seconds = run(
+            folder, f"case{i}", pattern=pattern, coaxial=coaxial, constrained=constrained, tw=tw
+        )
         lines.append(row(label, data, seconds))
         print(lines[-1], flush=True)
     print("\n".join(lines))

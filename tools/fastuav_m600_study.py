@@ -22,13 +22,15 @@ from ruamel.yaml import YAML
 
 FT = "data:fault_tolerance:multirotor:hover"
 BLOCK_ID = "ftsizing.fastuav.multirotor_fault_tolerance"
-COLUMNS = [("MTOW (kg)", "data:weight:mtow", "{:.2f}"),
-           ("T/W", "mission:sizing:thrust_weight_ratio:multirotor", "{:.2f}"),
-           ("propeller D (m)", "data:propulsion:multirotor:propeller:diameter", "{:.3f}"),
-           ("motor torque (N·m)", "data:propulsion:multirotor:motor:torque:max", "{:.3f}"),
-           ("battery (kg)", "data:weight:propulsion:multirotor:battery:mass", "{:.2f}"),
-           ("hover endurance (min)", "data:performance:endurance:hover", "{:.1f}"),
-           ("range (km)", "data:performance:range:cruise", "{:.1f}")]
+COLUMNS = [
+    ("MTOW (kg)", "data:weight:mtow", "{:.2f}"),
+    ("T/W", "mission:sizing:thrust_weight_ratio:multirotor", "{:.2f}"),
+    ("propeller D (m)", "data:propulsion:multirotor:propeller:diameter", "{:.3f}"),
+    ("motor torque (N·m)", "data:propulsion:multirotor:motor:torque:max", "{:.3f}"),
+    ("battery (kg)", "data:weight:propulsion:multirotor:battery:mass", "{:.2f}"),
+    ("hover endurance (min)", "data:performance:endurance:hover", "{:.1f}"),
+    ("range (km)", "data:performance:range:cruise", "{:.1f}"),
+]
 SCALE = {"data:performance:range:cruise": 1e-3}  # m -> km
 
 
@@ -38,8 +40,9 @@ def _configuration(constrained: bool, pattern: str, alpha: float) -> dict:
     block = {"id": BLOCK_ID, "spin_pattern": pattern, "alpha": alpha, "k_cap": 3.0, "index": "exact"}
     if not constrained:  # FAST-UAV's own MDO, the block only reads
         return resolved_configuration("multirotor_mdo.yaml", add_model={"fault_tolerance": block})
-    text = (importlib.resources.files("ftsizing.plugin.configurations")
-            / "fastuav_m600_fault_tolerance.yaml").read_text(encoding="utf-8")
+    text = (
+        importlib.resources.files("ftsizing.plugin.configurations") / "fastuav_m600_fault_tolerance.yaml"
+    ).read_text(encoding="utf-8")
     conf = YAML(typ="safe").load(text)
     conf["model"]["fault_tolerance"].update(block)
     return conf
@@ -100,8 +103,11 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     folder = args.out or Path(tempfile.mkdtemp(prefix="fastuav_m600_"))
     folder.mkdir(parents=True, exist_ok=True)
-    head = ["design"] + [c for c, _, _ in COLUMNS] + ["single losses tolerated", "never tolerated",
-                                                     "driving loss (required T/W)", "run (s)"]
+    head = (
+        ["design"]
+        + [c for c, _, _ in COLUMNS]
+        + ["single losses tolerated", "never tolerated", "driving loss (required T/W)", "run (s)"]
+    )
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, (label, pattern, alpha, constrained) in enumerate(CASES):
         if args.table_only:

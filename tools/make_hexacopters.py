@@ -52,7 +52,8 @@ def model_text(tag: str) -> str:
         lines.append(
             f"  - {{name: f{i + 1}, label: 'f{i + 1}', kind: rotor, limits_N: [0, {F_MAX}],"
             f" derivatives: {{Z: -1.0, L: {L:.12g}, M: {Mm:.12g}, N: {N:.12g}}},"
-            f" basis: {{azimuth_deg: {60 * i}, arm_m: {D}, spin: {w}}}}}")
+            f" basis: {{azimuth_deg: {60 * i}, arm_m: {D}, spin: {w}}}}}"
+        )
     return "\n".join(lines) + "\n"
 
 

@@ -35,8 +35,11 @@ ARM6, F6, K_TORQUE = 0.489, 49.7, 0.025
 PROP_D6 = 0.489  # FAST-UAV M600 propeller diameter, m
 UNIT = {"propeller_kg": 0.080, "motor_kg": 0.285, "esc_kg": 0.033}
 BODY_RADIUS = 0.15  # assumed
-SPINS = {"pnpnpn": (1, -1, 1, -1, 1, -1), "ppnnpn": (1, 1, -1, -1, 1, -1),
-         "octo": (1, -1, 1, -1, 1, -1, 1, -1)}
+SPINS = {
+    "pnpnpn": (1, -1, 1, -1, 1, -1),
+    "ppnnpn": (1, 1, -1, -1, 1, -1),
+    "octo": (1, -1, 1, -1, 1, -1, 1, -1),
+}
 
 
 def layout(tag: str) -> tuple[float, float, tuple[int, ...]]:
@@ -83,8 +86,11 @@ def model_text(tag: str) -> str:
         "state_matrix:  # hover: u_dot = -g theta, v_dot = g phi, kinematics",
     ]
     lines += [f"  - {row}" for row in _hover_A(G)]
-    lines += ["authority_axes: [Z, L, M, N]", "nominal_effort: {method: weight}   # u0: Z = -m g",
-              "effectors:"]
+    lines += [
+        "authority_axes: [Z, L, M, N]",
+        "nominal_effort: {method: weight}   # u0: Z = -m g",
+        "effectors:",
+    ]
     for i, w in enumerate(spins):
         az = 360.0 / n * i
         x, y = arm * math.cos(math.radians(az)), arm * math.sin(math.radians(az))
@@ -92,9 +98,12 @@ def model_text(tag: str) -> str:
         ds = ", ".join(f"{k}: {round(v, 10) + 0.0:.10g}" for k, v in d.items())
         lines.append(
             f"  - {{name: f{i + 1}, kind: rotor, limits: [0, 1], derivatives: {{{ds}}},"
-            f" basis: {{azimuth_deg: {az:g}, arm_m: {arm:g}, spin: {w}, max_thrust_N: {f:g}}}}}")
-    lines.append(f"extras: {{reactive_torque_to_thrust_m: {K_TORQUE}, "
-                 f"propeller_diameter_m: {PROP_D6 * math.sqrt(f / F6):.4f}}}")
+            f" basis: {{azimuth_deg: {az:g}, arm_m: {arm:g}, spin: {w}, max_thrust_N: {f:g}}}}}"
+        )
+    lines.append(
+        f"extras: {{reactive_torque_to_thrust_m: {K_TORQUE}, "
+        f"propeller_diameter_m: {PROP_D6 * math.sqrt(f / F6):.4f}}}"
+    )
     return "\n".join(lines) + "\n"
 
 
@@ -112,7 +121,7 @@ def scenario_text(tag: str) -> str:
 # loss in hover, through the loop (docs/m600_study.md compares the layouts).
 name: m600_{tag}
 description: >-
-  M600-class {'hexa' if n == 6 else 'octo'}copter ({''.join('P' if s > 0 else 'N' for s in spins)}) in hover:
+  M600-class {"hexa" if n == 6 else "octo"}copter ({"".join("P" if s > 0 else "N" for s in spins)}) in hover:
   every single-rotor loss, sized so that half the nominal authority remains (alpha 0.5).
 vehicle: m600_{tag}
 # rho_ref: the nominal authority of all rotors in hover

@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from benchmarks.branch_point import BRANCH_POINT, extract, run_python  # noqa: E402
 
-SNIPPET = r'''
+SNIPPET = r"""
 import json
 from ftsizing.mdao import run_mdao
 r = run_mdao("paper_case_study")
@@ -34,7 +34,7 @@ print(json.dumps({"scenario": "paper_case_study", "converged": r.converged,
                   "iterations": r.iterations, "residuals": r.residuals, "history": r.history,
                   "K_max": r.K_max, "drivers": r.drivers, "MTOW": r.MTOW,
                   "first_pass": r.first_pass, "cases": rows}))
-'''
+"""
 
 
 def main(argv=None):

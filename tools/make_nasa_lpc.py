@@ -113,39 +113,79 @@ def build(data: dict) -> dict:
         lat_name = col if i < 8 else None
         d = per_speed(lambda k, c=col, cl=lat_name: _xyzlmn(lon_col(k, c), lat_col(k, cl)))
         trim = [data["XU0"]["values"][k][xu[col]] / RPM for k in range(K)]
-        effectors.append({"name": name, "kind": "rotor", "group": "lift" if i < 8 else "pusher",
-                          "trim_rpm": trim, "d": d, "per": "rad_s"})
+        effectors.append(
+            {
+                "name": name,
+                "kind": "rotor",
+                "group": "lift" if i < 8 else "pusher",
+                "trim_rpm": trim,
+                "d": d,
+                "per": "rad_s",
+            }
+        )
     flap0 = [data["XU0"]["values"][k][xu["del_flap"]] for k in range(K)]
     ail0 = [data["XU0"]["values"][k][xu["del_aileron"]] for k in range(K)]
     elev0 = [data["XU0"]["values"][k][xu["del_elevator"]] for k in range(K)]
     rud0 = [data["XU0"]["values"][k][xu["del_rudder"]] for k in range(K)]
     for side, s in (("left", sign_a), ("right", -sign_a)):  # left TE down rolls right
+
         def d_ail(k, s=s):
             X, Z, M = lon_col(k, "del_flap")
             Y, L, N = lat_col(k, "del_aileron")
             return 0.5 * X, 0.5 * s * Y, 0.5 * Z, 0.5 * s * L, 0.5 * M, 0.5 * s * N
-        effectors.append({"name": f"aileron_{side}", "kind": "surface", "group": "surface",
-                          "partner": f"aileron_{'right' if side == 'left' else 'left'}",
-                          "trim_deg": [math.degrees(f + s * a) for f, a in zip(flap0, ail0)],
-                          "d": per_speed(d_ail), "per": "rad"})
+
+        effectors.append(
+            {
+                "name": f"aileron_{side}",
+                "kind": "surface",
+                "group": "surface",
+                "partner": f"aileron_{'right' if side == 'left' else 'left'}",
+                "trim_deg": [math.degrees(f + s * a) for f, a in zip(flap0, ail0)],
+                "d": per_speed(d_ail),
+                "per": "rad",
+            }
+        )
     for side in ("left", "right"):
+
         def d_elev(k):
             X, Z, M = lon_col(k, "del_elevator")
             return 0.5 * X, 0.0, 0.5 * Z, 0.0, 0.5 * M, 0.0
-        effectors.append({"name": f"elevator_{side}", "kind": "surface", "group": "surface",
-                          "partner": f"elevator_{'right' if side == 'left' else 'left'}",
-                          "trim_deg": [math.degrees(e) for e in elev0],
-                          "d": per_speed(d_elev), "per": "rad"})
+
+        effectors.append(
+            {
+                "name": f"elevator_{side}",
+                "kind": "surface",
+                "group": "surface",
+                "partner": f"elevator_{'right' if side == 'left' else 'left'}",
+                "trim_deg": [math.degrees(e) for e in elev0],
+                "d": per_speed(d_elev),
+                "per": "rad",
+            }
+        )
+
     def d_rudder(k):
         Y, L, N = lat_col(k, "del_rudder")
         return 0.0, Y, 0.0, L, 0.0, N
 
-    effectors.append({"name": "rudder", "kind": "surface", "group": "surface",
-                      "trim_deg": [math.degrees(r) for r in rud0],
-                      "d": per_speed(d_rudder), "per": "rad"})
+    effectors.append(
+        {
+            "name": "rudder",
+            "kind": "surface",
+            "group": "surface",
+            "trim_deg": [math.degrees(r) for r in rud0],
+            "d": per_speed(d_rudder),
+            "per": "rad",
+        }
+    )
     weights = _weights(data, ci, cj)
-    return {"K": K, "speeds": [u * FT for u in data["UH_ft_s"]], "mass": mass,
-            "inertia": (Ixx, Iyy, Izz), "effectors": effectors, "weights": weights}
+    return {
+        "K": K,
+        "speeds": [u * FT for u in data["UH_ft_s"]],
+        "mass": mass,
+        "inertia": (Ixx, Iyy, Izz),
+        "effectors": effectors,
+        "weights": weights,
+    }
 
 
 def _xyzlmn(lon, lat) -> tuple:
@@ -164,29 +204,41 @@ def _aileron_sign(lat, cj) -> float:
 
 def _weights(data, ci, cj) -> dict:
     """GUAM's diagonal allocation weights per effector, per axis set (constant over speed)."""
+
     def const(block, col, idx):
         vals = {row[idx[col]] for row in data[block]["values"]}
         if len(vals) != 1:
             raise SystemExit(f"{block} weight of {col} varies with speed: {sorted(vals)}")
         return vals.pop()
+
     lon = {n: const("W_lon_diag", f"om{i + 1}", ci) for i, n in enumerate(LIFT)}
     lon["n9"] = const("W_lon_diag", "om9_pusher", ci)
-    lon.update({"aileron_left": const("W_lon_diag", "del_flap", ci),
-                "aileron_right": const("W_lon_diag", "del_flap", ci),
-                "elevator_left": const("W_lon_diag", "del_elevator", ci),
-                "elevator_right": const("W_lon_diag", "del_elevator", ci)})
+    lon.update(
+        {
+            "aileron_left": const("W_lon_diag", "del_flap", ci),
+            "aileron_right": const("W_lon_diag", "del_flap", ci),
+            "elevator_left": const("W_lon_diag", "del_elevator", ci),
+            "elevator_right": const("W_lon_diag", "del_elevator", ci),
+        }
+    )
     lat = {n: const("W_lat_diag", f"om{i + 1}", cj) for i, n in enumerate(LIFT)}
-    lat.update({"aileron_left": const("W_lat_diag", "del_aileron", cj),
-                "aileron_right": const("W_lat_diag", "del_aileron", cj),
-                "rudder": const("W_lat_diag", "del_rudder", cj)})
+    lat.update(
+        {
+            "aileron_left": const("W_lat_diag", "del_aileron", cj),
+            "aileron_right": const("W_lat_diag", "del_aileron", cj),
+            "rudder": const("W_lat_diag", "del_rudder", cj),
+        }
+    )
     return {"longitudinal": lon, "lateral": lat}
 
 
 def render(model: dict) -> str:
     out = [HEADER]
     out.append("name: nasa_lpc")
-    out.append("description: >-\n  NASA Lift+Cruise eVTOL (GUAM v1.1), 14 effectors, linear model "
-               "about trim scheduled on airspeed 0-66.9 m/s.")
+    out.append(
+        "description: >-\n  NASA Lift+Cruise eVTOL (GUAM v1.1), 14 effectors, linear model "
+        "about trim scheduled on airspeed 0-66.9 m/s."
+    )
     out.append("source: NASA GUAM v1.1 Lift+Cruise tables; Asper & Woolsey 2025, Fig. 2")
     out.append("schedule:")
     out.append("  variable: airspeed")

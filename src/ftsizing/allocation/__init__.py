@@ -78,8 +78,11 @@ class Allocator:
         """Unknown option names raise InputError listing the ones the allocator takes."""
         unknown = sorted(set(options) - set(self.options))
         if unknown:
-            raise InputError(f"{self.name} has no option {', '.join(map(repr, unknown))}; "
-                             f"it takes {', '.join(self.options)}", field=field)
+            raise InputError(
+                f"{self.name} has no option {', '.join(map(repr, unknown))}; "
+                f"it takes {', '.join(self.options)}",
+                field=field,
+            )
 
     def allocate(self, B, lower, upper, v, **options) -> AllocationResult:
         self.check_options(options)
@@ -104,8 +107,9 @@ ALLOCATORS: dict[str, Allocator] = {
     for a in (
         Allocator("pseudoinverse", "Pseudoinverse", "LS", pseudoinverse),
         Allocator("weighted_pseudoinverse", "Weighted pseudoinverse", "LS", weighted_pseudoinverse),
-        Allocator("redistributed_pseudoinverse", "Redistributed pseudoinverse", "LS",
-                  redistributed_pseudoinverse),
+        Allocator(
+            "redistributed_pseudoinverse", "Redistributed pseudoinverse", "LS", redistributed_pseudoinverse
+        ),
         Allocator("sign_preserving", "Sign-preserving", "QP", sign_preserving),
         Allocator("direct_allocation", "Direct allocation", "LP", direct_allocation),
         Allocator("mixed_l1", "Mixed L1", "LP", mixed_l1),
@@ -126,5 +130,6 @@ def get_allocator(name: str | Allocator) -> Allocator:
     try:
         return ALLOCATORS[name]
     except (KeyError, TypeError):
-        raise InputError(f"unknown allocator {name!r}; available: {', '.join(ALLOCATORS)}",
-                         field="allocator") from None
+        raise InputError(
+            f"unknown allocator {name!r}; available: {', '.join(ALLOCATORS)}", field="allocator"
+        ) from None

@@ -92,9 +92,16 @@ class AllocationBatch:
 
     def __getitem__(self, i: int) -> AllocationResult:
         info = {k: v[i] for k, v in self.info.items() if np.ndim(v) and len(v) == len(self)}
-        return AllocationResult(self.U[i], str(self.status[i]), bool(self.success[i]),
-                                self.achieved[i], float(self.error[i]), float(self.violation[i]),
-                                int(self.iterations[i]), info)
+        return AllocationResult(
+            self.U[i],
+            str(self.status[i]),
+            bool(self.success[i]),
+            self.achieved[i],
+            float(self.error[i]),
+            float(self.violation[i]),
+            int(self.iterations[i]),
+            info,
+        )
 
 
 @dataclass(frozen=True)
@@ -136,8 +143,10 @@ def prepare(B, lower, upper, v, *, batch: bool = False) -> Problem:
     B, lower, upper = check_box(B, lower, upper)
     V, single = _as_points(v, B.shape[0], "V" if batch else "v")
     if not batch and not single:
-        raise InputError(f"expected one command of length {B.shape[0]}; use allocate_many for "
-                         f"{V.shape[0]} commands", field="v")
+        raise InputError(
+            f"expected one command of length {B.shape[0]}; use allocate_many for {V.shape[0]} commands",
+            field="v",
+        )
     return Problem(B, lower, upper, V, single)
 
 
@@ -149,19 +158,28 @@ def option_vector(value, m: int, name: str, *, positive: bool = False, default=N
     if arr.ndim == 0:
         arr = np.full(m, float(arr))
     if arr.shape != (m,):
-        raise InputError(f"expected a scalar or {m} values, got shape {np.shape(value)}",
-                         field=name)
+        raise InputError(f"expected a scalar or {m} values, got shape {np.shape(value)}", field=name)
     if not np.all(np.isfinite(arr)):
         bad = np.flatnonzero(~np.isfinite(arr))
-        raise InputError(f"expected {m} finite values, got {arr[bad[0]]} at position {bad[0]} "
-                         f"({bad.size} non-finite)", field=name)
+        raise InputError(
+            f"expected {m} finite values, got {arr[bad[0]]} at position {bad[0]} ({bad.size} non-finite)",
+            field=name,
+        )
     if positive and np.any(arr <= 0):
         raise InputError(f"expected positive values, got {arr}", field=name)
     return arr
 
 
-def classify(pb: Problem, U: np.ndarray, solver_status=None, *, rtol_u: float = RTOL_U,
-             rtol_v: float = RTOL_V, iterations=None, info: dict | None = None) -> AllocationBatch:
+def classify(
+    pb: Problem,
+    U: np.ndarray,
+    solver_status=None,
+    *,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+    iterations=None,
+    info: dict | None = None,
+) -> AllocationBatch:
     """Judge allocator outputs ``U`` (N, m): the common success test.
 
     ``solver_status`` (N,) may carry a solver's own failure (``not_converged``,
@@ -176,9 +194,11 @@ def classify(pb: Problem, U: np.ndarray, solver_status=None, *, rtol_u: float = 
     viol = over / np.where(pb.span > 0, pb.span, ref)
     violation = np.max(viol, axis=1, initial=0.0)
     finite = np.all(np.isfinite(U), axis=1)
-    status = np.where(~finite, SOLVER_ERROR,
-                      np.where(violation > rtol_u, LIMITS_VIOLATED,
-                               np.where(error > rtol_v, SATURATED, REPRODUCED))).astype(object)
+    status = np.where(
+        ~finite,
+        SOLVER_ERROR,
+        np.where(violation > rtol_u, LIMITS_VIOLATED, np.where(error > rtol_v, SATURATED, REPRODUCED)),
+    ).astype(object)
     if solver_status is not None:
         s = np.asarray(solver_status, dtype=object)
         status = np.where(s == None, status, s)  # noqa: E711  (element-wise)

@@ -24,8 +24,7 @@ TOL = 1e-10
 @lru_cache(maxsize=256)
 def _combinations(k: int, r: int) -> np.ndarray:
     """All r-subsets of range(k) as an int array (C(k, r), r), lexicographic."""
-    flat = np.fromiter(itertools.chain.from_iterable(itertools.combinations(range(k), r)),
-                       dtype=np.intp)
+    flat = np.fromiter(itertools.chain.from_iterable(itertools.combinations(range(k), r)), dtype=np.intp)
     out = flat.reshape(-1, r) if r else np.zeros((1, 0), dtype=np.intp)
     out.setflags(write=False)
     return out
@@ -54,10 +53,11 @@ def _unique_rows(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
     M = np.asarray(M)
     if M.shape[1] <= 62:
-        bits = (M > 0).astype(np.int64) + 2 * (M < 0).astype(np.int64) if M.dtype != bool \
-            else M.astype(np.int64)
+        bits = (
+            (M > 0).astype(np.int64) + 2 * (M < 0).astype(np.int64) if M.dtype != bool else M.astype(np.int64)
+        )
         base = 3 if M.dtype != bool else 2
-        if base ** M.shape[1] < 2 ** 62:
+        if base ** M.shape[1] < 2**62:
             keys = bits @ (base ** np.arange(M.shape[1], dtype=np.int64))
             _, first = np.unique(keys, return_index=True)
             return M[first], first
@@ -128,8 +128,12 @@ class Core:
         r, k = self.H.shape
         if r == 0:
             z = np.zeros((0, 0))
-            return {"normals": z, "offsets": np.zeros(0), "members": np.zeros((0, k), bool),
-                    "signs": np.zeros((0, k))}
+            return {
+                "normals": z,
+                "offsets": np.zeros(0),
+                "members": np.zeros((0, k), bool),
+                "signs": np.zeros((0, k)),
+            }
         if r == 1:
             N = np.array([[1.0]])
         else:
@@ -147,8 +151,12 @@ class Core:
             N, P, members = N[first], P[first], members[first]
         signs = np.where(members, 0.0, np.sign(P))
         h = 0.5 * np.sum(np.where(members, 0.0, np.abs(P)), axis=1)
-        return {"normals": np.vstack([N, -N]), "offsets": np.concatenate([h, h]),
-                "members": np.vstack([members, members]), "signs": np.vstack([signs, -signs])}
+        return {
+            "normals": np.vstack([N, -N]),
+            "offsets": np.concatenate([h, h]),
+            "members": np.vstack([members, members]),
+            "signs": np.vstack([signs, -signs]),
+        }
 
     @cached_property
     def _solvers(self) -> dict:
@@ -201,8 +209,7 @@ class Core:
             out.append(block)
         return _unique_rows(np.vstack(out).astype(np.int8))[0]
 
-    def ray(self, y0: np.ndarray, D: np.ndarray, chunk: int = 512
-            ) -> tuple[np.ndarray, np.ndarray]:
+    def ray(self, y0: np.ndarray, D: np.ndarray, chunk: int = 512) -> tuple[np.ndarray, np.ndarray]:
         """Scale ``t`` and facet index of ``y0 + t d`` on the boundary, per row of D.
 
         ``t = min_{k: a_k·d > 0} s_k / (a_k·d)`` with slacks ``s_k = b_k - a_k·y0``;
@@ -216,19 +223,19 @@ class Core:
         if len(slack) and slack.min() > 1e-12 * max(float(slack.max()), 1e-300):
             M = f["normals"] / slack[:, None]
             for a in range(0, len(D), chunk):
-                S = D[a:a + chunk] @ M.T
+                S = D[a : a + chunk] @ M.T
                 kk = np.argmax(S, axis=1)
                 top = S[np.arange(len(S)), kk]
-                k[a:a + chunk] = kk
+                k[a : a + chunk] = kk
                 with np.errstate(divide="ignore"):
-                    t[a:a + chunk] = np.where(top > 0, 1.0 / top, np.inf)
+                    t[a : a + chunk] = np.where(top > 0, 1.0 / top, np.inf)
             return t, k
         for a in range(0, len(D), chunk):  # origin on the boundary
-            ND = D[a:a + chunk] @ f["normals"].T
+            ND = D[a : a + chunk] @ f["normals"].T
             with np.errstate(divide="ignore", invalid="ignore"):
                 ratio = np.where(ND > 0, slack / ND, np.inf)
-            k[a:a + chunk] = np.argmin(ratio, axis=1)
-            t[a:a + chunk] = ratio[np.arange(len(ratio)), k[a:a + chunk]]
+            k[a : a + chunk] = np.argmin(ratio, axis=1)
+            t[a : a + chunk] = ratio[np.arange(len(ratio)), k[a : a + chunk]]
         return t, k
 
     def boundary_xi(self, k: np.ndarray, Y: np.ndarray) -> np.ndarray:
@@ -246,8 +253,7 @@ class Core:
             rows = np.flatnonzero(k == i)
             mem = np.flatnonzero(f["members"][i])
             basis = _plane_basis(f["normals"][i])
-            xi[rows[:, None], mem] = _centred_allocate(basis.T @ self.H[:, mem], rhs[rows] @ basis,
-                                                       self.tol)
+            xi[rows[:, None], mem] = _centred_allocate(basis.T @ self.H[:, mem], rhs[rows] @ basis, self.tol)
         return np.clip(xi, -0.5, 0.5)
 
     def unmerge(self, xi_red: np.ndarray, fill: np.ndarray) -> np.ndarray:
@@ -285,5 +291,5 @@ def sum_abs_det(G: np.ndarray, n: int, chunk: int = 100_000) -> float:
     S = _combinations(G.shape[1], n)
     total = 0.0
     for a in range(0, len(S), chunk):
-        total += float(np.abs(np.linalg.det(np.moveaxis(G[:, S[a:a + chunk]], 1, 0))).sum())
+        total += float(np.abs(np.linalg.det(np.moveaxis(G[:, S[a : a + chunk]], 1, 0))).sum())
     return total

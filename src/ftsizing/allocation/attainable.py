@@ -54,7 +54,6 @@ __all__ = [
 ]
 
 
-
 # ----------------------------------------------------------------- validation
 def check_box(B, lower, upper, *, name: str = "B") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Validate an effectiveness matrix and its limits; return float arrays.
@@ -72,13 +71,13 @@ def check_box(B, lower, upper, *, name: str = "B") -> tuple[np.ndarray, np.ndarr
     except (TypeError, ValueError) as exc:
         raise InputError(f"expected numeric arrays: {exc}", field=name) from None
     if B.ndim != 2 or B.shape[0] == 0:
-        raise InputError(f"expected a 2-D matrix (n axes × m effectors), got shape {B.shape}",
-                         field=name)
+        raise InputError(f"expected a 2-D matrix (n axes × m effectors), got shape {B.shape}", field=name)
     m = B.shape[1]
     for label, arr in (("lower", lower), ("upper", upper)):
         if arr.shape != (m,):
-            raise InputError(f"expected {m} limits (one per column of {name}), got {arr.shape[0]}",
-                             field=label)
+            raise InputError(
+                f"expected {m} limits (one per column of {name}), got {arr.shape[0]}", field=label
+            )
         if not np.all(np.isfinite(arr)):
             raise InputError(f"limits must be finite, got {arr}", field=label)
     if not np.all(np.isfinite(B)):
@@ -86,8 +85,9 @@ def check_box(B, lower, upper, *, name: str = "B") -> tuple[np.ndarray, np.ndarr
     bad = np.flatnonzero(lower > upper)
     if bad.size:
         j = int(bad[0])
-        raise InputError(f"reversed limits for column {j}: lower {lower[j]:g} > upper {upper[j]:g}",
-                         field="lower/upper")
+        raise InputError(
+            f"reversed limits for column {j}: lower {lower[j]:g} > upper {upper[j]:g}", field="lower/upper"
+        )
     return B, lower, upper
 
 
@@ -134,7 +134,6 @@ def _as_points(v, n: int, name: str = "v") -> tuple[np.ndarray, bool]:
     return arr, single
 
 
-
 # ----------------------------------------------------------------- public zonotope
 class Zonotope:
     """The attainable set Φ = {B u : lower ≤ u ≤ upper} of a linear effectiveness.
@@ -176,7 +175,9 @@ class Zonotope:
             raise InputError(
                 f"B times the limits reaches about 2^{self._exponent}, beyond 2^±{ORDINARY_EXP}: "
                 "dim, measure and volume are exact at this scale, the other geometry is not "
-                "offered; rescale B or the limits (coverage does so itself)", field="B")
+                "offered; rescale B or the limits (coverage does so itself)",
+                field="B",
+            )
         return self._core_
 
     # -- size -------------------------------------------------------------
@@ -198,8 +199,11 @@ class Zonotope:
         shift = self._exponent * self.dim
         e = int(np.frexp(value)[1]) + shift
         if e > 1024 or e < -1073:
-            raise InputError(f"the volume is about 2^{e} (10^{e * 0.30103:.0f}), outside the "
-                             "floating-point range; rescale B or the limits", field="B")
+            raise InputError(
+                f"the volume is about 2^{e} (10^{e * 0.30103:.0f}), outside the "
+                "floating-point range; rescale B or the limits",
+                field="B",
+            )
         return float(np.ldexp(value, shift))
 
     @property
@@ -230,7 +234,7 @@ class Zonotope:
         if self.dim == 0:
             E = np.eye(self.n)
         else:
-            E = np.linalg.svd(self._core.Q, full_matrices=True)[0][:, self.dim:].T
+            E = np.linalg.svd(self._core.Q, full_matrices=True)[0][:, self.dim :].T
         return E, E @ self.center
 
     @cached_property
@@ -287,8 +291,9 @@ class Zonotope:
         tol = self._abs_tol(None)
         outside = (d < -tol) | (off > tol)
         for i in np.flatnonzero(outside):
-            res = lsq_linear(self.generators, V[i] - self.center, bounds=(-0.5, 0.5),
-                             method="bvls", tol=1e-14)
+            res = lsq_linear(
+                self.generators, V[i] - self.center, bounds=(-0.5, 0.5), method="bvls", tol=1e-14
+            )
             d[i] = -float(np.linalg.norm(self.generators @ res.x - (V[i] - self.center)))
         return float(d[0]) if single else d
 
@@ -354,8 +359,7 @@ def afms(B_full, lower, upper, axes: str | Sequence[str] = "full") -> Zonotope:
     """
     B_full = np.asarray(B_full, dtype=float)
     if B_full.ndim != 2 or B_full.shape[0] != 6:
-        raise InputError(f"expected a 6-row effectiveness (X Y Z L M N), got shape {B_full.shape}",
-                         field="B")
+        raise InputError(f"expected a 6-row effectiveness (X Y Z L M N), got shape {B_full.shape}", field="B")
     return Zonotope(B_full[axis_rows(axes)], lower, upper)
 
 
@@ -377,8 +381,9 @@ class LinearReproducedSet:
         self.n, self.m = self.B.shape
         P = np.asarray(P, dtype=float)
         if P.shape != (self.m, self.n) or not np.all(np.isfinite(P)):
-            raise InputError(f"expected a finite allocator matrix of shape {(self.m, self.n)}, "
-                             f"got {P.shape}", field="P")
+            raise InputError(
+                f"expected a finite allocator matrix of shape {(self.m, self.n)}, got {P.shape}", field="P"
+            )
         self.P = P
         Q = _hull_basis(self.B, tol)
         E = self.B @ P @ Q - Q  # B P v = v on v = Q y  <=>  E y = 0
@@ -402,8 +407,13 @@ class LinearReproducedSet:
         if np.any(b[~live] < -1e-12 * scale):
             return 0, 0.0, np.zeros((0, self.n))  # a zero row with 0 outside its limits
         A, b, norms = A[live], b[live], norms[live]
-        res = linprog(np.r_[np.zeros(s), -1.0], A_ub=np.c_[A, norms], b_ub=b,
-                      bounds=[(None, None)] * s + [(0, None)], method="highs")
+        res = linprog(
+            np.r_[np.zeros(s), -1.0],
+            A_ub=np.c_[A, norms],
+            b_ub=b,
+            bounds=[(None, None)] * s + [(0, None)],
+            method="highs",
+        )
         if res.status != 0 or res.x[-1] <= 1e-12 * np.max(np.abs(b) / norms):
             return 0, 0.0, np.zeros((0, self.n))  # empty or without interior
         z0 = res.x[:s]

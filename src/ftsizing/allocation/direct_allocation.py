@@ -70,7 +70,7 @@ def _scale_back(U: np.ndarray, a: np.ndarray) -> np.ndarray:
 def _zonotope(key: bytes, n: int, m: int) -> Zonotope:
     """Φ of a problem, cached: its facets depend only on B and the limits."""
     arr = np.frombuffer(key, dtype=float)
-    return Zonotope(arr[:n * m].reshape(n, m), arr[n * m:n * m + m], arr[n * m + m:])
+    return Zonotope(arr[: n * m].reshape(n, m), arr[n * m : n * m + m], arr[n * m + m :])
 
 
 def _geometric(pb) -> tuple[np.ndarray, np.ndarray]:
@@ -97,14 +97,20 @@ def _lp(pb, solver: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray
             continue
         vs = v / S
         if solver == "linprog":
-            res = linprog(c, A_eq=np.c_[Bs, -vs], b_eq=np.zeros(n),
-                          bounds=[*zip(pb.lower, pb.upper), (0, None)], method="highs")
+            res = linprog(
+                c,
+                A_eq=np.c_[Bs, -vs],
+                b_eq=np.zeros(n),
+                bounds=[*zip(pb.lower, pb.upper), (0, None)],
+                method="highs",
+            )
             x, st, it = (res.x if res.status == 0 else None), res.status, int(res.nit)
             st = "optimal" if st == 0 else ("not_converged" if st == 1 else "error")
         else:
             if lp is None:
-                lp = HighsLP(c, np.c_[Bs, -vs], np.zeros(n), np.zeros(n),
-                             np.r_[pb.lower, 0.0], np.r_[pb.upper, INF])
+                lp = HighsLP(
+                    c, np.c_[Bs, -vs], np.zeros(n), np.zeros(n), np.r_[pb.lower, 0.0], np.r_[pb.upper, INF]
+                )
             else:
                 lp.set_coeffs(range(n), m, -vs)
             x, st, it = lp.solve()
@@ -116,15 +122,15 @@ def _lp(pb, solver: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray
     return _scale_back(U, a), a, status, its
 
 
-def allocate_many(B, lower, upper, V, *, method: str = "geometric", rtol_u: float = RTOL_U,
-                  rtol_v: float = RTOL_V):
+def allocate_many(
+    B, lower, upper, V, *, method: str = "geometric", rtol_u: float = RTOL_U, rtol_v: float = RTOL_V
+):
     """Direct allocation of every row of ``V``; see :func:`allocate`.
 
     ``info["scale"]`` holds ``a`` per command (``inf`` for a zero command).
     """
     if method not in METHODS:
-        raise InputError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}",
-                         field="method")
+        raise InputError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}", field="method")
     pb = prepare(B, lower, upper, V, batch=True)
     if not pb.trim_inside:
         return trim_outside(pb)
@@ -132,8 +138,7 @@ def allocate_many(B, lower, upper, V, *, method: str = "geometric", rtol_u: floa
         U, a = _geometric(pb)
         return classify(pb, U, rtol_u=rtol_u, rtol_v=rtol_v, info={"scale": a})
     U, a, status, its = _lp(pb, method)
-    return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its,
-                    info={"scale": a})
+    return classify(pb, U, status, rtol_u=rtol_u, rtol_v=rtol_v, iterations=its, info={"scale": a})
 
 
 def allocate(B, lower, upper, v, **options):

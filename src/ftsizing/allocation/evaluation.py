@@ -53,8 +53,14 @@ from ftsizing.allocation.attainable import (
 )
 from ftsizing.io.errors import InputError
 
-__all__ = ["CoverageResult", "control_effort", "coverage", "coverage_details", "sample_uniform",
-           "solve_times"]
+__all__ = [
+    "CoverageResult",
+    "control_effort",
+    "coverage",
+    "coverage_details",
+    "sample_uniform",
+    "solve_times",
+]
 
 #: reproduction tolerance of the evaluation, relative to Φ's half-width per axis
 RTOL_V = 1e-5
@@ -102,8 +108,7 @@ def _allocator(allocator) -> Allocator:
     return get_allocator(allocator)
 
 
-def sample_uniform(Z: Zonotope, count: int, rng: np.random.Generator, *,
-                   max_rounds: int = 200) -> np.ndarray:
+def sample_uniform(Z: Zonotope, count: int, rng: np.random.Generator, *, max_rounds: int = 200) -> np.ndarray:
     """``count`` commands uniformly distributed in Φ (rejection from its bounding box on the hull)."""
     core = Z._core
     if Z.dim == 0 or count <= 0:
@@ -148,45 +153,70 @@ def _paper(Z, alloc, options, rtol_v, candidates, rng) -> CoverageResult:
         tried += len(C)
     kept = np.vstack(kept)
     pi = _hull_measure(Z, kept)
-    return CoverageResult(pi / Z.measure, "paper", float("nan"), Z.dim, not Z.is_full_dimensional,
-                          Z.measure, pi, tried, len(kept), float(res.success.mean()))
+    return CoverageResult(
+        pi / Z.measure,
+        "paper",
+        float("nan"),
+        Z.dim,
+        not Z.is_full_dimensional,
+        Z.measure,
+        pi,
+        tried,
+        len(kept),
+        float(res.success.mean()),
+    )
 
 
 def _exact_linear(Z, alloc, options) -> CoverageResult:
     P = alloc.matrix(Z.B, Z.lower, Z.upper, **options)
     L = LinearReproducedSet(Z.B, Z.lower, Z.upper, P)
     pi = L.measure if L.dim == Z.dim else 0.0
-    return CoverageResult(pi / Z.measure, "exact", 0.0, Z.dim, not Z.is_full_dimensional,
-                          Z.measure, pi)
+    return CoverageResult(pi / Z.measure, "exact", 0.0, Z.dim, not Z.is_full_dimensional, Z.measure, pi)
 
 
 def _radial(Z, alloc, options, rtol_v, directions, steps, rng) -> CoverageResult:
     if not Z.contains(np.zeros(Z.n)) or Z.distance_to_boundary(np.zeros(Z.n)) <= 0:
-        return CoverageResult(float("nan"), "radial", float("nan"), Z.dim,
-                              not Z.is_full_dimensional, Z.measure, float("nan"),
-                              info={"reason": "trim is not inside Φ: Π is not star-shaped about it"})
+        return CoverageResult(
+            float("nan"),
+            "radial",
+            float("nan"),
+            Z.dim,
+            not Z.is_full_dimensional,
+            Z.measure,
+            float("nan"),
+            info={"reason": "trim is not inside Φ: Π is not star-shaped about it"},
+        )
     D = rng.normal(size=(directions, Z.dim))
     D = (D / np.linalg.norm(D, axis=1, keepdims=True)) @ Z._core.Q.T
     R = Z.ray_intersection(D)
-    ok = alloc.allocate_many(Z.B, Z.lower, Z.upper, R[:, None] * D, rtol_v=rtol_v,
-                             **options).success
+    ok = alloc.allocate_many(Z.B, Z.lower, Z.upper, R[:, None] * D, rtol_v=rtol_v, **options).success
     lo = np.where(ok, 1.0, 0.0)  # reproduced fraction of the radius (lower bracket)
     hi = np.ones(directions)
     todo = np.flatnonzero(~ok)
     for _ in range(steps if todo.size else 0):
         mid = 0.5 * (lo[todo] + hi[todo])
-        s = alloc.allocate_many(Z.B, Z.lower, Z.upper, (mid * R[todo])[:, None] * D[todo],
-                                rtol_v=rtol_v, **options).success
+        s = alloc.allocate_many(
+            Z.B, Z.lower, Z.upper, (mid * R[todo])[:, None] * D[todo], rtol_v=rtol_v, **options
+        ).success
         lo[todo] = np.where(s, mid, lo[todo])
         hi[todo] = np.where(s, hi[todo], mid)
     rho = 0.5 * (lo + hi) * R
     rho[ok] = R[ok]
-    y, x = rho ** Z.dim, R ** Z.dim
+    y, x = rho**Z.dim, R**Z.dim
     frac = float(y.mean() / x.mean())
     se = float(np.std(y - frac * x, ddof=1) / (np.sqrt(directions) * x.mean()))
-    return CoverageResult(frac, "radial", se, Z.dim, not Z.is_full_dimensional, Z.measure,
-                          frac * Z.measure, directions, int(ok.sum()),
-                          info={"bisection_steps": steps})
+    return CoverageResult(
+        frac,
+        "radial",
+        se,
+        Z.dim,
+        not Z.is_full_dimensional,
+        Z.measure,
+        frac * Z.measure,
+        directions,
+        int(ok.sum()),
+        info={"bisection_steps": steps},
+    )
 
 
 def _ordinary_scale(B, lower, upper):
@@ -204,13 +234,25 @@ def _ordinary_scale(B, lower, upper):
     return np.ldexp(B, -eB), np.ldexp(lower, -eL), np.ldexp(upper, -eL)
 
 
-def coverage_details(B, lower, upper, allocator, method: str = "paper", *, options=None,
-                     rtol_v: float = RTOL_V, candidates: int = 2000, directions: int = 500,
-                     bisection_steps: int = 12, seed: int | None = 0) -> CoverageResult:
+def coverage_details(
+    B,
+    lower,
+    upper,
+    allocator,
+    method: str = "paper",
+    *,
+    options=None,
+    rtol_v: float = RTOL_V,
+    candidates: int = 2000,
+    directions: int = 500,
+    bisection_steps: int = 12,
+    seed: int | None = 0,
+) -> CoverageResult:
     """Coverage of Φ by ``allocator`` with its details; see :func:`coverage`."""
     if method not in METHODS:
-        raise InputError(f"unknown coverage method {method!r}; expected one of {', '.join(METHODS)}",
-                         field="method")
+        raise InputError(
+            f"unknown coverage method {method!r}; expected one of {', '.join(METHODS)}", field="method"
+        )
     B, lower, upper = _ordinary_scale(*check_box(B, lower, upper))
     alloc = _allocator(allocator)
     options = dict(options or {})
@@ -253,8 +295,9 @@ def coverage(B, lower, upper, allocator, method: str = "paper", **kwargs) -> flo
     return coverage_details(B, lower, upper, allocator, method, **kwargs).fraction
 
 
-def control_effort(B, lower, upper, allocator, commands, *, options=None, live=None,
-                   rtol_v: float = RTOL_V) -> dict:
+def control_effort(
+    B, lower, upper, allocator, commands, *, options=None, live=None, rtol_v: float = RTOL_V
+) -> dict:
     """Normalised control effort over the ``commands`` the allocator reproduces.
 
     Returns ``effort`` (mean over commands and live effectors of
@@ -271,13 +314,21 @@ def control_effort(B, lower, upper, allocator, commands, *, options=None, live=N
     U = res.U[res.success]
     if len(U) == 0 or not mask.any():
         nan = float("nan")
-        return {"effort": nan, "effort_paper": nan, "effort_by_effector": [nan] * len(span),
-                "effort_commands": len(U)}
+        return {
+            "effort": nan,
+            "effort_paper": nan,
+            "effort_by_effector": [nan] * len(span),
+            "effort_commands": len(U),
+        }
     safe = np.where(span > 0, span, 1.0)
     per = np.where(mask, np.abs(U).mean(axis=0) / safe, np.nan)
     paper = np.where(mask, (U.mean(axis=0) - lower) / safe, np.nan)
-    return {"effort": float(np.nanmean(per)), "effort_paper": float(np.nanmean(paper)),
-            "effort_by_effector": per.tolist(), "effort_commands": len(U)}
+    return {
+        "effort": float(np.nanmean(per)),
+        "effort_paper": float(np.nanmean(paper)),
+        "effort_by_effector": per.tolist(),
+        "effort_commands": len(U),
+    }
 
 
 def solve_times(B, lower, upper, allocator, commands, *, options=None, solves: int = 50) -> dict:
@@ -294,5 +345,9 @@ def solve_times(B, lower, upper, allocator, commands, *, options=None, solves: i
     alloc.allocate_many(B, lower, upper, C, **options)
     batch = (time.perf_counter() - t0) / max(len(C), 1)
     single = np.array(single) if single else np.array([np.nan])
-    return {"time_mean_s": float(single.mean()), "time_median_s": float(np.median(single)),
-            "time_batch_s": float(batch), "time_solves": len(C[:solves])}
+    return {
+        "time_mean_s": float(single.mean()),
+        "time_median_s": float(np.median(single)),
+        "time_batch_s": float(batch),
+        "time_solves": len(C[:solves]),
+    }

@@ -52,8 +52,18 @@ __all__ = ["allocate", "allocate_many"]
 LINEAR = False
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-6,
-                  rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B,
+    lower,
+    upper,
+    V,
+    *,
+    weights=None,
+    u_pref=None,
+    eps: float = 1e-6,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+):
     """Mixed-L1 allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     n, m = pb.n, pb.m
@@ -62,8 +72,11 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float =
         if u_pref is not None:
             raise InputError("preferred input outside the limits", field="u_pref")
         up = np.clip(up, pb.lower, pb.upper)  # trim outside the limits: nearest admissible
-    w = 1.0 / np.maximum(pb.span, 1e-300) if weights is None else \
-        option_vector(weights, m, "weights", positive=True)
+    w = (
+        1.0 / np.maximum(pb.span, 1e-300)
+        if weights is None
+        else option_vector(weights, m, "weights", positive=True)
+    )
     S = pb.axis_scale
     cost = np.r_[eps * w, eps * w, np.ones(2 * n)]
     A = np.c_[pb.B / S[:, None], -pb.B / S[:, None], -np.eye(n), np.eye(n)]
@@ -79,7 +92,7 @@ def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float =
         x, st, it = lp.solve()
         if x is None:
             return up, it, NOT_CONVERGED if st == "not_converged" else SOLVER_ERROR
-        return np.clip(up + x[:m] - x[m:2 * m], pb.lower, pb.upper), it, None  # HiGHS' primal tol
+        return np.clip(up + x[:m] - x[m : 2 * m], pb.lower, pb.upper), it, None  # HiGHS' primal tol
 
     return solve_each(pb, solve, rtol_u=rtol_u, rtol_v=rtol_v)
 

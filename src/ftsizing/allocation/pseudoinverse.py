@@ -37,8 +37,17 @@ def matrix(B, lower=None, upper=None, *, rcond: float = 1e-12) -> np.ndarray:
     return np.linalg.pinv(np.asarray(B, dtype=float), rcond=rcond)
 
 
-def allocate_many(B, lower, upper, V, *, rcond: float = 1e-12, clip: bool = False,
-                  rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B,
+    lower,
+    upper,
+    V,
+    *,
+    rcond: float = 1e-12,
+    clip: bool = False,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+):
     """``U = V B⁺ᵀ`` for the rows of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     U = pb.V @ matrix(pb.B, rcond=rcond).T

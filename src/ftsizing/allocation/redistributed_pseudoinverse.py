@@ -44,8 +44,9 @@ def _winv(lower, upper, weights) -> np.ndarray:
     return inverse_weights(lower, upper, weights)
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, rcond: float = 1e-12,
-                  rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B, lower, upper, V, *, weights=None, rcond: float = 1e-12, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V
+):
     """Redistributed pseudo-inverse of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     winv = _winv(pb.lower, pb.upper, weights)

@@ -66,8 +66,11 @@ class _Scaled:
         self.rows = np.flatnonzero(np.abs(Bt).max(axis=1, initial=0.0) > 0)
         self.Bt = np.ascontiguousarray(Bt[self.rows])
         self.zero_rows = np.setdiff1d(np.arange(pb.n), self.rows)
-        w = 1.0 / np.maximum(pb.span, 1e-300) if weights is None else \
-            option_vector(weights, pb.m, "weights", positive=True)
+        w = (
+            1.0 / np.maximum(pb.span, 1e-300)
+            if weights is None
+            else option_vector(weights, pb.m, "weights", positive=True)
+        )
         self.w2 = (w[self.live] * span) ** 2
         up = option_vector(u_pref, pb.m, "u_pref", default=0.0)
         self.xp = up[self.live] / span
@@ -87,17 +90,30 @@ class _Scaled:
         vt = vt_all[self.rows]
         x, it, status = None, 0, None
         if not np.any(np.abs(vt_all[self.zero_rows]) > 0):
-            x, _, flag, info = daqp.solve(self.H_eq, self.f_eq, self.Bt, np.r_[self.hi, vt],
-                                          np.r_[self.lo, vt], self.sense_eq, **settings)
+            x, _, flag, info = daqp.solve(
+                self.H_eq,
+                self.f_eq,
+                self.Bt,
+                np.r_[self.hi, vt],
+                np.r_[self.lo, vt],
+                self.sense_eq,
+                **settings,
+            )
             it = info["iterations"]
             if flag != _OPTIMAL:
                 x = None
         if x is None:
             f = -self.Bt.T @ vt - self.eps * self.w2 * self.xp
             sense = np.r_[np.zeros(len(self.lo)), np.where(vt == 0, _EQ, 0)].astype(np.int32)
-            x, _, flag, info = daqp.solve(self.H_ls, f, self.Bt,
-                                          np.r_[self.hi, np.maximum(vt, 0)],
-                                          np.r_[self.lo, np.minimum(vt, 0)], sense, **settings)
+            x, _, flag, info = daqp.solve(
+                self.H_ls,
+                f,
+                self.Bt,
+                np.r_[self.hi, np.maximum(vt, 0)],
+                np.r_[self.lo, np.minimum(vt, 0)],
+                sense,
+                **settings,
+            )
             it += info["iterations"]
             if flag != _OPTIMAL:
                 status = NOT_CONVERGED if flag in (-2, -4) else SOLVER_ERROR
@@ -106,8 +122,19 @@ class _Scaled:
         return u, it, status
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, eps: float = 1e-9,
-                  iter_limit: int = 1000, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B,
+    lower,
+    upper,
+    V,
+    *,
+    weights=None,
+    u_pref=None,
+    eps: float = 1e-9,
+    iter_limit: int = 1000,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+):
     """Sign-preserving allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     sc = _Scaled(pb, weights, u_pref, eps)

@@ -42,8 +42,15 @@ from ftsizing.io.results import ResultTable
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
-__all__ = ["EvaluationConfig", "distinct_directions", "evaluate_allocators", "load_evaluation", "rotor_stop",
-           "rotor_stop_note", "summarize"]
+__all__ = [
+    "EvaluationConfig",
+    "distinct_directions",
+    "evaluate_allocators",
+    "load_evaluation",
+    "rotor_stop",
+    "rotor_stop_note",
+    "summarize",
+]
 
 
 @dataclass(frozen=True)
@@ -76,8 +83,7 @@ def load_evaluation(study) -> EvaluationConfig:
     veh = study.vehicle
     if cfg.limits is not None:
         if not hasattr(veh, "with_limits"):
-            raise InputError("limits needs a speed-scheduled vehicle", source=src,
-                             field="evaluation.limits")
+            raise InputError("limits needs a speed-scheduled vehicle", source=src, field="evaluation.limits")
         try:
             veh = veh.with_limits(cfg.limits)
         except InputError as exc:
@@ -91,8 +97,11 @@ def load_evaluation(study) -> EvaluationConfig:
             raise InputError(exc.reason, source=src, field=f"evaluation.allocators[{i}]") from None
     for n, opts in cfg.allocator_options.items():
         if n not in names:
-            raise InputError(f"options for {n!r}, which is not among the allocators {names}",
-                             source=src, field="evaluation.allocator_options")
+            raise InputError(
+                f"options for {n!r}, which is not among the allocators {names}",
+                source=src,
+                field="evaluation.allocator_options",
+            )
         try:
             get_allocator(n).check_options(opts)
         except InputError as exc:
@@ -101,12 +110,24 @@ def load_evaluation(study) -> EvaluationConfig:
     for e in study.entries:
         bad = [f for f in e.case.failures if f.mode != "loss"]
         if bad:
-            raise InputError(f"{e.case}: the evaluation models loss of effectiveness only "
-                             "(B_f = B Λ), not lock-in-place", source=src, field="failures")
+            raise InputError(
+                f"{e.case}: the evaluation models loss of effectiveness only (B_f = B Λ), not lock-in-place",
+                source=src,
+                field="failures",
+            )
         cases.append((_case_label(e), e.case.H(veh)))
     _check_figures(cfg.figures, veh, [label for label, _ in cases], src)
-    return EvaluationConfig(study.name, veh, tuple(speeds), tuple(cases), tuple(cfg.axes),
-                            tuple(names), dict(cfg.allocator_options), cfg, src)
+    return EvaluationConfig(
+        study.name,
+        veh,
+        tuple(speeds),
+        tuple(cases),
+        tuple(cfg.axes),
+        tuple(names),
+        dict(cfg.allocator_options),
+        cfg,
+        src,
+    )
 
 
 def _check_figures(figs, veh, labels: list[str], src) -> None:
@@ -114,8 +135,11 @@ def _check_figures(figs, veh, labels: list[str], src) -> None:
     for key in ("hull_case", "effort_case"):
         label = getattr(figs, key)
         if label is not None and label not in labels:
-            raise InputError(f"{label!r} is not a case of the scenario {labels}", source=src,
-                             field=f"evaluation.figures.{key}")
+            raise InputError(
+                f"{label!r} is not a case of the scenario {labels}",
+                source=src,
+                field=f"evaluation.figures.{key}",
+            )
     if figs.speeds_m_s:
         _speeds(veh, figs.speeds_m_s, src, field="evaluation.figures.speeds_m_s")
 
@@ -130,8 +154,7 @@ def _speeds(veh, spec, src, field: str = "evaluation.speeds_m_s") -> list[float]
         lo, hi = float(table[0]), float(table[-1])
         bad = [s for s in spec if not lo - 1e-3 <= s <= hi + 1e-3]
         if bad:
-            raise InputError(f"speeds {bad} outside the table [{lo:g}, {hi:g}] m/s", source=src,
-                             field=field)
+            raise InputError(f"speeds {bad} outside the table [{lo:g}, {hi:g}] m/s", source=src, field=field)
     return [float(s) for s in spec]
 
 
@@ -148,8 +171,11 @@ def _options(cfg: EvaluationConfig, name: str, axes: str) -> dict:
     if isinstance(opts.get("weights"), str) and opts["weights"] == "vehicle":
         w = cfg.vehicle.allocation_weights(axes) if hasattr(cfg.vehicle, "allocation_weights") else None
         if w is None:
-            raise InputError(f"{name}: weights: vehicle, but the model has no allocation_weights "
-                             f"for {axes}", source=cfg.source, field="evaluation.allocator_options")
+            raise InputError(
+                f"{name}: weights: vehicle, but the model has no allocation_weights for {axes}",
+                source=cfg.source,
+                field="evaluation.allocator_options",
+            )
         opts["weights"] = w
     return opts
 
@@ -168,24 +194,40 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
         rng = np.random.default_rng([st.coverage.seed, case, round(speed * 1000), ai])
         # one seed per coverage method, the same for every allocator: all of them are
         # measured on the same samples, whatever their order in the scenario
-        seeds = {mt: int(s) for mt, s in zip(st.coverage.methods,
-                                              rng.integers(2**31, size=len(st.coverage.methods)))}
+        seeds = {
+            mt: int(s)
+            for mt, s in zip(st.coverage.methods, rng.integers(2**31, size=len(st.coverage.methods)))
+        }
         C = sample_uniform(Z, st.effort.samples, rng) if Z.dim else np.zeros((0, B.shape[0]))
         live = (hi - lo > 0) & np.any(B != 0, axis=0)
-        base = {"speed_m_s": speed, "axes": axes, "case": label, "dim": Z.dim,
-                "degenerate": not Z.is_full_dimensional, "phi_measure": Z.measure,
-                "vertices": len(Z.vertices) if Z.dim else 0,
-                "trim_inside": bool(np.all(lo <= 0) and np.all(hi >= 0)),
-                "live_effectors": int(live.sum())}
+        base = {
+            "speed_m_s": speed,
+            "axes": axes,
+            "case": label,
+            "dim": Z.dim,
+            "degenerate": not Z.is_full_dimensional,
+            "phi_measure": Z.measure,
+            "vertices": len(Z.vertices) if Z.dim else 0,
+            "trim_inside": bool(np.all(lo <= 0) and np.all(hi >= 0)),
+            "live_effectors": int(live.sum()),
+        }
         for name in cfg.allocators:
             opts = _options(cfg, name, axes)
             row = {**base, "allocator": name}
             for method in st.coverage.methods:
-                r = coverage_details(B, lo, hi, name, method, options=opts,
-                                     rtol_v=st.coverage.rtol_v, candidates=st.coverage.candidates,
-                                     directions=st.coverage.directions,
-                                     bisection_steps=st.coverage.bisection_steps,
-                                     seed=seeds[method])
+                r = coverage_details(
+                    B,
+                    lo,
+                    hi,
+                    name,
+                    method,
+                    options=opts,
+                    rtol_v=st.coverage.rtol_v,
+                    candidates=st.coverage.candidates,
+                    directions=st.coverage.directions,
+                    bisection_steps=st.coverage.bisection_steps,
+                    seed=seeds[method],
+                )
                 row[f"coverage_{method}"] = r.fraction
                 if method == "paper":
                     row["vertices_reproduced"] = r.vertices_reproduced
@@ -194,12 +236,22 @@ def _task(cfg: EvaluationConfig, speed: float, case: int) -> list[dict]:
                     row["coverage_exact_se"] = r.stderr
                     row["coverage_exact_method"] = r.method
             if len(C):
-                row.update(control_effort(B, lo, hi, name, C, options=opts, live=live,
-                                          rtol_v=st.coverage.rtol_v))
+                row.update(
+                    control_effort(B, lo, hi, name, C, options=opts, live=live, rtol_v=st.coverage.rtol_v)
+                )
                 row.pop("effort_by_effector", None)
                 if st.timing.solves:
-                    row.update(solve_times(B, lo, hi, name, C[: max(st.timing.solves, 1)],
-                                           options=opts, solves=st.timing.solves))
+                    row.update(
+                        solve_times(
+                            B,
+                            lo,
+                            hi,
+                            name,
+                            C[: max(st.timing.solves, 1)],
+                            options=opts,
+                            solves=st.timing.solves,
+                        )
+                    )
             # every documented field, null where not computed (a method not asked for, no commands)
             rows.append({**dict.fromkeys(c.key for c in RESULTS_CSV), **row})
     return rows
@@ -209,11 +261,18 @@ def _run_task(args) -> list[dict]:
     return _task(*args)
 
 
-COLUMNS = [("speed_m_s", "V m/s", "{:.2f}"), ("axes", "axes", "{}"), ("case", "case", "{}"),
-           ("allocator", "allocator", "{}"), ("dim", "dim", "{}"),
-           ("coverage_paper", "cov paper", "{:.4f}"), ("coverage_exact", "cov exact", "{:.4f}"),
-           ("coverage_exact_se", "se", "{:.4f}"), ("effort", "effort", "{:.3f}"),
-           ("time_median_s", "t median s", "{:.2e}")]
+COLUMNS = [
+    ("speed_m_s", "V m/s", "{:.2f}"),
+    ("axes", "axes", "{}"),
+    ("case", "case", "{}"),
+    ("allocator", "allocator", "{}"),
+    ("dim", "dim", "{}"),
+    ("coverage_paper", "cov paper", "{:.4f}"),
+    ("coverage_exact", "cov exact", "{:.4f}"),
+    ("coverage_exact_se", "se", "{:.4f}"),
+    ("effort", "effort", "{:.3f}"),
+    ("time_median_s", "t median s", "{:.2e}"),
+]
 
 
 def evaluate_allocators(study, *, progress: bool = False, workers: int | None = None) -> ResultTable:
@@ -258,11 +317,18 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
     if bar is not None:
         bar.close()
     rows = [r for rs in results for r in rs]
-    meta = {"scenario": cfg.name, "vehicle": getattr(cfg.vehicle, "name", ""),
-            "limits": getattr(cfg.vehicle, "limits", None), "source": cfg.source,
-            "rtol_v": cfg.settings.coverage.rtol_v, "speeds_m_s": list(cfg.speeds),
-            "cases": [c for c, _ in cfg.cases], "allocators": list(cfg.allocators),
-            "axes": list(cfg.axes), "rotor_stop": rotor_stop(cfg.vehicle, cfg.axes)}
+    meta = {
+        "scenario": cfg.name,
+        "vehicle": getattr(cfg.vehicle, "name", ""),
+        "limits": getattr(cfg.vehicle, "limits", None),
+        "source": cfg.source,
+        "rtol_v": cfg.settings.coverage.rtol_v,
+        "speeds_m_s": list(cfg.speeds),
+        "cases": [c for c, _ in cfg.cases],
+        "allocators": list(cfg.allocators),
+        "axes": list(cfg.axes),
+        "rotor_stop": rotor_stop(cfg.vehicle, cfg.axes),
+    }
     return ResultTable(rows, meta=meta, columns=COLUMNS, csv_columns=RESULTS_CSV)
 
 
@@ -302,10 +368,16 @@ def rotor_stop(vehicle, axes=("longitudinal", "lateral")) -> dict | None:
             sets = {}
             for a in axes:
                 B = B6[axis_rows(a)][:, live]
-                sets[a] = {"dim": int(np.linalg.matrix_rank(B)) if B.size else 0,
-                           "directions": distinct_directions(B)}
-            return {"speed_m_s": float(s), "rotors": [n for n, p in zip(vehicle.names, park) if p],
-                    "live": [n for n, ok in zip(vehicle.names, live) if ok], "axes": sets}
+                sets[a] = {
+                    "dim": int(np.linalg.matrix_rank(B)) if B.size else 0,
+                    "directions": distinct_directions(B),
+                }
+            return {
+                "speed_m_s": float(s),
+                "rotors": [n for n, p in zip(vehicle.names, park) if p],
+                "live": [n for n, ok in zip(vehicle.names, live) if ok],
+                "axes": sets,
+            }
     return None
 
 
@@ -318,8 +390,9 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
     for (axes, case, name), rs in groups.items():
         row = {"axes": axes, "case": case, "allocator": name}
         for m in ("paper", "exact"):
-            vals = np.array([np.nan if r.get(f"coverage_{m}") is None else r[f"coverage_{m}"]
-                             for r in rs], dtype=float)
+            vals = np.array(
+                [np.nan if r.get(f"coverage_{m}") is None else r[f"coverage_{m}"] for r in rs], dtype=float
+            )
             if np.all(np.isnan(vals)):
                 continue
             row[f"min_{m}"] = float(np.nanmin(vals))
@@ -329,11 +402,18 @@ def summarize(table: ResultTable, *, full: float = 0.999) -> ResultTable:
         row["effort"] = _nan_stat(np.nanmean, [r.get("effort") for r in rs])
         row["time_median_s"] = _nan_stat(np.nanmedian, [r.get("time_median_s") for r in rs])
         out.append(row)
-    cols = [("axes", "axes", "{}"), ("case", "case", "{}"), ("allocator", "allocator", "{}"),
-            ("min_paper", "min paper", "{:.3f}"), ("mean_paper", "mean paper", "{:.3f}"),
-            ("min_exact", "min exact", "{:.3f}"), ("mean_exact", "mean exact", "{:.3f}"),
-            ("below_exact", "exact < 99.9 % at (m/s)", "{}"), ("effort", "effort", "{:.3f}"),
-            ("time_median_s", "t median s", "{:.1e}")]
+    cols = [
+        ("axes", "axes", "{}"),
+        ("case", "case", "{}"),
+        ("allocator", "allocator", "{}"),
+        ("min_paper", "min paper", "{:.3f}"),
+        ("mean_paper", "mean paper", "{:.3f}"),
+        ("min_exact", "min exact", "{:.3f}"),
+        ("mean_exact", "mean exact", "{:.3f}"),
+        ("below_exact", "exact < 99.9 % at (m/s)", "{}"),
+        ("effort", "effort", "{:.3f}"),
+        ("time_median_s", "t median s", "{:.1e}"),
+    ]
     return ResultTable(out, meta=table.meta, columns=cols)
 
 
@@ -366,12 +446,16 @@ def rotor_stop_note(stop: dict) -> str:
     who = f"{rotors[0]}–{rotors[-1]}" if len(rotors) > 2 else " and ".join(rotors)
     sets = stop.get("axes") or {}
     plain = [a for a, d in sets.items() if d["directions"] <= d["dim"]]
-    text = (f"From {stop['speed_m_s']:.2f} m/s the model stops rotors {who} (no effect, limits [0, 0]); "
-            f"{', '.join(stop.get('live') or [])} are left.")
+    text = (
+        f"From {stop['speed_m_s']:.2f} m/s the model stops rotors {who} (no effect, limits [0, 0]); "
+        f"{', '.join(stop.get('live') or [])} are left."
+    )
     if plain:
-        text += (f"\n{' and '.join(plain)}: they act along no more distinct directions than Φ has "
-                 "dimensions (twin surfaces alike), so the only choice left to an allocator is how "
-                 "twins share a command, and every allocator covers ≈ 100 %.")
+        text += (
+            f"\n{' and '.join(plain)}: they act along no more distinct directions than Φ has "
+            "dimensions (twin surfaces alike), so the only choice left to an allocator is how "
+            "twins share a command, and every allocator covers ≈ 100 %."
+        )
     flat = [a for a, d in sets.items() if d["dim"] < (3 if a in ("longitudinal", "lateral") else 6)]
     if flat:
         text += f" Φ is flat there ({', '.join(flat)}): an area ratio."

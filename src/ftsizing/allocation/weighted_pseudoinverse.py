@@ -39,8 +39,7 @@ def inverse_weights(lower, upper, weights="range") -> np.ndarray:
     span = upper - lower
     if isinstance(weights, str):
         if weights != "range":
-            raise InputError(f"unknown weights {weights!r}; expected 'range' or a vector",
-                             field="weights")
+            raise InputError(f"unknown weights {weights!r}; expected 'range' or a vector", field="weights")
         return span.copy()
     w = option_vector(weights, len(span), "weights", positive=True)
     return np.where(span > 0, 1.0 / w, 0.0)
@@ -53,8 +52,19 @@ def matrix(B, lower, upper, *, weights="range", rcond: float = 1e-12) -> np.ndar
     return winv[:, None] * np.linalg.pinv(B * winv, rcond=rcond)
 
 
-def allocate_many(B, lower, upper, V, *, weights="range", u_pref=None, rcond: float = 1e-12,
-                  clip: bool = False, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B,
+    lower,
+    upper,
+    V,
+    *,
+    weights="range",
+    u_pref=None,
+    rcond: float = 1e-12,
+    clip: bool = False,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+):
     """Weighted pseudo-inverse of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     P = matrix(pb.B, pb.lower, pb.upper, weights=weights, rcond=rcond)

@@ -73,8 +73,7 @@ def wls_active_set(A, b, lo, hi, x0, *, max_iter: int = 100) -> tuple[np.ndarray
             W[j] = 0.0
         else:
             with np.errstate(divide="ignore", invalid="ignore"):
-                dist = np.where(free & (p < 0), (lo - x) / p,
-                                np.where(free & (p > 0), (hi - x) / p, np.inf))
+                dist = np.where(free & (p < 0), (lo - x) / p, np.where(free & (p > 0), (hi - x) / p, np.inf))
             j = int(np.argmin(dist))
             alpha = min(max(float(dist[j]), 0.0), 1.0)
             x = x + alpha * p
@@ -84,8 +83,19 @@ def wls_active_set(A, b, lo, hi, x0, *, max_iter: int = 100) -> tuple[np.ndarray
     return x, max_iter, False
 
 
-def allocate_many(B, lower, upper, V, *, weights=None, u_pref=None, gamma: float = 1e10,
-                  max_iter: int = 100, rtol_u: float = RTOL_U, rtol_v: float = RTOL_V):
+def allocate_many(
+    B,
+    lower,
+    upper,
+    V,
+    *,
+    weights=None,
+    u_pref=None,
+    gamma: float = 1e10,
+    max_iter: int = 100,
+    rtol_u: float = RTOL_U,
+    rtol_v: float = RTOL_V,
+):
     """WLS allocation of every row of ``V``; see :func:`allocate`."""
     pb = prepare(B, lower, upper, V, batch=True)
     live = pb.span > 0

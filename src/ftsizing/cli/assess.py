@@ -8,17 +8,23 @@ __all__ = ["add_parser"]
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("assess", help="controllability of every failure case of a scenario",
-                       description="Assess every failure case of SCENARIO: as-sized XACAI, the "
-                                   "largest XACAI within the sizing-factor cap, binding subset, "
-                                   "PBH rank margin and the verdict.")
+    p = sub.add_parser(
+        "assess",
+        help="controllability of every failure case of a scenario",
+        description="Assess every failure case of SCENARIO: as-sized XACAI, the "
+        "largest XACAI within the sizing-factor cap, binding subset, "
+        "PBH rank margin and the verdict.",
+    )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the rows as CSV")
     p.add_argument("--force", action="store_true", help="overwrite existing output files")
-    p.add_argument("--index", metavar="INDEX",
-                   help="verdict index, overriding requirement.index: xacai (the paper's) or exact "
-                        "(the exact index of the nonlinear set)")
+    p.add_argument(
+        "--index",
+        metavar="INDEX",
+        help="verdict index, overriding requirement.index: xacai (the paper's) or exact "
+        "(the exact index of the nonlinear set)",
+    )
     p.set_defaults(func=_assess)
 
     m = sub.add_parser("models", help="list the bundled vehicle models")
@@ -49,9 +55,15 @@ def _assess(args) -> int:
     else:
         rho = table.meta["rho_ref"]
         name = "exact index" if table.meta["index"] == "exact" else "XACAI"
-        print(f"scenario {study.name}: {len(table)} failure cases"
-              + (f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
-                 f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})" if rho is not None else ""))
+        print(
+            f"scenario {study.name}: {len(table)} failure cases"
+            + (
+                f", rho_ref = {rho:.4f}, required max {name} >= {table.meta['required']:.4f} "
+                f"(alpha_min {study.alpha_min:g}, K <= {study.k_cap:g})"
+                if rho is not None
+                else ""
+            )
+        )
         print(table.format())
     written = []
     if args.json:
@@ -68,17 +80,22 @@ def _assess(args) -> int:
 def _summary_conditions(study, table) -> None:
     """The table, then per condition ρ_ref and the uncontrollable cases, then the driving pair."""
     meta = table.meta
-    print(f"scenario {study.name}: {len(study.entries)} failure cases x {len(study.conditions)} "
-          f"conditions ({', '.join(meta['conditions'])}); alpha_min {study.alpha_min:g}, "
-          f"K <= {study.k_cap:g}")
+    print(
+        f"scenario {study.name}: {len(study.entries)} failure cases x {len(study.conditions)} "
+        f"conditions ({', '.join(meta['conditions'])}); alpha_min {study.alpha_min:g}, "
+        f"K <= {study.k_cap:g}"
+    )
     print(table.format())
     for c in meta["conditions"]:
         rows = [r for r in table if r["condition"] == c]
         bad = [r["failure"] for r in rows if not r["controllable"]]
         rho = meta["rho_ref"][c]
-        print(f"  {c}: " + (f"rho_ref = {rho:.4f}, " if rho is not None else "")
-              + f"{len(rows) - len(bad)}/{len(rows)} controllable"
-              + (f"; not: {'; '.join(bad)}" if bad else ""))
+        print(
+            f"  {c}: "
+            + (f"rho_ref = {rho:.4f}, " if rho is not None else "")
+            + f"{len(rows) - len(bad)}/{len(rows)} controllable"
+            + (f"; not: {'; '.join(bad)}" if bad else "")
+        )
     drv = meta["driver"]
     if drv:
         print(f"driving (condition, failure): ({drv['condition']}, {drv['failure']})")

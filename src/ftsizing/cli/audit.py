@@ -9,10 +9,12 @@ __all__ = ["add_parser"]
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
-        "audit", help="XACAI against the exact index: verdicts, rho_ref, K_max",
+        "audit",
+        help="XACAI against the exact index: verdicts, rho_ref, K_max",
         description="Assess every failure case of the scenarios of SCENARIO's audit: section under "
-                    "each index (XACAI, exact), size its sizing: scenario under each, and write "
-                    "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory.")
+        "each index (XACAI, exact), size its sizing: scenario under each, and write "
+        "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory.",
+    )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
     p.set_defaults(func=_audit)

@@ -19,10 +19,13 @@ __all__ = ["add_parser", "check_scenario"]
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("check", help="validate a scenario (or a model) before any work",
-                       description="Load FILE and check everything each command it supports needs, "
-                                   "without computing or writing anything; print the commands it "
-                                   "supports. A model file is checked as a vehicle.")
+    p = sub.add_parser(
+        "check",
+        help="validate a scenario (or a model) before any work",
+        description="Load FILE and check everything each command it supports needs, "
+        "without computing or writing anything; print the commands it "
+        "supports. A model file is checked as a vehicle.",
+    )
     p.add_argument("file", metavar="FILE", help="bundled scenario name, or a scenario or model YAML")
     p.set_defaults(func=_check)
 
@@ -65,14 +68,12 @@ def _check(args) -> int:
 
         for line in plausibility_warnings(veh):
             print(f"ftsizing: warning: {path}: {line}", file=sys.stderr)
-        print(f"{path}: model {veh.name!r} is valid ({veh.m} effectors, axes "
-              f"{' '.join(veh.authority_axes)})")
+        print(f"{path}: model {veh.name!r} is valid ({veh.m} effectors, axes {' '.join(veh.authority_axes)})")
         return 0
     study = load_scenario(path)
     commands = check_scenario(study)
     from ftsizing.cli.finish import warn_implausible
 
     warn_implausible(study)
-    print(f"{path}: scenario {study.name!r} is valid; commands it supports: "
-          f"{', '.join(commands) or 'none'}")
+    print(f"{path}: scenario {study.name!r} is valid; commands it supports: {', '.join(commands) or 'none'}")
     return 0

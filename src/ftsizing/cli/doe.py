@@ -23,16 +23,19 @@ __all__ = ["add_parser"]
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
-        "doe", help="design of experiments over the sizing loop (serial or mpirun -n N)",
+        "doe",
+        help="design of experiments over the sizing loop (serial or mpirun -n N)",
         description="Run the doe: section of SCENARIO (full factorial or Latin hypercube over "
-                    "named FAST-OAD inputs), every case to convergence of the fault-tolerant "
-                    "sizing loop; record with SqliteRecorder, summarise and plot from CaseReader. "
-                    "Under mpirun the cases are spread over the ranks.")
+        "named FAST-OAD inputs), every case to convergence of the fault-tolerant "
+        "sizing loop; record with SqliteRecorder, summarise and plot from CaseReader. "
+        "Under mpirun the cases are spread over the ranks.",
+    )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
-    p.add_argument("--quiet", action="store_true", help="no progress bar (none either when stderr "
-                                                        "is not a terminal)")
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
+    )
     p.set_defaults(func=_doe)
 
 
@@ -79,19 +82,27 @@ def _doe(args) -> int:
         return 0
     total = time.perf_counter() - t0
     table = result.cases
-    print(f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
-          f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s")
+    print(
+        f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
+        f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s"
+    )
     print(table.format())
     none = [r["index"] for r in table.rows if r.get("data:sizing:met_cases") == 0]
     if none:
-        print(f"NOT FAULT TOLERANT at {len(none)} of {len(table)} points (cases {none[:10]}"
-              f"{' ...' if len(none) > 10 else ''}): the loop sized no failure case there "
-              "(data:sizing:met_cases = 0), their K_max = 1 is the initial sizing")
+        print(
+            f"NOT FAULT TOLERANT at {len(none)} of {len(table)} points (cases {none[:10]}"
+            f"{' ...' if len(none) > 10 else ''}): the loop sized no failure case there "
+            "(data:sizing:met_cases = 0), their K_max = 1 is the initial sizing"
+        )
     from ftsizing.mdao.doe import doe_csv_text, doe_rows
 
     write_new(out / "doe.csv", doe_csv_text(table), force=args.force)
-    doc = {**table.meta, "rows": doe_rows(table), "files": [str(f) for f in result.files],
-           "wall_time_s": total}
+    doc = {
+        **table.meta,
+        "rows": doe_rows(table),
+        "files": [str(f) for f in result.files],
+        "wall_time_s": total,
+    }
     write_new(out / "doe.json", json_text(doc), force=args.force)
     if not args.no_figures:
         from ftsizing.plots import mdao as pm
@@ -100,7 +111,8 @@ def _doe(args) -> int:
         pm.save(pm.doe_scatter(result), out / "figures", "doe_scatter")
     from ftsizing.cli.finish import finish_line, finish_run_directory
 
-    report = finish_run_directory(out, "doe", study, {"doe": total}, time.time() - total,
-                                  getattr(args, "argv", None))
+    report = finish_run_directory(
+        out, "doe", study, {"doe": total}, time.time() - total, getattr(args, "argv", None)
+    )
     print(finish_line(out, report))
     return 0

@@ -18,10 +18,13 @@ __all__ = ["add_parser", "evaluate_command"]
 
 def add_parser(sub) -> None:
     """Register ``evaluate`` on the ``ftsizing`` sub-command parser."""
-    p = sub.add_parser("evaluate", help="evaluate control allocators over a flight envelope",
-                       description="Coverage of the attainable force and moment set, control "
-                                   "effort and time per solve of each allocator of SCENARIO, "
-                                   "over its speeds, nominal and with its faults.")
+    p = sub.add_parser(
+        "evaluate",
+        help="evaluate control allocators over a flight envelope",
+        description="Coverage of the attainable force and moment set, control "
+        "effort and time per solve of each allocator of SCENARIO, "
+        "over its speeds, nominal and with its faults.",
+    )
     p.add_argument("scenario", help="bundled scenario name (e.g. paper_lpc_envelope) or a YAML path")
     add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the rows as JSON here")
@@ -38,8 +41,7 @@ def evaluate_command(args) -> int:
     from ftsizing.io.results import write_new
 
     if args.workers is not None and args.workers < 1:
-        raise InputError(f"expected a positive number of workers, got {args.workers}",
-                         field="--workers")
+        raise InputError(f"expected a positive number of workers, got {args.workers}", field="--workers")
     cfg = load_evaluation(args.scenario)
     check_out(args.out, args.force)  # refuse before the run, not after it
     check_new_files(args.json, args.csv, force=args.force, out=args.out)
@@ -47,9 +49,11 @@ def evaluate_command(args) -> int:
     table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
     elapsed = time.perf_counter() - t0
     summary = summarize(table)
-    head = (f"scenario {cfg.name}: {len(cfg.speeds)} speeds x {len(cfg.cases)} cases x "
-            f"{len(cfg.axes)} axis sets x {len(cfg.allocators)} allocators = {len(table)} rows "
-            f"in {elapsed:.1f} s (limits {table.meta.get('limits')}, rtol_v {table.meta['rtol_v']:g})")
+    head = (
+        f"scenario {cfg.name}: {len(cfg.speeds)} speeds x {len(cfg.cases)} cases x "
+        f"{len(cfg.axes)} axis sets x {len(cfg.allocators)} allocators = {len(table)} rows "
+        f"in {elapsed:.1f} s (limits {table.meta.get('limits')}, rtol_v {table.meta['rtol_v']:g})"
+    )
     text = head + "\n" + summary.format() + "\n"
     print(text, end="")
     out = fresh_run_directory(args.out, f"evaluate-{cfg.name}", force=args.force)
@@ -67,9 +71,16 @@ def evaluate_command(args) -> int:
         figs = cfg.settings.figures
         H = dict(cfg.cases).get(figs.hull_case) if figs.hull_case else None  # checked on load
         effort_cases = None  # every case of the table (nominal and each fault set)
-        save_evaluation_figures(table, cfg.vehicle, out / "figures", speeds=figs.speeds_m_s,
-                                hull_case=figs.hull_case, hull_H=H, formats=figs.formats,
-                                effort_cases=effort_cases)
+        save_evaluation_figures(
+            table,
+            cfg.vehicle,
+            out / "figures",
+            speeds=figs.speeds_m_s,
+            hull_case=figs.hull_case,
+            hull_H=H,
+            formats=figs.formats,
+            effort_cases=effort_cases,
+        )
     from ftsizing.cli.finish import finish_line, finish_run_directory
 
     times = {"evaluation": elapsed, "total": time.perf_counter() - t0}

@@ -16,15 +16,19 @@ def warn_implausible(study) -> list[str]:
 
     from ftsizing.model.plausibility import plausibility_warnings
 
-    lines = [f"{v.source}: {w}" if getattr(v, "source", None) else w
-             for v in study.vehicles.values() for w in plausibility_warnings(v)]
+    lines = [
+        f"{v.source}: {w}" if getattr(v, "source", None) else w
+        for v in study.vehicles.values()
+        for w in plausibility_warnings(v)
+    ]
     for line in lines:
         print(f"ftsizing: warning: {line}", file=sys.stderr)
     return lines
 
 
-def finish_run_directory(folder, command: str, scenario, times_s: dict, started: float,
-                         argv: list[str] | None = None) -> Path:
+def finish_run_directory(
+    folder, command: str, scenario, times_s: dict, started: float, argv: list[str] | None = None
+) -> Path:
     """Write ``run-info.json`` (command, scenario, timings, versions) and ``report.html``.
 
     The run is then complete: its ``INCOMPLETE`` marker is removed
@@ -33,8 +37,14 @@ def finish_run_directory(folder, command: str, scenario, times_s: dict, started:
     from ftsizing.io.rundir import complete_run
     from ftsizing.report import write_report, write_run_info
 
-    write_run_info(folder, command=command, scenario=scenario, times_s=times_s,
-                   argv=["ftsizing", *argv] if argv is not None else None, started=started)
+    write_run_info(
+        folder,
+        command=command,
+        scenario=scenario,
+        times_s=times_s,
+        argv=["ftsizing", *argv] if argv is not None else None,
+        started=started,
+    )
     report = write_report(folder)
     complete_run(folder)
     return report

@@ -29,10 +29,10 @@ __all__ = ["EXIT_STATUS", "main"]
 EXIT_STATUS = {
     0: "done",
     2: "bad input: a file, a field or an option (one line names it), or an output path that "
-       "cannot be written; refused before any work",
+    "cannot be written; refused before any work",
     3: "requirement not met: a case of size/run could not be sized, or run's MDAO loop did not "
-       "converge (outputs are written; "
-       "--allow-unmet exits 0), or an infeasible request",
+    "converge (outputs are written; "
+    "--allow-unmet exits 0), or an infeasible request",
     4: "an output could not be written during the run (disk full, permissions)",
     130: "interrupted (Ctrl-C)",
 }
@@ -76,9 +76,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="ftsizing",
         description="Fault tolerance of over-actuated aircraft: controllability under effector "
-                    "failures, fault-tolerant sizing, control-allocation evaluation.",
+        "failures, fault-tolerant sizing, control-allocation evaluation.",
         epilog="exit status: " + "; ".join(f"{k} {v}" for k, v in EXIT_STATUS.items()) + ". "
-               "A run directory holds a file INCOMPLETE until its command has written everything.")
+        "A run directory holds a file INCOMPLETE until its command has written everything.",
+    )
     parser.add_argument("--version", action="version", version=f"ftsizing {version('ftsizing')}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in SUBCOMMAND_MODULES:
@@ -96,9 +97,12 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     ranks = mpi_ranks()
     if ranks > 1 and args.command not in MPI_COMMANDS:
-        return _stop(f"error: `ftsizing {args.command}` runs in one process, and this is one of {ranks} MPI "
-                     "ranks: each would do the whole job into the same files. Run it without "
-                     "mpirun; `ftsizing doe` is the command that spreads its cases over ranks", 2)
+        return _stop(
+            f"error: `ftsizing {args.command}` runs in one process, and this is one of {ranks} MPI "
+            "ranks: each would do the whole job into the same files. Run it without "
+            "mpirun; `ftsizing doe` is the command that spreads its cases over ranks",
+            2,
+        )
     try:
         return int(args.func(args) or 0)
     except InputError as exc:
@@ -120,5 +124,3 @@ def _stop(message: str, status: int) -> int:
     for line in abandon_runs():
         print(f"ftsizing: {line}", file=sys.stderr)
     return status
-
-

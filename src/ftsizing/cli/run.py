@@ -42,16 +42,23 @@ DEFAULT_SCENARIO = "paper_case_study"
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
-        "run", help="assessment, sizing and the MDAO loop of a scenario (the main job)",
+        "run",
+        help="assessment, sizing and the MDAO loop of a scenario (the main job)",
         description="Assess the failure cases, size the effectors for every requirement case and "
-                    "run the fault-tolerant sizing loop (sizing paper Fig. 2) to convergence; print "
-                    "a summary and write tables, figures and the N2 diagram to a run directory.")
-    p.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO,
-                   help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})")
+        "run the fault-tolerant sizing loop (sizing paper Fig. 2) to convergence; print "
+        "a summary and write tables, figures and the N2 diagram to a run directory.",
+    )
+    p.add_argument(
+        "scenario",
+        nargs="?",
+        default=DEFAULT_SCENARIO,
+        help=f"bundled scenario name or path (default {DEFAULT_SCENARIO})",
+    )
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the figures and the N2 diagram")
-    p.add_argument("--quiet", action="store_true", help="no progress bar (none either when stderr "
-                                                        "is not a terminal)")
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
+    )
     from ftsizing.cli.size import add_allow_unmet
 
     add_allow_unmet(p)
@@ -73,12 +80,15 @@ def verdict_table(table) -> list[dict]:
         groups.setdefault(key, {}).setdefault(row["vehicle"], []).append(bool(row["controllable"]))
         if row["vehicle"] not in vehicles:
             vehicles.append(row["vehicle"])
-    return [{"failures": k, **{v: (all(per[v]) if v in per else None) for v in vehicles}}
-            for k, per in groups.items()]
+    return [
+        {"failures": k, **{v: (all(per[v]) if v in per else None) for v in vehicles}}
+        for k, per in groups.items()
+    ]
 
 
-def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
-              progress: bool = False) -> dict:
+def run_study(
+    scenario, out: Path, *, figures: bool = True, force: bool = False, progress: bool = False
+) -> dict:
     """Run the three steps and write the run directory; returns the summary document.
 
     ``scenario`` is a name, a path or a loaded :class:`~ftsizing.model.scenario.Scenario`.
@@ -110,8 +120,14 @@ def run_study(scenario, out: Path, *, figures: bool = True, force: bool = False,
         table = run_assessment(sub)
         table.to_json(out / f"assessment-{safe_name(sub.name)}.json", force=force)
         table.to_csv(out / f"assessment-{safe_name(sub.name)}.csv", force=force)
-        assessed.append({"scenario": sub.name, "rho_ref": table.meta["rho_ref"],
-                         "vehicles": list(table.meta["vehicles"]), "verdicts": verdict_table(table)})
+        assessed.append(
+            {
+                "scenario": sub.name,
+                "rho_ref": table.meta["rho_ref"],
+                "vehicles": list(table.meta["vehicles"]),
+                "verdicts": verdict_table(table),
+            }
+        )
     times["assessment"] = time.perf_counter() - t0
     summary["assessment"] = assessed
 
@@ -160,8 +176,7 @@ def _mdao_sized(cases) -> dict:
     (infeasible within the caps, solver failure); K_max is taken over the others.
     """
     sized = [r for r in cases if r["status"] in _SIZED]
-    not_met = [r["failure"] for r in cases
-               if r["status"] not in _SIZED and r.get("potentially_controllable")]
+    not_met = [r["failure"] for r in cases if r["status"] not in _SIZED and r.get("potentially_controllable")]
     return {"cases_total": len(cases), "cases_sized": len(sized), "cases_not_met": not_met}
 
 
@@ -171,8 +186,12 @@ def run_status(summary: dict, allow_unmet: bool) -> int:
     from ftsizing.cli.size import EXIT_UNMET
 
     m = summary["mdao"]
-    loud = summary["sizing"]["unmet"]["count"] or m["cases_not_met"] or (
-        m["cases_total"] and not m["cases_sized"]) or not m["converged"]
+    loud = (
+        summary["sizing"]["unmet"]["count"]
+        or m["cases_not_met"]
+        or (m["cases_total"] and not m["cases_sized"])
+        or not m["converged"]
+    )
     return EXIT_UNMET if loud and not allow_unmet else 0
 
 
@@ -203,22 +222,40 @@ class _Steps:
 
 def _sizing_summary(doc: dict) -> dict:
     """ρ_ref (one, or per condition) and K_max of every primary-index case of the sizing JSON."""
-    cases = [{"case": c["case"], "alpha": c["alpha"], "label": c["label"] or None, "kmax": c["kmax"],
-              "kmax_driver": c["kmax_driver"], "kmax_condition": c.get("kmax_condition"),
-              "not_met": c["not_met"]}
-             for c in doc["cases"] if c["index"] == doc["index"]]
-    return {"rho_ref": doc["rho_ref"], "rho_ref_by_condition": doc.get("rho_ref_by_condition"),
-            "cases": cases}
+    cases = [
+        {
+            "case": c["case"],
+            "alpha": c["alpha"],
+            "label": c["label"] or None,
+            "kmax": c["kmax"],
+            "kmax_driver": c["kmax_driver"],
+            "kmax_condition": c.get("kmax_condition"),
+            "not_met": c["not_met"],
+        }
+        for c in doc["cases"]
+        if c["index"] == doc["index"]
+    ]
+    return {
+        "rho_ref": doc["rho_ref"],
+        "rho_ref_by_condition": doc.get("rho_ref_by_condition"),
+        "cases": cases,
+    }
 
 
 def _history_table(result):
     from ftsizing.io.output_schemas import MDAO_HISTORY_CSV
     from ftsizing.io.results import ResultTable
 
-    rows = [{"iteration": i, "residual": res, "MTOW_kg": h["MTOW"], "kmax": h["K_max"]}
-            for i, (res, h) in enumerate(zip(result.residuals, result.history), start=1)]
-    return ResultTable(rows, {"scenario": result.setup.study.name}, csv_columns=MDAO_HISTORY_CSV,
-                       effectors=list(result.setup.vehicle.names))
+    rows = [
+        {"iteration": i, "residual": res, "MTOW_kg": h["MTOW"], "kmax": h["K_max"]}
+        for i, (res, h) in enumerate(zip(result.residuals, result.history), start=1)
+    ]
+    return ResultTable(
+        rows,
+        {"scenario": result.setup.study.name},
+        csv_columns=MDAO_HISTORY_CSV,
+        effectors=list(result.setup.vehicle.names),
+    )
 
 
 def _start_sizing_figures(sizing, folder: Path) -> list:
@@ -239,8 +276,9 @@ def _start_sizing_figures(sizing, folder: Path) -> list:
     from ftsizing.plots.sizing import figure_builders, save_all
 
     names = list(figure_builders(sizing))
-    return start_jobs([partial(save_all, sizing, folder / "sizing", names=names[i::2])
-                       for i in range(min(2, len(names)))])
+    return start_jobs(
+        [partial(save_all, sizing, folder / "sizing", names=names[i::2]) for i in range(min(2, len(names)))]
+    )
 
 
 def _finish_figures(drawing: list, result, folder: Path) -> None:
@@ -282,12 +320,16 @@ def _print_summary(summary: dict, out: Path) -> None:
     print("sizing (Table 5 cases)" + _rho_ref_text(s.get("rho_ref_by_condition") or s["rho_ref"]) + ":")
     for c in s["cases"]:
         ks = " ".join(f"{n}={format_k(k)}" for n, k in c["kmax"].items())
-        print(f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks}"
-              + (f"; not met: {len(c['not_met'])}" if c["not_met"] else ""))
+        print(
+            f"  case {c['case']} (alpha {c['alpha']:g}): K_max {ks}"
+            + (f"; not met: {len(c['not_met'])}" if c["not_met"] else "")
+        )
     m = summary["mdao"]
     res = m["residuals"]
-    print(f"MDAO loop (alpha {m['alpha']:g}): {'converged' if m['converged'] else 'NOT converged'} in "
-          f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}")
+    print(
+        f"MDAO loop (alpha {m['alpha']:g}): {'converged' if m['converged'] else 'NOT converged'} in "
+        f"{m['iterations']} NonlinearBlockGS iterations, residual {res[0]:.3g} -> {res[-1]:.3g}"
+    )
     print(f"  MTOW: single pass {m['first_pass']['MTOW_kg']:.4f} kg -> converged {m['MTOW_kg']:.4f} kg")
     ks = " ".join(f"{n}={format_k(k)}" for n, k in m["kmax"].items())
     print(f"  K_max: {ks}" if m["cases_sized"] else "  K_max: none (no case sized)")
@@ -295,8 +337,11 @@ def _print_summary(summary: dict, out: Path) -> None:
     if m["cases_total"] and not m["cases_sized"]:
         print("  NO CASE SIZED by the loop: its K_max and MTOW do not meet any requirement")
     if m["cases_not_met"]:
-        print(f"  REQUIREMENT NOT MET in the loop for {len(m['cases_not_met'])} case(s): "
-              + "; ".join(m["cases_not_met"][:5]) + ("; ..." if len(m["cases_not_met"]) > 5 else ""))
+        print(
+            f"  REQUIREMENT NOT MET in the loop for {len(m['cases_not_met'])} case(s): "
+            + "; ".join(m["cases_not_met"][:5])
+            + ("; ..." if len(m["cases_not_met"]) > 5 else "")
+        )
     from ftsizing.cli.size import unmet_lines
 
     for line in [*_loop_outcome(m), *unmet_lines(s["unmet"])]:
@@ -317,8 +362,10 @@ def _loop_outcome(m: dict) -> list[str]:
     lines = []
     conds = m.get("conditions", [])
     if len(conds) > 1 or (conds and conds[0]["name"] == "hover"):
-        lines.append("  conditions: " + ", ".join(f"{c['name']} ({c['speed_m_s']:g} m/s, axes "
-                                                  f"{' '.join(c['axes'])})" for c in conds))
+        lines.append(
+            "  conditions: "
+            + ", ".join(f"{c['name']} ({c['speed_m_s']:g} m/s, axes {' '.join(c['axes'])})" for c in conds)
+        )
     pairs = {}
     for name, pair in (m.get("driver_pairs") or {}).items():
         if pair is not None:
@@ -326,8 +373,10 @@ def _loop_outcome(m: dict) -> list[str]:
     if pairs:
         lines.append("  K_max driven by: " + "; ".join(f"{k} ({', '.join(v)})" for k, v in pairs.items()))
     if m["fault_tolerance"] == "unmet":
-        lines.append("  NOT FAULT TOLERANT: K_max = 1 is the initial sizing, not a result "
-                     "(mdao-cases.csv gives each pair's status)")
+        lines.append(
+            "  NOT FAULT TOLERANT: K_max = 1 is the initial sizing, not a result "
+            "(mdao-cases.csv gives each pair's status)"
+        )
     return lines
 
 
@@ -366,8 +415,7 @@ def _run(args) -> int:
     start_kernel_compile(study, figures=not args.no_figures)  # once the input is known good
 
     started, t0 = time.time(), time.perf_counter()
-    summary = run_study(study, out, figures=not args.no_figures, force=args.force,
-                        progress=not args.quiet)
+    summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=not args.quiet)
     summary["times_s"]["total"] = time.perf_counter() - t0
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
     _print_summary(summary, out)

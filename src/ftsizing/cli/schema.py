@@ -8,15 +8,22 @@ from ftsizing.model.formats import KINDS, json_schema, markdown_reference
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("schema", help="print the JSON Schema of a file kind (model, scenario, outputs)",
-                       description="Print the JSON Schema of a model or scenario file, for editor "
-                                   "completion, or with --markdown the whole format reference.")
+    p = sub.add_parser(
+        "schema",
+        help="print the JSON Schema of a file kind (model, scenario, outputs)",
+        description="Print the JSON Schema of a model or scenario file, for editor "
+        "completion, or with --markdown the whole format reference.",
+    )
     p.add_argument("kind", nargs="?", choices=list(KINDS), default="scenario")
-    p.add_argument("--markdown", action="store_true",
-                   help="print the Markdown reference of every kind (docs/formats.md)")
-    p.add_argument("--output", metavar="FILE",
-                   help="print the JSON Schema of an output file instead (sizing.json, mdao.json, "
-                        "summary.json, doe.json, results.json, run-info.json, ...; docs/outputs.md)")
+    p.add_argument(
+        "--markdown", action="store_true", help="print the Markdown reference of every kind (docs/formats.md)"
+    )
+    p.add_argument(
+        "--output",
+        metavar="FILE",
+        help="print the JSON Schema of an output file instead (sizing.json, mdao.json, "
+        "summary.json, doe.json, results.json, run-info.json, ...; docs/outputs.md)",
+    )
     p.set_defaults(func=_schema)
 
 
@@ -33,6 +40,10 @@ def _schema(args) -> int:
             raise InputError(f"expected a JSON output file: {known}", field="--output") from None
         print(json.dumps(doc, indent=2, ensure_ascii=False))
         return 0
-    print(markdown_reference() if args.markdown else json.dumps(json_schema(args.kind), indent=2,
-                                                                ensure_ascii=False), end="\n")
+    print(
+        markdown_reference()
+        if args.markdown
+        else json.dumps(json_schema(args.kind), indent=2, ensure_ascii=False),
+        end="\n",
+    )
     return 0

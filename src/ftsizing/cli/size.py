@@ -40,16 +40,26 @@ EXIT_UNMET = 3
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
-        "size", help="fault-tolerant sizing factors K and K_max of a scenario",
+        "size",
+        help="fault-tolerant sizing factors K and K_max of a scenario",
         description="Size the effectors of SCENARIO for every failure the assessment finds "
-                    "controllable and every requirement case of its sizing: section (eq 52), "
-                    "aggregate K_max with its driving scenarios (eq 53), write tables and figures.")
+        "controllable and every requirement case of its sizing: section (eq 52), "
+        "aggregate K_max with its driving scenarios (eq 53), write tables and figures.",
+    )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
-    p.add_argument("--case", type=int, metavar="N", action="append",
-                   help="requirement case to run, 1-based as in Table 5 (repeatable; default all)")
-    p.add_argument("--index", metavar="INDEX",
-                   help="override the section's index: xacai, acai or exact (the exact index of "
-                        "the nonlinear set; screening then uses it too)")
+    p.add_argument(
+        "--case",
+        type=int,
+        metavar="N",
+        action="append",
+        help="requirement case to run, 1-based as in Table 5 (repeatable; default all)",
+    )
+    p.add_argument(
+        "--index",
+        metavar="INDEX",
+        help="override the section's index: xacai, acai or exact (the exact index of "
+        "the nonlinear set; screening then uses it too)",
+    )
     add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
     p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")
@@ -60,9 +70,12 @@ def add_parser(sub) -> None:
 
 def add_allow_unmet(parser) -> None:
     """``--allow-unmet``: exit 0, not 3, when a requirement case could not be sized."""
-    parser.add_argument("--allow-unmet", action="store_true",
-                        help=f"exit 0 even when a requirement could not be met (default: exit "
-                             f"{EXIT_UNMET} after writing every output)")
+    parser.add_argument(
+        "--allow-unmet",
+        action="store_true",
+        help=f"exit 0 even when a requirement could not be met (default: exit "
+        f"{EXIT_UNMET} after writing every output)",
+    )
 
 
 def cli_cases(cases: list[int] | None, study) -> list[int] | None:
@@ -72,8 +85,9 @@ def cli_cases(cases: list[int] | None, study) -> list[int] | None:
     n = len(study.sizing.cases)
     for c in cases:
         if not 1 <= c <= n:
-            raise InputError(f"unknown case {c}; the sizing section of {study.source} has cases "
-                             f"1..{n}", field="--case")
+            raise InputError(
+                f"unknown case {c}; the sizing section of {study.source} has cases 1..{n}", field="--case"
+            )
         if cases.count(c) > 1:
             raise InputError(f"case {c} given twice; give each case once", field="--case")
     return cases
@@ -92,12 +106,15 @@ def unmet_lines(unmet: dict) -> list[str]:
     """The summary lines of ``SizingStudy.unmet``: nothing when every requirement is met."""
     if not unmet["count"]:
         return []
-    lines = [f"REQUIREMENT NOT MET for {unmet['count']} scenario(s) in {len(unmet['cases'])} "
-             "case(s); they are left out of K_max:"]
+    lines = [
+        f"REQUIREMENT NOT MET for {unmet['count']} scenario(s) in {len(unmet['cases'])} "
+        "case(s); they are left out of K_max:"
+    ]
     for c in unmet["cases"]:
         names = "; ".join(c["failures"][:5]) + ("; ..." if c["count"] > 5 else "")
-        lines.append(f"  {c['index'].upper()} case {c['case']} (alpha {c['alpha']:g}): "
-                     f"{c['count']} not met: {names}")
+        lines.append(
+            f"  {c['index'].upper()} case {c['case']} (alpha {c['alpha']:g}): {c['count']} not met: {names}"
+        )
     return lines
 
 
@@ -131,8 +148,7 @@ def _size(args) -> int:
         t1 = time.perf_counter()
         _figures(result, folder / "figures")
         times["figures"] = time.perf_counter() - t1
-    report = finish_run_directory(folder, "size", study, times, started,
-                                  getattr(args, "argv", None))
+    report = finish_run_directory(folder, "size", study, times, started, getattr(args, "argv", None))
     print(_headline(study, result))
     print(result.format())
     for line in unmet_lines(result.unmet):
@@ -167,11 +183,15 @@ def _figures(result, folder) -> None:
 def _headline(study, result) -> str:
     per = getattr(result, "per_condition", None)
     if per is None:
-        return (f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
-                f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
-                f"({result.index.upper()})")
+        return (
+            f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
+            f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
+            f"({result.index.upper()})"
+        )
     screened = sum(len(st.screened) for st in per.values())
     sized = sum(len(st.controllable) for st in per.values())
-    return (f"scenario {study.name}: {len(per)} conditions x failures = {screened} scenarios "
-            f"enumerated, {sized} controllable and sized; rho_ref at each condition "
-            f"({result.index.upper()}, from the nominal vehicle there)")
+    return (
+        f"scenario {study.name}: {len(per)} conditions x failures = {screened} scenarios "
+        f"enumerated, {sized} controllable and sized; rho_ref at each condition "
+        f"({result.index.upper()}, from the nominal vehicle there)"
+    )

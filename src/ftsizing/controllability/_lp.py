@@ -69,8 +69,15 @@ def solve_lp(c, A_ub, b_ub, col_lo, col_hi) -> tuple[np.ndarray | None, str]:
         mask = A != 0
         starts = np.concatenate([[0], np.cumsum(mask.sum(axis=1))[:-1]]).astype(np.int32)
         idx = np.nonzero(mask)[1].astype(np.int32)
-        h.addRows(A.shape[0], np.full(A.shape[0], -INF), np.asarray(b_ub, float), int(mask.sum()),
-                  starts, idx, A[mask])
+        h.addRows(
+            A.shape[0],
+            np.full(A.shape[0], -INF),
+            np.asarray(b_ub, float),
+            int(mask.sum()),
+            starts,
+            idx,
+            A[mask],
+        )
     h.run()
     status = h.getModelStatus()
     if status == highspy.HighsModelStatus.kOptimal:

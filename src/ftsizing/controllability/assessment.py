@@ -42,9 +42,18 @@ from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["ASSESS_INDICES", "Assessment", "assess", "check_assess_index", "condition_reference",
-           "driving_row", "failure_state_matrix", "reference_index", "reference_xacai",
-           "run_assessment"]
+__all__ = [
+    "ASSESS_INDICES",
+    "Assessment",
+    "assess",
+    "check_assess_index",
+    "condition_reference",
+    "driving_row",
+    "failure_state_matrix",
+    "reference_index",
+    "reference_xacai",
+    "run_assessment",
+]
 
 #: The indices a verdict can be taken on.
 ASSESS_INDICES = ("xacai", "exact")
@@ -140,13 +149,25 @@ class Assessment:
     def row(self) -> dict:
         """A JSON-ready row (the CLI's table and ``--json`` rows)."""
         return {
-            "vehicle": self.vehicle, "failure": str(self.failure), "xacai": self.xacai,
-            "max_xacai": self.max_xacai, "required": self.required, "binding": list(self.binding),
-            "rank": self.rank, "rank_full": self.rank_full, "rank_margin": self.rank_margin,
-            "controllable": self.controllable, "K_authority": self.K_authority,
-            "delta0": self.delta0, "trim_residual": self.trim_residual, "variants": self.variants,
-            "max_xacai_status": self.max_status, "index": self.index, "exact": self.exact,
-            "exact_lower": self.exact_lower, "exact_upper": self.exact_upper,
+            "vehicle": self.vehicle,
+            "failure": str(self.failure),
+            "xacai": self.xacai,
+            "max_xacai": self.max_xacai,
+            "required": self.required,
+            "binding": list(self.binding),
+            "rank": self.rank,
+            "rank_full": self.rank_full,
+            "rank_margin": self.rank_margin,
+            "controllable": self.controllable,
+            "K_authority": self.K_authority,
+            "delta0": self.delta0,
+            "trim_residual": self.trim_residual,
+            "variants": self.variants,
+            "max_xacai_status": self.max_status,
+            "index": self.index,
+            "exact": self.exact,
+            "exact_lower": self.exact_lower,
+            "exact_upper": self.exact_upper,
             "max_exact": self.max_exact,
         }
 
@@ -169,15 +190,25 @@ def _worst_variant(results: list[Assessment]) -> Assessment:
     return min(tied or pool, key=lambda a: a.authority)
 
 
-def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol,
-                     index="xacai") -> Assessment:
+def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol, index="xacai") -> Assessment:
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
-        raise InputError(f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
-                         f"{vehicle.n - 1} an authority index needs", field="failure")
+        raise InputError(
+            f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
+            f"{vehicle.n - 1} an authority index needs",
+            field="failure",
+        )
     idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
-    best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
-                     frozen=case.frozen(vehicle)[fs.live], degenerate=degenerate)
+    best = max_xacai(
+        fs.Bl,
+        fs.Bnl,
+        fs.lower,
+        fs.upper,
+        fs.u0,
+        k_cap=k_cap,
+        frozen=case.frozen(vehicle)[fs.live],
+        degenerate=degenerate,
+    )
 
     tr = trim_case(vehicle, case)
     A_prime = failure_state_matrix(vehicle, case, tr.delta)
@@ -191,25 +222,48 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol,
         frozen = case.frozen(vehicle)[fs.live]
         ex = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
         top = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
-        extra = {"index": "exact", "exact": ex.value, "exact_lower": ex.lower_bound,
-                 "exact_upper": ex.upper_bound, "max_exact": top.value,
-                 "K_authority": dict(zip(fs.names, top.K.tolist()))}
+        extra = {
+            "index": "exact",
+            "exact": ex.value,
+            "exact_lower": ex.lower_bound,
+            "exact_upper": ex.upper_bound,
+            "max_exact": top.value,
+            "K_authority": dict(zip(fs.names, top.K.tolist())),
+        }
         # the verdict on the certified lower bound: never more optimistic than the truth
         verdict_value = top.index.lower_bound if top.value > 0 else top.value
     else:
         verdict_value = reached
     ok = verdict_value > 0 if required <= 0 else verdict_value >= required
-    return Assessment(**{"K_authority": dict(zip(names, best.K.tolist())), **extra},
-        vehicle=vehicle.name, failure=case, xacai=idx.value,
-        binding=tuple(names[i] for i in idx.binding), max_xacai=reached, max_status=best.status,
-        required=required, rank=rank.rank,
-        rank_full=rank.full, rank_margin=rank.margin, delta0=dict(zip(vehicle.names, tr.delta.tolist())),
-        trim_residual=tr.residual, controllable=bool(rank.full and ok))
+    return Assessment(
+        **{"K_authority": dict(zip(names, best.K.tolist())), **extra},
+        vehicle=vehicle.name,
+        failure=case,
+        xacai=idx.value,
+        binding=tuple(names[i] for i in idx.binding),
+        max_xacai=reached,
+        max_status=best.status,
+        required=required,
+        rank=rank.rank,
+        rank_full=rank.full,
+        rank_margin=rank.margin,
+        delta0=dict(zip(vehicle.names, tr.delta.tolist())),
+        trim_residual=tr.residual,
+        controllable=bool(rank.full and ok),
+    )
 
 
-def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alpha_min: float = 0.0,
-           rho_ref: float | None = None, degenerate: str = "min", rank_tol: float = 1e-8,
-           index: str = "xacai") -> Assessment:
+def assess(
+    vehicle: Vehicle,
+    case: FailureCase | str,
+    *,
+    k_cap: float = 1.0,
+    alpha_min: float = 0.0,
+    rho_ref: float | None = None,
+    degenerate: str = "min",
+    rank_tol: float = 1e-8,
+    index: str = "xacai",
+) -> Assessment:
     """Assess one failure case of ``vehicle``.
 
     Parameters
@@ -233,8 +287,12 @@ def assess(vehicle: Vehicle, case: FailureCase | str, *, k_cap: float = 1.0, alp
     alpha_min = as_float(alpha_min, "alpha_min", low=0.0)
     required = 0.0 if rho_ref is None else alpha_min * as_float(rho_ref, "rho_ref", low=0.0)
     check_assess_index(index)
-    results = [_assess_concrete(vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate,
-                                rank_tol=rank_tol, index=index) for c in case.variants(vehicle)]
+    results = [
+        _assess_concrete(
+            vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate, rank_tol=rank_tol, index=index
+        )
+        for c in case.variants(vehicle)
+    ]
     worst = _worst_variant(results)
     if len(results) > 1:
         worst = Assessment(**{**worst.__dict__, "variants": len(results)})
@@ -267,20 +325,28 @@ def reference_index(study, index: str | None = None) -> float:
 
 def negative_reference(rho: float, index: str) -> str:
     """Why a negative ρ_ref is refused: the reference cannot hold its own u0."""
-    return (f"the reference's nominal {index.upper()} is {rho:.4g} < 0: the reference vehicle cannot "
-            "hold its nominal effort u0 (thrust below weight?); choose another reference or fix "
-            "the model")
+    return (
+        f"the reference's nominal {index.upper()} is {rho:.4g} < 0: the reference vehicle cannot "
+        "hold its nominal effort u0 (thrust below weight?); choose another reference or fix "
+        "the model"
+    )
 
 
 ASSESSMENT_COLUMNS = [
-    ("vehicle", "vehicle", "{}"), ("failure", "failure case", "{}"), ("xacai", "XACAI", "{:+.3f}"),
-    ("max_xacai", "max XACAI (K<=cap)", "{:+.3f}"), ("binding", "binding subset", "{}"),
-    ("rank_margin", "rank margin", "{:.1e}"), ("controllable", "controllable", "{}"),
+    ("vehicle", "vehicle", "{}"),
+    ("failure", "failure case", "{}"),
+    ("xacai", "XACAI", "{:+.3f}"),
+    ("max_xacai", "max XACAI (K<=cap)", "{:+.3f}"),
+    ("binding", "binding subset", "{}"),
+    ("rank_margin", "rank margin", "{:.1e}"),
+    ("controllable", "controllable", "{}"),
 ]
 
 
 ASSESSMENT_COLUMNS_EXACT = [
-    *ASSESSMENT_COLUMNS[:4], ("exact", "exact", "{:+.4f}"), ("max_exact", "max exact (K=cap)", "{:+.4f}"),
+    *ASSESSMENT_COLUMNS[:4],
+    ("exact", "exact", "{:+.4f}"),
+    ("max_exact", "max exact (K=cap)", "{:+.4f}"),
     *ASSESSMENT_COLUMNS[4:],
 ]
 
@@ -302,11 +368,24 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
     rows = [_entry_row(study, e, study.vehicles[e.vehicle], rho_ref, index) for e in entries]
     names = list(study.vehicles)
     units = _effector_units(study)
-    meta = {"scenario": study.name, "vehicles": names, "effector_units": units, "rho_ref": rho_ref,
-            "k_cap": study.k_cap, "index": index, "alpha_min": study.alpha_min,
-            "required": None if rho_ref is None else study.alpha_min * rho_ref}
-    return ResultTable(rows, meta, ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS,
-                       csv_columns=ASSESSMENT_CSV, effectors=list(units), effector_units=units)
+    meta = {
+        "scenario": study.name,
+        "vehicles": names,
+        "effector_units": units,
+        "rho_ref": rho_ref,
+        "k_cap": study.k_cap,
+        "index": index,
+        "alpha_min": study.alpha_min,
+        "required": None if rho_ref is None else study.alpha_min * rho_ref,
+    }
+    return ResultTable(
+        rows,
+        meta,
+        ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS,
+        csv_columns=ASSESSMENT_CSV,
+        effectors=list(units),
+        effector_units=units,
+    )
 
 
 def _effector_units(study) -> dict:
@@ -318,8 +397,16 @@ def _effector_units(study) -> dict:
 
 
 def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
-    a = assess(vehicle, entry.case, k_cap=study.k_cap, alpha_min=study.alpha_min, rho_ref=rho_ref,
-               degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
+    a = assess(
+        vehicle,
+        entry.case,
+        k_cap=study.k_cap,
+        alpha_min=study.alpha_min,
+        rho_ref=rho_ref,
+        degenerate=study.degenerate,
+        rank_tol=study.rank_tol,
+        index=index,
+    )
     row = a.row()
     row["vehicle"] = entry.vehicle
     row["group"] = str(entry.case)
@@ -330,8 +417,9 @@ def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
 def _index_of(vehicle, index: str, degenerate: str) -> float:
     if index == "exact":
         return exact_index(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0).value
-    return xacai(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0,
-                 degenerate=degenerate).value
+    return xacai(
+        vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0, degenerate=degenerate
+    ).value
 
 
 def condition_reference(study, condition, index: str) -> float | None:
@@ -347,10 +435,13 @@ def condition_reference(study, condition, index: str) -> float | None:
         return float(study.reference["value"])
     rho = _index_of(veh, index, study.degenerate)
     if not rho > 0:
-        raise InputError(f"the reference {veh.name} ({', '.join(veh.names)}) has no authority at "
-                         f"condition {condition.name} ({index} = {rho:.4g}): give a reference that "
-                         "can fly there (e.g. without exclude:) or a reference value",
-                         source=study.source, field="reference")
+        raise InputError(
+            f"the reference {veh.name} ({', '.join(veh.names)}) has no authority at "
+            f"condition {condition.name} ({index} = {rho:.4g}): give a reference that "
+            "can fly there (e.g. without exclude:) or a reference value",
+            source=study.source,
+            field="reference",
+        )
     return rho
 
 
@@ -360,6 +451,7 @@ def driving_row(rows: list[dict]) -> dict | None:
     The margin is the maximum index over K minus the requirement, relative to ρ_ref
     where there is one (conditions differ in ρ_ref by orders of magnitude).
     """
+
     def margin(r):
         best = r["max_exact"] if r.get("index") == "exact" else r["max_xacai"]
         scale = r.get("rho_ref") or 1.0
@@ -383,14 +475,25 @@ def _run_conditions(study, index: str, progress: bool) -> ResultTable:
     names = list(study.vehicles)
     worst = driving_row(rows)
     units = _effector_units(study)
-    meta = {"scenario": study.name, "vehicles": names, "effector_units": units,
-            "conditions": [c.name for c in study.conditions],
-            "speeds_m_s": [c.speed for c in study.conditions], "rho_ref": refs, "k_cap": study.k_cap,
-            "index": index, "alpha_min": study.alpha_min,
-            "required": {k: None if v is None else study.alpha_min * v for k, v in refs.items()},
-            "driver": None if worst is None else {"condition": worst["condition"],
-                                                 "failure": worst["failure"]}}
+    meta = {
+        "scenario": study.name,
+        "vehicles": names,
+        "effector_units": units,
+        "conditions": [c.name for c in study.conditions],
+        "speeds_m_s": [c.speed for c in study.conditions],
+        "rho_ref": refs,
+        "k_cap": study.k_cap,
+        "index": index,
+        "alpha_min": study.alpha_min,
+        "required": {k: None if v is None else study.alpha_min * v for k, v in refs.items()},
+        "driver": None if worst is None else {"condition": worst["condition"], "failure": worst["failure"]},
+    }
     columns = ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS
-    return ResultTable(rows, meta, [("condition", "condition", "{}"), *columns],
-                       csv_columns=ASSESSMENT_CSV,
-                       effectors=list(units), effector_units=units)
+    return ResultTable(
+        rows,
+        meta,
+        [("condition", "condition", "{}"), *columns],
+        csv_columns=ASSESSMENT_CSV,
+        effectors=list(units),
+        effector_units=units,
+    )

@@ -65,8 +65,9 @@ def _check_problem(Bl, Bnl, lower, upper, u0, *, values: bool = True):
     bad = np.flatnonzero(lower > upper) if values else ()
     if len(bad):
         i = bad[0]
-        raise InputError(f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}",
-                         field="lower/upper")
+        raise InputError(
+            f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}", field="lower/upper"
+        )
     u0 = as_vector(u0, n, "u0", finite=values)
     if n < 2 or m < n - 1:
         raise InputError(f"need n >= 2 axes and m >= n - 1 effectors, got n={n}, m={m}", field="B")
@@ -180,12 +181,12 @@ def _degenerate_distances(geo, Bl, Bnl, u0, K):
     sub = geo.sub
     n, m = Bl.shape
     A = np.empty((n, 2 * m + 1))  # (n, 2m+1) terms: [Bl Bnl c]
-    A[:, :m], A[:, m:2 * m] = Bl, Bnl
+    A[:, :m], A[:, m : 2 * m] = Bl, Bnl
     KK = np.concatenate([K, K])
-    A[:, 2 * m] = A[:, :2 * m] @ (KK * geo.centre) - u0  # c = F_c(K) - u0
+    A[:, 2 * m] = A[:, : 2 * m] @ (KK * geo.centre) - u0  # c = F_c(K) - u0
     comp = sub.complement[~sub.regular]  # (q, m)
     w = np.empty((comp.shape[0], 2 * m + 1))
-    w[:, :m], w[:, m:2 * m], w[:, 2 * m] = comp * (K * geo.half[:m]), comp * (K * geo.half[m:]), -1.0
+    w[:, :m], w[:, m : 2 * m], w[:, 2 * m] = comp * (K * geo.half[:m]), comp * (K * geo.half[m:]), -1.0
     vals = np.empty(comp.shape[0])
     dirs = np.empty((comp.shape[0], Bl.shape[0]))
     if sub.deg2.size:
@@ -247,8 +248,7 @@ def _signed_index(d: np.ndarray, scale: float) -> tuple[float, int]:
 
 def _generator_scale(Bl, Bnl, lower, upper) -> float:
     alo, ahi = abs_range(lower, upper)
-    lengths = (np.linalg.norm(Bl, axis=0) * (upper - lower)
-               + np.linalg.norm(Bnl, axis=0) * (ahi - alo))
+    lengths = np.linalg.norm(Bl, axis=0) * (upper - lower) + np.linalg.norm(Bnl, axis=0) * (ahi - alo)
     return float(max(lengths.max(initial=0.0), 1e-300))
 
 
@@ -359,8 +359,7 @@ def _compiled_xacai():
     return _compiled()
 
 
-def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
-                    ) -> AuthorityIndex | None:
+def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0) -> AuthorityIndex | None:
     """:func:`xacai` by the compiled pass of :mod:`ftsizing.controllability.kernel` (n ≤ 5).
 
     None when the kernel hands back: a non-finite value or reversed limits (the
@@ -371,8 +370,8 @@ def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0
     n, m = Bl.shape
     S, R, coef, comp = _kernel_tables(n, m)
     status, value, k, full_rank, d, regular = kernel.xacai_kernel(
-        *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip,
-        RANK_TOL, ZERO_TOL)
+        *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip, RANK_TOL, ZERO_TOL
+    )
     if status != kernel.OK:
         return None
     return AuthorityIndex(value * scale, tuple(S[k].tolist()), d * scale, S, ~regular, full_rank)
@@ -409,11 +408,11 @@ def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") ->
         d[~geo.regular] = _degenerate_distances(geo, Bl, Bnl, u0, K)[0]
     if not geo.full_rank or np.all(np.isnan(d)):
         k = int(np.nanargmin(np.abs(d))) if not np.all(np.isnan(d)) else 0
-        return AuthorityIndex(0.0, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets,
-                              ~geo.regular, geo.full_rank)
+        return AuthorityIndex(
+            0.0, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, geo.full_rank
+        )
     value, k = _signed_index(d, _generator_scale(Bl * K, Bnl * K, lower, upper))
-    return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets,
-                          ~geo.regular, True)
+    return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, True)
 
 
 def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
@@ -423,4 +422,3 @@ def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
     """
     B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)
-

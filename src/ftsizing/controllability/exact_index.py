@@ -123,10 +123,18 @@ from ftsizing.controllability.exact_kernel import (
 )
 from ftsizing.io.errors import InputError
 
-__all__ = ["ActiveFacet", "ExactIndex", "ExactIndexGradient", "MaxExactIndex", "branch_sets",
-           "exact_index", "exact_index_gradient", "hull_distance", "lipschitz_bound",
-           "max_exact_index"]
-
+__all__ = [
+    "ActiveFacet",
+    "ExactIndex",
+    "ExactIndexGradient",
+    "MaxExactIndex",
+    "branch_sets",
+    "exact_index",
+    "exact_index_gradient",
+    "hull_distance",
+    "lipschitz_bound",
+    "max_exact_index",
+]
 
 
 # ------------------------------------------------------------------- public API
@@ -233,8 +241,9 @@ def _check(Bl, Bnl, lower, upper, u0):
             raise InputError("non-finite value", field=name)
     if np.any(lower > upper):
         i = int(np.flatnonzero(lower > upper)[0])
-        raise InputError(f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}",
-                         field="lower/upper")
+        raise InputError(
+            f"reversed limits for column {i}: lower {lower[i]:g} > upper {upper[i]:g}", field="lower/upper"
+        )
     if n < 2 or m < 1:
         raise InputError(f"need n >= 2 axes and m >= 1 effectors, got n={n}, m={m}", field="B")
     if 2 ** int(np.sum((np.abs(Bnl).sum(axis=0) > 0) & (lower < 0) & (upper > 0))) > 4096:
@@ -288,14 +297,28 @@ def exact_index(Bl, Bnl, lower, upper, u0, *, rtol: float = 1e-6, max_normals: i
         raise InputError(f"expected rtol >= 0, got {rtol}", field="rtol")
     n = Bl.shape[0]
     status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = _exact_kernel(
-        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals))
+        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals)
+    )
     built = _Built(*built)
     vcols, full, scale = built.vcols, built.full, built.scale
     half, mid, arm = built.half, built.mid, built.arm
     s = len(vcols)
     if status == _EMPTY:
-        return ExactIndex(0.0, 0.0, 0.0, False, u0.copy(), np.zeros(n), None, tuple(vcols.tolist()), (),
-                          0.0, 1 << s, 0, True)
+        return ExactIndex(
+            0.0,
+            0.0,
+            0.0,
+            False,
+            u0.copy(),
+            np.zeros(n),
+            None,
+            tuple(vcols.tolist()),
+            (),
+            0.0,
+            1 << s,
+            0,
+            True,
+        )
     if status == _OUTSIDE:
         dist = -value
         for b in np.flatnonzero(~full):  # branches of empty interior
@@ -313,10 +336,21 @@ def exact_index(Bl, Bnl, lower, upper, u0, *, rtol: float = 1e-6, max_normals: i
         facets = _ray_facets(built, p, u0, float(value), s)
     r = abs(value)
     direction = (p - u0) / r if r > 0 else np.zeros(n)
-    return ExactIndex(float(value), float(lo), float(hi), status == _INSIDE, np.array(p), direction,
-                      facets[0].branch if facets else (_pattern(int(bref), s) if bref >= 0 else None),
-                      tuple(int(j) for j in vcols), facets,
-                      float(acai_max), 1 << s, int(nodes), bool(exact))
+    return ExactIndex(
+        float(value),
+        float(lo),
+        float(hi),
+        status == _INSIDE,
+        np.array(p),
+        direction,
+        facets[0].branch if facets else (_pattern(int(bref), s) if bref >= 0 else None),
+        tuple(int(j) for j in vcols),
+        facets,
+        float(acai_max),
+        1 << s,
+        int(nodes),
+        bool(exact),
+    )
 
 
 @dataclass(frozen=True)
@@ -341,8 +375,9 @@ class MaxExactIndex:
     status: str = "optimal"
 
 
-def max_exact_index(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None,
-                    rtol: float = 1e-6) -> MaxExactIndex:
+def max_exact_index(
+    Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, rtol: float = 1e-6
+) -> MaxExactIndex:
     r"""Largest exact index reachable by resizing: max over 1 ≤ K ≤ k_cap of ρ(Bl K, Bnl K).
 
     Monotonicity (why the maximum is at the caps). Column j's set
@@ -378,8 +413,7 @@ def max_exact_index(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None,
     except (TypeError, ValueError):
         raise InputError(f"expected a number or {m} numbers, got {k_cap!r}", field="k_cap") from None
     if not np.all(np.isfinite(cap)) or np.any(cap < 1):
-        raise InputError(f"sizing-factor caps must be finite and >= 1, got {cap.tolist()}",
-                         field="k_cap")
+        raise InputError(f"sizing-factor caps must be finite and >= 1, got {cap.tolist()}", field="k_cap")
     frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
     if frozen.shape != (m,):
         raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
@@ -388,9 +422,12 @@ def max_exact_index(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None,
     bad = np.flatnonzero(active & ((lower > 0) | (upper < 0)))
     if bad.size:
         j = int(bad[0])
-        raise InputError(f"column {j} is resizable but its range [{lower[j]:g}, {upper[j]:g}] "
-                         "excludes 0: the exact index is not monotone in its sizing factor "
-                         "(freeze it)", field="frozen")
+        raise InputError(
+            f"column {j} is resizable but its range [{lower[j]:g}, {upper[j]:g}] "
+            "excludes 0: the exact index is not monotone in its sizing factor "
+            "(freeze it)",
+            field="frozen",
+        )
     r = exact_index(Bl * K, Bnl * K, lower, upper, u0, rtol=rtol)
     status = "rank deficient" if r.value == 0.0 and not r.inside else "optimal"
     return MaxExactIndex(r.value, K, r, status)
@@ -413,8 +450,10 @@ def _ray_facets(built, p, u0, value, s) -> tuple[ActiveFacet, ...]:
             continue
         for f in range(NF[b]):
             xi = XI[b, f]
-            if abs(float(xi @ p) - H[b, f]) <= tol * max(1.0, abs(H[b, f])) and \
-                    np.linalg.norm(xi - direction) <= tol:
+            if (
+                abs(float(xi @ p) - H[b, f]) <= tol * max(1.0, abs(H[b, f]))
+                and np.linalg.norm(xi - direction) <= tol
+            ):
                 return (_facet(built, b, f, value, p, s),)
     return ()
 
@@ -423,7 +462,7 @@ def _facet(built, b, f, mu, p, s) -> ActiveFacet:
     GM, CM, KM, gmap, gsign, XI, H = built.GM, built.CM, built.KM, built.gmap, built.gsign, built.XI, built.H
     half, mid = built.half, built.mid
     xi = XI[b, f]
-    G = GM[b, :KM[b]]
+    G = GM[b, : KM[b]]
     proj = G @ xi
     inplane = np.abs(proj) <= 1e-12 * np.linalg.norm(G, axis=1) + 1e-300
     t = np.sign(proj)
@@ -456,8 +495,9 @@ def branch_sets(Bl, Bnl, lower, upper) -> list[tuple[tuple[int, ...], np.ndarray
     Bl, Bnl, lower, upper, _ = _check(Bl, Bnl, lower, upper, np.zeros(np.shape(Bl)[0]))
     b = _Built(*_build(Bl, Bnl, lower, upper))
     s = len(b.vcols)
-    return [(_pattern(k, s), b.arm[k].T.copy(), b.mid[k] - b.half[k], b.mid[k] + b.half[k])
-            for k in range(1 << s)]
+    return [
+        (_pattern(k, s), b.arm[k].T.copy(), b.mid[k] - b.half[k], b.mid[k] + b.half[k]) for k in range(1 << s)
+    ]
 
 
 def hull_distance(Bl, Bnl, lower, upper, u0) -> float:
@@ -509,8 +549,10 @@ def lipschitz_bound(Bl, Bnl, lower, upper, u0, Bl2, Bnl2, lower2, upper2, u02) -
     b = [np.asarray(x, float) for x in (Bl2, Bnl2, lower2, upper2, u02)]
     ext = np.maximum(np.maximum(np.abs(a[2]), np.abs(a[3])), np.maximum(np.abs(b[2]), np.abs(b[3])))
     dB = np.linalg.norm(a[0] - b[0], axis=0) + np.linalg.norm(a[1] - b[1], axis=0)
-    norms = np.maximum(np.linalg.norm(a[0], axis=0) + np.linalg.norm(a[1], axis=0),
-                       np.linalg.norm(b[0], axis=0) + np.linalg.norm(b[1], axis=0))
+    norms = np.maximum(
+        np.linalg.norm(a[0], axis=0) + np.linalg.norm(a[1], axis=0),
+        np.linalg.norm(b[0], axis=0) + np.linalg.norm(b[1], axis=0),
+    )
     dl = np.maximum(np.abs(a[2] - b[2]), np.abs(a[3] - b[3]))
     return float(np.sum(ext * dB) + np.sum(norms * dl) + np.linalg.norm(a[4] - b[4]))
 
@@ -563,8 +605,9 @@ def exact_index_gradient(Bl, Bnl, lower, upper, u0, *, index: ExactIndex | None 
     n, m = Bl.shape
     if r.value == 0.0 or not r.facets:
         nan = np.full((n, m), np.nan)
-        return ExactIndexGradient(r.value, nan, nan.copy(), np.full(m, np.nan), np.full(m, np.nan),
-                                  np.full(n, np.nan))
+        return ExactIndexGradient(
+            r.value, nan, nan.copy(), np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan)
+        )
     b = _Built(*_build(Bl, Bnl, lower, upper))
     s = len(b.vcols)
     gBl = np.zeros((n, m))

@@ -675,8 +675,7 @@ def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
             U = np.sqrt(U) * (1 + 1e-12) + tol
             U = min(U, best)
             hb, hf = _pool(XI, H, NF, full, u0, n, U, tol, b)
-            d, p, st, mu, k, nd, _ = _search(XI, H, NF, full, u0, n, hb, hf, U, 0.0, 0.0, tol, 1, b,
-                                              maxq)
+            d, p, st, mu, k, nd, _ = _search(XI, H, NF, full, u0, n, hb, hf, U, 0.0, 0.0, tol, 1, b, maxq)
             nodes += nd
             if k > 0 and d < best:
                 best = d
@@ -726,8 +725,7 @@ def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
     Uray = U
     U = U * (1 + 1e-12) + tol  # the ray's exit point is in closure(A^c); keep it findable
     hb, hf = _pool(XI, H, NF, full, u0, n, U, tol, -1)
-    best, p, st, mu, k, nodes, exact = _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, 0, -1,
-                                               maxq)
+    best, p, st, mu, k, nodes, exact = _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, 0, -1, maxq)
     thr = best * (1.0 - rtol)  # every candidate nearer than this was examined
     if k == 0:  # nothing nearer than the ray's exit (within rtol): that point binds
         best = Uray

@@ -145,10 +145,10 @@ def subset_geometry(B: np.ndarray) -> SubsetGeometry:
         rank = np.sum(s > RANK_TOL * top, axis=1)
         null_dim = n - rank
         deg2 = np.flatnonzero(null_dim == 2)
-        N2 = np.swapaxes(vh[deg2, n - 2:, :], 1, 2)  # (q2, n, 2)
+        N2 = np.swapaxes(vh[deg2, n - 2 :, :], 1, 2)  # (q2, n, 2)
         # a subset the cross product calls degenerate but the SVD finds of rank n-1
         # (near the tolerance) keeps its one null vector: sphere_min with k = 1
-        Nk = [(int(j), vh[j, rank[j]:, :].T) for j in np.flatnonzero(null_dim != 2)]
+        Nk = [(int(j), vh[j, rank[j] :, :].T) for j in np.flatnonzero(null_dim != 2)]
     return SubsetGeometry(S, regular, xi, comp, N2, deg2, Nk)
 
 
@@ -230,8 +230,11 @@ def sphere_min(N: np.ndarray, A: np.ndarray, w: np.ndarray) -> tuple[float, np.n
         return float(val[0]), N @ z[0]
     live = np.linalg.norm(P, axis=0) > 1e-14 * max(np.abs(P).max(initial=0.0), 1e-300)
     if live.sum() > 18:
-        raise InputError(f"a degenerate subset with a {k}-D null space and {int(live.sum())} terms "
-                         "is too large for the exact minimum; use degenerate='skip'", field="B")
+        raise InputError(
+            f"a degenerate subset with a {k}-D null space and {int(live.sum())} terms "
+            "is too large for the exact minimum; use degenerate='skip'",
+            field="B",
+        )
     signs = np.array(list(itertools.product((-1.0, 1.0), repeat=int(live.sum()))))
     g = (signs * w[live]) @ P[:, live].T  # (2^J, k)
     gn = np.linalg.norm(g, axis=1)

@@ -259,8 +259,14 @@ def _null_basis4(Ct, S, s, tol, Q, mm, xi):
             r += 0.0 if j in _PAIRS_WITH[i] else mm[j] * mm[j]
         if r > best:
             best, ib = r, i
-    _cross4(mm, 1.0 if ib == 0 else 0.0, 1.0 if ib == 1 else 0.0, 1.0 if ib == 2 else 0.0,
-            1.0 if ib == 3 else 0.0, xi)
+    _cross4(
+        mm,
+        1.0 if ib == 0 else 0.0,
+        1.0 if ib == 1 else 0.0,
+        1.0 if ib == 2 else 0.0,
+        1.0 if ib == 3 else 0.0,
+        xi,
+    )
     r = math.sqrt(best)
     for i in range(4):
         Q[i, 2] = xi[i] / r

@@ -54,8 +54,19 @@ class MaxAuthority:
     status: str
 
 
-def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: str = "min",
-              tol: float = 1e-9, max_iter: int = 100) -> MaxAuthority:
+def max_xacai(
+    Bl,
+    Bnl,
+    lower,
+    upper,
+    u0,
+    *,
+    k_cap=3.0,
+    frozen=None,
+    degenerate: str = "min",
+    tol: float = 1e-9,
+    max_iter: int = 100,
+) -> MaxAuthority:
     """Largest XACAI reachable by resizing: max over 1 ≤ K ≤ k_cap of XACAI(Bl K, Bnl K).
 
     Scaling a column does not change its span, so the facet normals ξ_k do not
@@ -79,8 +90,7 @@ def max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, degenerate: 
     """
     Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
     problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)
-    best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol,
-                      max_iter=max_iter)
+    best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol, max_iter=max_iter)
     return best if s == 1.0 else replace(best, value=best.value * s)
 
 
@@ -129,12 +139,12 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
     t_cap = _optimal_at_cap(geo, Bl, Bnl, u0, at_cap, frozen | (k_cap == 1), use_deg, scale)
     if t_cap is not None:
         return MaxAuthority(t_cap, at_cap, 0, "optimal")
-    return _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg,
-                         scale, tol, max_iter)
+    return _max_xacai_lp(
+        geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale, tol, max_iter
+    )
 
 
-def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale,
-                  tol, max_iter):
+def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use_deg, scale, tol, max_iter):
     """The LP in (K, t) with cutting planes for the degenerate subsets (:func:`max_xacai`)."""
     m = Bl.shape[1]
     blocks, rhs = [], []
@@ -166,8 +176,9 @@ def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use
             vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
             violated = np.flatnonzero(vals < t - tol * scale)
         if not use_deg or violated.size == 0:
-            return MaxAuthority(_reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale),
-                                K, it, "optimal")
+            return MaxAuthority(
+                _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale), K, it, "optimal"
+            )
         for j in violated:
             W, F = direction_rows(geo, Bl, Bnl, dirs[j], comp[j])
             add(W, F, dirs[j] @ u0)

@@ -46,8 +46,14 @@ import numpy as np
 
 from ftsizing.controllability import _numba_cache
 
-__all__ = ["compile_kernels", "compile_last_helpers", "compile_on_rank0", "kernel_axes",
-           "kernels_cached", "start_background_compile"]
+__all__ = [
+    "compile_kernels",
+    "compile_last_helpers",
+    "compile_on_rank0",
+    "kernel_axes",
+    "kernels_cached",
+    "start_background_compile",
+]
 
 #: Axis counts the compiled pass answers (``authority.xacai``: n ≤ 5; more uses the array code).
 MAX_AXES = 5
@@ -78,8 +84,13 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
     from ftsizing.controllability.circle_kernel import compile_kernel as compile_circle_kernel
 
     for n in sorted({n for n in axes if 1 < n <= MAX_AXES}):
-        problem = (np.hstack([np.eye(n), np.ones((n, 1))]), np.zeros((n, n + 1)), -np.ones(n + 1),
-                   np.ones(n + 1), np.zeros(n))
+        problem = (
+            np.hstack([np.eye(n), np.ones((n, 1))]),
+            np.zeros((n, n + 1)),
+            -np.ones(n + 1),
+            np.ones(n + 1),
+            np.zeros(n),
+        )
         if balance:
             xacai(*problem)
         else:
@@ -105,9 +116,20 @@ def compile_last_helpers() -> None:
 
     m, n = 3, 4
     scratch = np.zeros((5, 2 * m + 1))
-    terms = _null_terms(np.zeros((m, n)), np.zeros((m, n)), np.zeros(n), np.zeros(m), np.zeros(m),
-                        np.zeros(m, dtype=np.bool_), np.zeros((n, n)), 2, 3,
-                        scratch[0], scratch[1], scratch[2])
+    terms = _null_terms(
+        np.zeros((m, n)),
+        np.zeros((m, n)),
+        np.zeros(n),
+        np.zeros(m),
+        np.zeros(m),
+        np.zeros(m, dtype=np.bool_),
+        np.zeros((n, n)),
+        2,
+        3,
+        scratch[0],
+        scratch[1],
+        scratch[2],
+    )
     _circle_min(scratch[0], scratch[1], scratch[2], terms, scratch[3], scratch[4])
 
 
@@ -151,8 +173,12 @@ def _can_fork() -> bool:
         cores = len(os.sched_getaffinity(0))
     except AttributeError:  # not Linux
         cores = os.cpu_count() or 1
-    return ("fork" in multiprocessing.get_all_start_methods() and "mpi4py.MPI" not in sys.modules
-            and threading.active_count() == 1 and cores > 1)
+    return (
+        "fork" in multiprocessing.get_all_start_methods()
+        and "mpi4py.MPI" not in sys.modules
+        and threading.active_count() == 1
+        and cores > 1
+    )
 
 
 def _compile_and_exit(axes) -> None:
@@ -182,7 +208,8 @@ def start_background_compile(axes) -> bool:
     if kernels_cached(axes):
         return False
     process = multiprocessing.get_context("fork").Process(
-        target=_compile_and_exit, args=(sorted(axes),), name="ftsizing-compile", daemon=True)
+        target=_compile_and_exit, args=(sorted(axes),), name="ftsizing-compile", daemon=True
+    )
     process.start()
     _numba_cache.set_background_compile(process)
     with contextlib.suppress(Exception):  # else the forked process compiles them, as before

@@ -89,8 +89,22 @@ from dataclasses import dataclass
 import daqp
 import numpy as np
 
-__all__ = ["ATOL", "RTOL", "Relaxation", "RelaxationFailed", "SearchResult", "Signs", "branch_scores",
-           "even_columns", "qp", "relaxed_qp", "rounded_signs", "search", "secant", "tolerance"]
+__all__ = [
+    "ATOL",
+    "RTOL",
+    "Relaxation",
+    "RelaxationFailed",
+    "SearchResult",
+    "Signs",
+    "branch_scores",
+    "even_columns",
+    "qp",
+    "relaxed_qp",
+    "rounded_signs",
+    "search",
+    "secant",
+    "tolerance",
+]
 
 #: Relative pruning tolerance: a node is discarded when its bound ≥ J_inc − max(ATOL, RTOL·|J_inc|).
 RTOL = 1e-12
@@ -226,8 +240,15 @@ def search(k: int, relax, leaf, *, rtol: float = RTOL, atol: float = ATOL) -> Se
     root = solve(root_fix)
     if root is None:
         return out
-    heapq.heappush(heap, (-np.inf if root is _FAILED else root.bound, next(counter), root_fix,
-                          None if root is _FAILED else root))
+    heapq.heappush(
+        heap,
+        (
+            -np.inf if root is _FAILED else root.bound,
+            next(counter),
+            root_fix,
+            None if root is _FAILED else root,
+        ),
+    )
     while heap:
         bound, _, fix, rel = heapq.heappop(heap)
         if not open_(bound):
@@ -331,8 +352,9 @@ class Signs:
 
 def qp(H, f, A, lo, hi, *, prox=False):
     """DAQP: min ½xᵀHx + fᵀx s.t. lo ≤ [x; Ax] ≤ hi. Returns (x, exitflag)."""
-    x, _, flag, _ = daqp.solve(H, f, A, hi, lo, np.zeros(len(hi), dtype=np.intc),
-                               **(_DAQP_PROX if prox else _DAQP))
+    x, _, flag, _ = daqp.solve(
+        H, f, A, hi, lo, np.zeros(len(hi), dtype=np.intc), **(_DAQP_PROX if prox else _DAQP)
+    )
     return np.asarray(x, dtype=float), int(flag)
 
 

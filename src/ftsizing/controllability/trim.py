@@ -74,8 +74,11 @@ def sign_patterns(Bnl, lower, upper):
     """Yield (signs, lo, hi) for every sign pattern of the straddling even-term columns."""
     cols = even_columns(Bnl, lower, upper)
     if cols.size > MAX_SIGN_EFFECTORS:
-        raise InputError(f"{cols.size} effectors with even terms straddle zero; at most "
-                         f"{MAX_SIGN_EFFECTORS} can be enumerated", field="Bnl")
+        raise InputError(
+            f"{cols.size} effectors with even terms straddle zero; at most "
+            f"{MAX_SIGN_EFFECTORS} can be enumerated",
+            field="Bnl",
+        )
     base = np.sign(np.where(upper > 0, upper, lower))  # fixed sign of the others (|δ| = ±δ)
     for combo in itertools.product((1.0, -1.0), repeat=cols.size):
         s = base.copy()
@@ -134,8 +137,9 @@ SIGN_SEARCH = ("auto", "bnb", "enumerate")
 
 def _use_bnb(sign_search) -> bool:
     if sign_search not in SIGN_SEARCH:
-        raise InputError(f"expected one of {', '.join(SIGN_SEARCH)}, got {sign_search!r}",
-                         field="sign_search")
+        raise InputError(
+            f"expected one of {', '.join(SIGN_SEARCH)}, got {sign_search!r}", field="sign_search"
+        )
     return sign_search != "enumerate"
 
 
@@ -147,23 +151,34 @@ def _solve_pattern(Bl, Bnl, u, lam, s, lo, hi):
     delta = lo.copy()
     if free.any():
         fixed = M[:, ~free] @ lo[~free]
-        sol = lsq_linear(M[:, free], np.concatenate([u, np.zeros(m)]) - fixed,
-                         bounds=(lo[free], hi[free]), method="bvls", tol=1e-12)
+        sol = lsq_linear(
+            M[:, free],
+            np.concatenate([u, np.zeros(m)]) - fixed,
+            bounds=(lo[free], hi[free]),
+            method="bvls",
+            tol=1e-12,
+        )
         delta[free] = sol.x
     obj, res = _objective(Bl, Bnl, u, lam, delta)
     return obj, res, delta
 
 
-def trim_multistart(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20,
-                    seed: int = 0) -> TrimResult:
+def trim_multistart(
+    Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20, seed: int = 0
+) -> TrimResult:
     """Baseline: eq 48 with SLSQP from random starts (the paper's kind of method)."""
     Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
     rng = np.random.default_rng(seed)
     best = None
     for _ in range(starts):
         x0 = rng.uniform(lower, upper)
-        sol = minimize(lambda d: _objective(Bl, Bnl, u, lam, d)[0], x0, method="SLSQP",
-                       bounds=list(zip(lower, upper)), options={"ftol": 1e-14, "maxiter": 500})
+        sol = minimize(
+            lambda d: _objective(Bl, Bnl, u, lam, d)[0],
+            x0,
+            method="SLSQP",
+            bounds=list(zip(lower, upper)),
+            options={"ftol": 1e-14, "maxiter": 500},
+        )
         delta = np.clip(sol.x, lower, upper)
         obj, res = _objective(Bl, Bnl, u, lam, delta)
         if best is None or obj < best[0]:
@@ -211,13 +226,15 @@ def trim_bnb(Bl, Bnl, lower, upper, u, lam, *, rtol=RTOL, atol=ATOL) -> TrimResu
         q = -2 * G.T @ u
         A, rlo, rhi = sg.envelope_rows(F, m + f, m, cF)
         emax = np.maximum(-lower[cF], upper[cF])
-        x = relaxed_qp(H, q, A, np.concatenate([lo, np.zeros(f), rlo]),
-                  np.concatenate([hi, emax, rhi]), prox=lam == 0)
+        x = relaxed_qp(
+            H, q, A, np.concatenate([lo, np.zeros(f), rlo]), np.concatenate([hi, emax, rhi]), prox=lam == 0
+        )
         if x is None:
             return None
         r = G @ x - u
-        return Relaxation(float(r @ r + wt @ (x * x)), rounded_signs(fix, F, x[cF]),
-                          branch_scores(sg, F, x[cF], x[m:]))
+        return Relaxation(
+            float(r @ r + wt @ (x * x)), rounded_signs(fix, F, x[cF]), branch_scores(sg, F, x[cF], x[m:])
+        )
 
     res = search(sg.k, relax, leaf, rtol=rtol, atol=atol)
     resid, delta = res.solution

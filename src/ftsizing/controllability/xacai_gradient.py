@@ -52,8 +52,15 @@ class XACAIGradient(ExactIndexGradient):
 
 
 def _nan(value, n, m):
-    return XACAIGradient(value, np.full((n, m), np.nan), np.full((n, m), np.nan),
-                         np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan), False)
+    return XACAIGradient(
+        value,
+        np.full((n, m), np.nan),
+        np.full((n, m), np.nan),
+        np.full(m, np.nan),
+        np.full(m, np.nan),
+        np.full(n, np.nan),
+        False,
+    )
 
 
 def abs_range_partials(lower, upper):

@@ -10,8 +10,12 @@ from ftsizing.io.output_schemas import GLOSSARY, OUTPUT_FILES
 
 __all__ = ["markdown_outputs", "schema_fields"]
 
-_UNIT_TEXT = {"1": "–", "SI": "SI (N, N·m)", "effector": "effector's (rad, N, rad/s, 1)",
-              "mixed": "mixed (kg, N, m², 1)"}
+_UNIT_TEXT = {
+    "1": "–",
+    "SI": "SI (N, N·m)",
+    "effector": "effector's (rad, N, rad/s, 1)",
+    "mixed": "mixed (kg, N, m², 1)",
+}
 
 _INTRO = """# Output files
 
@@ -67,8 +71,11 @@ def schema_fields(schema: dict, path: str = "", optional: bool = False) -> list[
     conditions) lists the fields of each, the second form's marked ``[form 2]``.
     """
     if not path and "anyOf" in schema:
-        return [(f"{p}" if i == 0 else f"[form {i + 1}] {p}", *rest)
-                for i, form in enumerate(schema["anyOf"]) for p, *rest in schema_fields(form)]
+        return [
+            (f"{p}" if i == 0 else f"[form {i + 1}] {p}", *rest)
+            for i, form in enumerate(schema["anyOf"])
+            for p, *rest in schema_fields(form)
+        ]
     out = []
     if path:
         out.append((path, _type(schema), _unit(schema), schema.get("description", ""), optional))
@@ -112,15 +119,22 @@ def markdown_outputs() -> str:
     lines = [intro.rstrip("\n")]
     lines += [f"| `{k}` | {_cell(v)} |" for k, v in GLOSSARY.items() if k not in ("SI", "effector_units")]
     lines += ["", "## Files", "", "| file | written by | content |", "| --- | --- | --- |"]
-    lines += [f"| [`{f.pattern}`](#{_anchor(f.pattern)}) | {', '.join(f'`{c}`' for c in f.commands)} | "
-              f"{_cell(f.description)} |" for f in OUTPUT_FILES]
+    lines += [
+        f"| [`{f.pattern}`](#{_anchor(f.pattern)}) | {', '.join(f'`{c}`' for c in f.commands)} | "
+        f"{_cell(f.description)} |"
+        for f in OUTPUT_FILES
+    ]
     for f in OUTPUT_FILES:
         by = ", ".join(f"`ftsizing {c}`" for c in f.commands)
         lines += ["", f"### {f.pattern}", "", f"Written by {by}: {f.description}.", ""]
         lines += _json_section(f) if f.schema is not None else _csv_section(f)
-    lines += ["", "Other files of a run directory: `report.html` (`ftsizing report`), `n2.html` "
-              "(OpenMDAO's N2 of the loop), `cases.sql` (the DOE's SqliteRecorder), `summary.txt` "
-              "(what `evaluate` printed), `figures/` (PNG and SVG).", ""]
+    lines += [
+        "",
+        "Other files of a run directory: `report.html` (`ftsizing report`), `n2.html` "
+        "(OpenMDAO's N2 of the loop), `cases.sql` (the DOE's SqliteRecorder), `summary.txt` "
+        "(what `evaluate` printed), `figures/` (PNG and SVG).",
+        "",
+    ]
     return "\n".join(lines)
 
 

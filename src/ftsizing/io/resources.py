@@ -17,8 +17,15 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from ftsizing.io.errors import InputError
 
-__all__ = ["FieldError", "StrictModel", "bundled_names", "find_resource", "read_yaml", "validate",
-           "yaml_position"]
+__all__ = [
+    "FieldError",
+    "StrictModel",
+    "bundled_names",
+    "find_resource",
+    "read_yaml",
+    "validate",
+    "yaml_position",
+]
 
 
 class FieldError(ValueError):
@@ -164,8 +171,11 @@ def yaml_position(path: str | Path | None, field: str | None) -> str | None:
 def validate(model: type[BaseModel], data, source: str | Path | None, prefix: str | None = None):
     """Validate ``data`` against a pydantic ``model``; the first error is an InputError."""
     if not isinstance(data, dict):
-        raise InputError(f"expected a mapping of fields, got {type(data).__name__}",
-                         source=None if source is None else str(source), field=prefix)
+        raise InputError(
+            f"expected a mapping of fields, got {type(data).__name__}",
+            source=None if source is None else str(source),
+            field=prefix,
+        )
     try:
         return model.model_validate(data)
     except ValidationError as exc:

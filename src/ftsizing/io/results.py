@@ -81,8 +81,9 @@ class ResultTable(Sequence):
         What :meth:`format` prints.
     """
 
-    def __init__(self, rows, meta=None, columns=None, *, csv_columns=None, effectors=None,
-                 effector_units=None):
+    def __init__(
+        self, rows, meta=None, columns=None, *, csv_columns=None, effectors=None, effector_units=None
+    ):
         self.rows = list(rows)
         self.meta = dict(meta or {})
         self.columns = columns or [(k, k, "{}") for k in (self.rows[0] if self.rows else {})]
@@ -109,9 +110,16 @@ class ResultTable(Sequence):
         Without ``csv_columns`` every field is a column and a dict-valued field one
         column per key (``<field>_<key>``). Written to ``path`` when given.
         """
-        return text_out(csv_text(self.csv_columns or _plain_columns(self.rows), self.rows,
-                                 effectors=self.effectors, effector_units=self.effector_units),
-                        path, force=force)
+        return text_out(
+            csv_text(
+                self.csv_columns or _plain_columns(self.rows),
+                self.rows,
+                effectors=self.effectors,
+                effector_units=self.effector_units,
+            ),
+            path,
+            force=force,
+        )
 
     def format(self) -> str:
         """A fixed-width text table of the configured columns."""
@@ -209,8 +217,8 @@ def csv_text(columns, rows, *, effectors=None, effector_units=None) -> str:
         cells = []
         for key, name in getters:
             v = row.get(key)
-            cells.append(_value(v.get(name) if isinstance(v, dict) else None) if name is not None
-                         else _value(v))
+            cells.append(
+                _value(v.get(name) if isinstance(v, dict) else None) if name is not None else _value(v)
+            )
         writer.writerow(cells)
     return buf.getvalue()
-

@@ -29,8 +29,18 @@ from pathlib import Path
 
 from ftsizing.io.errors import InputError
 
-__all__ = ["DEFAULT_ROOT", "INCOMPLETE", "abandon_runs", "add_out_arguments", "check_new_files",
-           "check_out", "check_writable", "complete_run", "fresh_run_directory", "safe_name"]
+__all__ = [
+    "DEFAULT_ROOT",
+    "INCOMPLETE",
+    "abandon_runs",
+    "add_out_arguments",
+    "check_new_files",
+    "check_out",
+    "check_writable",
+    "complete_run",
+    "fresh_run_directory",
+    "safe_name",
+]
 
 DEFAULT_ROOT = "ftsizing-runs"
 #: The marker file of a run directory the command has not finished writing.
@@ -46,8 +56,9 @@ def add_out_arguments(parser, *, files: bool = False) -> None:
     ``files``: the command also writes ``--json``/``--csv`` files, which
     ``--force`` lets it write over too.
     """
-    parser.add_argument("--out", metavar="DIR",
-                        help=f"run directory (default: a fresh one under ./{DEFAULT_ROOT}/)")
+    parser.add_argument(
+        "--out", metavar="DIR", help=f"run directory (default: a fresh one under ./{DEFAULT_ROOT}/)"
+    )
     also = " and existing --json/--csv files" if files else ""
     parser.add_argument("--force", action="store_true", help=f"allow a non-empty --out directory{also}")
 
@@ -73,13 +84,15 @@ def _existing_ancestor(path: Path) -> Path:
 def _probe_folder(folder: Path, target: Path, field: str) -> None:
     """Refuse a ``folder`` in which no file can be created (a temporary probe file, removed)."""
     if not folder.is_dir():
-        raise InputError(f"cannot be created: {folder} is a file, not a folder",
-                         source=str(target), field=field)
+        raise InputError(
+            f"cannot be created: {folder} is a file, not a folder", source=str(target), field=field
+        )
     try:
         fd, probe = tempfile.mkstemp(prefix=".ftsizing-probe-", dir=folder)
     except OSError as exc:
-        raise InputError(f"cannot write in {folder}: {exc.strerror or exc}",
-                         source=str(target), field=field) from None
+        raise InputError(
+            f"cannot write in {folder}: {exc.strerror or exc}", source=str(target), field=field
+        ) from None
     os.close(fd)
     os.unlink(probe)
 
@@ -101,8 +114,11 @@ def check_writable(target: str | Path, field: str, *, folder: bool = False) -> N
         if path.is_dir():
             raise InputError("is a directory; expected a file name", source=str(path), field=field)
         if not path.is_file():
-            raise InputError("is not a regular file (a device or a pipe); expected a file name",
-                             source=str(path), field=field)
+            raise InputError(
+                "is not a regular file (a device or a pipe); expected a file name",
+                source=str(path),
+                field=field,
+            )
         if not os.access(path, os.W_OK):
             raise InputError("cannot be written (permission denied)", source=str(path), field=field)
         _probe_folder(path.absolute().parent, path, field)
@@ -123,13 +139,20 @@ def check_out(out: str | None, force: bool = False) -> None:
     if path.exists() and not path.is_dir():
         raise InputError("exists and is not a directory", source=str(path), field="--out")
     if path.is_dir() and any(path.iterdir()) and not force:
-        raise InputError("exists and is not empty; choose another directory or pass --force",
-                         source=str(path), field="--out")
+        raise InputError(
+            "exists and is not empty; choose another directory or pass --force",
+            source=str(path),
+            field="--out",
+        )
     check_writable(path, "--out", folder=True)
 
 
-def check_new_files(*paths: str | None, force: bool = False,
-                    fields: tuple[str, ...] = ("--json", "--csv"), out: str | None = None) -> None:
+def check_new_files(
+    *paths: str | None,
+    force: bool = False,
+    fields: tuple[str, ...] = ("--json", "--csv"),
+    out: str | None = None,
+) -> None:
     """Refuse output files that exist already (unless ``force``), cannot be written, or repeat.
 
     ``paths`` are the values of the options ``fields`` (None entries are skipped);
@@ -139,20 +162,25 @@ def check_new_files(*paths: str | None, force: bool = False,
     inside = Path(out).absolute().resolve() if out else None
     for target, name in zip(paths, fields):
         if target and inside is not None and inside in Path(target).absolute().resolve().parents:
-            raise InputError(f"is inside the run directory --out {out}, which the command fills; "
-                             "choose a path outside it", source=str(target), field=name)
+            raise InputError(
+                f"is inside the run directory --out {out}, which the command fills; choose a path outside it",
+                source=str(target),
+                field=name,
+            )
     seen: dict[Path, str] = {}
     for target, name in zip(paths, [*fields, *[f"output {i}" for i in range(len(paths))]]):
         if not target:
             continue
         key = Path(target).absolute().resolve()
         if key in seen:
-            raise InputError(f"names the same file as {seen[key]}; give each output its own file",
-                             source=str(target), field=name)
+            raise InputError(
+                f"names the same file as {seen[key]}; give each output its own file",
+                source=str(target),
+                field=name,
+            )
         seen[key] = name
         if Path(target).exists() and not force and not Path(target).is_dir():
-            raise InputError("exists already; choose another name or pass --force", source=target,
-                             field=name)
+            raise InputError("exists already; choose another name or pass --force", source=target, field=name)
         check_writable(target, name)
 
 
@@ -168,8 +196,9 @@ def fresh_run_directory(out: str | None, prefix: str, *, force: bool = False) ->
         try:
             path.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
-            raise InputError(f"cannot be created: {exc.strerror or exc}", source=str(path),
-                             field="--out") from None
+            raise InputError(
+                f"cannot be created: {exc.strerror or exc}", source=str(path), field="--out"
+            ) from None
     else:
         stem = Path(DEFAULT_ROOT) / f"{safe_name(prefix)}-{time.strftime('%Y%m%d-%H%M%S')}"
         path, n = stem, 1
@@ -180,7 +209,9 @@ def fresh_run_directory(out: str | None, prefix: str, *, force: bool = False) ->
         created = True
     (path / INCOMPLETE).write_text(
         f"ftsizing started writing this run directory at {time.strftime('%Y-%m-%d %H:%M:%S')} "
-        "and has not finished: its files may be missing or partial.\n", encoding="utf-8")
+        "and has not finished: its files may be missing or partial.\n",
+        encoding="utf-8",
+    )
     _OPEN[path] = created
     return path
 
@@ -210,6 +241,7 @@ def abandon_runs() -> list[str]:
             path.rmdir()
             lines.append(f"nothing was kept (the empty run directory {path}/ was removed)")
             continue
-        lines.append(f"the run did not finish: {len(files)} file(s) left in {path}/, "
-                     f"marked {path / INCOMPLETE}")
+        lines.append(
+            f"the run did not finish: {len(files)} file(s) left in {path}/, marked {path / INCOMPLETE}"
+        )
     return lines

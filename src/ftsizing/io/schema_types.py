@@ -18,34 +18,62 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-__all__ = ["GLOSSARY", "Column", "OutputFile", "boolean", "by_effector", "by_name", "column_regex", "integer",
-           "names", "num", "obj", "one_of", "string", "unit_suffix"]
+__all__ = [
+    "GLOSSARY",
+    "Column",
+    "OutputFile",
+    "boolean",
+    "by_effector",
+    "by_name",
+    "column_regex",
+    "integer",
+    "names",
+    "num",
+    "obj",
+    "one_of",
+    "string",
+    "unit_suffix",
+]
 
 #: The fields whose names do not say it all, and the units of the schemas.
 GLOSSARY = {
     "group": "the failure entry as the scenario writes it (``rho1:lock@limits``); a symbolic entry "
-             "stands for several concrete cases (``variants``), the row reports the worst one",
+    "stands for several concrete cases (``variants``), the row reports the worst one",
     "variants": "how many concrete cases the entry stands for (a lock at ``limits`` is two: both "
-                "signs); the row is the worst of them",
+    "signs); the row is the worst of them",
     "K_authority": "sizing factors (1 ≤ K ≤ k_cap) at which the largest XACAI of the verdict "
-                   "(``max_xacai``) is reached, one per live effector: the caps where they are "
-                   "proved to reach it, else the linear program's optimum (one maximiser among "
-                   "possibly many); with ``index: exact`` the caps, where the exact index is largest",
+    "(``max_xacai``) is reached, one per live effector: the caps where they are "
+    "proved to reach it, else the linear program's optimum (one maximiser among "
+    "possibly many); with ``index: exact`` the caps, where the exact index is largest",
     "max_xacai_status": "the status of the linear program behind ``max_xacai``: ``optimal``, "
-                        "``rank deficient`` (fewer independent columns than axes: index 0) or the "
-                        "solver's failure, which makes the case uncontrollable",
+    "``rank deficient`` (fewer independent columns than axes: index 0) or the "
+    "solver's failure, which makes the case uncontrollable",
     "unmet": "the requirement α ρ_ref of a case could not be met by some failure scenario "
-             "(sizing infeasible or failed); K_max then holds over the scenarios that met it",
+    "(sizing infeasible or failed); K_max then holds over the scenarios that met it",
     "effector_units": "the SI unit of each effector's input: ``rad`` for surfaces, ``N``, "
-                      "``rad/s`` or ``1`` (a 0-1 setting) for rotors; the unit of ``delta0``",
+    "``rad/s`` or ``1`` (a 0-1 setting) for rotors; the unit of ``delta0``",
     "SI": "the generalised forces in SI: N on the force axes X Y Z, N·m on the moment axes L M N; "
-          "an index (XACAI, exact) is a distance in that space, so one number mixes N and N·m "
-          "when the controlled axes mix forces and moments",
+    "an index (XACAI, exact) is a distance in that space, so one number mixes N and N·m "
+    "when the controlled axes mix forces and moments",
 }
 
 #: Header suffix of a unit (``_<suffix>``); dimensionless quantities take none.
-_SUFFIX = {"1": "", "": "", None: "", "SI": "SI", "kg": "kg", "s": "s", "m": "m", "m/s": "m_s",
-           "rad": "rad", "rad/s": "rad_s", "N": "N", "N·m": "Nm", "m**2": "m2", "kg/m**2": "kg_m2"}
+_SUFFIX = {
+    "1": "",
+    "": "",
+    None: "",
+    "SI": "SI",
+    "kg": "kg",
+    "s": "s",
+    "m": "m",
+    "m/s": "m_s",
+    "rad": "rad",
+    "rad/s": "rad_s",
+    "N": "N",
+    "N·m": "Nm",
+    "m**2": "m2",
+    "kg/m**2": "kg_m2",
+}
 
 
 def unit_suffix(unit: str | None) -> str:
@@ -104,8 +132,14 @@ def one_of(description: str, *schemas: dict) -> dict:
 
 def obj(description: str, properties: dict, *, optional=(), null: bool = False) -> dict:
     """A closed object: every property required except the ``optional`` ones."""
-    out = _typed("object", description, null=null, properties=properties,
-                 required=[k for k in properties if k not in optional], additionalProperties=False)
+    out = _typed(
+        "object",
+        description,
+        null=null,
+        properties=properties,
+        required=[k for k in properties if k not in optional],
+        additionalProperties=False,
+    )
     return out
 
 

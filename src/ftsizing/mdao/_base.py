@@ -20,8 +20,15 @@ from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 from ftsizing.model.vehicle import rigid_body_state_matrix
 
-__all__ = ["ScenarioOptions", "check_pattern", "for_case", "hover_state_matrix", "point_vehicle",
-           "vehicle_from_arrays"]
+__all__ = [
+    "ScenarioOptions",
+    "check_pattern",
+    "for_case",
+    "hover_state_matrix",
+    "point_vehicle",
+    "vehicle_from_arrays",
+]
+
 
 class ScenarioOptions:
     """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
@@ -31,8 +38,7 @@ class ScenarioOptions:
     FAST-OAD does to analyse it), attributes are not.
     """
 
-    def __init__(self, *, setup: MdaoSetup | None = None, condition: int | str | None = None,
-                 **kwargs):
+    def __init__(self, *, setup: MdaoSetup | None = None, condition: int | str | None = None, **kwargs):
         if setup is not None and not isinstance(setup, MdaoSetup):
             raise InputError(f"expected an MdaoSetup, got {type(setup).__name__}", field="setup")
         self._ft_setup = setup
@@ -42,11 +48,20 @@ class ScenarioOptions:
         super().__init__(**kwargs)
 
     def _declare_scenario_options(self):
-        self.options.declare("scenario", default="paper_case_study", types=str,
-                             desc="scenario name or path whose mdao: section sets the study up")
-        self.options.declare("condition", default=None, allow_none=True, types=str,
-                             desc="flight condition of a per-condition box (a name of the "
-                                  "scenario's conditions:); default the first")
+        self.options.declare(
+            "scenario",
+            default="paper_case_study",
+            types=str,
+            desc="scenario name or path whose mdao: section sets the study up",
+        )
+        self.options.declare(
+            "condition",
+            default=None,
+            allow_none=True,
+            types=str,
+            desc="flight condition of a per-condition box (a name of the "
+            "scenario's conditions:); default the first",
+        )
 
     def initialize(self):
         self._declare_scenario_options()
@@ -68,8 +83,11 @@ class ScenarioOptions:
             return 0
         names = self.su.condition_names
         if name not in names:
-            raise InputError(f"unknown condition {name!r}; the scenario's conditions are {names}",
-                             source=self.su.study.source, field="condition")
+            raise InputError(
+                f"unknown condition {name!r}; the scenario's conditions are {names}",
+                source=self.su.study.source,
+                field="condition",
+            )
         return names.index(name)
 
     @property
@@ -102,9 +120,16 @@ class ScenarioOptions:
             check_pattern(self.su.vehicle, inputs[self.var(BL)], inputs[self.var(BNL)])
             self._ft_pattern_checked = True
         veh = point_vehicle(self.su.vehicle, self.condition)
-        return vehicle_from_arrays(veh, inputs[self.var(BL)], inputs[self.var(BNL)],
-                                   inputs[self.var(LOWER)], inputs[self.var(UPPER)],
-                                   inputs[self.var(U0)], mass=mass)
+        return vehicle_from_arrays(
+            veh,
+            inputs[self.var(BL)],
+            inputs[self.var(BNL)],
+            inputs[self.var(LOWER)],
+            inputs[self.var(UPPER)],
+            inputs[self.var(U0)],
+            mass=mass,
+        )
+
 
 def point_vehicle(vehicle, condition):
     """``vehicle`` flown at ``condition``: its authority axes, speed and density.
@@ -151,8 +176,14 @@ def vehicle_from_arrays(template, Bl_full, Bnl_full, lower, upper, u0_full, mass
     Bnl_full = np.asarray(Bnl_full, dtype=float).reshape(6, template.m)
     effs = []
     for i, e in enumerate(template.effectors):
-        effs.append(replace(e, derivatives=np.where(e.even_mask, Bnl_full[:, i], Bl_full[:, i]),
-                            lower=float(lower[i]), upper=float(upper[i])))
+        effs.append(
+            replace(
+                e,
+                derivatives=np.where(e.even_mask, Bnl_full[:, i], Bl_full[:, i]),
+                lower=float(lower[i]),
+                upper=float(upper[i]),
+            )
+        )
     changes = {"effectors": tuple(effs), "u0_full": np.asarray(u0_full, dtype=float).reshape(6)}
     if mass is not None:
         changes["mass"] = float(np.asarray(mass).reshape(-1)[0])
@@ -170,8 +201,9 @@ def check_pattern(template, Bl_full, Bnl_full) -> None:
     for i, e in enumerate(template.effectors):
         mask = e.even_mask
         if np.any(Bl_full[mask, i]) or np.any(Bnl_full[~mask, i]):
-            raise InputError(f"{e.name}: linear/even pattern differs from {template.name}'s",
-                             field="effectiveness")
+            raise InputError(
+                f"{e.name}: linear/even pattern differs from {template.name}'s", field="effectiveness"
+            )
 
 
 def for_case(vehicle, case):

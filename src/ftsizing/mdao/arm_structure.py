@@ -88,8 +88,11 @@ def _vtol(su):
     if len(fams) != 1:
         from ftsizing.io.errors import InputError
 
-        raise InputError("the arm model needs exactly one rotor family with positions",
-                         source=su.study.source, field="mdao.families")
+        raise InputError(
+            "the arm model needs exactly one rotor family with positions",
+            source=su.study.source,
+            field="mdao.families",
+        )
     return fams[0]
 
 
@@ -110,8 +113,9 @@ class ArmStructure(ScenarioOptions, om.ExplicitComponent):
         for name, (val, units, desc) in ARM_MATERIAL.items():
             self.add_input(name, val=val, units=units, desc=desc)
         self.add_output(ARMS_LENGTH, val=np.ones(f.size), units="m", desc="length of each rotor arm")
-        self.add_output(ARMS_DIAMETER, val=np.full(f.size, 0.01), units="m",
-                        desc="outer diameter of each rotor arm tube")
+        self.add_output(
+            ARMS_DIAMETER, val=np.full(f.size, 0.01), units="m", desc="outer diameter of each rotor arm tube"
+        )
         self.add_output(ARMS_MASS, val=0.1, units="kg", desc="mass of the rotor arms")
 
     def setup_partials(self):
@@ -120,8 +124,9 @@ class ArmStructure(ScenarioOptions, om.ExplicitComponent):
         self.declare_partials(ARMS_LENGTH, [f.arm_name("x"), f.arm_name("y")])
         self.declare_partials(ARMS_DIAMETER, [f.arm_name("x"), f.arm_name("y"), *ARM_MATERIAL])
         self.declare_partials(ARMS_DIAMETER, f.initial_spec_name, rows=ar, cols=ar)
-        self.declare_partials(ARMS_MASS, [f.arm_name("x"), f.arm_name("y"), f.initial_spec_name,
-                                          *ARM_MATERIAL])
+        self.declare_partials(
+            ARMS_MASS, [f.arm_name("x"), f.arm_name("y"), f.initial_spec_name, *ARM_MATERIAL]
+        )
 
     def _values(self, inputs):
         f = self.fam
@@ -184,10 +189,12 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         self.add_input(DRAG, val=1.0, units="N")
         self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
         self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
-        self.add_output(CD0, val=su.calibration.cd0,
-                        desc="parasitic drag coefficient, arms and tails included")
-        self.add_output(TAILS_MASS, val=0.0, units="kg",
-                        desc="tail structure mass (control surfaces excluded)")
+        self.add_output(
+            CD0, val=su.calibration.cd0, desc="parasitic drag coefficient, arms and tails included"
+        )
+        self.add_output(
+            TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)"
+        )
         self.add_output(BATTERY_MASS, val=0.0, units="kg", desc="battery mass the cruise drag needs")
         self.add_output(MTOW, val=d[MTOW], units="kg")
         self._initial = self._initial_terms()
@@ -213,26 +220,52 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         t = {k: v for k, (v, _, _) in TRADE.items()}
         ratios = self._ratios()
         tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * d[s] for s in _TAILS)
-        drag = cruise_drag(d[MTOW], su.vehicle.flight.g, d[SPEED], d[DENSITY], d[AREA],
-                           d["data:geometry:wing:span"], su.calibration.cd0,
-                           d["data:aerodynamics:wing:oswald_efficiency"])
-        return {"arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
-                "tails_wet": WETTED_RATIO * sum(d[s] for s in _TAILS), "arms_mass": float(mass.sum()),
-                "tails_mass": float(tails), "battery": self._battery(drag, t)}
+        drag = cruise_drag(
+            d[MTOW],
+            su.vehicle.flight.g,
+            d[SPEED],
+            d[DENSITY],
+            d[AREA],
+            d["data:geometry:wing:span"],
+            su.calibration.cd0,
+            d["data:aerodynamics:wing:oswald_efficiency"],
+        )
+        return {
+            "arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
+            "tails_wet": WETTED_RATIO * sum(d[s] for s in _TAILS),
+            "arms_mass": float(mass.sum()),
+            "tails_mass": float(tails),
+            "battery": self._battery(drag, t),
+        }
 
     @staticmethod
     def _battery(drag, t):
-        return drag * t["data:mission:cruise:range"] / (
-            t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
+        return (
+            drag
+            * t["data:mission:cruise:range"]
+            / (t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
+        )
 
     def setup_partials(self):
-        self.declare_partials(CD0, ["data:aerodynamics:skin_friction_coefficient",
-                                    "data:aerodynamics:arms:form_factor",
-                                    "data:aerodynamics:tails:form_factor",
-                                    ARMS_LENGTH, ARMS_DIAMETER, *_TAILS, AREA])
+        self.declare_partials(
+            CD0,
+            [
+                "data:aerodynamics:skin_friction_coefficient",
+                "data:aerodynamics:arms:form_factor",
+                "data:aerodynamics:tails:form_factor",
+                ARMS_LENGTH,
+                ARMS_DIAMETER,
+                *_TAILS,
+                AREA,
+            ],
+        )
         self.declare_partials(TAILS_MASS, ["data:weight:airframe:tails:areal_density", *_TAILS])
-        energy = ["data:mission:cruise:range", "data:propulsion:cruise:efficiency",
-                  "data:propulsion:battery:specific_energy", DRAG]
+        energy = [
+            "data:mission:cruise:range",
+            "data:propulsion:cruise:efficiency",
+            "data:propulsion:battery:specific_energy",
+            DRAG,
+        ]
         self.declare_partials(BATTERY_MASS, energy)
         self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS, ARMS_MASS], val=1.0)
         self.declare_partials(MTOW, ["data:weight:airframe:tails:areal_density", *_TAILS, *energy])
@@ -242,8 +275,9 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         ratios = self._ratios()
         arms_wet = float(np.sum(math.pi * inputs[ARMS_DIAMETER] * inputs[ARMS_LENGTH]))
         tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS)
-        tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0]
-                    for s in _TAILS)
+        tails = sum(
+            t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0] for s in _TAILS
+        )
         return t, ratios, arms_wet, tails_wet, tails
 
     def compute(self, inputs, outputs):
@@ -252,14 +286,23 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         cf = t["data:aerodynamics:skin_friction_coefficient"]
         ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
         S = inputs[AREA][0]
-        outputs[CD0] = su.calibration.cd0 + cf * (ffa * (arms_wet - i0["arms_wet"])
-                                                  + fft * (tails_wet - i0["tails_wet"])) / S
+        outputs[CD0] = (
+            su.calibration.cd0
+            + cf * (ffa * (arms_wet - i0["arms_wet"]) + fft * (tails_wet - i0["tails_wet"])) / S
+        )
         battery = self._battery(inputs[DRAG][0], t)
         outputs[TAILS_MASS] = tails
         outputs[BATTERY_MASS] = battery
-        outputs[MTOW] = (inputs[FIXED_MASS][0] + inputs[EFFECTORS_MASS][0]
-                         + inputs[ARMS_MASS][0] - i0["arms_mass"] + tails - i0["tails_mass"]
-                         + battery - i0["battery"])
+        outputs[MTOW] = (
+            inputs[FIXED_MASS][0]
+            + inputs[EFFECTORS_MASS][0]
+            + inputs[ARMS_MASS][0]
+            - i0["arms_mass"]
+            + tails
+            - i0["tails_mass"]
+            + battery
+            - i0["battery"]
+        )
 
     def compute_partials(self, inputs, partials):
         i0 = self._initial
@@ -283,11 +326,17 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         partials[TAILS_MASS, "data:weight:airframe:tails:areal_density"] = dsig
         partials[MTOW, "data:weight:airframe:tails:areal_density"] = dsig
         D = inputs[DRAG][0]
-        R, eta, e = (t["data:mission:cruise:range"], t["data:propulsion:cruise:efficiency"],
-                     t["data:propulsion:battery:specific_energy"])
+        R, eta, e = (
+            t["data:mission:cruise:range"],
+            t["data:propulsion:cruise:efficiency"],
+            t["data:propulsion:battery:specific_energy"],
+        )
         mb = D * R / (eta * e)
-        for name, val in ((DRAG, mb / D), ("data:mission:cruise:range", mb / R),
-                          ("data:propulsion:cruise:efficiency", -mb / eta),
-                          ("data:propulsion:battery:specific_energy", -mb / e)):
+        for name, val in (
+            (DRAG, mb / D),
+            ("data:mission:cruise:range", mb / R),
+            ("data:propulsion:cruise:efficiency", -mb / eta),
+            ("data:propulsion:battery:specific_energy", -mb / e),
+        ):
             partials[BATTERY_MASS, name] = val
             partials[MTOW, name] = val

@@ -20,8 +20,7 @@ from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, ini
 from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
 from ftsizing.model.vehicle import AXES, Vehicle
 
-__all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis",
-           "thrust_axis"]
+__all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis", "thrust_axis"]
 
 _FORCE = ("X", "Y", "Z")
 #: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35;
@@ -52,7 +51,6 @@ class Calibration:
     fixed_mass: float
 
 
-
 def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float) -> np.ndarray:
     """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
 
@@ -80,8 +78,9 @@ def surface_basis(q: float, area: float) -> float:
     return q * area
 
 
-def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
-              source=None, drag_needed: bool = True) -> Calibration:
+def calibrate(
+    vehicle: Vehicle, layout, design: dict, mass_model: dict, *, source=None, drag_needed: bool = True
+) -> Calibration:
     """Fix the coefficients that make the initial design reproduce ``vehicle`` exactly.
 
     See :class:`Calibration`. The coefficients are fixed at the vehicle's own flight
@@ -104,17 +103,24 @@ def calibrate(vehicle: Vehicle, layout, design: dict, mass_model: dict, *,
     if bad.size:
         a, i = bad[0]
         e = vehicle.effectors[i]
-        why = (f"{vehicle.name}'s model is at speed 0, where eq 37 gives a surface no effort"
-               if e.kind == "surface" else "give the rotor's position (x_m/y_m or arm_m/azimuth_deg)")
-        raise InputError(f"{e.name}: derivative on {AXES[a]} is {target[a, i]:g} but its "
-                         f"physical basis (eq 34-37) is zero; {why}", source=source,
-                         field=f"effectors.{e.name}.basis")
+        why = (
+            f"{vehicle.name}'s model is at speed 0, where eq 37 gives a surface no effort"
+            if e.kind == "surface"
+            else "give the rotor's position (x_m/y_m or arm_m/azimuth_deg)"
+        )
+        raise InputError(
+            f"{e.name}: derivative on {AXES[a]} is {target[a, i]:g} but its "
+            f"physical basis (eq 34-37) is zero; {why}",
+            source=source,
+            field=f"effectors.{e.name}.basis",
+        )
     cd0 = _parasitic_drag(vehicle, design, source) if drag_needed and AREA in design else 0.0
     masses = effector_masses(layout, spec, mass_model)
     fixed = design[MTOW] - masses.sum()
     if fixed <= 0:
-        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
-                         field="mdao.mass_model")
+        raise InputError(
+            f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source, field="mdao.mass_model"
+        )
     return Calibration(C, float(cd0), float(fixed))
 
 
@@ -122,23 +128,30 @@ def _parasitic_drag(vehicle: Vehicle, design: dict, source) -> float:
     """C_D0 such that the drag polar at the initial MTOW gives the vehicle's X effort (eq 11)."""
     speed, density = vehicle.flight.u_b0, vehicle.flight.air_density
     if speed <= 0:
-        raise InputError(f"{vehicle.name}'s model is at speed 0: its nominal effort says nothing of "
-                         "the drag that a condition with speed > 0 needs (C_D0 is calibrated at "
-                         "the model's own cruise speed)", source=source, field="conditions")
+        raise InputError(
+            f"{vehicle.name}'s model is at speed 0: its nominal effort says nothing of "
+            "the drag that a condition with speed > 0 needs (C_D0 is calibrated at "
+            "the model's own cruise speed)",
+            source=source,
+            field="conditions",
+        )
     q = 0.5 * density * speed**2
     S = design[AREA]
-    cdi = induced_drag_coefficient(design[MTOW], vehicle.flight.g, q, S, design[SPAN],
-                                   design[OSWALD])
+    cdi = induced_drag_coefficient(design[MTOW], vehicle.flight.g, q, S, design[SPAN], design[OSWALD])
     cd0 = vehicle.u0_full[0] / (q * S) - cdi
     if cd0 < 0:
-        raise InputError(f"induced drag alone ({cdi * q * S:.3g} N) exceeds the vehicle's nominal "
-                         f"X effort ({vehicle.u0_full[0]:.3g} N)", source=source,
-                         field="mdao.design.wing.oswald")
+        raise InputError(
+            f"induced drag alone ({cdi * q * S:.3g} N) exceeds the vehicle's nominal "
+            f"X effort ({vehicle.u0_full[0]:.3g} N)",
+            source=source,
+            field="mdao.design.wing.oswald",
+        )
     return cd0
 
 
-def effectiveness_basis(vehicle: Vehicle, layout, spec: np.ndarray, x: np.ndarray,
-                        y: np.ndarray, speed: float, density: float) -> np.ndarray:
+def effectiveness_basis(
+    vehicle: Vehicle, layout, spec: np.ndarray, x: np.ndarray, y: np.ndarray, speed: float, density: float
+) -> np.ndarray:
     """Per-axis physical basis (6, m) of every derivative, eq 34-37."""
     q = 0.5 * density * speed**2
     basis = np.zeros((6, layout.m))

@@ -39,9 +39,12 @@ def _refuse_overrides(spec, src):
     if d.tails.horizontal_tail_area_m2 is not None or d.tails.vertical_tail_area_m2 is not None:
         given.append("tails")
     if given:
-        raise InputError(f"the vehicle is a configuration model: its design comes from the model's "
-                         f"inputs; remove mdao.design.{given[0]} (set the model's data: inputs instead)",
-                         source=src, field=f"mdao.design.{given[0]}")
+        raise InputError(
+            f"the vehicle is a configuration model: its design comes from the model's "
+            f"inputs; remove mdao.design.{given[0]} (set the model's data: inputs instead)",
+            source=src,
+            field=f"mdao.design.{given[0]}",
+        )
 
 
 def configuration_design(spec, vehicle, layout, points, src) -> dict:
@@ -64,19 +67,30 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
         out[point_name(SPEED, key)] = cond.speed
         out[point_name(DENSITY, key)] = cond.air_density
     if "data:geometry:wing:surface" in v:  # a multirotor has no wing
-        out.update({AREA: v["data:geometry:wing:surface"], SPAN: v["data:geometry:wing:span"],
-                    OSWALD: v["data:aerodynamics:CDi:e"]})
+        out.update(
+            {
+                AREA: v["data:geometry:wing:surface"],
+                SPAN: v["data:geometry:wing:span"],
+                OSWALD: v["data:aerodynamics:CDi:e"],
+            }
+        )
     areas = config.surface_areas()
     for f in layout.surfaces:
         kinds = {vehicle.effectors[i].basis["type"] for i in f.columns}
         if kinds != {f.name}:
-            raise InputError(f"family {f.name} holds surfaces of type {sorted(kinds)}", source=src,
-                             field=f"mdao.families.{f.name}")
+            raise InputError(
+                f"family {f.name} holds surfaces of type {sorted(kinds)}",
+                source=src,
+                field=f"mdao.families.{f.name}",
+            )
         a = np.array([areas[vehicle.names[i]] for i in f.columns])
         if not np.allclose(a, a[0], rtol=1e-12):
-            raise InputError(f"family {f.name}: its surfaces have different areas {a.tolist()} m2; the "
-                             "loop sizes a family with one area ratio", source=src,
-                             field=f"mdao.families.{f.name}")
+            raise InputError(
+                f"family {f.name}: its surfaces have different areas {a.tolist()} m2; the "
+                "loop sizes a family with one area ratio",
+                source=src,
+                field=f"mdao.families.{f.name}",
+            )
         parent = config.surface_parent_area(f.name)
         out[f.parent_area_name] = parent
         out[f.ratio_name] = float(a[0] / parent)
@@ -84,8 +98,11 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
         effs = [vehicle.effectors[i] for i in f.columns]
         if any(e.basis["role"] != _ROLE[f.name] for e in effs):
             roles = sorted({e.basis["role"] for e in effs})
-            raise InputError(f"family {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
-                             source=src, field=f"mdao.families.{f.name}")
+            raise InputError(
+                f"family {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
+                source=src,
+                field=f"mdao.families.{f.name}",
+            )
         thrust = sum(e.basis["max_thrust_N"] for e in effs)
         out[f.ratio_name] = thrust / (vehicle.mass * g)
         if f.has_position and f.radial:  # one arm length moves every rotor radially
@@ -106,8 +123,9 @@ def configuration_calibration(vehicle, layout, design: dict, mass_model: dict, *
     masses = effector_masses(layout, spec, mass_model)
     fixed = design[MTOW] - masses.sum()
     if fixed <= 0:
-        raise InputError(f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source,
-                         field="mdao.mass_model")
+        raise InputError(
+            f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source, field="mdao.mass_model"
+        )
     # a multirotor (hover only) has no drag polar: C_D0 is 0 and unused, as on the calibrated route
     cd0 = float(vehicle.design.inputs.get("data:aerodynamics:CD0", 0.0))
     return Calibration(np.full((6, vehicle.m), np.nan), cd0, float(fixed))

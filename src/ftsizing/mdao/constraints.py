@@ -50,8 +50,16 @@ from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient, screened_cases
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
-__all__ = ["CONSTRAINED", "INDEX", "KS", "MARGIN", "REFERENCE", "TOLERATED",
-           "FaultToleranceConstraints", "ks_min"]
+__all__ = [
+    "CONSTRAINED",
+    "INDEX",
+    "KS",
+    "MARGIN",
+    "REFERENCE",
+    "TOLERATED",
+    "FaultToleranceConstraints",
+    "ks_min",
+]
 
 INDEX = "data:fault_tolerance:index"
 MARGIN = "data:fault_tolerance:margin"
@@ -88,8 +96,13 @@ class FaultToleranceConstraints(ScenarioOptions, om.ExplicitComponent):
 
     def initialize(self):
         self._declare_scenario_options()
-        self.options.declare("ks_weight", default=100.0, types=(int, float), lower=1e-6,
-                             desc="KS aggregation weight k (larger: closer to the minimum)")
+        self.options.declare(
+            "ks_weight",
+            default=100.0,
+            types=(int, float),
+            lower=1e-6,
+            desc="KS aggregation weight k (larger: closer to the minimum)",
+        )
         self.options.declare("cases", default="screened", values=("screened", "all"))
         self.options.declare("reference", default="design", values=("design", "input"))
 
@@ -109,11 +122,18 @@ class FaultToleranceConstraints(ScenarioOptions, om.ExplicitComponent):
             self.add_output(REFERENCE, val=rho0, desc=desc)
         self.add_output(INDEX, val=np.zeros(p), desc="exact authority index per failure case, K = 1")
         self.add_output(MARGIN, val=np.zeros(p), desc="index - alpha rho_ref per failure case (>= 0 holds)")
-        self.add_output(KS, val=0.0, desc="KS lower bound of the smallest relative margin over the "
-                                          f"constrained cases (k = {self.options['ks_weight']:g})")
+        self.add_output(
+            KS,
+            val=0.0,
+            desc="KS lower bound of the smallest relative margin over the "
+            f"constrained cases (k = {self.options['ks_weight']:g})",
+        )
         self.add_output(TOLERATED, val=0.0, desc="number of failure cases whose margin is >= 0")
-        self.add_output(CONSTRAINED, val=self._C.astype(float),
-                        desc="1 for the failure cases the constraints cover, else 0")
+        self.add_output(
+            CONSTRAINED,
+            val=self._C.astype(float),
+            desc="1 for the failure cases the constraints cover, else 0",
+        )
         self._cache = (None, None)
 
     def setup_partials(self):
@@ -133,8 +153,11 @@ class FaultToleranceConstraints(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
         grads = [case_index_gradient(veh, case) for case in su.cases]
-        ref = reference_index_gradient(veh, su.reference_columns) \
-            if self.options["reference"] == "design" else None
+        ref = (
+            reference_index_gradient(veh, su.reference_columns)
+            if self.options["reference"] == "design"
+            else None
+        )
         rho = ref.value if ref is not None else float(inputs[REFERENCE][0])
         self._cache = (key, (grads, ref, rho))
         return self._cache[1]

@@ -83,6 +83,7 @@ __all__ = [
     "setup_from_study",
 ]
 
+
 # ------------------------------------------------------------------ set-up
 @dataclass(frozen=True)
 class MdaoSetup:
@@ -182,32 +183,48 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, points, sr
     if d.wing is not None:
         span = d.wing.span_m or ex.get("wing_span_m")
         if span is None:
-            raise InputError("wing span missing: give mdao.design.wing.span_m or vehicle extras "
-                             "wing_span_m", source=src, field="mdao.design.wing.span_m")
+            raise InputError(
+                "wing span missing: give mdao.design.wing.span_m or vehicle extras wing_span_m",
+                source=src,
+                field="mdao.design.wing.span_m",
+            )
         out.update({AREA: d.wing.area_m2, SPAN: float(span), OSWALD: d.wing.oswald})
-    tails = {"horizontal_tail": d.tails.horizontal_tail_area_m2,
-             "vertical_tail": d.tails.vertical_tail_area_m2}
+    tails = {
+        "horizontal_tail": d.tails.horizontal_tail_area_m2,
+        "vertical_tail": d.tails.vertical_tail_area_m2,
+    }
     for f in layout.surfaces:
         key = _PARENT_AREA_KEY[f.parent]
         if key == "wing" and d.wing is None:
-            raise InputError(f"family {f.name} needs the wing: give mdao.design.wing "
-                             "{area_m2, span_m, oswald}", source=src, field="mdao.design.wing")
+            raise InputError(
+                f"family {f.name} needs the wing: give mdao.design.wing {{area_m2, span_m, oswald}}",
+                source=src,
+                field="mdao.design.wing",
+            )
         area = d.wing.area_m2 if key == "wing" else tails[key]
         if area is None:
-            raise InputError(f"family {f.name} needs the {key} area", source=src,
-                             field=f"mdao.design.tails.{key}_area_m2")
+            raise InputError(
+                f"family {f.name} needs the {key} area", source=src, field=f"mdao.design.tails.{key}_area_m2"
+            )
         out[f.parent_area_name] = float(area)
         if f.name not in d.area_ratio:
-            raise InputError(f"missing area ratio of {f.name} (one surface's area over the {key}'s)",
-                             source=src, field=f"mdao.design.area_ratio.{f.name}")
+            raise InputError(
+                f"missing area ratio of {f.name} (one surface's area over the {key}'s)",
+                source=src,
+                field=f"mdao.design.area_ratio.{f.name}",
+            )
         out[f.ratio_name] = float(d.area_ratio[f.name])
     for f in layout.rotors:
-        legacy = {"vtol_rotor": "thrust_to_weight_vtol",
-                  "forward_rotor": "thrust_to_weight_forward"}.get(f.name, "")
+        legacy = {"vtol_rotor": "thrust_to_weight_vtol", "forward_rotor": "thrust_to_weight_forward"}.get(
+            f.name, ""
+        )
         tw = d.thrust_to_weight.get(f.name, ex.get(legacy))
         if tw is None:
-            raise InputError(f"missing thrust-to-weight ratio of {f.name}", source=src,
-                             field=f"mdao.design.thrust_to_weight.{f.name}")
+            raise InputError(
+                f"missing thrust-to-weight ratio of {f.name}",
+                source=src,
+                field=f"mdao.design.thrust_to_weight.{f.name}",
+            )
         out[f.ratio_name] = float(tw)
         if f.has_position:
             out.update(_initial_arms(f, vehicle, d.rotor_arms.get(f.name), src))
@@ -220,8 +237,10 @@ def _initial_arms(f, vehicle: Vehicle, arms, src) -> dict:
     if f.radial:
         return {f.arm_name("x"): float(np.hypot(pos[:, 0], pos[:, 1]).max())}
     x0, y0 = np.abs(pos).max(axis=0)
-    return {f.arm_name("x"): arms.x_m if arms else float(x0),
-            f.arm_name("y"): arms.y_m if arms else float(y0)}
+    return {
+        f.arm_name("x"): arms.x_m if arms else float(x0),
+        f.arm_name("y"): arms.y_m if arms else float(y0),
+    }
 
 
 def _reference_columns(study, vehicle: Vehicle) -> np.ndarray:
@@ -268,22 +287,50 @@ def setup_from_study(study) -> MdaoSetup:
         cruise = [c for c in conditions if not c.is_hover]
         cal = calibrate(vehicle, layout, design, mass_model, source=src, drag_needed=bool(cruise))
     if layout.surfaces and mass_model["surface"] is None:
-        raise InputError(f"family {layout.surfaces[0].name} holds surfaces: give "
-                         "mdao.mass_model.surface {areal_density_kg_m2, servo_kg, servo_area_m2}",
-                         source=src, field="mdao.mass_model.surface")
+        raise InputError(
+            f"family {layout.surfaces[0].name} holds surfaces: give "
+            "mdao.mass_model.surface {areal_density_kg_m2, servo_kg, servo_area_m2}",
+            source=src,
+            field="mdao.mass_model.surface",
+        )
     _check_reference(study, vehicle, layout, design, cal, conditions, sizing.get("index", "xacai"))
-    return MdaoSetup(study=study, vehicle=vehicle, layout=layout, cases=cases, design=design,
-                     calibration=cal, alpha=alpha, alpha_min=study.alpha_min, k_cap=study.k_cap,
-                     degenerate=study.degenerate,
-                     rank_tol=spec.rank_tol or study.rank_tol,
-                     reference_columns=_reference_columns(study, vehicle), mass_model=mass_model,
-                     solver=spec.solver.model_dump(), sizing_options=sizing,
-                     index=sizing.get("index", "xacai"), conditions=conditions, keys=keys)
+    return MdaoSetup(
+        study=study,
+        vehicle=vehicle,
+        layout=layout,
+        cases=cases,
+        design=design,
+        calibration=cal,
+        alpha=alpha,
+        alpha_min=study.alpha_min,
+        k_cap=study.k_cap,
+        degenerate=study.degenerate,
+        rank_tol=spec.rank_tol or study.rank_tol,
+        reference_columns=_reference_columns(study, vehicle),
+        mass_model=mass_model,
+        solver=spec.solver.model_dump(),
+        sizing_options=sizing,
+        index=sizing.get("index", "xacai"),
+        conditions=conditions,
+        keys=keys,
+    )
 
 
 #: Subsystem names of the loop a condition's subgroup must not take.
-_BOXES = frozenset({"initial_sizing", "k_max", "mass", "mtow", "loop", "effectiveness",
-                    "nominal_trim", "xacai", "sizing", "outcome"})
+_BOXES = frozenset(
+    {
+        "initial_sizing",
+        "k_max",
+        "mass",
+        "mtow",
+        "loop",
+        "effectiveness",
+        "nominal_trim",
+        "xacai",
+        "sizing",
+        "outcome",
+    }
+)
 
 
 def _loop_conditions(study, vehicle: Vehicle):
@@ -298,12 +345,18 @@ def _loop_conditions(study, vehicle: Vehicle):
     keys = [condition_key(c.name) for c in out]
     taken = sorted(set(keys) & _BOXES)
     if taken:
-        raise InputError(f"condition name {taken[0]!r} is the name of a box of the loop; expected "
-                         f"another name (not one of {sorted(_BOXES)})", source=study.source,
-                         field="conditions")
+        raise InputError(
+            f"condition name {taken[0]!r} is the name of a box of the loop; expected "
+            f"another name (not one of {sorted(_BOXES)})",
+            source=study.source,
+            field="conditions",
+        )
     if len(set(keys)) != len(keys):
-        raise InputError(f"conditions {[c.name for c in out]} give the same variable names "
-                         f"{keys}; name them apart", source=study.source, field="conditions")
+        raise InputError(
+            f"conditions {[c.name for c in out]} give the same variable names {keys}; name them apart",
+            source=study.source,
+            field="conditions",
+        )
     return tuple(out), tuple(keys)
 
 
@@ -314,24 +367,36 @@ def _check_conditions(study, vehicle: Vehicle, layout: Layout, conditions, *, ha
     rotors = [n for n, e in zip(vehicle.names, vehicle.effectors) if e.kind == "rotor"]
     for i, c in enumerate(conditions):
         if c.is_hover and len(rotors) < len(c.axes):
-            raise InputError(f"hover ({c.name!r}) has {len(c.axes)} axes {' '.join(c.axes)} and "
-                             f"surfaces carry no effort at speed 0, but {vehicle.name} has "
-                             f"{len(rotors)} rotor(s) {rotors}: fewer rotors than axes cannot be "
-                             "controllable", source=src, field=where(i))
+            raise InputError(
+                f"hover ({c.name!r}) has {len(c.axes)} axes {' '.join(c.axes)} and "
+                f"surfaces carry no effort at speed 0, but {vehicle.name} has "
+                f"{len(rotors)} rotor(s) {rotors}: fewer rotors than axes cannot be "
+                "controllable",
+                source=src,
+                field=where(i),
+            )
         if not c.is_hover and not has_wing:
-            raise InputError(f"condition {c.name!r} flies at {c.speed:g} m/s: its nominal effort "
-                             "is the drag of the wing's polar; give mdao.design.wing {area_m2, "
-                             "span_m, oswald} (or fly it as hover, speed 0)", source=src,
-                             field="mdao.design.wing")
+            raise InputError(
+                f"condition {c.name!r} flies at {c.speed:g} m/s: its nominal effort "
+                "is the drag of the wing's polar; give mdao.design.wing {area_m2, "
+                "span_m, oswald} (or fly it as hover, speed 0)",
+                source=src,
+                field="mdao.design.wing",
+            )
     if layout.surfaces and all(c.is_hover for c in conditions):
         f = layout.surfaces[0]
-        raise InputError(f"family {f.name} holds control surfaces, which carry no effort in hover "
-                         "(q = 0); a hover-only study sizes rotors only: drop the family or add "
-                         "a condition with speed > 0", source=src, field=f"mdao.families.{f.name}")
+        raise InputError(
+            f"family {f.name} holds control surfaces, which carry no effort in hover "
+            "(q = 0); a hover-only study sizes rotors only: drop the family or add "
+            "a condition with speed > 0",
+            source=src,
+            field=f"mdao.families.{f.name}",
+        )
 
 
-def initial_point(vehicle: Vehicle, layout: Layout, design: dict, cal: Calibration,
-                  condition: Condition) -> tuple[np.ndarray, np.ndarray]:
+def initial_point(
+    vehicle: Vehicle, layout: Layout, design: dict, cal: Calibration, condition: Condition
+) -> tuple[np.ndarray, np.ndarray]:
     """(B_f on X Y Z L M N, u0) of the initial design at ``condition`` (eq 34-37, eq 11).
 
     The effectiveness is the calibrated physics at the condition's ½ρv² (surfaces vanish in
@@ -342,13 +407,22 @@ def initial_point(vehicle: Vehicle, layout: Layout, design: dict, cal: Calibrati
         B = vehicle.design.at(condition.speed, air_density=condition.air_density).Bf_full
     else:
         spec, x, y = initial_specifications(layout, design, g)
-        B = cal.coefficients * effectiveness_basis(vehicle, layout, spec, x, y, condition.speed,
-                                                   condition.air_density)
+        B = cal.coefficients * effectiveness_basis(
+            vehicle, layout, spec, x, y, condition.speed, condition.air_density
+        )
     if condition.is_hover:
         return B, hover_effort(B, design[MTOW], g)
     u0 = vehicle.u0_full.copy()
-    u0[0] = cruise_drag(design[MTOW], g, condition.speed, condition.air_density, design[AREA],
-                        design[SPAN], cal.cd0, design[OSWALD])
+    u0[0] = cruise_drag(
+        design[MTOW],
+        g,
+        condition.speed,
+        condition.air_density,
+        design[AREA],
+        design[SPAN],
+        cal.cd0,
+        design[OSWALD],
+    )
     return B, u0
 
 
@@ -371,22 +445,34 @@ def _check_reference(study, vehicle, layout, design, cal, conditions, index: str
             rho = xacai(Bl, Bnl, lower, upper, u0[rows], degenerate=study.degenerate).value
         if not rho > 0:
             names = [n for n, k in zip(vehicle.names, keep) if k]
-            raise InputError(f"the reference effectors {names} have no authority at condition "
-                             f"{c.name!r} (ρ_ref = {rho:.3g} on {' '.join(c.axes)}): α ρ_ref "
-                             "requires nothing there; give a reference that flies at every "
-                             "condition (e.g. all effectors) or a value", source=study.source,
-                             field="reference")
+            raise InputError(
+                f"the reference effectors {names} have no authority at condition "
+                f"{c.name!r} (ρ_ref = {rho:.3g} on {' '.join(c.axes)}): α ρ_ref "
+                "requires nothing there; give a reference that flies at every "
+                "condition (e.g. all effectors) or a value",
+                source=study.source,
+                field="reference",
+            )
 
 
 def _sizing_options(study, spec: MdaoSpec):
     """(α, size_case options) from the study's sizing section and mdao.case (checked on load)."""
     sz = study.sizing
     if sz is None:
-        return (1.0 if spec.alpha is None else spec.alpha), {"degenerate": study.degenerate,
-                                                             "index": study.index}
+        return (1.0 if spec.alpha is None else spec.alpha), {
+            "degenerate": study.degenerate,
+            "index": study.index,
+        }
     alpha = sz.cases[(spec.case or 1) - 1].alpha if spec.alpha is None else spec.alpha
-    opts = {"lam": sz.lam, "eps": sz.eps, "mode": sz.mode, "k_caps": sz.k_cap,
-            "degenerate": study.degenerate, "extra_frozen": tuple(sz.frozen), "index": sz.index}
+    opts = {
+        "lam": sz.lam,
+        "eps": sz.eps,
+        "mode": sz.mode,
+        "k_caps": sz.k_cap,
+        "degenerate": study.degenerate,
+        "extra_frozen": tuple(sz.frozen),
+        "index": sz.index,
+    }
     return alpha, opts
 
 

@@ -142,12 +142,16 @@ def _check_names(prob, spec: DoeSpec, source):
     known_out = {m["prom_name"] for m in model.get_io_metadata(iotypes="output").values()}
     for i, v in enumerate(spec.design_variables):
         if v.name not in known_in or v.name in known_out:
-            raise InputError(f"{v.name!r} is not an input of the loop (fastoad gen_inputs lists "
-                             "them)", source=source, field=f"doe.design_variables[{i}].name")
+            raise InputError(
+                f"{v.name!r} is not an input of the loop (fastoad gen_inputs lists them)",
+                source=source,
+                field=f"doe.design_variables[{i}].name",
+            )
     for i, r in enumerate(spec.responses):
         if r not in known_out:
-            raise InputError(f"{r!r} is not an output of the loop", source=source,
-                             field=f"doe.responses[{i}]")
+            raise InputError(
+                f"{r!r} is not an output of the loop", source=source, field=f"doe.responses[{i}]"
+            )
 
 
 def _check_units(spec: DoeSpec, source) -> None:
@@ -156,22 +160,29 @@ def _check_units(spec: DoeSpec, source) -> None:
 
     for i, v in enumerate(spec.design_variables):
         if v.units is not None and not valid_units(v.units):
-            raise InputError(f"unknown units {v.units!r}; expected units OpenMDAO knows "
-                             "(m, kg, N, deg, ...)", source=source,
-                             field=f"doe.design_variables[{i}].units")
+            raise InputError(
+                f"unknown units {v.units!r}; expected units OpenMDAO knows (m, kg, N, deg, ...)",
+                source=source,
+                field=f"doe.design_variables[{i}].units",
+            )
 
 
 def _check_compatible(prob, spec: DoeSpec, source) -> None:
     """Each design variable's units convert to the units of the loop's input."""
     from openmdao.utils.units import is_compatible
 
-    meta = {m["prom_name"]: m.get("units") for m in
-            prob.model.get_io_metadata(iotypes="input", metadata_keys=["units"]).values()}
+    meta = {
+        m["prom_name"]: m.get("units")
+        for m in prob.model.get_io_metadata(iotypes="input", metadata_keys=["units"]).values()
+    }
     for i, v in enumerate(spec.design_variables):
         have = meta.get(v.name)
         if v.units is not None and (have is None or not is_compatible(v.units, have)):
-            raise InputError(f"units {v.units!r} do not convert to the loop's {have or 'unitless'} "
-                             f"for {v.name}", source=source, field=f"doe.design_variables[{i}].units")
+            raise InputError(
+                f"units {v.units!r} do not convert to the loop's {have or 'unitless'} for {v.name}",
+                source=source,
+                field=f"doe.design_variables[{i}].units",
+            )
 
 
 def check_doe(scenario) -> None:
@@ -187,8 +198,9 @@ def check_doe(scenario) -> None:
     prob.cleanup()
 
 
-def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None,
-            progress: bool = False) -> DoeResult:
+def run_doe(
+    scenario, out_dir: str | Path, *, parallel: bool | None = None, progress: bool = False
+) -> DoeResult:
     """Run the ``doe:`` section of a scenario; record into ``out_dir/cases.sql``.
 
     Parameters
@@ -230,21 +242,30 @@ def run_doe(scenario, out_dir: str | Path, *, parallel: bool | None = None,
     files = [Path(f"{path}_{r}") for r in range(ranks)] if parallel and comm_size > 1 else [path]
     rows = read_cases(files, spec, ranks=ranks, meta=Path(f"{path}_meta") if len(files) > 1 else None)
     _name_largest(rows, spec, list(su.vehicle.names))
-    table = ResultTable(rows, {"scenario": su.study.name, "generator": spec.generator,
-                               "cases": len(rows), "ranks": ranks,
-                               # the order of every per-effector array (K_max) in the rows
-                               "effectors": list(su.vehicle.names),
-                               "effector_labels": list(su.vehicle.labels),
-                               "design_variables": [v.name for v in spec.design_variables],
-                               "responses": list(spec.responses), "units": units},
-                        _columns(spec, rows, units))
+    table = ResultTable(
+        rows,
+        {
+            "scenario": su.study.name,
+            "generator": spec.generator,
+            "cases": len(rows),
+            "ranks": ranks,
+            # the order of every per-effector array (K_max) in the rows
+            "effectors": list(su.vehicle.names),
+            "effector_labels": list(su.vehicle.labels),
+            "design_variables": [v.name for v in spec.design_variables],
+            "responses": list(spec.responses),
+            "units": units,
+        },
+        _columns(spec, rows, units),
+    )
     return DoeResult(spec, table, files, ranks, elapsed)
 
 
 def _units(prob, spec: DoeSpec) -> dict:
     """OpenMDAO units of the design variables (as the scenario gives them) and responses."""
-    meta = {m["prom_name"]: m.get("units")
-            for m in prob.model.get_io_metadata(metadata_keys=["units"]).values()}
+    meta = {
+        m["prom_name"]: m.get("units") for m in prob.model.get_io_metadata(metadata_keys=["units"]).values()
+    }
     out = {v.name: v.units if v.units is not None else meta.get(v.name) for v in spec.design_variables}
     out.update({r: meta.get(r) for r in spec.responses})
     return out
@@ -261,8 +282,11 @@ def doe_rows(table: ResultTable) -> list[dict]:
             if k.startswith(("max ", "at max ")):
                 continue
             if isinstance(v, list):
-                named = dict(zip(effectors, v)) if len(v) == len(effectors) else \
-                    {str(i + 1): x for i, x in enumerate(v)}
+                named = (
+                    dict(zip(effectors, v))
+                    if len(v) == len(effectors)
+                    else {str(i + 1): x for i, x in enumerate(v)}
+                )
                 doc[k] = named
                 top = max(named, key=named.get) if named else None
                 largest[k] = {"effector": top, "value": named.get(top)}
@@ -294,7 +318,7 @@ def doe_csv_text(table: ResultTable) -> str:
             else:
                 f[f"{k}{unit_suffix(units.get(k))}"] = v
         flat.append(f)
-    for key in (flat[0] if flat else {}):
+    for key in flat[0] if flat else {}:
         if key != "index":
             cols.append(Column(key, key, "number", "1", ""))
     return csv_text(cols, flat)
@@ -339,8 +363,10 @@ def _columns(spec: DoeSpec, rows, units=None):
         return f" ({units[name]})" if units.get(name) else ""
 
     cols = [("index", "case", "{}")]
-    cols += [(v.name, v.name.split(":")[-2] + ":" + v.name.split(":")[-1] + unit(v.name), "{:.4g}")
-             for v in spec.design_variables]
+    cols += [
+        (v.name, v.name.split(":")[-2] + ":" + v.name.split(":")[-1] + unit(v.name), "{:.4g}")
+        for v in spec.design_variables
+    ]
     for name in spec.responses:
         array = bool(rows) and isinstance(rows[0][name], list)
         key = f"max {name}" if array else name

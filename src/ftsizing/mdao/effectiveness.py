@@ -49,8 +49,7 @@ def effectiveness(su, spec, x, y, speed, density):
     speed, density : float
         Flight condition (v_air of eq 37, ρ_air).
     """
-    B = su.calibration.coefficients * effectiveness_basis(su.vehicle, su.layout, spec, x, y,
-                                                           speed, density)
+    B = su.calibration.coefficients * effectiveness_basis(su.vehicle, su.layout, spec, x, y, speed, density)
     even = np.column_stack([e.even_mask for e in su.vehicle.effectors])
     return np.where(even, 0.0, B), np.where(even, B, 0.0)
 
@@ -91,8 +90,7 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         surf = np.zeros((6, m), dtype=bool)
         for f in su.layout.surfaces:
             surf[:, list(f.columns)] = True
-        patterns = {self._speed: (nz & surf.ravel())[:, None],
-                    self._density: (nz & surf.ravel())[:, None]}
+        patterns = {self._speed: (nz & surf.ravel())[:, None], self._density: (nz & surf.ravel())[:, None]}
         for f in su.layout.families:
             P = np.zeros((6 * m, f.size), dtype=bool)
             for j, i in enumerate(f.columns):

@@ -39,11 +39,17 @@ LOOP_NAMES = {
     "data:geometry:tail:vertical:surface": "data:geometry:vertical_tail:area",
 }
 #: Inputs that are not geometry of the effectiveness (the loop sets them otherwise).
-_NOT_GEOMETRY = ("data:weight:", "data:environment:", "data:aerodynamics:CD0",
-                 "data:aerodynamics:CDi:e",
-                 "data:geometry:fuselage:", "data:geometry:body:", "data:geometry:arms:",
-                 "data:propulsion:multirotor:propeller:thrust:",
-                 "data:propulsion:fixedwing:propeller:thrust:")
+_NOT_GEOMETRY = (
+    "data:weight:",
+    "data:environment:",
+    "data:aerodynamics:CD0",
+    "data:aerodynamics:CDi:e",
+    "data:geometry:fuselage:",
+    "data:geometry:body:",
+    "data:geometry:arms:",
+    "data:propulsion:multirotor:propeller:thrust:",
+    "data:propulsion:fixedwing:propeller:thrust:",
+)
 _OM_UNITS = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m", "dimensionless": None}
 
 
@@ -90,8 +96,11 @@ class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
                 self.compute(probe, out)
                 # derivative (imag / h) above round-off of the value (a ratio of two
                 # areas that grow together moves by 1e-17 relative, not by 0)
-                moved |= {n for n in outputs
-                          if np.any(np.abs(out[n].imag) * 1e30 > 1e-12 * (1.0 + np.abs(out[n].real)))}
+                moved |= {
+                    n
+                    for n in outputs
+                    if np.any(np.abs(out[n].imag) * 1e30 > 1e-12 * (1.0 + np.abs(out[n].real)))
+                }
             for of in sorted(moved):
                 self.declare_partials(of, wrt, method="cs")
 
@@ -143,9 +152,13 @@ class EstimatedEffectiveness(_GeometryInputs):
                 thrust[names[i]] = inputs[f.initial_spec_name][j]
                 if f.has_position:
                     xy[names[i]] = (inputs[f.position_name("x")][j], inputs[f.position_name("y")][j])
-        B = su.vehicle.design.effectiveness(self._values(inputs), speed=inputs[self.var(SPEED)][0],
-                                            density=inputs[self.var(DENSITY)][0], rotor_thrust=thrust,
-                                            rotor_xy=xy)
+        B = su.vehicle.design.effectiveness(
+            self._values(inputs),
+            speed=inputs[self.var(SPEED)][0],
+            density=inputs[self.var(DENSITY)][0],
+            rotor_thrust=thrust,
+            rotor_xy=xy,
+        )
         outputs[self.var(BL)] = np.where(self._even, 0.0, B)
         outputs[self.var(BNL)] = np.where(self._even, B, 0.0)
 
@@ -162,8 +175,11 @@ class SurfaceAreaRatios(_GeometryInputs):
         self._initial, self._shapes = {}, {}
         self._add_geometry()
         for f in su.layout.surfaces:
-            self._output(f.ratio_name, np.array([su.design[f.ratio_name]]),
-                         desc=f"area of one {f.name} over its lifting surface's")
+            self._output(
+                f.ratio_name,
+                np.array([su.design[f.ratio_name]]),
+                desc=f"area of one {f.name} over its lifting surface's",
+            )
 
     def setup_partials(self):
         self._declare_cs_partials([f.ratio_name for f in self.su.layout.surfaces])

@@ -69,18 +69,24 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         self.add_vehicle_inputs()
         self.add_input(self.var(K_CASES), val=np.ones((p, m)))
         self.add_input(self.var(DELTA_CASES), val=np.zeros((p, m)))
-        self.add_input(self.var(SOLVED), val=np.zeros(p),
-                       desc="1 where the case's sizing met its requirement")
+        self.add_input(
+            self.var(SOLVED), val=np.zeros(p), desc="1 where the case's sizing met its requirement"
+        )
         self.add_output(self.var(MARGIN), val=np.zeros(p), desc="PBH margin per case (relative)")
         self.add_output(self.var(RANK), val=np.zeros(p), desc="smallest PBH rank per case")
-        self.add_output(self.var(FULL), val=np.zeros(p),
-                        desc="1 where the controllability matrix has full rank")
-        self.add_output(self.var(CONTROLLABLE), val=np.zeros(p),
-                        desc="1 where the rank is full and the authority requirement met (eq 32, 51)")
+        self.add_output(
+            self.var(FULL), val=np.zeros(p), desc="1 where the controllability matrix has full rank"
+        )
+        self.add_output(
+            self.var(CONTROLLABLE),
+            val=np.zeros(p),
+            desc="1 where the rank is full and the authority requirement met (eq 32, 51)",
+        )
 
     def setup_partials(self):
-        self.declare_partials(self.var(MARGIN), [MTOW, *(self.var(n) for n in (
-            BL, BNL, U0, K_CASES, DELTA_CASES))], method="fd")
+        self.declare_partials(
+            self.var(MARGIN), [MTOW, *(self.var(n) for n in (BL, BNL, U0, K_CASES, DELTA_CASES))], method="fd"
+        )
 
     def compute(self, inputs, outputs):
         su = self.su
@@ -89,10 +95,14 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         memo = {}  # (A', B H) -> rank test, for cases that share them
         for j, case in enumerate(su.cases):
             solved = inputs[self.var(SOLVED)][j] > 0.5
-            res = case_rank(veh, case,
-                            inputs[self.var(K_CASES)][j] if solved else np.ones(su.layout.m),
-                            inputs[self.var(DELTA_CASES)][j] if solved else None, tol=su.rank_tol,
-                            memo=memo)
+            res = case_rank(
+                veh,
+                case,
+                inputs[self.var(K_CASES)][j] if solved else np.ones(su.layout.m),
+                inputs[self.var(DELTA_CASES)][j] if solved else None,
+                tol=su.rank_tol,
+                memo=memo,
+            )
             margin[j], rank[j] = res.margin, res.rank
             full.append(bool(res.full))
             ok.append(bool(res.full and solved))

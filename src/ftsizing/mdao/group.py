@@ -124,12 +124,15 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
 
     def setup(self):
         loop = self.add_subsystem("loop", SizingLoop(setup=self.su), promotes=["*"])
-        loop.nonlinear_solver = om.NonlinearBlockGS(**self.solver_options(),
-                                                    iprint=self.options["iprint"],
-                                                    err_on_non_converge=False)
+        loop.nonlinear_solver = om.NonlinearBlockGS(
+            **self.solver_options(), iprint=self.options["iprint"], err_on_non_converge=False
+        )
         loop.linear_solver = om.DirectSolver()
         su = self.su
         self.add_subsystem("outcome", SizingOutcome(setup=su), promotes=["*"])
         for c, key in enumerate(su.keys):
-            self.add_subsystem("failure_rank" if key is None else f"failure_rank_{key}",
-                               FailureTrimAndRank(setup=su, condition=c), promotes=["*"])
+            self.add_subsystem(
+                "failure_rank" if key is None else f"failure_rank_{key}",
+                FailureTrimAndRank(setup=su, condition=c),
+                promotes=["*"],
+            )

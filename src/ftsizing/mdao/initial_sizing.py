@@ -73,8 +73,9 @@ class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
                 self.declare_partials(of, wrt)
             self.declare_partials(f.spec_name, K_MAX, rows=ar, cols=cols)
             for axis in ("x", "y") if f.has_position else ():
-                self.declare_partials(f.position_name(axis), f.arm_name(axis),
-                                      val=getattr(f, f"pattern_{axis}").reshape(-1, 1))
+                self.declare_partials(
+                    f.position_name(axis), f.arm_name(axis), val=getattr(f, f"pattern_{axis}").reshape(-1, 1)
+                )
 
     def compute(self, inputs, outputs):
         su = self.su

@@ -82,8 +82,7 @@ class _StackedCases(ScenarioOptions, om.ExplicitComponent):
         self._solved = [su.var(SOLVED, c) for c in range(len(su.conditions))]
         for k, solved in zip(self._k, self._solved):
             self.add_input(k, val=np.ones((p, m)))
-            self.add_input(solved, val=np.zeros(p),
-                           desc="1 where the case's sizing met its requirement")
+            self.add_input(solved, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
 
     def _aggregate(self, inputs):
         su = self.su
@@ -100,8 +99,12 @@ class KmaxAggregation(_StackedCases):
         self._add_case_inputs()
         m = self.su.layout.m
         self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
-        self.add_output(DRIVER, val=np.full(m, float(NO_DRIVER)), ref=VERDICT_REF,
-                        desc="index of the case that sets each K_max (scenario order; -1: none)")
+        self.add_output(
+            DRIVER,
+            val=np.full(m, float(NO_DRIVER)),
+            ref=VERDICT_REF,
+            desc="index of the case that sets each K_max (scenario order; -1: none)",
+        )
 
     def setup_partials(self):
         m, p = self.su.layout.m, self.su.p
@@ -133,10 +136,16 @@ class SizingOutcome(_StackedCases):
     def setup(self):
         self._add_case_inputs()
         m = self.su.layout.m
-        self.add_output(DRIVING_CONDITION, val=-np.ones(m),
-                        desc="index of the condition that sets each K_max (-1: K_max = 1)")
-        self.add_output(DRIVING_CASE, val=-np.ones(m),
-                        desc="index of the failure case that sets each K_max (-1: K_max = 1)")
+        self.add_output(
+            DRIVING_CONDITION,
+            val=-np.ones(m),
+            desc="index of the condition that sets each K_max (-1: K_max = 1)",
+        )
+        self.add_output(
+            DRIVING_CASE,
+            val=-np.ones(m),
+            desc="index of the failure case that sets each K_max (-1: K_max = 1)",
+        )
         self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
         self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
 

@@ -37,8 +37,13 @@ import numpy as np
 from ftsizing.controllability.exact_index import ExactIndexGradient, exact_index, exact_index_gradient
 from ftsizing.mdao._base import for_case
 
-__all__ = ["IndexGradient", "case_index_gradient", "reference_index_gradient", "screened_cases",
-           "single_loss_index_gradients"]
+__all__ = [
+    "IndexGradient",
+    "case_index_gradient",
+    "reference_index_gradient",
+    "screened_cases",
+    "single_loss_index_gradients",
+]
 
 
 #: An exact index and its gradient on the full model (6, m): the numeric layer's container
@@ -73,8 +78,7 @@ def _lift(vehicle, columns, h, g, locked=None) -> IndexGradient:
     upper[columns] = _finite(g.upper)
     u0 = np.zeros(6)
     u0[rows] = gu0
-    return IndexGradient(float(g.value), np.where(even, 0.0, Bl), np.where(even, Bnl, 0.0),
-                         lower, upper, u0)
+    return IndexGradient(float(g.value), np.where(even, 0.0, Bl), np.where(even, Bnl, 0.0), lower, upper, u0)
 
 
 def _xacai_central_differences(Bl, Bnl, lower, upper, u0, h=1e-7):
@@ -105,8 +109,7 @@ def _index_gradient(Bl, Bnl, lower, upper, u0, index):
         g = xacai_gradient(Bl, Bnl, lower, upper, u0)
         # a degenerate binding subset (parallel or structurally dependent columns: the
         # minimum over a null-space sphere) has no closed form here: central differences
-        return g if g.regular or g.value == 0.0 else _xacai_central_differences(Bl, Bnl, lower,
-                                                                                  upper, u0)
+        return g if g.regular or g.value == 0.0 else _xacai_central_differences(Bl, Bnl, lower, upper, u0)
     r = exact_index(Bl, Bnl, lower, upper, u0, rtol=0.0)
     return exact_index_gradient(Bl, Bnl, lower, upper, u0, index=r)
 
@@ -198,8 +201,9 @@ def screened_cases(su, vehicle, rho_ref: float) -> np.ndarray:
     out = np.zeros(su.p, dtype=bool)
     for j, case in enumerate(su.cases):
         fs = case.failed_system(vehicle)
-        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=su.k_cap,
-                               frozen=case.frozen(vehicle)[fs.live])
+        best = max_exact_index(
+            fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=su.k_cap, frozen=case.frozen(vehicle)[fs.live]
+        )
         value = best.index.lower_bound if best.value > 0 else best.value
         out[j] = value > 0 and value >= screen - tol
     return out

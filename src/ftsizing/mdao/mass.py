@@ -46,6 +46,7 @@ from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROT
 
 __all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
 
+
 class EffectorMass(ScenarioOptions, om.ExplicitComponent):
     """Masses of the fault-tolerant effectors, per family and in total.
 
@@ -114,11 +115,17 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
             spec = self._sized(inputs, f)
             k = inputs[K_MAX][list(f.columns)]
             if f.kind == "surface":
-                (_, dmass), dref, table = surface_mass(spec, refs), \
-                    surface_mass_reference_partials(spec, refs), SURFACE_REF
+                (_, dmass), dref, table = (
+                    surface_mass(spec, refs),
+                    surface_mass_reference_partials(spec, refs),
+                    SURFACE_REF,
+                )
             else:
-                (_, dmass), dref, table = rotor_mass(spec, refs), \
-                    rotor_mass_reference_partials(spec, refs), ROTOR_REF
+                (_, dmass), dref, table = (
+                    rotor_mass(spec, refs),
+                    rotor_mass_reference_partials(spec, refs),
+                    ROTOR_REF,
+                )
             partials[f.mass_name, f.initial_spec_name] = dmass * k
             partials[EFFECTORS_MASS, f.initial_spec_name] = (dmass * k).reshape(1, -1)
             partials[f.mass_name, K_MAX] = dmass * inputs[f.initial_spec_name]

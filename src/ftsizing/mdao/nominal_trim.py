@@ -49,8 +49,7 @@ from ftsizing.mdao.variables import (
 from ftsizing.model.conditions import hover_effort
 from ftsizing.model.vehicle import AXES, axis_indices
 
-__all__ = ["AREA", "CD0", "OSWALD", "SPAN", "NominalTrim", "cruise_drag",
-           "induced_drag_coefficient"]
+__all__ = ["AREA", "CD0", "OSWALD", "SPAN", "NominalTrim", "cruise_drag", "induced_drag_coefficient"]
 
 CL = "data:aerodynamics:aircraft:cruise:CL"
 DRAG = "data:aerodynamics:aircraft:cruise:drag"
@@ -74,8 +73,9 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         self._u0, self._trim = self.var(U0), self.var(TRIM)
         self._drag, self._cl = self.var(DRAG), self.var(CL)
         self._bl, self._bnl = self.var(BL), self.var(BNL)
-        self._smooth = [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA,
-                                                    SPAN, CD0, OSWALD]
+        self._smooth = (
+            [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA, SPAN, CD0, OSWALD]
+        )
         self.add_input(MTOW, val=d[MTOW], units="kg")
         if not self._hover:
             self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s")
@@ -84,8 +84,12 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
             self.add_input(SPAN, val=d[SPAN], units="m")
             self.add_input(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient (calibrated)")
             self.add_input(OSWALD, val=d[OSWALD])
-        for name, val in ((BL, np.zeros((6, m))), (BNL, np.zeros((6, m))),
-                          (LOWER, su.vehicle.lower), (UPPER, su.vehicle.upper)):
+        for name, val in (
+            (BL, np.zeros((6, m))),
+            (BNL, np.zeros((6, m))),
+            (LOWER, su.vehicle.lower),
+            (UPPER, su.vehicle.upper),
+        ):
             self.add_input(self.var(name), val=val)
         self.add_output(self._u0, val=su.vehicle.u0_full, desc="nominal effort X Y Z L M N (eq 11)")
         if not self._hover:
@@ -99,24 +103,31 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         if not self._hover:
             self.declare_partials(self._drag, smooth)
             self.declare_partials(self._cl, smooth[:4])
-        self.declare_partials(self._trim, [*smooth, self._bl, self._bnl, self.var(LOWER),
-                                           self.var(UPPER)], method="fd")
+        self.declare_partials(
+            self._trim, [*smooth, self._bl, self._bnl, self.var(LOWER), self.var(UPPER)], method="fd"
+        )
 
     def _values(self, inputs):
         return [inputs[k][0] for k in self._smooth]
 
     def _thrust_sign(self, inputs) -> float:
         """sign(Σ_i B_Z,i): the direction the effectors' thrust acts on Z."""
-        u = hover_effort(inputs[self._bl] + inputs[self._bnl], 1.0, 1.0,
-                         source=self.su.study.source, field="conditions")
+        u = hover_effort(
+            inputs[self._bl] + inputs[self._bnl], 1.0, 1.0, source=self.su.study.source, field="conditions"
+        )
         return float(u[AXES.index("Z")])
 
     def compute(self, inputs, outputs):
         su = self.su
         g = su.vehicle.flight.g
         if self._hover:
-            u0 = hover_effort(inputs[self._bl] + inputs[self._bnl], inputs[MTOW][0], g,
-                              source=su.study.source, field="conditions")
+            u0 = hover_effort(
+                inputs[self._bl] + inputs[self._bnl],
+                inputs[MTOW][0],
+                g,
+                source=su.study.source,
+                field="conditions",
+            )
         else:
             mass, v, rho, S, b, cd0, e = self._values(inputs)
             drag = cruise_drag(mass, g, v, rho, S, b, cd0, e)
@@ -126,8 +137,13 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
             outputs[self._cl] = mass * g / (0.5 * rho * v**2 * S)
         outputs[self._u0] = u0
         rows = axis_indices(self.condition.axes or su.vehicle.authority_axes)
-        sol = trim(inputs[self._bl][rows], inputs[self._bnl][rows], inputs[self.var(LOWER)],
-                   inputs[self.var(UPPER)], u0[rows])
+        sol = trim(
+            inputs[self._bl][rows],
+            inputs[self._bnl][rows],
+            inputs[self.var(LOWER)],
+            inputs[self.var(UPPER)],
+            u0[rows],
+        )
         outputs[self._trim] = sol.delta
 
     def compute_partials(self, inputs, partials):
@@ -142,8 +158,12 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         W = mass * g
         ind = W**2 / (q * math.pi * e * b**2)  # induced drag, N
         dD_dq = S * cd0 - ind / q
-        grad = dict(zip(self._smooth, (2 * ind / mass, dD_dq * rho * v, dD_dq * 0.5 * v**2, q * cd0,
-                                       -2 * ind / b, q * S, -ind / e)))
+        grad = dict(
+            zip(
+                self._smooth,
+                (2 * ind / mass, dD_dq * rho * v, dD_dq * 0.5 * v**2, q * cd0, -2 * ind / b, q * S, -ind / e),
+            )
+        )
         for k, val in grad.items():
             partials[self._drag, k] = val
             col = np.zeros((6, 1))

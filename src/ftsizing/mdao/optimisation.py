@@ -98,23 +98,38 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         closed = self.options["mtow"] == "closed"
         loop = self.add_subsystem("loop", om.Group(), promotes=["*"])
         loop.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
-        loop.add_subsystem("effectiveness", eff(self.su) if eff else ControlEffectiveness(**kw),
-                           promotes=["*"])
+        loop.add_subsystem(
+            "effectiveness", eff(self.su) if eff else ControlEffectiveness(**kw), promotes=["*"]
+        )
         loop.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
         loop.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
-        loop.add_subsystem("trade", AirframeTrade(**kw), promotes_inputs=["*"],
-                           promotes_outputs=[CD0, TAILS_MASS, BATTERY_MASS,
-                                             MTOW if closed else (MTOW, MTOW_ESTIMATE)])
+        loop.add_subsystem(
+            "trade",
+            AirframeTrade(**kw),
+            promotes_inputs=["*"],
+            promotes_outputs=[CD0, TAILS_MASS, BATTERY_MASS, MTOW if closed else (MTOW, MTOW_ESTIMATE)],
+        )
         loop.add_subsystem("nominal", NominalEffort(**kw), promotes=["*"])
         if closed:
-            loop.nonlinear_solver = om.NonlinearBlockGS(maxiter=self.options["maxiter"],
-                                                        atol=self.options["atol"],
-                                                        rtol=self.options["rtol"], iprint=0,
-                                                        use_aitken=True, err_on_non_converge=False)
+            loop.nonlinear_solver = om.NonlinearBlockGS(
+                maxiter=self.options["maxiter"],
+                atol=self.options["atol"],
+                rtol=self.options["rtol"],
+                iprint=0,
+                use_aitken=True,
+                err_on_non_converge=False,
+            )
             loop.linear_solver = om.DirectSolver()
-        self.add_subsystem("constraints", FaultToleranceConstraints(
-            **kw, ks_weight=self.options["ks_weight"], cases=self.options["cases"],
-            reference=self.options["reference"]), promotes=["*"])
+        self.add_subsystem(
+            "constraints",
+            FaultToleranceConstraints(
+                **kw,
+                ks_weight=self.options["ks_weight"],
+                cases=self.options["cases"],
+                reference=self.options["reference"],
+            ),
+            promotes=["*"],
+        )
 
 
 #: The shipped trade (configuration ``fault_tolerant_design_optim.yaml``): name -> (lower, upper).
@@ -138,8 +153,7 @@ def design_problem(setup, optimizer: str = "SLSQP", *, maxiter: int = 100, tol: 
     from ftsizing.mdao.variables import MTOW as _MTOW
 
     prob = om.Problem(reports=False)
-    prob.model.add_subsystem("design", FaultTolerantDesign(setup=setup, reference="input"),
-                             promotes=["*"])
+    prob.model.add_subsystem("design", FaultTolerantDesign(setup=setup, reference="input"), promotes=["*"])
     prob.driver = om.ScipyOptimizeDriver(optimizer=optimizer, tol=tol, maxiter=maxiter, disp=False)
     for name, (lo, hi) in DESIGN_VARIABLES.items():
         prob.model.add_design_var(name, lower=lo, upper=hi)

@@ -17,8 +17,14 @@ import numpy as np
 from ftsizing.mdao.variables import MTOW
 from ftsizing.model.estimation import cruise_drag, induced_drag_coefficient
 
-__all__ = ["cruise_drag", "effector_masses", "induced_drag_coefficient", "initial_specifications",
-           "rotor_mass", "surface_mass"]
+__all__ = [
+    "cruise_drag",
+    "effector_masses",
+    "induced_drag_coefficient",
+    "initial_specifications",
+    "rotor_mass",
+    "surface_mass",
+]
 
 
 def initial_specifications(layout, values: dict, g: float):
@@ -59,6 +65,7 @@ MOTOR_EXP = 1.5 * 3.0 / 3.5
 ESC_EXP = 1.0
 SERVO_EXP = 1.5 * 3.0 / 3.5
 
+
 def rotor_mass(f, ref: dict):
     """Propeller + motor + ESC mass (kg) of rotors of max thrust ``f`` (N), and d/df."""
     r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
@@ -72,16 +79,23 @@ def rotor_mass_reference_partials(f, ref: dict) -> dict:
     """d m_rotor / d (reference data), keyed like ``ref``."""
     r = np.asarray(f, dtype=float) / ref["max_thrust_N"]
     terms = ((ref["propeller_kg"], PROPELLER_EXP), (ref["motor_kg"], MOTOR_EXP), (ref["esc_kg"], ESC_EXP))
-    return {"propeller_kg": r**PROPELLER_EXP, "motor_kg": r**MOTOR_EXP, "esc_kg": r**ESC_EXP,
-            "max_thrust_N": -sum(m0 * e * r**e for m0, e in terms) / ref["max_thrust_N"]}
+    return {
+        "propeller_kg": r**PROPELLER_EXP,
+        "motor_kg": r**MOTOR_EXP,
+        "esc_kg": r**ESC_EXP,
+        "max_thrust_N": -sum(m0 * e * r**e for m0, e in terms) / ref["max_thrust_N"],
+    }
 
 
 def surface_mass_reference_partials(S, ref: dict) -> dict:
     """d m_surface / d (reference data), keyed like ``ref``."""
     S = np.asarray(S, dtype=float)
     r = S / ref["servo_area_m2"]
-    return {"areal_density_kg_m2": S, "servo_kg": r**SERVO_EXP,
-            "servo_area_m2": -ref["servo_kg"] * SERVO_EXP * r**SERVO_EXP / ref["servo_area_m2"]}
+    return {
+        "areal_density_kg_m2": S,
+        "servo_kg": r**SERVO_EXP,
+        "servo_area_m2": -ref["servo_kg"] * SERVO_EXP * r**SERVO_EXP / ref["servo_area_m2"],
+    }
 
 
 def surface_mass(S, ref: dict):

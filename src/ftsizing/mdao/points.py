@@ -56,7 +56,7 @@ def point_name(name: str, key: str | None) -> str:
         return name
     for old, new in _PREFIXES:
         if name.startswith(old):
-            return new.format(c=key) + name[len(old):]
+            return new.format(c=key) + name[len(old) :]
     return name
 
 
@@ -66,5 +66,9 @@ def default_condition(vehicle) -> Condition:
     Its axes are the vehicle's authority axes (a hover model already says Z L M N).
     """
     fc = vehicle.flight
-    return Condition("hover" if fc.u_b0 == 0 else "cruise", float(fc.u_b0), float(fc.air_density),
-                     tuple(vehicle.authority_axes))
+    return Condition(
+        "hover" if fc.u_b0 == 0 else "cruise",
+        float(fc.u_b0),
+        float(fc.air_density),
+        tuple(vehicle.authority_axes),
+    )

@@ -44,6 +44,7 @@ def _index(vehicle, case, K) -> float:
 
 def required_factor(vehicle, cases, columns, required, *, k_cap, rtol=1e-6):
     """Smallest k in [1, k_cap] holding ρ_j ≥ ``required`` for every case (bisection), and whether met."""
+
     def holds(k):
         for case in cases:
             K = np.ones(vehicle.m)
@@ -74,14 +75,21 @@ class RequiredRatios(ScenarioOptions, om.ExplicitComponent):
         self.add_vehicle_inputs()
         rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
         self._C = screened_cases(su, su.vehicle, rho0)
-        self.add_input("data:fault_tolerance:reference", val=rho0,
-                       desc="reference exact authority index rho_ref")
+        self.add_input(
+            "data:fault_tolerance:reference", val=rho0, desc="reference exact authority index rho_ref"
+        )
         for f in su.layout.families:
             self.add_input(f.ratio_name, val=su.design[f.ratio_name])
-            self.add_output(f"{PREFIX}:{f.name}", val=su.design[f.ratio_name],
-                            desc=f"{f.name}: ratio at which every constrained case holds")
-            self.add_output(f"{PREFIX}_met:{f.name}", val=1.0,
-                            desc="1 if that ratio is within k_cap times the current one, else 0")
+            self.add_output(
+                f"{PREFIX}:{f.name}",
+                val=su.design[f.ratio_name],
+                desc=f"{f.name}: ratio at which every constrained case holds",
+            )
+            self.add_output(
+                f"{PREFIX}_met:{f.name}",
+                val=1.0,
+                desc="1 if that ratio is within k_cap times the current one, else 0",
+            )
 
     def compute(self, inputs, outputs):
         su = self.su

@@ -32,9 +32,12 @@ from ftsizing.model.scenario import Scenario
 __all__ = ["MdaoResult", "build_problem", "converged_study", "read_iterations", "run_mdao"]
 
 CASE_COLUMNS = [
-    ("failure", "failure case", "{}"), ("xacai", "XACAI", "{:+.3f}"),
-    ("max_xacai", "max XACAI", "{:+.3f}"), ("status", "sizing", "{}"),
-    ("K_max_of_case", "max k", "{:.3f}"), ("rank_margin", "rank margin", "{:.1e}"),
+    ("failure", "failure case", "{}"),
+    ("xacai", "XACAI", "{:+.3f}"),
+    ("max_xacai", "max XACAI", "{:+.3f}"),
+    ("status", "sizing", "{}"),
+    ("K_max_of_case", "max k", "{:.3f}"),
+    ("rank_margin", "rank margin", "{:.1e}"),
     ("controllable", "controllable", "{}"),
 ]
 
@@ -111,9 +114,15 @@ class MdaoResult:
 
     def unmet_pairs(self) -> list[dict]:
         """The (condition, failure, status) of every pair whose requirement was not met."""
-        return [{"condition": r.get("condition", self.setup.conditions[0].name),
-                 "failure": r["failure"], "status": r["status"]}
-                for r in self.cases if r["status"] not in ("optimal", "unbalanced")]
+        return [
+            {
+                "condition": r.get("condition", self.setup.conditions[0].name),
+                "failure": r["failure"],
+                "status": r["status"],
+            }
+            for r in self.cases
+            if r["status"] not in ("optimal", "unbalanced")
+        ]
 
     def _rho_ref(self):
         """ρ_ref: a number (one-point loop), else one per condition."""
@@ -129,34 +138,60 @@ class MdaoResult:
     def summary(self) -> dict:
         """The headline numbers, JSON-ready, in the key names of every file (``kmax``,
         ``kmax_driver``, ``MTOW_kg``; ``summary.json``'s ``mdao``)."""
-        return to_jsonable({
-            "scenario": self.setup.study.name, "vehicle": self.setup.vehicle.name,
-            "alpha": self.setup.alpha, "converged": self.converged, "iterations": self.iterations,
-            "residuals": self.residuals, "solver": self.solver, "MTOW_kg": self.MTOW,
-            "kmax": self.K_max, "kmax_driver": self.drivers, "first_pass": _pass(self.first_pass),
-            "history": [_pass(h) for h in self.history], "rho_ref": self._rho_ref(),
-            "fixed_mass_kg": self.setup.calibration.fixed_mass, "solve_time_s": self.solve_time,
-            "conditions": [{"name": c.name, "speed_m_s": c.speed, "air_density_kg_m3": c.air_density,
-                            "axes": list(c.axes)} for c in self.setup.conditions],
-            "driver_pairs": self.driver_pairs, "fault_tolerance": self.fault_tolerance,
-            "met_cases": self.met, "unmet_cases": self.unmet, "unmet_pairs": self.unmet_pairs(),
-        })
+        return to_jsonable(
+            {
+                "scenario": self.setup.study.name,
+                "vehicle": self.setup.vehicle.name,
+                "alpha": self.setup.alpha,
+                "converged": self.converged,
+                "iterations": self.iterations,
+                "residuals": self.residuals,
+                "solver": self.solver,
+                "MTOW_kg": self.MTOW,
+                "kmax": self.K_max,
+                "kmax_driver": self.drivers,
+                "first_pass": _pass(self.first_pass),
+                "history": [_pass(h) for h in self.history],
+                "rho_ref": self._rho_ref(),
+                "fixed_mass_kg": self.setup.calibration.fixed_mass,
+                "solve_time_s": self.solve_time,
+                "conditions": [
+                    {
+                        "name": c.name,
+                        "speed_m_s": c.speed,
+                        "air_density_kg_m3": c.air_density,
+                        "axes": list(c.axes),
+                    }
+                    for c in self.setup.conditions
+                ],
+                "driver_pairs": self.driver_pairs,
+                "fault_tolerance": self.fault_tolerance,
+                "met_cases": self.met,
+                "unmet_cases": self.unmet,
+                "unmet_pairs": self.unmet_pairs(),
+            }
+        )
 
     def to_json(self, path=None, *, force=False) -> str:
         """``mdao.json``: summary, every output by FAST-OAD name with its units and the names
         of its entries (:func:`named_values`), and the per-case rows."""
-        rows = [{("kmax_of_case" if k == "K_max_of_case" else k): v for k, v in r.items()}
-                for r in self.cases.to_dict()["rows"]]
-        doc = {**self.summary(), "effector_units": effector_si_units(self.setup.vehicle),
-               "values": named_values(self.values, self.units, self.setup), "cases": rows}
+        rows = [
+            {("kmax_of_case" if k == "K_max_of_case" else k): v for k, v in r.items()}
+            for r in self.cases.to_dict()["rows"]
+        ]
+        doc = {
+            **self.summary(),
+            "effector_units": effector_si_units(self.setup.vehicle),
+            "values": named_values(self.values, self.units, self.setup),
+            "cases": rows,
+        }
         return text_out(json_text(doc), path, force=force)
 
 
 def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:
     """An ``om.Problem`` whose model is one promoted :class:`FaultTolerantSizing`."""
     prob = om.Problem(comm=_serial_comm(), reports=False)
-    prob.model.add_subsystem("fts", FaultTolerantSizing(setup=setup, iprint=iprint, **solver),
-                             promotes=["*"])
+    prob.model.add_subsystem("fts", FaultTolerantSizing(setup=setup, iprint=iprint, **solver), promotes=["*"])
     return prob
 
 
@@ -181,8 +216,14 @@ def _resolve(scenario) -> MdaoSetup:
     return load_setup(scenario)
 
 
-def run_mdao(scenario="paper_case_study", *, iprint: int = 0, n2: str | Path | None = None,
-             record: str | Path | None = None, **solver) -> MdaoResult:
+def run_mdao(
+    scenario="paper_case_study",
+    *,
+    iprint: int = 0,
+    n2: str | Path | None = None,
+    record: str | Path | None = None,
+    **solver,
+) -> MdaoResult:
     """Run the fault-tolerant sizing loop of a scenario to convergence.
 
     Parameters
@@ -226,8 +267,7 @@ def run_mdao(scenario="paper_case_study", *, iprint: int = 0, n2: str | Path | N
     converged = _met(residuals, nl.options)
     if n2 is not None:
         om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
-    return _collect(prob, su, converged, count, residuals, history, elapsed,
-                    prob.model.fts.solver_options())
+    return _collect(prob, su, converged, count, residuals, history, elapsed, prob.model.fts.solver_options())
 
 
 class _Trace(CaseRecorder):
@@ -264,8 +304,7 @@ class _Trace(CaseRecorder):
 
     def iterations(self, su: MdaoSetup, norm0):
         residuals = ([] if norm0 is None else [float(norm0)]) + self.residuals
-        history = [{"MTOW": m, "K_max": dict(zip(su.vehicle.names, k))}
-                   for m, k in zip(self.mtow, self.kmax)]
+        history = [{"MTOW": m, "K_max": dict(zip(su.vehicle.names, k))} for m, k in zip(self.mtow, self.kmax)]
         return residuals, history
 
 
@@ -308,13 +347,20 @@ def _case_rows(prob, su, c: int) -> list[dict]:
     rows = []
     for j, case in enumerate(su.cases):
         row = {"condition": su.conditions[c].name} if su.multipoint else {}
-        row.update({
-            "failure": str(case), "xacai": float(get(AS_SIZED)[j]),
-            "max_xacai": float(get(MAX_RESIZED)[j]),
-            "potentially_controllable": bool(get(V.SIZABLE)[j] > 0.5), "status": status[j],
-            "K": dict(zip(names, K[j].tolist())), "K_max_of_case": float(K[j].max()),
-            "rank_margin": float(get(MARGIN)[j]), "rank_full": bool(get(FULL)[j] > 0.5),
-            "controllable": bool(get(CONTROLLABLE)[j] > 0.5)})
+        row.update(
+            {
+                "failure": str(case),
+                "xacai": float(get(AS_SIZED)[j]),
+                "max_xacai": float(get(MAX_RESIZED)[j]),
+                "potentially_controllable": bool(get(V.SIZABLE)[j] > 0.5),
+                "status": status[j],
+                "K": dict(zip(names, K[j].tolist())),
+                "K_max_of_case": float(K[j].max()),
+                "rank_margin": float(get(MARGIN)[j]),
+                "rank_full": bool(get(FULL)[j] > 0.5),
+                "controllable": bool(get(CONTROLLABLE)[j] > 0.5),
+            }
+        )
         rows.append(row)
     return rows
 
@@ -323,8 +369,10 @@ def _driver_pairs(prob, su) -> dict:
     """Per effector: the (condition, failure case) that sets its K_max, or None (K_max = 1)."""
     conds = np.asarray(prob.get_val(V.DRIVING_CONDITION)).astype(int)
     cases = np.asarray(prob.get_val(V.DRIVING_CASE)).astype(int)
-    return {n: None if j < 0 else {"condition": su.conditions[c].name, "failure": str(su.cases[j])}
-            for n, c, j in zip(su.vehicle.names, conds, cases)}
+    return {
+        n: None if j < 0 else {"condition": su.conditions[c].name, "failure": str(su.cases[j])}
+        for n, c, j in zip(su.vehicle.names, conds, cases)
+    }
 
 
 def _collect(prob, su, converged, count, residuals, history, elapsed, solver) -> MdaoResult:
@@ -340,24 +388,40 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
     pairs = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
     drivers = [None if d < 0 else pairs[round(d)] for d in prob.get_val(DRIVER)]
     rows = [r for c in range(len(su.conditions)) for r in _case_rows(prob, su, c)]
-    meta = {"scenario": su.study.name, "vehicle": su.vehicle.name, "alpha": su.alpha,
-            "rho_ref": float(prob.get_val(su.var(V.RHO_REF, 0))[0])}
+    meta = {
+        "scenario": su.study.name,
+        "vehicle": su.vehicle.name,
+        "alpha": su.alpha,
+        "rho_ref": float(prob.get_val(su.var(V.RHO_REF, 0))[0]),
+    }
     columns = CASE_COLUMNS
     if su.multipoint:
-        meta["rho_ref"] = {cd.name: float(prob.get_val(su.var(V.RHO_REF, c))[0])
-                           for c, cd in enumerate(su.conditions)}
+        meta["rho_ref"] = {
+            cd.name: float(prob.get_val(su.var(V.RHO_REF, c))[0]) for c, cd in enumerate(su.conditions)
+        }
         columns = [("condition", "condition", "{}"), *CASE_COLUMNS]
     first = history[0] if history else {}
     return MdaoResult(
-        setup=su, converged=converged, iterations=count, residuals=residuals,
-        history=history, K_max=dict(zip(names, kmax.tolist())), drivers=dict(zip(names, drivers)),
-        MTOW=float(prob.get_val(V.MTOW)[0]), first_pass=first, values=values,
+        setup=su,
+        converged=converged,
+        iterations=count,
+        residuals=residuals,
+        history=history,
+        K_max=dict(zip(names, kmax.tolist())),
+        drivers=dict(zip(names, drivers)),
+        MTOW=float(prob.get_val(V.MTOW)[0]),
+        first_pass=first,
+        values=values,
         cases=ResultTable(rows, meta, columns, csv_columns=MDAO_CASES_CSV, effectors=names),
         vehicle=converged_vehicle(prob, su),
-        solve_time=elapsed, solver=solver, units=units, driver_pairs=_driver_pairs(prob, su),
-        met=int(prob.get_val(V.MET)[0]), unmet=int(prob.get_val(V.UNMET)[0]),
-        point_vehicles={cd.name: converged_vehicle(prob, su, c)
-                        for c, cd in enumerate(su.conditions)})
+        solve_time=elapsed,
+        solver=solver,
+        units=units,
+        driver_pairs=_driver_pairs(prob, su),
+        met=int(prob.get_val(V.MET)[0]),
+        unmet=int(prob.get_val(V.UNMET)[0]),
+        point_vehicles={cd.name: converged_vehicle(prob, su, c) for c, cd in enumerate(su.conditions)},
+    )
 
 
 def _pass(h: dict) -> dict:
@@ -373,16 +437,23 @@ def _family_of(name: str, size: int, su: MdaoSetup):
     """The family whose effectors a per-family array ``name`` of ``size`` entries holds."""
     for f in su.layout.families:
         tail = ":".join(f.prefix.split(":")[2:])
-        if len(f.columns) == size and (name.startswith(f.prefix + ":") or f":{f.name}:" in name
-                                      or (f.geometry and name.startswith(f.geometry + ":"))
-                                      or f":{tail}:" in name):
+        if len(f.columns) == size and (
+            name.startswith(f.prefix + ":")
+            or f":{f.name}:" in name
+            or (f.geometry and name.startswith(f.geometry + ":"))
+            or f":{tail}:" in name
+        ):
             return f
     return None
 
 
 #: Outputs with one entry per failure case of the loop (a row per case for a matrix).
-CASE_PREFIXES = ("data:sizing:cases:", "data:control:rank:", "data:control:controllable",
-                 "data:control:xacai:")
+CASE_PREFIXES = (
+    "data:sizing:cases:",
+    "data:control:rank:",
+    "data:control:controllable",
+    "data:control:xacai:",
+)
 
 
 def _keyed(name: str, a: np.ndarray, su: MdaoSetup):
@@ -413,18 +484,26 @@ def named_values(values: dict, units: dict, su: MdaoSetup) -> dict:
     for name, v in values.items():
         keys, value = _keyed(name, np.asarray(v, dtype=object), su)
         unit = units.get(name)
-        out[name] = {"units": None if unit in (None, "n/a") else unit, "keys": keys,
-                     "value": to_jsonable(value)}
+        out[name] = {
+            "units": None if unit in (None, "n/a") else unit,
+            "keys": keys,
+            "value": to_jsonable(value),
+        }
     return out
 
 
 def converged_vehicle(prob, su, c: int = 0):
     """The vehicle of the final design's initial sizing (effectiveness, limits, u0, MTOW),
     at condition ``c`` (its axes and speed; :func:`~ftsizing.mdao._base.point_vehicle`)."""
-    return vehicle_from_arrays(point_vehicle(su.vehicle, su.conditions[c]),
-                               prob.get_val(su.var(V.BL, c)), prob.get_val(su.var(V.BNL, c)),
-                               prob.get_val(su.var(V.LOWER, c)), prob.get_val(su.var(V.UPPER, c)),
-                               prob.get_val(su.var(V.U0, c)), mass=prob.get_val(V.MTOW))
+    return vehicle_from_arrays(
+        point_vehicle(su.vehicle, su.conditions[c]),
+        prob.get_val(su.var(V.BL, c)),
+        prob.get_val(su.var(V.BNL, c)),
+        prob.get_val(su.var(V.LOWER, c)),
+        prob.get_val(su.var(V.UPPER, c)),
+        prob.get_val(su.var(V.U0, c)),
+        mass=prob.get_val(V.MTOW),
+    )
 
 
 def converged_study(result: MdaoResult, condition: str | None = None):
@@ -444,7 +523,8 @@ def converged_study(result: MdaoResult, condition: str | None = None):
         vehicles[key] = result.vehicle
         return replace(study, vehicles=vehicles)
     if condition not in result.point_vehicles:
-        raise InputError(f"unknown condition {condition!r}; the loop has "
-                         f"{list(result.point_vehicles)}", field="condition")
+        raise InputError(
+            f"unknown condition {condition!r}; the loop has {list(result.point_vehicles)}", field="condition"
+        )
     vehicles[key] = result.point_vehicles[condition]
     return replace(study, vehicles=vehicles, conditions=())

@@ -71,8 +71,17 @@ def size_cases(su, vehicle, rho_ref: float, sizable, *, share: bool = False):
             out.append(None)
             continue
         frozen = _frozen(su, vehicle, case)
-        out.append(size_case(for_case(vehicle, case), case, alpha=su.alpha, rho_ref=rho_ref,
-                             frozen=frozen, solved=solved, **opts))
+        out.append(
+            size_case(
+                for_case(vehicle, case),
+                case,
+                alpha=su.alpha,
+                rho_ref=rho_ref,
+                frozen=frozen,
+                solved=solved,
+                **opts,
+            )
+        )
     return out
 
 
@@ -105,13 +114,18 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         self.add_output(self.var(DELTA_CASES), val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
         self.add_output(self.var(RESIDUAL), val=np.zeros(p), desc="equilibrium residual per case")
         self.add_output(self.var(SOLVED), val=np.zeros(p), desc="1 where the requirement was met")
-        self.add_output(self.var(STATUS), val=np.full(p, status_code("not sized")), ref=VERDICT_REF,
-                        desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, "
-                             "3 failed, 4 not sized")
+        self.add_output(
+            self.var(STATUS),
+            val=np.full(p, status_code("not sized")),
+            ref=VERDICT_REF,
+            desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, 3 failed, 4 not sized",
+        )
 
     def setup_partials(self):
-        self.declare_partials([self.var(n) for n in (K_CASES, DELTA_CASES, RESIDUAL)],
-                              [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)])
+        self.declare_partials(
+            [self.var(n) for n in (K_CASES, DELTA_CASES, RESIDUAL)],
+            [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)],
+        )
         # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
         self.fallbacks = {}
 
@@ -129,21 +143,29 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
         m = su.layout.m
         names = [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)]
-        J = {(o, i): np.zeros((su.p, m if o != RESIDUAL else 1, np.size(inputs[i])))
-             for o in (K_CASES, DELTA_CASES, RESIDUAL) for i in names}
+        J = {
+            (o, i): np.zeros((su.p, m if o != RESIDUAL else 1, np.size(inputs[i])))
+            for o in (K_CASES, DELTA_CASES, RESIDUAL)
+            for i in names
+        }
         self.fallbacks = {}
         opts = self._case_kwargs()
         for j, (case, r) in enumerate(zip(su.cases, results)):
             if r is None or not r.ok:
                 continue  # constant outputs (K = 1, δ = the locks)
             frozen = _frozen(su, veh, case)
-            sens = sizing_sensitivity(for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho,
-                                      frozen=frozen, **opts)
+            sens = sizing_sensitivity(
+                for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho, frozen=frozen, **opts
+            )
             cols = self._analytic_columns(veh, sens) if sens.regular else None
             for (o, i), a in cols.items() if cols else ():
                 J[o, i][j] = a
-            missing = [i for i in names if cols is None or not all(
-                np.isfinite(cols[o, i]).all() for o in (K_CASES, DELTA_CASES, RESIDUAL))]
+            missing = [
+                i
+                for i in names
+                if cols is None
+                or not all(np.isfinite(cols[o, i]).all() for o in (K_CASES, DELTA_CASES, RESIDUAL))
+            ]
             if missing:
                 self.fallbacks[str(case)] = sens.reason or "one-sided in " + ", ".join(missing)
                 for (o, i), a in self._fd_case(inputs, j, rho, missing).items():
@@ -192,8 +214,15 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
             r = size_cases(su, veh, rho_ref(values), [i == j for i in range(su.p)])[j]
             if r is None or not r.ok:
                 return np.concatenate([np.ones(veh.m), case.locked_inputs(veh), [0.0]])
-            fine = polished(for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho_ref(values),
-                            frozen=_frozen(su, veh, case), **exact)
+            fine = polished(
+                for_case(veh, case),
+                case,
+                r,
+                alpha=su.alpha,
+                rho_ref=rho_ref(values),
+                frozen=_frozen(su, veh, case),
+                **exact,
+            )
             K, delta, residual = fine if fine is not None else (r.K, r.delta0, r.residual)
             return np.concatenate([K, delta, [residual]])
 
@@ -211,14 +240,15 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
                 cols.append((vals[0] - vals[1]) / (2 * h))
             D = np.array(cols).T  # (2m + 1, size)
             m = su.layout.m
-            out[K_CASES, name], out[DELTA_CASES, name], out[RESIDUAL, name] = D[:m], D[m:2 * m], D[2 * m:]
+            out[K_CASES, name], out[DELTA_CASES, name], out[RESIDUAL, name] = D[:m], D[m : 2 * m], D[2 * m :]
         return out
 
     def compute(self, inputs, outputs):
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        results = size_cases(su, veh, float(inputs[self.var(RHO_REF)][0]),
-                             inputs[self.var(SIZABLE)] > 0.5, share=True)
+        results = size_cases(
+            su, veh, float(inputs[self.var(RHO_REF)][0]), inputs[self.var(SIZABLE)] > 0.5, share=True
+        )
         K = np.ones((su.p, su.layout.m))
         delta = np.zeros((su.p, su.layout.m))
         residual = np.zeros(su.p)

@@ -23,12 +23,18 @@ DENSITY = "data:mission:cruise:air_density"
 EFFECTORS_MASS = "data:weight:effectors:mass"
 FIXED_MASS = "data:weight:aircraft:fixed_mass"
 _R = "data:weight:propulsion:rotor:reference"
-ROTOR_REF = {"max_thrust_N": (f"{_R}:max_thrust", "N"), "propeller_kg": (f"{_R}:propeller_mass", "kg"),
-             "motor_kg": (f"{_R}:motor_mass", "kg"), "esc_kg": (f"{_R}:esc_mass", "kg")}
+ROTOR_REF = {
+    "max_thrust_N": (f"{_R}:max_thrust", "N"),
+    "propeller_kg": (f"{_R}:propeller_mass", "kg"),
+    "motor_kg": (f"{_R}:motor_mass", "kg"),
+    "esc_kg": (f"{_R}:esc_mass", "kg"),
+}
 _S = "data:weight:flight_controls"
-SURFACE_REF = {"areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
-               "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
-               "servo_area_m2": (f"{_S}:servo:reference:area", "m**2")}
+SURFACE_REF = {
+    "areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
+    "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
+    "servo_area_m2": (f"{_S}:servo:reference:area", "m**2"),
+}
 
 # the wing's drag polar (nominal_trim.py); CD0 is the airframe's, shared by every condition
 AREA = "data:geometry:wing:area"

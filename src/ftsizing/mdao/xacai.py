@@ -79,9 +79,14 @@ def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai", memo=None):
     frozen = case.frozen(vehicle)[fs.live]
     if memo is None:
         return _case_indices(fs, frozen, k_cap=k_cap, degenerate=degenerate, index=index)
-    key = (fs.Bl.shape, *(np.ascontiguousarray(a, dtype=float).tobytes()
-                          for a in (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)),
-           frozen.tobytes(), np.asarray(k_cap, dtype=float).tobytes(), degenerate, index)
+    key = (
+        fs.Bl.shape,
+        *(np.ascontiguousarray(a, dtype=float).tobytes() for a in (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)),
+        frozen.tobytes(),
+        np.asarray(k_cap, dtype=float).tobytes(),
+        degenerate,
+        index,
+    )
     if key not in memo:
         memo[key] = _case_indices(fs, frozen, k_cap=k_cap, degenerate=degenerate, index=index)
     return memo[key]
@@ -91,12 +96,12 @@ def _case_indices(fs, frozen, *, k_cap, degenerate, index):
     """:func:`case_indices` of a failed system."""
     if index == "exact":
         now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
-        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
-                               frozen=frozen)
+        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
         return now, best.index.lower_bound if best.value > 0 else best.value
     now = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate).value
-    best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap,
-                     frozen=frozen, degenerate=degenerate)
+    best = max_xacai(
+        fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen, degenerate=degenerate
+    )
     return now, best.value
 
 
@@ -117,12 +122,18 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
         self.add_output(self.var(AS_SIZED), val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
         self.add_output(self.var(MAX_RESIZED), val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
-        self.add_output(self.var(SIZABLE), val=np.ones(p), ref=VERDICT_REF,
-                        desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0")
+        self.add_output(
+            self.var(SIZABLE),
+            val=np.ones(p),
+            ref=VERDICT_REF,
+            desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0",
+        )
 
     def setup_partials(self):
-        self.declare_partials([self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED)],
-                              [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0)])
+        self.declare_partials(
+            [self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED)],
+            [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0)],
+        )
         self.declare_partials(self.var(MAX_RESIZED), [self.var(n) for n in (BL, BNL, U0)], method="fd")
 
     def compute_partials(self, inputs, partials):
@@ -150,8 +161,14 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         now, best = np.zeros(su.p), np.zeros(su.p)
         memo = {}  # failed system -> answer, for cases that leave the same one (this pass only)
         for j, case in enumerate(su.cases):
-            now[j], best[j] = case_indices(veh, case, k_cap=su.k_cap, degenerate=su.degenerate,
-                                           index=getattr(su, "index", "xacai"), memo=memo)
+            now[j], best[j] = case_indices(
+                veh,
+                case,
+                k_cap=su.k_cap,
+                degenerate=su.degenerate,
+                index=getattr(su, "index", "xacai"),
+                memo=memo,
+            )
         screen = su.alpha_min * rho
         tol = 1e-9 * max(1.0, abs(screen))
         outputs[self.var(RHO_REF)] = rho

@@ -39,8 +39,14 @@ from ftsizing.model.conditions import Condition, ConditionSpec, hover_effort
 from ftsizing.model.scheduled import ScheduledVehicle
 from ftsizing.model.vehicle import Vehicle, rigid_body_state_matrix
 
-__all__ = ["ConditionTable", "condition_name", "rescaled", "rigid_body_state_matrix",
-           "table_conditions", "vehicle_at"]
+__all__ = [
+    "ConditionTable",
+    "condition_name",
+    "rescaled",
+    "rigid_body_state_matrix",
+    "table_conditions",
+    "vehicle_at",
+]
 
 
 class ConditionTable(StrictModel):
@@ -52,14 +58,17 @@ class ConditionTable(StrictModel):
     """
 
     vehicle: str | None = Field(
-        None, description="the scheduled vehicle whose table speeds are taken (default: the "
-                          "scenario's only scheduled vehicle)")
+        None,
+        description="the scheduled vehicle whose table speeds are taken (default: the "
+        "scenario's only scheduled vehicle)",
+    )
     speeds_m_s: tuple[float, float] | None = Field(
-        None, description="[lowest, highest]: keep the table speeds in this range (default: all)")
+        None, description="[lowest, highest]: keep the table speeds in this range (default: all)"
+    )
     every: int = Field(1, ge=1, description="keep every n-th table speed (1: all)")
     axes: list[str] | None = Field(
-        None, description="authority axes at every speed; default Z L M N in hover, the "
-                          "vehicle's otherwise")
+        None, description="authority axes at every speed; default Z L M N in hover, the vehicle's otherwise"
+    )
 
     @field_validator("axes")
     @classmethod
@@ -78,28 +87,38 @@ def condition_name(speed: float) -> str:
     return f"v{speed:.4g}"
 
 
-def table_conditions(table: ConditionTable, vehicles: dict, *, source=None,
-                     field: str = "condition_table") -> tuple[Condition, ...]:
+def table_conditions(
+    table: ConditionTable, vehicles: dict, *, source=None, field: str = "condition_table"
+) -> tuple[Condition, ...]:
     """The conditions a ``condition_table:`` stands for: one per kept table speed."""
     scheduled = {n: v for n, v in vehicles.items() if isinstance(v, ScheduledVehicle)}
     name = table.vehicle
     if name is None:
         if len(scheduled) != 1:
-            raise InputError(f"expected one speed-scheduled vehicle to take the table speeds of, the "
-                             f"scenario has {sorted(scheduled) or 'none'}; name it with vehicle:",
-                             source=source, field=f"{field}.vehicle")
+            raise InputError(
+                f"expected one speed-scheduled vehicle to take the table speeds of, the "
+                f"scenario has {sorted(scheduled) or 'none'}; name it with vehicle:",
+                source=source,
+                field=f"{field}.vehicle",
+            )
         name = next(iter(scheduled))
     if name not in scheduled:
-        raise InputError(f"{name!r} is not a speed-scheduled vehicle of the scenario "
-                         f"({sorted(scheduled) or 'none'})", source=source, field=f"{field}.vehicle")
+        raise InputError(
+            f"{name!r} is not a speed-scheduled vehicle of the scenario ({sorted(scheduled) or 'none'})",
+            source=source,
+            field=f"{field}.vehicle",
+        )
     speeds = [float(s) for s in scheduled[name].speeds]
     if table.speeds_m_s is not None:
         lo, hi = table.speeds_m_s
         speeds = [s for s in speeds if lo <= s <= hi]
-    speeds = speeds[::table.every]
+    speeds = speeds[:: table.every]
     if not speeds:
-        raise InputError(f"no table speed of {name} in {list(table.speeds_m_s)} m/s",
-                         source=source, field=f"{field}.speeds_m_s")
+        raise InputError(
+            f"no table speed of {name} in {list(table.speeds_m_s)} m/s",
+            source=source,
+            field=f"{field}.speeds_m_s",
+        )
     axes = None if table.axes is None else tuple(table.axes)
     return tuple(Condition(condition_name(s), s, None, axes) for s in speeds)
 
@@ -115,8 +134,7 @@ def _nominal_effort_method(vehicle: Vehicle) -> str | None:
     return ne.get("method")
 
 
-def rescaled(vehicle: Vehicle, condition: Condition, *, source=None,
-             field: str = "conditions") -> Vehicle:
+def rescaled(vehicle: Vehicle, condition: Condition, *, source=None, field: str = "conditions") -> Vehicle:
     """A plain vehicle moved from its own flight condition to ``condition``.
 
     Surface derivatives (linear and even terms) scale with the dynamic pressure,
@@ -143,25 +161,37 @@ def rescaled(vehicle: Vehicle, condition: Condition, *, source=None,
     where = f"{vehicle.name} (modelled at {fc.u_b0:g} m/s)"
     surfaces = [e.name for e in vehicle.effectors if e.kind == "surface" and np.any(e.derivatives)]
     if fc.u_b0 <= 0 and surfaces and speed > 0:
-        raise InputError(f"{where}: its surfaces' effectiveness cannot be scaled from hover to "
-                         f"{speed:g} m/s (eq 37 scales it from the model's dynamic pressure); give "
-                         "a model at a cruise speed", source=source, field=field)
+        raise InputError(
+            f"{where}: its surfaces' effectiveness cannot be scaled from hover to "
+            f"{speed:g} m/s (eq 37 scales it from the model's dynamic pressure); give "
+            "a model at a cruise speed",
+            source=source,
+            field=field,
+        )
     ratio = rho * speed**2 / (fc.air_density * fc.u_b0**2) if fc.u_b0 > 0 else 1.0
     effs = tuple(e.scaled(ratio) if e.kind == "surface" else e for e in vehicle.effectors)
-    moved = replace(vehicle, effectors=effs, flight=replace(fc, u_b0=speed, air_density=rho),
-                    A=_scaled_state_matrix(vehicle.A, speed / fc.u_b0 if fc.u_b0 > 0 else 1.0))
+    moved = replace(
+        vehicle,
+        effectors=effs,
+        flight=replace(fc, u_b0=speed, air_density=rho),
+        A=_scaled_state_matrix(vehicle.A, speed / fc.u_b0 if fc.u_b0 > 0 else 1.0),
+    )
     if condition.is_hover:
         A = rigid_body_state_matrix(0.0, fc.g) if fc.u_b0 > 0 else vehicle.A
-        return replace(moved, A=A, u0_full=hover_effort(moved.Bf_full, vehicle.mass, fc.g,
-                                                        source=source, field=field))
+        return replace(
+            moved, A=A, u0_full=hover_effort(moved.Bf_full, vehicle.mass, fc.g, source=source, field=field)
+        )
     method = _nominal_effort_method(vehicle)
     if method == "zero":
         return moved
     if method != "cruise_drag" or fc.u_b0 <= 0:
-        raise InputError(f"{where}: its nominal effort (nominal_effort.method {method or 'unknown'}) "
-                         f"cannot be moved to {speed:g} m/s; only a cruise_drag u0 scales with ρV² "
-                         "(give the condition at the model's own speed, or a hover)",
-                         source=source, field=field)
+        raise InputError(
+            f"{where}: its nominal effort (nominal_effort.method {method or 'unknown'}) "
+            f"cannot be moved to {speed:g} m/s; only a cruise_drag u0 scales with ρV² "
+            "(give the condition at the model's own speed, or a hover)",
+            source=source,
+            field=field,
+        )
     return replace(moved, u0_full=vehicle.u0_full * ratio)
 
 
@@ -173,14 +203,17 @@ def _scaled_state_matrix(A: np.ndarray, k: float) -> np.ndarray:
 
 def _scheduled_at(vehicle: ScheduledVehicle, condition: Condition, *, source, field) -> Vehicle:
     if condition.air_density is not None:
-        raise InputError(f"{vehicle.name}'s tables are at one air density; leave "
-                         "air_density_kg_m3 out of the condition", source=source,
-                         field=f"{field}.air_density_kg_m3")
+        raise InputError(
+            f"{vehicle.name}'s tables are at one air density; leave air_density_kg_m3 out of the condition",
+            source=source,
+            field=f"{field}.air_density_kg_m3",
+        )
     try:
         v = vehicle.at(condition.speed)
     except InputError as exc:
-        raise InputError(f"{exc.reason} of {vehicle.name}", source=source,
-                         field=f"{field}.speed_m_s") from None
+        raise InputError(
+            f"{exc.reason} of {vehicle.name}", source=source, field=f"{field}.speed_m_s"
+        ) from None
     return replace(v, A=rigid_body_state_matrix(condition.speed, v.flight.g))
 
 
@@ -192,8 +225,10 @@ def _check_acting(v: Vehicle, condition: Condition, *, source, field) -> None:
         raise InputError(
             f"at condition {condition.name} ({condition.speed:g} m/s) only {len(acting)} effectors "
             f"of {v.name} act on {' '.join(v.authority_axes)} ({', '.join(acting) or 'none'}): an "
-            f"authority index over {v.n} axes needs at least {v.n}{what}", source=source,
-            field=field)
+            f"authority index over {v.n} axes needs at least {v.n}{what}",
+            source=source,
+            field=field,
+        )
 
 
 def vehicle_at(vehicle, condition: Condition, *, source=None, field: str = "conditions") -> Vehicle:

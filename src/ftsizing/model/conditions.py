@@ -65,12 +65,15 @@ class Condition:
 class ConditionSpec(StrictModel):
     """A flight condition in a file: ``{name: cruise, speed_m_s: 16, air_density_kg_m3: 1.2}``."""
 
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_.+-]*$",
-                      description="how results name the condition (hover, cruise, ...)")
+    name: str = Field(
+        pattern=r"^[A-Za-z_][A-Za-z0-9_.+-]*$",
+        description="how results name the condition (hover, cruise, ...)",
+    )
     speed_m_s: float = Field(ge=0, description="airspeed, m/s; 0 is hover (negative speeds are refused)")
     air_density_kg_m3: float | None = Field(None, gt=0, description="air density; default: the vehicle's")
     axes: list[str] | None = Field(
-        None, description="authority axes; default Z L M N in hover, the vehicle's otherwise")
+        None, description="authority axes; default Z L M N in hover, the vehicle's otherwise"
+    )
 
     @field_validator("axes")
     @classmethod
@@ -83,19 +86,25 @@ class ConditionSpec(StrictModel):
         return v
 
     def condition(self) -> Condition:
-        return Condition(self.name, float(self.speed_m_s), self.air_density_kg_m3,
-                         None if self.axes is None else tuple(self.axes))
+        return Condition(
+            self.name,
+            float(self.speed_m_s),
+            self.air_density_kg_m3,
+            None if self.axes is None else tuple(self.axes),
+        )
 
 
-def conditions_from_specs(specs: Sequence[ConditionSpec], *, source=None,
-                          field: str = "conditions") -> tuple[Condition, ...]:
+def conditions_from_specs(
+    specs: Sequence[ConditionSpec], *, source=None, field: str = "conditions"
+) -> tuple[Condition, ...]:
     """The :class:`Condition` of each spec; two conditions of one name are an InputError."""
     out = tuple(s.condition() for s in specs)
     names = [c.name for c in out]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise InputError(f"two conditions are named {dup[0]!r}; give each its own name",
-                         source=source, field=field)
+        raise InputError(
+            f"two conditions are named {dup[0]!r}; give each its own name", source=source, field=field
+        )
     return out
 
 
@@ -113,8 +122,12 @@ def hover_effort(Bf_full, mass: float, g: float, *, source=None, field: str = "c
     """
     total = float(np.sum(np.asarray(Bf_full, dtype=float)[AXES.index("Z")]))
     if total == 0.0:
-        raise InputError("no effector acts on Z: the vehicle cannot hover (give lift rotors, or "
-                         "a condition with speed > 0)", source=source, field=field)
+        raise InputError(
+            "no effector acts on Z: the vehicle cannot hover (give lift rotors, or "
+            "a condition with speed > 0)",
+            source=source,
+            field=field,
+        )
     u0 = np.zeros(6)
     u0[AXES.index("Z")] = mass * g * np.sign(total)
     return u0

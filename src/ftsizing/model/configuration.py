@@ -52,8 +52,14 @@ _FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
 SURFACE_PREFIX = {"aileron": f"{_WING}:aileron", "elevator": f"{_HT}:elevator", "rudder": f"{_VT}:rudder"}
 #: Even (drag) axes of each surface type: drag on X and the moment of that drag (eq 33).
 EVEN_AXES = {"aileron": ("X", "N"), "elevator": ("X", "N"), "rudder": ("X", "M")}
-_AIRFRAME = [f"{_WING}:surface", f"{_WING}:span", f"{_WING}:MAC:length", "data:aerodynamics:CD0",
-             "data:aerodynamics:CDi:e", *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "arm"))]
+_AIRFRAME = [
+    f"{_WING}:surface",
+    f"{_WING}:span",
+    f"{_WING}:MAC:length",
+    "data:aerodynamics:CD0",
+    "data:aerodynamics:CDi:e",
+    *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "arm")),
+]
 _SIDE = {"right": 1.0, "left": -1.0}
 
 
@@ -122,18 +128,21 @@ class Configuration:
     def surface_areas(self, values: dict | None = None) -> dict:
         """Area of every control surface, m²: chord ratio × the strip's area."""
         v = self.inputs if values is None else values
-        return {s.name: v[f"{SURFACE_PREFIX[s.type]}:chord_ratio"] * _strip(s, v)[0]
-                for s in self.spec.surfaces}
+        return {
+            s.name: v[f"{SURFACE_PREFIX[s.type]}:chord_ratio"] * _strip(s, v)[0] for s in self.spec.surfaces
+        }
 
     def surface_parent_area(self, kind: str, values: dict | None = None) -> float:
         """Area of the lifting surface that carries a surface of ``kind`` (wing, tail, fin), m²."""
         v = self.inputs if values is None else values
-        return v[{"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface",
-                  "rudder": f"{_VT}:surface"}[kind]]
+        return v[
+            {"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface", "rudder": f"{_VT}:surface"}[kind]
+        ]
 
     # ------------------------------------------------------------ estimation
-    def effectiveness(self, values: dict, *, speed, density, rotor_thrust: dict | None = None,
-                      rotor_xy: dict | None = None) -> np.ndarray:
+    def effectiveness(
+        self, values: dict, *, speed, density, rotor_thrust: dict | None = None, rotor_xy: dict | None = None
+    ) -> np.ndarray:
         """All derivatives (6, m), linear and even together, complex-step safe.
 
         Parameters
@@ -156,8 +165,15 @@ class Configuration:
         B = np.column_stack(cols)
         return B
 
-    def at(self, speed: float, *, air_density: float | None = None, inputs: dict | None = None,
-           name: str | None = None, axes=None) -> Vehicle:
+    def at(
+        self,
+        speed: float,
+        *,
+        air_density: float | None = None,
+        inputs: dict | None = None,
+        name: str | None = None,
+        axes=None,
+    ) -> Vehicle:
         """The vehicle estimated at ``speed`` (m/s), with ``inputs`` (SI) over the file's.
 
         Parameters
@@ -176,14 +192,20 @@ class Configuration:
         """
         unknown = sorted(set(inputs or {}) - set(VARIABLES))
         if unknown:
-            raise InputError(f"unknown inputs {unknown}; see ftsizing.model.design_inputs.VARIABLES",
-                             source=self.source, field="inputs")
+            raise InputError(
+                f"unknown inputs {unknown}; see ftsizing.model.design_inputs.VARIABLES",
+                source=self.source,
+                field="inputs",
+            )
         if speed < 0:
             raise InputError(f"speed must be >= 0 m/s, got {speed}", source=self.source, field="speed")
         v = {**self.inputs, **(inputs or {})}
         if self.family == "multirotor" and speed > 0:
-            raise InputError("a multirotor configuration is estimated in hover only (speed 0)",
-                             source=self.source, field="conditions")
+            raise InputError(
+                "a multirotor configuration is estimated in hover only (speed 0)",
+                source=self.source,
+                field="conditions",
+            )
         rho = v["data:environment:air_density"] if air_density is None else air_density
         g = v["data:environment:gravity"]
         B = np.real(self.effectiveness(v, speed=speed, density=rho))
@@ -194,44 +216,87 @@ class Configuration:
             u0 = hover_effort(B, mass, g, source=self.source)
         else:
             u0 = np.zeros(6)
-            u0[0] = est.cruise_drag(mass, g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
-                                    v["data:aerodynamics:CD0"], v["data:aerodynamics:CDi:e"])
-        cond = Condition(name or ("hover" if hover else f"v{speed:g}"), float(speed), rho,
-                         None if axes is None else tuple(axes))
+            u0[0] = est.cruise_drag(
+                mass,
+                g,
+                speed,
+                rho,
+                v[f"{_WING}:surface"],
+                v[f"{_WING}:span"],
+                v["data:aerodynamics:CD0"],
+                v["data:aerodynamics:CDi:e"],
+            )
+        cond = Condition(
+            name or ("hover" if hover else f"v{speed:g}"),
+            float(speed),
+            rho,
+            None if axes is None else tuple(axes),
+        )
         default_axes = ("Z", "L", "M", "N") if self.family == "multirotor" else tuple(self.spec.cruise_axes)
         extras = {"condition": cond.name, "assumed": list(self.assumed), "configuration": self.family}
         if self.family != "multirotor":
             extras.update(wing_span_m=v[f"{_WING}:span"], mean_aerodynamic_chord_m=v[f"{_WING}:MAC:length"])
         return Vehicle(
-            name=self.name, effectors=effectors, mass=mass, inertia=self._inertia(v),
+            name=self.name,
+            effectors=effectors,
+            mass=mass,
+            inertia=self._inertia(v),
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
-            A=rigid_body_state_matrix(speed, g), authority_axes=cond.authority_axes(default_axes),
-            u0_full=u0, description=self.spec.description, source=self.source, extras=extras,
-            design=self)
+            A=rigid_body_state_matrix(speed, g),
+            authority_axes=cond.authority_axes(default_axes),
+            u0_full=u0,
+            description=self.spec.description,
+            source=self.source,
+            extras=extras,
+            design=self,
+        )
 
     def at_condition(self, condition: Condition, **kw) -> Vehicle:
         """The vehicle at one of the study's :class:`Condition` (density default: the design's)."""
-        return self.at(condition.speed, air_density=condition.air_density, name=condition.name,
-                       axes=condition.axes, **kw)
+        return self.at(
+            condition.speed, air_density=condition.air_density, name=condition.name, axes=condition.axes, **kw
+        )
 
     def _effectors(self, B, v) -> tuple[Effector, ...]:
         areas = self.surface_areas(v)
         out = []
         partners = _partners(self.spec.surfaces)
         for i, s in enumerate(self.spec.surfaces):
-            out.append(Effector(
-                name=s.name, kind="surface", lower=math.radians(s.limits_deg[0]),
-                upper=math.radians(s.limits_deg[1]), derivatives=B[:, i].copy(),
-                even=EVEN_AXES[s.type], unit="deg", partner=partners.get(s.name),
-                label=s.label or s.name, basis={"area_m2": float(areas[s.name]), "type": s.type}))
+            out.append(
+                Effector(
+                    name=s.name,
+                    kind="surface",
+                    lower=math.radians(s.limits_deg[0]),
+                    upper=math.radians(s.limits_deg[1]),
+                    derivatives=B[:, i].copy(),
+                    even=EVEN_AXES[s.type],
+                    unit="deg",
+                    partner=partners.get(s.name),
+                    label=s.label or s.name,
+                    basis={"area_m2": float(areas[s.name]), "type": s.type},
+                )
+            )
         thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
         for j, r in enumerate(self.spec.rotors):
             i = len(self.spec.surfaces) + j
-            out.append(Effector(
-                name=r.name, kind="rotor", lower=0.0, upper=1.0, derivatives=B[:, i].copy(),
-                unit="-", label=r.label or r.name,
-                basis={"role": r.role, "max_thrust_N": float(thrust[r.name]), "x_m": float(xy[r.name][0]),
-                       "y_m": float(xy[r.name][1]), "spin": r.spin}))
+            out.append(
+                Effector(
+                    name=r.name,
+                    kind="rotor",
+                    lower=0.0,
+                    upper=1.0,
+                    derivatives=B[:, i].copy(),
+                    unit="-",
+                    label=r.label or r.name,
+                    basis={
+                        "role": r.role,
+                        "max_thrust_N": float(thrust[r.name]),
+                        "x_m": float(xy[r.name][0]),
+                        "y_m": float(xy[r.name][1]),
+                        "spin": r.spin,
+                    },
+                )
+            )
         return tuple(out)
 
     def _inertia(self, v) -> np.ndarray:
@@ -275,15 +340,18 @@ def _surface_column(s, v, q):
         pos = (0.0, _SIDE[s.side] * centroid, 0.0)  # on the wing, whose AC is taken at the CG
     elif s.type == "elevator":
         slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_HT}:span"] ** 2 / v[f"{_HT}:surface"])
+            v[f"{_HT}:span"] ** 2 / v[f"{_HT}:surface"]
+        )
         pos = (-v[f"{_HT}:arm"], _SIDE.get(s.side, 0.0) * centroid, 0.0)
     else:  # fin root on the CG's plane, above it (-z)
         slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_VT}:span"] ** 2 / v[f"{_VT}:surface"])
+            v[f"{_VT}:span"] ** 2 / v[f"{_VT}:surface"]
+        )
         pos = (-v[f"{_VT}:arm"], 0.0, -centroid)
     drag = est.flap_drag_secant(E, strip, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
-    linear, even = est.surface_column(s.type, q, lift_per_rad=slope * tau * strip,
-                                      drag_per_rad=drag * v[f"{_WING}:surface"], position=pos)
+    linear, even = est.surface_column(
+        s.type, q, lift_per_rad=slope * tau * strip, drag_per_rad=drag * v[f"{_WING}:surface"], position=pos
+    )
     mask = np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type])
     return np.where(mask, even, linear)
 
@@ -329,8 +397,9 @@ def configuration_from_data(data: dict, source: str | None = None) -> Configurat
 def _need(values, names, family, source, why):
     for n in names:
         if n not in values:
-            raise InputError(f"missing input: the {family} family needs {n} ({why})",
-                             source=source, field=f"inputs.{n}")
+            raise InputError(
+                f"missing input: the {family} family needs {n} ({why})", source=source, field=f"inputs.{n}"
+            )
 
 
 def _check_family(spec, values, conds, source):
@@ -340,26 +409,38 @@ def _check_family(spec, values, conds, source):
     hover = [c for c in conds if c.is_hover]
     if spec.surfaces and (fam == "multirotor" or len(hover) == len(conds)):
         what = "a multirotor" if fam == "multirotor" else "a hover-only vehicle (every condition at speed 0)"
-        raise InputError(f"control surfaces on {what} carry no effort; remove them or add a condition "
-                         "with speed > 0 (a winged design is a quadplane or a fixed_wing)",
-                         source=source, field="surfaces")
+        raise InputError(
+            f"control surfaces on {what} carry no effort; remove them or add a condition "
+            "with speed > 0 (a winged design is a quadplane or a fixed_wing)",
+            source=source,
+            field="surfaces",
+        )
     if fam == "multirotor" and forward:
-        raise InputError("a multirotor has no forward propeller; use role vtol", source=source,
-                         field="rotors")
+        raise InputError(
+            "a multirotor has no forward propeller; use role vtol", source=source, field="rotors"
+        )
     if fam == "fixed_wing" and lift:
-        raise InputError("a fixed_wing has no lift rotors (with them it is a quadplane)", source=source,
-                         field="rotors")
+        raise InputError(
+            "a fixed_wing has no lift rotors (with them it is a quadplane)", source=source, field="rotors"
+        )
     if hover and len(lift) < 4:
-        raise InputError(f"condition {hover[0].name!r} is a hover: the axes Z L M N need at least 4 "
-                         f"lift rotors, the design has {len(lift)}", source=source, field="rotors")
+        raise InputError(
+            f"condition {hover[0].name!r} is a hover: the axes Z L M N need at least 4 "
+            f"lift rotors, the design has {len(lift)}",
+            source=source,
+            field="rotors",
+        )
     if fam != "fixed_wing" and not lift:
         raise InputError(f"a {fam} needs lift rotors (role vtol)", source=source, field="rotors")
     _need(values, ["data:weight:mtow"], fam, source, "the mass")
     if lift:
         _need(values, [_LIFT_THRUST], fam, source, "the lift rotors' max thrust, eq 34-36")
         if _LIFT_TORQUE in values and _LIFT_RATIO in values:
-            raise InputError(f"give {_LIFT_TORQUE} or {_LIFT_RATIO}, not both", source=source,
-                             field=f"inputs.{_LIFT_RATIO}")
+            raise InputError(
+                f"give {_LIFT_TORQUE} or {_LIFT_RATIO}, not both",
+                source=source,
+                field=f"inputs.{_LIFT_RATIO}",
+            )
         if _LIFT_TORQUE not in values:
             _need(values, [_LIFT_RATIO], fam, source, "the reactive torque, eq 36")
         if any(r.azimuth_deg is not None and r.arm_m is None for r in lift):
@@ -372,11 +453,22 @@ def _check_family(spec, values, conds, source):
     _need(values, [_FWD_THRUST, _FWD_RATIO], fam, source, "the forward propeller, eq 34-36")
     for s in spec.surfaces:
         p = SURFACE_PREFIX[s.type]
-        _need(values, [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"], fam,
-              source, f"the {s.type} {s.name}")
-        inner, outer, E = (values[f"{p}:span_ratio:inner"], values[f"{p}:span_ratio:outer"],
-                           values[f"{p}:chord_ratio"])
+        _need(
+            values,
+            [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"],
+            fam,
+            source,
+            f"the {s.type} {s.name}",
+        )
+        inner, outer, E = (
+            values[f"{p}:span_ratio:inner"],
+            values[f"{p}:span_ratio:outer"],
+            values[f"{p}:chord_ratio"],
+        )
         if not (0 <= inner < outer <= 1 and 0 < E <= 1):
-            raise InputError(f"{s.type}: expected 0 <= inner < outer <= 1 and 0 < chord_ratio <= 1, got "
-                             f"inner {inner}, outer {outer}, chord ratio {E}", source=source,
-                             field=f"inputs.{p}:span_ratio:inner")
+            raise InputError(
+                f"{s.type}: expected 0 <= inner < outer <= 1 and 0 < chord_ratio <= 1, got "
+                f"inner {inner}, outer {outer}, chord ratio {E}",
+                source=source,
+                field=f"inputs.{p}:span_ratio:inner",
+            )

@@ -44,13 +44,21 @@ FAMILIES = ("multirotor", "quadplane", "fixed_wing")
 
 #: unit -> (quantity, factor to SI). Dimensionless inputs take ``-`` or no unit.
 UNITS: dict[str, tuple[str, float]] = {
-    "m": ("length", 1.0), "cm": ("length", 1e-2), "mm": ("length", 1e-3),
-    "m**2": ("area", 1.0), "cm**2": ("area", 1e-4), "dm**2": ("area", 1e-2),
-    "kg": ("mass", 1.0), "g": ("mass", 1e-3),
-    "N": ("force", 1.0), "N*m": ("torque", 1.0),
+    "m": ("length", 1.0),
+    "cm": ("length", 1e-2),
+    "mm": ("length", 1e-3),
+    "m**2": ("area", 1.0),
+    "cm**2": ("area", 1e-4),
+    "dm**2": ("area", 1e-2),
+    "kg": ("mass", 1.0),
+    "g": ("mass", 1e-3),
+    "N": ("force", 1.0),
+    "N*m": ("torque", 1.0),
     "kg*m**2": ("inertia", 1.0),
-    "rad": ("angle", 1.0), "deg": ("angle", math.pi / 180.0),
-    "m/s": ("speed", 1.0), "km/h": ("speed", 1.0 / 3.6),
+    "rad": ("angle", 1.0),
+    "deg": ("angle", math.pi / 180.0),
+    "m/s": ("speed", 1.0),
+    "km/h": ("speed", 1.0 / 3.6),
     "m/s**2": ("acceleration", 1.0),
     "kg/m**3": ("density", 1.0),
     "-": ("dimensionless", 1.0),
@@ -66,8 +74,10 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "data:weight:mtow": ("mass", "maximum take-off weight"),
     "data:environment:gravity": ("acceleration", "(ftsizing) gravity, default 9.80665 m/s**2"),
     "data:environment:air_density": ("density", "(ftsizing) air density, default 1.225 kg/m**3"),
-    **{f"data:weight:inertia:{k}": ("inertia", f"(ftsizing) moment of inertia {k} about the CG")
-       for k in ("Ixx", "Iyy", "Izz", "Ixz")},
+    **{
+        f"data:weight:inertia:{k}": ("inertia", f"(ftsizing) moment of inertia {k} about the CG")
+        for k in ("Ixx", "Iyy", "Izz", "Ixz")
+    },
     f"{_P}:thrust:takeoff": ("force", "max thrust of one lift rotor"),
     f"{_P}:torque:takeoff": ("torque", "torque of one lift rotor at max thrust"),
     f"{_P}:torque_to_thrust": ("length", "(ftsizing) reactive torque over thrust C_Q D / C_T"),
@@ -87,17 +97,32 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "data:aerodynamics:CD0": ("dimensionless", "parasitic drag coefficient (cruise)"),
     "data:aerodynamics:CDi:e": ("dimensionless", "Oswald efficiency factor"),
     "data:aerodynamics:tail:efficiency": (
-        "dimensionless", "(ftsizing) tail dynamic-pressure ratio eta, default 0.9 (Nelson)"),
-    **{f"{t}:{k}": (q, f"{name} tail {d}") for t, name in ((_HT, "horizontal"), (_VT, "vertical"))
-       for k, q, d in (("surface", "area", "area"), ("span", "length", "span (fin: height)"),
-                       ("arm", "length", "arm, CG to the tail's aerodynamic centre"),
-                       ("lambda", "dimensionless", "taper ratio, default 1"))},
-    **{f"{p}:{k}": ("dimensionless", f"(ftsizing) {s}: {d}")
-       for p, s in (("data:geometry:wing:aileron", "aileron"),
-                    (f"{_HT}:elevator", "elevator"), (f"{_VT}:rudder", "rudder"))
-       for k, d in (("chord_ratio", "surface chord over local chord"),
-                    ("span_ratio:inner", "inner edge over the panel's span"),
-                    ("span_ratio:outer", "outer edge over the panel's span"))},
+        "dimensionless",
+        "(ftsizing) tail dynamic-pressure ratio eta, default 0.9 (Nelson)",
+    ),
+    **{
+        f"{t}:{k}": (q, f"{name} tail {d}")
+        for t, name in ((_HT, "horizontal"), (_VT, "vertical"))
+        for k, q, d in (
+            ("surface", "area", "area"),
+            ("span", "length", "span (fin: height)"),
+            ("arm", "length", "arm, CG to the tail's aerodynamic centre"),
+            ("lambda", "dimensionless", "taper ratio, default 1"),
+        )
+    },
+    **{
+        f"{p}:{k}": ("dimensionless", f"(ftsizing) {s}: {d}")
+        for p, s in (
+            ("data:geometry:wing:aileron", "aileron"),
+            (f"{_HT}:elevator", "elevator"),
+            (f"{_VT}:rudder", "rudder"),
+        )
+        for k, d in (
+            ("chord_ratio", "surface chord over local chord"),
+            ("span_ratio:inner", "inner edge over the panel's span"),
+            ("span_ratio:outer", "outer edge over the panel's span"),
+        )
+    },
 }
 
 #: Defaults of optional inputs (reported as assumed when the file leaves them out).
@@ -154,7 +179,8 @@ class _Surface(StrictModel):
     label: str = ""
     type: Literal["aileron", "elevator", "rudder"]
     side: Literal["right", "left", "both"] = Field(
-        "both", description="ailerons: right or left; elevators: a half-tail or both halves; rudder: both")
+        "both", description="ailerons: right or left; elevators: a half-tail or both halves; rudder: both"
+    )
     limits_deg: tuple[float, float] = (-25.0, 25.0)
     partner: str | None = Field(None, description="default: the other side's surface of the same type")
 
@@ -182,7 +208,8 @@ class ConfigurationSpec(StrictModel):
     surfaces: list[_Surface] = []
     conditions: list[ConditionSpec] = Field(min_length=1, description="the first is the default")
     cruise_axes: list[Literal["X", "Y", "Z", "L", "M", "N"]] = Field(
-        ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)")
+        ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
+    )
 
     @model_validator(mode="after")
     def _names(self):
@@ -205,17 +232,26 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
     for name, q in spec.inputs.items():
         field = f"inputs.{name}"
         if name not in VARIABLES:
-            raise InputError(f"unknown input {name!r}; ftsizing reads {', '.join(sorted(VARIABLES))}",
-                             source=source, field=field)
+            raise InputError(
+                f"unknown input {name!r}; ftsizing reads {', '.join(sorted(VARIABLES))}",
+                source=source,
+                field=field,
+            )
         quantity = VARIABLES[name][0]
         unit = q.units or "-"
         if unit not in UNITS:
-            raise InputError(f"unknown units {unit!r}; expected one of {', '.join(UNITS)}",
-                             source=source, field=f"{field}.units")
+            raise InputError(
+                f"unknown units {unit!r}; expected one of {', '.join(UNITS)}",
+                source=source,
+                field=f"{field}.units",
+            )
         kind, factor = UNITS[unit]
         if kind != quantity:
-            raise InputError(f"units {unit!r} measure a {kind}; {name} is a {quantity}",
-                             source=source, field=f"{field}.units")
+            raise InputError(
+                f"units {unit!r} measure a {kind}; {name} is a {quantity}",
+                source=source,
+                field=f"{field}.units",
+            )
         out[name] = q.value * factor
         if q.assumed:
             assumed.append(name)

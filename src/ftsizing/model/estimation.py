@@ -145,8 +145,14 @@ def flap_drag_secant(chord_ratio, flapped_area, ref_area, limit_rad: float):
     limit_deg = math.degrees(limit_rad)
     if limit_deg <= _FLAP_DRAG_ONSET_DEG:
         return 0.0 * chord_ratio
-    return (PLAIN_FLAP_DRAG_FACTOR * chord_ratio * flapped_area / ref_area
-            * (limit_deg - _FLAP_DRAG_ONSET_DEG) / limit_rad)
+    return (
+        PLAIN_FLAP_DRAG_FACTOR
+        * chord_ratio
+        * flapped_area
+        / ref_area
+        * (limit_deg - _FLAP_DRAG_ONSET_DEG)
+        / limit_rad
+    )
 
 
 def induced_drag_coefficient(mass, g, q, area, span, oswald):
@@ -228,8 +234,9 @@ def surface_column(kind: str, q, *, lift_per_rad, drag_per_rad, position):
 
 
 # ---------------------------------------------------------------- against a published model
-def compare_derivatives(estimated, published, *, published_thrust_up: bool = False,
-                        atol: float = 1e-12) -> list[dict]:
+def compare_derivatives(
+    estimated, published, *, published_thrust_up: bool = False, atol: float = 1e-12
+) -> list[dict]:
     """Estimated against published derivatives, one row per derivative non-zero in either.
 
     Parameters
@@ -256,8 +263,9 @@ def compare_derivatives(estimated, published, *, published_thrust_up: bool = Fal
     rows = []
     for e in published.effectors:
         if e.name not in estimated.names:
-            raise InputError(f"{e.name} of {published.name} is not an effector of {estimated.name}",
-                             field="effector")
+            raise InputError(
+                f"{e.name} of {published.name} is not an effector of {estimated.name}", field="effector"
+            )
         mine = estimated.effector(e.name)
         for a, axis in enumerate(("X", "Y", "Z", "L", "M", "N")):
             est_v, pub_v = float(mine.derivatives[a]), float(e.derivatives[a])
@@ -268,8 +276,15 @@ def compare_derivatives(estimated, published, *, published_thrust_up: bool = Fal
                 ref, note = -pub_v, "published writes thrust as +Z"
             if abs(pub_v) <= atol:
                 note = "not in the published model"
-            rows.append({"effector": e.name, "axis": axis,
-                         "part": "even" if axis in mine.even else "linear",
-                         "estimated": est_v, "published": pub_v,
-                         "ratio": est_v / ref if abs(ref) > atol else float("nan"), "note": note})
+            rows.append(
+                {
+                    "effector": e.name,
+                    "axis": axis,
+                    "part": "even" if axis in mine.even else "linear",
+                    "estimated": est_v,
+                    "published": pub_v,
+                    "ratio": est_v / ref if abs(ref) > atol else float("nan"),
+                    "note": note,
+                }
+            )
     return rows

@@ -95,29 +95,41 @@ def _parse_item(text: str, source: str | None) -> EffectorFailure:
     if m is None:
         raise InputError(
             f"cannot read failure {text.strip()!r}; expected NAME:loss, NAME:loss=F (0<F<=1), "
-            "NAME:lock@VALUE[deg|rad] or NAME:lock@limits|max|min", source=source, field="failure")
+            "NAME:lock@VALUE[deg|rad] or NAME:lock@limits|max|min",
+            source=source,
+            field="failure",
+        )
     name = m["name"]
     if m["loss"]:
         frac = 1.0 if m["frac"] is None else _number(m["frac"], text, source)
         if not 0.0 < frac <= 1.0:
-            raise InputError(f"{text.strip()!r}: loss fraction must be in (0, 1], got {frac:g}",
-                             source=source, field="failure")
+            raise InputError(
+                f"{text.strip()!r}: loss fraction must be in (0, 1], got {frac:g}",
+                source=source,
+                field="failure",
+            )
         return EffectorFailure(name, "loss", fraction=frac)
     pos = m["pos"]
     if pos in ("limits", "max", "min"):
         return EffectorFailure(name, "lock", bound=pos, unit="deg" if m["unit"] == "deg" else "")
     value = _number(pos, text, source)
     unit = m["unit"] or ""
-    return EffectorFailure(name, "lock", position=math.radians(value) if unit == "deg" else value,
-                           unit="deg" if unit == "deg" else "", angle=bool(unit))
+    return EffectorFailure(
+        name,
+        "lock",
+        position=math.radians(value) if unit == "deg" else value,
+        unit="deg" if unit == "deg" else "",
+        angle=bool(unit),
+    )
 
 
 def _number(text: str, whole: str, source: str | None) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise InputError(f"{whole.strip()!r}: {text!r} is not a number", source=source,
-                         field="failure") from None
+        raise InputError(
+            f"{whole.strip()!r}: {text!r} is not a number", source=source, field="failure"
+        ) from None
     if not math.isfinite(value):
         raise InputError(f"{whole.strip()!r}: expected a finite number", source=source, field="failure")
     return value
@@ -199,7 +211,10 @@ class FailureCase:
             if f.effector not in vehicle.names:
                 raise InputError(
                     f"unknown effector {f.effector!r} in failure {str(self)!r}; "
-                    f"{vehicle.name} has {', '.join(vehicle.names)}", source=source, field="failure")
+                    f"{vehicle.name} has {', '.join(vehicle.names)}",
+                    source=source,
+                    field="failure",
+                )
             if f.mode == "lock" and f.position is not None:
                 e = vehicle.effector(f.effector)
                 if f.angle and e.unit != "deg":
@@ -207,13 +222,18 @@ class FailureCase:
                         f"lock position of {f.effector} in {str(self)!r} is written as an angle "
                         f"(deg or rad), but {f.effector}'s limits are "
                         f"{_UNIT_WORDS.get(e.unit, e.unit)}: give the position as a number in that unit",
-                        source=source, field="failure")
+                        source=source,
+                        field="failure",
+                    )
                 tol = 1e-12 * max(1.0, abs(e.lower), abs(e.upper))
                 if not e.lower - tol <= f.position <= e.upper + tol:
                     lo, hi = e.to_display(e.lower), e.to_display(e.upper)
                     raise InputError(
                         f"lock position of {f.effector} in {str(self)!r} is outside its limits "
-                        f"[{lo:g}, {hi:g}] {e.unit}", source=source, field="failure")
+                        f"[{lo:g}, {hi:g}] {e.unit}",
+                        source=source,
+                        field="failure",
+                    )
         return self
 
     def H(self, vehicle) -> np.ndarray:
@@ -238,10 +258,15 @@ class FailureCase:
         scale = h[live] if K is None else (h * np.asarray(K, dtype=float))[live]
         ro = vehicle.readonly
         return FailedSystem(
-            live=live.copy(), names=names,
-            Bl=ro("Bl")[:, live] * scale, Bnl=ro("Bnl")[:, live] * scale,
-            Bf_full=ro("Bf_full")[:, live] * scale, lower=ro("lower")[live],
-            upper=ro("upper")[live], u0=self.u0_prime(vehicle))
+            live=live.copy(),
+            names=names,
+            Bl=ro("Bl")[:, live] * scale,
+            Bnl=ro("Bnl")[:, live] * scale,
+            Bf_full=ro("Bf_full")[:, live] * scale,
+            lower=ro("lower")[live],
+            upper=ro("upper")[live],
+            u0=self.u0_prime(vehicle),
+        )
 
     def locked_inputs(self, vehicle) -> np.ndarray:
         """δ of the locked effectors (zero elsewhere), SI."""
@@ -317,8 +342,10 @@ class FailureCase:
 
     def _require_concrete(self):
         if self.is_symbolic:
-            raise InputError(f"failure {str(self)!r} has a symbolic lock bound; expand it with "
-                             "variants(vehicle) first", field="failure")
+            raise InputError(
+                f"failure {str(self)!r} has a symbolic lock bound; expand it with variants(vehicle) first",
+                field="failure",
+            )
 
 
 @functools.lru_cache(maxsize=4096)
@@ -362,9 +389,14 @@ def lock_variants(vehicle, case: FailureCase | str) -> list[FailureCase]:
     return FailureCase.parse(case).variants(vehicle)
 
 
-def enumerate_cases(vehicle, *, modes: Sequence[str] = ("loss",), orders: Iterable[int] = (1, 2),
-                    effectors: Sequence[str] | None = None, kinds: Sequence[str] | None = None
-                    ) -> list[FailureCase]:
+def enumerate_cases(
+    vehicle,
+    *,
+    modes: Sequence[str] = ("loss",),
+    orders: Iterable[int] = (1, 2),
+    effectors: Sequence[str] | None = None,
+    kinds: Sequence[str] | None = None,
+) -> list[FailureCase]:
     """All single/double/... failures of the chosen effectors, per mode.
 
     Locks are at both limits (symbolic ``lock@limits``; expand with
@@ -373,8 +405,7 @@ def enumerate_cases(vehicle, *, modes: Sequence[str] = ("loss",), orders: Iterab
     """
     bad_modes = sorted(set(modes) - {"loss", "lock"})
     if bad_modes:
-        raise InputError(f"unknown failure modes {bad_modes}; expected 'loss' and/or 'lock'",
-                         field="modes")
+        raise InputError(f"unknown failure modes {bad_modes}; expected 'loss' and/or 'lock'", field="modes")
     orders = list(orders)
     if any(not isinstance(k, (int, np.integer)) or k < 1 for k in orders):
         raise InputError(f"expected failure orders >= 1, got {orders}", field="orders")

@@ -19,13 +19,19 @@ from ftsizing.model.vehicle import _VehicleSpec
 __all__ = ["KINDS", "json_schema", "markdown_reference"]
 
 #: Each file kind and the schema of its top level.
-KINDS = {"model": _VehicleSpec, "scheduled-model": _ScheduledSpec,
-         "configuration-model": ConfigurationSpec, "scenario": _Scenario}
+KINDS = {
+    "model": _VehicleSpec,
+    "scheduled-model": _ScheduledSpec,
+    "configuration-model": ConfigurationSpec,
+    "scenario": _Scenario,
+}
 
-_TITLES = {"model": "Vehicle model (`models/*.yaml`)",
-           "scheduled-model": "Speed-scheduled vehicle model (a model file with `schedule:`)",
-           "configuration-model": "Configuration model (a model file with `configuration:`: a design)",
-           "scenario": "Scenario (`scenarios/*.yaml`)"}
+_TITLES = {
+    "model": "Vehicle model (`models/*.yaml`)",
+    "scheduled-model": "Speed-scheduled vehicle model (a model file with `schedule:`)",
+    "configuration-model": "Configuration model (a model file with `configuration:`: a design)",
+    "scenario": "Scenario (`scenarios/*.yaml`)",
+}
 
 #: Sub-tables of these kinds are named with a prefix, so that headings (anchors) stay unique.
 _PREFIX = {"scheduled-model": "Scheduled", "configuration-model": "Configuration"}
@@ -63,8 +69,7 @@ _CONVENTIONS = """\
 def json_schema(kind: str) -> dict:
     """The JSON Schema of a file kind: ``model``, ``scheduled-model`` or ``scenario``."""
     if kind not in KINDS:
-        raise InputError(f"unknown file kind {kind!r}; expected one of {', '.join(KINDS)}",
-                         field="kind")
+        raise InputError(f"unknown file kind {kind!r}; expected one of {', '.join(KINDS)}", field="kind")
     schema = KINDS[kind].model_json_schema()
     schema["title"] = _TITLES[kind]
     return schema
@@ -92,8 +97,15 @@ def _type(prop: dict, prefix: str = "") -> str:
     return t
 
 
-_BOUNDS = (("minimum", "≥"), ("exclusiveMinimum", ">"), ("maximum", "≤"), ("exclusiveMaximum", "<"),
-           ("minItems", "items ≥"), ("minLength", "length ≥"), ("pattern", "matches"))
+_BOUNDS = (
+    ("minimum", "≥"),
+    ("exclusiveMinimum", ">"),
+    ("maximum", "≤"),
+    ("exclusiveMaximum", "<"),
+    ("minItems", "items ≥"),
+    ("minLength", "length ≥"),
+    ("pattern", "matches"),
+)
 
 
 def _display(name: str) -> str:
@@ -118,12 +130,16 @@ def _table(name: str, schema: dict, level: str, prefix: str) -> list[str]:
     if schema.get("description"):
         lines += [" ".join(schema["description"].split()), ""]
     required = set(schema.get("required", ()))
-    lines += ["| field | type | required / default | constraints | meaning |",
-              "| --- | --- | --- | --- | --- |"]
+    lines += [
+        "| field | type | required / default | constraints | meaning |",
+        "| --- | --- | --- | --- | --- |",
+    ]
     for field, prop in schema.get("properties", {}).items():
         need = "required" if field in required else f"`{json.dumps(prop.get('default'))}`"
-        lines.append(f"| `{field}` | {_cell(_type(prop, prefix))} | {_cell(need)} | "
-                     f"{_cell(_constraints(prop))} | {_cell(prop.get('description', ''))} |")
+        lines.append(
+            f"| `{field}` | {_cell(_type(prop, prefix))} | {_cell(need)} | "
+            f"{_cell(_constraints(prop))} | {_cell(prop.get('description', ''))} |"
+        )
     return [*lines, ""]
 
 
@@ -142,10 +158,15 @@ def _configuration_inputs() -> list[str]:
     by_kind: dict[str, list[str]] = {}
     for unit, (kind, _) in UNITS.items():
         by_kind.setdefault(kind, []).append(f"`{unit}`")
-    lines = ["### Configuration inputs", "",
-             "The `inputs:` names a configuration model reads (FAST-UAV's where it has them, "
-             "ftsizing's where marked), and the units each accepts (`ftsizing.model.design_inputs`).",
-             "", "| input | quantity | units | meaning |", "| --- | --- | --- | --- |"]
+    lines = [
+        "### Configuration inputs",
+        "",
+        "The `inputs:` names a configuration model reads (FAST-UAV's where it has them, "
+        "ftsizing's where marked), and the units each accepts (`ftsizing.model.design_inputs`).",
+        "",
+        "| input | quantity | units | meaning |",
+        "| --- | --- | --- | --- |",
+    ]
     for name, (kind, desc) in VARIABLES.items():
         units = ", ".join(by_kind[kind]) + (" or none" if kind == "dimensionless" else "")
         lines.append(f"| `{name}` | {kind} | {units} | {_cell(desc)} |")
@@ -153,21 +174,30 @@ def _configuration_inputs() -> list[str]:
 
 
 def _commands() -> list[str]:
-    lines = ["## Which commands need which scenario sections", "",
-             "| command | sections it needs besides vehicles, failures and requirement |",
-             "| --- | --- |"]
-    lines += [f"| `ftsizing {c}` | {', '.join(f'`{s}:`' for s in needs) or '–'} |"
-              for c, needs in COMMANDS.items()]
+    lines = [
+        "## Which commands need which scenario sections",
+        "",
+        "| command | sections it needs besides vehicles, failures and requirement |",
+        "| --- | --- |",
+    ]
+    lines += [
+        f"| `ftsizing {c}` | {', '.join(f'`{s}:`' for s in needs) or '–'} |" for c, needs in COMMANDS.items()
+    ]
     return [*lines, "", "`ftsizing scenarios` lists the commands each bundled scenario supports.", ""]
 
 
 def markdown_reference() -> str:
     """The file-format reference (``docs/formats.md``), generated from the schemas."""
-    lines = ["# File formats", "",
-             "Generated by `python tools/make_format_docs.py` from the pydantic schemas that "
-             "validate the files (`tests/test_formats.py` fails when it is out of date). "
-             "`ftsizing schema KIND` prints the JSON Schema of a kind for editor completion.", "",
-             _CONVENTIONS, *_commands()]
+    lines = [
+        "# File formats",
+        "",
+        "Generated by `python tools/make_format_docs.py` from the pydantic schemas that "
+        "validate the files (`tests/test_formats.py` fails when it is out of date). "
+        "`ftsizing schema KIND` prints the JSON Schema of a kind for editor completion.",
+        "",
+        _CONVENTIONS,
+        *_commands(),
+    ]
     for kind in KINDS:
         lines += _kind_section(kind)
         if kind == "configuration-model":

@@ -38,8 +38,12 @@ _W = "data:weight:propulsion:multirotor"
 def _need(config, v, names, why):
     for n in names:
         if n not in v:
-            raise InputError(f"no inertia given (data:weight:inertia:Ixx, Iyy, Izz) and {n} is missing "
-                             f"to estimate it ({why})", source=config.source, field=f"inputs.{n}")
+            raise InputError(
+                f"no inertia given (data:weight:inertia:Ixx, Iyy, Izz) and {n} is missing "
+                f"to estimate it ({why})",
+                source=config.source,
+                field=f"inputs.{n}",
+            )
 
 
 def _rotor_units(config, v):
@@ -69,8 +73,12 @@ def estimate_inertia(config, v: dict) -> np.ndarray:
     I = np.diag([unit * y2, unit * x2, unit * (x2 + y2)])
     rest = mtow - unit * n
     if config.family == "multirotor":
-        _need(config, v, ["data:weight:airframe:arms:mass", "data:geometry:body:radius"],
-              "arms as rods, the body as a sphere")
+        _need(
+            config,
+            v,
+            ["data:weight:airframe:arms:mass", "data:geometry:body:radius"],
+            "arms as rods, the body as a sphere",
+        )
         arms = v["data:weight:airframe:arms:mass"] / n
         I += np.diag([arms * y2 / 3, arms * x2 / 3, arms * (x2 + y2) / 3])
         rest -= arms * n
@@ -79,9 +87,11 @@ def estimate_inertia(config, v: dict) -> np.ndarray:
         _need(config, v, ["data:geometry:fuselage:length"], "Raymer's radii of gyration")
         b, L = v["data:geometry:wing:span"], v["data:geometry:fuselage:length"]
         rx, ry, rz = RADII_OF_GYRATION
-        I += np.diag([rest * (b * rx / 2) ** 2, rest * (L * ry / 2) ** 2,
-                      rest * ((b + L) / 2 * rz / 2) ** 2])
+        I += np.diag([rest * (b * rx / 2) ** 2, rest * (L * ry / 2) ** 2, rest * ((b + L) / 2 * rz / 2) ** 2])
     if rest <= 0:
-        raise InputError(f"the rotor units and arms ({mtow - rest:.3g} kg) weigh more than the MTOW",
-                         source=config.source, field="inputs.data:weight:mtow")
+        raise InputError(
+            f"the rotor units and arms ({mtow - rest:.3g} kg) weigh more than the MTOW",
+            source=config.source,
+            field="inputs.data:weight:mtow",
+        )
     return I

@@ -17,30 +17,48 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["ARM_LENGTH", "FAMILIES", "RADIAL_FAMILIES", "Family", "Layout", "build_layout", "column",
-           "infer_families", "rotor_position"]
+__all__ = [
+    "ARM_LENGTH",
+    "FAMILIES",
+    "RADIAL_FAMILIES",
+    "Family",
+    "Layout",
+    "build_layout",
+    "column",
+    "infer_families",
+    "rotor_position",
+]
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
 FAMILIES: dict[str, tuple[str, str, str, str | None]] = {
     "aileron": ("surface", "data:geometry:wing:aileron", "data:geometry:wing", None),
-    "elevator": ("surface", "data:geometry:horizontal_tail:elevator",
-                 "data:geometry:horizontal_tail", None),
+    "elevator": ("surface", "data:geometry:horizontal_tail:elevator", "data:geometry:horizontal_tail", None),
     "rudder": ("surface", "data:geometry:vertical_tail:rudder", "data:geometry:vertical_tail", None),
-    "forward_rotor": ("rotor", "data:propulsion:forward:rotor", "data:propulsion:forward",
-                      "data:geometry:forward:rotor"),
-    "vtol_rotor": ("rotor", "data:propulsion:vtol:rotor", "data:propulsion:vtol",
-                   "data:geometry:vtol:rotor"),
-    "multirotor_rotor": ("rotor", "data:propulsion:multirotor:rotor", "data:propulsion:multirotor",
-                         "data:geometry:multirotor:rotor"),
+    "forward_rotor": (
+        "rotor",
+        "data:propulsion:forward:rotor",
+        "data:propulsion:forward",
+        "data:geometry:forward:rotor",
+    ),
+    "vtol_rotor": ("rotor", "data:propulsion:vtol:rotor", "data:propulsion:vtol", "data:geometry:vtol:rotor"),
+    "multirotor_rotor": (
+        "rotor",
+        "data:propulsion:multirotor:rotor",
+        "data:propulsion:multirotor",
+        "data:geometry:multirotor:rotor",
+    ),
 }
 #: Families whose rotors move radially with one arm length (FAST-UAV's
 #: ``data:geometry:arms:length``) instead of separate x and y arms.
 RADIAL_FAMILIES = frozenset({"multirotor_rotor"})
 #: The arm length of a radial family: every rotor at arm · (its radius / the largest radius).
 ARM_LENGTH = "data:geometry:arms:length"
-_PARENT_AREA_KEY = {"data:geometry:wing": "wing", "data:geometry:horizontal_tail": "horizontal_tail",
-                    "data:geometry:vertical_tail": "vertical_tail"}
+_PARENT_AREA_KEY = {
+    "data:geometry:wing": "wing",
+    "data:geometry:horizontal_tail": "horizontal_tail",
+    "data:geometry:vertical_tail": "vertical_tail",
+}
 
 
 @dataclass(frozen=True)
@@ -179,22 +197,30 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
         for n in names:
             column(vehicle, n, src, f"mdao.families.{fname}")
             if n in seen:
-                raise InputError(f"effector {n!r} is in both {seen[n]} and {fname}",
-                                 source=src, field=f"mdao.families.{fname}")
+                raise InputError(
+                    f"effector {n!r} is in both {seen[n]} and {fname}",
+                    source=src,
+                    field=f"mdao.families.{fname}",
+                )
             e = vehicle.effector(n)
             if e.kind != kind:
-                raise InputError(f"{n!r} is a {e.kind}; family {fname} holds {kind}s",
-                                 source=src, field=f"mdao.families.{fname}")
+                raise InputError(
+                    f"{n!r} is a {e.kind}; family {fname} holds {kind}s",
+                    source=src,
+                    field=f"mdao.families.{fname}",
+                )
             seen[n] = fname
             cols.append(vehicle.index(n))
         radial = fname in RADIAL_FAMILIES
-        px, py = (_patterns(vehicle, cols, radial, src) if kind == "rotor"
-                  else (np.zeros(0), np.zeros(0)))
+        px, py = _patterns(vehicle, cols, radial, src) if kind == "rotor" else (np.zeros(0), np.zeros(0))
         out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py, radial))
     missing = [n for n in vehicle.names if n not in seen]
     if missing:
-        raise InputError(f"effectors {missing} belong to no family; every effector must be sized",
-                         source=src, field="mdao.families")
+        raise InputError(
+            f"effectors {missing} belong to no family; every effector must be sized",
+            source=src,
+            field="mdao.families",
+        )
     return Layout(vehicle, tuple(out))
 
 
@@ -216,9 +242,12 @@ def infer_families(vehicle: Vehicle, src=None) -> dict[str, list[str]]:
     """
     design = getattr(vehicle, "design", None)
     if design is None:
-        raise InputError("expected mdao.families (which effectors are sized together): the vehicle "
-                         "is not a configuration model, whose families could be inferred",
-                         source=src, field="mdao.families")
+        raise InputError(
+            "expected mdao.families (which effectors are sized together): the vehicle "
+            "is not a configuration model, whose families could be inferred",
+            source=src,
+            field="mdao.families",
+        )
     out: dict[str, list[str]] = {}
     for e in vehicle.effectors:
         if e.kind == "surface":
@@ -244,25 +273,34 @@ def rotor_position(effector, source=None) -> tuple[float, float]:
     b = effector.basis
     polar = ("arm_m" in b) or ("azimuth_deg" in b)
     if polar and ("x_m" in b or "y_m" in b):
-        raise InputError(f"{effector.name}: give the rotor's position as x_m/y_m or as "
-                         "arm_m/azimuth_deg, not both", source=source,
-                         field=f"effectors.{effector.name}.basis")
+        raise InputError(
+            f"{effector.name}: give the rotor's position as x_m/y_m or as arm_m/azimuth_deg, not both",
+            source=source,
+            field=f"effectors.{effector.name}.basis",
+        )
     if not polar:
         return float(b.get("x_m", 0.0)), float(b.get("y_m", 0.0))
     try:
         arm, az = float(b["arm_m"]), math.radians(float(b["azimuth_deg"]))
     except (KeyError, TypeError, ValueError):
-        raise InputError(f"{effector.name}: expected numbers arm_m (m, >= 0) and azimuth_deg "
-                         f"(deg from the nose towards the right), got {b}", source=source,
-                         field=f"effectors.{effector.name}.basis") from None
+        raise InputError(
+            f"{effector.name}: expected numbers arm_m (m, >= 0) and azimuth_deg "
+            f"(deg from the nose towards the right), got {b}",
+            source=source,
+            field=f"effectors.{effector.name}.basis",
+        ) from None
     if not (arm >= 0 and math.isfinite(arm) and math.isfinite(az)):
-        raise InputError(f"{effector.name}: expected a finite arm_m >= 0, got {arm}", source=source,
-                         field=f"effectors.{effector.name}.basis.arm_m")
+        raise InputError(
+            f"{effector.name}: expected a finite arm_m >= 0, got {arm}",
+            source=source,
+            field=f"effectors.{effector.name}.basis.arm_m",
+        )
     return arm * math.cos(az), arm * math.sin(az)
 
 
-def _patterns(vehicle: Vehicle, cols: list[int], radial: bool = False,
-              src=None) -> tuple[np.ndarray, np.ndarray]:
+def _patterns(
+    vehicle: Vehicle, cols: list[int], radial: bool = False, src=None
+) -> tuple[np.ndarray, np.ndarray]:
     """Positions over the family's arm(s): per axis (x/|x|max, y/|y|max), or over the radius."""
     pos = np.array([rotor_position(vehicle.effectors[i], src) for i in cols], dtype=float)
     x, y = (pos[:, 0], pos[:, 1]) if pos.size else (np.zeros(0), np.zeros(0))

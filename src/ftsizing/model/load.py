@@ -51,5 +51,4 @@ def as_vehicle(vehicle) -> Vehicle:
         return vehicle
     if isinstance(vehicle, (str, Path)):
         return load_vehicle(vehicle)
-    raise InputError(f"expected a Vehicle or a model name, got {type(vehicle).__name__}",
-                     field="vehicle")
+    raise InputError(f"expected a Vehicle or a model name, got {type(vehicle).__name__}", field="vehicle")

@@ -68,18 +68,24 @@ def plausibility_warnings(vehicle) -> list[str]:
     hover = vehicle.flight.u_b0 == 0.0
     if thrust is not None and thrust < weight:
         where = "in hover" if hover else "with its lift rotors"
-        out.append(f"{vehicle.name}: total rotor thrust along Z is at most {thrust:.4g} N, below the "
-                   f"weight m g = {weight:.4g} N: it cannot fly {where} (check mass_kg and the "
-                   "rotors' limits and Z derivatives)")
+        out.append(
+            f"{vehicle.name}: total rotor thrust along Z is at most {thrust:.4g} N, below the "
+            f"weight m g = {weight:.4g} N: it cannot fly {where} (check mass_kg and the "
+            "rotors' limits and Z derivatives)"
+        )
     elif thrust is None and hover:
-        out.append(f"{vehicle.name}: hovers (u_b0_m_s: 0) but no rotor gives thrust along Z in N or "
-                   "as a setting: the weight cannot be held")
+        out.append(
+            f"{vehicle.name}: hovers (u_b0_m_s: 0) but no rotor gives thrust along Z in N or "
+            "as a setting: the weight cannot be held"
+        )
     size = _size_m(vehicle)
     if size is not None:
         L, origin = size
         density = vehicle.mass / L**3
         if density > MAX_MASS_PER_VOLUME or not np.isfinite(density):
-            out.append(f"{vehicle.name}: mass {vehicle.mass:.4g} kg for a size of about {L:.3g} m "
-                       f"({origin}) is {density:.3g} kg/m^3, far above any flying vehicle "
-                       f"(< {MAX_MASS_PER_VOLUME:g}): check mass_kg and the positions")
+            out.append(
+                f"{vehicle.name}: mass {vehicle.mass:.4g} kg for a size of about {L:.3g} m "
+                f"({origin}) is {density:.3g} kg/m^3, far above any flying vehicle "
+                f"(< {MAX_MASS_PER_VOLUME:g}): check mass_kg and the positions"
+            )
     return out

@@ -71,13 +71,21 @@ from ftsizing.model.vehicle import Vehicle
 __all__ = ["COMMANDS", "FailureEntry", "Scenario", "Study", "load_scenario"]
 
 #: command -> the sections it needs (besides vehicles, failures and requirement).
-COMMANDS = {"assess": (), "size": ("sizing",), "run": ("sizing", "mdao"), "doe": ("mdao", "doe"),
-            "evaluate": ("evaluation",), "audit": ("audit",)}
-_MISSING = {"sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
-            "mdao": "no mdao: section (families, design, mass_model)",
-            "doe": "no doe: section (design_variables with lower/upper, generator)",
-            "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
-            "audit": "no audit: section (scenarios to assess under each index, sizing)"}
+COMMANDS = {
+    "assess": (),
+    "size": ("sizing",),
+    "run": ("sizing", "mdao"),
+    "doe": ("mdao", "doe"),
+    "evaluate": ("evaluation",),
+    "audit": ("audit",),
+}
+_MISSING = {
+    "sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
+    "mdao": "no mdao: section (families, design, mass_model)",
+    "doe": "no doe: section (design_variables with lower/upper, generator)",
+    "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
+    "audit": "no audit: section (scenarios to assess under each index, sizing)",
+}
 
 
 class _Reference(StrictModel):
@@ -138,8 +146,10 @@ class _Scenario(StrictModel):
     outputs: OutputsSpec = OutputsSpec()
     conditions: list[ConditionSpec] = []
     condition_table: ConditionTable | list[ConditionTable] | None = Field(
-        None, description="every table speed of a scheduled vehicle as a condition (one table, or "
-                          "a list: one per speed range with its own axes); after conditions:")
+        None,
+        description="every table speed of a scheduled vehicle as a condition (one table, or "
+        "a list: one per speed range with its own axes); after conditions:",
+    )
 
     @model_validator(mode="after")
     def _vehicles(self):
@@ -152,8 +162,10 @@ class _Scenario(StrictModel):
     def _plain_name(cls, value: str) -> str:
         # the name becomes part of run-directory and file names: no path in it
         if not value.strip() or any(c in value for c in "/\\\0:") or value.startswith("."):
-            raise ValueError(f"expected a plain name (letters, digits, '_', '-'; no '/', '\\', ':' "
-                             f"or leading '.'), got {value!r}")
+            raise ValueError(
+                f"expected a plain name (letters, digits, '_', '-'; no '/', '\\', ':' "
+                f"or leading '.'), got {value!r}"
+            )
         return value
 
 
@@ -235,9 +247,11 @@ class Scenario:
                 return s, _MISSING[s]
         scheduled = [n for n, v in self.vehicles.items() if not isinstance(v, Vehicle)]
         if command != "evaluate" and scheduled and not self.conditions:
-            return "vehicles", (f"{scheduled[0]} is speed-scheduled; assessment and sizing take a "
-                                "vehicle at flight conditions: add conditions: [{name, speed_m_s}] "
-                                "or condition_table: {}")
+            return "vehicles", (
+                f"{scheduled[0]} is speed-scheduled; assessment and sizing take a "
+                "vehicle at flight conditions: add conditions: [{name, speed_m_s}] "
+                "or condition_table: {}"
+            )
         return None
 
     def require(self, command: str) -> None:
@@ -245,8 +259,11 @@ class Scenario:
         unmet = self._unmet(command)
         if unmet is not None:
             supported = ", ".join(self.commands) or "none"
-            raise InputError(f"{unmet[1]} (needed by 'ftsizing {command}'); this scenario supports: "
-                             f"{supported}", source=self.source, field=unmet[0])
+            raise InputError(
+                f"{unmet[1]} (needed by 'ftsizing {command}'); this scenario supports: {supported}",
+                source=self.source,
+                field=unmet[0],
+            )
 
     def vehicle_name(self, written: str | None) -> str | None:
         """The model name of a vehicle as a section writes it (its name or its path)."""
@@ -274,8 +291,10 @@ class Scenario:
         ref = self.reference
         if ref.get("vehicle") is None:
             return None
-        return self._reference_set(self.vehicles.get(self.vehicle_name(ref["vehicle"]))
-                                   or _load(ref["vehicle"], self.source, "reference.vehicle"))
+        return self._reference_set(
+            self.vehicles.get(self.vehicle_name(ref["vehicle"]))
+            or _load(ref["vehicle"], self.source, "reference.vehicle")
+        )
 
     def _reference_set(self, veh: Vehicle) -> Vehicle:
         """``veh`` with the reference's ``only`` / ``exclude`` effectors (errors at ``reference``)."""
@@ -301,9 +320,15 @@ class Scenario:
         cached = self._at.get(key)
         if cached is None or (veh is not None and cached[0] is not veh):  # vehicles replaced
             veh = veh or _load(name, self.source, "reference.vehicle")
-            cached = self._at[key] = (veh, vehicle_at(
-                veh, condition, source=self.source,
-                field=self.condition_fields.get(condition.name, "conditions")))
+            cached = self._at[key] = (
+                veh,
+                vehicle_at(
+                    veh,
+                    condition,
+                    source=self.source,
+                    field=self.condition_fields.get(condition.name, "conditions"),
+                ),
+            )
         return cached[1]
 
     def reference_at(self, condition: Condition) -> Vehicle | None:
@@ -358,8 +383,9 @@ def load_scenario(name_or_path: str | Path) -> Study:
         where = "vehicle" if spec.vehicle else f"vehicles[{i}]"
         veh = _load(n, src, where)
         if veh.name in vehicles:
-            raise InputError(f"two vehicles are named {veh.name!r}; give each model its own name",
-                             source=src, field=where)
+            raise InputError(
+                f"two vehicles are named {veh.name!r}; give each model its own name", source=src, field=where
+            )
         vehicles[veh.name] = veh
         aliases[n] = veh.name
     entries = []
@@ -375,25 +401,45 @@ def load_scenario(name_or_path: str | Path) -> Study:
                     cases = [FailureCase.parse(entry.case).check(veh)]
                 else:
                     e = entry.enumerate
-                    cases = enumerate_cases(veh, modes=e.modes, orders=e.orders,
-                                            effectors=e.effectors, kinds=e.kinds)
+                    cases = enumerate_cases(
+                        veh, modes=e.modes, orders=e.orders, effectors=e.effectors, kinds=e.kinds
+                    )
             except InputError as exc:
                 where = yaml_position(src, f"failures[{i}]")
-                raise InputError(exc.reason + (f" ({where})" if where else ""), source=src,
-                                 field=f"failures[{i}]") from None
+                raise InputError(
+                    exc.reason + (f" ({where})" if where else ""), source=src, field=f"failures[{i}]"
+                ) from None
             if not cases:
-                raise InputError(f"the enumeration gives no failure case of {t} (orders larger than "
-                                 f"its {veh.m} effectors, or no effector of the kinds asked)",
-                                 source=src, field=f"failures[{i}].enumerate")
+                raise InputError(
+                    f"the enumeration gives no failure case of {t} (orders larger than "
+                    f"its {veh.m} effectors, or no effector of the kinds asked)",
+                    source=src,
+                    field=f"failures[{i}].enumerate",
+                )
             entries.extend(FailureEntry(t, c, entry.label) for c in cases)
     ref = spec.reference.model_dump() if spec.reference else {}
     req = spec.requirement
     scenario = Scenario(
-        name=spec.name, description=spec.description, vehicles=vehicles, entries=entries,
-        k_cap=req.k_cap, alpha_min=req.alpha_min, degenerate=req.degenerate, rank_tol=req.rank_tol,
-        reference=ref, source=src, aliases=aliases, index=req.index, sizing=spec.sizing,
-        mdao=spec.mdao, doe=spec.doe, evaluation=spec.evaluation, outputs=spec.outputs,
-        audit=spec.audit, conditions=conditions_from_specs(spec.conditions, source=src))
+        name=spec.name,
+        description=spec.description,
+        vehicles=vehicles,
+        entries=entries,
+        k_cap=req.k_cap,
+        alpha_min=req.alpha_min,
+        degenerate=req.degenerate,
+        rank_tol=req.rank_tol,
+        reference=ref,
+        source=src,
+        aliases=aliases,
+        index=req.index,
+        sizing=spec.sizing,
+        mdao=spec.mdao,
+        doe=spec.doe,
+        evaluation=spec.evaluation,
+        outputs=spec.outputs,
+        audit=spec.audit,
+        conditions=conditions_from_specs(spec.conditions, source=src),
+    )
     _add_conditions(scenario, spec)
     if not scenario.conditions:
         scenario.reference_vehicle()  # validate names now, not at run time
@@ -419,8 +465,11 @@ def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
     names = [c.name for c in conditions]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise InputError(f"two conditions are named {dup[0]!r} (conditions: and condition_table:)",
-                         source=src, field="conditions")
+        raise InputError(
+            f"two conditions are named {dup[0]!r} (conditions: and condition_table:)",
+            source=src,
+            field="conditions",
+        )
     scenario.conditions = conditions
     scenario.condition_fields = fields
     for c in conditions:
@@ -432,14 +481,18 @@ def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
 def _not_a_model(data, path) -> None:
     """A model file given where a scenario is expected: say so, not its scenario errors."""
     if isinstance(data, dict) and "effectors" in data and not {"vehicle", "vehicles"} & set(data):
-        raise InputError("this is a model file (it has effectors:), not a scenario; write a "
-                         f"scenario that names it, e.g. name: my_study, vehicle: {Path(path).name}, "
-                         "failures: [none]", source=str(path))
+        raise InputError(
+            "this is a model file (it has effectors:), not a scenario; write a "
+            f"scenario that names it, e.g. name: my_study, vehicle: {Path(path).name}, "
+            "failures: [none]",
+            source=str(path),
+        )
 
 
 def _unknown_vehicle(name: str, vehicles, source, where: str) -> InputError:
-    return InputError(f"vehicle {name!r} is not one of the scenario's {list(vehicles)}",
-                      source=source, field=where)
+    return InputError(
+        f"vehicle {name!r} is not one of the scenario's {list(vehicles)}", source=source, field=where
+    )
 
 
 def _check_sizing(scenario: Scenario) -> None:
@@ -448,9 +501,12 @@ def _check_sizing(scenario: Scenario) -> None:
     if spec is None:
         return
     if not scenario.reference:
-        raise InputError("the sizing section needs a reference (rho_ref, the nominal index alpha "
-                         "scales): add reference: {vehicle: NAME} or reference: {value: X}",
-                         source=scenario.source, field="reference")
+        raise InputError(
+            "the sizing section needs a reference (rho_ref, the nominal index alpha "
+            "scales): add reference: {vehicle: NAME} or reference: {value: X}",
+            source=scenario.source,
+            field="reference",
+        )
     if spec.vehicle is not None and scenario.vehicle_name(spec.vehicle) not in scenario.vehicles:
         raise _unknown_vehicle(spec.vehicle, scenario.vehicles, scenario.source, "sizing.vehicle")
     veh = scenario.sizing_vehicle()
@@ -466,20 +522,34 @@ def _check_mdao(scenario: Scenario) -> None:
     if spec is None:
         return
     name = scenario.mdao_vehicle_name()
-    if name not in scenario.vehicles or (spec.vehicle is None and scenario.sizing is None
-                                         and len(scenario.vehicles) > 1):
-        raise InputError(f"expected one of the scenario's vehicles {list(scenario.vehicles)}",
-                         source=src, field="mdao.vehicle")
+    if name not in scenario.vehicles or (
+        spec.vehicle is None and scenario.sizing is None and len(scenario.vehicles) > 1
+    ):
+        raise InputError(
+            f"expected one of the scenario's vehicles {list(scenario.vehicles)}",
+            source=src,
+            field="mdao.vehicle",
+        )
     scenario.mdao_layout  # noqa: B018  (built and checked now)
     sizing = scenario.sizing
     if sizing is None:
         if spec.case is not None:
-            raise InputError("mdao.case refers to the sizing section, which the scenario lacks",
-                             source=src, field="mdao.case")
+            raise InputError(
+                "mdao.case refers to the sizing section, which the scenario lacks",
+                source=src,
+                field="mdao.case",
+            )
         return
     if sizing.index not in ("xacai", "exact"):
-        raise InputError("the MDAO loop sizes on the XACAI or the exact index; sizing.index must be "
-                         f"xacai or exact, got {sizing.index}", source=src, field="sizing.index")
+        raise InputError(
+            "the MDAO loop sizes on the XACAI or the exact index; sizing.index must be "
+            f"xacai or exact, got {sizing.index}",
+            source=src,
+            field="sizing.index",
+        )
     if spec.alpha is None and (spec.case or 1) > len(sizing.cases):
-        raise InputError(f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",
-                         source=src, field="mdao.case")
+        raise InputError(
+            f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",
+            source=src,
+            field="mdao.case",
+        )

@@ -82,8 +82,7 @@ class _Effector(StrictModel):
     @model_validator(mode="after")
     def _units(self):
         rotor = self.kind == "rotor"
-        trim, deriv = ("trim_rpm", "derivatives_per_rad_s") if rotor else \
-            ("trim_deg", "derivatives_per_rad")
+        trim, deriv = ("trim_rpm", "derivatives_per_rad_s") if rotor else ("trim_deg", "derivatives_per_rad")
         other = ("trim_deg", "derivatives_per_rad") if rotor else ("trim_rpm", "derivatives_per_rad_s")
         if getattr(self, trim) is None or getattr(self, deriv) is None:
             raise ValueError(f"a {self.kind} needs {trim} and {deriv}")
@@ -109,8 +108,7 @@ class _ScheduledSpec(StrictModel):
     @model_validator(mode="after")
     def _consistent(self):
         if self.limits not in self.limit_sets:
-            raise ValueError(f"limits {self.limits!r} is not one of the limit_sets "
-                             f"{sorted(self.limit_sets)}")
+            raise ValueError(f"limits {self.limits!r} is not one of the limit_sets {sorted(self.limit_sets)}")
         K = len(self.schedule.speeds_m_s)
         names = [e.name for e in self.effectors]
         if len(set(names)) != len(names):
@@ -121,16 +119,19 @@ class _ScheduledSpec(StrictModel):
             rows = {"trim": trim, **{f"derivatives.{a}": v for a, v in deriv.items()}}
             for key, vals in rows.items():
                 if len(vals) != K or not all(math.isfinite(x) for x in vals):
-                    raise ValueError(f"effector {e.name!r} {key}: expected {K} finite values "
-                                     f"(one per speed), got {len(vals)}")
+                    raise ValueError(
+                        f"effector {e.name!r} {key}: expected {K} finite values "
+                        f"(one per speed), got {len(vals)}"
+                    )
             if e.partner is not None and e.partner not in names:
                 raise ValueError(f"effector {e.name!r}: partner {e.partner!r} is not an effector")
         for axes, w in self.allocation_weights.items():
             axis_rows(axes)
             for n, x in w.items():
                 if n not in names or not (math.isfinite(x) and x > 0):
-                    raise ValueError(f"allocation_weights.{axes}.{n}: expected a positive weight "
-                                     "of a known effector")
+                    raise ValueError(
+                        f"allocation_weights.{axes}.{n}: expected a positive weight of a known effector"
+                    )
         return self
 
 
@@ -182,9 +183,11 @@ class ScheduledVehicle:
         try:
             return self.effector_names.index(name)
         except ValueError:
-            raise InputError(f"unknown effector {name!r}; {self.name} has "
-                             f"{', '.join(self.effector_names)}", source=self.source,
-                             field="effector") from None
+            raise InputError(
+                f"unknown effector {name!r}; {self.name} has {', '.join(self.effector_names)}",
+                source=self.source,
+                field="effector",
+            ) from None
 
     def effector(self, name: str) -> Effector:
         """The effector at the first table speed (absolute limits)."""
@@ -202,9 +205,11 @@ class ScheduledVehicle:
     def with_limits(self, name: str) -> ScheduledVehicle:
         """The same vehicle with another named limit set (``'guam'``, ``'paper'``)."""
         if name not in self.limit_sets:
-            raise InputError(f"unknown limit set {name!r}; {self.name} has "
-                             f"{', '.join(sorted(self.limit_sets))}", source=self.source,
-                             field="limits")
+            raise InputError(
+                f"unknown limit set {name!r}; {self.name} has {', '.join(sorted(self.limit_sets))}",
+                source=self.source,
+                field="limits",
+            )
         return replace(self, limits=name)
 
     # -- schedule ------------------------------------------------------------
@@ -212,8 +217,11 @@ class ScheduledVehicle:
         v = float(speed)
         lo, hi = float(self.speeds[0]), float(self.speeds[-1])
         if not (math.isfinite(v) and lo - _SPEED_TOL <= v <= hi + _SPEED_TOL):
-            raise InputError(f"airspeed {speed!r} m/s outside the table [{lo:g}, {hi:g}] m/s",
-                             source=self.source, field="speed")
+            raise InputError(
+                f"airspeed {speed!r} m/s outside the table [{lo:g}, {hi:g}] m/s",
+                source=self.source,
+                field="speed",
+            )
         v = min(max(v, lo), hi)
         k = int(np.clip(np.searchsorted(self.speeds, v, side="right") - 1, 0, len(self.speeds) - 2))
         w = (v - self.speeds[k]) / (self.speeds[k + 1] - self.speeds[k])
@@ -266,22 +274,45 @@ class ScheduledVehicle:
         u0 = self.trim_at(speed)
         lo, hi = self.increment_limits(speed) if increments else (self.lower, self.upper)
         effs = tuple(
-            Effector(name=n, kind=k, lower=float(lo[j]), upper=float(hi[j]),
-                     derivatives=B[:, j].copy(), unit="rpm" if k == "rotor" else "deg",
-                     partner=p, label=n,
-                     basis={"group": g, **({"trim": float(u0[j])} if increments else {})})
-            for j, (n, k, g, p) in enumerate(zip(self.effector_names, self.kinds, self.groups,
-                                                 self.partners)))
+            Effector(
+                name=n,
+                kind=k,
+                lower=float(lo[j]),
+                upper=float(hi[j]),
+                derivatives=B[:, j].copy(),
+                unit="rpm" if k == "rotor" else "deg",
+                partner=p,
+                label=n,
+                basis={"group": g, **({"trim": float(u0[j])} if increments else {})},
+            )
+            for j, (n, k, g, p) in enumerate(zip(self.effector_names, self.kinds, self.groups, self.partners))
+        )
         return Vehicle(
-            name=self.name, effectors=effs, mass=self.mass, inertia=self.inertia,
-            flight=FlightCondition(u_b0=float(speed)), A=np.zeros((9, 9)), authority_axes=AXES,
-            u0_full=np.zeros(6), description=self.description, source=self.source,
-            extras={"speed_m_s": float(speed), "trim": u0, "lower_abs": self.lower,
-                    "upper_abs": self.upper, "limits": self.limits, "increments": increments})
+            name=self.name,
+            effectors=effs,
+            mass=self.mass,
+            inertia=self.inertia,
+            flight=FlightCondition(u_b0=float(speed)),
+            A=np.zeros((9, 9)),
+            authority_axes=AXES,
+            u0_full=np.zeros(6),
+            description=self.description,
+            source=self.source,
+            extras={
+                "speed_m_s": float(speed),
+                "trim": u0,
+                "lower_abs": self.lower,
+                "upper_abs": self.upper,
+                "limits": self.limits,
+                "increments": increments,
+            },
+        )
 
     def __repr__(self) -> str:
-        return (f"ScheduledVehicle({self.name!r}, m={self.m}, {len(self.speeds)} speeds "
-                f"{self.speeds[0]:g}-{self.speeds[-1]:g} m/s, limits={self.limits!r})")
+        return (
+            f"ScheduledVehicle({self.name!r}, m={self.m}, {len(self.speeds)} speeds "
+            f"{self.speeds[0]:g}-{self.speeds[-1]:g} m/s, limits={self.limits!r})"
+        )
 
 
 def _limits(spec: _ScheduledSpec, ls: _LimitSet) -> tuple[np.ndarray, np.ndarray]:
@@ -314,10 +345,19 @@ def scheduled_vehicle_from_data(data: dict, source: str | None = None) -> Schedu
         weights[key] = np.array([w.get(n, np.nan) for n in names], dtype=float)
     I = spec.inertia_kg_m2
     return ScheduledVehicle(
-        name=spec.name, effector_names=tuple(names), kinds=tuple(e.kind for e in spec.effectors),
+        name=spec.name,
+        effector_names=tuple(names),
+        kinds=tuple(e.kind for e in spec.effectors),
         groups=tuple(e.group for e in spec.effectors),
         partners=tuple(e.partner for e in spec.effectors),
-        speeds=np.array(spec.schedule.speeds_m_s), derivatives=D, trim=trim,
-        limit_sets={k: _limits(spec, v) for k, v in spec.limit_sets.items()}, limits=spec.limits,
-        mass=spec.mass_kg, inertia=np.diag([I.Ixx, I.Iyy, I.Izz]), weights=weights,
-        description=spec.description, source=source)
+        speeds=np.array(spec.schedule.speeds_m_s),
+        derivatives=D,
+        trim=trim,
+        limit_sets={k: _limits(spec, v) for k, v in spec.limit_sets.items()},
+        limits=spec.limits,
+        mass=spec.mass_kg,
+        inertia=np.diag([I.Ixx, I.Iyy, I.Izz]),
+        weights=weights,
+        description=spec.description,
+        source=source,
+    )

@@ -15,8 +15,18 @@ from pydantic import Field, field_validator, model_validator
 from ftsizing.io.resources import StrictModel
 from ftsizing.model.layout import FAMILIES
 
-__all__ = ["DEFAULT_RESPONSES", "EPSILON", "INDICES", "LAMBDA", "AuditSpec", "DoeSpec",
-           "EvaluationSpec", "MdaoSpec", "OutputsSpec", "SizingSpec"]
+__all__ = [
+    "DEFAULT_RESPONSES",
+    "EPSILON",
+    "INDICES",
+    "LAMBDA",
+    "AuditSpec",
+    "DoeSpec",
+    "EvaluationSpec",
+    "MdaoSpec",
+    "OutputsSpec",
+    "SizingSpec",
+]
 
 #: Energy weight λ of eq 52 (default). λ ≪ ε: the energy term only picks, among
 #: allocations that hold u0' with the same sizing, the one of least effort.
@@ -58,8 +68,7 @@ class SizingSpec(StrictModel):
     def _bare_alphas(cls, v):
         """A bare number in ``cases`` is an alpha."""
         if isinstance(v, list):
-            return [{"alpha": c} if isinstance(c, (int, float)) and not isinstance(c, bool) else c
-                    for c in v]
+            return [{"alpha": c} if isinstance(c, (int, float)) and not isinstance(c, bool) else c for c in v]
         return v
 
     @field_validator("k_cap")
@@ -93,8 +102,10 @@ class _Design(StrictModel):
     mtow_kg: float | None = Field(None, gt=0)
     thrust_to_weight: dict[str, float] = {}
     wing: _Wing | None = Field(
-        None, description="the wing's drag polar; needed by surfaces and by every condition with "
-                          "speed > 0 (a configuration model's wing comes from its inputs)")
+        None,
+        description="the wing's drag polar; needed by surfaces and by every condition with "
+        "speed > 0 (a configuration model's wing comes from its inputs)",
+    )
     tails: _Tails = _Tails()
     area_ratio: dict[str, float] = {}
     rotor_arms: dict[str, _Arms] = {}
@@ -136,8 +147,10 @@ class MdaoSpec(StrictModel):
     case: int | None = Field(None, ge=1)
     alpha: float | None = Field(None, ge=0)
     families: dict[str, list[str]] | None = Field(
-        None, description="effectors sized together; a configuration model's are inferred when omitted "
-                          "(surfaces by type, rotors by role)")
+        None,
+        description="effectors sized together; a configuration model's are inferred when omitted "
+        "(surfaces by type, rotors by role)",
+    )
     design: _Design = Field(_Design(), description="initial design; a configuration model gives its own")
     mass_model: _MassModel
     solver: _Solver = _Solver()
@@ -221,8 +234,7 @@ class EvaluationSpec(StrictModel):
     """The ``evaluation:`` section: the allocation paper's sweep (:mod:`ftsizing.allocation.study`)."""
 
     speeds_m_s: Literal["table"] | list[float] = "table"
-    axes: list[Literal["longitudinal", "lateral", "full"]] = Field(["longitudinal", "lateral"],
-                                                                     min_length=1)
+    axes: list[Literal["longitudinal", "lateral", "full"]] = Field(["longitudinal", "lateral"], min_length=1)
     allocators: list[str] | None = None
     allocator_options: dict[str, dict[str, Any]] = {}
     limits: str | None = None

@@ -45,8 +45,14 @@ AXES = ("X", "Y", "Z", "L", "M", "N")
 LONGITUDINAL = ("X", "Z", "M")
 LATERAL = ("Y", "L", "N")
 FULL = AXES
-_AXIS_SETS = {"longitudinal": LONGITUDINAL, "lon": LONGITUDINAL, "lateral": LATERAL,
-              "lat": LATERAL, "full": FULL, "6d": FULL}
+_AXIS_SETS = {
+    "longitudinal": LONGITUDINAL,
+    "lon": LONGITUDINAL,
+    "lateral": LATERAL,
+    "lat": LATERAL,
+    "full": FULL,
+    "6d": FULL,
+}
 STATES = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
 _FORCE_AXES = ("X", "Y", "Z")
 
@@ -56,8 +62,9 @@ def axis_indices(axes: Sequence[str], *, source: str | None = None, field: str =
     out = []
     for name in axes:
         if name not in AXES:
-            raise InputError(f"unknown axis {name!r}; expected one of {', '.join(AXES)}",
-                             source=source, field=field)
+            raise InputError(
+                f"unknown axis {name!r}; expected one of {', '.join(AXES)}", source=source, field=field
+            )
         out.append(AXES.index(name))
     if len(set(out)) != len(out):
         raise InputError(f"axes repeat: {list(axes)}", source=source, field=field)
@@ -68,12 +75,13 @@ def axis_rows(axes: str | Sequence[str]) -> list[int]:
     """Rows of X Y Z L M N for ``'longitudinal'``, ``'lateral'``, ``'full'`` or axis names."""
     names = _AXIS_SETS.get(axes.lower(), None) if isinstance(axes, str) else tuple(axes)
     if names is None:
-        raise InputError(f"unknown axis set {axes!r}; expected longitudinal, lateral, full or "
-                         "a list of X Y Z L M N", field="axes")
+        raise InputError(
+            f"unknown axis set {axes!r}; expected longitudinal, lateral, full or a list of X Y Z L M N",
+            field="axes",
+        )
     bad = [a for a in names if a not in AXES]
     if bad or len(set(names)) != len(names):
-        raise InputError(f"expected distinct axes among X Y Z L M N, got {list(names)}",
-                         field="axes")
+        raise InputError(f"expected distinct axes among X Y Z L M N, got {list(names)}", field="axes")
     return [AXES.index(a) for a in names]
 
 
@@ -244,7 +252,9 @@ class Vehicle:
         except ValueError:
             raise InputError(
                 f"unknown effector {name!r}; {self.name} has {', '.join(self.names)}",
-                source=self.source, field="effector") from None
+                source=self.source,
+                field="effector",
+            ) from None
 
     def effector(self, name: str) -> Effector:
         return self.effectors[self.index(name)]
@@ -264,14 +274,18 @@ class Vehicle:
     @property
     def Bl_full(self) -> np.ndarray:
         """Linear effectiveness, shape (6, m), rows X Y Z L M N."""
-        return self._memo("Bl_full", lambda: np.column_stack([e.bl for e in self.effectors])
-                          if self.effectors else np.zeros((6, 0))).copy()
+        return self._memo(
+            "Bl_full",
+            lambda: np.column_stack([e.bl for e in self.effectors]) if self.effectors else np.zeros((6, 0)),
+        ).copy()
 
     @property
     def Bnl_full(self) -> np.ndarray:
         """Even-term effectiveness, shape (6, m)."""
-        return self._memo("Bnl_full", lambda: np.column_stack([e.bnl for e in self.effectors])
-                          if self.effectors else np.zeros((6, 0))).copy()
+        return self._memo(
+            "Bnl_full",
+            lambda: np.column_stack([e.bnl for e in self.effectors]) if self.effectors else np.zeros((6, 0)),
+        ).copy()
 
     @property
     def Bf_full(self) -> np.ndarray:
@@ -345,8 +359,10 @@ class Vehicle:
         return replace(self, u0_full=as_vector(u0_full, 6, "u0_full"))
 
     def __repr__(self) -> str:  # numpy arrays make the dataclass repr unreadable
-        return (f"Vehicle({self.name!r}, m={self.m}, axes={list(self.authority_axes)}, "
-                f"effectors={list(self.names)})")
+        return (
+            f"Vehicle({self.name!r}, m={self.m}, axes={list(self.authority_axes)}, "
+            f"effectors={list(self.names)})"
+        )
 
 
 # ------------------------------------------------------------ file schema (pydantic)
@@ -364,28 +380,36 @@ class _EffectorSpec(StrictModel):
     positions (``rho1:lock@+25deg``).
     """
 
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$",
-                      description="identifier used in failure strings and scenario fields")
+    name: str = Field(
+        pattern=r"^[A-Za-z_][A-Za-z0-9_]*$",
+        description="identifier used in failure strings and scenario fields",
+    )
     label: str = Field("", description="pretty name for tables and figures (ρ1, τp)")
     kind: Literal["surface", "rotor"] = Field(
-        description="surfaces may lock in place and carry even (drag) terms")
+        description="surfaces may lock in place and carry even (drag) terms"
+    )
     limits_deg: tuple[float, float] | None = Field(None, description="[lower, upper] deflection, deg")
     limits_rpm: tuple[float, float] | None = Field(None, description="[lower, upper] speed, rpm")
     limits_N: tuple[float, float] | None = Field(None, description="[lower, upper] thrust, N")
     limits: tuple[float, float] | None = Field(
-        None, description="[lower, upper], dimensionless (a thrust setting, usually [0, 1])")
+        None, description="[lower, upper], dimensionless (a thrust setting, usually [0, 1])"
+    )
     derivatives: dict[str, float] = Field(
         description="effect per unit input on the axes X Y Z L M N (N or N·m per rad for "
-                    "surfaces, per unit of the limits for rotors); axes left out are 0. Body "
-                    "axes: X forward, Y right, Z down, so rotor thrust is negative on Z (Du's "
-                    "hexacopters: -1 N/N); the sizing paper's hybrid (eq 83) writes VTOL thrust "
-                    "as +Z. Keep one convention in a model: u0 and the derivatives must agree")
+        "surfaces, per unit of the limits for rotors); axes left out are 0. Body "
+        "axes: X forward, Y right, Z down, so rotor thrust is negative on Z (Du's "
+        "hexacopters: -1 N/N); the sizing paper's hybrid (eq 83) writes VTOL thrust "
+        "as +Z. Keep one convention in a model: u0 and the derivatives must agree"
+    )
     even: list[str] = Field([], description="axes on which the effect is d·|δ| (drag, eq 33)")
     partner: str | None = Field(
-        None, description="symmetric partner (left/right aileron), not resized when this one fails")
+        None, description="symmetric partner (left/right aileron), not resized when this one fails"
+    )
     basis: dict[str, Any] = Field(
-        {}, description="physical basis for sizing: role (forward/vtol), max_thrust_N, x_m, y_m "
-                        "(body axes, m), spin (+1/-1), area_m2")
+        {},
+        description="physical basis for sizing: role (forward/vtol), max_thrust_N, x_m, y_m "
+        "(body axes, m), spin (+1/-1), area_m2",
+    )
 
     @model_validator(mode="after")
     def _one_limit(self):
@@ -400,10 +424,16 @@ class _EffectorSpec(StrictModel):
             raise ValueError(f"{given[0]}: expected lower < upper, got [{lo}, {hi}]")
         wrong = {"surface": ("limits_N", "limits_rpm"), "rotor": ("limits_deg",)}[self.kind]
         if given[0] in wrong:
-            expected = "limits_deg (a deflection)" if self.kind == "surface" else \
-                "limits_N, limits_rpm or limits (a thrust setting)"
-            raise FieldError(given[0], f"a {self.kind}'s limits are not given in "
-                                       f"{given[0].removeprefix('limits_')}; expected {expected}")
+            expected = (
+                "limits_deg (a deflection)"
+                if self.kind == "surface"
+                else "limits_N, limits_rpm or limits (a thrust setting)"
+            )
+            raise FieldError(
+                given[0],
+                f"a {self.kind}'s limits are not given in "
+                f"{given[0].removeprefix('limits_')}; expected {expected}",
+            )
         return self
 
     @field_validator("derivatives")
@@ -484,10 +514,13 @@ class _VehicleSpec(StrictModel):
     inertia_kg_m2: _InertiaSpec
     flight_condition: _FlightSpec
     state_matrix: list[list[float]] | None = Field(
-        None, description="9x9, states u v w p q r phi theta psi; if omitted, gravity and "
-                          "kinematics at the flight condition's speed, no aerodynamic derivative")
+        None,
+        description="9x9, states u v w p q r phi theta psi; if omitted, gravity and "
+        "kinematics at the flight condition's speed, no aerodynamic derivative",
+    )
     authority_axes: list[str] = Field(
-        description="axes of the authority index, e.g. [X, L, M, N] in cruise, [Z, L, M, N] in hover")
+        description="axes of the authority index, e.g. [X, L, M, N] in cruise, [Z, L, M, N] in hover"
+    )
     nominal_effort: _NominalEffort
     effectors: list[_EffectorSpec] = Field(min_length=1)
     extras: dict[str, Any] = Field({}, description="free data read by the MDAO set-up (wing_span_m, ...)")
@@ -522,15 +555,20 @@ class _VehicleSpec(StrictModel):
         names = [e.name for e in self.effectors]
         for j, n in enumerate(names):
             if n in names[:j]:
-                raise FieldError(f"effectors[{j}].name", f"duplicate effector names {[n]} "
-                                 f"(effectors[{names.index(n)}] has that name too)")
+                raise FieldError(
+                    f"effectors[{j}].name",
+                    f"duplicate effector names {[n]} (effectors[{names.index(n)}] has that name too)",
+                )
         by_name = {e.name: e for e in self.effectors}
         for i, e in enumerate(self.effectors):
             _check_partner(e, by_name, f"effectors[{i}].partner")
         n, m = len(self.authority_axes), len(self.effectors)
         if m < n - 1:
-            raise FieldError("effectors", f"{m} effectors for the {n} authority axes "
-                             f"{self.authority_axes}: the index needs at least n - 1 = {n - 1}")
+            raise FieldError(
+                "effectors",
+                f"{m} effectors for the {n} authority axes "
+                f"{self.authority_axes}: the index needs at least n - 1 = {n - 1}",
+            )
         return self
 
 
@@ -544,12 +582,18 @@ def _check_partner(e, by_name: dict, field: str) -> None:
     if other is e:
         raise FieldError(field, f"effector {e.name!r} is its own partner")
     if other.kind != e.kind:
-        raise FieldError(field, f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
-                                f"{other.kind}; partners are of one kind")
+        raise FieldError(
+            field,
+            f"effector {e.name!r} ({e.kind}): partner {e.partner!r} is a "
+            f"{other.kind}; partners are of one kind",
+        )
     if other.partner != e.name:
-        raise FieldError(field, f"effector {e.name!r}: partner {e.partner!r} has partner "
-                                f"{other.partner!r}; partners name each other (give {e.partner} "
-                                f"partner: {e.name})")
+        raise FieldError(
+            field,
+            f"effector {e.name!r}: partner {e.partner!r} has partner "
+            f"{other.partner!r}; partners name each other (give {e.partner} "
+            f"partner: {e.name})",
+        )
 
 
 def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
@@ -590,19 +634,41 @@ def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     for e in spec.effectors:
         unit, lo, hi = e.unit_and_limits()
         d = np.array([e.derivatives.get(ax, 0.0) for ax in AXES], dtype=float)
-        effectors.append(Effector(name=e.name, kind=e.kind, lower=lo, upper=hi, derivatives=d,
-                                  even=tuple(e.even), unit=unit, partner=e.partner,
-                                  label=e.label or e.name, basis=dict(e.basis)))
+        effectors.append(
+            Effector(
+                name=e.name,
+                kind=e.kind,
+                lower=lo,
+                upper=hi,
+                derivatives=d,
+                even=tuple(e.even),
+                unit=unit,
+                partner=e.partner,
+                label=e.label or e.name,
+                basis=dict(e.basis),
+            )
+        )
     I = spec.inertia_kg_m2
     inertia = np.array([[I.Ixx, 0, -I.Ixz], [0, I.Iyy, 0], [-I.Ixz, 0, I.Izz]], dtype=float)
     fc = spec.flight_condition
-    A = (rigid_body_state_matrix(fc.u_b0_m_s, fc.g_m_s2) if spec.state_matrix is None
-         else np.array(spec.state_matrix, dtype=float))
+    A = (
+        rigid_body_state_matrix(fc.u_b0_m_s, fc.g_m_s2)
+        if spec.state_matrix is None
+        else np.array(spec.state_matrix, dtype=float)
+    )
     vehicle = Vehicle(
-        name=spec.name, effectors=tuple(effectors), mass=spec.mass_kg, inertia=inertia,
+        name=spec.name,
+        effectors=tuple(effectors),
+        mass=spec.mass_kg,
+        inertia=inertia,
         flight=FlightCondition(fc.u_b0_m_s, fc.air_density_kg_m3, math.radians(fc.theta0_deg), fc.g_m_s2),
-        A=A, authority_axes=tuple(spec.authority_axes), u0_full=_nominal_effort(spec),
-        description=spec.description, source=source, extras=dict(spec.extras))
+        A=A,
+        authority_axes=tuple(spec.authority_axes),
+        u0_full=_nominal_effort(spec),
+        description=spec.description,
+        source=source,
+        extras=dict(spec.extras),
+    )
     _check_range(vehicle, source)
     return vehicle
 
@@ -619,8 +685,11 @@ def _check_range(vehicle: Vehicle, source: str | None) -> None:
         span = vehicle.upper * 0.5 - vehicle.lower * 0.5
         reach = np.abs(vehicle.Bf_full) * span
     if not np.all(np.isfinite(effort)):
-        raise InputError("the nominal effort overflows the floating-point range (mass, g, speed "
-                         "or wing area too large)", source=source, field="nominal_effort")
+        raise InputError(
+            "the nominal effort overflows the floating-point range (mass, g, speed or wing area too large)",
+            source=source,
+            field="nominal_effort",
+        )
     bad = ~(np.all(np.isfinite(accel), axis=0) & np.all(np.isfinite(reach), axis=0))
     if bad.any():
         j = int(np.flatnonzero(bad)[0])
@@ -628,4 +697,6 @@ def _check_range(vehicle: Vehicle, source: str | None) -> None:
             f"effector {vehicle.names[j]!r}: its derivatives, divided by the mass and inertia or "
             "multiplied by its range, overflow the floating-point range; expected derivatives and "
             "limits whose products stay below 1e308 (write them in SI units)",
-            source=source, field=f"effectors[{j}].derivatives")
+            source=source,
+            field=f"effectors[{j}].derivatives",
+        )

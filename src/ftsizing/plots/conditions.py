@@ -42,8 +42,10 @@ def kmax_against_condition(study, number: int = 1, index: str | None = None):
     x, xlabel, ticks = _x(study)
     by = study.kmax_by_condition(number, index)
     names, labels = list(study.names), list(study.effector_labels)
-    K = np.array([[np.nan if by[c.name][n] is None else by[c.name][n] for n in names]
-                  for c in study.conditions], dtype=float).reshape(len(x), len(names))
+    K = np.array(
+        [[np.nan if by[c.name][n] is None else by[c.name][n] for n in names] for c in study.conditions],
+        dtype=float,
+    ).reshape(len(x), len(names))
     if ticks is not None or len(x) < _LINE_MIN:
         return _bars_by_condition(study, K, number, index)
     fig, ax = plt.subplots(figsize=(9.5, 4.4), layout="constrained")
@@ -53,27 +55,45 @@ def kmax_against_condition(study, number: int = 1, index: str | None = None):
     for j, lab in enumerate(labels):
         if np.nanmax(np.nan_to_num(K[:, j], nan=1.0)) - 1.0 <= _RESIZED:
             continue
-        ax.plot(x, K[:, j], marker="s" if names[j] in surface else "o", ms=3.5, lw=1.2,
-                ls="--" if names[j] in surface else "-", color=colours(j % 20), label=lab)
+        ax.plot(
+            x,
+            K[:, j],
+            marker="s" if names[j] in surface else "o",
+            ms=3.5,
+            lw=1.2,
+            ls="--" if names[j] in surface else "-",
+            color=colours(j % 20),
+            label=lab,
+        )
         shown += 1
     _regimes(ax, study, x)
     cases = [study.per_condition[c.name].case(number, index) for c in study.conditions]
     missed = [xi for xi, case in zip(x, cases) if case.not_met]
     if missed:
-        ax.plot(missed, np.ones(len(missed)), "x", color="tab:red", ms=7,
-                label="requirement not met in some scenario")
+        ax.plot(
+            missed,
+            np.ones(len(missed)),
+            "x",
+            color="tab:red",
+            ms=7,
+            label="requirement not met in some scenario",
+        )
     ax.axhline(1.0, color="0.6", lw=0.8)
     alpha = cases[0].alpha
     ix = (index or study.index).upper()
-    ax.set_title(f"{study.scenario}: K_max at each condition, case {number} (α = {alpha:g}, {ix}, "
-                 f"ρ_ref at each condition)", fontsize=10)
+    ax.set_title(
+        f"{study.scenario}: K_max at each condition, case {number} (α = {alpha:g}, {ix}, "
+        f"ρ_ref at each condition)",
+        fontsize=10,
+    )
     ax.set_xlabel(xlabel)
     ax.set_ylabel("K_max (–)")
     if ticks is not None:
         ax.set_xticks(x, ticks)
     if shown == 0:
-        ax.text(0.5, 0.5, "no effector resized at any condition", transform=ax.transAxes,
-                ha="center", va="center")
+        ax.text(
+            0.5, 0.5, "no effector resized at any condition", transform=ax.transAxes, ha="center", va="center"
+        )
     if shown or missed:
         ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(alpha=0.3)
@@ -85,12 +105,18 @@ def _bars_by_condition(study, K, number, index):
     cases = [study.per_condition[c.name].case(number, index) for c in study.conditions]
     ix = (index or study.index).upper()
     fig, ax = plt.subplots(figsize=(9.5, 4.4), layout="constrained")
-    series = [f"{c.name} ({c.speed:g} m/s)" + (f"\n{len(case.not_met)} scenario(s) not met"
-                                                if case.not_met else "")
-              for c, case in zip(study.conditions, cases)]
-    _bars(ax, K, list(study.effector_labels), series,
-          title=f"{study.scenario}: K_max at each condition, case {number} (α = {cases[0].alpha:g}, "
-                f"{ix}, ρ_ref at each condition)")
+    series = [
+        f"{c.name} ({c.speed:g} m/s)" + (f"\n{len(case.not_met)} scenario(s) not met" if case.not_met else "")
+        for c, case in zip(study.conditions, cases)
+    ]
+    _bars(
+        ax,
+        K,
+        list(study.effector_labels),
+        series,
+        title=f"{study.scenario}: K_max at each condition, case {number} (α = {cases[0].alpha:g}, "
+        f"{ix}, ρ_ref at each condition)",
+    )
     return fig
 
 
@@ -111,9 +137,16 @@ def _regimes(ax, study, x) -> None:
         if a is not None and b is not None and tuple(a) != tuple(b):
             mid = 0.5 * (x[i - 1] + x[i])
             ax.axvline(mid, color="0.3", ls=":", lw=1)
-            ax.annotate(f"axes {' '.join(a)} | {' '.join(b)}", (mid, 1.0), xytext=(3, 4),
-                        textcoords="offset points", fontsize=7, color="0.3", rotation=90,
-                        va="bottom")
+            ax.annotate(
+                f"axes {' '.join(a)} | {' '.join(b)}",
+                (mid, 1.0),
+                xytext=(3, 4),
+                textcoords="offset points",
+                fontsize=7,
+                color="0.3",
+                rotation=90,
+                va="bottom",
+            )
 
 
 def kmax_over_conditions(study):
@@ -124,10 +157,14 @@ def kmax_over_conditions(study):
         km, _ = study.kmax(number)
         rows.append([np.nan if km[n] is None else km[n] for n in study.names])
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
-    _bars(ax, np.array(rows, dtype=float).reshape(len(keys), len(study.names)),
-          list(study.effector_labels), [f"case {n}: α = {a:g}" for _, n, a, _ in keys],
-          title=f"{study.scenario}: K_max over {len(study.conditions)} conditions × failures "
-                f"({study.index.upper()})")
+    _bars(
+        ax,
+        np.array(rows, dtype=float).reshape(len(keys), len(study.names)),
+        list(study.effector_labels),
+        [f"case {n}: α = {a:g}" for _, n, a, _ in keys],
+        title=f"{study.scenario}: K_max over {len(study.conditions)} conditions × failures "
+        f"({study.index.upper()})",
+    )
     return fig
 
 

@@ -20,13 +20,18 @@ from ftsizing.allocation import ALLOCATORS
 from ftsizing.allocation.attainable import LATERAL, LONGITUDINAL, afms
 from ftsizing.allocation.study import rotor_stop_note
 
-__all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures",
-           "time_per_solve"]
+__all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures", "time_per_solve"]
 
 _AXES_LABELS = {"longitudinal": LONGITUDINAL, "lateral": LATERAL}
-_STYLE = {"pseudoinverse": ("C0", "o"), "weighted_pseudoinverse": ("C1", "s"),
-          "redistributed_pseudoinverse": ("C2", "^"), "sign_preserving": ("C3", "v"),
-          "direct_allocation": ("C4", "D"), "mixed_l1": ("C5", "P"), "wls_active_set": ("C6", "X")}
+_STYLE = {
+    "pseudoinverse": ("C0", "o"),
+    "weighted_pseudoinverse": ("C1", "s"),
+    "redistributed_pseudoinverse": ("C2", "^"),
+    "sign_preserving": ("C3", "v"),
+    "direct_allocation": ("C4", "D"),
+    "mixed_l1": ("C5", "P"),
+    "wls_active_set": ("C6", "X"),
+}
 
 
 def _faces(Z) -> list[np.ndarray]:
@@ -70,8 +75,9 @@ def _legend_outside(fig, axes_list) -> None:
         fig.legend(handles, labels, loc="outside right upper", fontsize=7)
 
 
-def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
-               axes=("longitudinal", "lateral")) -> Figure | None:
+def afms_hulls(
+    vehicle, speeds, H_fault=None, *, fault_label: str = "fault", axes=("longitudinal", "lateral")
+) -> Figure | None:
     """Nominal Φ (grey) and, with ``H_fault`` (remaining effectiveness per effector), the
     faulted Φ (red), per axis set (rows) and speed (columns): Figs 3-4 of the paper.
 
@@ -97,8 +103,9 @@ def afms_hulls(vehicle, speeds, H_fault=None, *, fault_label: str = "fault",
             for Z, color, alpha, _ in sets:
                 faces = [f * scale for f in _faces(Z)]
                 if faces:
-                    ax.add_collection3d(Poly3DCollection(faces, facecolor=color, alpha=alpha,
-                                                         edgecolor="k", linewidth=0.1))
+                    ax.add_collection3d(
+                        Poly3DCollection(faces, facecolor=color, alpha=alpha, edgecolor="k", linewidth=0.1)
+                    )
                     pts.append(Z.vertices * scale)
             if pts:
                 P = np.vstack(pts)
@@ -161,11 +168,25 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
                 if not rs:
                     continue
                 color, marker = _STYLE.get(name, (None, "."))
-                y = np.array([np.nan if r.get(f"coverage_{method}") is None else 100 * r[f"coverage_{method}"]
-                              for r in rs], dtype=float)
+                y = np.array(
+                    [
+                        np.nan if r.get(f"coverage_{method}") is None else 100 * r[f"coverage_{method}"]
+                        for r in rs
+                    ],
+                    dtype=float,
+                )
                 x = np.array([r["speed_m_s"] for r in rs]) + (k - (len(names) - 1) / 2) * step
-                ax.plot(x, y, marker=marker, ms=4, mfc="none" if k % 2 else color, color=color,
-                        lw=1.0, alpha=0.9, label=_label(name))
+                ax.plot(
+                    x,
+                    y,
+                    marker=marker,
+                    ms=4,
+                    mfc="none" if k % 2 else color,
+                    color=color,
+                    lw=1.0,
+                    alpha=0.9,
+                    label=_label(name),
+                )
                 curves[name] = y
                 flat += [r["speed_m_s"] for r in rs if r.get("degenerate")]
             if flat:
@@ -173,8 +194,14 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
             _mark_rotor_stop(ax, stop, speeds)
             full = [n for n, y in curves.items() if np.isfinite(y).any() and np.nanmin(y) > 99.9]
             if len(full) > 1:
-                ax.text(0.02, 0.04, f"{len(full)} allocators at 100 % throughout\n(lines coincide; "
-                        "markers offset)", transform=ax.transAxes, fontsize=6.5, color="0.25")
+                ax.text(
+                    0.02,
+                    0.04,
+                    f"{len(full)} allocators at 100 % throughout\n(lines coincide; markers offset)",
+                    transform=ax.transAxes,
+                    fontsize=6.5,
+                    color="0.25",
+                )
             ax.set_xlabel("airspeed V (m/s)")
             ax.set_ylabel("vol(Π) / vol(Φ) (%)")
             ax.set_ylim(-3, 105)
@@ -183,8 +210,13 @@ def coverage_vs_speed(table, *, method: str = "paper", cases=None, axes=None) ->
     note = rotor_stop_note(stop) if stop and min(speeds) < stop["speed_m_s"] <= max(speeds) else ""
     if note:  # left-aligned, wrapped: the legend sits at the top right
         width = int(15 * fig.get_figwidth() * len(axes) / (len(axes) + 0.4))
-        fig.suptitle("\n".join(textwrap.fill(p, width) for p in note.split("\n")), x=0.01,
-                     ha="left", fontsize=7.5, color="0.2")
+        fig.suptitle(
+            "\n".join(textwrap.fill(p, width) for p in note.split("\n")),
+            x=0.01,
+            ha="left",
+            fontsize=7.5,
+            color="0.2",
+        )
     _legend_outside(fig, panels)
     return fig
 
@@ -195,9 +227,18 @@ def _mark_rotor_stop(ax, stop, speeds) -> None:
         return
     v = stop["speed_m_s"]
     ax.axvline(v, color="0.35", ls="--", lw=0.9, zorder=1)
-    ax.text(v, 50, f"rotors stopped ≥ {v:.2f} m/s", fontsize=6.5, color="0.2", ha="center",
-            va="center", rotation=90, bbox={"fc": "white", "ec": "0.6", "lw": 0.5, "pad": 1.5,
-                                            "alpha": 0.9}, zorder=5)
+    ax.text(
+        v,
+        50,
+        f"rotors stopped ≥ {v:.2f} m/s",
+        fontsize=6.5,
+        color="0.2",
+        ha="center",
+        va="center",
+        rotation=90,
+        bbox={"fc": "white", "ec": "0.6", "lw": 0.5, "pad": 1.5, "alpha": 0.9},
+        zorder=5,
+    )
 
 
 def effort_bars(table, *, cases=None, axes=None) -> Figure:
@@ -217,14 +258,11 @@ def effort_bars(table, *, cases=None, axes=None) -> Figure:
                 e = [r.get("effort", np.nan) for r in _rows(table, case, ax_set, name)]
                 e = np.array([np.nan if x is None else x for x in e], dtype=float)
                 vals.append(100 * np.nanmean(e) if np.isfinite(e).any() else np.nan)
-            ax.bar(np.arange(len(names)) + (k - (len(cases) - 1) / 2) * width, vals, width,
-                   label=case)
-        ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right",
-                      fontsize=8)
+            ax.bar(np.arange(len(names)) + (k - (len(cases) - 1) / 2) * width, vals, width, label=case)
+        ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right", fontsize=8)
         ax.set_xlabel("allocator")
         ax.set_ylabel("mean |Δu| / range (%)")
-        ax.set_title(f"{ax_set}: effort, mean over speeds and the commands each reproduces",
-                     fontsize=9)
+        ax.set_title(f"{ax_set}: effort, mean over speeds and the commands each reproduces", fontsize=9)
         ax.grid(axis="y", alpha=0.3)
     _legend_outside(fig, panels)
     return fig
@@ -243,8 +281,9 @@ def time_per_solve(table, *, case: str = "nominal", axes=None, key: str = "time_
             if rs and rs[0].get(key) is not None:
                 color, marker = _STYLE.get(name, (None, "."))
                 t = [np.nan if r[key] is None else r[key] for r in rs]
-                ax.semilogy([r["speed_m_s"] for r in rs], t, marker=marker, ms=3.5, color=color,
-                            label=_label(name))
+                ax.semilogy(
+                    [r["speed_m_s"] for r in rs], t, marker=marker, ms=3.5, color=color, label=_label(name)
+                )
         ax.set_xlabel("airspeed V (m/s)")
         ax.set_ylabel("time per solve (s)")
         ax.set_title(f"{ax_set} ({case})")
@@ -253,8 +292,17 @@ def time_per_solve(table, *, case: str = "nominal", axes=None, key: str = "time_
     return fig
 
 
-def save_evaluation_figures(table, vehicle, out_dir, *, speeds=(), hull_case=None, hull_H=None,
-                            formats=("png", "svg"), effort_cases=None) -> list[Path]:
+def save_evaluation_figures(
+    table,
+    vehicle,
+    out_dir,
+    *,
+    speeds=(),
+    hull_case=None,
+    hull_H=None,
+    formats=("png", "svg"),
+    effort_cases=None,
+) -> list[Path]:
     """Write the evaluation figures into ``out_dir`` (created); returns the paths written.
 
     Panels follow the table: its axis sets (a ``full`` set has no 3-D hull to draw) and
@@ -263,13 +311,19 @@ def save_evaluation_figures(table, vehicle, out_dir, *, speeds=(), hull_case=Non
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     axes = _data_axes(table)
-    figs = {"afms_nominal": afms_hulls(vehicle, speeds, axes=axes) if speeds else None,
-            "afms_fault": afms_hulls(vehicle, speeds, hull_H, fault_label=hull_case or "fault", axes=axes)
-            if speeds and hull_H is not None else None,
-            **{f"coverage_{m}": coverage_vs_speed(table, method=m) for m in ("paper", "exact")
-               if any(f"coverage_{m}" in r for r in table.rows)},
-            "effort": effort_bars(table, cases=effort_cases),
-            "time_per_solve": time_per_solve(table)}
+    figs = {
+        "afms_nominal": afms_hulls(vehicle, speeds, axes=axes) if speeds else None,
+        "afms_fault": afms_hulls(vehicle, speeds, hull_H, fault_label=hull_case or "fault", axes=axes)
+        if speeds and hull_H is not None
+        else None,
+        **{
+            f"coverage_{m}": coverage_vs_speed(table, method=m)
+            for m in ("paper", "exact")
+            if any(f"coverage_{m}" in r for r in table.rows)
+        },
+        "effort": effort_bars(table, cases=effort_cases),
+        "time_per_solve": time_per_solve(table),
+    }
     paths = []
     for stem, fig in figs.items():
         if fig is None:

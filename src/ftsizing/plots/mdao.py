@@ -43,8 +43,7 @@ def convergence(result):
     ax2.set_title(f"MTOW: {mtow[0]:.4f} → {mtow[-1]:.4f} kg" if mtow else "MTOW", fontsize=9)
     ax2.ticklabel_format(axis="y", useOffset=False)
     ax2.grid(alpha=0.3)
-    fig.suptitle(f"{result.setup.study.name}: fault-tolerant sizing loop "
-                 f"({result.iterations} iterations)")
+    fig.suptitle(f"{result.setup.study.name}: fault-tolerant sizing loop ({result.iterations} iterations)")
     return fig
 
 
@@ -53,29 +52,43 @@ def kmax_passes(result):
     from ftsizing.plots.sizing import _bars
 
     names = list(result.setup.vehicle.names)
-    values = np.array([[np.nan if d.get(n) is None else d[n] for n in names]
-                       for d in (result.first_pass["K_max"], result.K_max)], dtype=float)
+    values = np.array(
+        [
+            [np.nan if d.get(n) is None else d[n] for n in names]
+            for d in (result.first_pass["K_max"], result.K_max)
+        ],
+        dtype=float,
+    )
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     m1 = result.first_pass["MTOW"]
     outcome = getattr(result, "fault_tolerance", "met")
     if outcome == "unmet":  # nothing sized: no K_max to draw (n/a), not bars at 1
         values[:] = np.nan
-    note = {"unmet": "\nUNMET: no (condition, failure) pair can be sized — K_max = 1 is NOT a "
-                     "fault-tolerant design",
-            "partial": f"\n{result.unmet} (condition, failure) pair(s) cannot be sized and do not "
-                       "drive K_max"}.get(outcome, "")
-    _bars(ax, values, list(result.setup.vehicle.labels),
-          [f"single pass\n(MTOW {m1:.3f} kg)", f"converged\n(MTOW {result.MTOW:.3f} kg)"],
-          title=f"{result.setup.study.name}: maximum sizing factors, α = {result.setup.alpha:g}, "
-                "each on its design's initial sizing" + note)
+    note = {
+        "unmet": "\nUNMET: no (condition, failure) pair can be sized — K_max = 1 is NOT a "
+        "fault-tolerant design",
+        "partial": f"\n{result.unmet} (condition, failure) pair(s) cannot be sized and do not drive K_max",
+    }.get(outcome, "")
+    _bars(
+        ax,
+        values,
+        list(result.setup.vehicle.labels),
+        [f"single pass\n(MTOW {m1:.3f} kg)", f"converged\n(MTOW {result.MTOW:.3f} kg)"],
+        title=f"{result.setup.study.name}: maximum sizing factors, α = {result.setup.alpha:g}, "
+        "each on its design's initial sizing" + note,
+    )
     if outcome == "unmet":
         ax.title.set_color("C3")
     return fig
 
 
 #: Units of the DOE responses the loop publishes (FAST-OAD names); others are written as given.
-_UNITS = {"data:weight:aircraft:MTOW": "kg", "data:sizing:K_max": "–",
-          "data:sizing:unmet_cases": "count", "data:sizing:met_cases": "count"}
+_UNITS = {
+    "data:weight:aircraft:MTOW": "kg",
+    "data:sizing:K_max": "–",
+    "data:sizing:unmet_cases": "count",
+    "data:sizing:met_cases": "count",
+}
 
 
 def _axis_name(name: str, units: str | None) -> str:
@@ -92,13 +105,20 @@ def doe_scatter(result):
     spec = result.spec
     dvs = [v.name for v in spec.design_variables]
     dv_units = {v.name: getattr(v, "units", None) for v in spec.design_variables}
-    resp = [k for k in (rows[0] if rows else {}) if k not in dvs and k != "index"
-            and not isinstance(rows[0][k], (list, str))]
+    resp = [
+        k
+        for k in (rows[0] if rows else {})
+        if k not in dvs and k != "index" and not isinstance(rows[0][k], (list, str))
+    ]
     units = result.cases.meta.get("units") or {}
     labels = list(result.cases.meta.get("effector_labels") or [])
-    fig, axes = plt.subplots(max(len(resp), 1), max(len(dvs), 1),
-                             figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)),
-                             layout="constrained", squeeze=False)
+    fig, axes = plt.subplots(
+        max(len(resp), 1),
+        max(len(dvs), 1),
+        figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)),
+        layout="constrained",
+        squeeze=False,
+    )
     for i, r in enumerate(resp):
         base = r.removeprefix("max ")
         for j, d in enumerate(dvs):
@@ -108,13 +128,19 @@ def doe_scatter(result):
                 for row in rows:
                     arr = row.get(base)
                     if isinstance(arr, list) and len(arr) == len(labels):
-                        ax.annotate(labels[int(np.argmax(arr))], (row[d], row[r]), fontsize=6,
-                                    xytext=(3, 3), textcoords="offset points")
+                        ax.annotate(
+                            labels[int(np.argmax(arr))],
+                            (row[d], row[r]),
+                            fontsize=6,
+                            xytext=(3, 3),
+                            textcoords="offset points",
+                        )
             ax.set_xlabel(_axis_name(d, dv_units.get(d)), fontsize="small")
             unit = units.get(base) or _UNITS.get(base)
             what = _axis_name(base, unit)
-            ax.set_ylabel(f"largest {what} over effectors" if r.startswith("max ") else what,
-                          fontsize="small")
+            ax.set_ylabel(
+                f"largest {what} over effectors" if r.startswith("max ") else what, fontsize="small"
+            )
             ax.ticklabel_format(axis="y", useOffset=False)
             ax.grid(alpha=0.3)
     sep = "\n" if len(dvs) < 2 else " "  # one column of panels: the title on two lines

@@ -31,8 +31,9 @@ def _cores() -> int:
 
 def can_fork() -> bool:
     """Whether :func:`start_jobs` runs its jobs in forked processes (see the module notes)."""
-    return ("fork" in multiprocessing.get_all_start_methods() and "mpi4py.MPI" not in sys.modules
-            and _cores() > 1)
+    return (
+        "fork" in multiprocessing.get_all_start_methods() and "mpi4py.MPI" not in sys.modules and _cores() > 1
+    )
 
 
 def _quiet(job) -> None:

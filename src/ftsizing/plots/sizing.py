@@ -34,8 +34,9 @@ def k_text(k) -> str:
 
 
 def _kmax_matrix(cases, names):
-    return np.array([[np.nan if c.kmax[n] is None else c.kmax[n] for n in names] for c in cases],
-                    dtype=float).reshape(len(cases), len(names))
+    return np.array(
+        [[np.nan if c.kmax[n] is None else c.kmax[n] for n in names] for c in cases], dtype=float
+    ).reshape(len(cases), len(names))
 
 
 def _bars(ax, values, labels, series, *, title, note: str = ""):
@@ -66,11 +67,25 @@ def _bars(ax, values, labels, series, *, title, note: str = ""):
     ax.set_ylim(0.0, max(1.2, top * 1.22))
     ax.grid(axis="y", alpha=0.3)
     if not finite.any():
-        ax.text(0.5, 0.6, note or "no failure scenario met the requirement:\nK_max is undefined",
-                transform=ax.transAxes, ha="center", va="center", fontsize=10, color="tab:red",
-                bbox={"facecolor": "white", "edgecolor": "tab:red", "boxstyle": "round"})
-    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
-              title="K = 1: not resized\nn/a: no scenario met", title_fontsize="x-small")
+        ax.text(
+            0.5,
+            0.6,
+            note or "no failure scenario met the requirement:\nK_max is undefined",
+            transform=ax.transAxes,
+            ha="center",
+            va="center",
+            fontsize=10,
+            color="tab:red",
+            bbox={"facecolor": "white", "edgecolor": "tab:red", "boxstyle": "round"},
+        )
+    ax.legend(
+        fontsize="small",
+        loc="upper left",
+        bbox_to_anchor=(1.01, 1.0),
+        borderaxespad=0.0,
+        title="K = 1: not resized\nn/a: no scenario met",
+        title_fontsize="x-small",
+    )
 
 
 def kmax_bars(study):
@@ -79,8 +94,13 @@ def kmax_bars(study):
     cases = study.cases
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     series = [f"case {c.number}: α = {c.alpha:g}" for c in cases]
-    _bars(ax, _kmax_matrix(cases, names), _labels(study), series,
-          title=f"{study.scenario}: maximum sizing factors ({study.index.upper()})")
+    _bars(
+        ax,
+        _kmax_matrix(cases, names),
+        _labels(study),
+        series,
+        title=f"{study.scenario}: maximum sizing factors ({study.index.upper()})",
+    )
     return fig
 
 
@@ -91,8 +111,13 @@ def acai_vs_xacai(study, number: int = 1):
     pairs += [(ix, study.case(number, ix)) for ix in study.comparison]
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     alpha = pairs[0][1].alpha
-    _bars(ax, _kmax_matrix([c for _, c in pairs], names), _labels(study), [ix.upper() for ix, _ in pairs],
-          title=f"{study.scenario}: K_max, case {number} (α = {alpha:g}), by authority index")
+    _bars(
+        ax,
+        _kmax_matrix([c for _, c in pairs], names),
+        _labels(study),
+        [ix.upper() for ix, _ in pairs],
+        title=f"{study.scenario}: K_max, case {number} (α = {alpha:g}), by authority index",
+    )
     return fig
 
 
@@ -116,37 +141,56 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     case = study.case(number, index)
     names = list(study.names)
     K = np.array([r.K for r in case.results], dtype=float).reshape(len(case.results), len(names))
-    failed = np.array([[n in r.failure.effectors for n in names] for r in case.results],
-                      dtype=bool).reshape(K.shape)
+    failed = np.array([[n in r.failure.effectors for n in names] for r in case.results], dtype=bool).reshape(
+        K.shape
+    )
     excess = np.where(failed | ~np.isfinite(K), np.nan, K - 1.0)
     resized = excess > _RESIZED
     drawn = resized.any(axis=1) | np.array([not r.ok for r in case.results], dtype=bool)
-    rows = [str(r.failure) + ("" if r.ok else f" [{r.status}]")
-            for r, d in zip(case.results, drawn) if d]
+    rows = [str(r.failure) + ("" if r.ok else f" [{r.status}]") for r, d in zip(case.results, drawn) if d]
     K, failed, excess, resized = K[drawn], failed[drawn], excess[drawn], resized[drawn]
     fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
     _heatmap_labels(ax, study, case, number, rows)
     if not rows:
-        ax.text(0.5, 0.5, "no scenario resizes an effector: K = 1 throughout" if case.results
-                else "no controllable failure scenario to size", transform=ax.transAxes,
-                ha="center", va="center", color="tab:red")
+        ax.text(
+            0.5,
+            0.5,
+            "no scenario resizes an effector: K = 1 throughout"
+            if case.results
+            else "no controllable failure scenario to size",
+            transform=ax.transAxes,
+            ha="center",
+            va="center",
+            color="tab:red",
+        )
         return fig
     shown = np.where(resized, excess, np.nan)
     hi = float(np.nanmax(shown)) if resized.any() else 1e-3
     lo = min(float(np.nanmin(shown)) if resized.any() else 1e-4, hi / 10)
     cmap = plt.get_cmap("YlOrRd").with_extremes(bad="white")
-    im = ax.imshow(np.ma.masked_invalid(shown), aspect="auto", cmap=cmap,
-                   norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)))
+    im = ax.imshow(
+        np.ma.masked_invalid(shown),
+        aspect="auto",
+        cmap=cmap,
+        norm=LogNorm(vmin=max(lo, 1e-6), vmax=max(hi, 1e-5)),
+    )
     for (i, j), k in np.ndenumerate(K):
         if failed[i, j]:
-            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2,
-                                       in_layout=False))
-            ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3,
-                    in_layout=False)
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="0.55", zorder=2, in_layout=False))
+            ax.text(j, i, "✕", ha="center", va="center", fontsize=6, color="white", zorder=3, in_layout=False)
         elif (text := k_text(k)) != "1":  # K exactly 1 stays blank: the title says so
             dark = resized[i, j] and shown[i, j] > np.sqrt(lo * hi) * 3
-            ax.text(j, i, text, ha="center", va="center", fontsize=5.5,
-                    color="white" if dark else "black", zorder=3, in_layout=False)
+            ax.text(
+                j,
+                i,
+                text,
+                ha="center",
+                va="center",
+                fontsize=5.5,
+                color="white" if dark else "black",
+                zorder=3,
+                in_layout=False,
+            )
     cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
     cb.ax.tick_params(labelsize=7)
     return fig
@@ -159,11 +203,13 @@ def _heatmap_labels(ax, study, case, number: int, rows: list[str]) -> None:
     ax.set_xlabel("effector")
     ax.set_ylabel("failure scenario")
     hidden = len(case.results) - len(rows)
-    ax.set_title(f"{study.scenario}: sizing factors K per scenario, case {number} "
-                 f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
-                 f"{len(rows)} of {len(case.results)} scenarios drawn"
-                 + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)"
-                    if hidden else ""), fontsize=9)
+    ax.set_title(
+        f"{study.scenario}: sizing factors K per scenario, case {number} "
+        f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
+        f"{len(rows)} of {len(case.results)} scenarios drawn"
+        + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)" if hidden else ""),
+        fontsize=9,
+    )
 
 
 def figure_builders(study) -> dict:

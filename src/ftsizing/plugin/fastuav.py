@@ -171,8 +171,9 @@ def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, 
     per_arm = n // n_arms
     azimuth = 2.0 * np.pi * (np.arange(n) // per_arm) / n_arms
     x, y = arm_length * np.cos(azimuth), arm_length * np.sin(azimuth)
-    Bl = np.column_stack([rotor_column("-Z", 1.0, xi, yi, s, torque_ratio)
-                          for xi, yi, s in zip(x, y, spins)])[2:]
+    Bl = np.column_stack(
+        [rotor_column("-Z", 1.0, xi, yi, s, torque_ratio) for xi, yi, s in zip(x, y, spins)]
+    )[2:]
     return Bl, np.zeros(n), np.full(n, float(thrust)), np.array([-mass * G, 0.0, 0.0, 0.0])
 
 
@@ -192,9 +193,11 @@ def multirotor_hover_effectiveness_derivatives(*, n_arms, spins):
     -------
     dBl_darm, dBl_dratio : ndarray (4, n)
     """
+
     def Bl(arm, ratio):
-        return multirotor_hover_effectiveness(arm_length=arm, n_arms=n_arms, thrust=1.0,
-                                              torque_ratio=ratio, spins=spins, mass=0.0)[0]
+        return multirotor_hover_effectiveness(
+            arm_length=arm, n_arms=n_arms, thrust=1.0, torque_ratio=ratio, spins=spins, mass=0.0
+        )[0]
 
     zero = Bl(0.0, 0.0)
     return Bl(1.0, 0.0) - zero, Bl(0.0, 1.0) - zero
@@ -242,6 +245,7 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
         ``k_required`` (NaN when no case is sizable), ``driver`` (rotor index, −1 if none).
     """
     ref, rho, margin = _margins(Bl, upper, u0, alpha, index)
+
     # The search uses the compiled XACAI (= ACAI here, ~10x faster than the exact index). A
     # case passes only if rho_ref > 0 and its margin >= 0, i.e. its index >= alpha rho_ref > 0:
     # u0 is then inside, where ACAI equals the exact index; outside, ACAI (Du's sign rule) is
@@ -252,8 +256,14 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
         return m if ref_k > 0.0 else np.minimum(m, 0.0) - 1.0
 
     sizable = passing(k_cap) >= 0.0
-    out = {"reference": ref, "index": rho, "margin": margin, "sizable": sizable,
-           "k_required": float("nan"), "driver": -1}
+    out = {
+        "reference": ref,
+        "index": rho,
+        "margin": margin,
+        "sizable": sizable,
+        "k_required": float("nan"),
+        "driver": -1,
+    }
     if not sizable.any():
         return out
 
@@ -264,8 +274,7 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     scales = np.geomspace(min(k_hover, k_cap), k_cap, grid)
     values = [worst(k) for k in scales]
     first = next(i for i, v in enumerate(values) if v >= 0.0)
-    k = scales[0] if first == 0 else brentq(worst, scales[first - 1], scales[first], xtol=1e-12,
-                                            rtol=1e-12)
+    k = scales[0] if first == 0 else brentq(worst, scales[first - 1], scales[first], xtol=1e-12, rtol=1e-12)
     at_k = passing(k)
     out["k_required"] = float(k)
     out["driver"] = int(np.flatnonzero(sizable)[np.argmin(at_k[sizable])])
@@ -273,9 +282,18 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
 
 
 #: Outputs with analytic partials (the rest are piecewise constant).
-_SMOOTH = ("reference_index", "required_index", "rotor_loss:index", "rotor_loss:margin",
-           "rotor_loss:margin_ratio", "margin_ratio:sizable_min", "thrust_weight_ratio",
-           "thrust_scale:required", "propeller:thrust:required", "thrust_weight_ratio:required")
+_SMOOTH = (
+    "reference_index",
+    "required_index",
+    "rotor_loss:index",
+    "rotor_loss:margin",
+    "rotor_loss:margin_ratio",
+    "margin_ratio:sizable_min",
+    "thrust_weight_ratio",
+    "thrust_scale:required",
+    "propeller:thrust:required",
+    "thrust_weight_ratio:required",
+)
 _INPUTS = (ARMS_LENGTH, ARMS_NUMBER, PROP_NUMBER, THRUST_TO, TORQUE_TO, MTOW, SPIN, ALPHA)
 
 
@@ -304,17 +322,33 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
     """Every single-rotor loss in hover: index, margin, counts, required thrust and T/W."""
 
     def initialize(self):
-        self.options.declare("spin_pattern", default="PNPNPN", types=str,
-                             desc="one letter P (+1) or N (−1) per rotor; sets the number of rotors "
-                                  "and the default of the spin input")
-        self.options.declare("alpha", default=0.25, types=float,
-                             desc="default of the required fraction of ρ_ref (input "
-                                  f"{ALPHA}); 0.25 is the sizing paper's weakest (Table 5)")
-        self.options.declare("k_cap", default=3.0, types=float,
-                             desc="largest uniform thrust scale a case may need to count as sizable")
-        self.options.declare("index", default="exact", values=["exact", "xacai"],
-                             desc="authority index: exact (continuous, for optimisers) or the "
-                                  "paper's XACAI (equal to ACAI here)")
+        self.options.declare(
+            "spin_pattern",
+            default="PNPNPN",
+            types=str,
+            desc="one letter P (+1) or N (−1) per rotor; sets the number of rotors "
+            "and the default of the spin input",
+        )
+        self.options.declare(
+            "alpha",
+            default=0.25,
+            types=float,
+            desc="default of the required fraction of ρ_ref (input "
+            f"{ALPHA}); 0.25 is the sizing paper's weakest (Table 5)",
+        )
+        self.options.declare(
+            "k_cap",
+            default=3.0,
+            types=float,
+            desc="largest uniform thrust scale a case may need to count as sizable",
+        )
+        self.options.declare(
+            "index",
+            default="exact",
+            values=["exact", "xacai"],
+            desc="authority index: exact (continuous, for optimisers) or the "
+            "paper's XACAI (equal to ACAI here)",
+        )
 
     def setup(self):
         spins = spins_from_pattern(self.options["spin_pattern"])
@@ -326,26 +360,39 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         self.add_input(TORQUE_TO, val=np.nan, units="N*m", desc="propeller torque at takeoff thrust")
         self.add_input(MTOW, val=np.nan, units="kg", desc="maximum takeoff weight")
         self.add_input(SPIN, val=spins, units=None, desc="spin direction per rotor (+1 P, −1 N)")
-        self.add_input(ALPHA, val=self.options["alpha"], units=None,
-                       desc="required fraction of the nominal authority after a failure")
+        self.add_input(
+            ALPHA,
+            val=self.options["alpha"],
+            units=None,
+            desc="required fraction of the nominal authority after a failure",
+        )
         for name, units, shape, desc in (
-                ("reference_index", "N", 1, "ρ_ref: authority index of the healthy vehicle"),
-                ("required_index", "N", 1, "α ρ_ref"),
-                ("rotor_loss:index", "N", n, "authority index with rotor j lost"),
-                ("rotor_loss:margin", "N", n, "index with rotor j lost − α ρ_ref (≥ 0: tolerated)"),
-                ("rotor_loss:margin_ratio", None, n, "margin / ρ_ref"),
-                ("rotor_loss:sizable", None, n, "1 if some thrust scale ≤ k_cap makes the loss pass"),
-                ("tolerated_count", None, 1, "single-rotor losses tolerated as designed"),
-                ("sizable_count", None, 1, "single-rotor losses some thrust scale ≤ k_cap tolerates"),
-                ("case_count", None, 1, "single-rotor losses assessed"),
-                ("margin_ratio:sizable_min", None, 1,
-                 "smallest margin / ρ_ref over the sizable losses (0 if none): constrain ≥ 0"),
-                ("thrust_scale:required", None, 1,
-                 "uniform thrust scale that makes every sizable loss pass (0 if none)"),
-                ("propeller:thrust:required", "N", 1, "max thrust per propeller that scale gives"),
-                ("thrust_weight_ratio:required", None, 1, "T/W ratio that scale gives"),
-                ("thrust_weight_ratio", None, 1, "T/W ratio of the design: N T_to / (MTOW g)"),
-                ("driving_rotor", None, 1, "rotor (1-based) whose loss sets the scale (0: none)")):
+            ("reference_index", "N", 1, "ρ_ref: authority index of the healthy vehicle"),
+            ("required_index", "N", 1, "α ρ_ref"),
+            ("rotor_loss:index", "N", n, "authority index with rotor j lost"),
+            ("rotor_loss:margin", "N", n, "index with rotor j lost − α ρ_ref (≥ 0: tolerated)"),
+            ("rotor_loss:margin_ratio", None, n, "margin / ρ_ref"),
+            ("rotor_loss:sizable", None, n, "1 if some thrust scale ≤ k_cap makes the loss pass"),
+            ("tolerated_count", None, 1, "single-rotor losses tolerated as designed"),
+            ("sizable_count", None, 1, "single-rotor losses some thrust scale ≤ k_cap tolerates"),
+            ("case_count", None, 1, "single-rotor losses assessed"),
+            (
+                "margin_ratio:sizable_min",
+                None,
+                1,
+                "smallest margin / ρ_ref over the sizable losses (0 if none): constrain ≥ 0",
+            ),
+            (
+                "thrust_scale:required",
+                None,
+                1,
+                "uniform thrust scale that makes every sizable loss pass (0 if none)",
+            ),
+            ("propeller:thrust:required", "N", 1, "max thrust per propeller that scale gives"),
+            ("thrust_weight_ratio:required", None, 1, "T/W ratio that scale gives"),
+            ("thrust_weight_ratio", None, 1, "T/W ratio of the design: N T_to / (MTOW g)"),
+            ("driving_rotor", None, 1, "rotor (1-based) whose loss sets the scale (0: none)"),
+        ):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
         design = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW]
         # analytic (fastuav_partials); counts, sizable flags, driving rotor: none
@@ -360,25 +407,38 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         n = self._n
         props, arms = float(inputs[PROP_NUMBER][0]), float(inputs[ARMS_NUMBER][0])
         if round(props) != n:
-            raise InputError(f"{props:g} propellers, but the option spin_pattern "
-                             f"{self.options['spin_pattern']!r} names {n}: give one letter per rotor",
-                             field=PROP_NUMBER)
+            raise InputError(
+                f"{props:g} propellers, but the option spin_pattern "
+                f"{self.options['spin_pattern']!r} names {n}: give one letter per rotor",
+                field=PROP_NUMBER,
+            )
         if round(arms) < 1 or n % round(arms):
-            raise InputError(f"expected a divisor of the {n} propellers, got {arms:g} arms",
-                             field=ARMS_NUMBER)
+            raise InputError(
+                f"expected a divisor of the {n} propellers, got {arms:g} arms", field=ARMS_NUMBER
+            )
         thrust = float(inputs[THRUST_TO][0])
         return multirotor_hover_effectiveness(
-            arm_length=float(inputs[ARMS_LENGTH][0]), n_arms=round(arms), thrust=thrust,
-            torque_ratio=float(inputs[TORQUE_TO][0]) / thrust, spins=np.sign(inputs[SPIN]),
-            mass=float(inputs[MTOW][0]))
+            arm_length=float(inputs[ARMS_LENGTH][0]),
+            n_arms=round(arms),
+            thrust=thrust,
+            torque_ratio=float(inputs[TORQUE_TO][0]) / thrust,
+            spins=np.sign(inputs[SPIN]),
+            mass=float(inputs[MTOW][0]),
+        )
 
     def _margins(self, inputs):
         """The vehicle and :func:`rotor_loss_margins` at ``inputs`` (kept for compute_partials)."""
         key = tuple(inputs[name].tobytes() for name in _INPUTS)
         if self._last is None or self._last[0] != key:
             Bl, _, upper, u0 = self._vehicle(inputs)
-            res = rotor_loss_margins(Bl, upper, u0, alpha=float(inputs[ALPHA][0]),
-                                     k_cap=self.options["k_cap"], index=self.options["index"])
+            res = rotor_loss_margins(
+                Bl,
+                upper,
+                u0,
+                alpha=float(inputs[ALPHA][0]),
+                k_cap=self.options["k_cap"],
+                index=self.options["index"],
+            )
             self._last = key, (Bl, upper, u0), res
         return self._last[1:]
 
@@ -388,15 +448,23 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         ratio = margin / ref if ref > 0 else np.full_like(margin, -1.0)
         k = res["k_required"] if sizable.any() else 0.0
         tw = upper.sum() / -u0[0]
-        for name, value in (("reference_index", ref), ("required_index", float(inputs[ALPHA][0]) * ref),
-                            ("rotor_loss:index", res["index"]), ("rotor_loss:margin", margin),
-                            ("rotor_loss:margin_ratio", ratio), ("rotor_loss:sizable", sizable),
-                            ("tolerated_count", np.sum(margin >= 0.0)), ("sizable_count", sizable.sum()),
-                            ("case_count", self._n),
-                            ("margin_ratio:sizable_min", ratio[sizable].min() if sizable.any() else 0.0),
-                            ("thrust_scale:required", k), ("propeller:thrust:required", k * upper[0]),
-                            ("thrust_weight_ratio:required", k * tw), ("thrust_weight_ratio", tw),
-                            ("driving_rotor", res["driver"] + 1)):
+        for name, value in (
+            ("reference_index", ref),
+            ("required_index", float(inputs[ALPHA][0]) * ref),
+            ("rotor_loss:index", res["index"]),
+            ("rotor_loss:margin", margin),
+            ("rotor_loss:margin_ratio", ratio),
+            ("rotor_loss:sizable", sizable),
+            ("tolerated_count", np.sum(margin >= 0.0)),
+            ("sizable_count", sizable.sum()),
+            ("case_count", self._n),
+            ("margin_ratio:sizable_min", ratio[sizable].min() if sizable.any() else 0.0),
+            ("thrust_scale:required", k),
+            ("propeller:thrust:required", k * upper[0]),
+            ("thrust_weight_ratio:required", k * tw),
+            ("thrust_weight_ratio", tw),
+            ("driving_rotor", res["driver"] + 1),
+        ):
             outputs[f"{FT}:{name}"] = value
 
     def compute_partials(self, inputs, partials):
@@ -405,15 +473,25 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         (Bl, upper, u0), res = self._margins(inputs)
         thrust, torque = float(inputs[THRUST_TO][0]), float(inputs[TORQUE_TO][0])
         d_arm, d_ratio = multirotor_hover_effectiveness_derivatives(
-            n_arms=round(float(inputs[ARMS_NUMBER][0])), spins=np.sign(inputs[SPIN]))
+            n_arms=round(float(inputs[ARMS_NUMBER][0])), spins=np.sign(inputs[SPIN])
+        )
         zero_B, zero_u = np.zeros_like(Bl), np.zeros(self._n)
         # θ = (arm length, takeoff thrust, takeoff torque, MTOW); Q/T moves with both T and Q
         dBl = np.array([d_arm, -torque / thrust**2 * d_ratio, d_ratio / thrust, zero_B])
         dupper = np.array([zero_u, np.ones(self._n), zero_u, zero_u])
         du0 = np.zeros((4, 4))
         du0[3, 0] = -G
-        jac = rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, alpha=float(inputs[ALPHA][0]),
-                                  result=res, index=self.options["index"])
+        jac = rotor_loss_jacobian(
+            Bl,
+            upper,
+            u0,
+            dBl,
+            dupper,
+            du0,
+            alpha=float(inputs[ALPHA][0]),
+            result=res,
+            index=self.options["index"],
+        )
         column = {ARMS_LENGTH: 0, THRUST_TO: 1, TORQUE_TO: 2, MTOW: 3, ALPHA: 4}
         for name, wrt in self._wrt.items():
             for var in wrt:

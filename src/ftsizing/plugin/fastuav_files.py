@@ -71,10 +71,16 @@ def _find(name: str, folders: tuple[str, ...], kind: str) -> Path:
         path = root / folder / name
         if path.is_file():
             return path
-    known = sorted({p.name for f in folders if (root / f).is_dir() for p in (root / f).iterdir()
-                    if p.suffix in (".yaml", ".yml", ".xml")})
-    raise InputError(f"no FAST-UAV {kind} named {name!r} in {root}; expected one of {known}",
-                     field=kind)
+    known = sorted(
+        {
+            p.name
+            for f in folders
+            if (root / f).is_dir()
+            for p in (root / f).iterdir()
+            if p.suffix in (".yaml", ".yml", ".xml")
+        }
+    )
+    raise InputError(f"no FAST-UAV {kind} named {name!r} in {root}; expected one of {known}", field=kind)
 
 
 def configuration_file(name: str) -> Path:
@@ -127,9 +133,13 @@ def _resolve_missions(node, base: Path):
                 _resolve_missions(value, base)
 
 
-def resolved_configuration(name: str, *, input_file: str = "./problem_inputs.xml",
-                           output_file: str = "./problem_outputs.xml",
-                           add_model: dict | None = None) -> dict:
+def resolved_configuration(
+    name: str,
+    *,
+    input_file: str = "./problem_inputs.xml",
+    output_file: str = "./problem_outputs.xml",
+    add_model: dict | None = None,
+) -> dict:
     """FAST-UAV's configuration ``name`` as a dict, mission paths absolute.
 
     Parameters
@@ -154,26 +164,33 @@ def resolved_configuration(name: str, *, input_file: str = "./problem_inputs.xml
     if add_model:
         clash = sorted(set(add_model) & set(conf["model"]))
         if clash:
-            raise InputError(f"the added systems {clash} already name systems of {name}",
-                             source=str(path), field="model")
+            raise InputError(
+                f"the added systems {clash} already name systems of {name}", source=str(path), field="model"
+            )
         conf["model"].update(add_model)
     return conf
 
 
-def write_configuration(dest: str | Path, name: str, *, add_model: dict | None = None,
-                        input_file: str = "./problem_inputs.xml",
-                        output_file: str = "./problem_outputs.xml") -> Path:
+def write_configuration(
+    dest: str | Path,
+    name: str,
+    *,
+    add_model: dict | None = None,
+    input_file: str = "./problem_inputs.xml",
+    output_file: str = "./problem_outputs.xml",
+) -> Path:
     """Write FAST-UAV's configuration ``name`` to ``dest`` so that it runs as it is.
 
     Mission paths become absolute paths into the installed FAST-UAV; the input and
     output files are ``input_file`` and ``output_file`` beside ``dest``. Returns ``dest``.
     """
     dest = Path(dest)
-    conf = resolved_configuration(name, input_file=input_file, output_file=output_file,
-                                  add_model=add_model)
+    conf = resolved_configuration(name, input_file=input_file, output_file=output_file, add_model=add_model)
     dest.parent.mkdir(parents=True, exist_ok=True)
-    header = (f"# FAST-UAV's {name} (installed at {fastuav_root()}), written by\n"
-              "# ftsizing.plugin.fastuav_files.write_configuration: mission paths resolved.\n")
+    header = (
+        f"# FAST-UAV's {name} (installed at {fastuav_root()}), written by\n"
+        "# ftsizing.plugin.fastuav_files.write_configuration: mission paths resolved.\n"
+    )
     with dest.open("w", encoding="utf-8") as stream:
         stream.write(header)
         _yaml().dump(conf, stream)

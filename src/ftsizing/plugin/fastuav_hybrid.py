@@ -119,26 +119,55 @@ from ftsizing.plugin.fastuav_hybrid_model import (
     with_hybrid_systems,
 )
 
-__all__ = ["FT", "SURFACES", "SURFACE_DEFAULTS", "SYSTEMS", "ControlSurfacesMass", "HybridFaultTolerance",
-           "case_names", "hybrid_configuration", "with_hybrid_systems"]
+__all__ = [
+    "FT",
+    "SURFACES",
+    "SURFACE_DEFAULTS",
+    "SYSTEMS",
+    "ControlSurfacesMass",
+    "HybridFaultTolerance",
+    "case_names",
+    "hybrid_configuration",
+    "with_hybrid_systems",
+]
 
 
 class HybridFaultTolerance(om.ExplicitComponent):
     """FAST-UAV hybrid VTOL + ftsizing: rotor losses in hover, surface locks in cruise (module doc)."""
 
     def initialize(self):
-        self.options.declare("spin_pattern", default="NPNP", types=str,
-                             desc="one P (+1) / N (−1) per lift rotor, FR RR RL FL (8: each arm's "
-                                  "upper then lower rotor, FAST-UAV's coaxial layout)")
-        self.options.declare("alpha", default=0.25, types=float,
-                             desc=f"default of {ALPHA}: required fraction of ρ_ref (Table 5's weakest)")
-        self.options.declare("k_cap", default=3.0, types=float,
-                             desc="largest thrust scale (hover) or sizing factor (cruise) for 'sizable'")
-        self.options.declare("lock_deg", default=25.0, types=float,
-                             desc="lock deflection and surface limit, deg (25: full deflection)")
+        self.options.declare(
+            "spin_pattern",
+            default="NPNP",
+            types=str,
+            desc="one P (+1) / N (−1) per lift rotor, FR RR RL FL (8: each arm's "
+            "upper then lower rotor, FAST-UAV's coaxial layout)",
+        )
+        self.options.declare(
+            "alpha",
+            default=0.25,
+            types=float,
+            desc=f"default of {ALPHA}: required fraction of ρ_ref (Table 5's weakest)",
+        )
+        self.options.declare(
+            "k_cap",
+            default=3.0,
+            types=float,
+            desc="largest thrust scale (hover) or sizing factor (cruise) for 'sizable'",
+        )
+        self.options.declare(
+            "lock_deg",
+            default=25.0,
+            types=float,
+            desc="lock deflection and surface limit, deg (25: full deflection)",
+        )
         self.options.declare("index", default="exact", values=["exact", "xacai"], desc="hover index")
-        self.options.declare("cruise_index", default="xacai", values=["exact", "xacai"],
-                             desc="cruise index (exact: 25-40 s a call, see the module doc)")
+        self.options.declare(
+            "cruise_index",
+            default="xacai",
+            values=["exact", "xacai"],
+            desc="cruise index (exact: 25-40 s a call, see the module doc)",
+        )
 
     # ------------------------------------------------------------------ set-up
     def setup(self):
@@ -147,8 +176,11 @@ class HybridFaultTolerance(om.ExplicitComponent):
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
         spins = spins_from_pattern(opt["spin_pattern"])
         if spins.size not in (4, 8):
-            raise InputError(f"FAST-UAV's hybrid has 4 arms: expected 4 letters (or 8, coaxial), got "
-                             f"{opt['spin_pattern']!r}", field="spin_pattern")
+            raise InputError(
+                f"FAST-UAV's hybrid has 4 arms: expected 4 letters (or 8, coaxial), got "
+                f"{opt['spin_pattern']!r}",
+                field="spin_pattern",
+            )
         self._config = cfg = hybrid_configuration(spins, opt["lock_deg"])
         self._lift = lift_rotor_names(spins.size)
         self._fw = tuple(s for s, _, _ in SURFACES) + ("pusher",)
@@ -173,34 +205,55 @@ class HybridFaultTolerance(om.ExplicitComponent):
     def _outputs_setup(self, nh, nc):
         ratio = "margin / ρ_ref"
         for name, units, shape, desc in (
-                ("hover:air_density", "kg/m**3", 1, "ISA density at the takeoff altitude"),
-                ("cruise:air_density", "kg/m**3", 1, "ISA density at the cruise altitude"),
-                ("hover:reference_index", None, 1, "ρ_ref in hover (N, N·m)"),
-                ("cruise:reference_index", None, 1, "ρ_ref in cruise (N, N·m)"),
-                ("hover:rotor_loss:index", None, nh, "index with lift rotor j lost"),
-                ("hover:rotor_loss:margin", None, nh, "index − α ρ_ref (≥ 0 tolerated)"),
-                ("hover:rotor_loss:margin_ratio", None, nh, ratio),
-                ("hover:rotor_loss:sizable", None, nh, "1 if a thrust scale ≤ k_cap makes it pass"),
-                ("cruise:surface_lock:index", None, nc,
-                 "index with the surface locked (ail_r ail_l elev_r elev_l rudder, each +lock then −lock)"),
-                ("cruise:surface_lock:margin", None, nc, "index − α ρ_ref (≥ 0 tolerated)"),
-                ("cruise:surface_lock:margin_ratio", None, nc, ratio),
-                ("cruise:surface_lock:sizable", None, nc, "1 if resizing (K ≤ k_cap) makes it pass"),
-                ("tolerated_count", None, 1, "cases tolerated as designed"),
-                ("sizable_count", None, 1, "cases some resizing within k_cap tolerates"),
-                ("case_count", None, 1, "cases assessed"),
-                ("cruise:margin_ratio:sizable_min", None, 1,
-                 "smallest margin / ρ_ref over the sizable surface locks (0 if none): constrain ≥ 0"),
-                ("hover:thrust_weight_ratio:margin", None, 1,
-                 "lift T/W − the T/W the sizable rotor losses need (0 if none): constrain ≥ 0"),
-                ("margin_ratio:sizable_min", None, 1,
-                 "smallest margin / ρ_ref over the sizable cases (0 if none): constrain ≥ 0"),
-                ("hover:thrust_scale:required", None, 1, "lift thrust scale making every sizable "
-                                                         "rotor loss pass (0 if none)"),
-                ("hover:propeller:thrust:required", "N", 1, "lift rotor max thrust that scale gives"),
-                ("hover:thrust_weight_ratio:required", None, 1, "lift T/W that scale gives"),
-                ("hover:thrust_weight_ratio", None, 1, "lift T/W of the design, N T_to / (MTOW g)"),
-                ("hover:driving_rotor", None, 1, "lift rotor (1-based) setting the scale (0: none)")):
+            ("hover:air_density", "kg/m**3", 1, "ISA density at the takeoff altitude"),
+            ("cruise:air_density", "kg/m**3", 1, "ISA density at the cruise altitude"),
+            ("hover:reference_index", None, 1, "ρ_ref in hover (N, N·m)"),
+            ("cruise:reference_index", None, 1, "ρ_ref in cruise (N, N·m)"),
+            ("hover:rotor_loss:index", None, nh, "index with lift rotor j lost"),
+            ("hover:rotor_loss:margin", None, nh, "index − α ρ_ref (≥ 0 tolerated)"),
+            ("hover:rotor_loss:margin_ratio", None, nh, ratio),
+            ("hover:rotor_loss:sizable", None, nh, "1 if a thrust scale ≤ k_cap makes it pass"),
+            (
+                "cruise:surface_lock:index",
+                None,
+                nc,
+                "index with the surface locked (ail_r ail_l elev_r elev_l rudder, each +lock then −lock)",
+            ),
+            ("cruise:surface_lock:margin", None, nc, "index − α ρ_ref (≥ 0 tolerated)"),
+            ("cruise:surface_lock:margin_ratio", None, nc, ratio),
+            ("cruise:surface_lock:sizable", None, nc, "1 if resizing (K ≤ k_cap) makes it pass"),
+            ("tolerated_count", None, 1, "cases tolerated as designed"),
+            ("sizable_count", None, 1, "cases some resizing within k_cap tolerates"),
+            ("case_count", None, 1, "cases assessed"),
+            (
+                "cruise:margin_ratio:sizable_min",
+                None,
+                1,
+                "smallest margin / ρ_ref over the sizable surface locks (0 if none): constrain ≥ 0",
+            ),
+            (
+                "hover:thrust_weight_ratio:margin",
+                None,
+                1,
+                "lift T/W − the T/W the sizable rotor losses need (0 if none): constrain ≥ 0",
+            ),
+            (
+                "margin_ratio:sizable_min",
+                None,
+                1,
+                "smallest margin / ρ_ref over the sizable cases (0 if none): constrain ≥ 0",
+            ),
+            (
+                "hover:thrust_scale:required",
+                None,
+                1,
+                "lift thrust scale making every sizable rotor loss pass (0 if none)",
+            ),
+            ("hover:propeller:thrust:required", "N", 1, "lift rotor max thrust that scale gives"),
+            ("hover:thrust_weight_ratio:required", None, 1, "lift T/W that scale gives"),
+            ("hover:thrust_weight_ratio", None, 1, "lift T/W of the design, N T_to / (MTOW g)"),
+            ("hover:driving_rotor", None, 1, "lift rotor (1-based) setting the scale (0: none)"),
+        ):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
         self._cache = (None, None)
 
@@ -208,15 +261,33 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._declared = {}
         hover = [*_HOVER_INPUTS, ALPHA]
         cruise = [n for n in self._continuous if n not in _HOVER_INPUTS[:-2]] + [COG_X, ALPHA]
-        for names, wrt in ((("hover:reference_index", "hover:rotor_loss:index", "hover:rotor_loss:margin",
-                             "hover:rotor_loss:margin_ratio", "hover:thrust_scale:required",
-                             "hover:propeller:thrust:required", "hover:thrust_weight_ratio:required"), hover),
-                           (("cruise:reference_index", "cruise:surface_lock:index",
-                             "cruise:surface_lock:margin", "cruise:surface_lock:margin_ratio"), cruise),
-                           (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
-                           (("cruise:margin_ratio:sizable_min",), cruise),
-                           (("hover:thrust_weight_ratio:margin",), hover),
-                           (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW])):
+        for names, wrt in (
+            (
+                (
+                    "hover:reference_index",
+                    "hover:rotor_loss:index",
+                    "hover:rotor_loss:margin",
+                    "hover:rotor_loss:margin_ratio",
+                    "hover:thrust_scale:required",
+                    "hover:propeller:thrust:required",
+                    "hover:thrust_weight_ratio:required",
+                ),
+                hover,
+            ),
+            (
+                (
+                    "cruise:reference_index",
+                    "cruise:surface_lock:index",
+                    "cruise:surface_lock:margin",
+                    "cruise:surface_lock:margin_ratio",
+                ),
+                cruise,
+            ),
+            (("margin_ratio:sizable_min",), [*self._continuous, ALPHA]),
+            (("cruise:margin_ratio:sizable_min",), cruise),
+            (("hover:thrust_weight_ratio:margin",), hover),
+            (("hover:thrust_weight_ratio",), [f"{_MR}:thrust:takeoff", MTOW]),
+        ):
             for name in names:
                 self._declared[name] = set(wrt)
                 self.declare_partials(f"{FT}:{name}", sorted(set(wrt)))
@@ -234,8 +305,16 @@ class HybridFaultTolerance(om.ExplicitComponent):
         B_c = cfg.effectiveness(v, speed=speed, density=rho, rotor_xy=xy)[:, self._fw_cols]
         B_h = cfg.effectiveness(v, speed=0.0, density=rho, rotor_xy=xy)[:, self._lift_cols]
         u0_c = np.zeros(6, dtype=B_c.dtype)
-        u0_c[0] = est.cruise_drag(x[MTOW], G, speed, rho, x[f"{_W}:surface"], x[f"{_W}:span"],
-                                  x["data:aerodynamics:CD0"], x["data:aerodynamics:CDi:e"])
+        u0_c[0] = est.cruise_drag(
+            x[MTOW],
+            G,
+            speed,
+            rho,
+            x[f"{_W}:surface"],
+            x[f"{_W}:span"],
+            x["data:aerodynamics:CD0"],
+            x["data:aerodynamics:CDi:e"],
+        )
         u0_h = np.zeros(6, dtype=B_h.dtype)
         u0_h[2] = -x[MTOW] * G
         return {"B_c": B_c, "u0_c": u0_c, "B_h": B_h, "u0_h": u0_h, "rho": rho}
@@ -244,31 +323,41 @@ class HybridFaultTolerance(om.ExplicitComponent):
         x = {k: float(inputs[k][0]) for k in self._continuous}
         bad = [k for k in FASTUAV_INPUTS if not np.isfinite(x[k])]
         if bad:
-            raise InputError(f"FAST-UAV gave no value for {bad[0]} (NaN): is the block in a FAST-UAV "
-                             "hybrid configuration (fastuav.*.hybrid systems)?", field=bad[0])
+            raise InputError(
+                f"FAST-UAV gave no value for {bad[0]} (NaN): is the block in a FAST-UAV "
+                "hybrid configuration (fastuav.*.hybrid systems)?",
+                field=bad[0],
+            )
         n = float(inputs[PROP_NUMBER][0])
         if round(n) != len(self._lift):
-            raise InputError(f"{n:g} lift propellers, but the option spin_pattern "
-                             f"{self.options['spin_pattern']!r} names {len(self._lift)}: give one letter "
-                             "per rotor", field=PROP_NUMBER)
+            raise InputError(
+                f"{n:g} lift propellers, but the option spin_pattern "
+                f"{self.options['spin_pattern']!r} names {len(self._lift)}: give one letter "
+                "per rotor",
+                field=PROP_NUMBER,
+            )
         for k in SURFACE_DEFAULTS:
             if k.endswith("chord_ratio") and not 0.0 < x[k] <= 1.0 + _TOL:
                 raise InputError(f"expected 0 < chord ratio <= 1, got {x[k]}", field=k)
         for p in ("wing:aileron", "tail:horizontal:elevator", "tail:vertical:rudder"):
             lo, hi = x[f"data:geometry:{p}:span_ratio:inner"], x[f"data:geometry:{p}:span_ratio:outer"]
             if not -_TOL <= lo < hi <= 1.0 + _TOL:  # (a finite-difference step may cross 0 or 1)
-                raise InputError(f"expected 0 <= inner < outer <= 1, got {lo}, {hi}",
-                                 field=f"data:geometry:{p}:span_ratio:inner")
+                raise InputError(
+                    f"expected 0 <= inner < outer <= 1, got {lo}, {hi}",
+                    field=f"data:geometry:{p}:span_ratio:inner",
+                )
         if x[CRUISE_SPEED] <= 0.0:
             raise InputError(f"expected a cruise speed > 0 m/s, got {x[CRUISE_SPEED]}", field=CRUISE_SPEED)
         return x
 
     def _vehicles(self, e):
         t_h, t_c = self._hover_t, self._cruise_t
-        hover = vehicle_from_arrays(t_h, np.real(e["B_h"]), np.real(e["B_h"]), t_h.lower, t_h.upper,
-                                    np.real(e["u0_h"]))
-        cruise = vehicle_from_arrays(t_c, np.real(e["B_c"]), np.real(e["B_c"]), t_c.lower, t_c.upper,
-                                     np.real(e["u0_c"]))
+        hover = vehicle_from_arrays(
+            t_h, np.real(e["B_h"]), np.real(e["B_h"]), t_h.lower, t_h.upper, np.real(e["u0_h"])
+        )
+        cruise = vehicle_from_arrays(
+            t_c, np.real(e["B_c"]), np.real(e["B_c"]), t_c.lower, t_c.upper, np.real(e["u0_c"])
+        )
         return hover, cruise
 
     def _evaluate(self, inputs):
@@ -287,11 +376,17 @@ class HybridFaultTolerance(om.ExplicitComponent):
         res["ref_c"] = reference_index_gradient(cruise, np.ones(cruise.m, bool), index=opt["cruise_index"])
         thrust = x[f"{_MR}:thrust:takeoff"]
         rows = [2, 3, 4, 5]
-        res["search"] = rotor_loss_margins(hover.Bl_full[rows] / thrust, np.full(hover.m, thrust),
-                                           hover.u0_full[rows], alpha=alpha, k_cap=opt["k_cap"],
-                                           index=opt["index"])
-        res["sizable_c"] = np.array([self._cruise_sizable(cruise, c, alpha * res["ref_c"].value)
-                                     for c in self._cruise_cases])
+        res["search"] = rotor_loss_margins(
+            hover.Bl_full[rows] / thrust,
+            np.full(hover.m, thrust),
+            hover.u0_full[rows],
+            alpha=alpha,
+            k_cap=opt["k_cap"],
+            index=opt["index"],
+        )
+        res["sizable_c"] = np.array(
+            [self._cruise_sizable(cruise, c, alpha * res["ref_c"].value) for c in self._cruise_cases]
+        )
         self._cache = (key, res)
         return res
 
@@ -308,18 +403,27 @@ class HybridFaultTolerance(om.ExplicitComponent):
     def compute(self, inputs, outputs):
         r = self._evaluate(inputs)
         alpha, e, x = r["alpha"], r["e"], r["x"]
-        out = {"hover:air_density": float(isa_air_density(float(inputs[TAKEOFF_ALTITUDE][0]), x[DISA])),
-               "cruise:air_density": float(np.real(e["rho"]))}
+        out = {
+            "hover:air_density": float(isa_air_density(float(inputs[TAKEOFF_ALTITUDE][0]), x[DISA])),
+            "cruise:air_density": float(np.real(e["rho"])),
+        }
         ratios, counts = [], {"tolerated": 0, "sizable": 0}
         for tag, kind, grads, ref, sizable in (
-                ("hover", "rotor_loss", r["g_h"], r["ref_h"], r["search"]["sizable"]),
-                ("cruise", "surface_lock", r["g_c"], r["ref_c"], r["sizable_c"])):
+            ("hover", "rotor_loss", r["g_h"], r["ref_h"], r["search"]["sizable"]),
+            ("cruise", "surface_lock", r["g_c"], r["ref_c"], r["sizable_c"]),
+        ):
             index = np.array([g.value for g in grads])
             margin = index - alpha * ref.value
             ratio = margin / ref.value if ref.value > 0 else np.full_like(margin, -1.0)
-            out.update({f"{tag}:reference_index": ref.value, f"{tag}:{kind}:index": index,
-                        f"{tag}:{kind}:margin": margin, f"{tag}:{kind}:margin_ratio": ratio,
-                        f"{tag}:{kind}:sizable": sizable.astype(float)})
+            out.update(
+                {
+                    f"{tag}:reference_index": ref.value,
+                    f"{tag}:{kind}:index": index,
+                    f"{tag}:{kind}:margin": margin,
+                    f"{tag}:{kind}:margin_ratio": ratio,
+                    f"{tag}:{kind}:sizable": sizable.astype(float),
+                }
+            )
             ratios.extend(ratio[sizable])
             if tag == "cruise":
                 out["cruise:margin_ratio:sizable_min"] = ratio[sizable].min() if sizable.any() else 0.0
@@ -330,13 +434,20 @@ class HybridFaultTolerance(om.ExplicitComponent):
         k = s["k_required"] if s["sizable"].any() else 0.0
         thrust = x[f"{_MR}:thrust:takeoff"]
         tw = len(self._lift) * thrust / (x[MTOW] * G)
-        out.update({"tolerated_count": counts["tolerated"], "sizable_count": counts["sizable"],
-                    "case_count": len(self._hover_cases) + len(self._cruise_cases),
-                    "margin_ratio:sizable_min": min(ratios) if ratios else 0.0,
-                    "hover:thrust_scale:required": k, "hover:propeller:thrust:required": k * thrust,
-                    "hover:thrust_weight_ratio:required": k * tw, "hover:thrust_weight_ratio": tw,
-                    "hover:thrust_weight_ratio:margin": tw - k * tw if k > 0 else 0.0,
-                    "hover:driving_rotor": s["driver"] + 1})
+        out.update(
+            {
+                "tolerated_count": counts["tolerated"],
+                "sizable_count": counts["sizable"],
+                "case_count": len(self._hover_cases) + len(self._cruise_cases),
+                "margin_ratio:sizable_min": min(ratios) if ratios else 0.0,
+                "hover:thrust_scale:required": k,
+                "hover:propeller:thrust:required": k * thrust,
+                "hover:thrust_weight_ratio:required": k * tw,
+                "hover:thrust_weight_ratio": tw,
+                "hover:thrust_weight_ratio:margin": tw - k * tw if k > 0 else 0.0,
+                "hover:driving_rotor": s["driver"] + 1,
+            }
+        )
         for name, value in out.items():
             outputs[f"{FT}:{name}"] = value
 
@@ -363,8 +474,10 @@ class HybridFaultTolerance(om.ExplicitComponent):
         B = k * np.real(e["B_h"])
         hover = vehicle_from_arrays(t, B, B, t.lower, t.upper, np.real(e["u0_h"]))
         index = self.options["index"]
-        return (reference_index_gradient(hover, np.ones(hover.m, bool), index=index),
-                case_index_gradient(hover, self._hover_cases[j], index=index))
+        return (
+            reference_index_gradient(hover, np.ones(hover.m, bool), index=index),
+            case_index_gradient(hover, self._hover_cases[j], index=index),
+        )
 
     def _column(self, D, g, which):
         return np.array([self._dot(g, D[n][f"B_{which}"], D[n][f"u0_{which}"]) for n in self._continuous])
@@ -376,8 +489,9 @@ class HybridFaultTolerance(om.ExplicitComponent):
         nx = len(self._continuous)
         rows, rows_alpha, sizable = [], [], []
         for tag, kind, grads, ref, which, siz in (
-                ("hover", "rotor_loss", r["g_h"], r["ref_h"], "h", r["search"]["sizable"]),
-                ("cruise", "surface_lock", r["g_c"], r["ref_c"], "c", r["sizable_c"])):
+            ("hover", "rotor_loss", r["g_h"], r["ref_h"], "h", r["search"]["sizable"]),
+            ("cruise", "surface_lock", r["g_c"], r["ref_c"], "c", r["sizable_c"]),
+        ):
             rho = ref.value
             index = np.array([g.value for g in grads])
             dref = self._column(D, ref, which)
@@ -389,10 +503,12 @@ class HybridFaultTolerance(om.ExplicitComponent):
                 dratio_alpha = -np.ones(len(grads))
             else:
                 dratio, dratio_alpha = np.zeros_like(dm), np.zeros(len(grads))
-            for of, value, d_alpha in ((f"{tag}:reference_index", dref[None, :], 0.0),
-                                       (f"{tag}:{kind}:index", dI, np.zeros(len(grads))),
-                                       (f"{tag}:{kind}:margin", dm, -rho * np.ones(len(grads))),
-                                       (f"{tag}:{kind}:margin_ratio", dratio, dratio_alpha)):
+            for of, value, d_alpha in (
+                (f"{tag}:reference_index", dref[None, :], 0.0),
+                (f"{tag}:{kind}:index", dI, np.zeros(len(grads))),
+                (f"{tag}:{kind}:margin", dm, -rho * np.ones(len(grads))),
+                (f"{tag}:{kind}:margin_ratio", dratio, dratio_alpha),
+            ):
                 self._set(partials, of, value, d_alpha)
             rows.extend(dratio[siz])
             rows_alpha.extend(dratio_alpha[siz])
@@ -400,13 +516,19 @@ class HybridFaultTolerance(om.ExplicitComponent):
             sizable.extend(ratio[siz])
             if tag == "cruise":
                 j = int(np.argmin(np.where(siz, ratio, np.inf))) if siz.any() else None
-                self._set(partials, "cruise:margin_ratio:sizable_min",
-                          dratio[j][None, :] if j is not None else np.zeros((1, nx)),
-                          dratio_alpha[j] if j is not None else 0.0)
+                self._set(
+                    partials,
+                    "cruise:margin_ratio:sizable_min",
+                    dratio[j][None, :] if j is not None else np.zeros((1, nx)),
+                    dratio_alpha[j] if j is not None else 0.0,
+                )
         worst = int(np.argmin(sizable)) if sizable else None
-        self._set(partials, "margin_ratio:sizable_min",
-                  rows[worst][None, :] if sizable else np.zeros((1, nx)),
-                  rows_alpha[worst] if sizable else 0.0)
+        self._set(
+            partials,
+            "margin_ratio:sizable_min",
+            rows[worst][None, :] if sizable else np.zeros((1, nx)),
+            rows_alpha[worst] if sizable else 0.0,
+        )
         self._thrust_partials(partials, r, D)
         for of, h in (("cruise:air_density", CRUISE_ALTITUDE), ("hover:air_density", TAKEOFF_ALTITUDE)):
             alt, dt = float(inputs[h][0]), x[DISA]
@@ -453,7 +575,6 @@ class HybridFaultTolerance(om.ExplicitComponent):
         self._set(partials, "hover:propeller:thrust:required", dthrust[None, :], dk_alpha * T)
         self._set(partials, "hover:thrust_weight_ratio:required", (dk * tw + k * dtw)[None, :], dk_alpha * tw)
         dmargin = (dtw - dk * tw - k * dtw) if k > 0 else np.zeros_like(dtw)
-        self._set(partials, "hover:thrust_weight_ratio:margin", dmargin[None, :],
-                  -dk_alpha * tw if k > 0 else 0.0)
-
-
+        self._set(
+            partials, "hover:thrust_weight_ratio:margin", dmargin[None, :], -dk_alpha * tw if k > 0 else 0.0
+        )

@@ -18,8 +18,18 @@ from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.design_inputs import VARIABLES
 from ftsizing.plugin.fastuav import spins_from_pattern
 
-__all__ = ["FASTUAV_INPUTS", "FT", "SURFACES", "SURFACE_DEFAULTS", "SYSTEMS", "ControlSurfacesMass",
-           "case_names", "hybrid_configuration", "lift_rotor_names", "with_hybrid_systems"]
+__all__ = [
+    "FASTUAV_INPUTS",
+    "FT",
+    "SURFACES",
+    "SURFACE_DEFAULTS",
+    "SYSTEMS",
+    "ControlSurfacesMass",
+    "case_names",
+    "hybrid_configuration",
+    "lift_rotor_names",
+    "with_hybrid_systems",
+]
 
 #: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
 FT = "data:fault_tolerance:hybrid"
@@ -38,47 +48,87 @@ MISC_MASS = "data:weight:misc:mass"
 
 #: FAST-UAV's continuous inputs: name -> (units, description).
 FASTUAV_INPUTS = {
-    f"{_W}:surface": ("m**2", "wing reference area"), f"{_W}:span": ("m", "wing span"),
+    f"{_W}:surface": ("m**2", "wing reference area"),
+    f"{_W}:span": ("m", "wing span"),
     f"{_W}:MAC:length": ("m", "wing mean aerodynamic chord"),
     f"{_W}:MAC:LE:x": ("m", "wing MAC leading edge, from the nose"),
-    f"{_W}:root:chord": ("m", "wing root chord"), f"{_W}:tip:chord": ("m", "wing tip chord"),
-    **{f"{t}:{k}": (u, f"{t.rsplit(':', 1)[1]} tail {d}") for t in (_HT, _VT)
-       for k, u, d in (("surface", "m**2", "area"), ("span", "m", "span (fin: height)"),
-                       ("arm", "m", "arm, wing AC to tail AC"), ("lambda", None, "taper ratio"))},
-    PROP_Y: ("m", "lift rotors' y"), PROP_XF: ("m", "front lift rotors' x from the nose"),
-    PROP_XR: ("m", "rear lift rotors' x from the nose"), COG_X: ("m", "centre of gravity, from the nose"),
+    f"{_W}:root:chord": ("m", "wing root chord"),
+    f"{_W}:tip:chord": ("m", "wing tip chord"),
+    **{
+        f"{t}:{k}": (u, f"{t.rsplit(':', 1)[1]} tail {d}")
+        for t in (_HT, _VT)
+        for k, u, d in (
+            ("surface", "m**2", "area"),
+            ("span", "m", "span (fin: height)"),
+            ("arm", "m", "arm, wing AC to tail AC"),
+            ("lambda", None, "taper ratio"),
+        )
+    },
+    PROP_Y: ("m", "lift rotors' y"),
+    PROP_XF: ("m", "front lift rotors' x from the nose"),
+    PROP_XR: ("m", "rear lift rotors' x from the nose"),
+    COG_X: ("m", "centre of gravity, from the nose"),
     f"{_MR}:thrust:takeoff": ("N", "max thrust of one lift rotor"),
     f"{_MR}:torque:takeoff": ("N*m", "lift rotor torque at max thrust"),
     f"{_FW}:thrust:climb": ("N", "pusher thrust at its sizing point (climb)"),
     f"{_FW}:torque:climb": ("N*m", "pusher torque at climb thrust"),
     "data:aerodynamics:CD0": (None, "parasitic drag coefficient"),
     "data:aerodynamics:CDi:e": (None, "Oswald efficiency"),
-    MTOW: ("kg", "maximum takeoff weight"), CRUISE_SPEED: ("m/s", "cruise speed"),
-    CRUISE_ALTITUDE: ("m", "cruise altitude"), DISA: ("K", "temperature offset from ISA"),
+    MTOW: ("kg", "maximum takeoff weight"),
+    CRUISE_SPEED: ("m/s", "cruise speed"),
+    CRUISE_ALTITUDE: ("m", "cruise altitude"),
+    DISA: ("K", "temperature offset from ISA"),
 }
 #: Control surfaces FAST-UAV does not size: ftsizing's inputs and their defaults
 #: (the assumptions of models/fastuav_hybrid.yaml).
 SURFACE_DEFAULTS = {
-    f"{_W}:aileron:chord_ratio": 0.25, f"{_W}:aileron:span_ratio:inner": 0.5,
+    f"{_W}:aileron:chord_ratio": 0.25,
+    f"{_W}:aileron:span_ratio:inner": 0.5,
     f"{_W}:aileron:span_ratio:outer": 0.95,
-    f"{_HT}:elevator:chord_ratio": 0.3, f"{_HT}:elevator:span_ratio:inner": 0.0,
+    f"{_HT}:elevator:chord_ratio": 0.3,
+    f"{_HT}:elevator:span_ratio:inner": 0.0,
     f"{_HT}:elevator:span_ratio:outer": 1.0,
-    f"{_VT}:rudder:chord_ratio": 0.35, f"{_VT}:rudder:span_ratio:inner": 0.0,
+    f"{_VT}:rudder:chord_ratio": 0.35,
+    f"{_VT}:rudder:span_ratio:inner": 0.0,
     f"{_VT}:rudder:span_ratio:outer": 1.0,
     "data:aerodynamics:tail:efficiency": 0.9,
 }
-SURFACES = (("ail_r", "aileron", "right"), ("ail_l", "aileron", "left"), ("elev_r", "elevator", "right"),
-            ("elev_l", "elevator", "left"), ("rudder", "rudder", None))
+SURFACES = (
+    ("ail_r", "aileron", "right"),
+    ("ail_l", "aileron", "left"),
+    ("elev_r", "elevator", "right"),
+    ("elev_l", "elevator", "left"),
+    ("rudder", "rudder", None),
+)
 _ARMS = (("fr", 1.0, 1.0), ("rr", -1.0, 1.0), ("rl", -1.0, -1.0), ("fl", 1.0, -1.0))  # (name, front?, side)
-_SI = {"length": "m", "area": "m**2", "mass": "kg", "force": "N", "torque": "N*m", "dimensionless": "-",
-       "inertia": "kg*m**2"}
+_SI = {
+    "length": "m",
+    "area": "m**2",
+    "mass": "kg",
+    "force": "N",
+    "torque": "N*m",
+    "dimensionless": "-",
+    "inertia": "kg*m**2",
+}
 _TOL = 1e-6
 #: Inputs of the hover cases (the lift rotors, the CoG they are placed about and the weight).
 _HOVER_INPUTS = (f"{_MR}:thrust:takeoff", f"{_MR}:torque:takeoff", PROP_Y, PROP_XF, PROP_XR, COG_X, MTOW)
 #: Inputs the control surfaces' areas follow.
-_AREA_PREFIXES = (f"{_W}:surface", f"{_W}:span", f"{_W}:root", f"{_W}:tip", f"{_HT}:surface", f"{_HT}:span",
-                  f"{_HT}:lambda", f"{_VT}:surface", f"{_VT}:span", f"{_VT}:lambda", f"{_W}:aileron",
-                  f"{_HT}:elevator", f"{_VT}:rudder")
+_AREA_PREFIXES = (
+    f"{_W}:surface",
+    f"{_W}:span",
+    f"{_W}:root",
+    f"{_W}:tip",
+    f"{_HT}:surface",
+    f"{_HT}:span",
+    f"{_HT}:lambda",
+    f"{_VT}:surface",
+    f"{_VT}:span",
+    f"{_VT}:lambda",
+    f"{_W}:aileron",
+    f"{_HT}:elevator",
+    f"{_VT}:rudder",
+)
 ALPHA = f"{FT}:requirement:alpha"
 SERVO_MASS = f"{FT}:control_surfaces:servo:mass"
 SURFACE_AREAL_MASS = f"{FT}:control_surfaces:areal_mass"
@@ -88,8 +138,10 @@ OTHER_MISC = f"{FT}:misc:mass:other"
 #: The two ftsizing systems of a FAST-UAV hybrid configuration, and the FAST-UAV system each
 #: goes before (None: at the end). FAST-UAV's solver makes one pass, so the surfaces' mass
 #: must be computed before its MTOW sum.
-SYSTEMS = {"control_surfaces": ({"id": "ftsizing.fastuav.control_surfaces"}, "mtow"),
-           "fault_tolerance": ({"id": "ftsizing.fastuav.hybrid_fault_tolerance"}, None)}
+SYSTEMS = {
+    "control_surfaces": ({"id": "ftsizing.fastuav.control_surfaces"}, "mtow"),
+    "fault_tolerance": ({"id": "ftsizing.fastuav.hybrid_fault_tolerance"}, None),
+}
 
 
 def with_hybrid_systems(conf: dict, **block_options) -> dict:
@@ -129,31 +181,61 @@ def hybrid_configuration(spins, lock_deg: float = 25.0):
     the lift rotors of :func:`lift_rotor_names` with ``spins``.
     """
     spins = np.asarray(spins, dtype=float)
-    unit = {f"{_W}:surface": 1.0, f"{_W}:span": 4.0, f"{_W}:MAC:length": 0.25, f"{_W}:lambda": 1.0,
-            "data:aerodynamics:CD0": 0.03, "data:aerodynamics:CDi:e": 0.7, MTOW: 10.0,
-            **{f"{t}:{k}": v for t in (_HT, _VT) for k, v in (("surface", 0.2), ("span", 0.8),
-                                                             ("arm", 0.7), ("lambda", 1.0))},
-            f"{_MR}:thrust:takeoff": 40.0, f"{_MR}:torque:takeoff": 1.0, f"{_FW}:thrust:max": 40.0,
-            f"{_FW}:torque_to_thrust": 0.05, **SURFACE_DEFAULTS,
-            # the authority indices do not use the inertia (only the rank test's A would)
-            **{f"data:weight:inertia:{k}": 1.0 for k in ("Ixx", "Iyy", "Izz")}}
+    unit = {
+        f"{_W}:surface": 1.0,
+        f"{_W}:span": 4.0,
+        f"{_W}:MAC:length": 0.25,
+        f"{_W}:lambda": 1.0,
+        "data:aerodynamics:CD0": 0.03,
+        "data:aerodynamics:CDi:e": 0.7,
+        MTOW: 10.0,
+        **{
+            f"{t}:{k}": v
+            for t in (_HT, _VT)
+            for k, v in (("surface", 0.2), ("span", 0.8), ("arm", 0.7), ("lambda", 1.0))
+        },
+        f"{_MR}:thrust:takeoff": 40.0,
+        f"{_MR}:torque:takeoff": 1.0,
+        f"{_FW}:thrust:max": 40.0,
+        f"{_FW}:torque_to_thrust": 0.05,
+        **SURFACE_DEFAULTS,
+        # the authority indices do not use the inertia (only the rank test's A would)
+        **{f"data:weight:inertia:{k}": 1.0 for k in ("Ixx", "Iyy", "Izz")},
+    }
     rotors = [{"name": "pusher", "role": "forward", "spin": 1}]
     for name, s in zip(lift_rotor_names(spins.size), spins):
         rotors.append({"name": name, "role": "vtol", "x_m": 0.5, "y_m": 0.5, "spin": int(s)})
-    surfaces = [{"name": n, "type": t, **({"side": side} if side else {}),
-                 "limits_deg": [-lock_deg, lock_deg]} for n, t, side in SURFACES]
-    data = {"configuration": "quadplane", "name": "fastuav_hybrid_block",
-            "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()},
-            "surfaces": surfaces, "rotors": rotors,
-            "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}]}
+    surfaces = [
+        {"name": n, "type": t, **({"side": side} if side else {}), "limits_deg": [-lock_deg, lock_deg]}
+        for n, t, side in SURFACES
+    ]
+    data = {
+        "configuration": "quadplane",
+        "name": "fastuav_hybrid_block",
+        "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()},
+        "surfaces": surfaces,
+        "rotors": rotors,
+        "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}],
+    }
     return configuration_from_data(data, source="ftsizing.plugin.fastuav_hybrid")
 
 
 def _config_values(x: dict) -> dict:
     """FAST-UAV values (SI, complex-step safe) → the configuration's inputs."""
-    v = {k: x[k] for k in (f"{_W}:surface", f"{_W}:span", f"{_W}:MAC:length", "data:aerodynamics:CD0",
-                           "data:aerodynamics:CDi:e", MTOW, f"{_MR}:thrust:takeoff",
-                           f"{_MR}:torque:takeoff", *SURFACE_DEFAULTS)}
+    v = {
+        k: x[k]
+        for k in (
+            f"{_W}:surface",
+            f"{_W}:span",
+            f"{_W}:MAC:length",
+            "data:aerodynamics:CD0",
+            "data:aerodynamics:CDi:e",
+            MTOW,
+            f"{_MR}:thrust:takeoff",
+            f"{_MR}:torque:takeoff",
+            *SURFACE_DEFAULTS,
+        )
+    }
     v[f"{_W}:lambda"] = x[f"{_W}:tip:chord"] / x[f"{_W}:root:chord"]
     wing_ac = x[f"{_W}:MAC:LE:x"] + 0.25 * x[f"{_W}:MAC:length"]
     for t in (_HT, _VT):
@@ -175,7 +257,6 @@ def _rotor_xy(x: dict, names) -> dict:
         xs = x[PROP_XF] if front > 0 else x[PROP_XR]
         out[name] = (x[COG_X] - xs, side * x[PROP_Y])
     return out
-
 
 
 class ControlSurfacesMass(om.ExplicitComponent):
@@ -205,24 +286,40 @@ class ControlSurfacesMass(om.ExplicitComponent):
     """
 
     def setup(self):
-        for name in (f"{_W}:surface", f"{_W}:span", f"{_W}:root:chord", f"{_W}:tip:chord",
-                     *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "lambda"))):
+        for name in (
+            f"{_W}:surface",
+            f"{_W}:span",
+            f"{_W}:root:chord",
+            f"{_W}:tip:chord",
+            *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "lambda")),
+        ):
             units, desc = FASTUAV_INPUTS[name]
             self.add_input(name, val=np.nan, units=units, desc=desc)
         for name, value in SURFACE_DEFAULTS.items():
             if ":span_ratio:" in name or name.endswith("chord_ratio"):
-                self.add_input(name, val=value, units=None,
-                               desc="(ftsizing) control surface, default assumed")
+                self.add_input(
+                    name, val=value, units=None, desc="(ftsizing) control surface, default assumed"
+                )
         self.add_input(SERVO_MASS, val=0.055, units="kg", desc="servo mass per control surface (assumed)")
-        self.add_input(SURFACE_AREAL_MASS, val=0.5, units="kg/m**2",
-                       desc="hinge and reinforcement mass per m² of control surface (assumed)")
+        self.add_input(
+            SURFACE_AREAL_MASS,
+            val=0.5,
+            units="kg/m**2",
+            desc="hinge and reinforcement mass per m² of control surface (assumed)",
+        )
         self.add_input(OTHER_MISC, val=0.0, units="kg", desc="the rest of FAST-UAV's misc mass")
-        self.add_output(f"{FT}:control_surfaces:area", val=0.0, units="m**2",
-                        desc="area of the five control surfaces")
-        self.add_output(f"{FT}:control_surfaces:mass", val=0.0, units="kg",
-                        desc="servos, hinges and reinforcement of the control surfaces")
-        self.add_output(MISC_MASS, val=0.0, units="kg",
-                        desc="miscellaneous mass: control surfaces (ftsizing) + other")
+        self.add_output(
+            f"{FT}:control_surfaces:area", val=0.0, units="m**2", desc="area of the five control surfaces"
+        )
+        self.add_output(
+            f"{FT}:control_surfaces:mass",
+            val=0.0,
+            units="kg",
+            desc="servos, hinges and reinforcement of the control surfaces",
+        )
+        self.add_output(
+            MISC_MASS, val=0.0, units="kg", desc="miscellaneous mass: control surfaces (ftsizing) + other"
+        )
         self._config = hybrid_configuration(spins_from_pattern("NPNP"))
         self.declare_partials("*", "*", method="cs")
 

@@ -134,15 +134,20 @@ def rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, *, alpha, result, index
         ``margin_ratio:sizable_min``, ``thrust_weight_ratio``, ``thrust_scale:required``,
         ``propeller:thrust:required``, ``thrust_weight_ratio:required``.
     """
-    ref, _, d_ref, d_rho = _index_rows(Bl, upper, u0, dBl, dupper, du0,
-                                       _gradients(Bl, upper, u0, index, result))
+    ref, _, d_ref, d_rho = _index_rows(
+        Bl, upper, u0, dBl, dupper, du0, _gradients(Bl, upper, u0, index, result)
+    )
     m, p = upper.size, d_ref.size
     rho, d_ref1 = result["index"], np.append(d_ref, 0.0)
     d_index = np.column_stack([d_rho, np.zeros(m)])
     d_margin = d_index - alpha * d_ref1
     d_margin[:, -1] = -ref.value
-    out = {"reference_index": d_ref1[None], "required_index": np.append(alpha * d_ref, ref.value)[None],
-           "rotor_loss:index": d_index, "rotor_loss:margin": d_margin}
+    out = {
+        "reference_index": d_ref1[None],
+        "required_index": np.append(alpha * d_ref, ref.value)[None],
+        "rotor_loss:index": d_index,
+        "rotor_loss:margin": d_margin,
+    }
     ratio = np.zeros((m, p + 1))
     if ref.value > 0.0:  # ρ_j / ρ_ref − α
         ratio = (d_index - np.outer(rho, d_ref1) / ref.value) / ref.value

@@ -25,6 +25,8 @@ from ftsizing.report.run_info import collect_versions
 __all__ = ["REPORT_NAME", "build_report", "uncontrollable_reason", "verdict_grid", "write_report"]
 
 REPORT_NAME = "report.html"
+
+
 # ----------------------------------------------------------------- small HTML helpers
 def _e(value) -> str:
     return html.escape(str(value), quote=True)
@@ -62,8 +64,7 @@ def _table(head: list[str], rows: list[list[str]], *, cls: str = "", caption: st
     cap = f"<caption>{_e(caption)}</caption>" if caption else ""
     th = "".join(f'<th title="click to sort">{_e(h)}</th>' for h in head)
     body = "".join("<tr>" + "".join(r) + "</tr>" for r in rows)
-    return (f'<table class="sortable {cls}">{cap}<thead><tr>{th}</tr></thead>'
-            f"<tbody>{body}</tbody></table>")
+    return f'<table class="sortable {cls}">{cap}<thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>'
 
 
 def _read_json(path: Path):
@@ -120,12 +121,16 @@ def verdict_grid(doc: dict) -> tuple[list[str], list[dict]]:
         cells = {}
         for col, rows in per.items():
             bad = [r for r in rows if not r.get("controllable")]
-            cells[col] = {"controllable": not bad, "vehicle": rows[0]["vehicle"],
-                          "condition": rows[0].get("condition"),
-                          "reason": (f"{bad[0]['failure']}: {uncontrollable_reason(bad[0])}" if bad else ""),
-                          "failures": [r["failure"] for r in rows],
-                          "max_xacai": min((r["max_xacai"] for r in rows if r.get("max_xacai") is not None),
-                                           default=None)}
+            cells[col] = {
+                "controllable": not bad,
+                "vehicle": rows[0]["vehicle"],
+                "condition": rows[0].get("condition"),
+                "reason": (f"{bad[0]['failure']}: {uncontrollable_reason(bad[0])}" if bad else ""),
+                "failures": [r["failure"] for r in rows],
+                "max_xacai": min(
+                    (r["max_xacai"] for r in rows if r.get("max_xacai") is not None), default=None
+                ),
+            }
         out.append({"failures": key, "cells": cells})
     return columns, out
 
@@ -135,10 +140,14 @@ def _verdict_cell(cell: dict, failures: str) -> str:
     if cell["condition"]:
         data += f' data-condition="{_e(cell["condition"])}"'
     if cell["controllable"]:
-        return (f'<td class="ok" data-verdict="controllable" {data}>controllable'
-                f'<br><small>max XACAI {_num(cell["max_xacai"], "{:+.3f}")}</small></td>')
-    return (f'<td class="bad" data-verdict="uncontrollable" {data}>uncontrollable'
-            f'<br><small class="reason">{_e(cell["reason"])}</small></td>')
+        return (
+            f'<td class="ok" data-verdict="controllable" {data}>controllable'
+            f"<br><small>max XACAI {_num(cell['max_xacai'], '{:+.3f}')}</small></td>"
+        )
+    return (
+        f'<td class="bad" data-verdict="uncontrollable" {data}>uncontrollable'
+        f'<br><small class="reason">{_e(cell["reason"])}</small></td>'
+    )
 
 
 def _assessment_section(name: str, doc: dict) -> str:
@@ -148,29 +157,58 @@ def _assessment_section(name: str, doc: dict) -> str:
         tds = [f'<th scope="row">{_e(g["failures"])}</th>']
         for col in columns:
             c = g["cells"].get(col)
-            tds.append('<td class="na" data-verdict="na">not assessed</td>' if c is None
-                       else _verdict_cell(c, g["failures"]))
+            tds.append(
+                '<td class="na" data-verdict="na">not assessed</td>'
+                if c is None
+                else _verdict_cell(c, g["failures"])
+            )
         rows.append(tds)
     req = doc.get("required")
-    head = (f"<p>ρ_ref = {_num(doc.get('rho_ref'), '{:.4f}')}, K ≤ {_num(doc.get('k_cap'))}, "
-            f"α_min = {_num(doc.get('alpha_min'))}; a case is controllable when the PBH rank is full "
-            f"and the largest XACAI within the K cap is ≥ α_min ρ_ref = {_num(req, '{:.4f}')}.</p>")
+    head = (
+        f"<p>ρ_ref = {_num(doc.get('rho_ref'), '{:.4f}')}, K ≤ {_num(doc.get('k_cap'))}, "
+        f"α_min = {_num(doc.get('alpha_min'))}; a case is controllable when the PBH rank is full "
+        f"and the largest XACAI within the K cap is ≥ α_min ρ_ref = {_num(req, '{:.4f}')}.</p>"
+    )
     detail = []
     for r in doc.get("rows", []):
-        detail.append([_cell(_column(r)), _cell(r.get("failure")), _cell(r.get("xacai"), "{:+.4f}"),
-                       _cell(r.get("max_xacai"), "{:+.4f}"), _cell(r.get("rank")),
-                       _cell(r.get("rank_margin"), "{:.2e}"),
-                       _cell(" ".join(r.get("binding") or [])),
-                       _cell("yes" if r.get("controllable") else "no",
-                             cls="ok" if r.get("controllable") else "bad"),
-                       _cell(uncontrollable_reason(r))])
-    return (f'<section id="assessment-{_e(name)}"><h2>Assessment: {_e(name)}</h2>{head}'
-            + _table(["failures", *columns], [[*r] for r in rows], cls="verdict",
-                     caption=f"verdicts ({name}), Tables 3/4 kind")
-            + "<details><summary>every concrete failure case</summary>"
-            + _table(["vehicle (@ condition)", "failure", "XACAI", "max XACAI (K ≤ cap)", "PBH rank",
-                      "rank margin", "binding subset", "controllable", "reason"], detail)
-            + "</details></section>")
+        detail.append(
+            [
+                _cell(_column(r)),
+                _cell(r.get("failure")),
+                _cell(r.get("xacai"), "{:+.4f}"),
+                _cell(r.get("max_xacai"), "{:+.4f}"),
+                _cell(r.get("rank")),
+                _cell(r.get("rank_margin"), "{:.2e}"),
+                _cell(" ".join(r.get("binding") or [])),
+                _cell("yes" if r.get("controllable") else "no", cls="ok" if r.get("controllable") else "bad"),
+                _cell(uncontrollable_reason(r)),
+            ]
+        )
+    return (
+        f'<section id="assessment-{_e(name)}"><h2>Assessment: {_e(name)}</h2>{head}'
+        + _table(
+            ["failures", *columns],
+            [[*r] for r in rows],
+            cls="verdict",
+            caption=f"verdicts ({name}), Tables 3/4 kind",
+        )
+        + "<details><summary>every concrete failure case</summary>"
+        + _table(
+            [
+                "vehicle (@ condition)",
+                "failure",
+                "XACAI",
+                "max XACAI (K ≤ cap)",
+                "PBH rank",
+                "rank margin",
+                "binding subset",
+                "controllable",
+                "reason",
+            ],
+            detail,
+        )
+        + "</details></section>"
+    )
 
 
 # ----------------------------------------------------------------- sizing
@@ -202,41 +240,65 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
     rows = []
     for n in names:
         k = kmax.get(n)
-        rows.append([_cell(n), _cell(labels.get(n, n)), _cell(k, html_text=_e(format_k(k))),
-                     _cell(None if k is None else k - 1.0, "{:+.2e}"),
-                     _cell(drivers.get(n)
-                           or ("not resized (K = 1)" if k is not None else "no scenario met"))])
+        rows.append(
+            [
+                _cell(n),
+                _cell(labels.get(n, n)),
+                _cell(k, html_text=_e(format_k(k))),
+                _cell(None if k is None else k - 1.0, "{:+.2e}"),
+                _cell(drivers.get(n) or ("not resized (K = 1)" if k is not None else "no scenario met")),
+            ]
+        )
     not_met = case.get("not_met") or []
-    note = (f'<p class="warn">requirement not met in {len(not_met)} scenario(s): '
-            f"{_e('; '.join(not_met))}</p>" if not_met else "")
+    note = (
+        f'<p class="warn">requirement not met in {len(not_met)} scenario(s): {_e("; ".join(not_met))}</p>'
+        if not_met
+        else ""
+    )
     scen = case.get("scenarios") or []
     top = max((v for s in scen for v in (s.get("K") or {}).values() if v is not None), default=1.0)
     heat = []
     for s in scen:
         failed = _failed(s.get("failure", ""))
-        tds = [f'<th scope="row">{_e(s.get("failure"))}</th>',
-               _cell(s.get("status"), cls="" if s.get("status") == "optimal" else "bad",
-                     title=s.get("reason") or "")]
+        tds = [
+            f'<th scope="row">{_e(s.get("failure"))}</th>',
+            _cell(
+                s.get("status"),
+                cls="" if s.get("status") == "optimal" else "bad",
+                title=s.get("reason") or "",
+            ),
+        ]
         for n in names:
             k = (s.get("K") or {}).get(n)
             if n in failed:
                 tds.append(f'<td class="failed" data-v="{-1.0}" title="failed effector">✕ failed</td>')
             else:
-                tds.append(f'<td data-v="{k if k is not None else -2}" style="{_k_colour(k, top)}">'
-                           f"{_e(format_k(k))}</td>")
+                tds.append(
+                    f'<td data-v="{k if k is not None else -2}" style="{_k_colour(k, top)}">'
+                    f"{_e(format_k(k))}</td>"
+                )
         heat.append(tds)
     label = f" ({_e(case['label'])})" if case.get("label") else ""
-    return (f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))}{label}, "
-            f"{_e(str(case.get('index', '')).upper())} ≥ "
-            f"{_num(case.get('required'), '{:.4f}') if 'required' in case else 'α ρ_ref at each condition'}"
-            f"</h3>{note}"
-            + _table(["effector", "label", "K_max", "K_max − 1", "driving failure"], rows,
-                     caption="K_max (eq 53: the largest sizing factor over the scenarios met)")
-            + "<details open><summary>heat map: K of every effector in every scenario</summary>"
-            + _table(["scenario", "status", *[labels.get(n, n) for n in names]], heat, cls="heat",
-                     caption="white: K = 1 (not resized); orange: K > 1, darker on a log scale of "
-                             f"K − 1 up to {top:.4f}; ✕: the scenario's failed effector")
-            + "</details>")
+    return (
+        f"<h3>Case {case.get('case')}: α = {_num(case.get('alpha'))}{label}, "
+        f"{_e(str(case.get('index', '')).upper())} ≥ "
+        f"{_num(case.get('required'), '{:.4f}') if 'required' in case else 'α ρ_ref at each condition'}"
+        f"</h3>{note}"
+        + _table(
+            ["effector", "label", "K_max", "K_max − 1", "driving failure"],
+            rows,
+            caption="K_max (eq 53: the largest sizing factor over the scenarios met)",
+        )
+        + "<details open><summary>heat map: K of every effector in every scenario</summary>"
+        + _table(
+            ["scenario", "status", *[labels.get(n, n) for n in names]],
+            heat,
+            cls="heat",
+            caption="white: K = 1 (not resized); orange: K > 1, darker on a log scale of "
+            f"K − 1 up to {top:.4f}; ✕: the scenario's failed effector",
+        )
+        + "</details>"
+    )
 
 
 def _sizing_section(doc: dict) -> str:
@@ -244,24 +306,33 @@ def _sizing_section(doc: dict) -> str:
     names = list(doc.get("effectors") or (cases[0].get("kmax") or {} if cases else {}))
     labels = _labels(doc, names)
     screened = doc.get("screened") or []
-    scr_rows = [[_cell(s.get("failure")),
-                 _cell("yes" if s.get("controllable") else "no",
-                       cls="ok" if s.get("controllable") else "bad"),
-                 _cell(s.get("xacai"), "{:+.4f}"), _cell(s.get("max_xacai"), "{:+.4f}"),
-                 _cell("yes" if s.get("rank_full") else "no")] for s in screened]
-    parts = [f'<section id="sizing"><h2>Sizing: {_e(doc.get("scenario"))} ({_e(doc.get("vehicle"))})</h2>',
-             f"<p>{doc.get('enumerated')} failure scenarios enumerated, {doc.get('controllable')} "
-             f"controllable and sized; ρ_ref = "
-             f"{_num(doc.get('rho_ref') or doc.get('rho_ref_by_condition'), '{:.4f}')} "
-             f"({_e(str(doc.get('index', '')).upper())}).</p>"]
+    scr_rows = [
+        [
+            _cell(s.get("failure")),
+            _cell("yes" if s.get("controllable") else "no", cls="ok" if s.get("controllable") else "bad"),
+            _cell(s.get("xacai"), "{:+.4f}"),
+            _cell(s.get("max_xacai"), "{:+.4f}"),
+            _cell("yes" if s.get("rank_full") else "no"),
+        ]
+        for s in screened
+    ]
+    parts = [
+        f'<section id="sizing"><h2>Sizing: {_e(doc.get("scenario"))} ({_e(doc.get("vehicle"))})</h2>',
+        f"<p>{doc.get('enumerated')} failure scenarios enumerated, {doc.get('controllable')} "
+        f"controllable and sized; ρ_ref = "
+        f"{_num(doc.get('rho_ref') or doc.get('rho_ref_by_condition'), '{:.4f}')} "
+        f"({_e(str(doc.get('index', '')).upper())}).</p>",
+    ]
     parts += [_sizing_case(c, labels, names) for c in cases]
     for ix, comp in (doc.get("comparison") or {}).items():
         parts.append(f"<details><summary>comparison index {_e(ix.upper())}</summary>")
         parts += [_sizing_case(c, labels, names) for c in comp.get("cases") or []]
         parts.append("</details>")
-    parts.append("<details><summary>screening (the assessment behind the sizing)</summary>"
-                 + _table(["failure", "controllable", "XACAI", "max XACAI", "rank full"], scr_rows)
-                 + "</details></section>")
+    parts.append(
+        "<details><summary>screening (the assessment behind the sizing)</summary>"
+        + _table(["failure", "controllable", "XACAI", "max XACAI", "rank full"], scr_rows)
+        + "</details></section>"
+    )
     return "".join(parts)
 
 
@@ -269,25 +340,43 @@ def _sizing_section(doc: dict) -> str:
 def _mdao_section(doc: dict) -> str:
     kmax = doc.get("kmax") or {}
     first = (doc.get("first_pass") or {}).get("kmax") or {}
-    rows = [[_cell(n), _cell(first.get(n), "{:.6f}"), _cell(kmax[n], "{:.6f}"),
-             _cell((doc.get("kmax_driver") or {}).get(n) or "not resized")] for n in kmax]
+    rows = [
+        [
+            _cell(n),
+            _cell(first.get(n), "{:.6f}"),
+            _cell(kmax[n], "{:.6f}"),
+            _cell((doc.get("kmax_driver") or {}).get(n) or "not resized"),
+        ]
+        for n in kmax
+    ]
     hist = []
     for i, (res, h) in enumerate(zip(doc.get("residuals") or [], doc.get("history") or []), start=1):
-        hist.append([_cell(i), _cell(res, "{:.3e}"), _cell(h.get("MTOW_kg"), "{:.6f}"),
-                     _cell(max((v for v in (h.get("kmax") or {}).values() if v is not None), default=None),
-                           "{:.6f}")])
+        hist.append(
+            [
+                _cell(i),
+                _cell(res, "{:.3e}"),
+                _cell(h.get("MTOW_kg"), "{:.6f}"),
+                _cell(
+                    max((v for v in (h.get("kmax") or {}).values() if v is not None), default=None), "{:.6f}"
+                ),
+            ]
+        )
     verdict = "converged" if doc.get("converged") else "NOT converged"
-    return (f'<section id="mdao"><h2>MDAO loop (α = {_num(doc.get("alpha"))})</h2>'
-            f"<p>{verdict} in {doc.get('iterations')} NonlinearBlockGS iterations; MTOW "
-            f"{_num((doc.get('first_pass') or {}).get('MTOW_kg'), '{:.4f}')} kg (single pass) → "
-            f"{_num(doc.get('MTOW_kg'), '{:.4f}')} kg (converged); "
-            f"solve {_num(doc.get('solve_time_s'), '{:.2f}')} s.</p>"
-            + _outcome(doc)
-            + _table(["iteration", "residual norm", "MTOW (kg)", "largest K_max"], hist,
-                     caption="convergence")
-            + _table(["effector", "K_max single pass", "K_max converged", "driving failure"], rows,
-                     caption="K_max per effector")
-            + "</section>")
+    return (
+        f'<section id="mdao"><h2>MDAO loop (α = {_num(doc.get("alpha"))})</h2>'
+        f"<p>{verdict} in {doc.get('iterations')} NonlinearBlockGS iterations; MTOW "
+        f"{_num((doc.get('first_pass') or {}).get('MTOW_kg'), '{:.4f}')} kg (single pass) → "
+        f"{_num(doc.get('MTOW_kg'), '{:.4f}')} kg (converged); "
+        f"solve {_num(doc.get('solve_time_s'), '{:.2f}')} s.</p>"
+        + _outcome(doc)
+        + _table(["iteration", "residual norm", "MTOW (kg)", "largest K_max"], hist, caption="convergence")
+        + _table(
+            ["effector", "K_max single pass", "K_max converged", "driving failure"],
+            rows,
+            caption="K_max per effector",
+        )
+        + "</section>"
+    )
 
 
 def _outcome(doc: dict) -> str:
@@ -295,18 +384,23 @@ def _outcome(doc: dict) -> str:
     outcome = doc.get("fault_tolerance")
     if outcome is None:
         return ""
-    conds = ", ".join(f"{_e(c.get('name'))} ({_num(c.get('speed_m_s'))} m/s)"
-                      for c in doc.get("conditions") or [])
+    conds = ", ".join(
+        f"{_e(c.get('name'))} ({_num(c.get('speed_m_s'))} m/s)" for c in doc.get("conditions") or []
+    )
     unmet = doc.get("unmet_pairs") or []
-    text = {"met": "every (condition, failure) pair sized to the requirement",
-            "partial": f"{len(unmet)} (condition, failure) pair(s) cannot be sized and do not drive K_max",
-            "unmet": "UNMET: no (condition, failure) pair can be sized; the design is NOT fault "
-                     "tolerant (K_max = 1 is the initial sizing)"}.get(outcome, outcome)
+    text = {
+        "met": "every (condition, failure) pair sized to the requirement",
+        "partial": f"{len(unmet)} (condition, failure) pair(s) cannot be sized and do not drive K_max",
+        "unmet": "UNMET: no (condition, failure) pair can be sized; the design is NOT fault "
+        "tolerant (K_max = 1 is the initial sizing)",
+    }.get(outcome, outcome)
     cls = "bad" if outcome == "unmet" else ""
-    lst = "".join(f"<li>{_e(u.get('failure'))} @ {_e(u.get('condition'))}: {_e(u.get('status'))}</li>"
-                  for u in unmet)
-    return (f'<p class="{cls}">conditions: {conds}; {_e(text)}.</p>'
-            + (f"<details><summary>pairs not sized</summary><ul>{lst}</ul></details>" if lst else ""))
+    lst = "".join(
+        f"<li>{_e(u.get('failure'))} @ {_e(u.get('condition'))}: {_e(u.get('status'))}</li>" for u in unmet
+    )
+    return f'<p class="{cls}">conditions: {conds}; {_e(text)}.</p>' + (
+        f"<details><summary>pairs not sized</summary><ul>{lst}</ul></details>" if lst else ""
+    )
 
 
 def _doe_section(doc: dict) -> str:
@@ -321,25 +415,36 @@ def _doe_section(doc: dict) -> str:
             if isinstance(v, dict):
                 top = (r.get("largest") or {}).get(k) or {}
                 fmt = format_k if k.endswith("K_max") else (lambda x: _num(x, "{:.4f}"))
-                tds.append(_cell(top.get("value"), html_text=_e(
-                    f"largest {top.get('effector')}={fmt(top.get('value'))}; " + ", ".join(
-                        f"{n}={fmt(x)}" for n, x in v.items()))))
+                tds.append(
+                    _cell(
+                        top.get("value"),
+                        html_text=_e(
+                            f"largest {top.get('effector')}={fmt(top.get('value'))}; "
+                            + ", ".join(f"{n}={fmt(x)}" for n, x in v.items())
+                        ),
+                    )
+                )
             else:
                 tds.append(_cell(v))
         body.append(tds)
     keys = [f"{k} ({units[k]})" if units.get(k) else k for k in keys]
-    return (f'<section id="doe"><h2>DOE: {_e(doc.get("scenario"))}</h2>'
-            f"<p>{doc.get('cases')} cases ({_e(doc.get('generator'))}) on {doc.get('ranks')} process(es), "
-            f"{_num(doc.get('wall_time_s'), '{:.1f}')} s.</p>"
-            + _table(keys, body, caption="DOE cases") + "</section>")
+    return (
+        f'<section id="doe"><h2>DOE: {_e(doc.get("scenario"))}</h2>'
+        f"<p>{doc.get('cases')} cases ({_e(doc.get('generator'))}) on {doc.get('ranks')} process(es), "
+        f"{_num(doc.get('wall_time_s'), '{:.1f}')} s.</p>"
+        + _table(keys, body, caption="DOE cases")
+        + "</section>"
+    )
 
 
 def _evaluation_section(doc: dict) -> str:
     rows = doc.get("rows") or []
     allocators = list(doc.get("allocators") or dict.fromkeys(r["allocator"] for r in rows))
-    parts = [f'<section id="evaluation"><h2>Allocation coverage: {_e(doc.get("scenario"))}</h2>',
-             "<p>vol(Π)/vol(Φ) in % (exact method where computed, else the paper's) per airspeed; "
-             "grey rows: Φ flat (an area ratio).</p>"]
+    parts = [
+        f'<section id="evaluation"><h2>Allocation coverage: {_e(doc.get("scenario"))}</h2>',
+        "<p>vol(Π)/vol(Φ) in % (exact method where computed, else the paper's) per airspeed; "
+        "grey rows: Φ flat (an area ratio).</p>",
+    ]
     stop = doc.get("rotor_stop")
     if stop:
         from ftsizing.allocation.study import rotor_stop_note
@@ -378,8 +483,10 @@ def _figures_section(folder: Path) -> str:
         mime = "image/png" if p.suffix == ".png" else "image/svg+xml"
         data = base64.b64encode(p.read_bytes()).decode("ascii")
         rel = p.relative_to(folder).as_posix()
-        items.append(f'<figure><img alt="{_e(rel)}" src="data:{mime};base64,{data}">'
-                     f"<figcaption>{_e(rel)}</figcaption></figure>")
+        items.append(
+            f'<figure><img alt="{_e(rel)}" src="data:{mime};base64,{data}">'
+            f"<figcaption>{_e(rel)}</figcaption></figure>"
+        )
     if not items:
         return ""
     return '<section id="figures"><h2>Figures</h2>' + "".join(items) + "</section>"
@@ -389,26 +496,36 @@ def _info_section(folder: Path, info: dict | None) -> str:
     parts = ['<section id="run"><h2>Run</h2>']
     if info:
         argv = " ".join(info.get("argv") or [info.get("command", "")])
-        parts.append(f"<p>command <code>{_e(argv)}</code>, "
-                     f"started {_e(info.get('started_utc', '–'))}.</p>")
+        parts.append(f"<p>command <code>{_e(argv)}</code>, started {_e(info.get('started_utc', '–'))}.</p>")
     parts.append('<div class="row">')
     if info:
         times = info.get("times_s") or {}
         if times:
-            parts.append(_table(["step", "time (s)"],
-                                [[_cell(k), _cell(v, "{:.2f}")] for k, v in times.items()],
-                                caption="timings"))
+            parts.append(
+                _table(
+                    ["step", "time (s)"],
+                    [[_cell(k), _cell(v, "{:.2f}")] for k, v in times.items()],
+                    caption="timings",
+                )
+            )
         versions = info.get("versions") or {}
         label = "versions of the run"
     else:
         versions, label = collect_versions(), "versions (at report time: the directory has no run-info.json)"
-    parts.append(_table(["package", "version"], [[_cell(k), _cell(v or "not installed")]
-                                                 for k, v in versions.items()], caption=label))
+    parts.append(
+        _table(
+            ["package", "version"],
+            [[_cell(k), _cell(v or "not installed")] for k, v in versions.items()],
+            caption=label,
+        )
+    )
     parts.append("</div>")
     scen = (info or {}).get("scenario_text")
     if scen:
-        parts.append(f"<details><summary>scenario {_e(info.get('scenario_name'))} "
-                     f"({_e(info.get('scenario_source'))})</summary><pre>{_e(scen)}</pre></details>")
+        parts.append(
+            f"<details><summary>scenario {_e(info.get('scenario_name'))} "
+            f"({_e(info.get('scenario_source'))})</summary><pre>{_e(scen)}</pre></details>"
+        )
     parts.append("</section>")
     return "".join(parts)
 
@@ -490,16 +607,20 @@ def build_report(folder: str | Path) -> str:
     if (folder / "n2.html").is_file():
         nav.append('<a href="n2.html">N2 diagram (OpenMDAO)</a>')
     scenario = (info or {}).get("scenario_name") or next(
-        (d.get("scenario") for d in (sizing, mdao, doe, results) if d and d.get("scenario")), folder.name)
+        (d.get("scenario") for d in (sizing, mdao, doe, results) if d and d.get("scenario")), folder.name
+    )
     title = f"ftsizing report: {scenario}"
     stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f'<meta name="viewport" content="width=device-width"><title>{_e(title)}</title>'
-            '<link rel="icon" href="data:,">'
-            f"<style>{_CSS}</style></head><body>"
-            f"<h1>{_e(title)}</h1><p>run directory <code>{_e(folder.resolve())}</code>; "
-            f"report built {stamp} from its files.</p><nav>{''.join(nav)}</nav>"
-            + "".join(sections) + f"<script>{_JS}</script></body></html>\n")
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f'<meta name="viewport" content="width=device-width"><title>{_e(title)}</title>'
+        '<link rel="icon" href="data:,">'
+        f"<style>{_CSS}</style></head><body>"
+        f"<h1>{_e(title)}</h1><p>run directory <code>{_e(folder.resolve())}</code>; "
+        f"report built {stamp} from its files.</p><nav>{''.join(nav)}</nav>"
+        + "".join(sections)
+        + f"<script>{_JS}</script></body></html>\n"
+    )
 
 
 def write_report(folder: str | Path) -> Path:

@@ -5,5 +5,15 @@ from ftsizing.sizing.conditions import ConditionSizingStudy, size, size_conditio
 from ftsizing.sizing.problem import EPSILON, INDICES, LAMBDA, SizingResult, size_case
 from ftsizing.sizing.study import SizingStudy
 
-__all__ = ["EPSILON", "INDICES", "LAMBDA", "ConditionSizingStudy", "SizingResult", "SizingStudy", "size",
-           "size_case", "size_case_multistart", "size_conditions"]
+__all__ = [
+    "EPSILON",
+    "INDICES",
+    "LAMBDA",
+    "ConditionSizingStudy",
+    "SizingResult",
+    "SizingStudy",
+    "size",
+    "size_case",
+    "size_case_multistart",
+    "size_conditions",
+]

@@ -65,6 +65,7 @@ def _objective(b, lam, eps):
         g_delta = K * (b.Bl.T @ gr + np.sign(delta) * (b.Bnl.T @ gr)) + 2 * lam * K**2 * delta
         g_K = delta * (b.Bl.T @ gr) + a * (b.Bnl.T @ gr) + 2 * lam * K * delta**2 + 2 * eps * (K - 1)
         return float(J), np.concatenate([g_delta, g_K[b.resize]])
+
     return fun
 
 
@@ -78,9 +79,23 @@ def _starts(b, count, seed):
         yield np.concatenate([rng.uniform(b.lower, b.upper, ml), rng.uniform(1.0, top)])
 
 
-def size_case_multistart(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, k_caps=None,
-                         frozen=None, degenerate="min", index="xacai", starts=8, seed=0,
-                         maxiter=300, tol=1e-7):
+def size_case_multistart(
+    vehicle,
+    case,
+    *,
+    alpha,
+    rho_ref,
+    lam=LAMBDA,
+    eps=EPSILON,
+    k_caps=None,
+    frozen=None,
+    degenerate="min",
+    index="xacai",
+    starts=8,
+    seed=0,
+    maxiter=300,
+    tol=1e-7,
+):
     """The paper's method for eq 52: SLSQP over [δ, K] from ``starts`` starts.
 
     Parameters are those of :func:`ftsizing.sizing.problem.size_case` (weighted mode
@@ -103,8 +118,16 @@ def size_case_multistart(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSIL
     """
     t0 = time.perf_counter()
     lam, eps = check_weights(lam, eps, "weighted")
-    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
-             degenerate=degenerate, index=index)
+    b = bind(
+        vehicle,
+        case,
+        alpha=alpha,
+        rho_ref=rho_ref,
+        k_caps=k_caps,
+        frozen=frozen,
+        degenerate=degenerate,
+        index=index,
+    )
     if int(starts) < 1:
         raise InputError(f"expected at least one start, got {starts!r}", field="starts")
     ml, R = b.lower.size, np.flatnonzero(b.resize)
@@ -122,9 +145,15 @@ def size_case_multistart(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSIL
 
     best = None
     for x0 in _starts(b, int(starts), seed):
-        sol = minimize(fun, np.clip(x0, lo, hi), jac=True, method="SLSQP", bounds=bounds,
-                       constraints=[{"type": "ineq", "fun": cons, "jac": cons_jac}],
-                       options={"maxiter": int(maxiter), "ftol": 1e-12})
+        sol = minimize(
+            fun,
+            np.clip(x0, lo, hi),
+            jac=True,
+            method="SLSQP",
+            bounds=bounds,
+            constraints=[{"type": "ineq", "fun": cons, "jac": cons_jac}],
+            options={"maxiter": int(maxiter), "ftol": 1e-12},
+        )
         x = np.clip(sol.x, lo, hi)
         if cons(x).min() < -tol * max(1.0, abs(b.required)):
             continue
@@ -133,8 +162,26 @@ def size_case_multistart(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSIL
             best = (J, x)
     meta = {"method": "multistart", "mode": "weighted", "qp_solves": int(starts)}
     if best is None:
-        return finish(b, None, None, status="infeasible", lam=lam, eps=eps, t0=t0,
-                      reason=f"none of {starts} SLSQP starts ended feasible (local method)", **meta)
+        return finish(
+            b,
+            None,
+            None,
+            status="infeasible",
+            lam=lam,
+            eps=eps,
+            t0=t0,
+            reason=f"none of {starts} SLSQP starts ended feasible (local method)",
+            **meta,
+        )
     delta, K = _split(b, best[1])
-    return finish(b, K, delta, status="optimal", reason=f"best of {starts} local solves", lam=lam,
-                  eps=eps, t0=t0, **meta)
+    return finish(
+        b,
+        K,
+        delta,
+        status="optimal",
+        reason=f"best of {starts} local solves",
+        lam=lam,
+        eps=eps,
+        t0=t0,
+        **meta,
+    )

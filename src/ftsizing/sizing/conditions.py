@@ -42,8 +42,9 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None)
     return size_one(study, cases=cases, progress=progress, index=index)
 
 
-def size_conditions(study, *, cases=None, progress: bool = False,
-                    index: str | None = None) -> ConditionSizingStudy:
+def size_conditions(
+    study, *, cases=None, progress: bool = False, index: str | None = None
+) -> ConditionSizingStudy:
     """Size every failure entry at every condition of ``study`` (module docstring)."""
     sizing_spec(study)
     name = study.sizing_vehicle().name
@@ -51,8 +52,15 @@ def size_conditions(study, *, cases=None, progress: bool = False,
     for c in study.conditions:
         condition_reference(study, c, "xacai")  # a reference without authority there: InputError
         veh = study.vehicle_at(name, c)
-        per[c.name] = size_one(study, cases=cases, progress=progress, index=index, vehicle=veh,
-                               reference=study.reference_at(c), label=c.name)
+        per[c.name] = size_one(
+            study,
+            cases=cases,
+            progress=progress,
+            index=index,
+            vehicle=veh,
+            reference=study.reference_at(c),
+            label=c.name,
+        )
     return ConditionSizingStudy(study.name, name, tuple(study.conditions), per)
 
 
@@ -72,9 +80,14 @@ def condition_kmax(per: dict, number: int, index: str, names) -> tuple[dict, dic
                 continue
             best[n] = k
             pair[n] = (cname, case.kmax_driver[n])
-    drivers = {n: ({"condition": pair[n][0], "failure": pair[n][1]}
-                   if best[n] is not None and best[n] > 1 + KMAX_TIE and pair[n][1] else None)
-               for n in names}
+    drivers = {
+        n: (
+            {"condition": pair[n][0], "failure": pair[n][1]}
+            if best[n] is not None and best[n] > 1 + KMAX_TIE and pair[n][1]
+            else None
+        )
+        for n in names
+    }
     return best, drivers
 
 
@@ -104,8 +117,11 @@ class ConditionSizingStudy:
         per (condition, index, case) with a ``condition`` key, failures written
         ``failure @ condition``.
         """
-        cases = [{**u, "condition": c, "failures": [f"{f} @ {c}" for f in u["failures"]]}
-                 for c, st in self.per_condition.items() for u in st.unmet["cases"]]
+        cases = [
+            {**u, "condition": c, "failures": [f"{f} @ {c}" for f in u["failures"]]}
+            for c, st in self.per_condition.items()
+            for u in st.unmet["cases"]
+        ]
         return {"count": sum(u["count"] for u in cases), "cases": cases}
 
     @property
@@ -145,16 +161,34 @@ class ConditionSizingStudy:
             not_met = sum(len(st.case(number, ix).not_met) for st in self.per_condition.values())
             for n in self.names:
                 d = drv[n]
-                rows.append({"index": ix, "case": number, "alpha": alpha, "effector": n,
-                             "kmax": km[n], "condition": d["condition"] if d else None,
-                             "driver": d["failure"] if d else None, "not_met": not_met})
-        cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
-                ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
-                ("condition", "driving condition", "{}"), ("driver", "driving failure", "{}"),
-                ("not_met", "not met", "{}")]
-        return ResultTable(rows, {"scenario": self.scenario,
-                                  "conditions": [c.name for c in self.conditions]}, cols,
-                           csv_columns=KMAX_CSV)
+                rows.append(
+                    {
+                        "index": ix,
+                        "case": number,
+                        "alpha": alpha,
+                        "effector": n,
+                        "kmax": km[n],
+                        "condition": d["condition"] if d else None,
+                        "driver": d["failure"] if d else None,
+                        "not_met": not_met,
+                    }
+                )
+        cols = [
+            ("index", "index", "{}"),
+            ("case", "case", "{}"),
+            ("alpha", "alpha", "{:g}"),
+            ("effector", "effector", "{}"),
+            ("kmax", "K_max", "{:.4f}"),
+            ("condition", "driving condition", "{}"),
+            ("driver", "driving failure", "{}"),
+            ("not_met", "not met", "{}"),
+        ]
+        return ResultTable(
+            rows,
+            {"scenario": self.scenario, "conditions": [c.name for c in self.conditions]},
+            cols,
+            csv_columns=KMAX_CSV,
+        )
 
     def kmax_speed_rows(self) -> list[dict]:
         """K_max per condition (one row per condition, index and case): K_max against speed."""
@@ -163,44 +197,78 @@ class ConditionSizingStudy:
             for c in self.conditions:
                 st = self.per_condition[c.name]
                 case = st.case(number, ix)
-                rows.append({"index": ix, "case": number, "alpha": alpha, "condition": c.name,
-                             "speed_m_s": c.speed, "rho_ref": case.rho_ref,
-                             "sized": len(case.results), "not_met": len(case.not_met),
-                             **{f"K_{n}": case.kmax[n] for n in self.names}})
+                rows.append(
+                    {
+                        "index": ix,
+                        "case": number,
+                        "alpha": alpha,
+                        "condition": c.name,
+                        "speed_m_s": c.speed,
+                        "rho_ref": case.rho_ref,
+                        "sized": len(case.results),
+                        "not_met": len(case.not_met),
+                        **{f"K_{n}": case.kmax[n] for n in self.names},
+                    }
+                )
         return rows
 
     def scenario_rows(self) -> list[dict]:
         """Every (condition, index, case, scenario) row, with a ``condition`` column first."""
-        return [{"condition": c, **row} for c, st in self.per_condition.items()
-                for row in st.scenario_rows()]
+        return [{"condition": c, **row} for c, st in self.per_condition.items() for row in st.scenario_rows()]
 
     def to_dict(self) -> dict:
         cases = []
         for ix, number, alpha, label in self.case_keys():
             km, drv = self.kmax(number, ix)
             per = [(c, st.case(number, ix)) for c, st in self.per_condition.items()]
-            cases.append({"case": number, "alpha": alpha, "label": label, "index": ix, "kmax": km,
-                          "kmax_driver": {n: d["failure"] if d else None for n, d in drv.items()},
-                          "kmax_condition": {n: d["condition"] if d else None
-                                             for n, d in drv.items()},
-                          "scenarios": [{**r.row(), "failure": f"{r.failure} @ {c}", "condition": c}
-                                        for c, case in per for r in case.results],
-                          "not_met": [f"{r.failure} @ {c}" for c, case in per for r in case.not_met]})
+            cases.append(
+                {
+                    "case": number,
+                    "alpha": alpha,
+                    "label": label,
+                    "index": ix,
+                    "kmax": km,
+                    "kmax_driver": {n: d["failure"] if d else None for n, d in drv.items()},
+                    "kmax_condition": {n: d["condition"] if d else None for n, d in drv.items()},
+                    "scenarios": [
+                        {**r.row(), "failure": f"{r.failure} @ {c}", "condition": c}
+                        for c, case in per
+                        for r in case.results
+                    ],
+                    "not_met": [f"{r.failure} @ {c}" for c, case in per for r in case.not_met],
+                }
+            )
         first = self._first
-        return to_jsonable({
-            "unmet": self.unmet, "warnings": list(self.warnings),
-            "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
-            "effectors": list(self.names), "labels": list(self.effector_labels),
-            "rho_ref": None, "options": first.options,
-            "conditions": [{"name": c.name, "speed_m_s": c.speed, "air_density_kg_m3": c.air_density,
-                            "axes": None if c.axes is None else list(c.axes)}
-                           for c in self.conditions],
-            "rho_ref_by_condition": {c: st.rho_ref for c, st in self.per_condition.items()},
-            "enumerated": sum(len(st.screened) for st in self.per_condition.values()),
-            "controllable": sum(len(st.controllable) for st in self.per_condition.values()),
-            "screened": [{"condition": c, **s} for c, st in self.per_condition.items()
-                         for s in st.screened],
-            "cases": cases, "kmax_by_condition": self.kmax_speed_rows()})
+        return to_jsonable(
+            {
+                "unmet": self.unmet,
+                "warnings": list(self.warnings),
+                "scenario": self.scenario,
+                "vehicle": self.vehicle,
+                "index": self.index,
+                "effectors": list(self.names),
+                "labels": list(self.effector_labels),
+                "rho_ref": None,
+                "options": first.options,
+                "conditions": [
+                    {
+                        "name": c.name,
+                        "speed_m_s": c.speed,
+                        "air_density_kg_m3": c.air_density,
+                        "axes": None if c.axes is None else list(c.axes),
+                    }
+                    for c in self.conditions
+                ],
+                "rho_ref_by_condition": {c: st.rho_ref for c, st in self.per_condition.items()},
+                "enumerated": sum(len(st.screened) for st in self.per_condition.values()),
+                "controllable": sum(len(st.controllable) for st in self.per_condition.values()),
+                "screened": [
+                    {"condition": c, **s} for c, st in self.per_condition.items() for s in st.screened
+                ],
+                "cases": cases,
+                "kmax_by_condition": self.kmax_speed_rows(),
+            }
+        )
 
     def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
         return text_out(json_text(self.to_dict()), path, force=force)
@@ -208,13 +276,26 @@ class ConditionSizingStudy:
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``scenarios.csv``: :meth:`scenario_rows` in the columns of ``SCENARIOS_CSV``."""
         first = self._first
-        return text_out(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=first.names,
-                                 effector_units=first.effector_units), path, force=force)
+        return text_out(
+            csv_text(
+                SCENARIOS_CSV,
+                self.scenario_rows(),
+                effectors=first.names,
+                effector_units=first.effector_units,
+            ),
+            path,
+            force=force,
+        )
 
     def kmax_by_condition_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``kmax_by_condition.csv``: :meth:`kmax_speed_rows`, one K_<effector> column each."""
-        rows = [{**{k: v for k, v in r.items() if not k.startswith("K_")},
-                 "K": {n: r[f"K_{n}"] for n in self.names}} for r in self.kmax_speed_rows()]
+        rows = [
+            {
+                **{k: v for k, v in r.items() if not k.startswith("K_")},
+                "K": {n: r[f"K_{n}"] for n in self.names},
+            }
+            for r in self.kmax_speed_rows()
+        ]
         return text_out(csv_text(KMAX_BY_CONDITION_CSV, rows, effectors=self.names), path, force=force)
 
     def format(self) -> str:
@@ -222,21 +303,25 @@ class ConditionSizingStudy:
         lines = []
         for ix, number, alpha, _ in self.case_keys():
             km, drv = self.kmax(number, ix)
-            lines.append(f"{ix.upper()} case {number} (alpha {alpha:g}), K_max over "
-                         f"{len(self.conditions)} conditions"
-                         + "".join(f"  {n}={format_k(km[n])}" for n in self.names))
+            lines.append(
+                f"{ix.upper()} case {number} (alpha {alpha:g}), K_max over "
+                f"{len(self.conditions)} conditions" + "".join(f"  {n}={format_k(km[n])}" for n in self.names)
+            )
             for n in self.names:
                 if drv[n]:
-                    lines.append(f"    {n:6s} driven by {drv[n]['failure']} at "
-                                 f"{drv[n]['condition']}")
+                    lines.append(f"    {n:6s} driven by {drv[n]['failure']} at {drv[n]['condition']}")
             for c, st in self.per_condition.items():
                 case = st.case(number, ix)
-                grown = [f"{n}={format_k(case.kmax[n])}" for n in self.names
-                         if case.kmax[n] is not None and case.kmax[n] > 1 + KMAX_TIE]
-                miss = f"; not met: {', '.join(str(r.failure) for r in case.not_met)}" \
-                    if case.not_met else ""
-                lines.append(f"    at {c:8s} rho_ref {case.rho_ref:.4g}, {len(case.results)} "
-                             f"sized: {' '.join(grown) or 'nothing resized'}{miss}")
+                grown = [
+                    f"{n}={format_k(case.kmax[n])}"
+                    for n in self.names
+                    if case.kmax[n] is not None and case.kmax[n] > 1 + KMAX_TIE
+                ]
+                miss = f"; not met: {', '.join(str(r.failure) for r in case.not_met)}" if case.not_met else ""
+                lines.append(
+                    f"    at {c:8s} rho_ref {case.rho_ref:.4g}, {len(case.results)} "
+                    f"sized: {' '.join(grown) or 'nothing resized'}{miss}"
+                )
         return "\n".join(lines)
 
     def speeds(self) -> np.ndarray:

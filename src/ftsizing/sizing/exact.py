@@ -59,8 +59,7 @@ def system_memo(kind, arrays, build, *options):
     must depend on nothing but the arrays, the options and functions of them (such as
     a bound's ``geo``, which is ``_geometry`` of its Bl, Bnl, lower, upper).
     """
-    key = (kind, options,
-           *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
+    key = (kind, options, *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
     hit = _SYSTEMS.get(key)
     if hit is None:
         hit = _SYSTEMS[key] = build()
@@ -199,8 +198,7 @@ def _static_rows(b):
         return G, Z, {}
 
     # the breakpoint function is part of the key (tests replace it)
-    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate,
-                       _breakpoint_directions)
+    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate, _breakpoint_directions)
 
 
 def _initial_pool(b) -> _Pool:
@@ -233,25 +231,30 @@ def _authority_infeasibility(b, pool: _Pool, tol: float) -> str | None:
     """A reason when the requirement cannot be met whatever the sizing, else None."""
     b = _geom(b)
     if not b.geo.full_rank:
-        return (f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
-                f"(required {b.required:.4g})")
+        return (
+            f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
+            f"(required {b.required:.4g})"
+        )
     over = pool.over(b.resize)
     value = over.frozen_sum
     bad = (~over.involved & (value < pool.g - tol)).nonzero()[0]
     if bad.size:
-        return (f"a facet's distance falls short of the requirement {b.required:.4g} by "
-                f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized")
+        return (
+            f"a facet's distance falls short of the requirement {b.required:.4g} by "
+            f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized"
+        )
     return None
 
 
 def _infeasible_reason(b) -> str:
     b = _geom(b)
     cap = np.where(np.isfinite(b.caps), b.caps, 1e3)
-    best = max_xacai(b.Bl, b.Bnl, b.lower, b.upper, b.u, k_cap=cap, frozen=~b.resize,
-                     degenerate=b.degenerate)
+    best = max_xacai(b.Bl, b.Bnl, b.lower, b.upper, b.u, k_cap=cap, frozen=~b.resize, degenerate=b.degenerate)
     within = "within the caps" if np.all(np.isfinite(b.caps)) else "even with K up to 1000 where uncapped"
-    return (f"no sizing factors {within} reach {b.index.upper()} >= {b.required:.4g}: the largest "
-            f"reachable is {best.value:.4g}")
+    return (
+        f"no sizing factors {within} reach {b.index.upper()} >= {b.required:.4g}: the largest "
+        f"reachable is {best.value:.4g}"
+    )
 
 
 # ----------------------------------------------------------------- pattern QP
@@ -307,7 +310,7 @@ def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     A[ih, ml + jh] = -hi_R[jh]
     A[il, cl] = 1.0
     A[il, ml + jl] = -lo_R[jl]
-    A[nh + nl:r0, ml:nx] = G_R
+    A[nh + nl : r0, ml:nx] = G_R
     nv = nx + n_e
     lo, hi = np.empty(nv + r0 + n_extra), np.empty(nv + r0 + n_extra)
     # w: the frozen ones in their (pattern) range; a resizable one is bounded by its rows,
@@ -318,11 +321,11 @@ def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     lo[ml:nx], hi[ml:nx] = 1.0, b.caps[R]
     lo[nx:nv], hi[nx:nv] = 0.0, np.inf
     k = nv
-    lo[k:k + nh], hi[k:k + nh] = -np.inf, 0.0
+    lo[k : k + nh], hi[k : k + nh] = -np.inf, 0.0
     k += nh
-    lo[k:k + nl], hi[k:k + nl] = 0.0, np.inf
+    lo[k : k + nl], hi[k : k + nl] = 0.0, np.inf
     k += nl
-    lo[k:k + na], hi[k:k + na] = rhs, np.inf
+    lo[k : k + na], hi[k : k + na] = rhs, np.inf
     return A, lo, hi, r0
 
 
@@ -371,8 +374,13 @@ def _lexicographic(b, M, cons, lo_s, hi_s):
     if flag < 1:
         return (x2, flag), 2
     _, K = _unpack(b, x2)
-    w, flag = qp(2 * np.eye(ml), np.zeros(ml), M, np.concatenate([lo_s * K, v - 2 * tv]),
-                  np.concatenate([hi_s * K, v + 2 * tv]))
+    w, flag = qp(
+        2 * np.eye(ml),
+        np.zeros(ml),
+        M,
+        np.concatenate([lo_s * K, v - 2 * tv]),
+        np.concatenate([hi_s * K, v + 2 * tv]),
+    )
     return (np.concatenate([w, K[b.resize]]), flag), 3
 
 
@@ -406,8 +414,14 @@ def _best(sols, mode, lam, eps):
     return idx[0]
 
 
-_FLAGS = {-1: "infeasible", -2: "cycling", -3: "unbounded", -4: "iteration limit",
-          -5: "non-convex", -6: "overdetermined initial active set"}
+_FLAGS = {
+    -1: "infeasible",
+    -2: "cycling",
+    -3: "unbounded",
+    -4: "iteration limit",
+    -5: "non-convex",
+    -6: "overdetermined initial active set",
+}
 
 
 def solve_exact(b, mode, lam, eps, tol):
@@ -432,8 +446,7 @@ def solve_exact(b, mode, lam, eps, tol):
         if i is None:
             bad = {f for f in flags if f != -1}
             if bad:
-                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), \
-                    stats
+                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), stats
             return None, "infeasible", _infeasible_reason(b), stats
         if sols[i].stamp < pool.version:
             sols[i], flags[i], c = _solve_pattern(b, patterns[i], pool, mode, lam, eps)

@@ -158,13 +158,24 @@ class SizingResult:
 
     def row(self) -> dict:
         """JSON-ready dictionary (the ``scenarios`` entries of ``ftsizing size --json``)."""
-        return {"failure": str(self.failure), "status": self.status, "reason": self.reason,
-                "K": self.K_dict, "delta0": self.delta0_dict, "xacai": self.xacai,
-                "authority": self.authority, "required": self.required,
-                "objective": self.objective, "residual": self.residual,
-                **{t: self.terms.get(t) for t in ("allocation", "energy", "sizing")},
-                "active": list(self.active), "method": self.method, "mode": self.mode,
-                "index": self.index, "solve_time_s": self.solve_time}
+        return {
+            "failure": str(self.failure),
+            "status": self.status,
+            "reason": self.reason,
+            "K": self.K_dict,
+            "delta0": self.delta0_dict,
+            "xacai": self.xacai,
+            "authority": self.authority,
+            "required": self.required,
+            "objective": self.objective,
+            "residual": self.residual,
+            **{t: self.terms.get(t) for t in ("allocation", "energy", "sizing")},
+            "active": list(self.active),
+            "method": self.method,
+            "mode": self.mode,
+            "index": self.index,
+            "solve_time_s": self.solve_time,
+        }
 
 
 # ------------------------------------------------------------- problem binding
@@ -256,22 +267,27 @@ def _caps(vehicle, k_caps) -> np.ndarray:
         try:
             caps = np.broadcast_to(np.asarray(k_caps, dtype=float), (vehicle.m,)).copy()
         except (TypeError, ValueError):
-            raise InputError(f"expected a number, {vehicle.m} numbers or a mapping, got {k_caps!r}",
-                             field="k_caps") from None
+            raise InputError(
+                f"expected a number, {vehicle.m} numbers or a mapping, got {k_caps!r}", field="k_caps"
+            ) from None
     if np.any(np.isnan(caps)) or np.any(caps < 1):
-        raise InputError(f"sizing-factor caps must be >= 1 (inf: no cap), got {caps.tolist()}",
-                         field="k_caps")
+        raise InputError(
+            f"sizing-factor caps must be >= 1 (inf: no cap), got {caps.tolist()}", field="k_caps"
+        )
     return caps
 
 
-def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min",
-         index="xacai") -> _Bound:
+def bind(
+    vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min", index="xacai"
+) -> _Bound:
     """Validate the inputs of :func:`size_case` and bind the case to the vehicle."""
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
     if case.is_symbolic:
-        raise InputError(f"failure {str(case)!r} has a symbolic lock bound; size each of "
-                         "case.variants(vehicle)", field="failure")
+        raise InputError(
+            f"failure {str(case)!r} has a symbolic lock bound; size each of case.variants(vehicle)",
+            field="failure",
+        )
     alpha = as_float(alpha, "alpha", low=0.0)
     rho_ref = as_float(rho_ref, "rho_ref", low=0.0)  # as assess: a nominal index, >= 0
     if degenerate not in ("min", "skip"):
@@ -284,9 +300,26 @@ def bind(vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate=
     else:  # drag neglected throughout (INDICES)
         sBl, sBnl, u = Bl, np.zeros_like(Bnl), vehicle.u0 - vehicle.Bl @ locked
     held = case.frozen(vehicle) if frozen is None else _mask(vehicle, frozen, "frozen")
-    return _Bound(case, vehicle.names, live, sBl, sBnl, lo, hi, u, Bl, Bnl, u_true, locked,
-                  ~held[live], _caps(vehicle, k_caps)[live], alpha * rho_ref, index, degenerate,
-                  _geometry(sBl, sBnl, lo, hi))
+    return _Bound(
+        case,
+        vehicle.names,
+        live,
+        sBl,
+        sBnl,
+        lo,
+        hi,
+        u,
+        Bl,
+        Bnl,
+        u_true,
+        locked,
+        ~held[live],
+        _caps(vehicle, k_caps)[live],
+        alpha * rho_ref,
+        index,
+        degenerate,
+        _geometry(sBl, sBnl, lo, hi),
+    )
 
 
 # --------------------------------------------------------------------- public
@@ -310,8 +343,9 @@ def _active(b: _Bound, delta, K, idx, tol) -> tuple[str, ...]:
     return tuple(dict.fromkeys(out))
 
 
-def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, shared=None,
-           **meta) -> SizingResult:
+def finish(
+    b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, shared=None, **meta
+) -> SizingResult:
     """Assemble a :class:`SizingResult`, recomputing residual and indices from (δ, K).
 
     ``shared``: a dict kept with a shared solution (``size_case(solved=...)``); the
@@ -323,9 +357,22 @@ def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, share
     m = len(b.names)
     if K_live is None:
         nan = np.full(m, np.nan)
-        return SizingResult(b.case, status, reason, b.names, nan, nan, np.nan, np.nan, np.nan,
-                            b.required, np.nan, solve_time=time.perf_counter() - t0, index=b.index,
-                            **meta)
+        return SizingResult(
+            b.case,
+            status,
+            reason,
+            b.names,
+            nan,
+            nan,
+            np.nan,
+            np.nan,
+            np.nan,
+            b.required,
+            np.nan,
+            solve_time=time.perf_counter() - t0,
+            index=b.index,
+            **meta,
+        )
     K = np.ones(m)
     K[b.live] = K_live
     delta = b.delta_fixed.copy()
@@ -338,8 +385,13 @@ def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, share
         idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
         if shared is not None:
             shared["xacai"] = idx
-    x = idx if b.index != "acai" else xacai(b.true_Bl * K_live, b.true_Bnl * K_live, b.lower,
-                                            b.upper, b.true_u, degenerate=b.degenerate)
+    x = (
+        idx
+        if b.index != "acai"
+        else xacai(
+            b.true_Bl * K_live, b.true_Bnl * K_live, b.lower, b.upper, b.true_u, degenerate=b.degenerate
+        )
+    )
     tol = 1e-6 * max(1.0, abs(b.required))
     residual = float(np.linalg.norm(r))
     active, lin = None, idx
@@ -347,24 +399,48 @@ def finish(b: _Bound, K_live, delta_live, *, status, reason, lam, eps, t0, share
         ex = exact_index(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u)
         meta["authority_bracket"] = (ex.lower_bound, ex.upper_bound)
         names = b.live_names
-        active = ["authority:" + "+".join(names[j] for j in f.columns) for f in ex.facets
-                  if ex.value <= b.required + tol]
+        active = [
+            "authority:" + "+".join(names[j] for j in f.columns)
+            for f in ex.facets
+            if ex.value <= b.required + tol
+        ]
         if not active and ex.value <= b.required + tol:
             active = ["authority:exact"]
         idx = ex
     if status == "optimal" and (idx.lower_bound if b.index == "exact" else idx.value) < b.required - tol:
-        status, reason = "failed", (f"{b.index.upper()} recomputed at the solution is {idx.value:.6g} "
-                                    f"< required {b.required:.6g}")
+        status, reason = (
+            "failed",
+            (f"{b.index.upper()} recomputed at the solution is {idx.value:.6g} < required {b.required:.6g}"),
+        )
     elif status == "optimal" and residual > EQ_TOL:
-        status, reason = "unbalanced", (f"equilibrium residual {residual:.3g} > {EQ_TOL:g}: "
-                                        "eq 52 trades it for sizing (raise caps or use lexicographic)")
+        status, reason = (
+            "unbalanced",
+            (
+                f"equilibrium residual {residual:.3g} > {EQ_TOL:g}: "
+                "eq 52 trades it for sizing (raise caps or use lexicographic)"
+            ),
+        )
     act = _active(b, delta_live, K_live, lin, tol)
     if active is not None:  # the exact index's active facets in place of the XACAI's
         act = tuple(dict.fromkeys(active + [a for a in act if not a.startswith("authority:")]))
     return SizingResult(
-        b.case, status, reason, b.names, K, delta, residual, x.value, idx.value, b.required,
-        terms["allocation"] + lam * terms["energy"] + eps * terms["sizing"], terms,
-        act, time.perf_counter() - t0, index=b.index, **meta)
+        b.case,
+        status,
+        reason,
+        b.names,
+        K,
+        delta,
+        residual,
+        x.value,
+        idx.value,
+        b.required,
+        terms["allocation"] + lam * terms["energy"] + eps * terms["sizing"],
+        terms,
+        act,
+        time.perf_counter() - t0,
+        index=b.index,
+        **meta,
+    )
 
 
 def check_weights(lam, eps, mode):
@@ -376,9 +452,23 @@ def check_weights(lam, eps, mode):
     return lam, eps
 
 
-def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="weighted",
-              k_caps=None, frozen=None, degenerate="min", index="xacai", tol=TOL,
-              sign_search="auto", solved=None) -> SizingResult:
+def size_case(
+    vehicle,
+    case,
+    *,
+    alpha,
+    rho_ref,
+    lam=LAMBDA,
+    eps=EPSILON,
+    mode="weighted",
+    k_caps=None,
+    frozen=None,
+    degenerate="min",
+    index="xacai",
+    tol=TOL,
+    sign_search="auto",
+    solved=None,
+) -> SizingResult:
     """Sizing control allocation of one concrete failure case, solved exactly (eq 52).
 
     Minimises, over trimmed inputs δ and sizing factors K = diag(k),
@@ -474,8 +564,16 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     """
     t0 = time.perf_counter()
     lam, eps = check_weights(lam, eps, mode)
-    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
-             degenerate=degenerate, index=index)
+    b = bind(
+        vehicle,
+        case,
+        alpha=alpha,
+        rho_ref=rho_ref,
+        k_caps=k_caps,
+        frozen=frozen,
+        degenerate=degenerate,
+        index=index,
+    )
     tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
     solve = solve_exact_bnb if _sign_search(sign_search, mode) == "bnb" else solve_exact
     key = None if solved is None else _bound_key(b, solve, mode, lam, eps, tol_abs)
@@ -493,8 +591,18 @@ def size_case(vehicle, case, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, mode="w
     if sol is None:
         return finish(b, None, None, status=status, reason=reason, lam=lam, eps=eps, t0=t0, **meta)
     delta = sol.w / sol.K
-    return finish(b, sol.K, np.clip(delta, b.lower, b.upper), status=status, reason=reason,
-                  lam=lam, eps=eps, t0=t0, shared=shared, **meta)
+    return finish(
+        b,
+        sol.K,
+        np.clip(delta, b.lower, b.upper),
+        status=status,
+        reason=reason,
+        lam=lam,
+        eps=eps,
+        t0=t0,
+        shared=shared,
+        **meta,
+    )
 
 
 def _bound_key(b: _Bound, solve, mode, lam, eps, tol) -> tuple:
@@ -505,8 +613,18 @@ def _bound_key(b: _Bound, solve, mode, lam, eps, tol) -> tuple:
     functions of these), never the case, the names or the locked positions.
     """
     arrays = (b.Bl, b.Bnl, b.lower, b.upper, b.u, b.resize, b.caps)
-    return (b.Bl.shape, solve.__name__, mode, lam, eps, tol, b.required, b.index, b.degenerate,
-            *(np.ascontiguousarray(a).tobytes() for a in arrays))
+    return (
+        b.Bl.shape,
+        solve.__name__,
+        mode,
+        lam,
+        eps,
+        tol,
+        b.required,
+        b.index,
+        b.degenerate,
+        *(np.ascontiguousarray(a).tobytes() for a in arrays),
+    )
 
 
 def branch_bounds(b: _Bound):
@@ -536,16 +654,22 @@ def _solve_branches(b, solve, mode, lam, eps, tol):
     if i is None:
         if failed:
             return None, "failed", failed[0], total
-        return None, "infeasible", ("no single branch zonotope of the nonlinear set holds the "
-                                    f"required ball within the caps (first branch: {reasons[0]})"), total
+        return (
+            None,
+            "infeasible",
+            (
+                "no single branch zonotope of the nonlinear set holds the "
+                f"required ball within the caps (first branch: {reasons[0]})"
+            ),
+            total,
+        )
     return sols[i], "optimal", "", {**total, "branch": pats[i]}
 
 
 def _sign_search(sign_search, mode) -> str:
     """'bnb' or 'enumerate' for ``size_case(sign_search=...)``."""
     if sign_search not in ("auto", "bnb", "enumerate"):
-        raise InputError(f"expected 'auto', 'bnb' or 'enumerate', got {sign_search!r}",
-                         field="sign_search")
+        raise InputError(f"expected 'auto', 'bnb' or 'enumerate', got {sign_search!r}", field="sign_search")
     if sign_search == "bnb" and mode != "weighted":
         raise InputError("sign_search='bnb' covers the weighted mode only", field="sign_search")
     if sign_search == "auto":

@@ -128,8 +128,9 @@ def _facet_partials(b, S, sigma, K, xi_ref):
     e_up = 0.5 * (w_hl + w_cl) + d_ahi * dahi[1] + d_alo * dalo[1]
     e_lo = 0.5 * (-w_hl + w_cl) + d_ahi * dahi[0] + d_alo * dalo[0]
     grad = np.concatenate([gBl.ravel(), gBnl.ravel(), K * e_lo, K * e_up, sigma * xi])
-    mixed = np.hstack([mBl.reshape(ml, -1), mBnl.reshape(ml, -1), np.diag(e_lo), np.diag(e_up),
-                       np.zeros((ml, n))])
+    mixed = np.hstack(
+        [mBl.reshape(ml, -1), mBnl.reshape(ml, -1), np.diag(e_lo), np.diag(e_up), np.zeros((ml, n))]
+    )
     return d, dK, grad, mixed
 
 
@@ -170,9 +171,10 @@ def _bound_rows(b, w, K, delta, P, act):
                 axp[col[i], off + i] = -sgn
             act.add(f"delta:{i}@{side}", ax, ap, axp, sgn * (w[i] - K[i] * lim[i]))
         if i in col:
-            for side, ok, sgn, val in (("one", K[i] <= 1 + ACTIVE_TOL, 1.0, K[i] - 1),
-                                       ("cap", K[i] >= b.caps[i] * (1 - ACTIVE_TOL), -1.0,
-                                        b.caps[i] - K[i])):
+            for side, ok, sgn, val in (
+                ("one", K[i] <= 1 + ACTIVE_TOL, 1.0, K[i] - 1),
+                ("cap", K[i] >= b.caps[i] * (1 - ACTIVE_TOL), -1.0, b.caps[i] - K[i]),
+            ):
                 if ok:
                     ax = np.zeros(len(col) + ml)
                     ax[col[i]] = sgn
@@ -234,9 +236,9 @@ def _objective_partials(b, M, s, w, K, lam, eps):
     D = 2 * np.einsum("ib,a->iab", np.eye(ml), r) + 2 * np.einsum("ai,b->iab", M, w)
     P = 2 * n * ml + 2 * ml + n + 1
     Jp = np.zeros((nx, P))
-    Jp[:ml, :n * ml] = D.reshape(ml, -1)
-    Jp[:ml, n * ml:2 * n * ml] = (D * s).reshape(ml, -1)
-    Jp[:ml, 2 * n * ml + 2 * ml:-1] = -2 * M.T
+    Jp[:ml, : n * ml] = D.reshape(ml, -1)
+    Jp[:ml, n * ml : 2 * n * ml] = (D * s).reshape(ml, -1)
+    Jp[:ml, 2 * n * ml + 2 * ml : -1] = -2 * M.T
     return grad, H, Jp, r
 
 
@@ -329,8 +331,7 @@ def _bound_sensitivity(b, result, lam, eps):
     pt = _active_point(b, result, lam, eps)
     if isinstance(pt, str):
         return pt
-    K, delta, w, M, grad, H, Jp, r, act = (pt.K, pt.delta, pt.w, pt.M, pt.grad, pt.H, pt.Jp, pt.r,
-                                           pt.act)
+    K, delta, w, M, grad, H, Jp, r, act = (pt.K, pt.delta, pt.w, pt.M, pt.grad, pt.H, pt.Jp, pt.r, pt.act)
     P = Jp.shape[1]
     out = _solve_kkt(grad, H, Jp, act, pt.scale)
     if isinstance(out, str):
@@ -338,8 +339,8 @@ def _bound_sensitivity(b, result, lam, eps):
     dx, _ = out
     ml = w.size
     o = 2 * b.Bl.size  # a limit at 0 is the kink of the |δ| range (and of the sign): one-sided
-    dx[:, o:o + ml][:, b.lower == 0] = np.nan
-    dx[:, o + ml:o + 2 * ml][:, b.upper == 0] = np.nan
+    dx[:, o : o + ml][:, b.lower == 0] = np.nan
+    dx[:, o + ml : o + 2 * ml][:, b.upper == 0] = np.nan
     R = np.flatnonzero(b.resize)
     dK = np.zeros((ml, P))
     dK[R] = dx[ml:]
@@ -347,9 +348,9 @@ def _bound_sensitivity(b, result, lam, eps):
     ddelta = (dw - delta[:, None] * dK) / K[:, None]
     n = b.u.size
     dr = M @ dw  # (n, P)
-    dr[:, :n * ml] += np.einsum("ac,b->acb", np.eye(n), w).reshape(n, -1)
-    dr[:, n * ml:2 * n * ml] += np.einsum("ac,b->acb", np.eye(n), np.abs(w)).reshape(n, -1)
-    dr[:, 2 * n * ml + 2 * ml:-1] -= np.eye(n)
+    dr[:, : n * ml] += np.einsum("ac,b->acb", np.eye(n), w).reshape(n, -1)
+    dr[:, n * ml : 2 * n * ml] += np.einsum("ac,b->acb", np.eye(n), np.abs(w)).reshape(n, -1)
+    dr[:, 2 * n * ml + 2 * ml : -1] -= np.eye(n)
     nr = np.linalg.norm(r)
     dres = r @ dr / nr if nr > 0 else np.zeros(P)
     return dK, ddelta, dres, tuple(act.names)
@@ -362,13 +363,17 @@ def _lift(b, vehicle, case, G, lead, alpha):
     m = vehicle.m
     live = np.flatnonzero(b.live)
     h = case.H(vehicle)[b.live]
-    gBl = G[..., :n * ml].reshape(*lead, n, ml)
-    gBnl = G[..., n * ml:2 * n * ml].reshape(*lead, n, ml)
+    gBl = G[..., : n * ml].reshape(*lead, n, ml)
+    gBnl = G[..., n * ml : 2 * n * ml].reshape(*lead, n, ml)
     o = 2 * n * ml
-    glo, gup, gu = G[..., o:o + ml], G[..., o + ml:o + 2 * ml], G[..., o + 2 * ml:o + 2 * ml + n]
+    glo, gup, gu = G[..., o : o + ml], G[..., o + ml : o + 2 * ml], G[..., o + 2 * ml : o + 2 * ml + n]
     dL = case.locked_inputs(vehicle) + case.lost_increments(vehicle)  # u' = u0 − Bl dL − Bnl |dL|
-    out = {"Bl": np.zeros((*lead, n, m)), "Bnl": np.zeros((*lead, n, m)),
-           "lower": np.zeros((*lead, m)), "upper": np.zeros((*lead, m))}
+    out = {
+        "Bl": np.zeros((*lead, n, m)),
+        "Bnl": np.zeros((*lead, n, m)),
+        "lower": np.zeros((*lead, m)),
+        "upper": np.zeros((*lead, m)),
+    }
     out["Bl"][..., live] = gBl * h
     out["Bnl"][..., live] = gBnl * h
     out["Bl"] -= gu[..., :, None] * dL
@@ -380,8 +385,19 @@ def _lift(b, vehicle, case, G, lead, alpha):
     return out
 
 
-def polished(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, k_caps=None,
-             frozen=None, degenerate="min"):
+def polished(
+    vehicle,
+    case,
+    result,
+    *,
+    alpha,
+    rho_ref,
+    lam=LAMBDA,
+    eps=EPSILON,
+    k_caps=None,
+    frozen=None,
+    degenerate="min",
+):
     """``result``'s (K, δ0', residual) refined by one exact KKT solve on its active set, or None.
 
     J is quadratic and every active constraint affine in x = [w, k_R] (module
@@ -394,8 +410,7 @@ def polished(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, 
     """
     if not result.ok:
         return None
-    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
-             degenerate=degenerate)
+    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen, degenerate=degenerate)
     pt = _active_point(b, result, lam, eps)
     if isinstance(pt, str):
         return None
@@ -403,7 +418,7 @@ def polished(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON, 
     Ax = np.array(pt.act.Ax).reshape(-1, pt.H.shape[0])
     na = Ax.shape[0]
     KKT = np.block([[pt.H, -Ax.T], [Ax, np.zeros((na, na))]])
-    step = np.linalg.solve(KKT, -np.concatenate([pt.grad, pt.act.value]))[:pt.H.shape[0]]
+    step = np.linalg.solve(KKT, -np.concatenate([pt.grad, pt.act.value]))[: pt.H.shape[0]]
     R = np.flatnonzero(b.resize)
     w = pt.w + step[:ml]
     K_live = pt.K.copy()
@@ -419,9 +434,21 @@ def _full(vehicle, b, G):
     return F
 
 
-def sizing_sensitivity(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps=EPSILON,
-                       mode="weighted", k_caps=None, frozen=None, degenerate="min",
-                       index="xacai") -> SizingSensitivity:
+def sizing_sensitivity(
+    vehicle,
+    case,
+    result,
+    *,
+    alpha,
+    rho_ref,
+    lam=LAMBDA,
+    eps=EPSILON,
+    mode="weighted",
+    k_caps=None,
+    frozen=None,
+    degenerate="min",
+    index="xacai",
+) -> SizingSensitivity:
     """∂(K, δ0', residual)/∂(Bl, Bnl, limits, u0, ρ_ref) of :func:`size_case` at ``result``.
 
     The arguments are those ``result`` was computed with (``vehicle`` already
@@ -433,8 +460,16 @@ def sizing_sensitivity(vehicle, case, result, *, alpha, rho_ref, lam=LAMBDA, eps
         return _irregular(f"analytic only in weighted mode with index 'xacai' (got {mode}, {index})")
     if not result.ok:
         return _irregular(f"no sizing to differentiate (status {result.status})")
-    b = bind(vehicle, case, alpha=alpha, rho_ref=rho_ref, k_caps=k_caps, frozen=frozen,
-             degenerate=degenerate, index=index)
+    b = bind(
+        vehicle,
+        case,
+        alpha=alpha,
+        rho_ref=rho_ref,
+        k_caps=k_caps,
+        frozen=frozen,
+        degenerate=degenerate,
+        index=index,
+    )
     out = _bound_sensitivity(b, result, lam, eps)
     if isinstance(out, str):
         return _irregular(out)

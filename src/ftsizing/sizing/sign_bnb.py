@@ -85,6 +85,7 @@ __all__ = ["solve_exact_bnb"]
 # --------------------------------------------------------------------- sizing
 def _signs(b) -> Signs:
     """The search's :class:`Signs` of ``b``, kept per system (``exact.system_memo``)."""
+
     def build():
         arrays = [np.array(a) for a in (b.Bnl, b.lower, b.upper)]  # owned, read-only copies
         for a in arrays:
@@ -141,12 +142,11 @@ class _Relaxations:
         F = (fix == 0).nonzero()[0]
         cF = sg.cols[F]
         f = F.size
-        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, self.G_R[rows], self.rhs[rows], n_e=f,
-                                          n_extra=3 * f)
+        A, lo, hi, r0 = constraint_system(b, lo_s, hi_s, self.G_R[rows], self.rhs[rows], n_e=f, n_extra=3 * f)
         hi3 = sg.envelope_into(A[r0:], F, nx, cF, self.kcol[cF])
         e0 = nx + f + r0  # bounds of the envelope rows: e ∓ w ≥ 0, chord ≤ hi3
-        lo[e0:e0 + 2 * f], hi[e0:e0 + 2 * f] = 0.0, np.inf
-        lo[e0 + 2 * f:], hi[e0 + 2 * f:] = -np.inf, hi3
+        lo[e0 : e0 + 2 * f], hi[e0 : e0 + 2 * f] = 0.0, np.inf
+        lo[e0 + 2 * f :], hi[e0 + 2 * f :] = -np.inf, hi3
         G = np.zeros((b.u.size, nx + f))
         G[:, :ml] = b.Bl + b.Bnl * s
         G[:, nx:] = b.Bnl[:, cF]
@@ -171,8 +171,9 @@ class _Relaxations:
         kk = x[ml:nx] - 1
         value = r @ r + wt[:ml] @ (x[:ml] ** 2) + wt[nx:] @ (x[nx:] ** 2) + eps * kk @ kk
         xF = x[self.sg.cols[F]]
-        return Relaxation(float(value), rounded_signs(fix, F, xF), branch_scores(self.sg, F, xF, x[nx:])), \
-            x[ml:nx]
+        return Relaxation(float(value), rounded_signs(fix, F, xF), branch_scores(self.sg, F, xF, x[nx:])), x[
+            ml:nx
+        ]
 
 
 def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
@@ -209,8 +210,7 @@ def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
         if res.solution is None:
             bad = {f for f in flags if f != -1}
             if bad:
-                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), \
-                    stats
+                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), stats
             return None, "infeasible", _infeasible_reason(b), stats
         cut = _violated_cuts(b, res.solution.K, tol)
         if cut is None:

@@ -90,11 +90,18 @@ class SizingCase:
 
     def to_dict(self) -> dict:
         """The case as written in ``sizing.json`` (``kmax``, ``kmax_driver``: every file's names)."""
-        return {"case": self.number, "alpha": self.alpha, "label": self.label or None,
-                "index": self.index, "rho_ref": self.rho_ref, "required": self.required,
-                "scenarios": [r.row() for r in self.results], "kmax": self.kmax,
-                "kmax_driver": self.kmax_driver,
-                "not_met": [str(r.failure) for r in self.not_met]}
+        return {
+            "case": self.number,
+            "alpha": self.alpha,
+            "label": self.label or None,
+            "index": self.index,
+            "rho_ref": self.rho_ref,
+            "required": self.required,
+            "scenarios": [r.row() for r in self.results],
+            "kmax": self.kmax,
+            "kmax_driver": self.kmax_driver,
+            "not_met": [str(r.failure) for r in self.not_met],
+        }
 
 
 def kmax(results: list[SizingResult], names) -> tuple[dict, dict]:
@@ -105,8 +112,10 @@ def kmax(results: list[SizingResult], names) -> tuple[dict, dict]:
     K = np.array([r.K for r in good])
     top = K.max(axis=0)
     first = np.argmax(K >= top - KMAX_TIE, axis=0)
-    drivers = {n: (str(good[j].failure) if top[i] > 1 + KMAX_TIE else None)
-               for i, (n, j) in enumerate(zip(names, first))}
+    drivers = {
+        n: (str(good[j].failure) if top[i] > 1 + KMAX_TIE else None)
+        for i, (n, j) in enumerate(zip(names, first))
+    }
     return dict(zip(names, top.tolist())), drivers
 
 
@@ -170,23 +179,42 @@ class SizingStudy:
         one entry per (index, case) with at least one; ``count`` 0 and ``cases`` []
         when every requirement is met.
         """
-        cases = [{"index": c.index, "case": c.number, "alpha": c.alpha, "count": len(c.not_met),
-                  "failures": [str(r.failure) for r in c.not_met]}
-                 for c in self._all_cases() if c.not_met]
+        cases = [
+            {
+                "index": c.index,
+                "case": c.number,
+                "alpha": c.alpha,
+                "count": len(c.not_met),
+                "failures": [str(r.failure) for r in c.not_met],
+            }
+            for c in self._all_cases()
+            if c.not_met
+        ]
         return {"count": sum(c["count"] for c in cases), "cases": cases}
 
     def to_dict(self) -> dict:
-        return to_jsonable({
-            "unmet": self.unmet, "warnings": list(self.warnings),
-            "scenario": self.scenario, "vehicle": self.vehicle, "index": self.index,
-            "effectors": list(self.names), "labels": list(self.effector_labels),
-            "effector_units": {n: self.effector_units.get(n, "1") for n in self.names},
-            "rho_ref": self.rho_ref, "options": self.options,
-            "enumerated": len(self.screened), "controllable": len(self.controllable),
-            "screened": self.screened, "cases": [c.to_dict() for c in self.cases],
-            "comparison": {k: {"rho_ref": v[0].rho_ref if v else None,
-                               "cases": [c.to_dict() for c in v]}
-                           for k, v in self.comparison.items()}})
+        return to_jsonable(
+            {
+                "unmet": self.unmet,
+                "warnings": list(self.warnings),
+                "scenario": self.scenario,
+                "vehicle": self.vehicle,
+                "index": self.index,
+                "effectors": list(self.names),
+                "labels": list(self.effector_labels),
+                "effector_units": {n: self.effector_units.get(n, "1") for n in self.names},
+                "rho_ref": self.rho_ref,
+                "options": self.options,
+                "enumerated": len(self.screened),
+                "controllable": len(self.controllable),
+                "screened": self.screened,
+                "cases": [c.to_dict() for c in self.cases],
+                "comparison": {
+                    k: {"rho_ref": v[0].rho_ref if v else None, "cases": [c.to_dict() for c in v]}
+                    for k, v in self.comparison.items()
+                },
+            }
+        )
 
     def to_json(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """The JSON document (``{"scenario", "rho_ref", "cases": [...]}``); written when ``path``."""
@@ -197,32 +225,63 @@ class SizingStudy:
         rows = []
         for c in self._all_cases():
             for r in c.results:
-                row = {"index": c.index, "case": c.number, "alpha": c.alpha,
-                       "failure": str(r.failure), "status": r.status, "xacai": r.xacai,
-                       "authority": r.authority, "required": r.required,
-                       "objective": r.objective, "residual": r.residual,
-                       "solve_time_s": r.solve_time, "reason": r.reason,
-                       "K": r.K_dict, "delta0": r.delta0_dict}
+                row = {
+                    "index": c.index,
+                    "case": c.number,
+                    "alpha": c.alpha,
+                    "failure": str(r.failure),
+                    "status": r.status,
+                    "xacai": r.xacai,
+                    "authority": r.authority,
+                    "required": r.required,
+                    "objective": r.objective,
+                    "residual": r.residual,
+                    "solve_time_s": r.solve_time,
+                    "reason": r.reason,
+                    "K": r.K_dict,
+                    "delta0": r.delta0_dict,
+                }
                 rows.append(row)
         return rows
 
     def to_csv(self, path: str | Path | None = None, *, force: bool = False) -> str:
         """``scenarios.csv`` of :meth:`scenario_rows` (columns: ``SCENARIOS_CSV``, one K_<name> and
         delta0_<name>_<unit> per effector); written when ``path`` (never over a file without force)."""
-        return text_out(csv_text(SCENARIOS_CSV, self.scenario_rows(), effectors=self.names,
-                                 effector_units=self.effector_units), path, force=force)
+        return text_out(
+            csv_text(
+                SCENARIOS_CSV, self.scenario_rows(), effectors=self.names, effector_units=self.effector_units
+            ),
+            path,
+            force=force,
+        )
 
     def kmax_table(self) -> ResultTable:
         """K_max with its driving scenario, one row per (index, case, effector)."""
-        rows = [{"index": c.index, "case": c.number, "alpha": c.alpha, "effector": n,
-                 "kmax": c.kmax[n], "driver": c.kmax_driver[n], "not_met": len(c.not_met)}
-                for c in self._all_cases() for n in self.names]
-        cols = [("index", "index", "{}"), ("case", "case", "{}"), ("alpha", "alpha", "{:g}"),
-                ("effector", "effector", "{}"), ("kmax", "K_max", "{:.4f}"),
-                ("driver", "driving scenario", "{}"),
-                ("not_met", "not met", "{}")]  # scenarios of the case left out of K_max
-        return ResultTable(rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols,
-                           csv_columns=KMAX_CSV)
+        rows = [
+            {
+                "index": c.index,
+                "case": c.number,
+                "alpha": c.alpha,
+                "effector": n,
+                "kmax": c.kmax[n],
+                "driver": c.kmax_driver[n],
+                "not_met": len(c.not_met),
+            }
+            for c in self._all_cases()
+            for n in self.names
+        ]
+        cols = [
+            ("index", "index", "{}"),
+            ("case", "case", "{}"),
+            ("alpha", "alpha", "{:g}"),
+            ("effector", "effector", "{}"),
+            ("kmax", "K_max", "{:.4f}"),
+            ("driver", "driving scenario", "{}"),
+            ("not_met", "not met", "{}"),
+        ]  # scenarios of the case left out of K_max
+        return ResultTable(
+            rows, {"scenario": self.scenario, "rho_ref": self.rho_ref}, cols, csv_columns=KMAX_CSV
+        )
 
     def format(self) -> str:
         """K_max per effector (columns) and case (rows), then the drivers."""
@@ -237,9 +296,12 @@ class SizingStudy:
                 lines.append(f"    requirement not met: {r.failure} ({r.status}: {r.reason})")
         out = [s["failure"] for s in self.screened if not s["controllable"]]
         if out:
-            lines.append(f"not sized, uncontrollable within the screening's k_cap ({len(out)} of "
-                         f"{len(self.screened)}; verdicts, not part of K_max): " + "; ".join(out[:8])
-                         + ("; ..." if len(out) > 8 else ""))
+            lines.append(
+                f"not sized, uncontrollable within the screening's k_cap ({len(out)} of "
+                f"{len(self.screened)}; verdicts, not part of K_max): "
+                + "; ".join(out[:8])
+                + ("; ..." if len(out) > 8 else "")
+            )
         return "\n".join(lines)
 
     def _all_cases(self):
@@ -253,17 +315,24 @@ def _reference(study, index: str, degenerate: str, veh=None) -> float:
     veh = study.reference_vehicle() if veh is None else veh
     if veh is None:
         if index != "xacai":
-            raise InputError(f"the {index.upper()} comparison needs reference.vehicle, not a value",
-                             source=study.source, field="reference")
+            raise InputError(
+                f"the {index.upper()} comparison needs reference.vehicle, not a value",
+                source=study.source,
+                field="reference",
+            )
         return float(study.reference["value"])
-    rho = authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index,
-                          degenerate=degenerate)
+    rho = authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index, degenerate=degenerate)
     if not rho > 0:
         from ftsizing.controllability.assessment import negative_reference
 
-        raise InputError(negative_reference(rho, index) if rho < 0 else
-                         f"the reference's nominal {index.upper()} is 0: no margin to scale by "
-                         "alpha; choose another reference", source=study.source, field="reference")
+        raise InputError(
+            negative_reference(rho, index)
+            if rho < 0
+            else f"the reference's nominal {index.upper()} is 0: no margin to scale by "
+            "alpha; choose another reference",
+            source=study.source,
+            field="reference",
+        )
     return rho
 
 
@@ -276,8 +345,16 @@ def _screen(study, vehicle, name, rho_ref, index="xacai"):
             if key in seen:
                 continue
             seen.add(key)
-            a = assess(vehicle, case, k_cap=study.k_cap, alpha_min=study.alpha_min, rho_ref=rho_ref,
-                       degenerate=study.degenerate, rank_tol=study.rank_tol, index=index)
+            a = assess(
+                vehicle,
+                case,
+                k_cap=study.k_cap,
+                alpha_min=study.alpha_min,
+                rho_ref=rho_ref,
+                degenerate=study.degenerate,
+                rank_tol=study.rank_tol,
+                index=index,
+            )
             out.append((case, a))
     return out
 
@@ -289,16 +366,27 @@ def _case_numbers(spec, cases, source) -> list[int]:
     numbers = [cases] if isinstance(cases, (int, np.integer)) else list(cases)
     for c in numbers:
         if isinstance(c, bool) or not isinstance(c, (int, np.integer)) or not 1 <= c <= n:
-            raise InputError(f"unknown case {c!r}; the sizing section has cases 1..{n}",
-                             source=source, field="case")
+            raise InputError(
+                f"unknown case {c!r}; the sizing section has cases 1..{n}", source=source, field="case"
+            )
     if len(set(numbers)) < len(numbers):
-        raise InputError(f"case {next(c for c in numbers if numbers.count(c) > 1)} given twice; "
-                         "each case is sized once", field="case")
+        raise InputError(
+            f"case {next(c for c in numbers if numbers.count(c) > 1)} given twice; each case is sized once",
+            field="case",
+        )
     return [int(c) for c in numbers]
 
 
-def size(study, *, cases=None, progress: bool = False, index: str | None = None,
-         vehicle=None, reference=None, label: str | None = None) -> SizingStudy:
+def size(
+    study,
+    *,
+    cases=None,
+    progress: bool = False,
+    index: str | None = None,
+    vehicle=None,
+    reference=None,
+    label: str | None = None,
+) -> SizingStudy:
     """Fault-tolerant sizing of a study (sizing paper §VII.C, eq 52-53), at one condition.
 
     Parameters
@@ -336,9 +424,12 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
     """
     spec = sizing_spec(study)
     if vehicle is None and getattr(study, "conditions", ()):
-        raise InputError("the scenario has conditions: size them all with ftsizing.size "
-                         "(ftsizing.sizing.conditions.size), or give vehicle= at one of them",
-                         source=study.source, field="conditions")
+        raise InputError(
+            "the scenario has conditions: size them all with ftsizing.size "
+            "(ftsizing.sizing.conditions.size), or give vehicle= at one of them",
+            source=study.source,
+            field="conditions",
+        )
     veh = study.sizing_vehicle() if vehicle is None else vehicle
     name = study.sizing_vehicle().name
     numbers = _case_numbers(spec, cases, study.source)
@@ -348,8 +439,7 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
     indices = [primary, *[i for i in dict.fromkeys(spec.compare) if i != primary]]
     rho_x = _reference(study, "xacai", study.degenerate, reference)
     screen_index = "exact" if primary == "exact" else "xacai"
-    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate,
-                                                             reference)
+    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate, reference)
     screened = _screen(study, veh, name, rho_s, screen_index)
     live = [c for c, a in screened if a.controllable]
     runs = [(ix, n, c) for ix in indices for n in numbers for c in live]
@@ -358,34 +448,60 @@ def size(study, *, cases=None, progress: bool = False, index: str | None = None,
 
         desc = f"size {study.name}" + (f" at {label}" if label else "")
         runs = tqdm(runs, desc=desc, unit="case", leave=False, disable=None)
-    refs = {ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference))
-            for ix in indices}
-    opts = {"lam": spec.lam, "eps": spec.eps, "mode": spec.mode, "k_caps": spec.k_cap,
-            "degenerate": study.degenerate}
+    refs = {
+        ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference)) for ix in indices
+    }
+    opts = {
+        "lam": spec.lam,
+        "eps": spec.eps,
+        "mode": spec.mode,
+        "k_caps": spec.k_cap,
+        "degenerate": study.degenerate,
+    }
     results: dict = {}
     for ix, n, c in runs:
         alpha = spec.cases[n - 1].alpha
         frozen = case_frozen(veh, c, spec.frozen)
         results.setdefault((ix, n), []).append(
-            size_case(veh, c, alpha=alpha, rho_ref=refs[ix], frozen=frozen, index=ix, **opts))
+            size_case(veh, c, alpha=alpha, rho_ref=refs[ix], frozen=frozen, index=ix, **opts)
+        )
     per_index = {}
     for ix in indices:
         per_index[ix] = []
         for n in numbers:
             res = results.get((ix, n), [])
             km, drv = kmax(res, veh.names)
-            per_index[ix].append(SizingCase(n, spec.cases[n - 1].alpha, spec.cases[n - 1].label, ix,
-                                            refs[ix], res, km, drv))
+            per_index[ix].append(
+                SizingCase(n, spec.cases[n - 1].alpha, spec.cases[n - 1].label, ix, refs[ix], res, km, drv)
+            )
     return SizingStudy(
-        scenario=study.name, vehicle=name, names=veh.names, labels=veh.labels, rho_ref=refs[primary],
-        index=primary, effector_units=effector_si_units(veh),
-        cases=per_index[primary], comparison={ix: per_index[ix] for ix in indices[1:]},
-        screened=[{"failure": str(c), "controllable": a.controllable, "max_xacai": a.max_xacai,
-                   "xacai": a.xacai, "rank_full": a.rank_full, "exact": a.exact,
-                   "max_exact": a.max_exact}
-                  for c, a in screened],
-        options={**opts, "frozen": list(spec.frozen), "screening": {
-            "k_cap": study.k_cap, "alpha_min": study.alpha_min, "index": screen_index}})
+        scenario=study.name,
+        vehicle=name,
+        names=veh.names,
+        labels=veh.labels,
+        rho_ref=refs[primary],
+        index=primary,
+        effector_units=effector_si_units(veh),
+        cases=per_index[primary],
+        comparison={ix: per_index[ix] for ix in indices[1:]},
+        screened=[
+            {
+                "failure": str(c),
+                "controllable": a.controllable,
+                "max_xacai": a.max_xacai,
+                "xacai": a.xacai,
+                "rank_full": a.rank_full,
+                "exact": a.exact,
+                "max_exact": a.max_exact,
+            }
+            for c, a in screened
+        ],
+        options={
+            **opts,
+            "frozen": list(spec.frozen),
+            "screening": {"k_cap": study.k_cap, "alpha_min": study.alpha_min, "index": screen_index},
+        },
+    )
 
 
 def case_frozen(vehicle, case, extra) -> np.ndarray:
