@@ -2,7 +2,8 @@
 
 A centred zonotope ``{G ξ : ξ ∈ [-½, ½]^m}`` in its own affine-hull coordinates:
 zero generators dropped and parallel ones merged, facets from the (r-1)-subsets
-by batched generalised cross products, vertices by sign vectors (recursing only
+by batched generalised cross products
+(:func:`ftsizing.controllability.geometry.generalised_cross`), vertices by sign vectors (recursing only
 into facets with coplanar generators), ray–boundary intersection and Durham's
 facet inputs. :class:`ftsizing.allocation.attainable.Zonotope` is the public face.
 """
@@ -11,39 +12,16 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import numpy as np
 
-__all__ = ["TOL", "Core", "generalized_cross", "sum_abs_det"]
+from ftsizing.controllability.geometry import column_subsets, generalised_cross
+
+__all__ = ["TOL", "Core", "hull_basis", "sum_abs_det"]
 
 #: relative tolerance for zero / parallel generators and facet membership
 TOL = 1e-10
-
-
-@lru_cache(maxsize=256)
-def _combinations(k: int, r: int) -> np.ndarray:
-    """All r-subsets of range(k) as an int array (C(k, r), r), lexicographic."""
-    flat = np.fromiter(itertools.chain.from_iterable(itertools.combinations(range(k), r)), dtype=np.intp)
-    out = flat.reshape(-1, r) if r else np.zeros((1, 0), dtype=np.intp)
-    out.setflags(write=False)
-    return out
-
-
-def generalized_cross(M: np.ndarray) -> np.ndarray:
-    """Generalised cross product of the n-1 columns of each (n, n-1) matrix in ``M``.
-
-    ``c_k = (-1)^{k+n-1} det(M without row k)`` (0-based k), so that
-    ``det([M | x]) = c · x``: ``c`` is orthogonal to every column of ``M`` and
-    its norm is the (n-1)-volume they span. Batched over leading axes.
-    """
-    M = np.asarray(M, dtype=float)
-    n = M.shape[-2]
-    if n == 1:
-        return np.ones((*M.shape[:-2], 1))
-    rows = np.array([[j for j in range(n) if j != k] for k in range(n)])
-    dets = np.linalg.det(M[..., rows, :])
-    return dets * (-1.0) ** (np.arange(n) + n - 1)
 
 
 def _unique_rows(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -99,7 +77,7 @@ def _reduce(G: np.ndarray, tol: float) -> _Reduction:
     return _Reduction(merged, index, orient)
 
 
-def _hull_basis(G: np.ndarray, tol: float) -> np.ndarray:
+def hull_basis(G: np.ndarray, tol: float) -> np.ndarray:
     """Orthonormal basis (n, r) of the column space of ``G``."""
     if G.shape[1] == 0:
         return np.zeros((G.shape[0], 0))
@@ -118,7 +96,7 @@ class Core:
     def __init__(self, G: np.ndarray, tol: float = TOL):
         self.tol = tol
         self.red = _reduce(G, tol)
-        self.Q = _hull_basis(self.red.G, tol)
+        self.Q = hull_basis(self.red.G, tol)
         self.r = self.Q.shape[1]
         self.H = self.Q.T @ self.red.G
 
@@ -137,9 +115,9 @@ class Core:
         if r == 1:
             N = np.array([[1.0]])
         else:
-            S = _combinations(k, r - 1)
+            S = column_subsets(k, r - 1)
             cols = np.moveaxis(self.H[:, S], 1, 0)  # (C, r, r-1)
-            N = generalized_cross(cols)
+            N = generalised_cross(cols)
             size = np.linalg.norm(N, axis=1)
             span = np.prod(np.linalg.norm(cols, axis=1), axis=1)
             ok = size > self.tol * span
@@ -288,7 +266,7 @@ def _centred_allocate(G: np.ndarray, R: np.ndarray, tol: float) -> np.ndarray:
 
 
 def sum_abs_det(G: np.ndarray, n: int, chunk: int = 100_000) -> float:
-    S = _combinations(G.shape[1], n)
+    S = column_subsets(G.shape[1], n)
     total = 0.0
     for a in range(0, len(S), chunk):
         total += float(np.abs(np.linalg.det(np.moveaxis(G[:, S[a : a + chunk]], 1, 0))).sum())

@@ -37,7 +37,8 @@ import numpy as np
 from scipy.optimize import linprog, lsq_linear
 from scipy.spatial import ConvexHull, HalfspaceIntersection
 
-from ftsizing.allocation._zonotope import TOL, Core, _hull_basis, generalized_cross
+from ftsizing.allocation._zonotope import TOL, Core, hull_basis
+from ftsizing.controllability.geometry import generalised_cross as generalized_cross
 from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import FULL, LATERAL, LONGITUDINAL, axis_rows
 
@@ -385,7 +386,7 @@ class LinearReproducedSet:
                 f"expected a finite allocator matrix of shape {(self.m, self.n)}, got {P.shape}", field="P"
             )
         self.P = P
-        Q = _hull_basis(self.B, tol)
+        Q = hull_basis(self.B, tol)
         E = self.B @ P @ Q - Q  # B P v = v on v = Q y  <=>  E y = 0
         _, s, Vt = np.linalg.svd(E) if Q.shape[1] else (None, np.zeros(0), np.zeros((0, 0)))
         rank = int(np.sum(s > 1e-9 * max(1.0, np.linalg.norm(self.B @ P))))

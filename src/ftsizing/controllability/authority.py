@@ -37,11 +37,11 @@ from ftsizing.controllability import _numba_cache
 from ftsizing.controllability.facets import (
     RANK_TOL,
     SubsetGeometry,
-    _leibniz,
     sphere_min,
     subset_geometry,
     subsets,
 )
+from ftsizing.controllability.geometry import leibniz_tables
 from ftsizing.io.checks import as_matrix, as_vector
 from ftsizing.io.errors import InputError
 
@@ -390,7 +390,7 @@ def _kernel_tables(n: int, m: int):
     S = subsets(m, n - 1)[0]
     if n == 4:
         return S, None, None, None
-    R, coef, onehot = _leibniz(n)
+    R, coef, onehot = leibniz_tables(n)
     return S, R, coef, np.argmax(onehot, axis=1)
 
 

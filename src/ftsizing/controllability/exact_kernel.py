@@ -63,8 +63,14 @@ def _eliminate(M, x, k, tol):
 
 
 @numba.njit(cache=True)
-def _gcross(G, sub, n, out):
-    """Generalised cross product of the columns G[sub[0..n-2]] (rows of G), into ``out``."""
+def generalised_cross_into(G, sub, n, out):
+    """Generalised cross product of the columns G[sub[0..n-2]] (rows of G), into ``out``.
+
+    The compiled form of :func:`ftsizing.controllability.geometry.generalised_cross`,
+    with its sign convention: out_j = (-1)^(j+n-1) det(M without row j), so that
+    det([M | x]) = x · out (M the n × (n-1) matrix of the columns). Written out for
+    n ≤ 4, by Gaussian elimination above.
+    """
     if n == 2:
         a = G[sub[0]]
         out[0] = -a[1]
@@ -235,7 +241,7 @@ def _build(Bl, Bnl, lower, upper):
             sub[t] = t
         f = 0
         while True:
-            _gcross(GM[b], sub, n, xi)
+            generalised_cross_into(GM[b], sub, n, xi)
             nx = 0.0
             had = 1.0
             for i in range(n):

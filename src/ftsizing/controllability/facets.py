@@ -1,7 +1,8 @@
 """Facet geometry behind ACAI/XACAI: (n-1)-subsets, their normals, degenerate subsets.
 
 For effectiveness columns b_1..b_m in Rⁿ, each (n-1)-subset S defines the normal
-ξ_S of the hyperplane it spans (generalised cross product). Subsets whose
+ξ_S of the hyperplane it spans (the generalised cross product of
+:mod:`ftsizing.controllability.geometry`, so that det([B_S | x]) = x · ξ_S). Subsets whose
 columns span fewer than n-1 dimensions ("degenerate": parallel ailerons, twin
 elevators) have a null space N_S of dimension k ≥ 2 instead, and the sizing
 paper's index needs, for each of them, the minimum over unit ξ ∈ N_S of
@@ -20,6 +21,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from ftsizing.controllability.geometry import column_subsets, generalised_cross
 from ftsizing.io.errors import InputError
 
 __all__ = ["SubsetGeometry", "generalised_cross", "subset_geometry", "subsets"]
@@ -32,61 +34,15 @@ RANK_TOL = 1e-9
 def subsets(m: int, k: int) -> tuple[np.ndarray, np.ndarray]:
     """All k-subsets of range(m) (lexicographic) and their complement masks.
 
-    Returns ``(S, complement)``: ``S`` (p, k) column indices and ``complement``
+    Returns ``(S, complement)``: ``S`` (p, k) column indices
+    (:func:`~ftsizing.controllability.geometry.column_subsets`) and ``complement``
     (p, m), 1.0 off the subset. Pure index structures: read-only and cached.
     """
-    S = np.array(list(itertools.combinations(range(m), k)), dtype=np.intp).reshape(-1, k)
+    S = column_subsets(m, k)
     comp = np.ones((S.shape[0], m))
     comp[np.arange(S.shape[0])[:, None], S] = 0.0
-    for a in (S, comp):
-        a.setflags(write=False)
+    comp.setflags(write=False)
     return S, comp
-
-
-def generalised_cross(M: np.ndarray) -> np.ndarray:
-    """Generalised cross product of the n-1 columns of each (n, n-1) matrix in ``M``.
-
-    Component j is (-1)^j det(M without row j): orthogonal to every column, with
-    norm equal to the (n-1)-volume they span (zero when degenerate). Up to n = 5
-    the minors are expanded (Leibniz) into one product of gathered entries per
-    permutation, far faster than batched LU on many tiny matrices.
-
-    Parameters
-    ----------
-    M : ndarray, shape (p, n, n-1)
-    """
-    p, n, k = M.shape
-    if n == 1:
-        return np.ones((p, 1))
-    if n > 5:
-        rows = np.array([[r for r in range(n) if r != j] for j in range(n)], dtype=np.intp)
-        return np.linalg.det(M[:, rows, :]) * (-1.0) ** np.arange(n)
-    R, coef, onehot = _leibniz(n)
-    terms = M[:, R[:, 0], 0]
-    for c in range(1, k):
-        terms = terms * M[:, R[:, c], c]
-    return (terms * coef) @ onehot
-
-
-@lru_cache(maxsize=8)
-def _leibniz(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Index tables expanding every (n-1)-minor of an (n, n-1) matrix by permutations.
-
-    Returns ``R`` (T, n-1): row taken in each column for term t; ``coef`` (T,):
-    sign of the permutation times (-1)^j; ``onehot`` (T, n): which component j.
-    """
-    k = n - 1
-    R, coef, comp = [], [], []
-    for j in range(n):
-        rows = [r for r in range(n) if r != j]
-        for perm in itertools.permutations(range(k)):
-            inversions = sum(perm[a] > perm[b] for a in range(k) for b in range(a + 1, k))
-            R.append([rows[perm[c]] for c in range(k)])
-            coef.append((-1.0) ** (inversions + j))
-            comp.append(j)
-    onehot = np.zeros((len(comp), n))
-    onehot[np.arange(len(comp)), comp] = 1.0
-    return np.array(R, dtype=np.intp), np.array(coef), onehot
 
 
 @dataclass(frozen=True)

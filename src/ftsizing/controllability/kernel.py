@@ -12,7 +12,7 @@ Per subset S (columns of Blin = Bl + Bnl, eq 38):
 
 * the normal ξ_S is the generalised cross product of its columns (written out
   through 2×2 minors for n = 4, else the Leibniz tables of
-  :func:`ftsizing.controllability.facets._leibniz`); S is regular when ‖ξ_S‖ > RANK_TOL ×
+  :func:`ftsizing.controllability.geometry.leibniz_tables`); S is regular when ‖ξ_S‖ > RANK_TOL ×
   (Hadamard bound), as in :func:`ftsizing.controllability.facets.subset_geometry`;
 * regular: d_S = Σ_{j∉S} ½(|ξᵀbl_j| Δ_j + |ξᵀbnl_j| Δnl_j) − |ξᵀ(F_c − u0)| (eq 43);
 * degenerate: an orthonormal basis of the null space of S (for n = 4 from cross
@@ -196,18 +196,24 @@ def _minors(Ct, a, b, mm):
 
 @numba.njit(cache=True)
 def _cross4(mm, c0, c1, c2, c3, xi):
-    """4-D cross product of (a, b, c) from the minors ``mm`` of (a, b): xi_j = (-1)^j det(without row j)."""
-    xi[0] = c3 * mm[3] - c2 * mm[4] + c1 * mm[5]
-    xi[1] = -(c3 * mm[1] - c2 * mm[2] + c0 * mm[5])
-    xi[2] = c3 * mm[0] - c1 * mm[2] + c0 * mm[4]
-    xi[3] = -(c2 * mm[0] - c1 * mm[1] + c0 * mm[3])
+    """4-D cross product of (a, b, c) from the minors ``mm`` of (a, b).
+
+    xi_j = (-1)^(j+3) det(without row j), so that det([a b c | x]) = x · xi (the sign
+    convention of :func:`ftsizing.controllability.geometry.generalised_cross`).
+    """
+    xi[0] = -(c3 * mm[3] - c2 * mm[4] + c1 * mm[5])
+    xi[1] = c3 * mm[1] - c2 * mm[2] + c0 * mm[5]
+    xi[2] = -(c3 * mm[0] - c1 * mm[2] + c0 * mm[4])
+    xi[3] = c2 * mm[0] - c1 * mm[1] + c0 * mm[3]
 
 
 @numba.njit(cache=True)
 def _cross(Ct, S, s, n, k, R, coef, comp, xi):
     """Generalised cross product of the columns of subset ``s`` (rows of Ct) into xi.
 
-    Component j is (-1)^j det(M without row j); n = 4 (``R is None``) is written out
+    Component j is (-1)^(j+n-1) det(M without row j), so that det([M | x]) = x · xi (the
+    convention of :func:`ftsizing.controllability.geometry.generalised_cross`); n = 4
+    (``R is None``) is written out
     through the 2×2 minors of the first two columns (scalars: no scratch array on
     this hot path), other n use the Leibniz tables R, coef, comp.
     """
@@ -219,10 +225,10 @@ def _cross(Ct, S, s, n, k, R, coef, comp, xi):
         m12 = Ct[a, 1] * Ct[b, 2] - Ct[a, 2] * Ct[b, 1]
         m13 = Ct[a, 1] * Ct[b, 3] - Ct[a, 3] * Ct[b, 1]
         m23 = Ct[a, 2] * Ct[b, 3] - Ct[a, 3] * Ct[b, 2]
-        xi[0] = Ct[c, 3] * m12 - Ct[c, 2] * m13 + Ct[c, 1] * m23
-        xi[1] = -(Ct[c, 3] * m02 - Ct[c, 2] * m03 + Ct[c, 0] * m23)
-        xi[2] = Ct[c, 3] * m01 - Ct[c, 1] * m03 + Ct[c, 0] * m13
-        xi[3] = -(Ct[c, 2] * m01 - Ct[c, 1] * m02 + Ct[c, 0] * m12)
+        xi[0] = -(Ct[c, 3] * m12 - Ct[c, 2] * m13 + Ct[c, 1] * m23)
+        xi[1] = Ct[c, 3] * m02 - Ct[c, 2] * m03 + Ct[c, 0] * m23
+        xi[2] = -(Ct[c, 3] * m01 - Ct[c, 1] * m03 + Ct[c, 0] * m13)
+        xi[3] = Ct[c, 2] * m01 - Ct[c, 1] * m02 + Ct[c, 0] * m12
         return
     for i in range(n):
         xi[i] = 0.0
@@ -326,7 +332,7 @@ def xacai_kernel(Bl, Bnl, lower, upper, u0, S, R, coef, comp, skip, rank_tol, ze
         The (n-1)-subsets, lexicographic.
     R, coef, comp : ndarray or None
         Leibniz tables of the generalised cross product: rows per term, sign,
-        component (the argmax of ``facets._leibniz``'s one-hot). None for n = 4
+        component (the argmax of ``geometry.leibniz_tables``'s one-hot). None for n = 4
         (and only then): the written-out n = 4 pass, compiled on its own.
     skip : bool
         Drop degenerate subsets (NaN) instead of minimising over their null space.
