@@ -14,7 +14,7 @@ ASSUMED (not in FAST-UAV): the inertia, the spin patterns, the octocopter.
   the rank test (the 9-state hover model), never the authority index.
 * Spin patterns: PNPNPN (alternating, the M600's own) and PPNNPN (Du et al. 2015's
   fault-tolerant arrangement), rotor i at azimuth (i-1)·60° from the nose towards the
-  right (x = arm cos ψ, y = arm sin ψ, :func:`ftsizing.model.layout.rotor_position`).
+  right (x = arm cos ψ, y = arm sin ψ, :func:`ftsizing.model.physics.rotor_polar_position`).
 * Octocopter: 8 rotors at (i-1)·45°, alternating spins PNPNPNPN (the usual octo
   pattern), the same MTOW (15.42 kg) and the same total thrust (T/W 1.97, so
   6 · 49.7 / 8 = 37.3 N per rotor). Its propellers shrink as D ∝ f^½ (fixed tip speed,
@@ -23,12 +23,15 @@ ASSUMED (not in FAST-UAV): the inertia, the spin patterns, the octocopter.
   Same reactive torque ratio 0.025 m.
 
 Rotor inputs are thrust settings in [0, 1]; a rotor's derivatives per unit setting are
-f_max · [Z: -1, L: -y, M: x, N: 0.025 · spin] (eq 34-36; z down, thrust along -z).
+f_max · [Z: -1, L: -y, M: x, N: 0.025 · spin] (eq 34-36; z down, thrust along -z:
+:func:`ftsizing.model.physics.rotor_column`).
 Run: python tools/make_m600.py
 """
 
 import math
 from pathlib import Path
+
+from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 
 MTOW, G, RHO = 15.42, 9.81, 1.225
 ARM6, F6, K_TORQUE = 0.489, 49.7, 0.025
@@ -93,8 +96,9 @@ def model_text(tag: str) -> str:
     ]
     for i, w in enumerate(spins):
         az = 360.0 / n * i
-        x, y = arm * math.cos(math.radians(az)), arm * math.sin(math.radians(az))
-        d = {"Z": -f, "L": -f * y, "M": f * x, "N": K_TORQUE * f * w}
+        x, y = rotor_polar_position(arm, math.radians(az))
+        column = rotor_column("-Z", f, x, y, w, K_TORQUE)  # X Y Z L M N
+        d = dict(zip(("Z", "L", "M", "N"), column[2:].tolist()))
         ds = ", ".join(f"{k}: {round(v, 10) + 0.0:.10g}" for k, v in d.items())
         lines.append(
             f"  - {{name: f{i + 1}, kind: rotor, limits: [0, 1], derivatives: {{{ds}}},"

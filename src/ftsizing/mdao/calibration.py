@@ -18,6 +18,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, initial_specifications
 from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
+from ftsizing.model.physics.rotor import rotor_column
 from ftsizing.model.vehicle import AXES, Vehicle
 
 __all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis", "thrust_axis"]
@@ -27,6 +28,14 @@ _FORCE = ("X", "Y", "Z")
 #: the moment about the thrust axis itself is the reactive torque of eq 36.
 _ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
 _REACTIVE = {"X": "L", "Y": "M", "Z": "N"}
+#: The body-axis rotor column behind each thrust axis's basis, and the sign per row
+#: (X Y Z L M N) that turns it into f_max times +1, +coordinate or +ω (see rotor_basis).
+_BASIS_THRUST = {"X": "+X", "Y": "+Y", "Z": "-Z"}
+_BASIS_SIGN = {
+    "X": np.array([1.0, 1.0, 1.0, 1.0, 1.0, -1.0]),  # N = -y f
+    "Y": np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0]),  # N = x f
+    "Z": np.array([1.0, 1.0, -1.0, -1.0, 1.0, 1.0]),  # Z = -f, L = -y f
+}
 
 
 @dataclass(frozen=True)
@@ -55,16 +64,19 @@ def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float)
     """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
 
     Force along the thrust axis: f_max; moments: f_max times the position
-    coordinate of eq 34-35; about the thrust axis, the reactive torque of eq 36,
-    ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max.
+    coordinate of eq 34-35 (``_ARMS``); about the thrust axis, the reactive torque
+    of eq 36, ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max (the ratio
+    C_Q D / C_T goes into the coefficient).
+
+    The basis is :func:`ftsizing.model.physics.rotor_column` (``_BASIS_THRUST``:
+    −Z for a lift rotor, +X or +Y otherwise, torque ratio 1) with each row's sign
+    turned by ``_BASIS_SIGN`` so that every entry is f_max times +1, +x, +y or +ω:
+    the calibrated coefficient carries the sign of the vehicle's derivative, which
+    the sign of a published model's thrust axis (eq 83 writes lift as +Z) does
+    not fix. ``+ 0.0`` turns the −0.0 of a turned zero into 0.0.
     """
-    pos = {"x": x, "y": y, "z": 0.0}
-    b = np.zeros(6)
-    b[AXES.index(thrust_axis)] = f_max
-    for moment, coord in _ARMS[thrust_axis].items():
-        b[AXES.index(moment)] = f_max * pos[coord]
-    b[AXES.index(_REACTIVE[thrust_axis])] = f_max * spin
-    return b
+    column = rotor_column(_BASIS_THRUST[thrust_axis], f_max, x, y, spin, 1.0)
+    return _BASIS_SIGN[thrust_axis] * column + 0.0
 
 
 def thrust_axis(vehicle: Vehicle, column: int) -> str:

@@ -30,6 +30,7 @@ import openmdao.api as om
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.margins import reference_index_gradient, screened_cases
+from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = ["RequiredRatios", "required_factor"]
 
@@ -43,28 +44,28 @@ def _index(vehicle, case, K) -> float:
 
 
 def required_factor(vehicle, cases, columns, required, *, k_cap, rtol=1e-6):
-    """Smallest k in [1, k_cap] holding ρ_j ≥ ``required`` for every case (bisection), and whether met."""
+    """Smallest k in [1, k_cap] holding ρ_j ≥ ``required`` for every case, and whether met.
 
-    def holds(k):
+    Bisection (:func:`ftsizing.sizing.scale_search.smallest_passing_scale` without a
+    grid: ρ_j is non-decreasing in k, module docstring) on the margin
+    min_j ρ_j(k) − ``required``, which stops at the first failing case.
+    """
+
+    def margin(k):
+        worst = np.inf
         for case in cases:
             K = np.ones(vehicle.m)
             free = np.zeros(vehicle.m, bool)
             free[list(columns)] = True
             free &= ~case.frozen(vehicle) & case.live(vehicle)
             K[free] = k
-            if _index(vehicle, case, K) < required:
-                return False
-        return True
+            m = _index(vehicle, case, K) - required
+            if m < 0.0:
+                return m
+            worst = min(worst, m)
+        return worst
 
-    if holds(1.0):
-        return 1.0, True
-    if not holds(k_cap):
-        return float(k_cap), False
-    lo, hi = 1.0, float(k_cap)
-    while hi - lo > rtol * hi:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if holds(mid) else (mid, hi)
-    return hi, True
+    return smallest_passing_scale(margin, 1.0, k_cap, rtol=rtol)
 
 
 class RequiredRatios(ScenarioOptions, om.ExplicitComponent):

@@ -37,6 +37,7 @@ from ftsizing.model import estimation as est
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
+from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
 __all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
@@ -108,14 +109,16 @@ class Configuration:
         return np.column_stack(cols)
 
     def rotor_positions(self, values: dict | None = None) -> dict[str, tuple[float, float]]:
-        """(x, y) of every rotor, m: given, or arm × (cos, sin) of the azimuth from the nose."""
+        """(x, y) of every rotor, m: given, or arm × (cos, sin) of the azimuth from the nose.
+
+        The polar form is :func:`ftsizing.model.physics.rotor_polar_position`.
+        """
         v = self.inputs if values is None else values
         out = {}
         for r in self.spec.rotors:
             if r.azimuth_deg is not None:
                 arm = r.arm_m if r.arm_m is not None else v["data:geometry:arms:length"]
-                az = math.radians(r.azimuth_deg)
-                out[r.name] = (arm * math.cos(az), arm * math.sin(az))
+                out[r.name] = rotor_polar_position(arm, math.radians(r.azimuth_deg))
             else:
                 out[r.name] = (r.x_m or 0.0, r.y_m or 0.0)
         return out
@@ -161,7 +164,7 @@ class Configuration:
         for r in self.spec.rotors:
             ratio = _torque_ratio(values, r.role)
             axis = "-Z" if r.role == "vtol" else "+X"
-            cols.append(est.rotor_column(axis, thrust[r.name], *xy[r.name], r.spin, ratio))
+            cols.append(rotor_column(axis, thrust[r.name], *xy[r.name], r.spin, ratio))
         B = np.column_stack(cols)
         return B
 

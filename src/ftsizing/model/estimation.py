@@ -11,10 +11,11 @@ Body axes: X forward, Y right, Z down; moments ``r × F`` about the centre of
 gravity (L = y F_z − z F_y, M = z F_x − x F_z, N = x F_y − y F_x).
 
 Rotors (sizing paper eq 34-36)
-    A lift rotor of max thrust f at (x, y) thrusts along −Z: Z = −f, L = −y f,
-    M = x f, and its reactive torque is N = ω k f with ω = ±1 its spin and
-    k = C_Q D / C_T the torque-to-thrust ratio (m). A pusher thrusts along +X,
-    with its reactive torque on L.
+    :func:`ftsizing.model.physics.rotor_column` (re-exported here, with
+    :func:`~ftsizing.model.physics.moments`): a lift rotor of max thrust f at
+    (x, y) thrusts along −Z: Z = −f, L = −y f, M = x f, and its reactive torque
+    is N = ω k f with ω = ±1 its spin and k = C_Q D / C_T the torque-to-thrust
+    ratio (m). A pusher thrusts along +X, with its reactive torque on L.
 
 Control surfaces (linear part of eq 33)
     Thin-airfoil flap effectiveness τ, finite-wing lift-curve slope, strip
@@ -39,6 +40,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from ftsizing.model.physics.rotor import moments, rotor_column
 
 __all__ = [
     "AIRFOIL_EFFICIENCY",
@@ -172,38 +175,6 @@ def cruise_drag(mass, g, speed, density, area, span, cd0, oswald):
 
 
 # ---------------------------------------------------------------- columns
-def moments(force, position):
-    """The six efforts (X Y Z L M N) of ``force`` (3,) applied at ``position`` (3,): r × F."""
-    fx, fy, fz = force
-    x, y, z = position
-    return np.array([fx, fy, fz, y * fz - z * fy, z * fx - x * fz, x * fy - y * fx])
-
-
-def rotor_column(thrust_axis: str, f_max, x, y, spin, torque_ratio):
-    """Derivatives (6,) of a rotor per unit thrust setting (eq 34-36).
-
-    Parameters
-    ----------
-    thrust_axis : {'-Z', '+X'}
-        A lift rotor thrusts along −Z (body Z down), a pusher along +X.
-    f_max : float
-        Max thrust, N.
-    x, y : float
-        Position, m (body axes).
-    spin : {+1, -1}
-        ω of eq 36.
-    torque_ratio : float
-        k = C_Q D / C_T, m: the reactive torque is ω k f (eq 36 over eq 34).
-    """
-    if thrust_axis == "-Z":
-        col = moments((0.0 * f_max, 0.0 * f_max, -f_max), (x, y, 0.0))
-        col = col + np.array([0, 0, 0, 0, 0, 1.0]) * (spin * torque_ratio * f_max)
-    else:
-        col = moments((f_max, 0.0 * f_max, 0.0 * f_max), (x, y, 0.0))
-        col = col + np.array([0, 0, 0, 1.0, 0, 0]) * (spin * torque_ratio * f_max)
-    return col
-
-
 def surface_column(kind: str, q, *, lift_per_rad, drag_per_rad, position):
     """Derivatives (6,) of a control surface, linear and even parts together.
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.model.physics.rotor import rotor_polar_position
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
@@ -265,10 +266,10 @@ def rotor_position(effector, source=None) -> tuple[float, float]:
     measured from the nose (+x) towards the right (+y), i.e. clockwise seen from above
     (a positive rotation about the body z axis, which points down):
 
-        x = arm · cos(azimuth),   y = arm · sin(azimuth).
+        x = arm · cos(azimuth),   y = arm · sin(azimuth)
 
-    This is Du et al.'s (JGCD 2015) convention: rotor i at azimuth (i-1)·60° has
-    L = -d sin φ_i and M = d cos φ_i per unit upward thrust, i.e. L = -y, M = x.
+    (:func:`ftsizing.model.physics.rotor_polar_position`, Du et al.'s JGCD 2015
+    convention).
     """
     b = effector.basis
     polar = ("arm_m" in b) or ("azimuth_deg" in b)
@@ -295,7 +296,7 @@ def rotor_position(effector, source=None) -> tuple[float, float]:
             source=source,
             field=f"effectors.{effector.name}.basis.arm_m",
         )
-    return arm * math.cos(az), arm * math.sin(az)
+    return rotor_polar_position(arm, az)
 
 
 def _patterns(

@@ -36,8 +36,9 @@ sizing paper with a thrust along −Z: rotor i on arm a = i // (rotors per arm) 
 (coaxial rotors share their arm's position), and the effort to hold is the weight,
 u0 = (−MTOW g, 0, 0, 0). The reactive torque ratio Q/T of eq 36 is FAST-UAV's takeoff
 torque over its takeoff thrust (``C_Q D / C_T``). The air density (ISA troposphere at the
-takeoff altitude, ΔISA) is reported; the hover index does not need it, since FAST-UAV's
-takeoff thrust is already computed at that density (eq 34: f_max ∝ ρ).
+takeoff altitude, ΔISA: :func:`ftsizing.model.physics.isa_air_density`) is reported; the
+hover index does not need it, since FAST-UAV's takeoff thrust is already computed at that
+density (eq 34: f_max ∝ ρ).
 
 Outputs, all numeric with units (FAST-OAD's XML round-trips them): per single-rotor loss
 j, the index ρ_j (exact index of :func:`ftsizing.exact_index`, which equals ACAI for
@@ -63,13 +64,14 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 from scipy.constants import g as G
-from scipy.optimize import brentq
 
 from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.errors import InputError
-from ftsizing.model.estimation import rotor_column
+from ftsizing.model.physics.atmosphere import isa_air_density, isa_air_density_partials
+from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.plugin.fastuav_partials import rotor_loss_jacobian
+from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = [
     "FT",
@@ -99,37 +101,6 @@ AIR_DENSITY = f"{FT}:air_density"
 SPIN = f"{FT}:propeller:spin"
 ALPHA = f"{FT}:requirement:alpha"
 
-# ISA troposphere (ICAO Doc 7488): sea-level values, lapse rate, R of dry air
-_T0, _P0, _LAPSE, _R = 288.15, 101325.0, 0.0065, 287.05287
-_EXPONENT = G / (_R * _LAPSE)  # 5.2559
-
-
-def isa_air_density(altitude, d_isa=0.0):
-    r"""Air density of the ISA troposphere with a temperature offset.
-
-    .. math::
-
-        T = T_0 - L h + \Delta T_{ISA},\quad p = p_0 (1 - L h / T_0)^{g/(R L)},\quad \rho = p / (R T)
-
-    (ICAO standard atmosphere, h ≤ 11 km; the offset changes the temperature, not the
-    pressure, as FAST-OAD's ``Atmosphere`` does).
-
-    Parameters
-    ----------
-    altitude : float or ndarray
-        Geopotential altitude h, m.
-    d_isa : float or ndarray
-        ΔT_ISA, K.
-
-    Returns
-    -------
-    float or ndarray
-        ρ, kg/m³ (1.225 at sea level, standard day).
-    """
-    h = np.asarray(altitude)
-    pressure = _P0 * (1.0 - _LAPSE * h / _T0) ** _EXPONENT
-    return pressure / (_R * (_T0 - _LAPSE * h + np.asarray(d_isa)))
-
 
 def spins_from_pattern(pattern: str) -> np.ndarray:
     """``'PNPNPN'`` → (+1, −1, +1, −1, +1, −1): P (+1) and N (−1) per rotor, as Du et al. write it."""
@@ -142,8 +113,11 @@ def spins_from_pattern(pattern: str) -> np.ndarray:
 def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, spins, mass):
     r"""Hover effectiveness of a flat multirotor on Z L M N (sizing paper eqs 34-36).
 
-    The columns are :func:`ftsizing.model.estimation.rotor_column`'s (the multirotor
-    family of the configuration models) per newton of thrust, on Z L M N.
+    The columns are :func:`ftsizing.model.physics.rotor_column`'s (``'-Z'``: body
+    axes, Z down; the same columns as the configuration models' multirotor family)
+    per newton of thrust, kept on the hover rows Z L M N (rows 2-5 of X Y Z L M N).
+    FAST-UAV's ``arms:length`` is the arm a and arm i sits at azimuth 2π i / N_arms
+    (:func:`ftsizing.model.physics.rotor_polar_position`).
 
     Parameters
     ----------
@@ -170,7 +144,7 @@ def multirotor_hover_effectiveness(*, arm_length, n_arms, thrust, torque_ratio, 
     n = spins.size
     per_arm = n // n_arms
     azimuth = 2.0 * np.pi * (np.arange(n) // per_arm) / n_arms
-    x, y = arm_length * np.cos(azimuth), arm_length * np.sin(azimuth)
+    x, y = rotor_polar_position(arm_length, azimuth)
     Bl = np.column_stack(
         [rotor_column("-Z", 1.0, xi, yi, s, torque_ratio) for xi, yi, s in zip(x, y, spins)]
     )[2:]
@@ -236,7 +210,8 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     index : {'exact', 'xacai'}
     grid : int
         Geometric grid of scales, from T/W = 1 to ``k_cap``, bracketing the first pass
-        before Brent's method refines it (the margins need not be monotone in k).
+        before Brent's method refines it (the margins need not be monotone in k;
+        :func:`ftsizing.sizing.scale_search.smallest_passing_scale` with ``grid``).
 
     Returns
     -------
@@ -271,10 +246,9 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
         return float(passing(k)[sizable].min())
 
     k_hover = -u0[0] / upper.sum()  # T/W = 1
-    scales = np.geomspace(min(k_hover, k_cap), k_cap, grid)
-    values = [worst(k) for k in scales]
-    first = next(i for i, v in enumerate(values) if v >= 0.0)
-    k = scales[0] if first == 0 else brentq(worst, scales[first - 1], scales[first], xtol=1e-12, rtol=1e-12)
+    # the margins need not be monotone in k: a geometric grid brackets the first pass, Brent
+    # refines it (k_cap passes: every sizable case passes there by definition)
+    k, _ = smallest_passing_scale(worst, min(k_hover, k_cap), k_cap, grid=grid, rtol=1e-12, xtol=1e-12)
     at_k = passing(k)
     out["k_required"] = float(k)
     out["driver"] = int(np.flatnonzero(sizable)[np.argmin(at_k[sizable])])
@@ -310,12 +284,9 @@ class IsaAirDensity(om.ExplicitComponent):
         outputs[AIR_DENSITY] = isa_air_density(inputs[ALTITUDE_TO], inputs[DISA])
 
     def compute_partials(self, inputs, partials):
-        h, dt = inputs[ALTITUDE_TO], inputs[DISA]
-        rho = isa_air_density(h, dt)
-        temperature = _T0 - _LAPSE * h + dt
-        dp_dh = -_EXPONENT * _LAPSE / (_T0 - _LAPSE * h)  # d ln p / dh
-        partials[AIR_DENSITY, ALTITUDE_TO] = rho * (dp_dh + _LAPSE / temperature)
-        partials[AIR_DENSITY, DISA] = -rho / temperature
+        d_h, d_disa = isa_air_density_partials(inputs[ALTITUDE_TO], inputs[DISA])
+        partials[AIR_DENSITY, ALTITUDE_TO] = d_h
+        partials[AIR_DENSITY, DISA] = d_disa
 
 
 class MultirotorHoverRotorLoss(om.ExplicitComponent):

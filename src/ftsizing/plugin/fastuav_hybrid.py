@@ -67,7 +67,7 @@ Partials. Cruise: analytic, the XACAI gradient of its binding facet pair
 (:mod:`ftsizing.mdao.margins`) on B_l, B_nl and u0, chained with ∂(B, u0)/∂inputs by
 complex step of the complex-step-safe estimate
 (:meth:`ftsizing.model.configuration.Configuration.effectiveness`,
-:func:`~ftsizing.model.estimation.cruise_drag`, :func:`~ftsizing.plugin.fastuav.isa_air_density`);
+:func:`~ftsizing.model.estimation.cruise_drag`, :func:`~ftsizing.model.physics.isa_air_density`);
 at a degenerate binding subset :mod:`ftsizing.mdao.margins` falls back to central
 differences of XACAI. Hover: analytic too, the exact index's active-facet gradient
 (:func:`~ftsizing.controllability.exact_index.exact_index_gradient`, whose facet preimage
@@ -91,7 +91,8 @@ from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
 from ftsizing.model import estimation as est
 from ftsizing.model.failures import FailureCase
-from ftsizing.plugin.fastuav import isa_air_density, rotor_loss_margins, spins_from_pattern
+from ftsizing.model.physics.atmosphere import isa_air_density
+from ftsizing.plugin.fastuav import rotor_loss_margins, spins_from_pattern
 from ftsizing.plugin.fastuav_hybrid_model import (
     _HOVER_INPUTS,
     _MR,
