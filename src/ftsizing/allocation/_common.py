@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftsizing.allocation.attainable import _as_points, check_box
+from ftsizing.allocation.attainable import as_points, check_box
 from ftsizing.io.errors import InputError
 
 __all__ = ["RTOL_U", "RTOL_V", "AllocationBatch", "AllocationResult", "classify", "prepare"]
@@ -141,7 +141,7 @@ class Problem:
 def prepare(B, lower, upper, v, *, batch: bool = False) -> Problem:
     """Validate ``(B, lower, upper, v)``; ``v`` is one command (n,) or rows (N, n)."""
     B, lower, upper = check_box(B, lower, upper)
-    V, single = _as_points(v, B.shape[0], "V" if batch else "v")
+    V, single = as_points(v, B.shape[0], "V" if batch else "v")
     if not batch and not single:
         raise InputError(
             f"expected one command of length {B.shape[0]}; use allocate_many for {V.shape[0]} commands",

@@ -120,7 +120,7 @@ def scaled_generators(B, lower, upper) -> tuple[np.ndarray, int]:
     return np.ldexp(B, -eB) * (np.ldexp(half, -eL) * 2.0), e
 
 
-def _as_points(v, n: int, name: str = "v") -> tuple[np.ndarray, bool]:
+def as_points(v, n: int, name: str = "v") -> tuple[np.ndarray, bool]:
     """(N, n) float array from one point or many; second value: input was 1-D."""
     try:
         arr = np.array(v, dtype=float)
@@ -265,7 +265,7 @@ class Zonotope:
 
     def contains(self, v, *, atol: float | None = None):
         """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``."""
-        V, single = _as_points(v, self.n)
+        V, single = as_points(v, self.n)
         tol = self._abs_tol(atol)
         Y, off = self._hull_coords(V)
         f = self._core.facets
@@ -285,7 +285,7 @@ class Zonotope:
         method). Points within 1e-9 of Φ's size count as on it. For a flat set the
         inside distance is measured within the affine hull (relative boundary).
         """
-        V, single = _as_points(v, self.n)
+        V, single = as_points(v, self.n)
         Y, off = self._hull_coords(V)
         f = self._core.facets
         d = np.min(f["offsets"] - Y @ f["normals"].T, axis=1) if len(f["offsets"]) else -off
@@ -305,12 +305,12 @@ class Zonotope:
         zero command, i.e. trim) must lie in Φ. Zero directions give ``inf``;
         directions leaving a flat set's affine hull give 0.
         """
-        D, single = _as_points(directions, self.n, "directions")
+        D, single = as_points(directions, self.n, "directions")
         t, _ = self._ray(D, origin)
         return float(t[0]) if single else t
 
     def _ray(self, D: np.ndarray, origin=None) -> tuple[np.ndarray, np.ndarray]:
-        o = np.zeros(self.n) if origin is None else _as_points(origin, self.n, "origin")[0][0]
+        o = np.zeros(self.n) if origin is None else as_points(origin, self.n, "origin")[0][0]
         if not self.contains(o):
             raise InputError(f"the ray origin {o} is not in the attainable set", field="origin")
         y0 = (o - self.center) @ self._core.Q
@@ -339,7 +339,7 @@ class Zonotope:
         at the limit the facet normal selects, the r-1 spanning ones solved.
         Directions with ``t = 0`` or ``inf`` get the origin's inputs (zero).
         """
-        D, _ = _as_points(directions, self.n, "directions")
+        D, _ = as_points(directions, self.n, "directions")
         t, k = self._ray(D, origin)
         o = np.zeros(self.n) if origin is None else np.asarray(origin, float)
         U = np.tile(np.clip(np.zeros(self.m), self.lower, self.upper), (len(D), 1))
@@ -450,7 +450,7 @@ class LinearReproducedSet:
 
     def contains(self, v, *, atol: float = 1e-9):
         """Whether the allocator reproduces ``v`` within the limits (relative ``atol``)."""
-        V, single = _as_points(v, self.n)
+        V, single = as_points(v, self.n)
         U = V @ self.P.T
         span = np.maximum(self.upper - self.lower, 1e-300)
         ok = np.all((U >= self.lower - atol * span) & (U <= self.upper + atol * span), axis=1)

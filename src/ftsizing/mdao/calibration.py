@@ -21,13 +21,21 @@ from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
 from ftsizing.model.physics.rotor import rotor_column
 from ftsizing.model.vehicle import AXES, Vehicle
 
-__all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis", "thrust_axis"]
+__all__ = [
+    "ROTOR_ARMS",
+    "Calibration",
+    "calibrate",
+    "effectiveness_basis",
+    "rotor_basis",
+    "surface_basis",
+    "thrust_axis",
+]
 
 _FORCE = ("X", "Y", "Z")
-#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35;
-#: the moment about the thrust axis itself is the reactive torque of eq 36.
-_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
-_REACTIVE = {"X": "L", "Y": "M", "Z": "N"}
+#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35,
+#: each basis entry f_max × that coordinate (:func:`rotor_basis`); the moment about the
+#: thrust axis itself is the reactive torque of eq 36.
+ROTOR_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
 #: The body-axis rotor column behind each thrust axis's basis, and the sign per row
 #: (X Y Z L M N) that turns it into f_max times +1, +coordinate or +ω (see rotor_basis).
 _BASIS_THRUST = {"X": "+X", "Y": "+Y", "Z": "-Z"}
@@ -64,7 +72,7 @@ def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float)
     """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
 
     Force along the thrust axis: f_max; moments: f_max times the position
-    coordinate of eq 34-35 (``_ARMS``); about the thrust axis, the reactive torque
+    coordinate of eq 34-35 (``ROTOR_ARMS``); about the thrust axis, the reactive torque
     of eq 36, ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max (the ratio
     C_Q D / C_T goes into the coefficient).
 

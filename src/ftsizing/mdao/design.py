@@ -67,7 +67,7 @@ from ftsizing.mdao.points import condition_key, default_condition, point_name
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 from ftsizing.model.conditions import Condition, hover_effort
 from ftsizing.model.failures import FailureCase
-from ftsizing.model.layout import _PARENT_AREA_KEY, FAMILIES, Family, Layout, rotor_position
+from ftsizing.model.layout import FAMILIES, PARENT_AREA_KEY, Family, Layout, rotor_position
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
 from ftsizing.model.vehicle import Vehicle, axis_indices
@@ -194,7 +194,7 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, points, sr
         "vertical_tail": d.tails.vertical_tail_area_m2,
     }
     for f in layout.surfaces:
-        key = _PARENT_AREA_KEY[f.parent]
+        key = PARENT_AREA_KEY[f.parent]
         if key == "wing" and d.wing is None:
             raise InputError(
                 f"family {f.name} needs the wing: give mdao.design.wing {{area_m2, span_m, oswald}}",

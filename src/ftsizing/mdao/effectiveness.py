@@ -29,7 +29,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.calibration import _ARMS, effectiveness_basis, thrust_axis
+from ftsizing.mdao.calibration import ROTOR_ARMS, effectiveness_basis, thrust_axis
 from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.vehicle import AXES
 
@@ -149,7 +149,7 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         C = su.calibration.coefficients
         J = np.zeros((6 * m, f.size))
         for j, i in enumerate(f.columns):
-            for moment, coord in _ARMS[thrust_axis(su.vehicle, i)].items():
+            for moment, coord in ROTOR_ARMS[thrust_axis(su.vehicle, i)].items():
                 if coord == axis:  # moment = C · f_max · coordinate (eq 34-35)
                     a = AXES.index(moment)
                     J[a * m + i, j] = C[a, i] * spec[i]

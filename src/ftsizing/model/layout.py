@@ -55,7 +55,7 @@ FAMILIES: dict[str, tuple[str, str, str, str | None]] = {
 RADIAL_FAMILIES = frozenset({"multirotor_rotor"})
 #: The arm length of a radial family: every rotor at arm · (its radius / the largest radius).
 ARM_LENGTH = "data:geometry:arms:length"
-_PARENT_AREA_KEY = {
+PARENT_AREA_KEY = {
     "data:geometry:wing": "wing",
     "data:geometry:horizontal_tail": "horizontal_tail",
     "data:geometry:vertical_tail": "vertical_tail",
