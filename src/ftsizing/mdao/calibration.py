@@ -78,10 +78,11 @@ def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float)
 
     The basis is :func:`ftsizing.model.physics.rotor_column` (``_BASIS_THRUST``:
     −Z for a lift rotor, +X or +Y otherwise, torque ratio 1) with each row's sign
-    turned by ``_BASIS_SIGN`` so that every entry is f_max times +1, +x, +y or +ω:
-    the calibrated coefficient carries the sign of the vehicle's derivative, which
-    the sign of a published model's thrust axis (eq 83 writes lift as +Z) does
-    not fix. ``+ 0.0`` turns the −0.0 of a turned zero into 0.0.
+    turned by ``_BASIS_SIGN`` so that every entry is f_max times +1, +x, +y or +ω.
+    The basis is unsigned on purpose: the calibrated coefficient takes the sign of
+    the vehicle's own derivative, whichever way its model writes the thrust (the
+    sizing paper's eq 83 writes lift as +Z, body axes as −Z). ``+ 0.0`` turns the
+    −0.0 of a turned zero into 0.0.
     """
     column = rotor_column(_BASIS_THRUST[thrust_axis], f_max, x, y, spin, 1.0)
     return _BASIS_SIGN[thrust_axis] * column + 0.0
