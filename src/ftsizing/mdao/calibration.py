@@ -18,15 +18,32 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, initial_specifications
 from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
+from ftsizing.model.physics.rotor import rotor_column
 from ftsizing.model.vehicle import AXES, Vehicle
 
-__all__ = ["Calibration", "calibrate", "effectiveness_basis", "rotor_basis", "surface_basis", "thrust_axis"]
+__all__ = [
+    "ROTOR_ARMS",
+    "Calibration",
+    "calibrate",
+    "effectiveness_basis",
+    "rotor_basis",
+    "surface_basis",
+    "thrust_axis",
+]
 
 _FORCE = ("X", "Y", "Z")
-#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35;
-#: the moment about the thrust axis itself is the reactive torque of eq 36.
-_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
-_REACTIVE = {"X": "L", "Y": "M", "Z": "N"}
+#: For a rotor thrusting along an axis: (moment axis, position coordinate) pairs of eq 34-35,
+#: each basis entry f_max × that coordinate (:func:`rotor_basis`); the moment about the
+#: thrust axis itself is the reactive torque of eq 36.
+ROTOR_ARMS = {"X": {"M": "z", "N": "y"}, "Y": {"L": "z", "N": "x"}, "Z": {"L": "y", "M": "x"}}
+#: The body-axis rotor column behind each thrust axis's basis, and the sign per row
+#: (X Y Z L M N) that turns it into f_max times +1, +coordinate or +ω (see rotor_basis).
+_BASIS_THRUST = {"X": "+X", "Y": "+Y", "Z": "-Z"}
+_BASIS_SIGN = {
+    "X": np.array([1.0, 1.0, 1.0, 1.0, 1.0, -1.0]),  # N = -y f
+    "Y": np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0]),  # N = x f
+    "Z": np.array([1.0, 1.0, -1.0, -1.0, 1.0, 1.0]),  # Z = -f, L = -y f
+}
 
 
 @dataclass(frozen=True)
@@ -55,16 +72,20 @@ def rotor_basis(thrust_axis: str, f_max: float, x: float, y: float, spin: float)
     """Physical basis of a rotor's derivatives on X Y Z L M N (eq 34-36).
 
     Force along the thrust axis: f_max; moments: f_max times the position
-    coordinate of eq 34-35; about the thrust axis, the reactive torque of eq 36,
-    ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max.
+    coordinate of eq 34-35 (``ROTOR_ARMS``); about the thrust axis, the reactive torque
+    of eq 36, ω·C_Q ρ n² D⁵ = ω (C_Q D / C_T) f_max — basis ω·f_max (the ratio
+    C_Q D / C_T goes into the coefficient).
+
+    The basis is :func:`ftsizing.model.physics.rotor_column` (``_BASIS_THRUST``:
+    −Z for a lift rotor, +X or +Y otherwise, torque ratio 1) with each row's sign
+    turned by ``_BASIS_SIGN`` so that every entry is f_max times +1, +x, +y or +ω.
+    The basis is unsigned on purpose: the calibrated coefficient takes the sign of
+    the vehicle's own derivative, whichever way its model writes the thrust (the
+    sizing paper's eq 83 writes lift as +Z, body axes as −Z). ``+ 0.0`` turns the
+    −0.0 of a turned zero into 0.0.
     """
-    pos = {"x": x, "y": y, "z": 0.0}
-    b = np.zeros(6)
-    b[AXES.index(thrust_axis)] = f_max
-    for moment, coord in _ARMS[thrust_axis].items():
-        b[AXES.index(moment)] = f_max * pos[coord]
-    b[AXES.index(_REACTIVE[thrust_axis])] = f_max * spin
-    return b
+    column = rotor_column(_BASIS_THRUST[thrust_axis], f_max, x, y, spin, 1.0)
+    return _BASIS_SIGN[thrust_axis] * column + 0.0
 
 
 def thrust_axis(vehicle: Vehicle, column: int) -> str:
