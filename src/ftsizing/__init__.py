@@ -6,7 +6,9 @@ of control allocators on attainable force and moment sets.
 """
 
 import importlib
+import warnings
 
+#: The one source of the version: pyproject.toml reads it (``[tool.setuptools.dynamic]``).
 __version__ = "0.1.0"
 
 #: Public name -> the module defining it, imported on first access (PEP 562): ``import
@@ -19,8 +21,8 @@ _EXPORTS = {
     "FlightCondition": "ftsizing.model.vehicle",
     "InfeasibleError": "ftsizing.io.errors",
     "InputError": "ftsizing.io.errors",
+    "Scenario": "ftsizing.model.scenario",
     "SizingResult": "ftsizing.sizing",
-    "Study": "ftsizing.model.scenario",
     "Vehicle": "ftsizing.model.vehicle",
     "Zonotope": "ftsizing.allocation.attainable",
     "acai": "ftsizing.controllability.authority",
@@ -50,8 +52,8 @@ __all__ = [
     "FlightCondition",
     "InfeasibleError",
     "InputError",
+    "Scenario",
     "SizingResult",
-    "Study",
     "Vehicle",
     "Zonotope",
     "acai",
@@ -74,7 +76,19 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
+#: Deprecated public name -> the public name replacing it; using the old name warns.
+_DEPRECATED = {"Study": "Scenario"}
+
+
+def __getattr__(name: str) -> object:
+    if name in _DEPRECATED:
+        new = _DEPRECATED[name]
+        warnings.warn(
+            f"ftsizing.{name} is deprecated: use ftsizing.{new} (what load_scenario returns)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return __getattr__(new)
     module = _EXPORTS.get(name)
     if module is None:
         raise AttributeError(f"module 'ftsizing' has no attribute {name!r}")

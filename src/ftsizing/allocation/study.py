@@ -280,7 +280,7 @@ def evaluate_allocators(study, *, progress: bool = False, workers: int | None = 
 
     Parameters
     ----------
-    study : Study, EvaluationConfig, str or Path
+    study : Scenario, EvaluationConfig, str or Path
         A loaded scenario (:func:`ftsizing.model.scenario.load_scenario`), or its name or path.
     progress : bool
         Show a tqdm progress bar over (speed, case) tasks.

@@ -91,7 +91,7 @@ class MdaoSetup:
 
     Attributes
     ----------
-    study : Study
+    study : Scenario
     vehicle : Vehicle
         The vehicle of the eq 83 reference (its effectiveness is the target of the
         calibration).

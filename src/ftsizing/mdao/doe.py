@@ -205,7 +205,7 @@ def run_doe(
 
     Parameters
     ----------
-    scenario : str, Path, Study or MdaoSetup
+    scenario : str, Path, Scenario or MdaoSetup
     out_dir : path
         Existing folder for the recording(s).
     parallel : bool, optional

@@ -228,7 +228,7 @@ def run_mdao(
 
     Parameters
     ----------
-    scenario : str, Path, Study or MdaoSetup
+    scenario : str, Path, Scenario or MdaoSetup
     iprint : int
         NonlinearBlockGS verbosity (2: one line per iteration).
     n2 : path, optional

@@ -38,6 +38,7 @@ scenario has the sections it needs.
 from __future__ import annotations
 
 import functools
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
@@ -68,7 +69,7 @@ from ftsizing.model.sections import (
 )
 from ftsizing.model.vehicle import Vehicle
 
-__all__ = ["COMMANDS", "FailureEntry", "Scenario", "Study", "load_scenario"]
+__all__ = ["COMMANDS", "FailureEntry", "Scenario", "load_scenario"]
 
 #: command -> the sections it needs (besides vehicles, failures and requirement).
 COMMANDS = {
@@ -347,8 +348,17 @@ class Scenario:
         return [e for e in self.entries if e.vehicle == vehicle]
 
 
-#: The name this class had before the typed sections; kept for the public API.
-Study = Scenario
+def __getattr__(name: str):
+    """``Study``, the name :class:`Scenario` had before the typed sections: deprecated, warns."""
+    if name == "Study":
+        warnings.warn(
+            "ftsizing.model.scenario.Study is deprecated: use ftsizing.model.scenario.Scenario "
+            "(what load_scenario returns)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return Scenario
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _model_path(written: str, source, field: str) -> Path:
@@ -370,7 +380,7 @@ def _load(written: str, source, field: str) -> Vehicle:
     return load_vehicle(_model_path(written, source, field))
 
 
-def load_scenario(name_or_path: str | Path) -> Study:
+def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario; see the module docstring for the format."""
     path = find_resource(name_or_path, "scenarios")
     data = read_yaml(path)

@@ -391,7 +391,7 @@ def size(
 
     Parameters
     ----------
-    study : Study
+    study : Scenario
         A loaded scenario with a ``sizing:`` section (see the module docstring).
     cases : int or sequence of int, optional
         Case numbers to run, 1-based as in Table 5 (default: all).

@@ -1,0 +1,56 @@
+"""Packaging: one version, the type-hint marker shipped, deprecated names that warn."""
+
+import importlib.metadata
+import warnings
+from pathlib import Path
+
+import pytest
+
+import ftsizing
+from ftsizing.model import scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_one_version():
+    """The installed distribution reports the package's own ``__version__``."""
+    assert importlib.metadata.version("ftsizing") == ftsizing.__version__
+
+
+def test_pyproject_reads_the_version_from_the_package():
+    """pyproject.toml holds no version of its own: setuptools reads ``ftsizing.__version__``."""
+    import tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "version" not in project["project"]
+    assert "version" in project["project"]["dynamic"]
+    assert project["tool"]["setuptools"]["dynamic"]["version"] == {"attr": "ftsizing.__version__"}
+
+
+def test_type_hints_are_shipped():
+    """``py.typed`` (PEP 561) sits in the package and is listed as package data."""
+    import tomllib
+
+    assert (Path(ftsizing.__file__).parent / "py.typed").is_file()
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    assert "py.typed" in data["ftsizing"]
+
+
+@pytest.mark.parametrize(
+    ("module", "path"),
+    [(ftsizing, "ftsizing.Study"), (scenario, "ftsizing.model.scenario.Study")],
+)
+def test_study_is_deprecated_for_scenario(module, path):
+    """``Study`` still gives the scenario class, with a warning naming its replacement."""
+    with pytest.warns(DeprecationWarning, match=rf"{path} is deprecated: use .*Scenario"):
+        cls = module.Study
+    assert cls is scenario.Scenario
+
+
+def test_loading_a_scenario_does_not_warn():
+    """The package itself uses no deprecated name: loading a scenario raises no warning of ours."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("error", message="ftsizing", category=DeprecationWarning)
+        study = ftsizing.load_scenario("paper_lock_in_place")
+    assert isinstance(study, ftsizing.Scenario)
+    assert "Study" not in ftsizing.__all__
