@@ -263,7 +263,19 @@ class Zonotope:
         return float(atol) if atol is not None else 1e-9 * max(float(self.scale.max()), 1e-300)
 
     def contains(self, v, *, atol: float | None = None):
-        """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``."""
+        """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``.
+
+        Parameters
+        ----------
+        v : array_like, shape (n,) or (N, n)
+            One point or N points (rows), in the set's units.
+        atol : float, optional
+            Absolute tolerance (default: 1e-9 of Φ's largest half-width).
+
+        Returns
+        -------
+        bool or numpy.ndarray of bool, shape (N,)
+        """
         V, single = _as_points(v, self.n)
         tol = self._abs_tol(atol)
         Y, off = self._hull_coords(V)
@@ -283,6 +295,15 @@ class Zonotope:
         ``min ||c + G ξ - v||`` over ξ ∈ [-½, ½]^m (BVLS, an exact active-set
         method). Points within 1e-9 of Φ's size count as on it. For a flat set the
         inside distance is measured within the affine hull (relative boundary).
+
+        Parameters
+        ----------
+        v : array_like, shape (n,) or (N, n)
+            One point or N points (rows).
+
+        Returns
+        -------
+        float or numpy.ndarray, shape (N,)
         """
         V, single = _as_points(v, self.n)
         Y, off = self._hull_coords(V)
@@ -303,6 +324,22 @@ class Zonotope:
         Vectorised over the rows of ``directions``. ``origin`` (default: the
         zero command, i.e. trim) must lie in Φ. Zero directions give ``inf``;
         directions leaving a flat set's affine hull give 0.
+
+        Parameters
+        ----------
+        directions : array_like, shape (n,) or (N, n)
+            One direction or N directions (rows).
+        origin : array_like, shape (n,), optional
+            Start of the rays, inside Φ (default: the zero command).
+
+        Returns
+        -------
+        float or numpy.ndarray, shape (N,)
+
+        Raises
+        ------
+        InputError
+            When ``origin`` is outside Φ.
         """
         D, single = _as_points(directions, self.n, "directions")
         t, _ = self._ray(D, origin)
@@ -337,6 +374,20 @@ class Zonotope:
         The inputs are Durham's facet solution: effectors not spanning the facet
         at the limit the facet normal selects, the r-1 spanning ones solved.
         Directions with ``t = 0`` or ``inf`` get the origin's inputs (zero).
+
+        Parameters
+        ----------
+        directions : array_like, shape (n,) or (N, n)
+            One direction or N directions (rows).
+        origin : array_like, shape (n,), optional
+            Start of the rays, inside Φ (default: the zero command).
+
+        Returns
+        -------
+        t : numpy.ndarray, shape (N,)
+            Scale factors, as :meth:`ray_intersection`.
+        u_b : numpy.ndarray, shape (N, m)
+            Inputs within the limits producing the boundary points.
         """
         D, _ = _as_points(directions, self.n, "directions")
         t, k = self._ray(D, origin)

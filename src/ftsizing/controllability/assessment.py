@@ -147,7 +147,12 @@ class Assessment:
         return best > 0 if self.required <= 0 else best >= self.required
 
     def row(self) -> dict:
-        """A JSON-ready row (the CLI's table and ``--json`` rows)."""
+        """A JSON-ready row (the CLI's table and ``--json`` rows).
+
+        Returns
+        -------
+        dict
+        """
         return {
             "vehicle": self.vehicle,
             "failure": str(self.failure),
@@ -268,6 +273,8 @@ def assess(
 
     Parameters
     ----------
+    vehicle : Vehicle
+        The vehicle as sized (K = 1).
     case : FailureCase or str
         e.g. ``"rho1:lock@+25deg, tau2:loss"``; symbolic bounds give the worst variant.
     k_cap : float
@@ -280,6 +287,16 @@ def assess(
         the verdict compares its certified lower bound with the requirement, so
         ``rho_ref`` must be the exact index of the reference too
         (:func:`reference_index`).
+    degenerate : {'min', 'skip'}
+        Rank-deficient subsets of the XACAI (:func:`~ftsizing.controllability.authority.xacai`).
+    rank_tol : float
+        Relative tolerance of the PBH rank test (:func:`~ftsizing.controllability.rank.pbh_rank`).
+
+    Returns
+    -------
+    Assessment
+        The as-sized index, its maximum within the caps, the binding subset, the rank
+        test and the verdict (of the worst variant for a symbolic lock).
     """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
@@ -354,7 +371,19 @@ ASSESSMENT_COLUMNS_EXACT = [
 def run_assessment(study, *, progress: bool = False, index: str | None = None) -> ResultTable:
     """Assess every failure entry of a study; rows in scenario order.
 
-    ``index`` overrides the scenario's ``requirement.index`` (``'xacai'`` or ``'exact'``).
+    Parameters
+    ----------
+    study : Scenario
+        A loaded scenario (:func:`~ftsizing.model.scenario.load_scenario`).
+    progress : bool
+        Show a tqdm progress bar over the entries.
+    index : {'xacai', 'exact'}, optional
+        Overrides the scenario's ``requirement.index``.
+
+    Returns
+    -------
+    ResultTable
+        One row per (entry, vehicle[, condition]), with ρ_ref and the requirement in its metadata.
     """
     index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
     if getattr(study, "conditions", ()):

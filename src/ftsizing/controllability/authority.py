@@ -418,7 +418,30 @@ def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") ->
 def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
     """Available control authority index of Du et al. (2015), eq 23-31.
 
-    The XACAI with no even terms; see :func:`xacai` for the parameters.
+    The XACAI with no even terms (``Bnl = 0``): the signed distance from u0 to the
+    boundary of the zonotope ``{B δ : lower ≤ δ ≤ upper}``, negative when u0 is outside.
+
+    Parameters
+    ----------
+    B : array_like, shape (n, m)
+        Effectiveness (any n ≥ 2, m ≥ n - 1).
+    lower, upper : array_like, shape (m,)
+        Input limits.
+    u0 : array_like, shape (n,)
+        The effort to hold.
+    degenerate : {'min', 'skip'}
+        Rank-deficient (n-1)-subsets kept with their exact minimum, or dropped; see
+        :func:`xacai`.
+
+    Returns
+    -------
+    AuthorityIndex
+
+    References
+    ----------
+    .. [1] G.-X. Du, Q. Quan, B. Yang, K.-Y. Cai, "Controllability analysis for
+       multirotor helicopter rotor degradation and failure", Journal of Guidance,
+       Control, and Dynamics 38(5), 978-985, 2015. https://doi.org/10.2514/1.G000731
     """
     B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)

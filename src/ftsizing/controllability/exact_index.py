@@ -26,84 +26,35 @@ is the signed radius of the largest ball about :math:`u_0` inside A (Du et al.
 2015, eq 23 of the sizing paper, with the true set in place of its
 linearisation); 0 when A has empty interior.
 
-Algorithm and proof sketch (u0 inside)
---------------------------------------
-Each :math:`Z_\beta` is written in H-representation, :math:`Z_\beta = \{x:
-\xi_k^\top x \le h_k\}`, from the (n-1)-subsets of its generators after merging
-parallel generators (two parallel ailerons become one generator with the
-summed extent, which removes the degenerate subsets of eq 25). Because
-:math:`A^c=\bigcap_\beta\bigcup_k\{\xi_k^\top x > h_k\}`, the closure of the
-complement is the union, over choices κ of one facet per branch whose open
-halfspaces meet, of the polyhedra :math:`P_\kappa = \bigcap_\beta \{\xi_{\kappa_\beta}^\top
-x\ge h_{\kappa_\beta}\}`. The nearest point :math:`p^*` of :math:`\overline{A^c}` is the
-nearest point of some :math:`P_\kappa`, so by the KKT conditions and Carathéodory
+Computation
+-----------
+Each branch zonotope is written in H-representation from the (n-1)-subsets of its
+generators (parallel generators merged, which removes eq 25's degenerate subsets). The
+nearest point of the closure of A's complement is the projection of u0 onto the
+intersection of at most n facet hyperplanes, so a depth-first enumeration of those
+hyperplane sets, pruned by the best upper bound U (rays cast from u0 give the first)
+and the lower bound :math:`L = \max_\beta \mathrm{ACAI}(Z_\beta)`, finds ρ exactly;
+membership of a candidate point in the closure of the complement is decided locally
+from the tangent cones of the branches whose boundary holds it. For u0 outside A the
+same enumeration runs over each branch's facets.
 
-.. math::
+With ``rtol > 0`` the result is certified to :math:`[\max(L, U(1-\text{rtol})), U]`;
+``rtol = 0`` gives the exact value (up to the facet tolerance ``1e-10`` of the
+generator scale). The index is 1-Lipschitz in u0, and two models whose data differ by
+:func:`lipschitz_bound`'s η give indices within η of each other
+(tests/test_exact_index.py checks |Δρ| ≤ η where XACAI jumps).
 
-    p^* = u_0 + \sum_{i\in I}\mu_i\,\xi_i,\qquad \mu_i > 0,\quad \xi_i^\top p^* = h_i,
-    \quad |I|\le n,\ \{\xi_i\}_{i\in I}\ \text{independent},
+The derivation, the proof that the enumeration is exact, the proof that the maximum
+over the sizing factors is at the caps (:func:`max_exact_index`) and the continuity
+argument are in docs/theory/exact_index.md.
 
-i.e. :math:`p^*` is the projection of :math:`u_0` onto the intersection of at most n facet
-hyperplanes (one may take facets of branches whose closed facet holds
-:math:`p^*`: a branch missing :math:`p^*` can be given a strictly separating facet
-instead). Conversely every candidate point that lies in :math:`\overline{A^c}` bounds
-:math:`\rho` from above. Hence
-
-.. math::
-
-    \rho = \min\{\,|p_I - u_0| : I \text{ as above},\ p_I\in\overline{A^c}\,\},
-
-an exact finite characterisation. The search is a depth-first enumeration of
-the hyperplane sets I in order of distance, pruned by
-
-* the flat distance :math:`|p_I-u_0|`, which only grows as hyperplanes are
-  added, against the best upper bound U (rays cast from u0 give the first U);
-* the lower bound :math:`L=\max_\beta \mathrm{ACAI}(Z_\beta)`: a candidate nearer than L lies in
-  the interior of the branch that holds the ball B(u0, L);
-* :math:`\mu \ge 0`.
-
-Membership :math:`p\in\overline{A^c}` is decided locally and exactly: near p, A is p
-plus the union of the tangent cones :math:`T_\gamma` of the branches whose boundary holds p
-(a branch with p in its interior rejects p at once), so p is in the closure
-of the complement iff some direction c leaves every :math:`T_\gamma`, i.e. for every such
-γ some active facet has :math:`\xi^\top c > 0`. If such c exists, an open cell of the
-arrangement of the active normals works, and the least-norm point of
-:math:`\{c : \sigma_k\xi_k^\top c \ge 1\}` is the least-norm solution of at most n of these
-equalities: the test enumerates those (after trying c = p − u0).
-
-With ``rtol > 0`` nodes farther than :math:`U(1-\text{rtol})` are pruned, so the result is
-certified to :math:`[\max(L, U(1-\text{rtol})), U]`; ``rtol = 0`` gives the exact value
-(up to the facet tolerance ``1e-10`` of the generator scale).
-
-u0 outside A: the distance to each branch zonotope is found by the same
-enumeration over that branch's facets (the nearest point of a polytope is the
-projection onto at most n of its facet hyperplanes with non-positive
-multipliers and lies in the polytope); branches of empty interior use a
-bounded least-squares solve.
-
-Continuity
+References
 ----------
-The index is 1-Lipschitz in u0 (a signed distance to the boundary of a closed
-set). For the model data, column j's set is the image of δ ↦ B_{l,j} δ + B_{nl,j}|δ|,
-and two models are uniformly within
-
-.. math::
-
-    \eta = \sum_j \max(|\ell_j|,|\upsilon_j|)\,(\|\Delta B_{l,j}\|+\|\Delta B_{nl,j}\|)
-          + \sum_j (\|B_{l,j}\|+\|B_{nl,j}\|)\max(|\Delta\ell_j|,|\Delta\upsilon_j|)
-
-of each other (same δ, or the nearest clipped δ), hence within Hausdorff
-distance η (:func:`lipschitz_bound`). That bounds the change of −dist(u0, A)
-(u0 outside) and, for a convex attainable set, of the radius, by η. For a
-union of branches it also needs the complement to have no sharp cracks (two
-binding facets of different branches with nearly opposite normals would
-amplify η); the branch zonotopes of eq 33 share their common faces, and the
-property tests of tests/test_exact_index.py check |Δρ| ≤ η on random models,
-on the hexacopter and on the hybrid's perturbation table, where XACAI jumps.
-
-References: sizing paper (Pollet et al. 2023) eq 23-43; Du, Zhang, Quan and
-Cai, "Controllability analysis for multirotor helicopter rotor degradation and
-failure", JGCD 38(5), 2015 (ACAI).
+.. [1] F. Pollet et al., "Controllability assessment and fault-tolerant sizing of
+   UAVs under effector failures", 2023 (the sizing paper), eq 23-43.
+.. [2] G.-X. Du, Q. Quan, B. Yang, K.-Y. Cai, "Controllability analysis for
+   multirotor helicopter rotor degradation and failure", Journal of Guidance,
+   Control, and Dynamics 38(5), 978-985, 2015 (ACAI). https://doi.org/10.2514/1.G000731
 """
 
 from __future__ import annotations
@@ -380,17 +331,11 @@ def max_exact_index(
 ) -> MaxExactIndex:
     r"""Largest exact index reachable by resizing: max over 1 ≤ K ≤ k_cap of ρ(Bl K, Bnl K).
 
-    Monotonicity (why the maximum is at the caps). Column j's set
-    :math:`P_j = \{B_{l,j}\delta + B_{nl,j}|\delta| : \delta\in[\ell_j,\upsilon_j]\}`
-    is, when :math:`\ell_j \le 0 \le \upsilon_j`, a union of segments from 0 (a V
-    or a segment through 0): it is star-shaped about 0, so :math:`k P_j \supseteq P_j`
-    for every k ≥ 1 (a point x = t y, y ∈ P_j, t = 1/k ∈ (0, 1], lies in P_j; scaling
-    the column by k maps P_j onto k P_j because the effort is positively homogeneous
-    in the column). The attainable set :math:`A(K) = \sum_j k_j P_j` is therefore
-    non-decreasing (for inclusion) in each k_j, and so is the signed radius of the
-    largest ball about u0 inside it (and −dist(u0, A(K)) when u0 is outside). Hence
-    the maximum over the box 1 ≤ K ≤ k_cap is attained at K = k_cap on every
-    resizable column, and one :func:`exact_index` call gives it (with its bracket).
+    Every column whose range holds 0 makes the attainable set grow with its sizing
+    factor (the column's set is star-shaped about 0), so the maximum over the box
+    1 ≤ K ≤ k_cap is at K = k_cap on every resizable column and one
+    :func:`exact_index` call gives it, with its bracket (proof in
+    docs/theory/exact_index.md).
 
     Surfaces (ranges about 0) and rotors with ``lower = 0`` satisfy the condition.
     A resizable column whose range excludes 0 (``lower > 0`` or ``upper < 0``,
@@ -401,10 +346,28 @@ def max_exact_index(
 
     Parameters
     ----------
+    Bl, Bnl : array_like (n, m)
+        Linear and even-term effectiveness (eq 33, 40); ``Bnl`` may be None.
+    lower, upper : array_like (m,)
+        Input limits, ``lower ≤ upper``.
+    u0 : array_like (n,)
+        The effort to hold.
     k_cap : float or array_like (m,)
         Finite upper bounds on the sizing factors (≥ 1).
     frozen : array_like of bool (m,), optional
         Columns held at K = 1 (failed effectors, partners of a failed surface).
+    rtol : float
+        Relative gap allowed between the bounds of the index at the caps (:func:`exact_index`).
+
+    Returns
+    -------
+    MaxExactIndex
+        The index at the caps with its bracket, and the maximiser K.
+
+    Raises
+    ------
+    InputError
+        A resizable column whose range excludes 0 (field ``frozen``).
     """
     Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
     m = Bl.shape[1]

@@ -83,10 +83,27 @@ def max_xacai(
 
     Parameters
     ----------
+    Bl, Bnl : array_like, shape (n, m)
+        Linear and even-term effectiveness, ``u = Bl δ + Bnl |δ|`` (eq 40).
+    lower, upper : array_like, shape (m,)
+        Input limits.
+    u0 : array_like, shape (n,)
+        The effort to hold (u0' under failures).
     k_cap : float or array_like, shape (m,)
         Upper bound on each sizing factor.
     frozen : array_like of bool, shape (m,), optional
         Effectors held at K = 1 (failed ones, partners of a failed surface).
+    degenerate : {'min', 'skip'}
+        Rank-deficient subsets, as in :func:`~ftsizing.controllability.authority.xacai`.
+    tol : float
+        Largest violation of a degenerate subset's cut accepted, relative to the generator scale.
+    max_iter : int
+        Largest number of LP solves of the cutting-plane loop.
+
+    Returns
+    -------
+    MaxAuthority
+        The largest XACAI, the maximising K and the LP iterations used.
     """
     Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
     problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)

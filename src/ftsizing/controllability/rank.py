@@ -45,6 +45,20 @@ def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
     Kalman's matrix [B AB ... A^{n-1}B] is badly conditioned for the 9-state
     cruise model (σ_min/σ_max ≈ 1e-12), so rank is decided here, at every
     eigenvalue of A, on [A − λI, B]. ``tol`` is relative to ‖[A B]‖₂.
+
+    Parameters
+    ----------
+    A : array_like, shape (N, N)
+        State matrix (9 states u v w p q r φ θ ψ for a vehicle).
+    B : array_like, shape (N, m)
+        Input matrix (eq 18's failure-revised one under failures).
+    tol : float
+        Relative tolerance on the smallest singular value of [A − λI, B].
+
+    Returns
+    -------
+    RankTest
+        Whether the rank is full at every eigenvalue, and the margin.
     """
     A = as_matrix(A, "A")
     nx = A.shape[0]

@@ -113,6 +113,11 @@ def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, sign_search: str = "a
         How the sign patterns are searched: branch and bound (``'auto'``, ``'bnb'``:
         module ``sign_search``, same optimum to its tolerance, far fewer patterns)
         or enumeration of all 2^k (``'enumerate'``, the reference).
+
+    Returns
+    -------
+    TrimResult
+        The inputs δ of the best pattern, its solver result and objective.
     """
     Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
     if not np.isfinite(lam) or lam < 0:
@@ -192,6 +197,24 @@ def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None, sign_search: str = 
     The live effectors (effectiveness H, sizing factors K) hold u0' (eq 16); the
     locked ones sit at their lock position and the lost ones at zero, so the
     returned δ0' is the full input vector that eq 18 needs.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or str
+        A vehicle or a bundled model's name.
+    case : FailureCase or str
+        A concrete failure case (no symbolic lock bound).
+    lam : float
+        Energy weight λ of eq 47 (:func:`trim`).
+    K : array_like, shape (m,), optional
+        Sizing factors (default: 1).
+    sign_search : {'auto', 'bnb', 'enumerate'}
+        As in :func:`trim`.
+
+    Returns
+    -------
+    TrimResult
+        ``delta`` over all m effectors (locked at their positions, lost at zero).
     """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)

@@ -35,7 +35,19 @@ class InputError(ValueError):
         return f"{where}: {self.reason}" if where else self.reason
 
     def located(self, source: str | None = None, prefix: str | None = None) -> InputError:
-        """Return a copy placed in ``source`` and under the field ``prefix``."""
+        """Return a copy placed in ``source`` and under the field ``prefix``.
+
+        Parameters
+        ----------
+        source : str, optional
+            The file the error is in (default: this error's).
+        prefix : str, optional
+            A field path put before this error's field (``"vehicles[0]"`` + ``"limits"``).
+
+        Returns
+        -------
+        InputError
+        """
         field = ".".join(p for p in (prefix, self.field) if p) or None
         return InputError(self.reason, source=source or self.source, field=field)
 

@@ -174,7 +174,25 @@ class FailureCase:
     # -- text --------------------------------------------------------------
     @classmethod
     def parse(cls, text: str | FailureCase, *, source: str | None = None) -> FailureCase:
-        """Read ``"rho1:lock@+25deg, tau2:loss"``; ``""`` or ``"none"`` is nominal."""
+        """Read ``"rho1:lock@+25deg, tau2:loss"``; ``""`` or ``"none"`` is nominal.
+
+        Parameters
+        ----------
+        text : str or FailureCase
+            Failures joined by ``,`` (``NAME:loss``, ``NAME:loss=0.4``, ``NAME:lock@+25deg``,
+            ``NAME:lock@0.3``, ``NAME:lock@limits``); a FailureCase is returned as it is.
+        source : str, optional
+            The file the text comes from, named in errors.
+
+        Returns
+        -------
+        FailureCase
+
+        Raises
+        ------
+        InputError
+            A malformed item or an effector failing twice (field ``failure``).
+        """
         if isinstance(text, FailureCase):
             return text
         if not isinstance(text, str):
@@ -206,7 +224,25 @@ class FailureCase:
 
     # -- binding to a vehicle --------------------------------------------------
     def check(self, vehicle, *, source: str | None = None) -> FailureCase:
-        """Validate the case against ``vehicle``: names exist, locks within limits."""
+        """Validate the case against ``vehicle``: names exist, locks within limits.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+        source : str, optional
+            The file the case comes from, named in errors.
+
+        Returns
+        -------
+        FailureCase
+            This case, unchanged, when it is valid.
+
+        Raises
+        ------
+        InputError
+            An unknown effector, a lock outside the limits or written in the wrong unit.
+        """
         for f in self.failures:
             if f.effector not in vehicle.names:
                 raise InputError(
@@ -237,11 +273,32 @@ class FailureCase:
         return self
 
     def H(self, vehicle) -> np.ndarray:
-        """Diagonal of the failure matrix H (eq 13): remaining effectiveness per effector."""
+        """Diagonal of the failure matrix H (eq 13): remaining effectiveness per effector.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+            1 for a healthy effector, 1 − F for a fraction F lost, 0 for a loss or a lock.
+        """
         return self._layout(vehicle)[0].copy()
 
     def live(self, vehicle) -> np.ndarray:
-        """Mask of the effectors that still act (H_ii > 0)."""
+        """Mask of the effectors that still act (H_ii > 0).
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+
+        Returns
+        -------
+        numpy.ndarray of bool, shape (m,)
+        """
         return self._layout(vehicle)[1].copy()
 
     def _layout(self, vehicle):
@@ -253,7 +310,21 @@ class FailureCase:
         return layout
 
     def failed_system(self, vehicle, K=None) -> FailedSystem:
-        """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'."""
+        """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+        K : array_like, shape (m,), optional
+            Sizing factors applied with H (eq 49); None for 1.
+
+        Returns
+        -------
+        FailedSystem
+            The live columns of ``Bl``, ``Bnl``, ``Bf_full`` scaled by H K (eq 14), their
+            limits and u0' (eq 16).
+        """
         h, live, names = self._layout(vehicle)
         scale = h[live] if K is None else (h * np.asarray(K, dtype=float))[live]
         ro = vehicle.readonly
@@ -269,7 +340,22 @@ class FailureCase:
         )
 
     def locked_inputs(self, vehicle) -> np.ndarray:
-        """δ of the locked effectors (zero elsewhere), SI."""
+        """δ of the locked effectors (zero elsewhere), SI.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+
+        Raises
+        ------
+        InputError
+            When a lock is still at a symbolic bound (resolve it with :meth:`variants`).
+        """
         self._require_concrete()
         d = np.zeros(vehicle.m)
         for f in self.failures:
@@ -278,7 +364,19 @@ class FailureCase:
         return d
 
     def locked_effort(self, vehicle, *, full: bool = False) -> np.ndarray:
-        """Effort of the locked surfaces, ``Bl δ0' + Bnl |δ0'|`` over locked columns."""
+        """Effort of the locked surfaces, ``Bl δ0' + Bnl |δ0'|`` over locked columns.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+        full : bool
+            On all six axes instead of the authority axes.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,) or (6,)
+        """
         return vehicle.effort(self.locked_inputs(vehicle), full=full)
 
     def lost_increments(self, vehicle) -> np.ndarray:
@@ -290,6 +388,15 @@ class FailureCase:
         locked at Δ = −u_trim (a fraction F lost: −F u_trim, the remaining 1 − F
         re-trimmed), as the allocation paper's lost lift rotor. Without a trim
         (absolute inputs) a lost effector produces nothing already: zero.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
         """
         d = np.zeros(vehicle.m)
         for f in self.failures:
@@ -308,6 +415,17 @@ class FailureCase:
         its nominal input is zero, as for the surfaces in cruise). In an increment
         model a lost effector stops at absolute zero (:meth:`lost_increments`), so
         its trim effort moves into the demand too.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+        full : bool
+            On all six axes instead of the authority axes.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,) or (6,)
         """
         u0 = vehicle.u0_full if full else vehicle.readonly("u0")
         lost = self.lost_increments(vehicle)
@@ -316,7 +434,19 @@ class FailureCase:
         return u0 - self.locked_effort(vehicle, full=full)
 
     def frozen(self, vehicle, partners: bool = True) -> np.ndarray:
-        """Effectors not to be resized: failed ones and, for surfaces, their partners."""
+        """Effectors not to be resized: failed ones and, for surfaces, their partners.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+        partners : bool
+            Also freeze the partner of each failed surface (its twin of the same role).
+
+        Returns
+        -------
+        numpy.ndarray of bool, shape (m,)
+        """
         mask = np.zeros(vehicle.m, dtype=bool)
         for f in self.failures:
             i = vehicle.index(f.effector)
@@ -327,7 +457,18 @@ class FailureCase:
         return mask
 
     def variants(self, vehicle) -> list[FailureCase]:
-        """Concrete cases: every symbolic lock bound resolved (``limits`` gives both)."""
+        """Concrete cases: every symbolic lock bound resolved (``limits`` gives both).
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle the case applies to (its effector names and limits).
+
+        Returns
+        -------
+        list of FailureCase
+            One case per combination of lock positions (a single case when none is symbolic).
+        """
         self.check(vehicle)
         options = []
         for f in self.failures:
@@ -400,8 +541,26 @@ def enumerate_cases(
     """All single/double/... failures of the chosen effectors, per mode.
 
     Locks are at both limits (symbolic ``lock@limits``; expand with
-    :meth:`FailureCase.variants`). Only surfaces lock in place unless ``kinds``
-    says otherwise. Combinations mix modes: an aileron lock with a rotor loss.
+    :meth:`FailureCase.variants`); only surfaces lock in place. ``kinds`` restricts
+    which effectors fail at all. Combinations mix modes: an aileron lock with a rotor loss.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle whose effectors fail.
+    modes : sequence of {'loss', 'lock'}
+        Failure modes to combine.
+    orders : iterable of int
+        Numbers of simultaneous failures (1: single, 2: double, ...).
+    effectors : sequence of str, optional
+        Effectors that may fail (default: all).
+    kinds : sequence of {'surface', 'rotor'}, optional
+        Effector kinds that may fail (default: every kind).
+
+    Returns
+    -------
+    list of FailureCase
+        By order, then by combination in vehicle order.
     """
     bad_modes = sorted(set(modes) - {"loss", "lock"})
     if bad_modes:

@@ -256,7 +256,18 @@ class Scenario:
         return None
 
     def require(self, command: str) -> None:
-        """Raise InputError, before any work, if ``command`` needs what the scenario lacks."""
+        """Raise InputError, before any work, if ``command`` needs what the scenario lacks.
+
+        Parameters
+        ----------
+        command : str
+            A command name (``assess``, ``size``, ``run``, ...; see ``COMMANDS``).
+
+        Raises
+        ------
+        InputError
+            Naming the missing section and the commands the scenario does support.
+        """
         unmet = self._unmet(command)
         if unmet is not None:
             supported = ", ".join(self.commands) or "none"
@@ -267,16 +278,38 @@ class Scenario:
             )
 
     def vehicle_name(self, written: str | None) -> str | None:
-        """The model name of a vehicle as a section writes it (its name or its path)."""
+        """The model name of a vehicle as a section writes it (its name or its path).
+
+        Parameters
+        ----------
+        written : str or None
+            A vehicle as a section of the file names it.
+
+        Returns
+        -------
+        str or None
+            The key of :attr:`vehicles`; None for None.
+        """
         return None if written is None else self.aliases.get(written, written)
 
     def sizing_vehicle(self) -> Vehicle:
-        """The vehicle the ``sizing:`` section sizes (its ``vehicle``, else the first)."""
+        """The vehicle the ``sizing:`` section sizes (its ``vehicle``, else the first).
+
+        Returns
+        -------
+        Vehicle
+        """
         name = self.vehicle_name(self.sizing.vehicle if self.sizing is not None else None)
         return self.vehicle if name is None else self.vehicles[name]
 
     def mdao_vehicle_name(self) -> str:
-        """The vehicle the ``mdao:`` loop sizes: its own, the sizing section's, or the only one."""
+        """The vehicle the ``mdao:`` loop sizes: its own, the sizing section's, or the only one.
+
+        Returns
+        -------
+        str
+            The key of :attr:`vehicles`.
+        """
         sized = self.sizing.vehicle if self.sizing is not None else None
         return self.vehicle_name(self.mdao.vehicle or sized) or next(iter(self.vehicles))
 
@@ -288,7 +321,12 @@ class Scenario:
         return build_layout(vehicle, families, self.source)
 
     def reference_vehicle(self) -> Vehicle | None:
-        """The vehicle (and effector set) whose nominal XACAI is ρ_ref, or None for a value."""
+        """The vehicle (and effector set) whose nominal XACAI is ρ_ref, or None for a value.
+
+        Returns
+        -------
+        Vehicle or None
+        """
         ref = self.reference
         if ref.get("vehicle") is None:
             return None
@@ -315,6 +353,17 @@ class Scenario:
         See :func:`ftsizing.model.at_condition.vehicle_at`: a vehicle with a ``design``
         is rebuilt from it, a scheduled one taken at the condition's speed, a plain one
         rescaled from its own condition. Errors name ``conditions[i]`` of the scenario.
+
+        Parameters
+        ----------
+        name : str
+            A vehicle of the scenario, as the file writes it.
+        condition : Condition
+            One of the scenario's flight conditions.
+
+        Returns
+        -------
+        Vehicle
         """
         key = (self.vehicle_name(name), condition)
         veh = self.vehicles.get(key[0])
@@ -338,6 +387,15 @@ class Scenario:
         ρ_ref is taken at each condition from the nominal vehicle there: the nominal
         authority of a transition vehicle changes tenfold with speed (surfaces ∝ ρV²),
         so one reference condition would ask too much at low speed and nothing at high.
+
+        Parameters
+        ----------
+        condition : Condition
+            One of the scenario's flight conditions.
+
+        Returns
+        -------
+        Vehicle or None
         """
         ref = self.reference
         if ref.get("vehicle") is None:
@@ -345,6 +403,17 @@ class Scenario:
         return self._reference_set(self.vehicle_at(ref["vehicle"], condition))
 
     def entries_for(self, vehicle: str) -> list[FailureEntry]:
+        """The failure entries bound to one vehicle, in file order.
+
+        Parameters
+        ----------
+        vehicle : str
+            A key of :attr:`vehicles`.
+
+        Returns
+        -------
+        list of FailureEntry
+        """
         return [e for e in self.entries if e.vehicle == vehicle]
 
 
@@ -381,7 +450,23 @@ def _load(written: str, source, field: str) -> Vehicle:
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:
-    """Load and validate a scenario; see the module docstring for the format."""
+    """Load and validate a scenario; see the module docstring for the format.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A bundled scenario's name (``ftsizing scenarios`` lists them) or a YAML file.
+
+    Returns
+    -------
+    Scenario
+        Vehicles loaded, failure entries bound to them, every section typed and checked.
+
+    Raises
+    ------
+    InputError
+        Naming the file, the field and what was expected.
+    """
     path = find_resource(name_or_path, "scenarios")
     data = read_yaml(path)
     _not_a_model(data, path)

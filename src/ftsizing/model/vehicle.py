@@ -140,15 +140,48 @@ class Effector:
         return np.where(self.even_mask, self.derivatives, 0.0)
 
     def to_display(self, value: float) -> float:
-        """Convert an SI input value to this effector's display unit."""
+        """Convert an SI input value to this effector's display unit.
+
+        Parameters
+        ----------
+        value : float
+            An input value in SI (rad, thrust setting, rad/s).
+
+        Returns
+        -------
+        float
+            The value in the effector's display unit (degrees, rpm, or SI unchanged).
+        """
         return math.degrees(value) if self.unit == "deg" else _from_si(value, self.unit)
 
     def from_display(self, value: float) -> float:
-        """Convert a value in this effector's display unit to SI."""
+        """Convert a value in this effector's display unit to SI.
+
+        Parameters
+        ----------
+        value : float
+            A value in the effector's display unit (degrees, rpm, or SI).
+
+        Returns
+        -------
+        float
+            The value in SI.
+        """
         return math.radians(value) if self.unit == "deg" else _to_si(value, self.unit)
 
     def scaled(self, k: float) -> Effector:
-        """The same effector with its effectiveness multiplied by ``k`` (eq 49)."""
+        """The same effector with its effectiveness multiplied by ``k`` (eq 49).
+
+        Parameters
+        ----------
+        k : float
+            Sizing factor of this effector.
+
+        Returns
+        -------
+        Effector
+            A copy whose six derivatives are ``k`` times these.
+        """
         return replace(self, derivatives=self.derivatives * k)
 
 
@@ -220,6 +253,16 @@ class Vehicle:
 
         The properties return copies, which the caller may change; hot paths that only
         read (a failed system's slices, an effort) take the memoised array instead.
+
+        Parameters
+        ----------
+        name : str
+            Name of an array property of the vehicle.
+
+        Returns
+        -------
+        numpy.ndarray
+            The memoised array, flagged read-only.
         """
         memo = self.__dict__.get("_memo_")
         if memo is None or name not in memo:
@@ -242,7 +285,23 @@ class Vehicle:
         return list(self._memo("axis_rows", lambda: axis_indices(self.authority_axes)))
 
     def index(self, name: str) -> int:
-        """Column of effector ``name``; unknown names raise InputError."""
+        """Column of effector ``name``; unknown names raise InputError.
+
+        Parameters
+        ----------
+        name : str
+            Effector name.
+
+        Returns
+        -------
+        int
+            Its column in ``Bl``, ``Bnl``, ``lower``, ``upper``.
+
+        Raises
+        ------
+        InputError
+            When the vehicle has no effector ``name`` (field ``effector``).
+        """
         columns = self._memo("columns", lambda: {n: i for i, n in reversed(list(enumerate(self.names)))})
         column = columns.get(name)
         if column is not None:
@@ -257,6 +316,17 @@ class Vehicle:
             ) from None
 
     def effector(self, name: str) -> Effector:
+        """The effector called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            Effector name; unknown names raise InputError, as in :meth:`index`.
+
+        Returns
+        -------
+        Effector
+        """
         return self.effectors[self.index(name)]
 
     @property
@@ -316,25 +386,75 @@ class Vehicle:
         return np.vstack([np.linalg.inv(J), np.zeros((3, 6))])
 
     def effort(self, delta: np.ndarray, *, full: bool = False) -> np.ndarray:
-        """Effort ``Bl δ + Bnl |δ|`` (eq 40) on the authority axes (or all six)."""
+        """Effort ``Bl δ + Bnl |δ|`` (eq 40) on the authority axes (or all six).
+
+        Parameters
+        ----------
+        delta : array_like, shape (m,)
+            Inputs, SI.
+        full : bool
+            All six axes X Y Z L M N instead of the authority axes.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,) or (6,)
+        """
         delta = np.asarray(delta, dtype=float)
         Bl, Bnl = ("Bl_full", "Bnl_full") if full else ("Bl", "Bnl")
         return self.readonly(Bl) @ delta + self.readonly(Bnl) @ np.abs(delta)
 
     # -- variants ----------------------------------------------------------
     def subset(self, names: Sequence[str], *, name: str | None = None) -> Vehicle:
-        """The vehicle with only the effectors ``names`` (in vehicle order)."""
+        """The vehicle with only the effectors ``names`` (in vehicle order).
+
+        Parameters
+        ----------
+        names : sequence of str
+            Effectors to keep; unknown names raise InputError.
+        name : str, optional
+            Name of the new vehicle (default: this one's).
+
+        Returns
+        -------
+        Vehicle
+        """
         keep = {self.index(n) for n in names}
         effs = tuple(e for i, e in enumerate(self.effectors) if i in keep)
         return replace(self, effectors=effs, name=name or self.name)
 
     def without(self, names: Sequence[str]) -> Vehicle:
-        """The vehicle without the effectors ``names``."""
+        """The vehicle without the effectors ``names``.
+
+        Parameters
+        ----------
+        names : sequence of str
+            Effectors to drop; unknown names raise InputError.
+
+        Returns
+        -------
+        Vehicle
+        """
         drop = {self.index(n) for n in names}
         return self.subset([e.name for i, e in enumerate(self.effectors) if i not in drop])
 
     def scaled(self, K: Sequence[float] | dict) -> Vehicle:
-        """The vehicle resized by sizing factors ``K`` (eq 49, ``B̃f = Bf K``)."""
+        """The vehicle resized by sizing factors ``K`` (eq 49, ``B̃f = Bf K``).
+
+        Parameters
+        ----------
+        K : sequence of float, shape (m,), or dict of str to float
+            Positive finite sizing factors, in column order or by effector name (1 for
+            effectors a dict leaves out).
+
+        Returns
+        -------
+        Vehicle
+
+        Raises
+        ------
+        InputError
+            Unknown names, a wrong count, or factors that are not positive and finite (field ``K``).
+        """
         if isinstance(K, dict):
             unknown = set(K) - set(self.names)
             if unknown:
@@ -349,11 +469,32 @@ class Vehicle:
         return replace(self, effectors=tuple(e.scaled(k) for e, k in zip(self.effectors, K)))
 
     def with_axes(self, axes: Sequence[str]) -> Vehicle:
+        """The vehicle with other authority axes (the rows the indices use).
+
+        Parameters
+        ----------
+        axes : sequence of str
+            Axis names among X Y Z L M N, e.g. ``["X", "Z", "M"]``.
+
+        Returns
+        -------
+        Vehicle
+        """
         axis_indices(axes, field="authority_axes")
         return replace(self, authority_axes=tuple(axes))
 
     def with_u0(self, u0_full: np.ndarray) -> Vehicle:
-        """The vehicle with the nominal effort ``u0_full`` on X Y Z L M N."""
+        """The vehicle with the nominal effort ``u0_full`` on X Y Z L M N.
+
+        Parameters
+        ----------
+        u0_full : array_like, shape (6,)
+            Nominal effort on the six axes, SI (N, N m).
+
+        Returns
+        -------
+        Vehicle
+        """
         from ftsizing.io.checks import as_vector
 
         return replace(self, u0_full=as_vector(u0_full, 6, "u0_full"))

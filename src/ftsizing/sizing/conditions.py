@@ -33,6 +33,17 @@ __all__ = ["ConditionSizingStudy", "condition_kmax", "size", "size_conditions"]
 def size(study, *, cases=None, progress: bool = False, index: str | None = None):
     """Size a study: over its conditions when it has some (:func:`size_conditions`), else as always.
 
+    Parameters
+    ----------
+    study : Scenario
+        A loaded scenario with a ``sizing:`` section.
+    cases : int or sequence of int, optional
+        Case numbers to run, 1-based as in Table 5 (default: all).
+    progress : bool
+        Show a tqdm progress bar.
+    index : {'xacai', 'acai', 'exact'}, optional
+        Overrides the section's primary index.
+
     Returns
     -------
     SizingStudy or ConditionSizingStudy

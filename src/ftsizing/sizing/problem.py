@@ -157,7 +157,12 @@ class SizingResult:
         return dict(zip(self.names, self.delta0.tolist()))
 
     def row(self) -> dict:
-        """JSON-ready dictionary (the ``scenarios`` entries of ``ftsizing size --json``)."""
+        """JSON-ready dictionary (the ``scenarios`` entries of ``ftsizing size --json``).
+
+        Returns
+        -------
+        dict
+        """
         return {
             "failure": str(self.failure),
             "status": self.status,
