@@ -1,4 +1,4 @@
-"""Benchmarks of the controllability core (issue: assessment).
+"""Benchmarks of the controllability core (the assessment).
 
 Prints, measured in this one run:
 

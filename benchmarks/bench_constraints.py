@@ -4,7 +4,7 @@ Builds ``FaultTolerantDesign`` (paper_case_study: 66 failure cases, the exact
 index of each with its active-facet gradient, MTOW closed by the mass boxes),
 changes the design point (so that no cache answers) and times ``run_model`` +
 ``compute_totals`` of MTOW and the KS aggregate with respect to the three design
-variables of the shipped trade. Target (issue 11): ≤ 0.3 s. Baseline: the same
+variables of the shipped trade. Target: ≤ 0.3 s. Baseline: the same
 totals by finite differences of the whole model (``approx_totals``, forward,
 one model run per design variable).
 

@@ -1,11 +1,11 @@
-"""Benchmark of the exact index (src/ftsizing/exact_index.py), issue 13.
+"""Benchmark of the exact index (src/ftsizing/controllability/exact_index.py).
 
 Prints, measured in this one run, the warm time per call of ``exact_index`` on
 the full hybrid (m = 10, n = 4, 16 branch zonotopes; target ≤ 1 ms) and on its
 reference set (no VTOL rotors), and the ratio against the slow obvious
 implementation: cast rays from u0 in many random directions, step along each
 in fine steps, test every point for membership of each branch zonotope (its
-H-representation, ftsizing.attainable.Zonotope) and keep the smallest first
+H-representation, ftsizing.allocation.attainable.Zonotope) and keep the smallest first
 exit. That estimate is only an upper bound; the exact value is printed beside it.
 
 Run: python benchmarks/bench_exact_index.py

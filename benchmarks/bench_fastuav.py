@@ -1,6 +1,6 @@
 """Benchmark: FAST-UAV's own runs (the baseline) and the same runs with ftsizing's block.
 
-In one process, side by side (issue 12, "Speed"): FAST-UAV's hybrid eval and DJI M600
+In one process, side by side: FAST-UAV's hybrid eval and DJI M600
 multirotor MDO as FAST-UAV ships them (``fastuav==0.2.0b0``, mission paths resolved by
 :mod:`ftsizing.plugin.fastuav_files`), then the combined runs, each as the ratio to its
 FAST-UAV baseline:

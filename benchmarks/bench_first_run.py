@@ -1,4 +1,4 @@
-"""Benchmark of issue 16's first-run target: ``ftsizing run`` in a fresh environment ≤ 15 s.
+"""Benchmark of the first-run target: ``ftsizing run`` in a fresh environment ≤ 15 s.
 
 In one run: a fresh virtual environment (``python -m venv`` then ``pip install -e``
 of this checkout, as a new user installs it; ``--python`` reuses an interpreter),

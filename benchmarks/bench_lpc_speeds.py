@@ -1,4 +1,4 @@
-"""Benchmark: the K_max-against-speed study of ``nasa_lpc`` (issue 10, "Must show").
+"""Benchmark: the K_max-against-speed study of ``nasa_lpc``.
 
 ``scenarios/lpc_fault_tolerance.yaml``: NASA Lift+Cruise, single lift-rotor losses
 (n1..n8) and single surface locks (both limits) at each of GUAM's 28 table

@@ -7,7 +7,7 @@ imports included — in a temporary folder, and prints the wall time with its
 ratio to the target, the per-step times the run reports, and the loop's
 iteration count.
 
-Target: < 60 s on 2 cores (issue 4).
+Target: < 60 s on 2 cores.
 
 Run: python benchmarks/bench_run.py [--repeat 1] [--scenario paper_case_study] [--no-figures]
 """

@@ -1,4 +1,4 @@
-"""Benchmark of issue 16 (scale): per-point time, 2-rank DOE speed-up, first-call compile cost.
+"""Benchmark of the loop at scale: per-point time, 2-rank DOE speed-up, first-call compile cost.
 
 Prints, in one run:
 

@@ -1,4 +1,4 @@
-"""Benchmark of the sign search (issue 16, item 4): cost against the number of surfaces.
+"""Benchmark of the sign search: cost against the number of surfaces.
 
 Random 4-axis vehicles (fixed seed) with s control surfaces — linear on L and M,
 even (|δ|, drag-like) on X and N, range ±0.4 — and 4 rotors (linear, [0, 1]), each

@@ -1,4 +1,4 @@
-"""Benchmarks of the fault-tolerant sizing (issue: sizing allocation).
+"""Benchmarks of the fault-tolerant sizing (the sizing allocation of eq 52).
 
 Prints, measured in this one run:
 

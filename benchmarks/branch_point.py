@@ -1,4 +1,4 @@
-"""The package as it was at the branch point of the ``scale`` work (issue 16), runnable.
+"""The package as it was at the branch point of the ``scale`` work, runnable.
 
 ``extract()`` writes the branch point's ``src``, ``models`` and ``scenarios``
 (``git archive``) into a folder laid out as the installed package is
@@ -19,7 +19,7 @@ import sys
 import tarfile
 from pathlib import Path
 
-#: The commit the ``scale`` branch started from (before any of issue 16's items 1-3 and 5).
+#: The commit the ``scale`` branch started from (before any of its speed-ups).
 BRANCH_POINT = "7bca55b92f36e7e6b6b6c3be8032cd4995b71665"
 REPO = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""Public functions refuse what the command line refuses (issue 14), naming the argument."""
+"""Public functions refuse what the command line refuses, naming the argument."""
 
 from __future__ import annotations
 

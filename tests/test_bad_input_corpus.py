@@ -1,4 +1,4 @@
-"""A corpus of bad inputs through the command line (issue 14): at least 150 cases.
+"""A corpus of bad inputs through the command line: at least 150 cases.
 
 Every case writes its files into a fresh folder, runs ``ftsizing`` in-process
 there, and asserts the promise: the documented exit status (2 for bad input),

@@ -1,4 +1,4 @@
-"""The constraint form (issue 11): exact-index margins, KS, counts, analytic derivatives, trade."""
+"""The constraint form: exact-index margins, KS, counts, analytic derivatives, trade."""
 
 import numpy as np
 import openmdao.api as om

@@ -1,9 +1,9 @@
-"""The exact index of eq 33's attainable set (src/ftsizing/exact_index.py).
+"""The exact index of eq 33's attainable set (src/ftsizing/controllability/exact_index.py).
 
-Published numbers (issue 13, sizing paper) appear only as expected values with
-a stated tolerance; everything is computed here, and checked against
+Published numbers (the sizing paper's, and the bracket of the reference set) appear
+only as expected values with a stated tolerance; everything is computed here, and checked against
 independent slow implementations: ray casting with fine steps against the
-branch zonotopes' own H-representations (ftsizing.attainable.Zonotope), and
+branch zonotopes' own H-representations (ftsizing.allocation.attainable.Zonotope), and
 bounded least squares for distances from outside.
 """
 
@@ -110,7 +110,7 @@ def test_full_hybrid_equals_xacai_and_hull(hybrid):
     assert r.value == pytest.approx(x, rel=1e-9)
     assert r.value == pytest.approx(hull, rel=1e-9)
     assert r.branch_acai == pytest.approx(r.value, rel=1e-9)  # the bounds close
-    assert r.value == pytest.approx(2.3618, abs=1e-4)  # issue 13
+    assert r.value == pytest.approx(2.3618, abs=1e-4)  # the linearised hull's radius
     assert r.direction[0] == pytest.approx(-1.0, abs=1e-9)  # binds on -X
 
 
@@ -121,8 +121,8 @@ def test_reference_set_bracket(reference):
     hull = hull_distance(v.Bl, v.Bnl, v.lower, v.upper, v.u0)
     assert r.lower_bound == r.upper_bound == r.value
     assert r.branch_acai <= r.value <= hull
-    assert r.branch_acai == pytest.approx(1.8762, abs=1e-4)  # issue 13's lower bound
-    assert r.value == pytest.approx(1.8838, abs=1e-4)  # issue 13's sampled upper bound
+    assert r.branch_acai == pytest.approx(1.8762, abs=1e-4)  # the best branch's ACAI: a lower bound
+    assert r.value == pytest.approx(1.8838, abs=1e-4)  # found by sampling: an upper bound
     assert hull == pytest.approx(2.3618, abs=1e-4)
     # the binding point: mostly +N, some -L; it lies on facets of two branches
     assert r.direction[3] > 0.9 and r.direction[1] < 0

@@ -33,7 +33,7 @@ LAYERS = {
     "plugin": 5,
     "cli": 5,
 }
-#: The numeric parts know nothing of OpenMDAO or FAST-OAD (DESIGN.md, "Layout").
+#: The numeric parts know nothing of OpenMDAO or FAST-OAD (docs/architecture.md).
 NUMERIC = ("io", "model", "controllability", "sizing", "allocation")
 FRAMEWORKS = ("openmdao", "fastoad")
 

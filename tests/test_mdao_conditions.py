@@ -1,4 +1,4 @@
-"""The MDAO loop in hover, for multirotors, and over several flight conditions (issue 10)."""
+"""The MDAO loop in hover, for multirotors, and over several flight conditions."""
 
 import importlib.util
 import math

@@ -3,7 +3,7 @@
 Every command's own test validates the files it wrote (``output_validation``):
 tests/test_cli_assess.py, test_cli_size.py, test_cli_run.py, test_doe.py,
 test_evaluation.py. Here: the schemas themselves, the CSV writer, and that the
-checks reject what issue 15 found (packed cells, a key left out, an unnamed array).
+checks reject the faults they were written for (packed cells, a key left out, an unnamed array).
 """
 
 from __future__ import annotations

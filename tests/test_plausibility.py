@@ -1,4 +1,4 @@
-"""Plausibility warnings (issue 14): thrust below weight, mass against size; console and results."""
+"""Plausibility warnings: thrust below weight, mass against size; console and results."""
 
 from __future__ import annotations
 
@@ -34,7 +34,7 @@ def _vehicle(tmp_path, data, name="v.yaml"):
 
 
 def test_heavy_hexacopter_warns_twice(tmp_path):
-    """The issue's case: 1200 kg on a half-metre drone with 37 N of thrust."""
+    """A mass no drone of this size has: 1200 kg on a half-metre drone with 37 N of thrust."""
     ws = plausibility_warnings(_vehicle(tmp_path, {**HEX, "mass_kg": 1200.0}))
     assert len(ws) == 2
     assert "at most 36.75 N, below the weight m g = 1.176e+04 N" in ws[0] and "in hover" in ws[0]

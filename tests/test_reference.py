@@ -1,8 +1,8 @@
-"""Today's paper_case_study loop against the branch-point reference (issue 16, rel 1e-9).
+"""Today's paper_case_study loop against the branch-point reference (rel 1e-9).
 
 tests/data/mdao_reference.json is written by tools/make_mdao_reference.py, which
 runs the loop with the code of the commit the ``scale`` work started from. The
-speed-ups of issue 16 (direct HiGHS, recording at the end, ...) must leave the
+speed-ups made since (direct HiGHS, recording at the end, ...) must leave the
 iteration count, the verdicts, the statuses and every number where they were.
 """
 

@@ -1,4 +1,4 @@
-"""Outputs are never lost or half-written unnoticed, and unmet requirements are loud (issue 14)."""
+"""Outputs are never lost or half-written unnoticed, and unmet requirements are loud."""
 
 from __future__ import annotations
 
@@ -205,7 +205,7 @@ def test_hybrid_fixture_is_the_bundled_model():
 
 
 def test_run_unmet_is_loud(tmp_path, capsys):
-    """The issue's case: sizing.k_cap 1 and mdao.alpha 1.5; no case sized, exit 3, every file written."""
+    """A loop that cannot size (sizing.k_cap 1, mdao.alpha 1.5): no case sized, exit 3, every file written."""
     data = yaml.safe_load((ROOT / "scenarios" / "paper_case_study.yaml").read_text(encoding="utf-8"))
     data["sizing"]["k_cap"] = 1.0
     data["mdao"]["alpha"] = 1.5

@@ -1,4 +1,4 @@
-"""Every bundled scenario runs with every command it declares, and no other (issue 14)."""
+"""Every bundled scenario runs with every command it declares, and no other."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The sizing solver's fast constructions (issue 16) against the previous, obvious ones.
+"""The sizing solver's fast constructions against the previous, obvious ones.
 
 Each fast path of ``sizing.exact`` / ``sizing.sign_bnb`` / ``sign_search`` is checked
 on random problems (and on the paper's case, which has degenerate subsets) against

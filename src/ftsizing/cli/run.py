@@ -10,7 +10,7 @@
 The loop's outcome is ``mdao.fault_tolerance`` in ``summary.json``: ``met`` (every
 (condition, failure) pair sized), ``partial`` (some cannot be, they are listed and do
 not drive K_max) or ``unmet`` (none can: the design is not fault tolerant; the
-command then exits with status 4 after writing everything).
+command then exits with status 3 after writing everything, 0 with ``--allow-unmet``).
 
 Prints a short summary and writes a fresh run directory (``--out DIR``, new or
 empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):

@@ -138,7 +138,7 @@ class Assessment:
 
     @property
     def binding_face(self) -> tuple[str, ...]:
-        """Alias of ``binding`` (DESIGN.md's name): the subset whose face is nearest u0'."""
+        """Alias of ``binding``: the subset whose face is nearest u0'."""
         return self.binding
 
     @property

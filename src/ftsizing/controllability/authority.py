@@ -13,7 +13,7 @@ The extended index (XACAI, eq 43) splits the effectiveness into linear and even
 linearised matrix ``Bl + Bnl`` (eq 38-39) and measures each part with its own
 range: δ ∈ [δ_min, δ_max] and |δ| ∈ [|δ|_min, |δ|_max].
 
-Conventions that reproduce the sizing paper (see DESIGN.md):
+Conventions that reproduce the sizing paper (README.md lists them too):
 
 * subsets whose columns do not span n-1 dimensions (parallel ailerons, twin
   elevators) are kept: their normal is any unit vector of a null space of

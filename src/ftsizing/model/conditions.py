@@ -26,7 +26,7 @@ from ftsizing.model.vehicle import AXES
 
 __all__ = ["HOVER_AXES", "Condition", "ConditionSpec", "conditions_from_specs", "hover_effort"]
 
-#: Authority axes in hover: thrust and the three moments (Du et al. 2015; DESIGN.md).
+#: Authority axes in hover: thrust and the three moments (Du et al. 2015).
 HOVER_AXES = ("Z", "L", "M", "N")
 
 

@@ -1,6 +1,6 @@
 """Configuration families: a design's FAST-OAD inputs → a :class:`Vehicle` at a condition.
 
-Three families (DESIGN.md, "From a design to its effectiveness"):
+Three families, each turning a design into its effectiveness (docs/estimation.md):
 
 ``multirotor``
     N lift rotors by x/y or by azimuth and arm, spins, torque-to-thrust ratio and

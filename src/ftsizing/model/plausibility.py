@@ -1,4 +1,4 @@
-"""Plausibility warnings for a vehicle model: numbers that validate but cannot fly (issue 14).
+"""Plausibility warnings for a vehicle model: numbers that validate but cannot fly.
 
 Not errors: the model may be a deliberate test case. Each warning is one line,
 printed by the command line and stored in the results (``warnings: [...]``).

@@ -71,7 +71,8 @@ def _gradients(Bl, upper, u0, index, result):
     XACAI (= ACAI for rotors alone) equals the exact index where u0 is inside (value > 0),
     so there the exact index's gradient is XACAI's; it also holds with parallel (coaxial,
     same spin) columns, where XACAI's own gradient is not defined. Outside, XACAI is Du's
-    sign rule, not a distance: its own gradient (:func:`ftsizing.xacai_gradient`).
+    sign rule, not a distance: its own gradient
+    (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`).
     """
     lower = np.zeros_like(upper)
     ref, losses = single_loss_index_gradients(Bl, lower, upper, u0)

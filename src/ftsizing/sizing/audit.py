@@ -1,4 +1,4 @@
-"""The authority-index audit (issue 13, item 3): XACAI against the exact index.
+"""The authority-index audit: XACAI against the exact index (docs/exact_index_audit.md).
 
 :func:`audit_index` runs a scenario's ``audit:`` section::
 

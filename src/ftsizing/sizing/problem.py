@@ -11,7 +11,7 @@ K = diag(k) (eq 49-50, B̃f = Bf H K):
 where ρ is the XACAI (eq 43) of the failed, resized effectors and the failed
 effectors and the symmetric partner of a failed surface keep k_i = 1.
 
-Exact solution (DESIGN.md, "Sizing allocation"):
+Exact solution:
 
 1. Substitute w = K δ. As k_i > 0, k_i |δ_i| = |w_i|; the bounds become
    k_i δ_min,i ≤ w_i ≤ k_i δ_max,i, linear in (w, k), and the energy is ‖w‖².

@@ -1,7 +1,7 @@
-"""The exact index wired in: assess, size_case, scenarios, CLI and the audit (issue 13).
+"""The exact index wired in: assess, size_case, scenarios, CLI and the audit.
 
-Everything is computed from the models; the published numbers (issue 13's
-bracket, Table 5's XACAI K_max) are expected values only.
+Everything is computed from the models; the published numbers (the
+reference set's bracket, Table 5's XACAI K_max) are expected values only.
 """
 
 import itertools
@@ -36,7 +36,7 @@ def _failed(vehicle, case):
 # ------------------------------------------------------------------ assess
 def test_reference_values(rho_exact):
     st = fts.load_scenario("paper_lock_in_place")
-    assert rho_exact == pytest.approx(1.8838023, abs=1e-6)  # issue 13's bracket [1.8762, 1.8838]
+    assert rho_exact == pytest.approx(1.8838023, abs=1e-6)  # inside the bracket [1.8762, 1.8838]
     assert reference_index(st, "exact") == pytest.approx(rho_exact, rel=1e-12)
     assert reference_index(st, "xacai") == pytest.approx(1.7653, abs=1e-4)  # Table 5's 1.76
 

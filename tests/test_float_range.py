@@ -1,4 +1,4 @@
-"""Overflow and underflow (issue 14): exact over the finite range by internal scaling, or a named
+"""Overflow and underflow: exact over the finite range by internal scaling, or a named
 error; never a silent 0, NaN or -inf, and no flood of warnings."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Cases that leave the same problem share one solve (issue 16): the shared answers equal
+"""Cases that leave the same problem share one solve per MDAO pass: the shared answers equal
 the ones solved case by case, bit for bit, and sharing does happen on the paper's case."""
 
 import numpy as np
