@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import argparse
+import ast
 import re
 from pathlib import Path
 
@@ -277,3 +278,61 @@ def test_documented_exit_statuses_are_the_commands():
 def test_the_exit_status_check_catches_a_planted_mistake():
     planted = "When none is met the outcome is unmet: `ftsizing run` says so and exits with status 4"
     assert unmet_statuses(planted) == ["4"]
+
+
+# -- timings belong in docs/performance.md, not in docstrings -----------------------------
+
+#: A measured time or speed-up: ``0.65 s``, ``13 µs``, ``4 ms``, ``10x faster`` (not ``s = 16``).
+_TIMING = re.compile(
+    r"\b\d+(?:\.\d+)?\s?(?:ms|µs|us|s|seconds?|minutes?)\b(?!\s*[=<>≤≥])"
+    r"|\d+(?:\.\d+)?\s?[×x] (?:faster|slower)"
+)
+
+
+def docstring_timings(source: str) -> list[str]:
+    """Measured timings in the docstrings of a module's source: one ``'name: text'`` per hit.
+
+    Parameters
+    ----------
+    source : str
+        Python source.
+
+    Returns
+    -------
+    list of str
+    """
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Module | ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+            doc = ast.get_docstring(node, clean=False) or ""
+            name = getattr(node, "name", "<module>")
+            found += [f"{name}: {m[0]}" for m in _TIMING.finditer(doc)]
+    return found
+
+
+def test_docstrings_hold_no_measured_timings():
+    """Timings go stale: docs/performance.md keeps them with the command that measures them."""
+    found = {
+        str(p.relative_to(ROOT)): hits
+        for p in sorted((ROOT / "src").rglob("*.py"))
+        if (hits := docstring_timings(p.read_text(encoding="utf-8")))
+    }
+    assert found == {}
+
+
+def test_the_timing_check_catches_planted_timings():
+    planted = '''"""Fast: 0.65 s against 0.26 s, 13 µs a call.
+
+    For s = 16 surfaces.
+    """
+
+
+def f():
+    """About 10x faster than before."""
+'''
+    assert docstring_timings(planted) == [
+        "<module>: 0.65 s",
+        "<module>: 0.26 s",
+        "<module>: 13 µs",
+        "f: 10x faster",
+    ]

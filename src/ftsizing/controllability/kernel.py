@@ -6,7 +6,8 @@ computes the same index as the array code of :mod:`ftsizing.controllability.face
 compare against, the fallback for the rare cases below, and the geometry that
 ``max_xacai`` and sizing reuse over many sizing factors K. Here nothing is
 gathered or stored per subset, so one index of the hybrid (m = 10, n = 4: 120
-subsets, 16 of them degenerate) costs microseconds, not hundreds of them.
+subsets, 16 of them degenerate) costs a small fraction of the array code's time
+(docs/performance.md).
 
 Per subset S (columns of Blin = Bl + Bnl, eq 38):
 

@@ -194,10 +194,10 @@ def start_background_compile(axes) -> bool:
     """Compile ``xacai_kernel`` for ``axes`` in a forked process; whether one was started.
 
     Returns once this process has compiled the helpers the forked one would compile
-    last (:func:`compile_last_helpers`, about 1.3 s; a failure there only leaves them
-    to the forked process). The caller's first ``xacai`` compiles the small ``balance``
-    kernel itself (about 1 s: both cores work) and then waits for this process
-    before it calls ``xacai_kernel`` (about 4 s to compile). Not started (False)
+    last (:func:`compile_last_helpers`; a failure there only leaves them to the
+    forked process). The caller's first ``xacai`` compiles the small ``balance``
+    kernel itself (both cores work) and then waits for this process before it
+    calls ``xacai_kernel``, the longest compile (times in docs/performance.md). Not started (False)
     when nothing is to compile (no n ≤ 5, or already cached), when a compile is
     already pending, or where :func:`_can_fork` is false; the first kernel call then
     compiles or loads as usual.

@@ -41,8 +41,9 @@ Algorithm (best first):
    cache keeps them). Stop if the root's bound is within the tolerance of it.
    Later incumbents are the leaves the search reaches: rounding every popped
    node as well found the optimum early but paid an exact solve per node after
-   it (on the hardest s = 16 sizing of ``benchmarks/bench_signs.py``, 446 leaf
-   solves where the optimum was the 87th; 0.65 s against 0.26 s without them).
+   it (on the hardest s = 16 sizing of ``benchmarks/bench_signs.py`` most leaf
+   solves came after the optimum was found, and the search took over twice as long;
+   docs/performance.md).
 4. Branch on the free sign with the largest score (``sizing.sign_bnb`` uses the
    relaxation violation ‖B_nl,i‖·(e_i − |δ_i|), the effort the relaxed point
    gets for free from surface i; a surface whose e_i = |δ_i| is already exact

@@ -1,9 +1,9 @@
 """Open MPI's start-up on one node: no libfabric probe when every rank is on this machine.
 
 ``MPI_Init`` under Open MPI 5 opens every byte-transfer layer it was built with,
-and its ``ofi`` component (libfabric) probes the network providers first: about
-1 s per rank, measured on this project's 2-core machines, against 0.09 s
-without it — as long as the whole 2-rank DOE's set-up. Ranks on one node talk
+and its ``ofi`` component (libfabric) probes the network providers first, which
+costs each rank about as much as the whole 2-rank DOE's set-up (measured in
+docs/performance.md). Ranks on one node talk
 through shared memory (``sm``) and never use it. :func:`single_node_transport`
 therefore excludes it (``OMPI_MCA_btl=^ofi``: every other component, ``tcp``
 included, stays available) when, before MPI starts:

@@ -200,8 +200,9 @@ def _serial_comm():
 
     Outside MPI (``openmdao.utils.mpi.MPI`` is None: no MPI environment variable)
     ``om.Problem()`` without a communicator still imports ``mpi4py.MPI`` when mpi4py
-    is installed (the ``[mpi]`` extra), and so initialises MPI: about 1.2 s of every
-    ``ftsizing run``, for the communicator of one process that ``FakeComm`` is.
+    is installed (the ``[mpi]`` extra), and so initialises MPI: a noticeable share of
+    every ``ftsizing run`` (docs/performance.md), for the communicator of one process
+    that ``FakeComm`` is.
     """
     from openmdao.utils.mpi import MPI, FakeComm
 

@@ -1,7 +1,7 @@
 """Drawing independent figures in forked processes while the parent goes on.
 
 Rendering is the slow part of the figures (text layout and rasterisation in
-matplotlib, about 2 s per heat map of 66 scenarios × 10 effectors, PNG and SVG),
+matplotlib, seconds for a large heat map in PNG and SVG; docs/performance.md),
 single-threaded and independent from figure to figure. :func:`start_jobs` forks
 one process per job (each inherits the imported modules and the results in
 memory: nothing is pickled, nothing is imported again); :func:`finish_jobs` waits

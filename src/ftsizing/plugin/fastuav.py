@@ -246,7 +246,7 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     """
     ref, rho, margin = _margins(Bl, upper, u0, alpha, index)
 
-    # The search uses the compiled XACAI (= ACAI here, ~10x faster than the exact index). A
+    # The search uses the compiled XACAI (= ACAI here, cheaper than the exact index). A
     # case passes only if rho_ref > 0 and its margin >= 0, i.e. its index >= alpha rho_ref > 0:
     # u0 is then inside, where ACAI equals the exact index; outside, ACAI (Du's sign rule) is
     # <= 0, so its margins fail exactly when the exact index's do. The bracket and the root

@@ -48,8 +48,9 @@ Failure cases (:func:`case_names`), chosen as FAST-UAV flies its hybrid:
 Indices: hover, the exact index (:func:`ftsizing.exact_index`, equal to ACAI for rotors;
 continuous, for optimisers); cruise, XACAI (eq 43, the sizing paper's), because the exact
 index of the nominal cruise set (five surfaces with drag, 32 branch zonotopes) takes
-25-40 s a call; option ``cruise_index='exact'`` gives it. ρ_ref at each condition is the
-healthy vehicle's index there (cruise: the fixed-wing effector set, §VII.C).
+tens of seconds a call (docs/performance.md); option ``cruise_index='exact'`` gives it.
+ρ_ref at each condition is the healthy vehicle's index there (cruise: the fixed-wing
+effector set, §VII.C).
 
 A case is **sizable** when resizing can make it pass: in hover, when a uniform scale
 k ≤ ``k_cap`` of the lift rotors' thrust (FAST-UAV's one T/W) does, ρ_ref recomputed at
