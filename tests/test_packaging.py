@@ -54,3 +54,39 @@ def test_loading_a_scenario_does_not_warn():
         study = ftsizing.load_scenario("paper_lock_in_place")
     assert isinstance(study, ftsizing.Scenario)
     assert "Study" not in ftsizing.__all__
+
+
+def unannotated(func) -> list[str]:
+    """The parameters (and ``return``) of ``func``'s signature that carry no type hint.
+
+    Parameters
+    ----------
+    func : callable
+
+    Returns
+    -------
+    list of str
+    """
+    import inspect
+
+    sig = inspect.signature(func)
+    missing = [n for n, p in sig.parameters.items() if n not in ("self", "cls") and p.annotation is p.empty]
+    return missing + (["return"] if sig.return_annotation is sig.empty else [])
+
+
+def test_public_signatures_are_annotated():
+    """Every function and public method of ``ftsizing.__all__`` has type hints (py.typed promises them)."""
+    from test_docstrings import PUBLIC
+
+    assert {name: miss for name, func in PUBLIC if (miss := unannotated(func))} == {}
+
+
+def test_the_annotation_check_catches_a_planted_gap():
+    def planted(a: int, b, *, c=1) -> int:
+        return a
+
+    def complete(a: int) -> None:
+        del a
+
+    assert unannotated(planted) == ["b", "c"]
+    assert unannotated(complete) == []

@@ -34,6 +34,7 @@ from collections.abc import Sequence
 from functools import cached_property
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import linprog, lsq_linear
 from scipy.spatial import ConvexHull, HalfspaceIntersection
 
@@ -262,7 +263,7 @@ class Zonotope:
     def _abs_tol(self, atol: float | None) -> float:
         return float(atol) if atol is not None else 1e-9 * max(float(self.scale.max()), 1e-300)
 
-    def contains(self, v, *, atol: float | None = None):
+    def contains(self, v: ArrayLike, *, atol: float | None = None) -> bool | np.ndarray:
         """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``.
 
         Parameters
@@ -287,7 +288,7 @@ class Zonotope:
             inside &= np.linalg.norm(Y, axis=1) <= tol
         return bool(inside[0]) if single else inside
 
-    def distance_to_boundary(self, v):
+    def distance_to_boundary(self, v: ArrayLike) -> float | np.ndarray:
         """Signed Euclidean distance to the boundary: > 0 inside, < 0 outside.
 
         Inside, ``min_k (b_k - a_k·v)`` over the facets (exact for a convex
@@ -318,7 +319,7 @@ class Zonotope:
             d[i] = -float(np.linalg.norm(self.generators @ res.x - (V[i] - self.center)))
         return float(d[0]) if single else d
 
-    def ray_intersection(self, directions, origin=None) -> np.ndarray:
+    def ray_intersection(self, directions: ArrayLike, origin: ArrayLike | None = None) -> float | np.ndarray:
         """Scale factors ``t`` with ``origin + t·d`` on Φ's boundary, per direction.
 
         Vectorised over the rows of ``directions``. ``origin`` (default: the
@@ -368,7 +369,9 @@ class Zonotope:
     def _u_from_xi(self, xi: np.ndarray) -> np.ndarray:
         return 0.5 * (self.lower + self.upper) + xi * (self.upper - self.lower)
 
-    def boundary_inputs(self, directions, origin=None) -> tuple[np.ndarray, np.ndarray]:
+    def boundary_inputs(
+        self, directions: ArrayLike, origin: ArrayLike | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Scale ``t`` and inputs ``u_b`` (N, m) with ``B u_b = origin + t·d`` on the boundary.
 
         The inputs are Durham's facet solution: effectors not spanning the facet

@@ -39,8 +39,10 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.spatial import ConvexHull, QhullError
 
 from ftsizing.allocation import Allocator, get_allocator
@@ -267,7 +269,14 @@ def coverage_details(
     return _radial(Z, alloc, options, rtol_v, directions, bisection_steps, rng)
 
 
-def coverage(B, lower, upper, allocator, method: str = "paper", **kwargs) -> float:
+def coverage(
+    B: ArrayLike,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    allocator: str | Allocator,
+    method: str = "paper",
+    **kwargs: Any,
+) -> float:
     """Fraction ``vol(Π) / vol(Φ)`` of the attainable set an allocator reproduces.
 
     Parameters

@@ -25,6 +25,7 @@ is assessed at every bound and the worst variant is reported.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -41,6 +42,9 @@ from ftsizing.io.writers import effector_si_units
 from ftsizing.model.failures import FailureCase, failure_state_matrix
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
+
+if TYPE_CHECKING:
+    from ftsizing.model.scenario import Scenario
 
 __all__ = [
     "ASSESS_INDICES",
@@ -368,7 +372,7 @@ ASSESSMENT_COLUMNS_EXACT = [
 ]
 
 
-def run_assessment(study, *, progress: bool = False, index: str | None = None) -> ResultTable:
+def run_assessment(study: Scenario, *, progress: bool = False, index: str | None = None) -> ResultTable:
     """Assess every failure entry of a study; rows in scenario order.
 
     Parameters

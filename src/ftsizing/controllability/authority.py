@@ -32,6 +32,7 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.controllability import _numba_cache
 from ftsizing.controllability.facets import (
@@ -252,7 +253,15 @@ def _generator_scale(Bl, Bnl, lower, upper) -> float:
     return float(max(lengths.max(initial=0.0), 1e-300))
 
 
-def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+def xacai(
+    Bl: ArrayLike,
+    Bnl: ArrayLike,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u0: ArrayLike,
+    *,
+    degenerate: str = "min",
+) -> AuthorityIndex:
     """Extended available control authority index (sizing paper, eq 38-43).
 
     Parameters
@@ -415,7 +424,9 @@ def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") ->
     return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, True)
 
 
-def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+def acai(
+    B: ArrayLike, lower: ArrayLike, upper: ArrayLike, u0: ArrayLike, *, degenerate: str = "min"
+) -> AuthorityIndex:
     """Available control authority index of Du et al. (2015), eq 23-31.
 
     The XACAI with no even terms (``Bnl = 0``): the signed distance from u0 to the

@@ -63,6 +63,7 @@ from collections import namedtuple
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.controllability.exact_kernel import (
     _EMPTY,
@@ -218,7 +219,16 @@ def _flat_distance(arm, mid, half, u0) -> float:
     return float(np.linalg.norm(A @ res.x - u0))
 
 
-def exact_index(Bl, Bnl, lower, upper, u0, *, rtol: float = 1e-6, max_normals: int = 64) -> ExactIndex:
+def exact_index(
+    Bl: ArrayLike,
+    Bnl: ArrayLike | None,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u0: ArrayLike,
+    *,
+    rtol: float = 1e-6,
+    max_normals: int = 64,
+) -> ExactIndex:
     """Exact (or certified to ``rtol``) authority index of ``u = Bl δ + Bnl |δ|``.
 
     Parameters
@@ -327,7 +337,15 @@ class MaxExactIndex:
 
 
 def max_exact_index(
-    Bl, Bnl, lower, upper, u0, *, k_cap=3.0, frozen=None, rtol: float = 1e-6
+    Bl: ArrayLike,
+    Bnl: ArrayLike | None,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u0: ArrayLike,
+    *,
+    k_cap: float | ArrayLike = 3.0,
+    frozen: ArrayLike | None = None,
+    rtol: float = 1e-6,
 ) -> MaxExactIndex:
     r"""Largest exact index reachable by resizing: max over 1 ≤ K ≤ k_cap of ρ(Bl K, Bnl K).
 

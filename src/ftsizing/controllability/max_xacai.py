@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.authority import (
@@ -55,14 +56,14 @@ class MaxAuthority:
 
 
 def max_xacai(
-    Bl,
-    Bnl,
-    lower,
-    upper,
-    u0,
+    Bl: ArrayLike,
+    Bnl: ArrayLike,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u0: ArrayLike,
     *,
-    k_cap=3.0,
-    frozen=None,
+    k_cap: float | ArrayLike = 3.0,
+    frozen: ArrayLike | None = None,
     degenerate: str = "min",
     tol: float = 1e-9,
     max_iter: int = 100,

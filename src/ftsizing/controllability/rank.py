@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.io.checks import as_matrix
 from ftsizing.io.errors import InputError
@@ -39,7 +40,7 @@ class RankTest:
     eigenvalue: complex
 
 
-def pbh_rank(A, B, *, tol: float = 1e-8) -> RankTest:
+def pbh_rank(A: ArrayLike, B: ArrayLike, *, tol: float = 1e-8) -> RankTest:
     """Popov-Belevitch-Hautus controllability test with its margin.
 
     Kalman's matrix [B AB ... A^{n-1}B] is badly conditioned for the 9-state

@@ -18,6 +18,7 @@ import itertools
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import lsq_linear, minimize
 
 from ftsizing.controllability.authority import _check_problem
@@ -36,6 +37,7 @@ from ftsizing.io.checks import as_vector
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
+from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["TrimResult", "trim", "trim_case", "trim_multistart"]
 
@@ -96,7 +98,16 @@ def _objective(Bl, Bnl, u, lam, delta):
     return float(r @ r + lam * delta @ delta), float(np.linalg.norm(r))
 
 
-def trim(Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, sign_search: str = "auto") -> TrimResult:
+def trim(
+    Bl: ArrayLike,
+    Bnl: ArrayLike,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u: ArrayLike,
+    *,
+    lam: float = LAMBDA,
+    sign_search: str = "auto",
+) -> TrimResult:
     """Solve eq 48 exactly over the sign patterns of the even-term inputs.
 
     Parameters
@@ -191,7 +202,14 @@ def trim_multistart(
     return TrimResult(best[2], best[1], best[0], starts)
 
 
-def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None, sign_search: str = "auto") -> TrimResult:
+def trim_case(
+    vehicle: Vehicle | str,
+    case: FailureCase | str,
+    *,
+    lam: float = LAMBDA,
+    K: ArrayLike | None = None,
+    sign_search: str = "auto",
+) -> TrimResult:
     """Trimmed inputs δ0' of ``vehicle`` under the concrete failure ``case``.
 
     The live effectors (effectiveness H, sizing factors K) hold u0' (eq 16); the

@@ -21,8 +21,10 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.io.errors import InputError
+from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
     "EffectorFailure",
@@ -223,7 +225,7 @@ class FailureCase:
         return any(f.bound is not None for f in self.failures)
 
     # -- binding to a vehicle --------------------------------------------------
-    def check(self, vehicle, *, source: str | None = None) -> FailureCase:
+    def check(self, vehicle: Vehicle, *, source: str | None = None) -> FailureCase:
         """Validate the case against ``vehicle``: names exist, locks within limits.
 
         Parameters
@@ -272,7 +274,7 @@ class FailureCase:
                     )
         return self
 
-    def H(self, vehicle) -> np.ndarray:
+    def H(self, vehicle: Vehicle) -> np.ndarray:
         """Diagonal of the failure matrix H (eq 13): remaining effectiveness per effector.
 
         Parameters
@@ -287,7 +289,7 @@ class FailureCase:
         """
         return self._layout(vehicle)[0].copy()
 
-    def live(self, vehicle) -> np.ndarray:
+    def live(self, vehicle: Vehicle) -> np.ndarray:
         """Mask of the effectors that still act (H_ii > 0).
 
         Parameters
@@ -309,7 +311,7 @@ class FailureCase:
                 vehicle.index(f.effector)  # raises the vehicle's error for the unknown effector
         return layout
 
-    def failed_system(self, vehicle, K=None) -> FailedSystem:
+    def failed_system(self, vehicle: Vehicle, K: ArrayLike | None = None) -> FailedSystem:
         """The live effectors, scaled by H (and by sizing factors ``K``, shape (m,)), and u0'.
 
         Parameters
@@ -339,7 +341,7 @@ class FailureCase:
             u0=self.u0_prime(vehicle),
         )
 
-    def locked_inputs(self, vehicle) -> np.ndarray:
+    def locked_inputs(self, vehicle: Vehicle) -> np.ndarray:
         """δ of the locked effectors (zero elsewhere), SI.
 
         Parameters
@@ -363,7 +365,7 @@ class FailureCase:
                 d[vehicle.index(f.effector)] = f.position
         return d
 
-    def locked_effort(self, vehicle, *, full: bool = False) -> np.ndarray:
+    def locked_effort(self, vehicle: Vehicle, *, full: bool = False) -> np.ndarray:
         """Effort of the locked surfaces, ``Bl δ0' + Bnl |δ0'|`` over locked columns.
 
         Parameters
@@ -379,7 +381,7 @@ class FailureCase:
         """
         return vehicle.effort(self.locked_inputs(vehicle), full=full)
 
-    def lost_increments(self, vehicle) -> np.ndarray:
+    def lost_increments(self, vehicle: Vehicle) -> np.ndarray:
         """Δ at which lost effectors stop in an increment model (zero elsewhere), SI.
 
         A vehicle whose inputs are increments about trim (a scheduled vehicle at a
@@ -405,7 +407,7 @@ class FailureCase:
                 d[i] = -f.fraction * float(vehicle.effectors[i].basis.get("trim", 0.0))
         return d
 
-    def u0_prime(self, vehicle, *, full: bool = False) -> np.ndarray:
+    def u0_prime(self, vehicle: Vehicle, *, full: bool = False) -> np.ndarray:
         """Revised nominal effort u0' = u0 - Bf (I - H) δ0' (eq 16).
 
         Lost effectors produce nothing at trim, so only the locked surfaces' efforts
@@ -433,7 +435,7 @@ class FailureCase:
             return u0 - vehicle.effort(self.locked_inputs(vehicle) + lost, full=full)
         return u0 - self.locked_effort(vehicle, full=full)
 
-    def frozen(self, vehicle, partners: bool = True) -> np.ndarray:
+    def frozen(self, vehicle: Vehicle, partners: bool = True) -> np.ndarray:
         """Effectors not to be resized: failed ones and, for surfaces, their partners.
 
         Parameters
@@ -456,7 +458,7 @@ class FailureCase:
                 mask[vehicle.index(partner)] = True
         return mask
 
-    def variants(self, vehicle) -> list[FailureCase]:
+    def variants(self, vehicle: Vehicle) -> list[FailureCase]:
         """Concrete cases: every symbolic lock bound resolved (``limits`` gives both).
 
         Parameters
@@ -531,7 +533,7 @@ def lock_variants(vehicle, case: FailureCase | str) -> list[FailureCase]:
 
 
 def enumerate_cases(
-    vehicle,
+    vehicle: Vehicle,
     *,
     modes: Sequence[str] = ("loss",),
     orders: Iterable[int] = (1, 2),

@@ -16,8 +16,10 @@ without conditions it is :func:`ftsizing.sizing.study.size`, unchanged.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -27,10 +29,19 @@ from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
 from ftsizing.sizing.study import size as size_one
 
+if TYPE_CHECKING:
+    from ftsizing.model.scenario import Scenario
+
 __all__ = ["ConditionSizingStudy", "condition_kmax", "size", "size_conditions"]
 
 
-def size(study, *, cases=None, progress: bool = False, index: str | None = None):
+def size(
+    study: Scenario,
+    *,
+    cases: int | Sequence[int] | None = None,
+    progress: bool = False,
+    index: str | None = None,
+) -> SizingStudy | ConditionSizingStudy:
     """Size a study: over its conditions when it has some (:func:`size_conditions`), else as always.
 
     Parameters

@@ -46,6 +46,7 @@ import time
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.controllability.authority import _geometry, acai, xacai
 from ftsizing.controllability.exact_index import branch_sets, exact_index
@@ -54,6 +55,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.sections import EPSILON, INDICES, LAMBDA
+from ftsizing.model.vehicle import Vehicle
 from ftsizing.sizing.exact import _best, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
@@ -458,21 +460,21 @@ def check_weights(lam, eps, mode):
 
 
 def size_case(
-    vehicle,
-    case,
+    vehicle: Vehicle | str,
+    case: FailureCase | str,
     *,
-    alpha,
-    rho_ref,
-    lam=LAMBDA,
-    eps=EPSILON,
-    mode="weighted",
-    k_caps=None,
-    frozen=None,
-    degenerate="min",
-    index="xacai",
-    tol=TOL,
-    sign_search="auto",
-    solved=None,
+    alpha: float,
+    rho_ref: float,
+    lam: float = LAMBDA,
+    eps: float = EPSILON,
+    mode: str = "weighted",
+    k_caps: float | ArrayLike | None = None,
+    frozen: ArrayLike | None = None,
+    degenerate: str = "min",
+    index: str = "xacai",
+    tol: float = TOL,
+    sign_search: str = "auto",
+    solved: dict | None = None,
 ) -> SizingResult:
     """Sizing control allocation of one concrete failure case, solved exactly (eq 52).
 
