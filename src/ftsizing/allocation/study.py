@@ -29,7 +29,7 @@ from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
@@ -37,12 +37,9 @@ from ftsizing.allocation import available_allocators, get_allocator
 from ftsizing.allocation.attainable import Zonotope, axis_rows
 from ftsizing.allocation.evaluation import control_effort, coverage_details, sample_uniform, solve_times
 from ftsizing.io.errors import InputError
-
-if TYPE_CHECKING:
-    from ftsizing.model.scenario import Scenario
 from ftsizing.io.output_schemas import RESULTS_CSV
 from ftsizing.io.results import ResultTable
-from ftsizing.model.scenario import load_scenario
+from ftsizing.model.scenario import Scenario, load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
 __all__ = [
