@@ -34,6 +34,7 @@ from collections.abc import Sequence
 from functools import cached_property
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import linprog, lsq_linear
 from scipy.spatial import ConvexHull, HalfspaceIntersection
 
@@ -263,8 +264,20 @@ class Zonotope:
     def _abs_tol(self, atol: float | None) -> float:
         return float(atol) if atol is not None else 1e-9 * max(float(self.scale.max()), 1e-300)
 
-    def contains(self, v, *, atol: float | None = None):
-        """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``."""
+    def contains(self, v: ArrayLike, *, atol: float | None = None) -> bool | np.ndarray:
+        """Whether ``v`` (one point or rows of points) lies in Φ, within ``atol``.
+
+        Parameters
+        ----------
+        v : array_like, shape (n,) or (N, n)
+            One point or N points (rows), in the set's units.
+        atol : float, optional
+            Absolute tolerance (default: 1e-9 of Φ's largest half-width).
+
+        Returns
+        -------
+        bool or numpy.ndarray of bool, shape (N,)
+        """
         V, single = as_points(v, self.n)
         tol = self._abs_tol(atol)
         Y, off = self._hull_coords(V)
@@ -276,7 +289,7 @@ class Zonotope:
             inside &= np.linalg.norm(Y, axis=1) <= tol
         return bool(inside[0]) if single else inside
 
-    def distance_to_boundary(self, v):
+    def distance_to_boundary(self, v: ArrayLike) -> float | np.ndarray:
         """Signed Euclidean distance to the boundary: > 0 inside, < 0 outside.
 
         Inside, ``min_k (b_k - a_k·v)`` over the facets (exact for a convex
@@ -284,6 +297,15 @@ class Zonotope:
         ``min ||c + G ξ - v||`` over ξ ∈ [-½, ½]^m (BVLS, an exact active-set
         method). Points within 1e-9 of Φ's size count as on it. For a flat set the
         inside distance is measured within the affine hull (relative boundary).
+
+        Parameters
+        ----------
+        v : array_like, shape (n,) or (N, n)
+            One point or N points (rows).
+
+        Returns
+        -------
+        float or numpy.ndarray, shape (N,)
         """
         V, single = as_points(v, self.n)
         Y, off = self._hull_coords(V)
@@ -298,12 +320,28 @@ class Zonotope:
             d[i] = -float(np.linalg.norm(self.generators @ res.x - (V[i] - self.center)))
         return float(d[0]) if single else d
 
-    def ray_intersection(self, directions, origin=None) -> np.ndarray:
+    def ray_intersection(self, directions: ArrayLike, origin: ArrayLike | None = None) -> float | np.ndarray:
         """Scale factors ``t`` with ``origin + t·d`` on Φ's boundary, per direction.
 
         Vectorised over the rows of ``directions``. ``origin`` (default: the
         zero command, i.e. trim) must lie in Φ. Zero directions give ``inf``;
         directions leaving a flat set's affine hull give 0.
+
+        Parameters
+        ----------
+        directions : array_like, shape (n,) or (N, n)
+            One direction or N directions (rows).
+        origin : array_like, shape (n,), optional
+            Start of the rays, inside Φ (default: the zero command).
+
+        Returns
+        -------
+        float or numpy.ndarray, shape (N,)
+
+        Raises
+        ------
+        InputError
+            When ``origin`` is outside Φ.
         """
         D, single = as_points(directions, self.n, "directions")
         t, _ = self._ray(D, origin)
@@ -332,12 +370,28 @@ class Zonotope:
     def _u_from_xi(self, xi: np.ndarray) -> np.ndarray:
         return 0.5 * (self.lower + self.upper) + xi * (self.upper - self.lower)
 
-    def boundary_inputs(self, directions, origin=None) -> tuple[np.ndarray, np.ndarray]:
+    def boundary_inputs(
+        self, directions: ArrayLike, origin: ArrayLike | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Scale ``t`` and inputs ``u_b`` (N, m) with ``B u_b = origin + t·d`` on the boundary.
 
         The inputs are Durham's facet solution: effectors not spanning the facet
         at the limit the facet normal selects, the r-1 spanning ones solved.
         Directions with ``t = 0`` or ``inf`` get the origin's inputs (zero).
+
+        Parameters
+        ----------
+        directions : array_like, shape (n,) or (N, n)
+            One direction or N directions (rows).
+        origin : array_like, shape (n,), optional
+            Start of the rays, inside Φ (default: the zero command).
+
+        Returns
+        -------
+        t : numpy.ndarray, shape (N,)
+            Scale factors, as :meth:`ray_intersection`.
+        u_b : numpy.ndarray, shape (N, m)
+            Inputs within the limits producing the boundary points.
         """
         D, _ = as_points(directions, self.n, "directions")
         t, k = self._ray(D, origin)

@@ -39,7 +39,7 @@ from ftsizing.allocation.evaluation import control_effort, coverage_details, sam
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import RESULTS_CSV
 from ftsizing.io.results import ResultTable
-from ftsizing.model.scenario import load_scenario
+from ftsizing.model.scenario import Scenario, load_scenario
 from ftsizing.model.sections import EvaluationSpec
 
 __all__ = [
@@ -275,12 +275,14 @@ COLUMNS = [
 ]
 
 
-def evaluate_allocators(study, *, progress: bool = False, workers: int | None = None) -> ResultTable:
+def evaluate_allocators(
+    study: Scenario | EvaluationConfig | str | Path, *, progress: bool = False, workers: int | None = None
+) -> ResultTable:
     """Run a scenario's allocation evaluation over its speeds, cases, axes and allocators.
 
     Parameters
     ----------
-    study : Study, EvaluationConfig, str or Path
+    study : Scenario, EvaluationConfig, str or Path
         A loaded scenario (:func:`ftsizing.model.scenario.load_scenario`), or its name or path.
     progress : bool
         Show a tqdm progress bar over (speed, case) tasks.

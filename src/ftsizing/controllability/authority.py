@@ -13,7 +13,7 @@ The extended index (XACAI, eq 43) splits the effectiveness into linear and even
 linearised matrix ``Bl + Bnl`` (eq 38-39) and measures each part with its own
 range: δ ∈ [δ_min, δ_max] and |δ| ∈ [|δ|_min, |δ|_max].
 
-Conventions that reproduce the sizing paper (see DESIGN.md):
+Conventions that reproduce the sizing paper (README.md lists them too):
 
 * subsets whose columns do not span n-1 dimensions (parallel ailerons, twin
   elevators) are kept: their normal is any unit vector of a null space of
@@ -32,6 +32,7 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.controllability import _numba_cache
 from ftsizing.controllability.facets import (
@@ -252,7 +253,15 @@ def _generator_scale(Bl, Bnl, lower, upper) -> float:
     return float(max(lengths.max(initial=0.0), 1e-300))
 
 
-def xacai(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+def xacai(
+    Bl: ArrayLike,
+    Bnl: ArrayLike,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    u0: ArrayLike,
+    *,
+    degenerate: str = "min",
+) -> AuthorityIndex:
     """Extended available control authority index (sizing paper, eq 38-43).
 
     Parameters
@@ -415,10 +424,35 @@ def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") ->
     return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, True)
 
 
-def acai(B, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
+def acai(
+    B: ArrayLike, lower: ArrayLike, upper: ArrayLike, u0: ArrayLike, *, degenerate: str = "min"
+) -> AuthorityIndex:
     """Available control authority index of Du et al. (2015), eq 23-31.
 
-    The XACAI with no even terms; see :func:`xacai` for the parameters.
+    The XACAI with no even terms (``Bnl = 0``): the signed distance from u0 to the
+    boundary of the zonotope ``{B δ : lower ≤ δ ≤ upper}``, negative when u0 is outside.
+
+    Parameters
+    ----------
+    B : array_like, shape (n, m)
+        Effectiveness (any n ≥ 2, m ≥ n - 1).
+    lower, upper : array_like, shape (m,)
+        Input limits.
+    u0 : array_like, shape (n,)
+        The effort to hold.
+    degenerate : {'min', 'skip'}
+        Rank-deficient (n-1)-subsets kept with their exact minimum, or dropped; see
+        :func:`xacai`.
+
+    Returns
+    -------
+    AuthorityIndex
+
+    References
+    ----------
+    .. [1] G.-X. Du, Q. Quan, B. Yang, K.-Y. Cai, "Controllability analysis for
+       multirotor helicopter rotor degradation and failure", Journal of Guidance,
+       Control, and Dynamics 38(5), 978-985, 2015. https://doi.org/10.2514/1.G000731
     """
     B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)
