@@ -20,8 +20,8 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao import load_setup
-from ftsizing.mdao.constraints import KS, MARGIN
-from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign
+from ftsizing.mdao.boxes.constraints import KS, MARGIN
+from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, FaultTolerantDesign
 from ftsizing.mdao.variables import MTOW
 
 TARGET_S = 0.3

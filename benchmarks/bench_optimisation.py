@@ -1,7 +1,7 @@
 """Benchmark: the shipped trade solved by SLSQP with analytic derivatives against COBYLA.
 
 The problem is ``fault_tolerant_design_optim.yaml`` built in Python
-(:func:`ftsizing.mdao.optimisation.design_problem`): minimise MTOW over the
+(:func:`ftsizing.mdao.groups.fault_tolerant_design.design_problem`): minimise MTOW over the
 lift-rotor arm, the VTOL thrust-to-weight ratio and the fin area, subject to
 KS(exact-index margins) ≥ 0, MTOW closed by ftsizing's mass boxes. Both drivers
 start from the scenario's initial design; the script prints per driver the
@@ -19,8 +19,8 @@ import time
 import numpy as np
 
 from ftsizing.mdao import load_setup
-from ftsizing.mdao.constraints import KS, TOLERATED
-from ftsizing.mdao.optimisation import DESIGN_VARIABLES, design_problem
+from ftsizing.mdao.boxes.constraints import KS, TOLERATED
+from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, design_problem
 from ftsizing.mdao.variables import MTOW
 
 

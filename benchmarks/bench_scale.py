@@ -55,7 +55,7 @@ print("BENCH_JSON", json.dumps({{"times": times, "iterations": r.iterations, "MT
 DOE = r"""
 import json, os, time
 t_start = time.perf_counter()
-from ftsizing.mdao.doe import run_doe
+from ftsizing.mdao.drivers.doe import run_doe
 from openmdao.utils.mpi import MPI
 res = run_doe({scenario!r}, {out!r})
 rank = MPI.COMM_WORLD.rank if MPI is not None else 0

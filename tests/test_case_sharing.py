@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from ftsizing.mdao import load_setup
-from ftsizing.mdao.failure_rank import case_rank
-from ftsizing.mdao.sizing_allocation import size_cases
-from ftsizing.mdao.xacai import case_indices, reference_index
+from ftsizing.mdao.boxes.failure_rank import case_rank
+from ftsizing.mdao.boxes.sizing_allocation import size_cases
+from ftsizing.mdao.boxes.xacai import case_indices, reference_index
 from ftsizing.sizing import problem
 
 

@@ -9,7 +9,7 @@ from conftest import few_case_setup
 from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import vehicle_from_arrays
-from ftsizing.mdao.constraints import (
+from ftsizing.mdao.boxes.constraints import (
     CONSTRAINED,
     INDEX,
     KS,
@@ -19,8 +19,8 @@ from ftsizing.mdao.constraints import (
     FaultToleranceConstraints,
     ks_min,
 )
-from ftsizing.mdao.margins import case_index_gradient
-from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
+from ftsizing.mdao.disciplines.margins import case_index_gradient
+from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
 from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
 
 FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta2:lock@+25deg"]
@@ -239,8 +239,8 @@ def _check_box(prob, outs, wrts):
 
 def test_xacai_box_partials_by_the_binding_facet(small):
     """XACAIPerFailure: ρ_ref, α ρ_ref and the as-sized XACAI, away from parallel columns."""
+    from ftsizing.mdao.boxes.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
     from ftsizing.mdao.variables import RHO_REF
-    from ftsizing.mdao.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
 
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("x", XACAIPerFailure(setup=small), promotes=["*"])
@@ -356,7 +356,7 @@ def test_shipped_configuration_is_the_python_problem():
 
 def test_required_ratio_is_the_smallest_factor_that_holds(small):
     """Bisection on a monotone index: at k the case holds, just below it does not."""
-    from ftsizing.mdao.required_ratios import RequiredRatios, _index, required_factor
+    from ftsizing.mdao.boxes.required_ratios import RequiredRatios, _index, required_factor
 
     veh = small.vehicle
     vtol = next(f for f in small.layout.families if f.name == "vtol_rotor")

@@ -15,7 +15,7 @@ from conftest import scenario_with
 from ftsizing.cli import main
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import run_mdao, setup_from_study
-from ftsizing.mdao.doe import run_doe
+from ftsizing.mdao.drivers.doe import run_doe
 from output_validation import check_run_directory
 
 DATA = Path(__file__).parent / "data"
@@ -181,7 +181,7 @@ def test_two_rank_mpi_doe_equals_serial(serial, tmp_path):
     ],
 )
 def test_one_node_open_mpi_jobs_skip_the_libfabric_probe(env, changed):
-    from ftsizing.mdao.mpi_env import single_node_transport
+    from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
     before = dict(env)
     assert single_node_transport(env) is changed
@@ -189,7 +189,7 @@ def test_one_node_open_mpi_jobs_skip_the_libfabric_probe(env, changed):
 
 
 def test_progress_wrapper_passes_every_case_through():
-    from ftsizing.mdao.doe import _Progress, case_count
+    from ftsizing.mdao.drivers.doe import _Progress, case_count
 
     assert case_count(fts.load_scenario(SMALL).doe) == 4  # 2 levels, 2 variables
 

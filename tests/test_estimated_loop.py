@@ -12,9 +12,9 @@ import ftsizing as fts
 from conftest import scenario_with
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import variables as V
+from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness
 from ftsizing.mdao.design import load_setup, setup_from_study
-from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness
-from ftsizing.mdao.run import build_problem
+from ftsizing.mdao.drivers.run import build_problem
 
 FW = "scenarios/fixed_wing_design.yaml"
 QP = "scenarios/fastuav_hybrid_cruise.yaml"

@@ -190,7 +190,7 @@ def test_wheel_ships_the_plugin_data(tmp_path):
         "ftsizing/plugin/models/systems.py",
         "ftsizing/_scenarios/paper_case_study.yaml",
         "ftsizing/_models/hybrid_fw_vtol.yaml",
-        "ftsizing/mdao/group.py",
+        "ftsizing/mdao/groups/sizing_loop.py",
     ):
         assert path in names, path
     entry = next(n for n in names if n.endswith("entry_points.txt"))
@@ -222,7 +222,7 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
 @pytest.mark.slow
 def test_design_optim_finds_the_interior_trade(tmp_path):
     """fastoad optim on the constraint form (SLSQP, analytic derivatives) = the Python problem."""
-    from ftsizing.mdao.optimisation import DESIGN_VARIABLES
+    from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES
 
     fastoad("gen_conf", "conf.yaml", "-p", "ftsizing", "-s", DESIGN_OPTIM, cwd=tmp_path)
     fastoad("gen_inputs", "conf.yaml", "-f", cwd=tmp_path)

@@ -237,7 +237,7 @@ def test_single_loss_index_gradients_match_differences_of_the_exact_index():
     """
     import ftsizing as fts
     from ftsizing.controllability.exact_index import exact_index
-    from ftsizing.mdao.margins import single_loss_index_gradients
+    from ftsizing.mdao.disciplines.margins import single_loss_index_gradients
 
     h = fts.load_vehicle("hexacopter_ppnnpn")
     rng = np.random.default_rng(7)

@@ -114,7 +114,7 @@ def test_the_walk_sees_the_package():
     assert {
         "ftsizing.controllability.authority",
         "ftsizing.model.scenario",
-        "ftsizing.mdao.group",
+        "ftsizing.mdao.groups.sizing_loop",
         "ftsizing.cli.main",
     } <= set(MODULES)
     assert "ftsizing.controllability.facets" in GRAPH["ftsizing.controllability.authority"]

@@ -19,8 +19,8 @@ from ftsizing.mdao import (
     run_mdao,
     setup_from_study,
 )
-from ftsizing.mdao.initial_sizing import initial_specifications
-from ftsizing.mdao.mass import effector_masses
+from ftsizing.mdao.boxes.initial_sizing import initial_specifications
+from ftsizing.mdao.boxes.mass import effector_masses
 from ftsizing.sizing.study import size
 
 # Eq 83 of the sizing paper (Pollet et al. 2023), rows X Y Z L M N, columns

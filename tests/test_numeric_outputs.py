@@ -7,11 +7,11 @@ import pytest
 from conftest import few_case_setup
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import FaultTolerantSizing
-from ftsizing.mdao.constraints import FaultToleranceConstraints
-from ftsizing.mdao.failure_rank import FailureTrimAndRank
-from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
+from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.xacai import XACAIPerFailure
 from ftsizing.mdao.variables import BL, BNL, STATUS, U0, status_name
-from ftsizing.mdao.xacai import XACAIPerFailure
 
 FEW = ["rho1:lock@+25deg", "eta1:lock@limits", "rho1:lock@-25deg, tau2:loss", "zeta:lock@+25deg"]
 

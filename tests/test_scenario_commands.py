@@ -20,7 +20,7 @@ WORK = [
     "ftsizing.sizing.study.size",
     "ftsizing.controllability.assessment.run_assessment",
     "ftsizing.mdao.run_mdao",
-    "ftsizing.mdao.doe.run_doe",
+    "ftsizing.mdao.drivers.doe.run_doe",
     "ftsizing.allocation.study.evaluate_allocators",
     "ftsizing.sizing.audit.audit_index",
 ]

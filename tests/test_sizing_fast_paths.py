@@ -22,8 +22,8 @@ from ftsizing.controllability.sign_search import Signs
 from ftsizing.controllability.trim import sign_patterns
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case
-from ftsizing.mdao.sizing_allocation import _frozen
-from ftsizing.mdao.xacai import reference_index
+from ftsizing.mdao.boxes.sizing_allocation import _frozen
+from ftsizing.mdao.boxes.xacai import reference_index
 from ftsizing.sizing import EPSILON, LAMBDA, exact, sign_bnb
 from ftsizing.sizing.exact import (
     _breakpoint_directions,

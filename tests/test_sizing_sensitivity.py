@@ -24,7 +24,7 @@ import ftsizing as fts
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case, vehicle_from_arrays
-from ftsizing.mdao.sizing_allocation import RESIDUAL, SizingAllocation, _frozen, size_cases
+from ftsizing.mdao.boxes.sizing_allocation import RESIDUAL, SizingAllocation, _frozen, size_cases
 from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, LOWER, RHO_REF, SIZABLE, U0, UPPER
 from ftsizing.sizing.problem import size_case
 from ftsizing.sizing.sensitivity import polished, sizing_sensitivity

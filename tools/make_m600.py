@@ -5,7 +5,7 @@ An M600-class hexacopter as FAST-UAV 0.2.0b0 sizes the DJI M600 (its M600 MDO ca
 49.7 N takeoff thrust per rotor (T/W = 6 · 49.7 / (15.42 · 9.81) = 1.97), motor max
 torque 1.245 N·m, so a reactive torque over thrust of 1.245 / 49.7 = 0.025 m; one
 rotor's propeller, motor and ESC weigh 0.080, 0.285 and 0.033 kg (the reference of the
-mass model's scaling laws, mdao/mass.py).
+mass model's scaling laws, mdao/boxes/mass.py).
 
 ASSUMED (not in FAST-UAV): the inertia, the spin patterns, the octocopter.
 
@@ -18,7 +18,7 @@ ASSUMED (not in FAST-UAV): the inertia, the spin patterns, the octocopter.
 * Octocopter: 8 rotors at (i-1)·45°, alternating spins PNPNPNPN (the usual octo
   pattern), the same MTOW (15.42 kg) and the same total thrust (T/W 1.97, so
   6 · 49.7 / 8 = 37.3 N per rotor). Its propellers shrink as D ∝ f^½ (fixed tip speed,
-  the law of mdao/mass.py): D = 0.489 · (37.3 / 49.7)^½ = 0.424 m, and its arms are the
+  the law of mdao/boxes/mass.py): D = 0.489 · (37.3 / 49.7)^½ = 0.424 m, and its arms are the
   shortest that keep neighbouring propellers apart, arm = D / (2 sin 22.5°) = 0.553 m.
   Same reactive torque ratio 0.025 m.
 

@@ -36,7 +36,7 @@ def check_scenario(study) -> list[str]:
 
     for command in study.commands:
         if command == "doe":
-            from ftsizing.mdao.doe import check_doe
+            from ftsizing.mdao.drivers.doe import check_doe
 
             check_doe(study)
         elif command == "evaluate":

@@ -1,6 +1,6 @@
 """``ftsizing doe SCENARIO``: a design of experiments over the fault-tolerant sizing loop.
 
-Runs the scenario's ``doe:`` section (:mod:`ftsizing.mdao.doe`) with
+Runs the scenario's ``doe:`` section (:mod:`ftsizing.mdao.drivers.doe`) with
 ``om.DOEDriver`` and ``om.SqliteRecorder``, then, from ``om.CaseReader``,
 prints a summary table and writes ``doe.csv``, ``doe.json`` and scatter plots
 (``figures/doe_scatter.png|svg``) into a fresh run directory (``--out DIR``,
@@ -57,13 +57,13 @@ def _shared_directory(args, rank: int, comm) -> Path:
 
 
 def _doe(args) -> int:
-    from ftsizing.mdao.mpi_env import single_node_transport
+    from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
     single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
     from openmdao.utils.mpi import MPI
 
     from ftsizing.io.results import json_text, write_new
-    from ftsizing.mdao.doe import check_doe, run_doe
+    from ftsizing.mdao.drivers.doe import check_doe, run_doe
     from ftsizing.model.scenario import load_scenario
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
@@ -94,7 +94,7 @@ def _doe(args) -> int:
             f"{' ...' if len(none) > 10 else ''}): the loop sized no failure case there "
             "(data:sizing:met_cases = 0), their K_max = 1 is the initial sizing"
         )
-    from ftsizing.mdao.doe import doe_csv_text, doe_rows
+    from ftsizing.mdao.drivers.doe import doe_csv_text, doe_rows
 
     write_new(out / "doe.csv", doe_csv_text(table), force=args.force)
     doc = {

@@ -1,6 +1,21 @@
-"""OpenMDAO components of the sizing paper's XDSM (Fig. 2) and the group that loops them.
+"""OpenMDAO components of the sizing paper's XDSM (Fig. 2), the groups that loop them, their drivers.
 
-One module per box, each a thin wrapper over the numeric core:
+=======================  ===================================================
+``boxes``                one module per XDSM box, each a thin OpenMDAO wrapper
+                         over the numeric core (below)
+``disciplines``          the loop's physics free of OpenMDAO: effector sizing
+                         and masses, drag polar, calibration, margins
+``groups``               :class:`FaultTolerantSizing` (the loop, NonlinearBlockGS),
+                         :class:`~ftsizing.mdao.groups.fault_tolerant_design.FaultTolerantDesign`
+                         (the constraint form)
+``drivers``              :func:`run_mdao` (one run, :class:`MdaoResult`), the
+                         design of experiments, the optimisation, MPI start-up
+``design``               :class:`MdaoSetup`: a scenario's ``mdao:`` section read,
+                         the initial design calibrated
+``points``, ``variables``  the FAST-OAD names of the variables (per flight condition)
+=======================  ===================================================
+
+The boxes (``boxes.<module>``):
 
 =======================  ===================================================
 ``initial_sizing``       :class:`InitialEffectorSizing` — MTOW, T/W, geometry, K_max → specs
@@ -11,30 +26,28 @@ One module per box, each a thin wrapper over the numeric core:
 ``kmax``                 :class:`KmaxAggregation` — K_max (eq 53)
 ``mass``                 :class:`EffectorMass`, :class:`MaximumTakeoffWeight`
 ``failure_rank``         :class:`FailureTrimAndRank` — PBH rank on A' after convergence
-``group``                :class:`FaultTolerantSizing` — the loop, NonlinearBlockGS
 =======================  ===================================================
 
-``design`` reads a scenario's ``mdao:`` section and calibrates the initial
-design; ``points`` names the variables of each flight condition (a scenario's
-``conditions:``: one subgroup of per-condition boxes each, K_max over conditions ×
-cases); ``run`` runs the group and collects an :class:`MdaoResult`.
+The set-up (``design``, ``configuration_setup``, ``points``, ``variables`` and
+``_base``, the options every component shares) stays at this top level: every
+subpackage imports it, and it imports none of them but ``disciplines``.
 """
 
-from ftsizing.mdao.mpi_env import single_node_transport
+from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
 single_node_transport()  # before OpenMDAO imports mpi4py (MPI_Init) under mpirun
 
+from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness  # noqa: E402
+from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank  # noqa: E402
+from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing  # noqa: E402
+from ftsizing.mdao.boxes.kmax import KmaxAggregation  # noqa: E402
+from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight  # noqa: E402
+from ftsizing.mdao.boxes.nominal_trim import NominalTrim  # noqa: E402
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation  # noqa: E402
+from ftsizing.mdao.boxes.xacai import XACAIPerFailure  # noqa: E402
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study  # noqa: E402
-from ftsizing.mdao.effectiveness import ControlEffectiveness  # noqa: E402
-from ftsizing.mdao.failure_rank import FailureTrimAndRank  # noqa: E402
-from ftsizing.mdao.group import FaultTolerantSizing, SizingLoop  # noqa: E402
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing  # noqa: E402
-from ftsizing.mdao.kmax import KmaxAggregation  # noqa: E402
-from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight  # noqa: E402
-from ftsizing.mdao.nominal_trim import NominalTrim  # noqa: E402
-from ftsizing.mdao.run import MdaoResult, converged_study, run_mdao  # noqa: E402
-from ftsizing.mdao.sizing_allocation import SizingAllocation  # noqa: E402
-from ftsizing.mdao.xacai import XACAIPerFailure  # noqa: E402
+from ftsizing.mdao.drivers.run import MdaoResult, converged_study, run_mdao  # noqa: E402
+from ftsizing.mdao.groups.sizing_loop import FaultTolerantSizing, SizingLoop  # noqa: E402
 
 __all__ = [
     "ControlEffectiveness",

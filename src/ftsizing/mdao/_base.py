@@ -3,7 +3,7 @@
 A component is built either from a scenario (name or path, the option a FAST-OAD
 configuration sets: ``scenario: paper_case_study``) or from an already resolved
 :class:`~ftsizing.mdao.design.MdaoSetup` (``setup=...``, what
-:class:`~ftsizing.mdao.group.FaultTolerantSizing` passes down so that the
+:class:`~ftsizing.mdao.groups.sizing_loop.FaultTolerantSizing` passes down so that the
 scenario is read once). A box of one flight condition also gets ``condition=c``
 (the index of the setup's condition) or, as an option a FAST-OAD configuration
 sets, ``condition: cruise`` (the condition's name); by default the first (often

@@ -22,8 +22,8 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.io.errors import InputError
-from ftsizing.mdao.calibration import Calibration
-from ftsizing.mdao.physics import effector_masses, initial_specifications
+from ftsizing.mdao.disciplines.calibration import Calibration
+from ftsizing.mdao.disciplines.physics import effector_masses, initial_specifications
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 
@@ -117,7 +117,7 @@ def configuration_calibration(vehicle, layout, design: dict, mass_model: dict, *
     """The :class:`Calibration` of the configuration route: C_D0 given, fixed mass set.
 
     ``coefficients`` are not used on this route (the effectiveness is estimated,
-    :class:`~ftsizing.mdao.estimated_effectiveness.EstimatedEffectiveness`); they are NaN.
+    :class:`~ftsizing.mdao.boxes.estimated_effectiveness.EstimatedEffectiveness`); they are NaN.
     """
     spec, _, _ = initial_specifications(layout, design, vehicle.flight.g)
     masses = effector_masses(layout, spec, mass_model)

@@ -60,9 +60,9 @@ from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
-from ftsizing.mdao.calibration import Calibration, calibrate, effectiveness_basis
 from ftsizing.mdao.configuration_setup import configuration_calibration, configuration_design
-from ftsizing.mdao.physics import cruise_drag, initial_specifications
+from ftsizing.mdao.disciplines.calibration import Calibration, calibrate, effectiveness_basis
+from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
 from ftsizing.mdao.points import condition_key, default_condition, point_name
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 from ftsizing.model.conditions import Condition, hover_effort

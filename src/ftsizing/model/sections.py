@@ -189,7 +189,7 @@ class _Variable(StrictModel):
 
 
 class DoeSpec(StrictModel):
-    """The ``doe:`` section: design variables, generator, responses (:mod:`ftsizing.mdao.doe`)."""
+    """The ``doe:`` section: design variables, generator, responses (:mod:`ftsizing.mdao.drivers.doe`)."""
 
     generator: Literal["full_factorial", "lhs"] = "full_factorial"
     levels: int = Field(3, ge=2)

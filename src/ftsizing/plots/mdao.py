@@ -1,7 +1,7 @@
 """Figures of the fault-tolerant sizing loop and of its DOE studies.
 
 Functions take an :class:`ftsizing.mdao.MdaoResult` or a
-:class:`ftsizing.mdao.doe.DoeResult`, draw with the Agg backend and return the
+:class:`ftsizing.mdao.drivers.doe.DoeResult`, draw with the Agg backend and return the
 Figure; :func:`save` writes PNG and SVG. No numerics here.
 """
 

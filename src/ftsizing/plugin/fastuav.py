@@ -51,7 +51,7 @@ Partials: analytic, on the continuous inputs (arm length, takeoff thrust and tor
 MTOW, α), for every output an optimiser uses: the indices, margins and ratios, the
 smallest sizable ratio, T/W, and k*, its thrust and T/W. They are the chain rule through
 eqs 34-36 (:func:`multirotor_hover_effectiveness_derivatives`) and the exact index's
-active-facet gradient (:func:`ftsizing.mdao.margins.single_loss_index_gradients`), and the
+active-facet gradient (:func:`ftsizing.mdao.disciplines.margins.single_loss_index_gradients`), and the
 implicit-function theorem at the root k*; the choices where the index is not
 differentiable (an index 0, ties of mirror rotors) are stated in
 :mod:`ftsizing.plugin.fastuav_partials`. The counts, sizable flags and driving rotor are

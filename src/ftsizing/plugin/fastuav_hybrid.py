@@ -64,11 +64,11 @@ every sizable case, ≥ 0), or, as the shipped configuration does, its two halve
 vehicle cannot hover yet (ρ_ref ≤ 0 makes every hover margin ratio −1, flat).
 
 Partials. Cruise: analytic, the XACAI gradient of its binding facet pair
-(:mod:`ftsizing.mdao.margins`) on B_l, B_nl and u0, chained with ∂(B, u0)/∂inputs by
+(:mod:`ftsizing.mdao.disciplines.margins`) on B_l, B_nl and u0, chained with ∂(B, u0)/∂inputs by
 complex step of the complex-step-safe estimate
 (:meth:`ftsizing.model.configuration.Configuration.effectiveness`,
 :func:`~ftsizing.model.estimation.cruise_drag`, :func:`~ftsizing.plugin.fastuav.isa_air_density`);
-at a degenerate binding subset :mod:`ftsizing.mdao.margins` falls back to central
+at a degenerate binding subset :mod:`ftsizing.mdao.disciplines.margins` falls back to central
 differences of XACAI. Hover: analytic too, the exact index's active-facet gradient
 (:func:`~ftsizing.controllability.exact_index.exact_index_gradient`, whose facet preimage
 stays in the box where the facet's generators are dependent, as at FAST-UAV's coaxial
@@ -88,7 +88,7 @@ from ftsizing.controllability.exact_index import max_exact_index
 from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.io.errors import InputError
 from ftsizing.mdao._base import vehicle_from_arrays
-from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 from ftsizing.model import estimation as est
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav import isa_air_density, rotor_loss_margins, spins_from_pattern

@@ -5,7 +5,7 @@ their derivatives with respect to its P continuous design inputs θ, and gets th
 Jacobian of every continuous output with respect to (θ, α).
 
 Indices. The exact index's gradient with respect to (Bl, limits, u0) comes from its
-active facets (:func:`ftsizing.mdao.margins.single_loss_index_gradients`), then the chain
+active facets (:func:`ftsizing.mdao.disciplines.margins.single_loss_index_gradients`), then the chain
 rule through the model,
 
 .. math::
@@ -55,7 +55,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ftsizing.mdao.margins import single_loss_index_gradients
+from ftsizing.mdao.disciplines.margins import single_loss_index_gradients
 
 __all__ = ["rotor_loss_jacobian"]
 

@@ -13,7 +13,8 @@ from fastoad.module_management.constants import ModelDomain
 from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
 from ftsizing import mdao
-from ftsizing.mdao import arm_structure, constraints, optimisation, required_ratios
+from ftsizing.mdao.boxes import arm_structure, constraints, required_ratios
+from ftsizing.mdao.groups import fault_tolerant_design
 
 __all__ = [
     "AirframeTrade",
@@ -100,7 +101,7 @@ class AirframeTrade(arm_structure.AirframeTrade):
 
 
 @RegisterOpenMDAOSystem("ftsizing.fault_tolerant_design", domain=ModelDomain.OTHER)
-class FaultTolerantDesign(optimisation.FaultTolerantDesign):
+class FaultTolerantDesign(fault_tolerant_design.FaultTolerantDesign):
     """The constraint form as one system: design -> effectiveness -> margins, mass loop closed."""
 
 

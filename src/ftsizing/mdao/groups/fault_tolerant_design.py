@@ -8,9 +8,9 @@
 
 The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
 effectors at K = 1, their effectiveness (any component writing B_l, B_nl, limits:
-the calibrated route of the scenario today), the arm tubes (:mod:`~ftsizing.mdao.arm_structure`),
+the calibrated route of the scenario today), the arm tubes (:mod:`~ftsizing.mdao.boxes.arm_structure`),
 the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
-:class:`~ftsizing.mdao.constraints.FaultToleranceConstraints`.
+:class:`~ftsizing.mdao.boxes.constraints.FaultToleranceConstraints`.
 
 ``mtow='closed'`` (default): the masses close the loop (effectors, arms, tail
 structure, battery → MTOW → rotor thrusts and induced drag), converged by
@@ -26,12 +26,12 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.arm_structure import BATTERY_MASS, TAILS_MASS, AirframeTrade, ArmStructure
-from ftsizing.mdao.constraints import FaultToleranceConstraints
-from ftsizing.mdao.effectiveness import ControlEffectiveness
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.mass import EffectorMass
-from ftsizing.mdao.nominal_trim import (
+from ftsizing.mdao.boxes.arm_structure import BATTERY_MASS, TAILS_MASS, AirframeTrade, ArmStructure
+from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
+from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness
+from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.boxes.mass import EffectorMass
+from ftsizing.mdao.boxes.nominal_trim import (
     AREA,
     CD0,
     CL,
@@ -149,7 +149,7 @@ def design_problem(setup, optimizer: str = "SLSQP", *, maxiter: int = 100, tol: 
     requirement is the authority the baseline fixed-wing effectors have, not a
     target that moves with the tail area being optimised.
     """
-    from ftsizing.mdao.constraints import KS
+    from ftsizing.mdao.boxes.constraints import KS
     from ftsizing.mdao.variables import MTOW as _MTOW
 
     prob = om.Problem(reports=False)

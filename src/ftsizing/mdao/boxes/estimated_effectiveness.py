@@ -2,7 +2,7 @@
 
 When the loop's vehicle is a configuration model (``vehicle.design``, see
 :mod:`ftsizing.model.configuration`), B_l and B_nl are not calibrated
-coefficients times a physical basis (:mod:`ftsizing.mdao.effectiveness`) but the
+coefficients times a physical basis (:mod:`ftsizing.mdao.boxes.effectiveness`) but the
 textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
 connected inputs at every pass: wing and tail areas, spans, tail arms, taper
 ratios, control-surface chord and span ratios, tail efficiency, the rotors'
@@ -26,7 +26,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import initial_specifications
+from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.design_inputs import VARIABLES
 
@@ -114,7 +114,7 @@ class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
 class EstimatedEffectiveness(_GeometryInputs):
     """B_l and B_nl on X Y Z L M N (eq 40-42) estimated from the design, and the input limits.
 
-    Same outputs as :class:`~ftsizing.mdao.effectiveness.ControlEffectiveness`:
+    Same outputs as :class:`~ftsizing.mdao.boxes.effectiveness.ControlEffectiveness`:
     ``data:control:effectiveness:linear`` and ``:even`` (6, m),
     ``data:control:limits:lower`` / ``upper`` (m,). Inputs: speed, density, the
     rotor families' ``initial_max_thrust`` and positions, and the configuration's

@@ -35,7 +35,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import (
+from ftsizing.mdao.disciplines.physics import (
     effector_masses,
     rotor_mass,
     rotor_mass_reference_partials,

@@ -16,7 +16,7 @@ The sized specification applies the fault-tolerant sizing factors,
 ``spec = K_max · initial`` (eq 49-50, 53: effectiveness is proportional to the
 area of a surface, eq 37, and to the max thrust of a rotor, eq 34-36). In the
 loop it is reported with the K_max of the previous Gauss-Seidel pass;
-:class:`~ftsizing.mdao.mass.EffectorMass` forms the same product from the
+:class:`~ftsizing.mdao.boxes.mass.EffectorMass` forms the same product from the
 current pass's K_max, and at convergence the two agree.
 Every output is smooth in every input: partials are analytic.
 """
@@ -27,7 +27,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import initial_specifications
+from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.variables import K_MAX, MTOW
 
 __all__ = ["InitialEffectorSizing", "initial_specifications"]

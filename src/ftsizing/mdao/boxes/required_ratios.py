@@ -29,7 +29,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.margins import reference_index_gradient, screened_cases
+from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
 
 __all__ = ["RequiredRatios", "required_factor"]
 

@@ -28,7 +28,7 @@ Partials: ρ_ref, α ρ_ref and the as-sized index are analytic, by the binding
 facet's gradient (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`
 for XACAI, :func:`~ftsizing.controllability.exact_index.exact_index_gradient`
 for the exact index), carried back to the full model by
-:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (columns
+:mod:`ftsizing.mdao.disciplines.margins`. Where XACAI's binding subset is degenerate (columns
 that span fewer than n-1 dimensions: its d is a minimum over a null-space sphere,
 with no closed-form gradient here) the partials of that case are central
 differences of :func:`ftsizing.xacai` taken inside ``compute_partials``; where
@@ -137,7 +137,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.declare_partials(self.var(MAX_RESIZED), [self.var(n) for n in (BL, BNL, U0)], method="fd")
 
     def compute_partials(self, inputs, partials):
-        from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+        from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 
         su = self.su
         veh = self.vehicle_from_inputs(inputs)

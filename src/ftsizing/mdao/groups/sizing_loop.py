@@ -29,16 +29,16 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.effectiveness import ControlEffectiveness
-from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
-from ftsizing.mdao.failure_rank import FailureTrimAndRank
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.kmax import KmaxAggregation, SizingOutcome
-from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
-from ftsizing.mdao.nominal_trim import NominalTrim
-from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness
+from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
+from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.boxes.kmax import KmaxAggregation, SizingOutcome
+from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
+from ftsizing.mdao.boxes.nominal_trim import NominalTrim
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.xacai import XACAIPerFailure
 from ftsizing.mdao.variables import K_MAX, MTOW
-from ftsizing.mdao.xacai import XACAIPerFailure
 
 __all__ = ["FaultTolerantSizing", "SizingLoop"]
 

@@ -1,12 +1,12 @@
 r"""The constraint form: fault tolerance of the current design (K = 1) for an optimiser.
 
-The paper's loop (:class:`~ftsizing.mdao.group.FaultTolerantSizing`) resizes the
+The paper's loop (:class:`~ftsizing.mdao.groups.sizing_loop.FaultTolerantSizing`) resizes the
 effectors until every failure case holds; this box instead reports how far the
 **current** design (K = 1) is from holding them, as smooth constraints:
 
 * ``data:fault_tolerance:index`` (p,): the exact authority index ρ_j of every
   failure case (the radius of the largest ball about u0' in eq 33's true
-  attainable set, :mod:`ftsizing.mdao.margins`, why not XACAI);
+  attainable set, :mod:`ftsizing.mdao.disciplines.margins`, why not XACAI);
 * ``data:fault_tolerance:margin`` (p,): m_j = ρ_j − α ρ_ref (eq 51; ≥ 0 holds);
 * ``data:fault_tolerance:margin:ks``: the Kreisselmeier–Steinhauser lower bound
   of the smallest relative margin over the constrained cases (Kreisselmeier and
@@ -25,7 +25,7 @@ effectors until every failure case holds; this box instead reports how far the
 
 C is fixed once, when the box is set up: the cases the scenario's screening
 admits at its initial design (max exact index within 1 ≤ K ≤ k_cap ≥ α_min ρ_ref,
-:func:`~ftsizing.mdao.margins.screened_cases`), or all cases (option ``cases``).
+:func:`~ftsizing.mdao.disciplines.margins.screened_cases`), or all cases (option ``cases``).
 ρ_ref is the nominal exact index of the reference effectors of the current
 design (option ``reference='design'``, the paper's §VII.C) or an input
 (``reference='input'``: a fixed requirement, the initial design's value by default).
@@ -36,7 +36,7 @@ single unit; KS is relative (fraction of ρ_ref), the count a number.
 
 Derivatives: analytic, from the active facets of the exact index
 (:func:`~ftsizing.controllability.exact_index.exact_index_gradient`) carried
-back to B_l, B_nl, limits and u0 (:mod:`ftsizing.mdao.margins`). The count and
+back to B_l, B_nl, limits and u0 (:mod:`ftsizing.mdao.disciplines.margins`). The count and
 the mask are piecewise constant (no partials). Inputs are only B_l, B_nl,
 limits and u0, so the box works after any effectiveness component.
 """
@@ -47,7 +47,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient, screened_cases
+from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient, screened_cases
 from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
 __all__ = [

@@ -16,7 +16,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.io.errors import InputError
-from ftsizing.mdao.physics import effector_masses, induced_drag_coefficient, initial_specifications
+from ftsizing.mdao.disciplines.physics import (
+    effector_masses,
+    induced_drag_coefficient,
+    initial_specifications,
+)
 from ftsizing.mdao.variables import AREA, MTOW, OSWALD, SPAN
 from ftsizing.model.vehicle import AXES, Vehicle
 

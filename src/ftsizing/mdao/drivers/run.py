@@ -26,7 +26,7 @@ from ftsizing.io.writers import effector_si_units
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
-from ftsizing.mdao.group import FaultTolerantSizing
+from ftsizing.mdao.groups.sizing_loop import FaultTolerantSizing
 from ftsizing.model.scenario import Scenario
 
 __all__ = ["MdaoResult", "build_problem", "converged_study", "read_iterations", "run_mdao"]
@@ -335,8 +335,8 @@ def read_iterations(path: Path, su: MdaoSetup, norm0=None):
 
 def _case_rows(prob, su, c: int) -> list[dict]:
     """Per failure case at condition ``c``: XACAI, sizing status, K, rank, verdict."""
-    from ftsizing.mdao.failure_rank import CONTROLLABLE, FULL, MARGIN
-    from ftsizing.mdao.xacai import AS_SIZED, MAX_RESIZED
+    from ftsizing.mdao.boxes.failure_rank import CONTROLLABLE, FULL, MARGIN
+    from ftsizing.mdao.boxes.xacai import AS_SIZED, MAX_RESIZED
 
     def get(name):
         return prob.get_val(su.var(name, c))
@@ -376,7 +376,7 @@ def _driver_pairs(prob, su) -> dict:
 
 
 def _collect(prob, su, converged, count, residuals, history, elapsed, solver) -> MdaoResult:
-    from ftsizing.mdao.kmax import DRIVER
+    from ftsizing.mdao.boxes.kmax import DRIVER
 
     names = su.vehicle.names
     values, units = {}, {}

@@ -8,7 +8,7 @@ Physics of the sizing paper §IV.B, one column per effector:
 * control surface (eq 37): every derivative is ½ρv²·S_i·C_a,i.
 
 Each derivative is ``C[a, i] · basis[a, i]`` where the basis is the physical
-expression above and ``C`` the coefficient :func:`~ftsizing.mdao.calibration.calibrate`
+expression above and ``C`` the coefficient :func:`~ftsizing.mdao.disciplines.calibration.calibrate`
 fixed once on the initial design, so that the initial design gives the vehicle's
 matrix (eq 83) exactly. The split into linear and even ("drag", |δ|) parts is
 the vehicle's (eq 40-42). Limits are the vehicle's (±25° deflections, thrust
@@ -29,7 +29,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.calibration import _ARMS, effectiveness_basis, thrust_axis
+from ftsizing.mdao.disciplines.calibration import _ARMS, effectiveness_basis, thrust_axis
 from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.vehicle import AXES
 

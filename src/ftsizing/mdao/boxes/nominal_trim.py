@@ -12,7 +12,7 @@ weight (classical drag polar, e.g. Anderson, *Aircraft Performance and Design*,
     C_L = m g / (q S),   C_D = C_D0 + C_L² / (π e A),   A = b² / S,
     D = q S C_D = q S C_D0 + (m g)² / (q π e b²),      q = ½ ρ v².
 
-C_D0 is calibrated once (:func:`~ftsizing.mdao.calibration.calibrate`) so that the
+C_D0 is calibrated once (:func:`~ftsizing.mdao.disciplines.calibration.calibrate`) so that the
 initial design gives the vehicle's u0 exactly; a heavier design then needs more
 thrust from the forward rotor at trim, which is the mass feedback on the
 controllability side of the loop. The trimmed nominal inputs δ0 (eq 48, exact,
@@ -31,7 +31,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.trim import trim
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import cruise_drag, induced_drag_coefficient
+from ftsizing.mdao.disciplines.physics import cruise_drag, induced_drag_coefficient
 from ftsizing.mdao.variables import (
     AREA,
     BL,

@@ -20,7 +20,7 @@ hidden: ``data:sizing:unmet_cases`` and ``data:sizing:met_cases`` (also from
 :class:`SizingOutcome`). When no pair
 at all is met, K_max = 1 is **not** a fault-tolerant design: the effectors keep
 their initial sizing because nothing can make them tolerant, and
-``met_cases = 0`` says so (:class:`~ftsizing.mdao.run.MdaoResult` reports the
+``met_cases = 0`` says so (:class:`~ftsizing.mdao.drivers.run.MdaoResult` reports the
 study as ``unmet`` and ``ftsizing run`` exits with status 3).
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving

@@ -5,9 +5,9 @@ The drag polar (``cruise_drag``, ``induced_drag_coefficient``) lives in the mode
 re-exported here.
 
 The components of :mod:`ftsizing.mdao` wrap these functions; the calibration of
-:mod:`ftsizing.mdao.calibration` calls them directly. The laws and their sources
-are in the docstrings of :mod:`~ftsizing.mdao.initial_sizing`,
-:mod:`~ftsizing.mdao.mass` and :mod:`~ftsizing.mdao.nominal_trim`.
+:mod:`ftsizing.mdao.disciplines.calibration` calls them directly. The laws and their sources
+are in the docstrings of :mod:`~ftsizing.mdao.boxes.initial_sizing`,
+:mod:`~ftsizing.mdao.boxes.mass` and :mod:`~ftsizing.mdao.boxes.nominal_trim`.
 """
 
 from __future__ import annotations

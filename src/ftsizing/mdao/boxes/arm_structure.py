@@ -18,7 +18,7 @@ Parasitic drag (component build-up, Raymer, *Aircraft Design: A Conceptual
 Approach*, 6th ed., 2018, eq 12.24): ΔC_D0 = C_f FF S_wet / S_ref with the
 arms' wetted area π D_i ℓ_i and the tails' 2.05 S (thin surfaces, Raymer eq 7.11's
 2(1 + 0.2 t/c) S at t/c ≈ 0.12). The calibrated C_D0 of the initial design
-(:mod:`ftsizing.mdao.nominal_trim`) already holds the initial arms and tails, so
+(:mod:`ftsizing.mdao.boxes.nominal_trim`) already holds the initial arms and tails, so
 the box adds the change: C_D0 = C_D0,cal + ΔC_D0(design) − ΔC_D0(initial).
 
 Energy (electric cruise): the battery holds E = D R / η for range R at drag D and
@@ -40,8 +40,8 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.nominal_trim import AREA, CD0, DRAG
-from ftsizing.mdao.physics import cruise_drag, initial_specifications
+from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
+from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
 from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, FIXED_MASS, MTOW, SPEED
 
 __all__ = ["ARMS_MASS", "BATTERY_MASS", "TAILS_MASS", "AirframeTrade", "ArmStructure", "arm_tubes"]

@@ -35,7 +35,7 @@ from openmdao.vectors.default_vector import DefaultVector
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
-from ftsizing.mdao.run import _resolve, build_problem
+from ftsizing.mdao.drivers.run import _resolve, build_problem
 from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
 
