@@ -48,7 +48,7 @@ def run(optimizer: str, maxiter: int) -> dict:
         "wall_s": wall,
         "x": {k: float(prob.get_val(k)[0]) for k in DESIGN_VARIABLES},
         "MTOW": float(prob.get_val(MTOW)[0]),
-        "KS": float(prob.get_val(KS)[0]),
+        "KS": float(prob.get_val(KS).ravel()[0]),
         "tolerated": int(prob.get_val(TOLERATED)[0]),
         "success": bool(prob.driver.result.success) if prob.driver.result is not None else None,
     }

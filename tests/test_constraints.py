@@ -1,4 +1,4 @@
-"""The constraint form (issue 11): exact-index margins, KS, counts, analytic derivatives, trade."""
+"""The constraint form: exact-index margins, KS, counts, analytic derivatives, trade."""
 
 import numpy as np
 import openmdao.api as om
@@ -15,9 +15,9 @@ from ftsizing.mdao.boxes.constraints import (
     KS,
     MARGIN,
     REFERENCE,
+    RELATIVE,
     TOLERATED,
     FaultToleranceConstraints,
-    ks_min,
 )
 from ftsizing.mdao.disciplines.margins import case_index_gradient
 from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
@@ -127,13 +127,29 @@ def test_exact_index_reports_the_facet_when_the_first_ray_binds(small):
     np.testing.assert_allclose(r.facets[0].normal, r.direction, atol=1e-9)
 
 
-def test_ks_is_a_lower_bound_of_the_minimum_within_its_stated_gap():
+def _hand_ks_min(r, k):
+    """KS lower bound of min(r) (Martins and Poon 2005, eq 4), written out."""
+    r = np.asarray(r, dtype=float)
+    return r.min() - np.log(np.sum(np.exp(-k * (r - r.min())))) / k
+
+
+def _ks_comp(r, k, **options):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("ks", om.KSComp(width=r.size, rho=k, **options))
+    prob.setup()
+    prob.set_val("ks.g", r)
+    prob.run_model()
+    return float(prob.get_val("ks.KS").ravel()[0])
+
+
+def test_om_kscomp_with_minimum_is_the_ks_lower_bound_of_the_minimum():
     r = np.array([0.3, 0.05, 0.2, 0.051])
     for k in (10.0, 100.0, 1000.0):
-        ks, w = ks_min(r, k)
+        ks = _ks_comp(r, k, minimum=True)
+        assert ks == pytest.approx(_hand_ks_min(r, k), rel=1e-14, abs=1e-15)
         assert r.min() - np.log(r.size) / k <= ks <= r.min()
-        assert w.sum() == pytest.approx(1.0)
-        np.testing.assert_allclose(w, _fd(lambda x, k=k: ks_min(x, k)[0], r), atol=1e-7)
+        # lower_flag instead aggregates max(-r): the same number with the other sign
+        assert _ks_comp(r, k, lower_flag=True) == pytest.approx(-ks, rel=1e-14, abs=1e-15)
 
 
 def _constraints_problem(su, **options):
@@ -179,7 +195,9 @@ def test_constraints_outputs_and_check_partials(small, reference):
     rho = prob.get_val(REFERENCE)[0]
     np.testing.assert_allclose(margin, index - small.alpha * rho, rtol=1e-12)
     assert prob.get_val(TOLERATED)[0] == np.sum(margin >= 0)
-    assert prob.get_val(KS)[0] <= margin.min() / rho
+    assert prob.get_val(KS).ravel()[0] <= margin.min() / rho
+    np.testing.assert_allclose(prob.get_val(RELATIVE), margin / rho, rtol=1e-12)
+    assert prob.get_val(KS).ravel()[0] == pytest.approx(_hand_ks_min(margin / rho, 100.0), rel=1e-12)
     # cross-check: the index of each case is the plain exact index of its failed system
     v = vehicle_from_arrays(
         small.vehicle,
@@ -197,7 +215,7 @@ def test_constraints_outputs_and_check_partials(small, reference):
     # check_partials would step every entry of B, the structural zeros too (kinks, and a
     # search 10^3 times longer there): the same comparison, central differences on the
     # other entries, against the box's analytic partials (compute_totals of a lone box)
-    outs = [INDEX, MARGIN, KS] + ([REFERENCE] if reference == "design" else [])
+    outs = [INDEX, MARGIN, RELATIVE, KS] + ([REFERENCE] if reference == "design" else [])
     wrts = [BL, BNL, LOWER, UPPER, U0] + ([REFERENCE] if reference == "input" else [])
     _check_box(prob, outs, wrts)
 

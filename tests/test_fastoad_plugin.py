@@ -229,7 +229,7 @@ def test_design_optim_finds_the_interior_trade(tmp_path):
     log = fastoad("optim", "conf.yaml", "-f", cwd=tmp_path, timeout=1800)
     assert "Optimization Complete" in log
     out = DataFile(str(tmp_path / "problem_outputs.xml"))
-    assert out["data:fault_tolerance:margin:ks"].value[0] >= -1e-6
+    assert np.ravel(out["data:fault_tolerance:margin:ks"].value)[0] >= -1e-6
     for name, (lo, hi) in DESIGN_VARIABLES.items():
         v = out[name].value[0]
         assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name

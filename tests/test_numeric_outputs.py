@@ -54,9 +54,19 @@ def test_fastoad_xml_round_trip_has_no_nan(small, loop, tmp_path):
     assert status_name(codes[rudder]) == "not sized"  # a stuck rudder is not sized (Table 4)
 
 
+def _free_inputs(prob):
+    """The box's inputs that no output inside it feeds (a group's internal links are not inputs)."""
+    outs = {
+        m["prom_name"]
+        for m in prob.model.list_outputs(out_stream=None, prom_name=True, return_format="dict").values()
+    }
+    ins = prob.model.list_inputs(out_stream=None, prom_name=True, return_format="dict").values()
+    return [m for m in ins if m["prom_name"] not in outs]
+
+
 def _perturbed(prob, rng, scale=1e-6):
     """Every input moved by a small random relative step, zeros made small non-zeros."""
-    for _name, meta in prob.model.list_inputs(out_stream=None, prom_name=True, return_format="dict").items():
+    for meta in _free_inputs(prob):
         val = np.asarray(meta["val"], dtype=float)
         size = max(np.abs(val).max(initial=0.0), 1.0)
         step = scale * size * rng.standard_normal(val.shape)
@@ -70,7 +80,7 @@ def test_no_box_fails_under_a_perturbation_of_its_inputs(small, loop, box):
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("box", box(setup=small), promotes=["*"])
     prob.setup()
-    for name in prob.model.list_inputs(out_stream=None, prom_name=True, return_format="dict").values():
+    for name in _free_inputs(prob):
         prom = name["prom_name"]
         prob.set_val(prom, loop.get_val(prom))
     prob.run_model()  # the set-up point: the pattern is checked here
