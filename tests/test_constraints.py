@@ -306,6 +306,7 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
         "d.loop.arms",
         "d.loop.mass",
         "d.loop.trade",
+        "d.loop.mtow",
         "d.loop.nominal",
     } <= set(data)
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}

@@ -28,7 +28,9 @@ with e the specific energy. The tails' structure (what the control surfaces do
 not cover) weighs σ_t (1 − r) S_tail.
 
 MTOW = fixed mass + effector masses + arms + tail structure + battery, each of the
-last three less its initial-design value (the calibrated fixed mass holds them).
+last three less its initial-design value (the calibrated fixed mass holds them):
+:class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight` with the terms of
+:func:`mtow_terms`.
 All laws are smooth power laws: partials are analytic.
 """
 
@@ -42,9 +44,18 @@ import openmdao.api as om
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
-from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, FIXED_MASS, MTOW, SPEED
+from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED
 
-__all__ = ["ARMS_MASS", "BATTERY_MASS", "TAILS_MASS", "AirframeTrade", "ArmStructure", "arm_tubes"]
+__all__ = [
+    "ARMS_MASS",
+    "BATTERY_MASS",
+    "TAILS_MASS",
+    "AirframeTrade",
+    "ArmStructure",
+    "arm_tubes",
+    "initial_airframe",
+    "mtow_terms",
+]
 
 ARMS_MASS = "data:weight:airframe:arms:mass"
 ARMS_DIAMETER = "data:geometry:vtol:rotor:arm_diameter"
@@ -165,13 +176,78 @@ class ArmStructure(ScenarioOptions, om.ExplicitComponent):
         partials[ARMS_MASS, names[2]] = float(np.sum(mass * (a_ratio + 2 * dD[names[2]] / D)))
 
 
+def _tail_shares(su) -> dict:
+    """Tail area share of the control surfaces on each tail (initial design)."""
+    out = {t: 0.0 for t in _TAILS}
+    for f in su.layout.surfaces:
+        if f.parent_area_name in out:
+            out[f.parent_area_name] += su.design[f.ratio_name] * f.size
+    return out
+
+
+def _battery_mass(drag, t):
+    """m_bat = D R / (η e) (Hepperle 2012, eq 5 solved for the battery mass)."""
+    return (
+        drag
+        * t["data:mission:cruise:range"]
+        / (t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
+    )
+
+
+def initial_airframe(su) -> dict:
+    """Arm and tail wetted areas (m²), arm, tail structure and battery masses (kg) of the initial design."""
+    d = su.design
+    f = _vtol(su)
+    spec, x, y = initial_specifications(su.layout, d, su.vehicle.flight.g)
+    cols = list(f.columns)
+    mat = [v for v, _, _ in ARM_MATERIAL.values()]
+    D, mass, *_ = arm_tubes(spec[cols], np.hypot(x[cols], y[cols]), *mat)
+    t = {k: v for k, (v, _, _) in TRADE.items()}
+    ratios = _tail_shares(su)
+    tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * d[s] for s in _TAILS)
+    drag = cruise_drag(
+        d[MTOW],
+        su.vehicle.flight.g,
+        d[SPEED],
+        d[DENSITY],
+        d[AREA],
+        d["data:geometry:wing:span"],
+        su.calibration.cd0,
+        d["data:aerodynamics:wing:oswald_efficiency"],
+    )
+    return {
+        "arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
+        "tails_wet": WETTED_RATIO * sum(d[s] for s in _TAILS),
+        "arms_mass": float(mass.sum()),
+        "tails_mass": float(tails),
+        "battery": _battery_mass(drag, t),
+    }
+
+
+def mtow_terms(su) -> dict:
+    """The constraint form's MTOW terms (name -> initial-design value, kg), in summation order.
+
+    Effector masses, arms, tail structure, battery: the terms of
+    :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight` (the module notes).
+    """
+    i0 = initial_airframe(su)
+    return {
+        EFFECTORS_MASS: 0.0,
+        ARMS_MASS: i0["arms_mass"],
+        TAILS_MASS: i0["tails_mass"],
+        BATTERY_MASS: i0["battery"],
+    }
+
+
 class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
-    """C_D0 with the arms' and tails' drag, tail structure and battery mass, and the MTOW.
+    """C_D0 with the arms' and tails' drag, and the tail structure and battery masses.
 
     Inputs: arm lengths and diameters (m), tail and wing areas (m**2), the cruise
-    drag (N, from the nominal trim box), the effector masses and the fixed mass
-    (kg), and the assumptions of :data:`TRADE`. Outputs: ``data:aerodynamics:aircraft:cruise:CD0``,
-    the tail structure and battery masses (kg) and ``data:weight:aircraft:MTOW`` (kg).
+    drag (N, from the nominal trim box) and the assumptions of :data:`TRADE`.
+    Outputs: ``data:aerodynamics:aircraft:cruise:CD0``, the tail structure and
+    battery masses (kg). The MTOW they feed is closed by
+    :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight` with the terms of
+    :func:`mtow_terms`.
     """
 
     def setup(self):
@@ -182,13 +258,10 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
             self.add_input(name, val=val, units=units, desc=desc)
         self.add_input(ARMS_LENGTH, val=np.ones(n), units="m")
         self.add_input(ARMS_DIAMETER, val=np.full(n, 0.01), units="m")
-        self.add_input(ARMS_MASS, val=0.0, units="kg")
         for t in _TAILS:
             self.add_input(t, val=d[t], units="m**2")
         self.add_input(AREA, val=d[AREA], units="m**2")
         self.add_input(DRAG, val=1.0, units="N")
-        self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
-        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
         self.add_output(
             CD0, val=su.calibration.cd0, desc="parasitic drag coefficient, arms and tails included"
         )
@@ -196,55 +269,7 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
             TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)"
         )
         self.add_output(BATTERY_MASS, val=0.0, units="kg", desc="battery mass the cruise drag needs")
-        self.add_output(MTOW, val=d[MTOW], units="kg")
-        self._initial = self._initial_terms()
-
-    def _ratios(self):
-        """Tail area share of the control surfaces on each tail (initial design)."""
-        su = self.su
-        out = {t: 0.0 for t in _TAILS}
-        for f in su.layout.surfaces:
-            if f.parent_area_name in out:
-                out[f.parent_area_name] += su.design[f.ratio_name] * f.size
-        return out
-
-    def _initial_terms(self):
-        """(arm wetted area, tail structure mass, battery mass) of the initial design."""
-        su = self.su
-        d = su.design
-        f = _vtol(su)
-        spec, x, y = initial_specifications(su.layout, d, su.vehicle.flight.g)
-        cols = list(f.columns)
-        mat = [v for v, _, _ in ARM_MATERIAL.values()]
-        D, mass, *_ = arm_tubes(spec[cols], np.hypot(x[cols], y[cols]), *mat)
-        t = {k: v for k, (v, _, _) in TRADE.items()}
-        ratios = self._ratios()
-        tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * d[s] for s in _TAILS)
-        drag = cruise_drag(
-            d[MTOW],
-            su.vehicle.flight.g,
-            d[SPEED],
-            d[DENSITY],
-            d[AREA],
-            d["data:geometry:wing:span"],
-            su.calibration.cd0,
-            d["data:aerodynamics:wing:oswald_efficiency"],
-        )
-        return {
-            "arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
-            "tails_wet": WETTED_RATIO * sum(d[s] for s in _TAILS),
-            "arms_mass": float(mass.sum()),
-            "tails_mass": float(tails),
-            "battery": self._battery(drag, t),
-        }
-
-    @staticmethod
-    def _battery(drag, t):
-        return (
-            drag
-            * t["data:mission:cruise:range"]
-            / (t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
-        )
+        self._initial = initial_airframe(su)
 
     def setup_partials(self):
         self.declare_partials(
@@ -267,12 +292,10 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
             DRAG,
         ]
         self.declare_partials(BATTERY_MASS, energy)
-        self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS, ARMS_MASS], val=1.0)
-        self.declare_partials(MTOW, ["data:weight:airframe:tails:areal_density", *_TAILS, *energy])
 
     def _terms(self, inputs):
         t = {k: inputs[k][0] for k in TRADE}
-        ratios = self._ratios()
+        ratios = _tail_shares(self.su)
         arms_wet = float(np.sum(math.pi * inputs[ARMS_DIAMETER] * inputs[ARMS_LENGTH]))
         tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS)
         tails = sum(
@@ -290,19 +313,9 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
             su.calibration.cd0
             + cf * (ffa * (arms_wet - i0["arms_wet"]) + fft * (tails_wet - i0["tails_wet"])) / S
         )
-        battery = self._battery(inputs[DRAG][0], t)
+        battery = _battery_mass(inputs[DRAG][0], t)
         outputs[TAILS_MASS] = tails
         outputs[BATTERY_MASS] = battery
-        outputs[MTOW] = (
-            inputs[FIXED_MASS][0]
-            + inputs[EFFECTORS_MASS][0]
-            + inputs[ARMS_MASS][0]
-            - i0["arms_mass"]
-            + tails
-            - i0["tails_mass"]
-            + battery
-            - i0["battery"]
-        )
 
     def compute_partials(self, inputs, partials):
         i0 = self._initial
@@ -321,10 +334,8 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         for s in _TAILS:
             partials[CD0, s] = cf * fft * WETTED_RATIO / S
             partials[TAILS_MASS, s] = sigma_t * (1 - ratios[s])
-            partials[MTOW, s] = sigma_t * (1 - ratios[s])
         dsig = sum((1 - ratios[s]) * inputs[s][0] for s in _TAILS)
         partials[TAILS_MASS, "data:weight:airframe:tails:areal_density"] = dsig
-        partials[MTOW, "data:weight:airframe:tails:areal_density"] = dsig
         D = inputs[DRAG][0]
         R, eta, e = (
             t["data:mission:cruise:range"],
@@ -339,4 +350,3 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
             ("data:propulsion:battery:specific_energy", -mb / e),
         ):
             partials[BATTERY_MASS, name] = val
-            partials[MTOW, name] = val

@@ -139,14 +139,50 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
 
 
 class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
-    """``data:weight:aircraft:MTOW`` = ``data:weight:aircraft:fixed_mass`` + effector masses."""
+    r"""The MTOW closure: the fixed mass plus every mass term's change from the initial design.
+
+    .. math::
+        \mathrm{MTOW} = m_\mathrm{fixed} + \sum_k \left(m_k - m_{k,0}\right)
+
+    The calibrated fixed mass (:func:`~ftsizing.mdao.disciplines.calibration.calibrate`)
+    already holds each term's initial value m_k,0, so only its change is added. The
+    loop of Fig. 2 has one term, the effector masses (m_0 = 0: the fixed mass is
+    the vehicle's mass less its initial effectors); the constraint form adds the
+    arms, the tail structure and the battery (:mod:`~ftsizing.mdao.boxes.arm_structure`).
+
+    Options
+    -------
+    terms : dict, optional
+        Mass variable name -> its initial-design value m_k,0 (kg), summed in this
+        order; default ``{data:weight:effectors:mass: 0}``.
+    """
+
+    def initialize(self):
+        self._declare_scenario_options()
+        self.options.declare(
+            "terms",
+            default=None,
+            allow_none=True,
+            types=dict,
+            desc="mass variable name -> its initial-design value (kg); default: the effector masses",
+        )
+
+    def _terms(self) -> dict:
+        terms = self.options["terms"]
+        return {EFFECTORS_MASS: 0.0} if terms is None else dict(terms)
 
     def setup(self):
         su = self.su
-        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
-        self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
-        self.add_output(MTOW, val=su.design[MTOW], units="kg")
-        self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS], val=1.0)
+        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg", desc="calibrated fixed mass")
+        for name in self._terms():
+            self.add_input(name, val=0.0, units="kg", desc="mass term of the MTOW")
+        self.add_output(MTOW, val=su.design[MTOW], units="kg", desc="maximum takeoff weight")
+        self.declare_partials(MTOW, [FIXED_MASS, *self._terms()], val=1.0)
 
     def compute(self, inputs, outputs):
-        outputs[MTOW] = inputs[FIXED_MASS] + inputs[EFFECTORS_MASS]
+        total = inputs[FIXED_MASS][0]
+        for name, initial in self._terms().items():
+            total = total + inputs[name][0]
+            if initial:
+                total = total - initial
+        outputs[MTOW] = total

@@ -4,11 +4,12 @@
 
     MTOW ─▶ initial_sizing (K = 1) ─▶ effectiveness ─▶ arms ─▶ trade (C_D0) ─▶ nominal ─▶ constraints
       ▲                                   │                                      │ (drag)
-      └────────── trade (MTOW) ◀── mass ◀─┘◀─────────────────────────────────────┘
+      └── mtow ◀── trade (masses) ◀── mass ◀─┘◀──────────────────────────────────┘
 
 The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
-effectors at K = 1, their effectiveness (any component writing B_l, B_nl, limits:
-the calibrated route of the scenario today), the arm tubes (:mod:`~ftsizing.mdao.boxes.arm_structure`),
+effectors at K = 1, their effectiveness (the loop's box,
+:func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, or any component
+writing B_l, B_nl, limits), the arm tubes (:mod:`~ftsizing.mdao.boxes.arm_structure`),
 the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
 :class:`~ftsizing.mdao.boxes.constraints.FaultToleranceConstraints`.
 
@@ -17,6 +18,8 @@ structure, battery → MTOW → rotor thrusts and induced drag), converged by
 NonlinearBlockGS, with a DirectSolver for the total derivatives. ``mtow='input'``:
 MTOW is an input (the host tool, e.g. FAST-UAV, closes its own mass loop); the
 mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``.
+Either way the sum is the loop's :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight`,
+with the terms of :func:`~ftsizing.mdao.boxes.arm_structure.mtow_terms`.
 Every partial derivative on the path from the design
 variables to the objective and constraints is analytic.
 """
@@ -26,11 +29,14 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.boxes.arm_structure import BATTERY_MASS, TAILS_MASS, AirframeTrade, ArmStructure
+from ftsizing.mdao.boxes.arm_structure import (
+    AirframeTrade,
+    ArmStructure,
+    mtow_terms,
+)
 from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
-from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness
 from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.boxes.mass import EffectorMass
+from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
 from ftsizing.mdao.boxes.nominal_trim import (
     AREA,
     CD0,
@@ -44,6 +50,7 @@ from ftsizing.mdao.boxes.nominal_trim import (
     U0,
     NominalTrim,
 )
+from ftsizing.mdao.groups.sizing_loop import effectiveness_box, geometry_boxes
 
 __all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
 
@@ -77,7 +84,7 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         Options of :class:`FaultToleranceConstraints`.
     effectiveness : callable, optional
         Factory ``f(setup) -> System`` of the effectiveness box (default
-        :class:`ControlEffectiveness`): the swap point for design-driven effectiveness.
+        :func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, the loop's).
     maxiter, atol, rtol : NonlinearBlockGS options of the mass loop.
     """
 
@@ -97,17 +104,20 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         eff = self.options["effectiveness"]
         closed = self.options["mtow"] == "closed"
         loop = self.add_subsystem("loop", om.Group(), promotes=["*"])
+        for name, box in geometry_boxes(self.su):
+            loop.add_subsystem(name, box, promotes=["*"])
         loop.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
         loop.add_subsystem(
-            "effectiveness", eff(self.su) if eff else ControlEffectiveness(**kw), promotes=["*"]
+            "effectiveness", eff(self.su) if eff else effectiveness_box(self.su), promotes=["*"]
         )
         loop.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
         loop.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
+        loop.add_subsystem("trade", AirframeTrade(**kw), promotes=["*"])
         loop.add_subsystem(
-            "trade",
-            AirframeTrade(**kw),
+            "mtow",
+            MaximumTakeoffWeight(**kw, terms=mtow_terms(self.su)),
             promotes_inputs=["*"],
-            promotes_outputs=[CD0, TAILS_MASS, BATTERY_MASS, MTOW if closed else (MTOW, MTOW_ESTIMATE)],
+            promotes_outputs=[MTOW if closed else (MTOW, MTOW_ESTIMATE)],
         )
         loop.add_subsystem("nominal", NominalEffort(**kw), promotes=["*"])
         if closed:

@@ -40,26 +40,37 @@ from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation
 from ftsizing.mdao.boxes.xacai import XACAIPerFailure
 from ftsizing.mdao.variables import K_MAX, MTOW
 
-__all__ = ["FaultTolerantSizing", "SizingLoop"]
+__all__ = ["FaultTolerantSizing", "SizingLoop", "effectiveness_box", "geometry_boxes"]
 
 _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
 
 
-def _effectiveness_component(su):
-    """The class of the "control effectiveness" box for this set-up.
+def effectiveness_box(su, **kw) -> om.ExplicitComponent:
+    """The "control effectiveness" box for this set-up, built with ``setup=su`` and ``kw``.
 
     :class:`ControlEffectiveness` (coefficients calibrated on the vehicle, eq 34-37)
     for a vehicle given by its derivatives; :class:`EstimatedEffectiveness` (the
     textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
-    geometry) for a configuration model. It is built with ``setup=su, condition=c``.
+    geometry) for a configuration model, whose surface areas come from
+    :func:`geometry_boxes`. Every group that needs the box builds it here.
     """
-    return ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
+    cls = ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
+    return cls(setup=su, **kw)
+
+
+def geometry_boxes(su) -> list[tuple[str, om.ExplicitComponent]]:
+    """What a configuration model's effectiveness needs upstream of the initial sizing.
+
+    The surface area ratios from the configuration's geometry
+    (:class:`SurfaceAreaRatios`); nothing for a vehicle given by its derivatives.
+    """
+    return [] if su.vehicle.design is None else [("surface_ratios", SurfaceAreaRatios(setup=su))]
 
 
 def _add_point(group, su, c: int) -> None:
     """The boxes of condition ``c``: effectiveness, nominal trim, XACAI, sizing allocation."""
     kw = {"setup": su, "condition": c}
-    group.add_subsystem("effectiveness", _effectiveness_component(su)(**kw), promotes=["*"])
+    group.add_subsystem("effectiveness", effectiveness_box(su, condition=c), promotes=["*"])
     group.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
     group.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
     group.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
@@ -77,8 +88,8 @@ class SizingLoop(ScenarioOptions, om.Group):
     def setup(self):
         su = self.su
         kw = {"setup": su}
-        if su.vehicle.design is not None:  # surface areas from a configuration's geometry
-            self.add_subsystem("surface_ratios", SurfaceAreaRatios(**kw), promotes=["*"])
+        for name, box in geometry_boxes(su):
+            self.add_subsystem(name, box, promotes=["*"])
         self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
         if not su.multipoint:  # the sizing paper's loop, boxes and names as in Fig. 2
             _add_point(self, su, 0)
