@@ -4,7 +4,7 @@ Builds ``FaultTolerantDesign`` (paper_case_study: 66 failure cases, the exact
 index of each with its active-facet gradient, MTOW closed by the mass boxes),
 changes the design point (so that no cache answers) and times ``run_model`` +
 ``compute_totals`` of MTOW and the KS aggregate with respect to the three design
-variables of the shipped trade. Target (issue 11): ≤ 0.3 s. Baseline: the same
+variables of the shipped trade. Target: ≤ 0.3 s. Baseline: the same
 totals by finite differences of the whole model (``approx_totals``, forward,
 one model run per design variable).
 
@@ -21,10 +21,13 @@ import openmdao.api as om
 
 from ftsizing.mdao import load_setup
 from ftsizing.mdao.boxes.constraints import KS, MARGIN
-from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, FaultTolerantDesign
+from ftsizing.mdao.drivers.optimisation import optimisation_section
+from ftsizing.mdao.groups.fault_tolerant_design import FaultTolerantDesign
 from ftsizing.mdao.variables import MTOW
 
 TARGET_S = 0.3
+#: The shipped trade's design variables (paper_case_study's mdao.optimisation).
+DESIGN_VARIABLES = [d.name for d in optimisation_section(load_setup("paper_case_study")).design_variables]
 
 
 def problem(su, fd: bool):
@@ -46,7 +49,7 @@ def point_time(prob, repeat: int) -> tuple[float, float]:
             prob.set_val(k, v * (1 + 1e-3 * (i + 1)))
         t0, c0 = time.perf_counter(), time.process_time()
         prob.run_model()
-        prob.compute_totals(of=[MTOW, KS, MARGIN], wrt=list(DESIGN_VARIABLES))
+        prob.compute_totals(of=[MTOW, KS, MARGIN], wrt=DESIGN_VARIABLES)
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
     return float(np.median(wall)), float(np.median(cpu))

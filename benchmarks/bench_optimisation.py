@@ -1,7 +1,8 @@
 """Benchmark: the shipped trade solved by SLSQP with analytic derivatives against COBYLA.
 
 The problem is ``fault_tolerant_design_optim.yaml`` built in Python
-(:func:`ftsizing.mdao.groups.fault_tolerant_design.design_problem`): minimise MTOW over the
+(:func:`ftsizing.mdao.drivers.optimisation.design_problem`, from paper_case_study's
+``mdao.optimisation:`` section): minimise MTOW over the
 lift-rotor arm, the VTOL thrust-to-weight ratio and the fin area, subject to
 KS(exact-index margins) ≥ 0, MTOW closed by ftsizing's mass boxes. Both drivers
 start from the scenario's initial design; the script prints per driver the
@@ -20,14 +21,14 @@ import numpy as np
 
 from ftsizing.mdao import load_setup
 from ftsizing.mdao.boxes.constraints import KS, TOLERATED
-from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, design_problem
+from ftsizing.mdao.drivers.optimisation import design_problem, optimisation_section
 from ftsizing.mdao.variables import MTOW
 
 
 def run(optimizer: str, maxiter: int) -> dict:
     su = load_setup("paper_case_study")
     prob = design_problem(su, optimizer, maxiter=maxiter)
-    comp = prob.model.design.constraints
+    comp = prob.model.design.constraints.margins
     counts = {"partials": 0}
     original = comp.compute_partials
 
@@ -46,7 +47,7 @@ def run(optimizer: str, maxiter: int) -> dict:
         "evaluations": comp.iter_count - evals0,
         "gradients": counts["partials"],
         "wall_s": wall,
-        "x": {k: float(prob.get_val(k)[0]) for k in DESIGN_VARIABLES},
+        "x": {d.name: float(prob.get_val(d.name)[0]) for d in optimisation_section(su).design_variables},
         "MTOW": float(prob.get_val(MTOW)[0]),
         "KS": float(prob.get_val(KS).ravel()[0]),
         "tolerated": int(prob.get_val(TOLERATED)[0]),
@@ -74,7 +75,8 @@ def main(argv=None) -> int:
         f"largest design-variable difference "
         f"{max(abs(c['x'][k] - s['x'][k]) for k in s['x']):.2e}"
     )
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
+    for dv in optimisation_section(load_setup("paper_case_study")).design_variables:
+        name, lo, hi = dv.name, dv.lower, dv.upper
         v = s["x"][name]
         where = "at a bound" if min(v - lo, hi - v) <= 1e-6 * (hi - lo) else "interior"
         print(f"SLSQP optimum {name} = {v:.4f} in [{lo}, {hi}]: {where}")

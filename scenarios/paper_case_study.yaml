@@ -50,6 +50,22 @@ mdao:
     rotor: {max_thrust_N: 6.0, propeller_kg: 0.008, motor_kg: 0.040, esc_kg: 0.012}
     surface: {areal_density_kg_m2: 1.5, servo_kg: 0.009, servo_area_m2: 0.02}
   solver: {maxiter: 10, atol: 1.0e-6, rtol: 1.0e-8, use_aitken: false}
+  # The trade on the constraint form (docs/optimisation.md; FAST-OAD:
+  # fault_tolerant_design_optim.yaml): min MTOW s.t. KS(exact-index margins) >= 0.
+  optimisation:
+    # rho_ref held at the initial design's value: a fixed requirement, not one that
+    # moves with the fin being optimised
+    reference: input
+    # The lateral arm stays at the mid-half-wing station and the horizontal tail at its
+    # area (its size is set by longitudinal stability, which the margins do not see).
+    design_variables:
+      - {name: "data:geometry:vtol:rotor:x_arm", lower: 0.3, upper: 0.9, units: m}
+      - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.0, upper: 4.0}
+      - {name: "data:geometry:vertical_tail:area", lower: 0.015, upper: 0.08, units: "m**2"}
+    objective: {name: "data:weight:aircraft:MTOW", units: kg}
+    constraints:
+      - {name: "data:fault_tolerance:margin:ks", lower: 0.0}
+    driver: {optimizer: SLSQP, options: {tol: 1.0e-6, maxiter: 100, disp: false}}
 # ftsizing run also assesses these scenarios: Tables 3 and 4 of the sizing paper.
 outputs:
   assessment: [paper_loss_of_effectiveness, paper_lock_in_place]

@@ -20,8 +20,16 @@ from ftsizing.mdao.boxes.constraints import (
     FaultToleranceConstraints,
 )
 from ftsizing.mdao.disciplines.margins import case_index_gradient
-from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
+from ftsizing.mdao.drivers.optimisation import design_problem
+from ftsizing.mdao.groups.fault_tolerant_design import FaultTolerantDesign
 from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
+
+
+def _design_variables() -> dict:
+    """The shipped trade's design variables (paper_case_study's mdao.optimisation): name -> bounds."""
+    spec = load_setup("paper_case_study").study.mdao.optimisation
+    return {d.name: (d.lower, d.upper) for d in spec.design_variables}
+
 
 FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta2:lock@+25deg"]
 
@@ -312,7 +320,7 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
     assert not bad, bad
     totals = prob.check_totals(
-        of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None, step=1e-6, form="central"
+        of=[MTOW, KS], wrt=list(_design_variables()), out_stream=None, step=1e-6, form="central"
     )
     for key, v in totals.items():
         err = v["rel error"].forward if v["rel error"].forward is not None else v["rel error"].reverse
@@ -340,7 +348,7 @@ def test_the_shipped_trade_has_an_interior_optimum():
     prob.run_driver()
     assert prob.driver.result.success
     assert prob.get_val(KS)[0] >= -1e-6
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
+    for name, (lo, hi) in _design_variables().items():
         v = prob.get_val(name)[0]
         assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
 
@@ -366,7 +374,7 @@ def test_shipped_configuration_is_the_python_problem():
     text = (ir.files("ftsizing.plugin.configurations") / "fault_tolerant_design_optim.yaml").read_text()
     conf = yaml.safe_load(text)
     dvs = {d["name"]: (d["lower"], d["upper"]) for d in conf["optimization"]["design_variables"]}
-    assert dvs == DESIGN_VARIABLES
+    assert dvs == _design_variables()
     assert conf["optimization"]["constraints"] == [{"name": KS, "lower": 0.0}]
     assert conf["optimization"]["objective"][0]["name"] == MTOW
     assert conf["model"]["design"]["id"] == "ftsizing.fault_tolerant_design"

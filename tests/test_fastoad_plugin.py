@@ -222,7 +222,9 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
 @pytest.mark.slow
 def test_design_optim_finds_the_interior_trade(tmp_path):
     """fastoad optim on the constraint form (SLSQP, analytic derivatives) = the Python problem."""
-    from ftsizing.mdao.groups.fault_tolerant_design import DESIGN_VARIABLES
+    from ftsizing.mdao import load_setup
+
+    spec = load_setup("paper_case_study").study.mdao.optimisation
 
     fastoad("gen_conf", "conf.yaml", "-p", "ftsizing", "-s", DESIGN_OPTIM, cwd=tmp_path)
     fastoad("gen_inputs", "conf.yaml", "-f", cwd=tmp_path)
@@ -230,7 +232,7 @@ def test_design_optim_finds_the_interior_trade(tmp_path):
     assert "Optimization Complete" in log
     out = DataFile(str(tmp_path / "problem_outputs.xml"))
     assert np.ravel(out["data:fault_tolerance:margin:ks"].value)[0] >= -1e-6
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
+    for name, lo, hi in ((d.name, d.lower, d.upper) for d in spec.design_variables):
         v = out[name].value[0]
         assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
     nan = [v.name for v in out if np.any(np.isnan(np.asarray(v.value, dtype=float)))]

@@ -24,6 +24,7 @@ __all__ = [
     "DoeSpec",
     "EvaluationSpec",
     "MdaoSpec",
+    "OptimisationSection",
     "OutputsSpec",
     "SizingSpec",
 ]
@@ -140,6 +141,68 @@ class _Solver(StrictModel):
     use_aitken: bool = False
 
 
+# ------------------------------------------------------------------ mdao: optimisation:
+class _DesignVariable(StrictModel):
+    name: str = Field(description="FAST-OAD name of an input of the constraint form")
+    lower: float
+    upper: float
+    units: str | None = None
+    ref: float | None = Field(None, gt=0, description="value scaled to 1 for the driver")
+
+    @model_validator(mode="after")
+    def _range(self):
+        if not self.lower < self.upper:
+            raise ValueError(f"expected lower < upper, got [{self.lower}, {self.upper}]")
+        return self
+
+
+class _Objective(StrictModel):
+    name: str
+    units: str | None = None
+    ref: float | None = Field(None, gt=0, description="value scaled to 1 for the driver")
+
+
+class _Constraint(StrictModel):
+    name: str
+    lower: float | None = None
+    upper: float | None = None
+    units: str | None = None
+    ref: float | None = Field(None, gt=0, description="value scaled to 1 for the driver")
+
+    @model_validator(mode="after")
+    def _bounded(self):
+        if self.lower is None and self.upper is None:
+            raise ValueError("give lower, upper or both")
+        if self.lower is not None and self.upper is not None and not self.lower <= self.upper:
+            raise ValueError(f"expected lower <= upper, got [{self.lower}, {self.upper}]")
+        return self
+
+
+class _Driver(StrictModel):
+    optimizer: str = Field(description="om.ScipyOptimizeDriver's optimizer (SLSQP, COBYLA, ...)")
+    options: dict[str, Any] = Field({}, description="om.ScipyOptimizeDriver options (tol, maxiter, disp)")
+
+
+class OptimisationSection(StrictModel):
+    """The ``mdao.optimisation:`` section: the problem a driver solves on the constraint form.
+
+    Design variables (inputs of :class:`~ftsizing.mdao.groups.fault_tolerant_design.FaultTolerantDesign`,
+    with bounds, units and scaling), the objective, the constraints, the driver
+    (``om.ScipyOptimizeDriver``: optimizer and options), and how the requirement
+    ρ_ref is held (``reference``: ``input`` keeps the initial design's value,
+    ``design`` follows the design). Built by :mod:`ftsizing.mdao.drivers.optimisation`.
+    """
+
+    description: str = ""
+    reference: Literal["design", "input"] = Field(
+        description="rho_ref of the initial design held fixed (input) or the current design's (design)"
+    )
+    design_variables: list[_DesignVariable] = Field(min_length=1)
+    objective: _Objective
+    constraints: list[_Constraint] = []
+    driver: _Driver
+
+
 class MdaoSpec(StrictModel):
     """The ``mdao:`` section: the loop of the XDSM (:mod:`ftsizing.mdao.design`)."""
 
@@ -155,6 +218,7 @@ class MdaoSpec(StrictModel):
     mass_model: _MassModel
     solver: _Solver = _Solver()
     rank_tol: float | None = Field(None, gt=0)
+    optimisation: OptimisationSection | None = None
     description: str = ""
 
     @field_validator("families")

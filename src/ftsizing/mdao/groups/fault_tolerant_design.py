@@ -140,34 +140,3 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
             ),
             promotes=["*"],
         )
-
-
-#: The shipped trade (configuration ``fault_tolerant_design_optim.yaml``): name -> (lower, upper).
-#: The lateral arm stays at the scenario's mid-half-wing station and the horizontal tail at its
-#: area (its size is set by longitudinal stability, which the margins do not see).
-DESIGN_VARIABLES = {
-    "data:geometry:vtol:rotor:x_arm": (0.3, 0.9),
-    "data:propulsion:vtol:thrust_to_weight": (1.0, 4.0),
-    "data:geometry:vertical_tail:area": (0.015, 0.08),
-}
-
-
-def design_problem(setup, optimizer: str = "SLSQP", *, maxiter: int = 100, tol: float = 1e-6):
-    """The shipped trade as an :class:`om.Problem`: min MTOW s.t. KS(margins) ≥ 0.
-
-    ρ_ref is held at the initial design's value (``reference='input'``): the
-    requirement is the authority the baseline fixed-wing effectors have, not a
-    target that moves with the tail area being optimised.
-    """
-    from ftsizing.mdao.boxes.constraints import KS
-    from ftsizing.mdao.variables import MTOW as _MTOW
-
-    prob = om.Problem(reports=False)
-    prob.model.add_subsystem("design", FaultTolerantDesign(setup=setup, reference="input"), promotes=["*"])
-    prob.driver = om.ScipyOptimizeDriver(optimizer=optimizer, tol=tol, maxiter=maxiter, disp=False)
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
-        prob.model.add_design_var(name, lower=lo, upper=hi)
-    prob.model.add_objective(_MTOW)
-    prob.model.add_constraint(KS, lower=0.0)
-    prob.setup()
-    return prob
