@@ -415,3 +415,19 @@ def test_each_condition_of_the_converged_design_sized_standalone(hybrid):
         kmax = size(study, cases=[1]).case(1).kmax
         per.append([1.0 if kmax[n] is None else kmax[n] for n in names])
     np.testing.assert_allclose(np.max(per, axis=0), list(hybrid.K_max.values()), atol=1e-6)
+
+
+def test_every_condition_array_is_keyed_by_its_tags(hybrid):
+    """mdao.json keys each condition's arrays as the single-point loop's (cases, axes, effectors)."""
+    from ftsizing.mdao.drivers.run import named_values
+
+    named = named_values(hybrid.values, hybrid.units, hybrid.setup, hybrid.keys)
+    cases = hybrid.setup.case_names
+    for c in ("hover", "cruise"):
+        assert named[f"data:sizing:{c}:cases:K"]["keys"] == "case×effector"
+        assert list(named[f"data:sizing:{c}:cases:K"]["value"]) == cases
+        assert named[f"data:control:{c}:xacai:as_sized"]["keys"] == "case"
+        assert named[f"data:control:{c}:rank:margin"]["keys"] == "case"
+        assert named[f"data:control:{c}:effectiveness:linear"]["keys"] == "axis×effector"
+        assert named[f"data:control:{c}:nominal_effort"]["keys"] == "axis"
+    assert "entry" not in {str(v["keys"]).split("×")[0] for v in named.values()}

@@ -70,3 +70,23 @@ def status_code(status: str) -> float:
 def status_name(code) -> str:
     """The status string of a ``data:sizing:cases:status`` number."""
     return STATUS_CODES[round(float(code))]
+
+
+#: Tags of an array output (``add_output(..., tags=[...])``): what its entries are.
+#: :func:`~ftsizing.mdao.drivers.run.named_values` keys the entries by them
+#: (a case × effector matrix carries both its row and its column tag).
+BY_CASE = "ftsizing:by_case"  # one entry (row) per failure case of the scenario
+BY_AXIS = "ftsizing:by_axis"  # one entry (row) per axis X Y Z L M N
+BY_EFFECTOR = "ftsizing:by_effector"  # one entry (column) per effector
+_BY_FAMILY = "ftsizing:by_family:"  # one entry per member of a family: by_family(name)
+KEY_TAGS = (BY_CASE, BY_AXIS, BY_EFFECTOR)
+
+
+def by_family(name: str) -> str:
+    """The tag of an output with one entry per member of the family ``name``."""
+    return _BY_FAMILY + name
+
+
+def family_of_tags(tags) -> str | None:
+    """The family named by a :func:`by_family` tag among ``tags``, or None."""
+    return next((t[len(_BY_FAMILY) :] for t in tags if t.startswith(_BY_FAMILY)), None)

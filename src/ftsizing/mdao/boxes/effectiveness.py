@@ -30,7 +30,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.calibration import _ARMS, effectiveness_basis, thrust_axis
-from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.vehicle import AXES
 
 __all__ = ["ControlEffectiveness", "effectiveness"]
@@ -75,10 +75,24 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
             self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
             for axis in ("x", "y") if f.has_position else ():
                 self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
-        self.add_output(self._bl, val=np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
-        self.add_output(self._bnl, val=np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
-        self.add_output(self.var(LOWER), val=su.vehicle.lower, desc="input lower limits, SI")
-        self.add_output(self.var(UPPER), val=su.vehicle.upper, desc="input upper limits, SI")
+        self.add_output(
+            self._bl,
+            val=np.zeros((6, m)),
+            tags=[BY_AXIS, BY_EFFECTOR],
+            desc="linear effectiveness, rows X Y Z L M N",
+        )
+        self.add_output(
+            self._bnl,
+            val=np.zeros((6, m)),
+            tags=[BY_AXIS, BY_EFFECTOR],
+            desc="even-term effectiveness (|delta|)",
+        )
+        self.add_output(
+            self.var(LOWER), val=su.vehicle.lower, tags=[BY_EFFECTOR], desc="input lower limits, SI"
+        )
+        self.add_output(
+            self.var(UPPER), val=su.vehicle.upper, tags=[BY_EFFECTOR], desc="input upper limits, SI"
+        )
         self._even = np.column_stack([e.even_mask for e in su.vehicle.effectors]).ravel()
 
     def setup_partials(self):

@@ -27,7 +27,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import BL, BNL, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER
 from ftsizing.model.design_inputs import VARIABLES
 
 __all__ = ["LOOP_NAMES", "EstimatedEffectiveness", "SurfaceAreaRatios", "geometry_inputs"]
@@ -134,10 +134,24 @@ class EstimatedEffectiveness(_GeometryInputs):
             for axis, pos in (("x", x), ("y", y)) if f.has_position else ():
                 self._input(f.position_name(axis), pos[cols], units="m")
         self._add_geometry()
-        self._output(self.var(BL), np.zeros((6, m)), desc="linear effectiveness, rows X Y Z L M N")
-        self._output(self.var(BNL), np.zeros((6, m)), desc="even-term effectiveness (|delta|)")
-        self.add_output(self.var(LOWER), val=su.vehicle.lower, desc="input lower limits, SI")
-        self.add_output(self.var(UPPER), val=su.vehicle.upper, desc="input upper limits, SI")
+        self._output(
+            self.var(BL),
+            np.zeros((6, m)),
+            tags=[BY_AXIS, BY_EFFECTOR],
+            desc="linear effectiveness, rows X Y Z L M N",
+        )
+        self._output(
+            self.var(BNL),
+            np.zeros((6, m)),
+            tags=[BY_AXIS, BY_EFFECTOR],
+            desc="even-term effectiveness (|delta|)",
+        )
+        self.add_output(
+            self.var(LOWER), val=su.vehicle.lower, tags=[BY_EFFECTOR], desc="input lower limits, SI"
+        )
+        self.add_output(
+            self.var(UPPER), val=su.vehicle.upper, tags=[BY_EFFECTOR], desc="input upper limits, SI"
+        )
         self._even = su.vehicle.design.even_masks
 
     def setup_partials(self):

@@ -28,7 +28,7 @@ import openmdao.api as om
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
 from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
+from ftsizing.mdao.variables import BL, BNL, BY_CASE, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
 from ftsizing.model.failures import failure_state_matrix
 
 __all__ = ["FailureTrimAndRank", "case_rank"]
@@ -72,14 +72,20 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         self.add_input(
             self.var(SOLVED), val=np.zeros(p), desc="1 where the case's sizing met its requirement"
         )
-        self.add_output(self.var(MARGIN), val=np.zeros(p), desc="PBH margin per case (relative)")
-        self.add_output(self.var(RANK), val=np.zeros(p), desc="smallest PBH rank per case")
         self.add_output(
-            self.var(FULL), val=np.zeros(p), desc="1 where the controllability matrix has full rank"
+            self.var(MARGIN), val=np.zeros(p), tags=[BY_CASE], desc="PBH margin per case (relative)"
+        )
+        self.add_output(self.var(RANK), val=np.zeros(p), tags=[BY_CASE], desc="smallest PBH rank per case")
+        self.add_output(
+            self.var(FULL),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            desc="1 where the controllability matrix has full rank",
         )
         self.add_output(
             self.var(CONTROLLABLE),
             val=np.zeros(p),
+            tags=[BY_CASE],
             desc="1 where the rank is full and the authority requirement met (eq 32, 51)",
         )
 

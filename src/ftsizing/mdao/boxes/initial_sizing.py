@@ -28,7 +28,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import K_MAX, MTOW
+from ftsizing.mdao.variables import K_MAX, MTOW, by_family
 
 __all__ = ["InitialEffectorSizing", "initial_specifications"]
 
@@ -53,6 +53,7 @@ class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
         self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
         parents = set()
         for f in su.layout.families:
+            tags = [by_family(f.name)]
             self.add_input(f.ratio_name, val=d[f.ratio_name])
             if f.kind == "surface" and f.parent_area_name not in parents:
                 parents.add(f.parent_area_name)
@@ -60,9 +61,9 @@ class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
             for arm in f.arm_names:
                 self.add_input(arm, val=d[arm], units="m")
             for axis in ("x", "y") if f.has_position else ():
-                self.add_output(f.position_name(axis), val=np.zeros(f.size), units="m")
-            self.add_output(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
-            self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units)
+                self.add_output(f.position_name(axis), val=np.zeros(f.size), units="m", tags=tags)
+            self.add_output(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags)
+            self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags)
 
     def setup_partials(self):
         for f in self.su.layout.families:

@@ -36,6 +36,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.variables import (
+    BY_EFFECTOR,
     DRIVING_CASE,
     DRIVING_CONDITION,
     K_CASES,
@@ -98,11 +99,12 @@ class KmaxAggregation(_StackedCases):
     def setup(self):
         self._add_case_inputs()
         m = self.su.layout.m
-        self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
+        self.add_output(K_MAX, val=np.ones(m), tags=[BY_EFFECTOR], desc="maximum sizing factors (eq 53)")
         self.add_output(
             DRIVER,
             val=np.full(m, float(NO_DRIVER)),
             ref=VERDICT_REF,
+            tags=[BY_EFFECTOR],
             desc="index of the case that sets each K_max (scenario order; -1: none)",
         )
 
@@ -139,11 +141,13 @@ class SizingOutcome(_StackedCases):
         self.add_output(
             DRIVING_CONDITION,
             val=-np.ones(m),
+            tags=[BY_EFFECTOR],
             desc="index of the condition that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(
             DRIVING_CASE,
             val=-np.ones(m),
+            tags=[BY_EFFECTOR],
             desc="index of the failure case that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")

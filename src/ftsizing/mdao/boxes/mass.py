@@ -42,7 +42,7 @@ from ftsizing.mdao.disciplines.physics import (
     surface_mass,
     surface_mass_reference_partials,
 )
-from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROTOR_REF, SURFACE_REF
+from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROTOR_REF, SURFACE_REF, by_family
 
 __all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
 
@@ -78,7 +78,7 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
         self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
         for f in su.layout.families:
             self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
-            self.add_output(f.mass_name, val=np.zeros(f.size), units="kg")
+            self.add_output(f.mass_name, val=np.zeros(f.size), units="kg", tags=[by_family(f.name)])
         self.add_output(EFFECTORS_MASS, val=0.0, units="kg")
 
     def setup_partials(self):

@@ -36,6 +36,8 @@ from ftsizing.mdao.variables import (
     AREA,
     BL,
     BNL,
+    BY_AXIS,
+    BY_EFFECTOR,
     CD0,
     DENSITY,
     LOWER,
@@ -91,11 +93,15 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
             (UPPER, su.vehicle.upper),
         ):
             self.add_input(self.var(name), val=val)
-        self.add_output(self._u0, val=su.vehicle.u0_full, desc="nominal effort X Y Z L M N (eq 11)")
+        self.add_output(
+            self._u0, val=su.vehicle.u0_full, tags=[BY_AXIS], desc="nominal effort X Y Z L M N (eq 11)"
+        )
         if not self._hover:
             self.add_output(self._cl, val=0.5)
             self.add_output(self._drag, val=1.0, units="N")
-        self.add_output(self._trim, val=np.zeros(m), desc="nominal trimmed inputs (eq 48), SI")
+        self.add_output(
+            self._trim, val=np.zeros(m), tags=[BY_EFFECTOR], desc="nominal trimmed inputs (eq 48), SI"
+        )
 
     def setup_partials(self):
         smooth = self._smooth

@@ -30,6 +30,8 @@ from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import (
     BL,
     BNL,
+    BY_CASE,
+    BY_EFFECTOR,
     DELTA_CASES,
     K_CASES,
     LOWER,
@@ -110,14 +112,29 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         self.add_vehicle_inputs()
         self.add_input(self.var(RHO_REF), val=1.0)
         self.add_input(self.var(SIZABLE), val=np.ones(p), desc="1 where the case is sized, else 0")
-        self.add_output(self.var(K_CASES), val=np.ones((p, m)), desc="sizing factors per case (eq 52)")
-        self.add_output(self.var(DELTA_CASES), val=np.zeros((p, m)), desc="trimmed inputs per case, SI")
-        self.add_output(self.var(RESIDUAL), val=np.zeros(p), desc="equilibrium residual per case")
-        self.add_output(self.var(SOLVED), val=np.zeros(p), desc="1 where the requirement was met")
+        self.add_output(
+            self.var(K_CASES),
+            val=np.ones((p, m)),
+            tags=[BY_CASE, BY_EFFECTOR],
+            desc="sizing factors per case (eq 52)",
+        )
+        self.add_output(
+            self.var(DELTA_CASES),
+            val=np.zeros((p, m)),
+            tags=[BY_CASE, BY_EFFECTOR],
+            desc="trimmed inputs per case, SI",
+        )
+        self.add_output(
+            self.var(RESIDUAL), val=np.zeros(p), tags=[BY_CASE], desc="equilibrium residual per case"
+        )
+        self.add_output(
+            self.var(SOLVED), val=np.zeros(p), tags=[BY_CASE], desc="1 where the requirement was met"
+        )
         self.add_output(
             self.var(STATUS),
             val=np.full(p, status_code("not sized")),
             ref=VERDICT_REF,
+            tags=[BY_CASE],
             desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, 3 failed, 4 not sized",
         )
 

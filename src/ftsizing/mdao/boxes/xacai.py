@@ -46,7 +46,7 @@ from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
+from ftsizing.mdao.variables import BL, BNL, BY_CASE, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 
@@ -120,12 +120,20 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.add_vehicle_inputs()
         self.add_output(self.var(RHO_REF), val=1.0, desc="reference XACAI rho_ref (eq 51)")
         self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
-        self.add_output(self.var(AS_SIZED), val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
-        self.add_output(self.var(MAX_RESIZED), val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
+        self.add_output(
+            self.var(AS_SIZED), val=np.zeros(p), tags=[BY_CASE], desc="XACAI per failure case, K = I (eq 43)"
+        )
+        self.add_output(
+            self.var(MAX_RESIZED),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            desc="largest XACAI within 1 <= K <= k_cap",
+        )
         self.add_output(
             self.var(SIZABLE),
             val=np.ones(p),
             ref=VERDICT_REF,
+            tags=[BY_CASE],
             desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0",
         )
 

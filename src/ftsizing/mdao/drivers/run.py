@@ -76,6 +76,9 @@ class MdaoResult:
     met, unmet : int
         (condition, case) pairs sized to the requirement, and those not (not sizable within
         ``k_cap`` or not solved); they do not drive K_max.
+    units, keys : dict
+        By output name: its units, and the tags that say what its entries are
+        (:func:`output_keys`).
     point_vehicles : dict
         By condition name, the converged vehicle flown there (``vehicle`` is the first).
     """
@@ -98,6 +101,7 @@ class MdaoResult:
     met: int = 0
     unmet: int = 0
     units: dict = field(default_factory=dict)
+    keys: dict = field(default_factory=dict)
     point_vehicles: dict = field(default_factory=dict)
 
     @property
@@ -182,7 +186,7 @@ class MdaoResult:
         doc = {
             **self.summary(),
             "effector_units": effector_si_units(self.setup.vehicle),
-            "values": named_values(self.values, self.units, self.setup),
+            "values": named_values(self.values, self.units, self.setup, self.keys),
             "cases": rows,
         }
         return text_out(json_text(doc), path, force=force)
@@ -417,6 +421,7 @@ def _collect(prob, su, converged, count, residuals, history, elapsed, solver) ->
         solve_time=elapsed,
         solver=solver,
         units=units,
+        keys=output_keys(prob),
         driver_pairs=_driver_pairs(prob, su),
         met=int(prob.get_val(V.MET)[0]),
         unmet=int(prob.get_val(V.UNMET)[0]),
@@ -433,60 +438,58 @@ def _pass(h: dict) -> dict:
 AXES = ("X", "Y", "Z", "L", "M", "N")
 
 
-def _family_of(name: str, size: int, su: MdaoSetup):
-    """The family whose effectors a per-family array ``name`` of ``size`` entries holds."""
-    for f in su.layout.families:
-        tail = ":".join(f.prefix.split(":")[2:])
-        if len(f.columns) == size and (
-            name.startswith(f.prefix + ":")
-            or f":{f.name}:" in name
-            or (f.geometry and name.startswith(f.geometry + ":"))
-            or f":{tail}:" in name
-        ):
-            return f
-    return None
+def output_keys(prob) -> dict:
+    """Promoted output name -> the key tags it was declared with (``add_output(tags=...)``).
+
+    Only the tags of :mod:`ftsizing.mdao.variables` that say what an array's entries
+    are (``BY_CASE``, ``BY_AXIS``, ``BY_EFFECTOR``, ``by_family(name)``).
+    """
+    meta = prob.model.get_io_metadata(iotypes="output", metadata_keys=["tags"], get_remote=True)
+    out = {}
+    for m in meta.values():
+        tags = sorted(t for t in m["tags"] if t in V.KEY_TAGS or V.family_of_tags([t]))
+        out[m["prom_name"]] = tags
+    return out
 
 
-#: Outputs with one entry per failure case of the loop (a row per case for a matrix).
-CASE_PREFIXES = (
-    "data:sizing:cases:",
-    "data:control:rank:",
-    "data:control:controllable",
-    "data:control:xacai:",
-)
+def _keyed(a: np.ndarray, tags, su: MdaoSetup):
+    """(what the entries are keyed by, the value keyed by names) of one output array.
 
-
-def _keyed(name: str, a: np.ndarray, su: MdaoSetup):
-    """(what the entries are keyed by, the value keyed by names) of one output array."""
+    ``tags``: the output's key tags (:func:`output_keys`); an array without any is
+    keyed by entry number.
+    """
     effectors, cases = list(su.vehicle.names), su.case_names
     if a.size == 1:
         return None, a.reshape(-1)[0]
-    per_case = name.startswith(CASE_PREFIXES) and a.shape[0] == len(cases)
-    per_axis = name in (V.U0, V.BL, V.BNL) and a.shape[0] == len(AXES)
-    if a.ndim == 2 and a.shape[1] == len(effectors) and (per_case or per_axis):
-        rows, what = (cases, "case") if per_case else (AXES, "axis")
-        return f"{what}×effector", {r: dict(zip(effectors, v)) for r, v in zip(rows, a.tolist())}
+    rows = {V.BY_CASE: ("case", cases), V.BY_AXIS: ("axis", AXES)}
+    row = next((rows[t] for t in rows if t in tags), None)
+    if row is not None and a.ndim == 2 and V.BY_EFFECTOR in tags:
+        what, names = row
+        return f"{what}×effector", {r: dict(zip(effectors, v)) for r, v in zip(names, a.tolist())}
     flat = a.reshape(-1).tolist()
-    if per_case or per_axis:
-        return ("case", dict(zip(cases, flat))) if per_case else ("axis", dict(zip(AXES, flat)))
-    if len(flat) == len(effectors):
+    if row is not None:
+        return row[0], dict(zip(row[1], flat))
+    if V.BY_EFFECTOR in tags:
         return "effector", dict(zip(effectors, flat))
-    f = _family_of(name, len(flat), su)
-    if f is not None:
-        return f"family:{f.name}", {effectors[c]: v for c, v in zip(f.columns, flat)}
+    family = V.family_of_tags(tags)
+    if family is not None:
+        f = next(f for f in su.layout.families if f.name == family)
+        return f"family:{family}", {effectors[c]: v for c, v in zip(f.columns, flat)}
     return "entry", {str(i + 1): v for i, v in enumerate(flat)}
 
 
-def named_values(values: dict, units: dict, su: MdaoSetup) -> dict:
+def named_values(values: dict, units: dict, su: MdaoSetup, keys: dict | None = None) -> dict:
     """Every output by FAST-OAD name: ``{units, keys, value}``, arrays keyed by the names
-    of their entries (effector, case, axis, member of a family)."""
+    of their entries (effector, case, axis, member of a family) as their tags say
+    (``keys``: :func:`output_keys`)."""
+    keys = keys or {}
     out = {}
     for name, v in values.items():
-        keys, value = _keyed(name, np.asarray(v, dtype=object), su)
+        what, value = _keyed(np.asarray(v, dtype=object), keys.get(name, ()), su)
         unit = units.get(name)
         out[name] = {
             "units": None if unit in (None, "n/a") else unit,
-            "keys": keys,
+            "keys": what,
             "value": to_jsonable(value),
         }
     return out
