@@ -17,7 +17,7 @@ import numpy as np
 
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
-from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
+from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, U0, UPPER
 from ftsizing.model.vehicle import rigid_body_state_matrix
 
 __all__ = [
@@ -102,11 +102,10 @@ class ScenarioOptions:
     def add_vehicle_inputs(self) -> None:
         """Declare the linear model the effectiveness box produces: B_l, B_nl, limits, u0."""
         veh, m = self.su.vehicle, self.su.layout.m
-        self.add_input(self.var(BL), val=np.zeros((6, m)))
-        self.add_input(self.var(BNL), val=np.zeros((6, m)))
-        self.add_input(self.var(LOWER), val=veh.lower)
-        self.add_input(self.var(UPPER), val=veh.upper)
-        self.add_input(self.var(U0), val=veh.u0_full)
+        for name, val in ((BL, np.zeros((6, m))), (BNL, np.zeros((6, m))), (LOWER, veh.lower)):
+            self.add_input(self.var(name), val=val, units=None, desc=MODEL_DESC[name])
+        self.add_input(self.var(UPPER), val=veh.upper, units=None, desc=MODEL_DESC[UPPER])
+        self.add_input(self.var(U0), val=veh.u0_full, units=None, desc=MODEL_DESC[U0])
 
     def vehicle_from_inputs(self, inputs, mass=None):
         """The scenario's vehicle at this box's condition with the inputs of

@@ -29,6 +29,16 @@ ROTOR_REF = {
     "motor_kg": (f"{_R}:motor_mass", "kg"),
     "esc_kg": (f"{_R}:esc_mass", "kg"),
 }
+#: Description of each scaling-law reference input (mass.py), by its mass_model key.
+REFERENCE_DESC = {
+    "max_thrust_N": "max thrust of the reference rotor unit of the scaling laws",
+    "propeller_kg": "propeller mass of the reference rotor unit",
+    "motor_kg": "motor mass of the reference rotor unit",
+    "esc_kg": "ESC mass of the reference rotor unit",
+    "areal_density_kg_m2": "areal density of a control-surface panel",
+    "servo_kg": "mass of the reference servo",
+    "servo_area_m2": "surface area the reference servo moves",
+}
 _S = "data:weight:flight_controls"
 SURFACE_REF = {
     "areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
@@ -90,3 +100,31 @@ def by_family(name: str) -> str:
 def family_of_tags(tags) -> str | None:
     """The family named by a :func:`by_family` tag among ``tags``, or None."""
     return next((t[len(_BY_FAMILY) :] for t in tags if t.startswith(_BY_FAMILY)), None)
+
+
+#: Description of the linear model's arrays (every box that reads or writes them).
+MODEL_DESC = {
+    BL: "linear effectiveness per unit input, rows X Y Z L M N (SI per input unit)",
+    BNL: "even-term effectiveness per unit |input|, rows X Y Z L M N (SI per input unit)",
+    LOWER: "lower input limits, SI (rad for a surface, the rotor's own unit)",
+    UPPER: "upper input limits, SI (rad for a surface, the rotor's own unit)",
+    U0: "nominal effort X Y Z L M N the effectors hold (eq 11), N and N*m",
+}
+
+
+def family_desc(family, what: str) -> str:
+    """Description of a family's FAST-OAD variable ``what`` (``spec``, ``initial_spec``,
+    ``ratio``, ``parent_area``, ``arm``, ``position``, ``mass``)."""
+    spec = "area" if family.kind == "surface" else "max thrust"
+    n = family.name
+    return {
+        "spec": f"{spec} of each {n} effector, K_max applied",
+        "initial_spec": f"initial (K = 1) {spec} of each {n} effector",
+        "ratio": f"area of each {n} over its parent surface's area"
+        if family.kind == "surface"
+        else f"thrust-to-weight ratio of the {n} family",
+        "parent_area": f"area of the lifting surface the {n} family is part of",
+        "arm": f"arm length of the {n} family (scales its rotor positions)",
+        "position": f"position of each {n} effector, body axes",
+        "mass": f"mass of each {n} effector",
+    }[what]

@@ -44,7 +44,7 @@ import openmdao.api as om
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
-from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED
+from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED, family_desc
 
 __all__ = [
     "ARMS_MASS",
@@ -119,8 +119,12 @@ class ArmStructure(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         f = self.fam = _vtol(su)
         for axis in ("x", "y"):
-            self.add_input(f.arm_name(axis), val=su.design[f.arm_name(axis)], units="m")
-        self.add_input(f.initial_spec_name, val=np.ones(f.size), units="N")
+            self.add_input(
+                f.arm_name(axis), val=su.design[f.arm_name(axis)], units="m", desc=family_desc(f, "arm")
+            )
+        self.add_input(
+            f.initial_spec_name, val=np.ones(f.size), units="N", desc=family_desc(f, "initial_spec")
+        )
         for name, (val, units, desc) in ARM_MATERIAL.items():
             self.add_input(name, val=val, units=units, desc=desc)
         self.add_output(ARMS_LENGTH, val=np.ones(f.size), units="m", desc="length of each rotor arm")
@@ -256,14 +260,19 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         n = _vtol(su).size
         for name, (val, units, desc) in TRADE.items():
             self.add_input(name, val=val, units=units, desc=desc)
-        self.add_input(ARMS_LENGTH, val=np.ones(n), units="m")
-        self.add_input(ARMS_DIAMETER, val=np.full(n, 0.01), units="m")
+        self.add_input(ARMS_LENGTH, val=np.ones(n), units="m", desc="length of each rotor arm")
+        self.add_input(
+            ARMS_DIAMETER, val=np.full(n, 0.01), units="m", desc="outer diameter of each rotor arm tube"
+        )
         for t in _TAILS:
-            self.add_input(t, val=d[t], units="m**2")
-        self.add_input(AREA, val=d[AREA], units="m**2")
-        self.add_input(DRAG, val=1.0, units="N")
+            self.add_input(t, val=d[t], units="m**2", desc="tail area")
+        self.add_input(AREA, val=d[AREA], units="m**2", desc="wing reference area")
+        self.add_input(DRAG, val=1.0, units="N", desc="cruise drag (nominal trim)")
         self.add_output(
-            CD0, val=su.calibration.cd0, desc="parasitic drag coefficient, arms and tails included"
+            CD0,
+            val=su.calibration.cd0,
+            units=None,
+            desc="parasitic drag coefficient, arms and tails included",
         )
         self.add_output(
             TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)"

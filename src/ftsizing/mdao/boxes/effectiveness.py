@@ -30,7 +30,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.calibration import _ARMS, effectiveness_basis, thrust_axis
-from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER, family_desc
 from ftsizing.model.vehicle import AXES
 
 __all__ = ["ControlEffectiveness", "effectiveness"]
@@ -69,29 +69,46 @@ class ControlEffectiveness(ScenarioOptions, om.ExplicitComponent):
         m = su.layout.m
         self._speed, self._density = self.var(SPEED), self.var(DENSITY)
         self._bl, self._bnl = self.var(BL), self.var(BNL)
-        self.add_input(self._speed, val=su.design[self._speed], units="m/s")
-        self.add_input(self._density, val=su.design[self._density], units="kg/m**3")
+        self.add_input(self._speed, val=su.design[self._speed], units="m/s", desc="flight speed")
+        self.add_input(self._density, val=su.design[self._density], units="kg/m**3", desc="air density")
         for f in su.layout.families:
-            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
+            self.add_input(
+                f.initial_spec_name,
+                val=np.ones(f.size),
+                units=f.spec_units,
+                desc=family_desc(f, "initial_spec"),
+            )
             for axis in ("x", "y") if f.has_position else ():
-                self.add_input(f.position_name(axis), val=np.zeros(f.size), units="m")
+                self.add_input(
+                    f.position_name(axis), val=np.zeros(f.size), units="m", desc=family_desc(f, "position")
+                )
         self.add_output(
             self._bl,
             val=np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
+            units=None,
             desc="linear effectiveness, rows X Y Z L M N",
         )
         self.add_output(
             self._bnl,
             val=np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
+            units=None,
             desc="even-term effectiveness (|delta|)",
         )
         self.add_output(
-            self.var(LOWER), val=su.vehicle.lower, tags=[BY_EFFECTOR], desc="input lower limits, SI"
+            self.var(LOWER),
+            val=su.vehicle.lower,
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="input lower limits, SI",
         )
         self.add_output(
-            self.var(UPPER), val=su.vehicle.upper, tags=[BY_EFFECTOR], desc="input upper limits, SI"
+            self.var(UPPER),
+            val=su.vehicle.upper,
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="input upper limits, SI",
         )
         self._even = np.column_stack([e.even_mask for e in su.vehicle.effectors]).ravel()
 

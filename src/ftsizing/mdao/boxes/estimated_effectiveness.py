@@ -27,7 +27,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER
+from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER, family_desc
 from ftsizing.model.design_inputs import VARIABLES
 
 __all__ = ["LOOP_NAMES", "EstimatedEffectiveness", "SurfaceAreaRatios", "geometry_inputs"]
@@ -125,32 +125,44 @@ class EstimatedEffectiveness(_GeometryInputs):
         su = self.su
         m = su.layout.m
         self._initial, self._shapes = {}, {}
-        self._input(self.var(SPEED), su.design[self.var(SPEED)], units="m/s")
-        self._input(self.var(DENSITY), su.design[self.var(DENSITY)], units="kg/m**3")
+        self._input(self.var(SPEED), su.design[self.var(SPEED)], units="m/s", desc="flight speed")
+        self._input(self.var(DENSITY), su.design[self.var(DENSITY)], units="kg/m**3", desc="air density")
         spec, x, y = initial_specifications(su.layout, su.design, su.vehicle.flight.g)
         for f in su.layout.rotors:
             cols = list(f.columns)
-            self._input(f.initial_spec_name, spec[cols], units=f.spec_units)
+            self._input(
+                f.initial_spec_name, spec[cols], units=f.spec_units, desc=family_desc(f, "initial_spec")
+            )
             for axis, pos in (("x", x), ("y", y)) if f.has_position else ():
-                self._input(f.position_name(axis), pos[cols], units="m")
+                self._input(f.position_name(axis), pos[cols], units="m", desc=family_desc(f, "position"))
         self._add_geometry()
         self._output(
             self.var(BL),
             np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
+            units=None,
             desc="linear effectiveness, rows X Y Z L M N",
         )
         self._output(
             self.var(BNL),
             np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
+            units=None,
             desc="even-term effectiveness (|delta|)",
         )
         self.add_output(
-            self.var(LOWER), val=su.vehicle.lower, tags=[BY_EFFECTOR], desc="input lower limits, SI"
+            self.var(LOWER),
+            val=su.vehicle.lower,
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="input lower limits, SI",
         )
         self.add_output(
-            self.var(UPPER), val=su.vehicle.upper, tags=[BY_EFFECTOR], desc="input upper limits, SI"
+            self.var(UPPER),
+            val=su.vehicle.upper,
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="input upper limits, SI",
         )
         self._even = su.vehicle.design.even_masks
 
@@ -192,6 +204,7 @@ class SurfaceAreaRatios(_GeometryInputs):
             self._output(
                 f.ratio_name,
                 np.array([su.design[f.ratio_name]]),
+                units=None,
                 desc=f"area of one {f.name} over its lifting surface's",
             )
 

@@ -65,27 +65,42 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
     def setup(self):
         su = self.su
         m, p = su.layout.m, su.p
-        self.add_input(MTOW, val=su.design[MTOW], units="kg")
+        self.add_input(MTOW, val=su.design[MTOW], units="kg", desc="maximum takeoff weight")
         self.add_vehicle_inputs()
-        self.add_input(self.var(K_CASES), val=np.ones((p, m)))
-        self.add_input(self.var(DELTA_CASES), val=np.zeros((p, m)))
         self.add_input(
-            self.var(SOLVED), val=np.zeros(p), desc="1 where the case's sizing met its requirement"
+            self.var(K_CASES), val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)"
+        )
+        self.add_input(
+            self.var(DELTA_CASES), val=np.zeros((p, m)), units=None, desc="trimmed inputs per case, SI"
+        )
+        self.add_input(
+            self.var(SOLVED),
+            val=np.zeros(p),
+            units=None,
+            desc="1 where the case's sizing met its requirement",
         )
         self.add_output(
-            self.var(MARGIN), val=np.zeros(p), tags=[BY_CASE], desc="PBH margin per case (relative)"
+            self.var(MARGIN),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="PBH margin per case (relative)",
         )
-        self.add_output(self.var(RANK), val=np.zeros(p), tags=[BY_CASE], desc="smallest PBH rank per case")
+        self.add_output(
+            self.var(RANK), val=np.zeros(p), tags=[BY_CASE], units=None, desc="smallest PBH rank per case"
+        )
         self.add_output(
             self.var(FULL),
             val=np.zeros(p),
             tags=[BY_CASE],
+            units=None,
             desc="1 where the controllability matrix has full rank",
         )
         self.add_output(
             self.var(CONTROLLABLE),
             val=np.zeros(p),
             tags=[BY_CASE],
+            units=None,
             desc="1 where the rank is full and the authority requirement met (eq 32, 51)",
         )
 

@@ -28,7 +28,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import K_MAX, MTOW, by_family
+from ftsizing.mdao.variables import K_MAX, MTOW, by_family, family_desc
 
 __all__ = ["InitialEffectorSizing", "initial_specifications"]
 
@@ -49,21 +49,33 @@ class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
     def setup(self):
         su = self.su
         d = su.design
-        self.add_input(MTOW, val=d[MTOW], units="kg")
-        self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
+        self.add_input(MTOW, val=d[MTOW], units="kg", desc="maximum takeoff weight")
+        self.add_input(K_MAX, val=np.ones(su.layout.m), units=None, desc="sizing factors K_max (eq 53)")
         parents = set()
         for f in su.layout.families:
             tags = [by_family(f.name)]
-            self.add_input(f.ratio_name, val=d[f.ratio_name])
+            self.add_input(f.ratio_name, val=d[f.ratio_name], units=None, desc=family_desc(f, "ratio"))
             if f.kind == "surface" and f.parent_area_name not in parents:
                 parents.add(f.parent_area_name)
-                self.add_input(f.parent_area_name, val=d[f.parent_area_name], units="m**2")
+                self.add_input(
+                    f.parent_area_name,
+                    val=d[f.parent_area_name],
+                    units="m**2",
+                    desc=family_desc(f, "parent_area"),
+                )
             for arm in f.arm_names:
-                self.add_input(arm, val=d[arm], units="m")
+                self.add_input(arm, val=d[arm], units="m", desc=family_desc(f, "arm"))
             for axis in ("x", "y") if f.has_position else ():
-                self.add_output(f.position_name(axis), val=np.zeros(f.size), units="m", tags=tags)
-            self.add_output(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags)
-            self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags)
+                position = family_desc(f, "position")
+                self.add_output(
+                    f.position_name(axis), val=np.zeros(f.size), units="m", tags=tags, desc=position
+                )
+            initial = family_desc(f, "initial_spec")
+            self.add_output(
+                f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags, desc=initial
+            )
+            spec = family_desc(f, "spec")
+            self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags, desc=spec)
 
     def setup_partials(self):
         for f in self.su.layout.families:

@@ -82,8 +82,10 @@ class _StackedCases(ScenarioOptions, om.ExplicitComponent):
         self._k = [su.var(K_CASES, c) for c in range(len(su.conditions))]
         self._solved = [su.var(SOLVED, c) for c in range(len(su.conditions))]
         for k, solved in zip(self._k, self._solved):
-            self.add_input(k, val=np.ones((p, m)))
-            self.add_input(solved, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
+            self.add_input(k, val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)")
+            self.add_input(
+                solved, val=np.zeros(p), units=None, desc="1 where the case's sizing met its requirement"
+            )
 
     def _aggregate(self, inputs):
         su = self.su
@@ -99,12 +101,15 @@ class KmaxAggregation(_StackedCases):
     def setup(self):
         self._add_case_inputs()
         m = self.su.layout.m
-        self.add_output(K_MAX, val=np.ones(m), tags=[BY_EFFECTOR], desc="maximum sizing factors (eq 53)")
+        self.add_output(
+            K_MAX, val=np.ones(m), tags=[BY_EFFECTOR], units=None, desc="maximum sizing factors (eq 53)"
+        )
         self.add_output(
             DRIVER,
             val=np.full(m, float(NO_DRIVER)),
             ref=VERDICT_REF,
             tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the case that sets each K_max (scenario order; -1: none)",
         )
 
@@ -142,16 +147,20 @@ class SizingOutcome(_StackedCases):
             DRIVING_CONDITION,
             val=-np.ones(m),
             tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the condition that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(
             DRIVING_CASE,
             val=-np.ones(m),
             tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the failure case that sets each K_max (-1: K_max = 1)",
         )
-        self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
-        self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
+        self.add_output(
+            UNMET, val=0.0, units=None, desc="(condition, case) pairs whose requirement was not met"
+        )
+        self.add_output(MET, val=0.0, units=None, desc="(condition, case) pairs sized to their requirement")
 
     def compute(self, inputs, outputs):
         p = self.su.p

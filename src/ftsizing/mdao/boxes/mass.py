@@ -42,7 +42,17 @@ from ftsizing.mdao.disciplines.physics import (
     surface_mass,
     surface_mass_reference_partials,
 )
-from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROTOR_REF, SURFACE_REF, by_family
+from ftsizing.mdao.variables import (
+    EFFECTORS_MASS,
+    FIXED_MASS,
+    K_MAX,
+    MTOW,
+    REFERENCE_DESC,
+    ROTOR_REF,
+    SURFACE_REF,
+    by_family,
+    family_desc,
+)
 
 __all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
 
@@ -71,15 +81,19 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
         mm = su.mass_model
         for key, (name, units) in ROTOR_REF.items():
             if su.layout.rotors:
-                self.add_input(name, val=mm["rotor"][key], units=units)
+                self.add_input(name, val=mm["rotor"][key], units=units, desc=REFERENCE_DESC[key])
         for key, (name, units) in SURFACE_REF.items():
             if su.layout.surfaces:
-                self.add_input(name, val=mm["surface"][key], units=units)
-        self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
+                self.add_input(name, val=mm["surface"][key], units=units, desc=REFERENCE_DESC[key])
+        self.add_input(K_MAX, val=np.ones(su.layout.m), units=None, desc="sizing factors K_max (eq 53)")
         for f in su.layout.families:
-            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
-            self.add_output(f.mass_name, val=np.zeros(f.size), units="kg", tags=[by_family(f.name)])
-        self.add_output(EFFECTORS_MASS, val=0.0, units="kg")
+            initial = family_desc(f, "initial_spec")
+            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, desc=initial)
+            mass = family_desc(f, "mass")
+            self.add_output(
+                f.mass_name, val=np.zeros(f.size), units="kg", tags=[by_family(f.name)], desc=mass
+            )
+        self.add_output(EFFECTORS_MASS, val=0.0, units="kg", desc="total mass of the effectors")
 
     def setup_partials(self):
         for f in self.su.layout.families:

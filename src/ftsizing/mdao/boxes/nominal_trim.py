@@ -41,6 +41,7 @@ from ftsizing.mdao.variables import (
     CD0,
     DENSITY,
     LOWER,
+    MODEL_DESC,
     MTOW,
     OSWALD,
     SPAN,
@@ -78,29 +79,39 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         self._smooth = (
             [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA, SPAN, CD0, OSWALD]
         )
-        self.add_input(MTOW, val=d[MTOW], units="kg")
+        self.add_input(MTOW, val=d[MTOW], units="kg", desc="maximum takeoff weight")
         if not self._hover:
-            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s")
-            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3")
-            self.add_input(AREA, val=d[AREA], units="m**2")
-            self.add_input(SPAN, val=d[SPAN], units="m")
-            self.add_input(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient (calibrated)")
-            self.add_input(OSWALD, val=d[OSWALD])
+            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s", desc="flight speed")
+            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3", desc="air density")
+            self.add_input(AREA, val=d[AREA], units="m**2", desc="wing reference area")
+            self.add_input(SPAN, val=d[SPAN], units="m", desc="wing span")
+            self.add_input(
+                CD0, val=su.calibration.cd0, units=None, desc="parasitic drag coefficient (calibrated)"
+            )
+            self.add_input(OSWALD, val=d[OSWALD], units=None, desc="Oswald efficiency factor of the wing")
         for name, val in (
             (BL, np.zeros((6, m))),
             (BNL, np.zeros((6, m))),
             (LOWER, su.vehicle.lower),
             (UPPER, su.vehicle.upper),
         ):
-            self.add_input(self.var(name), val=val)
+            self.add_input(self.var(name), val=val, units=None, desc=MODEL_DESC[name])
         self.add_output(
-            self._u0, val=su.vehicle.u0_full, tags=[BY_AXIS], desc="nominal effort X Y Z L M N (eq 11)"
+            self._u0,
+            val=su.vehicle.u0_full,
+            tags=[BY_AXIS],
+            units=None,
+            desc="nominal effort X Y Z L M N (eq 11)",
         )
         if not self._hover:
-            self.add_output(self._cl, val=0.5)
-            self.add_output(self._drag, val=1.0, units="N")
+            self.add_output(self._cl, val=0.5, units=None, desc="lift coefficient in level flight")
+            self.add_output(self._drag, val=1.0, units="N", desc="airframe drag in level flight")
         self.add_output(
-            self._trim, val=np.zeros(m), tags=[BY_EFFECTOR], desc="nominal trimmed inputs (eq 48), SI"
+            self._trim,
+            val=np.zeros(m),
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="nominal trimmed inputs (eq 48), SI",
         )
 
     def setup_partials(self):

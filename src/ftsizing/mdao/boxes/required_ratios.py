@@ -30,6 +30,7 @@ import openmdao.api as om
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
+from ftsizing.mdao.variables import family_desc
 
 __all__ = ["RequiredRatios", "required_factor"]
 
@@ -76,18 +77,25 @@ class RequiredRatios(ScenarioOptions, om.ExplicitComponent):
         rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
         self._C = screened_cases(su, su.vehicle, rho0)
         self.add_input(
-            "data:fault_tolerance:reference", val=rho0, desc="reference exact authority index rho_ref"
+            "data:fault_tolerance:reference",
+            val=rho0,
+            units=None,
+            desc="reference exact authority index rho_ref",
         )
         for f in su.layout.families:
-            self.add_input(f.ratio_name, val=su.design[f.ratio_name])
+            self.add_input(
+                f.ratio_name, val=su.design[f.ratio_name], units=None, desc=family_desc(f, "ratio")
+            )
             self.add_output(
                 f"{PREFIX}:{f.name}",
                 val=su.design[f.ratio_name],
+                units=None,
                 desc=f"{f.name}: ratio at which every constrained case holds",
             )
             self.add_output(
                 f"{PREFIX}_met:{f.name}",
                 val=1.0,
+                units=None,
                 desc="1 if that ratio is within k_cap times the current one, else 0",
             )
 

@@ -110,31 +110,44 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         m, p = su.layout.m, su.p
         self.add_vehicle_inputs()
-        self.add_input(self.var(RHO_REF), val=1.0)
-        self.add_input(self.var(SIZABLE), val=np.ones(p), desc="1 where the case is sized, else 0")
+        self.add_input(self.var(RHO_REF), val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
+        self.add_input(
+            self.var(SIZABLE), val=np.ones(p), units=None, desc="1 where the case is sized, else 0"
+        )
         self.add_output(
             self.var(K_CASES),
             val=np.ones((p, m)),
             tags=[BY_CASE, BY_EFFECTOR],
+            units=None,
             desc="sizing factors per case (eq 52)",
         )
         self.add_output(
             self.var(DELTA_CASES),
             val=np.zeros((p, m)),
             tags=[BY_CASE, BY_EFFECTOR],
+            units=None,
             desc="trimmed inputs per case, SI",
         )
         self.add_output(
-            self.var(RESIDUAL), val=np.zeros(p), tags=[BY_CASE], desc="equilibrium residual per case"
+            self.var(RESIDUAL),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="equilibrium residual per case",
         )
         self.add_output(
-            self.var(SOLVED), val=np.zeros(p), tags=[BY_CASE], desc="1 where the requirement was met"
+            self.var(SOLVED),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="1 where the requirement was met",
         )
         self.add_output(
             self.var(STATUS),
             val=np.full(p, status_code("not sized")),
             ref=VERDICT_REF,
             tags=[BY_CASE],
+            units=None,
             desc="status code per case: 0 optimal, 1 unbalanced, 2 infeasible, 3 failed, 4 not sized",
         )
 

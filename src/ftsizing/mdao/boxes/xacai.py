@@ -118,15 +118,20 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         p = su.p
         self.add_vehicle_inputs()
-        self.add_output(self.var(RHO_REF), val=1.0, desc="reference XACAI rho_ref (eq 51)")
-        self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
+        self.add_output(self.var(RHO_REF), val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
+        self.add_output(self.var(REQUIRED), val=1.0, units=None, desc="alpha * rho_ref (eq 51)")
         self.add_output(
-            self.var(AS_SIZED), val=np.zeros(p), tags=[BY_CASE], desc="XACAI per failure case, K = I (eq 43)"
+            self.var(AS_SIZED),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="XACAI per failure case, K = I (eq 43)",
         )
         self.add_output(
             self.var(MAX_RESIZED),
             val=np.zeros(p),
             tags=[BY_CASE],
+            units=None,
             desc="largest XACAI within 1 <= K <= k_cap",
         )
         self.add_output(
@@ -134,6 +139,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
             val=np.ones(p),
             ref=VERDICT_REF,
             tags=[BY_CASE],
+            units=None,
             desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0",
         )
 

@@ -90,14 +90,38 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
 
     def initialize(self):
         self._declare_scenario_options()
-        self.options.declare("mtow", default="closed", values=("closed", "input"))
-        self.options.declare("ks_weight", default=100.0, types=(int, float))
-        self.options.declare("cases", default="screened", values=("screened", "all"))
-        self.options.declare("reference", default="design", values=("design", "input"))
-        self.options.declare("effectiveness", default=None, allow_none=True)
-        self.options.declare("maxiter", default=30, types=int)
-        self.options.declare("atol", default=1e-10, types=float)
-        self.options.declare("rtol", default=1e-12, types=float)
+        self.options.declare(
+            "mtow",
+            default="closed",
+            values=("closed", "input"),
+            desc="MTOW closed by the mass boxes, or an input (the host closes its mass loop)",
+        )
+        self.options.declare(
+            "ks_weight", default=100.0, types=(int, float), desc="KS aggregation weight k of the constraints"
+        )
+        self.options.declare(
+            "cases",
+            default="screened",
+            values=("screened", "all"),
+            desc="the constrained failure cases: those the screening admits at the initial design, or all",
+        )
+        self.options.declare(
+            "reference",
+            default="design",
+            values=("design", "input"),
+            desc="rho_ref from the current design's reference effectors, or an input",
+        )
+        self.options.declare(
+            "effectiveness",
+            default=None,
+            allow_none=True,
+            desc="factory f(setup) -> System of the effectiveness box; None: the loop's",
+        )
+        self.options.declare(
+            "maxiter", default=30, types=int, desc="NonlinearBlockGS iterations of the mass loop"
+        )
+        self.options.declare("atol", default=1e-10, types=float, desc="absolute tolerance of the mass loop")
+        self.options.declare("rtol", default=1e-12, types=float, desc="relative tolerance of the mass loop")
 
     def setup(self):
         kw = {"setup": self.su}

@@ -121,11 +121,34 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
 
     def initialize(self):
         self._declare_scenario_options()
-        self.options.declare("maxiter", default=None, allow_none=True, types=int)
-        self.options.declare("atol", default=None, allow_none=True, types=float)
-        self.options.declare("rtol", default=None, allow_none=True, types=float)
-        self.options.declare("use_aitken", default=None, allow_none=True, types=bool)
-        self.options.declare("iprint", default=0, types=int)
+        scenario = "; None: the scenario's mdao.solver"
+        self.options.declare(
+            "maxiter", default=None, allow_none=True, types=int, desc="NonlinearBlockGS iterations" + scenario
+        )
+        self.options.declare(
+            "atol",
+            default=None,
+            allow_none=True,
+            types=float,
+            desc="NonlinearBlockGS absolute tolerance" + scenario,
+        )
+        self.options.declare(
+            "rtol",
+            default=None,
+            allow_none=True,
+            types=float,
+            desc="NonlinearBlockGS relative tolerance" + scenario,
+        )
+        self.options.declare(
+            "use_aitken",
+            default=None,
+            allow_none=True,
+            types=bool,
+            desc="Aitken relaxation of the loop" + scenario,
+        )
+        self.options.declare(
+            "iprint", default=0, types=int, desc="solver verbosity (2: one line per iteration)"
+        )
 
     def solver_options(self) -> dict:
         """The NonlinearBlockGS options in effect (explicit options over the scenario's)."""
