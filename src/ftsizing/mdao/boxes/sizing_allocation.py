@@ -8,7 +8,7 @@ rejected are not sized (K_j = 1, δ0'_j = the locks, status ``'not sized'``):
 no sizing within the caps can make them controllable, and they must not drive
 K_max.
 
-Partials (issue 11, "Derivatives"): K_j, δ0'_j and the residual are the optimum
+Partials: K_j, δ0'_j and the residual are the optimum
 of eq 52 on its active set; where that point is regular they are analytic, by the
 implicit function theorem on the KKT system of the active set
 (:func:`ftsizing.sizing.sensitivity.sizing_sensitivity`: δ bounds, K ≥ 1 and caps,
