@@ -20,11 +20,14 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao import load_setup
-from ftsizing.mdao.constraints import KS, MARGIN
-from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign
+from ftsizing.mdao.boxes.constraints import KS, MARGIN
+from ftsizing.mdao.drivers.optimisation import optimisation_section
+from ftsizing.mdao.groups.fault_tolerant_design import FaultTolerantDesign
 from ftsizing.mdao.variables import MTOW
 
 TARGET_S = 0.3
+#: The shipped trade's design variables (paper_case_study's mdao.optimisation).
+DESIGN_VARIABLES = [d.name for d in optimisation_section(load_setup("paper_case_study")).design_variables]
 
 
 def problem(su, fd: bool):
@@ -46,7 +49,7 @@ def point_time(prob, repeat: int) -> tuple[float, float]:
             prob.set_val(k, v * (1 + 1e-3 * (i + 1)))
         t0, c0 = time.perf_counter(), time.process_time()
         prob.run_model()
-        prob.compute_totals(of=[MTOW, KS, MARGIN], wrt=list(DESIGN_VARIABLES))
+        prob.compute_totals(of=[MTOW, KS, MARGIN], wrt=DESIGN_VARIABLES)
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
     return float(np.median(wall)), float(np.median(cpu))

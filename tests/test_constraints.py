@@ -9,19 +9,27 @@ from conftest import few_case_setup
 from ftsizing.controllability.exact_index import exact_index, exact_index_gradient
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import vehicle_from_arrays
-from ftsizing.mdao.constraints import (
+from ftsizing.mdao.boxes.constraints import (
     CONSTRAINED,
     INDEX,
     KS,
     MARGIN,
     REFERENCE,
+    RELATIVE,
     TOLERATED,
     FaultToleranceConstraints,
-    ks_min,
 )
-from ftsizing.mdao.margins import case_index_gradient
-from ftsizing.mdao.optimisation import DESIGN_VARIABLES, FaultTolerantDesign, design_problem
+from ftsizing.mdao.disciplines.margins import case_index_gradient
+from ftsizing.mdao.drivers.optimisation import design_problem
+from ftsizing.mdao.groups.fault_tolerant_design import FaultTolerantDesign
 from ftsizing.mdao.variables import BL, BNL, LOWER, MTOW, U0, UPPER
+
+
+def _design_variables() -> dict:
+    """The shipped trade's design variables (paper_case_study's mdao.optimisation): name -> bounds."""
+    spec = load_setup("paper_case_study").study.mdao.optimisation
+    return {d.name: (d.lower, d.upper) for d in spec.design_variables}
+
 
 FEW = ["rho1:lock@+25deg", "rho1:lock@-25deg, tau2:loss", "eta1:lock@+25deg, eta2:lock@+25deg"]
 
@@ -127,13 +135,29 @@ def test_exact_index_reports_the_facet_when_the_first_ray_binds(small):
     np.testing.assert_allclose(r.facets[0].normal, r.direction, atol=1e-9)
 
 
-def test_ks_is_a_lower_bound_of_the_minimum_within_its_stated_gap():
+def _hand_ks_min(r, k):
+    """KS lower bound of min(r) (Martins and Poon 2005, eq 4), written out."""
+    r = np.asarray(r, dtype=float)
+    return r.min() - np.log(np.sum(np.exp(-k * (r - r.min())))) / k
+
+
+def _ks_comp(r, k, **options):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("ks", om.KSComp(width=r.size, rho=k, **options))
+    prob.setup()
+    prob.set_val("ks.g", r)
+    prob.run_model()
+    return float(prob.get_val("ks.KS").ravel()[0])
+
+
+def test_om_kscomp_with_minimum_is_the_ks_lower_bound_of_the_minimum():
     r = np.array([0.3, 0.05, 0.2, 0.051])
     for k in (10.0, 100.0, 1000.0):
-        ks, w = ks_min(r, k)
+        ks = _ks_comp(r, k, minimum=True)
+        assert ks == pytest.approx(_hand_ks_min(r, k), rel=1e-14, abs=1e-15)
         assert r.min() - np.log(r.size) / k <= ks <= r.min()
-        assert w.sum() == pytest.approx(1.0)
-        np.testing.assert_allclose(w, _fd(lambda x, k=k: ks_min(x, k)[0], r), atol=1e-7)
+        # lower_flag instead aggregates max(-r): the same number with the other sign
+        assert _ks_comp(r, k, lower_flag=True) == pytest.approx(-ks, rel=1e-14, abs=1e-15)
 
 
 def _constraints_problem(su, **options):
@@ -179,7 +203,9 @@ def test_constraints_outputs_and_check_partials(small, reference):
     rho = prob.get_val(REFERENCE)[0]
     np.testing.assert_allclose(margin, index - small.alpha * rho, rtol=1e-12)
     assert prob.get_val(TOLERATED)[0] == np.sum(margin >= 0)
-    assert prob.get_val(KS)[0] <= margin.min() / rho
+    assert prob.get_val(KS).ravel()[0] <= margin.min() / rho
+    np.testing.assert_allclose(prob.get_val(RELATIVE), margin / rho, rtol=1e-12)
+    assert prob.get_val(KS).ravel()[0] == pytest.approx(_hand_ks_min(margin / rho, 100.0), rel=1e-12)
     # cross-check: the index of each case is the plain exact index of its failed system
     v = vehicle_from_arrays(
         small.vehicle,
@@ -197,7 +223,7 @@ def test_constraints_outputs_and_check_partials(small, reference):
     # check_partials would step every entry of B, the structural zeros too (kinks, and a
     # search 10^3 times longer there): the same comparison, central differences on the
     # other entries, against the box's analytic partials (compute_totals of a lone box)
-    outs = [INDEX, MARGIN, KS] + ([REFERENCE] if reference == "design" else [])
+    outs = [INDEX, MARGIN, RELATIVE, KS] + ([REFERENCE] if reference == "design" else [])
     wrts = [BL, BNL, LOWER, UPPER, U0] + ([REFERENCE] if reference == "input" else [])
     _check_box(prob, outs, wrts)
 
@@ -239,8 +265,8 @@ def _check_box(prob, outs, wrts):
 
 def test_xacai_box_partials_by_the_binding_facet(small):
     """XACAIPerFailure: ρ_ref, α ρ_ref and the as-sized XACAI, away from parallel columns."""
+    from ftsizing.mdao.boxes.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
     from ftsizing.mdao.variables import RHO_REF
-    from ftsizing.mdao.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
 
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("x", XACAIPerFailure(setup=small), promotes=["*"])
@@ -288,12 +314,13 @@ def test_every_box_of_the_design_group_has_exact_partials(small):
         "d.loop.arms",
         "d.loop.mass",
         "d.loop.trade",
+        "d.loop.mtow",
         "d.loop.nominal",
     } <= set(data)
     bad = {k: e for k, e in _worst_rel(data).items() if e > 1e-5}
     assert not bad, bad
     totals = prob.check_totals(
-        of=[MTOW, KS], wrt=list(DESIGN_VARIABLES), out_stream=None, step=1e-6, form="central"
+        of=[MTOW, KS], wrt=list(_design_variables()), out_stream=None, step=1e-6, form="central"
     )
     for key, v in totals.items():
         err = v["rel error"].forward if v["rel error"].forward is not None else v["rel error"].reverse
@@ -321,7 +348,7 @@ def test_the_shipped_trade_has_an_interior_optimum():
     prob.run_driver()
     assert prob.driver.result.success
     assert prob.get_val(KS)[0] >= -1e-6
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
+    for name, (lo, hi) in _design_variables().items():
         v = prob.get_val(name)[0]
         assert lo + 0.02 * (hi - lo) < v < hi - 0.02 * (hi - lo), name
 
@@ -347,7 +374,7 @@ def test_shipped_configuration_is_the_python_problem():
     text = (ir.files("ftsizing.plugin.configurations") / "fault_tolerant_design_optim.yaml").read_text()
     conf = yaml.safe_load(text)
     dvs = {d["name"]: (d["lower"], d["upper"]) for d in conf["optimization"]["design_variables"]}
-    assert dvs == DESIGN_VARIABLES
+    assert dvs == _design_variables()
     assert conf["optimization"]["constraints"] == [{"name": KS, "lower": 0.0}]
     assert conf["optimization"]["objective"][0]["name"] == MTOW
     assert conf["model"]["design"]["id"] == "ftsizing.fault_tolerant_design"
@@ -356,7 +383,7 @@ def test_shipped_configuration_is_the_python_problem():
 
 def test_required_ratio_is_the_smallest_factor_that_holds(small):
     """Bisection on a monotone index: at k the case holds, just below it does not."""
-    from ftsizing.mdao.required_ratios import RequiredRatios, _index, required_factor
+    from ftsizing.mdao.boxes.required_ratios import RequiredRatios, _index, required_factor
 
     veh = small.vehicle
     vtol = next(f for f in small.layout.families if f.name == "vtol_rotor")

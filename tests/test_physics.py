@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from ftsizing.mdao.calibration import rotor_basis
+from ftsizing.mdao.disciplines.calibration import rotor_basis
 from ftsizing.model.physics import (
     isa_air_density,
     isa_air_density_partials,

@@ -20,7 +20,7 @@ hidden: ``data:sizing:unmet_cases`` and ``data:sizing:met_cases`` (also from
 :class:`SizingOutcome`). When no pair
 at all is met, K_max = 1 is **not** a fault-tolerant design: the effectors keep
 their initial sizing because nothing can make them tolerant, and
-``met_cases = 0`` says so (:class:`~ftsizing.mdao.run.MdaoResult` reports the
+``met_cases = 0`` says so (:class:`~ftsizing.mdao.drivers.run.MdaoResult` reports the
 study as ``unmet`` and ``ftsizing run`` exits with status 3).
 
 Non-smooth output: K_max is a maximum (its derivative jumps where the driving
@@ -36,6 +36,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.variables import (
+    BY_EFFECTOR,
     DRIVING_CASE,
     DRIVING_CONDITION,
     K_CASES,
@@ -81,8 +82,10 @@ class _StackedCases(ScenarioOptions, om.ExplicitComponent):
         self._k = [su.var(K_CASES, c) for c in range(len(su.conditions))]
         self._solved = [su.var(SOLVED, c) for c in range(len(su.conditions))]
         for k, solved in zip(self._k, self._solved):
-            self.add_input(k, val=np.ones((p, m)))
-            self.add_input(solved, val=np.zeros(p), desc="1 where the case's sizing met its requirement")
+            self.add_input(k, val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)")
+            self.add_input(
+                solved, val=np.zeros(p), units=None, desc="1 where the case's sizing met its requirement"
+            )
 
     def _aggregate(self, inputs):
         su = self.su
@@ -98,11 +101,15 @@ class KmaxAggregation(_StackedCases):
     def setup(self):
         self._add_case_inputs()
         m = self.su.layout.m
-        self.add_output(K_MAX, val=np.ones(m), desc="maximum sizing factors (eq 53)")
+        self.add_output(
+            K_MAX, val=np.ones(m), tags=[BY_EFFECTOR], units=None, desc="maximum sizing factors (eq 53)"
+        )
         self.add_output(
             DRIVER,
             val=np.full(m, float(NO_DRIVER)),
             ref=VERDICT_REF,
+            tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the case that sets each K_max (scenario order; -1: none)",
         )
 
@@ -139,15 +146,21 @@ class SizingOutcome(_StackedCases):
         self.add_output(
             DRIVING_CONDITION,
             val=-np.ones(m),
+            tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the condition that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(
             DRIVING_CASE,
             val=-np.ones(m),
+            tags=[BY_EFFECTOR],
+            units=None,
             desc="index of the failure case that sets each K_max (-1: K_max = 1)",
         )
-        self.add_output(UNMET, val=0.0, desc="(condition, case) pairs whose requirement was not met")
-        self.add_output(MET, val=0.0, desc="(condition, case) pairs sized to their requirement")
+        self.add_output(
+            UNMET, val=0.0, units=None, desc="(condition, case) pairs whose requirement was not met"
+        )
+        self.add_output(MET, val=0.0, units=None, desc="(condition, case) pairs sized to their requirement")
 
     def compute(self, inputs, outputs):
         p = self.su.p

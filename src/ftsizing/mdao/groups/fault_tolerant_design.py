@@ -4,19 +4,22 @@
 
     MTOW ─▶ initial_sizing (K = 1) ─▶ effectiveness ─▶ arms ─▶ trade (C_D0) ─▶ nominal ─▶ constraints
       ▲                                   │                                      │ (drag)
-      └────────── trade (MTOW) ◀── mass ◀─┘◀─────────────────────────────────────┘
+      └── mtow ◀── trade (masses) ◀── mass ◀─┘◀──────────────────────────────────┘
 
 The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
-effectors at K = 1, their effectiveness (any component writing B_l, B_nl, limits:
-the calibrated route of the scenario today), the arm tubes (:mod:`~ftsizing.mdao.arm_structure`),
+effectors at K = 1, their effectiveness (the loop's box,
+:func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, or any component
+writing B_l, B_nl, limits), the arm tubes (:mod:`~ftsizing.mdao.boxes.arm_structure`),
 the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
-:class:`~ftsizing.mdao.constraints.FaultToleranceConstraints`.
+:class:`~ftsizing.mdao.boxes.constraints.FaultToleranceConstraints`.
 
 ``mtow='closed'`` (default): the masses close the loop (effectors, arms, tail
 structure, battery → MTOW → rotor thrusts and induced drag), converged by
 NonlinearBlockGS, with a DirectSolver for the total derivatives. ``mtow='input'``:
 MTOW is an input (the host tool, e.g. FAST-UAV, closes its own mass loop); the
 mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``.
+Either way the sum is the loop's :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight`,
+with the terms of :func:`~ftsizing.mdao.boxes.arm_structure.mtow_terms`.
 Every partial derivative on the path from the design
 variables to the objective and constraints is analytic.
 """
@@ -26,12 +29,15 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.arm_structure import BATTERY_MASS, TAILS_MASS, AirframeTrade, ArmStructure
-from ftsizing.mdao.constraints import FaultToleranceConstraints
-from ftsizing.mdao.effectiveness import ControlEffectiveness
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.mass import EffectorMass
-from ftsizing.mdao.nominal_trim import (
+from ftsizing.mdao.boxes.arm_structure import (
+    AirframeTrade,
+    ArmStructure,
+    mtow_terms,
+)
+from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
+from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
+from ftsizing.mdao.boxes.nominal_trim import (
     AREA,
     CD0,
     CL,
@@ -44,6 +50,7 @@ from ftsizing.mdao.nominal_trim import (
     U0,
     NominalTrim,
 )
+from ftsizing.mdao.groups.sizing_loop import effectiveness_box, geometry_boxes
 
 __all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
 
@@ -77,37 +84,64 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         Options of :class:`FaultToleranceConstraints`.
     effectiveness : callable, optional
         Factory ``f(setup) -> System`` of the effectiveness box (default
-        :class:`ControlEffectiveness`): the swap point for design-driven effectiveness.
+        :func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, the loop's).
     maxiter, atol, rtol : NonlinearBlockGS options of the mass loop.
     """
 
     def initialize(self):
         self._declare_scenario_options()
-        self.options.declare("mtow", default="closed", values=("closed", "input"))
-        self.options.declare("ks_weight", default=100.0, types=(int, float))
-        self.options.declare("cases", default="screened", values=("screened", "all"))
-        self.options.declare("reference", default="design", values=("design", "input"))
-        self.options.declare("effectiveness", default=None, allow_none=True)
-        self.options.declare("maxiter", default=30, types=int)
-        self.options.declare("atol", default=1e-10, types=float)
-        self.options.declare("rtol", default=1e-12, types=float)
+        self.options.declare(
+            "mtow",
+            default="closed",
+            values=("closed", "input"),
+            desc="MTOW closed by the mass boxes, or an input (the host closes its mass loop)",
+        )
+        self.options.declare(
+            "ks_weight", default=100.0, types=(int, float), desc="KS aggregation weight k of the constraints"
+        )
+        self.options.declare(
+            "cases",
+            default="screened",
+            values=("screened", "all"),
+            desc="the constrained failure cases: those the screening admits at the initial design, or all",
+        )
+        self.options.declare(
+            "reference",
+            default="design",
+            values=("design", "input"),
+            desc="rho_ref from the current design's reference effectors, or an input",
+        )
+        self.options.declare(
+            "effectiveness",
+            default=None,
+            allow_none=True,
+            desc="factory f(setup) -> System of the effectiveness box; None: the loop's",
+        )
+        self.options.declare(
+            "maxiter", default=30, types=int, desc="NonlinearBlockGS iterations of the mass loop"
+        )
+        self.options.declare("atol", default=1e-10, types=float, desc="absolute tolerance of the mass loop")
+        self.options.declare("rtol", default=1e-12, types=float, desc="relative tolerance of the mass loop")
 
     def setup(self):
         kw = {"setup": self.su}
         eff = self.options["effectiveness"]
         closed = self.options["mtow"] == "closed"
         loop = self.add_subsystem("loop", om.Group(), promotes=["*"])
+        for name, box in geometry_boxes(self.su):
+            loop.add_subsystem(name, box, promotes=["*"])
         loop.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
         loop.add_subsystem(
-            "effectiveness", eff(self.su) if eff else ControlEffectiveness(**kw), promotes=["*"]
+            "effectiveness", eff(self.su) if eff else effectiveness_box(self.su), promotes=["*"]
         )
         loop.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
         loop.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
+        loop.add_subsystem("trade", AirframeTrade(**kw), promotes=["*"])
         loop.add_subsystem(
-            "trade",
-            AirframeTrade(**kw),
+            "mtow",
+            MaximumTakeoffWeight(**kw, terms=mtow_terms(self.su)),
             promotes_inputs=["*"],
-            promotes_outputs=[CD0, TAILS_MASS, BATTERY_MASS, MTOW if closed else (MTOW, MTOW_ESTIMATE)],
+            promotes_outputs=[MTOW if closed else (MTOW, MTOW_ESTIMATE)],
         )
         loop.add_subsystem("nominal", NominalEffort(**kw), promotes=["*"])
         if closed:
@@ -130,34 +164,3 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
             ),
             promotes=["*"],
         )
-
-
-#: The shipped trade (configuration ``fault_tolerant_design_optim.yaml``): name -> (lower, upper).
-#: The lateral arm stays at the scenario's mid-half-wing station and the horizontal tail at its
-#: area (its size is set by longitudinal stability, which the margins do not see).
-DESIGN_VARIABLES = {
-    "data:geometry:vtol:rotor:x_arm": (0.3, 0.9),
-    "data:propulsion:vtol:thrust_to_weight": (1.0, 4.0),
-    "data:geometry:vertical_tail:area": (0.015, 0.08),
-}
-
-
-def design_problem(setup, optimizer: str = "SLSQP", *, maxiter: int = 100, tol: float = 1e-6):
-    """The shipped trade as an :class:`om.Problem`: min MTOW s.t. KS(margins) ≥ 0.
-
-    ρ_ref is held at the initial design's value (``reference='input'``): the
-    requirement is the authority the baseline fixed-wing effectors have, not a
-    target that moves with the tail area being optimised.
-    """
-    from ftsizing.mdao.constraints import KS
-    from ftsizing.mdao.variables import MTOW as _MTOW
-
-    prob = om.Problem(reports=False)
-    prob.model.add_subsystem("design", FaultTolerantDesign(setup=setup, reference="input"), promotes=["*"])
-    prob.driver = om.ScipyOptimizeDriver(optimizer=optimizer, tol=tol, maxiter=maxiter, disp=False)
-    for name, (lo, hi) in DESIGN_VARIABLES.items():
-        prob.model.add_design_var(name, lower=lo, upper=hi)
-    prob.model.add_objective(_MTOW)
-    prob.model.add_constraint(KS, lower=0.0)
-    prob.setup()
-    return prob

@@ -35,14 +35,24 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import (
+from ftsizing.mdao.disciplines.physics import (
     effector_masses,
     rotor_mass,
     rotor_mass_reference_partials,
     surface_mass,
     surface_mass_reference_partials,
 )
-from ftsizing.mdao.variables import EFFECTORS_MASS, FIXED_MASS, K_MAX, MTOW, ROTOR_REF, SURFACE_REF
+from ftsizing.mdao.variables import (
+    EFFECTORS_MASS,
+    FIXED_MASS,
+    K_MAX,
+    MTOW,
+    REFERENCE_DESC,
+    ROTOR_REF,
+    SURFACE_REF,
+    by_family,
+    family_desc,
+)
 
 __all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
 
@@ -71,15 +81,19 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
         mm = su.mass_model
         for key, (name, units) in ROTOR_REF.items():
             if su.layout.rotors:
-                self.add_input(name, val=mm["rotor"][key], units=units)
+                self.add_input(name, val=mm["rotor"][key], units=units, desc=REFERENCE_DESC[key])
         for key, (name, units) in SURFACE_REF.items():
             if su.layout.surfaces:
-                self.add_input(name, val=mm["surface"][key], units=units)
-        self.add_input(K_MAX, val=np.ones(su.layout.m), desc="sizing factors K_max (eq 53)")
+                self.add_input(name, val=mm["surface"][key], units=units, desc=REFERENCE_DESC[key])
+        self.add_input(K_MAX, val=np.ones(su.layout.m), units=None, desc="sizing factors K_max (eq 53)")
         for f in su.layout.families:
-            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units)
-            self.add_output(f.mass_name, val=np.zeros(f.size), units="kg")
-        self.add_output(EFFECTORS_MASS, val=0.0, units="kg")
+            initial = family_desc(f, "initial_spec")
+            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, desc=initial)
+            mass = family_desc(f, "mass")
+            self.add_output(
+                f.mass_name, val=np.zeros(f.size), units="kg", tags=[by_family(f.name)], desc=mass
+            )
+        self.add_output(EFFECTORS_MASS, val=0.0, units="kg", desc="total mass of the effectors")
 
     def setup_partials(self):
         for f in self.su.layout.families:
@@ -139,14 +153,50 @@ class EffectorMass(ScenarioOptions, om.ExplicitComponent):
 
 
 class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
-    """``data:weight:aircraft:MTOW`` = ``data:weight:aircraft:fixed_mass`` + effector masses."""
+    r"""The MTOW closure: the fixed mass plus every mass term's change from the initial design.
+
+    .. math::
+        \mathrm{MTOW} = m_\mathrm{fixed} + \sum_k \left(m_k - m_{k,0}\right)
+
+    The calibrated fixed mass (:func:`~ftsizing.mdao.disciplines.calibration.calibrate`)
+    already holds each term's initial value m_k,0, so only its change is added. The
+    loop of Fig. 2 has one term, the effector masses (m_0 = 0: the fixed mass is
+    the vehicle's mass less its initial effectors); the constraint form adds the
+    arms, the tail structure and the battery (:mod:`~ftsizing.mdao.boxes.arm_structure`).
+
+    Options
+    -------
+    terms : dict, optional
+        Mass variable name -> its initial-design value m_k,0 (kg), summed in this
+        order; default ``{data:weight:effectors:mass: 0}``.
+    """
+
+    def initialize(self):
+        self._declare_scenario_options()
+        self.options.declare(
+            "terms",
+            default=None,
+            allow_none=True,
+            types=dict,
+            desc="mass variable name -> its initial-design value (kg); default: the effector masses",
+        )
+
+    def _terms(self) -> dict:
+        terms = self.options["terms"]
+        return {EFFECTORS_MASS: 0.0} if terms is None else dict(terms)
 
     def setup(self):
         su = self.su
-        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg")
-        self.add_input(EFFECTORS_MASS, val=0.0, units="kg")
-        self.add_output(MTOW, val=su.design[MTOW], units="kg")
-        self.declare_partials(MTOW, [FIXED_MASS, EFFECTORS_MASS], val=1.0)
+        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg", desc="calibrated fixed mass")
+        for name in self._terms():
+            self.add_input(name, val=0.0, units="kg", desc="mass term of the MTOW")
+        self.add_output(MTOW, val=su.design[MTOW], units="kg", desc="maximum takeoff weight")
+        self.declare_partials(MTOW, [FIXED_MASS, *self._terms()], val=1.0)
 
     def compute(self, inputs, outputs):
-        outputs[MTOW] = inputs[FIXED_MASS] + inputs[EFFECTORS_MASS]
+        total = inputs[FIXED_MASS][0]
+        for name, initial in self._terms().items():
+            total = total + inputs[name][0]
+            if initial:
+                total = total - initial
+        outputs[MTOW] = total

@@ -12,7 +12,7 @@ weight (classical drag polar, e.g. Anderson, *Aircraft Performance and Design*,
     C_L = m g / (q S),   C_D = C_D0 + C_L² / (π e A),   A = b² / S,
     D = q S C_D = q S C_D0 + (m g)² / (q π e b²),      q = ½ ρ v².
 
-C_D0 is calibrated once (:func:`~ftsizing.mdao.calibration.calibrate`) so that the
+C_D0 is calibrated once (:func:`~ftsizing.mdao.disciplines.calibration.calibrate`) so that the
 initial design gives the vehicle's u0 exactly; a heavier design then needs more
 thrust from the forward rotor at trim, which is the mass feedback on the
 controllability side of the loop. The trimmed nominal inputs δ0 (eq 48, exact,
@@ -31,14 +31,17 @@ import openmdao.api as om
 
 from ftsizing.controllability.trim import trim
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.physics import cruise_drag, induced_drag_coefficient
+from ftsizing.mdao.disciplines.physics import cruise_drag, induced_drag_coefficient
 from ftsizing.mdao.variables import (
     AREA,
     BL,
     BNL,
+    BY_AXIS,
+    BY_EFFECTOR,
     CD0,
     DENSITY,
     LOWER,
+    MODEL_DESC,
     MTOW,
     OSWALD,
     SPAN,
@@ -76,26 +79,40 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         self._smooth = (
             [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA, SPAN, CD0, OSWALD]
         )
-        self.add_input(MTOW, val=d[MTOW], units="kg")
+        self.add_input(MTOW, val=d[MTOW], units="kg", desc="maximum takeoff weight")
         if not self._hover:
-            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s")
-            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3")
-            self.add_input(AREA, val=d[AREA], units="m**2")
-            self.add_input(SPAN, val=d[SPAN], units="m")
-            self.add_input(CD0, val=su.calibration.cd0, desc="parasitic drag coefficient (calibrated)")
-            self.add_input(OSWALD, val=d[OSWALD])
+            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s", desc="flight speed")
+            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3", desc="air density")
+            self.add_input(AREA, val=d[AREA], units="m**2", desc="wing reference area")
+            self.add_input(SPAN, val=d[SPAN], units="m", desc="wing span")
+            self.add_input(
+                CD0, val=su.calibration.cd0, units=None, desc="parasitic drag coefficient (calibrated)"
+            )
+            self.add_input(OSWALD, val=d[OSWALD], units=None, desc="Oswald efficiency factor of the wing")
         for name, val in (
             (BL, np.zeros((6, m))),
             (BNL, np.zeros((6, m))),
             (LOWER, su.vehicle.lower),
             (UPPER, su.vehicle.upper),
         ):
-            self.add_input(self.var(name), val=val)
-        self.add_output(self._u0, val=su.vehicle.u0_full, desc="nominal effort X Y Z L M N (eq 11)")
+            self.add_input(self.var(name), val=val, units=None, desc=MODEL_DESC[name])
+        self.add_output(
+            self._u0,
+            val=su.vehicle.u0_full,
+            tags=[BY_AXIS],
+            units=None,
+            desc="nominal effort X Y Z L M N (eq 11)",
+        )
         if not self._hover:
-            self.add_output(self._cl, val=0.5)
-            self.add_output(self._drag, val=1.0, units="N")
-        self.add_output(self._trim, val=np.zeros(m), desc="nominal trimmed inputs (eq 48), SI")
+            self.add_output(self._cl, val=0.5, units=None, desc="lift coefficient in level flight")
+            self.add_output(self._drag, val=1.0, units="N", desc="airframe drag in level flight")
+        self.add_output(
+            self._trim,
+            val=np.zeros(m),
+            tags=[BY_EFFECTOR],
+            units=None,
+            desc="nominal trimmed inputs (eq 48), SI",
+        )
 
     def setup_partials(self):
         smooth = self._smooth

@@ -29,37 +29,48 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.effectiveness import ControlEffectiveness
-from ftsizing.mdao.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
-from ftsizing.mdao.failure_rank import FailureTrimAndRank
-from ftsizing.mdao.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.kmax import KmaxAggregation, SizingOutcome
-from ftsizing.mdao.mass import EffectorMass, MaximumTakeoffWeight
-from ftsizing.mdao.nominal_trim import NominalTrim
-from ftsizing.mdao.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness
+from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
+from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
+from ftsizing.mdao.boxes.kmax import KmaxAggregation, SizingOutcome
+from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
+from ftsizing.mdao.boxes.nominal_trim import NominalTrim
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation
+from ftsizing.mdao.boxes.xacai import XACAIPerFailure
 from ftsizing.mdao.variables import K_MAX, MTOW
-from ftsizing.mdao.xacai import XACAIPerFailure
 
-__all__ = ["FaultTolerantSizing", "SizingLoop"]
+__all__ = ["FaultTolerantSizing", "SizingLoop", "effectiveness_box", "geometry_boxes"]
 
 _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
 
 
-def _effectiveness_component(su):
-    """The class of the "control effectiveness" box for this set-up.
+def effectiveness_box(su, **kw) -> om.ExplicitComponent:
+    """The "control effectiveness" box for this set-up, built with ``setup=su`` and ``kw``.
 
     :class:`ControlEffectiveness` (coefficients calibrated on the vehicle, eq 34-37)
     for a vehicle given by its derivatives; :class:`EstimatedEffectiveness` (the
     textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
-    geometry) for a configuration model. It is built with ``setup=su, condition=c``.
+    geometry) for a configuration model, whose surface areas come from
+    :func:`geometry_boxes`. Every group that needs the box builds it here.
     """
-    return ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
+    cls = ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
+    return cls(setup=su, **kw)
+
+
+def geometry_boxes(su) -> list[tuple[str, om.ExplicitComponent]]:
+    """What a configuration model's effectiveness needs upstream of the initial sizing.
+
+    The surface area ratios from the configuration's geometry
+    (:class:`SurfaceAreaRatios`); nothing for a vehicle given by its derivatives.
+    """
+    return [] if su.vehicle.design is None else [("surface_ratios", SurfaceAreaRatios(setup=su))]
 
 
 def _add_point(group, su, c: int) -> None:
     """The boxes of condition ``c``: effectiveness, nominal trim, XACAI, sizing allocation."""
     kw = {"setup": su, "condition": c}
-    group.add_subsystem("effectiveness", _effectiveness_component(su)(**kw), promotes=["*"])
+    group.add_subsystem("effectiveness", effectiveness_box(su, condition=c), promotes=["*"])
     group.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
     group.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
     group.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
@@ -77,8 +88,8 @@ class SizingLoop(ScenarioOptions, om.Group):
     def setup(self):
         su = self.su
         kw = {"setup": su}
-        if su.vehicle.design is not None:  # surface areas from a configuration's geometry
-            self.add_subsystem("surface_ratios", SurfaceAreaRatios(**kw), promotes=["*"])
+        for name, box in geometry_boxes(su):
+            self.add_subsystem(name, box, promotes=["*"])
         self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
         if not su.multipoint:  # the sizing paper's loop, boxes and names as in Fig. 2
             _add_point(self, su, 0)
@@ -110,11 +121,34 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
 
     def initialize(self):
         self._declare_scenario_options()
-        self.options.declare("maxiter", default=None, allow_none=True, types=int)
-        self.options.declare("atol", default=None, allow_none=True, types=float)
-        self.options.declare("rtol", default=None, allow_none=True, types=float)
-        self.options.declare("use_aitken", default=None, allow_none=True, types=bool)
-        self.options.declare("iprint", default=0, types=int)
+        scenario = "; None: the scenario's mdao.solver"
+        self.options.declare(
+            "maxiter", default=None, allow_none=True, types=int, desc="NonlinearBlockGS iterations" + scenario
+        )
+        self.options.declare(
+            "atol",
+            default=None,
+            allow_none=True,
+            types=float,
+            desc="NonlinearBlockGS absolute tolerance" + scenario,
+        )
+        self.options.declare(
+            "rtol",
+            default=None,
+            allow_none=True,
+            types=float,
+            desc="NonlinearBlockGS relative tolerance" + scenario,
+        )
+        self.options.declare(
+            "use_aitken",
+            default=None,
+            allow_none=True,
+            types=bool,
+            desc="Aitken relaxation of the loop" + scenario,
+        )
+        self.options.declare(
+            "iprint", default=0, types=int, desc="solver verbosity (2: one line per iteration)"
+        )
 
     def solver_options(self) -> dict:
         """The NonlinearBlockGS options in effect (explicit options over the scenario's)."""

@@ -28,7 +28,7 @@ Partials: ρ_ref, α ρ_ref and the as-sized index are analytic, by the binding
 facet's gradient (:func:`ftsizing.controllability.xacai_gradient.xacai_gradient`
 for XACAI, :func:`~ftsizing.controllability.exact_index.exact_index_gradient`
 for the exact index), carried back to the full model by
-:mod:`ftsizing.mdao.margins`. Where XACAI's binding subset is degenerate (columns
+:mod:`ftsizing.mdao.disciplines.margins`. Where XACAI's binding subset is degenerate (columns
 that span fewer than n-1 dimensions: its d is a minimum over a null-space sphere,
 with no closed-form gradient here) the partials of that case are central
 differences of :func:`ftsizing.xacai` taken inside ``compute_partials``; where
@@ -46,7 +46,7 @@ from ftsizing.controllability.authority import xacai
 from ftsizing.controllability.exact_index import exact_index, max_exact_index
 from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
+from ftsizing.mdao.variables import BL, BNL, BY_CASE, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 
 __all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
 
@@ -118,14 +118,28 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         su = self.su
         p = su.p
         self.add_vehicle_inputs()
-        self.add_output(self.var(RHO_REF), val=1.0, desc="reference XACAI rho_ref (eq 51)")
-        self.add_output(self.var(REQUIRED), val=1.0, desc="alpha * rho_ref (eq 51)")
-        self.add_output(self.var(AS_SIZED), val=np.zeros(p), desc="XACAI per failure case, K = I (eq 43)")
-        self.add_output(self.var(MAX_RESIZED), val=np.zeros(p), desc="largest XACAI within 1 <= K <= k_cap")
+        self.add_output(self.var(RHO_REF), val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
+        self.add_output(self.var(REQUIRED), val=1.0, units=None, desc="alpha * rho_ref (eq 51)")
+        self.add_output(
+            self.var(AS_SIZED),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="XACAI per failure case, K = I (eq 43)",
+        )
+        self.add_output(
+            self.var(MAX_RESIZED),
+            val=np.zeros(p),
+            tags=[BY_CASE],
+            units=None,
+            desc="largest XACAI within 1 <= K <= k_cap",
+        )
         self.add_output(
             self.var(SIZABLE),
             val=np.ones(p),
             ref=VERDICT_REF,
+            tags=[BY_CASE],
+            units=None,
             desc="1 where max XACAI >= alpha_min rho_ref (the case is sized), else 0",
         )
 
@@ -137,7 +151,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         self.declare_partials(self.var(MAX_RESIZED), [self.var(n) for n in (BL, BNL, U0)], method="fd")
 
     def compute_partials(self, inputs, partials):
-        from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
+        from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
