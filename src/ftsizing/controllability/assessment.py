@@ -8,7 +8,9 @@ A failure case is **controllable** when
    ``1 ≤ K ≤ k_cap`` (failed effectors and the partner of a failed surface not
    resized) is at least ``alpha_min · rho_ref`` (eq 51 with the weakest α).
 
-``index="exact"`` puts the exact index of eq 33's nonlinear set
+``index`` names the verdict's index in the registry
+(:data:`ftsizing.controllability.indices.INDICES`; any index with a maximum over
+K). ``index="exact"`` puts the exact index of eq 33's nonlinear set
 (:func:`~ftsizing.controllability.exact_index.exact_index`) in place of the XACAI
 in 2., both as sized and in the maximum over K. That maximum is at K = k_cap on
 every resizable effector: scaling a column whose range contains 0 only enlarges
@@ -29,7 +31,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.authority import xacai
-from ftsizing.controllability.exact_index import exact_index, max_exact_index
+from ftsizing.controllability.indices import (
+    DEFAULT_INDEX,
+    IndexDefinition,
+    get_index,
+    negative_reference,
+)
+from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
@@ -43,27 +51,49 @@ from ftsizing.model.load import as_vehicle
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
-    "ASSESS_INDICES",
     "Assessment",
     "assess",
     "check_assess_index",
     "condition_reference",
     "driving_row",
     "failure_state_matrix",
+    "negative_reference",
     "reference_index",
     "reference_xacai",
     "run_assessment",
 ]
 
-#: The indices a verdict can be taken on.
-ASSESS_INDICES = ("xacai", "exact")
+#: The index always computed and reported beside the verdict's (the sizing paper's XACAI).
+REPORTED = get_index(DEFAULT_INDEX)
 
 
-def check_assess_index(index) -> str:
-    """``index`` if it names a verdict index, else InputError naming the field."""
-    if index not in ASSESS_INDICES:
-        raise InputError(f"expected one of {', '.join(ASSESS_INDICES)}, got {index!r}", field="index")
-    return index
+def check_assess_index(index, *, source=None, field="index") -> str:
+    """``index`` if it names a registered index with a maximum over K (a verdict's), else InputError."""
+    return verdict_index(index, source=source, field=field).name
+
+
+def verdict_index(index, *, source=None, field="index") -> IndexDefinition:
+    """The registry's record of a verdict index (one with a maximum over K), else InputError."""
+    return get_index(index, needs=("maximum",), purpose="a verdict", source=source, field=field)
+
+
+def study_index(study, index=None) -> IndexDefinition:
+    """The verdict index of a study: ``index``, else its ``requirement.index`` (file and field in errors)."""
+    if index is not None:
+        return verdict_index(index)
+    name = getattr(study, "index", DEFAULT_INDEX)
+    return verdict_index(name, source=getattr(study, "source", None), field="requirement.index")
+
+
+def index_fields(index) -> tuple[str, str]:
+    """The result fields holding a verdict index as sized and its maximum over K.
+
+    An index with result fields of its own (``result_field``: ``xacai``, ``exact``)
+    uses them (``exact``, ``max_exact``); any other the generic ``index_value``
+    and ``max_index``.
+    """
+    field = get_index(index).result_field
+    return (field, f"max_{field}") if field else ("index_value", "max_index")
 
 
 @dataclass(frozen=True)
@@ -98,11 +128,14 @@ class Assessment:
     max_status : str
         Status of the LP behind ``max_xacai`` (``optimal``, ``rank deficient``, or its failure).
     index : str
-        The index of the verdict: ``'xacai'`` or ``'exact'``.
+        The index of the verdict, a registered name (``'xacai'``, ``'exact'``...).
     exact, exact_lower, exact_upper : float or None
         With ``index='exact'``: the exact index as sized and its certified bracket.
     max_exact : float or None
         With ``index='exact'``: the exact index at K = k_cap (its maximum over K).
+    index_value, max_index : float or None
+        With an index that has no result fields of its own (a registered index
+        other than xacai and exact): its value as sized and its maximum over K.
     """
 
     vehicle: str
@@ -125,16 +158,18 @@ class Assessment:
     exact_lower: float | None = None
     exact_upper: float | None = None
     max_exact: float | None = None
+    index_value: float | None = None
+    max_index: float | None = None
 
     @property
     def authority(self) -> float:
-        """The verdict index as sized (XACAI or exact)."""
-        return self.exact if self.index == "exact" else self.xacai
+        """The verdict index as sized (XACAI, exact...)."""
+        return getattr(self, index_fields(self.index)[0])
 
     @property
     def max_authority(self) -> float:
         """The verdict index's maximum over 1 ≤ K ≤ k_cap."""
-        return self.max_exact if self.index == "exact" else self.max_xacai
+        return getattr(self, index_fields(self.index)[1])
 
     @property
     def binding_face(self) -> tuple[str, ...]:
@@ -145,6 +180,12 @@ class Assessment:
     def authority_ok(self) -> bool:
         best = self.max_authority
         return best > 0 if self.required <= 0 else best >= self.required
+
+    def _generic_fields(self) -> dict:
+        """``index_value`` and ``max_index`` when the verdict index has no fields of its own."""
+        if self.index_value is None:
+            return {}
+        return {"index_value": self.index_value, "max_index": self.max_index}
 
     def row(self) -> dict:
         """A JSON-ready row (the CLI's table and ``--json`` rows)."""
@@ -169,6 +210,7 @@ class Assessment:
             "exact_lower": self.exact_lower,
             "exact_upper": self.exact_upper,
             "max_exact": self.max_exact,
+            **self._generic_fields(),
         }
 
 
@@ -190,7 +232,27 @@ def _worst_variant(results: list[Assessment]) -> Assessment:
     return min(tied or pool, key=lambda a: a.authority)
 
 
-def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol, index="xacai") -> Assessment:
+def _verdict_fields(rec: IndexDefinition, fs, frozen, *, k_cap, degenerate) -> tuple[dict, float]:
+    """The verdict index's result fields (as sized, bracket, maximum, K) and the value judged.
+
+    For an index other than the reported XACAI (:func:`_assess_concrete`): its value
+    as sized, its certified bracket when it has one, its maximum over K and the
+    sizing factors reaching it; the verdict compares the maximum's certified value.
+    """
+    model = (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
+    now = rec.evaluate(*model, degenerate=degenerate)
+    top = rec.maximum(*model, k_cap=k_cap, frozen=frozen, degenerate=degenerate)
+    value, best = index_fields(rec)
+    K = dict(zip(fs.names, top.K.tolist()))
+    extra = {"index": rec.name, value: now.value, best: top.value, "K_authority": K}
+    if rec.has("bounds") and rec.result_field:
+        extra[f"{value}_lower"], extra[f"{value}_upper"] = now.lower_bound, now.upper_bound
+    return extra, top.certified
+
+
+def _assess_concrete(
+    vehicle, case, *, k_cap, required, degenerate, rank_tol, index=DEFAULT_INDEX
+) -> Assessment:
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
         raise InputError(
@@ -217,23 +279,11 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol, in
 
     # an LP that did not solve (status in the row) can prove nothing: -inf, not controllable
     reached = best.value if np.isfinite(best.value) else -np.inf
-    extra = {}
-    if index == "exact":
+    rec = verdict_index(index)
+    extra, verdict_value = {}, reached
+    if rec is not REPORTED:  # the verdict's own index beside the XACAI (its certified maximum)
         frozen = case.frozen(vehicle)[fs.live]
-        ex = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
-        top = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
-        extra = {
-            "index": "exact",
-            "exact": ex.value,
-            "exact_lower": ex.lower_bound,
-            "exact_upper": ex.upper_bound,
-            "max_exact": top.value,
-            "K_authority": dict(zip(fs.names, top.K.tolist())),
-        }
-        # the verdict on the certified lower bound: never more optimistic than the truth
-        verdict_value = top.index.lower_bound if top.value > 0 else top.value
-    else:
-        verdict_value = reached
+        extra, verdict_value = _verdict_fields(rec, fs, frozen, k_cap=k_cap, degenerate=degenerate)
     ok = verdict_value > 0 if required <= 0 else verdict_value >= required
     return Assessment(
         **{"K_authority": dict(zip(names, best.K.tolist())), **extra},
@@ -262,7 +312,7 @@ def assess(
     rho_ref: float | None = None,
     degenerate: str = "min",
     rank_tol: float = 1e-8,
-    index: str = "xacai",
+    index: str = DEFAULT_INDEX,
 ) -> Assessment:
     """Assess one failure case of ``vehicle``.
 
@@ -274,8 +324,11 @@ def assess(
         Largest sizing factor the verdict may use (1: as sized).
     alpha_min, rho_ref : float
         The verdict needs max XACAI ≥ alpha_min · rho_ref; without ρ_ref, > 0.
-    index : {'xacai', 'exact'}
-        The index of the verdict. ``'exact'``: the exact index of the nonlinear
+    index : str
+        The index of the verdict: a registered index with a maximum over K
+        (:data:`ftsizing.INDICES`; ``'xacai'`` or ``'exact'`` built in; an
+        unknown name or one without a maximum raises InputError listing the
+        usable ones). ``'exact'``: the exact index of the nonlinear
         set (module docstring); its maximum over K is the index at K = k_cap, and
         the verdict compares its certified lower bound with the requirement, so
         ``rho_ref`` must be the exact index of the reference too
@@ -286,7 +339,7 @@ def assess(
     k_cap = as_float(k_cap, "k_cap", low=1.0)
     alpha_min = as_float(alpha_min, "alpha_min", low=0.0)
     required = 0.0 if rho_ref is None else alpha_min * as_float(rho_ref, "rho_ref", low=0.0)
-    check_assess_index(index)
+    index = check_assess_index(index)
     results = [
         _assess_concrete(
             vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate, rank_tol=rank_tol, index=index
@@ -301,34 +354,25 @@ def assess(
 
 def reference_xacai(study) -> float:
     """ρ_ref of a study: the nominal XACAI of its reference vehicle, or the given value."""
-    return reference_index(study, "xacai")
+    return reference_index(study, DEFAULT_INDEX)
 
 
 def reference_index(study, index: str | None = None) -> float:
     """ρ_ref of a study under ``index`` (default: the scenario's ``requirement.index``).
 
-    The nominal index of its reference vehicle (XACAI or exact), or the given
-    ``reference.value`` (taken as of the study's own index).
+    The nominal index of its reference vehicle, or the given ``reference.value``
+    (taken as of the study's own index); a negative nominal index is refused
+    (:func:`ftsizing.controllability.indices.reference_index`, the one function).
     """
-    index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
-    veh = study.reference_vehicle()
-    if veh is None:
-        return float(study.reference["value"])
-    if index == "exact":
-        rho = exact_index(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
-    else:
-        rho = xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, degenerate=study.degenerate).value
-    if rho < 0:
-        raise InputError(negative_reference(rho, index), source=study.source, field="reference")
-    return rho
-
-
-def negative_reference(rho: float, index: str) -> str:
-    """Why a negative ρ_ref is refused: the reference cannot hold its own u0."""
-    return (
-        f"the reference's nominal {index.upper()} is {rho:.4g} < 0: the reference vehicle cannot "
-        "hold its nominal effort u0 (thrust below weight?); choose another reference or fix "
-        "the model"
+    rec = study_index(study, index)
+    return reference_of(
+        study.reference_vehicle(),
+        None,
+        rec.name,
+        degenerate=study.degenerate,
+        value=(study.reference or {}).get("value"),
+        refuse="negative",
+        source=study.source,
     )
 
 
@@ -343,20 +387,27 @@ ASSESSMENT_COLUMNS = [
 ]
 
 
-ASSESSMENT_COLUMNS_EXACT = [
-    *ASSESSMENT_COLUMNS[:4],
-    ("exact", "exact", "{:+.4f}"),
-    ("max_exact", "max exact (K=cap)", "{:+.4f}"),
-    *ASSESSMENT_COLUMNS[4:],
-]
+def assessment_columns(index) -> list:
+    """The table's columns under a verdict index: the XACAI's, with the index's own beside them."""
+    rec = get_index(index)
+    if rec is REPORTED:
+        return ASSESSMENT_COLUMNS
+    value, best = index_fields(rec)
+    own = [(value, rec.name, "{:+.4f}"), (best, f"max {rec.name} ({rec.maximum_at})", "{:+.4f}")]
+    return [*ASSESSMENT_COLUMNS[:4], *own, *ASSESSMENT_COLUMNS[4:]]
+
+
+#: The columns under the exact index's verdict.
+ASSESSMENT_COLUMNS_EXACT = assessment_columns("exact")
 
 
 def run_assessment(study, *, progress: bool = False, index: str | None = None) -> ResultTable:
     """Assess every failure entry of a study; rows in scenario order.
 
-    ``index`` overrides the scenario's ``requirement.index`` (``'xacai'`` or ``'exact'``).
+    ``index`` overrides the scenario's ``requirement.index`` (a registered index
+    with a maximum over K: ``'xacai'``, ``'exact'``...).
     """
-    index = check_assess_index(getattr(study, "index", "xacai") if index is None else index)
+    index = study_index(study, index).name
     if getattr(study, "conditions", ()):
         return _run_conditions(study, index, progress)
     rho_ref = reference_index(study, index) if study.reference else None
@@ -381,7 +432,7 @@ def run_assessment(study, *, progress: bool = False, index: str | None = None) -
     return ResultTable(
         rows,
         meta,
-        ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS,
+        assessment_columns(index),
         csv_columns=ASSESSMENT_CSV,
         effectors=list(units),
         effector_units=units,
@@ -414,14 +465,6 @@ def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
     return row
 
 
-def _index_of(vehicle, index: str, degenerate: str) -> float:
-    if index == "exact":
-        return exact_index(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0).value
-    return xacai(
-        vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, vehicle.u0, degenerate=degenerate
-    ).value
-
-
 def condition_reference(study, condition, index: str) -> float | None:
     """ρ_ref at ``condition``: the reference vehicle's nominal index there, or the given value.
 
@@ -430,19 +473,16 @@ def condition_reference(study, condition, index: str) -> float | None:
     """
     if not study.reference:
         return None
-    veh = study.reference_at(condition)
-    if veh is None:
-        return float(study.reference["value"])
-    rho = _index_of(veh, index, study.degenerate)
-    if not rho > 0:
-        raise InputError(
-            f"the reference {veh.name} ({', '.join(veh.names)}) has no authority at "
-            f"condition {condition.name} ({index} = {rho:.4g}): give a reference that "
-            "can fly there (e.g. without exclude:) or a reference value",
-            source=study.source,
-            field="reference",
-        )
-    return rho
+    return reference_of(
+        study.reference_at(condition),
+        None,
+        index,
+        degenerate=study.degenerate,
+        value=(study.reference or {}).get("value"),
+        refuse="nonpositive",
+        condition=condition.name,
+        source=study.source,
+    )
 
 
 def driving_row(rows: list[dict]) -> dict | None:
@@ -453,7 +493,7 @@ def driving_row(rows: list[dict]) -> dict | None:
     """
 
     def margin(r):
-        best = r["max_exact"] if r.get("index") == "exact" else r["max_xacai"]
+        best = r[index_fields(r.get("index", DEFAULT_INDEX))[1]]
         scale = r.get("rho_ref") or 1.0
         return (bool(r["controllable"]), (best - r["required"]) / scale)
 
@@ -488,7 +528,7 @@ def _run_conditions(study, index: str, progress: bool) -> ResultTable:
         "required": {k: None if v is None else study.alpha_min * v for k, v in refs.items()},
         "driver": None if worst is None else {"condition": worst["condition"], "failure": worst["failure"]},
     }
-    columns = ASSESSMENT_COLUMNS_EXACT if index == "exact" else ASSESSMENT_COLUMNS
+    columns = assessment_columns(index)
     return ResultTable(
         rows,
         meta,
