@@ -22,8 +22,8 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--index",
         metavar="INDEX",
-        help="verdict index, overriding requirement.index: xacai (the paper's) or exact "
-        "(the exact index of the nonlinear set)",
+        help="verdict index, overriding requirement.index: a registered index with a maximum "
+        "over K (xacai, the paper's; exact, the exact index of the nonlinear set)",
     )
     p.set_defaults(func=_assess)
 
@@ -34,15 +34,14 @@ def add_parser(sub) -> None:
 
 
 def _assess(args) -> int:
-    from ftsizing.controllability.assessment import run_assessment
+    from ftsizing.controllability.assessment import run_assessment, verdict_index
+    from ftsizing.controllability.indices import get_index
+    from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.io.rundir import check_new_files
-    from ftsizing.model.scenario import load_scenario
 
     check_new_files(args.json, args.csv, force=args.force)
-    if args.index is not None and args.index not in ("xacai", "exact"):
-        from ftsizing.io.errors import InputError
-
-        raise InputError(f"expected xacai or exact, got {args.index!r}", field="--index")
+    if args.index is not None:
+        verdict_index(args.index, field="--index")
     study = load_scenario(args.scenario)
     study.require("assess")
     from ftsizing.cli.finish import warn_implausible
@@ -54,7 +53,7 @@ def _assess(args) -> int:
         _summary_conditions(study, table)
     else:
         rho = table.meta["rho_ref"]
-        name = "exact index" if table.meta["index"] == "exact" else "XACAI"
+        name = get_index(table.meta["index"]).label
         print(
             f"scenario {study.name}: {len(table)} failure cases"
             + (

@@ -57,8 +57,8 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--index",
         metavar="INDEX",
-        help="override the section's index: xacai, acai or exact (the exact index of "
-        "the nonlinear set; screening then uses it too)",
+        help="override the section's index: a registered index (xacai, acai, exact: the "
+        "exact index of the nonlinear set; screening then uses it too)",
     )
     add_out_arguments(p, files=True)
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
@@ -94,12 +94,10 @@ def cli_cases(cases: list[int] | None, study) -> list[int] | None:
 
 
 def cli_index(index: str | None) -> str | None:
-    """The ``--index`` option, checked before any work."""
-    from ftsizing.model.sections import INDICES
+    """The ``--index`` option, checked against the registry before any work."""
+    from ftsizing.controllability.indices import get_index
 
-    if index is not None and index not in INDICES:
-        raise InputError(f"expected one of {', '.join(INDICES)}, got {index!r}", field="--index")
-    return index
+    return None if index is None else get_index(index, field="--index").name
 
 
 def unmet_lines(unmet: dict) -> list[str]:
@@ -124,7 +122,7 @@ def unmet_status(unmet: dict, allow: bool) -> int:
 
 
 def _size(args) -> int:
-    from ftsizing.model.scenario import load_scenario
+    from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.sizing.conditions import size
 
     check_out(args.out, args.force)  # fail before the run, not after it

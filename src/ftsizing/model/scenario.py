@@ -59,6 +59,7 @@ from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import (
+    INDEX_FIELD,
     AuditSpec,
     DoeSpec,
     EvaluationSpec,
@@ -106,7 +107,7 @@ class _Requirement(StrictModel):
     alpha_min: float = Field(0.25, ge=0, le=1)
     degenerate: Literal["min", "skip"] = "min"
     rank_tol: float = Field(1e-8, gt=0)
-    index: Literal["xacai", "exact"] = "xacai"
+    index: str = Field("xacai", description=INDEX_FIELD)
 
 
 class _Enumerate(StrictModel):
@@ -192,7 +193,8 @@ class Scenario:
         The failure cases, each bound to a vehicle.
     k_cap, alpha_min, degenerate, rank_tol, index :
         The ``requirement`` section (the verdict of Tables 3 and 4); ``index`` is the
-        verdict's index, ``'xacai'`` (the paper's, default) or ``'exact'``.
+        verdict's index, a registered name (``'xacai'``, the paper's, default, or
+        ``'exact'``...; checked against the registry by ``ftsizing.load_scenario``).
     reference : dict
         How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
     sizing, mdao, doe, evaluation, audit : section or None
@@ -540,13 +542,6 @@ def _check_mdao(scenario: Scenario) -> None:
                 field="mdao.case",
             )
         return
-    if sizing.index not in ("xacai", "exact"):
-        raise InputError(
-            "the MDAO loop sizes on the XACAI or the exact index; sizing.index must be "
-            f"xacai or exact, got {sizing.index}",
-            source=src,
-            field="sizing.index",
-        )
     if spec.alpha is None and (spec.case or 1) > len(sizing.cases):
         raise InputError(
             f"unknown case {spec.case}; the sizing section has cases 1..{len(sizing.cases)}",

@@ -18,7 +18,7 @@ from ftsizing.model.layout import FAMILIES
 __all__ = [
     "DEFAULT_RESPONSES",
     "EPSILON",
-    "INDICES",
+    "INDEX_FIELD",
     "LAMBDA",
     "AuditSpec",
     "DoeSpec",
@@ -35,9 +35,11 @@ LAMBDA = 1e-6
 #: when the equilibrium or the authority requirement needs it; ε‖K − I‖² = 1e-3
 #: for ΔK = 1 weighs as much as an equilibrium error of 0.03 N (or N·m).
 EPSILON = 1e-3
-#: Authority indices a scenario may name for eq 51's constraint ('exact': the exact
-#: index of eq 33's nonlinear set, ftsizing.controllability.exact_index).
-INDICES = ("xacai", "acai", "exact")
+#: Index fields are names of the registry of authority indices
+#: (``ftsizing.INDICES``, with every index registered there). The schema
+#: sits below the registry and cannot list them: the names are checked when the
+#: scenario is loaded through ``ftsizing.load_scenario`` and where they are used.
+INDEX_FIELD = "the name of a registered authority index (ftsizing.INDICES)"
 #: What a DOE records when ``doe.responses`` is not given: MTOW and K_max
 #: (the names of :mod:`ftsizing.mdao.variables`).
 DEFAULT_RESPONSES = ("data:weight:aircraft:MTOW", "data:sizing:K_max")
@@ -59,8 +61,8 @@ class SizingSpec(StrictModel):
     lam: float = Field(LAMBDA, gt=0)
     eps: float = Field(EPSILON, gt=0)
     mode: Literal["weighted", "lexicographic"] = "weighted"
-    index: Literal[INDICES] = "xacai"
-    compare: list[Literal[INDICES]] = []
+    index: str = Field("xacai", description=INDEX_FIELD)
+    compare: list[str] = Field([], description="further indices run on the same scenarios: " + INDEX_FIELD)
     vehicle: str | None = None
 
     @field_validator("cases", mode="before")
@@ -255,7 +257,7 @@ class AuditSpec(StrictModel):
 
     scenarios: list[str] = Field(min_length=1)
     sizing: str | None = None
-    indices: list[Literal["xacai", "exact"]] = Field(["xacai", "exact"], min_length=2)
+    indices: list[str] = Field(["xacai", "exact"], min_length=2, description=INDEX_FIELD)
 
 
 # ------------------------------------------------------------------ outputs:

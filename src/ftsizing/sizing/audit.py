@@ -22,7 +22,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ftsizing.controllability.assessment import reference_index, run_assessment
+from ftsizing.controllability.assessment import index_fields, reference_index, run_assessment
+from ftsizing.controllability.indices import get_index
 from ftsizing.io.output_schemas import AUDIT_ASSESSMENT_CSV, AUDIT_KMAX_CSV
 from ftsizing.io.results import ResultTable, json_text, to_jsonable, write_new
 from ftsizing.model.scenario import load_scenario
@@ -30,7 +31,21 @@ from ftsizing.sizing.study import size
 
 __all__ = ["IndexAudit", "audit_index"]
 
-_NAMES = {"xacai": "XACAI", "exact": "exact"}
+
+def _name(index: str) -> str:
+    """The index's header in the audit's tables and prose (the registry's)."""
+    return get_index(index).header
+
+
+def bracketed_pair(indices) -> tuple[str, str] | None:
+    """(an index, an index with a certified bracket) among ``indices`` to compare, or None.
+
+    The first index with certified bounds (the exact index) and the first other one
+    (the XACAI): the audit says where the other lies against the bracket.
+    """
+    bounded = [i for i in indices if get_index(i).has("bounds")]
+    other = [i for i in indices if i not in bounded[:1]]
+    return (other[0], bounded[0]) if bounded and other else None
 
 
 @dataclass
@@ -70,9 +85,9 @@ class IndexAudit:
         cols = [("scenario", "scenario", "{}"), ("vehicle", "vehicle", "{}"), ("group", "failure", "{}")]
         for ix in self.indices:
             cols += [
-                (ix, _NAMES[ix], "{:+.4f}"),
-                (f"max_{ix}", f"max {_NAMES[ix]}", "{:+.4f}"),
-                (f"controllable_{ix}", f"ok ({_NAMES[ix]})", "{}"),
+                (ix, _name(ix), "{:+.4f}"),
+                (f"max_{ix}", f"max {_name(ix)}", "{:+.4f}"),
+                (f"controllable_{ix}", f"ok ({_name(ix)})", "{}"),
             ]
         cols.append(("changed", "changed", "{}"))
         return ResultTable(
@@ -84,7 +99,7 @@ class IndexAudit:
 
     def kmax_table(self) -> ResultTable:
         cols = [("case", "case", "{}"), ("alpha", "alpha", "{:g}"), ("effector", "effector", "{}")]
-        cols += [(f"kmax_{ix}", f"K_max {_NAMES[ix]}", "{:.4f}") for ix in self.indices]
+        cols += [(f"kmax_{ix}", f"K_max {_name(ix)}", "{:.4f}") for ix in self.indices]
         return ResultTable(self.kmax, {"scenario": self.scenario}, cols, csv_columns=AUDIT_KMAX_CSV)
 
     def to_dict(self) -> dict:
@@ -103,7 +118,7 @@ class IndexAudit:
     def markdown(self, command: str | None = None) -> str:
         """The audit note: tables and answers, every number from this run."""
         a, b = self.indices[0], self.indices[1]
-        A, B = _NAMES[a], _NAMES[b]
+        A, B = _name(a), _name(b)
         out = [f"# Authority-index audit: {A} against the {B} index", ""]
         if command:
             out += [
@@ -134,7 +149,7 @@ class IndexAudit:
         out += [
             "## ρ_ref",
             "",
-            f"| scenario | {' | '.join(_NAMES[i] for i in self.indices)} |",
+            f"| scenario | {' | '.join(_name(i) for i in self.indices)} |",
             "|---|" + "---|" * len(self.indices),
         ]
         for s, refs in self.rho_ref.items():
@@ -167,27 +182,14 @@ class IndexAudit:
             + ("" if not ch else " " + "; ".join(_label(r) for r in ch) + "."),
             "",
         ]
-        if "xacai" in self.indices and "exact" in self.indices:
-            over = [r for r in self.rows if r["xacai"] > r["exact_upper"] + 1e-6 * max(1, abs(r["exact"]))]
-            under = [r for r in self.rows if r["xacai"] < r["exact_lower"] - 1e-6 * max(1, abs(r["exact"]))]
-            out += [
-                f"As sized, the XACAI lies above the exact index's certified upper bound (optimistic) "
-                f"in {len(over)} of {len(self.rows)} entries and below its lower bound "
-                f"(pessimistic) in {len(under)}; the largest differences where both are positive: "
-                + "; ".join(
-                    f"{_label(r)} XACAI {_num(r['xacai'])} vs exact {_num(r['exact'])}"
-                    for r in sorted(
-                        (r for r in self.rows if r["xacai"] > 0 and r["exact"] > 0), key=_gap, reverse=True
-                    )[:3]
-                )
-                + ".",
-                "",
-            ]
+        pair = bracketed_pair(self.indices)
+        if pair:
+            out += self._against_bracket(*pair)
         if self.kmax:
             out += [
                 "## K_max of the Table 5 cases",
                 "",
-                "| case | α | effector | " + " | ".join(f"K_max {_NAMES[i]}" for i in self.indices) + " |",
+                "| case | α | effector | " + " | ".join(f"K_max {_name(i)}" for i in self.indices) + " |",
                 "|---|---|---|" + "---|" * len(self.indices),
             ]
             for r in self.kmax:
@@ -200,6 +202,27 @@ class IndexAudit:
             out += self._answers()
         return "\n".join(out) + "\n"
 
+    def _against_bracket(self, x: str, e: str) -> list[str]:
+        """Where index ``x`` as sized lies against the certified bracket of index ``e``."""
+        X, E = _name(x), _name(e)
+
+        def tol(r):
+            return 1e-6 * max(1, abs(r[e]))
+
+        over = [r for r in self.rows if r[x] > r[f"{e}_upper"] + tol(r)]
+        under = [r for r in self.rows if r[x] < r[f"{e}_lower"] - tol(r)]
+        both = sorted(
+            (r for r in self.rows if r[x] > 0 and r[e] > 0), key=lambda r: _gap(r, x, e), reverse=True
+        )
+        return [
+            f"As sized, the {X} lies above the {E} index's certified upper bound (optimistic) "
+            f"in {len(over)} of {len(self.rows)} entries and below its lower bound "
+            f"(pessimistic) in {len(under)}; the largest differences where both are positive: "
+            + "; ".join(f"{_label(r)} {X} {_num(r[x])} vs {E} {_num(r[e])}" for r in both[:3])
+            + ".",
+            "",
+        ]
+
     def _answers(self) -> list[str]:
         lines = []
         cases = sorted({r["case"] for r in self.kmax})
@@ -210,7 +233,7 @@ class IndexAudit:
             over = [c for c in cases if (rud[c] or 1.0) > 1 + 1e-6]
             ref = self.sizing.get(ix, {}).get("rho_ref")
             lines.append(
-                f"- **{_NAMES[ix]}** (ρ_ref {_num(ref)}): the rudder ζ is oversized in case(s) "
+                f"- **{_name(ix)}** (ρ_ref {_num(ref)}): the rudder ζ is oversized in case(s) "
                 f"{', '.join(map(str, over)) or 'none'} (K_max ζ = "
                 + ", ".join(
                     f"{_num(rud[c])} in case {c}"
@@ -221,26 +244,29 @@ class IndexAudit:
                 + ", ".join(f"{_num(_k(self.kmax, c, tau[c], ix))} ({tau[c]}, case {c})" for c in cases)
                 + "."
             )
-        if {"xacai", "exact"} <= set(self.indices) and 1 in cases:
-            rx, re_ = _k(self.kmax, 1, "zeta", "xacai"), _k(self.kmax, 1, "zeta", "exact")
-            tx = max(_k(self.kmax, 1, t, "xacai") or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
-            te = max(_k(self.kmax, 1, t, "exact") or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
+        pair = bracketed_pair(self.indices)
+        if pair and 1 in cases:
+            x, e = pair
+            X, E = _name(x), _name(e)
+            rx, re_ = _k(self.kmax, 1, "zeta", x), _k(self.kmax, 1, "zeta", e)
+            tx = max(_k(self.kmax, 1, t, x) or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
+            te = max(_k(self.kmax, 1, t, e) or 0.0 for t in ("tau1", "tau2", "tau3", "tau4"))
             grown = (re_ or 1.0) > 1 + 1e-6
             verdict = f"still oversized, by {100 * ((re_ or 1.0) - 1):.1f} %" if grown else "no, K = 1"
             lines.append(
                 f"- *Does the rudder still need oversizing?* In case 1 K_max ζ goes from {_num(rx)} "
-                f"(XACAI) to {_num(re_)} (exact): {verdict} under the exact index."
+                f"({X}) to {_num(re_)} ({E}): {verdict} under the {E} index."
             )
             lines.append(
                 f"- *Do the VTOL rotors still need about 1.88?* In case 1 the largest rotor K_max "
-                f"goes from {_num(tx)} (XACAI) to {_num(te)} (exact); the requirement α ρ_ref itself "
-                f"rises with ρ_ref ({_num(self.sizing.get('xacai', {}).get('rho_ref'))} → "
-                f"{_num(self.sizing.get('exact', {}).get('rho_ref'))})."
+                f"goes from {_num(tx)} ({X}) to {_num(te)} ({E}); the requirement α ρ_ref itself "
+                f"rises with ρ_ref ({_num(self.sizing.get(x, {}).get('rho_ref'))} → "
+                f"{_num(self.sizing.get(e, {}).get('rho_ref'))})."
             )
         for ix, st in self.sizing.items():
             miss = [f"case {c['case']}: {len(c['not_met'])}" for c in st["cases"] if c["not_met"]]
             lines.append(
-                f"- {_NAMES[ix]} sizing: {st['controllable']} of {st['enumerated']} concrete "
+                f"- {_name(ix)} sizing: {st['controllable']} of {st['enumerated']} concrete "
                 f"scenarios screened controllable and sized; requirement not met in "
                 + (", ".join(miss) if miss else "none")
                 + "."
@@ -275,8 +301,9 @@ def _k(rows, case, effector, ix, what="kmax"):
     return None
 
 
-def _gap(r) -> float:
-    return abs(r["xacai"] - r["exact"])
+def _gap(r, x: str, e: str) -> float:
+    """|index x − index e| of an audit row."""
+    return abs(r[x] - r[e])
 
 
 def _label(r) -> str:
@@ -302,12 +329,12 @@ def audit_index(study, *, progress: bool = False) -> IndexAudit:
             }
             for ix in indices:
                 r = tables[ix].rows[k]
-                row[ix] = r["exact"] if ix == "exact" else r["xacai"]
-                row[f"max_{ix}"] = r["max_exact"] if ix == "exact" else r["max_xacai"]
+                value, best = index_fields(ix)
+                row[ix], row[f"max_{ix}"] = r[value], r[best]
                 row[f"controllable_{ix}"] = r["controllable"]
                 row[f"failure_{ix}"] = r["failure"]
-                if ix == "exact":
-                    row["exact_lower"], row["exact_upper"] = r["exact_lower"], r["exact_upper"]
+                if get_index(ix).has("bounds") and f"{value}_lower" in r:  # its certified bracket
+                    row[f"{ix}_lower"], row[f"{ix}_upper"] = r[f"{value}_lower"], r[f"{value}_upper"]
             row["changed"] = len({row[f"controllable_{ix}"] for ix in indices}) > 1
             rows.append(row)
     kmax, sizing = [], {}

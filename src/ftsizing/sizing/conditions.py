@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ftsizing.controllability.assessment import condition_reference
+from ftsizing.controllability.indices import DEFAULT_INDEX
 from ftsizing.io.output_schemas import KMAX_BY_CONDITION_CSV, KMAX_CSV, SCENARIOS_CSV
 from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text_out, to_jsonable
 from ftsizing.sizing.study import KMAX_TIE, SizingStudy, sizing_spec
@@ -50,7 +51,7 @@ def size_conditions(
     name = study.sizing_vehicle().name
     per = {}
     for c in study.conditions:
-        condition_reference(study, c, "xacai")  # a reference without authority there: InputError
+        condition_reference(study, c, DEFAULT_INDEX)  # a reference without authority there: InputError
         veh = study.vehicle_at(name, c)
         per[c.name] = size_one(
             study,

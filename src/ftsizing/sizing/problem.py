@@ -8,7 +8,8 @@ K = diag(k) (eq 49-50, B̃f = Bf H K):
     s.t.       δ_min ≤ δ ≤ δ_max,   1 ≤ k_i (≤ cap_i),
                ρ(u0', ∂Ω̃') ≥ α ρ_ref                                      (51)
 
-where ρ is the XACAI (eq 43) of the failed, resized effectors and the failed
+where ρ is the XACAI (eq 43) of the failed, resized effectors (or another
+registered index, ``index=``: :data:`ftsizing.controllability.indices.INDICES`) and the failed
 effectors and the symmetric partner of a failed surface keep k_i = 1.
 
 Exact solution (DESIGN.md, "Sizing allocation"):
@@ -47,13 +48,13 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ftsizing.controllability.authority import _geometry, acai, xacai
-from ftsizing.controllability.exact_index import branch_sets, exact_index
+from ftsizing.controllability.authority import _geometry, xacai
+from ftsizing.controllability.indices import DEFAULT_INDEX, INDICES, IndexDefinition, get_index
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
-from ftsizing.model.sections import EPSILON, INDICES, LAMBDA
+from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.sizing.exact import _best, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
@@ -96,7 +97,7 @@ class SizingResult:
     xacai : float
         XACAI of the failed, resized effectors at u0', recomputed with :func:`xacai`.
     authority : float
-        The index the requirement is on (``xacai``, or ACAI for ``index='acai'``).
+        The index the requirement is on (``index``), recomputed at the solution.
     required : float
         α·ρ_ref.
     objective : float
@@ -110,14 +111,16 @@ class SizingResult:
         Wall time in s.
     method, mode, index : str
         ``'exact'`` or ``'multistart'``; ``'weighted'`` or ``'lexicographic'``;
-        ``'xacai'``, ``'acai'`` or ``'exact'`` (the exact index of the nonlinear set).
+        the registered index of eq 51 (``'xacai'``, ``'acai'``, ``'exact'``...).
     patterns, qp_solves, cuts : int
         Sign patterns, QPs (or local solves) and degenerate-subset cuts used.
     branch : tuple of int
-        ``index='exact'``: the branch zonotope (+1/-1 per V column) that holds the
-        required ball at the solution (see :func:`size_case`); () otherwise.
+        An index sized on several models (``index='exact'``: the branch zonotope,
+        +1/-1 per V column) : the model that holds the required ball at the
+        solution (see :func:`size_case`); () otherwise.
     authority_bracket : tuple of float
-        ``index='exact'``: the certified bracket of ``authority``; () otherwise.
+        An index with certified bounds (``index='exact'``): the bracket of
+        ``authority``; () otherwise.
     """
 
     failure: FailureCase
@@ -136,7 +139,7 @@ class SizingResult:
     solve_time: float = 0.0
     method: str = "exact"
     mode: str = "weighted"
-    index: str = "xacai"
+    index: str = DEFAULT_INDEX
     patterns: int = 0
     qp_solves: int = 0
     cuts: int = 0
@@ -184,8 +187,9 @@ class _Bound:
     """A failure case bound to a vehicle: the model sized, requirement, index geometry.
 
     ``Bl``, ``Bnl``, ``u`` are the live columns (H applied) and the revised effort
-    u0' of the model being sized — without the even terms for ``index='acai'`` —
-    and ``true_*`` the same with drag, on which the reported XACAI is computed.
+    u0' of the model being sized — without the even terms for an index that drops
+    them (``index='acai'``) — and ``true_*`` the same with drag, on which the
+    reported XACAI is computed.
     """
 
     case: FailureCase
@@ -212,28 +216,17 @@ class _Bound:
     def live_names(self) -> list[str]:
         return [n for n, keep in zip(self.names, self.live) if keep]
 
+    @property
+    def record(self) -> IndexDefinition:
+        """The registry's record of the index of eq 51."""
+        return get_index(self.index)
 
-# The authority indices (INDICES) for eq 51. 'acai' is the "exclusion of control-surface drag" of
+
+# An index that drops the even terms ('acai', the "exclusion of control-surface drag" of
 # the sizing paper's Fig. 5: a designer who uses Du's linear ACAI neglects drag
-# throughout, so the even terms are dropped from the index, from the trim and from
-# the locked surfaces' effort: u = Bl δ, u0' = u0 − Bl δ_L (the airframe's cruise
-# drag in u0 is kept). 'xacai' sizes the model with drag, eq 40 and eq 16.
-
-
-def _check_index(index):
-    if index not in INDICES:
-        raise InputError(f"expected one of {', '.join(INDICES)}, got {index!r}", field="index")
-    return index
-
-
-def authority_value(Bl, Bnl, lower, upper, u0, *, index="xacai", degenerate="min") -> float:
-    """The index of eq 51 at ``u0``: XACAI (eq 43), Du's ACAI of ``Bl`` (drag neglected),
-    or the exact index of the nonlinear set (``'exact'``)."""
-    if _check_index(index) == "acai":
-        return acai(Bl, lower, upper, u0, degenerate=degenerate).value
-    if index == "exact":
-        return exact_index(Bl, Bnl, lower, upper, u0).value
-    return xacai(Bl, Bnl, lower, upper, u0, degenerate=degenerate).value
+# throughout) has them dropped from the index, from the trim and from the locked
+# surfaces' effort: u = Bl δ, u0' = u0 − Bl δ_L (the airframe's cruise drag in u0 is
+# kept). Any other ('xacai', 'exact') sizes the model with drag, eq 40 and eq 16.
 
 
 def _mask(vehicle, value, field_name: str) -> np.ndarray:
@@ -278,7 +271,7 @@ def _caps(vehicle, k_caps) -> np.ndarray:
 
 
 def bind(
-    vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min", index="xacai"
+    vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min", index=DEFAULT_INDEX
 ) -> _Bound:
     """Validate the inputs of :func:`size_case` and bind the case to the vehicle."""
     vehicle = as_vehicle(vehicle)
@@ -295,9 +288,10 @@ def bind(
     fs = case.failed_system(vehicle)
     live, Bl, Bnl, lo, hi, u_true = fs.live, fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0
     locked = case.locked_inputs(vehicle)
-    if _check_index(index) in ("xacai", "exact"):
+    rec = get_index(index)
+    if not rec.drops_even_terms:
         sBl, sBnl, u = Bl, Bnl, u_true
-    else:  # drag neglected throughout (INDICES)
+    else:  # drag neglected throughout (the comment above)
         sBl, sBnl, u = Bl, np.zeros_like(Bnl), vehicle.u0 - vehicle.Bl @ locked
     held = case.frozen(vehicle) if frozen is None else _mask(vehicle, frozen, "frozen")
     return _Bound(
@@ -316,7 +310,7 @@ def bind(
         ~held[live],
         _caps(vehicle, k_caps)[live],
         alpha * rho_ref,
-        index,
+        rec.name,
         degenerate,
         _geometry(sBl, sBnl, lo, hi),
     )
@@ -351,8 +345,13 @@ def finish(
     ``shared``: a dict kept with a shared solution (``size_case(solved=...)``); the
     XACAI of the sized model at the solution, a function of what the sharing key
     holds (live Bl, Bnl, limits, u0', K, the degenerate option), is computed once per
-    dict. Everything about the case (names, locks, the true model of index 'acai')
-    is recomputed.
+    dict. Everything about the case (names, locks, the true model of an index that
+    drops the even terms) is recomputed.
+
+    The requirement is verified on the index recomputed at (δ, K): for an index
+    sized on the facet rows of the sized model (``sizing_models`` None) that is its
+    XACAI; for any other, its own value (its certified lower bound when it
+    ``verifies_lower_bound``), whose active facets replace the XACAI's.
     """
     m = len(b.names)
     if K_live is None:
@@ -385,9 +384,10 @@ def finish(
         idx = xacai(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
         if shared is not None:
             shared["xacai"] = idx
+    rec = b.record
     x = (
         idx
-        if b.index != "acai"
+        if not rec.drops_even_terms
         else xacai(
             b.true_Bl * K_live, b.true_Bnl * K_live, b.lower, b.upper, b.true_u, degenerate=b.degenerate
         )
@@ -395,19 +395,12 @@ def finish(
     tol = 1e-6 * max(1.0, abs(b.required))
     residual = float(np.linalg.norm(r))
     active, lin = None, idx
-    if b.index == "exact":  # verified on the exact index of the resized nonlinear set
-        ex = exact_index(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u)
-        meta["authority_bracket"] = (ex.lower_bound, ex.upper_bound)
-        names = b.live_names
-        active = [
-            "authority:" + "+".join(names[j] for j in f.columns)
-            for f in ex.facets
-            if ex.value <= b.required + tol
-        ]
-        if not active and ex.value <= b.required + tol:
-            active = ["authority:exact"]
-        idx = ex
-    if status == "optimal" and (idx.lower_bound if b.index == "exact" else idx.value) < b.required - tol:
+    if rec.sizing_models is not None:  # verified on the index itself of the resized model
+        idx = rec.evaluate(b.Bl * K_live, b.Bnl * K_live, b.lower, b.upper, b.u, degenerate=b.degenerate)
+        active = _own_active(b, idx, tol)
+        if rec.has("bounds"):
+            meta["authority_bracket"] = (idx.lower_bound, idx.upper_bound)
+    if status == "optimal" and rec.certified(idx) < b.required - tol:
         status, reason = (
             "failed",
             (f"{b.index.upper()} recomputed at the solution is {idx.value:.6g} < required {b.required:.6g}"),
@@ -443,6 +436,19 @@ def finish(
     )
 
 
+def _own_active(b: _Bound, result, tol) -> list[str]:
+    """The binding authority constraints of an index verified on its own value (:func:`finish`).
+
+    Its active facets (``result.facets``, each with its ``columns``) when the index
+    is at the requirement, or ``authority:<index>`` when it names none.
+    """
+    if result.value > b.required + tol:
+        return []
+    names = b.live_names
+    active = ["authority:" + "+".join(names[j] for j in f.columns) for f in getattr(result, "facets", ())]
+    return active or [f"authority:{b.index}"]
+
+
 def check_weights(lam, eps, mode):
     """Validate λ, ε and the mode (shared with the baseline)."""
     if mode not in ("weighted", "lexicographic"):
@@ -464,7 +470,7 @@ def size_case(
     k_caps=None,
     frozen=None,
     degenerate="min",
-    index="xacai",
+    index=DEFAULT_INDEX,
     tol=TOL,
     sign_search="auto",
     solved=None,
@@ -504,11 +510,13 @@ def size_case(
         partner of a failed surface (``case.frozen(vehicle)``), as in the paper.
     degenerate : {'min', 'skip'}
         Degenerate subsets of the index (see :func:`ftsizing.xacai`).
-    index : {'xacai', 'acai', 'exact'}
-        The authority index of eq 51: XACAI, or ACAI with the surfaces' drag
-        (even) terms dropped from the index (Fig. 5's comparison), or the exact
-        index of the nonlinear set (see Notes). ρ_ref must be the same index of
-        the reference.
+    index : str
+        The authority index of eq 51, a registered name (:data:`ftsizing.INDICES`):
+        ``'xacai'``, or ``'acai'`` with the surfaces' drag (even) terms dropped
+        from the index (Fig. 5's comparison), or ``'exact'``, the exact index of
+        the nonlinear set (see Notes), or any index registered with
+        :func:`ftsizing.register_index`. ρ_ref must be the same index of the
+        reference.
     tol : float
         Feasibility tolerance of the requirement, relative to max(1, α ρ_ref).
     sign_search : {'auto', 'bnb', 'enumerate'}
@@ -580,7 +588,7 @@ def size_case(
     if key is not None and key in solved:
         sol, status, reason, stats, shared = solved[key]
     else:
-        if b.index == "exact":
+        if b.record.sizing_models is not None:
             sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
         else:
             sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
@@ -628,8 +636,9 @@ def _bound_key(b: _Bound, solve, mode, lam, eps, tol) -> tuple:
 
 
 def branch_bounds(b: _Bound):
-    """``(pattern, bound)`` per branch zonotope: ``b`` with the branch as its authority model."""
-    for pattern, arms, lo, hi in branch_sets(b.Bl, b.Bnl, b.lower, b.upper):
+    """``(pattern, bound)`` per sizing model of the index (the exact index's branch zonotopes):
+    ``b`` with that model as its authority model."""
+    for pattern, arms, lo, hi in b.record.sizing_models(b.Bl, b.Bnl, b.lower, b.upper):
         Z = np.zeros_like(arms)
         auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=_geometry(arms, Z, lo, hi))
         yield pattern, replace(b, auth=auth)

@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftsizing.controllability.authority import _degenerate_distances, abs_range
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.xacai_gradient import abs_range_partials
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.sizing.problem import bind
@@ -447,7 +448,7 @@ def sizing_sensitivity(
     k_caps=None,
     frozen=None,
     degenerate="min",
-    index="xacai",
+    index=DEFAULT_INDEX,
 ) -> SizingSensitivity:
     """∂(K, δ0', residual)/∂(Bl, Bnl, limits, u0, ρ_ref) of :func:`size_case` at ``result``.
 
@@ -456,8 +457,10 @@ def sizing_sensitivity(
     the implicit function theorem on the active set (module docstring); at a point
     that is not regular the result has ``regular=False`` and says why.
     """
-    if mode != "weighted" or index != "xacai":
-        return _irregular(f"analytic only in weighted mode with index 'xacai' (got {mode}, {index})")
+    if mode != "weighted" or get_index(index) is not get_index(DEFAULT_INDEX):  # eq 43's facet rows
+        return _irregular(
+            f"analytic only in weighted mode with index '{DEFAULT_INDEX}' (got {mode}, {index})"
+        )
     if not result.ok:
         return _irregular(f"no sizing to differentiate (status {result.status})")
     b = bind(

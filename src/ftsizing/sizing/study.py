@@ -13,7 +13,7 @@ the requirement cases of the sizing paper's Table 5 and the options of eq 52::
       lam: 1.0e-6                  # λ, ε of eq 52 (λ ≪ ε ≪ 1)
       eps: 1.0e-3
       mode: weighted               # or lexicographic
-      index: xacai                 # authority index of eq 51: xacai, acai or exact
+      index: xacai                 # authority index of eq 51 (ftsizing.INDICES): xacai, acai, exact
       compare: [acai]              # further indices run on the same scenarios (Fig. 5)
       vehicle: hybrid_fw_vtol      # which of the study's vehicles (default: the first)
 
@@ -31,12 +31,13 @@ from pathlib import Path
 import numpy as np
 
 from ftsizing.controllability.assessment import assess
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, reference_index
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import KMAX_CSV, SCENARIOS_CSV
 from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text_out, to_jsonable
 from ftsizing.io.writers import effector_si_units
-from ftsizing.model.sections import INDICES, SizingSpec
-from ftsizing.sizing.problem import SizingResult, authority_value, size_case
+from ftsizing.model.sections import SizingSpec
+from ftsizing.sizing.problem import SizingResult, size_case
 
 __all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
 
@@ -312,31 +313,37 @@ class SizingStudy:
 
 # --------------------------------------------------------------- running
 def _reference(study, index: str, degenerate: str, veh=None) -> float:
-    veh = study.reference_vehicle() if veh is None else veh
-    if veh is None:
-        if index != "xacai":
-            raise InputError(
-                f"the {index.upper()} comparison needs reference.vehicle, not a value",
-                source=study.source,
-                field="reference",
-            )
-        return float(study.reference["value"])
-    rho = authority_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0, index=index, degenerate=degenerate)
-    if not rho > 0:
-        from ftsizing.controllability.assessment import negative_reference
-
-        raise InputError(
-            negative_reference(rho, index)
-            if rho < 0
-            else f"the reference's nominal {index.upper()} is 0: no margin to scale by "
-            "alpha; choose another reference",
-            source=study.source,
-            field="reference",
-        )
-    return rho
+    """ρ_ref of the sizing under ``index``: the reference vehicle's nominal index (> 0), or
+    the scenario's value, which is the XACAI (another index needs the vehicle)."""
+    return reference_index(
+        study.reference_vehicle() if veh is None else veh,
+        None,
+        index,
+        degenerate=degenerate,
+        value=(study.reference or {}).get("value"),
+        value_index=DEFAULT_INDEX,
+        refuse="nonpositive",
+        source=study.source,
+    )
 
 
-def _screen(study, vehicle, name, rho_ref, index="xacai"):
+def _indices(study, spec, index) -> list[str]:
+    """The primary index (``index`` or the section's) then the compared ones, each registered."""
+    if index is not None:
+        primary = get_index(index).name
+    else:
+        primary = get_index(spec.index, source=study.source, field="sizing.index").name
+    compare = [get_index(i, source=study.source, field="sizing.compare").name for i in spec.compare]
+    return [primary, *[i for i in dict.fromkeys(compare) if i != primary]]
+
+
+def screening_index(primary: str) -> str:
+    """The index the scenarios to size are screened on: the primary index when a verdict
+    can be taken on it (it has a maximum over K), else the XACAI."""
+    return primary if get_index(primary).has("maximum") else DEFAULT_INDEX
+
+
+def _screen(study, vehicle, name, rho_ref, index=DEFAULT_INDEX):
     """Concrete failure cases of the study's entries for ``name``, each assessed on ``index``."""
     seen, out = set(), []
     for entry in study.entries_for(name):
@@ -397,8 +404,8 @@ def size(
         Case numbers to run, 1-based as in Table 5 (default: all).
     progress : bool
         Show a tqdm progress bar over (case, scenario).
-    index : {'xacai', 'acai', 'exact'}, optional
-        Overrides the section's primary index.
+    index : str, optional
+        Overrides the section's primary index (a registered name, :data:`ftsizing.INDICES`).
     vehicle, reference : Vehicle, optional
         The sized vehicle and the reference vehicle at one flight condition
         (:meth:`~ftsizing.model.scenario.Scenario.vehicle_at`, ``reference_at``);
@@ -416,8 +423,9 @@ def size(
     The scenarios sized are the concrete failure cases the assessment finds
     controllable (rank full and max XACAI within ``requirement.k_cap`` ≥
     ``alpha_min`` ρ_ref), with ρ_ref the XACAI of ``reference`` — or, when the
-    primary index is ``'exact'``, the exact index's verdict with ρ_ref the exact
-    index of ``reference`` (the compared indices size the same scenarios). A case whose
+    primary index has a maximum over K (``'exact'``), that index's verdict with
+    ρ_ref that index of ``reference`` (the compared indices size the same
+    scenarios; :func:`screening_index`). A case whose
     requirement α ρ_ref is higher than the screening's can be infeasible within
     ``sizing.k_cap`` for some of them: those are listed in ``SizingCase.not_met``
     and left out of K_max, never silently.
@@ -433,14 +441,18 @@ def size(
     veh = study.sizing_vehicle() if vehicle is None else vehicle
     name = study.sizing_vehicle().name
     numbers = _case_numbers(spec, cases, study.source)
-    primary = index or spec.index
-    if primary not in INDICES:
-        raise InputError(f"expected one of {', '.join(INDICES)}, got {primary!r}", field="index")
-    indices = [primary, *[i for i in dict.fromkeys(spec.compare) if i != primary]]
-    rho_x = _reference(study, "xacai", study.degenerate, reference)
-    screen_index = "exact" if primary == "exact" else "xacai"
-    rho_s = rho_x if screen_index == "xacai" else _reference(study, "exact", study.degenerate, reference)
-    screened = _screen(study, veh, name, rho_s, screen_index)
+    indices = _indices(study, spec, index)
+    primary = indices[0]
+    refs: dict = {}
+
+    def ref(ix):  # each index's ρ_ref once; the XACAI's always (its checks come first)
+        if ix not in refs:
+            refs[ix] = _reference(study, ix, study.degenerate, reference)
+        return refs[ix]
+
+    ref(DEFAULT_INDEX)
+    screen_index = screening_index(primary)
+    screened = _screen(study, veh, name, ref(screen_index), screen_index)
     live = [c for c, a in screened if a.controllable]
     runs = [(ix, n, c) for ix in indices for n in numbers for c in live]
     if progress:
@@ -448,9 +460,7 @@ def size(
 
         desc = f"size {study.name}" + (f" at {label}" if label else "")
         runs = tqdm(runs, desc=desc, unit="case", leave=False, disable=None)
-    refs = {
-        ix: (rho_x if ix == "xacai" else _reference(study, ix, study.degenerate, reference)) for ix in indices
-    }
+    refs = {ix: ref(ix) for ix in indices}
     opts = {
         "lam": spec.lam,
         "eps": spec.eps,

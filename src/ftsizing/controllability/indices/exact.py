@@ -69,6 +69,7 @@ EXACT = IndexDefinition(
     label="exact index",
     description="radius of the largest ball about u0 in eq 33's nonlinear attainable set",
     evaluate=exact_of_model,
+    short_label="exact",
     maximum=exact_maximum,
     gradient=exact_gradient,
     bounds=exact_bounds,

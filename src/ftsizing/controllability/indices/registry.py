@@ -73,7 +73,9 @@ class IndexDefinition:
     name : str
         The name scenarios, options and results use.
     label : str
-        How tables and messages print it (``'XACAI'``).
+        How messages print it (``'XACAI'``, ``'exact index'``).
+    short_label : str or None
+        Its header in comparison tables (None: ``label``).
     description : str
         One line: the index and its source.
     evaluate : callable
@@ -125,6 +127,7 @@ class IndexDefinition:
     label: str
     description: str
     evaluate: Callable
+    short_label: str | None = None
     maximum: Callable | None = None
     gradient: Callable | None = None
     bounds: Callable | None = None
@@ -135,6 +138,11 @@ class IndexDefinition:
     result_field: str | None = None
     maximum_at: str = "K<=cap"
     sizing_models: Callable | None = None
+
+    @property
+    def header(self) -> str:
+        """The index's header in comparison tables (``short_label``, else ``label``)."""
+        return self.short_label or self.label
 
     def value(self, Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> float:
         """The index of the model (``evaluate(...).value``)."""
@@ -159,6 +167,18 @@ INDICES: dict[str, IndexDefinition] = {}
 def register_index(record: IndexDefinition, *, replace: bool = False) -> IndexDefinition:
     """Add ``record`` to :data:`INDICES` under its name; returns it.
 
+    Parameters
+    ----------
+    record : IndexDefinition
+        The index (its module's record).
+    replace : bool
+        Whether a record already registered under the name may be replaced.
+
+    Returns
+    -------
+    IndexDefinition
+        ``record``.
+
     Raises
     ------
     InputError
@@ -174,7 +194,18 @@ def register_index(record: IndexDefinition, *, replace: bool = False) -> IndexDe
 
 
 def index_names(*capabilities: str) -> list[str]:
-    """Names of the registered indices that offer every one of ``capabilities``."""
+    """Names of the registered indices that offer every one of ``capabilities``.
+
+    Parameters
+    ----------
+    *capabilities : str
+        ``'maximum'``, ``'gradient'``, ``'bounds'``.
+
+    Returns
+    -------
+    list of str
+        In registration order.
+    """
     return [name for name, rec in INDICES.items() if all(rec.has(c) for c in capabilities)]
 
 

@@ -1,0 +1,58 @@
+"""A scenario's index names, checked against the registry when the scenario is loaded.
+
+The scenario schema (:mod:`ftsizing.model`) sits below the indices and cannot
+know them: its index fields are plain strings. :func:`load_scenario` — the one
+``ftsizing.load_scenario`` is — loads the file with the model layer's loader and
+checks every name against :data:`~ftsizing.controllability.indices.INDICES` and
+against what the section does with it, with errors that name the file and the
+field. The callers that take a study (:func:`ftsizing.assess` and
+:func:`ftsizing.run_assessment`, :func:`ftsizing.size`, the MDAO set-up) check
+again where they read the name, so a study loaded by the model layer's own
+loader is never run on an unknown index either.
+"""
+
+from __future__ import annotations
+
+from ftsizing.controllability.indices.registry import get_index
+from ftsizing.model.scenario import Study
+from ftsizing.model.scenario import load_scenario as load_unchecked
+
+__all__ = ["check_scenario_indices", "load_scenario"]
+
+#: What each use of an index needs of its record.
+VERDICT = ("maximum",)
+MDAO = ("maximum", "gradient")
+
+
+def check_scenario_indices(study: Study) -> Study:
+    """Check every index a scenario names; returns ``study``.
+
+    * ``requirement.index``: a verdict's, so an index with a maximum over K;
+    * ``sizing.index``, ``sizing.compare``: registered (the MDAO loop, when the
+      scenario has ``mdao:``, also needs the maximum and a gradient);
+    * ``audit.indices``: verdicts' indices.
+
+    Raises
+    ------
+    InputError
+        Naming the file and the field, and the indices that would do.
+    """
+    src = study.source
+    get_index(study.index, needs=VERDICT, purpose="a verdict", source=src, field="requirement.index")
+    sizing = study.sizing
+    if sizing is not None:
+        needs = MDAO if study.mdao is not None else ()
+        get_index(sizing.index, needs=needs, purpose="the MDAO loop", source=src, field="sizing.index")
+        for i, name in enumerate(sizing.compare):
+            get_index(name, source=src, field=f"sizing.compare[{i}]")
+    audit = study.audit
+    if audit is not None:
+        for i, name in enumerate(audit.indices):
+            get_index(name, needs=VERDICT, purpose="a verdict", source=src, field=f"audit.indices[{i}]")
+    return study
+
+
+def load_scenario(name_or_path) -> Study:
+    """Load and validate a scenario (:func:`ftsizing.model.scenario.load_scenario`), its index
+    names checked against the registry (:func:`check_scenario_indices`)."""
+    return check_scenario_indices(load_unchecked(name_or_path))
