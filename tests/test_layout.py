@@ -168,3 +168,128 @@ def test_numeric_parts_know_nothing_of_openmdao(part):
         if _layer(name) == part
     }
     assert {k: v for k, v in offenders.items() if v} == {}
+
+
+# ------------------------------------------------------------ index names
+#: Where index names may be compared: the registry and the modules of the indices.
+INDEX_PACKAGE = "ftsizing.controllability.indices"
+#: Identifiers that hold an index name (``index``, ``cruise_index``, ``indices``, ``ix``, ``kind``).
+_INDEX_LIKE = ("index", "indices", "ix", "kind")
+
+
+def _index_names() -> frozenset[str]:
+    from ftsizing.controllability.indices import INDICES
+
+    return frozenset(INDICES)
+
+
+def _identifiers(node) -> set[str]:
+    """Names, attributes and string keys (``r["index"]``, ``r.get("index")``) inside ``node``."""
+    out = set()
+    for sub in ast.walk(node):
+        if isinstance(sub, ast.Name):
+            out.add(sub.id)
+        elif isinstance(sub, ast.Attribute):
+            out.add(sub.attr)
+        elif isinstance(sub, ast.Constant) and isinstance(sub.value, str):
+            out.add(sub.value)
+    return out
+
+
+def _index_like(node) -> bool:
+    """Whether ``node`` mentions an identifier that holds an index name."""
+    return any(any(w in _INDEX_LIKE for w in i.lower().split("_")) for i in _identifiers(node))
+
+
+def _literal_names(node, names) -> set[str]:
+    """Index-name string literals in ``node`` itself or in a tuple, list or set literal."""
+    items = node.elts if isinstance(node, (ast.Tuple, ast.List, ast.Set)) else [node]
+    return {i.value for i in items if isinstance(i, ast.Constant) and i.value in names}
+
+
+def index_name_dispatch(source: str, names) -> list[str]:
+    """Where ``source`` branches on an index name (``line: what``), by its syntax tree.
+
+    Covered: a comparison (``==``, ``!=``, ``in``, ``not in``, ``is``, orderings of
+    sets) between an index-name literal (or a tuple, list or set of them) and an
+    expression that mentions an index-like identifier (``index``, ``ix``, ``kind``,
+    ``indices``, ``cruise_index``, a key ``"index"``); a ``match`` on an index-like
+    subject with an index-name ``case``; and dispatch tables: a dict literal whose
+    keys are all index names (two or more). Not covered, on purpose: the same
+    words as other options (``method == "exact"`` of the sizing solver and the
+    coverage metric, whose operand is not index-like), index names passed as
+    arguments or defaults (``index="xacai"``), and result records keyed by field
+    name (``{"xacai": r.xacai, "exact": ..., "failure": ...}``: not all keys are
+    index names; ``r["xacai"]`` reads a field, it does not choose an index).
+    """
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Compare):
+            sides = [node.left, *node.comparators]
+            for i, side in enumerate(sides):
+                literal = _literal_names(side, names)
+                others = sides[:i] + sides[i + 1 :]
+                if literal and any(_index_like(o) for o in others):
+                    found.append((node.lineno, f"compares with {', '.join(sorted(literal))}"))
+                    break
+        elif isinstance(node, ast.Match) and _index_like(node.subject):
+            for case in node.cases:
+                literal = {
+                    p.value.value
+                    for p in ast.walk(case.pattern)
+                    if isinstance(p, ast.MatchValue) and isinstance(p.value, ast.Constant)
+                } & set(names)
+                if literal:
+                    found.append((case.pattern.lineno, f"match case {', '.join(sorted(literal))}"))
+        elif isinstance(node, ast.Dict) and len(node.keys) >= 2:
+            keys = [k.value if isinstance(k, ast.Constant) else None for k in node.keys]
+            if all(k in names for k in keys):
+                found.append((node.lineno, f"dispatch table on {', '.join(sorted(keys))}"))
+    return [f"{line}: {what}" for line, what in sorted(found)]
+
+
+def test_no_module_branches_on_an_index_name():
+    """Outside the indices package a module asks the registry, never compares index names."""
+    names = _index_names()
+    offenders = {
+        name: hits
+        for name, path in MODULES.items()
+        if not (name == INDEX_PACKAGE or name.startswith(INDEX_PACKAGE + "."))
+        for hits in [index_name_dispatch(path.read_text(encoding="utf-8"), names)]
+        if hits
+    }
+    assert offenders == {}
+
+
+def test_the_index_name_check_catches_planted_dispatch():
+    names = _index_names()
+    planted = """
+def f(index, study, r, m, method):
+    if index == "exact":
+        pass
+    if study.index not in ("xacai", "exact"):
+        pass
+    if "xacai" in self.indices:
+        pass
+    best = r["max_exact"] if r.get("index") == "exact" else r["max_xacai"]
+    if self.options["cruise_index"] != "acai":
+        pass
+    match kind:
+        case "xacai":
+            pass
+    label = {"xacai": "XACAI", "exact": "exact"}[ix]
+    if method == "exact" or m in ("paper", "exact"):  # a solver's method, not an index
+        pass
+    row = {"failure": 1, "xacai": 2, "exact": 3}  # a result record
+    value = r["xacai"]
+    g(index="xacai")
+"""
+    assert index_name_dispatch(planted, names) == [
+        "3: compares with exact",
+        "5: compares with exact, xacai",
+        "7: compares with xacai",
+        "9: compares with exact",
+        "10: compares with acai",
+        "13: match case xacai",
+        "15: dispatch table on exact, xacai",
+    ]

@@ -56,8 +56,7 @@ from typing import Any
 
 import numpy as np
 
-from ftsizing.controllability.authority import xacai
-from ftsizing.controllability.exact_index import exact_index
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao.calibration import Calibration, calibrate, effectiveness_basis
@@ -114,7 +113,8 @@ class MdaoSetup:
         Keyword arguments for :func:`ftsizing.sizing.problem.size_case`.
     index : str
         The authority index of the loop (``sizing.index``, else ``requirement.index``):
-        ``'xacai'`` or ``'exact'``; ρ_ref, the screening and eq 51 all use it.
+        a registered index with a maximum over K and a gradient (``'xacai'``,
+        ``'exact'``; :func:`loop_index`); ρ_ref, the screening and eq 51 all use it.
     conditions : tuple of Condition
         The loop's flight conditions, resolved (density and axes given): the scenario's
         ``conditions:``, else the vehicle's own (:func:`~ftsizing.mdao.points.default_condition`).
@@ -138,7 +138,7 @@ class MdaoSetup:
     mass_model: dict
     solver: dict
     sizing_options: dict = field(default_factory=dict)
-    index: str = "xacai"
+    index: str = DEFAULT_INDEX
     conditions: tuple[Condition, ...] = ()
     keys: tuple[str | None, ...] = (None,)
 
@@ -268,6 +268,7 @@ def setup_from_study(study) -> MdaoSetup:
     if spec is None:
         raise InputError("the scenario has no mdao: section", source=src, field="mdao")
     alpha, sizing = _sizing_options(study, spec)
+    index = loop_index(study, sizing)
     vname = study.mdao_vehicle_name()
     vehicle = study.vehicles[vname]
     layout = study.mdao_layout
@@ -293,7 +294,7 @@ def setup_from_study(study) -> MdaoSetup:
             source=src,
             field="mdao.mass_model.surface",
         )
-    _check_reference(study, vehicle, layout, design, cal, conditions, sizing.get("index", "xacai"))
+    _check_reference(study, vehicle, layout, design, cal, conditions, index)
     return MdaoSetup(
         study=study,
         vehicle=vehicle,
@@ -310,7 +311,7 @@ def setup_from_study(study) -> MdaoSetup:
         mass_model=mass_model,
         solver=spec.solver.model_dump(),
         sizing_options=sizing,
-        index=sizing.get("index", "xacai"),
+        index=index,
         conditions=conditions,
         keys=keys,
     )
@@ -426,6 +427,23 @@ def initial_point(
     return B, u0
 
 
+def loop_index(study, sizing: dict) -> str:
+    """The loop's index (``sizing.index``, else ``requirement.index``), checked in the registry.
+
+    The loop screens on the index's maximum over K and differentiates it, so it
+    needs both; InputError names the file and the field otherwise.
+    """
+    field = "sizing.index" if study.sizing is not None else "requirement.index"
+    rec = get_index(
+        sizing.get("index", DEFAULT_INDEX),
+        needs=("maximum", "gradient"),
+        purpose="the MDAO loop",
+        source=study.source,
+        field=field,
+    )
+    return rec.name
+
+
 def _check_reference(study, vehicle, layout, design, cal, conditions, index: str) -> None:
     """ρ_ref > 0 at every condition on the initial design, or the requirement means nothing."""
     ref = study.reference
@@ -439,10 +457,7 @@ def _check_reference(study, vehicle, layout, design, cal, conditions, index: str
         rows = axis_indices(c.axes)
         Bl = np.where(even, 0.0, B)[rows][:, keep]
         Bnl = np.where(even, B, 0.0)[rows][:, keep]
-        if index == "exact":
-            rho = exact_index(Bl, Bnl, lower, upper, u0[rows]).value
-        else:
-            rho = xacai(Bl, Bnl, lower, upper, u0[rows], degenerate=study.degenerate).value
+        rho = get_index(index).value(Bl, Bnl, lower, upper, u0[rows], degenerate=study.degenerate)
         if not rho > 0:
             names = [n for n, k in zip(vehicle.names, keep) if k]
             raise InputError(

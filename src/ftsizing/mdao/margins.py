@@ -34,7 +34,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ftsizing.controllability.exact_index import ExactIndexGradient, exact_index, exact_index_gradient
+from ftsizing.controllability.exact_index import ExactIndexGradient
+from ftsizing.controllability.indices import get_index
 from ftsizing.mdao._base import for_case
 
 __all__ = [
@@ -81,41 +82,14 @@ def _lift(vehicle, columns, h, g, locked=None) -> IndexGradient:
     return IndexGradient(float(g.value), np.where(even, 0.0, Bl), np.where(even, Bnl, 0.0), lower, upper, u0)
 
 
-def _xacai_central_differences(Bl, Bnl, lower, upper, u0, h=1e-7):
-    """XACAI's gradient by central differences (its binding subset is degenerate)."""
-    from ftsizing.controllability.authority import xacai
-    from ftsizing.controllability.xacai_gradient import XACAIGradient
-
-    args = [np.array(a, dtype=float) for a in (Bl, Bnl, lower, upper, u0)]
-    grads = []
-    for k, x in enumerate(args):
-        g = np.zeros_like(x)
-        for idx in np.ndindex(x.shape):
-            step = h * max(1.0, abs(x[idx]))
-            vals = []
-            for sgn in (1.0, -1.0):
-                y = [a.copy() for a in args]
-                y[k][idx] += sgn * step
-                vals.append(xacai(*y).value)
-            g[idx] = (vals[0] - vals[1]) / (2 * step)
-        grads.append(g)
-    return XACAIGradient(xacai(*args).value, *grads, regular=False)
-
-
 def _index_gradient(Bl, Bnl, lower, upper, u0, index):
-    if index == "xacai":  # eq 43, the paper's index, by its binding facet pair
-        from ftsizing.controllability.xacai_gradient import xacai_gradient
-
-        g = xacai_gradient(Bl, Bnl, lower, upper, u0)
-        # a degenerate binding subset (parallel or structurally dependent columns: the
-        # minimum over a null-space sphere) has no closed form here: central differences
-        return g if g.regular or g.value == 0.0 else _xacai_central_differences(Bl, Bnl, lower, upper, u0)
-    r = exact_index(Bl, Bnl, lower, upper, u0, rtol=0.0)
-    return exact_index_gradient(Bl, Bnl, lower, upper, u0, index=r)
+    """The registered index's value and gradient on its own arrays (its record's ``gradient``)."""
+    return get_index(index, needs=("gradient",), purpose="a gradient").gradient(Bl, Bnl, lower, upper, u0)
 
 
 def case_index_gradient(vehicle, case, *, K=None, index="exact") -> IndexGradient:
-    """Index (``'exact'`` or ``'xacai'``) of ``case`` on ``vehicle`` (sized by ``K``) and its gradient."""
+    """Index (a registered one with a gradient: ``'exact'``, ``'xacai'``) of ``case`` on
+    ``vehicle`` (sized by ``K``) and its gradient."""
     vehicle = for_case(vehicle, case)
     fs = case.failed_system(vehicle, K)
     g = _index_gradient(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, index)
@@ -161,7 +135,8 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
     u0 : ndarray (n,)
     Bnl : ndarray (n, m), optional
         Even part (zeros when omitted).
-    index : {'exact', 'xacai'}
+    index : str
+        A registered index with a gradient (``'exact'``, ``'xacai'``).
     losses : sequence of int, optional
         The lost columns to assess (default: every column, in order).
 
@@ -187,23 +162,30 @@ def single_loss_index_gradients(Bl, lower, upper, u0, *, Bnl=None, index="exact"
     return lifted(every), [lifted(every[every != j]) for j in (range(m) if losses is None else losses)]
 
 
-def screened_cases(su, vehicle, rho_ref: float) -> np.ndarray:
-    """Cases the requirement covers: max exact index (1 ≤ K ≤ k_cap) ≥ alpha_min ρ_ref (bool, p).
+def screened_cases(su, vehicle, rho_ref: float, *, index: str = "exact") -> np.ndarray:
+    """Cases the requirement covers: max index (1 ≤ K ≤ k_cap) ≥ alpha_min ρ_ref (bool, p).
 
     The screening of the sizing paper (§VI, "non-restrictive effectiveness
-    values"), with the exact index (:func:`ftsizing.max_exact_index`): a case no
-    resizing within the caps can make controllable is not a constraint on the design.
+    values"), by default with the exact index (:func:`ftsizing.max_exact_index`),
+    on the certified value of the index's maximum: a case no resizing within the
+    caps can make controllable is not a constraint on the design.
     """
-    from ftsizing.controllability.exact_index import max_exact_index
-
+    rec = get_index(index, needs=("maximum",), purpose="the screening")
     screen = su.alpha_min * rho_ref
     tol = 1e-9 * max(1.0, abs(screen))
     out = np.zeros(su.p, dtype=bool)
     for j, case in enumerate(su.cases):
         fs = case.failed_system(vehicle)
-        best = max_exact_index(
-            fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=su.k_cap, frozen=case.frozen(vehicle)[fs.live]
+        best = rec.maximum(
+            fs.Bl,
+            fs.Bnl,
+            fs.lower,
+            fs.upper,
+            fs.u0,
+            k_cap=su.k_cap,
+            frozen=case.frozen(vehicle)[fs.live],
+            degenerate=su.degenerate,
         )
-        value = best.index.lower_bound if best.value > 0 else best.value
+        value = best.certified
         out[j] = value > 0 and value >= screen - tol
     return out

@@ -42,9 +42,8 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.controllability.authority import xacai
-from ftsizing.controllability.exact_index import exact_index, max_exact_index
-from ftsizing.controllability.max_xacai import max_xacai
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
+from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.mdao._base import ScenarioOptions, for_case
 from ftsizing.mdao.variables import BL, BNL, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
 
@@ -56,18 +55,23 @@ REQUIRED = "data:control:xacai:required"
 
 
 def reference_index(su, vehicle) -> float:
-    """ρ_ref: nominal index (XACAI or exact, ``su.index``) of the reference effectors, or the value."""
-    ref = su.study.reference
-    if ref and ref.get("value") is not None:
-        return float(ref["value"])
-    v = vehicle.subset([n for n, keep in zip(vehicle.names, su.reference_columns) if keep])
-    if getattr(su, "index", "xacai") == "exact":
-        return exact_index(v.Bl, v.Bnl, v.lower, v.upper, v.u0).value
-    return xacai(v.Bl, v.Bnl, v.lower, v.upper, v.u0, degenerate=su.degenerate).value
+    """ρ_ref: nominal index (``su.index``) of the reference effectors of ``vehicle``, or the value.
+
+    The loop's rule for :func:`ftsizing.controllability.indices.reference_index`: the
+    given value first, nothing refused (the set-up checked ρ_ref > 0 on the initial design).
+    """
+    ref = su.study.reference or {}
+    return reference_of(
+        vehicle,
+        su.reference_columns,
+        getattr(su, "index", DEFAULT_INDEX),
+        degenerate=su.degenerate,
+        value=ref.get("value"),
+    )
 
 
-def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai", memo=None):
-    """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (XACAI or exact).
+def case_indices(vehicle, case, *, k_cap, degenerate, index=DEFAULT_INDEX, memo=None):
+    """(as-sized index, its max within 1 ≤ K ≤ k_cap) of one concrete case (a registered index).
 
     ``memo`` (a dict, optional) maps failed systems to answers: distinct failure
     cases can leave the same failed system, bit for bit (a lock at zero and a loss,
@@ -93,16 +97,13 @@ def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai", memo=None):
 
 
 def _case_indices(fs, frozen, *, k_cap, degenerate, index):
-    """:func:`case_indices` of a failed system."""
-    if index == "exact":
-        now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
-        best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
-        return now, best.index.lower_bound if best.value > 0 else best.value
-    now = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate).value
-    best = max_xacai(
-        fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen, degenerate=degenerate
-    )
-    return now, best.value
+    """:func:`case_indices` of a failed system: the maximum's certified value (its lower bound
+    for an index that is bracketed)."""
+    rec = get_index(index, needs=("maximum",))
+    model = (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
+    now = rec.value(*model, degenerate=degenerate)
+    best = rec.maximum(*model, k_cap=k_cap, frozen=frozen, degenerate=degenerate)
+    return now, best.certified
 
 
 class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
@@ -141,7 +142,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
 
         su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        index = getattr(su, "index", "xacai")
+        index = getattr(su, "index", DEFAULT_INDEX)
         grads = [case_index_gradient(veh, case, index=index) for case in su.cases]
         ref = su.study.reference
         fixed = bool(ref and ref.get("value") is not None)
@@ -166,7 +167,7 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
                 case,
                 k_cap=su.k_cap,
                 degenerate=su.degenerate,
-                index=getattr(su, "index", "xacai"),
+                index=getattr(su, "index", DEFAULT_INDEX),
                 memo=memo,
             )
         screen = su.alpha_min * rho

@@ -65,8 +65,7 @@ import openmdao.api as om
 from scipy.constants import g as G
 from scipy.optimize import brentq
 
-from ftsizing.controllability.authority import xacai
-from ftsizing.controllability.exact_index import exact_index
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, index_names
 from ftsizing.io.errors import InputError
 from ftsizing.model.estimation import rotor_column
 from ftsizing.plugin.fastuav_partials import rotor_loss_jacobian
@@ -204,10 +203,8 @@ def multirotor_hover_effectiveness_derivatives(*, n_arms, spins):
 
 
 def _index(Bl, upper, u0, kind):
-    lower = np.zeros_like(upper)
-    if kind == "xacai":
-        return xacai(Bl, np.zeros_like(Bl), lower, upper, u0).value
-    return exact_index(Bl, None, lower, upper, u0, rtol=0.0).value
+    """The registered index ``kind`` of rotors alone (lower limits 0), to rounding."""
+    return get_index(kind).value(Bl, np.zeros_like(Bl), np.zeros_like(upper), upper, u0, rtol=0.0)
 
 
 def _margins(Bl, upper, u0, alpha, kind):
@@ -233,7 +230,8 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
         Required fraction of ρ_ref (sizing paper eq 51).
     k_cap : float
         Largest uniform thrust scale searched.
-    index : {'exact', 'xacai'}
+    index : str
+        A registered index with a gradient (``'exact'``, ``'xacai'``).
     grid : int
         Geometric grid of scales, from T/W = 1 to ``k_cap``, bracketing the first pass
         before Brent's method refines it (the margins need not be monotone in k).
@@ -252,7 +250,7 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     # <= 0, so its margins fail exactly when the exact index's do. The bracket and the root
     # are therefore the same (tests/test_fastuav_adapter.py checks the root with both).
     def passing(k):
-        ref_k, _, m = _margins(Bl, k * upper, u0, alpha, "xacai")
+        ref_k, _, m = _margins(Bl, k * upper, u0, alpha, DEFAULT_INDEX)
         return m if ref_k > 0.0 else np.minimum(m, 0.0) - 1.0
 
     sizable = passing(k_cap) >= 0.0
@@ -345,7 +343,7 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         self.options.declare(
             "index",
             default="exact",
-            values=["exact", "xacai"],
+            values=index_names("maximum", "gradient"),
             desc="authority index: exact (continuous, for optimisers) or the "
             "paper's XACAI (equal to ACAI here)",
         )

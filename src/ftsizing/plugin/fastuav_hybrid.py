@@ -84,8 +84,7 @@ import numpy as np
 import openmdao.api as om
 from scipy.constants import g as G
 
-from ftsizing.controllability.exact_index import max_exact_index
-from ftsizing.controllability.max_xacai import max_xacai
+from ftsizing.controllability.indices import get_index, index_names
 from ftsizing.io.errors import InputError
 from ftsizing.mdao._base import vehicle_from_arrays
 from ftsizing.mdao.margins import case_index_gradient, reference_index_gradient
@@ -161,11 +160,12 @@ class HybridFaultTolerance(om.ExplicitComponent):
             types=float,
             desc="lock deflection and surface limit, deg (25: full deflection)",
         )
-        self.options.declare("index", default="exact", values=["exact", "xacai"], desc="hover index")
+        indices = index_names("maximum", "gradient")
+        self.options.declare("index", default="exact", values=indices, desc="hover index")
         self.options.declare(
             "cruise_index",
             default="xacai",
-            values=["exact", "xacai"],
+            values=indices,
             desc="cruise index (exact: 25-40 s a call, see the module doc)",
         )
 
@@ -394,10 +394,8 @@ class HybridFaultTolerance(om.ExplicitComponent):
         fs = case.failed_system(vehicle)
         frozen = case.frozen(vehicle)[fs.live]
         k = self.options["k_cap"]
-        if self.options["cruise_index"] == "exact":
-            best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
-        else:
-            best = max_xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
+        rec = get_index(self.options["cruise_index"])
+        best = rec.maximum(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
         return bool(best > 0.0 and best >= required - 1e-9 * max(1.0, abs(required)))
 
     def compute(self, inputs, outputs):

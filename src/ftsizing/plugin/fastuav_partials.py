@@ -55,7 +55,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from ftsizing.controllability.indices import get_index
 from ftsizing.mdao.margins import single_loss_index_gradients
+
+#: The index whose gradient the rotor-loss block uses where u0 is inside (for rotors
+#: alone XACAI = ACAI equals it there: :func:`_gradients`).
+INSIDE = "exact"
 
 __all__ = ["rotor_loss_jacobian"]
 
@@ -74,10 +79,11 @@ def _gradients(Bl, upper, u0, index, result):
     sign rule, not a distance: its own gradient (:func:`ftsizing.xacai_gradient`).
     """
     lower = np.zeros_like(upper)
-    ref, losses = single_loss_index_gradients(Bl, lower, upper, u0)
+    ref, losses = single_loss_index_gradients(Bl, lower, upper, u0, index=INSIDE)
     outside = [j for j, value in enumerate(result["index"]) if value <= 0.0]
-    if index == "xacai" and (outside or result["reference"] <= 0.0):
-        ref_x, losses_x = single_loss_index_gradients(Bl, lower, upper, u0, index="xacai", losses=outside)
+    own = get_index(index, needs=("gradient",)).gradient is not get_index(INSIDE).gradient
+    if own and (outside or result["reference"] <= 0.0):
+        ref_x, losses_x = single_loss_index_gradients(Bl, lower, upper, u0, index=index, losses=outside)
         ref = ref if result["reference"] > 0.0 else ref_x
         for j, g in zip(outside, losses_x):
             losses[j] = g

@@ -28,14 +28,17 @@ from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaxi
 __all__ = ["EXACT", "exact_bounds", "exact_gradient", "exact_maximum", "exact_of_model"]
 
 
-def exact_of_model(Bl, Bnl, lower, upper, u0, *, degenerate="min"):
+def exact_of_model(Bl, Bnl, lower, upper, u0, *, degenerate="min", rtol=1e-6):
     """:func:`~ftsizing.controllability.exact_index.exact_index` (``degenerate`` does not apply).
+
+    ``rtol``: the relative width of the certified bracket at which the search stops
+    (0: to rounding).
 
     Returns
     -------
     ExactIndex
     """
-    return exact_index(Bl, Bnl, lower, upper, u0)
+    return exact_index(Bl, Bnl, lower, upper, u0, rtol=rtol)
 
 
 def exact_maximum(Bl, Bnl, lower, upper, u0, *, k_cap, frozen=None, degenerate="min") -> IndexMaximum:

@@ -80,7 +80,9 @@ class IndexDefinition:
         One line: the index and its source.
     evaluate : callable
         ``evaluate(Bl, Bnl, lower, upper, u0, *, degenerate) -> result``, a result
-        with a ``value`` attribute (the index, a float).
+        with a ``value`` attribute (the index, a float); an index with ``bounds``
+        also takes ``rtol`` (the bracket's relative width, 0: to rounding) and
+        its result has ``lower_bound`` and ``upper_bound``.
     maximum : callable or None
         ``maximum(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate) -> IndexMaximum``:
         the largest index over 1 ≤ K ≤ k_cap with the ``frozen`` columns at K = 1.
@@ -144,9 +146,14 @@ class IndexDefinition:
         """The index's header in comparison tables (``short_label``, else ``label``)."""
         return self.short_label or self.label
 
-    def value(self, Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> float:
-        """The index of the model (``evaluate(...).value``)."""
-        return float(self.evaluate(Bl, Bnl, lower, upper, u0, degenerate=degenerate).value)
+    def value(self, Bl, Bnl, lower, upper, u0, *, degenerate: str = "min", rtol=None) -> float:
+        """The index of the model (``evaluate(...).value``).
+
+        ``rtol`` goes to an index with certified bounds (None: its default; 0: to
+        rounding); the others are exact to rounding and ignore it.
+        """
+        options = {} if rtol is None or self.bounds is None else {"rtol": rtol}
+        return float(self.evaluate(Bl, Bnl, lower, upper, u0, degenerate=degenerate, **options).value)
 
     def certified(self, result) -> float:
         """The value of an ``evaluate`` result a requirement is compared with.
