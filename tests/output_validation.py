@@ -13,6 +13,7 @@ from pathlib import Path
 
 import jsonschema
 
+from ftsizing.controllability.indices import INDICES
 from ftsizing.io.output_schemas import find_output, json_schema
 from ftsizing.io.schema_types import column_regex
 
@@ -29,7 +30,28 @@ def check_json(path: Path, name: str | None = None, command: str | None = None) 
     assert not errors, f"{path}: " + "; ".join(
         f"{'/'.join(map(str, e.path)) or '<root>'}: {e.message[:200]}" for e in errors[:5]
     )
+    unknown = unregistered_indices(doc)
+    assert not unknown, f"{path}: index fields that name no registered index: {unknown}"
     return doc
+
+
+def unregistered_indices(doc, where: str = "") -> list[str]:
+    """``path: name`` of every ``index`` field in ``doc`` whose name is not registered.
+
+    The schemas describe index fields as names of the registry (they sit below it and
+    cannot list them); this is the check that the names a run wrote are registered.
+    """
+    out = []
+    if isinstance(doc, dict):
+        for key, value in doc.items():
+            here = f"{where}/{key}"
+            if key == "index" and isinstance(value, str) and value not in INDICES:
+                out.append(f"{here}: {value}")
+            out += unregistered_indices(value, here)
+    elif isinstance(doc, list):
+        for i, value in enumerate(doc):
+            out += unregistered_indices(value, f"{where}/{i}")
+    return out
 
 
 def check_csv(path: Path, name: str | None = None, command: str | None = None) -> list[dict]:

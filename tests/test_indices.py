@@ -17,6 +17,7 @@ from conftest import scenario_with
 from ftsizing.controllability.exact_index import exact_index_gradient
 from ftsizing.controllability.indices import INDICES, IndexDefinition, IndexMaximum, get_index, index_names
 from ftsizing.controllability.xacai_gradient import xacai_gradient
+from output_validation import check_file, unregistered_indices
 
 TOY = "derated_acai"
 FRACTION = 0.8
@@ -168,6 +169,17 @@ def test_a_scenario_names_the_toy(toy, tmp_path):
     assert table.meta["rho_ref"] == pytest.approx(toy_value(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0))
     assert all(r["max_index"] >= r["index_value"] - 1e-9 for r in table.rows)
     assert "max derated_acai (K<=cap)" in table.format()
+
+
+def test_the_assess_command_writes_the_toy_by_its_schema(toy, tmp_path):
+    from ftsizing.cli.main import main
+
+    st = scenario_with(tmp_path, "paper_lock_in_place", requirement={"index": TOY})
+    out = tmp_path / "a.json"
+    assert main(["assess", st.source, "--json", str(out)]) == 0
+    doc = check_file(out, "assessment-<scenario>.json")  # index fields: registered names
+    assert doc["index"] == TOY and all("max_index" in r for r in doc["rows"])
+    assert unregistered_indices({"rows": [{"index": TOY}, {"index": "nope"}]}) == ["/rows/1/index: nope"]
 
 
 # ------------------------------------------------------------------ the built-in records

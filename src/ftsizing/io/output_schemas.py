@@ -58,9 +58,18 @@ __all__ = [
 ]
 
 SI = "SI"
-#: Verdict indices and sizing indices.
-_VERDICT_INDEX = ("xacai", "exact")
-_SIZING_INDEX = ("xacai", "acai", "exact")
+#: Index fields hold the name of a registered authority index (``ftsizing.INDICES``).
+#: The schemas sit below the registry (io imports nothing of controllability) and do
+#: not list the names: a list here would be a second registry to keep in step, and an
+#: index registered by a user would write files its own schema refuses. The names a
+#: run wrote are checked against the registry by the tests instead.
+_INDEX_NAME = "name of a registered authority index (ftsizing.INDICES)"
+
+
+def _index(what: str) -> dict:
+    """An index field: ``what`` (verdict, sizing, screening index) as a registered name."""
+    return string(f"{what}: {_INDEX_NAME}")
+
 
 # ------------------------------------------------------------------ pieces
 _EFFECTOR_UNITS = by_effector(
@@ -81,7 +90,7 @@ _DELTA0 = by_effector(
 _UNMET_CASE = obj(
     "one (index, case) with scenarios not met",
     {
-        "index": string("sizing index", enum=_SIZING_INDEX),
+        "index": _index("sizing index"),
         "case": integer("case number"),
         "alpha": num("α"),
         "count": integer("scenarios of the case not met"),
@@ -138,16 +147,18 @@ _ASSESS_ROW = obj(
         "K_authority": by_effector(num("sizing factor"), GLOSSARY["K_authority"]),
         "delta0": _DELTA0,
         "trim_residual": num("‖u(δ0') − u0'‖ of the trim", SI),
-        "index": string("the verdict's index", enum=_VERDICT_INDEX),
+        "index": _index("the verdict's index"),
         "exact": num("exact index as sized (index exact), else null", SI, null=True),
         "exact_lower": num("certified lower bound of exact (index exact), else null", SI, null=True),
         "exact_upper": num("certified upper bound of exact (index exact), else null", SI, null=True),
         "max_exact": num("exact index at K = k_cap (index exact), else null", SI, null=True),
+        "index_value": num("the verdict index as sized, for an index without fields of its own", SI),
+        "max_index": num("its maximum over 1 ≤ K ≤ k_cap (as index_value)", SI, null=True),
         "condition": string("flight condition (over conditions)"),
         "speed_m_s": num("its airspeed", "m/s"),
         "rho_ref": num("ρ_ref at the condition", SI, null=True),
     },
-    optional=("condition", "speed_m_s", "rho_ref"),
+    optional=("condition", "speed_m_s", "rho_ref", "index_value", "max_index"),
 )
 
 ASSESSMENT_JSON = obj(
@@ -163,7 +174,7 @@ ASSESSMENT_JSON = obj(
             _PER_CONDITION_SI,
         ),
         "k_cap": num("largest sizing factor the verdict may use"),
-        "index": string("verdict index", enum=_VERDICT_INDEX),
+        "index": _index("verdict index"),
         "alpha_min": num("α_min of the requirement"),
         "required": one_of(
             "α_min ρ_ref; null without ρ_ref (per condition over conditions)",
@@ -207,7 +218,7 @@ _SCENARIO = obj(
         "active": names("effectors at a limit in the solution"),
         "method": string("solution method"),
         "mode": string("weighted or lexicographic"),
-        "index": string("sizing index", enum=_SIZING_INDEX),
+        "index": _index("sizing index"),
         "solve_time_s": num("wall time of the solve", "s"),
         "condition": string("flight condition of the scenario (branch conditions)"),
     },
@@ -220,7 +231,7 @@ _CASE = obj(
         "case": integer("case number, 1-based as in Table 5"),
         "alpha": num("α of eq 51"),
         "label": string("the case's label, null without one", null=True),
-        "index": string("index", enum=_SIZING_INDEX),
+        "index": _index("index"),
         "rho_ref": num("ρ_ref of this index", SI),
         "required": num("α ρ_ref", SI),
         "scenarios": {
@@ -239,7 +250,7 @@ SIZING_JSON = obj(
     {
         "scenario": string("scenario name"),
         "vehicle": string("vehicle sized"),
-        "index": string("primary sizing index", enum=_SIZING_INDEX),
+        "index": _index("primary sizing index"),
         "effectors": names("effector names, in model order"),
         "labels": names("display labels of the effectors (ρ1, τp), in the same order"),
         "effector_units": _EFFECTOR_UNITS,
@@ -263,7 +274,7 @@ SIZING_JSON = obj(
                     {
                         "k_cap": num("K cap of the screening"),
                         "alpha_min": num("α_min of the screening"),
-                        "index": string("screening index", enum=_VERDICT_INDEX),
+                        "index": _index("screening index"),
                     },
                 ),
             },
@@ -309,7 +320,7 @@ _CONDITION_CASE = obj(
         "case": integer("case number"),
         "alpha": num("α of eq 51"),
         "label": string("the case's label, null without one", null=True),
-        "index": string("index", enum=_SIZING_INDEX),
+        "index": _index("index"),
         "kmax": _K_NULL,
         "kmax_driver": _DRIVERS,
         "kmax_condition": by_effector(
@@ -328,7 +339,7 @@ SIZING_CONDITIONS_JSON = obj(
     {
         "scenario": string("scenario name"),
         "vehicle": string("vehicle sized"),
-        "index": string("primary sizing index", enum=_SIZING_INDEX),
+        "index": _index("primary sizing index"),
         "effectors": names("effector names"),
         "labels": names("their display labels"),
         "rho_ref": {"type": "null", "description": "null: see rho_ref_by_condition"},
