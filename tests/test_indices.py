@@ -274,6 +274,21 @@ def test_a_missing_capability_names_the_indices_that_have_it(hybrid, tmp_path):
     assert exc.value.field == "sizing.index" and "the MDAO loop needs" in str(exc.value)
 
 
+def test_an_unknown_scenario_index_is_refused_on_load_and_where_it_is_used(tmp_path):
+    from ftsizing.cli.main import main
+    from ftsizing.model.scenario import load_scenario as load_unchecked
+
+    with pytest.raises(fts.InputError) as exc:  # ftsizing.load_scenario checks the names
+        scenario_with(tmp_path, "paper_lock_in_place", requirement={"index": "nope"})
+    assert exc.value.field == "requirement.index" and "known: xacai, acai, exact" in str(exc.value)
+    path = tmp_path / "paper_lock_in_place.yaml"  # the file scenario_with wrote
+    study = load_unchecked(path)  # the model layer cannot know the names...
+    with pytest.raises(fts.InputError) as exc:  # ...and its callers check them where they read them
+        fts.run_assessment(study)
+    assert exc.value.field == "requirement.index" and exc.value.source == str(path)
+    assert main(["check", str(path)]) == 2 and main(["assess", str(path)]) == 2
+
+
 def test_register_index_refuses_a_taken_name_and_a_non_record():
     with pytest.raises(fts.InputError, match="already registered"):
         fts.register_index(toy_index("xacai", 1.0))

@@ -32,7 +32,7 @@ def add_parser(sub) -> None:
 
 def check_scenario(study) -> list[str]:
     """Check ``study`` for each of its commands (InputError on the first problem); its commands."""
-    from ftsizing.model.scenario import load_scenario
+    from ftsizing.controllability.indices.scenario import load_scenario
 
     for command in study.commands:
         if command == "doe":
@@ -50,8 +50,8 @@ def check_scenario(study) -> list[str]:
 
 
 def _check(args) -> int:
+    from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.model.load import load_vehicle
-    from ftsizing.model.scenario import load_scenario
 
     try:
         path = find_resource(args.file, "scenarios")

@@ -24,9 +24,9 @@ from pathlib import Path
 
 from ftsizing.controllability.assessment import index_fields, reference_index, run_assessment
 from ftsizing.controllability.indices import get_index
+from ftsizing.controllability.indices.scenario import load_scenario
 from ftsizing.io.output_schemas import AUDIT_ASSESSMENT_CSV, AUDIT_KMAX_CSV
 from ftsizing.io.results import ResultTable, json_text, to_jsonable, write_new
-from ftsizing.model.scenario import load_scenario
 from ftsizing.sizing.study import size
 
 __all__ = ["IndexAudit", "audit_index"]
