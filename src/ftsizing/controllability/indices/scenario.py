@@ -27,7 +27,8 @@ MDAO = ("maximum", "gradient")
 def check_scenario_indices(study: Study) -> Study:
     """Check every index a scenario names; returns ``study``.
 
-    * ``requirement.index``: a verdict's, so an index with a maximum over K;
+    * ``requirement.index``: a verdict's, so an index with a maximum over K (and a
+      gradient when an ``mdao:`` section without ``sizing:`` loops on it);
     * ``sizing.index``, ``sizing.compare``: registered (the MDAO loop, when the
       scenario has ``mdao:``, also needs the maximum and a gradient);
     * ``audit.indices``: verdicts' indices.
@@ -38,8 +39,10 @@ def check_scenario_indices(study: Study) -> Study:
         Naming the file and the field, and the indices that would do.
     """
     src = study.source
-    get_index(study.index, needs=VERDICT, purpose="a verdict", source=src, field="requirement.index")
     sizing = study.sizing
+    loop = study.mdao is not None and sizing is None  # the loop then sizes on requirement.index
+    needs, purpose = (MDAO, "the MDAO loop") if loop else (VERDICT, "a verdict")
+    get_index(study.index, needs=needs, purpose=purpose, source=src, field="requirement.index")
     if sizing is not None:
         needs = MDAO if study.mdao is not None else ()
         get_index(sizing.index, needs=needs, purpose="the MDAO loop", source=src, field="sizing.index")
