@@ -1,5 +1,7 @@
 """The FAST-UAV multirotor adapter's numerics (no FAST-UAV needed): ISA, eqs 34-36, margins, thrust."""
 
+import re
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -183,7 +185,9 @@ def test_ci_installs_the_fastuav_extra_as_readme_says():
 
     root = Path(__file__).resolve().parents[1]
     ci = [line for line in (root / ".ci" / "run").read_text().splitlines() if "pip install" in line]
-    assert len(ci) == 1 and "'.[test,mpi,fastuav]'" in ci[0]
+    assert len(ci) == 1
+    extras = re.search(r"'\.\[([\w,]+)\]'", ci[0])
+    assert extras and "fastuav" in extras[1].split(",")
     assert ci[0].strip() in (root / "README.md").read_text()
 
 
