@@ -400,8 +400,10 @@ def enumerate_cases(
     """All single/double/... failures of the chosen effectors, per mode.
 
     Locks are at both limits (symbolic ``lock@limits``; expand with
-    :meth:`FailureCase.variants`). Only surfaces lock in place unless ``kinds``
-    says otherwise. Combinations mix modes: an aileron lock with a rotor loss.
+    :meth:`FailureCase.variants`). By default only surfaces lock in place; a rotor
+    locks (its thrust stuck at a limit, as ``t1:lock@max`` writes it) when it is
+    named in ``effectors`` or its kind is in ``kinds``. Combinations mix modes: an
+    aileron lock with a rotor loss.
     """
     bad_modes = sorted(set(modes) - {"loss", "lock"})
     if bad_modes:
@@ -419,7 +421,7 @@ def enumerate_cases(
             continue
         if "loss" in modes:
             options.append(EffectorFailure(n, "loss"))
-        if "lock" in modes and e.kind == "surface":
+        if "lock" in modes and _locks(e, effectors, kinds):
             options.append(EffectorFailure(n, "lock", bound="limits"))
     cases = []
     for k in orders:
@@ -427,3 +429,15 @@ def enumerate_cases(
             if len({f.effector for f in combo}) == k:
                 cases.append(FailureCase(combo))
     return cases
+
+
+def _locks(effector, effectors, kinds) -> bool:
+    """Whether :func:`enumerate_cases` locks ``effector``: a surface always, a rotor when asked for.
+
+    A rotor is asked for by name (``effectors``) or by kind (``kinds: [rotor]``).
+    """
+    if effector.kind == "surface":
+        return True
+    return (effectors is not None and effector.name in effectors) or (
+        kinds is not None and effector.kind in kinds
+    )
