@@ -158,7 +158,7 @@ def test_a_vehicle_whose_cases_all_fail_says_why(saved, tmp_path):
     fig.savefig(tmp_path / "kmax.png")
     texts = [t.get_text() for t in fig.axes[0].texts]
     assert any("no failure scenario met the requirement" in t for t in texts)
-    assert texts.count("n/a") == len(result.names)
+    assert texts.count("not sized") == len(result.names)  # each slot labelled, no bar at K = 1
     _check(saved, 1)
 
 

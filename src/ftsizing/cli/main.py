@@ -17,13 +17,15 @@ says what the run left where (its directory keeps an ``INCOMPLETE`` marker).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import os
 import sys
+import warnings
 
 from ftsizing.io.errors import InfeasibleError, InputError
 
-__all__ = ["EXIT_STATUS", "main"]
+__all__ = ["EXIT_PIPE_CLOSED", "EXIT_STATUS", "main", "one_line_warnings"]
 
 #: Exit status -> meaning (``ftsizing --help`` prints it; README's "Exit status").
 EXIT_STATUS = {
@@ -35,7 +37,11 @@ EXIT_STATUS = {
     "--allow-unmet exits 0), or an infeasible request",
     4: "an output could not be written during the run (disk full, permissions)",
     130: "interrupted (Ctrl-C)",
+    141: "the output pipe closed early (`ftsizing schema | head`): stop quietly, as SIGPIPE does",
 }
+
+#: Exit status when stdout is a pipe its reader closed (128 + SIGPIPE, the shell's convention).
+EXIT_PIPE_CLOSED = 141
 
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
 SUBCOMMAND_MODULES = [
@@ -104,7 +110,10 @@ def main(argv: list[str] | None = None) -> int:
             2,
         )
     try:
-        return int(args.func(args) or 0)
+        with one_line_warnings():
+            return int(args.func(args) or 0)
+    except BrokenPipeError:
+        return _pipe_closed()
     except InputError as exc:
         return _stop(f"error: {exc}", 2)
     except InfeasibleError as exc:
@@ -124,3 +133,36 @@ def _stop(message: str, status: int) -> int:
     for line in abandon_runs():
         print(f"ftsizing: {line}", file=sys.stderr)
     return status
+
+
+def _pipe_closed() -> int:
+    """Stdout's reader has gone (``| head``): say nothing more and exit as SIGPIPE would.
+
+    Stdout is pointed at the null device first, so that the interpreter's last flush
+    at exit does not raise (and print) the same broken pipe again.
+    """
+    with contextlib.suppress(OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    return EXIT_PIPE_CLOSED
+
+
+@contextlib.contextmanager
+def one_line_warnings():
+    """ftsizing's own warnings as one ``ftsizing: warning: ...`` line each, without a source line.
+
+    Warnings of other packages keep Python's format.
+    """
+    default = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if category.__module__.startswith("ftsizing."):
+            print(f"ftsizing: warning: {message}", file=sys.stderr if file is None else file)
+        else:
+            default(message, category, filename, lineno, file, line)
+
+    warnings.showwarning = show
+    try:
+        yield
+    finally:
+        warnings.showwarning = default

@@ -16,23 +16,32 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import NullLocator
 
-__all__ = ["convergence", "doe_scatter", "kmax_passes", "save"]
+__all__ = ["convergence", "doe_scatter", "kmax_passes", "residual_floor", "save"]
 
 
 def convergence(result):
     """NonlinearBlockGS residual norm and MTOW per Gauss-Seidel pass."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
-    it = np.arange(1, len(result.residuals) + 1)
-    ax1.semilogy(it, result.residuals, "o-", label="residual")
+    residuals = np.asarray(result.residuals, dtype=float)
+    it = np.arange(1, len(residuals) + 1)
     atol = result.solver.get("atol")
+    floor = residual_floor(residuals, atol)
+    zero = residuals == 0.0
+    ax1.semilogy(it, np.where(zero, floor, residuals), "o-", label="residual", zorder=2)
+    if zero.any():  # log axis: a zero is drawn at the floor, marked and labelled, not dropped
+        zeros = np.full(zero.sum(), floor)
+        label = "residual 0 (drawn at the floor)"
+        ax1.semilogy(it[zero], zeros, "v", color="C3", ms=8, label=label, zorder=3)
+        for i in it[zero]:
+            ax1.annotate("0", (i, floor), xytext=(0, 7), textcoords="offset points", ha="center", color="C3")
+        ax1.set_ylim(bottom=floor / 3)
     if atol is not None:
         ax1.axhline(atol, color="0.4", ls="--", lw=0.8, label=f"atol = {atol:g}")
     ax1.set_xlabel("NonlinearBlockGS iteration")
     ax1.set_ylabel("residual norm (mixed units)")
     ax1.set_title("change of the loop's outputs per pass", fontsize=9)
     ax1.legend(fontsize="small", loc="upper right")
-    positive = np.asarray(result.residuals, dtype=float)
-    positive = positive[np.isfinite(positive) & (positive > 0)]
+    positive = residuals[np.isfinite(residuals) & (residuals > 0)]
     if positive.size and np.ptp(np.log10(positive)) > 3:  # many decades: a line per decade
         ax1.yaxis.set_minor_locator(NullLocator())
     ax1.grid(alpha=0.3, which="both")
@@ -45,6 +54,17 @@ def convergence(result):
     ax2.grid(alpha=0.3)
     fig.suptitle(f"{result.setup.study.name}: fault-tolerant sizing loop ({result.iterations} iterations)")
     return fig
+
+
+def residual_floor(residuals, atol=None) -> float:
+    """Where a zero residual is drawn on the log axis: a decade under every value shown.
+
+    Below the smallest positive residual and the solver's ``atol`` (1e-12 when neither
+    is there), so a converged-to-zero pass sits visibly at the bottom of the axis.
+    """
+    r = np.asarray(residuals, dtype=float)
+    shown = [*r[np.isfinite(r) & (r > 0)], *([atol] if atol is not None and atol > 0 else [])]
+    return float(min(shown)) / 10.0 if shown else 1e-12
 
 
 def kmax_passes(result):

@@ -39,11 +39,17 @@ def _kmax_matrix(cases, names):
     ).reshape(len(cases), len(names))
 
 
+#: What a hatched, labelled slot means in the K_max bars (legend and tests read it).
+NOT_SIZED = "not sized"
+
+
 def _bars(ax, values, labels, series, *, title, note: str = ""):
     """Grouped bars from K = 0: one group per effector, one bar per series (row of ``values``).
 
-    Every bar carries its value; an effector without K_max (no scenario met the requirement)
-    gets a hatched placeholder marked n/a. A panel with no value at all says why it is empty.
+    Every bar carries its value. An effector without K_max (no scenario of the series
+    met the requirement) is never drawn as a bar: its slot is hatched over the whole
+    height and labelled "not sized", so that it cannot read as K = 1 (not resized).
+    A panel with no value at all says why it is empty.
     """
     x = np.arange(len(labels))
     width = 0.8 / max(len(series), 1)
@@ -57,8 +63,7 @@ def _bars(ax, values, labels, series, *, title, note: str = ""):
             if np.isfinite(k):
                 ax.text(xx, k + 0.01 * top, k_text(k), rotation=90, ha="center", va="bottom", fontsize=6)
             else:
-                ax.bar(xx, 1.0, width, color="none", edgecolor="0.5", hatch="//", lw=0.5)
-                ax.text(xx, 1.02, "n/a", rotation=90, ha="center", va="bottom", fontsize=6, color="0.3")
+                _not_sized_slot(ax, xx, width)
     ax.axhline(1.0, color="0.3", lw=0.8, ls="--")
     ax.set_xticks(x, labels)
     ax.set_xlabel("effector")
@@ -70,22 +75,73 @@ def _bars(ax, values, labels, series, *, title, note: str = ""):
         ax.text(
             0.5,
             0.6,
-            note or "no failure scenario met the requirement:\nK_max is undefined",
+            note or "no failure scenario met the requirement:\nK_max is undefined (not sized, not K = 1)",
             transform=ax.transAxes,
             ha="center",
             va="center",
             fontsize=10,
             color="tab:red",
             bbox={"facecolor": "white", "edgecolor": "tab:red", "boxstyle": "round"},
+            zorder=5,
         )
+    handles, names = ax.get_legend_handles_labels()
+    if not finite.all():
+        from matplotlib.patches import Patch
+
+        handles.append(Patch(facecolor="0.93", edgecolor="0.55", hatch="//", lw=0.5))
+        names.append(f"{NOT_SIZED}: no scenario\nmet the requirement")
     ax.legend(
+        handles,
+        names,
         fontsize="small",
         loc="upper left",
         bbox_to_anchor=(1.01, 1.0),
         borderaxespad=0.0,
-        title="K = 1: not resized\nn/a: no scenario met",
+        title="K = 1: not resized",
         title_fontsize="x-small",
     )
+
+
+def _not_sized_slot(ax, x: float, width: float) -> None:
+    """A slot without K_max: hatched over the axis height, labelled, no bar (never K = 1)."""
+    from matplotlib.transforms import blended_transform_factory
+
+    across = blended_transform_factory(ax.transData, ax.transAxes)
+    ax.add_patch(
+        plt.Rectangle(
+            (x - width / 2, 0.0),
+            width,
+            1.0,
+            transform=across,
+            facecolor="0.93",
+            edgecolor="0.55",
+            hatch="//",
+            lw=0.5,
+            zorder=0.5,
+        )
+    )
+    ax.text(
+        x,
+        0.3,
+        NOT_SIZED,
+        transform=across,
+        rotation=90,
+        ha="center",
+        va="center",
+        fontsize=7,
+        color="0.25",
+        bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0},
+        zorder=3,
+    )
+
+
+def _series_label(case) -> str:
+    """A requirement case's legend entry; the scenarios it could not size are counted in it."""
+    label = f"case {case.number}: α = {case.alpha:g}"
+    missed = len(case.not_met)
+    if missed and missed == len(case.results):
+        return f"{label} ({NOT_SIZED})"
+    return label + (f"\n{missed} of {len(case.results)} {NOT_SIZED}" if missed else "")
 
 
 def kmax_bars(study):
@@ -93,15 +149,29 @@ def kmax_bars(study):
     names = list(study.names)
     cases = study.cases
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
-    series = [f"case {c.number}: α = {c.alpha:g}" for c in cases]
+    series = [_series_label(c) for c in cases]
+    lost = sum(not s["controllable"] for s in study.screened)
+    screened = len(study.screened)
     _bars(
         ax,
         _kmax_matrix(cases, names),
         _labels(study),
         series,
-        title=f"{study.scenario}: maximum sizing factors ({study.index.upper()})",
+        title=f"{study.scenario}: maximum sizing factors ({study.index.upper()})"
+        + (f"\n{lost} of {screened} failure scenarios uncontrollable: {NOT_SIZED}" if lost else ""),
+        note="" if study.cases and any(c.results for c in cases) else _no_sizable(study),
     )
     return fig
+
+
+def _no_sizable(study) -> str:
+    """Why a study has no K_max at all (every scenario uncontrollable, or none enumerated)."""
+    if not study.screened:
+        return "no failure scenario: K_max is undefined"
+    return (
+        f"all {len(study.screened)} failure scenarios are uncontrollable:\n"
+        f"{NOT_SIZED}, K_max is undefined (not K = 1)"
+    )
 
 
 def acai_vs_xacai(study, number: int = 1):
@@ -134,7 +204,8 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     resized effector and those not sized (their status in brackets); the others
     (sized, K = 1 throughout) are counted in the title and not drawn: they would be
     rows of blanks, and every scenario is in ``sizing-scenarios.csv`` and the
-    report's table. A case that resizes nothing says so in the panel.
+    report's table. A case with nothing to draw (nothing resized, or no scenario to
+    size) is a message, not an empty axis.
     """
     from matplotlib.colors import LogNorm
 
@@ -151,18 +222,10 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     K, failed, excess, resized = K[drawn], failed[drawn], excess[drawn], resized[drawn]
     fig, ax = plt.subplots(figsize=(8.5, 1.8 + 0.24 * max(len(rows), 1)), layout="constrained")
     _heatmap_labels(ax, study, case, number, rows)
-    if not rows:
-        ax.text(
-            0.5,
-            0.5,
-            "no scenario resizes an effector: K = 1 throughout"
-            if case.results
-            else "no controllable failure scenario to size",
-            transform=ax.transAxes,
-            ha="center",
-            va="center",
-            color="tab:red",
-        )
+    if not rows:  # a message, not an empty box with tick labels
+        ax.set_axis_off()
+        text = _nothing_drawn(study, case)
+        ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="tab:red")
         return fig
     shown = np.where(resized, excess, np.nan)
     hi = float(np.nanmax(shown)) if resized.any() else 1e-3
@@ -194,6 +257,16 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     cb = fig.colorbar(im, ax=ax, label="K − 1 (–), log scale")
     cb.ax.tick_params(labelsize=7)
     return fig
+
+
+def _nothing_drawn(study, case) -> str:
+    """Why a heat map has no row: nothing resized, or no scenario to size (and why)."""
+    if case.results:
+        return "no scenario resizes an effector: K = 1 throughout"
+    lost = sum(not s["controllable"] for s in getattr(study, "screened", ()))
+    if lost:
+        return f"no failure scenario to size: all {lost} are uncontrollable ({NOT_SIZED})"
+    return "no controllable failure scenario to size"
 
 
 def _heatmap_labels(ax, study, case, number: int, rows: list[str]) -> None:
