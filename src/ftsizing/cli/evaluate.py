@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 
+from ftsizing.cli.options import add_quiet_argument
 from ftsizing.io.errors import InputError
 from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
 
@@ -31,7 +32,7 @@ def add_parser(sub) -> None:
     p.add_argument("--csv", metavar="FILE", help="also write the rows as CSV here")
     p.add_argument("--workers", type=int, metavar="N", help="processes (default: the scenario's)")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_quiet_argument(p, old=("--no-progress",))
     p.set_defaults(func=evaluate_command)
 
 
@@ -46,7 +47,7 @@ def evaluate_command(args) -> int:
     check_out(args.out, args.force)  # refuse before the run, not after it
     check_new_files(args.json, args.csv, force=args.force, out=args.out)
     started, t0 = time.time(), time.perf_counter()
-    table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
+    table = evaluate_allocators(cfg, progress=not args.quiet, workers=args.workers)
     elapsed = time.perf_counter() - t0
     summary = summarize(table)
     head = (
