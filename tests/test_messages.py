@@ -80,3 +80,87 @@ def test_schema_for_output_prints_the_schema_of_an_output_file(capsys):
     assert json.loads(capsys.readouterr().out)["title"] == "sizing.json"
     assert main(["schema", "--for-output", "kmax.csv"]) == 2
     assert "--for-output" in capsys.readouterr().err
+
+
+DUPLICATES = """\
+name: repeated
+vehicle: hybrid_fw_vtol
+reference: {vehicle: hybrid_fw_vtol, exclude: [tau1, tau2, tau3, tau4]}
+failures:
+  - none
+  - tau1:loss
+  - zeta:loss, tau1:loss
+  - tau1:loss, zeta:loss
+  - {enumerate: {modes: [loss], orders: [1], effectors: [tau1, tau2]}}
+"""
+
+
+def test_a_failure_listed_twice_is_assessed_once_with_one_warning(tmp_path):
+    import warnings
+
+    import ftsizing as fts
+    from ftsizing.model.failures import RepeatedFailureWarning
+
+    path = tmp_path / "repeated.yaml"
+    path.write_text(DUPLICATES, encoding="utf-8")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        study = fts.load_scenario(path)
+    assert [str(e.case) for e in study.entries] == ["none", "tau1:loss", "zeta:loss, tau1:loss", "tau2:loss"]
+    assert [w.category for w in caught] == [RepeatedFailureWarning]
+    text = str(caught[0].message)
+    assert "2 failure case(s) listed twice, each assessed once" in text
+    assert "tau1:loss, zeta:loss (failures[3], as failures[2])" in text
+    assert "tau1:loss (failures[4], as failures[1])" in text
+
+
+def test_the_command_prints_the_warning_as_one_line(tmp_path):
+    path = tmp_path / "repeated.yaml"
+    path.write_text(DUPLICATES, encoding="utf-8")
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    proc = subprocess.run(
+        [sys.executable, "-m", "ftsizing.cli", "check", str(path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1
+    assert lines[0].startswith(f"ftsizing: warning: {path}: 2 failure case(s) listed twice")
+
+
+def test_an_effector_listed_twice_in_one_family_says_so(tmp_path):
+    from tests.conftest import scenario_with
+
+    from ftsizing.io.errors import InputError
+
+    families = {"families": {"multirotor_rotor": ["f1", "f2", "f3", "f4", "f5", "f6", "f1"]}}
+    with pytest.raises(InputError) as err:
+        scenario_with(tmp_path, "m600_hexacopter_hover", mdao=families)
+    assert "effector 'f1' is listed twice in multirotor_rotor" in str(err.value)
+    assert "in both" not in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "section, value, field, schema",
+    [
+        ("sizing", {"cases": [[0.25]]}, "sizing.cases[0]", "Case"),
+        ("reference", 3, "reference", "Reference"),
+        ("failures", [{"enumerate": 3}], "failures[0].enumerate", "Enumerate"),
+    ],
+)
+def test_validation_messages_name_no_private_class(tmp_path, section, value, field, schema):
+    """pydantic's "valid dictionary or instance of _Case" becomes a mapping expected, as the docs name it."""
+    from tests.conftest import scenario_with
+
+    from ftsizing.io.errors import InputError
+
+    with pytest.raises(InputError) as err:
+        scenario_with(tmp_path, "paper_sizing", **{section: value})
+    text = str(err.value)
+    assert err.value.field == field
+    assert f"expected a mapping of fields ({schema} in docs/formats.md)" in text
+    assert "instance of" not in text and f"_{schema}" not in text

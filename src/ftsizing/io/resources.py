@@ -168,6 +168,18 @@ def yaml_position(path: str | Path | None, field: str | None) -> str | None:
     return f"line {mark.line + 1}, column {mark.column + 1}"
 
 
+#: pydantic error types whose message names a schema class ("instance of _Case").
+_MAPPING_ERRORS = ("model_type", "model_attributes_type", "dataclass_type")
+#: A private schema class name in a message (``_Case``, ``_InertiaSpec``).
+_PRIVATE_NAME = re.compile(r"\b_[A-Z][A-Za-z0-9]*\b")
+
+
+def _public_name(name: str) -> str:
+    """A schema class as docs/formats.md heads its table: ``_InertiaSpec`` -> ``Inertia``."""
+    name = name.lstrip("_")
+    return name[:-4] if name.endswith("Spec") and len(name) > 4 else name
+
+
 def validate(model: type[BaseModel], data, source: str | Path | None, prefix: str | None = None):
     """Validate ``data`` against a pydantic ``model``; the first error is an InputError."""
     if not isinstance(data, dict):
@@ -191,8 +203,13 @@ def validate(model: type[BaseModel], data, source: str | Path | None, prefix: st
             msg = "missing required field"
         elif err["type"] == "extra_forbidden":
             msg = "unknown field (check the spelling and the unit suffix)"
+        elif err["type"] in _MAPPING_ERRORS:  # pydantic names the private schema class
+            name = _public_name((err.get("ctx") or {}).get("class_name", ""))
+            msg = "expected a mapping of fields" + (f" ({name} in docs/formats.md)" if name else "")
+            msg += f", got {err['input']!r}"
         elif "input" in err and err["type"] not in ("value_error",):
             msg = f"{msg}, got {err['input']!r}"
+        msg = _PRIVATE_NAME.sub(lambda m: _public_name(m[0]), msg)
         n = exc.error_count()
         if n > 1:
             msg += f" (and {n - 1} more error{'s' if n > 2 else ''})"

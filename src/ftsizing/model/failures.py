@@ -17,6 +17,7 @@ import functools
 import itertools
 import math
 import re
+import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -28,9 +29,11 @@ __all__ = [
     "EffectorFailure",
     "FailedSystem",
     "FailureCase",
+    "RepeatedFailureWarning",
     "enumerate_cases",
     "failure_state_matrix",
     "lock_variants",
+    "warn_repeated_failures",
 ]
 
 #: How an effector's limit unit reads in an error message.
@@ -440,4 +443,22 @@ def _locks(effector, effectors, kinds) -> bool:
         return True
     return (effectors is not None and effector.name in effectors) or (
         kinds is not None and effector.kind in kinds
+    )
+
+
+class RepeatedFailureWarning(UserWarning):
+    """A scenario lists the same failure case more than once; it is assessed once."""
+
+
+def warn_repeated_failures(source, repeats) -> None:
+    """One warning for every repeated failure case of a scenario file.
+
+    ``repeats``: (case, where, where first) for each repeat, fields as ``failures[3]``.
+    """
+    shown = "; ".join(f"{case} ({where}, as {first})" for case, where, first in repeats[:5])
+    more = f"; and {len(repeats) - 5} more" if len(repeats) > 5 else ""
+    warnings.warn(
+        f"{source}: {len(repeats)} failure case(s) listed twice, each assessed once: {shown}{more}",
+        RepeatedFailureWarning,
+        stacklevel=3,
     )

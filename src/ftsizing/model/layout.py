@@ -198,7 +198,9 @@ def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> 
             column(vehicle, n, src, f"mdao.families.{fname}")
             if n in seen:
                 raise InputError(
-                    f"effector {n!r} is in both {seen[n]} and {fname}",
+                    f"effector {n!r} is listed twice in {fname}"
+                    if seen[n] == fname
+                    else f"effector {n!r} is in both {seen[n]} and {fname}",
                     source=src,
                     field=f"mdao.families.{fname}",
                 )

@@ -55,7 +55,7 @@ from ftsizing.io.resources import (
 )
 from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
-from ftsizing.model.failures import FailureCase, enumerate_cases
+from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import (
@@ -370,6 +370,20 @@ def _load(written: str, source, field: str) -> Vehicle:
     return load_vehicle(_model_path(written, source, field))
 
 
+def _add_once(entries: list, first: dict, repeats: list, entry: FailureEntry, where: str) -> None:
+    """Append ``entry`` unless the same failures of the same vehicle are there already.
+
+    A repeat (in any order of its effectors) is noted in ``repeats`` as (case, where,
+    where first) and assessed once.
+    """
+    key = (entry.vehicle, frozenset(entry.case.failures))
+    if key in first:
+        repeats.append((str(entry.case), where, first[key]))
+        return
+    first[key] = where
+    entries.append(entry)
+
+
 def load_scenario(name_or_path: str | Path) -> Study:
     """Load and validate a scenario; see the module docstring for the format."""
     path = find_resource(name_or_path, "scenarios")
@@ -388,7 +402,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
             )
         vehicles[veh.name] = veh
         aliases[n] = veh.name
-    entries = []
+    entries, first, repeats = [], {}, []
     for i, item in enumerate(spec.failures):
         entry = _Entry(case=item) if isinstance(item, str) else item
         targets = [aliases.get(t, t) for t in entry.vehicles] if entry.vehicles else list(vehicles)
@@ -416,7 +430,10 @@ def load_scenario(name_or_path: str | Path) -> Study:
                     source=src,
                     field=f"failures[{i}].enumerate",
                 )
-            entries.extend(FailureEntry(t, c, entry.label) for c in cases)
+            for c in cases:
+                _add_once(entries, first, repeats, FailureEntry(t, c, entry.label), f"failures[{i}]")
+    if repeats:
+        warn_repeated_failures(src, repeats)
     ref = spec.reference.model_dump() if spec.reference else {}
     req = spec.requirement
     scenario = Scenario(
