@@ -65,6 +65,13 @@ def _assess(args) -> int:
             )
         )
         print(table.format())
+        if rho is not None and any(r["max_xacai"] is not None and r["max_xacai"] > rho for r in table):
+            from ftsizing.controllability.reasons import MAX_XACAI_NOTE
+
+            print(MAX_XACAI_NOTE.replace("ρ_ref", "rho_ref"))
+        _print_reasons(study, table)
+        if rho is not None and rho <= 0:
+            print(_zero_reference(study))
     written = []
     if args.json:
         table.to_json(args.json, force=args.force)
@@ -86,6 +93,7 @@ def _summary_conditions(study, table) -> None:
         f"K <= {study.k_cap:g}"
     )
     print(table.format())
+    _print_reasons(study, table)
     for c in meta["conditions"]:
         rows = [r for r in table if r["condition"] == c]
         bad = [r["failure"] for r in rows if not r["controllable"]]
@@ -99,6 +107,57 @@ def _summary_conditions(study, table) -> None:
     drv = meta["driver"]
     if drv:
         print(f"driving (condition, failure): ({drv['condition']}, {drv['failure']})")
+
+
+def _print_reasons(study, table) -> None:
+    """One line per "no" of the table: the case and why it is not controllable."""
+    rows = [r for r in table if not r["controllable"]]
+    if not rows:
+        return
+    print("why not controllable:")
+    for r in rows:
+        where = f"{r['condition']}, " if r.get("condition") else ""
+        print(f"  {where}{r['failure']}: {why_not(study, r)}")
+
+
+def why_not(study, row) -> str:
+    """Why an assessed case is not controllable (``uncontrollable_reason``), with its missing axis."""
+    from ftsizing.controllability.reasons import uncontrollable_reason
+
+    gap = _missing(study, row) if row.get("max_xacai_status") == "rank deficient" else None
+    states = study.vehicles[row["vehicle"]].A.shape[0]
+    return uncontrollable_reason(row, missing=gap, states=states, rank_tol=study.rank_tol)
+
+
+def _missing(study, row) -> str | None:
+    """The axis the case's remaining effectors cannot act on (see ``missing_authority``)."""
+    from ftsizing.controllability.reasons import missing_authority
+    from ftsizing.model.failures import FailureCase
+
+    vehicle = study.vehicles[row["vehicle"]]
+    if row.get("condition"):
+        vehicle = study.vehicle_at(row["vehicle"], _condition(study, row["condition"]))
+    fs = FailureCase.parse(row["failure"]).failed_system(vehicle)
+    return missing_authority(fs.Bl, fs.Bnl, vehicle.authority_axes)
+
+
+def _condition(study, name: str):
+    return next(c for c in study.conditions if c.name == name)
+
+
+def _zero_reference(study) -> str:
+    """Why ρ_ref is 0: the reference vehicle's missing axis, so that every verdict reads right."""
+    from ftsizing.controllability.reasons import missing_authority
+
+    ref = study.reference_vehicle()
+    gap = missing_authority(ref.Bl, ref.Bnl, ref.authority_axes) if ref is not None else None
+    why = gap or "its nominal effort u0 lies on the boundary of what the effectors attain"
+    return (
+        f"rho_ref = 0: the reference vehicle {ref.name if ref else ''} has no authority ({why}); "
+        "an index is 0 without authority on every axis of authority_axes "
+        f"({' '.join(ref.authority_axes) if ref else ''}): give an effector on that axis, or "
+        "leave the axis out of authority_axes"
+    )
 
 
 def _list(kind: str) -> int:

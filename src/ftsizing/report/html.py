@@ -19,10 +19,18 @@ import math
 import time
 from pathlib import Path
 
+from ftsizing.controllability.reasons import MAX_XACAI_NOTE, uncontrollable_reason
 from ftsizing.io.results import format_k
 from ftsizing.report.run_info import collect_versions
 
-__all__ = ["REPORT_NAME", "build_report", "uncontrollable_reason", "verdict_grid", "write_report"]
+__all__ = [
+    "MAX_XACAI_NOTE",
+    "REPORT_NAME",
+    "build_report",
+    "uncontrollable_reason",
+    "verdict_grid",
+    "write_report",
+]
 
 REPORT_NAME = "report.html"
 
@@ -75,27 +83,6 @@ def _read_json(path: Path):
 
 
 # ----------------------------------------------------------------- assessment
-def uncontrollable_reason(row: dict) -> str:
-    """Why an assessment row (``Assessment.row()``) is not controllable; '' if it is."""
-    if row.get("controllable"):
-        return ""
-    reasons = []
-    if not row.get("rank_full", True):
-        margin = _num(row.get("rank_margin"), "{:.1e}")
-        reasons.append(f"PBH rank deficient (rank {row.get('rank')}, margin {margin})")
-    status = row.get("max_xacai_status") or "optimal"
-    mx, req = row.get("max_xacai"), row.get("required") or 0.0
-    if mx is None:
-        reasons.append(f"max-XACAI LP did not solve ({status})")
-    elif req > 0 and mx < req:
-        reasons.append(f"max XACAI {mx:+.4f} < required {req:.4f} within the K cap")
-    elif req <= 0 and mx <= 0:
-        reasons.append(f"max XACAI {mx:+.4f} ≤ 0")
-    if status not in ("optimal", "rank deficient") and mx is not None:
-        reasons.append(f"LP status {status}")
-    return "; ".join(reasons) or "not controllable"
-
-
 def _column(row: dict) -> str:
     """A verdict column: the vehicle, or ``vehicle @ condition`` in a study over conditions."""
     return f"{row['vehicle']} @ {row['condition']}" if row.get("condition") else row["vehicle"]
@@ -135,6 +122,18 @@ def verdict_grid(doc: dict) -> tuple[list[str], list[dict]]:
     return columns, out
 
 
+def _zero_reference_note(doc: dict) -> str:
+    """A paragraph when ρ_ref is 0: every requirement is then 0 and only XACAI > 0 passes."""
+    rho = doc.get("rho_ref")
+    if not isinstance(rho, (int, float)) or rho > 0:
+        return ""
+    return (
+        '<p class="bad">ρ_ref = 0: the reference vehicle has no authority on some axis of its '
+        "authority axes (no effector acts on it, or none reaches a combination of them); "
+        "<code>ftsizing assess</code> names the axis. Every requirement α_min ρ_ref is then 0.</p>"
+    )
+
+
 def _verdict_cell(cell: dict, failures: str) -> str:
     data = f'data-vehicle="{_e(cell["vehicle"])}" data-failures="{_e(failures)}"'
     if cell["condition"]:
@@ -168,6 +167,7 @@ def _assessment_section(name: str, doc: dict) -> str:
         f"<p>ρ_ref = {_num(doc.get('rho_ref'), '{:.4f}')}, K ≤ {_num(doc.get('k_cap'))}, "
         f"α_min = {_num(doc.get('alpha_min'))}; a case is controllable when the PBH rank is full "
         f"and the largest XACAI within the K cap is ≥ α_min ρ_ref = {_num(req, '{:.4f}')}.</p>"
+        f'<p class="note">{_e(MAX_XACAI_NOTE)}</p>' + _zero_reference_note(doc)
     )
     detail = []
     for r in doc.get("rows", []):
@@ -190,7 +190,7 @@ def _assessment_section(name: str, doc: dict) -> str:
             ["failures", *columns],
             [[*r] for r in rows],
             cls="verdict",
-            caption=f"verdicts ({name}), Tables 3/4 kind",
+            caption=f"verdicts ({name}), Tables 3/4 kind; max XACAI: K ≤ cap, may exceed ρ_ref",
         )
         + "<details><summary>every concrete failure case</summary>"
         + _table(
@@ -232,6 +232,10 @@ def _k_colour(k, top: float) -> str:
     return f"background:hsl(28,85%,{90 - 45 * t:.0f}%)"
 
 
+#: K_max of an effector that no scenario of the case could size (never "K = 1").
+_NOT_SIZED = "not sized: no scenario met"
+
+
 def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
     kmax, drivers = case.get("kmax") or {}, dict(case.get("kmax_driver") or {})
     for n, cond in (case.get("kmax_condition") or {}).items():  # a study over conditions
@@ -246,7 +250,7 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
                 _cell(labels.get(n, n)),
                 _cell(k, html_text=_e(format_k(k))),
                 _cell(None if k is None else k - 1.0, "{:+.2e}"),
-                _cell(drivers.get(n) or ("not resized (K = 1)" if k is not None else "no scenario met")),
+                _cell(drivers.get(n) or ("not resized (K = 1)" if k is not None else _NOT_SIZED)),
             ]
         )
     not_met = case.get("not_met") or []
@@ -290,12 +294,17 @@ def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
             caption="K_max (eq 53: the largest sizing factor over the scenarios met)",
         )
         + "<details open><summary>heat map: K of every effector in every scenario</summary>"
-        + _table(
-            ["scenario", "status", *[labels.get(n, n) for n in names]],
-            heat,
-            cls="heat",
-            caption="white: K = 1 (not resized); orange: K > 1, darker on a log scale of "
-            f"K − 1 up to {top:.4f}; ✕: the scenario's failed effector",
+        + (
+            _table(
+                ["scenario", "status", *[labels.get(n, n) for n in names]],
+                heat,
+                cls="heat",
+                caption="white: K = 1 (not resized); orange: K > 1, darker on a log scale of "
+                f"K − 1 up to {top:.4f}; ✕: the scenario's failed effector",
+            )
+            if heat
+            else '<p class="warn">no failure scenario to size: every scenario of the screening is '
+            "uncontrollable (not sized); their verdicts are in the screening below.</p>"
         )
         + "</details>"
     )
