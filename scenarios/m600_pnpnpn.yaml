@@ -1,4 +1,4 @@
-# M600 multirotor study (issue 10 item 3; written by tools/make_m600.py): every single-rotor
+# M600 multirotor study (written by tools/make_m600.py): every single-rotor
 # loss in hover, through the loop (docs/m600_study.md compares the layouts).
 name: m600_pnpnpn
 description: >-

@@ -117,7 +117,7 @@ def scenario_text(tag: str) -> str:
     names = ", ".join(f"f{i + 1}" for i in range(n))
     tw = n * f / (MTOW * G)
     return f"""\
-# M600 multirotor study (issue 10 item 3; written by tools/make_m600.py): every single-rotor
+# M600 multirotor study (written by tools/make_m600.py): every single-rotor
 # loss in hover, through the loop (docs/m600_study.md compares the layouts).
 name: m600_{tag}
 description: >-

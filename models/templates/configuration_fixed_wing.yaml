@@ -96,8 +96,9 @@ surfaces:
 # rotors: REQUIRED, one or more forward propellers (role forward; position optional,
 # default on the X axis (0, 0): an offset y_m, e.g. twin wing motors, adds N = -y f_max);
 # no lift rotors (with them it is a quadplane).
-#   spin  REQUIRED +1 or -1 (eq 36's omega: +1 clockwise, -1 counter-clockwise): the
-#         reactive torque adds spin * k * f_max on L
+#   spin  REQUIRED +1 or -1 (eq 36's omega): the reactive torque on the airframe adds
+#         spin * k * f_max on L, so +1 rolls the right wing down: the propeller turns
+#         counter-clockwise seen from behind (clockwise seen from the front)
 rotors:
   - {name: prop, role: forward, spin: 1}
 # conditions: REQUIRED, at least one, all at speed_m_s > 0 (a fixed-wing has no hover: its

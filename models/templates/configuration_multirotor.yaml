@@ -63,8 +63,9 @@ inputs:
 #   position      EITHER x_m/y_m (body axes, m: x forward, y right; a missing one is 0)
 #                 OR azimuth_deg from the nose towards the right (x = arm cos, y = arm sin)
 #                 with optional arm_m (> 0; default data:geometry:arms:length)
-#   spin          REQUIRED +1 or -1 (eq 36's omega: +1 clockwise, -1 counter-clockwise):
-#                 the reactive torque adds spin * k * f_max on N, so +1 yaws nose right
+#   spin          REQUIRED +1 or -1 (eq 36's omega): the reactive torque on the airframe
+#                 adds spin * k * f_max on N, so +1 yaws the nose right: the rotor turns
+#                 counter-clockwise seen from above (clockwise seen from below)
 # The input of every rotor is a thrust setting 0..1 (0 to f_max); failures are written
 # f1:loss, f1:loss=0.5 (half its effectiveness) or f1:lock@0.3 (stuck at 30 %).
 rotors:

@@ -105,8 +105,10 @@ surfaces:
 # vtol, at least 4 when a condition is a hover).
 #   position  x_m/y_m (body axes, m) or azimuth_deg (from the nose towards the right) with
 #             arm_m (default data:geometry:arms:length)
-#   spin      REQUIRED +1 or -1 (eq 36's omega: +1 clockwise, -1 counter-clockwise): the
-#             reactive torque adds spin * k * f_max on N (lift rotor) or L (pusher)
+#   spin      REQUIRED +1 or -1 (eq 36's omega): the reactive torque on the airframe adds
+#             spin * k * f_max on N (lift rotor: +1 yaws the nose right, the rotor turning
+#             counter-clockwise seen from above) or on L (pusher: +1 rolls the right wing
+#             down, the propeller turning counter-clockwise seen from behind)
 # Rotor inputs are thrust settings 0..1; failures tau:loss, tau:loss=0.5, tau:lock@0.3.
 rotors:
   - {name: pusher, role: forward, spin: 1}

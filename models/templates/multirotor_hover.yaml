@@ -29,7 +29,8 @@ nominal_effort: {method: weight}
 # Rotors: limits_N in newtons, so the derivatives are per newton of thrust.
 # Sign convention (body axes X forward, Y right, Z down): thrust T points along -Z,
 # so dZ/dT = -1; a rotor at (x, y) gives dL/dT = -y and dM/dT = +x; its reaction
-# torque gives dN/dT = spin * k (k = torque / thrust, m; spin +1 or -1).
+# torque gives dN/dT = spin * k (k = torque / thrust, m; spin +1 or -1: +1 yaws the
+# nose right, a rotor turning counter-clockwise seen from above).
 # 4 x 6 N = 24 N of thrust for 11.8 N of weight: thrust below weight is warned about.
 effectors:
   - {name: m1, kind: rotor, limits_N: [0, 6.0], derivatives: {Z: -1, L: -0.159, M: 0.159, N: 0.016},

@@ -145,6 +145,15 @@ class _Quantity(StrictModel):
     note: str = ""
 
 
+#: The spin convention of eq 36's ω, with its viewpoint (the sign the rotor column gives).
+SPIN_DESCRIPTION = (
+    "eq 36's ω, +1 or -1: +1 makes the reactive torque on the airframe positive, yawing the "
+    "nose right (+N) for a lift rotor and rolling the right wing down (+L) for a forward "
+    "rotor; such a lift rotor turns counter-clockwise seen from above (clockwise seen from "
+    "below), such a forward rotor counter-clockwise seen from behind; -1 the other way"
+)
+
+
 class _Rotor(StrictModel):
     """A rotor: a lift rotor (``vtol``, thrust along -Z) or a forward propeller (``forward``, +X).
 
@@ -159,7 +168,7 @@ class _Rotor(StrictModel):
     y_m: float | None = None
     azimuth_deg: float | None = None
     arm_m: float | None = Field(None, gt=0)
-    spin: Literal[1, -1] = Field(description="eq 36's ω: +1 clockwise, -1 counter-clockwise")
+    spin: Literal[1, -1] = Field(description=SPIN_DESCRIPTION)
 
     @model_validator(mode="after")
     def _position(self):

@@ -54,6 +54,12 @@ _CONVENTIONS = """\
 * **Rotor positions** for sizing go in `basis` as `x_m`/`y_m` (body axes, m) or
   `azimuth_deg`/`arm_m`, with `spin` +1/−1. The azimuth ψ is measured from the nose
   (+x) towards the right (+y): x = arm cos ψ, y = arm sin ψ (Du et al.'s hexacopters).
+  `spin` +1 makes the reactive torque on the airframe positive: a lift rotor turning
+  counter-clockwise seen from above yaws the nose right (+N); a forward rotor turning
+  counter-clockwise seen from behind rolls the right wing down (+L).
+* **Shorthands** in a scenario: `failures: [none]` is the healthy vehicle (no failure),
+  and `sizing: {cases: [0.25]}` a requirement case given by its α alone
+  (`{alpha: 0.25}`).
 * **Paths** in a scenario (a `vehicle:` given as a path) are read relative to the
   scenario's own folder; the vehicle is then known by the model's `name:`.
 * **Names**: a scenario's `name` becomes part of file and folder names, so it is a plain

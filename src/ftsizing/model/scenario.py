@@ -110,17 +110,32 @@ class _Requirement(StrictModel):
 
 
 class _Enumerate(StrictModel):
-    modes: list[Literal["loss", "lock"]] = ["loss"]
-    orders: list[Annotated[int, Field(ge=1)]] = [1, 2]
-    effectors: list[str] | None = None
-    kinds: list[Literal["surface", "rotor"]] | None = None
+    """Every failure of the chosen effectors, singly and in combination (``orders``).
+
+    A lock is at both limits (each concrete case assessed, the worse reported). By
+    default only surfaces lock; a rotor locks (its thrust stuck at a limit) when it is
+    named in ``effectors`` or ``kinds`` holds ``rotor``.
+    """
+
+    modes: list[Literal["loss", "lock"]] = Field(
+        ["loss"], description="loss (of effectiveness) and/or lock (in place, at both limits)"
+    )
+    orders: list[Annotated[int, Field(ge=1)]] = Field(
+        [1, 2], description="how many effectors fail together: 1 single, 2 double, ..."
+    )
+    effectors: list[str] | None = Field(None, description="the effectors that fail (default: all)")
+    kinds: list[Literal["surface", "rotor"]] | None = Field(
+        None, description="only effectors of these kinds (default: all; locks: surfaces)"
+    )
 
 
 class _Entry(StrictModel):
-    case: str | None = None
+    """A failure entry written as a mapping: one ``case`` or an ``enumerate``, for some vehicles."""
+
+    case: str | None = Field(None, description="a failure string, as a plain entry is written")
     enumerate: _Enumerate | None = None
-    vehicles: list[str] | None = None
-    label: str | None = None
+    vehicles: list[str] | None = Field(None, description="the vehicles it applies to (default: all)")
+    label: str | None = Field(None, description="the row label of the verdict grid (Tables 3/4)")
 
     @model_validator(mode="after")
     def _one(self):
@@ -136,7 +151,13 @@ class _Scenario(StrictModel):
     vehicles: list[str] | None = Field(None, min_length=1)
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
-    failures: list[str | _Entry] = []
+    failures: list[str | _Entry] = Field(
+        [],
+        description="the failure cases: each a failure string (`rho1:lock@+25deg, tau2:loss`, "
+        "`m1:loss=0.5`, `t1:lock@max`; `none` is the healthy vehicle, with no failure) or a "
+        "mapping (Entry: `case:` with a label or vehicles, or `enumerate:`); a case listed "
+        "twice is assessed once, with a warning",
+    )
     conditions: list[ConditionSpec] = []
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None

@@ -45,15 +45,21 @@ DEFAULT_RESPONSES = ("data:weight:aircraft:MTOW", "data:sizing:K_max")
 
 # ------------------------------------------------------------------ sizing:
 class _Case(StrictModel):
-    alpha: float = Field(ge=0)
-    label: str = ""
+    """A requirement case of ``sizing.cases``; a bare number ``0.25`` is ``{alpha: 0.25}``."""
+
+    alpha: float = Field(ge=0, description="α of eq 51: the index required is α ρ_ref")
+    label: str = Field("", description="a name for the case in tables and figures")
 
 
 class SizingSpec(StrictModel):
     """The ``sizing:`` section: Table 5's requirement cases and the options of eq 52
     (:mod:`ftsizing.sizing.study`)."""
 
-    cases: list[_Case] = Field(min_length=1)
+    cases: list[_Case] = Field(
+        min_length=1,
+        description="the requirement cases, numbered from 1 in order (Table 5): each an α, "
+        "written as a bare number (`cases: [0.25]`) or as a mapping (`{alpha: 0.25, label: ...}`)",
+    )
     k_cap: float | dict[str, float] | None = None
     frozen: list[str] = []
     lam: float = Field(LAMBDA, gt=0)
