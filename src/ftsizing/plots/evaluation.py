@@ -19,6 +19,7 @@ from scipy.spatial import ConvexHull
 from ftsizing.allocation import ALLOCATORS
 from ftsizing.allocation.attainable import LATERAL, LONGITUDINAL, afms
 from ftsizing.allocation.study import rotor_stop_note
+from ftsizing.plots.text import savefig
 
 __all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures", "time_per_solve"]
 
@@ -330,6 +331,6 @@ def save_evaluation_figures(
             continue
         for fmt in formats:
             p = out / f"{stem}.{fmt}"
-            fig.savefig(p, dpi=130)
+            savefig(fig, p, dpi=130)
             paths.append(p)
     return paths

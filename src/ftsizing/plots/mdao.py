@@ -16,6 +16,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import NullLocator
 
+from ftsizing.plots.text import savefig
+
 __all__ = ["convergence", "doe_scatter", "kmax_passes", "residual_floor", "save"]
 
 
@@ -182,7 +184,7 @@ def save(fig, folder, stem: str, *, formats=("png", "svg")) -> list[Path]:
         path = Path(folder) / f"{stem}.{fmt}"
         if path.exists():
             raise InputError("exists already; choose another folder", source=str(path))
-        fig.savefig(path, dpi=150 if fmt == "png" else None)
+        savefig(fig, path, dpi=150 if fmt == "png" else None)
         out.append(path)
     plt.close(fig)
     return out

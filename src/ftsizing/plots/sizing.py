@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ftsizing.io.results import format_k
+from ftsizing.plots.text import drawable, savefig, warn_missing
 
 __all__ = ["acai_vs_xacai", "figure_builders", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
 
@@ -291,12 +292,20 @@ def figure_builders(study) -> dict:
     ``kmax`` (Fig. 4 kind), ``acai_vs_xacai_case<N>`` when the study has a
     comparison index (Fig. 5 kind, every case run) and ``heatmap_case<N>``.
     """
+    _warn_undrawable(study)  # here, once, before the figures are shared out to processes
     builders = {"kmax": partial(kmax_bars, study)}
     for c in study.cases:
         if study.comparison:
             builders[f"acai_vs_xacai_case{c.number}"] = partial(acai_vs_xacai, study, c.number)
         builders[f"heatmap_case{c.number}"] = partial(scenario_heatmap, study, c.number)
     return builders
+
+
+def _warn_undrawable(study) -> None:
+    """One warning for the characters of the study's labels that no installed font draws."""
+    texts = [study.scenario, *_labels(study)]
+    texts += [str(r.failure) for c in study.cases for r in c.results]
+    warn_missing(set().union(*(drawable(t)[1] for t in texts)))
 
 
 def save_all(study, folder: str | Path, *, formats=("png", "svg"), names=None) -> list[Path]:
@@ -321,7 +330,7 @@ def save_figures(figures: dict, folder: Path, formats=("png", "svg")) -> list[Pa
     for name, fig in figures.items():
         for ext in formats:
             path = folder / f"{name}.{ext}"
-            fig.savefig(path, dpi=150)
+            savefig(fig, path, dpi=150)
             out.append(path)
         plt.close(fig)
     return out
