@@ -107,3 +107,18 @@ def test_console_explains_max_xacai_when_it_exceeds_the_reference(capsys):
     out = capsys.readouterr().out
     assert "max XACAI: the largest XACAI of the failed vehicle with its live effectors resized" in out
     assert "It can exceed rho_ref" in out
+
+
+def test_each_no_over_conditions_says_why(capsys):
+    """Over conditions each "no" names its condition and reason (hover rotor losses: u0' on the edge)."""
+    main(["assess", "hybrid_hover_cruise"])
+    out = capsys.readouterr().out
+    table = out.split("why not controllable:\n", 1)[0]
+    noes = [line for line in table.splitlines() if line.rstrip().endswith(" no")]
+    reasons = out.split("why not controllable:\n", 1)[1].splitlines()
+    assert len(noes) == 5
+    assert reasons[0] == (
+        "  hover, tau1:loss: max XACAI +0.0000 < required 0.0060 within the K cap: the effort to hold, "
+        "u0', is on the boundary of what the effectors attain even resized"
+    )
+    assert reasons[4].startswith("  cruise, zeta:lock@-25deg: max XACAI +0.1320 < required 0.5904")

@@ -86,3 +86,9 @@ def test_no_issue_number_in_the_command_help():
     subs = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     texts += [p.format_help() for p in subs.choices.values()]
     assert [t for t in texts if ISSUE.search(t)] == []
+
+
+@pytest.mark.parametrize("planted", ["Issue 13's audit", "study (issue 10 item 3)", "see issue #27"])
+def test_the_issue_number_check_catches_a_planted_one(planted):
+    assert ISSUE.search(planted)
+    assert not ISSUE.search("issues of the user; an issue with 3 rotors")

@@ -120,11 +120,17 @@ def _print_reasons(study, table) -> None:
         print(f"  {where}{r['failure']}: {why_not(study, r)}")
 
 
+#: Why an index is 0 when the efforts span every axis (the set is not flat).
+_ON_BOUNDARY = "the effort to hold, u0', is on the boundary of what the effectors attain even resized"
+
+
 def why_not(study, row) -> str:
     """Why an assessed case is not controllable (``uncontrollable_reason``), with its missing axis."""
     from ftsizing.controllability.reasons import uncontrollable_reason
 
-    gap = _missing(study, row) if row.get("max_xacai_status") == "rank deficient" else None
+    best = row.get("max_exact") if row.get("index") == "exact" else row.get("max_xacai")
+    flat = row.get("max_xacai_status") == "rank deficient" or (best is not None and best <= 0)
+    gap = (_missing(study, row) or _ON_BOUNDARY) if flat else None
     states = study.vehicles[row["vehicle"]].A.shape[0]
     return uncontrollable_reason(row, missing=gap, states=states, rank_tol=study.rank_tol)
 

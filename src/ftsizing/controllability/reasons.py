@@ -125,7 +125,10 @@ def uncontrollable_reason(
     elif mx is None:
         reasons.append(f"max-{name} LP did not solve ({status})")
     elif req > 0 and mx < req:
-        reasons.append(f"max {name} {mx:+.4f} < required {req:.4f} within the K cap")
+        reasons.append(
+            f"max {name} {mx:+.4f} < required {req:.4f} within the K cap"
+            + (f": {missing}" if missing and mx <= 0 else "")
+        )
     elif req <= 0 and mx <= 0:
         reasons.append(f"max {name} {mx:+.4f} ≤ 0" + (f": {missing}" if missing else ""))
     if status not in ("optimal", "rank deficient") and mx is not None:
