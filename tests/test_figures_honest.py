@@ -104,3 +104,28 @@ def test_residual_floor_without_anything_positive():
 
     assert residual_floor([0.0, 0.0]) == 1e-12
     assert residual_floor([0.5, 0.0], atol=None) == pytest.approx(0.05)
+
+
+def test_kmax_over_conditions_counts_the_pairs_not_sized():
+    from ftsizing.plots.conditions import kmax_over_conditions
+
+    study = fts.size(fts.load_scenario("hybrid_hover_cruise"))
+    screened = [row for st in study.per_condition.values() for row in st.screened]
+    lost = sum(not row["controllable"] for row in screened)
+    assert lost > 0  # the hover rotor losses
+    fig = kmax_over_conditions(study)
+    assert f"{lost} of {len(screened)} (condition, failure) pairs uncontrollable: not sized" in (
+        fig.axes[0].get_title()
+    )
+    plt.close(fig)
+
+
+def test_report_of_a_study_with_nothing_to_size_says_so(unsurvivable, tmp_path):
+    """No empty heat-map table and no bare '-' K_max: the report says "not sized"."""
+    from ftsizing.report.html import build_report
+
+    unsurvivable.to_json(tmp_path / "sizing.json")
+    html = build_report(tmp_path)
+    assert "no failure scenario to size: every scenario of the screening is uncontrollable" in html
+    assert html.count("not sized: no scenario met") == len(unsurvivable.names)
+    assert 'class="sortable heat"' not in html

@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ftsizing.plots.sizing import _bars, save_figures
+from ftsizing.plots.sizing import NOT_SIZED, _bars, save_figures
 
 __all__ = ["kmax_against_condition", "kmax_over_conditions", "save_conditions"]
 
@@ -163,9 +163,18 @@ def kmax_over_conditions(study):
         list(study.effector_labels),
         [f"case {n}: α = {a:g}" for _, n, a, _ in keys],
         title=f"{study.scenario}: K_max over {len(study.conditions)} conditions × failures "
-        f"({study.index.upper()})",
+        f"({study.index.upper()})" + _uncontrollable(study),
     )
     return fig
+
+
+def _uncontrollable(study) -> str:
+    """A title line counting the (condition, failure) pairs not sized because uncontrollable."""
+    screened = [row for st in study.per_condition.values() for row in st.screened]
+    lost = sum(not row["controllable"] for row in screened)
+    if not lost:
+        return ""
+    return f"\n{lost} of {len(screened)} (condition, failure) pairs uncontrollable: {NOT_SIZED}"
 
 
 def save_conditions(study, folder: str | Path, *, formats=("png", "svg")) -> list[Path]:

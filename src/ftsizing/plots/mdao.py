@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.ticker import NullLocator
+from matplotlib.ticker import MaxNLocator, NullLocator
 
 from ftsizing.plots.text import savefig
 
@@ -47,6 +47,8 @@ def convergence(result):
     if positive.size and np.ptp(np.log10(positive)) > 3:  # many decades: a line per decade
         ax1.yaxis.set_minor_locator(NullLocator())
     ax1.grid(alpha=0.3, which="both")
+    for ax in (ax1, ax2):  # passes are whole numbers
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     mtow = [h["MTOW"] for h in result.history]
     ax2.plot(np.arange(1, len(mtow) + 1), mtow, "s-", color="C1")
     ax2.set_xlabel("NonlinearBlockGS iteration")
