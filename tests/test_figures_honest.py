@@ -129,3 +129,33 @@ def test_report_of_a_study_with_nothing_to_size_says_so(unsurvivable, tmp_path):
     assert "no failure scenario to size: every scenario of the screening is uncontrollable" in html
     assert html.count("not sized: no scenario met") == len(unsurvivable.names)
     assert 'class="sortable heat"' not in html
+
+
+def test_doe_scatter_without_cases_is_a_message():
+    from ftsizing.plots.mdao import doe_scatter
+
+    result = types.SimpleNamespace(
+        cases=types.SimpleNamespace(rows=[], meta={"scenario": "toy"}),
+        spec=types.SimpleNamespace(
+            design_variables=[types.SimpleNamespace(name="data:geometry:arms:length", units="m")],
+            generator="full_factorial",
+        ),
+    )
+    fig = doe_scatter(result)
+    assert fig.axes == []
+    assert [t.get_text() for t in fig.texts] == ["toy: DOE (full_factorial, 0 cases)", "no DOE case to draw"]
+    plt.close(fig)
+
+
+def test_time_per_solve_without_timings_is_a_message():
+    from ftsizing.plots.evaluation import time_per_solve
+
+    rows = [
+        {"case": "nominal", "axes": "longitudinal", "allocator": "pseudoinverse", "speed_m_s": v}
+        for v in (10.0, 20.0)
+    ]
+    table = types.SimpleNamespace(rows=rows, meta={"allocators": ["pseudoinverse"]})
+    fig = time_per_solve(table)
+    ax = fig.axes[0]
+    assert not ax.axison
+    assert [t.get_text() for t in ax.texts] == ["no time per solve recorded (nominal)"]

@@ -261,6 +261,8 @@ def effort_bars(table, *, cases=None, axes=None) -> Figure:
                 vals.append(100 * np.nanmean(e) if np.isfinite(e).any() else np.nan)
             ax.bar(np.arange(len(names)) + (k - (len(cases) - 1) / 2) * width, vals, width, label=case)
         ax.set_xticks(np.arange(len(names)), [_label(n) for n in names], rotation=35, ha="right", fontsize=8)
+        if not any(np.isfinite(b.get_height()) for c in ax.containers for b in c.patches):
+            _empty(ax, "no effort to draw: no command reproduced")
         ax.set_xlabel("allocator")
         ax.set_ylabel("mean |Δu| / range (%)")
         ax.set_title(f"{ax_set}: effort, mean over speeds and the commands each reproduces", fontsize=9)
@@ -285,12 +287,20 @@ def time_per_solve(table, *, case: str = "nominal", axes=None, key: str = "time_
                 ax.semilogy(
                     [r["speed_m_s"] for r in rs], t, marker=marker, ms=3.5, color=color, label=_label(name)
                 )
+        if not ax.get_lines():
+            _empty(ax, f"no time per solve recorded ({case})")
         ax.set_xlabel("airspeed V (m/s)")
         ax.set_ylabel("time per solve (s)")
         ax.set_title(f"{ax_set} ({case})")
         ax.grid(alpha=0.3, which="both")
     _legend_outside(fig, panels)
     return fig
+
+
+def _empty(ax, message: str) -> None:
+    """An axis with nothing on it: no box or ticks, a message instead."""
+    ax.set_axis_off()
+    ax.text(0.5, 0.5, message, transform=ax.transAxes, ha="center", va="center", color="tab:red")
 
 
 def save_evaluation_figures(

@@ -134,6 +134,11 @@ def doe_scatter(result):
         for k in (rows[0] if rows else {})
         if k not in dvs and k != "index" and not isinstance(rows[0][k], (list, str))
     ]
+    if not (rows and resp and dvs):  # a message, not an empty grid of axes
+        return _message(
+            f"{spec_name(result)}: DOE ({spec.generator}, {len(rows)} cases)",
+            "no DOE case to draw" if not rows else "no design variable or scalar response to draw",
+        )
     units = result.cases.meta.get("units") or {}
     labels = list(result.cases.meta.get("effector_labels") or [])
     fig, axes = plt.subplots(
@@ -169,6 +174,14 @@ def doe_scatter(result):
             ax.grid(alpha=0.3)
     sep = "\n" if len(dvs) < 2 else " "  # one column of panels: the title on two lines
     fig.suptitle(f"{spec_name(result)}:{sep}DOE ({spec.generator}, {len(rows)} cases)")
+    return fig
+
+
+def _message(title: str, message: str):
+    """A figure that says why it has nothing to draw (no empty axes)."""
+    fig = plt.figure(figsize=(6.5, 2.2), layout="constrained")
+    fig.suptitle(title, fontsize=10)
+    fig.text(0.5, 0.45, message, ha="center", va="center", color="tab:red")
     return fig
 
 
