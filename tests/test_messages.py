@@ -162,5 +162,5 @@ def test_validation_messages_name_no_private_class(tmp_path, section, value, fie
         scenario_with(tmp_path, "paper_sizing", **{section: value})
     text = str(err.value)
     assert err.value.field == field
-    assert f"expected a mapping of fields ({schema} in docs/formats.md)" in text
+    assert f"expected a mapping of fields (a dictionary; {schema} in docs/formats.md)" in text
     assert "instance of" not in text and f"_{schema}" not in text

@@ -205,7 +205,8 @@ def validate(model: type[BaseModel], data, source: str | Path | None, prefix: st
             msg = "unknown field (check the spelling and the unit suffix)"
         elif err["type"] in _MAPPING_ERRORS:  # pydantic names the private schema class
             name = _public_name((err.get("ctx") or {}).get("class_name", ""))
-            msg = "expected a mapping of fields" + (f" ({name} in docs/formats.md)" if name else "")
+            where = f"; {name} in docs/formats.md" if name else ""
+            msg = f"expected a mapping of fields (a dictionary{where})"
             msg += f", got {err['input']!r}"
         elif "input" in err and err["type"] not in ("value_error",):
             msg = f"{msg}, got {err['input']!r}"
