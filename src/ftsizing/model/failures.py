@@ -17,6 +17,7 @@ import functools
 import itertools
 import math
 import re
+import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -30,9 +31,11 @@ __all__ = [
     "EffectorFailure",
     "FailedSystem",
     "FailureCase",
+    "RepeatedFailureWarning",
     "enumerate_cases",
     "failure_state_matrix",
     "lock_variants",
+    "warn_repeated_failures",
 ]
 
 #: How an effector's limit unit reads in an error message.
@@ -543,8 +546,10 @@ def enumerate_cases(
     """All single/double/... failures of the chosen effectors, per mode.
 
     Locks are at both limits (symbolic ``lock@limits``; expand with
-    :meth:`FailureCase.variants`); only surfaces lock in place. ``kinds`` restricts
-    which effectors fail at all. Combinations mix modes: an aileron lock with a rotor loss.
+    :meth:`FailureCase.variants`). By default only surfaces lock in place; a rotor
+    locks (its thrust stuck at a limit, as ``t1:lock@max`` writes it) when it is
+    named in ``effectors`` or its kind is in ``kinds``. Combinations mix modes: an
+    aileron lock with a rotor loss.
 
     Parameters
     ----------
@@ -580,7 +585,7 @@ def enumerate_cases(
             continue
         if "loss" in modes:
             options.append(EffectorFailure(n, "loss"))
-        if "lock" in modes and e.kind == "surface":
+        if "lock" in modes and _locks(e, effectors, kinds):
             options.append(EffectorFailure(n, "lock", bound="limits"))
     cases = []
     for k in orders:
@@ -588,3 +593,33 @@ def enumerate_cases(
             if len({f.effector for f in combo}) == k:
                 cases.append(FailureCase(combo))
     return cases
+
+
+def _locks(effector, effectors, kinds) -> bool:
+    """Whether :func:`enumerate_cases` locks ``effector``: a surface always, a rotor when asked for.
+
+    A rotor is asked for by name (``effectors``) or by kind (``kinds: [rotor]``).
+    """
+    if effector.kind == "surface":
+        return True
+    return (effectors is not None and effector.name in effectors) or (
+        kinds is not None and effector.kind in kinds
+    )
+
+
+class RepeatedFailureWarning(UserWarning):
+    """A scenario lists the same failure case more than once; it is assessed once."""
+
+
+def warn_repeated_failures(source, repeats) -> None:
+    """One warning for every repeated failure case of a scenario file.
+
+    ``repeats``: (case, where, where first) for each repeat, fields as ``failures[3]``.
+    """
+    shown = "; ".join(f"{case} ({where}, as {first})" for case, where, first in repeats[:5])
+    more = f"; and {len(repeats) - 5} more" if len(repeats) > 5 else ""
+    warnings.warn(
+        f"{source}: {len(repeats)} failure case(s) listed twice, each assessed once: {shown}{more}",
+        RepeatedFailureWarning,
+        stacklevel=3,
+    )

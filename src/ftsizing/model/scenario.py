@@ -56,7 +56,7 @@ from ftsizing.io.resources import (
 )
 from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
-from ftsizing.model.failures import FailureCase, enumerate_cases
+from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import (
@@ -112,17 +112,32 @@ class _Requirement(StrictModel):
 
 
 class _Enumerate(StrictModel):
-    modes: list[Literal["loss", "lock"]] = ["loss"]
-    orders: list[Annotated[int, Field(ge=1)]] = [1, 2]
-    effectors: list[str] | None = None
-    kinds: list[Literal["surface", "rotor"]] | None = None
+    """Every failure of the chosen effectors, singly and in combination (``orders``).
+
+    A lock is at both limits (each concrete case assessed, the worse reported). By
+    default only surfaces lock; a rotor locks (its thrust stuck at a limit) when it is
+    named in ``effectors`` or ``kinds`` holds ``rotor``.
+    """
+
+    modes: list[Literal["loss", "lock"]] = Field(
+        ["loss"], description="loss (of effectiveness) and/or lock (in place, at both limits)"
+    )
+    orders: list[Annotated[int, Field(ge=1)]] = Field(
+        [1, 2], description="how many effectors fail together: 1 single, 2 double, ..."
+    )
+    effectors: list[str] | None = Field(None, description="the effectors that fail (default: all)")
+    kinds: list[Literal["surface", "rotor"]] | None = Field(
+        None, description="only effectors of these kinds (default: all; locks: surfaces)"
+    )
 
 
 class _Entry(StrictModel):
-    case: str | None = None
+    """A failure entry written as a mapping: one ``case`` or an ``enumerate``, for some vehicles."""
+
+    case: str | None = Field(None, description="a failure string, as a plain entry is written")
     enumerate: _Enumerate | None = None
-    vehicles: list[str] | None = None
-    label: str | None = None
+    vehicles: list[str] | None = Field(None, description="the vehicles it applies to (default: all)")
+    label: str | None = Field(None, description="the row label of the verdict grid (Tables 3/4)")
 
     @model_validator(mode="after")
     def _one(self):
@@ -138,7 +153,13 @@ class _Scenario(StrictModel):
     vehicles: list[str] | None = Field(None, min_length=1)
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
-    failures: list[str | _Entry] = []
+    failures: list[str | _Entry] = Field(
+        [],
+        description="the failure cases: each a failure string (`rho1:lock@+25deg, tau2:loss`, "
+        "`m1:loss=0.5`, `t1:lock@max`; `none` is the healthy vehicle, with no failure) or a "
+        "mapping (Entry: `case:` with a label or vehicles, or `enumerate:`); a case listed "
+        "twice is assessed once, with a warning",
+    )
     conditions: list[ConditionSpec] = []
     sizing: SizingSpec | None = None
     mdao: MdaoSpec | None = None
@@ -451,6 +472,20 @@ def _load(written: str, source, field: str) -> Vehicle:
     return load_vehicle(_model_path(written, source, field))
 
 
+def _add_once(entries: list, first: dict, repeats: list, entry: FailureEntry, where: str) -> None:
+    """Append ``entry`` unless the same failures of the same vehicle are there already.
+
+    A repeat (in any order of its effectors) is noted in ``repeats`` as (case, where,
+    where first) and assessed once.
+    """
+    key = (entry.vehicle, frozenset(entry.case.failures))
+    if key in first:
+        repeats.append((str(entry.case), where, first[key]))
+        return
+    first[key] = where
+    entries.append(entry)
+
+
 def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario; see the module docstring for the format.
 
@@ -485,7 +520,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
             )
         vehicles[veh.name] = veh
         aliases[n] = veh.name
-    entries = []
+    entries, first, repeats = [], {}, []
     for i, item in enumerate(spec.failures):
         entry = _Entry(case=item) if isinstance(item, str) else item
         targets = [aliases.get(t, t) for t in entry.vehicles] if entry.vehicles else list(vehicles)
@@ -513,7 +548,10 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
                     source=src,
                     field=f"failures[{i}].enumerate",
                 )
-            entries.extend(FailureEntry(t, c, entry.label) for c in cases)
+            for c in cases:
+                _add_once(entries, first, repeats, FailureEntry(t, c, entry.label), f"failures[{i}]")
+    if repeats:
+        warn_repeated_failures(src, repeats)
     ref = spec.reference.model_dump() if spec.reference else {}
     req = spec.requirement
     scenario = Scenario(

@@ -14,28 +14,41 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.ticker import NullLocator
+from matplotlib.ticker import MaxNLocator, NullLocator
 
-__all__ = ["convergence", "doe_scatter", "kmax_passes", "save"]
+from ftsizing.plots.text import savefig
+
+__all__ = ["convergence", "doe_scatter", "kmax_passes", "residual_floor", "save"]
 
 
 def convergence(result):
     """NonlinearBlockGS residual norm and MTOW per Gauss-Seidel pass."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
-    it = np.arange(1, len(result.residuals) + 1)
-    ax1.semilogy(it, result.residuals, "o-", label="residual")
+    residuals = np.asarray(result.residuals, dtype=float)
+    it = np.arange(1, len(residuals) + 1)
     atol = result.solver.get("atol")
+    floor = residual_floor(residuals, atol)
+    zero = residuals == 0.0
+    ax1.semilogy(it, np.where(zero, floor, residuals), "o-", label="residual", zorder=2)
+    if zero.any():  # log axis: a zero is drawn at the floor, marked and labelled, not dropped
+        zeros = np.full(zero.sum(), floor)
+        label = "residual 0 (drawn at the floor)"
+        ax1.semilogy(it[zero], zeros, "v", color="C3", ms=8, label=label, zorder=3)
+        for i in it[zero]:
+            ax1.annotate("0", (i, floor), xytext=(0, 7), textcoords="offset points", ha="center", color="C3")
+        ax1.set_ylim(bottom=floor / 3)
     if atol is not None:
         ax1.axhline(atol, color="0.4", ls="--", lw=0.8, label=f"atol = {atol:g}")
     ax1.set_xlabel("NonlinearBlockGS iteration")
     ax1.set_ylabel("residual norm (mixed units)")
     ax1.set_title("change of the loop's outputs per pass", fontsize=9)
     ax1.legend(fontsize="small", loc="upper right")
-    positive = np.asarray(result.residuals, dtype=float)
-    positive = positive[np.isfinite(positive) & (positive > 0)]
+    positive = residuals[np.isfinite(residuals) & (residuals > 0)]
     if positive.size and np.ptp(np.log10(positive)) > 3:  # many decades: a line per decade
         ax1.yaxis.set_minor_locator(NullLocator())
     ax1.grid(alpha=0.3, which="both")
+    for ax in (ax1, ax2):  # passes are whole numbers
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     mtow = [h["MTOW"] for h in result.history]
     ax2.plot(np.arange(1, len(mtow) + 1), mtow, "s-", color="C1")
     ax2.set_xlabel("NonlinearBlockGS iteration")
@@ -45,6 +58,17 @@ def convergence(result):
     ax2.grid(alpha=0.3)
     fig.suptitle(f"{result.setup.study.name}: fault-tolerant sizing loop ({result.iterations} iterations)")
     return fig
+
+
+def residual_floor(residuals, atol=None) -> float:
+    """Where a zero residual is drawn on the log axis: a decade under every value shown.
+
+    Below the smallest positive residual and the solver's ``atol`` (1e-12 when neither
+    is there), so a converged-to-zero pass sits visibly at the bottom of the axis.
+    """
+    r = np.asarray(residuals, dtype=float)
+    shown = [*r[np.isfinite(r) & (r > 0)], *([atol] if atol is not None and atol > 0 else [])]
+    return float(min(shown)) / 10.0 if shown else 1e-12
 
 
 def kmax_passes(result):
@@ -110,6 +134,11 @@ def doe_scatter(result):
         for k in (rows[0] if rows else {})
         if k not in dvs and k != "index" and not isinstance(rows[0][k], (list, str))
     ]
+    if not (rows and resp and dvs):  # a message, not an empty grid of axes
+        return _message(
+            f"{spec_name(result)}: DOE ({spec.generator}, {len(rows)} cases)",
+            "no DOE case to draw" if not rows else "no design variable or scalar response to draw",
+        )
     units = result.cases.meta.get("units") or {}
     labels = list(result.cases.meta.get("effector_labels") or [])
     fig, axes = plt.subplots(
@@ -148,6 +177,14 @@ def doe_scatter(result):
     return fig
 
 
+def _message(title: str, message: str):
+    """A figure that says why it has nothing to draw (no empty axes)."""
+    fig = plt.figure(figsize=(6.5, 2.2), layout="constrained")
+    fig.suptitle(title, fontsize=10)
+    fig.text(0.5, 0.45, message, ha="center", va="center", color="tab:red")
+    return fig
+
+
 def spec_name(result) -> str:
     """The DOE's scenario name (from its table's header)."""
     return str(result.cases.meta.get("scenario", "DOE"))
@@ -162,7 +199,7 @@ def save(fig, folder, stem: str, *, formats=("png", "svg")) -> list[Path]:
         path = Path(folder) / f"{stem}.{fmt}"
         if path.exists():
             raise InputError("exists already; choose another folder", source=str(path))
-        fig.savefig(path, dpi=150 if fmt == "png" else None)
+        savefig(fig, path, dpi=150 if fmt == "png" else None)
         out.append(path)
     plt.close(fig)
     return out
