@@ -13,12 +13,15 @@ def add_parser(sub) -> None:
         help="controllability of every failure case of a scenario",
         description="Assess every failure case of SCENARIO: as-sized XACAI, the "
         "largest XACAI within the sizing-factor cap, binding subset, "
-        "PBH rank margin and the verdict.",
+        "PBH rank margin and the verdict. Exit status 3 when a case is uncontrollable.",
     )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the rows as CSV")
     p.add_argument("--force", action="store_true", help="overwrite existing output files")
+    from ftsizing.cli.status import add_allow_unmet
+
+    add_allow_unmet(p)
     p.add_argument(
         "--index",
         metavar="INDEX",
@@ -44,7 +47,9 @@ def _assess(args) -> int:
 
         raise InputError(f"expected xacai or exact, got {args.index!r}", field="--index")
     study = load_scenario(args.scenario)
-    study.require("assess")
+    from ftsizing.cli.preflight import preflight
+
+    preflight(study, "assess", index=args.index)
     from ftsizing.cli.finish import warn_implausible
 
     warnings = warn_implausible(study)
@@ -72,9 +77,14 @@ def _assess(args) -> int:
     if args.csv:
         table.to_csv(args.csv, force=args.force)
         written.append(args.csv)
+    from ftsizing.cli.status import assessment_outcome
+
+    outcome = assessment_outcome(table)
+    for line in outcome.lines(args.allow_unmet):
+        print(line)
     if written:
         print(f"done: wrote {' and '.join(written)}")
-    return 0
+    return outcome.status(args.allow_unmet)
 
 
 def _summary_conditions(study, table) -> None:

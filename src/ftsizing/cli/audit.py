@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from ftsizing.io.rundir import add_out_arguments, check_out, complete_run, fresh_run_directory
+from ftsizing.cli.preflight import preflight, preflight_outputs
+from ftsizing.cli.status import add_allow_unmet, audit_outcome
+from ftsizing.io.rundir import add_out_arguments, complete_run, fresh_run_directory
 
 __all__ = ["add_parser"]
 
@@ -13,10 +15,12 @@ def add_parser(sub) -> None:
         help="XACAI against the exact index: verdicts, rho_ref, K_max",
         description="Assess every failure case of the scenarios of SCENARIO's audit: section under "
         "each index (XACAI, exact), size its sizing: scenario under each, and write "
-        "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory.",
+        "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory. "
+        "Exit status 3 when a case is uncontrollable under an index or a sizing case not met.",
     )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
+    add_allow_unmet(p)
     p.set_defaults(func=_audit)
 
 
@@ -24,9 +28,9 @@ def _audit(args) -> int:
     from ftsizing.model.scenario import load_scenario
     from ftsizing.sizing.audit import audit_index
 
-    check_out(args.out, args.force)
+    preflight_outputs(args.out, args.force)
     study = load_scenario(args.scenario)
-    study.require("audit")
+    preflight(study, "audit")
     result = audit_index(study, progress=True)
     folder = fresh_run_directory(args.out, f"audit-{study.name}", force=args.force)
     result.write(folder, force=args.force, command=f"ftsizing audit {args.scenario}")
@@ -35,5 +39,8 @@ def _audit(args) -> int:
     print(f"verdicts that change: {len(result.changed)} of {len(result.rows)}")
     if result.kmax:
         print(result.kmax_table().format())
+    outcome = audit_outcome(result.to_dict())
+    for line in outcome.lines(args.allow_unmet):
+        print(line)
     print(f"results in {folder}")
-    return 0
+    return outcome.status(args.allow_unmet)

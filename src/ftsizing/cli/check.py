@@ -1,9 +1,15 @@
-"""``ftsizing check FILE``: validate a scenario (or a model) for every command it declares.
+"""``ftsizing check FILE``: the set-up of every command a scenario supports, and nothing else.
 
-Nothing is computed and nothing written: the scenario is loaded (every section
-typed, every name checked against its vehicles), then each command it supports
-checks what it alone needs — ``doe`` its variables' names and units against the
-loop, ``evaluate`` its speeds and allocators, ``audit`` the scenarios it names.
+The scenario is loaded (every section typed, every name checked against its
+vehicles), then each command it supports runs its own set-up
+(:func:`ftsizing.cli.preflight.preflight`, the very function the command calls
+before it starts): ``assess`` and ``size`` their ρ_ref, ``run`` the MDAO loop's
+set-up and the scenarios it assesses, ``doe`` its variables' names and units
+against the loop, ``evaluate`` its speeds and allocators, ``audit`` the scenarios
+it names; and the output paths (``--out``, or the default ``ftsizing-runs/``) are
+checked as the commands that write a run directory check them. Whatever ``check``
+passes, a command never refuses after its work has started. Nothing is written.
+
 A model file (plain, with ``effectors:``, or a configuration, with ``configuration:``)
 is loaded as a vehicle, with its plausibility warnings.
 """
@@ -12,6 +18,7 @@ from __future__ import annotations
 
 import sys
 
+from ftsizing.cli.preflight import preflight, preflight_outputs
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource, read_yaml
 
@@ -22,30 +29,33 @@ def add_parser(sub) -> None:
     p = sub.add_parser(
         "check",
         help="validate a scenario (or a model) before any work",
-        description="Load FILE and check everything each command it supports needs, "
-        "without computing or writing anything; print the commands it "
+        description="Load FILE and run the set-up of each command it supports (what the "
+        "command itself checks before it starts: sections, rho_ref, the MDAO loop's set-up, "
+        "DOE variables, output paths), without writing anything; print the commands it "
         "supports. A model file is checked as a vehicle.",
     )
     p.add_argument("file", metavar="FILE", help="bundled scenario name, or a scenario or model YAML")
+    p.add_argument(
+        "--out", metavar="DIR", help="the --out the commands will be given (default: ./ftsizing-runs/)"
+    )
+    p.add_argument("--force", action="store_true", help="as the commands' --force: a non-empty --out")
     p.set_defaults(func=_check)
 
 
-def check_scenario(study) -> list[str]:
-    """Check ``study`` for each of its commands (InputError on the first problem); its commands."""
-    from ftsizing.model.scenario import load_scenario
+#: The commands that write a run directory (``--out``), whose path ``check`` checks.
+RUN_DIRECTORY_COMMANDS = ("size", "run", "doe", "evaluate", "audit")
 
+
+def check_scenario(study, out: str | None = None, force: bool = False) -> list[str]:
+    """Run the set-up of each of ``study``'s commands (InputError on the first problem).
+
+    ``out``, ``force``: the run directory the commands will be given (default: a fresh
+    one under ``ftsizing-runs/``), checked when a command writes one. Returns the commands.
+    """
     for command in study.commands:
-        if command == "doe":
-            from ftsizing.mdao.doe import check_doe
-
-            check_doe(study)
-        elif command == "evaluate":
-            from ftsizing.allocation.study import load_evaluation
-
-            load_evaluation(study)
-        elif command == "audit":
-            for name in [*study.audit.scenarios, *([study.audit.sizing] if study.audit.sizing else [])]:
-                load_scenario(name)
+        preflight(study, command)
+    if set(study.commands) & set(RUN_DIRECTORY_COMMANDS):
+        preflight_outputs(out, force)
     return study.commands
 
 
@@ -71,7 +81,7 @@ def _check(args) -> int:
         print(f"{path}: model {veh.name!r} is valid ({veh.m} effectors, axes {' '.join(veh.authority_axes)})")
         return 0
     study = load_scenario(path)
-    commands = check_scenario(study)
+    commands = check_scenario(study, args.out, args.force)
     from ftsizing.cli.finish import warn_implausible
 
     warn_implausible(study)

@@ -6,6 +6,9 @@ prints a summary table and writes ``doe.csv``, ``doe.json`` and scatter plots
 (``figures/doe_scatter.png|svg``) into a fresh run directory (``--out DIR``,
 new or empty unless ``--force``; default ``ftsizing-runs/doe-<scenario>-<time>``).
 
+Exit status 3 (``--allow-unmet``: 0) when the loop sized no failure case at some
+point (``data:sizing:met_cases`` = 0: that point is not fault tolerant).
+
 Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 (OpenMDAO's parallel DOE, one process per model); rank 0 collects and writes.
 """
@@ -36,6 +39,9 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
     )
+    from ftsizing.cli.status import add_allow_unmet
+
+    add_allow_unmet(p)
     p.set_defaults(func=_doe)
 
 
@@ -62,8 +68,9 @@ def _doe(args) -> int:
     single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
     from openmdao.utils.mpi import MPI
 
+    from ftsizing.cli.preflight import preflight, preflight_outputs
     from ftsizing.io.results import json_text, write_new
-    from ftsizing.mdao.doe import check_doe, run_doe
+    from ftsizing.mdao.doe import run_doe
     from ftsizing.model.scenario import load_scenario
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
@@ -73,7 +80,8 @@ def _doe(args) -> int:
 
     # the kernels' first use (check_doe's set-up): rank 0 compiles, the other ranks then load
     compile_on_rank0(comm, kernel_axes(study.vehicles.values()))
-    check_doe(study)  # units and names of the doe: section, before any folder exists
+    preflight_outputs(args.out, args.force)
+    preflight(study, "doe")  # the loop's set-up, the doe: section's names and units
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
     t0 = time.perf_counter()
@@ -87,7 +95,11 @@ def _doe(args) -> int:
         f"{result.ranks} process{'es' if result.ranks > 1 else ''}, {total:.1f} s"
     )
     print(table.format())
-    none = [r["index"] for r in table.rows if r.get("data:sizing:met_cases") == 0]
+    from ftsizing.cli.status import doe_outcome
+    from ftsizing.mdao.variables import MET
+
+    outcome = doe_outcome(table.rows, MET)
+    none = [r["index"] for r in table.rows if r.get(MET) == 0]
     if none:
         print(
             f"NOT FAULT TOLERANT at {len(none)} of {len(table)} points (cases {none[:10]}"
@@ -114,5 +126,7 @@ def _doe(args) -> int:
     report = finish_run_directory(
         out, "doe", study, {"doe": total}, time.time() - total, getattr(args, "argv", None)
     )
+    for line in outcome.lines(args.allow_unmet, name_unmet=False):
+        print(line)
     print(finish_line(out, report))
-    return 0
+    return outcome.status(args.allow_unmet)

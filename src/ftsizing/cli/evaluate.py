@@ -4,14 +4,18 @@ Writes into a fresh run directory (``ftsizing-runs/evaluate-<scenario>-<time>`` 
 names one; an existing non-empty directory needs ``--force``): ``results.json``,
 ``results.csv``, ``summary.txt`` and ``figures/``. ``--json``/``--csv`` write
 extra copies, never over an existing file without ``--force``.
+
+The evaluation measures allocators; it sets no requirement, so a finished
+evaluation exits 0 (:mod:`ftsizing.cli.status`).
 """
 
 from __future__ import annotations
 
 import time
 
+from ftsizing.cli.preflight import preflight, preflight_outputs
 from ftsizing.io.errors import InputError
-from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
+from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
 
 __all__ = ["add_parser", "evaluate_command"]
 
@@ -42,9 +46,12 @@ def evaluate_command(args) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise InputError(f"expected a positive number of workers, got {args.workers}", field="--workers")
-    cfg = load_evaluation(args.scenario)
-    check_out(args.out, args.force)  # refuse before the run, not after it
-    check_new_files(args.json, args.csv, force=args.force, out=args.out)
+    from ftsizing.model.scenario import load_scenario
+
+    study = load_scenario(args.scenario)
+    preflight(study, "evaluate")
+    cfg = load_evaluation(study)
+    preflight_outputs(args.out, args.force, args.json, args.csv)  # refuse before the run, not after it
     started, t0 = time.time(), time.perf_counter()
     table = evaluate_allocators(cfg, progress=not args.no_progress, workers=args.workers)
     elapsed = time.perf_counter() - t0

@@ -4,14 +4,13 @@ Sub-commands live in their own modules (``cli/<name>.py``), each with an
 ``add_parser(subparsers)`` that registers itself and sets ``func``. Bad input
 ends with one line on stderr naming file, field and expectation, and exit 2.
 
-Exit status (:data:`EXIT_STATUS`, printed by ``ftsizing --help``): 0 done;
-2 bad input or an output path that cannot be written (refused before any work);
-3 a requirement not met (a case ``size``/``run`` could not size, or the MDAO
-loop did not converge, unless ``--allow-unmet``; every output is written) or an
-infeasible request; 4 an
-output could not be written during the run (disk full, permissions); 130
-interrupted. After 4, 130 or an error in the middle of a run, one more line
-says what the run left where (its directory keeps an ``INCOMPLETE`` marker).
+Exit status (:mod:`ftsizing.cli.status`, printed by ``ftsizing --help``, the table
+of ``docs/exit_status.md``), the same in every command: 0 everything answered and
+every requirement met; 2 refused before any work, nothing written; 3 answered, and
+some case is uncontrollable or some requirement not met (every output written;
+``--allow-unmet`` exits 0); 4 an output could not be written during the run; 130
+interrupted. After 4, 130 or an error in the middle of a run, one more line says
+what the run left where (its directory keeps an ``INCOMPLETE`` marker).
 """
 
 from __future__ import annotations
@@ -21,21 +20,10 @@ import importlib
 import os
 import sys
 
+from ftsizing.cli.status import EXIT_INTERRUPTED, EXIT_NOT_WRITTEN, EXIT_REFUSED, EXIT_STATUS, EXIT_UNMET
 from ftsizing.io.errors import InfeasibleError, InputError
 
 __all__ = ["EXIT_STATUS", "main"]
-
-#: Exit status -> meaning (``ftsizing --help`` prints it; README's "Exit status").
-EXIT_STATUS = {
-    0: "done",
-    2: "bad input: a file, a field or an option (one line names it), or an output path that "
-    "cannot be written; refused before any work",
-    3: "requirement not met: a case of size/run could not be sized, or run's MDAO loop did not "
-    "converge (outputs are written; "
-    "--allow-unmet exits 0), or an infeasible request",
-    4: "an output could not be written during the run (disk full, permissions)",
-    130: "interrupted (Ctrl-C)",
-}
 
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
 SUBCOMMAND_MODULES = [
@@ -94,26 +82,26 @@ def main(argv: list[str] | None = None) -> int:
     args.argv = list(sys.argv[1:] if argv is None else argv)  # recorded in run-info.json
     if not getattr(args, "func", None):
         parser.print_help()
-        return 2
+        return EXIT_REFUSED
     ranks = mpi_ranks()
     if ranks > 1 and args.command not in MPI_COMMANDS:
         return _stop(
             f"error: `ftsizing {args.command}` runs in one process, and this is one of {ranks} MPI "
             "ranks: each would do the whole job into the same files. Run it without "
             "mpirun; `ftsizing doe` is the command that spreads its cases over ranks",
-            2,
+            EXIT_REFUSED,
         )
     try:
         return int(args.func(args) or 0)
     except InputError as exc:
-        return _stop(f"error: {exc}", 2)
-    except InfeasibleError as exc:
-        return _stop(f"infeasible: {exc}", 3)
+        return _stop(f"error: {exc}", EXIT_REFUSED)
+    except InfeasibleError as exc:  # an answer: the request has no solution
+        return _stop(f"infeasible: {exc}", EXIT_UNMET)
     except OSError as exc:  # an output that could not be written during the run
         where = f"{exc.filename}: " if exc.filename else ""
-        return _stop(f"error: {where}cannot write: {exc.strerror or exc}", 4)
+        return _stop(f"error: {where}cannot write: {exc.strerror or exc}", EXIT_NOT_WRITTEN)
     except KeyboardInterrupt:
-        return _stop("interrupted", 130)
+        return _stop("interrupted", EXIT_INTERRUPTED)
 
 
 def _stop(message: str, status: int) -> int:

@@ -9,8 +9,7 @@
 
 The loop's outcome is ``mdao.fault_tolerance`` in ``summary.json``: ``met`` (every
 (condition, failure) pair sized), ``partial`` (some cannot be, they are listed and do
-not drive K_max) or ``unmet`` (none can: the design is not fault tolerant; the
-command then exits with status 4 after writing everything).
+not drive K_max) or ``unmet`` (none can: the design is not fault tolerant).
 
 Prints a short summary and writes a fresh run directory (``--out DIR``, new or
 empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
@@ -22,10 +21,13 @@ empty unless ``--force``; default ``ftsizing-runs/run-<scenario>-<time>``):
 ``n2.html``                     the N2 diagram of the loop (``om.n2``)
 ``figures/``                    K_max (Fig. 4 kind), convergence, single pass vs converged (PNG, SVG)
 
-A requirement not met is loud: the summary and ``summary.json`` count and name
-the sizing scenarios left out of K_max (``sizing.unmet: {count, cases}``) and the
-loop's cases it could not size (``mdao.cases_sized``, ``mdao.cases_not_met``);
-the command then exits with status 3 once every file is written (``--allow-unmet``: 0).
+An uncontrollable case or a requirement not met is loud: the summary counts and
+names the uncontrollable cases of the assessments (``summary.json``'s verdicts) and
+of the sizing's screening (``sizing.json``'s ``screened``), the sizing scenarios left
+out of K_max (``sizing.unmet: {count, cases}``) and the loop's cases it could not
+size (``mdao.cases_sized``, ``mdao.cases_not_met``) or its failure to converge; the
+command then exits with status 3 once every file is written (``--allow-unmet``: 0;
+:mod:`ftsizing.cli.status`).
 """
 
 from __future__ import annotations
@@ -33,6 +35,14 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from ftsizing.cli.status import (
+    Outcome,
+    add_allow_unmet,
+    loop_outcome,
+    sizing_outcome,
+    unmet_outcome,
+    verdicts_outcome,
+)
 from ftsizing.io.rundir import add_out_arguments, fresh_run_directory, safe_name
 
 __all__ = ["add_parser", "run_study"]
@@ -59,8 +69,6 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
     )
-    from ftsizing.cli.size import add_allow_unmet
-
     add_allow_unmet(p)
     p.set_defaults(func=_run)
 
@@ -180,19 +188,28 @@ def _mdao_sized(cases) -> dict:
     return {"cases_total": len(cases), "cases_sized": len(sized), "cases_not_met": not_met}
 
 
-def run_status(summary: dict, allow_unmet: bool) -> int:
-    """The exit status of ``run``: 3 when a sizing requirement or the loop's sizing was not met,
-    or the loop did not converge (its MTOW and K_max are then not a fault-tolerant design)."""
-    from ftsizing.cli.size import EXIT_UNMET
+def run_outcome(summary: dict, sizing: dict | None = None) -> Outcome:
+    """What ``run`` answered short of every requirement (:class:`~ftsizing.cli.status.Outcome`).
 
-    m = summary["mdao"]
-    loud = (
-        summary["sizing"]["unmet"]["count"]
-        or m["cases_not_met"]
-        or (m["cases_total"] and not m["cases_sized"])
-        or not m["converged"]
-    )
-    return EXIT_UNMET if loud and not allow_unmet else 0
+    The uncontrollable verdicts of its assessments, the cases its sizing screened out
+    as uncontrollable (``sizing``: the ``sizing.json`` document; counted unless the
+    scenario itself was among the assessments, which named them already), the sizing
+    scenarios not met, and the loop's shortfalls: a case it could not size, no case
+    sized, no convergence (its MTOW and K_max are then not a fault-tolerant design).
+    """
+    assessed = summary.get("assessment", [])
+    outcome = verdicts_outcome(assessed)
+    if sizing is not None:
+        own = summary.get("scenario") in {a["scenario"] for a in assessed}
+        outcome += sizing_outcome(sizing, screening=not own)
+    else:
+        outcome += unmet_outcome(summary["sizing"]["unmet"])
+    return outcome + loop_outcome(summary["mdao"])
+
+
+def run_status(summary: dict, allow_unmet: bool, sizing: dict | None = None) -> int:
+    """The exit status of ``run``: 3 when :func:`run_outcome` falls short (0 with ``allow_unmet``)."""
+    return run_outcome(summary, sizing).status(allow_unmet)
 
 
 class _Steps:
@@ -304,7 +321,7 @@ def _save_figure(build, result, folder: Path, stem: str) -> None:
     pm.save(build(result), folder, stem)
 
 
-def _print_summary(summary: dict, out: Path) -> None:
+def _print_summary(summary: dict, out: Path, outcome: Outcome, allow_unmet: bool) -> None:
     from ftsizing.io.results import format_k
 
     for a in summary["assessment"]:
@@ -345,6 +362,8 @@ def _print_summary(summary: dict, out: Path) -> None:
     from ftsizing.cli.size import unmet_lines
 
     for line in [*_loop_outcome(m), *unmet_lines(s["unmet"])]:
+        print(line)
+    for line in outcome.lines(allow_unmet, name_unmet=False):
         print(line)
     t = summary["times_s"]
     print("time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()))
@@ -407,7 +426,10 @@ def _run(args) -> int:
     from ftsizing.model.scenario import load_scenario
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
-    study.require("run")
+    from ftsizing.cli.preflight import preflight, preflight_outputs
+
+    preflight_outputs(args.out, args.force)
+    preflight(study, "run")  # everything run_study would refuse, before any folder exists
     from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
 
     warn_implausible(study)  # printed; run_study stores them in summary.json and sizing.json
@@ -418,6 +440,9 @@ def _run(args) -> int:
     summary = run_study(study, out, figures=not args.no_figures, force=args.force, progress=not args.quiet)
     summary["times_s"]["total"] = time.perf_counter() - t0
     report = finish_run_directory(out, "run", study, summary["times_s"], started, getattr(args, "argv", None))
-    _print_summary(summary, out)
+    import json
+
+    outcome = run_outcome(summary, json.loads((out / "sizing.json").read_text(encoding="utf-8")))
+    _print_summary(summary, out, outcome, args.allow_unmet)
     print(finish_line(out, report))
-    return run_status(summary, args.allow_unmet)
+    return outcome.status(args.allow_unmet)

@@ -18,10 +18,12 @@ bars over all conditions and K_max against condition per case.
 ``--json`` / ``--csv`` also write the JSON document / the scenario table to the
 given files, refusing to replace an existing file without ``--force``.
 
-A requirement that cannot be met is loud: the summary counts and names the
-scenarios left out of K_max, ``sizing.json`` holds ``unmet: {count, cases}``,
-``kmax.csv`` a ``not_met`` column, and the command exits with status 3 once
-every file is written (``--allow-unmet``: status 0).
+An uncontrollable failure case or a requirement that cannot be met is loud: the
+summary counts and names the cases the screening found uncontrollable (not sized)
+and the scenarios left out of K_max, ``sizing.json`` holds ``screened`` (each
+case's verdict) and ``unmet: {count, cases}``, ``kmax.csv`` a ``not_met`` column,
+and the command exits with status 3 once every file is written (``--allow-unmet``:
+status 0; :mod:`ftsizing.cli.status`).
 """
 
 from __future__ import annotations
@@ -29,13 +31,12 @@ from __future__ import annotations
 import time
 
 from ftsizing.cli.finish import finish_line, finish_run_directory, warn_implausible
+from ftsizing.cli.preflight import preflight, preflight_outputs
+from ftsizing.cli.status import EXIT_UNMET, add_allow_unmet, sizing_outcome
 from ftsizing.io.errors import InputError
-from ftsizing.io.rundir import add_out_arguments, check_new_files, check_out, fresh_run_directory
+from ftsizing.io.rundir import add_out_arguments, fresh_run_directory
 
-__all__ = ["EXIT_UNMET", "add_parser", "cli_cases", "unmet_lines", "unmet_status"]
-
-#: Exit status of size and run when a requirement case could not be sized (see ftsizing --help).
-EXIT_UNMET = 3
+__all__ = ["EXIT_UNMET", "add_allow_unmet", "add_parser", "cli_cases", "unmet_lines"]
 
 
 def add_parser(sub) -> None:
@@ -66,16 +67,6 @@ def add_parser(sub) -> None:
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     add_allow_unmet(p)
     p.set_defaults(func=_size)
-
-
-def add_allow_unmet(parser) -> None:
-    """``--allow-unmet``: exit 0, not 3, when a requirement case could not be sized."""
-    parser.add_argument(
-        "--allow-unmet",
-        action="store_true",
-        help=f"exit 0 even when a requirement could not be met (default: exit "
-        f"{EXIT_UNMET} after writing every output)",
-    )
 
 
 def cli_cases(cases: list[int] | None, study) -> list[int] | None:
@@ -118,20 +109,14 @@ def unmet_lines(unmet: dict) -> list[str]:
     return lines
 
 
-def unmet_status(unmet: dict, allow: bool) -> int:
-    """0, or :data:`EXIT_UNMET` when a requirement was not met and ``allow`` is false."""
-    return EXIT_UNMET if unmet["count"] and not allow else 0
-
-
 def _size(args) -> int:
     from ftsizing.model.scenario import load_scenario
     from ftsizing.sizing.conditions import size
 
-    check_out(args.out, args.force)  # fail before the run, not after it
-    check_new_files(args.json, args.csv, force=args.force, out=args.out)
+    preflight_outputs(args.out, args.force, args.json, args.csv)  # fail before the run, not after it
     study = load_scenario(args.scenario)
-    study.require("size")
     cases, index = cli_cases(args.case, study), cli_index(args.index)
+    preflight(study, "size", index=index)
     warnings = warn_implausible(study)
     started, t0 = time.time(), time.perf_counter()
     result = size(study, cases=cases, progress=True, index=index)
@@ -153,8 +138,11 @@ def _size(args) -> int:
     print(result.format())
     for line in unmet_lines(result.unmet):
         print(line)
+    outcome = sizing_outcome(result.to_dict())
+    for line in outcome.lines(args.allow_unmet, name_unmet=False):
+        print(line)
     print(finish_line(folder, report))
-    return unmet_status(result.unmet, args.allow_unmet)
+    return outcome.status(args.allow_unmet)
 
 
 def _write_tables(result, folder, force: bool) -> None:
@@ -181,17 +169,18 @@ def _figures(result, folder) -> None:
 
 
 def _headline(study, result) -> str:
+    """The first line: cases enumerated, how many the screening found controllable (sized)."""
     per = getattr(result, "per_condition", None)
+    studies = [result] if per is None else list(per.values())
+    enumerated = sum(len(st.screened) for st in studies)
+    sized = sum(len(st.controllable) for st in studies)
+    counts = (
+        f"{enumerated} failure scenarios enumerated, {sized} controllable (sized), "
+        f"{enumerated - sized} uncontrollable (not sized)"
+    )
     if per is None:
-        return (
-            f"scenario {study.name}: {len(result.screened)} failure scenarios enumerated, "
-            f"{len(result.controllable)} controllable and sized; rho_ref = {result.rho_ref:.4f} "
-            f"({result.index.upper()})"
-        )
-    screened = sum(len(st.screened) for st in per.values())
-    sized = sum(len(st.controllable) for st in per.values())
+        return f"scenario {study.name}: {counts}; rho_ref = {result.rho_ref:.4f} ({result.index.upper()})"
     return (
-        f"scenario {study.name}: {len(per)} conditions x failures = {screened} scenarios "
-        f"enumerated, {sized} controllable and sized; rho_ref at each condition "
-        f"({result.index.upper()}, from the nominal vehicle there)"
+        f"scenario {study.name}: {len(per)} conditions x failures: {counts}; rho_ref at each "
+        f"condition ({result.index.upper()}, from the nominal vehicle there)"
     )

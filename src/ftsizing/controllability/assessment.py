@@ -193,11 +193,7 @@ def _worst_variant(results: list[Assessment]) -> Assessment:
 def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol, index="xacai") -> Assessment:
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
-        raise InputError(
-            f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
-            f"{vehicle.n - 1} an authority index needs",
-            field="failure",
-        )
+        return _too_few_effectors(vehicle, case, fs, required=required, rank_tol=rank_tol, index=index)
     idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
     best = max_xacai(
         fs.Bl,
@@ -250,6 +246,69 @@ def _assess_concrete(vehicle, case, *, k_cap, required, degenerate, rank_tol, in
         delta0=dict(zip(vehicle.names, tr.delta.tolist())),
         trim_residual=tr.residual,
         controllable=bool(rank.full and ok),
+    )
+
+
+def too_few_effectors_reason(live: int, n: int) -> str:
+    """Why a case with ``live < n − 1`` effectors has no authority (the verdict's reason)."""
+    return (
+        f"{live} effectors left, fewer than the n - 1 = {n - 1} that span a facet: "
+        "the attainable set has no interior (index 0)"
+    )
+
+
+def _few_effector_trim(vehicle, case, fs):
+    """δ0' and residual of eq 48 with fewer than n − 1 live effectors.
+
+    The trim's solver needs n − 1 columns; zero columns (limits [0, 1]) pad the
+    live ones: they produce no effort, so the optimum over the live effectors is
+    unchanged and the padding's inputs are dropped.
+    """
+    from ftsizing.controllability.trim import trim
+
+    n, m = fs.Bl.shape
+    pad = np.zeros((n, n - 1 - m))
+    sol = trim(
+        np.hstack([fs.Bl, pad]),
+        np.hstack([fs.Bnl, pad]),
+        np.concatenate([fs.lower, np.zeros(n - 1 - m)]),
+        np.concatenate([fs.upper, np.ones(n - 1 - m)]),
+        fs.u0,
+    )
+    delta = case.locked_inputs(vehicle)
+    delta[fs.live] = sol.delta[:m]
+    return delta, sol.residual
+
+
+def _too_few_effectors(vehicle, case, fs, *, required, rank_tol, index) -> Assessment:
+    """The answer for a case that leaves fewer than n − 1 effectors: uncontrollable, index 0.
+
+    With m' < n − 1 live columns the attainable set Φ' = B' Ω' lies in a subspace of
+    dimension m' < n, so u0' is never interior: every authority index (ACAI,
+    XACAI, exact) is 0 at any K (eq 23-31), below any requirement. The rank test
+    is still reported, on A' at the trim of the live effectors.
+    """
+    delta, residual = _few_effector_trim(vehicle, case, fs)
+    rank = pbh_rank(failure_state_matrix(vehicle, case, delta), vehicle.B @ fs.Bf_full, tol=rank_tol)
+    none = {"exact": 0.0, "exact_lower": 0.0, "exact_upper": 0.0, "max_exact": 0.0}
+    exact = none if index == "exact" else {}
+    return Assessment(
+        **exact,
+        vehicle=vehicle.name,
+        failure=case,
+        xacai=0.0,
+        binding=(),
+        max_xacai=0.0,
+        K_authority={name: 1.0 for name in fs.names},
+        required=required,
+        rank=rank.rank,
+        rank_full=rank.full,
+        rank_margin=rank.margin,
+        delta0=dict(zip(vehicle.names, delta.tolist())),
+        trim_residual=residual,
+        controllable=False,
+        max_status=too_few_effectors_reason(fs.Bl.shape[1], vehicle.n),
+        index=index,
     )
 
 

@@ -38,7 +38,7 @@ from ftsizing.io.writers import effector_si_units
 from ftsizing.model.sections import INDICES, SizingSpec
 from ftsizing.sizing.problem import SizingResult, authority_value, size_case
 
-__all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
+__all__ = ["SizingCase", "SizingSpec", "SizingStudy", "check_references", "size", "sizing_spec"]
 
 #: Two sizing factors closer than this are a tie for the K_max driver (first scenario wins).
 KMAX_TIE = 1e-9
@@ -334,6 +334,27 @@ def _reference(study, index: str, degenerate: str, veh=None) -> float:
             field="reference",
         )
     return rho
+
+
+def check_references(study, index: str | None = None) -> None:
+    """Refuse, before any work, a ρ_ref that :func:`size` would refuse (InputError).
+
+    ρ_ref of every index the sizing uses (the screening's XACAI, the primary
+    ``index`` or the section's, the compared ones), at every condition of the
+    scenario: negative, zero, or a value where a vehicle is needed.
+    """
+    from ftsizing.controllability.assessment import condition_reference
+
+    spec = sizing_spec(study)
+    indices = dict.fromkeys(["xacai", index or spec.index, *spec.compare])
+    if not getattr(study, "conditions", ()):
+        for ix in indices:
+            _reference(study, ix, study.degenerate)
+        return
+    for c in study.conditions:
+        condition_reference(study, c, "xacai")
+        for ix in indices:
+            _reference(study, ix, study.degenerate, study.reference_at(c))
 
 
 def _screen(study, vehicle, name, rho_ref, index="xacai"):
