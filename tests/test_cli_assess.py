@@ -9,7 +9,7 @@ from output_validation import check_file
 
 def test_assess_json_and_csv(tmp_path, capsys):
     j, c = tmp_path / "a.json", tmp_path / "a.csv"
-    assert main(["assess", "paper_lock_in_place", "--json", str(j), "--csv", str(c)]) == 0
+    assert main(["assess", "paper_lock_in_place", "--json", str(j), "--csv", str(c)]) == 3  # Table 4's "no"s
     out = capsys.readouterr().out
     assert "rho_ref = 1.7653" in out and "controllable" in out
     assert out.rstrip().endswith(f"done: wrote {j} and {c}")  # says where it wrote
@@ -52,5 +52,5 @@ def test_path_works_as_well_as_name(tmp_path, capsys):
     from ftsizing.io.resources import find_resource
 
     path = find_resource("du2015_hexacopter", "scenarios")
-    assert main(["assess", str(path)]) == 0
+    assert main(["assess", str(path)]) == 3  # PNPNPN: no rotor loss is controllable
     assert "hexacopter_pnpnpn" in capsys.readouterr().out

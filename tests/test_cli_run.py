@@ -38,7 +38,7 @@ def run(tmp_path_factory):
 
 def test_run_succeeds_and_prints_the_summary(run):
     status, out, text = run
-    assert status == 0
+    assert status == 3  # answered: Tables 3 and 4 hold uncontrollable cases
     assert "MDAO loop (alpha 1): converged in" in text
     assert "MTOW: single pass" in text and f"results in {out}/" in text and "report.html" in text
     assert "assessment paper_lock_in_place" in text and "case 4 (alpha 0.25)" in text

@@ -11,7 +11,7 @@ from output_validation import check_file, check_run_directory
 
 def test_size_writes_tables_json_and_figures(tmp_path, capsys):
     out = tmp_path / "run"
-    assert main(["size", "paper_sizing", "--case", "1", "--out", str(out)]) == 0
+    assert main(["size", "paper_sizing", "--case", "1", "--out", str(out)]) == 3  # 18 uncontrollable
     text = capsys.readouterr().out
     assert "66 failure scenarios enumerated, 48 controllable" in text
     assert "zeta   driven by rho1:lock@-25deg, tau2:loss" in text
@@ -37,7 +37,7 @@ def test_size_writes_tables_json_and_figures(tmp_path, capsys):
 
 def test_rerun_never_overwrites_without_force(tmp_path, capsys):
     out = tmp_path / "run"
-    args = ["size", "paper_sizing", "--case", "4", "--out", str(out), "--no-figures"]
+    args = ["size", "paper_sizing", "--case", "4", "--out", str(out), "--no-figures", "--allow-unmet"]
     assert main(args) == 0
     before = (out / "sizing.json").read_text()
     capsys.readouterr()
@@ -49,7 +49,7 @@ def test_rerun_never_overwrites_without_force(tmp_path, capsys):
 
 def test_default_run_directories_are_fresh(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    args = ["size", "paper_sizing", "--case", "4", "--no-figures"]
+    args = ["size", "paper_sizing", "--case", "4", "--no-figures", "--allow-unmet"]
     assert main(args) == 0 and main(args) == 0
     runs = sorted((tmp_path / "ftsizing-runs").iterdir())
     assert len(runs) == 2 and all((r / "kmax.csv").exists() for r in runs)
@@ -80,7 +80,7 @@ def test_json_and_csv_files_refused_before_the_run(tmp_path, capsys):
                 "--no-figures",
             ]
         )
-        == 0
+        == 3  # paper_sizing screens 18 of its 66 scenarios out as uncontrollable
     )
     assert csv_path.read_text().startswith("index,case,alpha,failure,status")
     assert json.loads((tmp_path / "new.json").read_text())["scenario"] == "paper_sizing"

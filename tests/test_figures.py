@@ -101,7 +101,7 @@ def _check(saved, expected_min: int) -> None:
 
 
 def test_size_figures(saved, tmp_path):
-    assert main(["size", "paper_sizing", "--case", "4", "--out", str(tmp_path / "r")]) == 0
+    assert main(["size", "paper_sizing", "--case", "4", "--out", str(tmp_path / "r")]) == 3  # 18 screened out
     _check(saved, 3)  # kmax, acai_vs_xacai_case4, heatmap_case4
 
 

@@ -95,6 +95,6 @@ def test_cli_prints_and_stores_the_warnings(tmp_path, capsys):
 
 
 def test_plausible_results_hold_an_empty_list(tmp_path, capsys):
-    assert main(["assess", "du2015_hexacopter", "--json", str(tmp_path / "a.json")]) == 0
+    assert main(["assess", "du2015_hexacopter", "--json", str(tmp_path / "a.json")]) == 3  # PNPNPN losses
     assert json.loads((tmp_path / "a.json").read_text())["warnings"] == []
     assert "warning" not in capsys.readouterr().err

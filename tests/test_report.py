@@ -43,7 +43,7 @@ def run_dir(tmp_path_factory):
     folder = tmp_path_factory.mktemp("report")
     study = scenario_with(folder, SMALL, failures=FAILURES)
     out = folder / "run"
-    assert main(["run", str(study.source), "--out", str(out)]) == 0
+    assert main(["run", str(study.source), "--out", str(out)]) == 3  # the rudder lock: uncontrollable
     return out, study
 
 

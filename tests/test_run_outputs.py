@@ -197,7 +197,8 @@ def test_help_documents_the_exit_status(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
     text = " ".join(capsys.readouterr().out.split())
-    assert "3 requirement not met" in text and "--allow-unmet" in text and "INCOMPLETE" in text
+    assert "3 answered, and some requirement is not met" in text
+    assert "--allow-unmet" in text and "INCOMPLETE" in text
 
 
 def test_hybrid_fixture_is_the_bundled_model():

@@ -109,7 +109,7 @@ FAMILY_TEMPLATES = {
 def test_template_scenario_checks_and_assesses(capsys):
     assert main(["check", str(TEMPLATE)]) == 0
     assert "commands it supports: assess, size" in capsys.readouterr().out
-    assert main(["assess", str(TEMPLATE)]) == 0
+    assert main(["assess", str(TEMPLATE)]) == 3  # a quadrotor's single rotor loss: uncontrollable
     out = capsys.readouterr().out
     assert "my_quad" in out and "m2:lock@+3" in out
 
@@ -147,7 +147,7 @@ def test_every_template_scenario_checks_and_assesses(path, capsys, monkeypatch, 
     assert "warning" not in out.err
     commands = "assess, size" if path == TEMPLATE else "assess, size, run"
     assert f"commands it supports: {commands}" in out.out
-    assert main(["assess", str(path), "--json", str(tmp_path / "a.json")]) == 0
+    assert main(["assess", str(path), "--json", str(tmp_path / "a.json")]) == (3 if path == TEMPLATE else 0)
     out = capsys.readouterr()
     assert "Traceback" not in out.err and "warning" not in out.err
     result = json.loads((tmp_path / "a.json").read_text())

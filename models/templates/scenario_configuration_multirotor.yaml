@@ -22,7 +22,8 @@ failures:
   - none                                            # the healthy vehicle
   # each of f1..f4 lost, one at a time. f5 and f6 are left out: in PPNNPN their loss leaves
   # no yaw authority (XACAI 0 at any K, as Du et al. 2015 found); add them (or drop
-  # `effectors:`) and `size`/`run` report those cases NOT MET and exit with status 3.
+  # `effectors:`) and `assess`/`size`/`run` report those cases UNCONTROLLABLE and exit
+  # with status 3 (docs/exit_status.md).
   - {enumerate: {modes: [loss], orders: [1], effectors: [f1, f2, f3, f4]}}
   - f1:loss=0.5                                     # half the thrust of f1
 # sizing: needed by `size` and `run`. Each case is a requirement alpha (Table 5 numbering

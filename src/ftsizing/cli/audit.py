@@ -1,9 +1,13 @@
-"""``ftsizing audit``: the authority-index audit of a scenario's ``audit:`` section."""
+"""``ftsizing audit``: the authority-index audit of a scenario's ``audit:`` section.
+
+The audit compares two indices on cases other scenarios define; it sets no
+requirement of its own, so a finished audit exits 0 whatever its verdicts
+(:mod:`ftsizing.cli.status`); ``assess`` and ``size`` on those scenarios give theirs.
+"""
 
 from __future__ import annotations
 
 from ftsizing.cli.preflight import preflight, preflight_outputs
-from ftsizing.cli.status import add_allow_unmet, audit_outcome
 from ftsizing.io.rundir import add_out_arguments, complete_run, fresh_run_directory
 
 __all__ = ["add_parser"]
@@ -15,12 +19,10 @@ def add_parser(sub) -> None:
         help="XACAI against the exact index: verdicts, rho_ref, K_max",
         description="Assess every failure case of the scenarios of SCENARIO's audit: section under "
         "each index (XACAI, exact), size its sizing: scenario under each, and write "
-        "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory. "
-        "Exit status 3 when a case is uncontrollable under an index or a sizing case not met.",
+        "assessment.csv/json, kmax.csv, audit.json and audit.md into a run directory.",
     )
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
-    add_allow_unmet(p)
     p.set_defaults(func=_audit)
 
 
@@ -39,8 +41,5 @@ def _audit(args) -> int:
     print(f"verdicts that change: {len(result.changed)} of {len(result.rows)}")
     if result.kmax:
         print(result.kmax_table().format())
-    outcome = audit_outcome(result.to_dict())
-    for line in outcome.lines(args.allow_unmet):
-        print(line)
     print(f"results in {folder}")
-    return outcome.status(args.allow_unmet)
+    return 0

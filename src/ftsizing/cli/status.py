@@ -30,7 +30,6 @@ __all__ = [
     "Outcome",
     "add_allow_unmet",
     "assessment_outcome",
-    "audit_outcome",
     "doe_outcome",
     "loop_outcome",
     "sizing_outcome",
@@ -200,21 +199,3 @@ def doe_outcome(rows: list[dict], met_name: str) -> Outcome:
     return Outcome(
         0, (), tuple(f"DOE point {r['index']}: no failure case sized" for r in rows if r.get(met_name) == 0)
     )
-
-
-def audit_outcome(doc: dict) -> Outcome:
-    """``audit`` (``audit.json``): cases uncontrollable under any index, sizing cases not met."""
-    rows, indices = doc["rows"], doc["indices"]
-    bad = tuple(
-        f"{r['scenario']}: {r['vehicle']} {r['group']} ({ix})"
-        for r in rows
-        for ix in indices
-        if r.get(f"controllable_{ix}") is False
-    )
-    unmet = tuple(
-        f"{f} ({ix.upper()} case {c['case']}, alpha {c['alpha']:g})"
-        for ix, st in (doc.get("sizing") or {}).items()
-        for c in st["cases"]
-        for f in c["not_met"]
-    )
-    return Outcome(len(rows), bad, unmet)
