@@ -11,6 +11,9 @@ reference: {vehicle: multirotor_hover.yaml}
 # The verdict: controllable if max XACAI with sizing factors K <= k_cap reaches
 # alpha_min * rho_ref (and the rank test passes).
 requirement: {k_cap: 3, alpha_min: 0.25}
+# The quadrotor survives none of the failures below at this requirement (a lost rotor leaves
+# no yaw authority, as Du et al. 2015 found): `assess` and `size` answer them UNCONTROLLABLE,
+# name them, and exit with status 3 once every output is written (docs/exit_status.md).
 failures:
   - none                             # the healthy vehicle
   - {enumerate: {modes: [loss], orders: [1]}}     # each rotor lost, one at a time

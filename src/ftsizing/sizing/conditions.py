@@ -318,9 +318,10 @@ class ConditionSizingStudy:
                     if case.kmax[n] is not None and case.kmax[n] > 1 + KMAX_TIE
                 ]
                 miss = f"; not met: {', '.join(str(r.failure) for r in case.not_met)}" if case.not_met else ""
+                sized = len(case.results) - len(case.not_met)
                 lines.append(
-                    f"    at {c:8s} rho_ref {case.rho_ref:.4g}, {len(case.results)} "
-                    f"sized: {' '.join(grown) or 'nothing resized'}{miss}"
+                    f"    at {c:8s} rho_ref {case.rho_ref:.4g}, {len(case.results)} controllable, "
+                    f"{sized} sized: {' '.join(grown) or 'nothing resized'}{miss}"
                 )
         return "\n".join(lines)
 
