@@ -108,7 +108,7 @@ def test_assess_size_run_on_the_quadplane_cruise(tmp_path):
     ):
         buf = io.StringIO()
         with contextlib.redirect_stdout(buf):
-            assert main(command) == 0, command
+            assert main(command) == 3, command  # answered: some locks are uncontrollable
     text = buf.getvalue()
     assert "MDAO loop (alpha 1): converged in" in text
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())

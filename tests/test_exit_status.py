@@ -5,7 +5,7 @@ uncontrollable or some requirement not met (docs/exit_status.md). Every command 
 on every bundled scenario that supports it (as ``ftsizing scenarios`` lists) and on
 every template scenario, once per (command, scenario); its status is then compared
 with what its results files say. The MDAO loop, DOEs, the allocation evaluation and
-the exact-index audit are slow, except a representative few.
+the exact-index audit are slow where heavy (:data:`SLOW`); the default run keeps the rest.
 """
 
 from __future__ import annotations
@@ -37,21 +37,23 @@ def _targets() -> list[tuple[str, str]]:
     return [(command, name) for name in names for command in load_scenario(name).commands]
 
 
-#: The pairs of the default run: every assess and size but the heaviest, one loop, one DOE.
-FAST = {
-    *(("assess", n) for n in bundled_names("scenarios") if n not in ("lpc_fault_tolerance",)),
-    *(("assess", str(p)) for p in TEMPLATE_SCENARIOS),
-    *(("size", str(p)) for p in TEMPLATE_SCENARIOS),
-    ("size", "m600_pnpnpn"),
-    ("size", "m600_ppnnpn"),
-    ("size", "du2015_hexacopter"),
-    ("run", "m600_pnpnpn"),
-    ("doe", "m600_ppnnpn"),
+#: The heavy pairs (over 3 s each on two loaded cores): the MDAO loop and DOEs over two
+#: conditions or estimated derivatives, the allocation evaluation, the exact-index audit,
+#: NASA LPC's 28 speeds. Every other pair runs by default (about a minute in all).
+SLOW = {
+    ("evaluate", "paper_lpc_envelope"),
+    ("audit", "audit_exact_index"),
+    *(("doe", n) for n in ("fastuav_hybrid_hover_cruise", "fastuav_hybrid_cruise", "hybrid_hover_cruise")),
+    *(("doe", n) for n in ("paper_case_study", "fixed_wing_design")),
+    *(("run", n) for n in ("fastuav_hybrid_hover_cruise", "fastuav_hybrid_cruise", "hybrid_hover_cruise")),
+    ("run", str(TEMPLATES / "scenario_configuration_quadplane.yaml")),
+    *(("size", n) for n in ("fastuav_hybrid_hover_cruise", "hybrid_hover_cruise", "lpc_fault_tolerance")),
+    ("assess", "lpc_fault_tolerance"),
 }
 
 
 def _param(pair):
-    marks = () if pair in FAST else (pytest.mark.slow,)
+    marks = (pytest.mark.slow,) if pair in SLOW else ()
     return pytest.param(*pair, marks=marks, id=f"{pair[0]}-{Path(pair[1]).stem}")
 
 
@@ -153,6 +155,7 @@ def test_every_supported_pair_is_covered(capsys):
     pairs = {(c, n) for n, cs in listed.items() for c in cs if c}
     assert pairs <= set(_targets())
     assert {c for c, _ in _targets()} == {"assess", "size", "run", "doe", "evaluate", "audit"}
+    assert SLOW <= set(_targets())  # no stale entry
 
 
 def test_allow_unmet_exits_0_with_the_same_answer(tmp_path, capsys):
@@ -245,7 +248,7 @@ def test_run_counts_uncontrollable_verdicts_however_well_the_rest_sized():
         "mdao": mdao,
     }
     outcome = run_outcome(summary, sizing)
-    assert outcome.uncontrollable == tuple(f"x8: e{i}" for i in range(1, 9)) and outcome.cases == 9
+    assert outcome.uncontrollable == tuple(f"e{i}" for i in range(1, 9)) and outcome.cases == 9
     assert run_status(summary, False, sizing) == 3 and run_status(summary, True, sizing) == 0
     healthy = {**summary, "assessment": [{"scenario": "x8", "vehicles": ["wing"], "verdicts": verdicts[:1]}]}
     assert run_status(healthy, False, sizing) == 0
@@ -285,7 +288,6 @@ def test_the_multirotor_templates_promise_holds_for_size(tmp_path, capsys):
     )
 
 
-@pytest.mark.slow
 def test_the_multirotor_templates_promise_holds_for_run(tmp_path):
     scenario = _multirotor_with_f5_f6(tmp_path)
     assert main(["run", scenario, "--out", str(tmp_path / "out"), "--no-figures"]) == 3

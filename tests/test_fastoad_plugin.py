@@ -116,7 +116,7 @@ def test_eval_converges_to_the_same_kmax_and_mtow_as_ftsizing_run(work, tmp_path
     assert 1 < max(iterations) <= 10
     outputs = DataFile(str(d / "problem_outputs.xml"))
     out = tmp_path / "run"
-    assert main(["run", "--out", str(out), "--no-figures"]) == 0
+    assert main(["run", "--out", str(out), "--no-figures"]) == 3  # Tables 3 and 4 hold "no"s
     summary = json.loads((out / "summary.json").read_text())["mdao"]
     assert outputs["data:weight:aircraft:MTOW"].value[0] == pytest.approx(summary["MTOW_kg"], rel=1e-9)
     kmax = outputs["data:sizing:K_max"].value
@@ -155,7 +155,7 @@ def test_optim_moves_the_vtol_rotors_to_lower_mtow(tmp_path):
     assert 0.2 - 1e-9 <= y <= 0.5 + 1e-9 and 0.3 - 1e-9 <= x <= 0.6 + 1e-9
     assert y > start["data:geometry:vtol:rotor:y_arm"].value[0]
     ref = tmp_path / "ref"
-    assert main(["run", "--out", str(ref), "--no-figures"]) == 0
+    assert main(["run", "--out", str(ref), "--no-figures"]) == 3  # Tables 3 and 4 hold "no"s
     mtow0 = json.loads((ref / "summary.json").read_text())["mdao"]["MTOW_kg"]
     assert out["data:weight:aircraft:MTOW"].value[0] < mtow0 - 0.05
 

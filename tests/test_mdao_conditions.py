@@ -390,7 +390,7 @@ def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hy
 def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
     import json
 
-    assert main(["run", "hybrid_hover_cruise", "--no-figures", "--out", str(tmp_path / "run")]) == 0
+    assert main(["run", "hybrid_hover_cruise", "--no-figures", "--out", str(tmp_path / "run")]) == 3  # hover
     m = json.loads((tmp_path / "run" / "summary.json").read_text(encoding="utf-8"))["mdao"]
     assert m["converged"] and m["fault_tolerance"] == "partial"
     assert [c["name"] for c in m["conditions"]] == ["hover", "cruise"]

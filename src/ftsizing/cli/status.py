@@ -146,15 +146,23 @@ def assessment_outcome(rows) -> Outcome:
 
 
 def verdicts_outcome(assessed: list[dict]) -> Outcome:
-    """``run``'s assessments (``summary.json``'s ``assessment``): a false verdict is uncontrollable."""
+    """``run``'s assessments (``summary.json``'s ``assessment``): a false verdict is uncontrollable.
+
+    Named ``failures (vehicle)``, after ``scenario:`` when there are several assessments.
+    """
+
+    def name(a, row, vehicle):
+        scenario = f"{a['scenario']}: " if len(assessed) > 1 else ""
+        return scenario + row["failures"] + (f" ({vehicle})" if len(a["vehicles"]) > 1 else "")
+
     cells = [
-        (f"{a['scenario']}: {row['failures']}" + (f" ({v})" if len(a["vehicles"]) > 1 else ""), ok)
+        (name(a, row, v), ok)
         for a in assessed
         for row in a["verdicts"]
         for v, ok in row.items()
         if v != "failures" and ok is not None
     ]
-    return Outcome(len(cells), tuple(name for name, ok in cells if not ok))
+    return Outcome(len(cells), tuple(n for n, ok in cells if not ok))
 
 
 def sizing_outcome(doc: dict, *, screening: bool = True) -> Outcome:
