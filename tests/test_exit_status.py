@@ -293,3 +293,21 @@ def test_the_multirotor_templates_promise_holds_for_run(tmp_path):
     assert main(["run", scenario, "--out", str(tmp_path / "out"), "--no-figures"]) == 3
     assert expected_status("run", tmp_path) == 3
     assert _false_verdicts(_read(tmp_path / "out" / "summary.json"))
+
+
+def test_the_loop_answers_a_case_with_too_few_effectors(tmp_path, capsys):
+    """Two rotors left of six (n - 1 = 3 needed): the loop sizes the others, the case is an answer."""
+    data = yaml.safe_load((TEMPLATES / "scenario_configuration_multirotor.yaml").read_text(encoding="utf-8"))
+    model = str(TEMPLATES / "configuration_multirotor.yaml")
+    data["vehicle"], data["reference"] = model, {"vehicle": model}
+    data["failures"] = ["none", "f1:loss", "f1:loss, f2:loss, f3:loss, f4:loss"]
+    path = tmp_path / "two_left.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    assert main(["check", str(path)]) == 0
+    assert main(["run", str(path), "--out", str(tmp_path / "out"), "--no-figures", "--quiet"]) == 3
+    assert expected_status("run", tmp_path) == 3 and not (tmp_path / "out" / INCOMPLETE).exists()
+    out = capsys.readouterr().out
+    assert "UNCONTROLLABLE: 1 of 3 failure case(s): f1:loss, f2:loss, f3:loss, f4:loss" in out
+    cases = {r["failure"]: r for r in _read(tmp_path / "out" / "mdao.json")["cases"]}
+    assert not cases["f1:loss, f2:loss, f3:loss, f4:loss"]["potentially_controllable"]
+    assert cases["f1:loss"]["status"] in ("optimal", "unbalanced")

@@ -257,29 +257,6 @@ def too_few_effectors_reason(live: int, n: int) -> str:
     )
 
 
-def _few_effector_trim(vehicle, case, fs):
-    """δ0' and residual of eq 48 with fewer than n − 1 live effectors.
-
-    The trim's solver needs n − 1 columns; zero columns (limits [0, 1]) pad the
-    live ones: they produce no effort, so the optimum over the live effectors is
-    unchanged and the padding's inputs are dropped.
-    """
-    from ftsizing.controllability.trim import trim
-
-    n, m = fs.Bl.shape
-    pad = np.zeros((n, n - 1 - m))
-    sol = trim(
-        np.hstack([fs.Bl, pad]),
-        np.hstack([fs.Bnl, pad]),
-        np.concatenate([fs.lower, np.zeros(n - 1 - m)]),
-        np.concatenate([fs.upper, np.ones(n - 1 - m)]),
-        fs.u0,
-    )
-    delta = case.locked_inputs(vehicle)
-    delta[fs.live] = sol.delta[:m]
-    return delta, sol.residual
-
-
 def _too_few_effectors(vehicle, case, fs, *, required, rank_tol, index) -> Assessment:
     """The answer for a case that leaves fewer than n − 1 effectors: uncontrollable, index 0.
 
@@ -288,8 +265,8 @@ def _too_few_effectors(vehicle, case, fs, *, required, rank_tol, index) -> Asses
     XACAI, exact) is 0 at any K (eq 23-31), below any requirement. The rank test
     is still reported, on A' at the trim of the live effectors.
     """
-    delta, residual = _few_effector_trim(vehicle, case, fs)
-    rank = pbh_rank(failure_state_matrix(vehicle, case, delta), vehicle.B @ fs.Bf_full, tol=rank_tol)
+    tr = trim_case(vehicle, case)  # the live effectors' least-squares trim
+    rank = pbh_rank(failure_state_matrix(vehicle, case, tr.delta), vehicle.B @ fs.Bf_full, tol=rank_tol)
     none = {"exact": 0.0, "exact_lower": 0.0, "exact_upper": 0.0, "max_exact": 0.0}
     exact = none if index == "exact" else {}
     return Assessment(
@@ -304,8 +281,8 @@ def _too_few_effectors(vehicle, case, fs, *, required, rank_tol, index) -> Asses
         rank=rank.rank,
         rank_full=rank.full,
         rank_margin=rank.margin,
-        delta0=dict(zip(vehicle.names, delta.tolist())),
-        trim_residual=residual,
+        delta0=dict(zip(vehicle.names, tr.delta.tolist())),
+        trim_residual=tr.residual,
         controllable=False,
         max_status=too_few_effectors_reason(fs.Bl.shape[1], vehicle.n),
         index=index,

@@ -186,6 +186,32 @@ def trim_multistart(
     return TrimResult(best[2], best[1], best[0], starts)
 
 
+def _trim_live(fs, lam: float, sign_search: str) -> TrimResult:
+    """Eq 48 for the live effectors of a failed system, however few are left.
+
+    :func:`trim` takes n − 1 columns or more (its checks are the authority indices').
+    Fewer live effectors (a quadrotor with two rotors lost) still have a trim, the
+    least-squares effort they can give: zero columns with limits [0, 1] pad them to
+    n − 1; they produce no effort, so the live effectors' optimum is unchanged, and
+    their inputs are dropped.
+    """
+    n, m = fs.Bl.shape
+    pad = n - 1 - m
+    if pad <= 0:
+        return trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam, sign_search=sign_search)
+    zeros = np.zeros((n, pad))
+    sol = trim(
+        np.hstack([fs.Bl, zeros]),
+        np.hstack([fs.Bnl, zeros]),
+        np.concatenate([fs.lower, np.zeros(pad)]),
+        np.concatenate([fs.upper, np.ones(pad)]),
+        fs.u0,
+        lam=lam,
+        sign_search=sign_search,
+    )
+    return TrimResult(sol.delta[:m], sol.residual, sol.objective, sol.patterns, sol.nodes)
+
+
 def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None, sign_search: str = "auto") -> TrimResult:
     """Trimmed inputs δ0' of ``vehicle`` under the concrete failure ``case``.
 
@@ -198,7 +224,7 @@ def trim_case(vehicle, case, *, lam: float = LAMBDA, K=None, sign_search: str = 
     if K is not None:
         K = as_vector(K, vehicle.m, "K")
     fs = case.failed_system(vehicle, K)
-    sol = trim(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, lam=lam, sign_search=sign_search)
+    sol = _trim_live(fs, lam, sign_search)
     delta = case.locked_inputs(vehicle)
     delta[fs.live] = sol.delta
     return TrimResult(delta, sol.residual, sol.objective, sol.patterns, sol.nodes)

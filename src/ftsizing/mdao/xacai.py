@@ -93,7 +93,9 @@ def case_indices(vehicle, case, *, k_cap, degenerate, index="xacai", memo=None):
 
 
 def _case_indices(fs, frozen, *, k_cap, degenerate, index):
-    """:func:`case_indices` of a failed system."""
+    """:func:`case_indices` of a failed system (0, 0 when fewer than n − 1 effectors are left)."""
+    if fs.Bl.shape[1] < fs.Bl.shape[0] - 1:  # no interior at any K: uncontrollable, an answer
+        return 0.0, 0.0
     if index == "exact":
         now = exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value
         best = max_exact_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k_cap, frozen=frozen)
