@@ -252,9 +252,10 @@ def test_cli_size_exact(tmp_path, capsys):
                 str(tmp_path / "s"),
             ]
         )
-        == 0
+        == 3  # answered; some of paper_sizing's enumerated cases are uncontrollable
     )
     out = capsys.readouterr().out
+    assert "UNCONTROLLABLE:" in out
     assert "EXACT case 4" in out and "rho_ref = 1.8838" in out
     assert main(["size", "paper_sizing", "--index", "exakt", "--out", str(tmp_path / "t")]) == 2
 

@@ -176,8 +176,10 @@ def test_the_assess_command_writes_the_toy_by_its_schema(toy, tmp_path):
 
     st = scenario_with(tmp_path, "paper_lock_in_place", requirement={"index": TOY})
     out = tmp_path / "a.json"
-    assert main(["assess", st.source, "--json", str(out)]) == 0
+    # answered: paper_lock_in_place has uncontrollable cases, so the status is 3
+    assert main(["assess", st.source, "--json", str(out)]) == 3
     doc = check_file(out, "assessment-<scenario>.json")  # index fields: registered names
+    assert any(r["controllable"] is False for r in doc["rows"])
     assert doc["index"] == TOY and all("max_index" in r for r in doc["rows"])
     assert unregistered_indices({"rows": [{"index": TOY}, {"index": "nope"}]}) == ["/rows/1/index: nope"]
 

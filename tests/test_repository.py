@@ -268,7 +268,7 @@ def unmet_statuses(text: str) -> list[str]:
 
 def test_documented_exit_statuses_are_the_commands():
     """README and docs give 3 for an unmet requirement, as ``cli/main.EXIT_STATUS`` does."""
-    assert EXIT_STATUS[3].startswith("requirement not met")
+    assert "requirement is not met" in EXIT_STATUS[3] and "uncontrollable" in EXIT_STATUS[3]
     assert EXIT_STATUS[4].startswith("an output could not be written")
     stated = {str(d.relative_to(ROOT)): unmet_statuses(d.read_text(encoding="utf-8")) for d in DOCUMENTS}
     assert {doc: s for doc, s in stated.items() if set(s) - {"3"}} == {}

@@ -1,8 +1,14 @@
-"""``ftsizing audit``: the authority-index audit of a scenario's ``audit:`` section."""
+"""``ftsizing audit``: the authority-index audit of a scenario's ``audit:`` section.
+
+The audit compares two indices on cases other scenarios define; it sets no
+requirement of its own, so a finished audit exits 0 whatever its verdicts
+(:mod:`ftsizing.cli.status`); ``assess`` and ``size`` on those scenarios give theirs.
+"""
 
 from __future__ import annotations
 
-from ftsizing.io.rundir import add_out_arguments, check_out, complete_run, fresh_run_directory
+from ftsizing.cli.preflight import preflight, preflight_outputs
+from ftsizing.io.rundir import add_out_arguments, complete_run, fresh_run_directory
 
 __all__ = ["add_parser"]
 
@@ -21,12 +27,12 @@ def add_parser(sub) -> None:
 
 
 def _audit(args) -> int:
-    from ftsizing.model.scenario import load_scenario
+    from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.sizing.audit import audit_index
 
-    check_out(args.out, args.force)
+    preflight_outputs(args.out, args.force)
     study = load_scenario(args.scenario)
-    study.require("audit")
+    preflight(study, "audit")
     result = audit_index(study, progress=True)
     folder = fresh_run_directory(args.out, f"audit-{study.name}", force=args.force)
     result.write(folder, force=args.force, command=f"ftsizing audit {args.scenario}")

@@ -43,7 +43,6 @@ from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.checks import as_float
-from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import ASSESSMENT_CSV
 from ftsizing.io.results import ResultTable
 from ftsizing.io.writers import effector_si_units
@@ -264,11 +263,7 @@ def _assess_concrete(
 ) -> Assessment:
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
-        raise InputError(
-            f"{case}: {fs.Bl.shape[1]} effectors left, fewer than the n - 1 = "
-            f"{vehicle.n - 1} an authority index needs",
-            field="failure",
-        )
+        return _too_few_effectors(vehicle, case, fs, required=required, rank_tol=rank_tol, index=index)
     idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
     best = max_xacai(
         fs.Bl,
@@ -309,6 +304,51 @@ def _assess_concrete(
         delta0=dict(zip(vehicle.names, tr.delta.tolist())),
         trim_residual=tr.residual,
         controllable=bool(rank.full and ok),
+    )
+
+
+def too_few_effectors_reason(live: int, n: int) -> str:
+    """Why a case with ``live < n − 1`` effectors has no authority (the verdict's reason)."""
+    return (
+        f"{live} effectors left, fewer than the n - 1 = {n - 1} that span a facet: "
+        "the attainable set has no interior (index 0)"
+    )
+
+
+def _too_few_effectors(vehicle, case, fs, *, required, rank_tol, index) -> Assessment:
+    """The answer for a case that leaves fewer than n − 1 effectors: uncontrollable, index 0.
+
+    With m' < n − 1 live columns the attainable set Φ' = B' Ω' lies in a subspace of
+    dimension m' < n, so u0' is never interior: every authority index (ACAI,
+    XACAI, exact) is 0 at any K (eq 23-31), below any requirement. The rank test
+    is still reported, on A' at the trim of the live effectors.
+    """
+    tr = trim_case(vehicle, case)  # the live effectors' least-squares trim
+    rank = pbh_rank(failure_state_matrix(vehicle, case, tr.delta), vehicle.B @ fs.Bf_full, tol=rank_tol)
+    rec = verdict_index(index)
+    zero = {}
+    if rec is not REPORTED:  # the verdict's own index fields, 0 like every index here
+        value, best = index_fields(rec)
+        zero = {value: 0.0, best: 0.0}
+        if rec.has("bounds") and rec.result_field:
+            zero[f"{value}_lower"] = zero[f"{value}_upper"] = 0.0
+    return Assessment(
+        **zero,
+        vehicle=vehicle.name,
+        failure=case,
+        xacai=0.0,
+        binding=(),
+        max_xacai=0.0,
+        K_authority={name: 1.0 for name in fs.names},
+        required=required,
+        rank=rank.rank,
+        rank_full=rank.full,
+        rank_margin=rank.margin,
+        delta0=dict(zip(vehicle.names, tr.delta.tolist())),
+        trim_residual=tr.residual,
+        controllable=False,
+        max_status=too_few_effectors_reason(fs.Bl.shape[1], vehicle.n),
+        index=index,
     )
 
 

@@ -39,7 +39,7 @@ from ftsizing.io.writers import effector_si_units
 from ftsizing.model.sections import SizingSpec
 from ftsizing.sizing.problem import SizingResult, size_case
 
-__all__ = ["SizingCase", "SizingSpec", "SizingStudy", "size", "sizing_spec"]
+__all__ = ["SizingCase", "SizingSpec", "SizingStudy", "check_references", "size", "sizing_spec"]
 
 #: Two sizing factors closer than this are a tie for the K_max driver (first scenario wins).
 KMAX_TIE = 1e-9
@@ -341,6 +341,27 @@ def screening_index(primary: str) -> str:
     """The index the scenarios to size are screened on: the primary index when a verdict
     can be taken on it (it has a maximum over K), else the XACAI."""
     return primary if get_index(primary).has("maximum") else DEFAULT_INDEX
+
+
+def check_references(study, index: str | None = None) -> None:
+    """Refuse, before any work, a ρ_ref that :func:`size` would refuse (InputError).
+
+    ρ_ref of every index the sizing uses (the screening's XACAI, the primary
+    ``index`` or the section's, the compared ones), at every condition of the
+    scenario: negative, zero, or a value where a vehicle is needed.
+    """
+    from ftsizing.controllability.assessment import condition_reference
+
+    spec = sizing_spec(study)
+    indices = dict.fromkeys([DEFAULT_INDEX, index or spec.index, *spec.compare])
+    if not getattr(study, "conditions", ()):
+        for ix in indices:
+            _reference(study, ix, study.degenerate)
+        return
+    for c in study.conditions:
+        condition_reference(study, c, DEFAULT_INDEX)
+        for ix in indices:
+            _reference(study, ix, study.degenerate, study.reference_at(c))
 
 
 def _screen(study, vehicle, name, rho_ref, index=DEFAULT_INDEX):

@@ -98,7 +98,9 @@ def case_indices(vehicle, case, *, k_cap, degenerate, index=DEFAULT_INDEX, memo=
 
 def _case_indices(fs, frozen, *, k_cap, degenerate, index):
     """:func:`case_indices` of a failed system: the maximum's certified value (its lower bound
-    for an index that is bracketed)."""
+    for an index that is bracketed); 0, 0 when fewer than n − 1 effectors are left."""
+    if fs.Bl.shape[1] < fs.Bl.shape[0] - 1:  # no interior at any K: uncontrollable, an answer
+        return 0.0, 0.0
     rec = get_index(index, needs=("maximum",))
     model = (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
     now = rec.value(*model, degenerate=degenerate)
