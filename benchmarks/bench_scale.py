@@ -18,6 +18,7 @@ Prints, in one run:
    one wrote.
 
 Run: python benchmarks/bench_scale.py [--repeat 3] [--samples 64] [--skip-baseline] [--skip-doe]
+[--baseline REV --target 1.0] (against another commit: 1.0 asks for no slowdown)
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ import argparse
 import json
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -101,8 +103,10 @@ def _result(stdout: str) -> dict:
     raise RuntimeError(f"no result in the output:\n{stdout[-2000:]}")
 
 
-def per_point(repeat: int, baseline: bool, tmp: Path):
-    src = extract(tmp / "branch_point") if baseline else None
+def per_point(
+    repeat: int, baseline: bool, tmp: Path, commit: str = BRANCH_POINT, target: float = POINT_TARGET
+):
+    src = extract(tmp / "branch_point", commit) if baseline else None
     env = {"NUMBA_CACHE_DIR": str(tmp / "numba_bp")}
     now, old = [], []
     for _ in range(2):  # alternated, so that a change of machine load hits both
@@ -125,11 +129,11 @@ def per_point(repeat: int, baseline: bool, tmp: Path):
     ratio = t_old / t_now
     print(
         f"  branch point: {t_old:.3f} s  ({old[0]['iterations']} iterations, "
-        f"MTOW {old[0]['MTOW']:.10g} kg; commit {BRANCH_POINT[:10]})"
+        f"MTOW {old[0]['MTOW']:.10g} kg; commit {commit[:10]})"
     )
     print(
-        f"  speed-up {ratio:.2f}x against target {POINT_TARGET}x -> "
-        f"{'OK' if ratio >= POINT_TARGET else 'MISSED'}; results identical to rel 1e-9: "
+        f"  speed-up {ratio:.2f}x against target {target}x -> "
+        f"{'OK' if ratio >= target else 'MISSED'}; results identical to rel 1e-9: "
         f"{'yes' if same else 'NO'}"
     )
 
@@ -240,11 +244,26 @@ def main(argv=None):
     p.add_argument("--repeat", type=int, default=3, help="timed runs per process (2 processes each)")
     p.add_argument("--samples", type=int, default=64, help="DOE size")
     p.add_argument("--skip-baseline", action="store_true", help="do not time the branch-point code")
+    p.add_argument(
+        "--baseline",
+        default=BRANCH_POINT,
+        metavar="REV",
+        help="the commit to time against (default: the branch point of the scale work)",
+    )
+    p.add_argument(
+        "--target",
+        type=float,
+        default=POINT_TARGET,
+        help="the per-point speed-up required against --baseline (1.0: no slower)",
+    )
     p.add_argument("--skip-doe", action="store_true", help="do not run the serial and 2-rank DOE")
     args = p.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench_scale_"))
     try:
-        per_point(max(1, args.repeat), not args.skip_baseline, tmp)
+        commit = subprocess.run(
+            ["git", "-C", str(ROOT), "rev-parse", args.baseline], check=True, capture_output=True, text=True
+        ).stdout.strip()
+        per_point(max(1, args.repeat), not args.skip_baseline, tmp, commit, args.target)
         if not args.skip_doe:
             parallel_doe(args.samples, tmp)
         compile_cost(tmp)
