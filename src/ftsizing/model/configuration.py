@@ -37,10 +37,17 @@ from ftsizing.model import estimation as est
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
+from ftsizing.model.lifting_surfaces import (
+    PANEL_PREFIX,
+    SIZING_FAMILY,
+    SURFACE_PANEL,
+    build_panel,
+    panel_present,
+)
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
-__all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
+__all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix", "surface_prefix"]
 
 _HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
 _WING = "data:geometry:wing"
@@ -49,19 +56,15 @@ _LIFT_TORQUE = "data:propulsion:multirotor:propeller:torque:takeoff"
 _LIFT_RATIO = "data:propulsion:multirotor:propeller:torque_to_thrust"
 _FWD_THRUST = "data:propulsion:fixedwing:propeller:thrust:max"
 _FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
-#: control-surface type -> the prefix of its chord and span ratios, and its lifting surface
-SURFACE_PREFIX = {"aileron": f"{_WING}:aileron", "elevator": f"{_HT}:elevator", "rudder": f"{_VT}:rudder"}
-#: Even (drag) axes of each surface type: drag on X and the moment of that drag (eq 33).
-EVEN_AXES = {"aileron": ("X", "N"), "elevator": ("X", "N"), "rudder": ("X", "M")}
 _AIRFRAME = [
     f"{_WING}:surface",
     f"{_WING}:span",
     f"{_WING}:MAC:length",
     "data:aerodynamics:CD0",
     "data:aerodynamics:CDi:e",
-    *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "arm")),
 ]
-_SIDE = {"right": 1.0, "left": -1.0}
+#: the inputs a tail needs once it is described (its area given)
+_TAIL_INPUTS = ("surface", "span", "arm")
 
 
 @dataclass(frozen=True)
@@ -104,7 +107,9 @@ class Configuration:
     @property
     def even_masks(self) -> np.ndarray:
         """(6, m) bool: where each effector's effect is even in its input (eq 33)."""
-        cols = [np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type]) for s in self.spec.surfaces]
+        panels = _panels(self.spec, self.inputs)
+        axes = ("X", "Y", "Z", "L", "M", "N")
+        cols = [np.isin(axes, panels[SURFACE_PANEL[s.type]].even_axes) for s in self.spec.surfaces]
         cols += [np.zeros(6, dtype=bool) for _ in self.spec.rotors]
         return np.column_stack(cols)
 
@@ -131,16 +136,21 @@ class Configuration:
     def surface_areas(self, values: dict | None = None) -> dict:
         """Area of every control surface, m²: chord ratio × the strip's area."""
         v = self.inputs if values is None else values
+        panels = _panels(self.spec, v)
         return {
-            s.name: v[f"{SURFACE_PREFIX[s.type]}:chord_ratio"] * _strip(s, v)[0] for s in self.spec.surfaces
+            s.name: v[f"{surface_prefix(s)}:chord_ratio"] * _strip(s, panels[SURFACE_PANEL[s.type]], v)[0]
+            for s in self.spec.surfaces
         }
 
-    def surface_parent_area(self, kind: str, values: dict | None = None) -> float:
-        """Area of the lifting surface that carries a surface of ``kind`` (wing, tail, fin), m²."""
+    def surface_parent_area(self, family: str, values: dict | None = None) -> float:
+        """Area of the lifting surface whose control surfaces form sizing ``family``, m².
+
+        ``family`` is ``aileron`` (every wing surface), ``elevator`` (the horizontal
+        tail's, ruddervators included) or ``rudder`` (the fins'; one fin's area).
+        """
         v = self.inputs if values is None else values
-        return v[
-            {"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface", "rudder": f"{_VT}:surface"}[kind]
-        ]
+        panel = {fam: name for name, fam in SIZING_FAMILY.items()}[family]
+        return v[f"{PANEL_PREFIX[panel]}:surface"]
 
     # ------------------------------------------------------------ estimation
     def effectiveness(
@@ -158,7 +168,8 @@ class Configuration:
             Per rotor name: max thrust (N) and (x, y) (m), over the inputs'.
         """
         q = 0.5 * density * speed**2
-        cols = [_surface_column(s, values, q) for s in self.spec.surfaces]
+        panels = _panels(self.spec, values)
+        cols = [_surface_column(s, panels[SURFACE_PANEL[s.type]], values, q) for s in self.spec.surfaces]
         thrust = self.rotor_max_thrust(values) | (rotor_thrust or {})
         xy = self.rotor_positions(values) | (rotor_xy or {})
         for r in self.spec.rotors:
@@ -262,9 +273,11 @@ class Configuration:
 
     def _effectors(self, B, v) -> tuple[Effector, ...]:
         areas = self.surface_areas(v)
+        panels = _panels(self.spec, v)
         out = []
         partners = _partners(self.spec.surfaces)
         for i, s in enumerate(self.spec.surfaces):
+            panel = SURFACE_PANEL[s.type]
             out.append(
                 Effector(
                     name=s.name,
@@ -272,11 +285,11 @@ class Configuration:
                     lower=math.radians(s.limits_deg[0]),
                     upper=math.radians(s.limits_deg[1]),
                     derivatives=B[:, i].copy(),
-                    even=EVEN_AXES[s.type],
+                    even=panels[panel].even_axes,
                     unit="deg",
                     partner=partners.get(s.name),
                     label=s.label or s.name,
-                    basis={"area_m2": float(areas[s.name]), "type": s.type},
+                    basis=_surface_basis(s, areas[s.name]),
                 )
             )
         thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
@@ -314,54 +327,71 @@ class Configuration:
 
 
 # ------------------------------------------------------------ surfaces
-def _panel(s, v):
-    """(panel span, panel area, taper) of the lifting surface carrying ``s``."""
-    if s.type == "aileron":
-        return v[f"{_WING}:span"] / 2.0, v[f"{_WING}:surface"] / 2.0, v[f"{_WING}:lambda"]
-    if s.type == "elevator":
-        return v[f"{_HT}:span"] / 2.0, v[f"{_HT}:surface"] / 2.0, v[f"{_HT}:lambda"]
-    return v[f"{_VT}:span"], v[f"{_VT}:surface"], v[f"{_VT}:lambda"]
+def surface_prefix(surface) -> str:
+    """The prefix of a control surface's chord and span ratios: its panel's, then its type."""
+    return f"{PANEL_PREFIX[SURFACE_PANEL[surface.type]]}:{surface.type}"
 
 
-def _strip(s, v):
-    """Strip area (both halves for an elevator of side 'both') and centroid distance."""
-    p = SURFACE_PREFIX[s.type]
-    span, area, taper = _panel(s, v)
-    I0, I1 = est.strip_integrals(span, area, taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"])
-    halves = 2.0 if (s.type == "elevator" and s.side == "both") else 1.0
-    return halves * I0, I1 / I0
+def _panels(spec, v) -> dict:
+    """Every lifting surface the inputs describe, as a :class:`Panel` (from ``v``)."""
+    return {
+        name: build_panel(name, v, _layout_of(spec, name), est.lift_curve_slope)
+        for name in PANEL_PREFIX
+        if panel_present(name, v)
+    }
 
 
-def _surface_column(s, v, q):
-    """Linear + even derivatives (6,) of surface ``s`` at dynamic pressure ``q``."""
-    p = SURFACE_PREFIX[s.type]
-    E = v[f"{p}:chord_ratio"]
+def _layout_of(spec, name) -> dict:
+    entry = spec.lifting_surfaces.get(name)
+    return entry.model_dump(exclude_none=True) if entry is not None else {}
+
+
+def _strip(s, panel, v):
+    """Strip area (both halves for ``side: both`` where there are two) and centroid distance."""
+    p = surface_prefix(s)
+    I0, I1 = est.strip_integrals(
+        panel.span, panel.area, panel.taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"]
+    )
+    return panel.halves(s.side) * I0, I1 / I0
+
+
+def _surface_column(s, panel, v, q):
+    """Linear + even derivatives (6,) of surface ``s`` on ``panel`` at dynamic pressure ``q``.
+
+    The lift of the strip, C_Lα τ(c_f/c) ∫c dy, along the panel's normal at the
+    strip's centroid on the quarter-chord line (:mod:`ftsizing.model.lifting_surfaces`).
+    """
+    E = v[f"{surface_prefix(s)}:chord_ratio"]
     tau = est.flap_effectiveness(E)
-    strip, centroid = _strip(s, v)
-    if s.type == "aileron":
-        slope = est.lift_curve_slope(v[f"{_WING}:span"] ** 2 / v[f"{_WING}:surface"])
-        pos = (0.0, _SIDE[s.side] * centroid, 0.0)  # on the wing, whose AC is taken at the CG
-    elif s.type == "elevator":
-        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_HT}:span"] ** 2 / v[f"{_HT}:surface"]
-        )
-        pos = (-v[f"{_HT}:arm"], _SIDE.get(s.side, 0.0) * centroid, 0.0)
-    else:  # fin root on the CG's plane, above it (-z)
-        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_VT}:span"] ** 2 / v[f"{_VT}:surface"]
-        )
-        pos = (-v[f"{_VT}:arm"], 0.0, -centroid)
+    strip, centroid = _strip(s, panel, v)
     drag = est.flap_drag_secant(E, strip, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
     linear, even = est.surface_column(
-        s.type, q, lift_per_rad=slope * tau * strip, drag_per_rad=drag * v[f"{_WING}:surface"], position=pos
+        q,
+        lift_per_rad=panel.lift_slope * tau * strip,
+        drag_per_rad=drag * v[f"{_WING}:surface"],
+        position=panel.station(centroid, s.side),
+        normal=panel.normal(s.side),
     )
-    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type])
+    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), panel.even_axes)
     return np.where(mask, even, linear)
+
+
+def _surface_basis(s, area) -> dict:
+    """A surface's ``basis``: its area and its sizing family (``type``: the MDAO family).
+
+    A type other than its panel's family (an elevon is sized with the wing's
+    surfaces, ``aileron``) keeps its own name under ``surface_type``.
+    """
+    family = SIZING_FAMILY[SURFACE_PANEL[s.type]]
+    basis = {"area_m2": float(area), "type": family}
+    if s.type != family:
+        basis["surface_type"] = s.type
+    return basis
 
 
 def _partners(surfaces) -> dict[str, str]:
     out = {s.name: s.partner for s in surfaces if s.partner}
-    for kind in ("aileron", "elevator"):
+    for kind in SURFACE_PANEL:
         right = [s.name for s in surfaces if s.type == kind and s.side == "right"]
         left = [s.name for s in surfaces if s.type == kind and s.side == "left"]
         if len(right) == 1 and len(left) == 1 and right[0] not in out and left[0] not in out:
@@ -450,28 +480,85 @@ def _check_family(spec, values, conds, source):
             _need(values, ["data:geometry:arms:length"], fam, source, "rotors given by azimuth")
     if fam == "multirotor":
         return
-    _need(values, _AIRFRAME, fam, source, "the wing, the tails and the drag polar")
+    _need(values, _AIRFRAME, fam, source, "the wing and the drag polar")
     if not forward:
         raise InputError(f"a {fam} needs a forward propeller (role forward)", source=source, field="rotors")
     _need(values, [_FWD_THRUST, _FWD_RATIO], fam, source, "the forward propeller, eq 34-36")
-    for s in spec.surfaces:
-        p = SURFACE_PREFIX[s.type]
-        _need(
-            values,
-            [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"],
-            fam,
-            source,
-            f"the {s.type} {s.name}",
-        )
-        inner, outer, E = (
-            values[f"{p}:span_ratio:inner"],
-            values[f"{p}:span_ratio:outer"],
-            values[f"{p}:chord_ratio"],
-        )
-        if not (0 <= inner < outer <= 1 and 0 < E <= 1):
+    _check_tails(spec, values, source)
+    _check_layout(spec, values, source)
+    for i, s in enumerate(spec.surfaces):
+        _check_surface(i, s, spec, values, source)
+
+
+def _check_tails(spec, values, source):
+    """A described tail (its area given) needs its span and arm; a canard's arm is negative."""
+    for panel in ("horizontal_tail", "vertical_tail"):
+        if panel_present(panel, values):
+            p = PANEL_PREFIX[panel]
+            _need(values, [f"{p}:{k}" for k in _TAIL_INPUTS], spec.configuration, source, f"the {panel}")
+
+
+def _check_layout(spec, values, source):
+    """``lifting_surfaces``: on described surfaces only; fins on the fin, dihedral elsewhere."""
+    for name, entry in spec.lifting_surfaces.items():
+        field = f"lifting_surfaces.{name}"
+        if not panel_present(name, values):
             raise InputError(
-                f"{s.type}: expected 0 <= inner < outer <= 1 and 0 < chord_ratio <= 1, got "
-                f"inner {inner}, outer {outer}, chord ratio {E}",
+                f"the model does not describe the {name} (give {PANEL_PREFIX[name]}:surface)",
                 source=source,
-                field=f"inputs.{p}:span_ratio:inner",
+                field=field,
             )
+        fins = entry.fins != 1 or entry.fin_spacing_m is not None
+        if name == "vertical_tail" and entry.dihedral_deg:
+            raise InputError(
+                "a fin stands at 90 deg: dihedral_deg is for the wing and the horizontal tail",
+                source=source,
+                field=f"{field}.dihedral_deg",
+            )
+        if name != "vertical_tail" and fins:
+            raise InputError("fins and fin_spacing_m are for the vertical_tail", source=source, field=field)
+        if entry.fins == 2 and entry.fin_spacing_m is None:
+            raise InputError("twin fins need fin_spacing_m", source=source, field=f"{field}.fin_spacing_m")
+
+
+def _check_surface(i, s, spec, values, source):
+    """The surface's panel is described and its fractions lie on it (one-line errors)."""
+    panel = SURFACE_PANEL[s.type]
+    if not panel_present(panel, values):
+        raise InputError(
+            f"surface {s.name}: a {s.type} sits on the {panel}, which the model does not describe "
+            f"(no {PANEL_PREFIX[panel]}:surface)",
+            source=source,
+            field=f"surfaces.{i}.type",
+        )
+    twin = panel == "vertical_tail" and _layout_of(spec, panel).get("fins", 1) == 2
+    if panel == "vertical_tail" and s.side != "both" and not twin:
+        raise InputError(
+            f"surface {s.name}: a single fin is on the plane of symmetry: leave side out "
+            "(right and left are the fins of twin fins)",
+            source=source,
+            field=f"surfaces.{i}.side",
+        )
+    p = surface_prefix(s)
+    names = [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"]
+    _need(values, names, spec.configuration, source, f"the {s.type} {s.name}")
+    E, inner, outer = (values[n] for n in names)
+    if not 0 < E <= 1:
+        raise InputError(
+            f"the {s.type}'s chord ratio c_f/c (hinge at 1 - c_f/c of the chord) must be in (0, 1], got {E}",
+            source=source,
+            field=f"inputs.{names[0]}",
+        )
+    if not 0 <= inner < 1:
+        raise InputError(
+            f"the {s.type}'s inner edge must lie on its panel, 0 <= inner < 1, got {inner}",
+            source=source,
+            field=f"inputs.{names[1]}",
+        )
+    if not inner < outer <= 1:
+        raise InputError(
+            f"the {s.type}'s outer edge must lie on its panel, beyond the inner edge ({inner}) and "
+            f"at most its tip (1), got {outer}",
+            source=source,
+            field=f"inputs.{names[2]}",
+        )

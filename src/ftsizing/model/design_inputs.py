@@ -37,6 +37,7 @@ from pydantic import Field, model_validator
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel
 from ftsizing.model.conditions import ConditionSpec
+from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SURFACE_PANEL
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
 
@@ -104,21 +105,30 @@ VARIABLES: dict[str, tuple[str, str]] = {
         f"{t}:{k}": (q, f"{name} tail {d}")
         for t, name in ((_HT, "horizontal"), (_VT, "vertical"))
         for k, q, d in (
-            ("surface", "area", "area"),
-            ("span", "length", "span (fin: height)"),
-            ("arm", "length", "arm, CG to the tail's aerodynamic centre"),
+            ("surface", "area", "area (twin fins: of each fin)"),
+            ("span", "length", "span along its panels (fin: height)"),
+            ("arm", "length", "arm, CG to the tail's aerodynamic centre, positive aft (canard: < 0)"),
             ("lambda", "dimensionless", "taper ratio, default 1"),
         )
     },
+    "data:geometry:wing:arm": (
+        "length",
+        "(ftsizing) CG to the wing's aerodynamic centre, positive aft (a flying wing's static "
+        "margin times its MAC); default 0, the AC at the CG",
+    ),
     **{
-        f"{p}:{k}": ("dimensionless", f"(ftsizing) {s}: {d}")
-        for p, s in (
-            ("data:geometry:wing:aileron", "aileron"),
-            (f"{_HT}:elevator", "elevator"),
-            (f"{_VT}:rudder", "rudder"),
+        f"{t}:tip:quarter_chord:x:local": (
+            "length",
+            f"(ftsizing) {name}: how far the tip's quarter-chord point lies behind the root's "
+            "(sweep, s tan Λc/4); default 0",
         )
+        for t, name in (("data:geometry:wing", "wing"), (_HT, "horizontal tail"), (_VT, "fin"))
+    },
+    **{
+        f"{PANEL_PREFIX[panel]}:{kind}:{k}": ("dimensionless", f"(ftsizing) {kind}: {d}")
+        for kind, panel in SURFACE_PANEL.items()
         for k, d in (
-            ("chord_ratio", "surface chord over local chord"),
+            ("chord_ratio", "surface chord over local chord c_f/c (hinge at 1 - c_f/c), in (0, 1]"),
             ("span_ratio:inner", "inner edge over the panel's span"),
             ("span_ratio:outer", "outer edge over the panel's span"),
         )
@@ -172,14 +182,23 @@ class _Rotor(StrictModel):
 
 
 class _Surface(StrictModel):
-    """A control surface; its chord and span ratios are inputs of its family
-    (``data:geometry:wing:aileron:chord_ratio``, ...)."""
+    """A control surface on a lifting surface; its chord and span ratios are inputs of its
+    type on that surface (``data:geometry:wing:elevon:chord_ratio``, ...).
+
+    The type picks the lifting surface (aileron, elevon, flaperon: the wing; elevator,
+    ruddervator: the horizontal tail; rudder: the fin); the column is what that
+    surface's geometry gives.
+    """
 
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     label: str = ""
-    type: Literal["aileron", "elevator", "rudder"]
+    type: Literal[tuple(SURFACE_PANEL)] = Field(
+        description="aileron, elevon, flaperon (wing); elevator, ruddervator (horizontal tail); rudder (fin)"
+    )
     side: Literal["right", "left", "both"] = Field(
-        "both", description="ailerons: right or left; elevators: a half-tail or both halves; rudder: both"
+        "both",
+        description="wing surfaces: right or left; tail surfaces: a half-tail or both halves; "
+        "rudder: both (one fin, or twin fins together) or the right or left fin",
     )
     limits_deg: tuple[float, float] = (-25.0, 25.0)
     partner: str | None = Field(None, description="default: the other side's surface of the same type")
@@ -189,11 +208,24 @@ class _Surface(StrictModel):
         lo, hi = self.limits_deg
         if not lo < 0 < hi:
             raise ValueError(f"limits_deg: expected lower < 0 < upper, got [{lo}, {hi}]")
-        if self.type == "aileron" and self.side == "both":
-            raise ValueError("an aileron is on the right or the left wing: give side")
-        if self.type == "rudder" and self.side != "both":
-            raise ValueError("a rudder is on the plane of symmetry: leave side out")
+        if SURFACE_PANEL[self.type] == "wing" and self.side == "both":
+            raise ValueError(f"an {self.type} is on the right or the left wing: give side")
         return self
+
+
+class _LiftingSurface(StrictModel):
+    """How a lifting surface is laid out, beyond its inputs' sizes: its tilt, its fins."""
+
+    dihedral_deg: float = Field(
+        0.0,
+        gt=-90.0,
+        lt=90.0,
+        description="wing, horizontal tail: the panels' dihedral (a V-tail: 30 to 50 deg)",
+    )
+    fins: Literal[1, 2] = Field(1, description="vertical tail: one fin on the plane of symmetry or twin fins")
+    fin_spacing_m: float | None = Field(
+        None, gt=0.0, description="twin fins: distance between them (each of the tail's area)"
+    )
 
 
 class ConfigurationSpec(StrictModel):
@@ -206,6 +238,9 @@ class ConfigurationSpec(StrictModel):
     inputs: dict[str, _Quantity] = Field(description="FAST-OAD data: variables with units")
     rotors: list[_Rotor] = []
     surfaces: list[_Surface] = []
+    lifting_surfaces: dict[Literal["wing", "horizontal_tail", "vertical_tail"], _LiftingSurface] = Field(
+        {}, description="dihedral of the wing or the tail (V-tail), twin fins; default flat, one fin"
+    )
     conditions: list[ConditionSpec] = Field(min_length=1, description="the first is the default")
     cruise_axes: list[Literal["X", "Y", "Z", "L", "M", "N"]] = Field(
         ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
@@ -258,6 +293,9 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
     for name, value in DEFAULTS.items():
         if spec.configuration == "multirotor" and not name.startswith("data:environment"):
             continue
+        tail = name.removesuffix(":lambda")
+        if tail in (_HT, _VT) and f"{tail}:surface" not in out:
+            continue  # no such tail (a flying wing): no taper to assume
         if name not in out:
             out[name] = value
             assumed.append(name)

@@ -175,14 +175,20 @@ def cruise_drag(mass, g, speed, density, area, span, cd0, oswald):
 
 
 # ---------------------------------------------------------------- columns
-def surface_column(kind: str, q, *, lift_per_rad, drag_per_rad, position):
-    """Derivatives (6,) of a control surface, linear and even parts together.
+def surface_column(q, *, lift_per_rad, drag_per_rad, position, normal):
+    r"""Derivatives (6,) of a control surface, linear and even parts together.
+
+    The lift increment of a deflection acts along the panel's ``normal`` at the
+    centroid of the surface's strip, its drag along −X at the same point; the
+    moments are r × F about the CG (:func:`moments`):
+
+    .. math:: F_{lin} = q\,\frac{\partial (L/q)}{\partial \delta}\, n,\quad
+              F_{even} = -q\,\frac{\partial (D/q)}{\partial |\delta|}\, e_x
+
+    (strip theory, Nelson 1998 ch. 2; drag: Raymer 2018 ch. 12).
 
     Parameters
     ----------
-    kind : {'aileron', 'elevator', 'rudder'}
-        Ailerons and elevators lift along −Z (trailing edge down positive);
-        the rudder's force is +Y (trailing edge left positive, Nelson §2.6).
     q : float
         Dynamic pressure ½ρv², Pa (0 in hover: no effort).
     lift_per_rad : float
@@ -191,15 +197,18 @@ def surface_column(kind: str, q, *, lift_per_rad, drag_per_rad, position):
         ∂(drag / q)/∂|δ|, m².
     position : tuple of float
         Centroid of the surface's strip (x, y, z), m.
+    normal : tuple of float
+        Unit direction of the lift of a positive deflection: (0, 0, −1) on a flat
+        panel (trailing edge down), (0, 1, 0) on a fin (trailing edge left, Nelson
+        §2.6), (0, −σ sin Γ, −cos Γ) on a panel of dihedral Γ on side σ.
 
     Returns
     -------
     linear, even : ndarray, shape (6,)
-        ``linear`` per rad of δ; ``even`` per rad of |δ| (drag on X and its moment).
+        ``linear`` per rad of δ; ``even`` per rad of |δ| (drag on X and its moments).
     """
     lift = q * lift_per_rad
-    force = (0.0 * lift, lift, 0.0 * lift) if kind == "rudder" else (0.0 * lift, 0.0 * lift, -lift)
-    linear = moments(force, position)
+    linear = moments(tuple(n * lift for n in normal), position)
     even = moments((-q * drag_per_rad, 0.0 * lift, 0.0 * lift), position)
     return linear, even
 
