@@ -6,10 +6,12 @@ Three families, each turning a design into its effectiveness (docs/estimation.md
     N lift rotors by x/y or by azimuth and arm, spins, torque-to-thrust ratio and
     max thrust per rotor (eq 34-36). Hover only.
 ``quadplane``
-    A wing, horizontal and vertical tails and their control surfaces (derivatives
-    by :mod:`ftsizing.model.estimation`), lift rotors at x/y and a pusher.
+    A wing, optional tails and their control surfaces (derivatives by
+    :mod:`ftsizing.model.estimation` from the geometry of
+    :mod:`ftsizing.model.lifting_surfaces`), lift rotors at x/y and a pusher.
 ``fixed_wing``
-    The quadplane without lift rotors.
+    The quadplane without lift rotors: a tailed aircraft, a V-tail, a canard,
+    twin fins or a flying wing (docs/layouts.md).
 
 :func:`configuration_from_data` validates a file (:mod:`ftsizing.model.design_inputs`)
 and returns a :class:`Configuration`; ``Configuration.at(speed)`` estimates the
@@ -22,7 +24,9 @@ Not estimated: the stability derivatives. The state matrix is the rigid body's
 (gravity and kinematics about level flight: u̇ = −g θ, v̇ = g φ − u_0 r,
 ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r; Nelson 1998, ch. 3, with every aerodynamic
 stability derivative set to zero), enough for the rank test to see which axes
-the effectors reach.
+the effectors reach; a file may add the static stability derivatives C_mα and
+C_nβ (``data:aerodynamics:aircraft:cruise:CmAlpha``, ``...:CnBeta``), through which
+a flying wing reaches its pitch attitude and its yaw (:func:`_state_matrix`).
 """
 
 from __future__ import annotations
@@ -34,20 +38,15 @@ import numpy as np
 
 from ftsizing.io.errors import InputError
 from ftsizing.model import estimation as est
+from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
-from ftsizing.model.lifting_surfaces import (
-    PANEL_PREFIX,
-    SIZING_FAMILY,
-    SURFACE_PANEL,
-    build_panel,
-    panel_present,
-)
+from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SIZING_FAMILY, SURFACE_PANEL, panel_present
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
-__all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix", "surface_prefix"]
+__all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
 
 _HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
 _WING = "data:geometry:wing"
@@ -56,6 +55,8 @@ _LIFT_TORQUE = "data:propulsion:multirotor:propeller:torque:takeoff"
 _LIFT_RATIO = "data:propulsion:multirotor:propeller:torque_to_thrust"
 _FWD_THRUST = "data:propulsion:fixedwing:propeller:thrust:max"
 _FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
+_CM_ALPHA = "data:aerodynamics:aircraft:cruise:CmAlpha"
+_CN_BETA = "data:aerodynamics:aircraft:cruise:CnBeta"
 _AIRFRAME = [
     f"{_WING}:surface",
     f"{_WING}:span",
@@ -107,7 +108,7 @@ class Configuration:
     @property
     def even_masks(self) -> np.ndarray:
         """(6, m) bool: where each effector's effect is even in its input (eq 33)."""
-        panels = _panels(self.spec, self.inputs)
+        panels = lift.panels(self.spec, self.inputs)
         axes = ("X", "Y", "Z", "L", "M", "N")
         cols = [np.isin(axes, panels[SURFACE_PANEL[s.type]].even_axes) for s in self.spec.surfaces]
         cols += [np.zeros(6, dtype=bool) for _ in self.spec.rotors]
@@ -136,11 +137,8 @@ class Configuration:
     def surface_areas(self, values: dict | None = None) -> dict:
         """Area of every control surface, m²: chord ratio × the strip's area."""
         v = self.inputs if values is None else values
-        panels = _panels(self.spec, v)
-        return {
-            s.name: v[f"{surface_prefix(s)}:chord_ratio"] * _strip(s, panels[SURFACE_PANEL[s.type]], v)[0]
-            for s in self.spec.surfaces
-        }
+        panels = lift.panels(self.spec, v)
+        return {s.name: lift.surface_area(s, panels[SURFACE_PANEL[s.type]], v) for s in self.spec.surfaces}
 
     def surface_parent_area(self, family: str, values: dict | None = None) -> float:
         """Area of the lifting surface whose control surfaces form sizing ``family``, m².
@@ -168,8 +166,8 @@ class Configuration:
             Per rotor name: max thrust (N) and (x, y) (m), over the inputs'.
         """
         q = 0.5 * density * speed**2
-        panels = _panels(self.spec, values)
-        cols = [_surface_column(s, panels[SURFACE_PANEL[s.type]], values, q) for s in self.spec.surfaces]
+        panels = lift.panels(self.spec, values)
+        cols = [lift.column(s, panels[SURFACE_PANEL[s.type]], values, q) for s in self.spec.surfaces]
         thrust = self.rotor_max_thrust(values) | (rotor_thrust or {})
         xy = self.rotor_positions(values) | (rotor_xy or {})
         for r in self.spec.rotors:
@@ -250,13 +248,14 @@ class Configuration:
         extras = {"condition": cond.name, "assumed": list(self.assumed), "configuration": self.family}
         if self.family != "multirotor":
             extras.update(wing_span_m=v[f"{_WING}:span"], mean_aerodynamic_chord_m=v[f"{_WING}:MAC:length"])
+        inertia = self._inertia(v)
         return Vehicle(
             name=self.name,
             effectors=effectors,
             mass=mass,
-            inertia=self._inertia(v),
+            inertia=inertia,
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
-            A=rigid_body_state_matrix(speed, g),
+            A=_state_matrix(v, speed, rho, g, inertia),
             authority_axes=cond.authority_axes(default_axes),
             u0_full=u0,
             description=self.spec.description,
@@ -273,9 +272,9 @@ class Configuration:
 
     def _effectors(self, B, v) -> tuple[Effector, ...]:
         areas = self.surface_areas(v)
-        panels = _panels(self.spec, v)
+        panels = lift.panels(self.spec, v)
         out = []
-        partners = _partners(self.spec.surfaces)
+        partners = lift.partners(self.spec.surfaces)
         for i, s in enumerate(self.spec.surfaces):
             panel = SURFACE_PANEL[s.type]
             out.append(
@@ -289,7 +288,7 @@ class Configuration:
                     unit="deg",
                     partner=partners.get(s.name),
                     label=s.label or s.name,
-                    basis=_surface_basis(s, areas[s.name]),
+                    basis=lift.surface_basis(s, areas[s.name]),
                 )
             )
         thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
@@ -326,77 +325,27 @@ class Configuration:
         return estimate_inertia(self, v)
 
 
-# ------------------------------------------------------------ surfaces
-def surface_prefix(surface) -> str:
-    """The prefix of a control surface's chord and span ratios: its panel's, then its type."""
-    return f"{PANEL_PREFIX[SURFACE_PANEL[surface.type]]}:{surface.type}"
+def _state_matrix(v, speed, rho, g, inertia) -> np.ndarray:
+    r"""The rigid body's A, with the static stability derivatives the file gives.
 
+    .. math:: \dot q \mathrel{+}= \frac{q_\infty S \bar c\, C_{m\alpha}}{I_{yy} V}\, w,
+              \qquad
+              \dot r \mathrel{+}= \frac{q_\infty S b\, C_{n\beta}}{I_{zz} V}\, v
 
-def _panels(spec, v) -> dict:
-    """Every lifting surface the inputs describe, as a :class:`Panel` (from ``v``)."""
-    return {
-        name: build_panel(name, v, _layout_of(spec, name), est.lift_curve_slope)
-        for name in PANEL_PREFIX
-        if panel_present(name, v)
-    }
-
-
-def _layout_of(spec, name) -> dict:
-    entry = spec.lifting_surfaces.get(name)
-    return entry.model_dump(exclude_none=True) if entry is not None else {}
-
-
-def _strip(s, panel, v):
-    """Strip area (both halves for ``side: both`` where there are two) and centroid distance."""
-    p = surface_prefix(s)
-    I0, I1 = est.strip_integrals(
-        panel.span, panel.area, panel.taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"]
-    )
-    return panel.halves(s.side) * I0, I1 / I0
-
-
-def _surface_column(s, panel, v, q):
-    """Linear + even derivatives (6,) of surface ``s`` on ``panel`` at dynamic pressure ``q``.
-
-    The lift of the strip, C_Lα τ(c_f/c) ∫c dy, along the panel's normal at the
-    strip's centroid on the quarter-chord line (:mod:`ftsizing.model.lifting_surfaces`).
+    (α = w/V, β = v/V; Nelson 1998, ch. 4-5: M_α = q S c̄ C_mα / I_yy and
+    N_β = q S b C_nβ / I_zz). They are how an aircraft whose surfaces all lift in
+    one ratio of Z to M (a flying wing's elevons) still holds its pitch attitude
+    apart from its heave, and how one without yaw control still turns: a bank
+    makes the sideslip that its winglets yaw into.
     """
-    E = v[f"{surface_prefix(s)}:chord_ratio"]
-    tau = est.flap_effectiveness(E)
-    strip, centroid = _strip(s, panel, v)
-    drag = est.flap_drag_secant(E, strip, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
-    linear, even = est.surface_column(
-        q,
-        lift_per_rad=panel.lift_slope * tau * strip,
-        drag_per_rad=drag * v[f"{_WING}:surface"],
-        position=panel.station(centroid, s.side),
-        normal=panel.normal(s.side),
-    )
-    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), panel.even_axes)
-    return np.where(mask, even, linear)
-
-
-def _surface_basis(s, area) -> dict:
-    """A surface's ``basis``: its area and its sizing family (``type``: the MDAO family).
-
-    A type other than its panel's family (an elevon is sized with the wing's
-    surfaces, ``aileron``) keeps its own name under ``surface_type``.
-    """
-    family = SIZING_FAMILY[SURFACE_PANEL[s.type]]
-    basis = {"area_m2": float(area), "type": family}
-    if s.type != family:
-        basis["surface_type"] = s.type
-    return basis
-
-
-def _partners(surfaces) -> dict[str, str]:
-    out = {s.name: s.partner for s in surfaces if s.partner}
-    for kind in SURFACE_PANEL:
-        right = [s.name for s in surfaces if s.type == kind and s.side == "right"]
-        left = [s.name for s in surfaces if s.type == kind and s.side == "left"]
-        if len(right) == 1 and len(left) == 1 and right[0] not in out and left[0] not in out:
-            out[right[0]], out[left[0]] = left[0], right[0]
-    return out
+    A = rigid_body_state_matrix(speed, g)
+    if speed > 0:
+        qS = 0.5 * rho * speed**2 * v[f"{_WING}:surface"]
+        if _CM_ALPHA in v:
+            A[4, 2] += qS * v[f"{_WING}:MAC:length"] * v[_CM_ALPHA] / (inertia[1, 1] * speed)
+        if _CN_BETA in v:
+            A[5, 1] += qS * v[f"{_WING}:span"] * v[_CN_BETA] / (inertia[2, 2] * speed)
+    return A
 
 
 def _torque_ratio(v, role):
@@ -531,7 +480,7 @@ def _check_surface(i, s, spec, values, source):
             source=source,
             field=f"surfaces.{i}.type",
         )
-    twin = panel == "vertical_tail" and _layout_of(spec, panel).get("fins", 1) == 2
+    twin = panel == "vertical_tail" and lift.layout_of(spec, panel).get("fins", 1) == 2
     if panel == "vertical_tail" and s.side != "both" and not twin:
         raise InputError(
             f"surface {s.name}: a single fin is on the plane of symmetry: leave side out "
@@ -539,7 +488,7 @@ def _check_surface(i, s, spec, values, source):
             source=source,
             field=f"surfaces.{i}.side",
         )
-    p = surface_prefix(s)
+    p = lift.surface_prefix(s)
     names = [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"]
     _need(values, names, spec.configuration, source, f"the {s.type} {s.name}")
     E, inner, outer = (values[n] for n in names)

@@ -97,6 +97,16 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "data:geometry:wing:lambda": ("dimensionless", "wing taper ratio, default 1"),
     "data:aerodynamics:CD0": ("dimensionless", "parasitic drag coefficient (cruise)"),
     "data:aerodynamics:CDi:e": ("dimensionless", "Oswald efficiency factor"),
+    "data:aerodynamics:aircraft:cruise:CmAlpha": (
+        "dimensionless",
+        "(ftsizing) static pitch stability C_mα per rad (< 0: stable), in the state matrix; "
+        "default: none, the rigid body alone",
+    ),
+    "data:aerodynamics:aircraft:cruise:CnBeta": (
+        "dimensionless",
+        "(ftsizing) directional (weathercock) stability C_nβ per rad (> 0: stable), in the "
+        "state matrix; default: none, the rigid body alone",
+    ),
     "data:aerodynamics:tail:efficiency": (
         "dimensionless",
         "(ftsizing) tail dynamic-pressure ratio eta, default 0.9 (Nelson)",
@@ -296,6 +306,9 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
         tail = name.removesuffix(":lambda")
         if tail in (_HT, _VT) and f"{tail}:surface" not in out:
             continue  # no such tail (a flying wing): no taper to assume
+        tails = [t for t in (_HT, _VT) if f"{t}:surface" in out]
+        if name == "data:aerodynamics:tail:efficiency" and not tails:
+            continue
         if name not in out:
             out[name] = value
             assumed.append(name)

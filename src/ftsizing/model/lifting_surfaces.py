@@ -30,11 +30,34 @@ Everything here is complex-step safe in the inputs (no ``abs``, ``max`` or
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["PANEL_PREFIX", "SIZING_FAMILY", "SURFACE_PANEL", "Panel", "build_panel", "panel_present"]
+from ftsizing.model.estimation import (
+    flap_drag_secant,
+    flap_effectiveness,
+    lift_curve_slope,
+    strip_integrals,
+    surface_column,
+)
+
+__all__ = [
+    "PANEL_PREFIX",
+    "SIZING_FAMILY",
+    "SURFACE_PANEL",
+    "Panel",
+    "build_panel",
+    "column",
+    "panel_present",
+    "panels",
+    "partners",
+    "strip",
+    "surface_area",
+    "surface_basis",
+    "surface_prefix",
+]
 
 _WING, _HT, _VT = "data:geometry:wing", "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
 #: lifting surface -> the prefix of its inputs
@@ -176,7 +199,7 @@ class Panel:
         return tuple(out)
 
 
-def build_panel(name: str, values: dict, layout: dict, lift_curve_slope) -> Panel:
+def build_panel(name: str, values: dict, layout: dict) -> Panel:
     """The :class:`Panel` of lifting surface ``name`` from the inputs ``values`` (SI).
 
     Parameters
@@ -187,14 +210,13 @@ def build_panel(name: str, values: dict, layout: dict, lift_curve_slope) -> Pane
     layout : dict
         The file's ``lifting_surfaces`` entry for ``name`` (``dihedral_deg``,
         ``fins``, ``fin_spacing_m``), or empty.
-    lift_curve_slope : callable
-        Aspect ratio → C_Lα per rad (:func:`ftsizing.model.estimation.lift_curve_slope`).
 
     Returns
     -------
     Panel
-        Lift slope from the aspect ratio b²/S of the whole surface (b along the
-        panels; a fin: its height²/area), times η on the tails.
+        Lift slope (:func:`~ftsizing.model.estimation.lift_curve_slope`) from the
+        aspect ratio b²/S of the whole surface (b along the panels; a fin: its
+        height²/area), times η on the tails.
     """
     p = PANEL_PREFIX[name]
     span, area, taper = values[f"{p}:span"], values[f"{p}:surface"], values[f"{p}:lambda"]
@@ -218,3 +240,133 @@ def build_panel(name: str, values: dict, layout: dict, lift_curve_slope) -> Pane
     tip = f"{p}:tip:quarter_chord:x:local"
     sweep = values[tip] / panel_span if tip in values else None
     return Panel(name, panel_span, panel_area, taper, slope, ac_x, sweep, cos_g, sin_g, mirrored, fin_y)
+
+
+# ---------------------------------------------------------------- control surfaces
+def surface_prefix(surface) -> str:
+    """The prefix of a control surface's chord and span ratios: its panel's, then its type.
+
+    Parameters
+    ----------
+    surface : ConfigurationSurface
+        A ``surfaces:`` entry of a configuration file.
+
+    Returns
+    -------
+    str
+        ``data:geometry:wing:elevon`` for an elevon, ``data:geometry:tail:horizontal:ruddervator``...
+    """
+    return f"{PANEL_PREFIX[SURFACE_PANEL[surface.type]]}:{surface.type}"
+
+
+def panels(spec, v) -> dict:
+    """Every lifting surface the inputs describe (its area given), as a :class:`Panel`.
+
+    Parameters
+    ----------
+    spec : ConfigurationSpec
+        The file (its ``lifting_surfaces`` layout).
+    v : dict
+        FAST-OAD name → SI value (floats or complex numbers).
+
+    Returns
+    -------
+    dict
+        Lifting-surface name → :class:`Panel`.
+    """
+    return {
+        name: build_panel(name, v, layout_of(spec, name)) for name in PANEL_PREFIX if panel_present(name, v)
+    }
+
+
+def layout_of(spec, name) -> dict:
+    """The file's ``lifting_surfaces`` entry of ``name`` as a dict (empty: flat, one fin)."""
+    entry = spec.lifting_surfaces.get(name)
+    return entry.model_dump(exclude_none=True) if entry is not None else {}
+
+
+def strip(s, panel, v):
+    r"""Area of a surface's strip and the distance of its centroid along the panel.
+
+    .. math:: S_{strip} = h \int_{\eta_i s}^{\eta_o s} c\,dy,\qquad
+              \bar t = \frac{\int c\, y\, dy}{\int c\, dy}
+
+    (:func:`~ftsizing.model.estimation.strip_integrals`), h = 2 for ``side: both``
+    where there are two halves (both tail halves, both twin fins).
+
+    Returns
+    -------
+    area, centroid : float
+        m², m.
+    """
+    p = surface_prefix(s)
+    I0, I1 = strip_integrals(
+        panel.span, panel.area, panel.taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"]
+    )
+    return panel.halves(s.side) * I0, I1 / I0
+
+
+def surface_area(s, panel, v):
+    """Area of control surface ``s``, m²: its chord ratio times its strip's area (:func:`strip`)."""
+    return v[f"{surface_prefix(s)}:chord_ratio"] * strip(s, panel, v)[0]
+
+
+def column(s, panel, v, q):
+    """Derivatives (6,) of surface ``s`` on ``panel``: linear, and even on the drag's axes.
+
+    The lift of the strip, q C_Lα τ(c_f/c) S_strip per rad (Nelson 1998, ch. 2), along
+    the panel's normal at the strip's centroid on the quarter-chord line; its drag
+    (Raymer's secant, :func:`~ftsizing.model.estimation.flap_drag_secant`) on −X at the
+    same point (:func:`~ftsizing.model.estimation.surface_column`).
+
+    Parameters
+    ----------
+    s : ConfigurationSurface
+    panel : Panel
+    v : dict
+        FAST-OAD name → SI value.
+    q : float
+        Dynamic pressure, Pa.
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        X Y Z L M N, per rad of δ (linear axes) or of |δ| (:attr:`Panel.even_axes`).
+    """
+    E = v[f"{surface_prefix(s)}:chord_ratio"]
+    tau = flap_effectiveness(E)
+    area, centroid = strip(s, panel, v)
+    drag = flap_drag_secant(E, area, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
+    linear, even = surface_column(
+        q,
+        lift_per_rad=panel.lift_slope * tau * area,
+        drag_per_rad=drag * v[f"{_WING}:surface"],
+        position=panel.station(centroid, s.side),
+        normal=panel.normal(s.side),
+    )
+    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), panel.even_axes)
+    return np.where(mask, even, linear)
+
+
+def surface_basis(s, area) -> dict:
+    """A surface's ``basis``: its area and its sizing family (``type``: the MDAO family).
+
+    A type other than its panel's family (an elevon is sized with the wing's
+    surfaces, ``aileron``) keeps its own name under ``surface_type``.
+    """
+    family = SIZING_FAMILY[SURFACE_PANEL[s.type]]
+    basis = {"area_m2": float(area), "type": family}
+    if s.type != family:
+        basis["surface_type"] = s.type
+    return basis
+
+
+def partners(surfaces) -> dict[str, str]:
+    """Symmetric partners: the file's, else the other side's surface of the same type."""
+    out = {s.name: s.partner for s in surfaces if s.partner}
+    for kind in SURFACE_PANEL:
+        right = [s.name for s in surfaces if s.type == kind and s.side == "right"]
+        left = [s.name for s in surfaces if s.type == kind and s.side == "left"]
+        if len(right) == 1 and len(left) == 1 and right[0] not in out and left[0] not in out:
+            out[right[0]], out[left[0]] = left[0], right[0]
+    return out
