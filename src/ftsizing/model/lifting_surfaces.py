@@ -174,11 +174,19 @@ class Panel:
         """Axes of the drag of a deflected surface on it (eq 33): X, and its moments.
 
         The drag on X at (x, y, z) pitches by z F_x (M: a panel that rises) and
-        yaws by −y F_x (N: a panel off the plane of symmetry).
+        yaws by −y F_x (N: a panel off the plane of symmetry). Eq 33 gives each
+        axis of an effector one law, linear or even: on an axis the lift already
+        moves (M for a panel whose normal has a Z part, N for one with a Y part,
+        e.g. a V-tail's), the lift's linear moment is kept and the drag's, an
+        order smaller, is left out.
         """
-        pitch = self.sin_dihedral != 0.0
+        lift_z, lift_y = (
+            self.mirrored and self.cos_dihedral != 0.0,
+            (not self.mirrored or self.sin_dihedral != 0.0),
+        )
+        pitch = self.sin_dihedral != 0.0 and not lift_z
         yaw = (self.mirrored and self.cos_dihedral != 0.0) or any(y != 0.0 for y in self.fin_y)
-        return ("X",) + (("M",) if pitch else ()) + (("N",) if yaw else ())
+        return ("X",) + (("M",) if pitch else ()) + (("N",) if yaw and not lift_y else ())
 
     def _fin_root_y(self, side):
         if side == "both" or len(self.fin_y) == 1:
