@@ -127,7 +127,7 @@ def test_snapshot_covers_every_bundled_configuration():
         if "configuration" in (yaml.safe_load(p.read_text(encoding="utf-8")) or {})
     }
     # the layouts added with the geometry-driven columns have their own tests below
-    new = {"models/flying_wing_x8_design.yaml", "models/templates/configuration_vtail.yaml"}
+    new = {"models/flying_wing_x8_design.yaml", "models/vtail_design.yaml"}
     assert {k.split("::")[0] for k in SNAPSHOT} == designs - new
 
 

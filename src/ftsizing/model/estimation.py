@@ -22,9 +22,10 @@ Control surfaces (linear part of eq 33)
     theory over the surface's span (Nelson, *Flight Stability and Automatic
     Control*, 2nd ed., 1998, ch. 2: elevator, rudder and roll control; the
     aileron's C_lδa = 2 C_Lα τ/(S b) ∫ c y dy, here per aileron). Each surface is
-    a force per radian at the centroid of its strip, and its moments are r × F:
-    this gives Nelson's C_mδe = −V_H η τ C_Lα,t and C_nδr = −V_V η τ C_Lα,v
-    when the surface spans its whole tail.
+    a force per radian along its panel's normal at the centroid of its strip, and
+    its moments are r × F (:mod:`ftsizing.model.lifting_surfaces` gives the
+    geometry of every layout): this gives Nelson's C_mδe = −V_H η τ C_Lα,t and
+    C_nδr = −V_V η τ C_Lα,v when the surface spans its whole tail.
 
 Drag of a deflected surface (even part of eq 33)
     Raymer, *Aircraft Design: A Conceptual Approach* (6th ed., 2018, ch. 12, the
