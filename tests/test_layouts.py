@@ -119,6 +119,17 @@ def test_bundled_configurations_unchanged(key):
     assert np.array_equal(vehicle.A, rigid_body_state_matrix(cond.speed, vehicle.flight.g))
 
 
+def test_snapshot_comparison_catches_a_one_ulp_change():
+    key = "models/fixed_wing_design.yaml::cruise"
+    data = yaml.safe_load((ROOT / key.split("::")[0]).read_text(encoding="utf-8"))
+    arm = data["inputs"]["data:geometry:tail:horizontal:arm"]
+    arm["value"] = float(np.nextafter(arm["value"], 1.0))
+    vehicle = configuration_from_data(data, "planted.yaml").at(19.0)
+    B = np.column_stack([e.derivatives for e in vehicle.effectors])
+    expected = np.array([[float.fromhex(x) for x in row] for row in SNAPSHOT[key]["B"]])
+    assert not np.array_equal(B, expected)
+
+
 def test_snapshot_covers_every_bundled_configuration():
     files = [*ROOT.glob("models/*.yaml"), *ROOT.glob("models/templates/configuration_*.yaml")]
     designs = {
@@ -354,3 +365,33 @@ def test_a_single_fin_has_no_sides():
     )
     data["surfaces"] = [{"name": "rud", "type": "rudder", "side": "right"}]
     assert _error(data).field == "surfaces.0.side"
+
+
+# ------------------------------------------------------------ derivatives for the loop
+@pytest.mark.parametrize(
+    "name",
+    [
+        "data:geometry:wing:arm",
+        "data:geometry:wing:tip:quarter_chord:x:local",
+        "data:geometry:wing:elevon:chord_ratio",
+        "data:geometry:wing:elevon:span_ratio:outer",
+        "data:geometry:wing:span",
+        "data:geometry:wing:lambda",
+    ],
+)
+def test_the_flying_wing_columns_are_complex_step_safe(name):
+    """The loop differentiates the columns by complex step: it must match finite differences."""
+    config = configuration_from_data(
+        yaml.safe_load((ROOT / "models" / "flying_wing_x8_design.yaml").read_text(encoding="utf-8")),
+        "flying_wing_x8_design.yaml",
+    )
+    v = dict(config.inputs)
+
+    def B(x):
+        return config.effectiveness({**v, name: x}, speed=18.0, density=1.225)
+
+    x0, h = v[name], 1e-6 * max(1.0, abs(v[name]))
+    cs = np.imag(B(x0 + 1e-30j)) / 1e-30
+    fd = (np.real(B(x0 + h)) - np.real(B(x0 - h))) / (2 * h)
+    assert np.any(cs != 0), name
+    np.testing.assert_allclose(cs, fd, rtol=1e-6, atol=1e-6 * np.max(np.abs(fd)))
