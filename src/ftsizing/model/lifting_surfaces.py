@@ -96,11 +96,12 @@ class Panel:
         Area of one panel, m².
     taper : float
         Tip over root chord.
-    lift_slope : float
-        Finite-surface lift-curve slope per rad, the tail efficiency η included.
-    ac_x : float
+    lift_slope : float or None
+        Finite-surface lift-curve slope per rad, the tail efficiency η included
+        (None: a tail whose η the inputs do not give, as for its area alone).
+    ac_x : float or None
         x of the aerodynamic centre (the mean aerodynamic chord's quarter-chord
-        point), m, body axes about the CG: −arm.
+        point), m, body axes about the CG: −arm (None: a tail without its arm).
     sweep : float or None
         tan Λ_c/4 (the quarter-chord line goes aft outward); None: unswept.
     cos_dihedral, sin_dihedral : float
@@ -228,12 +229,13 @@ def build_panel(name: str, values: dict, layout: dict) -> Panel:
     """
     p = PANEL_PREFIX[name]
     span, area, taper = values[f"{p}:span"], values[f"{p}:surface"], values[f"{p}:lambda"]
+    arm, eta = values.get(f"{p}:arm"), values.get("data:aerodynamics:tail:efficiency")
     if name == "wing":
         slope = lift_curve_slope(span**2 / area)
-        ac_x = -values[f"{p}:arm"] if f"{p}:arm" in values else 0.0
-    else:
-        slope = values["data:aerodynamics:tail:efficiency"] * lift_curve_slope(span**2 / area)
-        ac_x = -values[f"{p}:arm"]
+        ac_x = 0.0 if arm is None else -arm
+    else:  # areas alone (a mass model) need neither the arm nor η: None without them
+        slope = None if eta is None else eta * lift_curve_slope(span**2 / area)
+        ac_x = None if arm is None else -arm
     fin_y = (0.0,)
     if name == "vertical_tail":
         cos_g, sin_g, mirrored = 0.0, 1.0, False
