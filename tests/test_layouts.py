@@ -395,3 +395,17 @@ def test_the_flying_wing_columns_are_complex_step_safe(name):
     fd = (np.real(B(x0 + h)) - np.real(B(x0 - h))) / (2 * h)
     assert np.any(cs != 0), name
     np.testing.assert_allclose(cs, fd, rtol=1e-6, atol=1e-6 * np.max(np.abs(fd)))
+
+
+def test_vtail_model_pitches_together_and_yaws_apart():
+    import ftsizing as fts
+
+    vehicle = fts.load_vehicle("vtail_design")
+    right, left = vehicle.effector("rv_r").derivatives, vehicle.effector("rv_l").derivatives
+    together, apart = right + left, right - left
+    scale = np.max(np.abs(right))
+    # together: Z and M, no side force, roll or yaw; apart: Y, L and N, no lift or pitch
+    assert np.allclose(together[[1, 3, 5]], 0, atol=1e-12 * scale) and together[4] < 0
+    assert np.allclose(apart[[2, 4]], 0, atol=1e-12 * scale) and apart[5] != 0
+    assert right[1] / right[2] == pytest.approx(math.tan(math.radians(40.0)), rel=1e-12)
+    assert vehicle.authority_axes == ("X", "L", "M", "N")
