@@ -18,6 +18,11 @@ A model file with a top-level ``configuration:`` (``multirotor``, ``quadplane``,
       - {name: cruise, speed_m_s: 16}       # the first is the default
       - {name: hover, speed_m_s: 0}
 
+A tailless design leaves the tails' inputs out; ``lifting_surfaces:`` tilts the
+wing or the tail (a V-tail: ``{horizontal_tail: {dihedral_deg: 40}}``) or makes
+the fin twin fins, and each surface's ``type`` picks the lifting surface that
+carries it (docs/layouts.md).
+
 Input names are FAST-UAV's where it has them (``data:geometry:wing:surface``,
 ``data:geometry:tail:horizontal:arm``, ``data:aerodynamics:CDi:e``,
 ``data:propulsion:multirotor:propeller:thrust:takeoff``...) and ftsizing's for
