@@ -6,10 +6,12 @@ Three families, each turning a design into its effectiveness (docs/estimation.md
     N lift rotors by x/y or by azimuth and arm, spins, torque-to-thrust ratio and
     max thrust per rotor (eq 34-36). Hover only.
 ``quadplane``
-    A wing, horizontal and vertical tails and their control surfaces (derivatives
-    by :mod:`ftsizing.model.estimation`), lift rotors at x/y and a pusher.
+    A wing, optional tails and their control surfaces (derivatives by
+    :mod:`ftsizing.model.estimation` from the geometry of
+    :mod:`ftsizing.model.lifting_surfaces`), lift rotors at x/y and a pusher.
 ``fixed_wing``
-    The quadplane without lift rotors.
+    The quadplane without lift rotors: a tailed aircraft, a V-tail, a canard,
+    twin fins or a flying wing (docs/layouts.md).
 
 :func:`configuration_from_data` validates a file (:mod:`ftsizing.model.design_inputs`)
 and returns a :class:`Configuration`; ``Configuration.at(speed)`` estimates the
@@ -22,7 +24,9 @@ Not estimated: the stability derivatives. The state matrix is the rigid body's
 (gravity and kinematics about level flight: u̇ = −g θ, v̇ = g φ − u_0 r,
 ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r; Nelson 1998, ch. 3, with every aerodynamic
 stability derivative set to zero), enough for the rank test to see which axes
-the effectors reach.
+the effectors reach; a file may add the static stability derivatives C_mα and
+C_nβ (``data:aerodynamics:aircraft:cruise:CmAlpha``, ``...:CnBeta``), through which
+a flying wing reaches its pitch attitude and its yaw (:func:`_state_matrix`).
 """
 
 from __future__ import annotations
@@ -34,9 +38,11 @@ import numpy as np
 
 from ftsizing.io.errors import InputError
 from ftsizing.model import estimation as est
+from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
+from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SIZING_FAMILY, SURFACE_PANEL, panel_present
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
@@ -49,19 +55,17 @@ _LIFT_TORQUE = "data:propulsion:multirotor:propeller:torque:takeoff"
 _LIFT_RATIO = "data:propulsion:multirotor:propeller:torque_to_thrust"
 _FWD_THRUST = "data:propulsion:fixedwing:propeller:thrust:max"
 _FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
-#: control-surface type -> the prefix of its chord and span ratios, and its lifting surface
-SURFACE_PREFIX = {"aileron": f"{_WING}:aileron", "elevator": f"{_HT}:elevator", "rudder": f"{_VT}:rudder"}
-#: Even (drag) axes of each surface type: drag on X and the moment of that drag (eq 33).
-EVEN_AXES = {"aileron": ("X", "N"), "elevator": ("X", "N"), "rudder": ("X", "M")}
+_CM_ALPHA = "data:aerodynamics:aircraft:cruise:CmAlpha"
+_CN_BETA = "data:aerodynamics:aircraft:cruise:CnBeta"
 _AIRFRAME = [
     f"{_WING}:surface",
     f"{_WING}:span",
     f"{_WING}:MAC:length",
     "data:aerodynamics:CD0",
     "data:aerodynamics:CDi:e",
-    *(f"{t}:{k}" for t in (_HT, _VT) for k in ("surface", "span", "arm")),
 ]
-_SIDE = {"right": 1.0, "left": -1.0}
+#: the inputs a tail needs once it is described (its area given)
+_TAIL_INPUTS = ("surface", "span", "arm")
 
 
 @dataclass(frozen=True)
@@ -104,7 +108,9 @@ class Configuration:
     @property
     def even_masks(self) -> np.ndarray:
         """(6, m) bool: where each effector's effect is even in its input (eq 33)."""
-        cols = [np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type]) for s in self.spec.surfaces]
+        panels = lift.panels(self.spec, self.inputs)
+        axes = ("X", "Y", "Z", "L", "M", "N")
+        cols = [np.isin(axes, panels[SURFACE_PANEL[s.type]].even_axes) for s in self.spec.surfaces]
         cols += [np.zeros(6, dtype=bool) for _ in self.spec.rotors]
         return np.column_stack(cols)
 
@@ -131,16 +137,18 @@ class Configuration:
     def surface_areas(self, values: dict | None = None) -> dict:
         """Area of every control surface, m²: chord ratio × the strip's area."""
         v = self.inputs if values is None else values
-        return {
-            s.name: v[f"{SURFACE_PREFIX[s.type]}:chord_ratio"] * _strip(s, v)[0] for s in self.spec.surfaces
-        }
+        panels = lift.panels(self.spec, v)
+        return {s.name: lift.surface_area(s, panels[SURFACE_PANEL[s.type]], v) for s in self.spec.surfaces}
 
-    def surface_parent_area(self, kind: str, values: dict | None = None) -> float:
-        """Area of the lifting surface that carries a surface of ``kind`` (wing, tail, fin), m²."""
+    def surface_parent_area(self, family: str, values: dict | None = None) -> float:
+        """Area of the lifting surface whose control surfaces form sizing ``family``, m².
+
+        ``family`` is ``aileron`` (every wing surface), ``elevator`` (the horizontal
+        tail's, ruddervators included) or ``rudder`` (the fins'; one fin's area).
+        """
         v = self.inputs if values is None else values
-        return v[
-            {"aileron": f"{_WING}:surface", "elevator": f"{_HT}:surface", "rudder": f"{_VT}:surface"}[kind]
-        ]
+        panel = {fam: name for name, fam in SIZING_FAMILY.items()}[family]
+        return v[f"{PANEL_PREFIX[panel]}:surface"]
 
     # ------------------------------------------------------------ estimation
     def effectiveness(
@@ -158,7 +166,8 @@ class Configuration:
             Per rotor name: max thrust (N) and (x, y) (m), over the inputs'.
         """
         q = 0.5 * density * speed**2
-        cols = [_surface_column(s, values, q) for s in self.spec.surfaces]
+        panels = lift.panels(self.spec, values)
+        cols = [lift.column(s, panels[SURFACE_PANEL[s.type]], values, q) for s in self.spec.surfaces]
         thrust = self.rotor_max_thrust(values) | (rotor_thrust or {})
         xy = self.rotor_positions(values) | (rotor_xy or {})
         for r in self.spec.rotors:
@@ -239,13 +248,14 @@ class Configuration:
         extras = {"condition": cond.name, "assumed": list(self.assumed), "configuration": self.family}
         if self.family != "multirotor":
             extras.update(wing_span_m=v[f"{_WING}:span"], mean_aerodynamic_chord_m=v[f"{_WING}:MAC:length"])
+        inertia = self._inertia(v)
         return Vehicle(
             name=self.name,
             effectors=effectors,
             mass=mass,
-            inertia=self._inertia(v),
+            inertia=inertia,
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
-            A=rigid_body_state_matrix(speed, g),
+            A=_state_matrix(v, speed, rho, g, inertia),
             authority_axes=cond.authority_axes(default_axes),
             u0_full=u0,
             description=self.spec.description,
@@ -262,9 +272,11 @@ class Configuration:
 
     def _effectors(self, B, v) -> tuple[Effector, ...]:
         areas = self.surface_areas(v)
+        panels = lift.panels(self.spec, v)
         out = []
-        partners = _partners(self.spec.surfaces)
+        partners = lift.partners(self.spec.surfaces)
         for i, s in enumerate(self.spec.surfaces):
+            panel = SURFACE_PANEL[s.type]
             out.append(
                 Effector(
                     name=s.name,
@@ -272,11 +284,11 @@ class Configuration:
                     lower=math.radians(s.limits_deg[0]),
                     upper=math.radians(s.limits_deg[1]),
                     derivatives=B[:, i].copy(),
-                    even=EVEN_AXES[s.type],
+                    even=panels[panel].even_axes,
                     unit="deg",
                     partner=partners.get(s.name),
                     label=s.label or s.name,
-                    basis={"area_m2": float(areas[s.name]), "type": s.type},
+                    basis=lift.surface_basis(s, areas[s.name]),
                 )
             )
         thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
@@ -313,60 +325,27 @@ class Configuration:
         return estimate_inertia(self, v)
 
 
-# ------------------------------------------------------------ surfaces
-def _panel(s, v):
-    """(panel span, panel area, taper) of the lifting surface carrying ``s``."""
-    if s.type == "aileron":
-        return v[f"{_WING}:span"] / 2.0, v[f"{_WING}:surface"] / 2.0, v[f"{_WING}:lambda"]
-    if s.type == "elevator":
-        return v[f"{_HT}:span"] / 2.0, v[f"{_HT}:surface"] / 2.0, v[f"{_HT}:lambda"]
-    return v[f"{_VT}:span"], v[f"{_VT}:surface"], v[f"{_VT}:lambda"]
+def _state_matrix(v, speed, rho, g, inertia) -> np.ndarray:
+    r"""The rigid body's A, with the static stability derivatives the file gives.
 
+    .. math:: \dot q \mathrel{+}= \frac{q_\infty S \bar c\, C_{m\alpha}}{I_{yy} V}\, w,
+              \qquad
+              \dot r \mathrel{+}= \frac{q_\infty S b\, C_{n\beta}}{I_{zz} V}\, v
 
-def _strip(s, v):
-    """Strip area (both halves for an elevator of side 'both') and centroid distance."""
-    p = SURFACE_PREFIX[s.type]
-    span, area, taper = _panel(s, v)
-    I0, I1 = est.strip_integrals(span, area, taper, v[f"{p}:span_ratio:inner"], v[f"{p}:span_ratio:outer"])
-    halves = 2.0 if (s.type == "elevator" and s.side == "both") else 1.0
-    return halves * I0, I1 / I0
-
-
-def _surface_column(s, v, q):
-    """Linear + even derivatives (6,) of surface ``s`` at dynamic pressure ``q``."""
-    p = SURFACE_PREFIX[s.type]
-    E = v[f"{p}:chord_ratio"]
-    tau = est.flap_effectiveness(E)
-    strip, centroid = _strip(s, v)
-    if s.type == "aileron":
-        slope = est.lift_curve_slope(v[f"{_WING}:span"] ** 2 / v[f"{_WING}:surface"])
-        pos = (0.0, _SIDE[s.side] * centroid, 0.0)  # on the wing, whose AC is taken at the CG
-    elif s.type == "elevator":
-        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_HT}:span"] ** 2 / v[f"{_HT}:surface"]
-        )
-        pos = (-v[f"{_HT}:arm"], _SIDE.get(s.side, 0.0) * centroid, 0.0)
-    else:  # fin root on the CG's plane, above it (-z)
-        slope = v["data:aerodynamics:tail:efficiency"] * est.lift_curve_slope(
-            v[f"{_VT}:span"] ** 2 / v[f"{_VT}:surface"]
-        )
-        pos = (-v[f"{_VT}:arm"], 0.0, -centroid)
-    drag = est.flap_drag_secant(E, strip, v[f"{_WING}:surface"], math.radians(max(map(abs, s.limits_deg))))
-    linear, even = est.surface_column(
-        s.type, q, lift_per_rad=slope * tau * strip, drag_per_rad=drag * v[f"{_WING}:surface"], position=pos
-    )
-    mask = np.isin(("X", "Y", "Z", "L", "M", "N"), EVEN_AXES[s.type])
-    return np.where(mask, even, linear)
-
-
-def _partners(surfaces) -> dict[str, str]:
-    out = {s.name: s.partner for s in surfaces if s.partner}
-    for kind in ("aileron", "elevator"):
-        right = [s.name for s in surfaces if s.type == kind and s.side == "right"]
-        left = [s.name for s in surfaces if s.type == kind and s.side == "left"]
-        if len(right) == 1 and len(left) == 1 and right[0] not in out and left[0] not in out:
-            out[right[0]], out[left[0]] = left[0], right[0]
-    return out
+    (α = w/V, β = v/V; Nelson 1998, ch. 4-5: M_α = q S c̄ C_mα / I_yy and
+    N_β = q S b C_nβ / I_zz). They are how an aircraft whose surfaces all lift in
+    one ratio of Z to M (a flying wing's elevons) still holds its pitch attitude
+    apart from its heave, and how one without yaw control still turns: a bank
+    makes the sideslip that its winglets yaw into.
+    """
+    A = rigid_body_state_matrix(speed, g)
+    if speed > 0:
+        qS = 0.5 * rho * speed**2 * v[f"{_WING}:surface"]
+        if _CM_ALPHA in v:
+            A[4, 2] += qS * v[f"{_WING}:MAC:length"] * v[_CM_ALPHA] / (inertia[1, 1] * speed)
+        if _CN_BETA in v:
+            A[5, 1] += qS * v[f"{_WING}:span"] * v[_CN_BETA] / (inertia[2, 2] * speed)
+    return A
 
 
 def _torque_ratio(v, role):
@@ -450,28 +429,85 @@ def _check_family(spec, values, conds, source):
             _need(values, ["data:geometry:arms:length"], fam, source, "rotors given by azimuth")
     if fam == "multirotor":
         return
-    _need(values, _AIRFRAME, fam, source, "the wing, the tails and the drag polar")
+    _need(values, _AIRFRAME, fam, source, "the wing and the drag polar")
     if not forward:
         raise InputError(f"a {fam} needs a forward propeller (role forward)", source=source, field="rotors")
     _need(values, [_FWD_THRUST, _FWD_RATIO], fam, source, "the forward propeller, eq 34-36")
-    for s in spec.surfaces:
-        p = SURFACE_PREFIX[s.type]
-        _need(
-            values,
-            [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"],
-            fam,
-            source,
-            f"the {s.type} {s.name}",
-        )
-        inner, outer, E = (
-            values[f"{p}:span_ratio:inner"],
-            values[f"{p}:span_ratio:outer"],
-            values[f"{p}:chord_ratio"],
-        )
-        if not (0 <= inner < outer <= 1 and 0 < E <= 1):
+    _check_tails(spec, values, source)
+    _check_layout(spec, values, source)
+    for i, s in enumerate(spec.surfaces):
+        _check_surface(i, s, spec, values, source)
+
+
+def _check_tails(spec, values, source):
+    """A described tail (its area given) needs its span and arm; a canard's arm is negative."""
+    for panel in ("horizontal_tail", "vertical_tail"):
+        if panel_present(panel, values):
+            p = PANEL_PREFIX[panel]
+            _need(values, [f"{p}:{k}" for k in _TAIL_INPUTS], spec.configuration, source, f"the {panel}")
+
+
+def _check_layout(spec, values, source):
+    """``lifting_surfaces``: on described surfaces only; fins on the fin, dihedral elsewhere."""
+    for name, entry in spec.lifting_surfaces.items():
+        field = f"lifting_surfaces.{name}"
+        if not panel_present(name, values):
             raise InputError(
-                f"{s.type}: expected 0 <= inner < outer <= 1 and 0 < chord_ratio <= 1, got "
-                f"inner {inner}, outer {outer}, chord ratio {E}",
+                f"the model does not describe the {name} (give {PANEL_PREFIX[name]}:surface)",
                 source=source,
-                field=f"inputs.{p}:span_ratio:inner",
+                field=field,
             )
+        fins = entry.fins != 1 or entry.fin_spacing_m is not None
+        if name == "vertical_tail" and entry.dihedral_deg:
+            raise InputError(
+                "a fin stands at 90 deg: dihedral_deg is for the wing and the horizontal tail",
+                source=source,
+                field=f"{field}.dihedral_deg",
+            )
+        if name != "vertical_tail" and fins:
+            raise InputError("fins and fin_spacing_m are for the vertical_tail", source=source, field=field)
+        if entry.fins == 2 and entry.fin_spacing_m is None:
+            raise InputError("twin fins need fin_spacing_m", source=source, field=f"{field}.fin_spacing_m")
+
+
+def _check_surface(i, s, spec, values, source):
+    """The surface's panel is described and its fractions lie on it (one-line errors)."""
+    panel = SURFACE_PANEL[s.type]
+    if not panel_present(panel, values):
+        raise InputError(
+            f"surface {s.name}: a {s.type} sits on the {panel}, which the model does not describe "
+            f"(no {PANEL_PREFIX[panel]}:surface)",
+            source=source,
+            field=f"surfaces.{i}.type",
+        )
+    twin = panel == "vertical_tail" and lift.layout_of(spec, panel).get("fins", 1) == 2
+    if panel == "vertical_tail" and s.side != "both" and not twin:
+        raise InputError(
+            f"surface {s.name}: a single fin is on the plane of symmetry: leave side out "
+            "(right and left are the fins of twin fins)",
+            source=source,
+            field=f"surfaces.{i}.side",
+        )
+    p = lift.surface_prefix(s)
+    names = [f"{p}:chord_ratio", f"{p}:span_ratio:inner", f"{p}:span_ratio:outer"]
+    _need(values, names, spec.configuration, source, f"the {s.type} {s.name}")
+    E, inner, outer = (values[n] for n in names)
+    if not 0 < E <= 1:
+        raise InputError(
+            f"the {s.type}'s chord ratio c_f/c (hinge at 1 - c_f/c of the chord) must be in (0, 1], got {E}",
+            source=source,
+            field=f"inputs.{names[0]}",
+        )
+    if not 0 <= inner < 1:
+        raise InputError(
+            f"the {s.type}'s inner edge must lie on its panel, 0 <= inner < 1, got {inner}",
+            source=source,
+            field=f"inputs.{names[1]}",
+        )
+    if not inner < outer <= 1:
+        raise InputError(
+            f"the {s.type}'s outer edge must lie on its panel, beyond the inner edge ({inner}) and "
+            f"at most its tip (1), got {outer}",
+            source=source,
+            field=f"inputs.{names[2]}",
+        )
