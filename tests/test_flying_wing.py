@@ -93,7 +93,8 @@ def test_check(capsys):
 
 def test_assess_verdicts(tmp_path, capsys):
     out = tmp_path / "assess.json"
-    assert main(["assess", SCENARIO, "--json", str(out)]) == 0
+    # answered, with uncontrollable cases (one elevon, the pusher): exit status 3
+    assert main(["assess", SCENARIO, "--json", str(out)]) == 3
     rows = {r["failure"]: r for r in json.loads(out.read_text(encoding="utf-8"))["rows"]}
     assert rows["none"]["controllable"] and rows["none"]["rank_full"]
     for case in ELEVON_CASES:
@@ -109,7 +110,7 @@ def test_assess_verdicts(tmp_path, capsys):
 def test_size(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     out = tmp_path / "size.json"
-    assert main(["size", SCENARIO, "--json", str(out), "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    assert main(["size", SCENARIO, "--json", str(out), "--out", str(tmp_path / "r"), "--no-figures"]) == 3
     result = json.loads(out.read_text(encoding="utf-8"))
     assert result["controllable"] == 3  # healthy and the two half-lost elevons
     for case in result["cases"]:
@@ -120,7 +121,7 @@ def test_size(tmp_path, capsys, monkeypatch):
 
 def test_run(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    assert main(["run", SCENARIO, "--out", str(tmp_path / "r"), "--no-figures", "--quiet"]) == 0
+    assert main(["run", SCENARIO, "--out", str(tmp_path / "r"), "--no-figures", "--quiet"]) == 3
     mdao = json.loads((tmp_path / "r" / "mdao.json").read_text(encoding="utf-8"))
     assert mdao["converged"] and set(mdao["kmax"]) == {"elevon_r", "elevon_l", "pusher"}
     assert mdao["MTOW_kg"] == pytest.approx(3.4, rel=0.05)
