@@ -11,6 +11,8 @@ import os
 import re
 from importlib import resources
 from pathlib import Path
+from types import UnionType
+from typing import Annotated, Any, Literal, Union, get_args, get_origin
 
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
@@ -18,8 +20,10 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from ftsizing.io.errors import InputError
 
 __all__ = [
+    "DuplicateKeyError",
     "FieldError",
     "StrictModel",
+    "UniqueKeyLoader",
     "bundled_names",
     "find_resource",
     "read_yaml",
@@ -41,35 +45,80 @@ class StrictModel(BaseModel):
     """Base of every file schema.
 
     Unknown fields are errors (a misspelt unit suffix shows), numbers must be
-    finite (``.nan``, ``.inf`` are refused on load), and a boolean is not a number
-    (YAML's ``true`` would otherwise be read as 1).
+    finite (``.nan``, ``.inf`` are refused on load), and a number is written as a
+    number: a boolean (YAML's ``true`` would otherwise be read as 1) or a quoted
+    string (``"1.2"``, which pydantic would otherwise convert) where the schema
+    takes only numbers is refused, naming the field.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     @field_validator("*", mode="before")
     @classmethod
-    def _no_booleans_for_numbers(cls, value, info):
-        annotation = str(cls.model_fields[info.field_name].annotation)
-        if _NUMERIC.search(annotation) and not _TAKES_BOOL.search(annotation) and _holds_bool(value):
-            raise ValueError("expected a number, got a boolean (true/false)")
+    def _numbers_are_numbers(cls, value, info):
+        found = _not_a_number(cls.model_fields[info.field_name].annotation, value)
+        if found is not None:
+            where, what = found
+            at = f" at {where}" if where else ""
+            raise ValueError(f"expected a number{at}, got {what}")
         return value
 
 
-#: Annotations that take numbers, and those that may also take a boolean.
-_NUMERIC = re.compile(r"\b(float|int)\b")
-_TAKES_BOOL = re.compile(r"\b(bool|Any)\b")
+def _arms(annotation) -> tuple:
+    """The alternatives of a union (``X | None``), or the annotation itself, without ``Annotated``."""
+    if get_origin(annotation) is Annotated:
+        return _arms(get_args(annotation)[0])
+    if get_origin(annotation) in (Union, UnionType):
+        return tuple(a for arm in get_args(annotation) for a in _arms(arm))
+    return (annotation,)
 
 
-def _holds_bool(value) -> bool:
-    """A boolean, or a list, tuple or mapping holding one (at any depth)."""
-    if isinstance(value, bool):
+def _takes_text(arm) -> bool:
+    """An annotation that takes a string or a boolean as it is (str, Literal, bool, Any, a model)."""
+    if arm in (str, bool, Any) or get_origin(arm) is Literal:
         return True
+    return isinstance(arm, type) and issubclass(arm, BaseModel)
+
+
+def _describe(value) -> str:
+    if isinstance(value, bool):
+        return "a boolean (true/false)"
+    return f"the string {value!r} (write numbers without quotes)"
+
+
+def _not_a_number(annotation, value, where: str = "") -> tuple[str, str] | None:
+    """Where ``value`` holds a boolean or a string that ``annotation`` takes only as a number.
+
+    Walks lists, tuples and mappings alongside their annotation; returns
+    ``(position, description)`` of the first such value, or None. Values of any
+    other wrong type are left to pydantic's own message.
+    """
+    arms = _arms(annotation)
+    if isinstance(value, (bool, str)):
+        if any(_takes_text(a) for a in arms):
+            return None
+        return (where, _describe(value)) if any(a in (float, int) for a in arms) else None
     if isinstance(value, (list, tuple)):
-        return any(_holds_bool(v) for v in value)
+        for arm in arms:
+            origin, args = get_origin(arm), get_args(arm)
+            if origin in (list, tuple, set, frozenset) and args:
+                fixed = origin is tuple and args[-1] is not Ellipsis  # tuple[float, float]
+                for i, item in enumerate(value):
+                    item_type = args[min(i, len(args) - 1)] if fixed else args[0]
+                    found = _not_a_number(item_type, item, f"{where}[{i}]")
+                    if found is not None:
+                        return found
+                return None
+        return None
     if isinstance(value, dict):
-        return any(_holds_bool(v) for v in value.values())
-    return False
+        for arm in arms:
+            if get_origin(arm) is dict and len(get_args(arm)) == 2:
+                for key, item in value.items():
+                    found = _not_a_number(get_args(arm)[1], item, f"{where}.{key}" if where else str(key))
+                    if found is not None:
+                        return found
+                return None
+    return None
 
 
 _PACKAGES = {"models": "ftsizing._models", "scenarios": "ftsizing._scenarios"}
@@ -109,16 +158,51 @@ def find_resource(name_or_path: str | Path, kind: str) -> Path:
     raise InputError(f"unknown {kind[:-1]} {text!r}; bundled {kind}: {known}", source=text)
 
 
+class DuplicateKeyError(yaml.constructor.ConstructorError):
+    """A mapping of a YAML file gives one key twice (YAML 1.2 forbids it; PyYAML keeps the last)."""
+
+
+class UniqueKeyLoader(yaml.SafeLoader):
+    """YAML's safe loader that refuses a key given twice in one mapping, with both lines.
+
+    ``yaml.safe_load`` silently keeps the last of ``mass_kg: 1`` ... ``mass_kg: 2``; a
+    file with such a mapping is ambiguous, so it is refused.
+    """
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            first = {}
+            for key_node, _ in node.value:  # the mapping's own keys: a merge (<<) may be overridden
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    seen = first.get(key)
+                except TypeError:  # an unhashable key: the base class reports it
+                    break
+                if seen is not None:
+                    raise DuplicateKeyError(
+                        None,
+                        None,
+                        f"duplicate key {key!r} (first given on line {seen.line + 1})",
+                        key_node.start_mark,
+                    )
+                first[key] = key_node.start_mark
+        return super().construct_mapping(node, deep=deep)
+
+
 def read_yaml(path: str | Path):
-    """Read a YAML file; syntax errors become InputError with the line."""
+    """Read a YAML file; syntax errors and keys given twice become InputError with the line."""
     path = Path(path)
     try:
         with path.open(encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+            data = yaml.load(fh, Loader=UniqueKeyLoader)  # a SafeLoader
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else None
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        if isinstance(exc, DuplicateKeyError):
+            raise InputError(problem, source=str(path), field=where) from None
         raise InputError(f"malformed YAML: {problem}", source=str(path), field=where) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read: {exc}", source=str(path)) from None

@@ -37,6 +37,7 @@ from pydantic import Field, model_validator
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel
 from ftsizing.model.conditions import ConditionSpec
+from ftsizing.model.domains import check_value
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
 
@@ -226,7 +227,9 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
     Raises
     ------
     InputError
-        An unknown variable, an unknown unit or a unit of the wrong quantity.
+        An unknown variable, an unknown unit or a unit of the wrong quantity, or a
+        value outside the variable's physical domain
+        (:func:`ftsizing.model.domains.domain_of`: a length, mass or thrust > 0...).
     """
     out, assumed = {}, []
     for name, q in spec.inputs.items():
@@ -253,6 +256,7 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
                 field=f"{field}.units",
             )
         out[name] = q.value * factor
+        check_value(name, out[name], source=source, field=f"{field}.value")
         if q.assumed:
             assumed.append(name)
     for name, value in DEFAULTS.items():

@@ -1,4 +1,4 @@
-"""Plausibility warnings for a vehicle model: numbers that validate but cannot fly (issue 14).
+"""Plausibility warnings for a vehicle model: numbers that validate but cannot fly.
 
 Not errors: the model may be a deliberate test case. Each warning is one line,
 printed by the command line and stored in the results (``warnings: [...]``).
@@ -12,6 +12,9 @@ printed by the command line and stored in the results (``warnings: [...]``).
   ``extras.wing_span_m``, the mass over L³ should stay below
   :data:`MAX_MASS_PER_VOLUME` (flying vehicles are far below: about 10 kg/m³ for the
   bundled hexacopters, 1 kg/m³ for the hybrid).
+* **An effector that acts on nothing.** A column of the control effectiveness
+  (eq 4's B_f, linear and even parts) that is zero on all six axes X Y Z L M N:
+  the effector cannot help any failure case, and its loss changes nothing.
 """
 
 from __future__ import annotations
@@ -58,6 +61,11 @@ def _size_m(vehicle) -> tuple[float, str] | None:
     return max(candidates) if candidates else None
 
 
+def _inert_effectors(vehicle) -> list[str]:
+    """Names of the effectors whose derivatives are zero on all six axes."""
+    return [e.name for e in vehicle.effectors if not np.any(np.asarray(e.derivatives, dtype=float))]
+
+
 def plausibility_warnings(vehicle) -> list[str]:
     """One line per implausible feature of ``vehicle`` (see the module docstring); [] if none."""
     if not hasattr(vehicle, "effectors") or not hasattr(vehicle, "flight"):
@@ -88,4 +96,9 @@ def plausibility_warnings(vehicle) -> list[str]:
                 f"({origin}) is {density:.3g} kg/m^3, far above any flying vehicle "
                 f"(< {MAX_MASS_PER_VOLUME:g}): check mass_kg and the positions"
             )
+    for name in _inert_effectors(vehicle):
+        out.append(
+            f"{vehicle.name}: effector {name!r} has every derivative zero (X Y Z L M N): it acts "
+            "on no axis (check its derivatives)"
+        )
     return out

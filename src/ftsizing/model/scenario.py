@@ -55,6 +55,7 @@ from ftsizing.io.resources import (
 )
 from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
+from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
@@ -445,6 +446,7 @@ def load_scenario(name_or_path: str | Path) -> Study:
         scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
+    _check_doe_bounds(scenario)
     return scenario
 
 
@@ -476,6 +478,14 @@ def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
         for name in scenario.vehicles:
             scenario.vehicle_at(name, c)
         scenario.reference_at(c)
+
+
+def _check_doe_bounds(scenario: Scenario) -> None:
+    """Every DOE design variable's bounds inside its physical domain (a length > 0, ...)."""
+    if scenario.doe is None:
+        return
+    for i, v in enumerate(scenario.doe.design_variables):
+        check_bounds(v.name, v.lower, v.upper, source=scenario.source, field=f"doe.design_variables[{i}]")
 
 
 def _not_a_model(data, path) -> None:

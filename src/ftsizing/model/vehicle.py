@@ -436,6 +436,12 @@ class _EffectorSpec(StrictModel):
             )
         return self
 
+    @model_validator(mode="after")
+    def _physical_basis(self):
+        _check_basis(self.basis)
+        _check_moment_arm(self.derivatives, self.basis)
+        return self
+
     @field_validator("derivatives")
     @classmethod
     def _axes(cls, v):
@@ -461,6 +467,79 @@ class _EffectorSpec(StrictModel):
         if self.limits_N is not None:
             return "N", *self.limits_N
         return "-", *self.limits
+
+
+#: ``basis`` entries that are positive (a thrust, an area, an arm length) and those that
+#: are signed numbers (a position, an azimuth).
+_BASIS_POSITIVE = ("max_thrust_N", "area_m2", "arm_m")
+_BASIS_SIGNED = ("x_m", "y_m", "z_m", "azimuth_deg", "trim")
+#: Tolerance of :func:`_check_moment_arm`, relative to |r| |F|: the bundled models,
+#: derivatives rounded to 3 digits, agree with their positions within 0.2 %.
+MOMENT_ARM_RTOL = 0.02
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _check_basis(basis: dict) -> None:
+    """Numbers where the basis holds numbers, positive where physics says so, spin ±1."""
+    for key in (*_BASIS_POSITIVE, *_BASIS_SIGNED):
+        if key in basis and not _is_number(basis[key]):
+            raise FieldError(f"basis.{key}", f"expected a finite number, got {basis[key]!r}")
+    for key in _BASIS_POSITIVE:
+        if key in basis and not basis[key] > 0:
+            what = "an arm length" if key == "arm_m" else key.rsplit("_", 1)[0].replace("_", " ")
+            raise FieldError(f"basis.{key}", f"expected > 0 ({what} is positive), got {basis[key]!r}")
+    if "spin" in basis and (not _is_number(basis["spin"]) or basis["spin"] not in (1, -1)):
+        raise FieldError("basis.spin", f"expected +1 or -1, got {basis['spin']!r}")
+    if "azimuth_deg" in basis and ("x_m" in basis or "y_m" in basis):
+        raise FieldError("basis", "give x_m/y_m or azimuth_deg (with arm_m), not both")
+
+
+def _basis_position(basis: dict) -> np.ndarray | None:
+    """The rotor's (x, y, z), m, from ``x_m``/``y_m``/``z_m`` or ``azimuth_deg`` and ``arm_m``."""
+    if "x_m" in basis or "y_m" in basis:
+        return np.array([float(basis.get(k, 0.0)) for k in ("x_m", "y_m", "z_m")])
+    if "azimuth_deg" in basis and "arm_m" in basis:
+        az = math.radians(basis["azimuth_deg"])
+        return float(basis["arm_m"]) * np.array([math.cos(az), math.sin(az), 0.0])
+    return None
+
+
+def _check_moment_arm(derivatives: dict, basis: dict) -> None:
+    """Refuse derivatives whose moment contradicts the position given in ``basis``.
+
+    A force F applied at r has the moment r × F (eq 34-35 of the sizing paper); a
+    rotor adds its reactive torque along F (eq 36). The moment's part across F,
+    M⊥ = M − (M·F̂) F̂, is therefore r × F. Each component of M⊥ must match
+    r × F in magnitude within :data:`MOMENT_ARM_RTOL` × |r| |F|. Signs are not
+    compared: the sizing paper's hybrid (eq 83) writes its VTOL thrust as +Z
+    with the moments of a thrust along −Z.
+    """
+    r = _basis_position(basis)
+    if r is None:
+        return
+    F = np.array([derivatives.get(ax, 0.0) for ax in _FORCE_AXES], dtype=float)
+    M = np.array([derivatives.get(ax, 0.0) for ax in AXES[3:]], dtype=float)
+    scale = float(np.linalg.norm(r) * np.linalg.norm(F))
+    if not (np.all(np.isfinite(F)) and np.all(np.isfinite(M))) or scale == 0.0 or not math.isfinite(scale):
+        return
+    f = F / np.linalg.norm(F)
+    across = M - (M @ f) * f
+    expected = np.cross(r, F)
+    gap = np.abs(np.abs(across) - np.abs(expected))
+    if np.all(gap <= MOMENT_ARM_RTOL * scale):
+        return
+    k = int(np.argmax(gap))
+    raise FieldError(
+        f"derivatives.{AXES[3 + k]}",
+        f"{AXES[3 + k]} = {M[k]:.4g} contradicts the basis position (x, y, z) = "
+        f"({r[0]:.4g}, {r[1]:.4g}, {r[2]:.4g}) m: a force (X, Y, Z) = ({F[0]:.4g}, {F[1]:.4g}, "
+        f"{F[2]:.4g}) there has the moment r x F with |{AXES[3 + k]}| = {abs(expected[k]):.4g} "
+        f"(tolerance {MOMENT_ARM_RTOL:g} |r| |F| = {MOMENT_ARM_RTOL * scale:.3g}); correct the "
+        "derivatives or the position",
+    )
 
 
 class _InertiaSpec(StrictModel):
