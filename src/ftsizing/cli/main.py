@@ -46,6 +46,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.evaluate",
     "ftsizing.cli.schema",
     "ftsizing.cli.check",
+    "ftsizing.cli.variables",
     "ftsizing.cli.audit",
     "ftsizing.cli.report",
 ]
