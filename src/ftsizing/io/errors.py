@@ -25,9 +25,9 @@ class InputError(ValueError):
     """
 
     def __init__(self, message: str, *, source: str | None = None, field: str | None = None):
-        self.source = None if source is None else str(source)
-        self.field = field
-        self.reason = message
+        self.source = None if source is None else _one_line(str(source))
+        self.field = None if field is None else _one_line(field)
+        self.reason = _one_line(message)
         super().__init__(self._compose())
 
     def _compose(self) -> str:
@@ -38,6 +38,17 @@ class InputError(ValueError):
         """Return a copy placed in ``source`` and under the field ``prefix``."""
         field = ".".join(p for p in (prefix, self.field) if p) or None
         return InputError(self.reason, source=source or self.source, field=field)
+
+
+def _one_line(text: str) -> str:
+    """``text`` with line breaks and other unprintable characters escaped (``\\n``, ``\\u2028``).
+
+    A message is one line on the console; a field named after a key of the user's file
+    may hold any character.
+    """
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 class InfeasibleError(RuntimeError):

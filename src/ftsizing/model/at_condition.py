@@ -244,7 +244,12 @@ def vehicle_at(vehicle, condition: Condition, *, source=None, field: str = "cond
     """
     design = getattr(vehicle, "design", None)
     if design is not None:
-        v = design.at(condition.speed, air_density=condition.air_density)
+        try:
+            v = design.at(condition.speed, air_density=condition.air_density)
+        except InputError as exc:  # the condition's fault (its speed): the scenario's condition
+            if exc.field != "conditions" or source is None:
+                raise
+            raise InputError(exc.reason, source=source, field=field) from None
     elif isinstance(vehicle, ScheduledVehicle):
         v = _scheduled_at(vehicle, condition, source=source, field=field)
     else:

@@ -208,7 +208,12 @@ class Configuration:
             )
         rho = v["data:environment:air_density"] if air_density is None else air_density
         g = v["data:environment:gravity"]
-        B = np.real(self.effectiveness(v, speed=speed, density=rho))
+        with np.errstate(over="ignore", invalid="ignore"):
+            try:
+                B, inertia = np.real(self.effectiveness(v, speed=speed, density=rho)), self._inertia(v)
+            except OverflowError:
+                B = inertia = None
+        _require_finite(self, v, speed, B, inertia)
         effectors = self._effectors(B, v)
         mass = v["data:weight:mtow"]
         hover = speed == 0.0
@@ -216,7 +221,10 @@ class Configuration:
             u0 = hover_effort(B, mass, g, source=self.source)
         else:
             u0 = np.zeros(6)
-            u0[0] = est.cruise_drag(
+            u0[0] = _finite_drag(
+                self,
+                v,
+                speed,
                 mass,
                 g,
                 speed,
@@ -240,7 +248,7 @@ class Configuration:
             name=self.name,
             effectors=effectors,
             mass=mass,
-            inertia=self._inertia(v),
+            inertia=inertia,
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
             A=rigid_body_state_matrix(speed, g),
             authority_axes=cond.authority_axes(default_axes),
@@ -308,6 +316,39 @@ class Configuration:
                 I[0, 2] = I[2, 0] = -Ixz
             return I
         return estimate_inertia(self, v)
+
+
+# ------------------------------------------------------------ the floating-point range
+def _overflow(config, v, speed) -> InputError:
+    """The refusal of an estimate that left the floating-point range, blaming the input
+    farthest from 1 in magnitude (the speed of the condition included)."""
+    candidates = [(abs(math.log10(abs(x))), f"inputs.{n}.value", n, x) for n, x in v.items() if x]
+    if speed:
+        candidates.append((abs(math.log10(speed)), "conditions", "the condition's speed_m_s", speed))
+    _, field, name, value = max(candidates)
+    return InputError(
+        f"the estimate overflows the floating-point range (infinite derivatives, effort or inertia); "
+        f"{name} = {value:g} is the likeliest cause: expected the values of a real aircraft",
+        source=config.source,
+        field=field,
+    )
+
+
+def _require_finite(config, v, speed, *arrays) -> None:
+    """Refuse an estimate that is not finite (None: it raised OverflowError)."""
+    if any(a is None or not np.all(np.isfinite(a)) for a in arrays):
+        raise _overflow(config, v, speed)
+
+
+def _finite_drag(config, v, speed, *args) -> float:
+    """:func:`~ftsizing.model.estimation.cruise_drag`, refused when it overflows."""
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):
+            drag = est.cruise_drag(*args)
+    except OverflowError:
+        drag = math.inf
+    _require_finite(config, v, speed, np.real(drag))
+    return drag
 
 
 # ------------------------------------------------------------ surfaces

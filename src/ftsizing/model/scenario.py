@@ -133,7 +133,7 @@ class _Entry(StrictModel):
 class _Scenario(StrictModel):
     name: str
     description: str = ""
-    vehicle: str | None = None
+    vehicle: str | None = Field(None, min_length=1)
     vehicles: list[str] | None = Field(None, min_length=1)
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()

@@ -408,7 +408,9 @@ class _EffectorSpec(StrictModel):
     basis: dict[str, Any] = Field(
         {},
         description="physical basis for sizing: role (forward/vtol), max_thrust_N, x_m, y_m "
-        "(body axes, m), spin (+1/-1), area_m2",
+        "(body axes, m) or azimuth_deg and arm_m, spin (+1/-1), area_m2. max_thrust_N, "
+        "area_m2 and arm_m are > 0; a position must agree with the moment derivatives "
+        "(r x F across the thrust, within 2 % of |r| |F|)",
     )
 
     @model_validator(mode="after")
@@ -522,15 +524,16 @@ def _check_moment_arm(derivatives: dict, basis: dict) -> None:
         return
     F = np.array([derivatives.get(ax, 0.0) for ax in _FORCE_AXES], dtype=float)
     M = np.array([derivatives.get(ax, 0.0) for ax in AXES[3:]], dtype=float)
-    scale = float(np.linalg.norm(r) * np.linalg.norm(F))
-    if not (np.all(np.isfinite(F)) and np.all(np.isfinite(M))) or scale == 0.0 or not math.isfinite(scale):
+    with np.errstate(over="ignore", invalid="ignore"):  # huge values: _check_range refuses them
+        scale = float(np.linalg.norm(r) * np.linalg.norm(F))
+        if scale == 0.0 or not math.isfinite(scale):
+            return
+        f = F / np.linalg.norm(F)
+        across = M - (M @ f) * f
+        gap = np.abs(np.abs(across) - np.abs(np.cross(r, F)))
+    if not np.all(np.isfinite(gap)) or np.all(gap <= MOMENT_ARM_RTOL * scale):
         return
-    f = F / np.linalg.norm(F)
-    across = M - (M @ f) * f
     expected = np.cross(r, F)
-    gap = np.abs(np.abs(across) - np.abs(expected))
-    if np.all(gap <= MOMENT_ARM_RTOL * scale):
-        return
     k = int(np.argmax(gap))
     raise FieldError(
         f"derivatives.{AXES[3 + k]}",
@@ -680,7 +683,10 @@ def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
     fc = spec.flight_condition
     u0 = np.zeros(6)
     if ne.method == "cruise_drag":
-        u0[0] = 0.5 * fc.air_density_kg_m3 * ne.wing_area_m2 * fc.u_b0_m_s**2 * ne.cd0
+        try:
+            u0[0] = 0.5 * fc.air_density_kg_m3 * ne.wing_area_m2 * fc.u_b0_m_s**2 * ne.cd0
+        except OverflowError:  # a speed near 1e308 m/s: _check_range refuses the infinite effort
+            u0[0] = math.inf
     elif ne.method == "weight":
         u0[2] = -spec.mass_kg * fc.g_m_s2
     for ax, val in ne.efforts.items():
