@@ -40,8 +40,13 @@ _CONVENTIONS = """\
 ## Conventions
 
 * **Units are in the field names** (`mass_kg`, `limits_deg`, `u_b0_m_s`); every value is
-  converted once to SI on load. Numbers must be finite (`.nan`, `.inf` are refused) and a
-  boolean is not a number.
+  converted once to SI on load. Numbers must be finite (`.nan`, `.inf` are refused); a
+  boolean or a quoted number (`"1.2"`) is not a number. A key given twice in one mapping
+  is refused with its line.
+* **Physical domains**: lengths, masses, areas, thrusts and moments of inertia are
+  positive, ratios lie in [0, 1], positions are signed; a configuration's inputs and a
+  DOE's bounds are checked against the table of `ftsizing.model.domains`
+  (`ftsizing variables SCENARIO` and docs/variables.md show each variable's domain).
 * **Effector inputs**: surfaces in rad inside (files in deg), rotors in the unit of their
   limits (`limits`: a 0-1 thrust setting, `limits_N`: N, `limits_rpm`: rpm, rad/s inside).
   Derivatives are per unit of that input. A failure position (`rho1:lock@+25deg`,
