@@ -194,6 +194,13 @@ MODEL_EDITS = [
     ("partner-self", _set("effectors.0.partner", "f1"), "v.yaml: effectors[0].partner"),
     ("partner-unknown", _set("effectors.0.partner", "f9"), "v.yaml: effectors[0].partner"),
     ("partner-one-way", _set("effectors.0.partner", "f4"), "v.yaml: effectors[0].partner"),
+    ("mass-quoted", _set("mass_kg", "1.2"), "v.yaml: mass_kg"),
+    ("limits-quoted", _set("effectors.0.limits_N", ["0", "7.85"]), "v.yaml: effectors[0].limits_N"),
+    ("derivative-quoted", _set("effectors.0.derivatives.Z", "-1"), "v.yaml: effectors[0].derivatives"),
+    ("basis-arm-zero", _set("effectors.0.basis.arm_m", 0.0), "v.yaml: effectors[0].basis.arm_m"),
+    ("basis-arm-negative", _set("effectors.0.basis.arm_m", -0.225), "v.yaml: effectors[0].basis.arm_m"),
+    ("basis-spin-two", _set("effectors.0.basis.spin", 2), "v.yaml: effectors[0].basis.spin"),
+    ("basis-azimuth-moved", _set("effectors.0.basis.azimuth_deg", 90.0), "v.yaml: effectors[0].derivatives"),
 ]
 for _id, _e, _w in MODEL_EDITS:
     model_case(_id, _e, _w)
@@ -409,6 +416,8 @@ DOE = [
     ("units-seconds", {**DOE_VAR, "units": "s"}, "s.yaml: doe.design_variables[0].units"),
     ("reversed", {**DOE_VAR, "lower": 0.6, "upper": 0.35}, "s.yaml: doe.design_variables[0]"),
     ("lower-inf", {**DOE_VAR, "lower": -INF}, "s.yaml: doe.design_variables[0].lower"),
+    ("arm-negative", {**DOE_VAR, "lower": -0.5, "upper": 0.3}, "s.yaml: doe.design_variables[0].lower"),
+    ("lower-quoted", {**DOE_VAR, "lower": "0.35"}, "s.yaml: doe.design_variables[0].lower"),
     (
         "unknown-variable",
         {**DOE_VAR, "name": "data:geometry:nothing"},
@@ -444,6 +453,7 @@ for _id, _text, _w in [
     ("yaml-duplicate-colon", "name: s: t\nvehicle: v.yaml\n", "s.yaml: line 1"),
     ("yaml-empty", "", "s.yaml: empty file"),
     ("yaml-list", "- name: s\n", "s.yaml: expected a mapping"),
+    ("yaml-key-twice", "name: s\nvehicle: v.yaml\nname: t\n", "s.yaml: line 3, column 1"),
 ]:
     scenario_case(_id, _text, _w)
 _add("scenario-is-a-model", {"v.yaml": HEX}, ["assess", "v.yaml"], "v.yaml: this is a model file")
