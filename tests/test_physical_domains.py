@@ -185,8 +185,11 @@ def test_doe_bounds_above_a_fraction_are_refused(tmp_path, capsys):
 def test_check_bounds_accepts_bounds_inside_the_domain():
     check_bounds(ARMS, 0.4, 0.6)
     check_bounds("data:geometry:vtol:rotor:x", -0.5, 0.5)  # a position is signed
+    check_bounds(ARMS, None, 0.6)  # a bound left out is not checked
     with pytest.raises(InputError, match=r"f\.lower"):
         check_bounds(ARMS, 0.0, 0.6, field="f")
+    with pytest.raises(InputError, match=r"f\.upper"):
+        check_bounds(ARMS, None, -0.1, field="f")
 
 
 # --------------------------------------------------------------- plain models: basis

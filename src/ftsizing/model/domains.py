@@ -139,7 +139,7 @@ def check_value(name: str, value: float, *, source=None, field=None) -> None:
         raise InputError(_outside(name, value, domain), source=source, field=field)
 
 
-def check_bounds(name: str, lower: float, upper: float, *, source=None, field=None) -> None:
+def check_bounds(name: str, lower: float | None, upper: float | None, *, source=None, field=None) -> None:
     """Refuse design-variable bounds that leave the domain of ``name``.
 
     Both bounds must lie in the domain: a DOE or an optimiser may evaluate the
@@ -149,8 +149,9 @@ def check_bounds(name: str, lower: float, upper: float, *, source=None, field=No
     ----------
     name : str
         The FAST-OAD name of the design variable.
-    lower, upper : float
-        Its bounds, in any units of its quantity (see the module docstring).
+    lower, upper : float or None
+        Its bounds, in any units of its quantity (see the module docstring); None (a
+        bound left out) is not checked.
     source, field : str, optional
         The file, and the field of the variable (``doe.design_variables[0]``).
 
@@ -161,7 +162,7 @@ def check_bounds(name: str, lower: float, upper: float, *, source=None, field=No
     """
     domain = domain_of(name)
     for end, value in (("lower", lower), ("upper", upper)):
-        if value not in domain:
+        if value is not None and value not in domain:
             where = f"{field}.{end}" if field else end
             raise InputError(
                 f"bound {_outside(name, value, domain)}; choose bounds inside it",

@@ -481,11 +481,13 @@ def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
 
 
 def _check_doe_bounds(scenario: Scenario) -> None:
-    """Every DOE design variable's bounds inside its physical domain (a length > 0, ...)."""
-    if scenario.doe is None:
-        return
-    for i, v in enumerate(scenario.doe.design_variables):
-        check_bounds(v.name, v.lower, v.upper, source=scenario.source, field=f"doe.design_variables[{i}]")
+    """Every design variable's bounds (``doe:``, and ``optimisation:`` when the scenario has
+    one) inside its physical domain (a length > 0, ...); a bound left out is not checked."""
+    for section in ("doe", "optimisation"):
+        variables = getattr(getattr(scenario, section, None), "design_variables", None) or []
+        for i, v in enumerate(variables):
+            where = f"{section}.design_variables[{i}]"
+            check_bounds(v.name, v.lower, v.upper, source=scenario.source, field=where)
 
 
 def _not_a_model(data, path) -> None:
