@@ -254,6 +254,17 @@ def test_an_effector_with_all_zero_derivatives_is_warned_about(tmp_path):
     assert any("'tau_p' has every derivative zero" in w for w in warnings), warnings
 
 
+def test_surfaces_in_hover_are_not_warned_about(tmp_path):
+    """A quadplane estimated in hover: its surfaces act on nothing there, as they should."""
+    data = copy.deepcopy(_load(TEMPLATES / "configuration_quadplane.yaml"))
+    data["conditions"] = sorted(data["conditions"], key=lambda c: c["speed_m_s"])  # hover first
+    assert data["conditions"][0]["speed_m_s"] == 0
+    (tmp_path / "v.yaml").write_text(yaml.safe_dump(data), encoding="utf-8")
+    vehicle = fts.load_vehicle(tmp_path / "v.yaml")
+    assert any(e.kind == "surface" and not e.derivatives.any() for e in vehicle.effectors)
+    assert not any("every derivative zero" in w for w in plausibility_warnings(vehicle))
+
+
 # --------------------------------------------------------------- the table itself
 def test_every_configuration_input_has_a_domain():
     """Only a product of inertia may be any real number among a design's inputs."""

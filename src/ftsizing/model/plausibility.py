@@ -14,7 +14,8 @@ printed by the command line and stored in the results (``warnings: [...]``).
   bundled hexacopters, 1 kg/m³ for the hybrid).
 * **An effector that acts on nothing.** A column of the control effectiveness
   (eq 4's B_f, linear and even parts) that is zero on all six axes X Y Z L M N:
-  the effector cannot help any failure case, and its loss changes nothing.
+  the effector cannot help any failure case, and its loss changes nothing. Surfaces in
+  hover are not warned about: without airspeed they act on nothing by design.
 """
 
 from __future__ import annotations
@@ -62,8 +63,14 @@ def _size_m(vehicle) -> tuple[float, str] | None:
 
 
 def _inert_effectors(vehicle) -> list[str]:
-    """Names of the effectors whose derivatives are zero on all six axes."""
-    return [e.name for e in vehicle.effectors if not np.any(np.asarray(e.derivatives, dtype=float))]
+    """Names of the effectors whose derivatives are zero on all six axes (in hover, the
+    surfaces excepted: without airspeed they carry no effort, as a configuration estimates)."""
+    hover = vehicle.flight.u_b0 == 0.0
+    return [
+        e.name
+        for e in vehicle.effectors
+        if not np.any(np.asarray(e.derivatives, dtype=float)) and not (hover and e.kind == "surface")
+    ]
 
 
 def plausibility_warnings(vehicle) -> list[str]:
