@@ -138,6 +138,14 @@ def test_quoted_configuration_value_is_refused(tmp_path, capsys):
     assert "'3.5'" in line
 
 
+@pytest.mark.parametrize("spin", [True, "1"])
+def test_a_spin_is_a_number(tmp_path, capsys, spin):
+    """``spin: true`` was read as +1 (a Literal of numbers took the boolean)."""
+    data = _multirotor()
+    data["rotors"][0]["spin"] = spin
+    _refused(tmp_path, capsys, {"v.yaml": data}, "v.yaml", "rotors[0].spin")
+
+
 def test_strings_where_strings_belong_still_load(tmp_path):
     data = copy.deepcopy(HEX)
     data["name"] = "123"  # a name that looks like a number is still a name

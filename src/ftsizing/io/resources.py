@@ -73,11 +73,20 @@ def _arms(annotation) -> tuple:
     return (annotation,)
 
 
-def _takes_text(arm) -> bool:
-    """An annotation that takes a string or a boolean as it is (str, Literal, bool, Any, a model)."""
-    if arm in (str, bool, Any) or get_origin(arm) is Literal:
+def _takes_as_is(arm, value) -> bool:
+    """``arm`` takes the string or boolean ``value`` as it is (str, bool, Any, such a Literal, a model)."""
+    if arm is Any or (isinstance(arm, type) and issubclass(arm, BaseModel)):
         return True
-    return isinstance(arm, type) and issubclass(arm, BaseModel)
+    if get_origin(arm) is Literal:
+        return any(type(a) is type(value) for a in get_args(arm))
+    return arm is type(value)
+
+
+def _numeric(arm) -> bool:
+    """``arm`` takes only numbers: float, int, or a Literal of numbers (``spin: 1 | -1``)."""
+    if get_origin(arm) is Literal:
+        return all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in get_args(arm))
+    return arm in (float, int)
 
 
 def _describe(value) -> str:
@@ -95,9 +104,9 @@ def _not_a_number(annotation, value, where: str = "") -> tuple[str, str] | None:
     """
     arms = _arms(annotation)
     if isinstance(value, (bool, str)):
-        if any(_takes_text(a) for a in arms):
+        if any(_takes_as_is(a, value) for a in arms):
             return None
-        return (where, _describe(value)) if any(a in (float, int) for a in arms) else None
+        return (where, _describe(value)) if any(_numeric(a) for a in arms) else None
     if isinstance(value, (list, tuple)):
         for arm in arms:
             origin, args = get_origin(arm), get_args(arm)
