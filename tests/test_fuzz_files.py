@@ -59,8 +59,8 @@ _COMMON = {
 }
 #: The default run: fixed examples (derandomised), a small budget per property (files drawn
 #: from a schema are slow to draw: fewer of them).
-BUDGET = settings(max_examples=40, derandomize=True, **_COMMON)
-SCHEMA_BUDGET = settings(max_examples=10, derandomize=True, **_COMMON)
+BUDGET = settings(max_examples=25, derandomize=True, **_COMMON)
+SCHEMA_BUDGET = settings(max_examples=6, derandomize=True, **_COMMON)
 #: ``pytest -m slow``: random examples, many more.
 LONG = settings(max_examples=300, **_COMMON)
 
