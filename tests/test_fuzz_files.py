@@ -390,6 +390,18 @@ REGRESSIONS = [
         {"v.yaml": HEX, "s.yaml": {**SCENARIO, "vehicle": ""}},
         "s.yaml: vehicle",
     ),
+    # two effectors of one name in a configuration: refused without a field
+    (
+        "configuration-effector-twice",
+        {"v.yaml": _with(_QUADPLANE, "rotors/0/name", _QUADPLANE["surfaces"][0]["name"])},
+        "v.yaml: rotors[0].name",
+    ),
+    # cruise_axes with an axis twice: refused by the vehicle, without the file
+    (
+        "configuration-cruise-axes-twice",
+        {"v.yaml": {**CONFIGURATIONS["configuration_fixed_wing"], "cruise_axes": ["X", "L", "M", "N", "X"]}},
+        "v.yaml: cruise_axes",
+    ),
     # a key holding a line separator split the one-line refusal in two
     ("key-with-a-line-break", {"v.yaml": {**HEX, "extra\u2028key": 1}}, "v.yaml: extra\\u2028key"),
 ]

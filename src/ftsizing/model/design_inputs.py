@@ -32,10 +32,10 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel
+from ftsizing.io.resources import FieldError, StrictModel
 from ftsizing.model.conditions import ConditionSpec
 from ftsizing.model.domains import check_value
 
@@ -212,12 +212,22 @@ class ConfigurationSpec(StrictModel):
         ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
     )
 
+    @field_validator("cruise_axes")
+    @classmethod
+    def _distinct_axes(cls, v):
+        if len(set(v)) != len(v):
+            raise ValueError(f"expected distinct axes, got {v}")
+        return v
+
     @model_validator(mode="after")
     def _names(self):
+        fields = [f"surfaces[{i}].name" for i in range(len(self.surfaces))]
+        fields += [f"rotors[{j}].name" for j in range(len(self.rotors))]
         names = [e.name for e in (*self.surfaces, *self.rotors)]
-        dup = sorted({n for n in names if names.count(n) > 1})
-        if dup:
-            raise ValueError(f"duplicate effector names {dup}")
+        for k, n in enumerate(names):
+            if n in names[:k]:
+                first = fields[names.index(n)]
+                raise FieldError(fields[k], f"duplicate effector names [{n!r}] ({first} has that name too)")
         return self
 
 
