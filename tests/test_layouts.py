@@ -320,8 +320,9 @@ def test_hinge_fraction_outside_the_chord(value):
     data = _elevon_wing()
     data["inputs"]["data:geometry:wing:elevon:chord_ratio"] = _q(value)
     err = _error(data)
-    assert err.field == "inputs.data:geometry:wing:elevon:chord_ratio"
-    assert "(0, 1]" in err.reason and str(value) in err.reason
+    # the physical domain of a hinge fraction refuses it at load, at the input's value
+    assert err.field == "inputs.data:geometry:wing:elevon:chord_ratio.value"
+    assert "(0, 1]" in err.reason and f"= {value:g} " in err.reason
 
 
 @pytest.mark.parametrize("edge, value", [("outer", 1.1), ("inner", -0.1), ("inner", 1.0), ("outer", 0.3)])
@@ -329,8 +330,11 @@ def test_span_fraction_beyond_its_panel(edge, value):
     data = _elevon_wing()
     data["inputs"][f"data:geometry:wing:elevon:span_ratio:{edge}"] = _q(value)
     err = _error(data)
-    assert err.field == f"inputs.data:geometry:wing:elevon:span_ratio:{edge}"
-    assert "panel" in err.reason
+    field = f"inputs.data:geometry:wing:elevon:span_ratio:{edge}"
+    if 0.0 <= value <= 1.0:  # a fraction, but not of this panel: the layout refuses it
+        assert err.field == field and "panel" in err.reason
+    else:  # not a fraction at all: its physical domain refuses it first, at its value
+        assert err.field == f"{field}.value" and "[0, 1]" in err.reason
 
 
 def test_control_surface_on_a_missing_panel():

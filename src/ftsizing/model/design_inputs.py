@@ -37,11 +37,12 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel
+from ftsizing.io.resources import FieldError, StrictModel
 from ftsizing.model.conditions import ConditionSpec
+from ftsizing.model.domains import check_value
 from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SURFACE_PANEL
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
@@ -270,12 +271,22 @@ class ConfigurationSpec(StrictModel):
         ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
     )
 
+    @field_validator("cruise_axes")
+    @classmethod
+    def _distinct_axes(cls, v):
+        if len(set(v)) != len(v):
+            raise ValueError(f"expected distinct axes, got {v}")
+        return v
+
     @model_validator(mode="after")
     def _names(self):
+        fields = [f"surfaces[{i}].name" for i in range(len(self.surfaces))]
+        fields += [f"rotors[{j}].name" for j in range(len(self.rotors))]
         names = [e.name for e in (*self.surfaces, *self.rotors)]
-        dup = sorted({n for n in names if names.count(n) > 1})
-        if dup:
-            raise ValueError(f"duplicate effector names {dup}")
+        for k, n in enumerate(names):
+            if n in names[:k]:
+                first = fields[names.index(n)]
+                raise FieldError(fields[k], f"duplicate effector names [{n!r}] ({first} has that name too)")
         return self
 
 
@@ -285,7 +296,9 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
     Raises
     ------
     InputError
-        An unknown variable, an unknown unit or a unit of the wrong quantity.
+        An unknown variable, an unknown unit or a unit of the wrong quantity, or a
+        value outside the variable's physical domain
+        (:func:`ftsizing.model.domains.domain_of`: a length, mass or thrust > 0...).
     """
     out, assumed = {}, []
     for name, q in spec.inputs.items():
@@ -312,6 +325,7 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
                 field=f"{field}.units",
             )
         out[name] = q.value * factor
+        check_value(name, out[name], source=source, field=f"{field}.value")
         if q.assumed:
             assumed.append(name)
     for name, value in DEFAULTS.items():

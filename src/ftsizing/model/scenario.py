@@ -56,6 +56,7 @@ from ftsizing.io.resources import (
 )
 from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicle_at
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
+from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
@@ -149,7 +150,7 @@ class _Entry(StrictModel):
 class _Scenario(StrictModel):
     name: str
     description: str = ""
-    vehicle: str | None = None
+    vehicle: str | None = Field(None, min_length=1)
     vehicles: list[str] | None = Field(None, min_length=1)
     reference: _Reference | None = None
     requirement: _Requirement = _Requirement()
@@ -580,6 +581,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
+    _check_doe_bounds(scenario)
     return scenario
 
 
@@ -611,6 +613,16 @@ def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
         for name in scenario.vehicles:
             scenario.vehicle_at(name, c)
         scenario.reference_at(c)
+
+
+def _check_doe_bounds(scenario: Scenario) -> None:
+    """Every design variable's bounds (``doe:``, and ``optimisation:`` when the scenario has
+    one) inside its physical domain (a length > 0, ...); a bound left out is not checked."""
+    for section in ("doe", "optimisation"):
+        variables = getattr(getattr(scenario, section, None), "design_variables", None) or []
+        for i, v in enumerate(variables):
+            where = f"{section}.design_variables[{i}]"
+            check_bounds(v.name, v.lower, v.upper, source=scenario.source, field=where)
 
 
 def _not_a_model(data, path) -> None:
