@@ -176,6 +176,7 @@ class Configuration:
         inputs: dict | None = None,
         name: str | None = None,
         axes=None,
+        aero: str | None = None,
     ) -> Vehicle:
         """The vehicle estimated at ``speed`` (m/s), with ``inputs`` (SI) over the file's.
 
@@ -192,6 +193,9 @@ class Configuration:
             The condition's name (kept in ``extras``).
         axes : sequence of str, optional
             Authority axes over the defaults above.
+        aero : {'textbook', 'vlm'}, optional
+            The surfaces' aerodynamics source over the file's ``aero``
+            (:mod:`ftsizing.model.aero`).
         """
         unknown = sorted(set(inputs or {}) - set(VARIABLES))
         if unknown:
@@ -212,8 +216,11 @@ class Configuration:
         rho = v["data:environment:air_density"] if air_density is None else air_density
         g = v["data:environment:gravity"]
         B = np.real(self.effectiveness(v, speed=speed, density=rho))
-        effectors = self._effectors(B, v)
         mass = v["data:weight:mtow"]
+        A = rigid_body_state_matrix(speed, g)
+        if (aero or self.spec.aero) != "textbook" and self.spec.surfaces:
+            B, A = self._aero_source(aero or self.spec.aero, B, A, v, speed, rho, g)
+        effectors = self._effectors(B, v)
         hover = speed == 0.0
         if hover:
             u0 = hover_effort(B, mass, g, source=self.source)
@@ -245,7 +252,7 @@ class Configuration:
             mass=mass,
             inertia=self._inertia(v),
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
-            A=rigid_body_state_matrix(speed, g),
+            A=A,
             authority_axes=cond.authority_axes(default_axes),
             u0_full=u0,
             description=self.spec.description,
@@ -253,6 +260,22 @@ class Configuration:
             extras=extras,
             design=self,
         )
+
+    def _aero_source(self, aero, B, A, v, speed, rho, g):
+        """B's surface columns and A from another aerodynamics source (:mod:`ftsizing.model.aero`)."""
+        from ftsizing.model.aero import aero_state_matrix, surface_derivatives
+
+        d = surface_derivatives(self, v, speed=speed, density=rho, source=aero)
+        B = B.copy()
+        B[:, : len(self.spec.surfaces)] = d.columns
+        drag = est.cruise_drag(
+            v["data:weight:mtow"], g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
+            v["data:aerodynamics:CD0"], v["data:aerodynamics:CDi:e"],
+        )  # fmt: skip
+        A = aero_state_matrix(
+            A, d, mass=v["data:weight:mtow"], inertia=self._inertia(v), speed=speed, drag=drag, g=g
+        )
+        return B, A
 
     def at_condition(self, condition: Condition, **kw) -> Vehicle:
         """The vehicle at one of the study's :class:`Condition` (density default: the design's)."""

@@ -36,6 +36,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel
+from ftsizing.model.aero.geometry import GeometrySpec
 from ftsizing.model.conditions import ConditionSpec
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
@@ -210,6 +211,8 @@ class ConfigurationSpec(StrictModel):
     cruise_axes: list[Literal["X", "Y", "Z", "L", "M", "N"]] = Field(
         ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
     )
+    aero: Literal["textbook", "vlm"] = Field("textbook", description="source of the surfaces' derivatives")
+    geometry: GeometrySpec | None = Field(None, description="the design as a vortex-lattice model (vlm)")
 
     @model_validator(mode="after")
     def _names(self):
