@@ -48,6 +48,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.check",
     "ftsizing.cli.audit",
     "ftsizing.cli.report",
+    "ftsizing.cli.derivatives",
 ]
 
 

@@ -26,6 +26,7 @@ from ftsizing.io.csv_columns import (
     MDAO_HISTORY_CSV,
     SCENARIOS_CSV,
 )
+from ftsizing.io.derivative_schemas import DERIVATIVES_CSV, DERIVATIVES_JSON
 from ftsizing.io.schema_types import (
     GLOSSARY,
     Column,
@@ -732,6 +733,7 @@ CSV_COLUMNS = {
     "results": RESULTS_CSV,
     "audit-assessment": AUDIT_ASSESSMENT_CSV,
     "audit-kmax": AUDIT_KMAX_CSV,
+    "derivatives": DERIVATIVES_CSV,
 }
 
 OUTPUT_FILES = (
@@ -782,6 +784,12 @@ OUTPUT_FILES = (
     OutputFile("assessment.csv", ("audit",), "the same rows", columns=AUDIT_ASSESSMENT_CSV),
     OutputFile("kmax.csv", ("audit",), "K_max per (case, effector) under each index", columns=AUDIT_KMAX_CSV),
     OutputFile("audit.json", ("audit",), "the whole audit", schema=AUDIT_JSON),
+    OutputFile(
+        "derivatives.json", ("derivatives --json",), "every effector's column", schema=DERIVATIVES_JSON
+    ),
+    OutputFile(
+        "derivatives.csv", ("derivatives --csv",), "the same, one row per effector", columns=DERIVATIVES_CSV
+    ),
 )
 
 

@@ -18,6 +18,7 @@ from ftsizing.model.aero.sources import (
     design_geometry,
     surface_derivatives,
 )
+from ftsizing.model.aero.summary import derivative_summary
 
 __all__ = [
     "AERO_SOURCES",
@@ -27,6 +28,7 @@ __all__ = [
     "GeometrySpec",
     "aero_state_matrix",
     "coefficients",
+    "derivative_summary",
     "design_geometry",
     "dimensional",
     "surface_derivatives",

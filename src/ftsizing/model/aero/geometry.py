@@ -35,7 +35,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
-from ftsizing.io.resources import StrictModel
+from ftsizing.io.resources import FieldError, StrictModel
 
 __all__ = [
     "LENGTH_UNITS",
@@ -236,56 +236,48 @@ class GeometrySpec(StrictModel):
         dup = sorted({n for n in names if names.count(n) > 1})
         if dup:
             raise ValueError(f"duplicate surface names {dup}")
+        mirror = {s.name: s.mirror for s in self.surfaces}
+        for i, c in enumerate(self.controls):
+            wrong = check_control(c, mirror)
+            if wrong:
+                raise FieldError(f"controls[{i}].{wrong[0]}", wrong[1])
         return self
 
 
-def check_control(c, i: int, surfaces: dict, source=None) -> None:
-    """Refuse a control surface on a missing panel, a hinge outside (0, 1), a span beyond its panel.
+def check_control(c, surfaces: dict) -> tuple[str, str] | None:
+    """What is wrong with a control surface's placement, or None.
+
+    A control on a missing panel, a hinge fraction outside (0, 1), span fractions
+    beyond the panel ([0, 1]), or a side on a surface that is not mirrored.
 
     Parameters
     ----------
     c : ControlSpec
-    i : int
-        Its index in ``geometry.controls`` (for the field name).
     surfaces : dict
         Lifting-surface name -> its ``mirror`` flag.
-    source : str, optional
-        The file, for the message.
 
-    Raises
-    ------
-    InputError
-        Naming the file and the field.
+    Returns
+    -------
+    (field, message) or None
+        ``field`` relative to the control (``hinge_fraction``, ...).
     """
-    field = f"geometry.controls[{i}]"
     if c.surface not in surfaces:
-        raise InputError(
-            f"control surface {c.effector!r} is on {c.surface!r}, which is not a lifting surface of "
-            f"the geometry ({', '.join(surfaces)})",
-            source=source,
-            field=f"{field}.surface",
+        return "surface", (
+            f"control surface {c.effector!r} is on {c.surface!r}, which is not a lifting surface "
+            f"of the geometry ({', '.join(surfaces)})"
         )
     hinge = c.hinge_fraction if isinstance(c.hinge_fraction, tuple) else (c.hinge_fraction,)
     if not all(0.0 < h < 1.0 for h in hinge):
-        raise InputError(
-            f"hinge_fraction must be in (0, 1) (x_hinge / chord), got {c.hinge_fraction}",
-            source=source,
-            field=f"{field}.hinge_fraction",
-        )
+        return "hinge_fraction", f"hinge_fraction must be in (0, 1) (x_hinge / chord), got {c.hinge_fraction}"
     inner, outer = c.span_fractions
     if not 0.0 <= inner < outer <= 1.0:
-        raise InputError(
+        return "span_fractions", (
             f"span_fractions must satisfy 0 <= inner < outer <= 1 (fractions of the panel "
-            f"{c.surface!r}), got [{inner}, {outer}]",
-            source=source,
-            field=f"{field}.span_fractions",
+            f"{c.surface!r}), got [{inner}, {outer}]"
         )
     if c.side != "both" and not surfaces[c.surface]:
-        raise InputError(
-            f"side {c.side!r}: {c.surface!r} is not mirrored (it has no left and right halves)",
-            source=source,
-            field=f"{field}.side",
-        )
+        return "side", f"side {c.side!r}: {c.surface!r} is not mirrored (it has no left and right halves)"
+    return None
 
 
 def geometry_from_spec(spec: GeometrySpec, effectors, source=None) -> AeroGeometry:
@@ -308,13 +300,11 @@ def geometry_from_spec(spec: GeometrySpec, effectors, source=None) -> AeroGeomet
     Raises
     ------
     InputError
-        A control on a missing panel, a hinge fraction outside (0, 1), span fractions
-        beyond the panel, an unknown effector or a surface without a control.
+        An unknown effector or a surface without a control (the placement of each
+        control is checked on load, :func:`check_control`).
     """
     k = LENGTH_UNITS[spec.length_units]
-    mirror = {s.name: s.mirror for s in spec.surfaces}
     for i, c in enumerate(spec.controls):
-        check_control(c, i, mirror, source)
         if c.effector not in effectors:
             raise InputError(
                 f"{c.effector!r} is not a surface of the design ({', '.join(effectors)})",

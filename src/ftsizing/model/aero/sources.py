@@ -139,7 +139,7 @@ def surface_derivatives(design, values=None, *, speed: float, density: float, so
     base = textbook.surface_columns(design, v, speed=speed, density=density)
     if source == "textbook":
         return AeroDerivatives(source, names, base, even, q, _reference(design, v))
-    vlm.require_optvl()
+    vlm.require_optvl(design.source)
     geometry = design_geometry(design, v)
     ref = _reference(design, v, geometry)
     if q == 0.0:

@@ -97,8 +97,13 @@ class VlmSolution:
         return self.controls[:, self.effectors.index(name)]
 
 
-def require_optvl():
+def require_optvl(source=None):
     """The ``optvl`` module, or an InputError that says how to install it.
+
+    Parameters
+    ----------
+    source : str, optional
+        The model file that asked for the vlm source (named in the message).
 
     Returns
     -------
@@ -114,6 +119,7 @@ def require_optvl():
     except ImportError:  # the optional [vlm] extra
         raise InputError(
             f"the vlm aerodynamics source needs OptVL, which is not installed: {INSTALL_HINT}",
+            source=source,
             field="aero",
         ) from None
     return optvl
