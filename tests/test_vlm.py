@@ -176,30 +176,53 @@ def ultrastick():
     return got, direct, ref
 
 
+def _deviations(sol, direct) -> dict:
+    """Relative deviation of every non-zero derivative (above 1e-3 of its column) from the file's,
+    and the largest value of those that are zero in the file, relative to the column."""
+    mine = {"rho1": sol.control("rho1"), "rho2": sol.control("rho2"), "zeta": sol.control("zeta")}
+    mine["eta"] = sol.control("eta1") + sol.control("eta2")
+    out = {}
+    for name, control in FILE_CONTROLS.items():
+        theirs = direct.control(control)
+        scale = np.max(np.abs(theirs))
+        for k in range(6):
+            key = (name, vlm_module.COEFFICIENTS[k])
+            if abs(theirs[k]) > 1e-3 * scale:
+                out[key] = abs(mine[name][k] / theirs[k] - 1.0)
+            else:
+                out[key + ("zero",)] = abs(mine[name][k]) / scale
+    return out
+
+
 @needs_optvl
 def test_ultrastick_model_agrees_with_optvl_on_the_avl_file(ultrastick):
     """Every aileron, elevator and rudder derivative within 1 % of OptVL run on the lab's file.
 
     Same trimmed C_L, same reference point (the CG). The file moves both elevator halves
-    together (delev): the model's halves are summed. Derivatives below 1e-3 of their
-    column's largest are zero by symmetry in both (checked to that level).
+    together (delev): the model's halves are summed. Derivatives zero by symmetry in the
+    file (below 1e-3 of the column) are below 2e-3 of it in the model.
     """
     got, direct, _ = ultrastick
-    sol = got.solution
-    mine = {"rho1": sol.control("rho1"), "rho2": sol.control("rho2"), "zeta": sol.control("zeta")}
-    mine["eta"] = sol.control("eta1") + sol.control("eta2")
-    checked = 0
-    for name, control in FILE_CONTROLS.items():
-        theirs = direct.control(control)
-        small = 1e-3 * np.max(np.abs(theirs))
-        for k in range(6):
-            if abs(theirs[k]) > small:
-                assert mine[name][k] == pytest.approx(theirs[k], rel=0.01), (name, vlm_module.COEFFICIENTS[k])
-                checked += 1
-            else:
-                assert abs(mine[name][k]) <= 2 * small, (name, vlm_module.COEFFICIENTS[k])
-    assert checked >= 16
-    assert sol.alpha_deg == pytest.approx(direct.alpha_deg, rel=0.01)
+    dev = _deviations(got.solution, direct)
+    nonzero = {k: v for k, v in dev.items() if len(k) == 2}
+    assert len(nonzero) >= 16
+    assert max(nonzero.values()) <= 0.01, max(nonzero.items(), key=lambda kv: kv[1])
+    assert max(v for k, v in dev.items() if len(k) == 3) <= 2e-3
+    assert got.solution.alpha_deg == pytest.approx(direct.alpha_deg, rel=0.01)
+
+
+@needs_optvl
+def test_the_agreement_check_sees_a_changed_hinge_line(ultrastick):
+    """Planted: the ailerons hinged at 0.75 instead of the file's 0.817 fail the 1 % check."""
+    _, direct, _ = ultrastick
+    data = _model_data()
+    for c in data["geometry"]["controls"]:
+        if c["effector"] in ("rho1", "rho2"):
+            c["hinge_fraction"] = 0.75
+    d = configuration_from_data(data, source="planted.yaml")
+    planted = surface_derivatives(d, speed=SPEED, density=RHO, source="vlm").solution
+    dev = _deviations(planted, direct)
+    assert max(dev[("rho1", c)] for c in ("CL", "Cl")) > 0.01
 
 
 @needs_optvl
@@ -328,3 +351,36 @@ def test_design_with_aero_vlm_builds_its_vehicle_from_vlm():
     assert np.array_equal(_columns(veh), got.columns)
     tb = d.at(SPEED, aero="textbook")
     assert not np.allclose(_columns(tb), _columns(veh))
+
+
+# ------------------------------------------------------------------ the documented table
+def _table_tool():
+    import importlib.util as iu
+
+    spec = iu.spec_from_file_location("make_derivative_table", ROOT / "tools" / "make_derivative_table.py")
+    mod = iu.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@needs_optvl
+def test_three_source_table_in_the_docs_is_current():
+    tool = _table_tool()
+    assert tool.documented_table() == tool.markdown_table(), (
+        "run python tools/make_derivative_table.py --write"
+    )
+
+
+@needs_optvl
+def test_the_table_check_sees_a_stale_table(tmp_path, monkeypatch):
+    tool = _table_tool()
+    stale = tmp_path / "estimation.md"
+    text = tool.DOC.read_text(encoding="utf-8")
+    table = tool.documented_table()
+    changed = table.replace("| rho1 | L | linear | -", "| rho1 | L | linear | +", 1)
+    assert changed != table
+    stale.write_text(text.replace(table, changed), encoding="utf-8")
+    monkeypatch.setattr(tool, "DOC", stale)
+    assert tool.main(["--check"]) == 1
+    monkeypatch.setattr(tool, "DOC", tool.ROOT / "docs" / "estimation.md")
+    assert tool.main(["--check"]) == 0
