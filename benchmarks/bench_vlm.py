@@ -16,10 +16,9 @@ from __future__ import annotations
 
 import argparse
 
-from timing import median_time
-
 import ftsizing as fts
 from ftsizing.model.aero import vlm
+from timing import median_time
 
 MODELS = ("ultrastick25e_design", "fixed_wing_design")
 SPEED = 19.0
