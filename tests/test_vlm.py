@@ -372,6 +372,18 @@ def test_three_source_table_in_the_docs_is_current():
 
 
 @needs_optvl
+def test_tables_3_to_5_under_each_source_in_the_docs_are_current():
+    """The recomputed tables as documented; the rudder lock is fatal under every source."""
+    tool = _table_tool()
+    now = tool.tables_markdown()
+    documented = tool.documented_table(tool.TABLES_BEGIN, tool.TABLES_END)
+    assert documented == now, "run python tools/make_derivative_table.py --write"
+    table4 = now.split("Table 4")[1].split("Table 5")[0]
+    zeta = next(line for line in table4.splitlines() if line.startswith("| ζ |"))
+    assert zeta.count("| no ") == 6  # both vehicles, three sources
+
+
+@needs_optvl
 def test_the_table_check_sees_a_stale_table(tmp_path, monkeypatch):
     tool = _table_tool()
     stale = tmp_path / "estimation.md"
