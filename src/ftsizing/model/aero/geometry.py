@@ -153,16 +153,16 @@ class AeroGeometry:
 class _SectionSpec(StrictModel):
     """A section: leading edge x (aft), y (right), z (up) and chord, in ``length_units``."""
 
-    x: float
-    y: float
-    z: float = 0.0
-    chord: float = Field(gt=0)
+    x: float = Field(description="leading edge, aft")
+    y: float = Field(description="leading edge, right")
+    z: float = Field(0.0, description="leading edge, up")
+    chord: float = Field(gt=0, description="chord")
 
 
-class _Panels(StrictModel):
+class _VortexPanels(StrictModel):
     """Vortex-lattice resolution of one surface."""
 
-    chordwise: int = Field(11, ge=1, le=50)
+    chordwise: int = Field(11, ge=1, le=50, description="vortices along the chord (cosine spacing)")
     spanwise: int | list[int] = Field(
         30, description="strips over the whole half (or the fin), or one count per interval of sections"
     )
@@ -175,17 +175,17 @@ class _Panels(StrictModel):
         return self
 
 
-class _SurfaceSpec(StrictModel):
+class _LiftingSurface(StrictModel):
     """A lifting surface: sections from root to tip; ``mirror`` adds the left half."""
 
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", description="its name (controls name it)")
     mirror: bool = Field(False, description="the sections are the right half; the left is mirrored")
     joined: bool = Field(
         True, description="a mirrored surface's halves are one lifting surface (False: two, meeting at y = 0)"
     )
-    translate: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    sections: list[_SectionSpec] = Field(min_length=2)
-    panels: _Panels = _Panels()
+    translate: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="added to every section")
+    sections: list[_SectionSpec] = Field(min_length=2, description="root first")
+    panels: _VortexPanels = Field(_VortexPanels(), description="vortex-lattice resolution")
 
     @model_validator(mode="after")
     def _intervals(self):
@@ -211,12 +211,12 @@ class ControlSpec(StrictModel):
     span_fractions: tuple[float, float] = Field(description="(inner, outer) along the sections, in [0, 1]")
 
 
-class _Reference(StrictModel):
+class _AeroReference(StrictModel):
     """Reference values of the coefficients; defaults: the wing's area, span and mean chord."""
 
-    area: float | None = Field(None, gt=0)
-    span: float | None = Field(None, gt=0)
-    chord: float | None = Field(None, gt=0)
+    area: float | None = Field(None, gt=0, description="reference area S (length_units squared)")
+    span: float | None = Field(None, gt=0, description="reference span b")
+    chord: float | None = Field(None, gt=0, description="reference chord c")
     point: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="moment reference (the CG), x aft, y right, z up"
     )
@@ -225,10 +225,10 @@ class _Reference(StrictModel):
 class GeometrySpec(StrictModel):
     """The ``geometry:`` block of a configuration model: the design as a vortex-lattice model."""
 
-    length_units: Literal[tuple(LENGTH_UNITS)] = "m"
-    reference: _Reference = _Reference()
-    surfaces: list[_SurfaceSpec] = Field(min_length=1)
-    controls: list[ControlSpec] = []
+    length_units: Literal[tuple(LENGTH_UNITS)] = Field("m", description="unit of every length of the block")
+    reference: _AeroReference = Field(_AeroReference(), description="reference values and moment point")
+    surfaces: list[_LiftingSurface] = Field(min_length=1, description="the lifting surfaces, the wing first")
+    controls: list[ControlSpec] = Field([], description="every control surface of the design, placed")
 
     @model_validator(mode="after")
     def _names(self):
