@@ -28,7 +28,7 @@ needs_optvl = pytest.mark.skipif(
     not HAVE_OPTVL and not os.environ.get("CI"), reason="OptVL is not installed (pip install 'ftsizing[vlm]')"
 )
 ROOT = Path(__file__).resolve().parents[1]
-AVL_FILE = ROOT.parent / "shared" / "data" / "ultrastick25e" / "UltraStick25e.avl"
+AVL_FILE = ROOT / "tests" / "data" / "ultrastick25e" / "UltraStick25e.avl"
 #: the model's effector -> the AVL file's control (eta: both elevator halves together)
 FILE_CONTROLS = {"rho1": "dailR", "rho2": "dailL", "eta": "delev", "zeta": "drud"}
 SPEED, RHO = 19.0, 1.225
@@ -396,3 +396,14 @@ def test_the_table_check_sees_a_stale_table(tmp_path, monkeypatch):
     assert tool.main(["--check"]) == 1
     monkeypatch.setattr(tool, "DOC", tool.ROOT / "docs" / "estimation.md")
     assert tool.main(["--check"]) == 0
+
+
+def test_the_ultrastick_model_is_the_generators_output():
+    import importlib.util as iu
+
+    spec = iu.spec_from_file_location("make_ultrastick_design", ROOT / "tools" / "make_ultrastick_design.py")
+    tool = iu.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    assert (ROOT / "models" / "ultrastick25e_design.yaml").read_text() == tool.model_text(), (
+        "run python tools/make_ultrastick_design.py"
+    )

@@ -2,7 +2,7 @@
 
 1. the ``vlm`` source on ``models/ultrastick25e_design.yaml`` (AVL through OptVL on
    the geometry the model describes);
-2. OptVL run directly on the UAV lab's AVL file (``../shared/data/ultrastick25e``),
+2. OptVL run directly on the UAV lab's AVL file (``tests/data/ultrastick25e``),
    trimmed at the same C_L, moments about the same CG;
 3. the ``textbook`` source on the same model;
 
@@ -37,7 +37,7 @@ from ftsizing.model.aero.vlm import solve_avl_file
 from ftsizing.model.load import load_vehicle
 
 ROOT = Path(__file__).resolve().parents[1]
-AVL = ROOT.parent / "shared" / "data" / "ultrastick25e" / "UltraStick25e.avl"
+AVL = ROOT / "tests" / "data" / "ultrastick25e" / "UltraStick25e.avl"
 DOC = ROOT / "docs" / "estimation.md"
 BEGIN, END = "<!-- derivative-sources:begin -->", "<!-- derivative-sources:end -->"
 TABLES_BEGIN, TABLES_END = "<!-- source-tables:begin -->", "<!-- source-tables:end -->"

@@ -1,7 +1,7 @@
 """Write models/ultrastick25e_design.yaml from the Ultra Stick 25e's AVL model.
 
 The University of Minnesota UAV Laboratories' AVL geometry of the E-flite Ultra
-Stick 25e (``../shared/data/ultrastick25e/UltraStick25e.avl``, MIT licence, inches)
+Stick 25e (``tests/data/ultrastick25e/UltraStick25e.avl``, unchanged, MIT licence, inches)
 becomes a ``fixed_wing`` configuration model with a ``geometry:`` block: the wing
 (its right half, mirrored), the horizontal tail (mirrored: elevator halves
 separate) and the fin, every section and hinge line as the file has them; the
@@ -22,7 +22,7 @@ from itertools import pairwise
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-AVL = ROOT.parent / "shared" / "data" / "ultrastick25e" / "UltraStick25e.avl"
+AVL = ROOT / "tests" / "data" / "ultrastick25e" / "UltraStick25e.avl"
 OUT = ROOT / "models" / "ultrastick25e_design.yaml"
 IN = 0.0254
 ALL_MOVING = 0.001
@@ -120,7 +120,8 @@ def _trapezoid_mac(root, tip, height, x_root, x_tip):
     return mac, x_root + eta * (x_tip - x_root), eta * height
 
 
-def main() -> None:
+def model_text() -> str:
+    """The model file's text, from the AVL file."""
     avl = read_avl(AVL)
     s = avl["surfaces"]
     wing = s["WingR"]
@@ -251,7 +252,11 @@ def main() -> None:
     controls("eta1", "htail", "right", elev)
     controls("eta2", "htail", "left", elev)
     controls("zeta", "fin", None, _pieces(fin_sections, "drud"))
-    OUT.write_text("\n".join(L) + "\n")
+    return "\n".join(L) + "\n"
+
+
+def main() -> None:
+    OUT.write_text(model_text())
     print(f"wrote {OUT.relative_to(ROOT)}")
 
 
