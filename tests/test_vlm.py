@@ -336,10 +336,20 @@ def test_state_matrix_gains_the_stability_derivatives():
     assert A[q, w] < 0  # M_w < 0: statically stable
     assert A[r, v] > 0  # N_v > 0: weathercock stable
     assert A[u, u] < 0 and A[w, u] == pytest.approx(-2 * 9.80 / SPEED)
+    assert A[u, w] > 0  # the lift turns forward with α: X_w = q S (C_L - C_Dα) / (m V)
     kin = [(6, 3), (7, 4), (8, 5), (0, 7), (1, 6)]
     assert all(A[i, j] == rigid[i, j] for i, j in kin)
     res = fts.assess(veh, fts.FailureCase.parse("rho1:loss"))
     assert res.rank_full
+
+
+@needs_optvl
+def test_state_matrix_figures_of_the_docs():
+    """docs/estimation.md quotes the Ultra Stick's Z_w, M_w, M_q, L_p, N_r to 0.1."""
+    A = _design().at(SPEED).A
+    quoted = {(2, 2): -7.6, (4, 2): -16.1, (4, 4): -14.6, (3, 3): -16.0, (5, 5): -1.4}
+    for (i, j), value in quoted.items():
+        assert round(A[i, j], 1) == value, (i, j, A[i, j])
 
 
 @needs_optvl

@@ -22,7 +22,8 @@ Not estimated: the stability derivatives. The state matrix is the rigid body's
 (gravity and kinematics about level flight: u̇ = −g θ, v̇ = g φ − u_0 r,
 ẇ = u_0 q, φ̇ = p, θ̇ = q, ψ̇ = r; Nelson 1998, ch. 3, with every aerodynamic
 stability derivative set to zero), enough for the rank test to see which axes
-the effectors reach.
+the effectors reach. With ``aero: vlm`` (:mod:`ftsizing.model.aero`) the surfaces'
+columns come from AVL through OptVL and the state matrix gains AVL's stability derivatives.
 """
 
 from __future__ import annotations

@@ -165,7 +165,10 @@ def aero_state_matrix(
               \\dot p, \\dot q, \\dot r \\mathrel{+}= I^{-1} F_{s,LMN}
 
     (Etkin and Reid, *Dynamics of Flight*, 3rd ed., 1996, ch. 4, the linear
-    equations in dimensional derivatives). The speed derivatives are those of a
+    equations in dimensional derivatives). AVL's stability axes turn with α, the
+    body-fixed axes of the state do not: the trimmed lift and drag add
+    X_α = q S C_L and Z_α = −D (Nelson, *Flight Stability and Automatic Control*,
+    1998, §3.5: C_Xα = C_L − C_Dα, C_Zα = −(C_Lα + C_D)). The speed derivatives are those of a
     dynamic pressure ∝ V² at trim (AVL is incompressible): X_u = −2D/(mV),
     Z_u = −2g/V, M_u = 0 (Nelson, *Flight Stability and Automatic Control*, 1998,
     §3.5 with C_Du = C_Lu = C_mu = 0).
@@ -206,6 +209,9 @@ def aero_state_matrix(
         F = dimensional(sol.stability[state], derivs.q, S, b, c) * k
         out[0:3, col] += F[:3] / mass
         out[3:6, col] += Iinv @ F[3:]
+    # the body-fixed axes see the trimmed lift and drag turn with α (Nelson §3.5, C_Xα and C_Zα)
+    out[0, 2] += derivs.q * S * sol.cl / (mass * speed)
+    out[2, 2] += -drag / (mass * speed)
     out[0, 0] += -2.0 * drag / (mass * speed)
     out[2, 0] += -2.0 * g / speed
     return out
