@@ -137,8 +137,13 @@ def test_snapshot_covers_every_bundled_configuration():
         for p in files
         if "configuration" in (yaml.safe_load(p.read_text(encoding="utf-8")) or {})
     }
-    # the layouts added with the geometry-driven columns have their own tests below
-    new = {"models/flying_wing_x8_design.yaml", "models/vtail_design.yaml"}
+    # the layouts added with the geometry-driven columns have their own tests below; the
+    # Ultra Stick 25e from its AVL geometry has the vortex-lattice source's (tests/test_vlm.py)
+    new = {
+        "models/flying_wing_x8_design.yaml",
+        "models/vtail_design.yaml",
+        "models/ultrastick25e_design.yaml",
+    }
     assert {k.split("::")[0] for k in SNAPSHOT} == designs - new
 
 

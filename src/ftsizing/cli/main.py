@@ -46,6 +46,7 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.variables",
     "ftsizing.cli.audit",
     "ftsizing.cli.report",
+    "ftsizing.cli.derivatives",
 ]
 
 

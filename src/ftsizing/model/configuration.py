@@ -26,7 +26,9 @@ Not estimated: the stability derivatives. The state matrix is the rigid body's
 stability derivative set to zero), enough for the rank test to see which axes
 the effectors reach; a file may add the static stability derivatives C_mα and
 C_nβ (``data:aerodynamics:aircraft:cruise:CmAlpha``, ``...:CnBeta``), through which
-a flying wing reaches its pitch attitude and its yaw (:func:`_state_matrix`).
+a flying wing reaches its pitch attitude and its yaw (:func:`_state_matrix`). With
+``aero: vlm`` (:mod:`ftsizing.model.aero`) the surfaces' columns come from AVL through
+OptVL and the state matrix gains AVL's stability derivatives instead.
 """
 
 from __future__ import annotations
@@ -185,6 +187,7 @@ class Configuration:
         inputs: dict | None = None,
         name: str | None = None,
         axes=None,
+        aero: str | None = None,
     ) -> Vehicle:
         """The vehicle estimated at ``speed`` (m/s), with ``inputs`` (SI) over the file's.
 
@@ -201,6 +204,9 @@ class Configuration:
             The condition's name (kept in ``extras``).
         axes : sequence of str, optional
             Authority axes over the defaults above.
+        aero : {'textbook', 'vlm'}, optional
+            The surfaces' aerodynamics source over the file's ``aero``
+            (:mod:`ftsizing.model.aero`).
         """
         unknown = sorted(set(inputs or {}) - set(VARIABLES))
         if unknown:
@@ -226,8 +232,13 @@ class Configuration:
             except OverflowError:
                 B = inertia = None
         _require_finite(self, v, speed, B, inertia)
-        effectors = self._effectors(B, v)
         mass = v["data:weight:mtow"]
+        source = aero or self.spec.aero
+        if source != "textbook" and self.spec.surfaces:  # AVL's stability derivatives, not the file's
+            B, A = self._aero_source(source, B, rigid_body_state_matrix(speed, g), v, speed, rho, g)
+        else:
+            A = _state_matrix(v, speed, rho, g, inertia)
+        effectors = self._effectors(B, v)
         hover = speed == 0.0
         if hover:
             u0 = hover_effort(B, mass, g, source=self.source)
@@ -256,14 +267,13 @@ class Configuration:
         extras = {"condition": cond.name, "assumed": list(self.assumed), "configuration": self.family}
         if self.family != "multirotor":
             extras.update(wing_span_m=v[f"{_WING}:span"], mean_aerodynamic_chord_m=v[f"{_WING}:MAC:length"])
-        inertia = self._inertia(v)
         return Vehicle(
             name=self.name,
             effectors=effectors,
             mass=mass,
             inertia=inertia,
             flight=FlightCondition(float(speed), float(rho), 0.0, g),
-            A=_state_matrix(v, speed, rho, g, inertia),
+            A=A,
             authority_axes=cond.authority_axes(default_axes),
             u0_full=u0,
             description=self.spec.description,
@@ -271,6 +281,22 @@ class Configuration:
             extras=extras,
             design=self,
         )
+
+    def _aero_source(self, aero, B, A, v, speed, rho, g):
+        """B's surface columns and A from another aerodynamics source (:mod:`ftsizing.model.aero`)."""
+        from ftsizing.model.aero import aero_state_matrix, surface_derivatives
+
+        d = surface_derivatives(self, v, speed=speed, density=rho, source=aero)
+        B = B.copy()
+        B[:, : len(self.spec.surfaces)] = d.columns
+        drag = est.cruise_drag(
+            v["data:weight:mtow"], g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
+            v["data:aerodynamics:CD0"], v["data:aerodynamics:CDi:e"],
+        )  # fmt: skip
+        A = aero_state_matrix(
+            A, d, mass=v["data:weight:mtow"], inertia=self._inertia(v), speed=speed, drag=drag, g=g
+        )
+        return B, A
 
     def at_condition(self, condition: Condition, **kw) -> Vehicle:
         """The vehicle at one of the study's :class:`Condition` (density default: the design's)."""

@@ -41,6 +41,7 @@ from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
+from ftsizing.model.aero.geometry import GeometrySpec
 from ftsizing.model.conditions import ConditionSpec
 from ftsizing.model.domains import check_value
 from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SURFACE_PANEL
@@ -270,6 +271,8 @@ class ConfigurationSpec(StrictModel):
     cruise_axes: list[Literal["X", "Y", "Z", "L", "M", "N"]] = Field(
         ["X", "L", "M", "N"], min_length=1, description="authority axes at speed > 0 (hover: Z L M N)"
     )
+    aero: Literal["textbook", "vlm"] = Field("textbook", description="source of the surfaces' derivatives")
+    geometry: GeometrySpec | None = Field(None, description="the design as a vortex-lattice model (vlm)")
 
     @field_validator("cruise_axes")
     @classmethod
