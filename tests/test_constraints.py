@@ -184,8 +184,8 @@ def _worst_rel(data, prob=None):
     worst = {}
     for comp, d in data.items():
         for key, v in d.items():
-            if "J_fwd" not in v:  # undeclared: NominalEffort's δ0, which carries no derivatives
-                assert key[0] == "data:control:nominal_trim", key
+            if "J_fwd" not in v:  # undeclared: NominalEffort's δ0 (local name), which carries no derivatives
+                assert key[0] == "delta0", key
                 continue
             J_fd, J_an = np.asarray(v["J_fd"]), np.asarray(v["J_fwd"])
             if prob is not None and key[1] in (BL, BNL):

@@ -105,8 +105,8 @@ def test_check_partials_smooth_components(su, box):
     prob = _problem(su, ("c", box))
     prob.final_setup()
     rng = np.random.default_rng(0)
-    for name, meta in prob.model.c.list_inputs(out_stream=None, prom_name=True, val=True):
-        if not name.startswith(("data:control", "data:sizing")):
+    for _name, meta in prob.model.c.list_inputs(out_stream=None, prom_name=True, val=True):
+        if not meta["prom_name"].startswith(("data:control", "data:sizing")):
             prob.set_val(meta["prom_name"], meta["val"] * rng.uniform(1.05, 1.3, np.shape(meta["val"])))
     if box is ControlEffectiveness:  # away from zero positions and unit thrust defaults
         for f in su.layout.families:
@@ -120,10 +120,8 @@ def test_check_partials_smooth_components(su, box):
         prob.set_val("data:control:effectiveness:even", su.vehicle.Bnl_full)
     prob.run_model()
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None)
-    if box is NominalTrim:  # δ0 is a non-smooth allocation: FD partials, declared
-        data = {
-            c: {k: v for k, v in d.items() if k[0] != "data:control:nominal_trim"} for c, d in data.items()
-        }
+    if box is NominalTrim:  # δ0 is a non-smooth allocation: FD partials, declared (local name)
+        data = {c: {k: v for k, v in d.items() if k[0] != "delta0"} for c, d in data.items()}
     assert_check_partials(data, atol=1e-8, rtol=1e-6)
 
 

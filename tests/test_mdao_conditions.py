@@ -202,10 +202,8 @@ def test_hover_partials(tmp_path):
     prob.set_val("data:weight:aircraft:MTOW", 2.3)
     prob.run_model()
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None, compact_print=True)
-    data = {
-        c: {k: v for k, v in d.items() if k[0] != "data:control:hover:nominal_trim"} for c, d in data.items()
-    }
-    assert ("data:control:hover:nominal_effort", "data:weight:aircraft:MTOW") in data["t"]
+    data = {c: {k: v for k, v in d.items() if k[0] != "delta0"} for c, d in data.items()}  # local names
+    assert ("u0", "mtow") in data["t.box"]
     assert_check_partials(data, atol=1e-8, rtol=1e-5)
 
 

@@ -33,9 +33,10 @@ def test_shared_sizing_results_equal_case_by_case(su, monkeypatch):
     solves = []
     solver = problem.solve_exact_bnb
     monkeypatch.setattr(problem, "solve_exact_bnb", lambda *a, **k: solves.append(1) or solver(*a, **k))
-    shared = size_cases(su, su.vehicle, rho, sizable, share=True)
+    kw = dict(alpha=su.alpha, sizing_options=su.sizing_options)
+    shared = size_cases(su.vehicle, su.cases, rho, sizable, share=True, **kw)
     n_shared = len(solves)
-    alone = size_cases(su, su.vehicle, rho, sizable)
+    alone = size_cases(su.vehicle, su.cases, rho, sizable, **kw)
     assert 0 < n_shared < len(solves) - n_shared == sum(r is not None for r in alone)
     for case, a, b in zip(su.cases, shared, alone):
         if b is None:

@@ -22,7 +22,7 @@ from ftsizing.controllability.sign_search import Signs
 from ftsizing.controllability.trim import sign_patterns
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case
-from ftsizing.mdao.boxes.sizing_allocation import _frozen
+from ftsizing.mdao.boxes.sizing_allocation import frozen_effectors
 from ftsizing.mdao.boxes.xacai import reference_index
 from ftsizing.sizing import EPSILON, LAMBDA, exact, sign_bnb
 from ftsizing.sizing.exact import (
@@ -188,7 +188,12 @@ def paper_bounds():
     opts = {k: v for k, v in su.sizing_options.items() if k in ("k_caps", "degenerate", "index")}
     return [
         bind(
-            for_case(su.vehicle, c), c, alpha=su.alpha, rho_ref=rho, frozen=_frozen(su, su.vehicle, c), **opts
+            for_case(su.vehicle, c),
+            c,
+            alpha=su.alpha,
+            rho_ref=rho,
+            frozen=frozen_effectors(su.vehicle, c, su.sizing_options.get("extra_frozen", ())),
+            **opts,
         )
         for c in su.cases
     ]

@@ -24,8 +24,8 @@ import ftsizing as fts
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case, vehicle_from_arrays
-from ftsizing.mdao.boxes.sizing_allocation import RESIDUAL, SizingAllocation, _frozen, size_cases
-from ftsizing.mdao.variables import BL, BNL, DELTA_CASES, K_CASES, LOWER, RHO_REF, SIZABLE, U0, UPPER
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocationComp
+from ftsizing.mdao.variables import BL, BNL, K_CASES, LOWER, RHO_REF, U0, UPPER
 from ftsizing.sizing.problem import size_case
 from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
@@ -153,17 +153,17 @@ def test_symmetric_surfaces_at_the_requirement_are_not_regular(paper):
 
 
 # ------------------------------------------------------------------- the MDAO box
-class _PolishedBox(SizingAllocation):
+class _PolishedBox(SizingAllocationComp):
     """The box with each sized case refined on its active set: the FD reference of the box
     (its own outputs carry the exact solver's ~1e-10 accuracy, see :func:`polished`)."""
 
     def compute(self, inputs, outputs):
         super().compute(inputs, outputs)
-        su, veh = self.su, self.vehicle_from_inputs(inputs)
-        rho = float(inputs[self.var(RHO_REF)][0])
+        veh = self.vehicle_from_inputs(inputs)
+        rho = float(inputs["rho_ref"][0])
         opts = {k: v for k, v in self._case_kwargs().items() if k in ("lam", "eps", "k_caps", "degenerate")}
-        results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
-        for j, (case, r) in enumerate(zip(su.cases, results)):
+        results = self.size(veh, rho, inputs["sizable"] > 0.5)
+        for j, (case, r) in enumerate(zip(self.options["cases"], results)):
             p = (
                 None
                 if r is None
@@ -171,18 +171,18 @@ class _PolishedBox(SizingAllocation):
                     for_case(veh, case),
                     case,
                     r,
-                    alpha=su.alpha,
+                    alpha=self.options["alpha"],
                     rho_ref=rho,
-                    frozen=_frozen(su, veh, case),
+                    frozen=self.frozen(veh, case),
                     **opts,
                 )
             )
             if p is not None:
-                outputs[self.var(K_CASES)][j], outputs[self.var(DELTA_CASES)][j] = p[0], p[1]
-                outputs[self.var(RESIDUAL)][j] = p[2]
+                outputs["K"][j], outputs["delta0"][j] = p[0], p[1]
+                outputs["residual"][j] = p[2]
 
 
-def _box(tmp_path, failures, alpha, box=SizingAllocation):
+def _box(tmp_path, failures, alpha, box=SizingAllocationComp):
     d = yaml.safe_load(Path(find_resource("paper_case_study", "scenarios")).read_text())
     d.update(failures=failures, name="few")
     d.pop("doe", None)
@@ -193,7 +193,8 @@ def _box(tmp_path, failures, alpha, box=SizingAllocation):
     veh = su.vehicle
     ref = veh.without(["tau1", "tau2", "tau3", "tau4"])
     prob = om.Problem(reports=False)
-    prob.model.add_subsystem("box", box(setup=su), promotes=["*"])
+    comp = box.from_setup(su)
+    prob.model.add_subsystem("box", comp, promotes=comp.promotes())
     prob.setup()
     for name, val in (
         (BL, veh.Bl_full),
@@ -217,10 +218,10 @@ def test_check_partials_of_the_sizing_box_at_a_regular_point(tmp_path):
         method="fd", form="central", step=1e-6, out_stream=None, excludes=[], includes=["box"]
     )
     box = prob.model.box
-    assert box.fallbacks == {"rho1:lock@-25deg, tau2:loss": f"one-sided in {LOWER}"}
-    data = {c: {k: v for k, v in d.items() if k[1] != LOWER} for c, d in data.items()}
+    assert box.fallbacks == {"rho1:lock@-25deg, tau2:loss": "one-sided in lower"}  # local names
+    data = {c: {k: v for k, v in d.items() if k[1] != "lower"} for c, d in data.items()}
     assert_check_partials(data, atol=1e-8, rtol=1e-5)
-    J = data["box"][(DELTA_CASES, BL)]["J_fwd"]
+    J = data["box"][("delta0", "Bl")]["J_fwd"]
     assert np.abs(J).max() > 1e-2  # a real dependence is compared
 
 

@@ -1,27 +1,43 @@
-"""What every ftsizing OpenMDAO component shares: the scenario it is set up from.
+"""What the ftsizing OpenMDAO systems share: local variable names, their options, the set-up.
 
-A component is built either from a scenario (name or path, the option a FAST-OAD
-configuration sets: ``scenario: paper_case_study``) or from an already resolved
-:class:`~ftsizing.mdao.design.MdaoSetup` (``setup=...``, what
-:class:`~ftsizing.mdao.groups.sizing_loop.FaultTolerantSizing` passes down so that the
-scenario is read once). A box of one flight condition also gets ``condition=c``
-(the index of the setup's condition) or, as an option a FAST-OAD configuration
-sets, ``condition: cruise`` (the condition's name); by default the first (often
-the only) condition. Its variables are that condition's
-(:func:`~ftsizing.mdao.points.point_name`).
+**Boxes** (the loop's components) use local variable names (``Bl``, ``mtow``,
+``k_max``, ``<family>:initial_spec``) and take what they need as declared options
+(the vehicle, the failure cases, k_cap, the index, ...; objects with
+``recordable=False``), so that a box is built and tested from a vehicle alone.
+Each box says which FAST-OAD name each local name stands for
+(:meth:`LocalNames.fastoad_names`, at one flight condition's key,
+:func:`~ftsizing.mdao.points.point_name`); a group adds it with
+``promotes=box.promotes(key)``, OpenMDAO's ``(local, promoted)`` aliases. One
+subgroup per condition promoting its boxes to that condition's names is the
+multipoint model.
+
+**Groups** take the scenario (option ``scenario``, the one a FAST-OAD
+configuration sets) or an already resolved
+:class:`~ftsizing.mdao.design.MdaoSetup` (keyword ``setup=...``), resolve it once
+(:class:`ScenarioOptions`) and pass the boxes their options
+(``Box.from_setup(su, c)``). A system of one flight condition also gets
+``condition=c`` (the index of the setup's condition) or, as an option a FAST-OAD
+configuration sets, ``condition: cruise`` (the condition's name); by default the
+first (often the only) condition.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import openmdao.api as om
 
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
+from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, U0, UPPER
 from ftsizing.model.vehicle import rigid_body_state_matrix
 
 __all__ = [
+    "MODEL_NAMES",
+    "FastoadNames",
+    "LocalNames",
     "ScenarioOptions",
+    "VehicleModelInputs",
     "check_pattern",
     "for_case",
     "hover_state_matrix",
@@ -96,7 +112,7 @@ class ScenarioOptions:
         return self.su.conditions[self.condition_index]
 
     def var(self, name: str) -> str:
-        """The variable ``name`` at this box's condition."""
+        """The variable ``name`` at this system's condition."""
         return self.su.var(name, self.condition_index)
 
     def add_vehicle_inputs(self) -> None:
@@ -128,6 +144,181 @@ class ScenarioOptions:
             inputs[self.var(U0)],
             mass=mass,
         )
+
+
+class LocalNames:
+    """Mix-in of a box with local variable names: their FAST-OAD names, the options it needs.
+
+    A box declares its options in ``initialize`` (:meth:`declare_defaults` among
+    them), names its variables locally and maps each local name to its FAST-OAD
+    name in :meth:`fastoad_names`. :meth:`from_setup` builds the box from a
+    resolved set-up, its inputs' initial values the set-up's initial design.
+    """
+
+    def fastoad_names(self, key: str | None = None) -> dict[str, str]:
+        """Local name -> FAST-OAD name of every variable, at the condition ``key``.
+
+        Parameters
+        ----------
+        key : str or None
+            The condition's key (:func:`~ftsizing.mdao.points.condition_key`); None
+            for the one-point names of the sizing paper's loop.
+
+        Returns
+        -------
+        dict
+            The aliases, in declaration order.
+        """
+        raise NotImplementedError
+
+    def promotes(self, key: str | None = None) -> list[tuple[str, str]]:
+        """The ``promotes=`` list that gives the box its FAST-OAD names at ``key``.
+
+        Parameters
+        ----------
+        key : str or None
+            As in :meth:`fastoad_names`.
+
+        Returns
+        -------
+        list of (str, str)
+            ``(local, FAST-OAD)`` pairs, OpenMDAO's promotion aliases.
+        """
+        return list(self.fastoad_names(key).items())
+
+    @classmethod
+    def options_from_setup(cls, su: MdaoSetup, c: int) -> dict:
+        """The box's options for condition ``c`` of the set-up ``su`` (keyword arguments)."""
+        raise NotImplementedError
+
+    @classmethod
+    def from_setup(cls, su: MdaoSetup, c: int = 0, **kwargs):
+        """The box for condition ``c`` of ``su``, its inputs' initial values the initial design.
+
+        Parameters
+        ----------
+        su : MdaoSetup
+            The resolved set-up.
+        c : int
+            Index of the flight condition in ``su.conditions``.
+        **kwargs
+            Further options of the box.
+
+        Returns
+        -------
+        LocalNames
+            The box, not yet set up.
+        """
+        box = cls(**cls.options_from_setup(su, c), **kwargs)
+        names = box.fastoad_names(su.keys[c])
+        box.options["defaults"] = {k: su.design[n] for k, n in names.items() if n in su.design}
+        return box
+
+    def declare_defaults(self) -> None:
+        """Declare the option ``defaults`` (local name -> initial value of an input)."""
+        self.options.declare(
+            "defaults",
+            default={},
+            types=dict,
+            recordable=False,
+            desc="local input name -> its initial value (the initial design); absent: a neutral value",
+        )
+
+    def default(self, name: str, fallback):
+        """The initial value of the input ``name``: the option ``defaults``' or ``fallback``."""
+        return self.options["defaults"].get(name, fallback)
+
+
+#: Local names of the linear model's arrays (:class:`VehicleModelInputs`) -> FAST-OAD names.
+MODEL_NAMES = {"Bl": BL, "Bnl": BNL, "lower": LOWER, "upper": UPPER, "u0": U0}
+
+
+class VehicleModelInputs(LocalNames):
+    """Mix-in of a box that reads the linear model the effectiveness box produces.
+
+    Options ``vehicle`` (the template: names, linear/even pattern, flight
+    condition of its model) and ``condition`` (the flight condition the box is at;
+    None: the vehicle's own). Inputs ``Bl``, ``Bnl`` (6, m), ``lower``, ``upper``
+    (m,) and ``u0`` (6,).
+    """
+
+    def declare_vehicle_options(self) -> None:
+        """Declare the options ``vehicle`` and ``condition``."""
+        self.options.declare(
+            "vehicle", recordable=False, desc="the vehicle: effector names, linear/even pattern, limits"
+        )
+        self.options.declare(
+            "condition",
+            default=None,
+            allow_none=True,
+            recordable=False,
+            desc="flight condition of the box (ftsizing.model.conditions.Condition); None: the vehicle's own",
+        )
+
+    def model_names(self, key: str | None) -> dict[str, str]:
+        """The linear model's local names -> FAST-OAD names at the condition ``key``."""
+        return {local: point_name(name, key) for local, name in MODEL_NAMES.items()}
+
+    def add_vehicle_inputs(self) -> None:
+        """Declare the inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``."""
+        veh = self.options["vehicle"]
+        for local, val in (
+            ("Bl", np.zeros((6, veh.m))),
+            ("Bnl", np.zeros((6, veh.m))),
+            ("lower", veh.lower),
+            ("upper", veh.upper),
+            ("u0", veh.u0_full),
+        ):
+            self.add_input(local, val=val, units=None, desc=MODEL_DESC[MODEL_NAMES[local]])
+
+    @property
+    def point(self):
+        """The box's flight condition (the vehicle's own when the option is None)."""
+        from ftsizing.mdao.points import default_condition
+
+        cond = self.options["condition"]
+        return default_condition(self.options["vehicle"]) if cond is None else cond
+
+    def vehicle_from_inputs(self, inputs, mass=None):
+        """The vehicle at the box's condition with the model of the inputs (and mass).
+
+        The inputs' linear/even pattern is checked on the first call only (the point
+        a model is set up at); later calls mask the entries outside the pattern
+        (:func:`vehicle_from_arrays`), so that no perturbation makes a box fail.
+        """
+        template = self.options["vehicle"]
+        if not getattr(self, "_ft_pattern_checked", False):
+            check_pattern(template, inputs["Bl"], inputs["Bnl"])
+            self._ft_pattern_checked = True
+        return vehicle_from_arrays(
+            point_vehicle(template, self.point),
+            inputs["Bl"],
+            inputs["Bnl"],
+            inputs["lower"],
+            inputs["upper"],
+            inputs["u0"],
+            mass=mass,
+        )
+
+
+class FastoadNames(ScenarioOptions, om.Group):
+    """A box under its FAST-OAD names: what FAST-OAD registers, and a box used alone.
+
+    The group builds its box from the scenario (``box_class.from_setup``) and
+    promotes the box's local names under their FAST-OAD names at the group's
+    condition; a subclass sets ``box_class`` (and may add boxes, :meth:`boxes`).
+    """
+
+    box_class: type | None = None
+
+    def boxes(self, c: int) -> list:
+        """(name, box) pairs of condition ``c``: the ``box_class`` box alone."""
+        return [("box", self.box_class.from_setup(self.su, c))]
+
+    def setup(self):
+        c = self.condition_index
+        for name, box in self.boxes(c):
+            self.add_subsystem(name, box, promotes=box.promotes(self.su.keys[c]))
 
 
 def point_vehicle(vehicle, condition):

@@ -17,6 +17,9 @@ STATUS = "data:sizing:cases:status"
 #: Numeric, not discrete: FAST-OAD's variable lists cannot merge connected string lists.
 SOLVED = "data:sizing:cases:solved"
 SPEED = "data:mission:cruise:speed"
+#: The calibrated coefficients C of eq 34-37 (derivative = C · physical basis), fixed once
+#: at the vehicle's own condition; each condition's effectiveness box reads its own copy.
+COEFFICIENTS = "data:control:calibration:coefficients"
 DENSITY = "data:mission:cruise:air_density"
 
 # effector masses and their scaling-law references (mass.py)

@@ -19,6 +19,11 @@ loop it is reported with the K_max of the previous Gauss-Seidel pass;
 :class:`~ftsizing.mdao.boxes.mass.EffectorMass` forms the same product from the
 current pass's K_max, and at convergence the two agree.
 Every output is smooth in every input: partials are analytic.
+
+Local names (:meth:`InitialSizingComp.fastoad_names` gives their FAST-OAD names):
+``mtow``, ``k_max`` and, per family ``<f>``, ``<f>:ratio``, ``<f>:x_arm`` /
+``<f>:y_arm`` (``<f>:arm`` for a radial family), ``<f>:x`` / ``<f>:y``,
+``<f>:initial_spec``, ``<f>:spec``; ``<parent>:area`` per parent surface.
 """
 
 from __future__ import annotations
@@ -26,97 +31,143 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.variables import K_MAX, MTOW, by_family, family_desc
+from ftsizing.model.layout import PARENT_AREA_KEY
 
-__all__ = ["InitialEffectorSizing", "initial_specifications"]
+__all__ = ["InitialEffectorSizing", "InitialSizingComp", "arm_local", "initial_specifications"]
 
 
-class InitialEffectorSizing(ScenarioOptions, om.ExplicitComponent):
-    """Initial and fault-tolerant specifications of the effectors.
+def arm_local(f, axis: str) -> str:
+    """Local name of the arm that scales family ``f``'s ``axis`` coordinates."""
+    return f"{f.name}:arm" if f.radial else f"{f.name}:{axis}_arm"
 
-    Inputs: ``data:weight:aircraft:MTOW`` (kg), per surface family
-    ``<prefix>:area_ratio`` and ``<parent>:area`` (m**2), per rotor family
-    ``<system>:thrust_to_weight`` and, with positions, ``<geometry>:x_arm`` /
-    ``y_arm`` (m); ``data:sizing:K_max`` (m,).
 
-    Outputs per family: ``<prefix>:initial_area`` / ``initial_max_thrust`` (K = 1),
-    ``<prefix>:area`` / ``max_thrust`` (K_max applied) and rotor positions
-    ``<geometry>:x`` / ``y``.
+def _parent_local(f) -> str:
+    return f"{PARENT_AREA_KEY[f.parent]}:area"
+
+
+class InitialSizingComp(LocalNames, om.ExplicitComponent):
+    """Initial and fault-tolerant specifications of the effectors, local names.
+
+    Options
+    -------
+    layout : Layout
+        The effector families.
+    g : float
+        Gravity, m/s**2.
+    defaults : dict
+        Initial values of the inputs by local name.
+
+    Inputs: ``mtow`` (kg), ``k_max`` (m,), per surface family ``<f>:ratio`` and
+    ``<parent>:area`` (m**2), per rotor family ``<f>:ratio`` (T/W) and, with
+    positions, its arms (m). Outputs per family: ``<f>:initial_spec`` (K = 1),
+    ``<f>:spec`` (K_max applied) and rotor positions ``<f>:x`` / ``<f>:y``.
     """
 
-    def setup(self):
-        su = self.su
-        d = su.design
-        self.add_input(MTOW, val=d[MTOW], units="kg", desc="maximum takeoff weight")
-        self.add_input(K_MAX, val=np.ones(su.layout.m), units=None, desc="sizing factors K_max (eq 53)")
-        parents = set()
-        for f in su.layout.families:
-            tags = [by_family(f.name)]
-            self.add_input(f.ratio_name, val=d[f.ratio_name], units=None, desc=family_desc(f, "ratio"))
-            if f.kind == "surface" and f.parent_area_name not in parents:
-                parents.add(f.parent_area_name)
-                self.add_input(
-                    f.parent_area_name,
-                    val=d[f.parent_area_name],
-                    units="m**2",
-                    desc=family_desc(f, "parent_area"),
-                )
-            for arm in f.arm_names:
-                self.add_input(arm, val=d[arm], units="m", desc=family_desc(f, "arm"))
+    def initialize(self):
+        self.options.declare(
+            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+        )
+        self.options.declare("g", default=9.81, types=float, desc="gravity, m/s**2")
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"layout": su.layout, "g": float(su.vehicle.flight.g)}
+
+    def fastoad_names(self, key=None):
+        out = {"mtow": MTOW, "k_max": K_MAX}
+        for f in self.options["layout"].families:
+            out[f"{f.name}:ratio"] = f.ratio_name
+            if f.kind == "surface":
+                out[_parent_local(f)] = f.parent_area_name
             for axis in ("x", "y") if f.has_position else ():
-                position = family_desc(f, "position")
-                self.add_output(
-                    f.position_name(axis), val=np.zeros(f.size), units="m", tags=tags, desc=position
+                out[arm_local(f, axis)] = f.arm_name(axis)
+                out[f"{f.name}:{axis}"] = f.position_name(axis)
+            out[f"{f.name}:initial_spec"] = f.initial_spec_name
+            out[f"{f.name}:spec"] = f.spec_name
+        return out
+
+    def setup(self):
+        layout = self.options["layout"]
+        self.add_input("mtow", val=self.default("mtow", 1.0), units="kg", desc="maximum takeoff weight")
+        self.add_input("k_max", val=np.ones(layout.m), units=None, desc="sizing factors K_max (eq 53)")
+        self._values = {"mtow": MTOW}  # input -> the FAST-OAD name initial_specifications reads
+        for f in layout.families:
+            tags = [by_family(f.name)]
+            ratio = f"{f.name}:ratio"
+            self.add_input(ratio, val=self.default(ratio, 1.0), units=None, desc=family_desc(f, "ratio"))
+            self._values[ratio] = f.ratio_name
+            parent = _parent_local(f) if f.kind == "surface" else None
+            if parent is not None and parent not in self._values:
+                self._values[parent] = f.parent_area_name
+                self.add_input(
+                    parent, val=self.default(parent, 1.0), units="m**2", desc=family_desc(f, "parent_area")
                 )
+            for axis in ("x", "y") if f.has_position else ():
+                arm = arm_local(f, axis)
+                if arm not in self._values:
+                    self._values[arm] = f.arm_name(axis)
+                    self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=family_desc(f, "arm"))
+                position = family_desc(f, "position")
+                self.add_output(f"{f.name}:{axis}", val=np.zeros(f.size), units="m", tags=tags, desc=position)
             initial = family_desc(f, "initial_spec")
             self.add_output(
-                f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags, desc=initial
+                f"{f.name}:initial_spec", val=np.ones(f.size), units=f.spec_units, tags=tags, desc=initial
             )
             spec = family_desc(f, "spec")
-            self.add_output(f.spec_name, val=np.ones(f.size), units=f.spec_units, tags=tags, desc=spec)
+            self.add_output(f"{f.name}:spec", val=np.ones(f.size), units=f.spec_units, tags=tags, desc=spec)
 
     def setup_partials(self):
-        for f in self.su.layout.families:
+        for f in self.options["layout"].families:
             ar = np.arange(f.size)
             cols = np.array(f.columns)
-            wrt = [f.ratio_name, f.parent_area_name if f.kind == "surface" else MTOW]
-            for of in (f.initial_spec_name, f.spec_name):
+            wrt = [f"{f.name}:ratio", _parent_local(f) if f.kind == "surface" else "mtow"]
+            for of in (f"{f.name}:initial_spec", f"{f.name}:spec"):
                 self.declare_partials(of, wrt)
-            self.declare_partials(f.spec_name, K_MAX, rows=ar, cols=cols)
+            self.declare_partials(f"{f.name}:spec", "k_max", rows=ar, cols=cols)
             for axis in ("x", "y") if f.has_position else ():
                 self.declare_partials(
-                    f.position_name(axis), f.arm_name(axis), val=getattr(f, f"pattern_{axis}").reshape(-1, 1)
+                    f"{f.name}:{axis}", arm_local(f, axis), val=getattr(f, f"pattern_{axis}").reshape(-1, 1)
                 )
 
     def compute(self, inputs, outputs):
-        su = self.su
-        spec, x, y = initial_specifications(su.layout, inputs, su.vehicle.flight.g)
-        K = inputs[K_MAX]
-        for f in su.layout.families:
+        layout = self.options["layout"]
+        values = {name: inputs[local] for local, name in self._values.items()}
+        spec, x, y = initial_specifications(layout, values, self.options["g"])
+        K = inputs["k_max"]
+        for f in layout.families:
             cols = list(f.columns)
-            outputs[f.initial_spec_name] = spec[cols]
-            outputs[f.spec_name] = K[cols] * spec[cols]
+            outputs[f"{f.name}:initial_spec"] = spec[cols]
+            outputs[f"{f.name}:spec"] = K[cols] * spec[cols]
             if f.has_position:
-                outputs[f.position_name("x")] = x[cols]
-                outputs[f.position_name("y")] = y[cols]
+                outputs[f"{f.name}:x"] = x[cols]
+                outputs[f"{f.name}:y"] = y[cols]
 
     def compute_partials(self, inputs, partials):
-        su = self.su
-        g = su.vehicle.flight.g
-        K = inputs[K_MAX]
-        mtow = inputs[MTOW][0]
-        for f in su.layout.families:
+        g = self.options["g"]
+        K = inputs["k_max"]
+        mtow = inputs["mtow"][0]
+        for f in self.options["layout"].families:
             kf = K[list(f.columns)].reshape(-1, 1)
-            ratio = inputs[f.ratio_name][0]
+            ratio_name = f"{f.name}:ratio"
+            ratio = inputs[ratio_name][0]
             if f.kind == "surface":  # S = r · S_parent
-                other_name, base, d_other = f.parent_area_name, inputs[f.parent_area_name][0], ratio
+                other, base, d_other = _parent_local(f), inputs[_parent_local(f)][0], ratio
             else:  # f_max = (T/W) · MTOW · g / n
-                other_name, base, d_other = MTOW, mtow * g / f.size, ratio * g / f.size
+                other, base, d_other = "mtow", mtow * g / f.size, ratio * g / f.size
+            initial, spec = f"{f.name}:initial_spec", f"{f.name}:spec"
             ones = np.ones((f.size, 1))
-            partials[f.initial_spec_name, f.ratio_name] = base * ones
-            partials[f.initial_spec_name, other_name] = d_other * ones
-            partials[f.spec_name, f.ratio_name] = base * kf
-            partials[f.spec_name, other_name] = d_other * kf
-            partials[f.spec_name, K_MAX] = np.full(f.size, ratio * base)
+            partials[initial, ratio_name] = base * ones
+            partials[initial, other] = d_other * ones
+            partials[spec, ratio_name] = base * kf
+            partials[spec, other] = d_other * kf
+            partials[spec, "k_max"] = np.full(f.size, ratio * base)
+
+
+class InitialEffectorSizing(FastoadNames):
+    """:class:`InitialSizingComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = InitialSizingComp

@@ -27,6 +27,10 @@ Non-smooth output: K_max is a maximum (its derivative jumps where the driving
 pair changes). Partials are analytic where it is smooth: ∂k_i,max/∂k_i,j = 1 for
 the driving pair j (0 elsewhere, and 0 when K_max = 1 holds at its floor); the
 counts are piecewise constant (zero derivatives, not declared).
+
+Local names: inputs ``K_<c>`` and ``solved_<c>`` of condition index ``c``;
+outputs ``k_max`` and ``driver`` (:class:`KmaxComp`), ``driving_condition``,
+``driving_case``, ``unmet``, ``met`` (:class:`SizingOutcomeComp`).
 """
 
 from __future__ import annotations
@@ -34,7 +38,8 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import FastoadNames, LocalNames
+from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
     BY_EFFECTOR,
     DRIVING_CASE,
@@ -48,7 +53,7 @@ from ftsizing.mdao.variables import (
     VERDICT_REF,
 )
 
-__all__ = ["KmaxAggregation", "SizingOutcome", "aggregate"]
+__all__ = ["KmaxAggregation", "KmaxComp", "SizingOutcome", "SizingOutcomeComp", "aggregate"]
 
 DRIVER = "data:sizing:K_max_driver"
 #: Sizing factors closer than this tie; the first case in scenario order drives.
@@ -73,39 +78,78 @@ def aggregate(K_cases, solved, names):
     return kmax, drivers, driving
 
 
-class _StackedCases(ScenarioOptions, om.ExplicitComponent):
-    """Inputs: every condition's ``cases:K`` (p, m) and ``cases:solved`` (p,)."""
+class _StackedCases(LocalNames, om.ExplicitComponent):
+    """Inputs: every condition's ``K_<c>`` (p, m) and ``solved_<c>`` (p,).
+
+    Options: ``n_effectors`` (m), ``case_names`` (p), ``condition_names`` and
+    ``keys`` (per condition, the key of its FAST-OAD names; ``(None,)`` for the
+    one-point loop).
+    """
+
+    def initialize(self):
+        self.options.declare("n_effectors", types=int, desc="number of effectors m")
+        self.options.declare("case_names", types=(list, tuple), desc="names of the failure cases, in order")
+        self.options.declare("condition_names", types=(list, tuple), desc="names of the flight conditions")
+        self.options.declare(
+            "keys",
+            default=(None,),
+            types=(list, tuple),
+            desc="per condition, the key of its names (None: one point)",
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {
+            "n_effectors": su.layout.m,
+            "case_names": su.case_names,
+            "condition_names": su.condition_names,
+            "keys": su.keys,
+        }
+
+    def _case_names(self) -> dict:
+        out = {}
+        for c, key in enumerate(self.options["keys"]):
+            out[f"K_{c}"] = point_name(K_CASES, key)
+            out[f"solved_{c}"] = point_name(SOLVED, key)
+        return out
 
     def _add_case_inputs(self):
-        su = self.su
-        m, p = su.layout.m, su.p
-        self._k = [su.var(K_CASES, c) for c in range(len(su.conditions))]
-        self._solved = [su.var(SOLVED, c) for c in range(len(su.conditions))]
+        m, p = self.options["n_effectors"], len(self.options["case_names"])
+        self._k = [f"K_{c}" for c in range(len(self.options["keys"]))]
+        self._solved = [f"solved_{c}" for c in range(len(self.options["keys"]))]
         for k, solved in zip(self._k, self._solved):
             self.add_input(k, val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)")
             self.add_input(
                 solved, val=np.zeros(p), units=None, desc="1 where the case's sizing met its requirement"
             )
 
+    def _pair_names(self) -> list[str]:
+        cases, conditions = self.options["case_names"], self.options["condition_names"]
+        if tuple(self.options["keys"]) == (None,):
+            return list(cases)
+        return [f"{case} @ {cond}" for cond in conditions for case in cases]
+
     def _aggregate(self, inputs):
-        su = self.su
         K = np.vstack([inputs[k] for k in self._k])
         solved = np.concatenate([inputs[s] for s in self._solved])
-        names = [su.pair_name(c, j) for c in range(len(su.conditions)) for j in range(su.p)]
-        return (*aggregate(K, solved, names), solved)
+        return (*aggregate(K, solved, self._pair_names()), solved)
 
 
-class KmaxAggregation(_StackedCases):
-    """``data:sizing:K_max`` (m,) from every condition's ``cases:K`` (p, m); driving pair indices."""
+class KmaxComp(_StackedCases):
+    """``k_max`` (m,) from every condition's ``K_<c>`` (p, m); the driving pair indices."""
+
+    def fastoad_names(self, key=None):
+        return {**self._case_names(), "k_max": K_MAX, "driver": DRIVER}
 
     def setup(self):
         self._add_case_inputs()
-        m = self.su.layout.m
+        m = self.options["n_effectors"]
         self.add_output(
-            K_MAX, val=np.ones(m), tags=[BY_EFFECTOR], units=None, desc="maximum sizing factors (eq 53)"
+            "k_max", val=np.ones(m), tags=[BY_EFFECTOR], units=None, desc="maximum sizing factors (eq 53)"
         )
         self.add_output(
-            DRIVER,
+            "driver",
             val=np.full(m, float(NO_DRIVER)),
             ref=VERDICT_REF,
             tags=[BY_EFFECTOR],
@@ -114,59 +158,79 @@ class KmaxAggregation(_StackedCases):
         )
 
     def setup_partials(self):
-        m, p = self.su.layout.m, self.su.p
-        # each condition's K_CASES is (p, m) row-major: entry (j, i) is column j*m + i
+        m, p = self.options["n_effectors"], len(self.options["case_names"])
+        # each condition's K is (p, m) row-major: entry (j, i) is column j*m + i
         rows = np.repeat(np.arange(m), p)
         cols = (np.arange(p)[None, :] * m + np.arange(m)[:, None]).ravel()
-        self.declare_partials(K_MAX, self._k, rows=rows, cols=cols)
+        self.declare_partials("k_max", self._k, rows=rows, cols=cols)
 
     def compute_partials(self, inputs, partials):
         """∂K_max/∂K of each condition: 1 at the driving pair of a live K_max (> 1)."""
-        su = self.su
-        p, m = su.p, su.layout.m
+        m, p = self.options["n_effectors"], len(self.options["case_names"])
         _, _, driving, _ = self._aggregate(inputs)
         for c, k in enumerate(self._k):
             J = np.zeros((m, p))
             here = (driving >= c * p) & (driving < (c + 1) * p)
             J[np.flatnonzero(here), driving[here] - c * p] = 1.0
-            partials[K_MAX, k] = J.ravel()
+            partials["k_max", k] = J.ravel()
 
     def compute(self, inputs, outputs):
         kmax, _, driving, _ = self._aggregate(inputs)
-        outputs[K_MAX] = kmax
-        outputs[DRIVER] = np.where(driving >= 0, driving, NO_DRIVER).astype(float)
+        outputs["k_max"] = kmax
+        outputs["driver"] = np.where(driving >= 0, driving, NO_DRIVER).astype(float)
 
 
-class SizingOutcome(_StackedCases):
+class SizingOutcomeComp(_StackedCases):
     """After convergence: the driving (condition, case) of every K_max and the met/unmet counts."""
+
+    def fastoad_names(self, key=None):
+        return {
+            **self._case_names(),
+            "driving_condition": DRIVING_CONDITION,
+            "driving_case": DRIVING_CASE,
+            "unmet": UNMET,
+            "met": MET,
+        }
 
     def setup(self):
         self._add_case_inputs()
-        m = self.su.layout.m
+        m = self.options["n_effectors"]
         self.add_output(
-            DRIVING_CONDITION,
+            "driving_condition",
             val=-np.ones(m),
             tags=[BY_EFFECTOR],
             units=None,
             desc="index of the condition that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(
-            DRIVING_CASE,
+            "driving_case",
             val=-np.ones(m),
             tags=[BY_EFFECTOR],
             units=None,
             desc="index of the failure case that sets each K_max (-1: K_max = 1)",
         )
         self.add_output(
-            UNMET, val=0.0, units=None, desc="(condition, case) pairs whose requirement was not met"
+            "unmet", val=0.0, units=None, desc="(condition, case) pairs whose requirement was not met"
         )
-        self.add_output(MET, val=0.0, units=None, desc="(condition, case) pairs sized to their requirement")
+        self.add_output("met", val=0.0, units=None, desc="(condition, case) pairs sized to their requirement")
 
     def compute(self, inputs, outputs):
-        p = self.su.p
+        p = len(self.options["case_names"])
         _, _, driving, solved = self._aggregate(inputs)
-        outputs[DRIVING_CONDITION] = np.where(driving >= 0, driving // p, -1)
-        outputs[DRIVING_CASE] = np.where(driving >= 0, driving % p, -1)
+        outputs["driving_condition"] = np.where(driving >= 0, driving // p, -1)
+        outputs["driving_case"] = np.where(driving >= 0, driving % p, -1)
         met = int(np.count_nonzero(solved > 0.5))
-        outputs[MET] = met
-        outputs[UNMET] = solved.size - met
+        outputs["met"] = met
+        outputs["unmet"] = solved.size - met
+
+
+class KmaxAggregation(FastoadNames):
+    """:class:`KmaxComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = KmaxComp
+
+
+class SizingOutcome(FastoadNames):
+    """:class:`SizingOutcomeComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = SizingOutcomeComp

@@ -27,6 +27,11 @@ electromechanical actuators", Proc. IMechE Part G 226(3), 2012):
 MTOW = fixed mass + Σ effector masses; the fixed mass (structure, battery,
 avionics, payload) is calibrated so that the initial design weighs the
 vehicle's mass. All laws are smooth power laws: partials are analytic.
+
+Local names: ``k_max``, ``<f>:initial_spec``, the laws' references
+``rotor:<key>`` / ``surface:<key>`` (keys of the ``mass_model``), outputs
+``<f>:mass`` and ``effectors_mass`` (:class:`EffectorMassComp`); ``fixed_mass``,
+``term_<i>``, ``mtow`` (:class:`MaximumTakeoffWeightComp`).
 """
 
 from __future__ import annotations
@@ -34,7 +39,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import (
     effector_masses,
     rotor_mass,
@@ -54,105 +59,138 @@ from ftsizing.mdao.variables import (
     family_desc,
 )
 
-__all__ = ["EffectorMass", "MaximumTakeoffWeight", "effector_masses", "rotor_mass", "surface_mass"]
+__all__ = [
+    "EffectorMass",
+    "EffectorMassComp",
+    "MaximumTakeoffWeight",
+    "MaximumTakeoffWeightComp",
+    "effector_masses",
+    "rotor_mass",
+    "surface_mass",
+]
+
+#: Kind of effector -> (local prefix of its reference inputs, its reference table).
+_REFERENCES = {"rotor": ROTOR_REF, "surface": SURFACE_REF}
 
 
-class EffectorMass(ScenarioOptions, om.ExplicitComponent):
-    """Masses of the fault-tolerant effectors, per family and in total.
+class EffectorMassComp(LocalNames, om.ExplicitComponent):
+    """Masses of the fault-tolerant effectors, per family and in total, local names.
 
     The effectors are sized by K_max applied to the initial sizing (eq 49, 53):
-    spec_i = k_i,max · initial_i, the value InitialEffectorSizing reports as
-    ``area`` / ``max_thrust``. The product is taken here, from this iteration's
-    K_max, so that the mass of a Gauss-Seidel pass belongs to the sizing factors
-    of the same pass (K_max is relative to the initial sizing it was computed on;
-    pairing it with the previous pass's would make the loop oscillate).
+    spec_i = k_i,max · initial_i, the value the initial sizing reports as
+    ``<f>:spec``. The product is taken here, from this iteration's K_max, so that
+    the mass of a Gauss-Seidel pass belongs to the sizing factors of the same pass
+    (K_max is relative to the initial sizing it was computed on; pairing it with
+    the previous pass's would make the loop oscillate).
 
-    Inputs: the families' ``initial_area`` / ``initial_max_thrust``,
-    ``data:sizing:K_max`` and the reference data of the laws
-    (``data:weight:propulsion:rotor:reference:*``, ``data:weight:flight_controls:*``).
-    Outputs: per family
-    ``data:weight:flight_controls:<family>:mass`` or
-    ``data:weight:propulsion:<system>:rotor:mass`` (kg, one per effector) and
-    ``data:weight:effectors:mass`` (kg).
+    Options
+    -------
+    layout : Layout
+        The effector families.
+    mass_model : dict
+        The scenario's ``mdao.mass_model``: initial values of the laws' references.
+    defaults : dict
+        Initial values of the inputs by local name.
+
+    Inputs: ``k_max``, the families' ``<f>:initial_spec`` and the references
+    ``rotor:<key>`` / ``surface:<key>``. Outputs: ``<f>:mass`` (kg, one per
+    effector) and ``effectors_mass`` (kg).
     """
 
+    def initialize(self):
+        self.options.declare(
+            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+        )
+        self.options.declare(
+            "mass_model", default={}, types=dict, desc="initial values of the scaling laws' references"
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"layout": su.layout, "mass_model": su.mass_model}
+
+    def _kinds(self):
+        layout = self.options["layout"]
+        return [k for k, present in (("rotor", layout.rotors), ("surface", layout.surfaces)) if present]
+
+    def fastoad_names(self, key=None):
+        out = {f"{kind}:{k}": name for kind in self._kinds() for k, (name, _) in _REFERENCES[kind].items()}
+        out["k_max"] = K_MAX
+        for f in self.options["layout"].families:
+            out[f"{f.name}:initial_spec"] = f.initial_spec_name
+            out[f"{f.name}:mass"] = f.mass_name
+        out["effectors_mass"] = EFFECTORS_MASS
+        return out
+
     def setup(self):
-        su = self.su
-        mm = su.mass_model
-        for key, (name, units) in ROTOR_REF.items():
-            if su.layout.rotors:
-                self.add_input(name, val=mm["rotor"][key], units=units, desc=REFERENCE_DESC[key])
-        for key, (name, units) in SURFACE_REF.items():
-            if su.layout.surfaces:
-                self.add_input(name, val=mm["surface"][key], units=units, desc=REFERENCE_DESC[key])
-        self.add_input(K_MAX, val=np.ones(su.layout.m), units=None, desc="sizing factors K_max (eq 53)")
-        for f in su.layout.families:
+        layout, mm = self.options["layout"], self.options["mass_model"]
+        for kind in self._kinds():
+            for key, (_, units) in _REFERENCES[kind].items():
+                val = (mm.get(kind) or {}).get(key, 1.0)
+                self.add_input(f"{kind}:{key}", val=val, units=units, desc=REFERENCE_DESC[key])
+        self.add_input("k_max", val=np.ones(layout.m), units=None, desc="sizing factors K_max (eq 53)")
+        for f in layout.families:
             initial = family_desc(f, "initial_spec")
-            self.add_input(f.initial_spec_name, val=np.ones(f.size), units=f.spec_units, desc=initial)
+            self.add_input(f"{f.name}:initial_spec", val=np.ones(f.size), units=f.spec_units, desc=initial)
             mass = family_desc(f, "mass")
             self.add_output(
-                f.mass_name, val=np.zeros(f.size), units="kg", tags=[by_family(f.name)], desc=mass
+                f"{f.name}:mass", val=np.zeros(f.size), units="kg", tags=[by_family(f.name)], desc=mass
             )
-        self.add_output(EFFECTORS_MASS, val=0.0, units="kg", desc="total mass of the effectors")
+        self.add_output("effectors_mass", val=0.0, units="kg", desc="total mass of the effectors")
 
     def setup_partials(self):
-        for f in self.su.layout.families:
+        for f in self.options["layout"].families:
             ar = np.arange(f.size)
-            refs = [n for n, _ in (ROTOR_REF if f.kind == "rotor" else SURFACE_REF).values()]
-            self.declare_partials(f.mass_name, f.initial_spec_name, rows=ar, cols=ar)
-            self.declare_partials(f.mass_name, K_MAX, rows=ar, cols=np.array(f.columns))
-            self.declare_partials(f.mass_name, refs)
-            self.declare_partials(EFFECTORS_MASS, [f.initial_spec_name, *refs])
-        self.declare_partials(EFFECTORS_MASS, K_MAX)
+            refs = [f"{f.kind}:{k}" for k in _REFERENCES[f.kind]]
+            mass, initial = f"{f.name}:mass", f"{f.name}:initial_spec"
+            self.declare_partials(mass, initial, rows=ar, cols=ar)
+            self.declare_partials(mass, "k_max", rows=ar, cols=np.array(f.columns))
+            self.declare_partials(mass, refs)
+            self.declare_partials("effectors_mass", [initial, *refs])
+        self.declare_partials("effectors_mass", "k_max")
 
     def _sized(self, inputs, f):
-        return inputs[K_MAX][list(f.columns)] * inputs[f.initial_spec_name]
+        return inputs["k_max"][list(f.columns)] * inputs[f"{f.name}:initial_spec"]
 
     def _refs(self, inputs, kind):
-        table = ROTOR_REF if kind == "rotor" else SURFACE_REF
-        return {k: inputs[name][0] for k, (name, _) in table.items()}
+        return {k: inputs[f"{kind}:{k}"][0] for k in _REFERENCES[kind]}
 
     def compute(self, inputs, outputs):
         total = 0.0
-        for f in self.su.layout.families:
+        for f in self.options["layout"].families:
             law = surface_mass if f.kind == "surface" else rotor_mass
             mass, _ = law(self._sized(inputs, f), self._refs(inputs, f.kind))
-            outputs[f.mass_name] = mass
+            outputs[f"{f.name}:mass"] = mass
             total = total + mass.sum()
-        outputs[EFFECTORS_MASS] = total
+        outputs["effectors_mass"] = total
 
     def compute_partials(self, inputs, partials):
         totals = {}
-        dK = np.zeros((1, self.su.layout.m))
-        for f in self.su.layout.families:
+        dK = np.zeros((1, self.options["layout"].m))
+        for f in self.options["layout"].families:
             refs = self._refs(inputs, f.kind)
             spec = self._sized(inputs, f)
-            k = inputs[K_MAX][list(f.columns)]
+            k = inputs["k_max"][list(f.columns)]
             if f.kind == "surface":
-                (_, dmass), dref, table = (
-                    surface_mass(spec, refs),
-                    surface_mass_reference_partials(spec, refs),
-                    SURFACE_REF,
-                )
+                (_, dmass), dref = surface_mass(spec, refs), surface_mass_reference_partials(spec, refs)
             else:
-                (_, dmass), dref, table = (
-                    rotor_mass(spec, refs),
-                    rotor_mass_reference_partials(spec, refs),
-                    ROTOR_REF,
-                )
-            partials[f.mass_name, f.initial_spec_name] = dmass * k
-            partials[EFFECTORS_MASS, f.initial_spec_name] = (dmass * k).reshape(1, -1)
-            partials[f.mass_name, K_MAX] = dmass * inputs[f.initial_spec_name]
-            dK[0, list(f.columns)] = dmass * inputs[f.initial_spec_name]
-            for key, (name, _) in table.items():
-                partials[f.mass_name, name] = dref[key].reshape(-1, 1)
+                (_, dmass), dref = rotor_mass(spec, refs), rotor_mass_reference_partials(spec, refs)
+            mass, initial = f"{f.name}:mass", f"{f.name}:initial_spec"
+            partials[mass, initial] = dmass * k
+            partials["effectors_mass", initial] = (dmass * k).reshape(1, -1)
+            partials[mass, "k_max"] = dmass * inputs[initial]
+            dK[0, list(f.columns)] = dmass * inputs[initial]
+            for key in _REFERENCES[f.kind]:
+                name = f"{f.kind}:{key}"
+                partials[mass, name] = dref[key].reshape(-1, 1)
                 totals[name] = totals.get(name, 0.0) + dref[key].sum()
         for name, val in totals.items():
-            partials[EFFECTORS_MASS, name] = val
-        partials[EFFECTORS_MASS, K_MAX] = dK
+            partials["effectors_mass", name] = val
+        partials["effectors_mass", "k_max"] = dK
 
 
-class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
+class MaximumTakeoffWeightComp(LocalNames, om.ExplicitComponent):
     r"""The MTOW closure: the fixed mass plus every mass term's change from the initial design.
 
     .. math::
@@ -167,12 +205,16 @@ class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
     Options
     -------
     terms : dict, optional
-        Mass variable name -> its initial-design value m_k,0 (kg), summed in this
-        order; default ``{data:weight:effectors:mass: 0}``.
+        FAST-OAD name of each mass term -> its initial-design value m_k,0 (kg), summed
+        in this order (local names ``term_0``, ``term_1``, ...); default
+        ``{data:weight:effectors:mass: 0}``.
+    fixed_mass : float
+        Initial value of the input ``fixed_mass`` (the calibration's), kg.
+    defaults : dict
+        Initial values of the inputs by local name (``mtow``: the initial guess).
     """
 
     def initialize(self):
-        self._declare_scenario_options()
         self.options.declare(
             "terms",
             default=None,
@@ -180,23 +222,50 @@ class MaximumTakeoffWeight(ScenarioOptions, om.ExplicitComponent):
             types=dict,
             desc="mass variable name -> its initial-design value (kg); default: the effector masses",
         )
+        self.options.declare("fixed_mass", default=0.0, types=float, desc="calibrated fixed mass, kg")
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"fixed_mass": float(su.calibration.fixed_mass)}
 
     def _terms(self) -> dict:
         terms = self.options["terms"]
         return {EFFECTORS_MASS: 0.0} if terms is None else dict(terms)
 
+    def fastoad_names(self, key=None):
+        out = {"fixed_mass": FIXED_MASS}
+        out.update({f"term_{i}": name for i, name in enumerate(self._terms())})
+        out["mtow"] = MTOW
+        return out
+
     def setup(self):
-        su = self.su
-        self.add_input(FIXED_MASS, val=su.calibration.fixed_mass, units="kg", desc="calibrated fixed mass")
-        for name in self._terms():
-            self.add_input(name, val=0.0, units="kg", desc="mass term of the MTOW")
-        self.add_output(MTOW, val=su.design[MTOW], units="kg", desc="maximum takeoff weight")
-        self.declare_partials(MTOW, [FIXED_MASS, *self._terms()], val=1.0)
+        self.add_input("fixed_mass", val=self.options["fixed_mass"], units="kg", desc="calibrated fixed mass")
+        self._initial = []
+        for i, initial in enumerate(self._terms().values()):
+            self.add_input(f"term_{i}", val=0.0, units="kg", desc="mass term of the MTOW")
+            self._initial.append(initial)
+        self.add_output("mtow", val=self.default("mtow", 1.0), units="kg", desc="maximum takeoff weight")
+        self.declare_partials(
+            "mtow", ["fixed_mass", *(f"term_{i}" for i in range(len(self._initial)))], val=1.0
+        )
 
     def compute(self, inputs, outputs):
-        total = inputs[FIXED_MASS][0]
-        for name, initial in self._terms().items():
-            total = total + inputs[name][0]
+        total = inputs["fixed_mass"][0]
+        for i, initial in enumerate(self._initial):
+            total = total + inputs[f"term_{i}"][0]
             if initial:
                 total = total - initial
-        outputs[MTOW] = total
+        outputs["mtow"] = total
+
+
+class EffectorMass(FastoadNames):
+    """:class:`EffectorMassComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = EffectorMassComp
+
+
+class MaximumTakeoffWeight(FastoadNames):
+    """:class:`MaximumTakeoffWeightComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = MaximumTakeoffWeightComp

@@ -20,6 +20,10 @@ controllability side of the loop. The trimmed nominal inputs δ0 (eq 48, exact,
 
 Partials: u0, C_L and D are smooth (analytic); δ0 is the solution of a
 non-smooth allocation (|δ| terms, active bounds): finite differences, declared.
+
+Local names: inputs ``mtow``, ``speed``, ``density``, ``wing_area``,
+``wing_span``, ``cd0``, ``oswald``, ``Bl``, ``Bnl``, ``lower``, ``upper``;
+outputs ``u0``, ``CL``, ``drag``, ``delta0`` (:meth:`NominalTrimComp.fastoad_names`).
 """
 
 from __future__ import annotations
@@ -30,36 +34,43 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.trim import trim
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, VehicleModelInputs
 from ftsizing.mdao.disciplines.physics import cruise_drag, induced_drag_coefficient
+from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
     AREA,
-    BL,
-    BNL,
     BY_AXIS,
     BY_EFFECTOR,
     CD0,
     DENSITY,
-    LOWER,
     MODEL_DESC,
     MTOW,
     OSWALD,
     SPAN,
     SPEED,
-    U0,
-    UPPER,
 )
 from ftsizing.model.conditions import hover_effort
 from ftsizing.model.vehicle import AXES, axis_indices
 
-__all__ = ["AREA", "CD0", "OSWALD", "SPAN", "NominalTrim", "cruise_drag", "induced_drag_coefficient"]
+__all__ = [
+    "AREA",
+    "CD0",
+    "OSWALD",
+    "SPAN",
+    "NominalTrim",
+    "NominalTrimComp",
+    "cruise_drag",
+    "induced_drag_coefficient",
+]
 
 CL = "data:aerodynamics:aircraft:cruise:CL"
 DRAG = "data:aerodynamics:aircraft:cruise:drag"
 TRIM = "data:control:nominal_trim"
+#: The inputs of the drag polar, in the order of :meth:`NominalTrimComp._values`.
+_POLAR = ("mtow", "speed", "density", "wing_area", "wing_span", "cd0", "oswald")
 
 
-class NominalTrim(ScenarioOptions, om.ExplicitComponent):
+class NominalTrimComp(VehicleModelInputs, om.ExplicitComponent):
     """Nominal effort u0 (6,) from the drag or the weight, and the nominal trimmed inputs δ0 (m,).
 
     At a condition with speed > 0, u0 is the vehicle's with X the drag above. In hover
@@ -67,47 +78,95 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
     u0_Z = MTOW g · sign(Σ_i B_Z,i) (:func:`ftsizing.model.conditions.hover_effort`),
     with no wing and no drag: only MTOW (and the effectiveness, for δ0) are inputs and
     ∂u0_Z/∂MTOW = g · sign(Σ_i B_Z,i), analytic (the sign is piecewise constant).
+
+    Options
+    -------
+    vehicle : Vehicle
+        The template: gravity, u0 off the X axis, limits, authority axes.
+    condition : Condition or None
+        The flight condition (None: the vehicle's own).
+    cd0 : float
+        Initial value of the parasitic drag coefficient input (the calibration's).
+    source : str or None
+        The scenario file, named by the errors of a hover trim.
+    defaults : dict
+        Initial values of the inputs by local name.
     """
 
-    def setup(self):
-        su = self.su
-        d, m = su.design, su.layout.m
-        self._hover = self.condition.is_hover
-        self._u0, self._trim = self.var(U0), self.var(TRIM)
-        self._drag, self._cl = self.var(DRAG), self.var(CL)
-        self._bl, self._bnl = self.var(BL), self.var(BNL)
-        self._smooth = (
-            [MTOW] if self._hover else [MTOW, self.var(SPEED), self.var(DENSITY), AREA, SPAN, CD0, OSWALD]
-        )
-        self.add_input(MTOW, val=d[MTOW], units="kg", desc="maximum takeoff weight")
-        if not self._hover:
-            self.add_input(self.var(SPEED), val=d[self.var(SPEED)], units="m/s", desc="flight speed")
-            self.add_input(self.var(DENSITY), val=d[self.var(DENSITY)], units="kg/m**3", desc="air density")
-            self.add_input(AREA, val=d[AREA], units="m**2", desc="wing reference area")
-            self.add_input(SPAN, val=d[SPAN], units="m", desc="wing span")
-            self.add_input(
-                CD0, val=su.calibration.cd0, units=None, desc="parasitic drag coefficient (calibrated)"
+    def initialize(self):
+        self.declare_vehicle_options()
+        self.options.declare("cd0", default=0.0, types=float, desc="initial parasitic drag coefficient")
+        self.options.declare("source", default=None, allow_none=True, desc="scenario file named by errors")
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "cd0": float(su.calibration.cd0),
+            "source": su.study.source,
+        }
+
+    @property
+    def hover(self) -> bool:
+        """The box's condition is hover (speed 0): u0 is the weight, no wing."""
+        return self.point.is_hover
+
+    def fastoad_names(self, key=None):
+        out = {"mtow": MTOW}
+        if not self.hover:
+            out.update(
+                speed=point_name(SPEED, key),
+                density=point_name(DENSITY, key),
+                wing_area=AREA,
+                wing_span=SPAN,
+                cd0=CD0,
+                oswald=OSWALD,
             )
-            self.add_input(OSWALD, val=d[OSWALD], units=None, desc="Oswald efficiency factor of the wing")
+        out.update({k: point_name(MODEL_NAMES[k], key) for k in ("Bl", "Bnl", "lower", "upper", "u0")})
+        if not self.hover:
+            out.update(CL=point_name(CL, key), drag=point_name(DRAG, key))
+        out["delta0"] = point_name(TRIM, key)
+        return out
+
+    def setup(self):
+        veh = self.options["vehicle"]
+        m = veh.m
+        self._smooth = ["mtow"] if self.hover else list(_POLAR)
+        self.add_input("mtow", val=self.default("mtow", veh.mass), units="kg", desc="maximum takeoff weight")
+        if not self.hover:
+            speed, rho = self.point.speed, self.point.air_density
+            self.add_input("speed", val=self.default("speed", speed), units="m/s", desc="flight speed")
+            self.add_input("density", val=self.default("density", rho), units="kg/m**3", desc="air density")
+            self.add_input(
+                "wing_area", val=self.default("wing_area", 1.0), units="m**2", desc="wing reference area"
+            )
+            self.add_input("wing_span", val=self.default("wing_span", 1.0), units="m", desc="wing span")
+            self.add_input(
+                "cd0", val=self.options["cd0"], units=None, desc="parasitic drag coefficient (calibrated)"
+            )
+            self.add_input(
+                "oswald",
+                val=self.default("oswald", 0.8),
+                units=None,
+                desc="Oswald efficiency factor of the wing",
+            )
         for name, val in (
-            (BL, np.zeros((6, m))),
-            (BNL, np.zeros((6, m))),
-            (LOWER, su.vehicle.lower),
-            (UPPER, su.vehicle.upper),
+            ("Bl", np.zeros((6, m))),
+            ("Bnl", np.zeros((6, m))),
+            ("lower", veh.lower),
+            ("upper", veh.upper),
         ):
-            self.add_input(self.var(name), val=val, units=None, desc=MODEL_DESC[name])
+            self.add_input(name, val=val, units=None, desc=MODEL_DESC[MODEL_NAMES[name]])
         self.add_output(
-            self._u0,
-            val=su.vehicle.u0_full,
-            tags=[BY_AXIS],
-            units=None,
-            desc="nominal effort X Y Z L M N (eq 11)",
+            "u0", val=veh.u0_full, tags=[BY_AXIS], units=None, desc="nominal effort X Y Z L M N (eq 11)"
         )
-        if not self._hover:
-            self.add_output(self._cl, val=0.5, units=None, desc="lift coefficient in level flight")
-            self.add_output(self._drag, val=1.0, units="N", desc="airframe drag in level flight")
+        if not self.hover:
+            self.add_output("CL", val=0.5, units=None, desc="lift coefficient in level flight")
+            self.add_output("drag", val=1.0, units="N", desc="airframe drag in level flight")
         self.add_output(
-            self._trim,
+            "delta0",
             val=np.zeros(m),
             tags=[BY_EFFECTOR],
             units=None,
@@ -115,60 +174,47 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
         )
 
     def setup_partials(self):
-        smooth = self._smooth
-        self.declare_partials(self._u0, smooth)
-        if not self._hover:
-            self.declare_partials(self._drag, smooth)
-            self.declare_partials(self._cl, smooth[:4])
-        self.declare_partials(
-            self._trim, [*smooth, self._bl, self._bnl, self.var(LOWER), self.var(UPPER)], method="fd"
-        )
+        self.declare_effort_partials()
+        self.declare_partials("delta0", [*self._smooth, "Bl", "Bnl", "lower", "upper"], method="fd")
+
+    def declare_effort_partials(self) -> None:
+        """Declare the analytic partials of u0, the drag and C_L."""
+        self.declare_partials("u0", self._smooth)
+        if not self.hover:
+            self.declare_partials("drag", self._smooth)
+            self.declare_partials("CL", self._smooth[:4])
 
     def _values(self, inputs):
         return [inputs[k][0] for k in self._smooth]
 
-    def _thrust_sign(self, inputs) -> float:
-        """sign(Σ_i B_Z,i): the direction the effectors' thrust acts on Z."""
-        u = hover_effort(
-            inputs[self._bl] + inputs[self._bnl], 1.0, 1.0, source=self.su.study.source, field="conditions"
+    def _hover_effort(self, inputs, mass, g):
+        return hover_effort(
+            inputs["Bl"] + inputs["Bnl"], mass, g, source=self.options["source"], field="conditions"
         )
-        return float(u[AXES.index("Z")])
 
     def compute(self, inputs, outputs):
-        su = self.su
-        g = su.vehicle.flight.g
-        if self._hover:
-            u0 = hover_effort(
-                inputs[self._bl] + inputs[self._bnl],
-                inputs[MTOW][0],
-                g,
-                source=su.study.source,
-                field="conditions",
-            )
+        veh = self.options["vehicle"]
+        g = veh.flight.g
+        if self.hover:
+            u0 = self._hover_effort(inputs, inputs["mtow"][0], g)
         else:
             mass, v, rho, S, b, cd0, e = self._values(inputs)
             drag = cruise_drag(mass, g, v, rho, S, b, cd0, e)
-            u0 = su.vehicle.u0_full.copy()
+            u0 = veh.u0_full.copy()
             u0[0] = drag
-            outputs[self._drag] = drag
-            outputs[self._cl] = mass * g / (0.5 * rho * v**2 * S)
-        outputs[self._u0] = u0
-        rows = axis_indices(self.condition.axes or su.vehicle.authority_axes)
-        sol = trim(
-            inputs[self._bl][rows],
-            inputs[self._bnl][rows],
-            inputs[self.var(LOWER)],
-            inputs[self.var(UPPER)],
-            u0[rows],
-        )
-        outputs[self._trim] = sol.delta
+            outputs["drag"] = drag
+            outputs["CL"] = mass * g / (0.5 * rho * v**2 * S)
+        outputs["u0"] = u0
+        rows = axis_indices(self.point.axes or veh.authority_axes)
+        sol = trim(inputs["Bl"][rows], inputs["Bnl"][rows], inputs["lower"], inputs["upper"], u0[rows])
+        outputs["delta0"] = sol.delta
 
     def compute_partials(self, inputs, partials):
-        g = self.su.vehicle.flight.g
-        if self._hover:  # u0_Z = m g sign(Σ B_Z)
+        g = self.options["vehicle"].flight.g
+        if self.hover:  # u0_Z = m g sign(Σ B_Z)
             col = np.zeros((6, 1))
-            col[AXES.index("Z"), 0] = g * self._thrust_sign(inputs)
-            partials[self._u0, MTOW] = col
+            col[AXES.index("Z"), 0] = g * float(self._hover_effort(inputs, 1.0, 1.0)[AXES.index("Z")])
+            partials["u0", "mtow"] = col
             return
         mass, v, rho, S, b, cd0, e = self._values(inputs)
         q = 0.5 * rho * v**2
@@ -182,13 +228,18 @@ class NominalTrim(ScenarioOptions, om.ExplicitComponent):
             )
         )
         for k, val in grad.items():
-            partials[self._drag, k] = val
+            partials["drag", k] = val
             col = np.zeros((6, 1))
             col[0, 0] = val
-            partials[self._u0, k] = col
+            partials["u0", k] = col
         cl = W / (q * S)
-        mtow, speed, density, area = self._smooth[:4]
-        partials[self._cl, mtow] = g / (q * S)
-        partials[self._cl, speed] = -2 * cl / v
-        partials[self._cl, density] = -cl / rho
-        partials[self._cl, area] = -cl / S
+        partials["CL", "mtow"] = g / (q * S)
+        partials["CL", "speed"] = -2 * cl / v
+        partials["CL", "density"] = -cl / rho
+        partials["CL", "wing_area"] = -cl / S
+
+
+class NominalTrim(FastoadNames):
+    """:class:`NominalTrimComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = NominalTrimComp

@@ -19,6 +19,10 @@ XACAI itself jumps), a tie of a facet pair, a weakly active constraint that make
 the solution one-sided in some input — that case's (or that input's) partials are
 central finite differences of :func:`size_case` (``FD_STEP``), and the box says so
 in ``self.fallbacks`` (case name → reason) after each ``compute_partials``.
+
+Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``rho_ref``,
+``sizable``; outputs ``K``, ``delta0``, ``residual``, ``solved``, ``status``
+(:meth:`SizingAllocationComp.fastoad_names`).
 """
 
 from __future__ import annotations
@@ -26,58 +30,77 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions, for_case
+from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
+from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
-    BL,
-    BNL,
     BY_CASE,
     BY_EFFECTOR,
     DELTA_CASES,
     K_CASES,
-    LOWER,
     RHO_REF,
     SIZABLE,
     SOLVED,
     STATUS,
-    U0,
-    UPPER,
     VERDICT_REF,
     status_code,
 )
 from ftsizing.sizing.problem import size_case
 from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
-__all__ = ["SizingAllocation", "size_cases"]
+__all__ = ["SizingAllocation", "SizingAllocationComp", "frozen_effectors", "size_cases"]
 
 RESIDUAL = "data:sizing:cases:residual"
 #: Relative step of the finite-difference fallback (central; the exact solver's
 #: trims are accurate to about 1e-10, so smaller steps see its noise).
 FD_STEP = 1e-5  # × max(|x|, 1e-2)
+_MODEL = ("Bl", "Bnl", "lower", "upper", "u0", "rho_ref")
+_SOLUTION = ("K", "delta0", "residual")
 
 
-def size_cases(su, vehicle, rho_ref: float, sizable, *, share: bool = False):
+def size_cases(
+    vehicle, cases, rho_ref: float, sizable, *, alpha: float, sizing_options: dict, share: bool = False
+):
     """:func:`~ftsizing.sizing.problem.size_case` on every sizable case; list of results (None: skipped).
 
-    Options are the scenario's ``sizing:`` section's (λ, ε, mode, caps); the frozen
-    effectors are the failed ones, the partners of failed surfaces and the
-    section's ``frozen`` names, as :func:`ftsizing.size` has them. ``share=True``:
-    cases whose sizing problems are identical bit for bit in live coordinates
-    (twin surfaces failing alike) are solved once (``size_case``'s ``solved``).
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The current design at the condition.
+    cases : sequence of FailureCase
+        The concrete failure cases.
+    rho_ref : float
+        ρ_ref of eq 51.
+    sizable : sequence of bool
+        Per case, whether it is sized.
+    alpha : float
+        Requirement α of eq 51.
+    sizing_options : dict
+        The scenario's ``sizing:`` section's options (λ, ε, mode, caps, ``extra_frozen``).
+    share : bool
+        Cases whose sizing problems are identical bit for bit in live coordinates
+        (twin surfaces failing alike) are solved once (``size_case``'s ``solved``).
+
+    Returns
+    -------
+    list
+        Per case, its :class:`~ftsizing.sizing.problem.SizingResult` or None. The frozen
+        effectors are the failed ones, the partners of failed surfaces and the
+        section's ``frozen`` names, as :func:`ftsizing.size` has them.
     """
-    opts = dict(su.sizing_options)
-    opts.pop("extra_frozen", None)
+    opts = dict(sizing_options)
+    extra = opts.pop("extra_frozen", ())
     solved = {} if share else None
     out = []
-    for case, ok in zip(su.cases, sizable):
+    for case, ok in zip(cases, sizable):
         if not ok:
             out.append(None)
             continue
-        frozen = _frozen(su, vehicle, case)
+        frozen = frozen_effectors(vehicle, case, extra)
         out.append(
             size_case(
                 for_case(vehicle, case),
                 case,
-                alpha=su.alpha,
+                alpha=alpha,
                 rho_ref=rho_ref,
                 frozen=frozen,
                 solved=solved,
@@ -87,63 +110,118 @@ def size_cases(su, vehicle, rho_ref: float, sizable, *, share: bool = False):
     return out
 
 
-def _frozen(su, vehicle, case):
-    """Failed effectors, partners of failed surfaces and the scenario's ``frozen`` names."""
+def frozen_effectors(vehicle, case, extra=()) -> np.ndarray:
+    """Failed effectors, partners of failed surfaces and the names ``extra`` (bool per effector).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    case : FailureCase
+        The failure case.
+    extra : sequence of str
+        Further frozen effectors (the ``sizing:`` section's ``frozen``).
+
+    Returns
+    -------
+    ndarray of bool
+        True where the effector is not resized.
+    """
     frozen = case.frozen(vehicle)
-    for name in su.sizing_options.get("extra_frozen", ()):
+    for name in extra:
         frozen[vehicle.index(name)] = True
     return frozen
 
 
-class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
-    """Per-case sizing factors ``data:sizing:cases:K`` (p, m) and trims ``:delta0`` (p, m).
+class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
+    """Per-case sizing factors ``K`` (p, m) and trims ``delta0`` (p, m), local names.
 
-    Also ``data:sizing:cases:residual`` (p,), the equilibrium error,
-    ``data:sizing:cases:solved`` (p,; 1 where the requirement was met) and
-    ``data:sizing:cases:status`` (p,; the index of the status in
+    Also ``residual`` (p,), the equilibrium error, ``solved`` (p,; 1 where the
+    requirement was met) and ``status`` (p,; the index of the status in
     :data:`~ftsizing.mdao.variables.STATUS_CODES`: 0 ``optimal``, 1 ``unbalanced``,
     2 ``infeasible``, 3 ``failed``, 4 ``not sized``; numbers, so that FAST-OAD's XML
     round-trips them).
+
+    Options
+    -------
+    vehicle, condition :
+        As :class:`~ftsizing.mdao._base.VehicleModelInputs`.
+    cases : tuple of FailureCase
+        The concrete failure cases.
+    alpha : float
+        Requirement α of eq 51.
+    sizing_options : dict
+        Keyword arguments of :func:`~ftsizing.sizing.problem.size_case` (and ``extra_frozen``).
     """
 
-    def setup(self):
-        su = self.su
-        m, p = su.layout.m, su.p
-        self.add_vehicle_inputs()
-        self.add_input(self.var(RHO_REF), val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
-        self.add_input(
-            self.var(SIZABLE), val=np.ones(p), units=None, desc="1 where the case is sized, else 0"
+    def initialize(self):
+        self.declare_vehicle_options()
+        self.options.declare("cases", recordable=False, desc="concrete failure cases (FailureCase)")
+        self.options.declare("alpha", default=1.0, types=float, desc="requirement alpha of eq 51")
+        self.options.declare(
+            "sizing_options",
+            default={},
+            types=dict,
+            desc="options of size_case (lam, eps, mode, caps, frozen)",
         )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "cases": su.cases,
+            "alpha": float(su.alpha),
+            "sizing_options": dict(su.sizing_options),
+        }
+
+    def fastoad_names(self, key=None):
+        names = {
+            "rho_ref": RHO_REF,
+            "sizable": SIZABLE,
+            "K": K_CASES,
+            "delta0": DELTA_CASES,
+            "residual": RESIDUAL,
+            "solved": SOLVED,
+            "status": STATUS,
+        }
+        out = self.model_names(key)
+        out.update({k: point_name(n, key) for k, n in names.items()})
+        return out
+
+    @property
+    def p(self) -> int:
+        """Number of failure cases."""
+        return len(self.options["cases"])
+
+    def setup(self):
+        m, p = self.options["vehicle"].m, self.p
+        self.add_vehicle_inputs()
+        self.add_input("rho_ref", val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
+        self.add_input("sizable", val=np.ones(p), units=None, desc="1 where the case is sized, else 0")
         self.add_output(
-            self.var(K_CASES),
+            "K",
             val=np.ones((p, m)),
             tags=[BY_CASE, BY_EFFECTOR],
             units=None,
             desc="sizing factors per case (eq 52)",
         )
         self.add_output(
-            self.var(DELTA_CASES),
+            "delta0",
             val=np.zeros((p, m)),
             tags=[BY_CASE, BY_EFFECTOR],
             units=None,
             desc="trimmed inputs per case, SI",
         )
         self.add_output(
-            self.var(RESIDUAL),
-            val=np.zeros(p),
-            tags=[BY_CASE],
-            units=None,
-            desc="equilibrium residual per case",
+            "residual", val=np.zeros(p), tags=[BY_CASE], units=None, desc="equilibrium residual per case"
         )
         self.add_output(
-            self.var(SOLVED),
-            val=np.zeros(p),
-            tags=[BY_CASE],
-            units=None,
-            desc="1 where the requirement was met",
+            "solved", val=np.zeros(p), tags=[BY_CASE], units=None, desc="1 where the requirement was met"
         )
         self.add_output(
-            self.var(STATUS),
+            "status",
             val=np.full(p, status_code("not sized")),
             ref=VERDICT_REF,
             tags=[BY_CASE],
@@ -152,74 +230,82 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         )
 
     def setup_partials(self):
-        self.declare_partials(
-            [self.var(n) for n in (K_CASES, DELTA_CASES, RESIDUAL)],
-            [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)],
-        )
-        # SOLVED is piecewise constant: its derivatives are zero where defined (not declared)
+        self.declare_partials(list(_SOLUTION), list(_MODEL))
+        # solved is piecewise constant: its derivatives are zero where defined (not declared)
         self.fallbacks = {}
 
     def _case_kwargs(self):
-        opts = dict(self.su.sizing_options)
+        opts = dict(self.options["sizing_options"])
         opts.pop("extra_frozen", None)
         opts.pop("sign_search", None)
         return opts
 
+    def size(self, vehicle, rho_ref, sizable, *, share=False):
+        """:func:`size_cases` with the box's cases and options."""
+        o = self.options
+        return size_cases(
+            vehicle,
+            o["cases"],
+            rho_ref,
+            sizable,
+            alpha=o["alpha"],
+            sizing_options=o["sizing_options"],
+            share=share,
+        )
+
+    def frozen(self, vehicle, case):
+        """:func:`frozen_effectors` of ``case`` with the box's ``frozen`` names."""
+        return frozen_effectors(vehicle, case, self.options["sizing_options"].get("extra_frozen", ()))
+
     def compute_partials(self, inputs, partials):
         """Analytic partials per sized case, finite differences where not regular (module doc)."""
-        su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        rho = float(inputs[self.var(RHO_REF)][0])
-        results = size_cases(su, veh, rho, inputs[self.var(SIZABLE)] > 0.5)
-        m = su.layout.m
-        names = [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0, RHO_REF)]
+        rho = float(inputs["rho_ref"][0])
+        results = self.size(veh, rho, inputs["sizable"] > 0.5)
+        m, alpha = veh.m, self.options["alpha"]
         J = {
-            (o, i): np.zeros((su.p, m if o != RESIDUAL else 1, np.size(inputs[i])))
-            for o in (K_CASES, DELTA_CASES, RESIDUAL)
-            for i in names
+            (o, i): np.zeros((self.p, m if o != "residual" else 1, np.size(inputs[i])))
+            for o in _SOLUTION
+            for i in _MODEL
         }
         self.fallbacks = {}
         opts = self._case_kwargs()
-        for j, (case, r) in enumerate(zip(su.cases, results)):
+        for j, (case, r) in enumerate(zip(self.options["cases"], results)):
             if r is None or not r.ok:
                 continue  # constant outputs (K = 1, δ = the locks)
-            frozen = _frozen(su, veh, case)
             sens = sizing_sensitivity(
-                for_case(veh, case), case, r, alpha=su.alpha, rho_ref=rho, frozen=frozen, **opts
+                for_case(veh, case), case, r, alpha=alpha, rho_ref=rho, frozen=self.frozen(veh, case), **opts
             )
             cols = self._analytic_columns(veh, sens) if sens.regular else None
             for (o, i), a in cols.items() if cols else ():
                 J[o, i][j] = a
             missing = [
-                i
-                for i in names
-                if cols is None
-                or not all(np.isfinite(cols[o, i]).all() for o in (K_CASES, DELTA_CASES, RESIDUAL))
+                i for i in _MODEL if cols is None or not all(np.isfinite(cols[o, i]).all() for o in _SOLUTION)
             ]
             if missing:
                 self.fallbacks[str(case)] = sens.reason or "one-sided in " + ", ".join(missing)
                 for (o, i), a in self._fd_case(inputs, j, rho, missing).items():
                     J[o, i][j] = a
         for (o, i), a in J.items():
-            partials[self.var(o) if o != RESIDUAL else RESIDUAL, i] = a.reshape(-1, a.shape[-1])
+            partials[o, i] = a.reshape(-1, a.shape[-1])
 
     def _analytic_columns(self, veh, sens):
         """The sensitivity on the box's inputs: B_l/B_nl by the template's pattern, six rows."""
         rows = veh.axis_rows
-        even = np.array([e.even_mask for e in self.su.vehicle.effectors]).T  # (6, m)
+        even = np.array([e.even_mask for e in self.options["vehicle"].effectors]).T  # (6, m)
         out = {}
-        for o, g in ((K_CASES, sens.K), (DELTA_CASES, sens.delta0), (RESIDUAL, sens.residual)):
-            lead = (1,) if o == RESIDUAL else (self.su.layout.m,)
-            for key, name, mask in (("Bl", BL, ~even), ("Bnl", BNL, even)):
+        for o, g in (("K", sens.K), ("delta0", sens.delta0), ("residual", sens.residual)):
+            lead = (1,) if o == "residual" else (veh.m,)
+            for key, mask in (("Bl", ~even), ("Bnl", even)):
                 full = np.zeros((*lead, 6, veh.m))
                 full[..., rows, :] = np.reshape(g[key], (*lead, len(rows), veh.m))
-                out[o, self.var(name)] = (full * mask).reshape(*lead, -1)
+                out[o, key] = (full * mask).reshape(*lead, -1)
             u = np.zeros((*lead, 6))
             u[..., rows] = np.reshape(g["u0"], (*lead, len(rows)))
-            out[o, self.var(U0)] = u
-            out[o, self.var(LOWER)] = np.reshape(g["lower"], (*lead, veh.m))
-            out[o, self.var(UPPER)] = np.reshape(g["upper"], (*lead, veh.m))
-            out[o, self.var(RHO_REF)] = np.reshape(g["rho_ref"], (*lead, 1))
+            out[o, "u0"] = u
+            out[o, "lower"] = np.reshape(g["lower"], (*lead, veh.m))
+            out[o, "upper"] = np.reshape(g["upper"], (*lead, veh.m))
+            out[o, "rho_ref"] = np.reshape(g["rho_ref"], (*lead, 1))
         return out
 
     def _fd_case(self, inputs, j, rho, names):
@@ -229,33 +315,31 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
         regular (e.g. a one-sided input only), so that the quotient does not see the
         solver's ~1e-10 accuracy; the raw solution elsewhere.
         """
-        su = self.su
-        case = su.cases[j]
+        case = self.options["cases"][j]
+        alpha = self.options["alpha"]
         base = {k: np.array(inputs[k], dtype=float) for k in inputs}
         out = {}
-
         exact = {k: v for k, v in self._case_kwargs().items() if k in ("lam", "eps", "k_caps", "degenerate")}
-
-        def rho_ref(values):
-            return float(values[self.var(RHO_REF)][0])
 
         def run(values):
             veh = self.vehicle_from_inputs(values)
-            r = size_cases(su, veh, rho_ref(values), [i == j for i in range(su.p)])[j]
+            rho_ref = float(values["rho_ref"][0])
+            r = self.size(veh, rho_ref, [i == j for i in range(self.p)])[j]
             if r is None or not r.ok:
                 return np.concatenate([np.ones(veh.m), case.locked_inputs(veh), [0.0]])
             fine = polished(
                 for_case(veh, case),
                 case,
                 r,
-                alpha=su.alpha,
-                rho_ref=rho_ref(values),
-                frozen=_frozen(su, veh, case),
+                alpha=alpha,
+                rho_ref=rho_ref,
+                frozen=self.frozen(veh, case),
                 **exact,
             )
             K, delta, residual = fine if fine is not None else (r.K, r.delta0, r.residual)
             return np.concatenate([K, delta, [residual]])
 
+        m = self.options["vehicle"].m
         for name in names:
             x = base[name]
             cols = []
@@ -269,29 +353,31 @@ class SizingAllocation(ScenarioOptions, om.ExplicitComponent):
                     vals.append(run(v))
                 cols.append((vals[0] - vals[1]) / (2 * h))
             D = np.array(cols).T  # (2m + 1, size)
-            m = su.layout.m
-            out[K_CASES, name], out[DELTA_CASES, name], out[RESIDUAL, name] = D[:m], D[m : 2 * m], D[2 * m :]
+            out["K", name], out["delta0", name], out["residual", name] = D[:m], D[m : 2 * m], D[2 * m :]
         return out
 
     def compute(self, inputs, outputs):
-        su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        results = size_cases(
-            su, veh, float(inputs[self.var(RHO_REF)][0]), inputs[self.var(SIZABLE)] > 0.5, share=True
-        )
-        K = np.ones((su.p, su.layout.m))
-        delta = np.zeros((su.p, su.layout.m))
-        residual = np.zeros(su.p)
+        results = self.size(veh, float(inputs["rho_ref"][0]), inputs["sizable"] > 0.5, share=True)
+        K = np.ones((self.p, veh.m))
+        delta = np.zeros((self.p, veh.m))
+        residual = np.zeros(self.p)
         status = []
-        for j, (case, r) in enumerate(zip(su.cases, results)):
+        for j, (case, r) in enumerate(zip(self.options["cases"], results)):
             if r is None or not r.ok:
                 delta[j] = case.locked_inputs(veh)
                 status.append("not sized" if r is None else r.status)
                 continue
             K[j], delta[j], residual[j] = r.K, r.delta0, r.residual
             status.append(r.status)
-        outputs[self.var(K_CASES)] = K
-        outputs[self.var(DELTA_CASES)] = delta
-        outputs[self.var(RESIDUAL)] = residual
-        outputs[self.var(SOLVED)] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
-        outputs[self.var(STATUS)] = [status_code(s) for s in status]
+        outputs["K"] = K
+        outputs["delta0"] = delta
+        outputs["residual"] = residual
+        outputs["solved"] = [1.0 if s in ("optimal", "unbalanced") else 0.0 for s in status]
+        outputs["status"] = [status_code(s) for s in status]
+
+
+class SizingAllocation(FastoadNames):
+    """:class:`SizingAllocationComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = SizingAllocationComp

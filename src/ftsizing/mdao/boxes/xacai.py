@@ -35,6 +35,11 @@ differences of :func:`ftsizing.xacai` taken inside ``compute_partials``; where
 columns become exactly parallel XACAI is discontinuous and no derivative means
 anything (the constraint form uses the exact index). The maximum over K (the
 optimum of a linear programme) keeps finite-difference partials; the screening flag is piecewise constant.
+
+Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``; outputs
+``rho_ref``, ``required``, ``as_sized``, ``max_resized``, ``sizable``
+(:meth:`XACAIComp.fastoad_names`). The requirement (cases, α, alpha_min, k_cap,
+index, reference) is the box's options (:func:`declare_requirement_options`).
 """
 
 from __future__ import annotations
@@ -44,14 +49,88 @@ import openmdao.api as om
 
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.indices import reference_index as reference_of
-from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, BY_CASE, LOWER, RHO_REF, SIZABLE, U0, UPPER, VERDICT_REF
+from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
+from ftsizing.mdao.points import point_name
+from ftsizing.mdao.variables import BY_CASE, RHO_REF, SIZABLE, VERDICT_REF
 
-__all__ = ["XACAIPerFailure", "case_indices", "reference_index"]
+__all__ = [
+    "XACAIComp",
+    "XACAIPerFailure",
+    "case_indices",
+    "declare_requirement_options",
+    "reference_index",
+    "requirement_options",
+]
 
 AS_SIZED = "data:control:xacai:as_sized"
 MAX_RESIZED = "data:control:xacai:max_resized"
 REQUIRED = "data:control:xacai:required"
+
+
+def declare_requirement_options(options) -> None:
+    """Declare the options of the loop's requirement on an OpenMDAO options dictionary.
+
+    ``cases`` (the concrete failure cases), ``alpha`` (eq 51), ``alpha_min`` and
+    ``k_cap`` (the screening), ``index`` (a registered index name), ``degenerate``,
+    ``reference_columns`` (the reference effectors) and ``reference_value`` (a given
+    ρ_ref, or None).
+
+    Parameters
+    ----------
+    options : OptionsDictionary
+        The box's ``self.options``.
+    """
+    options.declare(
+        "cases", recordable=False, desc="concrete failure cases (ftsizing.model.failures.FailureCase)"
+    )
+    options.declare("alpha", default=1.0, types=float, desc="requirement alpha of eq 51 (alpha * rho_ref)")
+    options.declare(
+        "alpha_min", default=1.0, types=float, desc="screening: sized when max index >= alpha_min rho_ref"
+    )
+    options.declare(
+        "k_cap", default=3.0, desc="largest sizing factor of the screening's maximum (scalar or per effector)"
+    )
+    options.declare("index", default=DEFAULT_INDEX, types=str, desc="authority index (a registered name)")
+    options.declare("degenerate", default="min", types=str, desc="how the index treats degenerate facets")
+    options.declare(
+        "reference_columns",
+        default=None,
+        allow_none=True,
+        recordable=False,
+        desc="reference effectors (bool per effector); None: all",
+    )
+    options.declare(
+        "reference_value",
+        default=None,
+        allow_none=True,
+        desc="given rho_ref; None: from the reference effectors",
+    )
+
+
+def requirement_options(su) -> dict:
+    """The options of :func:`declare_requirement_options` from a set-up.
+
+    Parameters
+    ----------
+    su : MdaoSetup
+        The resolved set-up.
+
+    Returns
+    -------
+    dict
+        Keyword arguments of the box.
+    """
+    ref = su.study.reference or {}
+    return {
+        "cases": su.cases,
+        "alpha": float(su.alpha),
+        "alpha_min": float(su.alpha_min),
+        "k_cap": su.k_cap,
+        "index": su.index,
+        "degenerate": su.degenerate,
+        "reference_columns": su.reference_columns,
+        "reference_value": ref.get("value"),
+    }
 
 
 def reference_index(su, vehicle) -> float:
@@ -62,11 +141,7 @@ def reference_index(su, vehicle) -> float:
     """
     ref = su.study.reference or {}
     return reference_of(
-        vehicle,
-        su.reference_columns,
-        getattr(su, "index", DEFAULT_INDEX),
-        degenerate=su.degenerate,
-        value=ref.get("value"),
+        vehicle, su.reference_columns, su.index, degenerate=su.degenerate, value=ref.get("value")
     )
 
 
@@ -106,37 +181,64 @@ def _case_indices(fs, frozen, *, k_cap, degenerate, index):
     return now, best.certified
 
 
-class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
-    """ρ_ref, the XACAI of every failure case and which cases sizing can make controllable.
+class XACAIComp(VehicleModelInputs, om.ExplicitComponent):
+    """ρ_ref, the index of every failure case and which cases sizing can make controllable.
 
-    Outputs: ``data:control:xacai:reference`` (ρ_ref), ``:required`` (α ρ_ref),
-    ``:as_sized`` and ``:max_resized`` (p,), and
-    ``data:control:xacai:potentially_controllable`` (p,; 1 where the case is sized, else 0:
-    a number, not a discrete list, so that FAST-OAD's XML round-trips it).
+    Options: ``vehicle``, ``condition`` (:class:`~ftsizing.mdao._base.VehicleModelInputs`)
+    and the requirement (:func:`declare_requirement_options`).
+
+    Outputs: ``rho_ref``, ``required`` (α ρ_ref), ``as_sized`` and ``max_resized``
+    (p,), and ``sizable`` (p,; 1 where the case is sized, else 0: a number, not a
+    discrete list, so that FAST-OAD's XML round-trips it).
     """
 
+    def initialize(self):
+        self.declare_vehicle_options()
+        declare_requirement_options(self.options)
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"vehicle": su.vehicle, "condition": su.conditions[c], **requirement_options(su)}
+
+    def fastoad_names(self, key=None):
+        names = {
+            "rho_ref": RHO_REF,
+            "required": REQUIRED,
+            "as_sized": AS_SIZED,
+            "max_resized": MAX_RESIZED,
+            "sizable": SIZABLE,
+        }
+        out = self.model_names(key)
+        out.update({k: point_name(n, key) for k, n in names.items()})
+        return out
+
+    @property
+    def _columns(self):
+        cols = self.options["reference_columns"]
+        return np.ones(self.options["vehicle"].m, dtype=bool) if cols is None else cols
+
     def setup(self):
-        su = self.su
-        p = su.p
+        p = len(self.options["cases"])
         self.add_vehicle_inputs()
-        self.add_output(self.var(RHO_REF), val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
-        self.add_output(self.var(REQUIRED), val=1.0, units=None, desc="alpha * rho_ref (eq 51)")
+        self.add_output("rho_ref", val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
+        self.add_output("required", val=1.0, units=None, desc="alpha * rho_ref (eq 51)")
         self.add_output(
-            self.var(AS_SIZED),
+            "as_sized",
             val=np.zeros(p),
             tags=[BY_CASE],
             units=None,
             desc="XACAI per failure case, K = I (eq 43)",
         )
         self.add_output(
-            self.var(MAX_RESIZED),
+            "max_resized",
             val=np.zeros(p),
             tags=[BY_CASE],
             units=None,
             desc="largest XACAI within 1 <= K <= k_cap",
         )
         self.add_output(
-            self.var(SIZABLE),
+            "sizable",
             val=np.ones(p),
             ref=VERDICT_REF,
             tags=[BY_CASE],
@@ -145,49 +247,47 @@ class XACAIPerFailure(ScenarioOptions, om.ExplicitComponent):
         )
 
     def setup_partials(self):
-        self.declare_partials(
-            [self.var(n) for n in (RHO_REF, REQUIRED, AS_SIZED)],
-            [self.var(n) for n in (BL, BNL, LOWER, UPPER, U0)],
-        )
-        self.declare_partials(self.var(MAX_RESIZED), [self.var(n) for n in (BL, BNL, U0)], method="fd")
+        model = ["Bl", "Bnl", "lower", "upper", "u0"]
+        self.declare_partials(["rho_ref", "required", "as_sized"], model)
+        self.declare_partials("max_resized", ["Bl", "Bnl", "u0"], method="fd")
 
     def compute_partials(self, inputs, partials):
         from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 
-        su = self.su
+        o = self.options
         veh = self.vehicle_from_inputs(inputs)
-        index = getattr(su, "index", DEFAULT_INDEX)
-        grads = [case_index_gradient(veh, case, index=index) for case in su.cases]
-        ref = su.study.reference
-        fixed = bool(ref and ref.get("value") is not None)
-        rg = None if fixed else reference_index_gradient(veh, su.reference_columns, index=index)
-        for name, f in ((BL, "Bl"), (BNL, "Bnl"), (LOWER, "lower"), (UPPER, "upper"), (U0, "u0")):
-            wrt = self.var(name)
-            partials[self.var(AS_SIZED), wrt] = np.array([getattr(g, f).ravel() for g in grads])
+        grads = [case_index_gradient(veh, case, index=o["index"]) for case in o["cases"]]
+        fixed = o["reference_value"] is not None
+        rg = None if fixed else reference_index_gradient(veh, self._columns, index=o["index"])
+        for wrt, f in (("Bl", "Bl"), ("Bnl", "Bnl"), ("lower", "lower"), ("upper", "upper"), ("u0", "u0")):
+            partials["as_sized", wrt] = np.array([getattr(g, f).ravel() for g in grads])
             dref = np.zeros(inputs[wrt].size) if rg is None else getattr(rg, f).ravel()
-            partials[self.var(RHO_REF), wrt] = dref
-            partials[self.var(REQUIRED), wrt] = su.alpha * dref
+            partials["rho_ref", wrt] = dref
+            partials["required", wrt] = o["alpha"] * dref
 
     def compute(self, inputs, outputs):
-        su = self.su
+        o = self.options
         veh = self.vehicle_from_inputs(inputs)
-        rho = reference_index(su, veh)
-        required = su.alpha * rho
-        now, best = np.zeros(su.p), np.zeros(su.p)
+        rho = reference_of(
+            veh, self._columns, o["index"], degenerate=o["degenerate"], value=o["reference_value"]
+        )
+        p = len(o["cases"])
+        now, best = np.zeros(p), np.zeros(p)
         memo = {}  # failed system -> answer, for cases that leave the same one (this pass only)
-        for j, case in enumerate(su.cases):
+        for j, case in enumerate(o["cases"]):
             now[j], best[j] = case_indices(
-                veh,
-                case,
-                k_cap=su.k_cap,
-                degenerate=su.degenerate,
-                index=getattr(su, "index", DEFAULT_INDEX),
-                memo=memo,
+                veh, case, k_cap=o["k_cap"], degenerate=o["degenerate"], index=o["index"], memo=memo
             )
-        screen = su.alpha_min * rho
+        screen = o["alpha_min"] * rho
         tol = 1e-9 * max(1.0, abs(screen))
-        outputs[self.var(RHO_REF)] = rho
-        outputs[self.var(REQUIRED)] = required
-        outputs[self.var(AS_SIZED)] = now
-        outputs[self.var(MAX_RESIZED)] = best
-        outputs[self.var(SIZABLE)] = [1.0 if (b >= screen - tol and b > 0) else 0.0 for b in best]
+        outputs["rho_ref"] = rho
+        outputs["required"] = o["alpha"] * rho
+        outputs["as_sized"] = now
+        outputs["max_resized"] = best
+        outputs["sizable"] = [1.0 if (b >= screen - tol and b > 0) else 0.0 for b in best]
+
+
+class XACAIPerFailure(FastoadNames):
+    """:class:`XACAIComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = XACAIComp

@@ -253,7 +253,7 @@ def run_mdao(
     prob.setup()
     loop = prob.model.fts.loop
     nl = loop.nonlinear_solver
-    trace = _Trace()
+    trace = _Trace(prob.model.get_io_metadata(iotypes="output", metadata_keys=[]))
     recorders = [trace]
     if record is not None:  # the SQLite recording only when asked for (it cost ~13 % of the loop)
         recorders.append(om.SqliteRecorder(str(Path(record))))
@@ -283,9 +283,10 @@ class _Trace(CaseRecorder):
     stores (it is still attached when ``record`` is given).
     """
 
-    def __init__(self):
+    def __init__(self, outputs: dict):
         super().__init__(record_viewer_data=False)
         self.kmax, self.mtow, self.residuals = [], [], []
+        self._prom = {name: m["prom_name"] for name, m in outputs.items()}  # boxes record local names
 
     def record_metadata_system(self, system, run_number=None):
         pass
@@ -299,6 +300,7 @@ class _Trace(CaseRecorder):
     def record_iteration_system(self, recording_requester, data, metadata):
         outputs = data["output"] or {}
         for name, val in outputs.items():
+            name = self._prom.get(name, name)
             if name.endswith(V.K_MAX):
                 self.kmax.append(np.array(val, dtype=float).tolist())
             elif name.endswith(V.MTOW):

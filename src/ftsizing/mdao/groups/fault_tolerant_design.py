@@ -6,9 +6,14 @@
       ▲                                   │                                      │ (drag)
       └── mtow ◀── trade (masses) ◀── mass ◀─┘◀──────────────────────────────────┘
 
+The boxes of the loop have local names, promoted under their FAST-OAD names
+(:func:`~ftsizing.mdao.groups.sizing_loop.add_box`); with ``mtow='input'`` the
+MTOW box's output ``mtow`` is aliased to ``data:weight:aircraft:MTOW_ftsizing``
+instead.
+
 The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
 effectors at K = 1, their effectiveness (the loop's box,
-:func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, or any component
+:func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_boxes`, or any component
 writing B_l, B_nl, limits), the arm tubes (:mod:`~ftsizing.mdao.boxes.arm_structure`),
 the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
 :class:`~ftsizing.mdao.boxes.constraints.FaultToleranceConstraints`.
@@ -35,22 +40,10 @@ from ftsizing.mdao.boxes.arm_structure import (
     mtow_terms,
 )
 from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
-from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
-from ftsizing.mdao.boxes.nominal_trim import (
-    AREA,
-    CD0,
-    CL,
-    DENSITY,
-    DRAG,
-    MTOW,
-    OSWALD,
-    SPAN,
-    SPEED,
-    U0,
-    NominalTrim,
-)
-from ftsizing.mdao.groups.sizing_loop import effectiveness_box, geometry_boxes
+from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
+from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
+from ftsizing.mdao.boxes.nominal_trim import NominalTrimComp
+from ftsizing.mdao.groups.sizing_loop import add_box, effectiveness_boxes, geometry_boxes
 
 __all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
 
@@ -58,8 +51,9 @@ __all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
 MTOW_ESTIMATE = "data:weight:aircraft:MTOW_ftsizing"
 
 
-class NominalEffort(NominalTrim):
-    """:class:`NominalTrim` whose trimmed inputs δ0 carry no derivatives.
+class NominalEffort(NominalTrimComp):
+    """:class:`~ftsizing.mdao.boxes.nominal_trim.NominalTrimComp` whose trimmed inputs δ0 carry
+    no derivatives.
 
     The constraint form needs u0 (smooth, analytic); δ0 is reported but nothing
     downstream uses it, so its finite-difference partials (a trim per step) are
@@ -67,10 +61,7 @@ class NominalEffort(NominalTrim):
     """
 
     def setup_partials(self):
-        smooth = [MTOW, SPEED, DENSITY, AREA, SPAN, CD0, OSWALD]
-        self.declare_partials(U0, smooth)
-        self.declare_partials(DRAG, smooth)
-        self.declare_partials(CL, [MTOW, SPEED, DENSITY, AREA])
+        self.declare_effort_partials()
 
 
 class FaultTolerantDesign(ScenarioOptions, om.Group):
@@ -84,7 +75,7 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         Options of :class:`FaultToleranceConstraints`.
     effectiveness : callable, optional
         Factory ``f(setup) -> System`` of the effectiveness box (default
-        :func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_box`, the loop's).
+        :func:`~ftsizing.mdao.groups.sizing_loop.effectiveness_boxes`, the loop's).
     maxiter, atol, rtol : NonlinearBlockGS options of the mass loop.
     """
 
@@ -124,26 +115,25 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         self.options.declare("rtol", default=1e-12, types=float, desc="relative tolerance of the mass loop")
 
     def setup(self):
-        kw = {"setup": self.su}
+        su = self.su
+        kw = {"setup": su}
         eff = self.options["effectiveness"]
         closed = self.options["mtow"] == "closed"
         loop = self.add_subsystem("loop", om.Group(), promotes=["*"])
-        for name, box in geometry_boxes(self.su):
-            loop.add_subsystem(name, box, promotes=["*"])
-        loop.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
-        loop.add_subsystem(
-            "effectiveness", eff(self.su) if eff else effectiveness_box(self.su), promotes=["*"]
-        )
+        for name, box in geometry_boxes(su):
+            add_box(loop, name, box)
+        add_box(loop, "initial_sizing", InitialSizingComp.from_setup(su))
+        for name, box in [("effectiveness", eff(su))] if eff else effectiveness_boxes(su):
+            add_box(loop, name, box)
         loop.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
-        loop.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
+        add_box(loop, "mass", EffectorMassComp.from_setup(su))
         loop.add_subsystem("trade", AirframeTrade(**kw), promotes=["*"])
-        loop.add_subsystem(
-            "mtow",
-            MaximumTakeoffWeight(**kw, terms=mtow_terms(self.su)),
-            promotes_inputs=["*"],
-            promotes_outputs=[MTOW if closed else (MTOW, MTOW_ESTIMATE)],
-        )
-        loop.add_subsystem("nominal", NominalEffort(**kw), promotes=["*"])
+        mtow = MaximumTakeoffWeightComp.from_setup(su, terms=mtow_terms(su))
+        names = mtow.fastoad_names()
+        if not closed:
+            names["mtow"] = MTOW_ESTIMATE
+        loop.add_subsystem("mtow", mtow, promotes=list(names.items()))
+        add_box(loop, "nominal", NominalEffort.from_setup(su))
         if closed:
             loop.nonlinear_solver = om.NonlinearBlockGS(
                 maxiter=self.options["maxiter"],

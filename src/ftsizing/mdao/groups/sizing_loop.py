@@ -10,11 +10,18 @@
                                         ▼
                    outcome, failure_rank (after convergence)
 
-With several flight conditions (a scenario's ``conditions:``) the boxes of one
-condition — effectiveness, nominal trim, XACAI, sizing allocation — form one
-subgroup per condition, ``loop.<c>`` (a multipoint model; names in
-:mod:`ftsizing.mdao.points`), and k_max takes the maximum over conditions ×
-cases. After convergence there is one ``failure_rank_<c>`` per condition.
+Every box is a component with local names (``mtow``, ``Bl``, ``k_max``), built
+from the set-up (``Box.from_setup(su, c)``: its options) and added with
+``promotes=box.promotes(key)``, the aliases to its FAST-OAD names. With several
+flight conditions (a scenario's ``conditions:``) the boxes of one condition —
+effectiveness, nominal trim, XACAI, sizing allocation — form one subgroup per
+condition, ``loop.<c>``, whose boxes promote their local names to that
+condition's names (a multipoint model; names in :mod:`ftsizing.mdao.points`),
+and k_max takes the maximum over conditions × cases. The calibration's
+coefficients (:class:`~ftsizing.mdao.boxes.effectiveness.EffectivenessCalibration`,
+a constant output beside each condition's effectiveness) are inputs of the
+effectiveness, not hidden state. After convergence
+there is one ``failure_rank_<c>`` per condition.
 
 The sizing factors K_max of the current design (eq 53) size the effectors, whose
 masses give a new MTOW; the MTOW changes the rotors' initial max thrust (T/W)
@@ -28,34 +35,88 @@ from __future__ import annotations
 
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness
+from ftsizing.mdao._base import LocalNames, ScenarioOptions
+from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
 from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank
-from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing
-from ftsizing.mdao.boxes.kmax import KmaxAggregation, SizingOutcome
-from ftsizing.mdao.boxes.mass import EffectorMass, MaximumTakeoffWeight
-from ftsizing.mdao.boxes.nominal_trim import NominalTrim
-from ftsizing.mdao.boxes.sizing_allocation import SizingAllocation
-from ftsizing.mdao.boxes.xacai import XACAIPerFailure
+from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
+from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
+from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
+from ftsizing.mdao.boxes.nominal_trim import NominalTrimComp
+from ftsizing.mdao.boxes.sizing_allocation import SizingAllocationComp
+from ftsizing.mdao.boxes.xacai import XACAIComp
 from ftsizing.mdao.variables import K_MAX, MTOW
 
-__all__ = ["FaultTolerantSizing", "SizingLoop", "effectiveness_box", "geometry_boxes"]
+__all__ = [
+    "FaultTolerantSizing",
+    "SizingLoop",
+    "add_box",
+    "effectiveness_boxes",
+    "geometry_boxes",
+]
 
 _SOLVER_KEYS = ("maxiter", "atol", "rtol", "use_aitken")
 
 
-def effectiveness_box(su, **kw) -> om.ExplicitComponent:
-    """The "control effectiveness" box for this set-up, built with ``setup=su`` and ``kw``.
+def add_box(group: om.Group, name: str, box, key: str | None = None, **kwargs):
+    """Add ``box`` to ``group`` under its FAST-OAD names at the condition ``key``.
 
-    :class:`ControlEffectiveness` (coefficients calibrated on the vehicle, eq 34-37)
-    for a vehicle given by its derivatives; :class:`EstimatedEffectiveness` (the
-    textbook estimate of :mod:`ftsizing.model.estimation`, recomputed from the
-    geometry) for a configuration model, whose surface areas come from
-    :func:`geometry_boxes`. Every group that needs the box builds it here.
+    A box with local names (:class:`~ftsizing.mdao._base.LocalNames`) is promoted
+    through its aliases (``box.promotes(key)``); a system that already carries
+    FAST-OAD names is promoted whole (``"*"``).
+
+    Parameters
+    ----------
+    group : om.Group
+        The parent.
+    name : str
+        The subsystem's name.
+    box : om.System
+        The box.
+    key : str or None
+        The condition's key (None: the one-point names).
+    **kwargs
+        Further arguments of ``add_subsystem``.
+
+    Returns
+    -------
+    om.System
+        The box, added.
     """
-    cls = ControlEffectiveness if su.vehicle.design is None else EstimatedEffectiveness
-    return cls(setup=su, **kw)
+    promotes = box.promotes(key) if isinstance(box, LocalNames) else ["*"]
+    return group.add_subsystem(name, box, promotes=promotes, **kwargs)
+
+
+def effectiveness_boxes(su, c: int = 0) -> list[tuple[str, om.System]]:
+    """The "control effectiveness" box for condition ``c`` of this set-up, and what it reads.
+
+    :class:`~ftsizing.mdao.boxes.effectiveness.ControlEffectivenessComp` (coefficients
+    calibrated on the vehicle, eq 34-37) after its
+    :class:`~ftsizing.mdao.boxes.effectiveness.EffectivenessCalibration` (the
+    coefficients C, a constant output) for a vehicle given by its derivatives;
+    :class:`EstimatedEffectiveness` (the textbook estimate of
+    :mod:`ftsizing.model.estimation`, recomputed from the geometry) for a
+    configuration model, whose surface areas come from :func:`geometry_boxes`.
+    Every group that needs the box builds it here.
+
+    Parameters
+    ----------
+    su : MdaoSetup
+        The set-up.
+    c : int
+        Index of the flight condition.
+
+    Returns
+    -------
+    list of (str, om.System)
+        (name, box) pairs, in execution order; add each with :func:`add_box`.
+    """
+    if su.vehicle.design is not None:
+        return [("effectiveness", EstimatedEffectiveness(setup=su, condition=c))]
+    return [
+        ("calibration", EffectivenessCalibration.from_setup(su, c)),
+        ("effectiveness", ControlEffectivenessComp.from_setup(su, c)),
+    ]
 
 
 def geometry_boxes(su) -> list[tuple[str, om.ExplicitComponent]]:
@@ -69,15 +130,19 @@ def geometry_boxes(su) -> list[tuple[str, om.ExplicitComponent]]:
 
 def _add_point(group, su, c: int) -> None:
     """The boxes of condition ``c``: effectiveness, nominal trim, XACAI, sizing allocation."""
-    kw = {"setup": su, "condition": c}
-    group.add_subsystem("effectiveness", effectiveness_box(su, condition=c), promotes=["*"])
-    group.add_subsystem("nominal_trim", NominalTrim(**kw), promotes=["*"])
-    group.add_subsystem("xacai", XACAIPerFailure(**kw), promotes=["*"])
-    group.add_subsystem("sizing", SizingAllocation(**kw), promotes=["*"])
+    key = su.keys[c]
+    for name, box in effectiveness_boxes(su, c):
+        add_box(group, name, box, key)
+    add_box(group, "nominal_trim", NominalTrimComp.from_setup(su, c), key)
+    add_box(group, "xacai", XACAIComp.from_setup(su, c), key)
+    add_box(group, "sizing", SizingAllocationComp.from_setup(su, c), key)
 
 
 class SizingLoop(ScenarioOptions, om.Group):
     """The coupled boxes of Fig. 2, in data-flow order; the cycle is closed by promotion.
+
+    The calibration's coefficients are constant outputs (their change is zero at
+    every pass, so they add nothing to the solver's residual norm).
 
     Every solve starts from the initial design: the feedback variables (MTOW and
     K_max) are reset to the scenario's MTOW and K_max = 1 before the first
@@ -87,17 +152,16 @@ class SizingLoop(ScenarioOptions, om.Group):
 
     def setup(self):
         su = self.su
-        kw = {"setup": su}
         for name, box in geometry_boxes(su):
-            self.add_subsystem(name, box, promotes=["*"])
-        self.add_subsystem("initial_sizing", InitialEffectorSizing(**kw), promotes=["*"])
+            add_box(self, name, box)
+        add_box(self, "initial_sizing", InitialSizingComp.from_setup(su))
         if not su.multipoint:  # the sizing paper's loop, boxes and names as in Fig. 2
             _add_point(self, su, 0)
         for c, key in enumerate(su.keys if su.multipoint else ()):
             _add_point(self.add_subsystem(key, om.Group(), promotes=["*"]), su, c)
-        self.add_subsystem("k_max", KmaxAggregation(**kw), promotes=["*"])
-        self.add_subsystem("mass", EffectorMass(**kw), promotes=["*"])
-        self.add_subsystem("mtow", MaximumTakeoffWeight(**kw), promotes=["*"])
+        add_box(self, "k_max", KmaxComp.from_setup(su))
+        add_box(self, "mass", EffectorMassComp.from_setup(su))
+        add_box(self, "mtow", MaximumTakeoffWeightComp.from_setup(su))
 
     def guess_nonlinear(self, inputs, outputs, residuals, discrete_inputs=None, discrete_outputs=None):
         outputs[MTOW] = self.su.design[MTOW]
@@ -163,7 +227,7 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
         )
         loop.linear_solver = om.DirectSolver()
         su = self.su
-        self.add_subsystem("outcome", SizingOutcome(setup=su), promotes=["*"])
+        add_box(self, "outcome", SizingOutcomeComp.from_setup(su))
         for c, key in enumerate(su.keys):
             self.add_subsystem(
                 "failure_rank" if key is None else f"failure_rank_{key}",

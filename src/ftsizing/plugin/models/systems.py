@@ -1,10 +1,23 @@
 """Registration of the ftsizing OpenMDAO systems with FAST-OAD.
 
-Each registered class is the :mod:`ftsizing.mdao` class itself, subclassed only
-so that FAST-OAD's registry owns a class defined in this package (its variable
-descriptions live beside it). Every system takes the option ``scenario`` (a
-bundled scenario name or a path) whose ``mdao:`` section sets the study up;
-the scenario is read once per process, whatever the number of systems.
+The boxes of :mod:`ftsizing.mdao` are components with local variable names
+(``mtow``, ``Bl``, ``k_max``); a group gives them their FAST-OAD names with
+OpenMDAO's promotion aliases, ``promotes=[("mtow", "data:weight:aircraft:MTOW")]``.
+FAST-OAD adds a registered system with ``promotes=["*"]`` and reads the variable
+names from it, so a registered box must itself carry the ``data:`` names. Each
+one is therefore a thin :class:`~ftsizing.mdao._base.FastoadNames` group (the
+public classes of :mod:`ftsizing.mdao`, e.g. ``ControlEffectiveness``) that reads
+the scenario once, builds its component(s) from it and promotes them under their
+aliases. A wrapping group was chosen over a component that renames itself: the
+promotion is then OpenMDAO's own mechanism, the same one the library's groups
+use for the multipoint copies, and the component stays a plain
+``ExplicitComponent`` that knows nothing of FAST-OAD.
+
+Each registered class is subclassed here only so that FAST-OAD's registry owns a
+class defined in this package (its variable descriptions live beside it). Every
+system takes the option ``scenario`` (a bundled scenario name or a path) whose
+``mdao:`` section sets the study up; the scenario is read once per process,
+whatever the number of systems.
 """
 
 from __future__ import annotations
