@@ -15,7 +15,14 @@
 ``points``, ``variables``  the FAST-OAD names of the variables (per flight condition)
 =======================  ===================================================
 
-The boxes (``boxes.<module>``):
+Each box is a component with local variable names (``mtow``, ``Bl``, ``k_max``)
+and declared options (the vehicle, the cases, k_cap, the index, ...); the groups
+promote its local names under their FAST-OAD names with OpenMDAO's aliases,
+``promotes=box.promotes(key)``, one subgroup per flight condition
+(:mod:`ftsizing.mdao._base`). The classes below are the boxes under their
+FAST-OAD names (thin groups that read the scenario: what FAST-OAD registers);
+each module's ``...Comp`` class is the component itself. The boxes
+(``boxes.<module>``):
 
 =======================  ===================================================
 ``initial_sizing``       :class:`InitialEffectorSizing` — MTOW, T/W, geometry, K_max → specs
@@ -29,7 +36,7 @@ The boxes (``boxes.<module>``):
 =======================  ===================================================
 
 The set-up (``design``, ``configuration_setup``, ``points``, ``variables`` and
-``_base``, the options every component shares) stays at this top level: every
+``_base``, the local names and the scenario option) stays at this top level: every
 subpackage imports it, and it imports none of them but ``disciplines``.
 """
 
