@@ -8,6 +8,7 @@ from ftsizing.controllability.indices import get_index, reference_index
 from ftsizing.mdao import ControlEffectiveness, FaultTolerantSizing, load_setup
 from ftsizing.mdao._base import LocalNames, for_case
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
+from ftsizing.mdao.boxes.failure_rank import FailureRankComp
 from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
 from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
@@ -27,6 +28,7 @@ BOXES = [
     SizingOutcomeComp,
     EffectorMassComp,
     MaximumTakeoffWeightComp,
+    FailureRankComp,
 ]
 
 

@@ -18,6 +18,10 @@ round-trips them). Non-smooth (a minimum over
 eigenvalues, integer ranks): finite-difference partials, declared. One box per
 flight condition (:mod:`ftsizing.mdao.points`), on the vehicle at that condition
 (:func:`~ftsizing.mdao._base.point_vehicle`: in hover, the hover kinematics).
+
+Local names: inputs ``mtow``, ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``K``,
+``delta0``, ``solved``; outputs ``margin``, ``rank``, ``full``, ``controllable``
+(:meth:`FailureRankComp.fastoad_names`).
 """
 
 from __future__ import annotations
@@ -27,11 +31,12 @@ import openmdao.api as om
 
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
-from ftsizing.mdao._base import ScenarioOptions, for_case
-from ftsizing.mdao.variables import BL, BNL, BY_CASE, DELTA_CASES, K_CASES, MTOW, SOLVED, U0
+from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
+from ftsizing.mdao.points import point_name
+from ftsizing.mdao.variables import BY_CASE, DELTA_CASES, K_CASES, MTOW, SOLVED
 from ftsizing.model.failures import failure_state_matrix
 
-__all__ = ["FailureTrimAndRank", "case_rank"]
+__all__ = ["FailureRankComp", "FailureTrimAndRank", "case_rank"]
 
 MARGIN = "data:control:rank:margin"
 RANK = "data:control:rank:value"
@@ -59,45 +64,73 @@ def case_rank(vehicle, case, K, delta0, *, tol, memo=None):
     return memo[key]
 
 
-class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
-    """Rank check of every failure case on A' after convergence; the final verdicts."""
+class FailureRankComp(VehicleModelInputs, om.ExplicitComponent):
+    """Rank check of every failure case on A' after convergence; the final verdicts.
+
+    Options
+    -------
+    vehicle, condition :
+        As :class:`~ftsizing.mdao._base.VehicleModelInputs`.
+    cases : tuple of FailureCase
+        The concrete failure cases.
+    rank_tol : float
+        Tolerance of the PBH rank test.
+    defaults : dict
+        Initial values of the inputs by local name.
+    """
+
+    def initialize(self):
+        self.declare_vehicle_options()
+        self.options.declare("cases", recordable=False, desc="concrete failure cases (FailureCase)")
+        self.options.declare("rank_tol", default=1e-9, types=float, desc="tolerance of the PBH rank test")
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "cases": su.cases,
+            "rank_tol": float(su.rank_tol),
+        }
+
+    def fastoad_names(self, key=None):
+        names = {
+            "K": K_CASES,
+            "delta0": DELTA_CASES,
+            "solved": SOLVED,
+            "margin": MARGIN,
+            "rank": RANK,
+            "full": FULL,
+            "controllable": CONTROLLABLE,
+        }
+        return {"mtow": MTOW, **self.model_names(key), **{k: point_name(n, key) for k, n in names.items()}}
 
     def setup(self):
-        su = self.su
-        m, p = su.layout.m, su.p
-        self.add_input(MTOW, val=su.design[MTOW], units="kg", desc="maximum takeoff weight")
+        veh = self.options["vehicle"]
+        m, p = veh.m, len(self.options["cases"])
+        self.add_input("mtow", val=self.default("mtow", veh.mass), units="kg", desc="maximum takeoff weight")
         self.add_vehicle_inputs()
+        self.add_input("K", val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)")
+        self.add_input("delta0", val=np.zeros((p, m)), units=None, desc="trimmed inputs per case, SI")
         self.add_input(
-            self.var(K_CASES), val=np.ones((p, m)), units=None, desc="sizing factors per case (eq 52)"
-        )
-        self.add_input(
-            self.var(DELTA_CASES), val=np.zeros((p, m)), units=None, desc="trimmed inputs per case, SI"
-        )
-        self.add_input(
-            self.var(SOLVED),
-            val=np.zeros(p),
-            units=None,
-            desc="1 where the case's sizing met its requirement",
+            "solved", val=np.zeros(p), units=None, desc="1 where the case's sizing met its requirement"
         )
         self.add_output(
-            self.var(MARGIN),
-            val=np.zeros(p),
-            tags=[BY_CASE],
-            units=None,
-            desc="PBH margin per case (relative)",
+            "margin", val=np.zeros(p), tags=[BY_CASE], units=None, desc="PBH margin per case (relative)"
         )
         self.add_output(
-            self.var(RANK), val=np.zeros(p), tags=[BY_CASE], units=None, desc="smallest PBH rank per case"
+            "rank", val=np.zeros(p), tags=[BY_CASE], units=None, desc="smallest PBH rank per case"
         )
         self.add_output(
-            self.var(FULL),
+            "full",
             val=np.zeros(p),
             tags=[BY_CASE],
             units=None,
             desc="1 where the controllability matrix has full rank",
         )
         self.add_output(
-            self.var(CONTROLLABLE),
+            "controllable",
             val=np.zeros(p),
             tags=[BY_CASE],
             units=None,
@@ -105,29 +138,34 @@ class FailureTrimAndRank(ScenarioOptions, om.ExplicitComponent):
         )
 
     def setup_partials(self):
-        self.declare_partials(
-            self.var(MARGIN), [MTOW, *(self.var(n) for n in (BL, BNL, U0, K_CASES, DELTA_CASES))], method="fd"
-        )
+        self.declare_partials("margin", ["mtow", "Bl", "Bnl", "u0", "K", "delta0"], method="fd")
 
     def compute(self, inputs, outputs):
-        su = self.su
-        veh = self.vehicle_from_inputs(inputs, mass=inputs[MTOW])
-        margin, rank, full, ok = np.zeros(su.p), np.zeros(su.p), [], []
+        cases = self.options["cases"]
+        p = len(cases)
+        veh = self.vehicle_from_inputs(inputs, mass=inputs["mtow"])
+        margin, rank, full, ok = np.zeros(p), np.zeros(p), [], []
         memo = {}  # (A', B H) -> rank test, for cases that share them
-        for j, case in enumerate(su.cases):
-            solved = inputs[self.var(SOLVED)][j] > 0.5
+        for j, case in enumerate(cases):
+            solved = inputs["solved"][j] > 0.5
             res = case_rank(
                 veh,
                 case,
-                inputs[self.var(K_CASES)][j] if solved else np.ones(su.layout.m),
-                inputs[self.var(DELTA_CASES)][j] if solved else None,
-                tol=su.rank_tol,
+                inputs["K"][j] if solved else np.ones(veh.m),
+                inputs["delta0"][j] if solved else None,
+                tol=self.options["rank_tol"],
                 memo=memo,
             )
             margin[j], rank[j] = res.margin, res.rank
             full.append(bool(res.full))
             ok.append(bool(res.full and solved))
-        outputs[self.var(MARGIN)] = margin
-        outputs[self.var(RANK)] = rank
-        outputs[self.var(FULL)] = np.asarray(full, dtype=float)
-        outputs[self.var(CONTROLLABLE)] = np.asarray(ok, dtype=float)
+        outputs["margin"] = margin
+        outputs["rank"] = rank
+        outputs["full"] = np.asarray(full, dtype=float)
+        outputs["controllable"] = np.asarray(ok, dtype=float)
+
+
+class FailureTrimAndRank(FastoadNames):
+    """:class:`FailureRankComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = FailureRankComp

@@ -38,7 +38,7 @@ import openmdao.api as om
 from ftsizing.mdao._base import LocalNames, ScenarioOptions
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
-from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank
+from ftsizing.mdao.boxes.failure_rank import FailureRankComp
 from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
 from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
@@ -229,8 +229,5 @@ class FaultTolerantSizing(ScenarioOptions, om.Group):
         su = self.su
         add_box(self, "outcome", SizingOutcomeComp.from_setup(su))
         for c, key in enumerate(su.keys):
-            self.add_subsystem(
-                "failure_rank" if key is None else f"failure_rank_{key}",
-                FailureTrimAndRank(setup=su, condition=c),
-                promotes=["*"],
-            )
+            name = "failure_rank" if key is None else f"failure_rank_{key}"
+            add_box(self, name, FailureRankComp.from_setup(su, c), key)
