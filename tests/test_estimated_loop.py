@@ -66,7 +66,7 @@ def test_initial_effectiveness_is_the_models_estimate():
     np.testing.assert_allclose(prob.get_val(V.BL) + prob.get_val(V.BNL), su.vehicle.Bf_full, rtol=1e-12)
     assert not np.any(prob.get_val(V.BL)[su.vehicle.design.even_masks])
     data = prob.check_partials(method="fd", out_stream=None)
-    for key, v in data["eff"].items():
+    for key, v in data["eff.box"].items():
         if "J_fwd" in v:
             scale = max(1e-6, np.max(np.abs(v["J_fd"])))
             assert np.max(np.abs(v["J_fwd"] - v["J_fd"])) / scale < 1e-4, key

@@ -8,6 +8,7 @@ from ftsizing.controllability.indices import get_index, reference_index
 from ftsizing.mdao import ControlEffectiveness, FaultTolerantSizing, load_setup
 from ftsizing.mdao._base import LocalNames, for_case
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
+from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp, SurfaceAreaRatiosComp
 from ftsizing.mdao.boxes.failure_rank import FailureRankComp
 from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
@@ -58,6 +59,14 @@ def su():
 
 @pytest.mark.parametrize("cls", BOXES)
 def test_every_local_name_has_its_fastoad_name(su, cls):
+    prob = _alone(cls.from_setup(su))
+    assert unaliased(prob.model.box) == []
+    assert local_names_at_top(prob) == []
+
+
+@pytest.mark.parametrize("cls", [EstimatedEffectivenessComp, SurfaceAreaRatiosComp, InitialSizingComp])
+def test_every_local_name_of_a_configuration_box_has_its_fastoad_name(cls):
+    su = load_setup("scenarios/fixed_wing_design.yaml")
     prob = _alone(cls.from_setup(su))
     assert unaliased(prob.model.box) == []
     assert local_names_at_top(prob) == []

@@ -18,6 +18,11 @@ the same geometry (chord ratio × strip / parent area), so that the surfaces'
 masses follow the chord and span ratios too.
 
 Partials: complex step (the estimate is written complex-step safe).
+
+Local names: ``speed``, ``density``, ``<f>:initial_spec``, ``<f>:x`` / ``<f>:y``,
+``Bl``, ``Bnl``, ``lower``, ``upper`` (as :mod:`~ftsizing.mdao.boxes.effectiveness`),
+``<f>:ratio`` (:class:`SurfaceAreaRatiosComp`) and, for each geometry input, its
+loop name without the ``data:`` prefix (``geometry:wing:area``).
 """
 
 from __future__ import annotations
@@ -25,12 +30,20 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import BL, BNL, BY_AXIS, BY_EFFECTOR, DENSITY, LOWER, SPEED, UPPER, family_desc
+from ftsizing.mdao.points import point_name
+from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, DENSITY, SPEED, family_desc
 from ftsizing.model.design_inputs import VARIABLES
 
-__all__ = ["LOOP_NAMES", "EstimatedEffectiveness", "SurfaceAreaRatios", "geometry_inputs"]
+__all__ = [
+    "LOOP_NAMES",
+    "EstimatedEffectiveness",
+    "EstimatedEffectivenessComp",
+    "SurfaceAreaRatios",
+    "SurfaceAreaRatiosComp",
+    "geometry_inputs",
+]
 
 #: configuration input -> the loop's name for the same quantity.
 LOOP_NAMES = {
@@ -63,8 +76,32 @@ def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
     return out
 
 
-class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
-    """Declares the configuration's geometry inputs and reads them back by configuration name."""
+def _geometry_local(loop_name: str) -> str:
+    """The local name of a geometry input: its loop name without ``data:``."""
+    return loop_name.removeprefix("data:")
+
+
+class _GeometryInputs(LocalNames, om.ExplicitComponent):
+    """Declares the configuration's geometry inputs and reads them back by configuration name.
+
+    Options: ``vehicle`` (a configuration model, ``vehicle.design``), ``layout`` and
+    ``defaults``.
+    """
+
+    def initialize(self):
+        self.options.declare("vehicle", recordable=False, desc="the vehicle, a configuration model")
+        self.options.declare(
+            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"vehicle": su.vehicle, "layout": su.layout}
+
+    def _geometry_names(self) -> dict[str, str]:
+        config = self.options["vehicle"].design
+        return {_geometry_local(loop): loop for loop, _, _ in geometry_inputs(config).values()}
 
     def _input(self, name, val, **kw):
         """``add_input``, remembering the initial value (for the partials' probe)."""
@@ -76,9 +113,9 @@ class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
         self.add_output(name, val=val, **kw)
 
     def _add_geometry(self):
-        self._geometry = geometry_inputs(self.su.vehicle.design)
+        self._geometry = geometry_inputs(self.options["vehicle"].design)
         for loop_name, value, units in self._geometry.values():
-            self._input(loop_name, value, units=units, desc="configuration geometry")
+            self._input(_geometry_local(loop_name), value, units=units, desc="configuration geometry")
 
     def _declare_cs_partials(self, outputs):
         """Complex-step partials for the (output, input) pairs the estimate connects.
@@ -105,117 +142,149 @@ class _GeometryInputs(ScenarioOptions, om.ExplicitComponent):
                 self.declare_partials(of, wrt, method="cs")
 
     def _values(self, inputs) -> dict:
-        v = dict(self.su.vehicle.design.inputs)
+        v = dict(self.options["vehicle"].design.inputs)
         for name, (loop_name, _, _) in self._geometry.items():
-            v[name] = inputs[loop_name][0]
+            v[name] = inputs[_geometry_local(loop_name)][0]
         return v
 
 
-class EstimatedEffectiveness(_GeometryInputs):
+class EstimatedEffectivenessComp(_GeometryInputs):
     """B_l and B_nl on X Y Z L M N (eq 40-42) estimated from the design, and the input limits.
 
-    Same outputs as :class:`~ftsizing.mdao.boxes.effectiveness.ControlEffectiveness`:
-    ``data:control:effectiveness:linear`` and ``:even`` (6, m),
-    ``data:control:limits:lower`` / ``upper`` (m,). Inputs: speed, density, the
-    rotor families' ``initial_max_thrust`` and positions, and the configuration's
-    geometry (:func:`geometry_inputs`).
+    Same outputs as :class:`~ftsizing.mdao.boxes.effectiveness.ControlEffectivenessComp`:
+    ``Bl`` and ``Bnl`` (6, m), ``lower`` / ``upper`` (m,). Inputs: ``speed``,
+    ``density``, the rotor families' ``<f>:initial_spec`` and positions, and the
+    configuration's geometry (:func:`geometry_inputs`).
     """
 
-    def setup(self):
-        su = self.su
-        m = su.layout.m
-        self._initial, self._shapes = {}, {}
-        self._input(self.var(SPEED), su.design[self.var(SPEED)], units="m/s", desc="flight speed")
-        self._input(self.var(DENSITY), su.design[self.var(DENSITY)], units="kg/m**3", desc="air density")
+    @classmethod
+    def from_setup(cls, su, c=0, **kwargs):
+        box = super().from_setup(su, c, **kwargs)
         spec, x, y = initial_specifications(su.layout, su.design, su.vehicle.flight.g)
         for f in su.layout.rotors:
             cols = list(f.columns)
-            self._input(
-                f.initial_spec_name, spec[cols], units=f.spec_units, desc=family_desc(f, "initial_spec")
-            )
+            box.options["defaults"][f"{f.name}:initial_spec"] = spec[cols]
             for axis, pos in (("x", x), ("y", y)) if f.has_position else ():
-                self._input(f.position_name(axis), pos[cols], units="m", desc=family_desc(f, "position"))
+                box.options["defaults"][f"{f.name}:{axis}"] = pos[cols]
+        return box
+
+    def fastoad_names(self, key=None):
+        out = {"speed": point_name(SPEED, key), "density": point_name(DENSITY, key)}
+        for f in self.options["layout"].rotors:
+            out[f"{f.name}:initial_spec"] = f.initial_spec_name
+            for axis in ("x", "y") if f.has_position else ():
+                out[f"{f.name}:{axis}"] = f.position_name(axis)
+        out.update(self._geometry_names())
+        out.update({k: point_name(MODEL_NAMES[k], key) for k in ("Bl", "Bnl", "lower", "upper")})
+        return out
+
+    def setup(self):
+        veh, layout = self.options["vehicle"], self.options["layout"]
+        m = layout.m
+        self._initial, self._shapes = {}, {}
+        self._input("speed", self.default("speed", veh.flight.u_b0), units="m/s", desc="flight speed")
+        self._input(
+            "density", self.default("density", veh.flight.air_density), units="kg/m**3", desc="air density"
+        )
+        for f in layout.rotors:
+            self._input(
+                f"{f.name}:initial_spec",
+                self.default(f"{f.name}:initial_spec", np.ones(f.size)),
+                units=f.spec_units,
+                desc=family_desc(f, "initial_spec"),
+            )
+            for axis in ("x", "y") if f.has_position else ():
+                self._input(
+                    f"{f.name}:{axis}",
+                    self.default(f"{f.name}:{axis}", np.zeros(f.size)),
+                    units="m",
+                    desc=family_desc(f, "position"),
+                )
         self._add_geometry()
         self._output(
-            self.var(BL),
+            "Bl",
             np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
             units=None,
             desc="linear effectiveness, rows X Y Z L M N",
         )
         self._output(
-            self.var(BNL),
+            "Bnl",
             np.zeros((6, m)),
             tags=[BY_AXIS, BY_EFFECTOR],
             units=None,
             desc="even-term effectiveness (|delta|)",
         )
-        self.add_output(
-            self.var(LOWER),
-            val=su.vehicle.lower,
-            tags=[BY_EFFECTOR],
-            units=None,
-            desc="input lower limits, SI",
-        )
-        self.add_output(
-            self.var(UPPER),
-            val=su.vehicle.upper,
-            tags=[BY_EFFECTOR],
-            units=None,
-            desc="input upper limits, SI",
-        )
-        self._even = su.vehicle.design.even_masks
+        self.add_output("lower", val=veh.lower, tags=[BY_EFFECTOR], units=None, desc="input lower limits, SI")
+        self.add_output("upper", val=veh.upper, tags=[BY_EFFECTOR], units=None, desc="input upper limits, SI")
+        self._even = veh.design.even_masks
 
     def setup_partials(self):
-        self._declare_cs_partials([self.var(BL), self.var(BNL)])
+        self._declare_cs_partials(["Bl", "Bnl"])
 
     def compute(self, inputs, outputs):
-        su = self.su
-        names = su.vehicle.names
+        veh = self.options["vehicle"]
+        names = veh.names
         thrust, xy = {}, {}
-        for f in su.layout.rotors:
+        for f in self.options["layout"].rotors:
             for j, i in enumerate(f.columns):
-                thrust[names[i]] = inputs[f.initial_spec_name][j]
+                thrust[names[i]] = inputs[f"{f.name}:initial_spec"][j]
                 if f.has_position:
-                    xy[names[i]] = (inputs[f.position_name("x")][j], inputs[f.position_name("y")][j])
-        B = su.vehicle.design.effectiveness(
+                    xy[names[i]] = (inputs[f"{f.name}:x"][j], inputs[f"{f.name}:y"][j])
+        B = veh.design.effectiveness(
             self._values(inputs),
-            speed=inputs[self.var(SPEED)][0],
-            density=inputs[self.var(DENSITY)][0],
+            speed=inputs["speed"][0],
+            density=inputs["density"][0],
             rotor_thrust=thrust,
             rotor_xy=xy,
         )
-        outputs[self.var(BL)] = np.where(self._even, 0.0, B)
-        outputs[self.var(BNL)] = np.where(self._even, B, 0.0)
+        outputs["Bl"] = np.where(self._even, 0.0, B)
+        outputs["Bnl"] = np.where(self._even, B, 0.0)
 
 
-class SurfaceAreaRatios(_GeometryInputs):
-    """``<surface family>:area_ratio``: one surface's area over its parent's, from the geometry.
+class SurfaceAreaRatiosComp(_GeometryInputs):
+    """``<f>:ratio``: one surface's area over its parent's, from the geometry, local names.
 
     The area is the chord ratio times the surface's strip of its lifting surface
     (:meth:`~ftsizing.model.configuration.Configuration.surface_areas`).
     """
 
+    def fastoad_names(self, key=None):
+        out = self._geometry_names()
+        out.update({f"{f.name}:ratio": f.ratio_name for f in self.options["layout"].surfaces})
+        return out
+
     def setup(self):
-        su = self.su
         self._initial, self._shapes = {}, {}
         self._add_geometry()
-        for f in su.layout.surfaces:
+        for f in self.options["layout"].surfaces:
             self._output(
-                f.ratio_name,
-                np.array([su.design[f.ratio_name]]),
+                f"{f.name}:ratio",
+                np.array([self.default(f"{f.name}:ratio", 0.1)], dtype=float).reshape(-1)[:1],
                 units=None,
                 desc=f"area of one {f.name} over its lifting surface's",
             )
 
     def setup_partials(self):
-        self._declare_cs_partials([f.ratio_name for f in self.su.layout.surfaces])
+        self._declare_cs_partials([f"{f.name}:ratio" for f in self.options["layout"].surfaces])
 
     def compute(self, inputs, outputs):
-        su = self.su
-        config = su.vehicle.design
+        veh = self.options["vehicle"]
+        config = veh.design
         v = self._values(inputs)
         areas = config.surface_areas(v)
-        for f in su.layout.surfaces:
-            first = su.vehicle.names[f.columns[0]]
-            outputs[f.ratio_name] = areas[first] / config.surface_parent_area(f.name, v)
+        for f in self.options["layout"].surfaces:
+            first = veh.names[f.columns[0]]
+            outputs[f"{f.name}:ratio"] = areas[first] / config.surface_parent_area(f.name, v)
+
+
+class EstimatedEffectiveness(FastoadNames):
+    """:class:`EstimatedEffectivenessComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = EstimatedEffectivenessComp
+
+
+class SurfaceAreaRatios(FastoadNames):
+    """:class:`SurfaceAreaRatiosComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = SurfaceAreaRatiosComp

@@ -37,7 +37,7 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import LocalNames, ScenarioOptions
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
-from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectiveness, SurfaceAreaRatios
+from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp, SurfaceAreaRatiosComp
 from ftsizing.mdao.boxes.failure_rank import FailureRankComp
 from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
@@ -94,7 +94,7 @@ def effectiveness_boxes(su, c: int = 0) -> list[tuple[str, om.System]]:
     calibrated on the vehicle, eq 34-37) after its
     :class:`~ftsizing.mdao.boxes.effectiveness.EffectivenessCalibration` (the
     coefficients C, a constant output) for a vehicle given by its derivatives;
-    :class:`EstimatedEffectiveness` (the textbook estimate of
+    :class:`~ftsizing.mdao.boxes.estimated_effectiveness.EstimatedEffectivenessComp` (the textbook estimate of
     :mod:`ftsizing.model.estimation`, recomputed from the geometry) for a
     configuration model, whose surface areas come from :func:`geometry_boxes`.
     Every group that needs the box builds it here.
@@ -112,7 +112,7 @@ def effectiveness_boxes(su, c: int = 0) -> list[tuple[str, om.System]]:
         (name, box) pairs, in execution order; add each with :func:`add_box`.
     """
     if su.vehicle.design is not None:
-        return [("effectiveness", EstimatedEffectiveness(setup=su, condition=c))]
+        return [("effectiveness", EstimatedEffectivenessComp.from_setup(su, c))]
     return [
         ("calibration", EffectivenessCalibration.from_setup(su, c)),
         ("effectiveness", ControlEffectivenessComp.from_setup(su, c)),
@@ -123,9 +123,10 @@ def geometry_boxes(su) -> list[tuple[str, om.ExplicitComponent]]:
     """What a configuration model's effectiveness needs upstream of the initial sizing.
 
     The surface area ratios from the configuration's geometry
-    (:class:`SurfaceAreaRatios`); nothing for a vehicle given by its derivatives.
+    (:class:`~ftsizing.mdao.boxes.estimated_effectiveness.SurfaceAreaRatiosComp`);
+    nothing for a vehicle given by its derivatives.
     """
-    return [] if su.vehicle.design is None else [("surface_ratios", SurfaceAreaRatios(setup=su))]
+    return [] if su.vehicle.design is None else [("surface_ratios", SurfaceAreaRatiosComp.from_setup(su))]
 
 
 def _add_point(group, su, c: int) -> None:
