@@ -7,6 +7,7 @@ import pytest
 from ftsizing.controllability.indices import get_index, reference_index
 from ftsizing.mdao import ControlEffectiveness, FaultTolerantSizing, load_setup
 from ftsizing.mdao._base import LocalNames, for_case
+from ftsizing.mdao.boxes.constraints import FaultToleranceMarginsComp
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp, SurfaceAreaRatiosComp
 from ftsizing.mdao.boxes.failure_rank import FailureRankComp
@@ -14,6 +15,7 @@ from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
 from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
 from ftsizing.mdao.boxes.nominal_trim import NominalTrimComp
+from ftsizing.mdao.boxes.required_ratios import RequiredRatiosComp
 from ftsizing.mdao.boxes.sizing_allocation import SizingAllocationComp
 from ftsizing.mdao.boxes.xacai import XACAIComp
 from ftsizing.mdao.variables import BL, BNL, COEFFICIENTS
@@ -30,6 +32,8 @@ BOXES = [
     EffectorMassComp,
     MaximumTakeoffWeightComp,
     FailureRankComp,
+    FaultToleranceMarginsComp,
+    RequiredRatiosComp,
 ]
 
 

@@ -39,6 +39,10 @@ Derivatives: analytic, from the active facets of the exact index
 back to B_l, B_nl, limits and u0 (:mod:`ftsizing.mdao.disciplines.margins`); KS's
 are ``om.KSComp``'s. The count and the mask are piecewise constant (no partials). Inputs are only B_l, B_nl,
 limits and u0, so the box works after any effectiveness component.
+
+Local names of :class:`FaultToleranceMarginsComp`: inputs ``Bl``, ``Bnl``,
+``lower``, ``upper``, ``u0`` (and ``reference`` when it is an input); outputs
+``reference``, ``index``, ``margin``, ``relative``, ``tolerated``, ``constrained``.
 """
 
 from __future__ import annotations
@@ -46,9 +50,8 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import ScenarioOptions, VehicleModelInputs
 from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient, screened_cases
-from ftsizing.mdao.variables import BL, BNL, LOWER, U0, UPPER
 
 __all__ = [
     "CONSTRAINED",
@@ -59,7 +62,7 @@ __all__ = [
     "RELATIVE",
     "TOLERATED",
     "FaultToleranceConstraints",
-    "FaultToleranceMargins",
+    "FaultToleranceMarginsComp",
     "constrained_cases",
 ]
 
@@ -70,8 +73,15 @@ KS = "data:fault_tolerance:margin:ks"
 TOLERATED = "data:fault_tolerance:tolerated"
 CONSTRAINED = "data:fault_tolerance:constrained"
 REFERENCE = "data:fault_tolerance:reference"
-_WRT = (BL, BNL, LOWER, UPPER, U0)
-_FIELDS = {BL: "Bl", BNL: "Bnl", LOWER: "lower", UPPER: "upper", U0: "u0"}
+_WRT = ("Bl", "Bnl", "lower", "upper", "u0")
+_NAMES = {
+    "reference": REFERENCE,
+    "index": INDEX,
+    "margin": MARGIN,
+    "relative": RELATIVE,
+    "tolerated": TOLERATED,
+    "constrained": CONSTRAINED,
+}
 
 
 def _declare_case_options(options) -> None:
@@ -102,56 +112,95 @@ def constrained_cases(su, cases: str = "screened") -> np.ndarray:
     return screened_cases(su, su.vehicle, rho0)
 
 
-class FaultToleranceMargins(ScenarioOptions, om.ExplicitComponent):
+class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
     """Per-case margins ρ_j − α ρ_ref of the current design, relative over C, and their count.
 
     Options
     -------
-    scenario : str
-    cases : {'screened', 'all'}
-        The constrained set C (see the module docstring).
+    vehicle, condition :
+        As :class:`~ftsizing.mdao._base.VehicleModelInputs`.
+    cases : tuple of FailureCase
+        The concrete failure cases.
+    alpha : float
+        Requirement α of eq 51.
+    reference_columns : ndarray of bool or None
+        The reference effectors (None: all).
+    constrained : ndarray of bool or None
+        The constrained set C over the cases (None: all; see the module docstring).
     reference : {'design', 'input'}
         ρ_ref computed from the current design, or an input.
-
-    ``constrained`` (constructor keyword, like ``setup``): the mask C when the
-    caller has it already (:class:`FaultToleranceConstraints`); by default it is
-    computed from ``cases``.
     """
 
-    def __init__(self, constrained=None, **kwargs):
-        super().__init__(**kwargs)
-        self._given_C = None if constrained is None else np.asarray(constrained, dtype=bool)
-
     def initialize(self):
-        self._declare_scenario_options()
-        _declare_case_options(self.options)
+        self.declare_vehicle_options()
+        self.options.declare("cases", recordable=False, desc="concrete failure cases (FailureCase)")
+        self.options.declare("alpha", default=1.0, types=float, desc="requirement alpha of eq 51")
+        self.options.declare(
+            "reference_columns",
+            default=None,
+            allow_none=True,
+            recordable=False,
+            desc="reference effectors (bool per effector); None: all",
+        )
+        self.options.declare(
+            "constrained",
+            default=None,
+            allow_none=True,
+            recordable=False,
+            desc="the constrained failure cases (bool per case); None: all",
+        )
+        self.options.declare(
+            "reference",
+            default="design",
+            values=("design", "input"),
+            desc="rho_ref from the current design's reference effectors, or an input",
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "cases": su.cases,
+            "alpha": float(su.alpha),
+            "reference_columns": su.reference_columns,
+        }
+
+    def fastoad_names(self, key=None):
+        return {**self.model_names(key), **_NAMES}
+
+    @property
+    def _columns(self):
+        cols = self.options["reference_columns"]
+        return np.ones(self.options["vehicle"].m, dtype=bool) if cols is None else cols
 
     def setup(self):
-        su = self.su
-        p = su.p
+        p = len(self.options["cases"])
         self.add_vehicle_inputs()
-        rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
-        self._C = self._given_C if self._given_C is not None else constrained_cases(su, self.options["cases"])
+        rho0 = reference_index_gradient(self.options["vehicle"], self._columns).value
+        C = self.options["constrained"]
+        self._C = np.ones(p, dtype=bool) if C is None else np.asarray(C, dtype=bool)
         desc = "reference exact authority index rho_ref (nominal, reference effectors)"
         if self.options["reference"] == "input":
-            self.add_input(REFERENCE, val=rho0, units=None, desc=desc)
+            self.add_input("reference", val=rho0, units=None, desc=desc)
         else:
-            self.add_output(REFERENCE, val=rho0, units=None, desc=desc)
+            self.add_output("reference", val=rho0, units=None, desc=desc)
         self.add_output(
-            INDEX, val=np.zeros(p), units=None, desc="exact authority index per failure case, K = 1"
+            "index", val=np.zeros(p), units=None, desc="exact authority index per failure case, K = 1"
         )
         self.add_output(
-            MARGIN, val=np.zeros(p), units=None, desc="index - alpha rho_ref per failure case (>= 0 holds)"
+            "margin", val=np.zeros(p), units=None, desc="index - alpha rho_ref per failure case (>= 0 holds)"
         )
         self.add_output(
-            RELATIVE,
+            "relative",
             val=np.zeros(int(self._C.sum())),
             units=None,
             desc="margin / rho_ref of the constrained failure cases",
         )
-        self.add_output(TOLERATED, val=0.0, units=None, desc="number of failure cases whose margin is >= 0")
+        self.add_output("tolerated", val=0.0, units=None, desc="number of failure cases whose margin is >= 0")
         self.add_output(
-            CONSTRAINED,
+            "constrained",
             val=self._C.astype(float),
             units=None,
             desc="1 for the failure cases the constraints cover, else 0",
@@ -159,63 +208,57 @@ class FaultToleranceMargins(ScenarioOptions, om.ExplicitComponent):
         self._cache = (None, None)
 
     def setup_partials(self):
-        self.declare_partials([INDEX, MARGIN, RELATIVE], list(_WRT))
+        self.declare_partials(["index", "margin", "relative"], list(_WRT))
         if self.options["reference"] == "design":
-            self.declare_partials(REFERENCE, list(_WRT))
+            self.declare_partials("reference", list(_WRT))
         else:
-            self.declare_partials([MARGIN, RELATIVE], REFERENCE)
+            self.declare_partials(["margin", "relative"], "reference")
 
     # ------------------------------------------------------------------ numerics
     def _evaluate(self, inputs):
         key = b"".join(np.ascontiguousarray(inputs[n]).tobytes() for n in _WRT)
         if self.options["reference"] == "input":
-            key += np.ascontiguousarray(inputs[REFERENCE]).tobytes()
+            key += np.ascontiguousarray(inputs["reference"]).tobytes()
         if self._cache[0] == key:
             return self._cache[1]
-        su = self.su
         veh = self.vehicle_from_inputs(inputs)
-        grads = [case_index_gradient(veh, case) for case in su.cases]
-        ref = (
-            reference_index_gradient(veh, su.reference_columns)
-            if self.options["reference"] == "design"
-            else None
-        )
-        rho = ref.value if ref is not None else float(inputs[REFERENCE][0])
+        grads = [case_index_gradient(veh, case) for case in self.options["cases"]]
+        ref = reference_index_gradient(veh, self._columns) if self.options["reference"] == "design" else None
+        rho = ref.value if ref is not None else float(inputs["reference"][0])
         self._cache = (key, (grads, ref, rho))
         return self._cache[1]
 
     def compute(self, inputs, outputs):
         grads, _, rho = self._evaluate(inputs)
         index = np.array([g.value for g in grads])
-        margin = index - self.su.alpha * rho
+        margin = index - self.options["alpha"] * rho
         if self.options["reference"] == "design":
-            outputs[REFERENCE] = rho
-        outputs[INDEX] = index
-        outputs[MARGIN] = margin
-        outputs[RELATIVE] = margin[self._C] / rho
-        outputs[TOLERATED] = float(np.sum(margin >= 0.0))
+            outputs["reference"] = rho
+        outputs["index"] = index
+        outputs["margin"] = margin
+        outputs["relative"] = margin[self._C] / rho
+        outputs["tolerated"] = float(np.sum(margin >= 0.0))
 
     def compute_partials(self, inputs, partials):
         grads, ref, rho = self._evaluate(inputs)
-        alpha = self.su.alpha
+        alpha = self.options["alpha"]
         idx_C = np.array([g.value for g in grads])[self._C]
         for name in _WRT:
-            f = _FIELDS[name]
-            J = np.array([getattr(g, f).ravel() for g in grads])  # (p, size)
-            dref = getattr(ref, f).ravel() if ref is not None else np.zeros(J.shape[1])
-            partials[INDEX, name] = J
-            partials[MARGIN, name] = J - alpha * dref[None, :]
+            J = np.array([getattr(g, name).ravel() for g in grads])  # (p, size)
+            dref = getattr(ref, name).ravel() if ref is not None else np.zeros(J.shape[1])
+            partials["index", name] = J
+            partials["margin", name] = J - alpha * dref[None, :]
             # r_j = ρ_j/ρ_ref − α: dr_j = dρ_j/ρ_ref − ρ_j dρ_ref/ρ_ref²
-            partials[RELATIVE, name] = J[self._C] / rho - np.outer(idx_C, dref) / rho**2
+            partials["relative", name] = J[self._C] / rho - np.outer(idx_C, dref) / rho**2
             if ref is not None:
-                partials[REFERENCE, name] = dref
+                partials["reference", name] = dref
         if ref is None:
-            partials[MARGIN, REFERENCE] = np.full((len(grads), 1), -alpha)
-            partials[RELATIVE, REFERENCE] = (-idx_C / rho**2)[:, None]
+            partials["margin", "reference"] = np.full((len(grads), 1), -alpha)
+            partials["relative", "reference"] = (-idx_C / rho**2)[:, None]
 
 
 class FaultToleranceConstraints(ScenarioOptions, om.Group):
-    """The margins of :class:`FaultToleranceMargins` and their KS aggregate (``om.KSComp``).
+    """The margins of :class:`FaultToleranceMarginsComp` and their KS aggregate (``om.KSComp``).
 
     Options
     -------
@@ -223,7 +266,8 @@ class FaultToleranceConstraints(ScenarioOptions, om.Group):
     ks_weight : float
         k of the KS aggregate (default 100), ``om.KSComp``'s ``rho``.
     cases, reference :
-        Options of :class:`FaultToleranceMargins`.
+        The constrained set C (``'screened'``, ``'all'``, :func:`constrained_cases`) and
+        whether ρ_ref is computed or an input (:class:`FaultToleranceMarginsComp`).
     """
 
     def initialize(self):
@@ -238,14 +282,10 @@ class FaultToleranceConstraints(ScenarioOptions, om.Group):
         )
 
     def setup(self):
-        C = constrained_cases(self.su, self.options["cases"])
-        self.add_subsystem(
-            "margins",
-            FaultToleranceMargins(
-                setup=self.su, constrained=C, cases=self.options["cases"], reference=self.options["reference"]
-            ),
-            promotes=["*"],
-        )
+        su = self.su
+        C = constrained_cases(su, self.options["cases"])
+        margins = FaultToleranceMarginsComp.from_setup(su, constrained=C, reference=self.options["reference"])
+        self.add_subsystem("margins", margins, promotes=margins.promotes(su.keys[0]))
         self.add_subsystem(
             "ks",
             om.KSComp(width=int(C.sum()), minimum=True, rho=float(self.options["ks_weight"]), units=None),

@@ -20,6 +20,10 @@ k_cap · ratio and ``data:fault_tolerance:required_ratio_met:<family>`` = 0.
 Cost: ≈ 30 exact-index evaluations per case and family, so this box reports after
 an optimisation (like the rank check), it is not meant for the optimiser's loop.
 Outputs are piecewise smooth in the inputs but no partials are declared.
+
+Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``reference``,
+``<f>:ratio``; outputs ``<f>:required_ratio`` and ``<f>:required_ratio_met``
+(:meth:`RequiredRatiosComp.fastoad_names`).
 """
 
 from __future__ import annotations
@@ -28,12 +32,12 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.exact_index import exact_index
-from ftsizing.mdao._base import ScenarioOptions, for_case
+from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
 from ftsizing.mdao.variables import family_desc
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
-__all__ = ["RequiredRatios", "required_factor"]
+__all__ = ["RequiredRatios", "RequiredRatiosComp", "required_factor"]
 
 PREFIX = "data:fault_tolerance:required_ratio"
 
@@ -69,43 +73,95 @@ def required_factor(vehicle, cases, columns, required, *, k_cap, rtol=1e-6):
     return smallest_passing_scale(margin, 1.0, k_cap, rtol=rtol)
 
 
-class RequiredRatios(ScenarioOptions, om.ExplicitComponent):
-    """Per family: the ratio (T/W or area ratio) that makes every constrained case hold."""
+class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
+    """Per family: the ratio (T/W or area ratio) that makes every constrained case hold.
+
+    Options
+    -------
+    vehicle, condition :
+        As :class:`~ftsizing.mdao._base.VehicleModelInputs`.
+    layout : Layout
+        The effector families.
+    cases : tuple of FailureCase
+        The constrained failure cases (the set-up's screened ones, :func:`from_setup`).
+    alpha, k_cap : float
+        Requirement α of eq 51 and the largest scale searched.
+    reference : float
+        Initial value of the input ``reference`` (ρ_ref).
+    defaults : dict
+        Initial values of the inputs by local name.
+    """
+
+    def initialize(self):
+        self.declare_vehicle_options()
+        self.options.declare(
+            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+        )
+        self.options.declare("cases", recordable=False, desc="the constrained failure cases (FailureCase)")
+        self.options.declare("alpha", default=1.0, types=float, desc="requirement alpha of eq 51")
+        self.options.declare("k_cap", default=3.0, desc="largest scale of a family's ratio searched")
+        self.options.declare(
+            "reference", default=1.0, types=float, desc="initial rho_ref (the input's value)"
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
+        screened = screened_cases(su, su.vehicle, rho0)
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "layout": su.layout,
+            "cases": tuple(case for case, keep in zip(su.cases, screened) if keep),
+            "alpha": float(su.alpha),
+            "k_cap": su.k_cap,
+            "reference": float(rho0),
+        }
+
+    def fastoad_names(self, key=None):
+        out = {**self.model_names(key), "reference": "data:fault_tolerance:reference"}
+        for f in self.options["layout"].families:
+            out[f"{f.name}:ratio"] = f.ratio_name
+            out[f"{f.name}:required_ratio"] = f"{PREFIX}:{f.name}"
+            out[f"{f.name}:required_ratio_met"] = f"{PREFIX}_met:{f.name}"
+        return out
 
     def setup(self):
-        su = self.su
         self.add_vehicle_inputs()
-        rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
-        self._C = screened_cases(su, su.vehicle, rho0)
         self.add_input(
-            "data:fault_tolerance:reference",
-            val=rho0,
+            "reference",
+            val=self.options["reference"],
             units=None,
             desc="reference exact authority index rho_ref",
         )
-        for f in su.layout.families:
-            self.add_input(
-                f.ratio_name, val=su.design[f.ratio_name], units=None, desc=family_desc(f, "ratio")
-            )
+        for f in self.options["layout"].families:
+            ratio = self.default(f"{f.name}:ratio", 1.0)
+            self.add_input(f"{f.name}:ratio", val=ratio, units=None, desc=family_desc(f, "ratio"))
             self.add_output(
-                f"{PREFIX}:{f.name}",
-                val=su.design[f.ratio_name],
+                f"{f.name}:required_ratio",
+                val=ratio,
                 units=None,
                 desc=f"{f.name}: ratio at which every constrained case holds",
             )
             self.add_output(
-                f"{PREFIX}_met:{f.name}",
+                f"{f.name}:required_ratio_met",
                 val=1.0,
                 units=None,
                 desc="1 if that ratio is within k_cap times the current one, else 0",
             )
 
     def compute(self, inputs, outputs):
-        su = self.su
+        o = self.options
         veh = self.vehicle_from_inputs(inputs)
-        required = su.alpha * float(inputs["data:fault_tolerance:reference"][0])
-        cases = [c for c, keep in zip(su.cases, self._C) if keep]
-        for f in su.layout.families:
-            k, met = required_factor(veh, cases, f.columns, required, k_cap=su.k_cap)
-            outputs[f"{PREFIX}:{f.name}"] = k * inputs[f.ratio_name][0]
-            outputs[f"{PREFIX}_met:{f.name}"] = 1.0 if met else 0.0
+        required = o["alpha"] * float(inputs["reference"][0])
+        for f in o["layout"].families:
+            k, met = required_factor(veh, o["cases"], f.columns, required, k_cap=o["k_cap"])
+            outputs[f"{f.name}:required_ratio"] = k * inputs[f"{f.name}:ratio"][0]
+            outputs[f"{f.name}:required_ratio_met"] = 1.0 if met else 0.0
+
+
+class RequiredRatios(FastoadNames):
+    """:class:`RequiredRatiosComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = RequiredRatiosComp
