@@ -7,6 +7,7 @@ import pytest
 from ftsizing.controllability.indices import get_index, reference_index
 from ftsizing.mdao import ControlEffectiveness, FaultTolerantSizing, load_setup
 from ftsizing.mdao._base import LocalNames, for_case
+from ftsizing.mdao.boxes.arm_structure import AirframeTradeComp, ArmStructureComp
 from ftsizing.mdao.boxes.constraints import FaultToleranceMarginsComp
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp, SurfaceAreaRatiosComp
@@ -34,6 +35,8 @@ BOXES = [
     FailureRankComp,
     FaultToleranceMarginsComp,
     RequiredRatiosComp,
+    ArmStructureComp,
+    AirframeTradeComp,
 ]
 
 

@@ -47,7 +47,7 @@ __all__ = [
 
 
 class ScenarioOptions:
-    """Mix-in for components and groups: option ``scenario``, keyword ``setup``.
+    """Mix-in for the groups: option ``scenario``, keyword ``setup``.
 
     ``setup`` is a constructor keyword kept as an attribute, not an OpenMDAO option:
     options that cannot be recorded are dropped when a problem is deep-copied (as
@@ -105,45 +105,6 @@ class ScenarioOptions:
                 field="condition",
             )
         return names.index(name)
-
-    @property
-    def condition(self):
-        """The flight condition of this box (:class:`~ftsizing.model.conditions.Condition`)."""
-        return self.su.conditions[self.condition_index]
-
-    def var(self, name: str) -> str:
-        """The variable ``name`` at this system's condition."""
-        return self.su.var(name, self.condition_index)
-
-    def add_vehicle_inputs(self) -> None:
-        """Declare the linear model the effectiveness box produces: B_l, B_nl, limits, u0."""
-        veh, m = self.su.vehicle, self.su.layout.m
-        for name, val in ((BL, np.zeros((6, m))), (BNL, np.zeros((6, m))), (LOWER, veh.lower)):
-            self.add_input(self.var(name), val=val, units=None, desc=MODEL_DESC[name])
-        self.add_input(self.var(UPPER), val=veh.upper, units=None, desc=MODEL_DESC[UPPER])
-        self.add_input(self.var(U0), val=veh.u0_full, units=None, desc=MODEL_DESC[U0])
-
-    def vehicle_from_inputs(self, inputs, mass=None):
-        """The scenario's vehicle at this box's condition with the inputs of
-        :meth:`add_vehicle_inputs` (and mass).
-
-        The inputs' linear/even pattern is checked on the first call only (the point
-        a model is set up at); later calls mask the entries outside the pattern
-        (:func:`vehicle_from_arrays`), so that no perturbation makes a box fail.
-        """
-        if not getattr(self, "_ft_pattern_checked", False):
-            check_pattern(self.su.vehicle, inputs[self.var(BL)], inputs[self.var(BNL)])
-            self._ft_pattern_checked = True
-        veh = point_vehicle(self.su.vehicle, self.condition)
-        return vehicle_from_arrays(
-            veh,
-            inputs[self.var(BL)],
-            inputs[self.var(BNL)],
-            inputs[self.var(LOWER)],
-            inputs[self.var(UPPER)],
-            inputs[self.var(U0)],
-            mass=mass,
-        )
 
 
 class LocalNames:

@@ -41,7 +41,7 @@ import math
 import numpy as np
 import openmdao.api as om
 
-from ftsizing.mdao._base import ScenarioOptions
+from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
 from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED, family_desc
@@ -51,7 +51,9 @@ __all__ = [
     "BATTERY_MASS",
     "TAILS_MASS",
     "AirframeTrade",
+    "AirframeTradeComp",
     "ArmStructure",
+    "ArmStructureComp",
     "arm_tubes",
     "initial_airframe",
     "mtow_terms",
@@ -80,6 +82,24 @@ TRADE = {
     "data:weight:airframe:tails:areal_density": (1.0, "kg/m**2", "tail structure per unit area"),
 }
 _TAILS = ("data:geometry:horizontal_tail:area", "data:geometry:vertical_tail:area")
+#: local name -> FAST-OAD name of the arm material inputs (:class:`ArmStructureComp`)
+_MATERIAL_LOCAL = dict(zip(("material_density", "allowable_stress", "diameter_ratio"), ARM_MATERIAL))
+#: local name -> FAST-OAD name of the trade's assumptions (:class:`AirframeTradeComp`)
+_TRADE_LOCAL = dict(
+    zip(
+        (
+            "skin_friction",
+            "arms_form_factor",
+            "tails_form_factor",
+            "cruise_range",
+            "cruise_efficiency",
+            "battery_specific_energy",
+            "tails_areal_density",
+        ),
+        TRADE,
+    )
+)
+_TAILS_LOCAL = dict(zip(("horizontal_tail_area", "vertical_tail_area"), _TAILS))
 #: wetted over planform area of a thin tail (Raymer eq 7.11 at t/c ≈ 0.12)
 WETTED_RATIO = 2.05
 
@@ -107,77 +127,108 @@ def _vtol(su):
     return fams[0]
 
 
-class ArmStructure(ScenarioOptions, om.ExplicitComponent):
+class ArmStructureComp(LocalNames, om.ExplicitComponent):
     """Arm tubes of the positioned rotor family: lengths, diameters, total mass (see module).
 
-    Inputs: the family's ``x_arm`` / ``y_arm`` (m) and ``initial_max_thrust`` (N, K = 1),
-    the arm material (``data:structure:arms:*``). Outputs: ``data:geometry:vtol:rotor:arm_length``
-    and ``:diameter`` (m, one per rotor), ``data:weight:airframe:arms:mass`` (kg).
+    Options
+    -------
+    family : Family
+        The rotor family with positions (its arms' pattern).
+    defaults : dict
+        Initial values of the inputs by local name.
+
+    Inputs: ``x_arm`` / ``y_arm`` (m), ``initial_max_thrust`` (N, K = 1), the arm
+    material (``material_density``, ``allowable_stress``, ``diameter_ratio``).
+    Outputs: ``arm_length`` and ``arm_diameter`` (m, one per rotor), ``arms_mass`` (kg).
     """
 
+    def initialize(self):
+        self.options.declare("family", recordable=False, desc="the rotor family with positions")
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        return {"family": _vtol(su)}
+
+    def fastoad_names(self, key=None):
+        f = self.options["family"]
+        return {
+            "x_arm": f.arm_name("x"),
+            "y_arm": f.arm_name("y"),
+            "initial_max_thrust": f.initial_spec_name,
+            **_MATERIAL_LOCAL,
+            "arm_length": ARMS_LENGTH,
+            "arm_diameter": ARMS_DIAMETER,
+            "arms_mass": ARMS_MASS,
+        }
+
     def setup(self):
-        su = self.su
-        f = self.fam = _vtol(su)
+        f = self.options["family"]
         for axis in ("x", "y"):
-            self.add_input(
-                f.arm_name(axis), val=su.design[f.arm_name(axis)], units="m", desc=family_desc(f, "arm")
-            )
+            arm = f"{axis}_arm"
+            self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=family_desc(f, "arm"))
         self.add_input(
-            f.initial_spec_name, val=np.ones(f.size), units="N", desc=family_desc(f, "initial_spec")
+            "initial_max_thrust", val=np.ones(f.size), units="N", desc=family_desc(f, "initial_spec")
         )
-        for name, (val, units, desc) in ARM_MATERIAL.items():
-            self.add_input(name, val=val, units=units, desc=desc)
-        self.add_output(ARMS_LENGTH, val=np.ones(f.size), units="m", desc="length of each rotor arm")
+        for local, name in _MATERIAL_LOCAL.items():
+            val, units, desc = ARM_MATERIAL[name]
+            self.add_input(local, val=val, units=units, desc=desc)
+        self.add_output("arm_length", val=np.ones(f.size), units="m", desc="length of each rotor arm")
         self.add_output(
-            ARMS_DIAMETER, val=np.full(f.size, 0.01), units="m", desc="outer diameter of each rotor arm tube"
+            "arm_diameter", val=np.full(f.size, 0.01), units="m", desc="outer diameter of each rotor arm tube"
         )
-        self.add_output(ARMS_MASS, val=0.1, units="kg", desc="mass of the rotor arms")
+        self.add_output("arms_mass", val=0.1, units="kg", desc="mass of the rotor arms")
 
     def setup_partials(self):
-        f = self.fam
+        f = self.options["family"]
         ar = np.arange(f.size)
-        self.declare_partials(ARMS_LENGTH, [f.arm_name("x"), f.arm_name("y")])
-        self.declare_partials(ARMS_DIAMETER, [f.arm_name("x"), f.arm_name("y"), *ARM_MATERIAL])
-        self.declare_partials(ARMS_DIAMETER, f.initial_spec_name, rows=ar, cols=ar)
-        self.declare_partials(
-            ARMS_MASS, [f.arm_name("x"), f.arm_name("y"), f.initial_spec_name, *ARM_MATERIAL]
-        )
+        material = list(_MATERIAL_LOCAL)
+        self.declare_partials("arm_length", ["x_arm", "y_arm"])
+        self.declare_partials("arm_diameter", ["x_arm", "y_arm", *material])
+        self.declare_partials("arm_diameter", "initial_max_thrust", rows=ar, cols=ar)
+        self.declare_partials("arms_mass", ["x_arm", "y_arm", "initial_max_thrust", *material])
 
     def _values(self, inputs):
-        f = self.fam
-        x = inputs[f.arm_name("x")][0] * f.pattern_x
-        y = inputs[f.arm_name("y")][0] * f.pattern_y
-        mat = [inputs[n][0] for n in ARM_MATERIAL]
-        return x, y, np.hypot(x, y), inputs[f.initial_spec_name], mat
+        f = self.options["family"]
+        x = inputs["x_arm"][0] * f.pattern_x
+        y = inputs["y_arm"][0] * f.pattern_y
+        mat = [inputs[n][0] for n in _MATERIAL_LOCAL]
+        return x, y, np.hypot(x, y), inputs["initial_max_thrust"], mat
 
     def compute(self, inputs, outputs):
         _, _, ell, thrust, (rho_m, sigma, k) = self._values(inputs)
         D, mass, *_ = arm_tubes(thrust, ell, rho_m, sigma, k)
-        outputs[ARMS_LENGTH] = ell
-        outputs[ARMS_DIAMETER] = D
-        outputs[ARMS_MASS] = mass.sum()
+        outputs["arm_length"] = ell
+        outputs["arm_diameter"] = D
+        outputs["arms_mass"] = mass.sum()
 
     def compute_partials(self, inputs, partials):
-        f = self.fam
+        f = self.options["family"]
         x, y, ell, thrust, (rho_m, sigma, k) = self._values(inputs)
         D, mass, dD_df, dD_dl, dm_df, dm_dl = arm_tubes(thrust, ell, rho_m, sigma, k)
         for axis, coord, pat in (("x", x, f.pattern_x), ("y", y, f.pattern_y)):
             dl = coord * pat / ell  # dℓ/d(arm)
-            partials[ARMS_LENGTH, f.arm_name(axis)] = dl.reshape(-1, 1)
-            partials[ARMS_DIAMETER, f.arm_name(axis)] = (dD_dl * dl).reshape(-1, 1)
-            partials[ARMS_MASS, f.arm_name(axis)] = float(np.sum(dm_dl * dl))
-        partials[ARMS_DIAMETER, f.initial_spec_name] = dD_df
-        partials[ARMS_MASS, f.initial_spec_name] = dm_df.reshape(1, -1)
-        names = list(ARM_MATERIAL)
+            partials["arm_length", f"{axis}_arm"] = dl.reshape(-1, 1)
+            partials["arm_diameter", f"{axis}_arm"] = (dD_dl * dl).reshape(-1, 1)
+            partials["arms_mass", f"{axis}_arm"] = float(np.sum(dm_dl * dl))
+        partials["arm_diameter", "initial_max_thrust"] = dD_df
+        partials["arms_mass", "initial_max_thrust"] = dm_df.reshape(1, -1)
+        names = list(_MATERIAL_LOCAL)
         c = 1.0 - k**4
         # D ∝ (σ (1-k⁴))^(-1/3); mass ∝ ρ_m (1-k²) D²
         dD = {names[0]: 0.0 * D, names[1]: -D / (3 * sigma), names[2]: D * (4 * k**3) / (3 * c)}
         for n in names:
-            partials[ARMS_DIAMETER, n] = dD[n].reshape(-1, 1)
+            partials["arm_diameter", n] = dD[n].reshape(-1, 1)
         a_ratio = -2 * k / (1 - k**2)
-        partials[ARMS_MASS, names[0]] = float(mass.sum() / rho_m)
-        partials[ARMS_MASS, names[1]] = float(np.sum(2 * mass * dD[names[1]] / D))
-        partials[ARMS_MASS, names[2]] = float(np.sum(mass * (a_ratio + 2 * dD[names[2]] / D)))
+        partials["arms_mass", names[0]] = float(mass.sum() / rho_m)
+        partials["arms_mass", names[1]] = float(np.sum(2 * mass * dD[names[1]] / D))
+        partials["arms_mass", names[2]] = float(np.sum(mass * (a_ratio + 2 * dD[names[2]] / D)))
+
+
+class ArmStructure(FastoadNames):
+    """:class:`ArmStructureComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = ArmStructureComp
 
 
 def _tail_shares(su) -> dict:
@@ -243,109 +294,153 @@ def mtow_terms(su) -> dict:
     }
 
 
-class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
+class AirframeTradeComp(LocalNames, om.ExplicitComponent):
     """C_D0 with the arms' and tails' drag, and the tail structure and battery masses.
 
-    Inputs: arm lengths and diameters (m), tail and wing areas (m**2), the cruise
-    drag (N, from the nominal trim box) and the assumptions of :data:`TRADE`.
-    Outputs: ``data:aerodynamics:aircraft:cruise:CD0``, the tail structure and
-    battery masses (kg). The MTOW they feed is closed by
-    :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight` with the terms of
-    :func:`mtow_terms`.
+    Options
+    -------
+    n_arms : int
+        Number of rotor arms.
+    cd0 : float
+        The calibrated parasitic drag coefficient of the initial airframe.
+    tail_shares : dict
+        Per tail (``horizontal_tail_area``, ``vertical_tail_area``), the area share of
+        its control surfaces (initial design).
+    initial : dict
+        :func:`initial_airframe` of the initial design (wetted areas and masses).
+    defaults : dict
+        Initial values of the inputs by local name.
+
+    Inputs: ``arm_length`` and ``arm_diameter`` (m), the tail and wing areas (m**2),
+    the cruise ``drag`` (N, from the nominal trim box) and the assumptions of
+    :data:`TRADE`. Outputs: ``cd0``, ``tails_mass`` and ``battery_mass`` (kg). The
+    MTOW they feed is closed by :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeightComp`
+    with the terms of :func:`mtow_terms`.
     """
 
-    def setup(self):
-        su = self.su
-        d = su.design
-        n = _vtol(su).size
-        for name, (val, units, desc) in TRADE.items():
-            self.add_input(name, val=val, units=units, desc=desc)
-        self.add_input(ARMS_LENGTH, val=np.ones(n), units="m", desc="length of each rotor arm")
-        self.add_input(
-            ARMS_DIAMETER, val=np.full(n, 0.01), units="m", desc="outer diameter of each rotor arm tube"
+    def initialize(self):
+        self.options.declare("n_arms", types=int, desc="number of rotor arms")
+        self.options.declare("cd0", default=0.0, types=float, desc="calibrated parasitic drag coefficient")
+        self.options.declare(
+            "tail_shares", default={}, types=dict, desc="control-surface share of each tail's area"
         )
-        for t in _TAILS:
-            self.add_input(t, val=d[t], units="m**2", desc="tail area")
-        self.add_input(AREA, val=d[AREA], units="m**2", desc="wing reference area")
-        self.add_input(DRAG, val=1.0, units="N", desc="cruise drag (nominal trim)")
+        self.options.declare(
+            "initial", default={}, types=dict, desc="wetted areas and masses of the initial airframe"
+        )
+        self.declare_defaults()
+
+    @classmethod
+    def options_from_setup(cls, su, c):
+        shares = _tail_shares(su)
+        return {
+            "n_arms": _vtol(su).size,
+            "cd0": float(su.calibration.cd0),
+            "tail_shares": {local: shares[name] for local, name in _TAILS_LOCAL.items()},
+            "initial": initial_airframe(su),
+        }
+
+    def fastoad_names(self, key=None):
+        return {
+            **_TRADE_LOCAL,
+            "arm_length": ARMS_LENGTH,
+            "arm_diameter": ARMS_DIAMETER,
+            **_TAILS_LOCAL,
+            "wing_area": AREA,
+            "drag": DRAG,
+            "cd0": CD0,
+            "tails_mass": TAILS_MASS,
+            "battery_mass": BATTERY_MASS,
+        }
+
+    def setup(self):
+        n = self.options["n_arms"]
+        for local, name in _TRADE_LOCAL.items():
+            val, units, desc = TRADE[name]
+            self.add_input(local, val=val, units=units, desc=desc)
+        self.add_input("arm_length", val=np.ones(n), units="m", desc="length of each rotor arm")
+        self.add_input(
+            "arm_diameter", val=np.full(n, 0.01), units="m", desc="outer diameter of each rotor arm tube"
+        )
+        for t in _TAILS_LOCAL:
+            self.add_input(t, val=self.default(t, 0.0), units="m**2", desc="tail area")
+        self.add_input(
+            "wing_area", val=self.default("wing_area", 1.0), units="m**2", desc="wing reference area"
+        )
+        self.add_input("drag", val=1.0, units="N", desc="cruise drag (nominal trim)")
         self.add_output(
-            CD0,
-            val=su.calibration.cd0,
+            "cd0",
+            val=self.options["cd0"],
             units=None,
             desc="parasitic drag coefficient, arms and tails included",
         )
         self.add_output(
-            TAILS_MASS, val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)"
+            "tails_mass", val=0.0, units="kg", desc="tail structure mass (control surfaces excluded)"
         )
-        self.add_output(BATTERY_MASS, val=0.0, units="kg", desc="battery mass the cruise drag needs")
-        self._initial = initial_airframe(su)
+        self.add_output("battery_mass", val=0.0, units="kg", desc="battery mass the cruise drag needs")
 
     def setup_partials(self):
         self.declare_partials(
-            CD0,
+            "cd0",
             [
-                "data:aerodynamics:skin_friction_coefficient",
-                "data:aerodynamics:arms:form_factor",
-                "data:aerodynamics:tails:form_factor",
-                ARMS_LENGTH,
-                ARMS_DIAMETER,
-                *_TAILS,
-                AREA,
+                "skin_friction",
+                "arms_form_factor",
+                "tails_form_factor",
+                "arm_length",
+                "arm_diameter",
+                *_TAILS_LOCAL,
+                "wing_area",
             ],
         )
-        self.declare_partials(TAILS_MASS, ["data:weight:airframe:tails:areal_density", *_TAILS])
-        energy = [
-            "data:mission:cruise:range",
-            "data:propulsion:cruise:efficiency",
-            "data:propulsion:battery:specific_energy",
-            DRAG,
-        ]
-        self.declare_partials(BATTERY_MASS, energy)
+        self.declare_partials("tails_mass", ["tails_areal_density", *_TAILS_LOCAL])
+        self.declare_partials(
+            "battery_mass", ["cruise_range", "cruise_efficiency", "battery_specific_energy", "drag"]
+        )
 
     def _terms(self, inputs):
-        t = {k: inputs[k][0] for k in TRADE}
-        ratios = _tail_shares(self.su)
-        arms_wet = float(np.sum(math.pi * inputs[ARMS_DIAMETER] * inputs[ARMS_LENGTH]))
-        tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS)
+        t = {name: inputs[local][0] for local, name in _TRADE_LOCAL.items()}
+        ratios = self.options["tail_shares"]
+        arms_wet = float(np.sum(math.pi * inputs["arm_diameter"] * inputs["arm_length"]))
+        tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS_LOCAL)
         tails = sum(
-            t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0] for s in _TAILS
+            t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0]
+            for s in _TAILS_LOCAL
         )
         return t, ratios, arms_wet, tails_wet, tails
 
     def compute(self, inputs, outputs):
-        su, i0 = self.su, self._initial
+        i0 = self.options["initial"]
         t, _, arms_wet, tails_wet, tails = self._terms(inputs)
         cf = t["data:aerodynamics:skin_friction_coefficient"]
         ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
-        S = inputs[AREA][0]
-        outputs[CD0] = (
-            su.calibration.cd0
+        S = inputs["wing_area"][0]
+        outputs["cd0"] = (
+            self.options["cd0"]
             + cf * (ffa * (arms_wet - i0["arms_wet"]) + fft * (tails_wet - i0["tails_wet"])) / S
         )
-        battery = _battery_mass(inputs[DRAG][0], t)
-        outputs[TAILS_MASS] = tails
-        outputs[BATTERY_MASS] = battery
+        battery = _battery_mass(inputs["drag"][0], t)
+        outputs["tails_mass"] = tails
+        outputs["battery_mass"] = battery
 
     def compute_partials(self, inputs, partials):
-        i0 = self._initial
+        i0 = self.options["initial"]
         t, ratios, arms_wet, tails_wet, _ = self._terms(inputs)
         cf = t["data:aerodynamics:skin_friction_coefficient"]
         ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
-        S = inputs[AREA][0]
+        S = inputs["wing_area"][0]
         da, dt = arms_wet - i0["arms_wet"], tails_wet - i0["tails_wet"]
-        partials[CD0, "data:aerodynamics:skin_friction_coefficient"] = (ffa * da + fft * dt) / S
-        partials[CD0, "data:aerodynamics:arms:form_factor"] = cf * da / S
-        partials[CD0, "data:aerodynamics:tails:form_factor"] = cf * dt / S
-        partials[CD0, ARMS_LENGTH] = (cf * ffa * math.pi * inputs[ARMS_DIAMETER] / S).reshape(1, -1)
-        partials[CD0, ARMS_DIAMETER] = (cf * ffa * math.pi * inputs[ARMS_LENGTH] / S).reshape(1, -1)
-        partials[CD0, AREA] = -cf * (ffa * da + fft * dt) / S**2
+        partials["cd0", "skin_friction"] = (ffa * da + fft * dt) / S
+        partials["cd0", "arms_form_factor"] = cf * da / S
+        partials["cd0", "tails_form_factor"] = cf * dt / S
+        partials["cd0", "arm_length"] = (cf * ffa * math.pi * inputs["arm_diameter"] / S).reshape(1, -1)
+        partials["cd0", "arm_diameter"] = (cf * ffa * math.pi * inputs["arm_length"] / S).reshape(1, -1)
+        partials["cd0", "wing_area"] = -cf * (ffa * da + fft * dt) / S**2
         sigma_t = t["data:weight:airframe:tails:areal_density"]
-        for s in _TAILS:
-            partials[CD0, s] = cf * fft * WETTED_RATIO / S
-            partials[TAILS_MASS, s] = sigma_t * (1 - ratios[s])
-        dsig = sum((1 - ratios[s]) * inputs[s][0] for s in _TAILS)
-        partials[TAILS_MASS, "data:weight:airframe:tails:areal_density"] = dsig
-        D = inputs[DRAG][0]
+        for s in _TAILS_LOCAL:
+            partials["cd0", s] = cf * fft * WETTED_RATIO / S
+            partials["tails_mass", s] = sigma_t * (1 - ratios[s])
+        dsig = sum((1 - ratios[s]) * inputs[s][0] for s in _TAILS_LOCAL)
+        partials["tails_mass", "tails_areal_density"] = dsig
+        D = inputs["drag"][0]
         R, eta, e = (
             t["data:mission:cruise:range"],
             t["data:propulsion:cruise:efficiency"],
@@ -353,9 +448,15 @@ class AirframeTrade(ScenarioOptions, om.ExplicitComponent):
         )
         mb = D * R / (eta * e)
         for name, val in (
-            (DRAG, mb / D),
-            ("data:mission:cruise:range", mb / R),
-            ("data:propulsion:cruise:efficiency", -mb / eta),
-            ("data:propulsion:battery:specific_energy", -mb / e),
+            ("drag", mb / D),
+            ("cruise_range", mb / R),
+            ("cruise_efficiency", -mb / eta),
+            ("battery_specific_energy", -mb / e),
         ):
-            partials[BATTERY_MASS, name] = val
+            partials["battery_mass", name] = val
+
+
+class AirframeTrade(FastoadNames):
+    """:class:`AirframeTradeComp` under its FAST-OAD names, built from the scenario."""
+
+    box_class = AirframeTradeComp

@@ -34,11 +34,7 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.mdao._base import ScenarioOptions
-from ftsizing.mdao.boxes.arm_structure import (
-    AirframeTrade,
-    ArmStructure,
-    mtow_terms,
-)
+from ftsizing.mdao.boxes.arm_structure import AirframeTradeComp, ArmStructureComp, mtow_terms
 from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
 from ftsizing.mdao.boxes.initial_sizing import InitialSizingComp
 from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
@@ -125,9 +121,9 @@ class FaultTolerantDesign(ScenarioOptions, om.Group):
         add_box(loop, "initial_sizing", InitialSizingComp.from_setup(su))
         for name, box in [("effectiveness", eff(su))] if eff else effectiveness_boxes(su):
             add_box(loop, name, box)
-        loop.add_subsystem("arms", ArmStructure(**kw), promotes=["*"])
+        add_box(loop, "arms", ArmStructureComp.from_setup(su))
         add_box(loop, "mass", EffectorMassComp.from_setup(su))
-        loop.add_subsystem("trade", AirframeTrade(**kw), promotes=["*"])
+        add_box(loop, "trade", AirframeTradeComp.from_setup(su))
         mtow = MaximumTakeoffWeightComp.from_setup(su, terms=mtow_terms(su))
         names = mtow.fastoad_names()
         if not closed:
