@@ -11,16 +11,16 @@ Each derivative is ``C[a, i] · basis[a, i]`` where the basis is the physical
 expression above and ``C`` the coefficient :func:`~ftsizing.mdao.disciplines.calibration.calibrate`
 fixed once on the initial design (an input, ``coefficients``, that the small
 :class:`EffectivenessCalibration` component beside the box produces, one per
-condition like every control variable), so that the initial design gives the vehicle's
-matrix (eq 83) exactly. The split into linear and even ("drag", |δ|) parts is
+condition like every control variable), so that the initial design gives the
+vehicle's matrix (eq 83) exactly. The split into linear and even ("drag", |δ|) parts is
 the vehicle's (eq 40-42). Limits are the vehicle's (±25° deflections, thrust
 settings in [0, 1]). Everything is linear in the specifications and polynomial
 in speed, density and the coefficients: partials are analytic.
 
-One box per flight condition (option ``speed`` and ``density`` inputs of the condition): the
-surfaces follow the condition's ½ρv² through the coefficients calibrated at the
-vehicle's own condition — in hover (v = 0) they vanish — and the rotors are the
-same at every condition.
+One box per flight condition (its ``speed`` and ``density`` inputs are that
+condition's, :mod:`ftsizing.mdao.points`): the surfaces follow the condition's
+½ρv² through the coefficients calibrated at the vehicle's own condition — in
+hover (v = 0) they vanish — and the rotors are the same at every condition.
 
 Local names: ``speed``, ``density``, ``coefficients``, per family ``<f>``
 ``<f>:initial_spec`` and ``<f>:x`` / ``<f>:y``; outputs ``Bl``, ``Bnl``,
