@@ -1,5 +1,7 @@
 """MDAO boxes with local names: aliases to the FAST-OAD names, options instead of a set-up."""
 
+from pathlib import Path
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -21,6 +23,7 @@ from ftsizing.mdao.boxes.sizing_allocation import SizingAllocationComp
 from ftsizing.mdao.boxes.xacai import XACAIComp
 from ftsizing.mdao.variables import BL, BNL, COEFFICIENTS
 
+ROOT = Path(__file__).resolve().parents[1]
 BOXES = [
     InitialSizingComp,
     EffectivenessCalibration,
@@ -73,7 +76,7 @@ def test_every_local_name_has_its_fastoad_name(su, cls):
 
 @pytest.mark.parametrize("cls", [EstimatedEffectivenessComp, SurfaceAreaRatiosComp, InitialSizingComp])
 def test_every_local_name_of_a_configuration_box_has_its_fastoad_name(cls):
-    su = load_setup("scenarios/fixed_wing_design.yaml")
+    su = load_setup(ROOT / "scenarios" / "fixed_wing_design.yaml")
     prob = _alone(cls.from_setup(su))
     assert unaliased(prob.model.box) == []
     assert local_names_at_top(prob) == []
