@@ -31,22 +31,33 @@ authority_axes: [X, L, M, N]
 nominal_effort: {method: cruise_drag, wing_area_m2: 0.31, cd0: 0.03}
 # Derivatives per rad (surfaces) or per unit thrust setting (rotors), eq 83.
 # even: axes where the effect is d*|delta| (drag), eq 33 / 41 / 42.
+# dynamics: the servos and motor of NASA's UltraStick25e simulation (Effectors.xml):
+# servos a first-order lag of 33 1/s (time constant 0.030 s) and a 20 ms delay; their
+# +-30 deg travel is wider than the +-25 deg limits of Table 2, which are kept; the file
+# gives no servo rate limit, so none is set. Motor: a 15 ms delay and a total time
+# constant of 0.150 s, here a 0.135 s lag after the delay. The static indices ignore these.
 effectors:
   - {name: rho1, label: "ρ1", kind: surface, limits_deg: [-25, 25], partner: rho2,
-     derivatives: {L: -6.19, N: 1.39}, even: [X, N]}
+     derivatives: {L: -6.19, N: 1.39}, even: [X, N],
+     dynamics: {time_constant_s: 0.030, delay_s: 0.020}}
   - {name: rho2, label: "ρ2", kind: surface, limits_deg: [-25, 25], partner: rho1,
-     derivatives: {L: 6.19, N: -1.39}, even: [X, N]}
+     derivatives: {L: 6.19, N: -1.39}, even: [X, N],
+     dynamics: {time_constant_s: 0.030, delay_s: 0.020}}
   - {name: eta1, label: "η1", kind: surface, limits_deg: [-25, 25], partner: eta2,
-     derivatives: {X: -0.35, Z: -3.55, M: -10.19}, even: [X, N]}
+     derivatives: {X: -0.35, Z: -3.55, M: -10.19}, even: [X, N],
+     dynamics: {time_constant_s: 0.030, delay_s: 0.020}}
   - {name: eta2, label: "η2", kind: surface, limits_deg: [-25, 25], partner: eta1,
-     derivatives: {X: -0.35, Z: -3.55, M: -10.19}, even: [X, N]}
+     derivatives: {X: -0.35, Z: -3.55, M: -10.19}, even: [X, N],
+     dynamics: {time_constant_s: 0.030, delay_s: 0.020}}
   - {name: zeta, label: "ζ", kind: surface, limits_deg: [-25, 25],
-     derivatives: {Y: 5.84, L: 0.58, N: -4.28}, even: [X, M]}
+     derivatives: {Y: 5.84, L: 0.58, N: -4.28}, even: [X, M],
+     dynamics: {time_constant_s: 0.030, delay_s: 0.020}}
   # Rotors: thrust setting in [0, 1]; derivatives from f_max and position (eq 34-36).
   # f_max: forward T/W 0.35 -> 6.73 N; VTOL T/W 1.25 over four rotors -> 6.01 N.
   - {name: tau_p, label: "τp", kind: rotor, limits: [0, 1],
      derivatives: {X: 6.73, L: 0.02},
-     basis: {role: forward, max_thrust_N: 6.73}}
+     basis: {role: forward, max_thrust_N: 6.73},
+     dynamics: {time_constant_s: 0.135, delay_s: 0.015}}
 extras:
   wing_span_m: 1.27
   mean_aerodynamic_chord_m: 0.25

@@ -29,6 +29,7 @@ from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
+from ftsizing.model.effector_dynamics import EffectorDynamics, EffectorDynamicsSpec
 
 __all__ = [
     "AXES",
@@ -111,6 +112,9 @@ class Effector:
         Pretty name (``ρ1``).
     basis : dict
         Optional physical basis for sizing (area, max thrust, position, spin).
+    dynamics : EffectorDynamics
+        Rate limit, lag and delay of the effector (default: ideal), read by the
+        closed loop of :mod:`ftsizing.dynamics` only.
     """
 
     name: str
@@ -123,6 +127,7 @@ class Effector:
     partner: str | None = None
     label: str = ""
     basis: dict = field(default_factory=dict)
+    dynamics: EffectorDynamics = field(default_factory=EffectorDynamics)
 
     @property
     def even_mask(self) -> np.ndarray:
@@ -551,6 +556,9 @@ class _EffectorSpec(StrictModel):
         description="physical basis for sizing: role (forward/vtol), max_thrust_N, x_m, y_m "
         "(body axes, m), spin (+1/-1), area_m2",
     )
+    dynamics: EffectorDynamicsSpec | None = Field(
+        None, description="rate limit, lag and delay (ftsizing.model.effector_dynamics); omitted: ideal"
+    )
 
     @model_validator(mode="after")
     def _one_limit(self):
@@ -772,8 +780,14 @@ def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
 def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
     """Build a :class:`Vehicle` from a validated file specification."""
     effectors = []
-    for e in spec.effectors:
+    for i, e in enumerate(spec.effectors):
         unit, lo, hi = e.unit_and_limits()
+        dynamics = EffectorDynamics()
+        if e.dynamics is not None:
+            try:
+                dynamics = e.dynamics.to_dynamics(unit, e.kind, field=f"effectors[{i}].dynamics")
+            except InputError as exc:
+                raise exc.located(source) from None
         d = np.array([e.derivatives.get(ax, 0.0) for ax in AXES], dtype=float)
         effectors.append(
             Effector(
@@ -787,6 +801,7 @@ def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
                 partner=e.partner,
                 label=e.label or e.name,
                 basis=dict(e.basis),
+                dynamics=dynamics,
             )
         )
     I = spec.inertia_kg_m2
