@@ -3,7 +3,7 @@
 Read from the source with ``ast`` (every ``import``, at module level or inside a
 function), so that a lazy import cannot hide a circle. The layers, bottom up:
 
-    io → model → controllability → sizing | allocation → mdao | plots | report → plugin | cli
+    io → model → controllability → sizing | allocation → dynamics → mdao | plots | report → plugin | cli
 
 A module may import its own subpackage and any layer below its own; two
 subpackages of one layer (sizing and allocation, mdao, plots and report, plugin and cli)
@@ -27,14 +27,15 @@ LAYERS = {
     "controllability": 2,
     "sizing": 3,
     "allocation": 3,
-    "mdao": 4,
-    "plots": 4,
-    "report": 4,
-    "plugin": 5,
-    "cli": 5,
+    "dynamics": 4,
+    "mdao": 5,
+    "plots": 5,
+    "report": 5,
+    "plugin": 6,
+    "cli": 6,
 }
 #: The numeric parts know nothing of OpenMDAO or FAST-OAD (docs/architecture.md).
-NUMERIC = ("io", "model", "controllability", "sizing", "allocation")
+NUMERIC = ("io", "model", "controllability", "sizing", "allocation", "dynamics")
 FRAMEWORKS = ("openmdao", "fastoad")
 
 
@@ -154,7 +155,9 @@ def test_the_direction_check_catches_an_upward_import():
     planted = {k: set(v) for k, v in GRAPH.items()}
     planted["ftsizing.model.vehicle"].add("ftsizing.sizing.problem")
     planted["ftsizing.sizing.study"].add("ftsizing.allocation.attainable")  # beside, not below
+    planted["ftsizing.allocation.study"].add("ftsizing.dynamics.simulate")  # dynamics is above
     assert _against_the_direction(planted) == [
+        "ftsizing.allocation.study (allocation) imports ftsizing.dynamics.simulate (dynamics)",
         "ftsizing.model.vehicle (model) imports ftsizing.sizing.problem (sizing)",
         "ftsizing.sizing.study (sizing) imports ftsizing.allocation.attainable (allocation)",
     ]
