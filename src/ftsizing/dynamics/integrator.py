@@ -36,12 +36,14 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 from ftsizing.allocation import Allocator
 from ftsizing.dynamics import signals
 from ftsizing.dynamics.allocation_loop import AllocationModel, command_offset, healthy_model, revised_model
 from ftsizing.dynamics.faults import FIXED, ActuatorState, effector_state, events
 from ftsizing.dynamics.plant import LinearPlant
+from ftsizing.io.errors import InputError
 
 __all__ = ["Histories", "run_batch"]
 
@@ -131,6 +133,7 @@ def run_batch(
     dt: float,
     commands=(),
     disturbances=(),
+    method: str = "rk4",
 ) -> Histories:
     """Simulate S runs of the closed loop (module docstring).
 
@@ -154,11 +157,17 @@ def run_batch(
         Reference commands.
     disturbances : sequence of Gust
         Gusts.
+    method : {'rk4', 'solve_ivp'}
+        The fixed-step RK4 of the module docstring, or, as a reference, the same loop with
+        each step integrated by ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10, atol
+        1e-12) over the whole batch, the gust evaluated where the solver asks.
 
     Returns
     -------
     Histories
     """
+    if method not in ("rk4", "solve_ivp"):
+        raise InputError(f"unknown integration method {method!r}; expected rk4 or solve_ivp", field="method")
     S, m, n = len(failures), plant.m, len(plant.rows)
     T = round(duration / dt) + 1
     t = np.arange(T) * dt
@@ -243,9 +252,7 @@ def run_batch(
                 state = effector_state(batch.nominal, [(fs[i], h, j) for i, (h, j) in acting[s].items()])
                 batch.set_actuators(s, state)
             else:
-                models[s] = _known_model(
-                    plant, allocator, options, [fs[i] for i in sorted(known[s])], batch, s
-                )
+                models[s] = _known_model(plant, allocator, options, [fs[i] for i in sorted(known[s])])
                 dead[s], kgain[s], kpre[s] = models[s].dead, models[s].gain, models[s].pre
                 detected[s] = bool(known[s])
         act = batch.act
@@ -285,19 +292,13 @@ def run_batch(
             H["saturated"][:, k] = _saturated(d, d_before, act, dt)
             break
 
-        # RK4 over the step
         rate = act["rate"]
         k1 = rates(x, d, r, tgt, post, rate, gust[0][k])
-        y2 = [a + 0.5 * dt * b for a, b in zip((x, d, r), k1)]
-        k2 = rates(*y2, tgt, post, rate, gust[1][k])
-        y3 = [a + 0.5 * dt * b for a, b in zip((x, d, r), k2)]
-        k3 = rates(*y3, tgt, post, rate, gust[1][k])
-        y4 = [a + dt * b for a, b in zip((x, d, r), k3)]
-        k4 = rates(*y4, tgt, post, rate, gust[2][k])
         H["xdot"][:, k] = k1[0]
-        x, d_new, r = (
-            a + dt / 6.0 * (b1 + 2 * b2 + 2 * b3 + b4) for a, b1, b2, b3, b4 in zip((x, d, r), k1, k2, k3, k4)
-        )
+        if method == "solve_ivp":
+            x, d_new, r = _reference_step(rates, (x, d, r), (tgt, post, rate), t[k], dt, plant, disturbances)
+        else:
+            x, d_new, r = _rk4_step(rates, (x, d, r), k1, (tgt, post, rate), [g[k] for g in gust], dt)
         r = np.where(second, np.clip(r, -rate, rate), 0.0)
         H["saturated"][:, k] = _saturated(np.where(jump, d, d_new), d_before, act, dt) | _saturated(
             d_new, d, act, dt
@@ -305,6 +306,31 @@ def run_batch(
         d = np.where(jump, d, np.clip(d_new, plant.lower, plant.upper))
 
     return Histories(t=t, x_ref=x_ref, **H)
+
+
+def _rk4_step(rates, y, k1, held, gust, dt):
+    """One classical Runge–Kutta step of ``y = (x, δ, δ̇)`` with the inputs held."""
+    k2 = rates(*[a + 0.5 * dt * b for a, b in zip(y, k1)], *held, gust[1])
+    k3 = rates(*[a + 0.5 * dt * b for a, b in zip(y, k2)], *held, gust[1])
+    k4 = rates(*[a + dt * b for a, b in zip(y, k3)], *held, gust[2])
+    return tuple(a + dt / 6.0 * (b1 + 2 * b2 + 2 * b3 + b4) for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4))
+
+
+def _reference_step(rates, y, held, t0, dt, plant, disturbances):
+    """The same step by ``solve_ivp`` (DOP853) over the flattened batch."""
+    shapes = [a.shape for a in y]
+    sizes = np.cumsum([a.size for a in y])[:-1]
+    A_uvw = -plant.A[:, :3].T
+
+    def f(t, flat):
+        parts = [p.reshape(s) for p, s in zip(np.split(flat, sizes), shapes)]
+        g = signals.wind(disturbances, np.array(t)) @ A_uvw
+        return np.concatenate([r.ravel() for r in rates(*parts, *held, g)])
+
+    sol = solve_ivp(
+        f, (t0, t0 + dt), np.concatenate([a.ravel() for a in y]), method="DOP853", rtol=1e-10, atol=1e-12
+    )
+    return tuple(p.reshape(s) for p, s in zip(np.split(sol.y[:, -1], sizes), shapes))
 
 
 def _saturated(d, d_prev, act, dt) -> np.ndarray:
@@ -332,7 +358,7 @@ def _allocate(plant, allocator, options, models, healthy, detected, V) -> np.nda
     return out
 
 
-def _known_model(plant, allocator, options, known, batch: _Batch, s: int) -> AllocationModel:
+def _known_model(plant, allocator, options, known) -> AllocationModel:
     """The allocation model of what the fault detection knows about run ``s``."""
     if not known:
         return healthy_model(plant, allocator, options)

@@ -118,6 +118,7 @@ def simulate_many(
     bounds: Bounds = DEFAULT_BOUNDS,
     plant: LinearPlant | None = None,
     gain: np.ndarray | None = None,
+    method: str = "rk4",
     source: str | None = None,
 ) -> list[SimulationResult]:
     """Simulate a batch of runs at once, one per failure case (module docstring).
@@ -146,6 +147,9 @@ def simulate_many(
         A plant already built for ``vehicle``.
     gain : ndarray, shape (n, 9), optional
         The control law's gain (default: :func:`~ftsizing.dynamics.control_law.lqr_gain`).
+    method : {'rk4', 'solve_ivp'}
+        The batched fixed-step RK4, or ``solve_ivp`` on every step as a reference
+        (:func:`~ftsizing.dynamics.integrator.run_batch`).
     source : str, optional
         The file the inputs come from, named in errors.
 
@@ -187,6 +191,7 @@ def simulate_many(
         dt=dt,
         commands=commands,
         disturbances=disturbances,
+        method=method,
     )
     nu_max = np.sqrt(1.0 / np.diag(bryson_weights(plant)[1]))
     out = []
@@ -238,7 +243,7 @@ def simulate(vehicle: Vehicle, failures="", **options) -> SimulationResult:
     **options
         ``latency`` (s, default 0.1), ``allocator`` (default ``pseudoinverse``),
         ``options``, ``duration`` (5 s), ``dt`` (0.005 s), ``commands``,
-        ``disturbances``, ``bounds``, as in :func:`simulate_many`.
+        ``disturbances``, ``bounds``, ``method``, as in :func:`simulate_many`.
 
     Returns
     -------
