@@ -3,7 +3,7 @@
 The static indices say whether an aircraft can hold its trim once a failure is there;
 this layer asks what happens on the way: a surface that runs away at its rate limit, a
 rotor that spins down, a fault detected some time later while the aircraft already
-rolls. ``simulate(vehicle, "rho1:runaway@max t=0.5s", latency=0.1)`` runs the vehicle's
+rolls. ``simulate(vehicle, "rho1:runaway@max t=0.5", latency=0.1)`` runs the vehicle's
 linear model about trim with its effectors' saturation, rate limits, lags and delays,
 an LQR on the virtual control and any registered allocator, and returns the time
 histories, metrics and a dynamic verdict. It knows nothing of OpenMDAO.

@@ -28,7 +28,7 @@ with ``e = x − x_ref`` and ``t_f`` the first failure's onset (0 without failur
 
 The dynamic verdict (:class:`Bounds`) passes a run that stays within the envelope
 (``|φ|, |θ| ≤ 30°`` by default, deviations from the reference), recovers within
-``max_recovery_s`` (2 s), reaches a new trim, and ends with an effort deficit within
+``max_recovery_s`` (default 2, in s), reaches a new trim, and ends with an effort deficit within
 ``effort_tolerance`` (1 % of the effort range): a new trim *at the reference condition*.
 The last condition is what the static indices ask (the exact index is negative when no
 input holds the trim's effort), so a failure that cannot trim is never judged recovered,
@@ -54,7 +54,7 @@ class Bounds:
     max_attitude : float
         Envelope on ``|φ − φ_ref|``, ``|θ − θ_ref|``, rad (30°).
     max_recovery_s : float
-        Largest recovery time, s (2 s).
+        Largest recovery time, s (default 2).
     attitude_band, rate_band : float
         Bands of "recovered": 5° and 10°/s.
     trim_rate, trim_acceleration : float

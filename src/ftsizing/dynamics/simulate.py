@@ -11,7 +11,9 @@ a dynamic verdict per run (:mod:`ftsizing.dynamics.metrics`).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -21,6 +23,7 @@ from ftsizing.dynamics.faults import resolve
 from ftsizing.dynamics.integrator import Histories, run_batch
 from ftsizing.dynamics.metrics import Bounds, DynamicVerdict, RunMetrics, run_metrics, verdict
 from ftsizing.dynamics.plant import LinearPlant, linear_plant
+from ftsizing.dynamics.signals import Doublet, Gust, Step
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures_in_time import TimedFailureCase
 from ftsizing.model.vehicle import Vehicle
@@ -106,15 +109,15 @@ def _check_times(duration: float, dt: float, source) -> None:
 
 def simulate_many(
     vehicle: Vehicle,
-    failures,
+    failures: Sequence[str | TimedFailureCase],
     *,
-    latency=0.1,
+    latency: float | Sequence[float] = 0.1,
     allocator: str = "pseudoinverse",
     options: dict | None = None,
     duration: float = 5.0,
     dt: float = 0.005,
-    commands=(),
-    disturbances=(),
+    commands: Sequence[Step | Doublet] = (),
+    disturbances: Sequence[Gust] = (),
     bounds: Bounds = DEFAULT_BOUNDS,
     plant: LinearPlant | None = None,
     gain: np.ndarray | None = None,
@@ -142,7 +145,7 @@ def simulate_many(
     disturbances : sequence of Gust
         Gusts.
     bounds : Bounds
-        Bounds of the verdict (defaults: 30°, 2 s).
+        Bounds of the verdict (defaults: 30° and a recovery within 2, in s).
     plant : LinearPlant, optional
         A plant already built for ``vehicle``.
     gain : ndarray, shape (n, 9), optional
@@ -222,7 +225,7 @@ def _result(h: Histories, s, case, latency, name, met, ver, names) -> Simulation
     )
 
 
-def simulate(vehicle: Vehicle, failures="", **options) -> SimulationResult:
+def simulate(vehicle: Vehicle, failures: str | TimedFailureCase = "", **options: Any) -> SimulationResult:
     """Simulate one closed-loop run of ``vehicle`` under failures in time.
 
     The plant is the linear model about the healthy trim,
@@ -238,11 +241,11 @@ def simulate(vehicle: Vehicle, failures="", **options) -> SimulationResult:
     vehicle : Vehicle
         The vehicle.
     failures : str or TimedFailureCase
-        Failures in time, e.g. ``"rho1:runaway@max t=0.5s"`` (:mod:`ftsizing.model.failures_in_time`);
+        Failures in time, e.g. ``"rho1:runaway@max t=0.5"`` (:mod:`ftsizing.model.failures_in_time`);
         ``""`` for none.
     **options
         ``latency`` (s, default 0.1), ``allocator`` (default ``pseudoinverse``),
-        ``options``, ``duration`` (5 s), ``dt`` (0.005 s), ``commands``,
+        ``options``, ``duration`` (default 5, in s), ``dt`` (default 0.005, in s), ``commands``,
         ``disturbances``, ``bounds``, ``method``, as in :func:`simulate_many`.
 
     Returns

@@ -21,12 +21,13 @@ reduced rate       ``NAME:rate@20deg``         new rate limit (per second; ``deg
 reversal           ``NAME:reversal``           its command changes sign
 =================  ==========================  =============================================
 
-Times follow the item: ``t=0.5`` (or ``t=0.5s``) is the onset (default 0, the static
-meaning: failed from the start) and ``end=1.5s`` the end of a temporary fault (default:
-permanent). Items are joined by ``,`` as static ones; a time written after a comma
-(``rho1:runaway@+25deg,t=1.0s``) belongs to the item before it::
+Times follow the item, in seconds: ``t=0.5`` (or with an ``s`` after the number) is
+the onset (default 0, the static meaning: failed from the start) and ``end=1.5`` the
+end of a temporary fault (default: permanent). Items are joined by ``,`` as static
+ones; a time written after a comma (``rho1:runaway@+25deg,t=1``) belongs to the item
+before it::
 
-    TimedFailureCase.parse("rho1:runaway@max t=0.5s, tau_p:loss=0.4 t=1 end=3")
+    TimedFailureCase.parse("rho1:runaway@max t=0.5, tau_p:loss=0.4 t=1 end=3")
 
 Positions without a unit are in the effector's SI unit (a thrust setting, N, rad/s).
 A YAML scenario may give the same as a mapping (:meth:`TimedFailure.from_mapping`):
@@ -37,6 +38,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from ftsizing.io.errors import InputError
@@ -135,7 +137,7 @@ class TimedFailure:
 
     @classmethod
     def parse(cls, text: str, *, source: str | None = None, field: str = "failure") -> TimedFailure:
-        """Read one item, ``"rho1:runaway@max t=0.5s"``.
+        """Read one item, ``"rho1:runaway@max t=0.5"``.
 
         Parameters
         ----------
@@ -267,7 +269,7 @@ class TimedFailure:
             )
         return self
 
-    def in_si(self, to_si) -> TimedFailure:
+    def in_si(self, to_si: Callable[[float], float]) -> TimedFailure:
         """The failure with the values written without a unit converted by ``to_si``.
 
         Parameters
@@ -363,7 +365,7 @@ class TimedFailureCase:
         source: str | None = None,
         field: str = "failure",
     ) -> TimedFailureCase:
-        """Read ``"rho1:runaway@max t=0.5s, tau_p:loss=0.4 t=1 end=3"``; ``""``/``"none"``: no failure.
+        """Read ``"rho1:runaway@max t=0.5, tau_p:loss=0.4 t=1 end=3"``; ``""``/``"none"``: no failure.
 
         Parameters
         ----------
@@ -412,7 +414,9 @@ class TimedFailureCase:
                 pieces.append(piece)
         return cls(tuple(TimedFailure.parse(p, source=source, field=field) for p in pieces))
 
-    def check(self, names, *, source: str | None = None, field: str = "failure") -> TimedFailureCase:
+    def check(
+        self, names: Sequence[str], *, source: str | None = None, field: str = "failure"
+    ) -> TimedFailureCase:
         """Refuse effectors the vehicle does not have.
 
         Parameters
