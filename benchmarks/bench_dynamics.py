@@ -9,8 +9,9 @@ time as one would without a batch, timed on ``--reference`` of the scenarios and
 scaled to N (said in the output). The largest state difference between the two on
 those scenarios is printed too.
 
-The histories of every run are kept in memory (about 1.5 MB per 20 s run of the hybrid), which
-bounds N: the 3000-scenario campaign needs metrics computed as the batch runs.
+The batch keeps no time history (``keep_histories=False``): its metrics and verdicts are
+accumulated as it runs. The state difference is taken on the reference scenarios, rerun
+with their histories.
 
 Run: python benchmarks/bench_dynamics.py [--scenarios N] [--duration S] [--reference K]
 """
@@ -29,7 +30,7 @@ from ftsizing.dynamics.campaign import random_failures
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--scenarios", type=int, default=300)
+    parser.add_argument("--scenarios", type=int, default=3000)
     parser.add_argument("--duration", type=float, default=20.0)
     parser.add_argument("--reference", type=int, default=20, help="scenarios integrated by solve_ivp")
     parser.add_argument("--allocator", default="pseudoinverse")
@@ -41,7 +42,7 @@ def main() -> None:
     options = {"latency": 0.1, "duration": args.duration, "allocator": args.allocator, "plant": plant}
 
     t0 = time.perf_counter()
-    runs = simulate_many(vehicle, failures, **options)
+    runs = simulate_many(vehicle, failures, keep_histories=False, **options)
     t_rk4 = time.perf_counter() - t0
     passed = sum(r.verdict.passed for r in runs)
 
@@ -49,7 +50,8 @@ def main() -> None:
     t0 = time.perf_counter()
     ref = [simulate_many(vehicle, [f], method="solve_ivp", **options)[0] for f in failures[:k]]
     t_ref = (time.perf_counter() - t0) * args.scenarios / k
-    diff = max(float(np.max(np.abs(a.states - b.states))) for a, b in zip(runs[:k], ref))
+    kept = simulate_many(vehicle, failures[:k], **options)
+    diff = max(float(np.max(np.abs(a.states - b.states))) for a, b in zip(kept, ref))
     scale = max(float(np.max(np.abs(b.states))) for b in ref)
 
     print(f"{args.scenarios} scenarios x {args.duration:g} s, {vehicle.name}, {args.allocator}")

@@ -126,3 +126,41 @@ def test_detection_changes_the_response(vehicle):
     late = simulate(vehicle, "rho1:runaway@max t=0.5", duration=3.0, latency=2.4)
     soon = simulate(vehicle, "rho1:runaway@max t=0.5", duration=3.0, latency=0.0)
     assert soon.metrics.peak_attitude < late.metrics.peak_attitude
+
+
+# ------------------------------------------------------------------------ metrics
+def test_the_metrics_are_those_of_the_histories(vehicle):
+    """Accumulated step by step, they equal their definitions applied to the kept histories."""
+    runs = fts.simulate_many(
+        vehicle, ["rho1:runaway@max t=0.5", "eta1:hold t=0.3 end=1", ""], commands=ROLL, duration=3.0
+    )
+    bounds = fts.dynamics.Bounds()
+    for run in runs:
+        e = run.states - run.reference
+        att = np.max(np.abs(e[:, 6:8]), axis=1)
+        rate = np.max(np.abs(e[:, 3:6]), axis=1)
+        outside = np.flatnonzero((att > bounds.attitude_band) | (rate > bounds.rate_band))
+        onset = min((f.onset for f in run.failures.failures), default=0.0)
+        m = run.metrics
+        assert m.peak_attitude == att.max() and m.peak_rate == rate.max()
+        if outside.size == 0:
+            assert m.recovery_time == 0.0
+        elif outside[-1] == run.times.size - 1:
+            assert m.recovery_time == math.inf
+        else:
+            assert m.recovery_time == pytest.approx(max(0.0, run.times[outside[-1] + 1] - onset), abs=1e-12)
+        err = run.nu_commanded - run.nu_achieved
+        np.testing.assert_allclose(m.allocation_error, np.sqrt(np.mean(err**2, axis=0)), rtol=1e-12)
+        np.testing.assert_allclose(m.saturated_time, run.saturated.sum(axis=0) * DT, rtol=1e-12)
+    assert runs[0].metrics.saturated_time[runs[0].effectors.index("rho1")] > 2.0  # ran away, stays at max
+
+
+def test_a_campaign_without_histories_has_the_same_metrics(vehicle):
+    failures = ["rho1:runaway@max t=0.5", "zeta:loss=0.5 t=0.2"]
+    kept = fts.simulate_many(vehicle, failures, commands=ROLL, duration=2.0)
+    lean = fts.simulate_many(vehicle, failures, commands=ROLL, duration=2.0, keep_histories=False)
+    for a, b in zip(kept, lean):
+        assert b.states is None
+        assert a.metrics.peak_attitude == b.metrics.peak_attitude
+        assert a.metrics.recovery_time == b.metrics.recovery_time
+        assert a.verdict == b.verdict

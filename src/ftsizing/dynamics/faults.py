@@ -17,7 +17,7 @@ import numpy as np
 from ftsizing.io.errors import InputError
 from ftsizing.model.failures_in_time import TimedFailure, TimedFailureCase
 
-__all__ = ["ActuatorState", "Event", "effector_state", "events", "resolve"]
+__all__ = ["ActuatorState", "Event", "acts_at", "effector_state", "events", "resolve", "step_of"]
 
 #: Types after which the effector's position is no longer commanded.
 FIXED = ("hold", "runaway", "lock")
@@ -94,6 +94,43 @@ def resolve(case: TimedFailureCase, vehicle, *, source: str | None = None) -> tu
     return tuple(out)
 
 
+def step_of(t: float, dt: float) -> int:
+    """The first step ``k`` with ``k dt ≥ t`` (to rounding): when an event at ``t`` happens.
+
+    Parameters
+    ----------
+    t, dt : float
+        The event's time and the step, s.
+
+    Returns
+    -------
+    int
+    """
+    return math.ceil(t / dt - 1e-9)
+
+
+def acts_at(f: TimedFailure, k: int, dt: float, shift: float = 0.0) -> bool:
+    """Whether ``f`` acts at step ``k``, its onset and end delayed by ``shift`` (the latency).
+
+    Parameters
+    ----------
+    f : TimedFailure
+        The failure.
+    k : int
+        The step.
+    dt : float
+        The step's length, s.
+    shift : float
+        0 for the failure itself, the latency for what the fault detection knows, s.
+
+    Returns
+    -------
+    bool
+    """
+    stop = None if f.end is None else step_of(f.end + shift, dt)
+    return step_of(f.onset + shift, dt) <= k and (stop is None or k < stop)
+
+
 def events(
     failures: tuple[TimedFailure, ...], latency: float, dt: float, steps: int, run: int
 ) -> list[Event]:
@@ -125,7 +162,7 @@ def events(
         if f.end is not None:
             times |= {"end": f.end, "clear": f.end + latency}
         for kind, t in times.items():
-            k = math.ceil(t / dt - 1e-9)
+            k = step_of(t, dt)
             if k < steps:
                 out.append(Event(k, run, kind))
     return out

@@ -41,7 +41,8 @@ from scipy.integrate import solve_ivp
 from ftsizing.allocation import Allocator
 from ftsizing.dynamics import signals
 from ftsizing.dynamics.allocation_loop import AllocationModel, command_offset, healthy_model, revised_model
-from ftsizing.dynamics.faults import FIXED, ActuatorState, effector_state, events
+from ftsizing.dynamics.faults import FIXED, ActuatorState, acts_at, effector_state, events
+from ftsizing.dynamics.metrics import MetricsAccumulator
 from ftsizing.dynamics.plant import LinearPlant
 from ftsizing.io.errors import InputError
 
@@ -134,7 +135,9 @@ def run_batch(
     commands=(),
     disturbances=(),
     method: str = "rk4",
-) -> Histories:
+    accumulator: MetricsAccumulator | None = None,
+    keep_histories: bool = True,
+) -> Histories | None:
     """Simulate S runs of the closed loop (module docstring).
 
     Parameters
@@ -161,14 +164,21 @@ def run_batch(
         The fixed-step RK4 of the module docstring, or, as a reference, the same loop with
         each step integrated by ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10, atol
         1e-12) over the whole batch, the gust evaluated where the solver asks.
+    accumulator : MetricsAccumulator, optional
+        Takes every step of every run (:mod:`ftsizing.dynamics.metrics`).
+    keep_histories : bool
+        Keep the time histories (memory S × T × (27 + 3 m + 2 n) numbers); a campaign
+        that needs only the metrics passes False.
 
     Returns
     -------
-    Histories
+    Histories or None
+        None when ``keep_histories`` is False.
     """
     if method not in ("rk4", "solve_ivp"):
         raise InputError(f"unknown integration method {method!r}; expected rk4 or solve_ivp", field="method")
     S, m, n = len(failures), plant.m, len(plant.rows)
+    accumulator = accumulator or MetricsAccumulator(S, m, n)
     T = round(duration / dt) + 1
     t = np.arange(T) * dt
     const = _actuator_constants(plant, dt)
@@ -203,16 +213,20 @@ def run_batch(
     buffer = np.tile(plant.delta0, (maxd + 1, S, 1))
     cols = np.arange(m)
 
-    H = {
-        "x": np.empty((S, T, 9)),
-        "xdot": np.empty((S, T, 9)),
-        "delta": np.empty((S, T, m)),
-        "command": np.empty((S, T, m)),
-        "nu_cmd": np.empty((S, T, n)),
-        "nu_achieved": np.empty((S, T, n)),
-        "saturated": np.zeros((S, T, m), bool),
-        "detected": np.zeros((S, T), bool),
-    }
+    H = (
+        None
+        if not keep_histories
+        else {
+            "x": np.empty((S, T, 9)),
+            "xdot": np.empty((S, T, 9)),
+            "delta": np.empty((S, T, m)),
+            "command": np.empty((S, T, m)),
+            "nu_cmd": np.empty((S, T, n)),
+            "nu_achieved": np.empty((S, T, n)),
+            "saturated": np.zeros((S, T, m), bool),
+            "detected": np.zeros((S, T), bool),
+        }
+    )
     dead = np.zeros((S, m), bool)
     kgain = np.ones((S, m))
     kpre = np.ones((S, m))
@@ -230,28 +244,12 @@ def run_batch(
         for ev in schedule.get(k, ()):
             s = ev.run
             fs = failures[s]
-            for i, f in enumerate(fs):
-                j = plant.vehicle.index(f.effector)
-                start = math.ceil(f.onset / dt - 1e-9)
-                stop = None if f.end is None else math.ceil(f.end / dt - 1e-9)
-                if ev.kind in ("onset", "end"):
-                    on = start <= k and (stop is None or k < stop)
-                    if on and i not in acting[s]:
-                        acting[s][i] = (d[s, j], j)
-                    elif not on:
-                        acting[s].pop(i, None)
-                else:
-                    lat = float(latency[s])
-                    on_k = math.ceil((f.onset + lat) / dt - 1e-9)
-                    off_k = None if f.end is None else math.ceil((f.end + lat) / dt - 1e-9)
-                    if on_k <= k and (off_k is None or k < off_k):
-                        known[s].add(i)
-                    else:
-                        known[s].discard(i)
             if ev.kind in ("onset", "end"):
+                _update_acting(acting[s], fs, k, dt, d[s], plant)
                 state = effector_state(batch.nominal, [(fs[i], h, j) for i, (h, j) in acting[s].items()])
                 batch.set_actuators(s, state)
             else:
+                known[s] = {i for i, f in enumerate(fs) if acts_at(f, k, dt, float(latency[s]))}
                 models[s] = _known_model(plant, allocator, options, [fs[i] for i in sorted(known[s])])
                 dead[s], kgain[s], kpre[s] = models[s].dead, models[s].gain, models[s].pre
                 detected[s] = bool(known[s])
@@ -279,33 +277,41 @@ def run_batch(
         d = np.where(jump, d + step, d)
         r = np.where(jump, 0.0, r)
 
-        # record the state at t_k, with the inputs that act over the step
-        post = act["post"]
-        H["x"][:, k] = x
-        H["delta"][:, k] = d
-        H["command"][:, k] = want
-        H["nu_cmd"][:, k] = nu
-        H["nu_achieved"][:, k] = (post * d) @ Bl_a + (post * np.abs(d)) @ Bnl_a - plant.F0[rows]
-        H["detected"][:, k] = detected
-        if k == T - 1:
-            H["xdot"][:, k] = rates(x, d, r, tgt, post, act["rate"], gust[0][k])[0]
-            H["saturated"][:, k] = _saturated(d, d_before, act, dt)
-            break
-
-        rate = act["rate"]
+        # the state at t_k, with the inputs that act over the step
+        post, rate = act["post"], act["rate"]
+        achieved = (post * d) @ Bl_a + (post * np.abs(d)) @ Bnl_a - plant.F0[rows]
         k1 = rates(x, d, r, tgt, post, rate, gust[0][k])
-        H["xdot"][:, k] = k1[0]
-        if method == "solve_ivp":
-            x, d_new, r = _reference_step(rates, (x, d, r), (tgt, post, rate), t[k], dt, plant, disturbances)
+        x_k = x
+        if k == T - 1:
+            saturated = _saturated(d, d_before, act, dt)
         else:
-            x, d_new, r = _rk4_step(rates, (x, d, r), k1, (tgt, post, rate), [g[k] for g in gust], dt)
-        r = np.where(second, np.clip(r, -rate, rate), 0.0)
-        H["saturated"][:, k] = _saturated(np.where(jump, d, d_new), d_before, act, dt) | _saturated(
-            d_new, d, act, dt
-        )
-        d = np.where(jump, d, np.clip(d_new, plant.lower, plant.upper))
+            if method == "solve_ivp":
+                x, d_new, r = _reference_step(
+                    rates, (x, d, r), (tgt, post, rate), t[k], dt, plant, disturbances
+                )
+            else:
+                x, d_new, r = _rk4_step(rates, (x, d, r), k1, (tgt, post, rate), [g[k] for g in gust], dt)
+            r = np.where(second, np.clip(r, -rate, rate), 0.0)
+            saturated = _saturated(np.where(jump, d, d_new), d_before, act, dt) | _saturated(
+                d_new, d, act, dt
+            )
+        accumulator.update(k, x_k, x_ref[k], k1[0], nu, achieved, saturated)
+        if H is not None:
+            for name, value in (
+                ("x", x_k),
+                ("xdot", k1[0]),
+                ("delta", d),
+                ("command", want),
+                ("nu_cmd", nu),
+                ("nu_achieved", achieved),
+                ("saturated", saturated),
+                ("detected", detected),
+            ):
+                H[name][:, k] = value
+        if k < T - 1:
+            d = np.where(jump, d, np.clip(d_new, plant.lower, plant.upper))
 
-    return Histories(t=t, x_ref=x_ref, **H)
+    return None if H is None else Histories(t=t, x_ref=x_ref, **H)
 
 
 def _rk4_step(rates, y, k1, held, gust, dt):
@@ -331,6 +337,16 @@ def _reference_step(rates, y, held, t0, dt, plant, disturbances):
         f, (t0, t0 + dt), np.concatenate([a.ravel() for a in y]), method="DOP853", rtol=1e-10, atol=1e-12
     )
     return tuple(p.reshape(s) for p, s in zip(np.split(sol.y[:, -1], sizes), shapes))
+
+
+def _update_acting(acting: dict, failures, k: int, dt: float, position: np.ndarray, plant) -> None:
+    """Failures of one run that act at step ``k``, each with its effector's position at its onset."""
+    for i, f in enumerate(failures):
+        if not acts_at(f, k, dt):
+            acting.pop(i, None)
+        elif i not in acting:
+            j = plant.vehicle.index(f.effector)
+            acting[i] = (position[j], j)
 
 
 def _saturated(d, d_prev, act, dt) -> np.ndarray:

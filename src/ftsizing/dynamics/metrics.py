@@ -1,7 +1,8 @@
 """Metrics of a run and the dynamic verdict.
 
-From the time histories (:class:`ftsizing.dynamics.integrator.Histories`), per run,
-with ``e = x − x_ref`` and ``t_f`` the first failure's onset (0 without failure):
+Per run, with ``e = x − x_ref`` and ``t_f`` the first failure's onset (0 without
+failure), accumulated step by step as the batch runs (:class:`MetricsAccumulator`), so
+that a campaign need not keep its time histories:
 
 ``peak_attitude``
     ``max_t max(|e_φ|, |e_θ|)``, rad.
@@ -42,7 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Bounds", "DynamicVerdict", "RunMetrics", "run_metrics", "verdict"]
+__all__ = ["Bounds", "DynamicVerdict", "MetricsAccumulator", "RunMetrics", "verdict"]
 
 
 @dataclass(frozen=True)
@@ -112,57 +113,106 @@ class DynamicVerdict:
         return self.within_envelope and self.recovered and self.trimmed
 
 
-def _settle_time(inside: np.ndarray, t: np.ndarray, t0: float) -> float:
-    """Time from ``t0`` after which ``inside`` holds to the end (inf if not at the end)."""
-    if not inside[-1]:
-        return math.inf
-    outside = np.flatnonzero(~inside)
-    if outside.size == 0:
-        return 0.0
-    return max(0.0, float(t[outside[-1] + 1] - t0))
-
-
-def run_metrics(h, s: int, onset: float, nu_max: np.ndarray, bounds: Bounds = Bounds()) -> RunMetrics:
-    """The metrics of run ``s`` of the histories ``h``.
+class MetricsAccumulator:
+    """The metrics of a batch of S runs, updated step by step (no history kept).
 
     Parameters
     ----------
-    h : Histories
-        The batch's histories.
-    s : int
-        The run.
-    onset : float
-        Its first failure's onset (0 without failure), s.
-    nu_max : ndarray, shape (n,)
-        Half the effort range per authority axis (the normaliser of the deficit).
+    S, m, n : int
+        Runs, effectors and authority axes.
     bounds : Bounds
         Bands of recovery and trim.
-
-    Returns
-    -------
-    RunMetrics
     """
-    t = h.t
-    dt = t[1] - t[0] if t.size > 1 else 0.0
-    e = h.x[s] - h.x_ref
-    att = np.max(np.abs(e[:, 6:8]), axis=1)
-    rate = np.max(np.abs(e[:, 3:6]), axis=1)
-    inside = (att <= bounds.attitude_band) & (rate <= bounds.rate_band)
-    rates = np.max(np.abs(h.x[s][:, 3:6]), axis=1)
-    accel = np.max(np.abs(h.xdot[s][:, :3]), axis=1)
-    trim = (rates <= bounds.trim_rate) & (accel <= bounds.trim_acceleration)
-    err = h.nu_cmd[s] - h.nu_achieved[s]
-    return RunMetrics(
-        peak_attitude=float(att.max()),
-        peak_rate=float(rate.max()),
-        recovery_time=_settle_time(inside, t, onset),
-        trim_time=_settle_time(trim, t, onset),
-        allocation_error=np.sqrt(np.mean(err**2, axis=0)),
-        allocation_error_max=float(np.max(np.linalg.norm(err, axis=1))),
-        tracking_error=float(np.sqrt(np.mean(np.sum(e[:, 6:9] ** 2, axis=1)))),
-        saturated_time=h.saturated[s].sum(axis=0) * dt,
-        effort_deficit=float(np.max(np.abs(h.nu_achieved[s][-1]) / nu_max)),
-    )
+
+    def __init__(self, S: int, m: int, n: int, bounds: Bounds = Bounds()):
+        self.bounds = bounds
+        self.steps = 0
+        self.peak_attitude = np.zeros(S)
+        self.peak_rate = np.zeros(S)
+        self.last_outside = np.full(S, -1)  # last step outside the recovery bands
+        self.last_untrimmed = np.full(S, -1)  # last step not at a trim
+        self.error_sq = np.zeros((S, n))
+        self.error_max = np.zeros(S)
+        self.tracking_sq = np.zeros(S)
+        self.saturated = np.zeros((S, m))
+        self.final_effort = np.zeros((S, n))
+
+    def update(self, k, x, x_ref, xdot, nu_cmd, nu_achieved, saturated) -> None:
+        """Take step ``k`` of every run into account.
+
+        Parameters
+        ----------
+        k : int
+            The step.
+        x, x_ref, xdot : ndarray, shape (S, 9) (``x_ref`` (9,) for all)
+            States, reference, state derivatives at the step.
+        nu_cmd, nu_achieved : ndarray, shape (S, n)
+            Commanded and achieved virtual control.
+        saturated : ndarray of bool, shape (S, m)
+            Effectors at a position or rate limit over the step.
+        """
+        b = self.bounds
+        e = x - x_ref
+        att = np.max(np.abs(e[:, 6:8]), axis=1)
+        rate = np.max(np.abs(e[:, 3:6]), axis=1)
+        np.maximum(self.peak_attitude, att, out=self.peak_attitude)
+        np.maximum(self.peak_rate, rate, out=self.peak_rate)
+        outside = (att > b.attitude_band) | (rate > b.rate_band)
+        self.last_outside[outside] = k
+        trim = (np.max(np.abs(x[:, 3:6]), axis=1) <= b.trim_rate) & (
+            np.max(np.abs(xdot[:, :3]), axis=1) <= b.trim_acceleration
+        )
+        self.last_untrimmed[~trim] = k
+        err = nu_cmd - nu_achieved
+        self.error_sq += err**2
+        np.maximum(self.error_max, np.linalg.norm(err, axis=1), out=self.error_max)
+        self.tracking_sq += np.sum(e[:, 6:9] ** 2, axis=1)
+        self.saturated += saturated
+        self.final_effort = nu_achieved
+        self.steps = k + 1
+
+    def _settle(self, last: np.ndarray, t: np.ndarray, onsets: np.ndarray) -> np.ndarray:
+        """From the onset to the step after the last one outside (0 if never; inf if at the end)."""
+        after = t[np.minimum(last + 1, t.size - 1)] - onsets
+        out = np.where(last < 0, 0.0, np.maximum(0.0, after))
+        return np.where(last >= self.steps - 1, math.inf, out)
+
+    def metrics(self, t: np.ndarray, onsets: np.ndarray, nu_max: np.ndarray) -> list[RunMetrics]:
+        """The metrics of every run (module docstring).
+
+        Parameters
+        ----------
+        t : ndarray, shape (T,)
+            The times of the steps, s.
+        onsets : ndarray, shape (S,)
+            Each run's first onset (0 without failure), s.
+        nu_max : ndarray, shape (n,)
+            Half the effort range per authority axis (the normaliser of the deficit).
+
+        Returns
+        -------
+        list of RunMetrics
+        """
+        dt = t[1] - t[0] if t.size > 1 else 0.0
+        recovery = self._settle(self.last_outside, t, onsets)
+        trim = self._settle(self.last_untrimmed, t, onsets)
+        deficit = np.max(np.abs(self.final_effort) / nu_max, axis=1)
+        rms = np.sqrt(self.error_sq / self.steps)
+        tracking = np.sqrt(self.tracking_sq / self.steps)
+        return [
+            RunMetrics(
+                peak_attitude=float(self.peak_attitude[s]),
+                peak_rate=float(self.peak_rate[s]),
+                recovery_time=float(recovery[s]),
+                trim_time=float(trim[s]),
+                allocation_error=rms[s],
+                allocation_error_max=float(self.error_max[s]),
+                tracking_error=float(tracking[s]),
+                saturated_time=self.saturated[s] * dt,
+                effort_deficit=float(deficit[s]),
+            )
+            for s in range(len(onsets))
+        ]
 
 
 def verdict(metrics: RunMetrics, bounds: Bounds = Bounds()) -> DynamicVerdict:

@@ -21,7 +21,7 @@ from ftsizing.allocation import get_allocator
 from ftsizing.dynamics.control_law import bryson_weights, lqr_gain
 from ftsizing.dynamics.faults import resolve
 from ftsizing.dynamics.integrator import Histories, run_batch
-from ftsizing.dynamics.metrics import Bounds, DynamicVerdict, RunMetrics, run_metrics, verdict
+from ftsizing.dynamics.metrics import Bounds, DynamicVerdict, MetricsAccumulator, RunMetrics, verdict
 from ftsizing.dynamics.plant import LinearPlant, linear_plant
 from ftsizing.dynamics.signals import Doublet, Gust, Step
 from ftsizing.io.errors import InputError
@@ -37,6 +37,9 @@ DEFAULT_BOUNDS = Bounds()
 @dataclass(frozen=True)
 class SimulationResult:
     """One closed-loop run (SI; angles in rad).
+
+    The time histories (``states`` to ``detected``) are None when the run was simulated
+    with ``keep_histories=False``; the metrics and the verdict are always there.
 
     Attributes
     ----------
@@ -122,6 +125,7 @@ def simulate_many(
     plant: LinearPlant | None = None,
     gain: np.ndarray | None = None,
     method: str = "rk4",
+    keep_histories: bool = True,
     source: str | None = None,
 ) -> list[SimulationResult]:
     """Simulate a batch of runs at once, one per failure case (module docstring).
@@ -153,6 +157,9 @@ def simulate_many(
     method : {'rk4', 'solve_ivp'}
         The batched fixed-step RK4, or ``solve_ivp`` on every step as a reference
         (:func:`~ftsizing.dynamics.integrator.run_batch`).
+    keep_histories : bool
+        Keep the time histories; with False the results' arrays are None and only the
+        metrics and verdicts are kept (what a large campaign needs).
     source : str, optional
         The file the inputs come from, named in errors.
 
@@ -183,6 +190,7 @@ def simulate_many(
     lat = _latencies(latency, len(cases), duration, source)
     plant = plant or linear_plant(vehicle)
     K = lqr_gain(plant) if gain is None else np.asarray(gain, dtype=float)
+    accumulator = MetricsAccumulator(len(cases), plant.m, len(plant.rows), bounds)
     h = run_batch(
         plant,
         K,
@@ -195,30 +203,38 @@ def simulate_many(
         commands=commands,
         disturbances=disturbances,
         method=method,
+        accumulator=accumulator,
+        keep_histories=keep_histories,
     )
     nu_max = np.sqrt(1.0 / np.diag(bryson_weights(plant)[1]))
+    onsets = np.array([min((f.onset for f in c.failures), default=0.0) for c in cases])
+    times = np.arange(round(duration / dt) + 1) * dt
+    metrics = accumulator.metrics(times, onsets, nu_max)
     out = []
-    for s, case in enumerate(cases):
-        onset = min((f.onset for f in case.failures), default=0.0)
-        met = run_metrics(h, s, onset, nu_max, bounds)
-        out.append(_result(h, s, case, float(lat[s]), alloc.name, met, verdict(met, bounds), vehicle.names))
+    for s, (case, met) in enumerate(zip(cases, metrics)):
+        out.append(
+            _result(h, s, case, float(lat[s]), alloc.name, met, verdict(met, bounds), vehicle.names, times)
+        )
     return out
 
 
-def _result(h: Histories, s, case, latency, name, met, ver, names) -> SimulationResult:
+def _result(h: Histories | None, s, case, latency, name, met, ver, names, times) -> SimulationResult:
+    def row(a):
+        return None if h is None else getattr(h, a)[s]
+
     return SimulationResult(
         failures=case,
         latency=latency,
         allocator=name,
-        times=h.t,
-        states=h.x[s],
-        reference=h.x_ref,
-        positions=h.delta[s],
-        commands=h.command[s],
-        nu_commanded=h.nu_cmd[s],
-        nu_achieved=h.nu_achieved[s],
-        saturated=h.saturated[s],
-        detected=h.detected[s],
+        times=times,
+        states=row("x"),
+        reference=None if h is None else h.x_ref,
+        positions=row("delta"),
+        commands=row("command"),
+        nu_commanded=row("nu_cmd"),
+        nu_achieved=row("nu_achieved"),
+        saturated=row("saturated"),
+        detected=row("detected"),
         metrics=met,
         verdict=ver,
         effectors=tuple(names),
