@@ -188,6 +188,7 @@ def run_batch(
     batch = _Batch(plant, S, const)
     healthy = healthy_model(plant, allocator, options)
     models: list[AllocationModel] = [healthy] * S
+    stacked = _Stacked(healthy, S) if allocator.linear else None
     schedule: dict[int, list] = {}
     for s, fs in enumerate(failures):
         for ev in events(fs, float(latency[s]), dt, T, s):
@@ -232,8 +233,14 @@ def run_batch(
     kpre = np.ones((S, m))
     detected = np.zeros(S, bool)
 
+    stateful = bool(lag.any() or second.any())
+    still = np.zeros((S, m))
+
     def rates(xs, ds, rs, tgt, post, rate, g):
-        xdot = xs @ AT + (post * ds) @ BlM + (post * np.abs(ds)) @ BnlM - F0M + g
+        xdot = xs @ AT + (post * ds) @ BlM + (post * np.abs(ds)) @ BnlM
+        xdot += g - F0M
+        if not stateful:  # every actuator ideal: nothing but the airframe to integrate
+            return xdot, still, still
         tau = np.where(tgt >= ds, const["tau_up"], const["tau_down"])
         ddot = np.where(lag, np.clip((tgt - ds) / tau, -rate, rate), 0.0)
         ddot = np.where(second, np.clip(rs, -rate, rate), ddot)
@@ -252,13 +259,15 @@ def run_batch(
                 known[s] = {i for i, f in enumerate(fs) if acts_at(f, k, dt, float(latency[s]))}
                 models[s] = _known_model(plant, allocator, options, [fs[i] for i in sorted(known[s])])
                 dead[s], kgain[s], kpre[s] = models[s].dead, models[s].gain, models[s].pre
+                if stacked is not None:
+                    stacked.set(s, models[s])
                 detected[s] = bool(known[s])
         act = batch.act
 
         # control law and allocation
         nu = -(x - x_ref[k]) @ K.T
         V = nu - command_offset(plant, dead, kgain, d)
-        want = _allocate(plant, allocator, options, models, healthy, detected, V)
+        want = _allocate(plant, allocator, options, models, healthy, detected, V, stacked)
         c = np.clip(
             np.where(kpre != 1.0, want / np.where(kpre == 0.0, 1.0, kpre), want), plant.lower, plant.upper
         )
@@ -357,14 +366,25 @@ def _saturated(d, d_prev, act, dt) -> np.ndarray:
     return at_limit | at_rate
 
 
-def _allocate(plant, allocator, options, models, healthy, detected, V) -> np.ndarray:
+class _Stacked:
+    """A linear allocator's matrices and limits of every run, as (S, m, n) and (S, m) arrays."""
+
+    def __init__(self, healthy: AllocationModel, S: int):
+        self.P = np.tile(healthy.P, (S, 1, 1))
+        self.lower = np.tile(healthy.lower, (S, 1))
+        self.upper = np.tile(healthy.upper, (S, 1))
+
+    def set(self, s: int, model: AllocationModel) -> None:
+        self.P[s], self.lower[s], self.upper[s] = model.P, model.lower, model.upper
+
+
+def _allocate(plant, allocator, options, models, healthy, detected, V, stacked) -> np.ndarray:
     """Desired positions for every run: the healthy runs together, each detected run alone."""
-    if allocator.linear:
-        P = np.stack([mdl.P for mdl in models]) if detected.any() else None
-        U = V @ healthy.P.T if P is None else np.einsum("smn,sn->sm", P, V)
-        lower = np.stack([mdl.lower for mdl in models]) if P is not None else healthy.lower
-        upper = np.stack([mdl.upper for mdl in models]) if P is not None else healthy.upper
-        return np.clip(plant.delta0 + U, lower, upper)
+    if stacked is not None:
+        if not detected.any():
+            return np.clip(plant.delta0 + V @ healthy.P.T, healthy.lower, healthy.upper)
+        U = np.einsum("smn,sn->sm", stacked.P, V)
+        return np.clip(plant.delta0 + U, stacked.lower, stacked.upper)
     out = np.empty((V.shape[0], plant.m))
     idle = ~detected
     if idle.any():
