@@ -266,7 +266,10 @@ def run_batch(
 
         # control law and allocation
         nu = -(x - x_ref[k]) @ K.T
-        V = nu - command_offset(plant, dead, kgain, d)
+        V = nu
+        if detected.any():  # the offset is zero for a run whose allocator knows no failure
+            V = nu.copy()
+            V[detected] -= command_offset(plant, dead[detected], kgain[detected], d[detected])
         want = _allocate(plant, allocator, options, models, healthy, detected, V, stacked)
         c = np.clip(
             np.where(kpre != 1.0, want / np.where(kpre == 0.0, 1.0, kpre), want), plant.lower, plant.upper
@@ -298,6 +301,8 @@ def run_batch(
                 x, d_new, r = _reference_step(
                     rates, (x, d, r), (tgt, post, rate), t[k], dt, plant, disturbances
                 )
+            elif not stateful:
+                x, d_new = _rk4_airframe(x, AT, k1[0] - x @ AT - gust[0][k], [g[k] for g in gust], dt), d
             else:
                 x, d_new, r = _rk4_step(rates, (x, d, r), k1, (tgt, post, rate), [g[k] for g in gust], dt)
             r = np.where(second, np.clip(r, -rate, rate), 0.0)
@@ -321,6 +326,19 @@ def run_batch(
             d = np.where(jump, d, np.clip(d_new, plant.lower, plant.upper))
 
     return None if H is None else Histories(t=t, x_ref=x_ref, **H)
+
+
+def _rk4_airframe(x, AT, force, gust, dt):
+    """RK4 of ``ẋ = A x + f + g(t)`` with the effectors' forcing ``f`` held over the step.
+
+    With ideal actuators the positions do not move within a step, so their forces and
+    moments are computed once, not at every stage.
+    """
+    k1 = x @ AT + force + gust[0]
+    k2 = (x + 0.5 * dt * k1) @ AT + force + gust[1]
+    k3 = (x + 0.5 * dt * k2) @ AT + force + gust[1]
+    k4 = (x + dt * k3) @ AT + force + gust[2]
+    return x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
 def _rk4_step(rates, y, k1, held, gust, dt):
