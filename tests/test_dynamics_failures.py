@@ -164,3 +164,13 @@ def test_a_campaign_without_histories_has_the_same_metrics(vehicle):
         assert a.metrics.peak_attitude == b.metrics.peak_attitude
         assert a.metrics.recovery_time == b.metrics.recovery_time
         assert a.verdict == b.verdict
+
+
+@pytest.mark.parametrize("allocator", ["pseudoinverse", "weighted_pseudoinverse", "wls_active_set"])
+def test_a_command_lost_entirely_leaves_the_effector_at_zero(vehicle, allocator):
+    run = simulate(
+        vehicle, "rho1:preloss=1 t=0.3", commands=ROLL, duration=2.0, latency=0.1, allocator=allocator
+    )
+    rho1 = column(run, "rho1")[after(run, 0.3 + math.radians(25.0) / RATE)]
+    assert np.all(rho1 == 0.0)
+    assert np.all(np.isfinite(run.states))

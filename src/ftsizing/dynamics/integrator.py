@@ -431,4 +431,5 @@ def _known_model(plant, allocator, options, known) -> AllocationModel:
             pre[j] *= -1.0
         elif f.type == "limits":
             lower[j], upper[j] = f.limits
+    dead |= pre == 0.0  # a command lost entirely: the effector sits at zero, as if locked there
     return revised_model(plant, allocator, options, dead=dead, gain=gain, pre=pre, lower=lower, upper=upper)
