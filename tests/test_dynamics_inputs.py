@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import ftsizing as fts
@@ -178,3 +179,38 @@ def test_an_angle_on_a_rotor_is_refused(ultrastick):
 
 def test_an_unknown_allocator_is_refused(ultrastick):
     one_line_error(lambda: simulate(ultrastick, "", allocator="magic", duration=1.0), "allocator", "magic")
+
+
+# ------------------------------------------------------------ commands and gusts
+def test_the_signals_have_their_shapes():
+    from ftsizing.dynamics import Doublet, Gust, Step
+    from ftsizing.dynamics.signals import reference, wind
+
+    t = np.linspace(0.0, 4.0, 4001)
+    gust = wind([Gust("w", 2.0, 1.0, 2.0)], t)[:, 2]
+    assert gust.max() == pytest.approx(2.0) and t[np.argmax(gust)] == pytest.approx(2.0)
+    assert np.all(gust[(t < 1.0) | (t > 3.0)] == 0.0)
+    ref = reference([Step("theta", 0.1, 1.0), Doublet("phi", 0.2, 1.0, 2.0)], t)
+    assert np.all(ref[t >= 1.0, 7] == 0.1) and np.all(ref[t < 1.0, 7] == 0.0)
+    phi = ref[:, 6]
+    assert np.sum(phi) * (t[1] - t[0]) == pytest.approx(0.0, abs=1e-3)  # up, then down as long
+    assert phi.max() == 0.2 and phi.min() == -0.2
+
+
+def test_a_gust_is_rejected(ultrastick):
+    from ftsizing.dynamics import Gust
+
+    run = simulate(ultrastick, "", disturbances=[Gust("w", 2.0, 0.5, 1.0)], duration=10.0)
+    assert np.max(np.abs(run.states[:, 2])) > 0.3  # it moves the aircraft
+    assert run.verdict.passed
+
+
+def test_an_unknown_state_is_refused(ultrastick):
+    from ftsizing.dynamics import Gust, Step
+
+    one_line_error(
+        lambda: simulate(ultrastick, "", commands=[Step("roll", 0.1)], duration=1.0), "roll", "commands[0]"
+    )
+    one_line_error(
+        lambda: simulate(ultrastick, "", disturbances=[Gust("p", 1.0)], duration=1.0), "disturbances[0]"
+    )

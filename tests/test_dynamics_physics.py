@@ -58,19 +58,31 @@ def test_the_trim_check_sees_a_disturbed_run(fixed_wing):
 
 
 # ------------------------------------------------- linear step response, exactly
-def analytic_step(vehicle, amplitude, start, duration, dt, tau=None, delay_steps=0):
-    """The healthy loop by matrix exponential: ZOH plant (+ lag), LQR, pseudoinverse, delay.
+def analytic_step(vehicle, amplitude, start, duration, dt, tau=None, delay_steps=0, second=None):
+    """The healthy loop by matrix exponential: ZOH plant (+ actuator), LQR, pseudoinverse, delay.
 
-    States ``z = (x, δ − δ0)`` with ``ẋ = A x + M B_f (δ − δ0)`` and, with a lag,
-    ``τ (δ̇) = c − δ``; the command ``c − δ0 = B⁺ ν``, ``ν = −K (x − x_ref)``, is held over a
-    step and applied ``delay_steps`` later. Exact discretisation: ``expm([[F, G], [0, 0]] dt)``.
+    States ``z = (x, δ − δ0[, δ̇])`` with ``ẋ = A x + M B_f (δ − δ0)`` and, with a lag,
+    ``τ δ̇ = c − δ``, or with a second order ``(ω, ζ)``, ``δ̈ = ω² (c − δ) − 2ζω δ̇``; the
+    command ``c − δ0 = B⁺ ν``, ``ν = −K (x − x_ref)``, is held over a step and applied
+    ``delay_steps`` later. Exact discretisation: ``expm([[F, G], [0, 0]] dt)``.
     """
     plant = linear_plant(vehicle)
     K = lqr_gain(plant)
     P = np.linalg.pinv(plant.B_alloc)
     m = plant.m
     Bf = plant.M @ plant.Bl  # the rotors have no even term
-    if tau is None:
+    if second is not None:
+        w, z = second
+        Z, I = np.zeros((m, m)), np.eye(m)
+        F = np.block(
+            [
+                [plant.A, Bf, np.zeros((9, m))],
+                [np.zeros((m, 9)), Z, I],
+                [np.zeros((m, 9)), -w * w * I, -2 * z * w * I],
+            ]
+        )
+        G = np.vstack([np.zeros((9 + m, m)), w * w * I])
+    elif tau is None:
         F, G = plant.A, Bf
     else:
         F = np.block([[plant.A, Bf], [np.zeros((m, 9)), -np.eye(m) / tau]])
@@ -92,16 +104,20 @@ def analytic_step(vehicle, amplitude, start, duration, dt, tau=None, delay_steps
 
 
 @pytest.mark.parametrize(
-    "dynamics, tau, delay_steps, dt",
+    "dynamics, tau, delay_steps, dt, second",
     [
-        ({}, None, 0, 0.005),
-        ({"time_constant": 0.05}, 0.05, 0, 0.005),
-        ({"time_constant": 0.05, "delay": 0.005}, 0.05, 2, 0.0025),
+        ({}, None, 0, 0.005, None),
+        ({"time_constant": 0.05}, 0.05, 0, 0.005, None),
+        ({"time_constant": 0.05, "delay": 0.005}, 0.05, 2, 0.0025, None),
+        ({"bandwidth": 80.0, "damping": 0.8}, None, 0, 0.00125, (80.0, 0.8)),
     ],
-    ids=["ideal", "lag", "lag and delay"],
+    ids=["ideal", "lag", "lag and delay", "second order"],
 )
-def test_a_healthy_step_response_equals_the_matrix_exponential(hexacopter, dynamics, tau, delay_steps, dt):
-    """RK4's error is (dt/τ)⁵ per step: the delayed loop, nearer its margin, takes a finer step."""
+def test_a_healthy_step_response_equals_the_matrix_exponential(
+    hexacopter, dynamics, tau, delay_steps, dt, second
+):
+    """RK4's error is (dt/τ)⁵ or (dt ω)⁵ per step: the delayed loop, nearer its margin, and the
+    fast second-order actuator take a finer step."""
     vehicle = with_dynamics(hexacopter, **dynamics)
     amplitude, start, duration = math.radians(2.0), 0.1, 3.0
     run = simulate(
@@ -110,7 +126,7 @@ def test_a_healthy_step_response_equals_the_matrix_exponential(hexacopter, dynam
     plant = linear_plant(vehicle)
     assert not run.saturated.any()  # before any limit is reached, commands included
     assert np.all((run.commands > plant.lower) & (run.commands < plant.upper))
-    expected = analytic_step(vehicle, amplitude, start, duration, dt, tau, delay_steps)
+    expected = analytic_step(vehicle, amplitude, start, duration, dt, tau, delay_steps, second)
     assert np.max(np.abs(expected)) > 1e-2  # the step moves the aircraft
     np.testing.assert_allclose(run.states, expected, rtol=0, atol=1e-6 * np.max(np.abs(expected)))
 
