@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 from pydantic import Field, model_validator
 
+from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
 
 __all__ = ["EffectorDynamics", "EffectorDynamicsSpec"]
@@ -159,8 +160,6 @@ class EffectorDynamicsSpec(StrictModel):
         InputError
             Spin-up/down times on a surface.
         """
-        from ftsizing.io.errors import InputError
-
         if kind != "rotor" and self.spin_up_s is not None:
             raise InputError(
                 "spin_up_s and spin_down_s are for rotors; a surface takes time_constant_s",
