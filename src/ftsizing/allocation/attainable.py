@@ -35,11 +35,12 @@ from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import linprog, lsq_linear
+from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, HalfspaceIntersection
 
 from ftsizing.allocation._zonotope import TOL, Core, hull_basis
 from ftsizing.controllability.geometry import generalised_cross as generalized_cross
+from ftsizing.controllability.least_squares import bvls
 from ftsizing.io.errors import InputError
 from ftsizing.model.vehicle import FULL, LATERAL, LONGITUDINAL, axis_rows
 
@@ -314,10 +315,8 @@ class Zonotope:
         tol = self._abs_tol(None)
         outside = (d < -tol) | (off > tol)
         for i in np.flatnonzero(outside):
-            res = lsq_linear(
-                self.generators, V[i] - self.center, bounds=(-0.5, 0.5), method="bvls", tol=1e-14
-            )
-            d[i] = -float(np.linalg.norm(self.generators @ res.x - (V[i] - self.center)))
+            x = bvls(self.generators, V[i] - self.center, -0.5, 0.5, tol=1e-14)
+            d[i] = -float(np.linalg.norm(self.generators @ x - (V[i] - self.center)))
         return float(d[0]) if single else d
 
     def ray_intersection(self, directions: ArrayLike, origin: ArrayLike | None = None) -> float | np.ndarray:

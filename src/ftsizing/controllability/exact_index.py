@@ -212,11 +212,11 @@ def _pattern(b: int, s: int) -> tuple[int, ...]:
 
 def _flat_distance(arm, mid, half, u0) -> float:
     """Distance from u0 to the zonotope {Σ_j arm_j δ_j : |δ_j − mid_j| ≤ half_j} (BVLS)."""
-    from scipy.optimize import lsq_linear
+    from ftsizing.controllability.least_squares import bvls
 
     A = arm.T
-    res = lsq_linear(A, u0, bounds=(mid - half, mid + half + 1e-300), method="bvls")
-    return float(np.linalg.norm(A @ res.x - u0))
+    x = bvls(A, u0, mid - half, mid + half + 1e-300, tol=1e-10)
+    return float(np.linalg.norm(A @ x - u0))
 
 
 def exact_index(
@@ -454,9 +454,9 @@ def _facet(built, b, f, mu, p, s) -> ActiveFacet:
             # dependent in-plane generators (more than n−1 of them span the facet, e.g. four
             # rotors of a hexacopter after a loss): the least-norm preimage may leave the
             # box while another one, inside, exists since p lies in the facet
-            from scipy.optimize import lsq_linear
+            from ftsizing.controllability.least_squares import bvls
 
-            sol = lsq_linear(G[inplane].T, rest, bounds=(-1.0, 1.0), method="bvls", tol=1e-14).x
+            sol = bvls(G[inplane].T, rest, -1.0, 1.0, tol=1e-14)
         t[inplane] = np.clip(sol, -1.0, 1.0)
     m = gmap.shape[1]
     delta = mid[b].copy()

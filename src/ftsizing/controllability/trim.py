@@ -19,9 +19,10 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import lsq_linear, minimize
+from scipy.optimize import minimize
 
 from ftsizing.controllability.authority import _check_problem
+from ftsizing.controllability.least_squares import bvls
 from ftsizing.controllability.sign_search import (
     ATOL,
     RTOL,
@@ -167,14 +168,7 @@ def _solve_pattern(Bl, Bnl, u, lam, s, lo, hi):
     delta = lo.copy()
     if free.any():
         fixed = M[:, ~free] @ lo[~free]
-        sol = lsq_linear(
-            M[:, free],
-            np.concatenate([u, np.zeros(m)]) - fixed,
-            bounds=(lo[free], hi[free]),
-            method="bvls",
-            tol=1e-12,
-        )
-        delta[free] = sol.x
+        delta[free] = bvls(M[:, free], np.concatenate([u, np.zeros(m)]) - fixed, lo[free], hi[free])
     obj, res = _objective(Bl, Bnl, u, lam, delta)
     return obj, res, delta
 
