@@ -2,7 +2,7 @@
 
 In one process, side by side: FAST-UAV's hybrid eval and DJI M600
 multirotor MDO as FAST-UAV ships them (``fastuav==0.2.0b0``, mission paths resolved by
-:mod:`ftsizing.plugin.fastuav_files`), then the combined runs, each as the ratio to its
+:mod:`ftsizing.plugin.fastuav.files`), then the combined runs, each as the ratio to its
 FAST-UAV baseline:
 
 =========================  ============================================  ==================
@@ -10,7 +10,7 @@ baseline (FAST-UAV's own)   combined run                                 target
 =========================  ============================================  ==================
 M600 eval                   + ``ftsizing.fastuav.multirotor_fault_tolerance``  ≤ 1.5×
 M600 MDO                    shipped ``fastuav_m600_fault_tolerance.yaml``      (reported)
-hybrid eval                 + ``ftsizing.plugin.fastuav_hybrid.SYSTEMS``       ≤ 1.5×
+hybrid eval                 + ``ftsizing.plugin.fastuav.hybrid.SYSTEMS``       ≤ 1.5×
 hybrid MDO (``--hybrid-mdo``, ~55 s)  shipped ``fastuav_hybrid_fault_tolerance.yaml``  ≤ 3×
 =========================  ============================================  ==================
 
@@ -39,7 +39,7 @@ M600_BLOCK = {
     "fault_tolerance": {"id": "ftsizing.fastuav.multirotor_fault_tolerance", "spin_pattern": "PNPNPN"}
 }
 #: The hybrid's ftsizing systems (lift-rotor losses in hover, surface locks in cruise, and the
-#: control surfaces' mass before FAST-UAV's MTOW: ftsizing.plugin.fastuav_hybrid.SYSTEMS);
+#: control surfaces' mass before FAST-UAV's MTOW: ftsizing.plugin.fastuav.hybrid.SYSTEMS);
 #: None skips the combined hybrid runs.
 HYBRID_BLOCK: dict | None = {"spin_pattern": "NPNP"}
 TARGET_EVAL, TARGET_MDO = 1.5, 3.0
@@ -51,16 +51,16 @@ def _prepare(
     """A configuration in ``folder`` (FAST-UAV's ``name`` or ftsizing's ``shipped``), inputs generated.
 
     ``hybrid``: the block options of the two hybrid systems, placed by
-    :func:`ftsizing.plugin.fastuav_hybrid.with_hybrid_systems` (the mass before FAST-UAV's MTOW).
+    :func:`ftsizing.plugin.fastuav.hybrid.with_hybrid_systems` (the mass before FAST-UAV's MTOW).
     """
     import fastoad.api as oad
     from ruamel.yaml import YAML
 
-    from ftsizing.plugin import fastuav_files
+    from ftsizing.plugin.fastuav import files as fastuav_files
 
     path = folder / f"{tag}.yaml"
     if hybrid is not None:
-        from ftsizing.plugin.fastuav_hybrid import with_hybrid_systems
+        from ftsizing.plugin.fastuav.hybrid import with_hybrid_systems
 
         conf = with_hybrid_systems(
             fastuav_files.resolved_configuration(
@@ -107,7 +107,7 @@ def main(argv=None) -> int:
     parser.add_argument("--hybrid-mdo", action="store_true", help="also FAST-UAV's hybrid MDO (~55 s a run)")
     parser.add_argument("--hybrid-only", action="store_true", help="skip the M600 runs")
     args = parser.parse_args(argv)
-    from ftsizing.plugin import fastuav_files
+    from ftsizing.plugin.fastuav import files as fastuav_files
 
     if not fastuav_files.available():
         print("FAST-UAV is not installed: pip install -e '.[fastuav]'")

@@ -18,14 +18,10 @@ import warnings
 
 import openmdao.api as om
 
-from ftsizing.plugin.fastuav import (
-    ALPHA,
-    ARMS_LENGTH,
-    MTOW,
-    THRUST_TO,
-    TORQUE_TO,
-    MultirotorHoverRotorLoss,
-)
+from ftsizing.plugin.fastuav import ALPHA, MultirotorHoverRotorLoss
+from ftsizing.plugin.fastuav.names import ARMS_LENGTH, MTOW
+from ftsizing.plugin.fastuav.names import LIFT_THRUST as THRUST_TO
+from ftsizing.plugin.fastuav.names import LIFT_TORQUE as TORQUE_TO
 from timing import median_time
 
 #: FAST-UAV's M600 MDO design (problem_outputs_DJI_M600_mdo.xml, fastuav==0.2.0b0)

@@ -16,7 +16,7 @@ from ruamel.yaml import YAML
 
 from fastoad_cli import FASTOAD, check_xml_round_trip, fastoad
 from ftsizing.io.errors import InputError
-from ftsizing.plugin import fastuav_files
+from ftsizing.plugin.fastuav import files as fastuav_files
 
 pytestmark = pytest.mark.skipif(
     not fastuav_files.available(), reason="FAST-UAV is not installed (pip install -e '.[fastuav]')"

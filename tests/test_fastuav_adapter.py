@@ -6,11 +6,11 @@ import pytest
 
 import ftsizing as fts
 from ftsizing.io.errors import InputError
+from ftsizing.model.physics.atmosphere import isa_air_density
 from ftsizing.plugin.fastuav import (
     FT,
     IsaAirDensity,
     MultirotorFaultTolerance,
-    isa_air_density,
     multirotor_hover_effectiveness,
     rotor_loss_margins,
     spins_from_pattern,
@@ -179,11 +179,13 @@ def test_rotor_count_mismatch_names_the_option():
 
 def test_ci_installs_the_fastuav_extra_as_readme_says():
     """CI runs README's test command, which installs [fastuav] so tests/test_fastuav.py runs."""
+    import re
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
     ci = [line for line in (root / ".ci" / "run").read_text().splitlines() if "pip install" in line]
-    assert len(ci) == 1 and "'.[test,mpi,fastuav]'" in ci[0]
+    extras = re.search(r"'\.\[([^\]]*)\]'", ci[0]) if len(ci) == 1 else None
+    assert extras and "fastuav" in extras.group(1).split(","), ci
     assert ci[0].strip() in (root / "README.md").read_text()
 
 
@@ -199,3 +201,36 @@ def test_no_hexacopter_spin_pattern_tolerates_every_single_loss():
         best[(1.0, *spins)] = rotor_loss_margins(Bl, upper, u0, alpha=0.25, k_cap=10.0)["sizable"].sum()
     assert max(best.values()) == 4
     assert best[tuple(spins_from_pattern("PPNNPN"))] == 4 and best[tuple(spins_from_pattern("PNPNPN"))] == 0
+
+
+def _private_imports(source: str) -> list[str]:
+    """Names starting with ``_`` that ``source`` imports from a module (``from m import _x``)."""
+    import ast
+
+    return [
+        f"{node.module}.{alias.name}"
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.ImportFrom)
+        for alias in node.names
+        if alias.name.startswith("_") and not alias.name.startswith("__")
+    ]
+
+
+def test_the_adapters_import_no_private_name():
+    """Every module of the FAST-UAV package uses only the public names of the others."""
+    from pathlib import Path
+
+    import ftsizing.plugin.fastuav as package
+
+    modules = sorted(Path(package.__file__).parent.glob("*.py"))
+    assert {"names.py", "multirotor.py", "hybrid.py", "control_surfaces.py", "files.py"} <= {
+        m.name for m in modules
+    }
+    found = {m.name: _private_imports(m.read_text(encoding="utf-8")) for m in modules}
+    assert not any(found.values()), found
+
+
+def test_the_private_import_check_catches_a_planted_one():
+    planted = "from ftsizing.plugin.fastuav.quadplane import _ARMS, SURFACES\n"
+    assert _private_imports(planted) == ["ftsizing.plugin.fastuav.quadplane._ARMS"]
+    assert _private_imports("from __future__ import annotations\nimport numpy as np\n") == []

@@ -16,8 +16,8 @@ from ruamel.yaml import YAML
 import ftsizing as fts
 from fastoad_cli import FASTOAD, check_xml_round_trip, fastoad
 from ftsizing.io.errors import InputError
-from ftsizing.plugin import fastuav_files
-from ftsizing.plugin.fastuav_hybrid import (
+from ftsizing.plugin.fastuav import files as fastuav_files
+from ftsizing.plugin.fastuav.hybrid import (
     FT,
     SURFACE_DEFAULTS,
     HybridFaultTolerance,
@@ -108,7 +108,7 @@ def test_quad_tolerates_no_lift_rotor_loss_and_the_aileron_locks(quad):
 
 
 def fts_isa(h, dt):
-    from ftsizing.plugin.fastuav import isa_air_density
+    from ftsizing.model.physics.atmosphere import isa_air_density
 
     return float(isa_air_density(h, dt))
 
@@ -232,20 +232,44 @@ def test_margins_are_ftsizing_own_assess_of_the_equivalent_quadplane(tmp_path, p
     assert prob.get_val(f"{FT}:hover:reference_index")[0] == pytest.approx(ref_h, rel=1e-9)
 
 
-def test_partials_are_analytic_and_match_finite_differences(coaxial):
-    """Analytic (index gradients + complex step of the estimate + implicit k*) against central FD."""
+def test_partials_of_every_box_match_finite_differences(coaxial):
+    """Per box: analytic (index gradients + complex step of the estimate + implicit k*, ISA,
+    T/W, the smallest ratio) against central FD."""
     data = coaxial.check_partials(
         out_stream=None, method="fd", step=1e-7, form="central", step_calc="rel_avg"
-    )["ft"]
-    checked = 0
-    for (of, wrt), d in data.items():
-        if "span_ratio:inner" in wrt or "J_fwd" not in d:  # at 0 a central step leaves the strip's
-            continue  # domain; undeclared: the piecewise-constant counts, masks and driving rotor
-        fd, an = d["J_fd"], d["J_fwd"]
-        scale = max(1e-6, np.max(np.abs(fd)))
-        np.testing.assert_allclose(an, fd, atol=1e-6 + 2e-4 * scale, err_msg=f"{of} / {wrt}")
-        checked += np.count_nonzero(fd)
-    assert checked > 300
+    )
+    boxes = {"hover_air_density", "cruise_air_density", "hover", "cruise", "thrust_requirement", "summary"}
+    assert {name.split(".")[-1] for name in data} == boxes
+    checked = dict.fromkeys(boxes, 0)
+    for box, partials in data.items():
+        for (of, wrt), d in partials.items():
+            if "span_ratio:inner" in wrt or "J_fwd" not in d:  # at 0 a central step leaves the strip's
+                continue  # domain; undeclared: the piecewise-constant counts, masks and driving rotor
+            fd, an = d["J_fd"], d["J_fwd"]
+            scale = max(1e-6, np.max(np.abs(fd)))
+            np.testing.assert_allclose(an, fd, atol=1e-6 + 2e-4 * scale, err_msg=f"{box}: {of} / {wrt}")
+            checked[box.split(".")[-1]] += np.count_nonzero(fd)
+    assert all(checked.values()), checked
+    assert sum(checked.values()) > 300
+
+
+def test_totals_of_the_group_match_finite_differences(coaxial):
+    """The boxes chained by the group: total derivatives of the constraints against central FD."""
+    ofs = [f"{FT}:margin_ratio:sizable_min", f"{FT}:hover:thrust_weight_ratio:margin"]
+    ofs += [f"{FT}:cruise:margin_ratio:sizable_min", f"{FT}:hover:thrust_scale:required"]
+    wrt = [
+        "data:propulsion:multirotor:propeller:thrust:takeoff",
+        "data:weight:mtow",
+        "data:stability:CoG:x",
+        "mission:sizing:main_route:cruise:altitude",
+        "mission:sizing:dISA",
+        f"{FT}:requirement:alpha",
+    ]
+    data = coaxial.check_totals(of=ofs, wrt=wrt, method="fd", form="central", step=1e-6, out_stream=None)
+    assert len(data) == len(ofs) * len(wrt)
+    for key, d in data.items():
+        fd, an = d["J_fd"], d["J_rev"] if "J_rev" in d else d["J_fwd"]  # OpenMDAO picks the mode
+        np.testing.assert_allclose(an, fd, atol=1e-6 + 2e-4 * max(1e-6, np.max(np.abs(fd))), err_msg=str(key))
 
 
 def test_constraint_gradient_says_more_lift_thrust_helps_the_coaxial_rotor_losses(coaxial):
@@ -418,7 +442,7 @@ def test_fastoad_optim_of_the_shipped_configuration(tmp_path):
 
 def test_control_surfaces_area_and_mass_by_hand():
     """Rectangular wing: each aileron 0.25 × 0.45 of a semi-wing; full-span elevator and rudder."""
-    from ftsizing.plugin.fastuav_hybrid import ControlSurfacesMass
+    from ftsizing.plugin.fastuav.control_surfaces import ControlSurfacesMass
 
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("cs", ControlSurfacesMass(), promotes=["*"])

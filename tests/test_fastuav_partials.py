@@ -16,16 +16,15 @@ import pytest
 
 from ftsizing.plugin.fastuav import (
     ALPHA,
-    ARMS_LENGTH,
     FT,
-    MTOW,
-    THRUST_TO,
-    TORQUE_TO,
     MultirotorHoverRotorLoss,
     multirotor_hover_effectiveness,
     multirotor_hover_effectiveness_derivatives,
     spins_from_pattern,
 )
+from ftsizing.plugin.fastuav.names import ARMS_LENGTH, MTOW
+from ftsizing.plugin.fastuav.names import LIFT_THRUST as THRUST_TO
+from ftsizing.plugin.fastuav.names import LIFT_TORQUE as TORQUE_TO
 
 #: FAST-UAV's M600 MDO design (problem_outputs_DJI_M600_mdo.xml)
 M600 = {

@@ -48,7 +48,7 @@ CASES = [  # (label, spin pattern (None: FAST-UAV alone), coaxial, constraint)
 
 def _configuration(pattern: str | None, constrained: bool) -> dict:
     if pattern is None:
-        from ftsizing.plugin.fastuav_files import resolved_configuration
+        from ftsizing.plugin.fastuav.files import resolved_configuration
 
         return resolved_configuration("hybrid_mdo.yaml")
     text = (
@@ -70,7 +70,7 @@ def run(folder: Path, tag: str, *, pattern: str, coaxial: bool, constrained: boo
     import fastoad.api as oad
     from fastoad.io import DataFile
 
-    from ftsizing.plugin.fastuav_files import source_file
+    from ftsizing.plugin.fastuav.files import source_file
 
     path = folder / f"{tag}.yaml"
     conf = _configuration(pattern, constrained)

@@ -35,7 +35,7 @@ SCALE = {"data:performance:range:cruise": 1e-3}  # m -> km
 
 
 def _configuration(constrained: bool, pattern: str, alpha: float) -> dict:
-    from ftsizing.plugin.fastuav_files import resolved_configuration
+    from ftsizing.plugin.fastuav.files import resolved_configuration
 
     block = {"id": BLOCK_ID, "spin_pattern": pattern, "alpha": alpha, "k_cap": 3.0, "index": "exact"}
     if not constrained:  # FAST-UAV's own MDO, the block only reads
@@ -53,7 +53,7 @@ def run(folder: Path, tag: str, *, pattern: str, alpha: float, constrained: bool
     import fastoad.api as oad
     from fastoad.io import DataFile
 
-    from ftsizing.plugin.fastuav_files import source_file
+    from ftsizing.plugin.fastuav.files import source_file
 
     path = folder / f"{tag}.yaml"
     conf = _configuration(constrained, pattern, alpha)

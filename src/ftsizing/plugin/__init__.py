@@ -14,9 +14,9 @@ of the group ``fastoad.plugins``. FAST-OAD finds its sub-packages by name:
 ``source_data_files``
     the inputs of the paper case study (``fastoad gen_inputs CONF SOURCE``).
 
-With the ``[fastuav]`` extra: :mod:`ftsizing.plugin.fastuav` (the FAST-UAV multirotor
-adapter) and :mod:`ftsizing.plugin.fastuav_hybrid` (the hybrid VTOL adapter), registered as
-``ftsizing.fastuav.*`` systems, :mod:`ftsizing.plugin.fastuav_files` (FAST-UAV's files in
-the installed package), ``fastuav_m600_fault_tolerance.yaml`` and
+With the ``[fastuav]`` extra: the package :mod:`ftsizing.plugin.fastuav` (the FAST-UAV
+multirotor and hybrid VTOL adapters, registered as ``ftsizing.fastuav.*`` systems, and
+:mod:`ftsizing.plugin.fastuav.files`, FAST-UAV's files in the installed package),
+``fastuav_m600_fault_tolerance.yaml`` and
 ``fastuav_hybrid_fault_tolerance.yaml`` (docs/fastuav.md).
 """

@@ -10,7 +10,7 @@ title: FAST-UAV hybrid VTOL MDO with fault tolerance (ftsizing)
 # and hinges plus data:fault_tolerance:hybrid:misc:mass:other.
 #
 #   fastoad gen_conf conf.yaml -p ftsizing -s fastuav_hybrid_fault_tolerance.yaml
-#   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav_files import source_file; print(source_file("problem_inputs_hybrid.xml"))')"
+#   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav.files import source_file; print(source_file("problem_inputs_hybrid.xml"))')"
 #   fastoad eval conf.yaml     # or: fastoad optim conf.yaml
 
 module_folders:

@@ -9,7 +9,7 @@ title: FAST-UAV multirotor MDO (DJI M600) with single-rotor-loss tolerance in ho
 # copies; its MTOW-requirement constraint is commented out there).
 #
 #   fastoad gen_conf conf.yaml -p ftsizing -s fastuav_m600_fault_tolerance.yaml
-#   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav_files import source_file; print(source_file("problem_inputs_DJI_M600.xml"))')"
+#   fastoad gen_inputs conf.yaml "$(python -c 'from ftsizing.plugin.fastuav.files import source_file; print(source_file("problem_inputs_DJI_M600.xml"))')"
 #   fastoad eval conf.yaml     # or: fastoad optim conf.yaml
 
 module_folders:

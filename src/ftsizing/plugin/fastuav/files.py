@@ -16,7 +16,7 @@ a FAST-UAV mission as ``fastuav::missions_multirotor.yaml`` (as FAST-OAD writes
 
 Examples
 --------
->>> from ftsizing.plugin.fastuav_files import write_configuration  # doctest: +SKIP
+>>> from ftsizing.plugin.fastuav.files import write_configuration  # doctest: +SKIP
 >>> write_configuration("m600.yaml", "multirotor_mdo.yaml")          # doctest: +SKIP
 """
 
@@ -189,7 +189,7 @@ def write_configuration(
     dest.parent.mkdir(parents=True, exist_ok=True)
     header = (
         f"# FAST-UAV's {name} (installed at {fastuav_root()}), written by\n"
-        "# ftsizing.plugin.fastuav_files.write_configuration: mission paths resolved.\n"
+        "# ftsizing.plugin.fastuav.files.write_configuration: mission paths resolved.\n"
     )
     with dest.open("w", encoding="utf-8") as stream:
         stream.write(header)

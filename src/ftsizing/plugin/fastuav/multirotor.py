@@ -55,7 +55,7 @@ eqs 34-36 (:func:`multirotor_hover_effectiveness_derivatives`) and the exact ind
 active-facet gradient (:func:`ftsizing.mdao.disciplines.margins.single_loss_index_gradients`), and the
 implicit-function theorem at the root k*; the choices where the index is not
 differentiable (an index 0, ties of mirror rotors) are stated in
-:mod:`ftsizing.plugin.fastuav_partials`. The counts, sizable flags and driving rotor are
+:mod:`ftsizing.plugin.fastuav.partials`. The counts, sizable flags and driving rotor are
 piecewise constant and the rotor counts and spins are not differentiated: no partials.
 """
 
@@ -67,36 +67,33 @@ from scipy.constants import g as G
 
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, index_names
 from ftsizing.io.errors import InputError
-from ftsizing.model.physics.atmosphere import isa_air_density, isa_air_density_partials
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
-from ftsizing.plugin.fastuav_partials import rotor_loss_jacobian
+from ftsizing.plugin.fastuav.atmosphere import IsaAirDensity
+from ftsizing.plugin.fastuav.names import (
+    ARMS_LENGTH,
+    ARMS_NUMBER,
+    MTOW,
+    PROP_NUMBER,
+)
+from ftsizing.plugin.fastuav.names import FT_MULTIROTOR as FT
+from ftsizing.plugin.fastuav.names import LIFT_THRUST as THRUST_TO
+from ftsizing.plugin.fastuav.names import LIFT_TORQUE as TORQUE_TO
+from ftsizing.plugin.fastuav.partials import rotor_loss_jacobian
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = [
+    "ALPHA",
     "FT",
     "IsaAirDensity",
     "MultirotorFaultTolerance",
     "MultirotorHoverRotorLoss",
-    "isa_air_density",
     "multirotor_hover_effectiveness",
     "multirotor_hover_effectiveness_derivatives",
     "rotor_loss_margins",
     "spins_from_pattern",
 ]
 
-#: Prefix of the variables ftsizing adds to a FAST-UAV multirotor design.
-FT = "data:fault_tolerance:multirotor:hover"
-
-ARMS_LENGTH = "data:geometry:arms:length"
-ARMS_NUMBER = "data:geometry:arms:number"
-PROP_NUMBER = "data:propulsion:multirotor:propeller:number"
-THRUST_TO = "data:propulsion:multirotor:propeller:thrust:takeoff"
-TORQUE_TO = "data:propulsion:multirotor:propeller:torque:takeoff"
-MTOW = "data:weight:mtow"
-ALTITUDE_TO = "mission:sizing:main_route:takeoff:altitude"
-DISA = "mission:sizing:dISA"
-
-AIR_DENSITY = f"{FT}:air_density"
+#: ftsizing's inputs: the rotors' spin directions and the requirement α.
 SPIN = f"{FT}:propeller:spin"
 ALPHA = f"{FT}:requirement:alpha"
 
@@ -269,24 +266,6 @@ _SMOOTH = (
 _INPUTS = (ARMS_LENGTH, ARMS_NUMBER, PROP_NUMBER, THRUST_TO, TORQUE_TO, MTOW, SPIN, ALPHA)
 
 
-class IsaAirDensity(om.ExplicitComponent):
-    """Takeoff altitude and ΔISA (FAST-UAV's mission inputs) → air density (ISA troposphere)."""
-
-    def setup(self):
-        self.add_input(ALTITUDE_TO, val=0.0, units="m", desc="takeoff altitude of the sizing mission")
-        self.add_input(DISA, val=0.0, units="K", desc="temperature offset from ISA")
-        self.add_output(AIR_DENSITY, val=1.225, units="kg/m**3", desc="air density in hover (ISA)")
-        self.declare_partials(AIR_DENSITY, [ALTITUDE_TO, DISA])
-
-    def compute(self, inputs, outputs):
-        outputs[AIR_DENSITY] = isa_air_density(inputs[ALTITUDE_TO], inputs[DISA])
-
-    def compute_partials(self, inputs, partials):
-        d_h, d_disa = isa_air_density_partials(inputs[ALTITUDE_TO], inputs[DISA])
-        partials[AIR_DENSITY, ALTITUDE_TO] = d_h
-        partials[AIR_DENSITY, DISA] = d_disa
-
-
 class MultirotorHoverRotorLoss(om.ExplicitComponent):
     """Every single-rotor loss in hover: index, margin, counts, required thrust and T/W."""
 
@@ -364,7 +343,7 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         ):
             self.add_output(f"{FT}:{name}", val=np.zeros(shape), units=units, desc=desc)
         design = [ARMS_LENGTH, THRUST_TO, TORQUE_TO, MTOW]
-        # analytic (fastuav_partials); counts, sizable flags, driving rotor: none
+        # analytic (partials.py); counts, sizable flags, driving rotor: none
         self._wrt = {name: design + [ALPHA] for name in _SMOOTH}
         self._wrt["reference_index"] = self._wrt["rotor_loss:index"] = design  # no α in an index
         self._wrt["thrust_weight_ratio"] = [THRUST_TO, MTOW]
@@ -438,7 +417,7 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         """Chain rule through eqs 34-36 and the exact index's active facets, and the
-        implicit-function theorem at k* (:func:`ftsizing.plugin.fastuav_partials.rotor_loss_jacobian`)."""
+        implicit-function theorem at k* (:func:`ftsizing.plugin.fastuav.partials.rotor_loss_jacobian`)."""
         (Bl, upper, u0), res = self._margins(inputs)
         thrust, torque = float(inputs[THRUST_TO][0]), float(inputs[TORQUE_TO][0])
         d_arm, d_ratio = multirotor_hover_effectiveness_derivatives(

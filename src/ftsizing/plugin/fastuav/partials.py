@@ -130,7 +130,7 @@ def rotor_loss_jacobian(Bl, upper, u0, dBl, dupper, du0, *, alpha, result, index
     alpha : float
         Required fraction of ρ_ref.
     result : dict
-        :func:`~ftsizing.plugin.fastuav.rotor_loss_margins`'s result at this design.
+        :func:`~ftsizing.plugin.fastuav.multirotor.rotor_loss_margins`'s result at this design.
     index : {'exact', 'xacai'}
 
     Returns

@@ -1,0 +1,422 @@
+r"""The two condition boxes of the FAST-UAV hybrid block: lift-rotor losses in hover, surface locks in cruise.
+
+Each box reads FAST-UAV's values of its condition, estimates the condition's effort
+(:func:`~ftsizing.plugin.fastuav.quadplane.hover_efforts`,
+:func:`~ftsizing.plugin.fastuav.quadplane.cruise_efforts`), and gives every failure case's
+index, its margin m_j = ρ_j − α ρ_ref (sizing paper eq 51) and ratio m_j / ρ_ref, and
+whether resizing can make it pass. The indices and their gradients on (B, u0) are the
+index registry's, carried to the vehicle's arrays by
+:func:`~ftsizing.mdao.disciplines.margins.case_index_gradient` and
+:func:`~ftsizing.mdao.disciplines.margins.reference_index_gradient`.
+
+Partials, per box: the index gradient chained with ∂(B, u0)/∂inputs by complex step of
+the complex-step-safe estimate (one column per continuous input),
+
+.. math::
+
+    \frac{d\rho}{dx_p} = \sum g_{B_l} \frac{\partial B}{\partial x_p}
+        + \sum g_{B_{nl}} \frac{\partial B}{\partial x_p}
+        + g_{u_0}\cdot\frac{\partial u_0}{\partial x_p},
+
+and for the hover box's thrust scale k* the implicit-function theorem on the driving
+case's margin, m_j*(k*, x) = 0: dk*/dx = −(∂m/∂x)/(∂m/∂k), both at the scaled design.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ftsizing.controllability.indices import get_index, index_names
+from ftsizing.io.errors import InputError
+from ftsizing.mdao._base import vehicle_from_arrays
+from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
+from ftsizing.model.failures import FailureCase
+from ftsizing.plugin.fastuav.multirotor import rotor_loss_margins, spins_from_pattern
+from ftsizing.plugin.fastuav.names import (
+    CRUISE_ALTITUDE,
+    CRUISE_SPEED,
+    DISA,
+    FASTUAV_INPUTS,
+    LIFT_THRUST,
+    PROP_NUMBER,
+    SURFACE_DEFAULTS,
+)
+from ftsizing.plugin.fastuav.names import FT_HYBRID as FT
+from ftsizing.plugin.fastuav.quadplane import (
+    HOVER_INPUTS,
+    SURFACES,
+    case_names,
+    check_surface_ratios,
+    cruise_efforts,
+    hover_efforts,
+    hybrid_configuration,
+    lift_rotor_names,
+)
+
+__all__ = ["ALPHA", "CRUISE_AIR_DENSITY", "ConditionMargins", "CruiseSurfaceLocks", "HoverRotorLosses"]
+
+#: ftsizing's requirement input: the fraction of ρ_ref a failed vehicle must keep.
+ALPHA = f"{FT}:requirement:alpha"
+#: The cruise box's density input (the cruise air density box's output).
+CRUISE_AIR_DENSITY = f"{FT}:cruise:air_density"
+_RATIO = "margin / ρ_ref"
+_ASSUMED = "(ftsizing) control surface, default assumed"
+
+
+def index_change(g, dB, du0) -> float:
+    """dρ = Σ g_Bl dB + Σ g_Bnl dB + g_u0 · du0 (B the linear and even terms together)."""
+    return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
+
+
+class ConditionMargins(om.ExplicitComponent):
+    """What the two condition boxes share: options, checked inputs, margins and their partials.
+
+    A subclass sets ``tag`` (``'hover'``, ``'cruise'``), ``kind`` (``'rotor_loss'``,
+    ``'surface_lock'``), the case names (``_case_names``), its continuous inputs
+    (``_continuous``) and ``efforts(x) -> (B, u0)``; it adds its own outputs after
+    :meth:`_margin_outputs`.
+    """
+
+    tag = kind = ""
+
+    def initialize(self):
+        self.options.declare(
+            "spin_pattern",
+            default="NPNP",
+            types=str,
+            desc="one P (+1) / N (−1) per lift rotor, FR RR RL FL (8: each arm's "
+            "upper then lower rotor, FAST-UAV's coaxial layout)",
+        )
+        self.options.declare(
+            "alpha",
+            default=0.25,
+            types=float,
+            desc=f"default of {ALPHA}: required fraction of ρ_ref (Table 5's weakest)",
+        )
+        self.options.declare(
+            "k_cap",
+            default=3.0,
+            types=float,
+            desc="largest thrust scale (hover) or sizing factor (cruise) for 'sizable'",
+        )
+        self.options.declare(
+            "lock_deg",
+            default=25.0,
+            types=float,
+            desc="lock deflection and surface limit, deg (25: full deflection)",
+        )
+        self.options.declare(
+            "index", default="exact", values=index_names("maximum", "gradient"), desc="authority index"
+        )
+
+    def _set_up_vehicle(self, effectors, condition_speed):
+        """Configuration, the condition's template vehicle and its checked failure cases."""
+        opt = self.options
+        if not 0.0 < opt["lock_deg"] <= 60.0:
+            raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
+        spins = spins_from_pattern(opt["spin_pattern"])
+        if spins.size not in (4, 8):
+            raise InputError(
+                f"FAST-UAV's hybrid has 4 arms: expected 4 letters (or 8, coaxial), got "
+                f"{opt['spin_pattern']!r}",
+                field="spin_pattern",
+            )
+        self._config = hybrid_configuration(spins, opt["lock_deg"])
+        self._lift = lift_rotor_names(spins.size)
+        self._template = self._config.at(condition_speed).subset(effectors(self._lift))
+        hover, cruise = case_names(opt["spin_pattern"], opt["lock_deg"])
+        names = hover if self.tag == "hover" else cruise
+        self._cases = [FailureCase.parse(c).check(self._template) for c in names]
+        self._cache = (None, None)
+
+    def _add_inputs(self, names):
+        for name in names:
+            if name in SURFACE_DEFAULTS:
+                value, units, desc = SURFACE_DEFAULTS[name], None, _ASSUMED
+            elif name == CRUISE_AIR_DENSITY:
+                value, units, desc = 1.225, "kg/m**3", "ISA density at the cruise altitude"
+            else:
+                value, (units, desc) = np.nan, FASTUAV_INPUTS[name]
+            self.add_input(name, val=value, units=units, desc=desc)
+        self.add_input(ALPHA, val=self.options["alpha"], units=None, desc="required fraction of ρ_ref")
+
+    def _margin_outputs(self, n, sizable_desc):
+        for name, shape, desc in (
+            ("reference_index", 1, f"ρ_ref in {self.tag} (N, N·m)"),
+            (f"{self.kind}:index", n, f"index of every {self.kind.replace('_', ' ')} case"),
+            (f"{self.kind}:margin", n, "index − α ρ_ref (≥ 0 tolerated)"),
+            (f"{self.kind}:margin_ratio", n, _RATIO),
+            (f"{self.kind}:sizable", n, sizable_desc),
+        ):
+            self.add_output(f"{FT}:{self.tag}:{name}", val=np.zeros(shape), units=None, desc=desc)
+        wrt = [*self._continuous, ALPHA]
+        for name in ("reference_index", f"{self.kind}:index"):
+            self.declare_partials(f"{FT}:{self.tag}:{name}", self._continuous)
+        for name in (f"{self.kind}:margin", f"{self.kind}:margin_ratio"):
+            self.declare_partials(f"{FT}:{self.tag}:{name}", wrt)
+
+    def _values(self, inputs) -> dict:
+        x = {k: float(inputs[k][0]) for k in self._continuous}
+        bad = [k for k in self._continuous if k in FASTUAV_INPUTS and not np.isfinite(x[k])]
+        if bad:
+            raise InputError(
+                f"FAST-UAV gave no value for {bad[0]} (NaN): is the block in a FAST-UAV "
+                "hybrid configuration (fastuav.*.hybrid systems)?",
+                field=bad[0],
+            )
+        return x
+
+    def _evaluate(self, inputs):
+        """Efforts, the condition's vehicle and the cases' index gradients (cached per input)."""
+        x = self._values(inputs)
+        alpha = float(inputs[ALPHA][0])
+        key = (*x.values(), alpha)
+        if self._cache[0] != key:
+            B, u0 = self.efforts(x)
+            t = self._template
+            vehicle = vehicle_from_arrays(t, B, B, t.lower, t.upper, u0)
+            index = self.options["index"]
+            res = {"x": x, "alpha": alpha, "B": B, "u0": u0, "vehicle": vehicle}
+            res["cases"] = [case_index_gradient(vehicle, c, index=index) for c in self._cases]
+            res["ref"] = reference_index_gradient(vehicle, np.ones(vehicle.m, bool), index=index)
+            self._extend(res)
+            self._cache = (key, res)
+        return self._cache[1]
+
+    def _extend(self, res):
+        """The subclass's sizable flags (``res['sizable']``) and anything else it needs."""
+        raise NotImplementedError
+
+    def _margins(self, res) -> dict:
+        ref = res["ref"].value
+        index = np.array([g.value for g in res["cases"]])
+        margin = index - res["alpha"] * ref
+        ratio = margin / ref if ref > 0 else np.full_like(margin, -1.0)
+        return {
+            "reference_index": ref,
+            f"{self.kind}:index": index,
+            f"{self.kind}:margin": margin,
+            f"{self.kind}:margin_ratio": ratio,
+            f"{self.kind}:sizable": res["sizable"].astype(float),
+        }
+
+    def compute(self, inputs, outputs):
+        res = self._evaluate(inputs)
+        for name, value in {**self._margins(res), **self._more_outputs(res)}.items():
+            outputs[f"{FT}:{self.tag}:{name}"] = value
+
+    def _more_outputs(self, res) -> dict:
+        return {}
+
+    # ------------------------------------------------------------------ partials
+    def _effort_jacobian(self, x):
+        """∂(B, u0)/∂x by complex step, one column per continuous input."""
+        h = 1e-30
+        out = {}
+        for name in self._continuous:
+            xc = {k: complex(v) for k, v in x.items()}
+            xc[name] += 1j * h
+            B, u0 = self.efforts(xc)
+            out[name] = (np.imag(B) / h, np.imag(u0) / h)
+        return out
+
+    def _column(self, D, g, scale=1.0):
+        """dρ/dx (one entry per continuous input) of one index gradient ``g``, B scaled by ``scale``."""
+        return np.array([index_change(g, scale * D[n][0], D[n][1]) for n in self._continuous])
+
+    def _set(self, partials, of, value, d_alpha=None):
+        """Rows ``value`` (p, nx) over the continuous inputs and, if given, ∂/∂α (p,)."""
+        value = np.atleast_2d(value)
+        for k, n in enumerate(self._continuous):
+            partials[f"{FT}:{self.tag}:{of}", n] = value[:, k]
+        if d_alpha is not None:
+            partials[f"{FT}:{self.tag}:{of}", ALPHA] = d_alpha
+
+    def compute_partials(self, inputs, partials):
+        res = self._evaluate(inputs)
+        D = self._effort_jacobian(res["x"])
+        alpha, grads, ref = res["alpha"], res["cases"], res["ref"]
+        rho = ref.value
+        index = np.array([g.value for g in grads])
+        dref = self._column(D, ref)
+        dI = np.array([self._column(D, g) for g in grads]).reshape(len(grads), len(self._continuous))
+        margin = index - alpha * rho
+        dm = dI - alpha * dref[None, :]
+        if rho > 0:
+            dratio = dm / rho - np.outer(margin, dref) / rho**2
+            dratio_alpha = -np.ones(len(grads))
+        else:
+            dratio, dratio_alpha = np.zeros_like(dm), np.zeros(len(grads))
+        self._set(partials, "reference_index", dref[None, :])
+        self._set(partials, f"{self.kind}:index", dI)
+        self._set(partials, f"{self.kind}:margin", dm, -rho * np.ones(len(grads)))
+        self._set(partials, f"{self.kind}:margin_ratio", dratio, dratio_alpha)
+        self._more_partials(partials, res, D, dratio, dratio_alpha)
+
+    def _more_partials(self, partials, res, D, dratio, dratio_alpha):
+        pass
+
+
+class HoverRotorLosses(ConditionMargins):
+    """Hover (Z L M N, the lift rotors alone, u0 the weight): every lift-rotor loss.
+
+    Index: option ``index`` (default the exact index, equal to ACAI for rotors). A loss is
+    sizable when a uniform scale k ≤ ``k_cap`` of the lift thrust makes it pass, ρ_ref
+    recomputed at the scaled design (:func:`~ftsizing.plugin.fastuav.multirotor.rotor_loss_margins`,
+    whose search is :func:`~ftsizing.sizing.scale_search.smallest_passing_scale`); the
+    smallest such scale k* and its driving rotor are outputs.
+    """
+
+    tag, kind = "hover", "rotor_loss"
+
+    def setup(self):
+        self._set_up_vehicle(lambda lift: lift, 0.0)
+        self._continuous = list(HOVER_INPUTS)
+        self._add_inputs(self._continuous)
+        self.add_input(PROP_NUMBER, val=np.nan, units=None, desc="number of lift propellers")
+        self._margin_outputs(len(self._cases), "1 if a thrust scale ≤ k_cap makes it pass")
+        for name, units, desc in (
+            (
+                "thrust_scale:required",
+                None,
+                "lift thrust scale making every sizable rotor loss pass (0 if none)",
+            ),
+            ("driving_rotor", None, "lift rotor (1-based) setting the scale (0: none)"),
+        ):
+            self.add_output(f"{FT}:hover:{name}", val=0.0, units=units, desc=desc)
+        self.declare_partials(f"{FT}:hover:thrust_scale:required", [*self._continuous, ALPHA])
+
+    def efforts(self, x):
+        return hover_efforts(self._config, x, self._lift)
+
+    def _values(self, inputs):
+        x = super()._values(inputs)
+        n = float(inputs[PROP_NUMBER][0])
+        if round(n) != len(self._lift):
+            raise InputError(
+                f"{n:g} lift propellers, but the option spin_pattern "
+                f"{self.options['spin_pattern']!r} names {len(self._lift)}: give one letter "
+                "per rotor",
+                field=PROP_NUMBER,
+            )
+        return x
+
+    def _extend(self, res):
+        thrust, v, rows = res["x"][LIFT_THRUST], res["vehicle"], [2, 3, 4, 5]
+        res["search"] = rotor_loss_margins(
+            v.Bl_full[rows] / thrust,
+            np.full(v.m, thrust),
+            v.u0_full[rows],
+            alpha=res["alpha"],
+            k_cap=self.options["k_cap"],
+            index=self.options["index"],
+        )
+        res["sizable"] = res["search"]["sizable"]
+
+    def _more_outputs(self, res):
+        s = res["search"]
+        return {
+            "thrust_scale:required": s["k_required"] if s["sizable"].any() else 0.0,
+            "driving_rotor": s["driver"] + 1,
+        }
+
+    def _more_partials(self, partials, res, D, dratio, dratio_alpha):
+        """dk*/d(x, α) by the implicit-function theorem at the scaled design B_k = k B."""
+        s, alpha = res["search"], res["alpha"]
+        dk, dk_alpha = np.zeros(len(self._continuous)), 0.0
+        if s["sizable"].any():
+            k = s["k_required"]
+            t, B = self._template, k * res["B"]
+            scaled = vehicle_from_arrays(t, B, B, t.lower, t.upper, res["u0"])
+            index = self.options["index"]
+            ref = reference_index_gradient(scaled, np.ones(scaled.m, bool), index=index)
+            case = case_index_gradient(scaled, self._cases[s["driver"]], index=index)
+            no_u0 = np.zeros_like(ref.u0)
+            # dm/dk = ∇m · B, dm/dx = ∇m · (k dB/dx, du0/dx)
+            dF_dk = index_change(case, res["B"], no_u0) - alpha * index_change(ref, res["B"], no_u0)
+            if dF_dk > 0:
+                dm = self._column(D, case, k) - alpha * self._column(D, ref, k)
+                dk, dk_alpha = -dm / dF_dk, ref.value / dF_dk
+        self._set(partials, "thrust_scale:required", dk[None, :], dk_alpha)
+
+
+class CruiseSurfaceLocks(ConditionMargins):
+    """Cruise (X L M N, the surfaces and the pusher, u0 the drag): every surface lock at ± lock_deg.
+
+    Index: option ``index`` (the group passes ``cruise_index``, default XACAI, eq 43). A
+    lock is sizable when the largest index over 1 ≤ K ≤ ``k_cap`` of the surviving
+    effectors, the locked surface and its partner frozen, reaches α ρ_ref (the sizing
+    paper's screening, §VI: the registered index's ``maximum``). The smallest ratio over
+    the sizable locks is ``cruise:margin_ratio:sizable_min``.
+    """
+
+    tag, kind = "cruise", "surface_lock"
+
+    def initialize(self):
+        super().initialize()
+        self.options.undeclare("index")
+        self.options.declare(
+            "index",
+            default="xacai",
+            values=index_names("maximum", "gradient"),
+            desc="cruise index (exact: 25-40 s a call, docs/fastuav.md)",
+        )
+
+    def setup(self):
+        self._set_up_vehicle(lambda lift: (*(s for s, _, _ in SURFACES), "pusher"), 16.0)
+        lift_only = set(HOVER_INPUTS[:-2])
+        self._continuous = [
+            *(n for n in FASTUAV_INPUTS if n not in lift_only and n not in (CRUISE_ALTITUDE, DISA)),
+            *SURFACE_DEFAULTS,
+            CRUISE_AIR_DENSITY,
+        ]
+        self._add_inputs(self._continuous)
+        self._margin_outputs(
+            len(self._cases),
+            "1 if resizing (K ≤ k_cap) makes it pass; cases ail_r ail_l elev_r elev_l rudder, "
+            "each +lock then −lock",
+        )
+        self.add_output(
+            f"{FT}:cruise:margin_ratio:sizable_min",
+            val=0.0,
+            units=None,
+            desc="smallest margin / ρ_ref over the sizable surface locks (0 if none): constrain ≥ 0",
+        )
+        self.declare_partials(f"{FT}:cruise:margin_ratio:sizable_min", [*self._continuous, ALPHA])
+
+    def efforts(self, x):
+        return cruise_efforts(self._config, x, x[CRUISE_AIR_DENSITY])
+
+    def _values(self, inputs):
+        x = super()._values(inputs)
+        check_surface_ratios(x)
+        if x[CRUISE_SPEED] <= 0.0:
+            raise InputError(f"expected a cruise speed > 0 m/s, got {x[CRUISE_SPEED]}", field=CRUISE_SPEED)
+        return x
+
+    def _extend(self, res):
+        required = res["alpha"] * res["ref"].value
+        res["sizable"] = np.array([self._sizable(res["vehicle"], c, required) for c in self._cases])
+
+    def _sizable(self, vehicle, case, required) -> bool:
+        fs = case.failed_system(vehicle)
+        frozen = case.frozen(vehicle)[fs.live]
+        record = get_index(self.options["index"])
+        k = self.options["k_cap"]
+        best = record.maximum(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, k_cap=k, frozen=frozen).value
+        return bool(best > 0.0 and best >= required - 1e-9 * max(1.0, abs(required)))
+
+    def _more_outputs(self, res):
+        ratio, sizable = self._margins(res)["surface_lock:margin_ratio"], res["sizable"]
+        return {"margin_ratio:sizable_min": ratio[sizable].min() if sizable.any() else 0.0}
+
+    def _more_partials(self, partials, res, D, dratio, dratio_alpha):
+        ratio, siz = self._margins(res)["surface_lock:margin_ratio"], res["sizable"]
+        j = int(np.argmin(np.where(siz, ratio, np.inf))) if siz.any() else None
+        self._set(
+            partials,
+            "margin_ratio:sizable_min",
+            dratio[j][None, :] if j is not None else np.zeros((1, len(self._continuous))),
+            dratio_alpha[j] if j is not None else 0.0,
+        )
