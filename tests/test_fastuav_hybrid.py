@@ -272,6 +272,61 @@ def test_totals_of_the_group_match_finite_differences(coaxial):
         np.testing.assert_allclose(an, fd, atol=1e-6 + 2e-4 * max(1e-6, np.max(np.abs(fd))), err_msg=str(key))
 
 
+@pytest.mark.parametrize("k", [0.0, 1.3])
+def test_thrust_requirement_box_by_hand(k):
+    """T/W = N T / (MTOW g); k* scales thrust and T/W; the T/W margin is 0 when k* = 0."""
+    from ftsizing.plugin.fastuav.hybrid import HoverThrustRequirement
+
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("tw", HoverThrustRequirement(n_lift=4), promotes=["*"])
+    prob.setup(force_alloc_complex=True)
+    prob.set_val("data:propulsion:multirotor:propeller:thrust:takeoff", 40.0)
+    prob.set_val("data:weight:mtow", 12.0)
+    prob.set_val(f"{FT}:hover:thrust_scale:required", k)
+    prob.run_model()
+    tw = 4 * 40.0 / (12.0 * 9.80665)
+    assert prob.get_val(f"{FT}:hover:thrust_weight_ratio")[0] == pytest.approx(tw, rel=1e-15)
+    assert prob.get_val(f"{FT}:hover:thrust_weight_ratio:required")[0] == pytest.approx(k * tw, rel=1e-15)
+    assert prob.get_val(f"{FT}:hover:propeller:thrust:required")[0] == pytest.approx(k * 40.0, rel=1e-15)
+    margin = prob.get_val(f"{FT}:hover:thrust_weight_ratio:margin")[0]
+    assert margin == (pytest.approx(tw * (1 - k), rel=1e-15) if k else 0.0)
+    for (of, wrt), d in prob.check_partials(method="cs", out_stream=None)["tw"].items():
+        np.testing.assert_allclose(d["J_fwd"], d["J_fd"], rtol=1e-12, atol=1e-14, err_msg=f"{of} / {wrt}")
+
+
+def test_case_summary_box_counts_and_takes_the_smallest_sizable_ratio():
+    """Hover first, then cruise; a case with index 0 or a ρ_ref <= 0 is not tolerated."""
+    from ftsizing.plugin.fastuav.hybrid import CaseSummary
+
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("s", CaseSummary(n_hover=2, n_cruise=3), promotes=["*"])
+    prob.setup(force_alloc_complex=True)
+    values = {
+        "hover:reference_index": 2.0,
+        "hover:rotor_loss:index": [0.0, 1.0],
+        "hover:rotor_loss:margin": [0.0, 0.5],
+        "hover:rotor_loss:margin_ratio": [0.0, 0.25],
+        "hover:rotor_loss:sizable": [0.0, 1.0],
+        "cruise:reference_index": 1.0,
+        "cruise:surface_lock:index": [0.1, 0.5, 0.3],
+        "cruise:surface_lock:margin": [-0.15, 0.25, 0.05],
+        "cruise:surface_lock:margin_ratio": [-0.15, 0.25, 0.05],
+        "cruise:surface_lock:sizable": [0.0, 1.0, 1.0],
+    }
+    for name, value in values.items():
+        prob.set_val(f"{FT}:{name}", value)
+    prob.run_model()
+    # tolerated: hover rotor 2 (rotor 1 has index 0), cruise locks 2 and 3
+    assert prob.get_val(f"{FT}:tolerated_count")[0] == 3
+    assert prob.get_val(f"{FT}:sizable_count")[0] == 3 and prob.get_val(f"{FT}:case_count")[0] == 5
+    assert prob.get_val(f"{FT}:margin_ratio:sizable_min")[0] == 0.05  # cruise lock 3, not lock 1
+    partials = prob.check_partials(method="cs", out_stream=None)["s"]
+    d = partials[f"{FT}:margin_ratio:sizable_min", f"{FT}:cruise:surface_lock:margin_ratio"]
+    np.testing.assert_array_equal(d["J_fwd"], [[0.0, 0.0, 1.0]])
+    for key, d in partials.items():
+        np.testing.assert_allclose(d["J_fwd"], d["J_fd"], atol=1e-14, err_msg=str(key))
+
+
 def test_constraint_gradient_says_more_lift_thrust_helps_the_coaxial_rotor_losses(coaxial):
     prob = _problem("NPPNNPPN", **{"data:propulsion:multirotor:propeller:thrust:takeoff": 25.0})
     prob.run_model()

@@ -208,7 +208,7 @@ class HoverThrustRequirement(om.ExplicitComponent):
             self.declare_partials(f"{FT}:hover:{name}", wrt)
 
     def _values(self, inputs):
-        thrust, mass, k = (float(inputs[n][0]) for n in (LIFT_THRUST, MTOW, _K))
+        thrust, mass, k = (inputs[n][0] for n in (LIFT_THRUST, MTOW, _K))  # complex-step safe
         return thrust, mass, k, self.options["n_lift"] * thrust / (mass * G)
 
     def compute(self, inputs, outputs):
@@ -216,7 +216,7 @@ class HoverThrustRequirement(om.ExplicitComponent):
         outputs[f"{FT}:hover:propeller:thrust:required"] = k * thrust
         outputs[f"{FT}:hover:thrust_weight_ratio:required"] = k * tw
         outputs[f"{FT}:hover:thrust_weight_ratio"] = tw
-        outputs[f"{FT}:hover:thrust_weight_ratio:margin"] = tw - k * tw if k > 0 else 0.0
+        outputs[f"{FT}:hover:thrust_weight_ratio:margin"] = tw - k * tw if k.real > 0 else 0.0
 
     def compute_partials(self, inputs, partials):
         thrust, mass, k, tw = self._values(inputs)
