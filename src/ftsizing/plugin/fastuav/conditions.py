@@ -34,6 +34,7 @@ from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_ind
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav.multirotor import rotor_loss_margins, spins_from_pattern
 from ftsizing.plugin.fastuav.names import (
+    CRUISE_AIR_DENSITY,
     CRUISE_ALTITUDE,
     CRUISE_SPEED,
     DISA,
@@ -43,6 +44,7 @@ from ftsizing.plugin.fastuav.names import (
     SURFACE_DEFAULTS,
 )
 from ftsizing.plugin.fastuav.names import FT_HYBRID as FT
+from ftsizing.plugin.fastuav.names import HYBRID_ALPHA as ALPHA
 from ftsizing.plugin.fastuav.quadplane import (
     HOVER_INPUTS,
     SURFACES,
@@ -54,28 +56,43 @@ from ftsizing.plugin.fastuav.quadplane import (
     lift_rotor_names,
 )
 
-__all__ = ["ALPHA", "CRUISE_AIR_DENSITY", "ConditionMargins", "CruiseSurfaceLocks", "HoverRotorLosses"]
+__all__ = ["ConditionMargins", "CruiseSurfaceLocks", "HoverRotorLosses", "index_change"]
 
-#: ftsizing's requirement input: the fraction of ρ_ref a failed vehicle must keep.
-ALPHA = f"{FT}:requirement:alpha"
-#: The cruise box's density input (the cruise air density box's output).
-CRUISE_AIR_DENSITY = f"{FT}:cruise:air_density"
 _RATIO = "margin / ρ_ref"
 _ASSUMED = "(ftsizing) control surface, default assumed"
 
 
 def index_change(g, dB, du0) -> float:
-    """dρ = Σ g_Bl dB + Σ g_Bnl dB + g_u0 · du0 (B the linear and even terms together)."""
+    r"""Change of an index along a change of the efforts, to first order.
+
+    .. math::
+
+        d\rho = \sum g_{B_l}\,dB + \sum g_{B_{nl}}\,dB + g_{u_0}\cdot du_0
+
+    (B the linear and even terms together, as the estimate gives them).
+
+    Parameters
+    ----------
+    g : IndexGradient
+        An index's gradient on the vehicle's arrays
+        (:func:`~ftsizing.mdao.disciplines.margins.case_index_gradient`).
+    dB : ndarray (6, m)
+    du0 : ndarray (6,)
+
+    Returns
+    -------
+    float
+    """
     return float(np.sum(g.Bl * dB) + np.sum(g.Bnl * dB) + g.u0 @ du0)
 
 
 class ConditionMargins(om.ExplicitComponent):
     """What the two condition boxes share: options, checked inputs, margins and their partials.
 
-    A subclass sets ``tag`` (``'hover'``, ``'cruise'``), ``kind`` (``'rotor_loss'``,
-    ``'surface_lock'``), the case names (``_case_names``), its continuous inputs
-    (``_continuous``) and ``efforts(x) -> (B, u0)``; it adds its own outputs after
-    :meth:`_margin_outputs`.
+    A subclass sets ``tag`` (``'hover'``, ``'cruise'``) and ``kind`` (``'rotor_loss'``,
+    ``'surface_lock'``), its continuous inputs (``_continuous``), ``effectors()`` (the
+    condition's effector names) and ``efforts(x) -> (B, u0)``, the sizable flags
+    (``_extend``), and its own outputs after :meth:`_margin_outputs`.
     """
 
     tag = kind = ""
@@ -110,8 +127,9 @@ class ConditionMargins(om.ExplicitComponent):
             "index", default="exact", values=index_names("maximum", "gradient"), desc="authority index"
         )
 
-    def _set_up_vehicle(self, effectors, condition_speed):
-        """Configuration, the condition's template vehicle and its checked failure cases."""
+    def _set_up_vehicle(self, condition_speed):
+        """Configuration, the condition's template vehicle (its :meth:`effectors` at
+        ``condition_speed``, m/s) and its checked failure cases."""
         opt = self.options
         if not 0.0 < opt["lock_deg"] <= 60.0:
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
@@ -124,7 +142,7 @@ class ConditionMargins(om.ExplicitComponent):
             )
         self._config = hybrid_configuration(spins, opt["lock_deg"])
         self._lift = lift_rotor_names(spins.size)
-        self._template = self._config.at(condition_speed).subset(effectors(self._lift))
+        self._template = self._config.at(condition_speed).subset(self.effectors())
         hover, cruise = case_names(opt["spin_pattern"], opt["lock_deg"])
         names = hover if self.tag == "hover" else cruise
         self._cases = [FailureCase.parse(c).check(self._template) for c in names]
@@ -271,7 +289,7 @@ class HoverRotorLosses(ConditionMargins):
     tag, kind = "hover", "rotor_loss"
 
     def setup(self):
-        self._set_up_vehicle(lambda lift: lift, 0.0)
+        self._set_up_vehicle(0.0)
         self._continuous = list(HOVER_INPUTS)
         self._add_inputs(self._continuous)
         self.add_input(PROP_NUMBER, val=np.nan, units=None, desc="number of lift propellers")
@@ -287,7 +305,12 @@ class HoverRotorLosses(ConditionMargins):
             self.add_output(f"{FT}:hover:{name}", val=0.0, units=units, desc=desc)
         self.declare_partials(f"{FT}:hover:thrust_scale:required", [*self._continuous, ALPHA])
 
+    def effectors(self):
+        """The lift rotors (FR RR RL FL, each arm's in turn)."""
+        return self._lift
+
     def efforts(self, x):
+        """(B, u0) in hover: :func:`~ftsizing.plugin.fastuav.quadplane.hover_efforts`."""
         return hover_efforts(self._config, x, self._lift)
 
     def _values(self, inputs):
@@ -364,7 +387,7 @@ class CruiseSurfaceLocks(ConditionMargins):
         )
 
     def setup(self):
-        self._set_up_vehicle(lambda lift: (*(s for s, _, _ in SURFACES), "pusher"), 16.0)
+        self._set_up_vehicle(16.0)
         lift_only = set(HOVER_INPUTS[:-2])
         self._continuous = [
             *(n for n in FASTUAV_INPUTS if n not in lift_only and n not in (CRUISE_ALTITUDE, DISA)),
@@ -385,7 +408,12 @@ class CruiseSurfaceLocks(ConditionMargins):
         )
         self.declare_partials(f"{FT}:cruise:margin_ratio:sizable_min", [*self._continuous, ALPHA])
 
+    def effectors(self):
+        """The five surfaces and the pusher."""
+        return (*(s for s, _, _ in SURFACES), "pusher")
+
     def efforts(self, x):
+        """(B, u0) in cruise: :func:`~ftsizing.plugin.fastuav.quadplane.cruise_efforts`."""
         return cruise_efforts(self._config, x, x[CRUISE_AIR_DENSITY])
 
     def _values(self, inputs):

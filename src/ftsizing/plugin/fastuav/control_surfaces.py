@@ -9,6 +9,9 @@ from ftsizing.plugin.fastuav.names import (
     FASTUAV_INPUTS,
     HORIZONTAL_TAIL,
     MISC_MASS,
+    OTHER_MISC,
+    SERVO_MASS,
+    SURFACE_AREAL_MASS,
     SURFACE_DEFAULTS,
     VERTICAL_TAIL,
     WING,
@@ -16,13 +19,7 @@ from ftsizing.plugin.fastuav.names import (
 from ftsizing.plugin.fastuav.names import FT_HYBRID as FT
 from ftsizing.plugin.fastuav.quadplane import SURFACES, hybrid_configuration
 
-__all__ = ["OTHER_MISC", "SERVO_MASS", "SURFACE_AREAL_MASS", "ControlSurfacesMass"]
-
-#: ftsizing's inputs of the surfaces' mass: servo mass each, hinge areal mass, the rest of
-#: the user's misc mass.
-SERVO_MASS = f"{FT}:control_surfaces:servo:mass"
-SURFACE_AREAL_MASS = f"{FT}:control_surfaces:areal_mass"
-OTHER_MISC = f"{FT}:misc:mass:other"
+__all__ = ["ControlSurfacesMass"]
 
 
 class ControlSurfacesMass(om.ExplicitComponent):

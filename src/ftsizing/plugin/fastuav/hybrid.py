@@ -108,14 +108,16 @@ from scipy.constants import g as G
 
 from ftsizing.controllability.indices import index_names
 from ftsizing.plugin.fastuav.atmosphere import IsaAirDensity
-from ftsizing.plugin.fastuav.conditions import (
-    CRUISE_AIR_DENSITY,
-    CruiseSurfaceLocks,
-    HoverRotorLosses,
-)
+from ftsizing.plugin.fastuav.conditions import CruiseSurfaceLocks, HoverRotorLosses
 from ftsizing.plugin.fastuav.control_surfaces import ControlSurfacesMass
 from ftsizing.plugin.fastuav.multirotor import spins_from_pattern
-from ftsizing.plugin.fastuav.names import CRUISE_ALTITUDE, LIFT_THRUST, MTOW, SURFACE_DEFAULTS
+from ftsizing.plugin.fastuav.names import (
+    CRUISE_AIR_DENSITY,
+    CRUISE_ALTITUDE,
+    LIFT_THRUST,
+    MTOW,
+    SURFACE_DEFAULTS,
+)
 from ftsizing.plugin.fastuav.names import FT_HYBRID as FT
 from ftsizing.plugin.fastuav.quadplane import SURFACES, case_names, hybrid_configuration
 

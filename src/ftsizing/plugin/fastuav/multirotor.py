@@ -78,6 +78,8 @@ from ftsizing.plugin.fastuav.names import (
 from ftsizing.plugin.fastuav.names import FT_MULTIROTOR as FT
 from ftsizing.plugin.fastuav.names import LIFT_THRUST as THRUST_TO
 from ftsizing.plugin.fastuav.names import LIFT_TORQUE as TORQUE_TO
+from ftsizing.plugin.fastuav.names import MULTIROTOR_ALPHA as ALPHA
+from ftsizing.plugin.fastuav.names import MULTIROTOR_SPIN as SPIN
 from ftsizing.plugin.fastuav.partials import rotor_loss_jacobian
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
@@ -92,10 +94,6 @@ __all__ = [
     "rotor_loss_margins",
     "spins_from_pattern",
 ]
-
-#: ftsizing's inputs: the rotors' spin directions and the requirement α.
-SPIN = f"{FT}:propeller:spin"
-ALPHA = f"{FT}:requirement:alpha"
 
 
 def spins_from_pattern(pattern: str) -> np.ndarray:

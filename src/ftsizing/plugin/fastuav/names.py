@@ -12,8 +12,8 @@ from __future__ import annotations
 __all__ = [
     "ARMS_LENGTH",
     "ARMS_NUMBER",
-    "CD0",
     "COG_X",
+    "CRUISE_AIR_DENSITY",
     "CRUISE_ALTITUDE",
     "CRUISE_SPEED",
     "DISA",
@@ -21,12 +21,16 @@ __all__ = [
     "FT_HYBRID",
     "FT_MULTIROTOR",
     "HORIZONTAL_TAIL",
+    "HYBRID_ALPHA",
     "LIFT_PROPELLER",
     "LIFT_THRUST",
     "LIFT_TORQUE",
     "MISC_MASS",
     "MTOW",
+    "MULTIROTOR_ALPHA",
+    "MULTIROTOR_SPIN",
     "OSWALD",
+    "OTHER_MISC",
     "PROP_NUMBER",
     "PROP_XF",
     "PROP_XR",
@@ -34,6 +38,8 @@ __all__ = [
     "PUSHER_PROPELLER",
     "PUSHER_THRUST",
     "PUSHER_TORQUE",
+    "SERVO_MASS",
+    "SURFACE_AREAL_MASS",
     "SURFACE_DEFAULTS",
     "TAKEOFF_ALTITUDE",
     "VERTICAL_TAIL",
@@ -109,6 +115,17 @@ FASTUAV_INPUTS = {
 FT_MULTIROTOR = "data:fault_tolerance:multirotor:hover"
 #: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
 FT_HYBRID = "data:fault_tolerance:hybrid"
+#: The multirotor block's inputs FAST-UAV lacks: a spin (±1) per rotor and the requirement α.
+MULTIROTOR_SPIN = f"{FT_MULTIROTOR}:propeller:spin"
+MULTIROTOR_ALPHA = f"{FT_MULTIROTOR}:requirement:alpha"
+#: The hybrid block's requirement α, and the cruise air density its cruise box reads.
+HYBRID_ALPHA = f"{FT_HYBRID}:requirement:alpha"
+CRUISE_AIR_DENSITY = f"{FT_HYBRID}:cruise:air_density"
+#: The control surfaces' mass inputs: servo mass each, hinge areal mass, the rest of the
+#: user's misc mass.
+SERVO_MASS = f"{FT_HYBRID}:control_surfaces:servo:mass"
+SURFACE_AREAL_MASS = f"{FT_HYBRID}:control_surfaces:areal_mass"
+OTHER_MISC = f"{FT_HYBRID}:misc:mass:other"
 
 #: Control surfaces FAST-UAV does not size: ftsizing's inputs and their defaults (the
 #: assumptions of models/fastuav_hybrid.yaml), and the tail dynamic-pressure ratio η.
