@@ -181,7 +181,6 @@ def test_rotor_count_mismatch_names_the_option():
 
 def test_ci_installs_the_fastuav_extra_as_readme_says():
     """CI runs README's test command, which installs [fastuav] so tests/test_fastuav.py runs."""
-    import re
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]

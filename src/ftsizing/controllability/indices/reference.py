@@ -9,10 +9,13 @@ effectors, whether a given value stands for this index, and which values are ref
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from ftsizing.controllability.indices.registry import DEFAULT_INDEX, get_index
 from ftsizing.io.errors import InputError
+from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["negative_reference", "reference_index"]
 
@@ -42,8 +45,8 @@ def _selected(vehicle, effectors):
 
 
 def reference_index(
-    vehicle,
-    effectors=None,
+    vehicle: Vehicle | None,
+    effectors: Sequence[str] | None = None,
     index: str = DEFAULT_INDEX,
     *,
     degenerate: str = "min",

@@ -16,8 +16,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ftsizing.io.errors import InputError
 
@@ -146,7 +148,17 @@ class IndexDefinition:
         """The index's header in comparison tables (``short_label``, else ``label``)."""
         return self.short_label or self.label
 
-    def value(self, Bl, Bnl, lower, upper, u0, *, degenerate: str = "min", rtol=None) -> float:
+    def value(
+        self,
+        Bl: ArrayLike,
+        Bnl: ArrayLike,
+        lower: ArrayLike,
+        upper: ArrayLike,
+        u0: ArrayLike,
+        *,
+        degenerate: str = "min",
+        rtol: float | None = None,
+    ) -> float:
         """The index of the model (``evaluate(...).value``).
 
         Parameters
@@ -171,7 +183,7 @@ class IndexDefinition:
         options = {} if rtol is None or self.bounds is None else {"rtol": rtol}
         return float(self.evaluate(Bl, Bnl, lower, upper, u0, degenerate=degenerate, **options).value)
 
-    def certified(self, result) -> float:
+    def certified(self, result: Any) -> float:
         """The value of an ``evaluate`` result a requirement is compared with.
 
         Parameters

@@ -13,6 +13,8 @@ loader is never run on an unknown index either.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ftsizing.controllability.indices.registry import get_index
 from ftsizing.model.scenario import Scenario
 from ftsizing.model.scenario import load_scenario as load_unchecked
@@ -55,7 +57,7 @@ def check_scenario_indices(study: Scenario) -> Scenario:
     return study
 
 
-def load_scenario(name_or_path) -> Scenario:
+def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario, its index names checked against the registry.
 
     Parameters
