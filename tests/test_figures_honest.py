@@ -53,11 +53,11 @@ def test_kmax_of_unsurvivable_failures_has_no_bar_at_one(unsurvivable):
 
 def test_kmax_bars_of_a_case_partly_not_sized_count_it():
     """Sized effectors keep their bars; the not-sized series is hatched and named in the legend."""
-    from ftsizing.plots.sizing import NOT_SIZED, _bars
+    from ftsizing.plots.sizing import NOT_SIZED, grouped_kmax_bars
 
     fig, ax = plt.subplots()
     values = np.array([[1.05, 1.2], [np.nan, np.nan]])
-    _bars(ax, values, ["r1", "r2"], ["case 1", "case 2 (not sized)"], title="toy")
+    grouped_kmax_bars(ax, values, ["r1", "r2"], ["case 1", "case 2 (not sized)"], title="toy")
     heights = _bar_heights(ax)
     assert sorted(h for h in heights if h > 0) == [1.05, 1.2]
     assert [t.get_text() for t in ax.texts].count(NOT_SIZED) == 2

@@ -10,7 +10,7 @@ from __future__ import annotations
 import highspy
 import numpy as np
 
-from ftsizing.controllability._lp import new_highs as _new_highs
+from ftsizing.controllability.lp import new_highs as _new_highs
 
 __all__ = ["INF", "HighsLP"]
 

@@ -51,6 +51,7 @@ __all__ = [
     "Zonotope",
     "afms",
     "axis_rows",
+    "binary_exponent",
     "check_box",
     "generalized_cross",
 ]
@@ -97,8 +98,22 @@ def check_box(B, lower, upper, *, name: str = "B") -> tuple[np.ndarray, np.ndarr
 ORDINARY_EXP = 64
 
 
-def _exp2(a: np.ndarray) -> int:
-    """e with max |a| = f 2^e, 0.5 <= f < 1 (0 for an all-zero array)."""
+def binary_exponent(a: np.ndarray) -> int:
+    """The binary exponent e of the largest magnitude: max |a| = f 2^e, 0.5 <= f < 1.
+
+    Dividing by 2^e scales exactly (a power of two), which is how
+    :func:`scaled_generators` keeps the generators of order one.
+
+    Parameters
+    ----------
+    a : ndarray
+        Any finite array.
+
+    Returns
+    -------
+    int
+        e, as ``numpy.frexp`` gives it (0 for an all-zero or empty array).
+    """
     top = float(np.max(np.abs(a), initial=0.0))
     return int(np.frexp(top)[1]) if top > 0 else 0
 
@@ -111,7 +126,7 @@ def scaled_generators(B, lower, upper) -> tuple[np.ndarray, int]:
     whatever the scale of the finite inputs.
     """
     half = 0.5 * upper - 0.5 * lower
-    eB, eL = _exp2(B), _exp2(half)
+    eB, eL = binary_exponent(B), binary_exponent(half)
     e = eB + eL  # G = 2^e (B/2^eB) (2 half/2^eL)
     with np.errstate(over="ignore", invalid="ignore"):
         G = B * (upper - lower)

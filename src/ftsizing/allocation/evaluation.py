@@ -49,7 +49,7 @@ from ftsizing.allocation import Allocator, get_allocator
 from ftsizing.allocation.attainable import (
     LinearReproducedSet,
     Zonotope,
-    _exp2,
+    binary_exponent,
     check_box,
     scaled_generators,
 )
@@ -232,7 +232,7 @@ def _ordinary_scale(B, lower, upper):
     _, e = scaled_generators(B, lower, upper)
     if e == 0:
         return B, lower, upper
-    eB, eL = _exp2(B), _exp2(0.5 * upper - 0.5 * lower)
+    eB, eL = binary_exponent(B), binary_exponent(0.5 * upper - 0.5 * lower)
     return np.ldexp(B, -eB), np.ldexp(lower, -eL), np.ldexp(upper, -eL)
 
 

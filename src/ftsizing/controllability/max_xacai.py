@@ -16,7 +16,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ftsizing.controllability._lp import INF, solve_lp
 from ftsizing.controllability.authority import (
     ZERO_TOL,
     _balanced,
@@ -27,6 +26,7 @@ from ftsizing.controllability.authority import (
     _index_from_geometry,
     direction_rows,
 )
+from ftsizing.controllability.lp import INF, solve_lp
 from ftsizing.io.checks import as_vector
 from ftsizing.io.errors import InputError
 

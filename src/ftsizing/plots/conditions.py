@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ftsizing.plots.sizing import NOT_SIZED, _bars, save_figures
+from ftsizing.plots.sizing import NOT_SIZED, grouped_kmax_bars, save_figures
 
 __all__ = ["kmax_against_condition", "kmax_over_conditions", "save_conditions"]
 
@@ -109,7 +109,7 @@ def _bars_by_condition(study, K, number, index):
         f"{c.name} ({c.speed:g} m/s)" + (f"\n{len(case.not_met)} scenario(s) not met" if case.not_met else "")
         for c, case in zip(study.conditions, cases)
     ]
-    _bars(
+    grouped_kmax_bars(
         ax,
         K,
         list(study.effector_labels),
@@ -157,7 +157,7 @@ def kmax_over_conditions(study):
         km, _ = study.kmax(number)
         rows.append([np.nan if km[n] is None else km[n] for n in study.names])
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
-    _bars(
+    grouped_kmax_bars(
         ax,
         np.array(rows, dtype=float).reshape(len(keys), len(study.names)),
         list(study.effector_labels),

@@ -73,7 +73,7 @@ def residual_floor(residuals, atol=None) -> float:
 
 def kmax_passes(result):
     """K_max per effector: first pass (initial MTOW) against the converged design."""
-    from ftsizing.plots.sizing import _bars
+    from ftsizing.plots.sizing import grouped_kmax_bars
 
     names = list(result.setup.vehicle.names)
     values = np.array(
@@ -93,7 +93,7 @@ def kmax_passes(result):
         "fault-tolerant design",
         "partial": f"\n{result.unmet} (condition, failure) pair(s) cannot be sized and do not drive K_max",
     }.get(outcome, "")
-    _bars(
+    grouped_kmax_bars(
         ax,
         values,
         list(result.setup.vehicle.labels),

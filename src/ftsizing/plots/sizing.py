@@ -19,7 +19,15 @@ import numpy as np
 from ftsizing.io.results import format_k
 from ftsizing.plots.text import drawable, savefig, warn_missing
 
-__all__ = ["acai_vs_xacai", "figure_builders", "k_text", "kmax_bars", "save_all", "scenario_heatmap"]
+__all__ = [
+    "acai_vs_xacai",
+    "figure_builders",
+    "grouped_kmax_bars",
+    "k_text",
+    "kmax_bars",
+    "save_all",
+    "scenario_heatmap",
+]
 
 
 def _labels(study):
@@ -44,13 +52,33 @@ def _kmax_matrix(cases, names):
 NOT_SIZED = "not sized"
 
 
-def _bars(ax, values, labels, series, *, title, note: str = ""):
+def grouped_kmax_bars(ax, values, labels, series, *, title, note: str = ""):
     """Grouped bars from K = 0: one group per effector, one bar per series (row of ``values``).
 
     Every bar carries its value. An effector without K_max (no scenario of the series
     met the requirement) is never drawn as a bar: its slot is hatched over the whole
     height and labelled "not sized", so that it cannot read as K = 1 (not resized).
     A panel with no value at all says why it is empty.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The panel to draw on.
+    values : ndarray, shape (len(series), len(labels))
+        K_max of each series and effector (NaN: not sized).
+    labels : sequence of str
+        The effectors, one group each.
+    series : sequence of str
+        The legend label of each row of ``values``.
+    title : str
+        The panel's title.
+    note : str, optional
+        What a panel with no value says, instead of the default reason.
+
+    Returns
+    -------
+    None
+        The bars are drawn on ``ax``.
     """
     x = np.arange(len(labels))
     width = 0.8 / max(len(series), 1)
@@ -153,7 +181,7 @@ def kmax_bars(study):
     series = [_series_label(c) for c in cases]
     lost = sum(not s["controllable"] for s in study.screened)
     screened = len(study.screened)
-    _bars(
+    grouped_kmax_bars(
         ax,
         _kmax_matrix(cases, names),
         _labels(study),
@@ -182,7 +210,7 @@ def acai_vs_xacai(study, number: int = 1):
     pairs += [(ix, study.case(number, ix)) for ix in study.comparison]
     fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
     alpha = pairs[0][1].alpha
-    _bars(
+    grouped_kmax_bars(
         ax,
         _kmax_matrix([c for _, c in pairs], names),
         _labels(study),

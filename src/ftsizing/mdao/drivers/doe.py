@@ -35,7 +35,7 @@ from openmdao.vectors.default_vector import DefaultVector
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
-from ftsizing.mdao.drivers.run import _resolve, build_problem
+from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
 
@@ -188,7 +188,7 @@ def _check_compatible(prob, spec: DoeSpec, source) -> None:
 def check_doe(scenario) -> None:
     """Refuse, before any folder or recording exists, a ``doe:`` section the loop cannot run:
     units OpenMDAO does not know or that do not convert, names that are not the loop's."""
-    su = _resolve(scenario)
+    su = as_mdao_setup(scenario)
     spec = doe_spec(su.study)
     _check_units(spec, su.study.source)
     prob = build_problem(su)
@@ -214,7 +214,7 @@ def run_doe(
     progress : bool
         A bar per case on stderr (serial runs only, and only on a terminal).
     """
-    su = _resolve(scenario)
+    su = as_mdao_setup(scenario)
     spec = doe_spec(su.study)
     comm_size = MPI.COMM_WORLD.size if MPI is not None else 1
     parallel = comm_size > 1 if parallel is None else parallel

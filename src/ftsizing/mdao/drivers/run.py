@@ -29,7 +29,7 @@ from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
 from ftsizing.mdao.groups.sizing_loop import FaultTolerantSizing
 from ftsizing.model.scenario import Scenario
 
-__all__ = ["MdaoResult", "build_problem", "converged_study", "read_iterations", "run_mdao"]
+__all__ = ["MdaoResult", "as_mdao_setup", "build_problem", "converged_study", "read_iterations", "run_mdao"]
 
 CASE_COLUMNS = [
     ("failure", "failure case", "{}"),
@@ -213,7 +213,19 @@ def _serial_comm():
     return FakeComm() if MPI is None else None
 
 
-def _resolve(scenario) -> MdaoSetup:
+def as_mdao_setup(scenario) -> MdaoSetup:
+    """The MDAO set-up of a scenario, however it is given.
+
+    Parameters
+    ----------
+    scenario : MdaoSetup, Scenario, str or path
+        A set-up (returned as is), a scenario (:func:`setup_from_study`), or a
+        packaged scenario's name or a scenario file (:func:`load_setup`).
+
+    Returns
+    -------
+    MdaoSetup
+    """
     if isinstance(scenario, MdaoSetup):
         return scenario
     if isinstance(scenario, Scenario):
@@ -248,7 +260,7 @@ def run_mdao(
     unknown = set(solver) - {"maxiter", "atol", "rtol", "use_aitken"}
     if unknown:
         raise InputError(f"unknown solver options {sorted(unknown)}", field="solver")
-    su = _resolve(scenario)
+    su = as_mdao_setup(scenario)
     prob = build_problem(su, iprint=iprint, **solver)
     prob.setup()
     loop = prob.model.fts.loop

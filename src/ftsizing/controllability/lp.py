@@ -30,6 +30,11 @@ def new_highs() -> highspy.Highs:
     The library prints its banner on stdout when the first instance of a
     process is made, whatever the options; that first construction runs with
     file descriptor 1 pointed at /dev/null so that CLI output stays clean.
+
+    Returns
+    -------
+    highspy.Highs
+        A new instance with ``output_flag`` off.
     """
     global _BANNER_SHOWN
     if _BANNER_SHOWN:
@@ -52,8 +57,25 @@ def new_highs() -> highspy.Highs:
 def solve_lp(c, A_ub, b_ub, col_lo, col_hi) -> tuple[np.ndarray | None, str]:
     """``min cᵀx s.t. A_ub x ≤ b_ub, col_lo ≤ x ≤ col_hi`` (dense; ±inf for free bounds).
 
-    Returns the solution (None unless optimal) and the model status
-    (``'optimal'`` or HiGHS's status text).
+    One shared, silent HiGHS instance whose model is replaced at each call.
+
+    Parameters
+    ----------
+    c : ndarray, shape (k,)
+        Cost vector.
+    A_ub : ndarray, shape (r, k)
+        Inequality rows.
+    b_ub : ndarray, shape (r,)
+        Their upper bounds.
+    col_lo, col_hi : ndarray, shape (k,)
+        Bounds of the variables.
+
+    Returns
+    -------
+    x : ndarray or None
+        The solution, None unless optimal.
+    status : str
+        ``'optimal'`` or HiGHS's model status text.
     """
     global _SHARED
     if _SHARED is None:
