@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import ftsizing as fts
-from ftsizing.controllability.authority import abs_range
+from ftsizing.controllability.facet_geometry import abs_range
 from ftsizing.controllability.rank import ctrb, kalman_rank
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -180,11 +180,11 @@ def test_max_xacai_bounds_and_monotone(hybrid):
 
 def _lp_only(Bl, Bnl, lower, upper, u0, k_cap, frozen):
     """max_xacai by its LP and cutting planes, without the K = k_cap certificate."""
-    from ftsizing.controllability import authority as au
+    from ftsizing.controllability import facet_geometry as fg
     from ftsizing.controllability import max_xacai as mx
 
-    geo = au._geometry(Bl, Bnl, lower, upper)
-    scale = au._generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    geo = fg.facet_geometry(Bl, Bnl, lower, upper)
+    scale = fg.generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     k_cap = np.broadcast_to(np.asarray(k_cap, float), (Bl.shape[1],))
     return mx._max_xacai_lp(
         geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, "min", (~geo.regular).any(), scale, 1e-9, 100

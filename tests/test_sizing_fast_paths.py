@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 import ftsizing as fts
-from ftsizing.controllability.authority import direction_rows, xacai
+from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.facet_geometry import direction_rows
 from ftsizing.controllability.sign_search import Signs
 from ftsizing.controllability.trim import sign_patterns
 from ftsizing.mdao import load_setup

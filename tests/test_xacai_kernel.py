@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-from ftsizing.controllability import authority
-from ftsizing.controllability.authority import _check_problem, _xacai_arrays, _xacai_compiled
+from ftsizing.controllability import facet_geometry
+from ftsizing.controllability.authority import _xacai_arrays, check_problem, xacai_compiled
 
 REL = 1e-10  # relative to the generator scale: both sum the same terms in another order
 
@@ -28,10 +28,10 @@ def _problem(seed, n, m, parallel, spread):
 
 
 def _assert_same(problem, skip):
-    fast = _xacai_compiled(*problem, skip=skip)
+    fast = xacai_compiled(*problem, skip=skip)
     assert fast is not None
     ref = _xacai_arrays(*problem, degenerate="skip" if skip else "min")
-    scale = authority._generator_scale(*problem[:4])
+    scale = facet_geometry.generator_scale(*problem[:4])
     np.testing.assert_array_equal(fast.degenerate, ref.degenerate)
     np.testing.assert_array_equal(np.isnan(fast.distances), np.isnan(ref.distances))
     np.testing.assert_allclose(fast.distances, ref.distances, rtol=0, atol=REL * scale)
@@ -54,10 +54,10 @@ def _assert_same(problem, skip):
 def test_compiled_equals_array_code(seed, n, extra, parallel, spread, skip):
     """Degenerate subsets (twins), u0 inside and outside (the circle's full arc method)."""
     problem = _problem(seed, n, n - 1 + extra, parallel, spread)
-    fast = _xacai_compiled(*problem, skip=skip)
+    fast = xacai_compiled(*problem, skip=skip)
     if fast is None:  # a null space of dimension >= 3: the array code answers
         # on balanced inputs (fts.xacai rescales rows and columns), so equal to rounding
-        scale = authority._generator_scale(*problem[:4])
+        scale = facet_geometry.generator_scale(*problem[:4])
         assert fts.xacai(*problem).value == pytest.approx(_xacai_arrays(*problem).value, abs=REL * scale)
         return
     _assert_same(problem, skip)
@@ -74,12 +74,12 @@ def test_both_circle_branches_and_the_hybrid(hybrid):
 def test_rank_deficient_and_three_parallel_columns():
     B = np.array([[1.0, 2.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 0.0, 0.0]])
     problem = (B, 0 * B, -np.ones(4), np.ones(4), np.zeros(3))
-    assert _xacai_compiled(*problem, skip=False).value == 0.0  # rank 2 < n = 3
+    assert xacai_compiled(*problem, skip=False).value == 0.0  # rank 2 < n = 3
     _assert_same(problem, skip=False)
     # four axes, three parallel columns: a 3-D null space goes to the array code
     B = np.hstack([np.outer([1.0, 0.5, 0, 0], [1, 2, -1]), np.eye(4)])
     problem = (B, 0 * B, -np.ones(7), np.ones(7), np.zeros(4))
-    assert _xacai_compiled(*problem, skip=False) is None
+    assert xacai_compiled(*problem, skip=False) is None
     assert fts.xacai(*problem).value == _xacai_arrays(*problem).value > 0
 
 
@@ -93,7 +93,7 @@ def test_kernel_hands_bad_values_back_to_the_named_checks(field, bad):
         u0[2] = bad
     else:
         lower[0] = 2.0
-    problem = _check_problem(Bl, None, lower, upper, u0, values=False)
-    assert _xacai_compiled(*problem, skip=False) is None
+    problem = check_problem(Bl, None, lower, upper, u0, values=False)
+    assert xacai_compiled(*problem, skip=False) is None
     with pytest.raises(fts.InputError, match=field):
         fts.xacai(Bl, None, lower, upper, u0)

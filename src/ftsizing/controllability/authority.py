@@ -27,7 +27,6 @@ tests are :mod:`~ftsizing.controllability.rank`.
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
@@ -35,27 +34,54 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ftsizing.controllability import _numba_cache
-from ftsizing.controllability.facets import (
-    RANK_TOL,
-    SubsetGeometry,
-    sphere_min,
-    subset_geometry,
-    subsets,
+from ftsizing.controllability.facet_geometry import (
+    FacetGeometry,
+    degenerate_distances,
+    facet_geometry,
+    generator_scale,
 )
+from ftsizing.controllability.facets import RANK_TOL, subsets
 from ftsizing.controllability.geometry import leibniz_tables
 from ftsizing.io.checks import as_matrix, as_vector
 from ftsizing.io.errors import InputError
 
-__all__ = ["AuthorityIndex", "acai", "xacai"]
+__all__ = [
+    "AuthorityIndex",
+    "acai",
+    "balanced_problem",
+    "check_problem",
+    "index_from_geometry",
+    "xacai",
+    "xacai_compiled",
+]
 
 #: Relative tolerance (to the largest generator) under which an index is reported as 0.
 ZERO_TOL = 1e-9
 
 
 # ------------------------------------------------------------------ validation
-def _check_problem(Bl, Bnl, lower, upper, u0, *, values: bool = True):
-    """The problem as float arrays of matching shapes; ``values=False`` leaves the
-    finiteness and limit-order checks to the caller (the compiled kernel does them)."""
+def check_problem(Bl, Bnl, lower, upper, u0, *, values: bool = True):
+    """The problem of eq 43 as float arrays of matching shapes, or an :class:`InputError`.
+
+    Parameters
+    ----------
+    Bl : array_like, shape (n, m)
+        Linear effectiveness; n ≥ 2 axes and m ≥ n - 1 effectors.
+    Bnl : array_like, shape (n, m), or None
+        Even-term effectiveness (None: zeros).
+    lower, upper : array_like, shape (m,)
+        Input limits, lower ≤ upper.
+    u0 : array_like, shape (n,)
+        The effort to hold.
+    values : bool, optional
+        False leaves the finiteness and limit-order checks to the caller (the
+        compiled kernel does them).
+
+    Returns
+    -------
+    tuple of ndarray
+        (Bl, Bnl, lower, upper, u0).
+    """
     Bl = as_matrix(Bl, "Bl", finite=values)
     n, m = Bl.shape
     Bnl = np.zeros_like(Bl) if Bnl is None else as_matrix(Bnl, "Bnl", finite=values)
@@ -73,133 +99,6 @@ def _check_problem(Bl, Bnl, lower, upper, u0, *, values: bool = True):
     if n < 2 or m < n - 1:
         raise InputError(f"need n >= 2 axes and m >= n - 1 effectors, got n={n}, m={m}", field="B")
     return Bl, Bnl, lower, upper, u0
-
-
-def abs_range(lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Range of |δ| for δ ∈ [lower, upper] (the even inputs of eq 43)."""
-    straddle = (lower <= 0) & (upper >= 0)
-    lo = np.where(straddle, 0.0, np.minimum(np.abs(lower), np.abs(upper)))
-    hi = np.maximum(np.abs(lower), np.abs(upper))
-    return lo, hi
-
-
-# ---------------------------------------------------------------- geometry core
-@dataclass(frozen=True)
-class _Geometry:
-    """Everything about the index that depends on neither u0 nor the sizing factors.
-
-    For the regular subsets, ``W`` (p_reg, m) holds the per-column half-widths
-    ½(|ξᵀbl|Δ + |ξᵀbnl|Δ_nl), zero on the subset's own columns (eq 43), and ``F``
-    (p_reg, m) the per-column parts of ξᵀF_c, so that for sizing factors K
-    d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0|.
-    """
-
-    sub: SubsetGeometry
-    W: np.ndarray
-    F: np.ndarray
-    half: np.ndarray  # (2m,) ½Δ then ½Δ_nl
-    centre: np.ndarray  # (2m,) centres of δ then of |δ|
-    full_rank: bool
-
-    @property
-    def subsets(self):
-        return self.sub.S
-
-    @property
-    def regular(self):
-        return self.sub.regular
-
-    @property
-    def xi(self):
-        return self.sub.xi
-
-
-_GEOMETRIES: OrderedDict = OrderedDict()
-_GEOMETRY_CACHE = 256
-
-
-def _geometry(Bl, Bnl, lower, upper) -> _Geometry:
-    """The K- and u0-independent geometry, kept for the last few problems (exact reuse).
-
-    The MDAO loop asks for the same failed system twice per pass (max XACAI and
-    the sizing allocation); the key is the arrays' bytes, so only identical inputs
-    share a result, whose arrays are read-only.
-    """
-    Bl, Bnl, lower, upper = (np.ascontiguousarray(a, dtype=float) for a in (Bl, Bnl, lower, upper))
-    key = (Bl.shape, Bl.tobytes(), Bnl.tobytes(), lower.tobytes(), upper.tobytes())
-    geo = _GEOMETRIES.get(key)
-    if geo is None:
-        geo = _build_geometry(Bl, Bnl, lower, upper)
-        _GEOMETRIES[key] = geo
-        if len(_GEOMETRIES) > _GEOMETRY_CACHE:
-            _GEOMETRIES.popitem(last=False)
-    else:
-        _GEOMETRIES.move_to_end(key)
-    return geo
-
-
-def _readonly(a):
-    if isinstance(a, np.ndarray):
-        a.setflags(write=False)
-    return a
-
-
-def _build_geometry(Bl, Bnl, lower, upper) -> _Geometry:
-    m = Bl.shape[1]
-    Blin = Bl + Bnl  # eq 38: the linearised matrix gives the facet normals
-    sub = subset_geometry(Blin)
-    alo, ahi = abs_range(lower, upper)
-    half = 0.5 * np.concatenate([upper - lower, ahi - alo])
-    centre = 0.5 * np.concatenate([lower + upper, alo + ahi])
-    X = sub.xi @ np.hstack([Bl, Bnl])  # (p_reg, 2m) projections on the normals
-    W = (np.abs(X) * half).reshape(-1, 2, m).sum(axis=1) * sub.complement[sub.regular]
-    F = (X * centre).reshape(-1, 2, m).sum(axis=1)
-    # rank(Blin) = n iff some regular normal is not orthogonal to every column
-    # (rank n-1: all regular normals are ⊥ col(Blin); rank <= n-2: none is regular)
-    lin = np.abs(sub.xi @ Blin)
-    full_rank = bool(lin.size) and lin.max() > RANK_TOL * max(np.abs(Blin).max(), 1e-300)
-    for a in (W, F, half, centre, *vars(sub).values()):
-        _readonly(a)
-    return _Geometry(sub, W, F, half, centre, full_rank)
-
-
-def direction_rows(geo, Bl, Bnl, Z, comp):
-    """(W, F) of facet pairs with unit normals Z (rows), own columns excluded by ``comp``.
-
-    d(K) = W·K − |F·K − Zᵀu0| is then the distance of eq 43 along Z for sizing factors K.
-    """
-    m = Bl.shape[1]
-    W = (np.abs(Z @ Bl) * geo.half[:m] + np.abs(Z @ Bnl) * geo.half[m:]) * comp
-    F = (Z @ Bl) * geo.centre[:m] + (Z @ Bnl) * geo.centre[m:]
-    return W, F
-
-
-def _degenerate_distances(geo, Bl, Bnl, u0, K):
-    """d of each degenerate subset (its minimum over the null-space sphere) and the minimiser.
-
-    h(ξ) = Σ_{i∉S} K_i (½Δ_i |bl_iᵀξ| + ½Δnl_i |bnl_iᵀξ|) − |(F_c(K) − u0)ᵀξ|.
-    """
-    sub = geo.sub
-    n, m = Bl.shape
-    A = np.empty((n, 2 * m + 1))  # (n, 2m+1) terms: [Bl Bnl c]
-    A[:, :m], A[:, m : 2 * m] = Bl, Bnl
-    KK = np.concatenate([K, K])
-    A[:, 2 * m] = A[:, : 2 * m] @ (KK * geo.centre) - u0  # c = F_c(K) - u0
-    comp = sub.complement[~sub.regular]  # (q, m)
-    w = np.empty((comp.shape[0], 2 * m + 1))
-    w[:, :m], w[:, m : 2 * m], w[:, 2 * m] = comp * (K * geo.half[:m]), comp * (K * geo.half[m:]), -1.0
-    vals = np.empty(comp.shape[0])
-    dirs = np.empty((comp.shape[0], Bl.shape[0]))
-    if sub.deg2.size:
-        T = np.swapaxes(sub.N2, 1, 2) @ A  # (q2, 2, 2m+1)
-        from ftsizing.controllability.circle_kernel import circle_min_batch  # numba: on first use
-
-        v, z = circle_min_batch(T, w[sub.deg2])  # facets.circle_min, compiled
-        vals[sub.deg2] = v
-        dirs[sub.deg2] = (sub.N2 @ z[:, :, None])[:, :, 0]
-    for j, N in sub.Nk:
-        vals[j], dirs[j] = sphere_min(N, A, w[j])
-    return vals, dirs
 
 
 # ------------------------------------------------------------------ the indices
@@ -245,12 +144,6 @@ def _signed_index(d: np.ndarray, scale: float) -> tuple[float, int]:
     if abs(value) <= ZERO_TOL * scale:
         value = 0.0
     return value, k
-
-
-def _generator_scale(Bl, Bnl, lower, upper) -> float:
-    alo, ahi = abs_range(lower, upper)
-    lengths = np.linalg.norm(Bl, axis=0) * (upper - lower) + np.linalg.norm(Bnl, axis=0) * (ahi - alo)
-    return float(max(lengths.max(initial=0.0), 1e-300))
 
 
 def xacai(
@@ -314,18 +207,18 @@ def xacai(
     """
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
-    problem = _check_problem(Bl, Bnl, lower, upper, u0, values=False)
-    balanced, s = _balanced(*problem)
+    problem = check_problem(Bl, Bnl, lower, upper, u0, values=False)
+    balanced, s = balanced_problem(*problem)
     if problem[0].shape[0] <= 5:
-        index = _xacai_compiled(*balanced, skip=degenerate == "skip", scale=s)
+        index = xacai_compiled(*balanced, skip=degenerate == "skip", scale=s)
         if index is not None:
             return index
-    _check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
+    check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
     index = _xacai_arrays(*balanced, degenerate=degenerate)
     return replace(index, value=index.value * s, distances=index.distances * s)
 
 
-def _balanced(Bl, Bnl, lower, upper, u0):
+def balanced_problem(Bl, Bnl, lower, upper, u0):
     """The problem scaled by powers of two to numbers of order one, and the effort scale s.
 
     Column j is divided by b_j ≈ its largest derivative and its limits multiplied by
@@ -337,6 +230,22 @@ def _balanced(Bl, Bnl, lower, upper, u0):
     the index is scale-invariant over the whole floating-point range. (Compiled:
     :func:`ftsizing.controllability.kernel.balance`; 0, inf and NaN scale by 1 and are
     left to the checks.)
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness.
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+
+    Returns
+    -------
+    problem : tuple of ndarray
+        The balanced (Bl, Bnl, lower, upper, u0).
+    s : float
+        The effort scale, a power of two.
     """
     *balanced, s = _compiled().balance(*map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)))
     return tuple(balanced), float(s)
@@ -368,12 +277,29 @@ def _compiled_xacai():
     return _compiled()
 
 
-def _xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0) -> AuthorityIndex | None:
+def xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0) -> AuthorityIndex | None:
     """:func:`xacai` by the compiled pass of :mod:`ftsizing.controllability.kernel` (n ≤ 5).
 
     None when the kernel hands back: a non-finite value or reversed limits (the
     caller's checks name them), or a null space of dimension ≥ 3. The index and
-    distances are multiplied by ``scale`` (the effort scale of :func:`_balanced`).
+    distances are multiplied by ``scale`` (the effort scale of :func:`balanced_problem`).
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness, n ≤ 5.
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+    skip : bool
+        Drop the degenerate subsets (``degenerate='skip'`` of :func:`xacai`).
+    scale : float, optional
+        Multiplies the index and the distances.
+
+    Returns
+    -------
+    AuthorityIndex or None
     """
     kernel = _compiled_xacai()
     n, m = Bl.shape
@@ -404,23 +330,49 @@ def _kernel_tables(n: int, m: int):
 
 
 def _xacai_arrays(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:
-    """:func:`xacai` by the array code (:func:`_geometry`): the kernel's reference and fallback."""
-    geo = _geometry(Bl, Bnl, lower, upper)
-    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, np.ones(Bl.shape[1]), degenerate)
+    """:func:`xacai` by the array code (:func:`facet_geometry`): the kernel's reference and fallback."""
+    geo = facet_geometry(Bl, Bnl, lower, upper)
+    return index_from_geometry(geo, Bl, Bnl, lower, upper, u0, np.ones(Bl.shape[1]), degenerate)
 
 
-def _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate="min") -> AuthorityIndex:
+def index_from_geometry(
+    geo: FacetGeometry, Bl, Bnl, lower, upper, u0, K, degenerate: str = "min"
+) -> AuthorityIndex:
+    """The XACAI at sizing factors K from the problem's facet geometry (eq 43, Du's sign rule).
+
+    d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0| on the regular subsets, the sphere minimum on
+    the degenerate ones (``degenerate='min'``); 0 when the effectiveness has rank < n.
+
+    Parameters
+    ----------
+    geo : FacetGeometry
+        :func:`~ftsizing.controllability.facet_geometry.facet_geometry` of (Bl, Bnl, lower, upper).
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness (unsized).
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+    K : ndarray, shape (m,)
+        Sizing factors.
+    degenerate : {'min', 'skip'}
+        As in :func:`xacai`.
+
+    Returns
+    -------
+    AuthorityIndex
+    """
     p = geo.subsets.shape[0]
     d = np.full(p, np.nan)
     d[geo.regular] = geo.W @ K - np.abs(geo.F @ K - geo.xi @ u0)
     if degenerate == "min" and (~geo.regular).any():
-        d[~geo.regular] = _degenerate_distances(geo, Bl, Bnl, u0, K)[0]
+        d[~geo.regular] = degenerate_distances(geo, Bl, Bnl, u0, K)[0]
     if not geo.full_rank or np.all(np.isnan(d)):
         k = int(np.nanargmin(np.abs(d))) if not np.all(np.isnan(d)) else 0
         return AuthorityIndex(
             0.0, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, geo.full_rank
         )
-    value, k = _signed_index(d, _generator_scale(Bl * K, Bnl * K, lower, upper))
+    value, k = _signed_index(d, generator_scale(Bl * K, Bnl * K, lower, upper))
     return AuthorityIndex(value, tuple(int(i) for i in geo.subsets[k]), d, geo.subsets, ~geo.regular, True)
 
 

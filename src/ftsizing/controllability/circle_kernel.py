@@ -3,7 +3,7 @@
 ``max_xacai``'s cutting planes and the sizing allocation's exact check need, at
 every sizing factor K they try, the distance of each degenerate subset with a 2-D
 null space and the direction that attains it
-(:func:`~ftsizing.controllability.authority._degenerate_distances`): a few subsets
+(:func:`~ftsizing.controllability.facet_geometry.degenerate_distances`): a few subsets
 of a dozen terms each, hundreds of times per design point. The array form spends
 its time in numpy's per-call overhead on such small arrays; this is the same
 computation in loops:

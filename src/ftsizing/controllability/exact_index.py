@@ -66,12 +66,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ftsizing.controllability.exact_kernel import (
-    _EMPTY,
-    _INSIDE,
-    _OUTSIDE,
+    EMPTY,
     FACET_TOL,
-    _build,
-    _exact_kernel,
+    INSIDE,
+    OUTSIDE,
+    branch_zonotopes,
+    exact_index_kernel,
 )
 from ftsizing.io.errors import InputError
 
@@ -257,14 +257,14 @@ def exact_index(
     if not rtol >= 0:
         raise InputError(f"expected rtol >= 0, got {rtol}", field="rtol")
     n = Bl.shape[0]
-    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = _exact_kernel(
+    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = exact_index_kernel(
         Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals)
     )
     built = _Built(*built)
     vcols, full, scale = built.vcols, built.full, built.scale
     half, mid, arm = built.half, built.mid, built.arm
     s = len(vcols)
-    if status == _EMPTY:
+    if status == EMPTY:
         return ExactIndex(
             0.0,
             0.0,
@@ -280,7 +280,7 @@ def exact_index(
             0,
             True,
         )
-    if status == _OUTSIDE:
+    if status == OUTSIDE:
         dist = -value
         for b in np.flatnonzero(~full):  # branches of empty interior
             db = _flat_distance(arm[b], mid[b], half[b], u0)
@@ -293,7 +293,7 @@ def exact_index(
         if p is None:
             p = u0.copy()
     facets = tuple(_facet(built, int(st[t, 0]), int(st[t, 1]), float(mu[t]), p, s) for t in range(k))
-    if status == _INSIDE and k == 0 and value > 0:  # the first ray's exit binds
+    if status == INSIDE and k == 0 and value > 0:  # the first ray's exit binds
         facets = _ray_facets(built, p, u0, float(value), s)
     r = abs(value)
     direction = (p - u0) / r if r > 0 else np.zeros(n)
@@ -301,7 +301,7 @@ def exact_index(
         float(value),
         float(lo),
         float(hi),
-        status == _INSIDE,
+        status == INSIDE,
         np.array(p),
         direction,
         facets[0].branch if facets else (_pattern(int(bref), s) if bref >= 0 else None),
@@ -474,7 +474,7 @@ def branch_sets(Bl, Bnl, lower, upper) -> list[tuple[tuple[int, ...], np.ndarray
     the patterns is the attainable set of ``Bl δ + Bnl |δ|``.
     """
     Bl, Bnl, lower, upper, _ = _check(Bl, Bnl, lower, upper, np.zeros(np.shape(Bl)[0]))
-    b = _Built(*_build(Bl, Bnl, lower, upper))
+    b = _Built(*branch_zonotopes(Bl, Bnl, lower, upper))
     s = len(b.vcols)
     return [
         (_pattern(k, s), b.arm[k].T.copy(), b.mid[k] - b.half[k], b.mid[k] + b.half[k]) for k in range(1 << s)
@@ -589,7 +589,7 @@ def exact_index_gradient(Bl, Bnl, lower, upper, u0, *, index: ExactIndex | None 
         return ExactIndexGradient(
             r.value, nan, nan.copy(), np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan)
         )
-    b = _Built(*_build(Bl, Bnl, lower, upper))
+    b = _Built(*branch_zonotopes(Bl, Bnl, lower, upper))
     s = len(b.vcols)
     gBl = np.zeros((n, m))
     gBnl = np.zeros((n, m))

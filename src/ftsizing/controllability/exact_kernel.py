@@ -23,7 +23,20 @@ PARALLEL_TOL = 1e-10
 #: relative tolerance under which an (n-1)-subset is rank deficient
 RANK_TOL = 1e-9
 
-_INSIDE, _OUTSIDE, _EMPTY = 0, 1, 2
+#: Status of :func:`exact_index_kernel`: u0 inside the attainable set, outside it, or
+#: no branch zonotope is full-dimensional (the set has no interior).
+INSIDE, OUTSIDE, EMPTY = 0, 1, 2
+
+__all__ = [
+    "EMPTY",
+    "FACET_TOL",
+    "INSIDE",
+    "OUTSIDE",
+    "PARALLEL_TOL",
+    "RANK_TOL",
+    "branch_zonotopes",
+    "exact_index_kernel",
+]
 
 
 # ---------------------------------------------------------------- compiled core
@@ -118,12 +131,26 @@ def generalised_cross_into(G, sub, n, out):
 
 
 @numba.njit(cache=True)
-def _build(Bl, Bnl, lower, upper):
-    """Branch zonotopes: merged generators, centres and H-representations.
+def branch_zonotopes(Bl, Bnl, lower, upper):
+    """Branch zonotopes of eq 33's set: merged generators, centres and H-representations.
 
-    Returns (vcols, GM, CM, KM, gmap, gsign, XI, H, FS, NF, full, scale, half, mid, arm).
-    ``arm[b, j]`` is the vector a with column j's point a·δ on branch b, ``mid``/``half``
-    the centre and half-width of δ's interval on that branch.
+    Each straddling column with even terms splits into its δ ≥ 0 and δ ≤ 0 halves;
+    every choice of halves (a branch) is a zonotope, and the attainable set is
+    their union.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness, ``u = Bl δ + Bnl |δ|`` (eq 40).
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+
+    Returns
+    -------
+    tuple
+        (vcols, GM, CM, KM, gmap, gsign, XI, H, FS, NF, full, scale, half, mid, arm).
+        ``arm[b, j]`` is the vector a with column j's point a·δ on branch b,
+        ``mid``/``half`` the centre and half-width of δ's interval on that branch.
     """
     n, m = Bl.shape
     vc = np.empty(m, np.int64)
@@ -645,8 +672,31 @@ def _pool(XI, H, NF, full, u0, n, U, tol, only):
 
 
 @numba.njit(cache=True)
-def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
-    built = _build(Bl, Bnl, lower, upper)
+def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
+    """The exact index's compiled search (method and proof: :mod:`~ftsizing.controllability.exact_index`).
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness (eq 40).
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+    rtol : float
+        Relative gap allowed between the bounds (0: exact enumeration).
+    maxq : int
+        Capacity of the local membership test (distinct active normals at a point).
+
+    Returns
+    -------
+    tuple
+        (status, value, lower bound, upper bound, binding point, facet set, multipliers,
+        facets in the set, nodes, exact, branch, best branch ACAI, branches):
+        ``status`` is :data:`INSIDE`, :data:`OUTSIDE` or :data:`EMPTY`, ``branches``
+        the tuple of :func:`branch_zonotopes`.
+    """
+    built = branch_zonotopes(Bl, Bnl, lower, upper)
     CM, XI, H, NF, full, scale = built[2], built[6], built[7], built[9], built[10], built[11]
     n = Bl.shape[0]
     nb = NF.shape[0]
@@ -666,7 +716,7 @@ def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
     out_set = -np.ones((n, 2), np.int64)
     out_mu = np.zeros(n)
     if not anyfull:
-        return _EMPTY, 0.0, 0.0, 0.0, out_p, out_set, out_mu, 0, 0, True, -1, L, built
+        return EMPTY, 0.0, 0.0, 0.0, out_p, out_set, out_mu, 0, 0, True, -1, L, built
     if L < -tol:  # outside every full-dimensional branch
         best = np.inf
         bestb = -1
@@ -692,7 +742,7 @@ def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
                     out_set[t, 0] = hb[st[t]] if t < k else -1
                     out_set[t, 1] = hf[st[t]] if t < k else -1
                     out_mu[t] = mu[t]
-        return _OUTSIDE, -best, -best, -best, out_p, out_set, out_mu, bk, nodes, True, bestb, L, built
+        return OUTSIDE, -best, -best, -best, out_p, out_set, out_mu, bk, nodes, True, bestb, L, built
     Lraw = L
     L = max(L, 0.0)
     # first upper bound: rays along the ±axes and the nearest facet normals
@@ -744,4 +794,4 @@ def _exact_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
             out_set[t, 1] = hf[st[t]] if t < k else -1
             out_mu[t] = mu[t]
     lower_b = min(max(L, thr), best)
-    return _INSIDE, best, lower_b, best, out_p, out_set, out_mu, k, nodes, exact, Lb, Lraw, built
+    return INSIDE, best, lower_b, best, out_p, out_set, out_mu, k, nodes, exact, Lb, Lraw, built

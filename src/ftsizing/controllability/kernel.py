@@ -59,7 +59,7 @@ ensure_cache_dir()  # before numba reads its configuration
 
 import numba  # noqa: E402
 
-__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "balance", "xacai_kernel"]
+__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "balance", "compile_last_helpers", "xacai_kernel"]
 
 OK, BAD_INPUT, ARRAY_PATH = 0, 1, 2
 
@@ -479,7 +479,7 @@ def _exponent(x):
 
 @numba.njit(cache=True)
 def balance(Bl, Bnl, lower, upper, u0):
-    """The problem scaled by powers of two, and the effort scale s (``authority._balanced``).
+    """The problem scaled by powers of two, and the effort scale s (``authority.balanced_problem``).
 
     Column j is divided by b_j = 2^e_j and its limits multiplied by it, then the limits
     and u0 are divided by s = 2^e_s: the limits in one step, ``ldexp(limit, e_j - e_s)``,
@@ -514,3 +514,40 @@ def balance(Bl, Bnl, lower, upper, u0):
     for i in range(n):
         u2[i] = u0[i] / s
     return Bl2, Bnl2, lo2, hi2, u2, s
+
+
+def compile_last_helpers() -> None:
+    """Compile (or load) the helpers :func:`xacai_kernel` calls last, with the types it passes them.
+
+    Typing ``xacai_kernel`` compiles each helper it calls when it reaches the call, in
+    the order of the code: ``_finite_problem``, ``_cross``, ``_null_basis4`` (or
+    ``_null_basis``), then ``_null_terms`` and ``_circle_min`` (with ``_h``), about a
+    quarter of the whole compile; :mod:`~ftsizing.controllability.precompile` has
+    these last two compiled beside a forked compile of the rest. The argument types
+    are those of the kernel's own arrays (C-contiguous float64 rows of one scratch
+    array, a bool mask, int64 counts); tests/test_precompile.py checks that the
+    kernel then adds no signature of its own. Called on a tiny dummy problem.
+
+    Returns
+    -------
+    None
+        The helpers are compiled, or loaded from numba's cache.
+    """
+
+    m, n = 3, 4
+    scratch = np.zeros((5, 2 * m + 1))
+    terms = _null_terms(
+        np.zeros((m, n)),
+        np.zeros((m, n)),
+        np.zeros(n),
+        np.zeros(m),
+        np.zeros(m),
+        np.zeros(m, dtype=np.bool_),
+        np.zeros((n, n)),
+        2,
+        3,
+        scratch[0],
+        scratch[1],
+        scratch[2],
+    )
+    _circle_min(scratch[0], scratch[1], scratch[2], terms, scratch[3], scratch[4])

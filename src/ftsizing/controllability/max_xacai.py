@@ -16,15 +16,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ftsizing.controllability.authority import (
-    ZERO_TOL,
-    _balanced,
-    _check_problem,
-    _degenerate_distances,
-    _generator_scale,
-    _geometry,
-    _index_from_geometry,
+from ftsizing.controllability.authority import ZERO_TOL, balanced_problem, check_problem, index_from_geometry
+from ftsizing.controllability.facet_geometry import (
+    degenerate_distances,
     direction_rows,
+    facet_geometry,
+    generator_scale,
 )
 from ftsizing.controllability.lp import INF, solve_lp
 from ftsizing.io.checks import as_vector
@@ -106,7 +103,7 @@ def max_xacai(
     MaxAuthority
         The largest XACAI, the maximising K and the LP iterations used.
     """
-    Bl, Bnl, lower, upper, u0 = _check_problem(Bl, Bnl, lower, upper, u0)
+    Bl, Bnl, lower, upper, u0 = check_problem(Bl, Bnl, lower, upper, u0)
     problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)
     best = _max_xacai(*problem, k_cap=k_cap, frozen=frozen, degenerate=degenerate, tol=tol, max_iter=max_iter)
     return best if s == 1.0 else replace(best, value=best.value * s)
@@ -119,7 +116,7 @@ _ORDINARY = (2.0**-10, 2.0**20)
 
 
 def _balanced_if_extreme(Bl, Bnl, lower, upper, u0):
-    """The problem as given with scale 1 in the ordinary range, else :func:`_balanced`'s.
+    """The problem as given with scale 1 in the ordinary range, else :func:`balanced_problem`'s.
 
     The index is homogeneous: XACAI(Bl/b, Bnl/b, b lower/s, b upper/s, u0/s) =
     XACAI(Bl, Bnl, lower, upper, u0)/s column by column, and scaling a column does
@@ -135,7 +132,7 @@ def _balanced_if_extreme(Bl, Bnl, lower, upper, u0):
     lo, hi = _ORDINARY
     if sizes.size == 0 or (np.all(np.isfinite(sizes)) and sizes.max() >= lo and sizes.max() <= hi):
         return (Bl, Bnl, lower, upper, u0), 1.0
-    return _balanced(Bl, Bnl, lower, upper, u0)
+    return balanced_problem(Bl, Bnl, lower, upper, u0)
 
 
 def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max_iter):
@@ -147,11 +144,11 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
     frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
     if frozen.shape != (m,):
         raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
-    geo = _geometry(Bl, Bnl, lower, upper)
+    geo = facet_geometry(Bl, Bnl, lower, upper)
     if not geo.full_rank:
         return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
 
-    scale = _generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    scale = generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
     use_deg = degenerate == "min" and (~geo.regular).any()
     at_cap = np.where(frozen, 1.0, k_cap)
     t_cap = _optimal_at_cap(geo, Bl, Bnl, u0, at_cap, frozen | (k_cap == 1), use_deg, scale)
@@ -191,7 +188,7 @@ def _max_xacai_lp(geo, Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate, use
             return MaxAuthority(np.nan, np.ones(m), it, status)
         K, t = x[:m], x[-1]
         if use_deg:
-            vals, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
+            vals, dirs = degenerate_distances(geo, Bl, Bnl, u0, K)
             violated = np.flatnonzero(vals < t - tol * scale)
         if not use_deg or violated.size == 0:
             return MaxAuthority(
@@ -236,7 +233,7 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     """
     A, b = _facet_rows(geo.W, geo.F, geo.xi @ u0)
     if use_deg:
-        _, dirs = _degenerate_distances(geo, Bl, Bnl, u0, K)
+        _, dirs = degenerate_distances(geo, Bl, Bnl, u0, K)
         W, F = direction_rows(geo, Bl, Bnl, dirs, geo.sub.complement[~geo.regular])
         Ad, bd = _facet_rows(W, F, dirs @ u0)
         A, b = np.vstack([A, Ad]), np.concatenate([b, bd])
@@ -258,4 +255,4 @@ def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
     """The LP optimum min_k d_k(K*) as the index reports it (Du's sign rule when < 0)."""
     if t >= 0:
         return 0.0 if t <= ZERO_TOL * scale else float(t)
-    return _index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate).value
+    return index_from_geometry(geo, Bl, Bnl, lower, upper, u0, K, degenerate).value

@@ -77,10 +77,10 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
     problem (n axes, n + 1 effectors): the same call path, hence the same
     signatures, as every later call, then the circle kernel of ``max_xacai``
     (:mod:`~ftsizing.controllability.circle_kernel`). ``balance=False``:
-    ``xacai_kernel`` alone (authority's ``_xacai_compiled``, the path ``xacai``
+    ``xacai_kernel`` alone (authority's ``xacai_compiled``, the path ``xacai``
     takes after balancing; the caller compiles the circle kernel meanwhile).
     """
-    from ftsizing.controllability.authority import _xacai_compiled, xacai
+    from ftsizing.controllability.authority import xacai, xacai_compiled
     from ftsizing.controllability.circle_kernel import compile_kernel as compile_circle_kernel
 
     for n in sorted({n for n in axes if 1 < n <= MAX_AXES}):
@@ -94,7 +94,7 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
         if balance:
             xacai(*problem)
         else:
-            _xacai_compiled(*problem, skip=False)
+            xacai_compiled(*problem, skip=False)
     if balance:
         compile_circle_kernel()
 
@@ -102,35 +102,15 @@ def compile_kernels(axes, *, balance: bool = True) -> None:
 def compile_last_helpers() -> None:
     """Compile (or load) the helpers ``xacai_kernel`` calls last, with the types it passes them.
 
-    Typing ``xacai_kernel`` compiles each helper it calls when it reaches the call, in
-    the order of the code: ``_finite_problem``, ``_cross``, ``_null_basis4`` (or
-    ``_null_basis``), then ``_null_terms`` and ``_circle_min`` (with ``_h``), about a
-    quarter of the whole compile. A helper already in numba's cache is loaded
-    instead, so the process that starts the background compile runs this first: the
-    two processes then compile different parts side by side. The argument types are
-    those of the kernel's own arrays (C-contiguous float64 rows of one scratch array,
-    a bool mask, int64 counts); tests/test_precompile.py checks that the kernel then
-    adds no signature of its own. Called on a tiny dummy problem.
+    About a quarter of the whole compile
+    (:func:`ftsizing.controllability.kernel.compile_last_helpers` lists them). A
+    helper already in numba's cache is loaded instead, so the process that starts
+    the background compile runs this first: the two processes then compile
+    different parts side by side. numba is imported here, on first use.
     """
-    from ftsizing.controllability.kernel import _circle_min, _null_terms
+    from ftsizing.controllability.kernel import compile_last_helpers as compile_kernel_helpers
 
-    m, n = 3, 4
-    scratch = np.zeros((5, 2 * m + 1))
-    terms = _null_terms(
-        np.zeros((m, n)),
-        np.zeros((m, n)),
-        np.zeros(n),
-        np.zeros(m),
-        np.zeros(m),
-        np.zeros(m, dtype=np.bool_),
-        np.zeros((n, n)),
-        2,
-        3,
-        scratch[0],
-        scratch[1],
-        scratch[2],
-    )
-    _circle_min(scratch[0], scratch[1], scratch[2], terms, scratch[3], scratch[4])
+    compile_kernel_helpers()
 
 
 def kernels_cached(axes) -> bool:

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import lsq_linear, minimize
 
-from ftsizing.controllability.authority import _check_problem
+from ftsizing.controllability.authority import check_problem
 from ftsizing.controllability.sign_search import (
     ATOL,
     RTOL,
@@ -130,7 +130,7 @@ def trim(
     TrimResult
         The inputs δ of the best pattern, its solver result and objective.
     """
-    Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
+    Bl, Bnl, lower, upper, u = check_problem(Bl, Bnl, lower, upper, u)
     if not np.isfinite(lam) or lam < 0:
         raise InputError(f"expected lam >= 0, got {lam}", field="lam")
     if _use_bnb(sign_search):
@@ -183,7 +183,7 @@ def trim_multistart(
     Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20, seed: int = 0
 ) -> TrimResult:
     """Baseline: eq 48 with SLSQP from random starts (the paper's kind of method)."""
-    Bl, Bnl, lower, upper, u = _check_problem(Bl, Bnl, lower, upper, u)
+    Bl, Bnl, lower, upper, u = check_problem(Bl, Bnl, lower, upper, u)
     rng = np.random.default_rng(seed)
     best = None
     for _ in range(starts):

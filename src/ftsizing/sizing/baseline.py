@@ -25,7 +25,7 @@ import time
 import numpy as np
 from scipy.optimize import minimize
 
-from ftsizing.controllability.authority import _degenerate_distances, direction_rows
+from ftsizing.controllability.facet_geometry import degenerate_distances, direction_rows
 from ftsizing.controllability.trim import trim
 from ftsizing.io.errors import InputError
 from ftsizing.sizing.problem import EPSILON, LAMBDA, bind, check_weights, finish
@@ -40,7 +40,7 @@ def _facets(b, K):
     d = geo.W @ K - np.abs(geo.F @ K - geo.xi @ b.u)
     J = geo.W - s[:, None] * geo.F
     if b.degenerate == "min" and not geo.regular.all():
-        vals, Z = _degenerate_distances(geo, b.Bl, b.Bnl, b.u, K)
+        vals, Z = degenerate_distances(geo, b.Bl, b.Bnl, b.u, K)
         Wz, Fz = direction_rows(geo, b.Bl, b.Bnl, Z, geo.sub.complement[~geo.regular])
         sz = np.sign(Fz @ K - Z @ b.u)
         d = np.concatenate([d, vals])

@@ -8,7 +8,7 @@ live columns ``Bl``, ``Bnl``, limits, u0', resizable mask, caps, requirement
   per regular facet (d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'| ≥ αρ_ref) and two per
   fixed breakpoint direction of each 2-D degenerate subset (exact for a positive
   requirement), extended by cuts from the exact degenerate check
-  (``authority._degenerate_distances``) when something is still violated;
+  (``facet_geometry.degenerate_distances``) when something is still violated;
 * per sign pattern of the live surfaces with even terms, the convex QP in
   x = [w, k] (w = K δ), weighted (eq 52) or lexicographic, solved by DAQP;
 * the certification loop: patterns solved against the pool are lower bounds;
@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftsizing.controllability.authority import _degenerate_distances, direction_rows
+from ftsizing.controllability.facet_geometry import degenerate_distances, direction_rows
 from ftsizing.controllability.max_xacai import max_xacai
 from ftsizing.controllability.sign_search import qp
 from ftsizing.controllability.trim import sign_patterns
@@ -55,9 +55,9 @@ def system_memo(kind, arrays, build, *options):
     """``build()`` for these exact arrays and options, reused while among the last few asked.
 
     The key is the arrays' shapes, dtypes and bytes, so only identical inputs share a
-    result (as ``authority._geometry``); results are read-only by convention. ``build``
+    result (as ``facet_geometry.facet_geometry``); results are read-only by convention. ``build``
     must depend on nothing but the arrays, the options and functions of them (such as
-    a bound's ``geo``, which is ``_geometry`` of its Bl, Bnl, lower, upper).
+    a bound's ``geo``, which is ``facet_geometry`` of its Bl, Bnl, lower, upper).
     """
     key = (kind, options, *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
     hit = _SYSTEMS.get(key)
@@ -218,7 +218,7 @@ def _violated_cuts(b, K_live: np.ndarray, tol: float):
     b = _geom(b)
     if b.degenerate != "min" or b.geo.regular.all():
         return None
-    vals, dirs = _degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
+    vals, dirs = degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
     bad = np.flatnonzero(vals < b.required - tol)
     if bad.size == 0:
         return None

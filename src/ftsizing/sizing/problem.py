@@ -29,7 +29,7 @@ Exact solution:
    ends of an arc at most π long and so on all of it (the |cᵀξ| kink is
    concave). Those directions do not depend on K: they give exact cuts up
    front. Anything they miss (null spaces of dimension ≥ 3, a requirement ≤ 0,
-   a subset without live terms) is caught by the exact check of ``authority._degenerate_distances``:
+   a subset without live terms) is caught by the exact check of ``facet_geometry.degenerate_distances``:
    the worst direction is added as a cut and the QP solved again.
 4. Each sign pattern is then one convex QP (DAQP, a dual active-set solver);
    patterns are solved against the current cut pool (relaxations, i.e. lower
@@ -49,7 +49,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ftsizing.controllability.authority import _geometry, xacai
+from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.facet_geometry import facet_geometry
 from ftsizing.controllability.indices import DEFAULT_INDEX, INDICES, IndexDefinition, get_index
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
@@ -319,7 +320,7 @@ def bind(
         alpha * rho_ref,
         rec.name,
         degenerate,
-        _geometry(sBl, sBnl, lo, hi),
+        facet_geometry(sBl, sBnl, lo, hi),
     )
 
 
@@ -647,7 +648,7 @@ def branch_bounds(b: _Bound):
     ``b`` with that model as its authority model."""
     for pattern, arms, lo, hi in b.record.sizing_models(b.Bl, b.Bnl, b.lower, b.upper):
         Z = np.zeros_like(arms)
-        auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=_geometry(arms, Z, lo, hi))
+        auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=facet_geometry(arms, Z, lo, hi))
         yield pattern, replace(b, auth=auth)
 
 

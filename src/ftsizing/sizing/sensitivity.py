@@ -44,7 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftsizing.controllability.authority import _degenerate_distances, abs_range
+from ftsizing.controllability.facet_geometry import abs_range, degenerate_distances
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.xacai_gradient import abs_range_partials
 from ftsizing.model.sections import EPSILON, LAMBDA
@@ -189,7 +189,7 @@ def _authority_rows(b, K, P, act):
     ml = K.size
     tol = ACTIVE_TOL * max(1.0, abs(b.required))
     if not geo.regular.all():
-        vals, _ = _degenerate_distances(geo, b.Bl, b.Bnl, b.u, K)
+        vals, _ = degenerate_distances(geo, b.Bl, b.Bnl, b.u, K)
         if np.any(vals <= b.required + tol):
             return "a degenerate facet subset is at the requirement"
     c = geo.xi @ b.u
