@@ -32,8 +32,8 @@ from ftsizing.controllability.trim import _solve_pattern, sign_patterns
 from ftsizing.io.errors import InputError
 from ftsizing.sizing import EPSILON, LAMBDA, size_case
 from ftsizing.sizing import problem as sizing_problem
-from ftsizing.sizing.exact import _initial_pool
-from ftsizing.sizing.exact import _solve_pattern as _solve_sizing_pattern
+from ftsizing.sizing.cut_pool import initial_pool
+from ftsizing.sizing.exact import solve_pattern as solve_sizing_pattern
 from ftsizing.sizing.problem import bind
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -166,10 +166,10 @@ def test_trim_bnb_is_sub_exponential_on_16_surfaces():
 def _pattern_optima(veh, case, kw):
     """Every sign pattern's eq 52 optimum against the initial pool: (J, [K, w]) per pattern."""
     b = bind(veh, case, **{k: v for k, v in kw.items() if k != "sign_search"})
-    pool = _initial_pool(b)
+    pool = initial_pool(b)
     out = []
     for p in sign_patterns(b.Bnl, b.lower, b.upper):
-        sol = _solve_sizing_pattern(b, p, pool, "weighted", LAMBDA, EPSILON)[0]
+        sol = solve_sizing_pattern(b, p, pool, "weighted", LAMBDA, EPSILON)[0]
         if sol is not None:
             out.append((sol.objective(LAMBDA, EPSILON), np.r_[sol.K, sol.w]))
     return out

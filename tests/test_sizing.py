@@ -15,7 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ftsizing as fts
-import ftsizing.sizing.exact as sizing_exact
+import ftsizing.sizing.cut_pool as sizing_cut_pool
 from ftsizing.sizing import size_case, size_case_multistart
 from ftsizing.sizing.problem import EQ_TOL
 
@@ -224,7 +224,7 @@ def test_cutting_planes_alone_reach_the_same_optimum(hybrid, rho_ref, monkeypatc
     seeded = {f: size_case(hybrid, f, alpha=1.0, rho_ref=rho_ref) for f in TABLE6}
     assert all(r.cuts == 0 for r in seeded.values())
     empty = (np.zeros((0, 4)), np.zeros(0, dtype=int))
-    monkeypatch.setattr(sizing_exact, "_breakpoint_directions", lambda b: empty)
+    monkeypatch.setattr(sizing_cut_pool, "_breakpoint_directions", lambda b: empty)
     for f, ref in seeded.items():
         r = size_case(hybrid, f, alpha=1.0, rho_ref=rho_ref)
         assert r.status == "optimal"

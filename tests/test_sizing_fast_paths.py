@@ -25,15 +25,15 @@ from ftsizing.mdao import load_setup
 from ftsizing.mdao._base import for_case
 from ftsizing.mdao.boxes.sizing_allocation import _frozen
 from ftsizing.mdao.boxes.xacai import reference_index
-from ftsizing.sizing import EPSILON, LAMBDA, exact, sign_bnb
-from ftsizing.sizing.exact import (
+from ftsizing.sizing import EPSILON, LAMBDA, cut_pool, exact, sign_bnb
+from ftsizing.sizing.cut_pool import (
+    CutPool,
     _breakpoint_directions,
-    _initial_pool,
-    _pattern_constraints,
-    _Pool,
     first_unique_rows,
+    initial_pool,
     system_memo,
 )
+from ftsizing.sizing.exact import _pattern_constraints
 from ftsizing.sizing.problem import _active, bind
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -55,7 +55,7 @@ def _old_breakpoint_directions(b):
 def _old_initial_pool(b):
     geo, r = b.geo, b.required
     c = geo.xi @ b.u
-    pool = _Pool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
+    pool = CutPool(np.vstack([geo.W - geo.F, geo.W + geo.F]), np.concatenate([r - c, r + c]))
     Z, deg = _old_breakpoint_directions(b)
     if len(Z):
         comp = geo.sub.complement[~geo.regular][deg]
@@ -120,7 +120,7 @@ def _old_relaxation_system(b, sg, pool, fix, rows, lam, eps):
     nr = R.size
     kpos = {int(c): ml + j for j, c in enumerate(R)}
     keep = np.flatnonzero(np.any(pool.G[:, R] != 0, axis=1))[rows]
-    sub = _Pool(pool.G[keep], pool.g[keep])
+    sub = CutPool(pool.G[keep], pool.g[keep])
     s, lo_s, hi_s = sg.pattern(fix)
     F = np.flatnonzero(fix == 0)
     cF = sg.cols[F]
@@ -221,7 +221,7 @@ def test_breakpoints_and_initial_pool_are_the_previous_construction(paper_bounds
     for b in bounds:
         _assert_same(_breakpoint_directions(b), _old_breakpoint_directions(b))
         for _ in range(2):  # cold, then from the memo
-            new, old = _initial_pool(b), _old_initial_pool(b)
+            new, old = initial_pool(b), _old_initial_pool(b)
             _assert_same([new.G, new.g], [old.G, old.g])
             assert (new.cuts, new.version) == (old.cuts, old.version)
 
@@ -237,15 +237,15 @@ def test_memo_is_keyed_on_the_bytes():
     assert system_memo("test", (a.reshape(3, 2),), lambda: built.append(1) or object()) is not first
     assert system_memo("test", (a,), lambda: built.append(1) or object(), "option") is not first
     assert len(built) == 4
-    for i in range(2 * exact._SYSTEM_CACHE):
+    for i in range(2 * cut_pool._SYSTEM_CACHE):
         system_memo("fill", (np.array([float(i)]),), object)
-    assert len(exact._SYSTEMS) == exact._SYSTEM_CACHE
+    assert len(cut_pool._SYSTEMS) == cut_pool._SYSTEM_CACHE
 
 
 def _pools(b, rng):
     """The initial pool and one with random extra rows (as cuts add)."""
-    pool = _initial_pool(b)
-    cut = _initial_pool(b)
+    pool = initial_pool(b)
+    cut = initial_pool(b)
     m = b.lower.size
     W, F = rng.normal(size=(3, m)), rng.normal(size=(3, m))
     W[0, b.resize] = 0.0  # a row on frozen factors only
@@ -310,10 +310,10 @@ def test_seeded_working_set_gives_the_whole_pool_bound(paper_bounds):
     rng = np.random.default_rng(13)
     resolved = 0
     for b in _all_bounds(paper_bounds) + paper_bounds[1::3]:
-        if exact._authority_infeasibility(b, _initial_pool(b), 1e-9):
+        if cut_pool.authority_infeasibility(b, initial_pool(b), 1e-9):
             continue
         sg = Signs(b.Bnl, b.lower, b.upper)
-        pool = _initial_pool(b)
+        pool = initial_pool(b)
         for fix in _fixes(sg.k, rng, 2):
             stats = {"qp_solves": 0}
             seeded = sign_bnb._Relaxations(b, sg, pool, LAMBDA, EPSILON, stats)(fix)
@@ -352,12 +352,12 @@ def test_weighted_pattern_qp_is_the_previous_construction(paper_bounds, monkeypa
     monkeypatch.setattr(exact, "qp", lambda H, f, A, lo, hi: seen.append((H, f)) or (None, -1))
     rng = np.random.default_rng(19)
     for b in _all_bounds(paper_bounds):
-        pool = _initial_pool(b)
+        pool = initial_pool(b)
         ml, nr = b.lower.size, int(b.resize.sum())
         for p in list(sign_patterns(b.Bnl, b.lower, b.upper))[:4]:
             lam, eps = LAMBDA * rng.uniform(0.5, 2), EPSILON * rng.uniform(0.5, 2)
             M = b.Bl + b.Bnl * p[0]
-            exact._solve_pattern(b, p, pool, "weighted", lam, eps)
+            exact.solve_pattern(b, p, pool, "weighted", lam, eps)
             H = np.zeros((ml + nr, ml + nr))
             H[:ml, :ml] = 2 * (M.T @ M + lam * np.eye(ml))
             H[ml:, ml:] = 2 * eps * np.eye(nr)

@@ -58,7 +58,7 @@ from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.model.vehicle import Vehicle
-from ftsizing.sizing.exact import _best, solve_exact
+from ftsizing.sizing.exact import best_pattern, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
 __all__ = ["EPSILON", "INDICES", "LAMBDA", "SizingResult", "size_case"]
@@ -218,7 +218,7 @@ class _Bound:
     index: str
     degenerate: str
     geo: object
-    auth: object = None  # the bound whose model the authority rows use (sizing.exact._geom)
+    auth: object = None  # the bound whose model the authority rows use (sizing.cut_pool)
 
     @property
     def live_names(self) -> list[str]:
@@ -667,7 +667,7 @@ def _solve_branches(b, solve, mode, lam, eps, tol):
             failed.append(reason)
         else:
             reasons.append(reason)
-    i = _best(sols, mode, lam, eps)
+    i = best_pattern(sols, mode, lam, eps)
     if i is None:
         if failed:
             return None, "failed", failed[0], total

@@ -45,7 +45,7 @@ the full pool. The working set starts with the rows violated at K = 1 (the
 frozen factors' value and the sizing term's target): any subset is valid, and
 these are the ones the first relaxation, pulled towards K = 1 by ε‖K − I‖²,
 would otherwise violate and re-solve for (on paper_case_study, every re-solve).
-The leaf is ``sizing.exact._solve_pattern`` with the whole pool, and the cut
+The leaf is ``sizing.exact.solve_pattern`` with the whole pool, and the cut
 loop is the enumeration's:
 the search gives the optimum against the pool (a relaxation of eq 51); it is
 checked exactly, and a violated degenerate direction is added as a cut and the
@@ -67,24 +67,22 @@ from ftsizing.controllability.sign_search import (
     rounded_signs,
     search,
 )
-from ftsizing.sizing.exact import (
-    _FLAGS,
-    _MAX_ROUNDS,
-    _authority_infeasibility,
-    _infeasible_reason,
-    _initial_pool,
-    _solve_pattern,
-    _violated_cuts,
-    constraint_system,
+from ftsizing.sizing.cut_pool import (
+    MAX_ROUNDS,
+    authority_infeasibility,
+    infeasible_reason,
+    initial_pool,
     system_memo,
+    violated_cuts,
 )
+from ftsizing.sizing.exact import QP_FLAGS, constraint_system, solve_pattern
 
 __all__ = ["solve_exact_bnb"]
 
 
 # --------------------------------------------------------------------- sizing
 def _signs(b) -> Signs:
-    """The search's :class:`Signs` of ``b``, kept per system (``exact.system_memo``)."""
+    """The search's :class:`Signs` of ``b``, kept per system (``cut_pool.system_memo``)."""
 
     def build():
         arrays = [np.array(a) for a in (b.Bnl, b.lower, b.upper)]  # owned, read-only copies
@@ -181,7 +179,7 @@ def _search_pool(b, pool, lam, eps, stats, flags, rtol, atol):
     sg = _signs(b)
 
     def leaf(signs):
-        sol, flag, count = _solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
+        sol, flag, count = solve_pattern(b, sg.pattern(signs), pool, "weighted", lam, eps)
         stats["qp_solves"] += count
         stats["patterns"] += 1
         if sol is None:
@@ -199,22 +197,22 @@ def solve_exact_bnb(b, mode, lam, eps, tol, *, rtol=RTOL, atol=ATOL):
     """
     if mode != "weighted":
         raise ValueError("branch and bound covers the weighted mode only")
-    pool = _initial_pool(b)
+    pool = initial_pool(b)
     stats = {"patterns": 0, "qp_solves": 0, "cuts": 0}
-    why = _authority_infeasibility(b, pool, tol)
+    why = authority_infeasibility(b, pool, tol)
     if why:
         return None, "infeasible", why, stats
-    for _ in range(_MAX_ROUNDS):
+    for _ in range(MAX_ROUNDS):
         flags: set = set()
         res = _search_pool(b, pool, lam, eps, stats, flags, rtol, atol)
         if res.solution is None:
             bad = {f for f in flags if f != -1}
             if bad:
-                return None, "failed", "QP solver: " + ", ".join(_FLAGS.get(f, str(f)) for f in bad), stats
-            return None, "infeasible", _infeasible_reason(b), stats
-        cut = _violated_cuts(b, res.solution.K, tol)
+                return None, "failed", "QP solver: " + ", ".join(QP_FLAGS.get(f, str(f)) for f in bad), stats
+            return None, "infeasible", infeasible_reason(b), stats
+        cut = violated_cuts(b, res.solution.K, tol)
         if cut is None:
             return res.solution, "optimal", "", stats
         pool.add(*cut, b.required)
         stats["cuts"] = pool.cuts
-    return None, "failed", f"cutting planes did not converge in {_MAX_ROUNDS} rounds", stats
+    return None, "failed", f"cutting planes did not converge in {MAX_ROUNDS} rounds", stats

@@ -1,0 +1,329 @@
+"""The authority requirement of the sizing allocation (eq 51) as rows G K ≥ g, and its cuts.
+
+Over the live sizing factors K: two rows per regular facet
+(d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'| ≥ αρ_ref, eq 43) and two per fixed breakpoint
+direction of each 2-D degenerate subset (exact for a positive requirement),
+extended by cuts from the exact degenerate check
+(``facet_geometry.degenerate_distances``) when something is still violated.
+:mod:`~ftsizing.sizing.exact` (every sign pattern) and
+:mod:`~ftsizing.sizing.sign_bnb` (branch and bound) solve against this pool and
+share its certification loop: the best solution is checked exactly, cut if
+needed, and returned when it passes (at most :data:`MAX_ROUNDS` rounds).
+
+The rows are built from ``b.auth`` when the bound carries one (the exact index's
+sizing, :mod:`ftsizing.sizing.problem`: one branch zonotope of the nonlinear set,
+a linear model of its own), else from the sized model itself.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ftsizing.controllability.facet_geometry import degenerate_distances, direction_rows
+from ftsizing.controllability.max_xacai import max_xacai
+
+__all__ = [
+    "MAX_ROUNDS",
+    "CutPool",
+    "ResizableRows",
+    "authority_infeasibility",
+    "first_unique_rows",
+    "infeasible_reason",
+    "initial_pool",
+    "system_memo",
+    "violated_cuts",
+]
+
+#: Rounds of the cutting-plane loop (solve, check exactly, cut) before giving up.
+MAX_ROUNDS = 200
+
+
+def _geom(b):
+    """The bound whose model the authority rows are built on (``b.auth`` or ``b``)."""
+    auth = getattr(b, "auth", None)
+    return b if auth is None else auth
+
+
+#: Per-system constants kept for the last few failed systems (exact reuse, keyed on bytes).
+_SYSTEMS: OrderedDict = OrderedDict()
+#: A pass of the MDAO loop sizes about 15 distinct live systems, two kinds of entry each
+#: (initial pool, signs): 64 keeps one pass's, not a whole loop's.
+_SYSTEM_CACHE = 64
+
+
+def system_memo(kind, arrays, build, *options):
+    """``build()`` for these exact arrays and options, reused while among the last few asked.
+
+    The key is the arrays' shapes, dtypes and bytes, so only identical inputs share a
+    result (as ``facet_geometry.facet_geometry``); results are read-only by convention. ``build``
+    must depend on nothing but the arrays, the options and functions of them (such as
+    a bound's ``geo``, which is ``facet_geometry`` of its Bl, Bnl, lower, upper).
+    """
+    key = (kind, options, *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
+    hit = _SYSTEMS.get(key)
+    if hit is None:
+        hit = _SYSTEMS[key] = build()
+        if len(_SYSTEMS) > _SYSTEM_CACHE:
+            _SYSTEMS.popitem(last=False)
+    else:
+        _SYSTEMS.move_to_end(key)
+    return hit
+
+
+def first_unique_rows(keys: np.ndarray) -> np.ndarray:
+    """Index of the first occurrence of each distinct row, rows in lexicographic order.
+
+    The ``return_index`` of ``np.unique(keys, axis=0)`` (a stable lexicographic sort,
+    then the first row of each run of equal rows), without its structured-dtype detour.
+    """
+    if keys.shape[0] == 0:
+        return np.zeros(0, dtype=np.intp)
+    order = np.lexsort(keys.T[::-1])  # last key primary: lexicographic by column 0 first
+    ks = keys[order]
+    new = np.empty(len(ks), dtype=bool)
+    new[0] = True
+    np.any(ks[1:] != ks[:-1], axis=1, out=new[1:])
+    return order[new]
+
+
+def _breakpoint_directions(b):
+    """Fixed directions at which a 2-D degenerate subset's minimum can lie (problem docstring, 3.)."""
+    sub = b.geo.sub
+    if b.degenerate != "min" or sub.deg2.size == 0:
+        return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
+    T = np.einsum("qnk,nj->qkj", sub.N2, np.hstack([b.Bl, b.Bnl]))  # (q, 2, 2m)
+    norm = np.linalg.norm(T, axis=1)
+    q, j = np.nonzero(norm > 1e-12 * max(norm.max(initial=0.0), 1e-300))
+    zeta = np.stack([-T[q, 1, j], T[q, 0, j]], axis=1) / norm[q, j, None]
+    Z = np.einsum("qnk,qk->qn", sub.N2[q], zeta)
+    Z = Z * np.where(Z[np.arange(len(Z)), np.argmax(np.abs(Z), axis=1)] < 0, -1.0, 1.0)[:, None]
+    keys = np.column_stack([sub.deg2[q], np.round(Z, 12)])
+    first = first_unique_rows(keys)
+    return Z[first], sub.deg2[q][first]
+
+
+@dataclass
+class CutPool:
+    """Rows G K ≥ g of the authority requirement, over the live sizing factors.
+
+    Two rows per facet pair, d(K) = W·K − |F·K − c| ≥ r written as
+    (W − F)·K ≥ r − c and (W + F)·K ≥ r + c (eq 43 with the requirement r = α ρ_ref).
+
+    Attributes
+    ----------
+    G : ndarray, shape (rows, live factors)
+        Row coefficients.
+    g : ndarray, shape (rows,)
+        Right-hand sides.
+    cuts : int
+        Facet pairs added as cuts.
+    version : int
+        Bumped at every change of the rows (a solution solved against an older
+        version is stale).
+    """
+
+    G: np.ndarray
+    g: np.ndarray
+    cuts: int = 0
+    version: int = 0
+    _over: tuple = field(default=(), repr=False, compare=False)
+    #: (G, {mask bytes: split}) shared by the pools built on the same read-only G
+    _splits: tuple = field(default=(), repr=False, compare=False)
+
+    def add(self, W, F, c, r):
+        """Add the two rows of each facet pair (W, F, c) for the requirement r (a cut)."""
+        self.G = np.vstack([self.G, W - F, W + F])
+        self.g = np.concatenate([self.g, r - c, r + c])
+        self.cuts += len(c)
+        self.version += 1
+
+    def over(self, resize) -> ResizableRows:
+        """The rows split by whether they involve a resizable factor (:class:`ResizableRows`).
+
+        Kept until the pool or the mask changes; the g-independent part is shared with
+        the other pools on the same (read-only) G.
+        """
+        key = (self.version, self.G.shape, resize.tobytes())
+        if self._over and self._over[0] == key:
+            return self._over[1]
+        if self._splits and self._splits[0] is self.G:
+            split = self._splits[1].get(key[2])
+            if split is None:
+                split = self._splits[1][key[2]] = _split(self.G, resize)
+        else:
+            split = _split(self.G, resize)
+        rows, G_R, involved, frozen_sum = split
+        out = ResizableRows(rows, G_R, self.g[rows] - frozen_sum[rows], involved, frozen_sum)
+        self._over = (key, out)
+        return out
+
+
+def _split(G, resize):
+    """(rows, G over k_R, involved mask, Σ_frozen G) of :meth:`CutPool.over`, read-only."""
+    R = resize.nonzero()[0]
+    involved = np.any(G[:, R] != 0, axis=1)
+    rows = involved.nonzero()[0]
+    out = rows, G[rows][:, R], involved, G[:, ~resize].sum(axis=1)
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
+@dataclass(frozen=True)
+class ResizableRows:
+    """A pool's rows over the resizable factors k_R, the frozen ones at 1.
+
+    Row i of G K ≥ g reads G_R,i · k_R ≥ g_i − Σ_{j frozen} G_ij.
+
+    Attributes
+    ----------
+    rows : ndarray of int
+        The rows with a resizable factor (``involved``), in pool order.
+    G : ndarray (len(rows), n_R)
+        Their coefficients on k_R.
+    rhs : ndarray (len(rows),)
+        g_i − Σ_{j frozen} G_ij on those rows.
+    involved : ndarray of bool (pool rows,)
+    frozen_sum : ndarray (pool rows,)
+        Σ_{j frozen} G_ij of every row (the row's value when no factor is resizable).
+    """
+
+    rows: np.ndarray
+    G: np.ndarray
+    rhs: np.ndarray
+    involved: np.ndarray
+    frozen_sum: np.ndarray
+
+
+def _static_rows(b):
+    """The K- and u0-independent part of the initial pool, kept per system.
+
+    ``(G, Z, splits)``: the rows G (regular facets, then breakpoint directions), the
+    directions Z (their right-hand sides need Zᵀu0') and a store for
+    :meth:`CutPool.over`'s splits of G.
+    """
+    geo = b.geo
+
+    def build():
+        G = np.vstack([geo.W - geo.F, geo.W + geo.F])
+        Z, deg = _breakpoint_directions(b)
+        if len(Z):
+            comp = geo.sub.complement[~geo.regular][deg]
+            W, F = direction_rows(geo, b.Bl, b.Bnl, Z, comp)
+            G = np.vstack([G, W - F, W + F])
+        G.setflags(write=False)
+        return G, Z, {}
+
+    # the breakpoint function is part of the key (tests replace it)
+    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate, _breakpoint_directions)
+
+
+def initial_pool(b) -> CutPool:
+    """The pool before any cut: the regular facets' rows and those of the breakpoint directions.
+
+    Parameters
+    ----------
+    b : bound case
+        The case bound by :func:`ftsizing.sizing.problem.bind` (``b.auth`` used when set).
+
+    Returns
+    -------
+    CutPool
+    """
+    b = _geom(b)
+    r = b.required
+    G, Z, splits = _static_rows(b)
+    c = b.geo.xi @ b.u
+    if not len(Z):
+        return CutPool(G, np.concatenate([r - c, r + c]), _splits=(G, splits))
+    cz = Z @ b.u
+    return CutPool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1, _splits=(G, splits))
+
+
+def violated_cuts(b, K_live: np.ndarray, tol: float):
+    """Exact degenerate-subset check at K: rows of the violated worst directions, or None.
+
+    Parameters
+    ----------
+    b : bound case
+        As for :func:`initial_pool`.
+    K_live : ndarray
+        Sizing factors of the live columns.
+    tol : float
+        Absolute tolerance on the requirement.
+
+    Returns
+    -------
+    tuple or None
+        (W, F, c) of the violated directions, for :meth:`CutPool.add`; None when none is.
+    """
+    b = _geom(b)
+    if b.degenerate != "min" or b.geo.regular.all():
+        return None
+    vals, dirs = degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
+    bad = np.flatnonzero(vals < b.required - tol)
+    if bad.size == 0:
+        return None
+    comp = b.geo.sub.complement[~b.geo.regular][bad]
+    W, F = direction_rows(b.geo, b.Bl, b.Bnl, dirs[bad], comp)
+    return W, F, dirs[bad] @ b.u
+
+
+def authority_infeasibility(b, pool: CutPool, tol: float) -> str | None:
+    """A reason when the requirement cannot be met whatever the sizing, else None.
+
+    Parameters
+    ----------
+    b : bound case
+        As for :func:`initial_pool`.
+    pool : CutPool
+        Its rows.
+    tol : float
+        Absolute tolerance on the requirement.
+
+    Returns
+    -------
+    str or None
+        Rank below n, or a facet short of the requirement with no resizable effector.
+    """
+    b = _geom(b)
+    if not b.geo.full_rank:
+        return (
+            f"the live effectors span fewer than {b.u.size} axes: the index is 0 for every K "
+            f"(required {b.required:.4g})"
+        )
+    over = pool.over(b.resize)
+    value = over.frozen_sum
+    bad = (~over.involved & (value < pool.g - tol)).nonzero()[0]
+    if bad.size:
+        return (
+            f"a facet's distance falls short of the requirement {b.required:.4g} by "
+            f"{(pool.g - value)[bad].max():.4g} and none of its effectors may be resized"
+        )
+    return None
+
+
+def infeasible_reason(b) -> str:
+    """Why no sizing within the caps meets the requirement: the largest reachable index.
+
+    Parameters
+    ----------
+    b : bound case
+        As for :func:`initial_pool`.
+
+    Returns
+    -------
+    str
+        The message, with :func:`~ftsizing.controllability.max_xacai.max_xacai` within the caps.
+    """
+    b = _geom(b)
+    cap = np.where(np.isfinite(b.caps), b.caps, 1e3)
+    best = max_xacai(b.Bl, b.Bnl, b.lower, b.upper, b.u, k_cap=cap, frozen=~b.resize, degenerate=b.degenerate)
+    within = "within the caps" if np.all(np.isfinite(b.caps)) else "even with K up to 1000 where uncapped"
+    return (
+        f"no sizing factors {within} reach {b.index.upper()} >= {b.required:.4g}: the largest "
+        f"reachable is {best.value:.4g}"
+    )
