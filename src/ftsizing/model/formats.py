@@ -11,19 +11,18 @@ from __future__ import annotations
 import json
 
 from ftsizing.io.errors import InputError
-from ftsizing.model.design_inputs import UNITS, VARIABLES, ConfigurationSpec
-from ftsizing.model.scenario import COMMANDS, _Scenario
-from ftsizing.model.scheduled import _ScheduledSpec
-from ftsizing.model.vehicle import _VehicleSpec
+from ftsizing.model.design_inputs import UNITS, VARIABLES
+from ftsizing.model.scenario import COMMANDS
+from ftsizing.model.schema import ConfigurationSpec, ScenarioSpec, ScheduledSpec, VehicleSpec
 
 __all__ = ["KINDS", "json_schema", "markdown_reference"]
 
 #: Each file kind and the schema of its top level.
 KINDS = {
-    "model": _VehicleSpec,
-    "scheduled-model": _ScheduledSpec,
+    "model": VehicleSpec,
+    "scheduled-model": ScheduledSpec,
     "configuration-model": ConfigurationSpec,
-    "scenario": _Scenario,
+    "scenario": ScenarioSpec,
 }
 
 _TITLES = {

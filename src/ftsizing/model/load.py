@@ -8,7 +8,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource, read_yaml, validate
 from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.scheduled import ScheduledVehicle, scheduled_vehicle_from_data
-from ftsizing.model.vehicle import Vehicle, _VehicleSpec, vehicle_from_spec
+from ftsizing.model.vehicle import Vehicle, VehicleSpec, vehicle_from_spec
 
 __all__ = ["as_vehicle", "load_vehicle"]
 
@@ -41,7 +41,7 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle | ScheduledVehicle:
     if isinstance(data, dict) and "configuration" in data:
         config = configuration_from_data(data, source=str(path))
         return config.at_condition(config.conditions[0])
-    spec = validate(_VehicleSpec, data, path)
+    spec = validate(VehicleSpec, data, path)
     return vehicle_from_spec(spec, source=str(path))
 
 

@@ -146,7 +146,7 @@ class _Entry(StrictModel):
         return self
 
 
-class _Scenario(StrictModel):
+class ScenarioSpec(StrictModel):
     name: str
     description: str = ""
     vehicle: str | None = None
@@ -507,7 +507,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     path = find_resource(name_or_path, "scenarios")
     data = read_yaml(path)
     _not_a_model(data, path)
-    spec = validate(_Scenario, data, path)
+    spec = validate(ScenarioSpec, data, path)
     src = str(path)
     written = [spec.vehicle] if spec.vehicle else list(spec.vehicles)
     vehicles, aliases = {}, {}
@@ -583,7 +583,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     return scenario
 
 
-def _add_conditions(scenario: Scenario, spec: _Scenario) -> None:
+def _add_conditions(scenario: Scenario, spec: ScenarioSpec) -> None:
     """``condition_table:`` after ``conditions:``; each vehicle checked at each condition now."""
     src = scenario.source
     explicit = scenario.conditions

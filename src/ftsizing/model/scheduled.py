@@ -93,7 +93,7 @@ class _Effector(StrictModel):
         return self
 
 
-class _ScheduledSpec(StrictModel):
+class ScheduledSpec(StrictModel):
     name: str
     description: str = ""
     source: str = ""
@@ -315,7 +315,7 @@ class ScheduledVehicle:
         )
 
 
-def _limits(spec: _ScheduledSpec, ls: _LimitSet) -> tuple[np.ndarray, np.ndarray]:
+def _limits(spec: ScheduledSpec, ls: _LimitSet) -> tuple[np.ndarray, np.ndarray]:
     lo, hi = [], []
     for e in spec.effectors:
         if e.group == "surface":
@@ -329,7 +329,7 @@ def _limits(spec: _ScheduledSpec, ls: _LimitSet) -> tuple[np.ndarray, np.ndarray
 
 def scheduled_vehicle_from_data(data: dict, source: str | None = None) -> ScheduledVehicle:
     """Validate a parsed ``schedule:`` model file and build the :class:`ScheduledVehicle`."""
-    spec = validate(_ScheduledSpec, data, source)
+    spec = validate(ScheduledSpec, data, source)
     names = [e.name for e in spec.effectors]
     K = len(spec.schedule.speeds_m_s)
     D = np.zeros((K, 6, len(names)))

@@ -645,7 +645,7 @@ class _NominalEffort(StrictModel):
         return self
 
 
-class _VehicleSpec(StrictModel):
+class VehicleSpec(StrictModel):
     """A vehicle model file (``models/*.yaml``): effectors, mass properties, flight condition."""
 
     name: str = Field(description="the vehicle's name; scenarios and results know it by this")
@@ -737,7 +737,7 @@ def _check_partner(e, by_name: dict, field: str) -> None:
         )
 
 
-def _nominal_effort(spec: _VehicleSpec) -> np.ndarray:
+def _nominal_effort(spec: VehicleSpec) -> np.ndarray:
     ne = spec.nominal_effort
     fc = spec.flight_condition
     u0 = np.zeros(6)
@@ -769,7 +769,7 @@ def rigid_body_state_matrix(speed: float, g: float) -> np.ndarray:
     return A
 
 
-def vehicle_from_spec(spec: _VehicleSpec, source: str | None = None) -> Vehicle:
+def vehicle_from_spec(spec: VehicleSpec, source: str | None = None) -> Vehicle:
     """Build a :class:`Vehicle` from a validated file specification."""
     effectors = []
     for e in spec.effectors:
