@@ -9,6 +9,10 @@ A module may import its own subpackage and any layer below its own; two
 subpackages of one layer (sizing and allocation, mdao, plots and report, plugin and cli)
 do not import each other. The package's ``__init__`` is the public facade: it
 may import anything, and nothing inside the package imports it.
+
+Private names stay private: a name with one leading underscore belongs to its
+module, and a module whose name starts with one (``controllability/_numba_cache.py``)
+to its package; what another module needs is public (documented, in ``__all__``).
 """
 
 from __future__ import annotations
@@ -292,4 +296,165 @@ def f(index, study, r, m, method):
         "10: compares with acai",
         "13: match case xacai",
         "15: dispatch table on exact, xacai",
+    ]
+
+
+# ------------------------------------------------------------ private names
+#: Modules that still reach into private names, to be emptied when they are fixed (each
+#: entry must still offend: a stale one fails ``test_the_allow_list_holds_only_offenders``).
+#: Temporary: the FAST-UAV hybrid plug-in is being moved into a package of its own,
+#: which fixes its imports of ``mdao._base`` and of ``fastuav_hybrid_model``'s helpers.
+PRIVATE_ALLOWED = frozenset({"ftsizing.plugin.fastuav_hybrid"})
+
+
+def _private(name: str) -> bool:
+    """One leading underscore: private (``_x``, ``_Spec``); a dunder (``__all__``) is not."""
+    return name.startswith("_") and not name.startswith("__")
+
+
+def _private_module_reach(importer: str, target: str) -> str | None:
+    """The private module of ``target`` that ``importer`` may not reach, if any.
+
+    A module ``pkg._m`` is private to the package ``pkg``: modules of ``pkg`` and of its
+    subpackages may import it, no other.
+    """
+    parts = target.split(".")
+    for i, part in enumerate(parts):
+        if _private(part):
+            owner = ".".join(parts[:i])
+            if importer != owner and not importer.startswith(owner + "."):
+                return ".".join(parts[: i + 1])
+    return None
+
+
+def private_reaches(name: str, source: str, *, package: bool = False) -> list[str]:
+    """Where module ``name`` (its ``source``) uses another module's private names (``line: what``).
+
+    Covered: ``from M import _x`` with M another ftsizing module (a private module of
+    the importer's own package excepted); an ``import`` or ``from`` of another
+    subpackage's private module (``ftsizing.mdao._base`` outside ``ftsizing.mdao``);
+    and an attribute ``m._x`` where ``m`` is a name an import bound to an ftsizing
+    module (``from ftsizing.controllability import authority``, ``import ... as m``,
+    ``ftsizing.a.b._x`` after ``import ftsizing.a.b``). Not covered, on purpose:
+    private attributes of objects (``self._x``, a class's), names outside ftsizing
+    (numba's internals), and a module's own private names.
+    """
+    pkg = name if package else name.rpartition(".")[0]
+    tree = ast.parse(source)
+    found, bound = [], {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.split(".")[0] != "ftsizing":
+                    continue
+                if reach := _private_module_reach(name, alias.name):
+                    found.append((node.lineno, f"imports {reach}"))
+                bound[alias.asname or "ftsizing"] = alias.name if alias.asname else "ftsizing"
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".")[: len(pkg.split(".")) - node.level + 1]
+                module = ".".join([*base, node.module] if node.module else base)
+            else:
+                module = node.module or ""
+            if module.split(".")[0] != "ftsizing":
+                continue
+            if reach := _private_module_reach(name, module):
+                found.append((node.lineno, f"imports from {reach}"))
+                continue
+            for alias in node.names:
+                full = f"{module}.{alias.name}"
+                if full in MODULES:  # a module: private to its package, if private at all
+                    bound[alias.asname or alias.name] = full
+                    if reach := _private_module_reach(name, full):
+                        found.append((node.lineno, f"imports {reach}"))
+                elif _private(alias.name) and module != name:
+                    found.append((node.lineno, f"imports {alias.name} from {module}"))
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Attribute):  # inner ones (``a.b`` of ``a.b._c``) find a part
+            continue
+        chain, root = [], node
+        while isinstance(root, ast.Attribute):
+            chain.append(root.attr)
+            root = root.value
+        if not isinstance(root, ast.Name) or root.id not in bound:
+            continue
+        module = bound[root.id]
+        for attr in reversed(chain):  # walk down the modules, stop at the first other name
+            if f"{module}.{attr}" in MODULES:
+                module = f"{module}.{attr}"
+                if reach := _private_module_reach(name, module):
+                    found.append((node.lineno, f"uses {reach}"))
+                    break
+                continue
+            if _private(attr) and module != name:
+                found.append((node.lineno, f"uses {attr} of {module}"))
+            break
+    return [f"{line}: {what}" for line, what in sorted(set(found))]
+
+
+def _private_offenders() -> dict[str, list[str]]:
+    out = {}
+    for name, path in MODULES.items():
+        hits = private_reaches(name, path.read_text(encoding="utf-8"), package=path.name == "__init__.py")
+        if hits:
+            out[name] = hits
+    return out
+
+
+def test_no_module_uses_another_modules_private_names():
+    """A name with one leading underscore is its module's; a module ``_m``, its package's."""
+    offenders = _private_offenders()
+    assert {k: v for k, v in offenders.items() if k not in PRIVATE_ALLOWED} == {}
+
+
+def test_the_allow_list_holds_only_offenders():
+    assert PRIVATE_ALLOWED <= set(_private_offenders())
+
+
+def test_the_private_name_check_catches_planted_reaches():
+    planted = """
+from ftsizing.controllability.authority import _check_problem, xacai, __all__
+from ftsizing.mdao._base import for_case
+from ftsizing.mdao import _base
+import ftsizing.controllability._lp as lp
+from ftsizing.controllability import authority, kernel as kn
+from ..mdao import _private_helper
+from ftsizing.sizing import _own_package_name
+import ftsizing.controllability.authority
+
+def f():
+    authority._geometry(1)
+    kn._circle_min
+    ftsizing.controllability.authority._balanced(2)
+    authority.xacai(3)
+    self._x, other._y, np._z, authority.__doc__
+"""
+    assert private_reaches("ftsizing.sizing.exact", planted) == [
+        "2: imports _check_problem from ftsizing.controllability.authority",
+        "3: imports from ftsizing.mdao._base",
+        "4: imports ftsizing.mdao._base",
+        "5: imports ftsizing.controllability._lp",
+        "7: imports _private_helper from ftsizing.mdao",
+        "8: imports _own_package_name from ftsizing.sizing",
+        "12: uses _geometry of ftsizing.controllability.authority",
+        "13: uses _circle_min of ftsizing.controllability.kernel",
+        "14: uses _balanced of ftsizing.controllability.authority",
+    ]
+
+
+def test_a_private_module_is_its_packages():
+    """Within its package (and its subpackages) a private module may be imported and used."""
+    own = """
+from ftsizing.controllability import _numba_cache
+from ftsizing.controllability._numba_cache import ensure_cache_dir
+from ftsizing.controllability.authority import _xacai_arrays  # not in another module: see below
+_numba_cache.ensure_cache_dir()
+"""
+    assert private_reaches("ftsizing.controllability.kernel", own) == [
+        "4: imports _xacai_arrays from ftsizing.controllability.authority"
+    ]
+    assert private_reaches("ftsizing.controllability.authority", own) == []  # its own name
+    assert private_reaches("ftsizing.mdao.drivers.run", "from ftsizing.mdao._base import for_case") == []
+    assert private_reaches("ftsizing.plugin.fastuav", "from ftsizing.mdao._base import for_case") == [
+        "1: imports from ftsizing.mdao._base"
     ]
