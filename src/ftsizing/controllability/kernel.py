@@ -485,6 +485,20 @@ def balance(Bl, Bnl, lower, upper, u0):
     and u0 are divided by s = 2^e_s: the limits in one step, ``ldexp(limit, e_j - e_s)``,
     so that limits near the largest float (±1e308) do not overflow on the way (the same
     numbers as two steps wherever those do not overflow).
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness.
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+
+    Returns
+    -------
+    tuple
+        (Bl, Bnl, lower, upper, u0) balanced, and s.
     """
     n, m = Bl.shape
     Bl2, Bnl2 = np.empty((n, m)), np.empty((n, m))

@@ -61,6 +61,22 @@ def system_memo(kind, arrays, build, *options):
     result (as ``facet_geometry.facet_geometry``); results are read-only by convention. ``build``
     must depend on nothing but the arrays, the options and functions of them (such as
     a bound's ``geo``, which is ``facet_geometry`` of its Bl, Bnl, lower, upper).
+
+    Parameters
+    ----------
+    kind : str
+        What is built (``"pool"``, ``"signs"``): part of the key.
+    arrays : sequence of ndarray
+        The arrays the result depends on.
+    build : callable
+        Builds the result, without arguments.
+    *options
+        Hashable options the result depends on too.
+
+    Returns
+    -------
+    object
+        ``build()``'s result, computed or reused.
     """
     key = (kind, options, *((a.shape, a.dtype.str, np.ascontiguousarray(a).tobytes()) for a in arrays))
     hit = _SYSTEMS.get(key)
@@ -78,6 +94,16 @@ def first_unique_rows(keys: np.ndarray) -> np.ndarray:
 
     The ``return_index`` of ``np.unique(keys, axis=0)`` (a stable lexicographic sort,
     then the first row of each run of equal rows), without its structured-dtype detour.
+
+    Parameters
+    ----------
+    keys : ndarray, shape (rows, columns)
+        The rows to deduplicate.
+
+    Returns
+    -------
+    ndarray of intp
+        Indices into ``keys``, one per distinct row.
     """
     if keys.shape[0] == 0:
         return np.zeros(0, dtype=np.intp)
@@ -134,7 +160,17 @@ class CutPool:
     _splits: tuple = field(default=(), repr=False, compare=False)
 
     def add(self, W, F, c, r):
-        """Add the two rows of each facet pair (W, F, c) for the requirement r (a cut)."""
+        """Add the two rows of each facet pair for the requirement r (a cut): (W ∓ F)·K ≥ r ∓ c.
+
+        Parameters
+        ----------
+        W, F : ndarray, shape (q, live factors)
+            The pairs' half-widths and centre projections (:func:`violated_cuts`).
+        c : ndarray, shape (q,)
+            Their normals' projections of u0'.
+        r : float
+            The requirement α ρ_ref.
+        """
         self.G = np.vstack([self.G, W - F, W + F])
         self.g = np.concatenate([self.g, r - c, r + c])
         self.cuts += len(c)
@@ -145,6 +181,15 @@ class CutPool:
 
         Kept until the pool or the mask changes; the g-independent part is shared with
         the other pools on the same (read-only) G.
+
+        Parameters
+        ----------
+        resize : ndarray of bool, shape (live factors,)
+            Which sizing factors may be resized (the others are held at 1).
+
+        Returns
+        -------
+        ResizableRows
         """
         key = (self.version, self.G.shape, resize.tobytes())
         if self._over and self._over[0] == key:

@@ -69,7 +69,29 @@ def constraint_system(b, lo_s, hi_s, G_R, rhs, n_e=0, n_extra=0):
     hi_s,i ≠ 0, then w_i − lo_s,i k_i ≥ 0 for those with lo_s,i ≠ 0; then the
     authority rows G_R k_R ≥ rhs; then ``n_extra`` rows left to the caller (zero,
     bounds unset), from row ``r0``. The e columns have zero coefficients and
-    0 ≤ e ≤ ∞. Returns ``A, lo, hi, r0`` (lo, hi over [x; A x]).
+    0 ≤ e ≤ ∞.
+
+    Parameters
+    ----------
+    b : bound case
+        The case bound by :func:`ftsizing.sizing.problem.bind`.
+    lo_s, hi_s : ndarray, shape (live effectors,)
+        The sign pattern's half-ranges of δ.
+    G_R, rhs : ndarray
+        Authority rows over k_R and their right-hand sides (:meth:`CutPool.over`).
+    n_e : int, optional
+        Extra columns e.
+    n_extra : int, optional
+        Extra rows left to the caller.
+
+    Returns
+    -------
+    A : ndarray
+        The rows.
+    lo, hi : ndarray
+        Bounds over [x; A x].
+    r0 : int
+        The first of the caller's rows.
     """
     ml = b.lower.size
     R = b.resize.nonzero()[0]
@@ -243,9 +265,25 @@ QP_FLAGS = {
 def solve_exact(b, mode, lam, eps, tol):
     """Certified global optimum of eq 52 over every sign pattern (:mod:`~ftsizing.sizing.problem`, 4.).
 
-    Returns ``(solution or None, status, reason, stats)``; ``tol`` is absolute.
     :func:`ftsizing.sizing.sign_bnb.solve_exact_bnb` finds the same optimum by branch
     and bound; this enumeration is its reference.
+
+    Parameters
+    ----------
+    b : bound case
+        The case bound by :func:`ftsizing.sizing.problem.bind`.
+    mode : {'weighted', 'lexicographic'}
+        How eq 52's terms are combined (:func:`solve_pattern`).
+    lam, eps : float
+        Weights of the energy and sizing terms.
+    tol : float
+        Absolute tolerance on the authority requirement.
+
+    Returns
+    -------
+    tuple
+        ``(solution or None, status, reason, stats)``: status ``'optimal'``,
+        ``'infeasible'`` or ``'failed'``, stats the patterns, QPs and cuts counted.
     """
     pool = initial_pool(b)
     patterns = list(sign_patterns(b.Bnl, b.lower, b.upper))
