@@ -48,7 +48,7 @@ def _old_breakpoint_directions(b):
     def np_unique_first(keys):
         return np.unique(keys, axis=0, return_index=True)[1]
 
-    with mock.patch.object(exact, "first_unique_rows", np_unique_first):
+    with mock.patch.object(cut_pool, "first_unique_rows", np_unique_first):
         return _breakpoint_directions(b)
 
 
