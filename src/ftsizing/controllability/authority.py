@@ -21,7 +21,9 @@ Conventions that reproduce the sizing paper (README.md lists them too):
 * Du's sign rule: if any d_k < 0 the index is −min |d_k|;
 * an effectiveness matrix of rank < n has no interior: the index is 0.
 
-Its maximum over sizing factors is :mod:`~ftsizing.controllability.max_xacai`; the rank
+The geometry that depends on neither u0 nor the sizing factors (W, F and the
+degenerate subsets' minima) is :mod:`~ftsizing.controllability.facet_geometry`; the
+maximum over sizing factors is :mod:`~ftsizing.controllability.max_xacai`; the rank
 tests are :mod:`~ftsizing.controllability.rank`.
 """
 
