@@ -44,6 +44,7 @@ from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
 single_node_transport()  # before OpenMDAO imports mpi4py (MPI_Init) under mpirun
 
+from ftsizing.mdao._base import vehicle_from_arrays  # noqa: E402
 from ftsizing.mdao.boxes.effectiveness import ControlEffectiveness  # noqa: E402
 from ftsizing.mdao.boxes.failure_rank import FailureTrimAndRank  # noqa: E402
 from ftsizing.mdao.boxes.initial_sizing import InitialEffectorSizing  # noqa: E402
@@ -74,4 +75,5 @@ __all__ = [
     "load_setup",
     "run_mdao",
     "setup_from_study",
+    "vehicle_from_arrays",
 ]

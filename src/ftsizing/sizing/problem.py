@@ -29,7 +29,7 @@ Exact solution:
    ends of an arc at most π long and so on all of it (the |cᵀξ| kink is
    concave). Those directions do not depend on K: they give exact cuts up
    front. Anything they miss (null spaces of dimension ≥ 3, a requirement ≤ 0,
-   a subset without live terms) is caught by the exact check of ``authority._degenerate_distances``:
+   a subset without live terms) is caught by the exact check of ``facet_geometry.degenerate_distances``:
    the worst direction is added as a cut and the QP solved again.
 4. Each sign pattern is then one convex QP (DAQP, a dual active-set solver);
    patterns are solved against the current cut pool (relaxations, i.e. lower
@@ -49,7 +49,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ftsizing.controllability.authority import _geometry, xacai
+from ftsizing.controllability.authority import xacai
+from ftsizing.controllability.facet_geometry import facet_geometry
 from ftsizing.controllability.indices import DEFAULT_INDEX, INDICES, IndexDefinition, get_index
 from ftsizing.io.checks import as_float
 from ftsizing.io.errors import InputError
@@ -57,7 +58,7 @@ from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.model.vehicle import Vehicle
-from ftsizing.sizing.exact import _best, solve_exact
+from ftsizing.sizing.exact import best_pattern, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
 __all__ = ["EPSILON", "INDICES", "LAMBDA", "SizingResult", "size_case"]
@@ -217,7 +218,7 @@ class _Bound:
     index: str
     degenerate: str
     geo: object
-    auth: object = None  # the bound whose model the authority rows use (sizing.exact._geom)
+    auth: object = None  # the bound whose model the authority rows use (sizing.cut_pool)
 
     @property
     def live_names(self) -> list[str]:
@@ -319,7 +320,7 @@ def bind(
         alpha * rho_ref,
         rec.name,
         degenerate,
-        _geometry(sBl, sBnl, lo, hi),
+        facet_geometry(sBl, sBnl, lo, hi),
     )
 
 
@@ -647,7 +648,7 @@ def branch_bounds(b: _Bound):
     ``b`` with that model as its authority model."""
     for pattern, arms, lo, hi in b.record.sizing_models(b.Bl, b.Bnl, b.lower, b.upper):
         Z = np.zeros_like(arms)
-        auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=_geometry(arms, Z, lo, hi))
+        auth = replace(b, Bl=arms, Bnl=Z, lower=lo, upper=hi, geo=facet_geometry(arms, Z, lo, hi))
         yield pattern, replace(b, auth=auth)
 
 
@@ -666,7 +667,7 @@ def _solve_branches(b, solve, mode, lam, eps, tol):
             failed.append(reason)
         else:
             reasons.append(reason)
-    i = _best(sols, mode, lam, eps)
+    i = best_pattern(sols, mode, lam, eps)
     if i is None:
         if failed:
             return None, "failed", failed[0], total

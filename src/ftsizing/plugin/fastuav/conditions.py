@@ -29,7 +29,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.indices import get_index, index_names
 from ftsizing.io.errors import InputError
-from ftsizing.mdao._base import vehicle_from_arrays
+from ftsizing.mdao import vehicle_from_arrays
 from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav.multirotor import rotor_loss_margins, spins_from_pattern
