@@ -232,7 +232,8 @@ def scenario_heatmap(study, number: int = 1, index: str | None = None):
     scenario's failed effectors are grey and marked ✕. Rows are the scenarios with a
     resized effector and those not sized (their status in brackets); the others
     (sized, K = 1 throughout) are counted in the title and not drawn: they would be
-    rows of blanks, and every scenario is in ``sizing-scenarios.csv`` and the
+    rows of blanks, and every scenario is in the scenarios CSV (``scenarios.csv`` of
+    ``size``, ``sizing-scenarios.csv`` of ``run``) and the
     report's table. A case with nothing to draw (nothing resized, or no scenario to
     size) is a message, not an empty axis.
     """
@@ -309,7 +310,7 @@ def _heatmap_labels(ax, study, case, number: int, rows: list[str]) -> None:
         f"{study.scenario}: sizing factors K per scenario, case {number} "
         f"(α = {case.alpha:g}, {case.index.upper()}); ✕ failed, blank: K = 1\n"
         f"{len(rows)} of {len(case.results)} scenarios drawn"
-        + (f", {hidden} with K = 1 throughout not drawn (all in sizing-scenarios.csv)" if hidden else ""),
+        + (f", {hidden} with K = 1 throughout not drawn (all in the scenarios CSV)" if hidden else ""),
         fontsize=9,
     )
 

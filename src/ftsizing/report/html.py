@@ -236,6 +236,15 @@ def _k_colour(k, top: float) -> str:
 _NOT_SIZED = "not sized: no scenario met"
 
 
+def _uncontrollable_note(screened) -> str:
+    """``, k uncontrollable (not sized): a, b...`` in bold red, or nothing when every case is."""
+    bad = [str(s.get("failure")) for s in screened if not s.get("controllable")]
+    if not bad:
+        return ""
+    shown = ", ".join(_e(b) for b in bad[:8]) + (", ..." if len(bad) > 8 else "")
+    return f', <strong class="unmet">{len(bad)} uncontrollable (not sized): {shown}</strong>'
+
+
 def _sizing_case(case: dict, labels: dict, names: list[str]) -> str:
     kmax, drivers = case.get("kmax") or {}, dict(case.get("kmax_driver") or {})
     for n, cond in (case.get("kmax_condition") or {}).items():  # a study over conditions
@@ -328,7 +337,7 @@ def _sizing_section(doc: dict) -> str:
     parts = [
         f'<section id="sizing"><h2>Sizing: {_e(doc.get("scenario"))} ({_e(doc.get("vehicle"))})</h2>',
         f"<p>{doc.get('enumerated')} failure scenarios enumerated, {doc.get('controllable')} "
-        f"controllable and sized; ρ_ref = "
+        f"controllable and sized{_uncontrollable_note(screened)}; ρ_ref = "
         f"{_num(doc.get('rho_ref') or doc.get('rho_ref_by_condition'), '{:.4f}')} "
         f"({_e(str(doc.get('index', '')).upper())}).</p>",
     ]
@@ -547,7 +556,7 @@ th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:to
 thead th{background:#eee;cursor:pointer;user-select:none;position:sticky;top:0}
 thead th[data-dir=asc]::after{content:" ▲"}thead th[data-dir=desc]::after{content:" ▼"}
 caption{caption-side:top;text-align:left;font-weight:600;padding:.2em 0}
-td.ok{background:#d8f0d8}td.bad{background:#f6d2d2}td.na{background:#f2f2f2;color:#888}
+strong.unmet{color:#b00000}td.ok{background:#d8f0d8}td.bad{background:#f6d2d2}td.na{background:#f2f2f2;color:#888}
 td.failed{background:#555;color:#fff}td.flat{background:#e6e6e6}
 .reason{color:#7a1010}.warn{color:#9a2a00;font-weight:600}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.8em;color:#555}
