@@ -90,3 +90,22 @@ def test_the_annotation_check_catches_a_planted_gap():
 
     assert unannotated(planted) == ["b", "c"]
     assert unannotated(complete) == []
+
+
+def _listed_and_actual_packages():
+    import tomllib
+
+    root = Path(__file__).resolve().parents[1]
+    listed = set(
+        tomllib.loads((root / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]["packages"]
+    )
+    src = root / "src"
+    actual = {".".join(p.parent.relative_to(src).parts) for p in (src / "ftsizing").rglob("__init__.py")}
+    data = {"ftsizing._models", "ftsizing._scenarios"}  # mapped from models/ and scenarios/
+    return listed - data, actual - data
+
+
+def test_every_subpackage_is_in_the_wheel():
+    """pyproject lists the packages by name: a subpackage left out would be missing from a wheel."""
+    listed, actual = _listed_and_actual_packages()
+    assert sorted(actual - listed) == [] and sorted(listed - actual) == []
