@@ -393,7 +393,7 @@ def test_run_and_doe_on_the_hybrid_in_hover_and_cruise(tmp_path):
     assert m["converged"] and m["fault_tolerance"] == "partial"
     assert [c["name"] for c in m["conditions"]] == ["hover", "cruise"]
     # hover: a lost VTOL rotor leaves no yaw authority, so the cruise cases drive K_max
-    assert {u["failure"] for u in m["unmet"] if u["condition"] == "hover"} == {
+    assert {u["failure"] for u in m["unmet_pairs"] if u["condition"] == "hover"} == {
         f"tau{i}:loss" for i in range(1, 5)
     }
     assert all(p is None or p["condition"] == "cruise" for p in m["driver_pairs"].values())

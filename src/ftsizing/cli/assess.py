@@ -142,7 +142,10 @@ def why_not(study, row) -> str:
     best = row.get(index_fields(row.get("index") or DEFAULT_INDEX)[1])
     flat = row.get("max_xacai_status") == "rank deficient" or (best is not None and best <= 0)
     gap = (_missing(study, row) or _ON_BOUNDARY) if flat else None
-    states = study.vehicles[row["vehicle"]].A.shape[0]
+    vehicle = study.vehicles[row["vehicle"]]
+    if row.get("condition"):  # a scheduled vehicle has its state matrix at a condition only
+        vehicle = study.vehicle_at(row["vehicle"], _condition(study, row["condition"]))
+    states = vehicle.A.shape[0]
     return uncontrollable_reason(row, missing=gap, states=states, rank_tol=study.rank_tol)
 
 
