@@ -79,14 +79,15 @@ DECLARED_PAIRS = [(s, c) for s in SCENARIOS for c in DECLARED[s]]
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario, command", DECLARED_PAIRS)
 def test_declared_command_runs(scenario, command, tmp_path, monkeypatch, capsys):
-    """Each declared command finishes: status 0, or 3 when a requirement is documented as unmet."""
+    """Each declared command finishes: status 0, or 3 when a requirement is not met or a case is
+    uncontrollable (said in the summary)."""
     monkeypatch.chdir(tmp_path)
     status = main(_argv(command, scenario, tmp_path / "r"))
     captured = capsys.readouterr()
     assert status in (0, 3), captured.err
     assert "Traceback" not in captured.err
     if status == 3:
-        assert "NOT MET" in captured.out or "NO CASE SIZED" in captured.out
+        assert any(w in captured.out for w in ("NOT MET", "NO CASE SIZED", "UNCONTROLLABLE:"))
     if command in WRITES_A_DIRECTORY:
         assert (tmp_path / "r").is_dir() and not (tmp_path / "r" / "INCOMPLETE").exists()
 
