@@ -1,5 +1,5 @@
 # FAST-UAV's hybrid VTOL as a design (quadplane configuration): the "hybrid MDO" column of
-# /work/shared/data/fastuav_variables.md (FAST-UAV 0.2.0b0) and its inputs file
+# FAST-UAV 0.2.0b0's documented variables (the hybrid MDO run) and its inputs file
 # problem_inputs_hybrid.xml (taper ratios, cruise 16 m/s at 150 m). Everything marked
 # assumed is not in FAST-UAV (control surfaces, spins, the forward propeller's torque).
 configuration: quadplane

@@ -1,5 +1,5 @@
 # DJI M600-class hexacopter as a design (multirotor configuration): FAST-UAV 0.2's DJI
-# M600 MDO values (/work/shared/data/fastuav_variables.md, problem_outputs_DJI_M600_mdo):
+# M600 MDO values (its documented variables, problem_outputs_DJI_M600_mdo):
 # MTOW 15.42 kg, 6 rotors on 0.489 m arms, 49.7 N takeoff (max) thrust per rotor, the
 # propeller, motor and ESC masses and the arms' mass. Spin PNPNPN. Everything marked
 # assumed is not from FAST-UAV.

@@ -209,8 +209,9 @@ class TimedFailure:
             "limits_deg",
             "rate",
             "rate_deg_s",
+            "onset_s",
+            "end_s",
         }
-        allowed |= {"onset_s", "end_s"}
         if not isinstance(data, dict) or "effector" not in data or "type" not in data:
             raise InputError("expected a mapping with effector and type", source=source, field=field)
         unknown = sorted(set(data) - allowed)
