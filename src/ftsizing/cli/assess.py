@@ -142,11 +142,15 @@ def why_not(study, row) -> str:
     best = row.get(index_fields(row.get("index") or DEFAULT_INDEX)[1])
     flat = row.get("max_xacai_status") == "rank deficient" or (best is not None and best <= 0)
     gap = (_missing(study, row) or _ON_BOUNDARY) if flat else None
-    vehicle = study.vehicles[row["vehicle"]]
-    if row.get("condition"):  # a scheduled vehicle has its state matrix at a condition only
-        vehicle = study.vehicle_at(row["vehicle"], _condition(study, row["condition"]))
-    states = vehicle.A.shape[0]
+    states = _vehicle_of(study, row).A.shape[0]
     return uncontrollable_reason(row, missing=gap, states=states, rank_tol=study.rank_tol)
+
+
+def _vehicle_of(study, row):
+    """The row's vehicle at its condition (a scheduled vehicle has a model at a condition only)."""
+    if row.get("condition"):
+        return study.vehicle_at(row["vehicle"], _condition(study, row["condition"]))
+    return study.vehicles[row["vehicle"]]
 
 
 def _missing(study, row) -> str | None:
@@ -154,9 +158,7 @@ def _missing(study, row) -> str | None:
     from ftsizing.controllability.reasons import missing_authority
     from ftsizing.model.failures import FailureCase
 
-    vehicle = study.vehicles[row["vehicle"]]
-    if row.get("condition"):
-        vehicle = study.vehicle_at(row["vehicle"], _condition(study, row["condition"]))
+    vehicle = _vehicle_of(study, row)
     fs = FailureCase.parse(row["failure"]).failed_system(vehicle)
     return missing_authority(fs.Bl, fs.Bnl, vehicle.authority_axes)
 
