@@ -47,11 +47,12 @@ SUBCOMMAND_MODULES = [
     "ftsizing.cli.audit",
     "ftsizing.cli.report",
     "ftsizing.cli.derivatives",
+    "ftsizing.cli.simulate",
 ]
 
 
 #: Sub-commands that share their work out over MPI ranks (the others refuse to run on several).
-MPI_COMMANDS = ("doe",)
+MPI_COMMANDS = ("doe", "simulate")
 
 
 def mpi_ranks(environ=None) -> int:
@@ -99,7 +100,8 @@ def main(argv: list[str] | None = None) -> int:
         return _stop(
             f"error: `ftsizing {args.command}` runs in one process, and this is one of {ranks} MPI "
             "ranks: each would do the whole job into the same files. Run it without "
-            "mpirun; `ftsizing doe` is the command that spreads its cases over ranks",
+            "mpirun; `ftsizing doe` and `ftsizing simulate` are the commands that spread their "
+            "cases over ranks",
             EXIT_REFUSED,
         )
     try:

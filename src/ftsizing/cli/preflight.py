@@ -17,6 +17,8 @@ command        its set-up, beyond loading the scenario (every section typed, eve
 ``doe``        the MDAO loop's set-up, built; the DOE variables' names and units
 ``evaluate``   speeds, limits, allocators and fault sets of ``evaluation:``
 ``audit``      every scenario the ``audit:`` section names
+``simulate``   the ``simulation:`` section: allocator and options, failures against
+               the vehicle, the control law's gain
 =============  =====================================================================
 """
 
@@ -105,6 +107,12 @@ def _audit(study, options) -> None:
             check_references(sized, ix)
 
 
+def _simulate(study, options) -> None:
+    from ftsizing.dynamics.scenario_runs import prepare
+
+    prepare(study)
+
+
 #: Command -> its set-up ``f(study, options)``, raising InputError on the first problem.
 COMMAND_SETUPS = {
     "assess": _assess,
@@ -113,6 +121,7 @@ COMMAND_SETUPS = {
     "doe": _doe,
     "evaluate": _evaluate,
     "audit": _audit,
+    "simulate": _simulate,
 }
 
 

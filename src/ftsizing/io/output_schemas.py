@@ -41,6 +41,7 @@ from ftsizing.io.schema_types import (
     one_of,
     string,
 )
+from ftsizing.io.simulation_schemas import CAMPAIGN_CSV, HISTORY_CSV, RUNS_CSV, SIMULATION_JSON
 
 __all__ = [
     "ASSESSMENT_CSV",
@@ -745,6 +746,9 @@ CSV_COLUMNS = {
     "audit-assessment": AUDIT_ASSESSMENT_CSV,
     "audit-kmax": AUDIT_KMAX_CSV,
     "derivatives": DERIVATIVES_CSV,
+    "simulation-runs": RUNS_CSV,
+    "simulation-campaign": CAMPAIGN_CSV,
+    "simulation-history": HISTORY_CSV,
 }
 
 OUTPUT_FILES = (
@@ -782,7 +786,7 @@ OUTPUT_FILES = (
     OutputFile("results.csv", ("evaluate", "evaluate --csv"), "the same rows", columns=RESULTS_CSV),
     OutputFile(
         "run-info.json",
-        ("run", "size", "doe", "evaluate"),
+        ("run", "size", "doe", "evaluate", "simulate"),
         "command, scenario, timings, versions",
         schema=RUN_INFO_JSON,
     ),
@@ -800,6 +804,20 @@ OUTPUT_FILES = (
     ),
     OutputFile(
         "derivatives.csv", ("derivatives --csv",), "the same, one row per effector", columns=DERIVATIVES_CSV
+    ),
+    OutputFile(
+        "simulation.json",
+        ("simulate", "simulate --json"),
+        "closed-loop runs under failures in time: metrics, verdicts, the campaign's summary",
+        schema=SIMULATION_JSON,
+    ),
+    OutputFile("runs.csv", ("simulate", "simulate --csv"), "one row per failure run", columns=RUNS_CSV),
+    OutputFile("campaign.csv", ("simulate",), "one row per campaign scenario", columns=CAMPAIGN_CSV),
+    OutputFile(
+        "history-<n>.csv",
+        ("simulate",),
+        "the time history of failure run n, one row per step",
+        columns=HISTORY_CSV,
     ),
 )
 

@@ -193,7 +193,7 @@ def column_regex(header: str) -> re.Pattern:
 class OutputFile:
     """A file kind a command writes.
 
-    ``pattern``: the file name (``<scenario>`` stands for a scenario name);
+    ``pattern``: the file name (``<scenario>`` stands for a scenario name, ``<n>`` for a number);
     ``commands``: which commands write it; ``schema`` (JSON) or ``columns`` (CSV).
     """
 
@@ -204,5 +204,9 @@ class OutputFile:
     columns: tuple[Column, ...] = ()
 
     def matches(self, name: str) -> bool:
-        rx = re.escape(self.pattern).replace(re.escape("<scenario>"), r"[^/]+")
+        rx = (
+            re.escape(self.pattern)
+            .replace(re.escape("<scenario>"), r"[^/]+")
+            .replace(re.escape("<n>"), r"\d+")
+        )
         return re.fullmatch(rx, name) is not None

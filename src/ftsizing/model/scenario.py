@@ -69,6 +69,7 @@ from ftsizing.model.sections import (
     OutputsSpec,
     SizingSpec,
 )
+from ftsizing.model.simulation_section import SimulationSpec, check_simulation
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["COMMANDS", "FailureEntry", "Scenario", "load_scenario"]
@@ -81,6 +82,7 @@ COMMANDS = {
     "doe": ("mdao", "doe"),
     "evaluate": ("evaluation",),
     "audit": ("audit",),
+    "simulate": ("simulation",),
 }
 _MISSING = {
     "sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
@@ -88,6 +90,7 @@ _MISSING = {
     "doe": "no doe: section (design_variables with lower/upper, generator)",
     "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
     "audit": "no audit: section (scenarios to assess under each index, sizing)",
+    "simulation": "no simulation: section (failures in time, duration_s, latency_s, ...)",
 }
 
 
@@ -167,6 +170,7 @@ class ScenarioSpec(StrictModel):
     doe: DoeSpec | None = None
     evaluation: EvaluationSpec | None = None
     audit: AuditSpec | None = None
+    simulation: SimulationSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
     conditions: list[ConditionSpec] = []
     condition_table: ConditionTable | list[ConditionTable] | None = Field(
@@ -222,6 +226,8 @@ class Scenario:
         How ρ_ref is obtained (``vehicle`` with ``exclude``/``only``, or ``value``).
     sizing, mdao, doe, evaluation, audit : section or None
         The typed sections of :mod:`ftsizing.model.sections`, None where absent.
+    simulation : SimulationSpec or None
+        The ``simulation:`` section (:mod:`ftsizing.model.simulation_section`).
     outputs : OutputsSpec
     conditions : tuple of Condition
         The flight conditions of the study (``conditions:`` then ``condition_table:``);
@@ -251,6 +257,7 @@ class Scenario:
     evaluation: EvaluationSpec | None = None
     outputs: OutputsSpec = field(default_factory=OutputsSpec)
     audit: AuditSpec | None = None
+    simulation: SimulationSpec | None = None
     conditions: tuple[Condition, ...] = ()
     condition_fields: dict = field(default_factory=dict, repr=False)
     _at: dict = field(default_factory=dict, repr=False)
@@ -574,6 +581,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         evaluation=spec.evaluation,
         outputs=spec.outputs,
         audit=spec.audit,
+        simulation=spec.simulation,
         conditions=conditions_from_specs(spec.conditions, source=src),
     )
     _add_conditions(scenario, spec)
@@ -582,6 +590,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     _check_sizing(scenario)
     _check_mdao(scenario)
     _check_doe_bounds(scenario)
+    check_simulation(scenario.simulation, vehicles, aliases, src)
     return scenario
 
 

@@ -4,7 +4,8 @@ Sections appear when their files do: ``run-info.json`` (command, versions, timin
 ``assessment-*.json`` (verdict grids of Tables 3/4 kind, every uncontrollable cell
 with its reason), ``sizing.json`` (K_max with its driving failures, the K heat map
 with numbers), ``mdao.json``/``mdao-history.csv`` (convergence), ``doe.json`` (DOE
-cases), ``results.json`` of ``evaluate`` (coverage against speed) and every figure
+cases), ``results.json`` of ``evaluate`` (coverage against speed), ``simulation.json``
+of ``simulate`` (:mod:`ftsizing.report.simulation`) and every figure
 under ``figures/`` (inlined as base64 PNG, or SVG when there is no PNG). Every
 table is sortable by a click on its header (a few lines of inline script), and
 ``n2.html`` is linked when present.
@@ -22,6 +23,7 @@ from pathlib import Path
 from ftsizing.controllability.reasons import MAX_XACAI_NOTE, uncontrollable_reason
 from ftsizing.io.results import format_k
 from ftsizing.report.run_info import collect_versions
+from ftsizing.report.simulation import simulation_section
 
 __all__ = [
     "MAX_XACAI_NOTE",
@@ -621,11 +623,15 @@ def build_report(folder: str | Path) -> str:
     results = _read_json(folder / "results.json")
     if results and results.get("rows") and "allocator" in results["rows"][0]:
         add("evaluation", "coverage", _evaluation_section(results))
+    simulation = _read_json(folder / "simulation.json")
+    if simulation:
+        add("simulation", "failures in time", simulation_section(simulation))
     add("figures", "figures", _figures_section(folder))
     if (folder / "n2.html").is_file():
         nav.append('<a href="n2.html">N2 diagram (OpenMDAO)</a>')
     scenario = (info or {}).get("scenario_name") or next(
-        (d.get("scenario") for d in (sizing, mdao, doe, results) if d and d.get("scenario")), folder.name
+        (d.get("scenario") for d in (sizing, mdao, doe, results, simulation) if d and d.get("scenario")),
+        folder.name,
     )
     title = f"ftsizing report: {scenario}"
     stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
