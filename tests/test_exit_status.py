@@ -70,7 +70,7 @@ def _invoke(command: str, scenario: str, folder: Path, *extra: str) -> tuple[int
         args = ["assess", scenario, "--json", str(folder / "assess.json")]
     else:
         args = [command, scenario, "--out", str(folder / "out")]
-        if command in ("size", "run", "doe", "evaluate"):
+        if command in ("size", "run", "doe", "evaluate", "simulate"):
             args.append("--no-figures")
     return main([*args, *extra]), folder
 
@@ -124,6 +124,8 @@ def expected_status(command: str, folder: Path) -> int:
         short = _false_verdicts(summary) or _sizing_short(sizing, screening=not own) or loop
     elif command == "doe":
         short = any(r[MET_CASES] == 0 for r in _read(out / "doe.json")["rows"])
+    elif command == "simulate":
+        short = _read(out / "simulation.json")["not_met"]["count"] > 0
     else:  # evaluate and audit compare methods: no requirement of their own
         assert command in ("evaluate", "audit")
         short = False
@@ -154,7 +156,7 @@ def test_every_supported_pair_is_covered(capsys):
     assert set(listed) == set(bundled_names("scenarios"))
     pairs = {(c, n) for n, cs in listed.items() for c in cs if c}
     assert pairs <= set(_targets())
-    assert {c for c, _ in _targets()} == {"assess", "size", "run", "doe", "evaluate", "audit"}
+    assert {c for c, _ in _targets()} == {"assess", "size", "run", "doe", "evaluate", "audit", "simulate"}
     assert SLOW <= set(_targets())  # no stale entry
 
 
@@ -166,7 +168,7 @@ def test_allow_unmet_exits_0_with_the_same_answer(tmp_path, capsys):
     assert "exit status 0: answered" in capsys.readouterr().out  # still counted and named
 
 
-@pytest.mark.parametrize("command", ["assess", "size", "run", "doe"])
+@pytest.mark.parametrize("command", ["assess", "size", "run", "doe", "simulate"])
 def test_allow_unmet_is_one_option_of_every_command_with_a_requirement(command, capsys):
     with pytest.raises(SystemExit):
         main([command, "--help"])

@@ -23,6 +23,7 @@ WORK = [
     "ftsizing.mdao.drivers.doe.run_doe",
     "ftsizing.allocation.study.evaluate_allocators",
     "ftsizing.sizing.audit.audit_index",
+    "ftsizing.dynamics.scenario_runs.run_simulation",
 ]
 WRITES_A_DIRECTORY = {"size", "run", "doe", "evaluate", "audit"}
 

@@ -82,7 +82,9 @@ class GustSpec(StrictModel):
 
 
 class BoundsSpec(StrictModel):
-    """The dynamic verdict's bounds (:class:`ftsizing.dynamics.Bounds`), in the units people use."""
+    """The dynamic verdict's bounds (``ftsizing.dynamics.Bounds``), in the units people use: a run
+    passes when it stays within the envelope, is back within the bands in time, and reaches a
+    new trim at the reference condition."""
 
     max_attitude_deg: float = Field(30.0, gt=0, description="envelope on |φ − φ_ref|, |θ − θ_ref|")
     max_recovery_s: float = Field(2.0, ge=0, description="largest recovery time")
@@ -96,7 +98,9 @@ class BoundsSpec(StrictModel):
 
 
 class CampaignSpec(StrictModel):
-    """A GUAM-style randomised campaign (:func:`ftsizing.dynamics.campaign.random_failures`)."""
+    """A GUAM-style randomised campaign (``ftsizing.dynamics.campaign.random_failures``): per
+    scenario an effector, a type, an onset, a remaining effectiveness or range in 30-98 %, half
+    of them permanent; the same seed gives the same scenarios."""
 
     count: int = Field(ge=1, description="number of scenarios N")
     seed: int = Field(0, ge=0, description="seed of the generator: the same seed, the same scenarios")
@@ -125,7 +129,10 @@ class CampaignSpec(StrictModel):
 
 
 class SimulationSpec(StrictModel):
-    """The ``simulation:`` section: closed-loop runs under failures in time (module docstring)."""
+    """The ``simulation:`` section of ``ftsizing simulate``: one vehicle in closed loop under
+    failures in time (docs/dynamics.md). Each entry of ``failures`` is one run, with its time
+    history; a ``campaign`` draws ``count`` more, kept as metrics and verdicts. Onsets must
+    come before ``duration_s`` and latencies must not exceed it."""
 
     vehicle: str | None = Field(None, description="the vehicle simulated (default: the scenario's first)")
     duration_s: float = Field(5.0, gt=0, description="length of every run, s")
