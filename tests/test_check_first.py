@@ -172,6 +172,12 @@ REFUSALS = {
         lambda folder: _merged("audit_exact_index", "audit", sizing="paper_lock_in_place"),
         "model/scenario.py: require, the scenario audit.sizing names",
     ),
+    "simulation_allocator_unknown": (
+        ["simulate"],
+        "simulation.allocator",
+        lambda folder: _merged("simulate_hybrid_lock", "simulation", allocator="no_such_allocator"),
+        "dynamics/scenario_runs.py: prepare, the allocator",
+    ),
     "out_is_a_file": (
         ["size", "run", "doe"],
         "--out",

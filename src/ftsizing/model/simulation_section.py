@@ -6,11 +6,11 @@ it)::
     simulation:
       vehicle: hybrid_fw_vtol            # default: the scenario's first vehicle
       duration_s: 10                     # default 5
-      step_s: 0.005                      # the flight computer's step (default 5 ms)
+      step_s: 0.005                      # the flight computer's step (the default)
       latency_s: 0.1                     # fault detection latency (one, or one per run)
       allocator: wls_active_set          # any of ftsizing.allocation.ALLOCATORS
       failures:                          # one run each (docs/dynamics.md, failures in time)
-        - rho1:lock@+25deg t=1s
+        - rho1:lock@+25deg t=1.0
         - {effector: rho1, type: runaway, to: max, onset_s: 1.0}
       commands: [{type: doublet, state: phi, amplitude_deg: 5, start_s: 0.5, duration_s: 2}]
       disturbances: [{axis: w, amplitude_m_s: 2, start_s: 3, duration_s: 0.5}]
@@ -23,7 +23,7 @@ Everything that can be checked without the vehicle is checked when the file load
 it, the campaign's onset range within it); :func:`check_simulation` then checks the
 names against the vehicle. The defaults of the verdict's bounds are those of
 :class:`ftsizing.dynamics.Bounds`: |φ|, |θ| within 30° of the reference, recovery
-within 2 s, bands of 5° and 10°/s, a new trim with rates within 1°/s and
+within 2 (in s), bands of 5° and 10°/s, a new trim with rates within 1°/s and
 accelerations within 0.1 m/s², an effort deficit within 1 % of the range.
 """
 

@@ -61,6 +61,16 @@ def _states(ax, result, rows, unit: str, title: str, detections) -> None:
     ax.legend(fontsize=7, ncol=3, loc="upper right")
 
 
+def _envelope(ax, bound: float) -> None:
+    """The verdict's attitude envelope: drawn when the attitude comes within half of it, else said."""
+    low, high = ax.get_ylim()
+    if max(abs(low), abs(high)) >= 0.5 * bound:
+        ax.axhline(bound, color="tab:red", lw=0.8, alpha=0.7, ls="-.")
+        ax.axhline(-bound, color="tab:red", lw=0.8, alpha=0.7, ls="-.")
+    else:
+        ax.text(0.005, 0.97, f"envelope ±{bound:g}° off scale", transform=ax.transAxes, fontsize=7, va="top")
+
+
 def _effector(ax, result, j: int, effector, detections) -> None:
     show = np.vectorize(effector.to_display)
     lo, hi = effector.to_display(effector.lower), effector.to_display(effector.upper)
@@ -112,18 +122,7 @@ def time_history(result, vehicle, *, bounds_deg: float | None = None, title: str
     att = fig.add_subplot(grid[0, :])
     _states(att, result, _ATTITUDE, "deg", "attitude (deviation from trim)", detections)
     if bounds_deg is not None:
-        att.axhline(bounds_deg, color="tab:red", lw=0.8, alpha=0.7, ls="-.")
-        att.axhline(-bounds_deg, color="tab:red", lw=0.8, alpha=0.7, ls="-.")
-        high = att.get_ylim()[1]
-        if high < bounds_deg * 1.05:
-            att.text(
-                result.times[-1],
-                high,
-                f"envelope ±{bounds_deg:g}° off scale",
-                fontsize=7,
-                ha="right",
-                va="top",
-            )
+        _envelope(att, bounds_deg)
     rates = fig.add_subplot(grid[1, :], sharex=att)
     _states(rates, result, _RATES, "deg/s", "body rates", detections)
     first = None
@@ -140,7 +139,7 @@ def time_history(result, vehicle, *, bounds_deg: float | None = None, title: str
         plt.Line2D([], [], color="tab:red", lw=1.0, label="failure onset"),
         plt.Line2D([], [], color="tab:orange", lw=1.0, ls="--", label="failure detected"),
     ]
-    if bounds_deg is not None:
+    if bounds_deg is not None and att.texts == []:
         handles.append(plt.Line2D([], [], color="tab:red", lw=0.8, ls="-.", label="attitude envelope"))
     fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(
