@@ -327,3 +327,70 @@ def test_two_rank_mpi_campaign_equals_serial(tmp_path, capsys):
     assert "on 2 processes" in proc.stdout
     assert (out / "campaign.csv").read_text() == (serial / "campaign.csv").read_text()
     assert (out / "simulation.json").read_text() == (serial / "simulation.json").read_text()
+
+
+# ----------------------------------------------------------------- the section's pieces
+def test_the_section_s_signals_are_the_library_s_in_si(tmp_path):
+    from ftsizing.dynamics import Doublet, Gust, Step
+    from ftsizing.dynamics.scenario_runs import signals_of
+
+    commands = [
+        {"type": "doublet", "state": "phi", "amplitude_deg": 5, "start_s": 0.5, "duration_s": 1.0},
+        {"type": "step", "state": "u", "amplitude": 1.5, "start_s": 0.2},
+    ]
+    gusts = [{"axis": "w", "amplitude_m_s": 2.0, "start_s": 1.0, "duration_s": 0.5}]
+    study = fts.load_scenario(
+        _scenario(tmp_path, failures=["none"], commands=commands, disturbances=gusts, duration_s=2.0)
+    )
+    got = signals_of(study.simulation)
+    assert got == (
+        [Doublet("phi", math.radians(5), 0.5, 1.0), Step("u", 1.5, 0.2)],
+        [Gust("w", 2.0, 1.0, 0.5)],
+    )
+    vehicle = simulation_vehicle(study, study.simulation)
+    ours = run_simulation(study).runs[0]
+    theirs = fts.simulate(vehicle, "", latency=0.1, duration=2.0, commands=got[0], disturbances=got[1])
+    assert ours.metrics.peak_attitude == theirs.metrics.peak_attitude > math.radians(4)
+
+
+@pytest.mark.parametrize(
+    "command, field",
+    [
+        ({"type": "step", "state": "phi", "amplitude": 0.1, "amplitude_deg": 5}, "amplitude"),
+        ({"type": "step", "state": "phi"}, "amplitude"),
+        ({"type": "step", "state": "u", "amplitude_deg": 5}, "amplitude_deg"),
+        ({"type": "ramp", "state": "phi", "amplitude": 0.1}, "type"),
+    ],
+)
+def test_a_malformed_command_is_refused_naming_its_field(command, field, tmp_path):
+    with pytest.raises(InputError) as err:
+        fts.load_scenario(_scenario(tmp_path, commands=[command]))
+    assert err.value.field == f"simulation.commands[0].{field}", err.value
+
+
+def test_the_section_s_effector_dynamics_replace_the_model_file_s(tmp_path):
+    study = fts.load_scenario(_scenario(tmp_path))
+    vehicle = simulation_vehicle(study, study.simulation)
+    model = study.vehicles["hybrid_fw_vtol"]
+    rho1 = vehicle.effector("rho1").dynamics
+    assert rho1.rate_limit == pytest.approx(math.radians(300)) and rho1.delay == 0.02
+    assert vehicle.effector("eta1").dynamics == model.effector("eta1").dynamics  # not given: kept
+    assert model.effector("rho1").dynamics.ideal  # the loaded model is unchanged
+    with pytest.raises(InputError, match="spin_up_s and spin_down_s are for rotors") as err:
+        fts.load_scenario(
+            _scenario(tmp_path, effector_dynamics={"rho1": {"spin_up_s": 0.1, "spin_down_s": 0.2}})
+        )
+    assert err.value.field == "simulation.effector_dynamics.rho1.spin_up_s"
+
+
+def test_one_latency_per_run_and_the_campaign_s_own(tmp_path):
+    study = fts.load_scenario(_scenario(tmp_path, latency_s=[0.0, 0.3]))
+    assert [r.latency for r in run_simulation(study).runs] == [0.0, 0.3]
+    with pytest.raises(InputError, match="one latency per failure run") as err:
+        fts.load_scenario(_scenario(tmp_path, latency_s=[0.1]))
+    assert err.value.field == "simulation.latency_s"
+    with pytest.raises(InputError, match="give the campaign its latency_s") as err:
+        fts.load_scenario(
+            _scenario(tmp_path, latency_s=[0.0, 0.3], campaign={"count": 2, "onset_s": [0.5, 1.0]})
+        )
+    assert err.value.field == "simulation.campaign.latency_s"
