@@ -394,3 +394,17 @@ def test_one_latency_per_run_and_the_campaign_s_own(tmp_path):
             _scenario(tmp_path, latency_s=[0.0, 0.3], campaign={"count": 2, "onset_s": [0.5, 1.0]})
         )
     assert err.value.field == "simulation.campaign.latency_s"
+
+
+def test_quiet_turns_the_progress_bar_off(tmp_path, monkeypatch, capsys):
+    seen = []
+
+    def record(study, *, progress=False, comm=None):
+        seen.append(progress)
+        return run_simulation(study, progress=progress, comm=comm)
+
+    monkeypatch.setattr("ftsizing.dynamics.scenario_runs.run_simulation", record)
+    scen = _scenario(tmp_path, failures=["rho1:lock@+10deg t=0.5s"])
+    for n, extra in enumerate(([], ["--quiet"])):
+        main(["simulate", str(scen), "--out", str(tmp_path / str(n)), "--no-figures", *extra])
+    assert seen == [True, False]
