@@ -241,7 +241,7 @@ def history_rows(result: SimulationResult) -> list[dict]:
     for k, t in enumerate(result.times):
         row = {"t": float(t)}
         row.update({s: float(x[k, i]) for i, s in enumerate(STATES)})
-        row.update({f"{s}_ref": float(ref[k, i]) for i, s in enumerate(STATES[3:], start=3)})
+        row.update({f"{s}_ref": float(ref[k, i]) for i, s in enumerate(STATES)})
         row["position"] = dict(zip(result.effectors, map(float, result.positions[k])))
         row["command"] = dict(zip(result.effectors, map(float, result.commands[k])))
         row["saturated"] = dict(zip(result.effectors, map(bool, result.saturated[k])))

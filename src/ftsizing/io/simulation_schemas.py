@@ -152,7 +152,7 @@ HISTORY_CSV = (
     *[Column(f"{k}_{u.replace('/', '_')}", k, "number", u, d) for k, (u, d) in _STATES.items()],
     *[
         Column(f"{k}_ref_{u.replace('/', '_')}", f"{k}_ref", "number", u, f"reference of {k}")
-        for k, (u, _) in list(_STATES.items())[3:]
+        for k, (u, _) in _STATES.items()
     ],
     Column("position_{effector}{unit}", "position", "number", "effector", "effector position (SI)", per=_EFF),
     Column(
