@@ -37,6 +37,8 @@ from ftsizing.controllability.indices import (
     IndexDefinition,
     get_index,
     negative_reference,
+    requiring,
+    study_required_set,
 )
 from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.controllability.max_xacai import max_xacai
@@ -520,17 +522,18 @@ def _effector_units(study) -> dict:
     return units
 
 
-def _entry_row(study, entry, vehicle, rho_ref, index) -> dict:
-    a = assess(
-        vehicle,
-        entry.case,
-        k_cap=study.k_cap,
-        alpha_min=study.alpha_min,
-        rho_ref=rho_ref,
-        degenerate=study.degenerate,
-        rank_tol=study.rank_tol,
-        index=index,
-    )
+def _entry_row(study, entry, vehicle, rho_ref, index, condition=None) -> dict:
+    with requiring(study_required_set(study, vehicle, condition)):
+        a = assess(
+            vehicle,
+            entry.case,
+            k_cap=study.k_cap,
+            alpha_min=study.alpha_min,
+            rho_ref=rho_ref,
+            degenerate=study.degenerate,
+            rank_tol=study.rank_tol,
+            index=index,
+        )
     row = a.row()
     row["vehicle"] = entry.vehicle
     row["group"] = str(entry.case)
@@ -583,7 +586,7 @@ def _run_conditions(study, index: str, progress: bool) -> ResultTable:
         runs = tqdm(runs, desc="assess", unit="case", leave=False, disable=None)
     rows = []
     for c, e in runs:
-        row = _entry_row(study, e, study.vehicle_at(e.vehicle, c), refs[c.name], index)
+        row = _entry_row(study, e, study.vehicle_at(e.vehicle, c), refs[c.name], index, c.name)
         rows.append({"condition": c.name, "speed_m_s": c.speed, "rho_ref": refs[c.name], **row})
     names = list(study.vehicles)
     worst = driving_row(rows)

@@ -60,6 +60,7 @@ from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
+from ftsizing.model.required_sets import RequiredSetSpec, RequiredSetsSpec, required_set_of
 from ftsizing.model.sections import (
     INDEX_FIELD,
     AuditSpec,
@@ -168,6 +169,11 @@ class ScenarioSpec(StrictModel):
     evaluation: EvaluationSpec | None = None
     audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
+    required_set: RequiredSetSpec | RequiredSetsSpec | None = Field(
+        None,
+        description="what each authority axis must still deliver about the trim, in physical units "
+        "(the required_set index): one set, or by_condition: one per flight condition",
+    )
     conditions: list[ConditionSpec] = []
     condition_table: ConditionTable | list[ConditionTable] | None = Field(
         None,
@@ -254,6 +260,17 @@ class Scenario:
     conditions: tuple[Condition, ...] = ()
     condition_fields: dict = field(default_factory=dict, repr=False)
     _at: dict = field(default_factory=dict, repr=False)
+    required_set_section: RequiredSetSpec | RequiredSetsSpec | None = None
+
+    def required_set_for(self, vehicle: Vehicle, condition: str | None = None):
+        """The ``required_set:`` section on ``vehicle`` (at ``condition``), or None without one.
+
+        Returns
+        -------
+        RequiredSet or None
+            :func:`ftsizing.model.required_sets.required_set_of`.
+        """
+        return required_set_of(self.required_set_section, vehicle, condition, source=self.source)
 
     @property
     def vehicle(self) -> Vehicle:
@@ -575,14 +592,31 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         outputs=spec.outputs,
         audit=spec.audit,
         conditions=conditions_from_specs(spec.conditions, source=src),
+        required_set_section=spec.required_set,
     )
     _add_conditions(scenario, spec)
+    _check_required_set(scenario)
     if not scenario.conditions:
         scenario.reference_vehicle()  # validate names now, not at run time
     _check_sizing(scenario)
     _check_mdao(scenario)
     _check_doe_bounds(scenario)
     return scenario
+
+
+def _check_required_set(scenario: Scenario) -> None:
+    """Build the required set on every vehicle (at every condition) now: bad axes fail on load."""
+    if scenario.required_set_section is None:
+        return
+    names = [c.name for c in scenario.conditions] or [None]
+    for name in scenario.vehicles:
+        for c in names:
+            veh = scenario.vehicles[name] if c is None else scenario.vehicle_at(name, _condition(scenario, c))
+            scenario.required_set_for(veh, c)
+
+
+def _condition(scenario: Scenario, name: str) -> Condition:
+    return next(c for c in scenario.conditions if c.name == name)
 
 
 def _add_conditions(scenario: Scenario, spec: ScenarioSpec) -> None:

@@ -33,6 +33,7 @@ __all__ = [
     "first_unique_rows",
     "infeasible_reason",
     "initial_pool",
+    "required_levels",
     "system_memo",
     "violated_cuts",
 ]
@@ -279,13 +280,28 @@ def initial_pool(b) -> CutPool:
     CutPool
     """
     b = _geom(b)
-    r = b.required
     G, Z, splits = _static_rows(b)
     c = b.geo.xi @ b.u
+    lo, hi = required_levels(b, b.geo.xi)
     if not len(Z):
-        return CutPool(G, np.concatenate([r - c, r + c]), _splits=(G, splits))
+        return CutPool(G, np.concatenate([lo - c, hi + c]), _splits=(G, splits))
     cz = Z @ b.u
-    return CutPool(G, np.concatenate([r - c, r + c, r - cz, r + cz]), version=1, _splits=(G, splits))
+    zlo, zhi = required_levels(b, Z)
+    return CutPool(G, np.concatenate([lo - c, hi + c, zlo - cz, zhi + cz]), version=1, _splits=(G, splits))
+
+
+def required_levels(b, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The requirement on the −ξ and +ξ sides of each facet pair (rows ξ of ``directions``).
+
+    A ball index asks α ρ_ref on both. An index that measures a required set R (its
+    record has ``support``) asks α h_R(∓ξ): u0 + αR inside the set is
+    ξᵀu0 + α h_R(ξ) ≤ h_Z(ξ) on every facet normal, linear in K as eq 43's rows are.
+    """
+    support = getattr(b.record, "support", None)
+    r = np.full(len(directions), b.required)
+    if support is None or not len(directions):
+        return r, r
+    return r * support(-directions), r * support(directions)
 
 
 def violated_cuts(b, K_live: np.ndarray, tol: float):

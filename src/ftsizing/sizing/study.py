@@ -31,7 +31,13 @@ from pathlib import Path
 import numpy as np
 
 from ftsizing.controllability.assessment import assess
-from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, reference_index
+from ftsizing.controllability.indices import (
+    DEFAULT_INDEX,
+    get_index,
+    reference_index,
+    requiring,
+    study_required_set,
+)
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import KMAX_CSV, SCENARIOS_CSV
 from ftsizing.io.results import ResultTable, csv_text, format_k, json_text, text_out, to_jsonable
@@ -460,6 +466,14 @@ def size(
             field="conditions",
         )
     veh = study.sizing_vehicle() if vehicle is None else vehicle
+    with requiring(study_required_set(study, veh, label)):  # the required_set index reads it
+        return _size_at(
+            study, spec, veh, cases=cases, progress=progress, index=index, reference=reference, label=label
+        )
+
+
+def _size_at(study, spec, veh, *, cases, progress, index, reference, label) -> SizingStudy:
+    """:func:`size` of ``veh`` (the sizing vehicle at one condition), its required set in force."""
     name = study.sizing_vehicle().name
     numbers = _case_numbers(spec, cases, study.source)
     indices = _indices(study, spec, index)

@@ -12,6 +12,9 @@ acai   Du's ACAI of the linear part, drag neglected           –       –     
 exact  largest ball in eq 33's nonlinear attainable set       K = cap analytic  yes
 ====== ====================================================== ======= ========= ==========
 
+and ``required_set``, λ: the largest scale with u0 + λR in eq 33's nonlinear set, R a
+required set in physical units (maximum at K = cap, analytic gradient, continuous).
+
 Adding an index: write one module beside these (its functions and one record),
 and add one line to the registration below, or call :func:`register_index` with
 the record from anywhere (the tests register a toy index that way). ρ_ref of
@@ -32,6 +35,7 @@ from ftsizing.controllability.indices.registry import (
     index_names,
     register_index,
 )
+from ftsizing.controllability.indices.required_set import REQUIRED_SET, requiring, study_required_set
 from ftsizing.controllability.indices.xacai import XACAI
 
 __all__ = [
@@ -44,7 +48,9 @@ __all__ = [
     "negative_reference",
     "reference_index",
     "register_index",
+    "requiring",
+    "study_required_set",
 ]
 
-for _record in (XACAI, ACAI, EXACT):
+for _record in (XACAI, ACAI, EXACT, REQUIRED_SET):
     register_index(_record)

@@ -105,6 +105,8 @@ def reference_index(
     rec = get_index(index, source=source)
     if refuse not in REFUSE:
         raise InputError(f"expected one of {', '.join(REFUSE)}, got {refuse!r}", field="refuse")
+    if getattr(rec, "reference", None) is not None:  # a set index: the set states the requirement
+        return float(rec.reference)
     if value is not None:
         if value_index is not None and rec.name != value_index:
             raise InputError(

@@ -1,0 +1,566 @@
+r"""The required-set index λ: how many times a required set R fits about u0 in the attainable set.
+
+.. math::
+
+    \lambda(u_0; R) = \sup\{\lambda : u_0 + \lambda R \subset A\}, \qquad
+    \lambda \ge 1 \iff \text{the requirement is met},
+
+with A eq 33's attainable set (the union of its branch zonotopes Z_β,
+:func:`~ftsizing.controllability.exact_index.branch_sets`) and R a required set of
+:mod:`ftsizing.model.required_sets` (a box or an ellipsoid of effort increments,
+physical units). λ is a ratio of two efforts on each axis, so it does not depend on
+the unit of any axis (rescaling axis i multiplies row i of the model, u0_i and R's
+extents on axis i by the same factor and leaves the set inclusion unchanged), unlike
+the ball indices, whose radius mixes N and N·m.
+
+Closed form on a convex branch
+------------------------------
+A convex set Z contains ``u0 + λR`` (λ ≥ 0) iff its support function dominates,
+:math:`\xi^\top u_0 + \lambda h_R(\xi) \le h_Z(\xi)` for every direction ξ; for a
+zonotope with facets :math:`\xi_f^\top x \le d_f` it is enough to check the facet
+normals. Hence, per branch,
+
+.. math::
+
+    \lambda_\beta = \min_f \frac{d_f - \xi_f^\top u_0}{h_R(\xi_f)} \qquad (1)
+
+(h_R > 0: R holds 0 in its interior). When u0 lies outside Z_β some numerator is
+negative and (1) is negative: then −λ_β is the smallest μ ≥ 0 such that u0 − μR
+meets *every facet's half-space* (each facet separately), a lower bound on the
+R-gauge distance from u0 to Z_β, exact when the nearest point lies on one facet. (1)
+is continuous in u0 and in the model, Lipschitz in u0 with constant
+max_f 1/h_R(ξ_f), and its gradient is that of its active facet f*:
+
+.. math::
+
+    \frac{\partial\lambda}{\partial u_0} = -\frac{\xi_{f^*}}{h_R(\xi_{f^*})},\quad
+    \frac{\partial\lambda}{\partial B_{l,j}} = \frac{\xi_{f^*}\,\delta^*_j}{h_R},\quad
+    \frac{\partial\lambda}{\partial B_{nl,j}} = \frac{\xi_{f^*}\,|\delta^*_j|}{h_R},\quad
+    \frac{\partial\lambda}{\partial \upsilon_j} = \frac{[\xi_{f^*}^\top a_j]_+}{h_R},\quad
+    \frac{\partial\lambda}{\partial \ell_j} = \frac{[\xi_{f^*}^\top a_j]_-}{h_R}
+
+(envelope theorem on :math:`\lambda = \min_{\lVert\xi\rVert = 1}(h_Z(\xi) - \xi^\top u_0)/h_R(\xi)`,
+with δ* the efforts of the touching point :math:`u_0 + \lambda r^*` on the facet,
+r* R's support point in ξ_{f*}, and a_j column j's arm on the branch).
+
+The nonlinear set
+-----------------
+On the union, :math:`\lambda = \inf_{r\in\partial R} t_{exit}(r)` with t_exit the
+first exit of the ray u0 + t r from A (R is star-shaped about 0). The value is the
+certified lower bound :math:`L = \max_\beta \lambda_\beta` (u0 + L R lies in one
+branch); the upper bound U is the smallest exit over R's vertices, the support
+points of every branch's facets and a deterministic dense set of directions on ∂R.
+L = U (to ``rtol``) whenever the binding facet is not covered by another branch, in
+particular always for a model without even terms (one branch); otherwise the bracket
+[L, U] is reported and verdicts use L.
+
+The binding axes are those carrying a share of at least :data:`BINDING_SHARE` of
+:math:`h_R(\xi_{f^*}) = \sum_i \max(b_i\xi_i, -a_i\xi_i)`, with the side of R they bind on
+("N+": the positive yaw demand).
+
+The index reads its required set from :func:`requiring` (a scenario's
+``required_set:`` section is entered there by the studies).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import contextvars
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ftsizing.controllability.exact_index import ExactIndexGradient, branch_sets
+from ftsizing.controllability.exact_kernel import branch_zonotopes
+from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum
+from ftsizing.io.errors import InputError
+from ftsizing.model.required_sets import RequiredSet
+
+__all__ = [
+    "BINDING_SHARE",
+    "REQUIRED_SET",
+    "AxisMargin",
+    "RequiredSetIndex",
+    "SetIndexDefinition",
+    "active_required_set",
+    "axis_margins",
+    "branch_halfspaces",
+    "first_exits",
+    "required_set_gradient",
+    "required_set_index",
+    "requiring",
+    "study_required_set",
+]
+
+#: An axis binds when it carries at least this share of h_R at the binding facet.
+BINDING_SHARE = 0.1
+#: Directions on ∂R tried for the upper bound, besides vertices and support points.
+DENSE_DIRECTIONS = 512
+
+_ACTIVE: contextvars.ContextVar[RequiredSet | None] = contextvars.ContextVar("required_set", default=None)
+
+
+@contextlib.contextmanager
+def requiring(required: RequiredSet | None):
+    """Make ``required`` the set the ``required_set`` index measures, inside the block.
+
+    ``None`` leaves the current one. The set stays in force in the nested calls
+    (:func:`ftsizing.assess`, :func:`ftsizing.size`), which see arrays only.
+    """
+    if required is None:
+        yield None
+        return
+    token = _ACTIVE.set(required)
+    try:
+        yield required
+    finally:
+        _ACTIVE.reset(token)
+
+
+def active_required_set(n: int | None = None) -> RequiredSet:
+    """The required set in force (:func:`requiring`), checked against ``n`` axes.
+
+    Raises
+    ------
+    InputError
+        None in force, or one on another number of axes (field ``required_set``).
+    """
+    req = _ACTIVE.get()
+    if req is None:
+        raise InputError(
+            "the required_set index needs a required set: give the scenario a required_set: "
+            "section (or call inside ftsizing.requiring(...))",
+            field="required_set",
+        )
+    if n is not None and len(req.axes) != n:
+        raise InputError(
+            f"the required set is on {len(req.axes)} axes ({', '.join(req.axes)}), the model on {n}",
+            field="required_set",
+        )
+    return req
+
+
+def study_required_set(study, vehicle, condition: str | None = None) -> RequiredSet | None:
+    """The required set a study asks of ``vehicle`` at ``condition`` (None: the study has none)."""
+    of = getattr(study, "required_set_for", None)
+    return None if of is None else of(vehicle, condition)
+
+
+# ------------------------------------------------------------------ geometry
+@dataclass(frozen=True)
+class _Branch:
+    pattern: tuple[int, ...]
+    normals: np.ndarray  # (F, n) unit outward
+    offsets: np.ndarray  # (F,)
+    columns: tuple[tuple[int, ...], ...]  # facet columns per facet
+    arms: np.ndarray  # (n, m)
+    lo: np.ndarray
+    hi: np.ndarray
+
+
+def branch_halfspaces(Bl, Bnl, lower, upper) -> list[_Branch]:
+    """The full-dimensional branch zonotopes of eq 33's set in H-representation.
+
+    Each ``_Branch`` has unit outward ``normals`` and ``offsets`` (ξ_f·x ≤ d_f), the
+    columns spanning each facet, and its linear model (arms, lo, hi). Branches with
+    empty interior are left out.
+    """
+    Bl, Bnl = np.asarray(Bl, float), np.asarray(Bnl, float)
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    _, _, _, _, gmap, _, XI, H, FS, NF, full, *_ = branch_zonotopes(Bl, Bnl, lower, upper)
+    models = branch_sets(Bl, Bnl, lower, upper)
+    out = []
+    for b, (pattern, arms, lo, hi) in enumerate(models):
+        if not full[b]:
+            continue
+        nf = int(NF[b])
+        gens = [set(FS[b, f][FS[b, f] >= 0].tolist()) for f in range(nf)]
+        cols = tuple(tuple(j for j in range(Bl.shape[1]) if gmap[b, j] in g) for g in gens)
+        out.append(_Branch(pattern, XI[b, :nf].copy(), H[b, :nf].copy(), cols, arms, lo, hi))
+    return out
+
+
+def _branch_lambda(br: _Branch, u0, req: RequiredSet) -> tuple[float, int]:
+    """Eq (1) on one branch: (λ_β, its active facet)."""
+    ratio = (br.offsets - br.normals @ u0) / req.support(br.normals)
+    f = int(np.argmin(ratio))
+    return float(ratio[f]), f
+
+
+def _intervals(br: _Branch, u0, R, tol) -> tuple[np.ndarray, np.ndarray]:
+    """{t : u0 + t r ∈ Z_β} as [lo, hi] for every row r of R (lo > hi: empty)."""
+    a = br.normals @ R.T  # (F, D)
+    s = (br.offsets - br.normals @ u0)[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = s / a
+    hi = np.min(np.where(a > tol, t, np.inf), axis=0)
+    lo = np.max(np.where(a < -tol, t, -np.inf), axis=0)
+    empty = np.any((np.abs(a) <= tol) & (s < -tol), axis=0)
+    return np.where(empty, np.inf, lo), np.where(empty, -np.inf, hi)
+
+
+def first_exits(branches, u0, R, tol) -> np.ndarray:
+    """First t ≥ 0 where u0 + t r leaves the union of ``branches``, per row r of R (0: u0 outside).
+
+    Per branch the ray meets Z_β in an interval; the exit is the end of the chain of
+    overlapping intervals that starts at t = 0.
+    """
+    R = np.atleast_2d(np.asarray(R, dtype=float))
+    spans = [_intervals(br, u0, R, 1e-14) for br in branches]
+    lo = np.array([s[0] for s in spans])  # (B, D)
+    hi = np.array([s[1] for s in spans])
+    start = np.any((lo <= tol) & (hi >= -tol), axis=0)
+    reach = np.zeros(R.shape[0])
+    for _ in range(len(branches)):
+        ok = (lo <= reach + tol) & (hi > reach + tol)
+        reach = np.maximum(reach, np.max(np.where(ok, hi, -np.inf), axis=0))
+    return np.where(start, reach, 0.0)
+
+
+def _boundary_directions(req: RequiredSet, count: int) -> np.ndarray:
+    """Deterministic points of ∂R: uniform samples of R pushed out by its gauge."""
+    n = len(req.axes)
+    rng = np.random.default_rng(20240990)
+    if req.shape == "box":
+        P = rng.uniform(-req.minus, req.plus, size=(count, n))
+        gauge = np.max(np.maximum(P / req.plus, -P / req.minus), axis=1)
+    else:
+        P = rng.standard_normal((count, n)) * req.plus
+        gauge = np.linalg.norm(P / req.plus, axis=1)
+    return P / gauge[:, None]
+
+
+# ------------------------------------------------------------------ the index
+@dataclass(frozen=True)
+class _Facet:
+    columns: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class RequiredSetIndex:
+    """Result of :func:`required_set_index`.
+
+    Attributes
+    ----------
+    value : float
+        λ: the certified lower bound max_β λ_β (module docstring); ≥ 1: met.
+    lower_bound, upper_bound : float
+        The certified bracket (upper from the ray exits; equal when exact).
+    exact : bool
+        Whether the bracket is closed to ``rtol``.
+    inside : bool
+        Whether u0 lies in the attainable set.
+    branch : tuple of int or None
+        The branch holding u0 + λR (+1/-1 per V column), None with no full branch.
+    normal : ndarray (n,)
+        Outward unit normal of the binding facet.
+    point : ndarray (n,)
+        The touching point u0 + λ r*.
+    support_point : ndarray (n,)
+        r*, R's point that binds.
+    shares : ndarray (n,)
+        Each axis's share of h_R at the binding facet.
+    binding_axes : tuple of str
+        Axes with a share ≥ :data:`BINDING_SHARE`, largest first, with the side
+        of R ('+' or '-') they bind on.
+    facets : tuple
+        The binding facet (its ``columns``), for the sizing's active constraints.
+    required : RequiredSet
+    """
+
+    value: float
+    lower_bound: float
+    upper_bound: float
+    exact: bool
+    inside: bool
+    branch: tuple[int, ...] | None
+    normal: np.ndarray
+    point: np.ndarray
+    support_point: np.ndarray
+    shares: np.ndarray
+    binding_axes: tuple[str, ...]
+    facets: tuple = field(default=(), repr=False)
+    required: RequiredSet | None = field(default=None, repr=False)
+    efforts: np.ndarray | None = field(default=None, repr=False)
+    arms: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def binding_axis(self) -> str:
+        """The axis with the largest share (with its side), '' when none binds."""
+        return self.binding_axes[0] if self.binding_axes else ""
+
+
+def _arrays(Bl, Bnl, lower, upper, u0):
+    Bl = np.asarray(Bl, dtype=float)
+    Bnl = np.zeros_like(Bl) if Bnl is None else np.asarray(Bnl, dtype=float)
+    arrs = [Bl, Bnl, *(np.asarray(a, dtype=float).ravel() for a in (lower, upper, u0))]
+    n, m = Bl.shape
+    if Bnl.shape != (n, m) or arrs[2].size != m or arrs[3].size != m or arrs[4].size != n:
+        raise InputError(f"expected Bl, Bnl ({n}, {m}), limits ({m},) and u0 ({n},)", field="model")
+    if not all(np.all(np.isfinite(a)) for a in arrs):
+        raise InputError("the model holds NaN or inf", field="model")
+    return arrs
+
+
+def _binding(req: RequiredSet, xi) -> tuple[np.ndarray, tuple[str, ...]]:
+    shares = req.axis_shares(xi)
+    order = np.argsort(-shares, kind="stable")
+    r = req.support_point(xi)
+    axes = tuple(f"{req.axes[i]}{'+' if r[i] >= 0 else '-'}" for i in order if shares[i] >= BINDING_SHARE)
+    return shares, axes
+
+
+def _facet_efforts(br: _Branch, f: int, point, tol) -> np.ndarray:
+    """δ* on branch ``br`` with arms·δ* = ``point`` on facet f (off-facet columns at their bounds)."""
+    xi = br.normals[f]
+    proj = xi @ br.arms
+    delta = np.where(proj > 0, br.hi, br.lo)
+    on = np.zeros(br.arms.shape[1], bool)
+    on[list(br.columns[f])] = True
+    delta[on] = 0.5 * (br.lo[on] + br.hi[on])
+    if on.any():
+        rest = point - br.arms[:, ~on] @ delta[~on]
+        sol, *_ = np.linalg.lstsq(br.arms[:, on], rest - br.arms[:, on] @ delta[on], rcond=None)
+        delta[on] = np.clip(delta[on] + sol, br.lo[on], br.hi[on])
+    return delta
+
+
+def required_set_index(
+    Bl,
+    Bnl,
+    lower,
+    upper,
+    u0,
+    required: RequiredSet | None = None,
+    *,
+    rtol: float = 1e-6,
+    directions: int = DENSE_DIRECTIONS,
+) -> RequiredSetIndex:
+    r"""λ, the largest scale with u0 + λR inside eq 33's attainable set (module docstring, eq 1).
+
+    Parameters
+    ----------
+    Bl, Bnl : array_like (n, m)
+        Linear and even-term parts of the efforts (``Bnl`` may be None).
+    lower, upper : array_like (m,)
+        Input limits, SI.
+    u0 : array_like (n,)
+        The trim effort R is measured about.
+    required : RequiredSet, optional
+        The required set (None: the one in force, :func:`requiring`).
+    rtol : float
+        Relative gap under which the bracket counts as closed (``exact``).
+    directions : int
+        Dense directions on ∂R tried for the upper bound.
+
+    Returns
+    -------
+    RequiredSetIndex
+    """
+    Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
+    n = Bl.shape[0]
+    req = active_required_set(n) if required is None else required
+    if len(req.axes) != n:
+        raise InputError(
+            f"the required set is on {len(req.axes)} axes, the model on {n}", field="required_set"
+        )
+    branches = branch_halfspaces(Bl, Bnl, lower, upper)
+    zero = np.zeros(n)
+    if not branches:
+        return RequiredSetIndex(0.0, 0.0, 0.0, True, False, None, zero, u0, zero, zero, (), (), req)
+    vals = [_branch_lambda(br, u0, req) for br in branches]
+    k = int(np.argmax([v for v, _ in vals]))
+    lam, f = vals[k]
+    br = branches[k]
+    xi = br.normals[f]
+    r_star = req.support_point(xi)
+    point = u0 + lam * r_star
+    shares, axes = _binding(req, xi)
+    upper_bound = lam
+    if lam > 0 and len(branches) > 1:
+        scale = max(1.0, float(np.abs(br.offsets).max()))
+        tol = 1e-12 * scale
+        cand = [req.vertices(), _boundary_directions(req, directions)]
+        cand += [req.support_point(x)[None, :] for b in branches for x in b.normals]
+        R = np.vstack(cand)
+        upper_bound = max(lam, float(np.min(first_exits(branches, u0, R, tol))))
+    exact = upper_bound - lam <= rtol * max(1.0, abs(upper_bound))
+    delta = _facet_efforts(br, f, point, 1e-12)
+    return RequiredSetIndex(
+        float(lam),
+        float(lam),
+        float(upper_bound),
+        bool(exact),
+        bool(lam >= 0),
+        br.pattern,
+        xi.copy(),
+        point,
+        r_star,
+        shares,
+        axes,
+        (_Facet(br.columns[f]),),
+        req,
+        delta,
+        br.arms,
+    )
+
+
+def required_set_gradient(
+    Bl, Bnl, lower, upper, u0, required: RequiredSet | None = None
+) -> ExactIndexGradient:
+    """λ and its derivatives on the five arrays, from the active facet (module docstring).
+
+    NaN entries when the model has no full-dimensional branch.
+    """
+    Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
+    n, m = Bl.shape
+    r = required_set_index(Bl, Bnl, lower, upper, u0, required, directions=0)
+    if r.branch is None:
+        nan = np.full((n, m), np.nan)
+        return ExactIndexGradient(
+            r.value, nan, nan.copy(), np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan)
+        )
+    h = float(r.required.support(r.normal))
+    xi = r.normal
+    d = r.efforts
+    proj = xi @ r.arms
+    branch_lo, branch_hi = _branch_limits(lower, upper, Bnl, r.branch)
+    g_hi = np.where(branch_hi & (proj > 0), proj, 0.0) / h
+    g_lo = np.where(branch_lo & (proj < 0), proj, 0.0) / h
+    return ExactIndexGradient(r.value, np.outer(xi, d) / h, np.outer(xi, np.abs(d)) / h, g_lo, g_hi, -xi / h)
+
+
+def _branch_limits(lower, upper, Bnl, pattern) -> tuple[np.ndarray, np.ndarray]:
+    """Whether each column's branch interval ends at its true lower / upper limit (not at 0)."""
+    v = (np.linalg.norm(Bnl, axis=0) > 0) & (lower < 0) & (upper > 0)
+    lo_true = np.ones(lower.size, bool)
+    hi_true = np.ones(lower.size, bool)
+    for s, j in zip(pattern, np.flatnonzero(v)):
+        lo_true[j] = s < 0
+        hi_true[j] = s > 0
+    return lo_true, hi_true
+
+
+# ------------------------------------------------------------------ per-axis margins
+@dataclass(frozen=True)
+class AxisMargin:
+    """One axis's side of the requirement, physical units (N or N·m).
+
+    ``available``: the largest increment along that axis alone (the others at u0)
+    that stays attainable; ``required``: R's extent there; ``margin`` their difference.
+    """
+
+    axis: str
+    side: str
+    unit: str
+    required: float
+    available: float
+
+    @property
+    def margin(self) -> float:
+        return self.available - self.required
+
+    @property
+    def ratio(self) -> float:
+        return self.available / self.required
+
+    def as_dict(self) -> dict:
+        return {
+            "axis": self.axis,
+            "side": self.side,
+            "unit": self.unit,
+            "required": self.required,
+            "available": self.available,
+            "margin": self.margin,
+        }
+
+
+def axis_margins(Bl, Bnl, lower, upper, u0, required: RequiredSet | None = None) -> list[AxisMargin]:
+    """Per axis and side, the attainable increment about u0 and R's extent (:class:`AxisMargin`).
+
+    The increment is the first exit of u0 ± t e_i from the attainable set (0 when u0 lies outside).
+    """
+    Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
+    n = Bl.shape[0]
+    req = active_required_set(n) if required is None else required
+    branches = branch_halfspaces(Bl, Bnl, lower, upper)
+    tol = 1e-12 * max([1.0] + [float(np.abs(b.offsets).max()) for b in branches])
+    out = []
+    for i, ax in enumerate(req.axes):
+        for side, sign, ext in (("-", -1.0, req.minus[i]), ("+", 1.0, req.plus[i])):
+            e = np.zeros(n)
+            e[i] = sign
+            avail = float(first_exits(branches, u0, e, tol)[0]) if branches else 0.0
+            out.append(AxisMargin(ax, side, req.units[i], float(ext), float(avail)))
+    return out
+
+
+# ------------------------------------------------------------------ the record
+@dataclass(frozen=True)
+class SetIndexDefinition(IndexDefinition):
+    """An index that measures a required set: its requirement per facet normal scales with h_R.
+
+    ``support(xi)``: h_R of the set in force at rows ξ; the sizing's facet rows read it
+    (a ball index has h = 1 on every unit normal). ``reference``: its ρ_ref, 1 (the set
+    itself states the requirement; α scales it: λ ≥ α).
+    """
+
+    support: Callable | None = None
+    reference: float = 1.0
+
+
+def _evaluate(Bl, Bnl, lower, upper, u0, *, degenerate="min", rtol=1e-6):
+    return required_set_index(Bl, Bnl, lower, upper, u0, rtol=rtol)
+
+
+def _maximum(Bl, Bnl, lower, upper, u0, *, k_cap, frozen=None, degenerate="min") -> IndexMaximum:
+    """λ at K = k_cap: the set grows with every resizable column whose range holds 0 (as the exact index)."""
+    Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
+    m = Bl.shape[1]
+    cap = np.broadcast_to(np.asarray(k_cap, dtype=float), (m,))
+    frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
+    K = np.where(frozen, 1.0, cap)
+    bad = np.flatnonzero((K > 1) & ((lower > 0) | (upper < 0)))
+    if bad.size:
+        j = int(bad[0])
+        raise InputError(
+            f"column {j} is resizable but its range [{lower[j]:g}, {upper[j]:g}] excludes 0: "
+            "the required-set index is not monotone in its sizing factor (freeze it)",
+            field="frozen",
+        )
+    r = required_set_index(Bl * K, Bnl * K, lower, upper, u0)
+    status = "rank deficient" if r.branch is None else "optimal"
+    return IndexMaximum(r.value, K, status, r.lower_bound)
+
+
+def _gradient(Bl, Bnl, lower, upper, u0):
+    return required_set_gradient(Bl, Bnl, lower, upper, u0)
+
+
+def _bounds(Bl, Bnl, lower, upper, u0):
+    r = required_set_index(Bl, Bnl, lower, upper, u0)
+    return r.lower_bound, r.upper_bound
+
+
+def _support(xi):
+    return active_required_set().support(xi)
+
+
+REQUIRED_SET = SetIndexDefinition(
+    name="required_set",
+    label="required-set index",
+    description="largest λ with u0 + λR in eq 33's attainable set, R a required set in physical units",
+    evaluate=_evaluate,
+    short_label="lambda",
+    maximum=_maximum,
+    gradient=_gradient,
+    bounds=_bounds,
+    units="1 (λ ≥ 1: the required set is attainable)",
+    continuous=True,
+    verifies_lower_bound=True,
+    result_field=None,
+    maximum_at="K=cap",
+    sizing_models=branch_sets,
+    support=_support,
+)

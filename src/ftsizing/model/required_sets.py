@@ -1,0 +1,442 @@
+r"""Required sets: what each authority axis must still deliver about the trim, in physical units.
+
+A required set R is a set of effort increments about the trim effort u0: the
+vehicle meets it when every ``u0 + r`` (r ∈ R) is attainable. Two shapes:
+
+* a **box** (independent axes), ``R = {r : -a_i ≤ r_i ≤ b_i}`` with extents
+  ``a_i, b_i > 0`` that may differ (more up-thrust than down-thrust);
+* an axis-aligned **ellipsoid** (coupled axes: the full demand on two axes at
+  once is not required), ``R = {r : Σ_i (r_i / a_i)² ≤ 1}``.
+
+Its support function, which the required-set index reads (eq. (1) of
+docs/required_sets.md), is
+
+.. math::
+
+    h_R(\xi) = \max_{r\in R} \xi^\top r =
+    \begin{cases} \sum_i \max(b_i \xi_i, -a_i \xi_i) & \text{box} \\
+                  \lVert \operatorname{diag}(a)\,\xi \rVert_2 & \text{ellipsoid.} \end{cases}
+
+Each axis is given either as an effort (N on X Y Z, N·m on L M N) or as an
+acceleration that the vehicle's mass and inertia convert:
+
+.. math::
+
+    \Delta F = m\,a \;(X, Y, Z), \qquad \Delta L = I_{xx}\dot p,\quad
+    \Delta M = I_{yy}\dot q,\quad \Delta N = I_{zz}\dot r,
+
+the principal moments only (the product of inertia ``Ixz`` couples roll and yaw
+accelerations; a box asks for each axis independently, so it is left out, and
+docs/required_sets.md says so). A multirotor's ``thrust_headroom`` h asks for
+``h m g`` more thrust (−Z: body z points down) than the weight.
+
+This is Durham's required moment set (W. C. Durham, "Constrained control
+allocation", J. Guidance 16(4), 1993) and the required set of Zhang, Söpper,
+Holzapfel and Zhang (Aerospace 11(12):990, 2024), relative to the trim.
+:data:`TEMPLATES` holds defaults per family, each with its source.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from ftsizing.io.errors import InputError
+from ftsizing.io.resources import FieldError, StrictModel
+
+__all__ = [
+    "AXIS_UNITS",
+    "TEMPLATES",
+    "RequiredSet",
+    "RequiredSetSpec",
+    "RequiredSetsSpec",
+    "build_required_set",
+    "required_set_from_mapping",
+    "required_set_of",
+]
+
+_AXES = ("X", "Y", "Z", "L", "M", "N")
+_FORCE = ("X", "Y", "Z")
+#: The unit of an effort increment per axis.
+AXIS_UNITS = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
+#: The unit of an acceleration per axis.
+ACCELERATION_UNITS = {"X": "m/s²", "Y": "m/s²", "Z": "m/s²", "L": "rad/s²", "M": "rad/s²", "N": "rad/s²"}
+
+
+class _Extent(StrictModel):
+    """An asymmetric extent: ``minus`` along −axis, ``plus`` along +axis (both > 0)."""
+
+    minus: float
+    plus: float
+
+
+class RequiredSetSpec(StrictModel):
+    """A required set (``required_set:`` of a scenario): per-axis increments about the trim.
+
+    Give each authority axis once, in ``efforts`` (N, N·m) or ``accelerations``
+    (m/s², rad/s²): a number (symmetric) or ``{minus, plus}``. ``thrust_headroom``
+    gives the −Z (up) extent as a fraction of the weight, and ``template`` starts
+    from a family's defaults (:data:`TEMPLATES`), which the other fields override.
+    """
+
+    shape: Literal["box", "ellipsoid"] = Field("box", description="box: independent axes; ellipsoid: coupled")
+    template: str | None = Field(
+        None, description="a family's defaults: multirotor_hover, fixed_wing_cruise, quadplane_cruise"
+    )
+    efforts: dict[str, float | _Extent] = Field({}, description="per axis, N (X Y Z) or N·m (L M N)")
+    accelerations: dict[str, float | _Extent] = Field({}, description="per axis, m/s² or rad/s²")
+    thrust_headroom: float | None = Field(None, description="−Z extent as a fraction of the weight m g")
+    source: str = Field("", description="where the requirement comes from")
+
+    @model_validator(mode="after")
+    def _axes(self):
+        if self.template is not None and self.template not in TEMPLATES:
+            raise FieldError("template", f"unknown template {self.template!r}; known: {', '.join(TEMPLATES)}")
+        for kind in ("efforts", "accelerations"):
+            for ax, ext in getattr(self, kind).items():
+                if ax not in _AXES:
+                    raise FieldError(
+                        f"{kind}.{ax}", f"unknown axis {ax!r}; expected one of {', '.join(_AXES)}"
+                    )
+                for side, v in _sides(ext):
+                    if not v > 0:
+                        raise FieldError(f"{kind}.{ax}", f"the {side} extent must be > 0, got {v:g}")
+        both = set(self.efforts) & set(self.accelerations)
+        if both:
+            ax = sorted(both)[0]
+            raise FieldError(f"accelerations.{ax}", f"axis {ax} is given as an effort and as an acceleration")
+        if self.thrust_headroom is not None:
+            if not self.thrust_headroom > 0:
+                raise FieldError("thrust_headroom", f"must be > 0, got {self.thrust_headroom:g}")
+        return self
+
+
+class RequiredSetsSpec(StrictModel):
+    """One required set per flight condition (``required_set: {by_condition: {hover: ..., cruise: ...}}``)."""
+
+    by_condition: dict[str, RequiredSetSpec] = Field(min_length=1)
+
+
+def _sides(ext) -> list[tuple[str, float]]:
+    if isinstance(ext, _Extent):
+        return [("minus", ext.minus), ("plus", ext.plus)]
+    return [("minus", ext), ("plus", ext)]
+
+
+#: Defaults per family: ``(fields, source)``. Each states where its numbers come from.
+TEMPLATES: dict[str, dict] = {
+    "multirotor_hover": {
+        "fields": {
+            "thrust_headroom": 0.2,
+            "efforts": {},
+            "accelerations": {"L": 2.0, "M": 2.0, "N": 0.5},
+        },
+        "source": (
+            "20 % thrust above the weight (a common multirotor design margin, this package's choice); "
+            "roll and pitch 2 rad/s², yaw 0.5 rad/s² after a failure (the designer's figures quoted in "
+            "docs/required_sets.md; ADS-33E-PRF gives hover agility as attitude quickness, not as "
+            "accelerations, so no figure of it is claimed here); as much thrust decrease as increase"
+        ),
+    },
+    "fixed_wing_cruise": {
+        "fields": {"efforts": {}, "accelerations": {"L": 2.5, "M": 1.0, "N": 0.5}},
+        "source": (
+            "roll 2.5 rad/s²: MIL-F-8785C / MIL-STD-1797A Class I, Category B-C, Level 1 bank of "
+            "60 deg in 1.7 s read as a bang-bang roll, p_dot = 4 phi / t² = 1.45 rad/s², raised to "
+            "Category A (60 deg in 1.3 s: 2.48 rad/s²); pitch 1 rad/s² and yaw 0.5 rad/s²: this "
+            "package's choice (the standards state pitch and yaw as response, not accelerations)"
+        ),
+    },
+    "quadplane_cruise": {
+        "fields": {"efforts": {}, "accelerations": {"L": 2.5, "M": 1.0, "N": 0.5}},
+        "source": "as fixed_wing_cruise: in cruise a quadplane flies as a fixed wing",
+    },
+}
+
+
+@dataclass(frozen=True)
+class RequiredSet:
+    """A required set on a vehicle's authority axes, SI efforts (N, N·m), about u0.
+
+    Attributes
+    ----------
+    axes : tuple of str
+        The authority axes, in the vehicle's order.
+    shape : {'box', 'ellipsoid'}
+    minus, plus : ndarray (n,)
+        Extents along −axis and +axis (equal for an ellipsoid), > 0.
+    given : tuple of str
+        How each axis was given, for reports: ``'effort'``, ``'acceleration'`` or
+        ``'thrust headroom'``.
+    source : str
+    """
+
+    axes: tuple[str, ...]
+    shape: str
+    minus: np.ndarray
+    plus: np.ndarray
+    given: tuple[str, ...] = ()
+    source: str = ""
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """The effort unit of each axis (N or N·m)."""
+        return tuple(AXIS_UNITS[a] for a in self.axes)
+
+    def support(self, xi) -> np.ndarray:
+        r"""Support function h_R(ξ) = max over r ∈ R of ξ·r, for rows ξ (..., n).
+
+        Box: :math:`\sum_i \max(b_i\xi_i, -a_i\xi_i)`; ellipsoid: :math:`\lVert a\circ\xi\rVert`.
+        """
+        xi = np.asarray(xi, dtype=float)
+        if self.shape == "box":
+            return np.sum(np.maximum(self.plus * xi, -self.minus * xi), axis=-1)
+        return np.linalg.norm(self.plus * xi, axis=-1)
+
+    def support_point(self, xi) -> np.ndarray:
+        """A point r* of R with ξ·r* = h_R(ξ) (for a box, the vertex on ξ's side; ξ_i = 0 takes +)."""
+        xi = np.asarray(xi, dtype=float)
+        if self.shape == "box":
+            return np.where(xi >= 0, self.plus, -self.minus)
+        a2 = self.plus**2 * xi
+        return a2 / max(float(np.linalg.norm(self.plus * xi)), 1e-300)
+
+    def axis_shares(self, xi) -> np.ndarray:
+        """Each axis's part of h_R(ξ) (a box: ``max(b_i ξ_i, -a_i ξ_i) / h``; sums to 1)."""
+        xi = np.asarray(xi, dtype=float)
+        if self.shape == "box":
+            part = np.maximum(self.plus * xi, -self.minus * xi)
+        else:
+            part = (self.plus * xi) ** 2
+        total = float(np.sum(part))
+        return part / total if total > 0 else np.zeros_like(part)
+
+    def vertices(self) -> np.ndarray:
+        """The 2^n vertices of a box (rows); for an ellipsoid, ± each semi-axis."""
+        n = len(self.axes)
+        if self.shape == "box":
+            signs = np.array(np.meshgrid(*[[0, 1]] * n, indexing="ij")).reshape(n, -1).T
+            return np.where(signs == 1, self.plus, -self.minus)
+        eye = np.eye(n) * self.plus
+        return np.vstack([eye, -eye])
+
+    def rescaled(self, factors) -> RequiredSet:
+        """The same set with axis i's unit divided by ``factors[i]`` (numbers times the factor)."""
+        f = np.asarray(factors, dtype=float)
+        return RequiredSet(self.axes, self.shape, self.minus * f, self.plus * f, self.given, self.source)
+
+    def scaled(self, factor: float) -> RequiredSet:
+        """The set λ R for a scalar λ > 0."""
+        return self.rescaled(np.full(len(self.axes), float(factor)))
+
+    def as_dict(self) -> dict:
+        """JSON-ready: axes, shape, units, extents and how each axis was given."""
+        return {
+            "axes": list(self.axes),
+            "shape": self.shape,
+            "units": list(self.units),
+            "minus": self.minus.tolist(),
+            "plus": self.plus.tolist(),
+            "given": list(self.given),
+            "source": self.source,
+        }
+
+
+def _merged(spec: RequiredSetSpec) -> tuple[dict, dict, float | None, str]:
+    """The spec's efforts, accelerations, headroom and source over its template's."""
+    efforts, accelerations, headroom, source = {}, {}, None, spec.source
+    if spec.template is not None:
+        tpl = TEMPLATES[spec.template]
+        efforts.update(tpl["fields"].get("efforts", {}))
+        accelerations.update(tpl["fields"].get("accelerations", {}))
+        headroom = tpl["fields"].get("thrust_headroom")
+        source = source or tpl["source"]
+    for ax, ext in spec.efforts.items():
+        accelerations.pop(ax, None)
+        efforts[ax] = ext
+    for ax, ext in spec.accelerations.items():
+        efforts.pop(ax, None)
+        accelerations[ax] = ext
+    if spec.thrust_headroom is not None:
+        headroom = spec.thrust_headroom
+    return efforts, accelerations, headroom, source
+
+
+def _extent(ext) -> tuple[float, float]:
+    if isinstance(ext, dict):
+        return float(ext["minus"]), float(ext["plus"])
+    if isinstance(ext, _Extent):
+        return ext.minus, ext.plus
+    return float(ext), float(ext)
+
+
+def _per_unit(axis: str, mass, inertia, source, field) -> float:
+    """The effort per unit acceleration on ``axis``: m on X Y Z, the principal moment on L M N."""
+    if axis in _FORCE:
+        if mass is None or not mass > 0:
+            raise InputError(
+                f"an acceleration on {axis} needs the vehicle's mass", source=source, field=field
+            )
+        return float(mass)
+    k = "LMN".index(axis)
+    if inertia is None:
+        raise InputError(f"an acceleration on {axis} needs the vehicle's inertia", source=source, field=field)
+    I = float(np.asarray(inertia, dtype=float)[k, k])
+    if not I > 0:
+        raise InputError(
+            f"an acceleration on {axis} needs the vehicle's inertia (I{'xyz'[k] * 2} = {I:g})",
+            source=source,
+            field=field,
+        )
+    return I
+
+
+def build_required_set(
+    spec: RequiredSetSpec,
+    axes,
+    *,
+    mass: float | None = None,
+    inertia=None,
+    g: float = 9.80665,
+    source: str | None = None,
+    field: str = "required_set",
+) -> RequiredSet:
+    """The required set of ``spec`` on the authority ``axes`` of a vehicle, in SI efforts.
+
+    Parameters
+    ----------
+    spec : RequiredSetSpec
+        The validated section.
+    axes : sequence of str
+        The vehicle's authority axes; the set must give each of them, and no other.
+    mass : float, optional
+        kg, for accelerations on X Y Z and for ``thrust_headroom``.
+    inertia : array_like (3, 3), optional
+        kg·m², for accelerations on L M N (principal moments).
+    g : float
+        Gravity, m/s² (``thrust_headroom`` is of the weight m g).
+    source, field : str, optional
+        The scenario file and the section's field, for errors.
+
+    Returns
+    -------
+    RequiredSet
+
+    Raises
+    ------
+    InputError
+        An axis the vehicle's authority axes lack, an authority axis without extent,
+        accelerations without mass or inertia, headroom without a Z axis.
+    """
+    axes = tuple(axes)
+    efforts, accelerations, headroom, text = _merged(spec)
+    minus, plus, given = {}, {}, {}
+    for kind, table in (("efforts", efforts), ("accelerations", accelerations)):
+        for ax, ext in table.items():
+            where = f"{field}.{kind}.{ax}"
+            if ax not in axes:
+                raise InputError(
+                    f"axis {ax} is not among the vehicle's authority axes {', '.join(axes)}",
+                    source=source,
+                    field=where,
+                )
+            lo, hi = _extent(ext)
+            scale = 1.0 if kind == "efforts" else _per_unit(ax, mass, inertia, source, where)
+            minus[ax], plus[ax], given[ax] = lo * scale, hi * scale, kind[:-1]
+    if headroom is not None:
+        where = f"{field}.thrust_headroom"
+        if "Z" not in axes:
+            raise InputError(
+                f"thrust headroom is on Z, not among the authority axes {', '.join(axes)}",
+                source=source,
+                field=where,
+            )
+        if mass is None or not mass > 0:
+            raise InputError("thrust headroom needs the vehicle's mass", source=source, field=where)
+        minus["Z"], given["Z"] = headroom * mass * g, "thrust headroom"
+        plus.setdefault("Z", headroom * mass * g)
+    missing = [a for a in axes if a not in minus]
+    if missing:
+        raise InputError(
+            f"no extent for authority axis {', '.join(missing)} (give every one of {', '.join(axes)})",
+            source=source,
+            field=field,
+        )
+    lo = np.array([minus[a] for a in axes])
+    hi = np.array([plus[a] for a in axes])
+    if spec.shape == "ellipsoid" and not np.allclose(lo, hi, rtol=1e-12, atol=0):
+        bad = axes[int(np.argmax(np.abs(lo - hi)))]
+        raise InputError(
+            f"an ellipsoid is symmetric: axis {bad} has minus {minus[bad]:g} != plus {plus[bad]:g}",
+            source=source,
+            field=field,
+        )
+    return RequiredSet(axes, spec.shape, lo, hi, tuple(given[a] for a in axes), text)
+
+
+def required_set_from_mapping(
+    data: dict, axes, *, mass=None, inertia=None, g=9.80665, source=None
+) -> RequiredSet:
+    """:func:`build_required_set` of a plain mapping (a scenario's section, or written in Python).
+
+    Raises
+    ------
+    InputError
+        Naming ``source`` and the field under ``required_set``.
+    """
+    from ftsizing.io.resources import validate
+
+    spec = validate(RequiredSetSpec, data, source, prefix="required_set")
+    return build_required_set(spec, axes, mass=mass, inertia=inertia, g=g, source=source)
+
+
+def required_set_of(section, vehicle, condition: str | None = None, *, source: str | None = None):
+    """The required set a scenario's ``required_set:`` section asks of ``vehicle`` at ``condition``.
+
+    Parameters
+    ----------
+    section : RequiredSetSpec, RequiredSetsSpec or None
+        The section (one set, or one per condition).
+    vehicle : Vehicle
+        Its authority axes, mass, inertia and gravity convert the section.
+    condition : str, optional
+        The flight condition's name (a per-condition section needs it).
+    source : str, optional
+        The scenario file, for errors.
+
+    Returns
+    -------
+    RequiredSet or None
+        None when the scenario has no section.
+
+    Raises
+    ------
+    InputError
+        A per-condition section without this condition, or a set the vehicle cannot take.
+    """
+    if section is None:
+        return None
+    field = "required_set"
+    spec = section
+    if isinstance(section, RequiredSetsSpec):
+        if condition is None or condition not in section.by_condition:
+            raise InputError(
+                f"no required set for condition {condition!r}; by_condition gives "
+                f"{', '.join(section.by_condition)}",
+                source=source,
+                field="required_set.by_condition",
+            )
+        spec = section.by_condition[condition]
+        field = f"required_set.by_condition.{condition}"
+    return build_required_set(
+        spec,
+        vehicle.authority_axes,
+        mass=vehicle.mass,
+        inertia=vehicle.inertia,
+        g=vehicle.flight.g,
+        source=source,
+        field=field,
+    )
