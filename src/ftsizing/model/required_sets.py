@@ -52,7 +52,6 @@ __all__ = [
     "TEMPLATES",
     "RequiredSet",
     "RequiredSetSpec",
-    "RequiredSetsSpec",
     "build_required_set",
     "required_set_from_mapping",
     "required_set_of",
@@ -90,9 +89,20 @@ class RequiredSetSpec(StrictModel):
     accelerations: dict[str, float | _Extent] = Field({}, description="per axis, m/s² or rad/s²")
     thrust_headroom: float | None = Field(None, description="−Z extent as a fraction of the weight m g")
     source: str = Field("", description="where the requirement comes from")
+    by_condition: dict[str, RequiredSetSpec] | None = Field(
+        None, description="one set per flight condition (hover and cruise ask different things), instead"
+    )
 
     @model_validator(mode="after")
     def _axes(self):
+        if self.by_condition is not None:
+            fields = ("template", "efforts", "accelerations", "thrust_headroom")
+            given = [k for k in fields if getattr(self, k)]
+            if given:
+                raise FieldError(given[0], "give either by_condition or one set, not both")
+            if not self.by_condition:
+                raise FieldError("by_condition", "expected at least one condition")
+            return self
         if self.template is not None and self.template not in TEMPLATES:
             raise FieldError("template", f"unknown template {self.template!r}; known: {', '.join(TEMPLATES)}")
         for kind in ("efforts", "accelerations"):
@@ -112,12 +122,6 @@ class RequiredSetSpec(StrictModel):
             if not self.thrust_headroom > 0:
                 raise FieldError("thrust_headroom", f"must be > 0, got {self.thrust_headroom:g}")
         return self
-
-
-class RequiredSetsSpec(StrictModel):
-    """One required set per flight condition (``required_set: {by_condition: {hover: ..., cruise: ...}}``)."""
-
-    by_condition: dict[str, RequiredSetSpec] = Field(min_length=1)
 
 
 def _sides(ext) -> list[tuple[str, float]]:
@@ -398,8 +402,8 @@ def required_set_of(section, vehicle, condition: str | None = None, *, source: s
 
     Parameters
     ----------
-    section : RequiredSetSpec, RequiredSetsSpec or None
-        The section (one set, or one per condition).
+    section : RequiredSetSpec or None
+        The section (one set, or one per condition with ``by_condition``).
     vehicle : Vehicle
         Its authority axes, mass, inertia and gravity convert the section.
     condition : str, optional
@@ -421,7 +425,7 @@ def required_set_of(section, vehicle, condition: str | None = None, *, source: s
         return None
     field = "required_set"
     spec = section
-    if isinstance(section, RequiredSetsSpec):
+    if section.by_condition is not None:
         if condition is None or condition not in section.by_condition:
             raise InputError(
                 f"no required set for condition {condition!r}; by_condition gives "

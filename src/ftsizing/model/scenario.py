@@ -60,7 +60,7 @@ from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
-from ftsizing.model.required_sets import RequiredSetSpec, RequiredSetsSpec, required_set_of
+from ftsizing.model.required_sets import RequiredSetSpec, required_set_of
 from ftsizing.model.sections import (
     INDEX_FIELD,
     AuditSpec,
@@ -169,7 +169,7 @@ class ScenarioSpec(StrictModel):
     evaluation: EvaluationSpec | None = None
     audit: AuditSpec | None = None
     outputs: OutputsSpec = OutputsSpec()
-    required_set: RequiredSetSpec | RequiredSetsSpec | None = Field(
+    required_set: RequiredSetSpec | None = Field(
         None,
         description="what each authority axis must still deliver about the trim, in physical units "
         "(the required_set index): one set, or by_condition: one per flight condition",
@@ -260,7 +260,7 @@ class Scenario:
     conditions: tuple[Condition, ...] = ()
     condition_fields: dict = field(default_factory=dict, repr=False)
     _at: dict = field(default_factory=dict, repr=False)
-    required_set_section: RequiredSetSpec | RequiredSetsSpec | None = None
+    required_set_section: RequiredSetSpec | None = None
 
     def required_set_for(self, vehicle: Vehicle, condition: str | None = None):
         """The ``required_set:`` section on ``vehicle`` (at ``condition``), or None without one.

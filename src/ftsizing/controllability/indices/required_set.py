@@ -377,19 +377,29 @@ def required_set_index(
     r_star = req.support_point(xi)
     point = u0 + lam * r_star
     shares, axes = _binding(req, xi)
-    upper_bound = lam
+    upper_bound = lower_bound = lam
     if lam > 0 and len(branches) > 1:
         scale = max(1.0, float(np.abs(br.offsets).max()))
         tol = 1e-12 * scale
         cand = [req.vertices(), _boundary_directions(req, directions)]
         cand += [req.support_point(x)[None, :] for b in branches for x in b.normals]
         R = np.vstack(cand)
-        upper_bound = max(lam, float(np.min(first_exits(branches, u0, R, tol))))
-    exact = upper_bound - lam <= rtol * max(1.0, abs(upper_bound))
+        exits = first_exits(branches, u0, R, tol)
+        upper_bound = max(lam, float(np.min(exits)))
+        if upper_bound - lam > rtol * upper_bound:
+            lower_bound = _union_lower_bound(branches, u0, req, lam, upper_bound, rtol, tol)
+            if upper_bound - lower_bound <= rtol * upper_bound:  # the union's binding ray
+                ray = R[int(np.argmin(exits))]
+                found = _ray_binding(branches, u0, ray, upper_bound, tol, lam, xi, r_star, f, br)
+                lam, xi, r_star, f, br = found
+                lam = lower_bound
+                point = u0 + upper_bound * r_star
+                shares, axes = _binding(req, xi)
+    exact = upper_bound - lower_bound <= rtol * max(1.0, abs(upper_bound))
     delta = _facet_efforts(br, f, point, 1e-12)
     return RequiredSetIndex(
-        float(lam),
-        float(lam),
+        float(lower_bound),
+        float(lower_bound),
         float(upper_bound),
         bool(exact),
         bool(lam >= 0),
@@ -404,6 +414,77 @@ def required_set_index(
         delta,
         br.arms,
     )
+
+
+def _fits(branches, u0, lam, pl, ph, tol) -> np.ndarray:
+    """Whether u0 + lam·P fits in some branch, for each box piece P = [pl, ph] (rows)."""
+    ok = np.zeros(len(pl), bool)
+    for br in branches:
+        N = br.normals
+        h = np.maximum(N[None] * ph[:, None], N[None] * pl[:, None]).sum(-1)  # (K, F) support of P
+        slack = br.offsets - N @ u0
+        ok |= np.all(lam * h <= slack + tol, axis=1)
+    return ok
+
+
+def _covered(branches, u0, req: RequiredSet, lam, tol, budget=4096) -> bool:
+    """A certificate that u0 + lam·R lies in the union: R split into boxes, each in one branch.
+
+    Start from R's orthants (an ellipsoid: those of its bounding box, pieces outside it
+    dropped), bisect every piece that fits no branch along its widest axis relative to R,
+    and give up (False) past ``budget`` pieces.
+    """
+    n = len(req.axes)
+    signs = np.array(np.meshgrid(*[[0, 1]] * n, indexing="ij")).reshape(n, -1).T.astype(bool)
+    pl = np.where(signs, 0.0, -req.minus)
+    ph = np.where(signs, req.plus, 0.0)
+    width = req.minus + req.plus
+    used = len(pl)
+    while len(pl):
+        if req.shape == "ellipsoid":
+            near = np.clip(0.0, pl, ph)
+            keep = np.linalg.norm(near / req.plus, axis=1) <= 1.0
+            pl, ph = pl[keep], ph[keep]
+        bad = ~_fits(branches, u0, lam, pl, ph, tol)
+        pl, ph = pl[bad], ph[bad]
+        used += len(pl)
+        if used > budget:
+            return False
+        if not len(pl):
+            return True
+        k = np.argmax((ph - pl) / width, axis=1)
+        mid = 0.5 * (pl[np.arange(len(pl)), k] + ph[np.arange(len(pl)), k])
+        lo2, hi1 = pl.copy(), ph.copy()
+        hi1[np.arange(len(pl)), k] = mid
+        lo2[np.arange(len(pl)), k] = mid
+        pl, ph = np.vstack([pl, lo2]), np.vstack([hi1, ph])
+    return True
+
+
+def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -> float:
+    """The largest λ in [low, high] certified by :func:`_covered`, by bisection (containment is
+    monotone in λ: λ'R ⊂ λR for λ' ≤ λ, R convex about 0)."""
+    for _ in range(iterations):
+        if high - low <= rtol * high:
+            break
+        mid = 0.5 * (low + high)
+        if _covered(branches, u0, req, mid, tol):
+            low = mid
+        else:
+            high = mid
+    return low
+
+
+def _ray_binding(branches, u0, ray, t, tol, lam, xi, r_star, f, br):
+    """The facet where the binding ray u0 + t·ray leaves the union (its branch, index, normal)."""
+    x = u0 + t * ray
+    for b in branches:
+        s = b.normals @ x - b.offsets
+        g = int(np.argmax(s))
+        if abs(s[g]) <= 1e-9 * max(1.0, float(np.abs(b.offsets).max())) and b.normals[g] @ ray > 0:
+            if np.all(s <= 1e-9 * max(1.0, float(np.abs(b.offsets).max()))):
+                return t, b.normals[g].copy(), ray, g, b
+    return lam, xi, r_star, f, br
 
 
 def required_set_gradient(
@@ -421,14 +502,17 @@ def required_set_gradient(
         return ExactIndexGradient(
             r.value, nan, nan.copy(), np.full(m, np.nan), np.full(m, np.nan), np.full(n, np.nan)
         )
-    h = float(r.required.support(r.normal))
     xi = r.normal
+    h = float(xi @ r.support_point)  # h_R(ξ) on one branch; ξ·r of the binding ray on the union
     d = r.efforts
     proj = xi @ r.arms
     branch_lo, branch_hi = _branch_limits(lower, upper, Bnl, r.branch)
     g_hi = np.where(branch_hi & (proj > 0), proj, 0.0) / h
     g_lo = np.where(branch_lo & (proj < 0), proj, 0.0) / h
-    return ExactIndexGradient(r.value, np.outer(xi, d) / h, np.outer(xi, np.abs(d)) / h, g_lo, g_hi, -xi / h)
+    g_nl = np.outer(xi, np.abs(d)) / h
+    # a straddling column without even terms splits into two arms at any Bnl ≠ 0: no derivative
+    g_nl[:, (np.linalg.norm(Bnl, axis=0) == 0) & (lower < 0) & (upper > 0)] = np.nan
+    return ExactIndexGradient(r.value, np.outer(xi, d) / h, g_nl, g_lo, g_hi, -xi / h)
 
 
 def _branch_limits(lower, upper, Bnl, pattern) -> tuple[np.ndarray, np.ndarray]:

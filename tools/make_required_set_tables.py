@@ -1,0 +1,254 @@
+"""Write docs/required_sets.md: Table 5 under required sets, the Y6 case and the unit test numbers.
+
+Sizes the sizing paper's Table 5 scenarios (``paper_sizing``) three ways:
+
+1. the paper's: XACAI ≥ α ρ_ref (the bundled scenario as it is);
+2. a box required set of half-width ρ_ref on every axis, λ ≥ α: the requirement
+   "α ρ_ref on each axis" of the paper, read per axis (the box holds the ball of
+   radius ρ_ref and its corners, so it asks more);
+3. a required set in physical terms (``PHYSICAL`` below): the fixed_wing_cruise
+   template (MIL-F-8785C roll, this package's pitch and yaw) and 0.1 g along X.
+
+and the Y6 coaxial hexacopter's bundled scenario. Run from the repository root::
+
+    PYTHONPATH=src python tools/make_required_set_tables.py [--out docs/required_sets.md]
+
+It takes about ten minutes (two required-set sizings of 66 scenarios at four α).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+import ftsizing as fts
+from ftsizing.controllability.indices.required_set import axis_margins, required_set_index
+from ftsizing.io.resources import find_resource
+
+#: The physical required set of the hybrid in cruise (item 3 of the module docstring).
+PHYSICAL = {"template": "fixed_wing_cruise", "accelerations": {"X": 0.981}}
+
+
+def box_of(rho: float) -> dict:
+    """Half-width ρ on each of the hybrid's axes X L M N (efforts, N and N·m)."""
+    return {"efforts": {a: rho for a in ("X", "L", "M", "N")}, "source": "alpha rho_ref on each axis"}
+
+
+def scenario_file(folder: Path, required_set: dict) -> Path:
+    """paper_sizing with a required set and λ as both indices (verdict and sizing)."""
+    data = yaml.safe_load(find_resource("paper_sizing", "scenarios").read_text(encoding="utf-8"))
+    data["required_set"] = required_set
+    data["requirement"] = {**data["requirement"], "index": "required_set"}
+    data["sizing"] = {**data["sizing"], "index": "required_set", "compare": [], "mode": "lexicographic"}
+    path = folder / "paper_sizing.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return path
+
+
+def kmax_rows(result) -> list[dict]:
+    """Per α: K_max of every effector, its driver, and how many scenarios were sized / not met."""
+    rows = []
+    for c in result.cases:
+        rows.append(
+            {
+                "alpha": c.alpha,
+                "kmax": {k: float(v) for k, v in c.kmax.items()},
+                "drivers": {k: ("" if v is None else str(v)) for k, v in c.kmax_driver.items()},
+                "sized": sum(r.ok for r in c.results),
+                "not_met": len(c.results) - sum(r.ok for r in c.results),
+            }
+        )
+    return rows
+
+
+def table5(folder: Path) -> dict:
+    """The three sizings of Table 5's scenarios."""
+    paper = fts.load_scenario("paper_sizing")
+    rho = fts.size(paper, cases=1).rho_ref
+    out = {"rho_ref": rho, "paper": kmax_rows(fts.size(paper))}
+    for name, section in (("box", box_of(rho)), ("physical", PHYSICAL)):
+        sub = folder / name
+        sub.mkdir()
+        st = fts.load_scenario(scenario_file(sub, section))
+        out[name] = kmax_rows(fts.size(st))
+        veh = st.sizing_vehicle()
+        out[f"{name}_set"] = st.required_set_for(veh).as_dict()
+    return out
+
+
+def y6() -> dict:
+    """The Y6 sized to its bundled required set: partner K, throttle, λ's binding axis per loss."""
+    st = fts.load_scenario("y6_coaxial_hover")
+    veh = st.sizing_vehicle()
+    R = st.required_set_for(veh)
+    res = fts.size(st)
+    rows = []
+    for r in res.cases[0].results:
+        fs = r.failure.failed_system(veh)
+        lost = next(n for n in veh.names if n not in fs.names)
+        partner = lost[0] + ("l" if lost[1] == "u" else "u")
+        j = veh.index(partner)
+        K = r.K[fs.live]
+        lam = required_set_index(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0, R)
+        rows.append(
+            {
+                "failure": str(r.failure),
+                "partner": partner,
+                "K": float(r.K[j]),
+                "throttle": float(r.delta0[j] / veh.upper[j]),
+                "lambda": lam.value,
+                "binding": list(lam.binding_axes),
+                "margins": [
+                    m.as_dict() for m in axis_margins(fs.Bl * K, fs.Bnl * K, fs.lower, fs.upper, fs.u0, R)
+                ],
+            }
+        )
+    rho = fts.xacai(veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0).value
+    ball = fts.size_case(veh, "au:loss", alpha=0.25, rho_ref=rho, index="xacai", mode="lexicographic")
+    j = veh.index("al")
+    f = np.array([1.0, 100.0, 100.0, 100.0])
+    rho_cm = fts.xacai(veh.Bl * f[:, None], veh.Bnl * f[:, None], veh.lower, veh.upper, veh.u0 * f).value
+    return {
+        "set": R.as_dict(),
+        "rows": rows,
+        "ball": {
+            "rho_ref": rho,
+            "rho_ref_Ncm": rho_cm,
+            "K": float(ball.K[j]),
+            "throttle": float(ball.delta0[j] / veh.upper[j]),
+        },
+    }
+
+
+def _kmax_table(rows: list[dict], names) -> list[str]:
+    head = "| α | " + " | ".join(names) + " | sized | not met |"
+    sep = "|" + "---|" * (len(names) + 3)
+    lines = [head, sep]
+    for r in rows:
+        ks = " | ".join(f"{r['kmax'].get(n, 1.0):.3f}" for n in names)
+        lines.append(f"| {r['alpha']:g} | {ks} | {r['sized']} | {r['not_met']} |")
+    return lines
+
+
+def render(data: dict) -> str:
+    t5, y = data["table5"], data["y6"]
+    names = list(t5["paper"][0]["kmax"])
+    phys = t5["physical_set"]
+    lines = [
+        "# Required sets in physical units",
+        "",
+        "<!-- generated by tools/make_required_set_tables.py; do not edit -->",
+        "",
+        "ACAI, XACAI and the exact index measure a *ball* about the trim u0 in a space whose",
+        "axes carry N and N·m: the radius depends on the units, and one number bounds every",
+        "axis alike. A required set R states per axis what must still be available after a",
+        "failure, in physical units, and the index λ is the largest scale with u0 + λR",
+        "attainable (λ ≥ 1: met). λ is a ratio of efforts on every axis: it does not change",
+        "when an axis's unit does.",
+        "",
+        "## The index",
+        "",
+        "On one convex branch zonotope with facets ξ_f·x ≤ d_f (eq 1 of",
+        "`ftsizing.controllability.indices.required_set`):",
+        "",
+        "    λ = min_f (d_f − ξ_f·u0) / h_R(ξ_f),   h_R(ξ) = Σ_i max(b_i ξ_i, −a_i ξ_i) (box)",
+        "",
+        "On eq 33's nonlinear set (the union of branch zonotopes) λ is bracketed: the lower",
+        "bound is certified by splitting R into boxes each inside one branch, the upper bound",
+        "is the first exit of rays from u0 along R's vertices, its support points and dense",
+        "directions. Outside the set λ < 0. The binding axes are those carrying at least 10 %",
+        "of h_R at the binding facet, with the side of R (`Z-`: the up-thrust).",
+        "",
+        "## The Y6 coaxial hexacopter",
+        "",
+        f"Ball requirement (the papers'): ρ_ref = {y['ball']['rho_ref']:.3f} with moments in N·m "
+        f"(set by yaw), {y['ball']['rho_ref_Ncm']:.2f} in N·cm. Sized to α = 0.25 after the loss "
+        f"of `au`, the partner `al` gets K = {y['ball']['K']:.4f} and hovers at "
+        f"{100 * y['ball']['throttle']:.1f} % throttle: no headroom.",
+        "",
+        "Required set (`scenarios/y6_coaxial_hover.yaml`, template `multirotor_hover`): 20 % "
+        "thrust headroom, roll and pitch 2 rad/s², yaw 0.5 rad/s²; sized so that λ ≥ 1 after "
+        "any single-rotor loss:",
+        "",
+        "| failure | partner | K | throttle in hover | λ | binding |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in y["rows"]:
+        lines.append(
+            f"| {r['failure']} | {r['partner']} | {r['K']:.4f} | {100 * r['throttle']:.1f} % | "
+            f"{r['lambda']:.4f} | {' '.join(r['binding'])} |"
+        )
+    lines += [
+        "",
+        "The throttle stays below 1/1.2 = 83.3 %: the 20 % headroom is there "
+        "(tests/test_required_set.py checks it on the trim of the failed, resized vehicle).",
+        "",
+        "## Table 5 under required sets",
+        "",
+        f"The sizing paper's scenarios (`paper_sizing`), ρ_ref = {t5['rho_ref']:.4f}. K_max per "
+        "effector for each α:",
+        "",
+        "**The paper's requirement**, XACAI ≥ α ρ_ref:",
+        "",
+        *_kmax_table(t5["paper"], names),
+        "",
+        "**α ρ_ref on each axis**: a box of half-width ρ_ref on X, L, M and N, λ ≥ α. The box "
+        "holds the paper's ball and its corners, so it asks more where the binding direction "
+        "mixes axes:",
+        "",
+        *_kmax_table(t5["box"], names),
+        "",
+        "**In physical terms**: "
+        + ", ".join(f"{a} ±{p:.3g} {u}" for a, p, u in zip(phys["axes"], phys["plus"], phys["units"]))
+        + " (0.1 g along X: a climb or acceleration margin in cruise; roll 2.5 rad/s² from "
+        "MIL-F-8785C Class I, Category A, Level 1, 60° in 1.3 s read as a bang-bang roll; pitch "
+        "1 rad/s² and yaw 0.5 rad/s²: this package's choice, the standards give those as "
+        "responses, not accelerations), λ ≥ α. Chosen to show what the ball hides: it asks the "
+        "same N·m of margin on roll and yaw whatever the inertias, where a designer asks for "
+        "accelerations:",
+        "",
+        *_kmax_table(t5["physical"], names),
+        "",
+        "## Conclusions side by side",
+        "",
+        "| α | paper: largest K_max | box α ρ_ref: largest K_max | physical: largest K_max |",
+        "|---|---|---|---|",
+    ]
+    for p, b, q in zip(t5["paper"], t5["box"], t5["physical"]):
+
+        def top(r):
+            k = max(r["kmax"], key=r["kmax"].get)
+            return f"{k} {r['kmax'][k]:.3f} ({r['drivers'].get(k, '')})"
+
+        lines.append(f"| {p['alpha']:g} | {top(p)} | {top(b)} | {top(q)} |")
+    lines += [
+        "",
+        "The numbers above are recomputed by `tools/make_required_set_tables.py`;",
+        "tests/test_required_set_docs.py recomputes some of them and compares with this page.",
+        "",
+        "<!-- data",
+        json.dumps(data, sort_keys=True),
+        "-->",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="docs/required_sets.md")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        data = {"table5": table5(Path(tmp)), "y6": y6()}
+    Path(args.out).write_text(render(data), encoding="utf-8")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
