@@ -123,6 +123,7 @@ def _size(args) -> int:
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
     _write_tables(result, folder, force)
+    required = _write_required_set(study, result, folder, force, figures=not args.no_figures)
     if args.json:
         result.to_json(args.json, force=force)
     if args.csv:
@@ -134,6 +135,10 @@ def _size(args) -> int:
     report = finish_run_directory(folder, "size", study, times, started, getattr(args, "argv", None))
     print(_headline(study, result))
     print(result.format())
+    if required is not None:
+        from ftsizing.sizing.required_set_report import format_required_set
+
+        print(format_required_set(required))
     for line in unmet_lines(result.unmet):
         print(line)
     outcome = sizing_outcome(result.to_dict())
@@ -153,6 +158,23 @@ def _write_tables(result, folder, force: bool) -> None:
     result.kmax_by_condition_csv(folder / "kmax_by_condition.csv", force=force)
     for name, st in per.items():
         _write_tables(st, folder / "conditions" / name, force)
+
+
+def _write_required_set(study, result, folder, force: bool, *, figures: bool) -> dict | None:
+    """``required_set.json`` / ``.csv`` and their figure, for a sizing under the required_set index."""
+    from ftsizing.io.results import json_text, text_out
+    from ftsizing.sizing.required_set_report import required_set_csv, required_set_report
+
+    doc = required_set_report(study, result)
+    if doc is None:
+        return None
+    text_out(json_text(doc), folder / "required_set.json", force=force)
+    text_out(required_set_csv(doc), folder / "required_set.csv", force=force)
+    if figures:
+        from ftsizing.plots.required_set import save_required_set
+
+        save_required_set(doc, folder / "figures")
+    return doc
 
 
 def _figures(result, folder) -> None:

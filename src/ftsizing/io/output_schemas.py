@@ -52,6 +52,8 @@ __all__ = [
     "MDAO_CASES_CSV",
     "MDAO_HISTORY_CSV",
     "OUTPUT_FILES",
+    "REQUIRED_SET_CSV",
+    "REQUIRED_SET_JSON",
     "RESULTS_CSV",
     "SCENARIOS_CSV",
     "find_output",
@@ -733,6 +735,74 @@ RUN_INFO_JSON = obj(
 # ------------------------------------------------------------------ CSV
 RESULTS_CSV = tuple(Column(k + ("_SI" if u == SI else ""), k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
 
+# ------------------------------------------------------------------ required sets
+_SET = obj(
+    "a required set on the vehicle's authority axes (ftsizing.model.required_sets)",
+    {
+        "axes": names("authority axes"),
+        "shape": string("box or ellipsoid", enum=["box", "ellipsoid"]),
+        "units": names("effort unit of each axis (N or N·m)"),
+        "minus": {
+            "type": "array",
+            "description": "extent along -axis, N or N·m",
+            "items": {"type": "number"},
+        },
+        "plus": {"type": "array", "description": "extent along +axis, N or N·m", "items": {"type": "number"}},
+        "given": names("how each axis was given: effort, acceleration or thrust headroom"),
+        "source": string("where the requirement comes from"),
+    },
+)
+_MARGIN = obj(
+    "one axis and side of the requirement",
+    {
+        "axis": string("authority axis"),
+        "side": string("+ or -", enum=["+", "-"]),
+        "unit": string("N or N·m"),
+        "required": num("the set's extent there", "N or N·m"),
+        "available": num("largest attainable increment along that axis alone", "N or N·m"),
+        "margin": num("available - required", "N or N·m"),
+    },
+)
+_SET_CASE = obj(
+    "one sized failure case read back on its resized vehicle",
+    {
+        "condition": string("flight condition (null: the vehicle's own)", null=True),
+        "case": integer("requirement case, 1-based"),
+        "alpha": num("λ required: α"),
+        "failure": string("failure case"),
+        "status": string("sizing status"),
+        "lambda": num("required-set index λ (certified lower bound)"),
+        "lambda_upper": num("its certified upper bound"),
+        "met": boolean("λ ≥ α"),
+        "binding_axes": names("axes carrying ≥ 10 % of h_R at the binding facet, with R's side"),
+        "margins": {"type": "array", "description": "per axis and side", "items": _MARGIN},
+    },
+)
+REQUIRED_SET_JSON = obj(
+    "λ and per-axis margins of a sizing under the required_set index",
+    {
+        "scenario": string("scenario name"),
+        "sets": by_name(_SET, "the required set per condition ('-': the vehicle's own)", "condition"),
+        "cases": {"type": "array", "description": "every sized case", "items": _SET_CASE},
+    },
+)
+REQUIRED_SET_CSV = (
+    Column("condition", "condition", "string", "1", "flight condition (empty: the vehicle's own)"),
+    Column("case", "case", "integer", "1", "requirement case"),
+    Column("alpha", "alpha", "number", "1", "λ required"),
+    Column("failure", "failure", "string", "1", "failure case"),
+    Column("lambda", "lambda", "number", "1", "required-set index λ"),
+    Column("met", "met", "boolean", "1", "λ ≥ α"),
+    Column("binding", "binding", "string", "1", "binding axes, space-separated"),
+    Column("axis", "axis", "string", "1", "authority axis"),
+    Column("side", "side", "string", "1", "+ or -"),
+    Column("unit", "unit", "string", "1", "N or N·m"),
+    Column("required", "required", "number", "N or N·m", "the set's extent"),
+    Column("available", "available", "number", "N or N·m", "attainable increment along the axis"),
+    Column("margin", "margin", "number", "N or N·m", "available - required"),
+)
+
+
 #: CSV kinds by name (the writers' ``kind`` argument).
 CSV_COLUMNS = {
     "assessment": ASSESSMENT_CSV,
@@ -745,6 +815,7 @@ CSV_COLUMNS = {
     "audit-assessment": AUDIT_ASSESSMENT_CSV,
     "audit-kmax": AUDIT_KMAX_CSV,
     "derivatives": DERIVATIVES_CSV,
+    "required-set": REQUIRED_SET_CSV,
 }
 
 OUTPUT_FILES = (
@@ -797,6 +868,15 @@ OUTPUT_FILES = (
     OutputFile("audit.json", ("audit",), "the whole audit", schema=AUDIT_JSON),
     OutputFile(
         "derivatives.json", ("derivatives --json",), "every effector's column", schema=DERIVATIVES_JSON
+    ),
+    OutputFile(
+        "required_set.json",
+        ("size",),
+        "λ and per-axis margins of every sized case (a sizing under the required_set index)",
+        schema=REQUIRED_SET_JSON,
+    ),
+    OutputFile(
+        "required_set.csv", ("size",), "the same, one row per case, axis and side", columns=REQUIRED_SET_CSV
     ),
     OutputFile(
         "derivatives.csv", ("derivatives --csv",), "the same, one row per effector", columns=DERIVATIVES_CSV

@@ -21,6 +21,7 @@ from pathlib import Path
 
 from ftsizing.controllability.reasons import MAX_XACAI_NOTE, uncontrollable_reason
 from ftsizing.io.results import format_k
+from ftsizing.report.required_set import required_set_section
 from ftsizing.report.run_info import collect_versions
 
 __all__ = [
@@ -612,6 +613,7 @@ def build_report(folder: str | Path) -> str:
     sizing = _read_json(folder / "sizing.json")
     if sizing:
         add("sizing", "sizing", _sizing_section(sizing))
+    add("required-set", "required set", required_set_section(_read_json(folder / "required_set.json")))
     mdao = _read_json(folder / "mdao.json")
     if mdao:
         add("mdao", "MDAO", _mdao_section(mdao))
