@@ -197,9 +197,11 @@ def render(data: dict) -> str:
         "",
         *_kmax_table(t5["paper"], names),
         "",
-        "**α ρ_ref on each axis**: a box of half-width ρ_ref on X, L, M and N, λ ≥ α. The box "
-        "holds the paper's ball and its corners, so it asks more where the binding direction "
-        "mixes axes:",
+        "**α ρ_ref on each axis**: a box of half-width ρ_ref on X, L, M and N, λ ≥ α. On every "
+        "facet normal the box asks h(ξ) = ρ_ref Σ|ξ_i| ≥ ρ_ref, more than the ball; but λ is "
+        "measured in eq 33's nonlinear set (its branch zonotopes, as the exact index is) where "
+        "XACAI measures the linearised one, so the two tables differ by the set as well as by the "
+        "shape (the rudder needs less here at α = 1, the VTOL rotors more):",
         "",
         *_kmax_table(t5["box"], names),
         "",
@@ -226,7 +228,24 @@ def render(data: dict) -> str:
             return f"{k} {r['kmax'][k]:.3f} ({r['drivers'].get(k, '')})"
 
         lines.append(f"| {p['alpha']:g} | {top(p)} | {top(b)} | {top(q)} |")
+    p1, q1 = t5["paper"][0], t5["physical"][0]
+
+    def lead(r):
+        k = max(r["kmax"], key=r["kmax"].get)
+        return k, r["kmax"][k], r["drivers"].get(k, "")
+
+    (pk, pv, pd), (qk, qv, qd) = lead(p1), lead(q1)
+    resized = [n for n in names if p1["kmax"][n] >= 1.0005]  # as the tables round: 1.001 and up
+    kept = [n for n in resized if q1["kmax"][n] < 1.0005]
     lines += [
+        "",
+        f"At α = 1 the paper's requirement resizes {', '.join(resized)}, led by {pk} "
+        f"(K_max {pv:.3f}, driven by {pd}). Stated in physical terms the requirement asks "
+        "moments in proportion to the inertias and a force margin along X of its own: the largest "
+        f"K_max is {qk} {qv:.3f} (driven by {qd})"
+        + (f", and {', '.join(kept)} {'needs' if len(kept) == 1 else 'need'} no resizing" if kept else "")
+        + ". The binding failure and the size of the resizing both move: a ball in mixed "
+        "units does not rank failures the way per-axis requirements do.",
         "",
         "The numbers above are recomputed by `tools/make_required_set_tables.py`;",
         "tests/test_required_set_docs.py recomputes some of them and compares with this page.",
@@ -239,12 +258,22 @@ def render(data: dict) -> str:
     return "\n".join(lines)
 
 
+def page_data(text: str) -> dict:
+    """The data block a rendered page closes with."""
+    start = text.index("<!-- data\n") + len("<!-- data\n")
+    return json.loads(text[start : text.index("\n-->", start)])
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="docs/required_sets.md")
+    ap.add_argument("--render-only", action="store_true", help="re-render the page from its own data block")
     args = ap.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
-        data = {"table5": table5(Path(tmp)), "y6": y6()}
+    if args.render_only:
+        data = page_data(Path(args.out).read_text(encoding="utf-8"))
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            data = {"table5": table5(Path(tmp)), "y6": y6()}
     Path(args.out).write_text(render(data), encoding="utf-8")
     print(f"wrote {args.out}")
     return 0

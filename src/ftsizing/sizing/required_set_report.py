@@ -12,6 +12,7 @@ its console lines :func:`format_required_set`, its figure
 
 from __future__ import annotations
 
+from ftsizing.controllability.indices import get_index
 from ftsizing.controllability.indices.required_set import (
     axis_margins,
     required_set_index,
@@ -49,7 +50,7 @@ def _case_row(condition, case, r, vehicle, required) -> dict:
 
 
 def required_set_report(study, result) -> dict | None:
-    """The per-case λ and margins of a sizing under the ``required_set`` index; None otherwise.
+    """The per-case λ and margins of a sizing under an index of a required set; None otherwise.
 
     Parameters
     ----------
@@ -63,7 +64,7 @@ def required_set_report(study, result) -> dict | None:
     dict or None
         ``{"scenario", "sets": {condition: set}, "cases": [row, ...]}``.
     """
-    if result.index != "required_set":
+    if getattr(get_index(result.index), "support", None) is None:  # not an index of a required set
         return None
     sets, rows = {}, []
     for condition, st in _studies(result):
