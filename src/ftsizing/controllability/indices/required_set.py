@@ -96,7 +96,11 @@ __all__ = [
 #: An axis binds when it carries at least this share of h_R at the binding facet.
 BINDING_SHARE = 0.1
 #: Directions on ∂R tried for the upper bound, besides vertices and support points.
-DENSE_DIRECTIONS = 512
+DENSE_DIRECTIONS = 256
+#: The narrowest piece (relative to R on its widest axis) the union certificate splits.
+MIN_PIECE = 1.0 / 64
+#: Facets per branch whose support points are tried (those of smallest eq (1) ratio).
+SUPPORT_FACETS = 8
 
 _ACTIVE: contextvars.ContextVar[RequiredSet | None] = contextvars.ContextVar("required_set", default=None)
 
@@ -179,6 +183,12 @@ def branch_halfspaces(Bl, Bnl, lower, upper) -> list[_Branch]:
         cols = tuple(tuple(j for j in range(Bl.shape[1]) if gmap[b, j] in g) for g in gens)
         out.append(_Branch(pattern, XI[b, :nf].copy(), H[b, :nf].copy(), cols, arms, lo, hi))
     return out
+
+
+def _tightest(br: _Branch, u0, req: RequiredSet) -> np.ndarray:
+    """Normals of the :data:`SUPPORT_FACETS` facets of ``br`` with the smallest eq (1) ratio."""
+    ratio = (br.offsets - br.normals @ u0) / req.support(br.normals)
+    return br.normals[np.argsort(ratio)[:SUPPORT_FACETS]]
 
 
 def _branch_lambda(br: _Branch, u0, req: RequiredSet) -> tuple[float, int]:
@@ -382,9 +392,11 @@ def required_set_index(
         scale = max(1.0, float(np.abs(br.offsets).max()))
         tol = 1e-12 * scale
         cand = [req.vertices(), _boundary_directions(req, directions)]
-        cand += [req.support_point(x)[None, :] for b in branches for x in b.normals]
+        cand += [req.support_point(x)[None, :] for b in branches for x in _tightest(b, u0, req)]
         R = np.vstack(cand)
         exits = first_exits(branches, u0, R, tol)
+        ray, t_ray = _refine_ray(branches, u0, req, R[int(np.argmin(exits))], float(np.min(exits)), tol)
+        R, exits = np.vstack([R, ray]), np.append(exits, t_ray)
         upper_bound = max(lam, float(np.min(exits)))
         if upper_bound - lam > rtol * upper_bound:
             lower_bound = _union_lower_bound(branches, u0, req, lam, upper_bound, rtol, tol)
@@ -416,6 +428,35 @@ def required_set_index(
     )
 
 
+def _to_boundary(req: RequiredSet, P: np.ndarray) -> np.ndarray:
+    """Rows of P pushed onto ∂R along their rays from 0 (divided by R's gauge)."""
+    if req.shape == "box":
+        gauge = np.max(np.maximum(P / req.plus, -P / req.minus), axis=1)
+    else:
+        gauge = np.linalg.norm(P / req.plus, axis=1)
+    return P / np.maximum(gauge, 1e-300)[:, None]
+
+
+def _refine_ray(branches, u0, req: RequiredSet, ray, t, tol, rounds=40):
+    """Pattern search on ∂R for a ray that leaves the union sooner (a tighter upper bound)."""
+    n = ray.size
+    scale = 0.5 * (req.minus + req.plus)
+    step = 0.25
+    rng = np.random.default_rng(7)
+    for _ in range(rounds):
+        moves = np.vstack([np.eye(n), -np.eye(n), rng.standard_normal((2 * n, n))]) * (step * scale)
+        trial = _to_boundary(req, ray + moves)
+        ex = first_exits(branches, u0, trial, tol)
+        k = int(np.argmin(ex))
+        if ex[k] < t:
+            ray, t = trial[k], float(ex[k])
+        else:
+            step *= 0.5
+            if step < 1e-7:
+                break
+    return ray, t
+
+
 def _fits(branches, u0, lam, pl, ph, tol) -> np.ndarray:
     """Whether u0 + lam·P fits in some branch, for each box piece P = [pl, ph] (rows)."""
     ok = np.zeros(len(pl), bool)
@@ -427,12 +468,13 @@ def _fits(branches, u0, lam, pl, ph, tol) -> np.ndarray:
     return ok
 
 
-def _covered(branches, u0, req: RequiredSet, lam, tol, budget=4096) -> bool:
+def _covered(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
     """A certificate that u0 + lam·R lies in the union: R split into boxes, each in one branch.
 
     Start from R's orthants (an ellipsoid: those of its bounding box, pieces outside it
     dropped), bisect every piece that fits no branch along its widest axis relative to R,
-    and give up (False) past ``budget`` pieces.
+    and give up (False) past ``budget`` pieces or at a piece narrower than :data:`MIN_PIECE`
+    of R on every axis.
     """
     n = len(req.axes)
     signs = np.array(np.meshgrid(*[[0, 1]] * n, indexing="ij")).reshape(n, -1).T.astype(bool)
@@ -448,7 +490,7 @@ def _covered(branches, u0, req: RequiredSet, lam, tol, budget=4096) -> bool:
         bad = ~_fits(branches, u0, lam, pl, ph, tol)
         pl, ph = pl[bad], ph[bad]
         used += len(pl)
-        if used > budget:
+        if used > budget or (len(pl) and np.min(np.max((ph - pl) / width, axis=1)) < MIN_PIECE):
             return False
         if not len(pl):
             return True
