@@ -125,3 +125,19 @@ def test_a_condition_without_a_set_is_named(tmp_path):
         )
     assert exc.value.field == "required_set.by_condition" and "'cruise'" in str(exc.value)
     assert "hybrid_required_hover_cruise.yaml" in str(exc.value)
+
+
+def test_the_report_of_a_sizing_over_conditions_reads_each_conditions_set(tmp_path):
+    from ftsizing.sizing.required_set_report import required_set_report
+
+    st = scenario_with(tmp_path, "hybrid_required_hover_cruise", failures=["eta1:lock@+25deg", "tau1:loss"])
+    doc = required_set_report(st, fts.size(st))
+    assert list(doc["sets"]) == ["hover", "cruise"]
+    assert doc["sets"]["hover"]["axes"] == ["Z", "L", "M", "N"] and doc["sets"]["cruise"]["axes"][0] == "X"
+    veh = st.sizing_vehicle()
+    for row in doc["cases"]:
+        c = next(c for c in st.conditions if c.name == row["condition"])
+        at = st.vehicle_at(veh.name, c)
+        R = st.required_set_for(at, c.name)
+        assert [m["required"] for m in row["margins"]] == [x for pair in zip(R.minus, R.plus) for x in pair]
+        assert row["met"] == (row["lambda"] >= row["alpha"] * (1 - 1e-6))
