@@ -229,16 +229,14 @@ def first_exits(branches, u0, R, tol) -> np.ndarray:
 
 
 def _boundary_directions(req: RequiredSet, count: int) -> np.ndarray:
-    """Deterministic points of ∂R: uniform samples of R pushed out by its gauge."""
+    """Deterministic points of ∂R: samples of R (a box) or of a Gaussian (an ellipsoid) pushed out."""
     n = len(req.axes)
     rng = np.random.default_rng(20240990)
     if req.shape == "box":
         P = rng.uniform(-req.minus, req.plus, size=(count, n))
-        gauge = np.max(np.maximum(P / req.plus, -P / req.minus), axis=1)
     else:
         P = rng.standard_normal((count, n)) * req.plus
-        gauge = np.linalg.norm(P / req.plus, axis=1)
-    return P / gauge[:, None]
+    return _to_boundary(req, P)
 
 
 # ------------------------------------------------------------------ the index
@@ -321,7 +319,7 @@ def _binding(req: RequiredSet, xi) -> tuple[np.ndarray, tuple[str, ...]]:
     return shares, axes
 
 
-def _facet_efforts(br: _Branch, f: int, point, tol) -> np.ndarray:
+def _facet_efforts(br: _Branch, f: int, point) -> np.ndarray:
     """δ* on branch ``br`` with arms·δ* = ``point`` on facet f (off-facet columns at their bounds)."""
     xi = br.normals[f]
     proj = xi @ br.arms
@@ -387,34 +385,25 @@ def required_set_index(
     r_star = req.support_point(xi)
     point = u0 + lam * r_star
     shares, axes = _binding(req, xi)
-    upper_bound = lower_bound = lam
+    lower_bound = upper_bound = lam
     if lam > 0 and len(branches) > 1:
-        scale = max(1.0, float(np.abs(br.offsets).max()))
-        tol = 1e-12 * scale
-        cand = [req.vertices(), _boundary_directions(req, directions)]
-        cand += [req.support_point(x)[None, :] for b in branches for x in _tightest(b, u0, req)]
-        R = np.vstack(cand)
-        exits = first_exits(branches, u0, R, tol)
-        ray, t_ray = _refine_ray(branches, u0, req, R[int(np.argmin(exits))], float(np.min(exits)), tol)
-        R, exits = np.vstack([R, ray]), np.append(exits, t_ray)
-        upper_bound = max(lam, float(np.min(exits)))
-        if upper_bound - lam > rtol * upper_bound:
-            lower_bound = _union_lower_bound(branches, u0, req, lam, upper_bound, rtol, tol)
-            if upper_bound - lower_bound <= rtol * upper_bound:  # the union's binding ray
-                ray = R[int(np.argmin(exits))]
-                found = _ray_binding(branches, u0, ray, upper_bound, tol, lam, xi, r_star, f, br)
-                lam, xi, r_star, f, br = found
-                lam = lower_bound
-                point = u0 + upper_bound * r_star
+        lower_bound, upper_bound, ray = _union_bracket(branches, u0, req, lam, rtol, directions)
+        if upper_bound - lower_bound <= rtol * upper_bound and upper_bound > lam * (1 + rtol):
+            # closed above the best branch: the union binds where the ray leaves it
+            found = _ray_binding(branches, u0, ray, upper_bound)
+            if found is not None:
+                br, f, xi = found
+                r_star = ray
+                point = u0 + upper_bound * ray
                 shares, axes = _binding(req, xi)
     exact = upper_bound - lower_bound <= rtol * max(1.0, abs(upper_bound))
-    delta = _facet_efforts(br, f, point, 1e-12)
+    delta = _facet_efforts(br, f, point)
     return RequiredSetIndex(
         float(lower_bound),
         float(lower_bound),
         float(upper_bound),
         bool(exact),
-        bool(lam >= 0),
+        bool(lower_bound >= 0),
         br.pattern,
         xi.copy(),
         point,
@@ -517,16 +506,36 @@ def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -
     return low
 
 
-def _ray_binding(branches, u0, ray, t, tol, lam, xi, r_star, f, br):
-    """The facet where the binding ray u0 + t·ray leaves the union (its branch, index, normal)."""
+def _union_bracket(branches, u0, req: RequiredSet, lam, rtol, directions):
+    """(lower, upper, ray) of λ on the union: the certified bound from :func:`_covered` by
+    bisection above ``lam`` (the best branch's), the smallest ray exit and its ray."""
+    tol = 1e-12 * max([1.0] + [float(np.abs(b.offsets).max()) for b in branches])
+    cand = [req.vertices(), _boundary_directions(req, directions)]
+    cand += [req.support_point(x)[None, :] for b in branches for x in _tightest(b, u0, req)]
+    R = np.vstack(cand)
+    exits = first_exits(branches, u0, R, tol)
+    k = int(np.argmin(exits))
+    ray, t = _refine_ray(branches, u0, req, R[k], float(exits[k]), tol)
+    upper = max(lam, t)
+    lower = lam
+    if upper - lam > rtol * upper:
+        lower = _union_lower_bound(branches, u0, req, lam, upper, rtol, tol)
+    return lower, upper, ray
+
+
+def _ray_binding(branches, u0, ray, t):
+    """(branch, facet, normal) where u0 + t·ray leaves the union: a facet through that point of
+    a branch holding it, facing the ray; None if none is found to the tolerance."""
     x = u0 + t * ray
     for b in branches:
+        tol = 1e-9 * max(1.0, float(np.abs(b.offsets).max()))
         s = b.normals @ x - b.offsets
-        g = int(np.argmax(s))
-        if abs(s[g]) <= 1e-9 * max(1.0, float(np.abs(b.offsets).max())) and b.normals[g] @ ray > 0:
-            if np.all(s <= 1e-9 * max(1.0, float(np.abs(b.offsets).max()))):
-                return t, b.normals[g].copy(), ray, g, b
-    return lam, xi, r_star, f, br
+        if np.all(s <= tol):
+            on = np.flatnonzero((s >= -tol) & (b.normals @ ray > 0))
+            if on.size:
+                g = int(on[0])
+                return b, g, b.normals[g].copy()
+    return None
 
 
 def required_set_gradient(
