@@ -29,6 +29,7 @@ import yaml
 import ftsizing as fts
 from ftsizing.controllability.indices.required_set import axis_margins, required_set_index
 from ftsizing.io.resources import find_resource
+from ftsizing.model.required_sets import ACCELERATION_UNITS, TEMPLATES
 
 #: The physical required set of the hybrid in cruise (item 3 of the module docstring).
 PHYSICAL = {"template": "fixed_wing_cruise", "accelerations": {"X": 0.981}}
@@ -135,6 +136,15 @@ def _kmax_table(rows: list[dict], names) -> list[str]:
     return lines
 
 
+def _template_text(t: dict) -> str:
+    f = t["fields"]
+    parts = []
+    if f.get("thrust_headroom"):
+        parts.append(f"thrust headroom {100 * f['thrust_headroom']:g} % of the weight")
+    parts += [f"{a} {v:g} {ACCELERATION_UNITS[a]}" for a, v in f.get("accelerations", {}).items()]
+    return ", ".join(parts)
+
+
 def render(data: dict) -> str:
     t5, y = data["table5"], data["y6"]
     names = list(t5["paper"][0]["kmax"])
@@ -158,11 +168,39 @@ def render(data: dict) -> str:
         "",
         "    λ = min_f (d_f − ξ_f·u0) / h_R(ξ_f),   h_R(ξ) = Σ_i max(b_i ξ_i, −a_i ξ_i) (box)",
         "",
+        "Why: a convex set Z holds u0 + λR (λ ≥ 0) exactly when its support function dominates",
+        "that of u0 + λR in every direction, ξ·u0 + λ h_R(ξ) ≤ h_Z(ξ); for a polytope the facet",
+        "normals suffice, and each facet gives λ ≤ (d_f − ξ_f·u0)/h_R(ξ_f). h_R > 0 because R holds",
+        "0 inside (every extent > 0). With u0 outside Z some numerator is negative and so is λ:",
+        "−λ is then the smallest μ for which u0 − μR reaches every facet's half-space, each on its",
+        "own (a lower bound on the R-gauge distance from u0 to Z, equal to it when the nearest point",
+        "lies on one facet). The formula is continuous across the boundary, Lipschitz in u0 with",
+        "constant max_f 1/h_R(ξ_f), and its gradient is that of the active facet (envelope theorem):",
+        "∂λ/∂u0 = −ξ/h_R(ξ), ∂λ/∂B_l,j = ξ δ*_j / h_R(ξ), with δ* the efforts at the touching point.",
+        "",
         "On eq 33's nonlinear set (the union of branch zonotopes) λ is bracketed: the lower",
-        "bound is certified by splitting R into boxes each inside one branch, the upper bound",
-        "is the first exit of rays from u0 along R's vertices, its support points and dense",
-        "directions. Outside the set λ < 0. The binding axes are those carrying at least 10 %",
-        "of h_R at the binding facet, with the side of R (`Z-`: the up-thrust).",
+        "bound is certified by splitting R into boxes each inside one branch (containment is",
+        "monotone in λ, so a bisection finds the largest certified λ), the upper bound is the",
+        "first exit of rays from u0 along R's vertices, the support points of the tightest facets,",
+        "dense directions and a pattern search on the boundary of R. Verdicts and sizing read the",
+        "lower bound. The binding axes are those carrying at least 10 % of h_R at the binding",
+        "facet, with the side of R (`Z-`: the up-thrust, body z pointing down).",
+        "",
+        "## Units",
+        "",
+        "Rescaling axis i (moments in N·cm: rows L, M, N of the model, of u0 and of R times 100)",
+        "leaves every inclusion u0 + λR ⊂ A as it is, so λ, its binding axes, the verdicts and the",
+        "sizing factors do not change (tests/test_required_set.py). A ball does change: the Y6's",
+        f"nominal XACAI is {y['ball']['rho_ref']:.4f} in N·m, stopped by the yaw moments, and",
+        f"{y['ball']['rho_ref_Ncm']:.3f} in N·cm, where thrust and yaw share the binding direction",
+        f"({y['ball']['rho_ref_Ncm'] / y['ball']['rho_ref']:.1f} times larger).",
+        "",
+        "## Templates",
+        "",
+        "A scenario's `required_set:` may start from a family's defaults (`template:`) and",
+        "override any axis. Each template and its source:",
+        "",
+        *[f"- `{name}`: {_template_text(t)}. Source: {t['source']}." for name, t in TEMPLATES.items()],
         "",
         "## The Y6 coaxial hexacopter",
         "",

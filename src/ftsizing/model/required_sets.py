@@ -140,18 +140,19 @@ TEMPLATES: dict[str, dict] = {
         },
         "source": (
             "20 % thrust above the weight (a common multirotor design margin, this package's choice); "
-            "roll and pitch 2 rad/s², yaw 0.5 rad/s² after a failure (the designer's figures quoted in "
-            "docs/required_sets.md; ADS-33E-PRF gives hover agility as attitude quickness, not as "
-            "accelerations, so no figure of it is claimed here); as much thrust decrease as increase"
+            "roll and pitch 2 rad/s², yaw 0.5 rad/s² after a failure (post-failure agility as a designer "
+            "states it, this package's choice: ADS-33E-PRF gives hover agility as attitude quickness, "
+            "not as accelerations, so no figure of it is claimed); as much thrust decrease as increase"
         ),
     },
     "fixed_wing_cruise": {
         "fields": {"efforts": {}, "accelerations": {"L": 2.5, "M": 1.0, "N": 0.5}},
         "source": (
-            "roll 2.5 rad/s²: MIL-F-8785C / MIL-STD-1797A Class I, Category B-C, Level 1 bank of "
-            "60 deg in 1.7 s read as a bang-bang roll, p_dot = 4 phi / t² = 1.45 rad/s², raised to "
-            "Category A (60 deg in 1.3 s: 2.48 rad/s²); pitch 1 rad/s² and yaw 0.5 rad/s²: this "
-            "package's choice (the standards state pitch and yaw as response, not accelerations)"
+            "roll 2.5 rad/s²: the roll performance of MIL-F-8785C (carried into MIL-STD-1797A) for "
+            "Class I aircraft, Level 1, bank 60 deg in 1.3 s (Category A; 1.7 s in Category B), read "
+            "as a rest-to-rest bang-bang roll, p_dot = 4 phi / t² = 2.48 rad/s² (1.45 in Category B), "
+            "a lower bound since roll damping is neglected; pitch 1 rad/s² and yaw 0.5 rad/s²: this "
+            "package's choice (the standards state pitch and yaw as responses, not accelerations)"
         ),
     },
     "quadplane_cruise": {
