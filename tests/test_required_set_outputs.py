@@ -141,3 +141,21 @@ def test_the_report_of_a_sizing_over_conditions_reads_each_conditions_set(tmp_pa
         R = st.required_set_for(at, c.name)
         assert [m["required"] for m in row["margins"]] == [x for pair in zip(R.minus, R.plus) for x in pair]
         assert row["met"] == (row["lambda"] >= row["alpha"] * (1 - 1e-6))
+
+
+def test_the_assess_command_takes_the_required_set_index(tmp_path):
+    from ftsizing.cli.main import main
+
+    out = tmp_path / "assessment-y6_coaxial_hover.json"
+    assert main(["assess", "y6_coaxial_hover", "--json", str(out)]) == 0
+    doc = check_file(out)
+    assert doc["index"] == "required_set" and doc["rho_ref"] == 1.0
+    st = fts.load_scenario("y6_coaxial_hover")
+    veh = st.sizing_vehicle()
+    R = st.required_set_for(veh)
+    for row in doc["rows"]:
+        fs = fts.FailureCase.parse(row["failure"]).check(veh).failed_system(veh)
+        assert row["index_value"] == pytest.approx(
+            required_set_index(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, R).value, rel=1e-12
+        )
+        assert row["controllable"] == (row["max_index"] >= 1.0)
