@@ -431,3 +431,19 @@ def test_the_record():
     assert rec.continuous and rec.verifies_lower_bound and rec.has("maximum") and rec.has("gradient")
     assert rec.has("bounds") and rec.reference == 1.0
     assert fts.reference_index(None, None, "required_set") == 1.0  # the set states the requirement
+
+
+def test_the_union_certificate_refuses_a_scale_a_ray_leaves_at():
+    """The certificate behind the lower bound: accepted at λ's lower bound, refused just above a
+    ray's exit (a planted violation: u0 + λR then holds a point outside the set)."""
+    from ftsizing.controllability.indices.required_set import branch_halfspaces, covers_union, first_exits
+
+    veh = fts.load_vehicle("hybrid_fw_vtol")
+    R = box(np.full(4, 0.3), np.full(4, 0.5), axes=veh.authority_axes)
+    m = (veh.Bl, veh.Bnl, veh.lower, veh.upper, veh.u0)
+    r = required_set_index(*m, R)
+    branches = branch_halfspaces(*m[:4])
+    assert len(branches) > 1 and r.upper_bound > r.lower_bound > 0
+    assert covers_union(branches, veh.u0, R, r.lower_bound, 1e-12)
+    t = first_exits(branches, veh.u0, r.support_point[None, :], 1e-12)[0]
+    assert t >= r.lower_bound and not covers_union(branches, veh.u0, R, t * 1.001, 1e-12)

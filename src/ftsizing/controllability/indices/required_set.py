@@ -86,6 +86,7 @@ __all__ = [
     "active_required_set",
     "axis_margins",
     "branch_halfspaces",
+    "covers_union",
     "first_exits",
     "required_set_gradient",
     "required_set_index",
@@ -457,10 +458,11 @@ def _fits(branches, u0, lam, pl, ph, tol) -> np.ndarray:
     return ok
 
 
-def _covered(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
-    """A certificate that u0 + lam·R lies in the union: R split into boxes, each in one branch.
+def covers_union(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
+    """Whether u0 + lam·R is certified inside the union of ``branches`` (:func:`branch_halfspaces`).
 
-    Start from R's orthants (an ellipsoid: those of its bounding box, pieces outside it
+    The certificate: R split into boxes, each of which, scaled by lam about u0, lies in one
+    branch (True proves the inclusion; False proves nothing). Start from R's orthants (an ellipsoid: those of its bounding box, pieces outside it
     dropped), bisect every piece that fits no branch along its widest axis relative to R,
     and give up (False) past ``budget`` pieces or at a piece narrower than :data:`MIN_PIECE`
     of R on every axis.
@@ -493,13 +495,13 @@ def _covered(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
 
 
 def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -> float:
-    """The largest λ in [low, high] certified by :func:`_covered`, by bisection (containment is
+    """The largest λ in [low, high] certified by :func:`covers_union`, by bisection (containment is
     monotone in λ: λ'R ⊂ λR for λ' ≤ λ, R convex about 0)."""
     for _ in range(iterations):
         if high - low <= rtol * high:
             break
         mid = 0.5 * (low + high)
-        if _covered(branches, u0, req, mid, tol):
+        if covers_union(branches, u0, req, mid, tol):
             low = mid
         else:
             high = mid
@@ -507,7 +509,7 @@ def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -
 
 
 def _union_bracket(branches, u0, req: RequiredSet, lam, rtol, directions):
-    """(lower, upper, ray) of λ on the union: the certified bound from :func:`_covered` by
+    """(lower, upper, ray) of λ on the union: the certified bound from :func:`covers_union` by
     bisection above ``lam`` (the best branch's), the smallest ray exit and its ray."""
     tol = 1e-12 * max([1.0] + [float(np.abs(b.offsets).max()) for b in branches])
     cand = [req.vertices(), _boundary_directions(req, directions)]
