@@ -461,11 +461,11 @@ def _fits(branches, u0, lam, pl, ph, tol) -> np.ndarray:
 def covers_union(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
     """Whether u0 + lam·R is certified inside the union of ``branches`` (:func:`branch_halfspaces`).
 
-    The certificate: R split into boxes, each of which, scaled by lam about u0, lies in one
-    branch (True proves the inclusion; False proves nothing). Start from R's orthants (an ellipsoid: those of its bounding box, pieces outside it
-    dropped), bisect every piece that fits no branch along its widest axis relative to R,
-    and give up (False) past ``budget`` pieces or at a piece narrower than :data:`MIN_PIECE`
-    of R on every axis.
+    The certificate: R split into boxes, each of which, scaled by lam about u0, lies in
+    one branch (True proves the inclusion; False proves nothing). Start from R's orthants
+    (an ellipsoid: those of its bounding box, pieces outside it dropped), bisect every
+    piece that fits no branch along its widest axis relative to R, and give up past
+    ``budget`` pieces or at a piece narrower than :data:`MIN_PIECE` of R on every axis.
     """
     n = len(req.axes)
     signs = np.array(np.meshgrid(*[[0, 1]] * n, indexing="ij")).reshape(n, -1).T.astype(bool)
