@@ -387,6 +387,21 @@ def required_set_from_mapping(
 ) -> RequiredSet:
     """:func:`build_required_set` of a plain mapping (a scenario's section, or written in Python).
 
+    Parameters
+    ----------
+    data : dict
+        The section, as in a scenario's ``required_set:``.
+    axes : sequence of str
+        The vehicle's authority axes.
+    mass, inertia, g :
+        As :func:`build_required_set`.
+    source : str, optional
+        Where the mapping came from, for errors.
+
+    Returns
+    -------
+    RequiredSet
+
     Raises
     ------
     InputError

@@ -265,6 +265,13 @@ class Scenario:
     def required_set_for(self, vehicle: Vehicle, condition: str | None = None):
         """The ``required_set:`` section on ``vehicle`` (at ``condition``), or None without one.
 
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The vehicle (at the condition): its authority axes, mass and inertia.
+        condition : str, optional
+            The flight condition's name (a section with ``by_condition`` needs it).
+
         Returns
         -------
         RequiredSet or None

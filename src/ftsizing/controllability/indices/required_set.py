@@ -110,8 +110,18 @@ _ACTIVE: contextvars.ContextVar[RequiredSet | None] = contextvars.ContextVar("re
 def requiring(required: RequiredSet | None):
     """Make ``required`` the set the ``required_set`` index measures, inside the block.
 
-    ``None`` leaves the current one. The set stays in force in the nested calls
-    (:func:`ftsizing.assess`, :func:`ftsizing.size`), which see arrays only.
+    The set stays in force in the nested calls (:func:`ftsizing.assess`,
+    :func:`ftsizing.size_case`), which see arrays only.
+
+    Parameters
+    ----------
+    required : RequiredSet or None
+        The set (None: leave the one in force).
+
+    Yields
+    ------
+    RequiredSet or None
+        ``required``.
     """
     if required is None:
         yield None
@@ -125,6 +135,15 @@ def requiring(required: RequiredSet | None):
 
 def active_required_set(n: int | None = None) -> RequiredSet:
     """The required set in force (:func:`requiring`), checked against ``n`` axes.
+
+    Parameters
+    ----------
+    n : int, optional
+        The number of authority axes of the model it is used on.
+
+    Returns
+    -------
+    RequiredSet
 
     Raises
     ------
@@ -147,7 +166,22 @@ def active_required_set(n: int | None = None) -> RequiredSet:
 
 
 def study_required_set(study, vehicle, condition: str | None = None) -> RequiredSet | None:
-    """The required set a study asks of ``vehicle`` at ``condition`` (None: the study has none)."""
+    """The required set a study asks of ``vehicle`` at ``condition``.
+
+    Parameters
+    ----------
+    study : Scenario or object
+        A study (anything without ``required_set_for`` has no set).
+    vehicle : Vehicle
+        The vehicle at the condition.
+    condition : str, optional
+        The condition's name.
+
+    Returns
+    -------
+    RequiredSet or None
+        None when the study has no ``required_set:`` section.
+    """
     of = getattr(study, "required_set_for", None)
     return None if of is None else of(vehicle, condition)
 
@@ -167,9 +201,19 @@ class _Branch:
 def branch_halfspaces(Bl, Bnl, lower, upper) -> list[_Branch]:
     """The full-dimensional branch zonotopes of eq 33's set in H-representation.
 
-    Each ``_Branch`` has unit outward ``normals`` and ``offsets`` (ξ_f·x ≤ d_f), the
-    columns spanning each facet, and its linear model (arms, lo, hi). Branches with
-    empty interior are left out.
+    Parameters
+    ----------
+    Bl, Bnl : array_like (n, m)
+        Linear and even-term parts of the efforts.
+    lower, upper : array_like (m,)
+        Input limits.
+
+    Returns
+    -------
+    list
+        One record per branch with interior: unit outward ``normals`` and ``offsets``
+        (ξ_f·x ≤ d_f), the ``columns`` spanning each facet, its ``pattern`` and its linear
+        model (``arms``, ``lo``, ``hi``).
     """
     Bl, Bnl = np.asarray(Bl, float), np.asarray(Bnl, float)
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
@@ -216,6 +260,21 @@ def first_exits(branches, u0, R, tol) -> np.ndarray:
 
     Per branch the ray meets Z_β in an interval; the exit is the end of the chain of
     overlapping intervals that starts at t = 0.
+
+    Parameters
+    ----------
+    branches : list
+        :func:`branch_halfspaces`.
+    u0 : ndarray (n,)
+        The ray's origin.
+    R : array_like (k, n) or (n,)
+        The directions.
+    tol : float
+        Absolute tolerance on the overlap of two intervals.
+
+    Returns
+    -------
+    ndarray (k,)
     """
     R = np.atleast_2d(np.asarray(R, dtype=float))
     spans = [_intervals(br, u0, R, 1e-14) for br in branches]
@@ -466,6 +525,25 @@ def covers_union(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
     (an ellipsoid: those of its bounding box, pieces outside it dropped), bisect every
     piece that fits no branch along its widest axis relative to R, and give up past
     ``budget`` pieces or at a piece narrower than :data:`MIN_PIECE` of R on every axis.
+
+    Parameters
+    ----------
+    branches : list
+        :func:`branch_halfspaces`.
+    u0 : ndarray (n,)
+        The trim effort.
+    req : RequiredSet
+        The set.
+    lam : float
+        The scale to certify, ≥ 0.
+    tol : float
+        Absolute tolerance on each facet's inequality.
+    budget : int
+        Pieces tried before giving up.
+
+    Returns
+    -------
+    bool
     """
     n = len(req.axes)
     signs = np.array(np.meshgrid(*[[0, 1]] * n, indexing="ij")).reshape(n, -1).T.astype(bool)
@@ -545,7 +623,18 @@ def required_set_gradient(
 ) -> ExactIndexGradient:
     """λ and its derivatives on the five arrays, from the active facet (module docstring).
 
-    NaN entries when the model has no full-dimensional branch.
+    Parameters
+    ----------
+    Bl, Bnl, lower, upper, u0 : array_like
+        As :func:`required_set_index`.
+    required : RequiredSet, optional
+        The set (None: the one in force).
+
+    Returns
+    -------
+    ExactIndexGradient
+        NaN entries where λ is not differentiable (no full-dimensional branch; the even
+        terms of a straddling column without them).
     """
     Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
     n, m = Bl.shape
@@ -617,6 +706,18 @@ def axis_margins(Bl, Bnl, lower, upper, u0, required: RequiredSet | None = None)
     """Per axis and side, the attainable increment about u0 and R's extent (:class:`AxisMargin`).
 
     The increment is the first exit of u0 ± t e_i from the attainable set (0 when u0 lies outside).
+
+    Parameters
+    ----------
+    Bl, Bnl, lower, upper, u0 : array_like
+        As :func:`required_set_index`.
+    required : RequiredSet, optional
+        The set (None: the one in force).
+
+    Returns
+    -------
+    list of AxisMargin
+        Axis by axis, the − side then the + side.
     """
     Bl, Bnl, lower, upper, u0 = _arrays(Bl, Bnl, lower, upper, u0)
     n = Bl.shape[0]
