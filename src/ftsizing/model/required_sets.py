@@ -50,6 +50,7 @@ from ftsizing.io.resources import FieldError, StrictModel
 __all__ = [
     "AXIS_UNITS",
     "TEMPLATES",
+    "ConditionRequiredSet",
     "RequiredSet",
     "RequiredSetSpec",
     "build_required_set",
@@ -72,8 +73,8 @@ class _Extent(StrictModel):
     plus: float
 
 
-class RequiredSetSpec(StrictModel):
-    """A required set (``required_set:`` of a scenario): per-axis increments about the trim.
+class ConditionRequiredSet(StrictModel):
+    """One required set: per-axis increments about the trim (a condition's, or the whole section).
 
     Give each authority axis once, in ``efforts`` (N, N·m) or ``accelerations``
     (m/s², rad/s²): a number (symmetric) or ``{minus, plus}``. ``thrust_headroom``
@@ -89,12 +90,26 @@ class RequiredSetSpec(StrictModel):
     accelerations: dict[str, float | _Extent] = Field({}, description="per axis, m/s² or rad/s²")
     thrust_headroom: float | None = Field(None, description="−Z extent as a fraction of the weight m g")
     source: str = Field("", description="where the requirement comes from")
-    by_condition: dict[str, RequiredSetSpec] | None = Field(
+
+    @model_validator(mode="after")
+    def _axes(self):
+        _check_axes(self)
+        return self
+
+
+class RequiredSetSpec(ConditionRequiredSet):
+    """A scenario's ``required_set:``: one set, or one per flight condition (``by_condition``).
+
+    As :class:`ConditionRequiredSet`, or ``by_condition: {hover: {...}, cruise: {...}}`` alone
+    (hover and cruise ask different things).
+    """
+
+    by_condition: dict[str, ConditionRequiredSet] | None = Field(
         None, description="one set per flight condition (hover and cruise ask different things), instead"
     )
 
     @model_validator(mode="after")
-    def _axes(self):
+    def _one_or_per_condition(self):
         if self.by_condition is not None:
             fields = ("template", "efforts", "accelerations", "thrust_headroom")
             given = [k for k in fields if getattr(self, k)]
@@ -102,26 +117,26 @@ class RequiredSetSpec(StrictModel):
                 raise FieldError(given[0], "give either by_condition or one set, not both")
             if not self.by_condition:
                 raise FieldError("by_condition", "expected at least one condition")
-            return self
-        if self.template is not None and self.template not in TEMPLATES:
-            raise FieldError("template", f"unknown template {self.template!r}; known: {', '.join(TEMPLATES)}")
-        for kind in ("efforts", "accelerations"):
-            for ax, ext in getattr(self, kind).items():
-                if ax not in _AXES:
-                    raise FieldError(
-                        f"{kind}.{ax}", f"unknown axis {ax!r}; expected one of {', '.join(_AXES)}"
-                    )
-                for side, v in _sides(ext):
-                    if not v > 0:
-                        raise FieldError(f"{kind}.{ax}", f"the {side} extent must be > 0, got {v:g}")
-        both = set(self.efforts) & set(self.accelerations)
-        if both:
-            ax = sorted(both)[0]
-            raise FieldError(f"accelerations.{ax}", f"axis {ax} is given as an effort and as an acceleration")
-        if self.thrust_headroom is not None:
-            if not self.thrust_headroom > 0:
-                raise FieldError("thrust_headroom", f"must be > 0, got {self.thrust_headroom:g}")
         return self
+
+
+def _check_axes(spec: ConditionRequiredSet) -> None:
+    """Known axes and template, extents > 0, each axis given once (FieldError otherwise)."""
+    if spec.template is not None and spec.template not in TEMPLATES:
+        raise FieldError("template", f"unknown template {spec.template!r}; known: {', '.join(TEMPLATES)}")
+    for kind in ("efforts", "accelerations"):
+        for ax, ext in getattr(spec, kind).items():
+            if ax not in _AXES:
+                raise FieldError(f"{kind}.{ax}", f"unknown axis {ax!r}; expected one of {', '.join(_AXES)}")
+            for side, v in _sides(ext):
+                if not v > 0:
+                    raise FieldError(f"{kind}.{ax}", f"the {side} extent must be > 0, got {v:g}")
+    both = set(spec.efforts) & set(spec.accelerations)
+    if both:
+        ax = sorted(both)[0]
+        raise FieldError(f"accelerations.{ax}", f"axis {ax} is given as an effort and as an acceleration")
+    if spec.thrust_headroom is not None and not spec.thrust_headroom > 0:
+        raise FieldError("thrust_headroom", f"must be > 0, got {spec.thrust_headroom:g}")
 
 
 def _sides(ext) -> list[tuple[str, float]]:
@@ -250,7 +265,7 @@ class RequiredSet:
         }
 
 
-def _merged(spec: RequiredSetSpec) -> tuple[dict, dict, float | None, str]:
+def _merged(spec: ConditionRequiredSet) -> tuple[dict, dict, float | None, str]:
     """The spec's efforts, accelerations, headroom and source over its template's."""
     efforts, accelerations, headroom, source = {}, {}, None, spec.source
     if spec.template is not None:
@@ -300,7 +315,7 @@ def _per_unit(axis: str, mass, inertia, source, field) -> float:
 
 
 def build_required_set(
-    spec: RequiredSetSpec,
+    spec: ConditionRequiredSet,
     axes,
     *,
     mass: float | None = None,
@@ -313,8 +328,8 @@ def build_required_set(
 
     Parameters
     ----------
-    spec : RequiredSetSpec
-        The validated section.
+    spec : ConditionRequiredSet
+        The validated set (a section without ``by_condition``, or one of its conditions).
     axes : sequence of str
         The vehicle's authority axes; the set must give each of them, and no other.
     mass : float, optional

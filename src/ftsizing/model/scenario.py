@@ -60,7 +60,7 @@ from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
 from ftsizing.model.layout import Layout, build_layout, column, infer_families
 from ftsizing.model.load import load_vehicle
-from ftsizing.model.required_sets import RequiredSetSpec, required_set_of
+from ftsizing.model.required_sets import RequiredSet, RequiredSetSpec, required_set_of
 from ftsizing.model.sections import (
     INDEX_FIELD,
     AuditSpec,
@@ -262,7 +262,7 @@ class Scenario:
     _at: dict = field(default_factory=dict, repr=False)
     required_set_section: RequiredSetSpec | None = None
 
-    def required_set_for(self, vehicle: Vehicle, condition: str | None = None):
+    def required_set_for(self, vehicle: Vehicle, condition: str | None = None) -> RequiredSet | None:
         """The ``required_set:`` section on ``vehicle`` (at ``condition``), or None without one.
 
         Parameters
