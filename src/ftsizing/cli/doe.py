@@ -11,10 +11,15 @@ point (``data:sizing:met_cases`` = 0: that point is not fault tolerant).
 
 Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 (OpenMDAO's parallel DOE, one process per model); rank 0 collects and writes.
+
+``--reports`` also writes OpenMDAO's reports (N2, summary, inputs, ...) under
+``OUT/<problem name>_out/reports``; without it their plug-ins are not even loaded.
 """
 
 from __future__ import annotations
 
+import contextlib
+import os
 import time
 from pathlib import Path
 
@@ -36,6 +41,12 @@ def add_parser(sub) -> None:
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
+    p.add_argument(
+        "--reports",
+        action="store_true",
+        help="also write OpenMDAO's reports (N2, summary, inputs, ...) under OUT; off by "
+        "default, and then OpenMDAO's report plug-ins are not loaded (about 0.5 s)",
+    )
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
     )
@@ -62,16 +73,33 @@ def _shared_directory(args, rank: int, comm) -> Path:
     return Path(path)
 
 
+@contextlib.contextmanager
+def _reports_into(folder):
+    """OpenMDAO writes its reports under ``folder`` (``OPENMDAO_WORKDIR``) while inside; None: as is."""
+    if folder is None:
+        yield
+        return
+    before = os.environ.get("OPENMDAO_WORKDIR")
+    os.environ["OPENMDAO_WORKDIR"] = str(folder)
+    try:
+        yield
+    finally:
+        if before is None:
+            os.environ.pop("OPENMDAO_WORKDIR", None)
+        else:
+            os.environ["OPENMDAO_WORKDIR"] = before
+
+
 def _doe(args) -> int:
     from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
     single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
     from openmdao.utils.mpi import MPI
 
-    from ftsizing.cli.preflight import preflight, preflight_outputs
+    from ftsizing.cli.preflight import preflight_outputs
     from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.io.results import json_text, write_new
-    from ftsizing.mdao.drivers.doe import run_doe
+    from ftsizing.mdao.drivers.doe import prepare_doe, run_prepared
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("doe")
@@ -81,11 +109,13 @@ def _doe(args) -> int:
     # the kernels' first use (check_doe's set-up): rank 0 compiles, the other ranks then load
     compile_on_rank0(comm, kernel_axes(study.vehicles.values()))
     preflight_outputs(args.out, args.force)
-    preflight(study, "doe")  # the loop's set-up, the doe: section's names and units
+    t0 = time.perf_counter()
+    # set up once per rank, and checked (names, units) before any folder exists
+    prepared = prepare_doe(study, progress=not args.quiet, reports=args.reports)
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
-    t0 = time.perf_counter()
-    result = run_doe(study, out, progress=not args.quiet)
+    with _reports_into(out if args.reports else None):
+        result = run_prepared(prepared, out)
     if rank != 0:
         return 0
     total = time.perf_counter() - t0

@@ -35,11 +35,23 @@ from openmdao.vectors.default_vector import DefaultVector
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
+from ftsizing.mdao.design import MdaoSetup
 from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
 
-__all__ = ["DoeResult", "check_doe", "doe_csv_text", "doe_rows", "doe_spec", "read_cases", "run_doe"]
+__all__ = [
+    "DoeResult",
+    "PreparedDoe",
+    "check_doe",
+    "doe_csv_text",
+    "doe_rows",
+    "doe_spec",
+    "prepare_doe",
+    "read_cases",
+    "run_doe",
+    "run_prepared",
+]
 
 
 def doe_spec(study) -> DoeSpec:
@@ -185,17 +197,74 @@ def _check_compatible(prob, spec: DoeSpec, source) -> None:
             )
 
 
+@dataclass
+class PreparedDoe:
+    """A DOE set up and checked, not yet run (:func:`prepare_doe`; :func:`run_prepared` runs it).
+
+    Attributes
+    ----------
+    setup : MdaoSetup
+    spec : DoeSpec
+        The ``doe:`` section, with ``data:sizing:met_cases`` among the responses.
+    problem : om.Problem
+        The loop with the DOE driver, after ``setup()``: set up once, checked, then run.
+    parallel : bool
+        The cases are spread over the MPI ranks.
+    comm_size : int
+        Processes of the MPI job (1 outside MPI).
+    """
+
+    setup: MdaoSetup
+    spec: DoeSpec
+    problem: om.Problem
+    parallel: bool
+    comm_size: int
+
+
+def prepare_doe(
+    scenario, *, parallel: bool | None = None, progress: bool = False, reports: bool = False
+) -> PreparedDoe:
+    """Set up a scenario's DOE once and check it, before any folder or recording exists.
+
+    Refuses (:class:`~ftsizing.io.errors.InputError`) units OpenMDAO does not know or
+    that do not convert, and names that are not the loop's. The problem it returns is
+    the one :func:`run_prepared` runs: a DOE is set up once per process (per rank under
+    MPI), not once to check it and again to run it.
+
+    Parameters
+    ----------
+    scenario : str, Path, Scenario or MdaoSetup
+    parallel : bool, optional
+        Spread the cases over the MPI ranks (default: when running under MPI
+        with more than one rank).
+    progress : bool
+        A bar per case on stderr (serial runs only, and only on a terminal).
+    reports : bool
+        Write OpenMDAO's reports (:func:`~ftsizing.mdao.drivers.reports.new_problem`).
+    """
+    su = as_mdao_setup(scenario)
+    spec = doe_spec(su.study)
+    comm_size = MPI.COMM_WORLD.size if MPI is not None else 1
+    parallel = comm_size > 1 if parallel is None else parallel
+    _check_units(spec, su.study.source)
+    prob = build_problem(su, reports=reports)
+    for v in spec.design_variables:
+        prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)
+    generator = _generator(spec)
+    if progress and not parallel:
+        generator = _Progress(generator, case_count(spec), f"doe {su.study.name}")
+    prob.driver = om.DOEDriver(generator, run_parallel=parallel, procs_per_model=1)
+    prob.driver.recording_options["includes"] = list(spec.responses)
+    prob.setup(distributed_vector_class=_vector_class())
+    _check_names(prob, spec, su.study.source)
+    _check_compatible(prob, spec, su.study.source)
+    return PreparedDoe(su, spec, prob, parallel, comm_size)
+
+
 def check_doe(scenario) -> None:
     """Refuse, before any folder or recording exists, a ``doe:`` section the loop cannot run:
     units OpenMDAO does not know or that do not convert, names that are not the loop's."""
-    su = as_mdao_setup(scenario)
-    spec = doe_spec(su.study)
-    _check_units(spec, su.study.source)
-    prob = build_problem(su)
-    prob.setup(distributed_vector_class=_vector_class())  # as run_doe, also under mpirun
-    _check_names(prob, spec, su.study.source)
-    _check_compatible(prob, spec, su.study.source)
-    prob.cleanup()
+    prepare_doe(scenario).problem.cleanup()
 
 
 def run_doe(
@@ -214,23 +283,19 @@ def run_doe(
     progress : bool
         A bar per case on stderr (serial runs only, and only on a terminal).
     """
-    su = as_mdao_setup(scenario)
-    spec = doe_spec(su.study)
-    comm_size = MPI.COMM_WORLD.size if MPI is not None else 1
-    parallel = comm_size > 1 if parallel is None else parallel
-    _check_units(spec, su.study.source)
-    prob = build_problem(su)
-    for v in spec.design_variables:
-        prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)
-    generator = _generator(spec)
-    if progress and not parallel:
-        generator = _Progress(generator, case_count(spec), f"doe {su.study.name}")
-    prob.driver = om.DOEDriver(generator, run_parallel=parallel, procs_per_model=1)
-    prob.driver.recording_options["includes"] = list(spec.responses)
+    return run_prepared(prepare_doe(scenario, parallel=parallel, progress=progress), out_dir)
+
+
+def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
+    """Run a DOE that :func:`prepare_doe` set up; record into ``out_dir/cases.sql``.
+
+    The recorder is added after ``setup()``: OpenMDAO sets recording up at the
+    driver's first run (``final_setup``), so the folder may be made after the checks.
+    """
+    su, spec, prob = prepared.setup, prepared.spec, prepared.problem
+    parallel, comm_size = prepared.parallel, prepared.comm_size
     path = Path(out_dir).resolve() / "cases.sql"
     prob.driver.add_recorder(om.SqliteRecorder(str(path)))
-    prob.setup(distributed_vector_class=_vector_class())
-    _check_names(prob, spec, su.study.source)
     units = _units(prob, spec)
     t0 = time.perf_counter()
     prob.run_driver()

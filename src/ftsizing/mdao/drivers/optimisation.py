@@ -24,6 +24,7 @@ from __future__ import annotations
 import openmdao.api as om
 
 from ftsizing.io.errors import InputError
+from ftsizing.mdao.drivers.reports import new_problem
 from ftsizing.mdao.groups.fault_tolerant_design import FaultTolerantDesign
 from ftsizing.model.sections import OptimisationSection
 
@@ -65,7 +66,7 @@ def design_problem(
         The scenario has no ``mdao.optimisation:`` section.
     """
     spec = optimisation_section(setup)
-    prob = om.Problem(reports=False)
+    prob = new_problem()
     prob.model.add_subsystem(
         "design", FaultTolerantDesign(setup=setup, reference=spec.reference), promotes=["*"]
     )

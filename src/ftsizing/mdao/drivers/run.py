@@ -26,6 +26,7 @@ from ftsizing.io.writers import effector_si_units
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
+from ftsizing.mdao.drivers.reports import new_problem
 from ftsizing.mdao.groups.sizing_loop import FaultTolerantSizing
 from ftsizing.model.scenario import Scenario
 
@@ -192,9 +193,13 @@ class MdaoResult:
         return text_out(json_text(doc), path, force=force)
 
 
-def build_problem(setup: MdaoSetup, *, iprint: int = 0, **solver) -> om.Problem:
-    """An ``om.Problem`` whose model is one promoted :class:`FaultTolerantSizing`."""
-    prob = om.Problem(comm=_serial_comm(), reports=False)
+def build_problem(setup: MdaoSetup, *, iprint: int = 0, reports: bool = False, **solver) -> om.Problem:
+    """An ``om.Problem`` whose model is one promoted :class:`FaultTolerantSizing`.
+
+    ``reports``: write OpenMDAO's reports (:func:`~ftsizing.mdao.drivers.reports.new_problem`;
+    off by default, and then their plug-ins are not even loaded).
+    """
+    prob = new_problem(reports=reports, comm=_serial_comm())
     prob.model.add_subsystem("fts", FaultTolerantSizing(setup=setup, iprint=iprint, **solver), promotes=["*"])
     return prob
 
