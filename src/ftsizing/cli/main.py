@@ -32,7 +32,7 @@ from ftsizing.cli.status import (
 )
 from ftsizing.io.errors import InfeasibleError, InputError
 
-__all__ = ["EXIT_PIPE_CLOSED", "EXIT_STATUS", "main", "one_line_warnings"]
+__all__ = ["EXIT_PIPE_CLOSED", "EXIT_STATUS", "exit_without_collecting", "main", "one_line_warnings"]
 
 #: Modules that contribute sub-commands, in the order ``--help`` lists them.
 SUBCOMMAND_MODULES = [
@@ -87,7 +87,37 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    ``argv`` None: the process's own command line (``sys.argv``; the ``ftsizing``
+    script, ``python -m ftsizing.cli``), after which the process exits: the command's
+    objects are then left to the exit (:func:`exit_without_collecting`).
+    """
+    if argv is None:
+        try:
+            return _main(None)
+        finally:
+            exit_without_collecting()
+    return _main(argv)
+
+
+def exit_without_collecting() -> None:
+    """Freeze the garbage collector's objects (``gc.freeze``) before the interpreter exits.
+
+    At exit the interpreter collects every object a run left, cycle by cycle: after
+    a DOE or a loop run (OpenMDAO's systems, numba's dispatchers) that alone took
+    more time than the 1-point DOE's design point (docs/performance.md, "The fixed
+    cost of a run"). Frozen objects are not collected; the memory goes back to the
+    system with the process, and ``atexit`` handlers (MPI's finalisation) and file
+    closing are unchanged. Only for a process about to exit: objects frozen in a
+    process that goes on are never collected.
+    """
+    import gc
+
+    gc.freeze()
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)  # recorded in run-info.json

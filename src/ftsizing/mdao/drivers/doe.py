@@ -42,6 +42,7 @@ from ftsizing.model.sections import DoeSpec
 
 __all__ = [
     "DoeResult",
+    "LatinHypercube",
     "PreparedDoe",
     "check_doe",
     "doe_csv_text",
@@ -71,7 +72,55 @@ def doe_spec(study) -> DoeSpec:
 def _generator(spec: DoeSpec):
     if spec.generator == "full_factorial":
         return om.FullFactorialGenerator(levels=spec.levels)
-    return om.LatinHypercubeGenerator(samples=spec.samples, seed=spec.seed)
+    return LatinHypercube(samples=spec.samples, seed=spec.seed)
+
+
+class LatinHypercube(DOEGenerator):
+    """The cases of ``om.LatinHypercubeGenerator(samples, seed)`` (no criterion), without pyDOE3.
+
+    OpenMDAO's generator imports pyDOE3, and scipy.stats with it, for pyDOE3's
+    classic Latin hypercube: a quarter of a second of every DOE's start-up
+    (docs/performance.md, "The fixed cost of a run"). The design is the same one, drawn
+    in the same order: with ``rs = numpy.random.RandomState(seed)`` (what pyDOE3 makes of
+    OpenMDAO's integer seed), ``u = rs.rand(samples, n)``, and column j of the design is
+
+        h_ij = a_i + u_ij (b_i - a_i),  a_i = i / samples,  b_i = (i + 1) / samples,
+
+    its rows permuted by ``rs.permutation(samples)``, one permutation per column;
+    a variable then takes ``lower + h (upper - lower)``. OpenMDAO also seeds numpy's
+    global generator (``np.random.seed(seed)``), and so does this one. A test
+    compares the cases with OpenMDAO's generator.
+    """
+
+    def __init__(self, samples: int | None = None, seed: int | None = None):
+        super().__init__()
+        self.samples, self.seed = samples, seed
+
+    def design(self, n: int, samples: int) -> np.ndarray:
+        """The (samples, n) design in [0, 1), one stratum of each column per row."""
+        rs = np.random.RandomState(self.seed) if self.seed is not None else np.random.default_rng()
+        u = rs.rand(samples, n) if isinstance(rs, np.random.RandomState) else rs.random((samples, n))
+        cut = np.linspace(0, 1, samples + 1)
+        a, b = cut[:samples], cut[1 : samples + 1]
+        h = np.empty_like(u)
+        for j in range(n):
+            h[:, j] = (u[:, j] * (b - a) + a)[rs.permutation(samples)]
+        return h
+
+    def __call__(self, design_vars, model=None):
+        if self.seed is not None:
+            np.random.seed(self.seed)  # noqa: NPY002 (as OpenMDAO's generator does)
+        size = sum(meta["size"] for meta in design_vars.values())
+        for row in self.design(size, size if self.samples is None else self.samples):
+            case, col = [], 0
+            for name, meta in design_vars.items():
+                n = meta["size"]
+                lower, upper = meta["lower"], meta["upper"]
+                lower = lower if isinstance(lower, np.ndarray) else lower * np.ones(n)
+                upper = upper if isinstance(upper, np.ndarray) else upper * np.ones(n)
+                case.append((name, lower + row[col : col + n] * (upper - lower)))
+                col += n
+            yield case
 
 
 def case_count(spec: DoeSpec) -> int:
