@@ -12,14 +12,13 @@ point (``data:sizing:met_cases`` = 0: that point is not fault tolerant).
 Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 (OpenMDAO's parallel DOE, one process per model); rank 0 collects and writes.
 
-``--reports`` also writes OpenMDAO's reports (N2, summary, inputs, ...) under
-``OUT/<problem name>_out/reports``; without it their plug-ins are not even loaded.
+``--reports`` also writes OpenMDAO's reports (N2, inputs, ...) where OpenMDAO
+puts them, ``<problem name>_out/reports`` in the current folder (or under
+``OPENMDAO_WORKDIR``); without it their plug-ins are not even loaded.
 """
 
 from __future__ import annotations
 
-import contextlib
-import os
 import time
 from pathlib import Path
 
@@ -44,8 +43,9 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--reports",
         action="store_true",
-        help="also write OpenMDAO's reports (N2, summary, inputs, ...) under OUT; off by "
-        "default, and then OpenMDAO's report plug-ins are not loaded (about 0.5 s)",
+        help="also write OpenMDAO's reports (N2, inputs, ...) where OpenMDAO puts them: "
+        "<problem>_out/reports in the current folder or OPENMDAO_WORKDIR (the line before the "
+        "last says where); off by default, and then their plug-ins are not even loaded",
     )
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
@@ -73,23 +73,6 @@ def _shared_directory(args, rank: int, comm) -> Path:
     return Path(path)
 
 
-@contextlib.contextmanager
-def _reports_into(folder):
-    """OpenMDAO writes its reports under ``folder`` (``OPENMDAO_WORKDIR``) while inside; None: as is."""
-    if folder is None:
-        yield
-        return
-    before = os.environ.get("OPENMDAO_WORKDIR")
-    os.environ["OPENMDAO_WORKDIR"] = str(folder)
-    try:
-        yield
-    finally:
-        if before is None:
-            os.environ.pop("OPENMDAO_WORKDIR", None)
-        else:
-            os.environ["OPENMDAO_WORKDIR"] = before
-
-
 def _doe(args) -> int:
     from ftsizing.mdao.drivers.mpi_env import single_node_transport
 
@@ -114,11 +97,12 @@ def _doe(args) -> int:
     prepared = prepare_doe(study, progress=not args.quiet, reports=args.reports)
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
-    with _reports_into(out if args.reports else None):
-        result = run_prepared(prepared, out)
+    result = run_prepared(prepared, out)
     if rank != 0:
         return 0
     total = time.perf_counter() - t0
+    if args.reports:
+        print(f"OpenMDAO's reports: {prepared.problem.get_reports_dir()}/")
     table = result.cases
     print(
         f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "

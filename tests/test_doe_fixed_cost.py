@@ -1,0 +1,132 @@
+"""A DOE's fixed cost cut without changing a case: one set-up, no pyDOE3, no report plug-ins.
+
+The DOE is set up once (checked, then run), draws its Latin hypercube without
+pyDOE3 and makes its problem without loading OpenMDAO's report plug-ins; each
+check here shows that the cases are those of the former path (OpenMDAO's own
+generator, a problem built afresh for the run) and that what is left out is left
+out, with the probe shown to see it when it is there.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+import pytest
+
+from conftest import scenario_with
+from ftsizing.cli import main
+from ftsizing.mdao.drivers import doe
+from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
+
+PACKAGE_PARENT = Path(doe.__file__).resolve().parents[3]
+
+
+def _cases(generator, design_vars):
+    return [[(name, np.array(value)) for name, value in case] for case in generator(design_vars)]
+
+
+@pytest.mark.parametrize("seed", [0, 1, 12345])
+@pytest.mark.parametrize("samples", [1, 5, 16, 64, None])
+def test_the_latin_hypercube_is_openmdaos_bit_for_bit(seed, samples):
+    design_vars = {
+        "x": {"size": 1, "lower": 0.35, "upper": 0.6},
+        "y": {"size": 2, "lower": np.array([0.0, -1.0]), "upper": np.array([1.0, 3.0])},
+        "z": {"size": 1, "lower": 1.1, "upper": 1.5},
+    }
+    ours = _cases(doe.LatinHypercube(samples=samples, seed=seed), design_vars)
+    theirs = _cases(om.LatinHypercubeGenerator(samples=samples, seed=seed), design_vars)
+    assert len(ours) == len(theirs) == (samples or 4)
+    for a, b in zip(ours, theirs):
+        assert [n for n, _ in a] == [n for n, _ in b]
+        assert all(np.array_equal(u, v) for (_, u), (_, v) in zip(a, b))
+
+
+def test_the_comparison_sees_another_seed():
+    design_vars = {"x": {"size": 1, "lower": 0.0, "upper": 1.0}}
+    ours = _cases(doe.LatinHypercube(samples=8, seed=0), design_vars)
+    theirs = _cases(om.LatinHypercubeGenerator(samples=8, seed=1), design_vars)
+    assert not all(np.array_equal(u, v) for (a, b) in zip(ours, theirs) for (_, u), (_, v) in zip(a, b))
+
+
+def _former_doe(scenario, out: Path) -> list[dict]:
+    """The cases as the DOE computed them before: OpenMDAO's generator, a problem set up afresh."""
+    su = as_mdao_setup(scenario)
+    spec = doe.doe_spec(su.study)
+    prob = build_problem(su)
+    for v in spec.design_variables:
+        prob.model.add_design_var(v.name, lower=v.lower, upper=v.upper, units=v.units)
+    prob.driver = om.DOEDriver(om.LatinHypercubeGenerator(samples=spec.samples, seed=spec.seed))
+    prob.driver.recording_options["includes"] = list(spec.responses)
+    prob.driver.add_recorder(om.SqliteRecorder(str(out / "cases.sql")))
+    prob.setup()
+    prob.run_driver()
+    prob.cleanup()
+    return doe.read_cases([out / "cases.sql"], spec)
+
+
+def test_a_doe_set_up_once_gives_the_former_cases(tmp_path):
+    study = scenario_with(tmp_path, "paper_case_study", doe={"samples": 3, "seed": 4})
+    (tmp_path / "former").mkdir()
+    (tmp_path / "now").mkdir()
+    former = _former_doe(study, tmp_path / "former")
+    prepared = doe.prepare_doe(study)  # checked and set up: the problem that then runs
+    now = doe.run_prepared(prepared, tmp_path / "now").cases.rows
+    assert len(now) == len(former) == 3
+    for a, b in zip(now, former):
+        assert {k: v for k, v in a.items() if not k.startswith("at max ")} == b  # exact
+
+
+def _fresh(code: str) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(PACKAGE_PARENT)}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+PROBE = """
+import json, sys
+from ftsizing.mdao.drivers.reports import new_problem, report_plugins_loaded
+new_problem(reports={reports})
+first = [report_plugins_loaded(), "matplotlib" in sys.modules]
+import openmdao.api as om
+om.Problem(reports=False)  # a Problem made the usual way afterwards
+print(json.dumps(first + [report_plugins_loaded()]))
+"""
+
+
+def test_a_problem_without_reports_loads_no_report_plugin():
+    """Not loaded for the drivers' problem; loaded as usual by the next plain ``om.Problem``."""
+    assert _fresh(PROBE.format(reports=False)) == [False, False, True]
+
+
+def test_the_probe_sees_the_plugins_when_reports_are_asked_for():
+    assert _fresh(PROBE.format(reports=True)) == [True, True, True]
+
+
+def _doe_cli(folder: Path, *extra) -> Path:
+    folder.mkdir()
+    path = scenario_with(folder, "paper_case_study", doe={"samples": 1}).source
+    out = folder / "run"
+    status = main(["doe", str(path), "--out", str(out), "--no-figures", "--quiet", *extra])
+    assert status == 0
+    return out
+
+
+def test_reports_only_when_asked_for(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("OPENMDAO_WORKDIR", raising=False)
+    plain = _doe_cli(tmp_path / "plain")
+    assert not list(tmp_path.rglob("reports"))  # neither in the run folder nor here
+    capsys.readouterr()
+    asked = _doe_cli(tmp_path / "asked", "--reports")
+    said = [line for line in capsys.readouterr().out.splitlines() if line.startswith("OpenMDAO's reports: ")]
+    where = Path(said[0].split(": ", 1)[1])
+    assert where.parent.parent == tmp_path  # <problem name>_out/reports, here
+    assert {"n2.html", "inputs.html"} <= {p.name for p in where.glob("*.html")}
+    rows = [json.loads((d / "doe.json").read_text())["rows"] for d in (plain, asked)]
+    assert rows[0] == rows[1]  # reports change no number
