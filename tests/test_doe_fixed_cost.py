@@ -21,6 +21,7 @@ import pytest
 
 from conftest import scenario_with
 from ftsizing.cli import main
+from ftsizing.controllability import precompile
 from ftsizing.mdao.drivers import doe
 from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 
@@ -130,3 +131,42 @@ def test_reports_only_when_asked_for(tmp_path, monkeypatch, capsys):
     assert {"n2.html", "inputs.html"} <= {p.name for p in where.glob("*.html")}
     rows = [json.loads((d / "doe.json").read_text())["rows"] for d in (plain, asked)]
     assert rows[0] == rows[1]  # reports change no number
+
+
+class _Comm:
+    """Two ranks as mpi4py names their calls; rank 0's broadcast value is handed in."""
+
+    def __init__(self, rank: int, from_rank0=None):
+        self.rank, self.size, self.calls, self.from_rank0 = rank, 2, [], from_rank0
+
+    def bcast(self, value, root=0):
+        self.calls.append("bcast")
+        return value if self.rank == root else self.from_rank0
+
+    def Barrier(self):
+        self.calls.append("barrier")
+
+
+@pytest.mark.parametrize("cached", [True, False])
+@pytest.mark.parametrize("rank", [0, 1])
+def test_ranks_wait_for_rank0_only_when_it_compiles(monkeypatch, rank, cached):
+    compiled = []
+    monkeypatch.setattr(precompile, "kernels_cached", lambda axes: cached)
+    monkeypatch.setattr(precompile, "compile_kernels", lambda axes: compiled.append(axes))
+    comm = _Comm(rank, from_rank0=cached)
+    ran = precompile.compile_on_rank0_unless_cached(comm, {4})
+    assert ran is (not cached)
+    assert comm.calls == (["bcast"] if cached else ["bcast", "barrier"])
+    assert compiled == ([{4}] if rank == 0 and not cached else [])
+
+
+def test_rank0_in_doubt_compiles(monkeypatch):
+    def broken(axes):
+        raise RuntimeError("numba's cache index moved")
+
+    compiled = []
+    monkeypatch.setattr(precompile, "kernels_cached", broken)
+    monkeypatch.setattr(precompile, "compile_kernels", lambda axes: compiled.append(axes))
+    assert precompile.compile_on_rank0_unless_cached(_Comm(0), {4}) is True
+    assert compiled == [{4}]
+    assert precompile.compile_on_rank0_unless_cached(None, {4}) is False  # serial: nothing to do

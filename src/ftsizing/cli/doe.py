@@ -87,10 +87,11 @@ def _doe(args) -> int:
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("doe")
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
-    from ftsizing.controllability.precompile import compile_on_rank0, kernel_axes
+    from ftsizing.controllability.precompile import compile_on_rank0_unless_cached, kernel_axes
 
-    # the kernels' first use (check_doe's set-up): rank 0 compiles, the other ranks then load
-    compile_on_rank0(comm, kernel_axes(study.vehicles.values()))
+    # before the kernels' first use (the set-up): if they are not cached yet, rank 0
+    # compiles them and the other ranks then load them; if they are, every rank loads
+    compile_on_rank0_unless_cached(comm, kernel_axes(study.vehicles.values()))
     preflight_outputs(args.out, args.force)
     t0 = time.perf_counter()
     # set up once per rank, and checked (names, units) before any folder exists

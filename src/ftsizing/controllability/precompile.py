@@ -22,7 +22,9 @@ other things:
 * :func:`compile_on_rank0` does the same for MPI ranks without forking: rank 0
   compiles (or loads) the kernels while the others wait at a barrier, then load
   them from the cache, so that ranks neither compile the same kernels side by side
-  nor write the same cache files at once.
+  nor write the same cache files at once. :func:`compile_on_rank0_unless_cached`
+  skips it, barrier included, when the cache already holds them: the ranks then load
+  them side by side instead of one after the other.
 
 Compiling here changes nothing in any result: the compiled code is the one the first
 call would compile (the same call path, :func:`compile_kernels`); a failure in the
@@ -50,6 +52,7 @@ __all__ = [
     "compile_kernels",
     "compile_last_helpers",
     "compile_on_rank0",
+    "compile_on_rank0_unless_cached",
     "kernel_axes",
     "kernels_cached",
     "start_background_compile",
@@ -211,3 +214,25 @@ def compile_on_rank0(comm, axes) -> None:
             compile_kernels(axes)
     finally:  # a failure on rank 0 is raised there, after releasing the others
         comm.Barrier()
+
+
+def compile_on_rank0_unless_cached(comm, axes) -> bool:
+    """Under MPI: :func:`compile_on_rank0` unless the cache holds the kernels; whether it ran.
+
+    Rank 0 reads numba's cache index (:func:`kernels_cached`; any doubt answers
+    False) and tells the other ranks, so that all take the same branch. With the
+    kernels cached every rank loads them at its first call, side by side: no rank
+    waits for rank 0 to load them first (a quarter of a second, docs/performance.md,
+    "The fixed cost of a run"). Otherwise rank 0 compiles while the others wait.
+    Without a communicator (None) or with one rank nothing is done.
+    """
+    if comm is None or comm.size == 1:
+        return False
+    cached = False
+    if comm.rank == 0:
+        with contextlib.suppress(Exception):  # numba missing or moved: compile as before
+            cached = kernels_cached(axes)
+    if comm.bcast(cached, root=0):
+        return False
+    compile_on_rank0(comm, axes)
+    return True
