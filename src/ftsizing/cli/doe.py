@@ -44,8 +44,8 @@ def add_parser(sub) -> None:
         "--reports",
         action="store_true",
         help="also write OpenMDAO's reports (N2, inputs, ...) where OpenMDAO puts them: "
-        "<problem>_out/reports in the current folder or OPENMDAO_WORKDIR (the line before the "
-        "last says where); off by default, and then their plug-ins are not even loaded",
+        "<problem>_out/reports in the current folder or OPENMDAO_WORKDIR (the command prints "
+        "where); off by default, and then their plug-ins are not even loaded",
     )
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"

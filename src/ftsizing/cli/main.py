@@ -105,8 +105,8 @@ def exit_without_collecting() -> None:
     """Freeze the garbage collector's objects (``gc.freeze``) before the interpreter exits.
 
     At exit the interpreter collects every object a run left, cycle by cycle: after
-    a DOE or a loop run (OpenMDAO's systems, numba's dispatchers) that alone took
-    more time than the 1-point DOE's design point (docs/performance.md, "The fixed
+    a DOE or a loop run (OpenMDAO's systems, numba's dispatchers) 0.1-0.4 s on a
+    quiet machine, over a second on a loaded one (docs/performance.md, "The fixed
     cost of a run"). Frozen objects are not collected; the memory goes back to the
     system with the process, and ``atexit`` handlers (MPI's finalisation) and file
     closing are unchanged. Only for a process about to exit: objects frozen in a
