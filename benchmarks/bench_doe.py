@@ -28,8 +28,9 @@ archive`` into a temporary folder, first on ``PYTHONPATH``, as
    serial run at the same size (serial and 2 ranks, today and baseline: rel 1e-12).
 
 Every measurement is the fastest of ``--repeat`` runs, today's and the baseline's
-alternated so that a change of machine load hits both. The load average is
-printed before and after: on a shared machine the ratios are noisy, the CPU
+alternated so that a change of machine load hits both. The split is printed in
+wall and in CPU time; the load average before and after: on a shared machine the
+wall times and ratios are noisy (a part may even come out negative), the CPU
 times less so.
 
 Run: python benchmarks/bench_doe.py [--baseline REV|none] [--points 1 16 64] [--repeat 2]
@@ -180,24 +181,30 @@ def report(versions: list[Version], points: list[int]) -> None:
             )
         split = fixed_cost(t, points)
         if split:
-            print("  fixed cost of a serial run (s, wall):")
-            for label, value in split.items():
-                print(f"    {label:38s} {value:6.2f}")
+            print("  fixed cost of a serial run (s: wall, CPU):")
+            for label, (wall, cpu) in split.items():
+                print(f"    {label:40s} {wall:6.2f}  {cpu:6.2f}")
 
 
 def fixed_cost(t: dict, points: list[int]) -> dict:
-    """The split of a serial run (see the module notes); empty without 1, 16 and 64 points."""
+    """The split of a serial run, (wall, CPU) s per part (see the module notes); empty
+    without 1, 16 and 64 points."""
     if not {1, 16, 64} <= set(points):
         return {}
-    point = (t[(64, 1)][0] - t[(16, 1)][0]) / 48
-    one = t[(1, 1)][0]
-    return {
-        "first run in an environment (1 point)": t["first"][0],
-        "compilation (first run less a warm one)": t["first"][0] - one,
-        "imports (a process that only imports)": t["imports"][0],
-        "set-up and outputs": one - t["imports"][0] - point,
-        "per point": point,
-    }
+
+    def split(k: int) -> dict:
+        point = (t[(64, 1)][k] - t[(16, 1)][k]) / 48
+        one = t[(1, 1)][k]
+        return {
+            "first run in an environment (1 point)": t["first"][k],
+            "compilation (first run less a warm one)": t["first"][k] - one,
+            "imports (a process that only imports)": t["imports"][k],
+            "set-up and outputs": one - t["imports"][k] - point,
+            "per point": point,
+        }
+
+    wall, cpu = split(0), split(1)
+    return {label: (wall[label], cpu[label]) for label in wall}
 
 
 def same_cases(versions: list[Version], points: list[int]) -> None:
