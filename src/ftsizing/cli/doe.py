@@ -11,6 +11,10 @@ point (``data:sizing:met_cases`` = 0: that point is not fault tolerant).
 
 Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 (OpenMDAO's parallel DOE, one process per model); rank 0 collects and writes.
+
+``--reports`` also writes OpenMDAO's reports (N2, inputs, ...) where OpenMDAO
+puts them, ``<problem name>_out/reports`` in the current folder (or under
+``OPENMDAO_WORKDIR``); without it their plug-ins are not even loaded.
 """
 
 from __future__ import annotations
@@ -36,6 +40,13 @@ def add_parser(sub) -> None:
     p.add_argument("scenario", help="bundled scenario name or path to a scenario YAML")
     add_out_arguments(p)
     p.add_argument("--no-figures", action="store_true", help="skip the scatter plots")
+    p.add_argument(
+        "--reports",
+        action="store_true",
+        help="also write OpenMDAO's reports (N2, inputs, ...) where OpenMDAO puts them: "
+        "<problem>_out/reports in the current folder or OPENMDAO_WORKDIR (the command prints "
+        "where); off by default, and then their plug-ins are not even loaded",
+    )
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"
     )
@@ -68,27 +79,31 @@ def _doe(args) -> int:
     single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
     from openmdao.utils.mpi import MPI
 
-    from ftsizing.cli.preflight import preflight, preflight_outputs
+    from ftsizing.cli.preflight import preflight_outputs
     from ftsizing.controllability.indices.scenario import load_scenario
     from ftsizing.io.results import json_text, write_new
-    from ftsizing.mdao.drivers.doe import run_doe
+    from ftsizing.mdao.drivers.doe import prepare_doe, run_prepared
 
     study = load_scenario(args.scenario)  # a bad scenario fails before any folder exists
     study.require("doe")
     comm = MPI.COMM_WORLD if MPI is not None and MPI.COMM_WORLD.size > 1 else None
-    from ftsizing.controllability.precompile import compile_on_rank0, kernel_axes
+    from ftsizing.controllability.precompile import compile_on_rank0_unless_cached, kernel_axes
 
-    # the kernels' first use (check_doe's set-up): rank 0 compiles, the other ranks then load
-    compile_on_rank0(comm, kernel_axes(study.vehicles.values()))
+    # before the kernels' first use (the set-up): if they are not cached yet, rank 0
+    # compiles them and the other ranks then load them; if they are, every rank loads
+    compile_on_rank0_unless_cached(comm, kernel_axes(study.vehicles.values()))
     preflight_outputs(args.out, args.force)
-    preflight(study, "doe")  # the loop's set-up, the doe: section's names and units
+    t0 = time.perf_counter()
+    # set up once per rank, and checked (names, units) before any folder exists
+    prepared = prepare_doe(study, progress=not args.quiet, reports=args.reports)
     rank = 0 if comm is None else comm.rank
     out = _shared_directory(args, rank, comm)
-    t0 = time.perf_counter()
-    result = run_doe(study, out, progress=not args.quiet)
+    result = run_prepared(prepared, out)
     if rank != 0:
         return 0
     total = time.perf_counter() - t0
+    if args.reports:
+        print(f"OpenMDAO's reports: {prepared.problem.get_reports_dir()}/")
     table = result.cases
     print(
         f"DOE {table.meta['scenario']}: {len(table)} cases ({result.spec.generator}) on "
