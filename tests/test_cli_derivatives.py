@@ -5,7 +5,6 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
-import re
 from pathlib import Path
 
 import pytest
@@ -50,12 +49,6 @@ def test_textbook_on_every_configuration_model(tmp_path, model, capsys):
     _check_document(doc)
 
 
-#: Models whose surfaces the vlm source's classical builder has no place for (it knows the
-#: wing's ailerons, the horizontal tail's elevators and the fin's rudder): they need a
-#: ``geometry:`` block, and without one the source says so in one line.
-OUTSIDE_THE_CLASSICAL_LAYOUT = ("flying_wing_x8_design", "vtail_design")
-
-
 @needs_optvl
 @pytest.mark.parametrize("model", MODELS)
 def test_vlm_on_every_configuration_model_with_surfaces(tmp_path, model, capsys):
@@ -64,12 +57,6 @@ def test_vlm_on_every_configuration_model_with_surfaces(tmp_path, model, capsys)
         assert main(["derivatives", model, "--aero", "vlm"]) == 2
         err = capsys.readouterr().err.strip()
         assert len(err.splitlines()) == 1 and f"{model}.yaml: aero:" in err and "no control surfaces" in err
-        return
-    if model in OUTSIDE_THE_CLASSICAL_LAYOUT:  # elevons, ruddervators: a geometry: block is needed
-        assert main(["derivatives", model, "--aero", "vlm"]) == 2
-        err = capsys.readouterr().err.strip()
-        assert len(err.splitlines()) == 1 and re.search(rf"{model}\.yaml: surfaces\[\d+\]\.type:", err)
-        assert "geometry: block" in err
         return
     doc = _run(tmp_path, model, "vlm")
     _check_document(doc)

@@ -44,6 +44,7 @@ from ftsizing.mdao.boxes.kmax import KmaxComp, SizingOutcomeComp
 from ftsizing.mdao.boxes.mass import EffectorMassComp, MaximumTakeoffWeightComp
 from ftsizing.mdao.boxes.nominal_trim import NominalTrimComp
 from ftsizing.mdao.boxes.sizing_allocation import SizingAllocationComp
+from ftsizing.mdao.boxes.vlm_effectiveness import VlmEffectivenessComp
 from ftsizing.mdao.boxes.xacai import XACAIComp
 from ftsizing.mdao.variables import K_MAX, MTOW
 
@@ -96,7 +97,9 @@ def effectiveness_boxes(su, c: int = 0) -> list[tuple[str, om.System]]:
     coefficients C, a constant output) for a vehicle given by its derivatives;
     :class:`~ftsizing.mdao.boxes.estimated_effectiveness.EstimatedEffectivenessComp` (the textbook estimate of
     :mod:`ftsizing.model.estimation`, recomputed from the geometry) for a
-    configuration model, whose surface areas come from :func:`geometry_boxes`.
+    configuration model, or :class:`~ftsizing.mdao.boxes.vlm_effectiveness.VlmEffectivenessComp`
+    (AVL through OptVL) when the model says ``aero: vlm``; its surface areas come
+    from :func:`geometry_boxes`.
     Every group that needs the box builds it here.
 
     Parameters
@@ -112,7 +115,8 @@ def effectiveness_boxes(su, c: int = 0) -> list[tuple[str, om.System]]:
         (name, box) pairs, in execution order; add each with :func:`add_box`.
     """
     if su.vehicle.design is not None:
-        return [("effectiveness", EstimatedEffectivenessComp.from_setup(su, c))]
+        box = VlmEffectivenessComp if su.vehicle.design.spec.aero == "vlm" else EstimatedEffectivenessComp
+        return [("effectiveness", box.from_setup(su, c))]
     return [
         ("calibration", EffectivenessCalibration.from_setup(su, c)),
         ("effectiveness", ControlEffectivenessComp.from_setup(su, c)),

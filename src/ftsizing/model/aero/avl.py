@@ -14,19 +14,28 @@ joined surface share an AVL ``COMPONENT`` (one surface across the plane of
 symmetry; apart, each half's root vortex sees the other through AVL's finite core
 and the root unloads). Sections are added
 at the ends of every control surface, by linear interpolation along the chain.
+
+:func:`section_arrays` gives the numbers AVL holds for every written section
+(leading edges and chords, in the file's order; hinge fractions): the geometry
+variables OptVL differentiates. Lengths along a chain are written so that
+a complex step through them is exact (:mod:`ftsizing.model.aero.sensitivities`).
 """
 
 from __future__ import annotations
 
-import math
 from itertools import pairwise
 
 from ftsizing.model.aero.geometry import AeroGeometry, LiftingSurface, Section
 
-__all__ = ["avl_geometry_text", "split_sections"]
+__all__ = ["avl_geometry_text", "section_arrays", "split_sections"]
 
 #: Span fractions closer than this to a section are that section.
 _SNAP = 1e-6
+
+
+def _length(a: Section, b: Section):
+    """Distance of two leading edges in the y-z plane (complex-step safe, unlike ``math.hypot``)."""
+    return ((b.y - a.y) ** 2 + (b.z - a.z) ** 2) ** 0.5
 
 
 def split_sections(surface: LiftingSurface) -> list[tuple[Section, float]]:
@@ -42,18 +51,18 @@ def split_sections(surface: LiftingSurface) -> list[tuple[Section, float]]:
         Sections first to last, each with its span fraction along the chain (0 to 1).
     """
     secs = surface.sections
-    steps = [math.hypot(b.y - a.y, b.z - a.z) for a, b in pairwise(secs)]
+    steps = [_length(a, b) for a, b in pairwise(secs)]
     total = sum(steps)
     at = [0.0]
     for d in steps:
         at.append(at[-1] + d / total)
     at[-1] = 1.0
     out = list(zip(secs, at, strict=True))
-    cuts = sorted({f for c in surface.controls for f in c.span_fractions})
+    cuts = sorted({f for c in surface.controls for f in c.span_fractions}, key=lambda f: f.real)
     for f in cuts:
         if any(abs(f - g) <= _SNAP for _, g in out):
             continue
-        i = next(k for k, (_, g) in enumerate(out) if g > f)
+        i = next(k for k, (_, g) in enumerate(out) if g.real > f.real)
         (a, fa), (b, fb) = out[i - 1], out[i]
         t = (f - fa) / (fb - fa)
         out.insert(i, (Section(*(u + t * (w - u) for u, w in zip(_tuple(a), _tuple(b), strict=True))), f))
@@ -82,7 +91,7 @@ def _controls_at(surface: LiftingSurface, f: float):
     """The control surfaces a section carries, one per effector (pieces meet at a section)."""
     out = {}
     for c in surface.controls:
-        if c.span_fractions[0] - _SNAP <= f <= c.span_fractions[1] + _SNAP:
+        if c.span_fractions[0].real - _SNAP <= f.real <= c.span_fractions[1].real + _SNAP:
             out.setdefault(c.effector, c)
     return list(out.values())
 
@@ -90,8 +99,14 @@ def _controls_at(surface: LiftingSurface, f: float):
 def _write_reversed(sections) -> bool:
     """Whether AVL needs the chain reversed: left to right along y, top to bottom along z."""
     a, b = sections[0], sections[-1]
-    dy, dz = b.y - a.y, b.z - a.z
+    dy, dz = (b.y - a.y).real, (b.z - a.z).real
     return dy < 0 if abs(dy) >= abs(dz) else dz > 0
+
+
+def _written_order(surface: LiftingSurface, chain) -> range:
+    """The indices of the split chain in the order AVL reads them (:func:`_write_reversed`)."""
+    order = range(len(chain))
+    return order[::-1] if _write_reversed([s for s, _ in chain]) else order
 
 
 def _surface_text(surface: LiftingSurface) -> list[str]:
@@ -100,15 +115,44 @@ def _surface_text(surface: LiftingSurface) -> list[str]:
     lines = ["SURFACE", surface.name, f"{surface.chordwise_panels} 1.0"]
     if surface.component is not None:
         lines += ["COMPONENT", str(surface.component)]
-    order = range(len(chain))
-    if _write_reversed([s for s, _ in chain]):  # interval i is then written after section i + 1
-        order, strips = order[::-1], [1, *strips[:-1]]
+    order = _written_order(surface, chain)
+    if order[0] != 0:  # reversed: interval i is then written after section i + 1
+        strips = [1, *strips[:-1]]
     for i in order:
         s, f = chain[i]
-        lines += ["SECTION", f"{s.x:.10g} {s.y:.10g} {s.z:.10g} {s.chord:.10g} 0.0 {strips[i]} 0"]
+        lines += ["SECTION", f"{s.x:.15g} {s.y:.15g} {s.z:.15g} {s.chord:.15g} 0.0 {strips[i]} 0"]
         for c in _controls_at(surface, f):
-            lines += ["CONTROL", f"{c.effector} 1.0 {c.hinge_at(f):.10g} 0.0 0.0 0.0 1.0"]
+            lines += ["CONTROL", f"{c.effector} 1.0 {c.hinge_at(f):.15g} 0.0 0.0 0.0 1.0"]
     return lines
+
+
+def section_arrays(geometry: AeroGeometry) -> dict[str, dict[str, list]]:
+    """What AVL holds of every section written by :func:`avl_geometry_text`, in the file's order.
+
+    Parameters
+    ----------
+    geometry : AeroGeometry
+        Real, or complex (a complex step through the builder that made it).
+
+    Returns
+    -------
+    dict
+        Surface name → ``xles``, ``yles``, ``zles``, ``chords`` (one value per written
+        section, OptVL's geometry variables of that surface) and ``xhinged``
+        (per written section, ``{effector: x_hinge / c}`` of the controls it carries).
+    """
+    out = {}
+    for surface in geometry.surfaces:
+        chain = split_sections(surface)
+        rows = [chain[i] for i in _written_order(surface, chain)]
+        out[surface.name] = {
+            "xles": [s.x for s, _ in rows],
+            "yles": [s.y for s, _ in rows],
+            "zles": [s.z for s, _ in rows],
+            "chords": [s.chord for s, _ in rows],
+            "xhinged": [{c.effector: c.hinge_at(f) for c in _controls_at(surface, f)} for _, f in rows],
+        }
+    return out
 
 
 def avl_geometry_text(geometry: AeroGeometry, title: str = "ftsizing") -> str:
@@ -129,8 +173,8 @@ def avl_geometry_text(geometry: AeroGeometry, title: str = "ftsizing") -> str:
         title,
         "0.0",
         "0 0 0.0",
-        f"{geometry.area:.10g} {geometry.chord:.10g} {geometry.span:.10g}",
-        f"{x:.10g} {y:.10g} {z:.10g}",
+        f"{geometry.area:.15g} {geometry.chord:.15g} {geometry.span:.15g}",
+        f"{x:.15g} {y:.15g} {z:.15g}",
         "0.0",
     ]
     for s in geometry.surfaces:

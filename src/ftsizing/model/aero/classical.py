@@ -1,116 +1,116 @@
 """The vortex-lattice geometry of a classical layout from its FAST-OAD inputs.
 
-When a configuration model has no ``geometry:`` block, its wing and tails are
-trapezoids built from the inputs the textbook source reads (AVL geometry axes:
-x aft, y right, z up, origin at the centre of gravity):
+When a configuration model has no ``geometry:`` block, its lifting surfaces are
+the trapezoidal panels the textbook source reads
+(:func:`ftsizing.model.lifting_surfaces.panels`: area, span, taper, sweep of the
+quarter-chord line through the mean aerodynamic chord's quarter-chord point,
+dihedral, arm; one fin or twin fins), written in AVL's geometry axes (x aft, y
+right, z up, origin at the centre of gravity): a body-axis point (x, y, z) is
+(−x, y, −z). Every layout of docs/layouts.md has its geometry:
 
-- the wing: area S, span b, taper λ, unswept quarter-chord line through the CG
-  (the textbook source takes the wing's aerodynamic centre at the CG), no dihedral;
-- the horizontal tail: its area, span and taper, quarter chord at its arm behind the CG;
-- the fin: its area, height and taper, root on the CG's plane, quarter chord at its arm;
-- a control surface: hinge fraction 1 − chord ratio, span ratios as given.
+- the wing, whatever it carries: ailerons, elevons, flaperons (a flying wing is a
+  swept wing alone);
+- the horizontal tail: a tail, a canard (arm < 0) or, with a dihedral, a V-tail
+  (ruddervators on its two panels);
+- the fin, or twin fins at ± half their spacing; tails are optional.
 
-Chord at span fraction η of a panel: c(η) = c_r (1 − (1 − λ) η), c_r = 2 S_panel / (s (1 + λ))
-(the trapezoid of :func:`ftsizing.model.estimation.strip_integrals`). Surface
-types this builder does not know need a ``geometry:`` block.
+A control surface lies on its type's panel (:data:`~ftsizing.model.lifting_surfaces.SURFACE_PANEL`)
+between its span ratios, hinged at 1 − chord ratio of the local chord. Chord at
+span fraction η of a panel: c(η) = c_r (1 − (1 − λ) η), c_r = 2 S_panel / (s (1 + λ)).
 """
 
 from __future__ import annotations
 
 from ftsizing.io.errors import InputError
+from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.aero.geometry import AeroGeometry, ControlSurface, LiftingSurface, Section
 
 __all__ = ["geometry_from_inputs"]
 
 _WING = "data:geometry:wing"
-_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
-#: surface type -> (lifting surface, prefix of its chord and span ratios)
-_CARRIER = {
-    "aileron": ("wing", f"{_WING}:aileron"),
-    "elevator": ("htail", f"{_HT}:elevator"),
-    "rudder": ("fin", f"{_VT}:rudder"),
-}
+#: panel -> (name of its vortex-lattice chains, AVL component of a mirrored pair, strips)
+_CHAINS = {"wing": ("wing", 1, 24), "horizontal_tail": ("htail", 2, 12), "vertical_tail": ("fin", None, 12)}
 
 
-def _trapezoid(area, span, taper, x_quarter, vertical=False):
-    """Root and tip sections of one panel of span ``span`` and area ``area``."""
-    root = 2.0 * area / (span * (1.0 + taper))
-    tip = taper * root
-    if vertical:
-        return (Section(x_quarter - root / 4, 0.0, 0.0, root), Section(x_quarter - tip / 4, 0.0, span, tip))
-    return (Section(x_quarter - root / 4, 0.0, 0.0, root), Section(x_quarter - tip / 4, span, 0.0, tip))
-
-
-def _mirror(sections):
-    return tuple(Section(s.x, -s.y, s.z, s.chord) for s in sections)
+def _avl_sections(sections) -> tuple[Section, ...]:
+    """Body-axis (x_le, y_le, z_le, chord) sections in AVL's axes (x aft, z up)."""
+    return tuple(Section(0.0 - x, y, 0.0 - z, c) for x, y, z, c in sections)
 
 
 def _control(s, v, source):
-    prefix = _CARRIER[s.type][1]
+    prefix = lift.surface_prefix(s)
     ratio = v[f"{prefix}:chord_ratio"]
-    if not 0.0 < ratio < 1.0:
+    if not 0.0 < ratio.real < 1.0:
         raise InputError(
             "the vortex-lattice source needs a hinge fraction 1 - chord ratio in (0, 1), "
             f"got chord ratio {ratio}",
             source=source,
             field=f"inputs.{prefix}:chord_ratio",
         )
-    return ControlSurface(
-        s.name, (1.0 - ratio, 1.0 - ratio), (v[f"{prefix}:span_ratio:inner"], v[f"{prefix}:span_ratio:outer"])
-    )
+    inner, outer = v[f"{prefix}:span_ratio:inner"], v[f"{prefix}:span_ratio:outer"]
+    if not 0.0 <= inner.real < outer.real <= 1.0:
+        raise InputError(
+            "the vortex-lattice source needs span ratios 0 <= inner < outer <= 1 (fractions of the "
+            f"panel), got [{inner}, {outer}]",
+            source=source,
+            field=f"inputs.{prefix}:span_ratio:{'inner' if not 0.0 <= inner.real < 1.0 else 'outer'}",
+        )
+    return ControlSurface(s.name, (1.0 - ratio, 1.0 - ratio), (inner, outer))
 
 
-def geometry_from_inputs(surfaces, v: dict, source=None) -> AeroGeometry:
-    """Wing, horizontal tail and fin of a classical layout as an :class:`AeroGeometry`.
+def _halves(panel) -> list[tuple[str, str]]:
+    """(chain name suffix, side) of every panel chain of a lifting surface."""
+    if panel.mirrored or len(panel.fin_y) == 2:
+        return [("_right", "right"), ("_left", "left")]
+    return [("", "both")]
+
+
+def geometry_from_inputs(spec, v: dict, source=None) -> AeroGeometry:
+    """Every lifting surface of a classical layout, with its control surfaces, as an :class:`AeroGeometry`.
 
     Parameters
     ----------
-    surfaces : sequence
-        The configuration's surfaces (``name``, ``type``, ``side``).
+    spec : ConfigurationSpec
+        The configuration (its surfaces and ``lifting_surfaces`` layout).
     v : dict
-        FAST-OAD name → SI value.
+        FAST-OAD name → SI value (floats, or complex numbers for a complex step).
     source : str, optional
 
     Returns
     -------
     AeroGeometry
-        Panels ``wing_right``, ``wing_left``, ``htail_right``, ``htail_left``, ``fin``;
-        reference: wing area, span, mean aerodynamic chord; moment point the CG.
+        Chains ``wing_right``, ``wing_left``, ``htail_right``, ``htail_left`` and
+        ``fin`` (twin fins: ``fin_right``, ``fin_left``) for the panels the inputs
+        describe; reference: wing area, span, mean aerodynamic chord; moment point
+        the CG.
 
     Raises
     ------
     InputError
-        A surface type without a place in this layout, or a chord ratio of 1.
+        A control surface on a panel the inputs do not describe, a chord ratio
+        outside (0, 1), span ratios beyond the panel.
     """
-    for i, s in enumerate(surfaces):
-        if s.type not in _CARRIER:
+    panels = lift.panels(spec, v)
+    for i, s in enumerate(spec.surfaces):
+        if lift.SURFACE_PANEL[s.type] not in panels:
             raise InputError(
-                f"surface type {s.type!r} has no place in the classical layout of the vlm source; "
-                "describe the design in a geometry: block",
+                f"surface {s.name!r} ({s.type}) is on the {lift.SURFACE_PANEL[s.type]}, which the "
+                "inputs do not describe (its area is not given)",
                 source=source,
                 field=f"surfaces[{i}].type",
             )
-    wing = _trapezoid(v[f"{_WING}:surface"] / 2, v[f"{_WING}:span"] / 2, v[f"{_WING}:lambda"], 0.0)
-    tail = _trapezoid(v[f"{_HT}:surface"] / 2, v[f"{_HT}:span"] / 2, v[f"{_HT}:lambda"], v[f"{_HT}:arm"])
-    fin = _trapezoid(v[f"{_VT}:surface"], v[f"{_VT}:span"], v[f"{_VT}:lambda"], v[f"{_VT}:arm"], True)
-    halves = {
-        "wing_right": ("wing", "right", wing),
-        "wing_left": ("wing", "left", _mirror(wing)),
-        "htail_right": ("htail", "right", tail),
-        "htail_left": ("htail", "left", _mirror(tail)),
-        "fin": ("fin", "both", fin),
-    }
+    controls = [(s, _control(s, v, source)) for s in spec.surfaces]
     chains = []
-    for name, (carrier, side, sections) in halves.items():
-        controls = tuple(
-            _control(s, v, source)
-            for s in surfaces
-            if _CARRIER[s.type][0] == carrier and s.side in (side, "both")
-        )
-        component = {"wing": 1, "htail": 2}.get(carrier)
-        chains.append(
-            LiftingSurface(name, sections, controls, 11, 24 if carrier == "wing" else 12, component)
-        )
+    for name, panel in panels.items():
+        base, component, strips = _CHAINS[name]
+        for suffix, side in _halves(panel):
+            on = tuple(
+                c
+                for s, c in controls
+                if lift.SURFACE_PANEL[s.type] == name and (s.side == side or s.side == "both")
+            )
+            sections = _avl_sections(panel.sections(side if side != "both" else "right"))
+            chains.append(LiftingSurface(base + suffix, sections, on, 11, strips, component))
     return AeroGeometry(
         tuple(chains), v[f"{_WING}:surface"], v[f"{_WING}:span"], v[f"{_WING}:MAC:length"], (0.0, 0.0, 0.0)
     )

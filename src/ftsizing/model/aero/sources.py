@@ -87,7 +87,7 @@ def design_geometry(design, values: dict | None = None) -> AeroGeometry:
     spec = getattr(design.spec, "geometry", None)
     if spec is not None:
         return geometry_from_spec(spec, names, design.source)
-    return geometry_from_inputs(design.spec.surfaces, v, design.source)
+    return geometry_from_inputs(design.spec, v, design.source)
 
 
 def _reference(design, v, geometry=None) -> dict:

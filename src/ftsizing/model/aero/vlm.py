@@ -41,6 +41,7 @@ from ftsizing.model.aero.avl import avl_geometry_text
 from ftsizing.model.aero.geometry import AeroGeometry
 
 __all__ = [
+    "AVL_KEYS",
     "COEFFICIENTS",
     "INSTALL_HINT",
     "VlmSolution",
@@ -49,6 +50,7 @@ __all__ = [
     "require_optvl",
     "solve",
     "solve_avl_file",
+    "trimmed_solver",
 ]
 
 #: Coefficient rows of :attr:`VlmSolution.controls`, in this order.
@@ -56,7 +58,7 @@ COEFFICIENTS = ("CD", "CY", "CL", "Cl", "Cm", "Cn")
 #: How to install the extra (the message of a missing OptVL).
 INSTALL_HINT = "pip install 'ftsizing[vlm]'"
 #: AVL's key of each coefficient: stability axes for C_D, C_L, C_l', C_n'.
-_AVL_KEY = {"CD": "CD", "CY": "CY", "CL": "CL", "Cl": "Cl'", "Cm": "Cm", "Cn": "Cn'"}
+AVL_KEYS = {"CD": "CD", "CY": "CY", "CL": "CL", "Cl": "Cl'", "Cm": "Cm", "Cn": "Cn'"}
 #: AVL's name of each rate (non-dimensional p b/2V, q c/2V, r b/2V, stability axes).
 _STATES = {"alpha": "alpha", "beta": "beta", "p": "p'", "q": "q'", "r": "r'"}
 _CACHE_SIZE = 64
@@ -144,11 +146,11 @@ def _read(solver, cl: float) -> VlmSolution:
     cd = solver.get_control_stab_derivs()
     per_rad = 180.0 / math.pi
     controls = np.array(
-        [[cd[f"d{_AVL_KEY[c]}/d{n}"] * per_rad for n in names] for c in COEFFICIENTS], dtype=float
+        [[cd[f"d{AVL_KEYS[c]}/d{n}"] * per_rad for n in names] for c in COEFFICIENTS], dtype=float
     ).reshape(6, len(names))
     sd = solver.get_stab_derivs()
     stability = {
-        s: np.array([sd[f"d{_AVL_KEY[c]}/d{k}"] for c in COEFFICIENTS], dtype=float)
+        s: np.array([sd[f"d{AVL_KEYS[c]}/d{k}"] for c in COEFFICIENTS], dtype=float)
         for s, k in _STATES.items()
     }
     forces = solver.get_total_forces()
@@ -160,6 +162,30 @@ def _read(solver, cl: float) -> VlmSolution:
         float(forces["CL"]),
         float(forces["CD"]),
     )
+
+
+def trimmed_solver(geometry: AeroGeometry, cl: float):
+    """A new OptVL solver of ``geometry`` trimmed at ``cl``, for its sensitivities (not cached).
+
+    Parameters
+    ----------
+    geometry : AeroGeometry
+    cl : float
+
+    Returns
+    -------
+    optvl.OVLSolver
+        Run at the trimmed α, held as the constraint ``alpha = α``: OptVL's adjoints
+        are then partial derivatives at that α, with one for α itself (under the
+        constraint ``C_L`` AVL's Newton iteration is not differentiated and the
+        seed of α reads zero).
+    """
+    solver = _load(avl_geometry_text(geometry))
+    solver.set_constraint("alpha", "CL", float(cl))
+    solver.execute_run()
+    solver.set_constraint("alpha", "alpha", float(solver.get_variable("alpha")))
+    solver.execute_run()
+    return solver
 
 
 def solve(geometry: AeroGeometry, cl: float) -> VlmSolution:
