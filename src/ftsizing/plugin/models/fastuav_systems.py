@@ -9,6 +9,10 @@
     FAST-UAV's hybrid VTOL configuration gives every lift-rotor loss in hover and every
     surface lock in cruise, their margins, the counts, the lift thrust / T/W the sizable
     rotor losses need.
+``ftsizing.fastuav.fixedwing_fault_tolerance``
+    :class:`ftsizing.plugin.fastuav.fixedwing.FixedwingFaultTolerance`: one block added to
+    FAST-UAV's fixed-wing configuration gives every surface lock in cruise, its margin, the
+    counts and the smallest margin ratio over the sizable locks.
 ``ftsizing.fastuav.control_surfaces``
     :class:`ftsizing.plugin.fastuav.control_surfaces.ControlSurfacesMass`: the control surfaces'
     area and mass, written into FAST-UAV's ``data:weight:misc:mass`` (before ``mtow``).
@@ -24,9 +28,15 @@ from __future__ import annotations
 from fastoad.module_management.constants import ModelDomain
 from fastoad.module_management.service_registry import RegisterOpenMDAOSystem
 
-from ftsizing.plugin.fastuav import control_surfaces, files, hybrid, multirotor
+from ftsizing.plugin.fastuav import control_surfaces, files, fixedwing, hybrid, multirotor
 
-__all__ = ["ControlSurfacesMass", "FastuavMission", "HybridFaultTolerance", "MultirotorFaultTolerance"]
+__all__ = [
+    "ControlSurfacesMass",
+    "FastuavMission",
+    "FixedwingFaultTolerance",
+    "HybridFaultTolerance",
+    "MultirotorFaultTolerance",
+]
 
 
 @RegisterOpenMDAOSystem("ftsizing.fastuav.multirotor_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
@@ -37,6 +47,11 @@ class MultirotorFaultTolerance(multirotor.MultirotorFaultTolerance):
 @RegisterOpenMDAOSystem("ftsizing.fastuav.hybrid_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
 class HybridFaultTolerance(hybrid.HybridFaultTolerance):
     """FAST-UAV hybrid VTOL: lift-rotor losses in hover, surface locks in cruise, margins, T/W."""
+
+
+@RegisterOpenMDAOSystem("ftsizing.fastuav.fixedwing_fault_tolerance", domain=ModelDomain.HANDLING_QUALITIES)
+class FixedwingFaultTolerance(fixedwing.FixedwingFaultTolerance):
+    """FAST-UAV fixed wing: every control-surface lock in cruise, margins, counts."""
 
 
 @RegisterOpenMDAOSystem("ftsizing.fastuav.control_surfaces", domain=ModelDomain.WEIGHT)
