@@ -11,9 +11,9 @@ from conftest import scenario_with
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
 from ftsizing.mdao import variables as V
-from ftsizing.mdao.boxes.constraints import MARGIN, FaultToleranceMarginsComp
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp
 from ftsizing.mdao.boxes.vlm_effectiveness import VlmEffectivenessComp
+from ftsizing.mdao.boxes.xacai import AS_SIZED, REQUIRED, XACAIPerFailure
 from ftsizing.mdao.design import setup_from_study
 from ftsizing.mdao.groups.sizing_loop import add_box, effectiveness_boxes
 from ftsizing.model.aero import surface_derivatives, vlm
@@ -22,6 +22,7 @@ pytestmark = pytest.mark.skipif(
     importlib.util.find_spec("optvl") is None, reason="OptVL is not installed (pip install 'ftsizing[vlm]')"
 )
 
+MARGIN = "margin"
 TAIL = "data:geometry:horizontal_tail:area"
 SPAN = "data:geometry:wing:span"
 ELEVATOR_CHORD = "data:geometry:tail:horizontal:elevator:chord_ratio"
@@ -59,10 +60,18 @@ def su(tmp_path_factory):
 
 
 def _box_problem(su, *, margins=False):
+    """The VLM box alone, or with the loop's XACAI box and the margins as-sized − α ρ_ref."""
     prob = om.Problem(reports=False)
     add_box(prob.model, "effectiveness", VlmEffectivenessComp.from_setup(su))
     if margins:
-        add_box(prob.model, "margins", FaultToleranceMarginsComp.from_setup(su))
+        prob.model.add_subsystem("xacai", XACAIPerFailure(setup=su), promotes=["*"])
+        p = len(su.cases)
+        margin = om.ExecComp(
+            "margin = as_sized - required", margin=np.zeros(p), as_sized=np.zeros(p), required=np.zeros(1)
+        )
+        prob.model.add_subsystem(
+            "margins", margin, promotes=[("as_sized", AS_SIZED), ("required", REQUIRED), ("margin", MARGIN)]
+        )
     prob.setup()
     if margins:
         prob.set_val(V.U0, su.vehicle.u0_full)
@@ -155,8 +164,8 @@ def test_check_partials_of_the_vlm_box(su):
     assert not bad, bad
     assert {("Bl", "geometry:horizontal_tail:area"), ("Bl", "geometry:wing:span"), ("Bl", "mtow")} <= declared
     key = ("Bl", "geometry:tail:horizontal:elevator:chord_ratio")
-    if key in data:  # an undeclared pair: its analytic part is zero, the difference is not
-        assert not np.any(data[key]["J_fwd"]) and np.max(np.abs(data[key]["J_fd"])) > 1.0
+    assert key in data and "J_fwd" not in data[key]  # not declared: no analytic value
+    assert np.max(np.abs(data[key]["J_fd"])) > 1.0  # though B_l does depend on it
 
 
 def test_a_hinge_fraction_as_a_design_variable_is_refused(su):
@@ -171,8 +180,12 @@ def test_a_hinge_fraction_as_a_design_variable_is_refused(su):
 
 
 def test_check_totals_from_the_design_to_the_margins(su):
-    """Tail area and wing span → the VLM columns → exact-index margins: central FD, rel ≤ 1e-5."""
+    """Tail area and wing span → the VLM columns → XACAI margins (as sized − α ρ_ref, eq 51):
+    central FD, step 1e-5, rel ≤ 1e-5. (The exact index of five surfaces with drag takes tens
+    of seconds a call; XACAI's binding facet is smooth away from parallel columns.)"""
     prob = _box_problem(su, margins=True)
+    for name, value in INSIDE.items():
+        prob.set_val(name, value)
     prob.run_model()
     margins = prob.get_val(MARGIN)
     assert np.all(np.isfinite(margins))

@@ -4,9 +4,10 @@
 describes a design's lifting and control surfaces generically,
 :mod:`~ftsizing.model.aero.classical` builds that description from a classical
 layout's inputs, :mod:`~ftsizing.model.aero.avl` writes it for AVL,
-:mod:`~ftsizing.model.aero.vlm` solves it, :mod:`~ftsizing.model.aero.axes` maps
-coefficients to forces and moments. OptVL is imported only when the ``vlm``
-source runs.
+:mod:`~ftsizing.model.aero.vlm` solves it, :mod:`~ftsizing.model.aero.sensitivities`
+differentiates it (OptVL's adjoints, for the MDAO loop's optimiser),
+:mod:`~ftsizing.model.aero.axes` maps coefficients to forces and moments. OptVL is
+imported only when the ``vlm`` source runs.
 """
 
 from ftsizing.model.aero.axes import COEFFICIENT_NAMES, coefficients, dimensional
