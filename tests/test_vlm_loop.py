@@ -83,6 +83,23 @@ def test_the_loop_takes_the_vlm_source_of_the_model(su):
     assert name == "effectiveness" and isinstance(box, VlmEffectivenessComp)
 
 
+def test_the_converged_loop_holds_avl_columns_at_its_own_mtow(su):
+    """The XDSM loop to convergence: its B_l is AVL's trimmed at the loop's MTOW, not the model's."""
+    from ftsizing.mdao.drivers.run import build_problem
+
+    prob = build_problem(su)
+    prob.setup()
+    prob.run_model()
+    mtow = prob.get_val(V.MTOW)[0]
+    assert mtow > su.vehicle.mass  # fault tolerance costs mass: the trim moved
+    design, cond = su.vehicle.design, su.conditions[0]
+    values = {**design.inputs, "data:weight:mtow": mtow}
+    aero = surface_derivatives(design, values, speed=cond.speed, density=cond.air_density, source="vlm")
+    n = len(aero.effectors)
+    Bl = prob.get_val(V.BL)[:, :n]
+    np.testing.assert_allclose(Bl, np.where(aero.even, 0.0, aero.columns), rtol=1e-6, atol=1e-9)
+
+
 def test_a_textbook_model_keeps_the_textbook_box():
     from ftsizing.mdao.design import load_setup
 
