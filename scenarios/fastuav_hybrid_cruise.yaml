@@ -36,6 +36,6 @@ doe:
   generator: full_factorial
   levels: 2
   design_variables:
-    - {name: "data:geometry:horizontal_tail:area", lower: 0.2, upper: 0.35, units: "m**2"}
+    - {name: "data:geometry:tail:horizontal:surface", lower: 0.2, upper: 0.35, units: "m**2"}
     - {name: "data:geometry:wing:aileron:chord_ratio", lower: 0.2, upper: 0.3}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

@@ -31,6 +31,6 @@ doe:
   generator: full_factorial
   levels: 2
   design_variables:
-    - {name: "data:geometry:horizontal_tail:area", lower: 0.05, upper: 0.09, units: "m**2"}
+    - {name: "data:geometry:tail:horizontal:surface", lower: 0.05, upper: 0.09, units: "m**2"}
     - {name: "data:geometry:tail:vertical:arm", lower: 0.6, upper: 0.9, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

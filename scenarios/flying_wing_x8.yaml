@@ -37,4 +37,4 @@ doe:
   design_variables:
     - {name: "data:geometry:wing:elevon:chord_ratio", lower: 0.18, upper: 0.28}
     - {name: "data:geometry:wing:arm", lower: 0.02, upper: 0.05, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

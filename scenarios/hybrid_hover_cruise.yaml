@@ -39,4 +39,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.2, upper: 1.5}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]

@@ -26,4 +26,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:geometry:arms:length", lower: 0.4, upper: 0.6, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

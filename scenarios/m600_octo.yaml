@@ -29,4 +29,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:geometry:arms:length", lower: 0.498, upper: 0.609, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]

@@ -29,4 +29,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:geometry:arms:length", lower: 0.440, upper: 0.538, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]

@@ -61,8 +61,8 @@ mdao:
     design_variables:
       - {name: "data:geometry:vtol:rotor:x_arm", lower: 0.3, upper: 0.9, units: m}
       - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.0, upper: 4.0}
-      - {name: "data:geometry:vertical_tail:area", lower: 0.015, upper: 0.08, units: "m**2"}
-    objective: {name: "data:weight:aircraft:MTOW", units: kg}
+      - {name: "data:geometry:tail:vertical:surface", lower: 0.015, upper: 0.08, units: "m**2"}
+    objective: {name: "data:weight:mtow", units: kg}
     constraints:
       - {name: "data:fault_tolerance:margin:ks", lower: 0.0}
     driver: {optimizer: SLSQP, options: {tol: 1.0e-6, maxiter: 100, disp: false}}
@@ -79,4 +79,4 @@ doe:
     - {name: "data:geometry:vtol:rotor:x_arm", lower: 0.35, upper: 0.6, units: m}
     - {name: "data:geometry:vtol:rotor:y_arm", lower: 0.25, upper: 0.5, units: m}
     - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.1, upper: 1.5}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

@@ -128,7 +128,7 @@ def test_every_file_has_its_documented_schema(run):
     assert "entry" not in {str(k).split("×")[0] for k in keys.values()}
     cases = mdao["values"]["data:control:xacai:as_sized"]["value"]
     assert len(cases) == 66 and "rho1:lock@-25deg, tau2:loss" in cases
-    assert mdao["values"]["data:weight:aircraft:MTOW"] == {
+    assert mdao["values"]["data:weight:mtow"] == {
         "units": "kg",
         "keys": None,
         "value": mdao["MTOW_kg"],

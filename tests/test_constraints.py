@@ -335,7 +335,7 @@ def test_mtow_as_an_input_leaves_the_mass_loop_to_the_host(small):
     prob.run_model()
     assert prob.get_val(MTOW)[0] == 2.5
     outputs = prob.model.list_outputs(out_stream=None, prom_name=True, return_format="dict")
-    assert "data:weight:aircraft:MTOW_ftsizing" in {m["prom_name"] for m in outputs.values()}
+    assert "data:weight:mtow_ftsizing" in {m["prom_name"] for m in outputs.values()}
     u0_heavy = prob.get_val(U0)[0]
     prob.set_val(MTOW, 2.0)
     prob.run_model()

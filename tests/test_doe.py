@@ -22,7 +22,7 @@ DATA = Path(__file__).parent / "data"
 SMALL = DATA / "doe_small.yaml"
 Y_ARM = "data:geometry:vtol:rotor:y_arm"
 TW = "data:propulsion:vtol:thrust_to_weight"
-MTOW = "data:weight:aircraft:MTOW"
+MTOW = "data:weight:mtow"
 KMAX = "data:sizing:K_max"
 
 
@@ -65,7 +65,7 @@ def test_cli_doe_writes_table_json_and_scatter(tmp_path, capsys):
     assert main(["doe", str(SMALL), "--out", str(out)]) == 0
     captured = capsys.readouterr()
     text = captured.out
-    assert "4 cases (full_factorial)" in text and "MTOW (kg)" in text and " at " in text
+    assert "4 cases (full_factorial)" in text and "mtow (kg)" in text and " at " in text
     assert "case/s" not in captured.err and "%|" not in captured.err  # no bar off a terminal
     doc = json.loads((out / "doe.json").read_text())
     assert len(doc["rows"]) == 4 and doc["ranks"] == 1

@@ -28,7 +28,7 @@ def fw_problem():
 
 
 def _elevator_M(prob, tail_area):
-    prob.set_val("data:geometry:horizontal_tail:area", tail_area)
+    prob.set_val("data:geometry:tail:horizontal:surface", tail_area)
     prob.run_model()
     su = prob.model.fts.su
     return prob.get_val(V.BL)[4, su.vehicle.index("eta1")], prob.get_val(V.MTOW)[0]
@@ -45,7 +45,7 @@ def test_growing_the_tail_raises_the_elevator_pitch_derivative(fw_problem):
 
 
 def test_chord_ratio_moves_effectiveness_and_mass(fw_problem):
-    fw_problem.set_val("data:geometry:horizontal_tail:area", 0.07)
+    fw_problem.set_val("data:geometry:tail:horizontal:surface", 0.07)
     fw_problem.run_model()
     i = fw_problem.model.fts.su.vehicle.index("rho1")
     L0 = fw_problem.get_val(V.BL)[3, i]
@@ -77,7 +77,7 @@ def test_drag_polar_is_the_designs_not_calibrated():
     v = su.vehicle.design.inputs
     assert su.calibration.cd0 == v["data:aerodynamics:CD0"]
     assert su.design["data:aerodynamics:wing:oswald_efficiency"] == v["data:aerodynamics:CDi:e"]
-    assert su.design["data:geometry:wing:area"] == v["data:geometry:wing:surface"]
+    assert su.design["data:geometry:wing:surface"] == v["data:geometry:wing:surface"]
     tw = su.design["data:propulsion:vtol:thrust_to_weight"]
     assert tw == pytest.approx(4 * 47.8 / (15.0 * 9.80665))
 
@@ -126,10 +126,10 @@ def test_doe_over_the_design_geometry(tmp_path):
         assert main(["doe", FW, "--no-figures", "--out", str(out)]) == 0
     rows = json.loads((out / "doe.json").read_text())["rows"]
     eta = "eta1"  # doe.json keys a per-effector response by effector
-    by = {(r["data:geometry:horizontal_tail:area"], r["data:geometry:tail:vertical:arm"]): r for r in rows}
+    by = {(r["data:geometry:tail:horizontal:surface"], r["data:geometry:tail:vertical:arm"]): r for r in rows}
     for arm in (0.6, 0.9):  # a bigger tail needs less oversizing of its elevators
         assert by[0.09, arm]["data:sizing:K_max"][eta] < by[0.05, arm]["data:sizing:K_max"][eta]
-    assert len({r["data:weight:aircraft:MTOW"] for r in rows}) == 4
+    assert len({r["data:weight:mtow"] for r in rows}) == 4
 
 
 def test_hover_only_loop_refuses_the_quadplane_surfaces(tmp_path):

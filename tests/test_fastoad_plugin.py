@@ -118,7 +118,7 @@ def test_eval_converges_to_the_same_kmax_and_mtow_as_ftsizing_run(work, tmp_path
     out = tmp_path / "run"
     assert main(["run", "--out", str(out), "--no-figures"]) == 3  # Tables 3 and 4 hold "no"s
     summary = json.loads((out / "summary.json").read_text())["mdao"]
-    assert outputs["data:weight:aircraft:MTOW"].value[0] == pytest.approx(summary["MTOW_kg"], rel=1e-9)
+    assert outputs["data:weight:mtow"].value[0] == pytest.approx(summary["MTOW_kg"], rel=1e-9)
     kmax = outputs["data:sizing:K_max"].value
     np.testing.assert_allclose(kmax, list(summary["kmax"].values()), rtol=1e-9)
 
@@ -157,7 +157,7 @@ def test_optim_moves_the_vtol_rotors_to_lower_mtow(tmp_path):
     ref = tmp_path / "ref"
     assert main(["run", "--out", str(ref), "--no-figures"]) == 3  # Tables 3 and 4 hold "no"s
     mtow0 = json.loads((ref / "summary.json").read_text())["mdao"]["MTOW_kg"]
-    assert out["data:weight:aircraft:MTOW"].value[0] < mtow0 - 0.05
+    assert out["data:weight:mtow"].value[0] < mtow0 - 0.05
 
 
 @pytest.mark.slow
@@ -215,7 +215,7 @@ def test_whole_loop_system_runs_from_a_configuration(tmp_path):
     prob.setup()
     prob.run_model()
     direct = run_mdao("paper_case_study")
-    assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(direct.MTOW, rel=1e-12)
+    assert prob.get_val("data:weight:mtow")[0] == pytest.approx(direct.MTOW, rel=1e-12)
     np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(direct.K_max.values()), rtol=1e-12)
 
 

@@ -139,6 +139,6 @@ def test_doe(tmp_path, capsys, monkeypatch):
     mtow = {}
     for row in doe["rows"]:
         key = next(k for k in row if k.endswith("elevon:chord_ratio"))
-        mtow.setdefault(row[key], []).append(row[next(k for k in row if "MTOW" in k)])
+        mtow.setdefault(row[key], []).append(row["data:weight:mtow"])
     small, large = sorted(mtow)
     assert min(mtow[large]) > max(mtow[small])

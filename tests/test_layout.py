@@ -18,6 +18,7 @@ to its package; what another module needs is public (documented, in ``__all__``)
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -459,4 +460,64 @@ _numba_cache.ensure_cache_dir()
     assert private_reaches("ftsizing.mdao.drivers.run", "from ftsizing.mdao._base import for_case") == []
     assert private_reaches("ftsizing.plugin.fastuav", "from ftsizing.mdao._base import for_case") == [
         "1: imports from ftsizing.mdao._base"
+    ]
+
+
+# ------------------------------------------------------------------ one naming dialect
+#: The one module that spells FAST-OAD variable names (``data:...``): every other
+#: module imports its constants, so that a quantity has one name.
+VARIABLES_MODULE = "ftsizing.io.variables"
+_FASTOAD_NAME = re.compile(r"^data:[A-Za-z_]")
+
+
+def fastoad_literals(source: str) -> list[str]:
+    """``line: text`` of each string literal of ``source`` that starts a FAST-OAD name.
+
+    A docstring may show a name; an f-string's literal head counts
+    (``f"data:weight:{x}"``), a head built from a constant does not
+    (``f"{WEIGHT}:{x}"``), nor a ``data:`` URI (``data:,``, ``data:{mime}``).
+    """
+    tree = ast.parse(source)
+    docstrings = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef) and node.body:
+            first = node.body[0]
+            if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant):
+                docstrings.add(id(first.value))
+    return [
+        f"{node.lineno}: {node.value}"
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant)
+        and isinstance(node.value, str)
+        and id(node) not in docstrings
+        and _FASTOAD_NAME.match(node.value)
+    ]
+
+
+def test_no_module_spells_a_fastoad_name_but_the_variables_module():
+    offenders = {
+        name: hits
+        for name, path in MODULES.items()
+        if name != VARIABLES_MODULE
+        for hits in [fastoad_literals(path.read_text(encoding="utf-8"))]
+        if hits
+    }
+    assert offenders == {}
+
+
+def test_the_fastoad_name_check_catches_planted_literals():
+    planted = '''
+"""A docstring may name data:weight:mtow."""
+MTOW = "data:weight:mtow"
+def f(v, x, mime):
+    """Reads ``data:geometry:wing:surface``."""
+    area = v["data:geometry:wing:surface"]
+    mass = f"data:weight:{x}:mass"
+    fine = f"{WEIGHT}:{x}:mass", v[MTOW], x.removeprefix("data:")
+    uri = f'<img src="data:{mime};base64,">', '<link href="data:,">'
+'''
+    assert fastoad_literals(planted) == [
+        "3: data:weight:mtow",
+        "6: data:geometry:wing:surface",
+        "7: data:weight:",
     ]

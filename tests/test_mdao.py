@@ -92,7 +92,7 @@ def test_initial_mass_and_drag_are_the_vehicle(su):
         prob.get_val("data:control:nominal_effort"), su.vehicle.u0_full, rtol=1e-12, atol=1e-12
     )
     # the induced part is real: a heavier aircraft needs more thrust at trim
-    prob.set_val("data:weight:aircraft:MTOW", 1.2 * TABLE2_MASS_KG)
+    prob.set_val("data:weight:mtow", 1.2 * TABLE2_MASS_KG)
     prob.run_model()
     assert prob.get_val("data:control:nominal_effort")[0] > su.vehicle.u0_full[0] * 1.01
 
@@ -149,7 +149,7 @@ def test_converged_design_differs_from_a_single_pass(result, su):
 
 def test_mtow_is_a_fixed_point(result, su):
     """MTOW = fixed + masses(K_max · initial(MTOW)): the loop closed on itself."""
-    values = {**su.design, "data:weight:aircraft:MTOW": result.MTOW}
+    values = {**su.design, "data:weight:mtow": result.MTOW}
     spec, _, _ = initial_specifications(su.layout, values, su.vehicle.flight.g)
     K = np.array([result.K_max[n] for n in su.vehicle.names])
     mass = su.calibration.fixed_mass + effector_masses(su.layout, K * spec, su.mass_model).sum()

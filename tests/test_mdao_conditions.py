@@ -78,7 +78,7 @@ def octo():
 def test_hovering_multirotor_converges(octo):
     assert octo.converged and octo.iterations > 2
     assert octo.fault_tolerance == "met" and octo.met == 8 and octo.unmet == 0
-    assert octo.MTOW > octo.setup.design["data:weight:aircraft:MTOW"] + 0.1
+    assert octo.MTOW > octo.setup.design["data:weight:mtow"] + 0.1
     assert all(k > 1.05 for k in octo.K_max.values())
     h = octo.history
     assert abs(h[-1]["MTOW"] - h[-2]["MTOW"]) < 1e-5
@@ -199,7 +199,7 @@ def test_hover_partials(tmp_path):
         prob.set_val(f.initial_spec_name, rng.uniform(0.5, 2.0, f.size))
         for axis in ("x", "y") if f.has_position else ():
             prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
-    prob.set_val("data:weight:aircraft:MTOW", 2.3)
+    prob.set_val("data:weight:mtow", 2.3)
     prob.run_model()
     data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None, compact_print=True)
     data = {c: {k: v for k, v in d.items() if k[0] != "delta0"} for c, d in data.items()}  # local names
@@ -376,7 +376,7 @@ def test_per_condition_boxes_by_option_as_a_fastoad_configuration_builds_them(hy
     loop.nonlinear_solver = om.NonlinearBlockGS(maxiter=20, atol=1e-6, rtol=1e-8)
     prob.setup()
     prob.run_model()
-    assert prob.get_val("data:weight:aircraft:MTOW")[0] == pytest.approx(hybrid.MTOW, rel=1e-6)
+    assert prob.get_val("data:weight:mtow")[0] == pytest.approx(hybrid.MTOW, rel=1e-6)
     np.testing.assert_allclose(prob.get_val("data:sizing:K_max"), list(hybrid.K_max.values()), rtol=1e-6)
     with pytest.raises(InputError, match="unknown condition 'climb'"):
         bad = om.Problem(reports=False)

@@ -19,7 +19,7 @@ from ftsizing.model.sections import OptimisationSection
 FORMER_BOUNDS = {
     "data:geometry:vtol:rotor:x_arm": (0.3, 0.9),
     "data:propulsion:vtol:thrust_to_weight": (1.0, 4.0),
-    "data:geometry:vertical_tail:area": (0.015, 0.08),
+    "data:geometry:tail:vertical:surface": (0.015, 0.08),
 }
 
 

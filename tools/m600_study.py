@@ -35,7 +35,7 @@ def study_rows(layouts=LAYOUTS) -> list[dict]:
                 "rotors": r.setup.vehicle.m,
                 "converged": r.converged,
                 "iterations": r.iterations,
-                "mtow_without_kg": r.setup.design["data:weight:aircraft:MTOW"],
+                "mtow_without_kg": r.setup.design["data:weight:mtow"],
                 "mtow_with_kg": r.MTOW,
                 "k_max": kmax,
                 "driver": driver,

@@ -152,7 +152,7 @@ doe:
   levels: 2
   design_variables:
     - {{name: "data:geometry:arms:length", lower: {0.9 * arm:.3f}, upper: {1.1 * arm:.3f}, units: m}}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]
 """
 
 

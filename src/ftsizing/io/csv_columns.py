@@ -140,8 +140,7 @@ DOE_CSV = (
         "",
         "number",
         "see units",
-        "a design variable or scalar response by "
-        "FAST-OAD name, its unit suffixed (data:weight:aircraft:MTOW_kg)",
+        "a design variable or scalar response by FAST-OAD name, its unit suffixed (data:weight:mtow_kg)",
     ),
     Column(
         "{variable}_{effector}",

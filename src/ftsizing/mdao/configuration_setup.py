@@ -22,10 +22,10 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import DENSITY, MTOW, OSWALD, POLAR_CD0, POLAR_OSWALD, SPAN, SPEED, WING_AREA
 from ftsizing.mdao.disciplines.calibration import Calibration
 from ftsizing.mdao.disciplines.physics import effector_masses, initial_specifications
 from ftsizing.mdao.points import point_name
-from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 
 __all__ = ["configuration_calibration", "configuration_design"]
 
@@ -66,14 +66,8 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
     for key, cond in points:
         out[point_name(SPEED, key)] = cond.speed
         out[point_name(DENSITY, key)] = cond.air_density
-    if "data:geometry:wing:surface" in v:  # a multirotor has no wing
-        out.update(
-            {
-                AREA: v["data:geometry:wing:surface"],
-                SPAN: v["data:geometry:wing:span"],
-                OSWALD: v["data:aerodynamics:CDi:e"],
-            }
-        )
+    if WING_AREA in v:  # a multirotor has no wing
+        out.update({WING_AREA: v[WING_AREA], SPAN: v[SPAN], OSWALD: v[POLAR_OSWALD]})
     areas = config.surface_areas()
     for f in layout.surfaces:
         kinds = {vehicle.effectors[i].basis["type"] for i in f.columns}
@@ -127,5 +121,5 @@ def configuration_calibration(vehicle, layout, design: dict, mass_model: dict, *
             f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source, field="mdao.mass_model"
         )
     # a multirotor (hover only) has no drag polar: C_D0 is 0 and unused, as on the calibrated route
-    cd0 = float(vehicle.design.inputs.get("data:aerodynamics:CD0", 0.0))
+    cd0 = float(vehicle.design.inputs.get(POLAR_CD0, 0.0))
     return Calibration(np.full((6, vehicle.m), np.nan), cd0, float(fixed))

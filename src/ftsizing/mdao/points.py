@@ -31,17 +31,12 @@ from __future__ import annotations
 
 import re
 
+from ftsizing.io.variables import CONDITION_PREFIXES
 from ftsizing.model.conditions import Condition
 
 __all__ = ["condition_key", "default_condition", "point_name"]
 
-#: Prefix of a condition-dependent variable -> where the condition's key goes.
-_PREFIXES = (
-    ("data:mission:cruise:", "data:mission:{c}:"),
-    ("data:aerodynamics:aircraft:cruise:", "data:aerodynamics:aircraft:{c}:"),
-    ("data:control:", "data:control:{c}:"),
-    ("data:sizing:cases:", "data:sizing:{c}:cases:"),
-)
+_PREFIXES = CONDITION_PREFIXES
 
 
 def condition_key(name: str) -> str:

@@ -1,66 +1,50 @@
-"""FAST-OAD variable names shared by several XDSM boxes (``data:...``, SI units)."""
+"""The loop's vocabulary: its FAST-OAD names, verdict codes and output tags.
 
-#: Name of the input/output holding K_max (eq 53), shared by several boxes.
-K_MAX = "data:sizing:K_max"
-MTOW = "data:weight:aircraft:MTOW"
-BL = "data:control:effectiveness:linear"
-BNL = "data:control:effectiveness:even"
-LOWER = "data:control:limits:lower"
-UPPER = "data:control:limits:upper"
-U0 = "data:control:nominal_effort"
-RHO_REF = "data:control:xacai:reference"
-SIZABLE = "data:control:xacai:potentially_controllable"
-K_CASES = "data:sizing:cases:K"
-DELTA_CASES = "data:sizing:cases:delta0"
-STATUS = "data:sizing:cases:status"
-#: 1 where the case's sizing met its requirement (status optimal or unbalanced), else 0.
-#: Numeric, not discrete: FAST-OAD's variable lists cannot merge connected string lists.
-SOLVED = "data:sizing:cases:solved"
-SPEED = "data:mission:cruise:speed"
-#: The calibrated coefficients C of eq 34-37 (derivative = C · physical basis), fixed once
-#: at the vehicle's own condition; each condition's effectiveness box reads its own copy.
-COEFFICIENTS = "data:control:calibration:coefficients"
-DENSITY = "data:mission:cruise:air_density"
+The names themselves live in :mod:`ftsizing.io.variables` (one module for every
+FAST-OAD name of the package, with its unit and description); this module
+re-exports those the XDSM boxes share and adds what only the loop needs: the
+numeric codes of the sizing verdicts and the tags of its array outputs.
+"""
 
-# effector masses and their scaling-law references (mass.py)
-EFFECTORS_MASS = "data:weight:effectors:mass"
-FIXED_MASS = "data:weight:aircraft:fixed_mass"
-_R = "data:weight:propulsion:rotor:reference"
-ROTOR_REF = {
-    "max_thrust_N": (f"{_R}:max_thrust", "N"),
-    "propeller_kg": (f"{_R}:propeller_mass", "kg"),
-    "motor_kg": (f"{_R}:motor_mass", "kg"),
-    "esc_kg": (f"{_R}:esc_mass", "kg"),
-}
+from ftsizing.io.variables import (  # noqa: F401  (the loop's names, re-exported)
+    BL,
+    BNL,
+    CD0,
+    COEFFICIENTS,
+    DELTA_CASES,
+    DENSITY,
+    DRIVING_CASE,
+    DRIVING_CONDITION,
+    EFFECTORS_MASS,
+    FIXED_MASS,
+    K_CASES,
+    K_MAX,
+    LOWER,
+    MET,
+    MTOW,
+    OSWALD,
+    RHO_REF,
+    SIZABLE,
+    SOLVED,
+    SPAN,
+    SPEED,
+    STATUS,
+    U0,
+    UNMET,
+    UPPER,
+    VARIABLES,
+    WING_AREA,
+)
+from ftsizing.io.variables import ROTOR_REF as _ROTOR_NAMES
+from ftsizing.io.variables import SURFACE_REF as _SURFACE_NAMES
+
+#: The wing reference area the loop's drag polar and aileron ratios read.
+AREA = WING_AREA
+#: mass_model key -> (FAST-OAD name, units) of the scaling-law references (mass.py).
+ROTOR_REF = {k: (n, VARIABLES[n].units) for k, n in _ROTOR_NAMES.items()}
+SURFACE_REF = {k: (n, VARIABLES[n].units) for k, n in _SURFACE_NAMES.items()}
 #: Description of each scaling-law reference input (mass.py), by its mass_model key.
-REFERENCE_DESC = {
-    "max_thrust_N": "max thrust of the reference rotor unit of the scaling laws",
-    "propeller_kg": "propeller mass of the reference rotor unit",
-    "motor_kg": "motor mass of the reference rotor unit",
-    "esc_kg": "ESC mass of the reference rotor unit",
-    "areal_density_kg_m2": "areal density of a control-surface panel",
-    "servo_kg": "mass of the reference servo",
-    "servo_area_m2": "surface area the reference servo moves",
-}
-_S = "data:weight:flight_controls"
-SURFACE_REF = {
-    "areal_density_kg_m2": (f"{_S}:areal_density", "kg/m**2"),
-    "servo_kg": (f"{_S}:servo:reference:mass", "kg"),
-    "servo_area_m2": (f"{_S}:servo:reference:area", "m**2"),
-}
-
-# the wing's drag polar (nominal_trim.py); CD0 is the airframe's, shared by every condition
-AREA = "data:geometry:wing:area"
-SPAN = "data:geometry:wing:span"
-CD0 = "data:aerodynamics:aircraft:cruise:CD0"
-OSWALD = "data:aerodynamics:wing:oswald_efficiency"
-
-# the driving (condition, failure case) pair of every K_max (kmax.py): indices, -1 for none
-DRIVING_CONDITION = "data:sizing:K_max_driving_condition"
-DRIVING_CASE = "data:sizing:K_max_driving_case"
-#: (condition, case) pairs whose sizing did not meet the requirement, and those sized.
-UNMET = "data:sizing:unmet_cases"
-MET = "data:sizing:met_cases"
+REFERENCE_DESC = {k: VARIABLES[n].desc for k, n in {**_ROTOR_NAMES, **_SURFACE_NAMES}.items()}
 
 # ------------------------------------------------------------ numeric codes of the verdicts
 #: ``data:sizing:cases:status`` is a number per case, the index of its status in this
@@ -106,13 +90,7 @@ def family_of_tags(tags) -> str | None:
 
 
 #: Description of the linear model's arrays (every box that reads or writes them).
-MODEL_DESC = {
-    BL: "linear effectiveness per unit input, rows X Y Z L M N (SI per input unit)",
-    BNL: "even-term effectiveness per unit |input|, rows X Y Z L M N (SI per input unit)",
-    LOWER: "lower input limits, SI (rad for a surface, the rotor's own unit)",
-    UPPER: "upper input limits, SI (rad for a surface, the rotor's own unit)",
-    U0: "nominal effort X Y Z L M N the effectors hold (eq 11), N and N*m",
-}
+MODEL_DESC = {n: VARIABLES[n].desc for n in (BL, BNL, LOWER, UPPER, U0)}
 
 
 def family_desc(family, what: str) -> str:

@@ -39,6 +39,25 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import (
+    AIR_DENSITY,
+    ARMS_LENGTH,
+    CM_ALPHA,
+    CN_BETA,
+    GRAVITY,
+    HORIZONTAL_TAIL,
+    INERTIA,
+    LIFT_THRUST,
+    LIFT_TORQUE,
+    LIFT_TORQUE_RATIO,
+    MTOW,
+    POLAR_CD0,
+    POLAR_OSWALD,
+    PUSHER_MAX_THRUST,
+    PUSHER_TORQUE_RATIO,
+    VERTICAL_TAIL,
+    WING,
+)
 from ftsizing.model import estimation as est
 from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
@@ -50,21 +69,21 @@ from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_bod
 
 __all__ = ["Configuration", "configuration_from_data", "rigid_body_state_matrix"]
 
-_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
-_WING = "data:geometry:wing"
-_LIFT_THRUST = "data:propulsion:multirotor:propeller:thrust:takeoff"
-_LIFT_TORQUE = "data:propulsion:multirotor:propeller:torque:takeoff"
-_LIFT_RATIO = "data:propulsion:multirotor:propeller:torque_to_thrust"
-_FWD_THRUST = "data:propulsion:fixedwing:propeller:thrust:max"
-_FWD_RATIO = "data:propulsion:fixedwing:propeller:torque_to_thrust"
-_CM_ALPHA = "data:aerodynamics:aircraft:cruise:CmAlpha"
-_CN_BETA = "data:aerodynamics:aircraft:cruise:CnBeta"
+_HT, _VT = HORIZONTAL_TAIL, VERTICAL_TAIL
+_WING = WING
+_LIFT_THRUST = LIFT_THRUST
+_LIFT_TORQUE = LIFT_TORQUE
+_LIFT_RATIO = LIFT_TORQUE_RATIO
+_FWD_THRUST = PUSHER_MAX_THRUST
+_FWD_RATIO = PUSHER_TORQUE_RATIO
+_CM_ALPHA = CM_ALPHA
+_CN_BETA = CN_BETA
 _AIRFRAME = [
     f"{_WING}:surface",
     f"{_WING}:span",
     f"{_WING}:MAC:length",
-    "data:aerodynamics:CD0",
-    "data:aerodynamics:CDi:e",
+    POLAR_CD0,
+    POLAR_OSWALD,
 ]
 #: the inputs a tail needs once it is described (its area given)
 _TAIL_INPUTS = ("surface", "span", "arm")
@@ -125,7 +144,7 @@ class Configuration:
         out = {}
         for r in self.spec.rotors:
             if r.azimuth_deg is not None:
-                arm = r.arm_m if r.arm_m is not None else v["data:geometry:arms:length"]
+                arm = r.arm_m if r.arm_m is not None else v[ARMS_LENGTH]
                 out[r.name] = rotor_polar_position(arm, math.radians(r.azimuth_deg))
             else:
                 out[r.name] = (r.x_m or 0.0, r.y_m or 0.0)
@@ -224,15 +243,15 @@ class Configuration:
                 source=self.source,
                 field="conditions",
             )
-        rho = v["data:environment:air_density"] if air_density is None else air_density
-        g = v["data:environment:gravity"]
+        rho = v[AIR_DENSITY] if air_density is None else air_density
+        g = v[GRAVITY]
         with np.errstate(over="ignore", invalid="ignore"):
             try:
                 B, inertia = np.real(self.effectiveness(v, speed=speed, density=rho)), self._inertia(v)
             except OverflowError:
                 B = inertia = None
         _require_finite(self, v, speed, B, inertia)
-        mass = v["data:weight:mtow"]
+        mass = v[MTOW]
         source = aero or self.spec.aero
         if source != "textbook" and self.spec.surfaces:  # AVL's stability derivatives, not the file's
             B, A = self._aero_source(source, B, rigid_body_state_matrix(speed, g), v, speed, rho, g)
@@ -254,8 +273,8 @@ class Configuration:
                 rho,
                 v[f"{_WING}:surface"],
                 v[f"{_WING}:span"],
-                v["data:aerodynamics:CD0"],
-                v["data:aerodynamics:CDi:e"],
+                v[POLAR_CD0],
+                v[POLAR_OSWALD],
             )
         cond = Condition(
             name or ("hover" if hover else f"v{speed:g}"),
@@ -290,12 +309,10 @@ class Configuration:
         B = B.copy()
         B[:, : len(self.spec.surfaces)] = d.columns
         drag = est.cruise_drag(
-            v["data:weight:mtow"], g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
-            v["data:aerodynamics:CD0"], v["data:aerodynamics:CDi:e"],
+            v[MTOW], g, speed, rho, v[f"{_WING}:surface"], v[f"{_WING}:span"],
+            v[POLAR_CD0], v[POLAR_OSWALD],
         )  # fmt: skip
-        A = aero_state_matrix(
-            A, d, mass=v["data:weight:mtow"], inertia=self._inertia(v), speed=speed, drag=drag, g=g
-        )
+        A = aero_state_matrix(A, d, mass=v[MTOW], inertia=self._inertia(v), speed=speed, drag=drag, g=g)
         return B, A
 
     def at_condition(self, condition: Condition, **kw) -> Vehicle:
@@ -349,9 +366,9 @@ class Configuration:
         return tuple(out)
 
     def _inertia(self, v) -> np.ndarray:
-        keys = [f"data:weight:inertia:{k}" for k in ("Ixx", "Iyy", "Izz")]
+        keys = [INERTIA[k] for k in ("Ixx", "Iyy", "Izz")]
         if all(k in v for k in keys):
-            Ixz = v.get("data:weight:inertia:Ixz", 0.0)
+            Ixz = v.get(INERTIA["Ixz"], 0.0)
             I = np.diag([v[k] for k in keys]).astype(float)
             if Ixz:
                 I[0, 2] = I[2, 0] = -Ixz
@@ -481,7 +498,7 @@ def _check_family(spec, values, conds, source):
         )
     if fam != "fixed_wing" and not lift:
         raise InputError(f"a {fam} needs lift rotors (role vtol)", source=source, field="rotors")
-    _need(values, ["data:weight:mtow"], fam, source, "the mass")
+    _need(values, [MTOW], fam, source, "the mass")
     if lift:
         _need(values, [_LIFT_THRUST], fam, source, "the lift rotors' max thrust, eq 34-36")
         if _LIFT_TORQUE in values and _LIFT_RATIO in values:
@@ -493,7 +510,7 @@ def _check_family(spec, values, conds, source):
         if _LIFT_TORQUE not in values:
             _need(values, [_LIFT_RATIO], fam, source, "the reactive torque, eq 36")
         if any(r.azimuth_deg is not None and r.arm_m is None for r in lift):
-            _need(values, ["data:geometry:arms:length"], fam, source, "rotors given by azimuth")
+            _need(values, [ARMS_LENGTH], fam, source, "rotors given by azimuth")
     if fam == "multirotor":
         return
     _need(values, _AIRFRAME, fam, source, "the wing and the drag polar")

@@ -27,140 +27,44 @@ Input names are FAST-UAV's where it has them (``data:geometry:wing:surface``,
 ``data:geometry:tail:horizontal:arm``, ``data:aerodynamics:CDi:e``,
 ``data:propulsion:multirotor:propeller:thrust:takeoff``...) and ftsizing's for
 what it lacks (control-surface chord and span ratios, spin, inertia, air
-density): :data:`VARIABLES` lists them all. Units are converted here with a small
-explicit table (:data:`UNITS`); an unknown unit, an unknown name or a unit of
-the wrong kind is an :class:`~ftsizing.io.errors.InputError` naming the field.
+density): :data:`VARIABLES` (from :mod:`ftsizing.io.variables`) lists them all.
+Units are converted here with the one unit table (:data:`ftsizing.io.units.UNITS`);
+an unknown unit, an unknown name or a unit of the wrong kind is an
+:class:`~ftsizing.io.errors.InputError` naming the field.
 """
 
 from __future__ import annotations
 
-import math
 from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
+from ftsizing.io.units import UNITS
+from ftsizing.io.variables import (
+    DESIGN_DEFAULTS,
+    DESIGN_INPUTS,
+    ENVIRONMENT,
+    HORIZONTAL_TAIL,
+    TAIL_EFFICIENCY,
+    VERTICAL_TAIL,
+)
 from ftsizing.model.aero.geometry import GeometrySpec
 from ftsizing.model.conditions import ConditionSpec
 from ftsizing.model.domains import check_value
-from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SURFACE_PANEL
+from ftsizing.model.lifting_surfaces import SURFACE_PANEL
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
 
 FAMILIES = ("multirotor", "quadplane", "fixed_wing")
 
-#: unit -> (quantity, factor to SI). Dimensionless inputs take ``-`` or no unit.
-UNITS: dict[str, tuple[str, float]] = {
-    "m": ("length", 1.0),
-    "cm": ("length", 1e-2),
-    "mm": ("length", 1e-3),
-    "m**2": ("area", 1.0),
-    "cm**2": ("area", 1e-4),
-    "dm**2": ("area", 1e-2),
-    "kg": ("mass", 1.0),
-    "g": ("mass", 1e-3),
-    "N": ("force", 1.0),
-    "N*m": ("torque", 1.0),
-    "kg*m**2": ("inertia", 1.0),
-    "rad": ("angle", 1.0),
-    "deg": ("angle", math.pi / 180.0),
-    "m/s": ("speed", 1.0),
-    "km/h": ("speed", 1.0 / 3.6),
-    "m/s**2": ("acceleration", 1.0),
-    "kg/m**3": ("density", 1.0),
-    "-": ("dimensionless", 1.0),
-}
-
-_P = "data:propulsion:multirotor:propeller"
-_F = "data:propulsion:fixedwing:propeller"
-_W = "data:weight:propulsion:multirotor"
-_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
-
-#: name -> (quantity, description). ``(ftsizing)`` marks names FAST-UAV does not have.
-VARIABLES: dict[str, tuple[str, str]] = {
-    "data:weight:mtow": ("mass", "maximum take-off weight"),
-    "data:environment:gravity": ("acceleration", "(ftsizing) gravity, default 9.80665 m/s**2"),
-    "data:environment:air_density": ("density", "(ftsizing) air density, default 1.225 kg/m**3"),
-    **{
-        f"data:weight:inertia:{k}": ("inertia", f"(ftsizing) moment of inertia {k} about the CG")
-        for k in ("Ixx", "Iyy", "Izz", "Ixz")
-    },
-    f"{_P}:thrust:takeoff": ("force", "max thrust of one lift rotor"),
-    f"{_P}:torque:takeoff": ("torque", "torque of one lift rotor at max thrust"),
-    f"{_P}:torque_to_thrust": ("length", "(ftsizing) reactive torque over thrust C_Q D / C_T"),
-    f"{_F}:thrust:max": ("force", "(ftsizing) max thrust of the forward propeller"),
-    f"{_F}:torque_to_thrust": ("length", "(ftsizing) forward propeller's C_Q D / C_T"),
-    "data:geometry:arms:length": ("length", "multirotor arm length (rotor distance from the CG)"),
-    "data:geometry:body:radius": ("length", "(ftsizing) radius of the central body (inertia estimate)"),
-    "data:geometry:fuselage:length": ("length", "fuselage length (inertia estimate)"),
-    f"{_W}:propeller:mass": ("mass", "mass of one lift propeller"),
-    f"{_W}:motor:mass": ("mass", "mass of one lift motor"),
-    f"{_W}:esc:mass": ("mass", "mass of one lift ESC"),
-    "data:weight:airframe:arms:mass": ("mass", "mass of all the arms"),
-    "data:geometry:wing:surface": ("area", "wing reference area"),
-    "data:geometry:wing:span": ("length", "wing span"),
-    "data:geometry:wing:MAC:length": ("length", "wing mean aerodynamic chord"),
-    "data:geometry:wing:lambda": ("dimensionless", "wing taper ratio, default 1"),
-    "data:aerodynamics:CD0": ("dimensionless", "parasitic drag coefficient (cruise)"),
-    "data:aerodynamics:CDi:e": ("dimensionless", "Oswald efficiency factor"),
-    "data:aerodynamics:aircraft:cruise:CmAlpha": (
-        "dimensionless",
-        "(ftsizing) static pitch stability C_mα per rad (< 0: stable), in the state matrix; "
-        "default: none, the rigid body alone",
-    ),
-    "data:aerodynamics:aircraft:cruise:CnBeta": (
-        "dimensionless",
-        "(ftsizing) directional (weathercock) stability C_nβ per rad (> 0: stable), in the "
-        "state matrix; default: none, the rigid body alone",
-    ),
-    "data:aerodynamics:tail:efficiency": (
-        "dimensionless",
-        "(ftsizing) tail dynamic-pressure ratio eta, default 0.9 (Nelson)",
-    ),
-    **{
-        f"{t}:{k}": (q, f"{name} tail {d}")
-        for t, name in ((_HT, "horizontal"), (_VT, "vertical"))
-        for k, q, d in (
-            ("surface", "area", "area (twin fins: of each fin)"),
-            ("span", "length", "span along its panels (fin: height)"),
-            ("arm", "length", "arm, CG to the tail's aerodynamic centre, positive aft (canard: < 0)"),
-            ("lambda", "dimensionless", "taper ratio, default 1"),
-        )
-    },
-    "data:geometry:wing:arm": (
-        "length",
-        "(ftsizing) CG to the wing's aerodynamic centre, positive aft (a flying wing's static "
-        "margin times its MAC); default 0, the AC at the CG",
-    ),
-    **{
-        f"{t}:tip:quarter_chord:x:local": (
-            "length",
-            f"(ftsizing) {name}: how far the tip's quarter-chord point lies behind the root's "
-            "(sweep, s tan Λc/4); default 0",
-        )
-        for t, name in (("data:geometry:wing", "wing"), (_HT, "horizontal tail"), (_VT, "fin"))
-    },
-    **{
-        f"{PANEL_PREFIX[panel]}:{kind}:{k}": ("dimensionless", f"(ftsizing) {kind}: {d}")
-        for kind, panel in SURFACE_PANEL.items()
-        for k, d in (
-            ("chord_ratio", "surface chord over local chord c_f/c (hinge at 1 - c_f/c), in (0, 1]"),
-            ("span_ratio:inner", "inner edge over the panel's span"),
-            ("span_ratio:outer", "outer edge over the panel's span"),
-        )
-    },
-}
-
+#: The inputs a configuration model reads: name -> (quantity, description)
+#: (:data:`ftsizing.io.variables.DESIGN_INPUTS`).
+VARIABLES = DESIGN_INPUTS
 #: Defaults of optional inputs (reported as assumed when the file leaves them out).
-DEFAULTS = {
-    "data:environment:gravity": 9.80665,
-    "data:environment:air_density": 1.225,
-    "data:geometry:wing:lambda": 1.0,
-    f"{_HT}:lambda": 1.0,
-    f"{_VT}:lambda": 1.0,
-    "data:aerodynamics:tail:efficiency": 0.9,
-}
+DEFAULTS = DESIGN_DEFAULTS
+_HT, _VT = HORIZONTAL_TAIL, VERTICAL_TAIL
 
 
 class _Quantity(StrictModel):
@@ -332,13 +236,13 @@ def si_inputs(spec: ConfigurationSpec, source=None) -> tuple[dict[str, float], t
         if q.assumed:
             assumed.append(name)
     for name, value in DEFAULTS.items():
-        if spec.configuration == "multirotor" and not name.startswith("data:environment"):
+        if spec.configuration == "multirotor" and not name.startswith(ENVIRONMENT):
             continue
         tail = name.removesuffix(":lambda")
         if tail in (_HT, _VT) and f"{tail}:surface" not in out:
             continue  # no such tail (a flying wing): no taper to assume
         tails = [t for t in (_HT, _VT) if f"{t}:surface" in out]
-        if name == "data:aerodynamics:tail:efficiency" and not tails:
+        if name == TAIL_EFFICIENCY and not tails:
             continue
         if name not in out:
             out[name] = value

@@ -26,13 +26,14 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import ARMS_MASS, BODY_RADIUS, FUSELAGE_LENGTH, LIFT_UNIT_WEIGHT, MTOW, SPAN
 
 __all__ = ["RADII_OF_GYRATION", "estimate_inertia"]
 
 #: Raymer / Roskam radii of gyration of a high-wing light monoplane (R̄x, R̄y, R̄z).
 RADII_OF_GYRATION = (0.242, 0.397, 0.393)
 _UNIT = ("propeller", "motor", "esc")
-_W = "data:weight:propulsion:multirotor"
+_W = LIFT_UNIT_WEIGHT
 
 
 def _need(config, v, names, why):
@@ -66,7 +67,7 @@ def estimate_inertia(config, v: dict) -> np.ndarray:
     InputError
         When a mass or a length the estimate needs is missing (named).
     """
-    mtow = v["data:weight:mtow"]
+    mtow = v[MTOW]
     unit, xy = _rotor_units(config, v)
     n = xy.shape[0]
     x2, y2 = (xy[:, 0] ** 2).sum(), (xy[:, 1] ** 2).sum()
@@ -76,16 +77,16 @@ def estimate_inertia(config, v: dict) -> np.ndarray:
         _need(
             config,
             v,
-            ["data:weight:airframe:arms:mass", "data:geometry:body:radius"],
+            [ARMS_MASS, BODY_RADIUS],
             "arms as rods, the body as a sphere",
         )
-        arms = v["data:weight:airframe:arms:mass"] / n
+        arms = v[ARMS_MASS] / n
         I += np.diag([arms * y2 / 3, arms * x2 / 3, arms * (x2 + y2) / 3])
         rest -= arms * n
-        I += np.eye(3) * 0.4 * rest * v["data:geometry:body:radius"] ** 2
+        I += np.eye(3) * 0.4 * rest * v[BODY_RADIUS] ** 2
     else:
-        _need(config, v, ["data:geometry:fuselage:length"], "Raymer's radii of gyration")
-        b, L = v["data:geometry:wing:span"], v["data:geometry:fuselage:length"]
+        _need(config, v, [FUSELAGE_LENGTH], "Raymer's radii of gyration")
+        b, L = v[SPAN], v[FUSELAGE_LENGTH]
         rx, ry, rz = RADII_OF_GYRATION
         I += np.diag([rest * (b * rx / 2) ** 2, rest * (L * ry / 2) ** 2, rest * ((b + L) / 2 * rz / 2) ** 2])
     if rest <= 0:

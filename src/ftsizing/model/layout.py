@@ -15,6 +15,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import (
+    ARMS_LENGTH,
+    EFFECTOR_GROUPS,
+    FLIGHT_CONTROLS_WEIGHT,
+    LIFTING_SURFACE_OF,
+    PARENT_AREA,
+    RADIAL_GROUPS,
+    WEIGHT,
+)
 from ftsizing.model.physics.rotor import rotor_polar_position
 from ftsizing.model.vehicle import Vehicle
 
@@ -32,34 +41,14 @@ __all__ = [
 
 #: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
 #: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
-FAMILIES: dict[str, tuple[str, str, str, str | None]] = {
-    "aileron": ("surface", "data:geometry:wing:aileron", "data:geometry:wing", None),
-    "elevator": ("surface", "data:geometry:horizontal_tail:elevator", "data:geometry:horizontal_tail", None),
-    "rudder": ("surface", "data:geometry:vertical_tail:rudder", "data:geometry:vertical_tail", None),
-    "forward_rotor": (
-        "rotor",
-        "data:propulsion:forward:rotor",
-        "data:propulsion:forward",
-        "data:geometry:forward:rotor",
-    ),
-    "vtol_rotor": ("rotor", "data:propulsion:vtol:rotor", "data:propulsion:vtol", "data:geometry:vtol:rotor"),
-    "multirotor_rotor": (
-        "rotor",
-        "data:propulsion:multirotor:rotor",
-        "data:propulsion:multirotor",
-        "data:geometry:multirotor:rotor",
-    ),
-}
+FAMILIES = EFFECTOR_GROUPS
 #: Families whose rotors move radially with one arm length (FAST-UAV's
 #: ``data:geometry:arms:length``) instead of separate x and y arms.
-RADIAL_FAMILIES = frozenset({"multirotor_rotor"})
+RADIAL_FAMILIES = RADIAL_GROUPS
 #: The arm length of a radial family: every rotor at arm · (its radius / the largest radius).
-ARM_LENGTH = "data:geometry:arms:length"
-PARENT_AREA_KEY = {
-    "data:geometry:wing": "wing",
-    "data:geometry:horizontal_tail": "horizontal_tail",
-    "data:geometry:vertical_tail": "vertical_tail",
-}
+ARM_LENGTH = ARMS_LENGTH
+#: The lifting surface a surface family's parent prefix names.
+PARENT_AREA_KEY = LIFTING_SURFACE_OF
 
 
 @dataclass(frozen=True)
@@ -124,7 +113,8 @@ class Family:
 
     @property
     def parent_area_name(self) -> str:
-        return f"{self.parent}:area"
+        """Surfaces: the area of the lifting surface carrying them (FAST-UAV's ``:surface``)."""
+        return PARENT_AREA[self.parent]
 
     def arm_name(self, axis: str) -> str:
         """The arm that scales the ``axis`` coordinates (radial families: the arm length)."""
@@ -141,8 +131,8 @@ class Family:
     @property
     def mass_name(self) -> str:
         if self.kind == "surface":
-            return f"data:weight:flight_controls:{self.name}:mass"
-        return f"data:weight:{self.parent.removeprefix('data:')}:rotor:mass"
+            return f"{FLIGHT_CONTROLS_WEIGHT}:{self.name}:mass"
+        return f"{WEIGHT}:{self.parent.removeprefix('data:')}:rotor:mass"
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ftsizing.io.variables import (
+    CONTROL_SURFACE_PANEL,
+    HORIZONTAL_TAIL,
+    LIFTING_SURFACE_PREFIX,
+    TAIL_EFFICIENCY,
+    VERTICAL_TAIL,
+    WING,
+)
 from ftsizing.model.estimation import (
     flap_drag_secant,
     flap_effectiveness,
@@ -59,18 +67,11 @@ __all__ = [
     "surface_prefix",
 ]
 
-_WING, _HT, _VT = "data:geometry:wing", "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+_WING, _HT, _VT = WING, HORIZONTAL_TAIL, VERTICAL_TAIL
 #: lifting surface -> the prefix of its inputs
-PANEL_PREFIX = {"wing": _WING, "horizontal_tail": _HT, "vertical_tail": _VT}
+PANEL_PREFIX = LIFTING_SURFACE_PREFIX
 #: control-surface type -> the lifting surface that carries it
-SURFACE_PANEL = {
-    "aileron": "wing",
-    "elevon": "wing",
-    "flaperon": "wing",
-    "elevator": "horizontal_tail",
-    "ruddervator": "horizontal_tail",
-    "rudder": "vertical_tail",
-}
+SURFACE_PANEL = CONTROL_SURFACE_PANEL
 #: lifting surface -> the MDAO sizing family of its control surfaces (``mdao.families``)
 SIZING_FAMILY = {"wing": "aileron", "horizontal_tail": "elevator", "vertical_tail": "rudder"}
 #: side -> sign of y
@@ -229,7 +230,7 @@ def build_panel(name: str, values: dict, layout: dict) -> Panel:
     """
     p = PANEL_PREFIX[name]
     span, area, taper = values[f"{p}:span"], values[f"{p}:surface"], values[f"{p}:lambda"]
-    arm, eta = values.get(f"{p}:arm"), values.get("data:aerodynamics:tail:efficiency")
+    arm, eta = values.get(f"{p}:arm"), values.get(TAIL_EFFICIENCY)
     if name == "wing":
         slope = lift_curve_slope(span**2 / area)
         ac_x = 0.0 if arm is None else -arm

@@ -69,6 +69,7 @@ from ftsizing.model.sections import (
     OutputsSpec,
     SizingSpec,
 )
+from ftsizing.model.upgrade import upgrade_scenario
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = ["COMMANDS", "FailureEntry", "Scenario", "load_scenario"]
@@ -506,7 +507,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         Naming the file, the field and what was expected.
     """
     path = find_resource(name_or_path, "scenarios")
-    data = read_yaml(path)
+    data = upgrade_scenario(read_yaml(path), path)
     _not_a_model(data, path)
     spec = validate(ScenarioSpec, data, path)
     src = str(path)

@@ -13,6 +13,7 @@ from typing import Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.resources import StrictModel
+from ftsizing.io.variables import K_MAX, MTOW
 from ftsizing.model.layout import FAMILIES
 
 __all__ = [
@@ -42,8 +43,8 @@ EPSILON = 1e-3
 #: scenario is loaded through ``ftsizing.load_scenario`` and where they are used.
 INDEX_FIELD = "the name of a registered authority index (ftsizing.INDICES)"
 #: What a DOE records when ``doe.responses`` is not given: MTOW and K_max
-#: (the names of :mod:`ftsizing.mdao.variables`).
-DEFAULT_RESPONSES = ("data:weight:aircraft:MTOW", "data:sizing:K_max")
+#: (the names of :mod:`ftsizing.io.variables`).
+DEFAULT_RESPONSES = (MTOW, K_MAX)
 
 
 # ------------------------------------------------------------------ sizing:

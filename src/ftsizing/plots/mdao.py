@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import MaxNLocator, NullLocator
 
+from ftsizing.io.variables import MET, UNMET, describe
 from ftsizing.plots.text import savefig
 
 __all__ = ["convergence", "doe_scatter", "kmax_passes", "residual_floor", "save"]
@@ -106,13 +107,13 @@ def kmax_passes(result):
     return fig
 
 
-#: Units of the DOE responses the loop publishes (FAST-OAD names); others are written as given.
-_UNITS = {
-    "data:weight:aircraft:MTOW": "kg",
-    "data:sizing:K_max": "–",
-    "data:sizing:unmet_cases": "count",
-    "data:sizing:met_cases": "count",
-}
+def _display_units(name: str) -> str | None:
+    """The unit a figure writes for the FAST-OAD variable ``name`` (None: not one of ftsizing's)."""
+    try:
+        units = describe(name).units
+    except KeyError:
+        return None
+    return units or ("count" if name in (UNMET, MET) else "–")
 
 
 def _axis_name(name: str, units: str | None) -> str:
@@ -165,7 +166,7 @@ def doe_scatter(result):
                             textcoords="offset points",
                         )
             ax.set_xlabel(_axis_name(d, dv_units.get(d)), fontsize="small")
-            unit = units.get(base) or _UNITS.get(base)
+            unit = units.get(base) or _display_units(base)
             what = _axis_name(base, unit)
             ax.set_ylabel(
                 f"largest {what} over effectors" if r.startswith("max ") else what, fontsize="small"

@@ -41,6 +41,27 @@ import math
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.variables import (
+    ARM_DENSITY,
+    ARM_DIAMETER_RATIO,
+    ARM_STRESS,
+    ARMS_DIAMETER,
+    ARMS_FORM_FACTOR,
+    ARMS_MASS,
+    BATTERY_MASS,
+    CRUISE_EFFICIENCY,
+    CRUISE_RANGE,
+    HORIZONTAL_TAIL_AREA,
+    OSWALD,
+    SKIN_FRICTION,
+    SPAN,
+    SPECIFIC_ENERGY,
+    TAILS_AREAL_DENSITY,
+    TAILS_FORM_FACTOR,
+    TAILS_MASS,
+    VERTICAL_TAIL_AREA,
+)
+from ftsizing.io.variables import ARMS_ARM_LENGTH as ARMS_LENGTH
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
@@ -59,29 +80,23 @@ __all__ = [
     "mtow_terms",
 ]
 
-ARMS_MASS = "data:weight:airframe:arms:mass"
-ARMS_DIAMETER = "data:geometry:vtol:rotor:arm_diameter"
-ARMS_LENGTH = "data:geometry:vtol:rotor:arm_length"
-TAILS_MASS = "data:weight:airframe:tails:structure_mass"
-BATTERY_MASS = "data:weight:propulsion:battery:cruise_mass"
-_A = "data:structure:arms"
 #: name -> (default, units, description) of the arm material inputs
 ARM_MATERIAL = {
-    f"{_A}:material:density": (1550.0, "kg/m**3", "arm tube density (CFRP)"),
-    f"{_A}:material:allowable_stress": (30e6, "Pa", "allowable bending stress, safety factor included"),
-    f"{_A}:diameter_ratio": (0.9, None, "inner over outer diameter of the arm tubes"),
+    ARM_DENSITY: (1550.0, "kg/m**3", "arm tube density (CFRP)"),
+    ARM_STRESS: (30e6, "Pa", "allowable bending stress, safety factor included"),
+    ARM_DIAMETER_RATIO: (0.9, None, "inner over outer diameter of the arm tubes"),
 }
 #: name -> (default, units, description) of the drag and energy inputs (assumptions)
 TRADE = {
-    "data:aerodynamics:skin_friction_coefficient": (0.006, None, "turbulent flat-plate C_f"),
-    "data:aerodynamics:arms:form_factor": (1.2, None, "form factor FF of the arm tubes"),
-    "data:aerodynamics:tails:form_factor": (1.3, None, "form factor FF of the tails"),
-    "data:mission:cruise:range": (20e3, "m", "cruise range the battery is sized for"),
-    "data:propulsion:cruise:efficiency": (0.5, None, "battery-to-thrust power efficiency"),
-    "data:propulsion:battery:specific_energy": (540e3, "J/kg", "battery specific energy (150 Wh/kg)"),
-    "data:weight:airframe:tails:areal_density": (1.0, "kg/m**2", "tail structure per unit area"),
+    SKIN_FRICTION: (0.006, None, "turbulent flat-plate C_f"),
+    ARMS_FORM_FACTOR: (1.2, None, "form factor FF of the arm tubes"),
+    TAILS_FORM_FACTOR: (1.3, None, "form factor FF of the tails"),
+    CRUISE_RANGE: (20e3, "m", "cruise range the battery is sized for"),
+    CRUISE_EFFICIENCY: (0.5, None, "battery-to-thrust power efficiency"),
+    SPECIFIC_ENERGY: (540e3, "J/kg", "battery specific energy (150 Wh/kg)"),
+    TAILS_AREAL_DENSITY: (1.0, "kg/m**2", "tail structure per unit area"),
 }
-_TAILS = ("data:geometry:horizontal_tail:area", "data:geometry:vertical_tail:area")
+_TAILS = (HORIZONTAL_TAIL_AREA, VERTICAL_TAIL_AREA)
 #: local name -> FAST-OAD name of the arm material inputs (:class:`ArmStructureComp`)
 _MATERIAL_LOCAL = dict(zip(("material_density", "allowable_stress", "diameter_ratio"), ARM_MATERIAL))
 #: local name -> FAST-OAD name of the trade's assumptions (:class:`AirframeTradeComp`)
@@ -242,11 +257,7 @@ def _tail_shares(su) -> dict:
 
 def _battery_mass(drag, t):
     """m_bat = D R / (η e) (Hepperle 2012, eq 5 solved for the battery mass)."""
-    return (
-        drag
-        * t["data:mission:cruise:range"]
-        / (t["data:propulsion:cruise:efficiency"] * t["data:propulsion:battery:specific_energy"])
-    )
+    return drag * t[CRUISE_RANGE] / (t[CRUISE_EFFICIENCY] * t[SPECIFIC_ENERGY])
 
 
 def initial_airframe(su) -> dict:
@@ -259,16 +270,16 @@ def initial_airframe(su) -> dict:
     D, mass, *_ = arm_tubes(spec[cols], np.hypot(x[cols], y[cols]), *mat)
     t = {k: v for k, (v, _, _) in TRADE.items()}
     ratios = _tail_shares(su)
-    tails = sum(t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * d[s] for s in _TAILS)
+    tails = sum(t[TAILS_AREAL_DENSITY] * (1 - ratios[s]) * d[s] for s in _TAILS)
     drag = cruise_drag(
         d[MTOW],
         su.vehicle.flight.g,
         d[SPEED],
         d[DENSITY],
         d[AREA],
-        d["data:geometry:wing:span"],
+        d[SPAN],
         su.calibration.cd0,
-        d["data:aerodynamics:wing:oswald_efficiency"],
+        d[OSWALD],
     )
     return {
         "arms_wet": float(np.sum(math.pi * D * np.hypot(x[cols], y[cols]))),
@@ -401,17 +412,14 @@ class AirframeTradeComp(LocalNames, om.ExplicitComponent):
         ratios = self.options["tail_shares"]
         arms_wet = float(np.sum(math.pi * inputs["arm_diameter"] * inputs["arm_length"]))
         tails_wet = WETTED_RATIO * sum(inputs[s][0] for s in _TAILS_LOCAL)
-        tails = sum(
-            t["data:weight:airframe:tails:areal_density"] * (1 - ratios[s]) * inputs[s][0]
-            for s in _TAILS_LOCAL
-        )
+        tails = sum(t[TAILS_AREAL_DENSITY] * (1 - ratios[s]) * inputs[s][0] for s in _TAILS_LOCAL)
         return t, ratios, arms_wet, tails_wet, tails
 
     def compute(self, inputs, outputs):
         i0 = self.options["initial"]
         t, _, arms_wet, tails_wet, tails = self._terms(inputs)
-        cf = t["data:aerodynamics:skin_friction_coefficient"]
-        ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
+        cf = t[SKIN_FRICTION]
+        ffa, fft = t[ARMS_FORM_FACTOR], t[TAILS_FORM_FACTOR]
         S = inputs["wing_area"][0]
         outputs["cd0"] = (
             self.options["cd0"]
@@ -424,8 +432,8 @@ class AirframeTradeComp(LocalNames, om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         i0 = self.options["initial"]
         t, ratios, arms_wet, tails_wet, _ = self._terms(inputs)
-        cf = t["data:aerodynamics:skin_friction_coefficient"]
-        ffa, fft = t["data:aerodynamics:arms:form_factor"], t["data:aerodynamics:tails:form_factor"]
+        cf = t[SKIN_FRICTION]
+        ffa, fft = t[ARMS_FORM_FACTOR], t[TAILS_FORM_FACTOR]
         S = inputs["wing_area"][0]
         da, dt = arms_wet - i0["arms_wet"], tails_wet - i0["tails_wet"]
         partials["cd0", "skin_friction"] = (ffa * da + fft * dt) / S
@@ -434,7 +442,7 @@ class AirframeTradeComp(LocalNames, om.ExplicitComponent):
         partials["cd0", "arm_length"] = (cf * ffa * math.pi * inputs["arm_diameter"] / S).reshape(1, -1)
         partials["cd0", "arm_diameter"] = (cf * ffa * math.pi * inputs["arm_length"] / S).reshape(1, -1)
         partials["cd0", "wing_area"] = -cf * (ffa * da + fft * dt) / S**2
-        sigma_t = t["data:weight:airframe:tails:areal_density"]
+        sigma_t = t[TAILS_AREAL_DENSITY]
         for s in _TAILS_LOCAL:
             partials["cd0", s] = cf * fft * WETTED_RATIO / S
             partials["tails_mass", s] = sigma_t * (1 - ratios[s])
@@ -442,9 +450,9 @@ class AirframeTradeComp(LocalNames, om.ExplicitComponent):
         partials["tails_mass", "tails_areal_density"] = dsig
         D = inputs["drag"][0]
         R, eta, e = (
-            t["data:mission:cruise:range"],
-            t["data:propulsion:cruise:efficiency"],
-            t["data:propulsion:battery:specific_energy"],
+            t[CRUISE_RANGE],
+            t[CRUISE_EFFICIENCY],
+            t[SPECIFIC_ENERGY],
         )
         mb = D * R / (eta * e)
         for name, val in (

@@ -50,6 +50,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.variables import CONSTRAINED, INDEX, KS, MARGIN, REFERENCE, RELATIVE, TOLERATED
 from ftsizing.mdao._base import ScenarioOptions, VehicleModelInputs
 from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient, screened_cases
 
@@ -66,13 +67,6 @@ __all__ = [
     "constrained_cases",
 ]
 
-INDEX = "data:fault_tolerance:index"
-MARGIN = "data:fault_tolerance:margin"
-RELATIVE = "data:fault_tolerance:margin:relative"
-KS = "data:fault_tolerance:margin:ks"
-TOLERATED = "data:fault_tolerance:tolerated"
-CONSTRAINED = "data:fault_tolerance:constrained"
-REFERENCE = "data:fault_tolerance:reference"
 _WRT = ("Bl", "Bnl", "lower", "upper", "u0")
 _NAMES = {
     "reference": REFERENCE,

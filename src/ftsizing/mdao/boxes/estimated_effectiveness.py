@@ -8,10 +8,10 @@ connected inputs at every pass: wing and tail areas, spans, tail arms, taper
 ratios, control-surface chord and span ratios, tail efficiency, the rotors'
 initial max thrust (T/W × MTOW g / n) and positions, speed and density.
 
-Names: the configuration's FAST-OAD inputs keep their names, except those the
-loop already holds under its own (:data:`LOOP_NAMES`: the wing area is the
-loop's ``data:geometry:wing:area``, which also sets the ailerons' mass and the
-drag, so that one variable moves all three).
+Names: the configuration's FAST-OAD inputs keep their names, which are the
+loop's too (FAST-UAV's, :mod:`ftsizing.io.variables`): the wing area
+``data:geometry:wing:surface`` sets the effectiveness, the ailerons' mass and the
+drag, so that one variable moves all three.
 
 :class:`SurfaceAreaRatios` gives the loop's ``<surface family>:area_ratio`` from
 the same geometry (chord ratio × strip / parent area), so that the surfaces'
@@ -22,7 +22,7 @@ Partials: complex step (the estimate is written complex-step safe).
 Local names: ``speed``, ``density``, ``<f>:initial_spec``, ``<f>:x`` / ``<f>:y``,
 ``Bl``, ``Bnl``, ``lower``, ``upper`` (as :mod:`~ftsizing.mdao.boxes.effectiveness`),
 ``<f>:ratio`` (:class:`SurfaceAreaRatiosComp`) and, for each geometry input, its
-loop name without the ``data:`` prefix (``geometry:wing:area``).
+loop name without the ``data:`` prefix (``geometry:wing:surface``).
 """
 
 from __future__ import annotations
@@ -30,6 +30,17 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.variables import (
+    ARMS,
+    BODY,
+    ENVIRONMENT,
+    FUSELAGE,
+    LIFT_PROPELLER,
+    POLAR_CD0,
+    POLAR_OSWALD,
+    PUSHER_PROPELLER,
+    WEIGHT,
+)
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.points import point_name
@@ -37,7 +48,6 @@ from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, DENSITY, SPEED, family
 from ftsizing.model.design_inputs import VARIABLES
 
 __all__ = [
-    "LOOP_NAMES",
     "EstimatedEffectiveness",
     "EstimatedEffectivenessComp",
     "SurfaceAreaRatios",
@@ -45,34 +55,27 @@ __all__ = [
     "geometry_inputs",
 ]
 
-#: configuration input -> the loop's name for the same quantity.
-LOOP_NAMES = {
-    "data:geometry:wing:surface": "data:geometry:wing:area",
-    "data:geometry:tail:horizontal:surface": "data:geometry:horizontal_tail:area",
-    "data:geometry:tail:vertical:surface": "data:geometry:vertical_tail:area",
-}
 #: Inputs that are not geometry of the effectiveness (the loop sets them otherwise).
 _NOT_GEOMETRY = (
-    "data:weight:",
-    "data:environment:",
-    "data:aerodynamics:CD0",
-    "data:aerodynamics:CDi:e",
-    "data:geometry:fuselage:",
-    "data:geometry:body:",
-    "data:geometry:arms:",
-    "data:propulsion:multirotor:propeller:thrust:",
-    "data:propulsion:fixedwing:propeller:thrust:",
+    *(f"{branch}:" for branch in (WEIGHT, ENVIRONMENT, FUSELAGE, BODY, ARMS)),
+    POLAR_CD0,
+    POLAR_OSWALD,
+    f"{LIFT_PROPELLER}:thrust:",
+    f"{PUSHER_PROPELLER}:thrust:",
 )
 _OM_UNITS = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m", "dimensionless": None}
 
 
 def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
-    """Configuration input → (loop variable name, initial value, OpenMDAO units)."""
+    """Configuration input → (loop variable name, initial value, OpenMDAO units).
+
+    The loop's name is the configuration's (FAST-UAV's names, :mod:`ftsizing.io.variables`).
+    """
     out = {}
     for name, value in config.inputs.items():
         if name.startswith(_NOT_GEOMETRY):
             continue
-        out[name] = (LOOP_NAMES.get(name, name), value, _OM_UNITS[VARIABLES[name][0]])
+        out[name] = (name, value, _OM_UNITS[VARIABLES[name][0]])
     return out
 
 

@@ -31,17 +31,15 @@ import openmdao.api as om
 
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
+from ftsizing.io.variables import CONTROLLABLE, RANK
+from ftsizing.io.variables import RANK_FULL as FULL
+from ftsizing.io.variables import RANK_MARGIN as MARGIN
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BY_CASE, DELTA_CASES, K_CASES, MTOW, SOLVED
 from ftsizing.model.failures import failure_state_matrix
 
 __all__ = ["FailureRankComp", "FailureTrimAndRank", "case_rank"]
-
-MARGIN = "data:control:rank:margin"
-RANK = "data:control:rank:value"
-FULL = "data:control:rank:full"
-CONTROLLABLE = "data:control:controllable"
 
 
 def case_rank(vehicle, case, K, delta0, *, tol, memo=None):

@@ -38,6 +38,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.variables import DRIVER
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
@@ -55,7 +56,6 @@ from ftsizing.mdao.variables import (
 
 __all__ = ["KmaxAggregation", "KmaxComp", "SizingOutcome", "SizingOutcomeComp", "aggregate"]
 
-DRIVER = "data:sizing:K_max_driver"
 #: Sizing factors closer than this tie; the first case in scenario order drives.
 TIE = 1e-9
 

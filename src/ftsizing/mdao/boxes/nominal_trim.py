@@ -34,6 +34,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.trim import trim
+from ftsizing.io.variables import CL, DRAG, TRIM
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, VehicleModelInputs
 from ftsizing.mdao.disciplines.physics import cruise_drag, induced_drag_coefficient
 from ftsizing.mdao.points import point_name
@@ -63,9 +64,6 @@ __all__ = [
     "induced_drag_coefficient",
 ]
 
-CL = "data:aerodynamics:aircraft:cruise:CL"
-DRAG = "data:aerodynamics:aircraft:cruise:drag"
-TRIM = "data:control:nominal_trim"
 #: The inputs of the drag polar, in the order of :meth:`NominalTrimComp._values`.
 _POLAR = ("mtow", "speed", "density", "wing_area", "wing_span", "cd0", "oswald")
 

@@ -32,14 +32,14 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.exact_index import exact_index
+from ftsizing.io.variables import REFERENCE
+from ftsizing.io.variables import REQUIRED_RATIO as PREFIX
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
 from ftsizing.mdao.variables import family_desc
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = ["RequiredRatios", "RequiredRatiosComp", "required_factor"]
-
-PREFIX = "data:fault_tolerance:required_ratio"
 
 
 def _index(vehicle, case, K) -> float:
@@ -120,7 +120,7 @@ class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
         }
 
     def fastoad_names(self, key=None):
-        out = {**self.model_names(key), "reference": "data:fault_tolerance:reference"}
+        out = {**self.model_names(key), "reference": REFERENCE}
         for f in self.options["layout"].families:
             out[f"{f.name}:ratio"] = f.ratio_name
             out[f"{f.name}:required_ratio"] = f"{PREFIX}:{f.name}"

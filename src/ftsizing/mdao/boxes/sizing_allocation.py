@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.variables import RESIDUAL
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
@@ -49,7 +50,6 @@ from ftsizing.sizing.sensitivity import polished, sizing_sensitivity
 
 __all__ = ["SizingAllocation", "SizingAllocationComp", "frozen_effectors", "size_cases"]
 
-RESIDUAL = "data:sizing:cases:residual"
 #: Relative step of the finite-difference fallback (central; the exact solver's
 #: trims are accurate to about 1e-10, so smaller steps see its noise).
 FD_STEP = 1e-5  # × max(|x|, 1e-2)

@@ -49,6 +49,7 @@ import openmdao.api as om
 
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.indices import reference_index as reference_of
+from ftsizing.io.variables import AS_SIZED, MAX_RESIZED, REQUIRED
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BY_CASE, RHO_REF, SIZABLE, VERDICT_REF
@@ -61,10 +62,6 @@ __all__ = [
     "reference_index",
     "requirement_options",
 ]
-
-AS_SIZED = "data:control:xacai:as_sized"
-MAX_RESIZED = "data:control:xacai:max_resized"
-REQUIRED = "data:control:xacai:required"
 
 
 def declare_requirement_options(options) -> None:

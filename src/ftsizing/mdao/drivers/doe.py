@@ -11,7 +11,7 @@ A scenario's ``doe:`` section names the design variables (FAST-OAD inputs of
       design_variables:
         - {name: data:geometry:vtol:rotor:y_arm, lower: 0.25, upper: 0.45, units: m}
         - {name: data:propulsion:vtol:thrust_to_weight, lower: 1.1, upper: 1.5}
-      responses: [data:weight:aircraft:MTOW, data:sizing:K_max]
+      responses: [data:weight:mtow, data:sizing:K_max]
 
 Every case runs the loop to convergence; the driver records the design
 variables and responses with ``om.SqliteRecorder``. Under MPI (``mpirun -n N``)
@@ -297,7 +297,7 @@ def doe_rows(table: ResultTable) -> list[dict]:
 
 
 def doe_csv_text(table: ResultTable) -> str:
-    """``doe.csv``: one value per column, units in the headers (``data:weight:aircraft:MTOW_kg``),
+    """``doe.csv``: one value per column, units in the headers (``data:weight:mtow_kg``),
     a per-effector response as one column per effector plus ``_max`` and ``_max_effector``."""
     from ftsizing.io.results import csv_text
     from ftsizing.io.schema_types import Column, unit_suffix

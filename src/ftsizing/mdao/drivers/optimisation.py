@@ -7,7 +7,7 @@ The problem lives in the scenario, not here::
         reference: input               # rho_ref held at the initial design's value
         design_variables:
           - {name: "data:geometry:vtol:rotor:x_arm", lower: 0.3, upper: 0.9, units: m}
-        objective: {name: "data:weight:aircraft:MTOW", units: kg}
+        objective: {name: "data:weight:mtow", units: kg}
         constraints:
           - {name: "data:fault_tolerance:margin:ks", lower: 0.0}
         driver: {optimizer: SLSQP, options: {tol: 1.0e-6, maxiter: 100, disp: false}}

@@ -8,7 +8,7 @@
 
 The boxes of the loop have local names, promoted under their FAST-OAD names
 (:func:`~ftsizing.mdao.groups.sizing_loop.add_box`); with ``mtow='input'`` the
-MTOW box's output ``mtow`` is aliased to ``data:weight:aircraft:MTOW_ftsizing``
+MTOW box's output ``mtow`` is aliased to ``data:weight:mtow_ftsizing``
 instead.
 
 The design (rotor arms, T/W ratios, tail areas, area ratios) gives the
@@ -22,7 +22,7 @@ the parasitic drag and the nominal effort u0, and the fault-tolerance margins of
 structure, battery → MTOW → rotor thrusts and induced drag), converged by
 NonlinearBlockGS, with a DirectSolver for the total derivatives. ``mtow='input'``:
 MTOW is an input (the host tool, e.g. FAST-UAV, closes its own mass loop); the
-mass boxes still report what they would give, ``data:weight:aircraft:MTOW_ftsizing``.
+mass boxes still report what they would give, ``data:weight:mtow_ftsizing``.
 Either way the sum is the loop's :class:`~ftsizing.mdao.boxes.mass.MaximumTakeoffWeight`,
 with the terms of :func:`~ftsizing.mdao.boxes.arm_structure.mtow_terms`.
 Every partial derivative on the path from the design
@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import openmdao.api as om
 
+from ftsizing.io.variables import MTOW_ESTIMATE
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.boxes.arm_structure import AirframeTradeComp, ArmStructureComp, mtow_terms
 from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints
@@ -44,7 +45,6 @@ from ftsizing.mdao.groups.sizing_loop import add_box, effectiveness_boxes, geome
 __all__ = ["MTOW_ESTIMATE", "FaultTolerantDesign", "NominalEffort"]
 
 #: With ``mtow='input'``: the MTOW ftsizing's own mass boxes would give (for comparison).
-MTOW_ESTIMATE = "data:weight:aircraft:MTOW_ftsizing"
 
 
 class NominalEffort(NominalTrimComp):

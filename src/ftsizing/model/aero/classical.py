@@ -18,12 +18,13 @@ types this builder does not know need a ``geometry:`` block.
 from __future__ import annotations
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import HORIZONTAL_TAIL, VERTICAL_TAIL, WING
 from ftsizing.model.aero.geometry import AeroGeometry, ControlSurface, LiftingSurface, Section
 
 __all__ = ["geometry_from_inputs"]
 
-_WING = "data:geometry:wing"
-_HT, _VT = "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+_WING = WING
+_HT, _VT = HORIZONTAL_TAIL, VERTICAL_TAIL
 #: surface type -> (lifting surface, prefix of its chord and span ratios)
 _CARRIER = {
     "aileron": ("wing", f"{_WING}:aileron"),

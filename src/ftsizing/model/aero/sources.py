@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import GRAVITY, MTOW, SPAN, WING_AREA, WING_MAC
 from ftsizing.model.aero import textbook, vlm
 from ftsizing.model.aero.axes import dimensional
 from ftsizing.model.aero.classical import geometry_from_inputs
@@ -99,9 +100,9 @@ def _reference(design, v, geometry=None) -> dict:
             "point_m": list(geometry.point),
         }
     return {
-        "area_m2": v["data:geometry:wing:surface"],
-        "span_m": v["data:geometry:wing:span"],
-        "chord_m": v["data:geometry:wing:MAC:length"],
+        "area_m2": v[WING_AREA],
+        "span_m": v[SPAN],
+        "chord_m": v[WING_MAC],
         "point_m": [0.0, 0.0, 0.0],
     }
 
@@ -144,7 +145,7 @@ def surface_derivatives(design, values=None, *, speed: float, density: float, so
     ref = _reference(design, v, geometry)
     if q == 0.0:
         return AeroDerivatives(source, names, base, even, q, ref)
-    cl = v["data:weight:mtow"] * v["data:environment:gravity"] / (q * geometry.area)
+    cl = v[MTOW] * v[GRAVITY] / (q * geometry.area)
     sol = vlm.solve(geometry, cl)
     coeffs = np.column_stack([sol.control(e) for e in names])
     linear = dimensional(coeffs, q, geometry.area, geometry.span, geometry.chord)

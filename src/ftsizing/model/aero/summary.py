@@ -10,6 +10,7 @@ a rotor's per unit thrust setting) and the forces and moments ``X Y Z L M N``
 from __future__ import annotations
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import AIR_DENSITY, SPAN, WING_AREA, WING_MAC
 from ftsizing.model.aero.axes import COEFFICIENT_NAMES, coefficients
 from ftsizing.model.aero.sources import surface_derivatives
 
@@ -56,7 +57,7 @@ def derivative_summary(design, *, source: str | None = None, condition: str | No
     """
     cond = _condition(design, condition)
     source = source or design.spec.aero
-    rho = cond.air_density if cond.air_density is not None else design.inputs["data:environment:air_density"]
+    rho = cond.air_density if cond.air_density is not None else design.inputs[AIR_DENSITY]
     aero = None
     if design.spec.surfaces or source != "textbook":  # vlm without surfaces: an InputError says why
         aero = surface_derivatives(design, speed=cond.speed, density=rho, source=source)
@@ -102,8 +103,8 @@ def derivative_summary(design, *, source: str | None = None, condition: str | No
 def _rotor_reference(design) -> dict:
     v = design.inputs
     return {
-        "area_m2": v.get("data:geometry:wing:surface"),
-        "span_m": v.get("data:geometry:wing:span"),
-        "chord_m": v.get("data:geometry:wing:MAC:length"),
+        "area_m2": v.get(WING_AREA),
+        "span_m": v.get(SPAN),
+        "chord_m": v.get(WING_MAC),
         "point_m": [0.0, 0.0, 0.0],
     }

@@ -32,12 +32,12 @@ optimization:
     - name: data:propulsion:vtol:thrust_to_weight
       lower: 1.0
       upper: 4.0
-    - name: data:geometry:vertical_tail:area
+    - name: data:geometry:tail:vertical:surface
       lower: 0.015
       upper: 0.08
   constraints:
     - name: data:fault_tolerance:margin:ks
       lower: 0.0
   objective:
-    - name: data:weight:aircraft:MTOW
+    - name: data:weight:mtow
       scaler: 1.0

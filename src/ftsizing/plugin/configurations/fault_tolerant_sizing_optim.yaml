@@ -58,5 +58,5 @@ optimization:
       lower: 0.2
       upper: 0.5
   objective:
-    - name: data:weight:aircraft:MTOW
+    - name: data:weight:mtow
       scaler: 1.0

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.constants import g as G
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import AIR_DENSITY, GRAVITY, INERTIA, SPAN_RATIO_INNER, SPAN_RATIO_OUTER
 from ftsizing.model import estimation as est
 from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.design_inputs import VARIABLES
@@ -135,7 +136,7 @@ def hybrid_configuration(spins, lock_deg: float = 25.0):
         f"{PUSHER_PROPELLER}:torque_to_thrust": 0.05,
         **SURFACE_DEFAULTS,
         # the authority indices do not use the inertia (only the rank test's A would)
-        **{f"data:weight:inertia:{k}": 1.0 for k in ("Ixx", "Iyy", "Izz")},
+        **{INERTIA[k]: 1.0 for k in ("Ixx", "Iyy", "Izz")},
     }
     rotors = [{"name": "pusher", "role": "forward", "spin": 1}]
     for name, s in zip(lift_rotor_names(spins.size), spins):
@@ -195,7 +196,7 @@ def configuration_values(x: dict) -> dict:
         v[f"{t}:arm"] = x[f"{t}:arm"] + wing_ac - x[COG_X]  # FAST-UAV's arm is from the wing's AC
     v[f"{PUSHER_PROPELLER}:thrust:max"] = x[PUSHER_THRUST]
     v[f"{PUSHER_PROPELLER}:torque_to_thrust"] = x[PUSHER_TORQUE] / x[PUSHER_THRUST]
-    v["data:environment:gravity"], v["data:environment:air_density"] = G, 1.225
+    v[GRAVITY], v[AIR_DENSITY] = G, 1.225
     return v
 
 
@@ -229,12 +230,12 @@ def check_surface_ratios(x: dict) -> None:
     for k in SURFACE_DEFAULTS:
         if k.endswith("chord_ratio") and not 0.0 < x[k] <= 1.0 + _TOL:
             raise InputError(f"expected 0 < chord ratio <= 1, got {x[k]}", field=k)
-    for p in ("wing:aileron", "tail:horizontal:elevator", "tail:vertical:rudder"):
-        lo, hi = x[f"data:geometry:{p}:span_ratio:inner"], x[f"data:geometry:{p}:span_ratio:outer"]
+    for p in (f"{WING}:aileron", f"{HORIZONTAL_TAIL}:elevator", f"{VERTICAL_TAIL}:rudder"):
+        lo, hi = x[f"{p}:{SPAN_RATIO_INNER}"], x[f"{p}:{SPAN_RATIO_OUTER}"]
         if not -_TOL <= lo < hi <= 1.0 + _TOL:  # (a finite-difference step may cross 0 or 1)
             raise InputError(
                 f"expected 0 <= inner < outer <= 1, got {lo}, {hi}",
-                field=f"data:geometry:{p}:span_ratio:inner",
+                field=f"{p}:{SPAN_RATIO_INNER}",
             )
 
 

@@ -2,7 +2,7 @@
 
 The boxes of :mod:`ftsizing.mdao` are components with local variable names
 (``mtow``, ``Bl``, ``k_max``); a group gives them their FAST-OAD names with
-OpenMDAO's promotion aliases, ``promotes=[("mtow", "data:weight:aircraft:MTOW")]``.
+OpenMDAO's promotion aliases, ``promotes=[("mtow", "data:weight:mtow")]``.
 FAST-OAD adds a registered system with ``promotes=["*"]`` and reads the variable
 names from it, so a registered box must itself carry the ``data:`` names. Each
 one is therefore a thin :class:`~ftsizing.mdao._base.FastoadNames` group (the

@@ -11,20 +11,22 @@
       </aircraft>
     </aerodynamics>
     <geometry>
-      <horizontal_tail>
-        <area units="m**2" is_input="True">0.07<!--horizontal tail area--></area>
-        <elevator>
-          <area_ratio is_input="True">0.2<!--area of one elevator over the horizontal tail area--></area_ratio>
-        </elevator>
-      </horizontal_tail>
-      <vertical_tail>
-        <area units="m**2" is_input="True">0.03<!--vertical tail area--></area>
-        <rudder>
-          <area_ratio is_input="True">0.35<!--area of one rudder over the vertical tail area--></area_ratio>
-        </rudder>
-      </vertical_tail>
+      <tail>
+        <horizontal>
+          <surface units="m**2" is_input="True">0.07<!--horizontal tail area--></surface>
+          <elevator>
+            <area_ratio is_input="True">0.2<!--area of one elevator over its lifting surface's area--></area_ratio>
+          </elevator>
+        </horizontal>
+        <vertical>
+          <surface units="m**2" is_input="True">0.03<!--vertical tail area--></surface>
+          <rudder>
+            <area_ratio is_input="True">0.35<!--area of one rudder over its lifting surface's area--></area_ratio>
+          </rudder>
+        </vertical>
+      </tail>
       <wing>
-        <area units="m**2" is_input="True">0.31<!--wing reference area--></area>
+        <surface units="m**2" is_input="True">0.31<!--wing reference area--></surface>
         <span units="m" is_input="True">1.27<!--wing span--></span>
         <aileron>
           <area_ratio is_input="True">0.06<!--area of one aileron over the wing area--></area_ratio>
