@@ -521,3 +521,60 @@ def f(v, x, mime):
         "6: data:geometry:wing:surface",
         "7: data:weight:",
     ]
+
+
+# ------------------------------------------------------------------ one unit table
+#: The one module with unit tables: every other module imports them.
+UNITS_MODULE = "ftsizing.io.units"
+
+
+def _unit_names() -> set[str]:
+    from ftsizing.io import units
+
+    return (
+        set(units.UNITS)
+        | {u for u in units.SI_UNITS.values() if u}
+        | set(units.EFFECTOR_SI_UNITS)
+        | set(units.EFFECTOR_SI_UNITS.values())
+    )
+
+
+def unit_tables(source: str, names: set[str]) -> list[str]:
+    """``line: dict`` of each dict literal of ``source`` keyed by, or mapping to, three or
+    more unit names (``{"m": 1.0, "cm": 1e-2, ...}``, ``{"length": "m", "area": "m**2", ...}``)."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.Dict):
+            continue
+        for side in (node.keys, node.values):
+            units = [n.value for n in side if isinstance(n, ast.Constant) and n.value in names]
+            if len(units) >= 3:
+                found.append(f"{node.lineno}: {{{', '.join(map(repr, units[:3]))}, ...}}")
+                break
+    return found
+
+
+def test_no_module_but_the_units_module_holds_a_unit_table():
+    names = _unit_names()
+    offenders = {
+        name: hits
+        for name, path in MODULES.items()
+        if name != UNITS_MODULE
+        for hits in [unit_tables(path.read_text(encoding="utf-8"), names)]
+        if hits
+    }
+    assert offenders == {}
+
+
+def test_the_unit_table_check_catches_planted_tables():
+    planted = """
+LENGTH = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+OM = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m"}
+AXES = {"X": "N", "Y": "N", "Z": "N"}
+row = {"effector": "rho1", "unit": "deg", "K": 1.0}
+"""
+    assert unit_tables(planted, _unit_names()) == [
+        "2: {'m', 'cm', 'mm', ...}",
+        "3: {'m', 'm**2', 'N', ...}",
+        "4: {'N', 'N', 'N', ...}",
+    ]

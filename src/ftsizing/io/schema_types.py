@@ -18,6 +18,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ftsizing.io.units import CSV_SUFFIX
+
 __all__ = [
     "GLOSSARY",
     "Column",
@@ -57,29 +59,11 @@ GLOSSARY = {
     "when the controlled axes mix forces and moments",
 }
 
-#: Header suffix of a unit (``_<suffix>``); dimensionless quantities take none.
-_SUFFIX = {
-    "1": "",
-    "": "",
-    None: "",
-    "SI": "SI",
-    "kg": "kg",
-    "s": "s",
-    "m": "m",
-    "m/s": "m_s",
-    "rad": "rad",
-    "rad/s": "rad_s",
-    "N": "N",
-    "N·m": "Nm",
-    "m**2": "m2",
-    "kg/m**2": "kg_m2",
-}
-
 
 def unit_suffix(unit: str | None) -> str:
     """``_<unit>`` for a CSV header (``m/s`` -> ``_m_s``, ``kg`` -> ``_kg``); '' when dimensionless."""
-    if unit in _SUFFIX:
-        token = _SUFFIX[unit]
+    if unit in CSV_SUFFIX:
+        token = CSV_SUFFIX[unit]
     else:
         token = re.sub(r"[^A-Za-z0-9]+", "_", str(unit).replace("**", "")).strip("_")
     return f"_{token}" if token else ""

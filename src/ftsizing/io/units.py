@@ -9,14 +9,25 @@ SI units. Every conversion reads this module:
   dimensionless);
 * :data:`EFFECTOR_SI_UNITS`: an effector's input unit -> the SI unit of its
   trimmed input (what ``effector_units`` reports);
-* :data:`AXIS_UNITS`: an axis of the effort (X Y Z L M N) -> its unit.
+* :data:`EFFECTOR_UNIT_WORDS`: how an effector's input unit reads in a message;
+* :data:`AXIS_UNITS`: an axis of the effort (X Y Z L M N) -> its unit;
+* :data:`CSV_SUFFIX`: a unit -> the suffix of a CSV header (``m/s`` -> ``m_s``).
 """
 
 from __future__ import annotations
 
 import math
 
-__all__ = ["AXIS_UNITS", "EFFECTOR_SI_UNITS", "SI_UNITS", "UNITS", "factor_to_si", "si_units"]
+__all__ = [
+    "AXIS_UNITS",
+    "CSV_SUFFIX",
+    "EFFECTOR_SI_UNITS",
+    "EFFECTOR_UNIT_WORDS",
+    "SI_UNITS",
+    "UNITS",
+    "factor_to_si",
+    "si_units",
+]
 
 #: unit -> (quantity, factor to SI). Dimensionless inputs take ``-`` or no unit.
 UNITS: dict[str, tuple[str, float]] = {
@@ -60,8 +71,29 @@ SI_UNITS: dict[str, str | None] = {
 #: An effector's input unit in a model file -> the SI unit of its input once loaded.
 EFFECTOR_SI_UNITS = {"deg": "rad", "rad": "rad", "rpm": "rad/s", "N": "N", "-": "1"}
 
+#: How an effector's input unit reads in a message ("limits are thrusts in N").
+EFFECTOR_UNIT_WORDS = {"-": "a dimensionless setting", "N": "thrusts in N", "rpm": "speeds in rpm"}
+
 #: Axis of the effort -> its unit (forces on X Y Z, moments on L M N).
 AXIS_UNITS = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
+
+#: A unit -> the suffix of a CSV header (``_<suffix>``); dimensionless quantities take none.
+CSV_SUFFIX = {
+    "1": "",
+    "": "",
+    None: "",
+    "SI": "SI",
+    "kg": "kg",
+    "s": "s",
+    "m": "m",
+    "m/s": "m_s",
+    "rad": "rad",
+    "rad/s": "rad_s",
+    "N": "N",
+    "N·m": "Nm",
+    "m**2": "m2",
+    "kg/m**2": "kg_m2",
+}
 
 
 def si_units(quantity: str) -> str | None:

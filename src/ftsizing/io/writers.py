@@ -11,11 +11,12 @@ writes a JSON document (NaN and infinities as ``null``). A new column is one mor
 from __future__ import annotations
 
 from ftsizing.io.results import csv_text
+from ftsizing.io.units import EFFECTOR_SI_UNITS
 
 __all__ = ["SI_UNIT_OF", "csv_text", "effector_si_units"]
 
-#: The SI unit of an effector input, by the unit its model file uses.
-SI_UNIT_OF = {"deg": "rad", "rad": "rad", "rpm": "rad/s", "N": "N", "-": "1"}
+#: The SI unit of an effector input, by the unit its model file uses (the one unit table).
+SI_UNIT_OF = EFFECTOR_SI_UNITS
 
 
 def effector_si_units(vehicle) -> dict:

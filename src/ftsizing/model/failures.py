@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.units import EFFECTOR_UNIT_WORDS
 from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
@@ -38,8 +39,6 @@ __all__ = [
     "warn_repeated_failures",
 ]
 
-#: How an effector's limit unit reads in an error message.
-_UNIT_WORDS = {"-": "a dimensionless setting", "N": "thrusts in N", "rpm": "speeds in rpm"}
 
 _ITEM = re.compile(
     r"^(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*:\s*"
@@ -262,7 +261,8 @@ class FailureCase:
                     raise InputError(
                         f"lock position of {f.effector} in {str(self)!r} is written as an angle "
                         f"(deg or rad), but {f.effector}'s limits are "
-                        f"{_UNIT_WORDS.get(e.unit, e.unit)}: give the position as a number in that unit",
+                        f"{EFFECTOR_UNIT_WORDS.get(e.unit, e.unit)}: give the position as a number "
+                        "in that unit",
                         source=source,
                         field="failure",
                     )

@@ -19,6 +19,7 @@ from scipy.spatial import ConvexHull
 from ftsizing.allocation import ALLOCATORS
 from ftsizing.allocation.attainable import LATERAL, LONGITUDINAL, afms
 from ftsizing.allocation.study import rotor_stop_note
+from ftsizing.io.units import AXIS_UNITS
 from ftsizing.plots.text import savefig
 
 __all__ = ["afms_hulls", "coverage_vs_speed", "effort_bars", "save_evaluation_figures", "time_per_solve"]
@@ -46,10 +47,6 @@ def _faces(Z) -> list[np.ndarray]:
         order = np.argsort(np.arctan2(Y[:, 1], Y[:, 0]))
         return [V[order]]
     return []
-
-
-#: Units of the six force and moment axes.
-_UNIT = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
 
 
 def _data_axes(table, axes=None) -> tuple:
@@ -117,7 +114,7 @@ def afms_hulls(
             names = _AXES_LABELS[ax_set]
             prefix = "k" if big else ""
             for setter, n in zip((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel), names):
-                setter(f"Δ{n} ({prefix}{_UNIT[n]})", labelpad=8, fontsize=8)
+                setter(f"Δ{n} ({prefix}{AXIS_UNITS[n]})", labelpad=8, fontsize=8)
             ax.tick_params(labelsize=7, pad=1)
             ax.set_box_aspect(None, zoom=0.82)  # room for the z label inside the panel
             flat = " (flat)" if sets[0][0].dim < 3 else ""

@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.io.units import si_units
 from ftsizing.io.variables import (
     ARMS,
     BODY,
@@ -63,7 +64,6 @@ _NOT_GEOMETRY = (
     f"{LIFT_PROPELLER}:thrust:",
     f"{PUSHER_PROPELLER}:thrust:",
 )
-_OM_UNITS = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m", "dimensionless": None}
 
 
 def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
@@ -75,7 +75,7 @@ def geometry_inputs(config) -> dict[str, tuple[str, float, str | None]]:
     for name, value in config.inputs.items():
         if name.startswith(_NOT_GEOMETRY):
             continue
-        out[name] = (name, value, _OM_UNITS[VARIABLES[name][0]])
+        out[name] = (name, value, si_units(VARIABLES[name][0]))
     return out
 
 

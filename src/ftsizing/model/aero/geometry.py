@@ -36,6 +36,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
+from ftsizing.io.units import UNITS
 
 __all__ = [
     "LENGTH_UNITS",
@@ -52,7 +53,8 @@ __all__ = [
 ]
 
 #: Length unit -> metres.
-LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "in": 0.0254, "ft": 0.3048}
+#: A length unit -> its factor to metres (the length units of :data:`ftsizing.io.units.UNITS`).
+LENGTH_UNITS = {u: factor for u, (quantity, factor) in UNITS.items() if quantity == "length"}
 
 
 # ------------------------------------------------------------------ the numeric description

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.constants import g as G
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.units import si_units
 from ftsizing.io.variables import AIR_DENSITY, GRAVITY, INERTIA, SPAN_RATIO_INNER, SPAN_RATIO_OUTER
 from ftsizing.model import estimation as est
 from ftsizing.model.configuration import configuration_from_data
@@ -62,15 +63,6 @@ SURFACES = (
     ("rudder", "rudder", None),
 )
 _ARMS = (("fr", 1.0, 1.0), ("rr", -1.0, 1.0), ("rl", -1.0, -1.0), ("fl", 1.0, -1.0))  # (name, front?, side)
-_SI = {
-    "length": "m",
-    "area": "m**2",
-    "mass": "kg",
-    "force": "N",
-    "torque": "N*m",
-    "dimensionless": "-",
-    "inertia": "kg*m**2",
-}
 #: Rounding allowed on the surfaces' chord and span ratios (a finite-difference step may
 #: cross 0 or 1).
 _TOL = 1e-6
@@ -148,7 +140,7 @@ def hybrid_configuration(spins, lock_deg: float = 25.0):
     data = {
         "configuration": "quadplane",
         "name": "fastuav_hybrid_block",
-        "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()},
+        "inputs": {k: {"value": v, "units": si_units(VARIABLES[k][0]) or "-"} for k, v in unit.items()},
         "surfaces": surfaces,
         "rotors": rotors,
         "conditions": [{"name": "cruise", "speed_m_s": 16.0}, {"name": "hover", "speed_m_s": 0.0}],
