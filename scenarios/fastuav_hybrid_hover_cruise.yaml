@@ -21,7 +21,7 @@ sizing:
     - {alpha: 0.5, label: 50% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     aileron: [ail_r, ail_l]
     elevator: [elev_r, elev_l]
     rudder: [rudder]

@@ -15,7 +15,7 @@ sizing:
     - {alpha: 0.5, label: 50% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]

@@ -22,7 +22,7 @@ sizing:
     - {alpha: 0.25, label: 75% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     aileron: [elevon_r, elevon_l]
     forward_rotor: [pusher]
   # no design: the wing, the elevons' fractions and T/W are the model's inputs

@@ -19,7 +19,7 @@ sizing:
   cases:
     - {alpha: 1.0, label: control authority fully preserved}
 mdao:
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]

@@ -14,7 +14,7 @@ sizing:
     - {alpha: 0.25, label: 75% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   # no design: MTOW, rotor thrust (T/W) and arm length are the model's inputs
   mass_model:

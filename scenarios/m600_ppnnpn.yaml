@@ -16,7 +16,7 @@ sizing:
   cases:
     - {alpha: 0.5, label: 50% deterioration}
 mdao:
-  families:
+  effector_groups:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   design:
     thrust_to_weight: {multirotor_rotor: 1.9713}   # 6 x 49.7 N over 15.42 kg

@@ -28,7 +28,7 @@ sizing:
     - {alpha: 0.25, label: 75% deterioration}
 mdao:
   case: 1               # the loop sizes for Table 5, case 1 (authority fully preserved)
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]

@@ -402,7 +402,11 @@ def _study(**sections):
 MDAO = [
     ("alpha-inf", dict(mdao={"alpha": INF}), "s.yaml: mdao.alpha"),
     ("case-9", dict(mdao={"case": 9}), "s.yaml: mdao.case"),
-    ("family-unknown-effector", dict(mdao={"families": {"aileron": ["rho1", "zz"]}}), "s.yaml: mdao"),
+    (
+        "effector-group-unknown-effector",
+        dict(mdao={"effector_groups": {"aileron": ["rho1", "zz"]}}),
+        "s.yaml: mdao",
+    ),
     ("oswald-inf", dict(mdao={"design": {"wing": {"area_m2": 0.31, "oswald": INF}}}), "s.yaml: mdao.design"),
     ("solver-maxiter", dict(mdao={"solver": {"maxiter": 0}}), "s.yaml: mdao.solver"),
     ("mdao-unknown", dict(mdao={"cases": 1}), "s.yaml: mdao.cases"),

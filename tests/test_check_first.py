@@ -39,7 +39,7 @@ def _plain_wing(**design) -> dict:
         "sizing": {"cases": [0.25]},
         "mdao": {
             "case": 1,
-            "families": {
+            "effector_groups": {
                 "aileron": ["ail_r", "ail_l"],
                 "elevator": ["elev"],
                 "rudder": ["rud"],
@@ -104,7 +104,7 @@ REFUSALS = {
         ["run"],
         "mdao.design.thrust_to_weight.forward_rotor",
         lambda folder: _plain_wing(thrust_to_weight={}),
-        "mdao/design.py: initial design, a rotor family's T/W",
+        "mdao/design.py: initial design, a rotor effector group's T/W",
     ),
     "loop_wing_span": (
         ["run"],
@@ -116,7 +116,7 @@ REFUSALS = {
         ["run"],
         "mdao.design.area_ratio.rudder",
         lambda folder: _plain_wing(area_ratio={"aileron": 0.06, "elevator": 0.2}),
-        "mdao/design.py: initial design, a surface family's area ratio",
+        "mdao/design.py: initial design, a surface effector group's area ratio",
     ),
     "assessed_scenario_unknown": (
         ["run"],

@@ -123,7 +123,7 @@ def test_every_file_has_its_documented_schema(run):
     # every array of the model is keyed by the names of its entries (66 cases, 10 effectors, ...)
     keys = {name: v["keys"] for name, v in mdao["values"].items()}
     assert keys["data:sizing:cases:K"] == "case×effector" and keys["data:control:rank:margin"] == "case"
-    assert keys["data:weight:propulsion:vtol:rotor:mass"] == "family:vtol_rotor"
+    assert keys["data:weight:propulsion:vtol:rotor:mass"] == "effector_group:vtol_rotor"
     assert keys["data:control:effectiveness:linear"] == "axis×effector"
     assert "entry" not in {str(k).split("×")[0] for k in keys.values()}
     cases = mdao["values"]["data:control:xacai:as_sized"]["value"]

@@ -272,7 +272,7 @@ def test_units_are_checked(tmp_path, units, expect):
     assert err.field == "inputs.data:geometry:wing:span.units" and expect in err.reason
 
 
-def test_unknown_input_and_family_mismatches(tmp_path):
+def test_unknown_input_and_effector_group_mismatches(tmp_path):
     data = _design("fixed_wing_design")
     data["inputs"]["data:geometry:wing:area"] = {"value": 0.31, "units": "m**2"}
     assert "unknown input" in _error(tmp_path, data).reason

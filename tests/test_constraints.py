@@ -386,7 +386,7 @@ def test_required_ratio_is_the_smallest_factor_that_holds(small):
     from ftsizing.mdao.boxes.required_ratios import RequiredRatios, _index, required_factor
 
     veh = small.vehicle
-    vtol = next(f for f in small.layout.families if f.name == "vtol_rotor")
+    vtol = next(f for f in small.layout.groups if f.name == "vtol_rotor")
     case = small.cases[0]  # rho1:lock@+25deg: its roll margin grows with the VTOL rotors
     k1 = np.ones(veh.m)
     target = _index(veh, case, k1) + 0.05
@@ -406,6 +406,6 @@ def test_required_ratio_is_the_smallest_factor_that_holds(small):
     prob.set_val(BNL, veh.Bnl_full)
     prob.set_val(U0, veh.u0_full)
     prob.run_model()
-    for f in small.layout.families:  # within k_cap of the current ratio, flagged when not met
+    for f in small.layout.groups:  # within k_cap of the current ratio, flagged when not met
         r = prob.get_val(f"data:fault_tolerance:required_ratio:{f.name}")[0]
         assert prob.get_val(f.ratio_name)[0] <= r <= small.k_cap * prob.get_val(f.ratio_name)[0]

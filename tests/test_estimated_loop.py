@@ -147,4 +147,4 @@ def test_hover_only_loop_refuses_the_quadplane_surfaces(tmp_path):
     )
     with pytest.raises(InputError, match="no effort in hover") as info:
         setup_from_study(study)
-    assert info.value.field == "mdao.families.aileron"
+    assert info.value.field == "mdao.effector_groups.aileron"

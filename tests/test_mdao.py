@@ -109,7 +109,7 @@ def test_check_partials_smooth_components(su, box):
         if not meta["prom_name"].startswith(("data:control", "data:sizing")):
             prob.set_val(meta["prom_name"], meta["val"] * rng.uniform(1.05, 1.3, np.shape(meta["val"])))
     if box is ControlEffectiveness:  # away from zero positions and unit thrust defaults
-        for f in su.layout.families:
+        for f in su.layout.groups:
             prob.set_val(f.initial_spec_name, rng.uniform(0.5, 2.0, f.size))
             for axis in ("x", "y") if f.has_position else ():
                 prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
@@ -192,9 +192,17 @@ def _study_with(folder, mdao_changes):
 @pytest.mark.parametrize(
     "changes, field, words",
     [
-        ({"families": {"aileron": ["rho1", "rho2"]}}, "mdao.families", "belong to no family"),
-        ({"families": {"wingtip": ["rho1"]}}, "mdao.families", "unknown families"),
-        ({"families": {"aileron": ["rho1", "rho2", "tau1"]}}, "mdao.families.aileron", "is a rotor"),
+        (
+            {"effector_groups": {"aileron": ["rho1", "rho2"]}},
+            "mdao.effector_groups",
+            "belong to no effector group",
+        ),
+        ({"effector_groups": {"wingtip": ["rho1"]}}, "mdao.effector_groups", "unknown effector groups"),
+        (
+            {"effector_groups": {"aileron": ["rho1", "rho2", "tau1"]}},
+            "mdao.effector_groups.aileron",
+            "is a rotor",
+        ),
         ({"case": 9}, "mdao.case", "unknown case 9"),
         (
             {

@@ -195,7 +195,7 @@ def test_hover_partials(tmp_path):
     prob.model.add_subsystem("t", NominalTrim(setup=su, condition=0), promotes=["*"])
     prob.setup()
     rng = np.random.default_rng(1)
-    for f in su.layout.families:
+    for f in su.layout.groups:
         prob.set_val(f.initial_spec_name, rng.uniform(0.5, 2.0, f.size))
         for axis in ("x", "y") if f.has_position else ():
             prob.set_val(f.position_name(axis), rng.uniform(-0.6, 0.6, f.size))
@@ -217,7 +217,7 @@ def _m600_with(folder, effectors=None, **sections):
         (folder / "m600_three.yaml").write_text(yaml.safe_dump(model), encoding="utf-8")
         sections.setdefault("vehicle", str(folder / "m600_three.yaml"))
         sections.setdefault("reference", {"vehicle": str(folder / "m600_three.yaml")})
-        sections.setdefault("mdao", {"families": {"multirotor_rotor": ["f1", "f2", "f3"]}})
+        sections.setdefault("mdao", {"effector_groups": {"multirotor_rotor": ["f1", "f2", "f3"]}})
     return scenario_with(folder, "m600_pnpnpn", **sections)
 
 
@@ -233,7 +233,7 @@ def test_surface_family_on_a_hover_only_study(tmp_path):
     study = scenario_with(tmp_path, "hybrid_hover_cruise", conditions=[{"name": "hover", "speed_m_s": 0}])
     with pytest.raises(InputError, match="no effort in hover") as err:
         setup_from_study(study)
-    assert err.value.field == "mdao.families.aileron"
+    assert err.value.field == "mdao.effector_groups.aileron"
 
 
 def test_cruise_condition_without_a_wing(tmp_path):
@@ -291,7 +291,7 @@ failures:
 sizing:
   cases: [{alpha: 0.75}]
 mdao:
-  families: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}
+  effector_groups: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}
   design: {thrust_to_weight: {multirotor_rotor: 2.44}}
   mass_model:
     rotor: {max_thrust_N: 6.0, propeller_kg: 0.008, motor_kg: 0.040, esc_kg: 0.012}
@@ -335,7 +335,7 @@ def test_multirotor_partials(box):
     prob.model.add_subsystem("c", box(setup=su), promotes=["*"])
     prob.setup()
     rng = np.random.default_rng(2)
-    f = su.layout.families[0]
+    f = su.layout.groups[0]
     if box is ControlEffectiveness:
         prob.set_val(f.initial_spec_name, rng.uniform(20.0, 60.0, f.size))
         for axis in ("x", "y"):

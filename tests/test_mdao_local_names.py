@@ -152,7 +152,7 @@ def test_the_calibration_coefficients_are_an_input(su):
 
     box = ControlEffectivenessComp.from_setup(su)
     alone = _alone(box)
-    for f in su.layout.families:
+    for f in su.layout.groups:
         alone.set_val(f.initial_spec_name, np.linspace(0.5, 1.5, f.size))
         for axis in ("x", "y") if f.has_position else ():
             alone.set_val(f.position_name(axis), np.linspace(-0.4, 0.4, f.size))

@@ -137,9 +137,9 @@ def test_an_effector_listed_twice_in_one_family_says_so(tmp_path):
 
     from ftsizing.io.errors import InputError
 
-    families = {"families": {"multirotor_rotor": ["f1", "f2", "f3", "f4", "f5", "f6", "f1"]}}
+    groups = {"effector_groups": {"multirotor_rotor": ["f1", "f2", "f3", "f4", "f5", "f6", "f1"]}}
     with pytest.raises(InputError) as err:
-        scenario_with(tmp_path, "m600_hexacopter_hover", mdao=families)
+        scenario_with(tmp_path, "m600_hexacopter_hover", mdao=groups)
     assert "effector 'f1' is listed twice in multirotor_rotor" in str(err.value)
     assert "in both" not in str(err.value)
 

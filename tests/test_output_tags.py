@@ -5,11 +5,11 @@ import openmdao.api as om
 
 from ftsizing.mdao import load_setup
 from ftsizing.mdao.drivers.run import named_values, output_keys
-from ftsizing.mdao.variables import BY_CASE, BY_EFFECTOR, by_family, family_of_tags
+from ftsizing.mdao.variables import BY_CASE, BY_EFFECTOR, by_group, group_of_tags
 
 
 class _Tagged(om.ExplicitComponent):
-    """A case × effector matrix, a per-family array and an untagged array named like a case output."""
+    """A case × effector matrix, a per-group array and an untagged array named like a case output."""
 
     def initialize(self):
         self.options.declare("p", types=int, desc="number of failure cases")
@@ -19,7 +19,7 @@ class _Tagged(om.ExplicitComponent):
         p, m = self.options["p"], self.options["m"]
         self.add_output("data:sizing:cases:K", val=np.ones((p, m)), tags=[BY_CASE, BY_EFFECTOR])
         self.add_output(
-            "data:weight:propulsion:vtol:rotor:mass", val=np.arange(4.0), tags=[by_family("vtol_rotor")]
+            "data:weight:propulsion:vtol:rotor:mass", val=np.arange(4.0), tags=[by_group("vtol_rotor")]
         )
         self.add_output("data:sizing:cases:residual", val=np.zeros(p), tags=["unrelated"])
 
@@ -41,11 +41,16 @@ def test_arrays_are_keyed_by_their_tags_and_an_untagged_one_by_entry():
     assert named["data:sizing:cases:K"]["keys"] == "case×effector"
     assert list(named["data:sizing:cases:K"]["value"]) == su.case_names
     vtol = named["data:weight:propulsion:vtol:rotor:mass"]
-    assert vtol["keys"] == "family:vtol_rotor" and list(vtol["value"]) == ["tau1", "tau2", "tau3", "tau4"]
+    assert vtol["keys"] == "effector_group:vtol_rotor" and list(vtol["value"]) == [
+        "tau1",
+        "tau2",
+        "tau3",
+        "tau4",
+    ]
     # named like the loop's per-case output, but untagged: its name is not read
     assert named["data:sizing:cases:residual"]["keys"] == "entry"
 
 
 def test_family_tags_round_trip():
-    assert family_of_tags(["x", by_family("aileron")]) == "aileron"
-    assert family_of_tags([BY_CASE]) is None
+    assert group_of_tags(["x", by_group("aileron")]) == "aileron"
+    assert group_of_tags([BY_CASE]) is None

@@ -139,7 +139,7 @@ sizing:
   cases:
     - {{alpha: 0.5, label: 50% deterioration}}
 mdao:
-  families:
+  effector groups:
     multirotor_rotor: [{names}]
   design:
     thrust_to_weight: {{multirotor_rotor: {tw:.4f}}}   # {n} x {f:.4g} N over {MTOW} kg

@@ -57,7 +57,7 @@ inputs:
   data:geometry:body:radius: {value: 0.10, units: m, assumed: true}   # the central body as a sphere
 # rotors: REQUIRED, at least 4 lift rotors (hover controls Z L M N). All are role vtol
 # (a multirotor has no forward propeller). Each has:
-#   name          REQUIRED identifier used in failure strings (f1:loss) and mdao families
+#   name          REQUIRED identifier used in failure strings (f1:loss) and mdao.effector_groups
 #   label         optional pretty name for tables and figures (default: name)
 #   role          vtol (default): thrust along -Z
 #   position      EITHER x_m/y_m (body axes, m: x forward, y right; a missing one is 0)

@@ -93,7 +93,7 @@ inputs:
 #   limits_deg  [lower, upper], lower < 0 < upper, default [-25, 25]
 #   partner     default: the other side's surface of the same type (ail_r <-> ail_l); a
 #               partner is not resized when its pair fails
-# Two elevator halves of one family must have equal areas (the loop sizes one ratio).
+# Two elevator halves of one effector group must have equal areas (the loop sizes one ratio).
 surfaces:
   - {name: ail_r, type: aileron, side: right}
   - {name: ail_l, type: aileron, side: left}

@@ -1,4 +1,4 @@
-# TEMPLATE: a scenario for a configuration model (the fixed_wing family): assessment,
+# TEMPLATE: a scenario for a configuration model (configuration family fixed_wing): assessment,
 # sizing and the MDAO loop with the derivatives following the design. Paths are read from
 # this file's folder; the vehicle is then known by its `name:` (my_fixed_wing).
 # Reference: docs/formats.md ("Scenario", "Which commands need which scenario sections").
@@ -41,10 +41,10 @@ sizing:
 # initial design (wing, tails, surface fractions, T/W), and a field there is refused.
 mdao:
   case: 1                   # which sizing case the loop sizes for (or alpha: A instead)
-  # families: effectors sized together (FAST-OAD names data:geometry:wing:aileron:*, ...).
-  # Surfaces of one family need equal areas. OPTIONAL for a configuration model: omitted,
+  # effector_groups: effectors sized together (FAST-OAD names data:geometry:wing:aileron:*, ...).
+  # Surfaces of one effector group need equal areas. OPTIONAL for a configuration model: omitted,
   # they are inferred (surfaces by type, pushers forward_rotor, lift rotors vtol_rotor).
-  families:
+  effector_groups:
     aileron: [ail_r, ail_l]
     elevator: [elev_r, elev_l]
     rudder: [rudder]

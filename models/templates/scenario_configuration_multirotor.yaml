@@ -1,4 +1,4 @@
-# TEMPLATE: a scenario for a configuration model (the multirotor family): assessment,
+# TEMPLATE: a scenario for a configuration model (configuration family multirotor): assessment,
 # sizing and the MDAO loop with the derivatives following the design. Paths are read from
 # this file's folder; the vehicle is then known by its `name:` (my_hexacopter).
 # Reference: docs/formats.md ("Scenario", "Which commands need which scenario sections").
@@ -38,10 +38,10 @@ sizing:
 # initial design (MTOW, rotor thrust as T/W, arm length), and a field there is refused.
 mdao:
   case: 1                    # which sizing case the loop sizes for (or alpha: A instead)
-  # families: the effectors sized together. A multirotor's rotors are one radial family
+  # effector_groups: the effectors sized together. A multirotor's rotors are one radial effector group
   # (one arm length moves them all). OPTIONAL for a configuration model: omitted, they are
   # inferred (surfaces by type, rotors by role; a multirotor's rotors: multirotor_rotor).
-  families:
+  effector_groups:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   mass_model:
     # a reference propulsion unit at a reference max thrust (here the model's own), scaled

@@ -1,4 +1,4 @@
-# TEMPLATE: a scenario for a configuration model (the quadplane family) in two flight
+# TEMPLATE: a scenario for a configuration model (configuration family quadplane) in two flight
 # conditions, hover and cruise: K_max is taken over conditions x failure cases. Paths are
 # read from this file's folder; the vehicle is then known by its `name:` (my_quadplane).
 # Reference: docs/formats.md ("Scenario", "Which commands need which scenario sections").
@@ -50,11 +50,11 @@ sizing:
 # refused. The derivatives follow the design at every iteration.
 mdao:
   case: 1                   # which sizing case the loop sizes for (or alpha: A instead)
-  # families: effectors sized together (FAST-OAD names data:geometry:wing:aileron:*, ...).
-  # Surfaces of one family need equal areas; rotor families hold rotors of their role.
+  # effector_groups: effectors sized together (FAST-OAD names data:geometry:wing:aileron:*, ...).
+  # Surfaces of one effector group need equal areas; rotor effector groups hold rotors of their role.
   # OPTIONAL for a configuration model: omitted, they are inferred (surfaces by type,
   # pushers forward_rotor, lift rotors vtol_rotor).
-  families:
+  effector_groups:
     aileron: [ail_r, ail_l]
     elevator: [elev_r, elev_l]
     rudder: [rudder]
@@ -64,6 +64,6 @@ mdao:
     # a reference propulsion unit at a reference max thrust (here the model's lift unit),
     # scaled with the thrust the loop asks for
     rotor: {max_thrust_N: 25.0, propeller_kg: 0.030, motor_kg: 0.120, esc_kg: 0.025}
-    # needed with surface families: panel mass per area and a reference servo per area
+    # needed with surface effector groups: panel mass per area and a reference servo per area
     surface: {areal_density_kg_m2: 2.0, servo_kg: 0.030, servo_area_m2: 0.03}
   solver: {maxiter: 30, atol: 1.0e-6, rtol: 1.0e-8, use_aitken: false}   # NonlinearBlockGS

@@ -11,7 +11,7 @@ failures:
 sizing:
   cases: [1.0]
 mdao:
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]

@@ -13,7 +13,7 @@ command        its set-up, beyond loading the scenario (every section typed, eve
 ``assess``     the sections it needs; ρ_ref of the reference (the nominal index)
 ``size``       the sections it needs; ρ_ref of every index it sizes on
 ``run``        as ``size``; every scenario ``outputs.assessment`` names; the MDAO
-               loop's set-up (families, initial design, mass model, conditions)
+               loop's set-up (effector groups, initial design, mass model, conditions)
 ``doe``        the MDAO loop's set-up, built; the DOE variables' names and units
 ``evaluate``   speeds, limits, allocators and fault sets of ``evaluation:``
 ``audit``      every scenario the ``audit:`` section names

@@ -35,7 +35,7 @@ out of date and validates every JSON and CSV file of every command against them.
 * **`SI`** (`xacai_SI`, `required_SI`, ...): {si}.
 * **`effector`** unit: {effector_units}. `effector_units` in the JSON gives it per effector.
 * **JSON: every key is always written** (`null` when a value does not exist); arrays over
-  effectors, cases, axes or family members are objects keyed by their names. One name per
+  effectors, cases, axes or effector group members are objects keyed by their names. One name per
   quantity across the commands: `kmax` (K_max per effector, eq 53) and `kmax_driver` (the
   failure scenario that sets it), `MTOW_kg`, `vehicles`, `effector_units`, `solve_time_s`.
   The `unit` of every field is listed below; `ftsizing.io.output_schemas.json_schema(NAME)`

@@ -425,7 +425,7 @@ _MDAO_SUMMARY = {
 }
 _VALUE = one_of(
     "a value: a number or string, or an object keyed by effector, case, axis or "
-    "family member (nested for a matrix)",
+    "effector group member (nested for a matrix)",
     {"type": ["number", "string", "boolean", "null"]},
     {"type": "object"},
 )
@@ -462,7 +462,7 @@ MDAO_JSON = obj(
                         null=True,
                     ),
                     "keys": string(
-                        "what the value is keyed by: effector, case, axis, family:<name>, "
+                        "what the value is keyed by: effector, case, axis, effector_group:<name>, "
                         "case×effector, axis×effector; null for a scalar",
                         null=True,
                     ),

@@ -1,7 +1,7 @@
 """What the ftsizing OpenMDAO systems share: local variable names, their options, the set-up.
 
 **Boxes** (the loop's components) use local variable names (``Bl``, ``mtow``,
-``k_max``, ``<family>:initial_spec``) and take what they need as declared options
+``k_max``, ``<group>:initial_spec``) and take what they need as declared options
 (the vehicle, the failure cases, k_cap, the index, ...; objects with
 ``recordable=False``), so that a box is built and tested from a vehicle alone.
 Each box says which FAST-OAD name each local name stands for

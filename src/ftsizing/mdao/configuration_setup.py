@@ -7,10 +7,10 @@ may then give nothing but the mass model's context): one source of truth.
 
 * wing area, span and Oswald factor: the configuration's
   ``data:geometry:wing:surface``, ``:span``, ``data:aerodynamics:CDi:e``;
-* a surface family's area ratio: the surface's area (chord ratio × its strip)
+* a surface effector group's area ratio: the surface's area (chord ratio × its strip)
   over its lifting surface's area;
-* a rotor family's thrust-to-weight ratio: n f_max / (MTOW g);
-* rotor arms: the largest |x| and |y| of the family.
+* a rotor effector group's thrust-to-weight ratio: n f_max / (MTOW g);
+* rotor arms: the largest |x| and |y| of the effector group.
 
 Nothing is calibrated on this route: C_D0 is the configuration's
 ``data:aerodynamics:CD0`` and only the fixed (non-effector) mass is set so that
@@ -56,8 +56,8 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
     Raises
     ------
     InputError
-        ``mdao.design`` fields the configuration already sets; a rotor family of the
-        other role; surfaces of one family with different areas.
+        ``mdao.design`` fields the configuration already sets; a rotor effector group of the
+        other role; surfaces of one effector group with different areas.
     """
     _refuse_overrides(spec, src)
     config = vehicle.design
@@ -73,17 +73,17 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
         kinds = {vehicle.effectors[i].basis["type"] for i in f.columns}
         if kinds != {f.name}:
             raise InputError(
-                f"family {f.name} holds surfaces of type {sorted(kinds)}",
+                f"effector group {f.name} holds surfaces of type {sorted(kinds)}",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         a = np.array([areas[vehicle.names[i]] for i in f.columns])
         if not np.allclose(a, a[0], rtol=1e-12):
             raise InputError(
-                f"family {f.name}: its surfaces have different areas {a.tolist()} m2; the "
-                "loop sizes a family with one area ratio",
+                f"effector group {f.name}: its surfaces have different areas {a.tolist()} m2; the "
+                "loop sizes an effector group with one area ratio",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         parent = config.surface_parent_area(f.name)
         out[f.parent_area_name] = parent
@@ -93,9 +93,9 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
         if any(e.basis["role"] != _ROLE[f.name] for e in effs):
             roles = sorted({e.basis["role"] for e in effs})
             raise InputError(
-                f"family {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
+                f"effector group {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         thrust = sum(e.basis["max_thrust_N"] for e in effs)
         out[f.ratio_name] = thrust / (vehicle.mass * g)

@@ -1,13 +1,13 @@
-"""The MDAO set-up of a scenario: effector families, initial design, calibration.
+"""The MDAO set-up of a scenario: effector groups, initial design, calibration.
 
 A scenario's ``mdao:`` section says which vehicle the loop of the sizing paper's
-XDSM (Fig. 2) sizes, how its effectors group into the families that FAST-OAD
+XDSM (Fig. 2) sizes, how its effectors form the effector groups that FAST-OAD
 variables name, and the initial design the loop starts from::
 
     mdao:
       vehicle: hybrid_fw_vtol          # default: the sizing section's, or the only one
       case: 1                          # the sizing section's case (Table 5) the loop sizes
-      families:                        # FAST-OAD family -> effectors
+      effector_groups:                 # FAST-OAD effector group -> effectors
         aileron: [rho1, rho2]
         vtol_rotor: [tau1, tau2, tau3, tau4]
       design:
@@ -24,14 +24,14 @@ condition with speed > 0)::
 
     conditions: [{name: hover, speed_m_s: 0}]       # scenario level (ftsizing.model.conditions)
     mdao:
-      families: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}   # rotors by arm_m/azimuth_deg
+      effector_groups: {multirotor_rotor: [f1, f2, f3, f4, f5, f6]}   # rotors by arm_m/azimuth_deg
       design: {thrust_to_weight: {multirotor_rotor: 1.97}}
       mass_model: {rotor: {max_thrust_N: 49.7, propeller_kg: 0.08, motor_kg: 0.285, esc_kg: 0.033}}
 
 The scenario's ``conditions:`` are the loop's flight conditions (without them, the
 vehicle's own; :mod:`ftsizing.mdao.points` names their variables). What a
 condition needs is checked here, before any box exists: rotors enough for the
-hover axes, a wing for a condition with speed > 0, no surface family on a
+hover axes, a wing for a condition with speed > 0, no surface effector group on a
 hover-only study, ρ_ref > 0 at every condition on the initial design.
 
 :func:`calibrate` then fixes, once, everything the initial design must
@@ -66,15 +66,15 @@ from ftsizing.mdao.points import condition_key, default_condition, point_name
 from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 from ftsizing.model.conditions import Condition, hover_effort
 from ftsizing.model.failures import FailureCase
-from ftsizing.model.layout import FAMILIES, PARENT_AREA_KEY, Family, Layout, rotor_position
+from ftsizing.model.layout import EFFECTOR_GROUPS, PARENT_AREA_KEY, EffectorGroup, Layout, rotor_position
 from ftsizing.model.scenario import load_scenario
 from ftsizing.model.sections import MdaoSpec
 from ftsizing.model.vehicle import Vehicle, axis_indices
 
 __all__ = [
-    "FAMILIES",
+    "EFFECTOR_GROUPS",
     "Calibration",
-    "Family",
+    "EffectorGroup",
     "Layout",
     "MdaoSetup",
     "calibrate",
@@ -197,14 +197,16 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, points, sr
         key = PARENT_AREA_KEY[f.parent]
         if key == "wing" and d.wing is None:
             raise InputError(
-                f"family {f.name} needs the wing: give mdao.design.wing {{area_m2, span_m, oswald}}",
+                f"effector group {f.name} needs the wing: give mdao.design.wing {{area_m2, span_m, oswald}}",
                 source=src,
                 field="mdao.design.wing",
             )
         area = d.wing.area_m2 if key == "wing" else tails[key]
         if area is None:
             raise InputError(
-                f"family {f.name} needs the {key} area", source=src, field=f"mdao.design.tails.{key}_area_m2"
+                f"effector group {f.name} needs the {key} area",
+                source=src,
+                field=f"mdao.design.tails.{key}_area_m2",
             )
         out[f.parent_area_name] = float(area)
         if f.name not in d.area_ratio:
@@ -232,7 +234,7 @@ def _initial_design(spec: MdaoSpec, vehicle: Vehicle, layout: Layout, points, sr
 
 
 def _initial_arms(f, vehicle: Vehicle, arms, src) -> dict:
-    """The family's arm(s): the given ``rotor_arms``, else the largest coordinate (radius)."""
+    """The effector group's arm(s): the given ``rotor_arms``, else the largest coordinate (radius)."""
     pos = np.array([rotor_position(vehicle.effectors[i], src) for i in f.columns])
     if f.radial:
         return {f.arm_name("x"): float(np.hypot(pos[:, 0], pos[:, 1]).max())}
@@ -289,7 +291,7 @@ def setup_from_study(study) -> MdaoSetup:
         cal = calibrate(vehicle, layout, design, mass_model, source=src, drag_needed=bool(cruise))
     if layout.surfaces and mass_model["surface"] is None:
         raise InputError(
-            f"family {layout.surfaces[0].name} holds surfaces: give "
+            f"effector group {layout.surfaces[0].name} holds surfaces: give "
             "mdao.mass_model.surface {areal_density_kg_m2, servo_kg, servo_area_m2}",
             source=src,
             field="mdao.mass_model.surface",
@@ -364,7 +366,7 @@ def _loop_conditions(study, vehicle: Vehicle):
 def _check_conditions(study, vehicle: Vehicle, layout: Layout, conditions, *, has_wing: bool) -> None:
     """What a condition needs of the design: rotors in hover, a wing in cruise (InputError)."""
     src = study.source
-    where = (lambda i: f"conditions[{i}]") if study.conditions else (lambda i: "mdao.families")
+    where = (lambda i: f"conditions[{i}]") if study.conditions else (lambda i: "mdao.effector_groups")
     rotors = [n for n, e in zip(vehicle.names, vehicle.effectors) if e.kind == "rotor"]
     for i, c in enumerate(conditions):
         if c.is_hover and len(rotors) < len(c.axes):
@@ -387,11 +389,11 @@ def _check_conditions(study, vehicle: Vehicle, layout: Layout, conditions, *, ha
     if layout.surfaces and all(c.is_hover for c in conditions):
         f = layout.surfaces[0]
         raise InputError(
-            f"family {f.name} holds control surfaces, which carry no effort in hover "
-            "(q = 0); a hover-only study sizes rotors only: drop the family or add "
+            f"effector group {f.name} holds control surfaces, which carry no effort in hover "
+            "(q = 0); a hover-only study sizes rotors only: drop the effector group or add "
             "a condition with speed > 0",
             source=src,
-            field=f"mdao.families.{f.name}",
+            field=f"mdao.effector_groups.{f.name}",
         )
 
 

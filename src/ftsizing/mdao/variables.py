@@ -75,37 +75,37 @@ def status_name(code) -> str:
 BY_CASE = "ftsizing:by_case"  # one entry (row) per failure case of the scenario
 BY_AXIS = "ftsizing:by_axis"  # one entry (row) per axis X Y Z L M N
 BY_EFFECTOR = "ftsizing:by_effector"  # one entry (column) per effector
-_BY_FAMILY = "ftsizing:by_family:"  # one entry per member of a family: by_family(name)
+_BY_GROUP = "ftsizing:by_effector_group:"  # one entry per member of an effector group: by_group(name)
 KEY_TAGS = (BY_CASE, BY_AXIS, BY_EFFECTOR)
 
 
-def by_family(name: str) -> str:
-    """The tag of an output with one entry per member of the family ``name``."""
-    return _BY_FAMILY + name
+def by_group(name: str) -> str:
+    """The tag of an output with one entry per member of the effector group ``name``."""
+    return _BY_GROUP + name
 
 
-def family_of_tags(tags) -> str | None:
-    """The family named by a :func:`by_family` tag among ``tags``, or None."""
-    return next((t[len(_BY_FAMILY) :] for t in tags if t.startswith(_BY_FAMILY)), None)
+def group_of_tags(tags) -> str | None:
+    """The effector group named by a :func:`by_group` tag among ``tags``, or None."""
+    return next((t[len(_BY_GROUP) :] for t in tags if t.startswith(_BY_GROUP)), None)
 
 
 #: Description of the linear model's arrays (every box that reads or writes them).
 MODEL_DESC = {n: VARIABLES[n].desc for n in (BL, BNL, LOWER, UPPER, U0)}
 
 
-def family_desc(family, what: str) -> str:
-    """Description of a family's FAST-OAD variable ``what`` (``spec``, ``initial_spec``,
+def group_desc(group, what: str) -> str:
+    """Description of an effector group's FAST-OAD variable ``what`` (``spec``, ``initial_spec``,
     ``ratio``, ``parent_area``, ``arm``, ``position``, ``mass``)."""
-    spec = "area" if family.kind == "surface" else "max thrust"
-    n = family.name
+    spec = "area" if group.kind == "surface" else "max thrust"
+    n = group.name
     return {
         "spec": f"{spec} of each {n} effector, K_max applied",
         "initial_spec": f"initial (K = 1) {spec} of each {n} effector",
         "ratio": f"area of each {n} over its parent surface's area"
-        if family.kind == "surface"
-        else f"thrust-to-weight ratio of the {n} family",
-        "parent_area": f"area of the lifting surface the {n} family is part of",
-        "arm": f"arm length of the {n} family (scales its rotor positions)",
+        if group.kind == "surface"
+        else f"thrust-to-weight ratio of the {n} effector group",
+        "parent_area": f"area of the lifting surface the {n} effector group is part of",
+        "arm": f"arm length of the {n} effector group (scales its rotor positions)",
         "position": f"position of each {n} effector, body axes",
         "mass": f"mass of each {n} effector",
     }[what]

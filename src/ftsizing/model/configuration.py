@@ -63,7 +63,7 @@ from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
 from ftsizing.model.inertia import estimate_inertia
-from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SIZING_FAMILY, SURFACE_PANEL, panel_present
+from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SIZING_GROUP, SURFACE_PANEL, panel_present
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.model.vehicle import Effector, FlightCondition, Vehicle, rigid_body_state_matrix
 
@@ -161,14 +161,14 @@ class Configuration:
         panels = lift.panels(self.spec, v)
         return {s.name: lift.surface_area(s, panels[SURFACE_PANEL[s.type]], v) for s in self.spec.surfaces}
 
-    def surface_parent_area(self, family: str, values: dict | None = None) -> float:
-        """Area of the lifting surface whose control surfaces form sizing ``family``, m².
+    def surface_parent_area(self, group: str, values: dict | None = None) -> float:
+        """Area of the lifting surface whose control surfaces form the effector group ``group``, m².
 
-        ``family`` is ``aileron`` (every wing surface), ``elevator`` (the horizontal
+        ``group`` is ``aileron`` (every wing surface), ``elevator`` (the horizontal
         tail's, ruddervators included) or ``rudder`` (the fins'; one fin's area).
         """
         v = self.inputs if values is None else values
-        panel = {fam: name for name, fam in SIZING_FAMILY.items()}[family]
+        panel = {g: name for name, g in SIZING_GROUP.items()}[group]
         return v[f"{PANEL_PREFIX[panel]}:surface"]
 
     # ------------------------------------------------------------ estimation

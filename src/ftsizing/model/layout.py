@@ -1,9 +1,9 @@
-"""Effector families: how a vehicle's effectors map onto FAST-OAD variable names.
+"""Effector groups: how a vehicle's effectors map onto FAST-OAD variable names.
 
-A family groups effectors that are sized and named together (the two ailerons
-are ``data:geometry:wing:aileron:*`` arrays of two). :data:`FAMILIES` fixes the
-FAST-OAD prefixes; a scenario's ``mdao.families`` says which effectors belong
-to which family (:func:`build_layout` builds the :class:`Layout` when the
+An effector group is the set of effectors that are sized and named together (the two ailerons
+are ``data:geometry:wing:aileron:*`` arrays of two). :data:`EFFECTOR_GROUPS` fixes the
+FAST-OAD prefixes; a scenario's ``mdao.effector_groups`` says which effectors belong
+to which effector group (:func:`build_layout` builds the :class:`Layout` when the
 scenario loads).
 """
 
@@ -29,36 +29,30 @@ from ftsizing.model.vehicle import Vehicle
 
 __all__ = [
     "ARM_LENGTH",
-    "FAMILIES",
-    "RADIAL_FAMILIES",
-    "Family",
+    "EFFECTOR_GROUPS",
+    "RADIAL_GROUPS",
+    "EffectorGroup",
     "Layout",
     "build_layout",
     "column",
-    "infer_families",
+    "infer_effector_groups",
     "rotor_position",
 ]
 
-#: family -> (kind, FAST-OAD prefix of its effectors, prefix of the parent / propulsion
-#: system, prefix of the rotor geometry). Names follow FAST-OAD's ``data:`` tree.
-FAMILIES = EFFECTOR_GROUPS
-#: Families whose rotors move radially with one arm length (FAST-UAV's
-#: ``data:geometry:arms:length``) instead of separate x and y arms.
-RADIAL_FAMILIES = RADIAL_GROUPS
-#: The arm length of a radial family: every rotor at arm · (its radius / the largest radius).
+#: The arm length of a radial effector group: every rotor at arm · (its radius / the largest radius).
 ARM_LENGTH = ARMS_LENGTH
-#: The lifting surface a surface family's parent prefix names.
+#: The lifting surface a surface effector group's parent prefix names.
 PARENT_AREA_KEY = LIFTING_SURFACE_OF
 
 
 @dataclass(frozen=True)
-class Family:
+class EffectorGroup:
     """Effectors sized together and named together in FAST-OAD.
 
     Attributes
     ----------
     name : str
-        Key of :data:`FAMILIES` (``aileron``, ``vtol_rotor``, ...).
+        Key of :data:`EFFECTOR_GROUPS` (``aileron``, ``vtol_rotor``, ...).
     kind : {'surface', 'rotor'}
     prefix : str
         FAST-OAD prefix of the effectors' variables (``data:propulsion:vtol:rotor``).
@@ -67,9 +61,9 @@ class Family:
     geometry : str or None
         Rotors with positions: prefix of the position variables.
     columns : tuple of int
-        Effector columns of the vehicle, in family order.
+        Effector columns of the vehicle, in effector group order.
     pattern_x, pattern_y : ndarray
-        Rotors: positions of the initial layout divided by the family's arm, so that
+        Rotors: positions of the initial layout divided by the effector group's arm, so that
         position = arm · pattern (signs and relative spacing kept).
     """
 
@@ -117,12 +111,12 @@ class Family:
         return PARENT_AREA[self.parent]
 
     def arm_name(self, axis: str) -> str:
-        """The arm that scales the ``axis`` coordinates (radial families: the arm length)."""
+        """The arm that scales the ``axis`` coordinates (radial effector groups: the arm length)."""
         return ARM_LENGTH if self.radial else f"{self.geometry}:{axis}_arm"
 
     @property
     def arm_names(self) -> tuple[str, ...]:
-        """The family's distinct arm variables (one for a radial family, x and y otherwise)."""
+        """The distinct arm variables (one for a radial effector group, x and y otherwise)."""
         return tuple(dict.fromkeys(self.arm_name(a) for a in ("x", "y"))) if self.has_position else ()
 
     def position_name(self, axis: str) -> str:
@@ -137,33 +131,33 @@ class Family:
 
 @dataclass(frozen=True)
 class Layout:
-    """How a vehicle's effectors map onto FAST-OAD families."""
+    """How a vehicle's effectors map onto FAST-OAD effector groups."""
 
     vehicle: Vehicle
-    families: tuple[Family, ...]
+    groups: tuple[EffectorGroup, ...]
 
     @property
     def m(self) -> int:
         return self.vehicle.m
 
     def gather(self, values: dict[str, np.ndarray], name_of) -> np.ndarray:
-        """Per-effector vector from per-family arrays ``values[name_of(family)]``."""
+        """Per-effector vector from per-group arrays ``values[name_of(group)]``."""
         out = np.zeros(self.m)
-        for f in self.families:
+        for f in self.groups:
             out[list(f.columns)] = np.asarray(values[name_of(f)], dtype=float).reshape(f.size)
         return out
 
     def scatter(self, vector: np.ndarray) -> dict[str, np.ndarray]:
-        """Per-family slices of a per-effector vector, keyed by family name."""
-        return {f.name: np.asarray(vector)[list(f.columns)] for f in self.families}
+        """Per-group slices of a per-effector vector, keyed by effector group name."""
+        return {f.name: np.asarray(vector)[list(f.columns)] for f in self.groups}
 
     @property
-    def surfaces(self) -> tuple[Family, ...]:
-        return tuple(f for f in self.families if f.kind == "surface")
+    def surfaces(self) -> tuple[EffectorGroup, ...]:
+        return tuple(f for f in self.groups if f.kind == "surface")
 
     @property
-    def rotors(self) -> tuple[Family, ...]:
-        return tuple(f for f in self.families if f.kind == "rotor")
+    def rotors(self) -> tuple[EffectorGroup, ...]:
+        return tuple(f for f in self.groups if f.kind == "rotor")
 
 
 def column(vehicle: Vehicle, name: str, source, field: str) -> int:
@@ -174,55 +168,55 @@ def column(vehicle: Vehicle, name: str, source, field: str) -> int:
         raise InputError(exc.reason, source=source, field=field) from None
 
 
-def build_layout(vehicle: Vehicle, families: dict[str, list[str]], src=None) -> Layout:
-    """The :class:`Layout` of a scenario's ``mdao.families`` on ``vehicle``.
+def build_layout(vehicle: Vehicle, groups: dict[str, list[str]], src=None) -> Layout:
+    """The :class:`Layout` of a scenario's ``mdao.effector_groups`` on ``vehicle``.
 
-    Every effector must belong to exactly one family of its kind; errors name
-    ``mdao.families.<family>`` in ``src``.
+    Every effector must belong to exactly one effector group of its kind; errors name
+    ``mdao.effector_groups.<group>`` in ``src``.
     """
     seen: dict[str, str] = {}
     out = []
-    for fname, names in families.items():
-        kind, prefix, parent, geometry = FAMILIES[fname]
+    for fname, names in groups.items():
+        kind, prefix, parent, geometry = EFFECTOR_GROUPS[fname]
         cols = []
         for n in names:
-            column(vehicle, n, src, f"mdao.families.{fname}")
+            column(vehicle, n, src, f"mdao.effector_groups.{fname}")
             if n in seen:
                 raise InputError(
                     f"effector {n!r} is listed twice in {fname}"
                     if seen[n] == fname
                     else f"effector {n!r} is in both {seen[n]} and {fname}",
                     source=src,
-                    field=f"mdao.families.{fname}",
+                    field=f"mdao.effector_groups.{fname}",
                 )
             e = vehicle.effector(n)
             if e.kind != kind:
                 raise InputError(
-                    f"{n!r} is a {e.kind}; family {fname} holds {kind}s",
+                    f"{n!r} is a {e.kind}; effector group {fname} holds {kind}s",
                     source=src,
-                    field=f"mdao.families.{fname}",
+                    field=f"mdao.effector_groups.{fname}",
                 )
             seen[n] = fname
             cols.append(vehicle.index(n))
-        radial = fname in RADIAL_FAMILIES
+        radial = fname in RADIAL_GROUPS
         px, py = _patterns(vehicle, cols, radial, src) if kind == "rotor" else (np.zeros(0), np.zeros(0))
-        out.append(Family(fname, kind, prefix, parent, geometry, tuple(cols), px, py, radial))
+        out.append(EffectorGroup(fname, kind, prefix, parent, geometry, tuple(cols), px, py, radial))
     missing = [n for n in vehicle.names if n not in seen]
     if missing:
         raise InputError(
-            f"effectors {missing} belong to no family; every effector must be sized",
+            f"effectors {missing} belong to no effector group; every effector must be sized",
             source=src,
-            field="mdao.families",
+            field="mdao.effector_groups",
         )
     return Layout(vehicle, tuple(out))
 
 
-#: The family of a configuration's rotor role (the multirotor family's rotors are radial).
-_ROLE_FAMILY = {"forward": "forward_rotor", "vtol": "vtol_rotor"}
+#: The effector group of a configuration's rotor role (the multirotor effector group's rotors are radial).
+_ROLE_GROUP = {"forward": "forward_rotor", "vtol": "vtol_rotor"}
 
 
-def infer_families(vehicle: Vehicle, src=None) -> dict[str, list[str]]:
-    """``mdao.families`` of a configuration model: surfaces by type, rotors by role.
+def infer_effector_groups(vehicle: Vehicle, src=None) -> dict[str, list[str]]:
+    """``mdao.effector_groups`` of a configuration model: surfaces by type, rotors by role.
 
     A multirotor configuration's rotors form ``multirotor_rotor`` (one arm length);
     a quadplane's lift rotors ``vtol_rotor`` and its pushers ``forward_rotor``.
@@ -230,23 +224,23 @@ def infer_families(vehicle: Vehicle, src=None) -> dict[str, list[str]]:
     Raises
     ------
     InputError
-        At ``mdao.families``: the vehicle is not a configuration model, whose effectors
+        At ``mdao.effector_groups``: the vehicle is not a configuration model, whose effectors
         say their type or role.
     """
     design = getattr(vehicle, "design", None)
     if design is None:
         raise InputError(
-            "expected mdao.families (which effectors are sized together): the vehicle "
-            "is not a configuration model, whose families could be inferred",
+            "expected mdao.effector_groups (which effectors are sized together): the vehicle "
+            "is not a configuration model, whose effector groups could be inferred",
             source=src,
-            field="mdao.families",
+            field="mdao.effector_groups",
         )
     out: dict[str, list[str]] = {}
     for e in vehicle.effectors:
         if e.kind == "surface":
             name = e.basis["type"]
         else:
-            name = "multirotor_rotor" if design.family == "multirotor" else _ROLE_FAMILY[e.basis["role"]]
+            name = "multirotor_rotor" if design.family == "multirotor" else _ROLE_GROUP[e.basis["role"]]
         out.setdefault(name, []).append(e.name)
     return out
 
@@ -294,7 +288,7 @@ def rotor_position(effector, source=None) -> tuple[float, float]:
 def _patterns(
     vehicle: Vehicle, cols: list[int], radial: bool = False, src=None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Positions over the family's arm(s): per axis (x/|x|max, y/|y|max), or over the radius."""
+    """Positions over the effector group's arm(s): per axis (x/|x|max, y/|y|max), or over the radius."""
     pos = np.array([rotor_position(vehicle.effectors[i], src) for i in cols], dtype=float)
     x, y = (pos[:, 0], pos[:, 1]) if pos.size else (np.zeros(0), np.zeros(0))
     if radial:

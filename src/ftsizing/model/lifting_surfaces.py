@@ -53,7 +53,7 @@ from ftsizing.model.estimation import (
 
 __all__ = [
     "PANEL_PREFIX",
-    "SIZING_FAMILY",
+    "SIZING_GROUP",
     "SURFACE_PANEL",
     "Panel",
     "build_panel",
@@ -72,8 +72,8 @@ _WING, _HT, _VT = WING, HORIZONTAL_TAIL, VERTICAL_TAIL
 PANEL_PREFIX = LIFTING_SURFACE_PREFIX
 #: control-surface type -> the lifting surface that carries it
 SURFACE_PANEL = CONTROL_SURFACE_PANEL
-#: lifting surface -> the MDAO sizing family of its control surfaces (``mdao.families``)
-SIZING_FAMILY = {"wing": "aileron", "horizontal_tail": "elevator", "vertical_tail": "rudder"}
+#: lifting surface -> the effector group of its control surfaces (``mdao.effector_groups``)
+SIZING_GROUP = {"wing": "aileron", "horizontal_tail": "elevator", "vertical_tail": "rudder"}
 #: side -> sign of y
 _SIDE = {"right": 1.0, "left": -1.0}
 
@@ -360,14 +360,14 @@ def column(s, panel, v, q):
 
 
 def surface_basis(s, area) -> dict:
-    """A surface's ``basis``: its area and its sizing family (``type``: the MDAO family).
+    """A surface's ``basis``: its area and its sizing effector group (``type``: the MDAO effector group).
 
-    A type other than its panel's family (an elevon is sized with the wing's
+    A type other than its panel's effector group (an elevon is sized with the wing's
     surfaces, ``aileron``) keeps its own name under ``surface_type``.
     """
-    family = SIZING_FAMILY[SURFACE_PANEL[s.type]]
-    basis = {"area_m2": float(area), "type": family}
-    if s.type != family:
+    group = SIZING_GROUP[SURFACE_PANEL[s.type]]
+    basis = {"area_m2": float(area), "type": group}
+    if s.type != group:
         basis["surface_type"] = s.type
     return basis
 

@@ -29,7 +29,7 @@ the exact index of the reference). Further sections (``sizing``, ``mdao``,
 The file is parsed and validated once, by :func:`load_scenario`, into a
 :class:`Scenario`: every section becomes a typed attribute, and what can be
 checked against the vehicles (effector names, the vehicle a section sizes, the
-families of the loop, the requirement case of the loop) is checked then, so that
+effector groups of the loop, the requirement case of the loop) is checked then, so that
 no command starts work on a scenario that cannot finish it.
 :meth:`Scenario.require` tells a command, before it starts, whether the
 scenario has the sections it needs.
@@ -58,7 +58,7 @@ from ftsizing.model.at_condition import ConditionTable, table_conditions, vehicl
 from ftsizing.model.conditions import Condition, ConditionSpec, conditions_from_specs
 from ftsizing.model.domains import check_bounds
 from ftsizing.model.failures import FailureCase, enumerate_cases, warn_repeated_failures
-from ftsizing.model.layout import Layout, build_layout, column, infer_families
+from ftsizing.model.layout import Layout, build_layout, column, infer_effector_groups
 from ftsizing.model.load import load_vehicle
 from ftsizing.model.sections import (
     INDEX_FIELD,
@@ -85,7 +85,7 @@ COMMANDS = {
 }
 _MISSING = {
     "sizing": "no sizing section: add sizing: {cases: [{alpha: 1.0}, ...]}",
-    "mdao": "no mdao: section (families, design, mass_model)",
+    "mdao": "no mdao: section (effector groups, design, mass_model)",
     "doe": "no doe: section (design_variables with lower/upper, generator)",
     "evaluation": "no evaluation section; expected evaluation: {speeds_m_s, axes, ...}",
     "audit": "no audit: section (scenarios to assess under each index, sizing)",
@@ -340,10 +340,10 @@ class Scenario:
 
     @functools.cached_property
     def mdao_layout(self) -> Layout:
-        """The effector families of the ``mdao:`` loop on its vehicle (built once, on load)."""
+        """The effector groups of the ``mdao:`` loop on its vehicle (built once, on load)."""
         vehicle = self.vehicles[self.mdao_vehicle_name()]
-        families = self.mdao.families or infer_families(vehicle, self.source)
-        return build_layout(vehicle, families, self.source)
+        groups = self.mdao.effector_groups or infer_effector_groups(vehicle, self.source)
+        return build_layout(vehicle, groups, self.source)
 
     def reference_vehicle(self) -> Vehicle | None:
         """The vehicle (and effector set) whose nominal XACAI is ρ_ref, or None for a value.

@@ -14,7 +14,7 @@ from pydantic import Field, field_validator, model_validator
 
 from ftsizing.io.resources import StrictModel
 from ftsizing.io.variables import K_MAX, MTOW
-from ftsizing.model.layout import FAMILIES
+from ftsizing.model.layout import EFFECTOR_GROUPS
 
 __all__ = [
     "DEFAULT_RESPONSES",
@@ -140,7 +140,7 @@ class _SurfaceMass(StrictModel):
 
 class _MassModel(StrictModel):
     rotor: _RotorReference
-    surface: _SurfaceMass | None = Field(None, description="needed when the loop has surface families")
+    surface: _SurfaceMass | None = Field(None, description="needed when the loop has surface effector groups")
 
 
 class _Solver(StrictModel):
@@ -218,7 +218,7 @@ class MdaoSpec(StrictModel):
     vehicle: str | None = None
     case: int | None = Field(None, ge=1)
     alpha: float | None = Field(None, ge=0)
-    families: dict[str, list[str]] | None = Field(
+    effector_groups: dict[str, list[str]] | None = Field(
         None,
         description="effectors sized together; a configuration model's are inferred when omitted "
         "(surfaces by type, rotors by role)",
@@ -230,14 +230,14 @@ class MdaoSpec(StrictModel):
     optimisation: OptimisationSection | None = None
     description: str = ""
 
-    @field_validator("families")
+    @field_validator("effector_groups")
     @classmethod
     def _known(cls, v):
         if v is None:
             return v
-        unknown = sorted(set(v) - set(FAMILIES))
+        unknown = sorted(set(v) - set(EFFECTOR_GROUPS))
         if unknown:
-            raise ValueError(f"unknown families {unknown}; expected some of {sorted(FAMILIES)}")
+            raise ValueError(f"unknown effector groups {unknown}; expected some of {sorted(EFFECTOR_GROUPS)}")
         return v
 
     @model_validator(mode="after")

@@ -1,6 +1,8 @@
 """Scenario files written for an older ftsizing: renamed keys and variable names, with a warning.
 
-A scenario that names a FAST-OAD variable by its old name (``data:weight:aircraft:MTOW``, now
+A scenario that still says ``mdao.families`` (now ``mdao.effector_groups``: the
+effectors sized together, named so that "family" means only a configuration
+family), or that names a FAST-OAD variable by its old name (``data:weight:aircraft:MTOW``, now
 FAST-UAV's ``data:weight:mtow``: :data:`ftsizing.io.variables.RENAMED`) in
 ``mdao.optimisation`` or ``doe``, loads as if written with the new ones; each rename
 warns once, with a :class:`DeprecationWarning` that names the file and the new key.
@@ -16,7 +18,7 @@ from ftsizing.io.variables import RENAMED
 __all__ = ["RENAMED_KEYS", "upgrade_scenario"]
 
 #: Old key of a scenario section -> its new key: (section, old, new).
-RENAMED_KEYS: tuple[tuple[str, str, str], ...] = ()
+RENAMED_KEYS = (("mdao", "families", "effector_groups"),)
 
 
 def _warn(source, old: str, new: str) -> None:

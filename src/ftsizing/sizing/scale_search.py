@@ -2,8 +2,8 @@ r"""The smallest uniform scale of some effectors' sizes that makes every case ho
 
 Both the MDAO loop's required T/W and area ratios and the FAST-UAV adapter's
 required thrust ask the same question: the smallest factor k in [k_low, k_cap]
-by which to scale some columns' limits (a rotor family's max thrust, T/W ∝ k;
-a surface family's area, sizing paper eq 34-37: effectiveness ∝ size) so that
+by which to scale some columns' limits (a rotor effector group's max thrust, T/W ∝ k;
+a surface effector group's area, sizing paper eq 34-37: effectiveness ∝ size) so that
 every constrained failure case j keeps its margin
 
 .. math:: m(k) = \min_j \bigl(\rho_j(k) - \alpha\, \rho_{ref}\bigr) \ge 0

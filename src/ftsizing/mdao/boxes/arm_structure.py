@@ -65,7 +65,7 @@ from ftsizing.io.variables import ARMS_ARM_LENGTH as ARMS_LENGTH
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications
-from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED, family_desc
+from ftsizing.mdao.variables import DENSITY, EFFECTORS_MASS, MTOW, SPEED, group_desc
 
 __all__ = [
     "ARMS_MASS",
@@ -135,20 +135,20 @@ def _vtol(su):
         from ftsizing.io.errors import InputError
 
         raise InputError(
-            "the arm model needs exactly one rotor family with positions",
+            "the arm model needs exactly one rotor effector group with positions",
             source=su.study.source,
-            field="mdao.families",
+            field="mdao.effector_groups",
         )
     return fams[0]
 
 
 class ArmStructureComp(LocalNames, om.ExplicitComponent):
-    """Arm tubes of the positioned rotor family: lengths, diameters, total mass (see module).
+    """Arm tubes of the positioned rotor effector group: lengths, diameters, total mass (see module).
 
     Options
     -------
-    family : Family
-        The rotor family with positions (its arms' pattern).
+    group : EffectorGroup
+        The rotor effector group with positions (its arms' pattern).
     defaults : dict
         Initial values of the inputs by local name.
 
@@ -158,15 +158,15 @@ class ArmStructureComp(LocalNames, om.ExplicitComponent):
     """
 
     def initialize(self):
-        self.options.declare("family", recordable=False, desc="the rotor family with positions")
+        self.options.declare("group", recordable=False, desc="the rotor effector group with positions")
         self.declare_defaults()
 
     @classmethod
     def options_from_setup(cls, su, c):
-        return {"family": _vtol(su)}
+        return {"group": _vtol(su)}
 
     def fastoad_names(self, key=None):
-        f = self.options["family"]
+        f = self.options["group"]
         return {
             "x_arm": f.arm_name("x"),
             "y_arm": f.arm_name("y"),
@@ -178,12 +178,12 @@ class ArmStructureComp(LocalNames, om.ExplicitComponent):
         }
 
     def setup(self):
-        f = self.options["family"]
+        f = self.options["group"]
         for axis in ("x", "y"):
             arm = f"{axis}_arm"
-            self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=family_desc(f, "arm"))
+            self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=group_desc(f, "arm"))
         self.add_input(
-            "initial_max_thrust", val=np.ones(f.size), units="N", desc=family_desc(f, "initial_spec")
+            "initial_max_thrust", val=np.ones(f.size), units="N", desc=group_desc(f, "initial_spec")
         )
         for local, name in _MATERIAL_LOCAL.items():
             val, units, desc = ARM_MATERIAL[name]
@@ -195,7 +195,7 @@ class ArmStructureComp(LocalNames, om.ExplicitComponent):
         self.add_output("arms_mass", val=0.1, units="kg", desc="mass of the rotor arms")
 
     def setup_partials(self):
-        f = self.options["family"]
+        f = self.options["group"]
         ar = np.arange(f.size)
         material = list(_MATERIAL_LOCAL)
         self.declare_partials("arm_length", ["x_arm", "y_arm"])
@@ -204,7 +204,7 @@ class ArmStructureComp(LocalNames, om.ExplicitComponent):
         self.declare_partials("arms_mass", ["x_arm", "y_arm", "initial_max_thrust", *material])
 
     def _values(self, inputs):
-        f = self.options["family"]
+        f = self.options["group"]
         x = inputs["x_arm"][0] * f.pattern_x
         y = inputs["y_arm"][0] * f.pattern_y
         mat = [inputs[n][0] for n in _MATERIAL_LOCAL]
@@ -218,7 +218,7 @@ class ArmStructureComp(LocalNames, om.ExplicitComponent):
         outputs["arms_mass"] = mass.sum()
 
     def compute_partials(self, inputs, partials):
-        f = self.options["family"]
+        f = self.options["group"]
         x, y, ell, thrust, (rho_m, sigma, k) = self._values(inputs)
         D, mass, dD_df, dD_dl, dm_df, dm_dl = arm_tubes(thrust, ell, rho_m, sigma, k)
         for axis, coord, pat in (("x", x, f.pattern_x), ("y", y, f.pattern_y)):

@@ -22,7 +22,7 @@ condition's, :mod:`ftsizing.mdao.points`): the surfaces follow the condition's
 ½ρv² through the coefficients calibrated at the vehicle's own condition — in
 hover (v = 0) they vanish — and the rotors are the same at every condition.
 
-Local names: ``speed``, ``density``, ``coefficients``, per family ``<f>``
+Local names: ``speed``, ``density``, ``coefficients``, per effector group ``<f>``
 ``<f>:initial_spec`` and ``<f>:x`` / ``<f>:y``; outputs ``Bl``, ``Bnl``,
 ``lower``, ``upper`` (:meth:`ControlEffectivenessComp.fastoad_names`).
 """
@@ -37,7 +37,7 @@ import openmdao.api as om
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.calibration import ROTOR_ARMS, effectiveness_basis, thrust_axis
 from ftsizing.mdao.points import point_name
-from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, COEFFICIENTS, DENSITY, SPEED, family_desc
+from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, COEFFICIENTS, DENSITY, SPEED, group_desc
 from ftsizing.model.vehicle import AXES
 
 __all__ = ["ControlEffectiveness", "ControlEffectivenessComp", "EffectivenessCalibration", "effectiveness"]
@@ -55,7 +55,7 @@ def effectiveness(vehicle, layout, coefficients, spec, x, y, speed, density):
     vehicle : Vehicle
         The template: thrust axes, spins and the linear/even pattern.
     layout : Layout
-        The effector families.
+        The effector groups.
     coefficients : ndarray, shape (6, m)
         The calibrated C of each derivative (derivative = C · basis).
     spec : ndarray, shape (m,)
@@ -113,12 +113,12 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
     vehicle : Vehicle
         The template: thrust axes, spins, linear/even pattern, limits.
     layout : Layout
-        The effector families.
+        The effector groups.
     defaults : dict
         Initial values of the inputs by local name.
 
     Inputs: ``speed`` (m/s), ``density`` (kg/m**3), ``coefficients`` (6, m), the
-    families' ``<f>:initial_spec`` and rotor positions ``<f>:x`` / ``<f>:y`` (m).
+    effector groups' ``<f>:initial_spec`` and rotor positions ``<f>:x`` / ``<f>:y`` (m).
     Outputs: ``Bl`` and ``Bnl`` (6, m; N or N·m per rad or per unit thrust
     setting), ``lower`` / ``upper`` (m,; rad or thrust setting).
     """
@@ -126,7 +126,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
     def initialize(self):
         self.options.declare("vehicle", recordable=False, desc="the vehicle: thrust axes, pattern, limits")
         self.options.declare(
-            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+            "layout", recordable=False, desc="effector groups (ftsizing.model.layout.Layout)"
         )
         self.declare_defaults()
 
@@ -140,7 +140,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
             "density": point_name(DENSITY, key),
             "coefficients": point_name(COEFFICIENTS, key),
         }
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             out[f"{f.name}:initial_spec"] = f.initial_spec_name
             for axis in ("x", "y") if f.has_position else ():
                 out[f"{f.name}:{axis}"] = f.position_name(axis)
@@ -158,16 +158,16 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
             desc="air density",
         )
         self.add_input("coefficients", val=np.ones((6, m)), units=None, desc=_COEFFICIENTS_DESC)
-        for f in layout.families:
+        for f in layout.groups:
             self.add_input(
                 f"{f.name}:initial_spec",
                 val=np.ones(f.size),
                 units=f.spec_units,
-                desc=family_desc(f, "initial_spec"),
+                desc=group_desc(f, "initial_spec"),
             )
             for axis in ("x", "y") if f.has_position else ():
                 self.add_input(
-                    f"{f.name}:{axis}", val=np.zeros(f.size), units="m", desc=family_desc(f, "position")
+                    f"{f.name}:{axis}", val=np.zeros(f.size), units="m", desc=group_desc(f, "position")
                 )
         for name, desc in (
             ("Bl", "linear effectiveness, rows X Y Z L M N"),
@@ -195,7 +195,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
             "coefficients": np.zeros((6 * m, 6 * m), dtype=bool),
         }
         patterns["coefficients"][diag, diag] = True
-        for f in layout.families:
+        for f in layout.groups:
             P = np.zeros((6 * m, f.size), dtype=bool)
             for j, i in enumerate(f.columns):
                 P[np.arange(6) * m + i, j] = nz[np.arange(6) * m + i]
@@ -214,7 +214,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
         layout = self.options["layout"]
         spec = np.zeros(layout.m)
         x, y = np.zeros(layout.m), np.zeros(layout.m)
-        for f in layout.families:
+        for f in layout.groups:
             cols = list(f.columns)
             spec[cols] = inputs[f"{f.name}:initial_spec"]
             if f.has_position:
@@ -240,7 +240,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
         self._put(partials, "density", drho[:, None])
         self._put(partials, "coefficients", np.diag(_basis(self, spec, x, y, v, rho).ravel()))
         per_unit = C * _basis(self, np.ones(m), x, y, v, rho)  # B is linear in each spec
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             J = np.zeros((6 * m, f.size))
             for j, i in enumerate(f.columns):
                 J[np.arange(6) * m + i, j] = per_unit[:, i]
@@ -249,7 +249,7 @@ class ControlEffectivenessComp(LocalNames, om.ExplicitComponent):
                 self._put(partials, f"{f.name}:{axis}", self._arm_jacobian(f, axis, C, spec))
 
     def _arm_jacobian(self, f, axis, C, spec):
-        """∂B/∂(position ``axis``) of family ``f``: moment = C · f_max · coordinate (eq 34-35)."""
+        """∂B/∂(position ``axis``) of effector group ``f``: moment = C · f_max · coordinate (eq 34-35)."""
         veh = self.options["vehicle"]
         m = self.options["layout"].m
         J = np.zeros((6 * m, f.size))

@@ -13,7 +13,7 @@ loop's too (FAST-UAV's, :mod:`ftsizing.io.variables`): the wing area
 ``data:geometry:wing:surface`` sets the effectiveness, the ailerons' mass and the
 drag, so that one variable moves all three.
 
-:class:`SurfaceAreaRatios` gives the loop's ``<surface family>:area_ratio`` from
+:class:`SurfaceAreaRatios` gives the loop's ``<surface group>:area_ratio`` from
 the same geometry (chord ratio × strip / parent area), so that the surfaces'
 masses follow the chord and span ratios too.
 
@@ -45,7 +45,7 @@ from ftsizing.io.variables import (
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.points import point_name
-from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, DENSITY, SPEED, family_desc
+from ftsizing.mdao.variables import BY_AXIS, BY_EFFECTOR, DENSITY, SPEED, group_desc
 from ftsizing.model.design_inputs import VARIABLES
 
 __all__ = [
@@ -94,7 +94,7 @@ class _GeometryInputs(LocalNames, om.ExplicitComponent):
     def initialize(self):
         self.options.declare("vehicle", recordable=False, desc="the vehicle, a configuration model")
         self.options.declare(
-            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+            "layout", recordable=False, desc="effector groups (ftsizing.model.layout.Layout)"
         )
         self.declare_defaults()
 
@@ -156,7 +156,7 @@ class EstimatedEffectivenessComp(_GeometryInputs):
 
     Same outputs as :class:`~ftsizing.mdao.boxes.effectiveness.ControlEffectivenessComp`:
     ``Bl`` and ``Bnl`` (6, m), ``lower`` / ``upper`` (m,). Inputs: ``speed``,
-    ``density``, the rotor families' ``<f>:initial_spec`` and positions, and the
+    ``density``, the rotor effector groups' ``<f>:initial_spec`` and positions, and the
     configuration's geometry (:func:`geometry_inputs`).
     """
 
@@ -194,14 +194,14 @@ class EstimatedEffectivenessComp(_GeometryInputs):
                 f"{f.name}:initial_spec",
                 self.default(f"{f.name}:initial_spec", np.ones(f.size)),
                 units=f.spec_units,
-                desc=family_desc(f, "initial_spec"),
+                desc=group_desc(f, "initial_spec"),
             )
             for axis in ("x", "y") if f.has_position else ():
                 self._input(
                     f"{f.name}:{axis}",
                     self.default(f"{f.name}:{axis}", np.zeros(f.size)),
                     units="m",
-                    desc=family_desc(f, "position"),
+                    desc=group_desc(f, "position"),
                 )
         self._add_geometry()
         self._output(

@@ -1,12 +1,12 @@
 """XDSM box "initial effector sizing": MTOW, ratios, geometry, K_max → specifications.
 
-For every family of effectors (sizing paper §VII.A, Table 2):
+For every effector group (sizing paper §VII.A, Table 2):
 
 * a surface's initial area is a fixed share of its parent's area,
   S_i = r_f · S_parent;
 * a rotor's initial max thrust shares its system's thrust-to-weight ratio,
   f_max,i = (T/W)_f · MTOW · g / n_f (forward 0.35, VTOL 1.25 in Table 2);
-* rotor positions keep the initial layout's pattern scaled by the family's arms,
+* rotor positions keep the initial layout's pattern scaled by the effector group's arms,
   x_i = x_arm · p_x,i (the paper puts the VTOL rotors at ±2 MAC and at the
   middle of each half-wing); a multirotor's rotors move radially with one arm
   length, (x_i, y_i) = L_arm · (r_i / r_max) (cos ψ_i, sin ψ_i)
@@ -21,8 +21,8 @@ current pass's K_max, and at convergence the two agree.
 Every output is smooth in every input: partials are analytic.
 
 Local names (:meth:`InitialSizingComp.fastoad_names` gives their FAST-OAD names):
-``mtow``, ``k_max`` and, per family ``<f>``, ``<f>:ratio``, ``<f>:x_arm`` /
-``<f>:y_arm`` (``<f>:arm`` for a radial family), ``<f>:x`` / ``<f>:y``,
+``mtow``, ``k_max`` and, per effector group ``<f>``, ``<f>:ratio``, ``<f>:x_arm`` /
+``<f>:y_arm`` (``<f>:arm`` for a radial effector group), ``<f>:x`` / ``<f>:y``,
 ``<f>:initial_spec``, ``<f>:spec``; ``<parent>:area`` per parent surface.
 """
 
@@ -33,14 +33,14 @@ import openmdao.api as om
 
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
-from ftsizing.mdao.variables import K_MAX, MTOW, by_family, family_desc
+from ftsizing.mdao.variables import K_MAX, MTOW, by_group, group_desc
 from ftsizing.model.layout import PARENT_AREA_KEY
 
 __all__ = ["InitialEffectorSizing", "InitialSizingComp", "arm_local", "initial_specifications"]
 
 
 def arm_local(f, axis: str) -> str:
-    """Local name of the arm that scales family ``f``'s ``axis`` coordinates."""
+    """Local name of the arm that scales effector group ``f``'s ``axis`` coordinates."""
     return f"{f.name}:arm" if f.radial else f"{f.name}:{axis}_arm"
 
 
@@ -54,21 +54,21 @@ class InitialSizingComp(LocalNames, om.ExplicitComponent):
     Options
     -------
     layout : Layout
-        The effector families.
+        The effector groups.
     g : float
         Gravity, m/s**2.
     defaults : dict
         Initial values of the inputs by local name.
 
-    Inputs: ``mtow`` (kg), ``k_max`` (m,), per surface family ``<f>:ratio`` and
-    ``<parent>:area`` (m**2), per rotor family ``<f>:ratio`` (T/W) and, with
-    positions, its arms (m). Outputs per family: ``<f>:initial_spec`` (K = 1),
+    Inputs: ``mtow`` (kg), ``k_max`` (m,), per surface effector group ``<f>:ratio`` and
+    ``<parent>:area`` (m**2), per rotor effector group ``<f>:ratio`` (T/W) and, with
+    positions, its arms (m). Outputs per effector group: ``<f>:initial_spec`` (K = 1),
     ``<f>:spec`` (K_max applied) and rotor positions ``<f>:x`` / ``<f>:y``.
     """
 
     def initialize(self):
         self.options.declare(
-            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+            "layout", recordable=False, desc="effector groups (ftsizing.model.layout.Layout)"
         )
         self.options.declare("g", default=9.81, types=float, desc="gravity, m/s**2")
         self.declare_defaults()
@@ -79,7 +79,7 @@ class InitialSizingComp(LocalNames, om.ExplicitComponent):
 
     def fastoad_names(self, key=None):
         out = {"mtow": MTOW, "k_max": K_MAX}
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             out[f"{f.name}:ratio"] = f.ratio_name
             if f.kind == "surface":
                 out[_parent_local(f)] = f.parent_area_name
@@ -95,33 +95,33 @@ class InitialSizingComp(LocalNames, om.ExplicitComponent):
         self.add_input("mtow", val=self.default("mtow", 1.0), units="kg", desc="maximum takeoff weight")
         self.add_input("k_max", val=np.ones(layout.m), units=None, desc="sizing factors K_max (eq 53)")
         self._values = {"mtow": MTOW}  # input -> the FAST-OAD name initial_specifications reads
-        for f in layout.families:
-            tags = [by_family(f.name)]
+        for f in layout.groups:
+            tags = [by_group(f.name)]
             ratio = f"{f.name}:ratio"
-            self.add_input(ratio, val=self.default(ratio, 1.0), units=None, desc=family_desc(f, "ratio"))
+            self.add_input(ratio, val=self.default(ratio, 1.0), units=None, desc=group_desc(f, "ratio"))
             self._values[ratio] = f.ratio_name
             parent = _parent_local(f) if f.kind == "surface" else None
             if parent is not None and parent not in self._values:
                 self._values[parent] = f.parent_area_name
                 self.add_input(
-                    parent, val=self.default(parent, 1.0), units="m**2", desc=family_desc(f, "parent_area")
+                    parent, val=self.default(parent, 1.0), units="m**2", desc=group_desc(f, "parent_area")
                 )
             for axis in ("x", "y") if f.has_position else ():
                 arm = arm_local(f, axis)
                 if arm not in self._values:
                     self._values[arm] = f.arm_name(axis)
-                    self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=family_desc(f, "arm"))
-                position = family_desc(f, "position")
+                    self.add_input(arm, val=self.default(arm, 1.0), units="m", desc=group_desc(f, "arm"))
+                position = group_desc(f, "position")
                 self.add_output(f"{f.name}:{axis}", val=np.zeros(f.size), units="m", tags=tags, desc=position)
-            initial = family_desc(f, "initial_spec")
+            initial = group_desc(f, "initial_spec")
             self.add_output(
                 f"{f.name}:initial_spec", val=np.ones(f.size), units=f.spec_units, tags=tags, desc=initial
             )
-            spec = family_desc(f, "spec")
+            spec = group_desc(f, "spec")
             self.add_output(f"{f.name}:spec", val=np.ones(f.size), units=f.spec_units, tags=tags, desc=spec)
 
     def setup_partials(self):
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             ar = np.arange(f.size)
             cols = np.array(f.columns)
             wrt = [f"{f.name}:ratio", _parent_local(f) if f.kind == "surface" else "mtow"]
@@ -138,7 +138,7 @@ class InitialSizingComp(LocalNames, om.ExplicitComponent):
         values = {name: inputs[local] for local, name in self._values.items()}
         spec, x, y = initial_specifications(layout, values, self.options["g"])
         K = inputs["k_max"]
-        for f in layout.families:
+        for f in layout.groups:
             cols = list(f.columns)
             outputs[f"{f.name}:initial_spec"] = spec[cols]
             outputs[f"{f.name}:spec"] = K[cols] * spec[cols]
@@ -150,7 +150,7 @@ class InitialSizingComp(LocalNames, om.ExplicitComponent):
         g = self.options["g"]
         K = inputs["k_max"]
         mtow = inputs["mtow"][0]
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             kf = K[list(f.columns)].reshape(-1, 1)
             ratio_name = f"{f.name}:ratio"
             ratio = inputs[ratio_name][0]

@@ -55,8 +55,8 @@ from ftsizing.mdao.variables import (
     REFERENCE_DESC,
     ROTOR_REF,
     SURFACE_REF,
-    by_family,
-    family_desc,
+    by_group,
+    group_desc,
 )
 
 __all__ = [
@@ -74,7 +74,7 @@ _REFERENCES = {"rotor": ROTOR_REF, "surface": SURFACE_REF}
 
 
 class EffectorMassComp(LocalNames, om.ExplicitComponent):
-    """Masses of the fault-tolerant effectors, per family and in total, local names.
+    """Masses of the fault-tolerant effectors, per effector group and in total, local names.
 
     The effectors are sized by K_max applied to the initial sizing (eq 49, 53):
     spec_i = k_i,max · initial_i, the value the initial sizing reports as
@@ -86,20 +86,20 @@ class EffectorMassComp(LocalNames, om.ExplicitComponent):
     Options
     -------
     layout : Layout
-        The effector families.
+        The effector groups.
     mass_model : dict
         The scenario's ``mdao.mass_model``: initial values of the laws' references.
     defaults : dict
         Initial values of the inputs by local name.
 
-    Inputs: ``k_max``, the families' ``<f>:initial_spec`` and the references
+    Inputs: ``k_max``, the effector groups' ``<f>:initial_spec`` and the references
     ``rotor:<key>`` / ``surface:<key>``. Outputs: ``<f>:mass`` (kg, one per
     effector) and ``effectors_mass`` (kg).
     """
 
     def initialize(self):
         self.options.declare(
-            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+            "layout", recordable=False, desc="effector groups (ftsizing.model.layout.Layout)"
         )
         self.options.declare(
             "mass_model", default={}, types=dict, desc="initial values of the scaling laws' references"
@@ -117,7 +117,7 @@ class EffectorMassComp(LocalNames, om.ExplicitComponent):
     def fastoad_names(self, key=None):
         out = {f"{kind}:{k}": name for kind in self._kinds() for k, (name, _) in _REFERENCES[kind].items()}
         out["k_max"] = K_MAX
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             out[f"{f.name}:initial_spec"] = f.initial_spec_name
             out[f"{f.name}:mass"] = f.mass_name
         out["effectors_mass"] = EFFECTORS_MASS
@@ -130,17 +130,17 @@ class EffectorMassComp(LocalNames, om.ExplicitComponent):
                 val = (mm.get(kind) or {}).get(key, 1.0)
                 self.add_input(f"{kind}:{key}", val=val, units=units, desc=REFERENCE_DESC[key])
         self.add_input("k_max", val=np.ones(layout.m), units=None, desc="sizing factors K_max (eq 53)")
-        for f in layout.families:
-            initial = family_desc(f, "initial_spec")
+        for f in layout.groups:
+            initial = group_desc(f, "initial_spec")
             self.add_input(f"{f.name}:initial_spec", val=np.ones(f.size), units=f.spec_units, desc=initial)
-            mass = family_desc(f, "mass")
+            mass = group_desc(f, "mass")
             self.add_output(
-                f"{f.name}:mass", val=np.zeros(f.size), units="kg", tags=[by_family(f.name)], desc=mass
+                f"{f.name}:mass", val=np.zeros(f.size), units="kg", tags=[by_group(f.name)], desc=mass
             )
         self.add_output("effectors_mass", val=0.0, units="kg", desc="total mass of the effectors")
 
     def setup_partials(self):
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             ar = np.arange(f.size)
             refs = [f"{f.kind}:{k}" for k in _REFERENCES[f.kind]]
             mass, initial = f"{f.name}:mass", f"{f.name}:initial_spec"
@@ -158,7 +158,7 @@ class EffectorMassComp(LocalNames, om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         total = 0.0
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             law = surface_mass if f.kind == "surface" else rotor_mass
             mass, _ = law(self._sized(inputs, f), self._refs(inputs, f.kind))
             outputs[f"{f.name}:mass"] = mass
@@ -168,7 +168,7 @@ class EffectorMassComp(LocalNames, om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         totals = {}
         dK = np.zeros((1, self.options["layout"].m))
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             refs = self._refs(inputs, f.kind)
             spec = self._sized(inputs, f)
             k = inputs["k_max"][list(f.columns)]

@@ -1,23 +1,23 @@
 r"""The T/W ratios and surface area ratios that would make every constrained case hold.
 
-For each effector family f (sizing paper §VII.A: a rotor family's max thrust is
+For each effector group f (sizing paper §VII.A: a rotor effector group's max thrust is
 (T/W)_f · MTOW · g / n_f, a surface's area r_f · S_parent, and effectiveness is
 proportional to both, eq 34-37), the smallest factor k_f ≥ 1 such that scaling the
-family's live, resizable columns by k_f (the others at K = 1) gives every
+effector group's live, resizable columns by k_f (the others at K = 1) gives every
 constrained failure case j an exact index ρ_j(k_f) ≥ α ρ_ref; the required ratio
-is k_f times the current one (``data:fault_tolerance:required_ratio:<family>``).
+is k_f times the current one (``data:fault_tolerance:required_ratio:<group>``).
 
 Why bisection is exact here: a column whose range holds 0 sweeps a set that is
 star-shaped about 0, so scaling it up only enlarges the attainable set
 (:func:`ftsizing.max_exact_index`, its proof), and ρ_j(k) is non-decreasing in k.
 The failed effectors and the partners of failed surfaces are not resized, as in
 the sizing allocation (eq 50); the failed surface keeps its size, so for a
-surface family the answer is the one-family analogue of K_max, not a guarantee
-for growing the whole family (its locked member would grow too). k_f is searched
-in [1, k_cap]; a family that cannot make a case hold within k_cap reports
-k_cap · ratio and ``data:fault_tolerance:required_ratio_met:<family>`` = 0.
+surface effector group the answer is the one-group analogue of K_max, not a guarantee
+for growing the whole effector group (its locked member would grow too). k_f is searched
+in [1, k_cap]; an effector group that cannot make a case hold within k_cap reports
+k_cap · ratio and ``data:fault_tolerance:required_ratio_met:<group>`` = 0.
 
-Cost: ≈ 30 exact-index evaluations per case and family, so this box reports after
+Cost: ≈ 30 exact-index evaluations per case and effector group, so this box reports after
 an optimisation (like the rank check), it is not meant for the optimiser's loop.
 Outputs are piecewise smooth in the inputs but no partials are declared.
 
@@ -36,7 +36,7 @@ from ftsizing.io.variables import REFERENCE
 from ftsizing.io.variables import REQUIRED_RATIO as PREFIX
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
-from ftsizing.mdao.variables import family_desc
+from ftsizing.mdao.variables import group_desc
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = ["RequiredRatios", "RequiredRatiosComp", "required_factor"]
@@ -74,14 +74,14 @@ def required_factor(vehicle, cases, columns, required, *, k_cap, rtol=1e-6):
 
 
 class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
-    """Per family: the ratio (T/W or area ratio) that makes every constrained case hold.
+    """Per effector group: the ratio (T/W or area ratio) that makes every constrained case hold.
 
     Options
     -------
     vehicle, condition :
         As :class:`~ftsizing.mdao._base.VehicleModelInputs`.
     layout : Layout
-        The effector families.
+        The effector groups.
     cases : tuple of FailureCase
         The constrained failure cases (the set-up's screened ones, :func:`from_setup`).
     alpha, k_cap : float
@@ -95,11 +95,11 @@ class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
     def initialize(self):
         self.declare_vehicle_options()
         self.options.declare(
-            "layout", recordable=False, desc="effector families (ftsizing.model.layout.Layout)"
+            "layout", recordable=False, desc="effector groups (ftsizing.model.layout.Layout)"
         )
         self.options.declare("cases", recordable=False, desc="the constrained failure cases (FailureCase)")
         self.options.declare("alpha", default=1.0, types=float, desc="requirement alpha of eq 51")
-        self.options.declare("k_cap", default=3.0, desc="largest scale of a family's ratio searched")
+        self.options.declare("k_cap", default=3.0, desc="largest scale of an effector group's ratio searched")
         self.options.declare(
             "reference", default=1.0, types=float, desc="initial rho_ref (the input's value)"
         )
@@ -121,7 +121,7 @@ class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
 
     def fastoad_names(self, key=None):
         out = {**self.model_names(key), "reference": REFERENCE}
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             out[f"{f.name}:ratio"] = f.ratio_name
             out[f"{f.name}:required_ratio"] = f"{PREFIX}:{f.name}"
             out[f"{f.name}:required_ratio_met"] = f"{PREFIX}_met:{f.name}"
@@ -135,9 +135,9 @@ class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
             units=None,
             desc="reference exact authority index rho_ref",
         )
-        for f in self.options["layout"].families:
+        for f in self.options["layout"].groups:
             ratio = self.default(f"{f.name}:ratio", 1.0)
-            self.add_input(f"{f.name}:ratio", val=ratio, units=None, desc=family_desc(f, "ratio"))
+            self.add_input(f"{f.name}:ratio", val=ratio, units=None, desc=group_desc(f, "ratio"))
             self.add_output(
                 f"{f.name}:required_ratio",
                 val=ratio,
@@ -155,7 +155,7 @@ class RequiredRatiosComp(VehicleModelInputs, om.ExplicitComponent):
         o = self.options
         veh = self.vehicle_from_inputs(inputs)
         required = o["alpha"] * float(inputs["reference"][0])
-        for f in o["layout"].families:
+        for f in o["layout"].groups:
             k, met = required_factor(veh, o["cases"], f.columns, required, k_cap=o["k_cap"])
             outputs[f"{f.name}:required_ratio"] = k * inputs[f"{f.name}:ratio"][0]
             outputs[f"{f.name}:required_ratio_met"] = 1.0 if met else 0.0

@@ -180,7 +180,7 @@ def effectiveness_basis(
     """Per-axis physical basis (6, m) of every derivative, eq 34-37."""
     q = 0.5 * density * speed**2
     basis = np.zeros((6, layout.m))
-    for f in layout.families:
+    for f in layout.groups:
         for i in f.columns:
             if f.kind == "surface":
                 basis[:, i] = surface_basis(q, spec[i])

@@ -34,7 +34,7 @@ def initial_specifications(layout, values: dict, g: float):
     ----------
     layout : Layout
     values : dict
-        By FAST-OAD name: MTOW, the families' ratios, parent areas and arms.
+        By FAST-OAD name: MTOW, the effector groups' ratios, parent areas and arms.
     g : float
         Gravity, m/s².
 
@@ -46,7 +46,7 @@ def initial_specifications(layout, values: dict, g: float):
     m = layout.m
     spec, x, y = np.zeros(m), np.zeros(m), np.zeros(m)
     mtow = float(np.asarray(values[MTOW]).reshape(-1)[0])
-    for f in layout.families:
+    for f in layout.groups:
         cols = list(f.columns)
         ratio = float(np.asarray(values[f.ratio_name]).reshape(-1)[0])
         if f.kind == "surface":
@@ -111,7 +111,7 @@ def surface_mass(S, ref: dict):
 def effector_masses(layout, spec, mass_model: dict) -> np.ndarray:
     """Mass of every effector (m,) from its specification (area or max thrust)."""
     out = np.zeros(layout.m)
-    for f in layout.families:
+    for f in layout.groups:
         cols = list(f.columns)
         law = surface_mass if f.kind == "surface" else rotor_mass
         out[cols] = law(np.asarray(spec)[cols], mass_model[f.kind])[0]

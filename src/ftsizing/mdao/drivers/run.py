@@ -457,12 +457,12 @@ def output_keys(prob) -> dict:
     """Promoted output name -> the key tags it was declared with (``add_output(tags=...)``).
 
     Only the tags of :mod:`ftsizing.mdao.variables` that say what an array's entries
-    are (``BY_CASE``, ``BY_AXIS``, ``BY_EFFECTOR``, ``by_family(name)``).
+    are (``BY_CASE``, ``BY_AXIS``, ``BY_EFFECTOR``, ``by_group(name)``).
     """
     meta = prob.model.get_io_metadata(iotypes="output", metadata_keys=["tags"], get_remote=True)
     out = {}
     for m in meta.values():
-        tags = sorted(t for t in m["tags"] if t in V.KEY_TAGS or V.family_of_tags([t]))
+        tags = sorted(t for t in m["tags"] if t in V.KEY_TAGS or V.group_of_tags([t]))
         out[m["prom_name"]] = tags
     return out
 
@@ -486,16 +486,16 @@ def _keyed(a: np.ndarray, tags, su: MdaoSetup):
         return row[0], dict(zip(row[1], flat))
     if V.BY_EFFECTOR in tags:
         return "effector", dict(zip(effectors, flat))
-    family = V.family_of_tags(tags)
-    if family is not None:
-        f = next(f for f in su.layout.families if f.name == family)
-        return f"family:{family}", {effectors[c]: v for c, v in zip(f.columns, flat)}
+    group = V.group_of_tags(tags)
+    if group is not None:
+        f = next(f for f in su.layout.groups if f.name == group)
+        return f"effector_group:{group}", {effectors[c]: v for c, v in zip(f.columns, flat)}
     return "entry", {str(i + 1): v for i, v in enumerate(flat)}
 
 
 def named_values(values: dict, units: dict, su: MdaoSetup, keys: dict | None = None) -> dict:
     """Every output by FAST-OAD name: ``{units, keys, value}``, arrays keyed by the names
-    of their entries (effector, case, axis, member of a family) as their tags say
+    of their entries (effector, case, axis, member of an effector group) as their tags say
     (``keys``: :func:`output_keys`)."""
     keys = keys or {}
     out = {}

@@ -120,4 +120,4 @@ class FaultTolerantDesign(fault_tolerant_design.FaultTolerantDesign):
 
 @RegisterOpenMDAOSystem("ftsizing.required_ratios", domain=ModelDomain.HANDLING_QUALITIES)
 class RequiredRatios(required_ratios.RequiredRatios):
-    """Per family, the T/W or area ratio at which every constrained failure case holds."""
+    """Per effector group, the T/W or area ratio at which every constrained failure case holds."""
