@@ -15,7 +15,7 @@ sizing:
     - {alpha: 0.5, label: 50% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]
@@ -31,6 +31,6 @@ doe:
   generator: full_factorial
   levels: 2
   design_variables:
-    - {name: "data:geometry:horizontal_tail:area", lower: 0.05, upper: 0.09, units: "m**2"}
+    - {name: "data:geometry:tail:horizontal:surface", lower: 0.05, upper: 0.09, units: "m**2"}
     - {name: "data:geometry:tail:vertical:arm", lower: 0.6, upper: 0.9, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

@@ -22,7 +22,7 @@ sizing:
     - {alpha: 0.25, label: 75% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     aileron: [elevon_r, elevon_l]
     forward_rotor: [pusher]
   # no design: the wing, the elevons' fractions and T/W are the model's inputs
@@ -37,4 +37,4 @@ doe:
   design_variables:
     - {name: "data:geometry:wing:elevon:chord_ratio", lower: 0.18, upper: 0.28}
     - {name: "data:geometry:wing:arm", lower: 0.02, upper: 0.05, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

@@ -19,7 +19,7 @@ sizing:
   cases:
     - {alpha: 1.0, label: control authority fully preserved}
 mdao:
-  families:
+  effector_groups:
     aileron: [rho1, rho2]
     elevator: [eta1, eta2]
     rudder: [zeta]
@@ -39,4 +39,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:propulsion:vtol:thrust_to_weight", lower: 1.2, upper: 1.5}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]

@@ -14,7 +14,7 @@ sizing:
     - {alpha: 0.25, label: 75% deterioration}
 mdao:
   case: 1
-  families:
+  effector_groups:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   # no design: MTOW, rotor thrust (T/W) and arm length are the model's inputs
   mass_model:
@@ -26,4 +26,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:geometry:arms:length", lower: 0.4, upper: 0.6, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max"]
+  responses: ["data:weight:mtow", "data:sizing:K_max"]

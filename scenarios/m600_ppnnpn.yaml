@@ -16,7 +16,7 @@ sizing:
   cases:
     - {alpha: 0.5, label: 50% deterioration}
 mdao:
-  families:
+  effector_groups:
     multirotor_rotor: [f1, f2, f3, f4, f5, f6]
   design:
     thrust_to_weight: {multirotor_rotor: 1.9713}   # 6 x 49.7 N over 15.42 kg
@@ -29,4 +29,4 @@ doe:
   levels: 2
   design_variables:
     - {name: "data:geometry:arms:length", lower: 0.440, upper: 0.538, units: m}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]

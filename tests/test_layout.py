@@ -18,6 +18,7 @@ to its package; what another module needs is public (documented, in ``__all__``)
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -459,4 +460,121 @@ _numba_cache.ensure_cache_dir()
     assert private_reaches("ftsizing.mdao.drivers.run", "from ftsizing.mdao._base import for_case") == []
     assert private_reaches("ftsizing.plugin.fastuav", "from ftsizing.mdao._base import for_case") == [
         "1: imports from ftsizing.mdao._base"
+    ]
+
+
+# ------------------------------------------------------------------ one naming dialect
+#: The one module that spells FAST-OAD variable names (``data:...``): every other
+#: module imports its constants, so that a quantity has one name.
+VARIABLES_MODULE = "ftsizing.io.variables"
+_FASTOAD_NAME = re.compile(r"^data:[A-Za-z_]")
+
+
+def fastoad_literals(source: str) -> list[str]:
+    """``line: text`` of each string literal of ``source`` that starts a FAST-OAD name.
+
+    A docstring may show a name; an f-string's literal head counts
+    (``f"data:weight:{x}"``), a head built from a constant does not
+    (``f"{WEIGHT}:{x}"``), nor a ``data:`` URI (``data:,``, ``data:{mime}``).
+    """
+    tree = ast.parse(source)
+    docstrings = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef) and node.body:
+            first = node.body[0]
+            if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant):
+                docstrings.add(id(first.value))
+    return [
+        f"{node.lineno}: {node.value}"
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant)
+        and isinstance(node.value, str)
+        and id(node) not in docstrings
+        and _FASTOAD_NAME.match(node.value)
+    ]
+
+
+def test_no_module_spells_a_fastoad_name_but_the_variables_module():
+    offenders = {
+        name: hits
+        for name, path in MODULES.items()
+        if name != VARIABLES_MODULE
+        for hits in [fastoad_literals(path.read_text(encoding="utf-8"))]
+        if hits
+    }
+    assert offenders == {}
+
+
+def test_the_fastoad_name_check_catches_planted_literals():
+    planted = '''
+"""A docstring may name data:weight:mtow."""
+MTOW = "data:weight:mtow"
+def f(v, x, mime):
+    """Reads ``data:geometry:wing:surface``."""
+    area = v["data:geometry:wing:surface"]
+    mass = f"data:weight:{x}:mass"
+    fine = f"{WEIGHT}:{x}:mass", v[MTOW], x.removeprefix("data:")
+    uri = f'<img src="data:{mime};base64,">', '<link href="data:,">'
+'''
+    assert fastoad_literals(planted) == [
+        "3: data:weight:mtow",
+        "6: data:geometry:wing:surface",
+        "7: data:weight:",
+    ]
+
+
+# ------------------------------------------------------------------ one unit table
+#: The one module with unit tables: every other module imports them.
+UNITS_MODULE = "ftsizing.io.units"
+
+
+def _unit_names() -> set[str]:
+    from ftsizing.io import units
+
+    return (
+        set(units.UNITS)
+        | {u for u in units.SI_UNITS.values() if u}
+        | set(units.EFFECTOR_SI_UNITS)
+        | set(units.EFFECTOR_SI_UNITS.values())
+    )
+
+
+def unit_tables(source: str, names: set[str]) -> list[str]:
+    """``line: dict`` of each dict literal of ``source`` keyed by, or mapping to, three or
+    more unit names (``{"m": 1.0, "cm": 1e-2, ...}``, ``{"length": "m", "area": "m**2", ...}``)."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.Dict):
+            continue
+        for side in (node.keys, node.values):
+            units = [n.value for n in side if isinstance(n, ast.Constant) and n.value in names]
+            if len(units) >= 3:
+                found.append(f"{node.lineno}: {{{', '.join(map(repr, units[:3]))}, ...}}")
+                break
+    return found
+
+
+def test_no_module_but_the_units_module_holds_a_unit_table():
+    names = _unit_names()
+    offenders = {
+        name: hits
+        for name, path in MODULES.items()
+        if name != UNITS_MODULE
+        for hits in [unit_tables(path.read_text(encoding="utf-8"), names)]
+        if hits
+    }
+    assert offenders == {}
+
+
+def test_the_unit_table_check_catches_planted_tables():
+    planted = """
+LENGTH = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+OM = {"length": "m", "area": "m**2", "force": "N", "torque": "N*m"}
+AXES = {"X": "N", "Y": "N", "Z": "N"}
+row = {"effector": "rho1", "unit": "deg", "K": 1.0}
+"""
+    assert unit_tables(planted, _unit_names()) == [
+        "2: {'m', 'cm', 'mm', ...}",
+        "3: {'m', 'm**2', 'N', ...}",
+        "4: {'N', 'N', 'N', ...}",
     ]

@@ -139,7 +139,7 @@ sizing:
   cases:
     - {{alpha: 0.5, label: 50% deterioration}}
 mdao:
-  families:
+  effector groups:
     multirotor_rotor: [{names}]
   design:
     thrust_to_weight: {{multirotor_rotor: {tw:.4f}}}   # {n} x {f:.4g} N over {MTOW} kg
@@ -152,7 +152,7 @@ doe:
   levels: 2
   design_variables:
     - {{name: "data:geometry:arms:length", lower: {0.9 * arm:.3f}, upper: {1.1 * arm:.3f}, units: m}}
-  responses: ["data:weight:aircraft:MTOW", "data:sizing:K_max", "data:sizing:unmet_cases"]
+  responses: ["data:weight:mtow", "data:sizing:K_max", "data:sizing:unmet_cases"]
 """
 
 

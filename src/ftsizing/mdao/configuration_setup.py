@@ -7,10 +7,10 @@ may then give nothing but the mass model's context): one source of truth.
 
 * wing area, span and Oswald factor: the configuration's
   ``data:geometry:wing:surface``, ``:span``, ``data:aerodynamics:CDi:e``;
-* a surface family's area ratio: the surface's area (chord ratio × its strip)
+* a surface effector group's area ratio: the surface's area (chord ratio × its strip)
   over its lifting surface's area;
-* a rotor family's thrust-to-weight ratio: n f_max / (MTOW g);
-* rotor arms: the largest |x| and |y| of the family.
+* a rotor effector group's thrust-to-weight ratio: n f_max / (MTOW g);
+* rotor arms: the largest |x| and |y| of the effector group.
 
 Nothing is calibrated on this route: C_D0 is the configuration's
 ``data:aerodynamics:CD0`` and only the fixed (non-effector) mass is set so that
@@ -22,10 +22,10 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import DENSITY, MTOW, OSWALD, POLAR_CD0, POLAR_OSWALD, SPAN, SPEED, WING_AREA
 from ftsizing.mdao.disciplines.calibration import Calibration
 from ftsizing.mdao.disciplines.physics import effector_masses, initial_specifications
 from ftsizing.mdao.points import point_name
-from ftsizing.mdao.variables import AREA, DENSITY, MTOW, OSWALD, SPAN, SPEED
 
 __all__ = ["configuration_calibration", "configuration_design"]
 
@@ -56,8 +56,8 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
     Raises
     ------
     InputError
-        ``mdao.design`` fields the configuration already sets; a rotor family of the
-        other role; surfaces of one family with different areas.
+        ``mdao.design`` fields the configuration already sets; a rotor effector group of the
+        other role; surfaces of one effector group with different areas.
     """
     _refuse_overrides(spec, src)
     config = vehicle.design
@@ -66,30 +66,24 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
     for key, cond in points:
         out[point_name(SPEED, key)] = cond.speed
         out[point_name(DENSITY, key)] = cond.air_density
-    if "data:geometry:wing:surface" in v:  # a multirotor has no wing
-        out.update(
-            {
-                AREA: v["data:geometry:wing:surface"],
-                SPAN: v["data:geometry:wing:span"],
-                OSWALD: v["data:aerodynamics:CDi:e"],
-            }
-        )
+    if WING_AREA in v:  # a multirotor has no wing
+        out.update({WING_AREA: v[WING_AREA], SPAN: v[SPAN], OSWALD: v[POLAR_OSWALD]})
     areas = config.surface_areas()
     for f in layout.surfaces:
         kinds = {vehicle.effectors[i].basis["type"] for i in f.columns}
         if kinds != {f.name}:
             raise InputError(
-                f"family {f.name} holds surfaces of type {sorted(kinds)}",
+                f"effector group {f.name} holds surfaces of type {sorted(kinds)}",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         a = np.array([areas[vehicle.names[i]] for i in f.columns])
         if not np.allclose(a, a[0], rtol=1e-12):
             raise InputError(
-                f"family {f.name}: its surfaces have different areas {a.tolist()} m2; the "
-                "loop sizes a family with one area ratio",
+                f"effector group {f.name}: its surfaces have different areas {a.tolist()} m2; the "
+                "loop sizes an effector group with one area ratio",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         parent = config.surface_parent_area(f.name)
         out[f.parent_area_name] = parent
@@ -99,9 +93,9 @@ def configuration_design(spec, vehicle, layout, points, src) -> dict:
         if any(e.basis["role"] != _ROLE[f.name] for e in effs):
             roles = sorted({e.basis["role"] for e in effs})
             raise InputError(
-                f"family {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
+                f"effector group {f.name} holds rotors of role {roles}; expected {_ROLE[f.name]}",
                 source=src,
-                field=f"mdao.families.{f.name}",
+                field=f"mdao.effector_groups.{f.name}",
             )
         thrust = sum(e.basis["max_thrust_N"] for e in effs)
         out[f.ratio_name] = thrust / (vehicle.mass * g)
@@ -127,5 +121,5 @@ def configuration_calibration(vehicle, layout, design: dict, mass_model: dict, *
             f"effector masses ({masses.sum():.3g} kg) exceed the MTOW", source=source, field="mdao.mass_model"
         )
     # a multirotor (hover only) has no drag polar: C_D0 is 0 and unused, as on the calibrated route
-    cd0 = float(vehicle.design.inputs.get("data:aerodynamics:CD0", 0.0))
+    cd0 = float(vehicle.design.inputs.get(POLAR_CD0, 0.0))
     return Calibration(np.full((6, vehicle.m), np.nan), cd0, float(fixed))

@@ -35,6 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ftsizing.io.variables import (
+    CONTROL_SURFACE_PANEL,
+    HORIZONTAL_TAIL,
+    LIFTING_SURFACE_PREFIX,
+    TAIL_EFFICIENCY,
+    VERTICAL_TAIL,
+    WING,
+)
 from ftsizing.model.estimation import (
     flap_drag_secant,
     flap_effectiveness,
@@ -45,7 +53,7 @@ from ftsizing.model.estimation import (
 
 __all__ = [
     "PANEL_PREFIX",
-    "SIZING_FAMILY",
+    "SIZING_GROUP",
     "SURFACE_PANEL",
     "Panel",
     "build_panel",
@@ -59,20 +67,13 @@ __all__ = [
     "surface_prefix",
 ]
 
-_WING, _HT, _VT = "data:geometry:wing", "data:geometry:tail:horizontal", "data:geometry:tail:vertical"
+_WING, _HT, _VT = WING, HORIZONTAL_TAIL, VERTICAL_TAIL
 #: lifting surface -> the prefix of its inputs
-PANEL_PREFIX = {"wing": _WING, "horizontal_tail": _HT, "vertical_tail": _VT}
+PANEL_PREFIX = LIFTING_SURFACE_PREFIX
 #: control-surface type -> the lifting surface that carries it
-SURFACE_PANEL = {
-    "aileron": "wing",
-    "elevon": "wing",
-    "flaperon": "wing",
-    "elevator": "horizontal_tail",
-    "ruddervator": "horizontal_tail",
-    "rudder": "vertical_tail",
-}
-#: lifting surface -> the MDAO sizing family of its control surfaces (``mdao.families``)
-SIZING_FAMILY = {"wing": "aileron", "horizontal_tail": "elevator", "vertical_tail": "rudder"}
+SURFACE_PANEL = CONTROL_SURFACE_PANEL
+#: lifting surface -> the effector group of its control surfaces (``mdao.effector_groups``)
+SIZING_GROUP = {"wing": "aileron", "horizontal_tail": "elevator", "vertical_tail": "rudder"}
 #: side -> sign of y
 _SIDE = {"right": 1.0, "left": -1.0}
 
@@ -229,7 +230,7 @@ def build_panel(name: str, values: dict, layout: dict) -> Panel:
     """
     p = PANEL_PREFIX[name]
     span, area, taper = values[f"{p}:span"], values[f"{p}:surface"], values[f"{p}:lambda"]
-    arm, eta = values.get(f"{p}:arm"), values.get("data:aerodynamics:tail:efficiency")
+    arm, eta = values.get(f"{p}:arm"), values.get(TAIL_EFFICIENCY)
     if name == "wing":
         slope = lift_curve_slope(span**2 / area)
         ac_x = 0.0 if arm is None else -arm
@@ -359,14 +360,14 @@ def column(s, panel, v, q):
 
 
 def surface_basis(s, area) -> dict:
-    """A surface's ``basis``: its area and its sizing family (``type``: the MDAO family).
+    """A surface's ``basis``: its area and its sizing effector group (``type``: the MDAO effector group).
 
-    A type other than its panel's family (an elevon is sized with the wing's
+    A type other than its panel's effector group (an elevon is sized with the wing's
     surfaces, ``aileron``) keeps its own name under ``surface_type``.
     """
-    family = SIZING_FAMILY[SURFACE_PANEL[s.type]]
-    basis = {"area_m2": float(area), "type": family}
-    if s.type != family:
+    group = SIZING_GROUP[SURFACE_PANEL[s.type]]
+    basis = {"area_m2": float(area), "type": group}
+    if s.type != group:
         basis["surface_type"] = s.type
     return basis
 

@@ -22,12 +22,13 @@ span fraction η of a panel: c(η) = c_r (1 − (1 − λ) η), c_r = 2 S_panel 
 from __future__ import annotations
 
 from ftsizing.io.errors import InputError
+from ftsizing.io.variables import WING
 from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.aero.geometry import AeroGeometry, ControlSurface, LiftingSurface, Section
 
 __all__ = ["geometry_from_inputs"]
 
-_WING = "data:geometry:wing"
+_WING = WING
 #: panel -> (name of its vortex-lattice chains, AVL component of a mirrored pair, strips)
 _CHAINS = {"wing": ("wing", 1, 24), "horizontal_tail": ("htail", 2, 12), "vertical_tail": ("fin", None, 12)}
 
