@@ -29,7 +29,8 @@ import yaml
 import ftsizing as fts
 from ftsizing.controllability.indices.required_set import axis_margins, required_set_index
 from ftsizing.io.resources import find_resource
-from ftsizing.model.required_sets import ACCELERATION_UNITS, TEMPLATES
+from ftsizing.io.units import ACCELERATION_UNITS
+from ftsizing.model.required_sets import TEMPLATES
 
 #: The physical required set of the hybrid in cruise (item 3 of the module docstring).
 PHYSICAL = {"template": "fixed_wing_cruise", "accelerations": {"X": 0.981}}

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 
 __all__ = [
+    "ACCELERATION_UNITS",
     "AXIS_UNITS",
     "CSV_SUFFIX",
     "EFFECTOR_SI_UNITS",
@@ -76,6 +77,8 @@ EFFECTOR_UNIT_WORDS = {"-": "a dimensionless setting", "N": "thrusts in N", "rpm
 
 #: Axis of the effort -> its unit (forces on X Y Z, moments on L M N).
 AXIS_UNITS = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
+#: An axis of the effort -> the unit of the acceleration it gives (required sets).
+ACCELERATION_UNITS = {"X": "m/s²", "Y": "m/s²", "Z": "m/s²", "L": "rad/s²", "M": "rad/s²", "N": "rad/s²"}
 
 #: A unit -> the suffix of a CSV header (``_<suffix>``); dimensionless quantities take none.
 CSV_SUFFIX = {

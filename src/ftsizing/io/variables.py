@@ -419,6 +419,8 @@ TAILS_AREAL_DENSITY = _var(
 FT_MULTIROTOR = "data:fault_tolerance:multirotor:hover"
 #: Prefix of the variables ftsizing adds to a FAST-UAV hybrid design.
 FT_HYBRID = "data:fault_tolerance:hybrid"
+#: Prefix of the variables ftsizing adds to a FAST-UAV fixed-wing design.
+FT_FIXEDWING = "data:fault_tolerance:fixedwing"
 MULTIROTOR_SPIN = _var(f"{FT_MULTIROTOR}:propeller:spin", None, "spin direction (+1 or -1) of each rotor")
 MULTIROTOR_ALPHA = _var(f"{FT_MULTIROTOR}:requirement:alpha", None, "authority requirement alpha (eq 51)")
 HYBRID_ALPHA = _var(f"{FT_HYBRID}:requirement:alpha", None, "authority requirement alpha (eq 51)")

@@ -46,6 +46,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import FieldError, StrictModel
+from ftsizing.io.units import AXIS_UNITS
 
 __all__ = [
     "AXIS_UNITS",
@@ -60,10 +61,6 @@ __all__ = [
 
 _AXES = ("X", "Y", "Z", "L", "M", "N")
 _FORCE = ("X", "Y", "Z")
-#: The unit of an effort increment per axis.
-AXIS_UNITS = {"X": "N", "Y": "N", "Z": "N", "L": "N·m", "M": "N·m", "N": "N·m"}
-#: The unit of an acceleration per axis.
-ACCELERATION_UNITS = {"X": "m/s²", "Y": "m/s²", "Z": "m/s²", "L": "rad/s²", "M": "rad/s²", "N": "rad/s²"}
 
 
 class _Extent(StrictModel):

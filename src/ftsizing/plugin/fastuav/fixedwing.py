@@ -43,6 +43,8 @@ import openmdao.api as om
 
 from ftsizing.controllability.indices import index_names
 from ftsizing.io.errors import InputError
+from ftsizing.io.units import si_units
+from ftsizing.io.variables import FT_FIXEDWING, INERTIA
 from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.design_inputs import VARIABLES
 from ftsizing.model.failures import FailureCase
@@ -76,7 +78,7 @@ __all__ = [
 ]
 
 #: Prefix of the variables ftsizing adds to a FAST-UAV fixed-wing design.
-FT = "data:fault_tolerance:fixedwing"
+FT = FT_FIXEDWING
 #: The cruise box's names (the hybrid's) → this block's, every name the block adds.
 NAMES = {
     HYBRID_ALPHA: f"{FT}:requirement:alpha",
@@ -95,7 +97,6 @@ NAMES = {
 }
 #: The block in a FAST-UAV fixed-wing configuration's ``model:`` (at the end).
 SYSTEM = {"fault_tolerance": {"id": "ftsizing.fastuav.fixedwing_fault_tolerance"}}
-_SI = {"length": "m", "area": "m**2", "mass": "kg", "force": "N", "dimensionless": "-", "inertia": "kg*m**2"}
 
 
 def lock_names(lock_deg: float = 25.0) -> list[str]:
@@ -126,7 +127,7 @@ def fixedwing_configuration(lock_deg: float = 25.0):
         f"{PUSHER_PROPELLER}:torque_to_thrust": 0.05,
         **SURFACE_DEFAULTS,
         # the authority indices do not use the inertia (only the rank test's A would)
-        **{f"data:weight:inertia:{k}": 1.0 for k in ("Ixx", "Iyy", "Izz")},
+        **{INERTIA[k]: 1.0 for k in ("Ixx", "Iyy", "Izz")},
     }
     surfaces = [
         {"name": n, "type": t, **({"side": side} if side else {}), "limits_deg": [-lock_deg, lock_deg]}
@@ -135,7 +136,7 @@ def fixedwing_configuration(lock_deg: float = 25.0):
     data = {
         "configuration": "fixed_wing",
         "name": "fastuav_fixedwing_block",
-        "inputs": {k: {"value": v, "units": _SI[VARIABLES[k][0]]} for k, v in unit.items()},
+        "inputs": {k: {"value": v, "units": si_units(VARIABLES[k][0]) or "-"} for k, v in unit.items()},
         "surfaces": surfaces,
         "rotors": [{"name": "pusher", "role": "forward", "spin": 1}],
         "conditions": [{"name": "cruise", "speed_m_s": 16.0}],
