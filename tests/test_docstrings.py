@@ -306,3 +306,186 @@ def test_sections_parse_numpydoc_headings():
     assert list(sections(doc)) == ["Parameters", "Returns"]
     assert documented_parameters(doc) == ["x", "y"]
     assert documented_parameters("No sections at all.") == []
+
+
+# References and Examples: every public function and class cites its source and shows its use.
+
+import doctest  # noqa: E402
+
+
+def _public_objects():
+    """(name, object) of every function and class in ``ftsizing.__all__`` (data such as INDICES left out)."""
+    out = []
+    for name in ftsizing.__all__:
+        obj = getattr(ftsizing, name)
+        if inspect.isclass(obj) or inspect.isfunction(obj):
+            out.append((name, obj))
+    return out
+
+
+OBJECTS = _public_objects()
+
+
+def missing_sections(obj) -> list[str]:
+    """The numpydoc sections a public function or class lacks.
+
+    A function needs Parameters (when it takes any), Returns (when it returns a value),
+    References (the paper and the equation) and Examples; a class needs Parameters or
+    Attributes (what it is made of; not an exception that only names a kind of error),
+    References and Examples. Examples must hold a doctest.
+
+    Parameters
+    ----------
+    obj : function or class
+
+    Returns
+    -------
+    list of str
+        The missing section titles, in numpydoc order; ``"Examples (no >>> line)"`` when the
+        section is there without a doctest.
+    """
+    heads = sections(obj.__doc__)
+    missing = []
+    if inspect.isclass(obj):
+        exception_alone = issubclass(obj, BaseException) and "__init__" not in vars(obj)
+        if not exception_alone and not {"Parameters", "Attributes"} & heads.keys():
+            missing.append("Parameters or Attributes")
+    else:
+        if signature_parameters(obj) and "Parameters" not in heads:
+            missing.append("Parameters")
+        if returns_value(obj) and not {"Returns", "Yields"} & heads.keys():
+            missing.append("Returns")
+    missing += [title for title in ("References", "Examples") if title not in heads]
+    if "Examples" in heads and ">>>" not in heads["Examples"]:
+        missing.append("Examples (no >>> line)")
+    return missing
+
+
+@pytest.mark.parametrize(("name", "obj"), OBJECTS, ids=[n for n, _ in OBJECTS])
+def test_public_object_cites_its_source_and_shows_its_use(name, obj):
+    assert missing_sections(obj) == [], f"{name}: missing {', '.join(missing_sections(obj))}"
+
+
+def _example_free(a):
+    """Twice ``a``.
+
+    Parameters
+    ----------
+    a : float
+
+    Returns
+    -------
+    float
+
+    References
+    ----------
+    The sizing paper, eq 1.
+    """
+    return 2 * a
+
+
+class _Unsourced:
+    """A class with its attributes and an example, but no reference.
+
+    Attributes
+    ----------
+    x : float
+
+    Examples
+    --------
+    >>> _Unsourced().x
+    1.0
+    """
+
+    x = 1.0
+
+
+def _prose_example(a):
+    """Twice ``a``.
+
+    Parameters
+    ----------
+    a : float
+
+    Returns
+    -------
+    float
+
+    References
+    ----------
+    The sizing paper, eq 1.
+
+    Examples
+    --------
+    Call it with a number.
+    """
+    return 2 * a
+
+
+@pytest.mark.parametrize(
+    ("obj", "expected"),
+    [
+        (_example_free, ["Examples"]),
+        (_Unsourced, ["References"]),
+        (_prose_example, ["Examples (no >>> line)"]),
+        (_undocumented, ["References", "Examples"]),
+    ],
+)
+def test_the_section_check_catches_planted_gaps(obj, expected):
+    assert missing_sections(obj) == expected
+
+
+#: Two of the flags of ``doctest_optionflags`` (pyproject.toml; NUMBER is pytest's own).
+FLAGS = doctest.NORMALIZE_WHITESPACE | doctest.ELLIPSIS
+
+
+def run_examples(obj, name: str) -> doctest.TestResults:
+    """Run the doctest of one object's own docstring (not its methods'), in a fresh namespace.
+
+    Parameters
+    ----------
+    obj : function or class
+    name : str
+        The name reported.
+
+    Returns
+    -------
+    doctest.TestResults
+        ``(failed, attempted)``.
+    """
+    test = doctest.DocTestParser().get_doctest(obj.__doc__ or "", {"fts": ftsizing}, name, None, 0)
+    runner = doctest.DocTestRunner(optionflags=FLAGS)
+    runner.run(test, out=_collect.append)
+    return runner.summarize(verbose=False)
+
+
+_collect: list[str] = []
+
+
+@pytest.mark.parametrize(("name", "obj"), OBJECTS, ids=[n for n, _ in OBJECTS])
+def test_public_examples_run(name, obj):
+    """Each public object's Examples run and give what they show (``fts`` is ``ftsizing``)."""
+    _collect.clear()
+    failed, attempted = run_examples(obj, name)
+    assert attempted > 0, f"{name}: no doctest"
+    assert failed == 0, "".join(_collect)
+
+
+def test_the_example_runner_catches_a_wrong_output():
+    def wrong():
+        """Examples
+        --------
+        >>> 1 + 1
+        3
+        """
+
+    def right():
+        """Examples
+        --------
+        >>> B, zero = [[1.0, 0.0], [0.0, 1.0]], [[0.0, 0.0], [0.0, 0.0]]
+        >>> round(fts.xacai(B, zero, [-1, -1], [1, 1], [0.5, 0]).value, 3)
+        0.5
+        """
+
+    assert run_examples(wrong, "wrong").failed == 1
+    assert run_examples(right, "right") == (0, 2)

@@ -173,6 +173,18 @@ class Zonotope:
         ``G = B diag(upper - lower)``; Φ = {c + G ξ : ξ ∈ [-½, ½]^m}.
     dim : int
         Dimension of the affine hull, rank(B).
+
+    References
+    ----------
+    Asper & Woolsey 2025, the allocation paper, section 4.3 (the attainable force and moment set);
+    Durham, Bordignon and Beck, *Aircraft Control Allocation*, Wiley 2017 (the attainable moment set).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> phi = fts.Zonotope([[1.0, 0.0], [0.0, 1.0]], [-1, -1], [1, 1])
+    >>> phi.volume  # the square [-1, 1]^2
+    4.0
     """
 
     def __init__(self, B, lower, upper, *, tol: float = TOL):

@@ -300,6 +300,18 @@ def coverage(
     -------
     float
         On Φ's affine hull when Φ is flat; NaN when Φ is a point.
+
+    References
+    ----------
+    Asper & Woolsey 2025, the allocation paper, section 5 (the share of the AFMS an allocator
+    reproduces).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> B = [[1.0, 1.0, 0.0], [0.0, 1.0, 1.0]]
+    >>> round(fts.coverage(B, [-1, -1, -1], [1, 1, 1], "pseudoinverse", method="exact"), 3)
+    0.75
     """
     return coverage_details(B, lower, upper, allocator, method, **kwargs).fraction
 

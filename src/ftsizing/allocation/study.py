@@ -294,6 +294,31 @@ def evaluate_allocators(
     ResultTable
         One row per (speed, case, axes, allocator): coverage (paper, exact,
         standard error), dimension of Φ, effort, timing; ``to_json()``/``to_csv()``.
+
+    References
+    ----------
+    Asper & Woolsey 2025, the allocation paper, sections 4-5: coverage, effort and time of seven
+    allocators over the NASA Lift+Cruise's transition envelope, nominal and with faults.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from importlib.resources import files
+    >>> from pathlib import Path
+    >>> import yaml
+    >>> import ftsizing as fts
+    >>> spec = yaml.safe_load((files("ftsizing._scenarios") / "paper_lpc_envelope.yaml").read_text())
+    >>> spec["failures"] = []  # nominal only, one speed, one allocator, few samples
+    >>> del spec["evaluation"]["figures"]
+    >>> spec["evaluation"].update(speeds_m_s=[30.8667], allocators=["pseudoinverse"], workers=1)
+    >>> spec["evaluation"]["allocator_options"] = {}
+    >>> spec["evaluation"].update(effort={"samples": 20}, timing={"solves": 2})
+    >>> spec["evaluation"]["coverage"].update(candidates=50, directions=20)
+    >>> path = Path(tempfile.mkdtemp()) / "lpc_one_speed.yaml"
+    >>> _ = path.write_text(yaml.safe_dump(spec))
+    >>> table = fts.evaluate_allocators(path)
+    >>> sorted({(row["allocator"], row["axes"]) for row in table.rows})
+    [('pseudoinverse', 'lateral'), ('pseudoinverse', 'longitudinal')]
     """
     cfg = load_evaluation(study)
     workers = workers or cfg.settings.workers

@@ -139,6 +139,18 @@ class Assessment:
     index_value, max_index : float or None
         With an index that has no result fields of its own (a registered index
         other than xacai and exact): its value as sized and its maximum over K.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 32 and 43 and the verdict of Tables 3 and 4.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> res = fts.assess(veh, "tau2:loss")
+    >>> type(res).__name__, res.controllable, res.rank_full
+    ('Assessment', True, True)
     """
 
     vehicle: str
@@ -394,6 +406,19 @@ def assess(
     Assessment
         The as-sized index, its maximum within the caps, the binding subset, the rank
         test and the verdict (of the worst variant for a symbolic lock).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 43 (XACAI), eq 32 (rank test) and the verdict of Tables 3
+    and 4: rank full and the largest XACAI with 1 <= K <= K_cap at least alpha_min * rho_ref (eq 51).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> res = fts.assess(veh, "rho1:lock@+25deg, tau2:loss", k_cap=3, alpha_min=0.25, rho_ref=1.765)
+    >>> res.controllable, round(res.xacai, 3), res.binding
+    (True, 1.898, ('eta1', 'eta2', 'tau_p'))
     """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
@@ -479,6 +504,18 @@ def run_assessment(study: Scenario, *, progress: bool = False, index: str | None
     -------
     ResultTable
         One row per (entry, vehicle[, condition]), with ρ_ref and the requirement in its metadata.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, Tables 3 and 4 (``paper_loss_of_effectiveness``,
+    ``paper_lock_in_place``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> table = fts.run_assessment(fts.load_scenario("paper_lock_in_place"))
+    >>> len(table.rows), sorted(table.rows[0])[:3]
+    (30, ['K_authority', 'binding', 'controllable'])
     """
     index = study_index(study, index).name
     if getattr(study, "conditions", ()):

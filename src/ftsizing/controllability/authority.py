@@ -206,6 +206,19 @@ def xacai(
     distances, subset by subset, to 1e-10 of the generator scale
     (tests/test_xacai_kernel.py); it answers for more axes and for null spaces of
     dimension ≥ 3, and gives ``max_xacai`` and sizing their K-independent geometry.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 38-43 (the XACAI), then eq 31 (the minimum over the
+    subsets); Du et al. 2015 for the ACAI it extends (eq 23-31).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> ref = veh.without(["tau1", "tau2", "tau3", "tau4"])  # the paper's reference effectors
+    >>> round(fts.xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0).value, 3)  # Table 5's rho_ref
+    1.765
     """
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
@@ -407,6 +420,13 @@ def acai(
     .. [1] G.-X. Du, Q. Quan, B. Yang, K.-Y. Cai, "Controllability analysis for
        multirotor helicopter rotor degradation and failure", Journal of Guidance,
        Control, and Dynamics 38(5), 978-985, 2015. https://doi.org/10.2514/1.G000731
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> B = [[1.0, 0.0], [0.0, 1.0]]  # two effectors, two axes
+    >>> fts.acai(B, [-1, -1], [1, 1], [0.5, 0.0]).value  # u0 half-way to the X face
+    0.5
     """
     B = as_matrix(B, "B")
     return xacai(B, np.zeros_like(B), lower, upper, u0, degenerate=degenerate)

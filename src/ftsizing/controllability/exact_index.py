@@ -252,6 +252,19 @@ def exact_index(
     -----
     See the module docstring for the algorithm and its proof. The first call in
     a fresh environment compiles the kernel (numba, cached on disk).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 33 and 40 (the effort model) and eq 23 (the index as a
+    distance to the boundary); the derivation is the site's Theory page on the exact index.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> B = [[1.0, 0.0], [0.0, 1.0]]
+    >>> r = fts.exact_index(B, None, [-1, -1], [1, 1], [0.5, 0.0])
+    >>> r.value, r.exact
+    (0.5, True)
     """
     Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
     if not rtol >= 0:
@@ -386,6 +399,18 @@ def max_exact_index(
     ------
     InputError
         A resizable column whose range excludes 0 (field ``frozen``).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 49-51 with the exact index of eq 33 in place of the XACAI.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> B = [[1.0, 0.0], [0.0, 1.0]]
+    >>> best = fts.max_exact_index(B, None, [-1, -1], [1, 1], [0.5, 0.0], k_cap=2.0)
+    >>> best.value, best.K.tolist()  # the maximum is at the caps
+    (1.5, [2.0, 2.0])
     """
     Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
     m = Bl.shape[1]

@@ -102,6 +102,20 @@ def max_xacai(
     -------
     MaxAuthority
         The largest XACAI, the maximising K and the LP iterations used.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper: the verdict of Tables 3 and 4 (the largest XACAI, eq 43,
+    reachable with the sizing factors of eq 49-50 within K_cap).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> ref = veh.without(["tau1", "tau2", "tau3", "tau4"])
+    >>> best = fts.max_xacai(ref.Bl, ref.Bnl, ref.lower, ref.upper, ref.u0, k_cap=2.0)
+    >>> round(best.value, 3), best.status
+    (2.36, 'optimal')
     """
     Bl, Bnl, lower, upper, u0 = check_problem(Bl, Bnl, lower, upper, u0)
     problem, s = _balanced_if_extreme(Bl, Bnl, lower, upper, u0)

@@ -60,6 +60,19 @@ def pbh_rank(A: ArrayLike, B: ArrayLike, *, tol: float = 1e-8) -> RankTest:
     -------
     RankTest
         Whether the rank is full at every eigenvalue, and the margin.
+
+    References
+    ----------
+    Hautus, M. L. J., "Controllability and observability conditions of linear autonomous systems", 1969;
+    Pollet et al. 2023, the sizing paper, eq 32 (full rank of the controllability matrix).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> A = [[0.0, 1.0], [0.0, 0.0]]  # a double integrator
+    >>> test = fts.pbh_rank(A, [[0.0], [1.0]])
+    >>> test.full, test.rank
+    (True, 2)
     """
     A = as_matrix(A, "A")
     nx = A.shape[0]

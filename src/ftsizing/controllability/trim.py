@@ -130,6 +130,17 @@ def trim(
     -------
     TrimResult
         The inputs δ of the best pattern, its solver result and objective.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 48 (the regularised allocation with the even terms).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> B, zero = [[1.0, 0.0], [0.0, 1.0]], [[0.0, 0.0], [0.0, 0.0]]
+    >>> fts.trim(B, zero, [-1, -1], [1, 1], [0.5, 0.2]).delta.round(3).tolist()
+    [0.5, 0.2]
     """
     Bl, Bnl, lower, upper, u = check_problem(Bl, Bnl, lower, upper, u)
     if not np.isfinite(lam) or lam < 0:
@@ -253,6 +264,18 @@ def trim_case(
     -------
     TrimResult
         ``delta`` over all m effectors (locked at their positions, lost at zero).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 48 on the failure-revised model of eq 14-16.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> trim = fts.trim_case(veh, "tau2:loss")
+    >>> trim.residual < 1e-5
+    True
     """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)

@@ -71,6 +71,17 @@ class SimulationResult:
         Against the bounds.
     effectors : tuple of str
         Effector names, the columns of ``positions``.
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation (the metrics of a failure transient).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> run = fts.simulate_many(fts.load_vehicle("fixed_wing_ultrastick25e"), [""], latency=0.1)[0]
+    >>> isinstance(run, fts.SimulationResult), run.states.shape[0] == run.times.shape[0]
+    (True, True)
     """
 
     failures: TimedFailureCase
@@ -172,6 +183,19 @@ def simulate_many(
     InputError
         A malformed failure, an onset at or after the end of the run, a latency longer
         than the run, an unknown allocator.
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation for the failure types; the sizing paper (Pollet
+    et al. 2023), eq 12, for the linear model flown.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("fixed_wing_ultrastick25e")
+    >>> runs = fts.simulate_many(veh, ["", "rho1:runaway@max t=0.5"], latency=0.1)
+    >>> [run.verdict.passed for run in runs]
+    [True, False]
     """
     _check_times(duration, dt, source)
     alloc = get_allocator(allocator)
@@ -273,5 +297,18 @@ def simulate(vehicle: Vehicle, failures: str | TimedFailureCase = "", **options:
     ------
     InputError
         As :func:`simulate_many`.
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation for the failure types and actuator models; the
+    sizing paper (Pollet et al. 2023), eq 12, for the linear model flown.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("fixed_wing_ultrastick25e")
+    >>> run = fts.simulate(veh, "rho1:runaway@max t=0.5", latency=0.1, allocator="wls_active_set")
+    >>> float(run.times[0]), run.verdict.passed
+    (0.0, False)
     """
     return simulate_many(vehicle, [failures], **options)[0]

@@ -22,6 +22,20 @@ class InputError(ValueError):
         The file (or other origin) the input came from.
     field : str, optional
         The field inside that source, e.g. ``effectors[2].limits_deg``.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper and Asper & Woolsey 2025, the allocation paper define the
+    inputs (units and sign conventions: the File formats page).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> try:
+    ...     fts.load_vehicle("no_such_model")
+    ... except fts.InputError as error:
+    ...     print(str(error).split(";")[0])
+    no_such_model: unknown model 'no_such_model'
     """
 
     def __init__(self, message: str, *, source: str | None = None, field: str | None = None):
@@ -64,4 +78,15 @@ def _one_line(text: str) -> str:
 
 
 class InfeasibleError(RuntimeError):
-    """A well-formed request that has no solution (e.g. no sizing within the caps)."""
+    """A well-formed request that has no solution (e.g. no sizing within the caps).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 50-52 (a requirement no K within the caps meets).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> issubclass(fts.InfeasibleError, Exception)
+    True
+    """

@@ -56,6 +56,17 @@ class EffectorDynamics:
         Transport delay of the command, s (0: none).
     spin_up, spin_down : float or None
         Rotors: the lag's time constant when speeding up or slowing down, s.
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation: the actuator models (rate limit, first- or
+    second-order lag, delay) whose parameters this record holds.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> fts.EffectorDynamics(rate_limit=1.0).delay
+    0.0
     """
 
     rate_limit: float | None = None

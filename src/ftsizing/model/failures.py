@@ -70,6 +70,17 @@ class EffectorFailure:
     angle : bool
         The position was written as an angle (``deg`` or ``rad``): only an effector
         whose limits are angles may take it (:meth:`FailureCase.check`).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 13 (eta_i of a loss of effectiveness) and eq 16 (delta'_0
+    of a lock-in-place).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> str(fts.EffectorFailure("rho1", "loss"))
+    'rho1:loss'
     """
 
     effector: str
@@ -172,7 +183,25 @@ class FailedSystem:
 
 @dataclass(frozen=True)
 class FailureCase:
-    """A set of simultaneous effector failures (empty: nominal)."""
+    """A set of simultaneous effector failures (empty: nominal).
+
+    Attributes
+    ----------
+    failures : tuple of EffectorFailure
+        The failed effectors, one record each (``FailureCase.parse`` reads the string form).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 13-18 (loss of effectiveness and lock-in-place: H, B'_f,
+    u'_0 and A').
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> case = fts.FailureCase.parse("rho1:lock@+25deg, tau2:loss")
+    >>> str(case), len(case.failures)
+    ('rho1:lock@+25deg, tau2:loss', 2)
+    """
 
     failures: tuple[EffectorFailure, ...] = ()
 
@@ -568,6 +597,18 @@ def enumerate_cases(
     -------
     list of FailureCase
         By order, then by combination in vehicle order.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, Tables 3 and 4 (every single and double failure of the
+    surfaces).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> [str(c) for c in fts.enumerate_cases(veh, orders=[1], effectors=["rho1", "rho2"])]
+    ['rho1:loss', 'rho2:loss']
     """
     bad_modes = sorted(set(modes) - {"loss", "lock"})
     if bad_modes:

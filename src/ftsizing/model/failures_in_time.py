@@ -89,6 +89,18 @@ class TimedFailure:
         ``rate``: the new rate limit, SI per second.
     angle : bool
         The values were written as angles (``deg`` or ``rad``): surfaces only.
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation, its failure types (hold, runaway, lock, loss,
+    reduced limits, reversal) with onset and end.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> failure = fts.TimedFailureCase.parse("rho1:runaway@max t=0.5").failures[0]
+    >>> failure.effector, failure.type, failure.onset
+    ('rho1', 'runaway', 0.5)
     """
 
     effector: str
@@ -348,6 +360,17 @@ class TimedFailureCase:
     Attributes
     ----------
     failures : tuple of TimedFailure
+
+    References
+    ----------
+    NASA's Generic Urban Air Mobility (GUAM) simulation, its failure types with onset and end.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> case = fts.TimedFailureCase.parse("rho1:runaway@max t=0.5, rho2:hold t=1")
+    >>> [(f.effector, f.type, f.onset) for f in case.failures]
+    [('rho1', 'runaway', 0.5), ('rho2', 'hold', 1.0)]
     """
 
     failures: tuple[TimedFailure, ...] = ()

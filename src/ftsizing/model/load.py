@@ -33,6 +33,19 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle | ScheduledVehicle:
     ------
     InputError
         Naming the file, the field and what was expected.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 33-43 (the effectiveness the model files give or the
+    configurations estimate); Asper & Woolsey 2025, the allocation paper, the NASA Lift+Cruise of its
+    study (``nasa_lpc``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> veh.name, veh.m, veh.authority_axes
+    ('hybrid_fw_vtol', 10, ('X', 'L', 'M', 'N'))
     """
     path = find_resource(name_or_path, "models")
     data = read_yaml(path)

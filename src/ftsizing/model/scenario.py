@@ -231,6 +231,18 @@ class Scenario:
     aliases : dict of str to str
         How the file wrote each vehicle (a bundled name or a path) -> the model's ``name``:
         sections may name a vehicle either way.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, the requirement of eq 51 (``alpha_min``, ``k_cap``) and the
+    studies of Tables 3-5.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> scenario = fts.load_scenario("paper_lock_in_place")
+    >>> isinstance(scenario, fts.Scenario), sorted(scenario.vehicles)
+    (True, ['fixed_wing_ultrastick25e', 'hybrid_fw_vtol'])
     """
 
     name: str

@@ -115,6 +115,19 @@ class Effector:
     dynamics : EffectorDynamics
         Rate limit, lag and delay of the effector (default: ideal), read by the
         closed loop of :mod:`ftsizing.dynamics` only.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 33 (the linear and even terms of each effector's column)
+    and eq 34-37.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> aileron = veh.effector("rho1")
+    >>> aileron.kind, round(aileron.upper, 4)  # limits in SI: +25 deg
+    ('surface', 0.4363)
     """
 
     name: str
@@ -200,7 +213,30 @@ def _from_si(value: float, unit: str) -> float:
 
 @dataclass(frozen=True)
 class FlightCondition:
-    """Reference flight condition (steady, straight, level; eq 6)."""
+    """Reference flight condition (steady, straight, level; eq 6).
+
+    Attributes
+    ----------
+    u_b0 : float
+        Airspeed along the body x axis, m/s (0: hover).
+    air_density : float
+        kg/m^3.
+    theta0 : float
+        Pitch angle of the trim, rad.
+    g : float
+        Gravity, m/s^2.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 6 (the steady, straight and level reference) and eq 10
+    (``u_b0``, ``theta0``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> fts.FlightCondition(u_b0=16.0).air_density
+    1.225
+    """
 
     u_b0: float
     air_density: float = 1.225
@@ -215,6 +251,44 @@ class Vehicle:
     Build it with :func:`load_vehicle`. All arrays are SI. Use :meth:`subset`,
     :meth:`scaled` and :meth:`with_u0` to derive variants; the vehicle itself is
     immutable.
+
+    Attributes
+    ----------
+    name : str
+        The name scenarios and results know the vehicle by.
+    effectors : tuple of Effector
+        In the order of B's columns.
+    mass : float
+        kg.
+    inertia : (3, 3) ndarray
+        About the body axes, kg m^2.
+    flight : FlightCondition
+        The reference condition of the linear model.
+    A : (9, 9) ndarray
+        State matrix, states u v w p q r phi theta psi (eq 10).
+    authority_axes : tuple of str
+        The axes (of X Y Z L M N) the authority index is measured on.
+    u0_full : (6,) ndarray
+        The effort to hold on all six axes (u0 is its authority-axes part).
+    description, source : str
+        What the model is and where its numbers come from.
+    extras : dict
+        Further fields of the model file.
+    design : Configuration or None
+        The configuration the vehicle was estimated from (None: given by its derivatives).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 10-12 (the linear model) and eq 40 (``Bl``, ``Bnl``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> veh.Bl.shape, veh.names[:3]
+    ((4, 10), ('rho1', 'rho2', 'eta1'))
+    >>> veh.without(["tau1", "tau2", "tau3", "tau4"]).m
+    6
     """
 
     name: str

@@ -59,6 +59,18 @@ def size(
     Returns
     -------
     SizingStudy or ConditionSizingStudy
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 52 per failure and requirement case, and eq 53 (K_max);
+    Table 5.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> study = fts.size(fts.load_scenario("paper_sizing"))
+    >>> len(study.cases), round(study.cases[0].kmax["tau1"], 3)  # Table 5, alpha = 1
+    (4, 1.881)
     """
     if getattr(study, "conditions", ()):
         return size_conditions(study, cases=cases, progress=progress, index=index)

@@ -124,6 +124,17 @@ class SizingResult:
     authority_bracket : tuple of float
         An index with certified bounds (``index='exact'``): the bracket of
         ``authority``; () otherwise.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 52 (K, delta_0 and the objective's three terms).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> res = fts.size_case("hybrid_fw_vtol", "tau2:loss", alpha=0.25, rho_ref=1.765)
+    >>> isinstance(res, fts.SizingResult), sorted(res.terms)
+    (True, ['allocation', 'energy', 'sizing'])
     """
 
     failure: FailureCase
@@ -577,6 +588,18 @@ def size_case(
     hold the ball within the caps", not a proof that none exists.
     For r ≤ 0 (α = 0) the per-branch rows are not an inclusion argument; the
     exact verification still decides the status. Cost: 2^s solves of eq 52.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 49-52 (the sizing control allocation), solved exactly: one
+    convex QP per sign pattern of delta instead of the paper's multi-start trust-region solve.
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> res = fts.size_case("hybrid_fw_vtol", "rho1:lock@+25deg", alpha=0.25, rho_ref=1.765)
+    >>> res.status, res.xacai >= res.required
+    ('optimal', True)
     """
     t0 = time.perf_counter()
     lam, eps = check_weights(lam, eps, mode)

@@ -101,6 +101,19 @@ def reference_index(
     InputError
         An unknown index, neither vehicle nor value, a value for another index, or
         a refused value.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 51 (rho(u_0, dOmega), the nominal index that alpha scales)
+    and Table 5 (rho_ref = 1.765 without the VTOL rotors).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> ref = veh.without(["tau1", "tau2", "tau3", "tau4"])
+    >>> round(fts.reference_index(ref, None, "xacai"), 3)
+    1.765
     """
     rec = get_index(index, source=source)
     if refuse not in REFUSE:

@@ -125,6 +125,18 @@ class IndexDefinition:
         with K like the sized model's; the requirement is met when the ball lies in
         one of them (eq 52 is solved per model and the best kept: a disjunctive
         inner approximation when there are several, :func:`ftsizing.size_case`).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 43 (XACAI) and eq 23 (the index as a distance); Du et al.
+    2015, eq 23-31 (ACAI).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> record = fts.INDICES["xacai"]
+    >>> isinstance(record, fts.IndexDefinition), record.label, record.maximum is not None
+    (True, 'XACAI', True)
     """
 
     name: str
@@ -239,6 +251,23 @@ def register_index(record: IndexDefinition, *, replace: bool = False) -> IndexDe
     InputError
         ``record`` is not an :class:`IndexDefinition`, or its name is taken and
         ``replace`` is false.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 51 (the requirement any registered index is held to).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ftsizing as fts
+    >>> def evaluate(Bl, Bnl, lower, upper, u0, *, degenerate="min"):
+    ...     return fts.acai(np.add(Bl, Bnl), lower, upper, u0, degenerate=degenerate)
+    >>> record = fts.IndexDefinition(
+    ...     name="linearised_acai", label="ACAI of Bl + Bnl", description="example", evaluate=evaluate
+    ... )
+    >>> fts.register_index(record).name in fts.INDICES
+    True
+    >>> del fts.INDICES["linearised_acai"]
     """
     if not isinstance(record, IndexDefinition):
         raise InputError(f"expected an IndexDefinition, got {type(record).__name__}", field="index")
@@ -295,6 +324,17 @@ def get_index(
     InputError
         Unknown name (the message lists the known ones), or a record without a
         needed capability (the message lists the indices that have it).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 43 (``xacai``); Du et al. 2015, eq 23-31 (``acai``); eq 33
+    (``exact``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> fts.get_index("xacai").label, sorted(fts.INDICES)
+    ('XACAI', ['acai', 'exact', 'xacai'])
     """
     needs = tuple(needs)
     rec = name if isinstance(name, IndexDefinition) else INDICES.get(name) if isinstance(name, str) else None

@@ -74,5 +74,17 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     ------
     InputError
         A malformed file, or an index name that is not registered (file and field named).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, the studies of Tables 3-5 and the case study (``paper_*``
+    scenarios); Asper & Woolsey 2025, the allocation paper, its envelope study (``paper_lpc_envelope``).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> scenario = fts.load_scenario("paper_lock_in_place")
+    >>> scenario.name, scenario.k_cap, scenario.alpha_min
+    ('paper_lock_in_place', 3.0, 0.25)
     """
     return check_scenario_indices(load_unchecked(name_or_path))
