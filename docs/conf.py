@@ -83,7 +83,7 @@ html_title = f"ftsizing {release}"
 html_theme_options = {
     "navigation_depth": 2,
     "show_toc_level": 2,
-    "header_links_before_dropdown": 7,
+    "header_links_before_dropdown": 8,
     "secondary_sidebar_items": ["page-toc"],
 }
 html_context = {"default_mode": "light"}
@@ -99,10 +99,12 @@ linkcheck_ignore = [r"^https?://", r"^mailto:"]
 linkcheck_anchors = True
 
 # -- New guide pages appear in the user guide without editing index.md ----------------------
-#: The marker of index.md's user-guide toctree that lists the guide pages no toctree names.
+#: The marker of guide.md's toctree that lists the guide pages no toctree names.
 UNLISTED_MARKER = "<!-- unlisted guide pages -->"
-#: Top-level pages the site places itself (home, reference section).
-PLACED = {"index", "changelog"}
+#: The top-level pages whose toctrees place the others: home, user guide, reference.
+SECTIONS = ("index", "guide", "reference")
+#: Top-level pages the site places itself.
+PLACED = {*SECTIONS, "changelog"}
 
 
 def _toctree_entries(text: str) -> set[str]:
@@ -116,10 +118,15 @@ def _toctree_entries(text: str) -> set[str]:
     return entries
 
 
-def unlisted_guide_pages(index_text: str) -> list[str]:
-    """The top-level Markdown pages of docs/ that index.md's toctrees do not name, sorted."""
+def unlisted_guide_pages() -> list[str]:
+    """The top-level Markdown pages of docs/ that no section page's toctree names, sorted."""
+    named = set()
+    for section in SECTIONS:
+        path = DOCS / f"{section}.md"
+        if path.is_file():
+            named |= _toctree_entries(path.read_text(encoding="utf-8"))
     pages = {p.stem for p in DOCS.glob("*.md")} - PLACED
-    return sorted(pages - _toctree_entries(index_text))
+    return sorted(pages - named)
 
 
 #: The marker of api/index.md's last autosummary, replaced by the public names no group lists.
@@ -155,8 +162,8 @@ def escape_heading_placeholders(text: str) -> str:
 
 def _fill_unlisted(app, docname, source) -> None:
     source[0] = escape_heading_placeholders(source[0])
-    if docname == "index":
-        source[0] = source[0].replace(UNLISTED_MARKER, "\n".join(unlisted_guide_pages(source[0])))
+    if docname == "guide":
+        source[0] = source[0].replace(UNLISTED_MARKER, "\n".join(unlisted_guide_pages()))
     elif docname == "api/index":
         names = unlisted_public_names(source[0])
         source[0] = source[0].replace(UNLISTED_NAMES_MARKER, "\n   ".join(names))

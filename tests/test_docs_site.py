@@ -31,41 +31,41 @@ conf = _conf()
 
 
 def test_every_top_level_page_is_in_a_toctree():
-    """index.md names a page, or its marker lists it: no page of docs/ is left out."""
-    index = (DOCS / "index.md").read_text(encoding="utf-8")
-    assert conf.UNLISTED_MARKER in index
-    named = conf._toctree_entries(index)
-    filled = set(conf.unlisted_guide_pages(index))
+    """A section page names each top-level page, or the user guide's marker lists it."""
+    guide = (DOCS / "guide.md").read_text(encoding="utf-8")
+    assert conf.UNLISTED_MARKER in guide
+    named = set().union(*(conf._toctree_entries((DOCS / f"{s}.md").read_text()) for s in conf.SECTIONS))
     pages = {p.stem for p in DOCS.glob("*.md")} - {"index"}
-    assert pages <= named | filled
+    assert pages <= named | set(conf.unlisted_guide_pages())
+    assert {"guide", "reference", "api/index", "theory/index", "howto/index"} <= named
     assert {"architecture", "formats", "outputs", "variables", "exit_status"} <= named
 
 
 def test_a_new_page_appears_in_the_user_guide(tmp_path, monkeypatch):
     """A page nobody listed is appended to the user guide's toctree (a planted page)."""
-    for name in ("listed", "brand_new_page", "changelog"):
+    for name in ("listed", "brand_new_page", "changelog", "formats"):
         (tmp_path / f"{name}.md").write_text(f"# {name}\n")
-    (tmp_path / "index.md").write_text("```{toctree}\nlisted\n" + conf.UNLISTED_MARKER + "\n```\n")
+    (tmp_path / "index.md").write_text("```{toctree}\nguide\nreference\n```\n")
+    (tmp_path / "guide.md").write_text("```{toctree}\nlisted\n" + conf.UNLISTED_MARKER + "\n```\n")
+    (tmp_path / "reference.md").write_text("```{toctree}\nformats\nchangelog\n```\n")
     monkeypatch.setattr(conf, "DOCS", tmp_path)
-    index = (tmp_path / "index.md").read_text()
-    assert conf.unlisted_guide_pages(index) == ["brand_new_page"]
-    source = [index]
-    conf._fill_unlisted(None, "index", source)
+    assert conf.unlisted_guide_pages() == ["brand_new_page"]
+    source = [(tmp_path / "guide.md").read_text()]
+    conf._fill_unlisted(None, "guide", source)
     assert "listed\nbrand_new_page\n```" in source[0]
 
 
 @pytest.mark.parametrize("folder", ["theory", "howto", "notebooks"])
 def test_every_page_of_a_section_is_in_its_toctree(folder):
     """Theory and the tutorials are globbed; the how-tos are named in their index."""
-    pages = {p.stem for p in (ROOT / folder if folder == "notebooks" else DOCS / folder).iterdir()}
-    pages = {p for p in pages if not p.startswith(".")} - {"index"}
+    root = ROOT / "notebooks" if folder == "notebooks" else DOCS / folder
+    pages = {p.stem for p in root.iterdir() if not p.name.startswith(".")} - {"index"}
     assert pages
+    index = (root / "index.md").read_text(encoding="utf-8")
     if folder == "howto":
-        assert pages <= conf._toctree_entries((DOCS / "howto" / "index.md").read_text(encoding="utf-8"))
-    elif folder == "theory":
-        assert "theory/*" in (DOCS / "index.md").read_text(encoding="utf-8")
+        assert pages <= conf._toctree_entries(index)
     else:
-        assert ":glob:\n\n*\n" in (ROOT / "notebooks" / "index.md").read_text(encoding="utf-8")
+        assert ":glob:\n" in index and "\n*\n```" in index
 
 
 def test_the_howtos_the_site_promises():

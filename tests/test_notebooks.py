@@ -2,7 +2,8 @@
 
 Each notebook is executed by nbmake (the pytest plugin FAST-OAD-style tutorials are tested
 with), in a fresh kernel from the notebook's own folder; ``pytest --nbmake notebooks``
-runs them the same way. Together they take a few minutes (docs/performance.md).
+runs them the same way. Together they take a few minutes on two cores; each run records its
+own duration (``record_property``, in a JUnit report).
 """
 
 import json
