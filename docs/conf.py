@@ -16,6 +16,7 @@ Build (warnings are errors; the notebooks are executed and cached unless told ot
 import logging
 import re
 import sys
+import types
 from pathlib import Path
 
 DOCS = Path(__file__).resolve().parent
@@ -23,6 +24,12 @@ ROOT = DOCS.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 import ftsizing  # noqa: E402
+
+# ``python -m ftsizing.cli`` runs the command when its ``__main__`` module is imported; the
+# recursive API pages import every module, so that one is marked as a stand-in they skip.
+_entry = types.ModuleType("ftsizing.cli.__main__")
+_entry.__sphinx_mock__ = True
+sys.modules.setdefault("ftsizing.cli.__main__", _entry)
 
 project = "ftsizing"
 author = "the ftsizing developers"
@@ -33,7 +40,6 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
-    "sphinx.ext.viewcode",
     "numpydoc",
     "myst_nb",
     "sphinx_copybutton",
@@ -263,7 +269,59 @@ def _report_markup(markup: ModuleDocstringMarkup) -> None:
         print(f"{len(markup.found)} markup problem(s) in module docstrings: {markup.path}")
 
 
+#: An internal link of a built page: a relative page, an anchor, or both (no scheme).
+_HREF = re.compile(r'href="(?P<page>[^"#:?]*\.html)?(?:#(?P<anchor>[^"]*))?"')
+_ID = re.compile(r'\sid="([^"]+)"')
+
+
+def broken_internal_links(outdir: Path) -> list[str]:
+    """Every link of the built site to a page that does not exist or an anchor it lacks.
+
+    Parameters
+    ----------
+    outdir : Path
+        The html build's output folder.
+
+    Returns
+    -------
+    list of str
+        ``"page.html: target"`` per broken link, sorted.
+    """
+    from urllib.parse import unquote
+
+    pages = {p.resolve(): p for p in outdir.rglob("*.html") if "_static" not in p.parts}
+    ids: dict[Path, set[str]] = {}
+    broken = set()
+    for path in pages:
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for match in _HREF.finditer(text):
+            page, anchor = match["page"], match["anchor"]
+            if not page and not anchor:
+                continue
+            if 'class="problematic"' in text[match.end() : text.find("</a>", match.end())]:
+                continue  # docutils' own marker of a markup problem (ModuleDocstringMarkup)
+            target = (path.parent / unquote(page)).resolve() if page else path
+            if target not in pages:
+                broken.add(f"{path.relative_to(outdir.resolve())}: {page}")
+                continue
+            if anchor:
+                if target not in ids:
+                    ids[target] = set(_ID.findall(target.read_text(encoding="utf-8", errors="replace")))
+                if unquote(anchor) not in ids[target]:
+                    broken.add(f"{path.relative_to(outdir.resolve())}: {page or ''}#{anchor}")
+    return sorted(broken)
+
+
+def _check_internal_links(app, exc) -> None:
+    """After an html build: each broken internal link is a warning (an error under -W)."""
+    if exc is not None or app.builder.format != "html":
+        return
+    for link in broken_internal_links(Path(app.outdir)):
+        logging.getLogger("sphinx.ftsizing").warning("broken internal link: %s", link)
+
+
 def setup(app) -> None:
+    app.connect("build-finished", _check_internal_links)
     app.connect("builder-inited", _install_markup_filter)
     app.connect("source-read", _fill_unlisted)
     # before numpydoc (priority 500) turns its sections into reST

@@ -37,7 +37,7 @@ def test_every_top_level_page_is_in_a_toctree():
     named = set().union(*(conf._toctree_entries((DOCS / f"{s}.md").read_text()) for s in conf.SECTIONS))
     pages = {p.stem for p in DOCS.glob("*.md")} - {"index"}
     assert pages <= named | set(conf.unlisted_guide_pages())
-    assert {"guide", "reference", "api/index", "theory/index", "howto/index"} <= named
+    assert {"guide", "reference", "api/index", "theory/index", "howto/index", "gallery/index"} <= named
     assert {"architecture", "formats", "outputs", "variables", "exit_status"} <= named
 
 
@@ -164,6 +164,19 @@ def test_markup_filter_lists_module_docstrings_only():
 def test_the_build_is_checked_by_ci_and_not_committed():
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
     assert re.search(r"sphinx-build -W .*-b html docs docs/_build/html", ci)
-    assert re.search(r"sphinx-build -W .*-b linkcheck docs docs/_build/linkcheck", ci)
     ignored = (ROOT / ".gitignore").read_text(encoding="utf-8").splitlines()
     assert "docs/_build/" in ignored and "docs/api/generated/" in ignored
+
+
+def test_the_internal_link_check_catches_planted_breaks(tmp_path):
+    """A missing page and a missing anchor are reported; links that resolve, external ones and
+    docutils' own problem markers are not."""
+    (tmp_path / "api").mkdir()
+    (tmp_path / "api" / "x.html").write_text('<h1 id="top">x</h1><a href="#top">ok</a>')
+    (tmp_path / "index.html").write_text(
+        '<p id="here"></p>'
+        '<a href="api/x.html#top">ok</a> <a href="#here">ok</a> <a href="https://example.org/a.html">out</a>'
+        '<a href="api/x.html#gone">anchor</a> <a href="missing.html">page</a>'
+        '<a href="#id2"><span class="problematic" id="id1">[1]_</span></a>'
+    )
+    assert conf.broken_internal_links(tmp_path) == ["index.html: api/x.html#gone", "index.html: missing.html"]
