@@ -1,10 +1,10 @@
 """Sphinx configuration of the ftsizing documentation site.
 
-Sphinx rather than MkDocs: ftsizing's users read the OpenMDAO, FAST-OAD, SciPy and
-python-control sites, all Sphinx with numpydoc; the docstrings are numpydoc, so autosummary
-and numpydoc render them as those projects render theirs, doctests and cross-references
-included; and myst-parser / myst-nb read the existing Markdown pages and the notebooks
-unchanged.
+Sphinx rather than MkDocs: ftsizing's users read the SciPy, python-control and FAST-OAD
+sites, Sphinx with numpydoc (OpenMDAO's Jupyter Book is Sphinx underneath); the docstrings
+are numpydoc, so autosummary and numpydoc render them as those projects render theirs,
+doctests and cross-references included; and myst-parser / myst-nb read the existing
+Markdown pages and the notebooks unchanged.
 
 Build (warnings are errors; the notebooks are executed and cached unless told otherwise)::
 
