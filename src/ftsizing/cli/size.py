@@ -8,6 +8,14 @@ empty unless ``--force``; by default ``ftsizing-runs/size-<scenario>-<time>``):
 ``sizing.json``     the whole study (``{"scenario", "rho_ref", "cases": [...]}``)
 ``figures/``        K_max bars (Fig. 4), ACAI vs XACAI (Fig. 5), K heat maps; PNG + SVG
 
+With ``--k-dyn``, also the time-aware sizing factor beside K_max
+(:mod:`ftsizing.dynamics.transient_sizing`, docs/dynamics_studies.md): every sized
+failure flown in closed loop, K_dyn the static sizing stretched along its own direction
+(1 + c (K_max − 1)) until every transient stays within its bounds:
+
+``kdyn.csv``        K_max and K_dyn per (case, effector), c*, met, monotone
+``kdyn.json``       the same per case with the failures still failing and the loop's settings
+
 With ``conditions:`` (or ``condition_table:``) in the scenario, ``kmax.csv`` gives
 K_max over conditions × failures with the driving condition and failure,
 ``scenarios.csv`` has a ``condition`` column, ``kmax_by_condition.csv`` gives K_max
@@ -65,6 +73,12 @@ def add_parser(sub) -> None:
     p.add_argument("--json", metavar="FILE", help="also write the study as JSON to FILE")
     p.add_argument("--csv", metavar="FILE", help="also write the per-scenario table as CSV to FILE")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
+    p.add_argument(
+        "--k-dyn",
+        action="store_true",
+        help="also K_dyn beside K_max: every sized failure flown in closed loop "
+        "(kdyn.csv, kdyn.json; one flight condition only)",
+    )
     add_allow_unmet(p)
     p.set_defaults(func=_size)
 
@@ -115,6 +129,12 @@ def _size(args) -> int:
     study = load_scenario(args.scenario)
     cases, index = cli_cases(args.case, study), cli_index(args.index)
     preflight(study, "size", index=index)
+    if getattr(args, "k_dyn", False) and study.conditions:
+        raise InputError(
+            "K_dyn flies one vehicle; this scenario sizes over flight conditions",
+            source=study.source,
+            field="--k-dyn",
+        )
     warnings = warn_implausible(study)
     started, t0 = time.time(), time.perf_counter()
     result = size(study, cases=cases, progress=True, index=index)
@@ -123,6 +143,10 @@ def _size(args) -> int:
     folder = fresh_run_directory(args.out, f"size-{study.name}", force=args.force)
     force = args.force
     _write_tables(result, folder, force)
+    if getattr(args, "k_dyn", False):
+        t1 = time.perf_counter()
+        kdyn_summary = _write_kdyn(result, folder, force)
+        times["k_dyn"] = time.perf_counter() - t1
     if args.json:
         result.to_json(args.json, force=force)
     if args.csv:
@@ -136,11 +160,32 @@ def _size(args) -> int:
     print(result.format())
     for line in unmet_lines(result.unmet):
         print(line)
+    if getattr(args, "k_dyn", False):
+        print(kdyn_summary)
     outcome = sizing_outcome(result.to_dict())
     for line in outcome.lines(args.allow_unmet, name_unmet=False):
         print(line)
     print(finish_line(folder, report))
     return outcome.status(args.allow_unmet)
+
+
+def _write_kdyn(result, folder, force: bool) -> str:
+    """kdyn.csv and kdyn.json of ``result``; the summary lines (one per case)."""
+    from ftsizing.dynamics.studies import ClosedLoopSettings
+    from ftsizing.dynamics.transient_sizing import kdyn_document, kdyn_rows, transient_sizing
+    from ftsizing.io.output_schemas import KDYN_CSV
+    from ftsizing.io.results import csv_text, json_text, text_out
+
+    settings, c_cap = ClosedLoopSettings(), 3.0
+    sizings = transient_sizing(result, settings, c_cap=c_cap)
+    text_out(csv_text(KDYN_CSV, kdyn_rows(result, sizings)), folder / "kdyn.csv", force=force)
+    text_out(json_text(kdyn_document(result, sizings, settings, c_cap)), folder / "kdyn.json", force=force)
+    lines = ["K_dyn = 1 + c* (K_max - 1), transients within 30 deg and recovered within 2 s:"]
+    for case, ts in zip(result.cases, sizings):
+        scale = f"c* = {ts.scale:.3f}" if ts.met else f"not met up to c = {ts.scale:g}"
+        worst = max(ts.K_dyn.values())
+        lines.append(f"  case {case.number} (alpha {case.alpha:g}): {scale}, largest K_dyn {worst:.3f}")
+    return "\n".join(lines)
 
 
 def _write_tables(result, folder, force: bool) -> None:

@@ -84,8 +84,11 @@ def lqr_gain(plant: LinearPlant, Q: np.ndarray | None = None, R: np.ndarray | No
         Q = Qb if Q is None else Q
         R = Rb if R is None else R
     B_nu = plant.M[:, plant.rows]
+    # the Riccati equation in the virtual control scaled by its weights, ν = N ν̃ with
+    # N = diag(R)^-1/2: the same P, without R's spread (1e-11 to 1 on NASA's LPC) in the solver
+    N = np.diag(1.0 / np.sqrt(np.diag(R)))
     try:
-        P = solve_continuous_are(plant.A, B_nu, Q, R)
+        P = solve_continuous_are(plant.A, B_nu @ N, Q, N @ R @ N)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise InputError(
             f"no LQR gain for {plant.vehicle.name}: the authority axes {list(plant.vehicle.authority_axes)} "

@@ -51,6 +51,7 @@ __all__ = [
     "nominal_gain",
     "tables_in_time",
     "timed_failure",
+    "verdict_line",
     "verdict_table",
     "why_they_differ",
     "with_actuators",
@@ -249,7 +250,10 @@ def _recovery_clause(run: SimulationResult, settings: ClosedLoopSettings) -> str
 def _trim_clause(run: SimulationResult, settings: ClosedLoopSettings) -> str:
     m = run.metrics
     tol = settings.bounds.effort_tolerance
-    busy = [n for n, t in zip(run.effectors, m.saturated_time) if t > 0.5 * settings.duration]
+    failed = {f.effector for f in run.failures.failures}  # at their limit by the failure itself
+    busy = [
+        n for n, t in zip(run.effectors, m.saturated_time) if t > 0.5 * settings.duration and n not in failed
+    ]
     sat = f", {', '.join(busy)} saturated over most of the run" if busy else ""
     if math.isinf(m.trim_time):
         return f"no new trim is reached (the rates or accelerations never settle{sat})"
@@ -376,6 +380,32 @@ def _rec(t: float) -> str:
     return "∞" if math.isinf(t) else f"{t:.2f}"
 
 
+VERDICT_HEADER = (
+    "| table | case | vehicle | failure | static | in time | peak attitude | recovery, s "
+    "| effort deficit | why they differ |\n"
+    "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+)
+
+
+def verdict_line(r: TimeVerdict) -> str:
+    """One row of :func:`verdict_table`.
+
+    Parameters
+    ----------
+    r : TimeVerdict
+        The row.
+
+    Returns
+    -------
+    str
+    """
+    m = r.run.metrics
+    return (
+        f"| {r.table} | {r.label} | {r.vehicle} | `{r.failure}` | {_yes(r.static)} | {_yes(r.dynamic)} | "
+        f"{_deg(m.peak_attitude)} | {_rec(m.recovery_time)} | {m.effort_deficit:.1%} | {r.reason} |"
+    )
+
+
 def verdict_table(rows: list[TimeVerdict]) -> str:
     """The Markdown table of :func:`tables_in_time`'s rows (docs/dynamics_studies.md).
 
@@ -388,15 +418,4 @@ def verdict_table(rows: list[TimeVerdict]) -> str:
     -------
     str
     """
-    lines = [
-        "| table | case | vehicle | failure | static | in time | peak attitude | recovery, s "
-        "| effort deficit | why they differ |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
-    ]
-    for r in rows:
-        m = r.run.metrics
-        lines.append(
-            f"| {r.table} | {r.label} | {r.vehicle} | `{r.failure}` | {_yes(r.static)} | {_yes(r.dynamic)} | "
-            f"{_deg(m.peak_attitude)} | {_rec(m.recovery_time)} | {m.effort_deficit:.1%} | {r.reason} |"
-        )
-    return "\n".join(lines)
+    return "\n".join([VERDICT_HEADER, *(verdict_line(r) for r in rows)])

@@ -2,17 +2,21 @@ r"""Time-aware sizing: the factor that keeps every failure's transient within it
 
 The static sizing (sizing paper eq 50-53) gives per effector the factor K_max,i that
 keeps the authority after every failure above α ρ_ref. It says nothing of the way
-there. :func:`k_dyn` scales the statically sized aircraft further, uniformly,
+there. :func:`k_dyn` stretches the static sizing along its own direction,
 
 .. math::
 
-    K_{dyn,i} = c^* K_{max,i}\ (i \in R),\quad K_{dyn,i} = K_{max,i}\ (i \notin R),\qquad
-    c^* = \min\{c \in [1, c_{cap}] : \text{every failure's run passes on } B_f\,\mathrm{diag}(K_{dyn}(c))\},
+    K_i(c) = K_{max,i} + (c - 1)\, d_i,\qquad
+    c^* = \min\{c \in [1, c_{cap}] : \text{every failure's run passes on } B_f\,\mathrm{diag}(K(c))\},
+    \qquad K_{dyn} = K(c^*),
 
-(eq 49's resizing ``B̃f = Bf K``) with R the effectors the static sizing resized
-(K_max,i > 1; all of them when none was). Growing every effector alike would grow the
-failed ones with the others and leave a lock's disturbance-to-authority ratio as it
-was; the static sizing already says which effectors carry the failures. The runs are the closed loop of
+(eq 49's resizing ``B̃f = Bf K``) with the direction ``d = K_max − 1``: the effectors grow
+as the static sizing grew them, ``K_i(c) = 1 + c (K_max,i − 1)``, and those it left
+alone stay as built. When it grew none, ``d = 1`` (every effector grows alike, K = c);
+``resize=names`` gives ``d_i = K_max,i`` on those effectors and 0 elsewhere (K = c K_max
+on them). Growing every effector alike by default would grow the failed surfaces with
+the others and leave a lock's disturbance-to-authority ratio where it was; the static
+sizing already says which effectors carry the failures. The runs are the closed loop of
 :func:`ftsizing.dynamics.simulate_many` with the failures starting from trim, and
 "passes" the transient part of the dynamic verdict (:func:`transient_passed`: within the
 envelope and recovered in time, :class:`~ftsizing.dynamics.metrics.Bounds`). So
@@ -31,6 +35,7 @@ effectors change with c.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -43,7 +48,19 @@ from ftsizing.model.load import load_vehicle
 from ftsizing.model.vehicle import Vehicle
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
-__all__ = ["GRID", "RTOL", "TransientSizing", "k_dyn", "transient_passed", "transient_sizing"]
+__all__ = [
+    "GRID",
+    "RTOL",
+    "TransientSizing",
+    "growth_direction",
+    "k_dyn",
+    "kdyn_document",
+    "kdyn_line",
+    "kdyn_rows",
+    "kdyn_table",
+    "transient_passed",
+    "transient_sizing",
+]
 
 #: Number of geometric grid scales of the monotonicity check.
 GRID = 5
@@ -60,10 +77,10 @@ class TransientSizing:
     K_max : dict
         The static sizing factors per effector (eq 53).
     K_dyn : dict
-        ``c* K_max``: the factors with which every transient passes (``c_cap K_max``
-        when ``met`` is False).
+        ``K(c*) = K_max + (c* − 1) d``: the factors with which every transient passes
+        (``K(c_cap)`` when ``met`` is False).
     scale : float
-        c*, the uniform factor on K_max.
+        c*, how far the static sizing is stretched (1: not at all).
     met : bool
         Some c ≤ c_cap passes every run.
     monotone : bool
@@ -88,6 +105,7 @@ class TransientSizing:
     def row(self) -> dict:
         """The JSON form (``k_dyn`` fields of ``sizing.json``)."""
         return {
+            "K_max": self.K_max,
             "K_dyn": self.K_dyn,
             "scale": self.scale,
             "met": self.met,
@@ -117,12 +135,45 @@ def transient_passed(verdict) -> bool:
     return verdict.within_envelope and verdict.recovered
 
 
-def _scaled(K: dict, resize: frozenset, c: float) -> dict:
-    return {n: c * k if n in resize else k for n, k in K.items()}
+def _scaled(K: dict, direction: dict, c: float) -> dict:
+    """``K(c) = K_max + (c − 1) d`` of the module docstring."""
+    return {n: k + (c - 1.0) * direction[n] for n, k in K.items()}
 
 
-def _failing(vehicle, K, resize, failures, gain, settings, c) -> list[str]:
-    sized = with_actuators(vehicle.scaled(_scaled(K, resize, c)), settings)
+def growth_direction(K_max: dict, names, resize: Sequence[str] | None = None) -> dict:
+    """The direction ``d`` along which K_dyn stretches the static sizing (module docstring).
+
+    Parameters
+    ----------
+    K_max : dict
+        The static factors of every effector.
+    names : sequence of str
+        The vehicle's effectors.
+    resize : sequence of str, optional
+        Grow these, ``d_i = K_max,i`` (default: ``d = K_max − 1``, or 1 when that is 0).
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InputError
+        An unknown effector in ``resize``.
+    """
+    if resize is not None:
+        unknown = sorted(set(resize) - set(names))
+        if unknown:
+            raise InputError(f"unknown effectors {unknown} to resize", field="k_dyn.resize")
+        return {n: K_max[n] if n in resize else 0.0 for n in names}
+    grown = {n: K_max[n] - 1.0 for n in names}
+    if not any(d > 0 for d in grown.values()):
+        return dict.fromkeys(names, 1.0)
+    return grown
+
+
+def _failing(vehicle, K, direction, failures, gain, settings, c) -> list[str]:
+    sized = with_actuators(vehicle.scaled(_scaled(K, direction, c)), settings)
     runs = simulate_many(
         sized,
         [timed_failure(f, settings.onset) for f in failures],
@@ -163,8 +214,8 @@ def k_dyn(
     grid : int
         Grid scales of the monotonicity check (≥ 2).
     resize : sequence of str, optional
-        The effectors c scales (default: those the static sizing resized, K_max > 1; all
-        when it resized none).
+        The effectors c multiplies (``K = c K_max`` on them); default: the static sizing's
+        direction (:func:`growth_direction`).
 
     Returns
     -------
@@ -183,17 +234,13 @@ def k_dyn(
         raise InputError("no failure to size for in time", field="k_dyn")
     settings = settings or ClosedLoopSettings()
     K = {n: float(K_max.get(n) or 1.0) for n in vehicle.names}
-    grown = [n for n, k in K.items() if k > 1.0]
-    resize = frozenset(vehicle.names if resize is None and not grown else (resize or grown))
-    unknown = sorted(resize - set(vehicle.names))
-    if unknown:
-        raise InputError(f"unknown effectors {unknown} to resize", field="k_dyn.resize")
+    direction = growth_direction(K, vehicle.names, resize)
     gain = nominal_gain(with_actuators(vehicle, settings))
     memo: dict[float, list[str]] = {}
 
     def failing(c: float) -> list[str]:
         if c not in memo:
-            memo[c] = _failing(vehicle, K, resize, list(failures), gain, settings, c)
+            memo[c] = _failing(vehicle, K, direction, list(failures), gain, settings, c)
         return memo[c]
 
     scales = np.geomspace(1.0, c_cap, grid) if c_cap > 1 else np.ones(1)
@@ -210,7 +257,7 @@ def k_dyn(
         )
     return TransientSizing(
         K_max=dict(K),
-        K_dyn=_scaled(K, resize, c),
+        K_dyn=_scaled(K, direction, c),
         scale=c,
         met=met,
         monotone=monotone,
@@ -243,3 +290,121 @@ def transient_sizing(study, settings: ClosedLoopSettings | None = None, **option
         sized = [str(r.failure) for r in case.results if r.ok]
         out.append(k_dyn(vehicle, sized, case.kmax, settings, **options))
     return out
+
+
+def _factors(K: dict) -> str:
+    grown = {n: k for n, k in K.items() if k > 1.0 + 1e-9}
+    return ", ".join(f"{n} {k:.3f}" for n, k in grown.items()) or "none above 1"
+
+
+def kdyn_line(number: int, alpha: float, ts: TransientSizing) -> str:
+    """One row of :func:`kdyn_table`: a requirement case's K_max, c* and K_dyn.
+
+    Parameters
+    ----------
+    number, alpha : int, float
+        The case's number (Table 5's) and α.
+    ts : TransientSizing
+        Its time-aware sizing.
+
+    Returns
+    -------
+    str
+    """
+    scale = f"{ts.scale:.3f}" if ts.met else f"> {ts.scale:g} (not met)"
+    failing = ", ".join(f"`{f}`" for f in ts.failing) or "–"
+    return (
+        f"| {number} | {alpha:g} | {_factors(ts.K_max)} | {scale} | {_factors(ts.K_dyn)} | "
+        f"{'yes' if ts.monotone else 'no'} | {failing} |"
+    )
+
+
+KDYN_HEADER = (
+    "| case | α | K_max (static, > 1) | c* | K_dyn (> 1) | monotone on the grid | failing at K_dyn |\n"
+    "| --- | --- | --- | --- | --- | --- | --- |"
+)
+
+
+def kdyn_table(study, sizings: list[TransientSizing]) -> str:
+    """The Markdown table of K_dyn beside K_max for every case of a sizing study.
+
+    Parameters
+    ----------
+    study : SizingStudy
+        The static sizing (its cases' numbers and α).
+    sizings : list of TransientSizing
+        :func:`transient_sizing`'s result, in the same order.
+
+    Returns
+    -------
+    str
+    """
+    lines = [kdyn_line(c.number, c.alpha, ts) for c, ts in zip(study.cases, sizings)]
+    return "\n".join([KDYN_HEADER, *lines])
+
+
+def kdyn_rows(study, sizings: list[TransientSizing]) -> list[dict]:
+    """The rows of ``kdyn.csv``: one per (case, effector).
+
+    Parameters
+    ----------
+    study : SizingStudy
+        The static sizing.
+    sizings : list of TransientSizing
+        Its cases' time-aware sizing, in order.
+
+    Returns
+    -------
+    list of dict
+    """
+    return [
+        {
+            "case": c.number,
+            "alpha": c.alpha,
+            "effector": n,
+            "kmax": ts.K_max[n],
+            "kdyn": ts.K_dyn[n],
+            "scale": ts.scale,
+            "met": ts.met,
+            "monotone": ts.monotone,
+        }
+        for c, ts in zip(study.cases, sizings)
+        for n in ts.K_max
+    ]
+
+
+def kdyn_document(study, sizings: list[TransientSizing], settings: ClosedLoopSettings, c_cap: float) -> dict:
+    """The document of ``kdyn.json`` (its schema: ``ftsizing.io.output_schemas.KDYN_JSON``).
+
+    Parameters
+    ----------
+    study : SizingStudy
+        The static sizing.
+    sizings : list of TransientSizing
+        Its cases' time-aware sizing, in order.
+    settings : ClosedLoopSettings
+        The closed loop they were flown in.
+    c_cap : float
+        The largest factor searched.
+
+    Returns
+    -------
+    dict
+    """
+    return {
+        "scenario": study.scenario,
+        "vehicle": study.vehicle,
+        "settings": {
+            "onset_s": settings.onset,
+            "latency_s": settings.latency,
+            "duration_s": settings.duration,
+            "allocator": settings.allocator,
+            "max_attitude_deg": math.degrees(settings.bounds.max_attitude),
+            "max_recovery_s": settings.bounds.max_recovery_s,
+            "c_cap": c_cap,
+        },
+        "cases": [
+            {"case": c.number, "alpha": c.alpha, "K_max": ts.K_max, **ts.row()}
+            for c, ts in zip(study.cases, sizings)
+        ],
+    }

@@ -47,6 +47,8 @@ __all__ = [
     "CSV_COLUMNS",
     "DOE_CSV",
     "GLOSSARY",
+    "KDYN_CSV",
+    "KDYN_JSON",
     "KMAX_BY_CONDITION_CSV",
     "KMAX_CSV",
     "MDAO_CASES_CSV",
@@ -730,6 +732,54 @@ RUN_INFO_JSON = obj(
     },
 )
 
+# --------------------------------------------------- time-aware sizing (size --k-dyn)
+_KDYN_CASE = obj(
+    "one requirement case: K_dyn beside K_max (ftsizing.dynamics.transient_sizing)",
+    {
+        "case": integer("case number (Table 5's)"),
+        "alpha": num("α of eq 51"),
+        "K_max": by_effector(num("static K_max (eq 53; 1 where no scenario met it)"), "K_max per effector"),
+        "K_dyn": by_effector(
+            num("K_max + (c* - 1) d: the static sizing stretched along d = K_max - 1"), "K_dyn per effector"
+        ),
+        "scale": num("c*, how far the static sizing is stretched (1: not at all; c_cap when not met)"),
+        "met": boolean("some c <= c_cap keeps every sized failure's transient within its bounds"),
+        "monotone": boolean("the passing grid scales form an interval up to c_cap"),
+        "failing": names("failures whose transient still fails at K_dyn (empty when met)"),
+        "tolerance": num("relative tolerance of c*"),
+    },
+)
+KDYN_JSON = obj(
+    "K_dyn beside K_max for every requirement case of a sizing study",
+    {
+        "scenario": string("scenario name"),
+        "vehicle": string("vehicle sized"),
+        "settings": obj(
+            "the closed loop the failures are flown in",
+            {
+                "onset_s": num("onset of every failure", "s"),
+                "latency_s": num("fault detection latency", "s"),
+                "duration_s": num("length of a run", "s"),
+                "allocator": string("allocator in the loop"),
+                "max_attitude_deg": num("envelope on roll and pitch deviation", "deg"),
+                "max_recovery_s": num("largest recovery time", "s"),
+                "c_cap": num("largest uniform factor searched"),
+            },
+        ),
+        "cases": {"type": "array", "description": "one per requirement case", "items": _KDYN_CASE},
+    },
+)
+KDYN_CSV = (
+    Column("case", "case", "integer", "1", "case number"),
+    Column("alpha", "alpha", "number", "1", "α"),
+    Column("effector", "effector", "string", "1", "effector name"),
+    Column("kmax", "kmax", "number", "1", "static K_max (eq 53)"),
+    Column("kdyn", "kdyn", "number", "1", "time-aware sizing factor K_max + (c* - 1)(K_max - 1)"),
+    Column("scale", "scale", "number", "1", "c*, how far the static sizing is stretched (1: not at all)"),
+    Column("met", "met", "boolean", "1", "every sized failure's transient within its bounds at K_dyn"),
+    Column("monotone", "monotone", "boolean", "1", "the passing grid scales form an interval up to c_cap"),
+)
+
 # ------------------------------------------------------------------ CSV
 RESULTS_CSV = tuple(Column(k + ("_SI" if u == SI else ""), k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
 
@@ -745,6 +795,7 @@ CSV_COLUMNS = {
     "audit-assessment": AUDIT_ASSESSMENT_CSV,
     "audit-kmax": AUDIT_KMAX_CSV,
     "derivatives": DERIVATIVES_CSV,
+    "kdyn": KDYN_CSV,
 }
 
 OUTPUT_FILES = (
@@ -769,6 +820,8 @@ OUTPUT_FILES = (
         columns=KMAX_BY_CONDITION_CSV,
     ),
     OutputFile("kmax.csv", ("size",), "K_max per (index, case, effector)", columns=KMAX_CSV),
+    OutputFile("kdyn.json", ("size --k-dyn",), "K_dyn beside K_max per requirement case", schema=KDYN_JSON),
+    OutputFile("kdyn.csv", ("size --k-dyn",), "K_dyn and K_max per (case, effector)", columns=KDYN_CSV),
     OutputFile("sizing-kmax.csv", ("run",), "as kmax.csv", columns=KMAX_CSV),
     OutputFile("scenarios.csv", ("size", "size --csv"), "every sized scenario", columns=SCENARIOS_CSV),
     OutputFile("sizing-scenarios.csv", ("run",), "as scenarios.csv", columns=SCENARIOS_CSV),

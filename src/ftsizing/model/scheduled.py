@@ -13,6 +13,18 @@ inputs are increments about trim (the allocation paper's eq 2-3):
 
 A rotor whose trim speed is zero and whose derivatives all vanish (GUAM's lift
 rotors from 48.87 m/s) is parked: its increment limits are ``[0, 0]``.
+
+Effector dynamics (:mod:`ftsizing.model.effector_dynamics`, read by the closed loop of
+:mod:`ftsizing.dynamics` only) are given per group and per effector, the effector's
+replacing its group's; without either an effector is ideal, as in any model file::
+
+    dynamics:                       # per group: lift, pusher, surface
+      lift: {spin_up_s: 0.10, spin_down_s: 0.15}
+      surface: {rate_limit_per_s: 100, time_constant_s: 0.05}
+    effectors:
+      - {name: n1, ..., dynamics: {spin_up_s: 0.08, spin_down_s: 0.12}}
+
+Rates are in the limits' unit per second (rpm/s for rotors, deg/s for surfaces).
 """
 
 from __future__ import annotations
@@ -27,6 +39,7 @@ from pydantic import Field, model_validator
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import StrictModel, validate
+from ftsizing.model.effector_dynamics import EffectorDynamics, EffectorDynamicsSpec
 from ftsizing.model.vehicle import AXES, Effector, FlightCondition, Vehicle, axis_rows
 
 __all__ = ["ScheduledVehicle", "scheduled_vehicle_from_data"]
@@ -78,6 +91,9 @@ class _Effector(StrictModel):
     trim_deg: list[float] | None = None
     derivatives_per_rad_s: dict[Literal["X", "Y", "Z", "L", "M", "N"], list[float]] | None = None
     derivatives_per_rad: dict[Literal["X", "Y", "Z", "L", "M", "N"], list[float]] | None = None
+    dynamics: EffectorDynamicsSpec | None = Field(
+        None, description="rate limit, lag and delay (replaces the group's); omitted: the group's or ideal"
+    )
 
     @model_validator(mode="after")
     def _units(self):
@@ -104,6 +120,9 @@ class ScheduledSpec(StrictModel):
     inertia_kg_m2: _Inertia
     effectors: list[_Effector] = Field(min_length=1)
     allocation_weights: dict[str, dict[str, float]] = {}
+    dynamics: dict[Literal["lift", "pusher", "surface"], EffectorDynamicsSpec] = Field(
+        {}, description="effector dynamics per group (ftsizing.model.effector_dynamics); omitted: ideal"
+    )
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -169,6 +188,7 @@ class ScheduledVehicle:
     weights: dict = field(default_factory=dict)
     description: str = ""
     source: str | None = None
+    dynamics: tuple[EffectorDynamics, ...] = ()
 
     # -- Vehicle-like views (for failure cases and scenarios) -----------------
     @property
@@ -284,6 +304,7 @@ class ScheduledVehicle:
                 partner=p,
                 label=n,
                 basis={"group": g, **({"trim": float(u0[j])} if increments else {})},
+                dynamics=self.dynamics[j] if self.dynamics else EffectorDynamics(),
             )
             for j, (n, k, g, p) in enumerate(zip(self.effector_names, self.kinds, self.groups, self.partners))
         )
@@ -360,4 +381,21 @@ def scheduled_vehicle_from_data(data: dict, source: str | None = None) -> Schedu
         weights=weights,
         description=spec.description,
         source=source,
+        dynamics=_dynamics(spec, source),
     )
+
+
+def _dynamics(spec: ScheduledSpec, source: str | None) -> tuple[EffectorDynamics, ...]:
+    """Each effector's dynamics in SI: its own ``dynamics:``, else its group's, else ideal."""
+    out = []
+    for i, e in enumerate(spec.effectors):
+        own = e.dynamics is not None
+        given = e.dynamics if own else spec.dynamics.get(e.group)
+        field_name = f"effectors[{i}].dynamics" if own else f"dynamics.{e.group}"
+        unit = "rpm" if e.kind == "rotor" else "deg"
+        try:
+            dyn = EffectorDynamics() if given is None else given.to_dynamics(unit, e.kind, field=field_name)
+        except InputError as exc:
+            raise exc.located(source) from None
+        out.append(dyn)
+    return tuple(out)
