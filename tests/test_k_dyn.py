@@ -7,7 +7,9 @@ non-monotone pattern, nothing passing), so that each branch can fail.
 
 from __future__ import annotations
 
+import csv
 import importlib.util
+import json
 import math
 from pathlib import Path
 
@@ -17,6 +19,7 @@ import pytest
 
 import ftsizing as fts
 import ftsizing.dynamics.transient_sizing as ts_module
+from ftsizing.cli import main
 from ftsizing.dynamics import simulate_many
 from ftsizing.dynamics.studies import ClosedLoopSettings, nominal_gain, timed_failure, with_actuators
 from ftsizing.dynamics.transient_sizing import (
@@ -29,6 +32,7 @@ from ftsizing.dynamics.transient_sizing import (
 )
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.boxes.transient_fault_tolerance import TransientFaultTolerance
+from output_validation import check_run_directory
 
 ROOT = Path(__file__).resolve().parents[1]
 RUNAWAY = "rho1:runaway@max"
@@ -143,11 +147,18 @@ def paper_sizing():
     return fts.size(fts.load_scenario("paper_sizing"))
 
 
-def test_table5_case_4_is_as_documented(paper_sizing):
+@pytest.fixture(scope="module")
+def case4(paper_sizing):
+    """Table 5's case 4 (α = 0.25) and its K_dyn, computed here."""
     case = paper_sizing.cases[3]
     fresh = k_dyn(
         fts.load_vehicle(paper_sizing.vehicle), [str(r.failure) for r in case.results if r.ok], case.kmax
     )
+    return case, fresh
+
+
+def test_table5_case_4_is_as_documented(case4):
+    case, fresh = case4
     assert kdyn_line(case.number, case.alpha, fresh) in _tool().documented("kdyn").splitlines()
 
 
@@ -212,3 +223,34 @@ def test_the_box_partials_are_a_forward_difference(fixed_wing):
     prob.set_val("servo_rate_limit", rate + 1e-6)
     prob.run_model()
     assert J[0, 0] == pytest.approx((prob.get_val("peak_attitude")[0] - base) / 1e-6, rel=1e-6, abs=1e-9)
+
+
+# ------------------------------------------------------------ ftsizing size --k-dyn
+def test_size_reports_k_dyn_beside_k_max(tmp_path, capsys, case4):
+    out = tmp_path / "run"
+    assert main(["size", "paper_sizing", "--case", "4", "--out", str(out), "--no-figures", "--k-dyn"]) == 3
+    text = capsys.readouterr().out
+    assert "K_dyn = 1 + c* (K_max - 1)" in text and "case 4 (alpha 0.25):" in text
+    assert {"kdyn.csv", "kdyn.json"} <= set(check_run_directory(out))
+    doc = json.loads((out / "kdyn.json").read_text())
+    case = paper_sizing.cases[3]
+    fresh = k_dyn(
+        fts.load_vehicle(paper_sizing.vehicle), [str(r.failure) for r in case.results if r.ok], case.kmax
+    )
+    [written] = doc["cases"]
+    assert (
+        written["case"] == 4
+        and written["met"] == fresh.met
+        and written["scale"] == pytest.approx(fresh.scale)
+    )
+    assert written["K_dyn"] == pytest.approx(fresh.K_dyn) and written["failing"] == list(fresh.failing)
+    rows = list(csv.DictReader((out / "kdyn.csv").open()))
+    assert [r["effector"] for r in rows] == list(fts.load_vehicle("hybrid_fw_vtol").names)
+    assert all(float(r["kdyn"]) >= float(r["kmax"]) for r in rows)
+
+
+def test_k_dyn_over_conditions_is_refused_before_any_work(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["size", "hybrid_hover_cruise", "--out", str(out), "--k-dyn"]) == 2
+    assert "--k-dyn" in capsys.readouterr().err
+    assert not out.exists()

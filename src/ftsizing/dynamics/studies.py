@@ -21,7 +21,7 @@ choices matter and are stated:
   vehicle (:func:`nominal_gain`). A resized effector enlarges what the allocator can
   reach, not the moments the controller demands. With the gain of the resized plant,
   Bryson's ν_max grows with K and the gain with it, and the loop, whose LQR does not
-  see the actuators' 50 ms of lag and delay, goes unstable at K = 3 on the Ultra Stick.
+  see the actuators' lag and delay, goes unstable at K = 3 on the Ultra Stick.
 """
 
 from __future__ import annotations
@@ -85,7 +85,7 @@ class ClosedLoopSettings:
         The actuators given to every surface and rotor (:data:`SERVO`, :data:`MOTOR`);
         None keeps the model file's.
     bounds : Bounds
-        The dynamic verdict's bounds (30°, recovery within 2 s, a new trim at 1 %).
+        The dynamic verdict's bounds (30°, a recovery within 2, in s, a new trim at 1 %).
     """
 
     onset: float = 1.0

@@ -1,10 +1,10 @@
 """A GUAM-style randomised campaign, summarised by failure type and by effector.
 
 :func:`ftsizing.dynamics.campaign.random_failures` draws, from a seed, N single-effector
-failures in time (an effector, a type, an onset in 0.5-5 s, a remaining effectiveness or
+failures in time (an effector, a type, an onset between 0.5 and 5, in s, a remaining effectiveness or
 range in 30-98 %, half of them permanent), as NASA GUAM's ``Generate_Failures.m`` does.
 :func:`run_campaign` flies them all in one batch on a vehicle with the studies'
-actuators (:class:`~ftsizing.dynamics.studies.ClosedLoopSettings`), 20 s each, and
+actuators (:class:`~ftsizing.dynamics.studies.ClosedLoopSettings`), each run 20, in s, long, and
 :func:`summarise` groups the verdicts: per group the number of runs, the fraction that
 passed the dynamic verdict, the median and largest peak attitude deviation and the
 median recovery time. The same seed gives the same scenarios, hence the same summary.
@@ -73,7 +73,7 @@ def run_campaign(
     seed : int
         Seed of the draw.
     settings : ClosedLoopSettings
-        The closed loop (20 s runs by default).
+        The closed loop (:data:`CAMPAIGN_SETTINGS` by default).
 
     Returns
     -------
