@@ -73,12 +73,12 @@ def test_k_dyn_is_the_smallest_scale_that_recovers_the_runaway(fixed_wing, runaw
     assert not _passes(fixed_wing, below, RUNAWAY, LATE)
     assert runaway.K_dyn["rho1"] == 1.0 and runaway.K_dyn["tau_p"] == 1.0  # only the named grow
     assert all(runaway.K_dyn[n] >= runaway.K_max[n] for n in fixed_wing.names)
-    assert runaway.failing == () and runaway.row()["scale"] == runaway.scale
+    assert runaway.failing == () and runaway.driving == (RUNAWAY,) and runaway.row()["scale"] == runaway.scale
 
 
 def test_a_prompt_detection_needs_nothing_more(fixed_wing):
     prompt = k_dyn(fixed_wing, [RUNAWAY], {}, ClosedLoopSettings(latency=0.0), resize=OTHERS)
-    assert prompt.met and prompt.scale == 1.0 and prompt.K_dyn == prompt.K_max
+    assert prompt.met and prompt.scale == 1.0 and prompt.K_dyn == prompt.K_max and prompt.driving == ()
 
 
 # --------------------------------------------------------- planted verdicts
@@ -92,7 +92,7 @@ def _planted(monkeypatch, fails_at):
 def test_the_bisection_meets_its_tolerance(monkeypatch, fixed_wing):
     _planted(monkeypatch, lambda c: c < 1.7)
     r = k_dyn(fixed_wing, ["rho1:loss"], {"zeta": 1.5}, c_cap=3.0)
-    assert r.met and r.monotone and 1.7 <= r.scale <= 1.7 * (1 + RTOL)
+    assert r.met and r.monotone and 1.7 <= r.scale <= 1.7 * (1 + RTOL) and r.driving == ("rho1:loss",)
     # along the static sizing's direction: K = 1 + c (K_max - 1); what it left alone stays as built
     assert r.K_dyn["zeta"] == pytest.approx(1 + 0.5 * r.scale) and r.K_dyn["rho2"] == 1.0
 
@@ -233,17 +233,12 @@ def test_size_reports_k_dyn_beside_k_max(tmp_path, capsys, case4):
     assert "K_dyn = 1 + c* (K_max - 1)" in text and "case 4 (alpha 0.25):" in text
     assert {"kdyn.csv", "kdyn.json"} <= set(check_run_directory(out))
     doc = json.loads((out / "kdyn.json").read_text())
-    case = paper_sizing.cases[3]
-    fresh = k_dyn(
-        fts.load_vehicle(paper_sizing.vehicle), [str(r.failure) for r in case.results if r.ok], case.kmax
-    )
+    case, fresh = case4
     [written] = doc["cases"]
-    assert (
-        written["case"] == 4
-        and written["met"] == fresh.met
-        and written["scale"] == pytest.approx(fresh.scale)
-    )
+    assert written["case"] == case.number == 4 and written["met"] == fresh.met
+    assert written["scale"] == pytest.approx(fresh.scale)
     assert written["K_dyn"] == pytest.approx(fresh.K_dyn) and written["failing"] == list(fresh.failing)
+    assert written["driving"] == list(fresh.driving)
     rows = list(csv.DictReader((out / "kdyn.csv").open()))
     assert [r["effector"] for r in rows] == list(fts.load_vehicle("hybrid_fw_vtol").names)
     assert all(float(r["kdyn"]) >= float(r["kmax"]) for r in rows)

@@ -87,6 +87,9 @@ class TransientSizing:
         The grid's passing scales form an interval up to c_cap.
     failing : tuple of str
         The failures whose run fails at K_dyn (empty when met).
+    driving : tuple of str
+        The failures that fail at the largest scale flown below c* (within the
+        tolerance of it): those that set K_dyn (empty when c* = 1).
     tolerance : float
         The relative tolerance of c*.
     grid : tuple of (float, bool)
@@ -99,6 +102,7 @@ class TransientSizing:
     met: bool
     monotone: bool
     failing: tuple[str, ...]
+    driving: tuple[str, ...]
     tolerance: float
     grid: tuple[tuple[float, bool], ...]
 
@@ -111,6 +115,7 @@ class TransientSizing:
             "met": self.met,
             "monotone": self.monotone,
             "failing": list(self.failing),
+            "driving": list(self.driving),
             "tolerance": self.tolerance,
         }
 
@@ -182,6 +187,12 @@ def _failing(vehicle, K, direction, failures, gain, settings, c) -> list[str]:
         **settings.run_options(),
     )
     return [f for f, r in zip(failures, runs) if not transient_passed(r.verdict)]
+
+
+def _driving(memo: dict, c: float) -> tuple[str, ...]:
+    """The failures of the largest scale flown below ``c`` (none flown: c* = 1)."""
+    below = [b for b in memo if b < c]
+    return tuple(memo[max(below)]) if below else ()
 
 
 def k_dyn(
@@ -262,6 +273,7 @@ def k_dyn(
         met=met,
         monotone=monotone,
         failing=tuple(failing(c)),
+        driving=_driving(memo, c),
         tolerance=rtol,
         grid=tuple((float(s), bool(p)) for s, p in zip(scales, passes)),
     )
@@ -313,15 +325,17 @@ def kdyn_line(number: int, alpha: float, ts: TransientSizing) -> str:
     """
     scale = f"{ts.scale:.3f}" if ts.met else f"> {ts.scale:g} (not met)"
     failing = ", ".join(f"`{f}`" for f in ts.failing) or "–"
+    driving = ", ".join(f"`{f}`" for f in ts.driving) or "–"
     return (
         f"| {number} | {alpha:g} | {_factors(ts.K_max)} | {scale} | {_factors(ts.K_dyn)} | "
-        f"{'yes' if ts.monotone else 'no'} | {failing} |"
+        f"{'yes' if ts.monotone else 'no'} | {driving} | {failing} |"
     )
 
 
 KDYN_HEADER = (
-    "| case | α | K_max (static, > 1) | c* | K_dyn (> 1) | monotone on the grid | failing at K_dyn |\n"
-    "| --- | --- | --- | --- | --- | --- | --- |"
+    "| case | α | K_max (static, > 1) | c* | K_dyn (> 1) | monotone on the grid "
+    "| set by (fails just below c*) | failing at K_dyn |\n"
+    "| --- | --- | --- | --- | --- | --- | --- | --- |"
 )
 
 

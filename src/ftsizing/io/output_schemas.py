@@ -746,6 +746,7 @@ _KDYN_CASE = obj(
         "met": boolean("some c <= c_cap keeps every sized failure's transient within its bounds"),
         "monotone": boolean("the passing grid scales form an interval up to c_cap"),
         "failing": names("failures whose transient still fails at K_dyn (empty when met)"),
+        "driving": names("failures that fail just below c*: those that set K_dyn (empty when c* = 1)"),
         "tolerance": num("relative tolerance of c*"),
     },
 )
