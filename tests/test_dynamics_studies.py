@@ -38,6 +38,7 @@ from ftsizing.dynamics.studies_lpc import (
 )
 from ftsizing.io.errors import InputError
 from ftsizing.io.resources import find_resource
+from ftsizing.model.configuration import configuration_from_data
 from ftsizing.model.scheduled import scheduled_vehicle_from_data
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -241,3 +242,38 @@ def test_bad_scheduled_dynamics_are_refused_by_field(where, value, field):
     with pytest.raises(InputError) as err:
         scheduled_vehicle_from_data(data, source="lpc.yaml")
     assert err.value.field == field and "lpc.yaml" in str(err.value)
+
+
+# -------------------------------------------- dynamics in configuration models
+def _design_data():
+    return yaml.safe_load(find_resource("fixed_wing_design", "models").read_text(encoding="utf-8"))
+
+
+def test_a_configuration_takes_dynamics_per_surface_and_rotor():
+    data = _design_data()
+    data["surfaces"][0]["dynamics"] = {"rate_limit_per_s": 300, "time_constant_s": 0.03, "delay_s": 0.02}
+    data["rotors"][0]["dynamics"] = {"spin_up_s": 0.1, "spin_down_s": 0.2}
+    config = configuration_from_data(data, source="design.yaml")
+    v = config.at_condition(config.conditions[0])
+    rho1, tau_p = v.effector("rho1"), v.effector("tau_p")
+    assert rho1.dynamics.rate_limit == pytest.approx(math.radians(300)) and rho1.dynamics.delay == 0.02
+    assert tau_p.dynamics.lag_constants() == (0.1, 0.2)
+    assert v.effector("rho2").dynamics.ideal  # none given: ideal, as before
+    default = configuration_from_data(_design_data())
+    assert all(e.dynamics.ideal for e in default.at_condition(default.conditions[0]).effectors)
+
+
+@pytest.mark.parametrize(
+    "kind, value, field",
+    [
+        ("surfaces", {"rate_limit_per_s": 0}, "surfaces[0].dynamics.rate_limit_per_s"),
+        ("surfaces", {"spin_up_s": 0.1, "spin_down_s": 0.1}, "surfaces[0].dynamics.spin_up_s"),
+        ("rotors", {"bandwidth_rad_s": 50}, "rotors[0].dynamics.damping"),
+    ],
+)
+def test_bad_configuration_dynamics_are_refused_by_field(kind, value, field):
+    data = _design_data()
+    data[kind][0]["dynamics"] = value
+    with pytest.raises(InputError) as err:
+        configuration_from_data(data, source="design.yaml")
+    assert err.value.field == field and "design.yaml" in str(err.value)

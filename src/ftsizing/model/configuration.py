@@ -43,6 +43,7 @@ from ftsizing.model import estimation as est
 from ftsizing.model import lifting_surfaces as lift
 from ftsizing.model.conditions import Condition, conditions_from_specs, hover_effort
 from ftsizing.model.design_inputs import VARIABLES, ConfigurationSpec, si_inputs
+from ftsizing.model.effector_dynamics import EffectorDynamics
 from ftsizing.model.inertia import estimate_inertia
 from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SIZING_FAMILY, SURFACE_PANEL, panel_present
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
@@ -68,6 +69,11 @@ _AIRFRAME = [
 ]
 #: the inputs a tail needs once it is described (its area given)
 _TAIL_INPUTS = ("surface", "span", "arm")
+
+
+def _dynamics(spec, unit: str, kind: str) -> EffectorDynamics:
+    """A surface's or rotor's ``dynamics:`` in SI (checked on load), ideal without one."""
+    return EffectorDynamics() if spec.dynamics is None else spec.dynamics.to_dynamics(unit, kind)
 
 
 @dataclass(frozen=True)
@@ -323,6 +329,7 @@ class Configuration:
                     partner=partners.get(s.name),
                     label=s.label or s.name,
                     basis=lift.surface_basis(s, areas[s.name]),
+                    dynamics=_dynamics(s, "deg", "surface"),
                 )
             )
         thrust, xy = self.rotor_max_thrust(v), self.rotor_positions(v)
@@ -344,6 +351,7 @@ class Configuration:
                         "y_m": float(xy[r.name][1]),
                         "spin": r.spin,
                     },
+                    dynamics=_dynamics(r, "-", "rotor"),
                 )
             )
         return tuple(out)

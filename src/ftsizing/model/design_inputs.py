@@ -44,6 +44,7 @@ from ftsizing.io.resources import FieldError, StrictModel
 from ftsizing.model.aero.geometry import GeometrySpec
 from ftsizing.model.conditions import ConditionSpec
 from ftsizing.model.domains import check_value
+from ftsizing.model.effector_dynamics import EffectorDynamicsSpec
 from ftsizing.model.lifting_surfaces import PANEL_PREFIX, SURFACE_PANEL
 
 __all__ = ["FAMILIES", "UNITS", "VARIABLES", "ConfigurationSpec", "si_inputs"]
@@ -196,6 +197,9 @@ class _Rotor(StrictModel):
     azimuth_deg: float | None = None
     arm_m: float | None = Field(None, gt=0)
     spin: Literal[1, -1] = Field(description=SPIN_DESCRIPTION)
+    dynamics: EffectorDynamicsSpec | None = Field(
+        None, description="rate limit (1/s), lag or spin-up/down and delay (ftsizing.model.effector_dynamics)"
+    )
 
     @model_validator(mode="after")
     def _position(self):
@@ -228,9 +232,14 @@ class _Surface(StrictModel):
     )
     limits_deg: tuple[float, float] = (-25.0, 25.0)
     partner: str | None = Field(None, description="default: the other side's surface of the same type")
+    dynamics: EffectorDynamicsSpec | None = Field(
+        None, description="rate limit (deg/s), lag and delay (ftsizing.model.effector_dynamics)"
+    )
 
     @model_validator(mode="after")
     def _side(self):
+        if self.dynamics is not None and self.dynamics.spin_up_s is not None:
+            raise FieldError("dynamics.spin_up_s", "spin_up_s and spin_down_s are for rotors")
         lo, hi = self.limits_deg
         if not lo < 0 < hi:
             raise ValueError(f"limits_deg: expected lower < 0 < upper, got [{lo}, {hi}]")
