@@ -67,7 +67,7 @@ class TransientFaultTolerance(om.ExplicitComponent):
         v, s = self.options["vehicle"], self.options["settings"]
         servo = s.surface or EffectorDynamicsSpec()
         self._gain = nominal_gain(with_actuators(v, s))
-        self.add_input("K", val=np.ones(v.m), desc="sizing factor of every effector (eq 49)")
+        self.add_input("K", val=np.ones(v.m), units=None, desc="sizing factor of every effector (eq 49)")
         self.add_input(
             "servo_rate_limit",
             val=servo.rate_limit_per_s or 500.0,
@@ -82,8 +82,12 @@ class TransientFaultTolerance(om.ExplicitComponent):
         )
         self.add_output("peak_attitude", val=0.0, units="rad", desc="worst peak roll or pitch deviation")
         self.add_output("recovery_time", val=0.0, units="s", desc="worst recovery time (capped at the run)")
-        self.add_output("attitude_margin", val=1.0, desc="1 - peak_attitude / attitude bound (>= 0: within)")
-        self.add_output("recovery_margin", val=1.0, desc="1 - recovery_time / recovery bound (>= 0: in time)")
+        self.add_output(
+            "attitude_margin", val=1.0, units=None, desc="1 - peak_attitude / attitude bound (>= 0: within)"
+        )
+        self.add_output(
+            "recovery_margin", val=1.0, units=None, desc="1 - recovery_time / recovery bound (>= 0: in time)"
+        )
         self.declare_partials("*", "*", method="fd")
 
     def _settings(self, rate: float, tau: float) -> ClosedLoopSettings:
