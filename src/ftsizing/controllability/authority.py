@@ -55,6 +55,7 @@ __all__ = [
     "index_from_geometry",
     "xacai",
     "xacai_compiled",
+    "xacai_streamed",
 ]
 
 #: Relative tolerance (to the largest generator) under which an index is reported as 0.
@@ -216,6 +217,10 @@ def xacai(
         if index is not None:
             return index
     check_problem(*problem)  # names a NaN, an inf or reversed limits as the user wrote them
+    if problem[0].shape[0] > 5:
+        index = xacai_streamed(*balanced, degenerate=degenerate, scale=s)
+        if index is not None:
+            return index
     index = _xacai_arrays(*balanced, degenerate=degenerate)
     return replace(index, value=index.value * s, distances=index.distances * s)
 
@@ -329,6 +334,53 @@ def _kernel_tables(n: int, m: int):
         return S, None, None, None
     R, coef, onehot = leibniz_tables(n)
     return S, R, coef, np.argmax(onehot, axis=1)
+
+
+def xacai_streamed(
+    Bl, Bnl, lower, upper, u0, *, degenerate: str, scale: float = 1.0
+) -> AuthorityIndex | None:
+    """:func:`xacai` by the streamed facet pass of :mod:`ftsizing.controllability.facet_stream` (any n).
+
+    Memory is one distance and one flag per subset, never the (p, m) tables of the
+    array code. Degenerate subsets are left out where
+    :func:`~ftsizing.controllability.facet_stream.degenerate_cannot_bind` proves they
+    cannot set the index (always with ``degenerate='skip'``; with ``'min'`` when there
+    are no even terms and u0 is inside); their distances are then NaN. Otherwise
+    None: the caller uses the array code, which minimises over their null spaces.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness (checked, finite).
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    u0 : ndarray, shape (n,)
+        The effort to hold.
+    degenerate : {'min', 'skip'}
+        As in :func:`xacai`.
+    scale : float, optional
+        Multiplies the index and the distances.
+
+    Returns
+    -------
+    AuthorityIndex or None
+    """
+    from ftsizing.controllability.facet_stream import (
+        degenerate_cannot_bind,
+        facet_distances,
+        lexicographic_subsets,
+    )
+
+    n, m = Bl.shape
+    d, regular, full_rank = facet_distances(Bl, Bnl, lower, upper, u0, rank_tol=RANK_TOL)
+    if degenerate == "min" and not degenerate_cannot_bind(Bnl, d, regular, full_rank):
+        return None
+    S = lexicographic_subsets(m, n - 1)
+    if not full_rank or not regular.any():
+        k = int(np.nanargmin(np.abs(d))) if regular.any() else 0
+        return AuthorityIndex(0.0, tuple(S[k].tolist()), d * scale, S, ~regular, full_rank)
+    value, k = _signed_index(d, generator_scale(Bl, Bnl, lower, upper))
+    return AuthorityIndex(value * scale, tuple(S[k].tolist()), d * scale, S, ~regular, True)
 
 
 def _xacai_arrays(Bl, Bnl, lower, upper, u0, *, degenerate: str = "min") -> AuthorityIndex:

@@ -70,6 +70,7 @@ from ftsizing.controllability.exact_kernel import (
     FACET_TOL,
     INSIDE,
     OUTSIDE,
+    RANK_TOL,
     branch_zonotopes,
     exact_index_kernel,
 )
@@ -86,6 +87,7 @@ __all__ = [
     "hull_distance",
     "lipschitz_bound",
     "max_exact_index",
+    "zonotope_index",
 ]
 
 
@@ -256,6 +258,10 @@ def exact_index(
     Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
     if not rtol >= 0:
         raise InputError(f"expected rtol >= 0, got {rtol}", field="rtol")
+    if not _v_columns(Bnl, lower, upper).any():
+        inside = zonotope_index(Bl, Bnl, lower, upper, u0)
+        if inside is not None:
+            return inside
     n = Bl.shape[0]
     status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = exact_index_kernel(
         Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals)
@@ -312,6 +318,69 @@ def exact_index(
         int(nodes),
         bool(exact),
     )
+
+
+def _v_columns(Bnl, lower, upper) -> np.ndarray:
+    """The V columns: an even term and a range that straddles 0 (two arms, eq 33)."""
+    return (np.abs(Bnl).sum(axis=0) > 0) & (lower < 0) & (upper > 0)
+
+
+def zonotope_index(Bl, Bnl, lower, upper, u0) -> ExactIndex | None:
+    """:func:`exact_index` of a set with no V column, for u0 inside: the ACAI of one zonotope.
+
+    With no column both even and straddling 0, every column is one segment
+    δ (Bl ± Bnl) (the sign of its range), and A is the zonotope Z of those arms.
+    Inside Z the largest ball's radius is the distance to the nearest facet
+    hyperplane, and every facet is spanned by n - 1 independent arms, so it is the
+    least regular facet distance of eq 30 (degenerate subsets cannot be nearer:
+    :func:`~ftsizing.controllability.facet_stream.degenerate_cannot_bind`): one
+    streamed facet pass, the cost of the ACAI. The binding point is u0's projection
+    on that hyperplane (it lies in the facet), and its preimage the arms' efforts.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Checked effectiveness with no V column.
+    lower, upper : ndarray, shape (m,)
+    u0 : ndarray, shape (n,)
+
+    Returns
+    -------
+    ExactIndex or None
+        None when u0 is not inside Z by more than the facet tolerance (or Z is
+        flat): the enumeration of :func:`exact_index` then answers.
+    """
+    from ftsizing.controllability.facet_stream import facet_distances, unrank_subsets
+    from ftsizing.controllability.geometry import generalised_cross
+
+    n, m = Bl.shape
+    if m < n - 1:
+        return None
+    arm = Bl + np.where(lower >= 0, 1.0, -1.0) * Bnl
+    d, regular, full = facet_distances(arm, np.zeros_like(arm), lower, upper, u0, rank_tol=RANK_TOL)
+    lengths = np.linalg.norm(arm, axis=0) * (upper - lower)
+    tol = FACET_TOL * max(float(lengths.sum()), 1e-300)
+    if not full or not regular.any() or not np.nanmin(d) > tol:
+        return None
+    k = int(np.nanargmin(d))
+    r = float(d[k])
+    S = unrank_subsets(m, n - 1, [k])[0]
+    xi = generalised_cross(arm[:, S])
+    xi /= np.linalg.norm(xi)
+    if xi @ (u0 - arm @ (0.5 * (lower + upper))) < 0:  # the nearer of the facet pair
+        xi = -xi
+    point = u0 + r * xi
+    proj = xi @ arm
+    inplane = np.abs(proj) <= 1e-12 * np.linalg.norm(arm, axis=0) + 1e-300
+    delta = np.where(proj > 0, upper, lower)
+    if inplane.any():
+        from ftsizing.controllability.least_squares import bvls
+
+        rest = point - arm[:, ~inplane] @ delta[~inplane]
+        lo, hi = lower[inplane], upper[inplane]
+        delta[inplane] = np.clip(bvls(arm[:, inplane], rest, lo, hi + 1e-300, tol=1e-14), lo, hi)
+    facet = ActiveFacet((), xi, float(xi @ point), tuple(np.flatnonzero(inplane).tolist()), r, delta)
+    return ExactIndex(r, r, r, True, point, xi.copy(), (), (), (facet,), r, 1, 0, True)
 
 
 @dataclass(frozen=True)

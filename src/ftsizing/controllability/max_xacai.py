@@ -144,6 +144,10 @@ def _max_xacai(Bl, Bnl, lower, upper, u0, *, k_cap, frozen, degenerate, tol, max
     frozen = np.zeros(m, bool) if frozen is None else np.asarray(frozen, dtype=bool)
     if frozen.shape != (m,):
         raise InputError(f"expected shape ({m},), got {frozen.shape}", field="frozen")
+    if Bl.shape[0] > STREAM_MIN_AXES:
+        best = _max_xacai_streamed(Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate)
+        if best is not None:
+            return best
     geo = facet_geometry(Bl, Bnl, lower, upper)
     if not geo.full_rank:
         return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
@@ -215,6 +219,81 @@ def _facet_rows(W, F, c):
 
 #: Rows within this (relative to the generator scale) of the minimum at K = k_cap may certify it.
 _CAP_TOL = 1e-12
+
+#: Above this many axes the maximum is first tried on the streamed facet pass
+#: (:mod:`~ftsizing.controllability.facet_stream`): C(m, n-1) facet pairs are too many
+#: to hold in the array code's (p, m) tables (1 GB at n = 6, m = 36).
+STREAM_MIN_AXES = 5
+
+
+def _max_xacai_streamed(Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate) -> MaxAuthority | None:
+    """:func:`max_xacai` certified at K = k_cap from the streamed distances, or None.
+
+    The distances at the caps come from one streamed pass
+    (:func:`~ftsizing.controllability.facet_stream.facet_distances`); only the regular
+    subsets within ``_CAP_TOL`` of the least, t, get their rows of the LP built
+    (:func:`_subset_rows`). The certificate is :func:`_optimal_at_cap`'s: a tied row
+    whose coefficients are ≥ 0 on every resizable column bounds the index by t on
+    the whole box; a coefficient below 0 by rounding (W − F of a rotor with
+    range [0, T] is 0 up to 1e-17) is accepted when all it could add on the box,
+    Σ max(0, −a_j)(k_cap_j − 1), is within ``_CAP_TOL`` of the generator scale.
+    Degenerate subsets must provably not bind
+    (:func:`~ftsizing.controllability.facet_stream.degenerate_cannot_bind`). None when a
+    step does not hold (t ≤ 0, no certifying row, a degenerate subset that may
+    bind): the caller then solves the LP on the whole geometry.
+    """
+    from ftsizing.controllability.facet_stream import degenerate_cannot_bind, facet_distances
+    from ftsizing.controllability.facets import RANK_TOL
+
+    m = Bl.shape[1]
+    at_cap = np.where(frozen, 1.0, k_cap)
+    d, regular, full_rank = facet_distances(Bl * at_cap, Bnl * at_cap, lower, upper, u0, rank_tol=RANK_TOL)
+    if not full_rank:
+        return MaxAuthority(0.0, np.ones(m), 0, "rank deficient")
+    if not regular.any() or (degenerate == "min" and not degenerate_cannot_bind(Bnl, d, regular, True)):
+        return None
+    scale = generator_scale(Bl * k_cap, Bnl * k_cap, lower, upper)
+    t = float(np.nanmin(d))
+    if not t > ZERO_TOL * scale:
+        return None
+    near = np.flatnonzero(regular & (d <= t + 2 * _CAP_TOL * scale))
+    A, b = _subset_rows(Bl, Bnl, lower, upper, u0, near)
+    values = A @ at_cap + b
+    t = float(values.min())
+    tied = values <= t + _CAP_TOL * scale
+    free = ~(frozen | (k_cap == 1))
+    # what a row could still gain on the box: its negative coefficients (rounding, ~1e-17) times 1 - K
+    gain = np.maximum(-A[np.ix_(tied, free)], 0.0) @ (at_cap[free] - 1.0)
+    if t <= ZERO_TOL * scale or not np.any(gain <= _CAP_TOL * scale):
+        return None
+    return MaxAuthority(t, at_cap, 0, "optimal")
+
+
+def _subset_rows(Bl, Bnl, lower, upper, u0, which):
+    """Rows (a, b) of t ≤ a·K + b (:func:`_facet_rows`) of the regular subsets ``which`` only.
+
+    The same normals, W and F as :func:`~ftsizing.controllability.facet_geometry.facet_geometry`
+    builds for every subset (eq 43), for the few subsets given by their
+    lexicographic positions.
+    """
+    from ftsizing.controllability.facet_geometry import abs_range
+    from ftsizing.controllability.facet_stream import unrank_subsets
+    from ftsizing.controllability.geometry import generalised_cross
+
+    n, m = Bl.shape
+    S = unrank_subsets(m, n - 1, which)
+    Blin = Bl + Bnl
+    xi = generalised_cross(np.swapaxes(Blin.T[S], 1, 2))
+    xi = xi / np.linalg.norm(xi, axis=1)[:, None]
+    comp = np.ones((len(which), m))
+    comp[np.arange(len(which))[:, None], S] = 0.0
+    alo, ahi = abs_range(lower, upper)
+    half = 0.5 * np.concatenate([upper - lower, ahi - alo])
+    centre = 0.5 * np.concatenate([lower + upper, alo + ahi])
+    X = xi @ np.hstack([Bl, Bnl])
+    W = (np.abs(X) * half).reshape(-1, 2, m).sum(axis=1) * comp
+    F = (X * centre).reshape(-1, 2, m).sum(axis=1)
+    return _facet_rows(W, F, xi @ u0)
 
 
 def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
