@@ -53,6 +53,7 @@ __all__ = [
     "balanced_problem",
     "check_problem",
     "index_from_geometry",
+    "kernel_tables",
     "xacai",
     "xacai_compiled",
     "xacai_streamed",
@@ -310,7 +311,7 @@ def xacai_compiled(Bl, Bnl, lower, upper, u0, *, skip: bool, scale: float = 1.0)
     """
     kernel = _compiled_xacai()
     n, m = Bl.shape
-    S, R, coef, comp = _kernel_tables(n, m)
+    S, R, coef, comp = kernel_tables(n, m)
     status, value, k, full_rank, d, regular = kernel.xacai_kernel(
         *map(np.ascontiguousarray, (Bl, Bnl, lower, upper, u0)), S, R, coef, comp, skip, RANK_TOL, ZERO_TOL
     )
@@ -323,8 +324,11 @@ _kernel = None
 
 
 @lru_cache(maxsize=32)
-def _kernel_tables(n: int, m: int):
+def kernel_tables(n: int, m: int):
     """The (n-1)-subsets and the Leibniz tables (component as an index) the kernel reads.
+
+    Returns (S, R, coef, comp), shared (cached, read-only) by every caller of
+    :func:`~ftsizing.controllability.kernel.xacai_kernel`.
 
     No tables (None) for n = 4: the kernel's written-out n = 4 pass, compiled without
     the general-n code (see :mod:`ftsizing.controllability.kernel`).

@@ -1,0 +1,165 @@
+"""The XACAI of many failure cases of one vehicle in one compiled pass.
+
+The failure cases of a study share the healthy vehicle's columns: case c keeps
+the columns with H_jj > 0, scaled by H_jj (eq 14), and holds its own effort u0'
+(eq 16). :func:`xacai_cases` takes the healthy (Bl, Bnl, limits) once, the
+diagonals H and the efforts of every case, and evaluates all of them in one call
+of a compiled loop: per case it gathers the live columns, balances them
+(:func:`ftsizing.controllability.kernel.balance`) and runs
+:func:`ftsizing.controllability.kernel.xacai_kernel`, the same operations in the
+same order as :func:`ftsizing.controllability.authority.xacai` on that case's
+failed system, so the values are the same to the last bit
+(tests/test_batched.py). What is saved is the per-call work in Python: checks,
+tables, the result objects.
+
+A case the kernel hands back (a null space of dimension ≥ 3, n > 5 axes, a
+non-finite value) is answered by :func:`~ftsizing.controllability.authority.xacai`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftsizing.controllability._numba_cache import ensure_cache_dir
+
+ensure_cache_dir()  # before numba reads its configuration
+
+import numba  # noqa: E402
+
+from ftsizing.controllability.authority import ZERO_TOL, kernel_tables, xacai  # noqa: E402
+from ftsizing.controllability.facets import RANK_TOL  # noqa: E402
+from ftsizing.controllability.kernel import OK, balance, xacai_kernel  # noqa: E402
+
+__all__ = ["CaseIndices", "vehicle_cases", "xacai_cases", "xacai_of_cases"]
+
+
+@dataclass(frozen=True)
+class CaseIndices:
+    """Result of :func:`xacai_cases`.
+
+    Attributes
+    ----------
+    values : ndarray, shape (c,)
+        XACAI of each case (Du's sign rule; 0 within the zero tolerance).
+    binding : list of tuple of int
+        Per case, the binding subset as columns of the **healthy** vehicle.
+    full_rank : ndarray of bool, shape (c,)
+    """
+
+    values: np.ndarray
+    binding: list
+    full_rank: np.ndarray
+
+
+@numba.njit(cache=True)
+def _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, mc, S, skip, rank_tol, zero_tol, status, value, k, full):
+    """The XACAI of every case in ``cases`` (all with S's number of live columns), into the outputs."""
+    n, m = Bl.shape
+    for q in range(cases.shape[0]):
+        c = cases[q]
+        Blc, Bnlc = np.empty((n, mc)), np.empty((n, mc))
+        lo, hi = np.empty(mc), np.empty(mc)
+        col = 0
+        for j in range(m):
+            if H[c, j] > 0:
+                for i in range(n):
+                    Blc[i, col] = Bl[i, j] * H[c, j]
+                    Bnlc[i, col] = Bnl[i, j] * H[c, j]
+                lo[col], hi[col] = lower[j], upper[j]
+                col += 1
+        b0, b1, b2, b3, b4, s = balance(Blc, Bnlc, lo, hi, U0[c])
+        st, v, kb, fr, _, _ = xacai_kernel(b0, b1, b2, b3, b4, S, None, None, None, skip, rank_tol, zero_tol)
+        status[c], value[c], k[c], full[c] = st, v * s, kb, fr
+
+
+def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> CaseIndices:
+    """XACAI (eq 38-43) of many failure cases of one vehicle, in one compiled pass.
+
+    Parameters
+    ----------
+    Bl, Bnl : array_like, shape (n, m)
+        The healthy vehicle's linear and even-term effectiveness.
+    lower, upper : array_like, shape (m,)
+        Its input limits.
+    H : array_like, shape (c, m)
+        Per case the diagonal of eq 14: 0 for a lost or locked effector, the
+        remaining fraction for a partial loss, 1 for a healthy one.
+    U0 : array_like, shape (c, n)
+        Per case the effort to hold, u0' (eq 16).
+    degenerate : {'min', 'skip'}
+        As in :func:`~ftsizing.controllability.authority.xacai`.
+
+    Returns
+    -------
+    CaseIndices
+        Equal, case by case, to ``xacai(Bl[:, live] * h, Bnl[:, live] * h, lower[live],
+        upper[live], u0')``.
+    """
+    Bl, Bnl = (np.ascontiguousarray(a, dtype=float) for a in (Bl, Bnl))
+    lower, upper = (np.ascontiguousarray(a, dtype=float) for a in (lower, upper))
+    H, U0 = np.ascontiguousarray(H, dtype=float), np.ascontiguousarray(U0, dtype=float)
+    n = Bl.shape[0]
+    c = H.shape[0]
+    status = np.full(c, -1, np.int64)
+    values, k, full = np.zeros(c), np.zeros(c, np.int64), np.zeros(c, np.bool_)
+    counts = (H > 0).sum(axis=1)
+    fast = n == 4 and bool(np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl)))
+    for mc in np.unique(counts) if fast else ():
+        if mc < n - 1:
+            continue
+        S = kernel_tables(n, int(mc))[0]
+        cases = np.flatnonzero(counts == mc)
+        args = (S, degenerate == "skip", RANK_TOL, ZERO_TOL, status, values, k, full)
+        _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, int(mc), *args)
+    binding = []
+    for q in range(c):
+        live = np.flatnonzero(H[q] > 0)
+        if status[q] == OK:
+            binding.append(tuple(live[kernel_tables(n, live.size)[0][k[q]]].tolist()))
+            continue
+        h = H[q, live]
+        idx = xacai(Bl[:, live] * h, Bnl[:, live] * h, lower[live], upper[live], U0[q], degenerate=degenerate)
+        values[q], full[q] = idx.value, idx.full_rank
+        binding.append(tuple(live[list(idx.binding)].tolist()))
+    return CaseIndices(values, binding, full)
+
+
+def vehicle_cases(vehicle, cases) -> tuple[np.ndarray, np.ndarray]:
+    """The diagonals H (eq 13) and the efforts u0' (eq 16) of concrete failure cases of ``vehicle``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    cases : sequence of FailureCase
+        Concrete cases (no lock at a symbolic bound).
+
+    Returns
+    -------
+    H : ndarray, shape (c, m)
+    U0 : ndarray, shape (c, n)
+    """
+    H = np.array([case.H(vehicle) for case in cases]).reshape(len(cases), vehicle.m)
+    U0 = np.array([case.u0_prime(vehicle) for case in cases]).reshape(len(cases), vehicle.n)
+    return H, U0
+
+
+def xacai_of_cases(vehicle, cases, *, degenerate: str = "min") -> CaseIndices:
+    """:func:`xacai_cases` of concrete failure cases of ``vehicle`` (its healthy columns once).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    cases : sequence of FailureCase
+        Concrete cases.
+    degenerate : {'min', 'skip'}
+
+    Returns
+    -------
+    CaseIndices
+        Case by case, :func:`~ftsizing.controllability.authority.xacai` of
+        ``case.failed_system(vehicle)``; bindings as columns of the vehicle.
+    """
+    H, U0 = vehicle_cases(vehicle, cases)
+    return xacai_cases(vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, H, U0, degenerate=degenerate)
