@@ -162,3 +162,16 @@ def test_lilium_class_verdicts_equal_the_array_path(monkeypatch):
         assert a["xacai"] == pytest.approx(b["xacai"], rel=1e-9)
         assert a["max_xacai"] == pytest.approx(b["max_xacai"], rel=1e-9)
     assert {r["controllable"] for r in fast} == {True}
+
+
+def test_vertex_enumeration_refuses_above_its_stated_size():
+    """Six axes, 24 generators: the vertices are refused with the size; the volume needs none."""
+    from ftsizing.allocation._zonotope import MAX_VERTEX_ROWS
+
+    rng = np.random.default_rng(0)
+    Z = fts.Zonotope(rng.normal(size=(6, 24)), np.zeros(24), np.ones(24))
+    with pytest.raises(fts.InputError, match=f"{MAX_VERTEX_ROWS:,}"):
+        _ = Z.vertices
+    assert Z.volume > 0
+    small = fts.Zonotope(rng.normal(size=(3, 6)), np.zeros(6), np.ones(6))
+    assert small.vertices.shape == (2 * (1 + 5 + 10), 3)  # 2 Σ_{i<3} C(5, i) in general position

@@ -18,10 +18,16 @@ import numpy as np
 
 from ftsizing.controllability.geometry import column_subsets, generalised_cross
 
-__all__ = ["TOL", "Core", "hull_basis", "sum_abs_det"]
+__all__ = ["MAX_VERTEX_ROWS", "TOL", "Core", "hull_basis", "sum_abs_det"]
 
 #: relative tolerance for zero / parallel generators and facet membership
 TOL = 1e-10
+
+#: Largest number of candidate sign vectors (facets × 2^(r-1)) a vertex enumeration builds:
+#: 2 million rows of k signs is about 0.4 GB at k = 24. Above it :meth:`Core.vertex_signs`
+#: refuses (a six-axis set of 24 effectors has 2.7 million); volume, facets, containment and
+#: ray intersection need no vertices.
+MAX_VERTEX_ROWS = 2_000_000
 
 
 def _unique_rows(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -171,6 +177,17 @@ class Core:
         sv = self._solvers
         out = []
         g = sv["general"]
+        rows = int(g.sum()) * 2 ** (r - 1)
+        if rows > MAX_VERTEX_ROWS:
+            from ftsizing.io.errors import InputError
+
+            raise InputError(
+                f"the vertices of a zonotope of {k} generators in {r} dimensions take {rows:,} "
+                f"candidate sign vectors ({rows * k * 8 / 1e9:.1f} GB), above the limit of "
+                f"{MAX_VERTEX_ROWS:,}; its volume, facets, containment and ray intersections "
+                "need no vertices",
+                field="B",
+            )
         if g.any():
             combos = np.array(list(itertools.product((-1.0, 1.0), repeat=r - 1)))
             base = np.repeat(f["signs"][g][:, None, :], len(combos), axis=1)

@@ -290,16 +290,23 @@ def unrank_subsets(m: int, k: int, positions) -> np.ndarray:
     """
     from math import comb
 
-    out = np.empty((len(positions), k), np.intp)
-    for row, pos in enumerate(np.asarray(positions, dtype=np.int64).tolist()):
-        c = 0
+    table = np.array([[comb(a, b) for b in range(k + 1)] for a in range(m + 1)], np.int64)
+    positions = np.ascontiguousarray(positions, dtype=np.int64).reshape(-1)
+    out = np.empty((positions.size, k), np.intp)
+    _unrank(m, k, positions, table, out)
+    return out
+
+
+@numba.njit(cache=True)
+def _unrank(m, k, positions, table, out):
+    for row in range(positions.shape[0]):
+        pos, c = positions[row], 0
         for t in range(k):
-            while comb(m - c - 1, k - t - 1) <= pos:  # subsets starting with c at place t
-                pos -= comb(m - c - 1, k - t - 1)
+            while table[m - c - 1, k - t - 1] <= pos:  # subsets with c at place t come first
+                pos -= table[m - c - 1, k - t - 1]
                 c += 1
             out[row, t] = c
             c += 1
-    return out
 
 
 @numba.njit(cache=True)

@@ -225,6 +225,9 @@ _CAP_TOL = 1e-12
 #: to hold in the array code's (p, m) tables (1 GB at n = 6, m = 36).
 STREAM_MIN_AXES = 5
 
+#: Tied subsets tried for a certifying row, nearest first, 64 at a time.
+_CAP_CANDIDATES = 4096
+
 
 def _max_xacai_streamed(Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate) -> MaxAuthority | None:
     """:func:`max_xacai` certified at K = k_cap from the streamed distances, or None.
@@ -257,16 +260,21 @@ def _max_xacai_streamed(Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate) ->
     if not t > ZERO_TOL * scale:
         return None
     near = np.flatnonzero(regular & (d <= t + 2 * _CAP_TOL * scale))
-    A, b = _subset_rows(Bl, Bnl, lower, upper, u0, near)
-    values = A @ at_cap + b
-    t = float(values.min())
-    tied = values <= t + _CAP_TOL * scale
+    near = near[np.argsort(d[near], kind="stable")][:_CAP_CANDIDATES]  # coplanar effectors tie by thousands
     free = ~(frozen | (k_cap == 1))
-    # what a row could still gain on the box: its negative coefficients (rounding, ~1e-17) times 1 - K
-    gain = np.maximum(-A[np.ix_(tied, free)], 0.0) @ (at_cap[free] - 1.0)
-    if t <= ZERO_TOL * scale or not np.any(gain <= _CAP_TOL * scale):
-        return None
-    return MaxAuthority(t, at_cap, 0, "optimal")
+    t_rows = None
+    for chunk in np.array_split(near, max(1, -(-near.size // 64))):
+        A, b = _subset_rows(Bl, Bnl, lower, upper, u0, chunk)
+        values = A @ at_cap + b
+        t_rows = float(values.min()) if t_rows is None else t_rows  # the first chunk holds the least
+        tied = values <= t_rows + _CAP_TOL * scale
+        # what a row could still gain on the box: its negative coefficients (rounding, ~1e-17) times K - 1
+        gain = np.maximum(-A[np.ix_(tied, free)], 0.0) @ (at_cap[free] - 1.0)
+        if t_rows <= ZERO_TOL * scale:
+            return None
+        if np.any(gain <= _CAP_TOL * scale):
+            return MaxAuthority(t_rows, at_cap, 0, "optimal")
+    return None
 
 
 def _subset_rows(Bl, Bnl, lower, upper, u0, which):
