@@ -142,60 +142,79 @@ def _distance(Lt, Nt, half, half_nl, c, has_nl, inS, xi, norm):
     return (acc - abs(cx)) / norm, seen / norm
 
 
-@numba.njit(cache=True, parallel=True)
-def _stream(Lt, Nt, Ct, half, half_nl, c, colsq, has_nl, rank_tol, tables, offset, d, regular):
-    """Every subset's distance into ``d`` (NaN for degenerate ones) and its regularity.
+@numba.njit(cache=True)
+def _block(parts, has_nl, rank_tol, tables, c0, start_at, d, regular):
+    """The subsets whose first column is c0 (from position ``start_at``): distances and flags.
 
-    The subsets are split by their first column, one block per parallel iteration
-    (``offset[c0]`` is the position of the first subset starting with c0). Returns
-    the largest regular |ξᵀb_j|/|ξ| seen, for the rank test.
+    Returns the largest regular |ξᵀb_j|/|ξ| seen, for the rank test.
     """
+    Lt, Nt, Ct, half, half_nl, c, colsq = parts
     rows, sub, sign, count, final = tables
     m, n = Lt.shape
     k = n - 1
-    width = rows.shape[1]
-    blocks = m - k + 1
-    seen_max = np.zeros(blocks)
-    for c0 in numba.prange(blocks):
-        M = np.zeros((k, width))
-        cols = np.empty(k, np.int64)
+    M = np.zeros((k, rows.shape[1]))
+    cols = np.empty(k, np.int64)
+    for t in range(k):
+        cols[t] = c0 + t
+    inS = np.zeros(m, np.bool_)
+    xi = np.empty(n)
+    start, s, seen_max = 0, start_at, 0.0
+    while True:
+        _prefix_minors(Ct, cols, start, k, rows, sub, sign, count, M)
+        hadamard = 1.0
         for t in range(k):
-            cols[t] = c0 + t
-        inS = np.zeros(m, np.bool_)
-        xi = np.empty(n)
-        start, s = 0, offset[c0]
-        while True:
-            _prefix_minors(Ct, cols, start, k, rows, sub, sign, count, M)
-            hadamard = 1.0
-            for t in range(k):
-                inS[cols[t]] = True
-                hadamard *= colsq[cols[t]]
-            norm = 0.0
-            for j in range(n):
-                v = M[k - 1, final[j]]
-                xi[j] = v if (j + n - 1) % 2 == 0 else -v
-                norm += v * v
-            norm = np.sqrt(norm)
-            if norm > rank_tol * max(np.sqrt(hadamard), 2.2250738585072014e-308):
-                regular[s] = True
-                d[s], seen = _distance(Lt, Nt, half, half_nl, c, has_nl, inS, xi, norm)
-                seen_max[c0] = max(seen_max[c0], seen)
-            else:
-                regular[s] = False
-                d[s] = np.nan
-            for t in range(k):
-                inS[cols[t]] = False
-            s += 1
-            t = k - 1  # next combination; the minors are kept up to the first column that changes
-            while t >= 0 and cols[t] == m - k + t:
-                t -= 1
-            if t <= 0:  # the first column would change: the block is done
-                break
-            cols[t] += 1
-            for q in range(t + 1, k):
-                cols[q] = cols[q - 1] + 1
-            start = t
-    return seen_max.max()
+            inS[cols[t]] = True
+            hadamard *= colsq[cols[t]]
+        norm = 0.0
+        for j in range(n):
+            v = M[k - 1, final[j]]
+            xi[j] = v if (j + n - 1) % 2 == 0 else -v
+            norm += v * v
+        norm = np.sqrt(norm)
+        if norm > rank_tol * max(np.sqrt(hadamard), 2.2250738585072014e-308):
+            regular[s] = True
+            d[s], seen = _distance(Lt, Nt, half, half_nl, c, has_nl, inS, xi, norm)
+            seen_max = max(seen_max, seen)
+        else:
+            regular[s] = False
+            d[s] = np.nan
+        for t in range(k):
+            inS[cols[t]] = False
+        s += 1
+        t = k - 1  # next combination; the minors are kept up to the first column that changes
+        while t >= 0 and cols[t] == m - k + t:
+            t -= 1
+        if t <= 0:  # the first column would change: the block is done
+            return seen_max
+        cols[t] += 1
+        for q in range(t + 1, k):
+            cols[q] = cols[q - 1] + 1
+        start = t
+
+
+@numba.njit(cache=True)
+def _stream(parts, has_nl, rank_tol, tables, offset, d, regular):
+    """Every block of :func:`_block` in turn (problems too small to share out)."""
+    seen = 0.0
+    for c0 in range(offset.shape[0] - 1):
+        b = _block(parts, has_nl, rank_tol, tables, c0, offset[c0], d, regular)
+        seen = max(seen, b)
+    return seen
+
+
+@numba.njit(cache=True, parallel=True)
+def _stream_parallel(parts, has_nl, rank_tol, tables, offset, d, regular):
+    """The blocks of :func:`_block` shared out over the cores (one per first column)."""
+    blocks = offset.shape[0] - 1
+    seen = np.zeros(blocks)
+    for c0 in numba.prange(blocks):
+        seen[c0] = _block(parts, has_nl, rank_tol, tables, c0, offset[c0], d, regular)
+    return seen.max()
+
+
+#: Subsets above which the pass is shared out over the cores: below it, starting the
+#: threads (and waiting for the slowest on a loaded machine) costs more than it saves.
+PARALLEL_MIN_SUBSETS = 100_000
 
 
 def facet_distances(Bl, Bnl, lower, upper, u0, *, rank_tol: float):
@@ -234,10 +253,11 @@ def facet_distances(Bl, Bnl, lower, upper, u0, *, rank_tol: float):
     d, regular = np.empty(p), np.empty(p, np.bool_)
     has_nl = bool(np.any(Bnl != 0))
     k = n - 1
-    offset = np.cumsum([0] + [_count(m - c0 - 1, k - 1) for c0 in range(m - k)]).astype(np.int64)
+    offset = np.cumsum([0] + [_count(m - c0 - 1, k - 1) for c0 in range(m - k + 1)]).astype(np.int64)
     tables = (rows, sub, sign, count, final)
     parts = (Lt, Nt, Ct, half, half_nl, c, colsq)
-    lin_max = _stream(*parts, has_nl, float(rank_tol), tables, offset, d, regular)
+    run = _stream_parallel if p >= PARALLEL_MIN_SUBSETS else _stream
+    lin_max = run(parts, has_nl, float(rank_tol), tables, offset, d, regular)
     bmax = max(float(np.abs(Ct).max(initial=0.0)), 1e-300)
     return d, regular, bool(lin_max > rank_tol * bmax)
 
