@@ -143,7 +143,7 @@ def curves_against_m(n: int, ms) -> dict:
     return out
 
 
-def curve_against_s(s_values=(0, 1, 2, 3, 4, 5, 6)) -> list:
+def curve_against_s(s_values=(0, 1, 2, 3, 4)) -> list:
     """The exact index at n = 4, m = 10 with s V columns (even terms, ranges about 0)."""
     times = []
     for s in s_values:
@@ -153,7 +153,7 @@ def curve_against_s(s_values=(0, 1, 2, 3, 4, 5, 6)) -> list:
         lower[:s] = -1.0
         times.append(best_time(partial(fts.exact_index, Bl, Bnl, lower, upper, u0), repeat=2))
         print(f"exact index, n=4 m=10, s={s}: {times[-1] * 1e3:.2f} ms", flush=True)
-        if times[-1] > 20:
+        if times[-1] > 5:  # the enumeration doubles (at least) per V column: stop here
             break
     return times
 
