@@ -3,9 +3,10 @@
 Prints, measured in this one run (minimum of a few repeats: the machine is shared):
 
 1. ACAI, XACAI, the exact index, the maximum over K (k_cap = 3) and a one-case
-   ``assess`` against m, for n = 4 and n = 6, on random rotor-only vehicles (limits
-   [0, 1], u0 at the centre of the box: inside) and, for the XACAI, with even terms
-   on every column and ranges about 0. The growth rate is the slope of log t
+   ``assess`` against m (CPU time of the process: :func:`best_time`), for n = 4
+   and n = 6, on random rotor-only vehicles (limits [0, 1], u0 at the centre of
+   the box: inside) and, for the XACAI, with even terms on every column and
+   ranges about 0. The growth rate is the slope of log t
    against log m over the three largest m; "m in 60 s" extrapolates that fit.
 2. The exact index against s, the number of surfaces whose even term splits the
    set into 2^s branch zonotopes (n = 4, m = 10).
@@ -41,12 +42,17 @@ M6 = (8, 10, 14, 18, 24, 30, 36)
 
 
 def best_time(fn, repeat: int = 3, budget: float = 20.0) -> float:
-    """Least wall time (s) of up to ``repeat`` calls (fewer once ``budget`` seconds are spent)."""
+    """Least CPU time (s, every thread of the process) of up to ``repeat`` calls.
+
+    CPU time, not wall time: on a shared machine a call longer than a scheduler
+    slice is stretched by the other jobs' share of the cores, a short one is not,
+    which bends the curves. Fewer calls once ``budget`` seconds are spent.
+    """
     best, spent = np.inf, 0.0
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         fn()
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         best, spent = min(best, dt), spent + dt
         if spent > budget:
             break
