@@ -149,7 +149,7 @@ def curves_against_m(n: int, ms) -> dict:
     return out
 
 
-def curve_against_s(s_values=(0, 1, 2, 3, 4)) -> list:
+def curve_against_s(s_values=(0, 1, 2, 3)) -> list:
     """The exact index at n = 4, m = 10 with s V columns (even terms, ranges about 0)."""
     times = []
     for s in s_values:
@@ -159,8 +159,6 @@ def curve_against_s(s_values=(0, 1, 2, 3, 4)) -> list:
         lower[:s] = -1.0
         times.append(best_time(partial(fts.exact_index, Bl, Bnl, lower, upper, u0), repeat=2))
         print(f"exact index, n=4 m=10, s={s}: {times[-1] * 1e3:.2f} ms", flush=True)
-        if times[-1] > 5:  # the enumeration doubles (at least) per V column: stop here
-            break
     return times
 
 
@@ -254,6 +252,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--figure", metavar="PATH", help="draw the curves (PNG)")
     parser.add_argument("--skip-curves", action="store_true", help="only the one-run targets")
+    parser.add_argument(
+        "--s-max", type=int, default=3, help="largest number of V columns timed (s = 4 took over a minute)"
+    )
     args = parser.parse_args()
     print(f"{os.cpu_count()} cores, load averages {os.getloadavg()}")
     exact_against_acai()
@@ -262,7 +263,7 @@ def main() -> None:
     if args.skip_curves:
         return
     curves = {4: curves_against_m(4, M4), 6: curves_against_m(6, M6)}
-    s_times = curve_against_s()
+    s_times = curve_against_s(tuple(range(args.s_max + 1)))
     print("\ngrowth rates (slope of log t on log m, three largest m) and the largest m in 60 s:")
     for n, ms in ((4, M4), (6, M6)):
         for name, ts in curves[n].items():
