@@ -204,10 +204,13 @@ def xacai(
     -----
     For n ≤ 5 axes the index comes from one compiled pass over the subsets
     (:mod:`ftsizing.controllability.kernel`, numba; compiled on the first call in a fresh
-    environment, then cached). The array code of this module computes the same
+    environment, then cached); for more axes from the streamed facet pass
+    (:func:`xacai_streamed`, :mod:`ftsizing.controllability.facet_stream`), which holds
+    one distance per subset. The array code of this module computes the same
     distances, subset by subset, to 1e-10 of the generator scale
-    (tests/test_xacai_kernel.py); it answers for more axes and for null spaces of
-    dimension ≥ 3, and gives ``max_xacai`` and sizing their K-independent geometry.
+    (tests/test_xacai_kernel.py, tests/test_facet_stream.py); it answers for null spaces
+    of dimension ≥ 3 that may bind, and gives ``max_xacai`` and sizing their
+    K-independent geometry.
     """
     if degenerate not in ("min", "skip"):
         raise InputError(f"expected 'min' or 'skip', got {degenerate!r}", field="degenerate")
