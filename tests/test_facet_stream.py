@@ -1,5 +1,7 @@
 """The streamed facet pass (many effectors) against the array code and the enumeration it replaces."""
 
+from math import comb
+
 import numpy as np
 import pytest
 
@@ -121,14 +123,23 @@ def _exact_by_enumeration(*problem):
         exact_index.zonotope_index = original
 
 
-@pytest.mark.parametrize("n, m", [(3, 6), (4, 9), (6, 10)])
+@pytest.mark.parametrize("n, m", [(3, 6), (4, 9), (6, 10), (6, 14)])
 @pytest.mark.parametrize("seed", range(4))
 def test_exact_index_without_v_columns_is_the_acai(n, m, seed):
-    """No V column: one facet pass; value, point and facet as the enumeration finds them."""
+    """No V column: one facet pass; value, point and facet as the enumeration finds them.
+
+    From ``ZONOTOPE_MIN_SUBSETS`` subsets (n = 6, m = 14: 2002) exact_index takes this
+    path itself; below, the enumeration answers and zonotope_index is called here.
+    """
     Bl, Bnl, lower, upper, u0 = _problem(seed, n, m, rotors=True, parallel=seed % 2, spread=0.05)
     if seed >= 2:  # even terms on columns that do not straddle 0: still one zonotope
         Bnl = np.random.default_rng(seed).normal(size=(n, m)) * 0.2
-    got = fts.exact_index(Bl, Bnl, lower, upper, u0)
+    large = comb(m, n - 1) >= exact_index.ZONOTOPE_MIN_SUBSETS
+    got = (
+        fts.exact_index(Bl, Bnl, lower, upper, u0)
+        if large
+        else exact_index.zonotope_index(Bl, Bnl, lower, upper, u0)
+    )
     ref = _exact_by_enumeration(Bl, Bnl, lower, upper, u0)
     assert got.nodes == 0 and got.inside
     assert got.value == pytest.approx(ref.value, rel=1e-9)
@@ -141,7 +152,7 @@ def test_exact_index_without_v_columns_is_the_acai(n, m, seed):
 
 def test_exact_index_outside_keeps_the_enumeration():
     """u0 outside the zonotope: the ACAI's sign rule is not a distance, the enumeration answers."""
-    Bl, Bnl, lower, upper, u0 = _problem(1, 4, 8, rotors=True)
+    Bl, Bnl, lower, upper, u0 = _problem(1, 6, 14, rotors=True)
     far = u0 + 10 * np.abs(Bl).sum(axis=1)
     assert exact_index.zonotope_index(Bl, Bnl, lower, upper, far) is None
     got = fts.exact_index(Bl, Bnl, lower, upper, far)

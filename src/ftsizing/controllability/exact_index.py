@@ -61,6 +61,7 @@ from __future__ import annotations
 
 from collections import namedtuple
 from dataclasses import dataclass, field
+from math import comb
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -258,7 +259,7 @@ def exact_index(
     Bl, Bnl, lower, upper, u0 = _check(Bl, Bnl, lower, upper, u0)
     if not rtol >= 0:
         raise InputError(f"expected rtol >= 0, got {rtol}", field="rtol")
-    if not _v_columns(Bnl, lower, upper).any():
+    if not _v_columns(Bnl, lower, upper).any() and comb(Bl.shape[1], Bl.shape[0] - 1) >= ZONOTOPE_MIN_SUBSETS:
         inside = zonotope_index(Bl, Bnl, lower, upper, u0)
         if inside is not None:
             return inside
@@ -318,6 +319,13 @@ def exact_index(
         int(nodes),
         bool(exact),
     )
+
+
+#: From this many (n-1)-subsets a set with no V column takes :func:`zonotope_index` (the
+#: ACAI's cost); below it the enumeration answers in a millisecond or less, and the
+#: bundled vehicles (n = 4, at most a few hundred subsets) keep its values to the last
+#: bit, ties between mirror effectors included.
+ZONOTOPE_MIN_SUBSETS = 2000
 
 
 def _v_columns(Bnl, lower, upper) -> np.ndarray:
