@@ -220,6 +220,10 @@ def test_documented_benchmark_commands_exist():
 _PATH = re.compile(r"(?<![\w/.-])((?:src/ftsizing|docs|benchmarks|tools|tests|\.ci)/[\w./-]*\w)")
 
 
+#: What a build writes (the documentation site, gitignored): named, but absent from a checkout.
+_BUILT = ("docs/_build",)
+
+
 def missing_paths(text: str, base: Path) -> list[str]:
     """Repository paths named in ``text`` that exist neither from the root nor from ``base``.
 
@@ -234,7 +238,13 @@ def missing_paths(text: str, base: Path) -> list[str]:
     -------
     list of str
     """
-    return sorted({p for p in _PATH.findall(text) if not (ROOT / p).exists() and not (base / p).exists()})
+    return sorted(
+        {
+            p
+            for p in _PATH.findall(text)
+            if not p.startswith(_BUILT) and not (ROOT / p).exists() and not (base / p).exists()
+        }
+    )
 
 
 def test_documented_paths_exist():
@@ -245,6 +255,7 @@ def test_documented_paths_exist():
     }
     assert found == {}
     assert missing_paths("see tests/test_gone.py and docs/outputs.md", ROOT) == ["tests/test_gone.py"]
+    assert missing_paths("open docs/_build/html/index.html, not docs/_gone.md", ROOT) == ["docs/_gone.md"]
 
 
 #: A sentence giving the exit status of an unmet requirement.

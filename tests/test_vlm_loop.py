@@ -23,7 +23,7 @@ pytestmark = pytest.mark.skipif(
 )
 
 MARGIN = "margin"
-TAIL = "data:geometry:horizontal_tail:area"
+TAIL = "data:geometry:tail:horizontal:surface"
 SPAN = "data:geometry:wing:span"
 ELEVATOR_CHORD = "data:geometry:tail:horizontal:elevator:chord_ratio"
 ELEVON = "data:geometry:wing:elevon"
@@ -179,7 +179,8 @@ def test_check_partials_of_the_vlm_box(su):
     floor = 1e-6 * np.max(np.abs(prob.get_val(V.BL)))
     bad = {k: e for k, e in _worst({k: data[k] for k in declared}, floor).items() if e > 1e-5}
     assert not bad, bad
-    assert {("Bl", "geometry:horizontal_tail:area"), ("Bl", "geometry:wing:span"), ("Bl", "mtow")} <= declared
+    wanted = {("Bl", "geometry:tail:horizontal:surface"), ("Bl", "geometry:wing:span"), ("Bl", "mtow")}
+    assert wanted <= declared
     key = ("Bl", "geometry:tail:horizontal:elevator:chord_ratio")
     assert key in data and "J_fwd" not in data[key]  # not declared: no analytic value
     assert np.max(np.abs(data[key]["J_fd"])) > 1.0  # though B_l does depend on it

@@ -106,12 +106,12 @@ def exit_without_collecting() -> None:
     """Freeze the garbage collector's objects (``gc.freeze``) before the interpreter exits.
 
     At exit the interpreter collects every object a run left, cycle by cycle: after
-    a DOE or a loop run (OpenMDAO's systems, numba's dispatchers) 0.1-0.4 s on a
-    quiet machine, over a second on a loaded one (docs/performance.md, "The fixed
-    cost of a run"). Frozen objects are not collected; the memory goes back to the
-    system with the process, and ``atexit`` handlers (MPI's finalisation) and file
-    closing are unchanged. Only for a process about to exit: objects frozen in a
-    process that goes on are never collected.
+    a DOE or a loop run (OpenMDAO's systems, numba's dispatchers), a measurable share
+    of a short run's wall time (docs/performance.md, "The fixed cost of a run").
+    Frozen objects are not collected; the memory goes back to the system with the
+    process, and ``atexit`` handlers (MPI's finalisation) and file closing are unchanged.
+    Only for a process about to exit: objects frozen in a process that goes on are
+    never collected.
     """
     import gc
 
