@@ -334,7 +334,7 @@ def get_index(
     --------
     >>> import ftsizing as fts
     >>> fts.get_index("xacai").label, sorted(fts.INDICES)
-    ('XACAI', ['acai', 'exact', 'xacai'])
+    ('XACAI', ['acai', 'exact', 'required_set', 'xacai'])
     """
     needs = tuple(needs)
     rec = name if isinstance(name, IndexDefinition) else INDICES.get(name) if isinstance(name, str) else None
