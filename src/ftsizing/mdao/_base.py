@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.controllability.indices.required_set import is_set_index, requiring, study_required_set
 from ftsizing.io.errors import InputError
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.points import point_name
@@ -36,9 +37,11 @@ __all__ = [
     "MODEL_NAMES",
     "FastoadNames",
     "LocalNames",
+    "RequiredSetOption",
     "ScenarioOptions",
     "VehicleModelInputs",
     "check_pattern",
+    "condition_required_set",
     "for_case",
     "hover_state_matrix",
     "point_vehicle",
@@ -260,6 +263,59 @@ class VehicleModelInputs(LocalNames):
             inputs["u0"],
             mass=mass,
         )
+
+
+class RequiredSetOption:
+    """Mix-in of a box that evaluates an index: option ``required_set``, in force in its calls.
+
+    A set index (``required_set``) measures the set it is given; the box holds it as
+    an option (the set of its flight condition, :func:`condition_required_set`) and
+    puts it in force only around its own evaluations (:meth:`requirement_in_force`),
+    so that nothing outside the box sees it. None (the default, and every ball
+    index): nothing is put in force.
+    """
+
+    def declare_required_set_option(self) -> None:
+        """Declare the option ``required_set`` (a RequiredSet, or None)."""
+        self.options.declare(
+            "required_set",
+            default=None,
+            allow_none=True,
+            recordable=False,
+            desc="the required set a set index measures (ftsizing.model.required_sets.RequiredSet); "
+            "None: none",
+        )
+
+    def requirement_in_force(self):
+        """A context in which the box's required set is the one the ``required_set`` index reads."""
+        return requiring(self.options["required_set"])
+
+
+def condition_required_set(su: MdaoSetup, c: int, index: str | None = None):
+    """The required set the set-up's scenario asks at condition ``c``, for a set index.
+
+    The scenario's ``required_set:`` section (its ``by_condition`` entry for a loop
+    with ``conditions:``) on the initial design at that condition: accelerations are
+    converted with the initial design's mass and inertia.
+
+    Parameters
+    ----------
+    su : MdaoSetup
+        The resolved set-up.
+    c : int
+        Index of the flight condition in ``su.conditions``.
+    index : str, optional
+        The index the box evaluates (default: the loop's, ``su.index``).
+
+    Returns
+    -------
+    RequiredSet or None
+        None when the index is not a set index or the scenario has no section.
+    """
+    if not is_set_index(su.index if index is None else index):
+        return None
+    cond = su.conditions[c]
+    return study_required_set(su.study, point_vehicle(su.vehicle, cond), cond.name if su.multipoint else None)
 
 
 class FastoadNames(ScenarioOptions, om.Group):

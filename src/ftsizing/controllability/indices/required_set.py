@@ -73,7 +73,7 @@ import numpy as np
 
 from ftsizing.controllability.exact_index import ExactIndexGradient, branch_sets
 from ftsizing.controllability.exact_kernel import branch_zonotopes
-from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum
+from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum, get_index
 from ftsizing.io.errors import InputError
 from ftsizing.model.required_sets import RequiredSet
 
@@ -88,6 +88,7 @@ __all__ = [
     "branch_halfspaces",
     "covers_union",
     "first_exits",
+    "is_set_index",
     "required_set_gradient",
     "required_set_index",
     "requiring",
@@ -163,6 +164,22 @@ def active_required_set(n: int | None = None) -> RequiredSet:
             field="required_set",
         )
     return req
+
+
+def is_set_index(index) -> bool:
+    """Whether the registered index ``index`` measures a required set (it reads one in force).
+
+    Parameters
+    ----------
+    index : str or IndexDefinition
+        A registered name or a record.
+
+    Returns
+    -------
+    bool
+        True for a :class:`SetIndexDefinition` (``required_set``).
+    """
+    return isinstance(get_index(index), SetIndexDefinition)
 
 
 def study_required_set(study, vehicle, condition: str | None = None) -> RequiredSet | None:

@@ -30,6 +30,14 @@ admits at its initial design (max exact index within 1 ≤ K ≤ k_cap ≥ α_mi
 design (option ``reference='design'``, the paper's §VII.C) or an input
 (``reference='input'``: a fixed requirement, the initial design's value by default).
 
+With a continuous index of the loop other than the exact index (``index:
+required_set``, :func:`constraint_index`) the same outputs hold that index: the
+required-set index λ_j of each case about u0' with the condition's required set
+(option ``required_set``), ρ_ref = 1 (the set states the requirement, no gradient)
+and m_j = λ_j − α (λ_j ≥ α holds); its gradient is λ's active facet's
+(:func:`~ftsizing.controllability.indices.required_set.required_set_gradient`).
+XACAI, discontinuous, is never a constraint: a loop on it constrains the exact index.
+
 Units: ρ_j, m_j and ρ_ref are distances in the effort space of the vehicle's
 authority axes (N on X/Y/Z, N·m on L/M/N mixed, as in eq 23), so they carry no
 single unit; KS is relative (fraction of ρ_ref), the count a number.
@@ -50,9 +58,15 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from ftsizing.controllability.indices import get_index, requiring
 from ftsizing.io.variables import CONSTRAINED, INDEX, KS, MARGIN, REFERENCE, RELATIVE, TOLERATED
-from ftsizing.mdao._base import ScenarioOptions, VehicleModelInputs
-from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient, screened_cases
+from ftsizing.mdao._base import RequiredSetOption, ScenarioOptions, VehicleModelInputs, condition_required_set
+from ftsizing.mdao.disciplines.margins import (
+    IndexGradient,
+    case_index_gradient,
+    reference_index_gradient,
+    screened_cases,
+)
 
 __all__ = [
     "CONSTRAINED",
@@ -65,7 +79,12 @@ __all__ = [
     "FaultToleranceConstraints",
     "FaultToleranceMarginsComp",
     "constrained_cases",
+    "constraint_index",
+    "reference_gradient",
 ]
+
+#: The index of the constraint form when the loop's is not continuous (XACAI).
+CONSTRAINT_INDEX = "exact"
 
 _WRT = ("Bl", "Bnl", "lower", "upper", "u0")
 _NAMES = {
@@ -93,20 +112,67 @@ def _declare_case_options(options) -> None:
     )
 
 
+def constraint_index(su) -> str:
+    """The index the constraint form measures: the loop's when continuous, else the exact index.
+
+    Parameters
+    ----------
+    su : MdaoSetup
+        The resolved set-up (its ``index``).
+
+    Returns
+    -------
+    str
+        A registered index with a gradient: ``su.index`` when the registry says it is
+        continuous (``exact``, ``required_set``), else :data:`CONSTRAINT_INDEX`.
+    """
+    return su.index if get_index(su.index).continuous else CONSTRAINT_INDEX
+
+
+def reference_gradient(vehicle, columns, index: str = CONSTRAINT_INDEX) -> IndexGradient:
+    """ρ_ref of ``index`` on the effectors ``columns`` of ``vehicle`` and its gradient.
+
+    A set index's ρ_ref is its record's constant (1: the set states the requirement),
+    with zero gradient; any other index's is the nominal index of the columns
+    (:func:`~ftsizing.mdao.disciplines.margins.reference_index_gradient`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    columns : ndarray of bool (m,)
+        The reference effectors.
+    index : str
+        A registered index with a gradient.
+
+    Returns
+    -------
+    IndexGradient
+        On the full model (6, m).
+    """
+    fixed = getattr(get_index(index), "reference", None)
+    if fixed is None:
+        return reference_index_gradient(vehicle, columns, index=index)
+    m = vehicle.m
+    zero = np.zeros((6, m))
+    return IndexGradient(float(fixed), zero, zero.copy(), np.zeros(m), np.zeros(m), np.zeros(6))
+
+
 def constrained_cases(su, cases: str = "screened") -> np.ndarray:
     """The constrained set C as a mask over the set-up's failure cases.
 
     ``'all'``: every case; ``'screened'``: the cases the scenario's screening
     admits at the initial design (:func:`~ftsizing.mdao.disciplines.margins.screened_cases`
-    with the initial design's ρ_ref).
+    with the initial design's ρ_ref), both on :func:`constraint_index`.
     """
     if cases == "all":
         return np.ones(su.p, dtype=bool)
-    rho0 = reference_index_gradient(su.vehicle, su.reference_columns).value
-    return screened_cases(su, su.vehicle, rho0)
+    index = constraint_index(su)
+    with requiring(condition_required_set(su, 0, index)):
+        rho0 = reference_gradient(su.vehicle, su.reference_columns, index).value
+        return screened_cases(su, su.vehicle, rho0, index=index)
 
 
-class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
+class FaultToleranceMarginsComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
     """Per-case margins ρ_j − α ρ_ref of the current design, relative over C, and their count.
 
     Options
@@ -123,6 +189,12 @@ class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
         The constrained set C over the cases (None: all; see the module docstring).
     reference : {'design', 'input'}
         ρ_ref computed from the current design, or an input.
+    index : str
+        The registered, continuous index measured (default ``'exact'``;
+        :func:`constraint_index` from a set-up).
+    required_set : RequiredSet or None
+        The condition's required set, for a set index
+        (:class:`~ftsizing.mdao._base.RequiredSetOption`).
     """
 
     def initialize(self):
@@ -149,16 +221,23 @@ class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
             values=("design", "input"),
             desc="rho_ref from the current design's reference effectors, or an input",
         )
+        self.options.declare(
+            "index", default=CONSTRAINT_INDEX, types=str, desc="the continuous index measured (registered)"
+        )
+        self.declare_required_set_option()
         self.declare_defaults()
 
     @classmethod
     def options_from_setup(cls, su, c):
+        index = constraint_index(su)
         return {
             "vehicle": su.vehicle,
             "condition": su.conditions[c],
             "cases": su.cases,
             "alpha": float(su.alpha),
             "reference_columns": su.reference_columns,
+            "index": index,
+            "required_set": condition_required_set(su, c, index),
         }
 
     def fastoad_names(self, key=None):
@@ -172,7 +251,9 @@ class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
     def setup(self):
         p = len(self.options["cases"])
         self.add_vehicle_inputs()
-        rho0 = reference_index_gradient(self.options["vehicle"], self._columns).value
+        get_index(self.options["index"], needs=("gradient",), purpose="the constraint form")
+        with self.requirement_in_force():
+            rho0 = reference_gradient(self.options["vehicle"], self._columns, self.options["index"]).value
         C = self.options["constrained"]
         self._C = np.ones(p, dtype=bool) if C is None else np.asarray(C, dtype=bool)
         desc = "reference exact authority index rho_ref (nominal, reference effectors)"
@@ -216,8 +297,11 @@ class FaultToleranceMarginsComp(VehicleModelInputs, om.ExplicitComponent):
         if self._cache[0] == key:
             return self._cache[1]
         veh = self.vehicle_from_inputs(inputs)
-        grads = [case_index_gradient(veh, case) for case in self.options["cases"]]
-        ref = reference_index_gradient(veh, self._columns) if self.options["reference"] == "design" else None
+        index = self.options["index"]
+        with self.requirement_in_force():
+            grads = [case_index_gradient(veh, case, index=index) for case in self.options["cases"]]
+            design = self.options["reference"] == "design"
+            ref = reference_gradient(veh, self._columns, index) if design else None
         rho = ref.value if ref is not None else float(inputs["reference"][0])
         self._cache = (key, (grads, ref, rho))
         return self._cache[1]

@@ -31,7 +31,13 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.io.variables import RESIDUAL
-from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
+from ftsizing.mdao._base import (
+    FastoadNames,
+    RequiredSetOption,
+    VehicleModelInputs,
+    condition_required_set,
+    for_case,
+)
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (
     BY_CASE,
@@ -133,7 +139,7 @@ def frozen_effectors(vehicle, case, extra=()) -> np.ndarray:
     return frozen
 
 
-class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
+class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
     """Per-case sizing factors ``K`` (p, m) and trims ``delta0`` (p, m), local names.
 
     Also ``residual`` (p,), the equilibrium error, ``solved`` (p,; 1 where the
@@ -152,6 +158,9 @@ class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
         Requirement α of eq 51.
     sizing_options : dict
         Keyword arguments of :func:`~ftsizing.sizing.problem.size_case` (and ``extra_frozen``).
+    required_set : RequiredSet or None
+        The condition's required set, for a set index
+        (:class:`~ftsizing.mdao._base.RequiredSetOption`).
     """
 
     def initialize(self):
@@ -164,6 +173,7 @@ class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
             types=dict,
             desc="options of size_case (lam, eps, mode, caps, frozen)",
         )
+        self.declare_required_set_option()
         self.declare_defaults()
 
     @classmethod
@@ -174,6 +184,7 @@ class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
             "cases": su.cases,
             "alpha": float(su.alpha),
             "sizing_options": dict(su.sizing_options),
+            "required_set": condition_required_set(su, c, su.sizing_options.get("index")),
         }
 
     def fastoad_names(self, key=None):
@@ -259,6 +270,10 @@ class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         """Analytic partials per sized case, finite differences where not regular (module doc)."""
+        with self.requirement_in_force():
+            self._partials(inputs, partials)
+
+    def _partials(self, inputs, partials):
         veh = self.vehicle_from_inputs(inputs)
         rho = float(inputs["rho_ref"][0])
         results = self.size(veh, rho, inputs["sizable"] > 0.5)
@@ -357,6 +372,10 @@ class SizingAllocationComp(VehicleModelInputs, om.ExplicitComponent):
         return out
 
     def compute(self, inputs, outputs):
+        with self.requirement_in_force():
+            self._compute(inputs, outputs)
+
+    def _compute(self, inputs, outputs):
         veh = self.vehicle_from_inputs(inputs)
         results = self.size(veh, float(inputs["rho_ref"][0]), inputs["sizable"] > 0.5, share=True)
         K = np.ones((self.p, veh.m))

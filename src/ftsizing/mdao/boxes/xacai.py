@@ -50,7 +50,13 @@ import openmdao.api as om
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.io.variables import AS_SIZED, MAX_RESIZED, REQUIRED
-from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
+from ftsizing.mdao._base import (
+    FastoadNames,
+    RequiredSetOption,
+    VehicleModelInputs,
+    condition_required_set,
+    for_case,
+)
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BY_CASE, RHO_REF, SIZABLE, VERDICT_REF
 
@@ -180,11 +186,13 @@ def _case_indices(fs, frozen, *, k_cap, degenerate, index):
     return now, best.certified
 
 
-class XACAIComp(VehicleModelInputs, om.ExplicitComponent):
+class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
     """ρ_ref, the index of every failure case and which cases sizing can make controllable.
 
-    Options: ``vehicle``, ``condition`` (:class:`~ftsizing.mdao._base.VehicleModelInputs`)
-    and the requirement (:func:`declare_requirement_options`).
+    Options: ``vehicle``, ``condition`` (:class:`~ftsizing.mdao._base.VehicleModelInputs`),
+    the requirement (:func:`declare_requirement_options`) and, for a set index, the
+    condition's ``required_set`` (:class:`~ftsizing.mdao._base.RequiredSetOption`; then
+    ρ_ref = 1 and the requirement is λ ≥ α).
 
     Outputs: ``rho_ref``, ``required`` (α ρ_ref), ``as_sized`` and ``max_resized``
     (p,), and ``sizable`` (p,; 1 where the case is sized, else 0: a number, not a
@@ -194,11 +202,17 @@ class XACAIComp(VehicleModelInputs, om.ExplicitComponent):
     def initialize(self):
         self.declare_vehicle_options()
         declare_requirement_options(self.options)
+        self.declare_required_set_option()
         self.declare_defaults()
 
     @classmethod
     def options_from_setup(cls, su, c):
-        return {"vehicle": su.vehicle, "condition": su.conditions[c], **requirement_options(su)}
+        return {
+            "vehicle": su.vehicle,
+            "condition": su.conditions[c],
+            "required_set": condition_required_set(su, c),
+            **requirement_options(su),
+        }
 
     def fastoad_names(self, key=None):
         names = {
@@ -250,14 +264,24 @@ class XACAIComp(VehicleModelInputs, om.ExplicitComponent):
         self.declare_partials(["rho_ref", "required", "as_sized"], model)
         self.declare_partials("max_resized", ["Bl", "Bnl", "u0"], method="fd")
 
+    @property
+    def _reference_fixed(self) -> bool:
+        """Whether ρ_ref is a constant: a given value, or a set index's (the set states it)."""
+        o = self.options
+        set_reference = getattr(get_index(o["index"]), "reference", None)
+        return o["reference_value"] is not None or set_reference is not None
+
     def compute_partials(self, inputs, partials):
+        with self.requirement_in_force():
+            self._partials(inputs, partials)
+
+    def _partials(self, inputs, partials):
         from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
 
         o = self.options
         veh = self.vehicle_from_inputs(inputs)
         grads = [case_index_gradient(veh, case, index=o["index"]) for case in o["cases"]]
-        fixed = o["reference_value"] is not None
-        rg = None if fixed else reference_index_gradient(veh, self._columns, index=o["index"])
+        rg = None if self._reference_fixed else reference_index_gradient(veh, self._columns, index=o["index"])
         for wrt, f in (("Bl", "Bl"), ("Bnl", "Bnl"), ("lower", "lower"), ("upper", "upper"), ("u0", "u0")):
             partials["as_sized", wrt] = np.array([getattr(g, f).ravel() for g in grads])
             dref = np.zeros(inputs[wrt].size) if rg is None else getattr(rg, f).ravel()
@@ -265,6 +289,10 @@ class XACAIComp(VehicleModelInputs, om.ExplicitComponent):
             partials["required", wrt] = o["alpha"] * dref
 
     def compute(self, inputs, outputs):
+        with self.requirement_in_force():
+            self._compute(inputs, outputs)
+
+    def _compute(self, inputs, outputs):
         o = self.options
         veh = self.vehicle_from_inputs(inputs)
         rho = reference_of(
