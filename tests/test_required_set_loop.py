@@ -208,3 +208,56 @@ def test_a_discontinuous_loop_index_constrains_the_exact_index(tmp_path):
     assert su.index == "xacai" and constraint_index(su) == "exact"
     box = FaultToleranceMarginsComp.from_setup(su, 0)
     assert box.options["index"] == "exact" and box.options["required_set"] is None
+
+
+# ---------------------------------------------------------------- ftsizing assess
+def test_assess_writes_each_axis_margin_in_physical_units(tmp_path, capsys):
+    """Per row and axis side, the attainable increment is an LP's (max t: B δ = u0' + t e_i)."""
+    from scipy.optimize import linprog
+
+    import ftsizing as fts
+    from ftsizing.cli.main import main
+    from output_validation import check_file
+
+    out = tmp_path / "assessment-y6_coaxial_hover.json"
+    main(["assess", "y6_coaxial_hover", "--json", str(out)])
+    assert "Z- 0.58" in capsys.readouterr().out  # the tightest side, in N
+    doc = check_file(out)
+    st = fts.load_scenario("y6_coaxial_hover")
+    veh = st.sizing_vehicle()
+    R = st.required_set_for(veh)
+    assert doc["required_sets"]["-"]["axes"] == list(R.axes)
+    for row in doc["rows"]:
+        fs = fts.FailureCase.parse(row["failure"]).check(veh).failed_system(veh)
+        assert not np.any(fs.Bnl)  # rotors: linear, one LP per side
+        n, m = fs.Bl.shape
+        assert len(row["margins"]) == 2 * n
+        for k, mg in enumerate(row["margins"]):
+            i, sign = k // 2, (-1.0 if mg["side"] == "-" else 1.0)
+            e = np.zeros(n)
+            e[i] = sign
+            lp = linprog(
+                np.r_[np.zeros(m), -1.0],
+                A_eq=np.c_[fs.Bl, -e],
+                b_eq=fs.u0,
+                bounds=[*zip(fs.lower, fs.upper), (0, None)],
+                method="highs",
+            )
+            available = -lp.fun if lp.status == 0 else 0.0
+            assert mg["axis"] == R.axes[i] and mg["unit"] == R.units[i]
+            assert mg["available"] == pytest.approx(available, rel=1e-7, abs=1e-9), (row["failure"], mg)
+            assert mg["required"] == pytest.approx(R.minus[i] if sign < 0 else R.plus[i], rel=1e-12)
+            assert mg["margin"] == pytest.approx(mg["available"] - mg["required"], rel=1e-12)
+
+
+def test_assess_under_a_ball_index_adds_no_margins():
+    import ftsizing as fts
+    from ftsizing.cli.assess import add_required_set_margins
+
+    st = fts.load_scenario("y6_coaxial_hover")
+    table = fts.run_assessment(st, index="exact")
+    add_required_set_margins(st, table)
+    assert "required_sets" not in table.meta and all("margins" not in row for row in table)
+    table = fts.run_assessment(st)  # the scenario's own index, required_set: the margins are there
+    add_required_set_margins(st, table)
+    assert all(len(row["margins"]) == 8 for row in table)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ftsizing.io.resources import bundled_names, find_resource, read_yaml
 
-__all__ = ["add_parser"]
+__all__ = ["add_parser", "add_required_set_margins", "format_required_set_margins"]
 
 
 def add_parser(sub) -> None:
@@ -54,6 +54,7 @@ def _assess(args) -> int:
     warnings = warn_implausible(study)
     table = run_assessment(study, progress=True, index=args.index)
     table.meta["warnings"] = warnings
+    add_required_set_margins(study, table)
     if study.conditions:
         _summary_conditions(study, table)
     else:
@@ -76,6 +77,8 @@ def _assess(args) -> int:
         _print_reasons(study, table)
         if rho is not None and rho <= 0:
             print(_zero_reference(study))
+    if "required_sets" in table.meta:
+        print(format_required_set_margins(table))
     written = []
     if args.json:
         table.to_json(args.json, force=args.force)
@@ -91,6 +94,58 @@ def _assess(args) -> int:
     if written:
         print(f"done: wrote {' and '.join(written)}")
     return outcome.status(args.allow_unmet)
+
+
+def add_required_set_margins(study, table) -> None:
+    """Each row's per-axis margins in physical units, as assessed (K = 1), under a set index.
+
+    For a verdict index that measures a required set (``required_set``), every row gets
+    ``margins``: per axis and side, the largest increment about u0' along that axis
+    alone that the failed vehicle attains, against the set's extent, in N or N·m
+    (:func:`ftsizing.controllability.indices.required_set.axis_margins`); the table's
+    meta gets ``required_sets``, the set per condition (``'-'``: the vehicle's own).
+    Nothing changes under a ball index.
+
+    Parameters
+    ----------
+    study : Scenario
+        The assessed scenario (its ``required_set:`` section and vehicles).
+    table : ResultTable
+        What :func:`ftsizing.run_assessment` returned; changed in place.
+    """
+    from ftsizing.controllability.indices.required_set import axis_margins, is_set_index, study_required_set
+    from ftsizing.model.failures import FailureCase
+
+    if not is_set_index(table.meta["index"]):
+        return
+    sets = {}
+    for row in table:
+        vehicle = _vehicle_of(study, row)
+        condition = row.get("condition")
+        required = study_required_set(study, vehicle, condition)
+        if required is None:
+            continue
+        sets[condition or "-"] = required.as_dict()
+        fs = FailureCase.parse(row["failure"]).check(vehicle).failed_system(vehicle)
+        margins = axis_margins(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, required)
+        row["margins"] = [m.as_dict() for m in margins]
+    table.meta["required_sets"] = sets
+
+
+def format_required_set_margins(table) -> str:
+    """Console lines: per row, the tightest axis of the required set as assessed, physical units."""
+    lines = ["required set, as assessed (K = 1): the tightest axis and side per failure"]
+    for row in table:
+        if "margins" not in row:
+            continue
+        tight = min(row["margins"], key=lambda m: m["available"] / m["required"])
+        where = f"{row['condition']}, " if row.get("condition") else ""
+        lines.append(
+            f"  {where}{row['failure']}: lambda {row['index_value']:.4f}; "
+            f"{tight['axis']}{tight['side']} {tight['available']:.4g} of {tight['required']:.4g} "
+            f"{tight['unit']} required (margin {tight['margin']:+.4g} {tight['unit']})"
+        )
+    return "\n".join(lines)
 
 
 def _summary_conditions(study, table) -> None:

@@ -131,6 +131,33 @@ _PAIR = obj(
     null=True,
 )
 
+_SET = obj(
+    "a required set on the vehicle's authority axes (ftsizing.model.required_sets)",
+    {
+        "axes": names("authority axes"),
+        "shape": string("box or ellipsoid", enum=["box", "ellipsoid"]),
+        "units": names("effort unit of each axis (N or N·m)"),
+        "minus": {
+            "type": "array",
+            "description": "extent along -axis, N or N·m",
+            "items": {"type": "number"},
+        },
+        "plus": {"type": "array", "description": "extent along +axis, N or N·m", "items": {"type": "number"}},
+        "given": names("how each axis was given: effort, acceleration or thrust headroom"),
+        "source": string("where the requirement comes from"),
+    },
+)
+_MARGIN = obj(
+    "one axis and side of the requirement",
+    {
+        "axis": string("authority axis"),
+        "side": string("+ or -", enum=["+", "-"]),
+        "unit": string("N or N·m"),
+        "required": num("the set's extent there", "N or N·m"),
+        "available": num("largest attainable increment along that axis alone", "N or N·m"),
+        "margin": num("available - required", "N or N·m"),
+    },
+)
 _ASSESS_ROW = obj(
     "one failure entry of the scenario, its worst concrete case",
     {
@@ -161,8 +188,13 @@ _ASSESS_ROW = obj(
         "condition": string("flight condition (over conditions)"),
         "speed_m_s": num("its airspeed", "m/s"),
         "rho_ref": num("ρ_ref at the condition", SI, null=True),
+        "margins": {
+            "type": "array",
+            "description": "per axis and side, as assessed (K = 1): a set index only (required_set)",
+            "items": _MARGIN,
+        },
     },
-    optional=("condition", "speed_m_s", "rho_ref", "index_value", "max_index"),
+    optional=("condition", "speed_m_s", "rho_ref", "index_value", "max_index", "margins"),
 )
 
 ASSESSMENT_JSON = obj(
@@ -199,8 +231,11 @@ ASSESSMENT_JSON = obj(
             "items": {"type": "number"},
         },
         "driver": _PAIR,
+        "required_sets": by_name(
+            _SET, "the required set per condition ('-': the vehicle's own): a set index only", "condition"
+        ),
     },
-    optional=("warnings", "conditions", "speeds_m_s", "driver"),
+    optional=("warnings", "conditions", "speeds_m_s", "driver", "required_sets"),
 )
 
 _SCENARIO = obj(
@@ -737,33 +772,6 @@ RUN_INFO_JSON = obj(
 RESULTS_CSV = tuple(Column(k + ("_SI" if u == SI else ""), k, t, u, d) for k, t, u, d in _EVAL_ROW_FIELDS)
 
 # ------------------------------------------------------------------ required sets
-_SET = obj(
-    "a required set on the vehicle's authority axes (ftsizing.model.required_sets)",
-    {
-        "axes": names("authority axes"),
-        "shape": string("box or ellipsoid", enum=["box", "ellipsoid"]),
-        "units": names("effort unit of each axis (N or N·m)"),
-        "minus": {
-            "type": "array",
-            "description": "extent along -axis, N or N·m",
-            "items": {"type": "number"},
-        },
-        "plus": {"type": "array", "description": "extent along +axis, N or N·m", "items": {"type": "number"}},
-        "given": names("how each axis was given: effort, acceleration or thrust headroom"),
-        "source": string("where the requirement comes from"),
-    },
-)
-_MARGIN = obj(
-    "one axis and side of the requirement",
-    {
-        "axis": string("authority axis"),
-        "side": string("+ or -", enum=["+", "-"]),
-        "unit": string("N or N·m"),
-        "required": num("the set's extent there", "N or N·m"),
-        "available": num("largest attainable increment along that axis alone", "N or N·m"),
-        "margin": num("available - required", "N or N·m"),
-    },
-)
 _SET_CASE = obj(
     "one sized failure case read back on its resized vehicle",
     {
