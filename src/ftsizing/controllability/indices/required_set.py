@@ -66,7 +66,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -108,11 +108,19 @@ _ACTIVE: contextvars.ContextVar[RequiredSet | None] = contextvars.ContextVar("re
 
 
 @contextlib.contextmanager
-def requiring(required: RequiredSet | None):
+def requiring(required: RequiredSet | None) -> Iterator[RequiredSet | None]:
     """Make ``required`` the set the ``required_set`` index measures, inside the block.
 
     The set stays in force in the nested calls (:func:`ftsizing.assess`,
-    :func:`ftsizing.size_case`), which see arrays only.
+    :func:`ftsizing.size_case`), which see arrays only; it is a context variable, so
+    threads and tasks each see their own. The studies enter a scenario's
+    ``required_set:`` section here, and the MDAO boxes their ``required_set`` option
+    around their own evaluations only.
+
+    Examples
+    --------
+    >>> with ftsizing.requiring(R):  # doctest: +SKIP
+    ...     ftsizing.assess(vehicle, case, index="required_set")
 
     Parameters
     ----------

@@ -65,7 +65,7 @@ import numpy as np
 import openmdao.api as om
 from scipy.constants import g as G
 
-from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, index_names
+from ftsizing.controllability.indices import DEFAULT_INDEX, get_index, index_names, requiring
 from ftsizing.io.errors import InputError
 from ftsizing.model.physics.rotor import rotor_column, rotor_polar_position
 from ftsizing.plugin.fastuav.atmosphere import IsaAirDensity
@@ -81,6 +81,11 @@ from ftsizing.plugin.fastuav.names import LIFT_TORQUE as TORQUE_TO
 from ftsizing.plugin.fastuav.names import MULTIROTOR_ALPHA as ALPHA
 from ftsizing.plugin.fastuav.names import MULTIROTOR_SPIN as SPIN
 from ftsizing.plugin.fastuav.partials import rotor_loss_jacobian
+from ftsizing.plugin.fastuav.required_sets import (
+    block_required_set,
+    declare_required_set_options,
+    required_set_needed,
+)
 from ftsizing.sizing.scale_search import smallest_passing_scale
 
 __all__ = [
@@ -177,8 +182,9 @@ def _index(Bl, upper, u0, kind):
 
 
 def _margins(Bl, upper, u0, alpha, kind):
-    """(ρ_ref, ρ_j per single loss, ρ_j − α ρ_ref)."""
-    ref = _index(Bl, upper, u0, kind)
+    """(ρ_ref, ρ_j per single loss, ρ_j − α ρ_ref); a set index's ρ_ref is its constant (1)."""
+    fixed = getattr(get_index(kind), "reference", None)
+    ref = _index(Bl, upper, u0, kind) if fixed is None else float(fixed)
     keep = ~np.eye(Bl.shape[1], dtype=bool)
     rho = np.array([_index(Bl[:, k], upper[k], u0, kind) for k in keep])
     return ref, rho, rho - alpha * ref
@@ -219,8 +225,11 @@ def rotor_loss_margins(Bl, upper, u0, *, alpha, k_cap=3.0, index="exact", grid=1
     # u0 is then inside, where ACAI equals the exact index; outside, ACAI (Du's sign rule) is
     # <= 0, so its margins fail exactly when the exact index's do. The bracket and the root
     # are therefore the same (tests/test_fastuav_adapter.py checks the root with both).
+    # A set index (λ of a required set in force) has no such stand-in: it searches on itself.
+    search = index if getattr(get_index(index), "reference", None) is not None else DEFAULT_INDEX
+
     def passing(k):
-        ref_k, _, m = _margins(Bl, k * upper, u0, alpha, DEFAULT_INDEX)
+        ref_k, _, m = _margins(Bl, k * upper, u0, alpha, search)
         return m if ref_k > 0.0 else np.minimum(m, 0.0) - 1.0
 
     sizable = passing(k_cap) >= 0.0
@@ -292,13 +301,16 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
             "index",
             default="exact",
             values=index_names("maximum", "gradient"),
-            desc="authority index: exact (continuous, for optimisers) or the "
-            "paper's XACAI (equal to ACAI here)",
+            desc="authority index: exact (continuous, for optimisers), the "
+            "paper's XACAI (equal to ACAI here), or required_set (with the option required_set)",
         )
+        declare_required_set_options(self.options)
 
     def setup(self):
         spins = spins_from_pattern(self.options["spin_pattern"])
         n = self._n = spins.size
+        self._set_index = required_set_needed(self.options)
+        effort = None if self._set_index else "N"  # λ is a ratio, a ball index a radius in N
         self.add_input(ARMS_LENGTH, val=np.nan, units="m", desc="rotor arm length")
         self.add_input(ARMS_NUMBER, val=np.nan, units=None, desc="number of arms")
         self.add_input(PROP_NUMBER, val=np.nan, units=None, desc="number of propellers")
@@ -313,10 +325,10 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
             desc="required fraction of the nominal authority after a failure",
         )
         for name, units, shape, desc in (
-            ("reference_index", "N", 1, "ρ_ref: authority index of the healthy vehicle"),
-            ("required_index", "N", 1, "α ρ_ref"),
-            ("rotor_loss:index", "N", n, "authority index with rotor j lost"),
-            ("rotor_loss:margin", "N", n, "index with rotor j lost − α ρ_ref (≥ 0: tolerated)"),
+            ("reference_index", effort, 1, "ρ_ref: authority index of the healthy vehicle (1: a set's)"),
+            ("required_index", effort, 1, "α ρ_ref"),
+            ("rotor_loss:index", effort, n, "authority index with rotor j lost"),
+            ("rotor_loss:margin", effort, n, "index with rotor j lost − α ρ_ref (≥ 0: tolerated)"),
             ("rotor_loss:margin_ratio", None, n, "margin / ρ_ref"),
             ("rotor_loss:sizable", None, n, "1 if some thrust scale ≤ k_cap makes the loss pass"),
             ("tolerated_count", None, 1, "single-rotor losses tolerated as designed"),
@@ -345,8 +357,11 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         self._wrt = {name: design + [ALPHA] for name in _SMOOTH}
         self._wrt["reference_index"] = self._wrt["rotor_loss:index"] = design  # no α in an index
         self._wrt["thrust_weight_ratio"] = [THRUST_TO, MTOW]
+        # the set index: the required set moves with MTOW (thrust headroom, accelerations), a
+        # term the active-facet chain rule of partials.py does not carry: finite differences
+        method = "fd" if self._set_index else "exact"
         for name, wrt in self._wrt.items():
-            self.declare_partials(f"{FT}:{name}", wrt)
+            self.declare_partials(f"{FT}:{name}", wrt, method=method)
         self._last = None
 
     def _vehicle(self, inputs):
@@ -377,14 +392,19 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
         key = tuple(inputs[name].tobytes() for name in _INPUTS)
         if self._last is None or self._last[0] != key:
             Bl, _, upper, u0 = self._vehicle(inputs)
-            res = rotor_loss_margins(
-                Bl,
-                upper,
-                u0,
-                alpha=float(inputs[ALPHA][0]),
-                k_cap=self.options["k_cap"],
-                index=self.options["index"],
-            )
+            required = None
+            if self._set_index:
+                mass = float(inputs[MTOW][0])
+                required = block_required_set(self.options, ("Z", "L", "M", "N"), mass=mass, g=G)
+            with requiring(required):
+                res = rotor_loss_margins(
+                    Bl,
+                    upper,
+                    u0,
+                    alpha=float(inputs[ALPHA][0]),
+                    k_cap=self.options["k_cap"],
+                    index=self.options["index"],
+                )
             self._last = key, (Bl, upper, u0), res
         return self._last[1:]
 
@@ -415,7 +435,10 @@ class MultirotorHoverRotorLoss(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         """Chain rule through eqs 34-36 and the exact index's active facets, and the
-        implicit-function theorem at k* (:func:`ftsizing.plugin.fastuav.partials.rotor_loss_jacobian`)."""
+        implicit-function theorem at k* (:func:`ftsizing.plugin.fastuav.partials.rotor_loss_jacobian`);
+        none for a set index, whose partials are finite differences (declared in setup)."""
+        if self._set_index:
+            return
         (Bl, upper, u0), res = self._margins(inputs)
         thrust, torque = float(inputs[THRUST_TO][0]), float(inputs[TORQUE_TO][0])
         d_arm, d_ratio = multirotor_hover_effectiveness_derivatives(
@@ -448,7 +471,8 @@ class MultirotorFaultTolerance(om.Group):
     """FAST-UAV multirotor + ftsizing: ISA density, then every single-rotor loss in hover.
 
     The options are :class:`MultirotorHoverRotorLoss`'s (``spin_pattern``, ``alpha``,
-    ``k_cap``, ``index``).
+    ``k_cap``, ``index``, and ``required_set`` and ``inertia`` for ``index='required_set'``,
+    :mod:`ftsizing.plugin.fastuav.required_sets`).
     """
 
     def initialize(self):
@@ -456,5 +480,6 @@ class MultirotorFaultTolerance(om.Group):
 
     def setup(self):
         self.add_subsystem("air_density", IsaAirDensity(), promotes=["*"])
-        options = {k: self.options[k] for k in ("spin_pattern", "alpha", "k_cap", "index")}
+        keys = ("spin_pattern", "alpha", "k_cap", "index", "required_set", "inertia")
+        options = {k: self.options[k] for k in keys}
         self.add_subsystem("rotor_loss", MultirotorHoverRotorLoss(**options), promotes=["*"])
