@@ -173,3 +173,20 @@ def test_m600_block_in_a_fastoad_problem(tmp_path):
     np.testing.assert_allclose(out[f"{FT}:rotor_loss:index"].value, _lambdas(Bl, upper, u0, R), rtol=1e-9)
     np.testing.assert_array_equal(out[f"{FT}:rotor_loss:sizable"].value, [1, 1, 1, 1, 0, 0])
     assert out[f"{FT}:reference_index"].value[0] == 1.0
+
+
+@pytest.mark.parametrize("block", ["hover", "cruise", "fixedwing"])
+def test_the_hybrid_and_fixed_wing_blocks_refuse_the_set_index_by_name(block):
+    """Their set would be per condition and need the cruise mass: refused at set-up, not deep inside."""
+    from ftsizing.plugin.fastuav.conditions import CruiseSurfaceLocks, HoverRotorLosses
+    from ftsizing.plugin.fastuav.fixedwing import FixedwingSurfaceLocks
+
+    cls = {"hover": HoverRotorLosses, "cruise": CruiseSurfaceLocks, "fixedwing": FixedwingSurfaceLocks}[block]
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("b", cls(index="required_set"), promotes=["*"])
+    with pytest.raises(InputError, match="ball index") as exc:
+        prob.setup()
+    assert "required_set" in str(exc.value)
+    prob = om.Problem(reports=False)  # the same block on a ball index sets up
+    prob.model.add_subsystem("b", cls(index="exact"), promotes=["*"])
+    prob.setup()

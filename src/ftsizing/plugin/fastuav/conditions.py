@@ -28,6 +28,7 @@ import numpy as np
 import openmdao.api as om
 
 from ftsizing.controllability.indices import get_index, index_names
+from ftsizing.controllability.indices.required_set import is_set_index
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import vehicle_from_arrays
 from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
@@ -127,10 +128,21 @@ class ConditionMargins(om.ExplicitComponent):
             "index", default="exact", values=index_names("maximum", "gradient"), desc="authority index"
         )
 
+    def _refuse_set_index(self) -> None:
+        """InputError for a set index: its set would need a per-condition option and the mass."""
+        index = self.options["index"]
+        if is_set_index(index):
+            raise InputError(
+                f"the {self.tag} block takes a ball index (exact, xacai), not {index!r}: "
+                "the required-set index is on the multirotor block only",
+                field="index",
+            )
+
     def _set_up_vehicle(self, condition_speed):
         """Configuration, the condition's template vehicle (its :meth:`effectors` at
         ``condition_speed``, m/s) and its checked failure cases."""
         opt = self.options
+        self._refuse_set_index()
         if not 0.0 < opt["lock_deg"] <= 60.0:
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
         spins = spins_from_pattern(opt["spin_pattern"])

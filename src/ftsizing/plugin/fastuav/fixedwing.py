@@ -152,6 +152,7 @@ class FixedwingSurfaceLocks(CruiseSurfaceLocks):
     """
 
     def _set_up_vehicle(self, condition_speed):
+        self._refuse_set_index()
         lock = self.options["lock_deg"]
         if not 0.0 < lock <= 60.0:
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {lock}", field="lock_deg")
