@@ -261,3 +261,18 @@ def test_assess_under_a_ball_index_adds_no_margins():
     table = fts.run_assessment(st)  # the scenario's own index, required_set: the margins are there
     add_required_set_margins(st, table)
     assert all(len(row["margins"]) == 8 for row in table)
+
+
+def test_ftsizing_run_takes_the_loop_to_convergence_on_the_set_index(tmp_path, capsys, result):
+    """The command line's loop on the same scenario: converged, with the library's K_max."""
+    from ftsizing.cli.main import main
+    from ftsizing.io.results import format_k
+
+    study = _study(tmp_path)
+    status = main(["run", str(study.source), "--out", str(tmp_path / "run"), "--no-figures", "--quiet"])
+    text = capsys.readouterr().out
+    assert status in (0, 3)  # 3: a case no sizing within k_cap makes controllable, said so
+    assert "MDAO loop (alpha 1): converged" in text
+    line = next(s for s in text.splitlines() if s.strip().startswith("K_max:") and "=" in s)
+    for name, k in result.K_max.items():
+        assert f"{name}={format_k(k)}" in line, name
