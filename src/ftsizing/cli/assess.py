@@ -133,7 +133,18 @@ def add_required_set_margins(study, table) -> None:
 
 
 def format_required_set_margins(table) -> str:
-    """Console lines: per row, the tightest axis of the required set as assessed, physical units."""
+    """Console lines: per row, the tightest axis of the required set as assessed, physical units.
+
+    Parameters
+    ----------
+    table : ResultTable
+        An assessment with ``margins`` (:func:`add_required_set_margins`).
+
+    Returns
+    -------
+    str
+        One header line, then one line per row with margins.
+    """
     lines = ["required set, as assessed (K = 1): the tightest axis and side per failure"]
     for row in table:
         if "margins" not in row:

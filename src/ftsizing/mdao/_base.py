@@ -287,7 +287,13 @@ class RequiredSetOption:
         )
 
     def requirement_in_force(self):
-        """A context in which the box's required set is the one the ``required_set`` index reads."""
+        """A context in which the box's required set is the one the ``required_set`` index reads.
+
+        Returns
+        -------
+        contextlib.AbstractContextManager
+            :func:`~ftsizing.controllability.indices.required_set.requiring` of the option.
+        """
         return requiring(self.options["required_set"])
 
 
