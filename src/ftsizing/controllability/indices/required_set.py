@@ -66,14 +66,14 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ftsizing.controllability.exact_index import ExactIndexGradient, branch_sets
 from ftsizing.controllability.exact_kernel import branch_zonotopes
-from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum
+from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum, get_index
 from ftsizing.io.errors import InputError
 from ftsizing.model.required_sets import RequiredSet
 
@@ -88,6 +88,7 @@ __all__ = [
     "branch_halfspaces",
     "covers_union",
     "first_exits",
+    "is_set_index",
     "required_set_gradient",
     "required_set_index",
     "requiring",
@@ -107,11 +108,19 @@ _ACTIVE: contextvars.ContextVar[RequiredSet | None] = contextvars.ContextVar("re
 
 
 @contextlib.contextmanager
-def requiring(required: RequiredSet | None):
+def requiring(required: RequiredSet | None) -> Iterator[RequiredSet | None]:
     """Make ``required`` the set the ``required_set`` index measures, inside the block.
 
     The set stays in force in the nested calls (:func:`ftsizing.assess`,
-    :func:`ftsizing.size_case`), which see arrays only.
+    :func:`ftsizing.size_case`), which see arrays only; it is a context variable, so
+    threads and tasks each see their own. The studies enter a scenario's
+    ``required_set:`` section here, and the MDAO boxes their ``required_set`` option
+    around their own evaluations only.
+
+    Examples
+    --------
+    >>> with ftsizing.requiring(R):  # doctest: +SKIP
+    ...     ftsizing.assess(vehicle, case, index="required_set")
 
     Parameters
     ----------
@@ -163,6 +172,22 @@ def active_required_set(n: int | None = None) -> RequiredSet:
             field="required_set",
         )
     return req
+
+
+def is_set_index(index) -> bool:
+    """Whether the registered index ``index`` measures a required set (it reads one in force).
+
+    Parameters
+    ----------
+    index : str or IndexDefinition
+        A registered name or a record.
+
+    Returns
+    -------
+    bool
+        True for a :class:`SetIndexDefinition` (``required_set``).
+    """
+    return isinstance(get_index(index), SetIndexDefinition)
 
 
 def study_required_set(study, vehicle, condition: str | None = None) -> RequiredSet | None:
