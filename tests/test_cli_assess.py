@@ -54,3 +54,12 @@ def test_path_works_as_well_as_name(tmp_path, capsys):
     path = find_resource("du2015_hexacopter", "scenarios")
     assert main(["assess", str(path)]) == 3  # PNPNPN: no rotor loss is controllable
     assert "hexacopter_pnpnpn" in capsys.readouterr().out
+
+
+def test_index_option_is_checked_against_the_registry(capsys):
+    """``--index`` picks a registered verdict index; an unknown one is refused before any work."""
+    assert main(["assess", "paper_lock_in_place", "--index", "bogus"]) == 2
+    assert "--index: unknown index 'bogus'" in capsys.readouterr().err
+    status = main(["assess", "paper_lock_in_place", "--index", "xacai", "--allow-unmet"])
+    out = capsys.readouterr().out
+    assert status == 0 and "UNCONTROLLABLE: 12 of 30" in out

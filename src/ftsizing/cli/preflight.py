@@ -24,7 +24,6 @@ command        its set-up, beyond loading the scenario (every section typed, eve
 
 from __future__ import annotations
 
-from ftsizing.io.errors import InputError
 from ftsizing.io.rundir import check_new_files, check_out
 
 __all__ = ["COMMAND_SETUPS", "preflight", "preflight_outputs"]
@@ -47,10 +46,9 @@ def _assess(study, options) -> None:
     study.require("assess")
     index = options.get("index")
     if index is not None:
-        from ftsizing.controllability.assessment import ASSESS_INDICES
+        from ftsizing.controllability.assessment import verdict_index
 
-        if index not in ASSESS_INDICES:
-            raise InputError(f"expected one of {', '.join(ASSESS_INDICES)}, got {index!r}", field="--index")
+        verdict_index(index, field="--index")
     _assessment_reference(study, index)
 
 
