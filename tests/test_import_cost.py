@@ -23,11 +23,13 @@ HEAVY = ("openmdao", "matplotlib", "scipy.optimize", "scipy.stats", "numba", "py
 PACKAGE = Path(ftsizing.__file__).resolve().parent
 
 
-def heavy_imports(code: str, *, first_on_path: Path | None = None) -> list[str]:
-    """The :data:`HEAVY` packages in ``sys.modules`` after ``code`` ran in a fresh interpreter."""
+def heavy_imports(
+    code: str, *, first_on_path: Path | None = None, modules: tuple[str, ...] = HEAVY
+) -> list[str]:
+    """The ``modules`` (:data:`HEAVY`) in ``sys.modules`` after ``code`` ran in a fresh interpreter."""
     path = [str(first_on_path)] if first_on_path is not None else []
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([*path, str(PACKAGE.parent)])}
-    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))"
+    probe = f"{code}\nimport json, sys\nprint(json.dumps([m for m in {modules!r} if m in sys.modules]))"
     out = subprocess.run(
         [sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True
     ).stdout
@@ -77,3 +79,33 @@ def test_the_check_catches_a_planted_import(tmp_path):
         encoding="utf-8",
     )
     assert "matplotlib" in heavy_imports("import ftsizing", first_on_path=tmp_path)
+
+
+#: The loop's problem, built and set up, as ``ftsizing doe`` and ``ftsizing run`` build it.
+LOOP_PROBLEM = (
+    "from ftsizing.mdao.drivers.doe import build_problem, as_mdao_setup\n"
+    "prob = build_problem(as_mdao_setup('paper_case_study'))\n"
+)
+
+
+def test_the_loop_imports_openmdao_s_core_not_all_of_openmdao():
+    """The boxes, groups and drivers import OpenMDAO's parts, not ``openmdao.api``."""
+    assert heavy_imports(LOOP_PROBLEM, modules=("openmdao.core.problem", "openmdao.api")) == [
+        "openmdao.core.problem"
+    ]
+
+
+def test_the_openmdao_check_catches_a_planted_api_import():
+    planted = f"{LOOP_PROBLEM}import openmdao.api  # planted\n"
+    assert "openmdao.api" in heavy_imports(planted, modules=("openmdao.api",))
+
+
+def test_the_loop_s_openmdao_names_are_openmdao_s_own_classes():
+    import openmdao.api as api
+    from openmdao.core.system import System
+
+    from ftsizing.mdao import openmdao_core as om
+
+    assert om.System is System
+    others = [n for n in om.__all__ if n != "System"]
+    assert others and all(getattr(om, n) is getattr(api, n) for n in others)

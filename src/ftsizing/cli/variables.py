@@ -76,12 +76,11 @@ def _domain_text(name: str) -> str:
 
 def _problem(scenario):
     """The scenario's loop in an ``om.Problem``, set up (as ``ftsizing run`` builds it)."""
-    import openmdao.api as om
-
     from ftsizing.mdao import FaultTolerantSizing, load_setup
+    from ftsizing.mdao.drivers.reports import new_problem
 
     setup = load_setup(scenario)
-    prob = om.Problem(reports=False)
+    prob = new_problem()
     prob.model.add_subsystem("fts", FaultTolerantSizing(setup=setup), promotes=["*"])
     prob.setup()
     return prob

@@ -24,9 +24,9 @@ first (often the only) condition.
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.errors import InputError
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, U0, UPPER

@@ -39,7 +39,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.variables import (
     ARM_DENSITY,
@@ -62,6 +61,7 @@ from ftsizing.io.variables import (
     VERTICAL_TAIL_AREA,
 )
 from ftsizing.io.variables import ARMS_ARM_LENGTH as ARMS_LENGTH
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.boxes.nominal_trim import AREA, CD0, DRAG
 from ftsizing.mdao.disciplines.physics import cruise_drag, initial_specifications

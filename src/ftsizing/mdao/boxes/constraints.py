@@ -48,9 +48,9 @@ Local names of :class:`FaultToleranceMarginsComp`: inputs ``Bl``, ``Bnl``,
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.variables import CONSTRAINED, INDEX, KS, MARGIN, REFERENCE, RELATIVE, TOLERATED
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import ScenarioOptions, VehicleModelInputs
 from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient, screened_cases
 

@@ -32,8 +32,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import openmdao.api as om
 
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.calibration import ROTOR_ARMS, effectiveness_basis, thrust_axis
 from ftsizing.mdao.points import point_name

@@ -28,7 +28,6 @@ loop name without the ``data:`` prefix (``geometry:wing:surface``).
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.units import si_units
 from ftsizing.io.variables import (
@@ -42,6 +41,7 @@ from ftsizing.io.variables import (
     PUSHER_PROPELLER,
     WEIGHT,
 )
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.points import point_name

@@ -27,13 +27,13 @@ Local names: inputs ``mtow``, ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``K
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.rank import pbh_rank
 from ftsizing.controllability.trim import trim_case
 from ftsizing.io.variables import CONTROLLABLE, RANK
 from ftsizing.io.variables import RANK_FULL as FULL
 from ftsizing.io.variables import RANK_MARGIN as MARGIN
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BY_CASE, DELTA_CASES, K_CASES, MTOW, SOLVED

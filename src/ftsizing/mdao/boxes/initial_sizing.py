@@ -29,8 +29,8 @@ Local names (:meth:`InitialSizingComp.fastoad_names` gives their FAST-OAD names)
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import initial_specifications
 from ftsizing.mdao.variables import K_MAX, MTOW, by_group, group_desc

@@ -36,9 +36,9 @@ outputs ``k_max`` and ``driver`` (:class:`KmaxComp`), ``driving_condition``,
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.variables import DRIVER
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (

@@ -37,8 +37,8 @@ Local names: ``k_max``, ``<f>:initial_spec``, the laws' references
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, LocalNames
 from ftsizing.mdao.disciplines.physics import (
     effector_masses,

@@ -31,10 +31,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.trim import trim
 from ftsizing.io.variables import CL, DRAG, TRIM
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import MODEL_NAMES, FastoadNames, VehicleModelInputs
 from ftsizing.mdao.disciplines.physics import cruise_drag, induced_drag_coefficient
 from ftsizing.mdao.points import point_name

@@ -29,11 +29,11 @@ Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``reference``
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.exact_index import exact_index
 from ftsizing.io.variables import REFERENCE
 from ftsizing.io.variables import REQUIRED_RATIO as PREFIX
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.disciplines.margins import reference_index_gradient, screened_cases
 from ftsizing.mdao.variables import group_desc

@@ -28,9 +28,9 @@ Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``rho_ref``,
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.io.variables import RESIDUAL
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import (

@@ -45,11 +45,11 @@ index, reference) is the box's options (:func:`declare_requirement_options`).
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.indices import DEFAULT_INDEX, get_index
 from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.io.variables import AS_SIZED, MAX_RESIZED, REQUIRED
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import FastoadNames, VehicleModelInputs, for_case
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BY_CASE, RHO_REF, SIZABLE, VERDICT_REF

@@ -28,13 +28,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 from openmdao.drivers.doe_generators import DOEGenerator
 from openmdao.utils.mpi import MPI
 from openmdao.vectors.default_vector import DefaultVector
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup
 from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 from ftsizing.mdao.variables import MET

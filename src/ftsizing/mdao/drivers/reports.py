@@ -69,7 +69,7 @@ def new_problem(*, reports: bool = False, **kwargs):
     -------
     openmdao.api.Problem
     """
-    import openmdao.api as om
+    from ftsizing.mdao import openmdao_core as om
 
     if reports:
         return om.Problem(reports=True, **kwargs)

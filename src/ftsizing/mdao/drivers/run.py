@@ -16,13 +16,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import MDAO_CASES_CSV
 from ftsizing.io.results import ResultTable, json_text, text_out, to_jsonable
 from ftsizing.io.writers import effector_si_units
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study

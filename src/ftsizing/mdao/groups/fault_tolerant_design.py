@@ -31,9 +31,8 @@ variables to the objective and constraints is analytic.
 
 from __future__ import annotations
 
-import openmdao.api as om
-
 from ftsizing.io.variables import MTOW_ESTIMATE
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import ScenarioOptions
 from ftsizing.mdao.boxes.arm_structure import AirframeTradeComp, ArmStructureComp, mtow_terms
 from ftsizing.mdao.boxes.constraints import FaultToleranceConstraints

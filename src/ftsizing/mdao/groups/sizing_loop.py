@@ -33,8 +33,7 @@ driver would ask for.
 
 from __future__ import annotations
 
-import openmdao.api as om
-
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import LocalNames, ScenarioOptions
 from ftsizing.mdao.boxes.effectiveness import ControlEffectivenessComp, EffectivenessCalibration
 from ftsizing.mdao.boxes.estimated_effectiveness import EstimatedEffectivenessComp, SurfaceAreaRatiosComp
