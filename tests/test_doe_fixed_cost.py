@@ -133,6 +133,46 @@ def test_reports_only_when_asked_for(tmp_path, monkeypatch, capsys):
     assert rows[0] == rows[1]  # reports change no number
 
 
+def test_the_doe_command_freezes_its_imports_only_while_it_runs(tmp_path, monkeypatch):
+    """Imported modules out of the collector's passes during the command, back after; same rows."""
+    import gc
+
+    from ftsizing.cli import doe as doe_command
+
+    seen = []
+    run = doe_command._run_doe
+
+    def watched(args):
+        seen.append((gc.get_freeze_count(), gc.isenabled()))
+        return run(args)
+
+    monkeypatch.setattr(doe_command, "_run_doe", watched)
+    assert gc.get_freeze_count() == 0
+    out = _doe_cli(tmp_path / "frozen")
+    assert seen[0][0] > 10_000 and seen[0][1]  # the imports frozen, the collector on
+    assert gc.get_freeze_count() == 0  # a process that goes on collects them again
+    study = scenario_with(tmp_path, "paper_case_study", doe={"samples": 1})
+    (tmp_path / "library").mkdir()
+    library = doe.run_prepared(doe.prepare_doe(study), tmp_path / "library").cases
+    expected = json.loads(json.dumps(doe.doe_rows(library)))
+    assert json.loads((out / "doe.json").read_text())["rows"] == expected  # exact
+
+
+def test_the_freeze_check_sees_a_command_that_leaves_them_frozen(monkeypatch):
+    import gc
+
+    from ftsizing.cli import doe as doe_command
+
+    monkeypatch.setattr(gc, "unfreeze", lambda: None)  # planted: never put back
+    try:
+        with doe_command._imported_modules_frozen():
+            pass
+        assert gc.get_freeze_count() > 0
+    finally:
+        monkeypatch.undo()
+        gc.unfreeze()
+
+
 class _Comm:
     """Two ranks as mpi4py names their calls; rank 0's broadcast value is handed in."""
 

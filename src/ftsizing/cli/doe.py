@@ -19,6 +19,8 @@ puts them, ``<problem name>_out/reports`` in the current folder (or under
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import time
 from pathlib import Path
 
@@ -73,10 +75,47 @@ def _shared_directory(args, rank: int, comm) -> Path:
     return Path(path)
 
 
-def _doe(args) -> int:
-    from ftsizing.mdao.drivers.mpi_env import single_node_transport
+@contextlib.contextmanager
+def _imported_modules_frozen():
+    """The loop's modules imported with the collector off, then kept out of its passes.
 
-    single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
+    Importing OpenMDAO, numba and the loop makes some 200 000 long-lived objects (classes,
+    functions, module globals) and hardly any garbage, yet the collector's passes
+    walk them: about 0.2 s of CPU while they import and again 0.15-0.2 s over a
+    DOE's set-up and first point (measured with ``gc.callbacks``, docs/performance.md,
+    "The fixed cost of a run"). Off while importing; then ``gc.freeze`` moves every
+    object alive to the permanent generation, which no pass walks, and
+    ``gc.unfreeze`` puts them back when the command returns, so that a process that
+    goes on (a test, a notebook) collects them as usual. What a run computes does
+    not depend on when garbage is collected.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        from ftsizing.mdao.drivers.mpi_env import single_node_transport
+
+        single_node_transport()  # before OpenMDAO's import starts MPI (one-node Open MPI jobs)
+        import ftsizing.cli.preflight
+        import ftsizing.controllability.indices.scenario
+        import ftsizing.io.results
+        import ftsizing.mdao.drivers.doe  # noqa: F401
+
+        gc.freeze()
+    finally:
+        if enabled:
+            gc.enable()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
+
+
+def _doe(args) -> int:
+    with _imported_modules_frozen():
+        return _run_doe(args)
+
+
+def _run_doe(args) -> int:
     from openmdao.utils.mpi import MPI
 
     from ftsizing.cli.preflight import preflight_outputs
