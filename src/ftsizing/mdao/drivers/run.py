@@ -288,7 +288,9 @@ def run_mdao(
     residuals, history = trace.iterations(su, norm0)
     converged = _met(residuals, nl.options)
     if n2 is not None:
-        om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
+        from openmdao.visualization.n2_viewer.n2_viewer import n2 as write_n2
+
+        write_n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
     return _collect(prob, su, converged, count, residuals, history, elapsed, prob.model.fts.solver_options())
 
 
