@@ -81,9 +81,9 @@ def _imported_modules_frozen():
 
     Importing OpenMDAO, numba and the loop makes some 200 000 long-lived objects (classes,
     functions, module globals) and hardly any garbage, yet the collector's passes
-    walk them: about 0.2 s of CPU while they import and again 0.15-0.2 s over a
-    DOE's set-up and first point (measured with ``gc.callbacks``, docs/performance.md,
-    "The fixed cost of a run"). Off while importing; then ``gc.freeze`` moves every
+    walk them while they import and again over a DOE's set-up and first point
+    (measured with ``gc.callbacks`` in docs/performance.md, "The fixed cost of a
+    run"). Off while importing; then ``gc.freeze`` moves every
     object alive to the permanent generation, which no pass walks, and
     ``gc.unfreeze`` puts them back when the command returns, so that a process that
     goes on (a test, a notebook) collects them as usual. What a run computes does
