@@ -24,10 +24,10 @@ first (often the only) condition.
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.indices.required_set import is_set_index, requiring, study_required_set
 from ftsizing.io.errors import InputError
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.points import point_name
 from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, U0, UPPER

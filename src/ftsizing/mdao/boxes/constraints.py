@@ -56,10 +56,10 @@ Local names of :class:`FaultToleranceMarginsComp`: inputs ``Bl``, ``Bnl``,
 from __future__ import annotations
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.controllability.indices import get_index, requiring
 from ftsizing.io.variables import CONSTRAINED, INDEX, KS, MARGIN, REFERENCE, RELATIVE, TOLERATED
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import RequiredSetOption, ScenarioOptions, VehicleModelInputs, condition_required_set
 from ftsizing.mdao.disciplines.margins import (
     IndexGradient,

@@ -16,13 +16,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 from openmdao.recorders.case_recorder import CaseRecorder
 
 from ftsizing.io.errors import InputError
 from ftsizing.io.output_schemas import MDAO_CASES_CSV
 from ftsizing.io.results import ResultTable, json_text, text_out, to_jsonable
 from ftsizing.io.writers import effector_si_units
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao import variables as V
 from ftsizing.mdao._base import point_vehicle, vehicle_from_arrays
 from ftsizing.mdao.design import MdaoSetup, load_setup, setup_from_study
@@ -288,7 +288,9 @@ def run_mdao(
     residuals, history = trace.iterations(su, norm0)
     converged = _met(residuals, nl.options)
     if n2 is not None:
-        om.n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
+        from openmdao.visualization.n2_viewer.n2_viewer import n2 as write_n2
+
+        write_n2(prob, outfile=str(n2), show_browser=False, embeddable=False)
     return _collect(prob, su, converged, count, residuals, history, elapsed, prob.model.fts.solver_options())
 
 
