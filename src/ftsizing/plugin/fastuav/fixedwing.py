@@ -51,20 +51,14 @@ from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav.atmosphere import IsaAirDensity
 from ftsizing.plugin.fastuav.conditions import CruiseSurfaceLocks
 from ftsizing.plugin.fastuav.names import (
-    CD0,
     CRUISE_AIR_DENSITY,
     CRUISE_ALTITUDE,
     FT_HYBRID,
-    HORIZONTAL_TAIL,
     HYBRID_ALPHA,
-    MTOW,
-    OSWALD,
     PUSHER_PROPELLER,
     SURFACE_DEFAULTS,
-    VERTICAL_TAIL,
-    WING,
 )
-from ftsizing.plugin.fastuav.quadplane import SURFACES, case_names
+from ftsizing.plugin.fastuav.quadplane import SURFACES, airframe_placeholders, case_names
 
 __all__ = [
     "FT",
@@ -111,18 +105,7 @@ def fixedwing_configuration(lock_deg: float = 25.0):
     five surfaces of the hybrid (limits ± ``lock_deg``) and a pusher (spin +1), no lift rotor.
     """
     unit = {
-        f"{WING}:surface": 1.0,
-        f"{WING}:span": 4.0,
-        f"{WING}:MAC:length": 0.25,
-        f"{WING}:lambda": 1.0,
-        CD0: 0.03,
-        OSWALD: 0.7,
-        MTOW: 10.0,
-        **{
-            f"{t}:{k}": v
-            for t in (HORIZONTAL_TAIL, VERTICAL_TAIL)
-            for k, v in (("surface", 0.2), ("span", 0.8), ("arm", 0.7), ("lambda", 1.0))
-        },
+        **airframe_placeholders(),
         f"{PUSHER_PROPELLER}:thrust:max": 40.0,
         f"{PUSHER_PROPELLER}:torque_to_thrust": 0.05,
         **SURFACE_DEFAULTS,

@@ -45,6 +45,7 @@ __all__ = [
     "HOVER_INPUTS",
     "PLACEHOLDERS",
     "SURFACES",
+    "airframe_placeholders",
     "case_names",
     "check_surface_ratios",
     "configuration_values",
@@ -101,15 +102,18 @@ def case_names(spin_pattern: str = "NPNP", lock_deg: float = 25.0) -> tuple[list
     return hover, cruise
 
 
-def hybrid_configuration(spins, lock_deg: float = 25.0):
-    """The quadplane :class:`~ftsizing.model.configuration.Configuration` of FAST-UAV's hybrid.
+def airframe_placeholders() -> dict[str, float]:
+    """Placeholder values of the wing's, the tails' and the drag's inputs, SI.
 
-    Values are placeholders (every compute passes FAST-UAV's); the structure is fixed:
-    the five surfaces of :data:`SURFACES` (limits ± ``lock_deg``), a pusher (spin +1) and
-    the lift rotors of :func:`lift_rotor_names` with ``spins``.
+    The configurations of FAST-UAV's hybrid and fixed wing are built once with these
+    values for their structure; every compute passes FAST-UAV's own values.
+
+    Returns
+    -------
+    dict
+        FAST-OAD name -> value.
     """
-    spins = np.asarray(spins, dtype=float)
-    unit = {
+    return {
         f"{WING}:surface": 1.0,
         f"{WING}:span": 4.0,
         f"{WING}:MAC:length": 0.25,
@@ -122,6 +126,19 @@ def hybrid_configuration(spins, lock_deg: float = 25.0):
             for t in (HORIZONTAL_TAIL, VERTICAL_TAIL)
             for k, v in (("surface", 0.2), ("span", 0.8), ("arm", 0.7), ("lambda", 1.0))
         },
+    }
+
+
+def hybrid_configuration(spins, lock_deg: float = 25.0):
+    """The quadplane :class:`~ftsizing.model.configuration.Configuration` of FAST-UAV's hybrid.
+
+    Values are placeholders (every compute passes FAST-UAV's); the structure is fixed:
+    the five surfaces of :data:`SURFACES` (limits ± ``lock_deg``), a pusher (spin +1) and
+    the lift rotors of :func:`lift_rotor_names` with ``spins``.
+    """
+    spins = np.asarray(spins, dtype=float)
+    unit = {
+        **airframe_placeholders(),
         LIFT_THRUST: 40.0,
         LIFT_TORQUE: 1.0,
         f"{PUSHER_PROPELLER}:thrust:max": 40.0,
