@@ -150,13 +150,21 @@ def test_exact_index_without_v_columns_is_the_acai(n, m, seed):
     assert np.all(facet.efforts >= lower - 1e-12) and np.all(facet.efforts <= upper + 1e-12)
 
 
-def test_exact_index_outside_keeps_the_enumeration():
-    """u0 outside the zonotope: the ACAI's sign rule is not a distance, the enumeration answers."""
-    Bl, Bnl, lower, upper, u0 = _problem(1, 6, 14, rotors=True)
+def test_exact_index_outside_keeps_the_enumeration(monkeypatch):
+    """u0 outside the zonotope: the ACAI's sign rule is not a distance, the enumeration answers.
+
+    A small vehicle with the one-pass gate opened (its threshold lowered to one subset), so
+    that the enumeration outside stays quick; the answer equals the gate-closed one.
+    """
+    Bl, Bnl, lower, upper, u0 = _problem(1, 4, 8, rotors=True)
     far = u0 + 10 * np.abs(Bl).sum(axis=1)
     assert exact_index.zonotope_index(Bl, Bnl, lower, upper, far) is None
+    closed = fts.exact_index(Bl, Bnl, lower, upper, far)
+    monkeypatch.setattr(exact_index, "ZONOTOPE_MIN_SUBSETS", 1)
     got = fts.exact_index(Bl, Bnl, lower, upper, far)
     assert got.value < 0 and got.nodes > 0
+    assert got.value == closed.value
+    assert exact_index.zonotope_index(Bl, Bnl, lower, upper, u0) is not None  # inside: one pass
 
 
 def test_lilium_class_verdicts_equal_the_array_path(monkeypatch):
