@@ -142,6 +142,6 @@ def test_fastoad_plugin_info_and_eval_from_the_wheel(installed, main_run):
     _run([fastoad, "gen_inputs", "conf.yaml", "-f"], cwd=folder, env=env)
     _run([fastoad, "eval", "conf.yaml", "-f"], cwd=folder, env=env)
     outputs = ElementTree.parse(next(folder.rglob("problem_outputs.xml")))
-    mtow = float(outputs.find("./data/weight/aircraft/MTOW").text.strip("[] "))
+    mtow = float(outputs.find("./data/weight/mtow").text.strip("[] "))
     run = json.loads((main_run[1] / "summary.json").read_text())["mdao"]["MTOW_kg"]
     assert mtow == pytest.approx(run, rel=1e-6)
