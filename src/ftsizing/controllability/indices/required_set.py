@@ -117,11 +117,6 @@ def requiring(required: RequiredSet | None) -> Iterator[RequiredSet | None]:
     ``required_set:`` section here, and the MDAO boxes their ``required_set`` option
     around their own evaluations only.
 
-    Examples
-    --------
-    >>> with ftsizing.requiring(R):  # doctest: +SKIP
-    ...     ftsizing.assess(vehicle, case, index="required_set")
-
     Parameters
     ----------
     required : RequiredSet or None
@@ -131,6 +126,21 @@ def requiring(required: RequiredSet | None) -> Iterator[RequiredSet | None]:
     ------
     RequiredSet or None
         ``required``.
+
+    References
+    ----------
+    Durham, the required moment set; Zhang, Söpper, Holzapfel and Zhang, Aerospace 11(12):990,
+    2024 (a required set covered by the attainable set); docs/required_sets.md.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ftsizing as fts
+    >>> from ftsizing.model.required_sets import RequiredSet
+    >>> R = RequiredSet(("X", "Z"), "box", np.array([1.0, 2.0]), np.array([1.0, 4.0]))
+    >>> with fts.requiring(R) as active:
+    ...     active.axes
+    ('X', 'Z')
     """
     if required is None:
         yield None
