@@ -68,11 +68,15 @@ IMPORTS = (
 )
 
 
-def scenario_file(points: int, folder: Path) -> Path:
-    """paper_case_study with its ``doe:`` Latin hypercube resized to ``points``."""
+def scenario_file(points: int, folder: Path, scenarios: Path) -> Path:
+    """``scenarios``' paper_case_study with its ``doe:`` Latin hypercube resized to ``points``.
+
+    Each version reads its own copy: the file's field names may have changed since the
+    baseline.
+    """
     import yaml
 
-    doc = yaml.safe_load((ROOT / "scenarios" / "paper_case_study.yaml").read_text())
+    doc = yaml.safe_load((scenarios / "paper_case_study.yaml").read_text())
     doc["name"] = f"paper_case_study_lhs{points}"
     doc["doe"]["samples"] = points
     path = folder / f"{doc['name']}.yaml"
@@ -83,8 +87,8 @@ def scenario_file(points: int, folder: Path) -> Path:
 class Version:
     """One code version: its source folder, its own numba cache, its runs' timings."""
 
-    def __init__(self, name: str, src: Path, tmp: Path):
-        self.name, self.src = name, src
+    def __init__(self, name: str, src: Path, tmp: Path, scenarios: Path):
+        self.name, self.src, self.scenarios = name, src, scenarios
         self.work = tmp / name.replace(" ", "_")
         self.work.mkdir()
         self.cache = self.work / "numba"
@@ -138,8 +142,8 @@ def _mpirun() -> Path:
 
 
 def _close(a, b) -> bool:
-    if isinstance(a, dict):
-        return isinstance(b, dict) and a.keys() == b.keys() and all(_close(a[k], b[k]) for k in a)
+    if isinstance(a, dict):  # by position: a variable may have been renamed since the baseline
+        return isinstance(b, dict) and len(a) == len(b) and _close(list(a.values()), list(b.values()))
     if isinstance(a, list):
         return isinstance(b, list) and len(a) == len(b) and all(_close(x, y) for x, y in zip(a, b))
     if isinstance(a, float) and isinstance(b, float):
@@ -147,16 +151,16 @@ def _close(a, b) -> bool:
     return a == b
 
 
-def measure(versions: list[Version], points: list[int], repeat: int, tmp: Path) -> None:
-    scenarios = {n: scenario_file(n, tmp) for n in points}
+def measure(versions: list[Version], points: list[int], repeat: int) -> None:
+    scenarios = {v.name: {n: scenario_file(n, v.work, v.scenarios) for n in points} for v in versions}
     for v in versions:  # the first run in an environment: empty cache, then kept
-        v.doe(scenarios[1], 1, 1, cache=v.cache, key="first")
+        v.doe(scenarios[v.name][1], 1, 1, cache=v.cache, key="first")
     for _ in range(repeat):
         for v in versions:
             v.imports()
             for n in points:
                 for ranks in (1, 2) if n > 1 else (1,):
-                    v.doe(scenarios[n], n, ranks)
+                    v.doe(scenarios[v.name][n], n, ranks)
 
 
 def report(versions: list[Version], points: list[int]) -> None:
@@ -229,12 +233,13 @@ def main(argv=None) -> int:
     print(f"load average (1, 5, 15 min) at the start: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print(f"{os.cpu_count()} cores; paper_case_study Latin hypercubes of {points} points")
     try:
-        versions = [Version("today", ROOT / "src", tmp)]
+        versions = [Version("today", ROOT / "src", tmp, ROOT / "scenarios")]
         if args.baseline != "none":
             git = ["git", "-C", str(ROOT), "rev-parse", args.baseline]
             commit = subprocess.run(git, check=True, capture_output=True, text=True).stdout.strip()
-            versions.append(Version(f"baseline {commit[:10]}", extract(tmp / "baseline_src", commit), tmp))
-        measure(versions, points, max(1, args.repeat), tmp)
+            src = extract(tmp / "baseline_src", commit)
+            versions.append(Version(f"baseline {commit[:10]}", src, tmp, src / "ftsizing" / "_scenarios"))
+        measure(versions, points, max(1, args.repeat))
         report(versions, points)
         same_cases(versions, points)
     finally:
