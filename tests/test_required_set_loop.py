@@ -150,13 +150,14 @@ def test_xacai_box_partials_are_lambdas_active_facet(su):
 
 
 def test_the_loop_converges_and_holds_each_conditions_set(result, su):
-    """K_max equals size_case's on every case of the converged vehicle, with each condition's set."""
+    """K_max equals size_case's on every case of the converged vehicle, with each condition's set
+    taken at the converged MTOW (it follows the design)."""
     assert result.converged
     assert max(result.K_max.values()) > 1.0 + 1e-6  # the cruise set needs a resizing
     K = np.ones(su.vehicle.m)
     for c, cond in enumerate(su.conditions):
         veh = result.point_vehicles[cond.name]
-        req = condition_required_set(su, c)
+        req = condition_required_set(su, c).at(result.MTOW)
         rows = {r["failure"]: r for r in result.cases if r["condition"] == cond.name}
         with requiring(req):
             for case in su.cases:

@@ -26,15 +26,17 @@ from __future__ import annotations
 import numpy as np
 
 from ftsizing.controllability.indices.required_set import is_set_index, requiring, study_required_set
+from ftsizing.controllability.indices.required_set_partials import required_set_mass_partial
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup, load_setup
 from ftsizing.mdao.points import point_name
-from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, U0, UPPER
+from ftsizing.mdao.variables import BL, BNL, LOWER, MODEL_DESC, MTOW, U0, UPPER
 from ftsizing.model.vehicle import rigid_body_state_matrix
 
 __all__ = [
     "MODEL_NAMES",
+    "MTOW_DIFFERENCES",
     "FastoadNames",
     "LocalNames",
     "RequiredSetOption",
@@ -265,6 +267,11 @@ class VehicleModelInputs(LocalNames):
         )
 
 
+#: The partials in the required set's MTOW that are not analytic (the maximum over K, the
+#: sizing): central differences, step 1e-4 of the MTOW (the solvers are accurate to ~1e-10).
+MTOW_DIFFERENCES = {"method": "fd", "form": "central", "step": 1e-4, "step_calc": "rel"}
+
+
 class RequiredSetOption:
     """Mix-in of a box that evaluates an index: option ``required_set``, in force in its calls.
 
@@ -273,6 +280,14 @@ class RequiredSetOption:
     puts it in force only around its own evaluations (:meth:`requirement_in_force`),
     so that nothing outside the box sees it. None (the default, and every ball
     index): nothing is put in force.
+
+    A set that follows the mass (accelerations on X Y Z, thrust headroom:
+    :attr:`~ftsizing.model.required_sets.RequiredSet.follows_mass`) is rebuilt at the
+    box's input ``mtow`` (the loop's MTOW, :meth:`add_required_set_inputs`) at every
+    evaluation, so that the requirement follows the design as the loop converges;
+    ∂λ/∂MTOW is :meth:`required_set_mass_partials`. The moments given as angular
+    accelerations stay at the model's inertia: the loop computes no inertia. A set
+    given in N and N·m declares no ``mtow`` and stays as it is.
     """
 
     def declare_required_set_option(self) -> None:
@@ -282,19 +297,84 @@ class RequiredSetOption:
             default=None,
             allow_none=True,
             recordable=False,
-            desc="the required set a set index measures (ftsizing.model.required_sets.RequiredSet); "
-            "None: none",
+            desc="the required set a set index measures (ftsizing.model.required_sets.RequiredSet; "
+            "rebuilt at the input mtow when it follows the mass); None: none",
         )
 
-    def requirement_in_force(self):
+    @property
+    def set_follows_mtow(self) -> bool:
+        """Whether the box's required set follows the mass (and the box reads ``mtow``)."""
+        req = self.options["required_set"]
+        return req is not None and req.follows_mass
+
+    def required_set_names(self) -> dict[str, str]:
+        """``{'mtow': MTOW}`` when the set follows the mass, else nothing (local -> FAST-OAD)."""
+        return {"mtow": MTOW} if self.set_follows_mtow else {}
+
+    def add_required_set_inputs(self) -> None:
+        """Declare the input ``mtow`` (kg) when the set follows the mass."""
+        if self.set_follows_mtow:
+            mass = self.default("mtow", self.options["vehicle"].mass)
+            desc = "maximum takeoff weight (the mass the required set is taken at)"
+            self.add_input("mtow", val=mass, units="kg", desc=desc)
+
+    def required_set_at(self, inputs=None):
+        """The box's required set at the input ``mtow`` (the option itself without inputs).
+
+        Parameters
+        ----------
+        inputs : Vector, optional
+            The box's inputs.
+
+        Returns
+        -------
+        RequiredSet or None
+        """
+        req = self.options["required_set"]
+        if inputs is None or not self.set_follows_mtow:
+            return req
+        return req.at(float(np.asarray(inputs["mtow"]).reshape(-1)[0]))
+
+    def requirement_in_force(self, inputs=None):
         """A context in which the box's required set is the one the ``required_set`` index reads.
+
+        Parameters
+        ----------
+        inputs : Vector, optional
+            The box's inputs: a set that follows the mass is taken at their ``mtow``.
 
         Returns
         -------
         contextlib.AbstractContextManager
-            :func:`~ftsizing.controllability.indices.required_set.requiring` of the option.
+            :func:`~ftsizing.controllability.indices.required_set.requiring` of
+            :meth:`required_set_at`.
         """
-        return requiring(self.options["required_set"])
+        return requiring(self.required_set_at(inputs))
+
+    def required_set_mass_partials(self, vehicle, inputs):
+        """∂λ_j/∂MTOW of every failure case of the option ``cases``, model and u0 held.
+
+        The set's part of the derivative (its extents scale with the mass,
+        :func:`~ftsizing.controllability.indices.required_set_partials.required_set_mass_partial`);
+        u0's dependence on MTOW reaches λ through the input ``u0``.
+
+        Parameters
+        ----------
+        vehicle : Vehicle
+            The current design at the box's condition.
+        inputs : Vector
+            The box's inputs (their ``mtow``).
+
+        Returns
+        -------
+        ndarray (p, 1)
+        """
+        req = self.required_set_at(inputs)
+        out = []
+        for case in self.options["cases"]:
+            fs = case.failed_system(for_case(vehicle, case))
+            out.append(required_set_mass_partial(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, req))
+        return np.array(out)[:, None]
 
 
 def condition_required_set(su: MdaoSetup, c: int, index: str | None = None):
@@ -302,7 +382,8 @@ def condition_required_set(su: MdaoSetup, c: int, index: str | None = None):
 
     The scenario's ``required_set:`` section (its ``by_condition`` entry for a loop
     with ``conditions:``) on the initial design at that condition: accelerations are
-    converted with the initial design's mass and inertia.
+    converted with the initial design's mass and inertia. The set keeps its rule, so
+    that a box rebuilds it at its MTOW (:class:`RequiredSetOption`).
 
     Parameters
     ----------

@@ -30,6 +30,12 @@ accelerations; a box asks for each axis independently, so it is left out, and
 docs/required_sets.md says so). A multirotor's ``thrust_headroom`` h asks for
 ``h m g`` more thrust (−Z: body z points down) than the weight.
 
+A set given as accelerations or headroom follows the design: every built set keeps
+its :class:`RequiredSetRule` (the validated section, the axes, g and the inertia), and
+:meth:`RequiredSet.at` rebuilds it at another mass (the MDAO loop's MTOW as it
+converges), with the extents' rates :meth:`RequiredSet.mass_rates` (the extents are
+linear in m). A set given in N and N·m stays as it is.
+
 This is Durham's required moment set (W. C. Durham, "Constrained control
 allocation", J. Guidance 16(4), 1993) and the required set of Zhang, Söpper,
 Holzapfel and Zhang (Aerospace 11(12):990, 2024), relative to the trim.
@@ -38,6 +44,7 @@ Holzapfel and Zhang (Aerospace 11(12):990, 2024), relative to the trim.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Literal
 
@@ -53,6 +60,7 @@ __all__ = [
     "TEMPLATES",
     "ConditionRequiredSet",
     "RequiredSet",
+    "RequiredSetRule",
     "RequiredSetSpec",
     "build_required_set",
     "required_set_from_mapping",
@@ -189,6 +197,9 @@ class RequiredSet:
         How each axis was given, for reports: ``'effort'``, ``'acceleration'`` or
         ``'thrust headroom'``.
     source : str
+    rule : RequiredSetRule or None
+        How the set was built (:func:`build_required_set`), to rebuild it at another
+        mass (:meth:`at`); None for a set written as numbers, or scaled.
     """
 
     axes: tuple[str, ...]
@@ -197,6 +208,43 @@ class RequiredSet:
     plus: np.ndarray
     given: tuple[str, ...] = ()
     source: str = ""
+    rule: RequiredSetRule | None = dataclasses.field(default=None, repr=False, compare=False)
+
+    @property
+    def follows_mass(self) -> bool:
+        """Whether an extent is proportional to the mass (accelerations on X Y Z, thrust headroom)."""
+        return self.rule is not None and self.rule.follows_mass
+
+    def at(self, mass: float) -> RequiredSet:
+        r"""The same requirement on a vehicle of mass ``mass`` (kg): rebuilt by its rule.
+
+        The extents given as forces per unit mass scale with it (ΔF = m a, the headroom
+        h m g); those given in N or N·m and the moments (:math:`I\dot p`, the inertia
+        the set was built with) do not. A set that does not follow the mass is
+        returned as it is.
+
+        Parameters
+        ----------
+        mass : float
+            kg, > 0.
+
+        Returns
+        -------
+        RequiredSet
+        """
+        return self.rule.at(mass) if self.follows_mass else self
+
+    def mass_rates(self) -> tuple[np.ndarray, np.ndarray]:
+        """∂(minus, plus)/∂m, N/kg per axis: the extents are linear in the mass (zeros when fixed).
+
+        Returns
+        -------
+        d_minus, d_plus : ndarray (n,)
+        """
+        if self.rule is None:
+            zero = np.zeros(len(self.axes))
+            return zero, zero.copy()
+        return self.rule.mass_rates()
 
     @property
     def units(self) -> tuple[str, ...]:
@@ -241,12 +289,15 @@ class RequiredSet:
         return np.vstack([eye, -eye])
 
     def rescaled(self, factors) -> RequiredSet:
-        """The same set with axis i's unit divided by ``factors[i]`` (numbers times the factor)."""
+        """The same set with axis i's unit divided by ``factors[i]`` (numbers times the factor).
+
+        The result is fixed (no rule): its numbers are no longer SI efforts.
+        """
         f = np.asarray(factors, dtype=float)
         return RequiredSet(self.axes, self.shape, self.minus * f, self.plus * f, self.given, self.source)
 
     def scaled(self, factor: float) -> RequiredSet:
-        """The set λ R for a scalar λ > 0."""
+        """The set λ R for a scalar λ > 0 (fixed: no rule)."""
         return self.rescaled(np.full(len(self.axes), float(factor)))
 
     def as_dict(self) -> dict:
@@ -311,6 +362,51 @@ def _per_unit(axis: str, mass, inertia, source, field) -> float:
     return I
 
 
+def _extents(spec: ConditionRequiredSet, axes, convert, *, source, field):
+    """Per authority axis, the extents (minus, plus) of ``spec`` and how each axis was given.
+
+    Every number of the merged fields becomes ``convert(kind, axis, number, where)``, kind
+    ``'efforts'``, ``'accelerations'`` or ``'thrust_headroom'``: the efforts themselves
+    (:func:`build_required_set`) or their rates in the mass (:meth:`RequiredSetRule.mass_rates`).
+    The headroom sets −Z (and +Z when Z is not given otherwise).
+    """
+    efforts, accelerations, headroom, _ = _merged(spec)
+    minus, plus, given = {}, {}, {}
+    for kind, table in (("efforts", efforts), ("accelerations", accelerations)):
+        for ax, ext in table.items():
+            where = f"{field}.{kind}.{ax}"
+            if ax not in axes:
+                raise InputError(
+                    f"axis {ax} is not among the vehicle's authority axes {', '.join(axes)}",
+                    source=source,
+                    field=where,
+                )
+            lo, hi = _extent(ext)
+            minus[ax] = convert(kind, ax, lo, where)
+            plus[ax] = convert(kind, ax, hi, where)
+            given[ax] = kind[:-1]
+    if headroom is not None:
+        where = f"{field}.thrust_headroom"
+        if "Z" not in axes:
+            raise InputError(
+                f"thrust headroom is on Z, not among the authority axes {', '.join(axes)}",
+                source=source,
+                field=where,
+            )
+        minus["Z"], given["Z"] = convert("thrust_headroom", "Z", headroom, where), "thrust headroom"
+        plus.setdefault("Z", minus["Z"])
+    missing = [a for a in axes if a not in minus]
+    if missing:
+        raise InputError(
+            f"no extent for authority axis {', '.join(missing)} (give every one of {', '.join(axes)})",
+            source=source,
+            field=field,
+        )
+    lo = np.array([minus[a] for a in axes])
+    hi = np.array([plus[a] for a in axes])
+    return lo, hi, tuple(given[a] for a in axes)
+
+
 def build_required_set(
     spec: ConditionRequiredSet,
     axes,
@@ -321,7 +417,12 @@ def build_required_set(
     source: str | None = None,
     field: str = "required_set",
 ) -> RequiredSet:
-    """The required set of ``spec`` on the authority ``axes`` of a vehicle, in SI efforts.
+    r"""The required set of ``spec`` on the authority ``axes`` of a vehicle, in SI efforts.
+
+    The one conversion of a section into efforts: ΔF = m a on X Y Z, ΔL = I_xx ṗ,
+    ΔM = I_yy q̇, ΔN = I_zz ṙ, the headroom h m g on −Z (module docstring). The set
+    keeps its :class:`RequiredSetRule`, so that :meth:`RequiredSet.at` rebuilds it at
+    another mass.
 
     Parameters
     ----------
@@ -349,49 +450,106 @@ def build_required_set(
         accelerations without mass or inertia, headroom without a Z axis.
     """
     axes = tuple(axes)
-    efforts, accelerations, headroom, text = _merged(spec)
-    minus, plus, given = {}, {}, {}
-    for kind, table in (("efforts", efforts), ("accelerations", accelerations)):
-        for ax, ext in table.items():
-            where = f"{field}.{kind}.{ax}"
-            if ax not in axes:
-                raise InputError(
-                    f"axis {ax} is not among the vehicle's authority axes {', '.join(axes)}",
-                    source=source,
-                    field=where,
-                )
-            lo, hi = _extent(ext)
-            scale = 1.0 if kind == "efforts" else _per_unit(ax, mass, inertia, source, where)
-            minus[ax], plus[ax], given[ax] = lo * scale, hi * scale, kind[:-1]
-    if headroom is not None:
-        where = f"{field}.thrust_headroom"
-        if "Z" not in axes:
-            raise InputError(
-                f"thrust headroom is on Z, not among the authority axes {', '.join(axes)}",
-                source=source,
-                field=where,
-            )
+    inertia = None if inertia is None else np.array(inertia, dtype=float)
+
+    def effort(kind, ax, number, where):
+        if kind == "efforts":
+            return number * 1.0
+        if kind == "accelerations":
+            return number * _per_unit(ax, mass, inertia, source, where)
         if mass is None or not mass > 0:
             raise InputError("thrust headroom needs the vehicle's mass", source=source, field=where)
-        minus["Z"], given["Z"] = headroom * mass * g, "thrust headroom"
-        plus.setdefault("Z", headroom * mass * g)
-    missing = [a for a in axes if a not in minus]
-    if missing:
-        raise InputError(
-            f"no extent for authority axis {', '.join(missing)} (give every one of {', '.join(axes)})",
-            source=source,
-            field=field,
-        )
-    lo = np.array([minus[a] for a in axes])
-    hi = np.array([plus[a] for a in axes])
+        return number * mass * g
+
+    lo, hi, given = _extents(spec, axes, effort, source=source, field=field)
     if spec.shape == "ellipsoid" and not np.allclose(lo, hi, rtol=1e-12, atol=0):
-        bad = axes[int(np.argmax(np.abs(lo - hi)))]
+        k = int(np.argmax(np.abs(lo - hi)))
         raise InputError(
-            f"an ellipsoid is symmetric: axis {bad} has minus {minus[bad]:g} != plus {plus[bad]:g}",
+            f"an ellipsoid is symmetric: axis {axes[k]} has minus {lo[k]:g} != plus {hi[k]:g}",
             source=source,
             field=field,
         )
-    return RequiredSet(axes, spec.shape, lo, hi, tuple(given[a] for a in axes), text)
+    rule = RequiredSetRule(spec, axes, inertia, g, source, field)
+    return RequiredSet(axes, spec.shape, lo, hi, given, _merged(spec)[3], rule)
+
+
+@dataclass(frozen=True)
+class RequiredSetRule:
+    """How a required set is built from a vehicle: the validated section, axes, inertia and g.
+
+    What :meth:`RequiredSet.at` needs to rebuild a set at another mass by
+    :func:`build_required_set` (the same conversion), and the extents' rates in the
+    mass. The inertia is the one the set was built with: the moments given as angular
+    accelerations stay fixed.
+
+    Attributes
+    ----------
+    spec : ConditionRequiredSet
+        The section (a condition's, or the whole).
+    axes : tuple of str
+        The authority axes.
+    inertia : ndarray (3, 3) or None
+        kg·m².
+    g : float
+        m/s².
+    source : str or None
+        The scenario file, for errors.
+    field : str
+        The section's field, for errors.
+    """
+
+    spec: ConditionRequiredSet
+    axes: tuple[str, ...]
+    inertia: np.ndarray | None
+    g: float
+    source: str | None = None
+    field: str = "required_set"
+
+    def at(self, mass: float) -> RequiredSet:
+        """:func:`build_required_set` of the section at ``mass`` (kg).
+
+        Parameters
+        ----------
+        mass : float
+            kg, > 0.
+
+        Returns
+        -------
+        RequiredSet
+        """
+        return build_required_set(
+            self.spec,
+            self.axes,
+            mass=float(mass),
+            inertia=self.inertia,
+            g=self.g,
+            source=self.source,
+            field=self.field,
+        )
+
+    def mass_rates(self) -> tuple[np.ndarray, np.ndarray]:
+        r"""∂(minus, plus)/∂m per axis, N/kg: a on an acceleration on X Y Z, h g on the headroom.
+
+        The extents are linear in m (ΔF = m a, h m g), so the rates hold at every mass.
+
+        Returns
+        -------
+        d_minus, d_plus : ndarray (n,)
+        """
+
+        def rate(kind, ax, number, where):
+            if kind == "thrust_headroom":
+                return number * self.g
+            return float(number) if kind == "accelerations" and ax in _FORCE else 0.0
+
+        lo, hi, _ = _extents(self.spec, self.axes, rate, source=self.source, field=self.field)
+        return lo, hi
+
+    @property
+    def follows_mass(self) -> bool:
+        """Whether an extent is proportional to the mass."""
+        lo, hi = self.mass_rates()
+        return bool(np.any(lo) or np.any(hi))
 
 
 def required_set_from_mapping(

@@ -36,6 +36,10 @@ required-set index λ_j of each case about u0' with the condition's required set
 (option ``required_set``), ρ_ref = 1 (the set states the requirement, no gradient)
 and m_j = λ_j − α (λ_j ≥ α holds); its gradient is λ's active facet's
 (:func:`~ftsizing.controllability.indices.required_set.required_set_gradient`).
+A set that follows the mass (accelerations on X Y Z, thrust headroom) is taken at the
+input ``mtow`` (the design's MTOW), with ∂λ_j/∂MTOW from the same facet
+(:mod:`ftsizing.controllability.indices.required_set_partials`); the moments stay at
+the model's inertia (the design computes none); a set in N and N·m reads no MTOW.
 XACAI, discontinuous, is never a constraint: a loop on it constrains the exact index.
 
 Units: ρ_j, m_j and ρ_ref are distances in the effort space of the vehicle's
@@ -49,7 +53,8 @@ are ``om.KSComp``'s. The count and the mask are piecewise constant (no partials)
 limits and u0, so the box works after any effectiveness component.
 
 Local names of :class:`FaultToleranceMarginsComp`: inputs ``Bl``, ``Bnl``,
-``lower``, ``upper``, ``u0`` (and ``reference`` when it is an input); outputs
+``lower``, ``upper``, ``u0`` (``reference`` when it is an input, ``mtow`` when the
+required set follows the mass); outputs
 ``reference``, ``index``, ``margin``, ``relative``, ``tolerated``, ``constrained``.
 """
 
@@ -241,7 +246,7 @@ class FaultToleranceMarginsComp(RequiredSetOption, VehicleModelInputs, om.Explic
         }
 
     def fastoad_names(self, key=None):
-        return {**self.model_names(key), **_NAMES}
+        return {**self.model_names(key), **self.required_set_names(), **_NAMES}
 
     @property
     def _columns(self):
@@ -251,6 +256,7 @@ class FaultToleranceMarginsComp(RequiredSetOption, VehicleModelInputs, om.Explic
     def setup(self):
         p = len(self.options["cases"])
         self.add_vehicle_inputs()
+        self.add_required_set_inputs()
         get_index(self.options["index"], needs=("gradient",), purpose="the constraint form")
         with self.requirement_in_force():
             rho0 = reference_gradient(self.options["vehicle"], self._columns, self.options["index"]).value
@@ -288,17 +294,21 @@ class FaultToleranceMarginsComp(RequiredSetOption, VehicleModelInputs, om.Explic
             self.declare_partials("reference", list(_WRT))
         else:
             self.declare_partials(["margin", "relative"], "reference")
+        if self.set_follows_mtow:  # the set's extents scale with the mass
+            self.declare_partials(["index", "margin", "relative"], "mtow")
 
     # ------------------------------------------------------------------ numerics
     def _evaluate(self, inputs):
         key = b"".join(np.ascontiguousarray(inputs[n]).tobytes() for n in _WRT)
         if self.options["reference"] == "input":
             key += np.ascontiguousarray(inputs["reference"]).tobytes()
+        if self.set_follows_mtow:
+            key += np.ascontiguousarray(inputs["mtow"]).tobytes()
         if self._cache[0] == key:
             return self._cache[1]
         veh = self.vehicle_from_inputs(inputs)
         index = self.options["index"]
-        with self.requirement_in_force():
+        with self.requirement_in_force(inputs):
             grads = [case_index_gradient(veh, case, index=index) for case in self.options["cases"]]
             design = self.options["reference"] == "design"
             ref = reference_gradient(veh, self._columns, index) if design else None
@@ -333,6 +343,11 @@ class FaultToleranceMarginsComp(RequiredSetOption, VehicleModelInputs, om.Explic
         if ref is None:
             partials["margin", "reference"] = np.full((len(grads), 1), -alpha)
             partials["relative", "reference"] = (-idx_C / rho**2)[:, None]
+        if self.set_follows_mtow:  # ρ_ref of a set index is constant
+            dm = self.required_set_mass_partials(self.vehicle_from_inputs(inputs), inputs)
+            partials["index", "mtow"] = dm
+            partials["margin", "mtow"] = dm
+            partials["relative", "mtow"] = dm[self._C] / rho
 
 
 class FaultToleranceConstraints(ScenarioOptions, om.Group):

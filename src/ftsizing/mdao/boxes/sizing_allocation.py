@@ -20,8 +20,12 @@ the solution one-sided in some input — that case's (or that input's) partials 
 central finite differences of :func:`size_case` (``FD_STEP``), and the box says so
 in ``self.fallbacks`` (case name → reason) after each ``compute_partials``.
 
+A required set that follows the mass is taken at the input ``mtow``
+(:class:`~ftsizing.mdao._base.RequiredSetOption`); the partials in it are central
+differences.
+
 Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``, ``rho_ref``,
-``sizable``; outputs ``K``, ``delta0``, ``residual``, ``solved``, ``status``
+``sizable`` (and ``mtow``); outputs ``K``, ``delta0``, ``residual``, ``solved``, ``status``
 (:meth:`SizingAllocationComp.fastoad_names`).
 """
 
@@ -32,6 +36,7 @@ import numpy as np
 from ftsizing.io.variables import RESIDUAL
 from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import (
+    MTOW_DIFFERENCES,
     FastoadNames,
     RequiredSetOption,
     VehicleModelInputs,
@@ -198,6 +203,7 @@ class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitCom
             "status": STATUS,
         }
         out = self.model_names(key)
+        out.update(self.required_set_names())
         out.update({k: point_name(n, key) for k, n in names.items()})
         return out
 
@@ -209,6 +215,7 @@ class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitCom
     def setup(self):
         m, p = self.options["vehicle"].m, self.p
         self.add_vehicle_inputs()
+        self.add_required_set_inputs()
         self.add_input("rho_ref", val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
         self.add_input("sizable", val=np.ones(p), units=None, desc="1 where the case is sized, else 0")
         self.add_output(
@@ -243,6 +250,8 @@ class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitCom
     def setup_partials(self):
         self.declare_partials(list(_SOLUTION), list(_MODEL))
         # solved is piecewise constant: its derivatives are zero where defined (not declared)
+        if self.set_follows_mtow:  # the required set's extents scale with the mass
+            self.declare_partials(list(_SOLUTION), "mtow", **MTOW_DIFFERENCES)
         self.fallbacks = {}
 
     def _case_kwargs(self):
@@ -270,7 +279,7 @@ class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitCom
 
     def compute_partials(self, inputs, partials):
         """Analytic partials per sized case, finite differences where not regular (module doc)."""
-        with self.requirement_in_force():
+        with self.requirement_in_force(inputs):
             self._partials(inputs, partials)
 
     def _partials(self, inputs, partials):
@@ -372,7 +381,7 @@ class SizingAllocationComp(RequiredSetOption, VehicleModelInputs, om.ExplicitCom
         return out
 
     def compute(self, inputs, outputs):
-        with self.requirement_in_force():
+        with self.requirement_in_force(inputs):
             self._compute(inputs, outputs)
 
     def _compute(self, inputs, outputs):

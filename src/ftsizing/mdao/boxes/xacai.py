@@ -36,7 +36,13 @@ columns become exactly parallel XACAI is discontinuous and no derivative means
 anything (the constraint form uses the exact index). The maximum over K (the
 optimum of a linear programme) keeps finite-difference partials; the screening flag is piecewise constant.
 
-Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0``; outputs
+With the set index (``required_set``) and a set that follows the mass (accelerations
+on X Y Z, thrust headroom) the box also reads ``mtow`` (the loop's MTOW) and takes the
+set at it (:class:`~ftsizing.mdao._base.RequiredSetOption`): ∂λ/∂MTOW is the active
+facet's (:mod:`ftsizing.controllability.indices.required_set_partials`), the maximum's
+a central difference. The inertia is the model's (the loop computes none).
+
+Local names: inputs ``Bl``, ``Bnl``, ``lower``, ``upper``, ``u0`` (and ``mtow``); outputs
 ``rho_ref``, ``required``, ``as_sized``, ``max_resized``, ``sizable``
 (:meth:`XACAIComp.fastoad_names`). The requirement (cases, α, alpha_min, k_cap,
 index, reference) is the box's options (:func:`declare_requirement_options`).
@@ -51,6 +57,7 @@ from ftsizing.controllability.indices import reference_index as reference_of
 from ftsizing.io.variables import AS_SIZED, MAX_RESIZED, REQUIRED
 from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao._base import (
+    MTOW_DIFFERENCES,
     FastoadNames,
     RequiredSetOption,
     VehicleModelInputs,
@@ -223,6 +230,7 @@ class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
             "sizable": SIZABLE,
         }
         out = self.model_names(key)
+        out.update(self.required_set_names())
         out.update({k: point_name(n, key) for k, n in names.items()})
         return out
 
@@ -234,6 +242,7 @@ class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
     def setup(self):
         p = len(self.options["cases"])
         self.add_vehicle_inputs()
+        self.add_required_set_inputs()
         self.add_output("rho_ref", val=1.0, units=None, desc="reference XACAI rho_ref (eq 51)")
         self.add_output("required", val=1.0, units=None, desc="alpha * rho_ref (eq 51)")
         self.add_output(
@@ -263,6 +272,9 @@ class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
         model = ["Bl", "Bnl", "lower", "upper", "u0"]
         self.declare_partials(["rho_ref", "required", "as_sized"], model)
         self.declare_partials("max_resized", ["Bl", "Bnl", "u0"], method="fd")
+        if self.set_follows_mtow:  # the set's extents scale with the mass
+            self.declare_partials("as_sized", "mtow")
+            self.declare_partials("max_resized", "mtow", **MTOW_DIFFERENCES)
 
     @property
     def _reference_fixed(self) -> bool:
@@ -272,8 +284,11 @@ class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
         return o["reference_value"] is not None or set_reference is not None
 
     def compute_partials(self, inputs, partials):
-        with self.requirement_in_force():
+        with self.requirement_in_force(inputs):
             self._partials(inputs, partials)
+        if self.set_follows_mtow:
+            veh = self.vehicle_from_inputs(inputs)
+            partials["as_sized", "mtow"] = self.required_set_mass_partials(veh, inputs)
 
     def _partials(self, inputs, partials):
         from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
@@ -289,7 +304,7 @@ class XACAIComp(RequiredSetOption, VehicleModelInputs, om.ExplicitComponent):
             partials["required", wrt] = o["alpha"] * dref
 
     def compute(self, inputs, outputs):
-        with self.requirement_in_force():
+        with self.requirement_in_force(inputs):
             self._compute(inputs, outputs)
 
     def _compute(self, inputs, outputs):
