@@ -93,6 +93,9 @@ def test_accelerations_and_headroom_scale_with_the_mass_and_moments_do_not():
     assert R.follows_mass and R3.follows_mass
     # the rebuilt set at the same mass is the same set, bit for bit
     np.testing.assert_array_equal(R.at(2.0).minus, R.minus)
+    # another inertia moves the moments only
+    R_I = R.at(2.0, inertia=2 * inertia)
+    np.testing.assert_allclose(R_I.minus, [R.minus[0], *(2 * R.minus[1:])], rtol=1e-15)
 
 
 def test_a_set_in_efforts_does_not_follow_the_mass():
@@ -200,6 +203,28 @@ def test_constraint_box_follows_mtow_with_its_partials(su):
     for (of, _), d in data.items():
         assert np.abs(d["J_fwd"]).max() > 0.1, of
         np.testing.assert_allclose(d["J_fwd"], d["J_fd"], rtol=1e-5, atol=1e-8, err_msg=of)
+
+
+def test_the_sizing_allocation_sizes_to_the_set_at_its_mtow(su):
+    """K of each case at MTOW m is size_cases' with the set built at m, not at the initial mass."""
+    from ftsizing.controllability.indices.required_set import requiring
+    from ftsizing.mdao.boxes.sizing_allocation import size_cases
+
+    box = SizingAllocationComp.from_setup(su, 1)
+    veh = point_vehicle(su.vehicle, su.conditions[1])
+    prob = _problem(box, veh)
+    m = 1.1 * su.design[MTOW]
+    prob.set_val("mtow", m)
+    prob.run_model()
+    K = {}
+    for mass in (m, su.design[MTOW]):
+        with requiring(box.options["required_set"].at(mass)):
+            results = size_cases(
+                veh, su.cases, 1.0, [True] * su.p, alpha=su.alpha, sizing_options=su.sizing_options
+            )
+        K[mass] = np.array([r.K if r.ok else np.ones(veh.m) for r in results])
+    np.testing.assert_allclose(prob.get_val("K"), K[m], rtol=1e-9)
+    assert np.abs(K[m] - K[su.design[MTOW]]).max() > 1e-3  # the heavier design is resized more
 
 
 def test_the_mass_partial_is_lambdas_over_mass_on_an_all_force_set():

@@ -215,24 +215,28 @@ class RequiredSet:
         """Whether an extent is proportional to the mass (accelerations on X Y Z, thrust headroom)."""
         return self.rule is not None and self.rule.follows_mass
 
-    def at(self, mass: float) -> RequiredSet:
+    def at(self, mass: float, inertia=None) -> RequiredSet:
         r"""The same requirement on a vehicle of mass ``mass`` (kg): rebuilt by its rule.
 
         The extents given as forces per unit mass scale with it (ΔF = m a, the headroom
-        h m g); those given in N or N·m and the moments (:math:`I\dot p`, the inertia
-        the set was built with) do not. A set that does not follow the mass is
-        returned as it is.
+        h m g); the moments given as angular accelerations (:math:`I_{xx}\dot p`) take
+        ``inertia``, by default the one the set was built with; those given in N or N·m
+        stay. A set with no rule, or that follows neither, is returned as it is.
 
         Parameters
         ----------
         mass : float
             kg, > 0.
+        inertia : array_like (3, 3), optional
+            kg·m² (default: the set's own).
 
         Returns
         -------
         RequiredSet
         """
-        return self.rule.at(mass) if self.follows_mass else self
+        if self.rule is None or not (self.follows_mass or inertia is not None):
+            return self
+        return self.rule.at(mass, inertia)
 
     def mass_rates(self) -> tuple[np.ndarray, np.ndarray]:
         """∂(minus, plus)/∂m, N/kg per axis: the extents are linear in the mass (zeros when fixed).
@@ -505,13 +509,15 @@ class RequiredSetRule:
     source: str | None = None
     field: str = "required_set"
 
-    def at(self, mass: float) -> RequiredSet:
-        """:func:`build_required_set` of the section at ``mass`` (kg).
+    def at(self, mass: float, inertia=None) -> RequiredSet:
+        """:func:`build_required_set` of the section at ``mass`` (kg) and ``inertia``.
 
         Parameters
         ----------
         mass : float
             kg, > 0.
+        inertia : array_like (3, 3), optional
+            kg·m² (default: :attr:`inertia`).
 
         Returns
         -------
@@ -521,7 +527,7 @@ class RequiredSetRule:
             self.spec,
             self.axes,
             mass=float(mass),
-            inertia=self.inertia,
+            inertia=self.inertia if inertia is None else inertia,
             g=self.g,
             source=self.source,
             field=self.field,
