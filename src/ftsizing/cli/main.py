@@ -1,8 +1,11 @@
 """The ``ftsizing`` command.
 
 Sub-commands live in their own modules (``cli/<name>.py``), each with an
-``add_parser(subparsers)`` that registers itself and sets ``func``. Bad input
-ends with one line on stderr naming file, field and expectation, and exit 2.
+``add_parser(subparsers)`` that registers itself and sets ``func``. A command
+line that names a module's command (``ftsizing doe ...``) imports that module
+only; ``ftsizing --help`` and any other command line import them all
+(:func:`build_parser`). Bad input ends with one line on stderr naming file,
+field and expectation, and exit 2.
 
 Exit status (:mod:`ftsizing.cli.status`, printed by ``ftsizing --help``, the table
 of ``docs/exit_status.md``), the same in every command: 0 everything answered and
@@ -34,7 +37,9 @@ from ftsizing.io.errors import InfeasibleError, InputError
 
 __all__ = ["EXIT_PIPE_CLOSED", "EXIT_STATUS", "exit_without_collecting", "main", "one_line_warnings"]
 
-#: Modules that contribute sub-commands, in the order ``--help`` lists them.
+#: Modules that contribute sub-commands, in the order ``--help`` lists them. Each
+#: registers the command of its own name (``ftsizing.cli.doe``: ``doe``), and may
+#: register others (``ftsizing.cli.assess``: ``models`` and ``scenarios`` too).
 SUBCOMMAND_MODULES = [
     "ftsizing.cli.assess",
     "ftsizing.cli.size",
@@ -70,7 +75,24 @@ def mpi_ranks(environ=None) -> int:
     return 1
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The ``ftsizing`` parser: every sub-command, or only ``command``'s module's.
+
+    Parameters
+    ----------
+    command : str, optional
+        The first word of a command line. When it names one of
+        :data:`SUBCOMMAND_MODULES` (``doe`` for ``ftsizing.cli.doe``), only that
+        module is imported and only its sub-commands are registered: a command
+        then starts without importing every other command's modules (numpy, the
+        file formats, ...). Each sub-command's parser, and so its parsing,
+        ``--help`` and errors, is the one the full parser holds. Otherwise (None,
+        ``--help``, another command's name, a mistyped one) every module's.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     from importlib.metadata import version
 
     parser = argparse.ArgumentParser(
@@ -82,9 +104,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"ftsizing {version('ftsizing')}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in SUBCOMMAND_MODULES:
+    for name in _modules_for(command):
         importlib.import_module(name).add_parser(sub)
     return parser
+
+
+def _modules_for(command: str | None) -> list[str]:
+    """The one module named ``command`` (``ftsizing.cli.<command>``), else all of them."""
+    own = f"{__package__}.{command}"
+    return [own] if own in SUBCOMMAND_MODULES else list(SUBCOMMAND_MODULES)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -119,9 +147,10 @@ def exit_without_collecting() -> None:
 
 
 def _main(argv: list[str] | None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    args.argv = list(sys.argv[1:] if argv is None else argv)  # recorded in run-info.json
+    words = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(words[0] if words else None)
+    args = parser.parse_args(words)
+    args.argv = words  # recorded in run-info.json
     if not getattr(args, "func", None):
         parser.print_help()
         return EXIT_REFUSED
