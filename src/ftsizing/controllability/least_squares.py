@@ -18,7 +18,6 @@ References
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import lsq_linear
 
 __all__ = ["bvls"]
 
@@ -41,6 +40,8 @@ def bvls(A, b, lower, upper, *, tol: float = 1e-12) -> np.ndarray:
         The optimum (BVLS's, or the trust-region method's when BVLS ran out of
         iterations: ``status == 0``).
     """
+    from scipy.optimize import lsq_linear  # here: its import costs every command's start-up
+
     m = np.shape(A)[1]
     sol = lsq_linear(A, b, bounds=(lower, upper), method="bvls", tol=tol, max_iter=100 * max(m, 1))
     if sol.status != 0:

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import minimize
 
 from ftsizing.controllability.authority import check_problem
 from ftsizing.controllability.least_squares import bvls
@@ -188,6 +187,8 @@ def trim_multistart(
     Bl, Bnl, lower, upper, u, *, lam: float = LAMBDA, starts: int = 20, seed: int = 0
 ) -> TrimResult:
     """Baseline: eq 48 with SLSQP from random starts (the paper's kind of method)."""
+    from scipy.optimize import minimize  # here: its import costs every command's start-up
+
     Bl, Bnl, lower, upper, u = check_problem(Bl, Bnl, lower, upper, u)
     rng = np.random.default_rng(seed)
     best = None

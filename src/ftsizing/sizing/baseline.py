@@ -23,7 +23,6 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.optimize import minimize
 
 from ftsizing.controllability.facet_geometry import degenerate_distances, direction_rows
 from ftsizing.controllability.trim import trim
@@ -116,6 +115,8 @@ def size_case_multistart(
         ``method='multistart'``; status ``'infeasible'`` when no start ended
         feasible (not a proof: the method is local).
     """
+    from scipy.optimize import minimize  # here: its import costs every command's start-up
+
     t0 = time.perf_counter()
     lam, eps = check_weights(lam, eps, "weighted")
     b = bind(
