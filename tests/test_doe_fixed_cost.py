@@ -210,3 +210,98 @@ def test_rank0_in_doubt_compiles(monkeypatch):
     assert precompile.compile_on_rank0_unless_cached(_Comm(0), {4}) is True
     assert compiled == [{4}]
     assert precompile.compile_on_rank0_unless_cached(None, {4}) is False  # serial: nothing to do
+
+
+def _scatter_result(points: int = 3):
+    """A DOE result as the scatter figure reads it: two design variables, three responses."""
+    from types import SimpleNamespace as NS
+
+    rng = np.random.default_rng(7)
+    rows = [
+        {
+            "index": i,
+            "data:geometry:arms:length": float(rng.uniform(0.4, 0.5)),
+            "data:weight:mtow": float(rng.uniform(2.0, 2.5)),
+            "max data:sizing:K_max": float(rng.uniform(1.3, 1.6)),
+            "data:sizing:K_max": [float(x) for x in rng.uniform(1.0, 1.6, 3)],
+            "data:sizing:met_cases": 48.0,
+        }
+        for i in range(points)
+    ]
+    meta = {"scenario": "toy", "units": {"data:weight:mtow": "kg"}, "effector_labels": ["ρ1", "η1", "τ1"]}
+    dvs = [NS(name="data:geometry:arms:length", units="m")]
+    return NS(cases=NS(rows=rows, meta=meta), spec=NS(design_variables=dvs, generator="lhs"))
+
+
+def _png_pixels(path: Path) -> np.ndarray:
+    from PIL import Image
+
+    with Image.open(path) as image:
+        return np.asarray(image.convert("RGBA"))
+
+
+def test_the_scatter_figure_is_the_one_matplotlib_lays_out_for_each_format(tmp_path):
+    """Laid out once and drawn without pyplot: the PNG is matplotlib's own, pixel for pixel."""
+    from ftsizing.plots import mdao as pm
+    from ftsizing.plots.text import savefig
+
+    ours = pm.save(pm.doe_scatter(_scatter_result()), tmp_path, "ours")
+    usual = pm.doe_scatter(_scatter_result())  # each format laid out by savefig itself
+    savefig(usual, tmp_path / "usual.png", dpi=pm.PNG_DPI)
+    savefig(usual, tmp_path / "usual.svg")
+    assert [p.name for p in ours] == ["ours.png", "ours.svg"]
+    assert np.array_equal(_png_pixels(ours[0]), _png_pixels(tmp_path / "usual.png"))
+    svg = [p.read_text(encoding="utf-8") for p in (ours[1], tmp_path / "usual.svg")]
+    assert svg[0].count("<path") == svg[1].count("<path") > 0  # the same artists, placed alike
+
+
+def test_the_pixel_comparison_sees_another_figure(tmp_path):
+    from ftsizing.plots import mdao as pm
+
+    one = pm.save(pm.doe_scatter(_scatter_result(3)), tmp_path, "three", formats=("png",))
+    two = pm.save(pm.doe_scatter(_scatter_result(4)), tmp_path, "four", formats=("png",))
+    assert not np.array_equal(_png_pixels(one[0]), _png_pixels(two[0]))
+
+
+def test_the_scatter_figure_is_laid_out_once_for_both_formats(tmp_path, monkeypatch):
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    from ftsizing.plots import mdao as pm
+
+    calls = []
+    run = ConstrainedLayoutEngine.execute
+
+    def counted(self, fig):
+        calls.append(1)
+        return run(self, fig)
+
+    monkeypatch.setattr(ConstrainedLayoutEngine, "execute", counted)
+    pm.save(pm.doe_scatter(_scatter_result()), tmp_path, "once")
+    assert len(calls) == 1
+    planted = pm.doe_scatter(_scatter_result())  # saved the usual way: laid out per format
+    planted.savefig(tmp_path / "planted.png")
+    planted.savefig(tmp_path / "planted.svg")
+    assert len(calls) == 3
+
+
+def _pyplot_imported(planted: str = "") -> bool:
+    """Whether drawing and saving a DOE's scatter figure in a fresh process imports pyplot."""
+    code = (
+        "import json, sys, tempfile\n"
+        "from pathlib import Path\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        "from test_doe_fixed_cost import _scatter_result\n"
+        "from ftsizing.plots import mdao as pm\n"
+        f"{planted}\n"
+        "pm.save(pm.doe_scatter(_scatter_result()), Path(tempfile.mkdtemp()), 's')\n"
+        "print(json.dumps('matplotlib.pyplot' in sys.modules))\n"
+    )
+    return _fresh(code)
+
+
+def test_the_doe_figures_need_no_pyplot():
+    assert _pyplot_imported() is False
+
+
+def test_the_pyplot_check_sees_a_planted_import():
+    assert _pyplot_imported("import matplotlib.pyplot") is True

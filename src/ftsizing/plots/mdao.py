@@ -3,28 +3,38 @@
 Functions take an :class:`ftsizing.mdao.MdaoResult` or a
 :class:`ftsizing.mdao.drivers.doe.DoeResult`, draw with the Agg backend and return the
 Figure; :func:`save` writes PNG and SVG. No numerics here.
+
+The figures are ``matplotlib.figure.Figure`` objects made without pyplot (which
+they do not need to be saved), and :func:`save` lays a figure out once for all its
+formats: a DOE's scatter figure is part of every ``ftsizing doe`` run's fixed cost
+(docs/performance.md, "The fixed cost of a run").
 """
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator, NullLocator
 
 from ftsizing.io.variables import MET, UNMET, describe
-from ftsizing.plots.text import savefig
+from ftsizing.plots.text import make_drawable, savefig
 
 __all__ = ["convergence", "doe_scatter", "kmax_passes", "residual_floor", "save"]
+
+#: dots per inch of the PNG files (the SVG files are vector drawings).
+PNG_DPI = 150
 
 
 def convergence(result):
     """NonlinearBlockGS residual norm and MTOW per Gauss-Seidel pass."""
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
+    fig = Figure(figsize=(9, 3.6), layout="constrained")
+    ax1, ax2 = fig.subplots(1, 2)
     residuals = np.asarray(result.residuals, dtype=float)
     it = np.arange(1, len(residuals) + 1)
     atol = result.solver.get("atol")
@@ -84,7 +94,8 @@ def kmax_passes(result):
         ],
         dtype=float,
     )
-    fig, ax = plt.subplots(figsize=(9.5, 4.2), layout="constrained")
+    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
+    ax = fig.subplots()
     m1 = result.first_pass["MTOW"]
     outcome = getattr(result, "fault_tolerance", "met")
     if outcome == "unmet":  # nothing sized: no K_max to draw (n/a), not bars at 1
@@ -142,13 +153,8 @@ def doe_scatter(result):
         )
     units = result.cases.meta.get("units") or {}
     labels = list(result.cases.meta.get("effector_labels") or [])
-    fig, axes = plt.subplots(
-        max(len(resp), 1),
-        max(len(dvs), 1),
-        figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)),
-        layout="constrained",
-        squeeze=False,
-    )
+    fig = Figure(figsize=(3.4 * max(len(dvs), 1), 2.9 * max(len(resp), 1)), layout="constrained")
+    axes = fig.subplots(max(len(resp), 1), max(len(dvs), 1), squeeze=False)
     for i, r in enumerate(resp):
         base = r.removeprefix("max ")
         for j, d in enumerate(dvs):
@@ -180,7 +186,7 @@ def doe_scatter(result):
 
 def _message(title: str, message: str):
     """A figure that says why it has nothing to draw (no empty axes)."""
-    fig = plt.figure(figsize=(6.5, 2.2), layout="constrained")
+    fig = Figure(figsize=(6.5, 2.2), layout="constrained")
     fig.suptitle(title, fontsize=10)
     fig.text(0.5, 0.45, message, ha="center", va="center", color="tab:red")
     return fig
@@ -192,15 +198,45 @@ def spec_name(result) -> str:
 
 
 def save(fig, folder, stem: str, *, formats=("png", "svg")) -> list[Path]:
-    """Write ``fig`` as ``folder/stem.<fmt>`` (new files only) and close it."""
+    """Write ``fig`` as ``folder/stem.<fmt>`` (new files only) and close it.
+
+    The layout (``layout="constrained"``) is computed once, at the resolution of the
+    first format, and kept for the others; matplotlib would otherwise lay the figure
+    out again, in a draw of every artist that renders nothing, before each format.
+    A figure made with pyplot is closed there.
+    """
     from ftsizing.io.errors import InputError
 
-    out = []
-    for fmt in formats:
-        path = Path(folder) / f"{stem}.{fmt}"
+    paths = [Path(folder) / f"{stem}.{fmt}" for fmt in formats]
+    for path in paths:
         if path.exists():
             raise InputError("exists already; choose another folder", source=str(path))
-        savefig(fig, path, dpi=150 if fmt == "png" else None)
-        out.append(path)
-    plt.close(fig)
-    return out
+    dpis = [PNG_DPI if fmt == "png" else None for fmt in formats]
+    make_drawable(fig)  # the texts as they are drawn, before they are measured
+    if paths:
+        _lay_out_once(fig, dpis[0])
+    for path, dpi in zip(paths, dpis):
+        savefig(fig, path, dpi=dpi)
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:  # a figure pyplot holds (plt.subplots elsewhere) is let go
+        pyplot.close(fig)
+    return paths
+
+
+def _lay_out_once(fig, dpi: float | None) -> None:
+    """Run the figure's layout engine at ``dpi`` (None: the figure's), then keep the axes there.
+
+    What ``savefig`` does before drawing (``engine.execute`` at the output's dpi), done
+    once; the engine is then ``"none"``, so that the next formats draw without laying
+    the figure out again.
+    """
+    engine = fig.get_layout_engine()
+    if engine is None:
+        return
+    own = fig.dpi
+    fig.dpi = own if dpi is None else dpi
+    try:
+        engine.execute(fig)
+    finally:
+        fig.dpi = own
+    fig.set_layout_engine("none")
