@@ -9,6 +9,7 @@ out, with the probe shown to see it when it is there.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import subprocess
@@ -131,6 +132,28 @@ def test_reports_only_when_asked_for(tmp_path, monkeypatch, capsys):
     assert {"n2.html", "inputs.html"} <= {p.name for p in where.glob("*.html")}
     rows = [json.loads((d / "doe.json").read_text())["rows"] for d in (plain, asked)]
     assert rows[0] == rows[1]  # reports change no number
+
+
+def _viewer_data_rows(cases: Path) -> int:
+    """Rows of the model's viewer data (the N2 of a recording) in a SqliteRecorder file."""
+    import sqlite3
+
+    with contextlib.closing(sqlite3.connect(cases)) as db:
+        query = "SELECT count(*) FROM driver_metadata WHERE model_viewer_data IS NOT NULL"
+        return db.execute(query).fetchone()[0]
+
+
+def test_the_recording_holds_the_viewer_data_only_with_the_reports(tmp_path):
+    """Same cases; the N2's data in cases.sql with --reports only (the check sees it when there)."""
+    study = scenario_with(tmp_path, "paper_case_study", doe={"samples": 2})
+    rows, viewer = {}, {}
+    for reports in (False, True):
+        out = tmp_path / f"reports_{reports}"
+        out.mkdir()
+        result = doe.run_prepared(doe.prepare_doe(study, reports=reports), out)
+        rows[reports], viewer[reports] = result.cases.rows, _viewer_data_rows(out / "cases.sql")
+    assert rows[False] == rows[True]  # exact
+    assert viewer == {False: 0, True: 1}
 
 
 def test_the_doe_command_freezes_its_imports_only_while_it_runs(tmp_path, monkeypatch):

@@ -14,7 +14,8 @@ Parallel: ``mpirun -n N ftsizing doe SCENARIO`` spreads the cases over N ranks
 
 ``--reports`` also writes OpenMDAO's reports (N2, inputs, ...) where OpenMDAO
 puts them, ``<problem name>_out/reports`` in the current folder (or under
-``OPENMDAO_WORKDIR``); without it their plug-ins are not even loaded.
+``OPENMDAO_WORKDIR``), and records the model's viewer data into ``cases.sql``
+(``openmdao n2 cases.sql``); without it their plug-ins are not even loaded.
 """
 
 from __future__ import annotations
@@ -47,7 +48,8 @@ def add_parser(sub) -> None:
         action="store_true",
         help="also write OpenMDAO's reports (N2, inputs, ...) where OpenMDAO puts them: "
         "<problem>_out/reports in the current folder or OPENMDAO_WORKDIR (the command prints "
-        "where); off by default, and then their plug-ins are not even loaded",
+        "where), and the model's viewer data into cases.sql; off by default, and then their "
+        "plug-ins are not even loaded",
     )
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (none either when stderr is not a terminal)"

@@ -261,6 +261,9 @@ class PreparedDoe:
         The cases are spread over the MPI ranks.
     comm_size : int
         Processes of the MPI job (1 outside MPI).
+    reports : bool
+        OpenMDAO's reports asked for: the recording then also holds the model's
+        viewer data (what ``openmdao n2 cases.sql`` draws), a report as well.
     """
 
     setup: MdaoSetup
@@ -268,6 +271,7 @@ class PreparedDoe:
     problem: om.Problem
     parallel: bool
     comm_size: int
+    reports: bool = False
 
 
 def prepare_doe(
@@ -289,7 +293,8 @@ def prepare_doe(
     progress : bool
         A bar per case on stderr (serial runs only, and only on a terminal).
     reports : bool
-        Write OpenMDAO's reports (:func:`~ftsizing.mdao.drivers.reports.new_problem`).
+        Write OpenMDAO's reports (:func:`~ftsizing.mdao.drivers.reports.new_problem`),
+        and the model's viewer data into the recording (:func:`run_prepared`).
     """
     su = as_mdao_setup(scenario)
     spec = doe_spec(su.study)
@@ -307,7 +312,7 @@ def prepare_doe(
     prob.setup(distributed_vector_class=_vector_class())
     _check_names(prob, spec, su.study.source)
     _check_compatible(prob, spec, su.study.source)
-    return PreparedDoe(su, spec, prob, parallel, comm_size)
+    return PreparedDoe(su, spec, prob, parallel, comm_size, reports)
 
 
 def check_doe(scenario) -> None:
@@ -340,11 +345,14 @@ def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
 
     The recorder is added after ``setup()``: OpenMDAO sets recording up at the
     driver's first run (``final_setup``), so the folder may be made after the checks.
+    It records the cases, and the model's viewer data (the N2 of the recording) only
+    when the DOE was prepared with ``reports``: gathering them is a share of a short
+    DOE's fixed cost, and the cases are the same either way.
     """
     su, spec, prob = prepared.setup, prepared.spec, prepared.problem
     parallel, comm_size = prepared.parallel, prepared.comm_size
     path = Path(out_dir).resolve() / "cases.sql"
-    prob.driver.add_recorder(om.SqliteRecorder(str(path)))
+    prob.driver.add_recorder(om.SqliteRecorder(str(path), record_viewer_data=prepared.reports))
     units = _units(prob, spec)
     t0 = time.perf_counter()
     prob.run_driver()
