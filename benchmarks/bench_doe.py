@@ -14,8 +14,9 @@ archive`` into a temporary folder, first on ``PYTHONPATH``, as
    run in an environment);
 2. the **fixed-cost split** of a serial run, from fresh processes:
 
-   * *first run in an environment*: a 1-point DOE on an empty ``NUMBA_CACHE_DIR``;
-     *compilation* is its time less the same run on the cache it wrote;
+   * *first run in an environment*: a 1-point DOE on an empty ``NUMBA_CACHE_DIR``
+     (every run may write Python's bytecode, whatever ``PYTHONDONTWRITEBYTECODE``
+     says); *compilation* is its time less the same run on the caches it wrote;
    * *imports*: a process that imports what ``ftsizing doe`` imports before its
      set-up (the command line, ``ftsizing.mdao.drivers.doe`` and OpenMDAO with it,
      the scenario loader) and exits;
@@ -62,8 +63,11 @@ TARGETS = {16: 1.8, 64: 1.9}
 ONE_POINT_TARGET = 1.5
 REL = 1e-12
 
+#: What ``ftsizing doe`` imports before its set-up: its command line (the parser of ``doe``
+#: alone where the version has it, every command's before), the loop, the scenario loader.
 IMPORTS = (
-    "import importlib; importlib.import_module('ftsizing.cli.main').build_parser(); "
+    "import importlib, inspect; cli = importlib.import_module('ftsizing.cli.main'); "
+    "cli.build_parser(*(['doe'] if inspect.signature(cli.build_parser).parameters else [])); "
     "import ftsizing.mdao.drivers.doe, ftsizing.controllability.indices.scenario"
 )
 
@@ -97,6 +101,10 @@ class Version:
 
     def env(self, cache: Path | None = None) -> dict:
         env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
+        # "after the first run in an environment": Python's bytecode cached as well as
+        # numba's (an installed package has its .pyc; a shell that forbids writing them,
+        # PYTHONDONTWRITEBYTECODE, would compile the sources of every module at every run)
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
         env["PYTHONPATH"] = os.pathsep.join([str(self.src), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
         env["NUMBA_CACHE_DIR"] = str(cache or self.cache)
         return env
