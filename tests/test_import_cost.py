@@ -109,3 +109,22 @@ def test_the_loop_s_openmdao_names_are_openmdao_s_own_classes():
     assert om.System is System
     others = [n for n in om.__all__ if n != "System"]
     assert others and all(getattr(om, n) is getattr(api, n) for n in others)
+
+
+#: Modules that call scipy.optimize (SLSQP, BVLS) and import it where they call it.
+OPTIMIZE_CALLERS = (
+    "import ftsizing.controllability.trim, ftsizing.controllability.least_squares, ftsizing.sizing.baseline"
+)
+
+
+def test_the_optimisers_callers_import_scipy_optimize_only_when_they_call_it():
+    assert heavy_imports(OPTIMIZE_CALLERS, modules=("scipy.optimize",)) == []
+
+
+def test_the_scipy_optimize_check_sees_a_call():
+    code = (
+        f"{OPTIMIZE_CALLERS}\n"
+        "from ftsizing.controllability.least_squares import bvls\n"
+        "bvls([[1.0, 0.0], [0.0, 1.0]], [2.0, -2.0], -1.0, 1.0)\n"
+    )
+    assert heavy_imports(code, modules=("scipy.optimize",)) == ["scipy.optimize"]
