@@ -17,16 +17,27 @@ a linear model of its own), else from the sized model itself.
 
 from __future__ import annotations
 
+import math
 from collections import OrderedDict
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ftsizing.controllability.facet_geometry import degenerate_distances, direction_rows
+from ftsizing.controllability.facet_geometry import (
+    FacetGeometry,
+    abs_range,
+    degenerate_distances,
+    direction_rows,
+)
+from ftsizing.controllability.facet_stream import facet_distances, unrank_subsets
+from ftsizing.controllability.facets import RANK_TOL, SubsetGeometry
+from ftsizing.controllability.geometry import generalised_cross
 from ftsizing.controllability.max_xacai import max_xacai
 
 __all__ = [
     "MAX_ROUNDS",
+    "STREAM_BATCH",
+    "STREAM_MIN_SUBSETS",
     "CutPool",
     "ResizableRows",
     "authority_infeasibility",
@@ -34,7 +45,11 @@ __all__ = [
     "infeasible_reason",
     "initial_pool",
     "required_levels",
+    "selected_geometry",
+    "solve_streamed",
+    "streams_facets",
     "system_memo",
+    "tightest_facets",
     "violated_cuts",
 ]
 
@@ -263,8 +278,54 @@ def _static_rows(b):
         G.setflags(write=False)
         return G, Z, {}
 
-    # the breakpoint function is part of the key (tests replace it)
-    return system_memo("pool", (b.Bl, b.Bnl, b.lower, b.upper), build, b.degenerate, _breakpoint_directions)
+    # the breakpoint function is part of the key (tests replace it); the subsets too, as a
+    # streamed sizing holds a selection of them (:func:`selected_geometry`)
+    arrays = (b.Bl, b.Bnl, b.lower, b.upper, geo.sub.S)
+    return system_memo("pool", arrays, build, b.degenerate, _breakpoint_directions)
+
+
+def selected_geometry(Bl, Bnl, lower, upper, positions, full_rank: bool) -> FacetGeometry:
+    """The facet geometry of a selection of regular (n-1)-subsets only, for a streamed sizing.
+
+    As :func:`~ftsizing.controllability.facet_geometry.facet_geometry` (eq 43's
+    d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0| per facet pair), restricted to the subsets at
+    ``positions`` in lexicographic order (:mod:`ftsizing.controllability.facet_stream`).
+    The pool built on it is a relaxation of the full one: the streamed sizing adds the
+    facets it finds violated at the solution and solves again.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness of the sized model.
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+    positions : ndarray of int
+        Lexicographic positions of regular subsets (the streamed pass's ``regular``).
+    full_rank : bool
+        Whether Bl + Bnl spans all n axes (the streamed pass's verdict).
+
+    Returns
+    -------
+    FacetGeometry
+        No degenerate subset: every selected one is regular.
+    """
+    n, m = Bl.shape
+    S = unrank_subsets(m, n - 1, np.asarray(positions, dtype=np.int64))
+    comp = np.ones((len(S), m))
+    comp[np.arange(len(S))[:, None], S] = 0.0
+    cols = np.swapaxes((Bl + Bnl).T[S], 1, 2)  # eq 38: normals of the linearised matrix
+    xi = generalised_cross(cols)
+    xi /= np.linalg.norm(xi, axis=1)[:, None]
+    sub = SubsetGeometry(
+        S, np.ones(len(S), bool), xi, comp, np.zeros((0, n, 2)), np.zeros(0, dtype=np.intp), []
+    )
+    alo, ahi = abs_range(lower, upper)
+    half = 0.5 * np.concatenate([upper - lower, ahi - alo])
+    centre = 0.5 * np.concatenate([lower + upper, alo + ahi])
+    X = xi @ np.hstack([Bl, Bnl])
+    W = (np.abs(X) * half).reshape(-1, 2, m).sum(axis=1) * comp
+    F = (X * centre).reshape(-1, 2, m).sum(axis=1)
+    return FacetGeometry(sub, W, F, half, centre, bool(full_rank))
 
 
 def initial_pool(b) -> CutPool:
@@ -388,3 +449,110 @@ def infeasible_reason(b) -> str:
         f"no sizing factors {within} reach {b.index.upper()} >= {b.required:.4g}: the largest "
         f"reachable is {best.value:.4g}"
     )
+
+
+#: Facet subsets C(m, n-1) from which the sizing streams its facets (:func:`solve_streamed`)
+#: instead of holding all of them: 377 000 pairs (a 36-fan vehicle on six axes) take
+#: about 0.5 GB of rows each time a case is bound.
+STREAM_MIN_SUBSETS = 20_000
+#: Facets a streamed sizing starts from (the tightest at K = 1) and adds per round.
+STREAM_BATCH = 2_000
+
+
+def streams_facets(b) -> bool:
+    """Whether the sizing streams the facets of ``b`` (:func:`solve_streamed`).
+
+    Only from :data:`STREAM_MIN_SUBSETS` subsets, for an index sized on the facet rows
+    of its own model (``sizing_models`` None), and when the degenerate subsets do not
+    enter (``degenerate='skip'``) or the model has none; otherwise
+    :func:`~ftsizing.sizing.problem.size_case` builds the full geometry.
+
+    Parameters
+    ----------
+    b : bound case
+        As bound by :func:`ftsizing.sizing.problem.bind`.
+
+    Returns
+    -------
+    bool
+    """
+    n, ml = b.Bl.shape
+    if b.record.sizing_models is not None or ml < n or math.comb(ml, n - 1) < STREAM_MIN_SUBSETS:
+        return False
+    if b.degenerate == "skip":
+        return True
+    _, regular, _ = facet_distances(b.Bl, b.Bnl, b.lower, b.upper, b.u, rank_tol=RANK_TOL)
+    return bool(regular.all())
+
+
+def solve_streamed(b, solve, mode, lam, eps, tol):
+    """Eq 52 against a growing selection of the facets, all of them checked at each solution.
+
+    The facet pairs' distances d_k(K) are streamed over every (n-1)-subset
+    (:func:`~ftsizing.controllability.facet_stream.facet_distances`, nothing kept per
+    subset but d_k); the pool holds the :data:`STREAM_BATCH` tightest at K = 1, the
+    problem is solved on them (a relaxation: fewer rows), and the regular facets found
+    below the requirement at its K, with the tightest others, join the selection before
+    solving again. The first solution that meets every facet is the optimum of the
+    full problem (it is feasible there and optimal on a relaxation); an infeasible
+    relaxation proves the full problem infeasible.
+
+    Parameters
+    ----------
+    b : bound case
+        As bound by :func:`ftsizing.sizing.problem.bind`, ``geo`` not needed.
+    solve : callable
+        ``solve(b, mode, lam, eps, tol)`` (:func:`~ftsizing.sizing.exact.solve_exact` or
+        :func:`~ftsizing.sizing.sign_bnb.solve_exact_bnb`).
+    mode : str
+    lam, eps : float
+        As :func:`~ftsizing.sizing.problem.size_case`.
+    tol : float
+        Absolute tolerance on the requirement.
+
+    Returns
+    -------
+    tuple
+        ``(solution, status, reason, stats)`` as ``solve``'s, the stats summed over rounds.
+    """
+    d, regular, full_rank = facet_distances(b.Bl, b.Bnl, b.lower, b.upper, b.u, rank_tol=RANK_TOL)
+    chosen = tightest_facets(d, regular, np.zeros(0, np.int64))
+    total = {"patterns": 0, "qp_solves": 0, "cuts": 0}
+    for _ in range(MAX_ROUNDS):
+        geo = selected_geometry(b.Bl, b.Bnl, b.lower, b.upper, chosen, full_rank)
+        sol, status, reason, stats = solve(replace(b, geo=geo), mode, lam, eps, tol)
+        total = {k: total[k] + stats.get(k, 0) for k in total}
+        if sol is None:
+            return sol, status, reason, total
+        d, _, _ = facet_distances(b.Bl * sol.K, b.Bnl * sol.K, b.lower, b.upper, b.u, rank_tol=RANK_TOL)
+        short = np.flatnonzero(regular & (d < b.required - tol))
+        short = short[~np.isin(short, chosen)]
+        if short.size == 0:
+            return sol, status, reason, total
+        chosen = np.union1d(chosen, np.concatenate([short, tightest_facets(d, regular, chosen)]))
+    return None, "failed", f"facet selection did not converge in {MAX_ROUNDS} rounds", total
+
+
+def tightest_facets(d, regular, chosen) -> np.ndarray:
+    """Positions of the :data:`STREAM_BATCH` regular facets of least distance not in ``chosen``.
+
+    Parameters
+    ----------
+    d : ndarray
+        Facet distances in lexicographic subset order (NaN where degenerate).
+    regular : ndarray of bool
+        Which subsets are regular.
+    chosen : ndarray of int
+        Positions already selected.
+
+    Returns
+    -------
+    ndarray of int64
+        Sorted positions.
+    """
+    score = np.where(regular, d, np.inf)
+    score[chosen] = np.inf
+    k = min(STREAM_BATCH, int(np.isfinite(score).sum()))
+    if k == 0:
+        return np.zeros(0, np.int64)
+    return np.sort(np.argpartition(score, k - 1)[:k]).astype(np.int64)

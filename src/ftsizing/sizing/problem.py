@@ -58,6 +58,7 @@ from ftsizing.model.failures import FailureCase
 from ftsizing.model.load import as_vehicle
 from ftsizing.model.sections import EPSILON, LAMBDA
 from ftsizing.model.vehicle import Vehicle
+from ftsizing.sizing.cut_pool import solve_streamed, streams_facets
 from ftsizing.sizing.exact import best_pattern, solve_exact
 from ftsizing.sizing.sign_bnb import solve_exact_bnb
 
@@ -290,9 +291,22 @@ def _caps(vehicle, k_caps) -> np.ndarray:
 
 
 def bind(
-    vehicle, case, *, alpha, rho_ref, k_caps=None, frozen=None, degenerate="min", index=DEFAULT_INDEX
+    vehicle,
+    case,
+    *,
+    alpha,
+    rho_ref,
+    k_caps=None,
+    frozen=None,
+    degenerate="min",
+    index=DEFAULT_INDEX,
+    geometry=True,
 ) -> _Bound:
-    """Validate the inputs of :func:`size_case` and bind the case to the vehicle."""
+    """Validate the inputs of :func:`size_case` and bind the case to the vehicle.
+
+    ``geometry=False`` leaves ``geo`` None (a streamed sizing sets its own,
+    :func:`~ftsizing.sizing.cut_pool.streams_facets`).
+    """
     vehicle = as_vehicle(vehicle)
     case = FailureCase.parse(case).check(vehicle)
     if case.is_symbolic:
@@ -331,7 +345,7 @@ def bind(
         alpha * rho_ref,
         rec.name,
         degenerate,
-        facet_geometry(sBl, sBnl, lo, hi),
+        facet_geometry(sBl, sBnl, lo, hi) if geometry else None,
     )
 
 
@@ -612,7 +626,11 @@ def size_case(
         frozen=frozen,
         degenerate=degenerate,
         index=index,
+        geometry=False,
     )
+    streamed = streams_facets(b)
+    if not streamed:
+        b = replace(b, geo=facet_geometry(b.Bl, b.Bnl, b.lower, b.upper))
     tol_abs = as_float(tol, "tol", low=0.0) * max(1.0, abs(b.required))
     solve = solve_exact_bnb if _sign_search(sign_search, mode) == "bnb" else solve_exact
     key = None if solved is None else _bound_key(b, solve, mode, lam, eps, tol_abs)
@@ -621,6 +639,8 @@ def size_case(
     else:
         if b.record.sizing_models is not None:
             sol, status, reason, stats = _solve_branches(b, solve, mode, lam, eps, tol_abs)
+        elif streamed:
+            sol, status, reason, stats = solve_streamed(b, solve, mode, lam, eps, tol_abs)
         else:
             sol, status, reason, stats = solve(b, mode, lam, eps, tol_abs)
         shared = None if key is None else {}
