@@ -4,7 +4,9 @@ Over the live sizing factors K: two rows per regular facet
 (d_k(K) = W_k·K − |F_k·K − ξ_kᵀu0'| ≥ αρ_ref, eq 43) and two per fixed breakpoint
 direction of each 2-D degenerate subset (exact for a positive requirement),
 extended by cuts from the exact degenerate check
-(``facet_geometry.degenerate_distances``) when something is still violated.
+(``facet_geometry.degenerate_distances``) when something is still violated. For an
+index that measures a required set R every row asks R's support α h_R(∓ξ) on its side
+instead of the ball's α ρ_ref (:func:`required_levels`), the degenerate cuts included.
 :mod:`~ftsizing.sizing.exact` (every sign pattern) and
 :mod:`~ftsizing.sizing.sign_bnb` (branch and bound) solve against this pool and
 share its certification loop: the best solution is checked exactly, cut if
@@ -182,13 +184,17 @@ class CutPool:
         ----------
         W, F : ndarray, shape (q, live factors)
             The pairs' half-widths and centre projections (:func:`violated_cuts`).
-        c : ndarray, shape (q,)
-            Their normals' projections of u0'.
+        c : ndarray, shape (q,) or (q, 2)
+            Their normals' projections of u0'; or, per pair, the offsets (c₋, c₊) of
+            rows (W − F)·K ≥ r − c₋ and (W + F)·K ≥ r + c₊ (a set index's levels
+            folded in, :func:`violated_cuts`).
         r : float
             The requirement α ρ_ref.
         """
+        c = np.asarray(c, dtype=float)
+        c_lo, c_hi = (c, c) if c.ndim == 1 else (c[:, 0], c[:, 1])
         self.G = np.vstack([self.G, W - F, W + F])
-        self.g = np.concatenate([self.g, r - c, r + c])
+        self.g = np.concatenate([self.g, r - c_lo, r + c_hi])
         self.cuts += len(c)
         self.version += 1
 
@@ -368,6 +374,11 @@ def required_levels(b, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def violated_cuts(b, K_live: np.ndarray, tol: float):
     """Exact degenerate-subset check at K: rows of the violated worst directions, or None.
 
+    A ball index asks d ≥ α ρ_ref of each degenerate subset's least distance
+    (``facet_geometry.degenerate_distances``). A set index asks, as its facet rows do,
+    ξᵀu0' + α h_R(ξ) ≤ h_Z(ξ) on both sides of every direction of the subset's null
+    space (:func:`_set_violations`), and its cuts carry those levels.
+
     Parameters
     ----------
     b : bound case
@@ -380,18 +391,81 @@ def violated_cuts(b, K_live: np.ndarray, tol: float):
     Returns
     -------
     tuple or None
-        (W, F, c) of the violated directions, for :meth:`CutPool.add`; None when none is.
+        (W, F, c) of the violated directions, for :meth:`CutPool.add` (``c`` with
+        two columns for a set index); None when none is.
     """
     b = _geom(b)
     if b.degenerate != "min" or b.geo.regular.all():
         return None
     vals, dirs = degenerate_distances(b.geo, b.Bl, b.Bnl, b.u, K_live)
+    if getattr(b.record, "support", None) is not None:
+        return _set_violations(b, K_live, tol, dirs)
     bad = np.flatnonzero(vals < b.required - tol)
     if bad.size == 0:
         return None
     comp = b.geo.sub.complement[~b.geo.regular][bad]
     W, F = direction_rows(b.geo, b.Bl, b.Bnl, dirs[bad], comp)
     return W, F, dirs[bad] @ b.u
+
+
+def _circle_directions(b) -> tuple[np.ndarray, np.ndarray]:
+    """Per 2-D degenerate subset, its breakpoint directions and the midpoints between them.
+
+    On the null-space circle, h_Z(ξ) − ξᵀu0' is linear between consecutive directions
+    where some t_jᵀζ = 0 (t_j a column's projection, :func:`_breakpoint_directions`) and
+    −α h_R(ξ) is concave and positively homogeneous (R convex): so is each side's margin
+    on an arc, which is then ≥ 0 on the whole arc if it is at both ends and the arc is
+    shorter than π. Breakpoints modulo π (the two rows cover ±ξ) with their midpoints
+    make every arc shorter than π/2: the check there is exact.
+
+    Returns
+    -------
+    Z : ndarray (k, n)
+        Unit directions.
+    owner : ndarray of int (k,)
+        Their subset, as a position among the degenerate subsets.
+    """
+    sub = b.geo.sub
+    T = np.einsum("qnk,nj->qkj", sub.N2, np.hstack([b.Bl, b.Bnl]))  # (q2, 2, 2m)
+    Z, owner = [], []
+    for i in range(len(sub.deg2)):
+        t = T[i][:, np.linalg.norm(T[i], axis=0) > 1e-12 * max(np.abs(T[i]).max(initial=0.0), 1e-300)]
+        theta = np.sort(np.mod(np.arctan2(-t[0], t[1]), np.pi)) if t.size else np.zeros(1)
+        gaps = np.diff(np.append(theta, theta[0] + np.pi))
+        angles = np.concatenate([theta, theta + 0.5 * gaps])
+        Z.append(sub.N2[i] @ np.vstack([np.cos(angles), np.sin(angles)]))
+        owner.append(np.full(angles.size, sub.deg2[i]))
+    if not Z:
+        return np.zeros((0, b.u.size)), np.zeros(0, dtype=int)
+    return np.hstack(Z).T, np.concatenate(owner)
+
+
+def _set_violations(b, K_live, tol, dirs):
+    """:func:`violated_cuts` for a set index: the worst direction per degenerate subset, by margin.
+
+    Directions tried: :func:`_circle_directions` on the 2-D null spaces (exact) and, on
+    every subset, the least-distance direction of ``degenerate_distances`` (the only one
+    on null spaces of three dimensions or more). The margins of the two sides are
+    (W − F)·K + ξᵀu0' − α h_R(−ξ) and (W + F)·K − ξᵀu0' − α h_R(ξ), the rows of
+    :func:`required_levels` minus their levels.
+    """
+    Zc, owner = _circle_directions(b)
+    Z = np.vstack([Zc, dirs])
+    owner = np.concatenate([owner, np.arange(len(dirs))])
+    comp = b.geo.sub.complement[~b.geo.regular][owner]
+    W, F = direction_rows(b.geo, b.Bl, b.Bnl, Z, comp)
+    c = Z @ b.u
+    lo, hi = required_levels(b, Z)
+    margin = np.minimum((W - F) @ K_live - (lo - c), (W + F) @ K_live - (hi + c))
+    worst = np.full(len(dirs), np.inf)
+    np.minimum.at(worst, owner, margin)
+    pick = np.flatnonzero((margin <= worst[owner]) & (margin < -tol))
+    pick = pick[np.unique(owner[pick], return_index=True)[1]]  # one direction per subset
+    if pick.size == 0:
+        return None
+    r = b.required
+    offsets = np.column_stack([c[pick] + r - lo[pick], c[pick] + hi[pick] - r])
+    return W[pick], F[pick], offsets
 
 
 def authority_infeasibility(b, pool: CutPool, tol: float) -> str | None:
