@@ -434,8 +434,10 @@ def test_the_record():
 
 
 def test_the_union_certificate_refuses_a_scale_a_ray_leaves_at():
-    """The certificate behind the lower bound: accepted at λ's lower bound, refused just above a
-    ray's exit (a planted violation: u0 + λR then holds a point outside the set)."""
+    """The box-split certificate (an ellipsoid's lower bound): accepted 0.1 % below λ's lower
+    bound, refused just above a ray's exit (a planted violation: u0 + λR then holds a point
+    outside the set). A box R's bound is certified by subtracting the branches
+    (tests/test_required_set_bracket.py)."""
     from ftsizing.controllability.indices.required_set import branch_halfspaces, covers_union, first_exits
 
     veh = fts.load_vehicle("hybrid_fw_vtol")
@@ -444,6 +446,6 @@ def test_the_union_certificate_refuses_a_scale_a_ray_leaves_at():
     r = required_set_index(*m, R)
     branches = branch_halfspaces(*m[:4])
     assert len(branches) > 1 and r.upper_bound > r.lower_bound > 0
-    assert covers_union(branches, veh.u0, R, r.lower_bound, 1e-12)
+    assert covers_union(branches, veh.u0, R, r.lower_bound * (1 - 1e-3), 1e-12)
     t = first_exits(branches, veh.u0, r.support_point[None, :], 1e-12)[0]
     assert t >= r.lower_bound and not covers_union(branches, veh.u0, R, t * 1.001, 1e-12)

@@ -46,13 +46,17 @@ r* R's support point in ξ_{f*}, and a_j column j's arm on the branch).
 The nonlinear set
 -----------------
 On the union, :math:`\lambda = \inf_{r\in\partial R} t_{exit}(r)` with t_exit the
-first exit of the ray u0 + t r from A (R is star-shaped about 0). The value is the
-certified lower bound :math:`L = \max_\beta \lambda_\beta` (u0 + L R lies in one
-branch); the upper bound U is the smallest exit over R's vertices, the support
-points of every branch's facets and a deterministic dense set of directions on ∂R.
-L = U (to ``rtol``) whenever the binding facet is not covered by another branch, in
-particular always for a model without even terms (one branch); otherwise the bracket
-[L, U] is reported and verdicts use L.
+first exit of the ray u0 + t r from A (R is star-shaped about 0). The upper bound U is
+the smallest exit over R's vertices, the support points of every branch's facets, a
+deterministic dense set of directions on ∂R and a pattern search from the best. The
+value is the certified lower bound L: u0 + L R is proved inside the union, for a box R by
+subtracting the branches from it one at a time along their facets
+(:func:`~ftsizing.controllability.union_cover.box_in_union`, exact up to a tolerance),
+for an ellipsoid by splitting R into boxes that each fit one branch (:func:`covers_union`).
+L is tried at U(1 − rtol/2); a point of u0 + L R outside the union is a witness whose ray
+lowers U, and the certificate is tried again. For a box R the bracket closes to ``rtol``
+(``exact``); where it does not (an ellipsoid, or the certificate's budget spent) [L, U]
+is reported and verdicts use L. A model without even terms has one branch: L = U.
 
 The binding axes are those carrying a share of at least :data:`BINDING_SHARE` of
 :math:`h_R(\xi_{f^*}) = \sum_i \max(b_i\xi_i, -a_i\xi_i)`, with the side of R they bind on
@@ -74,6 +78,7 @@ import numpy as np
 from ftsizing.controllability.exact_index import ExactIndexGradient, branch_sets
 from ftsizing.controllability.exact_kernel import branch_zonotopes
 from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum, get_index
+from ftsizing.controllability.union_cover import box_in_union
 from ftsizing.io.errors import InputError
 from ftsizing.model.required_sets import RequiredSet
 
@@ -347,7 +352,7 @@ class RequiredSetIndex:
     Attributes
     ----------
     value : float
-        λ: the certified lower bound max_β λ_β (module docstring); ≥ 1: met.
+        λ: the certified lower bound L on the union (module docstring); ≥ 1: met.
     lower_bound, upper_bound : float
         The certified bracket (upper from the ray exits; equal when exact).
     exact : bool
@@ -607,14 +612,31 @@ def covers_union(branches, u0, req: RequiredSet, lam, tol, budget=2048) -> bool:
     return True
 
 
+#: Rounds of :func:`_union_bracket`: certify just below the ray bound, or lower it by a witness.
+WITNESS_ROUNDS = 12
+
+
+def _certify(branches, u0, req: RequiredSet, lam, tol):
+    """Whether u0 + lam·R lies in the union: True, a witness point outside it, or None (undecided).
+
+    A box R by exact subtraction of the branches
+    (:func:`~ftsizing.controllability.union_cover.box_in_union`), an ellipsoid by
+    :func:`covers_union` (True or None).
+    """
+    if req.shape != "box":
+        return True if covers_union(branches, u0, req, lam, tol) else None
+    drop = 1e-9 * lam * float(np.max(req.minus + req.plus))
+    return box_in_union(u0 - lam * req.minus, u0 + lam * req.plus, branches, tol, drop)
+
+
 def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -> float:
-    """The largest λ in [low, high] certified by :func:`covers_union`, by bisection (containment is
+    """The largest λ in [low, high] certified by :func:`_certify`, by bisection (containment is
     monotone in λ: λ'R ⊂ λR for λ' ≤ λ, R convex about 0)."""
     for _ in range(iterations):
         if high - low <= rtol * high:
             break
         mid = 0.5 * (low + high)
-        if covers_union(branches, u0, req, mid, tol):
+        if _certify(branches, u0, req, mid, tol) is True:
             low = mid
         else:
             high = mid
@@ -622,8 +644,14 @@ def _union_lower_bound(branches, u0, req, low, high, rtol, tol, iterations=40) -
 
 
 def _union_bracket(branches, u0, req: RequiredSet, lam, rtol, directions):
-    """(lower, upper, ray) of λ on the union: the certified bound from :func:`covers_union` by
-    bisection above ``lam`` (the best branch's), the smallest ray exit and its ray."""
+    """(lower, upper, ray) of λ on the union, above ``lam`` (the best branch's).
+
+    The upper bound is the smallest ray exit (R's vertices, the branches' support
+    points, dense directions on ∂R, then a pattern search). The lower bound is
+    certified at ``upper·(1 − rtol/2)`` (:func:`_certify`); a witness outside the union
+    gives a ray that leaves sooner, the upper bound drops to its exit and the
+    certificate is tried again (:data:`WITNESS_ROUNDS` rounds), then bisection.
+    """
     tol = 1e-12 * max([1.0] + [float(np.abs(b.offsets).max()) for b in branches])
     cand = [req.vertices(), _boundary_directions(req, directions)]
     cand += [req.support_point(x)[None, :] for b in branches for x in _tightest(b, u0, req)]
@@ -632,10 +660,25 @@ def _union_bracket(branches, u0, req: RequiredSet, lam, rtol, directions):
     k = int(np.argmin(exits))
     ray, t = _refine_ray(branches, u0, req, R[k], float(exits[k]), tol)
     upper = max(lam, t)
-    lower = lam
-    if upper - lam > rtol * upper:
-        lower = _union_lower_bound(branches, u0, req, lam, upper, rtol, tol)
-    return lower, upper, ray
+    if upper - lam <= rtol * upper:
+        return lam, upper, ray
+    order = sorted(branches, key=lambda br: -_branch_lambda(br, u0, req)[0])
+    for _ in range(WITNESS_ROUNDS):
+        trial = upper * (1 - 0.5 * rtol)
+        got = _certify(order, u0, req, trial, tol)
+        if got is True:
+            return trial, upper, ray
+        if got is None:
+            break
+        d = _to_boundary(req, ((got - u0) / trial)[None, :])
+        t = float(first_exits(branches, u0, d, tol)[0])
+        if not t < upper:
+            break
+        ray, t = _refine_ray(branches, u0, req, d[0], t, tol)
+        upper = max(lam, t)
+        if upper - lam <= rtol * upper:
+            return lam, upper, ray
+    return _union_lower_bound(order, u0, req, lam, upper, rtol, tol), upper, ray
 
 
 def _ray_binding(branches, u0, ray, t):
