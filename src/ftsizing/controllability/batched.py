@@ -31,6 +31,7 @@ import numba  # noqa: E402
 from ftsizing.controllability.authority import ZERO_TOL, kernel_tables, xacai  # noqa: E402
 from ftsizing.controllability.facets import RANK_TOL  # noqa: E402
 from ftsizing.controllability.kernel import OK, balance, xacai_kernel  # noqa: E402
+from ftsizing.controllability.shared_facets import NOT_SHARED, xacai_shared  # noqa: E402
 
 __all__ = ["CaseIndices", "vehicle_cases", "xacai_cases", "xacai_of_cases"]
 
@@ -96,33 +97,56 @@ def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> Cas
     CaseIndices
         Equal, case by case, to ``xacai(Bl[:, live] * h, Bnl[:, live] * h, lower[live],
         upper[live], u0')``.
+
+    Notes
+    -----
+    Cases whose H holds only 0 and 1 (losses and locks) share the healthy facets
+    (:func:`~ftsizing.controllability.shared_facets.xacai_shared`): per case
+    only the sums over its live columns and the distance minimum are computed.
+    Cases with a partial loss (0 < H_jj < 1) scale their columns, so their facet
+    normals are their own: each runs the whole kernel.
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 13-16 (the failed system), eq 38-43 (the XACAI).
     """
     Bl, Bnl = (np.ascontiguousarray(a, dtype=float) for a in (Bl, Bnl))
     lower, upper = (np.ascontiguousarray(a, dtype=float) for a in (lower, upper))
     H, U0 = np.ascontiguousarray(H, dtype=float), np.ascontiguousarray(U0, dtype=float)
     n = Bl.shape[0]
     c = H.shape[0]
-    status = np.full(c, -1, np.int64)
-    values, k, full = np.zeros(c), np.zeros(c, np.int64), np.zeros(c, np.bool_)
-    counts = (H > 0).sum(axis=1)
+    skip = degenerate == "skip"
+    if n == 4:
+        opts = {"skip": skip, "rank_tol": RANK_TOL, "zero_tol": ZERO_TOL}
+        status, values, k, full = xacai_shared(Bl, Bnl, lower, upper, H, U0, **opts)
+    else:
+        status, values = np.full(c, NOT_SHARED, np.int64), np.zeros(c)
+        k, full = np.zeros(c, np.int64), np.zeros(c, np.bool_)
+    shared = status != NOT_SHARED
     fast = n == 4 and bool(np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl)))
-    for mc in np.unique(counts) if fast else ():
-        if mc < n - 1:
-            continue
-        S = kernel_tables(n, int(mc))[0]
-        cases = np.flatnonzero(counts == mc)
-        args = (S, degenerate == "skip", RANK_TOL, ZERO_TOL, status, values, k, full)
-        _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, int(mc), *args)
-    binding = []
-    for q in range(c):
+    if fast and not shared.all():
+        counts = (H > 0).sum(axis=1)
+        for mc in np.unique(counts[~shared]):
+            if mc < n - 1:
+                continue
+            S = kernel_tables(n, int(mc))[0]
+            cases = np.flatnonzero((counts == mc) & ~shared)
+            args = (S, skip, RANK_TOL, ZERO_TOL, status, values, k, full)
+            _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, int(mc), *args)
+    binding: list = [None] * c
+    if shared.any():
+        rows = kernel_tables(n, Bl.shape[1])[0][k[shared]].tolist()  # shared: rows of the healthy subsets
+        for q, row in zip(np.flatnonzero(shared).tolist(), rows):
+            binding[q] = tuple(row)
+    for q in np.flatnonzero(~shared | (status != OK)).tolist():
         live = np.flatnonzero(H[q] > 0)
         if status[q] == OK:
-            binding.append(tuple(live[kernel_tables(n, live.size)[0][k[q]]].tolist()))
+            binding[q] = tuple(live[kernel_tables(n, live.size)[0][k[q]]].tolist())
             continue
         h = H[q, live]
         idx = xacai(Bl[:, live] * h, Bnl[:, live] * h, lower[live], upper[live], U0[q], degenerate=degenerate)
         values[q], full[q] = idx.value, idx.full_rank
-        binding.append(tuple(live[list(idx.binding)].tolist()))
+        binding[q] = tuple(live[list(idx.binding)].tolist())
     return CaseIndices(values, binding, full)
 
 

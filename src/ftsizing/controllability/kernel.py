@@ -59,7 +59,19 @@ ensure_cache_dir()  # before numba reads its configuration
 
 import numba  # noqa: E402
 
-__all__ = ["ARRAY_PATH", "BAD_INPUT", "OK", "balance", "compile_last_helpers", "xacai_kernel"]
+__all__ = [
+    "ARRAY_PATH",
+    "BAD_INPUT",
+    "OK",
+    "balance",
+    "circle_minimum",
+    "column_exponents",
+    "compile_last_helpers",
+    "null_basis_4",
+    "null_space_terms",
+    "subset_normal",
+    "xacai_kernel",
+]
 
 OK, BAD_INPUT, ARRAY_PATH = 0, 1, 2
 
@@ -528,6 +540,49 @@ def balance(Bl, Bnl, lower, upper, u0):
     for i in range(n):
         u2[i] = u0[i] / s
     return Bl2, Bnl2, lo2, hi2, u2, s
+
+
+@numba.njit(cache=True)
+def column_exponents(Bl, Bnl, lower, upper):
+    """The binary exponents :func:`balance` scales by, column by column.
+
+    Parameters
+    ----------
+    Bl, Bnl : ndarray, shape (n, m)
+        Linear and even-term effectiveness.
+    lower, upper : ndarray, shape (m,)
+        Input limits.
+
+    Returns
+    -------
+    eb : ndarray of int64, shape (m,)
+        e_j with b_j = 2^e_j the column's scale (its largest derivative, as in :func:`balance`).
+    el : ndarray of int64, shape (m,)
+        The exponent of the column's largest finite nonzero limit plus e_j; the effort
+        scale of a set of columns is 2^min(max el_j, 1023) over those with ``has_limit``.
+    has_limit : ndarray of bool, shape (m,)
+        Whether the column has a finite nonzero limit.
+    """
+    n, m = Bl.shape
+    eb, el = np.empty(m, np.int64), np.empty(m, np.int64)
+    has_limit = np.empty(m, np.bool_)
+    for j in range(m):
+        c = 0.0
+        for i in range(n):
+            c = max(c, abs(Bl[i, j]), abs(Bnl[i, j]))
+        eb[j] = _exponent(c)
+        lim = max(abs(lower[j]), abs(upper[j]))
+        has_limit[j] = lim > 0.0 and lim < np.inf
+        el[j] = _exponent(lim) + eb[j] if has_limit[j] else 0
+    return eb, el, has_limit
+
+
+#: The n = 4 pieces of :func:`xacai_kernel` that :mod:`~ftsizing.controllability.batched`
+#: assembles case by case: the same compiled functions, so the same numbers.
+subset_normal = _cross
+null_basis_4 = _null_basis4
+null_space_terms = _null_terms
+circle_minimum = _circle_min
 
 
 def compile_last_helpers() -> None:
