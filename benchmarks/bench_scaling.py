@@ -13,7 +13,7 @@ Prints, measured in this one run (minimum of a few repeats: the machine is share
 3. The exact index at n = 6, m = 36 with no even terms against ACAI's time (target
    ≤ 1.5×).
 4. The batched XACAI of ``paper_sizing``'s 66 cases (m = 10, n = 4) against the
-   per-call path: µs per index, and the values equal.
+   per-call path: µs per index, and the values equal (``bench_batched.py``).
 5. ``ftsizing assess lilium_class_hover`` (36 fans, six axes, 37 cases) as a
    subprocess: wall and CPU time and peak resident memory (target ≤ 10 s, ≤ 1 GB).
 
@@ -34,8 +34,7 @@ from functools import partial
 import numpy as np
 
 import ftsizing as fts
-from ftsizing.controllability.batched import vehicle_cases, xacai_cases
-from ftsizing.model.failures import FailureCase
+from bench_batched import batched_xacai
 
 M4 = (6, 8, 10, 14, 18, 24)
 M6 = (8, 10, 14, 18, 24, 30, 36)
@@ -173,30 +172,6 @@ def exact_against_acai() -> None:
         f"exact index n=6 m=36 (no even terms): {t_exact * 1e3:.1f} ms, ACAI {t_acai * 1e3:.1f} ms, "
         f"ratio {ratio:.2f} (target <= 1.5) {'OK' if ratio <= 1.5 else 'MISSED'}; "
         f"values {e:.12g} and {a:.12g}"
-    )
-
-
-def batched_xacai() -> None:
-    study = fts.load_scenario("paper_sizing")
-    vehicle = next(iter(study.vehicles.values()))
-    cases = [c for e in study.entries for c in FailureCase.parse(e.case).check(vehicle).variants(vehicle)]
-    H, U0 = vehicle_cases(vehicle, cases)
-    args = (vehicle.Bl, vehicle.Bnl, vehicle.lower, vehicle.upper, H, U0)
-    batch = xacai_cases(*args)
-    systems = [c.failed_system(vehicle) for c in cases]
-    per_call = [fts.xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0).value for fs in systems]
-    same = bool(np.array_equal(batch.values, per_call))
-    t_batch = best_time(lambda: xacai_cases(*args), repeat=20) / len(cases)
-
-    def loop():
-        for fs in systems:
-            fts.xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
-
-    t_call = best_time(loop, repeat=20) / len(cases)
-    print(
-        f"batched XACAI, paper_sizing ({len(cases)} cases, m=10, n=4): {t_batch * 1e6:.2f} us per index, "
-        f"per call {t_call * 1e6:.2f} us ({t_call / t_batch:.1f}x); target <= 2 us "
-        f"{'OK' if t_batch <= 2e-6 else 'MISSED'}; values identical: {same}"
     )
 
 
