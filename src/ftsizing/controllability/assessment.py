@@ -58,6 +58,7 @@ if TYPE_CHECKING:
 __all__ = [
     "Assessment",
     "assess",
+    "case_authorities",
     "check_assess_index",
     "condition_reference",
     "driving_row",
@@ -66,6 +67,7 @@ __all__ = [
     "reference_index",
     "reference_xacai",
     "run_assessment",
+    "study_authorities",
 ]
 
 #: The index always computed and reported beside the verdict's (the sizing paper's XACAI).
@@ -273,12 +275,15 @@ def _verdict_fields(rec: IndexDefinition, fs, frozen, *, k_cap, degenerate) -> t
 
 
 def _assess_concrete(
-    vehicle, case, *, k_cap, required, degenerate, rank_tol, index=DEFAULT_INDEX
+    vehicle, case, *, k_cap, required, degenerate, rank_tol, index=DEFAULT_INDEX, authority=None
 ) -> Assessment:
+    """One concrete case; ``authority`` its (XACAI, binding names) when batched (:func:`case_authorities`)."""
     fs = case.failed_system(vehicle)
     if fs.Bl.shape[1] < vehicle.n - 1:
         return _too_few_effectors(vehicle, case, fs, required=required, rank_tol=rank_tol, index=index)
-    idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
+    if authority is None:
+        idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
+        authority = (idx.value, tuple(fs.names[i] for i in idx.binding))
     best = max_xacai(
         fs.Bl,
         fs.Bnl,
@@ -307,8 +312,8 @@ def _assess_concrete(
         **{"K_authority": dict(zip(names, best.K.tolist())), **extra},
         vehicle=vehicle.name,
         failure=case,
-        xacai=idx.value,
-        binding=tuple(names[i] for i in idx.binding),
+        xacai=authority[0],
+        binding=authority[1],
         max_xacai=reached,
         max_status=best.status,
         required=required,
@@ -319,6 +324,53 @@ def _assess_concrete(
         trim_residual=tr.residual,
         controllable=bool(rank.full and ok),
     )
+
+
+def case_authorities(vehicle: Vehicle, cases, *, degenerate: str = "min") -> dict:
+    """The XACAI of concrete failure cases of ``vehicle``, in one batched pass over its healthy columns.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle as sized.
+    cases : iterable of FailureCase
+        Concrete cases (checked against ``vehicle``); those leaving fewer than
+        n − 1 effectors are left out (their index is 0 by definition).
+    degenerate : {'min', 'skip'}
+        Rank-deficient subsets (:func:`~ftsizing.controllability.authority.xacai`).
+
+    Returns
+    -------
+    dict
+        Case → (XACAI, names of the binding effectors), as
+        :func:`~ftsizing.controllability.authority.xacai` gives them on
+        ``case.failed_system(vehicle)``, to the last bit
+        (:func:`~ftsizing.controllability.batched.xacai_of_cases`).
+
+    References
+    ----------
+    Pollet et al. 2023, the sizing paper, eq 13-16 (the failed system) and eq 38-43 (XACAI).
+
+    Examples
+    --------
+    >>> import ftsizing as fts
+    >>> from ftsizing.controllability.assessment import case_authorities
+    >>> veh = fts.load_vehicle("hybrid_fw_vtol")
+    >>> case = fts.FailureCase.parse("rho1:lock@+25deg, tau2:loss").check(veh)
+    >>> value, binding = case_authorities(veh, [case])[case]
+    >>> round(value, 3), binding
+    (1.898, ('eta1', 'eta2', 'tau_p'))
+    """
+    from ftsizing.controllability.batched import xacai_of_cases  # numba on first use
+
+    keep = [c for c in dict.fromkeys(cases) if int(c.live(vehicle).sum()) >= vehicle.n - 1]
+    if not keep:
+        return {}
+    batch = xacai_of_cases(vehicle, keep, degenerate=degenerate)
+    names = vehicle.names
+    return {
+        c: (float(batch.values[q]), tuple(names[j] for j in batch.binding[q])) for q, c in enumerate(keep)
+    }
 
 
 def too_few_effectors_reason(live: int, n: int) -> str:
@@ -376,6 +428,7 @@ def assess(
     degenerate: str = "min",
     rank_tol: float = 1e-8,
     index: str = DEFAULT_INDEX,
+    authorities: dict | None = None,
 ) -> Assessment:
     """Assess one failure case of ``vehicle``.
 
@@ -402,6 +455,10 @@ def assess(
         Rank-deficient subsets of the XACAI (:func:`~ftsizing.controllability.authority.xacai`).
     rank_tol : float
         Relative tolerance of the PBH rank test (:func:`~ftsizing.controllability.rank.pbh_rank`).
+    authorities : dict, optional
+        The XACAI of the case's concrete variants, from :func:`case_authorities`
+        (a study computes them for all its cases in one pass); by default the
+        variants' are computed here, in one pass.
 
     Returns
     -------
@@ -428,12 +485,23 @@ def assess(
     alpha_min = as_float(alpha_min, "alpha_min", low=0.0)
     required = 0.0 if rho_ref is None else alpha_min * as_float(rho_ref, "rho_ref", low=0.0)
     index = check_assess_index(index)
-    results = [
-        _assess_concrete(
-            vehicle, c, k_cap=k_cap, required=required, degenerate=degenerate, rank_tol=rank_tol, index=index
-        )
-        for c in case.variants(vehicle)
-    ]
+    return _assess_variants(
+        vehicle,
+        case.variants(vehicle),
+        k_cap=k_cap,
+        required=required,
+        degenerate=degenerate,
+        rank_tol=rank_tol,
+        index=index,
+        authorities=authorities,
+    )
+
+
+def _assess_variants(vehicle, variants, *, authorities=None, **options) -> Assessment:
+    """The worst of a case's concrete variants; their XACAI from ``authorities``, else batched here."""
+    if authorities is None:
+        authorities = case_authorities(vehicle, variants, degenerate=options["degenerate"])
+    results = [_assess_concrete(vehicle, c, authority=authorities.get(c), **options) for c in variants]
     worst = _worst_variant(results)
     if len(results) > 1:
         worst = Assessment(**{**worst.__dict__, "variants": len(results)})
@@ -528,7 +596,11 @@ def run_assessment(study: Scenario, *, progress: bool = False, index: str | None
         from tqdm import tqdm
 
         entries = tqdm(entries, desc="assess", unit="case", leave=False, disable=None)
-    rows = [_entry_row(study, e, study.vehicles[e.vehicle], rho_ref, index) for e in entries]
+    authorities = study_authorities(study)
+    rows = [
+        _entry_row(study, e, study.vehicles[e.vehicle], rho_ref, index, authorities=authorities)
+        for e in entries
+    ]
     names = list(study.vehicles)
     units = _effector_units(study)
     meta = {
@@ -559,7 +631,30 @@ def _effector_units(study) -> dict:
     return units
 
 
-def _entry_row(study, entry, vehicle, rho_ref, index, condition=None) -> dict:
+def study_authorities(study) -> dict:
+    """The XACAI of every concrete case of a study's entries, one batched pass per vehicle.
+
+    Parameters
+    ----------
+    study : Scenario
+        A loaded scenario.
+
+    Returns
+    -------
+    dict
+        Vehicle key (as in ``study.vehicles``) → :func:`case_authorities` of its cases.
+    """
+    out = {}
+    for key, vehicle in study.vehicles.items():
+        cases = []
+        for entry in study.entries:
+            if entry.vehicle == key:
+                cases += FailureCase.parse(entry.case).check(vehicle).variants(vehicle)
+        out[key] = case_authorities(vehicle, cases, degenerate=study.degenerate)
+    return out
+
+
+def _entry_row(study, entry, vehicle, rho_ref, index, condition=None, authorities=None) -> dict:
     with requiring(study_required_set(study, vehicle, condition)):
         a = assess(
             vehicle,
@@ -570,6 +665,7 @@ def _entry_row(study, entry, vehicle, rho_ref, index, condition=None) -> dict:
             degenerate=study.degenerate,
             rank_tol=study.rank_tol,
             index=index,
+            authorities=None if authorities is None else authorities[entry.vehicle],
         )
     row = a.row()
     row["vehicle"] = entry.vehicle

@@ -123,8 +123,8 @@ def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> Cas
         status, values = np.full(c, NOT_SHARED, np.int64), np.zeros(c)
         k, full = np.zeros(c, np.int64), np.zeros(c, np.bool_)
     shared = status != NOT_SHARED
-    fast = n == 4 and bool(np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl)))
-    if fast and not shared.all():
+    rest = not shared.all()
+    if rest and n == 4 and bool(np.all(np.isfinite(Bl)) and np.all(np.isfinite(Bnl))):
         counts = (H > 0).sum(axis=1)
         for mc in np.unique(counts[~shared]):
             if mc < n - 1:
@@ -133,9 +133,11 @@ def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> Cas
             cases = np.flatnonzero((counts == mc) & ~shared)
             args = (S, skip, RANK_TOL, ZERO_TOL, status, values, k, full)
             _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, int(mc), *args)
+    if (status == OK).all() and not rest:  # all shared: the binding subsets are rows of the healthy ones
+        return CaseIndices(values, list(map(tuple, kernel_tables(n, Bl.shape[1])[0][k].tolist())), full)
     binding: list = [None] * c
     if shared.any():
-        rows = kernel_tables(n, Bl.shape[1])[0][k[shared]].tolist()  # shared: rows of the healthy subsets
+        rows = kernel_tables(n, Bl.shape[1])[0][k[shared]].tolist()
         for q, row in zip(np.flatnonzero(shared).tolist(), rows):
             binding[q] = tuple(row)
     for q in np.flatnonzero(~shared | (status != OK)).tolist():

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ftsizing.controllability.assessment import assess
+from ftsizing.controllability.assessment import assess, case_authorities
 from ftsizing.controllability.indices import (
     DEFAULT_INDEX,
     get_index,
@@ -371,25 +371,32 @@ def check_references(study, index: str | None = None) -> None:
 
 
 def _screen(study, vehicle, name, rho_ref, index=DEFAULT_INDEX):
-    """Concrete failure cases of the study's entries for ``name``, each assessed on ``index``."""
-    seen, out = set(), []
+    """Concrete failure cases of the study's entries for ``name``, each assessed on ``index``.
+
+    Their XACAI comes from one batched pass over the vehicle's healthy columns
+    (:func:`~ftsizing.controllability.assessment.case_authorities`).
+    """
+    seen, cases = set(), []
     for entry in study.entries_for(name):
         for case in entry.case.variants(vehicle):
-            key = str(case)
-            if key in seen:
-                continue
-            seen.add(key)
-            a = assess(
-                vehicle,
-                case,
-                k_cap=study.k_cap,
-                alpha_min=study.alpha_min,
-                rho_ref=rho_ref,
-                degenerate=study.degenerate,
-                rank_tol=study.rank_tol,
-                index=index,
-            )
-            out.append((case, a))
+            if str(case) not in seen:
+                seen.add(str(case))
+                cases.append(case)
+    authorities = case_authorities(vehicle, cases, degenerate=study.degenerate)
+    out = []
+    for case in cases:
+        a = assess(
+            vehicle,
+            case,
+            k_cap=study.k_cap,
+            alpha_min=study.alpha_min,
+            rho_ref=rho_ref,
+            degenerate=study.degenerate,
+            rank_tol=study.rank_tol,
+            index=index,
+            authorities=authorities,
+        )
+        out.append((case, a))
     return out
 
 
