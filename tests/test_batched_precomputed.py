@@ -129,3 +129,13 @@ def test_a_non_finite_effort_is_refused_as_per_call():
     U0[1, 2] = np.inf
     with pytest.raises(fts.InputError, match="u0"):
         xacai_cases(*model, H, U0)
+
+
+def test_a_vehicle_beyond_the_pair_table_size_runs_the_whole_kernel():
+    """m = 26 at n = 4: its degenerate subsets' pair tables could pass 32 MB; the per-case kernel answers."""
+    rng = np.random.default_rng(7)
+    model = _random_vehicle(rng, 26, twins=1)
+    H, U0 = _loss_cases(rng, *model, 3)
+    status = xacai_shared(*model, H, U0, skip=False, rank_tol=RANK_TOL, zero_tol=ZERO_TOL)[0]
+    assert (status == NOT_SHARED).all()
+    _assert_same(*model, H, U0)

@@ -59,11 +59,16 @@ from ftsizing.controllability.kernel import (  # noqa: E402
     subset_normal,
 )
 
-__all__ = ["NOT_SHARED", "PRUNE_MARGIN", "xacai_shared"]
+__all__ = ["MAX_PAIR_TERMS", "NOT_SHARED", "PRUNE_MARGIN", "xacai_shared"]
 
 #: Relative margin (to the size of a degenerate subset's terms) by which its lower
 #: bound must exceed the least |d| so far before the subset is left out.
 PRUNE_MARGIN = 1e-9
+
+#: Largest p (2(m - n + 1))² of a vehicle whose cases share its facets: the pairwise
+#: terms of its degenerate subsets, if all were degenerate, in 32 MB. Larger vehicles
+#: (m ≥ 25 effectors at n = 4) run the whole kernel per case.
+MAX_PAIR_TERMS = 4_000_000
 
 NOT_SHARED = -1  # status of a case this pass leaves to the caller (partial loss, few columns)
 REGULAR, CIRCLE, LOW_RANK = 0, 1, 2  # subset kinds: regular, 2-D null space, rank < 2 (the array code's)
@@ -487,7 +492,8 @@ def xacai_shared(Bl, Bnl, lower, upper, H, U0, *, skip: bool, rank_tol: float, z
     H : array_like, shape (c, m)
         Per case the diagonal of eq 13-14. Cases with only 0 (a loss or a lock) and
         1, and at least 3 live columns, are answered here, provided the vehicle's
-        values are finite and its limits in order; the others get :data:`NOT_SHARED`.
+        values are finite, its limits in order and its size within
+        :data:`MAX_PAIR_TERMS`; the others get :data:`NOT_SHARED`.
     U0 : array_like, shape (c, 4)
         Per case, the effort to hold u0' (eq 16).
     skip : bool
@@ -518,5 +524,9 @@ def xacai_shared(Bl, Bnl, lower, upper, H, U0, *, skip: bool, rank_tol: float, z
     Bl, Bnl, lower, upper, H, U0 = (
         np.ascontiguousarray(a, dtype=float) for a in (Bl, Bnl, lower, upper, H, U0)
     )
-    S = kernel_tables(Bl.shape[0], Bl.shape[1])[0]
+    n, m = Bl.shape
+    S = kernel_tables(n, m)[0]
+    if n != 4 or S.shape[0] * (2 * (m - n + 1)) ** 2 > MAX_PAIR_TERMS:
+        c = H.shape[0]
+        return np.full(c, NOT_SHARED, np.int64), np.zeros(c), np.zeros(c, np.int64), np.zeros(c, np.bool_)
     return _shared_pass(Bl, Bnl, lower, upper, H, U0, S, skip, rank_tol, zero_tol)
