@@ -282,11 +282,9 @@ def _max_xacai_streamed(Bl, Bnl, lower, upper, u0, k_cap, frozen, degenerate) ->
         values = A @ at_cap + b
         t_rows = float(values.min()) if t_rows is None else t_rows  # the first chunk holds the least
         tied = values <= t_rows + _CAP_TOL * scale
-        # what a row could still gain on the box: its negative coefficients (rounding, ~1e-17) times K - 1
-        gain = np.maximum(-A[np.ix_(tied, free)], 0.0) @ (at_cap[free] - 1.0)
         if t_rows <= ZERO_TOL * scale:
             return None
-        if np.any(gain <= _CAP_TOL * scale):
+        if _certifies(A[tied], free, at_cap, scale):
             return MaxAuthority(t_rows, at_cap, 0, "optimal")
     return None
 
@@ -326,7 +324,8 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     smaller of its two rows; a degenerate one's is at most its rows along any fixed
     direction of its null-space sphere, here the minimiser at K). If the row that
     attains t = min_r ℓ_r(K) at K = k_cap has a_r ≥ 0 on every column that is not
-    ``fixed`` (frozen, or capped at 1), then ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
+    ``fixed`` (frozen, or capped at 1; to rounding, :func:`_certifies`), then
+    ℓ_r(K') ≤ ℓ_r(k_cap) = t on the box:
     t is the maximum, reached at K = k_cap, with no LP. Any row within
     ``_CAP_TOL`` × the generator scale of t serves (ties between mirror facets), so
     t is the maximum to that tolerance, 1000 times tighter than the LP's cuts
@@ -347,9 +346,35 @@ def _optimal_at_cap(geo, Bl, Bnl, u0, K, fixed, use_deg, scale):
     if t <= ZERO_TOL * scale:
         return None
     tied = values <= t + _CAP_TOL * scale  # a row within this of t bounds the maximum as well
-    if not np.any(np.all(A[np.ix_(tied, ~fixed)] >= 0, axis=1)):
-        return None
-    return t
+    return t if _certifies(A[tied], ~fixed, K, scale) else None
+
+
+def _certifies(A, free, at_cap, scale) -> bool:
+    """Whether one of the rows t ≤ a·K + b (``A``: their a) cannot grow on the box 1 ≤ K ≤ k_cap.
+
+    A row's coefficients ≥ 0 on every resizable (``free``) column mean that its value
+    at K = k_cap is its largest. A coefficient below 0 by rounding (W − F of a rotor
+    with range [0, T] is 0 up to 1e-16) is accepted when all that the row could still
+    gain on the box, Σ max(0, −a_j)(k_cap_j − 1), is within ``_CAP_TOL`` × the
+    generator ``scale``: the certificate is then tight to that tolerance.
+
+    Parameters
+    ----------
+    A : ndarray, shape (r, m)
+        Coefficients of the tied rows.
+    free : ndarray of bool, shape (m,)
+        The columns the box lets grow (not frozen, cap above 1).
+    at_cap : ndarray, shape (m,)
+        The sizing factors at the caps.
+    scale : float
+        The generator scale at the caps.
+
+    Returns
+    -------
+    bool
+    """
+    gain = np.maximum(-A[:, free], 0.0) @ (at_cap[free] - 1.0)
+    return bool(np.any(gain <= _CAP_TOL * scale))
 
 
 def _reported(t, geo, Bl, Bnl, lower, upper, u0, K, degenerate, scale) -> float:
