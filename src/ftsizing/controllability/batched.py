@@ -3,16 +3,22 @@
 The failure cases of a study share the healthy vehicle's columns: case c keeps
 the columns with H_jj > 0, scaled by H_jj (eq 14), and holds its own effort u0'
 (eq 16). :func:`xacai_cases` takes the healthy (Bl, Bnl, limits) once, the
-diagonals H and the efforts of every case, and evaluates all of them in one call
-of a compiled loop: per case it gathers the live columns, balances them
-(:func:`ftsizing.controllability.kernel.balance`) and runs
-:func:`ftsizing.controllability.kernel.xacai_kernel`, the same operations in the
-same order as :func:`ftsizing.controllability.authority.xacai` on that case's
-failed system, so the values are the same to the last bit
-(tests/test_batched.py). What is saved is the per-call work in Python: checks,
-tables, the result objects.
+diagonals H and the efforts of every case, and evaluates all of them in compiled
+code:
 
-A case the kernel hands back (a null space of dimension ≥ 3, n > 5 axes, a
+* losses and locks (H of 0 and 1), at n = 4 axes: the healthy subsets' facet
+  geometry once, then per case only what its failure changes
+  (:mod:`ftsizing.controllability.shared_facets`);
+* partial losses (0 < H_jj < 1 scales a column, so its normals are its own): per
+  case the live columns gathered, balanced
+  (:func:`ftsizing.controllability.kernel.balance`) and run through
+  :func:`ftsizing.controllability.kernel.xacai_kernel`.
+
+Either way the operations are those of :func:`ftsizing.controllability.authority.xacai`
+on that case's failed system, in the same order, so the values are the same to
+the last bit (tests/test_batched.py, tests/test_batched_precomputed.py).
+
+A case the kernel hands back (a null space of dimension ≥ 3, n ≠ 4 axes, a
 non-finite value) is answered by :func:`~ftsizing.controllability.authority.xacai`.
 """
 

@@ -12,25 +12,29 @@ computes per subset from the columns alone is the same in every case:
 * for a degenerate S, the orthonormal basis of its null space and the columns'
   coordinates in it.
 
-:func:`shared_facets` computes them once. Per case
-(:meth:`SharedFacets.evaluate`) what is left is what the failure changes: the
-effort scale 2^e (limits and u0 of eq 16 divided by it), the centre term F_c − u0',
-and per surviving subset the sum of its live columns' terms
+:func:`xacai_shared` computes them once per vehicle, in one compiled call with
+every case. Per case what is left is what the failure changes: the effort scale
+2^e (limits and u0 of eq 16 divided by it), the centre term F_c − u0', and per
+surviving subset the sum of its live columns' terms
 Σ_{j∉S, live} ½(|ξᵀbl_j| Δ_j + |ξᵀbnl_j| Δnl_j) (eq 43), added in the kernel's
-order, then the minimum with Du's sign rule. The terms of a given effort scale
-are tabulated once for all the cases that have it. Every floating-point operation
-is the kernel's, on the same operands and in the same order, so the index is the
-per-call one to the last bit (tests/test_batched_precomputed.py).
+order (a failed column adds +0.0), then the minimum with Du's sign rule. The terms
+of a given effort scale are tabulated once for all the cases that have it. Every
+floating-point operation is the kernel's, on the same operands and in the same
+order, so the index is the per-call one to the last bit
+(tests/test_batched_precomputed.py).
 
 A degenerate subset's distance is a minimum over the unit circle of its null
 space (:func:`~ftsizing.controllability.kernel.circle_minimum`, O(J²) in its J
-terms). It is computed only when it can matter: on the circle,
+terms), at most h at any of its column breakpoints z_a ⊥ T_a,
 
-    h(z) = Σ_{live j∉S} w_j |T_jᵀz| − |T_cᵀz| ≥ G_S − Σ_{failed j∉S} w_j ‖T_j‖ − ‖T_c‖,
+    h(z_a) = (Σ_{live b} w_b |T_a × T_b| − |T_a × T_c|) / ‖T_a‖,
 
-with G_S the healthy minimum of the first sum over every column. When that bound
-exceeds, by 1e-9 of the terms' size, the least |d| of the subsets computed so far,
-the subset can set neither the minimum nor Du's least |d| and is left out (NaN).
+and equal to the least of those when it is > 0 (the kernel's shortcut). The
+healthy sums Σ_b w_b |T_a × T_b| are tabulated once; per case the failed
+columns' terms are subtracted and the centre's added. When that estimate, in
+magnitude, exceeds the least |d| found by :data:`PRUNE_MARGIN` of the terms' size,
+the subset's |d| does too: it can set neither the minimum nor Du's least |d| and
+is left out (NaN). Otherwise its circle minimum is computed as the kernel does.
 
 n = 4 axes only (the kernel's written-out pass); the caller runs the whole
 kernel for other n and for partial losses.
@@ -61,8 +65,9 @@ from ftsizing.controllability.kernel import (  # noqa: E402
 
 __all__ = ["MAX_PAIR_TERMS", "NOT_SHARED", "PRUNE_MARGIN", "xacai_shared"]
 
-#: Relative margin (to the size of a degenerate subset's terms) by which its lower
-#: bound must exceed the least |d| so far before the subset is left out.
+#: Relative margin (to the size of a degenerate subset's terms) by which its estimated
+#: least breakpoint value must exceed the least |d| so far, in magnitude, before the
+#: subset is left out (the estimate's rounding is some 1e-16 of that size).
 PRUNE_MARGIN = 1e-9
 
 #: Largest p (2(m - n + 1))² of a vehicle whose cases share its facets: the pairwise
