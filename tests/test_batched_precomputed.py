@@ -139,3 +139,26 @@ def test_a_vehicle_beyond_the_pair_table_size_runs_the_whole_kernel():
     status = xacai_shared(*model, H, U0, skip=False, rank_tol=RANK_TOL, zero_tol=ZERO_TOL)[0]
     assert (status == NOT_SHARED).all()
     _assert_same(*model, H, U0)
+
+
+def test_case_authorities_are_the_same_batched_or_call_by_call(monkeypatch):
+    """The study loops' XACAI: one call per case below BATCH_MIN_CASES, the batched pass from it on."""
+    import ftsizing.controllability.assessment as assessment
+    import ftsizing.controllability.batched as batched
+
+    study = fts.load_scenario("paper_sizing")
+    vehicle = next(iter(study.vehicles.values()))
+    cases = [c for e in study.entries for c in FailureCase.parse(e.case).check(vehicle).variants(vehicle)]
+    per_call = assessment.case_authorities(vehicle, cases, degenerate=study.degenerate)
+    passes, xacai_of_cases = [], batched.xacai_of_cases
+
+    def counted(*args, **kwargs):
+        passes.append(1)
+        return xacai_of_cases(*args, **kwargs)
+
+    monkeypatch.setattr(batched, "xacai_of_cases", counted)
+    assert len(cases) < assessment.BATCH_MIN_CASES
+    monkeypatch.setattr(assessment, "BATCH_MIN_CASES", len(cases))
+    batch = assessment.case_authorities(vehicle, cases, degenerate=study.degenerate)
+    assert passes == [1] and len(batch) == 66
+    assert batch == per_call  # values to the last bit and binding names, case by case

@@ -56,6 +56,7 @@ if TYPE_CHECKING:
     from ftsizing.model.scenario import Scenario
 
 __all__ = [
+    "BATCH_MIN_CASES",
     "Assessment",
     "assess",
     "case_authorities",
@@ -326,8 +327,20 @@ def _assess_concrete(
     )
 
 
+#: Fewest cases :func:`case_authorities` gives the batched pass. It saves about 13 µs a case
+#: against one ``xacai`` call (docs/performance.md) but its compiled code costs about
+#: 0.1 s to load from numba's cache in each new process, and 15 s of CPU to compile once
+#: per environment: it pays for itself from some 8000 cases of one vehicle in a process.
+BATCH_MIN_CASES = 8000
+
+
 def case_authorities(vehicle: Vehicle, cases, *, degenerate: str = "min") -> dict:
-    """The XACAI of concrete failure cases of ``vehicle``, in one batched pass over its healthy columns.
+    """The XACAI of concrete failure cases of ``vehicle``: one batched pass over its healthy columns.
+
+    From :data:`BATCH_MIN_CASES` cases on, the batched pass
+    (:func:`~ftsizing.controllability.batched.xacai_of_cases`); below, one
+    :func:`~ftsizing.controllability.authority.xacai` call per case. The numbers are
+    the same either way, to the last bit.
 
     Parameters
     ----------
@@ -344,8 +357,7 @@ def case_authorities(vehicle: Vehicle, cases, *, degenerate: str = "min") -> dic
     dict
         Case → (XACAI, names of the binding effectors), as
         :func:`~ftsizing.controllability.authority.xacai` gives them on
-        ``case.failed_system(vehicle)``, to the last bit
-        (:func:`~ftsizing.controllability.batched.xacai_of_cases`).
+        ``case.failed_system(vehicle)``.
 
     References
     ----------
@@ -361,13 +373,18 @@ def case_authorities(vehicle: Vehicle, cases, *, degenerate: str = "min") -> dic
     >>> round(value, 3), binding
     (1.898, ('eta1', 'eta2', 'tau_p'))
     """
+    keep = [c for c in dict.fromkeys(cases) if int(c.live(vehicle).sum()) >= vehicle.n - 1]
+    names = vehicle.names
+    if len(keep) < BATCH_MIN_CASES:
+        out = {}
+        for c in keep:
+            fs = c.failed_system(vehicle)
+            idx = xacai(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0, degenerate=degenerate)
+            out[c] = (idx.value, tuple(fs.names[i] for i in idx.binding))
+        return out
     from ftsizing.controllability.batched import xacai_of_cases  # numba on first use
 
-    keep = [c for c in dict.fromkeys(cases) if int(c.live(vehicle).sum()) >= vehicle.n - 1]
-    if not keep:
-        return {}
     batch = xacai_of_cases(vehicle, keep, degenerate=degenerate)
-    names = vehicle.names
     return {
         c: (float(batch.values[q]), tuple(names[j] for j in batch.binding[q])) for q, c in enumerate(keep)
     }
