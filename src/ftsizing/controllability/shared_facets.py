@@ -401,7 +401,7 @@ def _effort_exponent(live, el, has_limit):
 
 @numba.njit(cache=True)
 def _shared_cases(Bl, Bnl, lower, upper, H, k):
-    """Which cases this pass answers: the vehicle finite with ordered limits, H of 0s and 1s, ≥ k live."""
+    """Which cases this pass answers: the vehicle finite with ordered limits, H_jj in {0, 1}, ≥ k live."""
     n, m = Bl.shape
     c = H.shape[0]
     ok = np.zeros(c, np.bool_)
