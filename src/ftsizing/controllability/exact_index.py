@@ -152,6 +152,10 @@ class ExactIndex:
         Hyperplane sets visited by the search.
     exact : bool
         False only if a local membership test met more active normals than it stores.
+    searched : int
+        Branches evaluated: whose facets entered the search (or, u0 outside, whose
+        distance was computed); the other ``n_branches - searched`` were settled by a
+        bound (:mod:`~ftsizing.controllability.branch_search`).
     """
 
     value: float
@@ -167,6 +171,7 @@ class ExactIndex:
     n_branches: int = 1
     nodes: int = 0
     exact: bool = True
+    searched: int = 1
 
     def __float__(self) -> float:
         return self.value
@@ -231,6 +236,7 @@ def exact_index(
     *,
     rtol: float = 1e-6,
     max_normals: int = 64,
+    prune: bool = True,
 ) -> ExactIndex:
     """Exact (or certified to ``rtol``) authority index of ``u = Bl δ + Bnl |δ|``.
 
@@ -246,6 +252,9 @@ def exact_index(
         Relative gap allowed between the bounds (0: exact enumeration).
     max_normals : int
         Capacity of the local membership test (distinct active normals at a point).
+    prune : bool
+        Settle branches by a bound before the facet search (the default; the same
+        result); False gives every branch's facets to the search, the slow reference.
 
     Returns
     -------
@@ -277,8 +286,8 @@ def exact_index(
         if inside is not None:
             return inside
     n = Bl.shape[0]
-    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = exact_index_kernel(
-        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals)
+    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built, searched = exact_index_kernel(
+        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals), bool(prune)
     )
     built = _Built(*built)
     vcols, full, scale = built.vcols, built.full, built.scale
@@ -299,9 +308,11 @@ def exact_index(
             1 << s,
             0,
             True,
+            0,
         )
     if status == OUTSIDE:
         dist = -value
+        searched += int(np.count_nonzero(~full))
         for b in np.flatnonzero(~full):  # branches of empty interior
             db = _flat_distance(arm[b], mid[b], half[b], u0)
             if db < dist:
@@ -331,6 +342,7 @@ def exact_index(
         1 << s,
         int(nodes),
         bool(exact),
+        int(searched),
     )
 
 

@@ -16,6 +16,15 @@ ensure_cache_dir()  # before numba reads its configuration
 
 import numba  # noqa: E402
 
+from ftsizing.controllability.branch_search import (  # noqa: E402
+    OFF_PLANE_RTOL,
+    branch_distance_bound,
+    branches_by_slack,
+    flat_burier,
+    near_facets,
+    unburied_hyperplanes,
+)
+
 #: relative (to the generator scale) tolerance of facet activity and membership
 FACET_TOL = 1e-10
 #: generators whose directions differ by less than this (sine) are merged
@@ -493,11 +502,16 @@ def _in_closure_of_complement(XI, H, NF, full, p, u0, n, tol, maxq):
 
 
 @numba.njit(cache=True)
-def _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, mode, target, maxq):
+def _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, mode, target, maxq, buriers, start, idx):
     """Depth-first enumeration of ≤ n facet hyperplanes (hb, hf) sorted by |e|.
 
     mode 0: nearest point of closure(A^c) (μ ≥ 0, membership of the closure);
     mode 1: nearest point of branch ``target`` (μ ≤ 0, p in the branch).
+    In mode 0 a node whose flat, within the bound of u0, lies inside one of the
+    branches ``buriers`` (:func:`~ftsizing.controllability.branch_search.flat_burier`,
+    reading the facets ``start``, ``idx`` of :func:`~ftsizing.controllability.branch_search.near_facets`)
+    is settled with its sub-tree: no point there is accepted, so the search returns
+    what it would without the test.
     Returns (best distance, best point, best set (k entries), μ, k, nodes, exact).
     """
     N = hb.shape[0]
@@ -525,6 +539,9 @@ def _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, mode, target, maxq)
     nodes = 0
     exact = True
     xi = np.empty(n)
+    last = -1
+    margin = 2.0 * tol
+    eps = OFF_PLANE_RTOL * U + tol
     level = 0
     nxt[0] = 0
     while level >= 0:
@@ -573,6 +590,13 @@ def _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, mode, target, maxq)
         sel[level] = a
         k = level + 1
         dist = np.sqrt(d2)
+        if mode == 0 and k < n and buriers.shape[0] > 0:
+            g = flat_burier(
+                XI, H, start, idx, buriers, last, -1, Q, k, P[k], np.sqrt(thr * thr - d2), eps, n, margin
+            )
+            if g >= 0:
+                last = g
+                continue
         # candidate: multipliers R μ = β
         cand = True
         if mode == 0 and dist < L:
@@ -672,7 +696,7 @@ def _pool(XI, H, NF, full, u0, n, U, tol, only):
 
 
 @numba.njit(cache=True)
-def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
+def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq, prune=True):
     """The exact index's compiled search (method and proof: :mod:`~ftsizing.controllability.exact_index`).
 
     Parameters
@@ -687,14 +711,18 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
         Relative gap allowed between the bounds (0: exact enumeration).
     maxq : int
         Capacity of the local membership test (distinct active normals at a point).
+    prune : bool
+        Settle branches by the bounds of :mod:`~ftsizing.controllability.branch_search`
+        (the same answer); False searches every branch's facets (the reference).
 
     Returns
     -------
     tuple
         (status, value, lower bound, upper bound, binding point, facet set, multipliers,
-        facets in the set, nodes, exact, branch, best branch ACAI, branches):
+        facets in the set, nodes, exact, branch, best branch ACAI, branches, searched):
         ``status`` is :data:`INSIDE`, :data:`OUTSIDE` or :data:`EMPTY`, ``branches``
-        the tuple of :func:`branch_zonotopes`.
+        the tuple of :func:`branch_zonotopes`, ``searched`` the number of branches
+        whose facets entered the search.
     """
     built = branch_zonotopes(Bl, Bnl, lower, upper)
     CM, XI, H, NF, full, scale = built[2], built[6], built[7], built[9], built[10], built[11]
@@ -716,24 +744,38 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
     out_set = -np.ones((n, 2), np.int64)
     out_mu = np.zeros(n)
     if not anyfull:
-        return EMPTY, 0.0, 0.0, 0.0, out_p, out_set, out_mu, 0, 0, True, -1, L, built
+        return EMPTY, 0.0, 0.0, 0.0, out_p, out_set, out_mu, 0, 0, True, -1, L, built, 0
     if L < -tol:  # outside every full-dimensional branch
         best = np.inf
         bestb = -1
         bk = 0
         nodes = 0
-        for b in range(nb):
+        searched = 0
+        none = np.empty(0, np.int64)
+        if prune:  # nearest lower bound first; the rest once their bound passes the best
+            order, slack = branches_by_slack(XI, H, NF, full, u0, n)
+        else:
+            order, slack = np.arange(nb), np.zeros(nb)
+        for b in order:
             if not full[b]:
                 continue
+            if slack[b] > best + tol:  # dist(u0, Z_b) >= slack > best: neither nearer nor tied
+                break
+            searched += 1
             U = 0.0
             for i in range(n):
                 U += (CM[b, i] - u0[i]) ** 2
             U = np.sqrt(U) * (1 + 1e-12) + tol
-            U = min(U, best)
+            if prune:  # a nearer point of the branch; margins keep the nearest point's facets in the pool
+                U = min(U, branch_distance_bound(built[1], CM, built[3], b, u0, n) * (1 + 1e-6) + 4 * tol)
+            # a branch before the best one (in branch order) wins an exact tie, as in the enumeration
+            U = min(U, best * (1 + 1e-12) + tol if b < bestb else best)
             hb, hf = _pool(XI, H, NF, full, u0, n, U, tol, b)
-            d, p, st, mu, k, nd, _ = _search(XI, H, NF, full, u0, n, hb, hf, U, 0.0, 0.0, tol, 1, b, maxq)
+            d, p, st, mu, k, nd, _ = _search(
+                XI, H, NF, full, u0, n, hb, hf, U, 0.0, 0.0, tol, 1, b, maxq, none, none, none
+            )
             nodes += nd
-            if k > 0 and d < best:
+            if k > 0 and (d < best or (d == best and b < bestb)):
                 best = d
                 bestb = b
                 bk = k
@@ -742,7 +784,22 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
                     out_set[t, 0] = hb[st[t]] if t < k else -1
                     out_set[t, 1] = hf[st[t]] if t < k else -1
                     out_mu[t] = mu[t]
-        return OUTSIDE, -best, -best, -best, out_p, out_set, out_mu, bk, nodes, True, bestb, L, built
+        return (
+            OUTSIDE,
+            -best,
+            -best,
+            -best,
+            out_p,
+            out_set,
+            out_mu,
+            bk,
+            nodes,
+            True,
+            bestb,
+            L,
+            built,
+            searched,
+        )
     Lraw = L
     L = max(L, 0.0)
     # first upper bound: rays along the ±axes and the nearest facet normals
@@ -781,7 +838,19 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
     Uray = U
     U = U * (1 + 1e-12) + tol  # the ray's exit point is in closure(A^c); keep it findable
     hb, hf = _pool(XI, H, NF, full, u0, n, U, tol, -1)
-    best, p, st, mu, k, nodes, exact = _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, 0, -1, maxq)
+    if prune:
+        start, idx = near_facets(XI, H, NF, full, u0, n, U * (1 + OFF_PLANE_RTOL) + 4 * tol)
+        hb, hf, searched = unburied_hyperplanes(XI, H, NF, full, u0, n, hb, hf, U, tol, start, idx)
+        buriers, _ = branches_by_slack(XI, H, NF, full, u0, n)
+    else:
+        searched = 0
+        for b in range(nb):
+            if full[b]:
+                searched += 1
+        buriers = start = idx = np.empty(0, np.int64)
+    best, p, st, mu, k, nodes, exact = _search(
+        XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, 0, -1, maxq, buriers, start, idx
+    )
     thr = best * (1.0 - rtol)  # every candidate nearer than this was examined
     if k == 0:  # nothing nearer than the ray's exit (within rtol): that point binds
         best = Uray
@@ -794,4 +863,4 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq):
             out_set[t, 1] = hf[st[t]] if t < k else -1
             out_mu[t] = mu[t]
     lower_b = min(max(L, thr), best)
-    return INSIDE, best, lower_b, best, out_p, out_set, out_mu, k, nodes, exact, Lb, Lraw, built
+    return INSIDE, best, lower_b, best, out_p, out_set, out_mu, k, nodes, exact, Lb, Lraw, built, searched
