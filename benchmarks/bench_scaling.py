@@ -8,8 +8,9 @@ Prints, measured in this one run (minimum of a few repeats: the machine is share
    the box: inside) and, for the XACAI, with even terms on every column and
    ranges about 0. The growth rate is the slope of log t
    against log m over the three largest m; "m in 60 s" extrapolates that fit.
-2. The exact index against s, the number of surfaces whose even term splits the
-   set into 2^s branch zonotopes (n = 4, m = 10).
+2. The exact index against s = 0..6, the number of surfaces whose even term splits
+   the set into 2^s branch zonotopes (n = 4, m = 10): the pruned branch search, the
+   branches it evaluated, and the full branch search up to s = 3.
 3. The exact index at n = 6, m = 36 with no even terms against ACAI's time (target
    ≤ 1.5×).
 4. The batched XACAI of ``paper_sizing``'s 66 cases (m = 10, n = 4) against the
@@ -149,16 +150,31 @@ def curves_against_m(n: int, ms) -> dict:
     return out
 
 
-def curve_against_s(s_values=(0, 1, 2, 3)) -> list:
-    """The exact index at n = 4, m = 10 with s V columns (even terms, ranges about 0)."""
+def curve_against_s(s_values=(0, 1, 2, 3, 4, 5, 6), reference_max: int = 3) -> list:
+    """The exact index at n = 4, m = 10 with s V columns (even terms, ranges about 0).
+
+    Prints the time of the pruned branch search, how many of the 2^s branch zonotopes
+    it evaluated, and, up to s = ``reference_max``, the full branch search
+    (``prune=False``, every branch's facets searched) with the two values.
+    """
     times = []
     for s in s_values:
         Bl, Bnl, lower, upper, u0 = rotor_problem(4, 10)
         rng = np.random.default_rng(s)
         Bnl[:, :s] = 0.3 * rng.normal(size=(4, s))
         lower[:s] = -1.0
+        r = fts.exact_index(Bl, Bnl, lower, upper, u0)
         times.append(best_time(partial(fts.exact_index, Bl, Bnl, lower, upper, u0), repeat=2))
-        print(f"exact index, n=4 m=10, s={s}: {times[-1] * 1e3:.2f} ms", flush=True)
+        line = (
+            f"exact index, n=4 m=10, s={s}: {times[-1] * 1e3:.2f} ms, "
+            f"{r.searched} of {r.n_branches} branches searched, {r.nodes} hyperplane sets"
+        )
+        if s <= reference_max:
+            full = partial(fts.exact_index, Bl, Bnl, lower, upper, u0, prune=False)
+            t_full = best_time(full, repeat=2)
+            same = "same value" if full().value == r.value else "VALUES DIFFER"
+            line += f"; every branch searched: {t_full * 1e3:.2f} ms, {same}"
+        print(line, flush=True)
     return times
 
 
@@ -252,9 +268,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--figure", metavar="PATH", help="draw the curves (PNG)")
     parser.add_argument("--skip-curves", action="store_true", help="only the one-run targets")
-    parser.add_argument(
-        "--s-max", type=int, default=3, help="largest number of V columns timed (s = 4 took over a minute)"
-    )
+    parser.add_argument("--s-max", type=int, default=6, help="largest number of V columns timed")
     args = parser.parse_args()
     print(f"{os.cpu_count()} cores, load averages {os.getloadavg()}")
     exact_against_acai()

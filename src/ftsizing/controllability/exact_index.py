@@ -38,6 +38,16 @@ membership of a candidate point in the closure of the complement is decided loca
 from the tangent cones of the branches whose boundary holds it. For u0 outside A the
 same enumeration runs over each branch's facets.
 
+Most of the 2^s branches are settled by bounds before that search
+(:mod:`~ftsizing.controllability.branch_search`): a facet hyperplane, or the flat of a
+search node, whose points within U of u0 lie inside another branch holds no point of
+the closure of the complement and is left out with its sub-tree; for u0 outside,
+branches are searched in increasing order of a lower bound on their distance until it
+passes the best distance found. The search returns the same point from the same
+facets as with every branch searched (``prune=False``, the reference), at any ``rtol``;
+at n = 4, m = 10 with s = 3 V columns it takes milliseconds where the full search
+takes most of a second.
+
 With ``rtol > 0`` the result is certified to :math:`[\max(L, U(1-\text{rtol})), U]`;
 ``rtol = 0`` gives the exact value (up to the facet tolerance ``1e-10`` of the
 generator scale). The index is 1-Lipschitz in u0, and two models whose data differ by
