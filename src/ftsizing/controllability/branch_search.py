@@ -72,10 +72,11 @@ __all__ = [
 #: Coordinate-descent sweeps of :func:`branch_distance_bound`.
 DESCENT_SWEEPS = 30
 
-#: Relative thickness of the disc across its plane: a candidate point of the search
-#: is computed by Gram-Schmidt from at most n hyperplanes and may lie off them by
-#: rounding amplified by their conditioning (the search admits sets down to 1e-9).
-OFF_PLANE_RTOL = 1e-6
+#: Thickness of the disc across its plane, relative to the bound U: a candidate point
+#: of the search is computed by Gram-Schmidt from at most n hyperplanes and lies off
+#: them by rounding amplified by their conditioning (the search admits sets whose
+#: added normal keeps 1e-9 of its length, a loss of orthogonality of about 1e-7).
+OFF_PLANE_RTOL = 1e-4
 
 
 @numba.njit(cache=True)
