@@ -62,6 +62,7 @@ import numba  # noqa: E402
 
 __all__ = [
     "branch_distance_bound",
+    "branch_slack",
     "branch_slacks",
     "branches_by_slack",
     "flat_burier",
@@ -80,11 +81,25 @@ OFF_PLANE_RTOL = 1e-4
 
 
 @numba.njit(cache=True)
-def branch_slacks(XI, H, NF, full, u0, n):
-    """Largest facet slack ``max_g ξ_g·u0 − h_g`` of each branch (+inf for a flat branch).
+def branch_slack(XI, H, NF, b, p, n):
+    """Largest facet slack ``max_f ξ_f·p − h_f`` of branch b (≤ 0 inside).
 
-    Negative inside the branch (minus its ACAI, eq 30), and a lower bound on the
-    distance from u0 to the branch outside it.
+    Minus the distance from p to the nearest facet hyperplane inside the branch
+    (its ACAI at p, eq 30), a lower bound on the distance to the branch outside it.
+    """
+    s = -np.inf
+    for f in range(NF[b]):
+        d = -H[b, f]
+        for i in range(n):
+            d += XI[b, f, i] * p[i]
+        if d > s:
+            s = d
+    return s
+
+
+@numba.njit(cache=True)
+def branch_slacks(XI, H, NF, full, u0, n):
+    """:func:`branch_slack` of every branch at u0 (+inf for a flat branch).
 
     Parameters
     ----------
@@ -101,16 +116,8 @@ def branch_slacks(XI, H, NF, full, u0, n):
     nb = NF.shape[0]
     out = np.full(nb, np.inf)
     for b in range(nb):
-        if not full[b]:
-            continue
-        s = -np.inf
-        for f in range(NF[b]):
-            d = -H[b, f]
-            for i in range(n):
-                d += XI[b, f, i] * u0[i]
-            if d > s:
-                s = d
-        out[b] = s
+        if full[b]:
+            out[b] = branch_slack(XI, H, NF, b, u0, n)
     return out
 
 

@@ -19,6 +19,7 @@ import numba  # noqa: E402
 from ftsizing.controllability.branch_search import (  # noqa: E402
     OFF_PLANE_RTOL,
     branch_distance_bound,
+    branch_slack,
     branches_by_slack,
     flat_burier,
     near_facets,
@@ -330,19 +331,6 @@ def branch_zonotopes(Bl, Bnl, lower, upper):
 
 
 @numba.njit(cache=True)
-def _slack(XI, H, NF, b, p, n):
-    """max_f ξ_f·p − h_f of branch b (≤ 0 inside)."""
-    s = -np.inf
-    for f in range(NF[b]):
-        d = -H[b, f]
-        for i in range(n):
-            d += XI[b, f, i] * p[i]
-        if d > s:
-            s = d
-    return s
-
-
-@numba.njit(cache=True)
 def _ray_exit(XI, H, NF, full, u0, d, n, tol):
     """First exit distance of the ray u0 + t d (|d| = 1) from the union of the full branches."""
     nb = NF.shape[0]
@@ -420,7 +408,7 @@ def _in_closure_of_complement(XI, H, NF, full, p, u0, n, tol, maxq):
     for b in range(nb):
         if not full[b]:
             continue
-        s = _slack(XI, H, NF, b, p, n)
+        s = branch_slack(XI, H, NF, b, p, n)
         if s < -tol:
             return False, True
         if s <= tol:
@@ -619,7 +607,7 @@ def _search(XI, H, NF, full, u0, n, hb, hf, U, L, rtol, tol, mode, target, maxq,
                     if not ex:
                         exact = False
                 else:
-                    ok = _slack(XI, H, NF, target, pt, n) <= tol
+                    ok = branch_slack(XI, H, NF, target, pt, n) <= tol
                 if ok:
                     best = dist
                     for i in range(n):
@@ -736,7 +724,7 @@ def exact_index_kernel(Bl, Bnl, lower, upper, u0, rtol, maxq, prune=True):
     for b in range(nb):
         if full[b]:
             anyfull = True
-            s = _slack(XI, H, NF, b, u0, n)
+            s = branch_slack(XI, H, NF, b, u0, n)
             if -s > L:
                 L = -s
                 Lb = b
