@@ -4,8 +4,8 @@ The exact index (:mod:`~ftsizing.controllability.exact_index`) works on the unio
 :math:`A = \bigcup_\beta Z_\beta` of the :math:`2^s` branch zonotopes, one per sign
 pattern of the s V columns. Its search enumerates sets of at most n facet
 hyperplanes, so its cost grows with the number of hyperplanes it is given, which is
-:math:`2^s` times a branch's. Two bounds remove, before that search, every
-hyperplane and every branch that cannot change its answer.
+:math:`2^s` times a branch's. The bounds below remove hyperplanes, search nodes and
+branches that provably cannot change its answer.
 
 u0 inside A: buried hyperplanes
 -------------------------------
@@ -27,6 +27,13 @@ left out (:func:`unburied_hyperplanes`). The search then visits, in the same ord
 and with the same incumbent at every step, exactly the hyperplane sets of the full
 search that avoid the buried ones, and returns the same point from the same facets
 at any ``rtol``. A branch none of whose hyperplanes survives is settled by the bound.
+
+Inside the search the same test runs on every node: the k hyperplanes chosen meet in
+a flat, and its points within the current bound of u0 form a disc of dimension n − k
+(:func:`flat_burier`); when one branch holds it, no point below the node is accepted
+and the node's sub-tree is settled. The thickness ε (:data:`OFF_PLANE_RTOL` of U)
+covers the rounding of the search's candidate points, which are computed from at
+most n hyperplanes and lie on them only up to their conditioning.
 
 Where the union's boundary near u0 is made of few branches' facets (the other
 branches cover the rest of the ball B(u0, U)), the search sees only those.
