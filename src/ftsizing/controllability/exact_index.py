@@ -38,6 +38,16 @@ membership of a candidate point in the closure of the complement is decided loca
 from the tangent cones of the branches whose boundary holds it. For u0 outside A the
 same enumeration runs over each branch's facets.
 
+Most of the 2^s branches are settled by bounds before that search
+(:mod:`~ftsizing.controllability.branch_search`): a facet hyperplane, or the flat of a
+search node, whose points within U of u0 lie inside another branch holds no point of
+the closure of the complement and is left out with its sub-tree; for u0 outside,
+branches are searched in increasing order of a lower bound on their distance until it
+passes the best distance found. The search returns the same point from the same
+facets as with every branch searched (``prune=False``, the reference), at any ``rtol``;
+at n = 4, m = 10 with s = 3 V columns it takes milliseconds where the full search
+takes most of a second.
+
 With ``rtol > 0`` the result is certified to :math:`[\max(L, U(1-\text{rtol})), U]`;
 ``rtol = 0`` gives the exact value (up to the facet tolerance ``1e-10`` of the
 generator scale). The index is 1-Lipschitz in u0, and two models whose data differ by
@@ -152,6 +162,10 @@ class ExactIndex:
         Hyperplane sets visited by the search.
     exact : bool
         False only if a local membership test met more active normals than it stores.
+    searched : int
+        Branches evaluated: whose facets entered the search (or, u0 outside, whose
+        distance was computed); the other ``n_branches - searched`` were settled by a
+        bound (:mod:`~ftsizing.controllability.branch_search`).
     """
 
     value: float
@@ -167,6 +181,7 @@ class ExactIndex:
     n_branches: int = 1
     nodes: int = 0
     exact: bool = True
+    searched: int = 1
 
     def __float__(self) -> float:
         return self.value
@@ -231,6 +246,7 @@ def exact_index(
     *,
     rtol: float = 1e-6,
     max_normals: int = 64,
+    prune: bool = True,
 ) -> ExactIndex:
     """Exact (or certified to ``rtol``) authority index of ``u = Bl δ + Bnl |δ|``.
 
@@ -246,6 +262,9 @@ def exact_index(
         Relative gap allowed between the bounds (0: exact enumeration).
     max_normals : int
         Capacity of the local membership test (distinct active normals at a point).
+    prune : bool
+        Settle branches by a bound before the facet search (the default; the same
+        result); False gives every branch's facets to the search, the slow reference.
 
     Returns
     -------
@@ -277,8 +296,8 @@ def exact_index(
         if inside is not None:
             return inside
     n = Bl.shape[0]
-    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built = exact_index_kernel(
-        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals)
+    status, value, lo, hi, p, st, mu, k, nodes, exact, bref, acai_max, built, searched = exact_index_kernel(
+        Bl, Bnl, lower, upper, u0, float(rtol), int(max_normals), bool(prune)
     )
     built = _Built(*built)
     vcols, full, scale = built.vcols, built.full, built.scale
@@ -299,9 +318,11 @@ def exact_index(
             1 << s,
             0,
             True,
+            0,
         )
     if status == OUTSIDE:
         dist = -value
+        searched += int(np.count_nonzero(~full))
         for b in np.flatnonzero(~full):  # branches of empty interior
             db = _flat_distance(arm[b], mid[b], half[b], u0)
             if db < dist:
@@ -331,6 +352,7 @@ def exact_index(
         1 << s,
         int(nodes),
         bool(exact),
+        int(searched),
     )
 
 
