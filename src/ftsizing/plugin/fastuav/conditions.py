@@ -20,18 +20,40 @@ the complex-step-safe estimate (one column per continuous input),
 
 and for the hover box's thrust scale k* the implicit-function theorem on the driving
 case's margin, m_j*(k*, x) = 0: dk*/dx = −(∂m/∂x)/(∂m/∂k), both at the scaled design.
+
+Under the required-set index (``index='required_set'``, with the options ``required_set``
+and ``inertia`` of :mod:`ftsizing.plugin.fastuav.required_sets`) each box measures λ of
+its condition's set: the option's one set, or its ``by_condition`` entry ``hover`` or
+``cruise``, converted with the condition's mass. Both conditions take FAST-UAV's
+``data:weight:mtow``: FAST-UAV's hybrid and fixed wing fly on batteries, so the mass does
+not change along the mission, and its cruise scenario
+(``models/scenarios/thrust/cruise.py``) sizes the cruise thrust on the same MTOW (its
+guess, equal at convergence) that the cruise box's drag u0 already uses. ρ_ref is then 1
+(the set states the requirement) and the margins are λ_j − α. The cruise box's partials
+are analytic as above, with λ's active-facet gradient
+(:func:`~ftsizing.controllability.indices.required_set.required_set_gradient`) and one
+term more on the MTOW: the set moves with the mass
+(:func:`~ftsizing.plugin.fastuav.required_sets.set_mass_derivative`); differencing it
+would take ~30 evaluations of ~1 s per case, and where λ's bracket on the union of
+branches is open its certified lower bound is not smooth in the design. The hover box's
+are finite differences, as the multirotor block's (:attr:`HoverRotorLosses.set_index_partials`
+says why).
 """
 
 from __future__ import annotations
 
 import numpy as np
 import openmdao.api as om
+from scipy.constants import g as G
 
-from ftsizing.controllability.indices import get_index, index_names
-from ftsizing.controllability.indices.required_set import is_set_index
+from ftsizing.controllability.indices import get_index, index_names, requiring
 from ftsizing.io.errors import InputError
 from ftsizing.mdao import vehicle_from_arrays
-from ftsizing.mdao.disciplines.margins import case_index_gradient, reference_index_gradient
+from ftsizing.mdao.disciplines.margins import (
+    IndexGradient,
+    case_index_gradient,
+    reference_index_gradient,
+)
 from ftsizing.model.failures import FailureCase
 from ftsizing.plugin.fastuav.multirotor import rotor_loss_margins, spins_from_pattern
 from ftsizing.plugin.fastuav.names import (
@@ -41,6 +63,7 @@ from ftsizing.plugin.fastuav.names import (
     DISA,
     FASTUAV_INPUTS,
     LIFT_THRUST,
+    MTOW,
     PROP_NUMBER,
     SURFACE_DEFAULTS,
 )
@@ -55,6 +78,13 @@ from ftsizing.plugin.fastuav.quadplane import (
     hover_efforts,
     hybrid_configuration,
     lift_rotor_names,
+)
+from ftsizing.plugin.fastuav.required_sets import (
+    block_required_set,
+    declare_required_set_options,
+    required_set_mass_rates,
+    required_set_needed,
+    set_mass_derivative,
 )
 
 __all__ = ["ConditionMargins", "CruiseSurfaceLocks", "HoverRotorLosses", "index_change"]
@@ -97,6 +127,9 @@ class ConditionMargins(om.ExplicitComponent):
     """
 
     tag = kind = ""
+    #: How a set index's partials are computed: ``'exact'`` (analytic, as a ball index's,
+    #: with the set's move on the MTOW) or ``'fd'`` (finite differences; the hover box's).
+    set_index_partials = "exact"
 
     def initialize(self):
         self.options.declare(
@@ -125,24 +158,33 @@ class ConditionMargins(om.ExplicitComponent):
             desc="lock deflection and surface limit, deg (25: full deflection)",
         )
         self.options.declare(
-            "index", default="exact", values=index_names("maximum", "gradient"), desc="authority index"
+            "index",
+            default="exact",
+            values=index_names("maximum", "gradient"),
+            desc="authority index (required_set: with the option required_set)",
         )
+        declare_required_set_options(self.options)
 
-    def _refuse_set_index(self) -> None:
-        """InputError for a set index: its set would need a per-condition option and the mass."""
-        index = self.options["index"]
-        if is_set_index(index):
-            raise InputError(
-                f"the {self.tag} block takes a ball index (exact, xacai), not {index!r}: "
-                "the required-set index is on the multirotor block only",
-                field="index",
-            )
+    def _set_up_required_set(self) -> None:
+        """Whether the index measures a set; a set index's set checked on the condition's axes.
+
+        The set is built once at a unit mass so that a bad set (an axis the condition
+        lacks, accelerations without inertia) is one named error at set-up, not at the
+        first compute.
+        """
+        self._set_index = required_set_needed(self.options)
+        if self._set_index:
+            self._required_set(1.0)
+
+    def _required_set(self, mass):
+        """The condition's required set at ``mass`` (kg): the option's, or its by_condition entry."""
+        axes = self._template.authority_axes
+        return block_required_set(self.options, axes, mass=mass, g=G, condition=self.tag)
 
     def _set_up_vehicle(self, condition_speed):
         """Configuration, the condition's template vehicle (its :meth:`effectors` at
-        ``condition_speed``, m/s) and its checked failure cases."""
+        ``condition_speed``, m/s), its checked failure cases and, for a set index, its set."""
         opt = self.options
-        self._refuse_set_index()
         if not 0.0 < opt["lock_deg"] <= 60.0:
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {opt['lock_deg']}", field="lock_deg")
         spins = spins_from_pattern(opt["spin_pattern"])
@@ -159,6 +201,7 @@ class ConditionMargins(om.ExplicitComponent):
         names = hover if self.tag == "hover" else cruise
         self._cases = [FailureCase.parse(c).check(self._template) for c in names]
         self._cache = (None, None)
+        self._set_up_required_set()
 
     def _add_inputs(self, names):
         for name in names:
@@ -173,7 +216,7 @@ class ConditionMargins(om.ExplicitComponent):
 
     def _margin_outputs(self, n, sizable_desc):
         for name, shape, desc in (
-            ("reference_index", 1, f"ρ_ref in {self.tag} (N, N·m)"),
+            ("reference_index", 1, f"ρ_ref in {self.tag} (N, N·m; 1 for a set index)"),
             (f"{self.kind}:index", n, f"index of every {self.kind.replace('_', ' ')} case"),
             (f"{self.kind}:margin", n, "index − α ρ_ref (≥ 0 tolerated)"),
             (f"{self.kind}:margin_ratio", n, _RATIO),
@@ -181,10 +224,15 @@ class ConditionMargins(om.ExplicitComponent):
         ):
             self.add_output(f"{FT}:{self.tag}:{name}", val=np.zeros(shape), units=None, desc=desc)
         wrt = [*self._continuous, ALPHA]
-        for name in ("reference_index", f"{self.kind}:index"):
-            self.declare_partials(f"{FT}:{self.tag}:{name}", self._continuous)
+        for name in ("reference_index", f"{self.kind}:index")[self._set_index :]:  # a set's ρ_ref: 1
+            self.declare_partials(f"{FT}:{self.tag}:{name}", self._continuous, method=self._method)
         for name in (f"{self.kind}:margin", f"{self.kind}:margin_ratio"):
-            self.declare_partials(f"{FT}:{self.tag}:{name}", wrt)
+            self.declare_partials(f"{FT}:{self.tag}:{name}", wrt, method=self._method)
+
+    @property
+    def _method(self) -> str:
+        """The partials' method: analytic, but :attr:`set_index_partials` for a set index."""
+        return self.set_index_partials if self._set_index else "exact"
 
     def _values(self, inputs) -> dict:
         x = {k: float(inputs[k][0]) for k in self._continuous}
@@ -198,7 +246,11 @@ class ConditionMargins(om.ExplicitComponent):
         return x
 
     def _evaluate(self, inputs):
-        """Efforts, the condition's vehicle and the cases' index gradients (cached per input)."""
+        """Efforts, the condition's vehicle and set, the cases' indices (cached per input).
+
+        A ball index's values are those of its gradients (kept for the partials); a set
+        index's are the registry's λ, its gradients computed for the partials only.
+        """
         x = self._values(inputs)
         alpha = float(inputs[ALPHA][0])
         key = (*x.values(), alpha)
@@ -206,13 +258,53 @@ class ConditionMargins(om.ExplicitComponent):
             B, u0 = self.efforts(x)
             t = self._template
             vehicle = vehicle_from_arrays(t, B, B, t.lower, t.upper, u0)
-            index = self.options["index"]
             res = {"x": x, "alpha": alpha, "B": B, "u0": u0, "vehicle": vehicle}
-            res["cases"] = [case_index_gradient(vehicle, c, index=index) for c in self._cases]
-            res["ref"] = reference_index_gradient(vehicle, np.ones(vehicle.m, bool), index=index)
-            self._extend(res)
+            res["required"] = self._required_set(x[MTOW]) if self._set_index else None
+            with requiring(res["required"]):
+                if self._set_index:
+                    res["index"] = np.array([self._case_value(vehicle, c) for c in self._cases])
+                else:
+                    res["cases"] = [self._case_gradient(vehicle, c, res) for c in self._cases]
+                    res["index"] = np.array([g.value for g in res["cases"]])
+                res["ref"] = self._reference_gradient(vehicle, res)
+                self._extend(res)
             self._cache = (key, res)
         return self._cache[1]
+
+    def _case_value(self, vehicle, case) -> float:
+        """The registered index of ``case`` (the set in force), as every command evaluates it."""
+        fs = case.failed_system(vehicle)
+        return float(get_index(self.options["index"]).value(fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0))
+
+    def _case_gradient(self, vehicle, case, res) -> IndexGradient:
+        """The index of ``case`` and its gradient on ``vehicle``'s arrays, the set of ``res`` in force."""
+        with requiring(res["required"]):
+            return case_index_gradient(vehicle, case, index=self.options["index"])
+
+    def _reference_gradient(self, vehicle, res) -> IndexGradient:
+        """ρ_ref and its gradient: the healthy vehicle's index, or a set index's constant (1)."""
+        if not self._set_index:
+            return reference_index_gradient(vehicle, np.ones(vehicle.m, bool), index=self.options["index"])
+        m, zero = vehicle.m, np.zeros((6, vehicle.m))
+        ref = float(get_index(self.options["index"]).reference)
+        return IndexGradient(ref, zero, zero.copy(), np.zeros(m), np.zeros(m), np.zeros(6))
+
+    def _gradients(self, res):
+        """(the cases' index gradients, ρ_ref's): a set index's computed here, once per input."""
+        if "cases" not in res:
+            res["cases"] = [self._case_gradient(res["vehicle"], c, res) for c in self._cases]
+        return res["cases"], res["ref"]
+
+    def _mass_term(self, vehicle, case, res) -> np.ndarray:
+        """∂index/∂x through the required set alone: on the MTOW, for a set index (else 0)."""
+        out = np.zeros(len(self._continuous))
+        if self._set_index:
+            if "rates" not in res:
+                res["rates"] = required_set_mass_rates(self._required_set, res["x"][MTOW])
+            fs = case.failed_system(vehicle)
+            model = (fs.Bl, fs.Bnl, fs.lower, fs.upper, fs.u0)
+            out[self._continuous.index(MTOW)] = set_mass_derivative(*model, res["required"], res["rates"])
+        return out
 
     def _extend(self, res):
         """The subclass's sizable flags (``res['sizable']``) and anything else it needs."""
@@ -220,7 +312,7 @@ class ConditionMargins(om.ExplicitComponent):
 
     def _margins(self, res) -> dict:
         ref = res["ref"].value
-        index = np.array([g.value for g in res["cases"]])
+        index = res["index"]
         margin = index - res["alpha"] * ref
         ratio = margin / ref if ref > 0 else np.full_like(margin, -1.0)
         return {
@@ -264,13 +356,16 @@ class ConditionMargins(om.ExplicitComponent):
             partials[f"{FT}:{self.tag}:{of}", ALPHA] = d_alpha
 
     def compute_partials(self, inputs, partials):
+        if self._method == "fd":  # declared so in setup: OpenMDAO differences compute
+            return
         res = self._evaluate(inputs)
         D = self._effort_jacobian(res["x"])
-        alpha, grads, ref = res["alpha"], res["cases"], res["ref"]
-        rho = ref.value
-        index = np.array([g.value for g in grads])
+        grads, ref = self._gradients(res)
+        alpha, rho, index, veh = res["alpha"], ref.value, res["index"], res["vehicle"]
         dref = self._column(D, ref)
-        dI = np.array([self._column(D, g) for g in grads]).reshape(len(grads), len(self._continuous))
+        dI = np.array(
+            [self._column(D, g) + self._mass_term(veh, c, res) for g, c in zip(grads, self._cases)]
+        ).reshape(len(grads), len(self._continuous))
         margin = index - alpha * rho
         dm = dI - alpha * dref[None, :]
         if rho > 0:
@@ -278,7 +373,8 @@ class ConditionMargins(om.ExplicitComponent):
             dratio_alpha = -np.ones(len(grads))
         else:
             dratio, dratio_alpha = np.zeros_like(dm), np.zeros(len(grads))
-        self._set(partials, "reference_index", dref[None, :])
+        if not self._set_index:
+            self._set(partials, "reference_index", dref[None, :])
         self._set(partials, f"{self.kind}:index", dI)
         self._set(partials, f"{self.kind}:margin", dm, -rho * np.ones(len(grads)))
         self._set(partials, f"{self.kind}:margin_ratio", dratio, dratio_alpha)
@@ -299,6 +395,12 @@ class HoverRotorLosses(ConditionMargins):
     """
 
     tag, kind = "hover", "rotor_loss"
+    #: λ of the lift rotors alone is one zonotope's closed form, cheap to difference; its
+    #: facet gradient is not used because at FAST-UAV's coaxial layout (two rotors at one
+    #: point) the binding facet's generators are dependent and the facet efforts the
+    #: required-set index reports need not reproduce the touching point, so the analytic
+    #: chain rule through them would be wrong there (the multirotor block differences too).
+    set_index_partials = "fd"
 
     def setup(self):
         self._set_up_vehicle(0.0)
@@ -315,7 +417,9 @@ class HoverRotorLosses(ConditionMargins):
             ("driving_rotor", None, "lift rotor (1-based) setting the scale (0: none)"),
         ):
             self.add_output(f"{FT}:hover:{name}", val=0.0, units=units, desc=desc)
-        self.declare_partials(f"{FT}:hover:thrust_scale:required", [*self._continuous, ALPHA])
+        self.declare_partials(
+            f"{FT}:hover:thrust_scale:required", [*self._continuous, ALPHA], method=self._method
+        )
 
     def effectors(self):
         """The lift rotors (FR RR RL FL, each arm's in turn)."""
@@ -364,14 +468,15 @@ class HoverRotorLosses(ConditionMargins):
             k = s["k_required"]
             t, B = self._template, k * res["B"]
             scaled = vehicle_from_arrays(t, B, B, t.lower, t.upper, res["u0"])
-            index = self.options["index"]
-            ref = reference_index_gradient(scaled, np.ones(scaled.m, bool), index=index)
-            case = case_index_gradient(scaled, self._cases[s["driver"]], index=index)
+            driver = self._cases[s["driver"]]
+            ref = self._reference_gradient(scaled, res)
+            case = self._case_gradient(scaled, driver, res)
             no_u0 = np.zeros_like(ref.u0)
-            # dm/dk = ∇m · B, dm/dx = ∇m · (k dB/dx, du0/dx)
+            # dm/dk = ∇m · B, dm/dx = ∇m · (k dB/dx, du0/dx) (+ the set's move with the MTOW)
             dF_dk = index_change(case, res["B"], no_u0) - alpha * index_change(ref, res["B"], no_u0)
             if dF_dk > 0:
                 dm = self._column(D, case, k) - alpha * self._column(D, ref, k)
+                dm = dm + self._mass_term(scaled, driver, res)
                 dk, dk_alpha = -dm / dF_dk, ref.value / dF_dk
         self._set(partials, "thrust_scale:required", dk[None, :], dk_alpha)
 

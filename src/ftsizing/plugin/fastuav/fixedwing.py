@@ -34,6 +34,12 @@ The block is a Group of small boxes, each with its own partials:
 
 Constraint for an optimiser: ``data:fault_tolerance:fixedwing:cruise:margin_ratio:sizable_min``
 ≥ 0 (the worst margin / ρ_ref over the sizable locks).
+
+Required set: with ``cruise_index: required_set`` the block measures λ of the option
+``required_set`` (one set, or ``by_condition: {cruise: ...}``), on X L M N, converted with
+FAST-UAV's ``data:weight:mtow`` (the cruise mass: FAST-UAV's fixed wing is electric, and its
+cruise scenario flies the MTOW) and the ``inertia`` option (Ixx, Iyy, Izz, kg·m²), as
+:mod:`ftsizing.plugin.fastuav.conditions` states; ρ_ref = 1 and the margins are λ − α.
 """
 
 from __future__ import annotations
@@ -59,6 +65,7 @@ from ftsizing.plugin.fastuav.names import (
     SURFACE_DEFAULTS,
 )
 from ftsizing.plugin.fastuav.quadplane import SURFACES, airframe_placeholders, case_names
+from ftsizing.plugin.fastuav.required_sets import declare_required_set_options
 
 __all__ = [
     "FT",
@@ -135,7 +142,6 @@ class FixedwingSurfaceLocks(CruiseSurfaceLocks):
     """
 
     def _set_up_vehicle(self, condition_speed):
-        self._refuse_set_index()
         lock = self.options["lock_deg"]
         if not 0.0 < lock <= 60.0:
             raise InputError(f"expected 0 < lock_deg <= 60 deg, got {lock}", field="lock_deg")
@@ -143,6 +149,7 @@ class FixedwingSurfaceLocks(CruiseSurfaceLocks):
         self._template = self._config.at(condition_speed).subset(self.effectors())
         self._cases = [FailureCase.parse(c).check(self._template) for c in lock_names(lock)]
         self._cache = (None, None)
+        self._set_up_required_set()
 
 
 class LockSummary(om.ExplicitComponent):
@@ -177,7 +184,9 @@ class LockSummary(om.ExplicitComponent):
 class FixedwingFaultTolerance(om.Group):
     """FAST-UAV fixed wing + ftsizing: every control-surface lock in cruise (module doc).
 
-    Options: ``alpha``, ``k_cap``, ``lock_deg`` and ``cruise_index``.
+    Options: ``alpha``, ``k_cap``, ``lock_deg``, ``cruise_index``, and ``required_set`` and
+    ``inertia`` for ``cruise_index='required_set'``
+    (:mod:`ftsizing.plugin.fastuav.required_sets`).
     """
 
     def initialize(self):
@@ -188,8 +197,9 @@ class FixedwingFaultTolerance(om.Group):
             "cruise_index",
             default="xacai",
             values=index_names("maximum", "gradient"),
-            desc="cruise index (exact: tens of seconds a call)",
+            desc="cruise index (exact: tens of seconds a call; required_set: with the option required_set)",
         )
+        declare_required_set_options(self.options)
 
     def setup(self):
         opt = self.options
@@ -204,9 +214,8 @@ class FixedwingFaultTolerance(om.Group):
             ),
             promotes=["*"],
         )
-        box = FixedwingSurfaceLocks(
-            alpha=opt["alpha"], k_cap=opt["k_cap"], lock_deg=opt["lock_deg"], index=opt["cruise_index"]
-        )
+        keys = ("alpha", "k_cap", "lock_deg", "required_set", "inertia")
+        box = FixedwingSurfaceLocks(**{k: opt[k] for k in keys}, index=opt["cruise_index"])
         inputs = [(k, v) for k, v in NAMES.items() if k in (HYBRID_ALPHA, CRUISE_AIR_DENSITY)]
         outputs = [(k, v) for k, v in NAMES.items() if (k, v) not in inputs]
         self.add_subsystem("cruise", box, promotes_inputs=[*inputs, "*"], promotes_outputs=outputs)

@@ -53,6 +53,16 @@ tens of seconds a call (docs/performance.md); option ``cruise_index='exact'`` gi
 ρ_ref at each condition is the healthy vehicle's index there (cruise: the fixed-wing
 effector set, §VII.C).
 
+Required sets: ``index: required_set`` measures at each condition λ, the largest scale of
+the condition's required set R with u0 + λR attainable (the cruise follows unless
+``cruise_index`` says otherwise). The option ``required_set`` gives one set for both
+conditions or ``by_condition: {hover: ..., cruise: ...}`` (hover: thrust headroom and
+roll, pitch, yaw on Z L M N; cruise: X L M N), converted with FAST-UAV's
+``data:weight:mtow`` at both conditions (the mass of a battery aircraft does not change
+along the mission; :mod:`~ftsizing.plugin.fastuav.conditions` says why) and the option
+``inertia`` (Ixx, Iyy, Izz in kg·m², which FAST-UAV does not compute). ρ_ref is then 1
+and the margins λ_j − α.
+
 A case is **sizable** when resizing can make it pass: in hover, when a uniform scale
 k ≤ ``k_cap`` of the lift rotors' thrust (FAST-UAV's one T/W) does, ρ_ref recomputed at
 the scaled design (:func:`ftsizing.plugin.fastuav.multirotor.rotor_loss_margins`); in cruise, when
@@ -107,6 +117,7 @@ import openmdao.api as om
 from scipy.constants import g as G
 
 from ftsizing.controllability.indices import index_names
+from ftsizing.controllability.indices.required_set import is_set_index
 from ftsizing.plugin.fastuav.atmosphere import IsaAirDensity
 from ftsizing.plugin.fastuav.conditions import CruiseSurfaceLocks, HoverRotorLosses
 from ftsizing.plugin.fastuav.control_surfaces import ControlSurfacesMass
@@ -314,21 +325,27 @@ class HybridFaultTolerance(om.Group):
     """FAST-UAV hybrid VTOL + ftsizing: rotor losses in hover, surface locks in cruise (module doc).
 
     Options: ``spin_pattern``, ``alpha``, ``k_cap``, ``lock_deg``, ``index`` (hover) and
-    ``cruise_index``; the boxes are in the module doc's table.
+    ``cruise_index`` (default: XACAI, or ``index`` when that is a set index), and for
+    ``required_set`` the options ``required_set`` (one set, or ``by_condition: {hover: ...,
+    cruise: ...}``) and ``inertia`` (:mod:`ftsizing.plugin.fastuav.required_sets`); the boxes
+    are in the module doc's table.
     """
 
     def initialize(self):
         HoverRotorLosses.initialize(self)
         self.options.declare(
             "cruise_index",
-            default="xacai",
+            default=None,
+            allow_none=True,
             values=index_names("maximum", "gradient"),
-            desc="cruise index (exact: 25-40 s a call, see the module doc)",
+            desc="cruise index (exact: 25-40 s a call, see the module doc); None: xacai, or the "
+            "hover index when that is required_set",
         )
 
     def setup(self):
         opt = self.options
-        common = {k: opt[k] for k in ("spin_pattern", "alpha", "k_cap", "lock_deg")}
+        keys = ("spin_pattern", "alpha", "k_cap", "lock_deg", "required_set", "inertia")
+        common = {k: opt[k] for k in keys}
         hover, cruise = case_names(opt["spin_pattern"], opt["lock_deg"])
         n_lift = spins_from_pattern(opt["spin_pattern"]).size
         self.add_subsystem(
@@ -353,6 +370,7 @@ class HybridFaultTolerance(om.Group):
             promotes=["*"],
         )
         self.add_subsystem("hover", HoverRotorLosses(**common, index=opt["index"]), promotes=["*"])
-        self.add_subsystem("cruise", CruiseSurfaceLocks(**common, index=opt["cruise_index"]), promotes=["*"])
+        cruise_index = opt["cruise_index"] or (opt["index"] if is_set_index(opt["index"]) else "xacai")
+        self.add_subsystem("cruise", CruiseSurfaceLocks(**common, index=cruise_index), promotes=["*"])
         self.add_subsystem("thrust_requirement", HoverThrustRequirement(n_lift=n_lift), promotes=["*"])
         self.add_subsystem("summary", CaseSummary(n_hover=len(hover), n_cruise=len(cruise)), promotes=["*"])
