@@ -36,6 +36,124 @@ from ftsizing.model.required_sets import TEMPLATES
 PHYSICAL = {"template": "fixed_wing_cruise", "accelerations": {"X": 0.981}}
 
 
+#: The page's section on the set in the loop and the FAST-UAV blocks: text, not computed.
+LOOP_AND_FASTUAV = """## In the MDAO loop and the FAST-UAV blocks
+
+### The loop: `ftsizing run`
+
+A scenario asks for the required-set index in its requirement and gives the set, one for
+every condition or one per flight condition (`scenarios/hybrid_required_hover_cruise.yaml`):
+
+```yaml
+reference: {value: 1.0}     # rho_ref of a set index is 1: the set states the requirement
+requirement: {k_cap: 3, alpha_min: 1.0, index: required_set}
+required_set:
+  by_condition:
+    hover: {template: multirotor_hover}
+    cruise: {template: fixed_wing_cruise, accelerations: {X: 0.981}}
+sizing:
+  cases: [{alpha: 1.0, label: the required set of each condition}]
+  index: required_set
+```
+
+`ftsizing run hybrid_required_hover_cruise` runs the loop of Fig. 2 with λ in place of XACAI.
+Each box evaluates the index with its own condition's set in force, converted with the
+vehicle's mass and inertia: the XACAI box gives λ_j of every failure case as sized
+(`as_sized`, K = 1) and its largest value within 1 ≤ K ≤ k_cap (`max_resized`), ρ_ref = 1 and
+the requirement α (`required`); a case is sized when that largest λ_j reaches α_min; the
+sizing allocation sizes it to λ_j ≥ α (one linear inequality in K per facet of each branch, as
+for the exact index), and K_max is taken over the cases and the conditions. The margins are
+λ_j − α: ≥ 0 meets the set scaled by α.
+
+The constraint form (`ftsizing.fault_tolerant_design`, `ftsizing.fault_tolerance_constraints`)
+measures the current design (K = 1) under the same index: `data:fault_tolerance:index` is λ_j
+of each case with its condition's set, `data:fault_tolerance:reference` is 1,
+`data:fault_tolerance:margin` and `:margin:relative` are both λ_j − α, `:margin:ks` their
+Kreisselmeier–Steinhauser lower bound and `:tolerated` the count of cases with λ_j ≥ α. Its
+gradient is λ's active facet's (`required_set_gradient`); ρ_ref, a constant, has none.
+
+### The FAST-UAV blocks
+
+The multirotor, hybrid and fixed-wing blocks take the set as options, in the fields of the
+scenario's `required_set:` section (`template`, `efforts` in N and N·m, `accelerations` in
+m/s² and rad/s², `thrust_headroom`, `shape`, or `by_condition`):
+
+| option | block | meaning |
+|---|---|---|
+| `index: required_set` | multirotor, hybrid (hover; the cruise follows) | measure λ |
+| `cruise_index: required_set` | fixed wing; hybrid (to set the cruise alone) | measure λ in cruise |
+| `alpha` | all | λ_j ≥ α passes (1.0: the set itself) |
+| `required_set` | all | one set, or `by_condition: {hover: ..., cruise: ...}` (hybrid) |
+| `inertia` | all | Ixx, Iyy, Izz in kg·m², for accelerations on L, M, N |
+
+The mass is FAST-UAV's `data:weight:mtow` at every condition, read as the block's input, so
+the set follows the design: in hover it is the weight the thrust headroom is a fraction of;
+in cruise too, because FAST-UAV's aircraft fly on batteries (the mass does not change along
+the mission) and its cruise scenario sizes the cruise thrust on the same MTOW, which the
+cruise box's drag u0 already uses. FAST-UAV computes no inertia: the option gives it (for the
+hybrid, `models/fastuav_hybrid.yaml`'s estimate below). A set index makes `reference_index`
+1, each case's `index` λ_j, its `margin` and `margin_ratio` λ_j − α; `sizable`, the hover
+thrust scale k* and the smallest sizable ratio are computed on λ as on a ball index. Partials:
+finite differences in hover (the multirotor block and the hybrid's hover box: λ of the lift
+rotors is a closed form, cheap to difference); analytic in cruise, λ's active-facet gradient
+chained with the estimate's, plus the set's own move with the MTOW (extents given as a
+fraction of the weight or as linear accelerations scale with it).
+
+Multirotor (axes Z L M N):
+
+```yaml
+  fault_tolerance:
+    id: ftsizing.fastuav.multirotor_fault_tolerance
+    spin_pattern: PNPNPN
+    index: required_set
+    alpha: 1.0
+    required_set: {template: multirotor_hover}
+    inertia: [0.4028, 0.4028, 0.6883]
+```
+
+Hybrid, one set per condition (hover on Z L M N, cruise on X L M N):
+
+```yaml
+  fault_tolerance:
+    id: ftsizing.fastuav.hybrid_fault_tolerance
+    spin_pattern: NPPNNPPN
+    index: required_set          # the cruise follows; cruise_index: xacai keeps XACAI there
+    alpha: 1.0
+    required_set:
+      by_condition:
+        hover: {template: multirotor_hover, accelerations: {N: 0.1}}
+        cruise: {template: quadplane_cruise, accelerations: {X: 0.981}}
+    inertia: [4.262, 1.392, 5.200]
+```
+
+The lift rotors yaw by their reactive torques alone, so the hover yaw asked here is 0.1 rad/s²
+rather than the template's 0.5 (2.6 N·m at this inertia, out of reach after a rotor loss).
+
+Fixed wing (cruise, axes X L M N):
+
+```yaml
+  fault_tolerance:
+    id: ftsizing.fastuav.fixedwing_fault_tolerance
+    cruise_index: required_set
+    alpha: 1.0
+    required_set: {template: fixed_wing_cruise, accelerations: {X: 0.981}}
+    inertia: [4.262, 1.392, 5.200]
+```
+
+A set index without `required_set`, a condition `by_condition` lacks, an axis the condition
+lacks (Z in cruise), an authority axis without extent or accelerations without `inertia` is
+one error naming the options and the field (at set-up for the hybrid and fixed-wing blocks,
+at the first evaluation for the multirotor's), for instance:
+
+```text
+options: required_set.by_condition.cruise.accelerations.L: an acceleration on L needs the vehicle's inertia
+```
+
+tests/test_required_set_fastuav.py runs each block in a FAST-OAD problem and checks λ against
+the library's.
+"""
+
+
 def box_of(rho: float) -> dict:
     """Half-width ρ on each of the hybrid's axes X L M N (efforts, N and N·m)."""
     return {"efforts": {a: rho for a in ("X", "L", "M", "N")}, "source": "alpha rho_ref on each axis"}
@@ -203,6 +321,7 @@ def render(data: dict) -> str:
         "",
         *[f"- `{name}`: {_template_text(t)}. Source: {t['source']}." for name, t in TEMPLATES.items()],
         "",
+        LOOP_AND_FASTUAV,
         "## The Y6 coaxial hexacopter",
         "",
         f"Ball requirement (the papers'): ρ_ref = {y['ball']['rho_ref']:.3f} with moments in N·m "
