@@ -61,7 +61,8 @@ roll, pitch, yaw on Z L M N; cruise: X L M N), converted with FAST-UAV's
 ``data:weight:mtow`` at both conditions (the mass of a battery aircraft does not change
 along the mission; :mod:`~ftsizing.plugin.fastuav.conditions` says why) and the option
 ``inertia`` (Ixx, Iyy, Izz in kg·m², which FAST-UAV does not compute). ρ_ref is then 1
-and the margins λ_j − α.
+and the margins λ_j − α; the hover box's partials are finite differences and the cruise
+box's analytic, with the set's move on the MTOW (:mod:`~ftsizing.plugin.fastuav.conditions`).
 
 A case is **sizable** when resizing can make it pass: in hover, when a uniform scale
 k ≤ ``k_cap`` of the lift rotors' thrust (FAST-UAV's one T/W) does, ρ_ref recomputed at
