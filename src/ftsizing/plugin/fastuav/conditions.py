@@ -34,8 +34,9 @@ are analytic as above, with λ's active-facet gradient
 (:func:`~ftsizing.controllability.indices.required_set.required_set_gradient`) and one
 term more on the MTOW: the set moves with the mass
 (:func:`~ftsizing.plugin.fastuav.required_sets.set_mass_derivative`); differencing it
-would take ~30 evaluations of ~1 s per case, and where λ's bracket on the union of
-branches is open its certified lower bound is not smooth in the design. The hover box's
+would take one evaluation of every case per continuous input (about thirty), and where
+λ's bracket on the union of branches is open its certified lower bound is not smooth in
+the design. The hover box's
 are finite differences, as the multirotor block's (:attr:`HoverRotorLosses.set_index_partials`
 says why).
 """
