@@ -15,6 +15,7 @@ defines it (``openmdao/api.py`` says which).
 """
 
 from openmdao.components.ks_comp import KSComp
+from openmdao.core.analysis_error import AnalysisError
 from openmdao.core.explicitcomponent import ExplicitComponent
 from openmdao.core.group import Group
 from openmdao.core.problem import Problem
@@ -27,6 +28,7 @@ from openmdao.solvers.linear.direct import DirectSolver
 from openmdao.solvers.nonlinear.nonlinear_block_gs import NonlinearBlockGS
 
 __all__ = [
+    "AnalysisError",
     "CaseReader",
     "DOEDriver",
     "DirectSolver",

@@ -30,10 +30,10 @@ import dataclasses
 import math
 
 import numpy as np
-import openmdao.api as om
 
 from ftsizing.dynamics.simulate import simulate_many
 from ftsizing.dynamics.studies import ClosedLoopSettings, nominal_gain, timed_failure, with_actuators
+from ftsizing.mdao import openmdao_core as om
 from ftsizing.model.effector_dynamics import EffectorDynamicsSpec
 
 __all__ = ["TransientFaultTolerance"]
