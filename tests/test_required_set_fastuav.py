@@ -325,9 +325,10 @@ def test_fixed_wing_index_is_lambda_of_each_surface_lock(fixed_wing):
     assert prob.get_val(f"{FIXEDWING}:cruise:reference_index")[0] == 1.0
     margin = prob.get_val(f"{FIXEDWING}:cruise:surface_lock:margin")
     np.testing.assert_allclose(margin, np.array(lam) - 1.0, rtol=1e-9, atol=1e-12)
-    # an aileron lock leaves part of the set (0 < λ < 1); a rudder lock no yaw at all (λ < 0)
-    assert 0.0 < min(lam[:4]) and max(lam[:4]) < 1.0 and max(lam[8:]) < 0.0
-    assert prob.get_val(f"{FIXEDWING}:tolerated_count")[0] == 0
+    # an aileron locked against the roll side that binds leaves part of the set (0 < λ < 1),
+    # locked the other way it leaves all of it (λ > 1); a rudder lock no yaw at all (λ < 0)
+    assert 0.0 < min(lam[:4]) < 1.0 < max(lam[:4]) and max(lam[8:]) < 0.0
+    assert prob.get_val(f"{FIXEDWING}:tolerated_count")[0] == sum(value >= 1.0 for value in lam)
 
 
 def test_fixed_wing_mtow_partials_where_lambda_is_exact(fixed_wing, monkeypatch):
