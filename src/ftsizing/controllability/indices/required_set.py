@@ -78,6 +78,7 @@ import numpy as np
 from ftsizing.controllability.exact_index import ExactIndexGradient, branch_sets
 from ftsizing.controllability.exact_kernel import branch_zonotopes
 from ftsizing.controllability.indices.registry import IndexDefinition, IndexMaximum, get_index
+from ftsizing.controllability.least_squares import bvls
 from ftsizing.controllability.union_cover import box_in_union
 from ftsizing.io.errors import InputError
 from ftsizing.model.required_sets import RequiredSet
@@ -419,18 +420,58 @@ def _binding(req: RequiredSet, xi) -> tuple[np.ndarray, tuple[str, ...]]:
     return shares, axes
 
 
-def _facet_efforts(br: _Branch, f: int, point) -> np.ndarray:
-    """δ* on branch ``br`` with arms·δ* = ``point`` on facet f (off-facet columns at their bounds)."""
-    xi = br.normals[f]
-    proj = xi @ br.arms
-    delta = np.where(proj > 0, br.hi, br.lo)
-    on = np.zeros(br.arms.shape[1], bool)
+#: A column lies in a facet's plane when |ξ·a_j| is at most this fraction of |a_j|.
+IN_PLANE = 1e-9
+
+
+def _in_plane(br: _Branch, f: int) -> np.ndarray:
+    """Columns lying in facet f's plane: its spanning columns, and any other with ξ·a_j = 0.
+
+    Coincident effectors (coaxial rotors, identical or differing only on an axis ξ
+    ignores) make several column subsets span one plane; the branch lists that face
+    once per subset, and each subset leaves the others' columns in the plane too.
+    """
+    proj = br.normals[f] @ br.arms
+    on = np.abs(proj) <= IN_PLANE * np.linalg.norm(br.arms, axis=0)
     on[list(br.columns[f])] = True
-    delta[on] = 0.5 * (br.lo[on] + br.hi[on])
+    return on
+
+
+def _in_face_efforts(arms, lo, hi, target) -> np.ndarray:
+    """Efforts within [lo, hi] with arms·δ = target: the minimum-norm step from mid-range,
+    or, when it leaves the limits, the bounded least-squares solution (BVLS)."""
+    mid = 0.5 * (lo + hi)
+    step, *_ = np.linalg.lstsq(arms, target - arms @ mid, rcond=None)
+    delta = mid + step
+    slack = 1e-12 * np.maximum(1.0, np.abs(hi - lo))
+    if np.all(delta >= lo - slack) and np.all(delta <= hi + slack):
+        return np.clip(delta, lo, hi)
+    return bvls(arms, target, lo, hi)
+
+
+def _facet_efforts(br: _Branch, f: int, point) -> np.ndarray:
+    r"""δ* on branch ``br`` with arms·δ* = ``point``, a point of facet f's face.
+
+    .. math::
+
+        \delta^*_j = \begin{cases} \overline{\delta}_j & \xi^\top a_j > 0 \\
+        \underline{\delta}_j & \xi^\top a_j < 0 \end{cases}, \qquad
+        \sum_{j:\ \xi^\top a_j = 0} a_j \delta^*_j = x^* - \sum_{j:\ \xi^\top a_j \ne 0} a_j \delta^*_j
+
+    (the face of a zonotope in direction ξ: the columns off its plane at the limit ξ
+    picks, those in it free within their limits). The in-plane columns
+    (:func:`_in_plane`) are solved within their limits (:func:`_in_face_efforts`), so
+    arms·δ* = x*. With more in-plane columns than the plane's dimension the split is not
+    unique; every split gives the same derivative along a change of the model that keeps
+    the in-plane columns' dependence (a sizing factor K_j, or a geometry shared by
+    coincident partners), the directions along which λ is differentiable there.
+    """
+    xi = br.normals[f]
+    on = _in_plane(br, f)
+    delta = np.where(xi @ br.arms > 0, br.hi, br.lo)
     if on.any():
         rest = point - br.arms[:, ~on] @ delta[~on]
-        sol, *_ = np.linalg.lstsq(br.arms[:, on], rest - br.arms[:, on] @ delta[on], rcond=None)
-        delta[on] = np.clip(delta[on] + sol, br.lo[on], br.hi[on])
+        delta[on] = _in_face_efforts(br.arms[:, on], br.lo[on], br.hi[on], rest)
     return delta
 
 
