@@ -102,3 +102,23 @@ def test_the_gradient_matches_central_differences_along_the_sizings_directions(m
     for name, dB in _directions(Bl):
         fd = _fd(lambda t, dB=dB: _lam(Bl + t * dB, lo, up, u0, R))
         assert float(np.sum(g.Bl * dB)) == pytest.approx(fd, rel=1e-5, abs=1e-7), name
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_outside_the_set_the_gradient_is_the_facet_planes_with_exact_efforts(seed):
+    """u0 outside (λ < 0): the touching point lies on the facet's plane off its face, so
+    the efforts representing it leave the limits; ∂λ/∂B still matches central differences."""
+    rng = np.random.default_rng(seed)
+    B = rng.standard_normal((3, 6))
+    lo, hi = -rng.uniform(0.2, 1.0, 6), rng.uniform(0.2, 1.0, 6)
+    u0 = B @ (1.5 * hi)
+    R = RequiredSet(("Z", "L", "M"), "box", rng.uniform(0.05, 0.5, 3), rng.uniform(0.05, 0.5, 3))
+    r = required_set_index(B, None, lo, hi, u0, R, directions=0)
+    assert r.value < 0
+    np.testing.assert_allclose(B @ r.efforts, r.point, rtol=0, atol=1e-9)
+    g = required_set_gradient(B, None, lo, hi, u0, R)
+    for idx in np.ndindex(*B.shape):
+        e = np.zeros_like(B)
+        e[idx] = 1.0
+        fd = _fd(lambda t, e=e: _lam(B + t * e, lo, hi, u0, R))
+        assert g.Bl[idx] == pytest.approx(fd, rel=1e-5, abs=1e-7), idx

@@ -41,7 +41,10 @@ max_f 1/h_R(ξ_f), and its gradient is that of its active facet f*:
 
 (envelope theorem on :math:`\lambda = \min_{\lVert\xi\rVert = 1}(h_Z(\xi) - \xi^\top u_0)/h_R(\xi)`,
 with δ* the efforts of the touching point :math:`u_0 + \lambda r^*` on the facet,
-r* R's support point in ξ_{f*}, and a_j column j's arm on the branch).
+r* R's support point in ξ_{f*}, and a_j column j's arm on the branch). The columns
+off the facet's plane sit at the limit ξ picks; those in it (its own, and any
+coincident partner) represent the touching point exactly, within their limits when it
+lies on the face (λ ≥ 0), past them when only on the plane (λ < 0).
 
 The nonlinear set
 -----------------
@@ -438,15 +441,22 @@ def _in_plane(br: _Branch, f: int) -> np.ndarray:
 
 
 def _in_face_efforts(arms, lo, hi, target) -> np.ndarray:
-    """Efforts within [lo, hi] with arms·δ = target: the minimum-norm step from mid-range,
-    or, when it leaves the limits, the bounded least-squares solution (BVLS)."""
+    """Efforts of the in-plane columns with arms·δ = target, within [lo, hi] where possible.
+
+    The minimum-norm step from mid-range; when it leaves the limits, the bounded
+    least-squares solution (BVLS) if that reaches the target; else (the target off the
+    face: u0 outside the set, λ < 0, where eq (1) is the facet plane's bound) the
+    minimum-norm step itself, the exact representation the facet's derivative needs.
+    """
     mid = 0.5 * (lo + hi)
     step, *_ = np.linalg.lstsq(arms, target - arms @ mid, rcond=None)
     delta = mid + step
     slack = 1e-12 * np.maximum(1.0, np.abs(hi - lo))
     if np.all(delta >= lo - slack) and np.all(delta <= hi + slack):
         return np.clip(delta, lo, hi)
-    return bvls(arms, target, lo, hi)
+    bounded = bvls(arms, target, lo, hi)
+    miss = np.abs(arms @ bounded - target).max()
+    return bounded if miss <= 1e-9 * max(1.0, float(np.abs(target).max())) else delta
 
 
 def _facet_efforts(br: _Branch, f: int, point) -> np.ndarray:
