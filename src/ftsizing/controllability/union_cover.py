@@ -32,7 +32,6 @@ piece costs one LP (its Chebyshev centre, scipy's HiGHS) and one vertex enumerat
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import linprog
 from scipy.spatial import HalfspaceIntersection, QhullError
 
 __all__ = ["COVER_BUDGET", "box_in_union"]
@@ -43,6 +42,8 @@ COVER_BUDGET = 4000
 
 def _chebyshev(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray | None, float]:
     """Centre and radius of the largest ball in {x : A x ≤ b} (None, 0 when empty)."""
+    from scipy.optimize import linprog  # imported when a union is certified, not with the index
+
     n = A.shape[1]
     cost = np.zeros(n + 1)
     cost[-1] = -1.0
