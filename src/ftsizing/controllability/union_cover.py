@@ -32,7 +32,6 @@ piece costs one LP (its Chebyshev centre, scipy's HiGHS) and one vertex enumerat
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import HalfspaceIntersection, QhullError
 
 __all__ = ["COVER_BUDGET", "box_in_union"]
 
@@ -110,6 +109,8 @@ def box_in_union(lower, upper, branches, tol: float, drop: float, budget: int = 
         True: covered (certified); an ndarray (n,): a point of the box outside every
         branch (by more than ``tol``); None: undecided within ``budget`` pieces.
     """
+    from scipy.spatial import HalfspaceIntersection, QhullError  # only when a union is certified
+
     A0, b0, V0 = _box(np.asarray(lower, float), np.asarray(upper, float))
     stack = [(A0, b0, V0, np.zeros(len(branches), bool))]
     seen = 0
