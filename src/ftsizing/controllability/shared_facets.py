@@ -18,10 +18,11 @@ every case. Per case what is left is what the failure changes: the effort scale
 surviving subset the sum of its live columns' terms
 Σ_{j∉S, live} ½(|ξᵀbl_j| Δ_j + |ξᵀbnl_j| Δnl_j) (eq 43), added in the kernel's
 order (a failed column adds +0.0), then the minimum with Du's sign rule. The terms
-of a given effort scale are tabulated once for all the cases that have it. Every
-floating-point operation is the kernel's, on the same operands and in the same
-order, so the index is the per-call one to the last bit
-(tests/test_batched_precomputed.py).
+of a given effort scale are tabulated once for all the cases that have it, and the
+sums of a given set of failed columns once for the cases that share it (a column's
+loss and its locks differ only in u0'). Every floating-point operation is the
+kernel's, on the same operands and in the same order, so the index is the
+per-call one to the last bit (tests/test_batched_precomputed.py).
 
 A degenerate subset's distance is a minimum over the unit circle of its null
 space (:func:`~ftsizing.controllability.kernel.circle_minimum`, O(J²) in its J
@@ -231,33 +232,50 @@ def _scaled_terms(Lt, Nt, lower, upper, eb, es, geometry):
     return half, half_nl, sc, centre, T, w, length, bp, size
 
 
-@numba.njit(cache=True)
-def _breakpoint_minimum(gone, nd, pos, s, ci, t0, t1, TQ, X, w, length, bp):
+@numba.njit(cache=True, inline="always")
+def _breakpoint_sums(gone, nd, pos, circle, w, length, bp, X, V, is_bp):
+    """Per degenerate subset and term a, Σ_{live b} w_b |T_a × T_b| of a set of failed columns.
+
+    The healthy sum less the failed columns' terms (``gone[:nd]``, at ``pos`` in the
+    subset's complement), in ``V[ci, a]``; ``is_bp[ci, a]`` False where a is no
+    breakpoint of the case (w_a = 0, T_a = 0 or a failed column's term). A subtraction, not the kernel's
+    sum, which is why it only decides which subsets to compute. It depends on the
+    failed columns alone, so the cases that share them share it.
+    """
+    for s in range(circle.shape[0]):
+        ci = circle[s]
+        if ci < 0:
+            continue
+        for a in range(w.shape[1]):
+            is_bp[ci, a] = False
+            if w[ci, a] <= 0 or length[ci, a] <= 0:
+                continue
+            v = bp[ci, a]
+            failed_column = False
+            for q in range(nd):
+                t = pos[s, gone[q]]
+                failed_column = failed_column or a // 2 == t
+                v -= w[ci, 2 * t] * X[ci, a, 2 * t] + w[ci, 2 * t + 1] * X[ci, a, 2 * t + 1]
+            V[ci, a], is_bp[ci, a] = v, not failed_column
+
+
+@numba.njit(cache=True, inline="always")
+def _breakpoint_minimum(ci, t0, t1, TQ, length, V, is_bp):
     """Approximately min_a h(z_a) over the case's column breakpoints z_a ⊥ T_a (w_a > 0, T_a ≠ 0).
 
-    h(z_a) = (Σ_{live b} w_b |T_a × T_b| − |T_a × T_c|) / ‖T_a‖: the healthy sum
-    less the failed columns' terms (``dead[:nd]``, at ``pos`` in the subset's
-    complement). A subtraction, not the kernel's sum, which is why it only decides
-    which subsets to compute. inf when there is no such breakpoint.
+    h(z_a) = (Σ_{live b} w_b |T_a × T_b| − |T_a × T_c|) / ‖T_a‖, the sums from
+    :func:`_breakpoint_sums`. inf when there is no such breakpoint.
     """
     best = np.inf
-    for a in range(w.shape[1]):
-        if w[ci, a] <= 0 or length[ci, a] <= 0:
-            continue
-        v = bp[ci, a]
-        failed_column = False
-        for q in range(nd):
-            t = pos[s, gone[q]]
-            failed_column = failed_column or a // 2 == t
-            v -= w[ci, 2 * t] * X[ci, a, 2 * t] + w[ci, 2 * t + 1] * X[ci, a, 2 * t + 1]
-        if not failed_column:
-            v -= abs(TQ[ci, a, 0] * t1 - TQ[ci, a, 1] * t0)
+    for a in range(V.shape[1]):
+        if is_bp[ci, a]:
+            v = V[ci, a] - abs(TQ[ci, a, 0] * t1 - TQ[ci, a, 1] * t0)
             best = min(best, v / length[ci, a])
     return best
 
 
-@numba.njit(cache=True)
-def _circle_distances(live, gone, nd, c, S, geometry, terms, amin, d, scratch):
+@numba.njit(cache=True, inline="always")
+def _circle_distances(live, c, S, geometry, terms, amin, d, scratch, V, is_bp):
     """d of the case's degenerate subsets that may set its index; the others stay NaN.
 
     The kernel's d of a degenerate subset is its circle minimum, ≤ h at every
@@ -267,8 +285,8 @@ def _circle_distances(live, gone, nd, c, S, geometry, terms, amin, d, scratch):
     :data:`PRUNE_MARGIN` of the terms' size), the subset's |d| does too, and it can
     set neither the minimum nor Du's least |d|.
     """
-    cols, _, _, _, _, _, _, circle, Qn, TQ, X, pos, _, _, _, _ = geometry
-    half, half_nl, _, _, _, w, length, bp, size = terms
+    cols, _, _, _, _, _, _, circle, Qn, TQ, _, _, _, _, _, _ = geometry
+    half, half_nl, _, _, _, _, length, _, size = terms
     p, k = S.shape
     r, n = cols.shape[1], c.shape[0]
     Tx, Ty, wt, ang, Hs = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
@@ -285,7 +303,7 @@ def _circle_distances(live, gone, nd, c, S, geometry, terms, amin, d, scratch):
         for i in range(n):
             t0 += Qn[ci, i, 0] * c[i]
             t1 += Qn[ci, i, 1] * c[i]
-        est = _breakpoint_minimum(gone, nd, pos, s, ci, t0, t1, TQ, X, w, length, bp)
+        est = _breakpoint_minimum(ci, t0, t1, TQ, length, V, is_bp)
         if est < np.inf and abs(est) - PRUNE_MARGIN * (size[ci] + math.hypot(t0, t1)) > amin:
             continue
         J = 0
@@ -300,52 +318,33 @@ def _circle_distances(live, gone, nd, c, S, geometry, terms, amin, d, scratch):
         amin = min(amin, abs(d[s]))
 
 
-@numba.njit(cache=True, error_model="numpy")  # IEEE division: no zero check to stop the loops vectorising
-def _case_index(live, gone, nd, u0, es, S, geometry, cmax, terms, skip, rank_tol, zero_tol, work):
-    """XACAI of one case from the shared geometry: (status, value, healthy subset, full rank)."""
-    cols, _, norm, kind, _, _, E, _, _, _, _, _, colsT, xiT, holders, irregular = geometry
-    sc, centre, Tt = terms[2], terms[3], terms[4]
+@numba.njit(cache=True, inline="always")
+def _failed_columns_terms(live, gone, nd, S, geometry, terms, skip, pattern):
+    """What a set of failed columns alone decides, shared by the cases that have it.
 
-    m, n = centre.shape
+    Per subset the sum of its live columns' terms (eq 43) in the kernel's order,
+    whether it is a regular subset of the case, and the degenerate subsets'
+    breakpoint sums. Returns whether a degenerate subset is live: 0 none (or
+    ``skip``), 1 a 2-D null space, :data:`LOW_RANK` one of lower rank.
+    """
+    cols, _, _, kind, _, _, _, circle, _, _, X, pos, colsT, _, holders, irregular = geometry
+    _, _, _, _, Tt, w, length, bp, _ = terms
+    acc, ok, lv, V, is_bp = pattern
     p, k = S.shape
     r = cols.shape[1]
-    d, sums, scratch, c, lv, ok = work
-    s_eff = math.ldexp(1.0, es)
-    for i in range(n):
-        c[i] = -(u0[i] / s_eff)  # the kernel's -u0 of the balanced problem
-        if not math.isfinite(c[i]):
-            return BAD_INPUT, 0.0, 0, False
-    scale, bmax = 1e-300, 1e-300
-    for j in range(m):
+    for j in range(live.shape[0]):
         lv[j] = 1.0 if live[j] else 0.0
-        if live[j]:
-            for i in range(n):
-                c[i] += centre[j, i]
-            bmax, scale = max(bmax, cmax[j]), max(scale, sc[j])
-
-    # every subset at once, term by term in the kernel's order (independent sums side by side)
-    acc, cx = sums[0], sums[1]
-    for s in range(p):
-        acc[s] = cx[s] = 0.0
+    for s in range(p):  # every subset at once, term by term in the kernel's order
+        acc[s] = 0.0
     for t in range(r):
         for s in range(p):
             acc[s] += Tt[t, s] * lv[colsT[t, s]]  # a failed column adds +0.0: the live sum, bit for bit
-    for i in range(n):
-        for s in range(p):
-            cx[s] += xiT[i, s] * c[i]
     for s in range(p):
-        d[s] = (acc[s] - abs(cx[s])) / norm[s]  # the kernel's d, for a regular subset
         ok[s] = kind[s] == REGULAR
     for q in range(nd):  # the subsets of a failed column are not the case's
         for h in range(holders.shape[1]):
             ok[holders[gone[q], h]] = False
-    amin = np.inf  # least |d| of the regular subsets: the degenerate ones are compared with it
-    for s in range(p):
-        if ok[s]:
-            amin = min(amin, abs(d[s]))
-        else:
-            d[s] = np.nan
-    any_circle = False
+    any_circle = 0
     for h in range(irregular.shape[0]):
         s = irregular[h]
         alive = 1.0
@@ -353,8 +352,56 @@ def _case_index(live, gone, nd, u0, es, S, geometry, cmax, terms, skip, rank_tol
             alive *= lv[S[s, col]]
         if alive != 0.0 and not skip:
             if kind[s] == LOW_RANK:
-                return ARRAY_PATH, 0.0, 0, False
-            any_circle = True
+                return LOW_RANK
+            any_circle = 1
+    if any_circle:
+        _breakpoint_sums(gone, nd, pos, circle, w, length, bp, X, V, is_bp)
+    return any_circle
+
+
+@numba.njit(cache=True, inline="always")
+def _case_index(live, u0, es, S, geometry, cmax, terms, circles, rank_tol, zero_tol, work, pattern):
+    """XACAI of one case from the shared geometry: (status, value, healthy subset, full rank).
+
+    ``pattern`` holds what its failed columns decide (:func:`_failed_columns_terms`),
+    ``circles`` that function's return.
+    """
+    cols, _, norm, kind, _, _, E, _, _, _, _, _, _, xiT, _, _ = geometry
+    sc, centre = terms[2], terms[3]
+    acc, ok, _, V, is_bp = pattern
+
+    m, n = centre.shape
+    p = S.shape[0]
+    r = cols.shape[1]
+    d, sums, scratch, c = work
+    s_eff = math.ldexp(1.0, es)
+    for i in range(n):
+        c[i] = -(u0[i] / s_eff)  # the kernel's -u0 of the balanced problem
+        if not math.isfinite(c[i]):
+            return BAD_INPUT, 0.0, 0, False
+    scale, bmax = 1e-300, 1e-300
+    for j in range(m):
+        if live[j]:
+            for i in range(n):
+                c[i] += centre[j, i]
+            bmax, scale = max(bmax, cmax[j]), max(scale, sc[j])
+
+    cx = sums[1]
+    for s in range(p):
+        cx[s] = 0.0
+    for i in range(n):
+        for s in range(p):
+            cx[s] += xiT[i, s] * c[i]
+    for s in range(p):
+        d[s] = (acc[s] - abs(cx[s])) / norm[s]  # the kernel's d, for a regular subset
+    amin = np.inf  # least |d| of the regular subsets: the degenerate ones are compared with it
+    for s in range(p):
+        if ok[s]:
+            amin = min(amin, abs(d[s]))
+        else:
+            d[s] = np.nan
+    if circles == LOW_RANK:
+        return ARRAY_PATH, 0.0, 0, False
 
     full_rank = False  # rank(Blin) = n iff some regular normal sees some live column
     for s in range(p):
@@ -367,8 +414,8 @@ def _case_index(live, gone, nd, u0, es, S, geometry, cmax, terms, skip, rank_tol
             if live[cols[s, t]]:
                 seen = max(seen, E[s, t])
         full_rank = seen / norm[s] > rank_tol * bmax
-    if any_circle:
-        _circle_distances(live, gone, nd, c, S, geometry, terms, amin, d, scratch)
+    if circles:
+        _circle_distances(live, c, S, geometry, terms, amin, d, scratch, V, is_bp)
 
     # Du's sign rule, as the kernel's last loop
     kb, dmin, amin, ka = 0, np.inf, np.inf, 0
@@ -386,6 +433,15 @@ def _case_index(live, gone, nd, u0, es, S, geometry, cmax, terms, skip, rank_tol
     if abs(value) <= zero_tol * scale:
         value = 0.0
     return OK, value * s_eff, kb, True
+
+
+@numba.njit(cache=True, inline="always")
+def _same_columns(a, b):
+    """Whether two cases have the same live columns."""
+    for j in range(a.shape[0]):
+        if a[j] != b[j]:
+            return False
+    return True
 
 
 @numba.njit(cache=True)
@@ -420,7 +476,9 @@ def _shared_cases(Bl, Bnl, lower, upper, H, k):
     return ok
 
 
-@numba.njit(cache=True)
+# The helpers marked inline="always" are compiled into this pass, with its IEEE division
+# (no zero check to stop the loops vectorising): no call per case and subset.
+@numba.njit(cache=True, error_model="numpy")
 def _shared_pass(Bl, Bnl, lower, upper, H, U0, S, skip, rank_tol, zero_tol):
     """The healthy geometry once, each effort scale's terms once, then every shared case's index."""
     n, m = Bl.shape
@@ -450,38 +508,37 @@ def _shared_pass(Bl, Bnl, lower, upper, H, U0, S, skip, rank_tol, zero_tol):
                 gone[q, nd[q]] = j
                 nd[q] += 1
         es[q] = _effort_exponent(live[q], el, has_limit)
-    p = S.shape[0]
-    work = (
+    p, r = S.shape[0], m - S.shape[1]
+    nc = geometry[9].shape[0]
+    work = (np.empty(p), np.empty((2, p)), np.empty((5, 2 * r + 1)), np.empty(n))
+    pattern = (
         np.empty(p),
-        np.empty((2, p)),
-        np.empty((5, 2 * (m - S.shape[1]) + 1)),
-        np.empty(n),
-        np.empty(m),
         np.empty(p, np.bool_),
+        np.empty(m),
+        np.empty((nc, 2 * r)),
+        np.empty((nc, 2 * r), np.bool_),
     )
+    key = np.zeros(c, np.int64)  # the live columns as bits: a sort key (equal rows are checked)
+    for q in range(c):
+        for j in range(min(m, 62)):
+            key[q] |= np.int64(live[q, j]) << j
     done = ~shared
     for q0 in range(c):
         if done[q0]:
             continue
         terms = _scaled_terms(Lt, Nt, lower, upper, eb, es[q0], geometry)
-        for q in range(q0, c):
-            if not done[q] and es[q] == es[q0]:
-                done[q] = True
-                status[q], value[q], k[q], full[q] = _case_index(
-                    live[q],
-                    gone[q],
-                    nd[q],
-                    U0[q],
-                    es[q],
-                    S,
-                    geometry,
-                    cmax,
-                    terms,
-                    skip,
-                    rank_tol,
-                    zero_tol,
-                    work,
-                )
+        group = np.flatnonzero(~done & (es == es[q0]))
+        done[group] = True
+        group = group[np.argsort(key[group], kind="mergesort")]
+        last = -1  # the case whose failed columns ``pattern`` holds
+        circles = 0
+        for q in group:
+            if last < 0 or not _same_columns(live[q], live[last]):
+                circles = _failed_columns_terms(live[q], gone[q], nd[q], S, geometry, terms, skip, pattern)
+                last = q
+            status[q], value[q], k[q], full[q] = _case_index(
+                live[q], U0[q], es[q], S, geometry, cmax, terms, circles, rank_tol, zero_tol, work, pattern
+            )
     return status, value, k, full
 
 
