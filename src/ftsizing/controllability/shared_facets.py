@@ -238,13 +238,18 @@ def _breakpoint_sums(gone, nd, pos, circle, w, length, bp, X, V, is_bp):
 
     The healthy sum less the failed columns' terms (``gone[:nd]``, at ``pos`` in the
     subset's complement), in ``V[ci, a]``; ``is_bp[ci, a]`` False where a is no
-    breakpoint of the case (w_a = 0, T_a = 0 or a failed column's term). A subtraction, not the kernel's
-    sum, which is why it only decides which subsets to compute. It depends on the
-    failed columns alone, so the cases that share them share it.
+    breakpoint of the case (w_a = 0, T_a = 0 or a failed column's term). Subsets
+    holding a failed column are not the case's and are left as they are. A
+    subtraction, not the kernel's sum, which is why it only decides which subsets
+    to compute. It depends on the failed columns alone, so the cases that share
+    them share it.
     """
     for s in range(circle.shape[0]):
         ci = circle[s]
-        if ci < 0:
+        held = False  # a failed column in s: not a subset of the case
+        for q in range(nd):
+            held = held or pos[s, gone[q]] < 0
+        if ci < 0 or held:
             continue
         for a in range(w.shape[1]):
             is_bp[ci, a] = False
