@@ -163,22 +163,21 @@ def test_xacai_box_lambda_is_the_librarys_at_its_mtow(su, c):
         assert np.all(np.abs(expected - _lambdas(veh, su.cases, initial)) > 1e-3 * np.abs(expected))
 
 
-def test_xacai_box_partial_in_mtow_is_central_differences(su):
-    box = XACAIComp.from_setup(su, 1)
-    prob = _problem(box, point_vehicle(su.vehicle, su.conditions[1]))
-    prob.run_model()
+def _assert_mtow_totals(prob, outputs):
+    """The outputs' analytic totals in MTOW against central differences (rel step 1e-5), and nonzero."""
     data = prob.check_totals(
-        of=["as_sized", "max_resized"],
-        wrt=["mtow"],
-        method="fd",
-        form="central",
-        step=1e-5,
-        step_calc="rel",
-        out_stream=None,
+        of=outputs, wrt=["mtow"], method="fd", form="central", step=1e-5, step_calc="rel", out_stream=None
     )
     for (of, _), d in data.items():
         assert np.abs(d["J_fwd"]).max() > 0.1, of  # λ moves with MTOW
         np.testing.assert_allclose(d["J_fwd"], d["J_fd"], rtol=1e-5, atol=1e-8, err_msg=of)
+
+
+def test_xacai_box_partial_in_mtow_is_central_differences(su):
+    box = XACAIComp.from_setup(su, 1)
+    prob = _problem(box, point_vehicle(su.vehicle, su.conditions[1]))
+    prob.run_model()
+    _assert_mtow_totals(prob, ["as_sized", "max_resized"])
 
 
 def test_constraint_box_follows_mtow_with_its_partials(su):
@@ -191,18 +190,7 @@ def test_constraint_box_follows_mtow_with_its_partials(su):
     lam = _lambdas(veh, su.cases, box.options["required_set"].at(m))
     np.testing.assert_allclose(prob.get_val("index"), lam, rtol=1e-9)
     np.testing.assert_allclose(prob.get_val("margin"), lam - su.alpha, rtol=1e-9)
-    data = prob.check_totals(
-        of=["index", "margin", "relative"],
-        wrt=["mtow"],
-        method="fd",
-        form="central",
-        step=1e-5,
-        step_calc="rel",
-        out_stream=None,
-    )
-    for (of, _), d in data.items():
-        assert np.abs(d["J_fwd"]).max() > 0.1, of
-        np.testing.assert_allclose(d["J_fwd"], d["J_fd"], rtol=1e-5, atol=1e-8, err_msg=of)
+    _assert_mtow_totals(prob, ["index", "margin", "relative"])
 
 
 def test_the_sizing_allocation_sizes_to_the_set_at_its_mtow(su):
