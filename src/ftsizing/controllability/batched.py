@@ -25,6 +25,7 @@ non-finite value) is answered by :func:`~ftsizing.controllability.authority.xaca
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -139,13 +140,12 @@ def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> Cas
             cases = np.flatnonzero((counts == mc) & ~shared)
             args = (S, skip, RANK_TOL, ZERO_TOL, status, values, k, full)
             _cases_pass(Bl, Bnl, lower, upper, H, U0, cases, int(mc), *args)
-    if (status == OK).all() and not rest:  # all shared: the binding subsets are rows of the healthy ones
-        return CaseIndices(values, list(map(tuple, kernel_tables(n, Bl.shape[1])[0][k].tolist())), full)
+    if not rest and not status.any():  # all shared and OK (0): the binding subsets are healthy rows
+        rows = _subset_tuples(n, Bl.shape[1])
+        return CaseIndices(values, [rows[q] for q in k.tolist()], full)
     binding: list = [None] * c
-    if shared.any():
-        rows = kernel_tables(n, Bl.shape[1])[0][k[shared]].tolist()
-        for q, row in zip(np.flatnonzero(shared).tolist(), rows):
-            binding[q] = tuple(row)
+    for q in np.flatnonzero(shared).tolist():
+        binding[q] = _subset_tuples(n, Bl.shape[1])[k[q]]
     for q in np.flatnonzero(~shared | (status != OK)).tolist():
         live = np.flatnonzero(H[q] > 0)
         if status[q] == OK:
@@ -156,6 +156,12 @@ def xacai_cases(Bl, Bnl, lower, upper, H, U0, *, degenerate: str = "min") -> Cas
         values[q], full[q] = idx.value, idx.full_rank
         binding[q] = tuple(live[list(idx.binding)].tolist())
     return CaseIndices(values, binding, full)
+
+
+@lru_cache(maxsize=32)
+def _subset_tuples(n: int, m: int) -> tuple:
+    """The rows of ``kernel_tables(n, m)[0]`` as tuples: a case's binding subset by its row."""
+    return tuple(map(tuple, kernel_tables(n, m)[0].tolist()))
 
 
 def vehicle_cases(vehicle, cases) -> tuple[np.ndarray, np.ndarray]:

@@ -102,7 +102,8 @@ def _subset_geometry(Lt, Nt, Ct, S, rank_tol):
             colsq[j] += Ct[j, i] ** 2
     inS = np.zeros(m, np.bool_)
     x, mm, Q = np.empty(n), np.empty(6), np.empty((n, n))
-    bases = []
+    basis = np.empty((p, n, 2))  # the null space of degenerate subset s in basis[circle[s]]
+    nc = 0
     for s in range(p):
         hadamard, frob = 1.0, 0.0
         for col in range(k):
@@ -139,15 +140,15 @@ def _subset_geometry(Lt, Nt, Ct, S, rank_tol):
             kind[s] = LOW_RANK
         else:
             kind[s] = CIRCLE
-            circle[s] = len(bases)
-            bases.append(Q[:, 2:].copy())
-    nc = len(bases)
-    Qn, TQ, X = np.zeros((nc, n, 2)), np.zeros((nc, 2 * r, 2)), np.zeros((nc, 2 * r, 2 * r))
+            circle[s] = nc
+            for i in range(n):
+                basis[nc, i, 0], basis[nc, i, 1] = Q[i, 2], Q[i, 3]
+            nc += 1
+    Qn, TQ, X = basis[:nc].copy(), np.zeros((nc, 2 * r, 2)), np.zeros((nc, 2 * r, 2 * r))
     for s in range(p):
         ci = circle[s]
         if ci < 0:
             continue
-        Qn[ci] = bases[ci]
         for t in range(r):
             j = cols[s, t]
             for part in range(2):
@@ -181,7 +182,6 @@ def _subset_geometry(Lt, Nt, Ct, S, rank_tol):
         TQ,
         X,
         pos,
-        cols.T.copy(),
         xi.T.copy(),
         holders,
         irregular,
@@ -194,9 +194,10 @@ def _scaled_terms(Lt, Nt, lower, upper, eb, es, geometry):
 
     Regular subsets: T_S,j = |ξᵀbl_j| Δ_j/2 + |ξᵀbnl_j| Δnl_j/2 (eq 43). Degenerate
     ones: each term's weight w_a, its length ‖T_a‖, its healthy breakpoint sum
-    Σ_b w_b |T_a × T_b| and the sum Σ_a w_a ‖T_a‖ (the bound's size).
+    Σ_b w_b |T_a × T_b|, 1/‖T_a‖ (1 for T_a = 0) and the sum Σ_a w_a ‖T_a‖ (the
+    bound's size).
     """
-    cols, _, _, kind, AL, AN, _, circle, _, TQ, X, _, _, _, _, _ = geometry
+    cols, _, _, kind, AL, AN, _, circle, _, TQ, X, _, _, _, _ = geometry
     m, n = Lt.shape
     p, r = cols.shape
     nc = TQ.shape[0]
@@ -213,102 +214,185 @@ def _scaled_terms(Lt, Nt, lower, upper, eb, es, geometry):
             nl += Lt[j, i] ** 2
             nnl += Nt[j, i] ** 2
         sc[j] = math.sqrt(nl) * 2 * half[j] + math.sqrt(nnl) * 2 * half_nl[j]
-    T = np.zeros((r, p))  # term t of subset s at [t, s]: the case's sums run over s side by side
+    T = np.zeros((p, r))
     w, length, bp, size = np.zeros((nc, 2 * r)), np.zeros((nc, 2 * r)), np.zeros((nc, 2 * r)), np.zeros(nc)
+    inv_len = np.ones((nc, 2 * r))
     for s in range(p):
         ci = circle[s]
         if kind[s] == REGULAR:
             for t in range(r):
                 j = cols[s, t]
-                T[t, s] = AL[s, t] * half[j] + AN[s, t] * half_nl[j]
+                T[s, t] = AL[s, t] * half[j] + AN[s, t] * half_nl[j]
         elif ci >= 0:
             for t in range(r):
                 w[ci, 2 * t], w[ci, 2 * t + 1] = half[cols[s, t]], half_nl[cols[s, t]]
             for a in range(2 * r):
                 length[ci, a] = math.hypot(TQ[ci, a, 0], TQ[ci, a, 1])
+                if length[ci, a] > 0:
+                    inv_len[ci, a] = 1.0 / length[ci, a]
                 size[ci] += w[ci, a] * length[ci, a]
                 for b in range(2 * r):
                     bp[ci, a] += w[ci, b] * X[ci, a, b]
-    return half, half_nl, sc, centre, T, w, length, bp, size
+    return half, half_nl, sc, centre, T, w, length, bp, size, inv_len
 
 
 @numba.njit(cache=True, inline="always")
-def _breakpoint_sums(gone, nd, pos, circle, w, length, bp, X, V, is_bp):
-    """Per degenerate subset and term a, Σ_{live b} w_b |T_a × T_b| of a set of failed columns.
+def _breakpoint_sums(s, ci, gone, nd, pos, w, length, bp, X, V):
+    """Per term a of degenerate subset ``s``, Σ_{live b} w_b |T_a × T_b| of a set of failed columns.
 
     The healthy sum less the failed columns' terms (``gone[:nd]``, at ``pos`` in the
-    subset's complement), in ``V[ci, a]``; ``is_bp[ci, a]`` False where a is no
-    breakpoint of the case (w_a = 0, T_a = 0 or a failed column's term). Subsets
-    holding a failed column are not the case's and are left as they are. A
+    subset's complement), in ``V[ci, a]``; inf where a is no breakpoint of the
+    case (w_a = 0, T_a = 0 or a failed column's term). A
     subtraction, not the kernel's sum, which is why it only decides which subsets
     to compute. It depends on the failed columns alone, so the cases that share
     them share it.
     """
-    for s in range(circle.shape[0]):
-        ci = circle[s]
-        held = False  # a failed column in s: not a subset of the case
-        for q in range(nd):
-            held = held or pos[s, gone[q]] < 0
-        if ci < 0 or held:
+    for a in range(w.shape[1]):
+        V[ci, a] = np.inf
+        if w[ci, a] <= 0 or length[ci, a] <= 0:
             continue
-        for a in range(w.shape[1]):
-            is_bp[ci, a] = False
-            if w[ci, a] <= 0 or length[ci, a] <= 0:
-                continue
-            v = bp[ci, a]
-            failed_column = False
-            for q in range(nd):
-                t = pos[s, gone[q]]
-                failed_column = failed_column or a // 2 == t
-                v -= w[ci, 2 * t] * X[ci, a, 2 * t] + w[ci, 2 * t + 1] * X[ci, a, 2 * t + 1]
-            V[ci, a], is_bp[ci, a] = v, not failed_column
+        v = bp[ci, a]
+        failed_column = False
+        for q in range(nd):
+            t = pos[s, gone[q]]
+            failed_column = failed_column or a // 2 == t
+            v -= w[ci, 2 * t] * X[ci, a, 2 * t] + w[ci, 2 * t + 1] * X[ci, a, 2 * t + 1]
+        if not failed_column:
+            V[ci, a] = v
 
 
 @numba.njit(cache=True, inline="always")
-def _breakpoint_minimum(ci, t0, t1, TQ, length, V, is_bp):
+def _breakpoint_minimum(ci, t0, t1, TQ, inv_len, V):
     """Approximately min_a h(z_a) over the case's column breakpoints z_a ⊥ T_a (w_a > 0, T_a ≠ 0).
 
     h(z_a) = (Σ_{live b} w_b |T_a × T_b| − |T_a × T_c|) / ‖T_a‖, the sums from
     :func:`_breakpoint_sums`. inf when there is no such breakpoint.
     """
     best = np.inf
-    for a in range(V.shape[1]):
-        if is_bp[ci, a]:
-            v = V[ci, a] - abs(TQ[ci, a, 0] * t1 - TQ[ci, a, 1] * t0)
-            best = min(best, v / length[ci, a])
+    for a in range(V.shape[1]):  # no branch: V is inf off the breakpoints
+        best = min(best, (V[ci, a] - abs(TQ[ci, a, 0] * t1 - TQ[ci, a, 1] * t0)) * inv_len[ci, a])
     return best
 
 
 @numba.njit(cache=True, inline="always")
-def _circle_distances(live, c, S, geometry, terms, amin, d, scratch, V, is_bp):
-    """d of the case's degenerate subsets that may set its index; the others stay NaN.
+def _failed_columns_terms(live, gone, nd, S, geometry, terms, skip, cmax, rank_tol, pattern):
+    """What a set of failed columns alone decides, shared by the cases that have it.
 
-    The kernel's d of a degenerate subset is its circle minimum, ≤ h at every
-    breakpoint, and equal to the least breakpoint value when that is > 0 (the
-    shortcut of :func:`~ftsizing.controllability.kernel.circle_minimum`). So when
-    that value, estimated, exceeds the least |d| so far in magnitude (by
-    :data:`PRUNE_MARGIN` of the terms' size), the subset's |d| does too, and it can
-    set neither the minimum nor Du's least |d|.
+    The case's regular subsets in order (``okidx``), each with the sum of its live
+    columns' terms (eq 43) in the kernel's order, its normal and norm, gathered side
+    by side; its live degenerate subsets with their breakpoint sums; the generator
+    scale, and the rank test (rank(Blin) = n iff some regular normal sees some live
+    column). Returns (kind, regular subsets, degenerate subsets, full rank, scale),
+    kind 0 for no live degenerate subset (or ``skip``), 1 for 2-D null spaces and
+    :data:`LOW_RANK` for one of lower rank.
     """
-    cols, _, _, _, _, _, _, circle, Qn, TQ, _, _, _, _, _, _ = geometry
-    half, half_nl, _, _, _, _, length, _, size = terms
+    cols, _, norm, kind, _, _, E, circle, _, _, X, pos, xiT, holders, irregular = geometry
+    _, _, sc, _, T, w, length, bp, _, _ = terms
+    ok, lv, V, okidx, acc_c, xi_c, norm_c, live_circles = pattern
     p, k = S.shape
-    r, n = cols.shape[1], c.shape[0]
-    Tx, Ty, wt, ang, Hs = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
+    r, n = cols.shape[1], xiT.shape[0]
+    for j in range(live.shape[0]):
+        lv[j] = 1.0 if live[j] else 0.0
     for s in range(p):
-        ci = circle[s]
-        if ci < 0:
-            continue
-        dead = False
+        ok[s] = kind[s] == REGULAR
+    for q in range(nd):  # the subsets of a failed column are not the case's
+        for h in range(holders.shape[1]):
+            ok[holders[gone[q], h]] = False
+    nok = 0
+    for s in range(p):
+        if ok[s]:
+            acc = 0.0  # term by term in the kernel's order
+            for t in range(r):
+                acc += T[s, t] * lv[cols[s, t]]  # a failed column adds +0.0: the live sum, bit for bit
+            okidx[nok], acc_c[nok], norm_c[nok] = s, acc, norm[s]
+            for i in range(n):
+                xi_c[nok, i] = xiT[i, s]
+            nok += 1
+    nlc = 0
+    for h in range(irregular.shape[0]):
+        s = irregular[h]
+        alive = 1.0
         for col in range(k):
-            dead = dead or not live[S[s, col]]
-        if dead:
-            continue
+            alive *= lv[S[s, col]]
+        if alive != 0.0 and not skip:
+            if kind[s] == LOW_RANK:
+                return LOW_RANK, nok, 0, False, 1e-300
+            live_circles[nlc] = s
+            _breakpoint_sums(s, circle[s], gone, nd, pos, w, length, bp, X, V)
+            nlc += 1
+    scale, bmax = 1e-300, 1e-300
+    for j in range(live.shape[0]):
+        if live[j]:
+            bmax, scale = max(bmax, cmax[j]), max(scale, sc[j])
+    full_rank = False
+    for h in range(nok):
+        s = okidx[h]
+        seen = 0.0
+        for t in range(r):
+            if live[cols[s, t]]:
+                seen = max(seen, E[s, t])
+        if seen / norm[s] > rank_tol * bmax:
+            full_rank = True
+            break
+    return (1 if nlc else 0), nok, nlc, full_rank, scale
+
+
+@numba.njit(cache=True, inline="always")
+def _case_index(live, u0, es, geometry, terms, shared, zero_tol, work, pattern):
+    """XACAI of one case from the shared geometry: (status, value, healthy subset, full rank).
+
+    ``pattern`` holds what its failed columns decide and ``shared`` that function's
+    return (:func:`_failed_columns_terms`). The regular subsets' distances
+    d = (Σ terms − |ξᵀ(F_c − u0')|)/‖ξ‖ and their least d and |d| in one pass; then
+    the degenerate subsets whose |d| may be below that least |d|: the kernel's d of
+    a degenerate subset is its circle minimum, ≤ h at every breakpoint and equal to
+    the least breakpoint value when that is > 0 (the shortcut of
+    :func:`~ftsizing.controllability.kernel.circle_minimum`). So when that value,
+    estimated, exceeds the least |d| so far in magnitude (by :data:`PRUNE_MARGIN` of
+    the terms' size), the subset's |d| does too, and it can set neither the minimum
+    nor Du's least |d| (a negative one is matched by a regular facet's negative d:
+    u0' outside the attainable set is outside one of its facets). Ties go to the first subset, as in the
+    kernel's loop, so the index, its subset and its rank flag are the kernel's.
+    """
+    cols, _, _, _, _, _, _, circle, Qn, TQ, _, _, _, _, _ = geometry
+    half, half_nl, _, centre, _, _, _, _, size, inv_len = terms
+    _, _, V, okidx, acc_c, xi_c, norm_c, live_circles = pattern
+    kind, nok, nlc, full_rank, scale = shared
+    m, n = centre.shape
+    r = cols.shape[1]
+    scratch, c = work
+    s_eff = math.ldexp(1.0, es)
+    for i in range(n):
+        c[i] = -(u0[i] / s_eff)  # the kernel's -u0 of the balanced problem
+        if not math.isfinite(c[i]):
+            return BAD_INPUT, 0.0, 0, False
+    for j in range(m):
+        if live[j]:
+            for i in range(n):
+                c[i] += centre[j, i]
+    if kind == LOW_RANK:
+        return ARRAY_PATH, 0.0, 0, False
+
+    kb, dmin, ka, amin = 0, np.inf, 0, np.inf  # Du's sign rule, as the kernel's last loop
+    for h in range(nok):
+        cx = 0.0
+        for i in range(n):
+            cx += xi_c[h, i] * c[i]
+        d = (acc_c[h] - abs(cx)) / norm_c[h]  # the kernel's d, for a regular subset
+        if d < dmin:
+            dmin, kb = d, okidx[h]
+        if abs(d) < amin:
+            amin, ka = abs(d), okidx[h]
+
+    Tx, Ty, wt, ang, Hs = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
+    for h in range(nlc):
+        s = live_circles[h]
+        ci = circle[s]
         t0 = t1 = 0.0
         for i in range(n):
             t0 += Qn[ci, i, 0] * c[i]
             t1 += Qn[ci, i, 1] * c[i]
-        est = _breakpoint_minimum(ci, t0, t1, TQ, length, V, is_bp)
+        est = _breakpoint_minimum(ci, t0, t1, TQ, inv_len, V)
         if est < np.inf and abs(est) - PRUNE_MARGIN * (size[ci] + math.hypot(t0, t1)) > amin:
             continue
         J = 0
@@ -319,118 +403,12 @@ def _circle_distances(live, c, S, geometry, terms, amin, d, scratch, V, is_bp):
                 Tx[J + 1], Ty[J + 1], wt[J + 1] = TQ[ci, 2 * t + 1, 0], TQ[ci, 2 * t + 1, 1], half_nl[j]
                 J += 2
         Tx[J], Ty[J], wt[J] = t0, t1, -1.0
-        d[s] = circle_minimum(Tx, Ty, wt, J + 1, ang, Hs)
-        amin = min(amin, abs(d[s]))
+        d = circle_minimum(Tx, Ty, wt, J + 1, ang, Hs)
+        if d < dmin or (d == dmin and s < kb):
+            dmin, kb = d, s
+        if abs(d) < amin or (abs(d) == amin and s < ka):
+            amin, ka = abs(d), s
 
-
-@numba.njit(cache=True, inline="always")
-def _failed_columns_terms(live, gone, nd, S, geometry, terms, skip, pattern):
-    """What a set of failed columns alone decides, shared by the cases that have it.
-
-    Per subset the sum of its live columns' terms (eq 43) in the kernel's order,
-    whether it is a regular subset of the case, and the degenerate subsets'
-    breakpoint sums. Returns whether a degenerate subset is live: 0 none (or
-    ``skip``), 1 a 2-D null space, :data:`LOW_RANK` one of lower rank.
-    """
-    cols, _, _, kind, _, _, _, circle, _, _, X, pos, colsT, _, holders, irregular = geometry
-    _, _, _, _, Tt, w, length, bp, _ = terms
-    acc, ok, lv, V, is_bp = pattern
-    p, k = S.shape
-    r = cols.shape[1]
-    for j in range(live.shape[0]):
-        lv[j] = 1.0 if live[j] else 0.0
-    for s in range(p):  # every subset at once, term by term in the kernel's order
-        acc[s] = 0.0
-    for t in range(r):
-        for s in range(p):
-            acc[s] += Tt[t, s] * lv[colsT[t, s]]  # a failed column adds +0.0: the live sum, bit for bit
-    for s in range(p):
-        ok[s] = kind[s] == REGULAR
-    for q in range(nd):  # the subsets of a failed column are not the case's
-        for h in range(holders.shape[1]):
-            ok[holders[gone[q], h]] = False
-    any_circle = 0
-    for h in range(irregular.shape[0]):
-        s = irregular[h]
-        alive = 1.0
-        for col in range(k):
-            alive *= lv[S[s, col]]
-        if alive != 0.0 and not skip:
-            if kind[s] == LOW_RANK:
-                return LOW_RANK
-            any_circle = 1
-    if any_circle:
-        _breakpoint_sums(gone, nd, pos, circle, w, length, bp, X, V, is_bp)
-    return any_circle
-
-
-@numba.njit(cache=True, inline="always")
-def _case_index(live, u0, es, S, geometry, cmax, terms, circles, rank_tol, zero_tol, work, pattern):
-    """XACAI of one case from the shared geometry: (status, value, healthy subset, full rank).
-
-    ``pattern`` holds what its failed columns decide (:func:`_failed_columns_terms`),
-    ``circles`` that function's return.
-    """
-    cols, _, norm, kind, _, _, E, _, _, _, _, _, _, xiT, _, _ = geometry
-    sc, centre = terms[2], terms[3]
-    acc, ok, _, V, is_bp = pattern
-
-    m, n = centre.shape
-    p = S.shape[0]
-    r = cols.shape[1]
-    d, sums, scratch, c = work
-    s_eff = math.ldexp(1.0, es)
-    for i in range(n):
-        c[i] = -(u0[i] / s_eff)  # the kernel's -u0 of the balanced problem
-        if not math.isfinite(c[i]):
-            return BAD_INPUT, 0.0, 0, False
-    scale, bmax = 1e-300, 1e-300
-    for j in range(m):
-        if live[j]:
-            for i in range(n):
-                c[i] += centre[j, i]
-            bmax, scale = max(bmax, cmax[j]), max(scale, sc[j])
-
-    cx = sums[1]
-    for s in range(p):
-        cx[s] = 0.0
-    for i in range(n):
-        for s in range(p):
-            cx[s] += xiT[i, s] * c[i]
-    for s in range(p):
-        d[s] = (acc[s] - abs(cx[s])) / norm[s]  # the kernel's d, for a regular subset
-    amin = np.inf  # least |d| of the regular subsets: the degenerate ones are compared with it
-    for s in range(p):
-        if ok[s]:
-            amin = min(amin, abs(d[s]))
-        else:
-            d[s] = np.nan
-    if circles == LOW_RANK:
-        return ARRAY_PATH, 0.0, 0, False
-
-    full_rank = False  # rank(Blin) = n iff some regular normal sees some live column
-    for s in range(p):
-        if full_rank:
-            break
-        if kind[s] != REGULAR or math.isnan(d[s]):
-            continue
-        seen = 0.0
-        for t in range(r):
-            if live[cols[s, t]]:
-                seen = max(seen, E[s, t])
-        full_rank = seen / norm[s] > rank_tol * bmax
-    if circles:
-        _circle_distances(live, c, S, geometry, terms, amin, d, scratch, V, is_bp)
-
-    # Du's sign rule, as the kernel's last loop
-    kb, dmin, amin, ka = 0, np.inf, np.inf, 0
-    for s in range(p):
-        if math.isnan(d[s]):
-            continue
-        if d[s] < dmin:
-            dmin, kb = d[s], s
-        if abs(d[s]) < amin:
-            amin, ka = abs(d[s]), s
     if not full_rank or dmin == np.inf:
         return OK, 0.0, ka, full_rank
     value = dmin if dmin >= 0 else -amin
@@ -515,13 +493,16 @@ def _shared_pass(Bl, Bnl, lower, upper, H, U0, S, skip, rank_tol, zero_tol):
         es[q] = _effort_exponent(live[q], el, has_limit)
     p, r = S.shape[0], m - S.shape[1]
     nc = geometry[9].shape[0]
-    work = (np.empty(p), np.empty((2, p)), np.empty((5, 2 * r + 1)), np.empty(n))
+    work = (np.empty((5, 2 * r + 1)), np.empty(n))
     pattern = (
-        np.empty(p),
         np.empty(p, np.bool_),
         np.empty(m),
         np.empty((nc, 2 * r)),
-        np.empty((nc, 2 * r), np.bool_),
+        np.empty(p, np.int64),
+        np.empty(p),
+        np.empty((p, n)),
+        np.empty(p),
+        np.empty(p, np.int64),
     )
     key = np.zeros(c, np.int64)  # the live columns as bits: a sort key (equal rows are checked)
     for q in range(c):
@@ -536,13 +517,15 @@ def _shared_pass(Bl, Bnl, lower, upper, H, U0, S, skip, rank_tol, zero_tol):
         done[group] = True
         group = group[np.argsort(key[group], kind="mergesort")]
         last = -1  # the case whose failed columns ``pattern`` holds
-        circles = 0
+        shared_terms = (0, 0, 0, False, 1e-300)
         for q in group:
             if last < 0 or not _same_columns(live[q], live[last]):
-                circles = _failed_columns_terms(live[q], gone[q], nd[q], S, geometry, terms, skip, pattern)
+                shared_terms = _failed_columns_terms(
+                    live[q], gone[q], nd[q], S, geometry, terms, skip, cmax, rank_tol, pattern
+                )
                 last = q
             status[q], value[q], k[q], full[q] = _case_index(
-                live[q], U0[q], es[q], S, geometry, cmax, terms, circles, rank_tol, zero_tol, work, pattern
+                live[q], U0[q], es[q], geometry, terms, shared_terms, zero_tol, work, pattern
             )
     return status, value, k, full
 
