@@ -143,17 +143,44 @@ def _viewer_data_rows(cases: Path) -> int:
         return db.execute(query).fetchone()[0]
 
 
+def _system_metadata_rows(cases: Path) -> int:
+    """Rows of the systems' options and scaling factors in a SqliteRecorder file."""
+    import sqlite3
+
+    with contextlib.closing(sqlite3.connect(cases)) as db:
+        return db.execute("SELECT count(*) FROM system_metadata").fetchone()[0]
+
+
 def test_the_recording_holds_the_viewer_data_only_with_the_reports(tmp_path):
-    """Same cases; the N2's data in cases.sql with --reports only (the check sees it when there)."""
+    """Same cases; the N2's data and the systems' options in cases.sql with --reports only."""
     study = scenario_with(tmp_path, "paper_case_study", doe={"samples": 2})
-    rows, viewer = {}, {}
+    rows, viewer, systems = {}, {}, {}
     for reports in (False, True):
         out = tmp_path / f"reports_{reports}"
         out.mkdir()
         result = doe.run_prepared(doe.prepare_doe(study, reports=reports), out)
         rows[reports], viewer[reports] = result.cases.rows, _viewer_data_rows(out / "cases.sql")
+        systems[reports] = _system_metadata_rows(out / "cases.sql")
     assert rows[False] == rows[True]  # exact
     assert viewer == {False: 0, True: 1}
+    assert systems[False] == 0 and systems[True] > 10  # every box of the loop, with the reports
+
+
+RUN_DOE = """
+import json, sys
+from pathlib import Path
+from ftsizing.mdao.drivers import doe
+doe.run_prepared(doe.prepare_doe({scenario!r}, reports={reports}), Path({out!r}))
+print(json.dumps("openmdao.api" in sys.modules))
+"""
+
+
+@pytest.mark.parametrize("reports", [False, True])
+def test_a_doe_without_reports_never_imports_all_of_openmdao(tmp_path, reports):
+    """OpenMDAO's recorder imports ``openmdao.api`` for the systems' options: only with the reports."""
+    study = scenario_with(tmp_path, "paper_case_study", doe={"samples": 1})
+    code = RUN_DOE.format(scenario=str(study.source), reports=reports, out=str(tmp_path))
+    assert _fresh(code) is reports
 
 
 def test_the_doe_command_freezes_its_imports_only_while_it_runs(tmp_path, monkeypatch):

@@ -36,6 +36,7 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
 from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup
+from ftsizing.mdao.drivers.doe_schedule import BalancedDOEDriver
 from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
@@ -307,7 +308,7 @@ def prepare_doe(
     generator = _generator(spec)
     if progress and not parallel:
         generator = _Progress(generator, case_count(spec), f"doe {su.study.name}")
-    prob.driver = om.DOEDriver(generator, run_parallel=parallel, procs_per_model=1)
+    prob.driver = BalancedDOEDriver(generator, run_parallel=parallel, procs_per_model=1)
     prob.driver.recording_options["includes"] = list(spec.responses)
     prob.setup(distributed_vector_class=_vector_class())
     _check_names(prob, spec, su.study.source)
@@ -340,6 +341,21 @@ def run_doe(
     return run_prepared(prepare_doe(scenario, parallel=parallel, progress=progress), out_dir)
 
 
+class CasesRecorder(om.SqliteRecorder):
+    """OpenMDAO's ``SqliteRecorder`` without the systems' options and scaling factors.
+
+    At the start of every run OpenMDAO records each system's options and scaling
+    vectors; the check it makes first (``from openmdao.api import PETScVector``)
+    imports all of OpenMDAO, surrogate models and optimisers with SciPy's, about a
+    quarter of a second per process (per rank under ``mpirun``). A DOE reads back
+    its driver cases only (:func:`read_cases`); with ``--reports`` the full
+    ``SqliteRecorder`` is used, viewer data and system options included.
+    """
+
+    def record_metadata_system(self, system, run_number=None):
+        """Record no system metadata (see the class)."""
+
+
 def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
     """Run a DOE that :func:`prepare_doe` set up; record into ``out_dir/cases.sql``.
 
@@ -352,7 +368,8 @@ def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
     su, spec, prob = prepared.setup, prepared.spec, prepared.problem
     parallel, comm_size = prepared.parallel, prepared.comm_size
     path = Path(out_dir).resolve() / "cases.sql"
-    prob.driver.add_recorder(om.SqliteRecorder(str(path), record_viewer_data=prepared.reports))
+    recorder = om.SqliteRecorder if prepared.reports else CasesRecorder
+    prob.driver.add_recorder(recorder(str(path), record_viewer_data=prepared.reports))
     units = _units(prob, spec)
     t0 = time.perf_counter()
     prob.run_driver()
@@ -362,7 +379,9 @@ def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
     if parallel:
         MPI.COMM_WORLD.barrier()
     files = [Path(f"{path}_{r}") for r in range(ranks)] if parallel and comm_size > 1 else [path]
-    rows = read_cases(files, spec, ranks=ranks, meta=Path(f"{path}_meta") if len(files) > 1 else None)
+    order = MPI.COMM_WORLD.allgather(prob.driver.case_indices) if len(files) > 1 else None
+    meta = Path(f"{path}_meta") if len(files) > 1 else None
+    rows = read_cases(files, spec, ranks=ranks, meta=meta, order=order)
     _name_largest(rows, spec, list(su.vehicle.names))
     table = ResultTable(
         rows,
@@ -446,17 +465,20 @@ def doe_csv_text(table: ResultTable) -> str:
     return csv_text(cols, flat)
 
 
-def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None) -> list[dict]:
+def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None, order=None) -> list[dict]:
     """Driver cases of the recording(s), in generator order.
 
-    Under parallel DOE rank r runs the generator's cases r, r + N, r + 2N, ...,
-    so the j-th case recorded by rank r is case j·N + r.
+    ``order[r][j]`` is the generator index of the j-th case rank r recorded
+    (:attr:`~ftsizing.mdao.drivers.doe_schedule.BalancedDOEDriver.case_indices`);
+    without it, rank r ran cases r, r + N, r + 2N, ... (OpenMDAO's turn), so its
+    j-th is case j·N + r.
     """
     rows = []
     for r, f in enumerate(files):
         reader = om.CaseReader(str(f), metadata_filename=None if meta is None else str(meta))
         for j, case in enumerate(reader.get_cases("driver", recurse=False)):
-            row = {"index": j * ranks + r if len(files) > 1 else j}
+            index = j if len(files) == 1 else (order[r][j] if order is not None else j * ranks + r)
+            row = {"index": index}
             for v in spec.design_variables:
                 row[v.name] = float(np.asarray(case.get_val(v.name, units=v.units)).reshape(-1)[0])
             for name in spec.responses:
