@@ -29,7 +29,10 @@ archive`` into a temporary folder, first on ``PYTHONPATH``, as
    serial run at the same size (serial and 2 ranks, today and baseline: rel 1e-12).
 
 Every measurement is the fastest of ``--repeat`` runs, today's and the baseline's
-alternated so that a change of machine load hits both. The split is printed in
+alternated so that a change of machine load hits both; beside the speed-up of the
+fastest runs, the median and range of the ratios of each serial run to the 2-rank
+run right after it (a shared machine's speed changes from one minute to the next,
+by up to 2x on the one this was written on, which either ratio alone may catch). The split is printed in
 wall and in CPU time; the load average before and after: on a shared machine the
 wall times and ratios are noisy (a part may even come out negative), the CPU
 times less so.
@@ -44,6 +47,7 @@ import json
 import os
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -98,6 +102,7 @@ class Version:
         self.cache = self.work / "numba"
         self.times: dict = {}
         self.rows: dict = {}
+        self.pairs: dict = {}  # points -> serial/2-rank wall ratios of back-to-back runs
 
     def env(self, cache: Path | None = None) -> dict:
         env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
@@ -142,6 +147,7 @@ class Version:
         best = self.times.get(key)
         if best is None or wall < best[0]:
             self.times[key] = (wall, cpu)
+        self.last = wall
 
 
 def _mpirun() -> Path:
@@ -167,8 +173,12 @@ def measure(versions: list[Version], points: list[int], repeat: int) -> None:
         for v in versions:
             v.imports()
             for n in points:
+                walls = []
                 for ranks in (1, 2) if n > 1 else (1,):
                     v.doe(scenarios[v.name][n], n, ranks)
+                    walls.append(v.last)
+                if n > 1:
+                    v.pairs.setdefault(n, []).append(walls[0] / walls[1])
 
 
 def report(versions: list[Version], points: list[int]) -> None:
@@ -176,7 +186,8 @@ def report(versions: list[Version], points: list[int]) -> None:
     for v in versions:
         t = v.times
         print(f"\n{v.name}:")
-        print("  points  serial wall (CPU)   2 ranks wall (CPU)   speed-up  target")
+        head = "  points  serial wall (CPU)   2 ranks wall (CPU)   speed-up  target"
+        print(f"{head}   back-to-back (median, range)")
         for n in points:
             s = t[(n, 1)]
             if n == 1:
@@ -187,9 +198,11 @@ def report(versions: list[Version], points: list[int]) -> None:
             p = t[(n, 2)]
             target = TARGETS.get(n)
             verdict = "" if target is None else f"{target}x {'OK' if s[0] / p[0] >= target else 'MISSED'}"
+            pairs = sorted(v.pairs[n])
+            spread = f"{statistics.median(pairs):.2f}x ({pairs[0]:.2f}-{pairs[-1]:.2f}, {len(pairs)} pairs)"
             print(
                 f"  {n:6d}  {s[0]:6.2f} s ({s[1]:5.2f})   {p[0]:6.2f} s ({p[1]:5.2f})   "
-                f"{s[0] / p[0]:5.2f}x    {verdict}"
+                f"{s[0] / p[0]:5.2f}x    {verdict:10s} {spread}"
             )
         split = fixed_cost(t, points)
         if split:
