@@ -185,15 +185,7 @@ def test_one_node_open_mpi_jobs_skip_the_libfabric_probe(env, changed):
 
     before = dict(env)
     assert single_node_transport(env) is changed
-    assert env == ({**before, "OMPI_MCA_btl": "^ofi", "OMPI_MCA_osc": "^ucx"} if changed else before)
-
-
-def test_the_users_one_sided_components_are_kept():
-    from ftsizing.mdao.drivers.mpi_env import single_node_transport
-
-    env = {"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_LOCAL_SIZE": "2", "OMPI_MCA_osc": "sm,rdma"}
-    assert single_node_transport(env)
-    assert env["OMPI_MCA_osc"] == "sm,rdma" and env["OMPI_MCA_btl"] == "^ofi"
+    assert env == ({**before, "OMPI_MCA_btl": "^ofi"} if changed else before)
 
 
 def test_progress_wrapper_passes_every_case_through():

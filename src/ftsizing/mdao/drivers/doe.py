@@ -36,7 +36,6 @@ from ftsizing.io.errors import InputError
 from ftsizing.io.results import ResultTable
 from ftsizing.mdao import openmdao_core as om
 from ftsizing.mdao.design import MdaoSetup
-from ftsizing.mdao.drivers.doe_schedule import BalancedDOEDriver
 from ftsizing.mdao.drivers.run import as_mdao_setup, build_problem
 from ftsizing.mdao.variables import MET
 from ftsizing.model.sections import DoeSpec
@@ -308,7 +307,7 @@ def prepare_doe(
     generator = _generator(spec)
     if progress and not parallel:
         generator = _Progress(generator, case_count(spec), f"doe {su.study.name}")
-    prob.driver = BalancedDOEDriver(generator, run_parallel=parallel, procs_per_model=1)
+    prob.driver = om.DOEDriver(generator, run_parallel=parallel, procs_per_model=1)
     prob.driver.recording_options["includes"] = list(spec.responses)
     prob.setup(distributed_vector_class=_vector_class())
     _check_names(prob, spec, su.study.source)
@@ -379,9 +378,7 @@ def run_prepared(prepared: PreparedDoe, out_dir: str | Path) -> DoeResult:
     if parallel:
         MPI.COMM_WORLD.barrier()
     files = [Path(f"{path}_{r}") for r in range(ranks)] if parallel and comm_size > 1 else [path]
-    order = MPI.COMM_WORLD.allgather(prob.driver.case_indices) if len(files) > 1 else None
-    meta = Path(f"{path}_meta") if len(files) > 1 else None
-    rows = read_cases(files, spec, ranks=ranks, meta=meta, order=order)
+    rows = read_cases(files, spec, ranks=ranks, meta=Path(f"{path}_meta") if len(files) > 1 else None)
     _name_largest(rows, spec, list(su.vehicle.names))
     table = ResultTable(
         rows,
@@ -465,20 +462,17 @@ def doe_csv_text(table: ResultTable) -> str:
     return csv_text(cols, flat)
 
 
-def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None, order=None) -> list[dict]:
+def read_cases(files, spec: DoeSpec, *, ranks: int = 1, meta=None) -> list[dict]:
     """Driver cases of the recording(s), in generator order.
 
-    ``order[r][j]`` is the generator index of the j-th case rank r recorded
-    (:attr:`~ftsizing.mdao.drivers.doe_schedule.BalancedDOEDriver.case_indices`);
-    without it, rank r ran cases r, r + N, r + 2N, ... (OpenMDAO's turn), so its
-    j-th is case j·N + r.
+    Under parallel DOE rank r runs the generator's cases r, r + N, r + 2N, ...,
+    so the j-th case recorded by rank r is case j·N + r.
     """
     rows = []
     for r, f in enumerate(files):
         reader = om.CaseReader(str(f), metadata_filename=None if meta is None else str(meta))
         for j, case in enumerate(reader.get_cases("driver", recurse=False)):
-            index = j if len(files) == 1 else (order[r][j] if order is not None else j * ranks + r)
-            row = {"index": index}
+            row = {"index": j * ranks + r if len(files) > 1 else j}
             for v in spec.design_variables:
                 row[v.name] = float(np.asarray(case.get_val(v.name, units=v.units)).reshape(-1)[0])
             for name in spec.responses:

@@ -6,11 +6,7 @@ costs each rank about as much as the whole 2-rank DOE's set-up (measured in
 docs/performance.md). Ranks on one node talk
 through shared memory (``sm``) and never use it. :func:`single_node_transport`
 therefore excludes it (``OMPI_MCA_btl=^ofi``: every other component, ``tcp``
-included, stays available), and the one-sided ``ucx`` component, which prints
-an error when its network query fails as a window is made (the parallel DOE's
-shared counter, :mod:`~ftsizing.mdao.drivers.doe_schedule`, uses ``sm``;
-``OMPI_MCA_osc=^ucx``, unless the user chose the one-sided components), when,
-before MPI starts:
+included, stays available) when, before MPI starts:
 
 * the process was launched by Open MPI's ``mpirun`` (``OMPI_COMM_WORLD_SIZE`` set),
 * every rank is on this node (``OMPI_COMM_WORLD_LOCAL_SIZE`` equals it), and
@@ -38,5 +34,4 @@ def single_node_transport(environ=None) -> bool:
     if not size or env.get("OMPI_COMM_WORLD_LOCAL_SIZE") != size or "OMPI_MCA_btl" in env:
         return False
     env["OMPI_MCA_btl"] = "^ofi"
-    env.setdefault("OMPI_MCA_osc", "^ucx")
     return True
