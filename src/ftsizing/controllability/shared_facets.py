@@ -20,7 +20,10 @@ surviving subset the sum of its live columns' terms
 order (a failed column adds +0.0), then the minimum with Du's sign rule. The terms
 of a given effort scale are tabulated once for all the cases that have it, and the
 sums of a given set of failed columns once for the cases that share it (a column's
-loss and its locks differ only in u0'). Every floating-point operation is the
+loss and its locks differ only in u0'), with the case's regular subsets gathered
+side by side, so that a case's distances and their minimum are one pass over
+contiguous rows; ties go to the first subset, as in the kernel's loop. Every
+floating-point operation of the index is the
 kernel's, on the same operands and in the same order, so the index is the
 per-call one to the last bit (tests/test_batched_precomputed.py).
 
@@ -31,11 +34,11 @@ terms), at most h at any of its column breakpoints z_a ⊥ T_a,
     h(z_a) = (Σ_{live b} w_b |T_a × T_b| − |T_a × T_c|) / ‖T_a‖,
 
 and equal to the least of those when it is > 0 (the kernel's shortcut). The
-healthy sums Σ_b w_b |T_a × T_b| are tabulated once; per case the failed
-columns' terms are subtracted and the centre's added. When that estimate, in
+healthy sums Σ_b w_b |T_a × T_b| are tabulated once, the failed columns' terms
+subtracted once per set of failed columns, the centre's added per case. When that estimate, in
 magnitude, exceeds the least |d| found by :data:`PRUNE_MARGIN` of the terms' size,
 the subset's |d| does too: it can set neither the minimum nor Du's least |d| and
-is left out (NaN). Otherwise its circle minimum is computed as the kernel does.
+is left out. Otherwise its circle minimum is computed as the kernel does.
 
 n = 4 axes only (the kernel's written-out pass); the caller runs the whole
 kernel for other n and for partial losses.

@@ -131,7 +131,8 @@ def markdown_outputs() -> str:
     lines += [
         "",
         "Other files of a run directory: `report.html` (`ftsizing report`), `n2.html` "
-        "(OpenMDAO's N2 of the loop), `cases.sql` (the DOE's SqliteRecorder), `summary.txt` "
+        "(OpenMDAO's N2 of the loop), `cases.sql` (the DOE's SqliteRecorder: its driver cases; "
+        "the model's viewer data and the systems' options too with `--reports`), `summary.txt` "
         "(what `evaluate` printed), `figures/` (PNG and SVG).",
         "",
     ]
