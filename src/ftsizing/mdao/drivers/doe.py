@@ -345,10 +345,11 @@ class CasesRecorder(om.SqliteRecorder):
 
     At the start of every run OpenMDAO records each system's options and scaling
     vectors; the check it makes first (``from openmdao.api import PETScVector``)
-    imports all of OpenMDAO, surrogate models and optimisers with SciPy's, about a
-    quarter of a second per process (per rank under ``mpirun``). A DOE reads back
-    its driver cases only (:func:`read_cases`); with ``--reports`` the full
-    ``SqliteRecorder`` is used, viewer data and system options included.
+    imports all of OpenMDAO, its surrogate models and optimisers with SciPy's, in
+    every process (every rank under ``mpirun``), and the options are pickled system
+    by system. A DOE reads back its driver cases only (:func:`read_cases`); with
+    ``--reports`` the full ``SqliteRecorder`` is used, viewer data and system options
+    included (docs/performance.md, "The fixed cost of a run", has what it saves).
     """
 
     def record_metadata_system(self, system, run_number=None):
