@@ -671,19 +671,29 @@ def study_authorities(study) -> dict:
     return out
 
 
+def assess_in_study(study, vehicle: Vehicle, case, *, rho_ref, index: str, authorities=None) -> Assessment:
+    """:func:`assess` of one case under a study's settings: K_cap, α_min, degenerate subsets, rank tolerance.
+
+    The one place the study loops (:func:`run_assessment`, the sizing study) pass a
+    scenario's settings to :func:`assess`; ``authorities`` as :func:`case_authorities` returns.
+    """
+    return assess(
+        vehicle,
+        case,
+        k_cap=study.k_cap,
+        alpha_min=study.alpha_min,
+        rho_ref=rho_ref,
+        degenerate=study.degenerate,
+        rank_tol=study.rank_tol,
+        index=index,
+        authorities=authorities,
+    )
+
+
 def _entry_row(study, entry, vehicle, rho_ref, index, condition=None, authorities=None) -> dict:
     with requiring(study_required_set(study, vehicle, condition)):
-        a = assess(
-            vehicle,
-            entry.case,
-            k_cap=study.k_cap,
-            alpha_min=study.alpha_min,
-            rho_ref=rho_ref,
-            degenerate=study.degenerate,
-            rank_tol=study.rank_tol,
-            index=index,
-            authorities=None if authorities is None else authorities[entry.vehicle],
-        )
+        per_vehicle = None if authorities is None else authorities[entry.vehicle]
+        a = assess_in_study(study, vehicle, entry.case, rho_ref=rho_ref, index=index, authorities=per_vehicle)
     row = a.row()
     row["vehicle"] = entry.vehicle
     row["group"] = str(entry.case)

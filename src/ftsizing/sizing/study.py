@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ftsizing.controllability.assessment import assess, case_authorities
+from ftsizing.controllability.assessment import assess_in_study, case_authorities
 from ftsizing.controllability.indices import (
     DEFAULT_INDEX,
     get_index,
@@ -383,21 +383,8 @@ def _screen(study, vehicle, name, rho_ref, index=DEFAULT_INDEX):
                 seen.add(str(case))
                 cases.append(case)
     authorities = case_authorities(vehicle, cases, degenerate=study.degenerate)
-    out = []
-    for case in cases:
-        a = assess(
-            vehicle,
-            case,
-            k_cap=study.k_cap,
-            alpha_min=study.alpha_min,
-            rho_ref=rho_ref,
-            degenerate=study.degenerate,
-            rank_tol=study.rank_tol,
-            index=index,
-            authorities=authorities,
-        )
-        out.append((case, a))
-    return out
+    options = {"rho_ref": rho_ref, "index": index, "authorities": authorities}
+    return [(case, assess_in_study(study, vehicle, case, **options)) for case in cases]
 
 
 def _case_numbers(spec, cases, source) -> list[int]:
